@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(plensim VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PLENSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PLENSIM_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(PLENSIM_BUILD_TESTS "Build the Catch2 tests" ON)
+option(PLENSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Project-wide flags for our own targets only (warnings as errors).
+add_library(plensim_flags INTERFACE)
+target_compile_options(plensim_flags INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_include_directories(plensim_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+if(PLENSIM_NATIVE)
+  target_compile_options(plensim_flags INTERFACE -march=native)
+endif()
+if(PLENSIM_SANITIZE)
+  target_compile_options(plensim_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(plensim_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Debian's SystemC 2.3.4 is built as C++17; its ABI-check symbol must match.
+add_library(plensim_systemc INTERFACE)
+target_compile_definitions(plensim_systemc INTERFACE SC_CPLUSPLUS=201703L SC_INCLUDE_DYNAMIC_PROCESSES)
+target_link_libraries(plensim_systemc INTERFACE PkgConfig::SYSTEMC)
+
+add_subdirectory(kernels)
+add_subdirectory(tlm)
+add_subdirectory(model)
+add_subdirectory(apps)
+
+if(PLENSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PLENSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

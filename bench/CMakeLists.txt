@@ -1,0 +1,6 @@
+file(GLOB PLENSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${PLENSIM_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE plensim_model plensim_kernels benchmark::benchmark plensim_flags)
+endforeach()

@@ -1,0 +1,46 @@
+#pragma once
+// Raytrix RayCalibData calibration (see docs/calibration.md for the frame convention).
+#include <array>
+#include <string>
+
+#include "kernels/vec2.h"
+
+namespace plensim {
+
+struct LensTypeCalibration {
+    Vec2 offset;              // lens units, XML frame (y up), relative to lens (0,0)
+    double depth_min = 0.0;   // virtual depth
+    double depth_max = 0.0;   // virtual depth
+};
+
+struct Calibration {
+    Vec2 offset_px;              // lens (0,0) relative to the image centre, XML frame (y up)
+    double diameter_px = 0.0;    // lens pitch d_L
+    double rotation_rad = 0.0;   // angle of the lattice's first axis, counter-clockwise, y up
+    double lens_border_px = 0.0; // b_mu
+    double tcp_virtual_depth = 0.0;
+    Vec2 lens_base_x{1.0, 0.0};  // lens units; used only to choose the index axes i, j
+    Vec2 lens_base_y{0.5, 0.8660254037844386};
+    Vec2 sub_grid_base{1.7320508075688772, 3.0};
+    std::array<LensTypeCalibration, 3> lens_types{};
+};
+
+// Main-lens constants for Eq. 9, all in millimetres.
+struct CameraConstants {
+    double focal_length_mm = 0.0;     // f_m
+    double mla_to_main_lens_mm = 0.0; // b_Lm
+    double mla_to_sensor_mm = 0.0;    // b_Ls
+    [[nodiscard]] bool present() const { return focal_length_mm > 0.0; }
+};
+
+// Throws InputError("file:line: what") on missing, malformed or nonsensical fields.
+Calibration read_calibration_xml(const std::string& path);
+Calibration parse_calibration_xml_text(const std::string& text, const std::string& name_for_errors);
+// Writes the same format (used by the synthetic camera). Atomic: temp file + rename.
+void write_calibration_xml(const std::string& path, const Calibration& calibration);
+std::string calibration_to_xml_text(const Calibration& calibration);
+
+// YAML with keys focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm.
+CameraConstants read_camera_constants_yaml(const std::string& path);
+
+}  // namespace plensim

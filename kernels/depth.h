@@ -1,0 +1,20 @@
+#pragma once
+// Depth evaluation: virtual depth v = b / Delta d (Eqs. 3-4, 10) and object distance (Eq. 9).
+#include "kernels/best_match.h"
+#include "kernels/calibration.h"
+#include "kernels/params.h"
+
+namespace plensim {
+
+// Eq. 3 with b = l_n * d_L. Floating point in float32, or fixed point (unsigned, Q(I.F)):
+// operands rounded to nearest, quotient truncated, saturated to 2^I - 2^-F.
+float virtual_depth(double baseline_px, double disparity_px, DepthArithmetic arithmetic, FixedPointFormat format);
+
+// Eq. 9: a_m = f_m (b_Lm + v b_Ls) / (b_Lm + v b_Ls - f_m).
+double object_distance_mm(double virtual_depth, const CameraConstants& camera);
+
+// Depth map from the best matches; 0 where no estimate or the estimate is rejected.
+DepthMap evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
+                        const Calibration& calibration, const AlgorithmParams& params);
+
+}  // namespace plensim

@@ -1,0 +1,19 @@
+#pragma once
+// Errors raised for bad user input (files, configs). The message is one line and
+// names the file (and line where there is one) and what is wrong.
+#include <stdexcept>
+#include <string>
+
+namespace plensim {
+
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// "file:line: message" or "file: message" when line <= 0.
+inline std::string located(const std::string& file, int line, const std::string& message) {
+    return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
+}
+
+}  // namespace plensim

@@ -1,0 +1,23 @@
+#pragma once
+// Accuracy metrics of Tables 2-3 against a ground-truth virtual-depth map (0 = no truth).
+#include <cstddef>
+
+#include "kernels/plane.h"
+
+namespace plensim {
+
+struct DepthMetrics {
+    std::size_t valid_pixels = 0;        // pixels with an estimate
+    std::size_t area_pixels = 0;         // pixels of the evaluated area (valid micro-image pixels)
+    double density = 0.0;                // valid_pixels / area_pixels
+    std::size_t compared_pixels = 0;     // estimate and ground truth both present
+    double std_deviation = 0.0;          // of the error v_est - v_true, virtual-depth units
+    double bad_pixel_rate_percent = 0.0; // BPR: % of compared pixels with |error| >= 1 virtual-depth unit
+    double abs_rel_error = 0.0;          // mean |v_est - v_true| / v_true
+    double rmse = 0.0;
+};
+
+// area: mask of the evaluated area (e.g. the Eq. 12 valid mask); truth may be empty.
+DepthMetrics compute_metrics(const DepthMap& estimate, const Plane<std::uint8_t>& area, const DepthMap* truth);
+
+}  // namespace plensim

@@ -1,0 +1,29 @@
+#pragma once
+// Algorithm parameters: *what* is computed (the schedule lives in configs/ and model/).
+#include <string>
+
+namespace plensim {
+
+enum class DepthArithmetic { floating_point, fixed_point };
+
+struct FixedPointFormat {
+    int integer_bits = 8;    // unsigned integer part of the virtual depth
+    int fraction_bits = 8;
+};
+
+struct AlgorithmParams {
+    int census_window = 5;                  // 3, 5 or 7
+    double l_max = 4.0;                     // Section 5.2, maximum baseline in lens diameters
+    double always_searched_max_distance = 1.75;  // l_n <= sqrt(3): always searched (Section 5.2)
+    int match_threshold_bits = 4;           // a target "matches" if its best Hamming cost <= this
+    bool use_lens_type_depth_range = false; // reject estimates outside the reference lens type's range
+    double min_virtual_depth = 1.0;         // estimates below are rejected (v < 1 is not physical, Eq. 3)
+    DepthArithmetic arithmetic = DepthArithmetic::floating_point;
+    FixedPointFormat fixed_point{};
+    int threads = 1;
+
+    // Throws InputError naming the field when out of range.
+    void validate() const;
+};
+
+}  // namespace plensim

@@ -1,0 +1,11 @@
+# TLM-2.0 protocol layer (AXI extension, router, checker, burst rules).
+file(GLOB PLENSIM_TLM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(PLENSIM_TLM_SOURCES)
+  add_library(plensim_tlm STATIC ${PLENSIM_TLM_SOURCES})
+else()
+  add_library(plensim_tlm INTERFACE)
+endif()
+target_link_libraries(plensim_tlm INTERFACE plensim_flags plensim_systemc)
+if(PLENSIM_TLM_SOURCES)
+  target_link_libraries(plensim_tlm PUBLIC plensim_flags plensim_systemc)
+endif()
