@@ -1,0 +1,17 @@
+#pragma once
+// Each subcommand registers itself on the CLI11 app; its callback sets the exit status.
+#include <CLI/CLI.hpp>
+
+#include "kernels/params.h"
+
+namespace plensim::app {
+
+void register_commands(CLI::App& app, int& status);
+
+void register_depth_command(CLI::App& app, int& status);
+
+// Options that choose the algorithm parameters, shared by the commands that run it.
+void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::string& fixed_point_spec);
+void finish_algorithm_options(AlgorithmParams& params, const std::string& fixed_point_spec);
+
+}  // namespace plensim::app

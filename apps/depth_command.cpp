@@ -1,0 +1,60 @@
+// plensim depth: the golden model on one raw image, with outputs for people and programs.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.h"
+#include "apps/frame_input.h"
+#include "kernels/errors.h"
+#include "kernels/golden.h"
+#include "kernels/image_io.h"
+#include "kernels/report_json.h"
+
+namespace plensim::app {
+
+void register_depth_command(CLI::App& app, int& status) {
+    struct Options {
+        FrameInputOptions input;
+        std::string out_dir;
+        AlgorithmParams params;
+        std::string fixed;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("depth", "estimate a virtual-depth map with the golden C++ model");
+    add_frame_input_options(*cmd, opt->input);
+    add_algorithm_options(*cmd, opt->params, opt->fixed);
+    cmd->add_option("--out", opt->out_dir, "output directory")->required();
+    cmd->callback([opt, &status] {
+        finish_algorithm_options(opt->params, opt->fixed);
+        const FrameInput frame = load_frame_input(opt->input);
+        const GoldenResult result = run_golden_model(frame.image, frame.calibration, opt->params);
+
+        nlohmann::json summary;
+        summary["input"] = frame.description;
+        summary["params"] = params_to_json(opt->params);
+        summary["geometry"] = geometry_to_json(result.geometry, result.plan);
+        summary["work"] = work_to_json(result.matches.work);
+        const DepthMetrics metrics =
+            compute_metrics(result.depth, result.geometry.valid, frame.truth ? &*frame.truth : nullptr);
+        summary["metrics"] = metrics_to_json(metrics, frame.truth.has_value());
+        if (frame.camera.present()) summary["object_distance"] = object_distance_to_json(result.depth, frame.camera);
+        summary["timing_ms"] = {{"preprocessing", result.times.preprocessing_ms},
+                                {"census", result.times.census_ms},
+                                {"best_match", result.times.best_match_ms},
+                                {"depth_evaluation", result.times.depth_ms},
+                                {"total", result.times.total_ms}};
+
+        // Everything is computed before the first file is written; each file is written atomically.
+        std::filesystem::create_directories(opt->out_dir);
+        const std::filesystem::path dir(opt->out_dir);
+        write_pfm((dir / "depth.pfm").string(), result.depth);
+        write_depth_png((dir / "depth.png").string(), result.depth);
+        write_text_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");
+        std::printf("depth: %zu estimates of %zu valid pixels (density %.3f)", metrics.valid_pixels,
+                    metrics.area_pixels, metrics.density);
+        if (frame.truth) std::printf(", BPR %.2f %%, AbsRel %.3f", metrics.bad_pixel_rate_percent, metrics.abs_rel_error);
+        std::printf(", %.2f ms; wrote %s\n", result.times.total_ms, opt->out_dir.c_str());
+        status = 0;
+    });
+}
+
+}  // namespace plensim::app

@@ -1,0 +1,71 @@
+#include "apps/frame_input.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "kernels/errors.h"
+#include "kernels/image_io.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+
+namespace plensim::app {
+
+void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
+    cmd.add_option("--image", o.image_path, "raw plenoptic image (PNG/TIFF, 8/16 bit, grey or colour)");
+    cmd.add_option("--calib", o.calibration_path, "Raytrix RayCalibData XML of the image");
+    cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM, 0 = no truth)");
+    cmd.add_option("--camera", o.camera_path, "main-lens constants for Eq. 9 (YAML)");
+}
+
+namespace {
+
+constexpr const char* kDefaultSceneName = "r5_default";   // the embedded default (docs/synthetic-camera.md)
+
+// A calibration fits an image if its lattice lies over the image and a micro-image fits inside it.
+void check_calibration_fits(const Calibration& c, int width, int height, const std::string& calib_path) {
+    if (c.diameter_px * 2.0 > std::min(width, height))
+        throw InputError(located(calib_path, 0,
+                                 "diameter " + std::to_string(c.diameter_px) + " px does not fit the " +
+                                     std::to_string(width) + "x" + std::to_string(height) + " image"));
+    if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
+        throw InputError(located(calib_path, 0, "offset puts lens (0,0) outside the " + std::to_string(width) + "x" +
+                                                    std::to_string(height) + " image"));
+}
+
+}  // namespace
+
+FrameInput load_frame_input(const FrameInputOptions& o) {
+    FrameInput f;
+    if (o.image_path.empty() != o.calibration_path.empty())
+        throw InputError("--image and --calib must be given together");
+    if (o.image_path.empty()) {
+        const SceneDescription scene = builtin_scene(kDefaultSceneName);
+        RenderedScene rendered = render_scene(scene);
+        f.image = std::move(rendered.raw);
+        f.calibration = rendered.calibration;
+        if (o.truth_path.empty()) f.truth = std::move(rendered.truth);
+        f.description = {{"scene", scene.name}, {"embedded", true}};
+    } else {
+        f.image = read_grey_image(o.image_path);
+        f.calibration = read_calibration_xml(o.calibration_path);
+        f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
+    }
+    check_calibration_fits(f.calibration, f.image.width, f.image.height,
+                           o.calibration_path.empty() ? "embedded scene" : o.calibration_path);
+    if (!o.truth_path.empty()) {
+        DepthMap truth = read_pfm(o.truth_path);
+        if (truth.width != f.image.width || truth.height != f.image.height)
+            throw InputError(located(o.truth_path, 0, "ground truth is " + std::to_string(truth.width) + "x" +
+                                                         std::to_string(truth.height) + ", image is " +
+                                                         std::to_string(f.image.width) + "x" +
+                                                         std::to_string(f.image.height)));
+        f.truth = std::move(truth);
+        f.description["truth"] = o.truth_path;
+    }
+    if (!o.camera_path.empty()) f.camera = read_camera_constants_yaml(o.camera_path);
+    f.description["width"] = f.image.width;
+    f.description["height"] = f.image.height;
+    return f;
+}
+
+}  // namespace plensim::app

@@ -1,0 +1,34 @@
+#pragma once
+// The frame a command works on: a raw image with its calibration (and optional ground
+// truth and camera constants), or the embedded default scene when no image is given.
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "kernels/calibration.h"
+#include "kernels/plane.h"
+
+namespace plensim::app {
+
+struct FrameInputOptions {
+    std::string image_path;
+    std::string calibration_path;
+    std::string truth_path;
+    std::string camera_path;
+};
+
+struct FrameInput {
+    GreyImage image;
+    Calibration calibration;
+    std::optional<DepthMap> truth;
+    CameraConstants camera;
+    nlohmann::json description;
+};
+
+void add_frame_input_options(CLI::App& cmd, FrameInputOptions& options);
+// Throws InputError naming the file and the problem.
+FrameInput load_frame_input(const FrameInputOptions& options);
+
+}  // namespace plensim::app

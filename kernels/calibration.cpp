@@ -1,0 +1,169 @@
+#include "kernels/calibration.h"
+
+#include <tinyxml2.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "kernels/errors.h"
+#include "kernels/image_io.h"
+
+namespace plensim {
+namespace {
+
+using tinyxml2::XMLElement;
+
+struct XmlReader {
+    const std::string& name;
+
+    [[noreturn]] void fail(const XMLElement* at, const std::string& message) const {
+        throw InputError(located(name, at ? at->GetLineNum() : 0, message));
+    }
+
+    const XMLElement* child(const XMLElement* parent, const char* tag, const std::string& path) const {
+        const XMLElement* e = parent->FirstChildElement(tag);
+        if (!e) fail(parent, "missing element <" + path + ">");
+        return e;
+    }
+
+    double number(const XMLElement* parent, const char* tag, const std::string& path) const {
+        const XMLElement* e = child(parent, tag, path);
+        const char* text = e->GetText();
+        double value = 0.0;
+        if (!text || e->QueryDoubleText(&value) != tinyxml2::XML_SUCCESS)
+            fail(e, "element <" + path + "> is not a number: '" + std::string(text ? text : "") + "'");
+        if (!std::isfinite(value)) fail(e, "element <" + path + "> is not finite");
+        return value;
+    }
+
+    Vec2 vec(const XMLElement* parent, const char* tag, const std::string& path) const {
+        const XMLElement* e = child(parent, tag, path);
+        return {number(e, "x", path + "/x"), number(e, "y", path + "/y")};
+    }
+};
+
+}  // namespace
+
+Calibration parse_calibration_xml_text(const std::string& text, const std::string& name) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+        throw InputError(located(name, doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorStr()));
+    const XMLElement* root = doc.RootElement();
+    if (!root || std::string(root->Name()) != "RayCalibData")
+        throw InputError(located(name, root ? root->GetLineNum() : 0, "root element is not <RayCalibData>"));
+    XmlReader r{name};
+    Calibration c;
+    c.offset_px = r.vec(root, "offset", "offset");
+    c.diameter_px = r.number(root, "diameter", "diameter");
+    c.rotation_rad = r.number(root, "rotation", "rotation");
+    c.lens_border_px = r.number(root, "lens_border", "lens_border");
+    if (root->FirstChildElement("tcp")) c.tcp_virtual_depth = r.number(root, "tcp", "tcp");
+    c.lens_base_x = r.vec(root, "lens_base_x", "lens_base_x");
+    c.lens_base_y = r.vec(root, "lens_base_y", "lens_base_y");
+    if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base");
+
+    if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + std::to_string(c.diameter_px));
+    if (c.lens_border_px < 0.0 || c.lens_border_px >= c.diameter_px / 2.0)
+        r.fail(root->FirstChildElement("lens_border"), "lens_border must lie in [0, diameter/2)");
+
+    bool seen[3] = {false, false, false};
+    for (const XMLElement* t = root->FirstChildElement("lens_type"); t; t = t->NextSiblingElement("lens_type")) {
+        int id = -1;
+        if (t->QueryIntAttribute("id", &id) != tinyxml2::XML_SUCCESS || id < 0 || id > 2)
+            r.fail(t, "lens_type needs an attribute id in 0..2");
+        if (seen[id]) r.fail(t, "lens_type id=" + std::to_string(id) + " appears twice");
+        seen[id] = true;
+        const std::string path = "lens_type id=" + std::to_string(id);
+        LensTypeCalibration& lt = c.lens_types[static_cast<std::size_t>(id)];
+        lt.offset = r.vec(t, "offset", path + "/offset");
+        const XMLElement* range = r.child(t, "depth_range", path + "/depth_range");
+        lt.depth_min = r.number(range, "min", path + "/depth_range/min");
+        lt.depth_max = r.number(range, "max", path + "/depth_range/max");
+        if (!(lt.depth_min < lt.depth_max)) r.fail(range, path + ": depth_range min must be below max");
+    }
+    for (int id = 0; id < 3; ++id)
+        if (!seen[id]) r.fail(root, "missing <lens_type id=\"" + std::to_string(id) + "\">");
+    return c;
+}
+
+Calibration read_calibration_xml(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(located(path, 0, "cannot open calibration file"));
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return parse_calibration_xml_text(buffer.str(), path);
+}
+
+std::string calibration_to_xml_text(const Calibration& c) {
+    auto num = [](double v) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.12f", v);
+        return std::string(buf);
+    };
+    auto vec = [&](const char* tag, const char* units, Vec2 v, const char* indent) {
+        return std::string(indent) + "<" + tag + " units=\"" + units + "\">\n" + indent + "  <x>" + num(v.x) + "</x>\n" +
+               indent + "  <y>" + num(v.y) + "</y>\n" + indent + "</" + tag + ">\n";
+    };
+    std::string s = "<RayCalibData version=\"1.0\">\n";
+    s += vec("offset", "pix", c.offset_px, "  ");
+    s += "  <diameter units=\"pix\">" + num(c.diameter_px) + "</diameter>\n";
+    s += "  <rotation units=\"rad\">" + num(c.rotation_rad) + "</rotation>\n";
+    s += "  <lens_border units=\"pix\">" + num(c.lens_border_px) + "</lens_border>\n";
+    s += "  <tcp units=\"virtual_depth\">" + num(c.tcp_virtual_depth) + "</tcp>\n";
+    s += vec("lens_base_x", "lens", c.lens_base_x, "  ");
+    s += vec("lens_base_y", "lens", c.lens_base_y, "  ");
+    s += vec("sub_grid_base", "lens", c.sub_grid_base, "  ");
+    for (int id = 0; id < 3; ++id) {
+        const LensTypeCalibration& lt = c.lens_types[static_cast<std::size_t>(id)];
+        s += "  <lens_type id=\"" + std::to_string(id) + "\">\n";
+        s += vec("offset", "lens", lt.offset, "    ");
+        s += "    <depth_range units=\"virtual_depth\">\n      <min>" + num(lt.depth_min) + "</min>\n      <max>" +
+             num(lt.depth_max) + "</max>\n    </depth_range>\n  </lens_type>\n";
+    }
+    s += "</RayCalibData>\n";
+    return s;
+}
+
+void write_calibration_xml(const std::string& path, const Calibration& calibration) {
+    write_text_file_atomic(path, calibration_to_xml_text(calibration));
+}
+
+CameraConstants read_camera_constants_yaml(const std::string& path) {
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::BadFile&) {
+        throw InputError(located(path, 0, "cannot open camera constants file"));
+    } catch (const YAML::Exception& e) {
+        throw InputError(located(path, e.mark.line + 1, "malformed YAML: " + e.msg));
+    }
+    if (!root.IsMap()) throw InputError(located(path, root.Mark().line + 1, "expected a mapping"));
+    CameraConstants cc;
+    const std::pair<const char*, double*> keys[] = {{"focal_length_mm", &cc.focal_length_mm},
+                                                   {"mla_to_main_lens_mm", &cc.mla_to_main_lens_mm},
+                                                   {"mla_to_sensor_mm", &cc.mla_to_sensor_mm}};
+    for (const auto& kv : root) {
+        const std::string key = kv.first.as<std::string>();
+        bool known = false;
+        for (const auto& [name, target] : keys) {
+            if (key != name) continue;
+            known = true;
+            try {
+                *target = kv.second.as<double>();
+            } catch (const YAML::Exception&) {
+                throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': expected a number"));
+            }
+            if (!(*target > 0.0))
+                throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': must be > 0"));
+        }
+        if (!known) throw InputError(located(path, kv.first.Mark().line + 1, "unknown key '" + key + "'"));
+    }
+    for (const auto& [name, target] : keys)
+        if (*target <= 0.0) throw InputError(located(path, 0, std::string("missing key '") + name + "'"));
+    return cc;
+}
+
+}  // namespace plensim

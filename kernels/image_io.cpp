@@ -1,0 +1,156 @@
+#include "kernels/image_io.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "kernels/errors.h"
+
+namespace plensim {
+namespace {
+
+void write_bytes_atomic(const std::string& path, const char* data, std::size_t size) {
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(located(path, 0, "cannot write file"));
+        out.write(data, static_cast<std::streamsize>(size));
+        out.flush();
+        if (!out) {
+            std::filesystem::remove(tmp);
+            throw InputError(located(path, 0, "write failed"));
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::filesystem::remove(tmp);
+        throw InputError(located(path, 0, "cannot rename temporary file: " + ec.message()));
+    }
+}
+
+void write_mat_png(const std::string& path, const cv::Mat& mat) {
+    std::vector<unsigned char> buf;
+    if (!cv::imencode(".png", mat, buf)) throw InputError(located(path, 0, "PNG encoding failed"));
+    write_bytes_atomic(path, reinterpret_cast<const char*>(buf.data()), buf.size());
+}
+
+}  // namespace
+
+void write_text_file_atomic(const std::string& path, const std::string& text) {
+    write_bytes_atomic(path, text.data(), text.size());
+}
+
+GreyImage read_grey_image(const std::string& path) {
+    if (!std::filesystem::exists(path)) throw InputError(located(path, 0, "image file does not exist"));
+    cv::Mat m;
+    try {
+        m = cv::imread(path, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+        m = cv::Mat();
+    }
+    if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
+    if (m.depth() != CV_8U && m.depth() != CV_16U)
+        throw InputError(located(path, 0, "unsupported bit depth (need 8 or 16 bit integer samples)"));
+    if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
+    else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2GRAY);
+    else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
+    if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
+    GreyImage img(m.cols, m.rows);
+    for (int y = 0; y < m.rows; ++y) std::memcpy(&img.data[img.index(0, y)], m.ptr<std::uint8_t>(y), static_cast<std::size_t>(m.cols));
+    return img;
+}
+
+void write_png(const std::string& path, const GreyImage& image) {
+    cv::Mat m(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
+    write_mat_png(path, m);
+}
+
+DepthMap read_pfm(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(located(path, 0, "cannot open PFM file"));
+    std::string magic;
+    int w = 0, h = 0;
+    double scale = 0.0;
+    in >> magic >> w >> h >> scale;
+    if (!in || magic != "Pf") throw InputError(located(path, 0, "not a one-channel PFM (header must start with 'Pf')"));
+    if (w <= 0 || h <= 0 || w > 65536 || h > 65536) throw InputError(located(path, 0, "bad PFM size"));
+    if (scale >= 0.0) throw InputError(located(path, 0, "big-endian PFM is not supported"));
+    in.get();   // the single whitespace after the scale
+    DepthMap map(w, h);
+    for (int y = h - 1; y >= 0; --y) {   // PFM stores the bottom row first
+        in.read(reinterpret_cast<char*>(&map.data[map.index(0, y)]), static_cast<std::streamsize>(sizeof(float)) * w);
+        if (!in) throw InputError(located(path, 0, "PFM file is truncated"));
+    }
+    return map;
+}
+
+void write_pfm(const std::string& path, const DepthMap& map) {
+    std::string s = "Pf\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n-1.0\n";
+    const std::size_t header = s.size();
+    s.resize(header + map.size() * sizeof(float));
+    char* dst = s.data() + header;
+    for (int y = map.height - 1; y >= 0; --y) {
+        std::memcpy(dst, &map.data[map.index(0, y)], sizeof(float) * static_cast<std::size_t>(map.width));
+        dst += sizeof(float) * static_cast<std::size_t>(map.width);
+    }
+    write_text_file_atomic(path, s);
+}
+
+void write_depth_png(const std::string& path, const DepthMap& map) {
+    // Robust range: 1st..99th percentile of the estimates.
+    std::vector<float> values;
+    for (float v : map.data)
+        if (v > 0.0f) values.push_back(v);
+    float lo = 1.0f, hi = 2.0f;
+    if (!values.empty()) {
+        std::sort(values.begin(), values.end());
+        lo = values[values.size() / 100];
+        hi = values[std::min(values.size() - 1, values.size() * 99 / 100)];
+        if (hi <= lo) hi = lo + 1.0f;
+    }
+    constexpr int bar_height_px = 28;
+    const int width = std::max(map.width, 160);
+    cv::Mat grey(map.height, map.width, CV_8UC1);
+    for (int y = 0; y < map.height; ++y)
+        for (int x = 0; x < map.width; ++x) {
+            const float v = map.at(x, y);
+            const float t = std::clamp((v - lo) / (hi - lo), 0.0f, 1.0f);
+            grey.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(std::lround(t * 255.0f));
+        }
+    cv::Mat colour;
+    cv::applyColorMap(grey, colour, cv::COLORMAP_TURBO);
+    for (int y = 0; y < map.height; ++y)
+        for (int x = 0; x < map.width; ++x)
+            if (map.at(x, y) <= 0.0f) colour.at<cv::Vec3b>(y, x) = cv::Vec3b(0, 0, 0);   // no estimate
+    cv::Mat out(map.height + bar_height_px, width, CV_8UC3, cv::Scalar(255, 255, 255));
+    colour.copyTo(out(cv::Rect(0, 0, map.width, map.height)));
+    // Scale bar: the colour ramp from lo (left) to hi (right) with its end values.
+    const int bar_x0 = 40, bar_x1 = width - 40;
+    cv::Mat ramp(1, 256, CV_8UC1);
+    for (int i = 0; i < 256; ++i) ramp.at<std::uint8_t>(0, i) = static_cast<std::uint8_t>(i);
+    cv::Mat ramp_colour;
+    cv::applyColorMap(ramp, ramp_colour, cv::COLORMAP_TURBO);
+    for (int x = bar_x0; x < bar_x1; ++x) {
+        const int i = (x - bar_x0) * 255 / std::max(1, bar_x1 - bar_x0 - 1);
+        cv::line(out, {x, map.height + 4}, {x, map.height + 12}, ramp_colour.at<cv::Vec3b>(0, i));
+    }
+    char lo_text[32], hi_text[32];
+    std::snprintf(lo_text, sizeof lo_text, "%.2f", lo);
+    std::snprintf(hi_text, sizeof hi_text, "%.2f", hi);
+    const int baseline_y = map.height + bar_height_px - 3;
+    cv::putText(out, lo_text, {bar_x0 - 30, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
+    cv::putText(out, hi_text, {bar_x1 - 10, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
+    cv::putText(out, "virtual depth", {width / 2 - 40, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
+    write_mat_png(path, out);
+}
+
+}  // namespace plensim

@@ -1,0 +1,180 @@
+#include "kernels/lattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "kernels/errors.h"
+
+namespace plensim {
+namespace {
+
+constexpr double kSixtyDeg = std::numbers::pi / 3.0;
+// Canonical lattice directions k*60 deg as (a, b) coefficients of e1, e2.
+constexpr LatticeCoord kDirections[6] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
+// Bases further than this from a lattice direction are rejected.
+constexpr double kBaseAngleToleranceRad = 10.0 * std::numbers::pi / 180.0;
+constexpr double kBaseLengthTolerance = 0.1;   // lens units
+constexpr double kTypeOffsetTolerance = 0.25;  // lens units
+
+int positive_mod(int v, int m) { return ((v % m) + m) % m; }
+
+}  // namespace
+
+LensLattice::LensLattice(const Calibration& c, int width, int height, const std::string& name)
+    : diameter_(c.diameter_px), rotation_(c.rotation_rad),
+      origin_{(width - 1) / 2.0 + c.offset_px.x, (height - 1) / 2.0 - c.offset_px.y} {
+    if (!(diameter_ >= 2.0)) throw InputError(located(name, 0, "diameter must be >= 2 px"));
+    auto snap_axis = [&](Vec2 base, const char* field) {
+        const double len = base.norm();
+        if (std::abs(len - 1.0) > kBaseLengthTolerance)
+            throw InputError(located(name, 0, std::string(field) + " must have length 1 lens, got " + std::to_string(len)));
+        const double relative = std::atan2(base.y, base.x) - rotation_;
+        const double steps = relative / kSixtyDeg;
+        const double nearest = std::round(steps);
+        if (std::abs(steps - nearest) * kSixtyDeg > kBaseAngleToleranceRad)
+            throw InputError(located(name, 0, std::string(field) + " is not a direction of the lattice given by rotation"));
+        return positive_mod(static_cast<int>(nearest), 6);
+    };
+    axis_i_ = snap_axis(c.lens_base_x, "lens_base_x");
+    axis_j_ = snap_axis(c.lens_base_y, "lens_base_y");
+    if (positive_mod(axis_i_ - axis_j_, 3) == 0)
+        throw InputError(located(name, 0, "lens_base_x and lens_base_y are parallel lattice directions"));
+
+    // Lens type k is the colour class of the lattice point at lens_types[k].offset.
+    std::array<bool, 3> class_taken{false, false, false};
+    for (int k = 0; k < 3; ++k) {
+        bool ok = false;
+        const LatticeCoord p = snap_lens_units(c.lens_types[static_cast<std::size_t>(k)].offset, kTypeOffsetTolerance, ok);
+        if (!ok)
+            throw InputError(located(name, 0, "lens_type id=" + std::to_string(k) + " offset is not a lattice point"));
+        const int cls = positive_mod(p.a - p.b, 3);
+        if (class_taken[static_cast<std::size_t>(cls)])
+            throw InputError(located(name, 0, "lens_type offsets do not form a 3-colouring (two types share a class)"));
+        class_taken[static_cast<std::size_t>(cls)] = true;
+        type_of_class_[static_cast<std::size_t>(cls)] = k;
+    }
+}
+
+Vec2 LensLattice::axis_image(int k) const {
+    const double angle = rotation_ + k * kSixtyDeg;
+    return {std::cos(angle), -std::sin(angle)};   // y up -> image y down
+}
+
+Vec2 LensLattice::to_image_offset(LatticeCoord c) const {
+    return (axis_image(0) * c.a + axis_image(1) * c.b) * diameter_;
+}
+
+LatticeCoord LensLattice::snap_lens_units(Vec2 v, double tolerance, bool& ok) const {
+    // Solve v = a e1 + b e2 in the y-up frame, then take the nearest lattice point.
+    const Vec2 e1{std::cos(rotation_), std::sin(rotation_)};
+    const Vec2 e2{std::cos(rotation_ + kSixtyDeg), std::sin(rotation_ + kSixtyDeg)};
+    const double det = e1.x * e2.y - e1.y * e2.x;
+    const double af = (v.x * e2.y - v.y * e2.x) / det;
+    const double bf = (e1.x * v.y - e1.y * v.x) / det;
+    LatticeCoord best{};
+    double best_d = 1e300;
+    for (int da = 0; da <= 1; ++da)
+        for (int db = 0; db <= 1; ++db) {
+            const LatticeCoord cand{static_cast<int>(std::floor(af)) + da, static_cast<int>(std::floor(bf)) + db};
+            const Vec2 p = e1 * cand.a + e2 * cand.b;
+            const double d = (p - v).norm();
+            if (d < best_d) {
+                best_d = d;
+                best = cand;
+            }
+        }
+    ok = best_d <= tolerance;
+    return best;
+}
+
+LatticeCoord LensLattice::nearest_lens(Vec2 pixel) const {
+    const Vec2 rel = pixel - origin_;
+    bool ok = false;
+    return snap_lens_units(Vec2{rel.x, -rel.y} * (1.0 / diameter_), 1e300, ok);
+}
+
+int LensLattice::type_of(LatticeCoord c) const {
+    return type_of_class_[static_cast<std::size_t>(positive_mod(c.a - c.b, 3))];
+}
+
+std::array<int, 2> LensLattice::index_of(LatticeCoord c) const {
+    // c = i * dir(axis_i) + j * dir(axis_j); the two directions span the lattice with det +-1.
+    const LatticeCoord u = kDirections[axis_i_];
+    const LatticeCoord w = kDirections[axis_j_];
+    const int det = u.a * w.b - u.b * w.a;
+    return {(c.a * w.b - c.b * w.a) / det, (u.a * c.b - u.b * c.a) / det};
+}
+
+int MlaGeometry::lens_index(LatticeCoord c) const {
+    const int ia = c.a - lattice_a_min;
+    const int ib = c.b - lattice_b_min;
+    if (ia < 0 || ib < 0 || ia >= lattice_a_span || ib >= lattice_b_span) return -1;
+    return lens_at_lattice[static_cast<std::size_t>(ib) * lattice_a_span + ia];
+}
+
+std::size_t MlaGeometry::valid_pixel_count() const {
+    return static_cast<std::size_t>(std::count(valid.data.begin(), valid.data.end(), std::uint8_t{1}));
+}
+
+MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& calibration, int width, int height) {
+    MlaGeometry g;
+    g.width = width;
+    g.height = height;
+    g.diameter_px = lattice.diameter_px();
+    g.lens_border_px = calibration.lens_border_px;
+    g.valid_radius_px = std::abs(g.diameter_px / 2.0 - calibration.lens_border_px);   // Eq. 12: |r_L - b_mu|
+
+    // Bounding box of lattice coordinates over the image corners (+1 lens margin).
+    int amin = 1 << 30, amax = -(1 << 30), bmin = 1 << 30, bmax = -(1 << 30);
+    for (const Vec2 corner : {Vec2{0, 0}, Vec2{width - 1.0, 0}, Vec2{0, height - 1.0}, Vec2{width - 1.0, height - 1.0}}) {
+        const LatticeCoord c = lattice.nearest_lens(corner);
+        amin = std::min(amin, c.a);
+        amax = std::max(amax, c.a);
+        bmin = std::min(bmin, c.b);
+        bmax = std::max(bmax, c.b);
+    }
+    g.lattice_a_min = amin - 2;
+    g.lattice_b_min = bmin - 2;
+    g.lattice_a_span = amax - amin + 5;
+    g.lattice_b_span = bmax - bmin + 5;
+    const std::size_t span_cells = static_cast<std::size_t>(g.lattice_a_span) * g.lattice_b_span;
+    std::vector<std::int32_t> owner_count(span_cells, 0);
+
+    std::vector<LatticeCoord> pixel_lens(static_cast<std::size_t>(width) * height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const LatticeCoord c = lattice.nearest_lens(Vec2{static_cast<double>(x), static_cast<double>(y)});
+            pixel_lens[static_cast<std::size_t>(y) * width + x] = c;
+            ++owner_count[static_cast<std::size_t>(c.b - g.lattice_b_min) * g.lattice_a_span + (c.a - g.lattice_a_min)];
+        }
+
+    g.lens_at_lattice.assign(span_cells, -1);
+    for (int ib = 0; ib < g.lattice_b_span; ++ib)
+        for (int ia = 0; ia < g.lattice_a_span; ++ia) {
+            const std::size_t cell = static_cast<std::size_t>(ib) * g.lattice_a_span + ia;
+            if (owner_count[cell] == 0) continue;
+            MicroLens lens;
+            lens.lattice = {ia + g.lattice_a_min, ib + g.lattice_b_min};
+            const auto ij = lattice.index_of(lens.lattice);
+            lens.i = ij[0];
+            lens.j = ij[1];
+            lens.centre_px = lattice.centre_px(lens.lattice);
+            lens.type = lattice.type_of(lens.lattice);
+            g.lens_at_lattice[cell] = static_cast<std::int32_t>(g.lenses.size());
+            g.lenses.push_back(lens);
+        }
+
+    g.lens_of_pixel = Plane<std::int32_t>(width, height, -1);
+    g.valid = Plane<std::uint8_t>(width, height, 0);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const int li = g.lens_index(pixel_lens[g.lens_of_pixel.index(x, y)]);
+            g.lens_of_pixel.at(x, y) = li;
+            const Vec2 d = Vec2{static_cast<double>(x), static_cast<double>(y)} - g.lenses[static_cast<std::size_t>(li)].centre_px;
+            g.valid.at(x, y) = d.norm() <= g.valid_radius_px ? 1 : 0;   // Eq. 12
+        }
+    return g;
+}
+
+}  // namespace plensim

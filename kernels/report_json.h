@@ -1,0 +1,20 @@
+#pragma once
+// JSON views of the golden model's results, shared by every command's report.
+#include <nlohmann/json.hpp>
+
+#include "kernels/best_match.h"
+#include "kernels/calibration.h"
+#include "kernels/lattice.h"
+#include "kernels/metrics.h"
+#include "kernels/params.h"
+
+namespace plensim {
+
+nlohmann::json params_to_json(const AlgorithmParams& params);
+nlohmann::json geometry_to_json(const MlaGeometry& geometry, const SearchPlan& plan);
+// Work counters: totals, means and histograms (targets visited, stop reasons).
+nlohmann::json work_to_json(const Plane<PixelWork>& work);
+nlohmann::json metrics_to_json(const DepthMetrics& metrics, bool have_truth);
+nlohmann::json object_distance_to_json(const DepthMap& depth, const CameraConstants& camera);
+
+}  // namespace plensim

@@ -1,0 +1,144 @@
+// Best-match computation: epipolar search, Hamming cost, early termination, work counters.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "kernels/best_match.h"
+#include "test_support.h"
+
+using namespace plensim;
+
+namespace {
+
+struct Fixture {
+    Calibration calibration;
+    LensLattice lattice;
+    MlaGeometry geometry;
+    AlgorithmParams params;
+    SearchPlan plan;
+    Plane<CensusCode> census;
+
+    Fixture(double diameter, double rotation, int w, int h, std::uint32_t seed)
+        : calibration(test::make_calibration(diameter, rotation, 1.0)), lattice(calibration, w, h),
+          geometry(compute_mla_geometry(lattice, calibration, w, h)) {
+        params.match_threshold_bits = 2;
+        plan = make_search_plan(lattice, geometry, params);
+        census = Plane<CensusCode>(w, h, 0);
+        std::mt19937 rng(seed);
+        for (std::size_t p = 0; p < census.size(); ++p)
+            if (geometry.valid.data[p]) census.data[p] = rng() & 0xFFFFFFu;   // random 24-bit codes
+    }
+};
+
+}  // namespace
+
+TEST_CASE("M = round(d_L - b_mu) candidates per target (Eq. 15)", "[best_match]") {
+    const Fixture f(23.213624954224, 1.5707963, 200, 200, 1);
+    CHECK(f.plan.candidates_per_target == 22);   // 23.21 - 1 = 22.21
+    CHECK(f.plan.targets.size() == 18);
+    CHECK(f.plan.targets[0].candidates.size() == 22);
+}
+
+TEST_CASE("Candidate k of the horizontal neighbour is the pixel D - k to the right", "[best_match]") {
+    const Fixture f(20.0, 0.0, 160, 120, 1);
+    // rotation 0: target (1,0) lies 20 px to the right; candidate k=6 is +14 px with disparity 6
+    const Candidate& c = f.plan.targets[0].candidates[5];
+    CHECK(c.dx == 14);
+    CHECK(c.dy == 0);
+    CHECK(c.disparity_px == Approx(6.0));
+    CHECK(f.plan.targets[0].baseline_px == Approx(20.0));
+}
+
+TEST_CASE("A planted correspondence is found with its disparity", "[best_match]") {
+    Fixture f(20.0, 0.0, 160, 120, 3);
+    const LatticeCoord ref_lens = f.lattice.nearest_lens({50.0, 60.0});
+    const Vec2 c = f.lattice.centre_px(ref_lens);
+    const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
+    REQUIRE(f.geometry.valid.at(x, y));
+    f.census.at(x + 14, y) = f.census.at(x, y);   // target 0, candidate k = 6
+    BestMatch m;
+    PixelWork w;
+    best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+    CHECK(m.target == 0);
+    CHECK(m.candidate == 5);
+    CHECK(m.cost == 0);
+}
+
+TEST_CASE("No match beyond sqrt3 stops the search after the sqrt3 targets", "[best_match]") {
+    Fixture f(20.0, 0.0, 160, 120, 3);
+    const Vec2 c = f.lattice.centre_px(f.lattice.nearest_lens({50.0, 60.0}));
+    const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
+    f.census.at(x + 14, y) = f.census.at(x, y);   // match at l_n = 1 only
+    BestMatch m;
+    PixelWork w;
+    best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+    // groups l=1 and l=sqrt3 are always searched (2 + 2 targets), the sqrt3 group found nothing -> stop
+    CHECK(w.groups_visited == 2);
+    CHECK(w.targets_visited == 4);
+    CHECK(w.stop == StopReason::no_match_at_shorter);
+}
+
+TEST_CASE("A match at sqrt3 lets the search continue to l_n = 2", "[best_match]") {
+    Fixture f(20.0, 0.0, 160, 120, 3);
+    const Vec2 c = f.lattice.centre_px(f.lattice.nearest_lens({50.0, 60.0}));
+    const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
+    const Candidate& k3 = f.plan.targets[2].candidates[3];   // sqrt3 at -30 deg
+    f.census.at(x + k3.dx, y + k3.dy) = f.census.at(x, y);
+    BestMatch m;
+    PixelWork w;
+    best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+    CHECK(m.target == 2);
+    CHECK(m.candidate == 3);
+    CHECK(w.groups_visited == 3);   // 1, sqrt3, then 2 (which found nothing)
+    CHECK(w.targets_visited == 6);
+}
+
+TEST_CASE("Invalid pixels are not searched", "[best_match]") {
+    const Fixture f(20.0, 0.0, 160, 120, 3);
+    BestMatch m;
+    PixelWork w;
+    int x = 0, y = 0;
+    while (f.geometry.valid.at(x, y)) ++x;
+    best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+    CHECK(m.target == -1);
+    CHECK(w.targets_visited == 0);
+    CHECK(w.stop == StopReason::invalid_pixel);
+}
+
+TEST_CASE("The row-wise search equals the per-pixel reference on a rotated non-integer lattice", "[best_match]") {
+    Fixture f(17.3, 0.37, 151, 113, 11);
+    f.params.match_threshold_bits = 9;   // random codes match often enough to exercise every group
+    const BestMatchResult fast = best_match(f.census, f.geometry, f.plan, f.params);
+    std::size_t deep = 0;
+    for (int y = 0; y < 113; ++y)
+        for (int x = 0; x < 151; ++x) {
+            BestMatch m;
+            PixelWork w;
+            best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+            const BestMatch& fm = fast.matches.at(x, y);
+            const PixelWork& fw = fast.work.at(x, y);
+            REQUIRE(fm.target == m.target);
+            REQUIRE(fm.candidate == m.candidate);
+            REQUIRE(fm.cost == m.cost);
+            REQUIRE(fw.targets_visited == w.targets_visited);
+            REQUIRE(fw.targets_present == w.targets_present);
+            REQUIRE(fw.candidates_compared == w.candidates_compared);
+            REQUIRE(fw.groups_visited == w.groups_visited);
+            REQUIRE(fw.stop == w.stop);
+            if (w.groups_visited > 3) ++deep;
+        }
+    CHECK(deep > 0);
+}
+
+TEST_CASE("Results are bit-identical for 1 and 3 threads", "[best_match]") {
+    Fixture f(17.3, 0.37, 151, 113, 5);
+    f.params.match_threshold_bits = 9;
+    const BestMatchResult one = best_match(f.census, f.geometry, f.plan, f.params);
+    f.params.threads = 3;
+    const BestMatchResult three = best_match(f.census, f.geometry, f.plan, f.params);
+    for (std::size_t p = 0; p < one.matches.size(); ++p) {
+        REQUIRE(one.matches.data[p].target == three.matches.data[p].target);
+        REQUIRE(one.matches.data[p].candidate == three.matches.data[p].candidate);
+        REQUIRE(one.work.data[p].candidates_compared == three.work.data[p].candidates_compared);
+    }
+}

@@ -1,0 +1,133 @@
+// Calibration file reading and the XML-frame convention (docs/calibration.md).
+#include <catch2/catch.hpp>
+
+#include "kernels/calibration.h"
+#include "kernels/errors.h"
+#include "kernels/lattice.h"
+#include "test_support.h"
+
+using namespace plensim;
+using Catch::Matchers::Contains;
+
+TEST_CASE("R5 calibration file is read field by field", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
+    CHECK(c.offset_px.x == Approx(13.100938434498));
+    CHECK(c.offset_px.y == Approx(-20.346443871728));
+    CHECK(c.diameter_px == Approx(23.213624954224));
+    CHECK(c.rotation_rad == Approx(1.570796370506));
+    CHECK(c.lens_border_px == Approx(1.0));
+    CHECK(c.lens_types[1].offset.y == Approx(1.0));
+    CHECK(c.lens_types[2].depth_min == Approx(3.5));
+    CHECK(c.lens_types[2].depth_max == Approx(100.0));
+}
+
+TEST_CASE("R5 lens (0,0) sits at the image centre plus offset with y flipped", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
+    const LensLattice lattice(c, 512, 512);
+    // ((W-1)/2 + offset.x, (H-1)/2 - offset.y) = (255.5 + 13.1009, 255.5 + 20.3464)
+    CHECK(lattice.origin_px().x == Approx(268.600938434498));
+    CHECK(lattice.origin_px().y == Approx(275.846443871728));
+}
+
+TEST_CASE("R5 lattice first axis points up in the image (rotation pi/2, y up)", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
+    const LensLattice lattice(c, 512, 512);
+    const Vec2 up = lattice.centre_px({1, 0}) - lattice.centre_px({0, 0});
+    CHECK(up.x == Approx(0.0).margin(1e-5));
+    CHECK(up.y == Approx(-23.213624954224));   // one pitch towards smaller image y
+    const Vec2 second = lattice.centre_px({0, 1}) - lattice.centre_px({0, 0});
+    // rotation + 60 deg = 150 deg: (cos 150, -sin 150) * d = (-20.10, -11.61)
+    CHECK(second.x == Approx(-20.1036).epsilon(1e-4));
+    CHECK(second.y == Approx(-11.6068).epsilon(1e-4));
+}
+
+TEST_CASE("R5 lens types follow the offsets of the file (types at (0,0), (0,1) and (0,-1) lens units)", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
+    const LensLattice lattice(c, 512, 512);
+    // lens_type 1 offset (0,1) lens units = one pitch along the first axis = lattice (1,0)
+    CHECK(lattice.type_of({0, 0}) == 0);
+    CHECK(lattice.type_of({1, 0}) == 1);
+    CHECK(lattice.type_of({-1, 0}) == 2);
+    // the 3-colouring: (0,1) differs from both (0,0) and (1,0), its neighbours
+    CHECK(lattice.type_of({0, 1}) == 2);
+    CHECK(lattice.type_of({1, 1}) == 0);
+}
+
+TEST_CASE("No two neighbouring lenses share a type", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
+    const LensLattice lattice(c, 512, 512);
+    const LatticeCoord dirs[6] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}};
+    for (int a = -5; a <= 5; ++a)
+        for (int b = -5; b <= 5; ++b)
+            for (const LatticeCoord d : dirs) CHECK(lattice.type_of({a, b}) != lattice.type_of({a + d.a, b + d.b}));
+}
+
+TEST_CASE("R5 bases pick i along the first axis and j at -60 deg", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
+    const LensLattice lattice(c, 512, 512);
+    // lens_base_x (0,1) = axis 0; lens_base_y (0.866, 0.5) is at 30 deg = rotation - 60 deg = lattice (1,-1)
+    CHECK(lattice.index_of({1, 0}) == std::array<int, 2>{1, 0});
+    CHECK(lattice.index_of({1, -1}) == std::array<int, 2>{0, 1});
+    CHECK(lattice.index_of({0, 1}) == std::array<int, 2>{1, -1});
+}
+
+TEST_CASE("R29-style file (rotation ~0, lens_base_x = (-1,0)) gives a row-aligned lattice", "[calibration]") {
+    const Calibration c = read_calibration_xml(test::data_path("r29_style_Calibration.xml"));
+    const LensLattice lattice(c, 1000, 800);
+    const Vec2 step = lattice.centre_px({1, 0}) - lattice.centre_px({0, 0});
+    CHECK(step.x == Approx(34.86).epsilon(1e-4));
+    CHECK(step.y == Approx(-34.86 * 0.0012).epsilon(1e-3));
+    // lens_base_x = (-1, 0): i grows towards -x
+    CHECK(lattice.index_of({-1, 0}) == std::array<int, 2>{1, 0});
+    // type 1 at (0,0), type 0 at (1,0), type 2 at (-1,0)
+    CHECK(lattice.type_of({0, 0}) == 1);
+    CHECK(lattice.type_of({1, 0}) == 0);
+    CHECK(lattice.type_of({-1, 0}) == 2);
+    // lens (0,0) at ((W-1)/2 + offset.x, (H-1)/2 - offset.y) = (499.5 - 4.5, 399.5 - 7.25)
+    CHECK(lattice.origin_px().x == Approx(495.0));
+    CHECK(lattice.origin_px().y == Approx(392.25));
+}
+
+TEST_CASE("A base that is not a lattice direction is rejected", "[calibration]") {
+    Calibration c = test::make_calibration(20.0, 0.0);
+    c.lens_base_x = {0.7071, 0.7071};   // 45 deg: between the 0 and 60 deg directions
+    CHECK_THROWS_WITH(LensLattice(c, 200, 200, "cal.xml"), Contains("cal.xml") && Contains("lens_base_x"));
+}
+
+TEST_CASE("Parallel bases are rejected", "[calibration]") {
+    Calibration c = test::make_calibration(20.0, 0.0);
+    c.lens_base_y = c.lens_base_x * -1.0;
+    CHECK_THROWS_WITH(LensLattice(c, 200, 200), Contains("parallel"));
+}
+
+TEST_CASE("Lens types in the same colour class are rejected", "[calibration]") {
+    Calibration c = test::make_calibration(20.0, 0.0);
+    c.lens_types[2].offset = {1.5, 0.8660254};   // lattice (1,1): class 0 like type 0
+    CHECK_THROWS_WITH(LensLattice(c, 200, 200), Contains("3-colouring"));
+}
+
+TEST_CASE("A missing field is reported with file and line", "[calibration]") {
+    const std::string xml = "<RayCalibData>\n  <offset><x>1</x><y>2</y></offset>\n  <rotation>0</rotation>\n</RayCalibData>\n";
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:1") && Contains("diameter"));
+}
+
+TEST_CASE("A non-numeric field is reported with its line", "[calibration]") {
+    std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
+    const std::string good = "<diameter units=\"pix\">20.000000000000</diameter>";
+    REQUIRE(xml.find(good) != std::string::npos);
+    xml.replace(xml.find(good), good.size(), "<diameter units=\"pix\">abc</diameter>");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("not a number"));
+}
+
+TEST_CASE("Malformed XML is reported", "[calibration]") {
+    CHECK_THROWS_WITH(parse_calibration_xml_text("<RayCalibData><offset>", "x.xml"), Contains("x.xml") && Contains("malformed"));
+}
+
+TEST_CASE("Written calibration XML reads back identically", "[calibration]") {
+    const Calibration c = test::make_calibration(34.86, 0.13, 1.5);
+    const Calibration back = parse_calibration_xml_text(calibration_to_xml_text(c), "mem");
+    CHECK(back.diameter_px == Approx(c.diameter_px));
+    CHECK(back.rotation_rad == Approx(c.rotation_rad));
+    CHECK(back.lens_types[1].offset.x == Approx(c.lens_types[1].offset.x));
+    CHECK(back.lens_types[2].depth_max == Approx(100.0));
+}

@@ -1,0 +1,70 @@
+// Census transform (Eqs. 13-14) and Hamming distance.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "kernels/census.h"
+#include "test_support.h"
+
+using namespace plensim;
+
+namespace {
+// One large lens centred on (20,20) of a 41x41 image: diameter 40, border 1 -> valid radius 19.
+MlaGeometry single_lens_geometry() {
+    const Calibration c = test::make_calibration(40.0, 0.0, 1.0);
+    const LensLattice lattice(c, 41, 41);
+    return compute_mla_geometry(lattice, c, 41, 41);
+}
+}  // namespace
+
+TEST_CASE("3x3 census of a hand-made window", "[census]") {
+    const MlaGeometry g = single_lens_geometry();
+    GreyImage img(41, 41, 0);
+    const int rows[3][3] = {{10, 50, 30}, {60, 40, 20}, {40, 41, 39}};
+    for (int dy = 0; dy < 3; ++dy)
+        for (int dx = 0; dx < 3; ++dx) img.at(19 + dx, 19 + dy) = std::uint8_t(rows[dy][dx]);
+    // raster order, MSB first, bit = centre(40) < neighbour: 0 1 0 1 0 0 1 0 = 0x52
+    CHECK(census_at(img, g, 3, 20, 20) == 0x52u);
+    CHECK(census_transform(img, g, 3).at(20, 20) == 0x52u);
+}
+
+TEST_CASE("Window pixels outside the valid micro-image contribute 0", "[census]") {
+    const MlaGeometry g = single_lens_geometry();
+    GreyImage img(41, 41, 255);
+    img.at(39, 20) = 0;   // valid (19 px from the centre); (40,*), (39,19), (39,21) lie beyond 19 px
+    // only (38,19), (38,20), (38,21) are valid neighbours: bits 7, 4 and 2 -> 128 + 16 + 4
+    CHECK(census_at(img, g, 3, 39, 20) == 148u);
+}
+
+TEST_CASE("Census of an invalid centre pixel is 0", "[census]") {
+    const MlaGeometry g = single_lens_geometry();
+    GreyImage img(41, 41, 7);
+    CHECK(census_at(img, g, 5, 0, 0) == 0u);
+}
+
+TEST_CASE("Census code widths are window^2 - 1 bits", "[census]") {
+    CHECK(census_bits(3) == 8);
+    CHECK(census_bits(5) == 24);
+    CHECK(census_bits(7) == 48);
+}
+
+TEST_CASE("Row-wise census equals the per-pixel definition for 3x3, 5x5 and 7x7", "[census]") {
+    const Calibration c = test::make_calibration(17.3, 0.21, 1.0);
+    const LensLattice lattice(c, 97, 83);
+    const MlaGeometry g = compute_mla_geometry(lattice, c, 97, 83);
+    GreyImage img(97, 83);
+    std::mt19937 rng(7);
+    for (auto& v : img.data) v = std::uint8_t(rng() & 0xff);
+    for (int window : {3, 5, 7}) {
+        const Plane<CensusCode> ct = census_transform(img, g, window);
+        for (int y = 0; y < 83; ++y)
+            for (int x = 0; x < 97; ++x) REQUIRE(ct.at(x, y) == census_at(img, g, window, x, y));
+    }
+}
+
+TEST_CASE("Hamming distance counts differing bits", "[census]") {
+    CHECK(hamming_distance(0, 0) == 0);
+    CHECK(hamming_distance(0xFFFFFFu, 0) == 24);
+    CHECK(hamming_distance(0b1011, 0b0110) == 3);
+    CHECK(hamming_distance(CensusCode{1} << 47, 0) == 1);
+}

@@ -1,0 +1,72 @@
+// Depth evaluation (Eqs. 3-4, 9, 10), fixed point, and the metrics of Tables 2-3.
+#include <catch2/catch.hpp>
+
+#include "kernels/depth.h"
+#include "kernels/metrics.h"
+
+using namespace plensim;
+
+TEST_CASE("Virtual depth is baseline over disparity in float32 (Eq. 3)", "[depth]") {
+    // b = 1 * 23, Delta d = 5.75 -> v = 4
+    CHECK(virtual_depth(23.0, 5.75, DepthArithmetic::floating_point, {}) == 4.0f);
+    CHECK(virtual_depth(23.2136, 7.0, DepthArithmetic::floating_point, {}) == Approx(3.31623).epsilon(1e-5));
+}
+
+TEST_CASE("Fixed-point Q8.8 virtual depth truncates the rounded quotient", "[depth]") {
+    const FixedPointFormat q88{8, 8};
+    // 23*256 = 5888, 5.75*256 = 1472, (5888 << 8) / 1472 = 1024 -> 4.0
+    CHECK(virtual_depth(23.0, 5.75, DepthArithmetic::fixed_point, q88) == 4.0f);
+    // round(23.2136*256) = 5943, 7*256 = 1792, 5943*256 / 1792 = 849 -> 3.31640625
+    CHECK(virtual_depth(23.2136, 7.0, DepthArithmetic::fixed_point, q88) == 3.31640625f);
+}
+
+TEST_CASE("Fixed-point virtual depth saturates at 2^I - 2^-F", "[depth]") {
+    // Q2.8: 92 / 1 = 92 does not fit, max = 1023 / 256 = 3.99609375
+    CHECK(virtual_depth(92.0, 1.0, DepthArithmetic::fixed_point, {2, 8}) == 3.99609375f);
+}
+
+TEST_CASE("Fixed and floating point agree within the quantisation bound", "[depth]") {
+    // Operands rounded to 2^-13 and the quotient truncated to 2^-12:
+    // |v_fixed - v_float| <= v (2^-13/b + 2^-13/d) + 2^-12 (+ float32 rounding)
+    const FixedPointFormat q612{6, 12};
+    const double half_lsb = 1.0 / 8192.0;
+    for (double b : {23.2136, 40.2071, 92.8545})
+        for (double d = 1.0; d <= 22.0; d += 0.37) {
+            const float f = virtual_depth(b, d, DepthArithmetic::floating_point, {});
+            const float q = virtual_depth(b, d, DepthArithmetic::fixed_point, q612);
+            const double bound = f * (half_lsb / b + half_lsb / d) + 2.0 * half_lsb + f * 1e-6;
+            if (f < 63.0f) REQUIRE(std::abs(f - q) <= bound);
+        }
+}
+
+TEST_CASE("Object distance follows the thin-lens relation of Eq. 9", "[depth]") {
+    // f = 100, b_Lm = 100, b_Ls = 2.5, v = 4: b_m = 110 -> a_m = 100 * 110 / 10 = 1100 mm
+    const CameraConstants cam{100.0, 100.0, 2.5};
+    CHECK(object_distance_mm(4.0, cam) == Approx(1100.0));
+}
+
+TEST_CASE("Metrics of a four-pixel example", "[metrics]") {
+    DepthMap est(4, 1), truth(4, 1);
+    est.data = {2.0f, 3.0f, 0.0f, 5.0f};
+    truth.data = {2.5f, 3.0f, 4.0f, 3.0f};
+    const Plane<std::uint8_t> area(4, 1, 1);
+    const DepthMetrics m = compute_metrics(est, area, &truth);
+    // errors -0.5, 0, +2 on the three compared pixels
+    CHECK(m.valid_pixels == 3);
+    CHECK(m.compared_pixels == 3);
+    CHECK(m.density == Approx(0.75));
+    CHECK(m.bad_pixel_rate_percent == Approx(100.0 / 3.0));
+    CHECK(m.abs_rel_error == Approx((0.5 / 2.5 + 2.0 / 3.0) / 3.0));
+    CHECK(m.std_deviation == Approx(std::sqrt(4.25 / 3.0 - 0.25)));
+    CHECK(m.rmse == Approx(std::sqrt(4.25 / 3.0)));
+}
+
+TEST_CASE("Metrics without ground truth report density only", "[metrics]") {
+    DepthMap est(2, 1);
+    est.data = {0.0f, 4.0f};
+    const Plane<std::uint8_t> area(2, 1, 1);
+    const DepthMetrics m = compute_metrics(est, area, nullptr);
+    CHECK(m.valid_pixels == 1);
+    CHECK(m.compared_pixels == 0);
+    CHECK(m.density == Approx(0.5));
+}
