@@ -1,0 +1,523 @@
+#include "model/config/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "kernels/errors.h"
+
+namespace plensim::config {
+
+// A map (section) or a leaf (scalar, null or sequence, kept as the yaml-cpp node).
+struct Config::Node {
+    bool is_map = true;
+    // Leaf only. Held by pointer: YAML::Node's operator= writes through to the referenced node
+    // instead of rebinding, which would corrupt other copies on override. Never modified.
+    std::shared_ptr<const YAML::Node> leaf;
+    const YAML::Node& value() const { return *leaf; }  // leaves only (convert() sets it)
+    std::vector<std::string> keys;
+    std::vector<Node> children;
+    Origin origin;
+    mutable bool used = false;
+
+    Node* child(std::string_view key) {
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            if (keys[i] == key) return &children[i];
+        return nullptr;
+    }
+    const Node* child(std::string_view key) const { return const_cast<Node*>(this)->child(key); }
+};
+
+namespace {
+
+using Node = Config::Node;
+
+std::string join(const std::string& prefix, const std::string& key) {
+    return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::vector<std::string> split_key(std::string_view key) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t dot = key.find('.', start);
+        parts.emplace_back(key.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+        if (dot == std::string_view::npos) break;
+        start = dot + 1;
+    }
+    for (const auto& part : parts)
+        if (part.empty()) throw std::logic_error("config: malformed key '" + std::string(key) + "'");
+    return parts;
+}
+
+int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+// yaml-cpp node -> our tree, checking key names. `skip` is a key left out (top-level include).
+Node convert(const YAML::Node& yaml, const Origin& origin, const std::string& path,
+             std::string_view skip = {}) {
+    Node node;
+    node.origin = origin;
+    if (!yaml.IsMap()) {
+        node.is_map = false;
+        node.leaf = std::make_shared<const YAML::Node>(yaml);
+        return node;
+    }
+    for (const auto& kv : yaml) {
+        const Origin key_origin{origin.file, origin.line == 0 ? 0 : line_of(kv.first)};
+        if (!kv.first.IsScalar())
+            throw InputError(located(key_origin.file, key_origin.line, "keys must be plain names"));
+        const std::string key = kv.first.Scalar();
+        if (!skip.empty() && key == skip) continue;
+        if (key.empty() || key.find('.') != std::string::npos)
+            throw InputError(located(key_origin.file, key_origin.line,
+                                     "key '" + key + "': names may not be empty or contain '.'"));
+        if (const Node* first = node.child(key))
+            throw InputError(located(key_origin.file, key_origin.line,
+                                     "duplicate key '" + join(path, key) + "' (first at line " +
+                                         std::to_string(first->origin.line) + ")"));
+        node.keys.push_back(key);
+        node.children.push_back(convert(kv.second, key_origin, join(path, key)));
+    }
+    return node;
+}
+
+// Deep override: maps merge, anything else replaces (docs/configuration.md).
+void merge(Node& base, const Node& over, const std::string& path) {
+    for (std::size_t i = 0; i < over.keys.size(); ++i) {
+        const std::string& key = over.keys[i];
+        const Node& value = over.children[i];
+        Node* existing = base.child(key);
+        if (!existing) {
+            base.keys.push_back(key);
+            base.children.push_back(value);
+            continue;
+        }
+        const std::string full = join(path, key);
+        if (existing->is_map && value.is_map) {
+            merge(*existing, value, full);
+        } else if (existing->is_map && value.value().IsNull()) {
+            // "section:" with everything commented out overrides nothing.
+        } else if (existing->is_map != value.is_map) {
+            throw InputError(located(value.origin.file, value.origin.line,
+                                     "key '" + full + "': cannot override a " +
+                                         (existing->is_map ? "section" : "value") + " with a " +
+                                         (value.is_map ? "section" : "value") + " (defined at " +
+                                         existing->origin.to_string() + ")"));
+        } else {
+            *existing = value;
+        }
+    }
+}
+
+std::filesystem::path identity(const std::filesystem::path& file) {
+    std::error_code ec;
+    auto canonical = std::filesystem::weakly_canonical(file, ec);
+    return ec ? file.lexically_normal() : canonical;
+}
+
+Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::filesystem::path>& chain);
+
+Node load_file(const std::filesystem::path& path, const Origin& included_from,
+               std::vector<std::filesystem::path>& chain) {
+    const std::string file = path.lexically_normal().string();
+    const auto id = identity(path);
+    if (std::find(chain.begin(), chain.end(), id) != chain.end()) {
+        std::string cycle;
+        for (const auto& p : chain) cycle += p.filename().string() + " -> ";
+        throw InputError(located(included_from.file, included_from.line,
+                                 "include cycle: " + cycle + path.filename().string()));
+    }
+    std::ifstream in(path);
+    if (!in) {
+        const std::string msg = "cannot open '" + file + "'";
+        throw InputError(included_from.file.empty() ? msg
+                                                    : located(included_from.file, included_from.line, msg));
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    YAML::Node doc;
+    try {
+        doc = YAML::Load(text.str());
+    } catch (const YAML::Exception& e) {
+        throw InputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg));
+    }
+    chain.push_back(id);
+    Node tree = load_tree(doc, file, chain);
+    chain.pop_back();
+    return tree;
+}
+
+Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::filesystem::path>& chain) {
+    Node result;
+    result.origin = {file, 1};
+    if (!doc || doc.IsNull()) return result;  // an empty file is an empty map
+    if (!doc.IsMap()) throw InputError(located(file, line_of(doc), "the top level must be a mapping of sections"));
+
+    if (const YAML::Node include = doc["include"]) {
+        std::vector<YAML::Node> entries;
+        if (include.IsScalar()) entries.push_back(include);
+        else if (include.IsSequence()) for (const auto& e : include) entries.push_back(e);
+        if (!include.IsScalar() && !include.IsSequence() && !include.IsNull())
+            throw InputError(located(file, line_of(include), "include: expected a path or a list of paths"));
+        // Earlier includes are overridden by later ones, all by this file (docs/configuration.md).
+        for (const auto& entry : entries) {
+            if (!entry.IsScalar())
+                throw InputError(located(file, line_of(entry), "include: expected a path"));
+            const std::filesystem::path target = std::filesystem::path(file).parent_path() / entry.Scalar();
+            merge(result, load_file(target, {file, line_of(entry)}, chain), "");
+        }
+    }
+    merge(result, convert(doc, {file, 1}, "", "include"), "");
+    return result;
+}
+
+void emit(YAML::Emitter& out, const Node& node, bool sorted, bool origins) {
+    if (!node.is_map) {
+        if (node.value().IsSequence()) out << YAML::Flow;
+        if (node.value().IsNull()) out << YAML::Null;
+        else out << node.value();
+        if (origins && !node.origin.file.empty()) out << YAML::Comment(node.origin.to_string());
+        return;
+    }
+    std::vector<std::size_t> order(node.keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (sorted)
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return node.keys[a] < node.keys[b]; });
+    out << YAML::BeginMap;
+    for (std::size_t i : order) {
+        out << YAML::Key << node.keys[i] << YAML::Value;
+        emit(out, node.children[i], sorted, origins);
+    }
+    out << YAML::EndMap;
+}
+
+void collect_unused(const Node& node, const std::string& path, std::vector<const Node*>& nodes,
+                    std::vector<std::string>& keys) {
+    if (!node.is_map) {
+        if (!node.used) {
+            nodes.push_back(&node);
+            keys.push_back(path);
+        }
+        return;
+    }
+    for (std::size_t i = 0; i < node.keys.size(); ++i)
+        collect_unused(node.children[i], join(path, node.keys[i]), nodes, keys);
+}
+
+std::string got_text(const Node& node) {
+    if (node.is_map) return "a section";
+    if (node.value().IsSequence()) return "a list";
+    if (node.value().IsNull()) return "''";
+    return "'" + node.value().Scalar() + "'";
+}
+
+// What a T looks like in a message, and how to read it.
+template <class T> struct Kind;
+template <class T>
+    requires(std::is_integral_v<T> && !std::is_same_v<T, bool>)
+struct Kind<T> {
+    static std::string name() { return std::is_signed_v<T> ? "an integer" : "a non-negative integer"; }
+    static std::string plural() { return "integers"; }
+};
+template <> struct Kind<double> {
+    static std::string name() { return "a number"; }
+    static std::string plural() { return "numbers"; }
+};
+template <> struct Kind<bool> {
+    static std::string name() { return "a boolean (true/false)"; }
+    static std::string plural() { return "booleans"; }
+};
+template <> struct Kind<std::string> {
+    static std::string name() { return "a string"; }
+    static std::string plural() { return "strings"; }
+};
+template <class T> struct Kind<std::vector<T>> {
+    static std::string name() { return "a list of " + Kind<T>::plural(); }
+};
+
+template <class T> bool finite(const T& value) {
+    if constexpr (std::is_floating_point_v<T>) return std::isfinite(value);
+    else return true;
+}
+
+template <class T> std::string number_text(T value) {
+    if constexpr (std::is_floating_point_v<T>) {
+        std::ostringstream s;
+        s << value;
+        return s.str();
+    } else {
+        return std::to_string(value);
+    }
+}
+
+template <class T> std::string range_text(const Range<T>& range) {
+    if (range.min && range.max)
+        return std::string(" in ") + (range.min_exclusive ? "(" : "[") + number_text(*range.min) + ", " +
+               number_text(*range.max) + "]";
+    if (range.min) return (range.min_exclusive ? " > " : " >= ") + number_text(*range.min);
+    if (range.max) return " <= " + number_text(*range.max);
+    return "";
+}
+
+template <class T> bool in_range(T value, const Range<T>& range) {
+    if (range.min && (range.min_exclusive ? !(value > *range.min) : value < *range.min)) return false;
+    if (range.max && value > *range.max) return false;
+    return true;
+}
+
+void require_suffix(std::string_view key, std::string_view suffix) {
+    if (key.size() < suffix.size() || key.substr(key.size() - suffix.size()) != suffix)
+        throw std::logic_error("config: key '" + std::string(key) + "' must end in '" + std::string(suffix) +
+                               "' (units in key names, docs/configuration.md)");
+}
+
+}  // namespace
+
+std::string Origin::to_string() const { return line > 0 ? file + ":" + std::to_string(line) : file; }
+
+Config::Config() : root_(std::make_unique<Node>()) {}
+Config::Config(const Config& other) : root_(std::make_unique<Node>(*other.root_)), root_file_(other.root_file_) {}
+Config& Config::operator=(const Config& other) {
+    if (this != &other) {
+        root_ = std::make_unique<Node>(*other.root_);
+        root_file_ = other.root_file_;
+    }
+    return *this;
+}
+Config::Config(Config&&) noexcept = default;
+Config& Config::operator=(Config&&) noexcept = default;
+Config::~Config() = default;
+
+Config Config::load(const std::filesystem::path& file) {
+    Config config;
+    std::vector<std::filesystem::path> chain;
+    *config.root_ = load_file(file, {}, chain);
+    config.root_file_ = file.lexically_normal().string();
+    return config;
+}
+
+Config Config::parse(const std::string& yaml_text, const std::string& file_name) {
+    Config config;
+    YAML::Node doc;
+    try {
+        doc = YAML::Load(yaml_text);
+    } catch (const YAML::Exception& e) {
+        throw InputError(located(file_name, e.mark.line + 1, "YAML syntax error: " + e.msg));
+    }
+    std::vector<std::filesystem::path> chain{identity(file_name)};
+    *config.root_ = load_tree(doc, file_name, chain);
+    config.root_file_ = file_name;
+    return config;
+}
+
+const Config::Node* Config::find(std::string_view key) const {
+    const Node* node = root_.get();
+    for (const auto& part : split_key(key)) {
+        if (!node->is_map) return nullptr;
+        node = node->child(part);
+        if (!node) return nullptr;
+    }
+    return node;
+}
+
+const Config::Node& Config::leaf(std::string_view key) const {
+    const Node* node = root_.get();
+    std::string walked;
+    for (const auto& part : split_key(key)) {
+        if (!node->is_map)
+            throw InputError(located(node->origin.file, node->origin.line,
+                                     "key '" + walked + "' is a value, but '" + std::string(key) +
+                                         "' needs it to be a section"));
+        const Node* next = node->child(part);
+        if (!next) {
+            const Origin& where = node == root_.get() ? Origin{root_file_, 0} : node->origin;
+            throw InputError(located(where.file, where.line, "missing key '" + std::string(key) + "'"));
+        }
+        node = next;
+        walked = join(walked, part);
+    }
+    if (node->is_map)
+        throw InputError(located(node->origin.file, node->origin.line,
+                                 "key '" + std::string(key) + "': expected a value, got a section"));
+    node->used = true;
+    return *node;
+}
+
+void Config::fail(const Node& node, std::string_view key, const std::string& expected) const {
+    throw InputError(located(node.origin.file, node.origin.line,
+                             "key '" + std::string(key) + "': expected " + expected + ", got " + got_text(node)));
+}
+
+void Config::fail_choice(std::string_view key, const std::vector<std::string>& names) const {
+    std::string expected = "one of";
+    for (std::size_t i = 0; i < names.size(); ++i) expected += (i ? ", '" : " '") + names[i] + "'";
+    fail(leaf(key), key, expected);
+}
+
+template <class T> T Config::get(std::string_view key) const {
+    const Node& node = leaf(key);
+    const bool want_list = requires { typename T::value_type; } && !std::is_same_v<T, std::string>;
+    if (node.value().IsSequence() != want_list || node.value().IsNull()) fail(node, key, Kind<T>::name());
+    try {
+        T value = node.value().as<T>();
+        if constexpr (std::is_floating_point_v<T>)
+            if (!finite(value)) fail(node, key, Kind<T>::name());
+        return value;
+    } catch (const YAML::Exception&) {
+        fail(node, key, Kind<T>::name());
+    }
+}
+
+template <class T> T Config::get(std::string_view key, const Range<T>& range) const {
+    static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>, "ranges apply to numbers");
+    const T value = get<T>(key);
+    if (!in_range(value, range)) fail(leaf(key), key, Kind<T>::name() + range_text(range));
+    return value;
+}
+
+template <class T> T Config::get_or(std::string_view key, T fallback) const {
+    return has(key) ? get<T>(key) : fallback;
+}
+
+template <class T> T Config::get_or(std::string_view key, T fallback, const Range<T>& range) const {
+    return has(key) ? get<T>(key, range) : fallback;
+}
+
+double Config::get_ns(std::string_view key, const Range<double>& range) const {
+    require_suffix(key, "_ns");
+    return get<double>(key, range);
+}
+double Config::get_mhz(std::string_view key, const Range<double>& range) const {
+    require_suffix(key, "_mhz");
+    return get<double>(key, range);
+}
+std::int64_t Config::get_cycles(std::string_view key, const Range<std::int64_t>& range) const {
+    require_suffix(key, "_cycles");
+    return get<std::int64_t>(key, range);
+}
+std::int64_t Config::get_bytes(std::string_view key, const Range<std::int64_t>& range) const {
+    require_suffix(key, "_bytes");
+    return get<std::int64_t>(key, range);
+}
+
+bool Config::has(std::string_view key) const { return find(key) != nullptr; }
+
+std::vector<std::string> Config::keys(std::string_view section) const {
+    const Node* node = section.empty() ? root_.get() : find(section);
+    if (!node || !node->is_map) return {};
+    return node->keys;
+}
+
+Origin Config::origin(std::string_view key) const {
+    const Node* node = find(key);
+    if (!node) throw InputError(located(root_file_, 0, "missing key '" + std::string(key) + "'"));
+    return node->origin;
+}
+
+void Config::set(std::string_view key, const std::string& value) {
+    const Origin origin{kCommandLineOrigin, 0};
+    YAML::Node parsed;
+    try {
+        parsed = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+        throw InputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
+    }
+    // Build {a: {b: {c: value}}} and merge it like an including file would.
+    const auto parts = split_key(key);
+    Node overlay = convert(parsed, origin, std::string(key));
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+        Node parent;
+        parent.origin = origin;
+        parent.keys.push_back(*it);
+        parent.children.push_back(std::move(overlay));
+        overlay = std::move(parent);
+    }
+    merge(*root_, overlay, "");
+}
+
+void Config::set_assignment(std::string_view assignment) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == std::string_view::npos || eq == 0)
+        throw InputError(located(kCommandLineOrigin, 0,
+                                 "expected key=value, got '" + std::string(assignment) + "'"));
+    set(assignment.substr(0, eq), std::string(assignment.substr(eq + 1)));
+}
+
+std::vector<std::string> Config::unused_keys() const {
+    std::vector<const Node*> nodes;
+    std::vector<std::string> keys;
+    collect_unused(*root_, "", nodes, keys);
+    return keys;
+}
+
+void Config::check_all_used() const {
+    std::vector<const Node*> nodes;
+    std::vector<std::string> keys;
+    collect_unused(*root_, "", nodes, keys);
+    if (nodes.empty()) return;
+    std::string msg = "unknown key '" + keys.front() + "' (not read by the model; misspelled?)";
+    if (keys.size() > 1) msg += " and " + std::to_string(keys.size() - 1) + " more";
+    throw InputError(located(nodes.front()->origin.file, nodes.front()->origin.line, msg));
+}
+
+std::string Config::resolved_yaml(DumpOrigins origins) const {
+    YAML::Emitter out;
+    emit(out, *root_, false, origins == DumpOrigins::yes);
+    return std::string(out.c_str()) + "\n";
+}
+
+std::string Config::canonical_yaml() const {
+    YAML::Emitter out;
+    emit(out, *root_, true, false);
+    return std::string(out.c_str()) + "\n";
+}
+
+std::uint64_t fnv1a64(std::string_view text) {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (unsigned char c : text) {
+        hash ^= c;
+        hash *= 0x100000001b3ULL;
+    }
+    return hash;
+}
+
+std::uint64_t Config::hash() const { return fnv1a64(canonical_yaml()); }
+
+std::string Config::hash_hex() const {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash()));
+    return text;
+}
+
+// The supported types (docs/configuration.md).
+#define PLENSIM_CONFIG_SCALAR(T)                                                        \
+    template T Config::get<T>(std::string_view) const;                                  \
+    template T Config::get_or<T>(std::string_view, T) const;
+#define PLENSIM_CONFIG_NUMBER(T)                                                        \
+    PLENSIM_CONFIG_SCALAR(T)                                                            \
+    template T Config::get<T>(std::string_view, const Range<T>&) const;                 \
+    template T Config::get_or<T>(std::string_view, T, const Range<T>&) const;
+PLENSIM_CONFIG_NUMBER(int)
+PLENSIM_CONFIG_NUMBER(long)
+PLENSIM_CONFIG_NUMBER(long long)
+PLENSIM_CONFIG_NUMBER(unsigned)
+PLENSIM_CONFIG_NUMBER(unsigned long)
+PLENSIM_CONFIG_NUMBER(unsigned long long)
+PLENSIM_CONFIG_NUMBER(double)
+PLENSIM_CONFIG_SCALAR(bool)
+PLENSIM_CONFIG_SCALAR(std::string)
+PLENSIM_CONFIG_SCALAR(std::vector<int>)
+PLENSIM_CONFIG_SCALAR(std::vector<long>)
+PLENSIM_CONFIG_SCALAR(std::vector<long long>)
+PLENSIM_CONFIG_SCALAR(std::vector<double>)
+PLENSIM_CONFIG_SCALAR(std::vector<std::string>)
+#undef PLENSIM_CONFIG_NUMBER
+#undef PLENSIM_CONFIG_SCALAR
+
+}  // namespace plensim::config

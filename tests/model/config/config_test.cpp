@@ -1,0 +1,234 @@
+// YAML configuration: includes, overrides, typed access, errors, resolved dump and hash.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "kernels/errors.h"
+#include "model/config/config.h"
+
+using plensim::InputError;
+using namespace plensim::config;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh directory per test case, removed at the end.
+class TempDir {
+public:
+    TempDir() {
+        std::string pattern = (fs::temp_directory_path() / "plensim-config-XXXXXX").string();
+        if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+        path_ = pattern;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    fs::path write(const std::string& name, const std::string& text) const {
+        const fs::path file = path_ / name;
+        fs::create_directories(file.parent_path());
+        std::ofstream(file) << text;
+        return file;
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+std::string error_of(const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "<no error>";
+}
+
+}  // namespace
+
+TEST_CASE("config: include merges and the including file overrides", "[config]") {
+    TempDir dir;
+    dir.write("platform/base.yaml",
+              "ddr4_controller:\n"
+              "  cl_cycles: 15\n"
+              "  trcd_cycles: 15\n"
+              "clock:\n"
+              "  pl_mhz: 200\n");
+    const fs::path design = dir.write("design.yaml",
+                                      "include: platform/base.yaml\n"
+                                      "ddr4_controller:\n"
+                                      "  cl_cycles: 16\n");
+    const Config cfg = Config::load(design);
+    CHECK(cfg.get<int>("ddr4_controller.cl_cycles") == 16);   // overridden
+    CHECK(cfg.get<int>("ddr4_controller.trcd_cycles") == 15); // kept from the include
+    CHECK(cfg.get_mhz("clock.pl_mhz") == 200.0);
+    CHECK(cfg.origin("ddr4_controller.cl_cycles").to_string() == design.string() + ":3");
+    CHECK(cfg.origin("ddr4_controller.trcd_cycles").line == 3);
+    CHECK(cfg.origin("ddr4_controller.trcd_cycles").file == (dir.path() / "platform/base.yaml").string());
+}
+
+TEST_CASE("config: later includes override earlier ones", "[config]") {
+    TempDir dir;
+    dir.write("a.yaml", "x:\n  v: 1\n  w: 1\n");
+    dir.write("b.yaml", "x:\n  v: 2\n");
+    const Config cfg = Config::load(dir.write("top.yaml", "include: [a.yaml, b.yaml]\n"));
+    CHECK(cfg.get<int>("x.v") == 2);
+    CHECK(cfg.get<int>("x.w") == 1);
+}
+
+TEST_CASE("config: include cycle is an error", "[config]") {
+    TempDir dir;
+    dir.write("a.yaml", "include: b.yaml\n");
+    dir.write("b.yaml", "include: a.yaml\n");
+    CHECK_THAT(error_of([&] { Config::load(dir.path() / "a.yaml"); }),
+               Catch::Contains("include cycle: a.yaml -> b.yaml -> a.yaml"));
+}
+
+TEST_CASE("config: missing include names the including file and line", "[config]") {
+    TempDir dir;
+    const fs::path top = dir.write("top.yaml", "x:\n  v: 1\ninclude: nowhere.yaml\n");
+    CHECK_THAT(error_of([&] { Config::load(top); }), Catch::StartsWith(top.string() + ":3: cannot open"));
+}
+
+TEST_CASE("config: unknown key error names file and line", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml",
+                                    "ddr4_controller:\n"
+                                    "  cl_cycles: 15\n"
+                                    "  cl_cylces: 16\n");
+    const Config cfg = Config::load(file);
+    CHECK(cfg.get<int>("ddr4_controller.cl_cycles") == 15);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          file.string() + ":3: unknown key 'ddr4_controller.cl_cylces' (not read by the model; misspelled?)");
+}
+
+TEST_CASE("config: check_all_used passes when everything was read", "[config]") {
+    const Config cfg = Config::parse("a:\n  b: 1\n  c: [1, 2]\n", "mem.yaml");
+    cfg.get<int>("a.b");
+    cfg.get<std::vector<int>>("a.c");
+    CHECK_NOTHROW(cfg.check_all_used());
+    CHECK(cfg.unused_keys().empty());
+}
+
+TEST_CASE("config: wrong type is an error with file and line", "[config]") {
+    const Config cfg = Config::parse("hp_port:\n  data_width_bits: wide\n", "p.yaml");
+    CHECK(error_of([&] { cfg.get<int>("hp_port.data_width_bits"); }) ==
+          "p.yaml:2: key 'hp_port.data_width_bits': expected an integer, got 'wide'");
+    const Config list = Config::parse("a:\n  b: [1, 2]\n", "p.yaml");
+    CHECK(error_of([&] { list.get<double>("a.b"); }) == "p.yaml:2: key 'a.b': expected a number, got a list");
+}
+
+TEST_CASE("config: out-of-range value is an error (II = 0)", "[config]") {
+    const Config cfg = Config::parse("hls:\n  target_ii: 0\n", "d.yaml");
+    CHECK(error_of([&] { cfg.get<int>("hls.target_ii", at_least(1)); }) ==
+          "d.yaml:2: key 'hls.target_ii': expected an integer >= 1, got '0'");
+    CHECK(error_of([&] { cfg.get<int>("hls.target_ii", between(1, 16)); }) ==
+          "d.yaml:2: key 'hls.target_ii': expected an integer in [1, 16], got '0'");
+}
+
+TEST_CASE("config: missing key is an error naming the file", "[config]") {
+    const Config cfg = Config::parse("a:\n  b: 1\n", "m.yaml");
+    CHECK(error_of([&] { cfg.get<int>("a.c"); }) == "m.yaml:1: missing key 'a.c'");
+    CHECK(error_of([&] { cfg.get<int>("z"); }) == "m.yaml: missing key 'z'");
+}
+
+TEST_CASE("config: get_or returns the fallback only when absent", "[config]") {
+    const Config cfg = Config::parse("a:\n  b: 0\n", "m.yaml");
+    CHECK(cfg.get_or("a.x", 7) == 7);
+    CHECK(cfg.get_or("a.name", "none") == "none");
+    CHECK(error_of([&] { cfg.get_or("a.b", 3, at_least(1)); }) ==
+          "m.yaml:2: key 'a.b': expected an integer >= 1, got '0'");
+}
+
+TEST_CASE("config: enums from strings", "[config]") {
+    enum class Kind { fifo, pipo };
+    const Config cfg = Config::parse("c:\n  kind: pipo\n  bad: ping\n", "e.yaml");
+    CHECK(cfg.get_enum<Kind>("c.kind", {{"fifo", Kind::fifo}, {"pipo", Kind::pipo}}) == Kind::pipo);
+    CHECK(error_of([&] { cfg.get_enum<Kind>("c.bad", {{"fifo", Kind::fifo}, {"pipo", Kind::pipo}}); }) ==
+          "e.yaml:3: key 'c.bad': expected one of 'fifo', 'pipo', got 'ping'");
+}
+
+TEST_CASE("config: quantity getters require the unit in the key name", "[config]") {
+    const Config cfg = Config::parse("x:\n  lat_ns: 60\n  lat: 60\n  size_bytes: -1\n", "u.yaml");
+    CHECK(cfg.get_ns("x.lat_ns") == 60.0);
+    CHECK_THROWS_AS(cfg.get_ns("x.lat"), std::logic_error);
+    CHECK(error_of([&] { cfg.get_bytes("x.size_bytes"); }) ==
+          "u.yaml:4: key 'x.size_bytes': expected an integer >= 0, got '-1'");
+}
+
+TEST_CASE("config: a value cannot override a section", "[config]") {
+    TempDir dir;
+    dir.write("base.yaml", "bram:\n  ports: 2\n");
+    const fs::path top = dir.write("top.yaml", "include: base.yaml\nbram: 4\n");
+    CHECK_THAT(error_of([&] { Config::load(top); }),
+               Catch::StartsWith(top.string() + ":2: key 'bram': cannot override a section with a value"));
+}
+
+TEST_CASE("config: duplicate keys and dotted keys are errors", "[config]") {
+    CHECK(error_of([] { Config::parse("a:\n  b: 1\n  b: 2\n", "d.yaml"); }) ==
+          "d.yaml:3: duplicate key 'a.b' (first at line 2)");
+    CHECK_THAT(error_of([] { Config::parse("a.b: 1\n", "d.yaml"); }), Catch::StartsWith("d.yaml:1: key 'a.b'"));
+}
+
+TEST_CASE("config: YAML syntax error names file and line", "[config]") {
+    CHECK_THAT(error_of([] { Config::parse("a:\n  b: [1, 2\n", "s.yaml"); }), Catch::StartsWith("s.yaml:"));
+}
+
+TEST_CASE("config: resolved dump round-trips", "[config]") {
+    TempDir dir;
+    dir.write("base.yaml", "ddr4_controller:\n  cl_cycles: 15\n  name: 'DDR4-2133P'\n  list: [1, 2, 3]\n");
+    const Config cfg = Config::load(dir.write("top.yaml", "include: base.yaml\nddr4_controller:\n  cl_cycles: 16\n"));
+    const std::string dump = cfg.resolved_yaml();
+    CHECK(dump.find("include") == std::string::npos);
+    const Config again = Config::parse(dump, "resolved.yaml");
+    CHECK(again.resolved_yaml() == dump);
+    CHECK(again.hash() == cfg.hash());
+    CHECK(again.get<int>("ddr4_controller.cl_cycles") == 16);
+    CHECK(again.get<std::vector<int>>("ddr4_controller.list") == std::vector<int>{1, 2, 3});
+    // The annotated dump only adds comments.
+    const Config annotated = Config::parse(cfg.resolved_yaml(DumpOrigins::yes), "annotated.yaml");
+    CHECK(annotated.resolved_yaml() == dump);
+}
+
+TEST_CASE("config: hash is stable and changes when a value changes", "[config]") {
+    const Config a = Config::parse("x:\n  v: 1\n  w: 2\n", "a.yaml");
+    const Config same_other_order = Config::parse("x:\n  w: 2\n  v: 1\n", "b.yaml");
+    const Config changed = Config::parse("x:\n  v: 1\n  w: 3\n", "c.yaml");
+    CHECK(a.hash() == Config::parse("x:\n  v: 1\n  w: 2\n", "a.yaml").hash());
+    CHECK(a.hash() == same_other_order.hash());
+    CHECK(a.hash() != changed.hash());
+    CHECK(a.hash_hex().size() == 16);
+    // FNV-1a 64 reference values: "" -> cbf29ce484222325, "a" -> af63dc4c8601ec8c.
+    CHECK(fnv1a64("") == 0xcbf29ce484222325ULL);
+    CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
+}
+
+TEST_CASE("config: set() overrides with origin command line", "[config]") {
+    Config cfg = Config::parse("hp_port:\n  clock_mhz: 200\n", "p.yaml");
+    const auto before = cfg.hash();
+    cfg.set("hp_port.clock_mhz", "250");
+    cfg.set_assignment("hp_port.new_key=7");
+    CHECK(cfg.get_mhz("hp_port.clock_mhz") == 250.0);
+    CHECK(cfg.origin("hp_port.clock_mhz").file == kCommandLineOrigin);
+    CHECK(cfg.hash() != before);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          "<command line>: unknown key 'hp_port.new_key' (not read by the model; misspelled?)");
+    cfg.set("hp_port.bad", "x");
+    CHECK(error_of([&] { cfg.get<int>("hp_port.bad"); }) ==
+          "<command line>: key 'hp_port.bad': expected an integer, got 'x'");
+    CHECK_THROWS_AS(cfg.set("hp_port.clock_mhz.sub", "1"), InputError);
+}
+
+TEST_CASE("config: copies are independent", "[config]") {
+    const Config a = Config::parse("x:\n  v: 1\n", "a.yaml");
+    Config b = a;
+    b.set("x.v", "2");
+    CHECK(a.get<int>("x.v") == 1);
+    CHECK(b.get<int>("x.v") == 2);
+}
