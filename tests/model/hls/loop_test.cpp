@@ -8,7 +8,7 @@ using namespace plensim::hls;
 namespace {
 Loop pipelined_loop(std::int64_t trip, std::int64_t depth, int target_ii) {
     Loop loop;
-    loop.name = "L";
+    loop.name = std::string("L");  // not `= "L"`: GCC 12 -Wrestrict false positive at -O2 (PR 105329)
     loop.trip = trip;
     loop.pipelined = true;
     loop.iteration_latency_cycles = depth;

@@ -1,0 +1,80 @@
+// configs/platform/zcu102.yaml follows the conventions of docs/configuration.md.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "model/config/config.h"
+#include "model/hls/hls_config.h"
+
+using namespace plensim::config;
+
+namespace {
+const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
+
+bool ends_with(const std::string& text, const std::string& suffix) {
+    return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void collect_leaves(const Config& cfg, const std::string& section, std::vector<std::string>& out) {
+    for (const auto& key : cfg.keys(section)) {
+        const std::string full = section.empty() ? key : section + "." + key;
+        if (cfg.keys(full).empty()) out.push_back(full);
+        else collect_leaves(cfg, full, out);
+    }
+}
+}  // namespace
+
+TEST_CASE("platform: zcu102.yaml loads with the module sections", "[config]") {
+    const Config cfg = Config::load(kPlatformFile);
+    for (const char* section : {"ddr4_controller", "hp_port", "axi_interconnect", "bram", "axi_timer", "gic",
+                                "axi_lite", "ps", "clock", "power", "hls"})
+        CHECK(!cfg.keys(section).empty());
+    CHECK(cfg.get<int>("ddr4_controller.cl_cycles") == 15);
+    CHECK(cfg.get_bytes("axi_lite.isr_offset_bytes") == 0x0C);
+}
+
+TEST_CASE("platform: hls section reads into the HLS tool defaults", "[config]") {
+    const Config cfg = Config::load(kPlatformFile);
+    const auto d = plensim::hls::hls_defaults_from_config(cfg);
+    CHECK(d.maxi_latency_cycles == 64);  // UG1399
+    CHECK(d.fifo_depth_default_entries == 2);
+    CHECK(d.hamming.clock_mhz == 200.0);
+}
+
+TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {
+    // Units in key names (docs/configuration.md "Units"). Booleans, enums and lists of ids are
+    // the only values without a unit suffix.
+    const Config cfg = Config::load(kPlatformFile);
+    const std::vector<std::string> units = {"_ns", "_cycles", "_mhz", "_bytes", "_bits", "_beats", "_count",
+                                            "_entries", "_txns", "_ids", "_fraction", "_w", "_pj",
+                                            "_pj_per_bit", "_ports"};
+    std::vector<std::string> leaves;
+    collect_leaves(cfg, "", leaves);
+    REQUIRE(leaves.size() > 50);
+    for (const auto& key : leaves) {
+        bool has_unit = false;
+        for (const auto& unit : units) has_unit = has_unit || ends_with(key, unit);
+        if (has_unit) continue;
+        // Not a number with a unit: must be a flag, a name, or a list.
+        INFO(key);
+        const bool is_flag_or_name = cfg.get_or<std::string>(key, "").find_first_of("0123456789") != 0;
+        CHECK((is_flag_or_name || cfg.get<std::vector<long>>(key).size() > 0));
+    }
+}
+
+TEST_CASE("platform: every parameter line carries a source comment", "[config]") {
+    std::ifstream in(kPlatformFile);
+    REQUIRE(in);
+    const std::regex value_line(R"(^\s+[a-z0-9_]+:\s*[^\s#].*$)");
+    const std::regex sourced(R"(#\s*(H\b|M\b|M/L\b|calibrated:|paper\b))");
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (!std::regex_match(line, value_line)) continue;
+        INFO(kPlatformFile << ":" << number << ": " << line);
+        CHECK(std::regex_search(line, sourced));
+    }
+}
