@@ -78,3 +78,10 @@ TEST_CASE("platform: every parameter line carries a source comment", "[config]")
         CHECK(std::regex_search(line, sourced));
     }
 }
+
+TEST_CASE("platform: an invalid hls override names the overriding file", "[config]") {
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set("hls.maxi_max_read_burst_beats", "512");
+    CHECK_THROWS_WITH(plensim::hls::hls_defaults_from_config(cfg),
+                      "<command line>: key 'hls.maxi_max_read_burst_beats': expected an integer in [1, 256], got '512'");
+}

@@ -129,3 +129,23 @@ TEST_CASE("non-pipelined function interval is latency + 1", "[hls]") {
     CHECK(function_interval_cycles(104, false) == 105);
     CHECK(function_interval_cycles(104, true, 3) == 3);
 }
+
+TEST_CASE("semi-perfect nest with a variable outer bound still flattens", "[hls]") {
+    // UG1399 "Imperfect Nested Loops": semi-perfect = only the outermost bound varies.
+    Loop outer;
+    outer.name = "rows";
+    outer.trip = std::vector<std::int64_t>{8};
+    LoopNest nest{{outer, pipelined_loop(10, 4, 1)}, NestShape::semi_perfect};
+    const auto result = loop_nest_latency(nest);
+    CHECK(result.flattened);
+    CHECK(result.latency_cycles == 4 + 79);  // 80 iterations: 4 + 1 x 79
+}
+
+TEST_CASE("pipelined loop latency uses the derived II", "[hls]") {
+    // recurrence 3 cycles -> II 3: 5 + 3 x 99 = 302.
+    Loop loop = pipelined_loop(100, 5, 1);
+    loop.ii.recurrences = {{"flag", 3, 1}};
+    const auto result = loop_nest_latency({{loop}});
+    CHECK(result.ii.ii == 3);
+    CHECK(result.latency_cycles == 302);
+}
