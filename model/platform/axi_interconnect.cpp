@@ -1,0 +1,101 @@
+#include "model/platform/axi_interconnect.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace plensim::platform {
+
+using sc_core::sc_time;
+using sc_core::SC_NS;
+
+axi_interconnect::axi_interconnect(sc_core::sc_module_name name, axi_interconnect_params params)
+    : sc_module(name),
+      s_axi_hp0_fpd("s_axi_hp0_fpd"),
+      s_axi_hp1_fpd("s_axi_hp1_fpd"),
+      s_axi_hp2_fpd("s_axi_hp2_fpd"),
+      s_axi_hp3_fpd("s_axi_hp3_fpd"),
+      ddr("ddr"),
+      apu_hpm0("apu_hpm0"),
+      m_axi_hpm0_fpd("m_axi_hpm0_fpd"),
+      p_(params),
+      xpi_cycle_(1000.0 / params.xpi_clock_mhz, SC_NS) {
+  for (unsigned x : p_.xpi_of_hp)
+    if (x >= xpi_port_count) throw std::invalid_argument("axi_interconnect: XPI index out of range");
+  const std::array hp{&s_axi_hp0_fpd, &s_axi_hp1_fpd, &s_axi_hp2_fpd, &s_axi_hp3_fpd};
+  for (int i = 0; i < static_cast<int>(hp_port_count); ++i) {
+    hp[static_cast<unsigned>(i)]->register_b_transport(this, &axi_interconnect::hp_b_transport, i);
+    hp[static_cast<unsigned>(i)]->register_transport_dbg(this, &axi_interconnect::hp_transport_dbg, i);
+  }
+  apu_hpm0.register_b_transport(this, &axi_interconnect::hpm0_b_transport);
+  apu_hpm0.register_transport_dbg(this, &axi_interconnect::hpm0_transport_dbg);
+}
+
+const axi_interconnect_stats& axi_interconnect::stats() const {
+  for (unsigned x = 0; x < xpi_port_count; ++x) stats_.xpi_busy[x] = xpi_[x].busy_time();
+  return stats_;
+}
+
+sc_time axi_interconnect::book_xpi(unsigned xpi, bool read, const sc_time& t, const sc_time& d) {
+  axi::reservation_calendar& cal = xpi_[xpi];
+  sc_time start = cal.earliest_start(t, d);
+  if (!read && start > t) start = cal.earliest_start(std::max(t, cal.free_at()), d);  // reads first
+  cal.book(start, d);
+  stats_.xpi_wait[xpi] += start - t;
+  return start;
+}
+
+void axi_interconnect::hp_b_transport(int hp, tlm::tlm_generic_payload& gp, sc_time& delay) {
+  const unsigned xpi = p_.xpi_of_hp[static_cast<unsigned>(hp)];
+  const sc_time now = sc_core::sc_time_stamp();
+  const std::uint64_t len = gp.get_data_length();
+  const std::uint64_t beats = (len + p_.xpi_data_width_bytes - 1) / p_.xpi_data_width_bytes;
+  const sc_time occupancy = xpi_cycle_ * static_cast<double>(beats + p_.xpi_arbitration_cycles);
+  const bool read = gp.is_read();
+  sc_time t = now + delay;
+  if (read) {
+    // The command passes; the XPI carries the read data back once the DRAM delivered it.
+    // Cut-through: data flows through the XPI as the DRAM delivers it, so the XPI is
+    // busy for `occupancy` ending no earlier than the DRAM's last beat.
+    sc_time d = t + xpi_cycle_ * p_.xpi_arbitration_cycles - now;
+    ddr->b_transport(gp, d);
+    const sc_time dram_done = now + d;
+    const sc_time earliest = dram_done > t + occupancy ? dram_done - occupancy : t;
+    const sc_time back = book_xpi(xpi, true, earliest, occupancy);
+    delay = std::max(back + occupancy, dram_done) - now;
+  } else {
+    // Write data moves through the XPI before the DDR controller accepts it.
+    const sc_time start = book_xpi(xpi, false, t, occupancy);
+    sc_time d = start + occupancy - now;
+    ddr->b_transport(gp, d);
+    delay = d;
+  }
+  ++stats_.bursts[static_cast<unsigned>(hp)];
+  stats_.bytes[static_cast<unsigned>(hp)] += len;
+}
+
+unsigned axi_interconnect::hp_transport_dbg(int, tlm::tlm_generic_payload& gp) { return ddr->transport_dbg(gp); }
+
+void axi_interconnect::hpm0_b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  const sc_time now = sc_core::sc_time_stamp();
+  if (gp.is_read()) {
+    // Reads are serialised with a dead time before the next issue (facts §5).
+    const sc_time lat(p_.hpm0_read_latency_ns, SC_NS);
+    const sc_time gap = sc_time(1000.0 / p_.pl_clock_mhz, SC_NS) * p_.hpm0_read_gap_cycles;
+    const sc_time start = hpm0_read_chan_.earliest_start(now + delay, lat + gap);
+    sc_time d = start + lat - now;
+    m_axi_hpm0_fpd->b_transport(gp, d);
+    hpm0_read_chan_.book(start, now + d - start + gap);  // busy until completion + dead time
+    delay = d;
+    ++stats_.hpm0_reads;
+  } else {
+    delay += sc_time(p_.hpm0_write_latency_ns, SC_NS);
+    m_axi_hpm0_fpd->b_transport(gp, delay);
+    ++stats_.hpm0_writes;
+  }
+}
+
+unsigned axi_interconnect::hpm0_transport_dbg(tlm::tlm_generic_payload& gp) {
+  return m_axi_hpm0_fpd->transport_dbg(gp);
+}
+
+}  // namespace plensim::platform

@@ -1,0 +1,60 @@
+// AXI Timer (PG079) on AXI4-Lite: two 32-bit timers, cascadable into one 64-bit counter.
+// Counts one tick per s_axi_aclk cycle (facts §7: 5 ns at 200 MHz). Registers (PG079):
+//   0x00 TCSR0  0x04 TLR0  0x08 TCR0  0x10 TCSR1  0x14 TLR1  0x18 TCR1
+// TCSR bits: MDT 0, UDT 1 (1 = down), GENT 2, CAPT 3, ARHT 4, LOAD 5, ENIT 6, ENT 7,
+//            TINT 8 (write 1 to clear), PWMA 9, ENALL 10, CASC 11 (TCSR0 only).
+// Modelled: load, start/stop, up/down counting, read, cascade. Not modelled: generate
+// auto-reload, capture, PWM and the interrupt output.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+namespace plensim::platform {
+
+struct axi_timer_params {
+  double clock_mhz = 200.0;             // facts §7 / §10 timer.tick: AXI clock, 5 ns per tick
+  unsigned access_latency_cycles = 2;   // slave's own AXI-Lite handshake; calibration candidate (not in facts)
+};
+
+namespace axi_timer_reg {
+inline constexpr std::uint64_t tcsr0 = 0x00, tlr0 = 0x04, tcr0 = 0x08;
+inline constexpr std::uint64_t tcsr1 = 0x10, tlr1 = 0x14, tcr1 = 0x18;
+inline constexpr std::uint32_t udt = 1u << 1, load = 1u << 5, ent = 1u << 7, tint = 1u << 8, enall = 1u << 10,
+                               casc = 1u << 11;
+}  // namespace axi_timer_reg
+
+class axi_timer : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<axi_timer> s_axi;  // AXI4-Lite, from M_AXI_HPM0_FPD
+
+  axi_timer(sc_core::sc_module_name name, axi_timer_params params = {});
+
+  // Counter value at time t (untimed read of TCRn; cascade gives TCR1:TCR0).
+  std::uint32_t counter(unsigned timer, const sc_core::sc_time& t) const;
+  std::uint64_t counter64(const sc_core::sc_time& t) const;
+  const axi_timer_params& params() const { return p_; }
+
+ private:
+  struct timer_state {
+    std::uint32_t tcsr = 0, tlr = 0;
+    std::uint64_t base = 0;           // counter value at start_tick (64-bit in cascade)
+    std::uint64_t start_tick = 0;
+    bool running = false;
+  };
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  std::uint64_t tick_at(const sc_core::sc_time& t) const;
+  std::uint64_t value(unsigned timer, std::uint64_t tick) const;
+  void write_tcsr(unsigned timer, std::uint32_t v, std::uint64_t tick);
+  bool cascaded() const { return (t_[0].tcsr & axi_timer_reg::casc) != 0; }
+
+  axi_timer_params p_;
+  sc_core::sc_time tick_;
+  std::array<timer_state, 2> t_{};
+};
+
+}  // namespace plensim::platform

@@ -1,0 +1,233 @@
+#include "model/platform/ddr4_controller.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+namespace plensim::platform {
+
+using sc_core::sc_time;
+using sc_core::SC_NS;
+using sc_core::SC_ZERO_TIME;
+
+namespace {
+constexpr std::uint64_t page_bytes = 4096;  // backing-store granule (not a DRAM page)
+}
+
+ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params params)
+    : sc_module(name),
+      target_socket("target_socket"),
+      p_(params),
+      banks_(p_.bank_groups * p_.banks_per_group),
+      queue_(p_.queue_depth) {
+  target_socket.register_b_transport(this, &ddr4_controller::b_transport);
+  target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
+  stats_.bank_busy.assign(banks_.size(), SC_ZERO_TIME);
+  trace_open_row_.assign(banks_.size(), -1);
+}
+
+std::uint64_t ddr4_controller::capacity_bytes() const {
+  return (std::uint64_t{p_.bus_width_bytes} << (p_.column_bits + p_.row_bits)) * banks_.size();
+}
+
+ddr4_address ddr4_controller::decode(std::uint64_t addr) const {
+  const unsigned byte_bits = static_cast<unsigned>(std::countr_zero(p_.bus_width_bytes));
+  const unsigned bg_bits = static_cast<unsigned>(std::countr_zero(p_.bank_groups));
+  const unsigned ba_bits = static_cast<unsigned>(std::countr_zero(p_.banks_per_group));
+  std::uint64_t a = addr >> byte_bits;
+  ddr4_address d{};
+  d.column = static_cast<std::uint32_t>(a & ((1u << p_.column_bits) - 1));
+  a >>= p_.column_bits;
+  const unsigned bg = static_cast<unsigned>(a & (p_.bank_groups - 1));
+  a >>= bg_bits;
+  const unsigned ba = static_cast<unsigned>(a & (p_.banks_per_group - 1));
+  a >>= ba_bits;
+  d.bank = bg * p_.banks_per_group + ba;
+  d.row = static_cast<std::uint32_t>(a & ((1u << p_.row_bits) - 1));
+  return d;
+}
+
+const ddr4_stats& ddr4_controller::stats() const {
+  stats_.data_bus_busy = data_bus_.busy_time();
+  return stats_;
+}
+
+std::uint64_t ddr4_controller::refresh_epoch(const sc_time& t) const {
+  if (!p_.refresh_enabled) return 0;
+  return static_cast<std::uint64_t>(std::floor(t.to_seconds() * 1e9 / p_.trefi_ns));
+}
+
+// All-bank refresh k (k >= 1) occupies [k tREFI, k tREFI + tRFC).
+sc_time ddr4_controller::skip_refresh(const sc_time& t) const {
+  const std::uint64_t k = refresh_epoch(t);
+  if (k == 0) return t;
+  const sc_time end(static_cast<double>(k) * p_.trefi_ns + p_.trfc_ns, SC_NS);
+  return t < end ? end : t;
+}
+
+// Earliest time >= t at which an ACT keeps at most 4 ACTs in any tFAW window.
+sc_time ddr4_controller::faw_ready(const sc_time& t) const {
+  const sc_time faw(p_.tfaw_ns, SC_NS);
+  sc_time a = t;
+  for (bool moved = true; moved;) {
+    moved = false;
+    // ACTs in (a - tFAW, a]: if four or more, move a to the oldest + tFAW.
+    std::vector<sc_time> window;
+    for (const auto& x : acts_)
+      if (x <= a && x + faw > a) window.push_back(x);
+    if (window.size() >= 4) {
+      a = window[window.size() - 4] + faw;
+      moved = true;
+    }
+  }
+  return a;
+}
+
+void ddr4_controller::record_act(const sc_time& t) {
+  acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t), t);
+  const sc_time horizon = sc_core::sc_time_stamp();
+  const sc_time faw(p_.tfaw_ns, SC_NS);
+  while (acts_.size() > 8 && acts_.front() + faw < horizon) acts_.erase(acts_.begin());
+  if (acts_.size() > 64) acts_.erase(acts_.begin(), acts_.end() - 64);
+}
+
+void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  const std::uint64_t addr = gp.get_address();
+  const std::uint64_t len = gp.get_data_length();
+  const bool write = gp.is_write();
+  if (!gp.is_read() && !write) {
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);  // IGNORE command
+    return;
+  }
+  const std::uint64_t row_bytes = std::uint64_t{p_.bus_width_bytes} << p_.column_bits;
+  if (len == 0 || addr + len > capacity_bytes() || addr / row_bytes != (addr + len - 1) / row_bytes) {
+    // One request must stay inside one DRAM row; the AXI 4 KB rule guarantees it.
+    gp.set_response_status(len == 0 ? tlm::TLM_GENERIC_ERROR_RESPONSE : tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+
+  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time arrival = now + delay;
+  const auto slot = queue_.acquire(arrival);
+  const sc_time queue_delay = slot.start - arrival;
+  stats_.queue_delay_total += queue_delay;
+  stats_.queue_delay_max = std::max(stats_.queue_delay_max, queue_delay);
+
+  const ddr4_address d = decode(addr);
+  bank_state& b = banks_[d.bank];
+  const std::uint64_t burst_bytes = std::uint64_t{p_.bus_width_bytes} * p_.burst_length_beats;
+  const std::uint64_t bursts = (addr % burst_bytes + len + burst_bytes - 1) / burst_bytes;
+  const sc_time data_time = tck(static_cast<double>(bursts * p_.burst_length_beats) / 2.0);  // DDR: 2 beats/tCK
+  const sc_time cas = tck(write ? p_.cwl_cycles : p_.cl_cycles);
+  const sc_time trcd = tck(p_.trcd_cycles), trp = tck(p_.trp_cycles);
+  const sc_time tras(p_.tras_ns, SC_NS), trc(p_.trc_ns, SC_NS);
+
+  sc_time t0 = slot.start + sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
+  row_outcome outcome{};
+  sc_time first_cmd, act, col, data_start;
+  bool pushed_by_refresh = false;
+  for (;;) {
+    const sc_time t = skip_refresh(t0);
+    if (t != t0) pushed_by_refresh = true;
+    // A refresh since this bank's last use precharged it (all-bank refresh closes rows).
+    const bool refreshed = refresh_epoch(t) != b.refresh_epoch;
+    const std::optional<std::uint32_t> open = refreshed ? std::nullopt : b.open_row;
+    bool do_act = true;
+    if (open && *open == d.row) {
+      outcome = row_outcome::hit;
+      do_act = false;
+      first_cmd = col = std::max(t, b.next_col);
+    } else if (open) {
+      outcome = row_outcome::conflict;
+      const sc_time pre = std::max({t, b.pre_ok, b.last_act + tras});
+      first_cmd = pre;
+      act = pre + trp;
+    } else {
+      outcome = row_outcome::miss;
+      first_cmd = act = refreshed ? t : std::max(t, b.pre_ok);
+    }
+    if (do_act) {
+      if (b.ever_activated && !refreshed) act = std::max(act, b.last_act + trc);
+      act = faw_ready(act);
+      col = act + trcd;
+    }
+    data_start = data_bus_.earliest_start(col + cas, data_time);
+    const sc_time end = data_start + data_time;
+    // The whole command sequence must fit before the next refresh starts.
+    const std::uint64_t k_next = refresh_epoch(first_cmd) + 1;
+    const sc_time next_refresh(static_cast<double>(k_next) * p_.trefi_ns, SC_NS);
+    if (!p_.refresh_enabled || end <= next_refresh) break;
+    t0 = next_refresh;
+    pushed_by_refresh = true;
+  }
+  data_bus_.book(data_start, data_time);
+  const sc_time end = data_start + data_time;
+  if (outcome != row_outcome::hit) {
+    record_act(act);
+    b.last_act = act;
+    b.ever_activated = true;
+  }
+  b.open_row = d.row;
+  b.refresh_epoch = refresh_epoch(first_cmd);
+  b.next_col = std::max(b.next_col, data_start - cas + data_time);
+  b.pre_ok = std::max(b.pre_ok, end + (write ? sc_time(p_.twr_ns, SC_NS) : SC_ZERO_TIME));
+  queue_.release(slot.slot, end);
+
+  switch (outcome) {
+    case row_outcome::hit: ++stats_.row_hits; break;
+    case row_outcome::miss: ++stats_.row_misses; break;
+    case row_outcome::conflict: ++stats_.row_conflicts; break;
+  }
+  last_outcome_ = outcome;
+  if (pushed_by_refresh) ++stats_.refresh_stalls;
+  stats_.bank_busy[d.bank] += end - first_cmd;
+  trace_open_row_[d.bank] = static_cast<int>(d.row);
+  if (write) {
+    ++stats_.writes;
+    stats_.bytes_written += len;
+  } else {
+    ++stats_.reads;
+    stats_.bytes_read += len;
+  }
+
+  transport_dbg(gp);  // move the data
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  delay = end - now;
+}
+
+unsigned ddr4_controller::transport_dbg(tlm::tlm_generic_payload& gp) {
+  const std::uint64_t addr = gp.get_address();
+  const std::uint64_t len = gp.get_data_length();
+  unsigned char* data = gp.get_data_ptr();
+  if (addr + len > capacity_bytes()) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return 0;
+  }
+  for (std::uint64_t done = 0; done < len;) {
+    const std::uint64_t a = addr + done;
+    const std::uint64_t page = a / page_bytes, off = a % page_bytes;
+    const std::uint64_t n = std::min(len - done, page_bytes - off);
+    auto it = pages_.find(page);
+    if (gp.is_write()) {
+      if (it == pages_.end()) it = pages_.emplace(page, std::vector<std::uint8_t>(page_bytes, 0)).first;
+      std::memcpy(it->second.data() + off, data + done, n);
+    } else if (gp.is_read()) {
+      if (it == pages_.end())
+        std::memset(data + done, 0, n);
+      else
+        std::memcpy(data + done, it->second.data() + off, n);
+    }
+    done += n;
+  }
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  return static_cast<unsigned>(len);
+}
+
+void ddr4_controller::trace(sc_core::sc_trace_file* tf) {
+  if (tf == nullptr) return;
+  for (std::size_t i = 0; i < trace_open_row_.size(); ++i)
+    sc_core::sc_trace(tf, trace_open_row_[i], std::string(name()) + ".bank" + std::to_string(i) + "_open_row");
+}
+
+}  // namespace plensim::platform

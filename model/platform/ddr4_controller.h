@@ -1,0 +1,125 @@
+// PS DDR4 controller + one 64-bit DDR4-2133 rank (ZCU102, facts §3 / §10).
+// Loosely-timed target: b_transport books the command queue, the bank state machines and
+// the data bus, and returns the completion (last data beat) in the annotated delay.
+//
+// Address mapping (row : bank : bank group : column : byte), low to high bits:
+//   [2:0]   byte in the 64-bit word          (bus_width_bytes = 8)
+//   [12:3]  column, 10 bits                  (facts §3 preset.xml: column 10 bits -> 8 KiB page)
+//   [14:13] bank group, 2 bits               (facts §3: 2 bank-group bits)
+//   [16:15] bank, 2 bits                     (facts §3: 2 bank bits)
+//   [31:17] row, 15 bits                     (facts §3: row 15 bits)  => 4 GiB
+// Consecutive 8 KiB pages thus fall into different bank groups, so a linear stream opens a
+// new row in a fresh bank instead of conflicting in the same one.
+//
+// Timing per request (all banks share one data bus; BL8 = 64 B = 4 tCK on it):
+//   front end:  t0 = max(arrival, queue slot) + ctrl_phy_overhead
+//   row hit:    COL at t0;                          data at COL + CL (CWL for writes)
+//   row miss:   ACT at max(t0, tRC, tFAW);         COL = ACT + tRCD
+//   conflict:   PRE at max(t0, last ACT + tRAS);   ACT = max(PRE + tRP, tRC, tFAW); COL = ACT + tRCD
+//   the data burst waits for a free gap on the data bus; all-bank refresh every tREFI blocks
+//   everything for tRFC and closes every row.
+// Not modelled: tRRD, tCCD_L/S, tWTR/tRTW bus turnaround, tRTP, read/write reordering in the CAM.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "tlm/resource_calendar.h"
+
+namespace plensim::platform {
+
+struct ddr4_params {
+  double tck_ns = 0.9375;            // facts §3: DDR4-2133P, DDR_CTRL 1067 MHz
+  unsigned bus_width_bytes = 8;      // facts §3: 64-bit SODIMM
+  unsigned burst_length_beats = 8;   // facts §10 ddr.burst_length: BL8 = 64 B
+  unsigned cl_cycles = 15;           // facts §3 preset.xml CL 15
+  unsigned cwl_cycles = 14;          // facts §3 CWL 14
+  unsigned trcd_cycles = 15;         // facts §3 tRCD 15
+  unsigned trp_cycles = 15;          // facts §3 tRP 15
+  double tras_ns = 33.0;             // facts §3 tRAS(min)
+  double trc_ns = 47.06;             // facts §3 tRC
+  double tfaw_ns = 30.0;             // facts §3 tFAW
+  double trefi_ns = 7800.0;          // JEDEC DDR4 tREFI (<= 85 C); not in facts: calibration candidate
+  double trfc_ns = 350.0;            // JEDEC tRFC1 for 8 Gb dies (facts §3 rev 1.1: 8 Gb x16); calibration candidate
+  double twr_ns = 15.0;              // JEDEC write recovery; not in facts: calibration candidate
+  unsigned bank_groups = 4;          // facts §3: 4 BG x 4 banks = 16
+  unsigned banks_per_group = 4;
+  unsigned column_bits = 10;         // facts §3
+  unsigned row_bits = 15;            // facts §3
+  unsigned queue_depth = 32;         // controller CAM entries; not in facts: calibration candidate
+  // Fixed controller + PHY latency added in front of the DRAM commands. Calibration
+  // candidate (facts §10 ddr.read_lat_idle = 60 ns is L): 60 ns - (tRCD + CL + 4) tCK.
+  double ctrl_phy_overhead_ns = 28.125;
+  bool refresh_enabled = true;
+};
+
+struct ddr4_stats {
+  std::uint64_t reads = 0, writes = 0;
+  std::uint64_t bytes_read = 0, bytes_written = 0;
+  std::uint64_t row_hits = 0, row_misses = 0, row_conflicts = 0;
+  std::uint64_t refresh_stalls = 0;            // requests pushed behind a refresh
+  sc_core::sc_time queue_delay_total = sc_core::SC_ZERO_TIME;  // waiting for a queue slot
+  sc_core::sc_time queue_delay_max = sc_core::SC_ZERO_TIME;
+  std::vector<sc_core::sc_time> bank_busy;     // per bank: first command to last data
+  sc_core::sc_time data_bus_busy = sc_core::SC_ZERO_TIME;
+};
+
+enum class row_outcome { hit, miss, conflict };
+
+struct ddr4_address {
+  unsigned bank;  // bank_group * banks_per_group + bank
+  std::uint32_t row;
+  std::uint32_t column;
+};
+
+class ddr4_controller : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<ddr4_controller> target_socket;  // from the interconnect (XPIs)
+
+  ddr4_controller(sc_core::sc_module_name name, ddr4_params params = {});
+
+  ddr4_address decode(std::uint64_t addr) const;
+  const ddr4_params& params() const { return p_; }
+  const ddr4_stats& stats() const;
+  std::uint64_t capacity_bytes() const;
+  // Outcome of the most recent request (for tests and traces).
+  row_outcome last_outcome() const { return last_outcome_; }
+  // Optional VCD hooks (nullptr = off): per-bank open row id (-1 closed).
+  void trace(sc_core::sc_trace_file* tf);
+
+ private:
+  struct bank_state {
+    std::optional<std::uint32_t> open_row;
+    sc_core::sc_time last_act = sc_core::SC_ZERO_TIME;  // valid once ever_activated
+    bool ever_activated = false;
+    sc_core::sc_time next_col = sc_core::SC_ZERO_TIME;  // earliest next column command (previous burst done on the bus)
+    sc_core::sc_time pre_ok = sc_core::SC_ZERO_TIME;    // earliest PRE (last data end, + tWR after writes)
+    std::uint64_t refresh_epoch = 0;                 // index of the last refresh seen
+  };
+
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  unsigned transport_dbg(tlm::tlm_generic_payload& gp);
+  sc_core::sc_time tck(double cycles) const { return sc_core::sc_time(cycles * p_.tck_ns, sc_core::SC_NS); }
+  std::uint64_t refresh_epoch(const sc_core::sc_time& t) const;
+  sc_core::sc_time skip_refresh(const sc_core::sc_time& t) const;
+  sc_core::sc_time faw_ready(const sc_core::sc_time& t) const;
+  void record_act(const sc_core::sc_time& t);
+
+  ddr4_params p_;
+  std::vector<bank_state> banks_;
+  axi::slot_pool queue_;
+  axi::reservation_calendar data_bus_;
+  std::vector<sc_core::sc_time> acts_;  // recent ACT times (sorted) for tFAW
+  std::unordered_map<std::uint64_t, std::vector<std::uint8_t>> pages_;  // sparse 4 KiB backing store
+  mutable ddr4_stats stats_;
+  row_outcome last_outcome_ = row_outcome::miss;
+  std::vector<int> trace_open_row_;
+};
+
+}  // namespace plensim::platform

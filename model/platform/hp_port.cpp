@@ -1,0 +1,130 @@
+#include "model/platform/hp_port.h"
+
+#include <algorithm>
+
+#include "tlm/axi_extension.h"
+#include "tlm/burst_rules.h"
+
+namespace plensim::platform {
+
+using sc_core::sc_time;
+using sc_core::SC_NS;
+
+namespace {
+std::size_t credits(unsigned issuing, unsigned fifo_beats, unsigned slice_beats) {
+  // Issuing needs FIFO space for a whole slice (UG1085: "needs FIFO space").
+  return std::max<std::size_t>(1, std::min<std::size_t>(issuing, fifo_beats / slice_beats));
+}
+}  // namespace
+
+hp_port::hp_port(sc_core::sc_module_name name, hp_port_params params)
+    : sc_module(name),
+      s_axi("s_axi"),
+      m_axi_ps("m_axi_ps"),
+      p_(params),
+      cycle_(1000.0 / params.clock_mhz, SC_NS),
+      rd_cmd_queue_(params.read_cmd_queue_depth),
+      wr_cmd_queue_(params.write_cmd_queue_depth),
+      rd_credits_(credits(params.issuing_capability, params.read_fifo_beats, params.ps_max_burst_beats)),
+      wr_credits_(credits(params.issuing_capability, params.write_fifo_beats, params.ps_max_burst_beats)) {
+  s_axi.register_b_transport(this, &hp_port::b_transport);
+  s_axi.register_transport_dbg(this, &hp_port::transport_dbg);
+}
+
+void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  const bool read = gp.is_read();
+  if (!read && !gp.is_write()) {
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+    return;
+  }
+  const sc_time now = sc_core::sc_time_stamp();
+  const sc_time arrival = now + delay;
+  const std::uint64_t addr = gp.get_address();
+  const std::uint64_t len = gp.get_data_length();
+
+  axi::axi_extension* ext = axi::find_axi(gp);
+  const unsigned beat_bytes = ext ? ext->beat_size_bytes : p_.data_width_bytes;
+
+  // Accept into the command queue (held until the whole PL command completes).
+  axi::slot_pool& queue = read ? rd_cmd_queue_ : wr_cmd_queue_;
+  const auto entry = queue.acquire(arrival);
+  stats_.accept_wait_total += entry.start - arrival;
+  const std::size_t outstanding = queue.in_use_at(entry.start);
+  if (read) {
+    stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
+    trace_rd_outstanding_ = static_cast<int>(outstanding);
+  } else {
+    stats_.max_outstanding_writes = std::max(stats_.max_outstanding_writes, outstanding);
+    trace_wr_outstanding_ = static_cast<int>(outstanding);
+  }
+  if (ext) {
+    ext->issuing_port = name();
+    ext->issue_time = entry.start;
+  }
+
+  const axi::burst whole{addr, static_cast<std::uint32_t>((addr % beat_bytes + len + beat_bytes - 1) / beat_bytes),
+                         beat_bytes, len};
+  axi::slot_pool& credits_pool = read ? rd_credits_ : wr_credits_;
+  axi::reservation_calendar& addr_chan = read ? ar_chan_ : aw_chan_;
+  axi::reservation_calendar& data_chan = read ? r_chan_ : w_chan_;
+  const sc_time req_lat = cycle_ * p_.afi_request_latency_cycles;
+  const sc_time resp_lat = cycle_ * p_.afi_response_latency_cycles;
+
+  sc_time next_cmd = entry.start;
+  sc_time done = entry.start;
+  tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
+  for (const axi::burst& s : axi::slice_burst(whole, p_.ps_max_burst_beats)) {
+    const sc_time beats_time = cycle_ * s.beats;
+    const auto credit = credits_pool.acquire(next_cmd);
+    sc_time t = credit.start;
+    if (!read) t = data_chan.reserve(t, beats_time) + beats_time;  // W beats into the write FIFO
+    const sc_time issue = addr_chan.reserve(t, cycle_);
+    next_cmd = issue + cycle_;
+
+    tlm::tlm_generic_payload sub;
+    sub.set_command(gp.get_command());
+    sub.set_address(s.addr);
+    sub.set_data_ptr(gp.get_data_ptr() + (s.addr - addr));
+    sub.set_data_length(static_cast<unsigned>(s.bytes));
+    sub.set_streaming_width(static_cast<unsigned>(s.bytes));
+    sub.set_byte_enable_ptr(nullptr);
+    sub.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    axi::axi_extension sub_ext = ext ? *ext : axi::make_incr(s.bytes, beat_bytes);
+    sub_ext.burst_len_beats = s.beats;
+    sub_ext.beat_size_bytes = beat_bytes;
+    sub_ext.issuing_port = name();
+    sub_ext.issue_time = issue;
+    axi::attach_axi(sub, sub_ext);
+
+    sc_time d = issue + req_lat - now;
+    m_axi_ps->b_transport(sub, d);
+    if (sub.get_response_status() != tlm::TLM_OK_RESPONSE) status = sub.get_response_status();
+    sc_time end = now + d + resp_lat;
+    if (read) end = data_chan.reserve(end, beats_time) + beats_time;  // R beats to the PL
+    credits_pool.release(credit.slot, end);
+    done = std::max(done, end);
+    ++stats_.ps_bursts;
+    (read ? stats_.read_busy_cycles : stats_.write_busy_cycles) += s.beats;
+  }
+  queue.release(entry.slot, done);
+
+  if (read) {
+    ++stats_.read_transactions;
+    stats_.bytes_read += len;
+  } else {
+    ++stats_.write_transactions;
+    stats_.bytes_written += len;
+  }
+  gp.set_response_status(status);
+  delay = done - now;
+}
+
+unsigned hp_port::transport_dbg(tlm::tlm_generic_payload& gp) { return m_axi_ps->transport_dbg(gp); }
+
+void hp_port::trace(sc_core::sc_trace_file* tf) {
+  if (tf == nullptr) return;
+  sc_core::sc_trace(tf, trace_rd_outstanding_, std::string(name()) + ".rd_outstanding");
+  sc_core::sc_trace(tf, trace_wr_outstanding_, std::string(name()) + ".wr_outstanding");
+}
+
+}  // namespace plensim::platform
