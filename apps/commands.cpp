@@ -6,6 +6,7 @@ namespace plensim::app {
 
 void register_commands(CLI::App& app, int& status) {
     register_depth_command(app, status);
+    register_render_command(app, status);
 }
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {

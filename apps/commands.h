@@ -9,6 +9,7 @@ namespace plensim::app {
 void register_commands(CLI::App& app, int& status);
 
 void register_depth_command(CLI::App& app, int& status);
+void register_render_command(CLI::App& app, int& status);
 
 // Options that choose the algorithm parameters, shared by the commands that run it.
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::string& fixed_point_spec);

@@ -19,8 +19,6 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
 
 namespace {
 
-constexpr const char* kDefaultSceneName = "r5_default";   // the embedded default (docs/synthetic-camera.md)
-
 // A calibration fits an image if its lattice lies over the image and a micro-image fits inside it.
 void check_calibration_fits(const Calibration& c, int width, int height, const std::string& calib_path) {
     if (c.diameter_px * 2.0 > std::min(width, height))

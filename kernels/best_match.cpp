@@ -1,6 +1,7 @@
 #include "kernels/best_match.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <thread>
 
@@ -51,10 +52,12 @@ bool group_always_searched(const SearchPlan& plan, int group, const AlgorithmPar
 
 // Padded copies of the census codes and of the "valid lens" key so that every candidate
 // offset can be applied without bounds checks, and the target lens of each (lens, target).
+// Code is uint32_t for windows up to 5x5 (24 bits) so that every lane of the search is 32 bits wide.
+template <typename Code>
 struct SearchData {
     int pad = 0;
     int padded_width = 0;
-    std::vector<CensusCode> census;
+    std::vector<Code> census;
     std::vector<std::int32_t> key;        // lens index of a valid pixel, -1 otherwise
     std::vector<std::int32_t> target_lens;   // [lens * n_targets + t], -2 when absent
 
@@ -67,7 +70,7 @@ struct SearchData {
         for (int y = 0; y < g.height; ++y)
             for (int x = 0; x < g.width; ++x) {
                 const std::size_t p = at(x, y);
-                census[p] = ct.at(x, y);
+                census[p] = static_cast<Code>(ct.at(x, y));
                 key[p] = g.valid.at(x, y) ? g.lens_of_pixel.at(x, y) : -1;
             }
         const std::size_t nt = plan.targets.size();
@@ -85,19 +88,18 @@ struct SearchData {
     }
 };
 
-void search_rows(const SearchData& d, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
+template <typename Code>
+void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                  int y_begin, int y_end, BestMatchResult& out) {
     const int w = g.width;
     const std::size_t nt = plan.targets.size();
     const int groups = group_count(plan);
     const int threshold = params.match_threshold_bits;
-    std::vector<std::uint8_t> active(w), matched_prev(w), matched_now(w), target_cost(w);
-    std::vector<std::int16_t> target_candidate(w);
-    std::vector<std::int32_t> target_lens_row(w);
-    std::vector<std::uint16_t> compared(w);
+    std::vector<std::uint8_t> active(w), matched_prev(w), matched_now(w);
+    std::vector<std::int32_t> target_cost(w), target_candidate(w), target_lens_row(w), compared(w);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = d.at(0, y);
-        const CensusCode* ct = &d.census[row];
+        const Code* ct = &d.census[row];
         const std::int32_t* key = &d.key[row];
         BestMatch* best = &out.matches.data[out.matches.index(0, y)];
         PixelWork* work = &out.work.data[out.work.index(0, y)];
@@ -109,18 +111,21 @@ void search_rows(const SearchData& d, const MlaGeometry& g, const SearchPlan& pl
         }
         for (int grp = 0; grp < groups; ++grp) {
             const bool always = group_always_searched(plan, grp, params);
-            int any_active = 0;
+            int x_begin = w, x_end = 0;   // span of active pixels in this row
             for (int x = 0; x < w; ++x) {
                 // Section 5.2: longer baselines only if the previous (shorter) distance found a match.
                 const std::uint8_t a = (key[x] >= 0) & (always ? 1 : (matched_prev[x] & (grp == 0 || active[x])));
                 active[x] = a;
                 matched_now[x] = 0;
-                any_active |= a;
+                if (a) {
+                    x_begin = std::min(x_begin, x);
+                    x_end = x + 1;
+                }
             }
-            if (!any_active) break;
+            if (x_begin >= x_end) break;
             for (int t = plan.group_first_target[static_cast<std::size_t>(grp)];
                  t < plan.group_first_target[static_cast<std::size_t>(grp) + 1]; ++t) {
-                for (int x = 0; x < w; ++x) {
+                for (int x = x_begin; x < x_end; ++x) {
                     target_lens_row[x] = active[x] ? d.target_lens[static_cast<std::size_t>(key[x]) * nt + t] : -2;
                     target_cost[x] = 255;
                     target_candidate[x] = -1;
@@ -129,29 +134,33 @@ void search_rows(const SearchData& d, const MlaGeometry& g, const SearchPlan& pl
                 for (std::size_t k = 0; k < tp.candidates.size(); ++k) {
                     const std::ptrdiff_t off =
                         static_cast<std::ptrdiff_t>(tp.candidates[k].dy) * d.padded_width + tp.candidates[k].dx;
-                    const CensusCode* cq = ct + off;
+                    const Code* cq = ct + off;
                     const std::int32_t* kq = key + off;
-                    const std::int16_t kk = static_cast<std::int16_t>(k);
-                    for (int x = 0; x < w; ++x) {
-                        const std::uint8_t cost = static_cast<std::uint8_t>(__builtin_popcountll(ct[x] ^ cq[x]));
-                        const bool ok = kq[x] == target_lens_row[x];
-                        const bool better = ok & (cost < target_cost[x]);
-                        target_cost[x] = better ? cost : target_cost[x];
-                        target_candidate[x] = better ? kk : target_candidate[x];
-                        compared[x] = static_cast<std::uint16_t>(compared[x] + ok);
+                    const std::int32_t kk = static_cast<std::int32_t>(k);
+                    std::int32_t* __restrict cost_row = target_cost.data();
+                    std::int32_t* __restrict cand_row = target_candidate.data();
+                    std::int32_t* __restrict compared_row = compared.data();
+                    const std::int32_t* __restrict lens_row = target_lens_row.data();
+                    for (int x = x_begin; x < x_end; ++x) {
+                        const std::int32_t cost = std::popcount(static_cast<Code>(ct[x] ^ cq[x]));
+                        const std::int32_t ok = kq[x] == lens_row[x];
+                        const bool better = ok & (cost < cost_row[x]);
+                        cost_row[x] = better ? cost : cost_row[x];
+                        cand_row[x] = better ? kk : cand_row[x];
+                        compared_row[x] += ok;
                     }
                 }
-                for (int x = 0; x < w; ++x) {
+                for (int x = x_begin; x < x_end; ++x) {
                     if (!active[x]) continue;
                     ++work[x].targets_visited;
                     work[x].targets_present = static_cast<std::uint8_t>(work[x].targets_present + (target_lens_row[x] >= 0));
                     if (target_cost[x] <= threshold) {
                         matched_now[x] = 1;
-                        // Best across pairs: lowest cost, ties to the longer baseline (searched later).
-                        if (target_cost[x] <= best[x].cost) {
-                            best[x].cost = target_cost[x];
+                        // Best across pairs: lowest cost, ties to the shorter baseline (searched first).
+                        if (target_cost[x] < best[x].cost) {
+                            best[x].cost = static_cast<std::uint8_t>(target_cost[x]);
                             best[x].target = static_cast<std::int16_t>(t);
-                            best[x].candidate = target_candidate[x];
+                            best[x].candidate = static_cast<std::int16_t>(target_candidate[x]);
                         }
                     }
                 }
@@ -162,7 +171,7 @@ void search_rows(const SearchData& d, const MlaGeometry& g, const SearchPlan& pl
             }
         }
         for (int x = 0; x < w; ++x) {
-            work[x].candidates_compared = compared[x];
+            work[x].candidates_compared = static_cast<std::uint16_t>(compared[x]);
             if (key[x] < 0) work[x].stop = StopReason::invalid_pixel;
             else work[x].stop = work[x].groups_visited < groups ? StopReason::no_match_at_shorter
                                                                 : StopReason::all_targets_searched;
@@ -172,29 +181,40 @@ void search_rows(const SearchData& d, const MlaGeometry& g, const SearchPlan& pl
 
 }  // namespace
 
+namespace {
+
+template <typename Code>
+void search_all(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,
+                const AlgorithmParams& params, int y_begin, int y_end, BestMatchResult& out) {
+    const SearchData<Code> data(census, geometry, plan);
+    const int rows = y_end - y_begin;
+    const int threads = std::clamp(params.threads, 1, std::max(1, rows));
+    if (threads == 1) {
+        search_rows(data, geometry, plan, params, y_begin, y_end, out);
+        return;
+    }
+    // Rows are independent, so any split gives bit-identical results.
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i) {
+        const int y0 = y_begin + rows * i / threads;
+        const int y1 = y_begin + rows * (i + 1) / threads;
+        pool.emplace_back([&, y0, y1] { search_rows(data, geometry, plan, params, y0, y1, out); });
+    }
+    for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
 void best_match_rows(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,
                      const AlgorithmParams& params, int y_begin, int y_end, BestMatchResult& out) {
-    const SearchData data(census, geometry, plan);
-    search_rows(data, geometry, plan, params, y_begin, y_end, out);
+    if (census_bits(params.census_window) <= 32) search_all<std::uint32_t>(census, geometry, plan, params, y_begin, y_end, out);
+    else search_all<std::uint64_t>(census, geometry, plan, params, y_begin, y_end, out);
 }
 
 BestMatchResult best_match(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,
                            const AlgorithmParams& params) {
     BestMatchResult out{Plane<BestMatch>(geometry.width, geometry.height), Plane<PixelWork>(geometry.width, geometry.height)};
-    const SearchData data(census, geometry, plan);
-    const int threads = std::clamp(params.threads, 1, std::max(1, geometry.height));
-    if (threads == 1) {
-        search_rows(data, geometry, plan, params, 0, geometry.height, out);
-        return out;
-    }
-    // Rows are independent, so any split gives bit-identical results.
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) {
-        const int y0 = geometry.height * i / threads;
-        const int y1 = geometry.height * (i + 1) / threads;
-        pool.emplace_back([&, y0, y1] { search_rows(data, geometry, plan, params, y0, y1, out); });
-    }
-    for (std::thread& t : pool) t.join();
+    best_match_rows(census, geometry, plan, params, 0, geometry.height, out);
     return out;
 }
 
@@ -231,7 +251,7 @@ void best_match_pixel_reference(const Plane<CensusCode>& census, const MlaGeomet
             }
             if (best_cost <= params.match_threshold_bits) {
                 matched = true;
-                if (best_cost <= match.cost) {
+                if (best_cost < match.cost) {
                     match = BestMatch{static_cast<std::int16_t>(t), static_cast<std::int16_t>(best_k),
                                       static_cast<std::uint8_t>(best_cost)};
                 }

@@ -23,7 +23,9 @@ int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
 LensLattice::LensLattice(const Calibration& c, int width, int height, const std::string& name)
     : diameter_(c.diameter_px), rotation_(c.rotation_rad),
-      origin_{(width - 1) / 2.0 + c.offset_px.x, (height - 1) / 2.0 - c.offset_px.y} {
+      origin_{(width - 1) / 2.0 + c.offset_px.x, (height - 1) / 2.0 - c.offset_px.y},
+      e1_{std::cos(c.rotation_rad), std::sin(c.rotation_rad)},
+      e2_{std::cos(c.rotation_rad + kSixtyDeg), std::sin(c.rotation_rad + kSixtyDeg)} {
     if (!(diameter_ >= 2.0)) throw InputError(located(name, 0, "diameter must be >= 2 px"));
     auto snap_axis = [&](Vec2 base, const char* field) {
         const double len = base.norm();
@@ -67,8 +69,8 @@ Vec2 LensLattice::to_image_offset(LatticeCoord c) const {
 
 LatticeCoord LensLattice::snap_lens_units(Vec2 v, double tolerance, bool& ok) const {
     // Solve v = a e1 + b e2 in the y-up frame, then take the nearest lattice point.
-    const Vec2 e1{std::cos(rotation_), std::sin(rotation_)};
-    const Vec2 e2{std::cos(rotation_ + kSixtyDeg), std::sin(rotation_ + kSixtyDeg)};
+    const Vec2 e1 = e1_;
+    const Vec2 e2 = e2_;
     const double det = e1.x * e2.y - e1.y * e2.x;
     const double af = (v.x * e2.y - v.y * e2.x) / det;
     const double bf = (e1.x * v.y - e1.y * v.x) / det;
@@ -141,13 +143,31 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
     const std::size_t span_cells = static_cast<std::size_t>(g.lattice_a_span) * g.lattice_b_span;
     std::vector<std::int32_t> owner_count(span_cells, 0);
 
-    std::vector<LatticeCoord> pixel_lens(static_cast<std::size_t>(width) * height);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const LatticeCoord c = lattice.nearest_lens(Vec2{static_cast<double>(x), static_cast<double>(y)});
-            pixel_lens[static_cast<std::size_t>(y) * width + x] = c;
-            ++owner_count[static_cast<std::size_t>(c.b - g.lattice_b_min) * g.lattice_a_span + (c.a - g.lattice_a_min)];
+    // Nearest lens per pixel: every lattice point claims the pixels of its bounding box that are
+    // closer to it than to any lattice point seen before (one pass of squared distances).
+    std::vector<double> best_d2(static_cast<std::size_t>(width) * height, 1e300);
+    std::vector<std::int32_t> pixel_cell(best_d2.size(), -1);
+    const double reach = g.diameter_px;   // > Voronoi circumradius d / sqrt(3)
+    for (int ib = 0; ib < g.lattice_b_span; ++ib)
+        for (int ia = 0; ia < g.lattice_a_span; ++ia) {
+            const Vec2 c = lattice.centre_px({ia + g.lattice_a_min, ib + g.lattice_b_min});
+            const int x0 = std::max(0, static_cast<int>(std::floor(c.x - reach)));
+            const int x1 = std::min(width - 1, static_cast<int>(std::ceil(c.x + reach)));
+            const int y0 = std::max(0, static_cast<int>(std::floor(c.y - reach)));
+            const int y1 = std::min(height - 1, static_cast<int>(std::ceil(c.y + reach)));
+            const std::int32_t cell = ib * g.lattice_a_span + ia;
+            for (int y = y0; y <= y1; ++y)
+                for (int x = x0; x <= x1; ++x) {
+                    const double dx = x - c.x, dy = y - c.y;
+                    const double d2 = dx * dx + dy * dy;
+                    const std::size_t p = static_cast<std::size_t>(y) * width + x;
+                    if (d2 < best_d2[p]) {
+                        best_d2[p] = d2;
+                        pixel_cell[p] = cell;
+                    }
+                }
         }
+    for (const std::int32_t cell : pixel_cell) ++owner_count[static_cast<std::size_t>(cell)];
 
     g.lens_at_lattice.assign(span_cells, -1);
     for (int ib = 0; ib < g.lattice_b_span; ++ib)
@@ -167,13 +187,11 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
 
     g.lens_of_pixel = Plane<std::int32_t>(width, height, -1);
     g.valid = Plane<std::uint8_t>(width, height, 0);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const int li = g.lens_index(pixel_lens[g.lens_of_pixel.index(x, y)]);
-            g.lens_of_pixel.at(x, y) = li;
-            const Vec2 d = Vec2{static_cast<double>(x), static_cast<double>(y)} - g.lenses[static_cast<std::size_t>(li)].centre_px;
-            g.valid.at(x, y) = d.norm() <= g.valid_radius_px ? 1 : 0;   // Eq. 12
-        }
+    const double valid_r2 = g.valid_radius_px * g.valid_radius_px;
+    for (std::size_t p = 0; p < pixel_cell.size(); ++p) {
+        g.lens_of_pixel.data[p] = g.lens_at_lattice[static_cast<std::size_t>(pixel_cell[p])];
+        g.valid.data[p] = best_d2[p] <= valid_r2 ? 1 : 0;   // Eq. 12: |P - C| <= |r_L - b_mu|
+    }
     return g;
 }
 

@@ -47,6 +47,8 @@ private:
     double diameter_;
     double rotation_;
     Vec2 origin_;
+    Vec2 e1_;   // canonical axes, y-up frame, unit length
+    Vec2 e2_;
     int axis_i_ = 0;   // lattice direction index (0..5) of lens_base_x
     int axis_j_ = 1;   // lattice direction index (0..5) of lens_base_y
     std::array<int, 3> type_of_class_{0, 1, 2};

@@ -142,3 +142,17 @@ TEST_CASE("Results are bit-identical for 1 and 3 threads", "[best_match]") {
         REQUIRE(one.work.data[p].candidates_compared == three.work.data[p].candidates_compared);
     }
 }
+
+TEST_CASE("Equal costs at two baselines go to the shorter one", "[best_match]") {
+    Fixture f(20.0, 0.0, 160, 120, 3);
+    const Vec2 c = f.lattice.centre_px(f.lattice.nearest_lens({50.0, 60.0}));
+    const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
+    f.census.at(x + 14, y) = f.census.at(x, y);               // target 0 (l = 1), cost 0
+    const Candidate& k3 = f.plan.targets[2].candidates[3];   // target 2 (l = sqrt3), cost 0
+    f.census.at(x + k3.dx, y + k3.dy) = f.census.at(x, y);
+    BestMatch m;
+    PixelWork w;
+    best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+    CHECK(m.target == 0);
+    CHECK(m.cost == 0);
+}

@@ -1,0 +1,39 @@
+// plensim render: the synthetic focused-plenoptic camera (docs/synthetic-camera.md).
+#include <filesystem>
+
+#include "apps/commands.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+
+namespace plensim::app {
+
+void register_render_command(CLI::App& app, int& status) {
+    struct Options {
+        std::string scene;
+        std::string out_dir;
+        bool list = false;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("render", "render a synthetic raw image, its calibration and ground truth");
+    cmd->add_option("scene", opt->scene, "built-in scene name or a scene YAML file");
+    cmd->add_option("--out", opt->out_dir, "output directory");
+    cmd->add_flag("--list", opt->list, "list the built-in scenes");
+    cmd->callback([opt, &status] {
+        if (opt->list) {
+            for (const std::string& name : builtin_scene_names()) std::printf("%s\n", name.c_str());
+            status = 0;
+            return;
+        }
+        if (opt->scene.empty() || opt->out_dir.empty()) throw CLI::RequiredError("SCENE and --out");
+        const bool is_file = std::filesystem::exists(opt->scene) || opt->scene.ends_with(".yaml") ||
+                             opt->scene.ends_with(".yml") || opt->scene.ends_with(".json");
+        const SceneDescription scene = is_file ? read_scene_yaml(opt->scene) : builtin_scene(opt->scene);
+        const RenderedScene rendered = render_scene(scene);
+        write_rendered_scene(rendered, opt->out_dir);
+        std::printf("render: scene '%s' %dx%d written to %s\n", scene.name.c_str(), rendered.raw.width,
+                    rendered.raw.height, opt->out_dir.c_str());
+        status = 0;
+    });
+}
+
+}  // namespace plensim::app

@@ -1,0 +1,67 @@
+// Golden-model speed per stage and per frame on the embedded default scene (docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include "kernels/golden.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+
+namespace {
+
+using namespace plensim;
+
+struct Frame {
+    RenderedScene scene = render_scene(builtin_scene("r5_default"));
+    AlgorithmParams params;
+    LensLattice lattice{scene.calibration, scene.raw.width, scene.raw.height};
+    MlaGeometry geometry = compute_mla_geometry(lattice, scene.calibration, scene.raw.width, scene.raw.height);
+    SearchPlan plan = make_search_plan(lattice, geometry, params);
+    Plane<CensusCode> census = census_transform(scene.raw, geometry, params.census_window);
+    BestMatchResult matches = best_match(census, geometry, plan, params);
+};
+
+const Frame& frame() {
+    static const Frame f;   // rendered once per benchmark process
+    return f;
+}
+
+void BM_Preprocessing(benchmark::State& state) {
+    const Frame& f = frame();
+    for (auto _ : state) {
+        const LensLattice lattice(f.scene.calibration, f.scene.raw.width, f.scene.raw.height);
+        benchmark::DoNotOptimize(compute_mla_geometry(lattice, f.scene.calibration, f.scene.raw.width, f.scene.raw.height));
+    }
+}
+BENCHMARK(BM_Preprocessing)->Unit(benchmark::kMillisecond);
+
+void BM_Census(benchmark::State& state) {
+    const Frame& f = frame();
+    for (auto _ : state) benchmark::DoNotOptimize(census_transform(f.scene.raw, f.geometry, f.params.census_window));
+}
+BENCHMARK(BM_Census)->Unit(benchmark::kMillisecond);
+
+void BM_BestMatch(benchmark::State& state) {
+    const Frame& f = frame();
+    AlgorithmParams p = f.params;
+    p.threads = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(best_match(f.census, f.geometry, f.plan, p));
+}
+BENCHMARK(BM_BestMatch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_DepthEvaluation(benchmark::State& state) {
+    const Frame& f = frame();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(evaluate_depth(f.matches, f.plan, f.geometry, f.scene.calibration, f.params));
+}
+BENCHMARK(BM_DepthEvaluation)->Unit(benchmark::kMillisecond);
+
+void BM_WholeFrame(benchmark::State& state) {
+    const Frame& f = frame();
+    AlgorithmParams p = f.params;
+    p.threads = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(run_golden_model(f.scene.raw, f.scene.calibration, p));
+}
+BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
