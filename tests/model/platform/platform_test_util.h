@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
@@ -80,5 +81,9 @@ class test_initiator : public sc_core::sc_module {
 };
 
 inline double ns(const sc_core::sc_time& t) { return t.to_seconds() * 1e9; }
+
+// sc_time has 1 ps resolution: every tCK-derived term (0.9375 ns multiples) rounds by
+// up to 0.5 ps, so expected nanosecond values are compared within 5 ps.
+inline Catch::Detail::Approx approx_ns(double v) { return Catch::Detail::Approx(v).margin(0.005); }
 
 }  // namespace plensim::test

@@ -1,0 +1,166 @@
+// DDR4 controller timing: every expected value is built from the facts-file parameters.
+#include <catch2/catch.hpp>
+
+#include "model/platform/ddr4_controller.h"
+#include "platform_test_util.h"
+#include "tlm/protocol_checker.h"
+
+using namespace plensim;
+using test::ns;
+
+namespace {
+// Test bench: initiator -> protocol checker (PS side: AXI3, 128 bit) -> DDR controller.
+struct ddr_bench {
+  platform::ddr4_controller ddr;
+  axi::protocol_checker chk{"chk", {.bus_width_bytes = 16, .max_burst_beats = 16}};
+  test::test_initiator cpu;
+  ddr_bench(std::function<void(test::test_initiator&)> body, platform::ddr4_params p = {})
+      : ddr("ddr", p), cpu("cpu", std::move(body)) {
+    cpu.socket.bind(chk.target_socket);
+    chk.initiator_socket.bind(ddr.target_socket);
+  }
+};
+const platform::ddr4_params P{};
+const double tck = P.tck_ns;
+const double ovh = P.ctrl_phy_overhead_ns;
+// Row addresses: row r of bank 0 is at r << 17 (see the mapping in ddr4_controller.h).
+constexpr std::uint64_t row(std::uint64_t r) { return r << 17; }
+constexpr std::uint64_t bank(std::uint64_t b) { return b << 13; }  // BG and bank bits
+}  // namespace
+
+TEST_CASE("DDR4 row miss on an idle bank costs overhead + (tRCD + CL + 4) tCK", "[platform][ddr]") {
+  double lat = 0;
+  ddr_bench b([&](test::test_initiator& self) { lat = ns(self.read(row(1), 64).delay); });
+  sc_core::sc_start();
+  // 28.125 + (15 + 15 + 4) x 0.9375 = 60 ns (facts §10 read_lat_idle)
+  CHECK(lat == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().row_misses == 1);
+  CHECK(b.chk.violations().empty());
+}
+
+TEST_CASE("DDR4 row hit costs overhead + (CL + 4) tCK", "[platform][ddr]") {
+  double lat = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    const auto first = self.read(row(1), 64).delay;
+    lat = ns(self.read(row(1) + 64, 64, nullptr, first).delay - first);  // same row, after the first
+  });
+  sc_core::sc_start();
+  // 28.125 + (15 + 4) x 0.9375 = 45.9375 ns
+  CHECK(lat == test::approx_ns(ovh + (P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().row_hits == 1);
+}
+
+TEST_CASE("DDR4 row conflict costs overhead + (tRP + tRCD + CL + 4) tCK", "[platform][ddr]") {
+  double lat = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    const auto first = self.read(row(1), 64).delay;
+    lat = ns(self.read(row(2), 64, nullptr, first).delay - first);  // other row, same bank
+  });
+  sc_core::sc_start();
+  // 28.125 + (15 + 15 + 15 + 4) x 0.9375 = 74.0625 ns (tRAS since the ACT at 28.125 is over at 61.1)
+  CHECK(lat == test::approx_ns(ovh + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().row_conflicts == 1);
+}
+
+TEST_CASE("DDR4 row conflict waits for tRAS since the last ACT", "[platform][ddr]") {
+  double end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(row(1), 64);
+    end = ns(self.read(row(2), 64).delay);  // issued at once: PRE must wait for tRAS
+  });
+  sc_core::sc_start();
+  // ACT1 at 28.125; PRE at 28.125 + 33 = 61.125; then (tRP + tRCD + CL + 4) tCK = 45.9375 -> 107.0625 ns
+  CHECK(end == test::approx_ns(ovh + P.tras_ns + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 tFAW delays the fifth ACT", "[platform][ddr]") {
+  std::vector<double> end;
+  ddr_bench b([&](test::test_initiator& self) {
+    for (int i = 0; i < 5; ++i) end.push_back(ns(self.read(bank(i), 64).delay));  // 5 banks at t = 0
+  });
+  sc_core::sc_start();
+  // Four ACTs at 28.125 ns; the fifth no earlier than 28.125 + tFAW (30) = 58.125 ns, its data
+  // (tRCD + CL + 4) tCK later: 90 ns. Without tFAW it would queue on the bus and end at 75 ns.
+  REQUIRE(end.size() == 5);
+  CHECK(end[4] == test::approx_ns(ovh + P.tfaw_ns + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  // The first four only share the data bus: 60, 63.75, 67.5, 71.25 ns.
+  for (int i = 0; i < 4; ++i) CHECK(end[static_cast<std::size_t>(i)] == test::approx_ns(60.0 + 4 * tck * i));
+}
+
+TEST_CASE("DDR4 refresh blocks every bank for tRFC", "[platform][ddr]") {
+  double end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    end = ns(self.read(bank(3), 64, nullptr, sc_core::sc_time(P.trefi_ns + 10, sc_core::SC_NS)).delay);
+  });
+  sc_core::sc_start();
+  // Arrives at tREFI + 10 ns; front end done at +38.1, inside the refresh [7800, 8150):
+  // ACT at 8150, data (tRCD + CL + 4) tCK later = 8181.875 ns.
+  CHECK(end == test::approx_ns(P.trefi_ns + P.trfc_ns + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().refresh_stalls == 1);
+}
+
+TEST_CASE("DDR4 refresh closes the open rows", "[platform][ddr]") {
+  double lat = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(row(1), 64);
+    const sc_core::sc_time t(P.trefi_ns + P.trfc_ns + 100, sc_core::SC_NS);
+    lat = ns(self.read(row(1) + 64, 64, nullptr, t).delay - t);  // same row, after a refresh
+  });
+  sc_core::sc_start();
+  // The row was closed by the refresh: a miss (60 ns), not a hit (45.9 ns).
+  CHECK(lat == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().row_hits == 0);
+}
+
+TEST_CASE("DDR4 full controller queue delays the next request", "[platform][ddr]") {
+  platform::ddr4_params p;
+  p.queue_depth = 2;
+  double third = 0;
+  sc_core::sc_time wait;
+  ddr_bench b(
+      [&](test::test_initiator& self) {
+        self.read(bank(0), 64);
+        self.read(bank(1), 64);
+        third = ns(self.read(bank(2), 64).delay);
+      },
+      p);
+  sc_core::sc_start();
+  // The first request frees its slot at 60 ns; the third then takes a 60 ns miss: 120 ns.
+  CHECK(third == test::approx_ns(2 * (ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck)));
+  CHECK(ns(b.ddr.stats().queue_delay_max) == test::approx_ns(60.0));
+}
+
+TEST_CASE("DDR4 address mapping: column, bank group, bank, row", "[platform][ddr]") {
+  platform::ddr4_controller ddr("ddr");
+  // 8 KiB pages (1024 columns x 8 B): the next page is the next bank group.
+  CHECK(ddr.decode(0x0000).bank == 0);
+  CHECK(ddr.decode(0x1FF8).column == 1023);
+  CHECK(ddr.decode(0x2000).bank == 4);     // BG 1, bank 0 -> index 1 x 4 + 0
+  CHECK(ddr.decode(0x8000).bank == 1);     // BG 0, bank 1
+  CHECK(ddr.decode(0x20000).row == 1);     // 16 banks x 8 KiB = 128 KiB per row index
+  CHECK(ddr.capacity_bytes() == (std::uint64_t{4} << 30));  // facts §3: 4 GB
+}
+
+TEST_CASE("DDR4 statistics count bytes and data-bus time", "[platform][ddr]") {
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(row(1), 256);
+    self.write(row(1) + 256, std::vector<std::uint8_t>(128, 7));
+  });
+  sc_core::sc_start();
+  const auto& s = b.ddr.stats();
+  CHECK(s.bytes_read == 256);
+  CHECK(s.bytes_written == 128);
+  // 4 + 2 BL8 bursts x 4 tCK on the data bus
+  CHECK(ns(s.data_bus_busy) == test::approx_ns(6 * 4 * tck));
+}
+
+TEST_CASE("DDR4 stores written data", "[platform][ddr]") {
+  std::vector<std::uint8_t> got;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.write(0x12340, {1, 2, 3, 4, 5, 6, 7, 8});
+    self.read(0x12340, 8);
+    got = self.buffer;
+  });
+  sc_core::sc_start();
+  CHECK(got == std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8});
+}
