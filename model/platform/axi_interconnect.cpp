@@ -38,8 +38,20 @@ const axi_interconnect_stats& axi_interconnect::stats() const {
 sc_time axi_interconnect::book_xpi(unsigned xpi, bool read, const sc_time& t, const sc_time& d) {
   axi::reservation_calendar& cal = xpi_[xpi];
   sc_time start = cal.earliest_start(t, d);
-  if (!read && start > t) start = cal.earliest_start(std::max(t, cal.free_at()), d);  // reads first
+  auto& reads = xpi_reads_[xpi];
+  if (!read && start > t) {
+    // Congested: the write goes after every read that was already waiting.
+    sc_time after = start;
+    for (const auto& r : reads)
+      if (r.arrival <= t) after = std::max(after, r.end);
+    start = cal.earliest_start(after, d);
+  }
   cal.book(start, d);
+  if (read) {
+    const sc_time now = sc_core::sc_time_stamp();
+    std::erase_if(reads, [&](const read_booking& r) { return r.end <= now; });
+    reads.push_back({t, start + d});
+  }
   stats_.xpi_wait[xpi] += start - t;
   return start;
 }

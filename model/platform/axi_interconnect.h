@@ -9,11 +9,13 @@
 //  * between its HP ports: first come first served by local time; with equal load the
 //    streams alternate burst by burst, i.e. round robin;
 //  * reads before writes under congestion (facts §3 "Arbitration"): a read may take any
-//    free gap; a write that finds the XPI busy queues behind everything already booked.
+//    free gap (also ahead of writes booked later in time); a write that finds the XPI busy
+//    never overtakes a read that arrived no later than itself.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include <systemc>
 #include <tlm>
@@ -52,13 +54,15 @@ struct axi_interconnect_stats {
 
 class axi_interconnect : public sc_core::sc_module {
  public:
-  tlm_utils::simple_target_socket_tagged<axi_interconnect> s_axi_hp0_fpd;
-  tlm_utils::simple_target_socket_tagged<axi_interconnect> s_axi_hp1_fpd;
-  tlm_utils::simple_target_socket_tagged<axi_interconnect> s_axi_hp2_fpd;
-  tlm_utils::simple_target_socket_tagged<axi_interconnect> s_axi_hp3_fpd;
-  tlm_utils::simple_initiator_socket<axi_interconnect> ddr;             // to ddr4_controller
-  tlm_utils::simple_target_socket<axi_interconnect> apu_hpm0;           // from the APU model
-  tlm_utils::simple_initiator_socket<axi_interconnect> m_axi_hpm0_fpd;  // to the PL AXI-Lite map
+  // Unused ports may stay unbound (a design that enables only some HP ports).
+  using hp_socket = tlm_utils::simple_target_socket_tagged_optional<axi_interconnect>;
+  hp_socket s_axi_hp0_fpd;
+  hp_socket s_axi_hp1_fpd;
+  hp_socket s_axi_hp2_fpd;
+  hp_socket s_axi_hp3_fpd;
+  tlm_utils::simple_initiator_socket<axi_interconnect> ddr;  // to ddr4_controller
+  tlm_utils::simple_target_socket_optional<axi_interconnect> apu_hpm0;           // from the APU model
+  tlm_utils::simple_initiator_socket_optional<axi_interconnect> m_axi_hpm0_fpd;  // to the PL AXI-Lite map
 
   axi_interconnect(sc_core::sc_module_name name, axi_interconnect_params params = {});
 
@@ -75,6 +79,10 @@ class axi_interconnect : public sc_core::sc_module {
   axi_interconnect_params p_;
   sc_core::sc_time xpi_cycle_;
   std::array<axi::reservation_calendar, xpi_port_count> xpi_;
+  struct read_booking {
+    sc_core::sc_time arrival, end;
+  };
+  std::array<std::vector<read_booking>, xpi_port_count> xpi_reads_;  // for the write rule
   axi::reservation_calendar hpm0_read_chan_;  // CPU reads are serialised (device memory)
   mutable axi_interconnect_stats stats_;
 };

@@ -52,7 +52,7 @@ struct hp_port_stats {
 
 class hp_port : public sc_core::sc_module {
  public:
-  tlm_utils::simple_target_socket<hp_port> s_axi;        // from the PL master (accelerator m_axi)
+  tlm_utils::simple_target_socket_optional<hp_port> s_axi;  // from the PL master (accelerator m_axi); may be unused
   tlm_utils::simple_initiator_socket<hp_port> m_axi_ps;  // to the PS interconnect (XPI)
 
   hp_port(sc_core::sc_module_name name, hp_port_params params = {});

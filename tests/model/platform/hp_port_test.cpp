@@ -1,0 +1,120 @@
+// S_AXI_HPn_FPD port: slicing, outstanding limit, latency composition, no early BRESP.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "model/platform/axi_interconnect.h"
+#include "model/platform/ddr4_controller.h"
+#include "model/platform/hp_port.h"
+#include "platform_test_util.h"
+#include "tlm/protocol_checker.h"
+
+using namespace plensim;
+using test::approx_ns;
+using test::ns;
+
+namespace {
+// PL master -> checker (AXI4) -> HP0 -> checker (AXI3) -> interconnect -> checker -> DDR.
+struct hp_bench {
+  platform::hp_port hp{"S_AXI_HP0_FPD"};
+  platform::axi_interconnect ic{"ic"};
+  platform::ddr4_controller ddr{"ddr"};
+  axi::protocol_checker chk_pl{"chk_pl", {.bus_width_bytes = 16, .max_burst_beats = 256, .require_extension = true}};
+  axi::protocol_checker chk_ps{"chk_ps", {.bus_width_bytes = 16, .max_burst_beats = 16, .require_extension = true}};
+  axi::protocol_checker chk_ddr{"chk_ddr", {.bus_width_bytes = 16, .max_burst_beats = 16}};
+  test::test_initiator pl;
+  explicit hp_bench(std::function<void(test::test_initiator&)> body) : pl("pl", std::move(body)) {
+    pl.socket.bind(chk_pl.target_socket);
+    chk_pl.initiator_socket.bind(hp.s_axi);
+    hp.m_axi_ps.bind(chk_ps.target_socket);
+    chk_ps.initiator_socket.bind(ic.s_axi_hp0_fpd);
+    ic.ddr.bind(chk_ddr.target_socket);
+    chk_ddr.initiator_socket.bind(ddr.target_socket);
+  }
+  bool clean() const { return chk_pl.violations().empty() && chk_ps.violations().empty() && chk_ddr.violations().empty(); }
+};
+const platform::hp_port_params HP{};
+const platform::ddr4_params D{};
+const platform::axi_interconnect_params IC{};
+}  // namespace
+
+TEST_CASE("HP port slices a 256-beat PL burst into 16 AXI3 bursts", "[platform][hp]") {
+  hp_bench b([](test::test_initiator& self) {
+    const auto ext = axi::make_incr(4096, 16);
+    self.read(0x100000, 4096, &ext);
+  });
+  sc_core::sc_start();
+  // facts §4: 256 beats / 16 = 16 PS bursts, each seen by the AXI3 checker.
+  CHECK(b.hp.stats().ps_bursts == 16);
+  CHECK(b.chk_ps.transactions() == 16);
+  CHECK(b.hp.stats().read_busy_cycles == 256);
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss + AFI + 16 beats", "[platform][hp]") {
+  double lat = 0;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    lat = ns(self.read(0x100000, 256, &ext).delay);
+  });
+  sc_core::sc_start();
+  const double cyc = 1000.0 / HP.clock_mhz;             // 5 ns
+  const double xpi = 1000.0 / IC.xpi_clock_mhz;          // 1.875 ns
+  // AR issue 0 -> +8 PL cycles (40) -> XPI arbitration (1.875) -> DDR: overhead 28.125,
+  // miss tRCD + CL = 28.125, 4 BL8 = 16 tCK = 15  -> +8 PL cycles back (40) -> 16 R beats (80)
+  const double expect = HP.afi_request_latency_cycles * cyc + IC.xpi_arbitration_cycles * xpi +
+                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles + 16) * D.tck_ns +
+                        HP.afi_response_latency_cycles * cyc + 16 * cyc;
+  CHECK(lat == approx_ns(expect));  // = 233.125 ns; first beat at 158.125 ns (facts §4 estimate ~150 ns)
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port: the 9th concurrent read waits for a completion", "[platform][hp]") {
+  std::vector<test::test_initiator::result> r;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    for (int i = 0; i < 9; ++i) r.push_back(self.read(0x100000 + 256 * i, 256, &ext));  // all at t = 0
+  });
+  sc_core::sc_start();
+  REQUIRE(r.size() == 9);
+  // facts §4: 8-deep read command queue. Requests 1..8 are accepted at 0; the 9th only when
+  // the earliest of them completes (the 1st: R beats leave in order).
+  for (int i = 0; i < 8; ++i) CHECK(r[static_cast<std::size_t>(i)].ext.issue_time == sc_core::SC_ZERO_TIME);
+  CHECK(r[8].ext.issue_time == r[0].delay);
+  CHECK(r[8].ext.issue_time > sc_core::SC_ZERO_TIME);
+  CHECK(b.hp.stats().max_outstanding_reads == 8);
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port write completes only with the DDR write response (no early BRESP)", "[platform][hp]") {
+  double lat = 0;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    lat = ns(self.write(0x100000, std::vector<std::uint8_t>(256, 1), &ext).delay);
+  });
+  sc_core::sc_start();
+  const double cyc = 1000.0 / HP.clock_mhz;
+  const double xpi = 1000.0 / IC.xpi_clock_mhz;
+  // 16 W beats (80) -> AW +8 cycles (40) -> XPI carries 256 B: (16 + 1) x 1.875 -> DDR: overhead,
+  // miss tRCD + CWL, 4 BL8 = 16 tCK -> BRESP back +8 cycles (40)
+  const double expect = 16 * cyc + HP.afi_request_latency_cycles * cyc + (16 + IC.xpi_arbitration_cycles) * xpi +
+                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cwl_cycles + 16) * D.tck_ns +
+                        HP.afi_response_latency_cycles * cyc;
+  CHECK(lat == approx_ns(expect));
+  CHECK(b.ddr.stats().bytes_written == 256);
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port streams a 4 KB read at close to 1 beat per PL cycle", "[platform][hp]") {
+  double lat = 0;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(4096, 16);
+    lat = ns(self.read(0x200000, 4096, &ext).delay);
+  });
+  sc_core::sc_start();
+  // 256 beats at 5 ns = 1280 ns of R channel; the first slice's latency (233 ns idle) minus
+  // its own 80 ns of beats comes on top once: ~1433 ns. Slicing must not add per-slice gaps.
+  CHECK(lat >= 1280.0 + 150.0);
+  CHECK(lat < 1280.0 + 200.0);
+  CHECK(b.hp.stats().bytes_read == 4096);
+}
