@@ -26,7 +26,9 @@ find_package(Threads REQUIRED)
 
 # Project-wide flags for our own targets only (warnings as errors).
 add_library(plensim_flags INTERFACE)
-target_compile_options(plensim_flags INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(plensim_flags INTERFACE -Wall -Wextra -Wpedantic -Werror -ffp-contract=off)
+# -ffp-contract=off: no fused multiply-add contraction, so results do not depend on the CPU the
+# binary was built for (bit-identical depth maps and scenes across machines).
 target_include_directories(plensim_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 if(PLENSIM_NATIVE)
   target_compile_options(plensim_flags INTERFACE -march=native)
