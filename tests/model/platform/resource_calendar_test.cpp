@@ -1,0 +1,44 @@
+// Contention primitives (tlm/resource_calendar.h).
+#include <catch2/catch.hpp>
+
+#include "tlm/resource_calendar.h"
+
+using plensim::axi::cycle_port_calendar;
+using plensim::axi::reservation_calendar;
+using plensim::axi::slot_pool;
+using sc_core::sc_time;
+using sc_core::SC_NS;
+
+TEST_CASE("reservation calendar serves a busy resource after its booking", "[platform][calendar]") {
+  reservation_calendar c;
+  CHECK(c.reserve(sc_time(0, SC_NS), sc_time(10, SC_NS)) == sc_time(0, SC_NS));
+  CHECK(c.reserve(sc_time(5, SC_NS), sc_time(10, SC_NS)) == sc_time(10, SC_NS));  // max(t, free)
+  CHECK(c.busy_time() == sc_time(20, SC_NS));
+}
+
+TEST_CASE("reservation calendar fills an earlier gap", "[platform][calendar]") {
+  reservation_calendar c;
+  c.reserve(sc_time(100, SC_NS), sc_time(10, SC_NS));  // booked by a process running ahead
+  CHECK(c.reserve(sc_time(0, SC_NS), sc_time(50, SC_NS)) == sc_time(0, SC_NS));    // fits before it
+  CHECK(c.reserve(sc_time(60, SC_NS), sc_time(50, SC_NS)) == sc_time(110, SC_NS)); // does not fit
+}
+
+TEST_CASE("slot pool makes the N+1th holder wait for the first release", "[platform][calendar]") {
+  slot_pool p(2);
+  auto a = p.acquire(sc_time(0, SC_NS));
+  p.release(a.slot, sc_time(30, SC_NS));
+  auto b = p.acquire(sc_time(0, SC_NS));
+  p.release(b.slot, sc_time(40, SC_NS));
+  auto c = p.acquire(sc_time(0, SC_NS));
+  CHECK(c.start == sc_time(30, SC_NS));
+  p.release(c.slot, sc_time(50, SC_NS));
+  CHECK(p.in_use_at(sc_time(35, SC_NS)) == 2);
+}
+
+TEST_CASE("cycle port calendar allows two accesses per cycle", "[platform][calendar]") {
+  cycle_port_calendar c(2);
+  CHECK(c.reserve(7) == 7);
+  CHECK(c.reserve(7) == 7);
+  CHECK(c.reserve(7) == 8);
+  CHECK(c.conflict_cycles() == 1);
+}
