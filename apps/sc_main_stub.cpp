@@ -1,2 +1,2 @@
 // libsystemc refers to sc_main; the CLI has its own main and call sc_start directly.
-int sc_main(int, char**) { return 0; }
+extern "C" int sc_main(int, char**) { return 0; }

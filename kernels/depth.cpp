@@ -26,23 +26,26 @@ double object_distance_mm(double v, const CameraConstants& cam) {
     return cam.focal_length_mm * b_m / (b_m - cam.focal_length_mm);           // Eq. 9
 }
 
+float depth_of_pixel(const BestMatch& m, std::size_t p, const SearchPlan& plan, const MlaGeometry& geometry,
+                     const Calibration& calibration, const AlgorithmParams& params) {
+    if (m.target < 0) return 0.0f;
+    const TargetPlan& tp = plan.targets[static_cast<std::size_t>(m.target)];
+    const Candidate& c = tp.candidates[static_cast<std::size_t>(m.candidate)];
+    const float v = virtual_depth(tp.baseline_px, c.disparity_px, params.arithmetic, params.fixed_point);
+    if (v < params.min_virtual_depth) return 0.0f;
+    if (params.use_lens_type_depth_range) {
+        const int type = geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.data[p])].type;
+        const LensTypeCalibration& range = calibration.lens_types[static_cast<std::size_t>(type)];
+        if (v < range.depth_min || v > range.depth_max) return 0.0f;
+    }
+    return v;
+}
+
 DepthMap evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
                         const Calibration& calibration, const AlgorithmParams& params) {
     DepthMap depth(geometry.width, geometry.height, 0.0f);
-    for (std::size_t p = 0; p < depth.size(); ++p) {
-        const BestMatch& m = matches.matches.data[p];
-        if (m.target < 0) continue;
-        const TargetPlan& tp = plan.targets[static_cast<std::size_t>(m.target)];
-        const Candidate& c = tp.candidates[static_cast<std::size_t>(m.candidate)];
-        const float v = virtual_depth(tp.baseline_px, c.disparity_px, params.arithmetic, params.fixed_point);
-        if (v < params.min_virtual_depth) continue;
-        if (params.use_lens_type_depth_range) {
-            const int type = geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.data[p])].type;
-            const LensTypeCalibration& range = calibration.lens_types[static_cast<std::size_t>(type)];
-            if (v < range.depth_min || v > range.depth_max) continue;
-        }
-        depth.data[p] = v;
-    }
+    for (std::size_t p = 0; p < depth.size(); ++p)
+        depth.data[p] = depth_of_pixel(matches.matches.data[p], p, plan, geometry, calibration, params);
     return depth;
 }
 

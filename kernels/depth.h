@@ -13,6 +13,10 @@ float virtual_depth(double baseline_px, double disparity_px, DepthArithmetic ari
 // Eq. 9: a_m = f_m (b_Lm + v b_Ls) / (b_Lm + v b_Ls - f_m).
 double object_distance_mm(double virtual_depth, const CameraConstants& camera);
 
+// Depth of one reference pixel (index into the image) from its best match; 0 = no estimate.
+float depth_of_pixel(const BestMatch& match, std::size_t pixel, const SearchPlan& plan, const MlaGeometry& geometry,
+                     const Calibration& calibration, const AlgorithmParams& params);
+
 // Depth map from the best matches; 0 where no estimate or the estimate is rejected.
 DepthMap evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
                         const Calibration& calibration, const AlgorithmParams& params);
