@@ -1,0 +1,391 @@
+// The real `plensim` executable: `render` and `depth` outputs, and the bad-input contract of the
+// issue: "Bad input — missing or corrupt image, unsupported bit depth, XML with missing or nonsense
+// fields, a calibration that does not fit the image — gets a one-line error naming the file and the
+// problem and a non-zero exit: no crash, no half-written output."
+// main.cpp maps InputError to "plensim: error: <message>" and exit status 2.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "kernels/golden.h"
+#include "kernels/image_io.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+
+using namespace plensim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << text;
+    REQUIRE(out.good());
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// A fresh directory per test case, removed at the end.
+struct TempDir {
+    fs::path path;
+    explicit TempDir(const std::string& tag)
+        : path(fs::temp_directory_path() / ("plensim_cli_" + std::to_string(::getpid()) + "_" + tag)) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    [[nodiscard]] std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+struct RunResult {
+    int status = -1;   // exit status; 128 + signal if the process was killed by a signal
+    std::string out;
+    std::string err;
+};
+
+// Runs PLENSIM_EXE with `args` (already quoted), stdout and stderr captured in files of `dir`;
+// in the working directory `cwd` when given.
+RunResult run_plensim(const TempDir& dir, const std::string& args, const std::string& cwd = "") {
+    const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cd = cwd.empty() ? "" : "cd " + quoted(cwd) + " && ";
+    const std::string cmd = cd + "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + quoted(PLENSIM_EXE) + " " + args + " >" +
+                            quoted(out) + " 2>" + quoted(err);
+    const int raw = std::system(cmd.c_str());
+    RunResult r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    else if (raw != -1 && WIFSIGNALED(raw)) r.status = 128 + WTERMSIG(raw);
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+}
+
+// The `small` built-in scene (160x128) as plensim render writes it: raw.png, calibration.xml, truth.pfm.
+struct SmallScene {
+    std::string dir, raw, calib, truth;
+    explicit SmallScene(const TempDir& tmp) : dir(tmp / "small") {
+        write_rendered_scene(render_scene(builtin_scene("small")), dir);
+        raw = dir + "/raw.png";
+        calib = dir + "/calibration.xml";
+        truth = dir + "/truth.pfm";
+    }
+};
+
+std::string depth_args(const std::string& image, const std::string& calib, const std::string& out) {
+    return "depth --image " + quoted(image) + " --calib " + quoted(calib) + " --out " + quoted(out);
+}
+
+// 1-based line of the first occurrence of `needle` at or after `from` in `text`.
+int line_of(const std::string& text, const std::string& needle, std::size_t from = 0) {
+    const std::size_t pos = text.find(needle, from);
+    REQUIRE(pos != std::string::npos);
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+}
+
+// Replaces the text between `open` (searched from `from`) and the next '<' with `value`.
+std::string replace_element_text(std::string text, const std::string& open, const std::string& value,
+                                 std::size_t from = 0) {
+    const std::size_t pos = text.find(open, from);
+    REQUIRE(pos != std::string::npos);
+    const std::size_t begin = pos + open.size();
+    const std::size_t end = text.find('<', begin);
+    REQUIRE(end != std::string::npos);
+    return text.replace(begin, end - begin, value);
+}
+
+// The error contract for bad input: status 2, exactly one line on stderr that starts with
+// "plensim: error: " and names the offending file, and no output file in --out.
+void check_input_error(const RunResult& r, const std::string& offending_file, const std::string& out_dir) {
+    INFO("stderr: " << r.err);
+    INFO("stdout: " << r.out);
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.ends_with("\n"));
+    CHECK(r.err.starts_with("plensim: error: "));
+    CHECK(r.err.find(offending_file) != std::string::npos);
+    // Nothing half-written: no output file and no temporary file in the output directory.
+    for (const char* name : {"depth.pfm", "depth.png", "summary.json"}) CHECK_FALSE(fs::exists(fs::path(out_dir) / name));
+    if (fs::exists(out_dir)) CHECK(fs::is_empty(out_dir));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Positive cases
+
+TEST_CASE("plensim render small writes raw.png, calibration.xml, truth.pfm and scene.json", "[cli]") {
+    const TempDir tmp("render");
+    const std::string out = tmp / "scene";
+    const RunResult r = run_plensim(tmp, "render small --out " + quoted(out));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    for (const char* name : {"raw.png", "calibration.xml", "truth.pfm", "scene.json"})
+        CHECK(fs::is_regular_file(fs::path(out) / name));
+    // The small scene is 160x128 (docs/synthetic-camera.md, built-in scenes).
+    const GreyImage raw = read_grey_image(out + "/raw.png");
+    CHECK(raw.width == 160);
+    CHECK(raw.height == 128);
+    const DepthMap truth = read_pfm(out + "/truth.pfm");
+    CHECK(truth.width == 160);
+    CHECK(truth.height == 128);
+}
+
+TEST_CASE("plensim render small renders the built-in scene even where a directory named small exists", "[cli]") {
+    // A directory is not a scene file, so the name can only mean the built-in scene.
+    const TempDir tmp("render_cwd");
+    fs::create_directories(tmp.path / "small");
+    const std::string out = tmp / "scene";
+    const RunResult r = run_plensim(tmp, "render small --out " + quoted(out), tmp.path.string());
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 0);
+    CHECK(fs::is_regular_file(fs::path(out) / "raw.png"));
+}
+
+TEST_CASE("plensim depth on a rendered scene exits 0 and writes depth.pfm, depth.png and summary.json", "[cli]") {
+    const TempDir tmp("depth_ok");
+    const std::string scene = tmp / "scene", out = tmp / "out";
+    REQUIRE(run_plensim(tmp, "render small --out " + quoted(scene)).status == 0);
+    const RunResult r = run_plensim(tmp, depth_args(scene + "/raw.png", scene + "/calibration.xml", out) +
+                                             " --truth " + quoted(scene + "/truth.pfm"));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+
+    const DepthMap depth = read_pfm(out + "/depth.pfm");
+    CHECK(depth.width == 160);
+    CHECK(depth.height == 128);
+    CHECK(std::count_if(depth.data.begin(), depth.data.end(), [](float v) { return v > 0.0f; }) > 0);
+
+    const cv::Mat png = cv::imread(out + "/depth.png", cv::IMREAD_COLOR);
+    REQUIRE_FALSE(png.empty());
+    CHECK(png.cols >= 160);
+    CHECK(png.rows > 128);   // the map plus the scale bar below it
+
+    const nlohmann::json summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+    REQUIRE(summary.contains("metrics"));
+    CHECK(summary["metrics"]["bad_pixel_rate_percent"].is_number());
+    CHECK(summary["metrics"]["density"].is_number());
+    CHECK(summary.contains("work"));
+    CHECK(summary["work"]["pixels_searched"].is_number());
+    REQUIRE(summary.contains("timing_ms"));
+    CHECK(summary["timing_ms"]["total"].is_number());
+    CHECK(summary["timing_ms"]["total"].get<double>() >= 0.0);
+}
+
+TEST_CASE("plensim depth writes the golden model's depth map and its metrics", "[cli]") {
+    const TempDir tmp("depth_golden");
+    const SmallScene s(tmp);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, out) + " --truth " + quoted(s.truth));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+
+    // Same input in-process with the default parameters (the CLI's defaults are AlgorithmParams{}).
+    const GreyImage image = read_grey_image(s.raw);
+    const Calibration calib = read_calibration_xml(s.calib);
+    const DepthMap truth = read_pfm(s.truth);
+    const GoldenResult golden = run_golden_model(image, calib, AlgorithmParams{});
+    CHECK(read_pfm(out + "/depth.pfm") == golden.depth);
+
+    const DepthMetrics m = compute_metrics(golden.depth, golden.geometry.valid, &truth);
+    const nlohmann::json summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+    CHECK(summary["metrics"]["valid_pixels"].get<std::size_t>() == m.valid_pixels);
+    CHECK(summary["metrics"]["bad_pixel_rate_percent"].get<double>() == Approx(m.bad_pixel_rate_percent));
+    CHECK(summary["metrics"]["density"].get<double>() == Approx(m.density));
+}
+
+TEST_CASE("A 3-channel colour PNG of the raw image gives the same depth map as the grey one", "[cli]") {
+    const TempDir tmp("colour");
+    const SmallScene s(tmp);
+    const cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    REQUIRE(grey.type() == CV_8UC1);
+    cv::Mat colour;
+    cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);   // R = G = B: BT.601 grey conversion gives back the value
+    REQUIRE(colour.channels() == 3);
+    const std::string colour_png = tmp / "colour.png";
+    REQUIRE(cv::imwrite(colour_png, colour));
+
+    const std::string out_grey = tmp / "out_grey", out_colour = tmp / "out_colour";
+    REQUIRE(run_plensim(tmp, depth_args(s.raw, s.calib, out_grey)).status == 0);
+    const RunResult r = run_plensim(tmp, depth_args(colour_png, s.calib, out_colour));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(read_pfm(out_colour + "/depth.pfm") == read_pfm(out_grey + "/depth.pfm"));
+}
+
+TEST_CASE("A 16-bit PNG of the raw image gives the same depth map as the 8-bit one", "[cli]") {
+    const TempDir tmp("sixteen");
+    const SmallScene s(tmp);
+    const cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    REQUIRE(grey.type() == CV_8UC1);
+    cv::Mat wide;
+    grey.convertTo(wide, CV_16U, 257.0);   // 8 -> 16 bit full scale; read_grey_image scales back by 1/257
+    const std::string png16 = tmp / "raw16.png";
+    REQUIRE(cv::imwrite(png16, wide));
+    REQUIRE(cv::imread(png16, cv::IMREAD_UNCHANGED).depth() == CV_16U);
+
+    const std::string out8 = tmp / "out8", out16 = tmp / "out16";
+    REQUIRE(run_plensim(tmp, depth_args(s.raw, s.calib, out8)).status == 0);
+    const RunResult r = run_plensim(tmp, depth_args(png16, s.calib, out16));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(read_pfm(out16 + "/depth.pfm") == read_pfm(out8 + "/depth.pfm"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: status 2, one line naming the file, nothing written.
+
+TEST_CASE("A missing image file is a one-line input error naming it", "[cli]") {
+    const TempDir tmp("missing_image");
+    const SmallScene s(tmp);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(tmp / "no_such_raw.png", s.calib, out));
+    check_input_error(r, "no_such_raw.png", out);
+}
+
+TEST_CASE("Random bytes named .png are a one-line input error naming the file", "[cli]") {
+    const TempDir tmp("random_png");
+    const SmallScene s(tmp);
+    std::mt19937 rng(7);
+    std::string bytes(4096, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng() & 0xFF);
+    const std::string corrupt = tmp / "random_bytes.png";
+    write_file(corrupt, bytes);
+    const std::string out = tmp / "out";
+    check_input_error(run_plensim(tmp, depth_args(corrupt, s.calib, out)), "random_bytes.png", out);
+}
+
+TEST_CASE("A truncated PNG is a one-line input error naming the file", "[cli]") {
+    // A real PNG cut after 3000 bytes: valid signature and header, image data missing.
+    const TempDir tmp("truncated_png");
+    const SmallScene s(tmp);
+    const std::string png = read_file(s.raw);
+    REQUIRE(png.size() > 3000);
+    const std::string truncated = tmp / "truncated_raw.png";
+    write_file(truncated, png.substr(0, 3000));
+    const std::string out = tmp / "out";
+    check_input_error(run_plensim(tmp, depth_args(truncated, s.calib, out)), "truncated_raw.png", out);
+}
+
+TEST_CASE("A 32-bit float TIFF is a one-line input error naming the file and the bit depth", "[cli]") {
+    const TempDir tmp("float_tiff");
+    const SmallScene s(tmp);
+    cv::Mat f(128, 160, CV_32FC1, cv::Scalar(0.5));
+    const std::string tiff = tmp / "raw_float32.tiff";
+    REQUIRE(cv::imwrite(tiff, f));
+    REQUIRE(cv::imread(tiff, cv::IMREAD_UNCHANGED).depth() == CV_32F);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(tiff, s.calib, out));
+    check_input_error(r, "raw_float32.tiff", out);
+    CHECK(r.err.find("bit depth") != std::string::npos);
+}
+
+TEST_CASE("A calibration XML missing a field is an input error naming the file, the line and the field", "[cli]") {
+    // Remove <max> of lens_type id=2's depth_range: the error is located at its parent <depth_range>.
+    const TempDir tmp("xml_missing");
+    const SmallScene s(tmp);
+    std::string xml = read_file(s.calib);
+    const std::size_t type2 = xml.find("<lens_type id=\"2\">");
+    REQUIRE(type2 != std::string::npos);
+    const std::size_t max_begin = xml.find("<max>", type2);
+    REQUIRE(max_begin != std::string::npos);
+    const std::size_t line_begin = xml.rfind('\n', max_begin) + 1;
+    const std::size_t line_end = xml.find('\n', max_begin) + 1;
+    xml.erase(line_begin, line_end - line_begin);
+    const int expected_line = line_of(xml, "<depth_range", type2);
+    const std::string calib = tmp / "no_max.xml";
+    write_file(calib, xml);
+
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, calib, out));
+    check_input_error(r, "no_max.xml:" + std::to_string(expected_line) + ":", out);
+    CHECK(r.err.find("max") != std::string::npos);
+}
+
+TEST_CASE("A calibration XML with diameter -3 is an input error naming the file and the line", "[cli]") {
+    const TempDir tmp("xml_diameter");
+    const SmallScene s(tmp);
+    const std::string xml = replace_element_text(read_file(s.calib), "<diameter units=\"pix\">", "-3");
+    const int expected_line = line_of(xml, "<diameter");
+    const std::string calib = tmp / "negative_diameter.xml";
+    write_file(calib, xml);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, calib, out));
+    check_input_error(r, "negative_diameter.xml:" + std::to_string(expected_line) + ":", out);
+    CHECK(r.err.find("diameter") != std::string::npos);
+}
+
+TEST_CASE("A calibration whose lens_base_x is not a lattice direction is an input error naming the file", "[cli]") {
+    // The small scene has rotation 0.05 rad: lattice directions at 2.9 + k*60 deg. (0.7071, 0.7071) is
+    // 45 deg, 12.1 deg from the nearest one: more than the 10 deg docs/calibration.md allows.
+    const TempDir tmp("xml_bases");
+    const SmallScene s(tmp);
+    const std::string open_x = "<lens_base_x units=\"lens\">";
+    std::string xml = read_file(s.calib);
+    const std::size_t base = xml.find(open_x);
+    REQUIRE(base != std::string::npos);
+    xml = replace_element_text(xml, "<x>", "0.707106781187", base);
+    xml = replace_element_text(xml, "<y>", "0.707106781187", base);
+    const std::string calib = tmp / "bad_bases.xml";
+    write_file(calib, xml);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, calib, out));
+    check_input_error(r, "bad_bases.xml", out);
+    CHECK(r.err.find("lens_base_x") != std::string::npos);
+}
+
+TEST_CASE("A calibration whose micro-image is larger than half the image is an input error naming it", "[cli]") {
+    // diameter 70 px: 2 x 70 > 128, the small image's height (docs/calibration.md, fitting).
+    const TempDir tmp("xml_fit");
+    const SmallScene s(tmp);
+    const std::string calib = tmp / "huge_lenses.xml";
+    write_file(calib, replace_element_text(read_file(s.calib), "<diameter units=\"pix\">", "70.0"));
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, calib, out));
+    check_input_error(r, "huge_lenses.xml", out);
+    CHECK(r.err.find("does not fit") != std::string::npos);
+}
+
+TEST_CASE("A ground-truth PFM of the wrong size is an input error naming it and both sizes", "[cli]") {
+    const TempDir tmp("truth_size");
+    const SmallScene s(tmp);
+    const std::string truth = tmp / "truth_80x64.pfm";
+    write_pfm(truth, DepthMap(80, 64, 2.0f));
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, out) + " --truth " + quoted(truth));
+    check_input_error(r, "truth_80x64.pfm", out);
+    CHECK(r.err.find("80x64") != std::string::npos);
+    CHECK(r.err.find("160x128") != std::string::npos);
+}
+
+TEST_CASE("--image without --calib is an input error naming the image and the missing option", "[cli]") {
+    const TempDir tmp("no_calib");
+    const SmallScene s(tmp);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, "depth --image " + quoted(s.raw) + " --out " + quoted(out));
+    check_input_error(r, "raw.png", out);
+    CHECK(r.err.find("--calib") != std::string::npos);
+}
