@@ -1,5 +1,7 @@
 #include "apps/commands.h"
 
+#include <filesystem>
+
 #include "kernels/errors.h"
 
 namespace plensim::app {
@@ -7,6 +9,13 @@ namespace plensim::app {
 void register_commands(CLI::App& app, int& status) {
     register_depth_command(app, status);
     register_render_command(app, status);
+}
+
+void prepare_output_dir(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw InputError(located(dir, 0, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string())));
 }
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {

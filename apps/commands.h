@@ -11,6 +11,9 @@ void register_commands(CLI::App& app, int& status);
 void register_depth_command(CLI::App& app, int& status);
 void register_render_command(CLI::App& app, int& status);
 
+// Creates the output directory; InputError naming it when that is impossible (e.g. it is a file).
+void prepare_output_dir(const std::string& dir);
+
 // Options that choose the algorithm parameters, shared by the commands that run it.
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::string& fixed_point_spec);
 void finish_algorithm_options(AlgorithmParams& params, const std::string& fixed_point_spec);

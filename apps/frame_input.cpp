@@ -5,6 +5,7 @@
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
+#include "kernels/lattice.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
 
@@ -34,8 +35,10 @@ void check_calibration_fits(const Calibration& c, int width, int height, const s
 
 FrameInput load_frame_input(const FrameInputOptions& o) {
     FrameInput f;
-    if (o.image_path.empty() != o.calibration_path.empty())
-        throw InputError("--image and --calib must be given together");
+    if (!o.image_path.empty() && o.calibration_path.empty())
+        throw InputError(located(o.image_path, 0, "--image needs --calib (the RayCalibData XML of this image)"));
+    if (o.image_path.empty() && !o.calibration_path.empty())
+        throw InputError(located(o.calibration_path, 0, "--calib needs --image (the raw image it calibrates)"));
     if (o.image_path.empty()) {
         const SceneDescription scene = builtin_scene(kDefaultSceneName);
         RenderedScene rendered = render_scene(scene);
@@ -50,6 +53,7 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     }
     check_calibration_fits(f.calibration, f.image.width, f.image.height,
                            o.calibration_path.empty() ? "embedded scene" : o.calibration_path);
+    (void)LensLattice(f.calibration, f.image.width, f.image.height);   // bases and lens types (file:line errors)
     if (!o.truth_path.empty()) {
         DepthMap truth = read_pfm(o.truth_path);
         if (truth.width != f.image.width || truth.height != f.image.height)

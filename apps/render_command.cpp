@@ -25,10 +25,11 @@ void register_render_command(CLI::App& app, int& status) {
             return;
         }
         if (opt->scene.empty() || opt->out_dir.empty()) throw CLI::RequiredError("SCENE and --out");
-        const bool is_file = std::filesystem::exists(opt->scene) || opt->scene.ends_with(".yaml") ||
+        const bool is_file = std::filesystem::is_regular_file(opt->scene) || opt->scene.ends_with(".yaml") ||
                              opt->scene.ends_with(".yml") || opt->scene.ends_with(".json");
         const SceneDescription scene = is_file ? read_scene_yaml(opt->scene) : builtin_scene(opt->scene);
         const RenderedScene rendered = render_scene(scene);
+        prepare_output_dir(opt->out_dir);
         write_rendered_scene(rendered, opt->out_dir);
         std::printf("render: scene '%s' %dx%d written to %s\n", scene.name.c_str(), rendered.raw.width,
                     rendered.raw.height, opt->out_dir.c_str());

@@ -63,6 +63,9 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
     if (root->FirstChildElement("tcp")) c.tcp_virtual_depth = r.number(root, "tcp", "tcp");
     c.lens_base_x = r.vec(root, "lens_base_x", "lens_base_x");
     c.lens_base_y = r.vec(root, "lens_base_y", "lens_base_y");
+    c.source.file = name;
+    c.source.lens_base_x_line = root->FirstChildElement("lens_base_x")->GetLineNum();
+    c.source.lens_base_y_line = root->FirstChildElement("lens_base_y")->GetLineNum();
     if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base");
 
     if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + std::to_string(c.diameter_px));
@@ -78,6 +81,7 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
         seen[id] = true;
         const std::string path = "lens_type id=" + std::to_string(id);
         LensTypeCalibration& lt = c.lens_types[static_cast<std::size_t>(id)];
+        c.source.lens_type_line[static_cast<std::size_t>(id)] = t->GetLineNum();
         lt.offset = r.vec(t, "offset", path + "/offset");
         const XMLElement* range = r.child(t, "depth_range", path + "/depth_range");
         lt.depth_min = r.number(range, "min", path + "/depth_range/min");

@@ -13,6 +13,14 @@ struct LensTypeCalibration {
     double depth_max = 0.0;   // virtual depth
 };
 
+// Where the fields came from, so that later checks (LensLattice) can name file and line.
+struct CalibrationSource {
+    std::string file = "calibration";
+    int lens_base_x_line = 0;
+    int lens_base_y_line = 0;
+    std::array<int, 3> lens_type_line{};
+};
+
 struct Calibration {
     Vec2 offset_px;              // lens (0,0) relative to the image centre, XML frame (y up)
     double diameter_px = 0.0;    // lens pitch d_L
@@ -23,6 +31,7 @@ struct Calibration {
     Vec2 lens_base_y{0.5, 0.8660254037844386};
     Vec2 sub_grid_base{1.7320508075688772, 3.0};
     std::array<LensTypeCalibration, 3> lens_types{};
+    CalibrationSource source{};
 };
 
 // Main-lens constants for Eq. 9, all in millimetres.

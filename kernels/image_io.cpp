@@ -1,5 +1,6 @@
 #include "kernels/image_io.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +17,31 @@
 
 namespace plensim {
 namespace {
+
+// Redirects file descriptor 2 to /dev/null for its lifetime.
+class StderrSilencer {
+public:
+    StderrSilencer() : saved_(::dup(2)) {
+        std::fflush(stderr);
+        const int null_fd = ::open("/dev/null", O_WRONLY);
+        if (null_fd >= 0) {
+            ::dup2(null_fd, 2);
+            ::close(null_fd);
+        }
+    }
+    ~StderrSilencer() {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            ::dup2(saved_, 2);
+            ::close(saved_);
+        }
+    }
+    StderrSilencer(const StderrSilencer&) = delete;
+    StderrSilencer& operator=(const StderrSilencer&) = delete;
+
+private:
+    int saved_;
+};
 
 void write_bytes_atomic(const std::string& path, const char* data, std::size_t size) {
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -52,10 +78,14 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
 GreyImage read_grey_image(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(located(path, 0, "image file does not exist"));
     cv::Mat m;
-    try {
-        m = cv::imread(path, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception&) {
-        m = cv::Mat();
+    {
+        // libpng and libtiff print their own diagnostics on stderr; the user gets one line from us.
+        const StderrSilencer quiet;
+        try {
+            m = cv::imread(path, cv::IMREAD_UNCHANGED);
+        } catch (const cv::Exception&) {
+            m = cv::Mat();
+        }
     }
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
     if (m.depth() != CV_8U && m.depth() != CV_16U)

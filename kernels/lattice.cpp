@@ -21,27 +21,28 @@ int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
 }  // namespace
 
-LensLattice::LensLattice(const Calibration& c, int width, int height, const std::string& name)
+LensLattice::LensLattice(const Calibration& c, int width, int height)
     : diameter_(c.diameter_px), rotation_(c.rotation_rad),
       origin_{(width - 1) / 2.0 + c.offset_px.x, (height - 1) / 2.0 - c.offset_px.y},
       e1_{std::cos(c.rotation_rad), std::sin(c.rotation_rad)},
       e2_{std::cos(c.rotation_rad + kSixtyDeg), std::sin(c.rotation_rad + kSixtyDeg)} {
+    const std::string& name = c.source.file;
     if (!(diameter_ >= 2.0)) throw InputError(located(name, 0, "diameter must be >= 2 px"));
-    auto snap_axis = [&](Vec2 base, const char* field) {
+    auto snap_axis = [&](Vec2 base, const char* field, int line) {
         const double len = base.norm();
         if (std::abs(len - 1.0) > kBaseLengthTolerance)
-            throw InputError(located(name, 0, std::string(field) + " must have length 1 lens, got " + std::to_string(len)));
+            throw InputError(located(name, line, std::string(field) + " must have length 1 lens, got " + std::to_string(len)));
         const double relative = std::atan2(base.y, base.x) - rotation_;
         const double steps = relative / kSixtyDeg;
         const double nearest = std::round(steps);
         if (std::abs(steps - nearest) * kSixtyDeg > kBaseAngleToleranceRad)
-            throw InputError(located(name, 0, std::string(field) + " is not a direction of the lattice given by rotation"));
+            throw InputError(located(name, line, std::string(field) + " is not a direction of the lattice given by rotation"));
         return positive_mod(static_cast<int>(nearest), 6);
     };
-    axis_i_ = snap_axis(c.lens_base_x, "lens_base_x");
-    axis_j_ = snap_axis(c.lens_base_y, "lens_base_y");
+    axis_i_ = snap_axis(c.lens_base_x, "lens_base_x", c.source.lens_base_x_line);
+    axis_j_ = snap_axis(c.lens_base_y, "lens_base_y", c.source.lens_base_y_line);
     if (positive_mod(axis_i_ - axis_j_, 3) == 0)
-        throw InputError(located(name, 0, "lens_base_x and lens_base_y are parallel lattice directions"));
+        throw InputError(located(name, c.source.lens_base_y_line, "lens_base_x and lens_base_y are parallel lattice directions"));
 
     // Lens type k is the colour class of the lattice point at lens_types[k].offset.
     std::array<bool, 3> class_taken{false, false, false};
@@ -49,10 +50,12 @@ LensLattice::LensLattice(const Calibration& c, int width, int height, const std:
         bool ok = false;
         const LatticeCoord p = snap_lens_units(c.lens_types[static_cast<std::size_t>(k)].offset, kTypeOffsetTolerance, ok);
         if (!ok)
-            throw InputError(located(name, 0, "lens_type id=" + std::to_string(k) + " offset is not a lattice point"));
+            throw InputError(located(name, c.source.lens_type_line[static_cast<std::size_t>(k)],
+                                     "lens_type id=" + std::to_string(k) + " offset is not a lattice point"));
         const int cls = positive_mod(p.a - p.b, 3);
         if (class_taken[static_cast<std::size_t>(cls)])
-            throw InputError(located(name, 0, "lens_type offsets do not form a 3-colouring (two types share a class)"));
+            throw InputError(located(name, c.source.lens_type_line[static_cast<std::size_t>(k)],
+                                     "lens_type offsets do not form a 3-colouring (two types share a class)"));
         class_taken[static_cast<std::size_t>(cls)] = true;
         type_of_class_[static_cast<std::size_t>(cls)] = k;
     }

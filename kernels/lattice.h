@@ -30,8 +30,8 @@ struct MicroLens {
 class LensLattice {
 public:
     // Throws InputError if the calibration's bases or type offsets are not lattice directions/points.
-    LensLattice(const Calibration& calibration, int image_width, int image_height,
-                const std::string& name_for_errors = "calibration");
+    // Errors name calibration.source (file and line of the offending element).
+    LensLattice(const Calibration& calibration, int image_width, int image_height);
 
     [[nodiscard]] double diameter_px() const { return diameter_; }
     [[nodiscard]] Vec2 origin_px() const { return origin_; }                 // lens (0,0), image frame

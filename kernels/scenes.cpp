@@ -192,7 +192,12 @@ public:
             s.calibration = read_calibration_xml(xml.string());
         }
         // The lattice checks that the bases are lattice directions and the types a 3-colouring.
-        (void)LensLattice(s.calibration, s.width_px, s.height_px, located(file_, line(source_node), "key '" + std::string(source) + "'"));
+        if (s.calibration.source.file == CalibrationSource{}.file) {   // given inline: errors point at the key
+            s.calibration.source.file = file_;
+            s.calibration.source.lens_base_x_line = s.calibration.source.lens_base_y_line = line(source_node);
+            s.calibration.source.lens_type_line.fill(line(source_node));
+        }
+        (void)LensLattice(s.calibration, s.width_px, s.height_px);
 
         s.focus_virtual_depth = default_focus_depths(s.calibration);
         if (has(root, "focus_virtual_depth")) {

@@ -215,7 +215,9 @@ std::optional<SurfaceHit> trace_ray(const std::vector<SceneSurface>& surfaces, V
 
 RenderedScene render_scene(const SceneDescription& scene, int threads) {
     validate_scene(scene);
-    const LensLattice lattice(scene.calibration, scene.width_px, scene.height_px, "scene '" + scene.name + "'");
+    Calibration named = scene.calibration;
+    if (named.source.file == CalibrationSource{}.file) named.source.file = "scene '" + scene.name + "'";
+    const LensLattice lattice(named, scene.width_px, scene.height_px);
     const int w = scene.width_px;
     const int h = scene.height_px;
     const double lens_radius_px = scene.calibration.diameter_px / 2.0;

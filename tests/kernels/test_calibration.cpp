@@ -91,7 +91,9 @@ TEST_CASE("R29-style file (rotation ~0, lens_base_x = (-1,0)) gives a row-aligne
 TEST_CASE("A base that is not a lattice direction is rejected", "[calibration]") {
     Calibration c = test::make_calibration(20.0, 0.0);
     c.lens_base_x = {0.7071, 0.7071};   // 45 deg: between the 0 and 60 deg directions
-    CHECK_THROWS_WITH(LensLattice(c, 200, 200, "cal.xml"), Contains("cal.xml") && Contains("lens_base_x"));
+    c.source.file = "cal.xml";
+    c.source.lens_base_x_line = 7;
+    CHECK_THROWS_WITH(LensLattice(c, 200, 200), Contains("cal.xml:7") && Contains("lens_base_x"));
 }
 
 TEST_CASE("Parallel bases are rejected", "[calibration]") {
@@ -117,6 +119,16 @@ TEST_CASE("A non-numeric field is reported with its line", "[calibration]") {
     REQUIRE(xml.find(good) != std::string::npos);
     xml.replace(xml.find(good), good.size(), "<diameter units=\"pix\">abc</diameter>");
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("not a number"));
+}
+
+TEST_CASE("A bad base in a file is reported with the file and the line of its element", "[calibration]") {
+    std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
+    // lens_base_x starts on line 10 of the written file (after offset, diameter, rotation, border, tcp)
+    const std::string good = "<lens_base_x units=\"lens\">\n    <x>1.000000000000</x>\n    <y>0.000000000000</y>";
+    REQUIRE(xml.find(good) != std::string::npos);
+    xml.replace(xml.find(good), good.size(), "<lens_base_x units=\"lens\">\n    <x>0.7071</x>\n    <y>0.7071</y>");
+    const Calibration c = parse_calibration_xml_text(xml, "bad.xml");
+    CHECK_THROWS_WITH(LensLattice(c, 200, 200), Contains("bad.xml:10:") && Contains("lens_base_x"));
 }
 
 TEST_CASE("Malformed XML is reported", "[calibration]") {
