@@ -1,0 +1,54 @@
+// plensim run: one frame through the SystemC/TLM model of the ZCU102 with the Plen-Module.
+#include <filesystem>
+
+#include "apps/commands.h"
+#include "apps/frame_input.h"
+#include "kernels/errors.h"
+#include "kernels/image_io.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+
+namespace plensim::app {
+
+std::string default_design_path() { return std::string(PLENSIM_CONFIG_DIR) + "/designs/final.yaml"; }
+
+void register_run_command(CLI::App& app, int& status) {
+    struct Options {
+        std::string design;
+        FrameInputOptions input;
+        std::string out_dir;
+        std::string vcd;
+        std::vector<std::string> overrides;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("run", "simulate one frame end to end on the ZCU102 model");
+    cmd->add_option("design", opt->design, "design file (default: the paper's final design, configs/designs/final.yaml)");
+    add_frame_input_options(*cmd, opt->input);
+    cmd->add_option("--out", opt->out_dir, "output directory")->required();
+    cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run");
+    cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4");
+    cmd->callback([opt, &status] {
+        const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
+        config::Config cfg = config::Config::load(design_path);
+        for (const std::string& o : opt->overrides) cfg.set_assignment(o);
+        const FrameInput frame = load_frame_input(opt->input);
+        system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description};
+        prepare_output_dir(opt->out_dir);
+        const std::filesystem::path dir(opt->out_dir);
+        const std::string vcd = opt->vcd.empty() ? "" : opt->vcd;
+        const system::frame_outputs out = system::run_frame(cfg, in, vcd);
+
+        nlohmann::json report = out.report;
+        report["design"]["file"] = design_path;
+        write_text_file_atomic((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
+        write_pfm((dir / "depth.pfm").string(), out.depth);
+        write_depth_png((dir / "depth.png").string(), out.depth);
+        write_text_file_atomic((dir / "report.txt").string(), out.table);
+        write_text_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
+        std::fputs(out.table.c_str(), stdout);
+        std::printf("wrote %s\n", opt->out_dir.c_str());
+        status = out.golden_equal ? 0 : 4;
+    });
+}
+
+}  // namespace plensim::app

@@ -1,0 +1,10 @@
+# Latencies of the HLS operator library at the PL clock (200 MHz), shared by every design.
+# Sources: facts §2 (BRAM), §8 (HLS rules); the rest are calibrated (docs/calibration-method.md).
+hls_operators:
+  bram_read_cycles: 2                 # H facts §2: RAMB read 1 cycle + the output register HLS enables at 200 MHz
+  compare_cycles: 1                   # calibrated: one integer compare/select per cycle at 200 MHz (L)
+  float_divide_cycles: 16             # calibrated: HLS fdiv core latency at 200 MHz (L; Vitis fdiv 10-30)
+  fixed_divide_per_bit_cycles: 1      # calibrated: radix-2 divider, one quotient bit per cycle (L)
+  lens_grid_iteration_cycles: 12      # calibrated: BS1pp, centre + type + index of one lens (L)
+  pixel_classify_iteration_cycles: 6  # calibrated: BS2pp, distance to the centre and Eq. 12 test (L)
+  loop_entry_exit_cycles: 2           # H facts §8: +1 entry and +1 exit cycle per non-flattened loop

@@ -1,0 +1,98 @@
+#include "model/plen/best_match_stage.h"
+
+#include <algorithm>
+
+namespace plensim::plen {
+
+best_match_stage::best_match_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
+    : sc_module(name), busy("busy"), f_(frame), start_(start) {
+    SC_HAS_PROCESS(best_match_stage);
+    SC_THREAD(run);
+}
+
+std::uint64_t best_match_stage::ddr_stall_cycles(int x, int y, const PixelWork& work, const sc_core::sc_time& pixel_start) {
+    const StageSchedule& s = f_.schedule;
+    const MlaGeometry& g = f_.geometry;
+    const MicroLens& ref = g.lenses[static_cast<std::size_t>(g.lens_of_pixel.at(x, y))];
+    const int code_bytes = f_.census_code_bytes();
+    const std::uint64_t sched_latency = static_cast<std::uint64_t>(f_.ops.maxi_assumed_latency_cycles);
+    const std::int64_t target_interval = s.target.pipelined ? s.target.ii.ii : s.target.depth_cycles;
+    const std::int64_t candidate_interval = s.candidate.pipelined ? s.candidate.ii.ii : s.candidate.depth_cycles;
+    std::uint64_t stall = 0;
+    std::uint8_t word[8];
+    for (int t = 0; t < work.targets_visited; ++t) {
+        const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
+        const int lens = g.lens_index({ref.lattice.a + tp.target.offset.a, ref.lattice.b + tp.target.offset.b});
+        if (lens < 0) continue;
+        for (std::size_t k = 0; k < tp.candidates.size(); ++k) {
+            const int qx = x + tp.candidates[k].dx, qy = y + tp.candidates[k].dy;
+            // The validity lookup gates the read: only pixels of the target micro-image are fetched.
+            if (!g.valid.contains(qx, qy) || !g.valid.at(qx, qy) || g.lens_of_pixel.at(qx, qy) != lens) continue;
+            const std::uint64_t issue_cycle = static_cast<std::uint64_t>(
+                s.reference_fetch_cycles + t * target_interval +
+                static_cast<std::int64_t>(k / static_cast<std::size_t>(std::max<std::int64_t>(1, s.candidates_per_target / s.candidate_trip))) *
+                    candidate_interval);
+            const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + stall);
+            const int slice = f_.row_major() ? qy : qx, pos = f_.row_major() ? qx : qy;
+            const std::uint64_t addr =
+                f_.census_addr + (static_cast<std::uint64_t>(slice) * f_.slice_length() + pos) * code_bytes;
+            const sc_core::sc_time done =
+                f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, word,
+                                    static_cast<std::uint64_t>(code_bytes), issue);
+            ++f_.best_match_stats.transactions;
+            f_.best_match_stats.bytes += static_cast<std::uint64_t>(code_bytes);
+            // HLS scheduled the use of the data `sched_latency` cycles after the request.
+            const sc_core::sc_time scheduled = issue + f_.clock * static_cast<double>(sched_latency);
+            if (done > scheduled) stall += f_.cycles(done - scheduled);
+        }
+    }
+    return stall;
+}
+
+void best_match_stage::run() {
+    busy.write(false);
+    sc_core::wait(start_);
+    stage_stats& st = f_.best_match_stats;
+    st.start_time = sc_core::sc_time_stamp();
+    const int slices = f_.slice_count(), length = f_.slice_length();
+    const bool from_ddr = f_.design.best_match.census_storage == CensusStorage::ddr;
+    sc_core::sc_time census_needed_at = sc_core::SC_ZERO_TIME;
+    int census_seen = 0;
+    for (int s = 0; s < slices; ++s) {
+        const int need = std::min(slices, s + f_.census_reach_forward + 1);
+        sc_core::sc_time t0 = sc_core::sc_time_stamp();
+        f_.census_out.wait_for(need);
+        for (; census_seen < need; ++census_seen)
+            census_needed_at = std::max(census_needed_at, f_.census_ready[static_cast<std::size_t>(census_seen)]);
+        wait_until(census_needed_at);
+        st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        t0 = sc_core::sc_time_stamp();
+        f_.match_out.wait_for_space(s);
+        st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+
+        std::uint64_t compute = 0, stall = 0;
+        for (int i = 0; i < length; ++i) {
+            const std::size_t p = f_.pixel_of(s, i);
+            const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
+            const int y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
+            BestMatch& m = f_.matches.matches.data[p];
+            PixelWork& w = f_.matches.work.data[p];
+            best_match_pixel_reference(f_.census, f_.geometry, f_.plan, f_.design.algorithm, x, y, m, w);
+            const sc_core::sc_time pixel_start =
+                sc_core::sc_time_stamp() + f_.clock * static_cast<double>(compute + stall);
+            if (from_ddr && w.stop != StopReason::invalid_pixel) stall += ddr_stall_cycles(x, y, w, pixel_start);
+            compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, w));
+            st.iterations += w.targets_visited;
+        }
+        busy.write(true);
+        sc_core::wait(f_.clock * static_cast<double>(compute + stall));
+        busy.write(false);
+        st.busy_cycles += compute;
+        st.stall_cycles += stall;
+        f_.match_out.publish(s + 1);
+        if (!from_ddr) f_.census_out.release(std::max(0, s + 1 - f_.census_reach_back));
+    }
+    st.end_time = sc_core::sc_time_stamp();
+}
+
+}  // namespace plensim::plen

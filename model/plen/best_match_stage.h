@@ -1,0 +1,28 @@
+#pragma once
+// Best-match computation (BS1bc, BS2bc, BS3bc; Sections 5.2-5.3). For each reference pixel of a
+// slice: the pixel loop fetches its code and validity, the target loop (temporal parallelism)
+// and the candidate loop (spatial parallelism) search the targets, with trip counts from the
+// kernel's exact work counters. With the census codes in DDR every candidate is an m_axi read
+// whose latency beyond what HLS scheduled stalls the pipeline; in the BRAM buffer (Fig. 16) the
+// port conflicts are already in the II. Data: kernels' best_match_pixel_reference.
+#include <systemc>
+
+#include "model/plen/frame_context.h"
+
+namespace plensim::plen {
+
+class best_match_stage : public sc_core::sc_module {
+public:
+    sc_core::sc_out<bool> busy;
+
+    best_match_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start);
+
+private:
+    void run();
+    // Extra cycles the pipeline waits for DDR census reads of one reference pixel.
+    std::uint64_t ddr_stall_cycles(int x, int y, const PixelWork& work, const sc_core::sc_time& pixel_start);
+    frame_context& f_;
+    const sc_core::sc_event& start_;
+};
+
+}  // namespace plensim::plen

@@ -1,0 +1,148 @@
+#include "model/plen/census_stage.h"
+
+#include <algorithm>
+
+#include "kernels/census.h"
+
+namespace plensim::plen {
+
+std::vector<byte_run> image_slice_runs(const frame_context& f, int slice) {
+    const std::uint64_t w = static_cast<std::uint64_t>(f.width), h = static_cast<std::uint64_t>(f.height);
+    std::vector<byte_run> runs;
+    if (f.design.memory.image_layout == ImageLayout::row_major) {
+        if (f.row_major()) runs.push_back({f.image_addr + slice * w, w});   // one contiguous row
+        else
+            for (std::uint64_t y = 0; y < h; ++y) runs.push_back({f.image_addr + y * w + slice, 1});   // a strided column
+        return runs;
+    }
+    // Column blocks (Fig. 15b): stripes of B columns, each stored contiguously row by row.
+    const std::uint64_t b = static_cast<std::uint64_t>(f.design.memory.block_columns);
+    const std::uint64_t stripe_bytes = h * b;
+    if (f.row_major()) {
+        for (std::uint64_t x0 = 0; x0 < w; x0 += b)
+            runs.push_back({f.image_addr + (x0 / b) * stripe_bytes + slice * std::min(b, w - x0), std::min(b, w - x0)});
+    } else if (static_cast<std::uint64_t>(slice) % b == 0) {
+        // The first column of a stripe brings the whole stripe.
+        const std::uint64_t cols = std::min(b, w - static_cast<std::uint64_t>(slice));
+        runs.push_back({f.image_addr + (static_cast<std::uint64_t>(slice) / b) * stripe_bytes, h * cols});
+    }
+    return runs;
+}
+
+std::size_t image_pixel_at_offset(const frame_context& f, std::uint64_t offset) {
+    const std::uint64_t w = static_cast<std::uint64_t>(f.width), h = static_cast<std::uint64_t>(f.height);
+    if (f.design.memory.image_layout == ImageLayout::row_major) return static_cast<std::size_t>(offset);
+    const std::uint64_t b = static_cast<std::uint64_t>(f.design.memory.block_columns);
+    const std::uint64_t stripe = offset / (h * b), in = offset % (h * b);
+    const std::uint64_t x0 = stripe * b, cols = std::min(b, w - x0);
+    return static_cast<std::size_t>((in / cols) * w + x0 + in % cols);
+}
+
+census_stage::census_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
+    : sc_module(name), busy("busy"), f_(frame), start_(start) {
+    SC_HAS_PROCESS(census_stage);
+    SC_THREAD(read_image);
+    SC_THREAD(transform);
+}
+
+void census_stage::read_image() {
+    sc_core::wait(start_);
+    const std::vector<int>& ports = f_.design.memory.image_hp_ports;
+    std::vector<std::uint8_t> buffer;
+    for (int s = 0; s < f_.slice_count(); ++s) {
+        f_.image_in.wait_for_space(s);   // the line buffer holds window + 1 slices
+        const std::vector<byte_run> runs = image_slice_runs(f_, s);
+        sc_core::sc_time ready = sc_core::sc_time_stamp();
+        std::uint64_t total = 0;
+        for (const byte_run& r : runs) total += r.bytes;
+        // Section 5.5: the slice is split into segments read in parallel through several HP ports.
+        const std::uint64_t per_port = (total + ports.size() - 1) / ports.size();
+        std::size_t port_index = 0;
+        std::uint64_t port_bytes = 0;
+        for (const byte_run& r : runs) {
+            std::uint64_t done = 0;
+            while (done < r.bytes) {
+                const std::uint64_t chunk = std::min(r.bytes - done, std::max<std::uint64_t>(per_port - port_bytes, 1));
+                buffer.resize(chunk);
+                const sc_core::sc_time end = f_.memory->transfer(ports[port_index], tlm::TLM_READ_COMMAND, r.addr + done,
+                                                                 buffer.data(), chunk, sc_core::sc_time_stamp());
+                ready = std::max(ready, end);
+                for (std::uint64_t i = 0; i < chunk; ++i)
+                    f_.image.data[image_pixel_at_offset(f_, r.addr + done + i - f_.image_addr)] = buffer[i];
+                ++f_.census_stats.transactions;
+                f_.census_stats.bytes += chunk;
+                done += chunk;
+                port_bytes += chunk;
+                if (port_bytes >= per_port && port_index + 1 < ports.size()) {
+                    ++port_index;
+                    port_bytes = 0;
+                }
+            }
+        }
+        // A slice without runs of its own arrived with the first slice of its stripe.
+        f_.image_ready[static_cast<std::size_t>(s)] =
+            runs.empty() && s > 0 ? f_.image_ready[static_cast<std::size_t>(s - 1)] : ready;
+        f_.image_in.publish(s + 1);
+    }
+}
+
+void census_stage::transform() {
+    busy.write(false);
+    sc_core::wait(start_);
+    stage_stats& st = f_.census_stats;
+    st.start_time = sc_core::sc_time_stamp();
+    const int slices = f_.slice_count(), length = f_.slice_length(), half = f_.window_half;
+    const int window = f_.design.algorithm.census_window;
+    const LoopTiming& loop = f_.schedule.census;
+    const bool to_ddr = f_.design.best_match.census_storage == CensusStorage::ddr;
+    const int code_bytes = f_.census_code_bytes();
+    std::vector<std::uint8_t> codes(static_cast<std::size_t>(length) * code_bytes);
+    sc_core::sc_time image_needed_at = sc_core::SC_ZERO_TIME;
+    for (int s = 0; s < slices; ++s) {
+        const int need = std::min(slices, s + half + 1);
+        sc_core::sc_time t0 = sc_core::sc_time_stamp();
+        f_.geometry_out.wait_for(need);
+        st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        t0 = sc_core::sc_time_stamp();
+        f_.image_in.wait_for(need);
+        for (int j = 0; j < need; ++j) image_needed_at = std::max(image_needed_at, f_.image_ready[static_cast<std::size_t>(j)]);
+        wait_until(image_needed_at);
+        if (!to_ddr) f_.census_out.wait_for_space(s);
+        st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+
+        for (int i = 0; i < length; ++i) {
+            const std::size_t p = f_.pixel_of(s, i);
+            const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
+            const int y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
+            f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
+        }
+        // Flattened pipelined loop over the frame: II per pixel, the depth once.
+        std::int64_t cycles = loop.pipelined ? loop.ii.ii * std::int64_t{length} : loop.latency(length);
+        if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
+        busy.write(true);
+        sc_core::wait(f_.clock * static_cast<double>(cycles));
+        busy.write(false);
+        st.busy_cycles += static_cast<std::uint64_t>(cycles);
+        st.iterations += static_cast<std::uint64_t>(length);
+        f_.image_in.release(std::max(0, s + 1 - half));
+
+        sc_core::sc_time ready = sc_core::sc_time_stamp();
+        if (to_ddr) {   // census codes of the slice go to DDR, slice-major, little endian
+            for (int i = 0; i < length; ++i) {
+                const CensusCode code = f_.census.data[f_.pixel_of(s, i)];
+                for (int b = 0; b < code_bytes; ++b)
+                    codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(code >> (8 * b));
+            }
+            ready = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
+                                        f_.census_addr + static_cast<std::uint64_t>(s) * length * code_bytes, codes.data(),
+                                        codes.size(), sc_core::sc_time_stamp());
+            ++st.transactions;
+            st.bytes += codes.size();
+        }
+        f_.census_ready[static_cast<std::size_t>(s)] = ready;
+        f_.census_out.publish(s + 1);
+    }
+    st.end_time = sc_core::sc_time_stamp();
+}
+
+}  // namespace plensim::plen

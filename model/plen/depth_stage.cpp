@@ -1,0 +1,72 @@
+#include "model/plen/depth_stage.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "kernels/depth.h"
+
+namespace plensim::plen {
+
+depth_stage::depth_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start,
+                         std::function<void()> on_frame_done)
+    : sc_module(name), busy("busy"), f_(frame), start_(start), on_frame_done_(std::move(on_frame_done)) {
+    SC_HAS_PROCESS(depth_stage);
+    SC_THREAD(run);
+}
+
+void depth_stage::run() {
+    busy.write(false);
+    sc_core::wait(start_);
+    stage_stats& st = f_.depth_stats;
+    st.start_time = sc_core::sc_time_stamp();
+    const int slices = f_.slice_count(), length = f_.slice_length();
+    const LoopTiming& loop = f_.schedule.depth;
+    const int port = f_.design.memory.output_hp_port;
+    std::vector<std::uint8_t> row(static_cast<std::size_t>(length) * sizeof(float));
+    sc_core::sc_time writes_done = sc_core::SC_ZERO_TIME;
+    for (int s = 0; s < slices; ++s) {
+        const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+        f_.match_out.wait_for(s + 1);
+        st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        for (int i = 0; i < length; ++i) {
+            const std::size_t p = f_.pixel_of(s, i);
+            f_.depth.data[p] = depth_of_pixel(f_.matches.matches.data[p], p, f_.plan, f_.geometry, f_.calibration,
+                                              f_.design.algorithm);
+            std::memcpy(&row[static_cast<std::size_t>(i) * sizeof(float)], &f_.depth.data[p], sizeof(float));
+        }
+        std::int64_t cycles = loop.pipelined ? loop.ii.ii * std::int64_t{length} : loop.latency(length);
+        if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
+        busy.write(true);
+        sc_core::wait(f_.clock * static_cast<double>(cycles));
+        busy.write(false);
+        st.busy_cycles += static_cast<std::uint64_t>(cycles);
+        st.iterations += static_cast<std::uint64_t>(length);
+        f_.match_out.release(s + 1);
+
+        // BS1de: the slice goes to the row-major depth map; a column is a strided run of words.
+        const std::uint64_t w = static_cast<std::uint64_t>(f_.width);
+        if (f_.row_major()) {
+            writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND,
+                                                                    f_.depth_addr + static_cast<std::uint64_t>(s) * w * 4,
+                                                                    row.data(), row.size(), sc_core::sc_time_stamp()));
+            ++st.transactions;
+        } else {
+            for (int i = 0; i < length; ++i) {
+                writes_done = std::max(
+                    writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND,
+                                                     f_.depth_addr + (static_cast<std::uint64_t>(i) * w + s) * 4,
+                                                     &row[static_cast<std::size_t>(i) * 4], 4, sc_core::sc_time_stamp()));
+                ++st.transactions;
+            }
+        }
+        st.bytes += row.size();
+    }
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    wait_until(writes_done);   // no early BRESP: done when DDR has the last word
+    st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+    f_.last_write_done = writes_done;
+    st.end_time = sc_core::sc_time_stamp();
+    on_frame_done_();
+}
+
+}  // namespace plensim::plen

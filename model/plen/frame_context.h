@@ -1,0 +1,114 @@
+#pragma once
+// What the Plen-Module's stages share for one frame: the design, the static schedule, the data
+// each stage produces (computed with kernels/), the dataflow channels between the stages and the
+// m_axi master through which they reach DDR.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+
+#include "kernels/best_match.h"
+#include "kernels/census.h"
+#include "kernels/calibration.h"
+#include "kernels/lattice.h"
+#include "model/plen/plen_design.h"
+#include "model/plen/plen_schedule.h"
+#include "model/plen/slice_channel.h"
+
+namespace plensim::plen {
+
+// The accelerator's AXI4 master interfaces (HLS m_axi), one per HP port it is wired to.
+class memory_master {
+public:
+    virtual ~memory_master() = default;
+    // Transfers `bytes` at `addr` starting no earlier than absolute time `start`, split into AXI4
+    // bursts (<= max_burst_beats, never across 4 KB). Returns the completion of the last burst.
+    virtual sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
+                                      std::uint64_t bytes, const sc_core::sc_time& start) = 0;
+};
+
+// Busy, stall and idle time of one stage, and what it did (report and VCD).
+struct stage_stats {
+    std::string name;
+    std::uint64_t busy_cycles = 0;     // computing
+    std::uint64_t stall_cycles = 0;    // waiting for memory or for space in its output channel
+    std::uint64_t idle_cycles = 0;     // waiting for input from the stage before it
+    std::uint64_t iterations = 0;      // innermost-loop iterations issued
+    std::uint64_t transactions = 0;    // memory transactions issued
+    std::uint64_t bytes = 0;
+    sc_core::sc_time start_time = sc_core::SC_ZERO_TIME;
+    sc_core::sc_time end_time = sc_core::SC_ZERO_TIME;
+    [[nodiscard]] double achieved_ii() const {
+        return iterations ? static_cast<double>(busy_cycles) / static_cast<double>(iterations) : 0.0;
+    }
+};
+
+struct frame_context {
+    frame_context(const PlenDesign& design, const OperatorLatencies& ops, const Calibration& calibration, int width,
+                  int height);
+
+    const PlenDesign design;
+    const OperatorLatencies ops;
+    const Calibration calibration;
+    const int width;
+    const int height;
+    const sc_core::sc_time clock;        // PL clock period
+
+    // Slices along the scan order (Fig. 16: the buffer slides along slices).
+    [[nodiscard]] bool row_major() const { return design.scan == ScanOrder::row_major; }
+    [[nodiscard]] int slice_count() const { return row_major() ? height : width; }
+    [[nodiscard]] int slice_length() const { return row_major() ? width : height; }
+    [[nodiscard]] int census_code_bytes() const { return census_bits(design.algorithm.census_window) <= 32 ? 4 : 8; }
+    [[nodiscard]] std::size_t pixel_of(int slice, int position) const {
+        return row_major() ? static_cast<std::size_t>(slice) * width + position
+                           : static_cast<std::size_t>(position) * width + slice;
+    }
+
+    // Data (kernels/), filled by the stages as they run.
+    LensLattice lattice;
+    MlaGeometry geometry;
+    SearchPlan plan;
+    StageSchedule schedule;
+    GreyImage image;                 // as read from DDR by the census stage
+    Plane<CensusCode> census;
+    BestMatchResult matches;
+    DepthMap depth;
+
+    // Reach of the search along the scan axis: slices before/after the reference slice.
+    int census_reach_back = 0;
+    int census_reach_forward = 0;
+    int window_half = 0;
+
+    // Frame arguments from the control registers.
+    std::uint64_t image_addr = 0;
+    std::uint64_t depth_addr = 0;
+    std::uint64_t census_addr = 0;   // DDR scratch for census codes when they live in DDR
+
+    // Dataflow channels.
+    slice_channel image_in{"image", 0};
+    slice_channel geometry_out{"geometry", 0};
+    slice_channel census_out{"census", 0};
+    slice_channel match_out{"matches", 0};
+    std::vector<sc_core::sc_time> image_ready;   // arrival of each image slice
+    std::vector<sc_core::sc_time> census_ready;  // census slice usable by the best-match stage
+
+    memory_master* memory = nullptr;
+    stage_stats preprocessing_stats{"preprocessing"}, census_stats{"census"}, best_match_stats{"best_match"},
+        depth_stats{"depth_evaluation"};
+    std::uint64_t bram18k = 0;       // BRAM_18K of the buffers of this design
+    sc_core::sc_time last_write_done = sc_core::SC_ZERO_TIME;
+
+    [[nodiscard]] std::uint64_t cycles(const sc_core::sc_time& t) const {
+        return static_cast<std::uint64_t>(t / clock + 0.5);
+    }
+};
+
+// Waits until absolute time t (no-op when t is not in the future).
+inline void wait_until(const sc_core::sc_time& t) {
+    if (t > sc_core::sc_time_stamp()) sc_core::wait(t - sc_core::sc_time_stamp());
+}
+
+}  // namespace plensim::plen

@@ -1,0 +1,84 @@
+#include "model/plen/plen_control.h"
+
+#include <cstring>
+
+namespace plensim::plen {
+
+plen_control::plen_control(sc_core::sc_module_name name, plen_control_params params)
+    : sc_module(name), s_axi_control("s_axi_control"), interrupt("interrupt"), ap_start_out("ap_start"),
+      ap_done_out("ap_done"), p_(params), cycle_(1.0 / p_.clock_mhz, sc_core::SC_US) {
+    s_axi_control.register_b_transport(this, &plen_control::b_transport);
+    SC_HAS_PROCESS(plen_control);
+    SC_METHOD(drive_outputs);
+    sensitive << outputs_changed_;
+    dont_initialize();
+}
+
+void plen_control::drive_outputs() {
+    interrupt.write(gie_ && (ier_ & 1u) && (isr_ & 1u));
+    ap_start_out.write(started_);
+    ap_done_out.write(done_);
+}
+
+void plen_control::update_interrupt(const sc_core::sc_time& when) { outputs_changed_.notify(when); }
+
+void plen_control::set_done() {
+    started_ = false;
+    done_ = idle_ = ready_ = true;
+    isr_ |= 1u;   // ap_done interrupt status
+    update_interrupt();
+}
+
+std::uint64_t plen_control::argument(std::uint64_t offset) const {
+    const std::size_t i = static_cast<std::size_t>((offset - plen_reg::image_addr) / 4);
+    return std::uint64_t{args_[i]} | (std::uint64_t{args_[i + 1]} << 32);
+}
+
+void plen_control::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+    delay += cycle_ * static_cast<double>(p_.access_latency_cycles);
+    if (gp.get_data_length() != 4 || (gp.get_address() & 3u) != 0) {
+        gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);   // AXI4-Lite: one aligned 32-bit beat
+        return;
+    }
+    const std::uint64_t a = gp.get_address();
+    std::uint32_t value = 0;
+    if (gp.is_write()) std::memcpy(&value, gp.get_data_ptr(), 4);
+    if (a >= 0x40) {
+        gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        return;
+    }
+    if (gp.is_read()) {
+        switch (a) {
+            case plen_reg::ctrl:
+                value = (started_ ? plen_reg::ap_start : 0u) | (done_ ? plen_reg::ap_done : 0u) |
+                        (idle_ ? plen_reg::ap_idle : 0u) | (ready_ ? plen_reg::ap_ready : 0u);
+                done_ = false;   // ap_done is clear on read
+                update_interrupt(delay);
+                break;
+            case plen_reg::gie: value = gie_; break;
+            case plen_reg::ier: value = ier_; break;
+            case plen_reg::isr: value = isr_; break;
+            default: value = a >= plen_reg::image_addr ? args_[(a - plen_reg::image_addr) / 4] : 0u;
+        }
+        std::memcpy(gp.get_data_ptr(), &value, 4);
+    } else {
+        switch (a) {
+            case plen_reg::ctrl:
+                if ((value & plen_reg::ap_start) && !started_) {
+                    started_ = true;
+                    idle_ = done_ = ready_ = false;
+                    start_event_.notify(delay);   // the accelerator starts when the write lands
+                }
+                break;
+            case plen_reg::gie: gie_ = value & 1u; break;
+            case plen_reg::ier: ier_ = value & 3u; break;
+            case plen_reg::isr: isr_ ^= (value & 3u); break;   // toggle on write
+            default:
+                if (a >= plen_reg::image_addr) args_[(a - plen_reg::image_addr) / 4] = value;
+        }
+        update_interrupt(delay);
+    }
+    gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+}  // namespace plensim::plen

@@ -1,0 +1,123 @@
+#include "model/plen/plen_design.h"
+
+#include "kernels/errors.h"
+#include "model/config/config.h"
+#include "model/hls/hls_config.h"
+
+namespace plensim::plen {
+namespace {
+
+using config::at_least;
+using config::between;
+using config::Config;
+
+PartitionType partition(const Config& c, const std::string& key, PartitionType fallback) {
+    return c.get_enum_or<PartitionType>(key, fallback,
+                                        {{"none", PartitionType::none},
+                                         {"block", PartitionType::block},
+                                         {"cyclic", PartitionType::cyclic},
+                                         {"complete", PartitionType::complete}});
+}
+
+LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d) {
+    d.pipelined = c.get_or<bool>(section + ".pipelined", d.pipelined);
+    d.target_ii = c.get_or<int>(section + ".target_ii", d.target_ii, between(0, 4096));
+    d.unroll_factor = c.get_or<int>(section + ".unroll_factor", d.unroll_factor, between(1, 4096));
+    return d;
+}
+
+}  // namespace
+
+PlenDesign plen_design_from_config(const Config& c) {
+    PlenDesign d;
+    const std::string s = "plen_module";
+    d.name = c.get_or<std::string>(s + ".name", "unnamed design");
+    d.paper_section = c.get_or<std::string>(s + ".paper_section", "");
+    d.clock_mhz = c.get_mhz("clock.pl_clock_mhz");
+    d.scan = c.get_enum_or<ScanOrder>(s + ".scan_order", d.scan,
+                                      {{"row_major", ScanOrder::row_major}, {"column_major", ScanOrder::column_major}});
+    d.channel_depth_slices = c.get_or<int>(s + ".channel_depth_slices", d.channel_depth_slices, between(1, 4096));
+
+    d.preprocessing.lens_loop = loop(c, s + ".preprocessing.lens_loop", d.preprocessing.lens_loop);
+    d.preprocessing.pixel_loop = loop(c, s + ".preprocessing.pixel_loop", d.preprocessing.pixel_loop);
+    d.census.pixel_loop = loop(c, s + ".census.pixel_loop", d.census.pixel_loop);
+    d.census.line_buffer_partition = partition(c, s + ".census.line_buffer_partition", d.census.line_buffer_partition);
+
+    const std::string bm = s + ".best_match";
+    d.best_match.census_storage = c.get_enum_or<CensusStorage>(bm + ".census_storage", d.best_match.census_storage,
+                                                               {{"ddr", CensusStorage::ddr}, {"bram", CensusStorage::bram}});
+    d.best_match.target_loop = loop(c, bm + ".target_loop", d.best_match.target_loop);
+    d.best_match.candidate_loop = loop(c, bm + ".candidate_loop", d.best_match.candidate_loop);
+    d.best_match.hamming = c.get_enum_or<hls::AdderStructure>(
+        bm + ".hamming", d.best_match.hamming,
+        {{"sequential_chain", hls::AdderStructure::sequential_chain}, {"balanced_tree", hls::AdderStructure::balanced_tree}});
+    d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
+    d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
+    d.best_match.buffer_partition_slices_factor = c.get_or<int>(
+        bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
+    d.best_match.buffer_partition_positions_factor = c.get_or<int>(
+        bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
+    if (d.best_match.buffer_partition_slices_factor > d.best_match.buffer_slices)
+        throw InputError(c.origin(bm + ".buffer_partition_slices_factor").to_string() + ": key '" + bm +
+                         ".buffer_partition_slices_factor': more banks than the buffer has slices");
+    d.best_match.validity_lut_in_bram = c.get_or<bool>(bm + ".validity_lut_in_bram", d.best_match.validity_lut_in_bram);
+
+    d.depth.pixel_loop = loop(c, s + ".depth.pixel_loop", d.depth.pixel_loop);
+
+    const std::string mem = s + ".memory";
+    d.memory.image_hp_ports = c.get_or<std::vector<int>>(mem + ".image_hp_ports", d.memory.image_hp_ports);
+    d.memory.output_hp_port = c.get_or<int>(mem + ".output_hp_port", d.memory.output_hp_port, between(0, 3));
+    for (int p : d.memory.image_hp_ports)
+        if (p < 0 || p > 3)
+            throw InputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
+                             ".image_hp_ports': HP ports are 0..3, got " + std::to_string(p));
+    if (d.memory.image_hp_ports.empty())
+        throw InputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
+                         ".image_hp_ports': at least one port is needed");
+    d.memory.image_layout = c.get_enum_or<ImageLayout>(mem + ".image_layout", d.memory.image_layout,
+                                                       {{"row_major", ImageLayout::row_major},
+                                                        {"column_blocks", ImageLayout::column_blocks}});
+    d.memory.block_columns = c.get_or<int>(mem + ".block_columns", d.memory.block_columns, between(1, 65536));
+    d.memory.data_width_bytes = c.get_or<int>(mem + ".data_width_bytes", d.memory.data_width_bytes, between(1, 16));
+    d.memory.max_burst_beats = c.get_or<int>(mem + ".max_burst_beats", d.memory.max_burst_beats, between(1, 256));
+    d.memory.max_outstanding = c.get_or<int>(mem + ".max_outstanding", d.memory.max_outstanding, between(1, 64));
+
+    const std::string alg = s + ".algorithm";
+    AlgorithmParams& a = d.algorithm;
+    a.census_window = c.get_or<int>(alg + ".census_window", a.census_window, between(3, 7));
+    a.l_max = c.get_or<double>(alg + ".l_max", a.l_max, between(1.0, 8.0));
+    a.match_threshold_bits = c.get_or<int>(alg + ".match_threshold_bits", a.match_threshold_bits, between(0, 48));
+    a.use_lens_type_depth_range = c.get_or<bool>(alg + ".use_lens_type_depth_range", a.use_lens_type_depth_range);
+    a.arithmetic = c.get_enum_or<DepthArithmetic>(alg + ".arithmetic", a.arithmetic,
+                                                  {{"float32", DepthArithmetic::floating_point},
+                                                   {"fixed_point", DepthArithmetic::fixed_point}});
+    a.fixed_point.integer_bits = c.get_or<int>(alg + ".fixed_integer_bits", a.fixed_point.integer_bits, between(1, 24));
+    a.fixed_point.fraction_bits = c.get_or<int>(alg + ".fixed_fraction_bits", a.fixed_point.fraction_bits, between(0, 24));
+    try {
+        a.validate();
+    } catch (const InputError& e) {
+        throw InputError(c.origin(alg).to_string() + ": " + e.what());
+    }
+    return d;
+}
+
+OperatorLatencies operator_latencies_from_config(const Config& c) {
+    // The HLS library's operator latencies at the PL clock: one set for every design (calibrated,
+    // docs/calibration-method.md), in configs/platform/hls_operators.yaml.
+    OperatorLatencies o;
+    const std::string s = "hls_operators.";
+    auto cycles = [&](const char* key) { return static_cast<int>(c.get_cycles(s + key, at_least<std::int64_t>(0))); };
+    o.bram_read_cycles = cycles("bram_read_cycles");
+    o.compare_cycles = cycles("compare_cycles");
+    o.float_divide_cycles = cycles("float_divide_cycles");
+    o.fixed_divide_cycles_per_bit = cycles("fixed_divide_per_bit_cycles");
+    o.lens_grid_iteration_cycles = cycles("lens_grid_iteration_cycles");
+    o.pixel_classify_iteration_cycles = cycles("pixel_classify_iteration_cycles");
+    o.loop_entry_exit_cycles = cycles("loop_entry_exit_cycles");
+    const hls::HlsToolDefaults tool = hls::hls_defaults_from_config(c);
+    o.maxi_assumed_latency_cycles = static_cast<int>(tool.maxi_latency_cycles);
+    o.hamming = tool.hamming;
+    return o;
+}
+
+}  // namespace plensim::plen

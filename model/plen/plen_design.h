@@ -1,0 +1,98 @@
+#pragma once
+// Micro-architecture of the Plen-Module (paper Section 5, Table 3): how the hardware schedules
+// the algorithm of kernels/. Filled from the `plen_module` section of a design file.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "kernels/params.h"
+#include "model/hls/adder.h"
+
+namespace plensim::config {
+class Config;
+}
+
+namespace plensim::plen {
+
+enum class ScanOrder { row_major, column_major };        // slices are image rows or columns
+enum class ImageLayout { row_major, column_blocks };     // Fig. 15a / 15b
+enum class CensusStorage { ddr, bram };                  // where the target census codes live
+enum class PartitionType { none, block, cyclic, complete };
+
+// One HLS loop of a stage.
+struct LoopSchedule {
+    bool pipelined = false;
+    int target_ii = 0;                    // 0: derive as HLS does
+    int unroll_factor = 1;                // spatial parallelisation (Section 5.3)
+};
+
+struct PreprocessingDesign {              // BS1pp (lens grid), BS2pp (per-pixel lens/validity)
+    LoopSchedule lens_loop{true, 0, 1};
+    LoopSchedule pixel_loop{true, 0, 1};
+};
+
+struct CensusDesign {                     // BS1ct
+    LoopSchedule pixel_loop{true, 0, 1};
+    PartitionType line_buffer_partition = PartitionType::complete;   // rows of the window line buffer
+};
+
+struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
+    CensusStorage census_storage = CensusStorage::bram;
+    LoopSchedule target_loop{true, 0, 1};            // BS2bc
+    LoopSchedule candidate_loop{false, 0, 1};        // BS3bc; unroll = M for full spatial parallelism
+    hls::AdderStructure hamming = hls::AdderStructure::balanced_tree;   // Section 5.4, Fig. 14
+    // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
+    int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
+    // array_partition of the 2-D buffer [slice][position]: one factor per dimension.
+    PartitionType buffer_partition = PartitionType::cyclic;
+    int buffer_partition_slices_factor = 1;
+    int buffer_partition_positions_factor = 1;
+    bool validity_lut_in_bram = true;                // Section 5.5: validity lookup table
+};
+
+struct DepthDesign {                      // depth evaluation, BS1de
+    LoopSchedule pixel_loop{true, 0, 1};
+};
+
+struct MemoryDesign {                     // Section 5.5
+    std::vector<int> image_hp_ports{0};   // S_AXI_HPn_FPD that read image blocks in parallel
+    int output_hp_port = 0;               // writes the depth map (and DDR census)
+    ImageLayout image_layout = ImageLayout::row_major;
+    int block_columns = 32;               // width of a contiguous stripe for column_blocks (Fig. 15b)
+    int data_width_bytes = 16;            // m_axi data width; 16 = widened to the 128-bit HP port (facts §4)
+    int max_burst_beats = 16;             // m_axi max_read/write_burst_length (UG1399 default 16)
+    int max_outstanding = 16;             // m_axi num_read/write_outstanding (UG1399 default 16)
+};
+
+struct PlenDesign {
+    std::string name;
+    std::string paper_section;            // which paragraph of the paper the design models
+    double clock_mhz = 200.0;             // PL clock (platform clock.pl_clock_mhz; paper Section 6: 200 MHz)
+    ScanOrder scan = ScanOrder::row_major;
+    int channel_depth_slices = 2;         // dataflow channel depth between stages (HLS default 2)
+    PreprocessingDesign preprocessing;
+    CensusDesign census;
+    BestMatchDesign best_match;
+    DepthDesign depth;
+    MemoryDesign memory;
+    AlgorithmParams algorithm;            // what is computed (window, l_max, arithmetic)
+};
+
+// Operator latencies of the HLS library at the PL clock, shared by every design (platform file,
+// `hls_operators` section; calibrated, see docs/calibration-method.md).
+struct OperatorLatencies {
+    int bram_read_cycles = 2;             // facts §2: 1, +1 with the output register HLS enables
+    int maxi_assumed_latency_cycles = 64; // facts §8: HLS schedules m_axi reads with 64 cycles
+    int compare_cycles = 1;
+    int float_divide_cycles = 16;
+    int fixed_divide_cycles_per_bit = 1;
+    int lens_grid_iteration_cycles = 12;  // BS1pp: centre, type and index of one lens
+    int pixel_classify_iteration_cycles = 6;   // BS2pp: nearest-centre distance test of one pixel
+    int loop_entry_exit_cycles = 2;       // facts §8: +1 entry, +1 exit per non-flattened loop
+    hls::HammingTimingParams hamming{};
+};
+
+PlenDesign plen_design_from_config(const config::Config& cfg);
+OperatorLatencies operator_latencies_from_config(const config::Config& cfg);
+
+}  // namespace plensim::plen

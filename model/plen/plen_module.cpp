@@ -1,0 +1,164 @@
+#include "model/plen/plen_module.h"
+
+#include <algorithm>
+
+#include "kernels/errors.h"
+#include "tlm/axi_extension.h"
+#include "tlm/burst_rules.h"
+
+namespace plensim::plen {
+namespace {
+
+platform::array_partition to_platform(PartitionType p) {
+    switch (p) {
+        case PartitionType::none: return platform::array_partition::none;
+        case PartitionType::block: return platform::array_partition::block;
+        case PartitionType::cyclic: return platform::array_partition::cyclic;
+        case PartitionType::complete: return platform::array_partition::complete;
+    }
+    return platform::array_partition::none;
+}
+
+}  // namespace
+
+plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design, const OperatorLatencies& ops,
+                         const Calibration& calibration, int width, int height)
+    : sc_module(name), interrupt("interrupt"),
+      frame_(design, ops, calibration, width, height), control_("control", plen_control_params{design.clock_mhz}),
+      preprocessing_("preprocessing", frame_, frame_start_), census_("census", frame_, frame_start_),
+      best_match_("best_match", frame_, frame_start_),
+      depth_("depth_evaluation", frame_, frame_start_, [this] { control_.set_done(); }) {
+    std::vector<int> ports = design.memory.image_hp_ports;
+    ports.push_back(design.memory.output_hp_port);
+    for (int p : ports) {
+        if (p < 0 || p > 3) throw InputError("plen_module: HP port " + std::to_string(p) + " does not exist (HP0..HP3)");
+        if (!m_axi[static_cast<std::size_t>(p)])
+            m_axi[static_cast<std::size_t>(p)] = std::make_unique<m_axi_socket>(("m_axi_hp" + std::to_string(p)).c_str());
+    }
+    control_.interrupt(interrupt);
+    control_.ap_start_out(ap_start_);
+    control_.ap_done_out(ap_done_);
+    preprocessing_.busy(busy_pp_);
+    census_.busy(busy_ct_);
+    best_match_.busy(busy_bm_);
+    depth_.busy(busy_de_);
+
+    // Channel capacities: the census line buffer holds window + 1 slices; the census buffer of
+    // Fig. 16 holds C0 slices, which must cover the reach of every target along the scan axis.
+    const int window = design.algorithm.census_window;
+    const int length = frame_.slice_length();
+    frame_.image_in.set_capacity(window + 1);
+    frame_.match_out.set_capacity(std::max(1, design.channel_depth_slices));
+    const int reach = frame_.census_reach_back + frame_.census_reach_forward + 1;
+    if (design.best_match.census_storage == CensusStorage::bram) {
+        if (design.best_match.buffer_slices < reach)
+            throw InputError("plen_module: best_match.buffer_slices = " + std::to_string(design.best_match.buffer_slices) +
+                             " cannot hold the " + std::to_string(reach) + " slices the targets reach along the scan axis");
+        frame_.census_out.set_capacity(design.best_match.buffer_slices);
+    }   // in DDR the census channel is unbounded: nothing is held back
+
+    // BRAM buffers, sized as HLS would bind them.
+    add_buffer("image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, 8,
+               design.census.line_buffer_partition == PartitionType::complete ? PartitionType::block
+                                                                              : PartitionType::none,
+               design.census.line_buffer_partition == PartitionType::complete ? static_cast<unsigned>(window + 1) : 1u);
+    if (design.best_match.census_storage == CensusStorage::bram)
+        // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p equal banks, like a
+        // 1-D cyclic partition of the same element count by F_s * F_p.
+        add_buffer("census_buffer", static_cast<std::uint64_t>(design.best_match.buffer_slices) * length,
+                   static_cast<unsigned>(census_bits(window)),
+                   design.best_match.buffer_partition == PartitionType::block ? PartitionType::cyclic
+                                                                               : design.best_match.buffer_partition,
+                   static_cast<unsigned>(design.best_match.buffer_partition_slices_factor *
+                                         design.best_match.buffer_partition_positions_factor));
+    if (design.best_match.validity_lut_in_bram)
+        add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height, 1, PartitionType::none, 1);
+    add_buffer("match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
+               PartitionType::none, 1);
+    frame_.bram18k = bram18k();
+    frame_.memory = this;
+
+    SC_HAS_PROCESS(plen_module);
+    SC_THREAD(controller);
+}
+
+void plen_module::add_buffer(const std::string& name, std::uint64_t depth, unsigned width_bits, PartitionType partition,
+                             unsigned factor) {
+    platform::bram_array_params p;
+    p.depth = depth;
+    p.width_bits = width_bits;
+    p.partition = to_platform(partition);
+    p.factor = factor;
+    p.read_latency_cycles = static_cast<unsigned>(frame_.ops.bram_read_cycles);
+    p.clock_mhz = frame_.design.clock_mhz;
+    plen_buffer b{name, std::make_unique<platform::bram_array>(name.c_str(), p),
+                  std::make_unique<tlm_utils::simple_initiator_socket<plen_module>>((name + "_tie_off").c_str())};
+    b.bus_tie_off->bind(b.array->s_port);
+    buffers_.push_back(std::move(b));
+}
+
+std::uint64_t plen_module::bram18k() const {
+    std::uint64_t n = 0;
+    for (const plen_buffer& b : buffers_) n += b.array->bram18k();
+    return n;
+}
+
+void plen_module::controller() {
+    sc_core::wait(control_.start_event());
+    frame_.image_addr = control_.argument(plen_reg::image_addr);
+    frame_.depth_addr = control_.argument(plen_reg::depth_addr);
+    frame_.census_addr = control_.argument(plen_reg::census_addr);
+    const auto w = control_.argument(plen_reg::width), h = control_.argument(plen_reg::height);
+    if (w != static_cast<std::uint64_t>(frame_.width) || h != static_cast<std::uint64_t>(frame_.height))
+        SC_REPORT_ERROR("plen_module", "frame size in the argument registers differs from the synthesised design");
+    frame_start_.notify(sc_core::SC_ZERO_TIME);
+}
+
+sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
+                                       std::uint64_t bytes, const sc_core::sc_time& start) {
+    m_axi_socket& socket = *m_axi[static_cast<std::size_t>(hp_port)];
+    const unsigned beat = static_cast<unsigned>(frame_.design.memory.data_width_bytes);
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    sc_core::sc_time end = std::max(start, now);
+    std::uint8_t* p = data;
+    for (const axi::burst& b :
+         axi::split_pl_request(addr, bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
+        tlm::tlm_generic_payload gp;
+        gp.set_command(command);
+        gp.set_address(b.addr);
+        gp.set_data_ptr(p);
+        gp.set_data_length(static_cast<unsigned>(b.bytes));
+        gp.set_streaming_width(static_cast<unsigned>(b.bytes));
+        gp.set_byte_enable_ptr(nullptr);
+        gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+        axi::axi_extension ext = axi::make_incr(b.bytes, beat);
+        ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
+        axi::attach_axi(gp, ext);
+        sc_core::sc_time delay = std::max(start, now) - now;
+        socket->b_transport(gp, delay);
+        if (gp.get_response_status() != tlm::TLM_OK_RESPONSE)
+            SC_REPORT_ERROR("plen_module", ("m_axi transfer failed at address " + std::to_string(b.addr)).c_str());
+        end = std::max(end, now + delay);
+        p += b.bytes;
+    }
+    return end;
+}
+
+void plen_module::trace(sc_core::sc_trace_file* tf) {
+    if (!tf) return;
+    frame_.image_in.trace_into(&occ_image_);
+    frame_.census_out.trace_into(&occ_census_);
+    frame_.match_out.trace_into(&occ_match_);
+    sc_core::sc_trace(tf, busy_pp_, "plen.preprocessing.busy");
+    sc_core::sc_trace(tf, busy_ct_, "plen.census.busy");
+    sc_core::sc_trace(tf, busy_bm_, "plen.best_match.busy");
+    sc_core::sc_trace(tf, busy_de_, "plen.depth_evaluation.busy");
+    sc_core::sc_trace(tf, occ_image_, "plen.channel.image_line_buffer.slices");
+    sc_core::sc_trace(tf, occ_census_, "plen.channel.census.slices");
+    sc_core::sc_trace(tf, occ_match_, "plen.channel.matches.slices");
+    sc_core::sc_trace(tf, ap_start_, "plen.ap_start");
+    sc_core::sc_trace(tf, ap_done_, "plen.ap_done");
+    sc_core::sc_trace(tf, interrupt, "plen.interrupt");
+}
+
+}  // namespace plensim::plen

@@ -1,0 +1,73 @@
+#pragma once
+// The Plen-Module (Fig. 17): the HLS accelerator in the PL. AXI4-Lite control slave, an AXI4
+// master per HP port it uses, an interrupt line, BRAM buffers, and the four dataflow stages of
+// Fig. 8 (pre-processing, census, best match, depth evaluation) joined by slice channels.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "model/plen/best_match_stage.h"
+#include "model/plen/census_stage.h"
+#include "model/plen/depth_stage.h"
+#include "model/plen/frame_context.h"
+#include "model/plen/plen_control.h"
+#include "model/plen/preprocessing_stage.h"
+#include "model/platform/bram_array.h"
+
+namespace plensim::plen {
+
+class plen_module;
+
+struct plen_buffer {
+    std::string name;
+    std::unique_ptr<platform::bram_array> array;
+    // The accelerator reaches its buffers directly; the array's bus port (for an AXI BRAM
+    // controller) is tied off.
+    std::unique_ptr<tlm_utils::simple_initiator_socket<plen_module>> bus_tie_off;
+};
+
+class plen_module : public sc_core::sc_module, public memory_master {
+public:
+    using m_axi_socket = tlm_utils::simple_initiator_socket<plen_module>;
+    std::array<std::unique_ptr<m_axi_socket>, 4> m_axi;   // to S_AXI_HPn_FPD; only the design's ports exist
+    sc_core::sc_out<bool> interrupt;                        // to IRQ_F2P
+
+    // Throws InputError when the design does not fit the frame (buffer smaller than the reach of
+    // the targets, a port outside HP0..HP3).
+    plen_module(sc_core::sc_module_name name, const PlenDesign& design, const OperatorLatencies& ops,
+                const Calibration& calibration, int width, int height);
+
+    sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
+                              std::uint64_t bytes, const sc_core::sc_time& start) override;
+
+    tlm::tlm_target_socket<>& s_axi_control() { return control_.s_axi_control; }   // AXI4-Lite, from M_AXI_HPM0_FPD
+    const frame_context& frame() const { return frame_; }
+    const std::vector<plen_buffer>& buffers() const { return buffers_; }
+    std::uint64_t bram18k() const;
+    void trace(sc_core::sc_trace_file* tf);
+
+private:
+    void controller();
+    void add_buffer(const std::string& name, std::uint64_t depth, unsigned width_bits, PartitionType partition,
+                    unsigned factor);
+
+    frame_context frame_;
+    plen_control control_;
+    sc_core::sc_event frame_start_;
+    preprocessing_stage preprocessing_;
+    census_stage census_;
+    best_match_stage best_match_;
+    depth_stage depth_;
+    std::vector<plen_buffer> buffers_;
+    sc_core::sc_signal<bool> busy_pp_{"busy_preprocessing"}, busy_ct_{"busy_census"}, busy_bm_{"busy_best_match"},
+        busy_de_{"busy_depth"}, ap_start_{"ap_start"}, ap_done_{"ap_done"};
+    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_image_{"occupancy_image"};
+    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_census_{"occupancy_census"};
+    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_match_{"occupancy_matches"};
+};
+
+}  // namespace plensim::plen

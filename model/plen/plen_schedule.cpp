@@ -1,0 +1,179 @@
+#include "model/plen/plen_schedule.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "model/hls/loop.h"
+#include <map>
+
+namespace plensim::plen {
+namespace {
+
+LoopTiming pipelined_loop(const LoopSchedule& sched, std::int64_t depth, hls::IIConstraints c) {
+    LoopTiming t;
+    t.pipelined = sched.pipelined;
+    t.depth_cycles = depth;
+    c.target_ii = sched.target_ii;
+    t.ii = sched.pipelined ? hls::derive_ii(c) : hls::IIResult{};
+    return t;
+}
+
+}  // namespace
+
+std::int64_t LoopTiming::latency(std::int64_t trip) const {
+    if (trip <= 0) return 0;
+    return pipelined ? hls::pipelined_loop_latency(trip, depth_cycles, ii.ii) : hls::sequential_loop_latency(trip, depth_cycles);
+}
+
+int census_buffer_banks(const BestMatchDesign& d, int slice_length) {
+    switch (d.buffer_partition) {
+        case PartitionType::none: return 1;
+        case PartitionType::complete: return d.buffer_slices * slice_length;
+        default: return d.buffer_partition_slices_factor * d.buffer_partition_positions_factor;
+    }
+}
+
+int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, int position) {
+    const int fs = d.buffer_partition_slices_factor, fp = d.buffer_partition_positions_factor;
+    switch (d.buffer_partition) {
+        case PartitionType::none: return 0;
+        case PartitionType::complete: return slice * slice_length + position;
+        case PartitionType::cyclic: return (slice % fs) * fp + position % fp;
+        case PartitionType::block: {
+            const int bs = (d.buffer_slices + fs - 1) / fs, bp = (slice_length + fp - 1) / fp;
+            return (slice / bs) * fp + position / bp;
+        }
+    }
+    return 0;
+}
+
+hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length) {
+    const BestMatchDesign& d = design.best_match;
+    if (d.buffer_partition == PartitionType::complete)   // registers: every access has its own
+        return {"census_buffer", static_cast<int>(candidates.size()), static_cast<int>(std::max<std::size_t>(1, candidates.size()))};
+    // A reference pixel in the middle of the buffer; the candidates' offsets along and across slices.
+    const int base_slice = d.buffer_slices / 2, base_pos = slice_length / 2;
+    std::map<int, int> per_bank;
+    for (const Candidate& c : candidates) {
+        const int along = design.scan == ScanOrder::row_major ? c.dy : c.dx;
+        const int across = design.scan == ScanOrder::row_major ? c.dx : c.dy;
+        const int slice = ((base_slice + along) % d.buffer_slices + d.buffer_slices) % d.buffer_slices;
+        const int pos = std::clamp(base_pos + across, 0, slice_length - 1);
+        ++per_bank[census_buffer_bank(d, slice_length, slice, pos)];
+    }
+    int busiest = 0;
+    for (const auto& [bank, n] : per_bank) busiest = std::max(busiest, n);
+    // Expressed as the busiest bank's accesses over one bank's 2 ports.
+    return {"census_buffer", busiest, 2};
+}
+
+StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies& ops, const SearchPlan& plan,
+                              int slice_length_px) {
+    StageSchedule s;
+    const int bram = ops.bram_read_cycles;
+
+    // BS1pp / BS2pp: one lens, one pixel per iteration; the validity LUT takes one write per cycle.
+    s.lens_loop = pipelined_loop(design.preprocessing.lens_loop, ops.lens_grid_iteration_cycles, {});
+    hls::IIConstraints lut;
+    lut.memories.push_back({"validity_lut", 1, 2});
+    s.pixel_classify = pipelined_loop(design.preprocessing.pixel_loop, ops.pixel_classify_iteration_cycles, lut);
+
+    // BS1ct: the window slides by one pixel; a new window column of `w` pixels enters per
+    // iteration. With the line buffer's rows partitioned completely each row is its own memory
+    // (1 read + 1 write per iteration on 2 ports); unpartitioned, the w reads and the write share 2.
+    const int w = design.algorithm.census_window;
+    hls::IIConstraints ct;
+    if (design.census.line_buffer_partition == PartitionType::complete) ct.memories.push_back({"line_buffer_row", 2, 2});
+    else ct.memories.push_back({"line_buffer", w + 1, 2});
+    s.census = pipelined_loop(design.census.pixel_loop, bram + ops.compare_cycles + 1, ct);
+
+    // Hamming distance (Section 5.4): XOR, population count, compare with the running minimum.
+    const int bits = census_bits(w);
+    s.hamming_cycles = hls::hamming_timing(bits, design.best_match.hamming, ops.hamming).cycles;
+    s.candidates_per_target = plan.candidates_per_target;
+    const BestMatchDesign& bm = design.best_match;
+    const bool ddr = bm.census_storage == CensusStorage::ddr;
+    const int read_latency = ddr ? ops.maxi_assumed_latency_cycles : bram;
+
+    // BS3bc: pipelining the target loop fully unrolls the candidate loop (UG1399).
+    const int m = plan.candidates_per_target;
+    const int unroll = design.best_match.target_loop.pipelined ? m : std::clamp(bm.candidate_loop.unroll_factor, 1, m);
+    s.candidate_trip = hls::unrolled_trip(m, unroll);
+
+    // Ports of the census storage: one m_axi port (one read per cycle), or the buffer's banks.
+    s.census_buffer_banks = census_buffer_banks(bm, slice_length_px);
+    auto memory_for = [&](int first, int count, const TargetPlan& tp) {
+        if (ddr) return hls::MemoryUse{"m_axi_census", count, 1};
+        const auto begin = tp.candidates.begin() + first;
+        const auto end = tp.candidates.begin() + std::min(m, first + count);
+        return census_buffer_use(design, std::vector<Candidate>(begin, end), slice_length_px);
+    };
+    // Static analysis as HLS does it: the worst access group over every target.
+    hls::MemoryUse worst{"census_buffer", 0, 2};
+    int worst_ii = 0;
+    for (const TargetPlan& tp : plan.targets)
+        for (int first = 0; first < m; first += unroll) {
+            const hls::MemoryUse use = memory_for(first, unroll, tp);
+            const int ii = hls::memory_bound_ii(use);
+            if (ii > worst_ii) {
+                worst_ii = ii;
+                worst = use;
+            }
+        }
+    const int reduce_levels = hls::ceil_log2(unroll + 1);
+    hls::IIConstraints cand;
+    cand.memories.push_back(worst);
+    cand.recurrences.push_back({"running minimum", ops.compare_cycles, 1});
+    s.candidate = pipelined_loop(bm.candidate_loop, read_latency + s.hamming_cycles + ops.compare_cycles * reduce_levels, cand);
+
+    // BS2bc: one target per iteration. Early termination (Section 5.2) makes the next target
+    // depend on whether the previous one matched: a loop-carried chain of Hamming + compare.
+    hls::IIConstraints tgt;
+    tgt.memories.push_back(worst);
+    tgt.recurrences.push_back({"early-termination flag", s.hamming_cycles + ops.compare_cycles, 1});
+    const std::int64_t target_body = design.best_match.target_loop.pipelined
+                                         ? read_latency + s.hamming_cycles + ops.compare_cycles * reduce_levels + ops.compare_cycles
+                                         : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
+    s.target = pipelined_loop(design.best_match.target_loop, target_body, tgt);
+
+    // BS1bc: the reference code and its validity are fetched before the search.
+    const int validity_latency = bm.validity_lut_in_bram ? bram : read_latency;
+    s.reference_fetch_cycles = std::max(read_latency, validity_latency) + ops.compare_cycles;
+    s.invalid_pixel_cycles = validity_latency + ops.compare_cycles;
+
+    const int divide = design.algorithm.arithmetic == DepthArithmetic::floating_point
+                           ? ops.float_divide_cycles
+                           : ops.fixed_divide_cycles_per_bit *
+                                 (design.algorithm.fixed_point.integer_bits + design.algorithm.fixed_point.fraction_bits);
+    s.depth = pipelined_loop(design.depth.pixel_loop, bram + divide + ops.compare_cycles, {});
+    return s;
+}
+
+std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& work) {
+    if (work.stop == StopReason::invalid_pixel) return s.invalid_pixel_cycles;
+    // The target loop's trip count varies per pixel, so it is not flattened into the pixel loop:
+    // +1 entry, +1 exit (facts §8).
+    constexpr std::int64_t entry_exit = 2;
+    return s.reference_fetch_cycles + entry_exit + s.target.latency(work.targets_visited);
+}
+
+std::string StageSchedule::describe() const {
+    std::ostringstream o;
+    auto line = [&](const char* name, const LoopTiming& t) {
+        o << name << ": depth " << t.depth_cycles;
+        if (t.pipelined) o << ", " << t.ii.describe();
+        else o << ", not pipelined";
+        o << "\n";
+    };
+    line("BS1pp lens loop", lens_loop);
+    line("BS2pp pixel loop", pixel_classify);
+    line("BS1ct census loop", census);
+    line("BS3bc candidate loop", candidate);
+    line("BS2bc target loop", target);
+    line("depth loop", depth);
+    o << "hamming " << hamming_cycles << " cycles, candidate trip " << candidate_trip << " of M = " << candidates_per_target
+      << "\n";
+    return o.str();
+}
+
+}  // namespace plensim::plen

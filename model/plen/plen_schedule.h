@@ -1,0 +1,54 @@
+#pragma once
+// Static HLS schedule of the Plen-Module stages: iteration depths and initiation intervals
+// derived from the design and the operator latencies with the rules of model/hls/, and the
+// cycle counts of one slice / one reference pixel for given trip counts. No SystemC: the
+// stages (model/plen/*_stage.h) charge these cycles and add what the memories make them wait.
+#include <cstdint>
+#include <string>
+
+#include "kernels/best_match.h"
+#include "model/hls/ii.h"
+#include "model/plen/plen_design.h"
+
+namespace plensim::plen {
+
+struct LoopTiming {
+    bool pipelined = false;
+    std::int64_t depth_cycles = 0;   // latency of one iteration
+    hls::IIResult ii;                // when pipelined
+    [[nodiscard]] std::int64_t latency(std::int64_t trip) const;   // HLS: depth + II (trip - 1)
+};
+
+struct StageSchedule {
+    LoopTiming lens_loop;            // BS1pp
+    LoopTiming pixel_classify;       // BS2pp
+    LoopTiming census;               // BS1ct
+    LoopTiming candidate;            // BS3bc (one pass over the candidates of one target)
+    LoopTiming target;               // BS2bc
+    std::int64_t candidate_trip = 0; // iterations of the candidate loop after unrolling
+    std::int64_t candidates_per_target = 0;   // M (Eq. 15)
+    std::int64_t reference_fetch_cycles = 0;  // BS1bc: reference code + validity before the search
+    std::int64_t invalid_pixel_cycles = 0;    // validity test of a pixel that is not searched
+    LoopTiming depth;                // depth evaluation per pixel
+    int hamming_cycles = 0;
+    int census_buffer_banks = 1;
+    std::string describe() const;    // one line per loop for reports
+};
+
+// Derives every loop's depth and II. `plan` gives the candidate offsets (bank conflicts of the
+// census buffer follow from them), `image_width` the buffer geometry.
+StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies& ops, const SearchPlan& plan,
+                              int slice_length_px);
+
+// Cycles of the best-match loop nest for one reference pixel with its exact work counters
+// (memories at their scheduled latency; DDR stalls are added by the stage).
+std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& work);
+
+// Bank of a census-buffer element [slice][position] for the design's 2-D array_partition.
+int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, int position);
+int census_buffer_banks(const BestMatchDesign& d, int slice_length);
+// Resource-bound II of reading the given candidates of one iteration from the census buffer:
+// the busiest bank's accesses over its 2 ports (UG1399 "Array Partitioning").
+hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length);
+
+}  // namespace plensim::plen

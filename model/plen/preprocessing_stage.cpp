@@ -1,0 +1,42 @@
+#include "model/plen/preprocessing_stage.h"
+
+namespace plensim::plen {
+
+preprocessing_stage::preprocessing_stage(sc_core::sc_module_name name, frame_context& frame,
+                                         const sc_core::sc_event& start)
+    : sc_module(name), busy("busy"), f_(frame), start_(start) {
+    SC_HAS_PROCESS(preprocessing_stage);
+    SC_THREAD(run);
+}
+
+void preprocessing_stage::run() {
+    busy.write(false);
+    sc_core::wait(start_);
+    stage_stats& st = f_.preprocessing_stats;
+    st.start_time = sc_core::sc_time_stamp();
+    f_.geometry = compute_mla_geometry(f_.lattice, f_.calibration, f_.width, f_.height);
+
+    busy.write(true);
+    // BS1pp: one iteration per lens of the grid.
+    const std::int64_t lens_cycles = f_.schedule.lens_loop.latency(static_cast<std::int64_t>(f_.geometry.lenses.size()));
+    sc_core::wait(f_.clock * static_cast<double>(lens_cycles));
+    st.busy_cycles += static_cast<std::uint64_t>(lens_cycles);
+    st.iterations += f_.geometry.lenses.size();
+
+    // BS2pp: one pixel per iteration, flattened over the frame: the pipeline fills once.
+    const LoopTiming& loop = f_.schedule.pixel_classify;
+    const int slices = f_.slice_count();
+    const std::int64_t length = f_.slice_length();
+    for (int s = 0; s < slices; ++s) {
+        std::int64_t cycles = loop.pipelined ? loop.ii.ii * length : loop.latency(length);
+        if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
+        sc_core::wait(f_.clock * static_cast<double>(cycles));
+        st.busy_cycles += static_cast<std::uint64_t>(cycles);
+        st.iterations += static_cast<std::uint64_t>(length);
+        f_.geometry_out.publish(s + 1);
+    }
+    busy.write(false);
+    st.end_time = sc_core::sc_time_stamp();
+}
+
+}  // namespace plensim::plen

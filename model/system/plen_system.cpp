@@ -1,0 +1,266 @@
+#include "model/system/plen_system.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "kernels/golden.h"
+#include "kernels/metrics.h"
+#include "kernels/report_json.h"
+#include "model/plen/census_stage.h"
+
+namespace plensim::system {
+
+ps_driver_params plen_system::driver_params(const platform::platform_params& p, int width, int height) {
+    ps_driver_params d;
+    d.timer_base_addr = p.address_map.axi_timer.base_bytes;
+    d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
+    d.width = static_cast<std::uint32_t>(width);
+    d.height = static_cast<std::uint32_t>(height);
+    d.timer_clock_mhz = p.axi_timer.clock_mhz;
+    return d;
+}
+
+plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg, const plen::PlenDesign& design,
+                         const plen::OperatorLatencies& ops, const Calibration& calibration, int width, int height)
+    : sc_module(name), platform("zcu102", cfg), plen("plen_module", design, ops, calibration, width, height),
+      driver("apu", driver_params(platform.params(), width, height), platform.gic(),
+             [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }),
+      driver_params_(driver_params(platform.params(), width, height)) {
+    for (int n = 0; n < 4; ++n)
+        if (plen.m_axi[static_cast<std::size_t>(n)])
+            plen.m_axi[static_cast<std::size_t>(n)]->bind(platform.hp_port_socket(n));
+    platform.bind_plen_control(plen.s_axi_control());
+    plen.interrupt(platform.irq_line(static_cast<int>(driver_params_.irq_f2p_line)));
+}
+
+void plen_system::load_image(const GreyImage& image) {
+    // The PS stores the frame in the layout the accelerator reads (Fig. 15b for column blocks).
+    std::vector<std::uint8_t> stored(image.data.size());
+    for (std::size_t offset = 0; offset < stored.size(); ++offset)
+        stored[offset] = image.data[plen::image_pixel_at_offset(plen.frame(), offset)];
+    platform.ddr_write_dbg(driver_params_.image_addr, stored.data(), stored.size());
+}
+
+DepthMap plen_system::read_depth_map() {
+    const plen::frame_context& f = plen.frame();
+    DepthMap d(f.width, f.height, 0.0f);
+    platform.ddr_read_dbg(driver_params_.depth_addr, d.data.data(), d.data.size() * sizeof(float));
+    return d;
+}
+
+void plen_system::trace(sc_core::sc_trace_file* tf) {
+    platform.trace(tf);
+    plen.trace(tf);
+}
+
+namespace {
+
+nlohmann::json stage_json(const plen::stage_stats& s, const sc_core::sc_time& clock) {
+    return {{"busy_cycles", s.busy_cycles},
+            {"stall_cycles", s.stall_cycles},
+            {"idle_cycles", s.idle_cycles},
+            {"iterations", s.iterations},
+            {"achieved_ii", s.achieved_ii()},
+            {"transactions", s.transactions},
+            {"bytes", s.bytes},
+            {"start_cycle", static_cast<std::uint64_t>(s.start_time / clock + 0.5)},
+            {"end_cycle", static_cast<std::uint64_t>(s.end_time / clock + 0.5)}};
+}
+
+nlohmann::json loop_json(const plen::LoopTiming& t) {
+    nlohmann::json j = {{"pipelined", t.pipelined}, {"depth_cycles", t.depth_cycles}};
+    if (t.pipelined) {
+        j["ii"] = t.ii.ii;
+        j["ii_reason"] = t.ii.describe();
+    }
+    return j;
+}
+
+bool equal_work(const PixelWork& a, const PixelWork& b) {
+    return a.targets_visited == b.targets_visited && a.targets_present == b.targets_present &&
+           a.candidates_compared == b.candidates_compared && a.groups_visited == b.groups_visited && a.stop == b.stop;
+}
+
+}  // namespace
+
+frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path) {
+    const plen::PlenDesign design = plen::plen_design_from_config(cfg);
+    const plen::OperatorLatencies ops = plen::operator_latencies_from_config(cfg);
+    plen_system top("system", cfg, design, ops, in.calibration, in.image.width, in.image.height);
+    cfg.check_all_used();   // a misspelt key is an error, not a silent default
+
+    sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
+    // The VCD is written under a temporary name and renamed when the run has succeeded.
+    sc_core::sc_trace_file* tf = nullptr;
+    std::string vcd_temp;
+    struct remove_on_failure {
+        std::string path;
+        ~remove_on_failure() {
+            if (!path.empty()) std::filesystem::remove(path);
+        }
+    } partial_vcd;
+    if (!vcd_path.empty()) {
+        vcd_temp = vcd_path + ".partial." + std::to_string(::getpid());
+        partial_vcd.path = vcd_temp + ".vcd";
+        tf = sc_core::sc_create_vcd_trace_file(vcd_temp.c_str());   // SystemC appends ".vcd"
+        tf->set_time_unit(1, sc_core::SC_PS);   // DDR commands fall on 0.9375 ns clock edges
+        top.trace(tf);
+    }
+    top.load_image(in.image);
+    sc_core::sc_start();
+    if (tf) sc_core::sc_close_vcd_trace_file(tf);
+
+    const ps_driver_result& drv = top.driver.result();
+    if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");
+    if (tf) {
+        std::filesystem::rename(vcd_temp + ".vcd", vcd_path);
+        partial_vcd.path.clear();
+    }
+    const plen::frame_context& f = top.plen.frame();
+    frame_outputs out;
+    out.depth = top.read_depth_map();
+
+    // Functional check against the golden model, bit for bit.
+    const GoldenResult golden = run_golden_model(in.image, in.calibration, design.algorithm);
+    bool census_equal = golden.census == f.census, depth_equal = golden.depth.data.size() == out.depth.data.size();
+    for (std::size_t p = 0; depth_equal && p < out.depth.data.size(); ++p)
+        depth_equal = std::memcmp(&golden.depth.data[p], &out.depth.data[p], sizeof(float)) == 0;
+    bool matches_equal = true;
+    for (std::size_t p = 0; matches_equal && p < golden.matches.matches.data.size(); ++p) {
+        const BestMatch &a = golden.matches.matches.data[p], &b = f.matches.matches.data[p];
+        matches_equal = a.target == b.target && a.candidate == b.candidate && a.cost == b.cost &&
+                        equal_work(golden.matches.work.data[p], f.matches.work.data[p]);
+    }
+    out.golden_equal = census_equal && depth_equal && matches_equal;
+
+    const double clock_mhz = design.clock_mhz;
+    const zcu102_stats ps = top.platform.stats();
+    const sc_core::sc_time active = f.last_write_done - drv.start_written_at;
+    const double active_s = active.to_seconds();
+    const std::uint64_t active_cycles = f.cycles(active);
+    nlohmann::json& r = out.report;
+    r["design"] = {{"name", design.name}, {"paper_section", design.paper_section}, {"config_hash", cfg.hash_hex()}};
+    r["input"] = in.description;
+    r["execution_cycles"] = drv.timer_cycles;
+    r["execution_time_ms"] = drv.execution_time_ms;
+    r["fps"] = drv.execution_time_ms > 0 ? 1000.0 / drv.execution_time_ms : 0.0;
+    r["clock_mhz"] = clock_mhz;
+    r["accelerator_cycles"] = active_cycles;
+    r["bram18k"] = top.plen.bram18k();
+    nlohmann::json buffers = nlohmann::json::array();
+    for (const plen::plen_buffer& b : top.plen.buffers())
+        buffers.push_back({{"name", b.name},
+                           {"bram18k", b.array->bram18k()},
+                           {"banks", b.array->banks()},
+                           {"ports_per_cycle", b.array->ports_per_cycle()}});
+    r["bram_buffers"] = buffers;
+    r["stages"] = {{"preprocessing", stage_json(f.preprocessing_stats, f.clock)},
+                   {"census", stage_json(f.census_stats, f.clock)},
+                   {"best_match", stage_json(f.best_match_stats, f.clock)},
+                   {"depth_evaluation", stage_json(f.depth_stats, f.clock)}};
+    const plen::StageSchedule& sch = f.schedule;
+    r["schedule"] = {{"lens_loop", loop_json(sch.lens_loop)},
+                     {"pixel_classify_loop", loop_json(sch.pixel_classify)},
+                     {"census_loop", loop_json(sch.census)},
+                     {"candidate_loop", loop_json(sch.candidate)},
+                     {"target_loop", loop_json(sch.target)},
+                     {"depth_loop", loop_json(sch.depth)},
+                     {"hamming_cycles", sch.hamming_cycles},
+                     {"candidate_trip", sch.candidate_trip},
+                     {"candidates_per_target", sch.candidates_per_target}};
+    // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
+    if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
+        const double ports = std::min<double>(2.0 * sch.census_buffer_banks, 1e9);
+        r["census_buffer_port_utilisation"] =
+            static_cast<double>(sch.candidates_per_target) / (ports * static_cast<double>(sch.target.ii.ii));
+    }
+    const std::uint64_t hits = ps.ddr.row_hits, misses = ps.ddr.row_misses, conflicts = ps.ddr.row_conflicts;
+    const double accesses = static_cast<double>(hits + misses + conflicts);
+    r["ddr"] = {{"bytes_read", ps.ddr.bytes_read},
+                {"bytes_written", ps.ddr.bytes_written},
+                {"reads", ps.ddr.reads},
+                {"writes", ps.ddr.writes},
+                {"bandwidth_gb_per_s", active_s > 0 ? (ps.ddr.bytes_read + ps.ddr.bytes_written) / active_s / 1e9 : 0.0},
+                {"row_hits", hits},
+                {"row_misses", misses},
+                {"row_conflicts", conflicts},
+                {"row_hit_rate", accesses > 0 ? static_cast<double>(hits) / accesses : 0.0},
+                {"refresh_stalls", ps.ddr.refresh_stalls}};
+    nlohmann::json hp = nlohmann::json::array();
+    for (std::size_t n = 0; n < ps.hp.size(); ++n) {
+        const platform::hp_port_stats& h = ps.hp[n];
+        hp.push_back({{"name", "S_AXI_HP" + std::to_string(n) + "_FPD"},
+                      {"read_transactions", h.read_transactions},
+                      {"write_transactions", h.write_transactions},
+                      {"ps_bursts", h.ps_bursts},
+                      {"bytes_read", h.bytes_read},
+                      {"bytes_written", h.bytes_written},
+                      {"read_utilisation", active_cycles ? static_cast<double>(h.read_busy_cycles) / active_cycles : 0.0},
+                      {"write_utilisation", active_cycles ? static_cast<double>(h.write_busy_cycles) / active_cycles : 0.0},
+                      {"max_outstanding_reads", h.max_outstanding_reads},
+                      {"max_outstanding_writes", h.max_outstanding_writes}});
+    }
+    r["hp_ports"] = hp;
+    r["transactions"] = {{"census_stage", f.census_stats.transactions},
+                         {"best_match_stage", f.best_match_stats.transactions},
+                         {"depth_stage", f.depth_stats.transactions},
+                         {"apu_register_accesses", drv.register_accesses},
+                         {"protocol_violations", ps.protocol_violations}};
+    r["interrupt"] = {{"isr_before_clear", drv.isr_before_clear}, {"isr_after_clear", drv.isr_after_clear}};
+    const DepthMetrics m = compute_metrics(out.depth, f.geometry.valid, in.truth ? &*in.truth : nullptr);
+    r["depth"] = {{"metrics", metrics_to_json(m, in.truth.has_value())},
+                  {"work", work_to_json(f.matches.work)},
+                  {"golden_equal", out.golden_equal},
+                  {"census_equal", census_equal},
+                  {"matches_equal", matches_equal},
+                  {"depth_equal", depth_equal}};
+
+    std::ostringstream t;
+    char line[256];
+    std::snprintf(line, sizeof line, "design            %s\n", design.name.c_str());
+    t << line;
+    std::snprintf(line, sizeof line, "execution time    %.3f ms  (%llu cycles at %.0f MHz, AXI Timer)   %.1f fps\n",
+                  drv.execution_time_ms, static_cast<unsigned long long>(drv.timer_cycles), clock_mhz,
+                  r["fps"].get<double>());
+    t << line;
+    std::snprintf(line, sizeof line, "BRAM_18K          %llu of 1824\n", static_cast<unsigned long long>(top.plen.bram18k()));
+    t << line;
+    t << "stage               busy      stall       idle   achieved II   transactions\n";
+    for (const plen::stage_stats* s : {&f.preprocessing_stats, &f.census_stats, &f.best_match_stats, &f.depth_stats}) {
+        std::snprintf(line, sizeof line, "%-16s %10llu %10llu %10llu %12.3f %14llu\n", s->name.c_str(),
+                      static_cast<unsigned long long>(s->busy_cycles), static_cast<unsigned long long>(s->stall_cycles),
+                      static_cast<unsigned long long>(s->idle_cycles), s->achieved_ii(),
+                      static_cast<unsigned long long>(s->transactions));
+        t << line;
+    }
+    t << sch.describe();
+    std::snprintf(line, sizeof line, "DDR               %.2f MB read, %.2f MB written, %.3f GB/s, row-hit rate %.3f\n",
+                  ps.ddr.bytes_read / 1e6, ps.ddr.bytes_written / 1e6, r["ddr"]["bandwidth_gb_per_s"].get<double>(),
+                  r["ddr"]["row_hit_rate"].get<double>());
+    t << line;
+    for (const auto& h : hp) {
+        if (h["read_transactions"].get<std::uint64_t>() + h["write_transactions"].get<std::uint64_t>() == 0) continue;
+        std::snprintf(line, sizeof line, "%-17s %llu reads, %llu writes, R %.1f %%, W %.1f %% busy\n",
+                      h["name"].get<std::string>().c_str(),
+                      static_cast<unsigned long long>(h["read_transactions"].get<std::uint64_t>()),
+                      static_cast<unsigned long long>(h["write_transactions"].get<std::uint64_t>()),
+                      100.0 * h["read_utilisation"].get<double>(), 100.0 * h["write_utilisation"].get<double>());
+        t << line;
+    }
+    std::snprintf(line, sizeof line, "depth             %zu estimates, density %.3f", m.valid_pixels, m.density);
+    t << line;
+    if (in.truth) {
+        std::snprintf(line, sizeof line, ", BPR %.2f %%, AbsRel %.3f", m.bad_pixel_rate_percent, m.abs_rel_error);
+        t << line;
+    }
+    t << (out.golden_equal ? "; equal to the golden model\n" : "; DIFFERS from the golden model\n");
+    out.table = t.str();
+    return out;
+}
+
+}  // namespace plensim::system

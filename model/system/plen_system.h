@@ -1,0 +1,55 @@
+#pragma once
+// Fig. 17 as one simulation: the ZCU102 PS side, the Plen-Module in the PL, and the APU driver.
+// run_frame() elaborates it once (SystemC allows one elaboration per process), loads the raw
+// image into DDR, runs the driver to the end, and returns the report.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <systemc>
+
+#include "kernels/calibration.h"
+#include "kernels/plane.h"
+#include "model/config/config.h"
+#include "model/plen/plen_module.h"
+#include "model/system/ps_driver.h"
+#include "model/system/zcu102_platform.h"
+
+namespace plensim::system {
+
+class plen_system : public sc_core::sc_module {
+public:
+    plen_system(sc_core::sc_module_name name, const config::Config& cfg, const plen::PlenDesign& design,
+                const plen::OperatorLatencies& ops, const Calibration& calibration, int width, int height);
+
+    zcu102_platform platform;
+    plen::plen_module plen;
+    ps_driver driver;
+
+    void load_image(const GreyImage& image);   // untimed: the frame is in DDR before the driver starts
+    DepthMap read_depth_map();                  // untimed read-back of the output buffer
+    void trace(sc_core::sc_trace_file* tf);
+
+private:
+    static ps_driver_params driver_params(const platform::platform_params& p, int width, int height);
+    ps_driver_params driver_params_;
+};
+
+struct frame_inputs {
+    GreyImage image;
+    Calibration calibration;
+    std::optional<DepthMap> truth;
+    nlohmann::json description;
+};
+
+struct frame_outputs {
+    nlohmann::json report;      // report.json
+    std::string table;          // the same for people
+    DepthMap depth;             // read back from DDR
+    bool golden_equal = false;  // depth, census, matches and work counters equal the golden model's
+};
+
+// Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
+frame_outputs run_frame(const config::Config& cfg, const frame_inputs& inputs, const std::string& vcd_path = "");
+
+}  // namespace plensim::system

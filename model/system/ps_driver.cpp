@@ -1,0 +1,92 @@
+#include "model/system/ps_driver.h"
+
+#include "model/plen/plen_control.h"
+#include "model/platform/axi_timer.h"
+#include "tlm/axi_extension.h"
+
+namespace plensim::system {
+
+ps_driver::ps_driver(sc_core::sc_module_name name, ps_driver_params params, platform::gic& gic, bus m_axi_hpm0)
+    : sc_module(name), p_(params), gic_(gic), m_axi_hpm0_(std::move(m_axi_hpm0)) {
+    SC_HAS_PROCESS(ps_driver);
+    SC_THREAD(run);
+}
+
+std::uint32_t ps_driver::read32(std::uint64_t addr) {
+    std::uint32_t value = 0;
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_READ_COMMAND);
+    gp.set_address(addr);
+    gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
+    gp.set_data_length(4);
+    gp.set_streaming_width(4);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    axi::attach_axi(gp, axi::make_lite());
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    m_axi_hpm0_(gp, delay);
+    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) SC_REPORT_ERROR("ps_driver", "AXI-Lite read failed");
+    sc_core::wait(delay);   // device memory: the CPU waits for every read
+    ++result_.register_accesses;
+    return value;
+}
+
+void ps_driver::write32(std::uint64_t addr, std::uint32_t value) {
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_WRITE_COMMAND);
+    gp.set_address(addr);
+    gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
+    gp.set_data_length(4);
+    gp.set_streaming_width(4);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    axi::attach_axi(gp, axi::make_lite());
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    m_axi_hpm0_(gp, delay);
+    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) SC_REPORT_ERROR("ps_driver", "AXI-Lite write failed");
+    sc_core::wait(delay);   // strongly ordered device writes: the next access follows the response
+    ++result_.register_accesses;
+}
+
+void ps_driver::run() {
+    namespace reg = plen::plen_reg;
+    namespace tmr = platform::axi_timer_reg;
+    const std::uint64_t plen = p_.plen_control_base_addr, timer = p_.timer_base_addr;
+    // Arguments: one 64-bit argument per 8-byte slot (UG1399), written as two 32-bit words.
+    auto write_arg = [&](std::uint64_t offset, std::uint64_t value) {
+        write32(plen + offset, static_cast<std::uint32_t>(value));
+        write32(plen + offset + 4, static_cast<std::uint32_t>(value >> 32));
+    };
+    write_arg(reg::image_addr, p_.image_addr);
+    write_arg(reg::depth_addr, p_.depth_addr);
+    write_arg(reg::census_addr, p_.census_scratch_addr);
+    write_arg(reg::width, p_.width);
+    write_arg(reg::height, p_.height);
+    write32(plen + reg::gie, 1);
+    write32(plen + reg::ier, 1);   // ap_done interrupt
+    const unsigned irq_id = platform::gic::id_of_f2p(p_.irq_f2p_line);
+    gic_.enable(irq_id);
+
+    // Timer 0: load 0, then count up from the moment the driver starts the accelerator.
+    write32(timer + tmr::tlr0, 0);
+    write32(timer + tmr::tcsr0, tmr::load);
+    write32(timer + tmr::tcsr0, tmr::ent);
+    write32(plen + reg::ctrl, reg::ap_start);
+    result_.start_written_at = sc_core::sc_time_stamp();
+
+    // Sleep (WFI) until the GIC raises the PL interrupt, then the ISR runs.
+    while (gic_.acknowledge() != irq_id) sc_core::wait(gic_.irq_event());
+    result_.interrupt_seen_at = sc_core::sc_time_stamp();
+    const std::uint32_t count = read32(timer + tmr::tcr0);
+    result_.isr_before_clear = read32(plen + reg::isr);
+    write32(plen + reg::isr, result_.isr_before_clear & 1u);   // toggle-on-write clears ap_done status
+    result_.isr_after_clear = read32(plen + reg::isr);
+    result_.ctrl_after_done = read32(plen + reg::ctrl);
+    gic_.end_of_interrupt(irq_id);
+    write32(timer + tmr::tcsr0, 0);   // stop
+
+    result_.timer_cycles = count;
+    result_.execution_time_ms = static_cast<double>(count) / (p_.timer_clock_mhz * 1e3);
+    result_.completed = true;
+
+}
+
+}  // namespace plensim::system

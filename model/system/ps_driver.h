@@ -1,0 +1,59 @@
+#pragma once
+// The APU running the paper's bare-metal driver (Section 6) as a sequence of bus accesses over
+// M_AXI_HPM0_FPD: program the Plen-Module's argument registers, enable its interrupt, reset and
+// start the AXI Timer, set ap_start, sleep until the GIC signals the PL interrupt, acknowledge and
+// clear it, and read the timer. The execution time reported is what this timer measured.
+#include <cstdint>
+#include <functional>
+
+#include <systemc>
+#include <tlm>
+
+#include "model/platform/gic.h"
+
+namespace plensim::system {
+
+struct ps_driver_params {
+    std::uint64_t timer_base_addr = 0xA0000000;     // AXI Timer on the HPM0 map
+    std::uint64_t plen_control_base_addr = 0xA0010000;
+    std::uint64_t image_addr = 0x10000000;          // frame buffers in PS DDR
+    std::uint64_t depth_addr = 0x11000000;
+    std::uint64_t census_scratch_addr = 0x12000000;
+    unsigned irq_f2p_line = 0;                      // IRQ_F2P[n] the Plen-Module drives
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    double timer_clock_mhz = 200.0;
+};
+
+struct ps_driver_result {
+    bool completed = false;
+    std::uint64_t timer_cycles = 0;                 // AXI Timer count from start to the read in the ISR path
+    double execution_time_ms = 0.0;
+    std::uint32_t isr_before_clear = 0;
+    std::uint32_t isr_after_clear = 0;
+    std::uint32_t ctrl_after_done = 0;
+    sc_core::sc_time start_written_at = sc_core::SC_ZERO_TIME;
+    sc_core::sc_time interrupt_seen_at = sc_core::SC_ZERO_TIME;
+    std::uint64_t register_accesses = 0;
+};
+
+class ps_driver : public sc_core::sc_module {
+public:
+    // The APU's master port into the PS interconnect (the platform's `apu` socket, M_AXI_HPM0_FPD side).
+    using bus = std::function<void(tlm::tlm_generic_payload&, sc_core::sc_time&)>;
+
+    ps_driver(sc_core::sc_module_name name, ps_driver_params params, platform::gic& gic, bus m_axi_hpm0);
+    const ps_driver_result& result() const { return result_; }
+
+private:
+    void run();
+    std::uint32_t read32(std::uint64_t addr);
+    void write32(std::uint64_t addr, std::uint32_t value);
+
+    ps_driver_params p_;
+    platform::gic& gic_;
+    bus m_axi_hpm0_;
+    ps_driver_result result_;
+};
+
+}  // namespace plensim::system

@@ -1,0 +1,127 @@
+// Static schedule of the Plen-Module stages (model/plen/plen_schedule.h): depths and IIs follow
+// the HLS rules of model/hls and the operator latencies; per-pixel cycles follow the loop nest.
+#include <catch2/catch.hpp>
+
+#include "kernels/best_match.h"
+#include "model/plen/plen_schedule.h"
+
+using namespace plensim;
+using namespace plensim::plen;
+
+namespace {
+
+Calibration calib(double d, double rotation) {
+    Calibration c;
+    c.diameter_px = d;
+    c.rotation_rad = rotation;
+    c.lens_border_px = 1.0;
+    c.lens_base_x = {std::cos(rotation), std::sin(rotation)};
+    c.lens_base_y = {std::cos(rotation + M_PI / 3), std::sin(rotation + M_PI / 3)};
+    c.lens_types[1].offset = c.lens_base_x;
+    c.lens_types[2].offset = c.lens_base_x * -1.0;
+    return c;
+}
+
+struct Setup {
+    PlenDesign design;
+    OperatorLatencies ops;
+    SearchPlan plan;
+    Setup(double d = 23.2, double rotation = M_PI / 2) {
+        const Calibration c = calib(d, rotation);
+        const LensLattice lattice(c, 512, 512);
+        MlaGeometry g;
+        g.diameter_px = d;
+        g.lens_border_px = 1.0;
+        plan = make_search_plan(lattice, g, design.algorithm);
+        ops.hamming.adder_level_delay_ns = 0.6;
+        ops.hamming.chain_delay_per_bit_ns = 0.6;
+    }
+    StageSchedule schedule() const { return derive_schedule(design, ops, plan, 512); }
+};
+
+}  // namespace
+
+TEST_CASE("Census loop with a completely partitioned line buffer reaches II 1", "[plen_schedule]") {
+    Setup s;
+    s.design.census.line_buffer_partition = PartitionType::complete;
+    CHECK(s.schedule().census.ii.ii == 1);
+}
+
+TEST_CASE("Census loop on an unpartitioned line buffer is port bound: (5 reads + 1 write) / 2 ports = II 3", "[plen_schedule]") {
+    Setup s;
+    s.design.census.line_buffer_partition = PartitionType::none;
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.census.ii.ii == 3);
+    CHECK(sch.census.ii.bound == hls::IIBound::memory_ports);
+}
+
+TEST_CASE("Adder-tree Hamming on 24 bits takes 1 cycle, the sequential chain 4 at 200 MHz", "[plen_schedule]") {
+    // tree: 5 levels x 0.6 ns = 3 ns <= 5 ns x (1 - 0.125) = 4.375 ns -> 1 cycle
+    // chain: 23 x 0.6 ns = 13.8 ns -> ceil(13.8 / 4.375) = 4 cycles
+    Setup s;
+    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
+    CHECK(s.schedule().hamming_cycles == 1);
+    s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
+    CHECK(s.schedule().hamming_cycles == 4);
+}
+
+TEST_CASE("Pipelined target loop: the early-termination recurrence sets II = Hamming + compare", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.buffer_partition = PartitionType::complete;   // no port limit
+    s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.target.ii.ii == 4 + 1);
+    CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
+}
+
+TEST_CASE("An unpartitioned census buffer serves the 22 unrolled candidates over 2 ports: II 11", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.buffer_partition = PartitionType::none;
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.candidates_per_target == 22);
+    CHECK(sch.target.ii.ii == 11);
+    CHECK(sch.target.ii.bound == hls::IIBound::memory_ports);
+}
+
+TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidate loop at II 1 per read", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = {false, 0, 1};
+    s.design.best_match.candidate_loop = {true, 0, 2};   // two candidates per iteration -> 2 reads on one port
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.candidate.ii.ii == 2);
+    CHECK(sch.candidate_trip == 11);
+    // depth = assumed m_axi latency 64 + Hamming 1 + compare x ceil(log2(3)) = 64 + 1 + 2
+    CHECK(sch.candidate.depth_cycles == 67);
+}
+
+TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch + 2 + depth + II (T - 1)", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.buffer_partition = PartitionType::complete;
+    const StageSchedule sch = s.schedule();
+    PixelWork w;
+    w.stop = StopReason::no_match_at_shorter;
+    w.targets_visited = 4;
+    const std::int64_t expected =
+        sch.reference_fetch_cycles + 2 + sch.target.depth_cycles + sch.target.ii.ii * (4 - 1);
+    CHECK(best_match_pixel_cycles(sch, w) == expected);
+    PixelWork invalid;
+    CHECK(best_match_pixel_cycles(sch, invalid) == sch.invalid_pixel_cycles);
+}
+
+TEST_CASE("A cyclic 2-D partition that gives every candidate of a target its own bank reaches the recurrence bound", "[plen_schedule]") {
+    Setup s;   // R5-like rotation: targets lie up and to the right
+    s.design.scan = ScanOrder::column_major;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
+    s.design.best_match.buffer_slices = 93;
+    s.design.best_match.buffer_partition = PartitionType::cyclic;
+    s.design.best_match.buffer_partition_slices_factor = 32;
+    s.design.best_match.buffer_partition_positions_factor = 32;
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.target.ii.ii == 2);   // recurrence: Hamming 1 + compare 1
+    CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
+}
