@@ -24,7 +24,7 @@ plen_module:
     target_loop: {pipelined: true}    # BS2bc temporal; fully unrolls the candidate loop (BS3bc spatial)
     candidate_loop: {pipelined: false}
     hamming: balanced_tree            # Section 5.4, Fig. 14
-    buffer_slices: 93                 # C0: 92 columns ahead of the reference column plus itself
+    buffer_slices: 96                 # C0 >= 92 columns ahead of the reference column plus itself, a multiple of the factor
     buffer_partition: cyclic
     buffer_partition_slices_factor: 8
     buffer_partition_positions_factor: 8

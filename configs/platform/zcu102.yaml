@@ -3,10 +3,16 @@
 # H = vendor doc / board file, M = measurement / forum / derived. "# calibrated:" marks L values
 # (engineering estimates) that must be calibrated before they are trusted.
 # Units are in the key names (docs/configuration.md). Design files include this file and override.
+# Sections are named like the model's modules; model/platform/platform_config.h reads them into
+# the modules' *_params structs (one key per field, validated). Every key here is read by the
+# model, so check_all_used() flags a misspelled override. Values the model does not take as a
+# parameter (calibration targets, spec constants, derived values) are comments.
 
 clock:
   pl_clock_mhz: 200                   # H design: the Plen-Module runs at 200 MHz (facts scope, paper §6)
-  pl0_default_clock_mhz: 100          # H preset.xml PL0 default (facts §3)
+  # The PL-side AXI clocks (hp_port, axi_interconnect HPM0 PL side, axi_timer, axi_bram_controller,
+  # bram) are this clock unless the module's section sets its own clock_mhz.
+  # Vivado's PL0 default is 100 MHz (H preset.xml, facts §3); the design sets 200 MHz.
 
 ps:
   apu_clock_mhz: 1200                 # H preset.xml (facts §3)
@@ -15,8 +21,12 @@ ps:
 
 ddr4_controller:
   # DDR4-2133P, 64-bit, no ECC (facts §3, XilinxBoardStore zcu102/3.4 preset.xml); data rate = 2 x clock.
-  clock_mhz: 1066.67                  # H preset.xml DDR_CTRL 1067 MHz, tCK 0.9375 ns
-  bus_width_bits: 64                  # H preset.xml
+  # Derived, not parameters: page = 2^column_bits x bus_width_bytes = 8 KiB (M, facts §10);
+  # peak 2133.3 MT/s x 8 B = 17.07 GB/s (H derived, facts §3).
+  # Calibration target, not a parameter: sustained efficiency ~0.75 of peak (M Manev et al. FPT'19, facts §3).
+  tck_ns: 0.9375                      # H preset.xml: DDR_CTRL 1066.67 MHz, tCK 0.9375 ns
+  bus_width_bytes: 8                  # H preset.xml: 64 bit
+  burst_length_beats: 8               # H DDR4 BL8 = 64 B on 64 bit (facts §10)
   cl_cycles: 15                       # H preset.xml, DDR clock cycles (tCK)
   cwl_cycles: 14                      # H preset.xml
   trcd_cycles: 15                     # H preset.xml (14.06 ns)
@@ -24,46 +34,73 @@ ddr4_controller:
   tras_ns: 33                         # H preset.xml tRAS(min)
   trc_ns: 47.06                       # H preset.xml
   tfaw_ns: 30                         # H preset.xml
-  burst_length_beats: 8               # H DDR4 BL8 = 64 B on 64 bit (facts §10)
-  bank_group_count: 4                 # H preset.xml (2 bank-group bits)
+  trefi_ns: 7800                      # calibrated: JEDEC DDR4 tREFI (<= 85 C); not in facts
+  trfc_ns: 350                        # calibrated: JEDEC tRFC1 for 8 Gb dies (facts §3 rev 1.1 board: 8 Gb x16)
+  twr_ns: 15                          # calibrated: JEDEC write recovery; not in facts
+  bank_groups_count: 4                # H preset.xml (2 bank-group bits)
   banks_per_group_count: 4            # H preset.xml (2 bank bits) -> 16 banks
-  row_address_bits: 15                # H preset.xml
-  column_address_bits: 10             # H preset.xml
-  page_size_bytes: 8192               # M derived: 1024 columns x 8 B (facts §10)
-  efficiency_fraction: 0.75           # M Manev et al. FPT'19: ~75 % of peak on ZCU102 (facts §3)
+  row_bits: 15                        # H preset.xml
+  column_bits: 10                     # H preset.xml
+  queue_depth_entries: 32             # calibrated: controller CAM entries; not in facts
+  # Idle row-miss read of one BL8, controller + DRAM. Sets the fixed controller + PHY overhead
+  # = read_latency_idle_ns - (tRCD + CL + BL/2) tCK = 60 - 34 x 0.9375 = 28.125 ns.
   read_latency_idle_ns: 60            # calibrated: L estimate, controller + DRAM, idle (facts §10)
-  reads_before_writes: true           # M SPA-UG ch.6: under congestion reads get priority (facts §3)
+  refresh_enabled: true               # H JEDEC DDR4: all-bank refresh every tREFI; false only for timing experiments
+  # Reads before writes under congestion (M SPA-UG ch.6, facts §3) is modelled at the XPI
+  # (axi_interconnect), not a parameter.
 
 hp_port:
   # S_AXI_HP0..3_FPD through the AFI (facts §4, UG1085 "AXI Interface Programming").
-  data_width_bits: 128                # H UG1085; Xilinx recommends 128 bit + BL16
-  clock_mhz: 200                      # H design
-  max_burst_ps_beats: 16              # H UG1085: AXI3 inside the PS, longer bursts are sliced
-  max_burst_pl_beats: 256             # H AXI4 / XD099
-  burst_boundary_bytes: 4096          # H AXI4: no burst crosses a 4 KB boundary
-  read_command_queue_entries: 8       # H UG1085
-  write_command_queue_entries: 8      # H UG1085
-  max_outstanding_ids: 8              # H UG1085: 8 unique IDs per port per channel
+  # Clock: clock.pl_clock_mhz (set hp_port.clock_mhz to clock the ports differently).
+  data_width_bytes: 16                # H UG1085: 128 bit; Xilinx recommends 128 bit + BL16
+  read_cmd_queue_depth_entries: 8     # H UG1085
+  write_cmd_queue_depth_entries: 8    # H UG1085
+  max_ids: 8                          # H UG1085: 8 unique IDs per port per channel
   issuing_capability_txns: 16         # H UG1085: programmable up to 16
-  read_fifo_bytes: 2048               # H UG1085: 128 x 128 bit
-  write_fifo_bytes: 2048              # H UG1085: 128 x 128 bit
-  early_bresp: false                  # H UG1085: BVALID comes from the DDR controller
-  read_latency_first_beat_ns: 150     # calibrated: L estimate 100-250 ns, ARVALID -> first RVALID (facts §4)
-  write_bresp_latency_ns: 150         # calibrated: L estimate, no early BRESP (facts §10)
-  shared_xpi_ports: [1, 2]            # H UG1085 "PL-PS Interface Specifics": HP1 + HP2 share XPI4
-  qos_best_effort: true               # H PG201 "DDR Traffic Class": AFIFM forces AxQOS to 0
+  read_fifo_beats: 128                # H UG1085: 128 x 128 bit (2 KiB)
+  write_fifo_beats: 128               # H UG1085: 128 x 128 bit (2 KiB)
+  ps_max_burst_beats: 16              # H UG1085: AXI3 inside the PS, longer bursts are sliced
+  pl_max_burst_beats: 256             # H AXI4 / XD099 (PL-side protocol checker)
+  # AFI + CDC + switch latency each way, PL cycles. Chosen so that an idle read's first beat
+  # lands near the facts' estimate; with these values it comes at 158 ns (docs/timing-model.md §3).
+  afi_request_latency_cycles: 8       # calibrated: L, CDC 2-3 PL clocks each way + switch (facts §4)
+  afi_response_latency_cycles: 8      # calibrated: L, as above (facts §4)
+  # Calibration targets, not parameters: ARVALID -> first RVALID ~150 ns idle (L, 100-250 ns,
+  # facts §4); write BRESP ~150 ns (L, facts §10). Spec constants, not parameters: no burst
+  # crosses 4 KB (H AXI4); no early BRESP (H UG1085, BVALID from the DDR controller);
+  # AxQOS forced to 0, best effort (H PG201 "DDR Traffic Class"). HP1 + HP2 share XPI4: see
+  # axi_interconnect.hp_xpi_ports.
 
 axi_interconnect:
-  register_slice: light               # H PG059: light = 1 stage plus a bubble; full = 2-deep FIFO
-  cdc_per_direction_cycles: 2         # M Xilinx forum (expert reply): ~2 clocks per CDC per direction (facts §5)
-  axilite_bridge_cycles: 4            # M Xilinx forum: AXI -> AXI-Lite bridge adds >= 4 clocks (facts §5)
+  # PS side: HP ports -> XPI (DDRC AXI port) -> DDR, and APU -> M_AXI_HPM0_FPD (facts §3, §5).
+  hp_xpi_ports: [3, 4, 4, 5]          # H UG1085 "PL-PS Interface Specifics": HP0 -> S3, HP1 + HP2 share XPI4, HP3 -> S5
+  xpi_clock_mhz: 533.33               # calibrated: assumed = FPD switch TOPSW_MAIN (H preset.xml, facts §3); not in facts
+  xpi_data_width_bytes: 16            # calibrated: 128-bit DDRC port assumed; not in facts
+  xpi_arbitration_cycles: 1           # calibrated: one XPI cycle per burst; not in facts
+  # HPM0 AXI-Lite path, APU -> PL slave and back, end to end (the slave's own cycles come on
+  # top). The measurement includes the CDCs (~2 clocks per direction each, M) and the
+  # AXI -> AXI-Lite bridge (>= 4 clocks, M) and a light register slice (H PG059), so those
+  # are not separate parameters. PL side clock: clock.pl_clock_mhz (or axi_interconnect.pl_clock_mhz).
+  hpm0_read_latency_ns: 300           # M Xilinx forum: 304 ns (R5 via HPM0_LPD @250 MHz) (facts §5)
+  hpm0_write_latency_ns: 310          # M Xilinx forum: 314 ns (posted; the CPU stalls much less) (facts §5)
+  hpm0_read_gap_cycles: 14            # M Xilinx forum: 14 PL clocks dead time between CPU reads (facts §5)
+  hpm0_data_width_bytes: 16           # H UG1085: HPM0_FPD 32/64/128 bit (facts §5); protocol checker
+  hpm0_max_burst_beats: 16            # H UG1085: at most BL16 (facts §5); protocol checker
+
+address_map:
+  # PL AXI slaves on M_AXI_HPM0_FPD (paper Fig. 17). Sizes are powers of two, bases aligned.
+  hpm0_window_base_bytes: 0xA0000000  # H UG1085 "System Addresses": M_AXI_HPM0_FPD window
+  hpm0_window_size_bytes: 0x10000000  # H UG1085: 256 MiB (0xA000_0000 - 0xAFFF_FFFF)
+  axi_timer_base_bytes: 0xA0000000    # H design: Vivado address editor, first HPM0 segment
+  axi_timer_size_bytes: 0x10000       # H design: 64 KiB, Vivado default segment for an AXI-Lite slave
+  plen_control_base_bytes: 0xA0010000 # H design: Plen-Module s_axi_control
+  plen_control_size_bytes: 0x10000    # H design: 64 KiB
+  axi_bram_controller_base_bytes: 0xA0020000  # H design: AXI BRAM controller (APU reads results, paper §6)
+  axi_bram_controller_size_bytes: 0x10000     # H design: 64 KiB; override to the BRAM the design maps
 
 axi_lite:
-  # HLS s_axilite control port over M_AXI_HPM0_FPD (facts §5).
-  data_width_bits: 32                 # H HLS s_axilite
-  read_latency_cpu_ns: 300            # M Xilinx forum: 304 ns (R5 via HPM0_LPD @250 MHz)
-  write_latency_cpu_ns: 310           # M Xilinx forum: 314 ns (posted; the CPU stalls much less)
-  read_gap_cycles: 14                 # M Xilinx forum: 14 PL clocks dead time between CPU reads
+  # HLS s_axilite control register map (facts §5). Data width 32 bit (H HLS s_axilite), a
+  # spec constant (tlm/axi_extension.h axi_lite_width_bytes).
   ctrl_offset_bytes: 0x00             # H UG1399 "Controlling Hardware": ap_start/done/idle/ready, auto_restart
   gie_offset_bytes: 0x04              # H UG1399
   ier_offset_bytes: 0x08              # H UG1399
@@ -73,25 +110,35 @@ axi_lite:
 
 gic:
   # Arm GIC-400 (GICv2) in the APU (facts §6, UG1085 "Interrupt Registers").
+  # The next three are what the GIC model implements; the loader checks they agree with it.
   pl_irq_lines_count: 16              # H PG201: IRQ_F2P[15:0]
   pl_irq_gic_ids: [121, 122, 123, 124, 125, 126, 127, 128, 136, 137, 138, 139, 140, 141, 142, 143]  # H PG201
   irq_trigger: level                  # H UG1399: held until software toggles ISR[0]
   isr_entry_latency_baremetal_ns: 500     # calibrated: L estimate 300-1000 ns (facts §6)
   isr_entry_latency_linux_user_ns: 20000  # calibrated: L estimate 10-50 us, UIO wake-up (facts §6)
+  software_stack: baremetal           # calibrated: the paper (§6) names no OS; bare metal assumed (baremetal | linux_user)
 
 axi_timer:
-  counter_width_bits: 32              # H PG079: 32-bit dual timer (cascadable to 64)
-  clock_mhz: 200                      # M PG079: counter clock = s_axi_aclk -> 5 ns per tick (facts §7)
+  # AXI Timer (PG079). Counter clock = s_axi_aclk (M PG079, facts §7): clock.pl_clock_mhz,
+  # 5 ns per tick at 200 MHz, unless axi_timer.clock_mhz is set.
+  counter_width_bits: 32              # H PG079: 32-bit dual timer (cascadable to 64); the model counts 32 bits
+  access_latency_cycles: 2            # calibrated: the slave's own AXI-Lite handshake; not in facts
+
+axi_bram_controller:
+  # AXI BRAM Controller (PG078) in front of a result BRAM (paper §6). Clock: clock.pl_clock_mhz
+  # unless axi_bram_controller.clock_mhz is set.
+  read_latency_cycles: 2              # calibrated: AXI AR -> BRAM address; not in facts
+  write_latency_cycles: 1             # calibrated: not in facts
 
 bram:
-  # UltraScale+ block RAM (facts §1, §2).
+  # UltraScale+ block RAM (facts §1, §2). Clock: clock.pl_clock_mhz unless bram.clock_mhz is set.
   ramb36_count: 912                   # H HLS report: 912 RAMB36 = 1824 RAMB18 (facts §0)
-  ramb36_capacity_bits: 36864         # H 36 Kib per RAMB36 (splittable into 2 x 18 Kib)
+  ramb36_capacity_bits: 36864         # H 36 Kib per RAMB36 (splittable into 2 x 18 Kib); checked against model/platform/bram.h
   port_count: 2                       # H UG573 / UG1393: true dual port, 1 access per port per cycle
   read_latency_cycles: 1              # H UG573 "Read Operation": 1, +1 with the output register
   output_register: false              # H UG573 "Optional Output Registers" (design choice)
-  max_width_tdp_bits: 36              # H conversion methodology: 1Kx36 TDP (RAMB36)
-  max_width_sdp_bits: 72              # H conversion methodology: 512x72 SDP (RAMB36)
+  max_width_tdp_bits: 36              # H conversion methodology: 1Kx36 TDP (RAMB36); checked against bram.h
+  max_width_sdp_bits: 72              # H conversion methodology: 512x72 SDP (RAMB36); checked against bram.h
   energy_per_access_pj: 15            # calibrated: L, DS512 Virtex-5 figures scaled to 16 nm (facts §9)
 
 power:

@@ -21,7 +21,8 @@ PartitionType partition(const Config& c, const std::string& key, PartitionType f
 
 LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d) {
     d.pipelined = c.get_or<bool>(section + ".pipelined", d.pipelined);
-    d.target_ii = c.get_or<int>(section + ".target_ii", d.target_ii, between(0, 4096));
+    // Absent: HLS derives the II. Given: a pipeline II of at least 1 cycle.
+    if (c.has(section + ".target_ii")) d.target_ii = c.get<int>(section + ".target_ii", between(1, 4096));
     d.unroll_factor = c.get_or<int>(section + ".unroll_factor", d.unroll_factor, between(1, 4096));
     return d;
 }
@@ -57,9 +58,11 @@ PlenDesign plen_design_from_config(const Config& c) {
         bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
     d.best_match.buffer_partition_positions_factor = c.get_or<int>(
         bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
-    if (d.best_match.buffer_partition_slices_factor > d.best_match.buffer_slices)
+    if (d.best_match.buffer_partition != PartitionType::none && d.best_match.buffer_partition != PartitionType::complete &&
+        d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0)
         throw InputError(c.origin(bm + ".buffer_partition_slices_factor").to_string() + ": key '" + bm +
-                         ".buffer_partition_slices_factor': more banks than the buffer has slices");
+                         ".buffer_partition_slices_factor': " + std::to_string(d.best_match.buffer_partition_slices_factor) +
+                         " does not divide buffer_slices = " + std::to_string(d.best_match.buffer_slices));
     d.best_match.validity_lut_in_bram = c.get_or<bool>(bm + ".validity_lut_in_bram", d.best_match.validity_lut_in_bram);
 
     d.depth.pixel_loop = loop(c, s + ".depth.pixel_loop", d.depth.pixel_loop);

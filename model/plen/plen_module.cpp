@@ -57,6 +57,13 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
         frame_.census_out.set_capacity(design.best_match.buffer_slices);
     }   // in DDR the census channel is unbounded: nothing is held back
 
+    const BestMatchDesign& bm = design.best_match;
+    if (bm.census_storage == CensusStorage::bram && bm.buffer_partition != PartitionType::none &&
+        bm.buffer_partition != PartitionType::complete && length % bm.buffer_partition_positions_factor != 0)
+        throw InputError("plen_module: best_match.buffer_partition_positions_factor = " +
+                         std::to_string(bm.buffer_partition_positions_factor) + " does not divide the slice length " +
+                         std::to_string(length) + " px of this frame");
+
     // BRAM buffers, sized as HLS would bind them.
     add_buffer("image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, 8,
                design.census.line_buffer_partition == PartitionType::complete ? PartitionType::block

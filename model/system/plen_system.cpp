@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
 
+#include "kernels/errors.h"
 #include "kernels/golden.h"
 #include "kernels/metrics.h"
 #include "kernels/report_json.h"
@@ -91,8 +93,19 @@ bool equal_work(const PixelWork& a, const PixelWork& b) {
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path) {
     const plen::PlenDesign design = plen::plen_design_from_config(cfg);
     const plen::OperatorLatencies ops = plen::operator_latencies_from_config(cfg);
-    plen_system top("system", cfg, design, ops, in.calibration, in.image.width, in.image.height);
+    std::unique_ptr<plen_system> top_owner;
+    try {
+        top_owner = std::make_unique<plen_system>("system", cfg, design, ops, in.calibration, in.image.width,
+                                                  in.image.height);
+    } catch (const InputError& e) {   // the design does not fit this frame: point at the design's section
+        throw InputError(cfg.origin("plen_module").to_string() + ": " + e.what());
+    }
+    plen_system& top = *top_owner;
     cfg.check_all_used();   // a misspelt key is an error, not a silent default
+    const unsigned available = top.platform.params().bram_device.bram18k_available();
+    if (top.plen.bram18k() > available)
+        throw InputError(cfg.origin("plen_module").to_string() + ": the design's buffers need " +
+                         std::to_string(top.plen.bram18k()) + " BRAM_18K, the device has " + std::to_string(available));
 
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
     // The VCD is written under a temporary name and renamed when the run has succeeded.

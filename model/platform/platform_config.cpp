@@ -1,0 +1,347 @@
+#include "model/platform/platform_config.h"
+
+#include <algorithm>
+#include <bit>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kernels/errors.h"
+#include "tlm/axi_extension.h"
+
+namespace plensim::platform {
+
+using config::at_least;
+using config::between;
+using config::Config;
+using config::greater_than;
+
+namespace {
+
+// "file:line: key 'a.b': message", like Config's own errors.
+[[noreturn]] void fail_key(const Config& cfg, std::string_view key, const std::string& message) {
+  throw InputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + message);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string hex(std::uint64_t v) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string s;
+  do {
+    s.insert(s.begin(), digits[v % 16]);
+    v /= 16;
+  } while (v != 0);
+  return "0x" + s;
+}
+
+unsigned get_unsigned(const Config& cfg, std::string_view key, const config::Range<unsigned>& range) {
+  return cfg.get<unsigned>(key, range);
+}
+
+unsigned get_power_of_two(const Config& cfg, std::string_view key, const config::Range<unsigned>& range) {
+  const unsigned v = cfg.get<unsigned>(key, range);
+  if (!std::has_single_bit(v)) fail_key(cfg, key, "expected a power of two, got '" + std::to_string(v) + "'");
+  return v;
+}
+
+unsigned get_one_of(const Config& cfg, std::string_view key, std::initializer_list<unsigned> allowed,
+                    const std::string& why) {
+  const unsigned v = cfg.get<unsigned>(key);
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    std::string list;
+    for (unsigned a : allowed) list += (list.empty() ? "" : ", ") + std::to_string(a);
+    fail_key(cfg, key, "expected one of " + list + " (" + why + "), got '" + std::to_string(v) + "'");
+  }
+  return v;
+}
+
+// A key documenting a value the model implements but cannot change: it must agree.
+void require_equal(const Config& cfg, std::string_view key, unsigned model_value, const std::string& model) {
+  const unsigned v = cfg.get<unsigned>(key);
+  if (v != model_value)
+    fail_key(cfg, key,
+             "expected " + std::to_string(model_value) + " (" + model + "), got '" + std::to_string(v) + "'");
+}
+
+// PL-side clock of a module: its own <section>.clock_mhz (or `own_key`) if set, else clock.pl_clock_mhz.
+double pl_clock_mhz(const Config& cfg, const std::string& own_key) {
+  return cfg.has(own_key) ? cfg.get_mhz(own_key) : cfg.get_mhz("clock.pl_clock_mhz");
+}
+
+std::uint64_t get_address(const Config& cfg, std::string_view key) {
+  return static_cast<std::uint64_t>(cfg.get_bytes(key));
+}
+
+address_range get_range(const Config& cfg, const std::string& name) {
+  const std::string base_key = "address_map." + name + "_base_bytes";
+  const std::string size_key = "address_map." + name + "_size_bytes";
+  address_range r{get_address(cfg, base_key),
+                  static_cast<std::uint64_t>(cfg.get_bytes(size_key, at_least<std::int64_t>(1)))};
+  if (!std::has_single_bit(r.size_bytes))
+    fail_key(cfg, size_key, "expected a power of two, got '" + hex(r.size_bytes) + "'");
+  if (r.base_bytes % r.size_bytes != 0)
+    fail_key(cfg, base_key, "expected a multiple of the size " + hex(r.size_bytes) + ", got '" + hex(r.base_bytes) + "'");
+  return r;
+}
+
+}  // namespace
+
+ddr4_params ddr4_params_from_config(const Config& cfg) {
+  ddr4_params p;
+  p.tck_ns = cfg.get_ns("ddr4_controller.tck_ns", greater_than(0.0));
+  // The address decode takes byte, bank-group and bank bits as bit fields.
+  p.bus_width_bytes = get_power_of_two(cfg, "ddr4_controller.bus_width_bytes", between(1u, 64u));
+  p.burst_length_beats = get_unsigned(cfg, "ddr4_controller.burst_length_beats", between(1u, 16u));
+  p.cl_cycles = get_unsigned(cfg, "ddr4_controller.cl_cycles", at_least(1u));
+  p.cwl_cycles = get_unsigned(cfg, "ddr4_controller.cwl_cycles", at_least(1u));
+  p.trcd_cycles = get_unsigned(cfg, "ddr4_controller.trcd_cycles", at_least(1u));
+  p.trp_cycles = get_unsigned(cfg, "ddr4_controller.trp_cycles", at_least(1u));
+  p.tras_ns = cfg.get_ns("ddr4_controller.tras_ns");
+  p.trc_ns = cfg.get_ns("ddr4_controller.trc_ns");
+  p.tfaw_ns = cfg.get_ns("ddr4_controller.tfaw_ns");
+  p.trefi_ns = cfg.get_ns("ddr4_controller.trefi_ns", greater_than(0.0));
+  p.trfc_ns = cfg.get_ns("ddr4_controller.trfc_ns", config::Range<double>(0.0, p.trefi_ns));
+  p.twr_ns = cfg.get_ns("ddr4_controller.twr_ns");
+  p.bank_groups = get_power_of_two(cfg, "ddr4_controller.bank_groups_count", between(1u, 16u));
+  p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));
+  p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));
+  p.column_bits = get_unsigned(cfg, "ddr4_controller.column_bits", between(1u, 20u));
+  p.queue_depth = get_unsigned(cfg, "ddr4_controller.queue_depth_entries", at_least(1u));
+  // The calibrated quantity is the idle row-miss read of one burst; the controller + PHY
+  // overhead is what remains after the DRAM's own tRCD + CL + burst.
+  const double dram_ns = (p.trcd_cycles + p.cl_cycles + p.burst_length_beats / 2.0) * p.tck_ns;
+  const double idle_ns = cfg.get_ns("ddr4_controller.read_latency_idle_ns");
+  if (idle_ns < dram_ns)
+    fail_key(cfg, "ddr4_controller.read_latency_idle_ns",
+             "expected >= " + number(dram_ns) +
+                 " ns ((tRCD + CL + BL/2) x tCK, the DRAM part of an idle row-miss read), got '" +
+                 number(idle_ns) + "'");
+  p.ctrl_phy_overhead_ns = idle_ns - dram_ns;
+  p.refresh_enabled = cfg.get<bool>("ddr4_controller.refresh_enabled");
+  return p;
+}
+
+hp_port_params hp_port_params_from_config(const Config& cfg) {
+  hp_port_params p;
+  p.clock_mhz = pl_clock_mhz(cfg, "hp_port.clock_mhz");
+  p.data_width_bytes = get_one_of(cfg, "hp_port.data_width_bytes", {4, 8, 16}, "32/64/128 bit, UG1085");
+  p.read_cmd_queue_depth = get_unsigned(cfg, "hp_port.read_cmd_queue_depth_entries", at_least(1u));
+  p.write_cmd_queue_depth = get_unsigned(cfg, "hp_port.write_cmd_queue_depth_entries", at_least(1u));
+  p.max_ids = get_unsigned(cfg, "hp_port.max_ids", at_least(1u));
+  p.issuing_capability = get_unsigned(cfg, "hp_port.issuing_capability_txns", between(1u, 16u));  // UG1085: <= 16
+  p.ps_max_burst_beats = get_unsigned(cfg, "hp_port.ps_max_burst_beats", between(1u, axi::axi3_max_beats));
+  // A data FIFO must hold at least one PS burst (issuing needs FIFO space for a whole slice).
+  p.read_fifo_beats = get_unsigned(cfg, "hp_port.read_fifo_beats", at_least(p.ps_max_burst_beats));
+  p.write_fifo_beats = get_unsigned(cfg, "hp_port.write_fifo_beats", at_least(p.ps_max_burst_beats));
+  p.afi_request_latency_cycles = get_unsigned(cfg, "hp_port.afi_request_latency_cycles", at_least(0u));
+  p.afi_response_latency_cycles = get_unsigned(cfg, "hp_port.afi_response_latency_cycles", at_least(0u));
+  return p;
+}
+
+axi::protocol_checker_params hp_port_checker_params_from_config(const Config& cfg) {
+  axi::protocol_checker_params p;
+  p.bus_width_bytes = get_one_of(cfg, "hp_port.data_width_bytes", {4, 8, 16}, "32/64/128 bit, UG1085");
+  p.max_burst_beats = get_unsigned(cfg, "hp_port.pl_max_burst_beats", between(1u, axi::axi4_max_incr_beats));
+  p.lite = false;
+  return p;
+}
+
+axi_interconnect_params axi_interconnect_params_from_config(const Config& cfg) {
+  axi_interconnect_params p;
+  const char* xpi_key = "axi_interconnect.hp_xpi_ports";
+  const auto xpi = cfg.get<std::vector<int>>(xpi_key);
+  if (xpi.size() != hp_port_count)
+    fail_key(cfg, xpi_key,
+             "expected " + std::to_string(hp_port_count) + " XPI indices (one per HP port), got " +
+                 std::to_string(xpi.size()));
+  for (unsigned i = 0; i < hp_port_count; ++i) {
+    if (xpi[i] < 0 || xpi[i] >= static_cast<int>(xpi_port_count))
+      fail_key(cfg, xpi_key,
+               "expected XPI indices in [0, " + std::to_string(xpi_port_count - 1) + "], got '" +
+                   std::to_string(xpi[i]) + "' for HP" + std::to_string(i));
+    p.xpi_of_hp[i] = static_cast<unsigned>(xpi[i]);
+  }
+  p.xpi_clock_mhz = cfg.get_mhz("axi_interconnect.xpi_clock_mhz");
+  p.xpi_data_width_bytes = get_unsigned(cfg, "axi_interconnect.xpi_data_width_bytes", at_least(1u));
+  p.xpi_arbitration_cycles = get_unsigned(cfg, "axi_interconnect.xpi_arbitration_cycles", at_least(0u));
+  p.hpm0_read_latency_ns = cfg.get_ns("axi_interconnect.hpm0_read_latency_ns");
+  p.hpm0_write_latency_ns = cfg.get_ns("axi_interconnect.hpm0_write_latency_ns");
+  p.pl_clock_mhz = pl_clock_mhz(cfg, "axi_interconnect.pl_clock_mhz");
+  p.hpm0_read_gap_cycles = get_unsigned(cfg, "axi_interconnect.hpm0_read_gap_cycles", at_least(0u));
+  return p;
+}
+
+axi::protocol_checker_params hpm0_checker_params_from_config(const Config& cfg) {
+  axi::protocol_checker_params p;
+  p.bus_width_bytes =
+      get_one_of(cfg, "axi_interconnect.hpm0_data_width_bytes", {4, 8, 16}, "32/64/128 bit, UG1085");
+  p.max_burst_beats = get_unsigned(cfg, "axi_interconnect.hpm0_max_burst_beats", between(1u, axi::axi3_max_beats));
+  p.lite = false;  // AXI4 master; AXI-Lite accesses carry their own extension (lite = true)
+  return p;
+}
+
+axi_timer_params axi_timer_params_from_config(const Config& cfg) {
+  axi_timer_params p;
+  p.clock_mhz = pl_clock_mhz(cfg, "axi_timer.clock_mhz");
+  require_equal(cfg, "axi_timer.counter_width_bits", 32, "the timer model counts 32 bits, model/platform/axi_timer.h");
+  p.access_latency_cycles = get_unsigned(cfg, "axi_timer.access_latency_cycles", at_least(0u));
+  return p;
+}
+
+gic_params gic_params_from_config(const Config& cfg) {
+  gic_params p;
+  require_equal(cfg, "gic.pl_irq_lines_count", gic_f2p_lines, "IRQ_F2P lines of the GIC model, model/platform/gic.h");
+  const char* ids_key = "gic.pl_irq_gic_ids";
+  const auto ids = cfg.get<std::vector<int>>(ids_key);
+  bool same = ids.size() == gic_f2p_lines;
+  for (unsigned line = 0; same && line < gic_f2p_lines; ++line)
+    same = ids[line] == static_cast<int>(gic::id_of_f2p(line));
+  if (!same)
+    fail_key(cfg, ids_key, "expected the GIC model's IDs 121..128, 136..143 for IRQ_F2P[0..15] (model/platform/gic.h)");
+  enum class trigger { level };
+  (void)cfg.get_enum<trigger>("gic.irq_trigger", {{"level", trigger::level}});  // the model is level-sensitive
+  const double baremetal_ns = cfg.get_ns("gic.isr_entry_latency_baremetal_ns");
+  const double linux_ns = cfg.get_ns("gic.isr_entry_latency_linux_user_ns");
+  enum class stack { baremetal, linux_user };
+  const stack s = cfg.get_enum<stack>("gic.software_stack",
+                                      {{"baremetal", stack::baremetal}, {"linux_user", stack::linux_user}});
+  p.irq_latency_ns = s == stack::baremetal ? baremetal_ns : linux_ns;
+  return p;
+}
+
+axi_bram_controller_params axi_bram_controller_params_from_config(const Config& cfg) {
+  axi_bram_controller_params p;
+  p.clock_mhz = pl_clock_mhz(cfg, "axi_bram_controller.clock_mhz");
+  p.read_latency_cycles = get_unsigned(cfg, "axi_bram_controller.read_latency_cycles", at_least(0u));
+  p.write_latency_cycles = get_unsigned(cfg, "axi_bram_controller.write_latency_cycles", at_least(0u));
+  return p;
+}
+
+namespace {
+unsigned bram_read_latency(const Config& cfg) {
+  const unsigned base = get_unsigned(cfg, "bram.read_latency_cycles", at_least(1u));
+  return base + (cfg.get<bool>("bram.output_register") ? 1u : 0u);  // UG573: +1 with OREG
+}
+}  // namespace
+
+bram_params bram_params_from_config(const Config& cfg) {
+  bram_params p;
+  p.ports = get_unsigned(cfg, "bram.port_count", between(1u, 2u));
+  p.read_latency_cycles = bram_read_latency(cfg);
+  return p;
+}
+
+bram_array_params bram_array_defaults_from_config(const Config& cfg) {
+  bram_array_params p;
+  p.read_latency_cycles = bram_read_latency(cfg);
+  p.clock_mhz = pl_clock_mhz(cfg, "bram.clock_mhz");
+  return p;
+}
+
+bram_device_params bram_device_params_from_config(const Config& cfg) {
+  bram_device_params p;
+  p.ramb36_count = get_unsigned(cfg, "bram.ramb36_count", at_least(1u));
+  p.energy_per_access_pj = cfg.get<double>("bram.energy_per_access_pj", at_least(0.0));
+  // The aspect-ratio table of model/platform/bram.h is fixed; the file documents it.
+  unsigned tdp = 0, sdp = 0, capacity = 0;
+  for (const bram_aspect& a : bram_aspects(bram_kind::ramb36)) {
+    unsigned& widest = a.sdp ? sdp : tdp;
+    widest = std::max(widest, a.width_bits);
+    capacity = std::max(capacity, a.depth * a.width_bits);
+  }
+  require_equal(cfg, "bram.ramb36_capacity_bits", capacity, "RAMB36 aspect table, model/platform/bram.h");
+  require_equal(cfg, "bram.max_width_tdp_bits", tdp, "RAMB36 aspect table, model/platform/bram.h");
+  require_equal(cfg, "bram.max_width_sdp_bits", sdp, "RAMB36 aspect table, model/platform/bram.h");
+  return p;
+}
+
+axi_lite_params axi_lite_params_from_config(const Config& cfg) {
+  axi_lite_params p;
+  auto offset = [&](const char* key) {
+    const auto v = static_cast<std::uint64_t>(cfg.get_bytes(key));
+    if (v % axi::axi_lite_width_bytes != 0)
+      fail_key(cfg, key, "expected a multiple of 4 (32-bit AXI-Lite registers), got '" + hex(v) + "'");
+    return v;
+  };
+  p.ctrl_offset_bytes = offset("axi_lite.ctrl_offset_bytes");
+  p.gie_offset_bytes = offset("axi_lite.gie_offset_bytes");
+  p.ier_offset_bytes = offset("axi_lite.ier_offset_bytes");
+  p.isr_offset_bytes = offset("axi_lite.isr_offset_bytes");
+  p.args_offset_bytes = offset("axi_lite.args_offset_bytes");
+  p.arg_stride_bytes = offset("axi_lite.arg_stride_bytes");
+  if (p.arg_stride_bytes == 0) fail_key(cfg, "axi_lite.arg_stride_bytes", "expected > 0, got '0x0'");
+  return p;
+}
+
+address_map_params address_map_params_from_config(const Config& cfg) {
+  address_map_params m;
+  m.hpm0_window = get_range(cfg, "hpm0_window");
+  const struct {
+    const char* name;
+    address_range* range;
+  } slaves[] = {{"axi_timer", &m.axi_timer},
+                {"plen_control", &m.plen_control},
+                {"axi_bram_controller", &m.axi_bram_controller}};
+  for (std::size_t i = 0; i < std::size(slaves); ++i) {
+    *slaves[i].range = get_range(cfg, slaves[i].name);
+    const address_range& r = *slaves[i].range;
+    const std::string base_key = std::string("address_map.") + slaves[i].name + "_base_bytes";
+    if (r.base_bytes < m.hpm0_window.base_bytes ||
+        r.base_bytes + r.size_bytes > m.hpm0_window.base_bytes + m.hpm0_window.size_bytes)
+      fail_key(cfg, base_key,
+               "range " + hex(r.base_bytes) + " + " + hex(r.size_bytes) + " lies outside the M_AXI_HPM0_FPD window " +
+                   hex(m.hpm0_window.base_bytes) + " + " + hex(m.hpm0_window.size_bytes));
+    for (std::size_t j = 0; j < i; ++j) {
+      const address_range& o = *slaves[j].range;
+      if (r.base_bytes < o.base_bytes + o.size_bytes && o.base_bytes < r.base_bytes + r.size_bytes)
+        fail_key(cfg, base_key, std::string("range overlaps ") + slaves[j].name);
+    }
+  }
+  return m;
+}
+
+ps_params ps_params_from_config(const Config& cfg) {
+  ps_params p;
+  p.apu_clock_mhz = cfg.get_mhz("ps.apu_clock_mhz");
+  p.fpd_switch_clock_mhz = cfg.get_mhz("ps.fpd_switch_clock_mhz");
+  p.lpd_switch_clock_mhz = cfg.get_mhz("ps.lpd_switch_clock_mhz");
+  return p;
+}
+
+power_params power_params_from_config(const Config& cfg) {
+  power_params p;
+  p.paper_total_w = cfg.get<double>("power.paper_total_w", greater_than(0.0));
+  p.ps_w = cfg.get<double>("power.ps_w", at_least(0.0));
+  p.device_static_w = cfg.get<double>("power.device_static_w", at_least(0.0));
+  p.ddr_energy_pj_per_bit = cfg.get<double>("power.ddr_energy_pj_per_bit", at_least(0.0));
+  return p;
+}
+
+platform_params platform_params_from_config(const Config& cfg) {
+  platform_params p;
+  p.ddr4 = ddr4_params_from_config(cfg);
+  p.hp_port = hp_port_params_from_config(cfg);
+  p.hp_port_checker = hp_port_checker_params_from_config(cfg);
+  p.axi_interconnect = axi_interconnect_params_from_config(cfg);
+  p.hpm0_checker = hpm0_checker_params_from_config(cfg);
+  p.axi_timer = axi_timer_params_from_config(cfg);
+  p.gic = gic_params_from_config(cfg);
+  p.axi_bram_controller = axi_bram_controller_params_from_config(cfg);
+  p.bram = bram_params_from_config(cfg);
+  p.bram_array_defaults = bram_array_defaults_from_config(cfg);
+  p.bram_device = bram_device_params_from_config(cfg);
+  p.axi_lite = axi_lite_params_from_config(cfg);
+  p.address_map = address_map_params_from_config(cfg);
+  p.ps = ps_params_from_config(cfg);
+  p.power = power_params_from_config(cfg);
+  return p;
+}
+
+}  // namespace plensim::platform

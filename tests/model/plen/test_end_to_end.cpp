@@ -1,0 +1,145 @@
+// One frame end to end through the SystemC/TLM model (model/system/plen_system.h). Each test
+// case elaborates its own system (catch_discover_tests runs every case in its own process).
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "kernels/golden.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+
+using namespace plensim;
+
+namespace {
+
+std::string design(const std::string& name) { return std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/" + name; }
+
+system::frame_inputs small_scene() {
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    return {r.raw, r.calibration, r.truth, {{"scene", "small"}}};
+}
+
+system::frame_outputs run(const std::string& file, const std::vector<std::string>& overrides = {},
+                          const std::string& vcd = "") {
+    config::Config cfg = config::Config::load(design(file));
+    for (const std::string& o : overrides) cfg.set_assignment(o);
+    return system::run_frame(cfg, small_scene(), vcd);
+}
+
+bool bit_equal(const DepthMap& a, const DepthMap& b) {
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("Final design: the depth map read back from DDR equals the golden model bit for bit", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    const system::frame_inputs in = small_scene();
+    AlgorithmParams p;
+    p.arithmetic = DepthArithmetic::fixed_point;   // final.yaml: Q8.8
+    const GoldenResult golden = run_golden_model(in.image, in.calibration, p);
+    CHECK(bit_equal(out.depth, golden.depth));
+    CHECK(out.golden_equal);
+    CHECK(out.report["depth"]["census_equal"].get<bool>());
+    CHECK(out.report["depth"]["matches_equal"].get<bool>());
+}
+
+TEST_CASE("Census codes in DDR: the result still equals the golden model bit for bit", "[end_to_end]") {
+    const system::frame_outputs out = run("baseline.yaml");
+    CHECK(out.golden_equal);
+}
+
+TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
+    // Pinned 2026-12-12 from the model itself (not the paper): the small scene, final.yaml, the
+    // platform as committed. A change that moves it must update it here with the reason.
+    const system::frame_outputs out = run("final.yaml");
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 380723);
+}
+
+TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
+    const system::frame_outputs out = run("baseline.yaml");
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 100054785);
+}
+
+TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    const auto timer = out.report["execution_cycles"].get<std::uint64_t>();
+    const auto accel = out.report["accelerator_cycles"].get<std::uint64_t>();
+    // IRQ entry 500 ns (100 cycles) + one HPM0 read of the timer (300 ns + a few cycles) on top of
+    // the accelerator; less than 1000 cycles in all (facts §5, §6).
+    CHECK(timer > accel);
+    CHECK(timer - accel < 1000);
+}
+
+TEST_CASE("The ISR clears the interrupt status: ISR reads 1 before and 0 after the toggle", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    CHECK(out.report["interrupt"]["isr_before_clear"].get<unsigned>() == 1u);
+    CHECK(out.report["interrupt"]["isr_after_clear"].get<unsigned>() == 0u);
+}
+
+TEST_CASE("The final design's target loop runs at the recurrence bound II 2", "[end_to_end]") {
+    const system::frame_outputs fast = run("final.yaml");
+    CHECK(fast.report["schedule"]["target_loop"]["ii"].get<int>() == 2);   // Hamming tree 1 + compare 1
+}
+
+TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slows the frame", "[end_to_end]") {
+    const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
+    // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
+    CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
+    // slower than the pinned partitioned run (380723 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 380723);
+}
+
+TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    const auto accel = out.report["accelerator_cycles"].get<std::uint64_t>();
+    for (const char* s : {"preprocessing", "census", "best_match", "depth_evaluation"}) {
+        const auto& st = out.report["stages"][s];
+        CHECK(st["busy_cycles"].get<std::uint64_t>() > 0);
+        CHECK(st["busy_cycles"].get<std::uint64_t>() + st["stall_cycles"].get<std::uint64_t>() +
+                  st["idle_cycles"].get<std::uint64_t>() <=
+              accel + 1);
+    }
+}
+
+TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    for (const char* k : {"execution_time_ms", "execution_cycles", "fps", "bram18k", "stages", "ddr", "hp_ports"})
+        CHECK(out.report.contains(k));
+    CHECK(out.report["fps"].get<double>() == Approx(1000.0 / out.report["execution_time_ms"].get<double>()));
+}
+
+TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, interrupt and ap_done", "[end_to_end][vcd]") {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string vcd = (dir / "trace.vcd").string();
+    (void)run("final.yaml", {}, vcd);
+    std::ifstream in(vcd);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string s = text.str();
+    for (const char* name : {"busy", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
+        CHECK(s.find(name) != std::string::npos);
+    CHECK(s.find("$enddefinitions") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(vcd + ".partial." + std::to_string(::getpid()) + ".vcd"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("A buffer that cannot hold the targets' reach is an input error naming the design file", "[end_to_end]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=8",
+                                         "plen_module.best_match.buffer_partition_slices_factor=8"}),
+                      Catch::Matchers::Contains("final.yaml") && Catch::Matchers::Contains("buffer_slices"));
+}
+
+TEST_CASE("A misspelt design key is an error naming it", "[end_to_end]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slice=96"}),
+                      Catch::Matchers::Contains("plen_module.best_match.buffer_slice"));
+}
