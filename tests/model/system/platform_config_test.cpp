@@ -1,0 +1,262 @@
+// configs/platform/zcu102.yaml -> the platform modules' param structs (model/platform/platform_config.h).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "kernels/errors.h"
+#include "model/config/config.h"
+#include "model/hls/hls_config.h"
+#include "model/platform/platform_config.h"
+
+using namespace plensim;
+using namespace plensim::platform;
+using config::Config;
+
+namespace {
+const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
+
+std::string platform_text() {
+  std::ifstream in(kPlatformFile);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The platform file with the value of `key_in_section` (e.g. "  cl_cycles:") replaced; `line`
+// gets the 1-based line of the edit.
+std::string edited(const std::string& key_in_section, const std::string& section, const std::string& value,
+                   int& line) {
+  std::string text = platform_text();
+  const auto sec = text.find("\n" + section + ":\n");
+  REQUIRE(sec != std::string::npos);
+  const auto at = text.find("\n" + key_in_section, sec);
+  REQUIRE(at != std::string::npos);
+  const auto value_start = text.find(':', at + 1) + 1;
+  const auto value_end = text.find('#', value_start);
+  text.replace(value_start, value_end - value_start, " " + value + "  ");
+  line = 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  return text;
+}
+
+std::string where(int line) { return kPlatformFile + ":" + std::to_string(line); }
+}  // namespace
+
+TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml equals its documented default", "[system]") {
+  const Config cfg = Config::load(kPlatformFile);
+  const platform_params p = platform_params_from_config(cfg);
+
+  const ddr4_params d{};
+  CHECK(p.ddr4.tck_ns == d.tck_ns);
+  CHECK(p.ddr4.bus_width_bytes == d.bus_width_bytes);
+  CHECK(p.ddr4.burst_length_beats == d.burst_length_beats);
+  CHECK(p.ddr4.cl_cycles == d.cl_cycles);
+  CHECK(p.ddr4.cwl_cycles == d.cwl_cycles);
+  CHECK(p.ddr4.trcd_cycles == d.trcd_cycles);
+  CHECK(p.ddr4.trp_cycles == d.trp_cycles);
+  CHECK(p.ddr4.tras_ns == d.tras_ns);
+  CHECK(p.ddr4.trc_ns == d.trc_ns);
+  CHECK(p.ddr4.tfaw_ns == d.tfaw_ns);
+  CHECK(p.ddr4.trefi_ns == d.trefi_ns);
+  CHECK(p.ddr4.trfc_ns == d.trfc_ns);
+  CHECK(p.ddr4.twr_ns == d.twr_ns);
+  CHECK(p.ddr4.bank_groups == d.bank_groups);
+  CHECK(p.ddr4.banks_per_group == d.banks_per_group);
+  CHECK(p.ddr4.column_bits == d.column_bits);
+  CHECK(p.ddr4.row_bits == d.row_bits);
+  CHECK(p.ddr4.queue_depth == d.queue_depth);
+  CHECK(p.ddr4.ctrl_phy_overhead_ns == d.ctrl_phy_overhead_ns);  // 60 - 34 x 0.9375, exact in binary
+  CHECK(p.ddr4.refresh_enabled == d.refresh_enabled);
+
+  const hp_port_params h{};
+  CHECK(p.hp_port.clock_mhz == h.clock_mhz);
+  CHECK(p.hp_port.data_width_bytes == h.data_width_bytes);
+  CHECK(p.hp_port.read_cmd_queue_depth == h.read_cmd_queue_depth);
+  CHECK(p.hp_port.write_cmd_queue_depth == h.write_cmd_queue_depth);
+  CHECK(p.hp_port.max_ids == h.max_ids);
+  CHECK(p.hp_port.issuing_capability == h.issuing_capability);
+  CHECK(p.hp_port.read_fifo_beats == h.read_fifo_beats);
+  CHECK(p.hp_port.write_fifo_beats == h.write_fifo_beats);
+  CHECK(p.hp_port.ps_max_burst_beats == h.ps_max_burst_beats);
+  CHECK(p.hp_port.afi_request_latency_cycles == h.afi_request_latency_cycles);
+  CHECK(p.hp_port.afi_response_latency_cycles == h.afi_response_latency_cycles);
+
+  const axi::protocol_checker_params c{};  // its defaults are the HP port's PL side (AXI4, 128 bit)
+  CHECK(p.hp_port_checker.bus_width_bytes == c.bus_width_bytes);
+  CHECK(p.hp_port_checker.max_burst_beats == c.max_burst_beats);
+  CHECK(p.hp_port_checker.lite == c.lite);
+  CHECK(p.hp_port_checker.require_extension == c.require_extension);
+  CHECK(p.hp_port_checker.report_errors == c.report_errors);
+  // HPM0_FPD: 128 bit, at most BL16 (facts §5).
+  CHECK(p.hpm0_checker.bus_width_bytes == 16);
+  CHECK(p.hpm0_checker.max_burst_beats == 16);
+  CHECK_FALSE(p.hpm0_checker.lite);
+
+  const axi_interconnect_params i{};
+  CHECK(p.axi_interconnect.xpi_of_hp == i.xpi_of_hp);
+  CHECK(p.axi_interconnect.xpi_clock_mhz == i.xpi_clock_mhz);
+  CHECK(p.axi_interconnect.xpi_data_width_bytes == i.xpi_data_width_bytes);
+  CHECK(p.axi_interconnect.xpi_arbitration_cycles == i.xpi_arbitration_cycles);
+  CHECK(p.axi_interconnect.hpm0_read_latency_ns == i.hpm0_read_latency_ns);
+  CHECK(p.axi_interconnect.hpm0_write_latency_ns == i.hpm0_write_latency_ns);
+  CHECK(p.axi_interconnect.pl_clock_mhz == i.pl_clock_mhz);
+  CHECK(p.axi_interconnect.hpm0_read_gap_cycles == i.hpm0_read_gap_cycles);
+
+  const axi_timer_params t{};
+  CHECK(p.axi_timer.clock_mhz == t.clock_mhz);
+  CHECK(p.axi_timer.access_latency_cycles == t.access_latency_cycles);
+
+  CHECK(p.gic.irq_latency_ns == gic_params{}.irq_latency_ns);
+
+  const axi_bram_controller_params b{};
+  CHECK(p.axi_bram_controller.clock_mhz == b.clock_mhz);
+  CHECK(p.axi_bram_controller.read_latency_cycles == b.read_latency_cycles);
+  CHECK(p.axi_bram_controller.write_latency_cycles == b.write_latency_cycles);
+
+  CHECK(p.bram.ports == bram_params{}.ports);
+  CHECK(p.bram.read_latency_cycles == bram_params{}.read_latency_cycles);
+  const bram_array_params a{};
+  CHECK(p.bram_array_defaults.read_latency_cycles == a.read_latency_cycles);
+  CHECK(p.bram_array_defaults.clock_mhz == a.clock_mhz);
+  CHECK(p.bram_array_defaults.depth == a.depth);  // the design's, untouched
+  CHECK(p.bram_array_defaults.partition == a.partition);
+  CHECK(p.bram_device.ramb36_count == bram_device_params{}.ramb36_count);
+  CHECK(p.bram_device.bram18k_available() == 1824);  // facts §0
+  CHECK(p.bram_device.energy_per_access_pj == bram_device_params{}.energy_per_access_pj);
+
+  const axi_lite_params l{};
+  CHECK(p.axi_lite.ctrl_offset_bytes == l.ctrl_offset_bytes);
+  CHECK(p.axi_lite.gie_offset_bytes == l.gie_offset_bytes);
+  CHECK(p.axi_lite.ier_offset_bytes == l.ier_offset_bytes);
+  CHECK(p.axi_lite.isr_offset_bytes == l.isr_offset_bytes);
+  CHECK(p.axi_lite.args_offset_bytes == l.args_offset_bytes);
+  CHECK(p.axi_lite.arg_stride_bytes == l.arg_stride_bytes);
+
+  const address_map_params m{};
+  for (auto [got, want] : {std::pair{p.address_map.hpm0_window, m.hpm0_window},
+                           std::pair{p.address_map.axi_timer, m.axi_timer},
+                           std::pair{p.address_map.plen_control, m.plen_control},
+                           std::pair{p.address_map.axi_bram_controller, m.axi_bram_controller}}) {
+    CHECK(got.base_bytes == want.base_bytes);
+    CHECK(got.size_bytes == want.size_bytes);
+  }
+  CHECK(p.address_map.axi_timer.base_bytes == 0xA0000000u);
+  CHECK(p.address_map.plen_control.base_bytes == 0xA0010000u);
+  CHECK(p.address_map.axi_bram_controller.base_bytes == 0xA0020000u);
+
+  CHECK(p.ps.apu_clock_mhz == ps_params{}.apu_clock_mhz);
+  CHECK(p.ps.fpd_switch_clock_mhz == ps_params{}.fpd_switch_clock_mhz);
+  CHECK(p.ps.lpd_switch_clock_mhz == ps_params{}.lpd_switch_clock_mhz);
+  CHECK(p.power.paper_total_w == power_params{}.paper_total_w);
+  CHECK(p.power.ps_w == power_params{}.ps_w);
+  CHECK(p.power.device_static_w == power_params{}.device_static_w);
+  CHECK(p.power.ddr_energy_pj_per_bit == power_params{}.ddr_energy_pj_per_bit);
+}
+
+TEST_CASE("system: platform config: an out-of-range platform value names file, line and key", "[system]") {
+  int line = 0;
+  {
+    const std::string text = edited("  read_cmd_queue_depth_entries:", "hp_port", "0", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(hp_port_params_from_config(cfg),
+                      where(line) + ": key 'hp_port.read_cmd_queue_depth_entries': expected a non-negative "
+                                    "integer >= 1, got '0'");
+  }
+  {
+    const std::string text = edited("  xpi_clock_mhz:", "axi_interconnect", "0", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(axi_interconnect_params_from_config(cfg),
+                      where(line) + ": key 'axi_interconnect.xpi_clock_mhz': expected a number > 0, got '0'");
+  }
+  {  // derived rule: the DDR address decode needs power-of-two bank groups
+    const std::string text = edited("  bank_groups_count:", "ddr4_controller", "3", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
+                      where(line) + ": key 'ddr4_controller.bank_groups_count': expected a power of two, got '3'");
+  }
+  {  // the idle read cannot be faster than the DRAM's own tRCD + CL + burst
+    const std::string text = edited("  read_latency_idle_ns:", "ddr4_controller", "20", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(ddr4_params_from_config(cfg), Catch::StartsWith(where(line) + ": key "
+                                                                       "'ddr4_controller.read_latency_idle_ns': expected >= 31.875 ns"));
+  }
+  {  // a value documenting the model must agree with it
+    const std::string text = edited("  pl_irq_lines_count:", "gic", "8", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(gic_params_from_config(cfg), Catch::StartsWith(where(line) + ": key 'gic.pl_irq_lines_count': expected 16"));
+  }
+  {
+    const std::string text = edited("  hp_xpi_ports:", "axi_interconnect", "[3, 4, 6, 5]", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(axi_interconnect_params_from_config(cfg),
+                      where(line) + ": key 'axi_interconnect.hp_xpi_ports': expected XPI indices in [0, 5], got '6' for HP2");
+  }
+  {  // address map: overlapping slaves
+    const std::string text = edited("  plen_control_base_bytes:", "address_map", "0xA0000000", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(address_map_params_from_config(cfg),
+                      where(line) + ": key 'address_map.plen_control_base_bytes': range overlaps axi_timer");
+  }
+}
+
+TEST_CASE("system: platform config: an invalid override in a design file names the design file", "[system]") {
+  const auto dir = std::filesystem::temp_directory_path() / "plensim_platform_config_test";
+  std::filesystem::create_directories(dir);
+  const auto design = dir / "design.yaml";
+  {
+    std::ofstream out(design);
+    out << "include: " << kPlatformFile << "\n"
+        << "gic:\n"
+        << "  software_stack: rtos\n";
+  }
+  const Config cfg = Config::load(design);
+  CHECK_THROWS_WITH(gic_params_from_config(cfg),
+                    design.string() + ":3: key 'gic.software_stack': expected one of 'baremetal', 'linux_user', got 'rtos'");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("system: platform config: check_all_used passes after all loaders ran on the platform file", "[system]") {
+  const Config cfg = Config::load(kPlatformFile);
+  (void)platform_params_from_config(cfg);
+  (void)hls::hls_defaults_from_config(cfg);
+  // The Plen-Module's own sections are read by its loaders, not the platform's.
+  std::vector<std::string> unused;
+  bool design_sections = false;
+  for (const auto& key : cfg.unused_keys()) {
+    if (key.starts_with("plen_module.") || key.starts_with("hls_operators.")) design_sections = true;
+    else unused.push_back(key);
+  }
+  CHECK(unused.empty());
+  for (const auto& key : unused) UNSCOPED_INFO("unused: " << key);
+  if (!design_sections) CHECK_NOTHROW(cfg.check_all_used());
+}
+
+TEST_CASE("system: platform config: PL-side clocks follow clock.pl_clock_mhz unless a module sets its own", "[system]") {
+  Config cfg = Config::load(kPlatformFile);
+  cfg.set("clock.pl_clock_mhz", "250");
+  cfg.set("hp_port.clock_mhz", "300");
+  const platform_params p = platform_params_from_config(cfg);
+  CHECK(p.hp_port.clock_mhz == 300.0);
+  CHECK(p.axi_interconnect.pl_clock_mhz == 250.0);
+  CHECK(p.axi_timer.clock_mhz == 250.0);
+  CHECK(p.axi_bram_controller.clock_mhz == 250.0);
+  CHECK(p.bram_array_defaults.clock_mhz == 250.0);
+  const auto unused = cfg.unused_keys();
+  CHECK(std::find(unused.begin(), unused.end(), "hp_port.clock_mhz") == unused.end());
+}
+
+TEST_CASE("system: platform config: derived parameters (DDR overhead, ISR latency, BRAM output register)", "[system]") {
+  Config cfg = Config::load(kPlatformFile);
+  cfg.set("ddr4_controller.read_latency_idle_ns", "70");
+  cfg.set("gic.software_stack", "linux_user");
+  cfg.set("bram.output_register", "true");
+  const ddr4_params d = ddr4_params_from_config(cfg);
+  // overhead = idle - (tRCD + CL + BL/2) tCK
+  CHECK(d.ctrl_phy_overhead_ns == Approx(70.0 - (d.trcd_cycles + d.cl_cycles + d.burst_length_beats / 2.0) * d.tck_ns));
+  CHECK(gic_params_from_config(cfg).irq_latency_ns == cfg.get_ns("gic.isr_entry_latency_linux_user_ns"));
+  CHECK(bram_params_from_config(cfg).read_latency_cycles == 2);  // UG573: 1 + output register
+  CHECK(bram_array_defaults_from_config(cfg).read_latency_cycles == 2);
+}
