@@ -381,7 +381,7 @@ TEST_CASE("A ground-truth PFM of the wrong size is an input error naming it and 
     CHECK(r.err.find("160x128") != std::string::npos);
 }
 
-TEST_CASE("--image without --calib is an input error naming the image and the missing option", "[cli]") {
+TEST_CASE("Giving --image without --calib is an input error naming the image and the missing option", "[cli]") {
     const TempDir tmp("no_calib");
     const SmallScene s(tmp);
     const std::string out = tmp / "out";
