@@ -70,7 +70,8 @@ void best_match_stage::run() {
         f_.match_out.wait_for_space(s);
         st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
 
-        std::uint64_t compute = 0, stall = 0;
+        std::uint64_t compute = 0, stall = 0, waited = 0;
+        busy.write(true);
         for (int i = 0; i < length; ++i) {
             const std::size_t p = f_.pixel_of(s, i);
             const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
@@ -78,14 +79,17 @@ void best_match_stage::run() {
             BestMatch& m = f_.matches.matches.data[p];
             PixelWork& w = f_.matches.work.data[p];
             best_match_pixel_reference(f_.census, f_.geometry, f_.plan, f_.design.algorithm, x, y, m, w);
-            const sc_core::sc_time pixel_start =
-                sc_core::sc_time_stamp() + f_.clock * static_cast<double>(compute + stall);
-            if (from_ddr && w.stop != StopReason::invalid_pixel) stall += ddr_stall_cycles(x, y, w, pixel_start);
+            if (from_ddr && w.stop != StopReason::invalid_pixel) {
+                // With m_axi reads in flight the stage keeps its local time close to the kernel's, so
+                // the memories see requests in time order and forget finished ones.
+                wait_until(sc_core::sc_time_stamp() + f_.clock * static_cast<double>(compute + stall - waited));
+                waited = compute + stall;
+                stall += ddr_stall_cycles(x, y, w, sc_core::sc_time_stamp());
+            }
             compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, w));
             st.iterations += w.targets_visited;
         }
-        busy.write(true);
-        sc_core::wait(f_.clock * static_cast<double>(compute + stall));
+        sc_core::wait(f_.clock * static_cast<double>(compute + stall - waited));
         busy.write(false);
         st.busy_cycles += compute;
         st.stall_cycles += stall;

@@ -1,0 +1,97 @@
+// Simulation speed (issue 3, section 7): simulated PL cycles per wall second for one frame of a
+// design, side by side with a bare sc_clock ticking the same number of cycles on this machine.
+// SystemC elaborates once per process, so every measurement runs in a forked child.
+//   bench_sim_speed [DESIGN.yaml]   (default: configs/designs/final.yaml, embedded scene)
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <systemc>
+
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+
+extern "C" int sc_main(int, char**) { return 0; }
+
+namespace {
+
+struct ticker : sc_core::sc_module {
+    sc_core::sc_in<bool> clk;
+    std::uint64_t ticks = 0, limit = 0;
+    ticker(sc_core::sc_module_name n, std::uint64_t cycles) : sc_module(n), clk("clk"), limit(cycles) {
+        SC_HAS_PROCESS(ticker);
+        SC_METHOD(tick);
+        sensitive << clk.pos();
+        dont_initialize();
+    }
+    void tick() {
+        if (++ticks >= limit) sc_core::sc_stop();
+    }
+};
+
+// Runs `job` in a child process and returns what it wrote to the pipe.
+template <typename Job>
+std::string in_child(Job job) {
+    int fd[2];
+    if (pipe(fd) != 0) std::exit(1);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fd[0]);
+        const std::string out = job();
+        if (write(fd[1], out.data(), out.size()) < 0) _exit(1);
+        _exit(0);
+    }
+    close(fd[1]);
+    std::string out;
+    char buf[256];
+    ssize_t n;
+    while ((n = read(fd[0], buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    const std::string design = argc > 1 ? argv[1] : std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml";
+    const std::string frame = in_child([&] {
+        using namespace plensim;
+        const RenderedScene r = render_scene(builtin_scene("r5_default"));
+        const auto t0 = std::chrono::steady_clock::now();
+        const config::Config cfg = config::Config::load(design);
+        const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}});
+        const double wall = seconds_since(t0);
+        return std::to_string(out.report["accelerator_cycles"].get<std::uint64_t>()) + " " + std::to_string(wall);
+    });
+    std::uint64_t cycles = 0;
+    double frame_wall = 0;
+    std::sscanf(frame.c_str(), "%lu %lf", &cycles, &frame_wall);
+    const std::string clock = in_child([&] {
+        sc_core::sc_clock clk("clk", sc_core::sc_time(5, sc_core::SC_NS));
+        ticker t("ticker", cycles);
+        t.clk(clk);
+        const auto t0 = std::chrono::steady_clock::now();
+        sc_core::sc_start();
+        return std::to_string(seconds_since(t0));
+    });
+    const double clock_wall = std::atof(clock.c_str());
+    std::printf("design            %s\n", design.c_str());
+    std::printf("frame             %lu PL cycles simulated in %.3f s wall (golden check and report included): %.3g cycles/s\n",
+                cycles, frame_wall, cycles / frame_wall);
+    std::printf("bare sc_clock     %lu cycles in %.3f s wall: %.3g cycles/s\n", cycles, clock_wall, cycles / clock_wall);
+    std::printf("speed-up          %.1fx\n", clock_wall / frame_wall);
+    return 0;
+}
