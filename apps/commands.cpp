@@ -10,6 +10,8 @@ void register_commands(CLI::App& app, int& status) {
     register_depth_command(app, status);
     register_render_command(app, status);
     register_run_command(app, status);
+    register_sweep_command(app, status);
+    register_merge_command(app, status);
 }
 
 void prepare_output_dir(const std::string& dir) {

@@ -11,6 +11,8 @@ void register_commands(CLI::App& app, int& status);
 void register_depth_command(CLI::App& app, int& status);
 void register_render_command(CLI::App& app, int& status);
 void register_run_command(CLI::App& app, int& status);
+void register_sweep_command(CLI::App& app, int& status);
+void register_merge_command(CLI::App& app, int& status);
 
 // Creates the output directory; InputError naming it when that is impossible (e.g. it is a file).
 void prepare_output_dir(const std::string& dir);

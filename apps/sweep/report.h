@@ -1,0 +1,28 @@
+#pragma once
+// DIR/report.html (self-contained: inline CSS/JS/SVG, no network), DIR/pareto.svg and
+// DIR/axis_<key>.svg from the rows of a sweep.
+#include <string>
+#include <vector>
+
+#include "apps/sweep/results.h"
+
+namespace plensim::sweep {
+
+struct AxisInfo {
+    std::string key;
+    std::vector<std::string> values;  // in sweep order
+};
+
+// Indices of the rows on the Pareto front of (execution_time_ms, bram18k), both minimised,
+// among rows with status "ok"; sorted by bram18k.
+std::vector<std::size_t> pareto_front(const std::vector<Row>& rows);
+
+std::string pareto_svg(const std::vector<Row>& rows);
+std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows);
+std::string report_html(const std::string& title, const std::vector<std::string>& columns,
+                        const std::vector<AxisInfo>& axes, const std::vector<Row>& rows);
+// Writes report.html, pareto.svg and axis_<key>.svg into `dir`.
+void write_report(const std::string& dir, const std::string& title, const std::vector<std::string>& columns,
+                  const std::vector<AxisInfo>& axes, const std::vector<Row>& rows);
+
+}  // namespace plensim::sweep

@@ -1,0 +1,252 @@
+#include "apps/sweep/results.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "kernels/errors.h"
+
+namespace plensim::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_all(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+[[noreturn]] void io_fail(const std::string& path, const std::string& what) {
+    throw InputError(located(path, 0, what + ": " + std::strerror(errno)));
+}
+
+void write_fully(int fd, const std::string& path, const std::string& text) {
+    // One write() call for the line; loop only if the kernel wrote part of it (not on regular
+    // files in practice).
+    std::size_t off = 0;
+    while (off < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + off, text.size() - off);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            io_fail(path, "cannot write");
+        }
+        off += static_cast<std::size_t>(n);
+    }
+}
+
+void fsync_dir(const std::string& dir) {
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd >= 0) {
+        (void)::fsync(fd);
+        ::close(fd);
+    }
+}
+
+}  // namespace
+
+std::string csv_line(const std::vector<std::string>& cells) {
+    std::string out;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (i) out += ',';
+        const std::string& c = cells[i];
+        if (c.find_first_of(",\"\n\r") == std::string::npos) {
+            out += c;
+        } else {
+            out += '"';
+            for (char ch : c) {
+                if (ch == '"') out += '"';
+                out += ch == '\n' || ch == '\r' ? ' ' : ch;
+            }
+            out += '"';
+        }
+    }
+    return out;
+}
+
+std::vector<std::string> parse_csv_line(const std::string& line) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char ch = line[i];
+        if (quoted) {
+            if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
+            else if (ch == '"') quoted = false;
+            else cells.back() += ch;
+        } else if (ch == '"') {
+            quoted = true;
+        } else if (ch == ',') {
+            cells.emplace_back();
+        } else {
+            cells.back() += ch;
+        }
+    }
+    return cells;
+}
+
+std::string csv_cell(const Row& row, const std::string& column) {
+    auto it = row.find(column);
+    if (it == row.end() || it->is_null()) return "";
+    if (it->is_string()) return it->get<std::string>();
+    return it->dump();
+}
+
+std::string csv_text(const std::vector<std::string>& columns, const std::vector<Row>& rows) {
+    std::string text = csv_line(columns) + "\n";
+    for (const Row& r : rows) {
+        std::vector<std::string> cells;
+        for (const std::string& c : columns) cells.push_back(csv_cell(r, c));
+        text += csv_line(cells) + "\n";
+    }
+    return text;
+}
+
+std::string jsonl_text(const std::vector<Row>& rows) {
+    std::string text;
+    for (const Row& r : rows) text += r.dump() + "\n";
+    return text;
+}
+
+std::size_t truncate_torn_tail(const std::string& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return 0;
+    const std::string text = read_all(path);
+    if (text.empty() || text.back() == '\n') return 0;
+    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+    const int fd = ::open(path.c_str(), O_WRONLY);
+    if (fd < 0) io_fail(path, "cannot open");
+    if (::ftruncate(fd, static_cast<off_t>(keep)) != 0) {
+        ::close(fd);
+        io_fail(path, "cannot truncate");
+    }
+    (void)::fsync(fd);
+    ::close(fd);
+    return text.size() - keep;
+}
+
+std::vector<Row> read_jsonl(const std::string& path) {
+    std::vector<Row> rows;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return rows;
+    const std::string text = read_all(path);
+    std::size_t pos = 0;
+    int line_no = 0;
+    while (pos < text.size()) {
+        const std::size_t nl = text.find('\n', pos);
+        if (nl == std::string::npos) break;  // torn tail: not a row
+        ++line_no;
+        const std::string line = text.substr(pos, nl - pos);
+        pos = nl + 1;
+        if (line.empty()) continue;
+        Row r = Row::parse(line, nullptr, false);
+        if (r.is_discarded() || !r.is_object() || !r.contains("point_id"))
+            throw InputError(located(path, line_no, "not a result row (a JSON object with point_id)"));
+        rows.push_back(std::move(r));
+    }
+    return rows;
+}
+
+void write_file_durable(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) io_fail(tmp, "cannot create");
+    write_fully(fd, tmp, text);
+    if (::fsync(fd) != 0) {
+        ::close(fd);
+        io_fail(tmp, "cannot fsync");
+    }
+    ::close(fd);
+    if (::rename(tmp.c_str(), path.c_str()) != 0) io_fail(path, "cannot rename " + tmp + " to it");
+    fsync_dir(fs::path(path).parent_path().string().empty() ? "." : fs::path(path).parent_path().string());
+}
+
+std::vector<Row> dedupe_sorted(std::vector<Row> rows) {
+    std::vector<Row> out;
+    std::set<std::string> seen;
+    for (Row& r : rows)
+        if (seen.insert(r.value("point_id", std::string())).second) out.push_back(std::move(r));
+    std::stable_sort(out.begin(), out.end(), [](const Row& a, const Row& b) {
+        return a.value("point_index", std::size_t{0}) < b.value("point_index", std::size_t{0});
+    });
+    return out;
+}
+
+ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> columns)
+    : dir_(dir),
+      jsonl_path_((fs::path(dir) / "results.jsonl").string()),
+      csv_path_((fs::path(dir) / "results.csv").string()),
+      columns_(std::move(columns)) {
+    for (const std::string* p : {&jsonl_path_, &csv_path_})
+        if (const std::size_t cut = truncate_torn_tail(*p))
+            notes_.push_back(*p + ": truncated a torn last line (" + std::to_string(cut) + " bytes)");
+    rows_ = read_jsonl(jsonl_path_);
+    for (const Row& r : rows_) done_.insert(r.value("point_id", std::string()));
+
+    // The CSV must carry this sweep's header and the same rows as the JSONL (it is written
+    // second, so a crash between the two writes leaves it one row short).
+    const std::string header = csv_line(columns_);
+    std::error_code ec;
+    const bool csv_exists = fs::exists(csv_path_, ec) && fs::file_size(csv_path_, ec) > 0;
+    std::size_t csv_rows = 0;
+    if (csv_exists) {
+        std::istringstream in(read_all(csv_path_));
+        std::string first, line;
+        std::getline(in, first);
+        if (first != header)
+            throw InputError(located(csv_path_, 1, "written by a different sweep (header differs); use another --out"));
+        while (std::getline(in, line)) ++csv_rows;
+    }
+    if (!csv_exists || csv_rows != rows_.size()) {
+        if (csv_exists) notes_.push_back(csv_path_ + ": rebuilt from results.jsonl");
+        rewrite_csv();
+    }
+    jsonl_fd_ = ::open(jsonl_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (jsonl_fd_ < 0) io_fail(jsonl_path_, "cannot open");
+    csv_fd_ = ::open(csv_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (csv_fd_ < 0) io_fail(csv_path_, "cannot open");
+    fsync_dir(dir_);
+}
+
+ResultsStore::~ResultsStore() {
+    if (jsonl_fd_ >= 0) ::close(jsonl_fd_);
+    if (csv_fd_ >= 0) ::close(csv_fd_);
+}
+
+void ResultsStore::rewrite_csv() { write_file_durable(csv_path_, csv_text(columns_, rows_)); }
+
+void ResultsStore::write_line(int fd, const std::string& path, const std::string& line) {
+    write_fully(fd, path, line);
+    if (::fsync(fd) != 0) io_fail(path, "cannot fsync");
+}
+
+void ResultsStore::append(const Row& row) {
+    write_line(jsonl_fd_, jsonl_path_, row.dump() + "\n");
+    std::vector<std::string> cells;
+    for (const std::string& c : columns_) cells.push_back(csv_cell(row, c));
+    write_line(csv_fd_, csv_path_, csv_line(cells) + "\n");
+    rows_.push_back(row);
+    done_.insert(row.value("point_id", std::string()));
+}
+
+void ResultsStore::finalize() {
+    rows_ = dedupe_sorted(rows_);
+    write_file_durable(jsonl_path_, jsonl_text(rows_));
+    rewrite_csv();
+    // Reopen the append descriptors on the new files.
+    ::close(jsonl_fd_);
+    ::close(csv_fd_);
+    jsonl_fd_ = ::open(jsonl_path_.c_str(), O_WRONLY | O_APPEND);
+    csv_fd_ = ::open(csv_path_.c_str(), O_WRONLY | O_APPEND);
+}
+
+}  // namespace plensim::sweep

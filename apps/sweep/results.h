@@ -1,0 +1,68 @@
+#pragma once
+// Crash-safe result files of a sweep: DIR/results.jsonl (authoritative) and DIR/results.csv.
+// Every row is appended with one write() of the complete line followed by fsync(), JSONL first,
+// so an interrupted sweep leaves only complete rows; open() truncates a torn last line and
+// rebuilds the CSV from the JSONL when they disagree. finalize() rewrites both sorted by
+// point_index (temp file + fsync + rename, atomic).
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace plensim::sweep {
+
+using Row = nlohmann::ordered_json;
+
+// Text of one CSV line (RFC 4180 quoting), no newline.
+std::string csv_line(const std::vector<std::string>& cells);
+// Cells of one CSV line (inverse of csv_line).
+std::vector<std::string> parse_csv_line(const std::string& line);
+// A row's cell for a column: "" when absent or null, strings as they are, numbers as JSON.
+std::string csv_cell(const Row& row, const std::string& column);
+
+// Truncates `path` after its last '\n' when it ends in a partial line; returns the bytes cut.
+std::size_t truncate_torn_tail(const std::string& path);
+// Rows of a JSONL file; a trailing partial line is ignored (read-only). InputError naming the
+// file and line for a complete line that is not a JSON object with a point_id.
+std::vector<Row> read_jsonl(const std::string& path);
+// Writes `text` to `path` atomically (temp file, fsync, rename, fsync of the directory).
+void write_file_durable(const std::string& path, const std::string& text);
+// Sorted by point_index; later duplicates of a point_id dropped.
+std::vector<Row> dedupe_sorted(std::vector<Row> rows);
+
+class ResultsStore {
+public:
+    // Opens (creating) DIR/results.jsonl and DIR/results.csv for appending. Truncates torn last
+    // lines (the cut bytes are reported in `notes`), checks the CSV header equals `columns`
+    // (InputError otherwise: a different sweep wrote this directory).
+    ResultsStore(const std::string& dir, std::vector<std::string> columns);
+    ~ResultsStore();
+    ResultsStore(const ResultsStore&) = delete;
+    ResultsStore& operator=(const ResultsStore&) = delete;
+
+    const std::vector<Row>& rows() const { return rows_; }
+    bool done(const std::string& point_id) const { return done_.count(point_id) != 0; }
+    const std::vector<std::string>& notes() const { return notes_; }
+
+    void append(const Row& row);
+    // Rewrites both files sorted by point_index.
+    void finalize();
+
+private:
+    void write_line(int fd, const std::string& path, const std::string& line);
+    void rewrite_csv();
+
+    std::string dir_, jsonl_path_, csv_path_;
+    std::vector<std::string> columns_;
+    std::vector<Row> rows_;
+    std::set<std::string> done_;
+    std::vector<std::string> notes_;
+    int jsonl_fd_ = -1;
+    int csv_fd_ = -1;
+};
+
+std::string csv_text(const std::vector<std::string>& columns, const std::vector<Row>& rows);
+std::string jsonl_text(const std::vector<Row>& rows);
+
+}  // namespace plensim::sweep

@@ -1,0 +1,159 @@
+#include "apps/sweep/runner.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "kernels/errors.h"
+
+extern char** environ;
+
+namespace plensim::sweep {
+
+std::string self_exe() {
+    std::error_code ec;
+    const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string("/proc/self/exe") : p.string();
+}
+
+Child::Child(const std::string& exe, const std::vector<std::string>& args, const std::string& stdout_path,
+             const std::string& stderr_path)
+    : start_(std::chrono::steady_clock::now()) {
+    // Everything the child needs is built before fork: after it only async-signal-safe calls.
+    std::vector<std::string> argv_s{exe};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& s : argv_s) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> env_s;
+    for (char** e = environ; *e; ++e)
+        if (std::strncmp(*e, "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=", 34) != 0) env_s.emplace_back(*e);
+    env_s.emplace_back("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1");
+    std::vector<char*> envp;
+    for (std::string& s : env_s) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    const pid_t parent = ::getpid();
+    std::fflush(nullptr);
+    pid_ = ::fork();
+    if (pid_ < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
+    if (pid_ == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(127);
+        const int in = ::open("/dev/null", O_RDONLY);
+        const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (in < 0 || out < 0 || err < 0) ::_exit(126);
+        ::dup2(in, 0);
+        ::dup2(out, 1);
+        ::dup2(err, 2);
+        ::execve(argv[0], argv.data(), envp.data());
+        const char msg[] = "plensim sweep: cannot exec the plensim executable\n";
+        (void)!::write(2, msg, sizeof msg - 1);
+        ::_exit(127);
+    }
+}
+
+Child::Child(Child&& o) noexcept
+    : pid_(o.pid_), status_(o.status_), signalled_(o.signalled_), start_(o.start_) {
+    o.pid_ = -1;
+}
+
+Child::~Child() {
+    if (pid_ > 0) kill();
+}
+
+bool Child::poll() {
+    if (pid_ <= 0) return true;
+    int st = 0;
+    const pid_t r = ::waitpid(pid_, &st, WNOHANG);
+    if (r == 0) return false;
+    if (r < 0 && errno == EINTR) return false;
+    pid_ = -1;
+    if (r > 0 && WIFEXITED(st)) status_ = WEXITSTATUS(st);
+    else if (r > 0 && WIFSIGNALED(st)) status_ = 128 + WTERMSIG(st), signalled_ = true;
+    return true;
+}
+
+void Child::kill() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    int st = 0;
+    while (::waitpid(pid_, &st, 0) < 0 && errno == EINTR) {
+    }
+    status_ = 128 + SIGKILL;
+    signalled_ = true;
+    pid_ = -1;
+}
+
+double Child::elapsed_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+std::string last_line(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line, last;
+    while (std::getline(in, line)) {
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+        if (!line.empty()) last = line;
+    }
+    return last;
+}
+
+Progress::Progress(std::size_t total, std::size_t already_done, bool tty)
+    : total_(total), done_(already_done), started_done_(already_done), tty_(tty),
+      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+
+std::string Progress::line() const {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const std::size_t here = done_ - started_done_;
+    const double rate = el > 0 && here ? static_cast<double>(here) / el : 0.0;
+    char buf[200];
+    std::string eta = "--";
+    if (rate > 0) {
+        const double s = static_cast<double>(total_ - done_) / rate;
+        char e[64];
+        if (s >= 3600) std::snprintf(e, sizeof e, "%dh%02dm", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
+        else if (s >= 60) std::snprintf(e, sizeof e, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+        else std::snprintf(e, sizeof e, "%.0fs", s);
+        eta = e;
+    }
+    std::snprintf(buf, sizeof buf, "sweep: %zu/%zu done, %.2f points/s, ETA %s", done_, total_, rate, eta.c_str());
+    return buf;
+}
+
+void Progress::point_done(const std::string& what) {
+    ++done_;
+    if (tty_) {
+        last_draw_ = {};
+        tick();
+    } else {
+        std::fprintf(stderr, "%s (%s)\n", line().c_str(), what.c_str());
+    }
+}
+
+void Progress::tick() {
+    if (!tty_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_draw_ < std::chrono::milliseconds(250)) return;
+    last_draw_ = now;
+    std::fprintf(stderr, "\r%s\033[K", line().c_str());
+    std::fflush(stderr);
+}
+
+void Progress::finish() {
+    if (tty_) {
+        last_draw_ = {};
+        tick();
+        std::fputc('\n', stderr);
+    }
+}
+
+}  // namespace plensim::sweep

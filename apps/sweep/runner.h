@@ -1,0 +1,63 @@
+#pragma once
+// Child processes of a sweep (fork + exec, one `plensim run` per point) and the progress line.
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace plensim::sweep {
+
+// The running executable (/proc/self/exe resolved).
+std::string self_exe();
+
+class Child {
+public:
+    // Starts `exe args...` with stdout and stderr redirected to the files, the environment plus
+    // SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1. The child dies with the sweep (PR_SET_PDEATHSIG).
+    // InputError when fork fails.
+    Child(const std::string& exe, const std::vector<std::string>& args, const std::string& stdout_path,
+          const std::string& stderr_path);
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+    Child(Child&& o) noexcept;
+    Child& operator=(Child&&) = delete;
+    ~Child();  // kills and reaps a child still running
+
+    // True once the child has ended (reaped); never blocks.
+    bool poll();
+    // SIGKILL and reap.
+    void kill();
+    double elapsed_s() const;
+    // After poll() returned true: exit status, or 128 + signal.
+    int status() const { return status_; }
+    bool signalled() const { return signalled_; }
+
+private:
+    pid_t pid_ = -1;
+    int status_ = -1;
+    bool signalled_ = false;
+    std::chrono::steady_clock::time_point start_;
+};
+
+// The last non-empty line of a file (trimmed), "" when there is none.
+std::string last_line(const std::string& path);
+
+// done/total, rate and ETA: `\r` updates on a terminal, one plain line per point otherwise.
+class Progress {
+public:
+    Progress(std::size_t total, std::size_t already_done, bool tty);
+    // A point finished: `what` is e.g. "0123abcd ok".
+    void point_done(const std::string& what);
+    // Redraws the terminal line (call now and then while waiting); no-op when not a terminal.
+    void tick();
+    void finish();
+
+private:
+    std::string line() const;
+    std::size_t total_, done_, started_done_;
+    bool tty_;
+    std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace plensim::sweep

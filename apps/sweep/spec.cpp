@@ -1,0 +1,391 @@
+#include "apps/sweep/spec.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "kernels/errors.h"
+
+namespace plensim::sweep {
+
+namespace {
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+[[noreturn]] void fail(const std::string& file, const YAML::Node& n, const std::string& msg) {
+    throw InputError(located(file, line_of(n), msg));
+}
+
+std::string kind_name(const YAML::Node& n) {
+    switch (n.Type()) {
+        case YAML::NodeType::Map: return "a mapping";
+        case YAML::NodeType::Sequence: return "a list";
+        case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+        case YAML::NodeType::Null: return "nothing";
+        default: return "an undefined value";
+    }
+}
+
+std::string expect_string(const std::string& file, const YAML::Node& n, const std::string& what) {
+    if (!n.IsScalar()) fail(file, n, what + ": expected a string, got " + kind_name(n));
+    return n.Scalar();
+}
+
+double expect_number(const std::string& file, const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar()) {
+        const std::string& s = n.Scalar();
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (!s.empty() && end && *end == '\0' && std::isfinite(v)) return v;
+    }
+    fail(file, n, what + ": expected a number, got " + kind_name(n));
+}
+
+bool is_integer_text(const YAML::Node& n) {
+    if (!n.IsScalar()) return false;
+    const std::string& s = n.Scalar();
+    static const std::regex integer("^[-+]?[0-9]+$");
+    return std::regex_match(s, integer);
+}
+
+bool expect_bool(const std::string& file, const YAML::Node& n, const std::string& what) {
+    bool b = false;
+    if (n.IsScalar() && YAML::convert<bool>::decode(n, b)) return b;
+    fail(file, n, what + ": expected true or false, got " + kind_name(n));
+}
+
+// Value text for `--set key=value`: scalars as written, lists and maps as flow YAML.
+std::string value_text(const YAML::Node& n) {
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    return e.c_str();
+}
+
+void check_keys(const std::string& file, const YAML::Node& map, const std::string& where,
+                std::initializer_list<const char*> allowed) {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+        const std::string k = it->first.Scalar();
+        if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
+            std::string list;
+            for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+            fail(file, it->first, "unknown key '" + (where.empty() ? k : where + "." + k) + "' (expected one of " +
+                                      list + ")");
+        }
+    }
+}
+
+std::vector<std::string> axis_values(const std::string& file, const std::string& key, const YAML::Node& v) {
+    const std::string what = "axis '" + key + "'";
+    if (v.IsSequence()) {
+        std::vector<std::string> out;
+        for (const YAML::Node& e : v) out.push_back(value_text(e));
+        if (out.empty()) fail(file, v, what + ": empty list of values");
+        return out;
+    }
+    if (v.IsScalar()) return {v.Scalar()};
+    if (!v.IsMap()) fail(file, v, what + ": expected a list of values or a range {from, to, step}, got " + kind_name(v));
+    check_keys(file, v, key, {"from", "to", "step", "points", "log"});
+    if (!v["from"]) fail(file, v, what + ": range needs 'from'");
+    if (!v["to"]) fail(file, v, what + ": range needs 'to'");
+    const double from = expect_number(file, v["from"], what + " from");
+    const double to = expect_number(file, v["to"], what + " to");
+    const bool log = v["log"] ? expect_bool(file, v["log"], what + " log") : false;
+    const bool int_ends = is_integer_text(v["from"]) && is_integer_text(v["to"]);
+    if (log) {
+        if (!v["points"]) fail(file, v, what + ": a log range needs 'points'");
+        if (v["step"]) fail(file, v["step"], what + ": a log range takes 'points', not 'step'");
+        const double p = expect_number(file, v["points"], what + " points");
+        if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer >= 2");
+        if (from <= 0 || to <= 0) fail(file, v, what + ": a log range needs from > 0 and to > 0");
+        return log_range(from, to, static_cast<int>(p), int_ends);
+    }
+    if (v["points"] && v["step"]) fail(file, v["points"], what + ": give either 'step' or 'points', not both");
+    if (v["points"]) {
+        const double p = expect_number(file, v["points"], what + " points");
+        if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer >= 2");
+        const int n = static_cast<int>(p);
+        const double step = (to - from) / (n - 1);
+        return linear_range(from, to, step, int_ends && step == std::floor(step));
+    }
+    if (!v["step"]) fail(file, v, what + ": range needs 'step' (or 'points', 'log: true')");
+    const double step = expect_number(file, v["step"], what + " step");
+    if (step == 0 || (to - from) / step < 0) fail(file, v["step"], what + ": step " + format_number(step) +
+                                                                        " does not lead from " + format_number(from) +
+                                                                        " to " + format_number(to));
+    if ((to - from) / step > 1e6) fail(file, v["step"], what + ": more than 10^6 values");
+    return linear_range(from, to, step, int_ends && is_integer_text(v["step"]));
+}
+
+}  // namespace
+
+std::string format_number(double v) {
+    if (v == 0) return "0";
+    // Round away accumulated binary error (0.30000000000000004), then the shortest exact text.
+    char tmp[64];
+    std::snprintf(tmp, sizeof tmp, "%.12g", v);
+    const double r = std::strtod(tmp, nullptr);
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, r);
+    return std::string(buf, res.ptr);
+}
+
+std::vector<std::string> linear_range(double from, double to, double step, bool integers) {
+    std::vector<std::string> out;
+    const double n = std::floor((to - from) / step + 1e-9);
+    for (long long i = 0; i <= static_cast<long long>(n); ++i) {
+        const double v = from + static_cast<double>(i) * step;
+        out.push_back(integers ? std::to_string(static_cast<long long>(std::llround(v))) : format_number(v));
+    }
+    return out;
+}
+
+std::vector<std::string> log_range(double from, double to, int points, bool integers) {
+    std::vector<std::string> out;
+    const double ratio = std::log(to / from);
+    for (int i = 0; i < points; ++i) {
+        double v = from * std::exp(ratio * i / (points - 1));
+        if (i == 0) v = from;
+        if (i == points - 1) v = to;
+        const std::string s = integers ? std::to_string(static_cast<long long>(std::llround(v))) : format_number(v);
+        if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+    }
+    return out;
+}
+
+std::uint64_t fnv1a64(const std::string& text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+
+std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments) {
+    auto sorted = assignments;
+    std::sort(sorted.begin(), sorted.end());
+    std::string text;
+    for (const auto& [k, v] : sorted) text += k + "=" + v + "\n";
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(text)));
+    return buf;
+}
+
+bool Constraint::holds(double v) const {
+    switch (op) {
+        case CompareOp::lt: return v < bound;
+        case CompareOp::le: return v <= bound;
+        case CompareOp::gt: return v > bound;
+        case CompareOp::ge: return v >= bound;
+        case CompareOp::eq: return v == bound;
+        case CompareOp::ne: return v != bound;
+    }
+    return false;
+}
+
+Constraint parse_constraint(const std::string& text, const std::string& file, int line) {
+    static const std::regex re(R"(^\s*([A-Za-z_][A-Za-z0-9_.]*)\s*(<=|>=|==|!=|<|>)\s*(\S+)\s*$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, re))
+        throw InputError(located(file, line, "constraint '" + text + "': expected 'metric OP number', e.g. 'bram18k <= 1824'"));
+    Constraint c;
+    c.metric = m[1];
+    c.text = text;
+    const std::string op = m[2];
+    c.op = op == "<" ? CompareOp::lt : op == "<=" ? CompareOp::le : op == ">" ? CompareOp::gt
+         : op == ">=" ? CompareOp::ge : op == "==" ? CompareOp::eq : CompareOp::ne;
+    const std::string num = m[3];
+    char* end = nullptr;
+    c.bound = std::strtod(num.c_str(), &end);
+    if (!end || *end != '\0' || !std::isfinite(c.bound))
+        throw InputError(located(file, line, "constraint '" + text + "': '" + num + "' is not a number"));
+    return c;
+}
+
+const nlohmann::json* find_metric(const nlohmann::json& report, const std::string& dotted) {
+    const nlohmann::json* cur = &report;
+    std::size_t pos = 0;
+    while (true) {
+        const std::size_t dot = dotted.find('.', pos);
+        const std::string part = dotted.substr(pos, dot == std::string::npos ? std::string::npos : dot - pos);
+        if (!cur->is_object()) return nullptr;
+        auto it = cur->find(part);
+        if (it == cur->end()) return nullptr;
+        cur = &*it;
+        if (dot == std::string::npos) return cur;
+        pos = dot + 1;
+    }
+}
+
+std::string violated_constraint(const std::vector<Constraint>& constraints, const nlohmann::json& report) {
+    for (const Constraint& c : constraints) {
+        const nlohmann::json* v = find_metric(report, c.metric);
+        if (!v || !(v->is_number() || v->is_boolean()))
+            return "constraint '" + c.text + "': metric '" + c.metric + "' is not a number in report.json";
+        const double x = v->is_boolean() ? (v->get<bool>() ? 1.0 : 0.0) : v->get<double>();
+        if (!c.holds(x)) return "violates '" + c.text + "' (" + c.metric + " = " + format_number(x) + ")";
+    }
+    return {};
+}
+
+SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw InputError(located(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax error: " + e.msg));
+    }
+    if (!root.IsMap()) throw InputError(located(file, line_of(root), "expected a mapping with 'base' and 'axes'"));
+    check_keys(file, root, "",
+               {"name", "description", "base", "mode", "axes", "set", "constraints", "metrics", "input", "timeout_s"});
+    SweepSpec s;
+    s.file = file;
+    s.name = root["name"] ? expect_string(file, root["name"], "name")
+                          : std::filesystem::path(file).stem().string();
+    if (root["description"]) (void)expect_string(file, root["description"], "description");
+    if (!root["base"]) throw InputError(located(file, 1, "missing key 'base' (the base design file)"));
+    s.base = expect_string(file, root["base"], "base");
+    if (root["mode"]) {
+        const std::string m = expect_string(file, root["mode"], "mode");
+        if (m == "cartesian") s.mode = CombineMode::cartesian;
+        else if (m == "zip") s.mode = CombineMode::zip;
+        else fail(file, root["mode"], "mode: expected 'cartesian' or 'zip', got '" + m + "'");
+    }
+    if (!root["axes"]) throw InputError(located(file, 1, "missing key 'axes'"));
+    const YAML::Node axes = root["axes"];
+    if (!axes.IsMap() || axes.size() == 0)
+        fail(file, axes, "axes: expected a mapping of config keys to values, got " + kind_name(axes));
+    std::set<std::string> seen;
+    for (auto it = axes.begin(); it != axes.end(); ++it) {
+        Axis a;
+        a.key = expect_string(file, it->first, "axis key");
+        a.line = line_of(it->first);
+        if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
+        a.values = axis_values(file, a.key, it->second);
+        s.axes.push_back(std::move(a));
+    }
+    if (s.mode == CombineMode::zip)
+        for (const Axis& a : s.axes)
+            if (a.values.size() != s.axes.front().values.size())
+                throw InputError(located(file, a.line, "mode zip: axis '" + a.key + "' has " +
+                                                           std::to_string(a.values.size()) + " values, axis '" +
+                                                           s.axes.front().key + "' has " +
+                                                           std::to_string(s.axes.front().values.size()) +
+                                                           " (zipped axes need equal lengths)"));
+    if (const YAML::Node set = root["set"]) {
+        if (!set.IsMap()) fail(file, set, "set: expected a mapping of config keys to values, got " + kind_name(set));
+        for (auto it = set.begin(); it != set.end(); ++it) {
+            const std::string k = expect_string(file, it->first, "set key");
+            if (seen.count(k)) fail(file, it->first, "key '" + k + "' is both in 'set' and an axis");
+            s.fixed.emplace_back(k, value_text(it->second));
+        }
+    }
+    if (const YAML::Node cs = root["constraints"]) {
+        if (!cs.IsSequence()) fail(file, cs, "constraints: expected a list like ['bram18k <= 1824'], got " + kind_name(cs));
+        for (const YAML::Node& c : cs)
+            s.constraints.push_back(parse_constraint(expect_string(file, c, "constraint"), file, line_of(c)));
+    }
+    std::vector<std::string> metrics;
+    if (const YAML::Node ms = root["metrics"]) {
+        if (!ms.IsSequence()) fail(file, ms, "metrics: expected a list of dotted report.json paths, got " + kind_name(ms));
+        for (const YAML::Node& m : ms) {
+            const std::string name = expect_string(file, m, "metric");
+            static const std::regex re(R"(^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_0-9]+)*$)");
+            if (!std::regex_match(name, re)) fail(file, m, "metric '" + name + "': expected a dotted path like 'stages.best_match.busy_cycles'");
+            metrics.push_back(name);
+        }
+    } else {
+        metrics = {"execution_time_ms", "execution_cycles", "fps", "bram18k"};
+    }
+    auto add_metric = [&](const std::string& m) {
+        if (std::find(s.metrics.begin(), s.metrics.end(), m) == s.metrics.end()) s.metrics.push_back(m);
+    };
+    add_metric("execution_time_ms");
+    add_metric("bram18k");
+    for (const std::string& m : metrics) add_metric(m);
+    for (const Constraint& c : s.constraints) add_metric(c.metric);
+    if (const YAML::Node in = root["input"]) {
+        if (!in.IsMap()) fail(file, in, "input: expected a mapping {image, calib, truth}, got " + kind_name(in));
+        check_keys(file, in, "input", {"image", "calib", "truth"});
+        if (in["image"]) s.image = expect_string(file, in["image"], "input.image");
+        if (in["calib"]) s.calib = expect_string(file, in["calib"], "input.calib");
+        if (in["truth"]) s.truth = expect_string(file, in["truth"], "input.truth");
+    }
+    if (root["timeout_s"]) {
+        const double t = expect_number(file, root["timeout_s"], "timeout_s");
+        if (t <= 0) fail(file, root["timeout_s"], "timeout_s: expected a number > 0");
+        s.timeout_s = t;
+    }
+    return s;
+}
+
+SweepSpec parse_sweep_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(located(path, 0, "cannot read the sweep file"));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return parse_sweep_text(ss.str(), path);
+}
+
+std::vector<Point> expand(const SweepSpec& spec) {
+    std::vector<Point> points;
+    if (spec.axes.empty()) return points;
+    double total = 1;
+    for (const Axis& a : spec.axes) total *= spec.mode == CombineMode::zip ? 1.0 : static_cast<double>(a.values.size());
+    if (total > 1e7) throw InputError(located(spec.file, spec.axes.front().line, "more than 10^7 points; split the sweep"));
+    if (spec.mode == CombineMode::zip) {
+        const std::size_t n = spec.axes.front().values.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            Point p;
+            p.index = i;
+            for (const Axis& a : spec.axes) p.assignments.emplace_back(a.key, a.values.at(i));
+            points.push_back(std::move(p));
+        }
+    } else {
+        std::vector<std::size_t> idx(spec.axes.size(), 0);
+        while (true) {
+            Point p;
+            p.index = points.size();
+            for (std::size_t a = 0; a < spec.axes.size(); ++a)
+                p.assignments.emplace_back(spec.axes[a].key, spec.axes[a].values[idx[a]]);
+            points.push_back(std::move(p));
+            std::size_t a = spec.axes.size();
+            bool carry = true;
+            while (carry && a > 0) {
+                --a;
+                if (++idx[a] < spec.axes[a].values.size()) carry = false;
+                else idx[a] = 0;
+            }
+            if (carry) break;
+        }
+    }
+    for (Point& p : points) p.id = point_id(p.assignments);
+    return points;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+    static const std::regex re(R"(^([0-9]+)/([0-9]+)$)");
+    std::smatch m;
+    if (std::regex_match(text, m, re)) {
+        const long k = std::stol(m[1]), n = std::stol(m[2]);
+        if (n >= 1 && k < n && n < 1000000) return {static_cast<int>(k), static_cast<int>(n)};
+    }
+    throw InputError("--shard: expected K/N with 0 <= K < N, got '" + text + "'");
+}
+
+bool in_shard(std::size_t index, std::pair<int, int> shard) {
+    return index % static_cast<std::size_t>(shard.second) == static_cast<std::size_t>(shard.first);
+}
+
+}  // namespace plensim::sweep

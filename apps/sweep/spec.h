@@ -1,0 +1,84 @@
+#pragma once
+// Sweep files (docs/sweeps.md): a base design, axes over config keys, constraints on the metrics,
+// the metrics to keep. Parsing, expansion into points and constraint checks are pure functions
+// (no SystemC, no processes) so tests can call them directly.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace plensim::sweep {
+
+enum class CombineMode { cartesian, zip };
+
+// One axis: a config key and its values, each a YAML text as given to `--set key=value`.
+struct Axis {
+    std::string key;
+    std::vector<std::string> values;
+    int line = 0;  // line of the key in the sweep file
+};
+
+enum class CompareOp { lt, le, gt, ge, eq, ne };
+
+// "metric OP number", e.g. "bram18k <= 1824"; metric is a dotted path into report.json.
+struct Constraint {
+    std::string metric;
+    CompareOp op = CompareOp::le;
+    double bound = 0.0;
+    std::string text;  // as written
+    bool holds(double value) const;
+};
+
+struct SweepSpec {
+    std::string file;       // the sweep file (for messages)
+    std::string name;
+    std::string base;       // base design; absolute or relative to the sweep file's directory
+    CombineMode mode = CombineMode::cartesian;
+    std::vector<Axis> axes;
+    std::vector<std::pair<std::string, std::string>> fixed;  // `set:` applied to every point
+    std::vector<Constraint> constraints;
+    std::vector<std::string> metrics;  // always contains execution_time_ms and bram18k
+    std::string image, calib, truth;   // optional frame input, relative to the sweep file
+    std::optional<double> timeout_s;
+};
+
+struct Point {
+    std::size_t index = 0;                                      // position in expansion order
+    std::string id;                                             // point_id(assignments)
+    std::vector<std::pair<std::string, std::string>> assignments;  // axis key -> value, axis order
+};
+
+// InputError "file:line: message" for malformed files (unknown keys, wrong types, zip of
+// unequal lengths, bad ranges or constraints).
+SweepSpec parse_sweep_text(const std::string& yaml_text, const std::string& file_name);
+SweepSpec parse_sweep_file(const std::string& path);
+
+// Values of a range {from, to, step} (inclusive of `to` within rounding); integers stay integers
+// when from, to and step are all integers.
+std::vector<std::string> linear_range(double from, double to, double step, bool integers);
+// `points` geometrically spaced values from `from` to `to` (both > 0); rounded and deduplicated
+// when `integers`.
+std::vector<std::string> log_range(double from, double to, int points, bool integers);
+
+// Cartesian product (first axis slowest) or zip of the axes; ids from point_id().
+std::vector<Point> expand(const SweepSpec& spec);
+// Stable id of a point: 16 hex digits of FNV-1a 64 over the assignments sorted by key ("k=v\n").
+std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments);
+std::uint64_t fnv1a64(const std::string& text);
+
+// Shortest text of a double that reads back the same ("0.5", "16", "1e-05").
+std::string format_number(double v);
+
+Constraint parse_constraint(const std::string& text, const std::string& file, int line);
+// Metric at a dotted path of a report; nullptr when absent.
+const nlohmann::json* find_metric(const nlohmann::json& report, const std::string& dotted);
+// The first constraint a report violates, as an error text; empty when all hold.
+std::string violated_constraint(const std::vector<Constraint>& constraints, const nlohmann::json& report);
+
+// "K/N" -> {K, N}; InputError unless 0 <= K < N.
+std::pair<int, int> parse_shard(const std::string& text);
+bool in_shard(std::size_t index, std::pair<int, int> shard);
+
+}  // namespace plensim::sweep

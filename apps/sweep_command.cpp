@@ -1,0 +1,320 @@
+// plensim sweep / plensim merge: design-space sweeps over config keys (docs/sweeps.md,
+// docs/cluster.md). Each point is a `plensim run` child process (SystemC elaborates once per
+// process); results stream crash-safe to DIR/results.{csv,jsonl}; a rerun resumes.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "apps/commands.h"
+#include "apps/sweep/report.h"
+#include "apps/sweep/results.h"
+#include "apps/sweep/runner.h"
+#include "apps/sweep/spec.h"
+#include "kernels/errors.h"
+#include "model/config/config.h"
+
+namespace plensim::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using sweep::Row;
+
+std::string absolute_from(const fs::path& base_dir, const std::string& p) {
+    if (p.empty()) return p;
+    const fs::path path(p);
+    return (path.is_absolute() ? path : base_dir / path).lexically_normal().string();
+}
+
+std::string absolute_cwd(const std::string& p) {
+    return p.empty() ? p : fs::absolute(fs::path(p)).lexically_normal().string();
+}
+
+std::vector<std::string> columns_of(const sweep::SweepSpec& spec) {
+    std::vector<std::string> cols{"point_index", "point_id"};
+    auto add = [&](const std::string& c) {
+        if (std::find(cols.begin(), cols.end(), c) == cols.end()) cols.push_back(c);
+    };
+    for (const sweep::Axis& a : spec.axes) add(a.key);
+    add("status");
+    for (const std::string& m : spec.metrics) add(m);
+    add("config_hash");
+    add("error");
+    return cols;
+}
+
+std::vector<sweep::AxisInfo> axes_of(const nlohmann::json& meta) {
+    std::vector<sweep::AxisInfo> axes;
+    for (const auto& a : meta.at("axes"))
+        axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
+    return axes;
+}
+
+struct SweepOptions {
+    std::string sweep_file;
+    std::string out_dir;
+    int jobs = 0;
+    double timeout_s = 600;
+    std::string shard;
+    std::string image, calib, truth;
+    bool dry_run = false;
+};
+
+// A point ready to run: its row so far and the child's arguments.
+struct Pending {
+    sweep::Point point;
+    Row row;
+    std::vector<std::string> args;
+    std::string dir;
+    std::string early_error;  // the config rejected the assignments before any run
+};
+
+struct Running {
+    Pending p;
+    sweep::Child child;
+};
+
+int run_sweep(const SweepOptions& o, CLI::App* cmd) {
+    const sweep::SweepSpec spec = sweep::parse_sweep_file(o.sweep_file);
+    const fs::path sweep_dir = fs::absolute(fs::path(o.sweep_file)).parent_path();
+    const std::string base = absolute_from(sweep_dir, spec.base);
+    const std::string image = o.image.empty() ? absolute_from(sweep_dir, spec.image) : absolute_cwd(o.image);
+    const std::string calib = o.calib.empty() ? absolute_from(sweep_dir, spec.calib) : absolute_cwd(o.calib);
+    const std::string truth = o.truth.empty() ? absolute_from(sweep_dir, spec.truth) : absolute_cwd(o.truth);
+    const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
+    if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
+    const std::pair<int, int> shard = o.shard.empty() ? std::pair{0, 1} : sweep::parse_shard(o.shard);
+    const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+    // The base design must load; each point's assignments are applied here too, so a value that
+    // the config rejects fails that point at once and every row gets its config_hash.
+    config::Config base_cfg = config::Config::load(base);
+    for (const auto& [k, v] : spec.fixed) base_cfg.set_assignment(k + "=" + v);
+
+    const std::vector<sweep::Point> points = sweep::expand(spec);
+    const std::vector<std::string> columns = columns_of(spec);
+
+    if (o.dry_run) {
+        for (const sweep::Point& p : points) {
+            if (!sweep::in_shard(p.index, shard)) continue;
+            std::string line = std::to_string(p.index) + " " + p.id;
+            for (const auto& [k, v] : p.assignments) line += " " + k + "=" + v;
+            std::printf("%s\n", line.c_str());
+        }
+        return 0;
+    }
+
+    prepare_output_dir(o.out_dir);
+    const fs::path out(o.out_dir);
+    nlohmann::ordered_json meta;
+    meta["name"] = spec.name;
+    meta["sweep_file"] = fs::absolute(fs::path(o.sweep_file)).lexically_normal().string();
+    meta["base"] = base;
+    meta["mode"] = spec.mode == sweep::CombineMode::zip ? "zip" : "cartesian";
+    meta["total_points"] = points.size();
+    meta["columns"] = columns;
+    meta["axes"] = nlohmann::ordered_json::array();
+    for (const sweep::Axis& a : spec.axes) meta["axes"].push_back({{"key", a.key}, {"values", a.values}});
+    meta["constraints"] = nlohmann::ordered_json::array();
+    for (const sweep::Constraint& c : spec.constraints) meta["constraints"].push_back(c.text);
+
+    sweep::ResultsStore store(o.out_dir, columns);
+    for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
+    sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
+
+    std::deque<Pending> todo;
+    std::size_t in_shard = 0, done_in_shard = 0;
+    for (const sweep::Point& p : points) {
+        if (!sweep::in_shard(p.index, shard)) continue;
+        ++in_shard;
+        if (store.done(p.id)) {
+            ++done_in_shard;
+            continue;
+        }
+        Pending pend;
+        pend.point = p;
+        pend.row["point_index"] = p.index;
+        pend.row["point_id"] = p.id;
+        for (const auto& [k, v] : p.assignments) pend.row[k] = v;
+        pend.dir = (out / "points" / p.id).string();
+        config::Config cfg = base_cfg;
+        try {
+            for (const auto& [k, v] : p.assignments) cfg.set_assignment(k + "=" + v);
+            pend.row["config_hash"] = cfg.hash_hex();
+        } catch (const InputError& e) {
+            pend.early_error = e.what();
+        }
+        pend.args = {"run", base, "--out", pend.dir};
+        if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
+        if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
+        if (!truth.empty()) pend.args.insert(pend.args.end(), {"--truth", truth});
+        for (const auto& [k, v] : spec.fixed) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
+        for (const auto& [k, v] : p.assignments) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
+        todo.push_back(std::move(pend));
+    }
+    if (done_in_shard)
+        std::fprintf(stderr, "sweep: resuming, %zu of %zu points already done\n", done_in_shard, in_shard);
+
+    sweep::Progress progress(in_shard, done_in_shard, ::isatty(2) != 0);
+    const std::string exe = sweep::self_exe();
+    std::vector<std::unique_ptr<Running>> running;
+
+    auto record = [&](Pending& p, const std::string& status, const std::string& error, double wall_s) {
+        Row& row = p.row;
+        row["status"] = status;
+        if (!error.empty()) row["error"] = error;
+        row["wall_s"] = std::round(wall_s * 1000) / 1000;
+        // Columns in header order first, extra fields (wall_s) after.
+        Row ordered;
+        for (const std::string& c : columns)
+            if (row.contains(c)) ordered[c] = row[c];
+        for (auto it = row.begin(); it != row.end(); ++it)
+            if (!ordered.contains(it.key())) ordered[it.key()] = it.value();
+        store.append(ordered);
+        progress.point_done(p.point.id + " " + status + (error.empty() ? "" : ": " + error));
+    };
+
+    auto finish = [&](Running& r) {
+        Pending& p = r.p;
+        const double wall = r.child.elapsed_s();
+        const std::string err_path = (fs::path(p.dir) / "stderr.txt").string();
+        if (r.child.status() != 0) {
+            std::string last = sweep::last_line(err_path);
+            const std::string prefix = r.child.signalled() ? "killed by signal " + std::to_string(r.child.status() - 128)
+                                                           : "exit status " + std::to_string(r.child.status());
+            record(p, "failed", prefix + (last.empty() ? "" : ": " + last), wall);
+            return;
+        }
+        nlohmann::json report = nlohmann::json::parse(std::ifstream((fs::path(p.dir) / "report.json").string()),
+                                                      nullptr, false);
+        if (report.is_discarded() || !report.is_object()) {
+            record(p, "failed", "exit status 0 but no readable report.json", wall);
+            return;
+        }
+        for (const std::string& m : spec.metrics)
+            if (const nlohmann::json* v = sweep::find_metric(report, m)) p.row[m] = *v;
+        if (const nlohmann::json* h = sweep::find_metric(report, "design.config_hash"); h && h->is_string())
+            p.row["config_hash"] = *h;
+        const std::string violated = sweep::violated_constraint(spec.constraints, report);
+        record(p, violated.empty() ? "ok" : "rejected", violated, wall);
+    };
+
+    while (!todo.empty() || !running.empty()) {
+        while (!todo.empty() && static_cast<int>(running.size()) < jobs) {
+            Pending p = std::move(todo.front());
+            todo.pop_front();
+            if (!p.early_error.empty()) {
+                record(p, "failed", p.early_error, 0.0);
+                continue;
+            }
+            fs::create_directories(p.dir);
+            std::error_code ec;
+            fs::remove(fs::path(p.dir) / "report.json", ec);
+            sweep::Child child(exe, p.args, (fs::path(p.dir) / "stdout.txt").string(),
+                               (fs::path(p.dir) / "stderr.txt").string());
+            running.push_back(std::make_unique<Running>(Running{std::move(p), std::move(child)}));
+        }
+        bool any = false;
+        for (std::size_t i = 0; i < running.size();) {
+            Running& r = *running[i];
+            if (r.child.poll()) {
+                finish(r);
+            } else if (r.child.elapsed_s() > timeout_s) {
+                r.child.kill();
+                char msg[96];
+                std::snprintf(msg, sizeof msg, "timed out after %g s (killed)", timeout_s);
+                record(r.p, "timeout", msg, r.child.elapsed_s());
+            } else {
+                ++i;
+                continue;
+            }
+            running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+            any = true;
+        }
+        progress.tick();
+        if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    progress.finish();
+
+    store.finalize();
+    sweep::write_report(o.out_dir, "Sweep " + spec.name, columns, axes_of(meta), store.rows());
+    std::map<std::string, int> by_status;
+    for (const Row& r : store.rows()) ++by_status[r.value("status", std::string())];
+    std::string summary;
+    for (const auto& [s, n] : by_status) summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + s;
+    std::printf("sweep '%s': %zu rows (%s); wrote %s/results.csv, results.jsonl, report.html\n", spec.name.c_str(),
+                store.rows().size(), summary.c_str(), o.out_dir.c_str());
+    return 0;
+}
+
+int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
+    nlohmann::ordered_json meta;
+    std::vector<Row> rows;
+    for (const std::string& d : dirs) {
+        const std::string mp = (fs::path(d) / "sweep.json").string();
+        std::ifstream in(mp, std::ios::binary);
+        if (!in) throw InputError(located(mp, 0, "cannot read (not a sweep output directory?)"));
+        nlohmann::ordered_json m = nlohmann::ordered_json::parse(in, nullptr, false);
+        if (m.is_discarded() || !m.is_object() || !m.contains("columns") || !m.contains("axes"))
+            throw InputError(located(mp, 0, "not a sweep description (columns, axes)"));
+        if (meta.is_null()) meta = m;
+        else if (m["columns"] != meta["columns"] || m["axes"] != meta["axes"])
+            throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + " (columns or axes differ)"));
+        for (Row& r : sweep::read_jsonl((fs::path(d) / "results.jsonl").string())) rows.push_back(std::move(r));
+    }
+    const std::size_t before = rows.size();
+    rows = sweep::dedupe_sorted(std::move(rows));
+    prepare_output_dir(out_dir);
+    const fs::path out(out_dir);
+    const std::vector<std::string> columns = meta["columns"].get<std::vector<std::string>>();
+    sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
+    sweep::write_file_durable((out / "results.jsonl").string(), sweep::jsonl_text(rows));
+    sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
+    sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns,
+                        axes_of(nlohmann::json::parse(meta.dump())), rows);
+    const std::size_t total = meta.value("total_points", std::size_t{0});
+    std::printf("merge: %zu rows from %zu directories (%zu duplicates dropped)", rows.size(), dirs.size(),
+                before - rows.size());
+    if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);
+    std::printf("; wrote %s\n", out_dir.c_str());
+    return 0;
+}
+
+}  // namespace
+
+void register_sweep_command(CLI::App& app, int& status) {
+    auto o = std::make_shared<SweepOptions>();
+    CLI::App* cmd = app.add_subcommand("sweep", "run a design-space sweep (docs/sweeps.md); rerun to resume");
+    cmd->add_option("sweep", o->sweep_file, "sweep file (YAML)")->required();
+    cmd->add_option("--out", o->out_dir, "output directory (results.csv, results.jsonl, report.html, points/)");
+    cmd->add_option("-j,--jobs", o->jobs, "points run at a time (default: the number of CPUs)");
+    cmd->add_option("--timeout-s", o->timeout_s, "kill a point after this many seconds (default 600, or timeout_s)");
+    cmd->add_option("--shard", o->shard, "run only points with index % N == K, as K/N (docs/cluster.md)");
+    cmd->add_option("--image", o->image, "raw image for every point (overrides the sweep file's input.image)");
+    cmd->add_option("--calib", o->calib, "calibration XML for every point (overrides input.calib)");
+    cmd->add_option("--truth", o->truth, "ground-truth PFM for every point (overrides input.truth)");
+    cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments) and exit");
+    cmd->callback([o, cmd, &status] {
+        if (!o->dry_run && o->out_dir.empty()) throw CLI::RequiredError("--out");
+        status = run_sweep(*o, cmd);
+    });
+}
+
+void register_merge_command(CLI::App& app, int& status) {
+    auto dirs = std::make_shared<std::vector<std::string>>();
+    auto out = std::make_shared<std::string>();
+    CLI::App* cmd = app.add_subcommand("merge", "join the output directories of sweep shards (dedupe by point_id)");
+    cmd->add_option("dirs", *dirs, "sweep output directories")->required();
+    cmd->add_option("--out", *out, "merged output directory")->required();
+    cmd->callback([dirs, out, &status] { status = run_merge(*dirs, *out); });
+}
+
+}  // namespace plensim::app

@@ -1,0 +1,12 @@
+# Best-match stage: target-loop II x candidate-loop unroll (docs/sweeps.md). The target loop is
+# not pipelined here, so the candidate loop is unrolled by the factor instead of fully.
+name: ii_unroll
+base: ../designs/final.yaml
+set:
+  plen_module.best_match.target_loop.pipelined: false
+axes:
+  plen_module.best_match.target_loop.target_ii: [1, 2, 4]
+  plen_module.best_match.candidate_loop.unroll_factor: {from: 1, to: 8, points: 4, log: true}   # 1 2 4 8
+constraints:
+  - bram18k <= 1824
+metrics: [execution_time_ms, execution_cycles, fps, bram18k, stages.best_match.achieved_ii]
