@@ -1,10 +1,11 @@
 #include "model/plen/plen_schedule.h"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 #include "model/hls/loop.h"
-#include <map>
+
 
 namespace plensim::plen {
 namespace {
@@ -128,8 +129,13 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
 
     // BS2bc: one target per iteration. Early termination (Section 5.2) makes the next target
     // depend on whether the previous one matched: a loop-carried chain of Hamming + compare.
+    // Spatial parallelism on BS2bc: U_t targets per iteration, each with its own candidate datapath
+    // but sharing the census storage's ports.
+    s.target_unroll = std::max(1, design.best_match.target_loop.unroll_factor);
     hls::IIConstraints tgt;
-    tgt.memories.push_back(worst);
+    hls::MemoryUse shared = worst;
+    shared.accesses_per_iteration *= s.target_unroll;
+    tgt.memories.push_back(shared);
     tgt.recurrences.push_back({"early-termination flag", s.hamming_cycles + ops.compare_cycles, 1});
     const std::int64_t target_body = design.best_match.target_loop.pipelined
                                          ? read_latency + s.hamming_cycles + ops.compare_cycles * reduce_levels + ops.compare_cycles
@@ -154,7 +160,8 @@ std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& wo
     // The target loop's trip count varies per pixel, so it is not flattened into the pixel loop:
     // +1 entry, +1 exit (facts §8).
     constexpr std::int64_t entry_exit = 2;
-    return s.reference_fetch_cycles + entry_exit + s.target.latency(work.targets_visited);
+    return s.reference_fetch_cycles + entry_exit +
+           s.target.latency(hls::unrolled_trip(work.targets_visited, s.target_unroll));
 }
 
 std::string StageSchedule::describe() const {

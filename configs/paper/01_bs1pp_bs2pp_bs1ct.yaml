@@ -1,0 +1,32 @@
+# Table 3 row 1 "BS1pp, BS2pp, BS1ct" (Section 6, first optimisation step): pre-processing (lens grid
+# BS1pp, pixel classification BS2pp) and the census transform (BS1ct) pipelined. Everything else is
+# the first implementable design: census codes in DDR, best-match loops rolled and not pipelined,
+# sequential-chain Hamming distance, float32 depth, one HP port, row-major image.
+include:
+  - ../platform/zcu102.yaml
+  - ../platform/hls_operators.yaml
+
+plen_module:
+  name: "BS1pp,BS2pp,BS1ct"
+  paper_section: "Section 6 (Table 3 row 1); loops of Section 5.1 Table 1"
+  scan_order: row_major
+  preprocessing:
+    lens_loop: {pipelined: true}
+    pixel_loop: {pipelined: true}
+  census:
+    pixel_loop: {pipelined: true}
+    line_buffer_partition: complete
+  best_match:
+    census_storage: ddr
+    target_loop: {pipelined: false, unroll_factor: 1}
+    candidate_loop: {pipelined: false, unroll_factor: 1}
+    hamming: sequential_chain
+    validity_lut_in_bram: false
+  depth:
+    pixel_loop: {pipelined: true}
+  memory:
+    image_hp_ports: [0]
+    output_hp_port: 0
+    image_layout: row_major
+  algorithm:
+    arithmetic: float32

@@ -1,0 +1,21 @@
+# Table 3 row 8 "Memory_Opt." (Section 5.5, Figs. 15-16): the image partitioned into column blocks
+# stored contiguously and read through several HP ports in parallel, the validity lookup table and
+# the census codes in BRAM, the circular shift buffer of R x C0 (C0 = 92 columns plus the current
+# one, rounded to the bank factor) sliding along columns, partitioned so that the unrolled
+# candidates read in parallel. This is the final design of Table 5.
+include: 07_hamm_distance.yaml
+plen_module:
+  name: "Memory_Opt."
+  paper_section: "5.5 Memory Optimizations (Figs. 15, 16); Table 5 final design"
+  scan_order: column_major
+  best_match:
+    census_storage: bram
+    validity_lut_in_bram: true
+    buffer_slices: 96
+    buffer_partition: cyclic
+    buffer_partition_slices_factor: 8
+    buffer_partition_positions_factor: 8
+  memory:
+    image_hp_ports: [0, 3]
+    image_layout: column_blocks
+    block_columns: 32
