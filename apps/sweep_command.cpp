@@ -66,6 +66,7 @@ struct SweepOptions {
     std::string shard;
     std::string image, calib, truth;
     bool dry_run = false;
+    bool prune_points = false;
 };
 
 // A point ready to run: its row so far and the child's arguments.
@@ -205,6 +206,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             p.row["config_hash"] = *h;
         const std::string violated = sweep::violated_constraint(spec.constraints, report);
         record(p, violated.empty() ? "ok" : "rejected", violated, wall);
+        if (o.prune_points) {
+            std::error_code ec;
+            fs::remove_all(p.dir, ec);
+        }
     };
 
     while (!todo.empty() || !running.empty()) {
@@ -301,6 +306,8 @@ void register_sweep_command(CLI::App& app, int& status) {
     cmd->add_option("--image", o->image, "raw image for every point (overrides the sweep file's input.image)");
     cmd->add_option("--calib", o->calib, "calibration XML for every point (overrides input.calib)");
     cmd->add_option("--truth", o->truth, "ground-truth PFM for every point (overrides input.truth)");
+    cmd->add_flag("--prune-points", o->prune_points,
+                  "delete DIR/points/<id> of points that ran (ok or rejected) once their row is written");
     cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments) and exit");
     cmd->callback([o, cmd, &status] {
         if (!o->dry_run && o->out_dir.empty()) throw CLI::RequiredError("--out");

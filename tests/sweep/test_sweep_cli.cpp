@@ -1,0 +1,243 @@
+// The real `plensim sweep` / `plensim merge`: resume after kill -9, torn lines, shards + merge,
+// failing and timed-out points, rejected points, bad sweep files. Tiny sweeps on the `small` scene.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << text;
+    REQUIRE(out.good());
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+struct TempDir {
+    fs::path path;
+    explicit TempDir(const std::string& tag)
+        : path(fs::temp_directory_path() / ("plensim_sweep_" + std::to_string(::getpid()) + "_" + tag)) {
+        fs::remove_all(path);
+        fs::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    [[nodiscard]] std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+struct RunResult {
+    int status = -1;
+    std::string out, err;
+};
+
+RunResult run_plensim(const TempDir& dir, const std::string& args) {
+    const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cmd = "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + quoted(PLENSIM_EXE) + " " + args + " >" +
+                            quoted(out) + " 2>" + quoted(err) + " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    RunResult r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+}
+
+// Renders the small scene into dir/small once per test and writes a sweep file using it.
+std::string small_sweep(const TempDir& dir, const std::string& body) {
+    if (!fs::exists(dir / "small/raw.png")) {
+        const RunResult r = run_plensim(dir, "render small --out " + quoted(dir / "small"));
+        REQUIRE(r.status == 0);
+    }
+    const std::string path = dir / "sweep.yaml";
+    write_file(path, "base: " + std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml\n" +
+                         "input: {image: small/raw.png, calib: small/calibration.xml}\n" + body);
+    return path;
+}
+
+std::vector<nlohmann::json> jsonl_rows(const std::string& path) {
+    std::vector<nlohmann::json> rows;
+    std::istringstream in(read_file(path));
+    std::string line;
+    while (std::getline(in, line))
+        if (!line.empty()) rows.push_back(nlohmann::json::parse(line));
+    return rows;
+}
+
+std::size_t count_lines(const std::string& path) {
+    const std::string t = read_file(path);
+    return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
+}
+
+const char* kSixPoints =
+    "axes:\n  plen_module.best_match.buffer_partition_slices_factor: [4, 8]\n"
+    "  plen_module.memory.max_burst_beats: [4, 8, 16]\n";
+
+}  // namespace
+
+TEST_CASE("sweep cli: rows stream to CSV and JSONL with status, metrics and config_hash", "[sweep]") {
+    TempDir d("basic");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
+    REQUIRE(r.status == 0);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 2);
+    for (const auto& row : rows) {
+        CHECK(row["status"] == "ok");
+        CHECK(row["execution_time_ms"].is_number());
+        CHECK(row["bram18k"].is_number());
+        CHECK(row["config_hash"].get<std::string>().size() == 16);
+        CHECK(row["config_hash"] == nlohmann::json::parse(read_file(d / ("out/points/" + row["point_id"].get<std::string>() + "/report.json")))["design"]["config_hash"]);
+    }
+    const std::string csv = read_file(d / "out/results.csv");
+    CHECK(csv.rfind("point_index,point_id,plen_module.memory.max_burst_beats,status,execution_time_ms,", 0) == 0);
+    CHECK(count_lines(d / "out/results.csv") == 3);
+    CHECK(fs::exists(d / "out/report.html"));
+    CHECK(fs::exists(d / "out/pareto.svg"));
+    CHECK(fs::exists(d / "out/axis_plen_module.memory.max_burst_beats.svg"));
+    CHECK(read_file(d / "out/report.html").find("http") == read_file(d / "out/report.html").find("http://www.w3.org"));
+}
+
+TEST_CASE("sweep cli: resume after kill -9 runs every point exactly once", "[sweep]") {
+    TempDir d("resume");
+    const std::string s = small_sweep(d, kSixPoints);
+    const std::string out = d / "out";
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+        const std::string log = d / "first.log";
+        std::freopen(log.c_str(), "w", stderr);
+        std::freopen(log.c_str(), "a", stdout);
+        ::execl(PLENSIM_EXE, PLENSIM_EXE, "sweep", s.c_str(), "--out", out.c_str(), "-j", "1", (char*)nullptr);
+        ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (count_lines(out + "/results.jsonl") < 1 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ::kill(pid, SIGKILL);
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    const std::size_t first = count_lines(out + "/results.jsonl");
+    REQUIRE(first >= 1);
+    CHECK(first < 6);
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 3");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("resuming") != std::string::npos);
+    const std::vector<nlohmann::json> rows = jsonl_rows(out + "/results.jsonl");
+    std::map<std::string, int> seen;
+    for (const auto& row : rows) ++seen[row["point_id"].get<std::string>()];
+    CHECK(rows.size() == 6);
+    CHECK(seen.size() == 6);
+    for (const auto& [id, n] : seen) CHECK(n == 1);
+    for (std::size_t i = 0; i < rows.size(); ++i) CHECK(rows[i]["point_index"] == i);
+    CHECK(count_lines(out + "/results.csv") == 7);
+}
+
+TEST_CASE("sweep cli: a torn last line is truncated on resume", "[sweep]") {
+    TempDir d("torn");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [4, 8, 16]\n");
+    const std::string out = d / "out";
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 3").status == 0);
+    // Drop the last row and leave half of it, as a write cut by power loss would.
+    for (const char* name : {"results.jsonl", "results.csv"}) {
+        std::string t = read_file(out + "/" + name);
+        t.pop_back();
+        const std::size_t last = t.rfind('\n') + 1;
+        write_file(out + "/" + name, t.substr(0, last) + t.substr(last, (t.size() - last) / 2));
+    }
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 3");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("truncated a torn last line") != std::string::npos);
+    const std::vector<nlohmann::json> rows = jsonl_rows(out + "/results.jsonl");  // throws on a torn line
+    REQUIRE(rows.size() == 3);
+    CHECK(rows[2]["status"] == "ok");
+    CHECK(count_lines(out + "/results.csv") == 4);
+}
+
+TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep]") {
+    TempDir d("shard");
+    const std::string s = small_sweep(d, std::string(kSixPoints) + "constraints: ['bram18k <= 100']\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "all") + " -j 4").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " -j 4 --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " -j 4 --shard 1/2").status == 0);
+    CHECK(count_lines(d / "s0/results.jsonl") == 3);
+    CHECK(count_lines(d / "s1/results.jsonl") == 3);
+    // Merging twice the same shard must not duplicate rows.
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s1") + " " + quoted(d / "s0") + " " + quoted(d / "s0") +
+                                           " --out " + quoted(d / "merged"));
+    REQUIRE(m.status == 0);
+    const std::string all = read_file(d / "all/results.csv");
+    CHECK(read_file(d / "merged/results.csv") == all);
+    CHECK(all.find(",rejected,") != std::string::npos);   // factor 8 uses more than 100 BRAM_18K
+    CHECK(all.find(",ok,") != std::string::npos);
+    CHECK(fs::exists(d / "merged/report.html"));
+}
+
+TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line and the sweep goes on", "[sweep]") {
+    TempDir d("fail");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.best_match.buffer_slices: [96, 100]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
+    REQUIRE(r.status == 0);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0]["status"] == "ok");
+    CHECK(rows[1]["status"] == "failed");
+    CHECK(rows[1]["error"].get<std::string>().find("does not divide buffer_slices = 100") != std::string::npos);
+}
+
+TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout", "[sweep]") {
+    TempDir d("timeout");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8]\n");
+    const auto t0 = std::chrono::steady_clock::now();
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --timeout-s 0.02");
+    REQUIRE(r.status == 0);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0]["status"] == "timeout");
+}
+
+TEST_CASE("sweep cli: a malformed sweep file exits 2 with one line naming file and line", "[sweep]") {
+    TempDir d("bad");
+    const std::string s = d / "bad.yaml";
+    write_file(s, "base: x.yaml\nmode: zip\naxes:\n  a.b: [1, 2]\n  c.d: [1]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + s + ":5: mode zip: axis 'c.d' has 1 values, axis 'a.b' has 2 (zipped axes need equal lengths)\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: a missing base design is an error naming it", "[sweep]") {
+    TempDir d("nobase");
+    const std::string s = d / "s.yaml";
+    write_file(s, "base: nowhere.yaml\naxes:\n  a.b: [1]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("nowhere.yaml") != std::string::npos);
+}

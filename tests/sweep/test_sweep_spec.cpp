@@ -1,0 +1,184 @@
+// Sweep files as pure functions: expansion (cartesian, zip, ranges, log-ranges), point ids,
+// constraints, shards, CSV/JSONL helpers, Pareto front, and errors with file and line.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <unistd.h>
+
+#include "apps/sweep/report.h"
+#include "apps/sweep/results.h"
+#include "apps/sweep/spec.h"
+#include "kernels/errors.h"
+
+using namespace plensim;
+using namespace plensim::sweep;
+
+namespace {
+
+std::string error_of(const std::string& yaml, const std::string& file = "s.yaml") {
+    try {
+        (void)parse_sweep_text(yaml, file);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST_CASE("sweep: cartesian product, first axis slowest", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  a.x: [1, 2]\n  b.y: [p, q, r]\n", "s.yaml");
+    const std::vector<Point> pts = expand(s);
+    REQUIRE(pts.size() == 6);
+    CHECK(pts[0].assignments == std::vector<std::pair<std::string, std::string>>{{"a.x", "1"}, {"b.y", "p"}});
+    CHECK(pts[1].assignments[1].second == "q");
+    CHECK(pts[3].assignments == std::vector<std::pair<std::string, std::string>>{{"a.x", "2"}, {"b.y", "p"}});
+    for (std::size_t i = 0; i < pts.size(); ++i) CHECK(pts[i].index == i);
+}
+
+TEST_CASE("sweep: zip pairs the axes value by value", "[sweep]") {
+    const SweepSpec s =
+        parse_sweep_text("base: d.yaml\nmode: zip\naxes:\n  a.x: [1, 2, 3]\n  b.y: [4, 5, 6]\n", "s.yaml");
+    const std::vector<Point> pts = expand(s);
+    REQUIRE(pts.size() == 3);
+    CHECK(pts[2].assignments == std::vector<std::pair<std::string, std::string>>{{"a.x", "3"}, {"b.y", "6"}});
+}
+
+TEST_CASE("sweep: linear ranges include the end, integers stay integers", "[sweep]") {
+    const SweepSpec s = parse_sweep_text(
+        "base: d.yaml\naxes:\n  a: {from: 4, to: 16, step: 4}\n  b: {from: 0.1, to: 0.3, step: 0.1}\n"
+        "  c: {from: 10, to: 0, step: -5}\n  d: {from: 0, to: 1, points: 3}\n",
+        "s.yaml");
+    CHECK(s.axes[0].values == std::vector<std::string>{"4", "8", "12", "16"});
+    CHECK(s.axes[1].values == std::vector<std::string>{"0.1", "0.2", "0.3"});
+    CHECK(s.axes[2].values == std::vector<std::string>{"10", "5", "0"});
+    CHECK(s.axes[3].values == std::vector<std::string>{"0", "0.5", "1"});
+}
+
+TEST_CASE("sweep: log ranges are geometric; integer ends round and dedupe", "[sweep]") {
+    const SweepSpec s = parse_sweep_text(
+        "base: d.yaml\naxes:\n  a: {from: 1, to: 256, points: 9, log: true}\n"
+        "  b: {from: 0.001, to: 1, points: 4, log: true}\n  c: {from: 1, to: 4, points: 8, log: true}\n",
+        "s.yaml");
+    CHECK(s.axes[0].values == std::vector<std::string>{"1", "2", "4", "8", "16", "32", "64", "128", "256"});
+    CHECK(s.axes[1].values == std::vector<std::string>{"0.001", "0.01", "0.1", "1"});
+    CHECK(s.axes[2].values == std::vector<std::string>{"1", "2", "3", "4"});
+}
+
+TEST_CASE("sweep: list values keep their YAML text, nested lists as flow YAML", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  m.ports: [[0], [0, 3]]\n  m.t: [0.9375, x]\n", "s.yaml");
+    CHECK(s.axes[0].values == std::vector<std::string>{"[0]", "[0, 3]"});
+    CHECK(s.axes[1].values == std::vector<std::string>{"0.9375", "x"});
+}
+
+TEST_CASE("sweep: point ids are stable and depend only on the assignments", "[sweep]") {
+    const std::string a = point_id({{"a.x", "1"}, {"b.y", "2"}});
+    CHECK(a.size() == 16);
+    CHECK(a == point_id({{"b.y", "2"}, {"a.x", "1"}}));
+    CHECK(a != point_id({{"a.x", "1"}, {"b.y", "3"}}));
+    const std::vector<Point> pts =
+        expand(parse_sweep_text("base: d.yaml\naxes:\n  a: [1, 2, 3]\n  b: [1, 2]\n", "s.yaml"));
+    std::set<std::string> ids;
+    for (const Point& p : pts) ids.insert(p.id);
+    CHECK(ids.size() == pts.size());
+}
+
+TEST_CASE("sweep: metrics always include execution_time_ms, bram18k and the constraint metrics", "[sweep]") {
+    const SweepSpec s = parse_sweep_text(
+        "base: d.yaml\naxes: {a: [1]}\nmetrics: [fps]\nconstraints: ['stages.best_match.busy_cycles < 10']\n", "s.yaml");
+    CHECK(s.metrics == std::vector<std::string>{"execution_time_ms", "bram18k", "fps", "stages.best_match.busy_cycles"});
+}
+
+TEST_CASE("sweep: constraints reject the reports that violate them", "[sweep]") {
+    const std::vector<Constraint> cs{parse_constraint("bram18k <= 1824", "s.yaml", 3),
+                                     parse_constraint("execution_time_ms < 40", "s.yaml", 4)};
+    CHECK(violated_constraint(cs, {{"bram18k", 1824}, {"execution_time_ms", 39.9}}).empty());
+    CHECK(violated_constraint(cs, {{"bram18k", 1825}, {"execution_time_ms", 1.0}}).find("bram18k <= 1824") !=
+          std::string::npos);
+    CHECK(violated_constraint(cs, {{"bram18k", 10}, {"execution_time_ms", 40.0}}).find("execution_time_ms < 40") !=
+          std::string::npos);
+    CHECK(violated_constraint(cs, {{"bram18k", 10}}).find("not a number") != std::string::npos);
+    const Constraint nested = parse_constraint("a.b >= 2", "s.yaml", 1);
+    CHECK(violated_constraint({nested}, {{"a", {{"b", 2}}}}).empty());
+}
+
+TEST_CASE("sweep: a malformed constraint names file and line", "[sweep]") {
+    CHECK(error_of("base: d.yaml\naxes: {a: [1]}\nconstraints:\n  - 'bram18k <=> 3'\n").rfind("s.yaml:4: ", 0) == 0);
+}
+
+TEST_CASE("sweep: an unknown key is an error with file and line", "[sweep]") {
+    const std::string e = error_of("base: d.yaml\naxes:\n  a: [1]\nconstraint: []\n");
+    CHECK(e.rfind("s.yaml:4: unknown key 'constraint'", 0) == 0);
+    CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 1, to: 3, stp: 1}\n").rfind("s.yaml:3: unknown key 'a.stp'", 0) == 0);
+}
+
+TEST_CASE("sweep: a value of the wrong type is an error with file and line", "[sweep]") {
+    CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 1, to: x, step: 1}\n").rfind("s.yaml:3: axis 'a' to: expected a number", 0) == 0);
+    CHECK(error_of("base: d.yaml\naxes: [1, 2]\n").rfind("s.yaml:2: axes: expected a mapping", 0) == 0);
+    CHECK(error_of("base: [d.yaml]\naxes: {a: [1]}\n").rfind("s.yaml:1: base: expected a string", 0) == 0);
+    CHECK(error_of("base: d.yaml\naxes: {a: [1]}\ntimeout_s: soon\n").rfind("s.yaml:3: timeout_s: expected a number", 0) == 0);
+}
+
+TEST_CASE("sweep: zip of unequal lengths is an error with file and line", "[sweep]") {
+    const std::string e = error_of("base: d.yaml\nmode: zip\naxes:\n  a: [1, 2]\n  b: [1, 2, 3]\n");
+    CHECK(e.rfind("s.yaml:5: mode zip: axis 'b' has 3 values", 0) == 0);
+}
+
+TEST_CASE("sweep: missing base, empty axes and bad ranges are errors", "[sweep]") {
+    CHECK(error_of("axes: {a: [1]}\n").find("missing key 'base'") != std::string::npos);
+    CHECK(error_of("base: d.yaml\naxes: {}\n").find("axes: expected a mapping") != std::string::npos);
+    CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 1, to: 3, step: -1}\n").rfind("s.yaml:3:", 0) == 0);
+    CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 0, to: 3, points: 3, log: true}\n").find("from > 0") != std::string::npos);
+    CHECK(error_of("base: d.yaml\naxes:\n  a: [1]\n  a: [2]\n").find("s.yaml:") == 0);
+}
+
+TEST_CASE("sweep: shards split the points by index mod N", "[sweep]") {
+    CHECK(parse_shard("1/3") == std::pair<int, int>{1, 3});
+    CHECK_THROWS_AS(parse_shard("3/3"), InputError);
+    CHECK_THROWS_AS(parse_shard("x"), InputError);
+    std::size_t count[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < 10; ++i)
+        for (int k = 0; k < 3; ++k) count[k] += in_shard(i, {k, 3}) ? 1 : 0;
+    CHECK(count[0] == 4);
+    CHECK(count[1] == 3);
+    CHECK(count[2] == 3);
+}
+
+TEST_CASE("sweep: CSV quoting round-trips", "[sweep]") {
+    const std::vector<std::string> cells{"a", "[0, 3]", "say \"hi\"", ""};
+    CHECK(csv_line(cells) == "a,\"[0, 3]\",\"say \"\"hi\"\"\",");
+    CHECK(parse_csv_line(csv_line(cells)) == cells);
+}
+
+TEST_CASE("sweep: a torn last line is truncated, complete rows stay", "[sweep]") {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("plensim_sweep_torn_" + std::to_string(::getpid()) + ".jsonl")).string();
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out << "{\"point_index\":0,\"point_id\":\"a\"}\n{\"point_index\":1,\"point_id\":\"b\"}\n{\"point_in";
+    }
+    CHECK(truncate_torn_tail(path) == 10);
+    CHECK(read_jsonl(path).size() == 2);
+    CHECK(truncate_torn_tail(path) == 0);
+    std::filesystem::remove(path);
+}
+
+TEST_CASE("sweep: the Pareto front minimises time and BRAM among ok points", "[sweep]") {
+    std::vector<Row> rows;
+    auto add = [&](double t, double b, const char* st) {
+        rows.push_back({{"point_id", std::to_string(rows.size())}, {"status", st}, {"execution_time_ms", t}, {"bram18k", b}});
+    };
+    add(5, 10, "ok");        // 0 front
+    add(3, 20, "ok");        // 1 front
+    add(4, 30, "ok");        // 2 dominated by 1
+    add(1, 5, "rejected");   // 3 not ok
+    add(2, 40, "ok");        // 4 front
+    add(6, 10, "ok");        // 5 dominated by 0
+    CHECK(pareto_front(rows) == std::vector<std::size_t>{0, 1, 4});
+    const std::string svg = pareto_svg(rows);
+    CHECK(svg.rfind("<svg", 0) == 0);
+    CHECK(svg.find("(Pareto)") != std::string::npos);
+}
