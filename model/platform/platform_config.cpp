@@ -321,6 +321,7 @@ power_params power_params_from_config(const Config& cfg) {
   p.ps_w = cfg.get<double>("power.ps_w", at_least(0.0));
   p.device_static_w = cfg.get<double>("power.device_static_w", at_least(0.0));
   p.ddr_energy_pj_per_bit = cfg.get<double>("power.ddr_energy_pj_per_bit", at_least(0.0));
+  p.pl_active_cycle_energy_pj = cfg.get<double>("power.pl_active_cycle_energy_pj", at_least(0.0));
   return p;
 }
 

@@ -94,6 +94,9 @@ struct power_params {         // power.*: facts §9, for the power report
   double ps_w = 3.0;                    // L
   double device_static_w = 0.75;        // L
   double ddr_energy_pj_per_bit = 15.0;  // M/L
+  // PL dynamic energy per cycle in which a Plen-Module stage is busy (logic, DSPs, clock tree).
+  // Calibrated on the final design's 7.1 W (docs/paper.md); L.
+  double pl_active_cycle_energy_pj = 0.0;
 };
 power_params power_params_from_config(const config::Config& cfg);
 

@@ -52,6 +52,8 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.best_match.hamming = c.get_enum_or<hls::AdderStructure>(
         bm + ".hamming", d.best_match.hamming,
         {{"sequential_chain", hls::AdderStructure::sequential_chain}, {"balanced_tree", hls::AdderStructure::balanced_tree}});
+    d.best_match.early_termination_distance =
+        c.get_or<int>(bm + ".early_termination_distance", d.best_match.early_termination_distance, between(1, 2));
     d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
     d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
     d.best_match.buffer_partition_slices_factor = c.get_or<int>(

@@ -41,6 +41,11 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     LoopSchedule target_loop{true, 0, 1};            // BS2bc
     LoopSchedule candidate_loop{false, 0, 1};        // BS3bc; unroll = M for full spatial parallelism
     hls::AdderStructure hamming = hls::AdderStructure::balanced_tree;   // Section 5.4, Fig. 14
+    // Iterations between the target that produces the early-termination decision (Section 5.2) and
+    // the first one that consumes it: 1 as written; 2 when the search checks the flag only at
+    // distance-group boundaries (every group beyond l_n = 1 has >= 2 targets; HLS `dependence
+    // distance=2`). The recurrence bound on the target loop's II is ceil(chain / distance).
+    int early_termination_distance = 1;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
     // array_partition of the 2-D buffer [slice][position]: one factor per dimension.

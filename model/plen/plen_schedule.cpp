@@ -136,7 +136,8 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     hls::MemoryUse shared = worst;
     shared.accesses_per_iteration *= s.target_unroll;
     tgt.memories.push_back(shared);
-    tgt.recurrences.push_back({"early-termination flag", s.hamming_cycles + ops.compare_cycles, 1});
+    tgt.recurrences.push_back(
+        {"early-termination flag", s.hamming_cycles + ops.compare_cycles, design.best_match.early_termination_distance});
     const std::int64_t target_body = design.best_match.target_loop.pipelined
                                          ? read_latency + s.hamming_cycles + ops.compare_cycles * reduce_levels + ops.compare_cycles
                                          : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;

@@ -104,7 +104,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     cfg.check_all_used();   // a misspelt key is an error, not a silent default
     const unsigned available = top.platform.params().bram_device.bram18k_available();
     if (top.plen.bram18k() > available)
-        throw InputError(cfg.origin("plen_module").to_string() + ": the design's buffers need " +
+        throw InputError(cfg.origin(cfg.has("plen_module.best_match.buffer_slices") ? "plen_module.best_match.buffer_slices"
+                                                                                  : "plen_module").to_string() +
+                         ": the design's buffers need " +
                          std::to_string(top.plen.bram18k()) + " BRAM_18K, the device has " + std::to_string(available));
 
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
@@ -225,6 +227,55 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                          {"apu_register_accesses", drv.register_accesses},
                          {"protocol_violations", ps.protocol_violations}};
     r["interrupt"] = {{"isr_before_clear", drv.isr_before_clear}, {"isr_after_clear", drv.isr_after_clear}};
+    // HLS-style estimate (Table 3's "Max. Latency"): worst-case trip counts, every pixel valid and
+    // searching every target, memories at the latency HLS schedules with, no contention. The
+    // stages overlap through their streams, so the slowest stage plus the others' fill.
+    {
+        const std::int64_t pixels = std::int64_t{f.width} * f.height;
+        PixelWork worst;
+        worst.stop = StopReason::all_targets_searched;
+        worst.targets_visited = static_cast<std::uint8_t>(f.plan.targets.size());
+        const std::int64_t stage_latency[4] = {
+            sch.lens_loop.latency(static_cast<std::int64_t>(f.geometry.lenses.size())) + sch.pixel_classify.latency(pixels),
+            sch.census.latency(pixels), pixels * plen::best_match_pixel_cycles(sch, worst), sch.depth.latency(pixels)};
+        const std::int64_t fill[4] = {sch.pixel_classify.depth_cycles, sch.census.depth_cycles,
+                                      plen::best_match_pixel_cycles(sch, worst), sch.depth.depth_cycles};
+        std::int64_t slowest = 0, estimate = 0;
+        for (int i = 0; i < 4; ++i)
+            if (stage_latency[i] > stage_latency[slowest]) slowest = i;
+        for (int i = 0; i < 4; ++i) estimate += i == slowest ? stage_latency[i] : fill[i];
+        r["hls_estimate_cycles"] = estimate;
+    }
+
+    // First-order power (facts §9): PS and device static power, plus dynamic energy per DDR bit,
+    // per BRAM access and per busy stage-cycle, over the frame time.
+    {
+        const platform::platform_params& pp = top.platform.params();
+        std::uint64_t present = 0;
+        for (const PixelWork& w : f.matches.work.data) present += w.targets_present;
+        const std::uint64_t pixels = static_cast<std::uint64_t>(f.width) * f.height;
+        std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(design.algorithm.census_window + 2);  // line buffer, match channel
+        if (design.best_match.census_storage == plen::CensusStorage::bram)
+            bram_accesses += present * static_cast<std::uint64_t>(sch.candidates_per_target) + pixels;
+        if (design.best_match.validity_lut_in_bram) bram_accesses += pixels + present;
+        const std::uint64_t busy = f.preprocessing_stats.busy_cycles + f.census_stats.busy_cycles +
+                                   f.best_match_stats.busy_cycles + f.depth_stats.busy_cycles;
+        const double frame_s = drv.execution_time_ms / 1e3;
+        const double ddr_j = static_cast<double>(ps.ddr.bytes_read + ps.ddr.bytes_written) * 8.0 * pp.power.ddr_energy_pj_per_bit * 1e-12;
+        const double bram_j = static_cast<double>(bram_accesses) * pp.bram_device.energy_per_access_pj * 1e-12;
+        const double pl_j = static_cast<double>(busy) * pp.power.pl_active_cycle_energy_pj * 1e-12;
+        const double total_w = pp.power.ps_w + pp.power.device_static_w + (frame_s > 0 ? (ddr_j + bram_j + pl_j) / frame_s : 0.0);
+        r["power"] = {{"total_w", total_w},
+                      {"ps_w", pp.power.ps_w},
+                      {"device_static_w", pp.power.device_static_w},
+                      {"ddr_dynamic_w", frame_s > 0 ? ddr_j / frame_s : 0.0},
+                      {"bram_dynamic_w", frame_s > 0 ? bram_j / frame_s : 0.0},
+                      {"pl_dynamic_w", frame_s > 0 ? pl_j / frame_s : 0.0},
+                      {"bram_accesses", bram_accesses},
+                      {"busy_stage_cycles", busy},
+                      {"fps_per_w", total_w > 0 && frame_s > 0 ? 1.0 / frame_s / total_w : 0.0}};
+    }
+
     const DepthMetrics m = compute_metrics(out.depth, f.geometry.valid, in.truth ? &*in.truth : nullptr);
     r["depth"] = {{"metrics", metrics_to_json(m, in.truth.has_value())},
                   {"work", work_to_json(f.matches.work)},
@@ -241,7 +292,14 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                   drv.execution_time_ms, static_cast<unsigned long long>(drv.timer_cycles), clock_mhz,
                   r["fps"].get<double>());
     t << line;
-    std::snprintf(line, sizeof line, "BRAM_18K          %llu of 1824\n", static_cast<unsigned long long>(top.plen.bram18k()));
+    std::snprintf(line, sizeof line, "BRAM_18K          %llu of %u\n", static_cast<unsigned long long>(top.plen.bram18k()),
+                  available);
+    t << line;
+    std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles (worst-case trips, fixed memory latency)\n",
+                  static_cast<long long>(r["hls_estimate_cycles"].get<std::int64_t>()));
+    t << line;
+    std::snprintf(line, sizeof line, "power             %.2f W (first-order model), %.2f fps/W\n",
+                  r["power"]["total_w"].get<double>(), r["power"]["fps_per_w"].get<double>());
     t << line;
     t << "stage               busy      stall       idle   achieved II   transactions\n";
     for (const plen::stage_stats* s : {&f.preprocessing_stats, &f.census_stats, &f.best_match_stats, &f.depth_stats}) {

@@ -60,8 +60,10 @@ TEST_CASE("Census codes in DDR: the result still equals the golden model bit for
 TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
     // Pinned 2026-12-12 from the model itself (not the paper): the small scene, final.yaml, the
     // platform as committed. A change that moves it must update it here with the reason.
+    // 380723 -> 306331: final.yaml became Table 3's Memory_Opt. row (C0 = 92 with 23 x 32 banks,
+    // early-termination dependence distance 2, so the target loop reaches II 1).
     const system::frame_outputs out = run("final.yaml");
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 380723);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 306331);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -85,17 +87,24 @@ TEST_CASE("The ISR clears the interrupt status: ISR reads 1 before and 0 after t
     CHECK(out.report["interrupt"]["isr_after_clear"].get<unsigned>() == 0u);
 }
 
-TEST_CASE("The final design's target loop runs at the recurrence bound II 2", "[end_to_end]") {
+TEST_CASE("The final design's target loop reaches II 1: a 2-cycle early-termination chain over distance 2", "[end_to_end]") {
     const system::frame_outputs fast = run("final.yaml");
-    CHECK(fast.report["schedule"]["target_loop"]["ii"].get<int>() == 2);   // Hamming tree 1 + compare 1
+    // Hamming tree 1 + compare 1 = 2 cycles, consumed 2 iterations later: ceil(2 / 2) = 1
+    CHECK(fast.report["schedule"]["target_loop"]["ii"].get<int>() == 1);
+}
+
+TEST_CASE("Without the dependence distance the early-termination recurrence holds the target loop at II 2", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination_distance=1"});
+    CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 2);
+    CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("recurrence") != std::string::npos);
 }
 
 TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slows the frame", "[end_to_end]") {
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (380723 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 380723);
+    // slower than the pinned partitioned run (306331 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 306331);
 }
 
 TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {
