@@ -1,5 +1,6 @@
 # Best-match stage: target-loop II x candidate-loop unroll (docs/sweeps.md). The target loop is
-# not pipelined here, so the candidate loop is unrolled by the factor instead of fully.
+# not pipelined here, so the candidate loop is unrolled by the factor instead of fully; with the
+# loop not pipelined, the model may ignore its target II (the sweep shows whether it does).
 name: ii_unroll
 base: ../designs/final.yaml
 set:

@@ -68,15 +68,56 @@ RunResult run_plensim(const TempDir& dir, const std::string& args) {
     return r;
 }
 
+const char* kDesign = R"(plen_module:
+  name: sweep test design
+  scan_order: column_major
+  channel_depth_slices: 2
+  preprocessing:
+    lens_loop: {pipelined: true}
+    pixel_loop: {pipelined: true}
+  census:
+    pixel_loop: {pipelined: true}
+    line_buffer_partition: complete
+  best_match:
+    census_storage: bram
+    target_loop: {pipelined: true}
+    candidate_loop: {pipelined: false}
+    hamming: balanced_tree
+    buffer_slices: 96
+    buffer_partition: cyclic
+    buffer_partition_slices_factor: 8
+    buffer_partition_positions_factor: 8
+    validity_lut_in_bram: true
+  depth:
+    pixel_loop: {pipelined: true}
+  memory:
+    image_hp_ports: [0, 3]
+    output_hp_port: 0
+    image_layout: column_blocks
+    block_columns: 32
+    data_width_bytes: 16
+    max_burst_beats: 16
+  algorithm:
+    census_window: 5
+    l_max: 4
+    arithmetic: fixed_point
+    fixed_integer_bits: 8
+    fixed_fraction_bits: 8
+)";
+
 // Renders the small scene into dir/small once per test and writes a sweep file using it.
 std::string small_sweep(const TempDir& dir, const std::string& body) {
     if (!fs::exists(dir / "small/raw.png")) {
         const RunResult r = run_plensim(dir, "render small --out " + quoted(dir / "small"));
         REQUIRE(r.status == 0);
     }
+    // A design of our own (the final design as of this test), so edits of configs/designs do not
+    // move the BRAM figures the constraint below relies on.
+    const std::string platform = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/";
+    write_file(dir / "design.yaml", "include: ['" + platform + "zcu102.yaml', '" + platform + "hls_operators.yaml']\n" +
+                                        kDesign);
     const std::string path = dir / "sweep.yaml";
-    write_file(path, "base: " + std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml\n" +
-                         "input: {image: small/raw.png, calib: small/calibration.xml}\n" + body);
+    write_file(path, "base: design.yaml\ninput: {image: small/raw.png, calib: small/calibration.xml}\n" + body);
     return path;
 }
 
