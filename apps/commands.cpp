@@ -12,6 +12,7 @@ void register_commands(CLI::App& app, int& status) {
     register_run_command(app, status);
     register_sweep_command(app, status);
     register_merge_command(app, status);
+    register_paper_command(app, status);
 }
 
 void prepare_output_dir(const std::string& dir) {

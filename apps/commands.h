@@ -13,6 +13,7 @@ void register_render_command(CLI::App& app, int& status);
 void register_run_command(CLI::App& app, int& status);
 void register_sweep_command(CLI::App& app, int& status);
 void register_merge_command(CLI::App& app, int& status);
+void register_paper_command(CLI::App& app, int& status);
 
 // Creates the output directory; InputError naming it when that is impossible (e.g. it is a file).
 void prepare_output_dir(const std::string& dir);

@@ -79,15 +79,20 @@ void best_match_stage::run() {
             BestMatch& m = f_.matches.matches.data[p];
             PixelWork& w = f_.matches.work.data[p];
             best_match_pixel_reference(f_.census, f_.geometry, f_.plan, f_.design.algorithm, x, y, m, w);
+            PixelWork timed = w;   // the trip counts this pixel is charged with
+            if (f_.design.worst_case_trip_counts) {
+                timed.targets_visited = static_cast<std::uint8_t>(f_.plan.targets.size());
+                timed.stop = StopReason::all_targets_searched;
+            }
             if (from_ddr && w.stop != StopReason::invalid_pixel) {
                 // With m_axi reads in flight the stage keeps its local time close to the kernel's, so
                 // the memories see requests in time order and forget finished ones.
                 wait_until(sc_core::sc_time_stamp() + f_.clock * static_cast<double>(compute + stall - waited));
                 waited = compute + stall;
-                stall += ddr_stall_cycles(x, y, w, sc_core::sc_time_stamp());
+                stall += ddr_stall_cycles(x, y, timed, sc_core::sc_time_stamp());
             }
-            compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, w));
-            st.iterations += w.targets_visited;
+            compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, timed));
+            st.iterations += timed.targets_visited;
         }
         sc_core::wait(f_.clock * static_cast<double>(compute + stall - waited));
         busy.write(false);

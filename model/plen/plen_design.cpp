@@ -37,6 +37,7 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.clock_mhz = c.get_mhz("clock.pl_clock_mhz");
     d.scan = c.get_enum_or<ScanOrder>(s + ".scan_order", d.scan,
                                       {{"row_major", ScanOrder::row_major}, {"column_major", ScanOrder::column_major}});
+    d.worst_case_trip_counts = c.get_or<bool>(s + ".worst_case_trip_counts", d.worst_case_trip_counts);
     d.channel_depth_slices = c.get_or<int>(s + ".channel_depth_slices", d.channel_depth_slices, between(1, 4096));
 
     d.preprocessing.lens_loop = loop(c, s + ".preprocessing.lens_loop", d.preprocessing.lens_loop);

@@ -75,6 +75,9 @@ struct PlenDesign {
     double clock_mhz = 200.0;             // PL clock (platform clock.pl_clock_mhz; paper Section 6: 200 MHz)
     ScanOrder scan = ScanOrder::row_major;
     int channel_depth_slices = 2;         // dataflow channel depth between stages (HLS default 2)
+    // Timing with worst-case trip counts: every pixel searches every target (as HLS's maximum
+    // latency assumes), through the modelled memories. The data path is unchanged.
+    bool worst_case_trip_counts = false;
     PreprocessingDesign preprocessing;
     CensusDesign census;
     BestMatchDesign best_match;

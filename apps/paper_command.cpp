@@ -1,0 +1,173 @@
+// plensim paper: every Table 3 design of configs/paper/ on the embedded scene, side by side with
+// the paper's figures (Table 3, Table 5). Each row runs `plensim run` in its own process.
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "apps/commands.h"
+#include "apps/sweep/runner.h"
+#include "kernels/errors.h"
+#include "kernels/image_io.h"
+
+namespace plensim::app {
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return nullptr;
+    try {
+        return nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+        return nullptr;
+    }
+}
+
+double percent_error(double model, double paper) { return paper != 0 ? 100.0 * (model - paper) / paper : 0.0; }
+
+}  // namespace
+
+void register_paper_command(CLI::App& app, int& status) {
+    struct Options {
+        std::string out_dir = "out/paper";
+        std::string paper_dir = std::string(PLENSIM_CONFIG_DIR) + "/paper";
+        int jobs = 1;
+        std::vector<std::string> only;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand("paper", "reproduce Table 3 and Table 5 of the paper on the embedded scene");
+    cmd->add_option("--out", opt->out_dir, "output directory")->capture_default_str();
+    cmd->add_option("--paper-dir", opt->paper_dir, "directory with the row designs and table3.yaml")->capture_default_str();
+    cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str();
+    cmd->add_option("--only", opt->only, "run only these row files (e.g. 08_memory_opt.yaml)");
+    cmd->callback([opt, &status] {
+        const std::string table_path = opt->paper_dir + "/table3.yaml";
+        YAML::Node table;
+        try {
+            table = YAML::LoadFile(table_path);
+        } catch (const YAML::Exception& e) {
+            throw InputError(located(table_path, e.mark.line + 1, "cannot read the paper table: " + e.msg));
+        }
+        prepare_output_dir(opt->out_dir);
+        struct Row {
+            YAML::Node paper;
+            std::string file, dir;
+        };
+        std::vector<Row> rows;   // every design runs twice: as measured, and with worst-case trip counts
+        for (const YAML::Node& r : table["rows"]) {
+            const std::string file = r["file"].as<std::string>();
+            if (!opt->only.empty() && std::find(opt->only.begin(), opt->only.end(), file) == opt->only.end()) continue;
+            rows.push_back({r, file, (std::filesystem::path(opt->out_dir) / std::filesystem::path(file).stem()).string()});
+        }
+        const std::size_t measured_rows = rows.size();
+        for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
+        auto args_of = [&](std::size_t i) {
+            std::vector<std::string> a{"run", opt->paper_dir + "/" + rows[i].file, "--out", rows[i].dir};
+            if (i >= measured_rows) a.insert(a.end(), {"--set", "plen_module.worst_case_trip_counts=true"});
+            return a;
+        };
+        // Run the rows, `jobs` at a time; each is an independent SystemC process.
+        const std::string exe = sweep::self_exe();
+        std::vector<std::unique_ptr<sweep::Child>> running(rows.size());
+        std::size_t next = 0, done = 0;
+        std::vector<int> exit_status(rows.size(), -1);
+        while (done < rows.size()) {
+            std::size_t active = 0;
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+                if (!running[i]) continue;
+                if (running[i]->poll()) {
+                    exit_status[i] = running[i]->status();
+                    running[i].reset();
+                    ++done;
+                    std::fprintf(stderr, "paper: %-24s%s %s\n", rows[i].file.c_str(), i >= measured_rows ? " (worst case)" : "",
+                                 exit_status[i] == 0 ? "done" : "FAILED");
+                } else {
+                    ++active;
+                }
+            }
+            while (next < rows.size() && active < static_cast<std::size_t>(std::max(1, opt->jobs))) {
+                std::filesystem::create_directories(rows[next].dir);
+                running[next] = std::make_unique<sweep::Child>(exe, args_of(next), rows[next].dir + "/stdout.txt",
+                                                               rows[next].dir + "/stderr.txt");
+                ++next;
+                ++active;
+            }
+            if (done < rows.size()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+
+        nlohmann::json out;
+        out["rows"] = nlohmann::json::array();
+        std::string text = "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   BPR %   AbsRel\n";
+        char line[512];
+        for (std::size_t i = 0; i < measured_rows; ++i) {
+            const YAML::Node& p = rows[i].paper;
+            const nlohmann::json rep = read_json(rows[i].dir + "/report.json");
+            const nlohmann::json worst = read_json(rows[i + measured_rows].dir + "/report.json");
+            nlohmann::json j = {{"name", p["name"].as<std::string>()},
+                                {"file", rows[i].file},
+                                {"paper_ms", p["paper_ms"].as<double>()},
+                                {"paper_max_latency_clocks", p["paper_max_latency_clocks"].as<double>()},
+                                {"paper_bram18k", p["paper_bram18k"].as<int>()},
+                                {"paper_dsp", p["paper_dsp"].as<int>()},
+                                {"paper_bpr_percent", p["paper_bpr_percent"].as<double>()},
+                                {"paper_abs_rel", p["paper_abs_rel"].as<double>()},
+                                {"fitted", p["fitted"].as<bool>()}};
+            if (rep.is_null()) {
+                j["status"] = "failed";
+                j["error"] = sweep::last_line(rows[i].dir + "/stderr.txt");
+                status = 1;
+            } else {
+                j["status"] = "ok";
+                j["model_ms"] = rep["execution_time_ms"];
+                j["error_percent"] = percent_error(rep["execution_time_ms"].get<double>(), j["paper_ms"].get<double>());
+                j["model_hls_estimate_clocks"] = rep["hls_estimate_cycles"];
+                j["hls_error_percent"] = percent_error(rep["hls_estimate_cycles"].get<double>(), j["paper_max_latency_clocks"].get<double>());
+                j["model_worst_case_clocks"] = worst.is_null() ? nlohmann::json() : worst["execution_cycles"];
+                j["model_bram18k"] = rep["bram18k"];
+                j["model_bpr_percent"] = rep["depth"]["metrics"].value("bad_pixel_rate_percent", 0.0);
+                j["model_abs_rel"] = rep["depth"]["metrics"].value("abs_rel_error", 0.0);
+                j["model_power_w"] = rep["power"]["total_w"];
+                j["model_fps"] = rep["fps"];
+            }
+            out["rows"].push_back(j);
+            if (j["status"] == "ok") {
+                std::snprintf(line, sizeof line, "%-20s %10.2f %10.2f %8.1f %11.3g %12.3g %6.1f %11s %8d / %-6lld %7.2f  %6.3f%s\n",
+                              j["name"].get<std::string>().c_str(), j["paper_ms"].get<double>(), j["model_ms"].get<double>(),
+                              j["error_percent"].get<double>(), j["paper_max_latency_clocks"].get<double>(),
+                              j["model_hls_estimate_clocks"].get<double>(), j["hls_error_percent"].get<double>(),
+                              j["model_worst_case_clocks"].is_null() ? "-" : std::to_string(j["model_worst_case_clocks"].get<long long>()).c_str(),
+                              j["paper_bram18k"].get<int>(), static_cast<long long>(j["model_bram18k"].get<std::int64_t>()),
+                              j["model_bpr_percent"].get<double>(), j["model_abs_rel"].get<double>(),
+                              j["fitted"].get<bool>() ? "  (fitted)" : "");
+            } else {
+                std::snprintf(line, sizeof line, "%-20s FAILED: %s\n", j["name"].get<std::string>().c_str(),
+                              j["error"].get<std::string>().c_str());
+            }
+            text += line;
+        }
+        // Table 5: the final design against the paper's FPGA, PC and Jetson figures.
+        const YAML::Node fin = table["final"];
+        for (const nlohmann::json& j : out["rows"]) {
+            if (j["file"] != fin["file"].as<std::string>() || j["status"] != "ok") continue;
+            const double ms = j["model_ms"].get<double>(), w = j["model_power_w"].get<double>();
+            out["table5"] = {{"paper_ms", fin["paper_ms"].as<double>()}, {"model_ms", ms},
+                             {"paper_fps", fin["paper_fps"].as<double>()}, {"model_fps", 1000.0 / ms},
+                             {"paper_power_w", fin["paper_power_w"].as<double>()}, {"model_power_w", w},
+                             {"paper_fps_per_w", fin["paper_fps_per_w"].as<double>()}, {"model_fps_per_w", 1000.0 / ms / w}};
+            std::snprintf(line, sizeof line,
+                          "\nTable 5 (FPGA MPSoC)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W   model: %.2f ms, %.1f fps, %.2f W, %.2f fps/W\n",
+                          fin["paper_ms"].as<double>(), fin["paper_fps"].as<double>(), fin["paper_power_w"].as<double>(),
+                          fin["paper_fps_per_w"].as<double>(), ms, 1000.0 / ms, w, 1000.0 / ms / w);
+            text += line;
+        }
+        write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.json").string(), out.dump(2) + "\n");
+        write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.txt").string(), text);
+        std::fputs(text.c_str(), stdout);
+    });
+}
+
+}  // namespace plensim::app
