@@ -1,0 +1,77 @@
+// The Table 3 designs of configs/paper/ on the embedded 512x512 scene (issue 4). Each test case is
+// its own process. Where the model does not reach the paper's figure the honest value is pinned
+// (docs/paper.md says why); the paper's value stands beside it in a comment.
+#include <catch2/catch.hpp>
+
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+
+using namespace plensim;
+
+namespace {
+
+system::frame_outputs run_row(const std::string& file, const std::vector<std::string>& overrides = {}) {
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/" + file);
+    for (const std::string& o : overrides) cfg.set_assignment(o);
+    const RenderedScene r = render_scene(builtin_scene(kDefaultSceneName));
+    return system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", kDefaultSceneName}}});
+}
+
+double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"].get<double>(); }
+
+}  // namespace
+
+TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.61 ms: -20 %, see docs/paper.md
+    CHECK(ms(out) <= 30.0);
+    CHECK(out.report["fps"].get<double>() >= 33.0);
+    CHECK(ms(out) == Approx(21.614).epsilon(0.01));
+}
+
+TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6.72e6 clocks", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    const double hls = out.report["hls_estimate_cycles"].get<double>();
+    CHECK(hls == Approx(6.72e6).epsilon(0.25));
+}
+
+TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
+    const system::frame_outputs measured = run_row("08_memory_opt.yaml");
+    // the worst case of the same design in its own process is pinned: 8173051 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8173051u);
+}
+
+TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
+    const system::frame_outputs worst = run_row("08_memory_opt.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8173051u);
+}
+
+TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, pinned at 1495 (paper 1797, -17 %)", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    // 92 x 512 census buffer in 23 x 32 banks = 736 banks x 2 RAMB18 (24-bit words), plus the
+    // validity LUT, line buffer and match channel. The paper does not say how its buffers were
+    // partitioned; docs/paper.md.
+    CHECK(out.report["bram18k"].get<int>() == 1495);
+}
+
+TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitted row)", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    // pl_active_cycle_energy_pj was fitted on this row (configs/platform/zcu102.yaml)
+    CHECK(out.report["power"]["total_w"].get<double>() == Approx(7.1).epsilon(0.02));
+}
+
+TEST_CASE("Combination: census codes in DDR make it an order of magnitude slower than Memory_Opt.", "[paper][slow]") {
+    const system::frame_outputs out = run_row("06_combination.yaml");
+    // paper 334.41 ms; model 397.48 ms (+19 %), pinned
+    CHECK(ms(out) == Approx(397.482).epsilon(0.01));
+    CHECK(ms(out) > 10 * 21.614);
+}
+
+TEST_CASE("Hamm_Distance: the adder tree and fixed point are faster than Combination", "[paper][slow]") {
+    const system::frame_outputs out = run_row("07_hamm_distance.yaml");
+    // paper 311.11 ms (-7 % from Combination); model 394.47 ms (-0.8 %), pinned
+    CHECK(ms(out) == Approx(394.466).epsilon(0.01));
+    CHECK(ms(out) < 397.482);
+}
