@@ -1,4 +1,8 @@
 // Golden-model speed per stage and per frame on the embedded default scene (docs/performance.md).
+// The threaded benchmarks report process CPU time (all threads) in the CPU column.
+// On machines where page faults are expensive, run also with
+//   GLIBC_TUNABLES=glibc.malloc.mmap_threshold=1000000000:glibc.malloc.trim_threshold=4000000000
+// so that freed frames are reused instead of fresh pages (steady-state frame loop).
 #include <benchmark/benchmark.h>
 
 #include "kernels/golden.h"
@@ -45,7 +49,8 @@ void BM_BestMatch(benchmark::State& state) {
     p.threads = static_cast<int>(state.range(0));
     for (auto _ : state) benchmark::DoNotOptimize(best_match(f.census, f.geometry, f.plan, p));
 }
-BENCHMARK(BM_BestMatch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Process CPU time (all threads) in the CPU column; wall time in the Time column.
+BENCHMARK(BM_BestMatch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_DepthEvaluation(benchmark::State& state) {
     const Frame& f = frame();
@@ -60,7 +65,7 @@ void BM_WholeFrame(benchmark::State& state) {
     p.threads = static_cast<int>(state.range(0));
     for (auto _ : state) benchmark::DoNotOptimize(run_golden_model(f.scene.raw, f.scene.calibration, p));
 }
-BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "kernels/best_match.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <thread>
@@ -50,32 +51,74 @@ bool group_always_searched(const SearchPlan& plan, int group, const AlgorithmPar
     return first.target.distance_lenses <= params.always_searched_max_distance;
 }
 
-// Padded copies of the census codes and of the "valid lens" key so that every candidate
-// offset can be applied without bounds checks, and the target lens of each (lens, target).
+// Lanes of one vector step of the search; runs of a reference lens are processed in chunks of this width.
+constexpr int kChunk = 16;
+
+// Padded copies of the census codes and of the "valid lens" key so that every candidate offset
+// (plus a whole chunk) can be applied without bounds checks; the target lens of each (lens, target);
+// and, per lens and image row, the x-extent of its valid pixels.
 // Code is uint32_t for windows up to 5x5 (24 bits) so that every lane of the search is 32 bits wide.
 template <typename Code>
 struct SearchData {
-    int pad = 0;
+    int pad_x = 0;
+    int pad_y = 0;
     int padded_width = 0;
-    std::vector<Code> census;
-    std::vector<std::int32_t> key;        // lens index of a valid pixel, -1 otherwise
+    // The two padded planes live in per-thread scratch reused from frame to frame: touching freshly
+    // allocated pages costs more than the search on some machines (docs/performance.md).
+    std::vector<Code>& census = scratch_census();
+    std::vector<std::int32_t>& key = scratch_key();   // lens index of a valid pixel, -1 otherwise
     std::vector<std::int32_t> target_lens;   // [lens * n_targets + t], -2 when absent
+    // Rows [row0, row0 + rows) of each lens hold its valid pixels; extent[first + r] = [x_begin, x_end)
+    // of row row0 + r (empty: x_begin >= x_end). Outside the extent no pixel has the lens's key.
+    std::vector<std::int32_t> lens_row0, lens_rows, lens_first;
+    std::vector<std::array<std::int32_t, 2>> extent;
 
     SearchData(const Plane<CensusCode>& ct, const MlaGeometry& g, const SearchPlan& plan) {
-        pad = plan.max_offset_px + 1;
-        padded_width = g.width + 2 * pad;
-        const std::size_t n = static_cast<std::size_t>(padded_width) * (g.height + 2 * pad);
+        pad_x = plan.max_offset_px + kChunk + 1;
+        pad_y = plan.max_offset_px + 1;
+        padded_width = g.width + 2 * pad_x;
+        const std::size_t n = static_cast<std::size_t>(padded_width) * (g.height + 2 * pad_y);
         census.assign(n, 0);
         key.assign(n, -1);
-        for (int y = 0; y < g.height; ++y)
+        const std::size_t nl = g.lenses.size();
+        std::vector<std::int32_t> row1(nl, -1);
+        lens_row0.assign(nl, g.height);
+        for (int y = 0; y < g.height; ++y) {
+            const std::size_t src = static_cast<std::size_t>(y) * g.width;
+            const std::size_t dst = at(0, y);
             for (int x = 0; x < g.width; ++x) {
-                const std::size_t p = at(x, y);
-                census[p] = static_cast<Code>(ct.at(x, y));
-                key[p] = g.valid.at(x, y) ? g.lens_of_pixel.at(x, y) : -1;
+                census[dst + x] = static_cast<Code>(ct.data[src + x]);
+                key[dst + x] = g.valid.data[src + x] ? g.lens_of_pixel.data[src + x] : -1;
             }
+            for (int x = 0; x < g.width; ++x) {
+                const std::int32_t l = key[dst + x];
+                if (l < 0) continue;
+                lens_row0[static_cast<std::size_t>(l)] = std::min(lens_row0[static_cast<std::size_t>(l)], y);
+                row1[static_cast<std::size_t>(l)] = y;
+            }
+        }
+        lens_rows.assign(nl, 0);
+        lens_first.assign(nl, 0);
+        std::size_t total = 0;
+        for (std::size_t l = 0; l < nl; ++l) {
+            lens_rows[l] = std::max(0, row1[l] - lens_row0[l] + 1);
+            lens_first[l] = static_cast<std::int32_t>(total);
+            total += static_cast<std::size_t>(lens_rows[l]);
+        }
+        extent.assign(total, {g.width, 0});
+        for (int y = 0; y < g.height; ++y) {
+            const std::int32_t* kr = &key[at(0, y)];
+            for (int x = 0; x < g.width; ++x) {
+                const std::int32_t l = kr[x];
+                if (l < 0) continue;
+                auto& e = extent[static_cast<std::size_t>(lens_first[static_cast<std::size_t>(l)] + y - lens_row0[static_cast<std::size_t>(l)])];
+                e[0] = std::min(e[0], x);
+                e[1] = x + 1;
+            }
+        }
         const std::size_t nt = plan.targets.size();
-        target_lens.assign(g.lenses.size() * nt, -2);
-        for (std::size_t l = 0; l < g.lenses.size(); ++l)
+        target_lens.assign(nl * nt, -2);
+        for (std::size_t l = 0; l < nl; ++l)
             for (std::size_t t = 0; t < nt; ++t) {
                 const LatticeCoord o = plan.targets[t].target.offset;
                 const LatticeCoord c{g.lenses[l].lattice.a + o.a, g.lenses[l].lattice.b + o.b};
@@ -84,97 +127,200 @@ struct SearchData {
             }
     }
     [[nodiscard]] std::size_t at(int x, int y) const {
-        return static_cast<std::size_t>(y + pad) * padded_width + (x + pad);
+        return static_cast<std::size_t>(y + pad_y) * padded_width + (x + pad_x);
+    }
+    static std::vector<Code>& scratch_census() {
+        thread_local std::vector<Code> v;
+        return v;
+    }
+    static std::vector<std::int32_t>& scratch_key() {
+        thread_local std::vector<std::int32_t> v;
+        return v;
     }
 };
 
+// One candidate of one chunk: its offset from the chunk's pixels and its index k (k < 0 ends a list).
+struct ChunkCandidate {
+    std::ptrdiff_t offset;
+    std::int32_t k;
+};
+
+// Lane state of one run of reference pixels (structure of arrays, one lane per pixel, padded to
+// whole chunks; padding lanes are never active).
+struct RunState {
+    std::vector<std::int32_t> active, matched_prev, matched_now, compared, groups, visited, present, cost, target, candidate;
+    void resize(std::size_t n) {
+        for (std::vector<std::int32_t>* v : {&active, &matched_prev, &matched_now, &compared, &groups, &visited, &present,
+                                             &cost, &target, &candidate})
+            v->resize(n);
+    }
+};
+
+// Every listed candidate of one target over one chunk of kChunk reference pixels: a pure compare of
+// contiguous arrays (the target lens is a constant), the per-lane best kept in registers across
+// candidates, then folded into the run state of the active lanes. The list is terminated by k < 0
+// (an uncounted loop, so only the lane loops are vectorised). Lanes beyond the run are computed too;
+// they are not active, so nothing of them is kept.
+template <typename Code>
+void compare_chunk(const Code* __restrict ref, const std::int32_t* __restrict key, const ChunkCandidate* list,
+                   std::int32_t target_lens, std::int32_t t, std::int32_t threshold, RunState& s, std::size_t lane) {
+    std::int32_t cost[kChunk], best_k[kChunk], compared[kChunk];
+    Code r[kChunk];
+    for (int i = 0; i < kChunk; ++i) {
+        cost[i] = 255;
+        best_k[i] = -1;
+        compared[i] = 0;
+        r[i] = ref[i];
+    }
+    for (const ChunkCandidate* e = list; e->k >= 0; ++e) {
+        const Code* cq = ref + e->offset;
+        const std::int32_t* kq = key + e->offset;
+        const std::int32_t k = e->k;
+        for (int i = 0; i < kChunk; ++i) {
+            const std::int32_t c = std::popcount(static_cast<Code>(r[i] ^ cq[i]));
+            const std::int32_t ok = kq[i] == target_lens;
+            const bool better = ok & (c < cost[i]);   // within a target the first (smallest k) minimum wins
+            cost[i] = better ? c : cost[i];
+            best_k[i] = better ? k : best_k[i];
+            compared[i] += ok;
+        }
+    }
+    std::int32_t* __restrict active = &s.active[lane];
+    std::int32_t* __restrict s_compared = &s.compared[lane];
+    std::int32_t* __restrict matched = &s.matched_now[lane];
+    std::int32_t* __restrict s_cost = &s.cost[lane];
+    std::int32_t* __restrict s_target = &s.target[lane];
+    std::int32_t* __restrict s_candidate = &s.candidate[lane];
+    for (int i = 0; i < kChunk; ++i) {
+        const std::int32_t a = active[i];
+        s_compared[i] += a ? compared[i] : 0;
+        const bool m = a & (cost[i] <= threshold);
+        matched[i] |= m;
+        // Best across pairs: lowest cost, ties to the shorter baseline (searched first).
+        const bool better = m & (cost[i] < s_cost[i]);
+        s_cost[i] = better ? cost[i] : s_cost[i];
+        s_target[i] = better ? t : s_target[i];
+        s_candidate[i] = better ? best_k[i] : s_candidate[i];
+    }
+}
+
+// The search in runs of pixels that share a reference lens: within a run the target lens of every
+// target is a constant, and each candidate only has to be tried on the chunks of the run whose
+// shifted pixels can land in the target lens's x-extent of the shifted row.
 template <typename Code>
 void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                  int y_begin, int y_end, BestMatchResult& out) {
     const int w = g.width;
     const std::size_t nt = plan.targets.size();
     const int groups = group_count(plan);
-    const int threshold = params.match_threshold_bits;
-    std::vector<std::uint8_t> active(w), matched_prev(w), matched_now(w);
-    std::vector<std::int32_t> target_cost(w), target_candidate(w), target_lens_row(w), compared(w);
+    const std::int32_t threshold = params.match_threshold_bits;
+    std::vector<std::uint8_t> always(static_cast<std::size_t>(groups));
+    for (int grp = 0; grp < groups; ++grp) always[static_cast<std::size_t>(grp)] = group_always_searched(plan, grp, params);
+    // Per-run lane state, sized for the longest possible run rounded up to whole chunks.
+    const std::size_t lanes = static_cast<std::size_t>(w + kChunk);
+    RunState s;
+    s.resize(lanes);
+    // Per chunk of a run, the candidates to try (and room for the terminator).
+    std::size_t list_stride = 1;
+    for (const TargetPlan& tp : plan.targets) list_stride = std::max(list_stride, tp.candidates.size() + 1);
+    std::vector<ChunkCandidate> lists(lanes / kChunk * list_stride + list_stride);
+    std::vector<int> list_size(lanes / kChunk + 1);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = d.at(0, y);
         const Code* ct = &d.census[row];
         const std::int32_t* key = &d.key[row];
         BestMatch* best = &out.matches.data[out.matches.index(0, y)];
         PixelWork* work = &out.work.data[out.work.index(0, y)];
-        for (int x = 0; x < w; ++x) {
-            best[x] = BestMatch{};
-            work[x] = PixelWork{};
-            matched_prev[x] = 1;
-            compared[x] = 0;
-        }
-        for (int grp = 0; grp < groups; ++grp) {
-            const bool always = group_always_searched(plan, grp, params);
-            int x_begin = w, x_end = 0;   // span of active pixels in this row
-            for (int x = 0; x < w; ++x) {
+        int x0 = 0;
+        while (x0 < w) {
+            const std::int32_t lens = key[x0];
+            if (lens < 0) {   // invalid pixel: not searched
+                best[x0] = BestMatch{};
+                work[x0] = PixelWork{};
+                ++x0;
+                continue;
+            }
+            int x1 = x0 + 1;
+            while (x1 < w && key[x1] == lens) ++x1;
+            const int n = x1 - x0;
+            const int n_chunks = (n + kChunk - 1) / kChunk;
+            const int n_lanes = n_chunks * kChunk;
+            for (int i = 0; i < n_lanes; ++i) {
+                const std::size_t iu = static_cast<std::size_t>(i);
+                s.matched_prev[iu] = i < n;   // padding lanes never become active
+                s.compared[iu] = 0;
+                s.groups[iu] = 0;
+                s.visited[iu] = 0;
+                s.present[iu] = 0;
+                s.cost[iu] = 255;
+                s.target[iu] = -1;
+                s.candidate[iu] = -1;
+            }
+            const std::int32_t* lens_targets = &d.target_lens[static_cast<std::size_t>(lens) * nt];
+            for (int grp = 0; grp < groups; ++grp) {
                 // Section 5.2: longer baselines only if the previous (shorter) distance found a match.
-                const std::uint8_t a = (key[x] >= 0) & (always ? 1 : (matched_prev[x] & (grp == 0 || active[x])));
-                active[x] = a;
-                matched_now[x] = 0;
-                if (a) {
-                    x_begin = std::min(x_begin, x);
-                    x_end = x + 1;
+                const int t_begin = plan.group_first_target[static_cast<std::size_t>(grp)];
+                const int t_end = plan.group_first_target[static_cast<std::size_t>(grp) + 1];
+                std::int32_t n_present = 0;
+                for (int t = t_begin; t < t_end; ++t) n_present += lens_targets[t] >= 0;
+                const std::int32_t n_targets = t_end - t_begin;
+                const std::int32_t all = always[static_cast<std::size_t>(grp)];
+                int n_active = 0;
+                for (int i = 0; i < n_lanes; ++i) {
+                    const std::size_t iu = static_cast<std::size_t>(i);
+                    const std::int32_t a = (all & (i < n)) | s.matched_prev[iu];
+                    s.active[iu] = a;
+                    s.matched_now[iu] = 0;
+                    s.groups[iu] += a;
+                    s.visited[iu] += a * n_targets;
+                    s.present[iu] += a * n_present;
+                    n_active += a;
                 }
-            }
-            if (x_begin >= x_end) break;
-            for (int t = plan.group_first_target[static_cast<std::size_t>(grp)];
-                 t < plan.group_first_target[static_cast<std::size_t>(grp) + 1]; ++t) {
-                for (int x = x_begin; x < x_end; ++x) {
-                    target_lens_row[x] = active[x] ? d.target_lens[static_cast<std::size_t>(key[x]) * nt + t] : -2;
-                    target_cost[x] = 255;
-                    target_candidate[x] = -1;
-                }
-                const TargetPlan& tp = plan.targets[static_cast<std::size_t>(t)];
-                for (std::size_t k = 0; k < tp.candidates.size(); ++k) {
-                    const std::ptrdiff_t off =
-                        static_cast<std::ptrdiff_t>(tp.candidates[k].dy) * d.padded_width + tp.candidates[k].dx;
-                    const Code* cq = ct + off;
-                    const std::int32_t* kq = key + off;
-                    const std::int32_t kk = static_cast<std::int32_t>(k);
-                    std::int32_t* __restrict cost_row = target_cost.data();
-                    std::int32_t* __restrict cand_row = target_candidate.data();
-                    std::int32_t* __restrict compared_row = compared.data();
-                    const std::int32_t* __restrict lens_row = target_lens_row.data();
-                    for (int x = x_begin; x < x_end; ++x) {
-                        const std::int32_t cost = std::popcount(static_cast<Code>(ct[x] ^ cq[x]));
-                        const std::int32_t ok = kq[x] == lens_row[x];
-                        const bool better = ok & (cost < cost_row[x]);
-                        cost_row[x] = better ? cost : cost_row[x];
-                        cand_row[x] = better ? kk : cand_row[x];
-                        compared_row[x] += ok;
+                if (n_active == 0) break;
+                for (int t = t_begin; t < t_end; ++t) {
+                    const std::int32_t tl = lens_targets[t];
+                    if (tl < 0) continue;   // target lens outside the image: nothing compared, no match
+                    for (int c = 0; c < n_chunks; ++c) list_size[static_cast<std::size_t>(c)] = 0;
+                    const std::size_t tlu = static_cast<std::size_t>(tl);
+                    const int t_row0 = d.lens_row0[tlu], t_rows = d.lens_rows[tlu];
+                    const std::array<std::int32_t, 2>* t_extent = &d.extent[static_cast<std::size_t>(d.lens_first[tlu])];
+                    const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                    for (std::size_t k = 0; k < cands.size(); ++k) {
+                        // Only chunks whose shifted pixels can land in the target lens's extent of the shifted row.
+                        const int dx = cands[k].dx, dy = cands[k].dy;
+                        const int r = y + dy - t_row0;
+                        if (static_cast<unsigned>(r) >= static_cast<unsigned>(t_rows)) continue;
+                        const int lo = std::max(x0, t_extent[r][0] - dx);
+                        const int hi = std::min(x1, t_extent[r][1] - dx);
+                        if (lo >= hi) continue;
+                        const ChunkCandidate e{static_cast<std::ptrdiff_t>(dy) * d.padded_width + dx, static_cast<std::int32_t>(k)};
+                        for (int c = (lo - x0) / kChunk; c * kChunk < hi - x0; ++c)
+                            lists[static_cast<std::size_t>(c) * list_stride + static_cast<std::size_t>(list_size[static_cast<std::size_t>(c)]++)] = e;
+                    }
+                    for (int c = 0; c < n_chunks; ++c) {
+                        const std::size_t cu = static_cast<std::size_t>(c);
+                        if (list_size[cu] == 0) continue;   // nothing compared: cost 255, no match
+                        lists[cu * list_stride + static_cast<std::size_t>(list_size[cu])] = ChunkCandidate{0, -1};
+                        const int x = x0 + c * kChunk;
+                        compare_chunk<Code>(ct + x, key + x, &lists[cu * list_stride], tl, t, threshold, s, cu * kChunk);
                     }
                 }
-                for (int x = x_begin; x < x_end; ++x) {
-                    if (!active[x]) continue;
-                    ++work[x].targets_visited;
-                    work[x].targets_present = static_cast<std::uint8_t>(work[x].targets_present + (target_lens_row[x] >= 0));
-                    if (target_cost[x] <= threshold) {
-                        matched_now[x] = 1;
-                        // Best across pairs: lowest cost, ties to the shorter baseline (searched first).
-                        if (target_cost[x] < best[x].cost) {
-                            best[x].cost = static_cast<std::uint8_t>(target_cost[x]);
-                            best[x].target = static_cast<std::int16_t>(t);
-                            best[x].candidate = static_cast<std::int16_t>(target_candidate[x]);
-                        }
-                    }
-                }
+                for (int i = 0; i < n_lanes; ++i) s.matched_prev[static_cast<std::size_t>(i)] = s.matched_now[static_cast<std::size_t>(i)];
             }
-            for (int x = 0; x < w; ++x) {
-                work[x].groups_visited = static_cast<std::uint8_t>(work[x].groups_visited + active[x]);
-                matched_prev[x] = matched_now[x];
+            for (int i = 0; i < n; ++i) {
+                const std::size_t iu = static_cast<std::size_t>(i);
+                BestMatch& b = best[x0 + i];
+                b.target = static_cast<std::int16_t>(s.target[iu]);
+                b.candidate = static_cast<std::int16_t>(s.candidate[iu]);
+                b.cost = static_cast<std::uint8_t>(s.cost[iu]);
+                PixelWork& pw = work[x0 + i];
+                pw.targets_visited = static_cast<std::uint8_t>(s.visited[iu]);
+                pw.targets_present = static_cast<std::uint8_t>(s.present[iu]);
+                pw.candidates_compared = static_cast<std::uint16_t>(s.compared[iu]);
+                pw.groups_visited = static_cast<std::uint8_t>(s.groups[iu]);
+                pw.stop = s.groups[iu] < groups ? StopReason::no_match_at_shorter : StopReason::all_targets_searched;
             }
-        }
-        for (int x = 0; x < w; ++x) {
-            work[x].candidates_compared = static_cast<std::uint16_t>(compared[x]);
-            if (key[x] < 0) work[x].stop = StopReason::invalid_pixel;
-            else work[x].stop = work[x].groups_visited < groups ? StopReason::no_match_at_shorter
-                                                                : StopReason::all_targets_searched;
+            x0 = x1;
         }
     }
 }

@@ -30,22 +30,17 @@ CensusCode census_at(const GreyImage& image, const MlaGeometry& g, int window, i
     return code;
 }
 
-Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g, int window) {
-    // Row-wise form of census_at: for each window offset, one vectorisable pass over a padded row.
-    const int half = window / 2;
-    const int w = image.width, h = image.height;
-    const int pw = w + 2 * half;
-    std::vector<std::int32_t> key(static_cast<std::size_t>(pw) * (h + 2 * half), -1);
-    std::vector<std::uint8_t> pix(key.size(), 0);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const std::size_t p = static_cast<std::size_t>(y + half) * pw + (x + half);
-            key[p] = g.valid.at(x, y) ? g.lens_of_pixel.at(x, y) : -1;
-            pix[p] = image.at(x, y);
-        }
-    Plane<CensusCode> out(w, h, 0);
+namespace {
+
+// Row-wise form of census_at: for each window offset, one vectorisable pass over a padded row.
+// Code is uint32_t for windows up to 5x5 (24 bits) so that the lanes are 32 bits wide.
+template <typename Code>
+void census_rows(const std::vector<std::int32_t>& key, const std::vector<std::uint8_t>& pix, int pw, int w, int h,
+                 int half, Plane<CensusCode>& out) {
+    std::vector<Code> acc(static_cast<std::size_t>(w));
     for (int y = 0; y < h; ++y) {
-        CensusCode* row = &out.data[out.index(0, y)];
+        Code* __restrict row = acc.data();
+        for (int x = 0; x < w; ++x) row[x] = 0;
         const std::size_t base = static_cast<std::size_t>(y + half) * pw + half;
         const std::int32_t* kc = &key[base];
         const std::uint8_t* ic = &pix[base];
@@ -56,11 +51,37 @@ Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g,
                 const std::int32_t* kn = kc + off;
                 const std::uint8_t* in = ic + off;
                 for (int x = 0; x < w; ++x) {
-                    const CensusCode bit = (kc[x] >= 0) & (kn[x] == kc[x]) & (ic[x] < in[x]);
-                    row[x] = (row[x] << 1) | bit;
+                    const Code bit = (kc[x] >= 0) & (kn[x] == kc[x]) & (ic[x] < in[x]);
+                    row[x] = static_cast<Code>((row[x] << 1) | bit);
                 }
             }
+        CensusCode* dst = &out.data[out.index(0, y)];
+        for (int x = 0; x < w; ++x) dst[x] = row[x];
     }
+}
+
+}  // namespace
+
+Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g, int window) {
+    const int half = window / 2;
+    const int w = image.width, h = image.height;
+    const int pw = w + 2 * half;
+    // Padded key and pixel planes: per-thread scratch reused across frames (fresh pages are costly).
+    thread_local std::vector<std::int32_t> key;
+    thread_local std::vector<std::uint8_t> pix;
+    key.assign(static_cast<std::size_t>(pw) * (h + 2 * half), -1);
+    pix.assign(key.size(), 0);
+    for (int y = 0; y < h; ++y) {
+        const std::size_t src = static_cast<std::size_t>(y) * w;
+        const std::size_t dst = static_cast<std::size_t>(y + half) * pw + half;
+        for (int x = 0; x < w; ++x) {
+            key[dst + x] = g.valid.data[src + x] ? g.lens_of_pixel.data[src + x] : -1;
+            pix[dst + x] = image.data[src + x];
+        }
+    }
+    Plane<CensusCode> out(w, h, 0);
+    if (census_bits(window) <= 32) census_rows<std::uint32_t>(key, pix, pw, w, h, half, out);
+    else census_rows<CensusCode>(key, pix, pw, w, h, half, out);
     return out;
 }
 

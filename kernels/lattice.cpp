@@ -147,10 +147,16 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
     std::vector<std::int32_t> owner_count(span_cells, 0);
 
     // Nearest lens per pixel: every lattice point claims the pixels of its bounding box that are
-    // closer to it than to any lattice point seen before (one pass of squared distances).
-    std::vector<double> best_d2(static_cast<std::size_t>(width) * height, 1e300);
-    std::vector<std::int32_t> pixel_cell(best_d2.size(), -1);
-    const double reach = g.diameter_px;   // > Voronoi circumradius d / sqrt(3)
+    // closer to it than to any lattice point seen before (one pass of squared distances; ties go to
+    // the first lattice point in (b, a) order). A pixel's nearest lattice point is at most the Voronoi
+    // circumradius d / sqrt(3) away, so a box of half-width reach >= d / sqrt(3) gives the same owner
+    // and distance as any larger box (points further away can never win); +2 px of margin.
+    // The two per-pixel buffers are per-thread scratch reused across frames (fresh pages are costly).
+    thread_local std::vector<double> best_d2;
+    thread_local std::vector<std::int32_t> pixel_cell;
+    best_d2.assign(static_cast<std::size_t>(width) * height, 1e300);
+    pixel_cell.assign(best_d2.size(), -1);
+    const double reach = std::min(g.diameter_px, g.diameter_px / std::sqrt(3.0) + 2.0);
     for (int ib = 0; ib < g.lattice_b_span; ++ib)
         for (int ia = 0; ia < g.lattice_a_span; ++ia) {
             const Vec2 c = lattice.centre_px({ia + g.lattice_a_min, ib + g.lattice_b_min});
@@ -159,16 +165,19 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
             const int y0 = std::max(0, static_cast<int>(std::floor(c.y - reach)));
             const int y1 = std::min(height - 1, static_cast<int>(std::ceil(c.y + reach)));
             const std::int32_t cell = ib * g.lattice_a_span + ia;
-            for (int y = y0; y <= y1; ++y)
+            for (int y = y0; y <= y1; ++y) {
+                const double dy = y - c.y;
+                const double dy2 = dy * dy;
+                double* __restrict d2_row = &best_d2[static_cast<std::size_t>(y) * width];
+                std::int32_t* __restrict cell_row = &pixel_cell[static_cast<std::size_t>(y) * width];
                 for (int x = x0; x <= x1; ++x) {
-                    const double dx = x - c.x, dy = y - c.y;
-                    const double d2 = dx * dx + dy * dy;
-                    const std::size_t p = static_cast<std::size_t>(y) * width + x;
-                    if (d2 < best_d2[p]) {
-                        best_d2[p] = d2;
-                        pixel_cell[p] = cell;
-                    }
+                    const double dx = x - c.x;
+                    const double d2 = dx * dx + dy2;   // same operations as dx*dx + dy*dy (no contraction)
+                    const bool closer = d2 < d2_row[x];
+                    d2_row[x] = closer ? d2 : d2_row[x];
+                    cell_row[x] = closer ? cell : cell_row[x];
                 }
+            }
         }
     for (const std::int32_t cell : pixel_cell) ++owner_count[static_cast<std::size_t>(cell)];
 
