@@ -74,16 +74,18 @@ int main(int argc, char** argv) {
         const config::Config cfg = config::Config::load(design);
         const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}});
         const double wall = seconds_since(t0);
-        return std::to_string(out.report["accelerator_cycles"].get<std::uint64_t>()) + " " + std::to_string(wall);
+        return std::to_string(out.report["accelerator_cycles"].get<std::uint64_t>()) + " " + std::to_string(wall) + " " +
+               std::to_string(out.report["simulation_wall_s"].get<double>());
     });
     std::uint64_t cycles = 0;
-    double frame_wall = 0;
-    std::sscanf(frame.c_str(), "%lu %lf", &cycles, &frame_wall);
+    double frame_wall = 0, sim_wall = 0;
+    std::sscanf(frame.c_str(), "%lu %lf %lf", &cycles, &frame_wall, &sim_wall);
     const std::string clock = in_child([&] {
         sc_core::sc_clock clk("clk", sc_core::sc_time(5, sc_core::SC_NS));
         ticker t("ticker", cycles);
         t.clk(clk);
         const auto t0 = std::chrono::steady_clock::now();
+        sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
         sc_core::sc_start();
         return std::to_string(seconds_since(t0));
     });
@@ -91,7 +93,9 @@ int main(int argc, char** argv) {
     std::printf("design            %s\n", design.c_str());
     std::printf("frame             %lu PL cycles simulated in %.3f s wall (golden check and report included): %.3g cycles/s\n",
                 cycles, frame_wall, cycles / frame_wall);
+    std::printf("  of which sc_start %.3f s: %.3g cycles/s\n", sim_wall, cycles / sim_wall);
     std::printf("bare sc_clock     %lu cycles in %.3f s wall: %.3g cycles/s\n", cycles, clock_wall, cycles / clock_wall);
-    std::printf("speed-up          %.1fx\n", clock_wall / frame_wall);
+    std::printf("speed-up          %.1fx (sc_start against the bare clock), %.1fx (whole run)\n", clock_wall / sim_wall,
+                clock_wall / frame_wall);
     return 0;
 }

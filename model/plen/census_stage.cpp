@@ -6,34 +6,34 @@
 
 namespace plensim::plen {
 
-std::vector<byte_run> image_slice_runs(const frame_context& f, int slice) {
+std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes,
+                                       bool stripe_complete_last) {
     const std::uint64_t w = static_cast<std::uint64_t>(f.width), h = static_cast<std::uint64_t>(f.height);
+    const std::uint64_t e = element_bytes, s = static_cast<std::uint64_t>(slice);
     std::vector<byte_run> runs;
     if (f.design.memory.image_layout == ImageLayout::row_major) {
-        if (f.row_major()) runs.push_back({f.image_addr + slice * w, w});   // one contiguous row
+        if (f.row_major()) runs.push_back({base + s * w * e, w * e});   // one contiguous row
         else
-            for (std::uint64_t y = 0; y < h; ++y) runs.push_back({f.image_addr + y * w + slice, 1});   // a strided column
+            for (std::uint64_t y = 0; y < h; ++y) runs.push_back({base + (y * w + s) * e, e});   // a strided column
         return runs;
     }
     // Column blocks (Fig. 15b): stripes of B columns, each stored contiguously row by row.
     const std::uint64_t b = static_cast<std::uint64_t>(f.design.memory.block_columns);
-    const std::uint64_t stripe_bytes = h * b;
+    const std::uint64_t stripe = s / b, x0 = stripe * b, cols = std::min(b, w - x0);
     if (f.row_major()) {
-        for (std::uint64_t x0 = 0; x0 < w; x0 += b)
-            runs.push_back({f.image_addr + (x0 / b) * stripe_bytes + slice * std::min(b, w - x0), std::min(b, w - x0)});
-    } else if (static_cast<std::uint64_t>(slice) % b == 0) {
-        // The first column of a stripe brings the whole stripe.
-        const std::uint64_t cols = std::min(b, w - static_cast<std::uint64_t>(slice));
-        runs.push_back({f.image_addr + (static_cast<std::uint64_t>(slice) / b) * stripe_bytes, h * cols});
+        for (std::uint64_t c0 = 0; c0 < w; c0 += b)
+            runs.push_back({base + ((c0 / b) * h * b + s * std::min(b, w - c0)) * e, std::min(b, w - c0) * e});
+    } else if (s == (stripe_complete_last ? x0 + cols - 1 : x0)) {
+        runs.push_back({base + stripe * h * b * e, h * cols * e});
     }
     return runs;
 }
 
-std::size_t image_pixel_at_offset(const frame_context& f, std::uint64_t offset) {
+std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element) {
     const std::uint64_t w = static_cast<std::uint64_t>(f.width), h = static_cast<std::uint64_t>(f.height);
-    if (f.design.memory.image_layout == ImageLayout::row_major) return static_cast<std::size_t>(offset);
+    if (f.design.memory.image_layout == ImageLayout::row_major) return static_cast<std::size_t>(element);
     const std::uint64_t b = static_cast<std::uint64_t>(f.design.memory.block_columns);
-    const std::uint64_t stripe = offset / (h * b), in = offset % (h * b);
+    const std::uint64_t stripe = element / (h * b), in = element % (h * b);
     const std::uint64_t x0 = stripe * b, cols = std::min(b, w - x0);
     return static_cast<std::size_t>((in / cols) * w + x0 + in % cols);
 }
@@ -51,7 +51,7 @@ void census_stage::read_image() {
     std::vector<std::uint8_t> buffer;
     for (int s = 0; s < f_.slice_count(); ++s) {
         f_.image_in.wait_for_space(s);   // the line buffer holds window + 1 slices
-        const std::vector<byte_run> runs = image_slice_runs(f_, s);
+        const std::vector<byte_run> runs = frame_slice_runs(f_, s, f_.image_addr, 1);
         sc_core::sc_time ready = sc_core::sc_time_stamp();
         std::uint64_t total = 0;
         for (const byte_run& r : runs) total += r.bytes;
@@ -68,7 +68,7 @@ void census_stage::read_image() {
                                                                  buffer.data(), chunk, sc_core::sc_time_stamp());
                 ready = std::max(ready, end);
                 for (std::uint64_t i = 0; i < chunk; ++i)
-                    f_.image.data[image_pixel_at_offset(f_, r.addr + done + i - f_.image_addr)] = buffer[i];
+                    f_.image.data[frame_pixel_at_element(f_, r.addr + done + i - f_.image_addr)] = buffer[i];
                 ++f_.census_stats.transactions;
                 f_.census_stats.bytes += chunk;
                 done += chunk;

@@ -22,13 +22,17 @@ private:
     const sc_core::sc_event& start_;
 };
 
-// Byte runs of one image slice in DDR for the design's layout (Fig. 15): {address, bytes}.
+// Runs of one slice of a frame buffer in DDR for the design's layout (Fig. 15): {address, bytes}.
+// Frame buffers (the raw image, 1 byte per pixel; the depth map, 4) share the layout. With column
+// blocks a whole stripe is one run, issued with the stripe's first slice (reads) or, with
+// `stripe_complete_last`, with its last (writes of data produced slice by slice).
 struct byte_run {
     std::uint64_t addr;
     std::uint64_t bytes;
 };
-std::vector<byte_run> image_slice_runs(const frame_context& f, int slice);
-// Image pixel stored at `offset` bytes from the image base address.
-std::size_t image_pixel_at_offset(const frame_context& f, std::uint64_t offset);
+std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes,
+                                       bool stripe_complete_last = false);
+// Pixel (row-major index) of the element stored at `element` elements from a frame buffer's base.
+std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element);
 
 }  // namespace plensim::plen

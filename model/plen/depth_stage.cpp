@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "kernels/depth.h"
+#include "model/plen/census_stage.h"
 
 namespace plensim::plen {
 
@@ -22,7 +23,6 @@ void depth_stage::run() {
     const int slices = f_.slice_count(), length = f_.slice_length();
     const LoopTiming& loop = f_.schedule.depth;
     const int port = f_.design.memory.output_hp_port;
-    std::vector<std::uint8_t> row(static_cast<std::size_t>(length) * sizeof(float));
     sc_core::sc_time writes_done = sc_core::SC_ZERO_TIME;
     for (int s = 0; s < slices; ++s) {
         const sc_core::sc_time t0 = sc_core::sc_time_stamp();
@@ -32,7 +32,6 @@ void depth_stage::run() {
             const std::size_t p = f_.pixel_of(s, i);
             f_.depth.data[p] = depth_of_pixel(f_.matches.matches.data[p], p, f_.plan, f_.geometry, f_.calibration,
                                               f_.design.algorithm);
-            std::memcpy(&row[static_cast<std::size_t>(i) * sizeof(float)], &f_.depth.data[p], sizeof(float));
         }
         std::int64_t cycles = loop.pipelined ? loop.ii.ii * std::int64_t{length} : loop.latency(length);
         if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
@@ -43,23 +42,18 @@ void depth_stage::run() {
         st.iterations += static_cast<std::uint64_t>(length);
         f_.match_out.release(s + 1);
 
-        // BS1de: the slice goes to the row-major depth map; a column is a strided run of words.
-        const std::uint64_t w = static_cast<std::uint64_t>(f_.width);
-        if (f_.row_major()) {
-            writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND,
-                                                                    f_.depth_addr + static_cast<std::uint64_t>(s) * w * 4,
-                                                                    row.data(), row.size(), sc_core::sc_time_stamp()));
+        // BS1de: the depth map is stored in the frame-buffer layout of the design (Fig. 15): a row,
+        // a strided column, or a whole stripe of column blocks once its last column is done.
+        for (const byte_run& r : frame_slice_runs(f_, s, f_.depth_addr, sizeof(float), true)) {
+            const std::uint64_t first = (r.addr - f_.depth_addr) / sizeof(float);
+            std::vector<std::uint8_t> words(r.bytes);
+            for (std::uint64_t k = 0; k < r.bytes / sizeof(float); ++k)
+                std::memcpy(&words[k * sizeof(float)], &f_.depth.data[frame_pixel_at_element(f_, first + k)], sizeof(float));
+            writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, r.addr, words.data(),
+                                                                    r.bytes, sc_core::sc_time_stamp()));
             ++st.transactions;
-        } else {
-            for (int i = 0; i < length; ++i) {
-                writes_done = std::max(
-                    writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND,
-                                                     f_.depth_addr + (static_cast<std::uint64_t>(i) * w + s) * 4,
-                                                     &row[static_cast<std::size_t>(i) * 4], 4, sc_core::sc_time_stamp()));
-                ++st.transactions;
-            }
         }
-        st.bytes += row.size();
+        st.bytes += static_cast<std::uint64_t>(length) * sizeof(float);
     }
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     wait_until(writes_done);   // no early BRESP: done when DDR has the last word

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <cstdio>
@@ -44,14 +45,17 @@ void plen_system::load_image(const GreyImage& image) {
     // The PS stores the frame in the layout the accelerator reads (Fig. 15b for column blocks).
     std::vector<std::uint8_t> stored(image.data.size());
     for (std::size_t offset = 0; offset < stored.size(); ++offset)
-        stored[offset] = image.data[plen::image_pixel_at_offset(plen.frame(), offset)];
+        stored[offset] = image.data[plen::frame_pixel_at_element(plen.frame(), offset)];
     platform.ddr_write_dbg(driver_params_.image_addr, stored.data(), stored.size());
 }
 
 DepthMap plen_system::read_depth_map() {
     const plen::frame_context& f = plen.frame();
+    // Stored in the design's frame-buffer layout (Fig. 15): back to row-major for the user.
+    std::vector<float> stored(static_cast<std::size_t>(f.width) * f.height);
+    platform.ddr_read_dbg(driver_params_.depth_addr, stored.data(), stored.size() * sizeof(float));
     DepthMap d(f.width, f.height, 0.0f);
-    platform.ddr_read_dbg(driver_params_.depth_addr, d.data.data(), d.data.size() * sizeof(float));
+    for (std::size_t e = 0; e < stored.size(); ++e) d.data[plen::frame_pixel_at_element(f, e)] = stored[e];
     return d;
 }
 
@@ -127,7 +131,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         top.trace(tf);
     }
     top.load_image(in.image);
+    const auto sim_start = std::chrono::steady_clock::now();
     sc_core::sc_start();
+    const double simulation_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
     if (tf) sc_core::sc_close_vcd_trace_file(tf);
 
     const ps_driver_result& drv = top.driver.result();
@@ -166,6 +172,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["fps"] = drv.execution_time_ms > 0 ? 1000.0 / drv.execution_time_ms : 0.0;
     r["clock_mhz"] = clock_mhz;
     r["accelerator_cycles"] = active_cycles;
+    r["simulation_wall_s"] = simulation_wall_s;   // sc_start only: the model's own speed
     r["bram18k"] = top.plen.bram18k();
     nlohmann::json buffers = nlohmann::json::array();
     for (const plen::plen_buffer& b : top.plen.buffers())

@@ -62,8 +62,10 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // platform as committed. A change that moves it must update it here with the reason.
     // 380723 -> 306331: final.yaml became Table 3's Memory_Opt. row (C0 = 92 with 23 x 32 banks,
     // early-termination dependence distance 2, so the target loop reaches II 1).
+    // 306331 -> 306940: the depth map is written in the column-block layout, one burst train per
+    // completed stripe instead of a 4-byte write per pixel (fewer, later writes; BRESP of the last).
     const system::frame_outputs out = run("final.yaml");
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 306331);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 306940);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -103,8 +105,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (306331 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 306331);
+    // slower than the pinned partitioned run (306940 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 306940);
 }
 
 TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {

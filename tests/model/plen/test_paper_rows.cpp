@@ -39,13 +39,13 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8173051 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8173051u);
+    // the worst case of the same design in its own process is pinned: 8175087 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8175087u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
     const system::frame_outputs worst = run_row("08_memory_opt.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8173051u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8175087u);
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, pinned at 1495 (paper 1797, -17 %)", "[paper]") {
