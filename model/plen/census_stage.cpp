@@ -117,8 +117,7 @@ void census_stage::transform() {
             f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.
-        std::int64_t cycles = loop.pipelined ? loop.ii.ii * std::int64_t{length} : loop.latency(length);
-        if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
+        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
         busy.write(true);
         sc_core::wait(f_.clock * static_cast<double>(cycles));
         busy.write(false);

@@ -33,8 +33,7 @@ void depth_stage::run() {
             f_.depth.data[p] = depth_of_pixel(f_.matches.matches.data[p], p, f_.plan, f_.geometry, f_.calibration,
                                               f_.design.algorithm);
         }
-        std::int64_t cycles = loop.pipelined ? loop.ii.ii * std::int64_t{length} : loop.latency(length);
-        if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
+        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
         busy.write(true);
         sc_core::wait(f_.clock * static_cast<double>(cycles));
         busy.write(false);

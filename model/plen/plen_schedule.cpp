@@ -26,6 +26,11 @@ std::int64_t LoopTiming::latency(std::int64_t trip) const {
     return pipelined ? hls::pipelined_loop_latency(trip, depth_cycles, ii.ii) : hls::sequential_loop_latency(trip, depth_cycles);
 }
 
+std::int64_t LoopTiming::flattened_slice_cycles(std::int64_t length, bool first_slice) const {
+    if (!pipelined) return latency(length);
+    return ii.ii * length + (first_slice ? depth_cycles - ii.ii : 0);
+}
+
 int census_buffer_banks(const BestMatchDesign& d, int slice_length) {
     switch (d.buffer_partition) {
         case PartitionType::none: return 1;

@@ -17,6 +17,9 @@ struct LoopTiming {
     std::int64_t depth_cycles = 0;   // latency of one iteration
     hls::IIResult ii;                // when pipelined
     [[nodiscard]] std::int64_t latency(std::int64_t trip) const;   // HLS: depth + II (trip - 1)
+    // Cycles of one slice of `length` iterations of a loop flattened over the frame: II per
+    // iteration, the pipeline's fill once, with the first slice.
+    [[nodiscard]] std::int64_t flattened_slice_cycles(std::int64_t length, bool first_slice) const;
 };
 
 struct StageSchedule {

@@ -28,8 +28,7 @@ void preprocessing_stage::run() {
     const int slices = f_.slice_count();
     const std::int64_t length = f_.slice_length();
     for (int s = 0; s < slices; ++s) {
-        std::int64_t cycles = loop.pipelined ? loop.ii.ii * length : loop.latency(length);
-        if (loop.pipelined && s == 0) cycles += loop.depth_cycles - loop.ii.ii;
+        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
         sc_core::wait(f_.clock * static_cast<double>(cycles));
         st.busy_cycles += static_cast<std::uint64_t>(cycles);
         st.iterations += static_cast<std::uint64_t>(length);

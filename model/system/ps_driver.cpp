@@ -12,10 +12,9 @@ ps_driver::ps_driver(sc_core::sc_module_name name, ps_driver_params params, plat
     SC_THREAD(run);
 }
 
-std::uint32_t ps_driver::read32(std::uint64_t addr) {
-    std::uint32_t value = 0;
+void ps_driver::access32(tlm::tlm_command command, std::uint64_t addr, std::uint32_t& value) {
     tlm::tlm_generic_payload gp;
-    gp.set_command(tlm::TLM_READ_COMMAND);
+    gp.set_command(command);
     gp.set_address(addr);
     gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
     gp.set_data_length(4);
@@ -24,27 +23,19 @@ std::uint32_t ps_driver::read32(std::uint64_t addr) {
     axi::attach_axi(gp, axi::make_lite());
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
     m_axi_hpm0_(gp, delay);
-    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) SC_REPORT_ERROR("ps_driver", "AXI-Lite read failed");
-    sc_core::wait(delay);   // device memory: the CPU waits for every read
+    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) SC_REPORT_ERROR("ps_driver", "AXI-Lite access failed");
+    // Device memory, strongly ordered: the CPU waits for every response before the next access.
+    sc_core::wait(delay);
     ++result_.register_accesses;
+}
+
+std::uint32_t ps_driver::read32(std::uint64_t addr) {
+    std::uint32_t value = 0;
+    access32(tlm::TLM_READ_COMMAND, addr, value);
     return value;
 }
 
-void ps_driver::write32(std::uint64_t addr, std::uint32_t value) {
-    tlm::tlm_generic_payload gp;
-    gp.set_command(tlm::TLM_WRITE_COMMAND);
-    gp.set_address(addr);
-    gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
-    gp.set_data_length(4);
-    gp.set_streaming_width(4);
-    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-    axi::attach_axi(gp, axi::make_lite());
-    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-    m_axi_hpm0_(gp, delay);
-    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) SC_REPORT_ERROR("ps_driver", "AXI-Lite write failed");
-    sc_core::wait(delay);   // strongly ordered device writes: the next access follows the response
-    ++result_.register_accesses;
-}
+void ps_driver::write32(std::uint64_t addr, std::uint32_t value) { access32(tlm::TLM_WRITE_COMMAND, addr, value); }
 
 void ps_driver::run() {
     namespace reg = plen::plen_reg;

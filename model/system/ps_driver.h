@@ -47,6 +47,7 @@ public:
 
 private:
     void run();
+    void access32(tlm::tlm_command command, std::uint64_t addr, std::uint32_t& value);
     std::uint32_t read32(std::uint64_t addr);
     void write32(std::uint64_t addr, std::uint32_t value);
 
