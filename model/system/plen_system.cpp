@@ -101,8 +101,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     try {
         top_owner = std::make_unique<plen_system>("system", cfg, design, ops, in.calibration, in.image.width,
                                                   in.image.height);
-    } catch (const InputError& e) {   // the design does not fit this frame: point at the design's section
-        throw InputError(cfg.origin("plen_module").to_string() + ": " + e.what());
+    } catch (const InputError& e) {   // the design does not fit this frame: name the design file
+        throw InputError(cfg.file() + ": " + e.what());
     }
     plen_system& top = *top_owner;
     cfg.check_all_used();   // a misspelt key is an error, not a silent default

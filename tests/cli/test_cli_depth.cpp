@@ -4,6 +4,8 @@
 // problem and a non-zero exit: no crash, no half-written output."
 // main.cpp maps InputError to "plensim: error: <message>" and exit status 2.
 #include <catch2/catch.hpp>
+
+#include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,61 +28,18 @@
 using namespace plensim;
 namespace fs = std::filesystem;
 
+
 namespace {
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::quoted;
+using test::read_file;
+using test::RunResult;
+using test::run_plensim;
+using test::write_file;
 
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
-    REQUIRE(out.good());
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-// A fresh directory per test case, removed at the end.
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& tag)
-        : path(fs::temp_directory_path() / ("plensim_cli_" + std::to_string(::getpid()) + "_" + tag)) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    [[nodiscard]] std::string operator/(const std::string& name) const { return (path / name).string(); }
+struct TempDir : test::TempDir {
+    explicit TempDir(const std::string& tag) : test::TempDir(tag, "plensim_cli_") {}
 };
-
-struct RunResult {
-    int status = -1;   // exit status; 128 + signal if the process was killed by a signal
-    std::string out;
-    std::string err;
-};
-
-// Runs PLENSIM_EXE with `args` (already quoted), stdout and stderr captured in files of `dir`;
-// in the working directory `cwd` when given.
-RunResult run_plensim(const TempDir& dir, const std::string& args, const std::string& cwd = "") {
-    const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cd = cwd.empty() ? "" : "cd " + quoted(cwd) + " && ";
-    const std::string cmd = cd + "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + quoted(PLENSIM_EXE) + " " + args + " >" +
-                            quoted(out) + " 2>" + quoted(err);
-    const int raw = std::system(cmd.c_str());
-    RunResult r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    else if (raw != -1 && WIFSIGNALED(raw)) r.status = 128 + WTERMSIG(raw);
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-}
 
 // The `small` built-in scene (160x128) as plensim render writes it: raw.png, calibration.xml, truth.pfm.
 struct SmallScene {

@@ -1,6 +1,8 @@
 // The real `plensim sweep` / `plensim merge`: resume after kill -9, torn lines, shards + merge,
 // failing and timed-out points, rejected points, bad sweep files. Tiny sweeps on the `small` scene.
 #include <catch2/catch.hpp>
+
+#include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/wait.h>
@@ -17,56 +19,20 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using namespace plensim;
+
 
 namespace {
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::quoted;
+using test::read_file;
+using test::RunResult;
+using test::run_plensim;
+using test::write_file;
 
-void write_file(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
-    REQUIRE(out.good());
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& tag)
-        : path(fs::temp_directory_path() / ("plensim_sweep_" + std::to_string(::getpid()) + "_" + tag)) {
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    [[nodiscard]] std::string operator/(const std::string& name) const { return (path / name).string(); }
+struct TempDir : test::TempDir {
+    explicit TempDir(const std::string& tag) : test::TempDir(tag, "plensim_sweep_") {}
 };
-
-struct RunResult {
-    int status = -1;
-    std::string out, err;
-};
-
-RunResult run_plensim(const TempDir& dir, const std::string& args) {
-    const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string cmd = "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + quoted(PLENSIM_EXE) + " " + args + " >" +
-                            quoted(out) + " 2>" + quoted(err) + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    RunResult r;
-    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-}
 
 const char* kDesign = R"(plen_module:
   name: sweep test design

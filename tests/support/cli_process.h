@@ -1,0 +1,71 @@
+#pragma once
+// Helpers for tests that run the real `plensim` executable (PLENSIM_EXE): temporary directories,
+// files, and a run with stdout and stderr captured.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace plensim::test {
+
+inline std::string read_file(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+inline void write_file(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << text;
+    REQUIRE(out.good());
+}
+
+inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// A fresh directory per test case, removed at the end.
+struct TempDir {
+    std::filesystem::path path;
+    explicit TempDir(const std::string& tag, const std::string& prefix = "plensim_test_")
+        : path(std::filesystem::temp_directory_path() / (prefix + std::to_string(::getpid()) + "_" + tag)) {
+        std::filesystem::remove_all(path);
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    [[nodiscard]] std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+struct RunResult {
+    int status = -1;   // exit status; 128 + signal if the process was killed by a signal
+    std::string out;
+    std::string err;
+};
+
+// Runs PLENSIM_EXE with `args` (already quoted), stdout and stderr captured in files of `dir`,
+// no standard input; in the working directory `cwd` when given.
+inline RunResult run_plensim(const TempDir& dir, const std::string& args, const std::string& cwd = "") {
+    const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
+    const std::string cd = cwd.empty() ? "" : "cd " + quoted(cwd) + " && ";
+    const std::string cmd = cd + "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + quoted(PLENSIM_EXE) + " " + args + " >" +
+                            quoted(out) + " 2>" + quoted(err) + " </dev/null";
+    const int raw = std::system(cmd.c_str());
+    RunResult r;
+    if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
+    else if (raw != -1 && WIFSIGNALED(raw)) r.status = 128 + WTERMSIG(raw);
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+}
+
+}  // namespace plensim::test
