@@ -115,6 +115,7 @@ void census_stage::transform() {
             const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
             const int y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
             f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
+            f_.search->set_code(x, y, f_.census.data[p]);
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.
         const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);

@@ -12,6 +12,7 @@
 
 #include "kernels/best_match.h"
 #include "kernels/census.h"
+#include "kernels/incremental_search.h"
 #include "kernels/calibration.h"
 #include "kernels/lattice.h"
 #include "model/plen/plen_design.h"
@@ -74,6 +75,7 @@ struct frame_context {
     StageSchedule schedule;
     GreyImage image;                 // as read from DDR by the census stage
     Plane<CensusCode> census;
+    std::unique_ptr<IncrementalSearch> search;   // best-match search over the codes as they arrive
     BestMatchResult matches;
     DepthMap depth;
 

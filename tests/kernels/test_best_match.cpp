@@ -4,6 +4,7 @@
 #include <random>
 
 #include "kernels/best_match.h"
+#include "kernels/incremental_search.h"
 #include "test_support.h"
 
 using namespace plensim;
@@ -155,4 +156,27 @@ TEST_CASE("Equal costs at two baselines go to the shorter one", "[best_match]") 
     best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
     CHECK(m.target == 0);
     CHECK(m.cost == 0);
+}
+
+TEST_CASE("The slice-by-slice search equals the per-pixel reference, counters included", "[best_match]") {
+    Fixture f(17.3, 0.37, 151, 113, 13);
+    f.params.match_threshold_bits = 9;
+    IncrementalSearch inc(f.geometry, f.plan, f.params);
+    for (int y = 0; y < 113; ++y)
+        for (int x = 0; x < 151; ++x) inc.set_code(x, y, f.census.at(x, y));
+    for (int y = 0; y < 113; ++y)
+        for (int x = 0; x < 151; ++x) {
+            BestMatch a, b;
+            PixelWork wa, wb;
+            best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, a, wa);
+            inc.search(x, y, b, wb);
+            REQUIRE(a.target == b.target);
+            REQUIRE(a.candidate == b.candidate);
+            REQUIRE(a.cost == b.cost);
+            REQUIRE(wa.targets_visited == wb.targets_visited);
+            REQUIRE(wa.targets_present == wb.targets_present);
+            REQUIRE(wa.candidates_compared == wb.candidates_compared);
+            REQUIRE(wa.groups_visited == wb.groups_visited);
+            REQUIRE(wa.stop == wb.stop);
+        }
 }
