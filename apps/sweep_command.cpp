@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "apps/commands.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
 #include "apps/sweep/report.h"
 #include "apps/sweep/results.h"
 #include "apps/sweep/runner.h"
@@ -87,9 +89,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const sweep::SweepSpec spec = sweep::parse_sweep_file(o.sweep_file);
     const fs::path sweep_dir = fs::absolute(fs::path(o.sweep_file)).parent_path();
     const std::string base = absolute_from(sweep_dir, spec.base);
-    const std::string image = o.image.empty() ? absolute_from(sweep_dir, spec.image) : absolute_cwd(o.image);
-    const std::string calib = o.calib.empty() ? absolute_from(sweep_dir, spec.calib) : absolute_cwd(o.calib);
-    const std::string truth = o.truth.empty() ? absolute_from(sweep_dir, spec.truth) : absolute_cwd(o.truth);
+    std::string image = o.image.empty() ? absolute_from(sweep_dir, spec.image) : absolute_cwd(o.image);
+    std::string calib = o.calib.empty() ? absolute_from(sweep_dir, spec.calib) : absolute_cwd(o.calib);
+    std::string truth = o.truth.empty() ? absolute_from(sweep_dir, spec.truth) : absolute_cwd(o.truth);
     const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
     if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
     const std::pair<int, int> shard = o.shard.empty() ? std::pair{0, 1} : sweep::parse_shard(o.shard);
@@ -115,6 +117,17 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     prepare_output_dir(o.out_dir);
     const fs::path out(o.out_dir);
+    if (image.empty()) {
+        // The embedded scene is rendered once for the whole sweep, not once per point.
+        const fs::path input = fs::absolute(out / "input");
+        if (!fs::exists(input / "raw.png"))
+            write_rendered_scene(render_scene(builtin_scene(kDefaultSceneName)), input.string());
+        image = (input / "raw.png").string();
+        calib = (input / "calibration.xml").string();
+        truth = (input / "truth.pfm").string();
+    }
+    // Points that differ only in timing parameters share the frame's functional results.
+    const std::string functional_cache = fs::absolute(out / "functional_cache").string();
     nlohmann::ordered_json meta;
     meta["name"] = spec.name;
     meta["sweep_file"] = fs::absolute(fs::path(o.sweep_file)).lexically_normal().string();
@@ -153,7 +166,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         } catch (const InputError& e) {
             pend.early_error = e.what();
         }
-        pend.args = {"run", base, "--out", pend.dir};
+        pend.args = {"run", base, "--out", pend.dir, "--functional-cache", functional_cache};
         if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
         if (!truth.empty()) pend.args.insert(pend.args.end(), {"--truth", truth});

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include <systemc>
@@ -67,19 +68,26 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 int main(int argc, char** argv) {
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     const std::string design = argc > 1 ? argv[1] : std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml";
-    const std::string frame = in_child([&] {
+    const std::string cache_dir = "/tmp/plensim_bench_cache_" + std::to_string(getpid());
+    auto run_once = [&] {
         using namespace plensim;
         const RenderedScene r = render_scene(builtin_scene("r5_default"));
         const auto t0 = std::chrono::steady_clock::now();
         const config::Config cfg = config::Config::load(design);
-        const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}});
+        const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}, cache_dir});
         const double wall = seconds_since(t0);
         return std::to_string(out.report["accelerator_cycles"].get<std::uint64_t>()) + " " + std::to_string(wall) + " " +
                std::to_string(out.report["simulation_wall_s"].get<double>());
-    });
+    };
+    // First run: functional results computed (and cached); second: a timing-only re-run.
+    const std::string frame = in_child(run_once);
+    const std::string again = in_child(run_once);
+    std::filesystem::remove_all(cache_dir);
     std::uint64_t cycles = 0;
-    double frame_wall = 0, sim_wall = 0;
+    double frame_wall = 0, sim_wall = 0, again_wall = 0, again_sim = 0;
+    std::uint64_t again_cycles = 0;
     std::sscanf(frame.c_str(), "%lu %lf %lf", &cycles, &frame_wall, &sim_wall);
+    std::sscanf(again.c_str(), "%lu %lf %lf", &again_cycles, &again_wall, &again_sim);
     const std::string clock = in_child([&] {
         sc_core::sc_clock clk("clk", sc_core::sc_time(5, sc_core::SC_NS));
         ticker t("ticker", cycles);
@@ -94,8 +102,10 @@ int main(int argc, char** argv) {
     std::printf("frame             %lu PL cycles simulated in %.3f s wall (golden check and report included): %.3g cycles/s\n",
                 cycles, frame_wall, cycles / frame_wall);
     std::printf("  of which sc_start %.3f s: %.3g cycles/s\n", sim_wall, cycles / sim_wall);
+    std::printf("timing-only rerun %lu PL cycles, sc_start %.3f s: %.3g cycles/s (functional results from the cache)\n",
+                again_cycles, again_sim, again_cycles / again_sim);
     std::printf("bare sc_clock     %lu cycles in %.3f s wall: %.3g cycles/s\n", cycles, clock_wall, cycles / clock_wall);
-    std::printf("speed-up          %.1fx (sc_start against the bare clock), %.1fx (whole run)\n", clock_wall / sim_wall,
-                clock_wall / frame_wall);
+    std::printf("speed-up          %.1fx (sc_start against the bare clock), %.1fx (timing-only sc_start), %.1fx (whole run)\n",
+                clock_wall / sim_wall, clock_wall / again_sim, clock_wall / frame_wall);
     return 0;
 }

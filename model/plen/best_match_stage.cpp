@@ -78,7 +78,12 @@ void best_match_stage::run() {
             const int y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
             BestMatch& m = f_.matches.matches.data[p];
             PixelWork& w = f_.matches.work.data[p];
-            f_.search->search(x, y, m, w);   // = best_match_pixel_reference (tests/kernels/test_best_match.cpp)
+            if (f_.functional) {
+                m = f_.functional->matches.matches.data[p];
+                w = f_.functional->matches.work.data[p];
+            } else {
+                f_.search->search(x, y, m, w);   // = best_match_pixel_reference (tests/kernels/test_best_match.cpp)
+            }
             PixelWork timed = w;   // the trip counts this pixel is charged with
             if (f_.design.worst_case_trip_counts) {
                 timed.targets_visited = static_cast<std::uint8_t>(f_.plan.targets.size());

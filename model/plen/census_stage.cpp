@@ -114,8 +114,12 @@ void census_stage::transform() {
             const std::size_t p = f_.pixel_of(s, i);
             const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
             const int y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
-            f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
-            f_.search->set_code(x, y, f_.census.data[p]);
+            if (f_.functional) {
+                f_.census.data[p] = f_.functional->census.data[p];
+            } else {
+                f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
+                f_.search->set_code(x, y, f_.census.data[p]);
+            }
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.
         const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);

@@ -30,8 +30,9 @@ void depth_stage::run() {
         st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
         for (int i = 0; i < length; ++i) {
             const std::size_t p = f_.pixel_of(s, i);
-            f_.depth.data[p] = depth_of_pixel(f_.matches.matches.data[p], p, f_.plan, f_.geometry, f_.calibration,
-                                              f_.design.algorithm);
+            f_.depth.data[p] = f_.functional ? f_.functional->depth.data[p]
+                                             : depth_of_pixel(f_.matches.matches.data[p], p, f_.plan, f_.geometry,
+                                                              f_.calibration, f_.design.algorithm);
         }
         const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
         busy.write(true);

@@ -12,6 +12,7 @@
 
 #include "kernels/best_match.h"
 #include "kernels/census.h"
+#include "kernels/functional_cache.h"
 #include "kernels/incremental_search.h"
 #include "kernels/calibration.h"
 #include "kernels/lattice.h"
@@ -76,6 +77,9 @@ struct frame_context {
     GreyImage image;                 // as read from DDR by the census stage
     Plane<CensusCode> census;
     std::unique_ptr<IncrementalSearch> search;   // best-match search over the codes as they arrive
+    // Functional results of this frame computed before (a timing-only re-simulation): the stages
+    // take their data and trip counts from here instead of computing them. nullptr: compute.
+    const FunctionalFrame* functional = nullptr;
     BestMatchResult matches;
     DepthMap depth;
 

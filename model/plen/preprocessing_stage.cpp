@@ -15,7 +15,7 @@ void preprocessing_stage::run() {
     stage_stats& st = f_.preprocessing_stats;
     st.start_time = sc_core::sc_time_stamp();
     f_.geometry = compute_mla_geometry(f_.lattice, f_.calibration, f_.width, f_.height);
-    f_.search = std::make_unique<IncrementalSearch>(f_.geometry, f_.plan, f_.design.algorithm);
+    if (!f_.functional) f_.search = std::make_unique<IncrementalSearch>(f_.geometry, f_.plan, f_.design.algorithm);
 
     busy.write(true);
     // BS1pp: one iteration per lens of the grid.

@@ -9,7 +9,14 @@
 #include <map>
 #include <string>
 
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "kernels/functional_cache.h"
 #include "kernels/golden.h"
+#include "kernels/image_io.h"
 #include "kernels/report_json.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
@@ -270,4 +277,46 @@ TEST_CASE("The fast search equals best_match_pixel_reference on every pixel of a
     CHECK(matched > 0);
     CHECK(match_diff == 0);
     CHECK(work_diff == 0);
+}
+
+TEST_CASE("A stored functional frame reads back identically under its key", "[golden][cache]") {
+    const RenderedScene s = render_scene(builtin_scene("small"));
+    const AlgorithmParams p;
+    const GoldenResult g = run_golden_model(s.raw, s.calibration, p);
+    const std::string dir = (std::filesystem::temp_directory_path() / ("plensim_fc_" + std::to_string(::getpid()))).string();
+    const std::uint64_t key = functional_key(s.raw, s.calibration, p);
+    store_functional_frame(dir, key, {g.census, g.matches, g.depth});
+    const std::optional<FunctionalFrame> back = load_functional_frame(dir, key, s.raw.width, s.raw.height);
+    REQUIRE(back.has_value());
+    CHECK(back->census == g.census);
+    CHECK(back->depth == g.depth);
+    CHECK(std::memcmp(back->matches.work.data.data(), g.matches.work.data.data(),
+                      g.matches.work.data.size() * sizeof(PixelWork)) == 0);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("The functional key changes with the image, the calibration and the algorithm, not the thread count", "[golden][cache]") {
+    const RenderedScene s = render_scene(builtin_scene("small"));
+    AlgorithmParams p;
+    const std::uint64_t k = functional_key(s.raw, s.calibration, p);
+    GreyImage other = s.raw;
+    other.data[100] ^= 1;
+    CHECK(functional_key(other, s.calibration, p) != k);
+    Calibration c = s.calibration;
+    c.diameter_px += 0.01;
+    CHECK(functional_key(s.raw, c, p) != k);
+    AlgorithmParams q = p;
+    q.census_window = 3;
+    CHECK(functional_key(s.raw, s.calibration, q) != k);
+    q = p;
+    q.threads = 2;
+    CHECK(functional_key(s.raw, s.calibration, q) == k);
+}
+
+TEST_CASE("A damaged functional-cache file is ignored", "[golden][cache]") {
+    const std::string dir = (std::filesystem::temp_directory_path() / ("plensim_fc_bad_" + std::to_string(::getpid()))).string();
+    std::filesystem::create_directories(dir);
+    write_text_file_atomic(dir + "/00000000000000ff.plf", "PLFCACH1 garbage");
+    CHECK_FALSE(load_functional_frame(dir, 0xff, 160, 128).has_value());
+    std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,31 @@
+#pragma once
+// The functional results of one frame (census codes, best matches, work counters, depth map), as
+// a file keyed by what determines them: the image, the calibration and the algorithm parameters.
+// Timing-only sweeps re-simulate a frame many times with different hardware parameters; the
+// data and the trip counts are the same every time, so they are computed once.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "kernels/best_match.h"
+#include "kernels/calibration.h"
+#include "kernels/params.h"
+#include "kernels/plane.h"
+
+namespace plensim {
+
+struct FunctionalFrame {
+    Plane<CensusCode> census;
+    BestMatchResult matches;
+    DepthMap depth;
+};
+
+// FNV-1a 64 over the image samples, the calibration as XML text and the algorithm parameters.
+std::uint64_t functional_key(const GreyImage& image, const Calibration& calibration, const AlgorithmParams& params);
+
+// `dir/<key>.plf`; nullopt when absent or unreadable (a damaged file is ignored, not trusted).
+std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std::uint64_t key, int width, int height);
+// Written atomically (temp file + rename), so a concurrent reader never sees half a file.
+void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& frame);
+
+}  // namespace plensim

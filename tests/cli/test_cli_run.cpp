@@ -1,0 +1,76 @@
+// plensim run through the real executable: outputs, the functional cache, input errors.
+#include <catch2/catch.hpp>
+
+#include "tests/support/cli_process.h"
+
+#include <nlohmann/json.hpp>
+
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+
+using namespace plensim;
+using test::quoted;
+using test::read_file;
+using test::run_plensim;
+
+namespace {
+
+struct Small {
+    test::TempDir tmp;
+    std::string args;
+    explicit Small(const std::string& tag) : tmp(tag, "plensim_run_") {
+        write_rendered_scene(render_scene(builtin_scene("small")), tmp / "scene");
+        args = "--image " + quoted(tmp / "scene/raw.png") + " --calib " + quoted(tmp / "scene/calibration.xml") +
+               " --truth " + quoted(tmp / "scene/truth.pfm");
+    }
+};
+
+nlohmann::json report_of(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/report.json")); }
+
+}  // namespace
+
+TEST_CASE("run writes the report, the resolved configuration and the depth maps", "[cli][run]") {
+    Small s("outputs");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out"));
+    REQUIRE(r.status == 0);
+    for (const char* f : {"report.json", "report.txt", "resolved_config.yaml", "depth.pfm", "depth.png"})
+        CHECK(std::filesystem::exists(s.tmp / (std::string("out/") + f)));
+    const nlohmann::json rep = report_of(s.tmp / "out");
+    CHECK(rep["depth"]["golden_equal"].get<bool>());
+    CHECK(read_file(s.tmp / "out/resolved_config.yaml").find("plen_module:") != std::string::npos);
+}
+
+TEST_CASE("A timing-only rerun from the functional cache gives identical metrics", "[cli][run][cache]") {
+    Small s("cache");
+    const std::string cache = " --functional-cache " + quoted(s.tmp / "cache");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + cache + " --out " + quoted(s.tmp / "a")).status == 0);
+    // a different HP burst length: timing changes, the functional results do not
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + cache + " --set plen_module.memory.max_burst_beats=8 --out " +
+                                   quoted(s.tmp / "b"))
+                .status == 0);
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + cache + " --out " + quoted(s.tmp / "c")).status == 0);
+    const nlohmann::json a = report_of(s.tmp / "a"), b = report_of(s.tmp / "b"), c = report_of(s.tmp / "c");
+    CHECK(a["functional_results"] == "computed");
+    CHECK(b["functional_results"] == "cache");
+    CHECK(c["functional_results"] == "cache");
+    CHECK(c["execution_cycles"] == a["execution_cycles"]);   // same design: same time
+    CHECK(c["depth"] == a["depth"]);                         // metrics, work counters, golden equality
+    CHECK(b["depth"] == a["depth"]);
+    CHECK(read_file(s.tmp / "c/depth.pfm") == read_file(s.tmp / "a/depth.pfm"));
+}
+
+TEST_CASE("A design key that does not exist is an input error naming it", "[cli][run]") {
+    Small s("badkey");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.best_match.no_such_key=1 --out " +
+                                          quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("plen_module.best_match.no_such_key") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
+}
+
+TEST_CASE("A design file that does not exist is an input error naming it", "[cli][run]") {
+    Small s("nofile");
+    const auto r = run_plensim(s.tmp, "run /nonexistent/design.yaml " + s.args + " --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("/nonexistent/design.yaml") != std::string::npos);
+}
