@@ -18,7 +18,10 @@ void register_run_command(CLI::App& app, int& status) {
         FrameInputOptions input;
         std::string out_dir;
         std::string vcd;
+        std::string trace_tx;
+        std::uint64_t trace_tx_limit = 0;
         std::vector<std::string> overrides;
+        std::string functional_cache;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("run", "simulate one frame end to end on the ZCU102 model");
@@ -26,17 +29,24 @@ void register_run_command(CLI::App& app, int& status) {
     add_frame_input_options(*cmd, opt->input);
     cmd->add_option("--out", opt->out_dir, "output directory")->required();
     cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run");
+    cmd->add_option("--trace-tx", opt->trace_tx,
+                    "write a Chrome/Perfetto trace-event JSON of the run (stage busy, HP port and DDR bank "
+                    "transactions; open in ui.perfetto.dev)");
+    cmd->add_option("--trace-tx-limit", opt->trace_tx_limit,
+                    "stop recording the transaction trace after N events (0 = no limit; the file says so)");
+    cmd->add_option("--functional-cache", opt->functional_cache,
+                    "directory caching the frame's functional results for timing-only re-runs");
     cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4");
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
         config::Config cfg = config::Config::load(design_path);
         for (const std::string& o : opt->overrides) cfg.set_assignment(o);
         const FrameInput frame = load_frame_input(opt->input);
-        system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description};
+        system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         prepare_output_dir(opt->out_dir);
         const std::filesystem::path dir(opt->out_dir);
         const std::string vcd = opt->vcd.empty() ? "" : opt->vcd;
-        const system::frame_outputs out = system::run_frame(cfg, in, vcd);
+        const system::frame_outputs out = system::run_frame(cfg, in, vcd, opt->trace_tx, opt->trace_tx_limit);
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;

@@ -18,6 +18,10 @@
 #include "model/plen/preprocessing_stage.h"
 #include "model/platform/bram_array.h"
 
+namespace plensim::trace {
+class tx_recorder;
+}
+
 namespace plensim::plen {
 
 class plen_module;
@@ -46,9 +50,15 @@ public:
 
     tlm::tlm_target_socket<>& s_axi_control() { return control_.s_axi_control; }   // AXI4-Lite, from M_AXI_HPM0_FPD
     const frame_context& frame() const { return frame_; }
+    // Before sc_start: reuse the frame's functional results (kernels/functional_cache.h).
+    void use_functional_results(const FunctionalFrame* results) { frame_.functional = results; }
     const std::vector<plen_buffer>& buffers() const { return buffers_; }
     std::uint64_t bram18k() const;
     void trace(sc_core::sc_trace_file* tf);
+    // Optional transaction trace (nullptr = off): each stage's busy intervals on its own track and
+    // ap_start, ap_done and the interrupt as instants, observed from the same signals the VCD
+    // shows. Call during elaboration (before sc_start).
+    void record_transactions(trace::tx_recorder* recorder);
 
 private:
     void controller();
@@ -68,6 +78,10 @@ private:
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_image_{"occupancy_image"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_census_{"occupancy_census"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_match_{"occupancy_matches"};
+    void observe_for_trace();   // the transaction-trace observer (a method spawned only when tracing)
+    trace::tx_recorder* tx_ = nullptr;
+    std::array<std::size_t, 4> tx_stage_tracks_{};
+    std::size_t tx_control_track_ = 0;
 };
 
 }  // namespace plensim::plen

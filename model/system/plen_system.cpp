@@ -11,10 +11,12 @@
 #include <sstream>
 
 #include "kernels/errors.h"
+#include "kernels/functional_cache.h"
 #include "kernels/golden.h"
 #include "kernels/metrics.h"
 #include "kernels/report_json.h"
 #include "model/plen/census_stage.h"
+#include "model/trace/tx_trace.h"
 
 namespace plensim::system {
 
@@ -94,7 +96,8 @@ bool equal_work(const PixelWork& a, const PixelWork& b) {
 
 }  // namespace
 
-frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path) {
+frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
+                        const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit) {
     const plen::PlenDesign design = plen::plen_design_from_config(cfg);
     const plen::OperatorLatencies ops = plen::operator_latencies_from_config(cfg);
     std::unique_ptr<plen_system> top_owner;
@@ -114,6 +117,20 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                          std::to_string(top.plen.bram18k()) + " BRAM_18K, the device has " + std::to_string(available));
 
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
+    // The transaction trace streams into a partial file that the recorder removes unless committed.
+    std::unique_ptr<trace::tx_recorder> tx;
+    if (!trace_tx_path.empty()) {
+        try {
+            tx = std::make_unique<trace::tx_recorder>(trace_tx_path, trace_tx_event_limit);
+        } catch (const std::runtime_error& e) {
+            throw InputError(e.what());
+        }
+        top.plen.record_transactions(tx.get());
+        for (sc_core::sc_object* child : top.platform.get_child_objects()) {
+            if (auto* hp = dynamic_cast<platform::hp_port*>(child)) hp->record_transactions(tx.get());
+            if (auto* ddr = dynamic_cast<platform::ddr4_controller*>(child)) ddr->record_transactions(tx.get());
+        }
+    }
     // The VCD is written under a temporary name and renamed when the run has succeeded.
     sc_core::sc_trace_file* tf = nullptr;
     std::string vcd_temp;
@@ -130,6 +147,11 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         tf->set_time_unit(1, sc_core::SC_PS);   // DDR commands fall on 0.9375 ns clock edges
         top.trace(tf);
     }
+    std::optional<FunctionalFrame> cached;
+    const std::uint64_t functional_key_value = functional_key(in.image, in.calibration, design.algorithm);
+    if (!in.functional_cache_dir.empty())
+        cached = load_functional_frame(in.functional_cache_dir, functional_key_value, in.image.width, in.image.height);
+    if (cached) top.plen.use_functional_results(&*cached);
     top.load_image(in.image);
     const auto sim_start = std::chrono::steady_clock::now();
     sc_core::sc_start();
@@ -138,6 +160,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
 
     const ps_driver_result& drv = top.driver.result();
     if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");
+    if (tx) tx->commit(sc_core::sc_time_stamp());   // a write error throws before the VCD appears
     if (tf) {
         std::filesystem::rename(vcd_temp + ".vcd", vcd_path);
         partial_vcd.path.clear();
@@ -147,7 +170,16 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     out.depth = top.read_depth_map();
 
     // Functional check against the golden model, bit for bit.
-    const GoldenResult golden = run_golden_model(in.image, in.calibration, design.algorithm);
+    const bool cached_was_used = cached.has_value();
+    // The golden model's results: from the cache, or computed now (and stored for the next run).
+    FunctionalFrame golden;
+    if (cached) {
+        golden = std::move(*cached);
+    } else {
+        GoldenResult g = run_golden_model(in.image, in.calibration, design.algorithm);
+        golden = FunctionalFrame{std::move(g.census), std::move(g.matches), std::move(g.depth)};
+        if (!in.functional_cache_dir.empty()) store_functional_frame(in.functional_cache_dir, functional_key_value, golden);
+    }
     bool census_equal = golden.census == f.census, depth_equal = golden.depth.data.size() == out.depth.data.size();
     for (std::size_t p = 0; depth_equal && p < out.depth.data.size(); ++p)
         depth_equal = std::memcmp(&golden.depth.data[p], &out.depth.data[p], sizeof(float)) == 0;
@@ -173,6 +205,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["clock_mhz"] = clock_mhz;
     r["accelerator_cycles"] = active_cycles;
     r["simulation_wall_s"] = simulation_wall_s;   // sc_start only: the model's own speed
+    r["functional_results"] = cached_was_used ? "cache" : "computed";
     r["bram18k"] = top.plen.bram18k();
     nlohmann::json buffers = nlohmann::json::array();
     for (const plen::plen_buffer& b : top.plen.buffers())

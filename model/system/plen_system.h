@@ -40,6 +40,10 @@ struct frame_inputs {
     Calibration calibration;
     std::optional<DepthMap> truth;
     nlohmann::json description;
+    // Directory of the functional cache (kernels/functional_cache.h), "" = none: with it, a frame
+    // whose image, calibration and algorithm were simulated before reuses that frame's data and
+    // trip counts, and only the timing is simulated again.
+    std::string functional_cache_dir{};
 };
 
 struct frame_outputs {
@@ -50,6 +54,9 @@ struct frame_outputs {
 };
 
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
-frame_outputs run_frame(const config::Config& cfg, const frame_inputs& inputs, const std::string& vcd_path = "");
+// `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
+// at most `trace_tx_event_limit` events (0 = all); like the VCD it only appears when the run succeeds.
+frame_outputs run_frame(const config::Config& cfg, const frame_inputs& inputs, const std::string& vcd_path = "",
+                        const std::string& trace_tx_path = "", std::uint64_t trace_tx_event_limit = 0);
 
 }  // namespace plensim::system
