@@ -1,5 +1,6 @@
 #include "apps/commands.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "kernels/errors.h"
@@ -13,6 +14,26 @@ void register_commands(CLI::App& app, int& status) {
     register_sweep_command(app, status);
     register_merge_command(app, status);
     register_paper_command(app, status);
+}
+
+int run_cli(const std::vector<std::string>& args) {
+    CLI::App app{"plensim: cycle-approximate SystemC/TLM-2.0 model of the ZCU102 plenoptic depth accelerator"};
+    app.require_subcommand(1);
+    int status = 0;
+    register_commands(app, status);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes the arguments reversed
+    try {
+        app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "plensim: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "plensim: internal error: %s\n", e.what());
+        return 3;
+    }
+    return status;
 }
 
 void prepare_output_dir(const std::string& dir) {

@@ -8,6 +8,10 @@ namespace plensim::app {
 
 void register_commands(CLI::App& app, int& status);
 
+// The whole command line: parse, run the subcommand, map errors to exit statuses (2 input error,
+// 3 internal error). main() is this; sweeps call it in forked children.
+int run_cli(const std::vector<std::string>& args);
+
 void register_depth_command(CLI::App& app, int& status);
 void register_render_command(CLI::App& app, int& status);
 void register_run_command(CLI::App& app, int& status);

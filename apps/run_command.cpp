@@ -22,6 +22,7 @@ void register_run_command(CLI::App& app, int& status) {
         std::uint64_t trace_tx_limit = 0;
         std::vector<std::string> overrides;
         std::string functional_cache;
+        bool report_only = false;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("run", "simulate one frame end to end on the ZCU102 model");
@@ -34,6 +35,7 @@ void register_run_command(CLI::App& app, int& status) {
                     "transactions; open in ui.perfetto.dev)");
     cmd->add_option("--trace-tx-limit", opt->trace_tx_limit,
                     "stop recording the transaction trace after N events (0 = no limit; the file says so)");
+    cmd->add_flag("--report-only", opt->report_only, "write report.json and resolved_config.yaml only (sweep points)");
     cmd->add_option("--functional-cache", opt->functional_cache,
                     "directory caching the frame's functional results for timing-only re-runs");
     cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4");
@@ -51,11 +53,13 @@ void register_run_command(CLI::App& app, int& status) {
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
         write_text_file_atomic((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
-        write_pfm((dir / "depth.pfm").string(), out.depth);
-        write_depth_png((dir / "depth.png").string(), out.depth);
-        write_text_file_atomic((dir / "report.txt").string(), out.table);
+        if (!opt->report_only) {
+            write_pfm((dir / "depth.pfm").string(), out.depth);
+            write_depth_png((dir / "depth.png").string(), out.depth);
+            write_text_file_atomic((dir / "report.txt").string(), out.table);
+        }
         write_text_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
-        std::fputs(out.table.c_str(), stdout);
+        if (!opt->report_only) std::fputs(out.table.c_str(), stdout);
         std::printf("wrote %s\n", opt->out_dir.c_str());
         status = out.golden_equal ? 0 : 4;
     });

@@ -166,7 +166,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         } catch (const InputError& e) {
             pend.early_error = e.what();
         }
-        pend.args = {"run", base, "--out", pend.dir, "--functional-cache", functional_cache};
+        pend.args = {"run", base, "--out", pend.dir, "--functional-cache", functional_cache, "--report-only"};
         if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
         if (!truth.empty()) pend.args.insert(pend.args.end(), {"--truth", truth});
@@ -236,7 +236,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             fs::create_directories(p.dir);
             std::error_code ec;
             fs::remove(fs::path(p.dir) / "report.json", ec);
-            sweep::Child child(exe, p.args, (fs::path(p.dir) / "stdout.txt").string(),
+            // A forked copy of this process runs the point (SystemC elaborates once per process);
+            // no exec, so the libraries are not linked again for every point.
+            const std::vector<std::string> args = p.args;
+            sweep::Child child([args] { return run_cli(args); }, (fs::path(p.dir) / "stdout.txt").string(),
                                (fs::path(p.dir) / "stderr.txt").string());
             running.push_back(std::make_unique<Running>(Running{std::move(p), std::move(child)}));
         }

@@ -61,6 +61,29 @@ Child::Child(const std::string& exe, const std::vector<std::string>& args, const
     }
 }
 
+Child::Child(const std::function<int()>& job, const std::string& stdout_path, const std::string& stderr_path)
+    : start_(std::chrono::steady_clock::now()) {
+    const pid_t parent = ::getpid();
+    std::fflush(nullptr);
+    pid_ = ::fork();
+    if (pid_ < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
+    if (pid_ == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(127);
+        const int in = ::open("/dev/null", O_RDONLY);
+        const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (in < 0 || out < 0 || err < 0) ::_exit(126);
+        ::dup2(in, 0);
+        ::dup2(out, 1);
+        ::dup2(err, 2);
+        ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+        const int status = job();
+        std::fflush(nullptr);
+        ::_exit(status);
+    }
+}
+
 Child::Child(Child&& o) noexcept
     : pid_(o.pid_), status_(o.status_), signalled_(o.signalled_), start_(o.start_) {
     o.pid_ = -1;

@@ -3,6 +3,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ public:
     // InputError when fork fails.
     Child(const std::string& exe, const std::vector<std::string>& args, const std::string& stdout_path,
           const std::string& stderr_path);
+    // Forks without exec and runs `job` in the child, whose return value is the exit status: the
+    // child inherits the loaded libraries, so no dynamic linking per point. The parent must not
+    // have elaborated a SystemC design (the child elaborates its own).
+    Child(const std::function<int()>& job, const std::string& stdout_path, const std::string& stderr_path);
     Child(const Child&) = delete;
     Child& operator=(const Child&) = delete;
     Child(Child&& o) noexcept;
