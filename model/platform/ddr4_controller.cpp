@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "model/trace/tx_trace.h"
+
 namespace plensim::platform {
 
 using sc_core::sc_time;
@@ -191,6 +193,14 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     stats_.bytes_read += len;
   }
 
+  if (tx_)
+    tx_->slice(tx_bank_tracks_[d.bank], write ? "write" : "read", first_cmd, end,
+               {trace::tx_arg::text("outcome", outcome == row_outcome::hit        ? "hit"
+                                                : outcome == row_outcome::miss ? "miss"
+                                                                               : "conflict"),
+                trace::tx_arg::uint("row", d.row), trace::tx_arg::uint("column", d.column),
+                trace::tx_arg::uint("bytes", len), trace::tx_arg::hex("address", addr),
+                trace::tx_arg::ns("arrival_ns", arrival), trace::tx_arg::ns("queue_wait_ns", queue_delay)});
   transport_dbg(gp);  // move the data
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
   delay = end - now;
@@ -228,6 +238,14 @@ void ddr4_controller::trace(sc_core::sc_trace_file* tf) {
   if (tf == nullptr) return;
   for (std::size_t i = 0; i < trace_open_row_.size(); ++i)
     sc_core::sc_trace(tf, trace_open_row_[i], std::string(name()) + ".bank" + std::to_string(i) + "_open_row");
+}
+
+void ddr4_controller::record_transactions(trace::tx_recorder* recorder) {
+  tx_ = recorder;
+  tx_bank_tracks_.clear();
+  if (recorder == nullptr) return;
+  for (std::size_t i = 0; i < banks_.size(); ++i)
+    tx_bank_tracks_.push_back(recorder->add_track("DDR4", "bank " + std::to_string(i)));
 }
 
 }  // namespace plensim::platform

@@ -32,6 +32,10 @@
 
 #include "tlm/resource_calendar.h"
 
+namespace plensim::trace {
+class tx_recorder;
+}
+
 namespace plensim::platform {
 
 struct ddr4_params {
@@ -92,6 +96,9 @@ class ddr4_controller : public sc_core::sc_module {
   row_outcome last_outcome() const { return last_outcome_; }
   // Optional VCD hooks (nullptr = off): per-bank open row id (-1 closed).
   void trace(sc_core::sc_trace_file* tf);
+  // Optional transaction trace (nullptr = off): one slice per DRAM access on its bank's track,
+  // from the first DRAM command (PRE, ACT or column) to the last data beat.
+  void record_transactions(trace::tx_recorder* recorder);
 
  private:
   struct bank_state {
@@ -120,6 +127,8 @@ class ddr4_controller : public sc_core::sc_module {
   mutable ddr4_stats stats_;
   row_outcome last_outcome_ = row_outcome::miss;
   std::vector<int> trace_open_row_;
+  trace::tx_recorder* tx_ = nullptr;
+  std::vector<std::size_t> tx_bank_tracks_;
 };
 
 }  // namespace plensim::platform

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "tlm/axi_extension.h"
+#include "model/trace/tx_trace.h"
 #include "tlm/burst_rules.h"
 
 namespace plensim::platform {
@@ -115,6 +116,11 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     ++stats_.write_transactions;
     stats_.bytes_written += len;
   }
+  if (tx_)
+    tx_->slice(read ? tx_read_track_ : tx_write_track_, read ? "read" : "write", entry.start, done,
+               {trace::tx_arg::hex("address", addr), trace::tx_arg::uint("bytes", len),
+                trace::tx_arg::uint("beats", whole.beats), trace::tx_arg::ns("latency_ns", done - arrival),
+                trace::tx_arg::ns("issue_ns", arrival), trace::tx_arg::ns("queue_wait_ns", entry.start - arrival)});
   gp.set_response_status(status);
   delay = done - now;
 }
@@ -125,6 +131,13 @@ void hp_port::trace(sc_core::sc_trace_file* tf) {
   if (tf == nullptr) return;
   sc_core::sc_trace(tf, trace_rd_outstanding_, std::string(name()) + ".rd_outstanding");
   sc_core::sc_trace(tf, trace_wr_outstanding_, std::string(name()) + ".wr_outstanding");
+}
+
+void hp_port::record_transactions(trace::tx_recorder* recorder) {
+  tx_ = recorder;
+  if (recorder == nullptr) return;
+  tx_read_track_ = recorder->add_track(basename(), "read");
+  tx_write_track_ = recorder->add_track(basename(), "write");
 }
 
 }  // namespace plensim::platform

@@ -23,6 +23,10 @@
 
 #include "tlm/resource_calendar.h"
 
+namespace plensim::trace {
+class tx_recorder;
+}
+
 namespace plensim::platform {
 
 struct hp_port_params {
@@ -62,6 +66,9 @@ class hp_port : public sc_core::sc_module {
   sc_core::sc_time cycle() const { return cycle_; }
   // Optional VCD hooks (nullptr = off): outstanding PL reads/writes at the last accept.
   void trace(sc_core::sc_trace_file* tf);
+  // Optional transaction trace (nullptr = off): one slice per PL command on the "read" / "write"
+  // tracks of this port, from the command-queue accept to completion.
+  void record_transactions(trace::tx_recorder* recorder);
 
  private:
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -75,6 +82,8 @@ class hp_port : public sc_core::sc_module {
   axi::reservation_calendar r_chan_, w_chan_;     // one data beat per PL cycle
   hp_port_stats stats_;
   int trace_rd_outstanding_ = 0, trace_wr_outstanding_ = 0;
+  trace::tx_recorder* tx_ = nullptr;
+  std::size_t tx_read_track_ = 0, tx_write_track_ = 0;
 };
 
 }  // namespace plensim::platform

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "kernels/errors.h"
+#include "model/trace/tx_trace.h"
 #include "tlm/axi_extension.h"
 #include "tlm/burst_rules.h"
 
@@ -166,6 +167,32 @@ void plen_module::trace(sc_core::sc_trace_file* tf) {
     sc_core::sc_trace(tf, ap_start_, "plen.ap_start");
     sc_core::sc_trace(tf, ap_done_, "plen.ap_done");
     sc_core::sc_trace(tf, interrupt, "plen.interrupt");
+}
+
+void plen_module::record_transactions(trace::tx_recorder* recorder) {
+    tx_ = recorder;
+    if (recorder == nullptr) return;
+    const char* stages[4] = {"preprocessing", "census", "best_match", "depth_evaluation"};
+    for (std::size_t i = 0; i < tx_stage_tracks_.size(); ++i) tx_stage_tracks_[i] = recorder->add_track("Plen-Module", stages[i]);
+    tx_control_track_ = recorder->add_track("Plen-Module", "control");
+    // A method that only reads signals: it adds no events, so it cannot move any other process.
+    sc_core::sc_spawn_options options;
+    options.spawn_method();
+    options.dont_initialize();
+    for (const sc_core::sc_signal<bool>* s : {&busy_pp_, &busy_ct_, &busy_bm_, &busy_de_, &ap_start_, &ap_done_})
+        options.set_sensitivity(&s->value_changed_event());
+    options.set_sensitivity(&interrupt);
+    sc_core::sc_spawn([this] { observe_for_trace(); }, (std::string(basename()) + "_tx_observer").c_str(), &options);
+}
+
+void plen_module::observe_for_trace() {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    const sc_core::sc_signal<bool>* busy[4] = {&busy_pp_, &busy_ct_, &busy_bm_, &busy_de_};
+    for (std::size_t i = 0; i < tx_stage_tracks_.size(); ++i)
+        if (busy[i]->event()) tx_->level(tx_stage_tracks_[i], busy[i]->read(), now);
+    if (ap_start_.posedge()) tx_->instant(tx_control_track_, "ap_start", now);
+    if (ap_done_.posedge()) tx_->instant(tx_control_track_, "ap_done", now);
+    if (interrupt.posedge()) tx_->instant(tx_control_track_, "interrupt", now);
 }
 
 }  // namespace plensim::plen

@@ -126,10 +126,11 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
             throw InputError(e.what());
         }
         top.plen.record_transactions(tx.get());
-        for (sc_core::sc_object* child : top.platform.get_child_objects()) {
+        // Groups appear in this order: the Plen-Module, the HP ports, the DDR banks.
+        for (sc_core::sc_object* child : top.platform.get_child_objects())
             if (auto* hp = dynamic_cast<platform::hp_port*>(child)) hp->record_transactions(tx.get());
+        for (sc_core::sc_object* child : top.platform.get_child_objects())
             if (auto* ddr = dynamic_cast<platform::ddr4_controller*>(child)) ddr->record_transactions(tx.get());
-        }
     }
     // The VCD is written under a temporary name and renamed when the run has succeeded.
     sc_core::sc_trace_file* tf = nullptr;

@@ -1,0 +1,256 @@
+#include "model/trace/tx_trace.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace plensim::trace {
+namespace {
+
+constexpr std::size_t file_buffer_bytes = std::size_t{1} << 20;
+constexpr std::size_t max_lanes_per_track = 64;   // beyond: overlapping slices share the last lane
+
+std::uint64_t ps_of(const sc_core::sc_time& t) {
+    return static_cast<std::uint64_t>(std::llround(t / sc_core::sc_time(1, sc_core::SC_PS)));
+}
+
+}  // namespace
+
+tx_arg tx_arg::ns(const char* key, const sc_core::sc_time& t) { return {key, kind::time_ns, ps_of(t), nullptr}; }
+
+tx_recorder::tx_recorder(std::string path, std::uint64_t event_limit_count)
+    : path_(std::move(path)), partial_path_(path_ + ".partial." + std::to_string(::getpid())),
+      buffer_(file_buffer_bytes), event_limit_count_(event_limit_count) {
+    file_ = std::fopen(partial_path_.c_str(), "wb");
+    if (!file_) throw std::runtime_error(path_ + ": cannot create the transaction trace");
+    std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
+    put("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n");
+}
+
+tx_recorder::~tx_recorder() {
+    if (committed_) return;
+    if (file_) std::fclose(file_);
+    std::error_code ec;
+    std::filesystem::remove(partial_path_, ec);
+}
+
+std::uint64_t tx_recorder::to_ps(const sc_core::sc_time& t) const { return ps_of(t); }
+
+tx_recorder::track tx_recorder::add_track(const std::string& process, const std::string& thread) {
+    auto it = std::find(processes_.begin(), processes_.end(), process);
+    if (it == processes_.end()) it = processes_.insert(processes_.end(), process);
+    track_state s;
+    s.pid = static_cast<int>(it - processes_.begin()) + 1;
+    s.thread = thread;
+    tracks_.push_back(std::move(s));
+    return tracks_.size() - 1;
+}
+
+bool tx_recorder::admit() {
+    if (event_limit_count_ != 0 && events_written_ >= event_limit_count_) {
+        ++events_dropped_;
+        return false;
+    }
+    ++events_written_;
+    return true;
+}
+
+tx_recorder::lane& tx_recorder::lane_for(track_state& s, std::uint64_t start_ps) {
+    for (lane& l : s.lanes)
+        if (!l.used || l.end_ps <= start_ps) return l;
+    if (s.lanes.size() < max_lanes_per_track) {
+        s.lanes.push_back({next_tid_++, 0, false});
+        return s.lanes.back();
+    }
+    return s.lanes.back();
+}
+
+void tx_recorder::slice(track t, const char* name, const sc_core::sc_time& start, const sc_core::sc_time& end,
+                        std::initializer_list<tx_arg> args) {
+    if (!admit()) return;
+    track_state& s = tracks_[t];
+    const std::uint64_t start_ps = to_ps(start), end_ps = std::max(start_ps, to_ps(end));
+    lane& l = lane_for(s, start_ps);
+    l.used = true;
+    l.end_ps = std::max(l.end_ps, end_ps);
+    write_slice(s.pid, l.tid, name, start_ps, end_ps, args);
+}
+
+void tx_recorder::instant(track t, const char* name, const sc_core::sc_time& at) {
+    if (!admit()) return;
+    track_state& s = tracks_[t];
+    if (s.lanes.empty()) s.lanes.push_back({next_tid_++, 0, false});
+    lane& l = s.lanes.front();
+    l.used = true;
+    put(first_event_ ? "{\"ph\":\"i\",\"s\":\"t\",\"pid\":" : ",\n{\"ph\":\"i\",\"s\":\"t\",\"pid\":");
+    first_event_ = false;
+    put_uint(static_cast<std::uint64_t>(s.pid));
+    put(",\"tid\":");
+    put_uint(static_cast<std::uint64_t>(l.tid));
+    put(",\"name\":\"");
+    put(name);
+    put("\",\"ts\":");
+    put_us(to_ps(at));
+    put("}");
+}
+
+void tx_recorder::level(track t, bool high, const sc_core::sc_time& at, const char* name) {
+    track_state& s = tracks_[t];
+    const std::uint64_t at_ps = to_ps(at);
+    if (high) {
+        if (s.level_open) return;
+        if (s.level_pending && s.level_end_ps == at_ps) {   // closed and reopened in one time step
+            s.level_pending = false;
+            s.level_open = true;
+            return;
+        }
+        flush_level(s);
+        s.level_open = true;
+        s.level_name = name;
+        s.level_start_ps = at_ps;
+    } else if (s.level_open) {
+        s.level_open = false;
+        s.level_pending = true;
+        s.level_end_ps = at_ps;
+    }
+}
+
+void tx_recorder::flush_level(track_state& s) {
+    if (!s.level_pending) return;
+    s.level_pending = false;
+    if (!admit()) return;
+    lane& l = lane_for(s, s.level_start_ps);
+    l.used = true;
+    l.end_ps = std::max(l.end_ps, s.level_end_ps);
+    write_slice(s.pid, l.tid, s.level_name, s.level_start_ps, s.level_end_ps, {});
+}
+
+void tx_recorder::write_slice(int pid, int tid, const char* name, std::uint64_t start_ps, std::uint64_t end_ps,
+                              std::initializer_list<tx_arg> args) {
+    put(first_event_ ? "{\"ph\":\"X\",\"pid\":" : ",\n{\"ph\":\"X\",\"pid\":");
+    first_event_ = false;
+    put_uint(static_cast<std::uint64_t>(pid));
+    put(",\"tid\":");
+    put_uint(static_cast<std::uint64_t>(tid));
+    put(",\"name\":\"");
+    put(name);
+    put("\",\"ts\":");
+    put_us(start_ps);
+    put(",\"dur\":");
+    put_us(end_ps - start_ps);
+    if (args.size() != 0) {
+        put(",\"args\":{");
+        bool first = true;
+        for (const tx_arg& a : args) {
+            put(first ? "\"" : ",\"");
+            first = false;
+            put(a.key);
+            put("\":");
+            switch (a.type) {
+                case tx_arg::kind::unsigned_int: put_uint(a.value); break;
+                case tx_arg::kind::hex: {
+                    char digits[24];
+                    const auto r = std::to_chars(digits, digits + sizeof digits - 1, a.value, 16);
+                    *r.ptr = '\0';
+                    put("\"0x");
+                    put(digits);
+                    put("\"");
+                    break;
+                }
+                case tx_arg::kind::time_ns: {   // ps -> ns with 3 decimals
+                    char digits[32];
+                    const int n = std::snprintf(digits, sizeof digits, "%llu.%03llu",
+                                                static_cast<unsigned long long>(a.value / 1000),
+                                                static_cast<unsigned long long>(a.value % 1000));
+                    if (n > 0) put(digits);
+                    break;
+                }
+                case tx_arg::kind::text:
+                    put("\"");
+                    put(a.text_value);
+                    put("\"");
+                    break;
+            }
+        }
+        put("}");
+    }
+    put("}");
+}
+
+void tx_recorder::put(const char* s) { std::fputs(s, file_); }
+
+void tx_recorder::put_uint(std::uint64_t v) {
+    char digits[24];
+    const auto r = std::to_chars(digits, digits + sizeof digits - 1, v);
+    *r.ptr = '\0';
+    put(digits);
+}
+
+void tx_recorder::put_us(std::uint64_t ps) {
+    char digits[40];
+    const int n = std::snprintf(digits, sizeof digits, "%llu.%06llu", static_cast<unsigned long long>(ps / 1000000),
+                                static_cast<unsigned long long>(ps % 1000000));
+    if (n > 0) put(digits);
+}
+
+void tx_recorder::commit(const sc_core::sc_time& end) {
+    if (committed_) return;
+    const std::uint64_t end_ps = to_ps(end);
+    for (track_state& s : tracks_) {
+        if (s.level_open) {
+            s.level_open = false;
+            s.level_pending = true;
+            s.level_end_ps = std::max(end_ps, s.level_start_ps);
+        }
+        flush_level(s);
+    }
+    // Track names: one process per group, one thread per lane that holds events.
+    std::vector<bool> process_used(processes_.size(), false);
+    std::string meta;
+    auto event = [&](const nlohmann::json& e) {
+        meta += first_event_ ? "" : ",\n";
+        first_event_ = false;
+        meta += e.dump();
+    };
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+        const track_state& s = tracks_[i];
+        for (std::size_t k = 0; k < s.lanes.size(); ++k) {
+            const lane& l = s.lanes[k];
+            if (!l.used) continue;
+            process_used[static_cast<std::size_t>(s.pid - 1)] = true;
+            const std::string name = k == 0 ? s.thread : s.thread + " #" + std::to_string(k + 1);
+            event({{"ph", "M"}, {"pid", s.pid}, {"tid", l.tid}, {"name", "thread_name"}, {"args", {{"name", name}}}});
+            event({{"ph", "M"}, {"pid", s.pid}, {"tid", l.tid}, {"name", "thread_sort_index"},
+                   {"args", {{"sort_index", i * max_lanes_per_track + k}}}});   // registration order, then lane
+        }
+    }
+    for (std::size_t p = 0; p < processes_.size(); ++p) {
+        if (!process_used[p]) continue;
+        const int pid = static_cast<int>(p) + 1;
+        event({{"ph", "M"}, {"pid", pid}, {"name", "process_name"}, {"args", {{"name", processes_[p]}}}});
+        event({{"ph", "M"}, {"pid", pid}, {"name", "process_sort_index"}, {"args", {{"sort_index", pid}}}});
+    }
+    const nlohmann::json other = {{"generator", "plensim run --trace-tx"},
+                                  {"time_unit", "ts and dur in microseconds, ps resolution"},
+                                  {"events", events_written_},
+                                  {"event_limit", event_limit_count_},
+                                  {"events_dropped", events_dropped_},
+                                  {"truncated", events_dropped_ > 0}};
+    meta += "\n],\n\"otherData\":" + other.dump() + "}\n";
+    put(meta.c_str());
+
+    const bool write_failed = std::ferror(file_) != 0;
+    const bool close_failed = std::fclose(file_) != 0;
+    file_ = nullptr;
+    if (write_failed || close_failed) throw std::runtime_error(path_ + ": write error in the transaction trace");
+    std::filesystem::rename(partial_path_, path_);
+    committed_ = true;
+}
+
+}  // namespace plensim::trace

@@ -1,0 +1,110 @@
+#pragma once
+// Transaction trace (`plensim run --trace-tx FILE.json`): Chrome / Perfetto trace-event JSON,
+// `{"traceEvents": [...]}`, readable by ui.perfetto.dev and chrome://tracing.
+//
+// A *track* is a named row (a trace-event thread) inside a named group (a trace-event process):
+// "Plen-Module" / "census", "S_AXI_HP0_FPD" / "read", "DDR4" / "bank 5". Complete events on one
+// trace-event thread must not overlap, so a track whose slices overlap (outstanding AXI commands,
+// pipelined DRAM accesses) spreads them over lanes: extra threads named "read #2", "read #3", ...
+// A slice goes to the first lane whose last slice has ended.
+//
+// Events are formatted and streamed to `<path>.partial.<pid>` as they happen (no per-event
+// allocation, constant memory); commit() appends the track names and renames the file to `path`.
+// A recorder destroyed without commit() (a failed run) removes its partial file: nothing is left.
+// Hooks in the modules hold a `tx_recorder*`; nullptr means off and costs one pointer test.
+#include <cstdint>
+#include <cstdio>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+namespace plensim::trace {
+
+// One key/value of a slice's "args"; keys and text values are string literals (not copied).
+struct tx_arg {
+    enum class kind { unsigned_int, hex, time_ns, text };
+    const char* key;
+    kind type;
+    std::uint64_t value;     // unsigned_int, hex, time_ns (in ps)
+    const char* text_value;  // text
+
+    static tx_arg uint(const char* key, std::uint64_t v) { return {key, kind::unsigned_int, v, nullptr}; }
+    static tx_arg hex(const char* key, std::uint64_t v) { return {key, kind::hex, v, nullptr}; }   // "0x..." string
+    static tx_arg text(const char* key, const char* v) { return {key, kind::text, 0, v}; }
+    // A duration or a time stamp, written in ns with ps digits.
+    static tx_arg ns(const char* key, const sc_core::sc_time& t);
+};
+
+class tx_recorder {
+public:
+    using track = std::size_t;
+
+    // Opens the partial file; throws std::runtime_error when it cannot be created.
+    // event_limit_count 0 = no limit; otherwise slices and instants after that many are dropped
+    // and the file says so ("otherData": truncated, events_dropped).
+    explicit tx_recorder(std::string path, std::uint64_t event_limit_count = 0);
+    ~tx_recorder();
+    tx_recorder(const tx_recorder&) = delete;
+    tx_recorder& operator=(const tx_recorder&) = delete;
+
+    // A row named `thread` in the group `process` (groups are created on first use, in order).
+    // Tracks without events are left out of the file.
+    track add_track(const std::string& process, const std::string& thread);
+
+    // A complete event ("ph":"X") from start to end.
+    void slice(track t, const char* name, const sc_core::sc_time& start, const sc_core::sc_time& end,
+               std::initializer_list<tx_arg> args = {});
+    // An instant event ("ph":"i", thread scope).
+    void instant(track t, const char* name, const sc_core::sc_time& at);
+    // A level (a stage's busy signal): true opens a slice named `name`, false closes it. Reopening
+    // at the time it closed continues the same slice, as a VCD (one value per time step) shows it.
+    void level(track t, bool high, const sc_core::sc_time& at, const char* name = "busy");
+
+    // Closes open levels at `end`, writes the track names and renames the file to its path.
+    // Throws std::runtime_error on a write error (the partial file is removed).
+    void commit(const sc_core::sc_time& end);
+
+    std::uint64_t events_written() const { return events_written_; }
+    std::uint64_t events_dropped() const { return events_dropped_; }
+    const std::string& path() const { return path_; }
+    const std::string& partial_path() const { return partial_path_; }
+
+private:
+    struct lane {
+        int tid;
+        std::uint64_t end_ps;   // end of the lane's last slice
+        bool used;
+    };
+    struct track_state {
+        int pid;
+        std::string thread;
+        std::vector<lane> lanes;
+        bool level_open = false, level_pending = false;   // pending: closed, may still reopen at level_end_ps
+        const char* level_name = "busy";
+        std::uint64_t level_start_ps = 0, level_end_ps = 0;
+    };
+
+    std::uint64_t to_ps(const sc_core::sc_time& t) const;
+    bool admit();   // false once the limit is reached (counts the dropped event)
+    lane& lane_for(track_state& s, std::uint64_t start_ps);
+    void flush_level(track_state& s);
+    void write_slice(int pid, int tid, const char* name, std::uint64_t start_ps, std::uint64_t end_ps,
+                     std::initializer_list<tx_arg> args);
+    void put(const char* s);
+    void put_us(std::uint64_t ps);   // microseconds with 6 decimals (exact ps)
+    void put_uint(std::uint64_t v);
+
+    std::string path_, partial_path_;
+    std::FILE* file_ = nullptr;
+    std::vector<char> buffer_;
+    std::uint64_t event_limit_count_;
+    std::uint64_t events_written_ = 0, events_dropped_ = 0;
+    std::vector<std::string> processes_;   // index + 1 = pid
+    std::vector<track_state> tracks_;
+    int next_tid_ = 100;   // tids unique over the file and apart from the pids
+    bool first_event_ = true, committed_ = false;
+};
+
+}  // namespace plensim::trace

@@ -1,0 +1,336 @@
+// Transaction trace (model/trace/tx_trace.h, `plensim run --trace-tx`): Chrome/Perfetto JSON that
+// agrees with the report and with the VCD. Each test case runs in its own process.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "kernels/errors.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+#include "model/trace/tx_trace.h"
+
+using namespace plensim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string design(const std::string& name) { return std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/" + name; }
+
+system::frame_inputs small_scene() {
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    return {r.raw, r.calibration, r.truth, {{"scene", "small"}}};
+}
+
+// A fresh, empty directory for one test's files.
+fs::path scratch_dir(const std::string& tag) {
+    const fs::path d = fs::temp_directory_path() / ("plensim_tx_" + tag + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+}
+
+std::uint64_t ps_of_us(double us) { return static_cast<std::uint64_t>(std::llround(us * 1e6)); }
+
+// pid of a process name and tid of a (pid, thread name) from the "M" events.
+struct track_names {
+    std::map<std::string, int> pid;
+    std::map<std::pair<int, std::string>, int> tid;
+};
+
+track_names names_of(const nlohmann::json& trace) {
+    track_names n;
+    for (const auto& e : trace["traceEvents"]) {
+        if (e["ph"] != "M") continue;
+        if (e["name"] == "process_name") n.pid[e["args"]["name"].get<std::string>()] = e["pid"].get<int>();
+        if (e["name"] == "thread_name")
+            n.tid[{e["pid"].get<int>(), e["args"]["name"].get<std::string>()}] = e["tid"].get<int>();
+    }
+    return n;
+}
+
+// Minimal VCD reader: $scope/$upscope, $var, #<time>, scalar and vector value changes.
+struct vcd {
+    std::uint64_t timescale_ps = 0;
+    std::map<std::string, std::string> id_of;                                     // full name -> id
+    std::map<std::string, std::vector<std::pair<std::uint64_t, std::string>>> changes;   // id -> (time, value)
+
+    // The id of the one variable whose dotted name ends with `suffix`.
+    std::string id(const std::string& suffix) const {
+        std::string found;
+        for (const auto& [name, i] : id_of)
+            if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+                REQUIRE(found.empty());
+                found = i;
+            }
+        REQUIRE_FALSE(found.empty());
+        return found;
+    }
+    // Time (in timescale units) of the first change after time 0 to a value other than `from`.
+    std::uint64_t first_change(const std::string& suffix, const std::string& to) const {
+        for (const auto& [t, v] : changes.at(id(suffix)))
+            if (t > 0 && v == to) return t * timescale_ps;
+        FAIL("no change of " << suffix << " to " << to);
+        return 0;
+    }
+    std::uint64_t first_change_from_zero(const std::string& suffix) const {
+        for (const auto& [t, v] : changes.at(id(suffix)))
+            if (t > 0 && v.find('1') != std::string::npos) return t * timescale_ps;
+        FAIL("no change of " << suffix);
+        return 0;
+    }
+};
+
+vcd read_vcd(const fs::path& p) {
+    vcd v;
+    std::ifstream in(p);
+    std::string tok;
+    std::vector<std::string> scopes;
+    std::uint64_t now = 0;
+    bool definitions = true;
+    while (in >> tok) {
+        if (definitions) {
+            if (tok == "$timescale") {
+                std::string a, b;   // "1 ps"
+                in >> a >> b;
+                REQUIRE(b == "ps");
+                v.timescale_ps = std::stoull(a);
+            } else if (tok == "$scope") {
+                std::string kind, name;
+                in >> kind >> name;
+                scopes.push_back(name);
+            } else if (tok == "$upscope") {
+                scopes.pop_back();
+            } else if (tok == "$var") {
+                std::string type, size, id, ref;
+                in >> type >> size >> id >> ref;
+                std::string full;
+                for (const std::string& s : scopes) full += s + ".";
+                v.id_of[full + ref] = id;
+            } else if (tok == "$enddefinitions") {
+                definitions = false;
+            }
+            continue;
+        }
+        if (tok[0] == '#') {
+            now = std::stoull(tok.substr(1));
+        } else if (tok[0] == 'b' || tok[0] == 'r') {
+            std::string id;
+            in >> id;
+            v.changes[id].emplace_back(now, tok.substr(1));
+        } else if (tok[0] == '0' || tok[0] == '1' || tok[0] == 'x' || tok[0] == 'z') {
+            v.changes[tok.substr(1)].emplace_back(now, tok.substr(0, 1));
+        }
+    }
+    return v;
+}
+
+struct traced_run {
+    system::frame_outputs out;
+    nlohmann::json trace;
+};
+
+traced_run run_traced(const fs::path& dir, const std::string& vcd_path = "") {
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    const fs::path json = dir / "trace.json";
+    traced_run r;
+    r.out = system::run_frame(cfg, small_scene(), vcd_path, json.string());
+    r.trace = read_json(json);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("The transaction trace is trace-event JSON with named tracks and the report's transaction counts",
+          "[trace]") {
+    const fs::path dir = scratch_dir("counts");
+    const traced_run r = run_traced(dir);
+    // Nothing but the trace (no partial file left behind).
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+    REQUIRE(r.trace.contains("traceEvents"));
+    REQUIRE(r.trace["traceEvents"].is_array());
+    CHECK_FALSE(r.trace["otherData"]["truncated"].get<bool>());
+    // Tracing does not move time: the pinned cycle count of test_end_to_end.cpp.
+    CHECK(r.out.report["execution_cycles"].get<std::uint64_t>() == 306940);
+
+    const track_names n = names_of(r.trace);
+    REQUIRE(n.pid.count("Plen-Module"));
+    REQUIRE(n.pid.count("DDR4"));
+    const int plen = n.pid.at("Plen-Module");
+    for (const char* s : {"preprocessing", "census", "best_match", "depth_evaluation", "control"})
+        CHECK(n.tid.count({plen, s}) == 1);
+    CHECK(n.tid.count({n.pid.at("DDR4"), "bank 0"}) == 1);
+    CHECK(n.tid.count({n.pid.at("S_AXI_HP0_FPD"), "read"}) == 1);
+
+    std::map<int, std::uint64_t> slices_per_pid;
+    std::uint64_t ddr_bytes = 0;
+    std::map<std::string, int> instants;
+    for (const auto& e : r.trace["traceEvents"]) {
+        REQUIRE(e.contains("ph"));
+        REQUIRE(e["pid"].is_number_integer());
+        if (e["ph"] == "X") {
+            CHECK(e["ts"].is_number());
+            CHECK(e["dur"].get<double>() >= 0.0);
+            ++slices_per_pid[e["pid"].get<int>()];
+            if (e["pid"] == n.pid.at("DDR4")) {
+                ddr_bytes += e["args"]["bytes"].get<std::uint64_t>();
+                const std::string outcome = e["args"]["outcome"];
+                CHECK((outcome == "hit" || outcome == "miss" || outcome == "conflict"));
+            }
+        } else if (e["ph"] == "i") {
+            ++instants[e["name"].get<std::string>()];
+        }
+    }
+    for (std::size_t p = 0; p < 4; ++p) {
+        const auto& h = r.out.report["hp_ports"][p];
+        const std::uint64_t expected = h["read_transactions"].get<std::uint64_t>() + h["write_transactions"].get<std::uint64_t>();
+        const std::string port = "S_AXI_HP" + std::to_string(p) + "_FPD";
+        const std::uint64_t got = n.pid.count(port) ? slices_per_pid[n.pid.at(port)] : 0;
+        INFO(port);
+        CHECK(got == expected);
+    }
+    CHECK(r.out.report["hp_ports"][0]["read_transactions"].get<std::uint64_t>() > 0);
+    CHECK(ddr_bytes == r.out.report["ddr"]["bytes_read"].get<std::uint64_t>() +
+                           r.out.report["ddr"]["bytes_written"].get<std::uint64_t>());
+    CHECK(instants["ap_start"] == 1);
+    CHECK(instants["ap_done"] == 1);
+    CHECK(instants["interrupt"] == 1);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("The VCD and the transaction trace show the same events at the same times", "[trace]") {
+    const fs::path dir = scratch_dir("vcd");
+    const traced_run r = run_traced(dir, (dir / "run.vcd").string());
+    const vcd v = read_vcd(dir / "run.vcd");
+    REQUIRE(v.timescale_ps == 1);
+    const track_names n = names_of(r.trace);
+    const int plen = n.pid.at("Plen-Module");
+    const int control = n.tid.at({plen, "control"}), census = n.tid.at({plen, "census"});
+    const int hp0 = n.pid.at("S_AXI_HP0_FPD");
+
+    std::map<std::string, std::uint64_t> instant_ps;
+    std::uint64_t first_hp0_read_ps = UINT64_MAX, census_start_ps = UINT64_MAX, census_end_ps = 0;
+    for (const auto& e : r.trace["traceEvents"]) {
+        if (e["ph"] == "i" && e["tid"] == control) instant_ps[e["name"].get<std::string>()] = ps_of_us(e["ts"].get<double>());
+        if (e["ph"] != "X") continue;
+        const std::uint64_t ts = ps_of_us(e["ts"].get<double>());
+        if (e["pid"] == hp0 && e["name"] == "read") first_hp0_read_ps = std::min(first_hp0_read_ps, ts);
+        if (e["tid"] == census && ts < census_start_ps) {
+            census_start_ps = ts;
+            census_end_ps = ts + ps_of_us(e["dur"].get<double>());
+        }
+    }
+    CHECK(instant_ps.at("ap_start") == v.first_change("plen.ap_start", "1"));
+    CHECK(instant_ps.at("ap_done") == v.first_change("plen.ap_done", "1"));
+    CHECK(instant_ps.at("interrupt") == v.first_change("plen.interrupt", "1"));
+    CHECK(first_hp0_read_ps == v.first_change_from_zero("S_AXI_HP0_FPD.rd_outstanding"));
+    // The census stage's first busy interval: its rising and its falling edge.
+    const std::string busy = v.id("plen.census.busy");
+    std::uint64_t rise = 0, fall = 0;
+    for (const auto& [t, value] : v.changes.at(busy)) {
+        if (t > 0 && value == "1" && rise == 0) rise = t;
+        else if (rise != 0 && value == "0") {
+            fall = t;
+            break;
+        }
+    }
+    CHECK(census_start_ps == rise);
+    CHECK(census_end_ps == fall);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("Without --trace-tx no trace file is written", "[trace]") {
+    const fs::path dir = scratch_dir("off");
+    const fs::path before = fs::current_path();
+    fs::current_path(dir);
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    const system::frame_outputs out = system::run_frame(cfg, small_scene());
+    fs::current_path(before);
+    CHECK(out.golden_equal);
+    CHECK(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("A run that fails writes no trace and leaves no partial file", "[trace]") {
+    const fs::path dir = scratch_dir("fail");
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    cfg.set_assignment("plen_module.best_match.buffer_slices=1");   // cannot hold the targets' reach
+    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", (dir / "trace.json").string()), InputError);
+    CHECK(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("A recorder destroyed without commit removes its partial file", "[trace]") {
+    const fs::path dir = scratch_dir("abandon");
+    {
+        trace::tx_recorder rec((dir / "t.json").string());
+        const auto t = rec.add_track("group", "row");
+        rec.slice(t, "x", sc_core::sc_time(1, sc_core::SC_NS), sc_core::sc_time(2, sc_core::SC_NS));
+        CHECK(fs::exists(rec.partial_path()));
+    }
+    CHECK(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("An unwritable trace path is an input error", "[trace]") {
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", "/nonexistent-dir/trace.json"), InputError);
+}
+
+TEST_CASE("Recorder: overlapping slices go to lanes; levels merge across a time step; the limit is reported",
+          "[trace]") {
+    const fs::path dir = scratch_dir("recorder");
+    const fs::path path = dir / "t.json";
+    using sc_core::sc_time;
+    using sc_core::SC_NS;
+    {
+        trace::tx_recorder rec(path.string(), 4);
+        const auto a = rec.add_track("port", "read");
+        const auto b = rec.add_track("stage \"x\"", "busy");
+        rec.slice(a, "read", sc_time(0, SC_NS), sc_time(10, SC_NS), {trace::tx_arg::hex("address", 0xff),
+                                                                      trace::tx_arg::ns("latency_ns", sc_time(937, sc_core::SC_PS))});
+        rec.slice(a, "read", sc_time(5, SC_NS), sc_time(15, SC_NS));    // overlaps: second lane
+        rec.slice(a, "read", sc_time(10, SC_NS), sc_time(20, SC_NS));   // fits after the first
+        rec.level(b, true, sc_time(1, SC_NS));
+        rec.level(b, false, sc_time(3, SC_NS));
+        rec.level(b, true, sc_time(3, SC_NS));   // same time step: one slice 1..4 ns
+        rec.level(b, false, sc_time(4, SC_NS));
+        rec.instant(b, "late", sc_time(5, SC_NS));   // the 5th event: dropped
+        rec.commit(sc_time(30, SC_NS));
+        CHECK(rec.events_written() == 4);
+        CHECK(rec.events_dropped() == 1);
+    }
+    const nlohmann::json j = read_json(path);
+    CHECK(j["otherData"]["truncated"].get<bool>());
+    CHECK(j["otherData"]["events_dropped"].get<int>() == 1);
+    const track_names n = names_of(j);
+    const int port = n.pid.at("port");
+    const int lane1 = n.tid.at({port, "read"}), lane2 = n.tid.at({port, "read #2"});
+    std::vector<nlohmann::json> x;
+    for (const auto& e : j["traceEvents"])
+        if (e["ph"] == "X") x.push_back(e);
+    REQUIRE(x.size() == 4);
+    CHECK(x[0]["tid"] == lane1);
+    CHECK(x[0]["args"]["address"] == "0xff");
+    CHECK(x[0]["args"]["latency_ns"].get<double>() == Approx(0.937));
+    CHECK(x[1]["tid"] == lane2);
+    CHECK(x[2]["tid"] == lane1);
+    CHECK(ps_of_us(x[3]["ts"].get<double>()) == 1000);
+    CHECK(ps_of_us(x[3]["dur"].get<double>()) == 3000);
+    CHECK(n.pid.count("stage \"x\"") == 1);   // names are escaped
+    fs::remove_all(dir);
+}
