@@ -49,9 +49,94 @@ std::uint64_t best_match_stage::ddr_stall_cycles(int x, int y, const PixelWork& 
     return stall;
 }
 
+sc_core::sc_time best_match_stage::fetch_targets(int lens, int targets, const sc_core::sc_time& start) {
+    const MlaGeometry& g = f_.geometry;
+    const MicroLens& ref = g.lenses[static_cast<std::size_t>(lens)];
+    const int code_bytes = f_.census_code_bytes();
+    const double r = g.valid_radius_px;
+    sc_core::sc_time done = start;
+    for (int t = 0; t < targets; ++t) {
+        const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
+        const int tl = g.lens_index({ref.lattice.a + tp.target.offset.a, ref.lattice.b + tp.target.offset.b});
+        if (tl < 0) continue;
+        const Vec2 c = g.lenses[static_cast<std::size_t>(tl)].centre_px;
+        // The valid disc's bounding box, clipped to the frame; slice-major codes in DDR.
+        const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - r))), x1 = std::min(f_.width - 1, static_cast<int>(std::floor(c.x + r)));
+        const int y0 = std::max(0, static_cast<int>(std::ceil(c.y - r))), y1 = std::min(f_.height - 1, static_cast<int>(std::floor(c.y + r)));
+        if (x0 > x1 || y0 > y1) continue;
+        const int s0 = f_.row_major() ? y0 : x0, s1 = f_.row_major() ? y1 : x1;
+        const int p0 = f_.row_major() ? x0 : y0, p1 = f_.row_major() ? x1 : y1;
+        std::vector<std::uint8_t> buffer(static_cast<std::size_t>(p1 - p0 + 1) * code_bytes);
+        for (int s = s0; s <= s1; ++s) {
+            const std::uint64_t addr =
+                f_.census_addr + (static_cast<std::uint64_t>(s) * f_.slice_length() + static_cast<std::uint64_t>(p0)) * code_bytes;
+            done = std::max(done, f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr,
+                                                      buffer.data(), buffer.size(), start));
+            ++f_.best_match_stats.transactions;
+            f_.best_match_stats.bytes += buffer.size();
+        }
+    }
+    return done;
+}
+
+void best_match_stage::run_by_lens() {
+    stage_stats& st = f_.best_match_stats;
+    const int slices = f_.slice_count();
+    const MlaGeometry& g = f_.geometry;
+    // The codes are in DDR: wait until the census stage has written the frame.
+    sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    f_.census_out.wait_for(slices);
+    sc_core::sc_time census_done = sc_core::SC_ZERO_TIME;
+    for (const sc_core::sc_time& t : f_.census_ready) census_done = std::max(census_done, t);
+    wait_until(census_done);
+    st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+    std::vector<std::vector<std::int32_t>> pixels_of_lens(g.lenses.size());
+    for (std::size_t p = 0; p < g.lens_of_pixel.data.size(); ++p)
+        pixels_of_lens[static_cast<std::size_t>(g.lens_of_pixel.data[p])].push_back(static_cast<std::int32_t>(p));
+    for (std::size_t l = 0; l < g.lenses.size(); ++l) {
+        std::uint64_t compute = 0;
+        int targets = 0;
+        for (const std::int32_t p : pixels_of_lens[l]) {
+            const int x = p % f_.width, y = p / f_.width;
+            BestMatch& m = f_.matches.matches.data[static_cast<std::size_t>(p)];
+            PixelWork& w = f_.matches.work.data[static_cast<std::size_t>(p)];
+            if (f_.functional) {
+                m = f_.functional->matches.matches.data[static_cast<std::size_t>(p)];
+                w = f_.functional->matches.work.data[static_cast<std::size_t>(p)];
+            } else {
+                f_.search->search(x, y, m, w);
+            }
+            PixelWork timed = w;
+            if (f_.design.worst_case_trip_counts) {
+                timed.targets_visited = static_cast<std::uint8_t>(f_.plan.targets.size());
+                timed.stop = StopReason::all_targets_searched;
+            }
+            targets = std::max<int>(targets, timed.targets_visited);
+            compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, timed));
+            st.iterations += timed.targets_visited;
+        }
+        // BS1bc: the target micro-images any pixel of this lens searches, then the search.
+        t0 = sc_core::sc_time_stamp();
+        wait_until(fetch_targets(static_cast<int>(l), targets, sc_core::sc_time_stamp()));
+        st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        busy.write(true);
+        sc_core::wait(f_.clock * static_cast<double>(compute));
+        busy.write(false);
+        st.busy_cycles += compute;
+    }
+    f_.match_out.set_capacity(0);   // the depth stage gets the frame when every lens is done
+    f_.match_out.publish(slices);
+    st.end_time = sc_core::sc_time_stamp();
+}
+
 void best_match_stage::run() {
     busy.write(false);
     sc_core::wait(start_);
+    if (f_.design.best_match.census_storage == CensusStorage::lens_buffer) {
+        f_.best_match_stats.start_time = sc_core::sc_time_stamp();
+        run_by_lens();
+        return;
+    }
     stage_stats& st = f_.best_match_stats;
     st.start_time = sc_core::sc_time_stamp();
     const int slices = f_.slice_count(), length = f_.slice_length();

@@ -19,6 +19,10 @@ public:
 
 private:
     void run();
+    void run_by_lens();   // census_storage = lens_buffer: lens by lens, after fetching its targets
+    // Fetches the census codes of the target micro-images of `lens` (bounding rows, one burst per
+    // row) from DDR; returns when the last burst arrives.
+    sc_core::sc_time fetch_targets(int lens, int targets, const sc_core::sc_time& start);
     // Extra cycles the pipeline waits for DDR census reads of one reference pixel.
     std::uint64_t ddr_stall_cycles(int x, int y, const PixelWork& work, const sc_core::sc_time& pixel_start);
     frame_context& f_;

@@ -94,7 +94,7 @@ void census_stage::transform() {
     const int slices = f_.slice_count(), length = f_.slice_length(), half = f_.window_half;
     const int window = f_.design.algorithm.census_window;
     const LoopTiming& loop = f_.schedule.census;
-    const bool to_ddr = f_.design.best_match.census_storage == CensusStorage::ddr;
+    const bool to_ddr = f_.design.best_match.census_storage != CensusStorage::bram;
     const int code_bytes = f_.census_code_bytes();
     std::vector<std::uint8_t> codes(static_cast<std::size_t>(length) * code_bytes);
     sc_core::sc_time image_needed_at = sc_core::SC_ZERO_TIME;

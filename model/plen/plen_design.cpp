@@ -47,7 +47,9 @@ PlenDesign plen_design_from_config(const Config& c) {
 
     const std::string bm = s + ".best_match";
     d.best_match.census_storage = c.get_enum_or<CensusStorage>(bm + ".census_storage", d.best_match.census_storage,
-                                                               {{"ddr", CensusStorage::ddr}, {"bram", CensusStorage::bram}});
+                                                               {{"ddr", CensusStorage::ddr},
+                                                                {"lens_buffer", CensusStorage::lens_buffer},
+                                                                {"bram", CensusStorage::bram}});
     d.best_match.target_loop = loop(c, bm + ".target_loop", d.best_match.target_loop);
     d.best_match.candidate_loop = loop(c, bm + ".candidate_loop", d.best_match.candidate_loop);
     d.best_match.hamming = c.get_enum_or<hls::AdderStructure>(

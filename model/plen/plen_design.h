@@ -16,7 +16,10 @@ namespace plensim::plen {
 
 enum class ScanOrder { row_major, column_major };        // slices are image rows or columns
 enum class ImageLayout { row_major, column_blocks };     // Fig. 15a / 15b
-enum class CensusStorage { ddr, bram };                  // where the target census codes live
+// Where the target census codes live: DDR (one m_axi read per candidate), a local buffer of the
+// target micro-images of one reference lens fetched from DDR in bursts (BS1bc "fetches the
+// respective input data"), or the BRAM circular shift buffer of the whole frame (Fig. 16).
+enum class CensusStorage { ddr, lens_buffer, bram };
 enum class PartitionType { none, block, cyclic, complete };
 
 // One HLS loop of a stage.

@@ -1,6 +1,7 @@
 #include "model/plen/plen_module.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "kernels/errors.h"
 #include "model/trace/tx_trace.h"
@@ -79,6 +80,12 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
                                                                                : design.best_match.buffer_partition,
                    static_cast<unsigned>(design.best_match.buffer_partition_slices_factor *
                                          design.best_match.buffer_partition_positions_factor));
+    if (design.best_match.census_storage == CensusStorage::lens_buffer) {
+        // The reference micro-image and its n_T targets, each in its bounding square.
+        const auto side = static_cast<std::uint64_t>(std::ceil(calibration.diameter_px)) + 1;
+        add_buffer("lens_buffer", (frame_.plan.targets.size() + 1) * side * side, static_cast<unsigned>(census_bits(window)),
+                   PartitionType::none, 1);
+    }
     if (design.best_match.validity_lut_in_bram)
         add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height, 1, PartitionType::none, 1);
     add_buffer("match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,

@@ -108,8 +108,10 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
 
     // Ports of the census storage: one m_axi port (one read per cycle), or the buffer's banks.
     s.census_buffer_banks = census_buffer_banks(bm, slice_length_px);
+    const bool lens_buffer = bm.census_storage == CensusStorage::lens_buffer;
     auto memory_for = [&](int first, int count, const TargetPlan& tp) {
         if (ddr) return hls::MemoryUse{"m_axi_census", count, 1};
+        if (lens_buffer) return hls::MemoryUse{"lens_buffer", count, 2};   // one unpartitioned BRAM, 2 ports
         const auto begin = tp.candidates.begin() + first;
         const auto end = tp.candidates.begin() + std::min(m, first + count);
         return census_buffer_use(design, std::vector<Candidate>(begin, end), slice_length_px);

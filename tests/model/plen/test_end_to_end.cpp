@@ -154,3 +154,12 @@ TEST_CASE("A misspelt design key is an error naming it", "[end_to_end]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slice=96"}),
                       Catch::Matchers::Contains("plen_module.best_match.buffer_slice"));
 }
+
+TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model and needs no per-candidate reads", "[end_to_end]") {
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer"});
+    CHECK(out.golden_equal);
+    // BS1bc: one burst per bounding row of each searched target micro-image, far fewer than the
+    // 496743 single reads of the DDR variant (the pinned baseline above)
+    CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 100054785);
+}
