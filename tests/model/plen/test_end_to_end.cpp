@@ -163,3 +163,29 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 100054785);
 }
+
+TEST_CASE("II = 0 in a design is an error naming the key", "[end_to_end][config]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.target_loop.target_ii=0"}),
+                      Catch::Matchers::Contains("plen_module.best_match.target_loop.target_ii") &&
+                          Catch::Matchers::Contains("[1, 4096]"));
+}
+
+TEST_CASE("A partition factor that does not divide the buffer is an error naming file, line and key", "[end_to_end][config]") {
+    // final.yaml -> paper/08_memory_opt.yaml: buffer_slices 92 with a slices factor of 23; 7 does not divide 92
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=7"}),
+                      Catch::Matchers::Contains("buffer_partition_slices_factor") &&
+                          Catch::Matchers::Contains("does not divide"));
+}
+
+TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error naming the file and line of the buffer", "[end_to_end][config]") {
+    // 92 x 128 census codes in 92 x 64 banks: 5888 banks of at least one RAMB18 each
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
+                                         "plen_module.best_match.buffer_partition_positions_factor=64"}),
+                      Catch::Matchers::Contains("08_memory_opt.yaml:") && Catch::Matchers::Contains("1824"));
+}
+
+TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in a frame", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    CHECK(out.report["transactions"]["protocol_violations"].get<std::uint64_t>() == 0);
+    CHECK(out.report["transactions"]["apu_register_accesses"].get<std::uint64_t>() > 10);
+}
