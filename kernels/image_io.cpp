@@ -136,15 +136,16 @@ void write_pfm(const std::string& path, const DepthMap& map) {
 }
 
 void write_depth_png(const std::string& path, const DepthMap& map) {
-    // Robust range: 1st..99th percentile of the estimates.
+    // Robust range: 2nd..90th percentile of the estimates (chance matches at small disparities give
+    // a long tail of large virtual depths that would otherwise flatten the scale).
     std::vector<float> values;
     for (float v : map.data)
         if (v > 0.0f) values.push_back(v);
     float lo = 1.0f, hi = 2.0f;
     if (!values.empty()) {
         std::sort(values.begin(), values.end());
-        lo = values[values.size() / 100];
-        hi = values[std::min(values.size() - 1, values.size() * 99 / 100)];
+        lo = values[values.size() * 2 / 100];
+        hi = values[std::min(values.size() - 1, values.size() * 90 / 100)];
         if (hi <= lo) hi = lo + 1.0f;
     }
     constexpr int bar_height_px = 28;
