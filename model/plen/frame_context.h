@@ -20,6 +20,10 @@
 #include "model/plen/plen_schedule.h"
 #include "model/plen/slice_channel.h"
 
+namespace plensim::platform {
+class bram_array;
+}
+
 namespace plensim::plen {
 
 // The accelerator's AXI4 master interfaces (HLS m_axi), one per HP port it is wired to.
@@ -102,6 +106,7 @@ struct frame_context {
     std::vector<sc_core::sc_time> census_ready;  // census slice usable by the best-match stage
 
     memory_master* memory = nullptr;
+    platform::bram_array* validity_lut = nullptr;   // the Eq. 12 mask, in BRAM when the design keeps it there
     stage_stats preprocessing_stats{"preprocessing"}, census_stats{"census"}, best_match_stats{"best_match"},
         depth_stats{"depth_evaluation"};
     std::uint64_t bram18k = 0;       // BRAM_18K of the buffers of this design

@@ -87,9 +87,12 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
                    PartitionType::none, 1);
     }
     if (design.best_match.validity_lut_in_bram)
-        add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height, 1, PartitionType::none, 1);
+        add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height, 1, PartitionType::none, 1, true);
     add_buffer("match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
-               PartitionType::none, 1);
+               PartitionType::none, 1, !design.best_match.validity_lut_in_bram);
+    result_buffer_ = design.best_match.validity_lut_in_bram ? "validity_lut" : "match_channel";
+    for (plen_buffer& b : buffers_)
+        if (b.name == "validity_lut") frame_.validity_lut = b.array.get();
     frame_.bram18k = bram18k();
     frame_.memory = this;
 
@@ -98,7 +101,7 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
 }
 
 void plen_module::add_buffer(const std::string& name, std::uint64_t depth, unsigned width_bits, PartitionType partition,
-                             unsigned factor) {
+                             unsigned factor, bool bus_port_given_out) {
     platform::bram_array_params p;
     p.depth = depth;
     p.width_bits = width_bits;
@@ -106,10 +109,18 @@ void plen_module::add_buffer(const std::string& name, std::uint64_t depth, unsig
     p.factor = factor;
     p.read_latency_cycles = static_cast<unsigned>(frame_.ops.bram_read_cycles);
     p.clock_mhz = frame_.design.clock_mhz;
-    plen_buffer b{name, std::make_unique<platform::bram_array>(name.c_str(), p),
-                  std::make_unique<tlm_utils::simple_initiator_socket<plen_module>>((name + "_tie_off").c_str())};
-    b.bus_tie_off->bind(b.array->s_port);
+    plen_buffer b{name, std::make_unique<platform::bram_array>(name.c_str(), p), nullptr};
+    if (!bus_port_given_out) {
+        b.bus_tie_off = std::make_unique<tlm_utils::simple_initiator_socket<plen_module>>((name + "_tie_off").c_str());
+        b.bus_tie_off->bind(b.array->s_port);
+    }
     buffers_.push_back(std::move(b));
+}
+
+tlm::tlm_target_socket<>& plen_module::result_bram_port() {
+    for (plen_buffer& b : buffers_)
+        if (b.name == result_buffer_) return b.array->s_port;
+    throw std::logic_error("plen_module: no result buffer");
 }
 
 std::uint64_t plen_module::bram18k() const {

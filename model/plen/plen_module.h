@@ -31,7 +31,7 @@ struct plen_buffer {
     std::unique_ptr<platform::bram_array> array;
     // The accelerator reaches its buffers directly; the array's bus port (for an AXI BRAM
     // controller) is tied off.
-    std::unique_ptr<tlm_utils::simple_initiator_socket<plen_module>> bus_tie_off;
+    std::unique_ptr<tlm_utils::simple_initiator_socket<plen_module>> bus_tie_off;   // null: bus port given out
 };
 
 class plen_module : public sc_core::sc_module, public memory_master {
@@ -53,6 +53,10 @@ public:
     // Before sc_start: reuse the frame's functional results (kernels/functional_cache.h).
     void use_functional_results(const FunctionalFrame* results) { frame_.functional = results; }
     const std::vector<plen_buffer>& buffers() const { return buffers_; }
+    // The bus port of the buffer the APU reads results from through an AXI BRAM controller
+    // (Section 6): the validity lookup table when it is in BRAM, else the match channel.
+    tlm::tlm_target_socket<>& result_bram_port();
+    const std::string& result_bram_name() const { return result_buffer_; }
     std::uint64_t bram18k() const;
     void trace(sc_core::sc_trace_file* tf);
     // Optional transaction trace (nullptr = off): each stage's busy intervals on its own track and
@@ -63,7 +67,8 @@ public:
 private:
     void controller();
     void add_buffer(const std::string& name, std::uint64_t depth, unsigned width_bits, PartitionType partition,
-                    unsigned factor);
+                    unsigned factor, bool bus_port_given_out = false);
+    std::string result_buffer_;
 
     frame_context frame_;
     plen_control control_;

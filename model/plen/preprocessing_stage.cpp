@@ -1,5 +1,7 @@
 #include "model/plen/preprocessing_stage.h"
 
+#include "model/platform/bram_array.h"
+
 namespace plensim::plen {
 
 preprocessing_stage::preprocessing_stage(sc_core::sc_module_name name, frame_context& frame,
@@ -15,6 +17,8 @@ void preprocessing_stage::run() {
     stage_stats& st = f_.preprocessing_stats;
     st.start_time = sc_core::sc_time_stamp();
     f_.geometry = compute_mla_geometry(f_.lattice, f_.calibration, f_.width, f_.height);
+    if (f_.validity_lut)   // BS2pp writes the validity lookup table (Section 5.5); its timing is the loop below
+        for (std::size_t p = 0; p < f_.geometry.valid.data.size(); ++p) f_.validity_lut->poke(p, f_.geometry.valid.data[p]);
     if (!f_.functional) f_.search = std::make_unique<IncrementalSearch>(f_.geometry, f_.plan, f_.design.algorithm);
 
     busy.write(true);

@@ -20,10 +20,16 @@
 
 namespace plensim::system {
 
-ps_driver_params plen_system::driver_params(const platform::platform_params& p, int width, int height) {
+ps_driver_params plen_system::driver_params(const platform::platform_params& p, int width, int height, bool validity_lut) {
     ps_driver_params d;
     d.timer_base_addr = p.address_map.axi_timer.base_bytes;
     d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
+    d.bram_controller_base_addr = p.address_map.axi_bram_controller.base_bytes;
+    // A word near the middle of the frame (four validity-LUT entries, one byte each), inside the
+    // controller's address window.
+    const std::uint64_t middle = static_cast<std::uint64_t>(width) * height / 2 + static_cast<std::uint64_t>(width) / 2;
+    d.result_probe_offset_bytes =
+        validity_lut ? std::min(middle, p.address_map.axi_bram_controller.size_bytes - 4) & ~std::uint64_t{3} : 0;
     d.width = static_cast<std::uint32_t>(width);
     d.height = static_cast<std::uint32_t>(height);
     d.timer_clock_mhz = p.axi_timer.clock_mhz;
@@ -33,13 +39,16 @@ ps_driver_params plen_system::driver_params(const platform::platform_params& p, 
 plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg, const plen::PlenDesign& design,
                          const plen::OperatorLatencies& ops, const Calibration& calibration, int width, int height)
     : sc_module(name), platform("zcu102", cfg), plen("plen_module", design, ops, calibration, width, height),
-      driver("apu", driver_params(platform.params(), width, height), platform.gic(),
+      bram_controller("axi_bram_controller", platform.params().axi_bram_controller),
+      driver("apu", driver_params(platform.params(), width, height, plen.result_bram_name() == "validity_lut"), platform.gic(),
              [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }),
-      driver_params_(driver_params(platform.params(), width, height)) {
+      driver_params_(driver_params(platform.params(), width, height, plen.result_bram_name() == "validity_lut")) {
     for (int n = 0; n < 4; ++n)
         if (plen.m_axi[static_cast<std::size_t>(n)])
             plen.m_axi[static_cast<std::size_t>(n)]->bind(platform.hp_port_socket(n));
     platform.bind_plen_control(plen.s_axi_control());
+    platform.bind_bram_controller(bram_controller.s_axi);
+    bram_controller.bram_port.bind(plen.result_bram_port());
     plen.interrupt(platform.irq_line(static_cast<int>(driver_params_.irq_f2p_line)));
 }
 
@@ -268,6 +277,18 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                          {"apu_register_accesses", drv.register_accesses},
                          {"protocol_violations", ps.protocol_violations}};
     r["interrupt"] = {{"isr_before_clear", drv.isr_before_clear}, {"isr_after_clear", drv.isr_after_clear}};
+    {   // the word the APU read back through the AXI BRAM controller, against the frame's data
+        std::uint32_t expected = 0;
+        if (top.plen.result_bram_name() == "validity_lut") {
+            const std::uint64_t first = top.driver_probe_offset();
+            for (unsigned b = 0; b < 4 && first + b < f.geometry.valid.data.size(); ++b)
+                expected |= std::uint32_t{f.geometry.valid.data[first + b]} << (8 * b);
+        }
+        r["apu_result_read"] = {{"buffer", top.plen.result_bram_name()},
+                                {"word", drv.result_word},
+                                {"expected", expected},
+                                {"equal", drv.result_word == expected}};
+    }
     // HLS-style estimate (Table 3's "Max. Latency"): worst-case trip counts, every pixel valid and
     // searching every target, memories at the latency HLS schedules with, no contention. The
     // stages overlap through their streams, so the slowest stage plus the others' fill.

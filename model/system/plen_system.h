@@ -12,6 +12,7 @@
 #include "kernels/plane.h"
 #include "model/config/config.h"
 #include "model/plen/plen_module.h"
+#include "model/platform/axi_bram_controller.h"
 #include "model/system/ps_driver.h"
 #include "model/system/zcu102_platform.h"
 
@@ -24,14 +25,16 @@ public:
 
     zcu102_platform platform;
     plen::plen_module plen;
+    platform::axi_bram_controller bram_controller;   // APU access to the result buffer (Fig. 17)
     ps_driver driver;
 
     void load_image(const GreyImage& image);   // untimed: the frame is in DDR before the driver starts
     DepthMap read_depth_map();                  // untimed read-back of the output buffer
     void trace(sc_core::sc_trace_file* tf);
+    std::uint64_t driver_probe_offset() const { return driver_params_.result_probe_offset_bytes; }
 
 private:
-    static ps_driver_params driver_params(const platform::platform_params& p, int width, int height);
+    static ps_driver_params driver_params(const platform::platform_params& p, int width, int height, bool validity_lut);
     ps_driver_params driver_params_;
 };
 

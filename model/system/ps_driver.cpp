@@ -73,6 +73,8 @@ void ps_driver::run() {
     result_.ctrl_after_done = read32(plen + reg::ctrl);
     gic_.end_of_interrupt(irq_id);
     write32(timer + tmr::tcsr0, 0);   // stop
+    // Intermediate results held in BRAM are read through the AXI BRAM controller (Section 6).
+    result_.result_word = read32(p_.bram_controller_base_addr + p_.result_probe_offset_bytes);
 
     result_.timer_cycles = count;
     result_.execution_time_ms = static_cast<double>(count) / (p_.timer_clock_mhz * 1e3);

@@ -16,6 +16,8 @@ namespace plensim::system {
 struct ps_driver_params {
     std::uint64_t timer_base_addr = 0xA0000000;     // AXI Timer on the HPM0 map
     std::uint64_t plen_control_base_addr = 0xA0010000;
+    std::uint64_t bram_controller_base_addr = 0xA0020000;   // AXI BRAM controller on the result buffer
+    std::uint64_t result_probe_offset_bytes = 0;             // word the driver reads back after the frame
     std::uint64_t image_addr = 0x10000000;          // frame buffers in PS DDR
     std::uint64_t depth_addr = 0x11000000;
     std::uint64_t census_scratch_addr = 0x12000000;
@@ -32,6 +34,7 @@ struct ps_driver_result {
     std::uint32_t isr_before_clear = 0;
     std::uint32_t isr_after_clear = 0;
     std::uint32_t ctrl_after_done = 0;
+    std::uint32_t result_word = 0;                  // read through the AXI BRAM controller after the frame
     sc_core::sc_time start_written_at = sc_core::SC_ZERO_TIME;
     sc_core::sc_time interrupt_seen_at = sc_core::SC_ZERO_TIME;
     std::uint64_t register_accesses = 0;

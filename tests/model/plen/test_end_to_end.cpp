@@ -189,3 +189,11 @@ TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in
     CHECK(out.report["transactions"]["protocol_violations"].get<std::uint64_t>() == 0);
     CHECK(out.report["transactions"]["apu_register_accesses"].get<std::uint64_t>() > 10);
 }
+
+TEST_CASE("After the frame the APU reads the validity lookup table through the AXI BRAM controller", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    // four validity-LUT bytes near the middle of the frame, as pre-processing (BS2pp) wrote them
+    CHECK(out.report["apu_result_read"]["buffer"] == "validity_lut");
+    CHECK(out.report["apu_result_read"]["equal"].get<bool>());
+    CHECK(out.report["apu_result_read"]["word"].get<std::uint32_t>() != 0u);   // the middle of a lens is valid
+}
