@@ -325,6 +325,322 @@ void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPl
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Fast path (docs/performance.md, round 2): whole rows in 8-bit lanes. Census codes of up to 24 bits
+// are split into three byte planes, and the lens of each pixel is replaced by an 8-bit label that is
+// proven (per frame, below) to tell the target lens apart from every other lens a candidate can reach.
+// Per (row, target, candidate) one contiguous loop over the row: no per-run or per-candidate
+// bookkeeping. The per-target best is min((min(cost, thr + 1) << 5) | k), cost and first k in one byte.
+// Thresholds > 6 or M > 32 keep cost and k in separate byte lanes. Inputs outside its limits (codes wider
+// than 24 bits, label conflicts, ...) take the path above.
+constexpr std::uint8_t kLabelInvalid = 255;   // invalid pixel (never a target lens)
+constexpr std::uint8_t kLabelNone = 254;      // no target lens / inactive pixel (never a pixel's label)
+
+struct FastData {
+    int width = 0, height = 0;
+    const std::uint8_t* c0 = nullptr;   // census bits 0-7, 8-15, 16-23; [y * width + x]
+    const std::uint8_t* c1 = nullptr;
+    const std::uint8_t* c2 = nullptr;
+    const std::uint8_t* lab = nullptr;  // label of the pixel's lens, kLabelInvalid for invalid pixels
+    std::vector<std::uint8_t> target_label;   // [lens * n_targets + t], kLabelNone when absent
+    bool usable = false;
+};
+
+int positive_mod(int v, int m) { return ((v % m) + m) % m; }
+
+FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params) {
+    FastData f;
+    f.width = g.width;
+    f.height = g.height;
+    const std::size_t nt = plan.targets.size();
+    const int m = plan.candidates_per_target;
+    if (census_bits(params.census_window) > 24 || params.match_threshold_bits < 0 || params.match_threshold_bits > 250 ||
+        m > 250 || nt > 250 || g.width <= 0 || g.height <= 0)
+        return f;
+    // Labels from lattice coordinates: equal labels are >= 15 lattice steps apart.
+    constexpr int kP = 15;
+    const std::size_t nl = g.lenses.size();
+    std::vector<std::uint8_t> label(nl);
+    for (std::size_t l = 0; l < nl; ++l)
+        label[l] = static_cast<std::uint8_t>(positive_mod(g.lenses[l].lattice.a, kP) * kP + positive_mod(g.lenses[l].lattice.b, kP));
+    // Byte planes in the per-thread scratch of the 32-bit path (4 bytes per element = 4 planes).
+    const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+    std::vector<std::uint32_t>& store = SearchData<std::uint32_t>::scratch_census();
+    store.resize(n);
+    std::uint8_t* base = reinterpret_cast<std::uint8_t*>(store.data());
+    std::uint8_t* c0 = base;
+    std::uint8_t* c1 = base + n;
+    std::uint8_t* c2 = base + 2 * n;
+    std::uint8_t* lb = base + 3 * n;
+    // Bounding box of each lens's valid pixels.
+    std::vector<std::array<int, 4>> box(nl, {g.width, g.height, -1, -1});   // x0, y0, x1, y1 (inclusive)
+    for (int y = 0; y < g.height; ++y) {
+        const std::size_t r = static_cast<std::size_t>(y) * g.width;
+        for (int x = 0; x < g.width; ++x) {
+            const CensusCode code = ct.data[r + x];
+            c0[r + x] = static_cast<std::uint8_t>(code);
+            c1[r + x] = static_cast<std::uint8_t>(code >> 8);
+            c2[r + x] = static_cast<std::uint8_t>(code >> 16);
+        }
+        for (int x = 0; x < g.width; ++x) {
+            if (!g.valid.data[r + x]) {
+                lb[r + x] = kLabelInvalid;
+                continue;
+            }
+            const std::size_t l = static_cast<std::size_t>(g.lens_of_pixel.data[r + x]);
+            lb[r + x] = label[l];
+            auto& b = box[l];
+            b[0] = std::min(b[0], x);
+            b[1] = std::min(b[1], y);
+            b[2] = std::max(b[2], x);
+            b[3] = y;
+        }
+    }
+    f.c0 = c0;
+    f.c1 = c1;
+    f.c2 = c2;
+    f.lab = lb;
+    f.target_label.assign(nl * nt, kLabelNone);
+    for (std::size_t l = 0; l < nl; ++l)
+        for (std::size_t t = 0; t < nt; ++t) {
+            const LatticeCoord o = plan.targets[t].target.offset;
+            const int idx = g.lens_index({g.lenses[l].lattice.a + o.a, g.lenses[l].lattice.b + o.b});
+            if (idx >= 0) f.target_label[l * nt + t] = label[static_cast<std::size_t>(idx)];
+        }
+    // Exactness of the labels: a pixel of lens l1 must never be mistaken for target lens l2 != l1 with the
+    // same label. A candidate of a reference pixel of lens l moves it by at most max_offset_px in x and y,
+    // so it is enough that no lens l with target l2 has l1's box within max_offset_px of its own box.
+    std::vector<std::vector<std::int32_t>> bucket(static_cast<std::size_t>(kP * kP));
+    for (std::size_t l = 0; l < nl; ++l)
+        if (box[l][2] >= 0) bucket[label[l]].push_back(static_cast<std::int32_t>(l));
+    const int reach = plan.max_offset_px;
+    for (const std::vector<std::int32_t>& same : bucket)
+        for (const std::int32_t l2 : same)
+            for (std::size_t t = 0; t < nt; ++t) {
+                const LatticeCoord o = plan.targets[t].target.offset;
+                const LatticeCoord c2l = g.lenses[static_cast<std::size_t>(l2)].lattice;
+                const int l = g.lens_index({c2l.a - o.a, c2l.b - o.b});
+                if (l < 0) continue;
+                const auto& bl = box[static_cast<std::size_t>(l)];
+                if (bl[2] < 0) continue;
+                for (const std::int32_t l1 : same) {
+                    if (l1 == l2) continue;
+                    const auto& b1 = box[static_cast<std::size_t>(l1)];
+                    if (b1[0] <= bl[2] + reach && b1[2] >= bl[0] - reach && b1[1] <= bl[3] + reach && b1[3] >= bl[1] - reach)
+                        return f;   // possible confusion: take the exact general path
+                }
+            }
+    f.usable = true;
+    return f;
+}
+
+// One candidate over a stretch of a row: per lane, byte popcount of the three code planes, the cost
+// clamped to thr + 1 and packed with k, kept if smaller and the shifted pixel carries the target label.
+void compare_row(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
+                 const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
+                 const std::uint8_t* __restrict ql, const std::uint8_t* __restrict tk, std::uint8_t* __restrict best,
+                 std::uint8_t* __restrict cnt, int n, std::uint8_t k, std::uint8_t thr1) {
+    for (int x = 0; x < n; ++x) {
+        // Byte popcounts (SWAR within each byte; the sum of the three planes fits a nibble pair).
+        std::uint8_t a0 = static_cast<std::uint8_t>(p0[x] ^ q0[x]);
+        std::uint8_t a1 = static_cast<std::uint8_t>(p1[x] ^ q1[x]);
+        std::uint8_t a2 = static_cast<std::uint8_t>(p2[x] ^ q2[x]);
+        a0 = static_cast<std::uint8_t>(a0 - ((a0 >> 1) & 0x55));
+        a1 = static_cast<std::uint8_t>(a1 - ((a1 >> 1) & 0x55));
+        a2 = static_cast<std::uint8_t>(a2 - ((a2 >> 1) & 0x55));
+        a0 = static_cast<std::uint8_t>((a0 & 0x33) + ((a0 >> 2) & 0x33));
+        a1 = static_cast<std::uint8_t>((a1 & 0x33) + ((a1 >> 2) & 0x33));
+        a2 = static_cast<std::uint8_t>((a2 & 0x33) + ((a2 >> 2) & 0x33));
+        const std::uint8_t sum = static_cast<std::uint8_t>(a0 + a1 + a2);   // two nibbles, each <= 12
+        std::uint8_t c = static_cast<std::uint8_t>((sum & 0x0F) + (sum >> 4));
+        c = c < thr1 ? c : thr1;
+        const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(ql[x] == tk[x]));   // 0xFF or 0
+        const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | k | static_cast<std::uint8_t>(~ok));
+        best[x] = best[x] < v ? best[x] : v;
+        cnt[x] = static_cast<std::uint8_t>(cnt[x] + (ok & 1));
+    }
+}
+
+// One target's result folded into the pixel state (inactive or absent lanes have best = 255: no match).
+void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __restrict cnt, std::uint8_t* __restrict mnow,
+                 std::uint8_t* __restrict scost, std::uint8_t* __restrict starget, std::uint8_t* __restrict scand,
+                 std::uint16_t* __restrict compared, int n, std::uint8_t t, std::uint8_t thr) {
+    for (int x = 0; x < n; ++x) {
+        const std::uint8_t b = best[x];
+        const std::uint8_t c = static_cast<std::uint8_t>(b >> 5);
+        const std::uint8_t m = c <= thr;
+        mnow[x] |= m;
+        const bool better = m & (c < scost[x]);   // ties to the shorter baseline (searched first)
+        scost[x] = better ? c : scost[x];
+        starget[x] = better ? t : starget[x];
+        scand[x] = better ? static_cast<std::uint8_t>(b & 31) : scand[x];
+        compared[x] = static_cast<std::uint16_t>(compared[x] + cnt[x]);
+    }
+}
+
+// The same for thresholds or candidate counts too large to pack: cost and k in separate lanes.
+void compare_row_wide(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
+                      const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
+                      const std::uint8_t* __restrict ql, const std::uint8_t* __restrict tk, std::uint8_t* __restrict best,
+                      std::uint8_t* __restrict best_k, std::uint8_t* __restrict cnt, int n, std::uint8_t k) {
+    for (int x = 0; x < n; ++x) {
+        std::uint8_t a0 = static_cast<std::uint8_t>(p0[x] ^ q0[x]);
+        std::uint8_t a1 = static_cast<std::uint8_t>(p1[x] ^ q1[x]);
+        std::uint8_t a2 = static_cast<std::uint8_t>(p2[x] ^ q2[x]);
+        a0 = static_cast<std::uint8_t>(a0 - ((a0 >> 1) & 0x55));
+        a1 = static_cast<std::uint8_t>(a1 - ((a1 >> 1) & 0x55));
+        a2 = static_cast<std::uint8_t>(a2 - ((a2 >> 1) & 0x55));
+        a0 = static_cast<std::uint8_t>((a0 & 0x33) + ((a0 >> 2) & 0x33));
+        a1 = static_cast<std::uint8_t>((a1 & 0x33) + ((a1 >> 2) & 0x33));
+        a2 = static_cast<std::uint8_t>((a2 & 0x33) + ((a2 >> 2) & 0x33));
+        const std::uint8_t sum = static_cast<std::uint8_t>(a0 + a1 + a2);
+        const std::uint8_t c = static_cast<std::uint8_t>((sum & 0x0F) + (sum >> 4));
+        const std::uint8_t ok = ql[x] == tk[x];
+        const bool better = ok & (c < best[x]);   // first (smallest k) minimum wins
+        best[x] = better ? c : best[x];
+        best_k[x] = better ? k : best_k[x];
+        cnt[x] = static_cast<std::uint8_t>(cnt[x] + ok);
+    }
+}
+
+void fold_target_wide(const std::uint8_t* __restrict best, const std::uint8_t* __restrict best_k, const std::uint8_t* __restrict cnt,
+                      std::uint8_t* __restrict mnow, std::uint8_t* __restrict scost, std::uint8_t* __restrict starget,
+                      std::uint8_t* __restrict scand, std::uint16_t* __restrict compared, int n, std::uint8_t t, std::uint8_t thr) {
+    for (int x = 0; x < n; ++x) {
+        const std::uint8_t c = best[x];
+        const std::uint8_t m = c <= thr;   // nothing compared: 255 > thr
+        mnow[x] |= m;
+        const bool better = m & (c < scost[x]);
+        scost[x] = better ? c : scost[x];
+        starget[x] = better ? t : starget[x];
+        scand[x] = better ? best_k[x] : scand[x];
+        compared[x] = static_cast<std::uint16_t>(compared[x] + cnt[x]);
+    }
+}
+
+void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
+                      int y_begin, int y_end, BestMatchResult& out) {
+    const int w = f.width, h = f.height;
+    const std::size_t wu = static_cast<std::size_t>(w);
+    const std::size_t nt = plan.targets.size();
+    const int groups = group_count(plan);
+    const std::uint8_t thr = static_cast<std::uint8_t>(params.match_threshold_bits);
+    const std::uint8_t thr1 = static_cast<std::uint8_t>(thr + 1);
+    // Cost and k packed in one byte when (thr + 1) << 5 | k fits.
+    const bool packed = params.match_threshold_bits <= 6 && plan.candidates_per_target <= 32;
+    std::vector<std::uint8_t> always(static_cast<std::size_t>(groups));
+    for (int grp = 0; grp < groups; ++grp) always[static_cast<std::size_t>(grp)] = group_always_searched(plan, grp, params);
+    std::vector<std::uint8_t> runlab(nt * wu), valid(wu), act(wu), mprev(wu), mnow(wu), tk(wu), best(wu), best_k(wu), cnt(wu),
+        scost(wu), starget(wu), scand(wu), ngroups(wu), visited(wu), present(wu);
+    std::vector<std::uint16_t> compared(wu);
+    for (int y = y_begin; y < y_end; ++y) {
+        const std::size_t row = static_cast<std::size_t>(y) * wu;
+        const std::int32_t* lens_row = &g.lens_of_pixel.data[row];
+        const std::uint8_t* valid_row = &g.valid.data[row];
+        // Target label of every pixel of the row, per target (constant over a run of one lens).
+        for (int x0 = 0; x0 < w;) {
+            const bool v = valid_row[x0] != 0;
+            const std::int32_t l = lens_row[x0];
+            int x1 = x0 + 1;
+            while (x1 < w && (valid_row[x1] != 0) == v && (!v || lens_row[x1] == l)) ++x1;
+            for (std::size_t t = 0; t < nt; ++t) {
+                const std::uint8_t lab = v ? f.target_label[static_cast<std::size_t>(l) * nt + t] : kLabelNone;
+                std::fill(&runlab[t * wu + static_cast<std::size_t>(x0)], &runlab[t * wu + static_cast<std::size_t>(x1)], lab);
+            }
+            x0 = x1;
+        }
+        for (std::size_t x = 0; x < wu; ++x) {
+            valid[x] = valid_row[x] != 0;
+            mprev[x] = 1;
+            scost[x] = 255;
+            starget[x] = 255;
+            scand[x] = 255;
+            ngroups[x] = 0;
+            visited[x] = 0;
+            present[x] = 0;
+            compared[x] = 0;
+        }
+        const std::uint8_t* r0 = f.c0 + row;
+        const std::uint8_t* r1 = f.c1 + row;
+        const std::uint8_t* r2 = f.c2 + row;
+        for (int grp = 0; grp < groups; ++grp) {
+            const int t_begin = plan.group_first_target[static_cast<std::size_t>(grp)];
+            const int t_end = plan.group_first_target[static_cast<std::size_t>(grp) + 1];
+            const std::uint8_t n_targets = static_cast<std::uint8_t>(t_end - t_begin);
+            const std::uint8_t all = always[static_cast<std::size_t>(grp)];
+            for (std::size_t x = 0; x < wu; ++x) {
+                const std::uint8_t a = valid[x] & (all | mprev[x]);
+                act[x] = a;
+                mnow[x] = 0;
+                ngroups[x] = static_cast<std::uint8_t>(ngroups[x] + a);
+                visited[x] = static_cast<std::uint8_t>(visited[x] + (a ? n_targets : 0));
+            }
+            int xa = 0;
+            while (xa < w && !act[static_cast<std::size_t>(xa)]) ++xa;
+            if (xa == w) break;
+            int xb = w;
+            while (!act[static_cast<std::size_t>(xb - 1)]) --xb;
+            for (int t = t_begin; t < t_end; ++t) {
+                const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * wu];
+                std::uint8_t any = 0;
+                for (int x = xa; x < xb; ++x) {
+                    const std::size_t xu = static_cast<std::size_t>(x);
+                    const std::uint8_t p = act[xu] & (rl[xu] != kLabelNone);
+                    present[xu] = static_cast<std::uint8_t>(present[xu] + p);
+                    tk[xu] = p ? rl[xu] : kLabelNone;
+                    best[xu] = 255;
+                    cnt[xu] = 0;
+                    any |= p;
+                }
+                if (!any) continue;
+                const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                for (std::size_t k = 0; k < cands.size(); ++k) {
+                    const int dx = cands[k].dx, dy = cands[k].dy;
+                    const int yy = y + dy;
+                    if (yy < 0 || yy >= h) continue;
+                    const int lo = std::max(xa, -dx), hi = std::min(xb, w - dx);
+                    if (lo >= hi) continue;
+                    const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(yy) * w + dx;
+                    if (packed)
+                        compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
+                                    tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, static_cast<std::uint8_t>(k), thr1);
+                    else
+                        compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
+                                         f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
+                                         hi - lo, static_cast<std::uint8_t>(k));
+                }
+                if (packed)
+                    fold_target(best.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa, starget.data() + xa,
+                                scand.data() + xa, compared.data() + xa, xb - xa, static_cast<std::uint8_t>(t), thr);
+                else
+                    fold_target_wide(best.data() + xa, best_k.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa,
+                                     starget.data() + xa, scand.data() + xa, compared.data() + xa, xb - xa,
+                                     static_cast<std::uint8_t>(t), thr);
+            }
+            for (std::size_t x = 0; x < wu; ++x) mprev[x] = mnow[x];
+        }
+        BestMatch* bm = &out.matches.data[out.matches.index(0, y)];
+        PixelWork* work = &out.work.data[out.work.index(0, y)];
+        for (std::size_t x = 0; x < wu; ++x) {
+            if (!valid[x]) {
+                bm[x] = BestMatch{};
+                work[x] = PixelWork{};
+                continue;
+            }
+            BestMatch& b = bm[x];
+            b.target = starget[x] == 255 ? std::int16_t{-1} : static_cast<std::int16_t>(starget[x]);
+            b.candidate = scand[x] == 255 ? std::int16_t{-1} : static_cast<std::int16_t>(scand[x]);
+            b.cost = scost[x];
+            PixelWork& pw = work[x];
+            pw.targets_visited = visited[x];
+            pw.targets_present = present[x];
+            pw.candidates_compared = compared[x];
+            pw.groups_visited = ngroups[x];
+            pw.stop = ngroups[x] < groups ? StopReason::no_match_at_shorter : StopReason::all_targets_searched;
+        }
+    }
+}
+
 }  // namespace
 
 namespace {
@@ -332,9 +648,26 @@ namespace {
 template <typename Code>
 void search_all(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,
                 const AlgorithmParams& params, int y_begin, int y_end, BestMatchResult& out) {
-    const SearchData<Code> data(census, geometry, plan);
     const int rows = y_end - y_begin;
     const int threads = std::clamp(params.threads, 1, std::max(1, rows));
+    if constexpr (sizeof(Code) == 4) {
+        const FastData fast = make_fast_data(census, geometry, plan, params);
+        if (fast.usable) {
+            if (threads == 1) {
+                search_rows_fast(fast, geometry, plan, params, y_begin, y_end, out);
+                return;
+            }
+            std::vector<std::thread> pool;
+            for (int i = 0; i < threads; ++i) {
+                const int y0 = y_begin + rows * i / threads;
+                const int y1 = y_begin + rows * (i + 1) / threads;
+                pool.emplace_back([&, y0, y1] { search_rows_fast(fast, geometry, plan, params, y0, y1, out); });
+            }
+            for (std::thread& t : pool) t.join();
+            return;
+        }
+    }
+    const SearchData<Code> data(census, geometry, plan);
     if (threads == 1) {
         search_rows(data, geometry, plan, params, y_begin, y_end, out);
         return;
