@@ -336,9 +336,13 @@ void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPl
 constexpr std::uint8_t kLabelInvalid = 255;   // invalid pixel (never a target lens)
 constexpr std::uint8_t kLabelNone = 254;      // no target lens / inactive pixel (never a pixel's label)
 
+constexpr int kLanes = 64;   // the row loops run over whole blocks of this many pixels
+
 struct FastData {
     int width = 0, height = 0;
-    const std::uint8_t* c0 = nullptr;   // census bits 0-7, 8-15, 16-23; [y * width + x]
+    int lanes = 0;         // width rounded up to whole blocks
+    std::ptrdiff_t stride = 0;   // row stride of the planes; columns [-pad, lanes + pad) exist (pad: code 0, invalid)
+    const std::uint8_t* c0 = nullptr;   // census bits 0-7, 8-15, 16-23; [y * stride + x]
     const std::uint8_t* c1 = nullptr;
     const std::uint8_t* c2 = nullptr;
     const std::uint8_t* lab = nullptr;  // label of the pixel's lens, kLabelInvalid for invalid pixels
@@ -364,10 +368,15 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
     for (std::size_t l = 0; l < nl; ++l)
         label[l] = static_cast<std::uint8_t>(positive_mod(g.lenses[l].lattice.a, kP) * kP + positive_mod(g.lenses[l].lattice.b, kP));
     // Byte planes in the per-thread scratch of the 32-bit path (4 bytes per element = 4 planes).
-    const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+    f.lanes = (g.width + kLanes - 1) / kLanes * kLanes;
+    const int pad = plan.max_offset_px + 1;
+    f.stride = f.lanes + 2 * pad;
+    const std::size_t n = static_cast<std::size_t>(f.stride) * g.height;
     std::vector<std::uint32_t>& store = SearchData<std::uint32_t>::scratch_census();
     store.resize(n);
     std::uint8_t* base = reinterpret_cast<std::uint8_t*>(store.data());
+    std::fill(base, base + 3 * n, std::uint8_t{0});
+    std::fill(base + 3 * n, base + 4 * n, kLabelInvalid);
     std::uint8_t* c0 = base;
     std::uint8_t* c1 = base + n;
     std::uint8_t* c2 = base + 2 * n;
@@ -376,19 +385,17 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
     std::vector<std::array<int, 4>> box(nl, {g.width, g.height, -1, -1});   // x0, y0, x1, y1 (inclusive)
     for (int y = 0; y < g.height; ++y) {
         const std::size_t r = static_cast<std::size_t>(y) * g.width;
+        const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(f.stride) + static_cast<std::size_t>(pad);
         for (int x = 0; x < g.width; ++x) {
             const CensusCode code = ct.data[r + x];
-            c0[r + x] = static_cast<std::uint8_t>(code);
-            c1[r + x] = static_cast<std::uint8_t>(code >> 8);
-            c2[r + x] = static_cast<std::uint8_t>(code >> 16);
+            c0[o + x] = static_cast<std::uint8_t>(code);
+            c1[o + x] = static_cast<std::uint8_t>(code >> 8);
+            c2[o + x] = static_cast<std::uint8_t>(code >> 16);
         }
         for (int x = 0; x < g.width; ++x) {
-            if (!g.valid.data[r + x]) {
-                lb[r + x] = kLabelInvalid;
-                continue;
-            }
+            if (!g.valid.data[r + x]) continue;   // stays kLabelInvalid
             const std::size_t l = static_cast<std::size_t>(g.lens_of_pixel.data[r + x]);
-            lb[r + x] = label[l];
+            lb[o + x] = label[l];
             auto& b = box[l];
             b[0] = std::min(b[0], x);
             b[1] = std::min(b[1], y);
@@ -396,10 +403,10 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
             b[3] = y;
         }
     }
-    f.c0 = c0;
-    f.c1 = c1;
-    f.c2 = c2;
-    f.lab = lb;
+    f.c0 = c0 + pad;
+    f.c1 = c1 + pad;
+    f.c2 = c2 + pad;
+    f.lab = lb + pad;
     f.target_label.assign(nl * nt, kLabelNone);
     for (std::size_t l = 0; l < nl; ++l)
         for (std::size_t t = 0; t < nt; ++t) {
@@ -530,11 +537,14 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     const bool packed = params.match_threshold_bits <= 6 && plan.candidates_per_target <= 32;
     std::vector<std::uint8_t> always(static_cast<std::size_t>(groups));
     for (int grp = 0; grp < groups; ++grp) always[static_cast<std::size_t>(grp)] = group_always_searched(plan, grp, params);
-    std::vector<std::uint8_t> runlab(nt * wu), valid(wu), act(wu), mprev(wu), mnow(wu), tk(wu), best(wu), best_k(wu), cnt(wu),
-        scost(wu), starget(wu), scand(wu), ngroups(wu), visited(wu), present(wu);
-    std::vector<std::uint16_t> compared(wu);
+    // Per-pixel state of a row, padded to whole blocks (padding lanes are never active).
+    const std::size_t wl = static_cast<std::size_t>(f.lanes);
+    std::vector<std::uint8_t> runlab(nt * wl, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
+        best_k(wl), cnt(wl), scost(wl), starget(wl), scand(wl), ngroups(wl), visited(wl), present(wl);
+    std::vector<std::uint16_t> compared(wl);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * wu;
+        const std::ptrdiff_t prow = static_cast<std::ptrdiff_t>(y) * f.stride;
         const std::int32_t* lens_row = &g.lens_of_pixel.data[row];
         const std::uint8_t* valid_row = &g.valid.data[row];
         // Target label of every pixel of the row, per target (constant over a run of one lens).
@@ -545,7 +555,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             while (x1 < w && (valid_row[x1] != 0) == v && (!v || lens_row[x1] == l)) ++x1;
             for (std::size_t t = 0; t < nt; ++t) {
                 const std::uint8_t lab = v ? f.target_label[static_cast<std::size_t>(l) * nt + t] : kLabelNone;
-                std::fill(&runlab[t * wu + static_cast<std::size_t>(x0)], &runlab[t * wu + static_cast<std::size_t>(x1)], lab);
+                std::fill(&runlab[t * wl + static_cast<std::size_t>(x0)], &runlab[t * wl + static_cast<std::size_t>(x1)], lab);
             }
             x0 = x1;
         }
@@ -560,9 +570,9 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             present[x] = 0;
             compared[x] = 0;
         }
-        const std::uint8_t* r0 = f.c0 + row;
-        const std::uint8_t* r1 = f.c1 + row;
-        const std::uint8_t* r2 = f.c2 + row;
+        const std::uint8_t* r0 = f.c0 + prow;
+        const std::uint8_t* r1 = f.c1 + prow;
+        const std::uint8_t* r2 = f.c2 + prow;
         for (int grp = 0; grp < groups; ++grp) {
             const int t_begin = plan.group_first_target[static_cast<std::size_t>(grp)];
             const int t_end = plan.group_first_target[static_cast<std::size_t>(grp) + 1];
@@ -580,8 +590,11 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             if (xa == w) break;
             int xb = w;
             while (!act[static_cast<std::size_t>(xb - 1)]) --xb;
+            // Whole blocks: lanes outside the active range get no target label, so nothing of them counts.
+            xa = xa / kLanes * kLanes;
+            xb = std::min(f.lanes, xa + (xb - xa + kLanes - 1) / kLanes * kLanes);
             for (int t = t_begin; t < t_end; ++t) {
-                const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * wu];
+                const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * wl];
                 std::uint8_t any = 0;
                 for (int x = xa; x < xb; ++x) {
                     const std::size_t xu = static_cast<std::size_t>(x);
@@ -598,9 +611,9 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     const int dx = cands[k].dx, dy = cands[k].dy;
                     const int yy = y + dy;
                     if (yy < 0 || yy >= h) continue;
-                    const int lo = std::max(xa, -dx), hi = std::min(xb, w - dx);
-                    if (lo >= hi) continue;
-                    const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(yy) * w + dx;
+                    // The padded columns carry no label, so shifted pixels beyond the row ends never count.
+                    const int lo = xa, hi = xb;
+                    const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(yy) * f.stride + dx;
                     if (packed)
                         compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
                                     tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, static_cast<std::uint8_t>(k), thr1);
