@@ -441,6 +441,26 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
     return f;
 }
 
+// Popcount of three bytes (a 24-bit code split in byte planes), in a form the loops vectorise: with a
+// byte popcount instruction (AVX-512 BITALG) std::popcount, otherwise a SWAR count within each byte
+// (after two steps each nibble holds <= 4, so the three sums still fit a nibble pair).
+inline std::uint8_t popcount3(unsigned x0, unsigned x1, unsigned x2) {
+#if defined(__AVX512BITALG__)
+    return static_cast<std::uint8_t>(std::popcount(static_cast<std::uint8_t>(x0)) + std::popcount(static_cast<std::uint8_t>(x1)) +
+                                     std::popcount(static_cast<std::uint8_t>(x2)));
+#else
+    std::uint8_t a0 = static_cast<std::uint8_t>(x0), a1 = static_cast<std::uint8_t>(x1), a2 = static_cast<std::uint8_t>(x2);
+    a0 = static_cast<std::uint8_t>(a0 - ((a0 >> 1) & 0x55));
+    a1 = static_cast<std::uint8_t>(a1 - ((a1 >> 1) & 0x55));
+    a2 = static_cast<std::uint8_t>(a2 - ((a2 >> 1) & 0x55));
+    a0 = static_cast<std::uint8_t>((a0 & 0x33) + ((a0 >> 2) & 0x33));
+    a1 = static_cast<std::uint8_t>((a1 & 0x33) + ((a1 >> 2) & 0x33));
+    a2 = static_cast<std::uint8_t>((a2 & 0x33) + ((a2 >> 2) & 0x33));
+    const std::uint8_t sum = static_cast<std::uint8_t>(a0 + a1 + a2);
+    return static_cast<std::uint8_t>((sum & 0x0F) + (sum >> 4));
+#endif
+}
+
 // One candidate over a stretch of a row: per lane, byte popcount of the three code planes, the cost
 // clamped to thr + 1 and packed with k, kept if smaller and the shifted pixel carries the target label.
 void compare_row(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
@@ -448,18 +468,7 @@ void compare_row(const std::uint8_t* __restrict p0, const std::uint8_t* __restri
                  const std::uint8_t* __restrict ql, const std::uint8_t* __restrict tk, std::uint8_t* __restrict best,
                  std::uint8_t* __restrict cnt, int n, std::uint8_t k, std::uint8_t thr1) {
     for (int x = 0; x < n; ++x) {
-        // Byte popcounts (SWAR within each byte; the sum of the three planes fits a nibble pair).
-        std::uint8_t a0 = static_cast<std::uint8_t>(p0[x] ^ q0[x]);
-        std::uint8_t a1 = static_cast<std::uint8_t>(p1[x] ^ q1[x]);
-        std::uint8_t a2 = static_cast<std::uint8_t>(p2[x] ^ q2[x]);
-        a0 = static_cast<std::uint8_t>(a0 - ((a0 >> 1) & 0x55));
-        a1 = static_cast<std::uint8_t>(a1 - ((a1 >> 1) & 0x55));
-        a2 = static_cast<std::uint8_t>(a2 - ((a2 >> 1) & 0x55));
-        a0 = static_cast<std::uint8_t>((a0 & 0x33) + ((a0 >> 2) & 0x33));
-        a1 = static_cast<std::uint8_t>((a1 & 0x33) + ((a1 >> 2) & 0x33));
-        a2 = static_cast<std::uint8_t>((a2 & 0x33) + ((a2 >> 2) & 0x33));
-        const std::uint8_t sum = static_cast<std::uint8_t>(a0 + a1 + a2);   // two nibbles, each <= 12
-        std::uint8_t c = static_cast<std::uint8_t>((sum & 0x0F) + (sum >> 4));
+        std::uint8_t c = popcount3(p0[x] ^ q0[x], p1[x] ^ q1[x], p2[x] ^ q2[x]);
         c = c < thr1 ? c : thr1;
         const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(ql[x] == tk[x]));   // 0xFF or 0
         const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | k | static_cast<std::uint8_t>(~ok));
@@ -491,17 +500,7 @@ void compare_row_wide(const std::uint8_t* __restrict p0, const std::uint8_t* __r
                       const std::uint8_t* __restrict ql, const std::uint8_t* __restrict tk, std::uint8_t* __restrict best,
                       std::uint8_t* __restrict best_k, std::uint8_t* __restrict cnt, int n, std::uint8_t k) {
     for (int x = 0; x < n; ++x) {
-        std::uint8_t a0 = static_cast<std::uint8_t>(p0[x] ^ q0[x]);
-        std::uint8_t a1 = static_cast<std::uint8_t>(p1[x] ^ q1[x]);
-        std::uint8_t a2 = static_cast<std::uint8_t>(p2[x] ^ q2[x]);
-        a0 = static_cast<std::uint8_t>(a0 - ((a0 >> 1) & 0x55));
-        a1 = static_cast<std::uint8_t>(a1 - ((a1 >> 1) & 0x55));
-        a2 = static_cast<std::uint8_t>(a2 - ((a2 >> 1) & 0x55));
-        a0 = static_cast<std::uint8_t>((a0 & 0x33) + ((a0 >> 2) & 0x33));
-        a1 = static_cast<std::uint8_t>((a1 & 0x33) + ((a1 >> 2) & 0x33));
-        a2 = static_cast<std::uint8_t>((a2 & 0x33) + ((a2 >> 2) & 0x33));
-        const std::uint8_t sum = static_cast<std::uint8_t>(a0 + a1 + a2);
-        const std::uint8_t c = static_cast<std::uint8_t>((sum & 0x0F) + (sum >> 4));
+        const std::uint8_t c = popcount3(p0[x] ^ q0[x], p1[x] ^ q1[x], p2[x] ^ q2[x]);
         const std::uint8_t ok = ql[x] == tk[x];
         const bool better = ok & (c < best[x]);   // first (smallest k) minimum wins
         best[x] = better ? c : best[x];
