@@ -392,15 +392,22 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
             c1[o + x] = static_cast<std::uint8_t>(code >> 8);
             c2[o + x] = static_cast<std::uint8_t>(code >> 16);
         }
-        for (int x = 0; x < g.width; ++x) {
-            if (!g.valid.data[r + x]) continue;   // stays kLabelInvalid
-            const std::size_t l = static_cast<std::size_t>(g.lens_of_pixel.data[r + x]);
-            lb[o + x] = label[l];
-            auto& b = box[l];
-            b[0] = std::min(b[0], x);
+        for (int x0 = 0; x0 < g.width;) {   // runs of one lens: label and bounding box once per run
+            if (!g.valid.data[r + x0]) {   // stays kLabelInvalid
+                ++x0;
+                continue;
+            }
+            const std::int32_t l = g.lens_of_pixel.data[r + x0];
+            int x1 = x0 + 1;
+            while (x1 < g.width && g.valid.data[r + x1] && g.lens_of_pixel.data[r + x1] == l) ++x1;
+            const std::size_t lu = static_cast<std::size_t>(l);
+            std::fill(lb + o + x0, lb + o + x1, label[lu]);
+            auto& b = box[lu];
+            b[0] = std::min(b[0], x0);
             b[1] = std::min(b[1], y);
-            b[2] = std::max(b[2], x);
+            b[2] = std::max(b[2], x1 - 1);
             b[3] = y;
+            x0 = x1;
         }
     }
     f.c0 = c0 + pad;
@@ -541,6 +548,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     std::vector<std::uint8_t> runlab(nt * wl, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
         best_k(wl), cnt(wl), scost(wl), starget(wl), scand(wl), ngroups(wl), visited(wl), present(wl);
     std::vector<std::uint16_t> compared(wl);
+    std::vector<std::array<int, 2>> spans(wl / kLanes + 1);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * wu;
         const std::ptrdiff_t prow = static_cast<std::ptrdiff_t>(y) * f.stride;
@@ -605,14 +613,24 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     any |= p;
                 }
                 if (!any) continue;
+                // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
+                int n_spans = 0;
+                for (int b0 = xa; b0 < xb; b0 += kLanes) {
+                    std::uint8_t in = 0;
+                    for (int x = b0; x < b0 + kLanes; ++x) in |= tk[static_cast<std::size_t>(x)] != kLabelNone;
+                    if (!in) continue;
+                    if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
+                    else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
+                }
                 const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
                 for (std::size_t k = 0; k < cands.size(); ++k) {
                     const int dx = cands[k].dx, dy = cands[k].dy;
                     const int yy = y + dy;
                     if (yy < 0 || yy >= h) continue;
                     // The padded columns carry no label, so shifted pixels beyond the row ends never count.
-                    const int lo = xa, hi = xb;
                     const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(yy) * f.stride + dx;
+                    for (int sp = 0; sp < n_spans; ++sp) {
+                    const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
                     if (packed)
                         compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
                                     tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, static_cast<std::uint8_t>(k), thr1);
@@ -620,6 +638,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                         compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
                                          f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
                                          hi - lo, static_cast<std::uint8_t>(k));
+                    }
                 }
                 if (packed)
                     fold_target(best.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa, starget.data() + xa,
