@@ -34,8 +34,11 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
     ports.push_back(design.memory.output_hp_port);
     for (int p : ports) {
         if (p < 0 || p > 3) throw InputError("plen_module: HP port " + std::to_string(p) + " does not exist (HP0..HP3)");
-        if (!m_axi[static_cast<std::size_t>(p)])
+        if (!m_axi[static_cast<std::size_t>(p)]) {
             m_axi[static_cast<std::size_t>(p)] = std::make_unique<m_axi_socket>(("m_axi_hp" + std::to_string(p)).c_str());
+            outstanding_[static_cast<std::size_t>(p)] =
+                std::make_unique<axi::slot_pool>(static_cast<std::size_t>(design.memory.max_outstanding));
+        }
     }
     control_.interrupt(interrupt);
     control_.ap_start_out(ap_start_);
@@ -160,10 +163,14 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
         axi::axi_extension ext = axi::make_incr(b.bytes, beat);
         ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
         axi::attach_axi(gp, ext);
-        sc_core::sc_time delay = std::max(start, now) - now;
+        // The adapter issues a burst once one of its outstanding slots is free.
+        axi::slot_pool& slots = *outstanding_[static_cast<std::size_t>(hp_port)];
+        const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));
+        sc_core::sc_time delay = slot.start - now;
         socket->b_transport(gp, delay);
         if (gp.get_response_status() != tlm::TLM_OK_RESPONSE)
             SC_REPORT_ERROR("plen_module", ("m_axi transfer failed at address " + std::to_string(b.addr)).c_str());
+        slots.release(slot.slot, now + delay);
         end = std::max(end, now + delay);
         p += b.bytes;
     }

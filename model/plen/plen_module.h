@@ -17,6 +17,7 @@
 #include "model/plen/plen_control.h"
 #include "model/plen/preprocessing_stage.h"
 #include "model/platform/bram_array.h"
+#include "tlm/resource_calendar.h"
 
 namespace plensim::trace {
 class tx_recorder;
@@ -71,6 +72,8 @@ private:
     std::string result_buffer_;
 
     frame_context frame_;
+    // HLS m_axi adapter: at most `max_outstanding` bursts in flight per port (num_read/write_outstanding).
+    std::array<std::unique_ptr<axi::slot_pool>, 4> outstanding_;
     plen_control control_;
     sc_core::sc_event frame_start_;
     preprocessing_stage preprocessing_;

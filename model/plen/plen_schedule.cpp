@@ -154,6 +154,7 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     const int validity_latency = bm.validity_lut_in_bram ? bram : read_latency;
     s.reference_fetch_cycles = std::max(read_latency, validity_latency) + ops.compare_cycles;
     s.invalid_pixel_cycles = validity_latency + ops.compare_cycles;
+    s.loop_entry_exit_cycles = ops.loop_entry_exit_cycles;
 
     const int divide = design.algorithm.arithmetic == DepthArithmetic::floating_point
                            ? ops.float_divide_cycles
@@ -167,8 +168,7 @@ std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& wo
     if (work.stop == StopReason::invalid_pixel) return s.invalid_pixel_cycles;
     // The target loop's trip count varies per pixel, so it is not flattened into the pixel loop:
     // +1 entry, +1 exit (facts §8).
-    constexpr std::int64_t entry_exit = 2;
-    return s.reference_fetch_cycles + entry_exit +
+    return s.reference_fetch_cycles + s.loop_entry_exit_cycles +
            s.target.latency(hls::unrolled_trip(work.targets_visited, s.target_unroll));
 }
 

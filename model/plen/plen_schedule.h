@@ -33,6 +33,7 @@ struct StageSchedule {
     std::int64_t candidates_per_target = 0;   // M (Eq. 15)
     std::int64_t reference_fetch_cycles = 0;  // BS1bc: reference code + validity before the search
     std::int64_t invalid_pixel_cycles = 0;    // validity test of a pixel that is not searched
+    std::int64_t loop_entry_exit_cycles = 2;  // facts §8: a loop that is not flattened, per execution
     LoopTiming depth;                // depth evaluation per pixel
     int hamming_cycles = 0;
     int census_buffer_banks = 1;
