@@ -501,6 +501,31 @@ void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __rest
     }
 }
 
+// Four candidates in one pass over a stretch of a row (the reference codes, target labels and the
+// per-lane best are loaded once); the packed minimum does not depend on the order of the candidates.
+void compare_row4(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
+                  const std::uint8_t* __restrict c0, const std::uint8_t* __restrict c1, const std::uint8_t* __restrict c2,
+                  const std::uint8_t* __restrict lab, const std::ptrdiff_t* offsets, const std::uint8_t* ks,
+                  const std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt, int n,
+                  std::uint8_t thr1) {
+    const std::ptrdiff_t o[4] = {offsets[0], offsets[1], offsets[2], offsets[3]};
+    const std::uint8_t kk[4] = {ks[0], ks[1], ks[2], ks[3]};
+    for (int x = 0; x < n; ++x) {
+        const std::uint8_t a0 = p0[x], a1 = p1[x], a2 = p2[x], t = tk[x];
+        std::uint8_t b = best[x], m = cnt[x];
+        for (int j = 0; j < 4; ++j) {
+            std::uint8_t c = popcount3(a0 ^ c0[o[j] + x], a1 ^ c1[o[j] + x], a2 ^ c2[o[j] + x]);
+            c = c < thr1 ? c : thr1;
+            const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(lab[o[j] + x] == t));
+            const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | kk[j] | static_cast<std::uint8_t>(~ok));
+            b = b < v ? b : v;
+            m = static_cast<std::uint8_t>(m + (ok & 1));
+        }
+        best[x] = b;
+        cnt[x] = m;
+    }
+}
+
 // The same for thresholds or candidate counts too large to pack: cost and k in separate lanes.
 void compare_row_wide(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
                       const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
@@ -549,6 +574,10 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
         best_k(wl), cnt(wl), scost(wl), starget(wl), scand(wl), ngroups(wl), visited(wl), present(wl);
     std::vector<std::uint16_t> compared(wl);
     std::vector<std::array<int, 2>> spans(wl / kLanes + 1);
+    std::size_t max_m = 0;
+    for (const TargetPlan& tp : plan.targets) max_m = std::max(max_m, tp.candidates.size());
+    std::vector<std::ptrdiff_t> k_off(max_m);
+    std::vector<std::uint8_t> k_idx(max_m);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * wu;
         const std::ptrdiff_t prow = static_cast<std::ptrdiff_t>(y) * f.stride;
@@ -623,21 +652,32 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
                 }
                 const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                // Candidates whose shifted row lies in the image (the padded columns carry no label, so
+                // shifted pixels beyond the row ends never count).
+                int n_k = 0;
                 for (std::size_t k = 0; k < cands.size(); ++k) {
-                    const int dx = cands[k].dx, dy = cands[k].dy;
-                    const int yy = y + dy;
+                    const int yy = y + cands[k].dy;
                     if (yy < 0 || yy >= h) continue;
-                    // The padded columns carry no label, so shifted pixels beyond the row ends never count.
-                    const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(yy) * f.stride + dx;
-                    for (int sp = 0; sp < n_spans; ++sp) {
+                    k_off[static_cast<std::size_t>(n_k)] = static_cast<std::ptrdiff_t>(yy) * f.stride + cands[k].dx;
+                    k_idx[static_cast<std::size_t>(n_k++)] = static_cast<std::uint8_t>(k);
+                }
+                for (int sp = 0; sp < n_spans; ++sp) {
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
+                    int j = 0;
                     if (packed)
-                        compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
-                                    tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, static_cast<std::uint8_t>(k), thr1);
-                    else
-                        compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
-                                         f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
-                                         hi - lo, static_cast<std::uint8_t>(k));
+                        for (; j + 4 <= n_k; j += 4)
+                            compare_row4(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo, &k_off[static_cast<std::size_t>(j)],
+                                         &k_idx[static_cast<std::size_t>(j)], tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, thr1);
+                    for (; j < n_k; ++j) {
+                        const std::ptrdiff_t off = k_off[static_cast<std::size_t>(j)];
+                        const std::uint8_t k = k_idx[static_cast<std::size_t>(j)];
+                        if (packed)
+                            compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
+                                        tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, k, thr1);
+                        else
+                            compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
+                                             f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
+                                             hi - lo, k);
                     }
                 }
                 if (packed)
