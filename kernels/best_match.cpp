@@ -501,19 +501,24 @@ void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __rest
     }
 }
 
-// Four candidates in one pass over a stretch of a row (the reference codes, target labels and the
+// N candidates in one pass over a stretch of a row (the reference codes, target labels and the
 // per-lane best are loaded once); the packed minimum does not depend on the order of the candidates.
-void compare_row4(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
+template <int N>
+void compare_row_n(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
                   const std::uint8_t* __restrict c0, const std::uint8_t* __restrict c1, const std::uint8_t* __restrict c2,
                   const std::uint8_t* __restrict lab, const std::ptrdiff_t* offsets, const std::uint8_t* ks,
                   const std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt, int n,
                   std::uint8_t thr1) {
-    const std::ptrdiff_t o[4] = {offsets[0], offsets[1], offsets[2], offsets[3]};
-    const std::uint8_t kk[4] = {ks[0], ks[1], ks[2], ks[3]};
+    std::ptrdiff_t o[N];
+    std::uint8_t kk[N];
+    for (int j = 0; j < N; ++j) {
+        o[j] = offsets[j];
+        kk[j] = ks[j];
+    }
     for (int x = 0; x < n; ++x) {
         const std::uint8_t a0 = p0[x], a1 = p1[x], a2 = p2[x], t = tk[x];
         std::uint8_t b = best[x], m = cnt[x];
-        for (int j = 0; j < 4; ++j) {
+        for (int j = 0; j < N; ++j) {
             std::uint8_t c = popcount3(a0 ^ c0[o[j] + x], a1 ^ c1[o[j] + x], a2 ^ c2[o[j] + x]);
             c = c < thr1 ? c : thr1;
             const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(lab[o[j] + x] == t));
@@ -664,10 +669,16 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                 for (int sp = 0; sp < n_spans; ++sp) {
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
                     int j = 0;
-                    if (packed)
+                    if (packed) {
+                        for (; j + 8 <= n_k; j += 8)
+                            compare_row_n<8>(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo,
+                                             &k_off[static_cast<std::size_t>(j)], &k_idx[static_cast<std::size_t>(j)], tk.data() + lo,
+                                             best.data() + lo, cnt.data() + lo, hi - lo, thr1);
                         for (; j + 4 <= n_k; j += 4)
-                            compare_row4(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo, &k_off[static_cast<std::size_t>(j)],
-                                         &k_idx[static_cast<std::size_t>(j)], tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, thr1);
+                            compare_row_n<4>(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo,
+                                             &k_off[static_cast<std::size_t>(j)], &k_idx[static_cast<std::size_t>(j)], tk.data() + lo,
+                                             best.data() + lo, cnt.data() + lo, hi - lo, thr1);
+                    }
                     for (; j < n_k; ++j) {
                         const std::ptrdiff_t off = k_off[static_cast<std::size_t>(j)];
                         const std::uint8_t k = k_idx[static_cast<std::size_t>(j)];
