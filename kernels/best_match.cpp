@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 namespace plensim {
@@ -575,7 +576,9 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     for (int grp = 0; grp < groups; ++grp) always[static_cast<std::size_t>(grp)] = group_always_searched(plan, grp, params);
     // Per-pixel state of a row, padded to whole blocks (padding lanes are never active).
     const std::size_t wl = static_cast<std::size_t>(f.lanes);
-    std::vector<std::uint8_t> runlab(nt * wl, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
+    // runlab: per target a row of target labels, stride wl + kLanes (room for whole-block stores).
+    const std::size_t rs = wl + kLanes;
+    std::vector<std::uint8_t> runlab(nt * rs, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
         best_k(wl), cnt(wl), scost(wl), starget(wl), scand(wl), ngroups(wl), visited(wl), present(wl);
     std::vector<std::uint16_t> compared(wl);
     std::vector<std::array<int, 2>> spans(wl / kLanes + 1);
@@ -596,7 +599,12 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             while (x1 < w && (valid_row[x1] != 0) == v && (!v || lens_row[x1] == l)) ++x1;
             for (std::size_t t = 0; t < nt; ++t) {
                 const std::uint8_t lab = v ? f.target_label[static_cast<std::size_t>(l) * nt + t] : kLabelNone;
-                std::fill(&runlab[t * wl + static_cast<std::size_t>(x0)], &runlab[t * wl + static_cast<std::size_t>(x1)], lab);
+                // Whole 64-byte stores (no memset call per run): what spills past x1 is overwritten by the
+                // next run, or lands in lanes >= width, which are never active.
+                std::uint8_t* dst = &runlab[t * rs];
+                std::uint8_t block[kLanes];
+                std::memset(block, lab, sizeof block);
+                for (int x = x0; x < x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
             }
             x0 = x1;
         }
@@ -635,7 +643,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             xa = xa / kLanes * kLanes;
             xb = std::min(f.lanes, xa + (xb - xa + kLanes - 1) / kLanes * kLanes);
             for (int t = t_begin; t < t_end; ++t) {
-                const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * wl];
+                const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * rs];
                 std::uint8_t any = 0;
                 for (int x = xa; x < xb; ++x) {
                     const std::size_t xu = static_cast<std::size_t>(x);
