@@ -7,7 +7,7 @@ rows:
   - {file: 03_bs3bc_temporal.yaml, name: "BS3bc, Temporal", paper_ms: 604.06, paper_max_latency_clocks: 1.85e9, paper_bpr_percent: 18.36, paper_abs_rel: 0.146, paper_luts: 14845, paper_ffs: 19094, paper_bram18k: 10, paper_dsp: 15, fitted: false}
   - {file: 04_bs3bc_spatial.yaml, name: "BS3bc, Spatial", paper_ms: 600.33, paper_max_latency_clocks: 1.85e9, paper_bpr_percent: 18.36, paper_abs_rel: 0.146, paper_luts: 18291, paper_ffs: 21619, paper_bram18k: 10, paper_dsp: 40, fitted: false}
   - {file: 05_bs2bc_spatial.yaml, name: "BS2bc, Spatial", paper_ms: 562.62, paper_max_latency_clocks: 2.08e8, paper_bpr_percent: 18.54, paper_abs_rel: 0.145, paper_luts: 18896, paper_ffs: 21811, paper_bram18k: 5, paper_dsp: 16, fitted: false}
-  - {file: 06_combination.yaml, name: "Combination", paper_ms: 334.41, paper_max_latency_clocks: 1.41e7, paper_bpr_percent: 18.36, paper_abs_rel: 0.146, paper_luts: 20900, paper_ffs: 25150, paper_bram18k: 5, paper_dsp: 13, fitted: false}
+  - {file: 06_combination.yaml, name: "Combination", paper_ms: 334.41, paper_max_latency_clocks: 1.41e7, paper_bpr_percent: 18.36, paper_abs_rel: 0.146, paper_luts: 20900, paper_ffs: 25150, paper_bram18k: 5, paper_dsp: 13, fitted: true}
   - {file: 07_hamm_distance.yaml, name: "Hamm_Distance", paper_ms: 311.11, paper_max_latency_clocks: 1.41e7, paper_bpr_percent: 18.37, paper_abs_rel: 0.146, paper_luts: 21446, paper_ffs: 25085, paper_bram18k: 10, paper_dsp: 267, fitted: false}
   - {file: 08_memory_opt.yaml, name: "Memory_Opt.", paper_ms: 27.18, paper_max_latency_clocks: 6.72e6, paper_bpr_percent: 18.45, paper_abs_rel: 0.147, paper_luts: 29412, paper_ffs: 28769, paper_bram18k: 1797, paper_dsp: 272, fitted: true}
 final:   # Table 5, FPGA MPSoC

@@ -63,8 +63,8 @@ hp_port:
   pl_max_burst_beats: 256             # H AXI4 / XD099 (PL-side protocol checker)
   # AFI + CDC + switch latency each way, PL cycles. Chosen so that an idle read's first beat
   # lands near the facts' estimate; with these values it comes at 158 ns (docs/timing-model.md §3).
-  afi_request_latency_cycles: 8       # calibrated: L, CDC 2-3 PL clocks each way + switch (facts §4)
-  afi_response_latency_cycles: 8      # calibrated: L, as above (facts §4)
+  afi_request_latency_cycles: 4       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
+  afi_response_latency_cycles: 4      # calibrated: fitted with the request latency (docs/calibration-method.md)
   # Calibration targets, not parameters: ARVALID -> first RVALID ~150 ns idle (L, 100-250 ns,
   # facts §4); write BRESP ~150 ns (L, facts §10). Spec constants, not parameters: no burst
   # crosses 4 KB (H AXI4); no early BRESP (H UG1085, BVALID from the DDR controller);

@@ -64,13 +64,15 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // early-termination dependence distance 2, so the target loop reaches II 1).
     // 306331 -> 306940: the depth map is written in the column-block layout, one burst train per
     // completed stripe instead of a 4-byte write per pixel (fewer, later writes; BRESP of the last).
+    // 306940 -> 306928: the HP ports' AFI latency fitted on Table 3's Combination row (8 -> 4 cycles).
     const system::frame_outputs out = run("final.yaml");
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 306940);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 306928);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
     const system::frame_outputs out = run("baseline.yaml");
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 100054785);
+    // 100054785 -> 99985622: the HP ports' AFI latency fitted on Combination (8 -> 4 cycles)
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 99985622);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -105,8 +107,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (306940 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 306940);
+    // slower than the pinned partitioned run (306928 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 306928);
 }
 
 TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {
@@ -161,7 +163,7 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     // BS1bc: one burst per bounding row of each searched target micro-image, far fewer than the
     // 496743 single reads of the DDR variant (the pinned baseline above)
     CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 100054785);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 99985622);
 }
 
 TEST_CASE("II = 0 in a design is an error naming the key", "[end_to_end][config]") {

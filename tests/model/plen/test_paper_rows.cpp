@@ -39,13 +39,13 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8175087 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8175087u);
+    // the worst case of the same design in its own process is pinned: 8175063 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8175063u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
     const system::frame_outputs worst = run_row("08_memory_opt.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8175087u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8175063u);
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, pinned at 1495 (paper 1797, -17 %)", "[paper]") {
@@ -62,16 +62,16 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
     CHECK(out.report["power"]["total_w"].get<double>() == Approx(7.1).epsilon(0.02));
 }
 
-TEST_CASE("Combination: census codes in DDR make it an order of magnitude slower than Memory_Opt.", "[paper][slow]") {
+TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 2 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // paper 334.41 ms; model 397.48 ms (+19 %), pinned
-    CHECK(ms(out) == Approx(397.482).epsilon(0.01));
-    CHECK(ms(out) > 10 * 21.614);
+    // model 339.68 ms (+1.6 %), fitted: hp_port.afi_*_latency_cycles = 4
+    CHECK(ms(out) == Approx(334.41).epsilon(0.02));
+    CHECK(ms(out) > 10 * 21.614);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
 }
 
-TEST_CASE("Hamm_Distance: the adder tree and fixed point are faster than Combination", "[paper][slow]") {
+TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // paper 311.11 ms (-7 % from Combination); model 394.47 ms (-0.8 %), pinned
-    CHECK(ms(out) == Approx(394.466).epsilon(0.01));
-    CHECK(ms(out) < 397.482);
+    // model 336.66 ms (+8.2 %): a prediction, nothing was fitted on this row
+    CHECK(ms(out) == Approx(311.11).epsilon(0.10));
+    CHECK(ms(out) < 339.68);   // Combination (the pinned row above)
 }
