@@ -24,6 +24,23 @@ std::string self_exe() {
     return ec ? std::string("/proc/self/exe") : p.string();
 }
 
+namespace {
+
+// In a freshly forked child: die with the sweep, no standard input, stdout and stderr to the files.
+void become_point(pid_t parent, const std::string& stdout_path, const std::string& stderr_path) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
+    const int in = ::open("/dev/null", O_RDONLY);
+    const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || out < 0 || err < 0) ::_exit(126);
+    ::dup2(in, 0);
+    ::dup2(out, 1);
+    ::dup2(err, 2);
+}
+
+}  // namespace
+
 Child::Child(const std::string& exe, const std::vector<std::string>& args, const std::string& stdout_path,
              const std::string& stderr_path)
     : start_(std::chrono::steady_clock::now()) {
@@ -45,15 +62,7 @@ Child::Child(const std::string& exe, const std::vector<std::string>& args, const
     pid_ = ::fork();
     if (pid_ < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
     if (pid_ == 0) {
-        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (::getppid() != parent) ::_exit(127);
-        const int in = ::open("/dev/null", O_RDONLY);
-        const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (in < 0 || out < 0 || err < 0) ::_exit(126);
-        ::dup2(in, 0);
-        ::dup2(out, 1);
-        ::dup2(err, 2);
+        become_point(parent, stdout_path, stderr_path);
         ::execve(argv[0], argv.data(), envp.data());
         const char msg[] = "plensim sweep: cannot exec the plensim executable\n";
         (void)!::write(2, msg, sizeof msg - 1);
@@ -68,15 +77,7 @@ Child::Child(const std::function<int()>& job, const std::string& stdout_path, co
     pid_ = ::fork();
     if (pid_ < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
     if (pid_ == 0) {
-        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (::getppid() != parent) ::_exit(127);
-        const int in = ::open("/dev/null", O_RDONLY);
-        const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (in < 0 || out < 0 || err < 0) ::_exit(126);
-        ::dup2(in, 0);
-        ::dup2(out, 1);
-        ::dup2(err, 2);
+        become_point(parent, stdout_path, stderr_path);
         ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
         const int status = job();
         std::fflush(nullptr);

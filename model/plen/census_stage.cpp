@@ -123,11 +123,7 @@ void census_stage::transform() {
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.
         const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
-        busy.write(true);
-        sc_core::wait(f_.clock * static_cast<double>(cycles));
-        busy.write(false);
-        st.busy_cycles += static_cast<std::uint64_t>(cycles);
-        st.iterations += static_cast<std::uint64_t>(length);
+        spend_busy(busy, st, f_.clock, static_cast<std::uint64_t>(cycles), static_cast<std::uint64_t>(length));
         f_.image_in.release(std::max(0, s + 1 - half));
 
         sc_core::sc_time ready = sc_core::sc_time_stamp();

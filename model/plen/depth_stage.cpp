@@ -35,11 +35,7 @@ void depth_stage::run() {
                                                               f_.calibration, f_.design.algorithm);
         }
         const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
-        busy.write(true);
-        sc_core::wait(f_.clock * static_cast<double>(cycles));
-        busy.write(false);
-        st.busy_cycles += static_cast<std::uint64_t>(cycles);
-        st.iterations += static_cast<std::uint64_t>(length);
+        spend_busy(busy, st, f_.clock, static_cast<std::uint64_t>(cycles), static_cast<std::uint64_t>(length));
         f_.match_out.release(s + 1);
 
         // BS1de: the depth map is stored in the frame-buffer layout of the design (Fig. 15): a row,

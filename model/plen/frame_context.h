@@ -117,6 +117,17 @@ struct frame_context {
     }
 };
 
+// A stage spends `cycles` computing `iterations` innermost iterations: busy on its trace signal,
+// time advanced, counted.
+inline void spend_busy(sc_core::sc_out<bool>& busy, stage_stats& st, const sc_core::sc_time& clock, std::uint64_t cycles,
+                       std::uint64_t iterations) {
+    busy.write(true);
+    sc_core::wait(clock * static_cast<double>(cycles));
+    busy.write(false);
+    st.busy_cycles += cycles;
+    st.iterations += iterations;
+}
+
 // Waits until absolute time t (no-op when t is not in the future).
 inline void wait_until(const sc_core::sc_time& t) {
     if (t > sc_core::sc_time_stamp()) sc_core::wait(t - sc_core::sc_time_stamp());
