@@ -5,6 +5,8 @@
 
 #include "kernels/best_match.h"
 #include "kernels/incremental_search.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
 #include "test_support.h"
 
 using namespace plensim;
@@ -179,4 +181,33 @@ TEST_CASE("The slice-by-slice search equals the per-pixel reference, counters in
             REQUIRE(wa.groups_visited == wb.groups_visited);
             REQUIRE(wa.stop == wb.stop);
         }
+}
+
+TEST_CASE("At the default threshold the fast search equals the reference on a rendered scene", "[best_match]") {
+    // The default threshold (4) takes the packed 8-bit path of best_match(); the tests above use 9.
+    const RenderedScene s = render_scene(builtin_scene("rotated_noninteger"));
+    AlgorithmParams p;
+    const LensLattice lattice(s.calibration, s.raw.width, s.raw.height);
+    const MlaGeometry g = compute_mla_geometry(lattice, s.calibration, s.raw.width, s.raw.height);
+    const SearchPlan plan = make_search_plan(lattice, g, p);
+    const Plane<CensusCode> census = census_transform(s.raw, g, p.census_window);
+    for (int threads : {1, 2}) {
+        p.threads = threads;
+        const BestMatchResult fast = best_match(census, g, plan, p);
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+                BestMatch m;
+                PixelWork w;
+                best_match_pixel_reference(census, g, plan, p, x, y, m, w);
+                const BestMatch& fm = fast.matches.at(x, y);
+                const PixelWork& fw = fast.work.at(x, y);
+                REQUIRE(fm.target == m.target);
+                REQUIRE(fm.candidate == m.candidate);
+                REQUIRE(fm.cost == m.cost);
+                REQUIRE(fw.targets_visited == w.targets_visited);
+                REQUIRE(fw.targets_present == w.targets_present);
+                REQUIRE(fw.candidates_compared == w.candidates_compared);
+                REQUIRE(fw.stop == w.stop);
+            }
+    }
 }
