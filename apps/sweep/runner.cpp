@@ -39,6 +39,16 @@ void become_point(pid_t parent, const std::string& stdout_path, const std::strin
     ::dup2(err, 2);
 }
 
+// fork() for a sweep point: in the child (return 0) the point is already set up.
+pid_t fork_point(const std::string& stdout_path, const std::string& stderr_path) {
+    const pid_t parent = ::getpid();
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
+    if (pid == 0) become_point(parent, stdout_path, stderr_path);
+    return pid;
+}
+
 }  // namespace
 
 Child::Child(const std::string& exe, const std::vector<std::string>& args, const std::string& stdout_path,
@@ -57,12 +67,8 @@ Child::Child(const std::string& exe, const std::vector<std::string>& args, const
     std::vector<char*> envp;
     for (std::string& s : env_s) envp.push_back(s.data());
     envp.push_back(nullptr);
-    const pid_t parent = ::getpid();
-    std::fflush(nullptr);
-    pid_ = ::fork();
-    if (pid_ < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
+    pid_ = fork_point(stdout_path, stderr_path);
     if (pid_ == 0) {
-        become_point(parent, stdout_path, stderr_path);
         ::execve(argv[0], argv.data(), envp.data());
         const char msg[] = "plensim sweep: cannot exec the plensim executable\n";
         (void)!::write(2, msg, sizeof msg - 1);
@@ -72,12 +78,8 @@ Child::Child(const std::string& exe, const std::vector<std::string>& args, const
 
 Child::Child(const std::function<int()>& job, const std::string& stdout_path, const std::string& stderr_path)
     : start_(std::chrono::steady_clock::now()) {
-    const pid_t parent = ::getpid();
-    std::fflush(nullptr);
-    pid_ = ::fork();
-    if (pid_ < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
+    pid_ = fork_point(stdout_path, stderr_path);
     if (pid_ == 0) {
-        become_point(parent, stdout_path, stderr_path);
         ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
         const int status = job();
         std::fflush(nullptr);

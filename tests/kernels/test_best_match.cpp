@@ -33,6 +33,32 @@ struct Fixture {
     }
 };
 
+
+// Every pixel's match and work counters from `search(x, y, match, work)` equal the per-pixel
+// reference's; returns how many pixels searched beyond three distance groups.
+template <typename Search>
+std::size_t require_equal_to_reference(const Plane<CensusCode>& census, const MlaGeometry& g, const SearchPlan& plan,
+                                       const AlgorithmParams& params, Search search) {
+    std::size_t deep = 0;
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            BestMatch m, fm;
+            PixelWork w, fw;
+            best_match_pixel_reference(census, g, plan, params, x, y, m, w);
+            search(x, y, fm, fw);
+            REQUIRE(fm.target == m.target);
+            REQUIRE(fm.candidate == m.candidate);
+            REQUIRE(fm.cost == m.cost);
+            REQUIRE(fw.targets_visited == w.targets_visited);
+            REQUIRE(fw.targets_present == w.targets_present);
+            REQUIRE(fw.candidates_compared == w.candidates_compared);
+            REQUIRE(fw.groups_visited == w.groups_visited);
+            REQUIRE(fw.stop == w.stop);
+            if (w.groups_visited > 3) ++deep;
+        }
+    return deep;
+}
+
 }  // namespace
 
 TEST_CASE("M = round(d_L - b_mu) candidates per target (Eq. 15)", "[best_match]") {
@@ -112,24 +138,11 @@ TEST_CASE("The row-wise search equals the per-pixel reference on a rotated non-i
     Fixture f(17.3, 0.37, 151, 113, 11);
     f.params.match_threshold_bits = 9;   // random codes match often enough to exercise every group
     const BestMatchResult fast = best_match(f.census, f.geometry, f.plan, f.params);
-    std::size_t deep = 0;
-    for (int y = 0; y < 113; ++y)
-        for (int x = 0; x < 151; ++x) {
-            BestMatch m;
-            PixelWork w;
-            best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
-            const BestMatch& fm = fast.matches.at(x, y);
-            const PixelWork& fw = fast.work.at(x, y);
-            REQUIRE(fm.target == m.target);
-            REQUIRE(fm.candidate == m.candidate);
-            REQUIRE(fm.cost == m.cost);
-            REQUIRE(fw.targets_visited == w.targets_visited);
-            REQUIRE(fw.targets_present == w.targets_present);
-            REQUIRE(fw.candidates_compared == w.candidates_compared);
-            REQUIRE(fw.groups_visited == w.groups_visited);
-            REQUIRE(fw.stop == w.stop);
-            if (w.groups_visited > 3) ++deep;
-        }
+    const std::size_t deep = require_equal_to_reference(f.census, f.geometry, f.plan, f.params,
+                                                        [&](int x, int y, BestMatch& m, PixelWork& w) {
+                                                            m = fast.matches.at(x, y);
+                                                            w = fast.work.at(x, y);
+                                                        });
     CHECK(deep > 0);
 }
 
@@ -166,21 +179,8 @@ TEST_CASE("The slice-by-slice search equals the per-pixel reference, counters in
     IncrementalSearch inc(f.geometry, f.plan, f.params);
     for (int y = 0; y < 113; ++y)
         for (int x = 0; x < 151; ++x) inc.set_code(x, y, f.census.at(x, y));
-    for (int y = 0; y < 113; ++y)
-        for (int x = 0; x < 151; ++x) {
-            BestMatch a, b;
-            PixelWork wa, wb;
-            best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, a, wa);
-            inc.search(x, y, b, wb);
-            REQUIRE(a.target == b.target);
-            REQUIRE(a.candidate == b.candidate);
-            REQUIRE(a.cost == b.cost);
-            REQUIRE(wa.targets_visited == wb.targets_visited);
-            REQUIRE(wa.targets_present == wb.targets_present);
-            REQUIRE(wa.candidates_compared == wb.candidates_compared);
-            REQUIRE(wa.groups_visited == wb.groups_visited);
-            REQUIRE(wa.stop == wb.stop);
-        }
+    CHECK(require_equal_to_reference(f.census, f.geometry, f.plan, f.params,
+                                     [&](int x, int y, BestMatch& m, PixelWork& w) { inc.search(x, y, m, w); }) > 0);
 }
 
 TEST_CASE("At the default threshold the fast search equals the reference on a rendered scene", "[best_match]") {
@@ -194,20 +194,9 @@ TEST_CASE("At the default threshold the fast search equals the reference on a re
     for (int threads : {1, 2}) {
         p.threads = threads;
         const BestMatchResult fast = best_match(census, g, plan, p);
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) {
-                BestMatch m;
-                PixelWork w;
-                best_match_pixel_reference(census, g, plan, p, x, y, m, w);
-                const BestMatch& fm = fast.matches.at(x, y);
-                const PixelWork& fw = fast.work.at(x, y);
-                REQUIRE(fm.target == m.target);
-                REQUIRE(fm.candidate == m.candidate);
-                REQUIRE(fm.cost == m.cost);
-                REQUIRE(fw.targets_visited == w.targets_visited);
-                REQUIRE(fw.targets_present == w.targets_present);
-                REQUIRE(fw.candidates_compared == w.candidates_compared);
-                REQUIRE(fw.stop == w.stop);
-            }
+        require_equal_to_reference(census, g, plan, p, [&](int x, int y, BestMatch& m, PixelWork& w) {
+            m = fast.matches.at(x, y);
+            w = fast.work.at(x, y);
+        });
     }
 }
