@@ -1,5 +1,10 @@
+# Process set-up shared by the plensim CLI and the benchmarks (apps/runtime/).
+add_library(plensim_runtime STATIC runtime/allocator_tuning.cpp)
+target_include_directories(plensim_runtime PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(plensim_runtime PRIVATE plensim_flags)
+
 file(GLOB PLENSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_executable(plensim ${PLENSIM_APP_SOURCES})
-target_link_libraries(plensim PRIVATE plensim_model plensim_kernels CLI11::CLI11 plensim_flags)
+target_link_libraries(plensim PRIVATE plensim_model plensim_kernels plensim_runtime CLI11::CLI11 plensim_flags)
 target_compile_definitions(plensim PRIVATE PLENSIM_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")

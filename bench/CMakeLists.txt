@@ -2,6 +2,6 @@ file(GLOB PLENSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 foreach(src ${PLENSIM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE plensim_model plensim_kernels benchmark::benchmark plensim_flags)
+  target_link_libraries(${name} PRIVATE plensim_model plensim_kernels plensim_runtime benchmark::benchmark plensim_flags)
 endforeach()
 target_compile_definitions(bench_sim_speed PRIVATE PLENSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

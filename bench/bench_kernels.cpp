@@ -5,6 +5,8 @@
 // so that freed frames are reused instead of fresh pages (steady-state frame loop).
 #include <benchmark/benchmark.h>
 
+#include "apps/runtime/allocator_tuning.h"
+
 #include "kernels/golden.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
@@ -69,4 +71,13 @@ BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseReal
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the plensim CLI runs: the allocator tuned (apps/runtime/allocator_tuning.h); set
+// PLENSIM_ALLOCATOR_TUNED=0 in the environment to measure with glibc's defaults.
+int main(int argc, char** argv) {
+    plensim::runtime::reexec_with_tuned_allocator(argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
