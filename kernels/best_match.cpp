@@ -4,7 +4,9 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <thread>
 
 namespace plensim {
@@ -343,9 +345,9 @@ struct FastData {
     int width = 0, height = 0;
     int lanes = 0;         // width rounded up to whole blocks
     std::ptrdiff_t stride = 0;   // row stride of the planes; columns [-pad, lanes + pad) exist (pad: code 0, invalid)
-    const std::uint8_t* c0 = nullptr;   // census bits 0-7, 8-15, 16-23; [y * stride + x]
-    const std::uint8_t* c1 = nullptr;
-    const std::uint8_t* c2 = nullptr;
+    std::uint8_t* c0 = nullptr;   // census bits 0-7, 8-15, 16-23; [y * stride + x]
+    std::uint8_t* c1 = nullptr;
+    std::uint8_t* c2 = nullptr;
     const std::uint8_t* lab = nullptr;  // label of the pixel's lens, kLabelInvalid for invalid pixels
     std::vector<std::uint8_t> target_label;   // [lens * n_targets + t], kLabelNone when absent
     bool usable = false;
@@ -353,7 +355,13 @@ struct FastData {
 
 int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
-FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params) {
+// Byte planes and labels of a frame: `store` holds the four planes (code bytes 0-7, 8-15, 16-23,
+// label); its size must be plane_elements(f) * 4 bytes. The codes are filled per row afterwards
+// (fill_code_rows). f.usable tells whether the labels are proven exact for this geometry.
+std::size_t plane_elements(const FastData& f) { return static_cast<std::size_t>(f.stride) * static_cast<std::size_t>(f.height); }
+
+FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
+                            std::vector<std::uint32_t>& store) {
     FastData f;
     f.width = g.width;
     f.height = g.height;
@@ -368,31 +376,21 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
     std::vector<std::uint8_t> label(nl);
     for (std::size_t l = 0; l < nl; ++l)
         label[l] = static_cast<std::uint8_t>(positive_mod(g.lenses[l].lattice.a, kP) * kP + positive_mod(g.lenses[l].lattice.b, kP));
-    // Byte planes in the per-thread scratch of the 32-bit path (4 bytes per element = 4 planes).
+    // Four byte planes in one vector of 32-bit elements.
     f.lanes = (g.width + kLanes - 1) / kLanes * kLanes;
     const int pad = plan.max_offset_px + 1;
     f.stride = f.lanes + 2 * pad;
-    const std::size_t n = static_cast<std::size_t>(f.stride) * g.height;
-    std::vector<std::uint32_t>& store = SearchData<std::uint32_t>::scratch_census();
+    const std::size_t n = plane_elements(f);
     store.resize(n);
     std::uint8_t* base = reinterpret_cast<std::uint8_t*>(store.data());
     std::fill(base, base + 3 * n, std::uint8_t{0});
     std::fill(base + 3 * n, base + 4 * n, kLabelInvalid);
-    std::uint8_t* c0 = base;
-    std::uint8_t* c1 = base + n;
-    std::uint8_t* c2 = base + 2 * n;
     std::uint8_t* lb = base + 3 * n;
     // Bounding box of each lens's valid pixels.
     std::vector<std::array<int, 4>> box(nl, {g.width, g.height, -1, -1});   // x0, y0, x1, y1 (inclusive)
     for (int y = 0; y < g.height; ++y) {
         const std::size_t r = static_cast<std::size_t>(y) * g.width;
         const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(f.stride) + static_cast<std::size_t>(pad);
-        for (int x = 0; x < g.width; ++x) {
-            const CensusCode code = ct.data[r + x];
-            c0[o + x] = static_cast<std::uint8_t>(code);
-            c1[o + x] = static_cast<std::uint8_t>(code >> 8);
-            c2[o + x] = static_cast<std::uint8_t>(code >> 16);
-        }
         for (int x0 = 0; x0 < g.width;) {   // runs of one lens: label and bounding box once per run
             if (!g.valid.data[r + x0]) {   // stays kLabelInvalid
                 ++x0;
@@ -411,9 +409,9 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
             x0 = x1;
         }
     }
-    f.c0 = c0 + pad;
-    f.c1 = c1 + pad;
-    f.c2 = c2 + pad;
+    f.c0 = base + pad;
+    f.c1 = base + n + pad;
+    f.c2 = base + 2 * n + pad;
     f.lab = lb + pad;
     f.target_label.assign(nl * nt, kLabelNone);
     for (std::size_t l = 0; l < nl; ++l)
@@ -446,6 +444,26 @@ FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const
                 }
             }
     f.usable = true;
+    return f;
+}
+
+// Splits the codes of rows [y0, y1) (`codes` points at row y0, width codes per row) into the byte planes.
+void fill_code_rows(const FastData& f, const CensusCode* codes, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+        const CensusCode* in = codes + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(f.width);
+        const std::ptrdiff_t o = static_cast<std::ptrdiff_t>(y) * f.stride;
+        for (int x = 0; x < f.width; ++x) {
+            f.c0[o + x] = static_cast<std::uint8_t>(in[x]);
+            f.c1[o + x] = static_cast<std::uint8_t>(in[x] >> 8);
+            f.c2[o + x] = static_cast<std::uint8_t>(in[x] >> 16);
+        }
+    }
+}
+
+FastData make_fast_data(const Plane<CensusCode>& ct, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params) {
+    // The byte planes live in the per-thread scratch of the 32-bit path.
+    FastData f = make_fast_geometry(g, plan, params, SearchData<std::uint32_t>::scratch_census());
+    if (f.usable) fill_code_rows(f, ct.data.data(), 0, g.height);
     return f;
 }
 
@@ -785,6 +803,91 @@ BestMatchResult best_match(const Plane<CensusCode>& census, const MlaGeometry& g
     BestMatchResult out{Plane<BestMatch>(geometry.width, geometry.height), Plane<PixelWork>(geometry.width, geometry.height)};
     best_match_rows(census, geometry, plan, params, 0, geometry.height, out);
     return out;
+}
+
+namespace {
+
+template <typename T>
+Plane<T> transposed_plane(const Plane<T>& in) {
+    Plane<T> out(in.height, in.width);
+    for (int y = 0; y < in.height; ++y)
+        for (int x = 0; x < in.width; ++x) out.data[out.index(y, x)] = in.data[in.index(x, y)];
+    return out;
+}
+
+// The frame mirrored at its main diagonal: pixel (x, y) becomes (y, x); the lattice bookkeeping
+// (coordinates, lookup) stays, so the targets of a lens are the same lenses.
+MlaGeometry transposed_geometry(const MlaGeometry& g) {
+    MlaGeometry t = g;
+    std::swap(t.width, t.height);
+    for (MicroLens& l : t.lenses) std::swap(l.centre_px.x, l.centre_px.y);
+    t.lens_of_pixel = transposed_plane(g.lens_of_pixel);
+    t.valid = transposed_plane(g.valid);
+    return t;
+}
+
+SearchPlan transposed_plan(const SearchPlan& plan) {
+    SearchPlan t = plan;
+    for (TargetPlan& tp : t.targets)
+        for (Candidate& k : tp.candidates) std::swap(k.dx, k.dy);
+    return t;
+}
+
+}  // namespace
+
+struct SliceSearch::Impl {
+    const SliceAxis axis;
+    const MlaGeometry* geometry;   // the geometry searched: the frame's, or its transpose (owned below)
+    const SearchPlan* plan;
+    const AlgorithmParams params;
+    MlaGeometry transposed_geometry_storage;
+    SearchPlan transposed_plan_storage;
+    std::vector<std::uint32_t> store;   // the byte planes, owned (not the per-thread scratch)
+    FastData fast;
+    BestMatchResult slice_out;          // column-major: results in the transposed frame
+    Impl(const MlaGeometry& g, const SearchPlan& p, const AlgorithmParams& a, SliceAxis ax) : axis(ax), params(a) {
+        if (axis == SliceAxis::columns) {
+            transposed_geometry_storage = transposed_geometry(g);
+            transposed_plan_storage = transposed_plan(p);
+            geometry = &transposed_geometry_storage;
+            plan = &transposed_plan_storage;
+            slice_out = {Plane<BestMatch>(g.height, g.width), Plane<PixelWork>(g.height, g.width)};
+        } else {
+            geometry = &g;
+            plan = &p;
+        }
+        fast = make_fast_geometry(*geometry, *plan, params, store);
+    }
+};
+
+SliceSearch::SliceSearch(const MlaGeometry& geometry, const SearchPlan& plan, const AlgorithmParams& params, SliceAxis axis)
+    : impl_(std::make_unique<Impl>(geometry, plan, params, axis)) {}
+
+SliceSearch::~SliceSearch() = default;
+
+bool SliceSearch::usable() const { return impl_->fast.usable; }
+
+int SliceSearch::reach_slices() const {
+    int reach = 0;   // along the searched rows' y axis (the frame's x for columns)
+    for (const TargetPlan& tp : impl_->plan->targets)
+        for (const Candidate& k : tp.candidates) reach = std::max(reach, std::abs(k.dy));
+    return reach;
+}
+
+void SliceSearch::set_slice(int s, const CensusCode* codes) { fill_code_rows(impl_->fast, codes, s, s + 1); }
+
+void SliceSearch::search_slices(int s_begin, int s_end, BestMatchResult& out) {
+    Impl& m = *impl_;
+    if (m.axis == SliceAxis::rows) {
+        search_rows_fast(m.fast, *m.geometry, *m.plan, m.params, s_begin, s_end, out);
+        return;
+    }
+    search_rows_fast(m.fast, *m.geometry, *m.plan, m.params, s_begin, s_end, m.slice_out);
+    for (int s = s_begin; s < s_end; ++s)   // row s of the transpose is column s of the frame
+        for (int i = 0; i < m.geometry->width; ++i) {
+            out.matches.data[out.matches.index(s, i)] = m.slice_out.matches.data[m.slice_out.matches.index(i, s)];
+            out.work.data[out.work.index(s, i)] = m.slice_out.work.data[m.slice_out.work.index(i, s)];
+        }
 }
 
 void best_match_pixel_reference(const Plane<CensusCode>& census, const MlaGeometry& g, const SearchPlan& plan,

@@ -2,6 +2,7 @@
 // Best-match computation (Section 4, 5.2-5.3): epipolar search of each valid reference
 // pixel in its target micro-images with the Hamming cost, with the early-termination rule.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "kernels/census.h"
@@ -66,6 +67,36 @@ void best_match_rows(const Plane<CensusCode>& census, const MlaGeometry& geometr
 
 BestMatchResult best_match(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,
                            const AlgorithmParams& params);
+
+// The fast search for codes that arrive slice by slice (the SystemC best-match stage): the frame's
+// geometry part is built once, then each slice's codes are set as they are produced and a slice is
+// searched once the slices it reads are set. Slices are rows, or columns for a column-major scan
+// (searched as the rows of the transposed frame, which gives the same per-pixel results). Same
+// results and counters as best_match. Frames outside the fast path's limits (codes wider than 24
+// bits, label conflicts, see best_match.cpp) are not usable; use IncrementalSearch for them.
+enum class SliceAxis : std::uint8_t { rows, columns };
+
+class SliceSearch {
+public:
+    SliceSearch(const MlaGeometry& geometry, const SearchPlan& plan, const AlgorithmParams& params, SliceAxis axis);
+    ~SliceSearch();
+    SliceSearch(const SliceSearch&) = delete;
+    SliceSearch& operator=(const SliceSearch&) = delete;
+
+    [[nodiscard]] bool usable() const;
+    // Slices before and after slice s whose codes the search of slice s reads (the largest candidate
+    // offset along the scan axis).
+    [[nodiscard]] int reach_slices() const;
+    // The codes of slice s in scan order: a row left to right, or a column top to bottom.
+    void set_slice(int s, const CensusCode* codes);
+    // Slices [s_begin, s_end) into `out` (frame-sized, image orientation); the slices s + d their
+    // candidates read (|d| <= reach_slices(), inside the frame) must have been set. Only usable().
+    void search_slices(int s_begin, int s_end, BestMatchResult& out);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 // Search of one pixel, straightforward; the reference the fast path is tested against.
 void best_match_pixel_reference(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,

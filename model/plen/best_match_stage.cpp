@@ -143,12 +143,18 @@ void best_match_stage::run() {
     const bool from_ddr = f_.design.best_match.census_storage == CensusStorage::ddr;
     sc_core::sc_time census_needed_at = sc_core::SC_ZERO_TIME;
     int census_seen = 0;
+    std::vector<CensusCode> slice_codes(static_cast<std::size_t>(length));
     for (int s = 0; s < slices; ++s) {
         const int need = std::min(slices, s + f_.census_reach_forward + 1);
         sc_core::sc_time t0 = sc_core::sc_time_stamp();
         f_.census_out.wait_for(need);
-        for (; census_seen < need; ++census_seen)
+        for (; census_seen < need; ++census_seen) {
             census_needed_at = std::max(census_needed_at, f_.census_ready[static_cast<std::size_t>(census_seen)]);
+            if (f_.slice_search) {
+                for (int i = 0; i < length; ++i) slice_codes[static_cast<std::size_t>(i)] = f_.census.data[f_.pixel_of(census_seen, i)];
+                f_.slice_search->set_slice(census_seen, slice_codes.data());
+            }
+        }
         wait_until(census_needed_at);
         st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
         t0 = sc_core::sc_time_stamp();
@@ -156,6 +162,7 @@ void best_match_stage::run() {
         st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
 
         std::uint64_t compute = 0, stall = 0, waited = 0;
+        if (f_.slice_search) f_.slice_search->search_slices(s, s + 1, f_.matches);   // = best_match on this slice
         busy.write(true);
         for (int i = 0; i < length; ++i) {
             const std::size_t p = f_.pixel_of(s, i);
@@ -166,7 +173,7 @@ void best_match_stage::run() {
             if (f_.functional) {
                 m = f_.functional->matches.matches.data[p];
                 w = f_.functional->matches.work.data[p];
-            } else {
+            } else if (f_.search) {
                 f_.search->search(x, y, m, w);   // = best_match_pixel_reference (tests/kernels/test_best_match.cpp)
             }
             PixelWork timed = w;   // the trip counts this pixel is charged with

@@ -118,7 +118,7 @@ void census_stage::transform() {
                 f_.census.data[p] = f_.functional->census.data[p];
             } else {
                 f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
-                f_.search->set_code(x, y, f_.census.data[p]);
+                if (f_.search) f_.search->set_code(x, y, f_.census.data[p]);
             }
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.

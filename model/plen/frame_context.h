@@ -80,7 +80,10 @@ struct frame_context {
     StageSchedule schedule;
     GreyImage image;                 // as read from DDR by the census stage
     Plane<CensusCode> census;
-    std::unique_ptr<IncrementalSearch> search;   // best-match search over the codes as they arrive
+    // Best-match search over the codes as they arrive: the vectorised slice search when the frame
+    // suits it, otherwise the per-pixel search (one of the two is set).
+    std::unique_ptr<SliceSearch> slice_search;
+    std::unique_ptr<IncrementalSearch> search;
     // Functional results of this frame computed before (a timing-only re-simulation): the stages
     // take their data and trip counts from here instead of computing them. nullptr: compute.
     const FunctionalFrame* functional = nullptr;

@@ -200,3 +200,37 @@ TEST_CASE("At the default threshold the fast search equals the reference on a re
         });
     }
 }
+
+TEST_CASE("The slice search, fed one slice at a time, equals the per-pixel reference", "[best_match]") {
+    // As the SystemC best-match stage drives it: slice s is searched as soon as the slices it reads
+    // (s + reach_slices()) are set, before the later slices exist. Rows, and columns (the transposed
+    // frame), at the packed (4) and unpacked (9) thresholds.
+    const RenderedScene sc = render_scene(builtin_scene("rotated_noninteger"));
+    for (SliceAxis axis : {SliceAxis::rows, SliceAxis::columns})
+        for (int threshold : {4, 9}) {
+            AlgorithmParams p;
+            p.match_threshold_bits = threshold;
+            const LensLattice lattice(sc.calibration, sc.raw.width, sc.raw.height);
+            const MlaGeometry g = compute_mla_geometry(lattice, sc.calibration, sc.raw.width, sc.raw.height);
+            const SearchPlan plan = make_search_plan(lattice, g, p);
+            const Plane<CensusCode> census = census_transform(sc.raw, g, p.census_window);
+            SliceSearch search(g, plan, p, axis);
+            REQUIRE(search.usable());
+            const bool rows = axis == SliceAxis::rows;
+            const int slices = rows ? g.height : g.width, length = rows ? g.width : g.height;
+            BestMatchResult out{Plane<BestMatch>(g.width, g.height), Plane<PixelWork>(g.width, g.height)};
+            std::vector<CensusCode> codes(static_cast<std::size_t>(length));
+            int set = 0;
+            for (int s = 0; s < slices; ++s) {
+                for (; set < std::min(slices, s + search.reach_slices() + 1); ++set) {
+                    for (int i = 0; i < length; ++i) codes[static_cast<std::size_t>(i)] = rows ? census.at(i, set) : census.at(set, i);
+                    search.set_slice(set, codes.data());
+                }
+                search.search_slices(s, s + 1, out);
+            }
+            require_equal_to_reference(census, g, plan, p, [&](int x, int y, BestMatch& m, PixelWork& w) {
+                m = out.matches.at(x, y);
+                w = out.work.at(x, y);
+            });
+        }
+}
