@@ -6,6 +6,6 @@
 #include "apps/runtime/allocator_tuning.h"
 
 int main(int argc, char** argv) {
-    plensim::runtime::reexec_with_tuned_allocator(argv);
+    plensim::runtime::tune_allocator();
     return plensim::app::run_cli(std::vector<std::string>(argv + 1, argv + argc));
 }

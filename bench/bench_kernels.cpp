@@ -72,9 +72,9 @@ BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseReal
 }  // namespace
 
 // As the plensim CLI runs: the allocator tuned (apps/runtime/allocator_tuning.h); set
-// PLENSIM_ALLOCATOR_TUNED=0 in the environment to measure with glibc's defaults.
+// PLENSIM_DEFAULT_ALLOCATOR=1 in the environment to measure with glibc's defaults.
 int main(int argc, char** argv) {
-    plensim::runtime::reexec_with_tuned_allocator(argv);
+    plensim::runtime::tune_allocator();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();

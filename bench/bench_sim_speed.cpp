@@ -67,7 +67,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    plensim::runtime::reexec_with_tuned_allocator(argv);   // as the plensim CLI runs
+    plensim::runtime::tune_allocator();   // as the plensim CLI runs
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     const std::string design = argc > 1 ? argv[1] : std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml";
     const std::string cache_dir = "/tmp/plensim_bench_cache_" + std::to_string(getpid());
