@@ -74,8 +74,6 @@ BestMatchResult best_match(const Plane<CensusCode>& census, const MlaGeometry& g
 // (searched as the rows of the transposed frame, which gives the same per-pixel results). Same
 // results and counters as best_match. Frames outside the fast path's limits (codes wider than 24
 // bits, label conflicts, see best_match.cpp) are not usable; use IncrementalSearch for them.
-enum class SliceAxis : std::uint8_t { rows, columns };
-
 class SliceSearch {
 public:
     SliceSearch(const MlaGeometry& geometry, const SearchPlan& plan, const AlgorithmParams& params, SliceAxis axis);

@@ -33,31 +33,40 @@ CensusCode census_at(const GreyImage& image, const MlaGeometry& g, int window, i
 namespace {
 
 // Row-wise form of census_at: for each window offset, one vectorisable pass over a padded row.
-// Code is uint32_t for windows up to 5x5 (24 bits) so that the lanes are 32 bits wide.
+// Code is uint32_t for windows up to 5x5 (24 bits) so that the lanes are 32 bits wide. The padded
+// planes hold slices as rows (stride pw); `transposed`: the slices are image columns, so the window
+// offset (dx, dy) is dx slices and dy positions away. Slices [s0, s1) go to out (length per slice).
 template <typename Code>
-void census_rows(const std::vector<std::int32_t>& key, const std::vector<std::uint8_t>& pix, int pw, int w, int h,
-                 int half, Plane<CensusCode>& out) {
-    std::vector<Code> acc(static_cast<std::size_t>(w));
-    for (int y = 0; y < h; ++y) {
+void census_slices(const std::int32_t* key, const std::uint8_t* pix, int pw, int length, int half, bool transposed,
+                   int s0, int s1, CensusCode* out) {
+    std::vector<Code> acc(static_cast<std::size_t>(length));
+    for (int s = s0; s < s1; ++s) {
         Code* __restrict row = acc.data();
-        for (int x = 0; x < w; ++x) row[x] = 0;
-        const std::size_t base = static_cast<std::size_t>(y + half) * pw + half;
+        for (int x = 0; x < length; ++x) row[x] = 0;
+        const std::size_t base = static_cast<std::size_t>(s + half) * pw + half;
         const std::int32_t* kc = &key[base];
         const std::uint8_t* ic = &pix[base];
-        for (int dy = -half; dy <= half; ++dy)
+        for (int dy = -half; dy <= half; ++dy)   // raster order of the window: the bit order of census_at
             for (int dx = -half; dx <= half; ++dx) {
                 if (dx == 0 && dy == 0) continue;
-                const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(dy) * pw + dx;
+                const std::ptrdiff_t off = transposed ? static_cast<std::ptrdiff_t>(dx) * pw + dy
+                                                      : static_cast<std::ptrdiff_t>(dy) * pw + dx;
                 const std::int32_t* kn = kc + off;
                 const std::uint8_t* in = ic + off;
-                for (int x = 0; x < w; ++x) {
+                for (int x = 0; x < length; ++x) {
                     const Code bit = (kc[x] >= 0) & (kn[x] == kc[x]) & (ic[x] < in[x]);
                     row[x] = static_cast<Code>((row[x] << 1) | bit);
                 }
             }
-        CensusCode* dst = &out.data[out.index(0, y)];
-        for (int x = 0; x < w; ++x) dst[x] = row[x];
+        CensusCode* dst = out + static_cast<std::size_t>(s - s0) * static_cast<std::size_t>(length);
+        for (int x = 0; x < length; ++x) dst[x] = row[x];
     }
+}
+
+void census_slices_any(const std::int32_t* key, const std::uint8_t* pix, int pw, int length, int window, bool transposed,
+                       int s0, int s1, CensusCode* out) {
+    if (census_bits(window) <= 32) census_slices<std::uint32_t>(key, pix, pw, length, window / 2, transposed, s0, s1, out);
+    else census_slices<CensusCode>(key, pix, pw, length, window / 2, transposed, s0, s1, out);
 }
 
 }  // namespace
@@ -80,9 +89,28 @@ Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g,
         }
     }
     Plane<CensusCode> out(w, h, 0);
-    if (census_bits(window) <= 32) census_rows<std::uint32_t>(key, pix, pw, w, h, half, out);
-    else census_rows<CensusCode>(key, pix, pw, w, h, half, out);
+    census_slices_any(key.data(), pix.data(), pw, w, window, false, 0, h, out.data.data());
     return out;
+}
+
+SliceCensus::SliceCensus(const MlaGeometry& g, int window, SliceAxis axis)
+    : window_(window), half_(window / 2), transposed_(axis == SliceAxis::columns),
+      slices_(transposed_ ? g.width : g.height), length_(transposed_ ? g.height : g.width), padded_length_(length_ + 2 * half_),
+      key_(static_cast<std::size_t>(padded_length_) * static_cast<std::size_t>(slices_ + 2 * half_), -1),
+      pix_(key_.size(), 0) {
+    for (int s = 0; s < slices_; ++s)
+        for (int i = 0; i < length_; ++i) {
+            const std::size_t p = transposed_ ? g.valid.index(s, i) : g.valid.index(i, s);
+            key_[at(s, i)] = g.valid.data[p] ? g.lens_of_pixel.data[p] : -1;
+        }
+}
+
+void SliceCensus::set_image_slice(int s, const std::uint8_t* pixels) {
+    for (int i = 0; i < length_; ++i) pix_[at(s, i)] = pixels[i];
+}
+
+void SliceCensus::transform_slice(int s, CensusCode* codes) const {
+    census_slices_any(key_.data(), pix_.data(), padded_length_, length_, window_, transposed_, s, s + 1, codes);
 }
 
 }  // namespace plensim

@@ -1,6 +1,7 @@
 #pragma once
 // Census transform (Eqs. 13-14) restricted to the reference pixel's micro-image.
 #include <cstdint>
+#include <vector>
 
 #include "kernels/lattice.h"
 #include "kernels/plane.h"
@@ -18,6 +19,30 @@ Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& ge
 
 // Census of a single pixel (the reference for tests and for the SystemC census stage).
 CensusCode census_at(const GreyImage& image, const MlaGeometry& geometry, int window, int x, int y);
+
+// The census of an image that arrives slice by slice (the SystemC census stage): rows, or columns
+// for a column-major scan. Same codes as census_transform.
+class SliceCensus {
+public:
+    SliceCensus(const MlaGeometry& geometry, int window, SliceAxis axis);
+    // Slices before and after slice s whose pixels its codes depend on.
+    [[nodiscard]] int reach_slices() const { return half_; }
+    // Pixels of slice s in scan order: a row left to right, or a column top to bottom.
+    void set_image_slice(int s, const std::uint8_t* pixels);
+    // Codes of slice s in scan order; slices s - reach_slices() .. s + reach_slices() (inside the
+    // frame) must have been set.
+    void transform_slice(int s, CensusCode* codes) const;
+
+private:
+    [[nodiscard]] std::size_t at(int s, int i) const {
+        return static_cast<std::size_t>(s + half_) * static_cast<std::size_t>(padded_length_) + static_cast<std::size_t>(i + half_);
+    }
+    int window_, half_;
+    bool transposed_;
+    int slices_, length_, padded_length_;
+    std::vector<std::int32_t> key_;   // lens of a valid pixel, -1 otherwise and in the padding
+    std::vector<std::uint8_t> pix_;
+};
 
 [[nodiscard]] constexpr int census_bits(int window) { return window * window - 1; }
 

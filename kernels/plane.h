@@ -23,6 +23,9 @@ struct Plane {
     bool operator==(const Plane&) const = default;
 };
 
+// Scan order of a frame that arrives in slices (the SystemC stages): rows, or columns (Fig. 16).
+enum class SliceAxis : std::uint8_t { rows, columns };
+
 using GreyImage = Plane<std::uint8_t>;   // raw sensor image, 8-bit grey
 using DepthMap = Plane<float>;           // virtual depth, 0 = no estimate
 

@@ -92,11 +92,13 @@ void census_stage::transform() {
     stage_stats& st = f_.census_stats;
     st.start_time = sc_core::sc_time_stamp();
     const int slices = f_.slice_count(), length = f_.slice_length(), half = f_.window_half;
-    const int window = f_.design.algorithm.census_window;
     const LoopTiming& loop = f_.schedule.census;
     const bool to_ddr = f_.design.best_match.census_storage != CensusStorage::bram;
     const int code_bytes = f_.census_code_bytes();
     std::vector<std::uint8_t> codes(static_cast<std::size_t>(length) * code_bytes);
+    std::vector<std::uint8_t> slice_pixels(static_cast<std::size_t>(length));
+    std::vector<CensusCode> slice_codes(static_cast<std::size_t>(length));
+    int image_seen = 0;   // image slices handed to the census kernel
     sc_core::sc_time image_needed_at = sc_core::SC_ZERO_TIME;
     for (int s = 0; s < slices; ++s) {
         const int need = std::min(slices, s + half + 1);
@@ -110,15 +112,22 @@ void census_stage::transform() {
         if (!to_ddr) f_.census_out.wait_for_space(s);
         st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
 
-        for (int i = 0; i < length; ++i) {
-            const std::size_t p = f_.pixel_of(s, i);
-            const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
-            const int y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
-            if (f_.functional) {
+        if (f_.functional) {
+            for (int i = 0; i < length; ++i) {
+                const std::size_t p = f_.pixel_of(s, i);
                 f_.census.data[p] = f_.functional->census.data[p];
-            } else {
-                f_.census.data[p] = census_at(f_.image, f_.geometry, window, x, y);
-                if (f_.search) f_.search->set_code(x, y, f_.census.data[p]);
+            }
+        } else {   // = census_at of every pixel of the slice (tests/kernels/test_census.cpp)
+            for (; image_seen < need; ++image_seen) {
+                for (int i = 0; i < length; ++i) slice_pixels[static_cast<std::size_t>(i)] = f_.image.data[f_.pixel_of(image_seen, i)];
+                f_.slice_census->set_image_slice(image_seen, slice_pixels.data());
+            }
+            f_.slice_census->transform_slice(s, slice_codes.data());
+            for (int i = 0; i < length; ++i) {
+                const std::size_t p = f_.pixel_of(s, i);
+                f_.census.data[p] = slice_codes[static_cast<std::size_t>(i)];
+                if (f_.search) f_.search->set_code(static_cast<int>(p % static_cast<std::size_t>(f_.width)),
+                                                   static_cast<int>(p / static_cast<std::size_t>(f_.width)), f_.census.data[p]);
             }
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.

@@ -65,6 +65,7 @@ struct frame_context {
 
     // Slices along the scan order (Fig. 16: the buffer slides along slices).
     [[nodiscard]] bool row_major() const { return design.scan == ScanOrder::row_major; }
+    [[nodiscard]] SliceAxis slice_axis() const { return row_major() ? SliceAxis::rows : SliceAxis::columns; }
     [[nodiscard]] int slice_count() const { return row_major() ? height : width; }
     [[nodiscard]] int slice_length() const { return row_major() ? width : height; }
     [[nodiscard]] int census_code_bytes() const { return census_bits(design.algorithm.census_window) <= 32 ? 4 : 8; }
@@ -80,6 +81,7 @@ struct frame_context {
     StageSchedule schedule;
     GreyImage image;                 // as read from DDR by the census stage
     Plane<CensusCode> census;
+    std::unique_ptr<SliceCensus> slice_census;   // the census transform over the image as it arrives
     // Best-match search over the codes as they arrive: the vectorised slice search when the frame
     // suits it, otherwise the per-pixel search (one of the two is set).
     std::unique_ptr<SliceSearch> slice_search;

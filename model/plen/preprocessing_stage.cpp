@@ -20,9 +20,10 @@ void preprocessing_stage::run() {
     if (f_.validity_lut)   // BS2pp writes the validity lookup table (Section 5.5); its timing is the loop below
         for (std::size_t p = 0; p < f_.geometry.valid.data.size(); ++p) f_.validity_lut->poke(p, f_.geometry.valid.data[p]);
     if (!f_.functional) {
+        f_.slice_census = std::make_unique<SliceCensus>(f_.geometry, f_.design.algorithm.census_window, f_.slice_axis());
         if (f_.design.best_match.census_storage != CensusStorage::lens_buffer) {   // lens by lens: per pixel
             f_.slice_search = std::make_unique<SliceSearch>(f_.geometry, f_.plan, f_.design.algorithm,
-                                                            f_.row_major() ? SliceAxis::rows : SliceAxis::columns);
+                                                            f_.slice_axis());
             if (!f_.slice_search->usable()) f_.slice_search.reset();
         }
         if (!f_.slice_search) f_.search = std::make_unique<IncrementalSearch>(f_.geometry, f_.plan, f_.design.algorithm);

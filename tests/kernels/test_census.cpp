@@ -62,6 +62,35 @@ TEST_CASE("Row-wise census equals the per-pixel definition for 3x3, 5x5 and 7x7"
     }
 }
 
+TEST_CASE("Slice-by-slice census (rows and columns) equals the per-pixel definition", "[census]") {
+    // As the SystemC census stage drives it: slice s is transformed once slices up to
+    // s + reach_slices() are set; later slices do not exist yet.
+    const Calibration c = test::make_calibration(17.3, 0.21, 1.0);
+    const LensLattice lattice(c, 97, 83);
+    const MlaGeometry g = compute_mla_geometry(lattice, c, 97, 83);
+    GreyImage img(97, 83);
+    std::mt19937 rng(11);
+    for (auto& v : img.data) v = std::uint8_t(rng() & 0xff);
+    for (SliceAxis axis : {SliceAxis::rows, SliceAxis::columns})
+        for (int window : {3, 5, 7}) {
+            SliceCensus census(g, window, axis);
+            const bool rows = axis == SliceAxis::rows;
+            const int slices = rows ? 83 : 97, length = rows ? 97 : 83;
+            std::vector<std::uint8_t> pixels(static_cast<std::size_t>(length));
+            std::vector<CensusCode> codes(static_cast<std::size_t>(length));
+            int set = 0;
+            for (int s = 0; s < slices; ++s) {
+                for (; set < std::min(slices, s + census.reach_slices() + 1); ++set) {
+                    for (int i = 0; i < length; ++i) pixels[static_cast<std::size_t>(i)] = rows ? img.at(i, set) : img.at(set, i);
+                    census.set_image_slice(set, pixels.data());
+                }
+                census.transform_slice(s, codes.data());
+                for (int i = 0; i < length; ++i)
+                    REQUIRE(codes[static_cast<std::size_t>(i)] == (rows ? census_at(img, g, window, i, s) : census_at(img, g, window, s, i)));
+            }
+        }
+}
+
 TEST_CASE("Hamming distance counts differing bits", "[census]") {
     CHECK(hamming_distance(0, 0) == 0);
     CHECK(hamming_distance(0xFFFFFFu, 0) == 24);
