@@ -3,6 +3,31 @@
 #include <algorithm>
 
 namespace plensim::plen {
+namespace {
+
+// best_match_pixel_cycles depends only on whether the pixel is searched and on its target count:
+// one entry per count (the frame has ~260 k pixels, the plan <= 255 targets).
+class pixel_cycles_by_targets {
+public:
+    explicit pixel_cycles_by_targets(const StageSchedule& s, std::size_t targets) {
+        PixelWork w;
+        invalid_ = static_cast<std::uint64_t>(best_match_pixel_cycles(s, w));
+        w.stop = StopReason::all_targets_searched;
+        for (std::size_t t = 0; t <= targets; ++t) {
+            w.targets_visited = static_cast<std::uint8_t>(t);
+            searched_.push_back(static_cast<std::uint64_t>(best_match_pixel_cycles(s, w)));
+        }
+    }
+    [[nodiscard]] std::uint64_t operator()(const PixelWork& w) const {
+        return w.stop == StopReason::invalid_pixel ? invalid_ : searched_[w.targets_visited];
+    }
+
+private:
+    std::uint64_t invalid_ = 0;
+    std::vector<std::uint64_t> searched_;
+};
+
+}  // namespace
 
 best_match_stage::best_match_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
     : sc_module(name), busy("busy"), f_(frame), start_(start) {
@@ -90,6 +115,7 @@ void best_match_stage::run_by_lens() {
     for (const sc_core::sc_time& t : f_.census_ready) census_done = std::max(census_done, t);
     wait_until(census_done);
     st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+    const pixel_cycles_by_targets pixel_cycles(f_.schedule, f_.plan.targets.size());
     std::vector<std::vector<std::int32_t>> pixels_of_lens(g.lenses.size());
     for (std::size_t p = 0; p < g.lens_of_pixel.data.size(); ++p)
         pixels_of_lens[static_cast<std::size_t>(g.lens_of_pixel.data[p])].push_back(static_cast<std::int32_t>(p));
@@ -112,7 +138,7 @@ void best_match_stage::run_by_lens() {
                 timed.stop = StopReason::all_targets_searched;
             }
             targets = std::max<int>(targets, timed.targets_visited);
-            compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, timed));
+            compute += pixel_cycles(timed);
             st.iterations += timed.targets_visited;
         }
         // BS1bc: the target micro-images any pixel of this lens searches, then the search.
@@ -144,6 +170,7 @@ void best_match_stage::run() {
     sc_core::sc_time census_needed_at = sc_core::SC_ZERO_TIME;
     int census_seen = 0;
     std::vector<CensusCode> slice_codes(static_cast<std::size_t>(length));
+    const pixel_cycles_by_targets pixel_cycles(f_.schedule, f_.plan.targets.size());
     for (int s = 0; s < slices; ++s) {
         const int need = std::min(slices, s + f_.census_reach_forward + 1);
         sc_core::sc_time t0 = sc_core::sc_time_stamp();
@@ -188,7 +215,7 @@ void best_match_stage::run() {
                 waited = compute + stall;
                 stall += ddr_stall_cycles(x, y, timed, sc_core::sc_time_stamp());
             }
-            compute += static_cast<std::uint64_t>(best_match_pixel_cycles(f_.schedule, timed));
+            compute += pixel_cycles(timed);
             st.iterations += timed.targets_visited;
         }
         sc_core::wait(f_.clock * static_cast<double>(compute + stall - waited));

@@ -38,6 +38,22 @@ std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element
     return static_cast<std::size_t>((in / cols) * w + x0 + in % cols);
 }
 
+frame_element_cursor::frame_element_cursor(const frame_context& f, std::uint64_t first)
+    : blocks_(f.design.memory.image_layout != ImageLayout::row_major), width_(static_cast<std::size_t>(f.width)),
+      height_(static_cast<std::size_t>(f.height)),
+      block_(blocks_ ? static_cast<std::size_t>(f.design.memory.block_columns) : 1) {
+    if (!blocks_) {
+        width_ = 1;
+        row_ = static_cast<std::size_t>(first);
+        return;
+    }
+    const std::uint64_t stripe = first / (height_ * block_), in = first % (height_ * block_);
+    x0_ = static_cast<std::size_t>(stripe) * block_;
+    cols_ = std::min(block_, width_ - x0_);
+    row_ = static_cast<std::size_t>(in) / cols_;
+    col_ = static_cast<std::size_t>(in) % cols_;
+}
+
 census_stage::census_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
     : sc_module(name), busy("busy"), f_(frame), start_(start) {
     SC_HAS_PROCESS(census_stage);
@@ -67,8 +83,8 @@ void census_stage::read_image() {
                 const sc_core::sc_time end = f_.memory->transfer(ports[port_index], tlm::TLM_READ_COMMAND, r.addr + done,
                                                                  buffer.data(), chunk, sc_core::sc_time_stamp());
                 ready = std::max(ready, end);
-                for (std::uint64_t i = 0; i < chunk; ++i)
-                    f_.image.data[frame_pixel_at_element(f_, r.addr + done + i - f_.image_addr)] = buffer[i];
+                frame_element_cursor at(f_, r.addr + done - f_.image_addr);
+                for (std::uint64_t i = 0; i < chunk; ++i, at.next()) f_.image.data[at.pixel()] = buffer[i];
                 ++f_.census_stats.transactions;
                 f_.census_stats.bytes += chunk;
                 done += chunk;

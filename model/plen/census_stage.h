@@ -35,4 +35,29 @@ std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::u
 // Pixel (row-major index) of the element stored at `element` elements from a frame buffer's base.
 std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element);
 
+// The pixels of consecutive elements of a frame buffer, from `first_element` on: the same as
+// frame_pixel_at_element(f, first_element + k) for k = 0, 1, ..., without a division per element.
+class frame_element_cursor {
+public:
+    frame_element_cursor(const frame_context& f, std::uint64_t first_element);
+    [[nodiscard]] std::size_t pixel() const { return row_ * width_ + x0_ + col_; }
+    void next() {
+        if (!blocks_) {
+            ++row_;   // row-major layout: element = pixel (row_ counts pixels, width_ = 1)
+            return;
+        }
+        if (++col_ < cols_) return;
+        col_ = 0;
+        if (++row_ < height_) return;
+        row_ = 0;   // next stripe of column blocks
+        x0_ += block_;
+        cols_ = std::min(block_, width_ - x0_);
+    }
+
+private:
+    bool blocks_;
+    std::size_t width_, height_, block_;
+    std::size_t x0_ = 0, cols_ = 0, row_ = 0, col_ = 0;   // stripe's first column and width; position in it
+};
+
 }  // namespace plensim::plen

@@ -43,8 +43,9 @@ void depth_stage::run() {
         for (const byte_run& r : frame_slice_runs(f_, s, f_.depth_addr, sizeof(float), true)) {
             const std::uint64_t first = (r.addr - f_.depth_addr) / sizeof(float);
             std::vector<std::uint8_t> words(r.bytes);
-            for (std::uint64_t k = 0; k < r.bytes / sizeof(float); ++k)
-                std::memcpy(&words[k * sizeof(float)], &f_.depth.data[frame_pixel_at_element(f_, first + k)], sizeof(float));
+            frame_element_cursor at(f_, first);
+            for (std::uint64_t k = 0; k < r.bytes / sizeof(float); ++k, at.next())
+                std::memcpy(&words[k * sizeof(float)], &f_.depth.data[at.pixel()], sizeof(float));
             writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, r.addr, words.data(),
                                                                     r.bytes, sc_core::sc_time_stamp()));
             ++st.transactions;

@@ -55,8 +55,8 @@ plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg
 void plen_system::load_image(const GreyImage& image) {
     // The PS stores the frame in the layout the accelerator reads (Fig. 15b for column blocks).
     std::vector<std::uint8_t> stored(image.data.size());
-    for (std::size_t offset = 0; offset < stored.size(); ++offset)
-        stored[offset] = image.data[plen::frame_pixel_at_element(plen.frame(), offset)];
+    plen::frame_element_cursor at(plen.frame(), 0);
+    for (std::size_t offset = 0; offset < stored.size(); ++offset, at.next()) stored[offset] = image.data[at.pixel()];
     platform.ddr_write_dbg(driver_params_.image_addr, stored.data(), stored.size());
 }
 
@@ -66,7 +66,8 @@ DepthMap plen_system::read_depth_map() {
     std::vector<float> stored(static_cast<std::size_t>(f.width) * f.height);
     platform.ddr_read_dbg(driver_params_.depth_addr, stored.data(), stored.size() * sizeof(float));
     DepthMap d(f.width, f.height, 0.0f);
-    for (std::size_t e = 0; e < stored.size(); ++e) d.data[plen::frame_pixel_at_element(f, e)] = stored[e];
+    plen::frame_element_cursor at(f, 0);
+    for (std::size_t e = 0; e < stored.size(); ++e, at.next()) d.data[at.pixel()] = stored[e];
     return d;
 }
 
