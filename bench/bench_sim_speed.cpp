@@ -5,11 +5,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <systemc>
 
@@ -81,26 +83,51 @@ int main(int argc, char** argv) {
         return std::to_string(out.report["accelerator_cycles"].get<std::uint64_t>()) + " " + std::to_string(wall) + " " +
                std::to_string(out.report["simulation_wall_s"].get<double>());
     };
-    // First run: functional results computed (and cached); second: a timing-only re-run.
-    const std::string frame = in_child(run_once);
-    const std::string again = in_child(run_once);
+    // Each measurement in a fresh child, repeated; medians. A cold run computes the functional
+    // results (and fills a fresh cache); a timing-only run takes them from that cache.
+    constexpr int kRepetitions = 5;
+    struct run_figures {
+        std::uint64_t cycles = 0;
+        double frame_wall = 0, sim_wall = 0;
+    };
+    auto parse = [](const std::string& text) {
+        run_figures r;
+        std::sscanf(text.c_str(), "%lu %lf %lf", &r.cycles, &r.frame_wall, &r.sim_wall);
+        return r;
+    };
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    std::vector<double> frame_walls, sim_walls, again_sims, clock_walls;
+    std::uint64_t cycles = 0, again_cycles = 0;
+    for (int i = 0; i < kRepetitions; ++i) {
+        std::filesystem::remove_all(cache_dir);
+        const run_figures cold = parse(in_child(run_once));
+        const run_figures again = parse(in_child(run_once));
+        cycles = cold.cycles;
+        again_cycles = again.cycles;
+        frame_walls.push_back(cold.frame_wall);
+        sim_walls.push_back(cold.sim_wall);
+        again_sims.push_back(again.sim_wall);
+    }
     std::filesystem::remove_all(cache_dir);
-    std::uint64_t cycles = 0;
-    double frame_wall = 0, sim_wall = 0, again_wall = 0, again_sim = 0;
-    std::uint64_t again_cycles = 0;
-    std::sscanf(frame.c_str(), "%lu %lf %lf", &cycles, &frame_wall, &sim_wall);
-    std::sscanf(again.c_str(), "%lu %lf %lf", &again_cycles, &again_wall, &again_sim);
-    const std::string clock = in_child([&] {
-        sc_core::sc_clock clk("clk", sc_core::sc_time(5, sc_core::SC_NS));
-        ticker t("ticker", cycles);
-        t.clk(clk);
-        const auto t0 = std::chrono::steady_clock::now();
-        sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-        sc_core::sc_start();
-        return std::to_string(seconds_since(t0));
-    });
-    const double clock_wall = std::atof(clock.c_str());
+    for (int i = 0; i < kRepetitions; ++i) {
+        const std::string clock = in_child([&] {
+            sc_core::sc_clock clk("clk", sc_core::sc_time(5, sc_core::SC_NS));
+            ticker t("ticker", cycles);
+            t.clk(clk);
+            const auto t0 = std::chrono::steady_clock::now();
+            sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+            sc_core::sc_start();
+            return std::to_string(seconds_since(t0));
+        });
+        clock_walls.push_back(std::atof(clock.c_str()));
+    }
+    const double frame_wall = median(frame_walls), sim_wall = median(sim_walls), again_sim = median(again_sims),
+                 clock_wall = median(clock_walls);
     std::printf("design            %s\n", design.c_str());
+    std::printf("medians of %d runs, each in a fresh process\n", kRepetitions);
     std::printf("frame             %lu PL cycles simulated in %.3f s wall (golden check and report included): %.3g cycles/s\n",
                 cycles, frame_wall, cycles / frame_wall);
     std::printf("  of which sc_start %.3f s: %.3g cycles/s\n", sim_wall, cycles / sim_wall);
