@@ -22,6 +22,9 @@ constexpr std::size_t kHeapBlocks = 16;   // 384 MiB
 }  // namespace
 
 void tune_allocator() {
+#if defined(__SANITIZE_ADDRESS__)
+    return;   // the sanitizer's allocator replaces glibc's: nothing to tune
+#endif
     if (std::getenv("PLENSIM_DEFAULT_ALLOCATOR") != nullptr) return;
     // Keep freed memory (no trimming of the heap top), grow the heap in large steps.
     ::mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
