@@ -15,6 +15,17 @@ MlaGeometry single_lens_geometry() {
     const LensLattice lattice(c, 41, 41);
     return compute_mla_geometry(lattice, c, 41, 41);
 }
+// A 97x83 frame of 17.3 px lenses, rotated, with random pixels.
+struct RandomFrame {
+    Calibration calibration = test::make_calibration(17.3, 0.21, 1.0);
+    LensLattice lattice{calibration, 97, 83};
+    MlaGeometry g = compute_mla_geometry(lattice, calibration, 97, 83);
+    GreyImage img{97, 83};
+    explicit RandomFrame(std::uint32_t seed) {
+        std::mt19937 rng(seed);
+        for (auto& v : img.data) v = std::uint8_t(rng() & 0xff);
+    }
+};
 }  // namespace
 
 TEST_CASE("3x3 census of a hand-made window", "[census]") {
@@ -49,12 +60,9 @@ TEST_CASE("Census code widths are window^2 - 1 bits", "[census]") {
 }
 
 TEST_CASE("Row-wise census equals the per-pixel definition for 3x3, 5x5 and 7x7", "[census]") {
-    const Calibration c = test::make_calibration(17.3, 0.21, 1.0);
-    const LensLattice lattice(c, 97, 83);
-    const MlaGeometry g = compute_mla_geometry(lattice, c, 97, 83);
-    GreyImage img(97, 83);
-    std::mt19937 rng(7);
-    for (auto& v : img.data) v = std::uint8_t(rng() & 0xff);
+    const RandomFrame f(7);
+    const MlaGeometry& g = f.g;
+    const GreyImage& img = f.img;
     for (int window : {3, 5, 7}) {
         const Plane<CensusCode> ct = census_transform(img, g, window);
         for (int y = 0; y < 83; ++y)
@@ -65,12 +73,9 @@ TEST_CASE("Row-wise census equals the per-pixel definition for 3x3, 5x5 and 7x7"
 TEST_CASE("Slice-by-slice census (rows and columns) equals the per-pixel definition", "[census]") {
     // As the SystemC census stage drives it: slice s is transformed once slices up to
     // s + reach_slices() are set; later slices do not exist yet.
-    const Calibration c = test::make_calibration(17.3, 0.21, 1.0);
-    const LensLattice lattice(c, 97, 83);
-    const MlaGeometry g = compute_mla_geometry(lattice, c, 97, 83);
-    GreyImage img(97, 83);
-    std::mt19937 rng(11);
-    for (auto& v : img.data) v = std::uint8_t(rng() & 0xff);
+    const RandomFrame f(11);
+    const MlaGeometry& g = f.g;
+    const GreyImage& img = f.img;
     for (SliceAxis axis : {SliceAxis::rows, SliceAxis::columns})
         for (int window : {3, 5, 7}) {
             SliceCensus census(g, window, axis);
