@@ -58,7 +58,9 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
     if (design.best_match.census_storage == CensusStorage::bram) {
         if (design.best_match.buffer_slices < reach)
             throw InputError("plen_module: best_match.buffer_slices = " + std::to_string(design.best_match.buffer_slices) +
-                             " cannot hold the " + std::to_string(reach) + " slices the targets reach along the scan axis");
+                             " cannot hold the " + std::to_string(reach) +
+                             " slices the targets of this camera reach along the scan axis (C0 must be at least " +
+                             std::to_string(reach) + ", a multiple of buffer_partition_slices_factor)");
         frame_.census_out.set_capacity(design.best_match.buffer_slices);
     }   // in DDR the census channel is unbounded: nothing is held back
 

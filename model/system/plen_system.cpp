@@ -120,11 +120,17 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     plen_system& top = *top_owner;
     cfg.check_all_used();   // a misspelt key is an error, not a silent default
     const unsigned available = top.platform.params().bram_device.bram18k_available();
-    if (top.plen.bram18k() > available)
+    if (top.plen.bram18k() > available) {
+        std::string parts;   // the buffers, largest first, so the user sees what to shrink
+        std::vector<std::pair<unsigned, std::string>> sizes;
+        for (const plen::plen_buffer& b : top.plen.buffers()) sizes.emplace_back(b.array->bram18k(), b.name);
+        std::sort(sizes.rbegin(), sizes.rend());
+        for (const auto& [n, name] : sizes) parts += (parts.empty() ? "" : ", ") + name + " " + std::to_string(n);
         throw InputError(cfg.origin(cfg.has("plen_module.best_match.buffer_slices") ? "plen_module.best_match.buffer_slices"
                                                                                   : "plen_module").to_string() +
-                         ": the design's buffers need " +
-                         std::to_string(top.plen.bram18k()) + " BRAM_18K, the device has " + std::to_string(available));
+                         ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
+                         "), the device has " + std::to_string(available));
+    }
 
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
     // The transaction trace streams into a partial file that the recorder removes unless committed.
