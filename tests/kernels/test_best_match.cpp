@@ -234,3 +234,31 @@ TEST_CASE("The slice search, fed one slice at a time, equals the per-pixel refer
             });
         }
 }
+
+TEST_CASE("The slice search equals the reference on tiny and odd-sized frames, both axes", "[best_match]") {
+    // Frames narrower than one 64-lane block, one pixel high, wider than tall, with random codes.
+    int searched = 0;
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {7, 3}, {65, 20}, {20, 65}, {130, 9}}) {
+        Fixture f(11.7, 0.9, w, h, static_cast<std::uint32_t>(w * 1000 + h));
+        f.params.match_threshold_bits = 4;
+        for (SliceAxis axis : {SliceAxis::rows, SliceAxis::columns}) {
+            SliceSearch search(f.geometry, f.plan, f.params, axis);
+            if (!search.usable()) continue;   // tiny frames may fail the label proof: the stage then searches per pixel
+            ++searched;
+            const bool rows = axis == SliceAxis::rows;
+            const int slices = rows ? h : w, length = rows ? w : h;
+            BestMatchResult out{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)};
+            std::vector<CensusCode> codes(static_cast<std::size_t>(length));
+            for (int s = 0; s < slices; ++s) {
+                for (int i = 0; i < length; ++i) codes[static_cast<std::size_t>(i)] = rows ? f.census.at(i, s) : f.census.at(s, i);
+                search.set_slice(s, codes.data());
+            }
+            search.search_slices(0, slices, out);
+            require_equal_to_reference(f.census, f.geometry, f.plan, f.params, [&](int x, int y, BestMatch& m, PixelWork& wk) {
+                m = out.matches.at(x, y);
+                wk = out.work.at(x, y);
+            });
+        }
+    }
+    CHECK(searched == 10);   // 5 frames x 2 axes: none of these is too small for the fast path
+}
