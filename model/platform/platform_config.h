@@ -77,7 +77,7 @@ struct address_map_params {   // address_map.*: PL AXI slaves on M_AXI_HPM0_FPD 
   address_range hpm0_window{0xA0000000, 0x10000000};  // UG1085
   address_range axi_timer{0xA0000000, 0x10000};
   address_range plen_control{0xA0010000, 0x10000};
-  address_range axi_bram_controller{0xA0020000, 0x10000};
+  address_range axi_bram_controller{0xA0080000, 0x80000};
 };
 // Sizes must be powers of two with aligned bases, inside the HPM0 window, not overlapping.
 address_map_params address_map_params_from_config(const config::Config& cfg);

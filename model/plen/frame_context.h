@@ -122,6 +122,11 @@ struct frame_context {
     }
 };
 
+// Entry of the validity lookup table for pixel p (row-major): 0 when invalid (Eq. 12), else lens + 1.
+inline std::uint64_t pixel_class(const MlaGeometry& g, std::size_t p) {
+    return g.valid.data[p] ? static_cast<std::uint64_t>(g.lens_of_pixel.data[p]) + 1 : 0;
+}
+
 // A stage spends `cycles` computing `iterations` innermost iterations: busy on its trace signal,
 // time advanced, counted.
 inline void spend_busy(sc_core::sc_out<bool>& busy, stage_stats& st, const sc_core::sc_time& clock, std::uint64_t cycles,

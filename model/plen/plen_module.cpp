@@ -1,6 +1,7 @@
 #include "model/plen/plen_module.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "kernels/errors.h"
@@ -19,6 +20,28 @@ platform::array_partition to_platform(PartitionType p) {
         case PartitionType::complete: return platform::array_partition::complete;
     }
     return platform::array_partition::none;
+}
+
+// Upper bound of the lenses that can own a pixel of a w x h frame: lattice points within one pitch
+// of the frame (a pixel's lens centre is at most d / sqrt 3 away). Sizes the LUT's entries the way
+// an HLS designer would type them for this camera, before the frame is classified.
+int lens_count_bound(const LensLattice& lattice, int w, int h) {
+    const double d = lattice.diameter_px();
+    int a_min = 0, a_max = 0, b_min = 0, b_max = 0;
+    bool first = true;
+    for (const Vec2 corner : {Vec2{-d, -d}, Vec2{w + d, -d}, Vec2{-d, h + d}, Vec2{w + d, h + d}}) {
+        const LatticeCoord c = lattice.nearest_lens(corner);
+        a_min = first ? c.a : std::min(a_min, c.a), a_max = first ? c.a : std::max(a_max, c.a);
+        b_min = first ? c.b : std::min(b_min, c.b), b_max = first ? c.b : std::max(b_max, c.b);
+        first = false;
+    }
+    int n = 0;
+    for (int a = a_min - 2; a <= a_max + 2; ++a)
+        for (int b = b_min - 2; b <= b_max + 2; ++b) {
+            const Vec2 p = lattice.centre_px({a, b});
+            n += p.x >= -d && p.x <= w + d && p.y >= -d && p.y <= h + d;
+        }
+    return n;
 }
 
 }  // namespace
@@ -92,7 +115,13 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
                    PartitionType::none, 1);
     }
     if (design.best_match.validity_lut_in_bram)
-        add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height, 1, PartitionType::none, 1, true);
+        // The lookup table of the pixels' validity (Section 5.5) holds BS2pp's classification: 0 for an
+        // invalid pixel (Eq. 12), else its lens + 1. A 1-bit mask would not do: the census window and
+        // every candidate of the search must also tell the reference's or target's micro-image from
+        // its valid neighbours.
+        add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height,
+                   static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(frame_.lattice, width, height)))),
+                   PartitionType::none, 1, true);
     add_buffer("match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
                PartitionType::none, 1, !design.best_match.validity_lut_in_bram);
     result_buffer_ = design.best_match.validity_lut_in_bram ? "validity_lut" : "match_channel";
@@ -120,6 +149,10 @@ void plen_module::add_buffer(const std::string& name, std::uint64_t depth, unsig
         b.bus_tie_off->bind(b.array->s_port);
     }
     buffers_.push_back(std::move(b));
+}
+
+unsigned plen_module::validity_lut_entry_bytes() const {
+    return frame_.validity_lut ? frame_.validity_lut->word_bytes() : 0;
 }
 
 tlm::tlm_target_socket<>& plen_module::result_bram_port() {

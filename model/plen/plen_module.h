@@ -58,6 +58,8 @@ public:
     // (Section 6): the validity lookup table when it is in BRAM, else the match channel.
     tlm::tlm_target_socket<>& result_bram_port();
     const std::string& result_bram_name() const { return result_buffer_; }
+    // Bytes per validity-LUT entry on the BRAM controller's bus; 0 when the design has no LUT in BRAM.
+    unsigned validity_lut_entry_bytes() const;
     std::uint64_t bram18k() const;
     void trace(sc_core::sc_trace_file* tf);
     // Optional transaction trace (nullptr = off): each stage's busy intervals on its own track and

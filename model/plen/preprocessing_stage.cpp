@@ -18,7 +18,7 @@ void preprocessing_stage::run() {
     st.start_time = sc_core::sc_time_stamp();
     f_.geometry = compute_mla_geometry(f_.lattice, f_.calibration, f_.width, f_.height);
     if (f_.validity_lut)   // BS2pp writes the validity lookup table (Section 5.5); its timing is the loop below
-        for (std::size_t p = 0; p < f_.geometry.valid.data.size(); ++p) f_.validity_lut->poke(p, f_.geometry.valid.data[p]);
+        for (std::size_t p = 0; p < f_.geometry.valid.data.size(); ++p) f_.validity_lut->poke(p, pixel_class(f_.geometry, p));
     if (!f_.functional) {
         f_.slice_census = std::make_unique<SliceCensus>(f_.geometry, f_.design.algorithm.census_window, f_.slice_axis());
         if (f_.design.best_match.census_storage != CensusStorage::lens_buffer) {   // lens by lens: per pixel

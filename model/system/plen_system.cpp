@@ -19,17 +19,30 @@
 #include "model/trace/tx_trace.h"
 
 namespace plensim::system {
+namespace {
 
-ps_driver_params plen_system::driver_params(const platform::platform_params& p, int width, int height, bool validity_lut) {
+// The pixel the APU reads back: the centre of lens (0, 0), the middle of a micro-image (valid), clamped
+// to the frame.
+std::uint64_t probe_pixel(const plen::frame_context& f) {
+    const Vec2 c = f.lattice.origin_px();
+    const auto x = static_cast<std::uint64_t>(std::clamp(static_cast<int>(std::lround(c.x)), 0, f.width - 1));
+    const auto y = static_cast<std::uint64_t>(std::clamp(static_cast<int>(std::lround(c.y)), 0, f.height - 1));
+    return y * static_cast<std::uint64_t>(f.width) + x;
+}
+
+}  // namespace
+
+ps_driver_params plen_system::driver_params(const platform::platform_params& p, int width, int height, unsigned lut_entry_bytes,
+                                            std::uint64_t probe_pixel) {
     ps_driver_params d;
     d.timer_base_addr = p.address_map.axi_timer.base_bytes;
     d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
     d.bram_controller_base_addr = p.address_map.axi_bram_controller.base_bytes;
-    // A word near the middle of the frame (four validity-LUT entries, one byte each), inside the
-    // controller's address window.
-    const std::uint64_t middle = static_cast<std::uint64_t>(width) * height / 2 + static_cast<std::uint64_t>(width) / 2;
+    // The word of the validity LUT (entries of lut_entry_bytes each; 0: no LUT) that holds probe_pixel,
+    // inside the controller's address window.
     d.result_probe_offset_bytes =
-        validity_lut ? std::min(middle, p.address_map.axi_bram_controller.size_bytes - 4) & ~std::uint64_t{3} : 0;
+        lut_entry_bytes ? std::min(probe_pixel * lut_entry_bytes, p.address_map.axi_bram_controller.size_bytes - 4) & ~std::uint64_t{3}
+                        : 0;
     d.width = static_cast<std::uint32_t>(width);
     d.height = static_cast<std::uint32_t>(height);
     d.timer_clock_mhz = p.axi_timer.clock_mhz;
@@ -40,9 +53,10 @@ plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg
                          const plen::OperatorLatencies& ops, const Calibration& calibration, int width, int height)
     : sc_module(name), platform("zcu102", cfg), plen("plen_module", design, ops, calibration, width, height),
       bram_controller("axi_bram_controller", platform.params().axi_bram_controller),
-      driver("apu", driver_params(platform.params(), width, height, plen.result_bram_name() == "validity_lut"), platform.gic(),
+      driver("apu", driver_params(platform.params(), width, height, plen.validity_lut_entry_bytes(), probe_pixel(plen.frame())),
+             platform.gic(),
              [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }),
-      driver_params_(driver_params(platform.params(), width, height, plen.result_bram_name() == "validity_lut")) {
+      driver_params_(driver_params(platform.params(), width, height, plen.validity_lut_entry_bytes(), probe_pixel(plen.frame()))) {
     for (int n = 0; n < 4; ++n)
         if (plen.m_axi[static_cast<std::size_t>(n)])
             plen.m_axi[static_cast<std::size_t>(n)]->bind(platform.hp_port_socket(n));
@@ -286,10 +300,10 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["interrupt"] = {{"isr_before_clear", drv.isr_before_clear}, {"isr_after_clear", drv.isr_after_clear}};
     {   // the word the APU read back through the AXI BRAM controller, against the frame's data
         std::uint32_t expected = 0;
-        if (top.plen.result_bram_name() == "validity_lut") {
-            const std::uint64_t first = top.driver_probe_offset();
-            for (unsigned b = 0; b < 4 && first + b < f.geometry.valid.data.size(); ++b)
-                expected |= std::uint32_t{f.geometry.valid.data[first + b]} << (8 * b);
+        if (const unsigned entry = top.plen.validity_lut_entry_bytes()) {
+            const std::uint64_t first = top.driver_probe_offset() / entry;
+            for (unsigned e = 0; e < 4 / entry && first + e < f.geometry.valid.data.size(); ++e)
+                expected |= static_cast<std::uint32_t>(plen::pixel_class(f.geometry, first + e)) << (8 * entry * e);
         }
         r["apu_result_read"] = {{"buffer", top.plen.result_bram_name()},
                                 {"word", drv.result_word},

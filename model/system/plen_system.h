@@ -34,7 +34,8 @@ public:
     std::uint64_t driver_probe_offset() const { return driver_params_.result_probe_offset_bytes; }
 
 private:
-    static ps_driver_params driver_params(const platform::platform_params& p, int width, int height, bool validity_lut);
+    static ps_driver_params driver_params(const platform::platform_params& p, int width, int height, unsigned lut_entry_bytes,
+                                          std::uint64_t probe_pixel);
     ps_driver_params driver_params_;
 };
 

@@ -16,7 +16,7 @@ namespace plensim::system {
 struct ps_driver_params {
     std::uint64_t timer_base_addr = 0xA0000000;     // AXI Timer on the HPM0 map
     std::uint64_t plen_control_base_addr = 0xA0010000;
-    std::uint64_t bram_controller_base_addr = 0xA0020000;   // AXI BRAM controller on the result buffer
+    std::uint64_t bram_controller_base_addr = 0xA0080000;   // AXI BRAM controller on the result buffer
     std::uint64_t result_probe_offset_bytes = 0;             // word the driver reads back after the frame
     std::uint64_t image_addr = 0x10000000;          // frame buffers in PS DDR
     std::uint64_t depth_addr = 0x11000000;

@@ -194,8 +194,22 @@ TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in
 
 TEST_CASE("After the frame the APU reads the validity lookup table through the AXI BRAM controller", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml");
-    // four validity-LUT bytes near the middle of the frame, as pre-processing (BS2pp) wrote them
+    // The word holding the centre pixel of lens (0, 0), as pre-processing (BS2pp) wrote it.
     CHECK(out.report["apu_result_read"]["buffer"] == "validity_lut");
     CHECK(out.report["apu_result_read"]["equal"].get<bool>());
-    CHECK(out.report["apu_result_read"]["word"].get<std::uint32_t>() != 0u);   // the middle of a lens is valid
+    // Entries are lens + 1 (0 = invalid); the small scene has fewer than 255 lenses, so one byte each:
+    // the 4-byte-aligned word holds that pixel and its neighbours in the row, from the golden geometry.
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    const LensLattice lattice(r.calibration, r.raw.width, r.raw.height);
+    const MlaGeometry g = compute_mla_geometry(lattice, r.calibration, r.raw.width, r.raw.height);
+    REQUIRE(g.lenses.size() < 200);
+    const int cx = static_cast<int>(std::lround(lattice.origin_px().x)), cy = static_cast<int>(std::lround(lattice.origin_px().y));
+    const int first = (cy * g.width + cx) / 4 * 4;
+    std::uint32_t expected = 0;
+    for (int e = 0; e < 4; ++e) {
+        const auto p = static_cast<std::size_t>(first + e);
+        expected |= (g.valid.data[p] ? static_cast<std::uint32_t>(g.lens_of_pixel.data[p]) + 1 : 0u) << (8 * e);
+    }
+    CHECK(expected != 0u);   // the centre of a lens is valid
+    CHECK(out.report["apu_result_read"]["word"].get<std::uint32_t>() == expected);
 }

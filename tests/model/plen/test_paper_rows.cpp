@@ -48,12 +48,14 @@ TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[pa
     CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8175063u);
 }
 
-TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, pinned at 1495 (paper 1797, -17 %)", "[paper]") {
+TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1639, within 10 % of the paper's 1797", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
-    // 92 x 512 census buffer in 23 x 32 banks = 736 banks x 2 RAMB18 (24-bit words), plus the
-    // validity LUT, line buffer and match channel. The paper does not say how its buffers were
-    // partitioned; docs/paper.md.
-    CHECK(out.report["bram18k"].get<int>() == 1495);
+    // 92 x 512 census buffer in 23 x 32 banks = 736 banks x 2 RAMB18 (24-bit words in true dual
+    // port) = 1472; the validity LUT, 512 x 512 entries of 10 bits (lens + 1 of up to 1023
+    // lenses, 0 = invalid) as 16 x 10 RAMB18 of 16K x 1 = 160; the line buffer 6 x 1; the match
+    // channel 1. The paper does not say how its buffers were partitioned; docs/paper.md.
+    CHECK(out.report["bram18k"].get<int>() == 1639);
+    CHECK(out.report["bram18k"].get<double>() == Approx(1797.0).epsilon(0.10));
 }
 
 TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitted row)", "[paper]") {

@@ -147,7 +147,7 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   }
   CHECK(p.address_map.axi_timer.base_bytes == 0xA0000000u);
   CHECK(p.address_map.plen_control.base_bytes == 0xA0010000u);
-  CHECK(p.address_map.axi_bram_controller.base_bytes == 0xA0020000u);
+  CHECK(p.address_map.axi_bram_controller.base_bytes == 0xA0080000u);
 
   CHECK(p.ps.apu_clock_mhz == ps_params{}.apu_clock_mhz);
   CHECK(p.ps.fpd_switch_clock_mhz == ps_params{}.fpd_switch_clock_mhz);
