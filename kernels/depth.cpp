@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace plensim {
 
@@ -26,26 +27,59 @@ double object_distance_mm(double v, const CameraConstants& cam) {
     return cam.focal_length_mm * b_m / (b_m - cam.focal_length_mm);           // Eq. 9
 }
 
-float depth_of_pixel(const BestMatch& m, std::size_t p, const SearchPlan& plan, const MlaGeometry& geometry,
-                     const Calibration& calibration, const AlgorithmParams& params) {
-    if (m.target < 0) return 0.0f;
-    const TargetPlan& tp = plan.targets[static_cast<std::size_t>(m.target)];
-    const Candidate& c = tp.candidates[static_cast<std::size_t>(m.candidate)];
+namespace {
+
+// Depth of a match (target t, candidate k) for a reference lens of lens type `type`; 0 = rejected.
+float depth_of_match(const TargetPlan& tp, std::size_t k, int type, const Calibration& calibration, const AlgorithmParams& params) {
+    const Candidate& c = tp.candidates[k];
     const float v = virtual_depth(tp.baseline_px, c.disparity_px, params.arithmetic, params.fixed_point);
     if (v < params.min_virtual_depth) return 0.0f;
     if (params.use_lens_type_depth_range) {
-        const int type = geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.data[p])].type;
         const LensTypeCalibration& range = calibration.lens_types[static_cast<std::size_t>(type)];
         if (v < range.depth_min || v > range.depth_max) return 0.0f;
     }
     return v;
 }
 
+}  // namespace
+
+float depth_of_pixel(const BestMatch& m, std::size_t p, const SearchPlan& plan, const MlaGeometry& geometry,
+                     const Calibration& calibration, const AlgorithmParams& params) {
+    if (m.target < 0) return 0.0f;
+    const int type = params.use_lens_type_depth_range
+                         ? geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.data[p])].type
+                         : 0;
+    return depth_of_match(plan.targets[static_cast<std::size_t>(m.target)], static_cast<std::size_t>(m.candidate), type,
+                          calibration, params);
+}
+
 DepthMap evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
                         const Calibration& calibration, const AlgorithmParams& params) {
+    // The depth depends only on (target, candidate) and, with the lens-type range, the lens type: one
+    // table entry per (target, candidate, type) instead of a division per pixel.
+    const std::size_t types = params.use_lens_type_depth_range ? calibration.lens_types.size() : 1;
+    std::size_t stride = 0;   // entries per target
+    for (const TargetPlan& tp : plan.targets) stride = std::max(stride, tp.candidates.size());
+    std::vector<float> table(plan.targets.size() * stride * types, 0.0f);
+    for (std::size_t t = 0; t < plan.targets.size(); ++t)
+        for (std::size_t k = 0; k < plan.targets[t].candidates.size(); ++k)
+            for (std::size_t type = 0; type < types; ++type)
+                table[(t * stride + k) * types + type] =
+                    depth_of_match(plan.targets[t], k, static_cast<int>(type), calibration, params);
     DepthMap depth(geometry.width, geometry.height, 0.0f);
-    for (std::size_t p = 0; p < depth.size(); ++p)
-        depth.data[p] = depth_of_pixel(matches.matches.data[p], p, plan, geometry, calibration, params);
+    const BestMatch* m = matches.matches.data.data();
+    float* out = depth.data.data();
+    if (types == 1) {
+        for (std::size_t p = 0; p < depth.size(); ++p)
+            if (m[p].target >= 0)
+                out[p] = table[static_cast<std::size_t>(m[p].target) * stride + static_cast<std::size_t>(m[p].candidate)];
+        return depth;
+    }
+    for (std::size_t p = 0; p < depth.size(); ++p) {
+        if (m[p].target < 0) continue;
+        const std::size_t type = static_cast<std::size_t>(geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.data[p])].type);
+        out[p] = table[(static_cast<std::size_t>(m[p].target) * stride + static_cast<std::size_t>(m[p].candidate)) * types + type];
+    }
     return depth;
 }
 

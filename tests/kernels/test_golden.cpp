@@ -320,3 +320,22 @@ TEST_CASE("A damaged functional-cache file is ignored", "[golden][cache]") {
     CHECK_FALSE(load_functional_frame(dir, 0xff, 160, 128).has_value());
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("The depth map equals depth_of_pixel on every pixel, float and fixed point, with and without lens-type ranges", "[golden][depth]") {
+    // evaluate_depth uses a (target, candidate, lens type) table; depth_of_pixel is the per-pixel form.
+    const RenderedScene& s = rendered("rotated_noninteger");
+    for (const bool ranges : {false, true})
+        for (const bool fixed : {false, true}) {
+            AlgorithmParams params = fixed ? fixed_q8_8() : AlgorithmParams{};
+            params.use_lens_type_depth_range = ranges;
+            const GoldenResult r = run_golden_model(s.raw, s.calibration, params);
+            std::size_t diff = 0, estimated = 0;
+            for (std::size_t p = 0; p < r.depth.size(); ++p) {
+                const float v = depth_of_pixel(r.matches.matches.data[p], p, r.plan, r.geometry, s.calibration, params);
+                diff += std::memcmp(&v, &r.depth.data[p], sizeof v) != 0;
+                estimated += v > 0.0f;
+            }
+            CHECK(estimated > 0);
+            CHECK(diff == 0);
+        }
+}
