@@ -487,22 +487,6 @@ inline std::uint8_t popcount3(unsigned x0, unsigned x1, unsigned x2) {
 #endif
 }
 
-// One candidate over a stretch of a row: per lane, byte popcount of the three code planes, the cost
-// clamped to thr + 1 and packed with k, kept if smaller and the shifted pixel carries the target label.
-void compare_row(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
-                 const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
-                 const std::uint8_t* __restrict ql, const std::uint8_t* __restrict tk, std::uint8_t* __restrict best,
-                 std::uint8_t* __restrict cnt, int n, std::uint8_t k, std::uint8_t thr1) {
-    for (int x = 0; x < n; ++x) {
-        std::uint8_t c = popcount3(p0[x] ^ q0[x], p1[x] ^ q1[x], p2[x] ^ q2[x]);
-        c = c < thr1 ? c : thr1;
-        const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(ql[x] == tk[x]));   // 0xFF or 0
-        const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | k | static_cast<std::uint8_t>(~ok));
-        best[x] = best[x] < v ? best[x] : v;
-        cnt[x] = static_cast<std::uint8_t>(cnt[x] + (ok & 1));
-    }
-}
-
 // One target's result folded into the pixel state (inactive or absent lanes have best = 255: no match).
 void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __restrict cnt, std::uint8_t* __restrict mnow,
                  std::uint8_t* __restrict scost, std::uint8_t* __restrict starget, std::uint8_t* __restrict scand,
@@ -521,13 +505,15 @@ void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __rest
 }
 
 // N candidates in one pass over a stretch of a row (the reference codes, target labels and the
-// per-lane best are loaded once); the packed minimum does not depend on the order of the candidates.
+// per-lane best are loaded once): per lane, byte popcount of the three code planes, the cost clamped
+// to thr + 1 and packed with k, kept if smaller and the shifted pixel carries the target label. The
+// packed minimum does not depend on the order of the candidates.
 template <int N>
 void compare_row_n(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
-                  const std::uint8_t* __restrict c0, const std::uint8_t* __restrict c1, const std::uint8_t* __restrict c2,
-                  const std::uint8_t* __restrict lab, const std::ptrdiff_t* offsets, const std::uint8_t* ks,
-                  const std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt, int n,
-                  std::uint8_t thr1) {
+                   const std::uint8_t* __restrict c0, const std::uint8_t* __restrict c1, const std::uint8_t* __restrict c2,
+                   const std::uint8_t* __restrict lab, const std::ptrdiff_t* offsets, const std::uint8_t* ks,
+                   const std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt, int n,
+                   std::uint8_t thr1) {
     std::ptrdiff_t o[N];
     std::uint8_t kk[N];
     for (int j = 0; j < N; ++j) {
@@ -540,13 +526,30 @@ void compare_row_n(const std::uint8_t* __restrict p0, const std::uint8_t* __rest
         for (int j = 0; j < N; ++j) {
             std::uint8_t c = popcount3(a0 ^ c0[o[j] + x], a1 ^ c1[o[j] + x], a2 ^ c2[o[j] + x]);
             c = c < thr1 ? c : thr1;
-            const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(lab[o[j] + x] == t));
-            const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | kk[j] | static_cast<std::uint8_t>(~ok));
-            b = b < v ? b : v;
-            m = static_cast<std::uint8_t>(m + (ok & 1));
+            const bool ok = lab[o[j] + x] == t;
+            const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | kk[j]);
+            b = ok && v < b ? v : b;
+            m = ok ? static_cast<std::uint8_t>(m + 1) : m;
         }
         best[x] = b;
         cnt[x] = m;
+    }
+}
+
+// Up to eight candidates in one pass (compare_row_n with N = n_cands).
+void compare_row_upto8(int n_cands, const std::uint8_t* p0, const std::uint8_t* p1, const std::uint8_t* p2, const std::uint8_t* c0,
+                       const std::uint8_t* c1, const std::uint8_t* c2, const std::uint8_t* lab, const std::ptrdiff_t* offsets,
+                       const std::uint8_t* ks, const std::uint8_t* tk, std::uint8_t* best, std::uint8_t* cnt, int n,
+                       std::uint8_t thr1) {
+    switch (n_cands) {
+    case 8: compare_row_n<8>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 7: compare_row_n<7>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 6: compare_row_n<6>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 5: compare_row_n<5>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 4: compare_row_n<4>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 3: compare_row_n<3>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 2: compare_row_n<2>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    default: compare_row_n<1>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
     }
 }
 
@@ -694,27 +697,22 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                 }
                 for (int sp = 0; sp < n_spans; ++sp) {
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
-                    int j = 0;
                     if (packed) {
-                        for (; j + 8 <= n_k; j += 8)
-                            compare_row_n<8>(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo,
-                                             &k_off[static_cast<std::size_t>(j)], &k_idx[static_cast<std::size_t>(j)], tk.data() + lo,
-                                             best.data() + lo, cnt.data() + lo, hi - lo, thr1);
-                        for (; j + 4 <= n_k; j += 4)
-                            compare_row_n<4>(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo,
-                                             &k_off[static_cast<std::size_t>(j)], &k_idx[static_cast<std::size_t>(j)], tk.data() + lo,
-                                             best.data() + lo, cnt.data() + lo, hi - lo, thr1);
+                        // Eight candidates per pass, the rest (1-7) in one more pass.
+                        for (int j = 0; j < n_k; j += 8) {
+                            const std::size_t ju = static_cast<std::size_t>(j);
+                            compare_row_upto8(std::min(8, n_k - j), r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo,
+                                              f.lab + lo, &k_off[ju], &k_idx[ju], tk.data() + lo, best.data() + lo, cnt.data() + lo,
+                                              hi - lo, thr1);
+                        }
+                        continue;
                     }
-                    for (; j < n_k; ++j) {
+                    for (int j = 0; j < n_k; ++j) {
                         const std::ptrdiff_t off = k_off[static_cast<std::size_t>(j)];
                         const std::uint8_t k = k_idx[static_cast<std::size_t>(j)];
-                        if (packed)
-                            compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
-                                        tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, k, thr1);
-                        else
-                            compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
-                                             f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
-                                             hi - lo, k);
+                        compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
+                                         f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
+                                         hi - lo, k);
                     }
                 }
                 if (packed)
