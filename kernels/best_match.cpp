@@ -350,6 +350,12 @@ struct FastData {
     std::uint8_t* c2 = nullptr;
     const std::uint8_t* lab = nullptr;  // label of the pixel's lens, kLabelInvalid for invalid pixels
     std::vector<std::uint8_t> target_label;   // [lens * n_targets + t], kLabelNone when absent
+    // Runs of valid pixels of one lens, row by row: runs [row_first_run[y], row_first_run[y + 1]).
+    struct Run {
+        std::int32_t x0, x1, lens;
+    };
+    std::vector<Run> runs;
+    std::vector<std::int32_t> row_first_run;
     bool usable = false;
 };
 
@@ -388,9 +394,11 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     std::uint8_t* lb = base + 3 * n;
     // Bounding box of each lens's valid pixels.
     std::vector<std::array<int, 4>> box(nl, {g.width, g.height, -1, -1});   // x0, y0, x1, y1 (inclusive)
+    f.row_first_run.assign(static_cast<std::size_t>(g.height) + 1, 0);
     for (int y = 0; y < g.height; ++y) {
         const std::size_t r = static_cast<std::size_t>(y) * g.width;
         const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(f.stride) + static_cast<std::size_t>(pad);
+        f.row_first_run[static_cast<std::size_t>(y)] = static_cast<std::int32_t>(f.runs.size());
         for (int x0 = 0; x0 < g.width;) {   // runs of one lens: label and bounding box once per run
             if (!g.valid.data[r + x0]) {   // stays kLabelInvalid
                 ++x0;
@@ -400,6 +408,7 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
             int x1 = x0 + 1;
             while (x1 < g.width && g.valid.data[r + x1] && g.lens_of_pixel.data[r + x1] == l) ++x1;
             const std::size_t lu = static_cast<std::size_t>(l);
+            f.runs.push_back({x0, x1, l});
             std::fill(lb + o + x0, lb + o + x1, label[lu]);
             auto& b = box[lu];
             b[0] = std::min(b[0], x0);
@@ -409,6 +418,7 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
             x0 = x1;
         }
     }
+    f.row_first_run[static_cast<std::size_t>(g.height)] = static_cast<std::int32_t>(f.runs.size());
     f.c0 = base + pad;
     f.c1 = base + n + pad;
     f.c2 = base + 2 * n + pad;
@@ -610,24 +620,20 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * wu;
         const std::ptrdiff_t prow = static_cast<std::ptrdiff_t>(y) * f.stride;
-        const std::int32_t* lens_row = &g.lens_of_pixel.data[row];
         const std::uint8_t* valid_row = &g.valid.data[row];
-        // Target label of every pixel of the row, per target (constant over a run of one lens).
-        for (int x0 = 0; x0 < w;) {
-            const bool v = valid_row[x0] != 0;
-            const std::int32_t l = lens_row[x0];
-            int x1 = x0 + 1;
-            while (x1 < w && (valid_row[x1] != 0) == v && (!v || lens_row[x1] == l)) ++x1;
+        // Target label of every valid pixel of the row, per target (constant over a run of one lens);
+        // invalid pixels are never active, so their lanes keep whatever they hold.
+        for (std::int32_t i = f.row_first_run[static_cast<std::size_t>(y)]; i < f.row_first_run[static_cast<std::size_t>(y) + 1]; ++i) {
+            const FastData::Run run = f.runs[static_cast<std::size_t>(i)];
+            const std::uint8_t* labels = &f.target_label[static_cast<std::size_t>(run.lens) * nt];
             for (std::size_t t = 0; t < nt; ++t) {
-                const std::uint8_t lab = v ? f.target_label[static_cast<std::size_t>(l) * nt + t] : kLabelNone;
                 // Whole 64-byte stores (no memset call per run): what spills past x1 is overwritten by the
-                // next run, or lands in lanes >= width, which are never active.
+                // next run, or lands in invalid lanes or lanes >= width, which are never active.
                 std::uint8_t* dst = &runlab[t * rs];
                 std::uint8_t block[kLanes];
-                std::memset(block, lab, sizeof block);
-                for (int x = x0; x < x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
+                std::memset(block, labels[t], sizeof block);
+                for (int x = run.x0; x < run.x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
             }
-            x0 = x1;
         }
         for (std::size_t x = 0; x < wu; ++x) {
             valid[x] = valid_row[x] != 0;
