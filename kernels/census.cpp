@@ -69,13 +69,107 @@ void census_slices_any(const std::int32_t* key, const std::uint8_t* pix, int pw,
     else census_slices<CensusCode>(key, pix, pw, length, window / 2, transposed, s0, s1, out);
 }
 
+
+// One window offset over a row in byte lanes: bit = same lens (both key bytes equal) and centre darker
+// than the neighbour, shifted into the code plane.
+void census_byte_pass(const std::uint8_t* __restrict lc, const std::uint8_t* __restrict hc, const std::uint8_t* __restrict ic,
+                      const std::uint8_t* __restrict ln, const std::uint8_t* __restrict hn, const std::uint8_t* __restrict in,
+                      std::uint8_t* __restrict acc, int n) {
+    for (int x = 0; x < n; ++x) {
+        const std::uint8_t bit = (ln[x] == lc[x]) & (hn[x] == hc[x]) & (ic[x] < in[x]);
+        acc[x] = static_cast<std::uint8_t>((acc[x] << 1) | bit);
+    }
+}
+
+// One row of the padded key and pixel planes; returns nonzero if a valid pixel's lens index does not
+// fit in [0, 0xFFFF).
+std::uint32_t fill_key_row(const std::uint8_t* __restrict valid, const std::int32_t* __restrict lens, const std::uint8_t* __restrict in,
+                           std::uint8_t* __restrict lo, std::uint8_t* __restrict hi, std::uint8_t* __restrict px, int n) {
+    std::uint32_t too_wide = 0;
+    for (int x = 0; x < n; ++x) {
+        const std::uint32_t l = static_cast<std::uint32_t>(lens[x]);
+        const std::uint32_t v = valid[x] != 0;
+        const std::uint32_t k = v ? l : 0xFFFFu;
+        too_wide |= v & static_cast<std::uint32_t>(l >= 0xFFFFu);
+        lo[x] = static_cast<std::uint8_t>(k);
+        hi[x] = static_cast<std::uint8_t>(k >> 8);
+        px[x] = in[x];
+    }
+    return too_wide;
+}
+
+// The byte planes (plane p holds bits 8p..8p+7) joined into codes; invalid centres get 0.
+void finish_codes(std::uint8_t* __restrict acc, int planes, int n, const std::uint8_t* __restrict valid, CensusCode* __restrict out) {
+    for (int x = 0; x < n; ++x) out[x] = 0;
+    for (int p = 0; p < planes; ++p) {
+        std::uint8_t* __restrict a = acc + static_cast<std::size_t>(p) * static_cast<std::size_t>(n);
+        for (int x = 0; x < n; ++x) {
+            out[x] |= static_cast<CensusCode>(valid[x] ? a[x] : 0) << (8 * p);
+            a[x] = 0;
+        }
+    }
+}
+
+}  // namespace
+
+namespace {
+
+// The whole frame in 8-bit lanes: the lens index of each pixel split into two byte planes (same lens
+// iff both bytes are equal; 0xFFFF marks invalid pixels and the padding), and the code built in byte
+// planes of 8 bits each (window^2 - 1 = 8, 24 or 48 bits: 1, 3 or 6 planes), most significant first.
+// Returns false (and leaves out alone) when a valid pixel's lens index does not fit 16 bits.
+bool census_bytes(const GreyImage& image, const MlaGeometry& g, int window, Plane<CensusCode>& out) {
+    constexpr std::uint8_t kNone = 0xFF;   // both key bytes of invalid pixels and the padding
+    const int half = window / 2;
+    const int w = image.width, h = image.height;
+    const std::size_t pw = static_cast<std::size_t>(w + 2 * half);
+    // Padded planes: per-thread scratch reused across frames (fresh pages are costly).
+    thread_local std::vector<std::uint8_t> key_lo, key_hi, pix;
+    const std::size_t n = pw * static_cast<std::size_t>(h + 2 * half);
+    key_lo.assign(n, kNone);
+    key_hi.assign(n, kNone);
+    pix.assign(n, 0);
+    std::uint32_t too_wide = 0;   // a valid pixel's lens index outside [0, 0xFFFF)
+    for (int y = 0; y < h; ++y) {
+        const std::size_t src = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+        const std::size_t dst = static_cast<std::size_t>(y + half) * pw + static_cast<std::size_t>(half);
+        too_wide |= fill_key_row(&g.valid.data[src], &g.lens_of_pixel.data[src], &image.data[src], &key_lo[dst], &key_hi[dst],
+                                 &pix[dst], w);
+    }
+    if (too_wide) return false;
+    const int bits = census_bits(window);
+    const int planes = bits / 8;   // 8, 24, 48 bits: whole bytes
+    thread_local std::vector<std::uint8_t> acc;
+    acc.assign(static_cast<std::size_t>(planes) * static_cast<std::size_t>(w), 0);
+    for (int y = 0; y < h; ++y) {
+        const std::size_t base = static_cast<std::size_t>(y + half) * pw + static_cast<std::size_t>(half);
+        const std::uint8_t* lc = &key_lo[base];
+        const std::uint8_t* hc = &key_hi[base];
+        const std::uint8_t* ic = &pix[base];
+        int bit = bits;   // raster order of the window: the bit order of census_at
+        for (int dy = -half; dy <= half; ++dy)
+            for (int dx = -half; dx <= half; ++dx) {
+                if (dx == 0 && dy == 0) continue;
+                --bit;
+                const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(dy) * static_cast<std::ptrdiff_t>(pw) + dx;
+                census_byte_pass(lc, hc, ic, lc + off, hc + off, ic + off,
+                                 &acc[static_cast<std::size_t>(bit / 8) * static_cast<std::size_t>(w)], w);
+            }
+        CensusCode* dst = &out.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)];
+        finish_codes(acc.data(), planes, w, &g.valid.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)], dst);
+    }
+    return true;
+}
+
 }  // namespace
 
 Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g, int window) {
+    Plane<CensusCode> out(image.width, image.height, 0);
+    if (census_bytes(image, g, window, out)) return out;
+    // Lens indices beyond 16 bits: 32-bit keys.
     const int half = window / 2;
     const int w = image.width, h = image.height;
     const int pw = w + 2 * half;
-    // Padded key and pixel planes: per-thread scratch reused across frames (fresh pages are costly).
     thread_local std::vector<std::int32_t> key;
     thread_local std::vector<std::uint8_t> pix;
     key.assign(static_cast<std::size_t>(pw) * (h + 2 * half), -1);
@@ -88,7 +182,6 @@ Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g,
             pix[dst + x] = image.data[src + x];
         }
     }
-    Plane<CensusCode> out(w, h, 0);
     census_slices_any(key.data(), pix.data(), pw, w, window, false, 0, h, out.data.data());
     return out;
 }

@@ -62,6 +62,35 @@ TEST_CASE("Row-wise census equals the per-pixel definition for 3x3, 5x5 and 7x7"
     }
 }
 
+TEST_CASE("Census equals the per-pixel definition with lens indices beyond 8 and beyond 16 bits", "[census]") {
+    // census_transform compares lens indices as two bytes; more than 65535 lenses take 32-bit keys.
+    struct Case {
+        double diameter_px, border_px;
+        int width, height;
+        std::size_t min_lenses;
+    };
+    for (const Case& k : {Case{6.0, 0.5, 200, 160, 256}, Case{2.5, 0.25, 640, 640, 65536}}) {
+        const Calibration c = test::make_calibration(k.diameter_px, 0.13, k.border_px);
+        const LensLattice lattice(c, k.width, k.height);
+        const MlaGeometry g = compute_mla_geometry(lattice, c, k.width, k.height);
+        REQUIRE(g.lenses.size() > k.min_lenses);
+        GreyImage img(k.width, k.height);
+        std::mt19937 rng(5);
+        for (auto& v : img.data) v = std::uint8_t(rng() & 0xff);
+        for (int window : {3, 5, 7}) {
+            const Plane<CensusCode> ct = census_transform(img, g, window);
+            std::size_t diff = 0, nonzero = 0;
+            for (int y = 0; y < k.height; ++y)
+                for (int x = 0; x < k.width; ++x) {
+                    diff += ct.at(x, y) != census_at(img, g, window, x, y);
+                    nonzero += ct.at(x, y) != 0;
+                }
+            CHECK(nonzero > 0);
+            CHECK(diff == 0);
+        }
+    }
+}
+
 TEST_CASE("Slice-by-slice census (rows and columns) equals the per-pixel definition", "[census]") {
     // As the SystemC census stage drives it: slice s is transformed once slices up to
     // s + reach_slices() are set; later slices do not exist yet.
