@@ -122,6 +122,19 @@ std::size_t MlaGeometry::valid_pixel_count() const {
     return static_cast<std::size_t>(std::count(valid.data.begin(), valid.data.end(), std::uint8_t{1}));
 }
 
+namespace {
+
+// Lens index and valid flag of every pixel from its nearest cell and squared distance.
+void finish_pixels(const std::int32_t* __restrict cell, const double* __restrict d2, const std::int32_t* __restrict lens_at_cell,
+                   double valid_r2, std::int32_t* __restrict lens, std::uint8_t* __restrict valid, std::size_t n) {
+    for (std::size_t p = 0; p < n; ++p) {
+        lens[p] = lens_at_cell[static_cast<std::size_t>(cell[p])];
+        valid[p] = d2[p] <= valid_r2 ? 1 : 0;   // Eq. 12: |P - C| <= |r_L - b_mu|
+    }
+}
+
+}  // namespace
+
 MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& calibration, int width, int height) {
     MlaGeometry g;
     g.width = width;
@@ -144,7 +157,7 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
     g.lattice_a_span = amax - amin + 5;
     g.lattice_b_span = bmax - bmin + 5;
     const std::size_t span_cells = static_cast<std::size_t>(g.lattice_a_span) * g.lattice_b_span;
-    std::vector<std::int32_t> owner_count(span_cells, 0);
+    std::vector<std::uint8_t> owns_pixel(span_cells, 0);   // a lens exists where its cell owns a pixel
 
     // Nearest lens per pixel: every lattice point claims the pixels of its bounding box that are
     // closer to it than to any lattice point seen before (one pass of squared distances; ties go to
@@ -179,13 +192,14 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
                 }
             }
         }
-    for (const std::int32_t cell : pixel_cell) ++owner_count[static_cast<std::size_t>(cell)];
+    // A flag, not a count: repeated stores to one cell do not wait on each other as increments would.
+    for (const std::int32_t cell : pixel_cell) owns_pixel[static_cast<std::size_t>(cell)] = 1;
 
     g.lens_at_lattice.assign(span_cells, -1);
     for (int ib = 0; ib < g.lattice_b_span; ++ib)
         for (int ia = 0; ia < g.lattice_a_span; ++ia) {
             const std::size_t cell = static_cast<std::size_t>(ib) * g.lattice_a_span + ia;
-            if (owner_count[cell] == 0) continue;
+            if (!owns_pixel[cell]) continue;
             MicroLens lens;
             lens.lattice = {ia + g.lattice_a_min, ib + g.lattice_b_min};
             const auto ij = lattice.index_of(lens.lattice);
@@ -199,11 +213,8 @@ MlaGeometry compute_mla_geometry(const LensLattice& lattice, const Calibration& 
 
     g.lens_of_pixel = Plane<std::int32_t>(width, height, -1);
     g.valid = Plane<std::uint8_t>(width, height, 0);
-    const double valid_r2 = g.valid_radius_px * g.valid_radius_px;
-    for (std::size_t p = 0; p < pixel_cell.size(); ++p) {
-        g.lens_of_pixel.data[p] = g.lens_at_lattice[static_cast<std::size_t>(pixel_cell[p])];
-        g.valid.data[p] = best_d2[p] <= valid_r2 ? 1 : 0;   // Eq. 12: |P - C| <= |r_L - b_mu|
-    }
+    finish_pixels(pixel_cell.data(), best_d2.data(), g.lens_at_lattice.data(), g.valid_radius_px * g.valid_radius_px,
+                  g.lens_of_pixel.data.data(), g.valid.data.data(), pixel_cell.size());
     return g;
 }
 
