@@ -593,6 +593,22 @@ void fold_target_wide(const std::uint8_t* __restrict best, const std::uint8_t* _
     }
 }
 
+// One block of lanes for one target: the target label of each active pixel whose target lens exists
+// (kLabelNone otherwise), its presence counted, best and count reset. Returns whether any lane searches.
+std::uint8_t target_lanes(const std::uint8_t* __restrict act, const std::uint8_t* __restrict rl, std::uint8_t* __restrict present,
+                          std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt) {
+    std::uint8_t any = 0;
+    for (int x = 0; x < kLanes; ++x) {
+        const std::uint8_t p = act[x] & (rl[x] != kLabelNone);
+        present[x] = static_cast<std::uint8_t>(present[x] + p);
+        tk[x] = p ? rl[x] : kLabelNone;
+        best[x] = 255;
+        cnt[x] = 0;
+        any |= p;
+    }
+    return any;
+}
+
 void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                       int y_begin, int y_end, BestMatchResult& out) {
     const int w = f.width, h = f.height;
@@ -617,6 +633,19 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     for (const TargetPlan& tp : plan.targets) max_m = std::max(max_m, tp.candidates.size());
     std::vector<std::ptrdiff_t> k_off(max_m);
     std::vector<std::uint8_t> k_idx(max_m);
+    // Per target the offsets of all its candidates from the reference pixel, and the identity list
+    // of k; rows closer than reach_y to the top or bottom list only the candidates inside the image.
+    std::vector<std::ptrdiff_t> all_off(nt * max_m);
+    std::vector<std::uint8_t> all_idx(max_m);
+    int reach_y = 0;
+    for (std::size_t t = 0; t < nt; ++t) {
+        const std::vector<Candidate>& cands = plan.targets[t].candidates;
+        for (std::size_t k = 0; k < cands.size(); ++k) {
+            all_off[t * max_m + k] = static_cast<std::ptrdiff_t>(cands[k].dy) * f.stride + cands[k].dx;
+            reach_y = std::max(reach_y, std::abs(cands[k].dy));
+        }
+    }
+    for (std::size_t k = 0; k < max_m; ++k) all_idx[k] = static_cast<std::uint8_t>(k);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * wu;
         const std::ptrdiff_t prow = static_cast<std::ptrdiff_t>(y) * f.stride;
@@ -671,54 +700,52 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             xb = std::min(f.lanes, xa + (xb - xa + kLanes - 1) / kLanes * kLanes);
             for (int t = t_begin; t < t_end; ++t) {
                 const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * rs];
-                std::uint8_t any = 0;
-                for (int x = xa; x < xb; ++x) {
-                    const std::size_t xu = static_cast<std::size_t>(x);
-                    const std::uint8_t p = act[xu] & (rl[xu] != kLabelNone);
-                    present[xu] = static_cast<std::uint8_t>(present[xu] + p);
-                    tk[xu] = p ? rl[xu] : kLabelNone;
-                    best[xu] = 255;
-                    cnt[xu] = 0;
-                    any |= p;
-                }
-                if (!any) continue;
                 // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
                 int n_spans = 0;
                 for (int b0 = xa; b0 < xb; b0 += kLanes) {
-                    std::uint8_t in = 0;
-                    for (int x = b0; x < b0 + kLanes; ++x) in |= tk[static_cast<std::size_t>(x)] != kLabelNone;
-                    if (!in) continue;
+                    const std::size_t bu = static_cast<std::size_t>(b0);
+                    if (!target_lanes(act.data() + bu, rl + bu, present.data() + bu, tk.data() + bu, best.data() + bu, cnt.data() + bu))
+                        continue;
                     if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
                     else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
                 }
-                const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                if (n_spans == 0) continue;
                 // Candidates whose shifted row lies in the image (the padded columns carry no label, so
-                // shifted pixels beyond the row ends never count).
-                int n_k = 0;
-                for (std::size_t k = 0; k < cands.size(); ++k) {
-                    const int yy = y + cands[k].dy;
-                    if (yy < 0 || yy >= h) continue;
-                    k_off[static_cast<std::size_t>(n_k)] = static_cast<std::ptrdiff_t>(yy) * f.stride + cands[k].dx;
-                    k_idx[static_cast<std::size_t>(n_k++)] = static_cast<std::uint8_t>(k);
+                // shifted pixels beyond the row ends never count): all of them away from the top and bottom.
+                const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                const std::ptrdiff_t* off = &all_off[static_cast<std::size_t>(t) * max_m];
+                const std::uint8_t* ks = all_idx.data();
+                int n_k = static_cast<int>(cands.size());
+                if (y < reach_y || y >= h - reach_y) {
+                    n_k = 0;
+                    for (std::size_t k = 0; k < cands.size(); ++k) {
+                        const int yy = y + cands[k].dy;
+                        if (yy < 0 || yy >= h) continue;
+                        k_off[static_cast<std::size_t>(n_k)] = off[k];
+                        k_idx[static_cast<std::size_t>(n_k++)] = static_cast<std::uint8_t>(k);
+                    }
+                    off = k_off.data();
+                    ks = k_idx.data();
                 }
+                const std::uint8_t* q0 = f.c0 + prow;
+                const std::uint8_t* q1 = f.c1 + prow;
+                const std::uint8_t* q2 = f.c2 + prow;
+                const std::uint8_t* ql = f.lab + prow;
                 for (int sp = 0; sp < n_spans; ++sp) {
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
                     if (packed) {
                         // Eight candidates per pass, the rest (1-7) in one more pass.
                         for (int j = 0; j < n_k; j += 8) {
                             const std::size_t ju = static_cast<std::size_t>(j);
-                            compare_row_upto8(std::min(8, n_k - j), r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo,
-                                              f.lab + lo, &k_off[ju], &k_idx[ju], tk.data() + lo, best.data() + lo, cnt.data() + lo,
-                                              hi - lo, thr1);
+                            compare_row_upto8(std::min(8, n_k - j), r0 + lo, r1 + lo, r2 + lo, q0 + lo, q1 + lo, q2 + lo, ql + lo,
+                                              off + ju, ks + ju, tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, thr1);
                         }
                         continue;
                     }
                     for (int j = 0; j < n_k; ++j) {
-                        const std::ptrdiff_t off = k_off[static_cast<std::size_t>(j)];
-                        const std::uint8_t k = k_idx[static_cast<std::size_t>(j)];
-                        compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
-                                         f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
-                                         hi - lo, k);
+                        const std::ptrdiff_t o = off[j] + lo;
+                        compare_row_wide(r0 + lo, r1 + lo, r2 + lo, q0 + o, q1 + o, q2 + o, ql + o, tk.data() + lo, best.data() + lo,
+                                         best_k.data() + lo, cnt.data() + lo, hi - lo, ks[j]);
                     }
                 }
                 if (packed)
