@@ -366,6 +366,24 @@ int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 // (fill_code_rows). f.usable tells whether the labels are proven exact for this geometry.
 std::size_t plane_elements(const FastData& f) { return static_cast<std::size_t>(f.stride) * static_cast<std::size_t>(f.height); }
 
+// starts[x] = 1 where a run of pixels with the same validity and lens begins (x = 0 always).
+void mark_run_starts(const std::uint8_t* __restrict valid, const std::int32_t* __restrict lens, std::uint8_t* __restrict starts, int n) {
+    starts[0] = 1;
+    for (int x = 1; x < n; ++x) starts[x] = (valid[x] != valid[x - 1]) | (lens[x] != lens[x - 1]);
+}
+
+// The first x' >= x with starts[x'] set, eight bytes at a time.
+int next_run_start(const std::uint8_t* starts, int x) {
+    for (;; x += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, starts + x, sizeof word);
+        if (word == 0) continue;
+        // The byte at the lowest address is the least significant one on little-endian machines.
+        if constexpr (std::endian::native == std::endian::little) return x + std::countr_zero(word) / 8;
+        else return x + std::countl_zero(word) / 8;
+    }
+}
+
 FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                             std::vector<std::uint32_t>& store) {
     FastData f;
@@ -395,18 +413,17 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     // Bounding box of each lens's valid pixels.
     std::vector<std::array<int, 4>> box(nl, {g.width, g.height, -1, -1});   // x0, y0, x1, y1 (inclusive)
     f.row_first_run.assign(static_cast<std::size_t>(g.height) + 1, 0);
+    // Run starts of a row; the 8 bytes past the row end stay set and stop the word scan.
+    std::vector<std::uint8_t> starts(static_cast<std::size_t>(g.width) + 8, 1);
     for (int y = 0; y < g.height; ++y) {
         const std::size_t r = static_cast<std::size_t>(y) * g.width;
         const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(f.stride) + static_cast<std::size_t>(pad);
         f.row_first_run[static_cast<std::size_t>(y)] = static_cast<std::int32_t>(f.runs.size());
-        for (int x0 = 0; x0 < g.width;) {   // runs of one lens: label and bounding box once per run
-            if (!g.valid.data[r + x0]) {   // stays kLabelInvalid
-                ++x0;
-                continue;
-            }
-            const std::int32_t l = g.lens_of_pixel.data[r + x0];
-            int x1 = x0 + 1;
-            while (x1 < g.width && g.valid.data[r + x1] && g.lens_of_pixel.data[r + x1] == l) ++x1;
+        mark_run_starts(&g.valid.data[r], &g.lens_of_pixel.data[r], starts.data(), g.width);
+        for (int x0 = 0, x1 = 0; x0 < g.width; x0 = x1) {   // runs of one lens: label and bounding box once per run
+            x1 = next_run_start(starts.data(), x0 + 1);
+            if (!g.valid.data[r + static_cast<std::size_t>(x0)]) continue;   // stays kLabelInvalid
+            const std::int32_t l = g.lens_of_pixel.data[r + static_cast<std::size_t>(x0)];
             const std::size_t lu = static_cast<std::size_t>(l);
             f.runs.push_back({x0, x1, l});
             std::fill(lb + o + x0, lb + o + x1, label[lu]);
@@ -415,7 +432,6 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
             b[1] = std::min(b[1], y);
             b[2] = std::max(b[2], x1 - 1);
             b[3] = y;
-            x0 = x1;
         }
     }
     f.row_first_run[static_cast<std::size_t>(g.height)] = static_cast<std::int32_t>(f.runs.size());
@@ -458,15 +474,19 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
 }
 
 // Splits the codes of rows [y0, y1) (`codes` points at row y0, width codes per row) into the byte planes.
+void split_codes(const CensusCode* __restrict in, std::uint8_t* __restrict c0, std::uint8_t* __restrict c1, std::uint8_t* __restrict c2,
+                 int n) {
+    for (int x = 0; x < n; ++x) {
+        c0[x] = static_cast<std::uint8_t>(in[x]);
+        c1[x] = static_cast<std::uint8_t>(in[x] >> 8);
+        c2[x] = static_cast<std::uint8_t>(in[x] >> 16);
+    }
+}
+
 void fill_code_rows(const FastData& f, const CensusCode* codes, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-        const CensusCode* in = codes + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(f.width);
         const std::ptrdiff_t o = static_cast<std::ptrdiff_t>(y) * f.stride;
-        for (int x = 0; x < f.width; ++x) {
-            f.c0[o + x] = static_cast<std::uint8_t>(in[x]);
-            f.c1[o + x] = static_cast<std::uint8_t>(in[x] >> 8);
-            f.c2[o + x] = static_cast<std::uint8_t>(in[x] >> 16);
-        }
+        split_codes(codes + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(f.width), f.c0 + o, f.c1 + o, f.c2 + o, f.width);
     }
 }
 
