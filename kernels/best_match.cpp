@@ -768,13 +768,18 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                                          best_k.data() + lo, cnt.data() + lo, hi - lo, ks[j]);
                     }
                 }
-                if (packed)
-                    fold_target(best.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa, starget.data() + xa,
-                                scand.data() + xa, compared.data() + xa, xb - xa, static_cast<std::uint8_t>(t), thr);
-                else
-                    fold_target_wide(best.data() + xa, best_k.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa,
-                                     starget.data() + xa, scand.data() + xa, compared.data() + xa, xb - xa,
-                                     static_cast<std::uint8_t>(t), thr);
+                // Only the spans: elsewhere no lane searches this target (best 255, count 0: nothing to fold).
+                for (int sp = 0; sp < n_spans; ++sp) {
+                    const std::size_t lo = static_cast<std::size_t>(spans[static_cast<std::size_t>(sp)][0]);
+                    const int n = spans[static_cast<std::size_t>(sp)][1] - spans[static_cast<std::size_t>(sp)][0];
+                    if (packed)
+                        fold_target(best.data() + lo, cnt.data() + lo, mnow.data() + lo, scost.data() + lo, starget.data() + lo,
+                                    scand.data() + lo, compared.data() + lo, n, static_cast<std::uint8_t>(t), thr);
+                    else
+                        fold_target_wide(best.data() + lo, best_k.data() + lo, cnt.data() + lo, mnow.data() + lo, scost.data() + lo,
+                                         starget.data() + lo, scand.data() + lo, compared.data() + lo, n, static_cast<std::uint8_t>(t),
+                                         thr);
+                }
             }
             for (std::size_t x = 0; x < wu; ++x) mprev[x] = mnow[x];
         }
