@@ -234,3 +234,25 @@ TEST_CASE("The slice search, fed one slice at a time, equals the per-pixel refer
             });
         }
 }
+
+TEST_CASE("Across the packed / unpacked threshold boundary and census windows the fast search equals the reference", "[best_match]") {
+    // Thresholds 0 and 6 take the packed 8-bit path (cost and k in one byte), 7 the unpacked one; 3x3
+    // codes fill one byte plane. Rendered codes (not random ones) give matches into the deeper groups.
+    const RenderedScene s = render_scene(builtin_scene("rotated_noninteger"));
+    const LensLattice lattice(s.calibration, s.raw.width, s.raw.height);
+    const MlaGeometry g = compute_mla_geometry(lattice, s.calibration, s.raw.width, s.raw.height);
+    for (int window : {3, 5})
+        for (int threshold : {0, 6, 7}) {
+            AlgorithmParams p;
+            p.census_window = window;
+            p.match_threshold_bits = threshold;
+            const SearchPlan plan = make_search_plan(lattice, g, p);
+            const Plane<CensusCode> census = census_transform(s.raw, g, p.census_window);
+            const BestMatchResult fast = best_match(census, g, plan, p);
+            const std::size_t deep = require_equal_to_reference(census, g, plan, p, [&](int x, int y, BestMatch& m, PixelWork& w) {
+                m = fast.matches.at(x, y);
+                w = fast.work.at(x, y);
+            });
+            if (threshold > 0) CHECK(deep > 0);
+        }
+}
