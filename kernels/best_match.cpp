@@ -473,7 +473,7 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     return f;
 }
 
-// Splits the codes of rows [y0, y1) (`codes` points at row y0, width codes per row) into the byte planes.
+// Bytes 0, 1, 2 of n codes into three planes.
 void split_codes(const CensusCode* __restrict in, std::uint8_t* __restrict c0, std::uint8_t* __restrict c1, std::uint8_t* __restrict c2,
                  int n) {
     for (int x = 0; x < n; ++x) {
@@ -483,6 +483,7 @@ void split_codes(const CensusCode* __restrict in, std::uint8_t* __restrict c0, s
     }
 }
 
+// Splits the codes of rows [y0, y1) (`codes` points at row y0, width codes per row) into the byte planes.
 void fill_code_rows(const FastData& f, const CensusCode* codes, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
         const std::ptrdiff_t o = static_cast<std::ptrdiff_t>(y) * f.stride;

@@ -69,7 +69,6 @@ void census_slices_any(const std::int32_t* key, const std::uint8_t* pix, int pw,
     else census_slices<CensusCode>(key, pix, pw, length, window / 2, transposed, s0, s1, out);
 }
 
-
 // One window offset over a row in byte lanes: bit = same lens (both key bytes equal) and centre darker
 // than the neighbour, shifted into the code plane.
 void census_byte_pass(const std::uint8_t* __restrict lc, const std::uint8_t* __restrict hc, const std::uint8_t* __restrict ic,
@@ -109,10 +108,6 @@ void finish_codes(std::uint8_t* __restrict acc, int planes, int n, const std::ui
         }
     }
 }
-
-}  // namespace
-
-namespace {
 
 // The whole frame in 8-bit lanes: the lens index of each pixel split into two byte planes (same lens
 // iff both bytes are equal; 0xFFFF marks invalid pixels and the padding), and the code built in byte
@@ -166,7 +161,7 @@ bool census_bytes(const GreyImage& image, const MlaGeometry& g, int window, Plan
 Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g, int window) {
     Plane<CensusCode> out(image.width, image.height, 0);
     if (census_bytes(image, g, window, out)) return out;
-    // Lens indices beyond 16 bits: 32-bit keys.
+    // A valid pixel's lens index outside 16 bits: 32-bit keys in padded planes (per-thread scratch).
     const int half = window / 2;
     const int w = image.width, h = image.height;
     const int pw = w + 2 * half;
