@@ -350,6 +350,12 @@ struct FastData {
     std::uint8_t* c2 = nullptr;
     const std::uint8_t* lab = nullptr;  // label of the pixel's lens, kLabelInvalid for invalid pixels
     std::vector<std::uint8_t> target_label;   // [lens * n_targets + t], kLabelNone when absent
+    // Runs of valid pixels of one lens, row by row: runs [row_first_run[y], row_first_run[y + 1]).
+    struct Run {
+        std::int32_t x0, x1, lens;
+    };
+    std::vector<Run> runs;
+    std::vector<std::int32_t> row_first_run;
     bool usable = false;
 };
 
@@ -359,6 +365,24 @@ int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 // label); its size must be plane_elements(f) * 4 bytes. The codes are filled per row afterwards
 // (fill_code_rows). f.usable tells whether the labels are proven exact for this geometry.
 std::size_t plane_elements(const FastData& f) { return static_cast<std::size_t>(f.stride) * static_cast<std::size_t>(f.height); }
+
+// starts[x] = 1 where a run of pixels with the same validity and lens begins (x = 0 always).
+void mark_run_starts(const std::uint8_t* __restrict valid, const std::int32_t* __restrict lens, std::uint8_t* __restrict starts, int n) {
+    starts[0] = 1;
+    for (int x = 1; x < n; ++x) starts[x] = (valid[x] != valid[x - 1]) | (lens[x] != lens[x - 1]);
+}
+
+// The first x' >= x with starts[x'] set, eight bytes at a time.
+int next_run_start(const std::uint8_t* starts, int x) {
+    for (;; x += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, starts + x, sizeof word);
+        if (word == 0) continue;
+        // The byte at the lowest address is the least significant one on little-endian machines.
+        if constexpr (std::endian::native == std::endian::little) return x + std::countr_zero(word) / 8;
+        else return x + std::countl_zero(word) / 8;
+    }
+}
 
 FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                             std::vector<std::uint32_t>& store) {
@@ -388,27 +412,29 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     std::uint8_t* lb = base + 3 * n;
     // Bounding box of each lens's valid pixels.
     std::vector<std::array<int, 4>> box(nl, {g.width, g.height, -1, -1});   // x0, y0, x1, y1 (inclusive)
+    f.row_first_run.assign(static_cast<std::size_t>(g.height) + 1, 0);
+    // Run starts of a row; the 8 bytes past the row end stay set and stop the word scan.
+    std::vector<std::uint8_t> starts(static_cast<std::size_t>(g.width) + 8, 1);
     for (int y = 0; y < g.height; ++y) {
         const std::size_t r = static_cast<std::size_t>(y) * g.width;
         const std::size_t o = static_cast<std::size_t>(y) * static_cast<std::size_t>(f.stride) + static_cast<std::size_t>(pad);
-        for (int x0 = 0; x0 < g.width;) {   // runs of one lens: label and bounding box once per run
-            if (!g.valid.data[r + x0]) {   // stays kLabelInvalid
-                ++x0;
-                continue;
-            }
-            const std::int32_t l = g.lens_of_pixel.data[r + x0];
-            int x1 = x0 + 1;
-            while (x1 < g.width && g.valid.data[r + x1] && g.lens_of_pixel.data[r + x1] == l) ++x1;
+        f.row_first_run[static_cast<std::size_t>(y)] = static_cast<std::int32_t>(f.runs.size());
+        mark_run_starts(&g.valid.data[r], &g.lens_of_pixel.data[r], starts.data(), g.width);
+        for (int x0 = 0, x1 = 0; x0 < g.width; x0 = x1) {   // runs of one lens: label and bounding box once per run
+            x1 = next_run_start(starts.data(), x0 + 1);
+            if (!g.valid.data[r + static_cast<std::size_t>(x0)]) continue;   // stays kLabelInvalid
+            const std::int32_t l = g.lens_of_pixel.data[r + static_cast<std::size_t>(x0)];
             const std::size_t lu = static_cast<std::size_t>(l);
+            f.runs.push_back({x0, x1, l});
             std::fill(lb + o + x0, lb + o + x1, label[lu]);
             auto& b = box[lu];
             b[0] = std::min(b[0], x0);
             b[1] = std::min(b[1], y);
             b[2] = std::max(b[2], x1 - 1);
             b[3] = y;
-            x0 = x1;
         }
     }
+    f.row_first_run[static_cast<std::size_t>(g.height)] = static_cast<std::int32_t>(f.runs.size());
     f.c0 = base + pad;
     f.c1 = base + n + pad;
     f.c2 = base + 2 * n + pad;
@@ -447,16 +473,21 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     return f;
 }
 
+// Bytes 0, 1, 2 of n codes into three planes.
+void split_codes(const CensusCode* __restrict in, std::uint8_t* __restrict c0, std::uint8_t* __restrict c1, std::uint8_t* __restrict c2,
+                 int n) {
+    for (int x = 0; x < n; ++x) {
+        c0[x] = static_cast<std::uint8_t>(in[x]);
+        c1[x] = static_cast<std::uint8_t>(in[x] >> 8);
+        c2[x] = static_cast<std::uint8_t>(in[x] >> 16);
+    }
+}
+
 // Splits the codes of rows [y0, y1) (`codes` points at row y0, width codes per row) into the byte planes.
 void fill_code_rows(const FastData& f, const CensusCode* codes, int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-        const CensusCode* in = codes + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(f.width);
         const std::ptrdiff_t o = static_cast<std::ptrdiff_t>(y) * f.stride;
-        for (int x = 0; x < f.width; ++x) {
-            f.c0[o + x] = static_cast<std::uint8_t>(in[x]);
-            f.c1[o + x] = static_cast<std::uint8_t>(in[x] >> 8);
-            f.c2[o + x] = static_cast<std::uint8_t>(in[x] >> 16);
-        }
+        split_codes(codes + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(f.width), f.c0 + o, f.c1 + o, f.c2 + o, f.width);
     }
 }
 
@@ -487,22 +518,6 @@ inline std::uint8_t popcount3(unsigned x0, unsigned x1, unsigned x2) {
 #endif
 }
 
-// One candidate over a stretch of a row: per lane, byte popcount of the three code planes, the cost
-// clamped to thr + 1 and packed with k, kept if smaller and the shifted pixel carries the target label.
-void compare_row(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
-                 const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
-                 const std::uint8_t* __restrict ql, const std::uint8_t* __restrict tk, std::uint8_t* __restrict best,
-                 std::uint8_t* __restrict cnt, int n, std::uint8_t k, std::uint8_t thr1) {
-    for (int x = 0; x < n; ++x) {
-        std::uint8_t c = popcount3(p0[x] ^ q0[x], p1[x] ^ q1[x], p2[x] ^ q2[x]);
-        c = c < thr1 ? c : thr1;
-        const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(ql[x] == tk[x]));   // 0xFF or 0
-        const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | k | static_cast<std::uint8_t>(~ok));
-        best[x] = best[x] < v ? best[x] : v;
-        cnt[x] = static_cast<std::uint8_t>(cnt[x] + (ok & 1));
-    }
-}
-
 // One target's result folded into the pixel state (inactive or absent lanes have best = 255: no match).
 void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __restrict cnt, std::uint8_t* __restrict mnow,
                  std::uint8_t* __restrict scost, std::uint8_t* __restrict starget, std::uint8_t* __restrict scand,
@@ -521,13 +536,15 @@ void fold_target(const std::uint8_t* __restrict best, const std::uint8_t* __rest
 }
 
 // N candidates in one pass over a stretch of a row (the reference codes, target labels and the
-// per-lane best are loaded once); the packed minimum does not depend on the order of the candidates.
+// per-lane best are loaded once): per lane, byte popcount of the three code planes, the cost clamped
+// to thr + 1 and packed with k, kept if smaller and the shifted pixel carries the target label. The
+// packed minimum does not depend on the order of the candidates.
 template <int N>
 void compare_row_n(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
-                  const std::uint8_t* __restrict c0, const std::uint8_t* __restrict c1, const std::uint8_t* __restrict c2,
-                  const std::uint8_t* __restrict lab, const std::ptrdiff_t* offsets, const std::uint8_t* ks,
-                  const std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt, int n,
-                  std::uint8_t thr1) {
+                   const std::uint8_t* __restrict c0, const std::uint8_t* __restrict c1, const std::uint8_t* __restrict c2,
+                   const std::uint8_t* __restrict lab, const std::ptrdiff_t* offsets, const std::uint8_t* ks,
+                   const std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt, int n,
+                   std::uint8_t thr1) {
     std::ptrdiff_t o[N];
     std::uint8_t kk[N];
     for (int j = 0; j < N; ++j) {
@@ -540,13 +557,30 @@ void compare_row_n(const std::uint8_t* __restrict p0, const std::uint8_t* __rest
         for (int j = 0; j < N; ++j) {
             std::uint8_t c = popcount3(a0 ^ c0[o[j] + x], a1 ^ c1[o[j] + x], a2 ^ c2[o[j] + x]);
             c = c < thr1 ? c : thr1;
-            const std::uint8_t ok = static_cast<std::uint8_t>(-static_cast<std::uint8_t>(lab[o[j] + x] == t));
-            const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | kk[j] | static_cast<std::uint8_t>(~ok));
-            b = b < v ? b : v;
-            m = static_cast<std::uint8_t>(m + (ok & 1));
+            const bool ok = lab[o[j] + x] == t;
+            const std::uint8_t v = static_cast<std::uint8_t>((c << 5) | kk[j]);
+            b = ok && v < b ? v : b;
+            m = ok ? static_cast<std::uint8_t>(m + 1) : m;
         }
         best[x] = b;
         cnt[x] = m;
+    }
+}
+
+// Up to eight candidates in one pass (compare_row_n with N = n_cands).
+void compare_row_upto8(int n_cands, const std::uint8_t* p0, const std::uint8_t* p1, const std::uint8_t* p2, const std::uint8_t* c0,
+                       const std::uint8_t* c1, const std::uint8_t* c2, const std::uint8_t* lab, const std::ptrdiff_t* offsets,
+                       const std::uint8_t* ks, const std::uint8_t* tk, std::uint8_t* best, std::uint8_t* cnt, int n,
+                       std::uint8_t thr1) {
+    switch (n_cands) {
+    case 8: compare_row_n<8>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 7: compare_row_n<7>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 6: compare_row_n<6>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 5: compare_row_n<5>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 4: compare_row_n<4>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 3: compare_row_n<3>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    case 2: compare_row_n<2>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
+    default: compare_row_n<1>(p0, p1, p2, c0, c1, c2, lab, offsets, ks, tk, best, cnt, n, thr1); break;
     }
 }
 
@@ -580,6 +614,22 @@ void fold_target_wide(const std::uint8_t* __restrict best, const std::uint8_t* _
     }
 }
 
+// One block of lanes for one target: the target label of each active pixel whose target lens exists
+// (kLabelNone otherwise), its presence counted, best and count reset. Returns whether any lane searches.
+std::uint8_t target_lanes(const std::uint8_t* __restrict act, const std::uint8_t* __restrict rl, std::uint8_t* __restrict present,
+                          std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt) {
+    std::uint8_t any = 0;
+    for (int x = 0; x < kLanes; ++x) {
+        const std::uint8_t p = act[x] & (rl[x] != kLabelNone);
+        present[x] = static_cast<std::uint8_t>(present[x] + p);
+        tk[x] = p ? rl[x] : kLabelNone;
+        best[x] = 255;
+        cnt[x] = 0;
+        any |= p;
+    }
+    return any;
+}
+
 void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                       int y_begin, int y_end, BestMatchResult& out) {
     const int w = f.width, h = f.height;
@@ -604,27 +654,36 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     for (const TargetPlan& tp : plan.targets) max_m = std::max(max_m, tp.candidates.size());
     std::vector<std::ptrdiff_t> k_off(max_m);
     std::vector<std::uint8_t> k_idx(max_m);
+    // Per target the offsets of all its candidates from the reference pixel, and the identity list
+    // of k; rows closer than reach_y to the top or bottom list only the candidates inside the image.
+    std::vector<std::ptrdiff_t> all_off(nt * max_m);
+    std::vector<std::uint8_t> all_idx(max_m);
+    int reach_y = 0;
+    for (std::size_t t = 0; t < nt; ++t) {
+        const std::vector<Candidate>& cands = plan.targets[t].candidates;
+        for (std::size_t k = 0; k < cands.size(); ++k) {
+            all_off[t * max_m + k] = static_cast<std::ptrdiff_t>(cands[k].dy) * f.stride + cands[k].dx;
+            reach_y = std::max(reach_y, std::abs(cands[k].dy));
+        }
+    }
+    for (std::size_t k = 0; k < max_m; ++k) all_idx[k] = static_cast<std::uint8_t>(k);
     for (int y = y_begin; y < y_end; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * wu;
         const std::ptrdiff_t prow = static_cast<std::ptrdiff_t>(y) * f.stride;
-        const std::int32_t* lens_row = &g.lens_of_pixel.data[row];
         const std::uint8_t* valid_row = &g.valid.data[row];
-        // Target label of every pixel of the row, per target (constant over a run of one lens).
-        for (int x0 = 0; x0 < w;) {
-            const bool v = valid_row[x0] != 0;
-            const std::int32_t l = lens_row[x0];
-            int x1 = x0 + 1;
-            while (x1 < w && (valid_row[x1] != 0) == v && (!v || lens_row[x1] == l)) ++x1;
+        // Target label of every valid pixel of the row, per target (constant over a run of one lens);
+        // invalid pixels are never active, so their lanes keep whatever they hold.
+        for (std::int32_t i = f.row_first_run[static_cast<std::size_t>(y)]; i < f.row_first_run[static_cast<std::size_t>(y) + 1]; ++i) {
+            const FastData::Run run = f.runs[static_cast<std::size_t>(i)];
+            const std::uint8_t* labels = &f.target_label[static_cast<std::size_t>(run.lens) * nt];
             for (std::size_t t = 0; t < nt; ++t) {
-                const std::uint8_t lab = v ? f.target_label[static_cast<std::size_t>(l) * nt + t] : kLabelNone;
                 // Whole 64-byte stores (no memset call per run): what spills past x1 is overwritten by the
-                // next run, or lands in lanes >= width, which are never active.
+                // next run, or lands in invalid lanes or lanes >= width, which are never active.
                 std::uint8_t* dst = &runlab[t * rs];
                 std::uint8_t block[kLanes];
-                std::memset(block, lab, sizeof block);
-                for (int x = x0; x < x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
+                std::memset(block, labels[t], sizeof block);
+                for (int x = run.x0; x < run.x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
             }
-            x0 = x1;
         }
         for (std::size_t x = 0; x < wu; ++x) {
             valid[x] = valid_row[x] != 0;
@@ -662,68 +721,66 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             xb = std::min(f.lanes, xa + (xb - xa + kLanes - 1) / kLanes * kLanes);
             for (int t = t_begin; t < t_end; ++t) {
                 const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * rs];
-                std::uint8_t any = 0;
-                for (int x = xa; x < xb; ++x) {
-                    const std::size_t xu = static_cast<std::size_t>(x);
-                    const std::uint8_t p = act[xu] & (rl[xu] != kLabelNone);
-                    present[xu] = static_cast<std::uint8_t>(present[xu] + p);
-                    tk[xu] = p ? rl[xu] : kLabelNone;
-                    best[xu] = 255;
-                    cnt[xu] = 0;
-                    any |= p;
-                }
-                if (!any) continue;
                 // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
                 int n_spans = 0;
                 for (int b0 = xa; b0 < xb; b0 += kLanes) {
-                    std::uint8_t in = 0;
-                    for (int x = b0; x < b0 + kLanes; ++x) in |= tk[static_cast<std::size_t>(x)] != kLabelNone;
-                    if (!in) continue;
+                    const std::size_t bu = static_cast<std::size_t>(b0);
+                    if (!target_lanes(act.data() + bu, rl + bu, present.data() + bu, tk.data() + bu, best.data() + bu, cnt.data() + bu))
+                        continue;
                     if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
                     else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
                 }
-                const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                if (n_spans == 0) continue;
                 // Candidates whose shifted row lies in the image (the padded columns carry no label, so
-                // shifted pixels beyond the row ends never count).
-                int n_k = 0;
-                for (std::size_t k = 0; k < cands.size(); ++k) {
-                    const int yy = y + cands[k].dy;
-                    if (yy < 0 || yy >= h) continue;
-                    k_off[static_cast<std::size_t>(n_k)] = static_cast<std::ptrdiff_t>(yy) * f.stride + cands[k].dx;
-                    k_idx[static_cast<std::size_t>(n_k++)] = static_cast<std::uint8_t>(k);
+                // shifted pixels beyond the row ends never count): all of them away from the top and bottom.
+                const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
+                const std::ptrdiff_t* off = &all_off[static_cast<std::size_t>(t) * max_m];
+                const std::uint8_t* ks = all_idx.data();
+                int n_k = static_cast<int>(cands.size());
+                if (y < reach_y || y >= h - reach_y) {
+                    n_k = 0;
+                    for (std::size_t k = 0; k < cands.size(); ++k) {
+                        const int yy = y + cands[k].dy;
+                        if (yy < 0 || yy >= h) continue;
+                        k_off[static_cast<std::size_t>(n_k)] = off[k];
+                        k_idx[static_cast<std::size_t>(n_k++)] = static_cast<std::uint8_t>(k);
+                    }
+                    off = k_off.data();
+                    ks = k_idx.data();
                 }
+                const std::uint8_t* q0 = f.c0 + prow;
+                const std::uint8_t* q1 = f.c1 + prow;
+                const std::uint8_t* q2 = f.c2 + prow;
+                const std::uint8_t* ql = f.lab + prow;
                 for (int sp = 0; sp < n_spans; ++sp) {
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
-                    int j = 0;
                     if (packed) {
-                        for (; j + 8 <= n_k; j += 8)
-                            compare_row_n<8>(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo,
-                                             &k_off[static_cast<std::size_t>(j)], &k_idx[static_cast<std::size_t>(j)], tk.data() + lo,
-                                             best.data() + lo, cnt.data() + lo, hi - lo, thr1);
-                        for (; j + 4 <= n_k; j += 4)
-                            compare_row_n<4>(r0 + lo, r1 + lo, r2 + lo, f.c0 + lo, f.c1 + lo, f.c2 + lo, f.lab + lo,
-                                             &k_off[static_cast<std::size_t>(j)], &k_idx[static_cast<std::size_t>(j)], tk.data() + lo,
-                                             best.data() + lo, cnt.data() + lo, hi - lo, thr1);
+                        // Eight candidates per pass, the rest (1-7) in one more pass.
+                        for (int j = 0; j < n_k; j += 8) {
+                            const std::size_t ju = static_cast<std::size_t>(j);
+                            compare_row_upto8(std::min(8, n_k - j), r0 + lo, r1 + lo, r2 + lo, q0 + lo, q1 + lo, q2 + lo, ql + lo,
+                                              off + ju, ks + ju, tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, thr1);
+                        }
+                        continue;
                     }
-                    for (; j < n_k; ++j) {
-                        const std::ptrdiff_t off = k_off[static_cast<std::size_t>(j)];
-                        const std::uint8_t k = k_idx[static_cast<std::size_t>(j)];
-                        if (packed)
-                            compare_row(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo, f.lab + off + lo,
-                                        tk.data() + lo, best.data() + lo, cnt.data() + lo, hi - lo, k, thr1);
-                        else
-                            compare_row_wide(r0 + lo, r1 + lo, r2 + lo, f.c0 + off + lo, f.c1 + off + lo, f.c2 + off + lo,
-                                             f.lab + off + lo, tk.data() + lo, best.data() + lo, best_k.data() + lo, cnt.data() + lo,
-                                             hi - lo, k);
+                    for (int j = 0; j < n_k; ++j) {
+                        const std::ptrdiff_t o = off[j] + lo;
+                        compare_row_wide(r0 + lo, r1 + lo, r2 + lo, q0 + o, q1 + o, q2 + o, ql + o, tk.data() + lo, best.data() + lo,
+                                         best_k.data() + lo, cnt.data() + lo, hi - lo, ks[j]);
                     }
                 }
-                if (packed)
-                    fold_target(best.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa, starget.data() + xa,
-                                scand.data() + xa, compared.data() + xa, xb - xa, static_cast<std::uint8_t>(t), thr);
-                else
-                    fold_target_wide(best.data() + xa, best_k.data() + xa, cnt.data() + xa, mnow.data() + xa, scost.data() + xa,
-                                     starget.data() + xa, scand.data() + xa, compared.data() + xa, xb - xa,
-                                     static_cast<std::uint8_t>(t), thr);
+                // Only the spans: elsewhere no lane searches this target (best 255, count 0: nothing to fold).
+                for (int sp = 0; sp < n_spans; ++sp) {
+                    const std::size_t lo = static_cast<std::size_t>(spans[static_cast<std::size_t>(sp)][0]);
+                    const int n = spans[static_cast<std::size_t>(sp)][1] - spans[static_cast<std::size_t>(sp)][0];
+                    if (packed)
+                        fold_target(best.data() + lo, cnt.data() + lo, mnow.data() + lo, scost.data() + lo, starget.data() + lo,
+                                    scand.data() + lo, compared.data() + lo, n, static_cast<std::uint8_t>(t), thr);
+                    else
+                        fold_target_wide(best.data() + lo, best_k.data() + lo, cnt.data() + lo, mnow.data() + lo, scost.data() + lo,
+                                         starget.data() + lo, scand.data() + lo, compared.data() + lo, n, static_cast<std::uint8_t>(t),
+                                         thr);
+                }
             }
             for (std::size_t x = 0; x < wu; ++x) mprev[x] = mnow[x];
         }
