@@ -810,41 +810,35 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
 
 namespace {
 
+// Rows [y_begin, y_end) split over `threads` threads (the calling one when 1). Rows are
+// independent, so any split gives bit-identical results.
+template <typename RowRange>
+void over_row_ranges(int threads, int y_begin, int y_end, const RowRange& rows_fn) {
+    if (threads == 1) {
+        rows_fn(y_begin, y_end);
+        return;
+    }
+    const int rows = y_end - y_begin;
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i)
+        pool.emplace_back(rows_fn, y_begin + rows * i / threads, y_begin + rows * (i + 1) / threads);
+    for (std::thread& t : pool) t.join();
+}
+
 template <typename Code>
 void search_all(const Plane<CensusCode>& census, const MlaGeometry& geometry, const SearchPlan& plan,
                 const AlgorithmParams& params, int y_begin, int y_end, BestMatchResult& out) {
-    const int rows = y_end - y_begin;
-    const int threads = std::clamp(params.threads, 1, std::max(1, rows));
+    const int threads = std::clamp(params.threads, 1, std::max(1, y_end - y_begin));
     if constexpr (sizeof(Code) == 4) {
         const FastData fast = make_fast_data(census, geometry, plan, params);
         if (fast.usable) {
-            if (threads == 1) {
-                search_rows_fast(fast, geometry, plan, params, y_begin, y_end, out);
-                return;
-            }
-            std::vector<std::thread> pool;
-            for (int i = 0; i < threads; ++i) {
-                const int y0 = y_begin + rows * i / threads;
-                const int y1 = y_begin + rows * (i + 1) / threads;
-                pool.emplace_back([&, y0, y1] { search_rows_fast(fast, geometry, plan, params, y0, y1, out); });
-            }
-            for (std::thread& t : pool) t.join();
+            over_row_ranges(threads, y_begin, y_end,
+                            [&](int y0, int y1) { search_rows_fast(fast, geometry, plan, params, y0, y1, out); });
             return;
         }
     }
     const SearchData<Code> data(census, geometry, plan);
-    if (threads == 1) {
-        search_rows(data, geometry, plan, params, y_begin, y_end, out);
-        return;
-    }
-    // Rows are independent, so any split gives bit-identical results.
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) {
-        const int y0 = y_begin + rows * i / threads;
-        const int y1 = y_begin + rows * (i + 1) / threads;
-        pool.emplace_back([&, y0, y1] { search_rows(data, geometry, plan, params, y0, y1, out); });
-    }
-    for (std::thread& t : pool) t.join();
+    over_row_ranges(threads, y_begin, y_end, [&](int y0, int y1) { search_rows(data, geometry, plan, params, y0, y1, out); });
 }
 
 }  // namespace
