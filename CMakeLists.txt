@@ -34,7 +34,10 @@ if(PLENSIM_NATIVE)
   target_compile_options(plensim_flags INTERFACE -march=native)
 endif()
 if(PLENSIM_SANITIZE)
-  target_compile_options(plensim_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::regex) under the
+  # sanitizers' instrumentation; the warning stays on in the normal build.
+  target_compile_options(plensim_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -Wno-maybe-uninitialized)
   target_link_options(plensim_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
