@@ -143,7 +143,10 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         throw InputError(cfg.origin(cfg.has("plen_module.best_match.buffer_slices") ? "plen_module.best_match.buffer_slices"
                                                                                   : "plen_module").to_string() +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
-                         "), the device has " + std::to_string(available));
+                         "), the device has " + std::to_string(available) +
+                         (top.plen.validity_lut_entry_bytes() ? "; for a frame this size keep the validity LUT in DDR "
+                                                                "(plen_module.best_match.validity_lut_in_bram: false)"
+                                                              : ""));
     }
 
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout

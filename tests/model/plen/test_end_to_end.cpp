@@ -186,6 +186,18 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
                       Catch::Matchers::Contains("08_memory_opt.yaml:") && Catch::Matchers::Contains("1824"));
 }
 
+TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
+    // The R5-like scene at 1024 x 1024: 4x the LUT entries of 12 bits (up to ~2600 lenses) = 768
+    // BRAM_18K beside the census buffer's 1472; the final design was sized for 512 x 512.
+    SceneDescription scene = builtin_scene("r5_default");
+    scene.width_px = 1024;
+    scene.height_px = 1024;
+    const RenderedScene r = render_scene(scene);
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "r5_default at 1024 x 1024"}}}),
+                      Catch::Matchers::Contains("validity_lut ") && Catch::Matchers::Contains("validity_lut_in_bram: false"));
+}
+
 TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in a frame", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["transactions"]["protocol_violations"].get<std::uint64_t>() == 0);
