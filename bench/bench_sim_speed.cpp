@@ -21,8 +21,6 @@
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
 
-extern "C" int sc_main(int, char**) { return 0; }
-
 namespace {
 
 struct ticker : sc_core::sc_module {

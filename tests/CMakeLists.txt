@@ -14,7 +14,7 @@ catch_discover_tests(plensim_kernel_tests)
 # Model tests: every test case runs in its own process (SystemC elaborates once per process).
 file(GLOB_RECURSE MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
 if(MODEL_TESTS)
-  add_executable(plensim_model_tests ${MODEL_TESTS} sc_main_stub.cpp $<TARGET_OBJECTS:plensim_catch_main>)
+  add_executable(plensim_model_tests ${MODEL_TESTS} $<TARGET_OBJECTS:plensim_sc_main_stub> $<TARGET_OBJECTS:plensim_catch_main>)
   target_link_libraries(plensim_model_tests PRIVATE plensim_model Catch2::Catch2 plensim_flags)
   target_compile_definitions(plensim_model_tests PRIVATE PLENSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   catch_discover_tests(plensim_model_tests PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)

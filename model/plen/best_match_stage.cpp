@@ -169,19 +169,13 @@ void best_match_stage::run() {
     const bool from_ddr = f_.design.best_match.census_storage == CensusStorage::ddr;
     sc_core::sc_time census_needed_at = sc_core::SC_ZERO_TIME;
     int census_seen = 0;
-    std::vector<CensusCode> slice_codes(static_cast<std::size_t>(length));
     const pixel_cycles_by_targets pixel_cycles(f_.schedule, f_.plan.targets.size());
     for (int s = 0; s < slices; ++s) {
         const int need = std::min(slices, s + f_.census_reach_forward + 1);
         sc_core::sc_time t0 = sc_core::sc_time_stamp();
         f_.census_out.wait_for(need);
-        for (; census_seen < need; ++census_seen) {
+        for (; census_seen < need; ++census_seen)
             census_needed_at = std::max(census_needed_at, f_.census_ready[static_cast<std::size_t>(census_seen)]);
-            if (f_.slice_search) {
-                for (int i = 0; i < length; ++i) slice_codes[static_cast<std::size_t>(i)] = f_.census.data[f_.pixel_of(census_seen, i)];
-                f_.slice_search->set_slice(census_seen, slice_codes.data());
-            }
-        }
         wait_until(census_needed_at);
         st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
         t0 = sc_core::sc_time_stamp();

@@ -30,12 +30,7 @@ std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::u
 }
 
 std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element) {
-    const std::uint64_t w = static_cast<std::uint64_t>(f.width), h = static_cast<std::uint64_t>(f.height);
-    if (f.design.memory.image_layout == ImageLayout::row_major) return static_cast<std::size_t>(element);
-    const std::uint64_t b = static_cast<std::uint64_t>(f.design.memory.block_columns);
-    const std::uint64_t stripe = element / (h * b), in = element % (h * b);
-    const std::uint64_t x0 = stripe * b, cols = std::min(b, w - x0);
-    return static_cast<std::size_t>((in / cols) * w + x0 + in % cols);
+    return frame_element_cursor(f, element).pixel();
 }
 
 frame_element_cursor::frame_element_cursor(const frame_context& f, std::uint64_t first)
@@ -139,6 +134,7 @@ void census_stage::transform() {
                 f_.slice_census->set_image_slice(image_seen, slice_pixels.data());
             }
             f_.slice_census->transform_slice(s, slice_codes.data());
+            if (f_.slice_search) f_.slice_search->set_slice(s, slice_codes.data());
             for (int i = 0; i < length; ++i) {
                 const std::size_t p = f_.pixel_of(s, i);
                 f_.census.data[p] = slice_codes[static_cast<std::size_t>(i)];
