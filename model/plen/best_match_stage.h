@@ -4,7 +4,8 @@
 // and the candidate loop (spatial parallelism) search the targets, with trip counts from the
 // kernel's exact work counters. With the census codes in DDR every candidate is an m_axi read
 // whose latency beyond what HLS scheduled stalls the pipeline; in the BRAM buffer (Fig. 16) the
-// port conflicts are already in the II. Data: kernels' best_match_pixel_reference.
+// port conflicts are already in the II. Data: kernels' SliceSearch, or IncrementalSearch per pixel where
+// the fast path does not apply (both = best_match_pixel_reference).
 #include <systemc>
 
 #include "model/plen/frame_context.h"

@@ -2,7 +2,7 @@
 // Census transform (BS1ct; Eqs. 13-14). An image reader streams the raw image from DDR through
 // the image HP ports into a line buffer of (window + 1) slices; the pipelined census loop
 // consumes it one pixel per II and hands the codes to the best-match stage (BRAM buffer) or
-// writes them to DDR. Data: kernels' census_at.
+// writes them to DDR. Data: kernels' SliceCensus (= census_at per pixel).
 #include <systemc>
 
 #include "model/plen/frame_context.h"
