@@ -101,7 +101,7 @@ void register_paper_command(CLI::App& app, int& status) {
 
         nlohmann::json out;
         out["rows"] = nlohmann::json::array();
-        std::string text = "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   BPR %   AbsRel\n";
+        std::string text = "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   DSP paper/model   BPR %   AbsRel\n";
         char line[512];
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
@@ -128,6 +128,7 @@ void register_paper_command(CLI::App& app, int& status) {
                 j["hls_error_percent"] = percent_error(rep["hls_estimate_cycles"].get<double>(), j["paper_max_latency_clocks"].get<double>());
                 j["model_worst_case_clocks"] = worst.is_null() ? nlohmann::json() : worst["execution_cycles"];
                 j["model_bram18k"] = rep["bram18k"];
+                j["model_dsp"] = rep["dsp48e2"];
                 j["model_bpr_percent"] = rep["depth"]["metrics"].value("bad_pixel_rate_percent", 0.0);
                 j["model_abs_rel"] = rep["depth"]["metrics"].value("abs_rel_error", 0.0);
                 j["model_power_w"] = rep["power"]["total_w"];
@@ -135,12 +136,13 @@ void register_paper_command(CLI::App& app, int& status) {
             }
             out["rows"].push_back(j);
             if (j["status"] == "ok") {
-                std::snprintf(line, sizeof line, "%-20s %10.2f %10.2f %8.1f %11.3g %12.3g %6.1f %11s %8d / %-6lld %7.2f  %6.3f%s\n",
+                std::snprintf(line, sizeof line, "%-20s %10.2f %10.2f %8.1f %11.3g %12.3g %6.1f %11s %8d / %-6lld %8d / %-6d %7.2f  %6.3f%s\n",
                               j["name"].get<std::string>().c_str(), j["paper_ms"].get<double>(), j["model_ms"].get<double>(),
                               j["error_percent"].get<double>(), j["paper_max_latency_clocks"].get<double>(),
                               j["model_hls_estimate_clocks"].get<double>(), j["hls_error_percent"].get<double>(),
                               j["model_worst_case_clocks"].is_null() ? "-" : std::to_string(j["model_worst_case_clocks"].get<long long>()).c_str(),
                               j["paper_bram18k"].get<int>(), static_cast<long long>(j["model_bram18k"].get<std::int64_t>()),
+                              j["paper_dsp"].get<int>(), j["model_dsp"].get<int>(),
                               j["model_bpr_percent"].get<double>(), j["model_abs_rel"].get<double>(),
                               j["fitted"].get<bool>() ? "  (fitted)" : "");
             } else {

@@ -8,3 +8,9 @@ hls_operators:
   lens_grid_iteration_cycles: 12      # calibrated: BS1pp, centre + type + index of one lens (L)
   pixel_classify_iteration_cycles: 6  # calibrated: BS2pp, distance to the centre and Eq. 12 test (L)
   loop_entry_exit_cycles: 2           # H facts §8: +1 entry and +1 exit cycle per non-flattened loop
+  dsp48e2:
+    # DSP48E2 slices per operator instance (Table 3's DSP column; model/hls/dsp.h has the sharing
+    # rule). Not in the facts file: the Floating-Point Operator cores HLS instantiates (PG060).
+    float_multiply: 3                 # calibrated: fmul, HLS's default max_dsp core (L, PG060; not fitted)
+    float_add: 2                      # calibrated: fadd/fsub full_dsp core (L, PG060; not fitted)
+    float_divide: 0                   # calibrated: fdiv is built from fabric (L, PG060; not fitted)

@@ -130,6 +130,9 @@ axi_bram_controller:
   read_latency_cycles: 2              # calibrated: AXI AR -> BRAM address; not in facts
   write_latency_cycles: 1             # calibrated: not in facts
 
+dsp:
+  dsp48e2_count: 2520                 # H facts §1: DSP48E2 slices of the XCZU9EG (HLS report)
+
 bram:
   # UltraScale+ block RAM (facts §1, §2). Clock: clock.pl_clock_mhz unless bram.clock_mhz is set.
   ramb36_count: 912                   # H HLS report: 912 RAMB36 = 1824 RAMB18 (facts §0)

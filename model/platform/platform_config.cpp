@@ -245,6 +245,12 @@ bram_array_params bram_array_defaults_from_config(const Config& cfg) {
   return p;
 }
 
+dsp_device_params dsp_device_params_from_config(const Config& cfg) {
+  dsp_device_params p;
+  p.dsp48e2_count = get_unsigned(cfg, "dsp.dsp48e2_count", at_least(1u));
+  return p;
+}
+
 bram_device_params bram_device_params_from_config(const Config& cfg) {
   bram_device_params p;
   p.ramb36_count = get_unsigned(cfg, "bram.ramb36_count", at_least(1u));
@@ -338,6 +344,7 @@ platform_params platform_params_from_config(const Config& cfg) {
   p.bram = bram_params_from_config(cfg);
   p.bram_array_defaults = bram_array_defaults_from_config(cfg);
   p.bram_device = bram_device_params_from_config(cfg);
+  p.dsp_device = dsp_device_params_from_config(cfg);
   p.axi_lite = axi_lite_params_from_config(cfg);
   p.address_map = address_map_params_from_config(cfg);
   p.ps = ps_params_from_config(cfg);

@@ -57,6 +57,11 @@ struct bram_device_params {   // bram.*: device resources and energy, for the re
 };
 bram_device_params bram_device_params_from_config(const config::Config& cfg);
 
+struct dsp_device_params {    // dsp.*: device resources, for the fit check and the report
+  unsigned dsp48e2_count = 2520;        // facts §1
+};
+dsp_device_params dsp_device_params_from_config(const config::Config& cfg);
+
 struct axi_lite_params {      // axi_lite.*: HLS s_axilite register map (UG1399, facts §5)
   std::uint64_t ctrl_offset_bytes = 0x00;
   std::uint64_t gie_offset_bytes = 0x04;
@@ -114,6 +119,7 @@ struct platform_params {
   bram_params bram;
   bram_array_params bram_array_defaults;
   bram_device_params bram_device;
+  dsp_device_params dsp_device;
   axi_lite_params axi_lite;
   address_map_params address_map;
   ps_params ps;

@@ -122,6 +122,10 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     o.lens_grid_iteration_cycles = cycles("lens_grid_iteration_cycles");
     o.pixel_classify_iteration_cycles = cycles("pixel_classify_iteration_cycles");
     o.loop_entry_exit_cycles = cycles("loop_entry_exit_cycles");
+    auto dsp = [&](const char* key) { return c.get<int>(s + "dsp48e2." + key, between(0, 64)); };
+    o.dsp.float_multiply_dsp = dsp("float_multiply");
+    o.dsp.float_add_dsp = dsp("float_add");
+    o.dsp.float_divide_dsp = dsp("float_divide");
     const hls::HlsToolDefaults tool = hls::hls_defaults_from_config(c);
     o.maxi_assumed_latency_cycles = static_cast<int>(tool.maxi_latency_cycles);
     o.hamming = tool.hamming;

@@ -7,6 +7,7 @@
 
 #include "kernels/params.h"
 #include "model/hls/adder.h"
+#include "model/hls/dsp.h"
 
 namespace plensim::config {
 class Config;
@@ -101,6 +102,7 @@ struct OperatorLatencies {
     int pixel_classify_iteration_cycles = 6;   // BS2pp: nearest-centre distance test of one pixel
     int loop_entry_exit_cycles = 2;       // facts §8: +1 entry, +1 exit per non-flattened loop
     hls::HammingTimingParams hamming{};
+    hls::DspCosts dsp{};                  // DSP48E2 per operator instance (Table 3's DSP column)
 };
 
 PlenDesign plen_design_from_config(const config::Config& cfg);

@@ -161,6 +161,8 @@ tlm::tlm_target_socket<>& plen_module::result_bram_port() {
     throw std::logic_error("plen_module: no result buffer");
 }
 
+DspUse plen_module::dsp48e2() const { return dsp_use(frame_.design, frame_.schedule, frame_.ops.dsp); }
+
 std::uint64_t plen_module::bram18k() const {
     std::uint64_t n = 0;
     for (const plen_buffer& b : buffers_) n += b.array->bram18k();

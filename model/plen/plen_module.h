@@ -15,6 +15,7 @@
 #include "model/plen/depth_stage.h"
 #include "model/plen/frame_context.h"
 #include "model/plen/plen_control.h"
+#include "model/plen/plen_resources.h"
 #include "model/plen/preprocessing_stage.h"
 #include "model/platform/bram_array.h"
 #include "tlm/resource_calendar.h"
@@ -61,6 +62,7 @@ public:
     // Bytes per validity-LUT entry on the BRAM controller's bus; 0 when the design has no LUT in BRAM.
     unsigned validity_lut_entry_bytes() const;
     std::uint64_t bram18k() const;
+    DspUse dsp48e2() const;                    // DSP48E2 of the data path, per stage
     void trace(sc_core::sc_trace_file* tf);
     // Optional transaction trace (nullptr = off): each stage's busy intervals on its own track and
     // ap_start, ap_done and the interrupt as instants, observed from the same signals the VCD

@@ -149,6 +149,13 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                                                               : ""));
     }
 
+    const unsigned dsp_available = top.platform.params().dsp_device.dsp48e2_count;
+    if (const plen::DspUse dsp = top.plen.dsp48e2(); dsp.total() > static_cast<int>(dsp_available))
+        throw InputError(cfg.file() + ": the design's data path needs " +
+                         std::to_string(dsp.total()) + " DSP48E2 (pre-processing " +
+                         std::to_string(dsp.lens_grid + dsp.pixel_classify) + ", depth " + std::to_string(dsp.depth) +
+                         "), the device has " + std::to_string(dsp_available));
+
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
     // The transaction trace streams into a partial file that the recorder removes unless committed.
     std::unique_ptr<trace::tx_recorder> tx;
@@ -248,6 +255,13 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                            {"banks", b.array->banks()},
                            {"ports_per_cycle", b.array->ports_per_cycle()}});
     r["bram_buffers"] = buffers;
+    const plen::DspUse dsp = top.plen.dsp48e2();
+    r["dsp48e2"] = dsp.total();
+    r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},
+                           {"pixel_classify", dsp.pixel_classify},
+                           {"census", dsp.census},
+                           {"best_match", dsp.best_match},
+                           {"depth_evaluation", dsp.depth}};
     r["stages"] = {{"preprocessing", stage_json(f.preprocessing_stats, f.clock)},
                    {"census", stage_json(f.census_stats, f.clock)},
                    {"best_match", stage_json(f.best_match_stats, f.clock)},
@@ -380,6 +394,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     t << line;
     std::snprintf(line, sizeof line, "BRAM_18K          %llu of %u\n", static_cast<unsigned long long>(top.plen.bram18k()),
                   available);
+    t << line;
+    std::snprintf(line, sizeof line, "DSP48E2           %d of %u\n", dsp.total(), dsp_available);
     t << line;
     std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles (worst-case trips, fixed memory latency)\n",
                   static_cast<long long>(r["hls_estimate_cycles"].get<std::int64_t>()));

@@ -198,6 +198,14 @@ TEST_CASE("A frame too large for the final design's validity LUT is an error tha
                       Catch::Matchers::Contains("validity_lut ") && Catch::Matchers::Contains("validity_lut_in_bram: false"));
 }
 
+TEST_CASE("A design whose data path needs more DSP48E2 than the device has is refused with the count", "[end_to_end]") {
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    cfg.set_assignment("dsp.dsp48e2_count=20");
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}}),
+                      Catch::Matchers::Contains("needs 32 DSP48E2") && Catch::Matchers::Contains("the device has 20"));
+}
+
 TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in a frame", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["transactions"]["protocol_violations"].get<std::uint64_t>() == 0);

@@ -58,6 +58,15 @@ TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1639, within 10 % of the paper'
     CHECK(out.report["bram18k"].get<double>() == Approx(1797.0).epsilon(0.10));
 }
 
+TEST_CASE("Memory_Opt.: DSP48E2 of the data path, 32, all in float32 pre-processing (paper 272)", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    // lens grid 4 fmul x 3 + 4 fadd x 2 = 20, pixel classification 2 fmul x 3 + 3 fadd x 2 = 12 (II 1);
+    // the Q8.8 depth divider is fabric. The paper's 272 comes with its wider fixed-point data path,
+    // which Section 5.4 does not specify (docs/paper.md).
+    CHECK(out.report["dsp48e2"].get<int>() == 32);
+    CHECK(out.report["dsp48e2_stages"]["pixel_classify"].get<int>() == 12);
+}
+
 TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitted row)", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
     // pl_active_cycle_energy_pj was fitted on this row (configs/platform/zcu102.yaml)

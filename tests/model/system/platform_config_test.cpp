@@ -128,6 +128,7 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.bram_device.ramb36_count == bram_device_params{}.ramb36_count);
   CHECK(p.bram_device.bram18k_available() == 1824);  // facts §0
   CHECK(p.bram_device.energy_per_access_pj == bram_device_params{}.energy_per_access_pj);
+  CHECK(p.dsp_device.dsp48e2_count == 2520);  // facts §1
 
   const axi_lite_params l{};
   CHECK(p.axi_lite.ctrl_offset_bytes == l.ctrl_offset_bytes);
