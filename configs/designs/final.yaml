@@ -3,3 +3,7 @@
 include: ../paper/08_memory_opt.yaml
 plen_module:
   name: final (Memory_Opt.)
+  best_match:
+    # C0 = the reach of this camera's targets, rounded up to the 23-slice banks: 92 for the R5
+    # (the paper's value, paper/08_memory_opt.yaml), more for cameras with larger micro-images.
+    buffer_slices: auto

@@ -1,6 +1,8 @@
 #include "model/plen/frame_context.h"
 
 #include <algorithm>
+#include <tuple>
+#include <utility>
 
 namespace plensim::plen {
 namespace {
@@ -13,21 +15,38 @@ SearchPlan plan_for(const LensLattice& lattice, const Calibration& calibration, 
     return make_search_plan(lattice, g, params);
 }
 
+// Slices before and after the reference slice that the candidates of the plan reach along the scan axis.
+std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
+    int back = 0, forward = 0;
+    for (const TargetPlan& tp : plan.targets)
+        for (const Candidate& k : tp.candidates) {
+            const int along = row_major ? k.dy : k.dx;
+            forward = std::max(forward, along);
+            back = std::max(back, -along);
+        }
+    return {back, forward};
+}
+
+// `buffer_slices: auto`: the smallest C0 that holds the reach and divides into the partition's banks.
+PlenDesign with_census_buffer_resolved(PlenDesign d, const Calibration& c, int w, int h) {
+    BestMatchDesign& bm = d.best_match;
+    if (!bm.buffer_slices_auto) return d;
+    const LensLattice lattice(c, w, h);
+    const auto [back, forward] = scan_reach(plan_for(lattice, c, d.algorithm), d.scan == ScanOrder::row_major);
+    bm.buffer_slices = smallest_census_buffer_slices(bm, back + forward + 1);
+    return d;
+}
+
 }  // namespace
 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h)
-    : design(d), ops(o), calibration(c), width(w), height(h),
+    : design(with_census_buffer_resolved(d, c, w, h)), ops(o), calibration(c), width(w), height(h),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)), lattice(c, w, h),
       plan(plan_for(lattice, c, d.algorithm)),
-      schedule(derive_schedule(d, o, plan, d.scan == ScanOrder::row_major ? w : h)),
+      schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)),
       image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {
-    for (const TargetPlan& tp : plan.targets)
-        for (const Candidate& k : tp.candidates) {
-            const int along = row_major() ? k.dy : k.dx;
-            census_reach_forward = std::max(census_reach_forward, along);
-            census_reach_back = std::max(census_reach_back, -along);
-        }
+    std::tie(census_reach_back, census_reach_forward) = scan_reach(plan, row_major());
     window_half = d.algorithm.census_window / 2;
     image_ready.assign(static_cast<std::size_t>(slice_count()), sc_core::SC_ZERO_TIME);
     census_ready.assign(static_cast<std::size_t>(slice_count()), sc_core::SC_ZERO_TIME);

@@ -57,14 +57,23 @@ PlenDesign plen_design_from_config(const Config& c) {
         {{"sequential_chain", hls::AdderStructure::sequential_chain}, {"balanced_tree", hls::AdderStructure::balanced_tree}});
     d.best_match.early_termination_distance =
         c.get_or<int>(bm + ".early_termination_distance", d.best_match.early_termination_distance, between(1, 2));
-    d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
+    if (const std::string slices = bm + ".buffer_slices"; c.has(slices) && c.get_or(slices, "") == "auto") {
+        d.best_match.buffer_slices_auto = true;
+    } else {
+        try {
+            d.best_match.buffer_slices = c.get_or<int>(slices, d.best_match.buffer_slices, between(1, 65536));
+        } catch (const InputError&) {
+            throw InputError(c.origin(slices).to_string() + ": key '" + slices + "': expected an integer from 1 to 65536 or 'auto', got '" +
+                             c.get_or(slices, "") + "'");
+        }
+    }
     d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
     d.best_match.buffer_partition_slices_factor = c.get_or<int>(
         bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
     d.best_match.buffer_partition_positions_factor = c.get_or<int>(
         bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
-    if (d.best_match.buffer_partition != PartitionType::none && d.best_match.buffer_partition != PartitionType::complete &&
-        d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0)
+    if (!d.best_match.buffer_slices_auto && d.best_match.buffer_partition != PartitionType::none &&
+        d.best_match.buffer_partition != PartitionType::complete && d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0)
         throw InputError(c.origin(bm + ".buffer_partition_slices_factor").to_string() + ": key '" + bm +
                          ".buffer_partition_slices_factor': " + std::to_string(d.best_match.buffer_partition_slices_factor) +
                          " does not divide buffer_slices = " + std::to_string(d.best_match.buffer_slices));

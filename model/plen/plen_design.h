@@ -52,6 +52,9 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     int early_termination_distance = 1;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
+    // `buffer_slices: auto`: C0 = the slices this camera's targets reach, rounded up to a multiple
+    // of buffer_partition_slices_factor (resolved per frame, frame_context).
+    bool buffer_slices_auto = false;
     // array_partition of the 2-D buffer [slice][position]: one factor per dimension.
     PartitionType buffer_partition = PartitionType::cyclic;
     int buffer_partition_slices_factor = 1;

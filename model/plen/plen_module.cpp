@@ -46,13 +46,14 @@ int lens_count_bound(const LensLattice& lattice, int w, int h) {
 
 }  // namespace
 
-plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design, const OperatorLatencies& ops,
+plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& requested, const OperatorLatencies& ops,
                          const Calibration& calibration, int width, int height)
     : sc_module(name), interrupt("interrupt"),
-      frame_(design, ops, calibration, width, height), control_("control", plen_control_params{design.clock_mhz}),
+      frame_(requested, ops, calibration, width, height), control_("control", plen_control_params{requested.clock_mhz}),
       preprocessing_("preprocessing", frame_, frame_start_), census_("census", frame_, frame_start_),
       best_match_("best_match", frame_, frame_start_),
       depth_("depth_evaluation", frame_, frame_start_, [this] { control_.set_done(); }) {
+    const PlenDesign& design = frame_.design;   // with `buffer_slices: auto` resolved for this camera
     std::vector<int> ports = design.memory.image_hp_ports;
     ports.push_back(design.memory.output_hp_port);
     for (int p : ports) {
@@ -79,35 +80,39 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& design,
     frame_.match_out.set_capacity(std::max(1, design.channel_depth_slices));
     const int reach = frame_.census_reach_back + frame_.census_reach_forward + 1;
     if (design.best_match.census_storage == CensusStorage::bram) {
-        if (design.best_match.buffer_slices < reach)
-            throw InputError("plen_module: best_match.buffer_slices = " + std::to_string(design.best_match.buffer_slices) +
+        if (design.best_match.buffer_slices < reach) {
+            const BestMatchDesign& bm = design.best_match;
+            const int factor = census_buffer_slices_factor(bm);
+            throw InputError("plen_module: best_match.buffer_slices = " + std::to_string(bm.buffer_slices) +
                              " cannot hold the " + std::to_string(reach) +
                              " slices the targets of this camera reach along the scan axis (C0 must be at least " +
-                             std::to_string(reach) + ", a multiple of buffer_partition_slices_factor)");
+                             std::to_string(smallest_census_buffer_slices(bm, reach)) +
+                             (factor > 1 ? ", the next multiple of buffer_partition_slices_factor = " + std::to_string(factor) : std::string()) +
+                             "; buffer_slices: auto picks it)");
+        }
         frame_.census_out.set_capacity(design.best_match.buffer_slices);
     }   // in DDR the census channel is unbounded: nothing is held back
-
-    const BestMatchDesign& bm = design.best_match;
-    if (bm.census_storage == CensusStorage::bram && bm.buffer_partition != PartitionType::none &&
-        bm.buffer_partition != PartitionType::complete && length % bm.buffer_partition_positions_factor != 0)
-        throw InputError("plen_module: best_match.buffer_partition_positions_factor = " +
-                         std::to_string(bm.buffer_partition_positions_factor) + " does not divide the slice length " +
-                         std::to_string(length) + " px of this frame");
 
     // BRAM buffers, sized as HLS would bind them.
     add_buffer("image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, 8,
                design.census.line_buffer_partition == PartitionType::complete ? PartitionType::block
                                                                               : PartitionType::none,
                design.census.line_buffer_partition == PartitionType::complete ? static_cast<unsigned>(window + 1) : 1u);
-    if (design.best_match.census_storage == CensusStorage::bram)
-        // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p equal banks, like a
-        // 1-D cyclic partition of the same element count by F_s * F_p.
-        add_buffer("census_buffer", static_cast<std::uint64_t>(design.best_match.buffer_slices) * length,
-                   static_cast<unsigned>(census_bits(window)),
+    if (const BestMatchDesign& bm = design.best_match; bm.census_storage == CensusStorage::bram) {
+        // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
+        // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
+        // divide it), like a 1-D cyclic partition by F_s * F_p of that many words in all.
+        const bool banked = bm.buffer_partition == PartitionType::cyclic || bm.buffer_partition == PartitionType::block;
+        const std::uint64_t fs = banked ? static_cast<std::uint64_t>(bm.buffer_partition_slices_factor) : 1;
+        const std::uint64_t fp = banked ? static_cast<std::uint64_t>(bm.buffer_partition_positions_factor) : 1;
+        const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) *
+                                    ((static_cast<std::uint64_t>(length) + fp - 1) / fp);
+        add_buffer("census_buffer", words, static_cast<unsigned>(census_bits(window)),
                    design.best_match.buffer_partition == PartitionType::block ? PartitionType::cyclic
                                                                                : design.best_match.buffer_partition,
                    static_cast<unsigned>(design.best_match.buffer_partition_slices_factor *
                                          design.best_match.buffer_partition_positions_factor));
+    }
     if (design.best_match.census_storage == CensusStorage::lens_buffer) {
         // The reference micro-image and its n_T targets, each in its bounding square.
         const auto side = static_cast<std::uint64_t>(std::ceil(calibration.diameter_px)) + 1;

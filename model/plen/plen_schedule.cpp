@@ -39,6 +39,16 @@ int census_buffer_banks(const BestMatchDesign& d, int slice_length) {
     }
 }
 
+int census_buffer_slices_factor(const BestMatchDesign& d) {
+    const bool banked = d.buffer_partition == PartitionType::cyclic || d.buffer_partition == PartitionType::block;
+    return banked ? d.buffer_partition_slices_factor : 1;
+}
+
+int smallest_census_buffer_slices(const BestMatchDesign& d, int reach_slices) {
+    const int factor = census_buffer_slices_factor(d);
+    return (reach_slices + factor - 1) / factor * factor;
+}
+
 int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, int position) {
     const int fs = d.buffer_partition_slices_factor, fp = d.buffer_partition_positions_factor;
     switch (d.buffer_partition) {

@@ -52,6 +52,10 @@ std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& wo
 // Bank of a census-buffer element [slice][position] for the design's 2-D array_partition.
 int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, int position);
 int census_buffer_banks(const BestMatchDesign& d, int slice_length);
+// The slices factor of the census buffer's banks (1 unless partitioned cyclic or block), and the
+// smallest C0 that holds `reach_slices` and is a multiple of it (`buffer_slices: auto`).
+int census_buffer_slices_factor(const BestMatchDesign& d);
+int smallest_census_buffer_slices(const BestMatchDesign& d, int reach_slices);
 // Resource-bound II of reading the given candidates of one iteration from the census buffer:
 // the busiest bank's accesses over its 2 ports (UG1399 "Array Partitioning").
 hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length);

@@ -255,6 +255,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                            {"banks", b.array->banks()},
                            {"ports_per_cycle", b.array->ports_per_cycle()}});
     r["bram_buffers"] = buffers;
+    if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
+        r["census_buffer_slices"] = f.design.best_match.buffer_slices;
     const plen::DspUse dsp = top.plen.dsp48e2();
     r["dsp48e2"] = dsp.total();
     r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},

@@ -65,8 +65,12 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 306331 -> 306940: the depth map is written in the column-block layout, one burst train per
     // completed stripe instead of a 4-byte write per pixel (fewer, later writes; BRESP of the last).
     // 306940 -> 306928: the HP ports' AFI latency fitted on Table 3's Combination row (8 -> 4 cycles).
+    // 306928 -> 318576: final.yaml sizes C0 for the camera (buffer_slices: auto); the small scene's
+    // targets reach 69 slices, so its buffer holds 69 instead of 92 and the census stage waits for
+    // room sooner.
     const system::frame_outputs out = run("final.yaml");
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 306928);
+    CHECK(out.report["census_buffer_slices"].get<int>() == 69);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 318576);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -107,8 +111,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (306928 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 306928);
+    // slower than the pinned partitioned run (318576 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 318576);
 }
 
 TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {
@@ -173,8 +177,9 @@ TEST_CASE("II = 0 in a design is an error naming the key", "[end_to_end][config]
 }
 
 TEST_CASE("A partition factor that does not divide the buffer is an error naming file, line and key", "[end_to_end][config]") {
-    // final.yaml -> paper/08_memory_opt.yaml: buffer_slices 92 with a slices factor of 23; 7 does not divide 92
-    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=7"}),
+    // buffer_slices 92 with a slices factor of 23 (paper/08_memory_opt.yaml); 7 does not divide 92
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=92",
+                                         "plen_module.best_match.buffer_partition_slices_factor=7"}),
                       Catch::Matchers::Contains("buffer_partition_slices_factor") &&
                           Catch::Matchers::Contains("does not divide"));
 }
@@ -183,7 +188,57 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
     // 92 x 128 census codes in 92 x 64 banks: 5888 banks of at least one RAMB18 each
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
                                          "plen_module.best_match.buffer_partition_positions_factor=64"}),
-                      Catch::Matchers::Contains("08_memory_opt.yaml:") && Catch::Matchers::Contains("1824"));
+                      Catch::Matchers::Contains("final.yaml:") && Catch::Matchers::Contains("1824"));   // buffer_slices: auto
+}
+
+TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 138 slices, 6 banks of 23, equal to the golden model", "[end_to_end]") {
+    // rotated_noninteger: the targets reach 138 slices along the column scan (the error of the
+    // paper's C0 = 92 says so), which is already a multiple of the 23-slice banks.
+    const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "rotated_noninteger"}}});
+    CHECK(out.report["census_buffer_slices"].get<int>() == 138);
+    CHECK(out.golden_equal);
+}
+
+TEST_CASE("buffer_slices: auto keeps the paper's C0 = 92 on the R5-like camera", "[end_to_end]") {
+    const RenderedScene r = render_scene(builtin_scene(kDefaultSceneName));
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", kDefaultSceneName}}});
+    CHECK(out.report["census_buffer_slices"].get<int>() == 92);
+}
+
+TEST_CASE("A C0 below the targets' reach is an error naming the smallest C0 that fits the banks", "[end_to_end][config]") {
+    // rotated_noninteger needs 138 slices; the next multiple of 23 is 138 itself
+    const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    cfg.set_assignment("plen_module.best_match.buffer_slices=92");
+    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "rotated_noninteger"}}}),
+                      Catch::Matchers::Contains("cannot hold the 138 slices") && Catch::Matchers::Contains("at least 138") &&
+                          Catch::Matchers::Contains("buffer_slices: auto"));
+}
+
+TEST_CASE("A slice length the positions factor does not divide rounds the banks up: 250 px columns in 32-row banks", "[end_to_end]") {
+    // 400 x 250 frame, column scan: each of the 23 x 32 = 736 banks holds ceil(C0 / 23) x
+    // ceil(250 / 32) = ceil(C0 / 23) x 8 words of 24 bits; in true dual port a RAMB18 is at most
+    // 18 bits wide (1K x 18), so 2 RAMB18 per bank, as at 512 x 512.
+    SceneDescription scene = builtin_scene("small");
+    scene.width_px = 400;
+    scene.height_px = 250;
+    const RenderedScene r = render_scene(scene);
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small at 400 x 250"}}});
+    CHECK(out.golden_equal);
+    for (const auto& b : out.report["bram_buffers"])
+        if (b["name"] == "census_buffer") {
+            CHECK(b["banks"].get<int>() == 736);
+            CHECK(b["bram18k"].get<int>() == 1472);
+        }
+}
+
+TEST_CASE("buffer_slices other than a number or auto is an error naming the key", "[end_to_end][config]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=autox"}),
+                      Catch::Matchers::Contains("plen_module.best_match.buffer_slices") && Catch::Matchers::Contains("'auto'"));
 }
 
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
