@@ -140,8 +140,10 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         for (const plen::plen_buffer& b : top.plen.buffers()) sizes.emplace_back(b.array->bram18k(), b.name);
         std::sort(sizes.rbegin(), sizes.rend());
         for (const auto& [n, name] : sizes) parts += (parts.empty() ? "" : ", ") + name + " " + std::to_string(n);
-        throw InputError(cfg.origin(cfg.has("plen_module.best_match.buffer_slices") ? "plen_module.best_match.buffer_slices"
-                                                                                  : "plen_module").to_string() +
+        // Point at the key of the largest buffer: the LUT's switch, or C0 for the census buffer.
+        const std::string key = sizes.front().second == "validity_lut" ? "plen_module.best_match.validity_lut_in_bram"
+                                                                        : "plen_module.best_match.buffer_slices";
+        throw InputError(cfg.origin(cfg.has(key) ? key : "plen_module").to_string() +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
                          (top.plen.validity_lut_entry_bytes() ? "; for a frame this size keep the validity LUT in DDR "
