@@ -33,6 +33,19 @@ system::frame_outputs run(const std::string& file, const std::vector<std::string
     return system::run_frame(cfg, small_scene(), vcd);
 }
 
+// A built-in scene, optionally resized, through a design file with overrides.
+system::frame_outputs run_scene(const std::string& scene_name, const std::vector<std::string>& overrides = {}, int width = 0,
+                                int height = 0) {
+    SceneDescription scene = builtin_scene(scene_name);
+    if (width > 0) scene.width_px = width, scene.height_px = height;
+    const RenderedScene r = render_scene(scene);
+    config::Config cfg = config::Config::load(design("final.yaml"));
+    for (const std::string& o : overrides) cfg.set_assignment(o);
+    return system::run_frame(cfg, {r.raw, r.calibration, r.truth,
+                                   {{"scene", scene_name + " at " + std::to_string(scene.width_px) + " x " +
+                                                  std::to_string(scene.height_px)}}});
+}
+
 bool bit_equal(const DepthMap& a, const DepthMap& b) {
     return a.width == b.width && a.height == b.height &&
            std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
@@ -194,26 +207,19 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
 TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 138 slices, 6 banks of 23, equal to the golden model", "[end_to_end]") {
     // rotated_noninteger: the targets reach 138 slices along the column scan (the error of the
     // paper's C0 = 92 says so), which is already a multiple of the 23-slice banks.
-    const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "rotated_noninteger"}}});
+    const system::frame_outputs out = run_scene("rotated_noninteger");
     CHECK(out.report["census_buffer_slices"].get<int>() == 138);
     CHECK(out.golden_equal);
 }
 
 TEST_CASE("buffer_slices: auto keeps the paper's C0 = 92 on the R5-like camera", "[end_to_end]") {
-    const RenderedScene r = render_scene(builtin_scene(kDefaultSceneName));
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", kDefaultSceneName}}});
+    const system::frame_outputs out = run_scene(kDefaultSceneName);
     CHECK(out.report["census_buffer_slices"].get<int>() == 92);
 }
 
 TEST_CASE("A C0 below the targets' reach is an error naming the smallest C0 that fits the banks", "[end_to_end][config]") {
     // rotated_noninteger needs 138 slices; the next multiple of 23 is 138 itself
-    const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    cfg.set_assignment("plen_module.best_match.buffer_slices=92");
-    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "rotated_noninteger"}}}),
+    CHECK_THROWS_WITH(run_scene("rotated_noninteger", {"plen_module.best_match.buffer_slices=92"}),
                       Catch::Matchers::Contains("cannot hold the 138 slices") && Catch::Matchers::Contains("at least 138") &&
                           Catch::Matchers::Contains("buffer_slices: auto"));
 }
@@ -222,12 +228,7 @@ TEST_CASE("A slice length the positions factor does not divide rounds the banks 
     // 400 x 250 frame, column scan: each of the 23 x 32 = 736 banks holds ceil(C0 / 23) x
     // ceil(250 / 32) = ceil(C0 / 23) x 8 words of 24 bits; in true dual port a RAMB18 is at most
     // 18 bits wide (1K x 18), so 2 RAMB18 per bank, as at 512 x 512.
-    SceneDescription scene = builtin_scene("small");
-    scene.width_px = 400;
-    scene.height_px = 250;
-    const RenderedScene r = render_scene(scene);
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small at 400 x 250"}}});
+    const system::frame_outputs out = run_scene("small", {}, 400, 250);
     CHECK(out.golden_equal);
     for (const auto& b : out.report["bram_buffers"])
         if (b["name"] == "census_buffer") {
@@ -244,20 +245,12 @@ TEST_CASE("buffer_slices other than a number or auto is an error naming the key"
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
     // The R5-like scene at 1024 x 1024: 4x the LUT entries of 12 bits (up to ~2600 lenses) = 768
     // BRAM_18K beside the census buffer's 1472; the final design was sized for 512 x 512.
-    SceneDescription scene = builtin_scene("r5_default");
-    scene.width_px = 1024;
-    scene.height_px = 1024;
-    const RenderedScene r = render_scene(scene);
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "r5_default at 1024 x 1024"}}}),
+    CHECK_THROWS_WITH(run_scene("r5_default", {}, 1024, 1024),
                       Catch::Matchers::Contains("validity_lut ") && Catch::Matchers::Contains("validity_lut_in_bram: false"));
 }
 
 TEST_CASE("A design whose data path needs more DSP48E2 than the device has is refused with the count", "[end_to_end]") {
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    cfg.set_assignment("dsp.dsp48e2_count=20");
-    const RenderedScene r = render_scene(builtin_scene("small"));
-    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}}),
+    CHECK_THROWS_WITH(run_scene("small", {"dsp.dsp48e2_count=20"}),
                       Catch::Matchers::Contains("needs 32 DSP48E2") && Catch::Matchers::Contains("the device has 20"));
 }
 
