@@ -306,7 +306,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
             metrics.push_back(name);
         }
     } else {
-        metrics = {"execution_time_ms", "execution_cycles", "fps", "bram18k"};
+        metrics = {"execution_time_ms", "execution_cycles", "fps", "bram18k", "dsp48e2"};
     }
     auto add_metric = [&](const std::string& m) {
         if (std::find(s.metrics.begin(), s.metrics.end(), m) == s.metrics.end()) s.metrics.push_back(m);
