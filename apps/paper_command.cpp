@@ -52,7 +52,6 @@ void register_paper_command(CLI::App& app, int& status) {
         } catch (const YAML::Exception& e) {
             throw InputError(located(table_path, e.mark.line + 1, "cannot read the paper table: " + e.msg));
         }
-        prepare_output_dir(opt->out_dir);
         struct Row {
             YAML::Node paper;
             std::string file, dir;
@@ -63,6 +62,10 @@ void register_paper_command(CLI::App& app, int& status) {
             if (!opt->only.empty() && std::find(opt->only.begin(), opt->only.end(), file) == opt->only.end()) continue;
             rows.push_back({r, file, (std::filesystem::path(opt->out_dir) / std::filesystem::path(file).stem()).string()});
         }
+        for (const std::string& want : opt->only)
+            if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
+                throw InputError(table_path + ": --only " + want + ": no such row file in the table");
+        prepare_output_dir(opt->out_dir);
         const std::size_t measured_rows = rows.size();
         for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
         auto args_of = [&](std::size_t i) {

@@ -1,0 +1,56 @@
+// plensim paper through the real executable (issue 4, deliverable 3): one Table 3 row (the final
+// design, which runs in about a second) with --only, its paper.json fields, and input errors.
+#include <catch2/catch.hpp>
+
+#include "tests/support/cli_process.h"
+
+#include <nlohmann/json.hpp>
+
+using namespace plensim;
+using test::quoted;
+using test::read_file;
+using test::run_plensim;
+
+TEST_CASE("paper --only writes paper.json with the model beside the paper for that row", "[cli][paper]") {
+    test::TempDir tmp("paper_row", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --out " + quoted(tmp / "out"));
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(read_file(tmp / "out/paper.json"));
+    REQUIRE(j["rows"].size() == 1);
+    const nlohmann::json& row = j["rows"][0];
+    for (const char* k : {"name", "paper_ms", "model_ms", "paper_max_latency_clocks", "model_hls_estimate_clocks",
+                          "model_worst_case_clocks", "paper_bram18k", "model_bram18k", "paper_dsp", "model_dsp", "fitted"})
+        CHECK(row.contains(k));
+    // The paper's figures come from configs/paper/table3.yaml (Table 3 row 8).
+    CHECK(row["name"] == "Memory_Opt.");
+    CHECK(row["paper_ms"].get<double>() == Approx(27.18));
+    CHECK(row["paper_bram18k"].get<int>() == 1797);
+    CHECK(row["fitted"].get<bool>());
+    // The model's: the same figures the row's own tests pin (tests/model/plen/test_paper_rows.cpp).
+    CHECK(row["model_bram18k"].get<int>() == 1639);
+    CHECK(row["model_dsp"].get<int>() == 32);
+    CHECK(row["model_worst_case_clocks"].get<std::int64_t>() == 8175063);
+    CHECK(row["model_ms"].get<double>() == Approx(21.614).epsilon(0.01));
+    // Table 5 for the final design.
+    REQUIRE(j.contains("table5"));
+    CHECK(j["table5"]["paper_fps"].get<double>() == Approx(37.0));
+    CHECK(j["table5"]["model_fps"].get<double>() >= 33.0);
+    CHECK(read_file(tmp / "out/paper.txt").find("Memory_Opt.") != std::string::npos);
+}
+
+TEST_CASE("paper with a directory that has no table3.yaml is a one-line error naming the file", "[cli][paper]") {
+    test::TempDir tmp("paper_nodir", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(tmp / "nothing") + " --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("table3.yaml") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out/paper.json"));
+}
+
+TEST_CASE("paper --only with a row file the table does not list is an error naming it", "[cli][paper]") {
+    test::TempDir tmp("paper_only", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --only 09_no_such_row.yaml --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("09_no_such_row.yaml") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
