@@ -78,6 +78,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 2 % o
     // model 339.68 ms (+1.6 %), fitted: hp_port.afi_*_latency_cycles = 4
     CHECK(ms(out) == Approx(334.41).epsilon(0.02));
     CHECK(ms(out) > 10 * 21.614);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
+    CHECK(ms(out) < 463.87);        // faster than BS2bc Spatial (the pinned row 5)
 }
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
@@ -85,4 +86,98 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
     // model 336.66 ms (+8.2 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < 339.68);   // Combination (the pinned row above)
+}
+
+// Rows 1-5 and the worst-case bounds of the DDR rows. Their execution times miss the paper's by
+// more than 10 %; the honest figures are pinned and docs/paper.md says why for each row. The
+// rows' order of speed is checked against the neighbouring rows' pinned figures, each of which
+// its own test re-simulates.
+
+TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11520 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
+    const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
+    // paper 1121.25 ms; model +928 %: every candidate is a blocking m_axi read through the DDR
+    // (~46 cycles idle) where the paper's first design needed ~7 cycles per candidate.
+    CHECK(ms(out) == Approx(11520.41).epsilon(0.005));
+    CHECK(ms(out) > 791.57);   // slower than every later row (BS3bc Spatial, the next slowest)
+    // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7194542109);
+}
+
+TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("01_bs1pp_bs2pp_bs1ct.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 2905966312u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 2304082503u);   // the measured run above
+}
+
+TEST_CASE("BS2bc Temporal: pinned at 339.7 ms, the same micro-architecture as Combination", "[paper][slow]") {
+    const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
+    // paper 726.96 ms; model -53 %. Pipelining the target loop makes HLS unroll the candidate loop
+    // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
+    // (row 2 slower than rows 3-5) is not reproduced.
+    CHECK(ms(out) == Approx(339.68).epsilon(0.005));
+    CHECK(ms(out) < 11520.41);   // faster than row 1
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 135004189);   // paper 1.34e9
+}
+
+TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("02_bs2bc_temporal.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 148472098u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 67936516u);
+}
+
+TEST_CASE("BS3bc Temporal: pinned at 791.4 ms, faster than row 1", "[paper][slow]") {
+    const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
+    // paper 604.06 ms; model +31 %: the candidate loop pipelined at II 1 on the one m_axi port
+    CHECK(ms(out) == Approx(791.37).epsilon(0.005));
+    CHECK(ms(out) < 11520.41);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9
+}
+
+TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("03_bs3bc_temporal.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 457568896u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 158274692u);
+}
+
+TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
+    const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 791.57 ms (+32 %): the two reads of
+    // an unrolled iteration share the one m_axi port, II 2 per two candidates.
+    CHECK(ms(out) == Approx(791.57).epsilon(0.005));
+    CHECK(ms(out) == Approx(791.37).epsilon(0.001));   // BS3bc Temporal, the pinned row above
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9, as row 3
+}
+
+TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("04_bs3bc_spatial.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 457650017u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 158313693u);
+}
+
+TEST_CASE("BS2bc Spatial: pinned at 463.9 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
+    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
+    // paper 562.62 ms; model -18 %: two targets side by side share the m_axi port
+    CHECK(ms(out) == Approx(463.87).epsilon(0.005));
+    CHECK(ms(out) < 791.57);   // BS3bc Spatial
+    // 236978205 clocks, +14 % of the paper's HLS figure
+    CHECK(out.report["hls_estimate_cycles"].get<double>() == Approx(2.08e8).epsilon(0.25));
+}
+
+TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("05_bs2bc_spatial.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 244375253u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 92774981u);
+}
+
+TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("06_combination.yaml", {"plen_module.worst_case_trip_counts=true"});
+    // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 148472098u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 67936516u);
+}
+
+TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
+    const system::frame_outputs worst = run_row("07_hamm_distance.yaml", {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 147844818u);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 67332000u);   // 336.66 ms at 200 MHz
 }
