@@ -9,6 +9,13 @@
 #include <memory>
 #include <thread>
 
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VBMI__) && defined(__AVX512BITALG__)
+#include <immintrin.h>
+#define PLENSIM_BM_AVX512 1   // the packed compare loop in intrinsics (byte table for the cost/k byte)
+#else
+#define PLENSIM_BM_AVX512 0
+#endif
+
 namespace plensim {
 
 SearchPlan make_search_plan(const LensLattice& lattice, const MlaGeometry& geometry, const AlgorithmParams& params) {
@@ -584,6 +591,73 @@ void compare_row_upto8(int n_cands, const std::uint8_t* p0, const std::uint8_t* 
     }
 }
 
+#if PLENSIM_BM_AVX512
+// compare_row_n in AVX-512 intrinsics: the clamp, shift and or of the packed cost/k byte are one byte
+// table lookup (vpermb, AVX-512 VBMI) per candidate: table_k[c] = (min(c, thr + 1) << 5) | k for c < 64
+// (c <= 24). The four planes are `plane` bytes apart (c1 = c0 + plane, ...; lab = c0 + 3 plane), so one
+// pointer per candidate addresses all four. n is a multiple of 64.
+template <int N>
+void compare_row_n_vbmi(const std::uint8_t* p0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* offsets,
+                        const std::uint8_t* ks, const std::uint8_t* tk, std::uint8_t* best, std::uint8_t* cnt, int n,
+                        __m512i clamp_shift) {
+    std::ptrdiff_t o[N];
+    __m512i table[N];
+    for (int j = 0; j < N; ++j) {
+        o[j] = offsets[j];
+        table[j] = _mm512_or_si512(clamp_shift, _mm512_set1_epi8(static_cast<char>(ks[j])));
+    }
+    // One base per plane, one index (offset + x) per candidate: base + index addressing, no per-load adds.
+    const std::uint8_t* const b0 = q0;
+    const std::uint8_t* const b1 = q0 + plane;
+    const std::uint8_t* const b2 = q0 + 2 * plane;
+    const std::uint8_t* const b3 = q0 + 3 * plane;
+    const __m512i minus_one = _mm512_set1_epi8(-1);
+    for (int x = 0; x < n; x += kLanes) {
+        const __m512i a0 = _mm512_loadu_si512(p0 + x);
+        const __m512i a1 = _mm512_loadu_si512(p0 + plane + x);
+        const __m512i a2 = _mm512_loadu_si512(p0 + 2 * plane + x);
+        const __m512i t = _mm512_loadu_si512(tk + x);
+        __m512i b = _mm512_loadu_si512(best + x);
+        __m512i m = _mm512_loadu_si512(cnt + x);
+        for (int j = 0; j < N; ++j) {
+            const std::ptrdiff_t i = o[j] + x;
+            const __m512i h0 = _mm512_popcnt_epi8(_mm512_xor_si512(a0, _mm512_loadu_si512(b0 + i)));
+            const __m512i h1 = _mm512_popcnt_epi8(_mm512_xor_si512(a1, _mm512_loadu_si512(b1 + i)));
+            const __m512i h2 = _mm512_popcnt_epi8(_mm512_xor_si512(a2, _mm512_loadu_si512(b2 + i)));
+            const __mmask64 ok = _mm512_cmpeq_epi8_mask(_mm512_loadu_si512(b3 + i), t);
+            // (maskz with every lane: GCC 12 warns about the undefined pass-through of the plain form)
+            const __m512i v = _mm512_maskz_permutexvar_epi8(~__mmask64{0}, _mm512_add_epi8(_mm512_add_epi8(h0, h1), h2), table[j]);
+            b = _mm512_mask_min_epu8(b, ok, b, v);
+            m = _mm512_mask_sub_epi8(m, ok, m, minus_one);
+        }
+        _mm512_storeu_si512(best + x, b);
+        _mm512_storeu_si512(cnt + x, m);
+    }
+}
+
+// (min(c, thr1) << 5) for c = 0..63, the common part of the per-candidate tables.
+__m512i clamp_shift_table(std::uint8_t thr1) {
+    alignas(64) std::uint8_t t[kLanes];
+    for (int c = 0; c < kLanes; ++c) t[c] = static_cast<std::uint8_t>((c < thr1 ? c : thr1) << 5);
+    return _mm512_load_si512(t);
+}
+
+void compare_row_upto8_vbmi(int n_cands, const std::uint8_t* p0, std::ptrdiff_t plane, const std::uint8_t* q0,
+                            const std::ptrdiff_t* offsets, const std::uint8_t* ks, const std::uint8_t* tk, std::uint8_t* best,
+                            std::uint8_t* cnt, int n, __m512i clamp_shift) {
+    switch (n_cands) {
+    case 8: compare_row_n_vbmi<8>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    case 7: compare_row_n_vbmi<7>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    case 6: compare_row_n_vbmi<6>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    case 5: compare_row_n_vbmi<5>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    case 4: compare_row_n_vbmi<4>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    case 3: compare_row_n_vbmi<3>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    case 2: compare_row_n_vbmi<2>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    default: compare_row_n_vbmi<1>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+    }
+}
+#endif
+
 // The same for thresholds or candidate counts too large to pack: cost and k in separate lanes.
 void compare_row_wide(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
                       const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
@@ -642,6 +716,10 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     const bool packed = params.match_threshold_bits <= 6 && plan.candidates_per_target <= 32;
     std::vector<std::uint8_t> always(static_cast<std::size_t>(groups));
     for (int grp = 0; grp < groups; ++grp) always[static_cast<std::size_t>(grp)] = group_always_searched(plan, grp, params);
+    [[maybe_unused]] const std::ptrdiff_t plane = f.c1 - f.c0;   // the four byte planes are this far apart
+#if PLENSIM_BM_AVX512
+    const __m512i clamp_shift = clamp_shift_table(thr1);
+#endif
     // Per-pixel state of a row, padded to whole blocks (padding lanes are never active).
     const std::size_t wl = static_cast<std::size_t>(f.lanes);
     // runlab: per target a row of target labels, stride wl + kLanes (room for whole-block stores).
@@ -756,6 +834,12 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
                     if (packed) {
                         // Eight candidates per pass, the rest (1-7) in one more pass.
+#if PLENSIM_BM_AVX512
+                        for (int j = 0; j < n_k; j += 8)
+                            compare_row_upto8_vbmi(std::min(8, n_k - j), r0 + lo, plane, q0 + lo, off + j, ks + j, tk.data() + lo,
+                                                   best.data() + lo, cnt.data() + lo, hi - lo, clamp_shift);
+                        continue;
+#endif
                         for (int j = 0; j < n_k; j += 8) {
                             const std::size_t ju = static_cast<std::size_t>(j);
                             compare_row_upto8(std::min(8, n_k - j), r0 + lo, r1 + lo, r2 + lo, q0 + lo, q1 + lo, q2 + lo, ql + lo,
