@@ -656,6 +656,7 @@ void compare_row_upto8_vbmi(int n_cands, const std::uint8_t* p0, std::ptrdiff_t 
     default: compare_row_n_vbmi<1>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
     }
 }
+
 #endif
 
 // The same for thresholds or candidate counts too large to pack: cost and k in separate lanes.
@@ -702,6 +703,37 @@ std::uint8_t target_lanes(const std::uint8_t* __restrict act, const std::uint8_t
         any |= p;
     }
     return any;
+}
+
+// The per-pixel state of a row at its start (every valid pixel searches the first group).
+void row_lanes(const std::uint8_t* __restrict valid_row, std::uint8_t* __restrict valid, std::uint8_t* __restrict mprev,
+               std::uint8_t* __restrict scost, std::uint8_t* __restrict starget, std::uint8_t* __restrict scand,
+               std::uint8_t* __restrict ngroups, std::uint8_t* __restrict visited, std::uint8_t* __restrict present,
+               std::uint16_t* __restrict compared, std::size_t n) {
+    for (std::size_t x = 0; x < n; ++x) {
+        valid[x] = valid_row[x] != 0;
+        mprev[x] = 1;
+        scost[x] = 255;
+        starget[x] = 255;
+        scand[x] = 255;
+        ngroups[x] = 0;
+        visited[x] = 0;
+        present[x] = 0;
+        compared[x] = 0;
+    }
+}
+
+// The pixels searching a group: valid, and the group is always searched or the previous one matched.
+void group_lanes(const std::uint8_t* __restrict valid, const std::uint8_t* __restrict mprev, std::uint8_t* __restrict act,
+                 std::uint8_t* __restrict mnow, std::uint8_t* __restrict ngroups, std::uint8_t* __restrict visited, std::size_t n,
+                 std::uint8_t all, std::uint8_t n_targets) {
+    for (std::size_t x = 0; x < n; ++x) {
+        const std::uint8_t a = valid[x] & (all | mprev[x]);
+        act[x] = a;
+        mnow[x] = 0;
+        ngroups[x] = static_cast<std::uint8_t>(ngroups[x] + a);
+        visited[x] = static_cast<std::uint8_t>(visited[x] + (a ? n_targets : 0));
+    }
 }
 
 void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
@@ -763,17 +795,8 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                 for (int x = run.x0; x < run.x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
             }
         }
-        for (std::size_t x = 0; x < wu; ++x) {
-            valid[x] = valid_row[x] != 0;
-            mprev[x] = 1;
-            scost[x] = 255;
-            starget[x] = 255;
-            scand[x] = 255;
-            ngroups[x] = 0;
-            visited[x] = 0;
-            present[x] = 0;
-            compared[x] = 0;
-        }
+        row_lanes(valid_row, valid.data(), mprev.data(), scost.data(), starget.data(), scand.data(), ngroups.data(), visited.data(),
+                  present.data(), compared.data(), wu);
         const std::uint8_t* r0 = f.c0 + prow;
         const std::uint8_t* r1 = f.c1 + prow;
         const std::uint8_t* r2 = f.c2 + prow;
@@ -782,13 +805,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             const int t_end = plan.group_first_target[static_cast<std::size_t>(grp) + 1];
             const std::uint8_t n_targets = static_cast<std::uint8_t>(t_end - t_begin);
             const std::uint8_t all = always[static_cast<std::size_t>(grp)];
-            for (std::size_t x = 0; x < wu; ++x) {
-                const std::uint8_t a = valid[x] & (all | mprev[x]);
-                act[x] = a;
-                mnow[x] = 0;
-                ngroups[x] = static_cast<std::uint8_t>(ngroups[x] + a);
-                visited[x] = static_cast<std::uint8_t>(visited[x] + (a ? n_targets : 0));
-            }
+            group_lanes(valid.data(), mprev.data(), act.data(), mnow.data(), ngroups.data(), visited.data(), wu, all, n_targets);
             int xa = 0;
             while (xa < w && !act[static_cast<std::size_t>(xa)]) ++xa;
             if (xa == w) break;
@@ -799,16 +816,6 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             xb = std::min(f.lanes, xa + (xb - xa + kLanes - 1) / kLanes * kLanes);
             for (int t = t_begin; t < t_end; ++t) {
                 const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * rs];
-                // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
-                int n_spans = 0;
-                for (int b0 = xa; b0 < xb; b0 += kLanes) {
-                    const std::size_t bu = static_cast<std::size_t>(b0);
-                    if (!target_lanes(act.data() + bu, rl + bu, present.data() + bu, tk.data() + bu, best.data() + bu, cnt.data() + bu))
-                        continue;
-                    if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
-                    else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
-                }
-                if (n_spans == 0) continue;
                 // Candidates whose shifted row lies in the image (the padded columns carry no label, so
                 // shifted pixels beyond the row ends never count): all of them away from the top and bottom.
                 const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
@@ -826,6 +833,16 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     off = k_off.data();
                     ks = k_idx.data();
                 }
+                // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
+                int n_spans = 0;
+                for (int b0 = xa; b0 < xb; b0 += kLanes) {
+                    const std::size_t bu = static_cast<std::size_t>(b0);
+                    if (!target_lanes(act.data() + bu, rl + bu, present.data() + bu, tk.data() + bu, best.data() + bu, cnt.data() + bu))
+                        continue;
+                    if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
+                    else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
+                }
+                if (n_spans == 0) continue;
                 const std::uint8_t* q0 = f.c0 + prow;
                 const std::uint8_t* q1 = f.c1 + prow;
                 const std::uint8_t* q2 = f.c2 + prow;
@@ -866,7 +883,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                                          thr);
                 }
             }
-            for (std::size_t x = 0; x < wu; ++x) mprev[x] = mnow[x];
+            std::memcpy(mprev.data(), mnow.data(), wu);
         }
         BestMatch* bm = &out.matches.data[out.matches.index(0, y)];
         PixelWork* work = &out.work.data[out.work.index(0, y)];
