@@ -592,48 +592,15 @@ void compare_row_upto8(int n_cands, const std::uint8_t* p0, const std::uint8_t* 
 }
 
 #if PLENSIM_BM_AVX512
-// compare_row_n in AVX-512 intrinsics: the clamp, shift and or of the packed cost/k byte are one byte
-// table lookup (vpermb, AVX-512 VBMI) per candidate: table_k[c] = (min(c, thr + 1) << 5) | k for c < 64
-// (c <= 24). The four planes are `plane` bytes apart (c1 = c0 + plane, ...; lab = c0 + 3 plane), so one
-// pointer per candidate addresses all four. n is a multiple of 64.
-template <int N>
-void compare_row_n_vbmi(const std::uint8_t* p0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* offsets,
-                        const std::uint8_t* ks, const std::uint8_t* tk, std::uint8_t* best, std::uint8_t* cnt, int n,
-                        __m512i clamp_shift) {
-    std::ptrdiff_t o[N];
-    __m512i table[N];
-    for (int j = 0; j < N; ++j) {
-        o[j] = offsets[j];
-        table[j] = _mm512_or_si512(clamp_shift, _mm512_set1_epi8(static_cast<char>(ks[j])));
-    }
-    // One base per plane, one index (offset + x) per candidate: base + index addressing, no per-load adds.
-    const std::uint8_t* const b0 = q0;
-    const std::uint8_t* const b1 = q0 + plane;
-    const std::uint8_t* const b2 = q0 + 2 * plane;
-    const std::uint8_t* const b3 = q0 + 3 * plane;
-    const __m512i minus_one = _mm512_set1_epi8(-1);
-    for (int x = 0; x < n; x += kLanes) {
-        const __m512i a0 = _mm512_loadu_si512(p0 + x);
-        const __m512i a1 = _mm512_loadu_si512(p0 + plane + x);
-        const __m512i a2 = _mm512_loadu_si512(p0 + 2 * plane + x);
-        const __m512i t = _mm512_loadu_si512(tk + x);
-        __m512i b = _mm512_loadu_si512(best + x);
-        __m512i m = _mm512_loadu_si512(cnt + x);
-        for (int j = 0; j < N; ++j) {
-            const std::ptrdiff_t i = o[j] + x;
-            const __m512i h0 = _mm512_popcnt_epi8(_mm512_xor_si512(a0, _mm512_loadu_si512(b0 + i)));
-            const __m512i h1 = _mm512_popcnt_epi8(_mm512_xor_si512(a1, _mm512_loadu_si512(b1 + i)));
-            const __m512i h2 = _mm512_popcnt_epi8(_mm512_xor_si512(a2, _mm512_loadu_si512(b2 + i)));
-            const __mmask64 ok = _mm512_cmpeq_epi8_mask(_mm512_loadu_si512(b3 + i), t);
-            // (maskz with every lane: GCC 12 warns about the undefined pass-through of the plain form)
-            const __m512i v = _mm512_maskz_permutexvar_epi8(~__mmask64{0}, _mm512_add_epi8(_mm512_add_epi8(h0, h1), h2), table[j]);
-            b = _mm512_mask_min_epu8(b, ok, b, v);
-            m = _mm512_mask_sub_epi8(m, ok, m, minus_one);
-        }
-        _mm512_storeu_si512(best + x, b);
-        _mm512_storeu_si512(cnt + x, m);
-    }
+// Byte i of [base, base + 32) to the low byte of word i (a vpermb index; the odd bytes are masked off).
+inline __m512i widen_index(int base) {
+    alignas(64) std::uint8_t w[kLanes];
+    for (int i = 0; i < kLanes; ++i) w[i] = static_cast<std::uint8_t>(base + i / 2);
+    return _mm512_load_si512(w);
 }
+
+std::uint8_t target_lanes(const std::uint8_t* __restrict act, const std::uint8_t* __restrict rl, std::uint8_t* __restrict present,
+                          std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt);
 
 // (min(c, thr1) << 5) for c = 0..63, the common part of the per-candidate tables.
 __m512i clamp_shift_table(std::uint8_t thr1) {
@@ -642,21 +609,124 @@ __m512i clamp_shift_table(std::uint8_t thr1) {
     return _mm512_load_si512(t);
 }
 
-void compare_row_upto8_vbmi(int n_cands, const std::uint8_t* p0, std::ptrdiff_t plane, const std::uint8_t* q0,
-                            const std::ptrdiff_t* offsets, const std::uint8_t* ks, const std::uint8_t* tk, std::uint8_t* best,
-                            std::uint8_t* cnt, int n, __m512i clamp_shift) {
-    switch (n_cands) {
-    case 8: compare_row_n_vbmi<8>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    case 7: compare_row_n_vbmi<7>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    case 6: compare_row_n_vbmi<6>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    case 5: compare_row_n_vbmi<5>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    case 4: compare_row_n_vbmi<4>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    case 3: compare_row_n_vbmi<3>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    case 2: compare_row_n_vbmi<2>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
-    default: compare_row_n_vbmi<1>(p0, plane, q0, offsets, ks, tk, best, cnt, n, clamp_shift); break;
+
+
+// The pixel state a target is folded into (fold_target), and the target's per-block bookkeeping.
+struct TargetFold {
+    const std::uint8_t* act;   // 0/1: the pixel searches this group
+    const std::uint8_t* rl;    // target label of the pixel's target lens (kLabelNone: absent)
+    std::uint8_t* present;
+    std::uint8_t* tk;          // target label of each searching lane, kLabelNone elsewhere (first pass)
+    std::uint8_t* best;        // packed best and count between passes
+    std::uint8_t* cnt;
+    std::uint8_t* block_any;   // per block: a lane searches this target (first pass)
+    std::uint8_t* mnow;
+    std::uint8_t* scost;
+    std::uint8_t* starget;
+    std::uint8_t* scand;
+    std::uint16_t* compared;
+    std::uint8_t t, thr;
+};
+
+// One pass of N candidates of one target over the blocks [xa, xb) of a row. The first pass does what
+// target_lanes does (labels, presence, reset) in registers and marks the blocks without a searching
+// lane, which every pass skips; the last pass folds the target into the pixel state (as fold_target)
+// instead of storing best and count.
+template <int N>
+void target_pass_vbmi(const std::uint8_t* r0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* offsets,
+                      const std::uint8_t* ks, const __m512i* tables, int xa, int xb, bool first, bool last, const TargetFold& s) {
+    std::ptrdiff_t o[N];
+    __m512i table[N];
+    for (int j = 0; j < N; ++j) {
+        o[j] = offsets[j];
+        table[j] = _mm512_load_si512(&tables[ks[j]]);
+    }
+    const std::uint8_t* const b0 = q0;
+    const std::uint8_t* const b1 = q0 + plane;
+    const std::uint8_t* const b2 = q0 + 2 * plane;
+    const std::uint8_t* const b3 = q0 + 3 * plane;
+    const __m512i none = _mm512_set1_epi8(static_cast<char>(kLabelNone));
+    const __m512i minus_one = _mm512_set1_epi8(-1);
+    const __m512i zero = _mm512_setzero_si512();
+    for (int x = xa; x < xb; x += kLanes) {
+        __m512i t, b, m;
+        if (first) {
+            const __m512i r = _mm512_loadu_si512(s.rl + x);
+            const __mmask64 p = _mm512_cmpneq_epi8_mask(_mm512_loadu_si512(s.act + x), zero) & _mm512_cmpneq_epi8_mask(r, none);
+            s.block_any[x / kLanes] = p != 0;
+            if (p == 0) continue;   // nothing compared, no match: nothing to fold
+            const __m512i pr = _mm512_loadu_si512(s.present + x);
+            _mm512_storeu_si512(s.present + x, _mm512_mask_sub_epi8(pr, p, pr, minus_one));
+            t = _mm512_mask_mov_epi8(none, p, r);
+            if (!last) _mm512_storeu_si512(s.tk + x, t);
+            b = minus_one;
+            m = zero;
+        } else {
+            if (!s.block_any[x / kLanes]) continue;
+            t = _mm512_loadu_si512(s.tk + x);
+            b = _mm512_loadu_si512(s.best + x);
+            m = _mm512_loadu_si512(s.cnt + x);
+        }
+        const __m512i a0 = _mm512_loadu_si512(r0 + x);
+        const __m512i a1 = _mm512_loadu_si512(r0 + plane + x);
+        const __m512i a2 = _mm512_loadu_si512(r0 + 2 * plane + x);
+        for (int j = 0; j < N; ++j) {
+            const std::ptrdiff_t i = o[j] + x;
+            const __m512i h0 = _mm512_popcnt_epi8(_mm512_xor_si512(a0, _mm512_loadu_si512(b0 + i)));
+            const __m512i h1 = _mm512_popcnt_epi8(_mm512_xor_si512(a1, _mm512_loadu_si512(b1 + i)));
+            const __m512i h2 = _mm512_popcnt_epi8(_mm512_xor_si512(a2, _mm512_loadu_si512(b2 + i)));
+            const __mmask64 ok = _mm512_cmpeq_epi8_mask(_mm512_loadu_si512(b3 + i), t);
+            const __m512i v = _mm512_maskz_permutexvar_epi8(~__mmask64{0}, _mm512_add_epi8(_mm512_add_epi8(h0, h1), h2), table[j]);
+            b = _mm512_mask_min_epu8(b, ok, b, v);
+            m = _mm512_mask_sub_epi8(m, ok, m, minus_one);
+        }
+        if (!last) {
+            _mm512_storeu_si512(s.best + x, b);
+            _mm512_storeu_si512(s.cnt + x, m);
+            continue;
+        }
+        // Fold: cost b >> 5 (7 when nothing was compared), a match if <= thr; lowest cost over the targets,
+        // ties to the shorter baseline (searched first).
+        const __m512i cost = _mm512_and_si512(_mm512_srli_epi16(b, 5), _mm512_set1_epi8(7));
+        const __mmask64 match = _mm512_cmple_epu8_mask(cost, _mm512_set1_epi8(static_cast<char>(s.thr)));
+        _mm512_storeu_si512(s.mnow + x, _mm512_mask_mov_epi8(_mm512_loadu_si512(s.mnow + x), match, _mm512_set1_epi8(1)));
+        const __m512i sc = _mm512_loadu_si512(s.scost + x);
+        const __mmask64 better = match & _mm512_cmplt_epu8_mask(cost, sc);
+        _mm512_storeu_si512(s.scost + x, _mm512_mask_mov_epi8(sc, better, cost));
+        _mm512_storeu_si512(s.starget + x,
+                            _mm512_mask_mov_epi8(_mm512_loadu_si512(s.starget + x), better, _mm512_set1_epi8(static_cast<char>(s.t))));
+        _mm512_storeu_si512(s.scand + x, _mm512_mask_mov_epi8(_mm512_loadu_si512(s.scand + x), better, _mm512_and_si512(b, _mm512_set1_epi8(31))));
+        // Counts widened to 16 bits: bytes 0-31 and 32-63 to the low bytes of the words (odd bytes zeroed).
+        const __m512i c_lo = _mm512_maskz_permutexvar_epi8(0x5555555555555555ULL, widen_index(0), m);
+        const __m512i c_hi = _mm512_maskz_permutexvar_epi8(0x5555555555555555ULL, widen_index(32), m);
+        _mm512_storeu_si512(s.compared + x, _mm512_add_epi16(_mm512_loadu_si512(s.compared + x), c_lo));
+        _mm512_storeu_si512(s.compared + x + 32, _mm512_add_epi16(_mm512_loadu_si512(s.compared + x + 32), c_hi));
     }
 }
 
+// Every listed candidate of one target over the blocks [xa, xb) of a row, folded into the pixel state:
+// target_lanes, the compare passes and fold_target of the portable path in passes of up to eight.
+void search_target_vbmi(const std::uint8_t* r0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* off,
+                        const std::uint8_t* ks, int n_k, const __m512i* tables, int xa, int xb, const TargetFold& s) {
+    if (n_k == 0) {   // no candidate row inside the image: presence only
+        for (int x = xa; x < xb; x += kLanes)
+            target_lanes(s.act + x, s.rl + x, s.present + x, s.tk + x, s.best + x, s.cnt + x);
+        return;
+    }
+    for (int j = 0; j < n_k; j += 8) {
+        const bool first = j == 0, last = j + 8 >= n_k;
+        switch (std::min(8, n_k - j)) {
+        case 8: target_pass_vbmi<8>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 7: target_pass_vbmi<7>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 6: target_pass_vbmi<6>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 5: target_pass_vbmi<5>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 4: target_pass_vbmi<4>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 3: target_pass_vbmi<3>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 2: target_pass_vbmi<2>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        default: target_pass_vbmi<1>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        }
+    }
+}
 #endif
 
 // The same for thresholds or candidate counts too large to pack: cost and k in separate lanes.
@@ -751,6 +821,9 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     [[maybe_unused]] const std::ptrdiff_t plane = f.c1 - f.c0;   // the four byte planes are this far apart
 #if PLENSIM_BM_AVX512
     const __m512i clamp_shift = clamp_shift_table(thr1);
+    __m512i tables[32];   // per candidate index k the table of the packed cost/k byte (packed: M <= 32)
+    for (int k = 0; k < 32; ++k) tables[k] = _mm512_or_si512(clamp_shift, _mm512_set1_epi8(static_cast<char>(k)));
+    std::vector<std::uint8_t> block_any(static_cast<std::size_t>(f.lanes / kLanes) + 1);
 #endif
     // Per-pixel state of a row, padded to whole blocks (padding lanes are never active).
     const std::size_t wl = static_cast<std::size_t>(f.lanes);
@@ -833,6 +906,14 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     off = k_off.data();
                     ks = k_idx.data();
                 }
+#if PLENSIM_BM_AVX512
+                if (packed) {
+                    const TargetFold fs{act.data(), rl, present.data(), tk.data(), best.data(), cnt.data(), block_any.data(), mnow.data(),
+                                        scost.data(), starget.data(), scand.data(), compared.data(), static_cast<std::uint8_t>(t), thr};
+                    search_target_vbmi(r0, plane, f.c0 + prow, off, ks, n_k, tables, xa, xb, fs);
+                    continue;
+                }
+#endif
                 // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
                 int n_spans = 0;
                 for (int b0 = xa; b0 < xb; b0 += kLanes) {
@@ -851,12 +932,6 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     const int lo = spans[static_cast<std::size_t>(sp)][0], hi = spans[static_cast<std::size_t>(sp)][1];
                     if (packed) {
                         // Eight candidates per pass, the rest (1-7) in one more pass.
-#if PLENSIM_BM_AVX512
-                        for (int j = 0; j < n_k; j += 8)
-                            compare_row_upto8_vbmi(std::min(8, n_k - j), r0 + lo, plane, q0 + lo, off + j, ks + j, tk.data() + lo,
-                                                   best.data() + lo, cnt.data() + lo, hi - lo, clamp_shift);
-                        continue;
-#endif
                         for (int j = 0; j < n_k; j += 8) {
                             const std::size_t ju = static_cast<std::size_t>(j);
                             compare_row_upto8(std::min(8, n_k - j), r0 + lo, r1 + lo, r2 + lo, q0 + lo, q1 + lo, q2 + lo, ql + lo,
