@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -704,6 +705,61 @@ void target_pass_vbmi(const std::uint8_t* r0, std::ptrdiff_t plane, const std::u
     }
 }
 
+// The results of pixels [0, n) of a row, 32 at a time, as write_row's scalar loop below writes them:
+// both output structs are three 16-bit words per pixel (BestMatch: target, candidate, cost | padding 0;
+// PixelWork: visited | present << 8, compared, groups | stop << 8), interleaved with word permutes.
+// Returns the number of pixels written (a multiple of 32). Target and candidate indices must be < 128
+// (a byte 255 sign-extends to -1).
+std::size_t write_results_vbmi(const std::uint8_t* valid, const std::uint8_t* starget, const std::uint8_t* scand,
+                               const std::uint8_t* scost, const std::uint8_t* visited, const std::uint8_t* present,
+                               const std::uint16_t* compared, const std::uint8_t* ngroups, BestMatch* bm, PixelWork* work, std::size_t n,
+                               int groups) {
+    static_assert(sizeof(BestMatch) == 6 && offsetof(BestMatch, target) == 0 && offsetof(BestMatch, candidate) == 2 &&
+                  offsetof(BestMatch, cost) == 4);
+    static_assert(sizeof(PixelWork) == 6 && offsetof(PixelWork, targets_visited) == 0 && offsetof(PixelWork, targets_present) == 1 &&
+                  offsetof(PixelWork, candidates_compared) == 2 && offsetof(PixelWork, groups_visited) == 4 &&
+                  offsetof(PixelWork, stop) == 5 && sizeof(StopReason) == 1);
+    // Output word g (of 96) is field g % 3 of pixel g / 3: fields 0 and 1 from a two-source permute of
+    // streams a and b, field 2 merged from stream c.
+    alignas(64) std::uint16_t ab[3][32], cc[3][32];
+    __mmask32 from_c[3] = {0, 0, 0};
+    for (int z = 0; z < 3; ++z)
+        for (int j = 0; j < 32; ++j) {
+            const int g = 32 * z + j, pixel = g / 3, field = g % 3;
+            ab[z][j] = static_cast<std::uint16_t>(field == 0 ? pixel : 32 + pixel);
+            cc[z][j] = static_cast<std::uint16_t>(pixel);
+            if (field == 2) from_c[z] |= __mmask32{1} << j;
+        }
+    __m512i iab[3], ic[3];
+    for (int z = 0; z < 3; ++z) {
+        iab[z] = _mm512_load_si512(ab[z]);
+        ic[z] = _mm512_load_si512(cc[z]);
+    }
+    const __m512i n_groups = _mm512_set1_epi16(static_cast<short>(groups));
+    const __m512i stop_short = _mm512_set1_epi16(static_cast<short>(StopReason::no_match_at_shorter) << 8);
+    const __m512i stop_all = _mm512_set1_epi16(static_cast<short>(StopReason::all_targets_searched) << 8);
+    std::size_t x = 0;
+    for (; x + 32 <= n; x += 32) {
+        const auto bytes = [x](const std::uint8_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + x)); };
+        const __m512i tg = _mm512_cvtepi8_epi16(bytes(starget));
+        const __m512i cd = _mm512_cvtepi8_epi16(bytes(scand));
+        const __m512i co = _mm512_cvtepu8_epi16(bytes(scost));
+        const __m512i vp = _mm512_or_si512(_mm512_cvtepu8_epi16(bytes(visited)), _mm512_slli_epi16(_mm512_cvtepu8_epi16(bytes(present)), 8));
+        const __m512i cm = _mm512_loadu_si512(compared + x);
+        const __m512i ng = _mm512_cvtepu8_epi16(bytes(ngroups));
+        const __mmask32 is_valid = _mm512_test_epi16_mask(_mm512_cvtepu8_epi16(bytes(valid)), _mm512_set1_epi16(0xFF));
+        const __m512i stop = _mm512_maskz_mov_epi16(is_valid, _mm512_mask_blend_epi16(_mm512_cmplt_epu16_mask(ng, n_groups), stop_all, stop_short));
+        const __m512i gs = _mm512_or_si512(ng, stop);
+        std::uint8_t* ob = reinterpret_cast<std::uint8_t*>(bm + x);
+        std::uint8_t* ow = reinterpret_cast<std::uint8_t*>(work + x);
+        for (int z = 0; z < 3; ++z) {
+            _mm512_storeu_si512(ob + 64 * z, _mm512_mask_permutexvar_epi16(_mm512_permutex2var_epi16(tg, iab[z], cd), from_c[z], ic[z], co));
+            _mm512_storeu_si512(ow + 64 * z, _mm512_mask_permutexvar_epi16(_mm512_permutex2var_epi16(vp, iab[z], cm), from_c[z], ic[z], gs));
+        }
+    }
+    return x;
+}
+
 // Every listed candidate of one target over the blocks [xa, xb) of a row, folded into the pixel state:
 // target_lanes, the compare passes and fold_target of the portable path in passes of up to eight.
 void search_target_vbmi(const std::uint8_t* r0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* off,
@@ -824,6 +880,8 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     __m512i tables[32];   // per candidate index k the table of the packed cost/k byte (packed: M <= 32)
     for (int k = 0; k < 32; ++k) tables[k] = _mm512_or_si512(clamp_shift, _mm512_set1_epi8(static_cast<char>(k)));
     std::vector<std::uint8_t> block_any(static_cast<std::size_t>(f.lanes / kLanes) + 1);
+    // Target and candidate bytes sign-extend to the int16 fields (255: -1) when every index is < 128.
+    const bool vector_output = nt < 128 && plan.candidates_per_target < 128;
 #endif
     // Per-pixel state of a row, padded to whole blocks (padding lanes are never active).
     const std::size_t wl = static_cast<std::size_t>(f.lanes);
@@ -962,7 +1020,12 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
         }
         BestMatch* bm = &out.matches.data[out.matches.index(0, y)];
         PixelWork* work = &out.work.data[out.work.index(0, y)];
-        for (std::size_t x = 0; x < wu; ++x) {
+        std::size_t x = 0;
+#if PLENSIM_BM_AVX512
+        if (vector_output) x = write_results_vbmi(valid.data(), starget.data(), scand.data(), scost.data(), visited.data(), present.data(),
+                                                  compared.data(), ngroups.data(), bm, work, wu, groups);
+#endif
+        for (; x < wu; ++x) {
             if (!valid[x]) {
                 bm[x] = BestMatch{};
                 work[x] = PixelWork{};
