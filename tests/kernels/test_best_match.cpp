@@ -284,3 +284,39 @@ TEST_CASE("Across the packed / unpacked threshold boundary and census windows th
             if (threshold > 0) CHECK(deep > 0);
         }
 }
+
+TEST_CASE("On the benchmark scene the fast search equals the reference, rows and columns", "[best_match]") {
+    // r5_default at the default parameters is what bench_kernels measures: the AVX-512 passes (first
+    // pass sets up the lanes, last pass folds) and the vectorised result writes on every row, and on
+    // every column of the transposed frame through SliceSearch.
+    const RenderedScene s = render_scene(builtin_scene("r5_default"));
+    AlgorithmParams p;
+    const LensLattice lattice(s.calibration, s.raw.width, s.raw.height);
+    const MlaGeometry g = compute_mla_geometry(lattice, s.calibration, s.raw.width, s.raw.height);
+    const SearchPlan plan = make_search_plan(lattice, g, p);
+    const Plane<CensusCode> census = census_transform(s.raw, g, p.census_window);
+    const BestMatchResult fast = best_match(census, g, plan, p);
+    const std::size_t deep = require_equal_to_reference(census, g, plan, p, [&](int x, int y, BestMatch& m, PixelWork& w) {
+        m = fast.matches.at(x, y);
+        w = fast.work.at(x, y);
+    });
+    CHECK(deep > 0);
+    SliceSearch columns(g, plan, p, SliceAxis::columns);
+    REQUIRE(columns.usable());
+    std::vector<CensusCode> codes(static_cast<std::size_t>(g.height));
+    for (int c = 0; c < g.width; ++c) {
+        for (int i = 0; i < g.height; ++i) codes[static_cast<std::size_t>(i)] = census.at(c, i);
+        columns.set_slice(c, codes.data());
+    }
+    BestMatchResult by_columns{Plane<BestMatch>(g.width, g.height), Plane<PixelWork>(g.width, g.height)};
+    columns.search_slices(0, g.width, by_columns);
+    for (std::size_t i = 0; i < fast.matches.size(); ++i) {
+        REQUIRE(by_columns.matches.data[i].target == fast.matches.data[i].target);
+        REQUIRE(by_columns.matches.data[i].candidate == fast.matches.data[i].candidate);
+        REQUIRE(by_columns.matches.data[i].cost == fast.matches.data[i].cost);
+        REQUIRE(by_columns.work.data[i].candidates_compared == fast.work.data[i].candidates_compared);
+        REQUIRE(by_columns.work.data[i].targets_present == fast.work.data[i].targets_present);
+        REQUIRE(by_columns.work.data[i].groups_visited == fast.work.data[i].groups_visited);
+        REQUIRE(by_columns.work.data[i].stop == fast.work.data[i].stop);
+    }
+}
