@@ -370,7 +370,7 @@ struct FastData {
 int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
 // Byte planes and labels of a frame: `store` holds the four planes (code bytes 0-7, 8-15, 16-23,
-// label); its size must be plane_elements(f) * 4 bytes. The codes are filled per row afterwards
+// label); it is resized to plane_elements(f) * 4 bytes plus 64 bytes of alignment slack. The codes are filled per row afterwards
 // (fill_code_rows). f.usable tells whether the labels are proven exact for this geometry.
 std::size_t plane_elements(const FastData& f) { return static_cast<std::size_t>(f.stride) * static_cast<std::size_t>(f.height); }
 
@@ -410,11 +410,14 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
         label[l] = static_cast<std::uint8_t>(positive_mod(g.lenses[l].lattice.a, kP) * kP + positive_mod(g.lenses[l].lattice.b, kP));
     // Four byte planes in one vector of 32-bit elements.
     f.lanes = (g.width + kLanes - 1) / kLanes * kLanes;
-    const int pad = plan.max_offset_px + 1;
-    f.stride = f.lanes + 2 * pad;
+    // Pixel 0 of every row 64-byte aligned (left pad and row stride whole cache lines, the base aligned
+    // in 64 bytes of slack): a candidate whose offset has dx = 0 then loads whole lines.
+    const int pad = (plan.max_offset_px + 1 + kLanes - 1) / kLanes * kLanes;
+    f.stride = (pad + f.lanes + plan.max_offset_px + 1 + kLanes - 1) / kLanes * kLanes;
     const std::size_t n = plane_elements(f);
-    store.resize(n);
+    store.resize(n + kLanes / sizeof(std::uint32_t));
     std::uint8_t* base = reinterpret_cast<std::uint8_t*>(store.data());
+    base += (kLanes - reinterpret_cast<std::uintptr_t>(base) % kLanes) % kLanes;
     std::fill(base, base + 3 * n, std::uint8_t{0});
     std::fill(base + 3 * n, base + 4 * n, kLabelInvalid);
     std::uint8_t* lb = base + 3 * n;
