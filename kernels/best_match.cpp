@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <thread>
 
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VBMI__) && defined(__AVX512BITALG__)
@@ -335,6 +336,20 @@ void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPl
         }
     }
 }
+
+// Allocator of 64-byte aligned blocks: the per-row lane arrays of the fast path start on a cache line,
+// so that their whole-block loads and stores do not straddle two lines.
+template <typename T>
+struct Aligned64 {
+    using value_type = T;
+    Aligned64() = default;
+    template <typename U>
+    Aligned64(const Aligned64<U>&) {}
+    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
+    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+    template <typename U>
+    bool operator==(const Aligned64<U>&) const { return true; }
+};
 
 // ---------------------------------------------------------------------------------------------
 // Fast path (docs/performance.md, round 2): whole rows in 8-bit lanes. Census codes of up to 24 bits
@@ -890,9 +905,9 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     const std::size_t wl = static_cast<std::size_t>(f.lanes);
     // runlab: per target a row of target labels, stride wl + kLanes (room for whole-block stores).
     const std::size_t rs = wl + kLanes;
-    std::vector<std::uint8_t> runlab(nt * rs, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
+    std::vector<std::uint8_t, Aligned64<std::uint8_t>> runlab(nt * rs, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
         best_k(wl), cnt(wl), scost(wl), starget(wl), scand(wl), ngroups(wl), visited(wl), present(wl);
-    std::vector<std::uint16_t> compared(wl);
+    std::vector<std::uint16_t, Aligned64<std::uint16_t>> compared(wl);
     std::vector<std::array<int, 2>> spans(wl / kLanes + 1);
     std::size_t max_m = 0;
     for (const TargetPlan& tp : plan.targets) max_m = std::max(max_m, tp.candidates.size());
