@@ -4,10 +4,19 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <thread>
+
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VBMI__) && defined(__AVX512BITALG__)
+#include <immintrin.h>
+#define PLENSIM_BM_AVX512 1   // the packed compare loop in intrinsics (byte table for the cost/k byte)
+#else
+#define PLENSIM_BM_AVX512 0
+#endif
 
 namespace plensim {
 
@@ -328,6 +337,20 @@ void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPl
     }
 }
 
+// Allocator of 64-byte aligned blocks: the per-row lane arrays of the fast path start on a cache line,
+// so that their whole-block loads and stores do not straddle two lines.
+template <typename T>
+struct Aligned64 {
+    using value_type = T;
+    Aligned64() = default;
+    template <typename U>
+    Aligned64(const Aligned64<U>&) {}
+    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
+    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+    template <typename U>
+    bool operator==(const Aligned64<U>&) const { return true; }
+};
+
 // ---------------------------------------------------------------------------------------------
 // Fast path (docs/performance.md, round 2): whole rows in 8-bit lanes. Census codes of up to 24 bits
 // are split into three byte planes, and the lens of each pixel is replaced by an 8-bit label that is
@@ -362,7 +385,7 @@ struct FastData {
 int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
 // Byte planes and labels of a frame: `store` holds the four planes (code bytes 0-7, 8-15, 16-23,
-// label); its size must be plane_elements(f) * 4 bytes. The codes are filled per row afterwards
+// label); it is resized to plane_elements(f) * 4 bytes plus 64 bytes of alignment slack. The codes are filled per row afterwards
 // (fill_code_rows). f.usable tells whether the labels are proven exact for this geometry.
 std::size_t plane_elements(const FastData& f) { return static_cast<std::size_t>(f.stride) * static_cast<std::size_t>(f.height); }
 
@@ -402,11 +425,14 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
         label[l] = static_cast<std::uint8_t>(positive_mod(g.lenses[l].lattice.a, kP) * kP + positive_mod(g.lenses[l].lattice.b, kP));
     // Four byte planes in one vector of 32-bit elements.
     f.lanes = (g.width + kLanes - 1) / kLanes * kLanes;
-    const int pad = plan.max_offset_px + 1;
-    f.stride = f.lanes + 2 * pad;
+    // Pixel 0 of every row 64-byte aligned (left pad and row stride whole cache lines, the base aligned
+    // in 64 bytes of slack): a candidate whose offset has dx = 0 then loads whole lines.
+    const int pad = (plan.max_offset_px + 1 + kLanes - 1) / kLanes * kLanes;
+    f.stride = (pad + f.lanes + plan.max_offset_px + 1 + kLanes - 1) / kLanes * kLanes;
     const std::size_t n = plane_elements(f);
-    store.resize(n);
+    store.resize(n + kLanes / sizeof(std::uint32_t));
     std::uint8_t* base = reinterpret_cast<std::uint8_t*>(store.data());
+    base += (kLanes - reinterpret_cast<std::uintptr_t>(base) % kLanes) % kLanes;
     std::fill(base, base + 3 * n, std::uint8_t{0});
     std::fill(base + 3 * n, base + 4 * n, kLabelInvalid);
     std::uint8_t* lb = base + 3 * n;
@@ -584,6 +610,199 @@ void compare_row_upto8(int n_cands, const std::uint8_t* p0, const std::uint8_t* 
     }
 }
 
+#if PLENSIM_BM_AVX512
+// Byte i of [base, base + 32) to the low byte of word i (a vpermb index; the odd bytes are masked off).
+inline __m512i widen_index(int base) {
+    alignas(64) std::uint8_t w[kLanes];
+    for (int i = 0; i < kLanes; ++i) w[i] = static_cast<std::uint8_t>(base + i / 2);
+    return _mm512_load_si512(w);
+}
+
+std::uint8_t target_lanes(const std::uint8_t* __restrict act, const std::uint8_t* __restrict rl, std::uint8_t* __restrict present,
+                          std::uint8_t* __restrict tk, std::uint8_t* __restrict best, std::uint8_t* __restrict cnt);
+
+// (min(c, thr1) << 5) for c = 0..63, the common part of the per-candidate tables.
+__m512i clamp_shift_table(std::uint8_t thr1) {
+    alignas(64) std::uint8_t t[kLanes];
+    for (int c = 0; c < kLanes; ++c) t[c] = static_cast<std::uint8_t>((c < thr1 ? c : thr1) << 5);
+    return _mm512_load_si512(t);
+}
+
+
+
+// The pixel state a target is folded into (fold_target), and the target's per-block bookkeeping.
+struct TargetFold {
+    const std::uint8_t* act;   // 0/1: the pixel searches this group
+    const std::uint8_t* rl;    // target label of the pixel's target lens (kLabelNone: absent)
+    std::uint8_t* present;
+    std::uint8_t* tk;          // target label of each searching lane, kLabelNone elsewhere (first pass)
+    std::uint8_t* best;        // packed best and count between passes
+    std::uint8_t* cnt;
+    std::uint8_t* block_any;   // per block: a lane searches this target (first pass)
+    std::uint8_t* mnow;
+    std::uint8_t* scost;
+    std::uint8_t* starget;
+    std::uint8_t* scand;
+    std::uint16_t* compared;
+    std::uint8_t t, thr;
+};
+
+// One pass of N candidates of one target over the blocks [xa, xb) of a row. The first pass does what
+// target_lanes does (labels, presence, reset) in registers and marks the blocks without a searching
+// lane, which every pass skips; the last pass folds the target into the pixel state (as fold_target)
+// instead of storing best and count.
+template <int N>
+void target_pass_vbmi(const std::uint8_t* r0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* offsets,
+                      const std::uint8_t* ks, const __m512i* tables, int xa, int xb, bool first, bool last, const TargetFold& s) {
+    std::ptrdiff_t o[N];
+    __m512i table[N];
+    for (int j = 0; j < N; ++j) {
+        o[j] = offsets[j];
+        table[j] = _mm512_load_si512(&tables[ks[j]]);
+    }
+    const std::uint8_t* const b0 = q0;
+    const std::uint8_t* const b1 = q0 + plane;
+    const std::uint8_t* const b2 = q0 + 2 * plane;
+    const std::uint8_t* const b3 = q0 + 3 * plane;
+    const __m512i none = _mm512_set1_epi8(static_cast<char>(kLabelNone));
+    const __m512i minus_one = _mm512_set1_epi8(-1);
+    const __m512i zero = _mm512_setzero_si512();
+    for (int x = xa; x < xb; x += kLanes) {
+        __m512i t, b, m;
+        if (first) {
+            const __m512i r = _mm512_loadu_si512(s.rl + x);
+            const __mmask64 p = _mm512_cmpneq_epi8_mask(_mm512_loadu_si512(s.act + x), zero) & _mm512_cmpneq_epi8_mask(r, none);
+            s.block_any[x / kLanes] = p != 0;
+            if (p == 0) continue;   // nothing compared, no match: nothing to fold
+            const __m512i pr = _mm512_loadu_si512(s.present + x);
+            _mm512_storeu_si512(s.present + x, _mm512_mask_sub_epi8(pr, p, pr, minus_one));
+            t = _mm512_mask_mov_epi8(none, p, r);
+            if (!last) _mm512_storeu_si512(s.tk + x, t);
+            b = minus_one;
+            m = zero;
+        } else {
+            if (!s.block_any[x / kLanes]) continue;
+            t = _mm512_loadu_si512(s.tk + x);
+            b = _mm512_loadu_si512(s.best + x);
+            m = _mm512_loadu_si512(s.cnt + x);
+        }
+        const __m512i a0 = _mm512_loadu_si512(r0 + x);
+        const __m512i a1 = _mm512_loadu_si512(r0 + plane + x);
+        const __m512i a2 = _mm512_loadu_si512(r0 + 2 * plane + x);
+        for (int j = 0; j < N; ++j) {
+            const std::ptrdiff_t i = o[j] + x;
+            const __m512i h0 = _mm512_popcnt_epi8(_mm512_xor_si512(a0, _mm512_loadu_si512(b0 + i)));
+            const __m512i h1 = _mm512_popcnt_epi8(_mm512_xor_si512(a1, _mm512_loadu_si512(b1 + i)));
+            const __m512i h2 = _mm512_popcnt_epi8(_mm512_xor_si512(a2, _mm512_loadu_si512(b2 + i)));
+            const __mmask64 ok = _mm512_cmpeq_epi8_mask(_mm512_loadu_si512(b3 + i), t);
+            const __m512i v = _mm512_maskz_permutexvar_epi8(~__mmask64{0}, _mm512_add_epi8(_mm512_add_epi8(h0, h1), h2), table[j]);
+            b = _mm512_mask_min_epu8(b, ok, b, v);
+            m = _mm512_mask_sub_epi8(m, ok, m, minus_one);
+        }
+        if (!last) {
+            _mm512_storeu_si512(s.best + x, b);
+            _mm512_storeu_si512(s.cnt + x, m);
+            continue;
+        }
+        // Fold: cost b >> 5 (7 when nothing was compared), a match if <= thr; lowest cost over the targets,
+        // ties to the shorter baseline (searched first).
+        const __m512i cost = _mm512_and_si512(_mm512_srli_epi16(b, 5), _mm512_set1_epi8(7));
+        const __mmask64 match = _mm512_cmple_epu8_mask(cost, _mm512_set1_epi8(static_cast<char>(s.thr)));
+        _mm512_storeu_si512(s.mnow + x, _mm512_mask_mov_epi8(_mm512_loadu_si512(s.mnow + x), match, _mm512_set1_epi8(1)));
+        const __m512i sc = _mm512_loadu_si512(s.scost + x);
+        const __mmask64 better = match & _mm512_cmplt_epu8_mask(cost, sc);
+        _mm512_storeu_si512(s.scost + x, _mm512_mask_mov_epi8(sc, better, cost));
+        _mm512_storeu_si512(s.starget + x,
+                            _mm512_mask_mov_epi8(_mm512_loadu_si512(s.starget + x), better, _mm512_set1_epi8(static_cast<char>(s.t))));
+        _mm512_storeu_si512(s.scand + x, _mm512_mask_mov_epi8(_mm512_loadu_si512(s.scand + x), better, _mm512_and_si512(b, _mm512_set1_epi8(31))));
+        // Counts widened to 16 bits: bytes 0-31 and 32-63 to the low bytes of the words (odd bytes zeroed).
+        const __m512i c_lo = _mm512_maskz_permutexvar_epi8(0x5555555555555555ULL, widen_index(0), m);
+        const __m512i c_hi = _mm512_maskz_permutexvar_epi8(0x5555555555555555ULL, widen_index(32), m);
+        _mm512_storeu_si512(s.compared + x, _mm512_add_epi16(_mm512_loadu_si512(s.compared + x), c_lo));
+        _mm512_storeu_si512(s.compared + x + 32, _mm512_add_epi16(_mm512_loadu_si512(s.compared + x + 32), c_hi));
+    }
+}
+
+// The results of pixels [0, n) of a row, 32 at a time, as write_row's scalar loop below writes them:
+// both output structs are three 16-bit words per pixel (BestMatch: target, candidate, cost | padding 0;
+// PixelWork: visited | present << 8, compared, groups | stop << 8), interleaved with word permutes.
+// Returns the number of pixels written (a multiple of 32). Target and candidate indices must be < 128
+// (a byte 255 sign-extends to -1).
+std::size_t write_results_vbmi(const std::uint8_t* valid, const std::uint8_t* starget, const std::uint8_t* scand,
+                               const std::uint8_t* scost, const std::uint8_t* visited, const std::uint8_t* present,
+                               const std::uint16_t* compared, const std::uint8_t* ngroups, BestMatch* bm, PixelWork* work, std::size_t n,
+                               int groups) {
+    static_assert(sizeof(BestMatch) == 6 && offsetof(BestMatch, target) == 0 && offsetof(BestMatch, candidate) == 2 &&
+                  offsetof(BestMatch, cost) == 4);
+    static_assert(sizeof(PixelWork) == 6 && offsetof(PixelWork, targets_visited) == 0 && offsetof(PixelWork, targets_present) == 1 &&
+                  offsetof(PixelWork, candidates_compared) == 2 && offsetof(PixelWork, groups_visited) == 4 &&
+                  offsetof(PixelWork, stop) == 5 && sizeof(StopReason) == 1);
+    // Output word g (of 96) is field g % 3 of pixel g / 3: fields 0 and 1 from a two-source permute of
+    // streams a and b, field 2 merged from stream c.
+    alignas(64) std::uint16_t ab[3][32], cc[3][32];
+    __mmask32 from_c[3] = {0, 0, 0};
+    for (int z = 0; z < 3; ++z)
+        for (int j = 0; j < 32; ++j) {
+            const int g = 32 * z + j, pixel = g / 3, field = g % 3;
+            ab[z][j] = static_cast<std::uint16_t>(field == 0 ? pixel : 32 + pixel);
+            cc[z][j] = static_cast<std::uint16_t>(pixel);
+            if (field == 2) from_c[z] |= __mmask32{1} << j;
+        }
+    __m512i iab[3], ic[3];
+    for (int z = 0; z < 3; ++z) {
+        iab[z] = _mm512_load_si512(ab[z]);
+        ic[z] = _mm512_load_si512(cc[z]);
+    }
+    const __m512i n_groups = _mm512_set1_epi16(static_cast<short>(groups));
+    const __m512i stop_short = _mm512_set1_epi16(static_cast<short>(StopReason::no_match_at_shorter) << 8);
+    const __m512i stop_all = _mm512_set1_epi16(static_cast<short>(StopReason::all_targets_searched) << 8);
+    std::size_t x = 0;
+    for (; x + 32 <= n; x += 32) {
+        const auto bytes = [x](const std::uint8_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + x)); };
+        const __m512i tg = _mm512_cvtepi8_epi16(bytes(starget));
+        const __m512i cd = _mm512_cvtepi8_epi16(bytes(scand));
+        const __m512i co = _mm512_cvtepu8_epi16(bytes(scost));
+        const __m512i vp = _mm512_or_si512(_mm512_cvtepu8_epi16(bytes(visited)), _mm512_slli_epi16(_mm512_cvtepu8_epi16(bytes(present)), 8));
+        const __m512i cm = _mm512_loadu_si512(compared + x);
+        const __m512i ng = _mm512_cvtepu8_epi16(bytes(ngroups));
+        const __mmask32 is_valid = _mm512_test_epi16_mask(_mm512_cvtepu8_epi16(bytes(valid)), _mm512_set1_epi16(0xFF));
+        const __m512i stop = _mm512_maskz_mov_epi16(is_valid, _mm512_mask_blend_epi16(_mm512_cmplt_epu16_mask(ng, n_groups), stop_all, stop_short));
+        const __m512i gs = _mm512_or_si512(ng, stop);
+        std::uint8_t* ob = reinterpret_cast<std::uint8_t*>(bm + x);
+        std::uint8_t* ow = reinterpret_cast<std::uint8_t*>(work + x);
+        for (int z = 0; z < 3; ++z) {
+            _mm512_storeu_si512(ob + 64 * z, _mm512_mask_permutexvar_epi16(_mm512_permutex2var_epi16(tg, iab[z], cd), from_c[z], ic[z], co));
+            _mm512_storeu_si512(ow + 64 * z, _mm512_mask_permutexvar_epi16(_mm512_permutex2var_epi16(vp, iab[z], cm), from_c[z], ic[z], gs));
+        }
+    }
+    return x;
+}
+
+// Every listed candidate of one target over the blocks [xa, xb) of a row, folded into the pixel state:
+// target_lanes, the compare passes and fold_target of the portable path in passes of up to eight.
+void search_target_vbmi(const std::uint8_t* r0, std::ptrdiff_t plane, const std::uint8_t* q0, const std::ptrdiff_t* off,
+                        const std::uint8_t* ks, int n_k, const __m512i* tables, int xa, int xb, const TargetFold& s) {
+    if (n_k == 0) {   // no candidate row inside the image: presence only
+        for (int x = xa; x < xb; x += kLanes)
+            target_lanes(s.act + x, s.rl + x, s.present + x, s.tk + x, s.best + x, s.cnt + x);
+        return;
+    }
+    for (int j = 0; j < n_k; j += 8) {
+        const bool first = j == 0, last = j + 8 >= n_k;
+        switch (std::min(8, n_k - j)) {
+        case 8: target_pass_vbmi<8>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 7: target_pass_vbmi<7>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 6: target_pass_vbmi<6>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 5: target_pass_vbmi<5>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 4: target_pass_vbmi<4>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 3: target_pass_vbmi<3>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        case 2: target_pass_vbmi<2>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        default: target_pass_vbmi<1>(r0, plane, q0, off + j, ks + j, tables, xa, xb, first, last, s); break;
+        }
+    }
+}
+#endif
+
 // The same for thresholds or candidate counts too large to pack: cost and k in separate lanes.
 void compare_row_wide(const std::uint8_t* __restrict p0, const std::uint8_t* __restrict p1, const std::uint8_t* __restrict p2,
                       const std::uint8_t* __restrict q0, const std::uint8_t* __restrict q1, const std::uint8_t* __restrict q2,
@@ -630,6 +849,37 @@ std::uint8_t target_lanes(const std::uint8_t* __restrict act, const std::uint8_t
     return any;
 }
 
+// The per-pixel state of a row at its start (every valid pixel searches the first group).
+void row_lanes(const std::uint8_t* __restrict valid_row, std::uint8_t* __restrict valid, std::uint8_t* __restrict mprev,
+               std::uint8_t* __restrict scost, std::uint8_t* __restrict starget, std::uint8_t* __restrict scand,
+               std::uint8_t* __restrict ngroups, std::uint8_t* __restrict visited, std::uint8_t* __restrict present,
+               std::uint16_t* __restrict compared, std::size_t n) {
+    for (std::size_t x = 0; x < n; ++x) {
+        valid[x] = valid_row[x] != 0;
+        mprev[x] = 1;
+        scost[x] = 255;
+        starget[x] = 255;
+        scand[x] = 255;
+        ngroups[x] = 0;
+        visited[x] = 0;
+        present[x] = 0;
+        compared[x] = 0;
+    }
+}
+
+// The pixels searching a group: valid, and the group is always searched or the previous one matched.
+void group_lanes(const std::uint8_t* __restrict valid, const std::uint8_t* __restrict mprev, std::uint8_t* __restrict act,
+                 std::uint8_t* __restrict mnow, std::uint8_t* __restrict ngroups, std::uint8_t* __restrict visited, std::size_t n,
+                 std::uint8_t all, std::uint8_t n_targets) {
+    for (std::size_t x = 0; x < n; ++x) {
+        const std::uint8_t a = valid[x] & (all | mprev[x]);
+        act[x] = a;
+        mnow[x] = 0;
+        ngroups[x] = static_cast<std::uint8_t>(ngroups[x] + a);
+        visited[x] = static_cast<std::uint8_t>(visited[x] + (a ? n_targets : 0));
+    }
+}
+
 void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan& plan, const AlgorithmParams& params,
                       int y_begin, int y_end, BestMatchResult& out) {
     const int w = f.width, h = f.height;
@@ -642,13 +892,22 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
     const bool packed = params.match_threshold_bits <= 6 && plan.candidates_per_target <= 32;
     std::vector<std::uint8_t> always(static_cast<std::size_t>(groups));
     for (int grp = 0; grp < groups; ++grp) always[static_cast<std::size_t>(grp)] = group_always_searched(plan, grp, params);
+    [[maybe_unused]] const std::ptrdiff_t plane = f.c1 - f.c0;   // the four byte planes are this far apart
+#if PLENSIM_BM_AVX512
+    const __m512i clamp_shift = clamp_shift_table(thr1);
+    __m512i tables[32];   // per candidate index k the table of the packed cost/k byte (packed: M <= 32)
+    for (int k = 0; k < 32; ++k) tables[k] = _mm512_or_si512(clamp_shift, _mm512_set1_epi8(static_cast<char>(k)));
+    std::vector<std::uint8_t> block_any(static_cast<std::size_t>(f.lanes / kLanes) + 1);
+    // Target and candidate bytes sign-extend to the int16 fields (255: -1) when every index is < 128.
+    const bool vector_output = nt < 128 && plan.candidates_per_target < 128;
+#endif
     // Per-pixel state of a row, padded to whole blocks (padding lanes are never active).
     const std::size_t wl = static_cast<std::size_t>(f.lanes);
     // runlab: per target a row of target labels, stride wl + kLanes (room for whole-block stores).
     const std::size_t rs = wl + kLanes;
-    std::vector<std::uint8_t> runlab(nt * rs, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
+    std::vector<std::uint8_t, Aligned64<std::uint8_t>> runlab(nt * rs, kLabelNone), valid(wl), act(wl), mprev(wl), mnow(wl), tk(wl), best(wl),
         best_k(wl), cnt(wl), scost(wl), starget(wl), scand(wl), ngroups(wl), visited(wl), present(wl);
-    std::vector<std::uint16_t> compared(wl);
+    std::vector<std::uint16_t, Aligned64<std::uint16_t>> compared(wl);
     std::vector<std::array<int, 2>> spans(wl / kLanes + 1);
     std::size_t max_m = 0;
     for (const TargetPlan& tp : plan.targets) max_m = std::max(max_m, tp.candidates.size());
@@ -685,17 +944,8 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                 for (int x = run.x0; x < run.x1; x += kLanes) std::memcpy(dst + x, block, sizeof block);
             }
         }
-        for (std::size_t x = 0; x < wu; ++x) {
-            valid[x] = valid_row[x] != 0;
-            mprev[x] = 1;
-            scost[x] = 255;
-            starget[x] = 255;
-            scand[x] = 255;
-            ngroups[x] = 0;
-            visited[x] = 0;
-            present[x] = 0;
-            compared[x] = 0;
-        }
+        row_lanes(valid_row, valid.data(), mprev.data(), scost.data(), starget.data(), scand.data(), ngroups.data(), visited.data(),
+                  present.data(), compared.data(), wu);
         const std::uint8_t* r0 = f.c0 + prow;
         const std::uint8_t* r1 = f.c1 + prow;
         const std::uint8_t* r2 = f.c2 + prow;
@@ -704,13 +954,7 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             const int t_end = plan.group_first_target[static_cast<std::size_t>(grp) + 1];
             const std::uint8_t n_targets = static_cast<std::uint8_t>(t_end - t_begin);
             const std::uint8_t all = always[static_cast<std::size_t>(grp)];
-            for (std::size_t x = 0; x < wu; ++x) {
-                const std::uint8_t a = valid[x] & (all | mprev[x]);
-                act[x] = a;
-                mnow[x] = 0;
-                ngroups[x] = static_cast<std::uint8_t>(ngroups[x] + a);
-                visited[x] = static_cast<std::uint8_t>(visited[x] + (a ? n_targets : 0));
-            }
+            group_lanes(valid.data(), mprev.data(), act.data(), mnow.data(), ngroups.data(), visited.data(), wu, all, n_targets);
             int xa = 0;
             while (xa < w && !act[static_cast<std::size_t>(xa)]) ++xa;
             if (xa == w) break;
@@ -721,16 +965,6 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
             xb = std::min(f.lanes, xa + (xb - xa + kLanes - 1) / kLanes * kLanes);
             for (int t = t_begin; t < t_end; ++t) {
                 const std::uint8_t* rl = &runlab[static_cast<std::size_t>(t) * rs];
-                // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
-                int n_spans = 0;
-                for (int b0 = xa; b0 < xb; b0 += kLanes) {
-                    const std::size_t bu = static_cast<std::size_t>(b0);
-                    if (!target_lanes(act.data() + bu, rl + bu, present.data() + bu, tk.data() + bu, best.data() + bu, cnt.data() + bu))
-                        continue;
-                    if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
-                    else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
-                }
-                if (n_spans == 0) continue;
                 // Candidates whose shifted row lies in the image (the padded columns carry no label, so
                 // shifted pixels beyond the row ends never count): all of them away from the top and bottom.
                 const std::vector<Candidate>& cands = plan.targets[static_cast<std::size_t>(t)].candidates;
@@ -748,6 +982,24 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                     off = k_off.data();
                     ks = k_idx.data();
                 }
+#if PLENSIM_BM_AVX512
+                if (packed) {
+                    const TargetFold fs{act.data(), rl, present.data(), tk.data(), best.data(), cnt.data(), block_any.data(), mnow.data(),
+                                        scost.data(), starget.data(), scand.data(), compared.data(), static_cast<std::uint8_t>(t), thr};
+                    search_target_vbmi(r0, plane, f.c0 + prow, off, ks, n_k, tables, xa, xb, fs);
+                    continue;
+                }
+#endif
+                // Spans of whole blocks that hold a pixel searching this target; the others are skipped.
+                int n_spans = 0;
+                for (int b0 = xa; b0 < xb; b0 += kLanes) {
+                    const std::size_t bu = static_cast<std::size_t>(b0);
+                    if (!target_lanes(act.data() + bu, rl + bu, present.data() + bu, tk.data() + bu, best.data() + bu, cnt.data() + bu))
+                        continue;
+                    if (n_spans > 0 && spans[static_cast<std::size_t>(n_spans - 1)][1] == b0) spans[static_cast<std::size_t>(n_spans - 1)][1] = b0 + kLanes;
+                    else spans[static_cast<std::size_t>(n_spans++)] = {b0, b0 + kLanes};
+                }
+                if (n_spans == 0) continue;
                 const std::uint8_t* q0 = f.c0 + prow;
                 const std::uint8_t* q1 = f.c1 + prow;
                 const std::uint8_t* q2 = f.c2 + prow;
@@ -782,11 +1034,16 @@ void search_rows_fast(const FastData& f, const MlaGeometry& g, const SearchPlan&
                                          thr);
                 }
             }
-            for (std::size_t x = 0; x < wu; ++x) mprev[x] = mnow[x];
+            std::memcpy(mprev.data(), mnow.data(), wu);
         }
         BestMatch* bm = &out.matches.data[out.matches.index(0, y)];
         PixelWork* work = &out.work.data[out.work.index(0, y)];
-        for (std::size_t x = 0; x < wu; ++x) {
+        std::size_t x = 0;
+#if PLENSIM_BM_AVX512
+        if (vector_output) x = write_results_vbmi(valid.data(), starget.data(), scand.data(), scost.data(), visited.data(), present.data(),
+                                                  compared.data(), ngroups.data(), bm, work, wu, groups);
+#endif
+        for (; x < wu; ++x) {
             if (!valid[x]) {
                 bm[x] = BestMatch{};
                 work[x] = PixelWork{};
