@@ -33,6 +33,20 @@ struct Fixture {
     }
 };
 
+// A rendered scene's geometry, plan and census codes at the default parameters.
+struct RenderedFixture {
+    RenderedScene scene;
+    AlgorithmParams params;
+    LensLattice lattice;
+    MlaGeometry geometry;
+    SearchPlan plan;
+    Plane<CensusCode> census;
+
+    explicit RenderedFixture(const std::string& name)
+        : scene(render_scene(builtin_scene(name))), lattice(scene.calibration, scene.raw.width, scene.raw.height),
+          geometry(compute_mla_geometry(lattice, scene.calibration, scene.raw.width, scene.raw.height)),
+          plan(make_search_plan(lattice, geometry, params)), census(census_transform(scene.raw, geometry, params.census_window)) {}
+};
 
 // Every pixel's match and work counters from `search(x, y, match, work)` equal the per-pixel
 // reference's; returns how many pixels searched beyond three distance groups.
@@ -185,12 +199,11 @@ TEST_CASE("The slice-by-slice search equals the per-pixel reference, counters in
 
 TEST_CASE("At the default threshold the fast search equals the reference on a rendered scene", "[best_match]") {
     // The default threshold (4) takes the packed 8-bit path of best_match(); the tests above use 9.
-    const RenderedScene s = render_scene(builtin_scene("rotated_noninteger"));
-    AlgorithmParams p;
-    const LensLattice lattice(s.calibration, s.raw.width, s.raw.height);
-    const MlaGeometry g = compute_mla_geometry(lattice, s.calibration, s.raw.width, s.raw.height);
-    const SearchPlan plan = make_search_plan(lattice, g, p);
-    const Plane<CensusCode> census = census_transform(s.raw, g, p.census_window);
+    RenderedFixture f("rotated_noninteger");
+    AlgorithmParams& p = f.params;
+    const MlaGeometry& g = f.geometry;
+    const SearchPlan& plan = f.plan;
+    const Plane<CensusCode>& census = f.census;
     for (int threads : {1, 2}) {
         p.threads = threads;
         const BestMatchResult fast = best_match(census, g, plan, p);
@@ -289,12 +302,11 @@ TEST_CASE("On the benchmark scene the fast search equals the reference, rows and
     // r5_default at the default parameters is what bench_kernels measures: the AVX-512 passes (first
     // pass sets up the lanes, last pass folds) and the vectorised result writes on every row, and on
     // every column of the transposed frame through SliceSearch.
-    const RenderedScene s = render_scene(builtin_scene("r5_default"));
-    AlgorithmParams p;
-    const LensLattice lattice(s.calibration, s.raw.width, s.raw.height);
-    const MlaGeometry g = compute_mla_geometry(lattice, s.calibration, s.raw.width, s.raw.height);
-    const SearchPlan plan = make_search_plan(lattice, g, p);
-    const Plane<CensusCode> census = census_transform(s.raw, g, p.census_window);
+    const RenderedFixture f("r5_default");
+    const AlgorithmParams& p = f.params;
+    const MlaGeometry& g = f.geometry;
+    const SearchPlan& plan = f.plan;
+    const Plane<CensusCode>& census = f.census;
     const BestMatchResult fast = best_match(census, g, plan, p);
     const std::size_t deep = require_equal_to_reference(census, g, plan, p, [&](int x, int y, BestMatch& m, PixelWork& w) {
         m = fast.matches.at(x, y);

@@ -21,6 +21,14 @@ system::frame_outputs run_row(const std::string& file, const std::vector<std::st
 
 double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"].get<double>(); }
 
+// The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
+// which lies above the row's measured cycles (pinned by the row's own test).
+void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_cycles, std::uint64_t measured_cycles) {
+    const system::frame_outputs worst = run_row(file, {"plen_module.worst_case_trip_counts=true"});
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == pinned_worst_cycles);
+    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > measured_cycles);
+}
+
 }  // namespace
 
 TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
@@ -44,8 +52,7 @@ TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    const system::frame_outputs worst = run_row("08_memory_opt.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 8175063u);
+    check_worst_case_bound("08_memory_opt.yaml", 8175063u, 4324840u);   // 21.62 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1639, within 10 % of the paper's 1797", "[paper]") {
@@ -104,9 +111,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11520 ms, ten times the paper's 1121 ms,
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("01_bs1pp_bs2pp_bs1ct.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 2905966312u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 2304082503u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 2905966312u, 2304082503u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal: pinned at 339.7 ms, the same micro-architecture as Combination", "[paper][slow]") {
@@ -120,9 +125,7 @@ TEST_CASE("BS2bc Temporal: pinned at 339.7 ms, the same micro-architecture as Co
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("02_bs2bc_temporal.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 148472098u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 67936516u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472098u, 67936516u);
 }
 
 TEST_CASE("BS3bc Temporal: pinned at 791.4 ms, faster than row 1", "[paper][slow]") {
@@ -134,9 +137,7 @@ TEST_CASE("BS3bc Temporal: pinned at 791.4 ms, faster than row 1", "[paper][slow
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("03_bs3bc_temporal.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 457568896u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 158274692u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568896u, 158274692u);
 }
 
 TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
@@ -149,9 +150,7 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("04_bs3bc_spatial.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 457650017u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 158313693u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457650017u, 158313693u);
 }
 
 TEST_CASE("BS2bc Spatial: pinned at 463.9 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
@@ -164,20 +163,14 @@ TEST_CASE("BS2bc Spatial: pinned at 463.9 ms, faster than BS3bc Spatial, HLS-sty
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("05_bs2bc_spatial.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 244375253u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 92774981u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375253u, 92774981u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("06_combination.yaml", {"plen_module.worst_case_trip_counts=true"});
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 148472098u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 67936516u);
+    check_worst_case_bound("06_combination.yaml", 148472098u, 67936516u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    const system::frame_outputs worst = run_row("07_hamm_distance.yaml", {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == 147844818u);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > 67332000u);   // 336.66 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 147844818u, 67332000u);   // 336.66 ms at 200 MHz
 }
