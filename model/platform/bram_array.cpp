@@ -52,10 +52,14 @@ std::uint64_t bram_array::offset_in_bank(std::uint64_t index) const {
   return index;
 }
 
-unsigned bram_array::bram18k() const {
-  if (p_.partition == array_partition::complete) return 0;  // registers
-  return banks_ * cheapest_bram_fit(bank_depth_, p_.width_bits, p_.allow_sdp).bram18k;
+unsigned bram18k_of(const bram_array_params& p) {
+  if (p.partition == array_partition::complete || p.depth == 0) return 0;  // registers
+  const std::uint64_t banks = p.partition == array_partition::none ? 1 : std::min<std::uint64_t>(std::max(1u, p.factor), p.depth);
+  const std::uint64_t bank_depth = (p.depth + banks - 1) / banks;
+  return static_cast<unsigned>(banks * cheapest_bram_fit(bank_depth, p.width_bits, p.allow_sdp).bram18k);
 }
+
+unsigned bram_array::bram18k() const { return bram18k_of(p_); }
 
 unsigned bram_array::ports_per_cycle() const {
   if (p_.partition == array_partition::complete) return std::numeric_limits<unsigned>::max();

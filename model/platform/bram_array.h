@@ -34,6 +34,10 @@ struct bram_array_params {
   double clock_mhz = 200.0;             // facts §10 hp.clk: PL clock, for TLM accesses
 };
 
+// BRAM_18K that an array of these parameters binds to (HLS report; the banks of a partition, each
+// in its cheapest aspect ratio, 0 for registers). bram_array::bram18k() is this of its parameters.
+unsigned bram18k_of(const bram_array_params& p);
+
 struct bram_array_stats {
   std::uint64_t reads = 0, writes = 0;
   std::uint64_t conflicted_accesses = 0;  // accesses that did not get their requested cycle

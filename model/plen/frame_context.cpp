@@ -1,5 +1,7 @@
 #include "model/plen/frame_context.h"
 
+#include "model/plen/plen_buffers.h"
+
 #include <algorithm>
 #include <tuple>
 #include <utility>
@@ -27,20 +29,32 @@ std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
     return {back, forward};
 }
 
-// `buffer_slices: auto`: the smallest C0 that holds the reach and divides into the partition's banks.
-PlenDesign with_census_buffer_resolved(PlenDesign d, const Calibration& c, int w, int h) {
+// The design's `auto` choices for this camera and frame: C0 = the smallest multiple of the bank
+// factor that holds the reach (`buffer_slices: auto`); the validity LUT in BRAM only when every
+// buffer then fits `bram18k_budget` (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
+PlenDesign with_auto_choices_resolved(PlenDesign d, const Calibration& c, int w, int h, unsigned bram18k_budget) {
     BestMatchDesign& bm = d.best_match;
-    if (!bm.buffer_slices_auto) return d;
+    if (!bm.buffer_slices_auto && !bm.validity_lut_auto) return d;
     const LensLattice lattice(c, w, h);
-    const auto [back, forward] = scan_reach(plan_for(lattice, c, d.algorithm), d.scan == ScanOrder::row_major);
-    bm.buffer_slices = smallest_census_buffer_slices(bm, back + forward + 1);
+    const SearchPlan plan = plan_for(lattice, c, d.algorithm);
+    const bool row_major = d.scan == ScanOrder::row_major;
+    if (bm.buffer_slices_auto) {
+        const auto [back, forward] = scan_reach(plan, row_major);
+        bm.buffer_slices = smallest_census_buffer_slices(bm, back + forward + 1);
+    }
+    if (bm.validity_lut_auto) {
+        bm.validity_lut_in_bram = true;
+        const std::uint64_t with_lut = bram18k_of(buffer_specs(d, lattice, plan.targets.size(), c.diameter_px, w, h, row_major ? w : h));
+        bm.validity_lut_in_bram = bram18k_budget == 0 || with_lut <= bram18k_budget;
+    }
     return d;
 }
 
 }  // namespace
 
-frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h)
-    : design(with_census_buffer_resolved(d, c, w, h)), ops(o), calibration(c), width(w), height(h),
+frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
+                             unsigned bram18k_budget)
+    : design(with_auto_choices_resolved(d, c, w, h, bram18k_budget)), ops(o), calibration(c), width(w), height(h),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)), lattice(c, w, h),
       plan(plan_for(lattice, c, d.algorithm)),
       schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)),

@@ -53,8 +53,9 @@ struct stage_stats {
 };
 
 struct frame_context {
+    // bram18k_budget: the device's BRAM_18K, for `validity_lut_in_bram: auto` (0 = keep the LUT in BRAM).
     frame_context(const PlenDesign& design, const OperatorLatencies& ops, const Calibration& calibration, int width,
-                  int height);
+                  int height, unsigned bram18k_budget = 0);
 
     const PlenDesign design;
     const OperatorLatencies ops;

@@ -77,7 +77,15 @@ PlenDesign plen_design_from_config(const Config& c) {
         throw InputError(c.origin(bm + ".buffer_partition_slices_factor").to_string() + ": key '" + bm +
                          ".buffer_partition_slices_factor': " + std::to_string(d.best_match.buffer_partition_slices_factor) +
                          " does not divide buffer_slices = " + std::to_string(d.best_match.buffer_slices));
-    d.best_match.validity_lut_in_bram = c.get_or<bool>(bm + ".validity_lut_in_bram", d.best_match.validity_lut_in_bram);
+    if (const std::string lut = bm + ".validity_lut_in_bram"; c.has(lut) && c.get_or(lut, "") == "auto")
+        d.best_match.validity_lut_auto = true;
+    else
+        try {
+            d.best_match.validity_lut_in_bram = c.get_or<bool>(lut, d.best_match.validity_lut_in_bram);
+        } catch (const InputError&) {
+            throw InputError(c.origin(lut).to_string() + ": key '" + lut + "': expected true, false or 'auto', got '" +
+                             c.get_or(lut, "") + "'");
+        }
 
     d.depth.pixel_loop = loop(c, s + ".depth.pixel_loop", d.depth.pixel_loop);
 

@@ -60,6 +60,9 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     int buffer_partition_slices_factor = 1;
     int buffer_partition_positions_factor = 1;
     bool validity_lut_in_bram = true;                // Section 5.5: validity lookup table
+    // `validity_lut_in_bram: auto`: in BRAM when the design's buffers then fit the device, else in
+    // DDR (resolved per frame, frame_context).
+    bool validity_lut_auto = false;
 };
 
 struct DepthDesign {                      // depth evaluation, BS1de

@@ -10,46 +10,11 @@
 #include "tlm/burst_rules.h"
 
 namespace plensim::plen {
-namespace {
-
-platform::array_partition to_platform(PartitionType p) {
-    switch (p) {
-        case PartitionType::none: return platform::array_partition::none;
-        case PartitionType::block: return platform::array_partition::block;
-        case PartitionType::cyclic: return platform::array_partition::cyclic;
-        case PartitionType::complete: return platform::array_partition::complete;
-    }
-    return platform::array_partition::none;
-}
-
-// Upper bound of the lenses that can own a pixel of a w x h frame: lattice points within one pitch
-// of the frame (a pixel's lens centre is at most d / sqrt 3 away). Sizes the LUT's entries the way
-// an HLS designer would type them for this camera, before the frame is classified.
-int lens_count_bound(const LensLattice& lattice, int w, int h) {
-    const double d = lattice.diameter_px();
-    int a_min = 0, a_max = 0, b_min = 0, b_max = 0;
-    bool first = true;
-    for (const Vec2 corner : {Vec2{-d, -d}, Vec2{w + d, -d}, Vec2{-d, h + d}, Vec2{w + d, h + d}}) {
-        const LatticeCoord c = lattice.nearest_lens(corner);
-        a_min = first ? c.a : std::min(a_min, c.a), a_max = first ? c.a : std::max(a_max, c.a);
-        b_min = first ? c.b : std::min(b_min, c.b), b_max = first ? c.b : std::max(b_max, c.b);
-        first = false;
-    }
-    int n = 0;
-    for (int a = a_min - 2; a <= a_max + 2; ++a)
-        for (int b = b_min - 2; b <= b_max + 2; ++b) {
-            const Vec2 p = lattice.centre_px({a, b});
-            n += p.x >= -d && p.x <= w + d && p.y >= -d && p.y <= h + d;
-        }
-    return n;
-}
-
-}  // namespace
 
 plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& requested, const OperatorLatencies& ops,
-                         const Calibration& calibration, int width, int height)
+                         const Calibration& calibration, int width, int height, unsigned bram18k_budget)
     : sc_module(name), interrupt("interrupt"),
-      frame_(requested, ops, calibration, width, height), control_("control", plen_control_params{requested.clock_mhz}),
+      frame_(requested, ops, calibration, width, height, bram18k_budget), control_("control", plen_control_params{requested.clock_mhz}),
       preprocessing_("preprocessing", frame_, frame_start_), census_("census", frame_, frame_start_),
       best_match_("best_match", frame_, frame_start_),
       depth_("depth_evaluation", frame_, frame_start_, [this] { control_.set_done(); }) {
@@ -93,42 +58,10 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
         frame_.census_out.set_capacity(design.best_match.buffer_slices);
     }   // in DDR the census channel is unbounded: nothing is held back
 
-    // BRAM buffers, sized as HLS would bind them.
-    add_buffer("image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, 8,
-               design.census.line_buffer_partition == PartitionType::complete ? PartitionType::block
-                                                                              : PartitionType::none,
-               design.census.line_buffer_partition == PartitionType::complete ? static_cast<unsigned>(window + 1) : 1u);
-    if (const BestMatchDesign& bm = design.best_match; bm.census_storage == CensusStorage::bram) {
-        // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
-        // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
-        // divide it), like a 1-D cyclic partition by F_s * F_p of that many words in all.
-        const bool banked = bm.buffer_partition == PartitionType::cyclic || bm.buffer_partition == PartitionType::block;
-        const std::uint64_t fs = banked ? static_cast<std::uint64_t>(bm.buffer_partition_slices_factor) : 1;
-        const std::uint64_t fp = banked ? static_cast<std::uint64_t>(bm.buffer_partition_positions_factor) : 1;
-        const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) *
-                                    ((static_cast<std::uint64_t>(length) + fp - 1) / fp);
-        add_buffer("census_buffer", words, static_cast<unsigned>(census_bits(window)),
-                   design.best_match.buffer_partition == PartitionType::block ? PartitionType::cyclic
-                                                                               : design.best_match.buffer_partition,
-                   static_cast<unsigned>(design.best_match.buffer_partition_slices_factor *
-                                         design.best_match.buffer_partition_positions_factor));
-    }
-    if (design.best_match.census_storage == CensusStorage::lens_buffer) {
-        // The reference micro-image and its n_T targets, each in its bounding square.
-        const auto side = static_cast<std::uint64_t>(std::ceil(calibration.diameter_px)) + 1;
-        add_buffer("lens_buffer", (frame_.plan.targets.size() + 1) * side * side, static_cast<unsigned>(census_bits(window)),
-                   PartitionType::none, 1);
-    }
-    if (design.best_match.validity_lut_in_bram)
-        // The lookup table of the pixels' validity (Section 5.5) holds BS2pp's classification: 0 for an
-        // invalid pixel (Eq. 12), else its lens + 1. A 1-bit mask would not do: the census window and
-        // every candidate of the search must also tell the reference's or target's micro-image from
-        // its valid neighbours.
-        add_buffer("validity_lut", static_cast<std::uint64_t>(width) * height,
-                   static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(frame_.lattice, width, height)))),
-                   PartitionType::none, 1, true);
-    add_buffer("match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
-               PartitionType::none, 1, !design.best_match.validity_lut_in_bram);
+    // BRAM buffers, sized as HLS would bind them (plen_buffers.h).
+    for (const BufferSpec& spec : buffer_specs(design, frame_.lattice, frame_.plan.targets.size(), calibration.diameter_px,
+                                               width, height, length))
+        add_buffer(spec);
     result_buffer_ = design.best_match.validity_lut_in_bram ? "validity_lut" : "match_channel";
     for (plen_buffer& b : buffers_)
         if (b.name == "validity_lut") frame_.validity_lut = b.array.get();
@@ -139,15 +72,12 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
     SC_THREAD(controller);
 }
 
-void plen_module::add_buffer(const std::string& name, std::uint64_t depth, unsigned width_bits, PartitionType partition,
-                             unsigned factor, bool bus_port_given_out) {
-    platform::bram_array_params p;
-    p.depth = depth;
-    p.width_bits = width_bits;
-    p.partition = to_platform(partition);
-    p.factor = factor;
+void plen_module::add_buffer(const BufferSpec& spec) {
+    platform::bram_array_params p = bram_params_of(spec);
     p.read_latency_cycles = static_cast<unsigned>(frame_.ops.bram_read_cycles);
     p.clock_mhz = frame_.design.clock_mhz;
+    const std::string& name = spec.name;
+    const bool bus_port_given_out = spec.bus_port_given_out;
     plen_buffer b{name, std::make_unique<platform::bram_array>(name.c_str(), p), nullptr};
     if (!bus_port_given_out) {
         b.bus_tie_off = std::make_unique<tlm_utils::simple_initiator_socket<plen_module>>((name + "_tie_off").c_str());

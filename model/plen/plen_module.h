@@ -14,6 +14,7 @@
 #include "model/plen/census_stage.h"
 #include "model/plen/depth_stage.h"
 #include "model/plen/frame_context.h"
+#include "model/plen/plen_buffers.h"
 #include "model/plen/plen_control.h"
 #include "model/plen/plen_resources.h"
 #include "model/plen/preprocessing_stage.h"
@@ -44,8 +45,9 @@ public:
 
     // Throws InputError when the design does not fit the frame (buffer smaller than the reach of
     // the targets, a port outside HP0..HP3).
+    // bram18k_budget: the device's BRAM_18K, for the design's `auto` LUT placement (0 = none).
     plen_module(sc_core::sc_module_name name, const PlenDesign& design, const OperatorLatencies& ops,
-                const Calibration& calibration, int width, int height);
+                const Calibration& calibration, int width, int height, unsigned bram18k_budget = 0);
 
     sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
                               std::uint64_t bytes, const sc_core::sc_time& start) override;
@@ -71,8 +73,7 @@ public:
 
 private:
     void controller();
-    void add_buffer(const std::string& name, std::uint64_t depth, unsigned width_bits, PartitionType partition,
-                    unsigned factor, bool bus_port_given_out = false);
+    void add_buffer(const BufferSpec& spec);
     std::string result_buffer_;
 
     frame_context frame_;

@@ -51,7 +51,8 @@ ps_driver_params plen_system::driver_params(const platform::platform_params& p, 
 
 plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg, const plen::PlenDesign& design,
                          const plen::OperatorLatencies& ops, const Calibration& calibration, int width, int height)
-    : sc_module(name), platform("zcu102", cfg), plen("plen_module", design, ops, calibration, width, height),
+    : sc_module(name), platform("zcu102", cfg), plen("plen_module", design, ops, calibration, width, height,
+                                                      platform.params().bram_device.bram18k_available()),
       bram_controller("axi_bram_controller", platform.params().axi_bram_controller),
       driver("apu", driver_params(platform.params(), width, height, plen.validity_lut_entry_bytes(), probe_pixel(plen.frame())),
              platform.gic(),
@@ -259,6 +260,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["bram_buffers"] = buffers;
     if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
+    r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram" : "ddr";   // resolved when `auto`
     const plen::DspUse dsp = top.plen.dsp48e2();
     r["dsp48e2"] = dsp.total();
     r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},
@@ -361,7 +363,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(design.algorithm.census_window + 2);  // line buffer, match channel
         if (design.best_match.census_storage == plen::CensusStorage::bram)
             bram_accesses += present * static_cast<std::uint64_t>(sch.candidates_per_target) + pixels;
-        if (design.best_match.validity_lut_in_bram) bram_accesses += pixels + present;
+        if (f.design.best_match.validity_lut_in_bram) bram_accesses += pixels + present;
         const std::uint64_t busy = f.preprocessing_stats.busy_cycles + f.census_stats.busy_cycles +
                                    f.best_match_stats.busy_cycles + f.depth_stats.busy_cycles;
         const double frame_s = drv.execution_time_ms / 1e3;

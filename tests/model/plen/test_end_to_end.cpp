@@ -212,9 +212,19 @@ TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 138 sl
     CHECK(out.golden_equal);
 }
 
-TEST_CASE("buffer_slices: auto keeps the paper's C0 = 92 on the R5-like camera", "[end_to_end]") {
+TEST_CASE("final.yaml's auto choices keep the paper's on the R5-like camera: C0 = 92, the validity LUT in BRAM", "[end_to_end]") {
     const system::frame_outputs out = run_scene(kDefaultSceneName);
     CHECK(out.report["census_buffer_slices"].get<int>() == 92);
+    CHECK(out.report["validity_lut"] == "bram");
+    CHECK(out.report["bram18k"].get<int>() == 1639);   // as the Memory_Opt. row (test_paper_rows.cpp)
+}
+
+TEST_CASE("validity_lut_in_bram: auto keeps a 1024 x 1024 frame's LUT in DDR, and the frame runs equal to the golden model", "[end_to_end]") {
+    // With the LUT in BRAM the buffers would need 2248 BRAM_18K of the device's 1824 (the error test below).
+    const system::frame_outputs out = run_scene("r5_default", {}, 1024, 1024);
+    CHECK(out.report["validity_lut"] == "ddr");
+    CHECK(out.report["bram18k"].get<int>() <= 1824);
+    CHECK(out.golden_equal);
 }
 
 TEST_CASE("A C0 below the targets' reach is an error naming the smallest C0 that fits the banks", "[end_to_end][config]") {
@@ -237,6 +247,12 @@ TEST_CASE("A slice length the positions factor does not divide rounds the banks 
         }
 }
 
+TEST_CASE("validity_lut_in_bram other than true, false or auto is an error naming the key", "[end_to_end][config]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.validity_lut_in_bram=sometimes"}),
+                      Catch::Matchers::Contains("plen_module.best_match.validity_lut_in_bram") &&
+                          Catch::Matchers::Contains("'auto'"));
+}
+
 TEST_CASE("buffer_slices other than a number or auto is an error naming the key", "[end_to_end][config]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=autox"}),
                       Catch::Matchers::Contains("plen_module.best_match.buffer_slices") && Catch::Matchers::Contains("'auto'"));
@@ -245,7 +261,7 @@ TEST_CASE("buffer_slices other than a number or auto is an error naming the key"
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
     // The R5-like scene at 1024 x 1024: 4x the LUT entries of 12 bits (up to ~2600 lenses) = 768
     // BRAM_18K beside the census buffer's 1472; the final design was sized for 512 x 512.
-    CHECK_THROWS_WITH(run_scene("r5_default", {}, 1024, 1024),
+    CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=true"}, 1024, 1024),
                       Catch::Matchers::Contains("validity_lut ") && Catch::Matchers::Contains("validity_lut_in_bram: false"));
 }
 

@@ -1,0 +1,96 @@
+#include "model/plen/plen_buffers.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "kernels/census.h"
+
+namespace plensim::plen {
+
+platform::array_partition to_platform(PartitionType p) {
+    switch (p) {
+        case PartitionType::none: return platform::array_partition::none;
+        case PartitionType::block: return platform::array_partition::block;
+        case PartitionType::cyclic: return platform::array_partition::cyclic;
+        case PartitionType::complete: return platform::array_partition::complete;
+    }
+    return platform::array_partition::none;
+}
+
+int lens_count_bound(const LensLattice& lattice, int w, int h) {
+    const double d = lattice.diameter_px();
+    int a_min = 0, a_max = 0, b_min = 0, b_max = 0;
+    bool first = true;
+    for (const Vec2 corner : {Vec2{-d, -d}, Vec2{w + d, -d}, Vec2{-d, h + d}, Vec2{w + d, h + d}}) {
+        const LatticeCoord c = lattice.nearest_lens(corner);
+        a_min = first ? c.a : std::min(a_min, c.a), a_max = first ? c.a : std::max(a_max, c.a);
+        b_min = first ? c.b : std::min(b_min, c.b), b_max = first ? c.b : std::max(b_max, c.b);
+        first = false;
+    }
+    int n = 0;
+    for (int a = a_min - 2; a <= a_max + 2; ++a)
+        for (int b = b_min - 2; b <= b_max + 2; ++b) {
+            const Vec2 p = lattice.centre_px({a, b});
+            n += p.x >= -d && p.x <= w + d && p.y >= -d && p.y <= h + d;
+        }
+    return n;
+}
+
+std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
+                                     double diameter_px, int width, int height, int slice_length) {
+    std::vector<BufferSpec> specs;
+    const int window = design.algorithm.census_window;
+    const auto length = static_cast<std::uint64_t>(slice_length);
+    const bool complete_rows = design.census.line_buffer_partition == PartitionType::complete;
+    specs.push_back({"image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, 8,
+                     complete_rows ? PartitionType::block : PartitionType::none,
+                     complete_rows ? static_cast<unsigned>(window + 1) : 1u});
+    const BestMatchDesign& bm = design.best_match;
+    if (bm.census_storage == CensusStorage::bram) {
+        // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
+        // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
+        // divide it), like a 1-D cyclic partition by F_s * F_p of that many words in all.
+        const bool banked = bm.buffer_partition == PartitionType::cyclic || bm.buffer_partition == PartitionType::block;
+        const std::uint64_t fs = banked ? static_cast<std::uint64_t>(bm.buffer_partition_slices_factor) : 1;
+        const std::uint64_t fp = banked ? static_cast<std::uint64_t>(bm.buffer_partition_positions_factor) : 1;
+        const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) * ((length + fp - 1) / fp);
+        specs.push_back({"census_buffer", words, static_cast<unsigned>(census_bits(window)),
+                         bm.buffer_partition == PartitionType::block ? PartitionType::cyclic : bm.buffer_partition,
+                         static_cast<unsigned>(bm.buffer_partition_slices_factor * bm.buffer_partition_positions_factor)});
+    }
+    if (bm.census_storage == CensusStorage::lens_buffer) {
+        // The reference micro-image and its n_T targets, each in its bounding square.
+        const auto side = static_cast<std::uint64_t>(std::ceil(diameter_px)) + 1;
+        specs.push_back({"lens_buffer", (target_count + 1) * side * side, static_cast<unsigned>(census_bits(window)),
+                         PartitionType::none, 1});
+    }
+    if (bm.validity_lut_in_bram)
+        // The lookup table of the pixels' validity (Section 5.5) holds BS2pp's classification: 0 for an
+        // invalid pixel (Eq. 12), else its lens + 1. A 1-bit mask would not do: the census window and
+        // every candidate of the search must also tell the reference's or target's micro-image from
+        // its valid neighbours.
+        specs.push_back({"validity_lut", static_cast<std::uint64_t>(width) * height,
+                         static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(lattice, width, height)))),
+                         PartitionType::none, 1, true});
+    specs.push_back({"match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
+                     PartitionType::none, 1, !bm.validity_lut_in_bram});
+    return specs;
+}
+
+platform::bram_array_params bram_params_of(const BufferSpec& spec) {
+    platform::bram_array_params p;
+    p.depth = spec.depth_words;
+    p.width_bits = spec.width_bits;
+    p.partition = to_platform(spec.partition);
+    p.factor = spec.factor;
+    return p;
+}
+
+std::uint64_t bram18k_of(const std::vector<BufferSpec>& specs) {
+    std::uint64_t n = 0;
+    for (const BufferSpec& s : specs) n += platform::bram18k_of(bram_params_of(s));
+    return n;
+}
+
+}  // namespace plensim::plen
