@@ -32,11 +32,9 @@ std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
 // The design's `auto` choices for this camera and frame: C0 = the smallest multiple of the bank
 // factor that holds the reach (`buffer_slices: auto`); the validity LUT in BRAM only when every
 // buffer then fits `bram18k_budget` (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
-PlenDesign with_auto_choices_resolved(PlenDesign d, const Calibration& c, int w, int h, unsigned bram18k_budget) {
+PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, const SearchPlan& plan, const Calibration& c,
+                                      int w, int h, unsigned bram18k_budget) {
     BestMatchDesign& bm = d.best_match;
-    if (!bm.buffer_slices_auto && !bm.validity_lut_auto) return d;
-    const LensLattice lattice(c, w, h);
-    const SearchPlan plan = plan_for(lattice, c, d.algorithm);
     const bool row_major = d.scan == ScanOrder::row_major;
     if (bm.buffer_slices_auto) {
         const auto [back, forward] = scan_reach(plan, row_major);
@@ -54,11 +52,10 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const Calibration& c, int w,
 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
                              unsigned bram18k_budget)
-    : design(with_auto_choices_resolved(d, c, w, h, bram18k_budget)), ops(o), calibration(c), width(w), height(h),
-      clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)), lattice(c, w, h),
-      plan(plan_for(lattice, c, d.algorithm)),
-      schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)),
-      image(w, h, 0), census(w, h, 0),
+    : ops(o), calibration(c), width(w), height(h), lattice(c, w, h), plan(plan_for(lattice, c, d.algorithm)),
+      design(with_auto_choices_resolved(d, lattice, plan, c, w, h, bram18k_budget)),
+      clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
+      schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {
     std::tie(census_reach_back, census_reach_forward) = scan_reach(plan, row_major());
     window_half = d.algorithm.census_window / 2;

@@ -57,11 +57,15 @@ struct frame_context {
     frame_context(const PlenDesign& design, const OperatorLatencies& ops, const Calibration& calibration, int width,
                   int height, unsigned bram18k_budget = 0);
 
-    const PlenDesign design;
     const OperatorLatencies ops;
     const Calibration calibration;
     const int width;
     const int height;
+    // The camera's lens grid and the search it implies (kernels/): fixed by the calibration, and
+    // what the design's `auto` choices are resolved against.
+    LensLattice lattice;
+    SearchPlan plan;
+    const PlenDesign design;             // as requested, with its `auto` choices resolved
     const sc_core::sc_time clock;        // PL clock period
 
     // Slices along the scan order (Fig. 16: the buffer slides along slices).
@@ -75,11 +79,9 @@ struct frame_context {
                            : static_cast<std::size_t>(position) * width + slice;
     }
 
-    // Data (kernels/), filled by the stages as they run.
-    LensLattice lattice;
-    MlaGeometry geometry;
-    SearchPlan plan;
     StageSchedule schedule;
+    // Data (kernels/), filled by the stages as they run.
+    MlaGeometry geometry;
     GreyImage image;                 // as read from DDR by the census stage
     Plane<CensusCode> census;
     std::unique_ptr<SliceCensus> slice_census;   // the census transform over the image as it arrives

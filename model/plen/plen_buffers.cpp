@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kernels/census.h"
+#include "model/plen/plen_schedule.h"
 
 namespace plensim::plen {
 
@@ -51,9 +52,8 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
         // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
         // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
         // divide it), like a 1-D cyclic partition by F_s * F_p of that many words in all.
-        const bool banked = bm.buffer_partition == PartitionType::cyclic || bm.buffer_partition == PartitionType::block;
-        const std::uint64_t fs = banked ? static_cast<std::uint64_t>(bm.buffer_partition_slices_factor) : 1;
-        const std::uint64_t fp = banked ? static_cast<std::uint64_t>(bm.buffer_partition_positions_factor) : 1;
+        const auto fs = static_cast<std::uint64_t>(census_buffer_slices_factor(bm));
+        const auto fp = static_cast<std::uint64_t>(census_buffer_positions_factor(bm));
         const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) * ((length + fp - 1) / fp);
         specs.push_back({"census_buffer", words, static_cast<unsigned>(census_bits(window)),
                          bm.buffer_partition == PartitionType::block ? PartitionType::cyclic : bm.buffer_partition,

@@ -19,6 +19,20 @@ PartitionType partition(const Config& c, const std::string& key, PartitionType f
                                          {"complete", PartitionType::complete}});
 }
 
+// `key: auto` (true), or the value `read` gives (false); a value that is neither names both
+// alternatives ("expected <what> or 'auto'").
+template <class Read>
+bool auto_or(const Config& c, const std::string& key, const std::string& what, Read read) {
+    if (c.has(key) && c.get_or(key, "") == "auto") return true;
+    try {
+        read();
+    } catch (const InputError&) {
+        throw InputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got '" +
+                         c.get_or(key, "") + "'");
+    }
+    return false;
+}
+
 LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d) {
     d.pipelined = c.get_or<bool>(section + ".pipelined", d.pipelined);
     // Absent: HLS derives the II. Given: a pipeline II of at least 1 cycle.
@@ -57,16 +71,9 @@ PlenDesign plen_design_from_config(const Config& c) {
         {{"sequential_chain", hls::AdderStructure::sequential_chain}, {"balanced_tree", hls::AdderStructure::balanced_tree}});
     d.best_match.early_termination_distance =
         c.get_or<int>(bm + ".early_termination_distance", d.best_match.early_termination_distance, between(1, 2));
-    if (const std::string slices = bm + ".buffer_slices"; c.has(slices) && c.get_or(slices, "") == "auto") {
-        d.best_match.buffer_slices_auto = true;
-    } else {
-        try {
-            d.best_match.buffer_slices = c.get_or<int>(slices, d.best_match.buffer_slices, between(1, 65536));
-        } catch (const InputError&) {
-            throw InputError(c.origin(slices).to_string() + ": key '" + slices + "': expected an integer from 1 to 65536 or 'auto', got '" +
-                             c.get_or(slices, "") + "'");
-        }
-    }
+    d.best_match.buffer_slices_auto = auto_or(c, bm + ".buffer_slices", "an integer from 1 to 65536", [&] {
+        d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
+    });
     d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
     d.best_match.buffer_partition_slices_factor = c.get_or<int>(
         bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
@@ -77,15 +84,9 @@ PlenDesign plen_design_from_config(const Config& c) {
         throw InputError(c.origin(bm + ".buffer_partition_slices_factor").to_string() + ": key '" + bm +
                          ".buffer_partition_slices_factor': " + std::to_string(d.best_match.buffer_partition_slices_factor) +
                          " does not divide buffer_slices = " + std::to_string(d.best_match.buffer_slices));
-    if (const std::string lut = bm + ".validity_lut_in_bram"; c.has(lut) && c.get_or(lut, "") == "auto")
-        d.best_match.validity_lut_auto = true;
-    else
-        try {
-            d.best_match.validity_lut_in_bram = c.get_or<bool>(lut, d.best_match.validity_lut_in_bram);
-        } catch (const InputError&) {
-            throw InputError(c.origin(lut).to_string() + ": key '" + lut + "': expected true, false or 'auto', got '" +
-                             c.get_or(lut, "") + "'");
-        }
+    d.best_match.validity_lut_auto = auto_or(c, bm + ".validity_lut_in_bram", "true, false", [&] {
+        d.best_match.validity_lut_in_bram = c.get_or<bool>(bm + ".validity_lut_in_bram", d.best_match.validity_lut_in_bram);
+    });
 
     d.depth.pixel_loop = loop(c, s + ".depth.pixel_loop", d.depth.pixel_loop);
 

@@ -18,7 +18,7 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
       preprocessing_("preprocessing", frame_, frame_start_), census_("census", frame_, frame_start_),
       best_match_("best_match", frame_, frame_start_),
       depth_("depth_evaluation", frame_, frame_start_, [this] { control_.set_done(); }) {
-    const PlenDesign& design = frame_.design;   // with `buffer_slices: auto` resolved for this camera
+    const PlenDesign& design = frame_.design;   // with its `auto` choices resolved for this camera
     std::vector<int> ports = design.memory.image_hp_ports;
     ports.push_back(design.memory.output_hp_port);
     for (int p : ports) {
@@ -76,11 +76,9 @@ void plen_module::add_buffer(const BufferSpec& spec) {
     platform::bram_array_params p = bram_params_of(spec);
     p.read_latency_cycles = static_cast<unsigned>(frame_.ops.bram_read_cycles);
     p.clock_mhz = frame_.design.clock_mhz;
-    const std::string& name = spec.name;
-    const bool bus_port_given_out = spec.bus_port_given_out;
-    plen_buffer b{name, std::make_unique<platform::bram_array>(name.c_str(), p), nullptr};
-    if (!bus_port_given_out) {
-        b.bus_tie_off = std::make_unique<tlm_utils::simple_initiator_socket<plen_module>>((name + "_tie_off").c_str());
+    plen_buffer b{spec.name, std::make_unique<platform::bram_array>(spec.name.c_str(), p), nullptr};
+    if (!spec.bus_port_given_out) {
+        b.bus_tie_off = std::make_unique<tlm_utils::simple_initiator_socket<plen_module>>((spec.name + "_tie_off").c_str());
         b.bus_tie_off->bind(b.array->s_port);
     }
     buffers_.push_back(std::move(b));

@@ -55,6 +55,7 @@ int census_buffer_banks(const BestMatchDesign& d, int slice_length);
 // The slices factor of the census buffer's banks (1 unless partitioned cyclic or block), and the
 // smallest C0 that holds `reach_slices` and is a multiple of it (`buffer_slices: auto`).
 int census_buffer_slices_factor(const BestMatchDesign& d);
+int census_buffer_positions_factor(const BestMatchDesign& d);   // likewise along a slice
 int smallest_census_buffer_slices(const BestMatchDesign& d, int reach_slices);
 // Resource-bound II of reading the given candidates of one iteration from the census buffer:
 // the busiest bank's accesses over its 2 ports (UG1399 "Array Partitioning").

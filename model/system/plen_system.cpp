@@ -153,7 +153,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     }
 
     const unsigned dsp_available = top.platform.params().dsp_device.dsp48e2_count;
-    if (const plen::DspUse dsp = top.plen.dsp48e2(); dsp.total() > static_cast<int>(dsp_available))
+    const plen::DspUse dsp = top.plen.dsp48e2();
+    if (dsp.total() > static_cast<int>(dsp_available))
         throw InputError(cfg.file() + ": the design's data path needs " +
                          std::to_string(dsp.total()) + " DSP48E2 (pre-processing " +
                          std::to_string(dsp.lens_grid + dsp.pixel_classify) + ", depth " + std::to_string(dsp.depth) +
@@ -261,7 +262,6 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
     r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram" : "ddr";   // resolved when `auto`
-    const plen::DspUse dsp = top.plen.dsp48e2();
     r["dsp48e2"] = dsp.total();
     r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},
                            {"pixel_classify", dsp.pixel_classify},
@@ -360,8 +360,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         std::uint64_t present = 0;
         for (const PixelWork& w : f.matches.work.data) present += w.targets_present;
         const std::uint64_t pixels = static_cast<std::uint64_t>(f.width) * f.height;
-        std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(design.algorithm.census_window + 2);  // line buffer, match channel
-        if (design.best_match.census_storage == plen::CensusStorage::bram)
+        std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(f.design.algorithm.census_window + 2);  // line buffer, match channel
+        if (f.design.best_match.census_storage == plen::CensusStorage::bram)
             bram_accesses += present * static_cast<std::uint64_t>(sch.candidates_per_target) + pixels;
         if (f.design.best_match.validity_lut_in_bram) bram_accesses += pixels + present;
         const std::uint64_t busy = f.preprocessing_stats.busy_cycles + f.census_stats.busy_cycles +
