@@ -45,6 +45,18 @@ void BM_Census(benchmark::State& state) {
 }
 BENCHMARK(BM_Census)->Unit(benchmark::kMillisecond);
 
+// The census of a camera's frames: labels prepared once (FrameCensus), the codes into a reused plane.
+void BM_FrameCensus(benchmark::State& state) {
+    const Frame& f = frame();
+    FrameCensus census(f.geometry, f.params.census_window);
+    Plane<CensusCode> out;
+    for (auto _ : state) {
+        census.transform(f.scene.raw, out);
+        benchmark::DoNotOptimize(out.data.data());
+    }
+}
+BENCHMARK(BM_FrameCensus)->Unit(benchmark::kMillisecond);
+
 void BM_BestMatch(benchmark::State& state) {
     const Frame& f = frame();
     AlgorithmParams p = f.params;
@@ -68,6 +80,31 @@ void BM_WholeFrame(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(run_golden_model(f.scene.raw, f.scene.calibration, p));
 }
 BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+
+// A camera's stream: the set-up (geometry, plan, search labels) done once by GoldenModel, each frame
+// through census, best match and depth evaluation into the previous frame's planes.
+void BM_StreamFrame(benchmark::State& state) {
+    const Frame& f = frame();
+    AlgorithmParams p = f.params;
+    p.threads = static_cast<int>(state.range(0));
+    GoldenModel model(f.scene.calibration, f.scene.raw.width, f.scene.raw.height, p);
+    GoldenFrame out;
+    for (auto _ : state) {
+        model.run(f.scene.raw, out);
+        benchmark::DoNotOptimize(out.depth.data.data());
+    }
+}
+BENCHMARK(BM_StreamFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+
+// The camera's set-up alone (GoldenModel's constructor).
+void BM_CameraSetup(benchmark::State& state) {
+    const Frame& f = frame();
+    for (auto _ : state) {
+        GoldenModel model(f.scene.calibration, f.scene.raw.width, f.scene.raw.height, f.params);
+        benchmark::DoNotOptimize(model.setup_ms());
+    }
+}
+BENCHMARK(BM_CameraSetup)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

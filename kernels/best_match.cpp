@@ -1,5 +1,7 @@
 #include "kernels/best_match.h"
 
+#include "kernels/aligned_allocator.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -336,20 +338,6 @@ void search_rows(const SearchData<Code>& d, const MlaGeometry& g, const SearchPl
         }
     }
 }
-
-// Allocator of 64-byte aligned blocks: the per-row lane arrays of the fast path start on a cache line,
-// so that their whole-block loads and stores do not straddle two lines.
-template <typename T>
-struct Aligned64 {
-    using value_type = T;
-    Aligned64() = default;
-    template <typename U>
-    Aligned64(const Aligned64<U>&) {}
-    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
-    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
-    template <typename U>
-    bool operator==(const Aligned64<U>&) const { return true; }
-};
 
 // ---------------------------------------------------------------------------------------------
 // Fast path (docs/performance.md, round 2): whole rows in 8-bit lanes. Census codes of up to 24 bits
@@ -1184,13 +1172,13 @@ int SliceSearch::reach_slices() const {
 
 void SliceSearch::set_slice(int s, const CensusCode* codes) { fill_code_rows(impl_->fast, codes, s, s + 1); }
 
-void SliceSearch::search_slices(int s_begin, int s_end, BestMatchResult& out) {
+void SliceSearch::search_slices(int s_begin, int s_end, BestMatchResult& out, int threads) {
     Impl& m = *impl_;
-    if (m.axis == SliceAxis::rows) {
-        search_rows_fast(m.fast, *m.geometry, *m.plan, m.params, s_begin, s_end, out);
-        return;
-    }
-    search_rows_fast(m.fast, *m.geometry, *m.plan, m.params, s_begin, s_end, m.slice_out);
+    const int n_threads = std::clamp(threads, 1, std::max(1, s_end - s_begin));
+    BestMatchResult& searched = m.axis == SliceAxis::rows ? out : m.slice_out;
+    over_row_ranges(n_threads, s_begin, s_end,
+                    [&](int s0, int s1) { search_rows_fast(m.fast, *m.geometry, *m.plan, m.params, s0, s1, searched); });
+    if (m.axis == SliceAxis::rows) return;
     for (int s = s_begin; s < s_end; ++s)   // row s of the transpose is column s of the frame
         for (int i = 0; i < m.geometry->width; ++i) {
             out.matches.data[out.matches.index(s, i)] = m.slice_out.matches.data[m.slice_out.matches.index(i, s)];

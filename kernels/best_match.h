@@ -89,7 +89,8 @@ public:
     void set_slice(int s, const CensusCode* codes);
     // Slices [s_begin, s_end) into `out` (frame-sized, image orientation); the slices s + d their
     // candidates read (|d| <= reach_slices(), inside the frame) must have been set. Only usable().
-    void search_slices(int s_begin, int s_end, BestMatchResult& out);
+    // `threads` > 1 splits the slices over that many threads (slices are independent: same results).
+    void search_slices(int s_begin, int s_end, BestMatchResult& out, int threads = 1);
 
 private:
     struct Impl;

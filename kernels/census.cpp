@@ -1,5 +1,19 @@
 #include "kernels/census.h"
 
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <utility>
+
+#include "kernels/errors.h"
+
+#if defined(__AVX512F__) && defined(__AVX512BW__)
+#include <immintrin.h>
+#define PLENSIM_CENSUS_AVX512 1   // a block's code bytes in registers across the window offsets
+#else
+#define PLENSIM_CENSUS_AVX512 0
+#endif
+
 #include <vector>
 
 namespace plensim {
@@ -69,116 +83,178 @@ void census_slices_any(const std::int32_t* key, const std::uint8_t* pix, int pw,
     else census_slices<CensusCode>(key, pix, pw, length, window / 2, transposed, s0, s1, out);
 }
 
-// One window offset over a row in byte lanes: bit = same lens (both key bytes equal) and centre darker
-// than the neighbour, shifted into the code plane.
-void census_byte_pass(const std::uint8_t* __restrict lc, const std::uint8_t* __restrict hc, const std::uint8_t* __restrict ic,
-                      const std::uint8_t* __restrict ln, const std::uint8_t* __restrict hn, const std::uint8_t* __restrict in,
-                      std::uint8_t* __restrict acc, int n) {
-    for (int x = 0; x < n; ++x) {
-        const std::uint8_t bit = (ln[x] == lc[x]) & (hn[x] == hc[x]) & (ic[x] < in[x]);
+constexpr std::uint8_t kNoLabel = 255;   // invalid pixels and the padding (no valid label is >= 225)
+constexpr std::size_t kBlock = 64;        // pixels per block: one 512-bit vector of bytes
+
+// Label of a lens: (a mod 15) * 15 + (b mod 15) of its lattice coordinates. Two lenses with the same
+// label are at least 15 pitches (>= 30 px) apart, so two pixels of one census window (at most 3 px
+// apart in x and y) carry the same label only if they belong to the same lens: the label is as good
+// as the lens index for "same micro-image", in one byte.
+std::uint8_t lens_label(const MicroLens& lens) {
+    constexpr int kPeriod = 15;
+    const auto mod = [](int v) { return ((v % kPeriod) + kPeriod) % kPeriod; };
+    return static_cast<std::uint8_t>(mod(lens.lattice.a) * kPeriod + mod(lens.lattice.b));
+}
+
+// One row of the label plane: the label of a valid pixel's lens, kNoLabel elsewhere.
+void label_row(const std::uint8_t* __restrict valid, const std::int32_t* __restrict lens, const std::uint32_t* __restrict label_of_lens,
+               std::uint8_t* __restrict out, std::size_t n) {
+    for (std::size_t x = 0; x < n; ++x)
+        out[x] = static_cast<std::uint8_t>(valid[x] ? label_of_lens[static_cast<std::uint32_t>(lens[x])] : kNoLabel);
+}
+
+// One window offset over a row in byte lanes: bit = same micro-image and centre darker than the
+// neighbour (Eq. 14), shifted into the code's byte plane.
+void census_byte_pass(const std::uint8_t* __restrict lc, const std::uint8_t* __restrict ic, const std::uint8_t* __restrict ln,
+                      const std::uint8_t* __restrict in, std::uint8_t* __restrict acc, std::size_t n) {
+    for (std::size_t x = 0; x < n; ++x) {
+        const std::uint8_t bit = (ln[x] == lc[x]) & (ic[x] < in[x]);
         acc[x] = static_cast<std::uint8_t>((acc[x] << 1) | bit);
     }
 }
 
-// One row of the padded key and pixel planes; returns nonzero if a valid pixel's lens index does not
-// fit in [0, 0xFFFF).
-std::uint32_t fill_key_row(const std::uint8_t* __restrict valid, const std::int32_t* __restrict lens, const std::uint8_t* __restrict in,
-                           std::uint8_t* __restrict lo, std::uint8_t* __restrict hi, std::uint8_t* __restrict px, int n) {
-    std::uint32_t too_wide = 0;
-    for (int x = 0; x < n; ++x) {
-        const std::uint32_t l = static_cast<std::uint32_t>(lens[x]);
-        const std::uint32_t v = valid[x] != 0;
-        const std::uint32_t k = v ? l : 0xFFFFu;
-        too_wide |= v & static_cast<std::uint32_t>(l >= 0xFFFFu);
-        lo[x] = static_cast<std::uint8_t>(k);
-        hi[x] = static_cast<std::uint8_t>(k >> 8);
-        px[x] = in[x];
-    }
-    return too_wide;
-}
-
 // The byte planes (plane p holds bits 8p..8p+7) joined into codes; invalid centres get 0.
-void finish_codes(std::uint8_t* __restrict acc, int planes, int n, const std::uint8_t* __restrict valid, CensusCode* __restrict out) {
-    for (int x = 0; x < n; ++x) out[x] = 0;
+void finish_codes(std::uint8_t* __restrict acc, int planes, std::size_t n, const std::uint8_t* __restrict label,
+                  CensusCode* __restrict out) {
+    for (std::size_t x = 0; x < n; ++x) out[x] = 0;
     for (int p = 0; p < planes; ++p) {
-        std::uint8_t* __restrict a = acc + static_cast<std::size_t>(p) * static_cast<std::size_t>(n);
-        for (int x = 0; x < n; ++x) {
-            out[x] |= static_cast<CensusCode>(valid[x] ? a[x] : 0) << (8 * p);
+        std::uint8_t* __restrict a = acc + static_cast<std::size_t>(p) * n;
+        for (std::size_t x = 0; x < n; ++x) {
+            out[x] |= static_cast<CensusCode>(label[x] != kNoLabel ? a[x] : 0) << (8 * p);
             a[x] = 0;
         }
     }
 }
 
-// The whole frame in 8-bit lanes: the lens index of each pixel split into two byte planes (same lens
-// iff both bytes are equal; 0xFFFF marks invalid pixels and the padding), and the code built in byte
-// planes of 8 bits each (window^2 - 1 = 8, 24 or 48 bits: 1, 3 or 6 planes), most significant first.
-// Returns false (and leaves out alone) when a valid pixel's lens index does not fit 16 bits.
-bool census_bytes(const GreyImage& image, const MlaGeometry& g, int window, Plane<CensusCode>& out) {
-    constexpr std::uint8_t kNone = 0xFF;   // both key bytes of invalid pixels and the padding
+// Rows of the padded planes (row r of the image at lab/pix + r * stride), portable: per window offset
+// one vectorisable pass over the row.
+void census_rows_portable(const std::uint8_t* lab, const std::uint8_t* pix, std::size_t stride, int window, int w, int h,
+                          std::vector<std::uint8_t>& acc, CensusCode* out) {
     const int half = window / 2;
-    const int w = image.width, h = image.height;
-    const std::size_t pw = static_cast<std::size_t>(w + 2 * half);
-    // Padded planes: per-thread scratch reused across frames (fresh pages are costly).
-    thread_local std::vector<std::uint8_t> key_lo, key_hi, pix;
-    const std::size_t n = pw * static_cast<std::size_t>(h + 2 * half);
-    key_lo.assign(n, kNone);
-    key_hi.assign(n, kNone);
-    pix.assign(n, 0);
-    std::uint32_t too_wide = 0;   // a valid pixel's lens index outside [0, 0xFFFF)
-    for (int y = 0; y < h; ++y) {
-        const std::size_t src = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-        const std::size_t dst = static_cast<std::size_t>(y + half) * pw + static_cast<std::size_t>(half);
-        too_wide |= fill_key_row(&g.valid.data[src], &g.lens_of_pixel.data[src], &image.data[src], &key_lo[dst], &key_hi[dst],
-                                 &pix[dst], w);
-    }
-    if (too_wide) return false;
     const int bits = census_bits(window);
     const int planes = bits / 8;   // 8, 24, 48 bits: whole bytes
-    thread_local std::vector<std::uint8_t> acc;
-    acc.assign(static_cast<std::size_t>(planes) * static_cast<std::size_t>(w), 0);
+    const std::size_t n = static_cast<std::size_t>(w);
+    acc.assign(static_cast<std::size_t>(planes) * n, 0);
     for (int y = 0; y < h; ++y) {
-        const std::size_t base = static_cast<std::size_t>(y + half) * pw + static_cast<std::size_t>(half);
-        const std::uint8_t* lc = &key_lo[base];
-        const std::uint8_t* hc = &key_hi[base];
-        const std::uint8_t* ic = &pix[base];
+        const std::uint8_t* lc = lab + static_cast<std::size_t>(y) * stride;
+        const std::uint8_t* ic = pix + static_cast<std::size_t>(y) * stride;
         int bit = bits;   // raster order of the window: the bit order of census_at
         for (int dy = -half; dy <= half; ++dy)
             for (int dx = -half; dx <= half; ++dx) {
                 if (dx == 0 && dy == 0) continue;
                 --bit;
-                const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(dy) * static_cast<std::ptrdiff_t>(pw) + dx;
-                census_byte_pass(lc, hc, ic, lc + off, hc + off, ic + off,
-                                 &acc[static_cast<std::size_t>(bit / 8) * static_cast<std::size_t>(w)], w);
+                const std::ptrdiff_t off = static_cast<std::ptrdiff_t>(dy) * static_cast<std::ptrdiff_t>(stride) + dx;
+                census_byte_pass(lc, ic, lc + off, ic + off, &acc[static_cast<std::size_t>(bit / 8) * n], n);
             }
-        CensusCode* dst = &out.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)];
-        finish_codes(acc.data(), planes, w, &g.valid.data[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)], dst);
+        finish_codes(acc.data(), planes, n, lc, out + static_cast<std::size_t>(y) * n);
     }
-    return true;
 }
+
+#if PLENSIM_CENSUS_AVX512
+// The same with each 64-pixel block's code bytes kept in registers across the window offsets: per
+// offset two loads, a label compare, a masked brightness compare and the shift-in.
+template <int Window>
+void census_rows_avx512(const std::uint8_t* lab, const std::uint8_t* pix, std::size_t stride, int w, int h, CensusCode* out) {
+    constexpr int kHalf = Window / 2;
+    constexpr int kBits = census_bits(Window);
+    constexpr int kPlanes = kBits / 8;
+    const __m512i no_label = _mm512_set1_epi8(static_cast<char>(kNoLabel));
+    const __m512i one = _mm512_set1_epi8(1);
+    const std::ptrdiff_t st = static_cast<std::ptrdiff_t>(stride);
+    const std::size_t wu = static_cast<std::size_t>(w);
+    for (int y = 0; y < h; ++y) {
+        const std::uint8_t* lrow = lab + static_cast<std::size_t>(y) * stride;
+        const std::uint8_t* prow = pix + static_cast<std::size_t>(y) * stride;
+        CensusCode* orow = out + static_cast<std::size_t>(y) * wu;
+        for (std::size_t x0 = 0; x0 < wu; x0 += kBlock) {
+            const std::uint8_t* lc = lrow + x0;
+            const std::uint8_t* ic = prow + x0;
+            const __m512i lcv = _mm512_load_si512(lc);
+            const __m512i icv = _mm512_load_si512(ic);
+            __m512i acc[kPlanes];
+            for (__m512i& a : acc) a = _mm512_setzero_si512();
+            // Window offset I (raster order, the centre skipped) sets bit kBits - 1 - I, the bit order of
+            // census_at; unrolled at compile time so that the accumulators stay in registers.
+            const auto offset_step = [&]<int I>() {
+                constexpr int kCell = I < kBits / 2 ? I : I + 1;
+                constexpr int kDy = kCell / Window - kHalf;
+                constexpr int kDx = kCell % Window - kHalf;
+                constexpr int kPlane = (kBits - 1 - I) / 8;
+                const std::ptrdiff_t off = kDy * st + kDx;
+                const __mmask64 same = _mm512_cmpeq_epi8_mask(_mm512_loadu_si512(lc + off), lcv);
+                const __mmask64 set = _mm512_mask_cmplt_epu8_mask(same, icv, _mm512_loadu_si512(ic + off));
+                const __m512i doubled = _mm512_add_epi8(acc[kPlane], acc[kPlane]);
+                acc[kPlane] = _mm512_mask_add_epi8(doubled, set, doubled, one);
+            };
+            [&]<int... I>(std::integer_sequence<int, I...>) { (offset_step.template operator()<I>(), ...); }(
+                std::make_integer_sequence<int, kBits>{});
+            // Invalid centres get 0; the block's codes (up to 64, fewer at the row end) as 64-bit words.
+            const __mmask64 valid = _mm512_cmpneq_epi8_mask(lcv, no_label);
+            alignas(64) std::uint8_t bytes[kPlanes][kBlock];
+            for (int p = 0; p < kPlanes; ++p) _mm512_store_si512(bytes[p], _mm512_maskz_mov_epi8(valid, acc[p]));
+            const std::size_t n = std::min(kBlock, wu - x0);
+            for (std::size_t c = 0; c < n; c += 8) {
+                __m512i q = _mm512_setzero_si512();
+                for (int p = 0; p < kPlanes; ++p) {
+                    // The maskz forms (all lanes): GCC 12 warns about the undefined source of the plain ones.
+                    const __m512i b =
+                        _mm512_maskz_cvtepu8_epi64(0xFF, _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&bytes[p][c])));
+                    q = _mm512_or_si512(q, _mm512_maskz_slli_epi64(0xFF, b, 8 * p));
+                }
+                const __mmask8 lanes = static_cast<__mmask8>(n - c >= 8 ? 0xFF : (1u << (n - c)) - 1);
+                _mm512_mask_storeu_epi64(orow + x0 + c, lanes, q);
+            }
+        }
+    }
+}
+#endif
 
 }  // namespace
 
 Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& g, int window) {
-    Plane<CensusCode> out(image.width, image.height, 0);
-    if (census_bytes(image, g, window, out)) return out;
-    // A valid pixel's lens index outside 16 bits: 32-bit keys in padded planes (per-thread scratch).
-    const int half = window / 2;
-    const int w = image.width, h = image.height;
-    const int pw = w + 2 * half;
-    thread_local std::vector<std::int32_t> key;
-    thread_local std::vector<std::uint8_t> pix;
-    key.assign(static_cast<std::size_t>(pw) * (h + 2 * half), -1);
-    pix.assign(key.size(), 0);
-    for (int y = 0; y < h; ++y) {
-        const std::size_t src = static_cast<std::size_t>(y) * w;
-        const std::size_t dst = static_cast<std::size_t>(y + half) * pw + half;
-        for (int x = 0; x < w; ++x) {
-            key[dst + x] = g.valid.data[src + x] ? g.lens_of_pixel.data[src + x] : -1;
-            pix[dst + x] = image.data[src + x];
+    Plane<CensusCode> out;
+    census_transform(image, g, window, out);
+    return out;
+}
+
+void census_transform(const GreyImage& image, const MlaGeometry& g, int window, Plane<CensusCode>& out) {
+    FrameCensus(g, window).transform(image, out);
+}
+
+FrameCensus::FrameCensus(const MlaGeometry& g, int window)
+    : window_(window), width_(g.width), height_(g.height),
+      stride_(kLeftPad + (static_cast<std::size_t>(g.width) + kBlock - 1) / kBlock * kBlock + kBlock),
+      label_(stride_ * static_cast<std::size_t>(g.height + 2 * (window / 2)) + kBlock, kNoLabel), pixels_(label_.size(), 0) {
+    std::vector<std::uint32_t> label_of_lens(g.lenses.size());   // 32-bit entries: the row loop gathers them
+    for (std::size_t l = 0; l < g.lenses.size(); ++l) label_of_lens[l] = lens_label(g.lenses[l]);
+    for (int y = 0; y < height_; ++y)
+        label_row(&g.valid.data[g.valid.index(0, y)], &g.lens_of_pixel.data[g.lens_of_pixel.index(0, y)], label_of_lens.data(),
+                  &label_[origin() + static_cast<std::size_t>(y) * stride_], static_cast<std::size_t>(width_));
+}
+
+void FrameCensus::transform(const GreyImage& image, Plane<CensusCode>& out) {
+    if (image.width != width_ || image.height != height_)
+        throw InputError("census: image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                         " px for a geometry of " + std::to_string(width_) + "x" + std::to_string(height_));
+    out.width = width_;
+    out.height = height_;
+    out.data.resize(image.size());
+    for (int y = 0; y < height_; ++y)
+        std::memcpy(&pixels_[origin() + static_cast<std::size_t>(y) * stride_], &image.data[image.index(0, y)],
+                    static_cast<std::size_t>(width_));
+    const std::uint8_t* lab = &label_[origin()];
+    const std::uint8_t* pix = &pixels_[origin()];
+#if PLENSIM_CENSUS_AVX512
+    {
+        switch (window_) {
+            case 3: census_rows_avx512<3>(lab, pix, stride_, width_, height_, out.data.data()); return;
+            case 5: census_rows_avx512<5>(lab, pix, stride_, width_, height_, out.data.data()); return;
+            case 7: census_rows_avx512<7>(lab, pix, stride_, width_, height_, out.data.data()); return;
+            default: break;
         }
     }
-    census_slices_any(key.data(), pix.data(), pw, w, window, false, 0, h, out.data.data());
-    return out;
+#endif
+    census_rows_portable(lab, pix, stride_, window_, width_, height_, acc_, out.data.data());
 }
 
 SliceCensus::SliceCensus(const MlaGeometry& g, int window, SliceAxis axis)

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernels/aligned_allocator.h"
 #include "kernels/lattice.h"
 #include "kernels/plane.h"
 
@@ -16,6 +17,28 @@ using CensusCode = std::uint64_t;   // up to 7x7 - 1 = 48 bits
 // micro-image; pixels outside the image or the micro-image contribute 0.
 // Invalid centre pixels get code 0.
 Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& geometry, int window);
+// The same into `out`, whose storage is reused (every code is written).
+void census_transform(const GreyImage& image, const MlaGeometry& geometry, int window, Plane<CensusCode>& out);
+
+// The census of whole frames of one camera (GoldenModel): the micro-image label of every pixel is
+// prepared once from the geometry, then each frame's pixels are copied into a padded plane and
+// transformed. Same codes as census_transform (which builds one of these per call).
+class FrameCensus {
+public:
+    FrameCensus(const MlaGeometry& geometry, int window);
+    // `image` must have the geometry's size; `out`'s storage is reused (every code is written).
+    void transform(const GreyImage& image, Plane<CensusCode>& out);
+
+private:
+    // Index of pixel (0, 0) in the padded planes (a multiple of 64: rows start on a cache line).
+    [[nodiscard]] std::size_t origin() const { return static_cast<std::size_t>(window_ / 2) * stride_ + kLeftPad; }
+    static constexpr std::size_t kLeftPad = 64;   // >= the largest half window, and one cache line
+    int window_, width_, height_;
+    std::size_t stride_;   // of the padded planes: the left pad, the row in whole 64-px blocks, a right pad
+    AlignedVector<std::uint8_t> label_;    // micro-image label of a valid pixel; 255 = invalid pixel or padding
+    AlignedVector<std::uint8_t> pixels_;   // the frame, padded like label_
+    std::vector<std::uint8_t> acc_;      // portable path: one row of the code's byte planes
+};
 
 // Census of a single pixel (the reference for tests and for the SystemC census stage).
 CensusCode census_at(const GreyImage& image, const MlaGeometry& geometry, int window, int x, int y);

@@ -41,6 +41,17 @@ float depth_of_match(const TargetPlan& tp, std::size_t k, int type, const Calibr
     return v;
 }
 
+// out[p] = lut[1 + t * stride + k] for a match (t, k), lut[0] (= 0) without one. No branch: matches
+// and misses alternate along a row, so a branch per pixel would often be mispredicted.
+void lookup_depths(const BestMatch* __restrict m, const float* __restrict lut, std::size_t stride, float* __restrict out,
+                   std::size_t n) {
+    for (std::size_t p = 0; p < n; ++p) {
+        const std::int64_t t = m[p].target;
+        const std::int64_t i = 1 + t * static_cast<std::int64_t>(stride) + m[p].candidate;
+        out[p] = lut[t >= 0 ? i : 0];
+    }
+}
+
 }  // namespace
 
 float depth_of_pixel(const BestMatch& m, std::size_t p, const SearchPlan& plan, const MlaGeometry& geometry,
@@ -55,32 +66,43 @@ float depth_of_pixel(const BestMatch& m, std::size_t p, const SearchPlan& plan, 
 
 DepthMap evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
                         const Calibration& calibration, const AlgorithmParams& params) {
+    DepthMap depth;
+    evaluate_depth(matches, plan, geometry, calibration, params, depth);
+    return depth;
+}
+
+void evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
+                    const Calibration& calibration, const AlgorithmParams& params, DepthMap& depth) {
     // The depth depends only on (target, candidate) and, with the lens-type range, the lens type: one
     // table entry per (target, candidate, type) instead of a division per pixel.
     const std::size_t types = params.use_lens_type_depth_range ? calibration.lens_types.size() : 1;
     std::size_t stride = 0;   // entries per target
     for (const TargetPlan& tp : plan.targets) stride = std::max(stride, tp.candidates.size());
-    std::vector<float> table(plan.targets.size() * stride * types, 0.0f);
+    // Entry 0 is "no match" (0); entry 1 + (t * stride + k) * types + type is the depth of (t, k, type).
+    std::vector<float> table(1 + plan.targets.size() * stride * types, 0.0f);
     for (std::size_t t = 0; t < plan.targets.size(); ++t)
         for (std::size_t k = 0; k < plan.targets[t].candidates.size(); ++k)
             for (std::size_t type = 0; type < types; ++type)
-                table[(t * stride + k) * types + type] =
+                table[1 + (t * stride + k) * types + type] =
                     depth_of_match(plan.targets[t], k, static_cast<int>(type), calibration, params);
-    DepthMap depth(geometry.width, geometry.height, 0.0f);
+    depth.width = geometry.width;
+    depth.height = geometry.height;
+    depth.data.resize(static_cast<std::size_t>(geometry.width) * static_cast<std::size_t>(geometry.height));
     const BestMatch* m = matches.matches.data.data();
     float* out = depth.data.data();
+    const std::size_t n = depth.size();
     if (types == 1) {
-        for (std::size_t p = 0; p < depth.size(); ++p)
-            if (m[p].target >= 0)
-                out[p] = table[static_cast<std::size_t>(m[p].target) * stride + static_cast<std::size_t>(m[p].candidate)];
-        return depth;
+        lookup_depths(m, table.data(), stride, out, n);
+        return;
     }
-    for (std::size_t p = 0; p < depth.size(); ++p) {
-        if (m[p].target < 0) continue;
+    for (std::size_t p = 0; p < n; ++p) {
+        if (m[p].target < 0) {
+            out[p] = 0.0f;
+            continue;
+        }
         const std::size_t type = static_cast<std::size_t>(geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.data[p])].type);
-        out[p] = table[(static_cast<std::size_t>(m[p].target) * stride + static_cast<std::size_t>(m[p].candidate)) * types + type];
+        out[p] = table[1 + (static_cast<std::size_t>(m[p].target) * stride + static_cast<std::size_t>(m[p].candidate)) * types + type];
     }
-    return depth;
 }
 
 }  // namespace plensim

@@ -20,5 +20,8 @@ float depth_of_pixel(const BestMatch& match, std::size_t pixel, const SearchPlan
 // Depth map from the best matches; 0 where no estimate or the estimate is rejected.
 DepthMap evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
                         const Calibration& calibration, const AlgorithmParams& params);
+// The same into `out`, whose storage is reused (every pixel is written).
+void evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, const MlaGeometry& geometry,
+                    const Calibration& calibration, const AlgorithmParams& params, DepthMap& out);
 
 }  // namespace plensim

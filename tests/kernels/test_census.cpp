@@ -71,7 +71,8 @@ TEST_CASE("Row-wise census equals the per-pixel definition for 3x3, 5x5 and 7x7"
 }
 
 TEST_CASE("Census equals the per-pixel definition with lens indices beyond 8 and beyond 16 bits", "[census]") {
-    // census_transform compares lens indices as two bytes; more than 65535 lenses take 32-bit keys.
+    // census_transform tells micro-images apart by a one-byte label of the lattice coordinates
+    // (a mod 15, b mod 15); with hundreds and with more than 65535 lenses it must still be exact.
     struct Case {
         double diameter_px, border_px;
         int width, height;
@@ -123,6 +124,28 @@ TEST_CASE("Slice-by-slice census (rows and columns) equals the per-pixel definit
                     REQUIRE(codes[static_cast<std::size_t>(i)] == (rows ? census_at(img, g, window, i, s) : census_at(img, g, window, s, i)));
             }
         }
+}
+
+TEST_CASE("A camera's FrameCensus gives the per-pixel codes frame after frame into one reused plane", "[census]") {
+    // The plane of the first frame (other codes) is reused for the second: every code must be rewritten.
+    const RandomFrame first(3), second(4);
+    FrameCensus census(first.g, 5);
+    Plane<CensusCode> out;
+    census.transform(first.img, out);
+    census.transform(second.img, out);
+    REQUIRE(out.width == 97);
+    REQUIRE(out.height == 83);
+    std::size_t diff = 0;
+    for (int y = 0; y < 83; ++y)
+        for (int x = 0; x < 97; ++x) diff += out.at(x, y) != census_at(second.img, first.g, 5, x, y);
+    CHECK(diff == 0);
+}
+
+TEST_CASE("FrameCensus refuses an image of another size than its geometry", "[census]") {
+    const RandomFrame f(1);
+    FrameCensus census(f.g, 5);
+    Plane<CensusCode> out;
+    CHECK_THROWS_WITH(census.transform(GreyImage(96, 83), out), Catch::Matchers::Contains("96x83") && Catch::Matchers::Contains("97x83"));
 }
 
 TEST_CASE("Hamming distance counts differing bits", "[census]") {

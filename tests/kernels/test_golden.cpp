@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "kernels/errors.h"
 #include "kernels/functional_cache.h"
 #include "kernels/golden.h"
 #include "kernels/image_io.h"
@@ -103,6 +104,42 @@ TEST_CASE("Golden model results are bit-identical for 1, 2 and 3 threads", "[gol
         CHECK(count_match_differences(r.matches.matches, one.matches.matches) == 0);
         CHECK(count_work_differences(r.matches.work, one.matches.work) == 0);
     }
+}
+
+TEST_CASE("A camera's GoldenModel gives the stages' results frame after frame into reused planes", "[golden]") {
+    // Two different frames of one camera: the rendered scene and a copy with every pixel changed. The
+    // second frame reuses the first one's planes, so every pixel of them must be rewritten. Expected:
+    // the per-pixel census definition, then best_match and evaluate_depth called on their own.
+    const RenderedScene& s = rendered("rotated_noninteger");
+    GreyImage other = s.raw;
+    for (std::size_t p = 0; p < other.size(); ++p) other.data[p] = static_cast<std::uint8_t>(255 - other.data[p] / 2 - p % 7);
+    for (int threads : {1, 2}) {
+        INFO("threads = " << threads);
+        AlgorithmParams params;
+        params.threads = threads;
+        GoldenModel model(s.calibration, s.raw.width, s.raw.height, params);
+        const MlaGeometry& g = model.geometry();
+        GoldenFrame frame;
+        for (const GreyImage* image : {&s.raw, static_cast<const GreyImage*>(&other)}) {
+            model.run(*image, frame);
+            std::size_t census_diff = 0;
+            for (int y = 0; y < g.height; ++y)
+                for (int x = 0; x < g.width; ++x)
+                    census_diff += frame.census.at(x, y) != census_at(*image, g, params.census_window, x, y);
+            CHECK(census_diff == 0);
+            const BestMatchResult matches = best_match(frame.census, g, model.plan(), params);
+            CHECK(count_match_differences(frame.matches.matches, matches.matches) == 0);
+            CHECK(count_work_differences(frame.matches.work, matches.work) == 0);
+            CHECK(frame.depth == evaluate_depth(matches, model.plan(), g, s.calibration, params));
+        }
+    }
+}
+
+TEST_CASE("A camera's GoldenModel refuses a frame of another size", "[golden]") {
+    const RenderedScene& s = rendered("small");
+    GoldenModel model(s.calibration, s.raw.width, s.raw.height, AlgorithmParams{});
+    GoldenFrame frame;
+    CHECK_THROWS_AS(model.run(GreyImage(s.raw.width + 1, s.raw.height), frame), InputError);
 }
 
 TEST_CASE("Q8.8 and float32 select the same best matches on the small scene", "[golden]") {
