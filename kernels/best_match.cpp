@@ -463,26 +463,39 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     // Exactness of the labels: a pixel of lens l1 must never be mistaken for target lens l2 != l1 with the
     // same label. A candidate of a reference pixel of lens l moves it by at most max_offset_px in x and y,
     // so it is enough that no lens l with target l2 has l1's box within max_offset_px of its own box.
-    std::vector<std::vector<std::int32_t>> bucket(static_cast<std::size_t>(kP * kP));
-    for (std::size_t l = 0; l < nl; ++l)
-        if (box[l][2] >= 0) bucket[label[l]].push_back(static_cast<std::int32_t>(l));
+    // Lenses with l2's label sit at lattice coordinates l2 + kP (i, j); only those with max(|i|, |j|) <= k_far
+    // can be that close: |c1 - c2| >= (sqrt(3) / 2) kP d max(|i|, |j|) on the hexagonal lattice, while a
+    // conflict needs |c1 - c2| <= sqrt(2) (reach + 2 box_reach) + the longest baseline.
     const int reach = plan.max_offset_px;
-    for (const std::vector<std::int32_t>& same : bucket)
-        for (const std::int32_t l2 : same)
-            for (std::size_t t = 0; t < nt; ++t) {
-                const LatticeCoord o = plan.targets[t].target.offset;
-                const LatticeCoord c2l = g.lenses[static_cast<std::size_t>(l2)].lattice;
-                const int l = g.lens_index({c2l.a - o.a, c2l.b - o.b});
-                if (l < 0) continue;
-                const auto& bl = box[static_cast<std::size_t>(l)];
-                if (bl[2] < 0) continue;
-                for (const std::int32_t l1 : same) {
-                    if (l1 == l2) continue;
+    double box_reach = 0.0, longest_baseline = 0.0;
+    for (std::size_t l = 0; l < nl; ++l) {
+        if (box[l][2] < 0) continue;
+        const Vec2 c = g.lenses[l].centre_px;
+        box_reach = std::max({box_reach, c.x - box[l][0], box[l][2] - c.x, c.y - box[l][1], box[l][3] - c.y});
+    }
+    for (const TargetPlan& tp : plan.targets) longest_baseline = std::max(longest_baseline, tp.baseline_px);
+    const double conflict_distance = std::sqrt(2.0) * (reach + 2.0 * box_reach + 2.0) + longest_baseline;
+    const int k_far = static_cast<int>(conflict_distance / (0.5 * std::sqrt(3.0) * kP * g.diameter_px)) + 1;
+    for (std::size_t l2 = 0; l2 < nl; ++l2) {
+        const LatticeCoord c2l = g.lenses[l2].lattice;
+        for (std::size_t t = 0; t < nt; ++t) {
+            const LatticeCoord o = plan.targets[t].target.offset;
+            const int l = g.lens_index({c2l.a - o.a, c2l.b - o.b});
+            if (l < 0) continue;
+            const auto& bl = box[static_cast<std::size_t>(l)];
+            if (bl[2] < 0) continue;
+            for (int i = -k_far; i <= k_far; ++i)
+                for (int j = -k_far; j <= k_far; ++j) {
+                    if (i == 0 && j == 0) continue;
+                    const int l1 = g.lens_index({c2l.a + kP * i, c2l.b + kP * j});
+                    if (l1 < 0) continue;
                     const auto& b1 = box[static_cast<std::size_t>(l1)];
+                    if (b1[2] < 0) continue;
                     if (b1[0] <= bl[2] + reach && b1[2] >= bl[0] - reach && b1[1] <= bl[3] + reach && b1[3] >= bl[1] - reach)
                         return f;   // possible confusion: take the exact general path
                 }
-            }
+        }
+    }
     f.usable = true;
     return f;
 }

@@ -332,3 +332,28 @@ TEST_CASE("On the benchmark scene the fast search equals the reference, rows and
         REQUIRE(by_columns.work.data[i].stop == fast.work.data[i].stop);
     }
 }
+
+TEST_CASE("Far targets (l_max 8) bring a lens of the target's label within reach: the fast search is refused", "[best_match]") {
+    // Labels repeat every 15 lattice steps. With targets up to 8 lenses away, a reference lens's
+    // candidates reach about 9 d (105 px at d = 11.7), while the lens with its target's label 15 steps
+    // beyond the target is only about 7 d from it (about 6 d box to box, 50 px in x or y): the label
+    // proof must see the possible confusion and leave the frame to the general search.
+    Fixture f(11.7, 0.0, 320, 240, 3);
+    f.params.l_max = 8.0;
+    f.plan = make_search_plan(f.lattice, f.geometry, f.params);
+    CHECK_FALSE(SliceSearch(f.geometry, f.plan, f.params, SliceAxis::rows).usable());
+    const BestMatchResult r = best_match(f.census, f.geometry, f.plan, f.params);
+    require_equal_to_reference(f.census, f.geometry, f.plan, f.params, [&](int x, int y, BestMatch& m, PixelWork& w) {
+        m = r.matches.at(x, y);
+        w = r.work.at(x, y);
+    });
+}
+
+TEST_CASE("On a frame of 786 000 2-px lenses the label proof admits the fast search", "[best_match]") {
+    // 2048 x 1536 px of 2-px lenses: the default reach (l_max 4, about 10 px) stays far below the
+    // 15-step label period (30 px), so the fast path is usable. (The proof looks only at the lenses
+    // near the target that share its label; comparing all pairs of one label took about a minute.)
+    Fixture f(2.0, 0.1, 2048, 1536, 9);
+    REQUIRE(f.geometry.lenses.size() > 700000);
+    CHECK(SliceSearch(f.geometry, f.plan, f.params, SliceAxis::rows).usable());
+}
