@@ -78,7 +78,12 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         const int along = design.scan == ScanOrder::row_major ? c.dy : c.dx;
         const int across = design.scan == ScanOrder::row_major ? c.dx : c.dy;
         const int slice = ((base_slice + along) % d.buffer_slices + d.buffer_slices) % d.buffer_slices;
-        const int pos = std::clamp(base_pos + across, 0, slice_length - 1);
+        // Cyclic banks follow the index modulo the factor, as HLS's analysis of "p + offset" does, so
+        // the offset itself decides (a slice shorter than the candidates' spread must not pile them
+        // onto its end). Block banks depend on where the pixel lies: the middle, clamped to the slice.
+        const int fp = d.buffer_partition_positions_factor;
+        const int pos = d.buffer_partition == PartitionType::cyclic ? ((base_pos + across) % fp + fp) % fp
+                                                                    : std::clamp(base_pos + across, 0, slice_length - 1);
         ++per_bank[census_buffer_bank(d, slice_length, slice, pos)];
     }
     int busiest = 0;

@@ -125,3 +125,21 @@ TEST_CASE("A cyclic 2-D partition that gives every candidate of a target its own
     CHECK(sch.target.ii.ii == 2);   // recurrence: Hamming 1 + compare 1
     CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
 }
+
+TEST_CASE("Cyclic banks follow the candidates' offsets modulo the factor, also on slices shorter than their spread", "[plen_schedule]") {
+    // The design of the test above on a 40-px slice (a frame 40 px high, column-major): the targets'
+    // candidates spread about 92 px across slices' positions, more than the slice holds. HLS maps the
+    // index y + dy to bank (y + dy) mod 32 whatever the slice length, so the II stays at the recurrence
+    // bound of 2, as on 512 px (it used to rise when positions beyond the slice were clamped onto its end).
+    Setup s;
+    s.design.scan = ScanOrder::column_major;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
+    s.design.best_match.buffer_slices = 93;
+    s.design.best_match.buffer_partition = PartitionType::cyclic;
+    s.design.best_match.buffer_partition_slices_factor = 32;
+    s.design.best_match.buffer_partition_positions_factor = 32;
+    const StageSchedule short_slices = derive_schedule(s.design, s.ops, s.plan, 40);
+    CHECK(short_slices.target.ii.ii == 2);
+    CHECK(short_slices.target.ii.bound == hls::IIBound::recurrence);
+}
