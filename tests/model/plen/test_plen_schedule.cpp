@@ -39,6 +39,20 @@ struct Setup {
     StageSchedule schedule() const { return derive_schedule(design, ops, plan, 512); }
 };
 
+// Column-major scan, pipelined target loop with the adder-tree Hamming, and a circular census buffer
+// of 93 slices partitioned cyclic 32 x 32 (every candidate of a target in its own bank).
+Setup column_major_cyclic_32x32() {
+    Setup s;
+    s.design.scan = ScanOrder::column_major;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
+    s.design.best_match.buffer_slices = 93;
+    s.design.best_match.buffer_partition = PartitionType::cyclic;
+    s.design.best_match.buffer_partition_slices_factor = 32;
+    s.design.best_match.buffer_partition_positions_factor = 32;
+    return s;
+}
+
 }  // namespace
 
 TEST_CASE("Census loop with a completely partitioned line buffer reaches II 1", "[plen_schedule]") {
@@ -113,14 +127,7 @@ TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch 
 }
 
 TEST_CASE("A cyclic 2-D partition that gives every candidate of a target its own bank reaches the recurrence bound", "[plen_schedule]") {
-    Setup s;   // R5-like rotation: targets lie up and to the right
-    s.design.scan = ScanOrder::column_major;
-    s.design.best_match.target_loop = {true, 0, 1};
-    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
-    s.design.best_match.buffer_slices = 93;
-    s.design.best_match.buffer_partition = PartitionType::cyclic;
-    s.design.best_match.buffer_partition_slices_factor = 32;
-    s.design.best_match.buffer_partition_positions_factor = 32;
+    const Setup s = column_major_cyclic_32x32();   // R5-like rotation: targets lie up and to the right
     const StageSchedule sch = s.schedule();
     CHECK(sch.target.ii.ii == 2);   // recurrence: Hamming 1 + compare 1
     CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
@@ -131,14 +138,7 @@ TEST_CASE("Cyclic banks follow the candidates' offsets modulo the factor, also o
     // candidates spread about 92 px across slices' positions, more than the slice holds. HLS maps the
     // index y + dy to bank (y + dy) mod 32 whatever the slice length, so the II stays at the recurrence
     // bound of 2, as on 512 px (it used to rise when positions beyond the slice were clamped onto its end).
-    Setup s;
-    s.design.scan = ScanOrder::column_major;
-    s.design.best_match.target_loop = {true, 0, 1};
-    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
-    s.design.best_match.buffer_slices = 93;
-    s.design.best_match.buffer_partition = PartitionType::cyclic;
-    s.design.best_match.buffer_partition_slices_factor = 32;
-    s.design.best_match.buffer_partition_positions_factor = 32;
+    const Setup s = column_major_cyclic_32x32();
     const StageSchedule short_slices = derive_schedule(s.design, s.ops, s.plan, 40);
     CHECK(short_slices.target.ii.ii == 2);
     CHECK(short_slices.target.ii.bound == hls::IIBound::recurrence);
