@@ -1,5 +1,6 @@
 #include "model/plen/plen_design.h"
 
+#include "kernels/census.h"
 #include "kernels/errors.h"
 #include "model/config/config.h"
 #include "model/hls/hls_config.h"
@@ -119,6 +120,21 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                    {"fixed_point", DepthArithmetic::fixed_point}});
     a.fixed_point.integer_bits = c.get_or<int>(alg + ".fixed_integer_bits", a.fixed_point.integer_bits, between(1, 24));
     a.fixed_point.fraction_bits = c.get_or<int>(alg + ".fixed_fraction_bits", a.fixed_point.fraction_bits, between(0, 24));
+    // The rules that join keys, reported at the key the user set (a --set override names the command line).
+    const auto fail_at = [&](const std::string& key, const std::string& message) {
+        const std::string where = c.has(key) ? key : alg;
+        throw InputError(c.origin(where).to_string() + ": key '" + key + "': " + message);
+    };
+    if (a.census_window % 2 == 0) fail_at(alg + ".census_window", "expected 3, 5 or 7, got " + std::to_string(a.census_window));
+    if (a.match_threshold_bits > census_bits(a.census_window))
+        fail_at(alg + ".match_threshold_bits", "expected at most the " + std::to_string(census_bits(a.census_window)) +
+                                                   " bits of a " + std::to_string(a.census_window) + "x" +
+                                                   std::to_string(a.census_window) + " census code, got " +
+                                                   std::to_string(a.match_threshold_bits));
+    if (a.arithmetic == DepthArithmetic::fixed_point && a.fixed_point.integer_bits + a.fixed_point.fraction_bits > 30)
+        fail_at(alg + (c.has(alg + ".fixed_fraction_bits") ? ".fixed_fraction_bits" : ".fixed_integer_bits"),
+                "fixed point of at most 30 bits in all, got " + std::to_string(a.fixed_point.integer_bits) + " + " +
+                    std::to_string(a.fixed_point.fraction_bits));
     try {
         a.validate();
     } catch (const InputError& e) {

@@ -68,6 +68,24 @@ TEST_CASE("A design key that does not exist is an input error naming it", "[cli]
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
 }
 
+TEST_CASE("An even census window set on the command line is an error naming the command line and the key", "[cli][run]") {
+    // The window's range check passes 4; the rule "3, 5 or 7" must still point at where 4 came from.
+    Small s("evenwindow");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.algorithm.census_window=4 --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("<command line>: key 'plen_module.algorithm.census_window': expected 3, 5 or 7, got 4") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
+}
+
+TEST_CASE("A match threshold above the census code's bits is an error naming its key", "[cli][run]") {
+    // 5x5 census: 24 bits, so a threshold of 30 can never be exceeded and is refused.
+    Small s("threshold");
+    const auto r =
+        run_plensim(s.tmp, "run " + s.args + " --set plen_module.algorithm.match_threshold_bits=30 --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("key 'plen_module.algorithm.match_threshold_bits': expected at most the 24 bits") != std::string::npos);
+}
+
 TEST_CASE("A design file that does not exist is an input error naming it", "[cli][run]") {
     Small s("nofile");
     const auto r = run_plensim(s.tmp, "run /nonexistent/design.yaml " + s.args + " --out " + quoted(s.tmp / "out"));
