@@ -1,5 +1,7 @@
 #include "model/plen/plen_design.h"
 
+#include <optional>
+
 #include "kernels/census.h"
 #include "kernels/errors.h"
 #include "model/config/config.h"
@@ -24,12 +26,21 @@ PartitionType partition(const Config& c, const std::string& key, PartitionType f
 // alternatives ("expected <what> or 'auto'").
 template <class Read>
 bool auto_or(const Config& c, const std::string& key, const std::string& what, Read read) {
-    if (c.has(key) && c.get_or(key, "") == "auto") return true;
+    if (!c.has(key)) {
+        read();   // the default
+        return false;
+    }
+    std::optional<std::string> text;   // empty for a list or mapping
+    try {
+        text = c.get_or(key, "");
+    } catch (const InputError&) {
+    }
+    if (text == "auto") return true;
+    const std::string given = text ? "'" + *text + "'" : std::string("a list or mapping");
     try {
         read();
     } catch (const InputError&) {
-        throw InputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got '" +
-                         c.get_or(key, "") + "'");
+        throw InputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got " + given);
     }
     return false;
 }

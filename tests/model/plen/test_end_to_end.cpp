@@ -258,6 +258,12 @@ TEST_CASE("buffer_slices other than a number or auto is an error naming the key"
                       Catch::Matchers::Contains("plen_module.best_match.buffer_slices") && Catch::Matchers::Contains("'auto'"));
 }
 
+TEST_CASE("buffer_slices given as a list is an error naming the key and what it got", "[end_to_end][config]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=[1, 2]"}),
+                      Catch::Matchers::Contains("key 'plen_module.best_match.buffer_slices': expected an integer from 1 to 65536 or "
+                                                "'auto', got a list or mapping"));
+}
+
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
     // The R5-like scene at 1024 x 1024: 4x the LUT entries of 12 bits (up to ~2600 lenses) = 768
     // BRAM_18K beside the census buffer's 1472; the final design was sized for 512 x 512.
