@@ -1,6 +1,7 @@
 #include "apps/frame_input.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "kernels/errors.h"
@@ -20,11 +21,18 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
 
 namespace {
 
+// A number for a message: 6 significant digits (23.2136, 1e+300), not std::to_string's fixed 6 decimals.
+std::string short_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
 // A calibration fits an image if its lattice lies over the image and a micro-image fits inside it.
 void check_calibration_fits(const Calibration& c, int width, int height, const std::string& calib_path) {
     if (c.diameter_px * 2.0 > std::min(width, height))
         throw InputError(located(calib_path, 0,
-                                 "diameter " + std::to_string(c.diameter_px) + " px does not fit the " +
+                                 "diameter " + short_number(c.diameter_px) + " px does not fit the " +
                                      std::to_string(width) + "x" + std::to_string(height) + " image"));
     if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
         throw InputError(located(calib_path, 0, "offset puts lens (0,0) outside the " + std::to_string(width) + "x" +

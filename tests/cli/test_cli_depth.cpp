@@ -325,7 +325,7 @@ TEST_CASE("A calibration whose micro-image is larger than half the image is an i
     const std::string out = tmp / "out";
     const RunResult r = run_plensim(tmp, depth_args(s.raw, calib, out));
     check_input_error(r, "huge_lenses.xml", out);
-    CHECK(r.err.find("does not fit") != std::string::npos);
+    CHECK(r.err.find("diameter 70 px does not fit") != std::string::npos);
 }
 
 TEST_CASE("A ground-truth PFM of the wrong size is an input error naming it and both sizes", "[cli]") {
