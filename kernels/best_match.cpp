@@ -475,8 +475,9 @@ FastData make_fast_geometry(const MlaGeometry& g, const SearchPlan& plan, const 
     }
     for (const TargetPlan& tp : plan.targets) longest_baseline = std::max(longest_baseline, tp.baseline_px);
     const double conflict_distance = std::sqrt(2.0) * (reach + 2.0 * box_reach + 2.0) + longest_baseline;
-    const int k_far = static_cast<int>(conflict_distance / (0.5 * std::sqrt(3.0) * kP * g.diameter_px)) + 1;
-    for (std::size_t l2 = 0; l2 < nl; ++l2) {
+    // (The 2 px in conflict_distance cover rounding; k_far = 0, the usual case, needs no check at all.)
+    const int k_far = static_cast<int>(conflict_distance / (0.5 * std::sqrt(3.0) * kP * g.diameter_px));
+    for (std::size_t l2 = 0; k_far > 0 && l2 < nl; ++l2) {
         const LatticeCoord c2l = g.lenses[l2].lattice;
         for (std::size_t t = 0; t < nt; ++t) {
             const LatticeCoord o = plan.targets[t].target.offset;
