@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "kernels/errors.h"
 
@@ -13,8 +14,6 @@
 #else
 #define PLENSIM_CENSUS_AVX512 0
 #endif
-
-#include <vector>
 
 namespace plensim {
 namespace {
