@@ -235,9 +235,7 @@ void FrameCensus::transform(const GreyImage& image, Plane<CensusCode>& out) {
     if (image.width != width_ || image.height != height_)
         throw InputError("census: image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                          " px for a geometry of " + std::to_string(width_) + "x" + std::to_string(height_));
-    out.width = width_;
-    out.height = height_;
-    out.data.resize(image.size());
+    out.reshape(width_, height_);
     for (int y = 0; y < height_; ++y)
         std::memcpy(&pixels_[origin() + static_cast<std::size_t>(y) * stride_], &image.data[image.index(0, y)],
                     static_cast<std::size_t>(width_));

@@ -85,9 +85,7 @@ void evaluate_depth(const BestMatchResult& matches, const SearchPlan& plan, cons
             for (std::size_t type = 0; type < types; ++type)
                 table[1 + (t * stride + k) * types + type] =
                     depth_of_match(plan.targets[t], k, static_cast<int>(type), calibration, params);
-    depth.width = geometry.width;
-    depth.height = geometry.height;
-    depth.data.resize(static_cast<std::size_t>(geometry.width) * static_cast<std::size_t>(geometry.height));
+    depth.reshape(geometry.width, geometry.height);
     const BestMatch* m = matches.matches.data.data();
     float* out = depth.data.data();
     const std::size_t n = depth.size();

@@ -13,14 +13,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A plane of the frame's size, reusing the storage it already has.
-template <typename T>
-void resize_plane(Plane<T>& p, int width, int height) {
-    p.width = width;
-    p.height = height;
-    p.data.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-}
-
 }  // namespace
 
 GoldenModel::GoldenModel(const Calibration& calibration, int width, int height, const AlgorithmParams& params)
@@ -51,8 +43,8 @@ void GoldenModel::run(const GreyImage& image, GoldenFrame& out) {
     t0 = std::chrono::steady_clock::now();
     if (search_) {
         // Every pixel's results are written by the search, so the reused planes need no clearing.
-        resize_plane(out.matches.matches, image.width, image.height);
-        resize_plane(out.matches.work, image.width, image.height);
+        out.matches.matches.reshape(image.width, image.height);
+        out.matches.work.reshape(image.width, image.height);
         for (int y = 0; y < image.height; ++y) search_->set_slice(y, &out.census.data[out.census.index(0, y)]);
         search_->search_slices(0, image.height, out.matches, params_.threads);
     } else {

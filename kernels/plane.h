@@ -15,6 +15,14 @@ struct Plane {
     Plane() = default;
     Plane(int w, int h, T fill = T{}) : width(w), height(h), data(static_cast<std::size_t>(w) * h, fill) {}
 
+    // A w x h plane that keeps the storage it has (a reused output plane: no fresh allocation); the
+    // samples are left as they are, so the caller writes every one.
+    void reshape(int w, int h) {
+        width = w;
+        height = h;
+        data.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    }
+
     [[nodiscard]] std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
     [[nodiscard]] bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
     T& at(int x, int y) { return data[index(x, y)]; }

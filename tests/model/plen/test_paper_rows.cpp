@@ -21,6 +21,11 @@ system::frame_outputs run_row(const std::string& file, const std::vector<std::st
 
 double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"].get<double>(); }
 
+// The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
+// pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
+constexpr double kRow1Ms = 11520.41, kRow2Ms = 339.68, kRow3Ms = 791.37, kRow4Ms = 791.57, kRow5Ms = 463.87,
+                 kRow6Ms = 339.68, kRow8Ms = 21.614;
+
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test).
 void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_cycles, std::uint64_t measured_cycles) {
@@ -36,7 +41,7 @@ TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33
     // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.61 ms: -20 %, see docs/paper.md
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
-    CHECK(ms(out) == Approx(21.614).epsilon(0.01));
+    CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.01));
 }
 
 TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6.72e6 clocks", "[paper]") {
@@ -84,15 +89,15 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 2 % o
     const system::frame_outputs out = run_row("06_combination.yaml");
     // model 339.68 ms (+1.6 %), fitted: hp_port.afi_*_latency_cycles = 4
     CHECK(ms(out) == Approx(334.41).epsilon(0.02));
-    CHECK(ms(out) > 10 * 21.614);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
-    CHECK(ms(out) < 463.87);        // faster than BS2bc Spatial (the pinned row 5)
+    CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
+    CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
 }
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
     // model 336.66 ms (+8.2 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
-    CHECK(ms(out) < 339.68);   // Combination (the pinned row above)
+    CHECK(ms(out) < kRow6Ms);   // Combination
 }
 
 // Rows 1-5 and the worst-case bounds of the DDR rows. Their execution times miss the paper's by
@@ -104,8 +109,8 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11520 ms, ten times the paper's 1121 ms,
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
     // paper 1121.25 ms; model +928 %: every candidate is a blocking m_axi read through the DDR
     // (~46 cycles idle) where the paper's first design needed ~7 cycles per candidate.
-    CHECK(ms(out) == Approx(11520.41).epsilon(0.005));
-    CHECK(ms(out) > 791.57);   // slower than every later row (BS3bc Spatial, the next slowest)
+    CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
+    CHECK(ms(out) > kRow4Ms);   // slower than every later row (BS3bc Spatial, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7194542109);
 }
@@ -119,8 +124,8 @@ TEST_CASE("BS2bc Temporal: pinned at 339.7 ms, the same micro-architecture as Co
     // paper 726.96 ms; model -53 %. Pipelining the target loop makes HLS unroll the candidate loop
     // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
     // (row 2 slower than rows 3-5) is not reproduced.
-    CHECK(ms(out) == Approx(339.68).epsilon(0.005));
-    CHECK(ms(out) < 11520.41);   // faster than row 1
+    CHECK(ms(out) == Approx(kRow2Ms).epsilon(0.005));
+    CHECK(ms(out) < kRow1Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 135004189);   // paper 1.34e9
 }
 
@@ -131,8 +136,8 @@ TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, ab
 TEST_CASE("BS3bc Temporal: pinned at 791.4 ms, faster than row 1", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
     // paper 604.06 ms; model +31 %: the candidate loop pipelined at II 1 on the one m_axi port
-    CHECK(ms(out) == Approx(791.37).epsilon(0.005));
-    CHECK(ms(out) < 11520.41);
+    CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
+    CHECK(ms(out) < kRow1Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9
 }
 
@@ -144,8 +149,8 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
     // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 791.57 ms (+32 %): the two reads of
     // an unrolled iteration share the one m_axi port, II 2 per two candidates.
-    CHECK(ms(out) == Approx(791.57).epsilon(0.005));
-    CHECK(ms(out) == Approx(791.37).epsilon(0.001));   // BS3bc Temporal, the pinned row above
+    CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
+    CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.001));   // ties BS3bc Temporal
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9, as row 3
 }
 
@@ -156,8 +161,8 @@ TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, abo
 TEST_CASE("BS2bc Spatial: pinned at 463.9 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
     // paper 562.62 ms; model -18 %: two targets side by side share the m_axi port
-    CHECK(ms(out) == Approx(463.87).epsilon(0.005));
-    CHECK(ms(out) < 791.57);   // BS3bc Spatial
+    CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
+    CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
     // 236978205 clocks, +14 % of the paper's HLS figure
     CHECK(out.report["hls_estimate_cycles"].get<double>() == Approx(2.08e8).epsilon(0.25));
 }
