@@ -24,8 +24,16 @@ int run_cli(const std::vector<std::string>& args) {
     std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes the arguments reversed
     try {
         app.parse(reversed);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // A bad command line is bad input like any other: one line, exit status 2.
+        std::fprintf(stderr, "plensim: error: %s (see --help)\n", e.what());
+        return 2;
     } catch (const InputError& e) {
         std::fprintf(stderr, "plensim: error: %s\n", e.what());
         return 2;
@@ -45,6 +53,14 @@ void prepare_output_dir(const std::string& dir) {
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {
     cmd.add_option("--window", p.census_window, "census window size: 3, 5 or 7")->capture_default_str();
+    cmd.add_option_function<std::string>(
+           "--census-neighbourhood",
+           [&p](const std::string& v) {
+               p.census_neighbourhood = v == "image" ? CensusNeighbourhood::image : CensusNeighbourhood::micro_image;
+           },
+           "window pixels the census compares: image (every one, Section 5.4; the default) or micro_image (the "
+           "valid pixels of the centre's micro-image)")
+        ->check(CLI::IsMember({"image", "micro_image"}));
     cmd.add_option("--l-max", p.l_max, "largest baseline searched, in lens diameters")->capture_default_str();
     cmd.add_option("--match-threshold", p.match_threshold_bits, "Hamming cost at or below which a target matches")
         ->capture_default_str();

@@ -21,7 +21,7 @@ struct Frame {
     LensLattice lattice{scene.calibration, scene.raw.width, scene.raw.height};
     MlaGeometry geometry = compute_mla_geometry(lattice, scene.calibration, scene.raw.width, scene.raw.height);
     SearchPlan plan = make_search_plan(lattice, geometry, params);
-    Plane<CensusCode> census = census_transform(scene.raw, geometry, params.census_window);
+    Plane<CensusCode> census = census_transform(scene.raw, geometry, CensusShape::of(params));
     BestMatchResult matches = best_match(census, geometry, plan, params);
 };
 
@@ -41,14 +41,14 @@ BENCHMARK(BM_Preprocessing)->Unit(benchmark::kMillisecond);
 
 void BM_Census(benchmark::State& state) {
     const Frame& f = frame();
-    for (auto _ : state) benchmark::DoNotOptimize(census_transform(f.scene.raw, f.geometry, f.params.census_window));
+    for (auto _ : state) benchmark::DoNotOptimize(census_transform(f.scene.raw, f.geometry, CensusShape::of(f.params)));
 }
 BENCHMARK(BM_Census)->Unit(benchmark::kMillisecond);
 
 // The census of a camera's frames: labels prepared once (FrameCensus), the codes into a reused plane.
 void BM_FrameCensus(benchmark::State& state) {
     const Frame& f = frame();
-    FrameCensus census(f.geometry, f.params.census_window);
+    FrameCensus census(f.geometry, CensusShape::of(f.params));
     Plane<CensusCode> out;
     for (auto _ : state) {
         census.transform(f.scene.raw, out);

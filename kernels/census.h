@@ -1,31 +1,40 @@
 #pragma once
-// Census transform (Eqs. 13-14) restricted to the reference pixel's micro-image.
+// Census transform (Eqs. 13-14) of the raw image, or restricted to the reference pixel's micro-image.
 #include <cstdint>
 #include <vector>
 
 #include "kernels/aligned_allocator.h"
 #include "kernels/lattice.h"
+#include "kernels/params.h"
 #include "kernels/plane.h"
 
 namespace plensim {
 
 using CensusCode = std::uint64_t;   // up to 7x7 - 1 = 48 bits
 
+// What a census is computed with: the window size and which window pixels take part.
+struct CensusShape {
+    int window = 5;   // 3, 5 or 7
+    CensusNeighbourhood neighbourhood = CensusNeighbourhood::image;
+    [[nodiscard]] static CensusShape of(const AlgorithmParams& p) { return {p.census_window, p.census_neighbourhood}; }
+};
+
 // Bit order: window pixels in raster order (top-left first), centre skipped; the first
 // window pixel is the most significant bit. A window pixel contributes 1 iff
-// I(centre) < I(neighbour) (Eq. 14) and it is a valid pixel (Eq. 12) of the same
-// micro-image; pixels outside the image or the micro-image contribute 0.
-// Invalid centre pixels get code 0.
-Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& geometry, int window);
+// I(centre) < I(neighbour) (Eq. 14) and it takes part: with `image` every pixel inside the image
+// does, with `micro_image` only a valid pixel (Eq. 12) of the centre's micro-image. Pixels outside
+// the image contribute 0. Invalid centre pixels (never searched) get code 0.
+Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& geometry, CensusShape shape);
 // The same into `out`, whose storage is reused (every code is written).
-void census_transform(const GreyImage& image, const MlaGeometry& geometry, int window, Plane<CensusCode>& out);
+void census_transform(const GreyImage& image, const MlaGeometry& geometry, CensusShape shape, Plane<CensusCode>& out);
 
-// The census of whole frames of one camera (GoldenModel): the micro-image label of every pixel is
-// prepared once from the geometry, then each frame's pixels are copied into a padded plane and
-// transformed. Same codes as census_transform (which builds one of these per call).
+// The census of whole frames of one camera (GoldenModel): the label of every pixel (which window
+// pixels take part, whether the centre is valid) is prepared once from the geometry, then each
+// frame's pixels are copied into a padded plane and transformed. Same codes as census_transform
+// (which builds one of these per call).
 class FrameCensus {
 public:
-    FrameCensus(const MlaGeometry& geometry, int window);
+    FrameCensus(const MlaGeometry& geometry, CensusShape shape);
     // `image` must have the geometry's size; `out`'s storage is reused (every code is written).
     void transform(const GreyImage& image, Plane<CensusCode>& out);
 
@@ -35,19 +44,20 @@ private:
     static constexpr std::size_t kLeftPad = 64;   // >= the largest half window, and one cache line
     int window_, width_, height_;
     std::size_t stride_;   // of the padded planes: the left pad, the row in whole 64-px blocks, a right pad
-    AlignedVector<std::uint8_t> label_;    // micro-image label of a valid pixel; 255 = invalid pixel or padding
+    AlignedVector<std::uint8_t> label_;    // window pixels with the centre's label take part; 255 = padding
+    AlignedVector<std::uint8_t> centre_valid_;   // 0xFF where the pixel is valid (Eq. 12), else 0
     AlignedVector<std::uint8_t> pixels_;   // the frame, padded like label_
     std::vector<std::uint8_t> acc_;      // portable path: one row of the code's byte planes
 };
 
 // Census of a single pixel (the reference for tests and for the SystemC census stage).
-CensusCode census_at(const GreyImage& image, const MlaGeometry& geometry, int window, int x, int y);
+CensusCode census_at(const GreyImage& image, const MlaGeometry& geometry, CensusShape shape, int x, int y);
 
 // The census of an image that arrives slice by slice (the SystemC census stage): rows, or columns
 // for a column-major scan. Same codes as census_transform.
 class SliceCensus {
 public:
-    SliceCensus(const MlaGeometry& geometry, int window, SliceAxis axis);
+    SliceCensus(const MlaGeometry& geometry, CensusShape shape, SliceAxis axis);
     // Slices before and after slice s whose pixels its codes depend on.
     [[nodiscard]] int reach_slices() const { return half_; }
     // Pixels of slice s in scan order: a row left to right, or a column top to bottom.
@@ -63,7 +73,8 @@ private:
     int window_, half_;
     bool transposed_;
     int slices_, length_, padded_length_;
-    std::vector<std::int32_t> key_;   // lens of a valid pixel, -1 otherwise and in the padding
+    std::vector<std::int32_t> key_;   // window pixels with the centre's key take part; -1 = padding
+    std::vector<std::uint8_t> centre_valid_;   // 1 where the pixel is valid (Eq. 12)
     std::vector<std::uint8_t> pix_;
 };
 

@@ -22,7 +22,7 @@ GoldenModel::GoldenModel(const Calibration& calibration, int width, int height, 
     const LensLattice lattice(calibration, width, height);
     geometry_ = compute_mla_geometry(lattice, calibration, width, height);
     plan_ = make_search_plan(lattice, geometry_, params_);
-    census_ = std::make_unique<FrameCensus>(geometry_, params_.census_window);
+    census_ = std::make_unique<FrameCensus>(geometry_, CensusShape::of(params_));
     search_ = std::make_unique<SliceSearch>(geometry_, plan_, params_, SliceAxis::rows);
     if (!search_->usable()) search_.reset();
     setup_ms_ = ms_since(t0);

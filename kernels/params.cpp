@@ -4,6 +4,10 @@
 
 namespace plensim {
 
+const char* census_neighbourhood_name(CensusNeighbourhood n) {
+    return n == CensusNeighbourhood::image ? "image" : "micro_image";
+}
+
 void AlgorithmParams::validate() const {
     auto fail = [](const std::string& m) { throw InputError("algorithm parameters: " + m); };
     if (census_window != 3 && census_window != 5 && census_window != 7)

@@ -6,6 +6,15 @@ namespace plensim {
 
 enum class DepthArithmetic { floating_point, fixed_point };
 
+// Which window pixels the census compares with the centre (Eqs. 13-14).
+enum class CensusNeighbourhood {
+    image,        // every window pixel inside the image: the raw-image transform of Section 5.4
+    micro_image,  // only valid pixels (Eq. 12) of the centre's micro-image; the others give bit 0
+};
+
+// "image" or "micro_image": the spelling of the config key and of report.json.
+[[nodiscard]] const char* census_neighbourhood_name(CensusNeighbourhood n);
+
 struct FixedPointFormat {
     int integer_bits = 8;    // unsigned integer part of the virtual depth
     int fraction_bits = 8;
@@ -13,6 +22,7 @@ struct FixedPointFormat {
 
 struct AlgorithmParams {
     int census_window = 5;                  // 3, 5 or 7
+    CensusNeighbourhood census_neighbourhood = CensusNeighbourhood::image;
     double l_max = 4.0;                     // Section 5.2, maximum baseline in lens diameters
     double always_searched_max_distance = 1.75;  // l_n <= sqrt(3): always searched (Section 5.2)
     int match_threshold_bits = 4;           // a target "matches" if its best Hamming cost <= this

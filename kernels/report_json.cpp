@@ -8,6 +8,7 @@ namespace plensim {
 
 nlohmann::json params_to_json(const AlgorithmParams& p) {
     nlohmann::json j = {{"census_window", p.census_window},
+                        {"census_neighbourhood", census_neighbourhood_name(p.census_neighbourhood)},
                         {"l_max", p.l_max},
                         {"always_searched_max_distance", p.always_searched_max_distance},
                         {"match_threshold_bits", p.match_threshold_bits},

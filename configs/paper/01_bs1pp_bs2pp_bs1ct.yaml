@@ -29,4 +29,5 @@ plen_module:
     output_hp_port: 0
     image_layout: row_major
   algorithm:
+    census_neighbourhood: image   # Eqs. 13-14 over the raw image, as Section 5.4's line-buffer census computes it
     arithmetic: float32

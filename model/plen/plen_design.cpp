@@ -123,6 +123,9 @@ PlenDesign plen_design_from_config(const Config& c) {
     const std::string alg = s + ".algorithm";
     AlgorithmParams& a = d.algorithm;
     a.census_window = c.get_or<int>(alg + ".census_window", a.census_window, between(3, 7));
+    a.census_neighbourhood = c.get_enum_or<CensusNeighbourhood>(alg + ".census_neighbourhood", a.census_neighbourhood,
+                                                                {{"image", CensusNeighbourhood::image},
+                                                                 {"micro_image", CensusNeighbourhood::micro_image}});
     a.l_max = c.get_or<double>(alg + ".l_max", a.l_max, between(1.0, 8.0));
     a.match_threshold_bits = c.get_or<int>(alg + ".match_threshold_bits", a.match_threshold_bits, between(0, 48));
     a.use_lens_type_depth_range = c.get_or<bool>(alg + ".use_lens_type_depth_range", a.use_lens_type_depth_range);

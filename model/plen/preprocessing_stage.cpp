@@ -20,7 +20,7 @@ void preprocessing_stage::run() {
     if (f_.validity_lut)   // BS2pp writes the validity lookup table (Section 5.5); its timing is the loop below
         for (std::size_t p = 0; p < f_.geometry.valid.data.size(); ++p) f_.validity_lut->poke(p, pixel_class(f_.geometry, p));
     if (!f_.functional) {
-        f_.slice_census = std::make_unique<SliceCensus>(f_.geometry, f_.design.algorithm.census_window, f_.slice_axis());
+        f_.slice_census = std::make_unique<SliceCensus>(f_.geometry, CensusShape::of(f_.design.algorithm), f_.slice_axis());
         if (f_.design.best_match.census_storage != CensusStorage::lens_buffer) {   // lens by lens: per pixel
             f_.slice_search = std::make_unique<SliceSearch>(f_.geometry, f_.plan, f_.design.algorithm,
                                                             f_.slice_axis());

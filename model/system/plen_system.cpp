@@ -244,6 +244,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     nlohmann::json& r = out.report;
     r["design"] = {{"name", design.name}, {"paper_section", design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["input"] = in.description;
+    r["algorithm"] = params_to_json(design.algorithm);   // what was computed (kernels/params.h)
     r["execution_cycles"] = drv.timer_cycles;
     r["execution_time_ms"] = drv.execution_time_ms;
     r["fps"] = drv.execution_time_ms > 0 ? 1000.0 / drv.execution_time_ms : 0.0;

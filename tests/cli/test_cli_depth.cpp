@@ -176,6 +176,32 @@ TEST_CASE("plensim depth writes the golden model's depth map and its metrics", "
     CHECK(summary["metrics"]["density"].get<double>() == Approx(m.density));
 }
 
+TEST_CASE("plensim depth --census-neighbourhood micro_image gives the golden model's masked-census depth map", "[cli]") {
+    const TempDir tmp("depth_masked");
+    const SmallScene s(tmp);
+    const std::string out = tmp / "out";
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, out) + " --census-neighbourhood micro_image");
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    AlgorithmParams masked;
+    masked.census_neighbourhood = CensusNeighbourhood::micro_image;
+    const GoldenResult golden = run_golden_model(read_grey_image(s.raw), read_calibration_xml(s.calib), masked);
+    CHECK(read_pfm(out + "/depth.pfm") == golden.depth);
+    const nlohmann::json summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+    CHECK(summary["params"]["census_neighbourhood"] == "micro_image");
+}
+
+TEST_CASE("An unknown --census-neighbourhood is a one-line error naming the option, exit status 2", "[cli]") {
+    const TempDir tmp("depth_badneigh");
+    const SmallScene s(tmp);
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --census-neighbourhood lens");
+    // a bad command line is bad input like a bad file: one line, exit status 2
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--census-neighbourhood") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
+}
+
 TEST_CASE("A 3-channel colour PNG of the raw image gives the same depth map as the grey one", "[cli]") {
     const TempDir tmp("colour");
     const SmallScene s(tmp);

@@ -30,7 +30,7 @@ TEST_CASE("paper --only writes paper.json with the model beside the paper for th
     CHECK(row["model_bram18k"].get<int>() == 1639);
     CHECK(row["model_dsp"].get<int>() == 32);
     CHECK(row["model_worst_case_clocks"].get<std::int64_t>() == 8175063);
-    CHECK(row["model_ms"].get<double>() == Approx(21.614).epsilon(0.01));
+    CHECK(row["model_ms"].get<double>() == Approx(21.409).epsilon(0.01));
     // Table 5 for the final design.
     REQUIRE(j.contains("table5"));
     CHECK(j["table5"]["paper_fps"].get<double>() == Approx(37.0));

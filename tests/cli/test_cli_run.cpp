@@ -77,6 +77,16 @@ TEST_CASE("An even census window set on the command line is an error naming the 
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
 }
 
+TEST_CASE("An unknown census neighbourhood in a design is an error naming the key and the choices", "[cli][run]") {
+    Small s("badneighbourhood");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.algorithm.census_neighbourhood=lens --out " +
+                                          quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("plen_module.algorithm.census_neighbourhood") != std::string::npos);
+    CHECK(r.err.find("micro_image") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
+}
+
 TEST_CASE("A match threshold above the census code's bits is an error naming its key", "[cli][run]") {
     // 5x5 census: 24 bits, so a threshold of 30 can never be exceeded and is refused.
     Small s("threshold");

@@ -28,34 +28,49 @@ DepthMetrics golden_metrics(const std::string& scene_name) {
 
 }  // namespace
 
-TEST_CASE("Golden model accuracy on r5_default: BPR <= 47 %, density >= 0.71", "[accuracy]") {
-    // Measured 2026-12-12: BPR 44.46 %, density 0.746 (148445 of 198889 valid pixels).
+TEST_CASE("Golden model accuracy on r5_default: BPR <= 39 %, density >= 0.71", "[accuracy]") {
+    // Measured 2026-12-12: BPR 36.79 %, density 0.737 (146622 of 198889 valid pixels).
     const DepthMetrics m = golden_metrics("r5_default");
     INFO("BPR " << m.bad_pixel_rate_percent << " %, density " << m.density);
-    CHECK(m.bad_pixel_rate_percent <= 47.0);
+    CHECK(m.bad_pixel_rate_percent <= 39.0);
     CHECK(m.density >= 0.71);
 }
 
-TEST_CASE("Golden model accuracy on r5_planes: BPR <= 46 %, density >= 0.72", "[accuracy]") {
-    // Measured 2026-12-12: BPR 43.62 %, density 0.750 (149111 of 198889 valid pixels).
+TEST_CASE("Golden model accuracy on r5_planes: BPR <= 39 %, density >= 0.72", "[accuracy]") {
+    // Measured 2026-12-12: BPR 36.63 %, density 0.741 (147317 of 198889 valid pixels).
     const DepthMetrics m = golden_metrics("r5_planes");
     INFO("BPR " << m.bad_pixel_rate_percent << " %, density " << m.density);
-    CHECK(m.bad_pixel_rate_percent <= 46.0);
+    CHECK(m.bad_pixel_rate_percent <= 39.0);
     CHECK(m.density >= 0.72);
 }
 
-TEST_CASE("Golden model accuracy on rotated_noninteger: BPR <= 43 %, density >= 0.75", "[accuracy]") {
-    // Measured 2026-12-12: BPR 41.03 %, density 0.787 (183054 of 232654 valid pixels).
+TEST_CASE("Golden model accuracy on rotated_noninteger: BPR <= 36 %, density >= 0.76", "[accuracy]") {
+    // Measured 2026-12-12: BPR 33.75 %, density 0.782 (182008 of 232654 valid pixels).
     const DepthMetrics m = golden_metrics("rotated_noninteger");
     INFO("BPR " << m.bad_pixel_rate_percent << " %, density " << m.density);
-    CHECK(m.bad_pixel_rate_percent <= 43.0);
-    CHECK(m.density >= 0.75);
+    CHECK(m.bad_pixel_rate_percent <= 36.0);
+    CHECK(m.density >= 0.76);
 }
 
-TEST_CASE("Golden model accuracy on small: BPR <= 58 %, density >= 0.58", "[accuracy]") {
-    // Measured 2026-12-12: BPR 55.57 %, density 0.613 (8927 of 14566 valid pixels).
+TEST_CASE("Golden model accuracy on small: BPR <= 48 %, density >= 0.56", "[accuracy]") {
+    // Measured 2026-12-12: BPR 45.55 %, density 0.586 (8536 of 14566 valid pixels).
     const DepthMetrics m = golden_metrics("small");
     INFO("BPR " << m.bad_pixel_rate_percent << " %, density " << m.density);
-    CHECK(m.bad_pixel_rate_percent <= 58.0);
-    CHECK(m.density >= 0.58);
+    CHECK(m.bad_pixel_rate_percent <= 48.0);
+    CHECK(m.density >= 0.56);
+}
+
+TEST_CASE("On r5_default the image census has a BPR at least 5 points below the micro_image census", "[accuracy]") {
+    // Measured 2026-12-12: 36.79 % (image) against 44.46 % (micro_image). Masking the window to the
+    // valid micro-image makes two windows near the rim alike wherever the rim lies at the same place
+    // in both, which pulls matches towards zero disparity (docs/algorithm.md).
+    const RenderedScene s = render_scene(builtin_scene("r5_default"));
+    AlgorithmParams masked;
+    masked.census_neighbourhood = CensusNeighbourhood::micro_image;
+    const GoldenResult with_mask = run_golden_model(s.raw, s.calibration, masked);
+    const GoldenResult without = run_golden_model(s.raw, s.calibration, AlgorithmParams{});
+    const double bpr_mask = compute_metrics(with_mask.depth, with_mask.geometry.valid, &s.truth).bad_pixel_rate_percent;
+    const double bpr_image = compute_metrics(without.depth, without.geometry.valid, &s.truth).bad_pixel_rate_percent;
+    INFO("BPR image " << bpr_image << " %, micro_image " << bpr_mask << " %");
+    CHECK(bpr_image <= bpr_mask - 5.0);
 }

@@ -45,7 +45,7 @@ struct RenderedFixture {
     explicit RenderedFixture(const std::string& name)
         : scene(render_scene(builtin_scene(name))), lattice(scene.calibration, scene.raw.width, scene.raw.height),
           geometry(compute_mla_geometry(lattice, scene.calibration, scene.raw.width, scene.raw.height)),
-          plan(make_search_plan(lattice, geometry, params)), census(census_transform(scene.raw, geometry, params.census_window)) {}
+          plan(make_search_plan(lattice, geometry, params)), census(census_transform(scene.raw, geometry, CensusShape::of(params))) {}
 };
 
 // Every pixel's match and work counters from `search(x, y, match, work)` equal the per-pixel
@@ -226,7 +226,7 @@ TEST_CASE("The slice search, fed one slice at a time, equals the per-pixel refer
             const LensLattice lattice(sc.calibration, sc.raw.width, sc.raw.height);
             const MlaGeometry g = compute_mla_geometry(lattice, sc.calibration, sc.raw.width, sc.raw.height);
             const SearchPlan plan = make_search_plan(lattice, g, p);
-            const Plane<CensusCode> census = census_transform(sc.raw, g, p.census_window);
+            const Plane<CensusCode> census = census_transform(sc.raw, g, CensusShape::of(p));
             SliceSearch search(g, plan, p, axis);
             REQUIRE(search.usable());
             const bool rows = axis == SliceAxis::rows;
@@ -288,7 +288,7 @@ TEST_CASE("Across the packed / unpacked threshold boundary and census windows th
             p.census_window = window;
             p.match_threshold_bits = threshold;
             const SearchPlan plan = make_search_plan(lattice, g, p);
-            const Plane<CensusCode> census = census_transform(s.raw, g, p.census_window);
+            const Plane<CensusCode> census = census_transform(s.raw, g, CensusShape::of(p));
             const BestMatchResult fast = best_match(census, g, plan, p);
             const std::size_t deep = require_equal_to_reference(census, g, plan, p, [&](int x, int y, BestMatch& m, PixelWork& w) {
                 m = fast.matches.at(x, y);

@@ -125,7 +125,7 @@ TEST_CASE("A camera's GoldenModel gives the stages' results frame after frame in
             std::size_t census_diff = 0;
             for (int y = 0; y < g.height; ++y)
                 for (int x = 0; x < g.width; ++x)
-                    census_diff += frame.census.at(x, y) != census_at(*image, g, params.census_window, x, y);
+                    census_diff += frame.census.at(x, y) != census_at(*image, g, CensusShape::of(params), x, y);
             CHECK(census_diff == 0);
             const BestMatchResult matches = best_match(frame.census, g, model.plan(), params);
             CHECK(count_match_differences(frame.matches.matches, matches.matches) == 0);

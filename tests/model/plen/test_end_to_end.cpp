@@ -65,6 +65,13 @@ TEST_CASE("Final design: the depth map read back from DDR equals the golden mode
     CHECK(out.report["depth"]["matches_equal"].get<bool>());
 }
 
+TEST_CASE("With the micro_image census the stages still equal the golden model bit for bit", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.algorithm.census_neighbourhood=micro_image"});
+    CHECK(out.golden_equal);
+    CHECK(out.report["depth"]["census_equal"].get<bool>());
+    CHECK(out.report["algorithm"]["census_neighbourhood"] == "micro_image");
+}
+
 TEST_CASE("Census codes in DDR: the result still equals the golden model bit for bit", "[end_to_end]") {
     const system::frame_outputs out = run("baseline.yaml");
     CHECK(out.golden_equal);
@@ -81,15 +88,18 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 306928 -> 318576: final.yaml sizes C0 for the camera (buffer_slices: auto); the small scene's
     // targets reach 69 slices, so its buffer holds 69 instead of 92 and the census stage waits for
     // room sooner.
+    // 318576 -> 313320: the census compares every window pixel of the image (Section 5.4), not only
+    // the centre's valid micro-image; fewer pixels go on to the longer baselines.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 318576);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 313320);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
     const system::frame_outputs out = run("baseline.yaml");
     // 100054785 -> 99985622: the HP ports' AFI latency fitted on Combination (8 -> 4 cycles)
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 99985622);
+    // 99985622 -> 94160110: the census compares every window pixel of the image (Section 5.4)
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160110);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -124,8 +134,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (318576 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 318576);
+    // slower than the pinned partitioned run (313320 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 313320);
 }
 
 TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {

@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11520.41, kRow2Ms = 339.68, kRow3Ms = 791.37, kRow4Ms = 791.57, kRow5Ms = 463.87,
-                 kRow6Ms = 339.68, kRow8Ms = 21.614;
+constexpr double kRow1Ms = 11192.96, kRow2Ms = 334.64, kRow3Ms = 771.20, kRow4Ms = 771.34, kRow5Ms = 453.73,
+                 kRow6Ms = 334.64, kRow8Ms = 21.409;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test).
@@ -38,7 +38,7 @@ void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_
 
 TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
-    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.61 ms: -20 %, see docs/paper.md
+    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.41 ms: -21 %, see docs/paper.md
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
     CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.01));
@@ -57,7 +57,7 @@ TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 8175063u, 4324840u);   // 21.62 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 8175063u, 4281800u);   // 21.41 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1639, within 10 % of the paper's 1797", "[paper]") {
@@ -85,17 +85,17 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
     CHECK(out.report["power"]["total_w"].get<double>() == Approx(7.1).epsilon(0.02));
 }
 
-TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 2 % of the paper's 334.41 ms", "[paper][slow]") {
+TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 339.68 ms (+1.6 %), fitted: hp_port.afi_*_latency_cycles = 4
-    CHECK(ms(out) == Approx(334.41).epsilon(0.02));
+    // model 334.64 ms (+0.07 %), fitted: hp_port.afi_*_latency_cycles = 4
+    CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
 }
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 336.66 ms (+8.2 %): a prediction, nothing was fitted on this row
+    // model 331.67 ms (+6.6 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -105,9 +105,9 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
 // rows' order of speed is checked against the neighbouring rows' pinned figures, each of which
 // its own test re-simulates.
 
-TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11520 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
+TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11193 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
-    // paper 1121.25 ms; model +928 %: every candidate is a blocking m_axi read through the DDR
+    // paper 1121.25 ms; model +898 %: every candidate is a blocking m_axi read through the DDR
     // (~46 cycles idle) where the paper's first design needed ~7 cycles per candidate.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
     CHECK(ms(out) > kRow4Ms);   // slower than every later row (BS3bc Spatial, the next slowest)
@@ -116,12 +116,12 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11520 ms, ten times the paper's 1121 ms,
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 2905966312u, 2304082503u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 2905966312u, 2238592810u);   // the measured run above
 }
 
-TEST_CASE("BS2bc Temporal: pinned at 339.7 ms, the same micro-architecture as Combination", "[paper][slow]") {
+TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
-    // paper 726.96 ms; model -53 %. Pipelining the target loop makes HLS unroll the candidate loop
+    // paper 726.96 ms; model -54 %. Pipelining the target loop makes HLS unroll the candidate loop
     // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
     // (row 2 slower than rows 3-5) is not reproduced.
     CHECK(ms(out) == Approx(kRow2Ms).epsilon(0.005));
@@ -130,24 +130,24 @@ TEST_CASE("BS2bc Temporal: pinned at 339.7 ms, the same micro-architecture as Co
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472098u, 67936516u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472098u, 66927360u);
 }
 
-TEST_CASE("BS3bc Temporal: pinned at 791.4 ms, faster than row 1", "[paper][slow]") {
+TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // paper 604.06 ms; model +31 %: the candidate loop pipelined at II 1 on the one m_axi port
+    // paper 604.06 ms; model +28 %: the candidate loop pipelined at II 1 on the one m_axi port
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
     CHECK(ms(out) < kRow1Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568896u, 158274692u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568896u, 154239897u);
 }
 
 TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 791.57 ms (+32 %): the two reads of
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 771.34 ms (+28 %): the two reads of
     // an unrolled iteration share the one m_axi port, II 2 per two candidates.
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.001));   // ties BS3bc Temporal
@@ -155,12 +155,12 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457650017u, 158313693u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457650017u, 154268786u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 463.9 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // paper 562.62 ms; model -18 %: two targets side by side share the m_axi port
+    // paper 562.62 ms; model -19 %: two targets side by side share the m_axi port
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
     // 236978205 clocks, +14 % of the paper's HLS figure
@@ -168,14 +168,14 @@ TEST_CASE("BS2bc Spatial: pinned at 463.9 ms, faster than BS3bc Spatial, HLS-sty
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375253u, 92774981u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375253u, 90746047u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 148472098u, 67936516u);
+    check_worst_case_bound("06_combination.yaml", 148472098u, 66927360u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 147844818u, 67332000u);   // 336.66 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 147844818u, 66334216u);   // 331.67 ms at 200 MHz
 }
