@@ -1,7 +1,9 @@
-# Census window 3 / 5 / 7: speed against accuracy (docs/sweeps.md). The default scene carries its
-# ground truth, so report.json has depth.metrics.bad_pixel_rate_percent.
+# Census window 3 / 5 / 7, over the raw image or restricted to the centre's micro-image: speed
+# against accuracy (docs/sweeps.md, docs/algorithm.md). The default scene carries its ground truth,
+# so report.json has depth.metrics.bad_pixel_rate_percent.
 name: census_window
 base: ../designs/final.yaml
 axes:
   plen_module.algorithm.census_window: [3, 5, 7]
+  plen_module.algorithm.census_neighbourhood: [image, micro_image]
 metrics: [execution_time_ms, bram18k, depth.metrics.bad_pixel_rate_percent, depth.metrics.density]
