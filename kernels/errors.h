@@ -11,6 +11,13 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// An InputError whose message already names where the bad value came from ("file:line: key ...");
+// a caller that would prefix the file it read passes it on unchanged.
+class LocatedInputError : public InputError {
+public:
+    using InputError::InputError;
+};
+
 // "file:line: message" or "file: message" when line <= 0.
 inline std::string located(const std::string& file, int line, const std::string& message) {
     return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;

@@ -86,16 +86,25 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.best_match.buffer_slices_auto = auto_or(c, bm + ".buffer_slices", "an integer from 1 to 65536", [&] {
         d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
     });
+    if (c.has(bm + ".buffer_slices")) d.best_match.buffer_slices_origin = c.origin(bm + ".buffer_slices").to_string();
     d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
     d.best_match.buffer_partition_slices_factor = c.get_or<int>(
         bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
     d.best_match.buffer_partition_positions_factor = c.get_or<int>(
         bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
     if (!d.best_match.buffer_slices_auto && d.best_match.buffer_partition != PartitionType::none &&
-        d.best_match.buffer_partition != PartitionType::complete && d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0)
-        throw InputError(c.origin(bm + ".buffer_partition_slices_factor").to_string() + ": key '" + bm +
-                         ".buffer_partition_slices_factor': " + std::to_string(d.best_match.buffer_partition_slices_factor) +
-                         " does not divide buffer_slices = " + std::to_string(d.best_match.buffer_slices));
+        d.best_match.buffer_partition != PartitionType::complete && d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0) {
+        const std::string slices_key = bm + ".buffer_slices", factor_key = bm + ".buffer_partition_slices_factor";
+        const config::Origin slices_at = c.origin(slices_key), factor_at = c.origin(factor_key);
+        // Named at the value the user changed: C0 given on the command line over a factor from a file.
+        if (slices_at.file == config::kCommandLineOrigin && factor_at.file != config::kCommandLineOrigin)
+            throw InputError(slices_at.to_string() + ": key '" + slices_key + "': " + std::to_string(d.best_match.buffer_slices) +
+                             " is not a multiple of buffer_partition_slices_factor = " +
+                             std::to_string(d.best_match.buffer_partition_slices_factor) + " (" + factor_at.to_string() + ")");
+        throw InputError(factor_at.to_string() + ": key '" + factor_key + "': " +
+                         std::to_string(d.best_match.buffer_partition_slices_factor) + " does not divide buffer_slices = " +
+                         std::to_string(d.best_match.buffer_slices));
+    }
     d.best_match.validity_lut_auto = auto_or(c, bm + ".validity_lut_in_bram", "true, false", [&] {
         d.best_match.validity_lut_in_bram = c.get_or<bool>(bm + ".validity_lut_in_bram", d.best_match.validity_lut_in_bram);
     });

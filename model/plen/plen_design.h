@@ -55,6 +55,7 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // `buffer_slices: auto`: C0 = the slices this camera's targets reach, rounded up to a multiple
     // of buffer_partition_slices_factor (resolved per frame, frame_context).
     bool buffer_slices_auto = false;
+    std::string buffer_slices_origin;                // "file:line" of the value, for errors found per frame
     // array_partition of the 2-D buffer [slice][position]: one factor per dimension.
     PartitionType buffer_partition = PartitionType::cyclic;
     int buffer_partition_slices_factor = 1;

@@ -129,6 +129,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     try {
         top_owner = std::make_unique<plen_system>("system", cfg, design, ops, in.calibration, in.image.width,
                                                   in.image.height);
+    } catch (const LocatedInputError&) {   // already names the key's file and line
+        throw;
     } catch (const InputError& e) {   // the design does not fit this frame: name the design file
         throw InputError(cfg.file() + ": " + e.what());
     }

@@ -173,10 +173,18 @@ TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, i
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("A buffer that cannot hold the targets' reach is an input error naming the design file", "[end_to_end]") {
+TEST_CASE("A buffer set on the command line that cannot hold the targets' reach is an error naming the command line and the key", "[end_to_end]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=8",
                                          "plen_module.best_match.buffer_partition_slices_factor=8"}),
-                      Catch::Matchers::Contains("final.yaml") && Catch::Matchers::Contains("buffer_slices"));
+                      Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_slices': 8 cannot hold"));
+}
+
+TEST_CASE("A buffer set in a design file that cannot hold the targets' reach is an error naming that file's line", "[end_to_end]") {
+    // Table 3's Memory_Opt. row fixes the paper's C0 = 92 (line 15); 34.9 px lenses reach 138 slices.
+    const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
+    const config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
+    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}}),
+                      Catch::Matchers::Contains("08_memory_opt.yaml:15: key 'plen_module.best_match.buffer_slices': 92 cannot hold"));
 }
 
 TEST_CASE("A misspelt design key is an error naming it", "[end_to_end]") {
@@ -205,6 +213,13 @@ TEST_CASE("A partition factor that does not divide the buffer is an error naming
                                          "plen_module.best_match.buffer_partition_slices_factor=7"}),
                       Catch::Matchers::Contains("buffer_partition_slices_factor") &&
                           Catch::Matchers::Contains("does not divide"));
+}
+
+TEST_CASE("A C0 on the command line that the file's partition factor does not divide is an error naming the command line", "[end_to_end][config]") {
+    // paper/08_memory_opt.yaml partitions the slices by 23 (line 17); 40 slices are not a multiple of it
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=40"}),
+                      Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_slices': 40 is not a multiple") &&
+                          Catch::Matchers::Contains("08_memory_opt.yaml:17"));
 }
 
 TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error naming the file and line of the buffer", "[end_to_end][config]") {
