@@ -29,6 +29,14 @@ void ps_driver::access32(tlm::tlm_command command, std::uint64_t addr, std::uint
     ++result_.register_accesses;
 }
 
+std::uint64_t read_cascaded_count(const std::function<std::uint32_t(std::uint64_t)>& read32, std::uint64_t timer_base_addr) {
+    namespace tmr = platform::axi_timer_reg;
+    const std::uint32_t low = read32(timer_base_addr + tmr::tcr0);
+    std::uint32_t high = read32(timer_base_addr + tmr::tcr1);
+    if (read32(timer_base_addr + tmr::tcr0) < low) high = read32(timer_base_addr + tmr::tcr1) - 1u;
+    return (std::uint64_t{high} << 32) | low;
+}
+
 std::uint32_t ps_driver::read32(std::uint64_t addr) {
     std::uint32_t value = 0;
     access32(tlm::TLM_READ_COMMAND, addr, value);
@@ -56,23 +64,26 @@ void ps_driver::run() {
     const unsigned irq_id = platform::gic::id_of_f2p(p_.irq_f2p_line);
     gic_.enable(irq_id);
 
-    // Timer 0: load 0, then count up from the moment the driver starts the accelerator.
+    // Timers 0 and 1 cascaded into one 64-bit up-counter (PG079 cascade mode), loaded with 0 and
+    // started just before the accelerator: 32 bits would wrap after 2^32 cycles (21.5 s at 200 MHz),
+    // less than the slowest Table 3 designs take with worst-case trip counts.
     write32(timer + tmr::tlr0, 0);
-    write32(timer + tmr::tcsr0, tmr::load);
-    write32(timer + tmr::tcsr0, tmr::ent);
+    write32(timer + tmr::tlr1, 0);
+    write32(timer + tmr::tcsr0, tmr::casc | tmr::load);
+    write32(timer + tmr::tcsr0, tmr::casc | tmr::ent);
     write32(plen + reg::ctrl, reg::ap_start);
     result_.start_written_at = sc_core::sc_time_stamp();
 
     // Sleep (WFI) until the GIC raises the PL interrupt, then the ISR runs.
     while (gic_.acknowledge() != irq_id) sc_core::wait(gic_.irq_event());
     result_.interrupt_seen_at = sc_core::sc_time_stamp();
-    const std::uint32_t count = read32(timer + tmr::tcr0);
+    const std::uint64_t count = read_cascaded_count([this](std::uint64_t a) { return read32(a); }, timer);
     result_.isr_before_clear = read32(plen + reg::isr);
     write32(plen + reg::isr, result_.isr_before_clear & 1u);   // toggle-on-write clears ap_done status
     result_.isr_after_clear = read32(plen + reg::isr);
     result_.ctrl_after_done = read32(plen + reg::ctrl);
     gic_.end_of_interrupt(irq_id);
-    write32(timer + tmr::tcsr0, 0);   // stop
+    write32(timer + tmr::tcsr0, tmr::casc);   // stop
     // Intermediate results held in BRAM are read through the AXI BRAM controller (Section 6).
     result_.result_word = read32(p_.bram_controller_base_addr + p_.result_probe_offset_bytes);
 

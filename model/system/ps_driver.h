@@ -13,6 +13,11 @@
 
 namespace plensim::system {
 
+// The 64-bit count of a cascaded, running AXI Timer (PG079) through 32-bit reads: the low word
+// first (the moment measured), then the high word; if the low word has wrapped by a second read, the
+// carry came after the first, so the high word read after the wrap is one ahead.
+std::uint64_t read_cascaded_count(const std::function<std::uint32_t(std::uint64_t)>& read32, std::uint64_t timer_base_addr);
+
 struct ps_driver_params {
     std::uint64_t timer_base_addr = 0xA0000000;     // AXI Timer on the HPM0 map
     std::uint64_t plen_control_base_addr = 0xA0010000;

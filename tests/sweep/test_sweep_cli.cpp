@@ -215,7 +215,7 @@ TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line an
     REQUIRE(rows.size() == 2);
     CHECK(rows[0]["status"] == "ok");
     CHECK(rows[1]["status"] == "failed");
-    CHECK(rows[1]["error"].get<std::string>().find("does not divide buffer_slices = 100") != std::string::npos);
+    CHECK(rows[1]["error"].get<std::string>().find("buffer_slices': 100 is not a multiple of buffer_partition_slices_factor") != std::string::npos);
 }
 
 TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout", "[sweep]") {

@@ -90,16 +90,20 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // room sooner.
     // 318576 -> 313320: the census compares every window pixel of the image (Section 5.4), not only
     // the centre's valid micro-image; fewer pixels go on to the longer baselines.
+    // 313320 -> 313280: the driver runs the timer cascaded (64 bits): one more register write
+    // before ap_start starts the frame 64 cycles later, and its DDR traffic meets the controller's
+    // state (refresh, open rows) at another phase. Without that write the count is unchanged.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 313320);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 313280);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
     const system::frame_outputs out = run("baseline.yaml");
     // 100054785 -> 99985622: the HP ports' AFI latency fitted on Combination (8 -> 4 cycles)
     // 99985622 -> 94160110: the census compares every window pixel of the image (Section 5.4)
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160110);
+    // 94160110 -> 94160046: the timer cascaded to 64 bits (one more register write before ap_start)
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160046);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -134,8 +138,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (313320 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 313320);
+    // slower than the pinned partitioned run (313280 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 313280);
 }
 
 TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {
@@ -198,7 +202,7 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     // BS1bc: one burst per bounding row of each searched target micro-image, far fewer than the
     // 496743 single reads of the DDR variant (the pinned baseline above)
     CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 99985622);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 94160046);
 }
 
 TEST_CASE("II = 0 in a design is an error naming the key", "[end_to_end][config]") {

@@ -27,11 +27,15 @@ constexpr double kRow1Ms = 11192.96, kRow2Ms = 334.64, kRow3Ms = 771.20, kRow4Ms
                  kRow6Ms = 334.64, kRow8Ms = 21.409;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
-// which lies above the row's measured cycles (pinned by the row's own test).
+// which lies above the row's measured cycles (pinned by the row's own test) and not below the
+// HLS-style estimate of the same trip counts: the stages never get a read's data before the cycle
+// HLS scheduled it for.
 void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_cycles, std::uint64_t measured_cycles) {
     const system::frame_outputs worst = run_row(file, {"plen_module.worst_case_trip_counts=true"});
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() == pinned_worst_cycles);
-    CHECK(worst.report["execution_cycles"].get<std::uint64_t>() > measured_cycles);
+    const auto cycles = worst.report["execution_cycles"].get<std::uint64_t>();
+    CHECK(cycles == pinned_worst_cycles);
+    CHECK(cycles > measured_cycles);
+    CHECK(cycles >= worst.report["hls_estimate_cycles"].get<std::uint64_t>());
 }
 
 }  // namespace
@@ -116,7 +120,10 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11193 ms, ten times the paper's 1121 ms,
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 2905966312u, 2238592810u);   // the measured run above
+    // 36.0 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
+    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7194542109), as the DDR
+    // stalls beyond the 64 scheduled cycles add to it
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933544u, 2238592746u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Combination", "[paper][slow]") {
@@ -130,7 +137,7 @@ TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Co
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472098u, 66927360u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472034u, 66927296u);
 }
 
 TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow]") {
@@ -142,7 +149,7 @@ TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568896u, 154239897u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568832u, 154239833u);
 }
 
 TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
@@ -155,7 +162,7 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457650017u, 154268786u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457649953u, 154268722u);
 }
 
 TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
@@ -168,14 +175,14 @@ TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-sty
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375253u, 90746047u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375189u, 90745983u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 148472098u, 66927360u);
+    check_worst_case_bound("06_combination.yaml", 148472034u, 66927296u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 147844818u, 66334216u);   // 331.67 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 147844754u, 66334152u);   // 331.67 ms at 200 MHz
 }
