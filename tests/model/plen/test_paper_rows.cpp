@@ -111,8 +111,9 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
 
 TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11193 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
-    // paper 1121.25 ms; model +898 %: every candidate is a blocking m_axi read through the DDR
-    // (~46 cycles idle) where the paper's first design needed ~7 cycles per candidate.
+    // paper 1121.25 ms; model +898 %: every candidate is a blocking m_axi read, scheduled at HLS's
+    // 64 cycles (the modelled DDR answers in ~46), where the paper's first design needed ~7 cycles
+    // per candidate.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
     CHECK(ms(out) > kRow4Ms);   // slower than every later row (BS3bc Spatial, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read
