@@ -92,7 +92,9 @@ PlenDesign plen_design_from_config(const Config& c) {
         bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
     d.best_match.buffer_partition_positions_factor = c.get_or<int>(
         bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
-    if (!d.best_match.buffer_slices_auto && d.best_match.buffer_partition != PartitionType::none &&
+    // The circular buffer of Fig. 16 exists only with census_storage: bram; its sizes matter only then.
+    if (d.best_match.census_storage == CensusStorage::bram && !d.best_match.buffer_slices_auto &&
+        d.best_match.buffer_partition != PartitionType::none &&
         d.best_match.buffer_partition != PartitionType::complete && d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0) {
         const std::string slices_key = bm + ".buffer_slices", factor_key = bm + ".buffer_partition_slices_factor";
         const config::Origin slices_at = c.origin(slices_key), factor_at = c.origin(factor_key);

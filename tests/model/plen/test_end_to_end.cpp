@@ -226,6 +226,13 @@ TEST_CASE("A C0 on the command line that the file's partition factor does not di
                           Catch::Matchers::Contains("08_memory_opt.yaml:17"));
 }
 
+TEST_CASE("The circular buffer's sizes do not matter when the census codes are not in it", "[end_to_end][config]") {
+    // 40 slices are no multiple of the file's 23-slice banks, but a per-lens buffer has no such banks
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=lens_buffer",
+                                                         "plen_module.best_match.buffer_slices=40"});
+    CHECK(out.golden_equal);
+}
+
 TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error naming the file and line of the buffer", "[end_to_end][config]") {
     // 92 x 128 census codes in 92 x 64 banks: 5888 banks of at least one RAMB18 each
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
