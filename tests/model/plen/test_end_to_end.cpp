@@ -91,8 +91,8 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 318576 -> 313320: the census compares every window pixel of the image (Section 5.4), not only
     // the centre's valid micro-image; fewer pixels go on to the longer baselines.
     // 313320 -> 313280: the driver runs the timer cascaded (64 bits): one more register write
-    // before ap_start starts the frame 64 cycles later, and its DDR traffic meets the controller's
-    // state (refresh, open rows) at another phase. Without that write the count is unchanged.
+    // before ap_start starts the frame 64 cycles later, and its DDR traffic meets the refresh
+    // schedule (tREFI, from time 0) at another phase. Without that write the count is unchanged.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 313280);
@@ -102,7 +102,10 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     const system::frame_outputs out = run("baseline.yaml");
     // 100054785 -> 99985622: the HP ports' AFI latency fitted on Combination (8 -> 4 cycles)
     // 99985622 -> 94160110: the census compares every window pixel of the image (Section 5.4)
-    // 94160110 -> 94160046: the timer cascaded to 64 bits (one more register write before ap_start)
+    // 94160110 -> 94160046: the timer cascaded to 64 bits (one more register write before ap_start).
+    // The census reads wait on refreshes, which fall at fixed times, so the read stream locks to the
+    // refresh schedule and a start 64 cycles later ends at the same time: 64 cycles fewer. With
+    // ddr4_controller.trefi_ns = 1e9 (no refresh) the count does not depend on the start.
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160046);
 }
 
