@@ -46,6 +46,24 @@ add_library(plensim_systemc INTERFACE)
 target_compile_definitions(plensim_systemc INTERFACE SC_CPLUSPLUS=201703L SC_INCLUDE_DYNAMIC_PROCESSES)
 target_link_libraries(plensim_systemc INTERFACE PkgConfig::SYSTEMC)
 
+# Fingerprints of the sources (cmake/source_fingerprint.cmake), regenerated on every build: a cached
+# functional result or a resumed sweep is reused only if it was computed by the same code.
+file(GLOB_RECURSE PLENSIM_FINGERPRINTED_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.h ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/tlm/*.h ${CMAKE_CURRENT_SOURCE_DIR}/tlm/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/model/*.h ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.h ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+set(PLENSIM_FINGERPRINT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/plensim_source_fingerprint.h)
+add_custom_command(OUTPUT ${PLENSIM_FINGERPRINT_HEADER}.stamp
+                   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${PLENSIM_FINGERPRINT_HEADER}
+                           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_fingerprint.cmake
+                   COMMAND ${CMAKE_COMMAND} -E touch ${PLENSIM_FINGERPRINT_HEADER}.stamp
+                   DEPENDS ${PLENSIM_FINGERPRINTED_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_fingerprint.cmake
+                   COMMENT "Fingerprinting the sources"
+                   VERBATIM)
+add_custom_target(plensim_source_fingerprint DEPENDS ${PLENSIM_FINGERPRINT_HEADER}.stamp)
+target_include_directories(plensim_flags INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 add_subdirectory(kernels)
 add_subdirectory(tlm)
 add_subdirectory(model)

@@ -22,6 +22,7 @@
 #include "apps/sweep/spec.h"
 #include "kernels/errors.h"
 #include "model/config/config.h"
+#include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
 namespace plensim::app {
 
@@ -34,6 +35,65 @@ std::string absolute_from(const fs::path& base_dir, const std::string& p) {
     if (p.empty()) return p;
     const fs::path path(p);
     return (path.is_absolute() ? path : base_dir / path).lexically_normal().string();
+}
+
+// The model fingerprint a sweep directory's rows were computed with ("" when sweep.json is absent
+// or names none: a directory written before fingerprints existed).
+std::string recorded_sources(const fs::path& dir) {
+    std::ifstream in(dir / "sweep.json", std::ios::binary);
+    if (!in) return "";
+    const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+    if (!m.is_object() || !m.contains("plensim_sources") || !m["plensim_sources"].is_string()) return "";
+    return m["plensim_sources"].get<std::string>();
+}
+
+// Rows of another build of plensim are not this build's results (the model may have changed), so
+// a directory that holds any is resumed only by the build that wrote them. Checked before anything
+// in the directory is touched.
+void check_same_build(const fs::path& dir) {
+    std::error_code ec;
+    if (fs::file_size(dir / "results.jsonl", ec) == 0 || ec) return;   // nothing to resume
+    const std::string recorded = recorded_sources(dir);
+    if (recorded == build::kModelSources) return;
+    throw InputError(located(dir.string(), 0,
+                             "holds results of another plensim build (sources " + (recorded.empty() ? "unrecorded" : recorded) +
+                                 ", this build " + build::kModelSources +
+                                 "); use another --out, or delete the directory to run the sweep again"));
+}
+
+// The configuration hash of a point (the base design, the sweep's fixed keys, the point's
+// assignments); "" when the config rejects an assignment (the point fails without running).
+std::string point_config_hash(const config::Config& base_cfg, const sweep::Point& p) {
+    config::Config cfg = base_cfg;
+    try {
+        for (const auto& [k, v] : p.assignments) cfg.set_assignment(k + "=" + v);
+    } catch (const InputError&) {
+        return "";
+    }
+    return cfg.hash_hex();
+}
+
+// A stored row is this sweep's result only if its point had the configuration it has now: after
+// an edit of the base design, of a file it includes or of the platform, the old rows would be
+// silently wrong. Checked before the directory's sweep.json is rewritten.
+void check_same_configurations(const std::string& dir, const sweep::ResultsStore& store, const std::vector<sweep::Point>& points,
+                               std::pair<int, int> shard, const config::Config& base_cfg) {
+    std::map<std::string, std::string> stored;
+    for (const Row& r : store.rows())
+        if (r.contains("point_id") && r.contains("config_hash") && r["config_hash"].is_string())
+            stored[r["point_id"].get<std::string>()] = r["config_hash"].get<std::string>();
+    for (const sweep::Point& p : points) {
+        if (!sweep::in_shard(p.index, shard)) continue;
+        const auto it = stored.find(p.id);
+        if (it == stored.end()) continue;
+        const std::string now = point_config_hash(base_cfg, p);
+        if (!now.empty() && now != it->second)
+            throw InputError(located(dir, 0,
+                                     "point " + p.id + " was run with another configuration (config_hash " + it->second +
+                                         ", now " + now +
+                                         "): the base design, a file it includes or the platform changed; use another "
+                                         "--out, or delete the directory to run the sweep again"));
+    }
 }
 
 std::string absolute_cwd(const std::string& p) {
@@ -115,6 +175,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         return 0;
     }
 
+    check_same_build(fs::path(o.out_dir));
     prepare_output_dir(o.out_dir);
     const fs::path out(o.out_dir);
     if (image.empty()) {
@@ -134,6 +195,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     meta["base"] = base;
     meta["mode"] = spec.mode == sweep::CombineMode::zip ? "zip" : "cartesian";
     meta["total_points"] = points.size();
+    meta["plensim_sources"] = build::kModelSources;   // the code the rows were computed with
     meta["columns"] = columns;
     meta["axes"] = nlohmann::ordered_json::array();
     for (const sweep::Axis& a : spec.axes) meta["axes"].push_back({{"key", a.key}, {"values", a.values}});
@@ -142,6 +204,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     sweep::ResultsStore store(o.out_dir, columns);
     for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
+    check_same_configurations(o.out_dir, store, points, shard, base_cfg);
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
 
     std::deque<Pending> todo;
@@ -289,6 +352,9 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         if (meta.is_null()) meta = m;
         else if (m["columns"] != meta["columns"] || m["axes"] != meta["axes"])
             throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + " (columns or axes differ)"));
+        else if (recorded_sources(d) != recorded_sources(dirs.front()))
+            throw InputError(located(mp, 0, "results of another plensim build than " + dirs.front() + " (sources " +
+                                                recorded_sources(d) + " against " + recorded_sources(dirs.front()) + ")"));
         for (Row& r : sweep::read_jsonl((fs::path(d) / "results.jsonl").string())) rows.push_back(std::move(r));
     }
     const std::size_t before = rows.size();

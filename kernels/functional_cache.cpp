@@ -8,6 +8,7 @@
 
 #include "kernels/image_io.h"
 #include "kernels/report_json.h"
+#include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
 namespace plensim {
 namespace {
@@ -50,7 +51,9 @@ std::uint64_t functional_key(const GreyImage& image, const Calibration& calibrat
     AlgorithmParams p = params;
     p.threads = 1;   // results do not depend on the thread count
     const std::string json = params_to_json(p).dump();
-    return fnv1a(h, json.data(), json.size());
+    h = fnv1a(h, json.data(), json.size());
+    // Results of other kernel code are other results: a changed kernel never reads an old file.
+    return fnv1a(h, build::kKernelSources, std::strlen(build::kKernelSources));
 }
 
 std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std::uint64_t key, int width, int height) {

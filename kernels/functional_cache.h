@@ -1,6 +1,7 @@
 #pragma once
 // The functional results of one frame (census codes, best matches, work counters, depth map), as
-// a file keyed by what determines them: the image, the calibration and the algorithm parameters.
+// a file keyed by what determines them: the image, the calibration, the algorithm parameters and
+// the kernels' source code.
 // Timing-only sweeps re-simulate a frame many times with different hardware parameters; the
 // data and the trip counts are the same every time, so they are computed once.
 #include <cstdint>
@@ -20,7 +21,8 @@ struct FunctionalFrame {
     DepthMap depth;
 };
 
-// FNV-1a 64 over the image samples, the calibration as XML text and the algorithm parameters.
+// FNV-1a 64 over the image samples, the calibration as XML text, the algorithm parameters and the
+// fingerprint of kernels/ (build::kKernelSources).
 std::uint64_t functional_key(const GreyImage& image, const Calibration& calibration, const AlgorithmParams& params);
 
 // `dir/<key>.plf`; nullopt when absent or unreadable (a damaged file is ignored, not trusted).

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -204,6 +205,52 @@ TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep
     CHECK(all.find(",rejected,") != std::string::npos);   // factor 8 uses more than 100 BRAM_18K
     CHECK(all.find(",ok,") != std::string::npos);
     CHECK(fs::exists(d / "merged/report.html"));
+}
+
+TEST_CASE("sweep cli: rows of another plensim build are not resumed: one-line error, nothing touched", "[sweep]") {
+    TempDir d("otherbuild");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    // As if an older plensim had written the directory: its sources' fingerprint differs.
+    nlohmann::json meta = nlohmann::json::parse(read_file(d / "out/sweep.json"));
+    REQUIRE(meta["plensim_sources"].get<std::string>().size() == 16);
+    meta["plensim_sources"] = "0123456789abcdef";
+    write_file(d / "out/sweep.json", meta.dump(2) + "\n");
+    const std::string rows_before = read_file(d / "out/results.jsonl"), meta_before = read_file(d / "out/sweep.json");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("holds results of another plensim build (sources 0123456789abcdef") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(read_file(d / "out/results.jsonl") == rows_before);
+    CHECK(read_file(d / "out/sweep.json") == meta_before);
+}
+
+TEST_CASE("sweep cli: after an edit of the base design the old rows are not resumed: the point is named", "[sweep]") {
+    TempDir d("editedbase");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    const std::string rows_before = read_file(d / "out/results.jsonl"), meta_before = read_file(d / "out/sweep.json");
+    write_file(d / "design.yaml", read_file(d / "design.yaml") + "hp_port:\n  afi_request_latency_cycles: 9\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("was run with another configuration") != std::string::npos);
+    CHECK(r.err.find(jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>()) != std::string::npos);
+    CHECK(read_file(d / "out/results.jsonl") == rows_before);
+    CHECK(read_file(d / "out/sweep.json") == meta_before);
+}
+
+TEST_CASE("sweep cli: merge refuses shards of different plensim builds", "[sweep]") {
+    TempDir d("mergebuilds");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " --shard 1/2").status == 0);
+    nlohmann::json meta = nlohmann::json::parse(read_file(d / "s1/sweep.json"));
+    meta["plensim_sources"] = "0123456789abcdef";
+    write_file(d / "s1/sweep.json", meta.dump(2) + "\n");
+    const RunResult r = run_plensim(d, "merge " + quoted(d / "s0") + " " + quoted(d / "s1") + " --out " + quoted(d / "m"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("results of another plensim build") != std::string::npos);
+    CHECK_FALSE(fs::exists(d / "m/results.jsonl"));
 }
 
 TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line and the sweep goes on", "[sweep]") {
