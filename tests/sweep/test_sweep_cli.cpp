@@ -88,6 +88,14 @@ std::string small_sweep(const TempDir& dir, const std::string& body) {
     return path;
 }
 
+// As if an older plensim had written the sweep directory: its sources' fingerprint differs.
+void pretend_other_build(const std::string& dir) {
+    nlohmann::json meta = nlohmann::json::parse(read_file(dir + "/sweep.json"));
+    REQUIRE(meta["plensim_sources"].get<std::string>().size() == 16);
+    meta["plensim_sources"] = "0123456789abcdef";
+    write_file(dir + "/sweep.json", meta.dump(2) + "\n");
+}
+
 std::vector<nlohmann::json> jsonl_rows(const std::string& path) {
     std::vector<nlohmann::json> rows;
     std::istringstream in(read_file(path));
@@ -211,11 +219,7 @@ TEST_CASE("sweep cli: rows of another plensim build are not resumed: one-line er
     TempDir d("otherbuild");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
-    // As if an older plensim had written the directory: its sources' fingerprint differs.
-    nlohmann::json meta = nlohmann::json::parse(read_file(d / "out/sweep.json"));
-    REQUIRE(meta["plensim_sources"].get<std::string>().size() == 16);
-    meta["plensim_sources"] = "0123456789abcdef";
-    write_file(d / "out/sweep.json", meta.dump(2) + "\n");
+    pretend_other_build(d / "out");
     const std::string rows_before = read_file(d / "out/results.jsonl"), meta_before = read_file(d / "out/sweep.json");
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
     CHECK(r.status == 2);
@@ -244,9 +248,7 @@ TEST_CASE("sweep cli: merge refuses shards of different plensim builds", "[sweep
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " --shard 1/2").status == 0);
-    nlohmann::json meta = nlohmann::json::parse(read_file(d / "s1/sweep.json"));
-    meta["plensim_sources"] = "0123456789abcdef";
-    write_file(d / "s1/sweep.json", meta.dump(2) + "\n");
+    pretend_other_build(d / "s1");
     const RunResult r = run_plensim(d, "merge " + quoted(d / "s0") + " " + quoted(d / "s1") + " --out " + quoted(d / "m"));
     CHECK(r.status == 2);
     CHECK(r.err.find("results of another plensim build") != std::string::npos);
