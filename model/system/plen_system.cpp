@@ -17,6 +17,7 @@
 #include "kernels/report_json.h"
 #include "model/plen/census_stage.h"
 #include "model/trace/tx_trace.h"
+#include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
 namespace plensim::system {
 namespace {
@@ -245,6 +246,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const std::uint64_t active_cycles = f.cycles(active);
     nlohmann::json& r = out.report;
     r["design"] = {{"name", design.name}, {"paper_section", design.paper_section}, {"config_hash", cfg.hash_hex()}};
+    r["plensim_sources"] = build::kModelSources;   // the code that computed this report
     r["input"] = in.description;
     r["algorithm"] = params_to_json(design.algorithm);   // what was computed (kernels/params.h)
     r["execution_cycles"] = drv.timer_cycles;

@@ -128,7 +128,11 @@ TEST_CASE("sweep cli: rows stream to CSV and JSONL with status, metrics and conf
         CHECK(row["execution_time_ms"].is_number());
         CHECK(row["bram18k"].is_number());
         CHECK(row["config_hash"].get<std::string>().size() == 16);
-        CHECK(row["config_hash"] == nlohmann::json::parse(read_file(d / ("out/points/" + row["point_id"].get<std::string>() + "/report.json")))["design"]["config_hash"]);
+        const nlohmann::json report =
+            nlohmann::json::parse(read_file(d / ("out/points/" + row["point_id"].get<std::string>() + "/report.json")));
+        CHECK(row["config_hash"] == report["design"]["config_hash"]);
+        // the point ran the code the directory records (what a resumed sweep checks)
+        CHECK(report["plensim_sources"] == nlohmann::json::parse(read_file(d / "out/sweep.json"))["plensim_sources"]);
     }
     const std::string csv = read_file(d / "out/results.csv");
     CHECK(csv.rfind("point_index,point_id,plen_module.memory.max_burst_beats,status,execution_time_ms,", 0) == 0);
