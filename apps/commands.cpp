@@ -1,5 +1,6 @@
 #include "apps/commands.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 
@@ -72,14 +73,17 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
 
 void finish_algorithm_options(AlgorithmParams& p, const std::string& spec) {
     if (!spec.empty()) {
+        // Two whole numbers and nothing else ("8.8x" or "8.8.8" are errors, not 8.8).
+        const auto whole = [&spec](std::string_view text, int& out) {
+            const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), out);
+            if (text.empty() || error != std::errc() || stop != text.data() + text.size())
+                throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
+        };
         const auto dot = spec.find('.');
-        try {
-            if (dot == std::string::npos) throw std::invalid_argument("no dot");
-            p.fixed_point.integer_bits = std::stoi(spec.substr(0, dot));
-            p.fixed_point.fraction_bits = std::stoi(spec.substr(dot + 1));
-        } catch (const std::exception&) {
-            throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
-        }
+        if (dot == std::string::npos) throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
+        const std::string_view all(spec);
+        whole(all.substr(0, dot), p.fixed_point.integer_bits);
+        whole(all.substr(dot + 1), p.fixed_point.fraction_bits);
         p.arithmetic = DepthArithmetic::fixed_point;
     }
     p.validate();

@@ -3,10 +3,12 @@
 #include <tinyxml2.h>
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -32,8 +34,19 @@ struct XmlReader {
     double number(const XMLElement* parent, const char* tag, const std::string& path) const {
         const XMLElement* e = child(parent, tag, path);
         const char* text = e->GetText();
+        // The whole text must be the number (surrounding white space aside): sscanf, which
+        // tinyxml2's QueryDoubleText uses, would read "1,7" as 1 and "2.5 px" as 2.5, and it
+        // follows the C locale's decimal point. from_chars does neither.
+        const std::string_view all = text ? std::string_view(text) : std::string_view();
+        const auto first = all.find_first_not_of(" \t\r\n");
+        const auto last = all.find_last_not_of(" \t\r\n");
+        const std::string_view digits = first == std::string_view::npos ? std::string_view() : all.substr(first, last - first + 1);
         double value = 0.0;
-        if (!text || e->QueryDoubleText(&value) != tinyxml2::XML_SUCCESS)
+        const char* begin = digits.data();
+        const char* end = begin + digits.size();
+        if (!digits.empty() && *begin == '+') ++begin;   // from_chars takes no leading '+'
+        const auto [stop, error] = std::from_chars(begin, end, value);
+        if (digits.empty() || error != std::errc() || stop != end)
             fail(e, "element <" + path + "> is not a number: '" + std::string(text ? text : "") + "'");
         if (!std::isfinite(value)) fail(e, "element <" + path + "> is not finite");
         return value;
@@ -74,9 +87,12 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
 
     bool seen[3] = {false, false, false};
     for (const XMLElement* t = root->FirstChildElement("lens_type"); t; t = t->NextSiblingElement("lens_type")) {
-        int id = -1;
-        if (t->QueryIntAttribute("id", &id) != tinyxml2::XML_SUCCESS || id < 0 || id > 2)
-            r.fail(t, "lens_type needs an attribute id in 0..2");
+        // Exactly one digit 0..2 (sscanf would take "1x" or "1.5" for 1).
+        const char* id_text = t->Attribute("id");
+        const std::string_view id_view = id_text ? std::string_view(id_text) : std::string_view();
+        if (id_view.size() != 1 || id_view[0] < '0' || id_view[0] > '2')
+            r.fail(t, "lens_type needs an attribute id in 0..2, got '" + std::string(id_view) + "'");
+        const int id = id_view[0] - '0';
         if (seen[id]) r.fail(t, "lens_type id=" + std::to_string(id) + " appears twice");
         seen[id] = true;
         const std::string path = "lens_type id=" + std::to_string(id);

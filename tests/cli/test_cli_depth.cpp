@@ -202,6 +202,17 @@ TEST_CASE("An unknown --census-neighbourhood is a one-line error naming the opti
     CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
 }
 
+TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x is a one-line error", "[cli]") {
+    const TempDir tmp("fixedspec");
+    const SmallScene s(tmp);
+    for (const char* spec : {"8.8x", "8", "8.8.8"}) {
+        const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --fixed " + spec);
+        CHECK(r.status == 2);
+        CHECK(r.err == "plensim: error: --fixed: expected I.F, e.g. 8.8, got '" + std::string(spec) + "'\n");
+    }
+    CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
+}
+
 TEST_CASE("A 3-channel colour PNG of the raw image gives the same depth map as the grey one", "[cli]") {
     const TempDir tmp("colour");
     const SmallScene s(tmp);

@@ -121,6 +121,36 @@ TEST_CASE("A non-numeric field is reported with its line", "[calibration]") {
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("not a number"));
 }
 
+namespace {
+// The calibration of a 20 px lens as XML with its diameter's text replaced.
+std::string with_diameter_text(const std::string& text) {
+    std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
+    const std::string good = "<diameter units=\"pix\">20.000000000000</diameter>";
+    REQUIRE(xml.find(good) != std::string::npos);
+    return xml.replace(xml.find(good), good.size(), "<diameter units=\"pix\">" + text + "</diameter>");
+}
+}  // namespace
+
+TEST_CASE("A number must be the whole text of its element: a decimal comma or a unit is an error, not a truncation", "[calibration]") {
+    // sscanf-style parsing would read 20,5 as 20 and "20.5 px" as 20.5
+    for (const char* text : {"20,5", "20.5 px", "20.5.1", "0x14"})
+        CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text(text), "bad.xml"),
+                          Contains("bad.xml:") && Contains("<diameter> is not a number: '" + std::string(text) + "'"));
+}
+
+TEST_CASE("A number may have surrounding white space, a sign and an exponent", "[calibration]") {
+    CHECK(parse_calibration_xml_text(with_diameter_text(" 2.05e1\n"), "ok.xml").diameter_px == 20.5);
+    CHECK(parse_calibration_xml_text(with_diameter_text("+20.5"), "ok.xml").diameter_px == 20.5);
+}
+
+TEST_CASE("A lens type id other than one digit 0..2 is an error naming it", "[calibration]") {
+    std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
+    const std::string good = "lens_type id=\"1\"";
+    REQUIRE(xml.find(good) != std::string::npos);
+    xml.replace(xml.find(good), good.size(), "lens_type id=\"1x\"");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("id in 0..2, got '1x'"));
+}
+
 TEST_CASE("A bad base in a file is reported with the file and the line of its element", "[calibration]") {
     std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
     // lens_base_x starts on line 10 of the written file (after offset, diameter, rotation, border, tcp)
