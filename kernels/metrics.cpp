@@ -16,7 +16,8 @@ DepthMetrics compute_metrics(const DepthMap& estimate, const Plane<std::uint8_t>
         ++m.valid_pixels;
         if (!truth) continue;
         const float t = truth->data[p];
-        if (t <= 0.0f) continue;
+        // No truth here: 0 or negative, or NaN / infinity as depth maps often mark missing depth.
+        if (!(t > 0.0f) || !std::isfinite(t)) continue;
         ++m.compared_pixels;
         const double e = static_cast<double>(v) - t;
         sum_e += e;

@@ -1,5 +1,6 @@
 #pragma once
-// Accuracy metrics of Tables 2-3 against a ground-truth virtual-depth map (0 = no truth).
+// Accuracy metrics of Tables 2-3 against a ground-truth virtual-depth map (no truth where a value
+// is 0 or negative, NaN or infinite).
 #include <cstddef>
 
 #include "kernels/plane.h"

@@ -1,6 +1,8 @@
 // Depth evaluation (Eqs. 3-4, 9, 10), fixed point, and the metrics of Tables 2-3.
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include "kernels/depth.h"
 #include "kernels/metrics.h"
 
@@ -58,6 +60,22 @@ TEST_CASE("Metrics of a four-pixel example", "[metrics]") {
     CHECK(m.bad_pixel_rate_percent == Approx(100.0 / 3.0));
     CHECK(m.abs_rel_error == Approx((0.5 / 2.5 + 2.0 / 3.0) / 3.0));
     CHECK(m.std_deviation == Approx(std::sqrt(4.25 / 3.0 - 0.25)));
+    CHECK(m.rmse == Approx(std::sqrt(4.25 / 3.0)));
+}
+
+TEST_CASE("Truth of NaN, infinity, 0 or below marks no truth: those pixels are not compared", "[metrics]") {
+    // The four-pixel example's compared pixels (errors -0.5, 0, +2), plus four estimates whose
+    // truth is missing in the ways depth-map files mark it.
+    DepthMap est(8, 1), truth(8, 1);
+    est.data = {2.0f, 3.0f, 0.0f, 5.0f, 2.0f, 2.0f, 2.0f, 2.0f};
+    truth.data = {2.5f, 3.0f, 4.0f, 3.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                  0.0f, -1.0f};
+    const Plane<std::uint8_t> area(8, 1, 1);
+    const DepthMetrics m = compute_metrics(est, area, &truth);
+    CHECK(m.valid_pixels == 7);
+    CHECK(m.compared_pixels == 3);
+    CHECK(m.bad_pixel_rate_percent == Approx(100.0 / 3.0));
+    CHECK(m.abs_rel_error == Approx((0.5 / 2.5 + 2.0 / 3.0) / 3.0));
     CHECK(m.rmse == Approx(std::sqrt(4.25 / 3.0)));
 }
 
