@@ -15,7 +15,7 @@ namespace plensim::app {
 void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
     cmd.add_option("--image", o.image_path, "raw plenoptic image (PNG/TIFF, 8/16 bit, grey or colour)");
     cmd.add_option("--calib", o.calibration_path, "Raytrix RayCalibData XML of the image");
-    cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM, 0 = no truth)");
+    cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM; 0, NaN or infinity = no truth)");
     cmd.add_option("--camera", o.camera_path, "main-lens constants for Eq. 9 (YAML)");
 }
 
