@@ -48,14 +48,16 @@ target_link_libraries(plensim_systemc INTERFACE PkgConfig::SYSTEMC)
 
 # Fingerprints of the sources (cmake/source_fingerprint.cmake), regenerated on every build: a cached
 # functional result or a resumed sweep is reused only if it was computed by the same code.
-file(GLOB_RECURSE PLENSIM_FINGERPRINTED_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.h ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/tlm/*.h ${CMAKE_CURRENT_SOURCE_DIR}/tlm/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/model/*.h ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.h ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+set(PLENSIM_FINGERPRINTED_DIRS kernels tlm model apps)   # the model's code; kernels/ alone is the algorithm
+set(PLENSIM_FINGERPRINT_GLOBS "")
+foreach(dir IN LISTS PLENSIM_FINGERPRINTED_DIRS)
+  list(APPEND PLENSIM_FINGERPRINT_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+endforeach()
+file(GLOB_RECURSE PLENSIM_FINGERPRINTED_SOURCES CONFIGURE_DEPENDS ${PLENSIM_FINGERPRINT_GLOBS})
 set(PLENSIM_FINGERPRINT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/plensim_source_fingerprint.h)
 add_custom_command(OUTPUT ${PLENSIM_FINGERPRINT_HEADER}.stamp
                    COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${PLENSIM_FINGERPRINT_HEADER}
+                           "-DMODEL_DIRS=${PLENSIM_FINGERPRINTED_DIRS}"
                            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_fingerprint.cmake
                    COMMAND ${CMAKE_COMMAND} -E touch ${PLENSIM_FINGERPRINT_HEADER}.stamp
                    DEPENDS ${PLENSIM_FINGERPRINTED_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_fingerprint.cmake

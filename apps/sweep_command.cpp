@@ -61,16 +61,21 @@ void check_same_build(const fs::path& dir) {
                                  "); use another --out, or delete the directory to run the sweep again"));
 }
 
-// The configuration hash of a point (the base design, the sweep's fixed keys, the point's
-// assignments); "" when the config rejects an assignment (the point fails without running).
-std::string point_config_hash(const config::Config& base_cfg, const sweep::Point& p) {
+// A point's configuration: the base design with the sweep's fixed keys, plus the point's
+// assignments. Its hash, or (hash empty) the error of an assignment the config rejects, so that
+// the point fails without running.
+struct PointConfig {
+    std::string hash;
+    std::string error;
+};
+PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) {
     config::Config cfg = base_cfg;
     try {
         for (const auto& [k, v] : p.assignments) cfg.set_assignment(k + "=" + v);
-    } catch (const InputError&) {
-        return "";
+    } catch (const InputError& e) {
+        return {"", e.what()};
     }
-    return cfg.hash_hex();
+    return {cfg.hash_hex(), ""};
 }
 
 // A stored row is this sweep's result only if its point had the configuration it has now: after
@@ -86,7 +91,7 @@ void check_same_configurations(const std::string& dir, const sweep::ResultsStore
         if (!sweep::in_shard(p.index, shard)) continue;
         const auto it = stored.find(p.id);
         if (it == stored.end()) continue;
-        const std::string now = point_config_hash(base_cfg, p);
+        const std::string now = point_config(base_cfg, p).hash;
         if (!now.empty() && now != it->second)
             throw InputError(located(dir, 0,
                                      "point " + p.id + " was run with another configuration (config_hash " + it->second +
@@ -222,13 +227,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         pend.row["point_id"] = p.id;
         for (const auto& [k, v] : p.assignments) pend.row[k] = v;
         pend.dir = (out / "points" / p.id).string();
-        config::Config cfg = base_cfg;
-        try {
-            for (const auto& [k, v] : p.assignments) cfg.set_assignment(k + "=" + v);
-            pend.row["config_hash"] = cfg.hash_hex();
-        } catch (const InputError& e) {
-            pend.early_error = e.what();
-        }
+        const PointConfig pc = point_config(base_cfg, p);
+        if (pc.error.empty()) pend.row["config_hash"] = pc.hash;
+        else pend.early_error = pc.error;
         pend.args = {"run", base, "--out", pend.dir, "--functional-cache", functional_cache, "--report-only"};
         if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});

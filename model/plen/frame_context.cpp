@@ -32,8 +32,8 @@ std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
 // The design's `auto` choices for this camera and frame: C0 = the smallest multiple of the bank
 // factor that holds the reach (`buffer_slices: auto`); the validity LUT in BRAM only when every
 // buffer then fits `bram18k_budget` (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
-PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, const SearchPlan& plan, const Calibration& c,
-                                      int w, int h, unsigned bram18k_budget) {
+PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, const SearchPlan& plan, int w, int h,
+                                      unsigned bram18k_budget) {
     BestMatchDesign& bm = d.best_match;
     const bool row_major = d.scan == ScanOrder::row_major;
     if (bm.buffer_slices_auto) {
@@ -42,7 +42,7 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, 
     }
     if (bm.validity_lut_auto) {
         bm.validity_lut_in_bram = true;
-        const std::uint64_t with_lut = bram18k_of(buffer_specs(d, lattice, plan.targets.size(), c.diameter_px, w, h, row_major ? w : h));
+        const std::uint64_t with_lut = bram18k_of(buffer_specs(d, lattice, plan.targets.size(), w, h, row_major ? w : h));
         bm.validity_lut_in_bram = bram18k_budget == 0 || with_lut <= bram18k_budget;
     }
     return d;
@@ -53,7 +53,7 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
                              unsigned bram18k_budget)
     : ops(o), calibration(c), width(w), height(h), lattice(c, w, h), plan(plan_for(lattice, c, d.algorithm)),
-      design(with_auto_choices_resolved(d, lattice, plan, c, w, h, bram18k_budget)),
+      design(with_auto_choices_resolved(d, lattice, plan, w, h, bram18k_budget)),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
       schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {

@@ -39,7 +39,7 @@ int lens_count_bound(const LensLattice& lattice, int w, int h) {
 }
 
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
-                                     double diameter_px, int width, int height, int slice_length) {
+                                     int width, int height, int slice_length) {
     std::vector<BufferSpec> specs;
     const int window = design.algorithm.census_window;
     const auto length = static_cast<std::uint64_t>(slice_length);
@@ -61,15 +61,15 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
     }
     if (bm.census_storage == CensusStorage::lens_buffer) {
         // The reference micro-image and its n_T targets, each in its bounding square.
-        const auto side = static_cast<std::uint64_t>(std::ceil(diameter_px)) + 1;
+        const auto side = static_cast<std::uint64_t>(std::ceil(lattice.diameter_px())) + 1;
         specs.push_back({"lens_buffer", (target_count + 1) * side * side, static_cast<unsigned>(census_bits(window)),
                          PartitionType::none, 1});
     }
     if (bm.validity_lut_in_bram)
         // The lookup table of the pixels' validity (Section 5.5) holds BS2pp's classification: 0 for an
-        // invalid pixel (Eq. 12), else its lens + 1. A 1-bit mask would not do: the census window and
-        // every candidate of the search must also tell the reference's or target's micro-image from
-        // its valid neighbours.
+        // invalid pixel (Eq. 12), else its lens + 1. A 1-bit mask would not do: every candidate of the
+        // search must tell the target's micro-image from its valid neighbours (and so must the census
+        // window with census_neighbourhood: micro_image).
         specs.push_back({"validity_lut", static_cast<std::uint64_t>(width) * height,
                          static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(lattice, width, height)))),
                          PartitionType::none, 1, true});

@@ -25,9 +25,9 @@ struct BufferSpec {
 int lens_count_bound(const LensLattice& lattice, int w, int h);
 
 // The buffers of `design` (C0 already resolved) for a w x h frame scanned along slices of
-// `slice_length` pixels; `target_count` and `diameter_px` size the per-lens buffer.
+// `slice_length` pixels; `target_count` and the lattice's pitch size the per-lens buffer.
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
-                                     double diameter_px, int width, int height, int slice_length);
+                                     int width, int height, int slice_length);
 
 platform::array_partition to_platform(PartitionType p);
 platform::bram_array_params bram_params_of(const BufferSpec& spec);

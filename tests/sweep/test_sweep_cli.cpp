@@ -96,6 +96,18 @@ void pretend_other_build(const std::string& dir) {
     write_file(dir + "/sweep.json", meta.dump(2) + "\n");
 }
 
+// Rerunning the sweep into `out` is refused: exit status 2, one line containing `needle`, and the
+// directory's rows and sweep.json as they were.
+void check_resume_refused(const TempDir& d, const std::string& sweep, const std::string& out, const std::string& needle) {
+    const std::string rows_before = read_file(out + "/results.jsonl"), meta_before = read_file(out + "/sweep.json");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(out));
+    CHECK(r.status == 2);
+    CHECK(r.err.find(needle) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(read_file(out + "/results.jsonl") == rows_before);
+    CHECK(read_file(out + "/sweep.json") == meta_before);
+}
+
 std::vector<nlohmann::json> jsonl_rows(const std::string& path) {
     std::vector<nlohmann::json> rows;
     std::istringstream in(read_file(path));
@@ -224,27 +236,17 @@ TEST_CASE("sweep cli: rows of another plensim build are not resumed: one-line er
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
     pretend_other_build(d / "out");
-    const std::string rows_before = read_file(d / "out/results.jsonl"), meta_before = read_file(d / "out/sweep.json");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err.find("holds results of another plensim build (sources 0123456789abcdef") != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK(read_file(d / "out/results.jsonl") == rows_before);
-    CHECK(read_file(d / "out/sweep.json") == meta_before);
+    check_resume_refused(d, s, d / "out", "holds results of another plensim build (sources 0123456789abcdef");
 }
 
 TEST_CASE("sweep cli: after an edit of the base design the old rows are not resumed: the point is named", "[sweep]") {
     TempDir d("editedbase");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
-    const std::string rows_before = read_file(d / "out/results.jsonl"), meta_before = read_file(d / "out/sweep.json");
     write_file(d / "design.yaml", read_file(d / "design.yaml") + "hp_port:\n  afi_request_latency_cycles: 9\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err.find("was run with another configuration") != std::string::npos);
-    CHECK(r.err.find(jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>()) != std::string::npos);
-    CHECK(read_file(d / "out/results.jsonl") == rows_before);
-    CHECK(read_file(d / "out/sweep.json") == meta_before);
+    // the first point in index order is the first one checked, so the error names it
+    const std::string first_point = jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>();
+    check_resume_refused(d, s, d / "out", "point " + first_point + " was run with another configuration");
 }
 
 TEST_CASE("sweep cli: merge refuses shards of different plensim builds", "[sweep]") {
