@@ -27,6 +27,15 @@ struct Small {
 
 nlohmann::json report_of(const std::string& dir) { return nlohmann::json::parse(read_file(dir + "/report.json")); }
 
+// `plensim run` on the small scene with one bad `--set` assignment: exit status 2 and no report
+// written. The caller checks what the error says.
+test::RunResult run_refused(const Small& s, const std::string& assignment) {
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set " + assignment + " --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
+    return r;
+}
+
 }  // namespace
 
 TEST_CASE("run writes the report, the resolved configuration and the depth maps", "[cli][run]") {
@@ -60,39 +69,25 @@ TEST_CASE("A timing-only rerun from the functional cache gives identical metrics
 }
 
 TEST_CASE("A design key that does not exist is an input error naming it", "[cli][run]") {
-    Small s("badkey");
-    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.best_match.no_such_key=1 --out " +
-                                          quoted(s.tmp / "out"));
-    CHECK(r.status == 2);
+    const auto r = run_refused(Small("badkey"), "plen_module.best_match.no_such_key=1");
     CHECK(r.err.find("plen_module.best_match.no_such_key") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
 }
 
 TEST_CASE("An even census window set on the command line is an error naming the command line and the key", "[cli][run]") {
     // The window's range check passes 4; the rule "3, 5 or 7" must still point at where 4 came from.
-    Small s("evenwindow");
-    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.algorithm.census_window=4 --out " + quoted(s.tmp / "out"));
-    CHECK(r.status == 2);
+    const auto r = run_refused(Small("evenwindow"), "plen_module.algorithm.census_window=4");
     CHECK(r.err.find("<command line>: key 'plen_module.algorithm.census_window': expected 3, 5 or 7, got 4") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
 }
 
 TEST_CASE("An unknown census neighbourhood in a design is an error naming the key and the choices", "[cli][run]") {
-    Small s("badneighbourhood");
-    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.algorithm.census_neighbourhood=lens --out " +
-                                          quoted(s.tmp / "out"));
-    CHECK(r.status == 2);
+    const auto r = run_refused(Small("badneighbourhood"), "plen_module.algorithm.census_neighbourhood=lens");
     CHECK(r.err.find("plen_module.algorithm.census_neighbourhood") != std::string::npos);
     CHECK(r.err.find("micro_image") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(s.tmp / "out/report.json"));
 }
 
 TEST_CASE("A match threshold above the census code's bits is an error naming its key", "[cli][run]") {
     // 5x5 census: 24 bits, so a threshold of 30 can never be exceeded and is refused.
-    Small s("threshold");
-    const auto r =
-        run_plensim(s.tmp, "run " + s.args + " --set plen_module.algorithm.match_threshold_bits=30 --out " + quoted(s.tmp / "out"));
-    CHECK(r.status == 2);
+    const auto r = run_refused(Small("threshold"), "plen_module.algorithm.match_threshold_bits=30");
     CHECK(r.err.find("key 'plen_module.algorithm.match_threshold_bits': expected at most the 24 bits") != std::string::npos);
 }
 

@@ -113,23 +113,23 @@ TEST_CASE("A missing field is reported with file and line", "[calibration]") {
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:1") && Contains("diameter"));
 }
 
-TEST_CASE("A non-numeric field is reported with its line", "[calibration]") {
-    std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
-    const std::string good = "<diameter units=\"pix\">20.000000000000</diameter>";
-    REQUIRE(xml.find(good) != std::string::npos);
-    xml.replace(xml.find(good), good.size(), "<diameter units=\"pix\">abc</diameter>");
-    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("not a number"));
-}
-
 namespace {
-// The calibration of a 20 px lens as XML with its diameter's text replaced.
-std::string with_diameter_text(const std::string& text) {
+// The calibration of a 20 px lens as XML, with the text `good` (which it must contain) replaced.
+std::string calibration_xml_with(const std::string& good, const std::string& replacement) {
     std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
-    const std::string good = "<diameter units=\"pix\">20.000000000000</diameter>";
     REQUIRE(xml.find(good) != std::string::npos);
-    return xml.replace(xml.find(good), good.size(), "<diameter units=\"pix\">" + text + "</diameter>");
+    return xml.replace(xml.find(good), good.size(), replacement);
+}
+// The same with its diameter's text replaced.
+std::string with_diameter_text(const std::string& text) {
+    return calibration_xml_with("<diameter units=\"pix\">20.000000000000</diameter>", "<diameter units=\"pix\">" + text + "</diameter>");
 }
 }  // namespace
+
+TEST_CASE("A non-numeric field is reported with its line", "[calibration]") {
+    CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("abc"), "bad.xml"),
+                      Contains("bad.xml:") && Contains("not a number"));
+}
 
 TEST_CASE("A number must be the whole text of its element: a decimal comma or a unit is an error, not a truncation", "[calibration]") {
     // sscanf-style parsing would read 20,5 as 20 and "20.5 px" as 20.5
@@ -144,10 +144,7 @@ TEST_CASE("A number may have surrounding white space, a sign and an exponent", "
 }
 
 TEST_CASE("A lens type id other than one digit 0..2 is an error naming it", "[calibration]") {
-    std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
-    const std::string good = "lens_type id=\"1\"";
-    REQUIRE(xml.find(good) != std::string::npos);
-    xml.replace(xml.find(good), good.size(), "lens_type id=\"1x\"");
+    const std::string xml = calibration_xml_with("lens_type id=\"1\"", "lens_type id=\"1x\"");
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("id in 0..2, got '1x'"));
 }
 
