@@ -1,5 +1,6 @@
 #include "apps/commands.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -39,17 +40,33 @@ int run_cli(const std::vector<std::string>& args) {
         std::fprintf(stderr, "plensim: error: %s\n", e.what());
         return 2;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "plensim: internal error: %s\n", e.what());
+        // One line even for messages that span several (SystemC's reports name their source file).
+        std::string what = e.what();
+        std::replace(what.begin(), what.end(), '\n', ' ');
+        std::fprintf(stderr, "plensim: internal error: %s\n", what.c_str());
         return 3;
     }
     return status;
 }
 
-void prepare_output_dir(const std::string& dir) {
+OutputDir::OutputDir(const std::string& dir) {
     std::error_code ec;
+    for (std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+         !ec && p.has_relative_path() && !std::filesystem::exists(p, ec); p = p.parent_path())
+        created_.push_back(p);
     std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
+    if (ec || !std::filesystem::is_directory(dir)) {
+        remove_created();
         throw InputError(located(dir, 0, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string())));
+    }
+}
+
+OutputDir::~OutputDir() { remove_created(); }
+
+void OutputDir::remove_created() {
+    std::error_code ec;
+    for (const std::filesystem::path& p : created_)
+        if (!std::filesystem::remove(p, ec) || ec) break;   // not empty (the command wrote into it), or gone
 }
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {

@@ -1,5 +1,8 @@
 #pragma once
 // Each subcommand registers itself on the CLI11 app; its callback sets the exit status.
+#include <filesystem>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 #include "kernels/params.h"
@@ -19,8 +22,20 @@ void register_sweep_command(CLI::App& app, int& status);
 void register_merge_command(CLI::App& app, int& status);
 void register_paper_command(CLI::App& app, int& status);
 
-// Creates the output directory; InputError naming it when that is impossible (e.g. it is a file).
-void prepare_output_dir(const std::string& dir);
+// The output directory of a command. The constructor creates it (InputError naming it when that
+// is impossible, e.g. it is a file); the destructor removes the directories it created if they
+// are still empty, so a command refused after this point leaves nothing behind.
+class OutputDir {
+public:
+    explicit OutputDir(const std::string& dir);
+    ~OutputDir();
+    OutputDir(const OutputDir&) = delete;
+    OutputDir& operator=(const OutputDir&) = delete;
+
+private:
+    void remove_created();
+    std::vector<std::filesystem::path> created_;   // deepest first
+};
 
 // Options that choose the algorithm parameters, shared by the commands that run it.
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::string& fixed_point_spec);

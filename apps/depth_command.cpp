@@ -44,7 +44,7 @@ void register_depth_command(CLI::App& app, int& status) {
                                 {"total", result.times.total_ms}};
 
         // Everything is computed before the first file is written; each file is written atomically.
-        prepare_output_dir(opt->out_dir);
+        const OutputDir output_dir(opt->out_dir);
         const std::filesystem::path dir(opt->out_dir);
         write_pfm((dir / "depth.pfm").string(), result.depth);
         write_depth_png((dir / "depth.png").string(), result.depth);

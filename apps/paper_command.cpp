@@ -65,7 +65,7 @@ void register_paper_command(CLI::App& app, int& status) {
         for (const std::string& want : opt->only)
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
                 throw InputError(table_path + ": --only " + want + ": no such row file in the table");
-        prepare_output_dir(opt->out_dir);
+        const OutputDir output_dir(opt->out_dir);
         const std::size_t measured_rows = rows.size();
         for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
         auto args_of = [&](std::size_t i) {

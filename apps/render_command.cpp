@@ -29,7 +29,7 @@ void register_render_command(CLI::App& app, int& status) {
                              opt->scene.ends_with(".yml") || opt->scene.ends_with(".json");
         const SceneDescription scene = is_file ? read_scene_yaml(opt->scene) : builtin_scene(opt->scene);
         const RenderedScene rendered = render_scene(scene);
-        prepare_output_dir(opt->out_dir);
+        const OutputDir output_dir(opt->out_dir);
         write_rendered_scene(rendered, opt->out_dir);
         std::printf("render: scene '%s' %dx%d written to %s\n", scene.name.c_str(), rendered.raw.width,
                     rendered.raw.height, opt->out_dir.c_str());

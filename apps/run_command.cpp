@@ -45,7 +45,7 @@ void register_run_command(CLI::App& app, int& status) {
         for (const std::string& o : opt->overrides) cfg.set_assignment(o);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
-        prepare_output_dir(opt->out_dir);
+        const OutputDir output_dir(opt->out_dir);
         const std::filesystem::path dir(opt->out_dir);
         const std::string vcd = opt->vcd.empty() ? "" : opt->vcd;
         const system::frame_outputs out = system::run_frame(cfg, in, vcd, opt->trace_tx, opt->trace_tx_limit);

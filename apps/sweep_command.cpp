@@ -181,7 +181,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
 
     check_same_build(fs::path(o.out_dir));
-    prepare_output_dir(o.out_dir);
+    const OutputDir output_dir(o.out_dir);
     const fs::path out(o.out_dir);
     if (image.empty()) {
         // The embedded scene is rendered once for the whole sweep, not once per point.
@@ -360,7 +360,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     }
     const std::size_t before = rows.size();
     rows = sweep::dedupe_sorted(std::move(rows));
-    prepare_output_dir(out_dir);
+    const OutputDir output_dir(out_dir);
     const fs::path out(out_dir);
     const std::vector<std::string> columns = meta["columns"].get<std::vector<std::string>>();
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -167,11 +168,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     // The transaction trace streams into a partial file that the recorder removes unless committed.
     std::unique_ptr<trace::tx_recorder> tx;
     if (!trace_tx_path.empty()) {
-        try {
-            tx = std::make_unique<trace::tx_recorder>(trace_tx_path, trace_tx_event_limit);
-        } catch (const std::runtime_error& e) {
-            throw InputError(e.what());
-        }
+        tx = std::make_unique<trace::tx_recorder>(trace_tx_path, trace_tx_event_limit);
         top.plen.record_transactions(tx.get());
         // Groups appear in this order: the Plen-Module, the HP ports, the DDR banks.
         for (sc_core::sc_object* child : top.platform.get_child_objects())
@@ -185,12 +182,20 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     struct remove_on_failure {
         std::string path;
         ~remove_on_failure() {
-            if (!path.empty()) std::filesystem::remove(path);
+            std::error_code ec;   // a destructor must not throw
+            if (!path.empty()) std::filesystem::remove(path, ec);
         }
     } partial_vcd;
     if (!vcd_path.empty()) {
         vcd_temp = vcd_path + ".partial." + std::to_string(::getpid());
         partial_vcd.path = vcd_temp + ".vcd";
+        // SystemC opens the file only when the simulation starts, and reports a failure there as an
+        // internal error; trying it here makes an unwritable path an input error like any other.
+        if (std::filesystem::is_directory(vcd_path)) throw InputError(vcd_path + ": is a directory, not a VCD file");
+        if (std::FILE* probe = std::fopen(partial_vcd.path.c_str(), "wb"))
+            std::fclose(probe);
+        else
+            throw InputError(vcd_path + ": cannot create the VCD file: " + std::strerror(errno));
         tf = sc_core::sc_create_vcd_trace_file(vcd_temp.c_str());   // SystemC appends ".vcd"
         tf->set_time_unit(1, sc_core::SC_PS);   // DDR commands fall on 0.9375 ns clock edges
         top.trace(tf);
@@ -210,7 +215,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");
     if (tx) tx->commit(sc_core::sc_time_stamp());   // a write error throws before the VCD appears
     if (tf) {
-        std::filesystem::rename(vcd_temp + ".vcd", vcd_path);
+        std::error_code ec;
+        std::filesystem::rename(vcd_temp + ".vcd", vcd_path, ec);
+        if (ec) throw InputError(vcd_path + ": cannot write the VCD file: " + ec.message());
         partial_vcd.path.clear();
     }
     const plen::frame_context& f = top.plen.frame();

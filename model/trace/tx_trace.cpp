@@ -3,12 +3,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "kernels/errors.h"
 
 namespace plensim::trace {
 namespace {
@@ -27,8 +31,9 @@ tx_arg tx_arg::ns(const char* key, const sc_core::sc_time& t) { return {key, kin
 tx_recorder::tx_recorder(std::string path, std::uint64_t event_limit_count)
     : path_(std::move(path)), partial_path_(path_ + ".partial." + std::to_string(::getpid())),
       buffer_(file_buffer_bytes), event_limit_count_(event_limit_count) {
+    if (std::filesystem::is_directory(path_)) throw InputError(path_ + ": is a directory, not a trace file");
     file_ = std::fopen(partial_path_.c_str(), "wb");
-    if (!file_) throw std::runtime_error(path_ + ": cannot create the transaction trace");
+    if (!file_) throw InputError(path_ + ": cannot create the transaction trace: " + std::strerror(errno));
     std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
     put("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n");
 }
@@ -248,8 +253,10 @@ void tx_recorder::commit(const sc_core::sc_time& end) {
     const bool write_failed = std::ferror(file_) != 0;
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
-    if (write_failed || close_failed) throw std::runtime_error(path_ + ": write error in the transaction trace");
-    std::filesystem::rename(partial_path_, path_);
+    if (write_failed || close_failed) throw InputError(path_ + ": write error in the transaction trace");
+    std::error_code ec;
+    std::filesystem::rename(partial_path_, path_, ec);
+    if (ec) throw InputError(path_ + ": cannot write the transaction trace: " + ec.message());
     committed_ = true;
 }
 

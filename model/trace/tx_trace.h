@@ -41,7 +41,7 @@ class tx_recorder {
 public:
     using track = std::size_t;
 
-    // Opens the partial file; throws std::runtime_error when it cannot be created.
+    // Opens the partial file; throws InputError (naming the path) when it cannot be created.
     // event_limit_count 0 = no limit; otherwise slices and instants after that many are dropped
     // and the file says so ("otherData": truncated, events_dropped).
     explicit tx_recorder(std::string path, std::uint64_t event_limit_count = 0);
@@ -63,7 +63,7 @@ public:
     void level(track t, bool high, const sc_core::sc_time& at, const char* name = "busy");
 
     // Closes open levels at `end`, writes the track names and renames the file to its path.
-    // Throws std::runtime_error on a write error (the partial file is removed).
+    // Throws InputError on a write error or when the file cannot take its name (the partial file is removed).
     void commit(const sc_core::sc_time& end);
 
     std::uint64_t events_written() const { return events_written_; }

@@ -91,6 +91,25 @@ TEST_CASE("A match threshold above the census code's bits is an error naming its
     CHECK(r.err.find("key 'plen_module.algorithm.match_threshold_bits': expected at most the 24 bits") != std::string::npos);
 }
 
+TEST_CASE("A run refused after its output directory was made leaves no directory behind", "[cli][run]") {
+    // The VCD path is checked after `out/nested` is created; the refusal removes both levels.
+    Small s("refused_late");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --vcd /nonexistent-dir/run.vcd --out " +
+                                          quoted(s.tmp / "out/nested"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: /nonexistent-dir/run.vcd: cannot create the VCD file: No such file or directory\n");
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A run into an existing directory that is refused keeps the directory and its files", "[cli][run]") {
+    Small s("refused_existing");
+    std::filesystem::create_directories(s.tmp / "out");
+    test::write_file(s.tmp / "out/notes.txt", "kept");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --vcd /nonexistent-dir/run.vcd --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(read_file(s.tmp / "out/notes.txt") == "kept");
+}
+
 TEST_CASE("A design file that does not exist is an input error naming it", "[cli][run]") {
     Small s("nofile");
     const auto r = run_plensim(s.tmp, "run /nonexistent/design.yaml " + s.args + " --out " + quoted(s.tmp / "out"));

@@ -291,6 +291,30 @@ TEST_CASE("An unwritable trace path is an input error", "[trace]") {
     CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", "/nonexistent-dir/trace.json"), InputError);
 }
 
+TEST_CASE("A trace path that is a directory is an input error", "[trace]") {
+    const fs::path dir = scratch_dir("trace_is_dir");
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", dir.string()), InputError);
+    CHECK(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("An unwritable VCD path is an input error naming it", "[trace][vcd]") {
+    // SystemC itself would only find out when the simulation starts, and report an internal error.
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    CHECK_THROWS_WITH(system::run_frame(cfg, small_scene(), "/nonexistent-dir/run.vcd"),
+                      Catch::Contains("/nonexistent-dir/run.vcd: cannot create the VCD file"));
+}
+
+TEST_CASE("A VCD path that is a directory is an input error, and no partial file is left", "[trace][vcd]") {
+    const fs::path dir = scratch_dir("vcd_is_dir");
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), dir.string()), InputError);
+    CHECK(fs::is_empty(dir));
+    CHECK_FALSE(fs::exists(dir.string() + ".partial." + std::to_string(::getpid()) + ".vcd"));
+    fs::remove_all(dir);
+}
+
 TEST_CASE("Recorder: overlapping slices go to lanes; levels merge across a time step; the limit is reported",
           "[trace]") {
     const fs::path dir = scratch_dir("recorder");
