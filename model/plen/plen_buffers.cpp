@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include "kernels/census.h"
 #include "model/plen/plen_schedule.h"
@@ -38,13 +39,24 @@ int lens_count_bound(const LensLattice& lattice, int w, int h) {
     return n;
 }
 
+unsigned lens_label_bits(const LensLattice& lattice, int w, int h) {
+    return static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(lattice, w, h))));
+}
+
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
                                      int width, int height, int slice_length) {
     std::vector<BufferSpec> specs;
     const int window = design.algorithm.census_window;
     const auto length = static_cast<std::uint64_t>(slice_length);
     const bool complete_rows = design.census.line_buffer_partition == PartitionType::complete;
-    specs.push_back({"image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, 8,
+    // A census restricted to the centre's micro-image compares only window pixels of the centre's
+    // lens, so each pixel's lens label travels beside it in the line buffer.
+    constexpr auto pixel_bits = static_cast<unsigned>(std::numeric_limits<decltype(GreyImage::data)::value_type>::digits);
+    const unsigned line_buffer_bits =
+        pixel_bits + (design.algorithm.census_neighbourhood == CensusNeighbourhood::micro_image
+                          ? lens_label_bits(lattice, width, height)
+                          : 0u);
+    specs.push_back({"image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, line_buffer_bits,
                      complete_rows ? PartitionType::block : PartitionType::none,
                      complete_rows ? static_cast<unsigned>(window + 1) : 1u});
     const BestMatchDesign& bm = design.best_match;
@@ -71,7 +83,7 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
         // search must tell the target's micro-image from its valid neighbours (and so must the census
         // window with census_neighbourhood: micro_image).
         specs.push_back({"validity_lut", static_cast<std::uint64_t>(width) * height,
-                         static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(lattice, width, height)))),
+                         lens_label_bits(lattice, width, height),
                          PartitionType::none, 1, true});
     specs.push_back({"match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
                      PartitionType::none, 1, !bm.validity_lut_in_bram});

@@ -24,6 +24,10 @@ struct BufferSpec {
 // of the frame): sizes the validity LUT's entries as an HLS designer would type them for the camera.
 int lens_count_bound(const LensLattice& lattice, int w, int h);
 
+// Bits of a pixel's lens label (0 = invalid, else its lens + 1): the validity LUT's entry width, and
+// what the census line buffer adds per pixel with census_neighbourhood: micro_image.
+unsigned lens_label_bits(const LensLattice& lattice, int w, int h);
+
 // The buffers of `design` (C0 already resolved) for a w x h frame scanned along slices of
 // `slice_length` pixels; `target_count` and the lattice's pitch size the per-lens buffer.
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
