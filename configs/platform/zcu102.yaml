@@ -145,7 +145,6 @@ bram:
   energy_per_access_pj: 15            # calibrated: L, DS512 Virtex-5 figures scaled to 16 nm (facts §9)
 
 power:
-  paper_total_w: 7.1                  # paper Table 5: measured total, the value to compare against
   ps_w: 3.0                           # calibrated: L estimate 2.5-3.5 W, APU + DDR controller/PHY (facts §9)
   device_static_w: 0.75               # calibrated: L estimate 0.6-0.9 W (facts §9)
   ddr_energy_pj_per_bit: 15           # M/L Horowitz ISSCC'14 + Ramulator IDDs incl. I/O (facts §9)

@@ -323,7 +323,6 @@ ps_params ps_params_from_config(const Config& cfg) {
 
 power_params power_params_from_config(const Config& cfg) {
   power_params p;
-  p.paper_total_w = cfg.get<double>("power.paper_total_w", greater_than(0.0));
   p.ps_w = cfg.get<double>("power.ps_w", at_least(0.0));
   p.device_static_w = cfg.get<double>("power.device_static_w", at_least(0.0));
   p.ddr_energy_pj_per_bit = cfg.get<double>("power.ddr_energy_pj_per_bit", at_least(0.0));

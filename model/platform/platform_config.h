@@ -95,7 +95,6 @@ struct ps_params {            // ps.*: PS clocks (facts §3), for the APU driver
 ps_params ps_params_from_config(const config::Config& cfg);
 
 struct power_params {         // power.*: facts §9, for the power report
-  double paper_total_w = 7.1;           // paper Table 5 (the value to compare against)
   double ps_w = 3.0;                    // L
   double device_static_w = 0.75;        // L
   double ddr_energy_pj_per_bit = 15.0;  // M/L

@@ -153,7 +153,6 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.ps.apu_clock_mhz == ps_params{}.apu_clock_mhz);
   CHECK(p.ps.fpd_switch_clock_mhz == ps_params{}.fpd_switch_clock_mhz);
   CHECK(p.ps.lpd_switch_clock_mhz == ps_params{}.lpd_switch_clock_mhz);
-  CHECK(p.power.paper_total_w == power_params{}.paper_total_w);
   CHECK(p.power.ps_w == power_params{}.ps_w);
   CHECK(p.power.device_static_w == power_params{}.device_static_w);
   CHECK(p.power.ddr_energy_pj_per_bit == power_params{}.ddr_energy_pj_per_bit);
