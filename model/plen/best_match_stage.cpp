@@ -30,7 +30,7 @@ private:
 }  // namespace
 
 best_match_stage::best_match_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
-    : sc_module(name), busy("busy"), f_(frame), start_(start) {
+    : sc_module(name), busy("busy"), stalled("stalled"), f_(frame), start_(start) {
     SC_HAS_PROCESS(best_match_stage);
     SC_THREAD(run);
 }
@@ -142,9 +142,7 @@ void best_match_stage::run_by_lens() {
             st.iterations += timed.targets_visited;
         }
         // BS1bc: the target micro-images any pixel of this lens searches, then the search.
-        t0 = sc_core::sc_time_stamp();
-        wait_until(fetch_targets(static_cast<int>(l), targets, sc_core::sc_time_stamp()));
-        st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        spend_stalled(stalled, st, f_, [&] { wait_until(fetch_targets(static_cast<int>(l), targets, sc_core::sc_time_stamp())); });
         busy.write(true);
         sc_core::wait(f_.clock * static_cast<double>(compute));
         busy.write(false);
@@ -157,6 +155,7 @@ void best_match_stage::run_by_lens() {
 
 void best_match_stage::run() {
     busy.write(false);
+    stalled.write(false);
     sc_core::wait(start_);
     if (f_.design.best_match.census_storage == CensusStorage::lens_buffer) {
         f_.best_match_stats.start_time = sc_core::sc_time_stamp();
@@ -178,13 +177,27 @@ void best_match_stage::run() {
             census_needed_at = std::max(census_needed_at, f_.census_ready[static_cast<std::size_t>(census_seen)]);
         wait_until(census_needed_at);
         st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
-        t0 = sc_core::sc_time_stamp();
-        f_.match_out.wait_for_space(s);
-        st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        spend_stalled(stalled, st, f_, [&] { f_.match_out.wait_for_space(s); });
 
-        std::uint64_t compute = 0, stall = 0, waited = 0;
+        // Cycles of this slice so far, and how many of them have elapsed: with the codes in DDR the
+        // stage keeps its local time close to the kernel's, computing (busy) and then waiting for
+        // the m_axi data HLS scheduled too early (stalled) pixel by pixel.
+        std::uint64_t compute = 0, stall = 0, compute_waited = 0, stall_waited = 0;
+        auto catch_up = [&] {
+            if (compute > compute_waited) {
+                busy.write(true);
+                sc_core::wait(f_.clock * static_cast<double>(compute - compute_waited));
+                busy.write(false);
+                compute_waited = compute;
+            }
+            if (stall > stall_waited) {
+                stalled.write(true);
+                sc_core::wait(f_.clock * static_cast<double>(stall - stall_waited));
+                stalled.write(false);
+                stall_waited = stall;
+            }
+        };
         if (f_.slice_search) f_.slice_search->search_slices(s, s + 1, f_.matches);   // = best_match on this slice
-        busy.write(true);
         for (int i = 0; i < length; ++i) {
             const std::size_t p = f_.pixel_of(s, i);
             const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
@@ -203,17 +216,15 @@ void best_match_stage::run() {
                 timed.stop = StopReason::all_targets_searched;
             }
             if (from_ddr && w.stop != StopReason::invalid_pixel) {
-                // With m_axi reads in flight the stage keeps its local time close to the kernel's, so
-                // the memories see requests in time order and forget finished ones.
-                wait_until(sc_core::sc_time_stamp() + f_.clock * static_cast<double>(compute + stall - waited));
-                waited = compute + stall;
+                // With m_axi reads in flight the memories must see requests in time order (and forget
+                // finished ones), so the stage catches up with the kernel before each pixel's reads.
+                catch_up();
                 stall += ddr_stall_cycles(x, y, timed, sc_core::sc_time_stamp());
             }
             compute += pixel_cycles(timed);
             st.iterations += timed.targets_visited;
         }
-        sc_core::wait(f_.clock * static_cast<double>(compute + stall - waited));
-        busy.write(false);
+        catch_up();
         st.busy_cycles += compute;
         st.stall_cycles += stall;
         f_.match_out.publish(s + 1);

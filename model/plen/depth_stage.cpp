@@ -10,13 +10,14 @@ namespace plensim::plen {
 
 depth_stage::depth_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start,
                          std::function<void()> on_frame_done)
-    : sc_module(name), busy("busy"), f_(frame), start_(start), on_frame_done_(std::move(on_frame_done)) {
+    : sc_module(name), busy("busy"), stalled("stalled"), f_(frame), start_(start), on_frame_done_(std::move(on_frame_done)) {
     SC_HAS_PROCESS(depth_stage);
     SC_THREAD(run);
 }
 
 void depth_stage::run() {
     busy.write(false);
+    stalled.write(false);
     sc_core::wait(start_);
     stage_stats& st = f_.depth_stats;
     st.start_time = sc_core::sc_time_stamp();
@@ -52,9 +53,7 @@ void depth_stage::run() {
         }
         st.bytes += static_cast<std::uint64_t>(length) * sizeof(float);
     }
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    wait_until(writes_done);   // no early BRESP: done when DDR has the last word
-    st.stall_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+    spend_stalled(stalled, st, f_, [&] { wait_until(writes_done); });   // no early BRESP: done when DDR has the last word
     f_.last_write_done = writes_done;
     st.end_time = sc_core::sc_time_stamp();
     on_frame_done_();

@@ -141,6 +141,17 @@ inline void spend_busy(sc_core::sc_out<bool>& busy, stage_stats& st, const sc_co
     st.iterations += iterations;
 }
 
+// The stage waits for memory data or for room in its output channel (`wait_for_it`): its stall
+// signal is high meanwhile, and the time counts as stall.
+template <typename WaitForIt>
+void spend_stalled(sc_core::sc_out<bool>& stalled, stage_stats& st, const frame_context& f, WaitForIt&& wait_for_it) {
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    stalled.write(true);
+    wait_for_it();
+    stalled.write(false);
+    st.stall_cycles += f.cycles(sc_core::sc_time_stamp() - t0);
+}
+
 // Waits until absolute time t (no-op when t is not in the future).
 inline void wait_until(const sc_core::sc_time& t) {
     if (t > sc_core::sc_time_stamp()) sc_core::wait(t - sc_core::sc_time_stamp());

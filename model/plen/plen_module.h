@@ -66,7 +66,7 @@ public:
     std::uint64_t bram18k() const;
     DspUse dsp48e2() const;                    // DSP48E2 of the data path, per stage
     void trace(sc_core::sc_trace_file* tf);
-    // Optional transaction trace (nullptr = off): each stage's busy intervals on its own track and
+    // Optional transaction trace (nullptr = off): each stage's busy and stall intervals on tracks of their own and
     // ap_start, ap_done and the interrupt as instants, observed from the same signals the VCD
     // shows. Call during elaboration (before sc_start).
     void record_transactions(trace::tx_recorder* recorder);
@@ -88,12 +88,14 @@ private:
     std::vector<plen_buffer> buffers_;
     sc_core::sc_signal<bool> busy_pp_{"busy_preprocessing"}, busy_ct_{"busy_census"}, busy_bm_{"busy_best_match"},
         busy_de_{"busy_depth"}, ap_start_{"ap_start"}, ap_done_{"ap_done"};
+    sc_core::sc_signal<bool> stalled_ct_{"stalled_census"}, stalled_bm_{"stalled_best_match"}, stalled_de_{"stalled_depth"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_image_{"occupancy_image"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_census_{"occupancy_census"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_match_{"occupancy_matches"};
     void observe_for_trace();   // the transaction-trace observer (a method spawned only when tracing)
     trace::tx_recorder* tx_ = nullptr;
     std::array<std::size_t, 4> tx_stage_tracks_{};
+    std::array<std::size_t, 3> tx_stall_tracks_{};   // census, best_match, depth_evaluation
     std::size_t tx_control_track_ = 0;
 };
 

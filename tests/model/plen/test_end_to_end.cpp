@@ -46,6 +46,43 @@ system::frame_outputs run_scene(const std::string& scene_name, const std::vector
                                                   std::to_string(scene.height_px)}}});
 }
 
+// How long, in ps, and in how many intervals the 1-bit signal `name` of VCD scope `scope` is high
+// (SystemC's VCD: one `$var wire 1 <id> <name> $end` per signal, value changes `1<id>` / `0<id>`
+// after `#<time>`).
+struct high_time {
+    std::uint64_t total_ps = 0, intervals = 0;
+};
+high_time vcd_high(const std::string& vcd_text, const std::string& scope, const std::string& name) {
+    std::istringstream in(vcd_text);
+    std::vector<std::string> scopes;
+    std::string line, id;
+    std::uint64_t now = 0, rose = 0;
+    high_time h;
+    bool high = false;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string w0, w1, w2, w3, w4;
+        words >> w0 >> w1 >> w2 >> w3 >> w4;
+        if (w0 == "$scope") scopes.push_back(w2);
+        else if (w0 == "$upscope") scopes.pop_back();
+        else if (w0 == "$var" && w2 == "1" && w4 == name && !scopes.empty() && scopes.back() == scope) id = w3;
+        else if (!w0.empty() && w0[0] == '#') now = std::stoull(w0.substr(1));
+        else if (!id.empty() && w0.size() == id.size() + 1 && w0.compare(1, std::string::npos, id) == 0) {
+            if (w0[0] == '1' && !high) high = true, rose = now;
+            if (w0[0] == '0' && high) high = false, h.total_ps += now - rose, ++h.intervals;
+        }
+    }
+    REQUIRE_FALSE(id.empty());
+    return h;
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 bool bit_equal(const DepthMap& a, const DepthMap& b) {
     return a.width == b.width && a.height == b.height &&
            std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
@@ -173,10 +210,42 @@ TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, i
     std::stringstream text;
     text << in.rdbuf();
     const std::string s = text.str();
-    for (const char* name : {"busy", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
+    for (const char* name : {"busy", "stalled", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
         CHECK(s.find(name) != std::string::npos);
     CHECK(s.find("$enddefinitions") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(vcd + ".partial." + std::to_string(::getpid()) + ".vcd"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("In the VCD of a DDR-census run the best-match stage is busy and stalled for exactly its reported cycles", "[end_to_end][vcd]") {
+    // Every candidate is an m_axi read; what arrives after the 64 cycles HLS scheduled stalls the
+    // pipeline pixel by pixel. At 200 MHz a cycle is 5000 ps.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string vcd = (dir / "trace.vcd").string();
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=ddr"}, vcd);
+    const std::string text = read_text(vcd);
+    const nlohmann::json& bm = out.report["stages"]["best_match"];
+    const std::uint64_t cycle_ps = 5000;
+    REQUIRE(bm["stall_cycles"].get<std::uint64_t>() > 0);
+    CHECK(vcd_high(text, "best_match", "stalled").total_ps == bm["stall_cycles"].get<std::uint64_t>() * cycle_ps);
+    CHECK(vcd_high(text, "best_match", "busy").total_ps == bm["busy_cycles"].get<std::uint64_t>() * cycle_ps);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("In the VCD the census stage is stalled for its reported cycles, to half a cycle per stall", "[end_to_end][vcd]") {
+    // It waits for image reads from DDR, whose data arrives on DDR clock edges (0.9375 ns), and for
+    // room in the census buffer; the report counts each wait in whole PL cycles (rounded).
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string vcd = (dir / "trace.vcd").string();
+    const system::frame_outputs out = run("final.yaml", {}, vcd);
+    const nlohmann::json& ct = out.report["stages"]["census"];
+    REQUIRE(ct["stall_cycles"].get<std::uint64_t>() > 0);
+    const high_time stalled = vcd_high(read_text(vcd), "census", "stalled");
+    const auto reported_ps = static_cast<double>(ct["stall_cycles"].get<std::uint64_t>() * 5000);
+    CHECK(static_cast<double>(stalled.total_ps) == Approx(reported_ps).margin(2500.0 * static_cast<double>(stalled.intervals)));
+    CHECK(stalled.intervals > 1);
     std::filesystem::remove_all(dir);
 }
 
