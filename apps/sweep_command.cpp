@@ -337,6 +337,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     for (const auto& [s, n] : by_status) summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + s;
     std::printf("sweep '%s': %zu rows (%s); wrote %s/results.csv, results.jsonl, report.html\n", spec.name.c_str(),
                 store.rows().size(), summary.c_str(), o.out_dir.c_str());
+    std::printf("sweep '%s': %s\n", spec.name.c_str(), sweep::fastest_summary(axes_of(meta), store.rows()).c_str());
     return 0;
 }
 
@@ -373,6 +374,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
                 before - rows.size());
     if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);
     std::printf("; wrote %s\n", out_dir.c_str());
+    std::printf("merge: %s\n", sweep::fastest_summary(axes_of(nlohmann::json::parse(meta.dump())), rows).c_str());
     return 0;
 }
 

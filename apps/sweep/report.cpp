@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include "apps/sweep/spec.h"
 
@@ -142,6 +143,35 @@ std::vector<std::size_t> pareto_front(const std::vector<Row>& rows) {
     return front;
 }
 
+std::optional<std::size_t> fastest_ok_point(const std::vector<Row>& rows) {
+    std::optional<std::size_t> best;
+    auto key = [&](std::size_t i) {
+        return std::tuple(*number(rows[i], "execution_time_ms"), number(rows[i], "bram18k").value_or(0.0),
+                          rows[i].value("point_index", std::int64_t{0}));
+    };
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (status(rows[i]) == "ok" && number(rows[i], "execution_time_ms") && (!best || key(i) < key(*best))) best = i;
+    return best;
+}
+
+std::string fastest_summary(const std::vector<AxisInfo>& axes, const std::vector<Row>& rows) {
+    const std::optional<std::size_t> best = fastest_ok_point(rows);
+    if (!best) return "no point ran within the constraints";
+    const Row& r = rows[*best];
+    std::string assignments;
+    for (const AxisInfo& a : axes) {
+        const auto it = r.find(a.key);
+        if (it == r.end()) continue;
+        assignments += (assignments.empty() ? "" : ", ") + a.key + "=" + (it->is_string() ? it->get<std::string>() : it->dump());
+    }
+    char figures[96];
+    std::snprintf(figures, sizeof figures, "%.3f ms", *number(r, "execution_time_ms"));
+    std::string s = "fastest within the constraints: point " + std::to_string(r.value("point_index", std::int64_t{0})) + " (" +
+                    assignments + "): " + figures;
+    if (auto b = number(r, "bram18k")) s += ", " + std::to_string(std::llround(*b)) + " BRAM_18K";
+    return s;
+}
+
 std::string pareto_svg(const std::vector<Row>& rows) {
     const std::string title = "Execution time vs BRAM_18K (Pareto front: minimise both)";
     std::vector<std::size_t> plotted;
@@ -254,7 +284,8 @@ std::string report_html(const std::string& title, const std::vector<std::string>
         h += ';';
     }
     h += ' ';
-    h += std::to_string(front.size()) + " on the Pareto front (highlighted).</p>\n<div class=\"plots\">\n" +
+    h += std::to_string(front.size()) + " on the Pareto front (highlighted).</p>\n<p><b>" + esc(fastest_summary(axes, rows)) +
+         "</b></p>\n<div class=\"plots\">\n" +
          pareto_svg(rows);
     for (const AxisInfo& a : axes) h += axis_svg(a, rows);
     h += "</div>\n<h2>All points</h2><p>Click a column header to sort.</p>\n<table id=\"t\"><thead><tr>";

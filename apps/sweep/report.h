@@ -1,6 +1,7 @@
 #pragma once
 // DIR/report.html (self-contained: inline CSS/JS/SVG, no network), DIR/pareto.svg and
 // DIR/axis_<key>.svg from the rows of a sweep.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,13 @@ struct AxisInfo {
 // Indices of the rows on the Pareto front of (execution_time_ms, bram18k), both minimised,
 // among rows with status "ok"; sorted by bram18k.
 std::vector<std::size_t> pareto_front(const std::vector<Row>& rows);
+
+// The answer a sweep is usually run for: the fastest row with status "ok" (within every
+// constraint), ties to fewer BRAM_18K, then to the earlier point; nullopt when none ran ok.
+std::optional<std::size_t> fastest_ok_point(const std::vector<Row>& rows);
+// One line naming it with its axis values, time and BRAM_18K, e.g. "fastest within the
+// constraints: point 3 (a=16, b=92): 21.409 ms, 1639 BRAM_18K".
+std::string fastest_summary(const std::vector<AxisInfo>& axes, const std::vector<Row>& rows);
 
 std::string pareto_svg(const std::vector<Row>& rows);
 std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows);

@@ -182,3 +182,27 @@ TEST_CASE("sweep: the Pareto front minimises time and BRAM among ok points", "[s
     CHECK(svg.rfind("<svg", 0) == 0);
     CHECK(svg.find("(Pareto)") != std::string::npos);
 }
+
+TEST_CASE("sweep: the fastest point is the quickest ok one, a rejected faster point does not count", "[sweep]") {
+    std::vector<Row> rows;
+    auto add = [&](double t, double b, const char* st, const char* beats) {
+        rows.push_back({{"point_index", rows.size()}, {"point_id", std::to_string(rows.size())},
+                        {"plen_module.memory.max_burst_beats", beats}, {"status", st}, {"execution_time_ms", t},
+                        {"bram18k", b}});
+    };
+    add(5, 10, "ok", "4");
+    add(1, 5, "rejected", "8");    // faster, but violates a constraint
+    add(3, 20, "ok", "16");        // the answer
+    add(3, 20, "ok", "32");        // a tie: the earlier point wins
+    add(0.5, 1, "failed", "64");
+    REQUIRE(fastest_ok_point(rows) == std::optional<std::size_t>{2});
+    const std::vector<AxisInfo> axes{{"plen_module.memory.max_burst_beats", {"4", "8", "16", "32", "64"}}};
+    CHECK(fastest_summary(axes, rows) ==
+          "fastest within the constraints: point 2 (plen_module.memory.max_burst_beats=16): 3.000 ms, 20 BRAM_18K");
+}
+
+TEST_CASE("sweep: without an ok point the summary says so", "[sweep]") {
+    const std::vector<Row> rows{{{"point_index", 0}, {"status", "failed"}}};
+    CHECK_FALSE(fastest_ok_point(rows).has_value());
+    CHECK(fastest_summary({}, rows) == "no point ran within the constraints");
+}
