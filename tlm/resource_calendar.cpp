@@ -66,33 +66,30 @@ void reservation_calendar::prune() {
   while (!busy_.empty() && busy_.begin()->second <= now) busy_.erase(busy_.begin());
 }
 
-slot_pool::slot_pool(std::size_t slots)
-    : free_at_(slots, sc_core::SC_ZERO_TIME), start_(slots, sc_core::SC_ZERO_TIME), held_(slots, false) {
+slot_pool::slot_pool(std::size_t slots) : free_at_(slots, 0), start_(slots, 0) {
   if (slots == 0) throw std::invalid_argument("slot_pool: zero slots");
 }
 
 slot_pool::grant slot_pool::acquire(const sc_time& earliest) {
-  std::size_t best = free_at_.size();
-  for (std::size_t i = 0; i < free_at_.size(); ++i) {
-    if (held_[i]) continue;
-    if (best == free_at_.size() || free_at_[i] < free_at_[best]) best = i;
-  }
-  if (best == free_at_.size())
+  const auto first_free = std::min_element(free_at_.begin(), free_at_.end());   // the first of equal ones
+  if (*first_free == kHeld)
     throw std::logic_error("slot_pool: all slots held (acquire without release in one call chain)");
-  held_[best] = true;
-  start_[best] = std::max(earliest, free_at_[best]);
-  return {best, start_[best]};
+  const auto best = static_cast<std::size_t>(first_free - free_at_.begin());
+  start_[best] = std::max(earliest.value(), free_at_[best]);
+  free_at_[best] = kHeld;
+  return {best, sc_time::from_value(start_[best])};
 }
 
 void slot_pool::release(std::size_t slot, const sc_time& end) {
-  held_.at(slot) = false;
-  free_at_[slot] = end;
+  if (free_at_.at(slot) != kHeld) throw std::logic_error("slot_pool: release of a slot that is not held");
+  free_at_[slot] = end.value();
 }
 
 std::size_t slot_pool::in_use_at(const sc_time& t) const {
   std::size_t n = 0;
+  const sc_core::sc_time::value_type at = t.value();
   for (std::size_t i = 0; i < free_at_.size(); ++i)
-    if (held_[i] || (start_[i] <= t && free_at_[i] > t)) ++n;
+    if (free_at_[i] == kHeld || (start_[i] <= at && free_at_[i] > at)) ++n;
   return n;
 }
 

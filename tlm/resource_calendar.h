@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -55,9 +56,12 @@ class slot_pool {
   std::size_t size() const { return free_at_.size(); }
 
  private:
-  std::vector<sc_core::sc_time> free_at_;
-  std::vector<sc_core::sc_time> start_;
-  std::vector<bool> held_;
+  // Times as sc_time values (ps at the default resolution): the scan in acquire() runs once per
+  // command-queue entry, credit and controller slot of every transaction. A held slot's free
+  // time is kHeld, so the first minimum is the slot that frees first.
+  static constexpr sc_core::sc_time::value_type kHeld = std::numeric_limits<sc_core::sc_time::value_type>::max();
+  std::vector<sc_core::sc_time::value_type> free_at_;
+  std::vector<sc_core::sc_time::value_type> start_;
 };
 
 // Per-cycle port reservation (BRAM ports): at most `ports` accesses per cycle.

@@ -35,6 +35,25 @@ TEST_CASE("slot pool makes the N+1th holder wait for the first release", "[platf
   CHECK(p.in_use_at(sc_time(35, SC_NS)) == 2);
 }
 
+TEST_CASE("slot pool grants the slot that frees first, the lower one of equals", "[platform][calendar]") {
+  // The choice decides which DDR queue entry or HP credit a transaction takes; the pinned cycle
+  // counts depend on it being deterministic.
+  slot_pool p(3);
+  for (const int end_ns : {50, 20, 20}) p.release(p.acquire(sc_time(0, SC_NS)).slot, sc_time(end_ns, SC_NS));
+  const auto g = p.acquire(sc_time(0, SC_NS));
+  CHECK(g.slot == 1);   // slots 1 and 2 free at 20 ns: the lower
+  CHECK(g.start == sc_time(20, SC_NS));
+  CHECK(p.in_use_at(sc_time(60, SC_NS)) == 1);   // held slots count at any time
+}
+
+TEST_CASE("slot pool refuses an acquire with every slot held and a release of a free slot", "[platform][calendar]") {
+  slot_pool p(1);
+  const auto a = p.acquire(sc_time(0, SC_NS));
+  CHECK_THROWS_AS(p.acquire(sc_time(0, SC_NS)), std::logic_error);
+  p.release(a.slot, sc_time(10, SC_NS));
+  CHECK_THROWS_AS(p.release(a.slot, sc_time(20, SC_NS)), std::logic_error);
+}
+
 TEST_CASE("cycle port calendar allows two accesses per cycle", "[platform][calendar]") {
   cycle_port_calendar c(2);
   CHECK(c.reserve(7) == 7);
