@@ -9,5 +9,6 @@ file(GLOB PLENSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
      ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_executable(plensim ${PLENSIM_APP_SOURCES} $<TARGET_OBJECTS:plensim_sc_main_stub>)
 target_link_libraries(plensim PRIVATE plensim_model plensim_kernels plensim_runtime CLI11::CLI11 plensim_flags)
-target_compile_definitions(plensim PRIVATE PLENSIM_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
-add_dependencies(plensim plensim_source_fingerprint)   # sweep_command.cpp includes it
+target_compile_definitions(plensim PRIVATE PLENSIM_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs"
+                           PLENSIM_VERSION="${PROJECT_VERSION}")
+add_dependencies(plensim plensim_source_fingerprint)   # commands.cpp and sweep_command.cpp include it

@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <systemc>
+
 #include "kernels/errors.h"
+#include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
 namespace plensim::app {
 
@@ -21,6 +24,10 @@ void register_commands(CLI::App& app, int& status) {
 int run_cli(const std::vector<std::string>& args) {
     CLI::App app{"plensim: cycle-approximate SystemC/TLM-2.0 model of the ZCU102 plenoptic depth accelerator"};
     app.require_subcommand(1);
+    // The source fingerprints tell builds apart (sweep resume and merge refuse another build's rows).
+    app.set_version_flag("--version", std::string("plensim ") + PLENSIM_VERSION + " (model sources " +
+                                          build::kModelSources + ", kernels " + build::kKernelSources +
+                                          "; SystemC " + sc_core::sc_release() + ")");
     int status = 0;
     register_commands(app, status);
     std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes the arguments reversed

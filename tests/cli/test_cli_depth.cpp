@@ -24,6 +24,7 @@
 #include "kernels/image_io.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
+#include "plensim_source_fingerprint.h"   // generated: the fingerprints the binary was built with
 
 using namespace plensim;
 namespace fs = std::filesystem;
@@ -93,6 +94,18 @@ void check_input_error(const RunResult& r, const std::string& offending_file, co
 
 // ---------------------------------------------------------------------------------------------
 // Positive cases
+
+TEST_CASE("plensim --version names the version and the build's source fingerprints, exit status 0", "[cli]") {
+    // The fingerprints are what sweep resume and merge compare (docs/cluster.md): a user checks
+    // that two nodes run the same build with this line.
+    const TempDir tmp("version");
+    const RunResult r = run_plensim(tmp, "--version");
+    CHECK(r.status == 0);
+    CHECK(r.out.rfind("plensim 0.", 0) == 0);
+    CHECK(r.out.find("model sources " + std::string(build::kModelSources)) != std::string::npos);
+    CHECK(r.out.find("kernels " + std::string(build::kKernelSources)) != std::string::npos);
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+}
 
 TEST_CASE("plensim render small writes raw.png, calibration.xml, truth.pfm and scene.json", "[cli]") {
     const TempDir tmp("render");

@@ -76,6 +76,16 @@ high_time vcd_high(const std::string& vcd_text, const std::string& scope, const 
     return h;
 }
 
+// A VCD path in a directory of its own, removed with the test's other files.
+struct vcd_scratch {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
+    std::string vcd = (dir / "trace.vcd").string();
+    vcd_scratch() { std::filesystem::create_directories(dir); }
+    ~vcd_scratch() { std::filesystem::remove_all(dir); }
+    vcd_scratch(const vcd_scratch&) = delete;
+    vcd_scratch& operator=(const vcd_scratch&) = delete;
+};
+
 std::string read_text(const std::string& path) {
     std::ifstream in(path);
     std::stringstream text;
@@ -202,27 +212,21 @@ TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
 }
 
 TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, interrupt and ap_done", "[end_to_end][vcd]") {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const std::string vcd = (dir / "trace.vcd").string();
+    const vcd_scratch scratch;
+    const std::string& vcd = scratch.vcd;
     (void)run("final.yaml", {}, vcd);
-    std::ifstream in(vcd);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string s = text.str();
+    const std::string s = read_text(vcd);
     for (const char* name : {"busy", "stalled", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
         CHECK(s.find(name) != std::string::npos);
     CHECK(s.find("$enddefinitions") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(vcd + ".partial." + std::to_string(::getpid()) + ".vcd"));
-    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("In the VCD of a DDR-census run the best-match stage is busy and stalled for exactly its reported cycles", "[end_to_end][vcd]") {
     // Every candidate is an m_axi read; what arrives after the 64 cycles HLS scheduled stalls the
     // pipeline pixel by pixel. At 200 MHz a cycle is 5000 ps.
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const std::string vcd = (dir / "trace.vcd").string();
+    const vcd_scratch scratch;
+    const std::string& vcd = scratch.vcd;
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=ddr"}, vcd);
     const std::string text = read_text(vcd);
     const nlohmann::json& bm = out.report["stages"]["best_match"];
@@ -230,15 +234,13 @@ TEST_CASE("In the VCD of a DDR-census run the best-match stage is busy and stall
     REQUIRE(bm["stall_cycles"].get<std::uint64_t>() > 0);
     CHECK(vcd_high(text, "best_match", "stalled").total_ps == bm["stall_cycles"].get<std::uint64_t>() * cycle_ps);
     CHECK(vcd_high(text, "best_match", "busy").total_ps == bm["busy_cycles"].get<std::uint64_t>() * cycle_ps);
-    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("In the VCD the census stage is stalled for its reported cycles, to half a cycle per stall", "[end_to_end][vcd]") {
     // It waits for image reads from DDR, whose data arrives on DDR clock edges (0.9375 ns), and for
     // room in the census buffer; the report counts each wait in whole PL cycles (rounded).
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_vcd_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const std::string vcd = (dir / "trace.vcd").string();
+    const vcd_scratch scratch;
+    const std::string& vcd = scratch.vcd;
     const system::frame_outputs out = run("final.yaml", {}, vcd);
     const nlohmann::json& ct = out.report["stages"]["census"];
     REQUIRE(ct["stall_cycles"].get<std::uint64_t>() > 0);
@@ -246,7 +248,6 @@ TEST_CASE("In the VCD the census stage is stalled for its reported cycles, to ha
     const auto reported_ps = static_cast<double>(ct["stall_cycles"].get<std::uint64_t>() * 5000);
     CHECK(static_cast<double>(stalled.total_ps) == Approx(reported_ps).margin(2500.0 * static_cast<double>(stalled.intervals)));
     CHECK(stalled.intervals > 1);
-    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("A buffer set on the command line that cannot hold the targets' reach is an error naming the command line and the key", "[end_to_end]") {
