@@ -87,6 +87,11 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
            "valid pixels of the centre's micro-image)")
         ->check(CLI::IsMember({"image", "micro_image"}));
     cmd.add_option("--l-max", p.l_max, "largest baseline searched, in lens diameters")->capture_default_str();
+    cmd.add_option("--always-searched", p.always_searched_max_distance,
+                   "distance groups up to this baseline (lens diameters) are searched without a match before them "
+                   "(Section 5.2; 1.5 reads the paper's l_n > 1.73 literally)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 8.0));
     cmd.add_option("--match-threshold", p.match_threshold_bits, "Hamming cost at or below which a target matches")
         ->capture_default_str();
     cmd.add_flag("--lens-type-ranges", p.use_lens_type_depth_range,

@@ -138,6 +138,8 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                                 {{"image", CensusNeighbourhood::image},
                                                                  {"micro_image", CensusNeighbourhood::micro_image}});
     a.l_max = c.get_or<double>(alg + ".l_max", a.l_max, between(1.0, 8.0));
+    a.always_searched_max_distance =
+        c.get_or<double>(alg + ".always_searched_max_distance", a.always_searched_max_distance, between(0.0, 8.0));
     a.match_threshold_bits = c.get_or<int>(alg + ".match_threshold_bits", a.match_threshold_bits, between(0, 48));
     a.use_lens_type_depth_range = c.get_or<bool>(alg + ".use_lens_type_depth_range", a.use_lens_type_depth_range);
     a.arithmetic = c.get_enum_or<DepthArithmetic>(alg + ".arithmetic", a.arithmetic,

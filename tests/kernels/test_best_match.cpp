@@ -136,6 +136,31 @@ TEST_CASE("A match at sqrt3 lets the search continue to l_n = 2", "[best_match]"
     CHECK(w.targets_visited == 6);
 }
 
+TEST_CASE("With only l_n = 1 always searched, no match there stops the search after its two targets", "[best_match]") {
+    // always_searched_max_distance 1.5: the stricter reading of Section 5.2 ("when no match is found
+    // at the shortest distance, search stops"); random codes at threshold 2 match nowhere.
+    Fixture f(20.0, 0.0, 160, 120, 3);
+    f.params.always_searched_max_distance = 1.5;
+    const Vec2 c = f.lattice.centre_px(f.lattice.nearest_lens({50.0, 60.0}));
+    const int x = int(std::lround(c.x)), y = int(std::lround(c.y));
+    BestMatch m;
+    PixelWork w;
+    best_match_pixel_reference(f.census, f.geometry, f.plan, f.params, x, y, m, w);
+    CHECK(w.groups_visited == 1);
+    CHECK(w.targets_visited == 2);   // 0 and -60 degrees
+    CHECK(w.stop == StopReason::no_match_at_shorter);
+}
+
+TEST_CASE("With only l_n = 1 always searched the fast search still equals the reference", "[best_match]") {
+    RenderedFixture f("rotated_noninteger");
+    f.params.always_searched_max_distance = 1.5;
+    const BestMatchResult fast = best_match(f.census, f.geometry, f.plan, f.params);
+    require_equal_to_reference(f.census, f.geometry, f.plan, f.params, [&](int x, int y, BestMatch& m, PixelWork& w) {
+        m = fast.matches.at(x, y);
+        w = fast.work.at(x, y);
+    });
+}
+
 TEST_CASE("Invalid pixels are not searched", "[best_match]") {
     const Fixture f(20.0, 0.0, 160, 120, 3);
     BestMatch m;

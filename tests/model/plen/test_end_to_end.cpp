@@ -211,6 +211,12 @@ TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
     CHECK(out.report["fps"].get<double>() == Approx(1000.0 / out.report["execution_time_ms"].get<double>()));
 }
 
+TEST_CASE("always_searched_max_distance set in a design reaches the stages, which still equal the golden model", "[end_to_end][config]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.algorithm.always_searched_max_distance=1.5"});
+    CHECK(out.golden_equal);
+    CHECK(out.report["algorithm"]["always_searched_max_distance"].get<double>() == 1.5);
+}
+
 TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, interrupt and ap_done", "[end_to_end][vcd]") {
     const vcd_scratch scratch;
     const std::string& vcd = scratch.vcd;
