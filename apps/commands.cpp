@@ -58,9 +58,13 @@ int run_cli(const std::vector<std::string>& args) {
 
 OutputDir::OutputDir(const std::string& dir) {
     std::error_code ec;
-    for (std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
-         !ec && p.has_relative_path() && !std::filesystem::exists(p, ec); p = p.parent_path())
-        created_.push_back(p);
+    // The directories create_directories() will make, deepest first, as the path spells them
+    // ("a/../b" makes a and b; "." and ".." name no directory of their own).
+    for (std::filesystem::path p = std::filesystem::absolute(dir, ec);
+         !ec && p.has_relative_path() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+        const std::string leaf = p.filename().string();
+        if (leaf != "." && leaf != ".." && !leaf.empty()) created_.push_back(p);
+    }
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
         remove_created();

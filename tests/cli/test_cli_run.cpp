@@ -101,6 +101,13 @@ TEST_CASE("A run refused after its output directory was made leaves no directory
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
 }
 
+TEST_CASE("A refused run into out/x/../y removes y and the x its path made", "[cli][run]") {
+    Small s("refused_dotdot");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --vcd /nonexistent-dir/run.vcd --out " + quoted(s.tmp / "out/x/../y"));
+    CHECK(r.status == 2);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
 TEST_CASE("A run into an existing directory that is refused keeps the directory and its files", "[cli][run]") {
     Small s("refused_existing");
     std::filesystem::create_directories(s.tmp / "out");
