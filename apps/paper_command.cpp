@@ -2,6 +2,7 @@
 // the paper's figures (Table 3, Table 5). Each row runs `plensim run` in its own process.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -136,6 +137,13 @@ void register_paper_command(CLI::App& app, int& status) {
                 j["model_abs_rel"] = rep["depth"]["metrics"].value("abs_rel_error", 0.0);
                 j["model_power_w"] = rep["power"]["total_w"];
                 j["model_fps"] = rep["fps"];
+                // The measured time split as the HLS-vs-measured gap needs it: the best-match stage's
+                // scheduled cycles, and its stalls on m_axi data later than scheduled (or on back-pressure).
+                const nlohmann::json& bm = rep["stages"]["best_match"];
+                j["model_best_match_busy_cycles"] = bm["busy_cycles"];
+                j["model_best_match_stall_cycles"] = bm["stall_cycles"];
+                j["model_best_match_stall_percent"] =
+                    100.0 * bm["stall_cycles"].get<double>() / std::max(1.0, rep["execution_cycles"].get<double>());
             }
             out["rows"].push_back(j);
             if (j["status"] == "ok") {

@@ -19,8 +19,11 @@ TEST_CASE("paper --only writes paper.json with the model beside the paper for th
     REQUIRE(j["rows"].size() == 1);
     const nlohmann::json& row = j["rows"][0];
     for (const char* k : {"name", "paper_ms", "model_ms", "paper_max_latency_clocks", "model_hls_estimate_clocks",
-                          "model_worst_case_clocks", "paper_bram18k", "model_bram18k", "paper_dsp", "model_dsp", "fitted"})
+                          "model_worst_case_clocks", "paper_bram18k", "model_bram18k", "paper_dsp", "model_dsp", "fitted",
+                          "model_best_match_busy_cycles", "model_best_match_stall_cycles", "model_best_match_stall_percent"})
         CHECK(row.contains(k));
+    // The final design searches codes in BRAM: its best-match stage never waits for memory.
+    CHECK(row["model_best_match_stall_cycles"].get<std::uint64_t>() == 0);
     // The paper's figures come from configs/paper/table3.yaml (Table 3 row 8).
     CHECK(row["name"] == "Memory_Opt.");
     CHECK(row["paper_ms"].get<double>() == Approx(27.18));
