@@ -179,9 +179,17 @@ Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::
 
 void emit(YAML::Emitter& out, const Node& node, bool sorted, bool origins) {
     if (!node.is_map) {
-        if (node.value().IsSequence()) out << YAML::Flow;
-        if (node.value().IsNull()) out << YAML::Null;
-        else out << node.value();
+        if (node.value().IsSequence()) {
+            // A list in flow style, [a, b]. The Flow manipulator must open the sequence itself:
+            // given before a whole node it outlives it and turns the next maps into flow style.
+            out << YAML::Flow << YAML::BeginSeq;
+            for (const YAML::Node& element : node.value()) out << element;
+            out << YAML::EndSeq;
+        } else if (node.value().IsNull()) {
+            out << YAML::Null;
+        } else {
+            out << node.value();
+        }
         if (origins && !node.origin.file.empty()) out << YAML::Comment(node.origin.to_string());
         return;
     }

@@ -196,6 +196,12 @@ TEST_CASE("config: resolved dump round-trips", "[config]") {
     CHECK(annotated.resolved_yaml() == dump);
 }
 
+TEST_CASE("config: the resolved dump keeps block style after a list", "[config]") {
+    // Lists are written [1, 2]; the sections after them stay one key per line.
+    const Config cfg = Config::parse("a:\n  l: [1, 2]\nb:\n  c: 1\n  d: x\n", "l.yaml");
+    CHECK(cfg.resolved_yaml() == "a:\n  l: [1, 2]\nb:\n  c: 1\n  d: x\n");
+}
+
 TEST_CASE("config: hash is stable and changes when a value changes", "[config]") {
     const Config a = Config::parse("x:\n  v: 1\n  w: 2\n", "a.yaml");
     const Config same_other_order = Config::parse("x:\n  w: 2\n  v: 1\n", "b.yaml");
