@@ -290,11 +290,13 @@ void require_suffix(std::string_view key, std::string_view suffix) {
 std::string Origin::to_string() const { return line > 0 ? file + ":" + std::to_string(line) : file; }
 
 Config::Config() : root_(std::make_unique<Node>()) {}
-Config::Config(const Config& other) : root_(std::make_unique<Node>(*other.root_)), root_file_(other.root_file_) {}
+Config::Config(const Config& other)
+    : root_(std::make_unique<Node>(*other.root_)), root_file_(other.root_file_), defaults_used_(other.defaults_used_) {}
 Config& Config::operator=(const Config& other) {
     if (this != &other) {
         root_ = std::make_unique<Node>(*other.root_);
         root_file_ = other.root_file_;
+        defaults_used_ = other.defaults_used_;
     }
     return *this;
 }
@@ -389,12 +391,28 @@ template <class T> T Config::get(std::string_view key, const Range<T>& range) co
     return value;
 }
 
+namespace {
+template <class T> std::string yaml_text(const T& value) {
+    YAML::Emitter out;
+    out << YAML::Flow << YAML::Node(value);
+    return out.c_str();
+}
+}  // namespace
+
+void Config::note_default(std::string_view key, std::string value_text) const {
+    defaults_used_[std::string(key)] = std::move(value_text);
+}
+
 template <class T> T Config::get_or(std::string_view key, T fallback) const {
-    return has(key) ? get<T>(key) : fallback;
+    if (has(key)) return get<T>(key);
+    note_default(key, yaml_text(fallback));
+    return fallback;
 }
 
 template <class T> T Config::get_or(std::string_view key, T fallback, const Range<T>& range) const {
-    return has(key) ? get<T>(key, range) : fallback;
+    if (has(key)) return get<T>(key, range);
+    note_default(key, yaml_text(fallback));
+    return fallback;
 }
 
 double Config::get_ns(std::string_view key, const Range<double>& range) const {
@@ -477,7 +495,12 @@ void Config::check_all_used() const {
 std::string Config::resolved_yaml(DumpOrigins origins) const {
     YAML::Emitter out;
     emit(out, *root_, false, origins == DumpOrigins::yes);
-    return std::string(out.c_str()) + "\n";
+    std::string text = std::string(out.c_str()) + "\n";
+    if (origins == DumpOrigins::yes && !defaults_used_.empty()) {
+        text += "# Defaults the model used for keys that no file or --set gives:\n";
+        for (const auto& [key, value] : defaults_used_) text += "#   " + key + ": " + value + "\n";
+    }
+    return text;
 }
 
 std::string Config::canonical_yaml() const {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,7 +111,9 @@ public:
     std::vector<std::string> unused_keys() const;
 
     // The resolved tree (after includes, overrides and set()) as YAML, in file order; with
-    // DumpOrigins::yes every value carries a "# file:line" comment.
+    // DumpOrigins::yes every value carries a "# file:line" comment, and a closing comment block
+    // lists the defaults the model used for keys no file set (get_or, get_enum_or), so the file
+    // shows every value a run used and still loads as the same configuration.
     std::string resolved_yaml(DumpOrigins origins = DumpOrigins::no) const;
     // Keys sorted, no comments: the text hash() is taken of.
     std::string canonical_yaml() const;
@@ -128,9 +131,11 @@ private:
     const Node& leaf(std::string_view key) const;
     [[noreturn]] void fail(const Node& node, std::string_view key, const std::string& expected) const;
     [[noreturn]] void fail_choice(std::string_view key, const std::vector<std::string>& names) const;
+    void note_default(std::string_view key, std::string value_text) const;
 
     std::unique_ptr<Node> root_;
     std::string root_file_;
+    mutable std::map<std::string, std::string> defaults_used_;   // key -> the fallback's YAML text
 };
 
 template <class E>
@@ -147,7 +152,10 @@ E Config::get_enum(std::string_view key, std::initializer_list<std::pair<std::st
 template <class E>
 E Config::get_enum_or(std::string_view key, E fallback,
                       std::initializer_list<std::pair<std::string_view, E>> choices) const {
-    return has(key) ? get_enum<E>(key, choices) : fallback;
+    if (has(key)) return get_enum<E>(key, choices);
+    for (const auto& [name, value] : choices)
+        if (value == fallback) note_default(key, std::string(name));
+    return fallback;
 }
 
 // FNV-1a 64-bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3).

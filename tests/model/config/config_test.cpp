@@ -202,6 +202,23 @@ TEST_CASE("config: the resolved dump keeps block style after a list", "[config]"
     CHECK(cfg.resolved_yaml() == "a:\n  l: [1, 2]\nb:\n  c: 1\n  d: x\n");
 }
 
+TEST_CASE("config: the annotated dump lists the defaults the model used, as comments", "[config]") {
+    enum class Mode { fast, slow };
+    const Config cfg = Config::parse("a:\n  b: 1\n", "d.yaml");
+    CHECK(cfg.get<int>("a.b") == 1);
+    CHECK(cfg.get_or<int>("a.c", 7) == 7);
+    CHECK(cfg.get_or<double>("a.d", 1.75, at_least(0.0)) == 1.75);
+    CHECK(cfg.get_enum_or<Mode>("a.e", Mode::slow, {{"fast", Mode::fast}, {"slow", Mode::slow}}) == Mode::slow);
+    const std::string dump = cfg.resolved_yaml(DumpOrigins::yes);
+    CHECK(dump == "a:\n  b: 1  # d.yaml:2\n"
+                  "# Defaults the model used for keys that no file or --set gives:\n"
+                  "#   a.c: 7\n#   a.d: 1.75\n#   a.e: slow\n");
+    // Only comments: the file loads as the same configuration, with no new keys.
+    const Config again = Config::parse(dump, "resolved.yaml");
+    CHECK(again.hash() == cfg.hash());
+    CHECK_FALSE(again.has("a.c"));
+}
+
 TEST_CASE("config: hash is stable and changes when a value changes", "[config]") {
     const Config a = Config::parse("x:\n  v: 1\n  w: 2\n", "a.yaml");
     const Config same_other_order = Config::parse("x:\n  w: 2\n  v: 1\n", "b.yaml");
