@@ -167,6 +167,27 @@ TEST_CASE("plensim depth on a rendered scene exits 0 and writes depth.pfm, depth
     CHECK(summary["timing_ms"]["total"].get<double>() >= 0.0);
 }
 
+TEST_CASE("plensim depth --always-searched 1.5 stops pixels after the two l_n = 1 targets", "[cli]") {
+    // By default l_n = 1 and sqrt3 (2 + 2 targets) are always searched, so no valid pixel visits
+    // fewer than 4 targets; with 1.5 a pixel without a match at l_n = 1 stops after 2.
+    const TempDir tmp("depth_always");
+    const SmallScene s(tmp);
+    const RunResult a = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "default"));
+    const RunResult b = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "strict") + " --always-searched 1.5");
+    REQUIRE(a.status == 0);
+    REQUIRE(b.status == 0);
+    const nlohmann::json wa = nlohmann::json::parse(read_file(tmp / "default/summary.json"));
+    const nlohmann::json wb = nlohmann::json::parse(read_file(tmp / "strict/summary.json"));
+    CHECK(wa["params"]["always_searched_max_distance"].get<double>() == 1.75);
+    CHECK(wb["params"]["always_searched_max_distance"].get<double>() == 1.5);
+    const std::vector<int> ha = wa["work"]["targets_visited_histogram"].get<std::vector<int>>();
+    const std::vector<int> hb = wb["work"]["targets_visited_histogram"].get<std::vector<int>>();
+    REQUIRE(ha.size() > 4);
+    REQUIRE(hb.size() > 4);
+    CHECK(ha[2] == 0);
+    CHECK(hb[2] > 0);
+}
+
 TEST_CASE("plensim depth writes the golden model's depth map and its metrics", "[cli]") {
     const TempDir tmp("depth_golden");
     const SmallScene s(tmp);
