@@ -253,6 +253,29 @@ TEST_CASE("The VCD and the transaction trace show the same events at the same ti
     fs::remove_all(dir);
 }
 
+TEST_CASE("The census stage's stalled slices in the trace cover exactly the VCD's stalled intervals", "[trace]") {
+    const fs::path dir = scratch_dir("stalled");
+    const traced_run r = run_traced(dir, (dir / "run.vcd").string());
+    const vcd v = read_vcd(dir / "run.vcd");
+    const track_names n = names_of(r.trace);
+    const int stalled_track = n.tid.at({n.pid.at("Plen-Module"), "census stalled"});
+    std::uint64_t trace_ps = 0, vcd_ps = 0, rose = 0;
+    std::size_t slices = 0, intervals = 0;
+    for (const auto& e : r.trace["traceEvents"])
+        if (e["ph"] == "X" && e["tid"] == stalled_track) {
+            trace_ps += ps_of_us(e["dur"].get<double>());
+            ++slices;
+        }
+    for (const auto& [t, value] : v.changes.at(v.id("plen.census.stalled"))) {
+        if (value == "1") rose = t;
+        if (value == "0" && t > 0) vcd_ps += t - rose, ++intervals;
+    }
+    REQUIRE(slices > 0);
+    CHECK(trace_ps == vcd_ps);
+    CHECK(slices <= intervals);   // intervals that touch in one time step merge into one slice
+    fs::remove_all(dir);
+}
+
 TEST_CASE("Without --trace-tx no trace file is written", "[trace]") {
     const fs::path dir = scratch_dir("off");
     const fs::path before = fs::current_path();
