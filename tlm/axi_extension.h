@@ -29,7 +29,9 @@ struct axi_extension : tlm::tlm_extension<axi_extension> {
   std::uint8_t prot = 0;              // AxPROT
   bool lite = false;                  // AXI4-Lite: single 32-bit beat
   // Model bookkeeping, not AXI signals:
-  std::string issuing_port;           // name of the port that accepted the command
+  // name() of the port that accepted the command: a pointer, since a string copy per burst was a
+  // measurable share of the DDR-census runs (the port module outlives every transaction).
+  const char* issuing_port = nullptr;
   sc_core::sc_time issue_time = sc_core::SC_ZERO_TIME;  // when the port accepted it
 
   tlm::tlm_extension_base* clone() const override { return new axi_extension(*this); }
