@@ -82,14 +82,15 @@ void OutputDir::remove_created() {
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {
     cmd.add_option("--window", p.census_window, "census window size: 3, 5 or 7")->capture_default_str();
+    const std::string image_name = census_neighbourhood_name(CensusNeighbourhood::image);
     cmd.add_option_function<std::string>(
            "--census-neighbourhood",
-           [&p](const std::string& v) {
-               p.census_neighbourhood = v == "image" ? CensusNeighbourhood::image : CensusNeighbourhood::micro_image;
+           [&p, image_name](const std::string& v) {
+               p.census_neighbourhood = v == image_name ? CensusNeighbourhood::image : CensusNeighbourhood::micro_image;
            },
            "window pixels the census compares: image (every one, Section 5.4; the default) or micro_image (the "
            "valid pixels of the centre's micro-image)")
-        ->check(CLI::IsMember({"image", "micro_image"}));
+        ->check(CLI::IsMember({image_name, std::string(census_neighbourhood_name(CensusNeighbourhood::micro_image))}));
     cmd.add_option("--l-max", p.l_max, "largest baseline searched, in lens diameters")->capture_default_str();
     cmd.add_option("--always-searched", p.always_searched_max_distance,
                    "distance groups up to this baseline (lens diameters) are searched without a match before them "
@@ -107,16 +108,15 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
 void finish_algorithm_options(AlgorithmParams& p, const std::string& spec) {
     if (!spec.empty()) {
         // Two whole numbers and nothing else ("8.8x" or "8.8.8" are errors, not 8.8).
-        const auto whole = [&spec](std::string_view text, int& out) {
+        const auto whole = [](std::string_view text, int& out) {
             const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), out);
-            if (text.empty() || error != std::errc() || stop != text.data() + text.size())
-                throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
+            return !text.empty() && error == std::errc() && stop == text.data() + text.size();
         };
         const auto dot = spec.find('.');
-        if (dot == std::string::npos) throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
         const std::string_view all(spec);
-        whole(all.substr(0, dot), p.fixed_point.integer_bits);
-        whole(all.substr(dot + 1), p.fixed_point.fraction_bits);
+        if (dot == std::string::npos || !whole(all.substr(0, dot), p.fixed_point.integer_bits) ||
+            !whole(all.substr(dot + 1), p.fixed_point.fraction_bits))
+            throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
         p.arithmetic = DepthArithmetic::fixed_point;
     }
     p.validate();

@@ -47,8 +47,7 @@ void register_run_command(CLI::App& app, int& status) {
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         const OutputDir output_dir(opt->out_dir);
         const std::filesystem::path dir(opt->out_dir);
-        const std::string vcd = opt->vcd.empty() ? "" : opt->vcd;
-        const system::frame_outputs out = system::run_frame(cfg, in, vcd, opt->trace_tx, opt->trace_tx_limit);
+        const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit);
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;

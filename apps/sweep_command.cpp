@@ -37,14 +37,16 @@ std::string absolute_from(const fs::path& base_dir, const std::string& p) {
     return (path.is_absolute() ? path : base_dir / path).lexically_normal().string();
 }
 
-// The model fingerprint a sweep directory's rows were computed with ("" when sweep.json is absent
-// or names none: a directory written before fingerprints existed).
+// The model fingerprint a sweep's rows were computed with, from its sweep.json ("" when it names
+// none: a directory written before fingerprints existed).
+std::string recorded_sources(const nlohmann::ordered_json& sweep_json) {
+    if (!sweep_json.is_object() || !sweep_json.contains("plensim_sources") || !sweep_json["plensim_sources"].is_string())
+        return "";
+    return sweep_json["plensim_sources"].get<std::string>();
+}
 std::string recorded_sources(const fs::path& dir) {
     std::ifstream in(dir / "sweep.json", std::ios::binary);
-    if (!in) return "";
-    const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-    if (!m.is_object() || !m.contains("plensim_sources") || !m["plensim_sources"].is_string()) return "";
-    return m["plensim_sources"].get<std::string>();
+    return in ? recorded_sources(nlohmann::ordered_json::parse(in, nullptr, false)) : "";
 }
 
 // Rows of another build of plensim are not this build's results (the model may have changed), so
@@ -330,14 +332,15 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     progress.finish();
 
     store.finalize();
-    sweep::write_report(o.out_dir, "Sweep " + spec.name, columns, axes_of(meta), store.rows());
+    const std::vector<sweep::AxisInfo> axes = axes_of(meta);
+    sweep::write_report(o.out_dir, "Sweep " + spec.name, columns, axes, store.rows());
     std::map<std::string, int> by_status;
     for (const Row& r : store.rows()) ++by_status[r.value("status", std::string())];
     std::string summary;
     for (const auto& [s, n] : by_status) summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + s;
     std::printf("sweep '%s': %zu rows (%s); wrote %s/results.csv, results.jsonl, report.html\n", spec.name.c_str(),
                 store.rows().size(), summary.c_str(), o.out_dir.c_str());
-    std::printf("sweep '%s': %s\n", spec.name.c_str(), sweep::fastest_summary(axes_of(meta), store.rows()).c_str());
+    std::printf("sweep '%s': %s\n", spec.name.c_str(), sweep::fastest_summary(axes, store.rows()).c_str());
     return 0;
 }
 
@@ -354,9 +357,9 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         if (meta.is_null()) meta = m;
         else if (m["columns"] != meta["columns"] || m["axes"] != meta["axes"])
             throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + " (columns or axes differ)"));
-        else if (recorded_sources(d) != recorded_sources(dirs.front()))
+        else if (recorded_sources(m) != recorded_sources(meta))
             throw InputError(located(mp, 0, "results of another plensim build than " + dirs.front() + " (sources " +
-                                                recorded_sources(d) + " against " + recorded_sources(dirs.front()) + ")"));
+                                                recorded_sources(m) + " against " + recorded_sources(meta) + ")"));
         for (Row& r : sweep::read_jsonl((fs::path(d) / "results.jsonl").string())) rows.push_back(std::move(r));
     }
     const std::size_t before = rows.size();
@@ -367,14 +370,14 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
     sweep::write_file_durable((out / "results.jsonl").string(), sweep::jsonl_text(rows));
     sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
-    sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns,
-                        axes_of(nlohmann::json::parse(meta.dump())), rows);
+    const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(meta.dump()));
+    sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);
     const std::size_t total = meta.value("total_points", std::size_t{0});
     std::printf("merge: %zu rows from %zu directories (%zu duplicates dropped)", rows.size(), dirs.size(),
                 before - rows.size());
     if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);
     std::printf("; wrote %s\n", out_dir.c_str());
-    std::printf("merge: %s\n", sweep::fastest_summary(axes_of(nlohmann::json::parse(meta.dump())), rows).c_str());
+    std::printf("merge: %s\n", sweep::fastest_summary(axes, rows).c_str());
     return 0;
 }
 

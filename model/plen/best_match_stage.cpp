@@ -184,18 +184,11 @@ void best_match_stage::run() {
         // the m_axi data HLS scheduled too early (stalled) pixel by pixel.
         std::uint64_t compute = 0, stall = 0, compute_waited = 0, stall_waited = 0;
         auto catch_up = [&] {
-            if (compute > compute_waited) {
-                busy.write(true);
-                sc_core::wait(f_.clock * static_cast<double>(compute - compute_waited));
-                busy.write(false);
-                compute_waited = compute;
-            }
-            if (stall > stall_waited) {
-                stalled.write(true);
-                sc_core::wait(f_.clock * static_cast<double>(stall - stall_waited));
-                stalled.write(false);
-                stall_waited = stall;
-            }
+            if (compute > compute_waited) spend_busy(busy, st, f_.clock, compute - compute_waited, 0);
+            if (stall > stall_waited)
+                spend_stalled(stalled, st, f_, [&] { sc_core::wait(f_.clock * static_cast<double>(stall - stall_waited)); });
+            compute_waited = compute;
+            stall_waited = stall;
         };
         if (f_.slice_search) f_.slice_search->search_slices(s, s + 1, f_.matches);   // = best_match on this slice
         for (int i = 0; i < length; ++i) {
@@ -224,9 +217,7 @@ void best_match_stage::run() {
             compute += pixel_cycles(timed);
             st.iterations += timed.targets_visited;
         }
-        catch_up();
-        st.busy_cycles += compute;
-        st.stall_cycles += stall;
+        catch_up();   // counts the slice's busy and stall cycles
         f_.match_out.publish(s + 1);
         if (!from_ddr) f_.census_out.release(std::max(0, s + 1 - f_.census_reach_back));
     }

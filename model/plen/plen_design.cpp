@@ -135,8 +135,9 @@ PlenDesign plen_design_from_config(const Config& c) {
     AlgorithmParams& a = d.algorithm;
     a.census_window = c.get_or<int>(alg + ".census_window", a.census_window, between(3, 7));
     a.census_neighbourhood = c.get_enum_or<CensusNeighbourhood>(alg + ".census_neighbourhood", a.census_neighbourhood,
-                                                                {{"image", CensusNeighbourhood::image},
-                                                                 {"micro_image", CensusNeighbourhood::micro_image}});
+                                                                {{census_neighbourhood_name(CensusNeighbourhood::image), CensusNeighbourhood::image},
+                                                                 {census_neighbourhood_name(CensusNeighbourhood::micro_image),
+                                                                  CensusNeighbourhood::micro_image}});
     a.l_max = c.get_or<double>(alg + ".l_max", a.l_max, between(1.0, 8.0));
     a.always_searched_max_distance =
         c.get_or<double>(alg + ".always_searched_max_distance", a.always_searched_max_distance, between(0.0, 8.0));

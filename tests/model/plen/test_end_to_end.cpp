@@ -14,6 +14,7 @@
 #include "kernels/synth_camera.h"
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
+#include "tests/support/vcd_reader.h"
 
 using namespace plensim;
 
@@ -44,36 +45,6 @@ system::frame_outputs run_scene(const std::string& scene_name, const std::vector
     return system::run_frame(cfg, {r.raw, r.calibration, r.truth,
                                    {{"scene", scene_name + " at " + std::to_string(scene.width_px) + " x " +
                                                   std::to_string(scene.height_px)}}});
-}
-
-// How long, in ps, and in how many intervals the 1-bit signal `name` of VCD scope `scope` is high
-// (SystemC's VCD: one `$var wire 1 <id> <name> $end` per signal, value changes `1<id>` / `0<id>`
-// after `#<time>`).
-struct high_time {
-    std::uint64_t total_ps = 0, intervals = 0;
-};
-high_time vcd_high(const std::string& vcd_text, const std::string& scope, const std::string& name) {
-    std::istringstream in(vcd_text);
-    std::vector<std::string> scopes;
-    std::string line, id;
-    std::uint64_t now = 0, rose = 0;
-    high_time h;
-    bool high = false;
-    while (std::getline(in, line)) {
-        std::istringstream words(line);
-        std::string w0, w1, w2, w3, w4;
-        words >> w0 >> w1 >> w2 >> w3 >> w4;
-        if (w0 == "$scope") scopes.push_back(w2);
-        else if (w0 == "$upscope") scopes.pop_back();
-        else if (w0 == "$var" && w2 == "1" && w4 == name && !scopes.empty() && scopes.back() == scope) id = w3;
-        else if (!w0.empty() && w0[0] == '#') now = std::stoull(w0.substr(1));
-        else if (!id.empty() && w0.size() == id.size() + 1 && w0.compare(1, std::string::npos, id) == 0) {
-            if (w0[0] == '1' && !high) high = true, rose = now;
-            if (w0[0] == '0' && high) high = false, h.total_ps += now - rose, ++h.intervals;
-        }
-    }
-    REQUIRE_FALSE(id.empty());
-    return h;
 }
 
 // A VCD path in a directory of its own, removed with the test's other files.
@@ -234,12 +205,12 @@ TEST_CASE("In the VCD of a DDR-census run the best-match stage is busy and stall
     const vcd_scratch scratch;
     const std::string& vcd = scratch.vcd;
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=ddr"}, vcd);
-    const std::string text = read_text(vcd);
+    const test::vcd v = test::read_vcd(vcd);
     const nlohmann::json& bm = out.report["stages"]["best_match"];
     const std::uint64_t cycle_ps = 5000;
     REQUIRE(bm["stall_cycles"].get<std::uint64_t>() > 0);
-    CHECK(vcd_high(text, "best_match", "stalled").total_ps == bm["stall_cycles"].get<std::uint64_t>() * cycle_ps);
-    CHECK(vcd_high(text, "best_match", "busy").total_ps == bm["busy_cycles"].get<std::uint64_t>() * cycle_ps);
+    CHECK(v.high("plen.best_match.stalled").total_ps == bm["stall_cycles"].get<std::uint64_t>() * cycle_ps);
+    CHECK(v.high("plen.best_match.busy").total_ps == bm["busy_cycles"].get<std::uint64_t>() * cycle_ps);
 }
 
 TEST_CASE("In the VCD the census stage is stalled for its reported cycles, to half a cycle per stall", "[end_to_end][vcd]") {
@@ -250,7 +221,7 @@ TEST_CASE("In the VCD the census stage is stalled for its reported cycles, to ha
     const system::frame_outputs out = run("final.yaml", {}, vcd);
     const nlohmann::json& ct = out.report["stages"]["census"];
     REQUIRE(ct["stall_cycles"].get<std::uint64_t>() > 0);
-    const high_time stalled = vcd_high(read_text(vcd), "census", "stalled");
+    const test::vcd::high_time stalled = test::read_vcd(vcd).high("plen.census.stalled");
     const auto reported_ps = static_cast<double>(ct["stall_cycles"].get<std::uint64_t>() * 5000);
     CHECK(static_cast<double>(stalled.total_ps) == Approx(reported_ps).margin(2500.0 * static_cast<double>(stalled.intervals)));
     CHECK(stalled.intervals > 1);

@@ -18,9 +18,12 @@
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
 #include "model/trace/tx_trace.h"
+#include "tests/support/vcd_reader.h"
 
 using namespace plensim;
 namespace fs = std::filesystem;
+using test::read_vcd;
+using test::vcd;
 
 namespace {
 
@@ -63,81 +66,6 @@ track_names names_of(const nlohmann::json& trace) {
     return n;
 }
 
-// Minimal VCD reader: $scope/$upscope, $var, #<time>, scalar and vector value changes.
-struct vcd {
-    std::uint64_t timescale_ps = 0;
-    std::map<std::string, std::string> id_of;                                     // full name -> id
-    std::map<std::string, std::vector<std::pair<std::uint64_t, std::string>>> changes;   // id -> (time, value)
-
-    // The id of the one variable whose dotted name ends with `suffix`.
-    std::string id(const std::string& suffix) const {
-        std::string found;
-        for (const auto& [name, i] : id_of)
-            if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-                REQUIRE(found.empty());
-                found = i;
-            }
-        REQUIRE_FALSE(found.empty());
-        return found;
-    }
-    // Time (in timescale units) of the first change after time 0 to a value other than `from`.
-    std::uint64_t first_change(const std::string& suffix, const std::string& to) const {
-        for (const auto& [t, v] : changes.at(id(suffix)))
-            if (t > 0 && v == to) return t * timescale_ps;
-        FAIL("no change of " << suffix << " to " << to);
-        return 0;
-    }
-    std::uint64_t first_change_from_zero(const std::string& suffix) const {
-        for (const auto& [t, v] : changes.at(id(suffix)))
-            if (t > 0 && v.find('1') != std::string::npos) return t * timescale_ps;
-        FAIL("no change of " << suffix);
-        return 0;
-    }
-};
-
-vcd read_vcd(const fs::path& p) {
-    vcd v;
-    std::ifstream in(p);
-    std::string tok;
-    std::vector<std::string> scopes;
-    std::uint64_t now = 0;
-    bool definitions = true;
-    while (in >> tok) {
-        if (definitions) {
-            if (tok == "$timescale") {
-                std::string a, b;   // "1 ps"
-                in >> a >> b;
-                REQUIRE(b == "ps");
-                v.timescale_ps = std::stoull(a);
-            } else if (tok == "$scope") {
-                std::string kind, name;
-                in >> kind >> name;
-                scopes.push_back(name);
-            } else if (tok == "$upscope") {
-                scopes.pop_back();
-            } else if (tok == "$var") {
-                std::string type, size, id, ref;
-                in >> type >> size >> id >> ref;
-                std::string full;
-                for (const std::string& s : scopes) full += s + ".";
-                v.id_of[full + ref] = id;
-            } else if (tok == "$enddefinitions") {
-                definitions = false;
-            }
-            continue;
-        }
-        if (tok[0] == '#') {
-            now = std::stoull(tok.substr(1));
-        } else if (tok[0] == 'b' || tok[0] == 'r') {
-            std::string id;
-            in >> id;
-            v.changes[id].emplace_back(now, tok.substr(1));
-        } else if (tok[0] == '0' || tok[0] == '1' || tok[0] == 'x' || tok[0] == 'z') {
-            v.changes[tok.substr(1)].emplace_back(now, tok.substr(0, 1));
-        }
-    }
-    return v;
-}
 
 struct traced_run {
     system::frame_outputs out;
@@ -259,20 +187,16 @@ TEST_CASE("The census stage's stalled slices in the trace cover exactly the VCD'
     const vcd v = read_vcd(dir / "run.vcd");
     const track_names n = names_of(r.trace);
     const int stalled_track = n.tid.at({n.pid.at("Plen-Module"), "census stalled"});
-    std::uint64_t trace_ps = 0, vcd_ps = 0, rose = 0;
-    std::size_t slices = 0, intervals = 0;
+    std::uint64_t trace_ps = 0, slices = 0;
     for (const auto& e : r.trace["traceEvents"])
         if (e["ph"] == "X" && e["tid"] == stalled_track) {
             trace_ps += ps_of_us(e["dur"].get<double>());
             ++slices;
         }
-    for (const auto& [t, value] : v.changes.at(v.id("plen.census.stalled"))) {
-        if (value == "1") rose = t;
-        if (value == "0" && t > 0) vcd_ps += t - rose, ++intervals;
-    }
+    const vcd::high_time stalled = v.high("plen.census.stalled");
     REQUIRE(slices > 0);
-    CHECK(trace_ps == vcd_ps);
-    CHECK(slices <= intervals);   // intervals that touch in one time step merge into one slice
+    CHECK(trace_ps == stalled.total_ps);
+    CHECK(slices <= stalled.intervals);   // intervals that touch in one time step merge into one slice
     fs::remove_all(dir);
 }
 
