@@ -9,6 +9,16 @@ file(GLOB PLENSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
      ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_executable(plensim ${PLENSIM_APP_SOURCES} $<TARGET_OBJECTS:plensim_sc_main_stub>)
 target_link_libraries(plensim PRIVATE plensim_model plensim_kernels plensim_runtime CLI11::CLI11 plensim_flags)
-target_compile_definitions(plensim PRIVATE PLENSIM_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs"
+target_compile_definitions(plensim PRIVATE PLENSIM_SOURCE_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs"
                            PLENSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(plensim plensim_source_fingerprint)   # commands.cpp and sweep_command.cpp include it
+
+# `cmake --install build --prefix P`: P/bin/plensim and P/share/plensim/configs, which the installed
+# binary finds relative to itself (apps/config_dir.cpp), so it runs without the source tree.
+include(GNUInstallDirs)
+set(PLENSIM_INSTALL_CONFIG_DIR ${CMAKE_INSTALL_DATADIR}/plensim/configs)
+file(RELATIVE_PATH PLENSIM_INSTALLED_CONFIGS_FROM_BINDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${PLENSIM_INSTALL_CONFIG_DIR})
+target_compile_definitions(plensim PRIVATE PLENSIM_INSTALLED_CONFIGS_FROM_BINDIR="${PLENSIM_INSTALLED_CONFIGS_FROM_BINDIR}")
+install(TARGETS plensim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/configs/ DESTINATION ${PLENSIM_INSTALL_CONFIG_DIR})

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "apps/commands.h"
+#include "apps/config_dir.h"
 #include "apps/sweep/runner.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -35,7 +36,7 @@ double percent_error(double model, double paper) { return paper != 0 ? 100.0 * (
 void register_paper_command(CLI::App& app, int& status) {
     struct Options {
         std::string out_dir = "out/paper";
-        std::string paper_dir = std::string(PLENSIM_CONFIG_DIR) + "/paper";
+        std::string paper_dir = (config_dir() / "paper").string();
         int jobs = 1;
         std::vector<std::string> only;
     };

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "apps/commands.h"
+#include "apps/config_dir.h"
 #include "apps/frame_input.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -10,7 +11,7 @@
 
 namespace plensim::app {
 
-std::string default_design_path() { return std::string(PLENSIM_CONFIG_DIR) + "/designs/final.yaml"; }
+std::string default_design_path() { return (config_dir() / "designs" / "final.yaml").string(); }
 
 void register_run_command(CLI::App& app, int& status) {
     struct Options {

@@ -26,7 +26,8 @@ if(CLI_TESTS)
   add_executable(plensim_cli_tests ${CLI_TESTS} $<TARGET_OBJECTS:plensim_catch_main>)
   target_link_libraries(plensim_cli_tests PRIVATE plensim_kernels Catch2::Catch2 plensim_flags)
   target_compile_definitions(plensim_cli_tests PRIVATE PLENSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                             PLENSIM_EXE="$<TARGET_FILE:plensim>")
+                             PLENSIM_EXE="$<TARGET_FILE:plensim>" PLENSIM_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                             PLENSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
   add_dependencies(plensim_cli_tests plensim)
   catch_discover_tests(plensim_cli_tests PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 endif()

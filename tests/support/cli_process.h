@@ -52,13 +52,15 @@ struct RunResult {
     std::string err;
 };
 
-// Runs PLENSIM_EXE with `args` (already quoted), stdout and stderr captured in files of `dir`,
-// no standard input; in the working directory `cwd` when given.
-inline RunResult run_plensim(const TempDir& dir, const std::string& args, const std::string& cwd = "") {
+// Runs the program `exe` with `args` (already quoted), stdout and stderr captured in files of
+// `dir`, no standard input; in the working directory `cwd` when given, with the extra environment
+// assignments `env` ("NAME=value ...", already quoted) when given.
+inline RunResult run_executable(const TempDir& dir, const std::string& exe, const std::string& args,
+                                const std::string& cwd = "", const std::string& env = "") {
     const std::string out = dir / "stdout.txt", err = dir / "stderr.txt";
     const std::string cd = cwd.empty() ? "" : "cd " + quoted(cwd) + " && ";
-    const std::string cmd = cd + "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + quoted(PLENSIM_EXE) + " " + args + " >" +
-                            quoted(out) + " 2>" + quoted(err) + " </dev/null";
+    const std::string cmd = cd + "SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1 " + env + " " + quoted(exe) + " " + args +
+                            " >" + quoted(out) + " 2>" + quoted(err) + " </dev/null";
     const int raw = std::system(cmd.c_str());
     RunResult r;
     if (raw != -1 && WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
@@ -66,6 +68,11 @@ inline RunResult run_plensim(const TempDir& dir, const std::string& args, const 
     r.out = read_file(out);
     r.err = read_file(err);
     return r;
+}
+
+// Runs PLENSIM_EXE, the plensim of this build (see run_executable).
+inline RunResult run_plensim(const TempDir& dir, const std::string& args, const std::string& cwd = "") {
+    return run_executable(dir, PLENSIM_EXE, args, cwd);
 }
 
 }  // namespace plensim::test
