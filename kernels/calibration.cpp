@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -18,6 +19,35 @@ namespace {
 
 using tinyxml2::XMLElement;
 
+// The quantity an element holds, by the units the RayCalibData format writes for it.
+enum class Quantity { pixels, angle, lens_units, virtual_depth };
+
+// Spellings of the units attribute, by what they measure. A units attribute that names another
+// quantity's unit, or a length in metric units, is an error; degrees are converted to radians; a
+// spelling not listed here is read as the format's unit (other RayCalibData readers ignore it).
+struct UnitSpelling {
+    std::string_view spelling;
+    std::string_view measures;   // "pix", "rad", "deg", "lens", "virtual_depth", "metric length"
+};
+constexpr UnitSpelling kUnitSpellings[] = {
+    {"pix", "pix"},      {"px", "pix"},          {"pixel", "pix"},         {"pixels", "pix"},
+    {"rad", "rad"},      {"radian", "rad"},      {"radians", "rad"},       {"deg", "deg"},
+    {"degree", "deg"},   {"degrees", "deg"},     {"lens", "lens"},         {"lenses", "lens"},
+    {"virtual_depth", "virtual_depth"},          {"m", "metric length"},   {"cm", "metric length"},
+    {"mm", "metric length"}, {"um", "metric length"}, {"\u00b5m", "metric length"},
+    {"\u03bcm", "metric length"}, {"micron", "metric length"}, {"nm", "metric length"},
+};
+
+std::string_view format_unit(Quantity q) {
+    switch (q) {
+        case Quantity::pixels: return "pix";
+        case Quantity::angle: return "rad";
+        case Quantity::lens_units: return "lens";
+        case Quantity::virtual_depth: return "virtual_depth";
+    }
+    return "";
+}
+
 struct XmlReader {
     const std::string& name;
 
@@ -29,6 +59,25 @@ struct XmlReader {
         const XMLElement* e = parent->FirstChildElement(tag);
         if (!e) fail(parent, "missing element <" + path + ">");
         return e;
+    }
+
+    // The factor that turns the element's value into the format's unit for `q` (1 without a units
+    // attribute); an error when the attribute names a unit of something else.
+    double unit_scale(const XMLElement* e, const std::string& path, Quantity q) const {
+        const char* units = e->Attribute("units");
+        if (units == nullptr || *units == '\0') return 1.0;
+        for (const UnitSpelling& u : kUnitSpellings) {
+            if (u.spelling != units) continue;
+            if (u.measures == format_unit(q)) return 1.0;
+            if (q == Quantity::angle && u.measures == "deg") return std::numbers::pi / 180.0;
+            fail(e, "element <" + path + "> has units '" + units + "'; plensim needs it in " +
+                        std::string(format_unit(q)));
+        }
+        return 1.0;
+    }
+
+    double number(const XMLElement* parent, const char* tag, const std::string& path, Quantity q) const {
+        return number(parent, tag, path) * unit_scale(child(parent, tag, path), path, q);
     }
 
     double number(const XMLElement* parent, const char* tag, const std::string& path) const {
@@ -52,9 +101,11 @@ struct XmlReader {
         return value;
     }
 
-    Vec2 vec(const XMLElement* parent, const char* tag, const std::string& path) const {
+    // A pair <tag units="..."><x/><y/></tag>; the units attribute is on the pair.
+    Vec2 vec(const XMLElement* parent, const char* tag, const std::string& path, Quantity q) const {
         const XMLElement* e = child(parent, tag, path);
-        return {number(e, "x", path + "/x"), number(e, "y", path + "/y")};
+        const double scale = unit_scale(e, path, q);
+        return {number(e, "x", path + "/x") * scale, number(e, "y", path + "/y") * scale};
     }
 };
 
@@ -69,17 +120,17 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
         throw InputError(located(name, root ? root->GetLineNum() : 0, "root element is not <RayCalibData>"));
     XmlReader r{name};
     Calibration c;
-    c.offset_px = r.vec(root, "offset", "offset");
-    c.diameter_px = r.number(root, "diameter", "diameter");
-    c.rotation_rad = r.number(root, "rotation", "rotation");
-    c.lens_border_px = r.number(root, "lens_border", "lens_border");
-    if (root->FirstChildElement("tcp")) c.tcp_virtual_depth = r.number(root, "tcp", "tcp");
-    c.lens_base_x = r.vec(root, "lens_base_x", "lens_base_x");
-    c.lens_base_y = r.vec(root, "lens_base_y", "lens_base_y");
+    c.offset_px = r.vec(root, "offset", "offset", Quantity::pixels);
+    c.diameter_px = r.number(root, "diameter", "diameter", Quantity::pixels);
+    c.rotation_rad = r.number(root, "rotation", "rotation", Quantity::angle);
+    c.lens_border_px = r.number(root, "lens_border", "lens_border", Quantity::pixels);
+    if (root->FirstChildElement("tcp")) c.tcp_virtual_depth = r.number(root, "tcp", "tcp", Quantity::virtual_depth);
+    c.lens_base_x = r.vec(root, "lens_base_x", "lens_base_x", Quantity::lens_units);
+    c.lens_base_y = r.vec(root, "lens_base_y", "lens_base_y", Quantity::lens_units);
     c.source.file = name;
     c.source.lens_base_x_line = root->FirstChildElement("lens_base_x")->GetLineNum();
     c.source.lens_base_y_line = root->FirstChildElement("lens_base_y")->GetLineNum();
-    if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base");
+    if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base", Quantity::lens_units);
 
     if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + std::to_string(c.diameter_px));
     if (c.lens_border_px < 0.0 || c.lens_border_px >= c.diameter_px / 2.0)
@@ -98,8 +149,9 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
         const std::string path = "lens_type id=" + std::to_string(id);
         LensTypeCalibration& lt = c.lens_types[static_cast<std::size_t>(id)];
         c.source.lens_type_line[static_cast<std::size_t>(id)] = t->GetLineNum();
-        lt.offset = r.vec(t, "offset", path + "/offset");
+        lt.offset = r.vec(t, "offset", path + "/offset", Quantity::lens_units);
         const XMLElement* range = r.child(t, "depth_range", path + "/depth_range");
+        r.unit_scale(range, path + "/depth_range", Quantity::virtual_depth);   // the range's units: a check only
         lt.depth_min = r.number(range, "min", path + "/depth_range/min");
         lt.depth_max = r.number(range, "max", path + "/depth_range/max");
         if (!(lt.depth_min < lt.depth_max)) r.fail(range, path + ": depth_range min must be below max");

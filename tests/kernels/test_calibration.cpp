@@ -1,6 +1,8 @@
 // Calibration file reading and the XML-frame convention (docs/calibration.md).
 #include <catch2/catch.hpp>
 
+#include <numbers>
+
 #include "kernels/calibration.h"
 #include "kernels/errors.h"
 #include "kernels/lattice.h"
@@ -141,6 +143,35 @@ TEST_CASE("A number must be the whole text of its element: a decimal comma or a 
 TEST_CASE("A number may have surrounding white space, a sign and an exponent", "[calibration]") {
     CHECK(parse_calibration_xml_text(with_diameter_text(" 2.05e1\n"), "ok.xml").diameter_px == 20.5);
     CHECK(parse_calibration_xml_text(with_diameter_text("+20.5"), "ok.xml").diameter_px == 20.5);
+}
+
+TEST_CASE("A length given in millimetres is an error naming the element, its line and the unit", "[calibration]") {
+    const std::string xml = calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"mm\">");
+    // line 6: the root, then <offset> over four lines, then <diameter>
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"),
+                      Contains("bad.xml:6:") && Contains("<diameter> has units 'mm'; plensim needs it in pix"));
+}
+
+TEST_CASE("A lens-unit offset given in pixels is an error naming the lens type's offset", "[calibration]") {
+    const std::string xml = calibration_xml_with("<offset units=\"lens\">", "<offset units=\"px\">");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"),
+                      Contains("<lens_type id=0/offset> has units 'px'; plensim needs it in lens"));
+}
+
+TEST_CASE("A rotation given in degrees is converted to radians", "[calibration]") {
+    // 90 deg = pi/2 rad, the R5 file's rotation
+    const std::string xml = calibration_xml_with("<rotation units=\"rad\">0.000000000000</rotation>",
+                                                 "<rotation units=\"deg\">90</rotation>");
+    CHECK(parse_calibration_xml_text(xml, "deg.xml").rotation_rad == Approx(std::numbers::pi / 2.0));
+}
+
+TEST_CASE("Other spellings of the format's units, and units the reader does not know, are read as the format's unit", "[calibration]") {
+    CHECK(parse_calibration_xml_text(calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"pixels\">"),
+                                     "ok.xml").diameter_px == 20.0);
+    CHECK(parse_calibration_xml_text(calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"sensor\">"),
+                                     "ok.xml").diameter_px == 20.0);
+    CHECK(parse_calibration_xml_text(calibration_xml_with("<diameter units=\"pix\">", "<diameter>"), "ok.xml")
+              .diameter_px == 20.0);
 }
 
 TEST_CASE("A lens type id other than one digit 0..2 is an error naming it", "[calibration]") {
