@@ -82,20 +82,18 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     const sc_time issue = addr_chan.reserve(t, cycle_);
     next_cmd = issue + cycle_;
 
-    tlm::tlm_generic_payload sub;
-    sub.set_command(gp.get_command());
-    sub.set_address(s.addr);
-    sub.set_data_ptr(gp.get_data_ptr() + (s.addr - addr));
-    sub.set_data_length(static_cast<unsigned>(s.bytes));
-    sub.set_streaming_width(static_cast<unsigned>(s.bytes));
-    sub.set_byte_enable_ptr(nullptr);
-    sub.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
     axi::axi_extension sub_ext = ext ? *ext : axi::make_incr(s.bytes, beat_bytes);
     sub_ext.burst_len_beats = s.beats;
     sub_ext.beat_size_bytes = beat_bytes;
     sub_ext.issuing_port = name();
     sub_ext.issue_time = issue;
-    axi::attach_axi(sub, sub_ext);
+    axi::payload_pool::lease lease = sub_payloads_.acquire(sub_ext);
+    tlm::tlm_generic_payload& sub = lease.payload();
+    sub.set_command(gp.get_command());
+    sub.set_address(s.addr);
+    sub.set_data_ptr(gp.get_data_ptr() + (s.addr - addr));
+    sub.set_data_length(static_cast<unsigned>(s.bytes));
+    sub.set_streaming_width(static_cast<unsigned>(s.bytes));
 
     sc_time d = issue + req_lat - now;
     m_axi_ps->b_transport(sub, d);

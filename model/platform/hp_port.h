@@ -21,6 +21,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "tlm/payload_pool.h"
 #include "tlm/resource_calendar.h"
 
 namespace plensim::trace {
@@ -80,6 +81,7 @@ class hp_port : public sc_core::sc_module {
   axi::slot_pool rd_credits_, wr_credits_;        // PS-side issuing capability
   axi::reservation_calendar ar_chan_, aw_chan_;   // one address command per PL cycle
   axi::reservation_calendar r_chan_, w_chan_;     // one data beat per PL cycle
+  axi::payload_pool sub_payloads_;                // the PS-side bursts a PL burst is cut into
   hp_port_stats stats_;
   int trace_rd_outstanding_ = 0, trace_wr_outstanding_ = 0;
   trace::tx_recorder* tx_ = nullptr;

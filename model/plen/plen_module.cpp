@@ -126,17 +126,15 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
     std::uint8_t* p = data;
     for (const axi::burst& b :
          axi::split_pl_request(addr, bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
-        tlm::tlm_generic_payload gp;
+        axi::axi_extension ext = axi::make_incr(b.bytes, beat);
+        ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
+        axi::payload_pool::lease lease = payloads_.acquire(ext);
+        tlm::tlm_generic_payload& gp = lease.payload();
         gp.set_command(command);
         gp.set_address(b.addr);
         gp.set_data_ptr(p);
         gp.set_data_length(static_cast<unsigned>(b.bytes));
         gp.set_streaming_width(static_cast<unsigned>(b.bytes));
-        gp.set_byte_enable_ptr(nullptr);
-        gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-        axi::axi_extension ext = axi::make_incr(b.bytes, beat);
-        ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
-        axi::attach_axi(gp, ext);
         // The adapter issues a burst once one of its outstanding slots is free.
         axi::slot_pool& slots = *outstanding_[static_cast<std::size_t>(hp_port)];
         const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));

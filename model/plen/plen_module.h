@@ -19,6 +19,7 @@
 #include "model/plen/plen_resources.h"
 #include "model/plen/preprocessing_stage.h"
 #include "model/platform/bram_array.h"
+#include "tlm/payload_pool.h"
 #include "tlm/resource_calendar.h"
 
 namespace plensim::trace {
@@ -79,6 +80,7 @@ private:
     frame_context frame_;
     // HLS m_axi adapter: at most `max_outstanding` bursts in flight per port (num_read/write_outstanding).
     std::array<std::unique_ptr<axi::slot_pool>, 4> outstanding_;
+    axi::payload_pool payloads_;   // the m_axi bursts' payloads, reused across bursts
     plen_control control_;
     sc_core::sc_event frame_start_;
     preprocessing_stage preprocessing_;
