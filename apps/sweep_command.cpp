@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -73,7 +74,8 @@ struct PointConfig {
 PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) {
     config::Config cfg = base_cfg;
     try {
-        for (const auto& [k, v] : p.assignments) cfg.set_assignment(k + "=" + v);
+        for (const auto& [k, v] : p.assignments)
+            if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
     } catch (const InputError& e) {
         return {"", e.what()};
     }
@@ -83,8 +85,9 @@ PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) 
 // A stored row is this sweep's result only if its point had the configuration it has now: after
 // an edit of the base design, of a file it includes or of the platform, the old rows would be
 // silently wrong. Checked before the directory's sweep.json is rewritten.
+template <typename BaseConfigOf>
 void check_same_configurations(const std::string& dir, const sweep::ResultsStore& store, const std::vector<sweep::Point>& points,
-                               std::pair<int, int> shard, const config::Config& base_cfg) {
+                               std::pair<int, int> shard, const BaseConfigOf& base_cfg_of) {
     std::map<std::string, std::string> stored;
     for (const Row& r : store.rows())
         if (r.contains("point_id") && r.contains("config_hash") && r["config_hash"].is_string())
@@ -93,7 +96,7 @@ void check_same_configurations(const std::string& dir, const sweep::ResultsStore
         if (!sweep::in_shard(p.index, shard)) continue;
         const auto it = stored.find(p.id);
         if (it == stored.end()) continue;
-        const std::string now = point_config(base_cfg, p).hash;
+        const std::string now = point_config(base_cfg_of(p), p).hash;
         if (!now.empty() && now != it->second)
             throw InputError(located(dir, 0,
                                      "point " + p.id + " was run with another configuration (config_hash " + it->second +
@@ -155,7 +158,6 @@ struct Running {
 int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const sweep::SweepSpec spec = sweep::parse_sweep_file(o.sweep_file);
     const fs::path sweep_dir = fs::absolute(fs::path(o.sweep_file)).parent_path();
-    const std::string base = absolute_from(sweep_dir, spec.base);
     std::string image = o.image.empty() ? absolute_from(sweep_dir, spec.image) : absolute_cwd(o.image);
     std::string calib = o.calib.empty() ? absolute_from(sweep_dir, spec.calib) : absolute_cwd(o.calib);
     std::string truth = o.truth.empty() ? absolute_from(sweep_dir, spec.truth) : absolute_cwd(o.truth);
@@ -164,12 +166,29 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const std::pair<int, int> shard = o.shard.empty() ? std::pair{0, 1} : sweep::parse_shard(o.shard);
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-    // The base design must load; each point's assignments are applied here too, so a value that
-    // the config rejects fails that point at once and every row gets its config_hash.
-    config::Config base_cfg = config::Config::load(base);
-    for (const auto& [k, v] : spec.fixed) base_cfg.set_assignment(k + "=" + v);
-
     const std::vector<sweep::Point> points = sweep::expand(spec);
+    // Every base design must load (the sweep's `base`, or each value of the axis `base`, loaded
+    // once per file); each point's assignments are applied here too, so a value that the config
+    // rejects fails that point at once and every row gets its config_hash.
+    auto base_of = [&](const sweep::Point& p) { return absolute_from(sweep_dir, sweep::point_base(spec, p)); };
+    std::map<std::string, config::Config> base_cfgs;
+    for (const sweep::Point& p : points) {
+        const std::string base = base_of(p);
+        if (base_cfgs.count(base)) continue;
+        std::optional<config::Config> cfg;
+        try {
+            cfg = config::Config::load(base);
+        } catch (const InputError& e) {
+            if (!spec.base.empty()) throw;
+            // A design named by the axis: say where the sweep file names it.
+            const auto axis = std::find_if(spec.axes.begin(), spec.axes.end(),
+                                           [](const sweep::Axis& a) { return a.key == sweep::kBaseAxis; });
+            throw InputError(located(spec.file, axis->line, std::string("axis 'base': ") + e.what()));
+        }
+        for (const auto& [k, v] : spec.fixed) cfg->set_assignment(k + "=" + v);
+        base_cfgs.emplace(base, std::move(*cfg));
+    }
+    auto base_cfg_of = [&](const sweep::Point& p) -> const config::Config& { return base_cfgs.at(base_of(p)); };
     const std::vector<std::string> columns = columns_of(spec);
 
     if (o.dry_run) {
@@ -199,7 +218,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     nlohmann::ordered_json meta;
     meta["name"] = spec.name;
     meta["sweep_file"] = fs::absolute(fs::path(o.sweep_file)).lexically_normal().string();
-    meta["base"] = base;
+    if (!spec.base.empty()) meta["base"] = absolute_from(sweep_dir, spec.base);
     meta["mode"] = spec.mode == sweep::CombineMode::zip ? "zip" : "cartesian";
     meta["total_points"] = points.size();
     meta["plensim_sources"] = build::kModelSources;   // the code the rows were computed with
@@ -211,7 +230,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     sweep::ResultsStore store(o.out_dir, columns);
     for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
-    check_same_configurations(o.out_dir, store, points, shard, base_cfg);
+    check_same_configurations(o.out_dir, store, points, shard, base_cfg_of);
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
 
     std::deque<Pending> todo;
@@ -229,15 +248,16 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         pend.row["point_id"] = p.id;
         for (const auto& [k, v] : p.assignments) pend.row[k] = v;
         pend.dir = (out / "points" / p.id).string();
-        const PointConfig pc = point_config(base_cfg, p);
+        const PointConfig pc = point_config(base_cfg_of(p), p);
         if (pc.error.empty()) pend.row["config_hash"] = pc.hash;
         else pend.early_error = pc.error;
-        pend.args = {"run", base, "--out", pend.dir, "--functional-cache", functional_cache, "--report-only"};
+        pend.args = {"run", base_of(p), "--out", pend.dir, "--functional-cache", functional_cache, "--report-only"};
         if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
         if (!truth.empty()) pend.args.insert(pend.args.end(), {"--truth", truth});
         for (const auto& [k, v] : spec.fixed) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
-        for (const auto& [k, v] : p.assignments) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
+        for (const auto& [k, v] : p.assignments)
+            if (k != sweep::kBaseAxis) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
         todo.push_back(std::move(pend));
     }
     if (done_in_shard)

@@ -172,6 +172,12 @@ std::uint64_t fnv1a64(const std::string& text) {
     return h;
 }
 
+std::string point_base(const SweepSpec& spec, const Point& p) {
+    for (const auto& [k, v] : p.assignments)
+        if (k == kBaseAxis) return v;
+    return spec.base;
+}
+
 std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments) {
     auto sorted = assignments;
     std::sort(sorted.begin(), sorted.end());
@@ -254,8 +260,6 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     s.name = root["name"] ? expect_string(file, root["name"], "name")
                           : std::filesystem::path(file).stem().string();
     if (root["description"]) (void)expect_string(file, root["description"], "description");
-    if (!root["base"]) throw InputError(located(file, 1, "missing key 'base' (the base design file)"));
-    s.base = expect_string(file, root["base"], "base");
     if (root["mode"]) {
         const std::string m = expect_string(file, root["mode"], "mode");
         if (m == "cartesian") s.mode = CombineMode::cartesian;
@@ -274,6 +278,17 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
         a.values = axis_values(file, a.key, it->second);
         s.axes.push_back(std::move(a));
+    }
+    if (seen.count(kBaseAxis)) {
+        if (root["base"]) fail(file, root["base"], "'base' is both a key and an axis; keep one of them");
+        const Axis& designs = *std::find_if(s.axes.begin(), s.axes.end(), [](const Axis& a) { return a.key == kBaseAxis; });
+        for (const std::string& v : designs.values)
+            if (v.empty() || v.front() == '[' || v.front() == '{')
+                throw InputError(located(file, designs.line, "axis 'base': expected design file names, got '" + v + "'"));
+    } else {
+        if (!root["base"])
+            throw InputError(located(file, 1, "missing key 'base' (the base design file, or an axis 'base' of design files)"));
+        s.base = expect_string(file, root["base"], "base");
     }
     if (s.mode == CombineMode::zip)
         for (const Axis& a : s.axes)

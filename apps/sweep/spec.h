@@ -34,7 +34,8 @@ struct Constraint {
 struct SweepSpec {
     std::string file;       // the sweep file (for messages)
     std::string name;
-    std::string base;       // base design; absolute or relative to the sweep file's directory
+    std::string base;       // base design, absolute or relative to the sweep file's directory;
+                            // empty when the axis `base` gives one design per value
     CombineMode mode = CombineMode::cartesian;
     std::vector<Axis> axes;
     std::vector<std::pair<std::string, std::string>> fixed;  // `set:` applied to every point
@@ -49,6 +50,12 @@ struct Point {
     std::string id;                                             // point_id(assignments)
     std::vector<std::pair<std::string, std::string>> assignments;  // axis key -> value, axis order
 };
+
+// The axis whose values are design files (relative to the sweep file like `base:`): each point runs
+// its own design, the other axes' keys set on top of it.
+inline constexpr const char* kBaseAxis = "base";
+// The design a point runs, as the sweep file gives it: its value of the axis `base`, or `base:`.
+std::string point_base(const SweepSpec& spec, const Point& p);
 
 // InputError "file:line: message" for malformed files (unknown keys, wrong types, zip of
 // unequal lengths, bad ranges or constraints).

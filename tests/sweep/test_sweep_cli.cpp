@@ -303,3 +303,51 @@ TEST_CASE("sweep cli: a missing base design is an error naming it", "[sweep]") {
     CHECK(r.status == 2);
     CHECK(r.err.find("nowhere.yaml") != std::string::npos);
 }
+
+TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep]") {
+    TempDir d("designs");
+    const std::string s = small_sweep(d, "");   // writes design.yaml and renders the scene
+    // A second design: the first with the target loop rolled (slower, same BRAM).
+    write_file(d / "rolled.yaml", "include: design.yaml\nplen_module:\n  best_match:\n    target_loop: {pipelined: false}\n");
+    write_file(s, "input: {image: small/raw.png, calib: small/calibration.xml}\n"
+                  "axes:\n  base: [design.yaml, rolled.yaml]\n  plen_module.memory.max_burst_beats: [16]\n"
+                  "metrics: [design.file]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
+    REQUIRE(r.status == 0);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0]["base"] == "design.yaml");
+    CHECK(rows[1]["base"] == "rolled.yaml");
+    CHECK(rows[0]["design.file"] == d / "design.yaml");
+    CHECK(rows[1]["design.file"] == d / "rolled.yaml");
+    CHECK(rows[0]["config_hash"] != rows[1]["config_hash"]);
+    CHECK(rows[1]["execution_time_ms"].get<double>() > rows[0]["execution_time_ms"].get<double>());
+    CHECK(read_file(d / "out/results.csv").rfind("point_index,point_id,base,plen_module.memory.max_burst_beats,status,", 0) == 0);
+}
+
+TEST_CASE("sweep cli: a missing design in the axis 'base' is an error naming the sweep file's line and the design", "[sweep]") {
+    TempDir d("designs_missing");
+    const std::string s = d / "s.yaml";
+    write_file(s, "axes:\n  base: [nowhere.yaml]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find(s + ":2: axis 'base': ") != std::string::npos);
+    CHECK(r.err.find(d / "nowhere.yaml") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: every shipped sweep file parses and its designs load (--dry-run)", "[sweep]") {
+    TempDir d("shipped");
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(std::string(PLENSIM_SOURCE_DIR) + "/configs/sweeps")) {
+        if (entry.path().extension() != ".yaml") continue;
+        ++files;
+        INFO(entry.path().string());
+        const RunResult r = run_plensim(d, "sweep " + quoted(entry.path().string()) + " --out " + quoted(d / "out") + " --dry-run");
+        CHECK(r.status == 0);
+        CHECK(r.err.empty());
+        CHECK_FALSE(r.out.empty());
+    }
+    CHECK(files >= 6);   // configs/sweeps/ ships six example sweeps
+}

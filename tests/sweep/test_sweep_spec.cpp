@@ -135,6 +135,28 @@ TEST_CASE("sweep: missing base, empty axes and bad ranges are errors", "[sweep]"
     CHECK(error_of("base: d.yaml\naxes:\n  a: [1]\n  a: [2]\n").find("s.yaml:") == 0);
 }
 
+TEST_CASE("sweep: an axis 'base' gives each point its own design and replaces the key 'base'", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("axes:\n  base: [a.yaml, b.yaml]\n  k.x: [1]\n", "s.yaml");
+    CHECK(s.base.empty());
+    const std::vector<Point> pts = expand(s);
+    REQUIRE(pts.size() == 2);
+    CHECK(point_base(s, pts[0]) == "a.yaml");
+    CHECK(point_base(s, pts[1]) == "b.yaml");
+    CHECK(pts[0].id != pts[1].id);   // the design is part of the point's identity
+}
+
+TEST_CASE("sweep: without an axis 'base' every point runs the key 'base'", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  k.x: [1, 2]\n", "s.yaml");
+    for (const Point& p : expand(s)) CHECK(point_base(s, p) == "d.yaml");
+}
+
+TEST_CASE("sweep: 'base' as both key and axis, or a list as a design, is an error with file and line", "[sweep]") {
+    CHECK(error_of("base: d.yaml\naxes:\n  base: [a.yaml]\n") ==
+          "s.yaml:1: 'base' is both a key and an axis; keep one of them");
+    CHECK(error_of("axes:\n  base: [[a.yaml, b.yaml]]\n") ==
+          "s.yaml:2: axis 'base': expected design file names, got '[a.yaml, b.yaml]'");
+}
+
 TEST_CASE("sweep: shards split the points by index mod N", "[sweep]") {
     CHECK(parse_shard("1/3") == std::pair<int, int>{1, 3});
     CHECK_THROWS_AS(parse_shard("3/3"), InputError);
