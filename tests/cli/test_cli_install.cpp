@@ -29,6 +29,12 @@ TEST_CASE("An installed plensim runs its default design from the installed confi
                                         tmp.path.string());
     REQUIRE(r.status == 0);
     CHECK(design_file_of(tmp / "out") == prefix + "/share/plensim/configs/designs/final.yaml");
+
+    // PLENSIM_CONFIG_DIR comes first, also for an installed binary.
+    const auto overridden = test::run_executable(tmp, prefix + "/bin/plensim", "run --out " + quoted(tmp / "out2"), "",
+                                                 "PLENSIM_CONFIG_DIR=" + quoted(tmp / "nowhere"));
+    CHECK(overridden.status == 2);
+    CHECK(overridden.err.find(tmp / "nowhere/designs/final.yaml") != std::string::npos);
 }
 
 TEST_CASE("PLENSIM_CONFIG_DIR names the configs directory the default design is read from", "[cli][install]") {
