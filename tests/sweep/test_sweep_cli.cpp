@@ -122,6 +122,25 @@ std::size_t count_lines(const std::string& path) {
     return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
 }
 
+// Runs the sweep file `sweep` into d/out with two jobs; it must succeed with `points` rows.
+std::vector<nlohmann::json> swept_rows(const TempDir& d, const std::string& sweep, std::size_t points) {
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " -j 2");
+    REQUIRE(r.status == 0);
+    std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == points);
+    return rows;
+}
+
+// Writes `text` as the sweep file d/name and runs it: refused with exit status 2 before anything is
+// written. The caller checks the error line.
+RunResult refused_sweep(const TempDir& d, const std::string& name, const std::string& text) {
+    write_file(d / name, text);
+    const RunResult r = run_plensim(d, "sweep " + quoted(d / name) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK_FALSE(fs::exists(d / "out"));
+    return r;
+}
+
 const char* kSixPoints =
     "axes:\n  plen_module.best_match.buffer_partition_slices_factor: [4, 8]\n"
     "  plen_module.memory.max_burst_beats: [4, 8, 16]\n";
@@ -131,10 +150,7 @@ const char* kSixPoints =
 TEST_CASE("sweep cli: rows stream to CSV and JSONL with status, metrics and config_hash", "[sweep]") {
     TempDir d("basic");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
-    REQUIRE(r.status == 0);
-    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
-    REQUIRE(rows.size() == 2);
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
     for (const auto& row : rows) {
         CHECK(row["status"] == "ok");
         CHECK(row["execution_time_ms"].is_number());
@@ -264,10 +280,7 @@ TEST_CASE("sweep cli: merge refuses shards of different plensim builds", "[sweep
 TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line and the sweep goes on", "[sweep]") {
     TempDir d("fail");
     const std::string s = small_sweep(d, "axes:\n  plen_module.best_match.buffer_slices: [96, 100]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
-    REQUIRE(r.status == 0);
-    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
-    REQUIRE(rows.size() == 2);
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
     CHECK(rows[0]["status"] == "ok");
     CHECK(rows[1]["status"] == "failed");
     CHECK(rows[1]["error"].get<std::string>().find("buffer_slices': 100 is not a multiple of buffer_partition_slices_factor") != std::string::npos);
@@ -287,20 +300,14 @@ TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout
 
 TEST_CASE("sweep cli: a malformed sweep file exits 2 with one line naming file and line", "[sweep]") {
     TempDir d("bad");
-    const std::string s = d / "bad.yaml";
-    write_file(s, "base: x.yaml\nmode: zip\naxes:\n  a.b: [1, 2]\n  c.d: [1]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + s + ":5: mode zip: axis 'c.d' has 1 values, axis 'a.b' has 2 (zipped axes need equal lengths)\n");
-    CHECK_FALSE(fs::exists(d / "out"));
+    const RunResult r = refused_sweep(d, "bad.yaml", "base: x.yaml\nmode: zip\naxes:\n  a.b: [1, 2]\n  c.d: [1]\n");
+    CHECK(r.err == "plensim: error: " + (d / "bad.yaml") +
+                       ":5: mode zip: axis 'c.d' has 1 values, axis 'a.b' has 2 (zipped axes need equal lengths)\n");
 }
 
 TEST_CASE("sweep cli: a missing base design is an error naming it", "[sweep]") {
     TempDir d("nobase");
-    const std::string s = d / "s.yaml";
-    write_file(s, "base: nowhere.yaml\naxes:\n  a.b: [1]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
+    const RunResult r = refused_sweep(d, "s.yaml", "base: nowhere.yaml\naxes:\n  a.b: [1]\n");
     CHECK(r.err.find("nowhere.yaml") != std::string::npos);
 }
 
@@ -312,10 +319,7 @@ TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep
     write_file(s, "input: {image: small/raw.png, calib: small/calibration.xml}\n"
                   "axes:\n  base: [design.yaml, rolled.yaml]\n  plen_module.memory.max_burst_beats: [16]\n"
                   "metrics: [design.file]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
-    REQUIRE(r.status == 0);
-    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
-    REQUIRE(rows.size() == 2);
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
     CHECK(rows[0]["base"] == "design.yaml");
     CHECK(rows[1]["base"] == "rolled.yaml");
     CHECK(rows[0]["design.file"] == d / "design.yaml");
@@ -327,14 +331,10 @@ TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep
 
 TEST_CASE("sweep cli: a missing design in the axis 'base' is an error naming the sweep file's line and the design", "[sweep]") {
     TempDir d("designs_missing");
-    const std::string s = d / "s.yaml";
-    write_file(s, "axes:\n  base: [nowhere.yaml]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err.find(s + ":2: axis 'base': ") != std::string::npos);
+    const RunResult r = refused_sweep(d, "s.yaml", "axes:\n  base: [nowhere.yaml]\n");
+    CHECK(r.err.find((d / "s.yaml") + ":2: axis 'base': ") != std::string::npos);
     CHECK(r.err.find(d / "nowhere.yaml") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(fs::exists(d / "out"));
 }
 
 TEST_CASE("sweep cli: every shipped sweep file parses and its designs load (--dry-run)", "[sweep]") {
