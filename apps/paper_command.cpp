@@ -12,6 +12,9 @@
 
 #include "apps/commands.h"
 #include "apps/config_dir.h"
+#include "apps/frame_input.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
 #include "apps/sweep/runner.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -39,6 +42,7 @@ void register_paper_command(CLI::App& app, int& status) {
         std::string paper_dir = (config_dir() / "paper").string();
         int jobs = 1;
         std::vector<std::string> only;
+        std::vector<std::string> overrides;
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("paper", "reproduce Table 3 and Table 5 of the paper on the embedded scene");
@@ -46,6 +50,9 @@ void register_paper_command(CLI::App& app, int& status) {
     cmd->add_option("--paper-dir", opt->paper_dir, "directory with the row designs and table3.yaml")->capture_default_str();
     cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str();
     cmd->add_option("--only", opt->only, "run only these row files (e.g. 08_memory_opt.yaml)");
+    cmd->add_option("--set", opt->overrides,
+                    "override a config key in every row, e.g. --set hls.maxi_latency_cycles=0 (a what-if; the "
+                    "rows' fitted constants stay as they are)");
     cmd->callback([opt, &status] {
         const std::string table_path = opt->paper_dir + "/table3.yaml";
         YAML::Node table;
@@ -67,12 +74,25 @@ void register_paper_command(CLI::App& app, int& status) {
         for (const std::string& want : opt->only)
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
                 throw InputError(table_path + ": --only " + want + ": no such row file in the table");
+        // The overrides are checked before anything runs, so a misspelt key is one error and not a
+        // table of failed rows: applied to every row, and the first row elaborated with them on the
+        // frame the rows run on (this process runs no simulation of its own).
+        if (!opt->overrides.empty() && !rows.empty()) {
+            std::vector<config::Config> configs;
+            for (const Row& r : rows) {
+                configs.push_back(config::Config::load(opt->paper_dir + "/" + r.file));
+                for (const std::string& o : opt->overrides) configs.back().set_assignment(o);
+            }
+            const FrameInput frame = load_frame_input(FrameInputOptions{});
+            system::check_design(configs.front(), {frame.image, frame.calibration, frame.truth, frame.description, ""});
+        }
         const OutputDir output_dir(opt->out_dir);
         const std::size_t measured_rows = rows.size();
         for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
         auto args_of = [&](std::size_t i) {
             std::vector<std::string> a{"run", opt->paper_dir + "/" + rows[i].file, "--out", rows[i].dir};
             if (i >= measured_rows) a.insert(a.end(), {"--set", "plen_module.worst_case_trip_counts=true"});
+            for (const std::string& o : opt->overrides) a.insert(a.end(), {"--set", o});
             return a;
         };
         // Run the rows, `jobs` at a time; each is an independent SystemC process.
@@ -105,8 +125,15 @@ void register_paper_command(CLI::App& app, int& status) {
         }
 
         nlohmann::json out;
+        out["overrides"] = opt->overrides;   // empty: the rows as configs/paper/ has them
         out["rows"] = nlohmann::json::array();
-        std::string text = "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   DSP paper/model   BPR %   AbsRel\n";
+        std::string text;
+        if (!opt->overrides.empty()) {
+            text = "overrides in every row:";
+            for (const std::string& o : opt->overrides) text += " " + o;
+            text += "\n";
+        }
+        text += "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   DSP paper/model   BPR %   AbsRel\n";
         char line[512];
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;

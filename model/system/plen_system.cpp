@@ -123,11 +123,25 @@ bool equal_work(const PixelWork& a, const PixelWork& b) {
 
 }  // namespace
 
-frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
-                        const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit) {
-    const plen::PlenDesign design = plen::plen_design_from_config(cfg);
-    const plen::OperatorLatencies ops = plen::operator_latencies_from_config(cfg);
-    std::unique_ptr<plen_system> top_owner;
+namespace {
+
+// The elaborated system for `cfg` on a frame of this calibration and size, after the checks every
+// run needs: every key read by the model, the buffers within the device's BRAM, the data path
+// within its DSPs. InputError naming the file (and key) otherwise.
+struct elaborated_system {
+    plen::PlenDesign design;
+    plen::OperatorLatencies ops;
+    std::unique_ptr<plen_system> top;
+};
+
+// Held by pointer, so that the modules may keep references to the design and the latencies.
+std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, const frame_inputs& in) {
+    auto sys = std::make_unique<elaborated_system>();
+    sys->design = plen::plen_design_from_config(cfg);
+    sys->ops = plen::operator_latencies_from_config(cfg);
+    const plen::PlenDesign& design = sys->design;
+    const plen::OperatorLatencies& ops = sys->ops;
+    std::unique_ptr<plen_system>& top_owner = sys->top;
     try {
         top_owner = std::make_unique<plen_system>("system", cfg, design, ops, in.calibration, in.image.width,
                                                   in.image.height);
@@ -163,7 +177,21 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                          std::to_string(dsp.total()) + " DSP48E2 (pre-processing " +
                          std::to_string(dsp.lens_grid + dsp.pixel_classify) + ", depth " + std::to_string(dsp.depth) +
                          "), the device has " + std::to_string(dsp_available));
+    return sys;
+}
 
+}  // namespace
+
+void check_design(const config::Config& cfg, const frame_inputs& in) { (void)elaborate_checked(cfg, in); }
+
+frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
+                        const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit) {
+    const std::unique_ptr<elaborated_system> elaborated = elaborate_checked(cfg, in);
+    const plen::PlenDesign& design = elaborated->design;
+    plen_system& top = *elaborated->top;
+    const unsigned available = top.platform.params().bram_device.bram18k_available();
+    const unsigned dsp_available = top.platform.params().dsp_device.dsp48e2_count;
+    const plen::DspUse dsp = top.plen.dsp48e2();
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
     // The transaction trace streams into a partial file that the recorder removes unless committed.
     std::unique_ptr<trace::tx_recorder> tx;

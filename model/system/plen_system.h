@@ -57,6 +57,11 @@ struct frame_outputs {
     bool golden_equal = false;  // depth, census, matches and work counters equal the golden model's
 };
 
+// Elaborates the system for `cfg` on this frame and runs the checks a run starts with (every key
+// read by the model, BRAM and DSP within the device), without simulating. InputError as a run
+// would give it. Elaborates SystemC modules, so a process can do it once, and not before a run.
+void check_design(const config::Config& cfg, const frame_inputs& inputs);
+
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
 // `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
 // at most `trace_tx_event_limit` events (0 = all); like the VCD it only appears when the run succeeds.

@@ -57,3 +57,27 @@ TEST_CASE("paper --only with a row file the table does not list is an error nami
     CHECK(r.err.find("09_no_such_row.yaml") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
+
+TEST_CASE("paper --set applies an override to every row run and records it in paper.json", "[cli][paper]") {
+    test::TempDir tmp("paper_set", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --set plen_module.memory.max_outstanding=1 --out " +
+                                        quoted(tmp / "out"));
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(read_file(tmp / "out/paper.json"));
+    CHECK(j["overrides"] == nlohmann::json::array({"plen_module.memory.max_outstanding=1"}));
+    // Both runs of the row, measured and worst case, got it.
+    for (const char* run : {"out/08_memory_opt/resolved_config.yaml", "out/08_memory_opt_worst_case/resolved_config.yaml"})
+        CHECK(read_file(tmp / run).find("max_outstanding: 1  # <command line>") != std::string::npos);
+    // One m_axi burst in flight instead of 16 slows the image stream a little: 21.45 ms, not 21.41
+    // (configs/sweeps/designs.yaml measures the same point).
+    CHECK(j["rows"][0]["model_ms"].get<double>() == Approx(21.450).epsilon(0.001));
+    CHECK(read_file(tmp / "out/paper.txt").rfind("overrides in every row: plen_module.memory.max_outstanding=1\n", 0) == 0);
+}
+
+TEST_CASE("paper --set with a key the model does not read is a one-line input error before any row runs", "[cli][paper]") {
+    test::TempDir tmp("paper_set_bad", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --set plen_module.no_such_key=1 --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: <command line>: unknown key 'plen_module.no_such_key' (not read by the model; misspelled?)\n");
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
