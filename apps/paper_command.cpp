@@ -75,16 +75,13 @@ void register_paper_command(CLI::App& app, int& status) {
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
                 throw InputError(table_path + ": --only " + want + ": no such row file in the table");
         // The overrides are checked before anything runs, so a misspelt key is one error and not a
-        // table of failed rows: applied to every row, and the first row elaborated with them on the
-        // frame the rows run on (this process runs no simulation of its own).
+        // table of failed rows: the first row elaborated with them on the frame the rows run on (every
+        // row reads the same keys; this process runs no simulation of its own).
         if (!opt->overrides.empty() && !rows.empty()) {
-            std::vector<config::Config> configs;
-            for (const Row& r : rows) {
-                configs.push_back(config::Config::load(opt->paper_dir + "/" + r.file));
-                for (const std::string& o : opt->overrides) configs.back().set_assignment(o);
-            }
+            config::Config cfg = config::Config::load(opt->paper_dir + "/" + rows.front().file);
+            for (const std::string& o : opt->overrides) cfg.set_assignment(o);
             const FrameInput frame = load_frame_input(FrameInputOptions{});
-            system::check_design(configs.front(), {frame.image, frame.calibration, frame.truth, frame.description, ""});
+            system::check_design(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
         }
         const OutputDir output_dir(opt->out_dir);
         const std::size_t measured_rows = rows.size();

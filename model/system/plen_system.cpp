@@ -132,6 +132,8 @@ struct elaborated_system {
     plen::PlenDesign design;
     plen::OperatorLatencies ops;
     std::unique_ptr<plen_system> top;
+    unsigned bram18k_available = 0, dsp48e2_available = 0;   // the device's
+    plen::DspUse dsp;                                        // the data path's
 };
 
 // Held by pointer, so that the modules may keep references to the design and the latencies.
@@ -152,7 +154,8 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
     }
     plen_system& top = *top_owner;
     cfg.check_all_used();   // a misspelt key is an error, not a silent default
-    const unsigned available = top.platform.params().bram_device.bram18k_available();
+    sys->bram18k_available = top.platform.params().bram_device.bram18k_available();
+    const unsigned available = sys->bram18k_available;
     if (top.plen.bram18k() > available) {
         std::string parts;   // the buffers, largest first, so the user sees what to shrink
         std::vector<std::pair<unsigned, std::string>> sizes;
@@ -170,8 +173,10 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
                                                               : ""));
     }
 
-    const unsigned dsp_available = top.platform.params().dsp_device.dsp48e2_count;
-    const plen::DspUse dsp = top.plen.dsp48e2();
+    sys->dsp48e2_available = top.platform.params().dsp_device.dsp48e2_count;
+    sys->dsp = top.plen.dsp48e2();
+    const unsigned dsp_available = sys->dsp48e2_available;
+    const plen::DspUse& dsp = sys->dsp;
     if (dsp.total() > static_cast<int>(dsp_available))
         throw InputError(cfg.file() + ": the design's data path needs " +
                          std::to_string(dsp.total()) + " DSP48E2 (pre-processing " +
@@ -189,9 +194,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const std::unique_ptr<elaborated_system> elaborated = elaborate_checked(cfg, in);
     const plen::PlenDesign& design = elaborated->design;
     plen_system& top = *elaborated->top;
-    const unsigned available = top.platform.params().bram_device.bram18k_available();
-    const unsigned dsp_available = top.platform.params().dsp_device.dsp48e2_count;
-    const plen::DspUse dsp = top.plen.dsp48e2();
+    const unsigned available = elaborated->bram18k_available, dsp_available = elaborated->dsp48e2_available;
+    const plen::DspUse& dsp = elaborated->dsp;
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);   // no kernel chatter on stdout
     // The transaction trace streams into a partial file that the recorder removes unless committed.
     std::unique_ptr<trace::tx_recorder> tx;
