@@ -163,7 +163,7 @@ void register_paper_command(CLI::App& app, int& status) {
                 j["model_power_w"] = rep["power"]["total_w"];
                 j["model_fps"] = rep["fps"];
                 // The measured time split as the HLS-vs-measured gap needs it: the best-match stage's
-                // scheduled cycles, and its stalls on m_axi data later than scheduled (or on back-pressure).
+                // scheduled cycles, and its stalls on m_axi data later than scheduled (back-pressure is apart).
                 const nlohmann::json& bm = rep["stages"]["best_match"];
                 j["model_best_match_busy_cycles"] = bm["busy_cycles"];
                 j["model_best_match_stall_cycles"] = bm["stall_cycles"];

@@ -30,7 +30,7 @@ private:
 }  // namespace
 
 best_match_stage::best_match_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
-    : sc_module(name), busy("busy"), stalled("stalled"), f_(frame), start_(start) {
+    : sc_module(name), busy("busy"), stalled("stalled"), blocked("blocked"), f_(frame), start_(start) {
     SC_HAS_PROCESS(best_match_stage);
     SC_THREAD(run);
 }
@@ -156,6 +156,7 @@ void best_match_stage::run_by_lens() {
 void best_match_stage::run() {
     busy.write(false);
     stalled.write(false);
+    blocked.write(false);
     sc_core::wait(start_);
     if (f_.design.best_match.census_storage == CensusStorage::lens_buffer) {
         f_.best_match_stats.start_time = sc_core::sc_time_stamp();
@@ -177,7 +178,7 @@ void best_match_stage::run() {
             census_needed_at = std::max(census_needed_at, f_.census_ready[static_cast<std::size_t>(census_seen)]);
         wait_until(census_needed_at);
         st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
-        spend_stalled(stalled, st, f_, [&] { f_.match_out.wait_for_space(s); });
+        spend_blocked(blocked, st, f_, [&] { f_.match_out.wait_for_space(s); });
 
         // Cycles of this slice so far, and how many of them have elapsed: with the codes in DDR the
         // stage keeps its local time close to the kernel's, computing (busy) and then waiting for

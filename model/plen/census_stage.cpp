@@ -50,7 +50,7 @@ frame_element_cursor::frame_element_cursor(const frame_context& f, std::uint64_t
 }
 
 census_stage::census_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
-    : sc_module(name), busy("busy"), stalled("stalled"), f_(frame), start_(start) {
+    : sc_module(name), busy("busy"), stalled("stalled"), blocked("blocked"), f_(frame), start_(start) {
     SC_HAS_PROCESS(census_stage);
     SC_THREAD(read_image);
     SC_THREAD(transform);
@@ -100,6 +100,7 @@ void census_stage::read_image() {
 void census_stage::transform() {
     busy.write(false);
     stalled.write(false);
+    blocked.write(false);
     sc_core::wait(start_);
     stage_stats& st = f_.census_stats;
     st.start_time = sc_core::sc_time_stamp();
@@ -121,8 +122,8 @@ void census_stage::transform() {
             f_.image_in.wait_for(need);
             for (int j = 0; j < need; ++j) image_needed_at = std::max(image_needed_at, f_.image_ready[static_cast<std::size_t>(j)]);
             wait_until(image_needed_at);
-            if (!to_ddr) f_.census_out.wait_for_space(s);
         });
+        if (!to_ddr) spend_blocked(blocked, st, f_, [&] { f_.census_out.wait_for_space(s); });
 
         if (f_.functional) {
             for (int i = 0; i < length; ++i) {

@@ -12,7 +12,8 @@ namespace plensim::plen {
 class census_stage : public sc_core::sc_module {
 public:
     sc_core::sc_out<bool> busy;
-    sc_core::sc_out<bool> stalled;   // waiting for memory data or for room in the output channel
+    sc_core::sc_out<bool> stalled;   // waiting for memory data
+    sc_core::sc_out<bool> blocked;   // waiting for room in the output channel (back-pressure)
 
     census_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start);
 

@@ -13,7 +13,7 @@ namespace plensim::plen {
 class depth_stage : public sc_core::sc_module {
 public:
     sc_core::sc_out<bool> busy;
-    sc_core::sc_out<bool> stalled;   // waiting for memory data or for room in the output channel
+    sc_core::sc_out<bool> stalled;   // waiting for memory (the depth map's last write response)
 
     depth_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start,
                 std::function<void()> on_frame_done);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <systemc>
@@ -40,7 +41,8 @@ public:
 struct stage_stats {
     std::string name;
     std::uint64_t busy_cycles = 0;     // computing
-    std::uint64_t stall_cycles = 0;    // waiting for memory or for space in its output channel
+    std::uint64_t stall_cycles = 0;    // waiting for memory data (reads, or the last write response)
+    std::uint64_t blocked_cycles = 0;  // waiting for room in its output channel (back-pressure)
     std::uint64_t idle_cycles = 0;     // waiting for input from the stage before it
     std::uint64_t iterations = 0;      // innermost-loop iterations issued
     std::uint64_t transactions = 0;    // memory transactions issued
@@ -141,15 +143,26 @@ inline void spend_busy(sc_core::sc_out<bool>& busy, stage_stats& st, const sc_co
     st.iterations += iterations;
 }
 
-// The stage waits for memory data or for room in its output channel (`wait_for_it`): its stall
-// signal is high meanwhile, and the time counts as stall.
+// The stage waits (`wait_for_it`) with `level` high meanwhile; the time, in whole cycles, adds to `cycles`.
+template <typename WaitForIt>
+void spend_waiting(sc_core::sc_out<bool>& level, std::uint64_t& cycles, const frame_context& f, WaitForIt&& wait_for_it) {
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    level.write(true);
+    wait_for_it();
+    level.write(false);
+    cycles += f.cycles(sc_core::sc_time_stamp() - t0);
+}
+
+// Waiting for memory data: the stage's `stalled` signal, its stall cycles.
 template <typename WaitForIt>
 void spend_stalled(sc_core::sc_out<bool>& stalled, stage_stats& st, const frame_context& f, WaitForIt&& wait_for_it) {
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    stalled.write(true);
-    wait_for_it();
-    stalled.write(false);
-    st.stall_cycles += f.cycles(sc_core::sc_time_stamp() - t0);
+    spend_waiting(stalled, st.stall_cycles, f, std::forward<WaitForIt>(wait_for_it));
+}
+
+// Waiting for room in the output channel (the next stage is behind): `blocked`, blocked cycles.
+template <typename WaitForIt>
+void spend_blocked(sc_core::sc_out<bool>& blocked, stage_stats& st, const frame_context& f, WaitForIt&& wait_for_it) {
+    spend_waiting(blocked, st.blocked_cycles, f, std::forward<WaitForIt>(wait_for_it));
 }
 
 // Waits until absolute time t (no-op when t is not in the future).

@@ -39,6 +39,8 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
     census_.stalled(stalled_ct_);
     best_match_.stalled(stalled_bm_);
     depth_.stalled(stalled_de_);
+    census_.blocked(blocked_ct_);
+    best_match_.blocked(blocked_bm_);
 
     // Channel capacities: the census line buffer holds window + 1 slices; the census buffer of
     // Fig. 16 holds C0 slices, which must cover the reach of every target along the scan axis.
@@ -161,6 +163,8 @@ void plen_module::trace(sc_core::sc_trace_file* tf) {
     sc_core::sc_trace(tf, stalled_ct_, "plen.census.stalled");
     sc_core::sc_trace(tf, stalled_bm_, "plen.best_match.stalled");
     sc_core::sc_trace(tf, stalled_de_, "plen.depth_evaluation.stalled");
+    sc_core::sc_trace(tf, blocked_ct_, "plen.census.blocked");
+    sc_core::sc_trace(tf, blocked_bm_, "plen.best_match.blocked");
     sc_core::sc_trace(tf, occ_image_, "plen.channel.image_line_buffer.slices");
     sc_core::sc_trace(tf, occ_census_, "plen.channel.census.slices");
     sc_core::sc_trace(tf, occ_match_, "plen.channel.matches.slices");
@@ -176,13 +180,16 @@ void plen_module::record_transactions(trace::tx_recorder* recorder) {
     for (std::size_t i = 0; i < tx_stage_tracks_.size(); ++i) tx_stage_tracks_[i] = recorder->add_track("Plen-Module", stages[i]);
     for (std::size_t i = 0; i < tx_stall_tracks_.size(); ++i)
         tx_stall_tracks_[i] = recorder->add_track("Plen-Module", std::string(stages[i + 1]) + " stalled");
+    for (std::size_t i = 0; i < tx_blocked_tracks_.size(); ++i)
+        tx_blocked_tracks_[i] = recorder->add_track("Plen-Module", std::string(stages[i + 1]) + " blocked");
     tx_control_track_ = recorder->add_track("Plen-Module", "control");
     // A method that only reads signals: it adds no events, so it cannot move any other process.
     sc_core::sc_spawn_options options;
     options.spawn_method();
     options.dont_initialize();
     for (const sc_core::sc_signal<bool>* s :
-         {&busy_pp_, &busy_ct_, &busy_bm_, &busy_de_, &stalled_ct_, &stalled_bm_, &stalled_de_, &ap_start_, &ap_done_})
+         {&busy_pp_, &busy_ct_, &busy_bm_, &busy_de_, &stalled_ct_, &stalled_bm_, &stalled_de_, &blocked_ct_, &blocked_bm_,
+          &ap_start_, &ap_done_})
         options.set_sensitivity(&s->value_changed_event());
     options.set_sensitivity(&interrupt);
     sc_core::sc_spawn([this] { observe_for_trace(); }, (std::string(basename()) + "_tx_observer").c_str(), &options);
@@ -196,6 +203,9 @@ void plen_module::observe_for_trace() {
     const sc_core::sc_signal<bool>* stalled[3] = {&stalled_ct_, &stalled_bm_, &stalled_de_};
     for (std::size_t i = 0; i < tx_stall_tracks_.size(); ++i)
         if (stalled[i]->event()) tx_->level(tx_stall_tracks_[i], stalled[i]->read(), now, "stalled");
+    const sc_core::sc_signal<bool>* blocked[2] = {&blocked_ct_, &blocked_bm_};
+    for (std::size_t i = 0; i < tx_blocked_tracks_.size(); ++i)
+        if (blocked[i]->event()) tx_->level(tx_blocked_tracks_[i], blocked[i]->read(), now, "blocked");
     if (ap_start_.posedge()) tx_->instant(tx_control_track_, "ap_start", now);
     if (ap_done_.posedge()) tx_->instant(tx_control_track_, "ap_done", now);
     if (interrupt.posedge()) tx_->instant(tx_control_track_, "interrupt", now);

@@ -91,13 +91,15 @@ private:
     sc_core::sc_signal<bool> busy_pp_{"busy_preprocessing"}, busy_ct_{"busy_census"}, busy_bm_{"busy_best_match"},
         busy_de_{"busy_depth"}, ap_start_{"ap_start"}, ap_done_{"ap_done"};
     sc_core::sc_signal<bool> stalled_ct_{"stalled_census"}, stalled_bm_{"stalled_best_match"}, stalled_de_{"stalled_depth"};
+    sc_core::sc_signal<bool> blocked_ct_{"blocked_census"}, blocked_bm_{"blocked_best_match"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_image_{"occupancy_image"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_census_{"occupancy_census"};
     sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_match_{"occupancy_matches"};
     void observe_for_trace();   // the transaction-trace observer (a method spawned only when tracing)
     trace::tx_recorder* tx_ = nullptr;
     std::array<std::size_t, 4> tx_stage_tracks_{};
-    std::array<std::size_t, 3> tx_stall_tracks_{};   // census, best_match, depth_evaluation
+    std::array<std::size_t, 3> tx_stall_tracks_{};     // census, best_match, depth_evaluation
+    std::array<std::size_t, 2> tx_blocked_tracks_{};   // census, best_match
     std::size_t tx_control_track_ = 0;
 };
 

@@ -98,6 +98,7 @@ namespace {
 nlohmann::json stage_json(const plen::stage_stats& s, const sc_core::sc_time& clock) {
     return {{"busy_cycles", s.busy_cycles},
             {"stall_cycles", s.stall_cycles},
+            {"blocked_cycles", s.blocked_cycles},
             {"idle_cycles", s.idle_cycles},
             {"iterations", s.iterations},
             {"achieved_ii", s.achieved_ii()},
@@ -453,11 +454,12 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     std::snprintf(line, sizeof line, "power             %.2f W (first-order model), %.2f fps/W\n",
                   r["power"]["total_w"].get<double>(), r["power"]["fps_per_w"].get<double>());
     t << line;
-    t << "stage               busy      stall       idle   achieved II   transactions\n";
+    t << "stage               busy      stall    blocked       idle   achieved II   transactions\n";
     for (const plen::stage_stats* s : {&f.preprocessing_stats, &f.census_stats, &f.best_match_stats, &f.depth_stats}) {
-        std::snprintf(line, sizeof line, "%-16s %10llu %10llu %10llu %12.3f %14llu\n", s->name.c_str(),
+        std::snprintf(line, sizeof line, "%-16s %10llu %10llu %10llu %10llu %12.3f %14llu\n", s->name.c_str(),
                       static_cast<unsigned long long>(s->busy_cycles), static_cast<unsigned long long>(s->stall_cycles),
-                      static_cast<unsigned long long>(s->idle_cycles), s->achieved_ii(),
+                      static_cast<unsigned long long>(s->blocked_cycles), static_cast<unsigned long long>(s->idle_cycles),
+                      s->achieved_ii(),
                       static_cast<unsigned long long>(s->transactions));
         t << line;
     }

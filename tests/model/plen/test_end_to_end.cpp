@@ -163,16 +163,39 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 313280);
 }
 
-TEST_CASE("Every stage's busy, stall and idle cycles fit in the frame", "[end_to_end]") {
+TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml");
     const auto accel = out.report["accelerator_cycles"].get<std::uint64_t>();
     for (const char* s : {"preprocessing", "census", "best_match", "depth_evaluation"}) {
         const auto& st = out.report["stages"][s];
         CHECK(st["busy_cycles"].get<std::uint64_t>() > 0);
         CHECK(st["busy_cycles"].get<std::uint64_t>() + st["stall_cycles"].get<std::uint64_t>() +
-                  st["idle_cycles"].get<std::uint64_t>() <=
+                  st["blocked_cycles"].get<std::uint64_t>() + st["idle_cycles"].get<std::uint64_t>() <=
               accel + 1);
     }
+}
+
+TEST_CASE("In the final design the census stage waits on the best-match stage, not on memory", "[end_to_end]") {
+    // The best-match stage is the bottleneck (busy for over 90 % of the frame), so the census loop,
+    // about 14 times faster on the small scene, spends most of its time blocked on room in the
+    // census buffer of Fig. 16; its image reads through HP0 and HP3 run ahead and make it wait
+    // only at the start.
+    const system::frame_outputs out = run("final.yaml");
+    const nlohmann::json& ct = out.report["stages"]["census"];
+    const nlohmann::json& bm = out.report["stages"]["best_match"];
+    const auto accel = out.report["accelerator_cycles"].get<double>();
+    auto cycles = [](const nlohmann::json& st, const char* kind) { return st[std::string(kind) + "_cycles"].get<double>(); };
+    const double census_lifetime = cycles(ct, "busy") + cycles(ct, "stall") + cycles(ct, "blocked") + cycles(ct, "idle");
+    CHECK(cycles(bm, "busy") > 0.9 * accel);
+    CHECK(cycles(ct, "blocked") > 0.8 * census_lifetime);
+    CHECK(cycles(ct, "stall") < 0.001 * census_lifetime);
+    CHECK(cycles(bm, "blocked") == 0);   // the depth stage keeps up
+}
+
+TEST_CASE("With the census codes in DDR the census stage is never blocked", "[end_to_end]") {
+    // It writes each slice's codes to DDR and goes on: there is no census buffer to fill.
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=ddr"});
+    CHECK(out.report["stages"]["census"]["blocked_cycles"].get<std::uint64_t>() == 0);
 }
 
 TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
@@ -193,7 +216,7 @@ TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, i
     const std::string& vcd = scratch.vcd;
     (void)run("final.yaml", {}, vcd);
     const std::string s = read_text(vcd);
-    for (const char* name : {"busy", "stalled", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
+    for (const char* name : {"busy", "stalled", "blocked", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
         CHECK(s.find(name) != std::string::npos);
     CHECK(s.find("$enddefinitions") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(vcd + ".partial." + std::to_string(::getpid()) + ".vcd"));
@@ -213,18 +236,24 @@ TEST_CASE("In the VCD of a DDR-census run the best-match stage is busy and stall
     CHECK(v.high("plen.best_match.busy").total_ps == bm["busy_cycles"].get<std::uint64_t>() * cycle_ps);
 }
 
-TEST_CASE("In the VCD the census stage is stalled for its reported cycles, to half a cycle per stall", "[end_to_end][vcd]") {
-    // It waits for image reads from DDR, whose data arrives on DDR clock edges (0.9375 ns), and for
-    // room in the census buffer; the report counts each wait in whole PL cycles (rounded).
+TEST_CASE("In the VCD the census stage is stalled and blocked for its reported cycles, to half a cycle per wait", "[end_to_end][vcd]") {
+    // Stalled: waiting for image reads from DDR, whose data arrives on DDR clock edges (0.9375 ns).
+    // Blocked: waiting for room in the census buffer. The report counts each wait in whole PL
+    // cycles (rounded).
     const vcd_scratch scratch;
     const std::string& vcd = scratch.vcd;
     const system::frame_outputs out = run("final.yaml", {}, vcd);
     const nlohmann::json& ct = out.report["stages"]["census"];
-    REQUIRE(ct["stall_cycles"].get<std::uint64_t>() > 0);
-    const test::vcd::high_time stalled = test::read_vcd(vcd).high("plen.census.stalled");
-    const auto reported_ps = static_cast<double>(ct["stall_cycles"].get<std::uint64_t>() * 5000);
-    CHECK(static_cast<double>(stalled.total_ps) == Approx(reported_ps).margin(2500.0 * static_cast<double>(stalled.intervals)));
-    CHECK(stalled.intervals > 1);
+    const test::vcd v = test::read_vcd(vcd);
+    for (const char* kind : {"stall", "blocked"}) {
+        INFO(kind);
+        const std::uint64_t reported = ct[std::string(kind) + "_cycles"].get<std::uint64_t>();
+        REQUIRE(reported > 0);
+        const test::vcd::high_time high = v.high(std::string("plen.census.") + (kind == std::string("stall") ? "stalled" : kind));
+        CHECK(static_cast<double>(high.total_ps) ==
+              Approx(static_cast<double>(reported * 5000)).margin(2500.0 * static_cast<double>(high.intervals)));
+        CHECK(high.intervals > 1);
+    }
 }
 
 TEST_CASE("A buffer set on the command line that cannot hold the targets' reach is an error naming the command line and the key", "[end_to_end]") {

@@ -181,22 +181,26 @@ TEST_CASE("The VCD and the transaction trace show the same events at the same ti
     fs::remove_all(dir);
 }
 
-TEST_CASE("The census stage's stalled slices in the trace cover exactly the VCD's stalled intervals", "[trace]") {
+TEST_CASE("The census stage's stalled and blocked slices in the trace cover exactly the VCD's intervals", "[trace]") {
     const fs::path dir = scratch_dir("stalled");
     const traced_run r = run_traced(dir, (dir / "run.vcd").string());
     const vcd v = read_vcd(dir / "run.vcd");
     const track_names n = names_of(r.trace);
-    const int stalled_track = n.tid.at({n.pid.at("Plen-Module"), "census stalled"});
-    std::uint64_t trace_ps = 0, slices = 0;
-    for (const auto& e : r.trace["traceEvents"])
-        if (e["ph"] == "X" && e["tid"] == stalled_track) {
-            trace_ps += ps_of_us(e["dur"].get<double>());
-            ++slices;
-        }
-    const vcd::high_time stalled = v.high("plen.census.stalled");
-    REQUIRE(slices > 0);
-    CHECK(trace_ps == stalled.total_ps);
-    CHECK(slices <= stalled.intervals);   // intervals that touch in one time step merge into one slice
+    for (const char* kind : {"stalled", "blocked"}) {
+        INFO(kind);
+        const int track = n.tid.at({n.pid.at("Plen-Module"), std::string("census ") + kind});
+        std::uint64_t trace_ps = 0, slices = 0;
+        for (const auto& e : r.trace["traceEvents"])
+            if (e["ph"] == "X" && e["tid"] == track) {
+                CHECK(e["name"] == kind);
+                trace_ps += ps_of_us(e["dur"].get<double>());
+                ++slices;
+            }
+        const vcd::high_time high = v.high(std::string("plen.census.") + kind);
+        REQUIRE(slices > 0);
+        CHECK(trace_ps == high.total_ps);
+        CHECK(slices <= high.intervals);   // intervals that touch in one time step merge into one slice
+    }
     fs::remove_all(dir);
 }
 
