@@ -1,7 +1,5 @@
 #include "apps/frame_input.h"
 
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 
 #include "kernels/errors.h"
@@ -18,28 +16,6 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
     cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM; 0, NaN or infinity = no truth)");
     cmd.add_option("--camera", o.camera_path, "main-lens constants for Eq. 9 (YAML)");
 }
-
-namespace {
-
-// A number for a message: 6 significant digits (23.2136, 1e+300), not std::to_string's fixed 6 decimals.
-std::string short_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
-// A calibration fits an image if its lattice lies over the image and a micro-image fits inside it.
-void check_calibration_fits(const Calibration& c, int width, int height, const std::string& calib_path) {
-    if (c.diameter_px * 2.0 > std::min(width, height))
-        throw InputError(located(calib_path, 0,
-                                 "diameter " + short_number(c.diameter_px) + " px does not fit the " +
-                                     std::to_string(width) + "x" + std::to_string(height) + " image"));
-    if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
-        throw InputError(located(calib_path, 0, "offset puts lens (0,0) outside the " + std::to_string(width) + "x" +
-                                                    std::to_string(height) + " image"));
-}
-
-}  // namespace
 
 FrameInput load_frame_input(const FrameInputOptions& o) {
     FrameInput f;
@@ -59,8 +35,8 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
     }
-    check_calibration_fits(f.calibration, f.image.width, f.image.height,
-                           o.calibration_path.empty() ? "embedded scene" : o.calibration_path);
+    if (const std::string misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.empty())
+        throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, 0, misfit));
     (void)LensLattice(f.calibration, f.image.width, f.image.height);   // bases and lens types (file:line errors)
     if (!o.truth_path.empty()) {
         DepthMap truth = read_pfm(o.truth_path);

@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -236,6 +237,20 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
     for (const auto& [name, target] : keys)
         if (*target <= 0.0) throw InputError(located(path, 0, std::string("missing key '") + name + "'"));
     return cc;
+}
+
+std::string calibration_misfit(const Calibration& c, int width, int height) {
+    // A number for a message: 6 significant digits (23.2136, 1e+300), not std::to_string's fixed 6 decimals.
+    auto number = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", v);
+        return std::string(buf);
+    };
+    const std::string image = std::to_string(width) + "x" + std::to_string(height) + " image";
+    if (c.diameter_px * 2.0 > std::min(width, height)) return "diameter " + number(c.diameter_px) + " px does not fit the " + image;
+    if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
+        return "offset puts lens (0,0) outside the " + image;
+    return "";
 }
 
 }  // namespace plensim

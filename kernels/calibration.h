@@ -49,6 +49,11 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
 void write_calibration_xml(const std::string& path, const Calibration& calibration);
 std::string calibration_to_xml_text(const Calibration& calibration);
 
+// Why a calibration does not fit a width x height image, or "" when it does: a micro-image must fit
+// twice in each direction (the search reaches the neighbours' neighbours), and the offset must keep
+// lens (0,0) over the image.
+std::string calibration_misfit(const Calibration& calibration, int width, int height);
+
 // YAML with keys focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm.
 CameraConstants read_camera_constants_yaml(const std::string& path);
 

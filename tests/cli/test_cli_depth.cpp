@@ -125,6 +125,23 @@ TEST_CASE("plensim render small writes raw.png, calibration.xml, truth.pfm and s
     CHECK(truth.height == 128);
 }
 
+TEST_CASE("plensim render of a scene whose micro-images do not fit the image is a one-line error and writes nothing", "[cli]") {
+    // 2 x 36 px micro-images do not fit 16 rows: plensim run would refuse the rendered frame.
+    const TempDir tmp("render_misfit");
+    const std::string scene = tmp / "tiny.yaml";
+    {
+        std::ofstream f(scene);
+        f << "width_px: 199\nheight_px: 16\ncamera: {diameter_px: 36}\nsurfaces: [{virtual_depth: 3}]\n";
+    }
+    const std::string out = tmp / "scene";
+    const RunResult r = run_plensim(tmp, "render " + quoted(scene) + " --out " + quoted(out));
+    CHECK(r.status == 2);
+    CHECK(r.err.find(scene) != std::string::npos);
+    CHECK(r.err.find("diameter 36 px does not fit the 199x16 image") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("plensim render small renders the built-in scene even where a directory named small exists", "[cli]") {
     // A directory is not a scene file, so the name can only mean the built-in scene.
     const TempDir tmp("render_cwd");

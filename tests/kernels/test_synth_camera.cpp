@@ -491,6 +491,14 @@ TEST_CASE("YAML scene errors name the file, the line and the key", "[synth]") {
     }
 }
 
+TEST_CASE("a YAML scene whose micro-images do not fit its image is an error, as the same frame would be in plensim run", "[synth]") {
+    // Two 12 px micro-images need 24 px; the image is 20 px high (apps/frame_input.cpp refuses such
+    // a calibration with the same words).
+    const TempDir dir("yaml_misfit");
+    const std::string path = dir.file("s.yaml", "width_px: 64\nheight_px: 20\ncamera: {diameter_px: 12}\nsurfaces: [{virtual_depth: 2}]\n");
+    REQUIRE_THROWS_WITH(read_scene_yaml(path), Catch::StartsWith(path) && Catch::Contains("diameter 12 px does not fit the 64x20 image"));
+}
+
 TEST_CASE("unknown top-level keys in a YAML scene are errors", "[synth]") {
     const TempDir dir("yaml_unknown");
     const std::string path =
