@@ -75,6 +75,13 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
     write_bytes_atomic(path, text.data(), text.size());
 }
 
+std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {
+    if (std::filesystem::is_directory(final_path)) throw InputError(final_path + ": is a directory, not a " + what);
+    std::FILE* file = std::fopen(partial_path.c_str(), "wb");
+    if (!file) throw InputError(final_path + ": cannot create the " + what + ": " + std::strerror(errno));
+    return file;
+}
+
 GreyImage read_grey_image(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(located(path, 0, "image file does not exist"));
     cv::Mat m;

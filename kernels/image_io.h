@@ -1,5 +1,6 @@
 #pragma once
 // Image and depth-map files. Every writer is atomic (temp file in the same directory + rename).
+#include <cstdio>
 #include <string>
 
 #include "kernels/plane.h"
@@ -20,5 +21,10 @@ void write_depth_png(const std::string& path, const DepthMap& map);
 
 // Writes text atomically.
 void write_text_file_atomic(const std::string& path, const std::string& text);
+
+// Opens `partial_path` for writing an output that is renamed to `final_path` when complete (a
+// trace, written while the simulation runs). A `final_path` that is a directory, or a partial file
+// that cannot be created, is an InputError naming `final_path` and `what` ("VCD file").
+std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what);
 
 }  // namespace plensim

@@ -14,6 +14,7 @@
 #include "kernels/errors.h"
 #include "kernels/functional_cache.h"
 #include "kernels/golden.h"
+#include "kernels/image_io.h"
 #include "kernels/metrics.h"
 #include "kernels/report_json.h"
 #include "model/plen/census_stage.h"
@@ -160,18 +161,28 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
     if (top.plen.bram18k() > available) {
         std::string parts;   // the buffers, largest first, so the user sees what to shrink
         std::vector<std::pair<unsigned, std::string>> sizes;
-        for (const plen::plen_buffer& b : top.plen.buffers()) sizes.emplace_back(b.array->bram18k(), b.name);
+        std::string census_banks;   // how the census buffer's size comes about, when it is the largest
+        for (const plen::plen_buffer& b : top.plen.buffers()) {
+            sizes.emplace_back(b.array->bram18k(), b.name);
+            if (b.name == "census_buffer" && b.array->banks() > 1)
+                census_banks = "; the census buffer's " + std::to_string(b.array->banks()) + " banks of " +
+                               std::to_string(b.array->bank_depth()) + " x " + std::to_string(b.array->params().width_bits) +
+                               "-bit codes take " + std::to_string(b.array->bram18k() / b.array->banks()) +
+                               " BRAM_18K each: fewer banks (buffer_partition_*_factor) or a "
+                               "narrower code (census_window) shrink it";
+        }
         std::sort(sizes.rbegin(), sizes.rend());
         for (const auto& [n, name] : sizes) parts += (parts.empty() ? "" : ", ") + name + " " + std::to_string(n);
         // Point at the key of the largest buffer: the LUT's switch, or C0 for the census buffer.
-        const std::string key = sizes.front().second == "validity_lut" ? "plen_module.best_match.validity_lut_in_bram"
-                                                                        : "plen_module.best_match.buffer_slices";
+        const bool lut_largest = sizes.front().second == "validity_lut";
+        const std::string key = lut_largest ? "plen_module.best_match.validity_lut_in_bram" : "plen_module.best_match.buffer_slices";
         throw InputError(cfg.origin(cfg.has(key) ? key : "plen_module").to_string() +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
                          (top.plen.validity_lut_entry_bytes() ? "; for a frame this size keep the validity LUT in DDR "
                                                                 "(plen_module.best_match.validity_lut_in_bram: false)"
-                                                              : ""));
+                                                              : "") +
+                         (lut_largest ? "" : census_banks));
     }
 
     sys->dsp48e2_available = top.platform.params().dsp_device.dsp48e2_count;
@@ -224,11 +235,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         partial_vcd.path = vcd_temp + ".vcd";
         // SystemC opens the file only when the simulation starts, and reports a failure there as an
         // internal error; trying it here makes an unwritable path an input error like any other.
-        if (std::filesystem::is_directory(vcd_path)) throw InputError(vcd_path + ": is a directory, not a VCD file");
-        if (std::FILE* probe = std::fopen(partial_vcd.path.c_str(), "wb"))
-            std::fclose(probe);
-        else
-            throw InputError(vcd_path + ": cannot create the VCD file: " + std::strerror(errno));
+        std::fclose(open_partial_output(vcd_path, partial_vcd.path, "VCD file"));
         tf = sc_core::sc_create_vcd_trace_file(vcd_temp.c_str());   // SystemC appends ".vcd"
         tf->set_time_unit(1, sc_core::SC_PS);   // DDR commands fall on 0.9375 ns clock edges
         top.trace(tf);

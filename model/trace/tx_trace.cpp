@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "kernels/errors.h"
+#include "kernels/image_io.h"
 
 namespace plensim::trace {
 namespace {
@@ -31,9 +32,7 @@ tx_arg tx_arg::ns(const char* key, const sc_core::sc_time& t) { return {key, kin
 tx_recorder::tx_recorder(std::string path, std::uint64_t event_limit_count)
     : path_(std::move(path)), partial_path_(path_ + ".partial." + std::to_string(::getpid())),
       buffer_(file_buffer_bytes), event_limit_count_(event_limit_count) {
-    if (std::filesystem::is_directory(path_)) throw InputError(path_ + ": is a directory, not a trace file");
-    file_ = std::fopen(partial_path_.c_str(), "wb");
-    if (!file_) throw InputError(path_ + ": cannot create the transaction trace: " + std::strerror(errno));
+    file_ = open_partial_output(path_, partial_path_, "transaction trace file");
     std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
     put("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n");
 }

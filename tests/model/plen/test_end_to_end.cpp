@@ -319,6 +319,15 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
                       Catch::Matchers::Contains("final.yaml:") && Catch::Matchers::Contains("1824"));   // buffer_slices: auto
 }
 
+TEST_CASE("A census buffer too large for the device is an error that says how its banks add up and what shrinks them", "[end_to_end][config]") {
+    // 7 x 7 window: 48-bit codes; a RAMB18 in true dual port is at most 18 bits wide, so
+    // ceil(48 / 18) = 3 per bank, and the final design's 23 x 32 = 736 banks take 2208 of 1824.
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.algorithm.census_window=7"}),
+                      Catch::Matchers::Contains("census_buffer 2208") && Catch::Matchers::Contains("the device has 1824") &&
+                          Catch::Matchers::Contains("736 banks of") && Catch::Matchers::Contains("48-bit codes take 3 BRAM_18K each") &&
+                          Catch::Matchers::Contains("buffer_partition_*_factor") && Catch::Matchers::Contains("census_window"));
+}
+
 TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 138 slices, 6 banks of 23, equal to the golden model", "[end_to_end]") {
     // rotated_noninteger: the targets reach 138 slices along the column scan (the error of the
     // paper's C0 = 92 says so), which is already a multiple of the 23-slice banks.

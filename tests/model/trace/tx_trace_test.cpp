@@ -237,15 +237,18 @@ TEST_CASE("A recorder destroyed without commit removes its partial file", "[trac
     fs::remove_all(dir);
 }
 
-TEST_CASE("An unwritable trace path is an input error", "[trace]") {
+TEST_CASE("An unwritable trace path is an input error naming it", "[trace]") {
     const config::Config cfg = config::Config::load(design("final.yaml"));
     CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", "/nonexistent-dir/trace.json"), InputError);
+    CHECK_THROWS_WITH(system::run_frame(cfg, small_scene(), "", "/nonexistent-dir/trace.json"),
+                      Catch::Contains("/nonexistent-dir/trace.json: cannot create the transaction trace file"));
 }
 
 TEST_CASE("A trace path that is a directory is an input error", "[trace]") {
     const fs::path dir = scratch_dir("trace_is_dir");
     const config::Config cfg = config::Config::load(design("final.yaml"));
-    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", dir.string()), InputError);
+    CHECK_THROWS_WITH(system::run_frame(cfg, small_scene(), "", dir.string()),
+                      Catch::Contains(dir.string() + ": is a directory, not a transaction trace file"));
     CHECK(fs::is_empty(dir));
     fs::remove_all(dir);
 }
@@ -260,7 +263,7 @@ TEST_CASE("An unwritable VCD path is an input error naming it", "[trace][vcd]") 
 TEST_CASE("A VCD path that is a directory is an input error, and no partial file is left", "[trace][vcd]") {
     const fs::path dir = scratch_dir("vcd_is_dir");
     const config::Config cfg = config::Config::load(design("final.yaml"));
-    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), dir.string()), InputError);
+    CHECK_THROWS_WITH(system::run_frame(cfg, small_scene(), dir.string()), Catch::Contains(dir.string() + ": is a directory, not a VCD file"));
     CHECK(fs::is_empty(dir));
     CHECK_FALSE(fs::exists(dir.string() + ".partial." + std::to_string(::getpid()) + ".vcd"));
     fs::remove_all(dir);
