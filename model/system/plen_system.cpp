@@ -35,9 +35,20 @@ std::uint64_t probe_pixel(const plen::frame_context& f) {
 
 }  // namespace
 
-ps_driver_params plen_system::driver_params(const platform::platform_params& p, int width, int height, unsigned lut_entry_bytes,
-                                            std::uint64_t probe_pixel) {
+ps_driver_params plen_system::driver_params(const platform::platform_params& p, std::uint64_t ddr_capacity_bytes,
+                                            const plen::frame_context& frame, unsigned lut_entry_bytes) {
+    const int width = frame.width, height = frame.height;
+    const std::uint64_t probe_pixel = plensim::system::probe_pixel(frame);
     ps_driver_params d;
+    const frame_buffer_layout buffers = lay_out_frame_buffers(
+        d.image_addr, static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height),
+        static_cast<unsigned>(frame.census_code_bytes()));
+    if (buffers.end_addr > ddr_capacity_bytes)
+        throw InputError("the " + std::to_string(width) + "x" + std::to_string(height) +
+                         " frame's buffers (image, depth map, census codes) end at byte " + std::to_string(buffers.end_addr) +
+                         " of the PS DDR, which has " + std::to_string(ddr_capacity_bytes) + " bytes");
+    d.depth_addr = buffers.depth_addr;
+    d.census_scratch_addr = buffers.census_scratch_addr;
     d.timer_base_addr = p.address_map.axi_timer.base_bytes;
     d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
     d.bram_controller_base_addr = p.address_map.axi_bram_controller.base_bytes;
@@ -57,10 +68,10 @@ plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg
     : sc_module(name), platform("zcu102", cfg), plen("plen_module", design, ops, calibration, width, height,
                                                       platform.params().bram_device.bram18k_available()),
       bram_controller("axi_bram_controller", platform.params().axi_bram_controller),
-      driver("apu", driver_params(platform.params(), width, height, plen.validity_lut_entry_bytes(), probe_pixel(plen.frame())),
+      driver("apu", driver_params(platform.params(), platform.ddr().capacity_bytes(), plen.frame(), plen.validity_lut_entry_bytes()),
              platform.gic(),
              [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }),
-      driver_params_(driver_params(platform.params(), width, height, plen.validity_lut_entry_bytes(), probe_pixel(plen.frame()))) {
+      driver_params_(driver_params(platform.params(), platform.ddr().capacity_bytes(), plen.frame(), plen.validity_lut_entry_bytes())) {
     for (int n = 0; n < 4; ++n)
         if (plen.m_axi[static_cast<std::size_t>(n)])
             plen.m_axi[static_cast<std::size_t>(n)]->bind(platform.hp_port_socket(n));

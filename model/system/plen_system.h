@@ -34,8 +34,9 @@ public:
     std::uint64_t driver_probe_offset() const { return driver_params_.result_probe_offset_bytes; }
 
 private:
-    static ps_driver_params driver_params(const platform::platform_params& p, int width, int height, unsigned lut_entry_bytes,
-                                          std::uint64_t probe_pixel);
+    // Throws InputError when the frame's buffers do not fit in the DDR.
+    static ps_driver_params driver_params(const platform::platform_params& p, std::uint64_t ddr_capacity_bytes,
+                                          const plen::frame_context& frame, unsigned lut_entry_bytes);
     ps_driver_params driver_params_;
 };
 

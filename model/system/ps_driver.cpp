@@ -6,6 +6,18 @@
 
 namespace plensim::system {
 
+frame_buffer_layout lay_out_frame_buffers(std::uint64_t image_addr, std::uint64_t pixels, unsigned census_code_bytes) {
+    const auto after = [](std::uint64_t base, std::uint64_t bytes) {
+        return base + (bytes + kFrameBufferAlignmentBytes - 1) / kFrameBufferAlignmentBytes * kFrameBufferAlignmentBytes;
+    };
+    frame_buffer_layout b;
+    b.image_addr = image_addr;
+    b.depth_addr = after(b.image_addr, pixels);
+    b.census_scratch_addr = after(b.depth_addr, pixels * sizeof(float));
+    b.end_addr = b.census_scratch_addr + pixels * census_code_bytes;
+    return b;
+}
+
 ps_driver::ps_driver(sc_core::sc_module_name name, ps_driver_params params, platform::gic& gic, bus m_axi_hpm0)
     : sc_module(name), p_(params), gic_(gic), m_axi_hpm0_(std::move(m_axi_hpm0)) {
     SC_HAS_PROCESS(ps_driver);
