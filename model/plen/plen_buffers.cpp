@@ -60,6 +60,11 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
                      complete_rows ? PartitionType::block : PartitionType::none,
                      complete_rows ? static_cast<unsigned>(window + 1) : 1u});
     const BestMatchDesign& bm = design.best_match;
+    // An on-chip census word carries its pixel's lens label beside the code: every candidate must be
+    // checked against the target micro-image, up to M per cycle in the final design, which the
+    // validity LUT's two ports could not serve; the LUT gives the reference pixel's validity and the
+    // APU's read-back (with the LUT out of BRAM the reference label comes from its word too).
+    const unsigned census_word_bits = static_cast<unsigned>(census_bits(window)) + lens_label_bits(lattice, width, height);
     if (bm.census_storage == CensusStorage::bram) {
         // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
         // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
@@ -67,14 +72,14 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
         const auto fs = static_cast<std::uint64_t>(census_buffer_slices_factor(bm));
         const auto fp = static_cast<std::uint64_t>(census_buffer_positions_factor(bm));
         const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) * ((length + fp - 1) / fp);
-        specs.push_back({"census_buffer", words, static_cast<unsigned>(census_bits(window)),
+        specs.push_back({"census_buffer", words, census_word_bits,
                          bm.buffer_partition == PartitionType::block ? PartitionType::cyclic : bm.buffer_partition,
                          static_cast<unsigned>(bm.buffer_partition_slices_factor * bm.buffer_partition_positions_factor)});
     }
     if (bm.census_storage == CensusStorage::lens_buffer) {
         // The reference micro-image and its n_T targets, each in its bounding square.
         const auto side = static_cast<std::uint64_t>(std::ceil(lattice.diameter_px())) + 1;
-        specs.push_back({"lens_buffer", (target_count + 1) * side * side, static_cast<unsigned>(census_bits(window)),
+        specs.push_back({"lens_buffer", (target_count + 1) * side * side, census_word_bits,
                          PartitionType::none, 1});
     }
     if (bm.validity_lut_in_bram)

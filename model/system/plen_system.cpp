@@ -178,7 +178,7 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
             if (b.name == "census_buffer" && b.array->banks() > 1)
                 census_banks = "; the census buffer's " + std::to_string(b.array->banks()) + " banks of " +
                                std::to_string(b.array->bank_depth()) + " x " + std::to_string(b.array->params().width_bits) +
-                               "-bit codes take " + std::to_string(b.array->bram18k() / b.array->banks()) +
+                               "-bit words (code and lens label) take " + std::to_string(b.array->bram18k() / b.array->banks()) +
                                " BRAM_18K each: fewer banks (buffer_partition_*_factor) or a "
                                "narrower code (census_window) shrink it";
         }
@@ -190,7 +190,7 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         throw InputError(cfg.origin(cfg.has(key) ? key : "plen_module").to_string() +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
-                         (top.plen.validity_lut_entry_bytes() ? "; for a frame this size keep the validity LUT in DDR "
+                         (top.plen.validity_lut_entry_bytes() ? "; for a frame this size leave the validity LUT out of BRAM "
                                                                 "(plen_module.best_match.validity_lut_in_bram: false)"
                                                               : "") +
                          (lut_largest ? "" : census_banks));
@@ -324,7 +324,11 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["bram_buffers"] = buffers;
     if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
-    r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram" : "ddr";   // resolved when `auto`
+    // Where the reference pixel's validity comes from (resolved when `auto`): the LUT in BRAM, or the
+    // label beside its census code (in the census buffer's or lens buffer's words, or read with the code from DDR).
+    r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram"
+                        : f.design.best_match.census_storage == plen::CensusStorage::ddr ? "ddr"
+                                                                                         : "with_census_codes";
     r["dsp48e2"] = dsp.total();
     r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},
                            {"pixel_classify", dsp.pixel_classify},

@@ -320,11 +320,13 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
 }
 
 TEST_CASE("A census buffer too large for the device is an error that says how its banks add up and what shrinks them", "[end_to_end][config]") {
-    // 7 x 7 window: 48-bit codes; a RAMB18 in true dual port is at most 18 bits wide, so
-    // ceil(48 / 18) = 3 per bank, and the final design's 23 x 32 = 736 banks take 2208 of 1824.
+    // 7 x 7 window: 48-bit codes, each with the 7-bit lens label of the small scene (fewer than 128
+    // lenses); a RAMB18 in true dual port is at most 18 bits wide, so ceil(55 / 18) = 4 per bank,
+    // and the final design's 23 x 32 = 736 banks take 2944 of 1824.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.algorithm.census_window=7"}),
-                      Catch::Matchers::Contains("census_buffer 2208") && Catch::Matchers::Contains("the device has 1824") &&
-                          Catch::Matchers::Contains("736 banks of") && Catch::Matchers::Contains("48-bit codes take 3 BRAM_18K each") &&
+                      Catch::Matchers::Contains("census_buffer 2944") && Catch::Matchers::Contains("the device has 1824") &&
+                          Catch::Matchers::Contains("736 banks of") &&
+                          Catch::Matchers::Contains("55-bit words (code and lens label) take 4 BRAM_18K each") &&
                           Catch::Matchers::Contains("buffer_partition_*_factor") && Catch::Matchers::Contains("census_window"));
 }
 
@@ -343,11 +345,14 @@ TEST_CASE("final.yaml's auto choices keep the paper's on the R5-like camera: C0 
     CHECK(out.report["bram18k"].get<int>() == 1639);   // as the Memory_Opt. row (test_paper_rows.cpp)
 }
 
-TEST_CASE("validity_lut_in_bram: auto keeps a 1024 x 1024 frame's LUT in DDR, and the frame runs equal to the golden model", "[end_to_end]") {
-    // With the LUT in BRAM the buffers would need 2248 BRAM_18K of the device's 1824 (the error test below).
+TEST_CASE("validity_lut_in_bram: auto leaves a 1024 x 1024 frame's LUT out of BRAM, and the frame runs equal to the golden model", "[end_to_end]") {
+    // With the LUT in BRAM the buffers would need 2248 BRAM_18K of the device's 1824 (the error test
+    // below). Without it the reference pixel's label comes with its code from the census buffer,
+    // whose 736 banks of 4 x 32 words of 24 + 12 bits (up to ~2600 lenses) take 2 RAMB18 each: 1472,
+    // plus the line buffer's 6 x 1 and the match channel's 2 (1024 x 16 bits).
     const system::frame_outputs out = run_scene("r5_default", {}, 1024, 1024);
-    CHECK(out.report["validity_lut"] == "ddr");
-    CHECK(out.report["bram18k"].get<int>() <= 1824);
+    CHECK(out.report["validity_lut"] == "with_census_codes");
+    CHECK(out.report["bram18k"].get<int>() == 1480);
     CHECK(out.golden_equal);
 }
 
