@@ -15,6 +15,10 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
     cmd.add_option("--calib", o.calibration_path, "Raytrix RayCalibData XML of the image");
     cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM; 0, NaN or infinity = no truth)");
     cmd.add_option("--camera", o.camera_path, "main-lens constants for Eq. 9 (YAML)");
+    cmd.add_option("--bayer", o.bayer,
+                   "the image is a colour sensor's one-channel Bayer mosaic with this pattern (top-left 2 x 2 block): "
+                   "rggb, bggr, grbg or gbrg; demosaiced to grey before the census (default none)")
+        ->check(CLI::IsMember({"none", "rggb", "bggr", "grbg", "gbrg"}, CLI::ignore_case));
 }
 
 FrameInput load_frame_input(const FrameInputOptions& o) {
@@ -23,6 +27,9 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         throw InputError(located(o.image_path, 0, "--image needs --calib (the RayCalibData XML of this image)"));
     if (o.image_path.empty() && !o.calibration_path.empty())
         throw InputError(located(o.calibration_path, 0, "--calib needs --image (the raw image it calibrates)"));
+    const BayerPattern bayer = bayer_pattern_from(o.bayer);
+    if (bayer != BayerPattern::none && o.image_path.empty())
+        throw InputError("--bayer " + o.bayer + " needs --image (the embedded scene is grey)");
     if (o.image_path.empty()) {
         const SceneDescription scene = builtin_scene(kDefaultSceneName);
         RenderedScene rendered = render_scene(scene);
@@ -31,9 +38,10 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         if (o.truth_path.empty()) f.truth = std::move(rendered.truth);
         f.description = {{"scene", scene.name}, {"embedded", true}};
     } else {
-        f.image = read_grey_image(o.image_path);
+        f.image = read_grey_image(o.image_path, bayer);
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
+        if (bayer != BayerPattern::none) f.description["bayer"] = to_string(bayer);
     }
     if (const std::string misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.empty())
         throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, 0, misfit));

@@ -17,6 +17,7 @@ struct FrameInputOptions {
     std::string calibration_path;
     std::string truth_path;
     std::string camera_path;
+    std::string bayer = "none";   // the colour filter array of a one-channel mosaic (kernels/image_io.h)
 };
 
 struct FrameInput {

@@ -22,6 +22,7 @@
 #include "apps/sweep/runner.h"
 #include "apps/sweep/spec.h"
 #include "kernels/errors.h"
+#include "kernels/image_io.h"
 #include "model/config/config.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
@@ -136,7 +137,7 @@ struct SweepOptions {
     int jobs = 0;
     double timeout_s = 600;
     std::string shard;
-    std::string image, calib, truth;
+    std::string image, calib, truth, bayer;
     bool dry_run = false;
     bool prune_points = false;
 };
@@ -161,6 +162,8 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     std::string image = o.image.empty() ? absolute_from(sweep_dir, spec.image) : absolute_cwd(o.image);
     std::string calib = o.calib.empty() ? absolute_from(sweep_dir, spec.calib) : absolute_cwd(o.calib);
     std::string truth = o.truth.empty() ? absolute_from(sweep_dir, spec.truth) : absolute_cwd(o.truth);
+    const std::string bayer = to_string(bayer_pattern_from(o.bayer.empty() ? (spec.bayer.empty() ? "none" : spec.bayer) : o.bayer));
+    if (bayer != "none" && image.empty()) throw InputError("--bayer " + bayer + " needs an image (input.image or --image)");
     const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
     if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
     const std::pair<int, int> shard = o.shard.empty() ? std::pair{0, 1} : sweep::parse_shard(o.shard);
@@ -255,6 +258,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
         if (!truth.empty()) pend.args.insert(pend.args.end(), {"--truth", truth});
+        if (bayer != "none") pend.args.insert(pend.args.end(), {"--bayer", bayer});
         for (const auto& [k, v] : spec.fixed) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
         for (const auto& [k, v] : p.assignments)
             if (k != sweep::kBaseAxis) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
@@ -414,6 +418,7 @@ void register_sweep_command(CLI::App& app, int& status) {
     cmd->add_option("--image", o->image, "raw image for every point (overrides the sweep file's input.image)");
     cmd->add_option("--calib", o->calib, "calibration XML for every point (overrides input.calib)");
     cmd->add_option("--truth", o->truth, "ground-truth PFM for every point (overrides input.truth)");
+    cmd->add_option("--bayer", o->bayer, "Bayer pattern of the image for every point (overrides input.bayer; plensim run --bayer)");
     cmd->add_flag("--prune-points", o->prune_points,
                   "delete DIR/points/<id> of points that ran (ok or rejected) once their row is written");
     cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments) and exit");

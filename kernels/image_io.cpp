@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -82,7 +83,41 @@ std::FILE* open_partial_output(const std::string& final_path, const std::string&
     return file;
 }
 
-GreyImage read_grey_image(const std::string& path) {
+BayerPattern bayer_pattern_from(const std::string& name) {
+    std::string lower(name);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (BayerPattern p : {BayerPattern::none, BayerPattern::rggb, BayerPattern::bggr, BayerPattern::grbg, BayerPattern::gbrg})
+        if (lower == to_string(p)) return p;
+    throw InputError("unknown Bayer pattern '" + name + "' (expected rggb, bggr, grbg, gbrg or none)");
+}
+
+std::string to_string(BayerPattern pattern) {
+    switch (pattern) {
+        case BayerPattern::rggb: return "rggb";
+        case BayerPattern::bggr: return "bggr";
+        case BayerPattern::grbg: return "grbg";
+        case BayerPattern::gbrg: return "gbrg";
+        case BayerPattern::none: break;
+    }
+    return "none";
+}
+
+namespace {
+
+int bayer_to_grey_code(BayerPattern pattern) {
+    switch (pattern) {
+        case BayerPattern::rggb: return cv::COLOR_BayerRGGB2GRAY;
+        case BayerPattern::bggr: return cv::COLOR_BayerBGGR2GRAY;
+        case BayerPattern::grbg: return cv::COLOR_BayerGRBG2GRAY;
+        case BayerPattern::gbrg: return cv::COLOR_BayerGBRG2GRAY;
+        case BayerPattern::none: break;
+    }
+    return -1;
+}
+
+}  // namespace
+
+GreyImage read_grey_image(const std::string& path, BayerPattern bayer) {
     if (!std::filesystem::exists(path)) throw InputError(located(path, 0, "image file does not exist"));
     cv::Mat m;
     {
@@ -97,7 +132,13 @@ GreyImage read_grey_image(const std::string& path) {
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
     if (m.depth() != CV_8U && m.depth() != CV_16U)
         throw InputError(located(path, 0, "unsupported bit depth (need 8 or 16 bit integer samples)"));
-    if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
+    if (bayer != BayerPattern::none) {
+        if (m.channels() != 1)
+            throw InputError(located(path, 0, "a Bayer pattern (" + to_string(bayer) + ") needs the sensor's one-channel mosaic; the image has " +
+                                                  std::to_string(m.channels()) + " channels"));
+        if (m.cols < 2 || m.rows < 2) throw InputError(located(path, 0, "a Bayer mosaic needs at least 2 x 2 pixels"));
+        cv::cvtColor(m, m, bayer_to_grey_code(bayer));
+    } else if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
     else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2GRAY);
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);

@@ -7,9 +7,17 @@
 
 namespace plensim {
 
+// The colour filter array of a raw sensor image, named by its top-left 2 x 2 block (row by row).
+enum class BayerPattern { none, rggb, bggr, grbg, gbrg };
+// "rggb", "bggr", "grbg", "gbrg" (any case) or "none"; throws InputError naming the choices.
+BayerPattern bayer_pattern_from(const std::string& name);
+std::string to_string(BayerPattern pattern);
+
 // 8- or 16-bit grey or colour PNG/TIFF/...; colour is converted to grey (ITU-R BT.601 weights),
-// 16-bit is scaled to 8 bits. Throws InputError naming the file on anything else.
-GreyImage read_grey_image(const std::string& path);
+// 16-bit is scaled to 8 bits. With a Bayer pattern the file must be one channel, the sensor's
+// mosaic as recorded by a colour camera, and is demosaiced to grey (the same weights) first.
+// Throws InputError naming the file on anything else.
+GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPattern::none);
 void write_png(const std::string& path, const GreyImage& image);
 
 // PFM, one channel, 32-bit float, little endian, stored bottom row first as the format requires.

@@ -43,3 +43,13 @@ if(SWEEP_TESTS)
   add_dependencies(plensim_sweep_tests plensim)
   catch_discover_tests(plensim_sweep_tests PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 endif()
+
+# Every test case reaches ctest under its full name (see check_test_names.cmake).
+set(PLENSIM_TEST_BINARIES $<TARGET_FILE:plensim_kernel_tests>)
+foreach(t plensim_model_tests plensim_cli_tests plensim_sweep_tests)
+  if(TARGET ${t})
+    list(APPEND PLENSIM_TEST_BINARIES $<TARGET_FILE:${t}>)
+  endif()
+endforeach()
+add_test(NAME "Every Catch test name can be run by ctest: no semicolon and no leading --"
+         COMMAND ${CMAKE_COMMAND} "-DBINARIES=${PLENSIM_TEST_BINARIES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "kernels/errors.h"
+#include "kernels/image_io.h"
 
 namespace plensim::sweep {
 
@@ -331,11 +332,19 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     for (const std::string& m : metrics) add_metric(m);
     for (const Constraint& c : s.constraints) add_metric(c.metric);
     if (const YAML::Node in = root["input"]) {
-        if (!in.IsMap()) fail(file, in, "input: expected a mapping {image, calib, truth}, got " + kind_name(in));
-        check_keys(file, in, "input", {"image", "calib", "truth"});
+        if (!in.IsMap()) fail(file, in, "input: expected a mapping {image, calib, truth, bayer}, got " + kind_name(in));
+        check_keys(file, in, "input", {"image", "calib", "truth", "bayer"});
         if (in["image"]) s.image = expect_string(file, in["image"], "input.image");
         if (in["calib"]) s.calib = expect_string(file, in["calib"], "input.calib");
         if (in["truth"]) s.truth = expect_string(file, in["truth"], "input.truth");
+        if (in["bayer"]) {
+            s.bayer = expect_string(file, in["bayer"], "input.bayer");
+            try {
+                (void)bayer_pattern_from(s.bayer);
+            } catch (const InputError& e) {
+                fail(file, in["bayer"], std::string("input.bayer: ") + e.what());
+            }
+        }
     }
     if (root["timeout_s"]) {
         const double t = expect_number(file, root["timeout_s"], "timeout_s");

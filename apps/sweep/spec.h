@@ -42,6 +42,7 @@ struct SweepSpec {
     std::vector<Constraint> constraints;
     std::vector<std::string> metrics;  // always contains execution_time_ms and bram18k
     std::string image, calib, truth;   // optional frame input, relative to the sweep file
+    std::string bayer;                 // input.bayer: the image's Bayer pattern ("" = none)
     std::optional<double> timeout_s;
 };
 

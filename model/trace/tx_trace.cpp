@@ -77,9 +77,10 @@ tx_recorder::lane& tx_recorder::lane_for(track_state& s, std::uint64_t start_ps)
 
 void tx_recorder::slice(track t, const char* name, const sc_core::sc_time& start, const sc_core::sc_time& end,
                         std::initializer_list<tx_arg> args) {
+    const std::uint64_t start_ps = to_ps(start), end_ps = std::max(start_ps, to_ps(end));
+    flush_levels_closed_before(end_ps);   // a slice is an event of the time it closes
     if (!admit()) return;
     track_state& s = tracks_[t];
-    const std::uint64_t start_ps = to_ps(start), end_ps = std::max(start_ps, to_ps(end));
     lane& l = lane_for(s, start_ps);
     l.used = true;
     l.end_ps = std::max(l.end_ps, end_ps);
@@ -87,6 +88,7 @@ void tx_recorder::slice(track t, const char* name, const sc_core::sc_time& start
 }
 
 void tx_recorder::instant(track t, const char* name, const sc_core::sc_time& at) {
+    flush_levels_closed_before(to_ps(at));
     if (!admit()) return;
     track_state& s = tracks_[t];
     if (s.lanes.empty()) s.lanes.push_back({next_tid_++, 0, false});
@@ -111,23 +113,34 @@ void tx_recorder::level(track t, bool high, const sc_core::sc_time& at, const ch
         if (s.level_open) return;
         if (s.level_pending && s.level_end_ps == at_ps) {   // closed and reopened in one time step
             s.level_pending = false;
+            --pending_levels_;
             s.level_open = true;
             return;
         }
+        flush_levels_closed_before(at_ps);
         flush_level(s);
         s.level_open = true;
         s.level_name = name;
         s.level_start_ps = at_ps;
     } else if (s.level_open) {
+        flush_levels_closed_before(at_ps);
         s.level_open = false;
         s.level_pending = true;
+        ++pending_levels_;
         s.level_end_ps = at_ps;
     }
+}
+
+void tx_recorder::flush_levels_closed_before(std::uint64_t ps) {
+    if (pending_levels_ == 0) return;
+    for (track_state& s : tracks_)
+        if (s.level_pending && s.level_end_ps < ps) flush_level(s);
 }
 
 void tx_recorder::flush_level(track_state& s) {
     if (!s.level_pending) return;
     s.level_pending = false;
+    --pending_levels_;
     if (!admit()) return;
     lane& l = lane_for(s, s.level_start_ps);
     l.used = true;
@@ -210,6 +223,7 @@ void tx_recorder::commit(const sc_core::sc_time& end) {
         if (s.level_open) {
             s.level_open = false;
             s.level_pending = true;
+            ++pending_levels_;
             s.level_end_ps = std::max(end_ps, s.level_start_ps);
         }
         flush_level(s);

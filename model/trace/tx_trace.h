@@ -90,6 +90,9 @@ private:
     bool admit();   // false once the limit is reached (counts the dropped event)
     lane& lane_for(track_state& s, std::uint64_t start_ps);
     void flush_level(track_state& s);
+    // Writes the pending levels that closed before `ps`: they can no longer reopen, and an event of
+    // a later time must not take their place under the event limit.
+    void flush_levels_closed_before(std::uint64_t ps);
     void write_slice(int pid, int tid, const char* name, std::uint64_t start_ps, std::uint64_t end_ps,
                      std::initializer_list<tx_arg> args);
     void put(const char* s);
@@ -101,6 +104,7 @@ private:
     std::vector<char> buffer_;
     std::uint64_t event_limit_count_;
     std::uint64_t events_written_ = 0, events_dropped_ = 0;
+    std::size_t pending_levels_ = 0;   // tracks with level_pending set
     std::vector<std::string> processes_;   // index + 1 = pid
     std::vector<track_state> tracks_;
     int next_tid_ = 100;   // tids unique over the file and apart from the pids

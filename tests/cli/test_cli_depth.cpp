@@ -302,8 +302,57 @@ TEST_CASE("A 16-bit PNG of the raw image gives the same depth map as the 8-bit o
     CHECK(read_pfm(out16 + "/depth.pfm") == read_pfm(out8 + "/depth.pfm"));
 }
 
+TEST_CASE("plensim depth --bayer rggb on a colour sensor's mosaic gives the depth map of that mosaic demosaiced to grey", "[cli]") {
+    // The small scene seen through an RGGB filter array of a warm-lit grey scene (R 0.5, G 1, B 0.8
+    // of the grey value); OpenCV's demosaicing to grey is the reference the option must equal.
+    const TempDir tmp("bayer");
+    const SmallScene s(tmp);
+    const cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    REQUIRE(grey.type() == CV_8UC1);
+    cv::Mat mosaic = grey.clone();
+    for (int y = 0; y < mosaic.rows; y += 2)
+        for (int x = 0; x < mosaic.cols; x += 2) {
+            mosaic.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(0.5 * grey.at<std::uint8_t>(y, x));
+            if (y + 1 < mosaic.rows && x + 1 < mosaic.cols)
+                mosaic.at<std::uint8_t>(y + 1, x + 1) = cv::saturate_cast<std::uint8_t>(0.8 * grey.at<std::uint8_t>(y + 1, x + 1));
+        }
+    cv::Mat demosaiced;
+    cv::cvtColor(mosaic, demosaiced, cv::COLOR_BayerRGGB2GRAY);
+    const std::string mosaic_png = tmp / "mosaic.png", demosaiced_png = tmp / "demosaiced.png";
+    REQUIRE(cv::imwrite(mosaic_png, mosaic));
+    REQUIRE(cv::imwrite(demosaiced_png, demosaiced));
+
+    const std::string out_bayer = tmp / "out_bayer", out_grey = tmp / "out_grey";
+    const RunResult r = run_plensim(tmp, depth_args(mosaic_png, s.calib, out_bayer) + " --bayer RGGB");
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    REQUIRE(run_plensim(tmp, depth_args(demosaiced_png, s.calib, out_grey)).status == 0);
+    CHECK(read_pfm(out_bayer + "/depth.pfm") == read_pfm(out_grey + "/depth.pfm"));
+    const RunResult plain = run_plensim(tmp, depth_args(mosaic_png, s.calib, tmp / "out_plain"));   // the mosaic as grey
+    REQUIRE(plain.status == 0);
+    CHECK_FALSE(read_pfm(tmp / "out_plain/depth.pfm") == read_pfm(out_bayer + "/depth.pfm"));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad input: status 2, one line naming the file, nothing written.
+
+TEST_CASE("Giving --bayer without --image is a one-line error: the embedded scene is grey", "[cli]") {
+    const TempDir tmp("bayer_no_image");
+    const RunResult r = run_plensim(tmp, "depth --bayer rggb --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: --bayer rggb needs --image (the embedded scene is grey)\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
+TEST_CASE("An unknown --bayer pattern is a one-line error listing the patterns", "[cli]") {
+    const TempDir tmp("bayer_unknown");
+    const SmallScene s(tmp);
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --bayer rgbg");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--bayer: rgbg not in {none,rggb,bggr,grbg,gbrg}") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
 
 TEST_CASE("A missing image file is a one-line input error naming it", "[cli]") {
     const TempDir tmp("missing_image");

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/temp_dir.h"
+
 namespace plensim::test {
 
 inline std::string read_file(const std::filesystem::path& p) {
@@ -28,23 +30,6 @@ inline void write_file(const std::filesystem::path& p, const std::string& text) 
 }
 
 inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-// A fresh directory per test case, removed at the end.
-struct TempDir {
-    std::filesystem::path path;
-    explicit TempDir(const std::string& tag, const std::string& prefix = "plensim_test_")
-        : path(std::filesystem::temp_directory_path() / (prefix + std::to_string(::getpid()) + "_" + tag)) {
-        std::filesystem::remove_all(path);
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    [[nodiscard]] std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 struct RunResult {
     int status = -1;   // exit status; 128 + signal if the process was killed by a signal

@@ -329,6 +329,15 @@ TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep
     CHECK(read_file(d / "out/results.csv").rfind("point_index,point_id,base,plen_module.memory.max_burst_beats,status,", 0) == 0);
 }
 
+TEST_CASE("sweep cli: input.bayer reaches every point's run", "[sweep]") {
+    TempDir d("bayer");
+    const std::string s = small_sweep(d, "");   // writes design.yaml and renders the scene
+    write_file(s, "base: design.yaml\ninput: {image: small/raw.png, calib: small/calibration.xml, bayer: gbrg}\n"
+                  "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\nmetrics: [input.bayer]\n");
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
+    for (const nlohmann::json& row : rows) CHECK(row["input.bayer"] == "gbrg");   // report.json's input, from run --bayer
+}
+
 TEST_CASE("sweep cli: a missing design in the axis 'base' is an error naming the sweep file's line and the design", "[sweep]") {
     TempDir d("designs_missing");
     const RunResult r = refused_sweep(d, "s.yaml", "axes:\n  base: [nowhere.yaml]\n");

@@ -58,7 +58,7 @@ TEST_CASE("sweep: linear ranges include the end, integers stay integers", "[swee
     CHECK(s.axes[3].values == std::vector<std::string>{"0", "0.5", "1"});
 }
 
-TEST_CASE("sweep: log ranges are geometric; integer ends round and dedupe", "[sweep]") {
+TEST_CASE("sweep: log ranges are geometric, integer ends round and dedupe", "[sweep]") {
     const SweepSpec s = parse_sweep_text(
         "base: d.yaml\naxes:\n  a: {from: 1, to: 256, points: 9, log: true}\n"
         "  b: {from: 0.001, to: 1, points: 4, log: true}\n  c: {from: 1, to: 4, points: 8, log: true}\n",
@@ -113,6 +113,12 @@ TEST_CASE("sweep: an unknown key is an error with file and line", "[sweep]") {
     const std::string e = error_of("base: d.yaml\naxes:\n  a: [1]\nconstraint: []\n");
     CHECK(e.rfind("s.yaml:4: unknown key 'constraint'", 0) == 0);
     CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 1, to: 3, stp: 1}\n").rfind("s.yaml:3: unknown key 'a.stp'", 0) == 0);
+}
+
+TEST_CASE("sweep: input.bayer names the image's Bayer pattern, and an unknown one is an error with file and line", "[sweep]") {
+    CHECK(parse_sweep_text("base: d.yaml\naxes: {a: [1]}\ninput: {image: m.png, calib: c.xml, bayer: GRBG}\n", "s.yaml").bayer == "GRBG");
+    CHECK(error_of("base: d.yaml\naxes: {a: [1]}\ninput:\n  image: m.png\n  bayer: rgbg\n")
+              .rfind("s.yaml:5: input.bayer: unknown Bayer pattern 'rgbg'", 0) == 0);
 }
 
 TEST_CASE("sweep: a value of the wrong type is an error with file and line", "[sweep]") {

@@ -269,7 +269,7 @@ TEST_CASE("A VCD path that is a directory is an input error, and no partial file
     fs::remove_all(dir);
 }
 
-TEST_CASE("Recorder: overlapping slices go to lanes; levels merge across a time step; the limit is reported",
+TEST_CASE("Recorder: overlapping slices go to lanes, levels merge across a time step, the limit is reported",
           "[trace]") {
     const fs::path dir = scratch_dir("recorder");
     const fs::path path = dir / "t.json";

@@ -1,0 +1,78 @@
+// Reading raw images: Bayer mosaics of colour sensors (kernels/image_io.h).
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "kernels/errors.h"
+#include "kernels/image_io.h"
+#include "tests/support/temp_dir.h"
+
+using namespace plensim;
+using TempDir = plensim::test::TempDir;
+
+namespace {
+
+// A w x h RGGB mosaic of one flat colour: R on even rows and columns, B on odd ones, G elsewhere.
+GreyImage flat_rggb_mosaic(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    GreyImage m(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) m.data[m.index(x, y)] = (y % 2 == 0 && x % 2 == 0) ? r : (y % 2 == 1 && x % 2 == 1) ? b : g;
+    return m;
+}
+
+// The interior pixels' range (2 px from the border, where demosaicing extrapolates).
+std::pair<int, int> interior_range(const GreyImage& img) {
+    int lo = 255, hi = 0;
+    for (int y = 2; y < img.height - 2; ++y)
+        for (int x = 2; x < img.width - 2; ++x) {
+            lo = std::min<int>(lo, img.data[img.index(x, y)]);
+            hi = std::max<int>(hi, img.data[img.index(x, y)]);
+        }
+    return {lo, hi};
+}
+
+}  // namespace
+
+TEST_CASE("A Bayer mosaic of a flat colour is demosaiced to its BT.601 grey", "[image_io]") {
+    // R 100, G 200, B 160: 0.299 x 100 + 0.587 x 200 + 0.114 x 160 = 165.5
+    const TempDir dir("bayer_flat", "plensim_image_io_");
+    const std::string path = dir / "mosaic.png";
+    write_png(path, flat_rggb_mosaic(16, 12, 100, 200, 160));
+    const auto [lo, hi] = interior_range(read_grey_image(path, BayerPattern::rggb));
+    CHECK(lo >= 165);
+    CHECK(hi <= 166);
+}
+
+TEST_CASE("The Bayer pattern decides which samples are red: the same mosaic read as BGGR has its red and blue swapped", "[image_io]") {
+    // Read as BGGR the 100s are blue and the 160s red: 0.299 x 160 + 0.587 x 200 + 0.114 x 100 = 176.6
+    const TempDir dir("bayer_swap", "plensim_image_io_");
+    const std::string path = dir / "mosaic.png";
+    write_png(path, flat_rggb_mosaic(16, 12, 100, 200, 160));
+    const auto [lo, hi] = interior_range(read_grey_image(path, BayerPattern::bggr));
+    CHECK(lo >= 176);
+    CHECK(hi <= 177);
+}
+
+TEST_CASE("Without a Bayer pattern a one-channel mosaic is read sample by sample", "[image_io]") {
+    const TempDir dir("bayer_none", "plensim_image_io_");
+    const std::string path = dir / "mosaic.png";
+    const GreyImage mosaic = flat_rggb_mosaic(16, 12, 100, 200, 160);
+    write_png(path, mosaic);
+    CHECK(read_grey_image(path) == mosaic);
+}
+
+TEST_CASE("A Bayer pattern on a colour image is an error naming the file and its channels", "[image_io]") {
+    const TempDir dir("bayer_colour", "plensim_image_io_");
+    const std::string path = dir / "colour.png";
+    REQUIRE(cv::imwrite(path, cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30))));
+    CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::gbrg),
+                      Catch::StartsWith(path) && Catch::Contains("(gbrg) needs the sensor's one-channel mosaic; the image has 3 channels"));
+}
+
+TEST_CASE("Bayer pattern names are taken in any case, and another name is an error listing the choices", "[image_io]") {
+    CHECK(bayer_pattern_from("RGGB") == BayerPattern::rggb);
+    CHECK(bayer_pattern_from("gRbG") == BayerPattern::grbg);
+    CHECK(bayer_pattern_from("none") == BayerPattern::none);
+    CHECK(to_string(BayerPattern::gbrg) == "gbrg");
+    CHECK_THROWS_WITH(bayer_pattern_from("rgbg"), Catch::Contains("unknown Bayer pattern 'rgbg' (expected rggb, bggr, grbg, gbrg or none)"));
+}
