@@ -19,6 +19,7 @@ void register_commands(CLI::App& app, int& status) {
     register_sweep_command(app, status);
     register_merge_command(app, status);
     register_paper_command(app, status);
+    register_check_command(app, status);
 }
 
 int run_cli(const std::vector<std::string>& args) {

@@ -21,6 +21,7 @@ void register_run_command(CLI::App& app, int& status);
 void register_sweep_command(CLI::App& app, int& status);
 void register_merge_command(CLI::App& app, int& status);
 void register_paper_command(CLI::App& app, int& status);
+void register_check_command(CLI::App& app, int& status);
 
 // The output directory of a command. The constructor creates it (InputError naming it when that
 // is impossible, e.g. it is a file); the destructor removes the directories it created if they

@@ -24,4 +24,6 @@ std::filesystem::path config_dir() {
     return PLENSIM_SOURCE_CONFIG_DIR;
 }
 
+std::string default_design_path() { return (config_dir() / "designs" / "final.yaml").string(); }
+
 }  // namespace plensim::app

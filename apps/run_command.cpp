@@ -11,8 +11,6 @@
 
 namespace plensim::app {
 
-std::string default_design_path() { return (config_dir() / "designs" / "final.yaml").string(); }
-
 void register_run_command(CLI::App& app, int& status) {
     struct Options {
         std::string design;

@@ -210,7 +210,68 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
 
 }  // namespace
 
+namespace {
+
+// What the elaboration alone decides: resources, the resolved `auto` choices, the static schedule.
+void add_static_report(nlohmann::json& r, const elaborated_system& sys) {
+    const plen_system& top = *sys.top;
+    const plen::frame_context& f = top.plen.frame();
+    const plen::PlenDesign& design = f.design;
+    const plen::DspUse& dsp = sys.dsp;
+    r["bram18k"] = top.plen.bram18k();
+    r["bram18k_available"] = sys.bram18k_available;
+    nlohmann::json buffers = nlohmann::json::array();
+    for (const plen::plen_buffer& b : top.plen.buffers())
+        buffers.push_back({{"name", b.name},
+                           {"bram18k", b.array->bram18k()},
+                           {"banks", b.array->banks()},
+                           {"ports_per_cycle", b.array->ports_per_cycle()}});
+    r["bram_buffers"] = buffers;
+    if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
+        r["census_buffer_slices"] = f.design.best_match.buffer_slices;
+    // Where the reference pixel's validity comes from (resolved when `auto`): the LUT in BRAM, or the
+    // label beside its census code (in the census buffer's or lens buffer's words, or read with the code from DDR).
+    r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram"
+                        : f.design.best_match.census_storage == plen::CensusStorage::ddr ? "ddr"
+                                                                                         : "with_census_codes";
+    r["dsp48e2"] = dsp.total();
+    r["dsp48e2_available"] = sys.dsp48e2_available;
+    r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},
+                           {"pixel_classify", dsp.pixel_classify},
+                           {"census", dsp.census},
+                           {"best_match", dsp.best_match},
+                           {"depth_evaluation", dsp.depth}};
+    const plen::StageSchedule& sch = f.schedule;
+    r["schedule"] = {{"lens_loop", loop_json(sch.lens_loop)},
+                     {"pixel_classify_loop", loop_json(sch.pixel_classify)},
+                     {"census_loop", loop_json(sch.census)},
+                     {"candidate_loop", loop_json(sch.candidate)},
+                     {"target_loop", loop_json(sch.target)},
+                     {"depth_loop", loop_json(sch.depth)},
+                     {"hamming_cycles", sch.hamming_cycles},
+                     {"candidate_trip", sch.candidate_trip},
+                     {"candidates_per_target", sch.candidates_per_target}};
+    // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
+    if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
+        const double ports = std::min<double>(2.0 * sch.census_buffer_banks, 1e9);
+        r["census_buffer_port_utilisation"] =
+            static_cast<double>(sch.candidates_per_target) / (ports * static_cast<double>(sch.target.ii.ii));
+    }
+}
+
+}  // namespace
+
 void check_design(const config::Config& cfg, const frame_inputs& in) { (void)elaborate_checked(cfg, in); }
+
+nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in) {
+    const std::unique_ptr<elaborated_system> sys = elaborate_checked(cfg, in);
+    nlohmann::json r;
+    r["design"] = {{"name", sys->design.name}, {"paper_section", sys->design.paper_section}, {"config_hash", cfg.hash_hex()}};
+    r["input"] = in.description;
+    r["clock_mhz"] = sys->design.clock_mhz;
+    add_static_report(r, *sys);
+    return r;
+}
 
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
                         const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit) {
@@ -314,47 +375,12 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["accelerator_cycles"] = active_cycles;
     r["simulation_wall_s"] = simulation_wall_s;   // sc_start only: the model's own speed
     r["functional_results"] = cached_was_used ? "cache" : "computed";
-    r["bram18k"] = top.plen.bram18k();
-    nlohmann::json buffers = nlohmann::json::array();
-    for (const plen::plen_buffer& b : top.plen.buffers())
-        buffers.push_back({{"name", b.name},
-                           {"bram18k", b.array->bram18k()},
-                           {"banks", b.array->banks()},
-                           {"ports_per_cycle", b.array->ports_per_cycle()}});
-    r["bram_buffers"] = buffers;
-    if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
-        r["census_buffer_slices"] = f.design.best_match.buffer_slices;
-    // Where the reference pixel's validity comes from (resolved when `auto`): the LUT in BRAM, or the
-    // label beside its census code (in the census buffer's or lens buffer's words, or read with the code from DDR).
-    r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram"
-                        : f.design.best_match.census_storage == plen::CensusStorage::ddr ? "ddr"
-                                                                                         : "with_census_codes";
-    r["dsp48e2"] = dsp.total();
-    r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},
-                           {"pixel_classify", dsp.pixel_classify},
-                           {"census", dsp.census},
-                           {"best_match", dsp.best_match},
-                           {"depth_evaluation", dsp.depth}};
+    add_static_report(r, *elaborated);
+    const plen::StageSchedule& sch = f.schedule;
     r["stages"] = {{"preprocessing", stage_json(f.preprocessing_stats, f.clock)},
                    {"census", stage_json(f.census_stats, f.clock)},
                    {"best_match", stage_json(f.best_match_stats, f.clock)},
                    {"depth_evaluation", stage_json(f.depth_stats, f.clock)}};
-    const plen::StageSchedule& sch = f.schedule;
-    r["schedule"] = {{"lens_loop", loop_json(sch.lens_loop)},
-                     {"pixel_classify_loop", loop_json(sch.pixel_classify)},
-                     {"census_loop", loop_json(sch.census)},
-                     {"candidate_loop", loop_json(sch.candidate)},
-                     {"target_loop", loop_json(sch.target)},
-                     {"depth_loop", loop_json(sch.depth)},
-                     {"hamming_cycles", sch.hamming_cycles},
-                     {"candidate_trip", sch.candidate_trip},
-                     {"candidates_per_target", sch.candidates_per_target}};
-    // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
-    if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
-        const double ports = std::min<double>(2.0 * sch.census_buffer_banks, 1e9);
-        r["census_buffer_port_utilisation"] =
-            static_cast<double>(sch.candidates_per_target) / (ports * static_cast<double>(sch.target.ii.ii));
-    }
     const std::uint64_t hits = ps.ddr.row_hits, misses = ps.ddr.row_misses, conflicts = ps.ddr.row_conflicts;
     const double accesses = static_cast<double>(hits + misses + conflicts);
     r["ddr"] = {{"bytes_read", ps.ddr.bytes_read},

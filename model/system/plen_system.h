@@ -63,6 +63,11 @@ struct frame_outputs {
 // would give it. Elaborates SystemC modules, so a process can do it once, and not before a run.
 void check_design(const config::Config& cfg, const frame_inputs& inputs);
 
+// The same elaboration and checks, and what they decide without simulating, as report.json has it:
+// design, bram18k (and per buffer), census_buffer_slices, validity_lut, dsp48e2, schedule, with the
+// device's bram18k_available and dsp48e2_available. The `plensim check` command.
+nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& inputs);
+
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
 // `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
 // at most `trace_tx_event_limit` events (0 = all); like the VCD it only appears when the run succeeds.

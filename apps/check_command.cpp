@@ -1,0 +1,92 @@
+// plensim check: elaborate a design on a frame and print what the elaboration decides (resources,
+// the resolved `auto` choices, the static HLS schedule) without simulating: the counterpart of an
+// HLS C-synthesis report, in a fraction of a second even for the designs whose run takes minutes.
+#include <cstdio>
+#include <string>
+
+#include "apps/commands.h"
+#include "apps/config_dir.h"
+#include "apps/frame_input.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+
+namespace plensim::app {
+
+namespace {
+
+std::string loop_line(const char* name, const nlohmann::json& loop) {
+    char line[256];
+    if (loop["pipelined"].get<bool>())
+        std::snprintf(line, sizeof line, "  %-22s depth %4lld, %s\n", name, static_cast<long long>(loop["depth_cycles"].get<std::int64_t>()),
+                      loop["ii_reason"].get<std::string>().c_str());
+    else
+        std::snprintf(line, sizeof line, "  %-22s depth %4lld, not pipelined\n", name,
+                      static_cast<long long>(loop["depth_cycles"].get<std::int64_t>()));
+    return line;
+}
+
+// The report for people: resources against the device, then the loops.
+std::string check_table(const nlohmann::json& r) {
+    std::string t;
+    char line[256];
+    std::snprintf(line, sizeof line, "design            %s\n", r["design"]["name"].get<std::string>().c_str());
+    t += line;
+    std::snprintf(line, sizeof line, "BRAM_18K          %d of %d\n", r["bram18k"].get<int>(), r["bram18k_available"].get<int>());
+    t += line;
+    for (const nlohmann::json& b : r["bram_buffers"]) {
+        std::snprintf(line, sizeof line, "  %-22s %5d BRAM_18K, %4d banks, %5d ports per cycle\n", b["name"].get<std::string>().c_str(),
+                      b["bram18k"].get<int>(), b["banks"].get<int>(), b["ports_per_cycle"].get<int>());
+        t += line;
+    }
+    std::snprintf(line, sizeof line, "DSP48E2           %d of %d\n", r["dsp48e2"].get<int>(), r["dsp48e2_available"].get<int>());
+    t += line;
+    if (r.contains("census_buffer_slices")) {
+        std::snprintf(line, sizeof line, "census buffer C0  %d slices\n", r["census_buffer_slices"].get<int>());
+        t += line;
+    }
+    t += "validity          " + r["validity_lut"].get<std::string>() + "\n";
+    const nlohmann::json& s = r["schedule"];
+    t += "loops (HLS schedule)\n";
+    t += loop_line("BS1pp lens loop", s["lens_loop"]);
+    t += loop_line("BS2pp pixel loop", s["pixel_classify_loop"]);
+    t += loop_line("BS1ct census loop", s["census_loop"]);
+    t += loop_line("BS2bc target loop", s["target_loop"]);
+    t += loop_line("BS3bc candidate loop", s["candidate_loop"]);
+    t += loop_line("depth loop", s["depth_loop"]);
+    std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %d of M = %d\n", s["hamming_cycles"].get<int>(),
+                  s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>());
+    t += line;
+    return t;
+}
+
+}  // namespace
+
+void register_check_command(CLI::App& app, int& status) {
+    struct Options {
+        std::string design;
+        FrameInputOptions input;
+        std::vector<std::string> overrides;
+        bool json = false;
+    };
+    auto opt = std::make_shared<Options>();
+    CLI::App* cmd = app.add_subcommand(
+        "check", "elaborate a design on a frame without simulating: resources against the device and the HLS schedule");
+    cmd->add_option("design", opt->design, "design file (default: the paper's final design, configs/designs/final.yaml)");
+    add_frame_input_options(*cmd, opt->input);
+    cmd->add_option("--set", opt->overrides, "override a config key, as for run");
+    cmd->add_flag("--json", opt->json, "print the figures as JSON (the keys report.json has for them)");
+    cmd->callback([opt, &status] {
+        const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
+        config::Config cfg = config::Config::load(design_path);
+        for (const std::string& o : opt->overrides) cfg.set_assignment(o);
+        const FrameInput frame = load_frame_input(opt->input);
+        const system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description};
+        nlohmann::json r = system::describe_design(cfg, in);   // InputError when it does not fit: exit 2
+        r["design"]["file"] = design_path;
+        const std::string text = opt->json ? r.dump(2) + "\n" : check_table(r);
+        std::fputs(text.c_str(), stdout);
+        status = 0;
+    });
+}
+
+}  // namespace plensim::app

@@ -1,0 +1,56 @@
+// plensim check: the elaboration's figures without a simulation, through the real executable.
+#include <catch2/catch.hpp>
+
+#include "tests/support/cli_process.h"
+
+#include <nlohmann/json.hpp>
+
+using namespace plensim;
+using test::quoted;
+using test::read_file;
+using test::run_plensim;
+
+TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on the embedded scene", "[cli][check]") {
+    // 1639 BRAM_18K = census buffer 1472 + validity LUT 160 + line buffer 6 + match channel 1
+    // (docs/paper.md, Memory_Opt.); the target loop at II 1 (docs/plen-module.md).
+    const test::TempDir tmp("check", "plensim_check_");
+    const std::filesystem::path work = tmp.path / "work";   // the command's working directory
+    std::filesystem::create_directories(work);
+    const test::RunResult r = run_plensim(tmp, "check", work.string());
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("BRAM_18K          1639 of 1824\n") != std::string::npos);
+    CHECK(r.out.find("census_buffer           1472 BRAM_18K,  736 banks") != std::string::npos);
+    CHECK(r.out.find("census buffer C0  92 slices\n") != std::string::npos);
+    CHECK(r.out.find("BS2bc target loop      depth    9, II=1") != std::string::npos);
+    CHECK(std::filesystem::is_empty(work));   // nothing written
+}
+
+TEST_CASE("plensim check --json gives the figures a run reports, with the same values", "[cli][check]") {
+    const test::TempDir tmp("check_json", "plensim_check_");
+    const std::string design = std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml";
+    const test::RunResult c = run_plensim(tmp, "check " + quoted(design) + " --json");
+    REQUIRE(c.status == 0);
+    const nlohmann::json checked = nlohmann::json::parse(c.out);
+    const test::RunResult r = run_plensim(tmp, "run " + quoted(design) + " --out " + quoted(tmp / "run") + " --report-only");
+    REQUIRE(r.status == 0);
+    const nlohmann::json ran = nlohmann::json::parse(read_file(tmp / "run/report.json"));
+    for (const char* key : {"bram18k", "bram18k_available", "bram_buffers", "validity_lut", "dsp48e2", "dsp48e2_available",
+                            "dsp48e2_stages", "schedule", "design", "input"}) {
+        INFO(key);
+        CHECK(checked.at(key) == ran.at(key));
+    }
+    // Combination's target loop is bound by its one m_axi port: 22 reads per target (docs/paper.md).
+    CHECK(checked["schedule"]["target_loop"]["ii"] == 22);
+    CHECK_FALSE(checked.contains("execution_cycles"));   // nothing simulated
+}
+
+TEST_CASE("plensim check of a design that does not fit the device is the run's one-line error, exit 2", "[cli][check]") {
+    const test::TempDir tmp("check_misfit", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.census_window=7");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("the design's buffers need") != std::string::npos);
+    CHECK(r.err.find("the device has 1824") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.out.empty());
+}
