@@ -77,8 +77,7 @@ void register_check_command(CLI::App& app, int& status) {
     cmd->add_flag("--json", opt->json, "print the figures as JSON (the keys report.json has for them)");
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
-        config::Config cfg = config::Config::load(design_path);
-        for (const std::string& o : opt->overrides) cfg.set_assignment(o);
+        const config::Config cfg = load_design(design_path, opt->overrides);
         const FrameInput frame = load_frame_input(opt->input);
         const system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description};
         nlohmann::json r = system::describe_design(cfg, in);   // InputError when it does not fit: exit 2

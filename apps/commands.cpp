@@ -57,6 +57,12 @@ int run_cli(const std::vector<std::string>& args) {
     return status;
 }
 
+config::Config load_design(const std::string& path, const std::vector<std::string>& overrides) {
+    config::Config cfg = config::Config::load(path);
+    for (const std::string& o : overrides) cfg.set_assignment(o);
+    return cfg;
+}
+
 OutputDir::OutputDir(const std::string& dir) {
     std::error_code ec;
     // The directories create_directories() will make, deepest first, as the path spells them

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "kernels/params.h"
+#include "model/config/config.h"
 
 namespace plensim::app {
 
@@ -37,6 +38,9 @@ private:
     void remove_created();
     std::vector<std::filesystem::path> created_;   // deepest first
 };
+
+// A design file with `--set key=value` overrides applied (InputError naming file and line, or the command line).
+config::Config load_design(const std::string& path, const std::vector<std::string>& overrides);
 
 // Options that choose the algorithm parameters, shared by the commands that run it.
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::string& fixed_point_spec);

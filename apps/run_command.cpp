@@ -40,8 +40,7 @@ void register_run_command(CLI::App& app, int& status) {
     cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4");
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
-        config::Config cfg = config::Config::load(design_path);
-        for (const std::string& o : opt->overrides) cfg.set_assignment(o);
+        const config::Config cfg = load_design(design_path, opt->overrides);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         const OutputDir output_dir(opt->out_dir);

@@ -57,6 +57,17 @@ std::string depth_args(const std::string& image, const std::string& calib, const
     return "depth --image " + quoted(image) + " --calib " + quoted(calib) + " --out " + quoted(out);
 }
 
+// `plensim depth` on the small scene with `extra` options that it must refuse: a bad command line
+// is bad input like a bad file, so exit status 2, one line, no depth map. The caller checks the line.
+RunResult refused_depth_options(const TempDir& tmp, const std::string& extra) {
+    const SmallScene s(tmp);
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " " + extra);
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
+    return r;
+}
+
 // 1-based line of the first occurrence of `needle` at or after `from` in `text`.
 int line_of(const std::string& text, const std::string& needle, std::size_t from = 0) {
     const std::size_t pos = text.find(needle, from);
@@ -244,13 +255,8 @@ TEST_CASE("plensim depth --census-neighbourhood micro_image gives the golden mod
 
 TEST_CASE("An unknown --census-neighbourhood is a one-line error naming the option, exit status 2", "[cli]") {
     const TempDir tmp("depth_badneigh");
-    const SmallScene s(tmp);
-    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --census-neighbourhood lens");
-    // a bad command line is bad input like a bad file: one line, exit status 2
-    CHECK(r.status == 2);
+    const RunResult r = refused_depth_options(tmp, "--census-neighbourhood lens");
     CHECK(r.err.find("--census-neighbourhood") != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
 }
 
 TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x is a one-line error", "[cli]") {
@@ -346,12 +352,8 @@ TEST_CASE("Giving --bayer without --image is a one-line error: the embedded scen
 
 TEST_CASE("An unknown --bayer pattern is a one-line error listing the patterns", "[cli]") {
     const TempDir tmp("bayer_unknown");
-    const SmallScene s(tmp);
-    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --bayer rgbg");
-    CHECK(r.status == 2);
+    const RunResult r = refused_depth_options(tmp, "--bayer rgbg");
     CHECK(r.err.find("--bayer: rgbg not in {none,rggb,bggr,grbg,gbrg}") != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(fs::exists(tmp / "out"));
 }
 
 TEST_CASE("A missing image file is a one-line input error naming it", "[cli]") {

@@ -31,24 +31,26 @@ std::pair<int, int> interior_range(const GreyImage& img) {
     return {lo, hi};
 }
 
+// The interior grey values of a flat R 100, G 200, B 160 RGGB mosaic read with `pattern`.
+std::pair<int, int> flat_mosaic_read_as(BayerPattern pattern) {
+    const TempDir dir("bayer_" + to_string(pattern), "plensim_image_io_");
+    const std::string path = dir / "mosaic.png";
+    write_png(path, flat_rggb_mosaic(16, 12, 100, 200, 160));
+    return interior_range(read_grey_image(path, pattern));
+}
+
 }  // namespace
 
 TEST_CASE("A Bayer mosaic of a flat colour is demosaiced to its BT.601 grey", "[image_io]") {
     // R 100, G 200, B 160: 0.299 x 100 + 0.587 x 200 + 0.114 x 160 = 165.5
-    const TempDir dir("bayer_flat", "plensim_image_io_");
-    const std::string path = dir / "mosaic.png";
-    write_png(path, flat_rggb_mosaic(16, 12, 100, 200, 160));
-    const auto [lo, hi] = interior_range(read_grey_image(path, BayerPattern::rggb));
+    const auto [lo, hi] = flat_mosaic_read_as(BayerPattern::rggb);
     CHECK(lo >= 165);
     CHECK(hi <= 166);
 }
 
 TEST_CASE("The Bayer pattern decides which samples are red: the same mosaic read as BGGR has its red and blue swapped", "[image_io]") {
     // Read as BGGR the 100s are blue and the 160s red: 0.299 x 160 + 0.587 x 200 + 0.114 x 100 = 176.6
-    const TempDir dir("bayer_swap", "plensim_image_io_");
-    const std::string path = dir / "mosaic.png";
-    write_png(path, flat_rggb_mosaic(16, 12, 100, 200, 160));
-    const auto [lo, hi] = interior_range(read_grey_image(path, BayerPattern::bggr));
+    const auto [lo, hi] = flat_mosaic_read_as(BayerPattern::bggr);
     CHECK(lo >= 176);
     CHECK(hi <= 177);
 }
