@@ -222,6 +222,21 @@ std::string pareto_svg(const std::vector<Row>& rows) {
     return s + "</svg>\n";
 }
 
+namespace {
+
+// A tick label that fits `slot_px` at the 12 px sans-serif of the plots (about 7 px a character):
+// a path keeps its file name, anything still too long its end after an ellipsis.
+std::string tick_label(const std::string& value, double slot_px) {
+    const auto max_chars = static_cast<std::size_t>(std::max(4.0, slot_px / 7.0));
+    if (value.size() <= max_chars) return value;
+    std::string shown = value;
+    if (const std::size_t slash = shown.find_last_of('/'); slash != std::string::npos) shown = shown.substr(slash + 1);
+    if (shown.size() <= max_chars) return shown;
+    return "\u2026" + shown.substr(shown.size() - (max_chars - 1));
+}
+
+}  // namespace
+
 std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows) {
     const std::string title = "Mean execution time per value of " + axis.key;
     std::vector<std::pair<std::size_t, double>> means;  // value index -> mean
@@ -247,10 +262,11 @@ std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows) {
     const Frame f{-0.5, static_cast<double>(axis.values.size()) - 0.5, y0, y1};
     std::string s = svg_open(title) + y_axis(f, "mean execution_time_ms");
     const double bw = std::min(60.0, (kW - kL - kR) / static_cast<double>(axis.values.size()) * 0.6);
+    const double slot_px = (kW - kL - kR) / static_cast<double>(axis.values.size());
     for (std::size_t v = 0; v < axis.values.size(); ++v) {
         const double x = f.sx(static_cast<double>(v));
-        s += "<text x=\"" + fmt(x) + "\" y=\"" + fmt(kH - kB + 18) + "\" text-anchor=\"middle\">" + esc(axis.values[v]) +
-             "</text>\n";
+        s += "<text x=\"" + fmt(x) + "\" y=\"" + fmt(kH - kB + 18) + "\" text-anchor=\"middle\"><title>" + esc(axis.values[v]) +
+             "</title>" + esc(tick_label(axis.values[v], slot_px)) + "</text>\n";
     }
     for (auto& [v, m] : means) {
         const double x = f.sx(static_cast<double>(v));

@@ -229,6 +229,19 @@ TEST_CASE("sweep: the fastest point is the quickest ok one, a rejected faster po
           "fastest within the constraints: point 2 (plen_module.memory.max_burst_beats=16): 3.000 ms, 20 BRAM_18K");
 }
 
+TEST_CASE("sweep: an axis plot shortens design paths to their file names and keeps the full value as a tooltip", "[sweep]") {
+    // Three values share the plot's 550 px: 183 px each, 26 characters at about 7 px.
+    const std::string long_path = "/home/someone/projects/plenoptic/designs/variants/final_wide.yaml";
+    const AxisInfo axis{"base", {long_path, "/a/b.yaml", "x/" + std::string(40, 'q') + ".yaml"}};
+    std::vector<Row> rows;
+    for (const std::string& v : axis.values) rows.push_back({{"status", "ok"}, {"execution_time_ms", 1.0}, {"base", v}});
+    const std::string svg = axis_svg(axis, rows);
+    CHECK(svg.find("<title>" + long_path + "</title>final_wide.yaml</text>") != std::string::npos);
+    CHECK(svg.find("<title>/a/b.yaml</title>/a/b.yaml</text>") != std::string::npos);   // short enough as it is
+    // a file name that is itself too long keeps its last 25 characters after the ellipsis
+    CHECK(svg.find("</title>\u2026" + std::string(20, 'q') + ".yaml</text>") != std::string::npos);
+}
+
 TEST_CASE("sweep: without an ok point the summary says so", "[sweep]") {
     const std::vector<Row> rows{{{"point_index", 0}, {"status", "failed"}}};
     CHECK_FALSE(fastest_ok_point(rows).has_value());
