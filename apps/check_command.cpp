@@ -45,6 +45,11 @@ std::string check_table(const nlohmann::json& r) {
         t += line;
     }
     t += "validity          " + r["validity_lut"].get<std::string>() + "\n";
+    const auto estimate = r["hls_estimate_cycles"].get<std::int64_t>();
+    std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles = %.3f ms at %.0f MHz (worst-case trips, fixed memory latency)\n",
+                  static_cast<long long>(estimate), static_cast<double>(estimate) / (r["clock_mhz"].get<double>() * 1e3),
+                  r["clock_mhz"].get<double>());
+    t += line;
     const nlohmann::json& s = r["schedule"];
     t += "loops (HLS schedule)\n";
     t += loop_line("BS1pp lens loop", s["lens_loop"]);

@@ -257,6 +257,30 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys) {
         r["census_buffer_port_utilisation"] =
             static_cast<double>(sch.candidates_per_target) / (ports * static_cast<double>(sch.target.ii.ii));
     }
+    // HLS-style estimate (Table 3's "Max. Latency"): worst-case trip counts, every pixel valid and
+    // searching every target, memories at the latency HLS schedules with, no contention. The
+    // stages overlap through their streams, so the slowest stage plus the others' fill.
+    {
+        // The lens grid's size; before a simulation (plensim check) the pre-processing stage has
+        // not computed it yet, so it is computed here the same way.
+        const std::size_t lenses = f.geometry.lenses.empty()
+                                       ? compute_mla_geometry(f.lattice, f.calibration, f.width, f.height).lenses.size()
+                                       : f.geometry.lenses.size();
+        const std::int64_t pixels = std::int64_t{f.width} * f.height;
+        PixelWork worst;
+        worst.stop = StopReason::all_targets_searched;
+        worst.targets_visited = static_cast<std::uint8_t>(f.plan.targets.size());
+        const std::int64_t stage_latency[4] = {
+            sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.latency(pixels),
+            sch.census.latency(pixels), pixels * plen::best_match_pixel_cycles(sch, worst), sch.depth.latency(pixels)};
+        const std::int64_t fill[4] = {sch.pixel_classify.depth_cycles, sch.census.depth_cycles,
+                                      plen::best_match_pixel_cycles(sch, worst), sch.depth.depth_cycles};
+        std::int64_t slowest = 0, estimate = 0;
+        for (int i = 0; i < 4; ++i)
+            if (stage_latency[i] > stage_latency[slowest]) slowest = i;
+        for (int i = 0; i < 4; ++i) estimate += i == slowest ? stage_latency[i] : fill[i];
+        r["hls_estimate_cycles"] = estimate;
+    }
 }
 
 }  // namespace
@@ -426,26 +450,6 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                                 {"expected", expected},
                                 {"equal", drv.result_word == expected}};
     }
-    // HLS-style estimate (Table 3's "Max. Latency"): worst-case trip counts, every pixel valid and
-    // searching every target, memories at the latency HLS schedules with, no contention. The
-    // stages overlap through their streams, so the slowest stage plus the others' fill.
-    {
-        const std::int64_t pixels = std::int64_t{f.width} * f.height;
-        PixelWork worst;
-        worst.stop = StopReason::all_targets_searched;
-        worst.targets_visited = static_cast<std::uint8_t>(f.plan.targets.size());
-        const std::int64_t stage_latency[4] = {
-            sch.lens_loop.latency(static_cast<std::int64_t>(f.geometry.lenses.size())) + sch.pixel_classify.latency(pixels),
-            sch.census.latency(pixels), pixels * plen::best_match_pixel_cycles(sch, worst), sch.depth.latency(pixels)};
-        const std::int64_t fill[4] = {sch.pixel_classify.depth_cycles, sch.census.depth_cycles,
-                                      plen::best_match_pixel_cycles(sch, worst), sch.depth.depth_cycles};
-        std::int64_t slowest = 0, estimate = 0;
-        for (int i = 0; i < 4; ++i)
-            if (stage_latency[i] > stage_latency[slowest]) slowest = i;
-        for (int i = 0; i < 4; ++i) estimate += i == slowest ? stage_latency[i] : fill[i];
-        r["hls_estimate_cycles"] = estimate;
-    }
-
     // First-order power (facts §9): PS and device static power, plus dynamic energy per DDR bit,
     // per BRAM access and per busy stage-cycle, over the frame time.
     {

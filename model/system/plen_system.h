@@ -64,8 +64,8 @@ struct frame_outputs {
 void check_design(const config::Config& cfg, const frame_inputs& inputs);
 
 // The same elaboration and checks, and what they decide without simulating, as report.json has it:
-// design, bram18k (and per buffer), census_buffer_slices, validity_lut, dsp48e2, schedule, with the
-// device's bram18k_available and dsp48e2_available. The `plensim check` command.
+// design, bram18k (and per buffer), census_buffer_slices, validity_lut, dsp48e2, schedule,
+// hls_estimate_cycles, with the device's bram18k_available and dsp48e2_available. `plensim check`.
 nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& inputs);
 
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).

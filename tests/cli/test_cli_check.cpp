@@ -23,6 +23,8 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     CHECK(r.out.find("census_buffer           1472 BRAM_18K,  736 banks") != std::string::npos);
     CHECK(r.out.find("census buffer C0  92 slices\n") != std::string::npos);
     CHECK(r.out.find("BS2bc target loop      depth    9, II=1") != std::string::npos);
+    // the HLS-style estimate a run of the final design reports (README, docs/paper.md: 8.13e6)
+    CHECK(r.out.find("HLS-style estimate 8126493 cycles = 40.632 ms at 200 MHz") != std::string::npos);
     CHECK(std::filesystem::is_empty(work));   // nothing written
 }
 
@@ -36,7 +38,7 @@ TEST_CASE("plensim check --json gives the figures a run reports, with the same v
     REQUIRE(r.status == 0);
     const nlohmann::json ran = nlohmann::json::parse(read_file(tmp / "run/report.json"));
     for (const char* key : {"bram18k", "bram18k_available", "bram_buffers", "validity_lut", "dsp48e2", "dsp48e2_available",
-                            "dsp48e2_stages", "schedule", "design", "input"}) {
+                            "dsp48e2_stages", "schedule", "design", "input", "hls_estimate_cycles"}) {
         INFO(key);
         CHECK(checked.at(key) == ran.at(key));
     }
