@@ -78,8 +78,7 @@ void register_paper_command(CLI::App& app, int& status) {
         // table of failed rows: the first row elaborated with them on the frame the rows run on (every
         // row reads the same keys; this process runs no simulation of its own).
         if (!opt->overrides.empty() && !rows.empty()) {
-            config::Config cfg = config::Config::load(opt->paper_dir + "/" + rows.front().file);
-            for (const std::string& o : opt->overrides) cfg.set_assignment(o);
+            const config::Config cfg = load_design(opt->paper_dir + "/" + rows.front().file, opt->overrides);
             const FrameInput frame = load_frame_input(FrameInputOptions{});
             system::check_design(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
         }

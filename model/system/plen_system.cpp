@@ -70,15 +70,14 @@ plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg
       bram_controller("axi_bram_controller", platform.params().axi_bram_controller),
       driver("apu", driver_params(platform.params(), platform.ddr().capacity_bytes(), plen.frame(), plen.validity_lut_entry_bytes()),
              platform.gic(),
-             [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }),
-      driver_params_(driver_params(platform.params(), platform.ddr().capacity_bytes(), plen.frame(), plen.validity_lut_entry_bytes())) {
+             [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }) {
     for (int n = 0; n < 4; ++n)
         if (plen.m_axi[static_cast<std::size_t>(n)])
             plen.m_axi[static_cast<std::size_t>(n)]->bind(platform.hp_port_socket(n));
     platform.bind_plen_control(plen.s_axi_control());
     platform.bind_bram_controller(bram_controller.s_axi);
     bram_controller.bram_port.bind(plen.result_bram_port());
-    plen.interrupt(platform.irq_line(static_cast<int>(driver_params_.irq_f2p_line)));
+    plen.interrupt(platform.irq_line(static_cast<int>(driver.params().irq_f2p_line)));
 }
 
 void plen_system::load_image(const GreyImage& image) {
@@ -86,14 +85,14 @@ void plen_system::load_image(const GreyImage& image) {
     std::vector<std::uint8_t> stored(image.data.size());
     plen::frame_element_cursor at(plen.frame(), 0);
     for (std::size_t offset = 0; offset < stored.size(); ++offset, at.next()) stored[offset] = image.data[at.pixel()];
-    platform.ddr_write_dbg(driver_params_.image_addr, stored.data(), stored.size());
+    platform.ddr_write_dbg(driver.params().image_addr, stored.data(), stored.size());
 }
 
 DepthMap plen_system::read_depth_map() {
     const plen::frame_context& f = plen.frame();
     // Stored in the design's frame-buffer layout (Fig. 15): back to row-major for the user.
     std::vector<float> stored(static_cast<std::size_t>(f.width) * f.height);
-    platform.ddr_read_dbg(driver_params_.depth_addr, stored.data(), stored.size() * sizeof(float));
+    platform.ddr_read_dbg(driver.params().depth_addr, stored.data(), stored.size() * sizeof(float));
     DepthMap d(f.width, f.height, 0.0f);
     plen::frame_element_cursor at(f, 0);
     for (std::size_t e = 0; e < stored.size(); ++e, at.next()) d.data[at.pixel()] = stored[e];
@@ -212,12 +211,16 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
 
 namespace {
 
-// What the elaboration alone decides: resources, the resolved `auto` choices, the static schedule.
-void add_static_report(nlohmann::json& r, const elaborated_system& sys) {
+// What the elaboration alone decides: the design and its input, resources, the resolved `auto`
+// choices, the static schedule and the HLS-style estimate.
+void add_static_report(nlohmann::json& r, const elaborated_system& sys, const config::Config& cfg, const frame_inputs& in) {
     const plen_system& top = *sys.top;
     const plen::frame_context& f = top.plen.frame();
     const plen::PlenDesign& design = f.design;
     const plen::DspUse& dsp = sys.dsp;
+    r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
+    r["input"] = in.description;
+    r["clock_mhz"] = sys.design.clock_mhz;
     r["bram18k"] = top.plen.bram18k();
     r["bram18k_available"] = sys.bram18k_available;
     nlohmann::json buffers = nlohmann::json::array();
@@ -290,10 +293,7 @@ void check_design(const config::Config& cfg, const frame_inputs& in) { (void)ela
 nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in) {
     const std::unique_ptr<elaborated_system> sys = elaborate_checked(cfg, in);
     nlohmann::json r;
-    r["design"] = {{"name", sys->design.name}, {"paper_section", sys->design.paper_section}, {"config_hash", cfg.hash_hex()}};
-    r["input"] = in.description;
-    r["clock_mhz"] = sys->design.clock_mhz;
-    add_static_report(r, *sys);
+    add_static_report(r, *sys, cfg, in);
     return r;
 }
 
@@ -388,18 +388,15 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const double active_s = active.to_seconds();
     const std::uint64_t active_cycles = f.cycles(active);
     nlohmann::json& r = out.report;
-    r["design"] = {{"name", design.name}, {"paper_section", design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["plensim_sources"] = build::kModelSources;   // the code that computed this report
-    r["input"] = in.description;
     r["algorithm"] = params_to_json(design.algorithm);   // what was computed (kernels/params.h)
     r["execution_cycles"] = drv.timer_cycles;
     r["execution_time_ms"] = drv.execution_time_ms;
     r["fps"] = drv.execution_time_ms > 0 ? 1000.0 / drv.execution_time_ms : 0.0;
-    r["clock_mhz"] = clock_mhz;
     r["accelerator_cycles"] = active_cycles;
     r["simulation_wall_s"] = simulation_wall_s;   // sc_start only: the model's own speed
     r["functional_results"] = cached_was_used ? "cache" : "computed";
-    add_static_report(r, *elaborated);
+    add_static_report(r, *elaborated, cfg, in);
     const plen::StageSchedule& sch = f.schedule;
     r["stages"] = {{"preprocessing", stage_json(f.preprocessing_stats, f.clock)},
                    {"census", stage_json(f.census_stats, f.clock)},

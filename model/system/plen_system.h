@@ -31,13 +31,12 @@ public:
     void load_image(const GreyImage& image);   // untimed: the frame is in DDR before the driver starts
     DepthMap read_depth_map();                  // untimed read-back of the output buffer
     void trace(sc_core::sc_trace_file* tf);
-    std::uint64_t driver_probe_offset() const { return driver_params_.result_probe_offset_bytes; }
+    std::uint64_t driver_probe_offset() const { return driver.params().result_probe_offset_bytes; }
 
 private:
     // Throws InputError when the frame's buffers do not fit in the DDR.
     static ps_driver_params driver_params(const platform::platform_params& p, std::uint64_t ddr_capacity_bytes,
                                           const plen::frame_context& frame, unsigned lut_entry_bytes);
-    ps_driver_params driver_params_;
 };
 
 struct frame_inputs {

@@ -36,10 +36,10 @@ struct ps_driver_params {
     std::uint64_t plen_control_base_addr = 0xA0010000;
     std::uint64_t bram_controller_base_addr = 0xA0080000;   // AXI BRAM controller on the result buffer
     std::uint64_t result_probe_offset_bytes = 0;             // word the driver reads back after the frame
-    // Frame buffers in PS DDR (lay_out_frame_buffers for the frame; these are a <= 2048 x 2048 frame's).
+    // Frame buffers in PS DDR from image_addr; the other two from lay_out_frame_buffers for the frame.
     std::uint64_t image_addr = 0x10000000;
-    std::uint64_t depth_addr = 0x11000000;
-    std::uint64_t census_scratch_addr = 0x12000000;
+    std::uint64_t depth_addr = 0;
+    std::uint64_t census_scratch_addr = 0;
     unsigned irq_f2p_line = 0;                      // IRQ_F2P[n] the Plen-Module drives
     std::uint32_t width = 0;
     std::uint32_t height = 0;
@@ -66,6 +66,7 @@ public:
 
     ps_driver(sc_core::sc_module_name name, ps_driver_params params, platform::gic& gic, bus m_axi_hpm0);
     const ps_driver_result& result() const { return result_; }
+    const ps_driver_params& params() const { return p_; }
 
 private:
     void run();
