@@ -23,7 +23,8 @@ void register_commands(CLI::App& app, int& status) {
 }
 
 int run_cli(const std::vector<std::string>& args) {
-    CLI::App app{"plensim: cycle-approximate SystemC/TLM-2.0 model of the ZCU102 plenoptic depth accelerator"};
+    CLI::App app{"plensim: cycle-approximate SystemC/TLM-2.0 model of the ZCU102 plenoptic depth accelerator",
+                 "plensim"};
     app.require_subcommand(1);
     // The source fingerprints tell builds apart (sweep resume and merge refuse another build's rows).
     app.set_version_flag("--version", std::string("plensim ") + PLENSIM_VERSION + " (model sources " +
