@@ -34,6 +34,44 @@ nlohmann::json read_json(const std::string& path) {
 
 double percent_error(double model, double paper) { return paper != 0 ? 100.0 * (model - paper) / paper : 0.0; }
 
+// Every figure the table's rows and `final` must give, read once before any row runs, so that a
+// typo in table3.yaml is one error and not a table of simulated rows thrown away.
+void check_paper_table(const YAML::Node& table, const std::string& path) {
+    enum class Kind { text, number, integer, flag };
+    auto check = [&](const YAML::Node& entry, const std::string& where, const char* key, Kind kind) {
+        const YAML::Node v = entry[key];
+        const int line = (v ? v.Mark().line : entry.Mark().line) + 1;
+        if (!v) throw InputError(located(path, line, where + ": missing '" + key + "'"));
+        try {
+            switch (kind) {
+                case Kind::text: (void)v.as<std::string>(); break;
+                case Kind::number: (void)v.as<double>(); break;
+                case Kind::integer: (void)v.as<int>(); break;
+                case Kind::flag: (void)v.as<bool>(); break;
+            }
+        } catch (const YAML::Exception&) {
+            static const char* names[] = {"a string", "a number", "an integer", "true or false"};
+            throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
+                                                     (v.IsScalar() ? ", got '" + v.Scalar() + "'" : std::string())));
+        }
+    };
+    if (!table.IsMap() || !table["rows"] || !table["rows"].IsSequence() || !table["final"] || !table["final"].IsMap())
+        throw InputError(located(path, 0, "expected a mapping with a list 'rows' and a mapping 'final'"));
+    for (std::size_t i = 0; i < table["rows"].size(); ++i) {
+        const YAML::Node row = table["rows"][i];
+        const std::string where = "row " + std::to_string(i + 1);
+        if (!row.IsMap()) throw InputError(located(path, row.Mark().line + 1, where + ": expected a mapping"));
+        for (const char* key : {"file", "name"}) check(row, where, key, Kind::text);
+        for (const char* key : {"paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel"})
+            check(row, where, key, Kind::number);
+        for (const char* key : {"paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
+        check(row, where, "fitted", Kind::flag);
+    }
+    const YAML::Node fin = table["final"];
+    check(fin, "final", "file", Kind::text);
+    for (const char* key : {"paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w"}) check(fin, "final", key, Kind::number);
+}
+
 }  // namespace
 
 void register_paper_command(CLI::App& app, int& status) {
@@ -48,7 +86,7 @@ void register_paper_command(CLI::App& app, int& status) {
     CLI::App* cmd = app.add_subcommand("paper", "reproduce Table 3 and Table 5 of the paper on the embedded scene");
     cmd->add_option("--out", opt->out_dir, "output directory")->capture_default_str();
     cmd->add_option("--paper-dir", opt->paper_dir, "directory with the row designs and table3.yaml")->capture_default_str();
-    cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str();
+    cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str()->check(CLI::Range(1, 4096));
     cmd->add_option("--only", opt->only, "run only these row files (e.g. 08_memory_opt.yaml)");
     cmd->add_option("--set", opt->overrides,
                     "override a config key in every row, e.g. --set hls.maxi_latency_cycles=0 (a what-if; the "
@@ -61,6 +99,7 @@ void register_paper_command(CLI::App& app, int& status) {
         } catch (const YAML::Exception& e) {
             throw InputError(located(table_path, e.mark.line + 1, "cannot read the paper table: " + e.msg));
         }
+        check_paper_table(table, table_path);
         struct Row {
             YAML::Node paper;
             std::string file, dir;

@@ -52,7 +52,8 @@ std::vector<std::string> split_key(std::string_view key) {
         start = dot + 1;
     }
     for (const auto& part : parts)
-        if (part.empty()) throw std::logic_error("config: malformed key '" + std::string(key) + "'");
+        if (part.empty())
+            throw InputError("malformed key '" + std::string(key) + "' (a name between dots is empty)");
     return parts;
 }
 
@@ -133,9 +134,12 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
         throw InputError(located(included_from.file, included_from.line,
                                  "include cycle: " + cycle + path.filename().string()));
     }
+    std::error_code ec;
     std::ifstream in(path);
-    if (!in) {
-        const std::string msg = "cannot open '" + file + "'";
+    if (!in || std::filesystem::is_directory(path, ec)) {
+        // A directory opens as an empty stream: without this it would read as a file with no keys.
+        const std::string msg = std::filesystem::is_directory(path, ec) ? "'" + file + "' is a directory, not a config file"
+                                                                        : "cannot open '" + file + "'";
         throw InputError(included_from.file.empty() ? msg
                                                     : located(included_from.file, included_from.line, msg));
     }
@@ -143,7 +147,11 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     text << in.rdbuf();
     YAML::Node doc;
     try {
-        doc = YAML::Load(text.str());
+        const std::vector<YAML::Node> docs = YAML::LoadAll(text.str());
+        // yaml-cpp's Load would keep the first document and drop the rest without a word.
+        if (docs.size() > 1)
+            throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a config file holds one"));
+        if (!docs.empty()) doc = docs.front();
     } catch (const YAML::Exception& e) {
         throw InputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg));
     }

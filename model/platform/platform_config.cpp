@@ -99,10 +99,11 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   // The address decode takes byte, bank-group and bank bits as bit fields.
   p.bus_width_bytes = get_power_of_two(cfg, "ddr4_controller.bus_width_bytes", between(1u, 64u));
   p.burst_length_beats = get_unsigned(cfg, "ddr4_controller.burst_length_beats", between(1u, 16u));
-  p.cl_cycles = get_unsigned(cfg, "ddr4_controller.cl_cycles", at_least(1u));
-  p.cwl_cycles = get_unsigned(cfg, "ddr4_controller.cwl_cycles", at_least(1u));
-  p.trcd_cycles = get_unsigned(cfg, "ddr4_controller.trcd_cycles", at_least(1u));
-  p.trp_cycles = get_unsigned(cfg, "ddr4_controller.trp_cycles", at_least(1u));
+  // JEDEC DDR4 latencies are at most a few dozen clocks; 255 leaves room for experiments.
+  p.cl_cycles = get_unsigned(cfg, "ddr4_controller.cl_cycles", between(1u, 255u));
+  p.cwl_cycles = get_unsigned(cfg, "ddr4_controller.cwl_cycles", between(1u, 255u));
+  p.trcd_cycles = get_unsigned(cfg, "ddr4_controller.trcd_cycles", between(1u, 255u));
+  p.trp_cycles = get_unsigned(cfg, "ddr4_controller.trp_cycles", between(1u, 255u));
   p.tras_ns = cfg.get_ns("ddr4_controller.tras_ns");
   p.trc_ns = cfg.get_ns("ddr4_controller.trc_ns");
   p.tfaw_ns = cfg.get_ns("ddr4_controller.tfaw_ns");
@@ -125,6 +126,18 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
                  number(idle_ns) + "'");
   p.ctrl_phy_overhead_ns = idle_ns - dram_ns;
   p.refresh_enabled = cfg.get<bool>("ddr4_controller.refresh_enabled");
+  // The controller fits a request's whole command sequence between two refreshes (it waits for the
+  // next gap otherwise), so the gap must hold the longest one: a 4 KiB access (the AXI boundary)
+  // to a conflicting row, with every spacing rule and write recovery at its worst.
+  const double data_ns = (4096.0 / p.bus_width_bytes + p.burst_length_beats) / 2.0 * p.tck_ns;
+  const double longest_sequence_ns = p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
+                                     (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles)) * p.tck_ns +
+                                     data_ns;
+  if (p.refresh_enabled && p.trefi_ns - p.trfc_ns < longest_sequence_ns)
+    fail_key(cfg, "ddr4_controller.trefi_ns",
+             "expected at least trfc_ns + " + number(longest_sequence_ns) +
+                 " ns (the gap between refreshes must hold the longest command sequence, a 4 KiB access), got '" +
+                 number(p.trefi_ns) + "'");
   return p;
 }
 

@@ -176,8 +176,11 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     // docs/calibration-method.md), in configs/platform/hls_operators.yaml.
     OperatorLatencies o;
     const std::string s = "hls_operators.";
-    auto cycles = [&](const char* key) { return static_cast<int>(c.get_cycles(s + key, at_least<std::int64_t>(0))); };
-    o.bram_read_cycles = cycles("bram_read_cycles");
+    // An operator of more than 1024 cycles is no HLS library core; the bound keeps the schedule's
+    // sums far from overflow.
+    auto cycles = [&](const char* key) { return static_cast<int>(c.get_cycles(s + key, between<std::int64_t>(0, 1024))); };
+    // A RAMB18's read: the array itself, plus its optional output register (UG573).
+    o.bram_read_cycles = static_cast<int>(c.get_cycles(s + "bram_read_cycles", between<std::int64_t>(1, 2)));
     o.compare_cycles = cycles("compare_cycles");
     o.float_divide_cycles = cycles("float_divide_cycles");
     o.fixed_divide_cycles_per_bit = cycles("fixed_divide_per_bit_cycles");

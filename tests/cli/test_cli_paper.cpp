@@ -81,3 +81,19 @@ TEST_CASE("paper --set with a key the model does not read is a one-line input er
     CHECK(r.err == "plensim: error: <command line>: unknown key 'plen_module.no_such_key' (not read by the model; misspelled?)\n");
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
+
+TEST_CASE("paper with a table figure that is not a number is an error naming its line before any row runs", "[cli][paper]") {
+    test::TempDir tmp("paper_badtable", "plensim_paper_");
+    const std::string dir = tmp / "paper";
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
+    std::string table = read_file(dir + "/table3.yaml");
+    const std::string figure = "paper_ms: 27.18,";
+    REQUIRE(table.find(figure) != std::string::npos);
+    table.replace(table.find(figure), figure.size(), "paper_ms: fast,");
+    test::write_file(dir + "/table3.yaml", table);
+    const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    // Row 8 is line 12 of the table (its comment header takes 3 lines, `rows:` one).
+    CHECK(r.err.find("table3.yaml:12: row 8: 'paper_ms': expected a number, got 'fast'") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}

@@ -255,3 +255,21 @@ TEST_CASE("config: copies are independent", "[config]") {
     CHECK(a.get<int>("x.v") == 1);
     CHECK(b.get<int>("x.v") == 2);
 }
+
+TEST_CASE("config: a second YAML document in a file is an error naming its line", "[config]") {
+    const TempDir dir;
+    const fs::path file = dir.write("two.yaml", "clock:\n  pl_clock_mhz: 200\n---\nclock:\n  pl_clock_mhz: 100\n");
+    CHECK(error_of([&] { (void)Config::load(file); }) ==
+          file.string() + ":4: a second YAML document ('---'): a config file holds one");
+}
+
+TEST_CASE("config: a directory given as a config file is an error saying so", "[config]") {
+    const TempDir dir;
+    const std::string error = error_of([&] { (void)Config::load(dir.path()); });
+    CHECK(error.find(dir.path().string() + "' is a directory, not a config file") != std::string::npos);
+}
+
+TEST_CASE("config: an override key with an empty name between dots is an input error", "[config]") {
+    Config cfg = Config::parse("a:\n  b: 1\n", "x.yaml");
+    CHECK(error_of([&] { cfg.set_assignment("a..b=2"); }) == "malformed key 'a..b' (a name between dots is empty)");
+}

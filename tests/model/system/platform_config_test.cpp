@@ -171,7 +171,7 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     const std::string text = edited("  xpi_clock_mhz:", "axi_interconnect", "0", line);
     const Config cfg = Config::parse(text, kPlatformFile);
     CHECK_THROWS_WITH(axi_interconnect_params_from_config(cfg),
-                      where(line) + ": key 'axi_interconnect.xpi_clock_mhz': expected a number > 0, got '0'");
+                      where(line) + ": key 'axi_interconnect.xpi_clock_mhz': expected a number in (0, 100000], got '0'");
   }
   {  // derived rule: the DDR address decode needs power-of-two bank groups
     const std::string text = edited("  bank_groups_count:", "ddr4_controller", "3", line);
@@ -203,6 +203,19 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     CHECK_THROWS_WITH(address_map_params_from_config(cfg),
                       where(line) + ": key 'address_map.plen_control_base_bytes': range overlaps axi_timer");
   }
+}
+
+TEST_CASE("system: platform config: a refresh interval too short for the longest DDR command sequence is refused", "[system]") {
+  // With tRFC = 350 ns, tREFI = 360 ns leaves 10 ns between refreshes; a request whose commands
+  // can never fit there would wait for ever. The longest sequence from zcu102.yaml's timings:
+  // overhead 28.125 + tRAS 33 + tRC 47.06 + tFAW 30 + tWR 15 + (15 + 15 + 15) x 0.9375
+  // + a 4 KiB access, (4096 / 8 + 8) / 2 x 0.9375 = 243.75, = 439.1225 ns.
+  int line = 0;
+  const std::string text = edited("  trefi_ns:", "ddr4_controller", "360", line);
+  const Config cfg = Config::parse(text, kPlatformFile);
+  CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
+                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least trfc_ns + 439.1") &&
+                        Catch::Contains("got '360'"));
 }
 
 TEST_CASE("system: platform config: an invalid override in a design file names the design file", "[system]") {
