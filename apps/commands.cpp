@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 
@@ -48,6 +50,10 @@ int run_cli(const std::vector<std::string>& args) {
     } catch (const InputError& e) {
         std::fprintf(stderr, "plensim: error: %s\n", e.what());
         return 2;
+    } catch (const std::bad_alloc&) {
+        // A frame or design too large for this machine's memory is the input's size, not a bug.
+        std::fprintf(stderr, "plensim: error: out of memory (the frame, scene or design is too large for this machine)\n");
+        return 2;
     } catch (const std::exception& e) {
         // One line even for messages that span several (SystemC's reports name their source file).
         std::string what = e.what();
@@ -73,6 +79,9 @@ OutputDir::OutputDir(const std::string& dir) {
         const std::string leaf = p.filename().string();
         if (leaf != "." && leaf != ".." && !leaf.empty()) created_.push_back(p);
     }
+    for (const std::filesystem::path& p : created_)
+        removed_on_interrupt_.push_back(
+            std::make_unique<runtime::RemovedOnInterrupt>(p.string(), runtime::RemovedOnInterrupt::Kind::empty_directory));
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
         remove_created();
@@ -104,7 +113,13 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
                    "distance groups up to this baseline (lens diameters) are searched without a match before them "
                    "(Section 5.2; 1.5 reads the paper's l_n > 1.73 literally)")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 8.0));
+        ->check(CLI::Range(0.0, 8.0))
+        ->check(CLI::Validator(
+            [](const std::string& v) {   // CLI::Range lets NaN through (every comparison with it is false)
+                return std::isfinite(std::strtod(v.c_str(), nullptr)) ? std::string()
+                                                                      : "expected a finite number, got '" + v + "'";
+            },
+            "", "finite"));
     cmd.add_option("--match-threshold", p.match_threshold_bits, "Hamming cost at or below which a target matches")
         ->capture_default_str();
     cmd.add_flag("--lens-type-ranges", p.use_lens_type_depth_range,

@@ -1,10 +1,12 @@
 #pragma once
 // Each subcommand registers itself on the CLI11 app; its callback sets the exit status.
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "apps/runtime/interrupt_cleanup.h"
 #include "kernels/params.h"
 #include "model/config/config.h"
 
@@ -26,7 +28,8 @@ void register_check_command(CLI::App& app, int& status);
 
 // The output directory of a command. The constructor creates it (InputError naming it when that
 // is impossible, e.g. it is a file); the destructor removes the directories it created if they
-// are still empty, so a command refused after this point leaves nothing behind.
+// are still empty, so a command refused after this point leaves nothing behind; so does a signal
+// that ends the process (runtime::RemovedOnInterrupt).
 class OutputDir {
 public:
     explicit OutputDir(const std::string& dir);
@@ -37,6 +40,7 @@ public:
 private:
     void remove_created();
     std::vector<std::filesystem::path> created_;   // deepest first
+    std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> removed_on_interrupt_;
 };
 
 // A design file with `--set key=value` overrides applied (InputError naming file and line, or the command line).

@@ -11,6 +11,29 @@
 
 namespace plensim::app {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// The files a run writes into its output directory.
+constexpr const char* kRunOutputFiles[] = {"report.json", "report.txt", "resolved_config.yaml", "depth.pfm", "depth.png"};
+
+// Two outputs of one run on one path would leave only the one written last; refused before the run.
+void check_distinct_outputs(const std::string& out_dir, const std::string& vcd, const std::string& trace_tx) {
+    auto same = [](const std::string& a, const std::string& b) {
+        std::error_code ec;
+        return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+    };
+    if (!vcd.empty() && !trace_tx.empty() && same(vcd, trace_tx))
+        throw InputError("--vcd and --trace-tx name the same file '" + vcd + "'; give each its own");
+    for (const auto& [option, path] : {std::pair{"--vcd", vcd}, std::pair{"--trace-tx", trace_tx}})
+        for (const char* name : kRunOutputFiles)
+            if (!path.empty() && same(path, (fs::path(out_dir) / name).string()))
+                throw InputError(std::string(option) + " '" + path + "' is the run's own " + name + "; give it another name");
+}
+
+}  // namespace
+
 void register_run_command(CLI::App& app, int& status) {
     struct Options {
         std::string design;
@@ -33,7 +56,8 @@ void register_run_command(CLI::App& app, int& status) {
                     "write a Chrome/Perfetto trace-event JSON of the run (stage busy, HP port and DDR bank "
                     "transactions; open in ui.perfetto.dev)");
     cmd->add_option("--trace-tx-limit", opt->trace_tx_limit,
-                    "stop recording the transaction trace after N events (0 = no limit; the file says so)");
+                    "stop recording the transaction trace after N events (0 = no limit; the file says so)")
+        ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 62));
     cmd->add_flag("--report-only", opt->report_only, "write report.json and resolved_config.yaml only (sweep points)");
     cmd->add_option("--functional-cache", opt->functional_cache,
                     "directory caching the frame's functional results for timing-only re-runs");
@@ -41,16 +65,26 @@ void register_run_command(CLI::App& app, int& status) {
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
         const config::Config cfg = load_design(design_path, opt->overrides);
+        check_distinct_outputs(opt->out_dir, opt->vcd, opt->trace_tx);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         const OutputDir output_dir(opt->out_dir);
+        std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> partial_files;
+        for (const std::string& f : system::partial_output_files(opt->vcd, opt->trace_tx))
+            partial_files.push_back(std::make_unique<runtime::RemovedOnInterrupt>(f, runtime::RemovedOnInterrupt::Kind::file));
         const std::filesystem::path dir(opt->out_dir);
         const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit);
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
         write_text_file_atomic((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
-        if (!opt->report_only) {
+        if (opt->report_only) {
+            // Outputs of an earlier run in this directory would pass for this run's.
+            for (const char* stale : {"depth.pfm", "depth.png", "report.txt"}) {
+                std::error_code ec;
+                std::filesystem::remove(dir / stale, ec);
+            }
+        } else {
             write_pfm((dir / "depth.pfm").string(), out.depth);
             write_depth_png((dir / "depth.png").string(), out.depth);
             write_text_file_atomic((dir / "report.txt").string(), out.table);

@@ -9,12 +9,15 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "apps/commands.h"
+#include "apps/frame_input.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
 #include "apps/sweep/report.h"
@@ -24,6 +27,7 @@
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "model/config/config.h"
+#include "model/system/plen_system.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
 namespace plensim::app {
@@ -46,9 +50,10 @@ std::string recorded_sources(const nlohmann::ordered_json& sweep_json) {
         return "";
     return sweep_json["plensim_sources"].get<std::string>();
 }
-std::string recorded_sources(const fs::path& dir) {
+// DIR/sweep.json; a discarded value when it is missing or not JSON.
+nlohmann::ordered_json read_sweep_json(const fs::path& dir) {
     std::ifstream in(dir / "sweep.json", std::ios::binary);
-    return in ? recorded_sources(nlohmann::ordered_json::parse(in, nullptr, false)) : "";
+    return in ? nlohmann::ordered_json::parse(in, nullptr, false) : nlohmann::ordered_json(nlohmann::ordered_json::value_t::discarded);
 }
 
 // Rows of another build of plensim are not this build's results (the model may have changed), so
@@ -57,7 +62,12 @@ std::string recorded_sources(const fs::path& dir) {
 void check_same_build(const fs::path& dir) {
     std::error_code ec;
     if (fs::file_size(dir / "results.jsonl", ec) == 0 || ec) return;   // nothing to resume
-    const std::string recorded = recorded_sources(dir);
+    const nlohmann::ordered_json meta = read_sweep_json(dir);
+    if (!meta.is_object())
+        throw InputError(located((dir / "sweep.json").string(), 0,
+                                 "missing or not valid JSON, so the rows in results.jsonl cannot be resumed; use another "
+                                 "--out, or delete the directory to run the sweep again"));
+    const std::string recorded = recorded_sources(meta);
     if (recorded == build::kModelSources) return;
     throw InputError(located(dir.string(), 0,
                              "holds results of another plensim build (sources " + (recorded.empty() ? "unrecorded" : recorded) +
@@ -87,10 +97,10 @@ PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) 
 // an edit of the base design, of a file it includes or of the platform, the old rows would be
 // silently wrong. Checked before the directory's sweep.json is rewritten.
 template <typename BaseConfigOf>
-void check_same_configurations(const std::string& dir, const sweep::ResultsStore& store, const std::vector<sweep::Point>& points,
+void check_same_configurations(const std::string& dir, const std::vector<Row>& rows, const std::vector<sweep::Point>& points,
                                std::pair<int, int> shard, const BaseConfigOf& base_cfg_of) {
     std::map<std::string, std::string> stored;
-    for (const Row& r : store.rows())
+    for (const Row& r : rows)
         if (r.contains("point_id") && r.contains("config_hash") && r["config_hash"].is_string())
             stored[r["point_id"].get<std::string>()] = r["config_hash"].get<std::string>();
     for (const sweep::Point& p : points) {
@@ -104,6 +114,120 @@ void check_same_configurations(const std::string& dir, const sweep::ResultsStore
                                          ", now " + now +
                                          "): the base design, a file it includes or the platform changed; use another "
                                          "--out, or delete the directory to run the sweep again"));
+    }
+}
+
+// What decides a sweep's rows besides the code (plensim_sources): its points (axes, mode, the
+// `set` keys, the base designs as loaded, includes and platform included), the metrics kept, the
+// constraints that judge them, and the frame. Paths are left out (shards may run on machines
+// that mount the files elsewhere); files count by content.
+nlohmann::ordered_json sweep_identity(const sweep::SweepSpec& spec, const std::map<std::string, config::Config>& base_cfgs,
+                                      const nlohmann::ordered_json& input) {
+    nlohmann::ordered_json id;
+    id["mode"] = spec.mode == sweep::CombineMode::zip ? "zip" : "cartesian";
+    id["axes"] = nlohmann::ordered_json::array();
+    for (const sweep::Axis& a : spec.axes) id["axes"].push_back({{"key", a.key}, {"values", a.values}});
+    id["set"] = nlohmann::ordered_json::array();
+    for (const auto& [k, v] : spec.fixed) id["set"].push_back(k + "=" + v);
+    std::vector<std::string> bases;
+    for (const auto& [path, cfg] : base_cfgs) bases.push_back(cfg.hash_hex());
+    std::sort(bases.begin(), bases.end());
+    id["base_designs"] = bases;
+    id["metrics"] = spec.metrics;
+    id["constraints"] = nlohmann::ordered_json::array();
+    for (const sweep::Constraint& c : spec.constraints) id["constraints"].push_back(c.text);
+    id["input"] = input;
+    return id;
+}
+
+// The frame's part of the identity: the files' contents (FNV-1a 64), or the embedded scene.
+nlohmann::ordered_json input_identity(const std::string& image, const std::string& calib, const std::string& truth,
+                                      const std::string& bayer) {
+    auto content = [](const std::string& path) -> nlohmann::ordered_json {
+        if (path.empty()) return nullptr;
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        char hex[17];
+        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(config::fnv1a64(text.str())));
+        return hex;
+    };
+    if (image.empty()) return {{"embedded_scene", kDefaultSceneName}, {"truth", content(truth)}};
+    return {{"image", content(image)}, {"calib", content(calib)}, {"truth", content(truth)}, {"bayer", bayer}};
+}
+
+// The parts of two identities that differ, in words ("" when they are the same sweep).
+std::string identity_difference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b) {
+    static const std::pair<const char*, const char*> parts[] = {
+        {"mode", "combine mode"},
+        {"axes", "axes"},
+        {"set", "set keys"},
+        {"base_designs", "base designs (a design, a file it includes, or the platform)"},
+        {"metrics", "metrics"},
+        {"constraints", "constraints"},
+        {"input", "input frame (image, calibration, truth or Bayer pattern)"},
+    };
+    if (a.is_null() && b.is_null()) return "";   // both written before identities were recorded
+    if (!a.is_object() || !b.is_object()) return "recorded description (one has none)";
+    std::string diff;
+    for (const auto& [key, words] : parts)
+        if (a.value(key, nlohmann::ordered_json()) != b.value(key, nlohmann::ordered_json()))
+            diff += (diff.empty() ? "" : ", ") + std::string(words);
+    return diff;
+}
+
+// A directory holding rows of another sweep is not resumed: the old rows would be judged, merged
+// and ranked as this sweep's. Checked before anything in the directory is touched.
+void check_same_sweep(const fs::path& dir, const nlohmann::ordered_json& identity) {
+    std::error_code ec;
+    if (fs::file_size(dir / "results.jsonl", ec) == 0 || ec) return;   // nothing to resume
+    const nlohmann::ordered_json recorded = read_sweep_json(dir);
+    const std::string diff = identity_difference(recorded.is_object() ? recorded.value("identity", nlohmann::ordered_json())
+                                                                      : nlohmann::ordered_json(),
+                                                 identity);
+    if (!diff.empty())
+        throw InputError(located((dir / "sweep.json").string(), 0,
+                                 "holds rows of another sweep, which differs in its " + diff +
+                                     "; use another --out, or delete the directory to run the sweep again"));
+}
+
+// A misspelt axis or `set` key would fail every point alike, so before any point runs a child
+// process (the sweep itself must not elaborate: its children do) builds the first point of each
+// base design and stops the sweep on a key the model does not read.
+void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<sweep::Point>& points,
+                             const std::function<std::string(const sweep::Point&)>& base_of,
+                             const std::function<const config::Config&(const sweep::Point&)>& base_cfg_of,
+                             const FrameInput& frame) {
+    std::set<std::string> checked;
+    const fs::path err_path = fs::temp_directory_path() / ("plensim_sweep_keys_" + std::to_string(::getpid()) + ".txt");
+    for (const sweep::Point& p : points) {
+        if (!checked.insert(base_of(p)).second) continue;
+        config::Config cfg = base_cfg_of(p);
+        try {
+            for (const auto& [k, v] : p.assignments)
+                if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
+        } catch (const InputError&) {
+            continue;   // the point fails with this error when it runs
+        }
+        sweep::Child child(
+            [&] {
+                try {
+                    system::check_keys_read(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
+                } catch (const InputError& e) {
+                    std::fprintf(stderr, "%s\n", e.what());
+                    return 2;
+                }
+                return 0;
+            },
+            "/dev/null", err_path.string());
+        while (!child.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        const std::string error = sweep::last_line(err_path.string());
+        std::error_code ec;
+        fs::remove(err_path, ec);
+        if (child.status() != 0)
+            throw InputError(located(spec.file, spec.axes.front().line,
+                                     "point " + std::to_string(p.index) + ": " +
+                                         (error.empty() ? "its keys could not be checked" : error)));
     }
 }
 
@@ -166,7 +290,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     if (bayer != "none" && image.empty()) throw InputError("--bayer " + bayer + " needs an image (input.image or --image)");
     const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
     if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
-    const std::pair<int, int> shard = o.shard.empty() ? std::pair{0, 1} : sweep::parse_shard(o.shard);
+    const std::pair<int, int> shard = cmd->count("--shard") ? sweep::parse_shard(o.shard) : std::pair{0, 1};
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     const std::vector<sweep::Point> points = sweep::expand(spec);
@@ -193,6 +317,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
     auto base_cfg_of = [&](const sweep::Point& p) -> const config::Config& { return base_cfgs.at(base_of(p)); };
     const std::vector<std::string> columns = columns_of(spec);
+    // The frame every point runs on: a missing or bad file stops the sweep here, not in every point.
+    const FrameInput frame = load_frame_input({image, calib, truth, "", bayer});
+    const nlohmann::ordered_json identity = sweep_identity(spec, base_cfgs, input_identity(image, calib, truth, bayer));
 
     if (o.dry_run) {
         for (const sweep::Point& p : points) {
@@ -204,7 +331,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         return 0;
     }
 
+    check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
     check_same_build(fs::path(o.out_dir));
+    check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points, shard,
+                              base_cfg_of);
+    check_same_sweep(fs::path(o.out_dir), identity);
     const OutputDir output_dir(o.out_dir);
     const fs::path out(o.out_dir);
     if (image.empty()) {
@@ -230,10 +361,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     for (const sweep::Axis& a : spec.axes) meta["axes"].push_back({{"key", a.key}, {"values", a.values}});
     meta["constraints"] = nlohmann::ordered_json::array();
     for (const sweep::Constraint& c : spec.constraints) meta["constraints"].push_back(c.text);
+    meta["identity"] = identity;
 
     sweep::ResultsStore store(o.out_dir, columns);
     for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
-    check_same_configurations(o.out_dir, store, points, shard, base_cfg_of);
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
 
     std::deque<Pending> todo;
@@ -371,6 +502,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
     nlohmann::ordered_json meta;
     std::vector<Row> rows;
+    std::vector<std::string> notes;
     for (const std::string& d : dirs) {
         const std::string mp = (fs::path(d) / "sweep.json").string();
         std::ifstream in(mp, std::ios::binary);
@@ -384,10 +516,43 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         else if (recorded_sources(m) != recorded_sources(meta))
             throw InputError(located(mp, 0, "results of another plensim build than " + dirs.front() + " (sources " +
                                                 recorded_sources(m) + " against " + recorded_sources(meta) + ")"));
-        for (Row& r : sweep::read_jsonl((fs::path(d) / "results.jsonl").string())) rows.push_back(std::move(r));
+        else if (const std::string diff = identity_difference(m.value("identity", nlohmann::ordered_json()),
+                                                              meta.value("identity", nlohmann::ordered_json()));
+                 !diff.empty())
+            throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + ": it differs in its " + diff));
+        const std::string jsonl = (fs::path(d) / "results.jsonl").string();
+        std::size_t torn = 0;
+        for (Row& r : sweep::read_jsonl(jsonl, &torn)) rows.push_back(std::move(r));
+        if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
     }
+    // Only rows of this sweep's points: the ids follow from the axes (sweep::expand).
+    sweep::SweepSpec spec;
+    spec.file = (fs::path(dirs.front()) / "sweep.json").string();
+    spec.mode = meta.value("mode", std::string()) == "zip" ? sweep::CombineMode::zip : sweep::CombineMode::cartesian;
+    for (const sweep::AxisInfo& a : axes_of(nlohmann::json::parse(meta.dump()))) spec.axes.push_back({a.key, a.values, 0});
+    std::map<std::string, std::size_t> index_of;
+    for (const sweep::Point& p : sweep::expand(spec)) index_of.emplace(p.id, p.index);
+    const std::size_t read = rows.size();
+    std::erase_if(rows, [&](const Row& r) {
+        const auto it = index_of.find(r["point_id"].get<std::string>());
+        return it == index_of.end() || it->second != r["point_index"].get<std::size_t>();
+    });
+    if (rows.size() != read)
+        notes.push_back(std::to_string(read - rows.size()) + " rows dropped: their point_id and point_index are not a point of the sweep");
     const std::size_t before = rows.size();
-    rows = sweep::dedupe_sorted(std::move(rows));
+    std::size_t differing = 0;
+    rows = sweep::dedupe_sorted(std::move(rows), &differing);
+    if (differing)
+        notes.push_back(std::to_string(differing) +
+                        " duplicate rows differ in status; a row that ran (ok or rejected) was kept over a failed or timed-out one");
+    // The output may be a directory of this sweep (merged again, or one of the shards), not another's.
+    const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
+    if (fs::exists(fs::path(out_dir) / "sweep.json") &&
+        (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
+         !identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty()))
+        throw InputError(located((fs::path(out_dir) / "sweep.json").string(), 0,
+                                 "--out holds another sweep's results; merge into a new directory"));
+    for (const std::string& n : notes) std::fprintf(stderr, "merge: %s\n", n.c_str());
     const OutputDir output_dir(out_dir);
     const fs::path out(out_dir);
     const std::vector<std::string> columns = meta["columns"].get<std::vector<std::string>>();
@@ -412,7 +577,8 @@ void register_sweep_command(CLI::App& app, int& status) {
     CLI::App* cmd = app.add_subcommand("sweep", "run a design-space sweep (docs/sweeps.md); rerun to resume");
     cmd->add_option("sweep", o->sweep_file, "sweep file (YAML)")->required();
     cmd->add_option("--out", o->out_dir, "output directory (results.csv, results.jsonl, report.html, points/)");
-    cmd->add_option("-j,--jobs", o->jobs, "points run at a time (default: the number of CPUs)");
+    cmd->add_option("-j,--jobs", o->jobs, "points run at a time (default, or 0: the number of CPUs)")
+        ->check(CLI::Range(0, 4096));
     cmd->add_option("--timeout-s", o->timeout_s, "kill a point after this many seconds (default 600, or timeout_s)");
     cmd->add_option("--shard", o->shard, "run only points with index % N == K, as K/N (docs/cluster.md)");
     cmd->add_option("--image", o->image, "raw image for every point (overrides the sweep file's input.image)");

@@ -163,6 +163,7 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
 }
 
 Calibration read_calibration_xml(const std::string& path) {
+    require_input_file(path, "calibration file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(located(path, 0, "cannot open calibration file"));
     std::ostringstream buffer;
@@ -205,6 +206,7 @@ void write_calibration_xml(const std::string& path, const Calibration& calibrati
 }
 
 CameraConstants read_camera_constants_yaml(const std::string& path) {
+    require_input_file(path, "camera constants file");
     YAML::Node root;
     try {
         root = YAML::LoadFile(path);

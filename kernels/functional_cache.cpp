@@ -4,8 +4,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string_view>
 #include <type_traits>
 
+#include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "kernels/report_json.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
@@ -13,7 +16,10 @@
 namespace plensim {
 namespace {
 
-constexpr char kMagic[8] = {'P', 'L', 'F', 'C', 'A', 'C', 'H', '1'};
+// Version 2 ends in an FNV-1a 64 checksum of everything before it: a damaged file is recomputed,
+// never taken for the frame's results.
+constexpr char kMagic[8] = {'P', 'L', 'F', 'C', 'A', 'C', 'H', '2'};
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
 
 std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
@@ -34,15 +40,18 @@ void append(std::string& out, const std::vector<T>& v) {
 }
 
 template <typename T>
-bool take(std::ifstream& in, std::vector<T>& v) {
-    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-    return static_cast<bool>(in);
+bool take(std::string_view text, std::size_t& pos, std::vector<T>& v) {
+    const std::size_t n = v.size() * sizeof(T);
+    if (text.size() - pos < n) return false;
+    std::memcpy(v.data(), text.data() + pos, n);
+    pos += n;
+    return true;
 }
 
 }  // namespace
 
 std::uint64_t functional_key(const GreyImage& image, const Calibration& calibration, const AlgorithmParams& params) {
-    std::uint64_t h = 14695981039346656037ull;
+    std::uint64_t h = kFnvOffsetBasis;
     const std::int32_t size[2] = {image.width, image.height};
     h = fnv1a(h, size, sizeof size);
     h = fnv1a(h, image.data.data(), image.data.size());
@@ -59,21 +68,39 @@ std::uint64_t functional_key(const GreyImage& image, const Calibration& calibrat
 std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std::uint64_t key, int width, int height) {
     std::ifstream in(path_of(dir, key), std::ios::binary);
     if (!in) return std::nullopt;
-    char magic[8];
+    std::ostringstream content;
+    content << in.rdbuf();
+    const std::string text = content.str();
+    std::uint64_t checksum = 0;
     std::int32_t size[2];
-    in.read(magic, sizeof magic);
-    in.read(reinterpret_cast<char*>(size), sizeof size);
-    if (!in || std::memcmp(magic, kMagic, sizeof magic) != 0 || size[0] != width || size[1] != height) return std::nullopt;
+    if (text.size() < sizeof kMagic + sizeof size + sizeof checksum) return std::nullopt;
+    const std::size_t body = text.size() - sizeof checksum;
+    std::memcpy(&checksum, text.data() + body, sizeof checksum);
+    std::memcpy(size, text.data() + sizeof kMagic, sizeof size);
+    if (std::memcmp(text.data(), kMagic, sizeof kMagic) != 0 || size[0] != width || size[1] != height ||
+        fnv1a(kFnvOffsetBasis, text.data(), body) != checksum)
+        return std::nullopt;
     FunctionalFrame f{Plane<CensusCode>(width, height), {Plane<BestMatch>(width, height), Plane<PixelWork>(width, height)},
                       DepthMap(width, height)};
-    if (!take(in, f.census.data) || !take(in, f.matches.matches.data) || !take(in, f.matches.work.data) ||
-        !take(in, f.depth.data))
+    std::size_t pos = sizeof kMagic + sizeof size;
+    const std::string_view payload(text.data(), body);
+    if (!take(payload, pos, f.census.data) || !take(payload, pos, f.matches.matches.data) ||
+        !take(payload, pos, f.matches.work.data) || !take(payload, pos, f.depth.data) || pos != body)
         return std::nullopt;
     return f;
 }
 
+void prepare_functional_cache_dir(const std::string& dir) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(dir, ec)) return;
+    if (std::filesystem::exists(dir, ec))
+        throw InputError(located(dir, 0, "is not a directory (the functional cache is one)"));
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(located(dir, 0, "cannot create the functional cache directory: " + ec.message()));
+}
+
 void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& f) {
-    std::filesystem::create_directories(dir);
+    prepare_functional_cache_dir(dir);
     std::string out(kMagic, sizeof kMagic);
     const std::int32_t size[2] = {f.census.width, f.census.height};
     out.append(reinterpret_cast<const char*>(size), sizeof size);
@@ -81,6 +108,8 @@ void store_functional_frame(const std::string& dir, std::uint64_t key, const Fun
     append(out, f.matches.matches.data);
     append(out, f.matches.work.data);
     append(out, f.depth.data);
+    const std::uint64_t checksum = fnv1a(kFnvOffsetBasis, out.data(), out.size());
+    out.append(reinterpret_cast<const char*>(&checksum), sizeof checksum);
     write_text_file_atomic(path_of(dir, key), out);
 }
 

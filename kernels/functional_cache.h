@@ -25,8 +25,11 @@ struct FunctionalFrame {
 // fingerprint of kernels/ (build::kKernelSources).
 std::uint64_t functional_key(const GreyImage& image, const Calibration& calibration, const AlgorithmParams& params);
 
-// `dir/<key>.plf`; nullopt when absent or unreadable (a damaged file is ignored, not trusted).
+// `dir/<key>.plf`; nullopt when absent, unreadable, of another size or failing its checksum (a
+// damaged file is ignored, not trusted: the caller computes the frame and stores it again).
 std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std::uint64_t key, int width, int height);
+// Creates `dir` if needed; InputError when it is not a directory or cannot be created.
+void prepare_functional_cache_dir(const std::string& dir);
 // Written atomically (temp file + rename), so a concurrent reader never sees half a file.
 void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& frame);
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <string_view>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -76,6 +77,17 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
     write_bytes_atomic(path, text.data(), text.size());
 }
 
+void require_input_file(const std::string& path, const std::string& what) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        const bool vowel = !what.empty() && std::string_view("aeiou").find(what.front()) != std::string_view::npos;
+        throw InputError(located(path, 0, std::string("is a directory, not ") + (vowel ? "an " : "a ") + what));
+    }
+    if (!std::filesystem::exists(path, ec)) throw InputError(located(path, 0, what + " does not exist"));
+}
+
+std::string partial_output_path(const std::string& path) { return path + ".partial." + std::to_string(::getpid()); }
+
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {
     if (std::filesystem::is_directory(final_path)) throw InputError(final_path + ": is a directory, not a " + what);
     std::FILE* file = std::fopen(partial_path.c_str(), "wb");
@@ -118,7 +130,7 @@ int bayer_to_grey_code(BayerPattern pattern) {
 }  // namespace
 
 GreyImage read_grey_image(const std::string& path, BayerPattern bayer) {
-    if (!std::filesystem::exists(path)) throw InputError(located(path, 0, "image file does not exist"));
+    require_input_file(path, "image file");
     cv::Mat m;
     {
         // libpng and libtiff print their own diagnostics on stderr; the user gets one line from us.
@@ -153,6 +165,7 @@ void write_png(const std::string& path, const GreyImage& image) {
 }
 
 DepthMap read_pfm(const std::string& path) {
+    require_input_file(path, "PFM file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(located(path, 0, "cannot open PFM file"));
     std::string magic;

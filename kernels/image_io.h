@@ -30,6 +30,13 @@ void write_depth_png(const std::string& path, const DepthMap& map);
 // Writes text atomically.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
+// InputError "path: is a directory, not a <what>" or "path: <what> does not exist" unless `path`
+// names a file (a directory opens as an empty stream and would read as an empty file).
+void require_input_file(const std::string& path, const std::string& what);
+
+// Where an output is written while it is incomplete: `path`.partial.<pid>, so that concurrent
+// processes writing the same output do not collide.
+std::string partial_output_path(const std::string& path);
 // Opens `partial_path` for writing an output that is renamed to `final_path` when complete (a
 // trace, written while the simulation runs). A `final_path` that is a directory, or a partial file
 // that cannot be created, is an InputError naming `final_path` and `what` ("VCD file").

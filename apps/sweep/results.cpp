@@ -134,8 +134,18 @@ std::size_t truncate_torn_tail(const std::string& path) {
     return text.size() - keep;
 }
 
-std::vector<Row> read_jsonl(const std::string& path) {
+// What is wrong with a parsed line as a result row; empty when it is one.
+std::string row_defect(const Row& r) {
+    if (r.is_discarded() || !r.is_object()) return "not a JSON object";
+    if (!r.contains("point_id") || !r["point_id"].is_string()) return "point_id is not a string";
+    if (!r.contains("point_index") || !r["point_index"].is_number_unsigned()) return "point_index is not an integer >= 0";
+    if (r.contains("status") && !r["status"].is_string()) return "status is not a string";
+    return {};
+}
+
+std::vector<Row> read_jsonl(const std::string& path, std::size_t* torn_tail_bytes) {
     std::vector<Row> rows;
+    if (torn_tail_bytes) *torn_tail_bytes = 0;
     std::error_code ec;
     if (!fs::exists(path, ec)) return rows;
     const std::string text = read_all(path);
@@ -143,14 +153,17 @@ std::vector<Row> read_jsonl(const std::string& path) {
     int line_no = 0;
     while (pos < text.size()) {
         const std::size_t nl = text.find('\n', pos);
-        if (nl == std::string::npos) break;  // torn tail: not a row
+        if (nl == std::string::npos) {   // torn tail: not a row
+            if (torn_tail_bytes) *torn_tail_bytes = text.size() - pos;
+            break;
+        }
         ++line_no;
         const std::string line = text.substr(pos, nl - pos);
         pos = nl + 1;
         if (line.empty()) continue;
         Row r = Row::parse(line, nullptr, false);
-        if (r.is_discarded() || !r.is_object() || !r.contains("point_id"))
-            throw InputError(located(path, line_no, "not a result row (a JSON object with point_id)"));
+        if (const std::string defect = row_defect(r); !defect.empty())
+            throw InputError(located(path, line_no, "not a result row (" + defect + ")"));
         rows.push_back(std::move(r));
     }
     return rows;
@@ -170,11 +183,28 @@ void write_file_durable(const std::string& path, const std::string& text) {
     fsync_dir(fs::path(path).parent_path().string().empty() ? "." : fs::path(path).parent_path().string());
 }
 
-std::vector<Row> dedupe_sorted(std::vector<Row> rows) {
+namespace {
+// A point that ran (its row judged ok or rejected) has a result; failed and timed-out rows do not.
+bool ran(const Row& r) {
+    const std::string status = r.value("status", std::string());
+    return status == "ok" || status == "rejected";
+}
+}  // namespace
+
+std::vector<Row> dedupe_sorted(std::vector<Row> rows, std::size_t* differing) {
+    if (differing) *differing = 0;
     std::vector<Row> out;
-    std::set<std::string> seen;
-    for (Row& r : rows)
-        if (seen.insert(r.value("point_id", std::string())).second) out.push_back(std::move(r));
+    std::map<std::string, std::size_t> at;   // point_id -> index in out
+    for (Row& r : rows) {
+        const auto [it, fresh] = at.emplace(r.value("point_id", std::string()), out.size());
+        if (fresh) {
+            out.push_back(std::move(r));
+            continue;
+        }
+        Row& kept = out[it->second];
+        if (differing && kept.value("status", std::string()) != r.value("status", std::string())) ++*differing;
+        if (!ran(kept) && ran(r)) kept = std::move(r);   // a result beats a failure
+    }
     std::stable_sort(out.begin(), out.end(), [](const Row& a, const Row& b) {
         return a.value("point_index", std::size_t{0}) < b.value("point_index", std::size_t{0});
     });

@@ -23,13 +23,15 @@ std::string csv_cell(const Row& row, const std::string& column);
 
 // Truncates `path` after its last '\n' when it ends in a partial line; returns the bytes cut.
 std::size_t truncate_torn_tail(const std::string& path);
-// Rows of a JSONL file; a trailing partial line is ignored (read-only). InputError naming the
-// file and line for a complete line that is not a JSON object with a point_id.
-std::vector<Row> read_jsonl(const std::string& path);
+// Rows of a JSONL file; a trailing partial line is ignored (read-only; its length goes to
+// `torn_tail_bytes`). InputError naming the file and line for a complete line that is not a row:
+// a JSON object with a string point_id, an integer point_index >= 0 and, if any, a string status.
+std::vector<Row> read_jsonl(const std::string& path, std::size_t* torn_tail_bytes = nullptr);
 // Writes `text` to `path` atomically (temp file, fsync, rename, fsync of the directory).
 void write_file_durable(const std::string& path, const std::string& text);
-// Sorted by point_index; later duplicates of a point_id dropped.
-std::vector<Row> dedupe_sorted(std::vector<Row> rows);
+// Sorted by point_index, one row per point_id: the first, unless a later one ran (ok or rejected)
+// where the first did not (failed, timeout). `differing` counts duplicates whose status differs.
+std::vector<Row> dedupe_sorted(std::vector<Row> rows, std::size_t* differing = nullptr);
 
 class ResultsStore {
 public:

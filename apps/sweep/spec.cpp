@@ -270,7 +270,8 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     if (!root["axes"]) throw InputError(located(file, 1, "missing key 'axes'"));
     const YAML::Node axes = root["axes"];
     if (!axes.IsMap() || axes.size() == 0)
-        fail(file, axes, "axes: expected a mapping of config keys to values, got " + kind_name(axes));
+        fail(file, axes, "axes: expected a mapping of config keys to values, got " +
+                             (axes.IsMap() ? std::string("an empty mapping") : kind_name(axes)));
     std::set<std::string> seen;
     for (auto it = axes.begin(); it != axes.end(); ++it) {
         Axis a;
@@ -394,12 +395,25 @@ std::vector<Point> expand(const SweepSpec& spec) {
             if (carry) break;
         }
     }
-    for (Point& p : points) p.id = point_id(p.assignments);
+    // Two points with one set of assignments would be one result under two indices (and a merge
+    // could never be complete), so a value listed twice is an error.
+    std::map<std::string, std::size_t> first_index_of;
+    for (Point& p : points) {
+        p.id = point_id(p.assignments);
+        const auto [it, fresh] = first_index_of.emplace(p.id, p.index);
+        if (!fresh) {
+            std::string what;
+            for (const auto& [k, v] : p.assignments) what += (what.empty() ? "" : ", ") + k + "=" + v;
+            throw InputError(located(spec.file, spec.axes.front().line,
+                                     "points " + std::to_string(it->second) + " and " + std::to_string(p.index) +
+                                         " are the same point (" + what + "): an axis lists a value twice"));
+        }
+    }
     return points;
 }
 
 std::pair<int, int> parse_shard(const std::string& text) {
-    static const std::regex re(R"(^([0-9]+)/([0-9]+)$)");
+    static const std::regex re(R"(^([0-9]{1,7})/([0-9]{1,7})$)");   // N < 10^6 below
     std::smatch m;
     if (std::regex_match(text, m, re)) {
         const long k = std::stol(m[1]), n = std::stol(m[2]);

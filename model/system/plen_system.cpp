@@ -290,6 +290,20 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
 
 void check_design(const config::Config& cfg, const frame_inputs& in) { (void)elaborate_checked(cfg, in); }
 
+void check_keys_read(const config::Config& cfg, const frame_inputs& in) {
+    std::unique_ptr<plen_system> top;
+    plen::PlenDesign design;
+    plen::OperatorLatencies ops;
+    try {
+        design = plen::plen_design_from_config(cfg);
+        ops = plen::operator_latencies_from_config(cfg);
+        top = std::make_unique<plen_system>("system", cfg, design, ops, in.calibration, in.image.width, in.image.height);
+    } catch (const InputError&) {
+        return;   // not built, so not every key was read: the run gives this error
+    }
+    cfg.check_all_used();
+}
+
 nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in) {
     const std::unique_ptr<elaborated_system> sys = elaborate_checked(cfg, in);
     nlohmann::json r;
@@ -297,8 +311,16 @@ nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in
     return r;
 }
 
+std::vector<std::string> partial_output_files(const std::string& vcd_path, const std::string& trace_tx_path) {
+    std::vector<std::string> files;
+    if (!vcd_path.empty()) files.push_back(partial_output_path(vcd_path) + ".vcd");   // SystemC appends ".vcd"
+    if (!trace_tx_path.empty()) files.push_back(partial_output_path(trace_tx_path));
+    return files;
+}
+
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
                         const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit) {
+    if (!in.functional_cache_dir.empty()) prepare_functional_cache_dir(in.functional_cache_dir);
     const std::unique_ptr<elaborated_system> elaborated = elaborate_checked(cfg, in);
     const plen::PlenDesign& design = elaborated->design;
     plen_system& top = *elaborated->top;
@@ -327,8 +349,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         }
     } partial_vcd;
     if (!vcd_path.empty()) {
-        vcd_temp = vcd_path + ".partial." + std::to_string(::getpid());
-        partial_vcd.path = vcd_temp + ".vcd";
+        vcd_temp = partial_output_path(vcd_path);
+        partial_vcd.path = partial_output_files(vcd_path, "").front();
         // SystemC opens the file only when the simulation starts, and reports a failure there as an
         // internal error; trying it here makes an unwritable path an input error like any other.
         std::fclose(open_partial_output(vcd_path, partial_vcd.path, "VCD file"));

@@ -62,10 +62,19 @@ struct frame_outputs {
 // would give it. Elaborates SystemC modules, so a process can do it once, and not before a run.
 void check_design(const config::Config& cfg, const frame_inputs& inputs);
 
+// Only the first of those checks: InputError for a key of `cfg` the model does not read. A design
+// that cannot be built for this frame (a value out of range, a frame it does not fit) passes, as
+// its run reports that. For a sweep's children, which check a point's keys before the sweep runs.
+void check_keys_read(const config::Config& cfg, const frame_inputs& inputs);
+
 // The same elaboration and checks, and what they decide without simulating, as report.json has it:
 // design, bram18k (and per buffer), census_buffer_slices, validity_lut, dsp48e2, schedule,
 // hls_estimate_cycles, with the device's bram18k_available and dsp48e2_available. `plensim check`.
 nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& inputs);
+
+// The files run_frame writes while it simulates, renamed to `vcd_path` and `trace_tx_path` when the
+// run succeeds (and removed when it fails): what an interrupted run must remove.
+std::vector<std::string> partial_output_files(const std::string& vcd_path, const std::string& trace_tx_path);
 
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
 // `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),

@@ -30,7 +30,7 @@ std::uint64_t ps_of(const sc_core::sc_time& t) {
 tx_arg tx_arg::ns(const char* key, const sc_core::sc_time& t) { return {key, kind::time_ns, ps_of(t), nullptr}; }
 
 tx_recorder::tx_recorder(std::string path, std::uint64_t event_limit_count)
-    : path_(std::move(path)), partial_path_(path_ + ".partial." + std::to_string(::getpid())),
+    : path_(std::move(path)), partial_path_(partial_output_path(path_)),
       buffer_(file_buffer_bytes), event_limit_count_(event_limit_count) {
     file_ = open_partial_output(path_, partial_path_, "transaction trace file");
     std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());

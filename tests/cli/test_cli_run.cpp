@@ -123,3 +123,44 @@ TEST_CASE("A design file that does not exist is an input error naming it", "[cli
     CHECK(r.status == 2);
     CHECK(r.err.find("/nonexistent/design.yaml") != std::string::npos);
 }
+
+TEST_CASE("A VCD and a transaction trace on one path are refused before the run", "[cli][run]") {
+    const Small s("samepath");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd " +
+                                          quoted(s.tmp / "w.out") + " --trace-tx " + quoted(s.tmp / "w.out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--vcd and --trace-tx name the same file") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A trace path that is one of the run's own outputs is refused before the run", "[cli][run]") {
+    const Small s("ownoutput");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd " +
+                                          quoted(s.tmp / "out/report.json"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("is the run's own report.json") != std::string::npos);
+}
+
+TEST_CASE("A functional cache path that is a file is an input error", "[cli][run][cache]") {
+    const Small s("cachefile");
+    test::write_file(s.tmp / "afile", "not a directory\n");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --functional-cache " +
+                                          quoted(s.tmp / "afile"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("afile: is not a directory") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A run ended by SIGTERM leaves no partial trace files and no empty output directory", "[cli][run]") {
+    const test::TempDir tmp("sigterm", "plensim_run_");
+    // Combination runs for seconds; coreutils' timeout sends SIGTERM after 2 s, mid-simulation.
+    const auto r = test::run_executable(tmp, "timeout", "-s TERM 2 " + quoted(PLENSIM_EXE) + " run " +
+                                                            quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml") +
+                                                            " --out " + quoted(tmp / "out/run") + " --vcd " + quoted(tmp / "w.vcd") +
+                                                            " --trace-tx " + quoted(tmp / "t.json"));
+    CHECK(r.status == 124);   // timeout's status: the command was signalled
+    for (const auto& entry : std::filesystem::directory_iterator(tmp.path))
+        CHECK(entry.path().filename().string().find("partial") == std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(tmp / "w.vcd"));
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}

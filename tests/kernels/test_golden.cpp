@@ -13,6 +13,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "kernels/errors.h"
 #include "kernels/functional_cache.h"
@@ -329,6 +330,28 @@ TEST_CASE("A stored functional frame reads back identically under its key", "[go
     CHECK(back->depth == g.depth);
     CHECK(std::memcmp(back->matches.work.data.data(), g.matches.work.data.data(),
                       g.matches.work.data.size() * sizeof(PixelWork)) == 0);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("A stored functional frame with one flipped bit is not read back", "[golden][cache]") {
+    const RenderedScene s = render_scene(builtin_scene("small"));
+    const AlgorithmParams p;
+    const GoldenResult g = run_golden_model(s.raw, s.calibration, p);
+    const std::string dir = (std::filesystem::temp_directory_path() / ("plensim_fc_flip_" + std::to_string(::getpid()))).string();
+    const std::uint64_t key = functional_key(s.raw, s.calibration, p);
+    store_functional_frame(dir, key, {g.census, g.matches, g.depth});
+    const std::filesystem::path file = *std::filesystem::directory_iterator(dir);
+    {
+        // One bit in the middle of the depth map, the last plane before the checksum.
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekg(-1000, std::ios::end);
+        char byte = 0;
+        f.read(&byte, 1);
+        byte = static_cast<char>(byte ^ 1);
+        f.seekp(-1000, std::ios::end);
+        f.write(&byte, 1);
+    }
+    CHECK_FALSE(load_functional_frame(dir, key, s.raw.width, s.raw.height).has_value());
     std::filesystem::remove_all(dir);
 }
 

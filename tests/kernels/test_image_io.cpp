@@ -3,6 +3,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "kernels/calibration.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "tests/support/temp_dir.h"
@@ -77,4 +78,13 @@ TEST_CASE("Bayer pattern names are taken in any case, and another name is an err
     CHECK(bayer_pattern_from("none") == BayerPattern::none);
     CHECK(to_string(BayerPattern::gbrg) == "gbrg");
     CHECK_THROWS_WITH(bayer_pattern_from("rgbg"), Catch::Contains("unknown Bayer pattern 'rgbg' (expected rggb, bggr, grbg, gbrg or none)"));
+}
+
+TEST_CASE("Input readers given a directory say it is a directory, not that the file is malformed", "[image_io]") {
+    const TempDir dir("input_dir");
+    const std::string d = dir.path.string();
+    CHECK_THROWS_WITH(read_grey_image(d), d + ": is a directory, not an image file");
+    CHECK_THROWS_WITH(read_pfm(d), d + ": is a directory, not a PFM file");
+    CHECK_THROWS_WITH(read_calibration_xml(d), d + ": is a directory, not a calibration file");
+    CHECK_THROWS_WITH(read_camera_constants_yaml(d), d + ": is a directory, not a camera constants file");
 }

@@ -100,11 +100,13 @@ void pretend_other_build(const std::string& dir) {
 // directory's rows and sweep.json as they were.
 void check_resume_refused(const TempDir& d, const std::string& sweep, const std::string& out, const std::string& needle) {
     const std::string rows_before = read_file(out + "/results.jsonl"), meta_before = read_file(out + "/sweep.json");
+    const std::string csv_before = read_file(out + "/results.csv");
     const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(out));
     CHECK(r.status == 2);
     CHECK(r.err.find(needle) != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(read_file(out + "/results.jsonl") == rows_before);
+    CHECK(read_file(out + "/results.csv") == csv_before);
     CHECK(read_file(out + "/sweep.json") == meta_before);
 }
 
@@ -359,4 +361,67 @@ TEST_CASE("sweep cli: every shipped sweep file parses and its designs load (--dr
         CHECK_FALSE(r.out.empty());
     }
     CHECK(files >= 6);   // configs/sweeps/ ships six example sweeps
+}
+
+TEST_CASE("sweep cli: after a change of the constraints the old rows are not resumed", "[sweep]") {
+    TempDir d("constraints");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    // The old rows were judged without the constraint; resumed, they would pass it unseen.
+    write_file(s, read_file(s) + "constraints: ['execution_time_ms < 0.001']\n");
+    check_resume_refused(d, s, d / "out", "holds rows of another sweep, which differs in its constraints");
+}
+
+TEST_CASE("sweep cli: after a change of the input image the old rows are not resumed", "[sweep]") {
+    TempDir d("otherimage");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    REQUIRE(run_plensim(d, "render rotated_noninteger --out " + quoted(d / "small")).status == 0);   // same paths, other frame
+    check_resume_refused(d, s, d / "out", "differs in its input frame");
+}
+
+TEST_CASE("sweep cli: a misspelt axis key stops the sweep before any point runs", "[sweep]") {
+    TempDir d("badkey");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beatz: [8, 16]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("sweep.yaml:4: point 0: ") != std::string::npos);   // the axis key's line
+    CHECK(r.err.find("unknown key 'plen_module.memory.max_burst_beatz'") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: a missing input image stops the sweep before any point runs", "[sweep]") {
+    TempDir d("noimage");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --image " +
+                                           quoted(d / "nothere.png"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("nothere.png") != std::string::npos);
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: merge refuses shards whose constraints differ", "[sweep]") {
+    TempDir d("mergeconstraints");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    write_file(s, read_file(s) + "constraints: ['bram18k <= 100']\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " --shard 1/2").status == 0);
+    const RunResult r = run_plensim(d, "merge " + quoted(d / "s0") + " " + quoted(d / "s1") + " --out " + quoted(d / "m"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("it differs in its constraints") != std::string::npos);
+    CHECK_FALSE(fs::exists(d / "m"));
+}
+
+TEST_CASE("sweep cli: merge does not write over another sweep's directory", "[sweep]") {
+    TempDir d("mergevictim");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    write_file(d / "other.yaml", read_file(s) + "constraints: ['bram18k <= 100']\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(d / "other.yaml") + " --out " + quoted(d / "victim")).status == 0);
+    const std::string victim_rows = read_file(d / "victim/results.jsonl");
+    const RunResult r = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "victim"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--out holds another sweep's results") != std::string::npos);
+    CHECK(read_file(d / "victim/results.jsonl") == victim_rows);
 }

@@ -247,3 +247,42 @@ TEST_CASE("sweep: without an ok point the summary says so", "[sweep]") {
     CHECK_FALSE(fastest_ok_point(rows).has_value());
     CHECK(fastest_summary({}, rows) == "no point ran within the constraints");
 }
+
+TEST_CASE("sweep: an axis that lists a value twice is an error naming both points", "[sweep]") {
+    const SweepSpec spec = parse_sweep_text("base: d.yaml\naxes:\n  a.b: [1, 2, 1]\n", "dup.yaml");
+    try {
+        (void)expand(spec);
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()) == "dup.yaml:3: points 0 and 2 are the same point (a.b=1): an axis lists a value twice");
+    }
+}
+
+TEST_CASE("sweep: a results line whose point_index is not an integer is not a row", "[sweep]") {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("plensim_sweep_types_" + std::to_string(::getpid()) + ".jsonl")).string();
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out << "{\"point_index\":0,\"point_id\":\"a\"}\n{\"point_index\":\"x\",\"point_id\":\"b\"}\n";
+    }
+    try {
+        (void)read_jsonl(path);
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()) == path + ":2: not a result row (point_index is not an integer >= 0)");
+    }
+    std::filesystem::remove(path);
+}
+
+TEST_CASE("sweep: of two rows of one point the one that ran is kept over a failure", "[sweep]") {
+    const std::vector<Row> rows{{{"point_index", 0}, {"point_id", "a"}, {"status", "timeout"}},
+                                {{"point_index", 1}, {"point_id", "b"}, {"status", "ok"}},
+                                {{"point_index", 0}, {"point_id", "a"}, {"status", "ok"}},
+                                {{"point_index", 1}, {"point_id", "b"}, {"status", "failed"}}};
+    std::size_t differing = 0;
+    const std::vector<Row> kept = dedupe_sorted(rows, &differing);
+    REQUIRE(kept.size() == 2);
+    CHECK(kept[0]["status"] == "ok");
+    CHECK(kept[1]["status"] == "ok");
+    CHECK(differing == 2);
+}

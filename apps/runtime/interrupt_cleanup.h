@@ -1,0 +1,33 @@
+#pragma once
+// What a command leaves behind when SIGINT, SIGTERM or SIGHUP ends it: nothing it started. Its
+// partial output files (a trace streamed while the simulation runs) are removed, the directories
+// it created are removed if still empty, and then the signal takes its default action, so the
+// exit status still says which signal ended the process.
+//
+// A signal handler can read nothing but process-wide state, so the paths live in one fixed table
+// (the process's only global, written by the main thread, read by the handler with unlink(2) and
+// rmdir(2), which are async-signal-safe).
+#include <cstddef>
+#include <string>
+
+namespace plensim::runtime {
+
+// Call once in main(): installs the handler for SIGINT, SIGTERM and SIGHUP.
+void install_interrupt_cleanup();
+
+// While alive, `path` is removed if a signal ends the process: a file is unlinked, a directory
+// removed only when empty. An empty path registers nothing. When the table is full (64 paths) the
+// path is not registered (the command still works; only an interruption would leave it).
+class RemovedOnInterrupt {
+public:
+    enum class Kind { file, empty_directory };
+    RemovedOnInterrupt(const std::string& path, Kind kind);
+    ~RemovedOnInterrupt();
+    RemovedOnInterrupt(const RemovedOnInterrupt&) = delete;
+    RemovedOnInterrupt& operator=(const RemovedOnInterrupt&) = delete;
+
+private:
+    int slot_ = -1;
+};
+
+}  // namespace plensim::runtime
