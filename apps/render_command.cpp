@@ -1,4 +1,5 @@
 // plensim render: the synthetic focused-plenoptic camera (docs/synthetic-camera.md).
+#include <algorithm>
 #include <filesystem>
 
 #include "apps/commands.h"
@@ -25,7 +26,12 @@ void register_render_command(CLI::App& app, int& status) {
             return;
         }
         if (opt->scene.empty() || opt->out_dir.empty()) throw CLI::RequiredError("SCENE and --out");
-        const bool is_file = std::filesystem::is_regular_file(opt->scene) || opt->scene.ends_with(".yaml") ||
+        // A built-in scene's name wins over a directory of that name (often the render's own output);
+        // another directory is refused by the reader as such.
+        const std::vector<std::string> builtin = builtin_scene_names();
+        const bool is_builtin = std::find(builtin.begin(), builtin.end(), opt->scene) != builtin.end();
+        const bool is_file = std::filesystem::is_regular_file(opt->scene) ||
+                             (std::filesystem::is_directory(opt->scene) && !is_builtin) || opt->scene.ends_with(".yaml") ||
                              opt->scene.ends_with(".yml") || opt->scene.ends_with(".json");
         const SceneDescription scene = is_file ? read_scene_yaml(opt->scene) : builtin_scene(opt->scene);
         const RenderedScene rendered = render_scene(scene);

@@ -487,6 +487,17 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     progress.finish();
 
     store.finalize();
+    // A metric no report has is most likely misspelt: its column would stay empty without a word.
+    for (const std::string& m : spec.metrics) {
+        bool ran = false, found = false;
+        for (const Row& r : store.rows()) {
+            const std::string st = r.value("status", std::string());
+            if (st != "ok" && st != "rejected") continue;
+            ran = true;
+            found = found || (r.contains(m) && !r[m].is_null());
+        }
+        if (ran && !found) std::fprintf(stderr, "sweep: metric '%s' is in no point's report.json (misspelt?)\n", m.c_str());
+    }
     const std::vector<sweep::AxisInfo> axes = axes_of(meta);
     sweep::write_report(o.out_dir, "Sweep " + spec.name, columns, axes, store.rows());
     std::map<std::string, int> by_status;

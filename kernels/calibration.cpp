@@ -14,6 +14,7 @@
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
+#include "kernels/yaml_file.h"
 
 namespace plensim {
 namespace {
@@ -59,6 +60,9 @@ struct XmlReader {
     const XMLElement* child(const XMLElement* parent, const char* tag, const std::string& path) const {
         const XMLElement* e = parent->FirstChildElement(tag);
         if (!e) fail(parent, "missing element <" + path + ">");
+        // Which of two values the camera meant cannot be told, so a repeated element is an error.
+        if (const XMLElement* again = e->NextSiblingElement(tag))
+            fail(again, "element <" + path + "> appears twice (first at line " + std::to_string(e->GetLineNum()) + ")");
         return e;
     }
 
@@ -124,6 +128,11 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
     c.offset_px = r.vec(root, "offset", "offset", Quantity::pixels);
     c.diameter_px = r.number(root, "diameter", "diameter", Quantity::pixels);
     c.rotation_rad = r.number(root, "rotation", "rotation", Quantity::angle);
+    // Any angle is a lattice orientation, but far beyond a turn sin and cos lose the precision
+    // the lens centres need (and such a value is a typo).
+    if (std::abs(c.rotation_rad) > 100.0)
+        r.fail(root->FirstChildElement("rotation"), "element <rotation> is " + std::to_string(c.rotation_rad) +
+                                                        " rad; expected an angle within +-100 rad");
     c.lens_border_px = r.number(root, "lens_border", "lens_border", Quantity::pixels);
     if (root->FirstChildElement("tcp")) c.tcp_virtual_depth = r.number(root, "tcp", "tcp", Quantity::virtual_depth);
     c.lens_base_x = r.vec(root, "lens_base_x", "lens_base_x", Quantity::lens_units);
@@ -206,15 +215,7 @@ void write_calibration_xml(const std::string& path, const Calibration& calibrati
 }
 
 CameraConstants read_camera_constants_yaml(const std::string& path) {
-    require_input_file(path, "camera constants file");
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-        throw InputError(located(path, 0, "cannot open camera constants file"));
-    } catch (const YAML::Exception& e) {
-        throw InputError(located(path, e.mark.line + 1, "malformed YAML: " + e.msg));
-    }
+    const YAML::Node root = load_yaml_file(path, "camera constants file");
     if (!root.IsMap()) throw InputError(located(path, root.Mark().line + 1, "expected a mapping"));
     CameraConstants cc;
     const std::pair<const char*, double*> keys[] = {{"focal_length_mm", &cc.focal_length_mm},

@@ -171,10 +171,15 @@ DepthMap read_pfm(const std::string& path) {
     std::string magic;
     int w = 0, h = 0;
     double scale = 0.0;
-    in >> magic >> w >> h >> scale;
+    in >> magic;
     if (!in || magic != "Pf") throw InputError(located(path, 0, "not a one-channel PFM (header must start with 'Pf')"));
-    if (w <= 0 || h <= 0 || w > 65536 || h > 65536) throw InputError(located(path, 0, "bad PFM size"));
-    if (scale >= 0.0) throw InputError(located(path, 0, "big-endian PFM is not supported"));
+    in >> w >> h;
+    if (!in || w <= 0 || h <= 0 || w > 65536 || h > 65536)
+        throw InputError(located(path, 0, "bad PFM size (expected width and height from 1 to 65536 after 'Pf')"));
+    in >> scale;
+    if (!in || scale == 0.0 || !std::isfinite(scale))
+        throw InputError(located(path, 0, "bad PFM scale (expected a non-zero number; negative means little-endian)"));
+    if (scale > 0.0) throw InputError(located(path, 0, "big-endian PFM is not supported"));
     in.get();   // the single whitespace after the scale
     DepthMap map(w, h);
     for (int y = h - 1; y >= 0; --y) {   // PFM stores the bottom row first

@@ -10,6 +10,7 @@
 
 #include "kernels/errors.h"
 #include "kernels/lattice.h"
+#include "kernels/yaml_file.h"
 
 namespace plensim {
 namespace {
@@ -189,6 +190,9 @@ public:
         } else {
             std::filesystem::path xml = text(source_node, "calibration_file");
             if (xml.is_relative()) xml = std::filesystem::path(file_).parent_path() / xml;
+            if (!std::filesystem::is_regular_file(xml))   // name the scene's line too, not only the missing file
+                throw InputError(located(file_, line(source_node), "calibration_file: " + xml.string() +
+                                                                       (std::filesystem::is_directory(xml) ? " is a directory" : " does not exist")));
             s.calibration = read_calibration_xml(xml.string());
         }
         // The lattice checks that the bases are lattice directions and the types a 3-colouring.
@@ -457,15 +461,7 @@ SceneDescription builtin_scene(const std::string& name) {
 }
 
 SceneDescription read_scene_yaml(const std::string& path) {
-    YAML::Node root;
-    try {
-        root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-        throw InputError(located(path, 0, "cannot open scene file"));
-    } catch (const YAML::Exception& e) {
-        throw InputError(located(path, e.mark.line + 1, "malformed YAML: " + e.msg));
-    }
-    return SceneYamlReader(path).read(root);
+    return SceneYamlReader(path).read(load_yaml_file(path, "scene file"));
 }
 
 }  // namespace plensim

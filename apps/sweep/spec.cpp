@@ -107,14 +107,14 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
         if (!v["points"]) fail(file, v, what + ": a log range needs 'points'");
         if (v["step"]) fail(file, v["step"], what + ": a log range takes 'points', not 'step'");
         const double p = expect_number(file, v["points"], what + " points");
-        if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer >= 2");
+        if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer from 2 to 100000");
         if (from <= 0 || to <= 0) fail(file, v, what + ": a log range needs from > 0 and to > 0");
         return log_range(from, to, static_cast<int>(p), int_ends);
     }
     if (v["points"] && v["step"]) fail(file, v["points"], what + ": give either 'step' or 'points', not both");
     if (v["points"]) {
         const double p = expect_number(file, v["points"], what + " points");
-        if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer >= 2");
+        if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer from 2 to 100000");
         const int n = static_cast<int>(p);
         const double step = (to - from) / (n - 1);
         return linear_range(from, to, step, int_ends && step == std::floor(step));

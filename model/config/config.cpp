@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -72,14 +73,14 @@ Node convert(const YAML::Node& yaml, const Origin& origin, const std::string& pa
     for (const auto& kv : yaml) {
         const Origin key_origin{origin.file, origin.line == 0 ? 0 : line_of(kv.first)};
         if (!kv.first.IsScalar())
-            throw InputError(located(key_origin.file, key_origin.line, "keys must be plain names"));
+            throw LocatedInputError(located(key_origin.file, key_origin.line, "keys must be plain names"));
         const std::string key = kv.first.Scalar();
         if (!skip.empty() && key == skip) continue;
         if (key.empty() || key.find('.') != std::string::npos)
-            throw InputError(located(key_origin.file, key_origin.line,
+            throw LocatedInputError(located(key_origin.file, key_origin.line,
                                      "key '" + key + "': names may not be empty or contain '.'"));
         if (const Node* first = node.child(key))
-            throw InputError(located(key_origin.file, key_origin.line,
+            throw LocatedInputError(located(key_origin.file, key_origin.line,
                                      "duplicate key '" + join(path, key) + "' (first at line " +
                                          std::to_string(first->origin.line) + ")"));
         node.keys.push_back(key);
@@ -105,7 +106,7 @@ void merge(Node& base, const Node& over, const std::string& path) {
         } else if (existing->is_map && value.value().IsNull()) {
             // "section:" with everything commented out overrides nothing.
         } else if (existing->is_map != value.is_map) {
-            throw InputError(located(value.origin.file, value.origin.line,
+            throw LocatedInputError(located(value.origin.file, value.origin.line,
                                      "key '" + full + "': cannot override a " +
                                          (existing->is_map ? "section" : "value") + " with a " +
                                          (value.is_map ? "section" : "value") + " (defined at " +
@@ -131,7 +132,7 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     if (std::find(chain.begin(), chain.end(), id) != chain.end()) {
         std::string cycle;
         for (const auto& p : chain) cycle += p.filename().string() + " -> ";
-        throw InputError(located(included_from.file, included_from.line,
+        throw LocatedInputError(located(included_from.file, included_from.line,
                                  "include cycle: " + cycle + path.filename().string()));
     }
     std::error_code ec;
@@ -150,10 +151,10 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
         const std::vector<YAML::Node> docs = YAML::LoadAll(text.str());
         // yaml-cpp's Load would keep the first document and drop the rest without a word.
         if (docs.size() > 1)
-            throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a config file holds one"));
+            throw LocatedInputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a config file holds one"));
         if (!docs.empty()) doc = docs.front();
     } catch (const YAML::Exception& e) {
-        throw InputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg));
+        throw LocatedInputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg));
     }
     chain.push_back(id);
     Node tree = load_tree(doc, file, chain);
@@ -165,18 +166,18 @@ Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::
     Node result;
     result.origin = {file, 1};
     if (!doc || doc.IsNull()) return result;  // an empty file is an empty map
-    if (!doc.IsMap()) throw InputError(located(file, line_of(doc), "the top level must be a mapping of sections"));
+    if (!doc.IsMap()) throw LocatedInputError(located(file, line_of(doc), "the top level must be a mapping of sections"));
 
     if (const YAML::Node include = doc["include"]) {
         std::vector<YAML::Node> entries;
         if (include.IsScalar()) entries.push_back(include);
         else if (include.IsSequence()) for (const auto& e : include) entries.push_back(e);
         if (!include.IsScalar() && !include.IsSequence() && !include.IsNull())
-            throw InputError(located(file, line_of(include), "include: expected a path or a list of paths"));
+            throw LocatedInputError(located(file, line_of(include), "include: expected a path or a list of paths"));
         // Earlier includes are overridden by later ones, all by this file (docs/configuration.md).
         for (const auto& entry : entries) {
             if (!entry.IsScalar())
-                throw InputError(located(file, line_of(entry), "include: expected a path"));
+                throw LocatedInputError(located(file, line_of(entry), "include: expected a path"));
             const std::filesystem::path target = std::filesystem::path(file).parent_path() / entry.Scalar();
             merge(result, load_file(target, {file, line_of(entry)}, chain), "");
         }
@@ -326,7 +327,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& file_name)
     try {
         doc = YAML::Load(yaml_text);
     } catch (const YAML::Exception& e) {
-        throw InputError(located(file_name, e.mark.line + 1, "YAML syntax error: " + e.msg));
+        throw LocatedInputError(located(file_name, e.mark.line + 1, "YAML syntax error: " + e.msg));
     }
     std::vector<std::filesystem::path> chain{identity(file_name)};
     *config.root_ = load_tree(doc, file_name, chain);
@@ -349,26 +350,26 @@ const Config::Node& Config::leaf(std::string_view key) const {
     std::string walked;
     for (const auto& part : split_key(key)) {
         if (!node->is_map)
-            throw InputError(located(node->origin.file, node->origin.line,
+            throw LocatedInputError(located(node->origin.file, node->origin.line,
                                      "key '" + walked + "' is a value, but '" + std::string(key) +
                                          "' needs it to be a section"));
         const Node* next = node->child(part);
         if (!next) {
             const Origin& where = node == root_.get() ? Origin{root_file_, 0} : node->origin;
-            throw InputError(located(where.file, where.line, "missing key '" + std::string(key) + "'"));
+            throw LocatedInputError(located(where.file, where.line, "missing key '" + std::string(key) + "'"));
         }
         node = next;
         walked = join(walked, part);
     }
     if (node->is_map)
-        throw InputError(located(node->origin.file, node->origin.line,
+        throw LocatedInputError(located(node->origin.file, node->origin.line,
                                  "key '" + std::string(key) + "': expected a value, got a section"));
     node->used = true;
     return *node;
 }
 
 void Config::fail(const Node& node, std::string_view key, const std::string& expected) const {
-    throw InputError(located(node.origin.file, node.origin.line,
+    throw LocatedInputError(located(node.origin.file, node.origin.line,
                              "key '" + std::string(key) + "': expected " + expected + ", got " + got_text(node)));
 }
 
@@ -382,6 +383,14 @@ template <class T> T Config::get(std::string_view key) const {
     const Node& node = leaf(key);
     const bool want_list = requires { typename T::value_type; } && !std::is_same_v<T, std::string>;
     if (node.value().IsSequence() != want_list || node.value().IsNull()) fail(node, key, Kind<T>::name());
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+        // yaml-cpp reads a leading zero as octal (023 is 19), which no config value means.
+        const std::string& s = node.value().Scalar();
+        const std::size_t digits = s.find_first_not_of("+-");
+        if (digits != std::string::npos && s.size() > digits + 1 && s[digits] == '0' &&
+            std::isdigit(static_cast<unsigned char>(s[digits + 1])))
+            fail(node, key, Kind<T>::name() + " without a leading zero (YAML would read it as octal)");
+    }
     try {
         T value = node.value().as<T>();
         if constexpr (std::is_floating_point_v<T>)
@@ -450,7 +459,7 @@ std::vector<std::string> Config::keys(std::string_view section) const {
 
 Origin Config::origin(std::string_view key) const {
     const Node* node = find(key);
-    if (!node) throw InputError(located(root_file_, 0, "missing key '" + std::string(key) + "'"));
+    if (!node) throw LocatedInputError(located(root_file_, 0, "missing key '" + std::string(key) + "'"));
     return node->origin;
 }
 
@@ -460,7 +469,7 @@ void Config::set(std::string_view key, const std::string& value) {
     try {
         parsed = YAML::Load(value);
     } catch (const YAML::Exception& e) {
-        throw InputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
+        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
     }
     // Build {a: {b: {c: value}}} and merge it like an including file would.
     const auto parts = split_key(key);
@@ -478,7 +487,7 @@ void Config::set(std::string_view key, const std::string& value) {
 void Config::set_assignment(std::string_view assignment) {
     const std::size_t eq = assignment.find('=');
     if (eq == std::string_view::npos || eq == 0)
-        throw InputError(located(kCommandLineOrigin, 0,
+        throw LocatedInputError(located(kCommandLineOrigin, 0,
                                  "expected key=value, got '" + std::string(assignment) + "'"));
     set(assignment.substr(0, eq), std::string(assignment.substr(eq + 1)));
 }
@@ -497,7 +506,7 @@ void Config::check_all_used() const {
     if (nodes.empty()) return;
     std::string msg = "unknown key '" + keys.front() + "' (not read by the model; misspelled?)";
     if (keys.size() > 1) msg += " and " + std::to_string(keys.size() - 1) + " more";
-    throw InputError(located(nodes.front()->origin.file, nodes.front()->origin.line, msg));
+    throw LocatedInputError(located(nodes.front()->origin.file, nodes.front()->origin.line, msg));
 }
 
 std::string Config::resolved_yaml(DumpOrigins origins) const {

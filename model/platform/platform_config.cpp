@@ -22,7 +22,7 @@ namespace {
 
 // "file:line: key 'a.b': message", like Config's own errors.
 [[noreturn]] void fail_key(const Config& cfg, std::string_view key, const std::string& message) {
-  throw InputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + message);
+  throw LocatedInputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + message);
 }
 
 std::string number(double v) {
@@ -108,7 +108,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.trc_ns = cfg.get_ns("ddr4_controller.trc_ns");
   p.tfaw_ns = cfg.get_ns("ddr4_controller.tfaw_ns");
   p.trefi_ns = cfg.get_ns("ddr4_controller.trefi_ns", greater_than(0.0));
-  p.trfc_ns = cfg.get_ns("ddr4_controller.trfc_ns", config::Range<double>(0.0, p.trefi_ns));
+  p.trfc_ns = cfg.get_ns("ddr4_controller.trfc_ns");   // against tREFI below, blaming tREFI
   p.twr_ns = cfg.get_ns("ddr4_controller.twr_ns");
   p.bank_groups = get_power_of_two(cfg, "ddr4_controller.bank_groups_count", between(1u, 16u));
   p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));

@@ -36,11 +36,11 @@ bool auto_or(const Config& c, const std::string& key, const std::string& what, R
     } catch (const InputError&) {
     }
     if (text == "auto") return true;
-    const std::string given = text ? "'" + *text + "'" : std::string("a list or mapping");
+    const std::string given = text ? "'" + *text + "'" : std::string("a list, a mapping or nothing");
     try {
         read();
     } catch (const InputError&) {
-        throw InputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got " + given);
+        throw LocatedInputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got " + given);
     }
     return false;
 }
@@ -100,10 +100,10 @@ PlenDesign plen_design_from_config(const Config& c) {
         const config::Origin slices_at = c.origin(slices_key), factor_at = c.origin(factor_key);
         // Named at the value the user changed: C0 given on the command line over a factor from a file.
         if (slices_at.file == config::kCommandLineOrigin && factor_at.file != config::kCommandLineOrigin)
-            throw InputError(slices_at.to_string() + ": key '" + slices_key + "': " + std::to_string(d.best_match.buffer_slices) +
+            throw LocatedInputError(slices_at.to_string() + ": key '" + slices_key + "': " + std::to_string(d.best_match.buffer_slices) +
                              " is not a multiple of buffer_partition_slices_factor = " +
                              std::to_string(d.best_match.buffer_partition_slices_factor) + " (" + factor_at.to_string() + ")");
-        throw InputError(factor_at.to_string() + ": key '" + factor_key + "': " +
+        throw LocatedInputError(factor_at.to_string() + ": key '" + factor_key + "': " +
                          std::to_string(d.best_match.buffer_partition_slices_factor) + " does not divide buffer_slices = " +
                          std::to_string(d.best_match.buffer_slices));
     }
@@ -118,10 +118,10 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.memory.output_hp_port = c.get_or<int>(mem + ".output_hp_port", d.memory.output_hp_port, between(0, 3));
     for (int p : d.memory.image_hp_ports)
         if (p < 0 || p > 3)
-            throw InputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
+            throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
                              ".image_hp_ports': HP ports are 0..3, got " + std::to_string(p));
     if (d.memory.image_hp_ports.empty())
-        throw InputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
+        throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
                          ".image_hp_ports': at least one port is needed");
     d.memory.image_layout = c.get_enum_or<ImageLayout>(mem + ".image_layout", d.memory.image_layout,
                                                        {{"row_major", ImageLayout::row_major},
@@ -151,7 +151,7 @@ PlenDesign plen_design_from_config(const Config& c) {
     // The rules that join keys, reported at the key the user set (a --set override names the command line).
     const auto fail_at = [&](const std::string& key, const std::string& message) {
         const std::string where = c.has(key) ? key : alg;
-        throw InputError(c.origin(where).to_string() + ": key '" + key + "': " + message);
+        throw LocatedInputError(c.origin(where).to_string() + ": key '" + key + "': " + message);
     };
     if (a.census_window % 2 == 0) fail_at(alg + ".census_window", "expected 3, 5 or 7, got " + std::to_string(a.census_window));
     if (a.match_threshold_bits > census_bits(a.census_window))
@@ -166,7 +166,7 @@ PlenDesign plen_design_from_config(const Config& c) {
     try {
         a.validate();
     } catch (const InputError& e) {
-        throw InputError(c.origin(alg).to_string() + ": " + e.what());
+        throw LocatedInputError(c.origin(alg).to_string() + ": " + e.what());
     }
     return d;
 }

@@ -1,6 +1,8 @@
 // Calibration file reading and the XML-frame convention (docs/calibration.md).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <numbers>
 
 #include "kernels/calibration.h"
@@ -200,4 +202,17 @@ TEST_CASE("Written calibration XML reads back identically", "[calibration]") {
     CHECK(back.rotation_rad == Approx(c.rotation_rad));
     CHECK(back.lens_types[1].offset.x == Approx(c.lens_types[1].offset.x));
     CHECK(back.lens_types[2].depth_max == Approx(100.0));
+}
+
+TEST_CASE("An element given twice is an error naming the second one's line", "[calibration]") {
+    const std::string twice = "<diameter units=\"pix\">20.000000000000</diameter>";
+    const std::string xml = calibration_xml_with(twice, twice + "\n  <diameter units=\"pix\">21</diameter>");
+    const int second_line = static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(xml.find("21</diameter>")), '\n')) + 1;
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "twice.xml"),
+                      Catch::StartsWith("twice.xml:" + std::to_string(second_line) + ": element <diameter> appears twice"));
+}
+
+TEST_CASE("A rotation beyond 100 rad is an error, not a lattice", "[calibration]") {
+    const std::string xml = calibration_xml_with("<rotation units=\"rad\">0.000000000000</rotation>", "<rotation units=\"rad\">1e300</rotation>");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "rot.xml"), Contains("rot.xml:") && Contains("expected an angle within +-100 rad"));
 }

@@ -88,3 +88,10 @@ TEST_CASE("Input readers given a directory say it is a directory, not that the f
     CHECK_THROWS_WITH(read_calibration_xml(d), d + ": is a directory, not a calibration file");
     CHECK_THROWS_WITH(read_camera_constants_yaml(d), d + ": is a directory, not a camera constants file");
 }
+
+TEST_CASE("A PFM with scale 0 is an error about the scale, not about endianness", "[image_io]") {
+    const TempDir dir("pfm_scale");
+    const std::string path = (dir.path / "zero.pfm").string();
+    write_text_file_atomic(path, std::string("Pf\n1 1\n0\n") + std::string(4, '\0'));
+    CHECK_THROWS_WITH(read_pfm(path), path + ": bad PFM scale (expected a non-zero number; negative means little-endian)");
+}

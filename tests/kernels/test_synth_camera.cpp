@@ -610,3 +610,16 @@ TEST_CASE("corresponding pixels of neighbouring micro-images see the same intens
     CHECK(matched / pairs < 1.0);                   // quantisation (0.5 DN) and interpolation only
     CHECK(shuffled / pairs > 5.0 * matched / pairs);  // a wrong disparity is clearly worse
 }
+
+TEST_CASE("a YAML scene that gives a key twice is an error naming both lines", "[synth]") {
+    const TempDir dir("yaml_dup");
+    const std::string path = dir.file("scene.yaml", "name: dup\nseed: 7\nseed: 8\n");
+    CHECK_THROWS_WITH(read_scene_yaml(path), path + ":3: duplicate key 'seed' (first at line 2)");
+}
+
+TEST_CASE("a YAML scene whose calibration_file is missing names the scene's line", "[synth]") {
+    const TempDir dir("yaml_nocal");
+    const std::string path = dir.file("scene.yaml", "width_px: 100\nheight_px: 100\ncalibration_file: nothere.xml\nsurfaces: []\n");
+    CHECK_THROWS_WITH(read_scene_yaml(path), Catch::StartsWith(path + ":3: calibration_file: ") &&
+                                                 Catch::EndsWith("nothere.xml does not exist"));
+}

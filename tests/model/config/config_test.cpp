@@ -273,3 +273,9 @@ TEST_CASE("config: an override key with an empty name between dots is an input e
     Config cfg = Config::parse("a:\n  b: 1\n", "x.yaml");
     CHECK(error_of([&] { cfg.set_assignment("a..b=2"); }) == "malformed key 'a..b' (a name between dots is empty)");
 }
+
+TEST_CASE("config: an integer with a leading zero is refused, not read as octal", "[config]") {
+    const Config cfg = Config::parse("a:\n  n: 023\n", "z.yaml");
+    CHECK(error_of([&] { (void)cfg.get<int>("a.n"); }) ==
+          "z.yaml:2: key 'a.n': expected an integer without a leading zero (YAML would read it as octal), got '023'");
+}

@@ -390,7 +390,7 @@ TEST_CASE("buffer_slices other than a number or auto is an error naming the key"
 TEST_CASE("buffer_slices given as a list is an error naming the key and what it got", "[end_to_end][config]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=[1, 2]"}),
                       Catch::Matchers::Contains("key 'plen_module.best_match.buffer_slices': expected an integer from 1 to 65536 or "
-                                                "'auto', got a list or mapping"));
+                                                "'auto', got a list, a mapping or nothing"));
 }
 
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
