@@ -6,10 +6,15 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
+#include <unistd.h>
 
 #include <systemc>
 
+#include "apps/frame_input.h"
+#include "apps/sweep/runner.h"
 #include "kernels/errors.h"
+#include "model/system/plen_system.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
 namespace plensim::app {
@@ -95,6 +100,28 @@ void OutputDir::remove_created() {
     std::error_code ec;
     for (const std::filesystem::path& p : created_)
         if (!std::filesystem::remove(p, ec) || ec) break;   // not empty (the command wrote into it), or gone
+}
+
+std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame) {
+    const std::filesystem::path err_path =
+        std::filesystem::temp_directory_path() / ("plensim_keys_" + std::to_string(::getpid()) + ".txt");
+    sweep::Child child(
+        [&] {
+            try {
+                system::check_keys_read(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
+            } catch (const InputError& e) {
+                std::fprintf(stderr, "%s\n", e.what());
+                return 2;
+            }
+            return 0;
+        },
+        "/dev/null", err_path.string());
+    while (!child.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const std::string error = sweep::last_line(err_path.string());
+    std::error_code ec;
+    std::filesystem::remove(err_path, ec);
+    if (child.status() == 0) return "";
+    return error.empty() ? "its keys could not be checked (exit status " + std::to_string(child.status()) + ")" : error;
 }
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {

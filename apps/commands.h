@@ -26,6 +26,13 @@ void register_merge_command(CLI::App& app, int& status);
 void register_paper_command(CLI::App& app, int& status);
 void register_check_command(CLI::App& app, int& status);
 
+struct FrameInput;
+// The model's error for a key of `cfg` it does not read on `frame` ("" when it reads them all),
+// found by building the design in a forked child: a process elaborates one design only, so a
+// command that checks several designs, or runs its own children afterwards, must not elaborate
+// them itself. A design that cannot be built on the frame passes (system::check_keys_read).
+std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame);
+
 // The output directory of a command. The constructor creates it (InputError naming it when that
 // is impossible, e.g. it is a file); the destructor removes the directories it created if they
 // are still empty, so a command refused after this point leaves nothing behind; so does a signal

@@ -5,6 +5,7 @@
 #include "apps/commands.h"
 #include "apps/frame_input.h"
 #include "kernels/errors.h"
+#include "kernels/metrics.h"
 #include "kernels/golden.h"
 #include "kernels/image_io.h"
 #include "kernels/report_json.h"
@@ -51,7 +52,7 @@ void register_depth_command(CLI::App& app, int& status) {
         write_text_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");
         std::printf("depth: %zu estimates of %zu valid pixels (density %.3f)", metrics.valid_pixels,
                     metrics.area_pixels, metrics.density);
-        if (frame.truth) std::printf(", BPR %.2f %%, AbsRel %.3f", metrics.bad_pixel_rate_percent, metrics.abs_rel_error);
+        if (frame.truth) std::printf(", %s", accuracy_text(metrics).c_str());
         std::printf(", %.2f ms; wrote %s\n", result.times.total_ms, opt->out_dir.c_str());
         status = 0;
     });

@@ -113,13 +113,15 @@ void register_paper_command(CLI::App& app, int& status) {
         for (const std::string& want : opt->only)
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
                 throw InputError(table_path + ": --only " + want + ": no such row file in the table");
-        // The overrides are checked before anything runs, so a misspelt key is one error and not a
-        // table of failed rows: the first row elaborated with them on the frame the rows run on (every
-        // row reads the same keys; this process runs no simulation of its own).
-        if (!opt->overrides.empty() && !rows.empty()) {
-            const config::Config cfg = load_design(opt->paper_dir + "/" + rows.front().file, opt->overrides);
+        // Every row's design, with the overrides, is checked before anything runs, so a missing file,
+        // a YAML error or a misspelt key is one error and not a table of failed rows: each loads here,
+        // and a forked child builds it on the frame the rows run on.
+        if (!rows.empty()) {
             const FrameInput frame = load_frame_input(FrameInputOptions{});
-            system::check_design(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
+            for (const Row& row : rows) {
+                const config::Config cfg = load_design(opt->paper_dir + "/" + row.file, opt->overrides);
+                if (const std::string error = keys_error_in_child(cfg, frame); !error.empty()) throw InputError(error);
+            }
         }
         const OutputDir output_dir(opt->out_dir);
         const std::size_t measured_rows = rows.size();
@@ -143,8 +145,10 @@ void register_paper_command(CLI::App& app, int& status) {
                     exit_status[i] = running[i]->status();
                     running[i].reset();
                     ++done;
-                    std::fprintf(stderr, "paper: %-24s%s %s\n", rows[i].file.c_str(), i >= measured_rows ? " (worst case)" : "",
-                                 exit_status[i] == 0 ? "done" : "FAILED");
+                    const std::string failure =
+                        exit_status[i] == 0 ? "" : ": " + sweep::last_line(rows[i].dir + "/stderr.txt");
+                    std::fprintf(stderr, "paper: %-24s%s %s%s\n", rows[i].file.c_str(), i >= measured_rows ? " (worst case)" : "",
+                                 exit_status[i] == 0 ? "done" : "FAILED", failure.c_str());
                 } else {
                     ++active;
                 }

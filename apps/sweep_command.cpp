@@ -20,6 +20,7 @@
 #include "apps/frame_input.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
+#include "apps/sweep/identity.h"
 #include "apps/sweep/report.h"
 #include "apps/sweep/results.h"
 #include "apps/sweep/runner.h"
@@ -117,72 +118,13 @@ void check_same_configurations(const std::string& dir, const std::vector<Row>& r
     }
 }
 
-// What decides a sweep's rows besides the code (plensim_sources): its points (axes, mode, the
-// `set` keys, the base designs as loaded, includes and platform included), the metrics kept, the
-// constraints that judge them, and the frame. Paths are left out (shards may run on machines
-// that mount the files elsewhere); files count by content.
-nlohmann::ordered_json sweep_identity(const sweep::SweepSpec& spec, const std::map<std::string, config::Config>& base_cfgs,
-                                      const nlohmann::ordered_json& input) {
-    nlohmann::ordered_json id;
-    id["mode"] = spec.mode == sweep::CombineMode::zip ? "zip" : "cartesian";
-    id["axes"] = nlohmann::ordered_json::array();
-    for (const sweep::Axis& a : spec.axes) id["axes"].push_back({{"key", a.key}, {"values", a.values}});
-    id["set"] = nlohmann::ordered_json::array();
-    for (const auto& [k, v] : spec.fixed) id["set"].push_back(k + "=" + v);
-    std::vector<std::string> bases;
-    for (const auto& [path, cfg] : base_cfgs) bases.push_back(cfg.hash_hex());
-    std::sort(bases.begin(), bases.end());
-    id["base_designs"] = bases;
-    id["metrics"] = spec.metrics;
-    id["constraints"] = nlohmann::ordered_json::array();
-    for (const sweep::Constraint& c : spec.constraints) id["constraints"].push_back(c.text);
-    id["input"] = input;
-    return id;
-}
-
-// The frame's part of the identity: the files' contents (FNV-1a 64), or the embedded scene.
-nlohmann::ordered_json input_identity(const std::string& image, const std::string& calib, const std::string& truth,
-                                      const std::string& bayer) {
-    auto content = [](const std::string& path) -> nlohmann::ordered_json {
-        if (path.empty()) return nullptr;
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        char hex[17];
-        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(config::fnv1a64(text.str())));
-        return hex;
-    };
-    if (image.empty()) return {{"embedded_scene", kDefaultSceneName}, {"truth", content(truth)}};
-    return {{"image", content(image)}, {"calib", content(calib)}, {"truth", content(truth)}, {"bayer", bayer}};
-}
-
-// The parts of two identities that differ, in words ("" when they are the same sweep).
-std::string identity_difference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b) {
-    static const std::pair<const char*, const char*> parts[] = {
-        {"mode", "combine mode"},
-        {"axes", "axes"},
-        {"set", "set keys"},
-        {"base_designs", "base designs (a design, a file it includes, or the platform)"},
-        {"metrics", "metrics"},
-        {"constraints", "constraints"},
-        {"input", "input frame (image, calibration, truth or Bayer pattern)"},
-    };
-    if (a.is_null() && b.is_null()) return "";   // both written before identities were recorded
-    if (!a.is_object() || !b.is_object()) return "recorded description (one has none)";
-    std::string diff;
-    for (const auto& [key, words] : parts)
-        if (a.value(key, nlohmann::ordered_json()) != b.value(key, nlohmann::ordered_json()))
-            diff += (diff.empty() ? "" : ", ") + std::string(words);
-    return diff;
-}
-
 // A directory holding rows of another sweep is not resumed: the old rows would be judged, merged
 // and ranked as this sweep's. Checked before anything in the directory is touched.
 void check_same_sweep(const fs::path& dir, const nlohmann::ordered_json& identity) {
     std::error_code ec;
     if (fs::file_size(dir / "results.jsonl", ec) == 0 || ec) return;   // nothing to resume
     const nlohmann::ordered_json recorded = read_sweep_json(dir);
-    const std::string diff = identity_difference(recorded.is_object() ? recorded.value("identity", nlohmann::ordered_json())
+    const std::string diff = sweep::identity_difference(recorded.is_object() ? recorded.value("identity", nlohmann::ordered_json())
                                                                       : nlohmann::ordered_json(),
                                                  identity);
     if (!diff.empty())
@@ -199,7 +141,6 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
                              const std::function<const config::Config&(const sweep::Point&)>& base_cfg_of,
                              const FrameInput& frame) {
     std::set<std::string> checked;
-    const fs::path err_path = fs::temp_directory_path() / ("plensim_sweep_keys_" + std::to_string(::getpid()) + ".txt");
     for (const sweep::Point& p : points) {
         if (!checked.insert(base_of(p)).second) continue;
         config::Config cfg = base_cfg_of(p);
@@ -209,25 +150,8 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
         } catch (const InputError&) {
             continue;   // the point fails with this error when it runs
         }
-        sweep::Child child(
-            [&] {
-                try {
-                    system::check_keys_read(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
-                } catch (const InputError& e) {
-                    std::fprintf(stderr, "%s\n", e.what());
-                    return 2;
-                }
-                return 0;
-            },
-            "/dev/null", err_path.string());
-        while (!child.poll()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-        const std::string error = sweep::last_line(err_path.string());
-        std::error_code ec;
-        fs::remove(err_path, ec);
-        if (child.status() != 0)
-            throw InputError(located(spec.file, spec.axes.front().line,
-                                     "point " + std::to_string(p.index) + ": " +
-                                         (error.empty() ? "its keys could not be checked" : error)));
+        if (const std::string error = keys_error_in_child(cfg, frame); !error.empty())
+            throw InputError(located(spec.file, spec.axes.front().line, "point " + std::to_string(p.index) + ": " + error));
     }
 }
 
@@ -319,7 +243,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const std::vector<std::string> columns = columns_of(spec);
     // The frame every point runs on: a missing or bad file stops the sweep here, not in every point.
     const FrameInput frame = load_frame_input({image, calib, truth, "", bayer});
-    const nlohmann::ordered_json identity = sweep_identity(spec, base_cfgs, input_identity(image, calib, truth, bayer));
+    std::vector<std::string> base_hashes;
+    for (const auto& [path, cfg] : base_cfgs) base_hashes.push_back(cfg.hash_hex());
+    const nlohmann::ordered_json identity =
+        sweep::sweep_identity(spec, base_hashes, sweep::input_identity(image, calib, truth, bayer, kDefaultSceneName));
 
     if (o.dry_run) {
         for (const sweep::Point& p : points) {
@@ -527,7 +454,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         else if (recorded_sources(m) != recorded_sources(meta))
             throw InputError(located(mp, 0, "results of another plensim build than " + dirs.front() + " (sources " +
                                                 recorded_sources(m) + " against " + recorded_sources(meta) + ")"));
-        else if (const std::string diff = identity_difference(m.value("identity", nlohmann::ordered_json()),
+        else if (const std::string diff = sweep::identity_difference(m.value("identity", nlohmann::ordered_json()),
                                                               meta.value("identity", nlohmann::ordered_json()));
                  !diff.empty())
             throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + ": it differs in its " + diff));
@@ -560,7 +487,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
     if (fs::exists(fs::path(out_dir) / "sweep.json") &&
         (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
-         !identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty()))
+         !sweep::identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty()))
         throw InputError(located((fs::path(out_dir) / "sweep.json").string(), 0,
                                  "--out holds another sweep's results; merge into a new directory"));
     for (const std::string& n : notes) std::fprintf(stderr, "merge: %s\n", n.c_str());

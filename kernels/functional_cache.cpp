@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "kernels/errors.h"
+#include "kernels/fnv1a.h"
 #include "kernels/image_io.h"
 #include "kernels/report_json.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
@@ -19,18 +20,9 @@ namespace {
 // Version 2 ends in an FNV-1a 64 checksum of everything before it: a damaged file is recomputed,
 // never taken for the frame's results.
 constexpr char kMagic[8] = {'P', 'L', 'F', 'C', 'A', 'C', 'H', '2'};
-constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
-
-std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    return h;
-}
 
 std::string path_of(const std::string& dir, std::uint64_t key) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%016llx.plf", static_cast<unsigned long long>(key));
-    return (std::filesystem::path(dir) / name).string();
+    return (std::filesystem::path(dir) / (hex16(key) + ".plf")).string();
 }
 
 template <typename T>
@@ -51,18 +43,17 @@ bool take(std::string_view text, std::size_t& pos, std::vector<T>& v) {
 }  // namespace
 
 std::uint64_t functional_key(const GreyImage& image, const Calibration& calibration, const AlgorithmParams& params) {
-    std::uint64_t h = kFnvOffsetBasis;
     const std::int32_t size[2] = {image.width, image.height};
-    h = fnv1a(h, size, sizeof size);
-    h = fnv1a(h, image.data.data(), image.data.size());
+    std::uint64_t h = fnv1a64(size, sizeof size);
+    h = fnv1a64(image.data.data(), image.data.size(), h);
     const std::string xml = calibration_to_xml_text(calibration);
-    h = fnv1a(h, xml.data(), xml.size());
+    h = fnv1a64(xml.data(), xml.size(), h);
     AlgorithmParams p = params;
     p.threads = 1;   // results do not depend on the thread count
     const std::string json = params_to_json(p).dump();
-    h = fnv1a(h, json.data(), json.size());
+    h = fnv1a64(json.data(), json.size(), h);
     // Results of other kernel code are other results: a changed kernel never reads an old file.
-    return fnv1a(h, build::kKernelSources, std::strlen(build::kKernelSources));
+    return fnv1a64(build::kKernelSources, std::strlen(build::kKernelSources), h);
 }
 
 std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std::uint64_t key, int width, int height) {
@@ -78,7 +69,7 @@ std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std
     std::memcpy(&checksum, text.data() + body, sizeof checksum);
     std::memcpy(size, text.data() + sizeof kMagic, sizeof size);
     if (std::memcmp(text.data(), kMagic, sizeof kMagic) != 0 || size[0] != width || size[1] != height ||
-        fnv1a(kFnvOffsetBasis, text.data(), body) != checksum)
+        fnv1a64(text.data(), body) != checksum)
         return std::nullopt;
     FunctionalFrame f{Plane<CensusCode>(width, height), {Plane<BestMatch>(width, height), Plane<PixelWork>(width, height)},
                       DepthMap(width, height)};
@@ -108,7 +99,7 @@ void store_functional_frame(const std::string& dir, std::uint64_t key, const Fun
     append(out, f.matches.matches.data);
     append(out, f.matches.work.data);
     append(out, f.depth.data);
-    const std::uint64_t checksum = fnv1a(kFnvOffsetBasis, out.data(), out.size());
+    const std::uint64_t checksum = fnv1a64(out.data(), out.size());
     out.append(reinterpret_cast<const char*>(&checksum), sizeof checksum);
     write_text_file_atomic(path_of(dir, key), out);
 }

@@ -1,6 +1,7 @@
 #include "kernels/metrics.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace plensim {
 
@@ -35,6 +36,13 @@ DepthMetrics compute_metrics(const DepthMap& estimate, const Plane<std::uint8_t>
         m.rmse = std::sqrt(sum_e2 / n);
     }
     return m;
+}
+
+std::string accuracy_text(const DepthMetrics& m) {
+    if (m.compared_pixels == 0) return "no estimate has a truth value to compare with (truth 0, negative, NaN or infinite there)";
+    char text[96];
+    std::snprintf(text, sizeof text, "BPR %.2f %%, AbsRel %.3f", m.bad_pixel_rate_percent, m.abs_rel_error);
+    return text;
 }
 
 }  // namespace plensim

@@ -2,6 +2,7 @@
 // Accuracy metrics of Tables 2-3 against a ground-truth virtual-depth map (no truth where a value
 // is 0 or negative, NaN or infinite).
 #include <cstddef>
+#include <string>
 
 #include "kernels/plane.h"
 
@@ -20,5 +21,10 @@ struct DepthMetrics {
 
 // area: mask of the evaluated area (e.g. the Eq. 12 valid mask); truth may be empty.
 DepthMetrics compute_metrics(const DepthMap& estimate, const Plane<std::uint8_t>& area, const DepthMap* truth);
+
+// The accuracy for a summary line: "BPR 36.80 %, AbsRel 0.123", or, when no estimated pixel has a
+// truth value (a truth of zeros reads as none), that there was nothing to compare: 0 % would read
+// as a perfect result.
+std::string accuracy_text(const DepthMetrics& metrics);
 
 }  // namespace plensim

@@ -164,15 +164,6 @@ std::vector<std::string> log_range(double from, double to, int points, bool inte
     return out;
 }
 
-std::uint64_t fnv1a64(const std::string& text) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 0x100000001b3ULL;
-    }
-    return h;
-}
-
 std::string point_base(const SweepSpec& spec, const Point& p) {
     for (const auto& [k, v] : p.assignments)
         if (k == kBaseAxis) return v;
@@ -184,9 +175,7 @@ std::string point_id(const std::vector<std::pair<std::string, std::string>>& ass
     std::sort(sorted.begin(), sorted.end());
     std::string text;
     for (const auto& [k, v] : sorted) text += k + "=" + v + "\n";
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(text)));
-    return buf;
+    return hex16(fnv1a64(text));
 }
 
 bool Constraint::holds(double v) const {

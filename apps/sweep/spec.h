@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "kernels/fnv1a.h"
+
 namespace plensim::sweep {
 
 enum class CombineMode { cartesian, zip };
@@ -74,7 +76,7 @@ std::vector<std::string> log_range(double from, double to, int points, bool inte
 std::vector<Point> expand(const SweepSpec& spec);
 // Stable id of a point: 16 hex digits of FNV-1a 64 over the assignments sorted by key ("k=v\n").
 std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments);
-std::uint64_t fnv1a64(const std::string& text);
+using plensim::fnv1a64;   // kernels/fnv1a.h
 
 // Shortest text of a double that reads back the same ("0.5", "16", "1e-05").
 std::string format_number(double v);

@@ -137,10 +137,13 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     }
     std::error_code ec;
     std::ifstream in(path);
-    if (!in || std::filesystem::is_directory(path, ec)) {
-        // A directory opens as an empty stream: without this it would read as a file with no keys.
+    const bool special = std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec);
+    if (!in || special) {
+        // A directory opens as an empty stream (it would read as a file with no keys), and a device
+        // or FIFO such as /dev/zero may never end.
         const std::string msg = std::filesystem::is_directory(path, ec) ? "'" + file + "' is a directory, not a config file"
-                                                                        : "cannot open '" + file + "'";
+                                : special ? "'" + file + "' is not a regular file (a device or FIFO), not a config file"
+                                          : "cannot open '" + file + "'";
         throw InputError(included_from.file.empty() ? msg
                                                     : located(included_from.file, included_from.line, msg));
     }
@@ -526,22 +529,9 @@ std::string Config::canonical_yaml() const {
     return std::string(out.c_str()) + "\n";
 }
 
-std::uint64_t fnv1a64(std::string_view text) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (unsigned char c : text) {
-        hash ^= c;
-        hash *= 0x100000001b3ULL;
-    }
-    return hash;
-}
-
 std::uint64_t Config::hash() const { return fnv1a64(canonical_yaml()); }
 
-std::string Config::hash_hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash()));
-    return text;
-}
+std::string Config::hash_hex() const { return hex16(hash()); }
 
 // The supported types (docs/configuration.md).
 #define PLENSIM_CONFIG_SCALAR(T)                                                        \

@@ -7,6 +7,7 @@
 //    a misspelled key into an error instead of a silently ignored default;
 //  * resolved_yaml() / hash() of the resolved tree (every run stores it; sweeps cache by hash).
 // Errors in the input are plensim::InputError (kernels/errors.h), one line each.
+#include "kernels/fnv1a.h"
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
@@ -159,7 +160,7 @@ E Config::get_enum_or(std::string_view key, E fallback,
     return fallback;
 }
 
-// FNV-1a 64-bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-std::uint64_t fnv1a64(std::string_view text);
+// The hash of hash() (kernels/fnv1a.h).
+using plensim::fnv1a64;
 
 }  // namespace plensim::config

@@ -288,8 +288,6 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
 
 }  // namespace
 
-void check_design(const config::Config& cfg, const frame_inputs& in) { (void)elaborate_checked(cfg, in); }
-
 void check_keys_read(const config::Config& cfg, const frame_inputs& in) {
     std::unique_ptr<plen_system> top;
     plen::PlenDesign design;
@@ -550,10 +548,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     }
     std::snprintf(line, sizeof line, "depth             %zu estimates, density %.3f", m.valid_pixels, m.density);
     t << line;
-    if (in.truth) {
-        std::snprintf(line, sizeof line, ", BPR %.2f %%, AbsRel %.3f", m.bad_pixel_rate_percent, m.abs_rel_error);
-        t << line;
-    }
+    if (in.truth) t << ", " << accuracy_text(m);
     t << (out.golden_equal ? "; equal to the golden model\n" : "; DIFFERS from the golden model\n");
     out.table = t.str();
     return out;

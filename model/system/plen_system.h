@@ -57,14 +57,10 @@ struct frame_outputs {
     bool golden_equal = false;  // depth, census, matches and work counters equal the golden model's
 };
 
-// Elaborates the system for `cfg` on this frame and runs the checks a run starts with (every key
-// read by the model, BRAM and DSP within the device), without simulating. InputError as a run
-// would give it. Elaborates SystemC modules, so a process can do it once, and not before a run.
-void check_design(const config::Config& cfg, const frame_inputs& inputs);
-
-// Only the first of those checks: InputError for a key of `cfg` the model does not read. A design
+// The first check a run starts with: InputError for a key of `cfg` the model does not read. A design
 // that cannot be built for this frame (a value out of range, a frame it does not fit) passes, as
-// its run reports that. For a sweep's children, which check a point's keys before the sweep runs.
+// its run reports that. Elaborates SystemC modules, so a process can do it once: sweeps and
+// `plensim paper` call it in forked children (apps/commands.h keys_error_in_child).
 void check_keys_read(const config::Config& cfg, const frame_inputs& inputs);
 
 // The same elaboration and checks, and what they decide without simulating, as report.json has it:

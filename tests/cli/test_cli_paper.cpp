@@ -2,6 +2,8 @@
 // design, which runs in about a second) with --only, its paper.json fields, and input errors.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "tests/support/cli_process.h"
 
 #include <nlohmann/json.hpp>
@@ -95,5 +97,24 @@ TEST_CASE("paper with a table figure that is not a number is an error naming its
     CHECK(r.status == 2);
     // Row 8 is line 12 of the table (its comment header takes 3 lines, `rows:` one).
     CHECK(r.err.find("table3.yaml:12: row 8: 'paper_ms': expected a number, got 'fast'") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+
+TEST_CASE("paper with a row design the model cannot read is a one-line error before any row runs", "[cli][paper]") {
+    test::TempDir tmp("paper_badrow", "plensim_paper_");
+    const std::string dir = tmp / "paper";
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
+    // The rows include ../platform/*.yaml.
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/platform", tmp / "platform",
+                          std::filesystem::copy_options::recursive);
+    std::string row = read_file(dir + "/08_memory_opt.yaml");
+    REQUIRE(row.find("\nplen_module:\n") != std::string::npos);
+    row.replace(row.find("\nplen_module:\n"), 14, "\nplen_module:\n  bogus_knob: 1\n");
+    test::write_file(dir + "/08_memory_opt.yaml", row);
+    const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("08_memory_opt.yaml") != std::string::npos);
+    CHECK(r.err.find("unknown key 'plen_module.bogus_knob'") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
