@@ -28,6 +28,13 @@ Plane<CensusCode> census_transform(const GreyImage& image, const MlaGeometry& ge
 // The same into `out`, whose storage is reused (every code is written).
 void census_transform(const GreyImage& image, const MlaGeometry& geometry, CensusShape shape, Plane<CensusCode>& out);
 
+// Bits of a pixel's local lens label: (a mod 15) * 15 + (b mod 15) of its lens's lattice coordinates,
+// 225 values and "invalid" in one byte. Two lenses with one label are at least 15 pitches apart, so
+// the label tells "same micro-image" wherever two pixels are fewer than 15 pitches apart (a census
+// window; a candidate and its target lens), for any lens count: what the kernels and the modelled
+// on-chip buffers store instead of the lens index.
+inline constexpr unsigned kLocalLensLabelBits = 8;
+
 // The census of whole frames of one camera (GoldenModel): the label of every pixel (which window
 // pixels take part, whether the centre is valid) is prepared once from the geometry, then each
 // frame's pixels are copied into a padded plane and transformed. Same codes as census_transform

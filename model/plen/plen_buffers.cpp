@@ -50,21 +50,21 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
     const auto length = static_cast<std::uint64_t>(slice_length);
     const bool complete_rows = design.census.line_buffer_partition == PartitionType::complete;
     // A census restricted to the centre's micro-image compares only window pixels of the centre's
-    // lens, so each pixel's lens label travels beside it in the line buffer.
+    // lens, so each pixel's local lens label (kernels/census.h) travels beside it in the line buffer.
     constexpr auto pixel_bits = static_cast<unsigned>(std::numeric_limits<decltype(GreyImage::data)::value_type>::digits);
     const unsigned line_buffer_bits =
-        pixel_bits + (design.algorithm.census_neighbourhood == CensusNeighbourhood::micro_image
-                          ? lens_label_bits(lattice, width, height)
-                          : 0u);
+        pixel_bits + (design.algorithm.census_neighbourhood == CensusNeighbourhood::micro_image ? kLocalLensLabelBits : 0u);
     specs.push_back({"image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, line_buffer_bits,
                      complete_rows ? PartitionType::block : PartitionType::none,
                      complete_rows ? static_cast<unsigned>(window + 1) : 1u});
     const BestMatchDesign& bm = design.best_match;
-    // An on-chip census word carries its pixel's lens label beside the code: every candidate must be
-    // checked against the target micro-image, up to M per cycle in the final design, which the
-    // validity LUT's two ports could not serve; the LUT gives the reference pixel's validity and the
-    // APU's read-back (with the LUT out of BRAM the reference label comes from its word too).
-    const unsigned census_word_bits = static_cast<unsigned>(census_bits(window)) + lens_label_bits(lattice, width, height);
+    // An on-chip census word carries its pixel's local lens label beside the code: every candidate
+    // must be checked against the target micro-image, up to M per cycle in the final design, which
+    // the validity LUT's two ports could not serve; the LUT gives the reference pixel's validity and
+    // the APU's read-back (with the LUT out of BRAM the reference label comes from its word too).
+    // The local label (8 bits for any lens count) suffices: a candidate lies within a pitch or two
+    // of its target lens, and lenses with one label are 15 pitches apart (kernels/census.h).
+    const unsigned census_word_bits = static_cast<unsigned>(census_bits(window)) + kLocalLensLabelBits;
     if (bm.census_storage == CensusStorage::bram) {
         // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
         // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not

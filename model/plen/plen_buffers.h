@@ -24,8 +24,8 @@ struct BufferSpec {
 // of the frame): sizes the validity LUT's entries as an HLS designer would type them for the camera.
 int lens_count_bound(const LensLattice& lattice, int w, int h);
 
-// Bits of a pixel's lens label (0 = invalid, else its lens + 1): the validity LUT's entry width, and
-// what the census line buffer adds per pixel with census_neighbourhood: micro_image.
+// Bits of a pixel's lens index label (0 = invalid, else its lens + 1): the validity LUT's entry width.
+// (The census words and the line buffer carry the 8-bit local label, kernels/census.h.)
 unsigned lens_label_bits(const LensLattice& lattice, int w, int h);
 
 // The buffers of `design` (C0 already resolved) for a w x h frame scanned along slices of

@@ -320,13 +320,13 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
 }
 
 TEST_CASE("A census buffer too large for the device is an error that says how its banks add up and what shrinks them", "[end_to_end][config]") {
-    // 7 x 7 window: 48-bit codes, each with the 7-bit lens label of the small scene (fewer than 128
-    // lenses); a RAMB18 in true dual port is at most 18 bits wide, so ceil(55 / 18) = 4 per bank,
-    // and the final design's 23 x 32 = 736 banks take 2944 of 1824.
+    // 7 x 7 window: 48-bit codes, each with the 8-bit local lens label (kernels/census.h); a RAMB18
+    // in true dual port is at most 18 bits wide, so ceil(56 / 18) = 4 per bank, and the final
+    // design's 23 x 32 = 736 banks take 2944 of 1824.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.algorithm.census_window=7"}),
                       Catch::Matchers::Contains("census_buffer 2944") && Catch::Matchers::Contains("the device has 1824") &&
                           Catch::Matchers::Contains("736 banks of") &&
-                          Catch::Matchers::Contains("55-bit words (code and lens label) take 4 BRAM_18K each") &&
+                          Catch::Matchers::Contains("56-bit words (code and lens label) take 4 BRAM_18K each") &&
                           Catch::Matchers::Contains("buffer_partition_*_factor") && Catch::Matchers::Contains("census_window"));
 }
 

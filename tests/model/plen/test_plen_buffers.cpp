@@ -40,23 +40,22 @@ TEST_CASE("The image census line buffer holds the 8-bit pixels only", "[plen][br
     CHECK(b.depth_words == 6 * 512);   // window 5: six slices of 512 pixels
 }
 
-TEST_CASE("The micro_image census carries each pixel's 10-bit lens label beside it in the line buffer", "[plen][bram]") {
-    // 10 bits: the validity LUT's entry width on the R5-like 512x512 frame (docs/plen-module.md).
+TEST_CASE("The micro_image census carries each pixel's 8-bit local lens label beside it in the line buffer", "[plen][bram]") {
+    // 8 bits: the local label of kernels/census.h, whatever the lens count (the validity LUT's
+    // lens-index entries are 10 bits on this frame).
     const LensLattice lattice = r5_lattice(512, 512);
-    REQUIRE(lens_label_bits(lattice, 512, 512) == 10);
     const BufferSpec b = line_buffer_of(design_with(CensusNeighbourhood::micro_image), lattice, 512, 512);
-    CHECK(b.width_bits == 8 + 10);
+    CHECK(b.width_bits == 8 + 8);
     // Six banks of 512 x 18 bits: each still fits one RAMB18 (1K x 18), so 6 BRAM_18K either way.
     CHECK(platform::bram18k_of(bram_params_of(b)) == 6);
 }
 
-TEST_CASE("On a 2048-pixel slice the lens labels triple the line buffer's BRAM_18K", "[plen][bram]") {
-    // 2048 x 2048 frame: about 9 400 lenses (2096^2 px / 466 px^2 per lens), a 14-bit label; a bank of 2048 words
-    // of 8 bits is one RAMB18 (2K x 9), of 8 + 14 = 22 bits three (3 x 2K x 9): 6 banks -> 6 vs 18.
+TEST_CASE("On a 2048-pixel slice the lens labels double the line buffer's BRAM_18K", "[plen][bram]") {
+    // 2048 x 2048 frame: about 9 400 lenses, yet the local label stays 8 bits; a bank of 2048 words
+    // of 8 bits is one RAMB18 (2K x 9), of 8 + 8 = 16 bits two (2 x 2K x 9): 6 banks -> 6 vs 12.
     const LensLattice lattice = r5_lattice(2048, 2048);
-    REQUIRE(lens_label_bits(lattice, 2048, 2048) == 14);
     const BufferSpec image = line_buffer_of(design_with(CensusNeighbourhood::image), lattice, 2048, 2048);
     const BufferSpec micro = line_buffer_of(design_with(CensusNeighbourhood::micro_image), lattice, 2048, 2048);
     CHECK(platform::bram18k_of(bram_params_of(image)) == 6);
-    CHECK(platform::bram18k_of(bram_params_of(micro)) == 18);
+    CHECK(platform::bram18k_of(bram_params_of(micro)) == 12);
 }
