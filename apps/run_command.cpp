@@ -65,6 +65,9 @@ void register_run_command(CLI::App& app, int& status) {
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
         const config::Config cfg = load_design(design_path, opt->overrides);
+        // Through symbolic links to their files; a device or FIFO is refused (a rename would replace it).
+        if (!opt->vcd.empty()) opt->vcd = output_file_target(opt->vcd, "VCD");
+        if (!opt->trace_tx.empty()) opt->trace_tx = output_file_target(opt->trace_tx, "transaction trace");
         check_distinct_outputs(opt->out_dir, opt->vcd, opt->trace_tx);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};

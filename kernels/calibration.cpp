@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -69,13 +70,19 @@ struct XmlReader {
     // The factor that turns the element's value into the format's unit for `q` (1 without a units
     // attribute); an error when the attribute names a unit of something else.
     double unit_scale(const XMLElement* e, const std::string& path, Quantity q) const {
-        const char* units = e->Attribute("units");
-        if (units == nullptr || *units == '\0') return 1.0;
+        const char* attribute = e->Attribute("units");
+        if (attribute == nullptr || *attribute == '\0') return 1.0;
+        // Spellings differ in case and white space between writers ("DEG", " deg"): compare without them.
+        std::string units(attribute);
+        units.erase(0, units.find_first_not_of(" \t\r\n"));
+        units.erase(units.find_last_not_of(" \t\r\n") + 1);
+        std::transform(units.begin(), units.end(), units.begin(),
+                       [](unsigned char c) { return static_cast<char>(c < 0x80 ? std::tolower(c) : c); });
         for (const UnitSpelling& u : kUnitSpellings) {
             if (u.spelling != units) continue;
             if (u.measures == format_unit(q)) return 1.0;
             if (q == Quantity::angle && u.measures == "deg") return std::numbers::pi / 180.0;
-            fail(e, "element <" + path + "> has units '" + units + "'; plensim needs it in " +
+            fail(e, "element <" + path + "> has units '" + std::string(attribute) + "'; plensim needs it in " +
                         std::string(format_unit(q)));
         }
         return 1.0;
@@ -134,7 +141,12 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
         r.fail(root->FirstChildElement("rotation"), "element <rotation> is " + std::to_string(c.rotation_rad) +
                                                         " rad; expected an angle within +-100 rad");
     c.lens_border_px = r.number(root, "lens_border", "lens_border", Quantity::pixels);
-    if (root->FirstChildElement("tcp")) c.tcp_virtual_depth = r.number(root, "tcp", "tcp", Quantity::virtual_depth);
+    if (root->FirstChildElement("tcp")) {
+        c.tcp_virtual_depth = r.number(root, "tcp", "tcp", Quantity::virtual_depth);
+        // A virtual depth is a distance ratio, never negative (0 stands for "not known": what
+        // calibrations without one write back).
+        if (c.tcp_virtual_depth < 0.0) r.fail(root->FirstChildElement("tcp"), "element <tcp> must be a virtual depth >= 0");
+    }
     c.lens_base_x = r.vec(root, "lens_base_x", "lens_base_x", Quantity::lens_units);
     c.lens_base_y = r.vec(root, "lens_base_y", "lens_base_y", Quantity::lens_units);
     c.source.file = name;

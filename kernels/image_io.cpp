@@ -45,7 +45,8 @@ private:
     int saved_;
 };
 
-void write_bytes_atomic(const std::string& path, const char* data, std::size_t size) {
+void write_bytes_atomic(const std::string& given_path, const char* data, std::size_t size) {
+    const std::string path = output_file_target(given_path, "output");
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -77,6 +78,17 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
     write_bytes_atomic(path, text.data(), text.size());
 }
 
+std::string output_file_target(const std::string& path, const std::string& what) {
+    std::error_code ec;
+    // Through a symbolic link to the file it names: renaming onto the link would replace the link.
+    const std::string target = std::filesystem::is_symlink(path, ec) ? std::filesystem::weakly_canonical(path, ec).string() : path;
+    const std::filesystem::file_status st = std::filesystem::status(target, ec);
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) && !std::filesystem::is_directory(st))
+        // A device (/dev/null), a FIFO or a socket would be replaced by a regular file.
+        throw InputError(located(path, 0, "is not a regular file (a device, FIFO or socket); write the " + what + " to a file"));
+    return target;
+}
+
 void require_input_file(const std::string& path, const std::string& what) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
@@ -84,6 +96,8 @@ void require_input_file(const std::string& path, const std::string& what) {
         throw InputError(located(path, 0, std::string("is a directory, not ") + (vowel ? "an " : "a ") + what));
     }
     if (!std::filesystem::exists(path, ec)) throw InputError(located(path, 0, what + " does not exist"));
+    // A device or FIFO (/dev/zero) never ends: it would be read until memory runs out.
+    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(located(path, 0, "is not a regular file (a device or FIFO); the " + what + " must be one"));
 }
 
 std::string partial_output_path(const std::string& path) { return path + ".partial." + std::to_string(::getpid()); }
@@ -181,6 +195,12 @@ DepthMap read_pfm(const std::string& path) {
         throw InputError(located(path, 0, "bad PFM scale (expected a non-zero number; negative means little-endian)"));
     if (scale > 0.0) throw InputError(located(path, 0, "big-endian PFM is not supported"));
     in.get();   // the single whitespace after the scale
+    // A header written with Windows line ends ("\r\n") has one byte more before the samples; the
+    // file's size tells it from a sample that happens to be '\n'.
+    const auto samples_bytes = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) * sizeof(float);
+    std::error_code ec;
+    const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+    if (!ec && in.peek() == '\n' && file_bytes == static_cast<std::uint64_t>(in.tellg()) + samples_bytes + 1) in.get();
     DepthMap map(w, h);
     for (int y = h - 1; y >= 0; --y) {   // PFM stores the bottom row first
         in.read(reinterpret_cast<char*>(&map.data[map.index(0, y)]), static_cast<std::streamsize>(sizeof(float)) * w);

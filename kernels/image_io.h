@@ -34,6 +34,10 @@ void write_text_file_atomic(const std::string& path, const std::string& text);
 // names a file (a directory opens as an empty stream and would read as an empty file).
 void require_input_file(const std::string& path, const std::string& what);
 
+// The file an output at `path` goes to: the file a symbolic link names, or `path`. InputError when
+// that is a device, FIFO or socket (writing it would replace the special file with a regular one).
+std::string output_file_target(const std::string& path, const std::string& what);
+
 // Where an output is written while it is incomplete: `path`.partial.<pid>, so that concurrent
 // processes writing the same output do not collide.
 std::string partial_output_path(const std::string& path);

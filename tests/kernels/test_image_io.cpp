@@ -3,6 +3,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
 #include "kernels/calibration.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -94,4 +98,37 @@ TEST_CASE("A PFM with scale 0 is an error about the scale, not about endianness"
     const std::string path = (dir.path / "zero.pfm").string();
     write_text_file_atomic(path, std::string("Pf\n1 1\n0\n") + std::string(4, '\0'));
     CHECK_THROWS_WITH(read_pfm(path), path + ": bad PFM scale (expected a non-zero number; negative means little-endian)");
+}
+
+TEST_CASE("A PFM whose header has Windows line ends reads the same samples", "[image_io]") {
+    const TempDir dir("pfm_crlf");
+    DepthMap map(2, 1);
+    map.data = {1.5f, 2.5f};
+    const std::string unix_path = (dir.path / "unix.pfm").string(), crlf_path = (dir.path / "crlf.pfm").string();
+    write_pfm(unix_path, map);
+    std::string samples(2 * sizeof(float), '\0');
+    std::memcpy(samples.data(), map.data.data(), samples.size());
+    write_text_file_atomic(crlf_path, "Pf\r\n2 1\r\n-1.0\r\n" + samples);
+    CHECK(read_pfm(crlf_path).data == read_pfm(unix_path).data);
+}
+
+TEST_CASE("An input that is a device is refused before it is read", "[image_io]") {
+    // /dev/zero never ends: read as a calibration or a PFM it would fill the memory.
+    CHECK_THROWS_WITH(read_pfm("/dev/zero"), "/dev/zero: is not a regular file (a device or FIFO); the PFM file must be one");
+    CHECK_THROWS_WITH(read_calibration_xml("/dev/zero"), Catch::Contains("is not a regular file"));
+}
+
+TEST_CASE("An output path that is a device is refused, and one through a symbolic link writes the link's file", "[image_io]") {
+    CHECK_THROWS_WITH(write_text_file_atomic("/dev/null", "x"),
+                      "/dev/null: is not a regular file (a device, FIFO or socket); write the output to a file");
+    const TempDir dir("out_link");
+    const std::filesystem::path target = dir.path / "real.txt", link = dir.path / "link.txt";
+    write_text_file_atomic(target.string(), "old");
+    std::filesystem::create_symlink(target, link);
+    write_text_file_atomic(link.string(), "new");
+    CHECK(std::filesystem::is_symlink(link));
+    std::ifstream in(target);
+    std::string text;
+    in >> text;
+    CHECK(text == "new");
 }
