@@ -19,6 +19,10 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
                    "the image is a colour sensor's one-channel Bayer mosaic with this pattern (top-left 2 x 2 block): "
                    "rggb, bggr, grbg or gbrg; demosaiced to grey before the census (default none)")
         ->check(CLI::IsMember({"none", "rggb", "bggr", "grbg", "gbrg"}, CLI::ignore_case));
+    cmd.add_option("--sample-bits", o.sample_bits,
+                   "significant bits of a 16-bit image's samples, 9 to 16 (e.g. 12 for a 12-bit sensor): scaled to 8 bits "
+                   "by 255 / (2^N - 1) instead of 255 / 65535")
+        ->check(CLI::Range(9, 16));
 }
 
 FrameInput load_frame_input(const FrameInputOptions& o) {
@@ -30,6 +34,8 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     const BayerPattern bayer = bayer_pattern_from(o.bayer);
     if (bayer != BayerPattern::none && o.image_path.empty())
         throw InputError("--bayer " + o.bayer + " needs --image (the embedded scene is grey)");
+    if (o.sample_bits != 0 && o.image_path.empty())
+        throw InputError("--sample-bits needs --image (the embedded scene is 8-bit)");
     if (o.image_path.empty()) {
         const SceneDescription scene = builtin_scene(kDefaultSceneName);
         RenderedScene rendered = render_scene(scene);
@@ -38,10 +44,11 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         if (o.truth_path.empty()) f.truth = std::move(rendered.truth);
         f.description = {{"scene", scene.name}, {"embedded", true}};
     } else {
-        f.image = read_grey_image(o.image_path, bayer);
+        f.image = read_grey_image(o.image_path, bayer, o.sample_bits);
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
         if (bayer != BayerPattern::none) f.description["bayer"] = to_string(bayer);
+        if (o.sample_bits != 0) f.description["sample_bits"] = o.sample_bits;
     }
     if (const std::string misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.empty())
         throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, 0, misfit));

@@ -18,6 +18,7 @@ struct FrameInputOptions {
     std::string truth_path;
     std::string camera_path;
     std::string bayer = "none";   // the colour filter array of a one-channel mosaic (kernels/image_io.h)
+    int sample_bits = 0;          // significant bits of a 16-bit image's samples (0: all 16)
 };
 
 struct FrameInput {

@@ -186,6 +186,7 @@ struct SweepOptions {
     double timeout_s = 600;
     std::string shard;
     std::string image, calib, truth, bayer;
+    int sample_bits = 0;
     bool dry_run = false;
     bool prune_points = false;
 };
@@ -242,11 +243,12 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     auto base_cfg_of = [&](const sweep::Point& p) -> const config::Config& { return base_cfgs.at(base_of(p)); };
     const std::vector<std::string> columns = columns_of(spec);
     // The frame every point runs on: a missing or bad file stops the sweep here, not in every point.
-    const FrameInput frame = load_frame_input({image, calib, truth, "", bayer});
+    const int sample_bits = o.sample_bits ? o.sample_bits : spec.sample_bits;
+    const FrameInput frame = load_frame_input({image, calib, truth, "", bayer, sample_bits});
     std::vector<std::string> base_hashes;
     for (const auto& [path, cfg] : base_cfgs) base_hashes.push_back(cfg.hash_hex());
     const nlohmann::ordered_json identity =
-        sweep::sweep_identity(spec, base_hashes, sweep::input_identity(image, calib, truth, bayer, kDefaultSceneName));
+        sweep::sweep_identity(spec, base_hashes, sweep::input_identity(image, calib, truth, bayer, sample_bits, kDefaultSceneName));
 
     if (o.dry_run) {
         for (const sweep::Point& p : points) {
@@ -317,6 +319,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
         if (!truth.empty()) pend.args.insert(pend.args.end(), {"--truth", truth});
         if (bayer != "none") pend.args.insert(pend.args.end(), {"--bayer", bayer});
+        if (sample_bits) pend.args.insert(pend.args.end(), {"--sample-bits", std::to_string(sample_bits)});
         for (const auto& [k, v] : spec.fixed) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
         for (const auto& [k, v] : p.assignments)
             if (k != sweep::kBaseAxis) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
@@ -523,6 +526,9 @@ void register_sweep_command(CLI::App& app, int& status) {
     cmd->add_option("--calib", o->calib, "calibration XML for every point (overrides input.calib)");
     cmd->add_option("--truth", o->truth, "ground-truth PFM for every point (overrides input.truth)");
     cmd->add_option("--bayer", o->bayer, "Bayer pattern of the image for every point (overrides input.bayer; plensim run --bayer)");
+    cmd->add_option("--sample-bits", o->sample_bits,
+                    "significant bits of a 16-bit image for every point (overrides input.sample_bits; plensim run --sample-bits)")
+        ->check(CLI::Range(9, 16));
     cmd->add_flag("--prune-points", o->prune_points,
                   "delete DIR/points/<id> of points that ran (ok or rejected) once their row is written");
     cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments) and exit");

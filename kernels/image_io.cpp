@@ -143,7 +143,9 @@ int bayer_to_grey_code(BayerPattern pattern) {
 
 }  // namespace
 
-GreyImage read_grey_image(const std::string& path, BayerPattern bayer) {
+GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sample_bits) {
+    if (sample_bits != 0 && (sample_bits < 9 || sample_bits > 16))
+        throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + ": expected 9 to 16 (a 16-bit image's significant bits)"));
     require_input_file(path, "image file");
     cv::Mat m;
     {
@@ -167,7 +169,9 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer) {
     } else if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
     else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2GRAY);
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
-    if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 257.0);
+    if (sample_bits != 0 && m.depth() != CV_16U)
+        throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
+    if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 255.0 / ((1 << (sample_bits ? sample_bits : 16)) - 1));
     GreyImage img(m.cols, m.rows);
     for (int y = 0; y < m.rows; ++y) std::memcpy(&img.data[img.index(0, y)], m.ptr<std::uint8_t>(y), static_cast<std::size_t>(m.cols));
     return img;

@@ -324,7 +324,8 @@ private:
                              "type0_lattice", "depth_ranges"});
         SyntheticMla m;
         m.diameter_px = number(need(n, "diameter_px", path), join(path, "diameter_px"), 2.0, 10000.0);
-        if (has(n, "rotation_rad")) m.rotation_rad = number(n["rotation_rad"], join(path, "rotation_rad"));
+        // Beyond a few turns sin and cos lose the precision the lens centres need (as in the XML reader).
+        if (has(n, "rotation_rad")) m.rotation_rad = number(n["rotation_rad"], join(path, "rotation_rad"), -100.0, 100.0);
         if (has(n, "offset_px")) m.offset_px = vec2(n["offset_px"], join(path, "offset_px"));
         if (has(n, "lens_border_px")) {
             m.lens_border_px = number(n["lens_border_px"], join(path, "lens_border_px"), 0.0, m.diameter_px / 2.0);
@@ -352,7 +353,7 @@ private:
         Calibration c;
         c.offset_px = vec2(need(n, "offset_px", path), join(path, "offset_px"));
         c.diameter_px = number(need(n, "diameter_px", path), join(path, "diameter_px"), 2.0, 10000.0);
-        c.rotation_rad = number(need(n, "rotation_rad", path), join(path, "rotation_rad"));
+        c.rotation_rad = number(need(n, "rotation_rad", path), join(path, "rotation_rad"), -100.0, 100.0);
         c.lens_border_px = number(need(n, "lens_border_px", path), join(path, "lens_border_px"), 0.0, c.diameter_px / 2.0);
         if (has(n, "tcp_virtual_depth")) c.tcp_virtual_depth = number(n["tcp_virtual_depth"], join(path, "tcp_virtual_depth"));
         c.lens_base_x = vec2(need(n, "lens_base_x", path), join(path, "lens_base_x"));

@@ -26,7 +26,7 @@ nlohmann::ordered_json sweep_identity(const SweepSpec& spec, std::vector<std::st
 }
 
 nlohmann::ordered_json input_identity(const std::string& image, const std::string& calib, const std::string& truth,
-                                      const std::string& bayer, const std::string& embedded_scene) {
+                                      const std::string& bayer, int sample_bits, const std::string& embedded_scene) {
     auto content = [](const std::string& path) -> nlohmann::ordered_json {
         if (path.empty()) return nullptr;
         std::ifstream in(path, std::ios::binary);
@@ -35,7 +35,9 @@ nlohmann::ordered_json input_identity(const std::string& image, const std::strin
         return hex16(fnv1a64(text.str()));
     };
     if (image.empty()) return {{"embedded_scene", embedded_scene}, {"truth", content(truth)}};
-    return {{"image", content(image)}, {"calib", content(calib)}, {"truth", content(truth)}, {"bayer", bayer}};
+    nlohmann::ordered_json id = {{"image", content(image)}, {"calib", content(calib)}, {"truth", content(truth)}, {"bayer", bayer}};
+    if (sample_bits) id["sample_bits"] = sample_bits;   // absent for 16: identities recorded before it stay equal
+    return id;
 }
 
 std::string identity_difference(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b) {

@@ -17,10 +17,10 @@ namespace plensim::sweep {
 nlohmann::ordered_json sweep_identity(const SweepSpec& spec, std::vector<std::string> base_config_hashes,
                                       const nlohmann::ordered_json& input);
 
-// The frame's part: each file by content (FNV-1a 64 as 16 hex digits; null when not given), and
-// the Bayer pattern; without an image, the embedded scene's name.
+// The frame's part: each file by content (FNV-1a 64 as 16 hex digits; null when not given), the
+// Bayer pattern and the sample bits (how the image is read); without an image, the embedded scene's name.
 nlohmann::ordered_json input_identity(const std::string& image, const std::string& calib, const std::string& truth,
-                                      const std::string& bayer, const std::string& embedded_scene);
+                                      const std::string& bayer, int sample_bits, const std::string& embedded_scene);
 
 // The parts of two identities that differ, in words ("constraints, input frame (...)"); "" when
 // they are the same sweep (or neither records one: directories of builds before identities).

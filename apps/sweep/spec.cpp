@@ -322,8 +322,15 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     for (const std::string& m : metrics) add_metric(m);
     for (const Constraint& c : s.constraints) add_metric(c.metric);
     if (const YAML::Node in = root["input"]) {
-        if (!in.IsMap()) fail(file, in, "input: expected a mapping {image, calib, truth, bayer}, got " + kind_name(in));
-        check_keys(file, in, "input", {"image", "calib", "truth", "bayer"});
+        if (!in.IsMap())
+            fail(file, in, "input: expected a mapping {image, calib, truth, bayer, sample_bits}, got " + kind_name(in));
+        check_keys(file, in, "input", {"image", "calib", "truth", "bayer", "sample_bits"});
+        if (in["sample_bits"]) {
+            const double bits = expect_number(file, in["sample_bits"], "input.sample_bits");
+            if (bits < 9 || bits > 16 || bits != std::floor(bits))
+                fail(file, in["sample_bits"], "input.sample_bits: expected an integer from 9 to 16");
+            s.sample_bits = static_cast<int>(bits);
+        }
         if (in["image"]) s.image = expect_string(file, in["image"], "input.image");
         if (in["calib"]) s.calib = expect_string(file, in["calib"], "input.calib");
         if (in["truth"]) s.truth = expect_string(file, in["truth"], "input.truth");

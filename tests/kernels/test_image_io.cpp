@@ -132,3 +132,24 @@ TEST_CASE("An output path that is a device is refused, and one through a symboli
     in >> text;
     CHECK(text == "new");
 }
+
+TEST_CASE("A 12-bit sensor in 16-bit samples is scaled by its sample bits, not by 16", "[image_io]") {
+    const TempDir dir("sample_bits");
+    const std::string path = (dir.path / "twelve.png").string();
+    cv::Mat m(1, 3, CV_16UC1);
+    m.at<std::uint16_t>(0, 0) = 0;
+    m.at<std::uint16_t>(0, 1) = 2048;
+    m.at<std::uint16_t>(0, 2) = 4095;
+    REQUIRE(cv::imwrite(path, m));
+    // 255 / 4095 per level: 2048 -> 127.5 -> 128, 4095 -> 255; read as 16 bits 4095 would be 16.
+    CHECK(read_grey_image(path, BayerPattern::none, 12).data == std::vector<std::uint8_t>{0, 128, 255});
+    CHECK(read_grey_image(path).data == std::vector<std::uint8_t>{0, 8, 16});
+}
+
+TEST_CASE("Sample bits given for an 8-bit image are an error", "[image_io]") {
+    const TempDir dir("sample_bits8");
+    const std::string path = (dir.path / "eight.png").string();
+    write_png(path, GreyImage(2, 2));
+    CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::none, 12),
+                      path + ": sample bits 12 given for an 8-bit image (they describe 16-bit samples)");
+}

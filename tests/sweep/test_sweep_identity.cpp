@@ -9,7 +9,7 @@ namespace {
 SweepSpec two_point_spec() {
     return parse_sweep_text("base: d.yaml\naxes:\n  a.b: [1, 2]\nconstraints: ['bram18k <= 100']\n", "s.yaml");
 }
-const nlohmann::ordered_json kInput = input_identity("", "", "", "none", "r5_default");
+const nlohmann::ordered_json kInput = input_identity("", "", "", "none", 0, "r5_default");
 }  // namespace
 
 TEST_CASE("sweep identity: the same spec, designs and frame are the same sweep", "[sweep]") {
@@ -23,7 +23,7 @@ TEST_CASE("sweep identity: each part that differs is named", "[sweep]") {
     other.constraints.clear();
     other.axes.front().values = {"1", "3"};
     const nlohmann::ordered_json b =
-        sweep_identity(other, {"ab"}, input_identity("", "", "", "none", "another_scene"));
+        sweep_identity(other, {"ab"}, input_identity("", "", "", "none", 0, "another_scene"));
     CHECK(identity_difference(a, b) ==
           "axes, base designs (a design, a file it includes, or the platform), constraints, "
           "input frame (image, calibration, truth or Bayer pattern)");
