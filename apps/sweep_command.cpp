@@ -470,7 +470,8 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     sweep::SweepSpec spec;
     spec.file = (fs::path(dirs.front()) / "sweep.json").string();
     spec.mode = meta.value("mode", std::string()) == "zip" ? sweep::CombineMode::zip : sweep::CombineMode::cartesian;
-    for (const sweep::AxisInfo& a : axes_of(nlohmann::json::parse(meta.dump()))) spec.axes.push_back({a.key, a.values, 0});
+    const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(meta.dump()));
+    for (const sweep::AxisInfo& a : axes) spec.axes.push_back({a.key, a.values, 0});
     std::map<std::string, std::size_t> index_of;
     for (const sweep::Point& p : sweep::expand(spec)) index_of.emplace(p.id, p.index);
     const std::size_t read = rows.size();
@@ -500,7 +501,6 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
     sweep::write_file_durable((out / "results.jsonl").string(), sweep::jsonl_text(rows));
     sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
-    const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(meta.dump()));
     sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);
     const std::size_t total = meta.value("total_points", std::size_t{0});
     std::printf("merge: %zu rows from %zu directories (%zu duplicates dropped)", rows.size(), dirs.size(),

@@ -129,7 +129,8 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   // The controller fits a request's whole command sequence between two refreshes (it waits for the
   // next gap otherwise), so the gap must hold the longest one: a 4 KiB access (the AXI boundary)
   // to a conflicting row, with every spacing rule and write recovery at its worst.
-  const double data_ns = (4096.0 / p.bus_width_bytes + p.burst_length_beats) / 2.0 * p.tck_ns;
+  const double data_ns =
+      (static_cast<double>(axi::axi_boundary_bytes) / p.bus_width_bytes + p.burst_length_beats) / 2.0 * p.tck_ns;
   const double longest_sequence_ns = p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
                                      (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles)) * p.tck_ns +
                                      data_ns;
