@@ -160,9 +160,12 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
 
     bool seen[3] = {false, false, false};
     for (const XMLElement* t = root->FirstChildElement("lens_type"); t; t = t->NextSiblingElement("lens_type")) {
-        // Exactly one digit 0..2 (sscanf would take "1x" or "1.5" for 1).
+        // Exactly one digit 0..2 (sscanf would take "1x" or "1.5" for 1); surrounding spaces are
+        // not part of the value (XML writers pad attributes, as they pad element text).
         const char* id_text = t->Attribute("id");
-        const std::string_view id_view = id_text ? std::string_view(id_text) : std::string_view();
+        std::string_view id_view = id_text ? std::string_view(id_text) : std::string_view();
+        const auto first = id_view.find_first_not_of(" \t\r\n");
+        id_view = first == std::string_view::npos ? std::string_view() : id_view.substr(first, id_view.find_last_not_of(" \t\r\n") - first + 1);
         if (id_view.size() != 1 || id_view[0] < '0' || id_view[0] > '2')
             r.fail(t, "lens_type needs an attribute id in 0..2, got '" + std::string(id_view) + "'");
         const int id = id_view[0] - '0';

@@ -39,7 +39,9 @@ bool auto_or(const Config& c, const std::string& key, const std::string& what, R
     const std::string given = text ? "'" + *text + "'" : std::string("a list, a mapping or nothing");
     try {
         read();
-    } catch (const InputError&) {
+    } catch (const InputError& e) {
+        // A number with a leading zero keeps the reader's own reason (YAML would read it as octal).
+        if (std::string_view(e.what()).find("octal") != std::string_view::npos) throw;
         throw LocatedInputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got " + given);
     }
     return false;

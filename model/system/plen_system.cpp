@@ -172,8 +172,10 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         std::string parts;   // the buffers, largest first, so the user sees what to shrink
         std::vector<std::pair<unsigned, std::string>> sizes;
         std::string census_banks;   // how the census buffer's size comes about, when it is the largest
+        unsigned lut_bram18k = 0;
         for (const plen::plen_buffer& b : top.plen.buffers()) {
             sizes.emplace_back(b.array->bram18k(), b.name);
+            if (b.name == "validity_lut") lut_bram18k = b.array->bram18k();
             if (b.name == "census_buffer" && b.array->banks() > 1)
                 census_banks = "; the census buffer's " + std::to_string(b.array->banks()) + " banks of " +
                                std::to_string(b.array->bank_depth()) + " x " + std::to_string(b.array->params().width_bits) +
@@ -185,14 +187,16 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         for (const auto& [n, name] : sizes) parts += (parts.empty() ? "" : ", ") + name + " " + std::to_string(n);
         // Point at the key of the largest buffer: the LUT's switch, or C0 for the census buffer.
         const bool lut_largest = sizes.front().second == "validity_lut";
+        // Suggest moving the LUT out of BRAM only where that alone makes the design fit.
+        const bool lut_move_fits = lut_bram18k > 0 && top.plen.bram18k() - lut_bram18k <= available;
         const std::string key = lut_largest ? "plen_module.best_match.validity_lut_in_bram" : "plen_module.best_match.buffer_slices";
         throw InputError(cfg.origin(cfg.has(key) ? key : "plen_module").to_string() +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
-                         (top.plen.validity_lut_entry_bytes() ? "; for a frame this size leave the validity LUT out of BRAM "
-                                                                "(plen_module.best_match.validity_lut_in_bram: false)"
-                                                              : "") +
-                         (lut_largest ? "" : census_banks));
+                         (lut_move_fits ? "; for a frame this size leave the validity LUT out of BRAM "
+                                          "(plen_module.best_match.validity_lut_in_bram: false)"
+                                        : "") +
+                         (lut_largest && lut_move_fits ? "" : census_banks));
     }
 
     sys->dsp48e2_available = top.platform.params().dsp_device.dsp48e2_count;

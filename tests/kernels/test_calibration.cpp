@@ -181,6 +181,16 @@ TEST_CASE("A lens type id other than one digit 0..2 is an error naming it", "[ca
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("bad.xml:") && Contains("id in 0..2, got '1x'"));
 }
 
+TEST_CASE("A lens type id padded with spaces is read as its digit", "[calibration]") {
+    // id=" 1 " is the digit 1 with XML padding, as element text may be padded
+    const Calibration c = parse_calibration_xml_text(calibration_xml_with("lens_type id=\"1\"", "lens_type id=\" 1 \""), "pad.xml");
+    const Calibration plain = parse_calibration_xml_text(calibration_xml_with("lens_type id=\"1\"", "lens_type id=\"1\""), "plain.xml");
+    CHECK(c.lens_types[1].offset.x == plain.lens_types[1].offset.x);
+    CHECK(c.lens_types[1].offset.y == plain.lens_types[1].offset.y);
+    CHECK_THROWS_WITH(parse_calibration_xml_text(calibration_xml_with("lens_type id=\"1\"", "lens_type id=\"   \""), "blank.xml"),
+                      Contains("id in 0..2, got ''"));
+}
+
 TEST_CASE("A bad base in a file is reported with the file and the line of its element", "[calibration]") {
     std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
     // lens_base_x starts on line 10 of the written file (after offset, diameter, rotation, border, tcp)

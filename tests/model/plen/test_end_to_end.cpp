@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "kernels/errors.h"
 #include "kernels/golden.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
@@ -391,6 +392,28 @@ TEST_CASE("buffer_slices given as a list is an error naming the key and what it 
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=[1, 2]"}),
                       Catch::Matchers::Contains("key 'plen_module.best_match.buffer_slices': expected an integer from 1 to 65536 or "
                                                 "'auto', got a list, a mapping or nothing"));
+}
+
+TEST_CASE("buffer_slices with a leading zero is refused with the octal reason, as other integer keys are", "[end_to_end][config]") {
+    // 096 is not octal at all and 092 would not be 92 to YAML: the reader's own reason is kept
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=096"}),
+                      Catch::Matchers::Contains("key 'plen_module.best_match.buffer_slices'") &&
+                          Catch::Matchers::Contains("without a leading zero (YAML would read it as octal), got '096'"));
+}
+
+TEST_CASE("A census buffer too large on its own is not blamed on the validity LUT", "[end_to_end][config]") {
+    // The R5 frame with census_window 7: 48-bit codes + the 8-bit label = 56-bit words, 4 BRAM_18K per
+    // bank x 736 banks = 2944, over the device's 1824 even with the LUT's 160 moved out, so the LUT
+    // hint would mislead
+    try {
+        run_scene("r5_default", {"plen_module.algorithm.census_window=7", "plen_module.best_match.validity_lut_in_bram=true"});
+        FAIL("the design was accepted");
+    } catch (const plensim::InputError& e) {
+        const std::string what = e.what();
+        CHECK(what.find("census_buffer 2944, validity_lut 160") != std::string::npos);
+        CHECK(what.find("validity_lut_in_bram: false") == std::string::npos);
+        CHECK(what.find("fewer banks (buffer_partition_*_factor) or a narrower code (census_window)") != std::string::npos);
+    }
 }
 
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
