@@ -161,9 +161,16 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     if (m.depth() != CV_8U && m.depth() != CV_16U)
         throw InputError(located(path, 0, "unsupported bit depth (need 8 or 16 bit integer samples)"));
     if (bayer != BayerPattern::none) {
+        // A grey mosaic stored with an alpha channel (or as RGB) decodes to equal colour channels:
+        // that is still the one-channel mosaic, so take it.
+        if (m.channels() == 3 || m.channels() == 4) {
+            std::vector<cv::Mat> planes;
+            cv::split(m, planes);
+            if (cv::countNonZero(planes[0] != planes[1]) == 0 && cv::countNonZero(planes[0] != planes[2]) == 0) m = planes[0];
+        }
         if (m.channels() != 1)
             throw InputError(located(path, 0, "a Bayer pattern (" + to_string(bayer) + ") needs the sensor's one-channel mosaic; the image has " +
-                                                  std::to_string(m.channels()) + " channels"));
+                                                  std::to_string(m.channels()) + " colour channels that differ"));
         if (m.cols < 2 || m.rows < 2) throw InputError(located(path, 0, "a Bayer mosaic needs at least 2 x 2 pixels"));
         cv::cvtColor(m, m, bayer_to_grey_code(bayer));
     } else if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);

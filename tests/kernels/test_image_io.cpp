@@ -1,6 +1,7 @@
 // Reading raw images: Bayer mosaics of colour sensors (kernels/image_io.h).
 #include <catch2/catch.hpp>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstring>
@@ -73,7 +74,21 @@ TEST_CASE("A Bayer pattern on a colour image is an error naming the file and its
     const std::string path = dir / "colour.png";
     REQUIRE(cv::imwrite(path, cv::Mat(8, 8, CV_8UC3, cv::Scalar(10, 20, 30))));
     CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::gbrg),
-                      Catch::StartsWith(path) && Catch::Contains("(gbrg) needs the sensor's one-channel mosaic; the image has 3 channels"));
+                      Catch::StartsWith(path) && Catch::Contains("(gbrg) needs the sensor's one-channel mosaic; the image has 3 colour channels that differ"));
+}
+
+TEST_CASE("A Bayer mosaic stored with an alpha channel is read as the mosaic", "[image_io]") {
+    // OpenCV decodes a grey + alpha PNG as BGRA with B = G = R = the grey sample, and writes no
+    // two-channel PNG, so the file is written the way it is read back: the mosaic in B, G and R.
+    const TempDir dir("bayer_alpha", "plensim_image_io_");
+    const std::string plain = dir / "mosaic.png", with_alpha = dir / "mosaic_alpha.png";
+    const GreyImage mosaic = flat_rggb_mosaic(16, 12, 100, 200, 160);
+    write_png(plain, mosaic);
+    const cv::Mat grey(mosaic.height, mosaic.width, CV_8UC1, const_cast<std::uint8_t*>(mosaic.data.data()));
+    cv::Mat bgra;
+    cv::merge(std::vector<cv::Mat>{grey, grey, grey, cv::Mat(grey.size(), CV_8UC1, cv::Scalar(255))}, bgra);
+    REQUIRE(cv::imwrite(with_alpha, bgra));
+    CHECK(read_grey_image(with_alpha, BayerPattern::rggb) == read_grey_image(plain, BayerPattern::rggb));
 }
 
 TEST_CASE("Bayer pattern names are taken in any case, and another name is an error listing the choices", "[image_io]") {
