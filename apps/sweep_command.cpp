@@ -100,10 +100,20 @@ PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) 
 template <typename BaseConfigOf>
 void check_same_configurations(const std::string& dir, const std::vector<Row>& rows, const std::vector<sweep::Point>& points,
                                std::pair<int, int> shard, const BaseConfigOf& base_cfg_of) {
+    // A row that is no point of this sweep (edited by hand, or pasted in from another directory)
+    // would be judged and ranked with the sweep's own rows.
+    std::map<std::string, std::size_t> index_of;
+    for (const sweep::Point& p : points) index_of.emplace(p.id, p.index);
     std::map<std::string, std::string> stored;
-    for (const Row& r : rows)
-        if (r.contains("point_id") && r.contains("config_hash") && r["config_hash"].is_string())
-            stored[r["point_id"].get<std::string>()] = r["config_hash"].get<std::string>();
+    for (const Row& r : rows) {
+        const std::string id = r.value("point_id", std::string());
+        const auto it = index_of.find(id);
+        if (it == index_of.end() || !r.contains("point_index") || r["point_index"] != it->second)
+            throw InputError(located((fs::path(dir) / "results.jsonl").string(), 0,
+                                     "holds a row (point_id '" + id + "') that is not a point of this sweep; use another "
+                                     "--out, or delete the directory to run the sweep again"));
+        if (r.contains("config_hash") && r["config_hash"].is_string()) stored[id] = r["config_hash"].get<std::string>();
+    }
     for (const sweep::Point& p : points) {
         if (!sweep::in_shard(p.index, shard)) continue;
         const auto it = stored.find(p.id);

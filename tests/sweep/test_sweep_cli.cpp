@@ -267,6 +267,19 @@ TEST_CASE("sweep cli: after an edit of the base design the old rows are not resu
     check_resume_refused(d, s, d / "out", "point " + first_point + " was run with another configuration");
 }
 
+TEST_CASE("sweep cli: a row that is not a point of the sweep is not resumed: one-line error, nothing touched", "[sweep]") {
+    TempDir d("foreignrow");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    // A hand-edited row: its point_id belongs to no value of the axis.
+    std::string rows = read_file(d / "out/results.jsonl");
+    const std::string id = jsonl_rows(d / "out/results.jsonl")[1]["point_id"].get<std::string>();
+    REQUIRE(rows.find(id) != std::string::npos);
+    rows.replace(rows.find(id), id.size(), "handedited");
+    write_file(d / "out/results.jsonl", rows);
+    check_resume_refused(d, s, d / "out", "holds a row (point_id 'handedited') that is not a point of this sweep");
+}
+
 TEST_CASE("sweep cli: merge refuses shards of different plensim builds", "[sweep]") {
     TempDir d("mergebuilds");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
