@@ -1,5 +1,5 @@
 # Process set-up shared by the plensim CLI and the benchmarks (apps/runtime/).
-add_library(plensim_runtime STATIC runtime/allocator_tuning.cpp runtime/interrupt_cleanup.cpp)
+add_library(plensim_runtime STATIC runtime/allocator_tuning.cpp runtime/interrupt_cleanup.cpp runtime/memory_budget.cpp)
 target_include_directories(plensim_runtime PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(plensim_runtime PRIVATE plensim_flags)
 # The sc_main libsystemc refers to, for every program that links SystemC (an object, so it is always linked).

@@ -3,6 +3,8 @@
 #include <filesystem>
 
 #include "apps/commands.h"
+#include "apps/runtime/memory_budget.h"
+#include "kernels/errors.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
 
@@ -34,6 +36,14 @@ void register_render_command(CLI::App& app, int& status) {
                              (std::filesystem::is_directory(opt->scene) && !is_builtin) || opt->scene.ends_with(".yaml") ||
                              opt->scene.ends_with(".yml") || opt->scene.ends_with(".json");
         const SceneDescription scene = is_file ? read_scene_yaml(opt->scene) : builtin_scene(opt->scene);
+        // A frame too large for this machine is refused before the work, not killed part-way.
+        const std::uint64_t need = render_peak_bytes(scene);
+        if (const auto available = runtime::available_memory_bytes(); available && need > *available)
+            throw InputError(located(opt->scene, 0, "rendering " + std::to_string(scene.width_px) + " x " +
+                                                        std::to_string(scene.height_px) + " px needs about " +
+                                                        runtime::memory_size_text(need) + " of memory, " +
+                                                        runtime::memory_size_text(*available) +
+                                                        " are available; render a smaller frame"));
         const RenderedScene rendered = render_scene(scene);
         const OutputDir output_dir(opt->out_dir);
         write_rendered_scene(rendered, opt->out_dir);

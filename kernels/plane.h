@@ -8,6 +8,7 @@ namespace plensim {
 
 template <typename T>
 struct Plane {
+    using value_type = T;
     int width = 0;
     int height = 0;
     std::vector<T> data;

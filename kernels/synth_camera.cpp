@@ -373,6 +373,12 @@ std::string scene_to_json_text(const SceneDescription& scene) {
     return root.dump(2) + "\n";
 }
 
+std::uint64_t render_peak_bytes(const SceneDescription& scene) {
+    const auto pixels = static_cast<std::uint64_t>(scene.width_px) * static_cast<std::uint64_t>(scene.height_px);
+    // GreyImage raw + DepthMap truth + the double signal plane of render_scene.
+    return pixels * (sizeof(GreyImage::value_type) + sizeof(DepthMap::value_type) + sizeof(double));
+}
+
 void write_rendered_scene(const RenderedScene& rendered, const std::string& out_dir) {
     const std::filesystem::path dir(out_dir);
     std::error_code ec;

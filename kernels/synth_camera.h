@@ -106,6 +106,10 @@ std::optional<SurfaceHit> trace_ray(const std::vector<SceneSurface>& surfaces, V
 // (threads <= 0: one per hardware thread). Throws InputError when the description is invalid.
 RenderedScene render_scene(const SceneDescription& scene, int threads = 0);
 
+// The memory render_scene holds at its peak: the raw image, the truth and the noise-free signal,
+// one sample of each per pixel (writing the outputs afterwards needs less).
+std::uint64_t render_peak_bytes(const SceneDescription& scene);
+
 std::string scene_to_json_text(const SceneDescription& scene);
 
 // Creates out_dir and writes raw.png, calibration.xml, truth.pfm and scene.json (each atomically).

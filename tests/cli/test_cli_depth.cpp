@@ -153,6 +153,26 @@ TEST_CASE("plensim render of a scene whose micro-images do not fit the image is 
     CHECK_FALSE(fs::exists(out));
 }
 
+#if !defined(__SANITIZE_ADDRESS__)   // AddressSanitizer cannot start under an address-space limit
+TEST_CASE("plensim render of a frame larger than the memory it may use is refused before the work, writing nothing", "[cli]") {
+    // 4096 x 4096 px x 13 B = 208 MiB; under a 390 MiB address-space limit, of which the process's
+    // mapped libraries already take most, it cannot be rendered (without a limit the kernel's OOM
+    // killer would have ended the process part-way)
+    const TempDir tmp("render_memory");
+    const std::string scene = tmp / "large.yaml";
+    write_file(scene, "width_px: 4096\nheight_px: 4096\ncamera: {diameter_px: 23.2}\nsurfaces: [{virtual_depth: 3}]\n");
+    const std::string out = tmp / "scene";
+    const RunResult r = run_executable(tmp, "/bin/sh",
+                                       "-c " + quoted("ulimit -v 400000 && exec \"$0\" render \"$1\" --out \"$2\"") + " " +
+                                           quoted(PLENSIM_EXE) + " " + quoted(scene) + " " + quoted(out));
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(scene + ": rendering 4096 x 4096 px needs about 208 MiB of memory") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+}
+#endif
+
 TEST_CASE("plensim render small renders the built-in scene even where a directory named small exists", "[cli]") {
     // A directory is not a scene file, so the name can only mean the built-in scene.
     const TempDir tmp("render_cwd");

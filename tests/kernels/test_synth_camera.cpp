@@ -95,6 +95,14 @@ TEST_CASE("render_scene is bit-identical from run to run", "[synth]") {
     CHECK(a.truth == b.truth);
 }
 
+TEST_CASE("render_peak_bytes counts the raw image, the truth and the signal plane per pixel", "[synth]") {
+    SceneDescription scene = builtin_scene("small");
+    scene.width_px = 1000;
+    scene.height_px = 500;
+    // 500 000 px x (1 B raw + 4 B float truth + 8 B double signal) = 6 500 000 B
+    CHECK(render_peak_bytes(scene) == 6'500'000u);
+}
+
 TEST_CASE("a different scene seed changes texture and noise", "[synth]") {
     SceneDescription scene = builtin_scene("small");
     const RenderedScene a = render_scene(scene);
