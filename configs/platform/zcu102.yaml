@@ -42,9 +42,11 @@ ddr4_controller:
   row_bits: 15                        # H preset.xml
   column_bits: 10                     # H preset.xml
   queue_depth_entries: 32             # calibrated: controller CAM entries; not in facts
-  # Idle row-miss read of one BL8, controller + DRAM. Sets the fixed controller + PHY overhead
-  # = read_latency_idle_ns - (tRCD + CL + BL/2) tCK = 60 - 34 x 0.9375 = 28.125 ns.
-  read_latency_idle_ns: 60            # calibrated: L estimate, controller + DRAM, idle (facts §10)
+  # Fixed controller + PHY latency in front of the DRAM commands of every access. Calibrated from
+  # the idle row-miss read of one BL8, 60 ns (L estimate, controller + DRAM, facts §10), less the
+  # DRAM's own part at this board's timings: 60 - (tRCD + CL + BL/2) tCK = 60 - 34 x 0.9375 = 28.125 ns.
+  # A parameter of its own, so that a sweep of CL, tRCD or tCK moves the idle read with them.
+  ctrl_phy_overhead_ns: 28.125        # calibrated: from the facts §10 idle read of 60 ns (L), see above
   refresh_enabled: true               # H JEDEC DDR4: all-bank refresh every tREFI; false only for timing experiments
   # Reads before writes under congestion (M SPA-UG ch.6, facts §3) is modelled at the XPI
   # (axi_interconnect), not a parameter.

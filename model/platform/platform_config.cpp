@@ -115,16 +115,9 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));
   p.column_bits = get_unsigned(cfg, "ddr4_controller.column_bits", between(1u, 20u));
   p.queue_depth = get_unsigned(cfg, "ddr4_controller.queue_depth_entries", at_least(1u));
-  // The calibrated quantity is the idle row-miss read of one burst; the controller + PHY
-  // overhead is what remains after the DRAM's own tRCD + CL + burst.
-  const double dram_ns = (p.trcd_cycles + p.cl_cycles + p.burst_length_beats / 2.0) * p.tck_ns;
-  const double idle_ns = cfg.get_ns("ddr4_controller.read_latency_idle_ns");
-  if (idle_ns < dram_ns)
-    fail_key(cfg, "ddr4_controller.read_latency_idle_ns",
-             "expected >= " + number(dram_ns) +
-                 " ns ((tRCD + CL + BL/2) x tCK, the DRAM part of an idle row-miss read), got '" +
-                 number(idle_ns) + "'");
-  p.ctrl_phy_overhead_ns = idle_ns - dram_ns;
+  // The controller + PHY overhead is the parameter, not the idle read it was calibrated from:
+  // then slower DRAM timings (CL, tRCD, tCK) make every read slower, as on the board.
+  p.ctrl_phy_overhead_ns = cfg.get_ns("ddr4_controller.ctrl_phy_overhead_ns");
   p.refresh_enabled = cfg.get<bool>("ddr4_controller.refresh_enabled");
   // The controller fits a request's whole command sequence between two refreshes (it waits for the
   // next gap otherwise), so the gap must hold the longest one: a 4 KiB access (the AXI boundary)

@@ -26,7 +26,7 @@ namespace plensim::platform {
 
 // --- per-module loaders -------------------------------------------------------------------
 
-// ddr4_controller.*; ctrl_phy_overhead_ns = read_latency_idle_ns - (tRCD + CL + BL/2) tCK.
+// ddr4_controller.* (ctrl_phy_overhead_ns: the fixed controller + PHY part of every access).
 ddr4_params ddr4_params_from_config(const config::Config& cfg);
 // hp_port.* (+ clock.pl_clock_mhz).
 hp_port_params hp_port_params_from_config(const config::Config& cfg);

@@ -1,7 +1,9 @@
 // DDR4 controller timing: every expected value is built from the facts-file parameters.
 #include <catch2/catch.hpp>
 
+#include "model/config/config.h"
 #include "model/platform/ddr4_controller.h"
+#include "model/platform/platform_config.h"
 #include "platform_test_util.h"
 #include "tlm/protocol_checker.h"
 
@@ -36,6 +38,19 @@ TEST_CASE("DDR4 row miss on an idle bank costs overhead + (tRCD + CL + 4) tCK", 
   CHECK(lat == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck));
   CHECK(b.ddr.stats().row_misses == 1);
   CHECK(b.chk.violations().empty());
+}
+
+TEST_CASE("DDR4 with CL raised to 30 in the platform file makes an idle row miss 15 tCK slower", "[platform][ddr]") {
+  // The controller + PHY overhead stays 28.125 ns: 28.125 + (15 + 30 + 4) x 0.9375 = 74.0625 ns,
+  // against 60 ns at CL 15 (a DDR-timing sweep must see slower DRAM as slower reads)
+  config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml");
+  cfg.set("ddr4_controller.cl_cycles", "30");
+  const platform::ddr4_params slow = platform::ddr4_params_from_config(cfg);
+  double lat = 0;
+  ddr_bench b([&](test::test_initiator& self) { lat = ns(self.read(row(1), 64).delay); }, slow);
+  sc_core::sc_start();
+  CHECK(slow.ctrl_phy_overhead_ns == 28.125);
+  CHECK(lat == test::approx_ns(74.0625));
 }
 
 TEST_CASE("DDR4 row hit costs overhead + (CL + 4) tCK", "[platform][ddr]") {

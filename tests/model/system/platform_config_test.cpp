@@ -179,12 +179,11 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
                       where(line) + ": key 'ddr4_controller.bank_groups_count': expected a power of two, got '3'");
   }
-  {  // the idle read cannot be faster than the DRAM's own tRCD + CL + burst
-    const std::string text = edited("  read_latency_idle_ns:", "ddr4_controller", "20", line);
+  {  // the controller + PHY overhead is a duration
+    const std::string text = edited("  ctrl_phy_overhead_ns:", "ddr4_controller", "-1", line);
     const Config cfg = Config::parse(text, kPlatformFile);
     CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
-                      Catch::StartsWith(where(line) + ": key 'ddr4_controller.read_latency_idle_ns': expected >= 31.875") &&
-                          Catch::Contains("ns"));
+                      Catch::StartsWith(where(line) + ": key 'ddr4_controller.ctrl_phy_overhead_ns'"));
   }
   {  // a value documenting the model must agree with it
     const std::string text = edited("  pl_irq_lines_count:", "gic", "8", line);
@@ -264,14 +263,10 @@ TEST_CASE("system: platform config: PL-side clocks follow clock.pl_clock_mhz unl
   CHECK(std::find(unused.begin(), unused.end(), "hp_port.clock_mhz") == unused.end());
 }
 
-TEST_CASE("system: platform config: derived parameters (DDR overhead, ISR latency, BRAM output register)", "[system]") {
+TEST_CASE("system: platform config: derived parameters (ISR latency, BRAM output register)", "[system]") {
   Config cfg = Config::load(kPlatformFile);
-  cfg.set("ddr4_controller.read_latency_idle_ns", "70");
   cfg.set("gic.software_stack", "linux_user");
   cfg.set("bram.output_register", "true");
-  const ddr4_params d = ddr4_params_from_config(cfg);
-  // overhead = idle - (tRCD + CL + BL/2) tCK
-  CHECK(d.ctrl_phy_overhead_ns == Approx(70.0 - (d.trcd_cycles + d.cl_cycles + d.burst_length_beats / 2.0) * d.tck_ns));
   CHECK(gic_params_from_config(cfg).irq_latency_ns == cfg.get_ns("gic.isr_entry_latency_linux_user_ns"));
   CHECK(bram_params_from_config(cfg).read_latency_cycles == 2);  // UG573: 1 + output register
   CHECK(bram_array_defaults_from_config(cfg).read_latency_cycles == 2);
