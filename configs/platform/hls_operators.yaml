@@ -1,7 +1,7 @@
 # Latencies of the HLS operator library at the PL clock (200 MHz), shared by every design.
 # Sources: facts §2 (BRAM), §8 (HLS rules); the rest are calibrated (docs/calibration-method.md).
 hls_operators:
-  bram_read_cycles: 2                 # H facts §2: RAMB read 1 cycle + the output register HLS enables at 200 MHz
+  # BRAM reads: bram.read_latency_cycles + bram.output_register of zcu102.yaml (2 cycles at 200 MHz).
   compare_cycles: 1                   # calibrated: one integer compare/select per cycle at 200 MHz (L)
   float_divide_cycles: 16             # calibrated: HLS fdiv core latency at 200 MHz (L; Vitis fdiv 10-30)
   fixed_divide_per_bit_cycles: 1      # calibrated: radix-2 divider, one quotient bit per cycle (L)

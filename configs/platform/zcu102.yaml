@@ -14,10 +14,9 @@ clock:
   # bram) are this clock unless the module's section sets its own clock_mhz.
   # Vivado's PL0 default is 100 MHz (H preset.xml, facts §3); the design sets 200 MHz.
 
-ps:
-  apu_clock_mhz: 1200                 # H preset.xml (facts §3)
-  fpd_switch_clock_mhz: 533.33        # H preset.xml TOPSW_MAIN (facts §3)
-  lpd_switch_clock_mhz: 500           # H preset.xml (facts §3)
+# PS clocks (facts §3), not parameters: the APU driver's costs are the measured AXI-Lite and
+# interrupt latencies (axi_interconnect.hpm0_*, gic.*), and the XPI clock is axi_interconnect's.
+#   APU 1200 MHz (H preset.xml); FPD switch TOPSW_MAIN 533.33 MHz (H); LPD switch 500 MHz (H).
 
 ddr4_controller:
   # DDR4-2133P, 64-bit, no ECC (facts §3, XilinxBoardStore zcu102/3.4 preset.xml); data rate = 2 x clock.
@@ -136,12 +135,13 @@ dsp:
   dsp48e2_count: 2520                 # H facts §1: DSP48E2 slices of the XCZU9EG (HLS report)
 
 bram:
-  # UltraScale+ block RAM (facts §1, §2). Clock: clock.pl_clock_mhz unless bram.clock_mhz is set.
+  # UltraScale+ block RAM (facts §1, §2). The Plen-Module's buffers run at its clock (clock.pl_clock_mhz).
+  # Ports and read latency are what the HLS schedule assumes for every buffer (II, loop depth).
   ramb36_count: 912                   # H HLS report: 912 RAMB36 = 1824 RAMB18 (facts §0)
   ramb36_capacity_bits: 36864         # H 36 Kib per RAMB36 (splittable into 2 x 18 Kib); checked against model/platform/bram.h
   port_count: 2                       # H UG573 / UG1393: true dual port, 1 access per port per cycle
   read_latency_cycles: 1              # H UG573 "Read Operation": 1, +1 with the output register
-  output_register: false              # H UG573 "Optional Output Registers" (design choice)
+  output_register: true               # H facts §2: HLS enables the output register at 200 MHz (a read takes 2 cycles)
   max_width_tdp_bits: 36              # H conversion methodology: 1Kx36 TDP (RAMB36); checked against bram.h
   max_width_sdp_bits: 72              # H conversion methodology: 512x72 SDP (RAMB36); checked against bram.h
   energy_per_access_pj: 15            # calibrated: L, DS512 Virtex-5 figures scaled to 16 nm (facts §9)
@@ -155,12 +155,10 @@ power:
 hls:
   # Vitis HLS tool defaults the schedule assumes (facts §8) and adder-timing calibration (model/hls/adder.h).
   maxi_latency_cycles: 64             # H UG1399 "Options for Controlling AXI4 Burst Behavior"
-  maxi_max_read_burst_beats: 16       # H UG1399 max_read_burst_length default
-  maxi_max_write_burst_beats: 16      # H UG1399 max_write_burst_length default
-  maxi_read_outstanding_txns: 16      # H UG1399 num_read_outstanding default
-  maxi_write_outstanding_txns: 16     # H UG1399 num_write_outstanding default
-  fifo_depth_default_entries: 2       # H UG1399 config_dataflow -fifo_depth
-  pipo_buffers_default_count: 2       # H UG1399 config_dataflow default channel pingpong
+  # The other m_axi and dataflow defaults of UG1399 are knobs of the design, not of the platform,
+  # and default to the tool's values there (docs/plen-module.md): max_read/write_burst_length 16
+  # -> plen_module.memory.max_burst_beats; num_read/write_outstanding 16 -> plen_module.memory.max_outstanding;
+  # config_dataflow -fifo_depth 2 / ping-pong 2 -> plen_module.channel_depth_slices.
   clock_uncertainty_fraction: 0.125   # M HLS default 12.5 % of the period
   adder_level_delay_ns: 0.6           # calibrated: L, one level of the Hamming adder tree (LUT + CARRY8 + route)
   chain_delay_per_bit_ns: 0.6         # calibrated: L, one step of a sequential popcount chain

@@ -26,7 +26,7 @@ bram_array::bram_array(sc_core::sc_module_name name, bram_array_params params)
   bank_depth_ = (p_.depth + banks_ - 1) / banks_;
   word_bytes_ = (p_.width_bits + 7) / 8;
   if (p_.partition != array_partition::complete)
-    bank_ports_.assign(banks_, bram_primitive(bram_params{2, p_.read_latency_cycles}));
+    bank_ports_.assign(banks_, bram_primitive(bram_params{p_.ports, p_.read_latency_cycles}));
   data_.assign(p_.depth * word_bytes_, 0);
   s_port.register_b_transport(this, &bram_array::b_transport);
   s_port.register_transport_dbg(this, &bram_array::transport_dbg);
@@ -63,7 +63,7 @@ unsigned bram_array::bram18k() const { return bram18k_of(p_); }
 
 unsigned bram_array::ports_per_cycle() const {
   if (p_.partition == array_partition::complete) return std::numeric_limits<unsigned>::max();
-  return banks_ * 2;  // 2 ports per bank (facts §2)
+  return banks_ * p_.ports;  // per bank: 2 in true dual port (facts §2)
 }
 
 bram_array::access bram_array::reserve(std::uint64_t index, std::uint64_t cycle, bool write) {

@@ -30,6 +30,7 @@ struct bram_array_params {
   array_partition partition = array_partition::none;
   unsigned factor = 1;                  // banks for block / cyclic
   unsigned read_latency_cycles = 1;     // facts §2: 1, or 2 with OREG
+  unsigned ports = 2;                   // per bank: UG573 true dual port
   bool allow_sdp = false;               // one read + one write port shapes (512x36 / 512x72)
   double clock_mhz = 200.0;             // facts §10 hp.clk: PL clock, for TLM accesses
 };

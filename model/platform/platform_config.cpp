@@ -233,8 +233,13 @@ axi_bram_controller_params axi_bram_controller_params_from_config(const Config& 
 
 namespace {
 unsigned bram_read_latency(const Config& cfg) {
-  const unsigned base = get_unsigned(cfg, "bram.read_latency_cycles", at_least(1u));
-  return base + (cfg.get<bool>("bram.output_register") ? 1u : 0u);  // UG573: +1 with OREG
+  // UG573: 1 cycle, +1 with the output register; the schedules know reads of 1 or 2 cycles.
+  const unsigned base = get_unsigned(cfg, "bram.read_latency_cycles", between(1u, 2u));
+  const bool oreg = cfg.get<bool>("bram.output_register");
+  if (base + (oreg ? 1u : 0u) > 2u)
+    fail_key(cfg, "bram.read_latency_cycles", "expected 1 with output_register: true (a read of at most 2 cycles), got '" +
+                                                  std::to_string(base) + "'");
+  return base + (oreg ? 1u : 0u);
 }
 }  // namespace
 
@@ -242,13 +247,6 @@ bram_params bram_params_from_config(const Config& cfg) {
   bram_params p;
   p.ports = get_unsigned(cfg, "bram.port_count", between(1u, 2u));
   p.read_latency_cycles = bram_read_latency(cfg);
-  return p;
-}
-
-bram_array_params bram_array_defaults_from_config(const Config& cfg) {
-  bram_array_params p;
-  p.read_latency_cycles = bram_read_latency(cfg);
-  p.clock_mhz = pl_clock_mhz(cfg, "bram.clock_mhz");
   return p;
 }
 
@@ -320,14 +318,6 @@ address_map_params address_map_params_from_config(const Config& cfg) {
   return m;
 }
 
-ps_params ps_params_from_config(const Config& cfg) {
-  ps_params p;
-  p.apu_clock_mhz = cfg.get_mhz("ps.apu_clock_mhz");
-  p.fpd_switch_clock_mhz = cfg.get_mhz("ps.fpd_switch_clock_mhz");
-  p.lpd_switch_clock_mhz = cfg.get_mhz("ps.lpd_switch_clock_mhz");
-  return p;
-}
-
 power_params power_params_from_config(const Config& cfg) {
   power_params p;
   p.ps_w = cfg.get<double>("power.ps_w", at_least(0.0));
@@ -348,12 +338,10 @@ platform_params platform_params_from_config(const Config& cfg) {
   p.gic = gic_params_from_config(cfg);
   p.axi_bram_controller = axi_bram_controller_params_from_config(cfg);
   p.bram = bram_params_from_config(cfg);
-  p.bram_array_defaults = bram_array_defaults_from_config(cfg);
   p.bram_device = bram_device_params_from_config(cfg);
   p.dsp_device = dsp_device_params_from_config(cfg);
   p.axi_lite = axi_lite_params_from_config(cfg);
   p.address_map = address_map_params_from_config(cfg);
-  p.ps = ps_params_from_config(cfg);
   p.power = power_params_from_config(cfg);
   return p;
 }

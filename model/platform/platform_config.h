@@ -42,11 +42,9 @@ axi_timer_params axi_timer_params_from_config(const config::Config& cfg);
 gic_params gic_params_from_config(const config::Config& cfg);
 // axi_bram_controller.* (+ clock.pl_clock_mhz).
 axi_bram_controller_params axi_bram_controller_params_from_config(const config::Config& cfg);
-// bram.*: ports and read latency (read_latency_cycles, +1 with output_register).
+// bram.*: ports and read latency (read_latency_cycles, +1 with output_register), the same for
+// every buffer of the Plen-Module (its schedule and its bram_arrays).
 bram_params bram_params_from_config(const config::Config& cfg);
-// Platform defaults of a bram_array (read latency, clock); depth, width and partitioning are
-// the design's, left at the struct defaults.
-bram_array_params bram_array_defaults_from_config(const config::Config& cfg);
 
 // --- platform facts that are not a module's parameters ------------------------------------
 
@@ -87,13 +85,6 @@ struct address_map_params {   // address_map.*: PL AXI slaves on M_AXI_HPM0_FPD 
 // Sizes must be powers of two with aligned bases, inside the HPM0 window, not overlapping.
 address_map_params address_map_params_from_config(const config::Config& cfg);
 
-struct ps_params {            // ps.*: PS clocks (facts §3), for the APU driver and the report
-  double apu_clock_mhz = 1200.0;
-  double fpd_switch_clock_mhz = 533.33;
-  double lpd_switch_clock_mhz = 500.0;
-};
-ps_params ps_params_from_config(const config::Config& cfg);
-
 struct power_params {         // power.*: facts §9, for the power report
   double ps_w = 3.0;                    // L
   double device_static_w = 0.75;        // L
@@ -116,12 +107,10 @@ struct platform_params {
   gic_params gic;
   axi_bram_controller_params axi_bram_controller;
   bram_params bram;
-  bram_array_params bram_array_defaults;
   bram_device_params bram_device;
   dsp_device_params dsp_device;
   axi_lite_params axi_lite;
   address_map_params address_map;
-  ps_params ps;
   power_params power;
 };
 platform_params platform_params_from_config(const config::Config& cfg);

@@ -6,6 +6,7 @@
 #include "kernels/errors.h"
 #include "model/config/config.h"
 #include "model/hls/hls_config.h"
+#include "model/platform/platform_config.h"
 
 namespace plensim::plen {
 namespace {
@@ -182,7 +183,10 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     // sums far from overflow.
     auto cycles = [&](const char* key) { return static_cast<int>(c.get_cycles(s + key, between<std::int64_t>(0, 1024))); };
     // A RAMB18's read: the array itself, plus its optional output register (UG573).
-    o.bram_read_cycles = static_cast<int>(c.get_cycles(s + "bram_read_cycles", between<std::int64_t>(1, 2)));
+    // The platform's BRAM, as every buffer of the module is built from it.
+    const platform::bram_params bram = platform::bram_params_from_config(c);
+    o.bram_read_cycles = static_cast<int>(bram.read_latency_cycles);
+    o.bram_ports = static_cast<int>(bram.ports);
     o.compare_cycles = cycles("compare_cycles");
     o.float_divide_cycles = cycles("float_divide_cycles");
     o.fixed_divide_cycles_per_bit = cycles("fixed_divide_per_bit_cycles");

@@ -100,7 +100,8 @@ struct PlenDesign {
 // Operator latencies of the HLS library at the PL clock, shared by every design (platform file,
 // `hls_operators` section; calibrated, see docs/calibration-method.md).
 struct OperatorLatencies {
-    int bram_read_cycles = 2;             // facts §2: 1, +1 with the output register HLS enables
+    int bram_read_cycles = 2;             // bram.*: facts §2, 1 + the output register HLS enables
+    int bram_ports = 2;                   // bram.port_count: UG573 true dual port
     int maxi_assumed_latency_cycles = 64; // facts §8: HLS schedules m_axi reads with 64 cycles
     int compare_cycles = 1;
     int float_divide_cycles = 16;

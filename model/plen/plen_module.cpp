@@ -81,6 +81,7 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
 void plen_module::add_buffer(const BufferSpec& spec) {
     platform::bram_array_params p = bram_params_of(spec);
     p.read_latency_cycles = static_cast<unsigned>(frame_.ops.bram_read_cycles);
+    p.ports = static_cast<unsigned>(frame_.ops.bram_ports);
     p.clock_mhz = frame_.design.clock_mhz;
     plen_buffer b{spec.name, std::make_unique<platform::bram_array>(spec.name.c_str(), p), nullptr};
     if (!spec.bus_port_given_out) {

@@ -67,7 +67,8 @@ int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, in
     return 0;
 }
 
-hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length) {
+hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length,
+                                 int bram_ports) {
     const BestMatchDesign& d = design.best_match;
     if (d.buffer_partition == PartitionType::complete)   // registers: every access has its own
         return {"census_buffer", static_cast<int>(candidates.size()), static_cast<int>(std::max<std::size_t>(1, candidates.size()))};
@@ -88,28 +89,29 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
     }
     int busiest = 0;
     for (const auto& [bank, n] : per_bank) busiest = std::max(busiest, n);
-    // Expressed as the busiest bank's accesses over one bank's 2 ports.
-    return {"census_buffer", busiest, 2};
+    // Expressed as the busiest bank's accesses over one bank's ports.
+    return {"census_buffer", busiest, bram_ports};
 }
 
 StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies& ops, const SearchPlan& plan,
                               int slice_length_px) {
     StageSchedule s;
     const int bram = ops.bram_read_cycles;
+    const int ports = ops.bram_ports;   // per BRAM (bank): true dual port unless the platform says 1
 
     // BS1pp / BS2pp: one lens, one pixel per iteration; the validity LUT takes one write per cycle.
     s.lens_loop = pipelined_loop(design.preprocessing.lens_loop, ops.lens_grid_iteration_cycles, {});
     hls::IIConstraints lut;
-    lut.memories.push_back({"validity_lut", 1, 2});
+    lut.memories.push_back({"validity_lut", 1, ports});
     s.pixel_classify = pipelined_loop(design.preprocessing.pixel_loop, ops.pixel_classify_iteration_cycles, lut);
 
     // BS1ct: the window slides by one pixel; a new window column of `w` pixels enters per
     // iteration. With the line buffer's rows partitioned completely each row is its own memory
-    // (1 read + 1 write per iteration on 2 ports); unpartitioned, the w reads and the write share 2.
+    // (1 read + 1 write per iteration on its ports); unpartitioned, the w reads and the write share them.
     const int w = design.algorithm.census_window;
     hls::IIConstraints ct;
-    if (design.census.line_buffer_partition == PartitionType::complete) ct.memories.push_back({"line_buffer_row", 2, 2});
-    else ct.memories.push_back({"line_buffer", w + 1, 2});
+    if (design.census.line_buffer_partition == PartitionType::complete) ct.memories.push_back({"line_buffer_row", 2, ports});
+    else ct.memories.push_back({"line_buffer", w + 1, ports});
     s.census = pipelined_loop(design.census.pixel_loop, bram + ops.compare_cycles + 1, ct);
 
     // Hamming distance (Section 5.4): XOR, population count, compare with the running minimum.
@@ -130,13 +132,13 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     const bool lens_buffer = bm.census_storage == CensusStorage::lens_buffer;
     auto memory_for = [&](int first, int count, const TargetPlan& tp) {
         if (ddr) return hls::MemoryUse{"m_axi_census", count, 1};
-        if (lens_buffer) return hls::MemoryUse{"lens_buffer", count, 2};   // one unpartitioned BRAM, 2 ports
+        if (lens_buffer) return hls::MemoryUse{"lens_buffer", count, ports};   // one unpartitioned BRAM
         const auto begin = tp.candidates.begin() + first;
         const auto end = tp.candidates.begin() + std::min(m, first + count);
-        return census_buffer_use(design, std::vector<Candidate>(begin, end), slice_length_px);
+        return census_buffer_use(design, std::vector<Candidate>(begin, end), slice_length_px, ports);
     };
     // Static analysis as HLS does it: the worst access group over every target.
-    hls::MemoryUse worst{"census_buffer", 0, 2};
+    hls::MemoryUse worst{"census_buffer", 0, ports};
     int worst_ii = 0;
     for (const TargetPlan& tp : plan.targets)
         for (int first = 0; first < m; first += unroll) {

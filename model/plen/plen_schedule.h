@@ -59,6 +59,7 @@ int census_buffer_positions_factor(const BestMatchDesign& d);   // likewise alon
 int smallest_census_buffer_slices(const BestMatchDesign& d, int reach_slices);
 // Resource-bound II of reading the given candidates of one iteration from the census buffer:
 // the busiest bank's accesses over its 2 ports (UG1399 "Array Partitioning").
-hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length);
+hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Candidate>& candidates, int slice_length,
+                                 int bram_ports);
 
 }  // namespace plensim::plen

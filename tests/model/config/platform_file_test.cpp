@@ -29,7 +29,7 @@ void collect_leaves(const Config& cfg, const std::string& section, std::vector<s
 TEST_CASE("platform: zcu102.yaml loads with the module sections", "[config]") {
     const Config cfg = Config::load(kPlatformFile);
     for (const char* section : {"ddr4_controller", "hp_port", "axi_interconnect", "bram", "axi_timer", "gic",
-                                "axi_lite", "ps", "clock", "power", "hls"})
+                                "axi_lite", "clock", "power", "hls"})
         CHECK(!cfg.keys(section).empty());
     CHECK(cfg.get<int>("ddr4_controller.cl_cycles") == 15);
     CHECK(cfg.get_bytes("axi_lite.isr_offset_bytes") == 0x0C);
@@ -39,7 +39,6 @@ TEST_CASE("platform: hls section reads into the HLS tool defaults", "[config]") 
     const Config cfg = Config::load(kPlatformFile);
     const auto d = plensim::hls::hls_defaults_from_config(cfg);
     CHECK(d.maxi_latency_cycles == 64);  // UG1399
-    CHECK(d.fifo_depth_default_entries == 2);
     CHECK(d.hamming.clock_mhz == 200.0);
 }
 
@@ -81,7 +80,7 @@ TEST_CASE("platform: every parameter line carries a source comment", "[config]")
 
 TEST_CASE("platform: an invalid hls override names the overriding file", "[config]") {
     Config cfg = Config::load(kPlatformFile);
-    cfg.set("hls.maxi_max_read_burst_beats", "512");
+    cfg.set("hls.clock_uncertainty_fraction", "1.5");
     CHECK_THROWS_WITH(plensim::hls::hls_defaults_from_config(cfg),
-                      "<command line>: key 'hls.maxi_max_read_burst_beats': expected an integer in [1, 256], got '512'");
+                      Catch::StartsWith("<command line>: key 'hls.clock_uncertainty_fraction': expected a number in [0, 0.99]"));
 }

@@ -99,6 +99,32 @@ TEST_CASE("An unpartitioned census buffer serves the 22 unrolled candidates over
     CHECK(sch.target.ii.bound == hls::IIBound::memory_ports);
 }
 
+TEST_CASE("A single-ported BRAM (bram.port_count 1) doubles the port-bound II: 22 candidates on 1 port, II 22", "[plen_schedule]") {
+    Setup s;
+    s.ops.bram_ports = 1;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.buffer_partition = PartitionType::none;
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.target.ii.ii == 22);
+    CHECK(sch.target.ii.bound == hls::IIBound::memory_ports);
+}
+
+TEST_CASE("A single-ported BRAM line buffer: (5 reads + 1 write) on 1 port, II 6", "[plen_schedule]") {
+    Setup s;
+    s.ops.bram_ports = 1;
+    s.design.census.line_buffer_partition = PartitionType::none;
+    CHECK(s.schedule().census.ii.ii == 6);
+}
+
+TEST_CASE("Without the BRAM output register a read takes 1 cycle and the census loop is 1 cycle shallower", "[plen_schedule]") {
+    // census depth = BRAM read + compare + 1 (the bit shift): 2 + 1 + 1 = 4, and 1 + 1 + 1 = 3
+    Setup s;
+    const std::int64_t with_register = s.schedule().census.depth_cycles;
+    s.ops.bram_read_cycles = 1;
+    CHECK(with_register == 4);
+    CHECK(s.schedule().census.depth_cycles == 3);
+}
+
 TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidate loop at II 1 per read", "[plen_schedule]") {
     Setup s;
     s.design.best_match.census_storage = CensusStorage::ddr;

@@ -119,12 +119,7 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.axi_bram_controller.write_latency_cycles == b.write_latency_cycles);
 
   CHECK(p.bram.ports == bram_params{}.ports);
-  CHECK(p.bram.read_latency_cycles == bram_params{}.read_latency_cycles);
-  const bram_array_params a{};
-  CHECK(p.bram_array_defaults.read_latency_cycles == a.read_latency_cycles);
-  CHECK(p.bram_array_defaults.clock_mhz == a.clock_mhz);
-  CHECK(p.bram_array_defaults.depth == a.depth);  // the design's, untouched
-  CHECK(p.bram_array_defaults.partition == a.partition);
+  CHECK(p.bram.read_latency_cycles == 2);  // facts §2: 1 + the output register HLS enables
   CHECK(p.bram_device.ramb36_count == bram_device_params{}.ramb36_count);
   CHECK(p.bram_device.bram18k_available() == 1824);  // facts §0
   CHECK(p.bram_device.energy_per_access_pj == bram_device_params{}.energy_per_access_pj);
@@ -150,9 +145,6 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.address_map.plen_control.base_bytes == 0xA0010000u);
   CHECK(p.address_map.axi_bram_controller.base_bytes == 0xA0080000u);
 
-  CHECK(p.ps.apu_clock_mhz == ps_params{}.apu_clock_mhz);
-  CHECK(p.ps.fpd_switch_clock_mhz == ps_params{}.fpd_switch_clock_mhz);
-  CHECK(p.ps.lpd_switch_clock_mhz == ps_params{}.lpd_switch_clock_mhz);
   CHECK(p.power.ps_w == power_params{}.ps_w);
   CHECK(p.power.device_static_w == power_params{}.device_static_w);
   CHECK(p.power.ddr_energy_pj_per_bit == power_params{}.ddr_energy_pj_per_bit);
@@ -258,7 +250,6 @@ TEST_CASE("system: platform config: PL-side clocks follow clock.pl_clock_mhz unl
   CHECK(p.axi_interconnect.pl_clock_mhz == 250.0);
   CHECK(p.axi_timer.clock_mhz == 250.0);
   CHECK(p.axi_bram_controller.clock_mhz == 250.0);
-  CHECK(p.bram_array_defaults.clock_mhz == 250.0);
   const auto unused = cfg.unused_keys();
   CHECK(std::find(unused.begin(), unused.end(), "hp_port.clock_mhz") == unused.end());
 }
@@ -266,8 +257,7 @@ TEST_CASE("system: platform config: PL-side clocks follow clock.pl_clock_mhz unl
 TEST_CASE("system: platform config: derived parameters (ISR latency, BRAM output register)", "[system]") {
   Config cfg = Config::load(kPlatformFile);
   cfg.set("gic.software_stack", "linux_user");
-  cfg.set("bram.output_register", "true");
+  cfg.set("bram.output_register", "false");
   CHECK(gic_params_from_config(cfg).irq_latency_ns == cfg.get_ns("gic.isr_entry_latency_linux_user_ns"));
-  CHECK(bram_params_from_config(cfg).read_latency_cycles == 2);  // UG573: 1 + output register
-  CHECK(bram_array_defaults_from_config(cfg).read_latency_cycles == 2);
+  CHECK(bram_params_from_config(cfg).read_latency_cycles == 1);  // UG573: 1 without the output register
 }

@@ -127,7 +127,9 @@ TEST_CASE("system: zcu102 platform: PL slaves bound on the HPM0 map answer at th
   zcu102_platform plat("zcu102", cfg);
   const auto& p = plat.params();
   // The AXI BRAM controller in front of a result BRAM (paper §6), with the platform's defaults.
-  platform::bram_array_params bp = p.bram_array_defaults;
+  platform::bram_array_params bp;
+  bp.read_latency_cycles = p.bram.read_latency_cycles;
+  bp.ports = p.bram.ports;
   bp.depth = 1024;
   bp.width_bits = 32;
   platform::bram_array results("results", bp);
