@@ -48,11 +48,20 @@ bool auto_or(const Config& c, const std::string& key, const std::string& what, R
     return false;
 }
 
-LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d) {
+enum class Unrolling { modelled, not_modelled };
+
+LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, Unrolling unrolling = Unrolling::modelled) {
     d.pipelined = c.get_or<bool>(section + ".pipelined", d.pipelined);
     // Absent: HLS derives the II. Given: a pipeline II of at least 1 cycle.
     if (c.has(section + ".target_ii")) d.target_ii = c.get<int>(section + ".target_ii", between(1, 4096));
     d.unroll_factor = c.get_or<int>(section + ".unroll_factor", d.unroll_factor, between(1, 4096));
+    // The frame-wide loops stream one pixel (lens) per iteration through their stage; an unroll
+    // factor there would be read and have no effect, so it is refused rather than ignored.
+    if (unrolling == Unrolling::not_modelled && d.unroll_factor != 1)
+        throw LocatedInputError(c.origin(section + ".unroll_factor").to_string() + ": key '" + section +
+                                ".unroll_factor': only the best-match loops (target_loop, candidate_loop) are unrolled in "
+                                "this model; this loop streams one element per iteration (set its target_ii instead), got '" +
+                                std::to_string(d.unroll_factor) + "'");
     return d;
 }
 
@@ -69,9 +78,9 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.worst_case_trip_counts = c.get_or<bool>(s + ".worst_case_trip_counts", d.worst_case_trip_counts);
     d.channel_depth_slices = c.get_or<int>(s + ".channel_depth_slices", d.channel_depth_slices, between(1, 4096));
 
-    d.preprocessing.lens_loop = loop(c, s + ".preprocessing.lens_loop", d.preprocessing.lens_loop);
-    d.preprocessing.pixel_loop = loop(c, s + ".preprocessing.pixel_loop", d.preprocessing.pixel_loop);
-    d.census.pixel_loop = loop(c, s + ".census.pixel_loop", d.census.pixel_loop);
+    d.preprocessing.lens_loop = loop(c, s + ".preprocessing.lens_loop", d.preprocessing.lens_loop, Unrolling::not_modelled);
+    d.preprocessing.pixel_loop = loop(c, s + ".preprocessing.pixel_loop", d.preprocessing.pixel_loop, Unrolling::not_modelled);
+    d.census.pixel_loop = loop(c, s + ".census.pixel_loop", d.census.pixel_loop, Unrolling::not_modelled);
     d.census.line_buffer_partition = partition(c, s + ".census.line_buffer_partition", d.census.line_buffer_partition);
 
     const std::string bm = s + ".best_match";
@@ -114,7 +123,7 @@ PlenDesign plen_design_from_config(const Config& c) {
         d.best_match.validity_lut_in_bram = c.get_or<bool>(bm + ".validity_lut_in_bram", d.best_match.validity_lut_in_bram);
     });
 
-    d.depth.pixel_loop = loop(c, s + ".depth.pixel_loop", d.depth.pixel_loop);
+    d.depth.pixel_loop = loop(c, s + ".depth.pixel_loop", d.depth.pixel_loop, Unrolling::not_modelled);
 
     const std::string mem = s + ".memory";
     d.memory.image_hp_ports = c.get_or<std::vector<int>>(mem + ".image_hp_ports", d.memory.image_hp_ports);

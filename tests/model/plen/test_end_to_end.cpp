@@ -383,6 +383,12 @@ TEST_CASE("validity_lut_in_bram other than true, false or auto is an error namin
                           Catch::Matchers::Contains("'auto'"));
 }
 
+TEST_CASE("An unroll factor on a frame-wide loop, which the model streams one pixel at a time, is refused, not ignored", "[end_to_end][config]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.depth.pixel_loop.unroll_factor=4"}),
+                      Catch::Matchers::Contains("key 'plen_module.depth.pixel_loop.unroll_factor': only the best-match loops") &&
+                          Catch::Matchers::Contains("got '4'"));
+}
+
 TEST_CASE("buffer_slices other than a number or auto is an error naming the key", "[end_to_end][config]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=autox"}),
                       Catch::Matchers::Contains("plen_module.best_match.buffer_slices") && Catch::Matchers::Contains("'auto'"));
