@@ -140,6 +140,20 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                         {"column_blocks", ImageLayout::column_blocks}});
     d.memory.block_columns = c.get_or<int>(mem + ".block_columns", d.memory.block_columns, between(1, 65536));
     d.memory.data_width_bytes = c.get_or<int>(mem + ".data_width_bytes", d.memory.data_width_bytes, between(1, 16));
+    {   // An AXI beat is a power of two of at least 32 bits (HLS m_axi), and the HP port's PL side
+        // carries at most its own width per beat (UG1085; no width converter is modelled between).
+        const int width = d.memory.data_width_bytes;
+        const int port_width = c.get<int>("hp_port.data_width_bytes");
+        if (width < 4 || (width & (width - 1)) != 0)
+            throw LocatedInputError(c.origin(mem + ".data_width_bytes").to_string() + ": key '" + mem +
+                                    ".data_width_bytes': expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '" +
+                                    std::to_string(width) + "'");
+        if (width > port_width)
+            throw LocatedInputError(c.origin(c.has(mem + ".data_width_bytes") ? mem + ".data_width_bytes" : "hp_port.data_width_bytes")
+                                        .to_string() + ": key '" + mem + ".data_width_bytes': " +
+                                    std::to_string(width) + " bytes is wider than the HP ports' PL side (hp_port.data_width_bytes " +
+                                    std::to_string(port_width) + "); give the m_axi the port's width or less");
+    }
     d.memory.max_burst_beats = c.get_or<int>(mem + ".max_burst_beats", d.memory.max_burst_beats, between(1, 256));
     d.memory.max_outstanding = c.get_or<int>(mem + ".max_outstanding", d.memory.max_outstanding, between(1, 64));
 

@@ -550,6 +550,12 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                       100.0 * h["read_utilisation"].get<double>(), 100.0 * h["write_utilisation"].get<double>());
         t << line;
     }
+    if (ps.protocol_violations) {
+        // A modelled transfer broke an AXI rule: the timing of such a run is not to be trusted.
+        std::snprintf(line, sizeof line, "AXI protocol      %llu VIOLATIONS (report.json transactions.protocol_violations)\n",
+                      static_cast<unsigned long long>(ps.protocol_violations));
+        t << line;
+    }
     std::snprintf(line, sizeof line, "depth             %zu estimates, density %.3f", m.valid_pixels, m.density);
     t << line;
     if (in.truth) t << ", " << accuracy_text(m);

@@ -68,6 +68,33 @@ TEST_CASE("A timing-only rerun from the functional cache gives identical metrics
     CHECK(read_file(s.tmp / "c/depth.pfm") == read_file(s.tmp / "a/depth.pfm"));
 }
 
+TEST_CASE("A run whose transfers break an AXI rule says so on stderr and in report.txt", "[cli][run]") {
+    // The design's 16-beat m_axi bursts on an HP port whose PL-side checker allows 4 beats: every
+    // image and output burst is a violation, which the report must not leave unmentioned
+    Small s("axi_violation");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set hp_port.pl_max_burst_beats=4 --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err.find("plensim: warning: ") != std::string::npos);
+    CHECK(r.err.find("AXI protocol violations in this run") != std::string::npos);
+    const auto violations = report_of(s.tmp / "out")["transactions"]["protocol_violations"].get<std::uint64_t>();
+    CHECK(violations > 0);
+    CHECK(read_file(s.tmp / "out/report.txt").find("AXI protocol      " + std::to_string(violations) + " VIOLATIONS") !=
+          std::string::npos);
+}
+
+TEST_CASE("An m_axi data width wider than the HP port's PL side is an input error naming both keys", "[cli][run]") {
+    Small s("axi_width");
+    const auto r = run_refused(s, "hp_port.data_width_bytes=8");
+    CHECK(r.err.find("key 'plen_module.memory.data_width_bytes': 16 bytes is wider than the HP ports' PL side "
+                     "(hp_port.data_width_bytes 8)") != std::string::npos);
+}
+
+TEST_CASE("An m_axi data width that is no AXI width is an input error", "[cli][run]") {
+    Small s("axi_width3");
+    const auto r = run_refused(s, "plen_module.memory.data_width_bytes=3");
+    CHECK(r.err.find("expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '3'") != std::string::npos);
+}
+
 TEST_CASE("A design key that does not exist is an input error naming it", "[cli][run]") {
     const auto r = run_refused(Small("badkey"), "plen_module.best_match.no_such_key=1");
     CHECK(r.err.find("plen_module.best_match.no_such_key") != std::string::npos);
