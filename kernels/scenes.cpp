@@ -354,8 +354,13 @@ private:
         c.offset_px = vec2(need(n, "offset_px", path), join(path, "offset_px"));
         c.diameter_px = number(need(n, "diameter_px", path), join(path, "diameter_px"), 2.0, 10000.0);
         c.rotation_rad = number(need(n, "rotation_rad", path), join(path, "rotation_rad"), -100.0, 100.0);
-        c.lens_border_px = number(need(n, "lens_border_px", path), join(path, "lens_border_px"), 0.0, c.diameter_px / 2.0);
-        if (has(n, "tcp_virtual_depth")) c.tcp_virtual_depth = number(n["tcp_virtual_depth"], join(path, "tcp_virtual_depth"));
+        // The ranges of the camera block and of the XML reader: render writes this calibration as
+        // calibration.xml, which run and depth must be able to read back.
+        const YAML::Node border = need(n, "lens_border_px", path);
+        c.lens_border_px = number(border, join(path, "lens_border_px"), 0.0, c.diameter_px / 2.0);
+        if (c.lens_border_px >= c.diameter_px / 2.0) fail(border, join(path, "lens_border_px"), "must be below diameter/2");
+        if (has(n, "tcp_virtual_depth"))
+            c.tcp_virtual_depth = number(n["tcp_virtual_depth"], join(path, "tcp_virtual_depth"), 0.0, 1e6);
         c.lens_base_x = vec2(need(n, "lens_base_x", path), join(path, "lens_base_x"));
         c.lens_base_y = vec2(need(n, "lens_base_y", path), join(path, "lens_base_y"));
         if (has(n, "sub_grid_base")) c.sub_grid_base = vec2(n["sub_grid_base"], join(path, "sub_grid_base"));

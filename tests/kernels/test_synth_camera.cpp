@@ -631,3 +631,29 @@ TEST_CASE("a YAML scene whose calibration_file is missing names the scene's line
     CHECK_THROWS_WITH(read_scene_yaml(path), Catch::StartsWith(path + ":3: calibration_file: ") &&
                                                  Catch::EndsWith("nothere.xml does not exist"));
 }
+
+namespace {
+// A scene with an inline calibration block whose lens_border_px (line 6) and tcp_virtual_depth
+// (line 7) are the given texts.
+std::string inline_calibration_scene(const std::string& border, const std::string& tcp) {
+    return "width_px: 256\nheight_px: 256\ncalibration:\n  offset_px: [1.5, -2.0]\n  diameter_px: 23.2\n"
+           "  lens_border_px: " + border + "\n  tcp_virtual_depth: " + tcp + "\n  rotation_rad: 0.1\n"
+           "  lens_base_x: [0.995004165, 0.099833417]\n  lens_base_y: [0.41104, 0.91161]\n  lens_types:\n"
+           "    - {offset: [0, 0], depth_range: [1, 3.2]}\n    - {offset: [0.995004165, 0.099833417], depth_range: [2.6, 4.2]}\n"
+           "    - {offset: [-0.995004165, -0.099833417], depth_range: [3.5, 100]}\nsurfaces:\n  - virtual_depth: 3\n";
+}
+}  // namespace
+
+TEST_CASE("an inline calibration's negative tcp_virtual_depth is an error at its line, as in the camera block", "[synth]") {
+    // render would write it to calibration.xml, which the XML reader refuses (<tcp> must be >= 0).
+    const TempDir dir("yaml_inline_tcp");
+    const std::string path = dir.file("s.yaml", inline_calibration_scene("1.0", "-3"));
+    CHECK_THROWS_WITH(read_scene_yaml(path), path + ":7: key 'calibration.tcp_virtual_depth': must lie in [0, 1e+06], got -3");
+}
+
+TEST_CASE("an inline calibration's lens_border_px of diameter/2 is an error at its line", "[synth]") {
+    // 11.6 = 23.2 / 2: the border would leave no valid pixel (the XML reader needs [0, diameter/2)).
+    const TempDir dir("yaml_inline_border");
+    const std::string path = dir.file("s.yaml", inline_calibration_scene("11.6", "2.2"));
+    CHECK_THROWS_WITH(read_scene_yaml(path), path + ":6: key 'calibration.lens_border_px': must be below diameter/2");
+}
