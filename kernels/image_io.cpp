@@ -141,6 +141,22 @@ int bayer_to_grey_code(BayerPattern pattern) {
     return -1;
 }
 
+// True for a JPEG (it starts with the SOI marker FF D8) without an EOI marker (FF D9) after its
+// last start-of-scan marker (FF DA): the file was cut inside the scan. libjpeg only warns
+// ("Premature end of JPEG file") and fills the missing rows with grey. Entropy-coded data never
+// holds an unstuffed FF DA, so the last one starts the last scan; an EXIF thumbnail's scan and EOI
+// come before the image's.
+bool is_truncated_jpeg(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char soi[2] = {};
+    if (!in.read(soi, 2) || static_cast<unsigned char>(soi[0]) != 0xFF || static_cast<unsigned char>(soi[1]) != 0xD8) return false;
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    const std::string bytes = rest.str();
+    const std::size_t scan = bytes.rfind("\xFF\xDA");
+    return scan == std::string::npos || bytes.find("\xFF\xD9", scan + 2) == std::string::npos;
+}
+
 }  // namespace
 
 GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sample_bits) {
@@ -158,6 +174,8 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
         }
     }
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
+    if (is_truncated_jpeg(path))
+        throw InputError(located(path, 0, "cannot decode image (truncated JPEG: no end-of-image marker after the scan data)"));
     if (m.depth() != CV_8U && m.depth() != CV_16U)
         throw InputError(located(path, 0, "unsupported bit depth (need 8 or 16 bit integer samples)"));
     if (bayer != BayerPattern::none) {

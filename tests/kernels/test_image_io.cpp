@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "kernels/calibration.h"
 #include "kernels/errors.h"
@@ -167,4 +168,18 @@ TEST_CASE("Sample bits given for an 8-bit image are an error", "[image_io]") {
     write_png(path, GreyImage(2, 2));
     CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::none, 12),
                       path + ": sample bits 12 given for an 8-bit image (they describe 16-bit samples)");
+}
+
+TEST_CASE("A JPEG cut short is an error saying it is truncated, not an image filled with grey", "[image_io]") {
+    const TempDir dir("jpeg_cut");
+    const std::string whole = (dir.path / "whole.jpg").string(), cut = (dir.path / "cut.jpg").string();
+    cv::Mat noise(64, 64, CV_8UC1);
+    cv::randu(noise, 0, 256);
+    REQUIRE(cv::imwrite(whole, noise));
+    std::ifstream in(whole, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // 60 % of the file ends inside the scan data: libjpeg would only warn and fill the rest with grey.
+    write_text_file_atomic(cut, bytes.substr(0, bytes.size() * 6 / 10));
+    CHECK(read_grey_image(whole).width == 64);
+    CHECK_THROWS_WITH(read_grey_image(cut), cut + ": cannot decode image (truncated JPEG: no end-of-image marker after the scan data)");
 }
