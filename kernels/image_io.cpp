@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -196,6 +197,20 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (sample_bits != 0 && m.depth() != CV_16U)
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
+    if (sample_bits != 0) {
+        // Scaling by 255 / (2^N - 1) would saturate larger samples, most of the image when they use
+        // more bits (OpenCV widens a 12-bit TIFF to the 16-bit range).
+        double largest = 0.0;
+        cv::minMaxLoc(m, nullptr, &largest);
+        const int limit = (1 << sample_bits) - 1;
+        if (largest > limit) {
+            const int needed = static_cast<int>(std::bit_width(static_cast<unsigned>(largest)));
+            throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + ": the largest sample, " +
+                                                  std::to_string(static_cast<int>(largest)) + ", does not fit in " + std::to_string(sample_bits) +
+                                                  " bits (at most " + std::to_string(limit) + "); leave out --sample-bits, or give at least " +
+                                                  std::to_string(needed)));
+        }
+    }
     if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 255.0 / ((1 << (sample_bits ? sample_bits : 16)) - 1));
     GreyImage img(m.cols, m.rows);
     for (int y = 0; y < m.rows; ++y) std::memcpy(&img.data[img.index(0, y)], m.ptr<std::uint8_t>(y), static_cast<std::size_t>(m.cols));

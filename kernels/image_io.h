@@ -15,10 +15,11 @@ std::string to_string(BayerPattern pattern);
 
 // 8- or 16-bit grey or colour PNG/TIFF/...; colour is converted to grey (ITU-R BT.601 weights),
 // 16-bit is scaled to 8 bits: by 255 / 65535, or, with `sample_bits` N (9..16), by 255 / (2^N - 1)
-// for a sensor of N bits stored in 16-bit samples (a 12-bit raw image would otherwise keep only its
-// top 8 bits' range; larger samples saturate). With a Bayer pattern the file must be one channel,
-// the sensor's mosaic as recorded by a colour camera, and is demosaiced to grey (the same weights)
-// first. Throws InputError naming the file on anything else (`sample_bits` on an 8-bit image too).
+// for a sensor of N bits stored in 16-bit samples (values 0..4095 of a 12-bit sensor would otherwise
+// fill a sixteenth of the 8-bit range); a sample above 2^N - 1 is an error, not saturated. With a
+// Bayer pattern the file must be one channel, the sensor's mosaic as recorded by a colour camera,
+// and is demosaiced to grey (the same weights) first. Throws InputError naming the file on anything
+// else (`sample_bits` on an 8-bit image too, a truncated JPEG).
 GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPattern::none, int sample_bits = 0);
 void write_png(const std::string& path, const GreyImage& image);
 

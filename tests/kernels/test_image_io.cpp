@@ -183,3 +183,17 @@ TEST_CASE("A JPEG cut short is an error saying it is truncated, not an image fil
     CHECK(read_grey_image(whole).width == 64);
     CHECK_THROWS_WITH(read_grey_image(cut), cut + ": cannot decode image (truncated JPEG: no end-of-image marker after the scan data)");
 }
+
+TEST_CASE("Sample bits smaller than the image's samples are an error naming the largest sample, not saturation", "[image_io]") {
+    const TempDir dir("sample_bits_small");
+    const std::string path = (dir.path / "sixteen.png").string();
+    cv::Mat m(1, 2, CV_16UC1);
+    m.at<std::uint16_t>(0, 0) = 100;
+    // 4096 needs 13 bits: with 12 it would be clipped to 255 (OpenCV gives a 12-bit TIFF this range, 0..65535).
+    m.at<std::uint16_t>(0, 1) = 4096;
+    REQUIRE(cv::imwrite(path, m));
+    CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::none, 12),
+                      path + ": sample bits 12: the largest sample, 4096, does not fit in 12 bits (at most 4095); leave out --sample-bits, "
+                             "or give at least 13");
+    CHECK(read_grey_image(path, BayerPattern::none, 13).data == std::vector<std::uint8_t>{3, 128});
+}
