@@ -105,9 +105,11 @@ struct XmlReader {
         double value = 0.0;
         const char* begin = digits.data();
         const char* end = begin + digits.size();
-        if (!digits.empty() && *begin == '+') ++begin;   // from_chars takes no leading '+'
+        // from_chars takes no leading '+'; after one, a second sign ("+-13.1") is no number.
+        const bool plus = !digits.empty() && *begin == '+';
+        if (plus) ++begin;
         const auto [stop, error] = std::from_chars(begin, end, value);
-        if (digits.empty() || error != std::errc() || stop != end)
+        if (digits.empty() || (plus && begin != end && *begin == '-') || error != std::errc() || stop != end)
             fail(e, "element <" + path + "> is not a number: '" + std::string(text ? text : "") + "'");
         if (!std::isfinite(value)) fail(e, "element <" + path + "> is not finite");
         return value;

@@ -226,3 +226,9 @@ TEST_CASE("A rotation beyond 100 rad is an error, not a lattice", "[calibration]
     const std::string xml = calibration_xml_with("<rotation units=\"rad\">0.000000000000</rotation>", "<rotation units=\"rad\">1e300</rotation>");
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "rot.xml"), Contains("rot.xml:") && Contains("expected an angle within +-100 rad"));
 }
+
+TEST_CASE("A number has at most one sign: '+-20.5' is an error, not -20.5", "[calibration]") {
+    for (const char* text : {"+-20.5", "++20.5", "-+20.5", "--20.5"})
+        CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text(text), "bad.xml"),
+                          Contains("bad.xml:") && Contains("<diameter> is not a number: '" + std::string(text) + "'"));
+}
