@@ -7,7 +7,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <numbers>
+#include <regex>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -123,9 +125,48 @@ struct XmlReader {
     }
 };
 
+// The file's text in UTF-8, the only encoding tinyxml2 reads (it ignores the declaration, so a
+// Latin-1 "µm" would not match its spelling and the length would be taken as pixels). A Latin-1 or
+// windows-1252 file is converted; UTF-16 and other declared encodings are refused.
+std::string as_utf8(const std::string& text, const std::string& name) {
+    const auto starts = [&](std::size_t at, std::string_view prefix) { return text.compare(at, prefix.size(), prefix) == 0; };
+    // With a byte-order mark, or without one: '<' is the first character and has a zero byte beside it.
+    using namespace std::string_view_literals;
+    if (starts(0, "\xFF\xFE"sv) || starts(0, "\xFE\xFF"sv) || starts(0, "<\0"sv) || starts(0, "\0<"sv))
+        throw InputError(located(name, 0, "is UTF-16; save it as UTF-8"));
+    const std::size_t start = starts(0, "\xEF\xBB\xBF"sv) ? 3 : 0;   // a UTF-8 byte-order mark
+    if (!starts(start, "<?xml"sv)) return text;
+    const std::string declaration = text.substr(start, text.find("?>", start) - start);
+    static const std::regex encoding_attribute(R"(\sencoding\s*=\s*["']([^"']*)["'])");
+    std::smatch match;
+    if (!std::regex_search(declaration, match, encoding_attribute)) return text;
+    std::string encoding = match[1].str();
+    std::transform(encoding.begin(), encoding.end(), encoding.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (encoding == "utf-8" || encoding == "utf8" || encoding == "us-ascii" || encoding == "ascii") return text;
+    constexpr std::string_view latin1[] = {"iso-8859-1", "iso8859-1", "iso_8859-1", "latin1", "latin-1", "l1", "windows-1252", "cp1252"};
+    if (std::find(std::begin(latin1), std::end(latin1), encoding) == std::end(latin1))
+        throw InputError(located(name, 1, "the XML declaration names encoding '" + match[1].str() +
+                                              "'; plensim reads UTF-8, ISO-8859-1 or windows-1252: save it as UTF-8"));
+    // Latin-1 byte b is U+00b. windows-1252's 0x80..0x9F (curly quotes, dashes) are taken as the
+    // Latin-1 controls: they can only matter in comments, as no value or unit spells with them.
+    std::string utf8;
+    utf8.reserve(text.size() + text.size() / 8);
+    for (const char ch : text) {
+        const auto b = static_cast<unsigned char>(ch);
+        if (b < 0x80) {
+            utf8 += ch;
+        } else {
+            utf8 += static_cast<char>(0xC0 | (b >> 6));
+            utf8 += static_cast<char>(0x80 | (b & 0x3F));
+        }
+    }
+    return utf8;
+}
+
 }  // namespace
 
-Calibration parse_calibration_xml_text(const std::string& text, const std::string& name) {
+Calibration parse_calibration_xml_text(const std::string& file_text, const std::string& name) {
+    const std::string text = as_utf8(file_text, name);
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
         throw InputError(located(name, doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorStr()));

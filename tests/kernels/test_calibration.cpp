@@ -241,3 +241,45 @@ TEST_CASE("A negative lens-type depth range is an error naming its min element's
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "neg.xml"),
                       "neg.xml:" + std::to_string(min_line) + ": element <lens_type id=0/depth_range/min> must be a virtual depth > 0");
 }
+
+namespace {
+// The calibration of a 20 px lens with an XML declaration naming `encoding` and its diameter in
+// units `units` (bytes as given).
+std::string declared_calibration(const std::string& encoding, const std::string& units) {
+    return "<?xml version=\"1.0\" encoding=\"" + encoding + "\"?>\n" +
+           calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"" + units + "\">");
+}
+}  // namespace
+
+TEST_CASE("A calibration declared ISO-8859-1 is read as Latin-1: its micrometre sign is a length, refused", "[calibration]") {
+    // Byte 0xB5 is U+00B5 (µ) in Latin-1; read as UTF-8 it would be an unknown unit, taken as pixels.
+    // Line 7: the declaration, the root, <offset> over four lines, then <diameter>.
+    CHECK_THROWS_WITH(parse_calibration_xml_text(declared_calibration("ISO-8859-1", "\xB5m"), "latin1.xml"),
+                      "latin1.xml:7: element <diameter> has units '\u00b5m'; plensim needs it in pix");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(declared_calibration("windows-1252", "\xB5m"), "cp1252.xml"),
+                      Contains("has units '\u00b5m'"));
+}
+
+TEST_CASE("A calibration declared latin1 with a windows-1252 dash in a comment reads as its values", "[calibration]") {
+    std::string xml = declared_calibration("latin1", "pix");
+    xml.insert(xml.find("<RayCalibData"), "<!-- R5 \x96 lab copy -->\n");   // 0x96: an en dash in windows-1252
+    CHECK(parse_calibration_xml_text(xml, "dash.xml").diameter_px == 20.0);
+}
+
+TEST_CASE("A UTF-16 calibration is an error saying to save it as UTF-8", "[calibration]") {
+    const std::string utf8 = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
+    std::string le("\xFF\xFE", 2), be("\xFE\xFF", 2), no_bom;
+    for (const char c : utf8) {
+        le += {c, '\0'};
+        be += {'\0', c};
+        no_bom += {c, '\0'};
+    }
+    for (const std::string& text : {le, be, no_bom})
+        CHECK_THROWS_WITH(parse_calibration_xml_text(text, "u16.xml"), "u16.xml: is UTF-16; save it as UTF-8");
+}
+
+TEST_CASE("A calibration declared in an encoding other than UTF-8 or Latin-1 is an error naming it", "[calibration]") {
+    CHECK_THROWS_WITH(parse_calibration_xml_text(declared_calibration("Shift_JIS", "pix"), "sjis.xml"),
+                      "sjis.xml:1: the XML declaration names encoding 'Shift_JIS'; plensim reads UTF-8, ISO-8859-1 or windows-1252: save it as UTF-8");
+    CHECK(parse_calibration_xml_text(declared_calibration("utf-8", "pix"), "utf8.xml").diameter_px == 20.0);
+}
