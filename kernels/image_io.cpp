@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -141,6 +142,22 @@ int bayer_to_grey_code(BayerPattern pattern) {
     return -1;
 }
 
+// True for a JPEG (it starts with the SOI marker FF D8) without an EOI marker (FF D9) after its
+// last start-of-scan marker (FF DA): the file was cut inside the scan. libjpeg only warns
+// ("Premature end of JPEG file") and fills the missing rows with grey. Entropy-coded data never
+// holds an unstuffed FF DA, so the last one starts the last scan; an EXIF thumbnail's scan and EOI
+// come before the image's.
+bool is_truncated_jpeg(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char soi[2] = {};
+    if (!in.read(soi, 2) || static_cast<unsigned char>(soi[0]) != 0xFF || static_cast<unsigned char>(soi[1]) != 0xD8) return false;
+    std::ostringstream rest;
+    rest << in.rdbuf();
+    const std::string bytes = rest.str();
+    const std::size_t scan = bytes.rfind("\xFF\xDA");
+    return scan == std::string::npos || bytes.find("\xFF\xD9", scan + 2) == std::string::npos;
+}
+
 }  // namespace
 
 GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sample_bits) {
@@ -158,6 +175,8 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
         }
     }
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
+    if (is_truncated_jpeg(path))
+        throw InputError(located(path, 0, "cannot decode image (truncated JPEG: no end-of-image marker after the scan data)"));
     if (m.depth() != CV_8U && m.depth() != CV_16U)
         throw InputError(located(path, 0, "unsupported bit depth (need 8 or 16 bit integer samples)"));
     if (bayer != BayerPattern::none) {
@@ -178,6 +197,20 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (sample_bits != 0 && m.depth() != CV_16U)
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
+    if (sample_bits != 0) {
+        // Scaling by 255 / (2^N - 1) would saturate larger samples, most of the image when they use
+        // more bits (OpenCV widens a 12-bit TIFF to the 16-bit range).
+        double largest = 0.0;
+        cv::minMaxLoc(m, nullptr, &largest);
+        const int limit = (1 << sample_bits) - 1;
+        if (largest > limit) {
+            const int needed = static_cast<int>(std::bit_width(static_cast<unsigned>(largest)));
+            throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + ": the largest sample, " +
+                                                  std::to_string(static_cast<int>(largest)) + ", does not fit in " + std::to_string(sample_bits) +
+                                                  " bits (at most " + std::to_string(limit) + "); leave out --sample-bits, or give at least " +
+                                                  std::to_string(needed)));
+        }
+    }
     if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 255.0 / ((1 << (sample_bits ? sample_bits : 16)) - 1));
     GreyImage img(m.cols, m.rows);
     for (int y = 0; y < m.rows; ++y) std::memcpy(&img.data[img.index(0, y)], m.ptr<std::uint8_t>(y), static_cast<std::size_t>(m.cols));
