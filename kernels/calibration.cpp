@@ -222,9 +222,10 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
         r.unit_scale(range, path + "/depth_range", Quantity::virtual_depth);   // the range's units: a check only
         lt.depth_min = r.number(range, "min", path + "/depth_range/min");
         lt.depth_max = r.number(range, "max", path + "/depth_range/max");
-        // A virtual depth is a distance ratio, positive (as a scene file's depth_ranges must be).
-        if (!(lt.depth_min > 0.0))
-            r.fail(range->FirstChildElement("min"), "element <" + path + "/depth_range/min> must be a virtual depth > 0");
+        // A virtual depth is a distance ratio, never negative; a range from 0 ("anything nearer
+        // than max") is kept, as 0 is for <tcp>, so that a camera file writing it is still read.
+        if (!(lt.depth_min >= 0.0))
+            r.fail(range->FirstChildElement("min"), "element <" + path + "/depth_range/min> must be a virtual depth >= 0");
         if (!(lt.depth_min < lt.depth_max)) r.fail(range, path + ": depth_range min must be below max");
     }
     for (int id = 0; id < 3; ++id)

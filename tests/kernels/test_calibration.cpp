@@ -234,12 +234,18 @@ TEST_CASE("A number has at most one sign: '+-20.5' is an error, not -20.5", "[ca
 }
 
 TEST_CASE("A negative lens-type depth range is an error naming its min element's line", "[calibration]") {
-    // Virtual depth is positive, as a scene file's depth_ranges must be; make_calibration gives type 0 [1, 3].
+    // Virtual depth is never negative; make_calibration gives type 0 [1, 3].
     const std::string xml = calibration_xml_with("<min>1.000000000000</min>\n      <max>3.000000000000</max>",
                                                  "<min>-100</min>\n      <max>-50</max>");
     const int min_line = static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(xml.find("<min>-100")), '\n')) + 1;
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "neg.xml"),
-                      "neg.xml:" + std::to_string(min_line) + ": element <lens_type id=0/depth_range/min> must be a virtual depth > 0");
+                      "neg.xml:" + std::to_string(min_line) + ": element <lens_type id=0/depth_range/min> must be a virtual depth >= 0");
+}
+
+TEST_CASE("A lens-type depth range from 0 is read, as a camera may write one", "[calibration]") {
+    const std::string xml = calibration_xml_with("<min>1.000000000000</min>\n      <max>3.000000000000</max>",
+                                                 "<min>0</min>\n      <max>3.000000000000</max>");
+    CHECK(parse_calibration_xml_text(xml, "zero.xml").lens_types[0].depth_min == 0.0);
 }
 
 namespace {
