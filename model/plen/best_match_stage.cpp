@@ -55,8 +55,7 @@ std::uint64_t best_match_stage::ddr_stall_cycles(int x, int y, const PixelWork& 
             if (!g.valid.contains(qx, qy) || !g.valid.at(qx, qy) || g.lens_of_pixel.at(qx, qy) != lens) continue;
             const std::uint64_t issue_cycle = static_cast<std::uint64_t>(
                 s.reference_fetch_cycles + (t / s.target_unroll) * target_interval +
-                static_cast<std::int64_t>(k / static_cast<std::size_t>(std::max<std::int64_t>(1, s.candidates_per_target / s.candidate_trip))) *
-                    candidate_interval);
+                static_cast<std::int64_t>(k / static_cast<std::size_t>(std::max(1, s.candidate_unroll))) * candidate_interval);
             const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + stall);
             const int slice = f_.row_major() ? qy : qx, pos = f_.row_major() ? qx : qy;
             const std::uint64_t addr =

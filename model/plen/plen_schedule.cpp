@@ -126,6 +126,7 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     const int m = plan.candidates_per_target;
     const int unroll = design.best_match.target_loop.pipelined ? m : std::clamp(bm.candidate_loop.unroll_factor, 1, m);
     s.candidate_trip = hls::unrolled_trip(m, unroll);
+    s.candidate_unroll = unroll;
 
     // Ports of the census storage: one m_axi port (one read per cycle), or the buffer's banks.
     s.census_buffer_banks = census_buffer_banks(bm, slice_length_px);

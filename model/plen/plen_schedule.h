@@ -29,6 +29,7 @@ struct StageSchedule {
     LoopTiming candidate;            // BS3bc (one pass over the candidates of one target)
     LoopTiming target;               // BS2bc
     std::int64_t candidate_trip = 0; // iterations of the candidate loop after unrolling
+    int candidate_unroll = 1;        // candidates per iteration of it (the last may hold fewer)
     int target_unroll = 1;           // targets searched side by side (spatial parallelism on BS2bc)
     std::int64_t candidates_per_target = 0;   // M (Eq. 15)
     std::int64_t reference_fetch_cycles = 0;  // BS1bc: reference code + validity before the search

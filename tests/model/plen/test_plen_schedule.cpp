@@ -125,6 +125,17 @@ TEST_CASE("Without the BRAM output register a read takes 1 cycle and the census 
     CHECK(s.schedule().census.depth_cycles == 3);
 }
 
+TEST_CASE("22 candidates unrolled by 4 run in 6 iterations of 4 candidates (the last holds 2)", "[plen_schedule]") {
+    // ceil(22 / 4) = 6 iterations; candidate k is read in iteration k / 4 (0..5), not k / (22 / 6) = k / 3 (0..7)
+    Setup s;
+    s.design.best_match.target_loop = {false, 0, 1};   // a pipelined target loop would unroll it fully
+    s.design.best_match.candidate_loop = {true, 0, 4};
+    const StageSchedule sch = s.schedule();
+    REQUIRE(sch.candidates_per_target == 22);
+    CHECK(sch.candidate_trip == 6);
+    CHECK(sch.candidate_unroll == 4);
+}
+
 TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidate loop at II 1 per read", "[plen_schedule]") {
     Setup s;
     s.design.best_match.census_storage = CensusStorage::ddr;
