@@ -98,7 +98,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.tck_ns = cfg.get_ns("ddr4_controller.tck_ns", greater_than(0.0));
   // The address decode takes byte, bank-group and bank bits as bit fields.
   p.bus_width_bytes = get_power_of_two(cfg, "ddr4_controller.bus_width_bytes", between(1u, 64u));
-  p.burst_length_beats = get_unsigned(cfg, "ddr4_controller.burst_length_beats", between(1u, 16u));
+  p.burst_length_beats = get_one_of(cfg, "ddr4_controller.burst_length_beats", {4, 8}, "DDR4: BL8, or BC4 burst chop");
   // JEDEC DDR4 latencies are at most a few dozen clocks; 255 leaves room for experiments.
   p.cl_cycles = get_unsigned(cfg, "ddr4_controller.cl_cycles", between(1u, 255u));
   p.cwl_cycles = get_unsigned(cfg, "ddr4_controller.cwl_cycles", between(1u, 255u));

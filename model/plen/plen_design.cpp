@@ -132,6 +132,11 @@ PlenDesign plen_design_from_config(const Config& c) {
         if (p < 0 || p > 3)
             throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
                              ".image_hp_ports': HP ports are 0..3, got " + std::to_string(p));
+    for (std::size_t i = 0; i < d.memory.image_hp_ports.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (d.memory.image_hp_ports[i] == d.memory.image_hp_ports[j])   // one port listed twice is still one port
+                throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
+                                        ".image_hp_ports': HP" + std::to_string(d.memory.image_hp_ports[i]) + " is listed twice");
     if (d.memory.image_hp_ports.empty())
         throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
                          ".image_hp_ports': at least one port is needed");

@@ -389,6 +389,11 @@ TEST_CASE("An unroll factor on a frame-wide loop, which the model streams one pi
                           Catch::Matchers::Contains("got '4'"));
 }
 
+TEST_CASE("An HP port listed twice for the image is an error: it is still one port", "[end_to_end][config]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.memory.image_hp_ports=[0, 0]"}),
+                      Catch::Matchers::Contains("key 'plen_module.memory.image_hp_ports': HP0 is listed twice"));
+}
+
 TEST_CASE("buffer_slices other than a number or auto is an error naming the key", "[end_to_end][config]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=autox"}),
                       Catch::Matchers::Contains("plen_module.best_match.buffer_slices") && Catch::Matchers::Contains("'auto'"));

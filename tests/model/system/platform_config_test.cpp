@@ -171,6 +171,12 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
                       where(line) + ": key 'ddr4_controller.bank_groups_count': expected a power of two, got '3'");
   }
+  {  // DDR4 bursts are BL8 or the BC4 chop
+    const std::string text = edited("  burst_length_beats:", "ddr4_controller", "3", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
+                      where(line) + ": key 'ddr4_controller.burst_length_beats': expected one of 4, 8 (DDR4: BL8, or BC4 burst chop), got '3'");
+  }
   {  // the controller + PHY overhead is a duration
     const std::string text = edited("  ctrl_phy_overhead_ns:", "ddr4_controller", "-1", line);
     const Config cfg = Config::parse(text, kPlatformFile);
