@@ -176,7 +176,18 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         for (const plen::plen_buffer& b : top.plen.buffers()) {
             sizes.emplace_back(b.array->bram18k(), b.name);
             if (b.name == "validity_lut") lut_bram18k = b.array->bram18k();
-            if (b.name == "census_buffer" && b.array->banks() > 1)
+            if (b.name != "census_buffer") continue;
+            // Its bits alone, packed without any partitioning, against the whole device: a frame
+            // whose C0 slices do not fit even so (a tall frame, a large lens) needs the codes in DDR.
+            constexpr std::uint64_t kBram18kBits = 18 * 1024;
+            const std::uint64_t packed = (b.array->params().depth * b.array->params().width_bits + kBram18kBits - 1) / kBram18kBits;
+            const std::uint64_t others = top.plen.bram18k() - b.array->bram18k();
+            if (packed + others > available)
+                census_banks = "; the census buffer's " + std::to_string(b.array->params().depth) + " words of " +
+                               std::to_string(b.array->params().width_bits) + " bits (C0 slices of the frame) need at least " +
+                               std::to_string(packed) + " BRAM_18K however they are banked: keep the codes in DDR "
+                               "(plen_module.best_match.census_storage: ddr) for this frame";
+            else if (b.array->banks() > 1)
                 census_banks = "; the census buffer's " + std::to_string(b.array->banks()) + " banks of " +
                                std::to_string(b.array->bank_depth()) + " x " + std::to_string(b.array->params().width_bits) +
                                "-bit words (code and lens label) take " + std::to_string(b.array->bram18k() / b.array->banks()) +

@@ -427,6 +427,19 @@ TEST_CASE("A census buffer too large on its own is not blamed on the validity LU
     }
 }
 
+TEST_CASE("A frame whose census buffer cannot fit however it is banked is told to keep the codes in DDR", "[end_to_end][config]") {
+    // r5_default at 128 x 12288 (column-major scan: a slice is a column): C0 = 92 columns of 12288
+    // rows of 32-bit words = 36.2 Mbit, at least 1963 BRAM_18K packed, over the device's 1824
+    try {
+        run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false"}, 128, 12288);
+        FAIL("the design was accepted");
+    } catch (const plensim::InputError& e) {
+        const std::string what = e.what();
+        CHECK(what.find("however they are banked: keep the codes in DDR (plen_module.best_match.census_storage: ddr)") !=
+              std::string::npos);
+    }
+}
+
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
     // The R5-like scene at 1024 x 1024: 4x the LUT entries of 12 bits (up to ~2600 lenses) = 768
     // BRAM_18K beside the census buffer's 1472; the final design was sized for 512 x 512.
