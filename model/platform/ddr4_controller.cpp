@@ -22,11 +22,29 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
       target_socket("target_socket"),
       p_(params),
       banks_(p_.bank_groups * p_.banks_per_group),
-      queue_(p_.queue_depth) {
+      queue_(p_.queue_depth),
+      open_row_trace_(banks_.size(), -1) {
   target_socket.register_b_transport(this, &ddr4_controller::b_transport);
   target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
   stats_.bank_busy.assign(banks_.size(), SC_ZERO_TIME);
-  trace_open_row_.assign(banks_.size(), -1);
+  SC_HAS_PROCESS(ddr4_controller);
+  SC_METHOD(apply_trace_changes);
+  sensitive << open_row_trace_.event();
+  dont_initialize();
+}
+
+// The row a bank holds, as the waveform shows it: a new row from its ACT (after the PRE of a
+// conflict), and no row from the next all-bank refresh after the access, unless a later ACT has
+// opened another by then (each row is tagged with the time of the ACT that opened it).
+void ddr4_controller::book_open_row_trace(unsigned bank, row_outcome outcome, std::uint32_t row, const sc_time& pre,
+                                          const sc_time& act, const sc_time& end, const sc_time& previous_act) {
+  const sc_time opened = outcome == row_outcome::hit ? previous_act : act;
+  if (outcome == row_outcome::conflict) open_row_trace_.reset_at(bank, pre, -1, previous_act.value());
+  if (outcome != row_outcome::hit) open_row_trace_.set_at(bank, act, static_cast<int>(row), act.value());
+  if (p_.refresh_enabled) {
+    const sc_time refresh(static_cast<double>(refresh_epoch(end) + 1) * p_.trefi_ns, SC_NS);
+    open_row_trace_.reset_at(bank, refresh, -1, opened.value());
+  }
 }
 
 std::uint64_t ddr4_controller::capacity_bytes() const {
@@ -165,6 +183,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   }
   data_bus_.book(data_start, data_time);
   const sc_time end = data_start + data_time;
+  if (traced_) book_open_row_trace(d.bank, outcome, d.row, first_cmd, act, end, b.last_act);
   if (outcome != row_outcome::hit) {
     record_act(act);
     b.last_act = act;
@@ -184,7 +203,6 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   last_outcome_ = outcome;
   if (pushed_by_refresh) ++stats_.refresh_stalls;
   stats_.bank_busy[d.bank] += end - first_cmd;
-  trace_open_row_[d.bank] = static_cast<int>(d.row);
   if (write) {
     ++stats_.writes;
     stats_.bytes_written += len;
@@ -236,8 +254,9 @@ unsigned ddr4_controller::transport_dbg(tlm::tlm_generic_payload& gp) {
 
 void ddr4_controller::trace(sc_core::sc_trace_file* tf) {
   if (tf == nullptr) return;
-  for (std::size_t i = 0; i < trace_open_row_.size(); ++i)
-    sc_core::sc_trace(tf, trace_open_row_[i], std::string(name()) + ".bank" + std::to_string(i) + "_open_row");
+  traced_ = true;
+  for (std::size_t i = 0; i < banks_.size(); ++i)
+    sc_core::sc_trace(tf, open_row_trace_.value(i), std::string(name()) + ".bank" + std::to_string(i) + "_open_row");
 }
 
 void ddr4_controller::record_transactions(trace::tx_recorder* recorder) {

@@ -30,6 +30,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "model/trace/timeline.h"
 #include "tlm/resource_calendar.h"
 
 namespace plensim::trace {
@@ -94,7 +95,8 @@ class ddr4_controller : public sc_core::sc_module {
   std::uint64_t capacity_bytes() const;
   // Outcome of the most recent request (for tests and traces).
   row_outcome last_outcome() const { return last_outcome_; }
-  // Optional VCD hooks (nullptr = off): per-bank open row id (-1 closed).
+  // Optional VCD hooks (nullptr = off): per-bank open row id, from its ACT to the PRE of a
+  // conflict or the refresh that closes it (-1: no row open).
   void trace(sc_core::sc_trace_file* tf);
   // Optional transaction trace (nullptr = off): one slice per DRAM access on its bank's track,
   // from the first DRAM command (PRE, ACT or column) to the last data beat.
@@ -126,7 +128,11 @@ class ddr4_controller : public sc_core::sc_module {
   std::unordered_map<std::uint64_t, std::vector<std::uint8_t>> pages_;  // sparse 4 KiB backing store
   mutable ddr4_stats stats_;
   row_outcome last_outcome_ = row_outcome::miss;
-  std::vector<int> trace_open_row_;
+  trace::timeline open_row_trace_;   // one channel per bank; booked only when traced
+  bool traced_ = false;
+  void apply_trace_changes() { open_row_trace_.apply(); }
+  void book_open_row_trace(unsigned bank, row_outcome outcome, std::uint32_t row, const sc_core::sc_time& pre,
+                           const sc_core::sc_time& act, const sc_core::sc_time& end, const sc_core::sc_time& previous_act);
   trace::tx_recorder* tx_ = nullptr;
   std::vector<std::size_t> tx_bank_tracks_;
 };

@@ -30,6 +30,10 @@ hp_port::hp_port(sc_core::sc_module_name name, hp_port_params params)
       wr_credits_(credits(params.issuing_capability, params.write_fifo_beats, params.ps_max_burst_beats)) {
   s_axi.register_b_transport(this, &hp_port::b_transport);
   s_axi.register_transport_dbg(this, &hp_port::transport_dbg);
+  SC_HAS_PROCESS(hp_port);
+  SC_METHOD(apply_trace_changes);
+  sensitive << outstanding_trace_.event();
+  dont_initialize();
 }
 
 void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
@@ -51,13 +55,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   const auto entry = queue.acquire(arrival);
   stats_.accept_wait_total += entry.start - arrival;
   const std::size_t outstanding = queue.in_use_at(entry.start);
-  if (read) {
-    stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
-    trace_rd_outstanding_ = static_cast<int>(outstanding);
-  } else {
-    stats_.max_outstanding_writes = std::max(stats_.max_outstanding_writes, outstanding);
-    trace_wr_outstanding_ = static_cast<int>(outstanding);
-  }
+  if (read) stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
+  else stats_.max_outstanding_writes = std::max(stats_.max_outstanding_writes, outstanding);
   if (ext) {
     ext->issuing_port = name();
     ext->issue_time = entry.start;
@@ -106,6 +105,10 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     (read ? stats_.read_busy_cycles : stats_.write_busy_cycles) += s.beats;
   }
   queue.release(entry.slot, done);
+  if (traced_) {   // outstanding from the accept to the completion
+    outstanding_trace_.add_at(read ? 0 : 1, entry.start, +1);
+    outstanding_trace_.add_at(read ? 0 : 1, done, -1);
+  }
 
   if (read) {
     ++stats_.read_transactions;
@@ -127,8 +130,9 @@ unsigned hp_port::transport_dbg(tlm::tlm_generic_payload& gp) { return m_axi_ps-
 
 void hp_port::trace(sc_core::sc_trace_file* tf) {
   if (tf == nullptr) return;
-  sc_core::sc_trace(tf, trace_rd_outstanding_, std::string(name()) + ".rd_outstanding");
-  sc_core::sc_trace(tf, trace_wr_outstanding_, std::string(name()) + ".wr_outstanding");
+  traced_ = true;
+  sc_core::sc_trace(tf, outstanding_trace_.value(0), std::string(name()) + ".rd_outstanding");
+  sc_core::sc_trace(tf, outstanding_trace_.value(1), std::string(name()) + ".wr_outstanding");
 }
 
 void hp_port::record_transactions(trace::tx_recorder* recorder) {

@@ -21,6 +21,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "model/trace/timeline.h"
 #include "tlm/payload_pool.h"
 #include "tlm/resource_calendar.h"
 
@@ -65,7 +66,8 @@ class hp_port : public sc_core::sc_module {
   const hp_port_params& params() const { return p_; }
   const hp_port_stats& stats() const { return stats_; }
   sc_core::sc_time cycle() const { return cycle_; }
-  // Optional VCD hooks (nullptr = off): outstanding PL reads/writes at the last accept.
+  // Optional VCD hooks (nullptr = off): PL reads/writes outstanding (accepted, not yet complete),
+  // each change at its own time.
   void trace(sc_core::sc_trace_file* tf);
   // Optional transaction trace (nullptr = off): one slice per PL command on the "read" / "write"
   // tracks of this port, from the command-queue accept to completion.
@@ -83,7 +85,9 @@ class hp_port : public sc_core::sc_module {
   axi::reservation_calendar r_chan_, w_chan_;     // one data beat per PL cycle
   axi::payload_pool sub_payloads_;                // the PS-side bursts a PL burst is cut into
   hp_port_stats stats_;
-  int trace_rd_outstanding_ = 0, trace_wr_outstanding_ = 0;
+  trace::timeline outstanding_trace_{2, 0};   // channel 0 reads, 1 writes; booked only when traced
+  bool traced_ = false;
+  void apply_trace_changes() { outstanding_trace_.apply(); }
   trace::tx_recorder* tx_ = nullptr;
   std::size_t tx_read_track_ = 0, tx_write_track_ = 0;
 };

@@ -223,6 +223,41 @@ TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, i
     CHECK_FALSE(std::filesystem::exists(vcd + ".partial." + std::to_string(::getpid()) + ".vcd"));
 }
 
+TEST_CASE("In the VCD an HP port's outstanding reads and writes rise at accept and are 0 again once every transfer completed", "[end_to_end][vcd]") {
+    // Before, the counter was written at booking (ahead of simulated time) and never fell: it stuck
+    // at the last accept's 8 for the rest of the frame.
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {}, scratch.vcd);
+    const test::vcd v = test::read_vcd(scratch.vcd);
+    for (const char* counter : {"S_AXI_HP0_FPD.rd_outstanding", "S_AXI_HP0_FPD.wr_outstanding"}) {
+        INFO(counter);
+        const auto& changes = v.changes.at(v.id(counter));
+        REQUIRE(changes.size() > 2);
+        unsigned long highest = 0;
+        for (const auto& [t, value] : changes) highest = std::max(highest, std::stoul(value, nullptr, 2));
+        CHECK(highest >= 1);
+        CHECK(highest <= 8);   // hp_port.read/write_cmd_queue_depth_entries
+        CHECK(std::stoul(changes.back().second, nullptr, 2) == 0);
+    }
+}
+
+TEST_CASE("In the VCD a DDR bank's open row is closed again by the all-bank refresh every tREFI", "[end_to_end][vcd]") {
+    // -1 (all 32 bits set) is "no row open"; refresh k starts at k x 7800 ns (zcu102.yaml trefi_ns)
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {}, scratch.vcd);
+    const test::vcd v = test::read_vcd(scratch.vcd);
+    const std::string closed(32, '1');
+    const std::uint64_t trefi_ps = 7'800'000;
+    bool opened = false;
+    int refresh_closes = 0;
+    for (const auto& [t, value] : v.changes.at(v.id("bank0_open_row"))) {
+        if (value != closed) opened = true;
+        else if (opened && (t * v.timescale_ps) % trefi_ps == 0) ++refresh_closes;
+    }
+    CHECK(opened);
+    CHECK(refresh_closes >= 1);
+}
+
 TEST_CASE("In the VCD of a DDR-census run the best-match stage is busy and stalled for exactly its reported cycles", "[end_to_end][vcd]") {
     // Every candidate is an m_axi read; what arrives after the 64 cycles HLS scheduled stalls the
     // pipeline pixel by pixel. At 200 MHz a cycle is 5000 ps.
