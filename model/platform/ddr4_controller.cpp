@@ -15,6 +15,7 @@ using sc_core::SC_ZERO_TIME;
 
 namespace {
 constexpr std::uint64_t page_bytes = 4096;  // backing-store granule (not a DRAM page)
+constexpr unsigned kTccdSCycles = 4;        // JEDEC DDR4 tCCD_S: 4 nCK between column commands
 }
 
 ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params params)
@@ -138,7 +139,10 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   bank_state& b = banks_[d.bank];
   const std::uint64_t burst_bytes = std::uint64_t{p_.bus_width_bytes} * p_.burst_length_beats;
   const std::uint64_t bursts = (addr % burst_bytes + len + burst_bytes - 1) / burst_bytes;
-  const sc_time data_time = tck(static_cast<double>(bursts * p_.burst_length_beats) / 2.0);  // DDR: 2 beats/tCK
+  // DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
+  // the data bus for a BL8's 4 tCK.
+  const double burst_tck = std::max(p_.burst_length_beats / 2.0, static_cast<double>(kTccdSCycles));
+  const sc_time data_time = tck(static_cast<double>(bursts) * burst_tck);
   const sc_time cas = tck(write ? p_.cwl_cycles : p_.cl_cycles);
   const sc_time trcd = tck(p_.trcd_cycles), trp = tck(p_.trp_cycles);
   const sc_time tras(p_.tras_ns, SC_NS), trc(p_.trc_ns, SC_NS);
@@ -150,8 +154,10 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   for (;;) {
     const sc_time t = skip_refresh(t0);
     if (t != t0) pushed_by_refresh = true;
-    // A refresh since this bank's last use precharged it (all-bank refresh closes rows).
-    const bool refreshed = refresh_epoch(t) != b.refresh_epoch;
+    // A refresh since this bank's last use precharged it (all-bank refresh closes rows). A request
+    // booked behind the bank's latest (temporal decoupling) finds it as that one left it: it saw no
+    // refresh of its own, or an earlier request would get a free, refreshed bank.
+    const bool refreshed = refresh_epoch(t) > b.refresh_epoch;
     const std::optional<std::uint32_t> open = refreshed ? std::nullopt : b.open_row;
     bool do_act = true;
     if (open && *open == d.row) {
@@ -190,7 +196,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     b.ever_activated = true;
   }
   b.open_row = d.row;
-  b.refresh_epoch = refresh_epoch(first_cmd);
+  b.refresh_epoch = std::max(b.refresh_epoch, refresh_epoch(first_cmd));
   b.next_col = std::max(b.next_col, data_start - cas + data_time);
   b.pre_ok = std::max(b.pre_ok, end + (write ? sc_time(p_.twr_ns, SC_NS) : SC_ZERO_TIME));
   queue_.release(slot.slot, end);

@@ -6,8 +6,7 @@
 
 namespace plensim::plen {
 
-std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes,
-                                       bool stripe_complete_last) {
+std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes) {
     const std::uint64_t w = static_cast<std::uint64_t>(f.width), h = static_cast<std::uint64_t>(f.height);
     const std::uint64_t e = element_bytes, s = static_cast<std::uint64_t>(slice);
     std::vector<byte_run> runs;
@@ -23,7 +22,7 @@ std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::u
     if (f.row_major()) {
         for (std::uint64_t c0 = 0; c0 < w; c0 += b)
             runs.push_back({base + ((c0 / b) * h * b + s * std::min(b, w - c0)) * e, std::min(b, w - c0) * e});
-    } else if (s == (stripe_complete_last ? x0 + cols - 1 : x0)) {
+    } else if (s == x0) {
         runs.push_back({base + stripe * h * b * e, h * cols * e});
     }
     return runs;
@@ -31,6 +30,16 @@ std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::u
 
 std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element) {
     return frame_element_cursor(f, element).pixel();
+}
+
+bool depth_map_by_slices(const frame_context& f) {
+    return f.design.memory.image_layout == ImageLayout::column_blocks && !f.row_major();
+}
+
+std::size_t depth_pixel_at_element(const frame_context& f, std::uint64_t element) {
+    if (!depth_map_by_slices(f)) return frame_pixel_at_element(f, element);
+    const auto length = static_cast<std::uint64_t>(f.slice_length());
+    return f.pixel_of(static_cast<int>(element / length), static_cast<int>(element % length));
 }
 
 frame_element_cursor::frame_element_cursor(const frame_context& f, std::uint64_t first)

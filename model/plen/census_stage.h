@@ -25,17 +25,22 @@ private:
 };
 
 // Runs of one slice of a frame buffer in DDR for the design's layout (Fig. 15): {address, bytes}.
-// Frame buffers (the raw image, 1 byte per pixel; the depth map, 4) share the layout. With column
-// blocks a whole stripe is one run, issued with the stripe's first slice (reads) or, with
-// `stripe_complete_last`, with its last (writes of data produced slice by slice).
+// The image's layout (1 byte per pixel), and the depth map's (4) except under a column scan of
+// column blocks, where it is stored column by column (depth_stage). With column blocks under a
+// column scan a whole stripe is one run, issued with the stripe's first slice.
 struct byte_run {
     std::uint64_t addr;
     std::uint64_t bytes;
 };
-std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes,
-                                       bool stripe_complete_last = false);
+std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes);
 // Pixel (row-major index) of the element stored at `element` elements from a frame buffer's base.
 std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element);
+
+// The depth map's layout: the frame's, except under a column scan of column blocks, where it is
+// stored slice by slice (each column one contiguous run), so that no stripe of results waits on
+// chip for its last column. depth_pixel_at_element is the pixel of a depth-map element.
+bool depth_map_by_slices(const frame_context& f);
+std::size_t depth_pixel_at_element(const frame_context& f, std::uint64_t element);
 
 // The pixels of consecutive elements of a frame buffer, from `first_element` on: the same as
 // frame_pixel_at_element(f, first_element + k) for k = 0, 1, ..., without a division per element.

@@ -39,14 +39,21 @@ void depth_stage::run() {
         spend_busy(busy, st, f_.clock, static_cast<std::uint64_t>(cycles), static_cast<std::uint64_t>(length));
         f_.match_out.release(s + 1);
 
-        // BS1de: the depth map is stored in the frame-buffer layout of the design (Fig. 15): a row,
-        // a strided column, or a whole stripe of column blocks once its last column is done.
-        for (const byte_run& r : frame_slice_runs(f_, s, f_.depth_addr, sizeof(float), true)) {
+        // BS1de: the depth map is stored a slice at a time (depth_map_by_slices): a row, a strided
+        // column, or under a column scan of column blocks one contiguous column.
+        const bool by_slices = depth_map_by_slices(f_);
+        const std::vector<byte_run> runs =
+            by_slices ? std::vector<byte_run>{{f_.depth_addr + static_cast<std::uint64_t>(s) * length * sizeof(float),
+                                               static_cast<std::uint64_t>(length) * sizeof(float)}}
+                      : frame_slice_runs(f_, s, f_.depth_addr, sizeof(float));
+        for (const byte_run& r : runs) {
             const std::uint64_t first = (r.addr - f_.depth_addr) / sizeof(float);
             std::vector<std::uint8_t> words(r.bytes);
             frame_element_cursor at(f_, first);
-            for (std::uint64_t k = 0; k < r.bytes / sizeof(float); ++k, at.next())
-                std::memcpy(&words[k * sizeof(float)], &f_.depth.data[at.pixel()], sizeof(float));
+            for (std::uint64_t k = 0; k < r.bytes / sizeof(float); ++k, at.next()) {
+                const std::size_t p = by_slices ? f_.pixel_of(s, static_cast<int>(k)) : at.pixel();
+                std::memcpy(&words[k * sizeof(float)], &f_.depth.data[p], sizeof(float));
+            }
             writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, r.addr, words.data(),
                                                                     r.bytes, sc_core::sc_time_stamp()));
             ++st.transactions;

@@ -57,6 +57,12 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
     specs.push_back({"image_line_buffer", static_cast<std::uint64_t>(window + 1) * length, line_buffer_bits,
                      complete_rows ? PartitionType::block : PartitionType::none,
                      complete_rows ? static_cast<unsigned>(window + 1) : 1u});
+    if (design.memory.image_layout == ImageLayout::column_blocks && design.scan == ScanOrder::column_major)
+        // A stripe of column blocks is stored row by row (Fig. 15b), so one burst sequence brings the
+        // whole stripe, which waits on chip until the line buffer has taken its last column.
+        specs.push_back({"image_stripe_buffer",
+                         static_cast<std::uint64_t>(std::min(design.memory.block_columns, width)) * static_cast<std::uint64_t>(height),
+                         pixel_bits, PartitionType::none, 1});
     const BestMatchDesign& bm = design.best_match;
     // An on-chip census word carries its pixel's local lens label beside the code: every candidate
     // must be checked against the target micro-image, up to M per cycle in the final design, which

@@ -90,10 +90,14 @@ void plen_system::load_image(const GreyImage& image) {
 
 DepthMap plen_system::read_depth_map() {
     const plen::frame_context& f = plen.frame();
-    // Stored in the design's frame-buffer layout (Fig. 15): back to row-major for the user.
+    // Stored in the design's depth-map layout (plen::depth_map_by_slices): back to row-major for the user.
     std::vector<float> stored(static_cast<std::size_t>(f.width) * f.height);
     platform.ddr_read_dbg(driver.params().depth_addr, stored.data(), stored.size() * sizeof(float));
     DepthMap d(f.width, f.height, 0.0f);
+    if (plen::depth_map_by_slices(f)) {
+        for (std::size_t e = 0; e < stored.size(); ++e) d.data[plen::depth_pixel_at_element(f, e)] = stored[e];
+        return d;
+    }
     plen::frame_element_cursor at(f, 0);
     for (std::size_t e = 0; e < stored.size(); ++e, at.next()) d.data[at.pixel()] = stored[e];
     return d;

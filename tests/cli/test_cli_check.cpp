@@ -11,15 +11,15 @@ using test::read_file;
 using test::run_plensim;
 
 TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on the embedded scene", "[cli][check]") {
-    // 1639 BRAM_18K = census buffer 1472 + validity LUT 160 + line buffer 6 + match channel 1
-    // (docs/paper.md, Memory_Opt.); the target loop at II 1 (docs/plen-module.md).
+    // 1647 BRAM_18K = census buffer 1472 + validity LUT 160 + image stripe 8 + line buffer 6 + match
+    // channel 1 (docs/paper.md, Memory_Opt.); the target loop at II 1 (docs/plen-module.md).
     const test::TempDir tmp("check", "plensim_check_");
     const std::filesystem::path work = tmp.path / "work";   // the command's working directory
     std::filesystem::create_directories(work);
     const test::RunResult r = run_plensim(tmp, "check", work.string());
     INFO("stderr: " << r.err);
     REQUIRE(r.status == 0);
-    CHECK(r.out.find("BRAM_18K          1639 of 1824\n") != std::string::npos);
+    CHECK(r.out.find("BRAM_18K          1647 of 1824\n") != std::string::npos);
     CHECK(r.out.find("census_buffer           1472 BRAM_18K,  736 banks") != std::string::npos);
     CHECK(r.out.find("census buffer C0  92 slices\n") != std::string::npos);
     CHECK(r.out.find("BS2bc target loop      depth    9, II=1") != std::string::npos);

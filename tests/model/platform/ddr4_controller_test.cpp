@@ -53,6 +53,32 @@ TEST_CASE("DDR4 with CL raised to 30 in the platform file makes an idle row miss
   CHECK(lat == test::approx_ns(74.0625));
 }
 
+TEST_CASE("DDR4 BC4 chops still hold the data bus for tCCD_S = 4 tCK each: a 64 B read takes 2 of them", "[platform][ddr]") {
+  // BC4 moves 32 B per column command; 64 B = 2 chops x 4 tCK (not 2 x 2): ovh + (15 + 15 + 8) x 0.9375 ns
+  platform::ddr4_params bc4;
+  bc4.burst_length_beats = 4;
+  double lat = 0;
+  ddr_bench b([&](test::test_initiator& self) { lat = ns(self.read(row(1), 64).delay); }, bc4);
+  sc_core::sc_start();
+  CHECK(lat == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 8) * tck));
+}
+
+TEST_CASE("DDR4 request booked behind a later one of its bank gets no refreshed bank for free", "[platform][ddr]") {
+  // Temporal decoupling: A is booked first at 16 us (after refresh 2), B then at 15 us (before it),
+  // to another row of the same bank. B finds the bank as A left it (row open): a conflict after A,
+  // so it completes after A, not 60 ns after its arrival as if refresh 1 had just closed the bank.
+  double a_end = 0, b_end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    const sc_core::sc_time at_a(16000, sc_core::SC_NS), at_b(15000, sc_core::SC_NS);
+    a_end = ns(self.read(row(1), 64, nullptr, at_a).delay);
+    b_end = ns(self.read(row(2), 64, nullptr, at_b).delay);
+  });
+  sc_core::sc_start();
+  CHECK(a_end == test::approx_ns(16000 + ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b_end > a_end + (P.trp_cycles + P.trcd_cycles + P.cl_cycles) * tck);
+  CHECK(b.ddr.stats().row_conflicts == 1);
+}
+
 TEST_CASE("DDR4 row hit costs overhead + (CL + 4) tCK", "[platform][ddr]") {
   double lat = 0;
   ddr_bench b([&](test::test_initiator& self) {

@@ -378,17 +378,18 @@ TEST_CASE("final.yaml's auto choices keep the paper's on the R5-like camera: C0 
     const system::frame_outputs out = run_scene(kDefaultSceneName);
     CHECK(out.report["census_buffer_slices"].get<int>() == 92);
     CHECK(out.report["validity_lut"] == "bram");
-    CHECK(out.report["bram18k"].get<int>() == 1639);   // as the Memory_Opt. row (test_paper_rows.cpp)
+    CHECK(out.report["bram18k"].get<int>() == 1647);   // as the Memory_Opt. row (test_paper_rows.cpp)
 }
 
 TEST_CASE("validity_lut_in_bram: auto leaves a 1024 x 1024 frame's LUT out of BRAM, and the frame runs equal to the golden model", "[end_to_end]") {
-    // With the LUT in BRAM the buffers would need 2248 BRAM_18K of the device's 1824 (the error test
+    // With the LUT in BRAM the buffers would need 2264 BRAM_18K of the device's 1824 (the error test
     // below). Without it the reference pixel's label comes with its code from the census buffer,
     // whose 736 banks of 4 x 32 words of 24 + 12 bits (up to ~2600 lenses) take 2 RAMB18 each: 1472,
-    // plus the line buffer's 6 x 1 and the match channel's 2 (1024 x 16 bits).
+    // plus the image stripe's 16 (32 columns x 1024 rows of 8 bits, 2K x 9 each), the line
+    // buffer's 6 x 1 and the match channel's 2 (1024 x 16 bits).
     const system::frame_outputs out = run_scene("r5_default", {}, 1024, 1024);
     CHECK(out.report["validity_lut"] == "with_census_codes");
-    CHECK(out.report["bram18k"].get<int>() == 1480);
+    CHECK(out.report["bram18k"].get<int>() == 1496);
     CHECK(out.golden_equal);
 }
 
@@ -473,6 +474,14 @@ TEST_CASE("A frame whose census buffer cannot fit however it is banked is told t
         CHECK(what.find("however they are banked: keep the codes in DDR (plen_module.best_match.census_storage: ddr)") !=
               std::string::npos);
     }
+}
+
+TEST_CASE("Under a column scan of column blocks the depth map is written column by column, one write per slice", "[end_to_end]") {
+    // The small scene is 160 x 128: 160 columns of 128 x 4 bytes, each one contiguous run, so no
+    // stripe of results waits on chip for its last column; the map read back equals the golden one
+    const system::frame_outputs out = run("final.yaml");
+    CHECK(out.report["stages"]["depth_evaluation"]["transactions"].get<int>() == 160);
+    CHECK(out.golden_equal);
 }
 
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {

@@ -24,7 +24,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
 constexpr double kRow1Ms = 11192.96, kRow2Ms = 334.64, kRow3Ms = 771.20, kRow4Ms = 771.34, kRow5Ms = 453.73,
-                 kRow6Ms = 334.64, kRow8Ms = 21.409;
+                 kRow6Ms = 334.64, kRow8Ms = 21.389;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -42,7 +42,7 @@ void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_
 
 TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
-    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.41 ms: -21 %, see docs/paper.md
+    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.39 ms: -21 %, see docs/paper.md
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
     CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.01));
@@ -56,21 +56,22 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8175063 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8175063u);
+    // the worst case of the same design in its own process is pinned: 8171095 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171095u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 8175063u, 4281800u);   // 21.41 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 8171095u, 4277832u);   // 21.39 ms measured
 }
 
-TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1639, within 10 % of the paper's 1797", "[paper]") {
+TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
     // 92 x 512 census buffer in 23 x 32 banks = 736 banks x 2 RAMB18 (24-bit words in true dual
     // port) = 1472; the validity LUT, 512 x 512 entries of 10 bits (lens + 1 of up to 1023
-    // lenses, 0 = invalid) as 16 x 10 RAMB18 of 16K x 1 = 160; the line buffer 6 x 1; the match
-    // channel 1. The paper does not say how its buffers were partitioned; docs/paper.md.
-    CHECK(out.report["bram18k"].get<int>() == 1639);
+    // lenses, 0 = invalid) as 16 x 10 RAMB18 of 16K x 1 = 160; the image stripe, 32 columns x 512
+    // rows of 8 bits (Fig. 15b) as 8 RAMB18 of 2K x 9; the line buffer 6 x 1; the match channel 1.
+    // The paper does not say how its buffers were partitioned; docs/paper.md.
+    CHECK(out.report["bram18k"].get<int>() == 1647);
     CHECK(out.report["bram18k"].get<double>() == Approx(1797.0).epsilon(0.10));
 }
 

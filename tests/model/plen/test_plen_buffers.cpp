@@ -59,3 +59,26 @@ TEST_CASE("On a 2048-pixel slice the lens labels double the line buffer's BRAM_1
     CHECK(platform::bram18k_of(bram_params_of(image)) == 6);
     CHECK(platform::bram18k_of(bram_params_of(micro)) == 12);
 }
+
+TEST_CASE("A column scan of column blocks buffers one stripe of the image: 32 columns x 512 rows of 8 bits in 8 BRAM_18K", "[plen][bram]") {
+    // Fig. 15b: the stripe is read in one go and waits until the line buffer took its last column;
+    // 16384 bytes bind to RAMB18s of 2K x 9 (8 of them)
+    PlenDesign d = design_with(CensusNeighbourhood::image);
+    d.scan = ScanOrder::column_major;
+    d.memory.image_layout = ImageLayout::column_blocks;
+    d.memory.block_columns = 32;
+    const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, 512, 512, 512);
+    const auto it = std::find_if(specs.begin(), specs.end(), [](const BufferSpec& s) { return s.name == "image_stripe_buffer"; });
+    REQUIRE(it != specs.end());
+    CHECK(it->depth_words == 32 * 512);
+    CHECK(it->width_bits == 8);
+    CHECK(platform::bram18k_of(bram_params_of(*it)) == 8);
+}
+
+TEST_CASE("A row-major image needs no stripe buffer", "[plen][bram]") {
+    PlenDesign d = design_with(CensusNeighbourhood::image);
+    d.scan = ScanOrder::column_major;
+    d.memory.image_layout = ImageLayout::row_major;
+    const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, 512, 512, 512);
+    CHECK(std::none_of(specs.begin(), specs.end(), [](const BufferSpec& s) { return s.name == "image_stripe_buffer"; }));
+}
