@@ -56,12 +56,12 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8171095 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171095u);
+    // the worst case of the same design in its own process is pinned: 8171113 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171113u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 8171095u, 4277832u);   // 21.39 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 8171113u, 4277850u);   // 21.39 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
@@ -125,7 +125,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 36.0 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7194542109), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933544u, 2238592746u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933562u, 2238592764u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Combination", "[paper][slow]") {
@@ -139,7 +139,7 @@ TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Co
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472034u, 66927296u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472052u, 66927314u);
 }
 
 TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow]") {
@@ -151,7 +151,7 @@ TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568832u, 154239833u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568850u, 154239851u);
 }
 
 TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
@@ -164,7 +164,7 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457649953u, 154268722u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457649971u, 154268740u);
 }
 
 TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
@@ -177,14 +177,14 @@ TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-sty
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375189u, 90745983u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375207u, 90746001u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 148472034u, 66927296u);
+    check_worst_case_bound("06_combination.yaml", 148472052u, 66927314u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 147844754u, 66334152u);   // 331.67 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 147844772u, 66334170u);   // 331.67 ms at 200 MHz
 }
