@@ -62,7 +62,8 @@ unsigned bram18k_of(const bram_array_params& p) {
 unsigned bram_array::bram18k() const { return bram18k_of(p_); }
 
 unsigned bram_array::ports_per_cycle() const {
-  if (p_.partition == array_partition::complete) return std::numeric_limits<unsigned>::max();
+  // Registers: every element is read on its own, all in one cycle.
+  if (p_.partition == array_partition::complete) return static_cast<unsigned>(std::min<std::uint64_t>(p_.depth, std::numeric_limits<unsigned>::max()));
   return banks_ * p_.ports;  // per bank: 2 in true dual port (facts §2)
 }
 

@@ -114,6 +114,13 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));
   p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));
   p.column_bits = get_unsigned(cfg, "ddr4_controller.column_bits", between(1u, 20u));
+  // An AXI burst never crosses 4 KB, and the controller keeps a request inside one DRAM row: so a
+  // row (2^column_bits x bus width) must hold a 4 KB access.
+  if ((std::uint64_t{p.bus_width_bytes} << p.column_bits) < axi::axi_boundary_bytes)
+    fail_key(cfg, "ddr4_controller.column_bits",
+             "expected a DRAM row (2^column_bits x bus_width_bytes) of at least the " + std::to_string(axi::axi_boundary_bytes) +
+                 " bytes an AXI burst may span, got '" + std::to_string(p.column_bits) + "' (a row of " +
+                 std::to_string(std::uint64_t{p.bus_width_bytes} << p.column_bits) + " bytes)");
   p.queue_depth = get_unsigned(cfg, "ddr4_controller.queue_depth_entries", at_least(1u));
   // The controller + PHY overhead is the parameter, not the idle read it was calibrated from:
   // then slower DRAM timings (CL, tRCD, tCK) make every read slower, as on the board.

@@ -171,6 +171,13 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
                       where(line) + ": key 'ddr4_controller.bank_groups_count': expected a power of two, got '3'");
   }
+  {  // a DRAM row must hold a 4 KB AXI access: 2^8 x 8 bytes = 2 KB does not
+    const std::string text = edited("  column_bits:", "ddr4_controller", "8", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
+                      Catch::StartsWith(where(line) + ": key 'ddr4_controller.column_bits': expected a DRAM row") &&
+                          Catch::Contains("got '8' (a row of 2048 bytes)"));
+  }
   {  // DDR4 bursts are BL8 or the BC4 chop
     const std::string text = edited("  burst_length_beats:", "ddr4_controller", "3", line);
     const Config cfg = Config::parse(text, kPlatformFile);
