@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <csignal>
 #include <cstring>
 
@@ -16,15 +17,24 @@ struct Slot {
     volatile std::sig_atomic_t kind = 0;   // 0 free, 1 file, 2 empty directory; set after `path`
     char path[kPathBytes] = {};
 };
-std::array<Slot, kSlots> g_slots;   // the only global: see the header
+std::array<Slot, kSlots> g_slots;   // see the header: one of the two globals
+// Set by the first handler to run. A signal may come twice (coreutils' timeout sends it to the
+// process and to its group) and the second to another thread while the first handler cleans: that
+// one returns and lets the first finish. (With SA_RESETHAND the second took the default action
+// and ended the process before the files were removed.)
+std::atomic_flag g_cleaning = ATOMIC_FLAG_INIT;
 
 extern "C" void remove_on_signal(int sig) {
+    if (g_cleaning.test_and_set()) return;
     // Files first, then directories in registration order (a command registers the deepest first).
     for (Slot& s : g_slots)
         if (s.kind == 1) (void)::unlink(s.path);
     for (Slot& s : g_slots)
         if (s.kind == 2) (void)::rmdir(s.path);
-    std::signal(sig, SIG_DFL);
+    struct sigaction default_action {};
+    default_action.sa_handler = SIG_DFL;
+    sigemptyset(&default_action.sa_mask);
+    (void)sigaction(sig, &default_action, nullptr);
     std::raise(sig);
 }
 
@@ -36,7 +46,7 @@ void install_interrupt_cleanup() {
         action.sa_handler = remove_on_signal;
         sigemptyset(&action.sa_mask);
         for (int blocked : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, blocked);   // one cleanup at a time
-        action.sa_flags = SA_RESETHAND;
+        action.sa_flags = 0;   // installed until the process ends: see g_cleaning
         (void)sigaction(sig, &action, nullptr);
     }
 }

@@ -5,8 +5,8 @@
 // exit status still says which signal ended the process.
 //
 // A signal handler can read nothing but process-wide state, so the paths live in one fixed table
-// (the process's only global, written by the main thread, read by the handler with unlink(2) and
-// rmdir(2), which are async-signal-safe).
+// (with the flag that lets only the first handler clean up, the process's only globals; written by
+// the main thread, read by the handler with unlink(2) and rmdir(2), which are async-signal-safe).
 #include <cstddef>
 #include <string>
 

@@ -56,13 +56,56 @@ tx_recorder::track tx_recorder::add_track(const std::string& process, const std:
     return tracks_.size() - 1;
 }
 
-bool tx_recorder::admit() {
-    if (event_limit_count_ != 0 && events_written_ >= event_limit_count_) {
-        ++events_dropped_;
-        return false;
+void tx_recorder::emit(event e) {
+    e.order = next_order_++;
+    if (event_limit_count_ == 0) {
+        write_event(e);
+        ++events_written_;
+        return;
     }
-    ++events_written_;
-    return true;
+    // Keep the earliest-starting events: one that starts after all kept ones is dropped at once.
+    if (kept_.size() == event_limit_count_) {
+        ++events_dropped_;
+        if (!starts_later{}(e, kept_.top())) return;
+        kept_.pop();
+    }
+    kept_.push(std::move(e));
+}
+
+void tx_recorder::write_event(const event& e) {
+    track_state& s = tracks_[e.t];
+    if (e.instant) {
+        if (s.lanes.empty()) s.lanes.push_back({next_tid_++, 0, false});
+        lane& l = s.lanes.front();
+        l.used = true;
+        put(first_event_ ? "{\"ph\":\"i\",\"s\":\"t\",\"pid\":" : ",\n{\"ph\":\"i\",\"s\":\"t\",\"pid\":");
+        first_event_ = false;
+        put_uint(static_cast<std::uint64_t>(s.pid));
+        put(",\"tid\":");
+        put_uint(static_cast<std::uint64_t>(l.tid));
+        put(",\"name\":\"");
+        put(e.name.c_str());
+        put("\",\"ts\":");
+        put_us(e.start_ps);
+        put("}");
+        return;
+    }
+    lane& l = lane_for(s, e.start_ps);
+    l.used = true;
+    l.end_ps = std::max(l.end_ps, e.end_ps);
+    put(first_event_ ? "{\"ph\":\"X\",\"pid\":" : ",\n{\"ph\":\"X\",\"pid\":");
+    first_event_ = false;
+    put_uint(static_cast<std::uint64_t>(s.pid));
+    put(",\"tid\":");
+    put_uint(static_cast<std::uint64_t>(l.tid));
+    put(",\"name\":\"");
+    put(e.name.c_str());
+    put("\",\"ts\":");
+    put_us(e.start_ps);
+    put(",\"dur\":");
+    put_us(e.end_ps - e.start_ps);
+    put(e.args_json.c_str());
+    put("}");
 }
 
 tx_recorder::lane& tx_recorder::lane_for(track_state& s, std::uint64_t start_ps) {
@@ -79,31 +122,12 @@ void tx_recorder::slice(track t, const char* name, const sc_core::sc_time& start
                         std::initializer_list<tx_arg> args) {
     const std::uint64_t start_ps = to_ps(start), end_ps = std::max(start_ps, to_ps(end));
     flush_levels_closed_before(end_ps);   // a slice is an event of the time it closes
-    if (!admit()) return;
-    track_state& s = tracks_[t];
-    lane& l = lane_for(s, start_ps);
-    l.used = true;
-    l.end_ps = std::max(l.end_ps, end_ps);
-    write_slice(s.pid, l.tid, name, start_ps, end_ps, args);
+    emit({start_ps, end_ps, 0, t, false, name, args_json(args)});
 }
 
 void tx_recorder::instant(track t, const char* name, const sc_core::sc_time& at) {
     flush_levels_closed_before(to_ps(at));
-    if (!admit()) return;
-    track_state& s = tracks_[t];
-    if (s.lanes.empty()) s.lanes.push_back({next_tid_++, 0, false});
-    lane& l = s.lanes.front();
-    l.used = true;
-    put(first_event_ ? "{\"ph\":\"i\",\"s\":\"t\",\"pid\":" : ",\n{\"ph\":\"i\",\"s\":\"t\",\"pid\":");
-    first_event_ = false;
-    put_uint(static_cast<std::uint64_t>(s.pid));
-    put(",\"tid\":");
-    put_uint(static_cast<std::uint64_t>(l.tid));
-    put(",\"name\":\"");
-    put(name);
-    put("\",\"ts\":");
-    put_us(to_ps(at));
-    put("}");
+    emit({to_ps(at), to_ps(at), 0, t, true, name, {}});
 }
 
 void tx_recorder::level(track t, bool high, const sc_core::sc_time& at, const char* name) {
@@ -141,63 +165,46 @@ void tx_recorder::flush_level(track_state& s) {
     if (!s.level_pending) return;
     s.level_pending = false;
     --pending_levels_;
-    if (!admit()) return;
-    lane& l = lane_for(s, s.level_start_ps);
-    l.used = true;
-    l.end_ps = std::max(l.end_ps, s.level_end_ps);
-    write_slice(s.pid, l.tid, s.level_name, s.level_start_ps, s.level_end_ps, {});
+    emit({s.level_start_ps, s.level_end_ps, 0, static_cast<track>(&s - tracks_.data()), false, s.level_name, {}});
 }
 
-void tx_recorder::write_slice(int pid, int tid, const char* name, std::uint64_t start_ps, std::uint64_t end_ps,
-                              std::initializer_list<tx_arg> args) {
-    put(first_event_ ? "{\"ph\":\"X\",\"pid\":" : ",\n{\"ph\":\"X\",\"pid\":");
-    first_event_ = false;
-    put_uint(static_cast<std::uint64_t>(pid));
-    put(",\"tid\":");
-    put_uint(static_cast<std::uint64_t>(tid));
-    put(",\"name\":\"");
-    put(name);
-    put("\",\"ts\":");
-    put_us(start_ps);
-    put(",\"dur\":");
-    put_us(end_ps - start_ps);
-    if (args.size() != 0) {
-        put(",\"args\":{");
-        bool first = true;
-        for (const tx_arg& a : args) {
-            put(first ? "\"" : ",\"");
-            first = false;
-            put(a.key);
-            put("\":");
-            switch (a.type) {
-                case tx_arg::kind::unsigned_int: put_uint(a.value); break;
-                case tx_arg::kind::hex: {
-                    char digits[24];
-                    const auto r = std::to_chars(digits, digits + sizeof digits - 1, a.value, 16);
-                    *r.ptr = '\0';
-                    put("\"0x");
-                    put(digits);
-                    put("\"");
-                    break;
-                }
-                case tx_arg::kind::time_ns: {   // ps -> ns with 3 decimals
-                    char digits[32];
-                    const int n = std::snprintf(digits, sizeof digits, "%llu.%03llu",
-                                                static_cast<unsigned long long>(a.value / 1000),
-                                                static_cast<unsigned long long>(a.value % 1000));
-                    if (n > 0) put(digits);
-                    break;
-                }
-                case tx_arg::kind::text:
-                    put("\"");
-                    put(a.text_value);
-                    put("\"");
-                    break;
+std::string tx_recorder::args_json(std::initializer_list<tx_arg> args) {
+    if (args.size() == 0) return {};
+    std::string out = ",\"args\":{";
+    bool first = true;
+    for (const tx_arg& a : args) {
+        out += first ? "\"" : ",\"";
+        first = false;
+        out += a.key;
+        out += "\":";
+        char digits[32];
+        switch (a.type) {
+            case tx_arg::kind::unsigned_int: {
+                const auto r = std::to_chars(digits, digits + sizeof digits, a.value);
+                out.append(digits, r.ptr);
+                break;
             }
+            case tx_arg::kind::hex: {
+                const auto r = std::to_chars(digits, digits + sizeof digits, a.value, 16);
+                out += "\"0x";
+                out.append(digits, r.ptr);
+                out += "\"";
+                break;
+            }
+            case tx_arg::kind::time_ns: {   // ps -> ns with 3 decimals
+                const int n = std::snprintf(digits, sizeof digits, "%llu.%03llu", static_cast<unsigned long long>(a.value / 1000),
+                                            static_cast<unsigned long long>(a.value % 1000));
+                if (n > 0) out.append(digits, static_cast<std::size_t>(n));
+                break;
+            }
+            case tx_arg::kind::text:
+                out += "\"";
+                out += a.text_value;
+                out += "\"";
+                break;
         }
-        put("}");
     }
-    put("}");
+    return out + "}";
 }
 
 void tx_recorder::put(const char* s) { std::fputs(s, file_); }
@@ -227,6 +234,14 @@ void tx_recorder::commit(const sc_core::sc_time& end) {
             s.level_end_ps = std::max(end_ps, s.level_start_ps);
         }
         flush_level(s);
+    }
+    if (event_limit_count_ != 0) {   // the kept events in order of their start: lanes as they overlap
+        std::vector<event> kept;
+        kept.reserve(kept_.size());
+        for (; !kept_.empty(); kept_.pop()) kept.push_back(kept_.top());
+        std::sort(kept.begin(), kept.end(), starts_later{});
+        for (const event& e : kept) write_event(e);
+        events_written_ = kept.size();
     }
     // Track names: one process per group, one thread per lane that holds events.
     std::vector<bool> process_used(processes_.size(), false);

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <initializer_list>
+#include <queue>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,10 @@ public:
     using track = std::size_t;
 
     // Opens the partial file; throws InputError (naming the path) when it cannot be created.
-    // event_limit_count 0 = no limit; otherwise slices and instants after that many are dropped
-    // and the file says so ("otherData": truncated, events_dropped).
+    // event_limit_count 0 = no limit; otherwise the file keeps the event_limit_count events that
+    // start first (a prefix in time: the modules book transactions ahead of simulated time, so the
+    // order of recording is not the order of time), held until commit, and says how many it
+    // dropped ("otherData": truncated, events_dropped).
     explicit tx_recorder(std::string path, std::uint64_t event_limit_count = 0);
     ~tx_recorder();
     tx_recorder(const tx_recorder&) = delete;
@@ -87,14 +90,26 @@ private:
     };
 
     std::uint64_t to_ps(const sc_core::sc_time& t) const;
-    bool admit();   // false once the limit is reached (counts the dropped event)
+    // One event: written at once without a limit; under a limit kept among the earliest-starting.
+    struct event {
+        std::uint64_t start_ps, end_ps, order;
+        track t;
+        bool instant;
+        std::string name, args_json;
+    };
+    struct starts_later {
+        bool operator()(const event& a, const event& b) const {
+            return a.start_ps != b.start_ps ? a.start_ps < b.start_ps : a.order < b.order;
+        }
+    };
+    void emit(event e);
+    void write_event(const event& e);
+    static std::string args_json(std::initializer_list<tx_arg> args);
     lane& lane_for(track_state& s, std::uint64_t start_ps);
     void flush_level(track_state& s);
     // Writes the pending levels that closed before `ps`: they can no longer reopen, and an event of
     // a later time must not take their place under the event limit.
     void flush_levels_closed_before(std::uint64_t ps);
-    void write_slice(int pid, int tid, const char* name, std::uint64_t start_ps, std::uint64_t end_ps,
-                     std::initializer_list<tx_arg> args);
     void put(const char* s);
     void put_us(std::uint64_t ps);   // microseconds with 6 decimals (exact ps)
     void put_uint(std::uint64_t v);
@@ -104,6 +119,8 @@ private:
     std::vector<char> buffer_;
     std::uint64_t event_limit_count_;
     std::uint64_t events_written_ = 0, events_dropped_ = 0;
+    std::priority_queue<event, std::vector<event>, starts_later> kept_;   // under a limit: the latest start on top
+    std::uint64_t next_order_ = 0;
     std::size_t pending_levels_ = 0;   // tracks with level_pending set
     std::vector<std::string> processes_;   // index + 1 = pid
     std::vector<track_state> tracks_;

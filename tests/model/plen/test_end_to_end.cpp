@@ -112,9 +112,13 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 313320 -> 313280: the driver runs the timer cascaded (64 bits): one more register write
     // before ap_start starts the frame 64 cycles later, and its DDR traffic meets the refresh
     // schedule (tREFI, from time 0) at another phase. Without that write the count is unchanged.
+    // 313280 -> 312306 (2026-12-13): the depth map of a column-block scan is written column by
+    // column (the last stripe's write no longer ends the frame), the depth loop's fill is charged
+    // as its drain after the last slice (+18), and a DDR request booked behind a later one of its
+    // bank no longer finds the bank refreshed.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 313280);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 312306);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -125,7 +129,9 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // The census reads wait on refreshes, which fall at fixed times, so the read stream locks to the
     // refresh schedule and a start 64 cycles later ends at the same time: 64 cycles fewer. With
     // ddr4_controller.trefi_ns = 1e9 (no refresh) the count does not depend on the start.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160046);
+    // 94160046 -> 94160064 (2026-12-13): the depth loop's fill is charged as its drain after the
+    // last slice, where it delays the frame's end (depth 19 - II 1 = 18 cycles).
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160064);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -160,8 +166,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (313280 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 313280);
+    // slower than the pinned partitioned run (312306 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 312306);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {

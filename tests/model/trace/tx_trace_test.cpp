@@ -93,7 +93,7 @@ TEST_CASE("The transaction trace is trace-event JSON with named tracks and the r
     REQUIRE(r.trace["traceEvents"].is_array());
     CHECK_FALSE(r.trace["otherData"]["truncated"].get<bool>());
     // Tracing does not move time: the pinned cycle count of test_end_to_end.cpp.
-    CHECK(r.out.report["execution_cycles"].get<std::uint64_t>() == 313280);
+    CHECK(r.out.report["execution_cycles"].get<std::uint64_t>() == 312306);
 
     const track_names n = names_of(r.trace);
     REQUIRE(n.pid.count("Plen-Module"));
@@ -287,7 +287,7 @@ TEST_CASE("Recorder: overlapping slices go to lanes, levels merge across a time 
         rec.level(b, false, sc_time(3, SC_NS));
         rec.level(b, true, sc_time(3, SC_NS));   // same time step: one slice 1..4 ns
         rec.level(b, false, sc_time(4, SC_NS));
-        rec.instant(b, "late", sc_time(5, SC_NS));   // the 5th event: dropped
+        rec.instant(b, "late", sc_time(50, SC_NS));   // of the 5 events the one that starts last: dropped
         rec.commit(sc_time(30, SC_NS));
         CHECK(rec.events_written() == 4);
         CHECK(rec.events_dropped() == 1);
@@ -301,14 +301,41 @@ TEST_CASE("Recorder: overlapping slices go to lanes, levels merge across a time 
     std::vector<nlohmann::json> x;
     for (const auto& e : j["traceEvents"])
         if (e["ph"] == "X") x.push_back(e);
+    // Under a limit the kept events are written in order of their start: read 0, busy 1, read 5, read 10.
     REQUIRE(x.size() == 4);
     CHECK(x[0]["tid"] == lane1);
     CHECK(x[0]["args"]["address"] == "0xff");
     CHECK(x[0]["args"]["latency_ns"].get<double>() == Approx(0.937));
-    CHECK(x[1]["tid"] == lane2);
-    CHECK(x[2]["tid"] == lane1);
-    CHECK(ps_of_us(x[3]["ts"].get<double>()) == 1000);
-    CHECK(ps_of_us(x[3]["dur"].get<double>()) == 3000);
+    CHECK(ps_of_us(x[1]["ts"].get<double>()) == 1000);
+    CHECK(ps_of_us(x[1]["dur"].get<double>()) == 3000);
+    CHECK(x[2]["tid"] == lane2);
+    CHECK(x[3]["tid"] == lane1);
     CHECK(n.pid.count("stage \"x\"") == 1);   // names are escaped
+    fs::remove_all(dir);
+}
+
+TEST_CASE("Recorder: under a limit the events that start first are kept, whatever order they were recorded in", "[trace]") {
+    // A module books transactions ahead of simulated time: the slice at 100 ns is recorded first,
+    // then two that start earlier. With room for 2 the file holds 0 ns and 10 ns, not 100 ns.
+    const fs::path dir = scratch_dir("recorder_prefix");
+    const fs::path path = dir / "t.json";
+    using sc_core::sc_time;
+    using sc_core::SC_NS;
+    {
+        trace::tx_recorder rec(path.string(), 2);
+        const auto a = rec.add_track("port", "read");
+        const auto b = rec.add_track("port", "write");
+        rec.slice(a, "read", sc_time(100, SC_NS), sc_time(110, SC_NS));
+        rec.slice(b, "write", sc_time(0, SC_NS), sc_time(5, SC_NS));
+        rec.slice(a, "read", sc_time(10, SC_NS), sc_time(20, SC_NS));
+        rec.commit(sc_time(200, SC_NS));
+        CHECK(rec.events_written() == 2);
+        CHECK(rec.events_dropped() == 1);
+    }
+    const nlohmann::json j = read_json(path);
+    std::vector<std::uint64_t> starts;
+    for (const auto& e : j["traceEvents"])
+        if (e["ph"] == "X") starts.push_back(ps_of_us(e["ts"].get<double>()));
+    CHECK(starts == std::vector<std::uint64_t>{0, 10'000});
     fs::remove_all(dir);
 }
