@@ -74,27 +74,15 @@ void tx_recorder::emit(event e) {
 
 void tx_recorder::write_event(const event& e) {
     track_state& s = tracks_[e.t];
-    if (e.instant) {
-        if (s.lanes.empty()) s.lanes.push_back({next_tid_++, 0, false});
-        lane& l = s.lanes.front();
-        l.used = true;
-        put(first_event_ ? "{\"ph\":\"i\",\"s\":\"t\",\"pid\":" : ",\n{\"ph\":\"i\",\"s\":\"t\",\"pid\":");
-        first_event_ = false;
-        put_uint(static_cast<std::uint64_t>(s.pid));
-        put(",\"tid\":");
-        put_uint(static_cast<std::uint64_t>(l.tid));
-        put(",\"name\":\"");
-        put(e.name.c_str());
-        put("\",\"ts\":");
-        put_us(e.start_ps);
-        put("}");
-        return;
-    }
-    lane& l = lane_for(s, e.start_ps);
+    // An instant sits on the track's first lane; a slice on the first lane free at its start.
+    if (e.instant && s.lanes.empty()) s.lanes.push_back({next_tid_++, 0, false});
+    lane& l = e.instant ? s.lanes.front() : lane_for(s, e.start_ps);
     l.used = true;
-    l.end_ps = std::max(l.end_ps, e.end_ps);
-    put(first_event_ ? "{\"ph\":\"X\",\"pid\":" : ",\n{\"ph\":\"X\",\"pid\":");
+    if (!e.instant) l.end_ps = std::max(l.end_ps, e.end_ps);
+    const char* head = e.instant ? "{\"ph\":\"i\",\"s\":\"t\",\"pid\":" : "{\"ph\":\"X\",\"pid\":";
+    if (!first_event_) put(",\n");
     first_event_ = false;
+    put(head);
     put_uint(static_cast<std::uint64_t>(s.pid));
     put(",\"tid\":");
     put_uint(static_cast<std::uint64_t>(l.tid));
@@ -102,9 +90,11 @@ void tx_recorder::write_event(const event& e) {
     put(e.name.c_str());
     put("\",\"ts\":");
     put_us(e.start_ps);
-    put(",\"dur\":");
-    put_us(e.end_ps - e.start_ps);
-    put(e.args_json.c_str());
+    if (!e.instant) {
+        put(",\"dur\":");
+        put_us(e.end_ps - e.start_ps);
+        put(e.args_json.c_str());
+    }
     put("}");
 }
 
