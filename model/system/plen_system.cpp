@@ -183,8 +183,10 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
             if (b.name != "census_buffer") continue;
             // Its bits alone, packed without any partitioning, against the whole device: a frame
             // whose C0 slices do not fit even so (a tall frame, a large lens) needs the codes in DDR.
-            constexpr std::uint64_t kBram18kBits = 18 * 1024;
-            const std::uint64_t packed = (b.array->params().depth * b.array->params().width_bits + kBram18kBits - 1) / kBram18kBits;
+            std::uint64_t ramb18_bits = 0;   // the RAMB18's capacity, from its aspect ratios (2K x 9)
+            for (const platform::bram_aspect& a : platform::bram_aspects(platform::bram_kind::ramb18))
+                ramb18_bits = std::max<std::uint64_t>(ramb18_bits, std::uint64_t{a.depth} * a.width_bits);
+            const std::uint64_t packed = (b.array->params().depth * b.array->params().width_bits + ramb18_bits - 1) / ramb18_bits;
             const std::uint64_t others = top.plen.bram18k() - b.array->bram18k();
             if (packed + others > available)
                 census_banks = "; the census buffer's " + std::to_string(b.array->params().depth) + " words of " +
