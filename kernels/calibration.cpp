@@ -125,30 +125,9 @@ struct XmlReader {
     }
 };
 
-// The file's text in UTF-8, the only encoding tinyxml2 reads (it ignores the declaration, so a
-// Latin-1 "µm" would not match its spelling and the length would be taken as pixels). A Latin-1 or
-// windows-1252 file is converted; UTF-16 and other declared encodings are refused.
-std::string as_utf8(const std::string& text, const std::string& name) {
-    const auto starts = [&](std::size_t at, std::string_view prefix) { return text.compare(at, prefix.size(), prefix) == 0; };
-    // With a byte-order mark, or without one: '<' is the first character and has a zero byte beside it.
-    using namespace std::string_view_literals;
-    if (starts(0, "\xFF\xFE"sv) || starts(0, "\xFE\xFF"sv) || starts(0, "<\0"sv) || starts(0, "\0<"sv))
-        throw InputError(located(name, 0, "is UTF-16; save it as UTF-8"));
-    const std::size_t start = starts(0, "\xEF\xBB\xBF"sv) ? 3 : 0;   // a UTF-8 byte-order mark
-    if (!starts(start, "<?xml"sv)) return text;
-    const std::string declaration = text.substr(start, text.find("?>", start) - start);
-    static const std::regex encoding_attribute(R"(\sencoding\s*=\s*["']([^"']*)["'])");
-    std::smatch match;
-    if (!std::regex_search(declaration, match, encoding_attribute)) return text;
-    std::string encoding = match[1].str();
-    std::transform(encoding.begin(), encoding.end(), encoding.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (encoding == "utf-8" || encoding == "utf8" || encoding == "us-ascii" || encoding == "ascii") return text;
-    constexpr std::string_view latin1[] = {"iso-8859-1", "iso8859-1", "iso_8859-1", "latin1", "latin-1", "l1", "windows-1252", "cp1252"};
-    if (std::find(std::begin(latin1), std::end(latin1), encoding) == std::end(latin1))
-        throw InputError(located(name, 1, "the XML declaration names encoding '" + match[1].str() +
-                                              "'; plensim reads UTF-8, ISO-8859-1 or windows-1252: save it as UTF-8"));
-    // Latin-1 byte b is U+00b. windows-1252's 0x80..0x9F (curly quotes, dashes) are taken as the
-    // Latin-1 controls: they can only matter in comments, as no value or unit spells with them.
+// Latin-1 byte b is U+00b. windows-1252's 0x80..0x9F (curly quotes, dashes) are taken as the
+// Latin-1 controls: they can only matter in comments, as no value or unit spells with them.
+std::string latin1_to_utf8(const std::string& text) {
     std::string utf8;
     utf8.reserve(text.size() + text.size() / 8);
     for (const char ch : text) {
@@ -161,6 +140,72 @@ std::string as_utf8(const std::string& text, const std::string& name) {
         }
     }
     return utf8;
+}
+
+// The offset of the first byte that does not belong to a well-formed UTF-8 sequence (RFC 3629:
+// no overlong forms, no surrogates, nothing above U+10FFFF), or npos when the text is UTF-8.
+std::size_t first_invalid_utf8(const std::string& text) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto b = static_cast<unsigned char>(text[i]);
+        std::size_t length = 0;
+        unsigned char low = 0x80, high = 0xBF;   // the range of the second byte
+        if (b < 0x80) length = 1;
+        else if (b >= 0xC2 && b <= 0xDF) length = 2;
+        else if (b >= 0xE0 && b <= 0xEF) { length = 3; if (b == 0xE0) low = 0xA0; if (b == 0xED) high = 0x9F; }
+        else if (b >= 0xF0 && b <= 0xF4) { length = 4; if (b == 0xF0) low = 0x90; if (b == 0xF4) high = 0x8F; }
+        else return i;
+        if (i + length > text.size()) return i;
+        for (std::size_t k = 1; k < length; ++k) {
+            const auto c = static_cast<unsigned char>(text[i + k]);
+            if (c < (k == 1 ? low : 0x80) || c > (k == 1 ? high : 0xBF)) return i;
+        }
+        i += length;
+    }
+    return std::string::npos;
+}
+
+// The file's text in UTF-8, the only encoding tinyxml2 reads (it ignores the declaration, so a
+// Latin-1 "µm" would not match its spelling and the length would be taken as pixels). A Latin-1 or
+// windows-1252 file is converted, and so is a file without an encoding declaration whose bytes are
+// not UTF-8 (it cannot be UTF-8, and a Windows tool's "ANSI" text is the common case). A file that
+// declares UTF-8 but is not, UTF-16 and other declared encodings are refused.
+std::string as_utf8(const std::string& text, const std::string& name) {
+    const auto starts = [&](std::size_t at, std::string_view prefix) { return text.compare(at, prefix.size(), prefix) == 0; };
+    // With a byte-order mark, or without one: '<' is the first character and has a zero byte beside it.
+    using namespace std::string_view_literals;
+    if (starts(0, "\xFF\xFE"sv) || starts(0, "\xFE\xFF"sv) || starts(0, "<\0"sv) || starts(0, "\0<"sv))
+        throw InputError(located(name, 0, "is UTF-16; save it as UTF-8"));
+    const bool utf8_mark = starts(0, "\xEF\xBB\xBF"sv);
+    const std::size_t start = utf8_mark ? 3 : 0;
+    std::string encoding;   // lower case; empty without a declaration naming one
+    std::string declared;   // as written
+    if (starts(start, "<?xml"sv)) {
+        const std::string declaration = text.substr(start, text.find("?>", start) - start);
+        static const std::regex encoding_attribute(R"(\sencoding\s*=\s*["']([^"']*)["'])");
+        std::smatch match;
+        if (std::regex_search(declaration, match, encoding_attribute)) {
+            declared = match[1].str();
+            encoding = declared;
+            std::transform(encoding.begin(), encoding.end(), encoding.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        }
+    }
+    constexpr std::string_view latin1[] = {"iso-8859-1", "iso8859-1", "iso_8859-1", "latin1", "latin-1", "l1", "windows-1252", "cp1252"};
+    if (std::find(std::begin(latin1), std::end(latin1), encoding) != std::end(latin1)) return latin1_to_utf8(text);
+    const bool declared_utf8 = encoding == "utf-8" || encoding == "utf8" || encoding == "us-ascii" || encoding == "ascii";
+    if (!encoding.empty() && !declared_utf8)
+        throw InputError(located(name, 1, "the XML declaration names encoding '" + declared +
+                                              "'; plensim reads UTF-8, ISO-8859-1 or windows-1252: save it as UTF-8"));
+    const std::size_t bad = first_invalid_utf8(text);
+    if (bad == std::string::npos) return text;
+    if (declared_utf8 || utf8_mark) {
+        const int line = static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n')) + 1;
+        char byte[8];
+        std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+        throw InputError(located(name, line, std::string("is marked UTF-8 but byte ") + byte +
+                                                 " is not UTF-8; declare its real encoding or save it as UTF-8"));
+    }
+    return latin1_to_utf8(text);
 }
 
 }  // namespace

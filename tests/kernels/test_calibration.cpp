@@ -266,6 +266,30 @@ TEST_CASE("A calibration declared ISO-8859-1 is read as Latin-1: its micrometre 
                       Contains("has units '\u00b5m'"));
 }
 
+TEST_CASE("A calibration without an encoding declaration whose bytes are not UTF-8 is read as Latin-1", "[calibration]") {
+    // Byte 0xB5 alone is no UTF-8 sequence, so the file cannot be UTF-8; as Latin-1 it is µ, and the
+    // metric length is refused instead of being taken as pixels. Line 6: the root, <offset> over
+    // four lines, then <diameter>.
+    const std::string xml = calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"\xB5m\">");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "ansi.xml"),
+                      "ansi.xml:6: element <diameter> has units '\u00b5m'; plensim needs it in pix");
+}
+
+TEST_CASE("A calibration declared UTF-8 with a byte that is not UTF-8 is an error naming its line", "[calibration]") {
+    CHECK_THROWS_WITH(parse_calibration_xml_text(declared_calibration("UTF-8", "\xB5m"), "mislabelled.xml"),
+                      "mislabelled.xml:7: is marked UTF-8 but byte 0xB5 is not UTF-8; declare its real encoding or save it as UTF-8");
+    // A byte-order mark marks the file UTF-8 as well (line 6: no declaration).
+    const std::string marked = "\xEF\xBB\xBF" + calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"\xB5m\">");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(marked, "bom.xml"), Contains("bom.xml:6: is marked UTF-8 but byte 0xB5"));
+}
+
+TEST_CASE("A calibration in UTF-8 with its micrometre sign is refused as a length", "[calibration]") {
+    // U+00B5 in UTF-8 is C2 B5, and U+03BC (Greek mu) CE BC: both are spellings of the micrometre.
+    for (const char* units : {"\xC2\xB5m", "\xCE\xBCm"})
+        CHECK_THROWS_WITH(parse_calibration_xml_text(declared_calibration("utf-8", units), "utf8.xml"),
+                          Contains("utf8.xml:7: element <diameter> has units"));
+}
+
 TEST_CASE("A calibration declared latin1 with a windows-1252 dash in a comment reads as its values", "[calibration]") {
     std::string xml = declared_calibration("latin1", "pix");
     xml.insert(xml.find("<RayCalibData"), "<!-- R5 \x96 lab copy -->\n");   // 0x96: an en dash in windows-1252
