@@ -102,7 +102,7 @@ void census_stage::read_image() {
         // A slice without runs of its own arrived with the first slice of its stripe.
         f_.image_ready[static_cast<std::size_t>(s)] =
             runs.empty() && s > 0 ? f_.image_ready[static_cast<std::size_t>(s - 1)] : ready;
-        f_.image_in.publish(s + 1);
+        f_.image_in.publish(s + 1, f_.image_ready[static_cast<std::size_t>(s)]);
     }
 }
 
@@ -172,7 +172,7 @@ void census_stage::transform() {
             st.bytes += codes.size();
         }
         f_.census_ready[static_cast<std::size_t>(s)] = ready;
-        f_.census_out.publish(s + 1);
+        f_.census_out.publish(s + 1, ready);
     }
     st.end_time = sc_core::sc_time_stamp();
 }

@@ -154,9 +154,14 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
 
 void plen_module::trace(sc_core::sc_trace_file* tf) {
     if (!tf) return;
-    frame_.image_in.trace_into(&occ_image_);
-    frame_.census_out.trace_into(&occ_census_);
-    frame_.match_out.trace_into(&occ_match_);
+    frame_.image_in.trace_into(&occupancy_trace_, 0);
+    frame_.census_out.trace_into(&occupancy_trace_, 1);
+    frame_.match_out.trace_into(&occupancy_trace_, 2);
+    sc_core::sc_spawn_options options;   // applies the booked occupancy changes at their own times
+    options.spawn_method();
+    options.dont_initialize();
+    options.set_sensitivity(&occupancy_trace_.event());
+    sc_core::sc_spawn([this] { occupancy_trace_.apply(); }, (std::string(basename()) + "_occupancy_trace").c_str(), &options);
     sc_core::sc_trace(tf, busy_pp_, "plen.preprocessing.busy");
     sc_core::sc_trace(tf, busy_ct_, "plen.census.busy");
     sc_core::sc_trace(tf, busy_bm_, "plen.best_match.busy");
@@ -166,9 +171,9 @@ void plen_module::trace(sc_core::sc_trace_file* tf) {
     sc_core::sc_trace(tf, stalled_de_, "plen.depth_evaluation.stalled");
     sc_core::sc_trace(tf, blocked_ct_, "plen.census.blocked");
     sc_core::sc_trace(tf, blocked_bm_, "plen.best_match.blocked");
-    sc_core::sc_trace(tf, occ_image_, "plen.channel.image_line_buffer.slices");
-    sc_core::sc_trace(tf, occ_census_, "plen.channel.census.slices");
-    sc_core::sc_trace(tf, occ_match_, "plen.channel.matches.slices");
+    sc_core::sc_trace(tf, occupancy_trace_.value(0), "plen.channel.image_line_buffer.slices");
+    sc_core::sc_trace(tf, occupancy_trace_.value(1), "plen.channel.census.slices");
+    sc_core::sc_trace(tf, occupancy_trace_.value(2), "plen.channel.matches.slices");
     sc_core::sc_trace(tf, ap_start_, "plen.ap_start");
     sc_core::sc_trace(tf, ap_done_, "plen.ap_done");
     sc_core::sc_trace(tf, interrupt, "plen.interrupt");

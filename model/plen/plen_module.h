@@ -92,9 +92,9 @@ private:
         busy_de_{"busy_depth"}, ap_start_{"ap_start"}, ap_done_{"ap_done"};
     sc_core::sc_signal<bool> stalled_ct_{"stalled_census"}, stalled_bm_{"stalled_best_match"}, stalled_de_{"stalled_depth"};
     sc_core::sc_signal<bool> blocked_ct_{"blocked_census"}, blocked_bm_{"blocked_best_match"};
-    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_image_{"occupancy_image"};
-    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_census_{"occupancy_census"};
-    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> occ_match_{"occupancy_matches"};
+    // Slices held by the image line buffer (0), the census channel (1) and the match channel (2),
+    // each rising when the slice's data has arrived; booked only when traced.
+    trace::timeline occupancy_trace_{3, 0};
     void observe_for_trace();   // the transaction-trace observer (a method spawned only when tracing)
     trace::tx_recorder* tx_ = nullptr;
     std::array<std::size_t, 4> tx_stage_tracks_{};

@@ -9,6 +9,8 @@
 
 #include <systemc>
 
+#include "model/trace/timeline.h"
+
 namespace plensim::plen {
 
 class slice_channel {
@@ -27,30 +29,34 @@ public:
     void wait_for_space(int index) {
         while (capacity_ > 0 && index - released_ >= capacity_) sc_core::wait(changed_);
     }
-    void publish(int slices_complete) {
+    // The first `slices_complete` slices are booked; their data is in the buffer at `data_at` (a
+    // read or write still in flight completes later than the booking), which is when the traced
+    // occupancy rises. The consumer waits for the data itself (frame_context's ready times).
+    void publish(int slices_complete, const sc_core::sc_time& data_at = sc_core::SC_ZERO_TIME) {   // default: now
+        if (occupancy_trace_) occupancy_trace_->add_at(trace_channel_, data_at, slices_complete - produced_);
         produced_ = slices_complete;
         changed_.notify(sc_core::SC_ZERO_TIME);
-        trace_occupancy();
     }
-    // Optional VCD signal of the occupancy (nullptr: off, free).
-    void trace_into(sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS>* signal) { occupancy_signal_ = signal; }
+    // Optional VCD value of the occupancy (nullptr: off, free): channel `channel` of `timeline`.
+    void trace_into(trace::timeline* timeline, std::size_t channel) {
+        occupancy_trace_ = timeline;
+        trace_channel_ = channel;
+    }
     // Consumer: blocks until the first `count` slices are complete.
     void wait_for(int count) {
         while (produced_ < count) sc_core::wait(changed_);
     }
     void release(int slices_released) {
         if (slices_released > released_) {
+            if (occupancy_trace_) occupancy_trace_->add_at(trace_channel_, sc_core::sc_time_stamp(), released_ - slices_released);
             released_ = slices_released;
             changed_.notify(sc_core::SC_ZERO_TIME);
-            trace_occupancy();
         }
     }
 
 private:
-    void trace_occupancy() {
-        if (occupancy_signal_) occupancy_signal_->write(occupancy());
-    }
-    sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS>* occupancy_signal_ = nullptr;   // producer and consumer write it
+    trace::timeline* occupancy_trace_ = nullptr;
+    std::size_t trace_channel_ = 0;
     std::string name_;
     int capacity_;
     int produced_ = 0;

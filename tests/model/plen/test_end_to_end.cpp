@@ -247,6 +247,31 @@ TEST_CASE("In the VCD an HP port's outstanding reads and writes rise at accept a
     }
 }
 
+TEST_CASE("In the VCD the image line buffer holds a slice only once its HP read has completed", "[end_to_end][vcd]") {
+    // The reader books a slice's reads ahead of simulated time; the occupancy rises when the data
+    // is in, so no read can have completed later than that (before, it rose at the booking, i.e.
+    // at the first read's accept, while every read was still outstanding).
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {}, scratch.vcd);
+    const test::vcd v = test::read_vcd(scratch.vcd);
+    const auto& reads = v.changes.at(v.id("S_AXI_HP0_FPD.rd_outstanding"));
+    std::uint64_t first_completion = 0;   // the first fall of the outstanding reads
+    for (std::size_t i = 1; i < reads.size() && first_completion == 0; ++i)
+        if (std::stoul(reads[i].second, nullptr, 2) < std::stoul(reads[i - 1].second, nullptr, 2)) first_completion = reads[i].first;
+    REQUIRE(first_completion > 0);
+    const auto& held = v.changes.at(v.id("image_line_buffer.slices"));
+    std::uint64_t first_held = 0;
+    unsigned long most = 0;
+    for (const auto& [t, value] : held) {
+        const unsigned long slices = std::stoul(value, nullptr, 2);
+        if (slices > 0 && first_held == 0) first_held = t;
+        most = std::max(most, slices);
+    }
+    CHECK(first_held >= first_completion);
+    CHECK(most <= 6);   // capacity: the 5-slice census window + 1 (plen_module: window + 1)
+    CHECK(std::stoul(held.back().second, nullptr, 2) < 6);
+}
+
 TEST_CASE("In the VCD a DDR bank's open row is closed again by the all-bank refresh every tREFI", "[end_to_end][vcd]") {
     // -1 (all 32 bits set) is "no row open"; refresh k starts at k x 7800 ns (zcu102.yaml trefi_ns)
     const vcd_scratch scratch;
