@@ -11,6 +11,17 @@ namespace reg = axi_timer_reg;
 axi_timer::axi_timer(sc_core::sc_module_name name, axi_timer_params params)
     : sc_module(name), s_axi("s_axi"), p_(params), tick_(1000.0 / params.clock_mhz, SC_NS) {
   s_axi.register_b_transport(this, &axi_timer::b_transport);
+  SC_HAS_PROCESS(axi_timer);
+  SC_METHOD(apply_trace_changes);
+  sensitive << counting_trace_.event();
+  dont_initialize();
+}
+
+void axi_timer::trace(sc_core::sc_trace_file* tf) {
+  if (tf == nullptr) return;
+  traced_ = true;
+  for (unsigned n = 0; n < 2; ++n)
+    sc_core::sc_trace(tf, counting_trace_.value(n), std::string(name()) + ".timer" + std::to_string(n) + ".counting");
 }
 
 std::uint64_t axi_timer::tick_at(const sc_time& t) const { return static_cast<std::uint64_t>(t / tick_); }
@@ -34,6 +45,16 @@ std::uint32_t axi_timer::counter(unsigned timer, const sc_time& t) const {
 }
 
 void axi_timer::write_tcsr(unsigned timer, std::uint32_t v, std::uint64_t tick) {
+  write_tcsr_state(timer, v, tick);
+  if (traced_)
+    for (unsigned n = 0; n < 2; ++n) {
+      // In cascade mode timer 1 is the upper half of the one counter timer 0 runs.
+      const bool counting = t_[n].running || (n == 1 && cascaded() && t_[0].running);
+      counting_trace_.set_at(n, tick_ * static_cast<double>(tick), counting ? 1 : 0, 0);
+    }
+}
+
+void axi_timer::write_tcsr_state(unsigned timer, std::uint32_t v, std::uint64_t tick) {
   timer_state& s = t_[timer];
   const std::uint64_t current = value(timer, tick);
   const std::uint32_t old_tint = s.tcsr & reg::tint;

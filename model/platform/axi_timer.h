@@ -4,7 +4,8 @@
 // TCSR bits: MDT 0, UDT 1 (1 = down), GENT 2, CAPT 3, ARHT 4, LOAD 5, ENIT 6, ENT 7,
 //            TINT 8 (write 1 to clear), PWMA 9, ENALL 10, CASC 11 (TCSR0 only).
 // Modelled: load, start/stop, up/down counting, read, cascade. Not modelled: generate
-// auto-reload, capture, PWM and the interrupt output.
+// auto-reload, capture, PWM and the interrupt output. VCD: each timer's `counting` (ENT in
+// effect), changing at the register write's own time.
 #pragma once
 
 #include <array>
@@ -13,6 +14,8 @@
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
+
+#include "model/trace/timeline.h"
 
 namespace plensim::platform {
 
@@ -38,6 +41,8 @@ class axi_timer : public sc_core::sc_module {
   std::uint32_t counter(unsigned timer, const sc_core::sc_time& t) const;
   std::uint64_t counter64(const sc_core::sc_time& t) const;
   const axi_timer_params& params() const { return p_; }
+  // Optional VCD hooks (nullptr = off): timer0.counting, timer1.counting.
+  void trace(sc_core::sc_trace_file* tf);
 
  private:
   struct timer_state {
@@ -50,11 +55,15 @@ class axi_timer : public sc_core::sc_module {
   std::uint64_t tick_at(const sc_core::sc_time& t) const;
   std::uint64_t value(unsigned timer, std::uint64_t tick) const;
   void write_tcsr(unsigned timer, std::uint32_t v, std::uint64_t tick);
+  void write_tcsr_state(unsigned timer, std::uint32_t v, std::uint64_t tick);
   bool cascaded() const { return (t_[0].tcsr & axi_timer_reg::casc) != 0; }
 
   axi_timer_params p_;
   sc_core::sc_time tick_;
   std::array<timer_state, 2> t_{};
+  bool traced_ = false;
+  trace::timeline counting_trace_{2, 0};   // 1 while a timer counts; booked only when traced
+  void apply_trace_changes() { counting_trace_.apply(); }
 };
 
 }  // namespace plensim::platform

@@ -150,6 +150,7 @@ void zcu102_platform::trace(sc_core::sc_trace_file* tf) {
   if (tf == nullptr) return;
   ddr_.trace(tf);
   for (auto& hp : hp_) hp->trace(tf);
+  timer_.trace(tf);
   for (unsigned n = 0; n < platform::gic_f2p_lines; ++n)
     sc_core::sc_trace(tf, irq_f2p_[n], std::string(name()) + ".IRQ_F2P_" + std::to_string(n));
 }

@@ -223,7 +223,7 @@ TEST_CASE("A VCD trace of a run has the stages, channels, HP ports, DDR banks, i
     const std::string& vcd = scratch.vcd;
     (void)run("final.yaml", {}, vcd);
     const std::string s = read_text(vcd);
-    for (const char* name : {"busy", "stalled", "blocked", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start"})
+    for (const char* name : {"busy", "stalled", "blocked", "slices", "rd_outstanding", "bank0_open_row", "interrupt", "ap_done", "ap_start", "counting"})
         CHECK(s.find(name) != std::string::npos);
     CHECK(s.find("$enddefinitions") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(vcd + ".partial." + std::to_string(::getpid()) + ".vcd"));
@@ -270,6 +270,33 @@ TEST_CASE("In the VCD the image line buffer holds a slice only once its HP read 
     CHECK(first_held >= first_completion);
     CHECK(most <= 6);   // capacity: the 5-slice census window + 1 (plen_module: window + 1)
     CHECK(std::stoul(held.back().second, nullptr, 2) < 6);
+}
+
+TEST_CASE("In the VCD the AXI Timer counts once from before ap_start to after the interrupt and for at least the reported cycles", "[end_to_end][vcd]") {
+    // The driver starts the cascaded timer, starts the Plen-Module, reads the count after the
+    // interrupt and then stops the timer; the register accesses in between are a handful of
+    // AXI-Lite round trips of about 60 PL cycles each (facts §6: 304 ns), well under 1000 cycles.
+    const vcd_scratch scratch;
+    const system::frame_outputs out = run("final.yaml", {}, scratch.vcd);
+    const test::vcd v = test::read_vcd(scratch.vcd);
+    const std::uint64_t cycle_ps = 5000;
+    const std::uint64_t counted_cycles = out.report["execution_cycles"].get<std::uint64_t>();
+    for (const char* timer : {"timer0.counting", "timer1.counting"}) {   // cascade: both halves count
+        INFO(timer);
+        const auto& changes = v.changes.at(v.id(timer));
+        std::uint64_t rose = 0, fell = 0;
+        int intervals = 0;
+        for (std::size_t i = 1; i < changes.size(); ++i) {
+            const bool now = std::stoul(changes[i].second, nullptr, 2) != 0, before = std::stoul(changes[i - 1].second, nullptr, 2) != 0;
+            if (now && !before) rose = changes[i].first * v.timescale_ps;
+            if (!now && before) fell = changes[i].first * v.timescale_ps, ++intervals;
+        }
+        CHECK(intervals == 1);
+        CHECK(rose < v.first_change_from_zero("plen.ap_start"));
+        CHECK(fell > v.first_change_from_zero("plen.interrupt"));
+        CHECK(fell - rose >= counted_cycles * cycle_ps);
+        CHECK(fell - rose < (counted_cycles + 1000) * cycle_ps);
+    }
 }
 
 TEST_CASE("In the VCD a DDR bank's open row is closed again by the all-bank refresh every tREFI", "[end_to_end][vcd]") {
