@@ -191,7 +191,12 @@ std::string as_utf8(const std::string& text, const std::string& name) {
         }
     }
     constexpr std::string_view latin1[] = {"iso-8859-1", "iso8859-1", "iso_8859-1", "latin1", "latin-1", "l1", "windows-1252", "cp1252"};
-    if (std::find(std::begin(latin1), std::end(latin1), encoding) != std::end(latin1)) return latin1_to_utf8(text);
+    if (std::find(std::begin(latin1), std::end(latin1), encoding) != std::end(latin1)) {
+        if (utf8_mark)   // which of the two is wrong cannot be told
+            throw InputError(located(name, 1, "starts with the UTF-8 byte-order mark but declares encoding '" + declared +
+                                                  "'; save it as UTF-8 with a matching declaration"));
+        return latin1_to_utf8(text);
+    }
     const bool declared_utf8 = encoding == "utf-8" || encoding == "utf8" || encoding == "us-ascii" || encoding == "ascii";
     if (!encoding.empty() && !declared_utf8)
         throw InputError(located(name, 1, "the XML declaration names encoding '" + declared +

@@ -283,6 +283,11 @@ TEST_CASE("A calibration declared UTF-8 with a byte that is not UTF-8 is an erro
     CHECK_THROWS_WITH(parse_calibration_xml_text(marked, "bom.xml"), Contains("bom.xml:6: is marked UTF-8 but byte 0xB5"));
 }
 
+TEST_CASE("A calibration with the UTF-8 byte-order mark that declares Latin-1 is an error naming both", "[calibration]") {
+    CHECK_THROWS_WITH(parse_calibration_xml_text("\xEF\xBB\xBF" + declared_calibration("ISO-8859-1", "pix"), "both.xml"),
+                      "both.xml:1: starts with the UTF-8 byte-order mark but declares encoding 'ISO-8859-1'; save it as UTF-8 with a matching declaration");
+}
+
 TEST_CASE("A calibration in UTF-8 with its micrometre sign is refused as a length", "[calibration]") {
     // U+00B5 in UTF-8 is C2 B5, and U+03BC (Greek mu) CE BC: both are spellings of the micrometre.
     for (const char* units : {"\xC2\xB5m", "\xCE\xBCm"})
