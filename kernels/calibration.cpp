@@ -28,19 +28,28 @@ using tinyxml2::XMLElement;
 enum class Quantity { pixels, angle, lens_units, virtual_depth };
 
 // Spellings of the units attribute, by what they measure. A units attribute that names another
-// quantity's unit, or a length in metric units, is an error; degrees are converted to radians; a
+// quantity's unit, or a physical length (metric or inches), is an error; degrees are converted to radians; a
 // spelling not listed here is read as the format's unit (other RayCalibData readers ignore it).
 struct UnitSpelling {
     std::string_view spelling;
-    std::string_view measures;   // "pix", "rad", "deg", "lens", "virtual_depth", "metric length"
+    std::string_view measures;   // "pix", "rad", "deg", "lens", "virtual_depth", "physical length"
 };
 constexpr UnitSpelling kUnitSpellings[] = {
     {"pix", "pix"},      {"px", "pix"},          {"pixel", "pix"},         {"pixels", "pix"},
     {"rad", "rad"},      {"radian", "rad"},      {"radians", "rad"},       {"deg", "deg"},
     {"degree", "deg"},   {"degrees", "deg"},     {"lens", "lens"},         {"lenses", "lens"},
-    {"virtual_depth", "virtual_depth"},          {"m", "metric length"},   {"cm", "metric length"},
-    {"mm", "metric length"}, {"um", "metric length"}, {"\u00b5m", "metric length"},
-    {"\u03bcm", "metric length"}, {"micron", "metric length"}, {"nm", "metric length"},
+    {"virtual_depth", "virtual_depth"},          {"m", "physical length"},   {"cm", "physical length"},
+    {"mm", "physical length"}, {"um", "physical length"}, {"\u00b5m", "physical length"},
+    {"\u03bcm", "physical length"}, {"micron", "physical length"}, {"nm", "physical length"},
+    // Lengths spelled out: without them a diameter in "millimetre" would be read as pixels.
+    {"microns", "physical length"},     {"micrometer", "physical length"},  {"micrometers", "physical length"},
+    {"micrometre", "physical length"},  {"micrometres", "physical length"}, {"millimeter", "physical length"},
+    {"millimeters", "physical length"}, {"millimetre", "physical length"},  {"millimetres", "physical length"},
+    {"centimeter", "physical length"},  {"centimeters", "physical length"}, {"centimetre", "physical length"},
+    {"centimetres", "physical length"}, {"meter", "physical length"},       {"meters", "physical length"},
+    {"metre", "physical length"},       {"metres", "physical length"},      {"nanometer", "physical length"},
+    {"nanometers", "physical length"},  {"nanometre", "physical length"},   {"nanometres", "physical length"},
+    {"in", "physical length"},          {"inch", "physical length"},        {"inches", "physical length"},
 };
 
 std::string_view format_unit(Quantity q) {

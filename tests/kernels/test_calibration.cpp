@@ -154,6 +154,15 @@ TEST_CASE("A length given in millimetres is an error naming the element, its lin
                       Contains("bad.xml:6:") && Contains("<diameter> has units 'mm'; plensim needs it in pix"));
 }
 
+TEST_CASE("A length with its unit spelled out in words is an error, not read as pixels", "[calibration]") {
+    for (const char* units : {"millimetre", "Millimeters", "micrometer", "microns", "metres", "inch"}) {
+        INFO(units);
+        const std::string xml = calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"" + std::string(units) + "\">");
+        CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "words.xml"),
+                          "words.xml:6: element <diameter> has units '" + std::string(units) + "'; plensim needs it in pix");
+    }
+}
+
 TEST_CASE("A lens-unit offset given in pixels is an error naming the lens type's offset", "[calibration]") {
     const std::string xml = calibration_xml_with("<offset units=\"lens\">", "<offset units=\"px\">");
     CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"),
