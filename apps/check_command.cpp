@@ -41,7 +41,8 @@ std::string check_table(const nlohmann::json& r) {
     std::snprintf(line, sizeof line, "DSP48E2           %d of %d\n", r["dsp48e2"].get<int>(), r["dsp48e2_available"].get<int>());
     t += line;
     if (r.contains("census_buffer_slices")) {
-        std::snprintf(line, sizeof line, "census buffer C0  %d slices\n", r["census_buffer_slices"].get<int>());
+        std::snprintf(line, sizeof line, "census buffer C0  %d slices, banks %d slices x %d positions\n", r["census_buffer_slices"].get<int>(),
+                      r["census_buffer_partition"]["slices_factor"].get<int>(), r["census_buffer_partition"]["positions_factor"].get<int>());
         t += line;
     }
     t += "validity          " + r["validity_lut"].get<std::string>() + "\n";

@@ -3,6 +3,7 @@
 #include "model/plen/plen_buffers.h"
 
 #include <algorithm>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -29,17 +30,112 @@ std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
     return {back, forward};
 }
 
-// The design's `auto` choices for this camera and frame: C0 = the smallest multiple of the bank
-// factor that holds the reach (`buffer_slices: auto`); the validity LUT in BRAM only when every
-// buffer then fits `bram18k_budget` (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
-PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, const SearchPlan& plan, int w, int h,
-                                      unsigned bram18k_budget) {
+// The most banks `buffer_partition_*_factor: auto` tries along either dimension: beyond this a
+// bank holds a handful of words and the BRAM_18K count only rises (each bank takes whole RAMB18s).
+constexpr int kMaxAutoPartitionFactor = 64;
+
+// One banking of the census buffer as `buffer_partition_*_factor: auto` weighs it.
+struct BankingChoice {
+    bool fits = false;                // every buffer within the budget
+    std::int64_t pixel_cycles = 0;    // one pixel searching every target, as the HLS-style estimate
+    std::uint64_t bram18k = 0;        // all buffers
+    int banks = 0, slices_factor = 1, positions_factor = 1, buffer_slices = 0;
+};
+
+// Whether `a` is the better choice: among those that fit, the shortest worst-case pixel, then the
+// fewest BRAM_18K, then the fewest banks; when nothing fits, the fewest BRAM_18K (the
+// elaboration's fit check then names what is too large).
+bool better_banking(const BankingChoice& a, const BankingChoice& b) {
+    if (a.fits != b.fits) return a.fits;
+    if (!a.fits) return std::tie(a.bram18k, a.pixel_cycles, a.banks) < std::tie(b.bram18k, b.pixel_cycles, b.banks);
+    return std::tie(a.pixel_cycles, a.bram18k, a.banks) < std::tie(b.pixel_cycles, b.bram18k, b.banks);
+}
+
+// `buffer_partition_*_factor: auto` for the design as it stands (its validity LUT placement
+// given): every pair of factors (the given one where only one is auto) is scheduled as HLS would
+// (derive_schedule) and its census buffer sized (census_buffer_spec); the best by better_banking.
+// C0 follows the slices factor when it is `auto` too; a given C0 admits only its divisors.
+BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
+                           const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int reach) {
+    const BestMatchDesign& bm = d.best_match;
+    const int slice_length = d.scan == ScanOrder::row_major ? w : h;
+    const auto range = [](bool is_auto, int given, int extent) {
+        if (!is_auto) return std::vector<int>{given};
+        std::vector<int> f;
+        for (int k = 1; k <= std::min(kMaxAutoPartitionFactor, std::max(1, extent)); ++k) f.push_back(k);
+        return f;
+    };
+    PixelWork worst;
+    worst.stop = StopReason::all_targets_searched;
+    worst.targets_visited = static_cast<std::uint8_t>(plan.targets.size());
+    // Only the census buffer depends on the factors: the other buffers are sized once.
+    std::uint64_t other_bram18k = 0;
+    for (const BufferSpec& b : buffer_specs(d, lattice, plan.targets.size(), w, h, slice_length))
+        if (b.name != "census_buffer") other_bram18k += platform::bram18k_of(bram_params_of(b));
+    std::optional<BankingChoice> best;
+    for (const int fs : range(bm.buffer_partition_slices_factor_auto, bm.buffer_partition_slices_factor,
+                              bm.buffer_slices_auto ? reach : bm.buffer_slices)) {
+        if (!bm.buffer_slices_auto && bm.buffer_slices % fs != 0) continue;
+        for (const int fp : range(bm.buffer_partition_positions_factor_auto, bm.buffer_partition_positions_factor, slice_length)) {
+            PlenDesign trial = d;
+            trial.best_match.buffer_partition_slices_factor = fs;
+            trial.best_match.buffer_partition_positions_factor = fp;
+            if (bm.buffer_slices_auto) trial.best_match.buffer_slices = smallest_census_buffer_slices(trial.best_match, reach);
+            BankingChoice c;
+            c.slices_factor = fs;
+            c.positions_factor = fp;
+            c.banks = fs * fp;
+            c.buffer_slices = trial.best_match.buffer_slices;
+            c.pixel_cycles = best_match_pixel_cycles(derive_schedule(trial, ops, plan, slice_length), worst);
+            c.bram18k = other_bram18k + platform::bram18k_of(bram_params_of(census_buffer_spec(trial, slice_length)));
+            c.fits = bram18k_budget == 0 || c.bram18k <= bram18k_budget;
+            if (!best || better_banking(c, *best)) best = c;
+        }
+    }
+    return *best;
+}
+
+void apply_banking(BestMatchDesign& bm, const BankingChoice& c) {
+    bm.buffer_partition_slices_factor = c.slices_factor;
+    bm.buffer_partition_positions_factor = c.positions_factor;
+    if (bm.buffer_slices_auto) bm.buffer_slices = c.buffer_slices;
+}
+
+// The design's `auto` choices for this camera and frame:
+//  * the census buffer's banks (`buffer_partition_*_factor: auto`, best_banking); with the
+//    validity LUT `auto` too, the LUT stays in BRAM unless moving it out buys a faster banking
+//    or is the only way to fit;
+//  * C0 = the smallest multiple of the bank factor that holds the reach (`buffer_slices: auto`);
+//  * the validity LUT in BRAM only when every buffer then fits `bram18k_budget`
+//    (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
+PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops, const LensLattice& lattice,
+                                      const SearchPlan& plan, int w, int h, unsigned bram18k_budget) {
     BestMatchDesign& bm = d.best_match;
     const bool row_major = d.scan == ScanOrder::row_major;
-    if (bm.buffer_slices_auto) {
-        const auto [back, forward] = scan_reach(plan, row_major);
-        bm.buffer_slices = smallest_census_buffer_slices(bm, back + forward + 1);
+    const auto [back, forward] = scan_reach(plan, row_major);
+    const int reach = back + forward + 1;
+    const bool banked = bm.census_storage == CensusStorage::bram &&
+                        (bm.buffer_partition == PartitionType::cyclic || bm.buffer_partition == PartitionType::block);
+    const bool factors_auto = bm.buffer_partition_slices_factor_auto || bm.buffer_partition_positions_factor_auto;
+    if (factors_auto && !banked) {   // the factors mean nothing: one bank, or registers
+        if (bm.buffer_partition_slices_factor_auto) bm.buffer_partition_slices_factor = 1;
+        if (bm.buffer_partition_positions_factor_auto) bm.buffer_partition_positions_factor = 1;
+    } else if (factors_auto) {
+        if (bm.validity_lut_auto) bm.validity_lut_in_bram = true;
+        const BankingChoice with_lut = best_banking(d, ops, lattice, plan, w, h, bram18k_budget, reach);
+        BankingChoice chosen = with_lut;
+        if (bm.validity_lut_auto) {
+            PlenDesign without = d;
+            without.best_match.validity_lut_in_bram = false;
+            const BankingChoice no_lut = best_banking(without, ops, lattice, plan, w, h, bram18k_budget, reach);
+            const bool keep_lut = with_lut.fits && (!no_lut.fits || with_lut.pixel_cycles <= no_lut.pixel_cycles);
+            if (!keep_lut) chosen = no_lut;
+            bm.validity_lut_in_bram = keep_lut;
+            bm.validity_lut_auto = false;   // decided with the banks
+        }
+        apply_banking(bm, chosen);
     }
+    if (bm.buffer_slices_auto) bm.buffer_slices = smallest_census_buffer_slices(bm, reach);
     if (bm.validity_lut_auto) {
         bm.validity_lut_in_bram = true;
         const std::uint64_t with_lut = bram18k_of(buffer_specs(d, lattice, plan.targets.size(), w, h, row_major ? w : h));
@@ -53,7 +149,7 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const LensLattice& lattice, 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
                              unsigned bram18k_budget)
     : ops(o), calibration(c), width(w), height(h), lattice(c, w, h), plan(plan_for(lattice, c, d.algorithm)),
-      design(with_auto_choices_resolved(d, lattice, plan, w, h, bram18k_budget)),
+      design(with_auto_choices_resolved(d, o, lattice, plan, w, h, bram18k_budget)),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
       schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {

@@ -43,6 +43,30 @@ unsigned lens_label_bits(const LensLattice& lattice, int w, int h) {
     return static_cast<unsigned>(std::bit_width(static_cast<unsigned>(lens_count_bound(lattice, w, h))));
 }
 
+unsigned census_buffer_word_bits(const PlenDesign& design) {
+    // An on-chip census word carries its pixel's local lens label beside the code: every candidate
+    // must be checked against the target micro-image, up to M per cycle in the final design, which
+    // the validity LUT's two ports could not serve; the LUT gives the reference pixel's validity and
+    // the APU's read-back (with the LUT out of BRAM the reference label comes from its word too).
+    // The local label (8 bits for any lens count) suffices: a candidate lies within a pitch or two
+    // of its target lens, and lenses with one label are 15 pitches apart (kernels/census.h).
+    return static_cast<unsigned>(census_bits(design.algorithm.census_window)) + kLocalLensLabelBits;
+}
+
+BufferSpec census_buffer_spec(const PlenDesign& design, int slice_length) {
+    const BestMatchDesign& bm = design.best_match;
+    const auto length = static_cast<std::uint64_t>(slice_length);
+    // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
+    // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
+    // divide it), like a 1-D cyclic partition by F_s * F_p of that many words in all.
+    const auto fs = static_cast<std::uint64_t>(census_buffer_slices_factor(bm));
+    const auto fp = static_cast<std::uint64_t>(census_buffer_positions_factor(bm));
+    const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) * ((length + fp - 1) / fp);
+    return {"census_buffer", words, census_buffer_word_bits(design),
+            bm.buffer_partition == PartitionType::block ? PartitionType::cyclic : bm.buffer_partition,
+            static_cast<unsigned>(bm.buffer_partition_slices_factor * bm.buffer_partition_positions_factor)};
+}
+
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
                                      int width, int height, int slice_length) {
     std::vector<BufferSpec> specs;
@@ -64,24 +88,8 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
                          static_cast<std::uint64_t>(std::min(design.memory.block_columns, width)) * static_cast<std::uint64_t>(height),
                          pixel_bits, PartitionType::none, 1});
     const BestMatchDesign& bm = design.best_match;
-    // An on-chip census word carries its pixel's local lens label beside the code: every candidate
-    // must be checked against the target micro-image, up to M per cycle in the final design, which
-    // the validity LUT's two ports could not serve; the LUT gives the reference pixel's validity and
-    // the APU's read-back (with the LUT out of BRAM the reference label comes from its word too).
-    // The local label (8 bits for any lens count) suffices: a candidate lies within a pitch or two
-    // of its target lens, and lenses with one label are 15 pitches apart (kernels/census.h).
-    const unsigned census_word_bits = static_cast<unsigned>(census_bits(window)) + kLocalLensLabelBits;
-    if (bm.census_storage == CensusStorage::bram) {
-        // The 2-D partition [slice][position] by (F_s, F_p) gives F_s * F_p banks of
-        // ceil(C0 / F_s) x ceil(R / F_p) words (HLS rounds a dimension up when the factor does not
-        // divide it), like a 1-D cyclic partition by F_s * F_p of that many words in all.
-        const auto fs = static_cast<std::uint64_t>(census_buffer_slices_factor(bm));
-        const auto fp = static_cast<std::uint64_t>(census_buffer_positions_factor(bm));
-        const std::uint64_t words = fs * fp * ((static_cast<std::uint64_t>(bm.buffer_slices) + fs - 1) / fs) * ((length + fp - 1) / fp);
-        specs.push_back({"census_buffer", words, census_word_bits,
-                         bm.buffer_partition == PartitionType::block ? PartitionType::cyclic : bm.buffer_partition,
-                         static_cast<unsigned>(bm.buffer_partition_slices_factor * bm.buffer_partition_positions_factor)});
-    }
+    const unsigned census_word_bits = census_buffer_word_bits(design);
+    if (bm.census_storage == CensusStorage::bram) specs.push_back(census_buffer_spec(design, slice_length));
     if (bm.census_storage == CensusStorage::lens_buffer) {
         // The reference micro-image and its n_T targets, each in its bounding square.
         const auto side = static_cast<std::uint64_t>(std::ceil(lattice.diameter_px())) + 1;

@@ -33,6 +33,11 @@ unsigned lens_label_bits(const LensLattice& lattice, int w, int h);
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
                                      int width, int height, int slice_length);
 
+// The circular census buffer of Fig. 16 alone (census_storage: bram), and its word: the code and
+// the pixel's local lens label.
+BufferSpec census_buffer_spec(const PlenDesign& design, int slice_length);
+unsigned census_buffer_word_bits(const PlenDesign& design);
+
 platform::array_partition to_platform(PartitionType p);
 platform::bram_array_params bram_params_of(const BufferSpec& spec);
 std::uint64_t bram18k_of(const std::vector<BufferSpec>& specs);

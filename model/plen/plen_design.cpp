@@ -100,12 +100,18 @@ PlenDesign plen_design_from_config(const Config& c) {
     });
     if (c.has(bm + ".buffer_slices")) d.best_match.buffer_slices_origin = c.origin(bm + ".buffer_slices").to_string();
     d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
-    d.best_match.buffer_partition_slices_factor = c.get_or<int>(
-        bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
-    d.best_match.buffer_partition_positions_factor = c.get_or<int>(
-        bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
+    d.best_match.buffer_partition_slices_factor_auto = auto_or(c, bm + ".buffer_partition_slices_factor", "an integer from 1 to 65536", [&] {
+        d.best_match.buffer_partition_slices_factor = c.get_or<int>(
+            bm + ".buffer_partition_slices_factor", d.best_match.buffer_partition_slices_factor, between(1, 65536));
+    });
+    d.best_match.buffer_partition_positions_factor_auto = auto_or(c, bm + ".buffer_partition_positions_factor", "an integer from 1 to 65536", [&] {
+        d.best_match.buffer_partition_positions_factor = c.get_or<int>(
+            bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
+    });
     // The circular buffer of Fig. 16 exists only with census_storage: bram; its sizes matter only then.
+    // An `auto` slices factor is chosen among the divisors of a given C0.
     if (d.best_match.census_storage == CensusStorage::bram && !d.best_match.buffer_slices_auto &&
+        !d.best_match.buffer_partition_slices_factor_auto &&
         d.best_match.buffer_partition != PartitionType::none &&
         d.best_match.buffer_partition != PartitionType::complete && d.best_match.buffer_slices % d.best_match.buffer_partition_slices_factor != 0) {
         const std::string slices_key = bm + ".buffer_slices", factor_key = bm + ".buffer_partition_slices_factor";

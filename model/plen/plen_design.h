@@ -60,6 +60,11 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     PartitionType buffer_partition = PartitionType::cyclic;
     int buffer_partition_slices_factor = 1;
     int buffer_partition_positions_factor = 1;
+    // `buffer_partition_*_factor: auto`: the banking for this camera and frame, chosen as the
+    // fastest worst-case search, then the fewest BRAM_18K, among those that fit the device
+    // (resolved per frame, frame_context; docs/plen-module.md).
+    bool buffer_partition_slices_factor_auto = false;
+    bool buffer_partition_positions_factor_auto = false;
     bool validity_lut_in_bram = true;                // Section 5.5: validity lookup table
     // `validity_lut_in_bram: auto`: in BRAM when the design's buffers then fit the device, else in
     // DDR (resolved per frame, frame_context).

@@ -197,7 +197,7 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
                 census_banks = "; the census buffer's " + std::to_string(b.array->banks()) + " banks of " +
                                std::to_string(b.array->bank_depth()) + " x " + std::to_string(b.array->params().width_bits) +
                                "-bit words (code and lens label) take " + std::to_string(b.array->bram18k() / b.array->banks()) +
-                               " BRAM_18K each: fewer banks (buffer_partition_*_factor) or a "
+                               " BRAM_18K each: fewer banks (buffer_partition_*_factor, or auto to choose them) or a "
                                "narrower code (census_window) shrink it";
         }
         std::sort(sizes.rbegin(), sizes.rend());
@@ -251,8 +251,11 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                            {"banks", b.array->banks()},
                            {"ports_per_cycle", b.array->ports_per_cycle()}});
     r["bram_buffers"] = buffers;
-    if (f.design.best_match.census_storage == plen::CensusStorage::bram)   // C0, resolved when `auto`
+    if (f.design.best_match.census_storage == plen::CensusStorage::bram) {   // C0 and the banks, resolved when `auto`
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
+        r["census_buffer_partition"] = {{"slices_factor", plen::census_buffer_slices_factor(f.design.best_match)},
+                                        {"positions_factor", plen::census_buffer_positions_factor(f.design.best_match)}};
+    }
     // Where the reference pixel's validity comes from (resolved when `auto`): the LUT in BRAM, or the
     // label beside its census code (in the census buffer's or lens buffer's words, or read with the code from DDR).
     r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram"
