@@ -517,7 +517,7 @@ TEST_CASE("A census buffer too large on its own is not blamed on the validity LU
         const std::string what = e.what();
         CHECK(what.find("census_buffer 2944, validity_lut 160") != std::string::npos);
         CHECK(what.find("validity_lut_in_bram: false") == std::string::npos);
-        CHECK(what.find("fewer banks (buffer_partition_*_factor) or a narrower code (census_window)") != std::string::npos);
+        CHECK(what.find("fewer banks (buffer_partition_*_factor, or auto to choose them) or a narrower code (census_window)") != std::string::npos);
     }
 }
 
