@@ -55,7 +55,8 @@ struct stage_stats {
 };
 
 struct frame_context {
-    // bram18k_budget: the device's BRAM_18K, for `validity_lut_in_bram: auto` (0 = keep the LUT in BRAM).
+    // bram18k_budget: the device's BRAM_18K, for `validity_lut_in_bram: auto` and `buffer_partition_*_factor: auto`
+    // (0 = no budget: the LUT stays in BRAM, the banks are the fastest, then the fewest BRAM_18K).
     frame_context(const PlenDesign& design, const OperatorLatencies& ops, const Calibration& calibration, int width,
                   int height, unsigned bram18k_budget = 0);
 
