@@ -114,13 +114,10 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops
     const bool row_major = d.scan == ScanOrder::row_major;
     const auto [back, forward] = scan_reach(plan, row_major);
     const int reach = back + forward + 1;
-    const bool banked = bm.census_storage == CensusStorage::bram &&
-                        (bm.buffer_partition == PartitionType::cyclic || bm.buffer_partition == PartitionType::block);
+    // Unbanked (one bank, or registers) or with the codes off chip, an `auto` factor keeps its
+    // default of 1: there is nothing to choose.
     const bool factors_auto = bm.buffer_partition_slices_factor_auto || bm.buffer_partition_positions_factor_auto;
-    if (factors_auto && !banked) {   // the factors mean nothing: one bank, or registers
-        if (bm.buffer_partition_slices_factor_auto) bm.buffer_partition_slices_factor = 1;
-        if (bm.buffer_partition_positions_factor_auto) bm.buffer_partition_positions_factor = 1;
-    } else if (factors_auto) {
+    if (factors_auto && bm.census_storage == CensusStorage::bram && census_buffer_banked(bm)) {
         if (bm.validity_lut_auto) bm.validity_lut_in_bram = true;
         const BankingChoice with_lut = best_banking(d, ops, lattice, plan, w, h, bram18k_budget, reach);
         BankingChoice chosen = with_lut;

@@ -19,12 +19,11 @@ LoopTiming pipelined_loop(const LoopSchedule& sched, std::int64_t depth, hls::II
     return t;
 }
 
-// The census buffer is split into banks along both dimensions (cyclic or block partition).
-bool banked(const BestMatchDesign& d) {
+}  // namespace
+
+bool census_buffer_banked(const BestMatchDesign& d) {
     return d.buffer_partition == PartitionType::cyclic || d.buffer_partition == PartitionType::block;
 }
-
-}  // namespace
 
 std::int64_t LoopTiming::latency(std::int64_t trip) const {
     if (trip <= 0) return 0;
@@ -44,9 +43,9 @@ int census_buffer_banks(const BestMatchDesign& d, int slice_length) {
     }
 }
 
-int census_buffer_slices_factor(const BestMatchDesign& d) { return banked(d) ? d.buffer_partition_slices_factor : 1; }
+int census_buffer_slices_factor(const BestMatchDesign& d) { return census_buffer_banked(d) ? d.buffer_partition_slices_factor : 1; }
 
-int census_buffer_positions_factor(const BestMatchDesign& d) { return banked(d) ? d.buffer_partition_positions_factor : 1; }
+int census_buffer_positions_factor(const BestMatchDesign& d) { return census_buffer_banked(d) ? d.buffer_partition_positions_factor : 1; }
 
 int smallest_census_buffer_slices(const BestMatchDesign& d, int reach_slices) {
     const int factor = census_buffer_slices_factor(d);

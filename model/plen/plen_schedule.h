@@ -55,6 +55,8 @@ int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, in
 int census_buffer_banks(const BestMatchDesign& d, int slice_length);
 // The slices factor of the census buffer's banks (1 unless partitioned cyclic or block), and the
 // smallest C0 that holds `reach_slices` and is a multiple of it (`buffer_slices: auto`).
+// Whether the census buffer is split into banks along both dimensions (cyclic or block partition).
+bool census_buffer_banked(const BestMatchDesign& d);
 int census_buffer_slices_factor(const BestMatchDesign& d);
 int census_buffer_positions_factor(const BestMatchDesign& d);   // likewise along a slice
 int smallest_census_buffer_slices(const BestMatchDesign& d, int reach_slices);
