@@ -302,8 +302,11 @@ TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line an
 }
 
 TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout", "[sweep]") {
+    // The point keeps the census codes in DDR (one TLM read per candidate, about 0.5 s on the small
+    // scene), far over the 20 ms limit: the final design's point can finish within 20 ms in a
+    // forked child that has the frame loaded already, and then the test saw "ok".
     TempDir d("timeout");
-    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8]\n");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.best_match.census_storage: [ddr]\n");
     const auto t0 = std::chrono::steady_clock::now();
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --timeout-s 0.02");
     REQUIRE(r.status == 0);
