@@ -27,7 +27,9 @@ hp_port::hp_port(sc_core::sc_module_name name, hp_port_params params)
       rd_cmd_queue_(params.read_cmd_queue_depth),
       wr_cmd_queue_(params.write_cmd_queue_depth),
       rd_credits_(credits(params.issuing_capability, params.read_fifo_beats, params.ps_max_burst_beats)),
-      wr_credits_(credits(params.issuing_capability, params.write_fifo_beats, params.ps_max_burst_beats)) {
+      wr_credits_(credits(params.issuing_capability, params.write_fifo_beats, params.ps_max_burst_beats)),
+      rd_order_(params.max_ids),
+      wr_order_(params.max_ids) {
   s_axi.register_b_transport(this, &hp_port::b_transport);
   s_axi.register_transport_dbg(this, &hp_port::transport_dbg);
   SC_HAS_PROCESS(hp_port);
@@ -50,9 +52,14 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   axi::axi_extension* ext = axi::find_axi(gp);
   const unsigned beat_bytes = ext ? ext->beat_size_bytes : p_.data_width_bytes;
 
-  // Accept into the command queue (held until the whole PL command completes).
+  const std::uint32_t id = ext ? ext->id : 0;
+  axi::id_ordering& order = read ? rd_order_ : wr_order_;
+  order.retire_before(now);
+
+  // Accept into the command queue (held until the whole PL command completes), once the command's
+  // ID may be in flight.
   axi::slot_pool& queue = read ? rd_cmd_queue_ : wr_cmd_queue_;
-  const auto entry = queue.acquire(arrival);
+  const auto entry = queue.acquire(order.accept_time(id, arrival));
   stats_.accept_wait_total += entry.start - arrival;
   const std::size_t outstanding = queue.in_use_at(entry.start);
   if (read) stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
@@ -72,6 +79,14 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
 
   sc_time next_cmd = entry.start;
   sc_time done = entry.start;
+  // No response before those of the same ID issued earlier; the slices of one command share its ID.
+  sc_time order_floor = order.completion_floor(id, entry.start);
+  auto hold_for_order = [&](sc_time t) {
+    if (t >= order_floor) return t;
+    ++stats_.responses_held_for_order;
+    stats_.order_hold_total += order_floor - t;
+    return order_floor;
+  };
   tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
   for (const axi::burst& s : axi::slice_burst(whole, p_.ps_max_burst_beats)) {
     const sc_time beats_time = cycle_ * s.beats;
@@ -98,12 +113,18 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     m_axi_ps->b_transport(sub, d);
     if (sub.get_response_status() != tlm::TLM_OK_RESPONSE) status = sub.get_response_status();
     sc_time end = now + d + resp_lat;
-    if (read) end = data_chan.reserve(end, beats_time) + beats_time;  // R beats to the PL
+    if (read) {
+      end = hold_for_order(end);
+      end = data_chan.reserve(end, beats_time) + beats_time;  // R beats to the PL
+      order_floor = end;
+    }
     credits_pool.release(credit.slot, end);
     done = std::max(done, end);
     ++stats_.ps_bursts;
     (read ? stats_.read_busy_cycles : stats_.write_busy_cycles) += s.beats;
   }
+  if (!read) done = hold_for_order(done);   // BRESP in order
+  order.book(id, entry.start, done);
   queue.release(entry.slot, done);
   if (traced_) {   // outstanding from the accept to the completion
     outstanding_trace_.add_at(read ? 0 : 1, entry.start, +1);

@@ -11,6 +11,9 @@
 //            their beats over the W channel (1 beat/cycle) into the write FIFO
 //   done   : reads at the last R beat; writes when BRESP returns from the DDR controller
 //            (no early BRESP, UG1085)
+//   order  : responses of one AXI ID return in issue order (AXI ordering; an HLS m_axi adapter
+//            drives one ID), and a command of an ID not in flight waits while max_ids IDs are
+//            (tlm/id_ordering.h)
 #pragma once
 
 #include <cstdint>
@@ -22,6 +25,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "model/trace/timeline.h"
+#include "tlm/id_ordering.h"
 #include "tlm/payload_pool.h"
 #include "tlm/resource_calendar.h"
 
@@ -36,7 +40,7 @@ struct hp_port_params {
   unsigned data_width_bytes = 16;           // facts §4: 128-bit PL data width
   unsigned read_cmd_queue_depth = 8;        // facts §4: 8-deep read command queue, acceptance 8
   unsigned write_cmd_queue_depth = 8;       // facts §4: 8-deep write command queue
-  unsigned max_ids = 8;                     // facts §4: <= 8 unique IDs per channel (not enforced per ID)
+  unsigned max_ids = 8;                     // facts §4: <= 8 unique IDs in flight per channel
   unsigned issuing_capability = 16;         // facts §4: programmable up to 16
   unsigned read_fifo_beats = 128;           // facts §4: 128 x 128-bit read data FIFO
   unsigned write_fifo_beats = 128;          // facts §4: 128 x 128-bit write data FIFO
@@ -54,6 +58,9 @@ struct hp_port_stats {
   std::uint64_t read_busy_cycles = 0, write_busy_cycles = 0;    // R / W data channel beats
   std::size_t max_outstanding_reads = 0, max_outstanding_writes = 0;  // PL commands in flight
   sc_core::sc_time accept_wait_total = sc_core::SC_ZERO_TIME;   // waiting for a command-queue entry
+  // Responses held back behind an earlier response of the same ID, and for how long in total.
+  std::uint64_t responses_held_for_order = 0;
+  sc_core::sc_time order_hold_total = sc_core::SC_ZERO_TIME;
 };
 
 class hp_port : public sc_core::sc_module {
@@ -81,6 +88,7 @@ class hp_port : public sc_core::sc_module {
   sc_core::sc_time cycle_;
   axi::slot_pool rd_cmd_queue_, wr_cmd_queue_;    // PL-side acceptance
   axi::slot_pool rd_credits_, wr_credits_;        // PS-side issuing capability
+  axi::id_ordering rd_order_, wr_order_;          // per-ID response order and the ID limit
   axi::reservation_calendar ar_chan_, aw_chan_;   // one address command per PL cycle
   axi::reservation_calendar r_chan_, w_chan_;     // one data beat per PL cycle
   axi::payload_pool sub_payloads_;                // the PS-side bursts a PL burst is cut into

@@ -470,7 +470,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                       {"read_utilisation", active_cycles ? static_cast<double>(h.read_busy_cycles) / active_cycles : 0.0},
                       {"write_utilisation", active_cycles ? static_cast<double>(h.write_busy_cycles) / active_cycles : 0.0},
                       {"max_outstanding_reads", h.max_outstanding_reads},
-                      {"max_outstanding_writes", h.max_outstanding_writes}});
+                      {"max_outstanding_writes", h.max_outstanding_writes},
+                      {"responses_held_for_order", h.responses_held_for_order},
+                      {"order_hold_ns", h.order_hold_total.to_seconds() * 1e9}});
     }
     r["hp_ports"] = hp;
     r["transactions"] = {{"census_stage", f.census_stats.transactions},

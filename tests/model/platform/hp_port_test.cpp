@@ -16,14 +16,15 @@ using test::ns;
 namespace {
 // PL master -> checker (AXI4) -> HP0 -> checker (AXI3) -> interconnect -> checker -> DDR.
 struct hp_bench {
-  platform::hp_port hp{"S_AXI_HP0_FPD"};
+  platform::hp_port hp;
   platform::axi_interconnect ic{"ic"};
   platform::ddr4_controller ddr{"ddr"};
   axi::protocol_checker chk_pl{"chk_pl", {.bus_width_bytes = 16, .max_burst_beats = 256, .require_extension = true}};
   axi::protocol_checker chk_ps{"chk_ps", {.bus_width_bytes = 16, .max_burst_beats = 16, .require_extension = true}};
   axi::protocol_checker chk_ddr{"chk_ddr", {.bus_width_bytes = 16, .max_burst_beats = 16}};
   test::test_initiator pl;
-  explicit hp_bench(std::function<void(test::test_initiator&)> body) : pl("pl", std::move(body)) {
+  explicit hp_bench(std::function<void(test::test_initiator&)> body, platform::hp_port_params params = {})
+      : hp("S_AXI_HP0_FPD", params), pl("pl", std::move(body)) {
     pl.socket.bind(chk_pl.target_socket);
     chk_pl.initiator_socket.bind(hp.s_axi);
     hp.m_axi_ps.bind(chk_ps.target_socket);
@@ -117,4 +118,102 @@ TEST_CASE("HP port streams a 4 KB read at close to 1 beat per PL cycle", "[platf
   CHECK(lat >= 1280.0 + 150.0);
   CHECK(lat < 1280.0 + 200.0);
   CHECK(b.hp.stats().bytes_read == 4096);
+}
+
+namespace {
+// DDR4 address map (ddr4_controller.h): bank group in bits 14:13, row from bit 17.
+constexpr std::uint64_t kBank0Row0 = 0x0, kBank0Row1 = 0x20000, kGroup1Row0 = 0x2000;
+
+// Two 64-byte reads issued back to back at 1 us, after rows 0 of bank 0 and of bank group 1 were
+// opened: the first conflicts in bank 0 (PRE + ACT + CL), the second hits the open row of group 1
+// (CL only), so its data is ready first.
+std::vector<test::test_initiator::result> conflict_then_hit(std::uint32_t first_id, std::uint32_t second_id,
+                                                            platform::hp_port_stats& stats) {
+  std::vector<test::test_initiator::result> r;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto prime_bank0 = axi::make_incr(64, 16, 7), prime_group1 = axi::make_incr(64, 16, 8);
+    self.read(kBank0Row0, 64, &prime_bank0);
+    self.read(kGroup1Row0, 64, &prime_group1);
+    const sc_core::sc_time later(1, sc_core::SC_US);
+    const auto first = axi::make_incr(64, 16, first_id), second = axi::make_incr(64, 16, second_id);
+    r.push_back(self.read(kBank0Row1, 64, &first, later));
+    r.push_back(self.read(kGroup1Row0 + 64, 64, &second, later));
+  });
+  sc_core::sc_start();
+  CHECK(b.clean());
+  stats = b.hp.stats();
+  return r;
+}
+}  // namespace
+
+TEST_CASE("HP port: a read of another ID returns before an earlier read that waits for its row", "[platform][hp][id]") {
+  platform::hp_port_stats stats;
+  const auto r = conflict_then_hit(0, 1, stats);
+  REQUIRE(r.size() == 2);
+  // the row hit saves tRP + tRCD = 30 tCK (28.1 ns) on the conflict; its 4 R beats go first
+  CHECK(r[1].delay < r[0].delay);
+  CHECK(stats.responses_held_for_order == 0);
+}
+
+TEST_CASE("HP port: a read of the same ID returns only after the earlier read's last beat", "[platform][hp][id]") {
+  platform::hp_port_stats stats;
+  const auto r = conflict_then_hit(0, 0, stats);
+  REQUIRE(r.size() == 2);
+  // AXI ordering (IHI0022): read data of one ID in issue order, so the hit's 4 beats (20 ns) follow
+  // the conflict's last beat
+  const sc_core::sc_time beat(1000.0 / HP.clock_mhz, sc_core::SC_NS);
+  CHECK(r[1].delay == r[0].delay + 4 * beat);
+  CHECK(stats.responses_held_for_order == 1);
+  CHECK(stats.order_hold_total > sc_core::SC_ZERO_TIME);
+}
+
+TEST_CASE("HP port: a write response of the same ID comes after the earlier write's", "[platform][hp][id]") {
+  std::vector<test::test_initiator::result> r;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto long_ext = axi::make_incr(4096, 16, 3);
+    const auto short_ext = axi::make_incr(16, 16, 3);
+    r.push_back(self.write(0x100000, std::vector<std::uint8_t>(4096, 1), &long_ext));
+    r.push_back(self.write(0x200000, std::vector<std::uint8_t>(16, 2), &short_ext));
+  });
+  sc_core::sc_start();
+  REQUIRE(r.size() == 2);
+  CHECK(r[1].delay >= r[0].delay);   // BRESP in issue order for one ID
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port: with max_ids 2 a read of a third ID waits for the first of the two to complete", "[platform][hp][id]") {
+  std::vector<test::test_initiator::result> r;
+  platform::hp_port_params params;
+  params.max_ids = 2;
+  hp_bench b(
+      [&](test::test_initiator& self) {
+        for (std::uint32_t id = 0; id < 3; ++id) {
+          const auto ext = axi::make_incr(256, 16, id);
+          r.push_back(self.read(0x100000 + 0x10000 * id, 256, &ext));   // all at t = 0
+        }
+      },
+      params);
+  sc_core::sc_start();
+  REQUIRE(r.size() == 3);
+  CHECK(r[0].ext.issue_time == sc_core::SC_ZERO_TIME);
+  CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
+  // facts §4 limits the unique IDs in flight; the third ID is accepted when the first read completes
+  CHECK(r[2].ext.issue_time == std::min(r[0].delay, r[1].delay));
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port: with max_ids 1 a read of the ID already in flight is accepted at once", "[platform][hp][id]") {
+  std::vector<test::test_initiator::result> r;
+  platform::hp_port_params params;
+  params.max_ids = 1;
+  hp_bench b(
+      [&](test::test_initiator& self) {
+        const auto ext = axi::make_incr(256, 16, 5);
+        for (int i = 0; i < 2; ++i) r.push_back(self.read(0x100000 + 256 * i, 256, &ext));
+      },
+      params);
+  sc_core::sc_start();
+  REQUIRE(r.size() == 2);
+  CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
+  CHECK(b.clean());
 }

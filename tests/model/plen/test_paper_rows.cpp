@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11192.96, kRow2Ms = 334.64, kRow3Ms = 771.20, kRow4Ms = 771.34, kRow5Ms = 453.73,
-                 kRow6Ms = 334.64, kRow8Ms = 21.389;
+constexpr double kRow1Ms = 11192.96, kRow2Ms = 334.93, kRow3Ms = 771.20, kRow4Ms = 771.34, kRow5Ms = 453.86,
+                 kRow6Ms = 334.93, kRow8Ms = 21.389;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -92,7 +92,7 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 334.64 ms (+0.07 %), fitted: hp_port.afi_*_latency_cycles = 4
+    // model 334.93 ms (+0.16 %), fitted: hp_port.afi_*_latency_cycles = 4
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
@@ -100,7 +100,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 331.67 ms (+6.6 %): a prediction, nothing was fitted on this row
+    // model 331.89 ms (+6.7 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -128,7 +128,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933562u, 2238592764u);   // the measured run above
 }
 
-TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Combination", "[paper][slow]") {
+TEST_CASE("BS2bc Temporal: pinned at 334.9 ms, the same micro-architecture as Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
     // paper 726.96 ms; model -54 %. Pipelining the target loop makes HLS unroll the candidate loop
     // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
@@ -139,7 +139,7 @@ TEST_CASE("BS2bc Temporal: pinned at 334.6 ms, the same micro-architecture as Co
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 148472052u, 66927314u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 148620641u, 66985335u);
 }
 
 TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow]") {
@@ -151,7 +151,7 @@ TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457568850u, 154239851u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457570881u, 154239851u);
 }
 
 TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
@@ -164,10 +164,10 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457649971u, 154268740u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457654651u, 154268740u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: pinned at 453.9 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
     // paper 562.62 ms; model -19 %: two targets side by side share the m_axi port
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
@@ -177,14 +177,14 @@ TEST_CASE("BS2bc Spatial: pinned at 453.7 ms, faster than BS3bc Spatial, HLS-sty
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 244375207u, 90746001u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 244433488u, 90772506u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 148472052u, 66927314u);
+    check_worst_case_bound("06_combination.yaml", 148620641u, 66985335u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 147844772u, 66334170u);   // 331.67 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 147985684u, 66378938u);   // 331.89 ms at 200 MHz
 }
