@@ -125,7 +125,9 @@ std::string keys_error_in_child(const config::Config& cfg, const FrameInput& fra
 }
 
 void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {
-    cmd.add_option("--window", p.census_window, "census window size: 3, 5 or 7")->capture_default_str();
+    cmd.add_option("--window", p.census_window, "census window size: 3, 5 or 7")
+        ->capture_default_str()
+        ->check(CLI::IsMember({3, 5, 7}));
     const std::string image_name = census_neighbourhood_name(CensusNeighbourhood::image);
     cmd.add_option_function<std::string>(
            "--census-neighbourhood",
@@ -135,7 +137,9 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
            "window pixels the census compares: image (every one, Section 5.4; the default) or micro_image (the "
            "valid pixels of the centre's micro-image)")
         ->check(CLI::IsMember({image_name, std::string(census_neighbourhood_name(CensusNeighbourhood::micro_image))}));
-    cmd.add_option("--l-max", p.l_max, "largest baseline searched, in lens diameters")->capture_default_str();
+    cmd.add_option("--l-max", p.l_max, "largest baseline searched, in lens diameters")
+        ->capture_default_str()
+        ->check(CLI::Range(1.0, 8.0));
     cmd.add_option("--always-searched", p.always_searched_max_distance,
                    "distance groups up to this baseline (lens diameters) are searched without a match before them "
                    "(Section 5.2; 1.5 reads the paper's l_n > 1.73 literally)")
@@ -152,7 +156,9 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
     cmd.add_flag("--lens-type-ranges", p.use_lens_type_depth_range,
                  "reject estimates outside the reference lens type's depth range");
     cmd.add_option("--fixed", fixed_point_spec, "fixed-point depth arithmetic as I.F bits, e.g. 8.8 (default: float32)");
-    cmd.add_option("--threads", p.threads, "worker threads of the golden model")->capture_default_str();
+    cmd.add_option("--threads", p.threads, "worker threads of the golden model")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 256));
 }
 
 void finish_algorithm_options(AlgorithmParams& p, const std::string& spec) {

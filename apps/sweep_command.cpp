@@ -238,6 +238,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         const std::string base = base_of(p);
         if (base_cfgs.count(base)) continue;
         std::optional<config::Config> cfg;
+        std::error_code ec;
+        if (!spec.base.empty() && !fs::exists(base, ec))   // say which line of the sweep names it
+            throw InputError(located(spec.file, spec.base_line, "key 'base': design file '" + base + "' does not exist"));
         try {
             cfg = config::Config::load(base);
         } catch (const InputError& e) {

@@ -14,7 +14,9 @@ void AlgorithmParams::validate() const {
         fail("census_window must be 3, 5 or 7, got " + std::to_string(census_window));
     if (!(l_max >= 1.0 && l_max <= 8.0)) fail("l_max must lie in [1, 8] lens diameters");
     if (match_threshold_bits < 0 || match_threshold_bits > census_window * census_window - 1)
-        fail("match_threshold_bits must lie in [0, census bits]");
+        fail("match_threshold_bits must lie in [0, " + std::to_string(census_window * census_window - 1) +
+             "] (the bits of a " + std::to_string(census_window) + " x " + std::to_string(census_window) +
+             " census code), got " + std::to_string(match_threshold_bits));
     if (!(min_virtual_depth >= 0.0)) fail("min_virtual_depth must be >= 0");
     if (arithmetic == DepthArithmetic::fixed_point) {
         if (fixed_point.integer_bits < 1 || fixed_point.fraction_bits < 0 ||

@@ -280,6 +280,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         if (!root["base"])
             throw InputError(located(file, 1, "missing key 'base' (the base design file, or an axis 'base' of design files)"));
         s.base = expect_string(file, root["base"], "base");
+        s.base_line = line_of(root["base"]);
     }
     if (s.mode == CombineMode::zip)
         for (const Axis& a : s.axes)

@@ -38,6 +38,7 @@ struct SweepSpec {
     std::string name;
     std::string base;       // base design, absolute or relative to the sweep file's directory;
                             // empty when the axis `base` gives one design per value
+    int base_line = 0;      // line of the key `base` in the sweep file
     CombineMode mode = CombineMode::cartesian;
     std::vector<Axis> axes;
     std::vector<std::pair<std::string, std::string>> fixed;  // `set:` applied to every point

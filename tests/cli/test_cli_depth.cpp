@@ -279,6 +279,27 @@ TEST_CASE("An unknown --census-neighbourhood is a one-line error naming the opti
     CHECK(r.err.find("--census-neighbourhood") != std::string::npos);
 }
 
+TEST_CASE("An even or too large --window is a one-line error naming the option and the allowed sizes", "[cli]") {
+    const TempDir tmp("depth_badwindow");
+    const RunResult r = refused_depth_options(tmp, "--window 9");
+    CHECK(r.err.find("--window") != std::string::npos);
+    CHECK(r.err.find("{3,5,7}") != std::string::npos);
+}
+
+TEST_CASE("A --match-threshold above the census code's bits is a one-line error giving the bits of the window", "[cli]") {
+    const TempDir tmp("depth_badthreshold");
+    const RunResult r = refused_depth_options(tmp, "--window 3 --match-threshold 9");
+    // a 3 x 3 census code has 8 bits (every window pixel but the centre)
+    CHECK(r.err.find("match_threshold_bits must lie in [0, 8] (the bits of a 3 x 3 census code), got 9") != std::string::npos);
+}
+
+TEST_CASE("A --threads of 0 is a one-line error naming the option and its range", "[cli]") {
+    const TempDir tmp("depth_badthreads");
+    const RunResult r = refused_depth_options(tmp, "--threads 0");
+    CHECK(r.err.find("--threads") != std::string::npos);
+    CHECK(r.err.find("1 to 256") != std::string::npos);
+}
+
 TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x is a one-line error", "[cli]") {
     const TempDir tmp("fixedspec");
     const SmallScene s(tmp);

@@ -323,10 +323,11 @@ TEST_CASE("sweep cli: a malformed sweep file exits 2 with one line naming file a
                        ":5: mode zip: axis 'c.d' has 1 values, axis 'a.b' has 2 (zipped axes need equal lengths)\n");
 }
 
-TEST_CASE("sweep cli: a missing base design is an error naming it", "[sweep]") {
+TEST_CASE("sweep cli: a missing base design is an error naming the sweep file's line and the design", "[sweep]") {
     TempDir d("nobase");
-    const RunResult r = refused_sweep(d, "s.yaml", "base: nowhere.yaml\naxes:\n  a.b: [1]\n");
-    CHECK(r.err.find("nowhere.yaml") != std::string::npos);
+    const RunResult r = refused_sweep(d, "s.yaml", "name: s\nbase: nowhere.yaml\naxes:\n  a.b: [1]\n");
+    CHECK(r.err == "plensim: error: " + (d / "s.yaml") + ":2: key 'base': design file '" + (d / "nowhere.yaml") +
+                       "' does not exist\n");
 }
 
 TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep]") {
