@@ -11,8 +11,9 @@ id_ordering::id_ordering(unsigned max_ids) : max_ids_(max_ids) {
   if (max_ids == 0) throw std::invalid_argument("id_ordering: max_ids must be at least 1");
 }
 
-bool id_ordering::in_flight_at(const std::vector<in_flight>& txs, const sc_time& t) const {
-  return std::any_of(txs.begin(), txs.end(), [&](const in_flight& x) { return x.issue <= t && t < x.done; });
+sc_time id_ordering::latest_done_up_to(const queue& txs, const sc_time& t) {
+  const auto after = std::upper_bound(txs.begin(), txs.end(), t, [](const sc_time& v, const in_flight& x) { return v < x.issue; });
+  return after == txs.begin() ? sc_core::SC_ZERO_TIME : std::prev(after)->latest_done;
 }
 
 std::size_t id_ordering::ids_in_flight_at(const sc_time& t) const {
@@ -39,22 +40,26 @@ sc_time id_ordering::accept_time(std::uint32_t id, const sc_time& earliest) cons
 }
 
 sc_time id_ordering::completion_floor(std::uint32_t id, const sc_time& issue) const {
-  sc_time floor = sc_core::SC_ZERO_TIME;
   const auto own = by_id_.find(id);
-  if (own == by_id_.end()) return floor;
-  for (const in_flight& x : own->second)
-    if (x.issue <= issue) floor = std::max(floor, x.done);   // a tie: the one booked first was issued first
-  return floor;
+  // a tie in issue time: the one booked first was issued first
+  return own == by_id_.end() ? sc_core::SC_ZERO_TIME : latest_done_up_to(own->second, issue);
 }
 
 void id_ordering::book(std::uint32_t id, const sc_time& issue, const sc_time& done) {
-  by_id_[id].push_back({issue, done});
+  queue& txs = by_id_[id];
+  // After those issued at or before it (usually at the end: bookings come nearly in issue order).
+  auto at = std::upper_bound(txs.begin(), txs.end(), issue, [](const sc_time& v, const in_flight& x) { return v < x.issue; });
+  const sc_time before = at == txs.begin() ? sc_core::SC_ZERO_TIME : std::prev(at)->latest_done;
+  at = txs.insert(at, {issue, done, std::max(before, done)});
+  for (auto it = std::next(at); it != txs.end(); ++it) it->latest_done = std::max(it->latest_done, done);
 }
 
 void id_ordering::retire_before(const sc_time& now) {
+  // From the oldest issue on: a transaction completed before now bounds no later one, and the
+  // running maxima of those after it stay valid (a floor below now never holds a response back).
   for (auto it = by_id_.begin(); it != by_id_.end();) {
-    std::vector<in_flight>& txs = it->second;
-    txs.erase(std::remove_if(txs.begin(), txs.end(), [&](const in_flight& x) { return x.done < now; }), txs.end());
+    queue& txs = it->second;
+    while (!txs.empty() && txs.front().done < now) txs.pop_front();
     it = txs.empty() ? by_id_.erase(it) : std::next(it);
   }
 }

@@ -13,8 +13,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <map>
-#include <vector>
 
 #include <systemc>
 
@@ -41,13 +41,17 @@ class id_ordering {
   std::size_t ids_in_flight_at(const sc_core::sc_time& t) const;
 
  private:
+  // One ID's transactions by issue time, each with the latest completion among it and those
+  // issued before it: the floor of a new response is one binary search.
   struct in_flight {
-    sc_core::sc_time issue, done;
+    sc_core::sc_time issue, done, latest_done;
   };
-  bool in_flight_at(const std::vector<in_flight>& txs, const sc_core::sc_time& t) const;
+  using queue = std::deque<in_flight>;
+  static sc_core::sc_time latest_done_up_to(const queue& txs, const sc_core::sc_time& t);
+  static bool in_flight_at(const queue& txs, const sc_core::sc_time& t) { return latest_done_up_to(txs, t) > t; }
 
   unsigned max_ids_;
-  std::map<std::uint32_t, std::vector<in_flight>> by_id_;
+  std::map<std::uint32_t, queue> by_id_;
 };
 
 }  // namespace plensim::axi

@@ -36,6 +36,15 @@ ddr4_controller:
   trefi_ns: 7800                      # calibrated: JEDEC DDR4 tREFI (<= 85 C); not in facts
   trfc_ns: 350                        # calibrated: JEDEC tRFC1 for 8 Gb dies (facts §3 rev 1.1 board: 8 Gb x16)
   twr_ns: 15                          # calibrated: JEDEC write recovery; not in facts
+  # Spacing rules of JESD79-4 for DDR4-2133P with x8 devices (1 KB page; facts §3 preset: x8),
+  # in tCK; not in facts: the JEDEC bins as Ramulator tabulates them (docs/calibration-method.md).
+  tccd_s_cycles: 4                    # calibrated: JEDEC tCCD_S, column to column in other bank groups
+  tccd_l_cycles: 6                    # calibrated: JEDEC tCCD_L = max(5 nCK, 5.355 ns), same bank group
+  trrd_s_cycles: 4                    # calibrated: JEDEC tRRD_S (1 KB page) = max(4 nCK, 3.7 ns)
+  trrd_l_cycles: 6                    # calibrated: JEDEC tRRD_L (1 KB page) = max(4 nCK, 5.3 ns)
+  twtr_s_cycles: 3                    # calibrated: JEDEC tWTR_S = max(2 nCK, 2.5 ns)
+  twtr_l_cycles: 8                    # calibrated: JEDEC tWTR_L = max(4 nCK, 7.5 ns)
+  trtp_cycles: 8                      # calibrated: JEDEC tRTP = max(4 nCK, 7.5 ns)
   bank_groups_count: 4                # H preset.xml (2 bank-group bits)
   banks_per_group_count: 4            # H preset.xml (2 bank bits) -> 16 banks
   row_bits: 15                        # H preset.xml

@@ -15,7 +15,7 @@ using sc_core::SC_ZERO_TIME;
 
 namespace {
 constexpr std::uint64_t page_bytes = 4096;  // backing-store granule (not a DRAM page)
-constexpr unsigned kTccdSCycles = 4;        // JEDEC DDR4 tCCD_S: 4 nCK between column commands
+constexpr std::size_t kHistoryEntries = 64; // recent ACTs / write ends kept for the spacing rules
 }
 
 ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params params)
@@ -24,6 +24,7 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
       p_(params),
       banks_(p_.bank_groups * p_.banks_per_group),
       queue_(p_.queue_depth),
+      group_columns_(p_.bank_groups),
       open_row_trace_(banks_.size(), -1) {
   target_socket.register_b_transport(this, &ddr4_controller::b_transport);
   target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
@@ -87,30 +88,83 @@ sc_time ddr4_controller::skip_refresh(const sc_time& t) const {
   return t < end ? end : t;
 }
 
-// Earliest time >= t at which an ACT keeps at most 4 ACTs in any tFAW window.
-sc_time ddr4_controller::faw_ready(const sc_time& t) const {
+// Earliest time >= t at which an ACT of bank group `group` keeps at most 4 ACTs in any tFAW
+// window and tRRD_L (same group) / tRRD_S (other groups) to every booked ACT, before or after it.
+sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
   const sc_time faw(p_.tfaw_ns, SC_NS);
+  const sc_time rrd_s = tck(p_.trrd_s_cycles), rrd_l = tck(p_.trrd_l_cycles);
+  const sc_time rrd_max = std::max(rrd_s, rrd_l);
+  const auto by_time = [](const timed_group& x, const sc_time& v) { return x.t < v; };
   sc_time a = t;
   for (bool moved = true; moved;) {
     moved = false;
-    // ACTs in (a - tFAW, a]: if four or more, move a to the oldest + tFAW.
-    std::vector<sc_time> window;
-    for (const auto& x : acts_)
-      if (x <= a && x + faw > a) window.push_back(x);
-    if (window.size() >= 4) {
-      a = window[window.size() - 4] + faw;
+    // ACTs in (a - tFAW, a]: if four or more, move a to the oldest + tFAW. acts_ is sorted by time.
+    const auto upto = std::upper_bound(acts_.begin(), acts_.end(), a, [](const sc_time& v, const timed_group& x) { return v < x.t; });
+    const auto from = std::lower_bound(acts_.begin(), upto, a > faw ? a - faw : SC_ZERO_TIME, by_time);
+    std::ptrdiff_t in_window = 0;
+    for (auto it = from; it != upto; ++it) in_window += it->t + faw > a;
+    if (in_window >= 4) {
+      a = (upto - 4)->t + faw;
       moved = true;
+      continue;
+    }
+    // tRRD to the ACTs booked within tRRD of a, before or after it
+    for (auto it = std::lower_bound(acts_.begin(), acts_.end(), a > rrd_max ? a - rrd_max : SC_ZERO_TIME, by_time);
+         it != acts_.end() && it->t < a + rrd_max; ++it) {
+      const sc_time rrd = it->group == group ? rrd_l : rrd_s;
+      if (a + rrd > it->t && a < it->t + rrd) {   // closer than tRRD to a booked ACT: go after it
+        a = it->t + rrd;
+        moved = true;
+      }
     }
   }
   return a;
 }
 
-void ddr4_controller::record_act(const sc_time& t) {
-  acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t), t);
+void ddr4_controller::record_act(const sc_time& t, unsigned group) {
+  acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t, [](const sc_time& v, const timed_group& x) { return v < x.t; }),
+               timed_group{t, group});
   const sc_time horizon = sc_core::sc_time_stamp();
   const sc_time faw(p_.tfaw_ns, SC_NS);
-  while (acts_.size() > 8 && acts_.front() + faw < horizon) acts_.erase(acts_.begin());
-  if (acts_.size() > 64) acts_.erase(acts_.begin(), acts_.end() - 64);
+  while (acts_.size() > 8 && acts_.front().t + faw < horizon) acts_.erase(acts_.begin());
+  if (acts_.size() > kHistoryEntries) acts_.erase(acts_.begin(), acts_.end() - kHistoryEntries);
+}
+
+void ddr4_controller::record_write(const sc_time& column, const sc_time& data_end, unsigned group) {
+  writes_.push_back({column, data_end, group});
+  writes_last_end_ = std::max(writes_last_end_, data_end);
+  const sc_time horizon = sc_core::sc_time_stamp();
+  const sc_time wtr = tck(std::max(p_.twtr_s_cycles, p_.twtr_l_cycles));
+  std::erase_if(writes_, [&](const booked_write& w) { return w.data_end + wtr < horizon; });
+  if (writes_.size() > kHistoryEntries) writes_.erase(writes_.begin());
+}
+
+sc_time ddr4_controller::column_ready(sc_time t, unsigned group, std::uint64_t bursts, bool write) const {
+  // DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
+  // the data bus for a BL8's 4 tCK.
+  const sc_time burst_time = tck(std::max(p_.burst_length_beats / 2.0, static_cast<double>(p_.tccd_s_cycles)));
+  const sc_time ccd_l = std::max(tck(p_.tccd_l_cycles), burst_time);
+  const sc_time cas = tck(write ? p_.cwl_cycles : p_.cl_cycles);
+  const sc_time wtr_s = tck(p_.twtr_s_cycles), wtr_l = tck(p_.twtr_l_cycles);
+  const sc_time group_time = ccd_l * static_cast<double>(bursts);
+  for (;;) {
+    sc_time c = group_columns_[group].earliest_start(t, group_time);
+    if (!write)
+      for (const booked_write& w : writes_) {   // a read after a write: tWTR after the write's data
+        const sc_time wtr = w.group == group ? wtr_l : wtr_s;
+        if (w.column <= c && c < w.data_end + wtr) c = w.data_end + wtr;
+      }
+    for (std::uint64_t k = 0; k < bursts; ++k) {
+      const sc_time offset = cas + ccd_l * static_cast<double>(k);
+      const sc_time slot = data_bus_.earliest_start(c + offset, burst_time);
+      if (slot != c + offset) {
+        c = slot - offset;
+        break;
+      }
+    }
+    if (c == t) return c;
+    t = c;
+  }
 }
 
 void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
@@ -130,6 +184,8 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
 
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time arrival = now + delay;
+  if (!writes_.empty() && writes_last_end_ + tck(std::max(p_.twtr_s_cycles, p_.twtr_l_cycles)) < now)
+    writes_.clear();   // every booked write's tWTR has passed: no later read can be held by one
   const auto slot = queue_.acquire(arrival);
   const sc_time queue_delay = slot.start - arrival;
   stats_.queue_delay_total += queue_delay;
@@ -139,10 +195,11 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   bank_state& b = banks_[d.bank];
   const std::uint64_t burst_bytes = std::uint64_t{p_.bus_width_bytes} * p_.burst_length_beats;
   const std::uint64_t bursts = (addr % burst_bytes + len + burst_bytes - 1) / burst_bytes;
-  // DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
-  // the data bus for a BL8's 4 tCK.
-  const double burst_tck = std::max(p_.burst_length_beats / 2.0, static_cast<double>(kTccdSCycles));
-  const sc_time data_time = tck(static_cast<double>(bursts) * burst_tck);
+  const unsigned group = d.bank / p_.banks_per_group;
+  const sc_time burst_time = tck(std::max(p_.burst_length_beats / 2.0, static_cast<double>(p_.tccd_s_cycles)));
+  const sc_time ccd_l = std::max(tck(p_.tccd_l_cycles), burst_time);
+  // A request's BL8s go to one bank, so their column commands are tCCD_L apart.
+  const sc_time data_time = ccd_l * static_cast<double>(bursts - 1) + burst_time;
   const sc_time cas = tck(write ? p_.cwl_cycles : p_.cl_cycles);
   const sc_time trcd = tck(p_.trcd_cycles), trp = tck(p_.trp_cycles);
   const sc_time tras(p_.tras_ns, SC_NS), trc(p_.trc_ns, SC_NS);
@@ -175,10 +232,11 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     }
     if (do_act) {
       if (b.ever_activated && !refreshed) act = std::max(act, b.last_act + trc);
-      act = faw_ready(act);
+      act = act_ready(act, group);
       col = act + trcd;
     }
-    data_start = data_bus_.earliest_start(col + cas, data_time);
+    col = column_ready(col, group, bursts, write);
+    data_start = col + cas;
     const sc_time end = data_start + data_time;
     // The whole command sequence must fit before the next refresh starts.
     const std::uint64_t k_next = refresh_epoch(first_cmd) + 1;
@@ -187,18 +245,23 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     t0 = next_refresh;
     pushed_by_refresh = true;
   }
-  data_bus_.book(data_start, data_time);
+  for (std::uint64_t k = 0; k < bursts; ++k) data_bus_.book(data_start + ccd_l * static_cast<double>(k), burst_time);
+  group_columns_[group].book(col, ccd_l * static_cast<double>(bursts));
   const sc_time end = data_start + data_time;
+  const sc_time last_col = col + ccd_l * static_cast<double>(bursts - 1);
   if (traced_) book_open_row_trace(d.bank, outcome, d.row, first_cmd, act, end, b.last_act);
   if (outcome != row_outcome::hit) {
-    record_act(act);
+    record_act(act, group);
     b.last_act = act;
     b.ever_activated = true;
   }
   b.open_row = d.row;
   b.refresh_epoch = std::max(b.refresh_epoch, refresh_epoch(first_cmd));
-  b.next_col = std::max(b.next_col, data_start - cas + data_time);
-  b.pre_ok = std::max(b.pre_ok, end + (write ? sc_time(p_.twr_ns, SC_NS) : SC_ZERO_TIME));
+  b.next_col = std::max(b.next_col, last_col + ccd_l);
+  // PRE: a read's tRTP after its last column command (its data may still be on the bus), a
+  // write's tWR after its last data.
+  b.pre_ok = std::max(b.pre_ok, write ? end + sc_time(p_.twr_ns, SC_NS) : last_col + tck(p_.trtp_cycles));
+  if (write) record_write(col, end, group);
   queue_.release(slot.slot, end);
 
   switch (outcome) {

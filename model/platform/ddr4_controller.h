@@ -14,11 +14,16 @@
 // Timing per request (all banks share one data bus; BL8 = 64 B = 4 tCK on it):
 //   front end:  t0 = max(arrival, queue slot) + ctrl_phy_overhead
 //   row hit:    COL at t0;                          data at COL + CL (CWL for writes)
-//   row miss:   ACT at max(t0, tRC, tFAW);         COL = ACT + tRCD
-//   conflict:   PRE at max(t0, last ACT + tRAS);   ACT = max(PRE + tRP, tRC, tFAW); COL = ACT + tRCD
-//   the data burst waits for a free gap on the data bus; all-bank refresh every tREFI blocks
+//   row miss:   ACT at max(t0, tRC, tFAW, tRRD);   COL = ACT + tRCD
+//   conflict:   PRE at max(t0, last ACT + tRAS, tRTP after a read's last COL, tWR after a
+//               write's data);                     ACT = max(PRE + tRP, tRC, tFAW, tRRD); COL = ACT + tRCD
+//   columns:    a request's BL8s are column commands tCCD_L apart (one bank, so one bank group);
+//               column commands of one bank group tCCD_L apart, of different groups tCCD_S
+//               (the bus's 4 tCK per BL8); a read's COL tWTR_L (same group) / tWTR_S after the
+//               end of an earlier write's data
+//   each data burst waits for a free gap on the data bus; all-bank refresh every tREFI blocks
 //   everything for tRFC and closes every row.
-// Not modelled: tRRD, tCCD_L/S, tWTR/tRTW bus turnaround, tRTP, read/write reordering in the CAM.
+// Not modelled: read-to-write bus turnaround, per-bank refresh, read/write reordering in the CAM.
 #pragma once
 
 #include <cstdint>
@@ -53,6 +58,14 @@ struct ddr4_params {
   double trefi_ns = 7800.0;          // JEDEC DDR4 tREFI (<= 85 C); not in facts: calibration candidate
   double trfc_ns = 350.0;            // JEDEC tRFC1 for 8 Gb dies (facts §3 rev 1.1: 8 Gb x16); calibration candidate
   double twr_ns = 15.0;              // JEDEC write recovery; not in facts: calibration candidate
+  // JESD79-4 DDR4-2133P, x8 devices (1 KB page), in tCK; not in facts: calibration candidates.
+  unsigned tccd_s_cycles = 4;        // column to column, different bank groups
+  unsigned tccd_l_cycles = 6;        // column to column, same bank group: max(5 nCK, 5.355 ns)
+  unsigned trrd_s_cycles = 4;        // ACT to ACT, different bank groups: max(4 nCK, 3.7 ns)
+  unsigned trrd_l_cycles = 6;        // ACT to ACT, same bank group: max(4 nCK, 5.3 ns)
+  unsigned twtr_s_cycles = 3;        // end of write data to read, different bank groups: max(2 nCK, 2.5 ns)
+  unsigned twtr_l_cycles = 8;        // end of write data to read, same bank group: max(4 nCK, 7.5 ns)
+  unsigned trtp_cycles = 8;          // read to precharge: max(4 nCK, 7.5 ns)
   unsigned bank_groups = 4;          // facts §3: 4 BG x 4 banks = 16
   unsigned banks_per_group = 4;
   unsigned column_bits = 10;         // facts §3
@@ -107,8 +120,8 @@ class ddr4_controller : public sc_core::sc_module {
     std::optional<std::uint32_t> open_row;
     sc_core::sc_time last_act = sc_core::SC_ZERO_TIME;  // valid once ever_activated
     bool ever_activated = false;
-    sc_core::sc_time next_col = sc_core::SC_ZERO_TIME;  // earliest next column command (previous burst done on the bus)
-    sc_core::sc_time pre_ok = sc_core::SC_ZERO_TIME;    // earliest PRE (last data end, + tWR after writes)
+    sc_core::sc_time next_col = sc_core::SC_ZERO_TIME;  // earliest next column command (tCCD_L after the last)
+    sc_core::sc_time pre_ok = sc_core::SC_ZERO_TIME;    // earliest PRE (tRTP after a read's last column, tWR after write data)
     std::uint64_t refresh_epoch = 0;                 // index of the last refresh seen
   };
 
@@ -117,14 +130,30 @@ class ddr4_controller : public sc_core::sc_module {
   sc_core::sc_time tck(double cycles) const { return sc_core::sc_time(cycles * p_.tck_ns, sc_core::SC_NS); }
   std::uint64_t refresh_epoch(const sc_core::sc_time& t) const;
   sc_core::sc_time skip_refresh(const sc_core::sc_time& t) const;
-  sc_core::sc_time faw_ready(const sc_core::sc_time& t) const;
-  void record_act(const sc_core::sc_time& t);
+  // Earliest ACT >= t of bank group `group` that keeps tFAW and tRRD_S/L to the booked ACTs.
+  sc_core::sc_time act_ready(const sc_core::sc_time& t, unsigned group) const;
+  void record_act(const sc_core::sc_time& t, unsigned group);
+  // Earliest first column command >= t of `bursts` BL8s of bank group `group` that keeps tCCD_L
+  // within the group, tWTR after earlier writes (reads only) and finds each burst a gap on the bus.
+  sc_core::sc_time column_ready(sc_core::sc_time t, unsigned group, std::uint64_t bursts, bool write) const;
+  void record_write(const sc_core::sc_time& column, const sc_core::sc_time& data_end, unsigned group);
 
   ddr4_params p_;
   std::vector<bank_state> banks_;
   axi::slot_pool queue_;
   axi::reservation_calendar data_bus_;
-  std::vector<sc_core::sc_time> acts_;  // recent ACT times (sorted) for tFAW
+  std::vector<axi::reservation_calendar> group_columns_;  // per bank group: column commands, tCCD_L each
+  struct timed_group {
+    sc_core::sc_time t;
+    unsigned group;
+  };
+  std::vector<timed_group> acts_;          // recent ACTs (sorted by time) for tFAW and tRRD
+  struct booked_write {
+    sc_core::sc_time column, data_end;
+    unsigned group;
+  };
+  std::vector<booked_write> writes_;       // recent writes for tWTR
+  sc_core::sc_time writes_last_end_ = sc_core::SC_ZERO_TIME;   // latest data end among them
   std::unordered_map<std::uint64_t, std::vector<std::uint8_t>> pages_;  // sparse 4 KiB backing store
   mutable ddr4_stats stats_;
   row_outcome last_outcome_ = row_outcome::miss;

@@ -110,6 +110,14 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.trefi_ns = cfg.get_ns("ddr4_controller.trefi_ns", greater_than(0.0));
   p.trfc_ns = cfg.get_ns("ddr4_controller.trfc_ns");   // against tREFI below, blaming tREFI
   p.twr_ns = cfg.get_ns("ddr4_controller.twr_ns");
+  // JESD79-4 spacing rules, in tCK; tCCD_S is at least the 4 tCK a BL8 holds the bus.
+  p.tccd_s_cycles = get_unsigned(cfg, "ddr4_controller.tccd_s_cycles", between(4u, 255u));
+  p.tccd_l_cycles = get_unsigned(cfg, "ddr4_controller.tccd_l_cycles", between(1u, 255u));
+  p.trrd_s_cycles = get_unsigned(cfg, "ddr4_controller.trrd_s_cycles", between(1u, 255u));
+  p.trrd_l_cycles = get_unsigned(cfg, "ddr4_controller.trrd_l_cycles", between(1u, 255u));
+  p.twtr_s_cycles = get_unsigned(cfg, "ddr4_controller.twtr_s_cycles", between(1u, 255u));
+  p.twtr_l_cycles = get_unsigned(cfg, "ddr4_controller.twtr_l_cycles", between(1u, 255u));
+  p.trtp_cycles = get_unsigned(cfg, "ddr4_controller.trtp_cycles", between(1u, 255u));
   p.bank_groups = get_power_of_two(cfg, "ddr4_controller.bank_groups_count", between(1u, 16u));
   p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));
   p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));
@@ -129,11 +137,15 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   // The controller fits a request's whole command sequence between two refreshes (it waits for the
   // next gap otherwise), so the gap must hold the longest one: a 4 KiB access (the AXI boundary)
   // to a conflicting row, with every spacing rule and write recovery at its worst.
-  const double data_ns =
-      (static_cast<double>(axi::axi_boundary_bytes) / p.bus_width_bytes + p.burst_length_beats) / 2.0 * p.tck_ns;
-  const double longest_sequence_ns = p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
-                                     (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles)) * p.tck_ns +
-                                     data_ns;
+  // Its BL8s (one more when unaligned) are column commands tCCD_L apart in one bank.
+  const double bursts = static_cast<double>(axi::axi_boundary_bytes) / (p.bus_width_bytes * p.burst_length_beats) + 1;
+  const double burst_tck = std::max(p.burst_length_beats / 2.0, static_cast<double>(p.tccd_s_cycles));
+  const double data_ns = ((bursts - 1) * std::max(static_cast<double>(p.tccd_l_cycles), burst_tck) + burst_tck) * p.tck_ns;
+  const double longest_sequence_ns =
+      p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
+      (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles) + std::max(p.trrd_s_cycles, p.trrd_l_cycles) +
+       std::max(p.twtr_s_cycles, p.twtr_l_cycles) + p.trtp_cycles) * p.tck_ns +
+      data_ns;
   if (p.refresh_enabled && p.trefi_ns - p.trfc_ns < longest_sequence_ns)
     fail_key(cfg, "ddr4_controller.trefi_ns",
              "expected at least trfc_ns + " + number(longest_sequence_ns) +

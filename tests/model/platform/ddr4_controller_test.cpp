@@ -53,14 +53,15 @@ TEST_CASE("DDR4 with CL raised to 30 in the platform file makes an idle row miss
   CHECK(lat == test::approx_ns(74.0625));
 }
 
-TEST_CASE("DDR4 BC4 chops still hold the data bus for tCCD_S = 4 tCK each: a 64 B read takes 2 of them", "[platform][ddr]") {
-  // BC4 moves 32 B per column command; 64 B = 2 chops x 4 tCK (not 2 x 2): ovh + (15 + 15 + 8) x 0.9375 ns
+TEST_CASE("DDR4 BC4 chops still hold the data bus for tCCD_S = 4 tCK each: a 64 B read takes 2 of them tCCD_L apart", "[platform][ddr]") {
+  // BC4 moves 32 B per column command; 64 B = 2 chops in one bank, so tCCD_L (6) apart, the last
+  // holding the bus 4 tCK (not 2): ovh + (15 + 15 + 6 + 4) x 0.9375 ns
   platform::ddr4_params bc4;
   bc4.burst_length_beats = 4;
   double lat = 0;
   ddr_bench b([&](test::test_initiator& self) { lat = ns(self.read(row(1), 64).delay); }, bc4);
   sc_core::sc_start();
-  CHECK(lat == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 8) * tck));
+  CHECK(lat == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + P.tccd_l_cycles + 4) * tck));
 }
 
 TEST_CASE("DDR4 request booked behind a later one of its bank gets no refreshed bank for free", "[platform][ddr]") {
@@ -204,4 +205,90 @@ TEST_CASE("DDR4 stores written data", "[platform][ddr]") {
   });
   sc_core::sc_start();
   CHECK(got == std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8});
+}
+
+// JESD79-4 spacing rules (ddr4_params: tCCD_S/L, tRRD_S/L, tWTR_S/L, tRTP at DDR4-2133P, x8).
+namespace {
+constexpr std::uint64_t group0_bank1 = bank(4);   // bank-group bits 14:13 = 0, bank bits 16:15 = 1
+constexpr std::uint64_t group1_bank0 = bank(1);
+const sc_core::sc_time later(1, sc_core::SC_US);   // after the priming reads, every row open
+
+// End (ns) of a 64 B read of `second` issued at `later` right after one of bank 0, both row hits.
+double second_hit_end(std::uint64_t second, double& first_end) {
+  double end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(bank(0), 64);
+    self.read(second, 64);
+    first_end = ns(self.read(bank(0) + 64, 64, nullptr, later).delay);
+    end = ns(self.read(second + 64, 64, nullptr, later).delay);
+  });
+  sc_core::sc_start();
+  return end;
+}
+}  // namespace
+
+TEST_CASE("DDR4 column commands to one bank group are tCCD_L apart", "[platform][ddr]") {
+  double first = 0;
+  const double second = second_hit_end(group0_bank1, first);
+  // hit at 1000 + ovh: data (CL + 4) tCK later; the same group's next column 6 tCK after the first
+  CHECK(first == test::approx_ns(1000.0 + ovh + (P.cl_cycles + 4) * tck));
+  CHECK(second == test::approx_ns(first + P.tccd_l_cycles * tck));
+}
+
+TEST_CASE("DDR4 column commands to another bank group are only the bus's 4 tCK apart (tCCD_S)", "[platform][ddr]") {
+  double first = 0;
+  const double second = second_hit_end(group1_bank0, first);
+  CHECK(second == test::approx_ns(first + P.tccd_s_cycles * tck));
+}
+
+TEST_CASE("DDR4 ACTs to two banks of one bank group are tRRD_L apart", "[platform][ddr]") {
+  std::vector<double> end;
+  ddr_bench b([&](test::test_initiator& self) {
+    end.push_back(ns(self.read(bank(0), 64).delay));        // miss: ACT at ovh
+    end.push_back(ns(self.read(group0_bank1, 64).delay));   // miss: ACT tRRD_L = 6 tCK later
+  });
+  sc_core::sc_start();
+  REQUIRE(end.size() == 2);
+  CHECK(end[0] == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(end[1] == test::approx_ns(end[0] + P.trrd_l_cycles * tck));   // not the bus's 4 tCK
+}
+
+TEST_CASE("DDR4 a read after a write to its bank group waits tWTR_L after the write's data", "[platform][ddr]") {
+  double write_end = 0, read_end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(bank(0), 64);   // opens row 0 of bank 0
+    write_end = ns(self.write(bank(0) + 64, std::vector<std::uint8_t>(64, 1), nullptr, later).delay);
+    read_end = ns(self.read(bank(0) + 128, 64, nullptr, later).delay);
+  });
+  sc_core::sc_start();
+  // write hit: column at 1000 + ovh, data CWL + 4 tCK later; the read's column tWTR_L (8 tCK)
+  // after that, its data CL + 4 tCK later
+  CHECK(write_end == test::approx_ns(1000.0 + ovh + (P.cwl_cycles + 4) * tck));
+  CHECK(read_end == test::approx_ns(write_end + (P.twtr_l_cycles + P.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a read after a write to another bank group waits only tWTR_S", "[platform][ddr]") {
+  double write_end = 0, read_end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(bank(0), 64);
+    self.read(group1_bank0, 64);
+    write_end = ns(self.write(bank(0) + 64, std::vector<std::uint8_t>(64, 1), nullptr, later).delay);
+    read_end = ns(self.read(group1_bank0 + 64, 64, nullptr, later).delay);
+  });
+  sc_core::sc_start();
+  CHECK(read_end == test::approx_ns(write_end + (P.twtr_s_cycles + P.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a row conflict after a read precharges tRTP after the read's last column, not after its data", "[platform][ddr]") {
+  double end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(row(1), 256);                 // miss: ACT at ovh, 4 BL8 columns tCCD_L apart from ovh + tRCD
+    end = ns(self.read(row(2), 64).delay);  // conflict in the same bank, issued at once
+  });
+  sc_core::sc_start();
+  // PRE at ACT + (tRCD + 3 tCCD_L + tRTP) tCK = 41 tCK = 38.4 ns (past tRAS, 33 ns; the data of
+  // the first read ends only at ACT + 52 tCK), then (tRP + tRCD + CL + 4) tCK
+  const double pre = ovh + (P.trcd_cycles + 3 * P.tccd_l_cycles + P.trtp_cycles) * tck;
+  REQUIRE(pre - ovh > P.tras_ns);
+  CHECK(end == test::approx_ns(pre + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
 }

@@ -52,7 +52,7 @@ TEST_CASE("HP port slices a 256-beat PL burst into 16 AXI3 bursts", "[platform][
   CHECK(b.clean());
 }
 
-TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss + AFI + 16 beats", "[platform][hp]") {
+TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss + 4 BL8s tCCD_L apart + AFI + 16 beats", "[platform][hp]") {
   double lat = 0;
   hp_bench b([&](test::test_initiator& self) {
     const auto ext = axi::make_incr(256, 16);
@@ -62,11 +62,12 @@ TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss + AFI + 16 beats",
   const double cyc = 1000.0 / HP.clock_mhz;             // 5 ns
   const double xpi = 1000.0 / IC.xpi_clock_mhz;          // 1.875 ns
   // AR issue 0 -> +8 PL cycles (40) -> XPI arbitration (1.875) -> DDR: overhead 28.125,
-  // miss tRCD + CL = 28.125, 4 BL8 = 16 tCK = 15  -> +8 PL cycles back (40) -> 16 R beats (80)
+  // miss tRCD + CL = 28.125, 4 BL8 of one bank = 3 x tCCD_L + 4 = 22 tCK = 20.625 -> +8 PL cycles
+  // back (40) -> 16 R beats (80)
   const double expect = HP.afi_request_latency_cycles * cyc + IC.xpi_arbitration_cycles * xpi +
-                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles + 16) * D.tck_ns +
+                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles + 3 * D.tccd_l_cycles + 4) * D.tck_ns +
                         HP.afi_response_latency_cycles * cyc + 16 * cyc;
-  CHECK(lat == approx_ns(expect));  // = 233.125 ns; first beat at 158.125 ns (facts §4 estimate ~150 ns)
+  CHECK(lat == approx_ns(expect));  // = 238.75 ns; first beat at 163.75 ns (facts §4 estimate ~150 ns)
   CHECK(b.clean());
 }
 
@@ -97,9 +98,9 @@ TEST_CASE("HP port write completes only with the DDR write response (no early BR
   const double cyc = 1000.0 / HP.clock_mhz;
   const double xpi = 1000.0 / IC.xpi_clock_mhz;
   // 16 W beats (80) -> AW +8 cycles (40) -> XPI carries 256 B: (16 + 1) x 1.875 -> DDR: overhead,
-  // miss tRCD + CWL, 4 BL8 = 16 tCK -> BRESP back +8 cycles (40)
+  // miss tRCD + CWL, 4 BL8 of one bank = 3 x tCCD_L + 4 = 22 tCK -> BRESP back +8 cycles (40)
   const double expect = 16 * cyc + HP.afi_request_latency_cycles * cyc + (16 + IC.xpi_arbitration_cycles) * xpi +
-                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cwl_cycles + 16) * D.tck_ns +
+                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cwl_cycles + 3 * D.tccd_l_cycles + 4) * D.tck_ns +
                         HP.afi_response_latency_cycles * cyc;
   CHECK(lat == approx_ns(expect));
   CHECK(b.ddr.stats().bytes_written == 256);

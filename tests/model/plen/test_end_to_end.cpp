@@ -116,9 +116,11 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // column (the last stripe's write no longer ends the frame), the depth loop's fill is charged
     // as its drain after the last slice (+18), and a DDR request booked behind a later one of its
     // bank no longer finds the bank refreshed.
+    // 312306 -> 312334 (2026-12-19): the DDR4 spacing rules (tCCD_L between the BL8s of one bank,
+    // tRRD, tWTR, tRTP) slow the image's block reads slightly.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 312306);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 312334);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -131,7 +133,8 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // ddr4_controller.trefi_ns = 1e9 (no refresh) the count does not depend on the start.
     // 94160046 -> 94160064 (2026-12-13): the depth loop's fill is charged as its drain after the
     // last slice, where it delays the frame's end (depth 19 - II 1 = 18 cycles).
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94160064);
+    // 94160064 -> 94172545 (2026-12-19): the DDR4 spacing rules (tCCD_L, tRRD, tWTR, tRTP).
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94172545);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -166,8 +169,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (312306 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 312306);
+    // slower than the pinned partitioned run (312334 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 312334);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -210,6 +213,19 @@ TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
     for (const char* k : {"execution_time_ms", "execution_cycles", "fps", "bram18k", "stages", "ddr", "hp_ports"})
         CHECK(out.report.contains(k));
     CHECK(out.report["fps"].get<double>() == Approx(1000.0 / out.report["execution_time_ms"].get<double>()));
+}
+
+TEST_CASE("With the census codes in DDR the report counts the reads the HP port held back for AXI ID order", "[end_to_end]") {
+    // Every m_axi read of the Plen-Module carries one AXI ID, so the port returns them in issue
+    // order (docs/timing-model.md): a census read whose DDR row was open waits for an earlier one
+    // that had to open its row.
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=ddr"});
+    const auto& hp0 = out.report["hp_ports"][0];
+    REQUIRE(hp0["name"] == "S_AXI_HP0_FPD");
+    CHECK(hp0["responses_held_for_order"].get<std::uint64_t>() > 0);
+    CHECK(hp0["order_hold_ns"].get<double>() > 0.0);
+    // no more holds than the PS bursts the port issued
+    CHECK(hp0["responses_held_for_order"].get<std::uint64_t>() <= hp0["ps_bursts"].get<std::uint64_t>());
 }
 
 TEST_CASE("always_searched_max_distance set in a design reaches the stages, which still equal the golden model", "[end_to_end][config]") {

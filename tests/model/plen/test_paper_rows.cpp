@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11192.96, kRow2Ms = 334.93, kRow3Ms = 771.20, kRow4Ms = 771.34, kRow5Ms = 453.86,
-                 kRow6Ms = 334.93, kRow8Ms = 21.389;
+constexpr double kRow1Ms = 11192.96, kRow2Ms = 335.11, kRow3Ms = 771.26, kRow4Ms = 771.43, kRow5Ms = 454.36,
+                 kRow6Ms = 335.11, kRow8Ms = 21.389;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -56,12 +56,12 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8171113 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171113u);
+    // the worst case of the same design in its own process is pinned: 8171151 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171151u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 8171113u, 4277850u);   // 21.39 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 8171151u, 4277888u);   // 21.39 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
@@ -92,7 +92,7 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 334.93 ms (+0.16 %), fitted: hp_port.afi_*_latency_cycles = 4
+    // model 335.11 ms (+0.21 %), fitted: hp_port.afi_*_latency_cycles = 4
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
@@ -100,7 +100,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 331.89 ms (+6.7 %): a prediction, nothing was fitted on this row
+    // model 332.14 ms (+6.8 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -125,10 +125,10 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 36.0 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7194542109), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933562u, 2238592764u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933563u, 2238592765u);   // the measured run above
 }
 
-TEST_CASE("BS2bc Temporal: pinned at 334.9 ms, the same micro-architecture as Combination", "[paper][slow]") {
+TEST_CASE("BS2bc Temporal: pinned at 335.1 ms, the same micro-architecture as Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
     // paper 726.96 ms; model -54 %. Pipelining the target loop makes HLS unroll the candidate loop
     // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
@@ -139,10 +139,10 @@ TEST_CASE("BS2bc Temporal: pinned at 334.9 ms, the same micro-architecture as Co
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 148620641u, 66985335u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 148711123u, 67022835u);
 }
 
-TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow]") {
+TEST_CASE("BS3bc Temporal: pinned at 771.3 ms, faster than row 1", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
     // paper 604.06 ms; model +28 %: the candidate loop pipelined at II 1 on the one m_axi port
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
@@ -151,12 +151,12 @@ TEST_CASE("BS3bc Temporal: pinned at 771.2 ms, faster than row 1", "[paper][slow
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457570881u, 154239851u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457613002u, 154251651u);
 }
 
 TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 771.34 ms (+28 %): the two reads of
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 771.43 ms (+28 %): the two reads of
     // an unrolled iteration share the one m_axi port, II 2 per two candidates.
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.001));   // ties BS3bc Temporal
@@ -164,10 +164,10 @@ TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes t
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457654651u, 154268740u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457691003u, 154285971u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 453.9 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: pinned at 454.4 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
     // paper 562.62 ms; model -19 %: two targets side by side share the m_axi port
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
@@ -177,14 +177,14 @@ TEST_CASE("BS2bc Spatial: pinned at 453.9 ms, faster than BS3bc Spatial, HLS-sty
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 244433488u, 90772506u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 244605436u, 90872601u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 148620641u, 66985335u);
+    check_worst_case_bound("06_combination.yaml", 148711123u, 67022835u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 147985684u, 66378938u);   // 331.89 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 148062125u, 66428861u);   // 332.14 ms at 200 MHz
 }

@@ -63,6 +63,13 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.ddr4.trefi_ns == d.trefi_ns);
   CHECK(p.ddr4.trfc_ns == d.trfc_ns);
   CHECK(p.ddr4.twr_ns == d.twr_ns);
+  CHECK(p.ddr4.tccd_s_cycles == d.tccd_s_cycles);
+  CHECK(p.ddr4.tccd_l_cycles == d.tccd_l_cycles);
+  CHECK(p.ddr4.trrd_s_cycles == d.trrd_s_cycles);
+  CHECK(p.ddr4.trrd_l_cycles == d.trrd_l_cycles);
+  CHECK(p.ddr4.twtr_s_cycles == d.twtr_s_cycles);
+  CHECK(p.ddr4.twtr_l_cycles == d.twtr_l_cycles);
+  CHECK(p.ddr4.trtp_cycles == d.trtp_cycles);
   CHECK(p.ddr4.bank_groups == d.bank_groups);
   CHECK(p.ddr4.banks_per_group == d.banks_per_group);
   CHECK(p.ddr4.column_bits == d.column_bits);
@@ -212,13 +219,14 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
 TEST_CASE("system: platform config: a refresh interval too short for the longest DDR command sequence is refused", "[system]") {
   // With tRFC = 350 ns, tREFI = 360 ns leaves 10 ns between refreshes; a request whose commands
   // can never fit there would wait for ever. The longest sequence from zcu102.yaml's timings:
-  // overhead 28.125 + tRAS 33 + tRC 47.06 + tFAW 30 + tWR 15 + (15 + 15 + 15) x 0.9375
-  // + a 4 KiB access, (4096 / 8 + 8) / 2 x 0.9375 = 243.75, = 439.1225 ns.
+  // overhead 28.125 + tRAS 33 + tRC 47.06 + tFAW 30 + tWR 15 + (tRP 15 + tRCD 15 + CL 15 + tRRD_L 6
+  // + tWTR_L 8 + tRTP 8) x 0.9375 + a 4 KiB access unaligned, 65 BL8s tCCD_L apart,
+  // (64 x 6 + 4) x 0.9375 = 363.75, = 579.7475 ns.
   int line = 0;
   const std::string text = edited("  trefi_ns:", "ddr4_controller", "360", line);
   const Config cfg = Config::parse(text, kPlatformFile);
   CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
-                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least trfc_ns + 439.1") &&
+                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least trfc_ns + 579.7") &&
                         Catch::Contains("got '360'"));
 }
 

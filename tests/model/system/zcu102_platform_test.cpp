@@ -61,7 +61,9 @@ double idle_slice_read_ns(const platform::platform_params& p) {
   const double cyc = 1000.0 / p.hp_port.clock_mhz;
   const double xpi = 1000.0 / p.axi_interconnect.xpi_clock_mhz;
   const unsigned slice_bytes = p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes;
-  const double data_tck = slice_bytes / p.ddr4.bus_width_bytes / 2.0;  // DDR: 2 beats per tCK
+  // BL8s of one bank: column commands tCCD_L apart, the last one's data 4 tCK (2 beats per tCK)
+  const double bl8s = slice_bytes / (p.ddr4.bus_width_bytes * p.ddr4.burst_length_beats);
+  const double data_tck = (bl8s - 1) * p.ddr4.tccd_l_cycles + p.ddr4.burst_length_beats / 2.0;
   return p.hp_port.afi_request_latency_cycles * cyc + p.axi_interconnect.xpi_arbitration_cycles * xpi +
          p.ddr4.ctrl_phy_overhead_ns + (p.ddr4.trcd_cycles + p.ddr4.cl_cycles + data_tck) * p.ddr4.tck_ns +
          p.hp_port.afi_response_latency_cycles * cyc + p.hp_port.ps_max_burst_beats * cyc;
@@ -193,7 +195,7 @@ TEST_CASE("system: zcu102 platform: a 4 KB read through hp_port_socket(0) stream
   std::filesystem::remove(vcd.string() + ".vcd");
 
   const auto& p = plat.params();
-  // 256 beats = 16 AXI3 slices. The first slice costs the idle latency (193.125 ns with the
+  // 256 beats = 16 AXI3 slices. The first slice costs the idle latency (198.75 ns with the
   // platform file's fitted AFI latency of 4 + 4 cycles); every later slice's data is back before
   // the R channel is free, so the remaining 15 x 16 beats follow at 1 beat per PL cycle.
   const double cyc = 1000.0 / p.hp_port.clock_mhz;
