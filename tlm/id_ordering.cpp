@@ -12,6 +12,8 @@ id_ordering::id_ordering(unsigned max_ids) : max_ids_(max_ids) {
 }
 
 sc_time id_ordering::latest_done_up_to(const queue& txs, const sc_time& t) {
+  if (txs.empty()) return sc_core::SC_ZERO_TIME;
+  if (txs.back().issue <= t) return txs.back().latest_done;   // the usual case: issued after all booked
   const auto after = std::upper_bound(txs.begin(), txs.end(), t, [](const sc_time& v, const in_flight& x) { return v < x.issue; });
   return after == txs.begin() ? sc_core::SC_ZERO_TIME : std::prev(after)->latest_done;
 }
@@ -22,6 +24,7 @@ std::size_t id_ordering::ids_in_flight_at(const sc_time& t) const {
 }
 
 sc_time id_ordering::accept_time(std::uint32_t id, const sc_time& earliest) const {
+  if (by_id_.size() < max_ids_) return earliest;   // fewer IDs booked at all than the limit
   const auto own = by_id_.find(id);
   auto admissible = [&](const sc_time& t) {
     if (own != by_id_.end() && in_flight_at(own->second, t)) return true;   // joins its ID's queue
@@ -47,7 +50,11 @@ sc_time id_ordering::completion_floor(std::uint32_t id, const sc_time& issue) co
 
 void id_ordering::book(std::uint32_t id, const sc_time& issue, const sc_time& done) {
   queue& txs = by_id_[id];
-  // After those issued at or before it (usually at the end: bookings come nearly in issue order).
+  if (txs.empty() || txs.back().issue <= issue) {   // the usual case: bookings come nearly in issue order
+    txs.push_back({issue, done, std::max(txs.empty() ? sc_core::SC_ZERO_TIME : txs.back().latest_done, done)});
+    return;
+  }
+  // After those issued at or before it.
   auto at = std::upper_bound(txs.begin(), txs.end(), issue, [](const sc_time& v, const in_flight& x) { return v < x.issue; });
   const sc_time before = at == txs.begin() ? sc_core::SC_ZERO_TIME : std::prev(at)->latest_done;
   at = txs.insert(at, {issue, done, std::max(before, done)});

@@ -7,16 +7,26 @@ namespace plensim::axi {
 
 using sc_core::sc_time;
 
+reservation_calendar::const_iterator reservation_calendar::first_starting_after(const sc_time& t) const {
+  return std::upper_bound(busy_.cbegin() + static_cast<std::ptrdiff_t>(head_), busy_.cend(), t,
+                          [](const sc_time& v, const interval& x) { return v < x.start; });
+}
+
+reservation_calendar::iterator reservation_calendar::first_starting_at_or_after(const sc_time& t) {
+  return std::lower_bound(busy_.begin() + static_cast<std::ptrdiff_t>(head_), busy_.end(), t,
+                          [](const interval& x, const sc_time& v) { return x.start < v; });
+}
+
 sc_time reservation_calendar::earliest_start(const sc_time& earliest, const sc_time& duration) const {
   sc_time start = earliest;
-  auto it = busy_.upper_bound(start);
-  if (it != busy_.begin()) {
-    auto prev = std::prev(it);
-    if (prev->second > start) start = prev->second;
+  auto it = first_starting_after(start);
+  if (it != busy_.cbegin() + static_cast<std::ptrdiff_t>(head_)) {
+    const auto prev = std::prev(it);
+    if (prev->end > start) start = prev->end;
   }
-  for (; it != busy_.end(); ++it) {
-    if (it->first >= start + duration) break;  // the gap before this booking fits
-    if (it->second > start) start = it->second;
+  for (; it != busy_.cend(); ++it) {
+    if (it->start >= start + duration) break;  // the gap before this booking fits
+    if (it->end > start) start = it->end;
   }
   return start;
 }
@@ -25,22 +35,26 @@ void reservation_calendar::book(const sc_time& start, const sc_time& duration) {
   prune();
   if (duration == sc_core::SC_ZERO_TIME) return;
   const sc_time end = start + duration;
-  // Merge with an adjacent predecessor / successor to keep the map small.
-  auto next = busy_.lower_bound(start);
+  // Merge with an adjacent predecessor / successor to keep the calendar short.
   sc_time s = start, e = end;
-  if (next != busy_.begin()) {
-    auto prev = std::prev(next);
-    if (prev->second == start) {
-      s = prev->first;
-      busy_.erase(prev);
+  auto next = first_starting_at_or_after(start);
+  if (next != busy_.begin() + static_cast<std::ptrdiff_t>(head_)) {
+    const auto prev = std::prev(next);
+    if (prev->end == start) {
+      s = prev->start;
+      next = busy_.erase(prev);
     }
   }
-  next = busy_.find(end);
-  if (next != busy_.end()) {
-    e = next->second;
-    busy_.erase(next);
+  auto after = first_starting_at_or_after(end);
+  if (after != busy_.end() && after->start == end) {
+    e = after->end;
+    busy_.erase(after);
   }
-  busy_[s] = e;
+  auto at = first_starting_at_or_after(s);
+  if (at != busy_.end() && at->start == s)
+    at->end = e;
+  else
+    busy_.insert(at, {s, e});
   busy_total_ += duration;
   last_end_ = std::max(last_end_, end);
   ++bookings_;
@@ -56,14 +70,18 @@ sc_time reservation_calendar::reserve(const sc_time& earliest, const sc_time& du
 sc_time reservation_calendar::free_at() const { return last_end_; }
 
 bool reservation_calendar::busy_at(const sc_time& t) const {
-  auto it = busy_.upper_bound(t);
-  if (it == busy_.begin()) return false;
-  return std::prev(it)->second > t;
+  const auto it = first_starting_after(t);
+  if (it == busy_.cbegin() + static_cast<std::ptrdiff_t>(head_)) return false;
+  return std::prev(it)->end > t;
 }
 
 void reservation_calendar::prune() {
   const sc_time now = sc_core::sc_time_stamp();
-  while (!busy_.empty() && busy_.begin()->second <= now) busy_.erase(busy_.begin());
+  while (head_ < busy_.size() && busy_[head_].end <= now) ++head_;
+  if (head_ > 32 && 2 * head_ > busy_.size()) {   // compact now and then, not on every step
+    busy_.erase(busy_.begin(), busy_.begin() + static_cast<std::ptrdiff_t>(head_));
+    head_ = 0;
+  }
 }
 
 slot_pool::slot_pool(std::size_t slots) : free_at_(slots, 0), start_(slots, 0) {

@@ -34,7 +34,17 @@ class reservation_calendar {
 
  private:
   void prune();  // forget intervals that ended before the current simulation time
-  std::map<sc_core::sc_time, sc_core::sc_time> busy_;  // start -> end
+  struct interval {
+    sc_core::sc_time start, end;
+  };
+  using iterator = std::vector<interval>::iterator;
+  using const_iterator = std::vector<interval>::const_iterator;
+  const_iterator first_starting_after(const sc_core::sc_time& t) const;   // start > t
+  iterator first_starting_at_or_after(const sc_core::sc_time& t);          // start >= t
+  // Sorted by start, disjoint; those before head_ are pruned. A flat vector rather than a map:
+  // the DDR-census rows book ~10^8 intervals a frame into calendars a few dozen long.
+  std::vector<interval> busy_;
+  std::size_t head_ = 0;
   sc_core::sc_time busy_total_ = sc_core::SC_ZERO_TIME;
   sc_core::sc_time last_end_ = sc_core::SC_ZERO_TIME;
   std::size_t bookings_ = 0;

@@ -14,6 +14,8 @@ using sc_core::SC_NS;
 using sc_core::SC_ZERO_TIME;
 
 namespace {
+// k times t, exactly (sc_time's operator* goes through a double)
+sc_time times(const sc_time& t, std::uint64_t k) { return sc_time::from_value(t.value() * k); }
 constexpr std::uint64_t page_bytes = 4096;  // backing-store granule (not a DRAM page)
 constexpr std::size_t kHistoryEntries = 64; // recent ACTs / write ends kept for the spacing rules
 }
@@ -22,10 +24,30 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
     : sc_module(name),
       target_socket("target_socket"),
       p_(params),
+      t_{},
       banks_(p_.bank_groups * p_.banks_per_group),
       queue_(p_.queue_depth),
       group_columns_(p_.bank_groups),
       open_row_trace_(banks_.size(), -1) {
+  // DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
+  // the data bus for a BL8's 4 tCK.
+  t_.burst = tck(std::max(p_.burst_length_beats / 2.0, static_cast<double>(p_.tccd_s_cycles)));
+  t_.ccd_l = std::max(tck(p_.tccd_l_cycles), t_.burst);
+  t_.cl = tck(p_.cl_cycles);
+  t_.cwl = tck(p_.cwl_cycles);
+  t_.trcd = tck(p_.trcd_cycles);
+  t_.trp = tck(p_.trp_cycles);
+  t_.tras = sc_time(p_.tras_ns, SC_NS);
+  t_.trc = sc_time(p_.trc_ns, SC_NS);
+  t_.tfaw = sc_time(p_.tfaw_ns, SC_NS);
+  t_.rrd_s = tck(p_.trrd_s_cycles);
+  t_.rrd_l = tck(p_.trrd_l_cycles);
+  t_.wtr_s = tck(p_.twtr_s_cycles);
+  t_.wtr_l = tck(p_.twtr_l_cycles);
+  t_.wtr_max = std::max(t_.wtr_s, t_.wtr_l);
+  t_.trtp = tck(p_.trtp_cycles);
+  t_.twr = sc_time(p_.twr_ns, SC_NS);
+  t_.overhead = sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
   target_socket.register_b_transport(this, &ddr4_controller::b_transport);
   target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
   stats_.bank_busy.assign(banks_.size(), SC_ZERO_TIME);
@@ -91,8 +113,9 @@ sc_time ddr4_controller::skip_refresh(const sc_time& t) const {
 // Earliest time >= t at which an ACT of bank group `group` keeps at most 4 ACTs in any tFAW
 // window and tRRD_L (same group) / tRRD_S (other groups) to every booked ACT, before or after it.
 sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
-  const sc_time faw(p_.tfaw_ns, SC_NS);
-  const sc_time rrd_s = tck(p_.trrd_s_cycles), rrd_l = tck(p_.trrd_l_cycles);
+  const sc_time& faw = t_.tfaw;
+  const sc_time& rrd_s = t_.rrd_s;
+  const sc_time& rrd_l = t_.rrd_l;
   const sc_time rrd_max = std::max(rrd_s, rrd_l);
   const auto by_time = [](const timed_group& x, const sc_time& v) { return x.t < v; };
   sc_time a = t;
@@ -125,8 +148,7 @@ void ddr4_controller::record_act(const sc_time& t, unsigned group) {
   acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t, [](const sc_time& v, const timed_group& x) { return v < x.t; }),
                timed_group{t, group});
   const sc_time horizon = sc_core::sc_time_stamp();
-  const sc_time faw(p_.tfaw_ns, SC_NS);
-  while (acts_.size() > 8 && acts_.front().t + faw < horizon) acts_.erase(acts_.begin());
+  while (acts_.size() > 8 && acts_.front().t + t_.tfaw < horizon) acts_.erase(acts_.begin());
   if (acts_.size() > kHistoryEntries) acts_.erase(acts_.begin(), acts_.end() - kHistoryEntries);
 }
 
@@ -134,28 +156,24 @@ void ddr4_controller::record_write(const sc_time& column, const sc_time& data_en
   writes_.push_back({column, data_end, group});
   writes_last_end_ = std::max(writes_last_end_, data_end);
   const sc_time horizon = sc_core::sc_time_stamp();
-  const sc_time wtr = tck(std::max(p_.twtr_s_cycles, p_.twtr_l_cycles));
-  std::erase_if(writes_, [&](const booked_write& w) { return w.data_end + wtr < horizon; });
+  std::erase_if(writes_, [&](const booked_write& w) { return w.data_end + t_.wtr_max < horizon; });
   if (writes_.size() > kHistoryEntries) writes_.erase(writes_.begin());
 }
 
 sc_time ddr4_controller::column_ready(sc_time t, unsigned group, std::uint64_t bursts, bool write) const {
-  // DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
-  // the data bus for a BL8's 4 tCK.
-  const sc_time burst_time = tck(std::max(p_.burst_length_beats / 2.0, static_cast<double>(p_.tccd_s_cycles)));
-  const sc_time ccd_l = std::max(tck(p_.tccd_l_cycles), burst_time);
-  const sc_time cas = tck(write ? p_.cwl_cycles : p_.cl_cycles);
-  const sc_time wtr_s = tck(p_.twtr_s_cycles), wtr_l = tck(p_.twtr_l_cycles);
-  const sc_time group_time = ccd_l * static_cast<double>(bursts);
+  const sc_time& burst_time = t_.burst;
+  const sc_time& ccd_l = t_.ccd_l;
+  const sc_time& cas = write ? t_.cwl : t_.cl;
+  const sc_time group_time = times(ccd_l, bursts);
   for (;;) {
     sc_time c = group_columns_[group].earliest_start(t, group_time);
     if (!write)
       for (const booked_write& w : writes_) {   // a read after a write: tWTR after the write's data
-        const sc_time wtr = w.group == group ? wtr_l : wtr_s;
+        const sc_time& wtr = w.group == group ? t_.wtr_l : t_.wtr_s;
         if (w.column <= c && c < w.data_end + wtr) c = w.data_end + wtr;
       }
     for (std::uint64_t k = 0; k < bursts; ++k) {
-      const sc_time offset = cas + ccd_l * static_cast<double>(k);
+      const sc_time offset = cas + times(ccd_l, k);
       const sc_time slot = data_bus_.earliest_start(c + offset, burst_time);
       if (slot != c + offset) {
         c = slot - offset;
@@ -184,7 +202,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
 
   const sc_time now = sc_core::sc_time_stamp();
   const sc_time arrival = now + delay;
-  if (!writes_.empty() && writes_last_end_ + tck(std::max(p_.twtr_s_cycles, p_.twtr_l_cycles)) < now)
+  if (!writes_.empty() && writes_last_end_ + t_.wtr_max < now)
     writes_.clear();   // every booked write's tWTR has passed: no later read can be held by one
   const auto slot = queue_.acquire(arrival);
   const sc_time queue_delay = slot.start - arrival;
@@ -196,15 +214,17 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   const std::uint64_t burst_bytes = std::uint64_t{p_.bus_width_bytes} * p_.burst_length_beats;
   const std::uint64_t bursts = (addr % burst_bytes + len + burst_bytes - 1) / burst_bytes;
   const unsigned group = d.bank / p_.banks_per_group;
-  const sc_time burst_time = tck(std::max(p_.burst_length_beats / 2.0, static_cast<double>(p_.tccd_s_cycles)));
-  const sc_time ccd_l = std::max(tck(p_.tccd_l_cycles), burst_time);
+  const sc_time& burst_time = t_.burst;
+  const sc_time& ccd_l = t_.ccd_l;
   // A request's BL8s go to one bank, so their column commands are tCCD_L apart.
-  const sc_time data_time = ccd_l * static_cast<double>(bursts - 1) + burst_time;
-  const sc_time cas = tck(write ? p_.cwl_cycles : p_.cl_cycles);
-  const sc_time trcd = tck(p_.trcd_cycles), trp = tck(p_.trp_cycles);
-  const sc_time tras(p_.tras_ns, SC_NS), trc(p_.trc_ns, SC_NS);
+  const sc_time data_time = times(ccd_l, bursts - 1) + burst_time;
+  const sc_time& cas = write ? t_.cwl : t_.cl;
+  const sc_time& trcd = t_.trcd;
+  const sc_time& trp = t_.trp;
+  const sc_time& tras = t_.tras;
+  const sc_time& trc = t_.trc;
 
-  sc_time t0 = slot.start + sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
+  sc_time t0 = slot.start + t_.overhead;
   row_outcome outcome{};
   sc_time first_cmd, act, col, data_start;
   bool pushed_by_refresh = false;
@@ -245,10 +265,10 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     t0 = next_refresh;
     pushed_by_refresh = true;
   }
-  for (std::uint64_t k = 0; k < bursts; ++k) data_bus_.book(data_start + ccd_l * static_cast<double>(k), burst_time);
-  group_columns_[group].book(col, ccd_l * static_cast<double>(bursts));
+  for (std::uint64_t k = 0; k < bursts; ++k) data_bus_.book(data_start + times(ccd_l, k), burst_time);
+  group_columns_[group].book(col, times(ccd_l, bursts));
   const sc_time end = data_start + data_time;
-  const sc_time last_col = col + ccd_l * static_cast<double>(bursts - 1);
+  const sc_time last_col = col + times(ccd_l, bursts - 1);
   if (traced_) book_open_row_trace(d.bank, outcome, d.row, first_cmd, act, end, b.last_act);
   if (outcome != row_outcome::hit) {
     record_act(act, group);
@@ -260,7 +280,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   b.next_col = std::max(b.next_col, last_col + ccd_l);
   // PRE: a read's tRTP after its last column command (its data may still be on the bus), a
   // write's tWR after its last data.
-  b.pre_ok = std::max(b.pre_ok, write ? end + sc_time(p_.twr_ns, SC_NS) : last_col + tck(p_.trtp_cycles));
+  b.pre_ok = std::max(b.pre_ok, write ? end + t_.twr : last_col + t_.trtp);
   if (write) record_write(col, end, group);
   queue_.release(slot.slot, end);
 

@@ -139,6 +139,11 @@ class ddr4_controller : public sc_core::sc_module {
   void record_write(const sc_core::sc_time& column, const sc_core::sc_time& data_end, unsigned group);
 
   ddr4_params p_;
+  // The parameters as times, converted once: the DDR-census rows book ~14 M requests a frame.
+  struct timings {
+    sc_core::sc_time burst, ccd_l, cl, cwl, trcd, trp, tras, trc, tfaw, rrd_s, rrd_l, wtr_s, wtr_l, wtr_max, trtp, twr,
+        overhead;
+  } t_;
   std::vector<bank_state> banks_;
   axi::slot_pool queue_;
   axi::reservation_calendar data_bus_;
