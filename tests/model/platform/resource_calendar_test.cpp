@@ -23,6 +23,53 @@ TEST_CASE("reservation calendar fills an earlier gap", "[platform][calendar]") {
   CHECK(c.reserve(sc_time(60, SC_NS), sc_time(50, SC_NS)) == sc_time(110, SC_NS)); // does not fit
 }
 
+TEST_CASE("reservation calendar joins adjacent bookings and finds the gap a duration fits", "[platform][calendar]") {
+  reservation_calendar c;
+  c.book(sc_time(10, SC_NS), sc_time(10, SC_NS));   // [10, 20)
+  c.book(sc_time(0, SC_NS), sc_time(10, SC_NS));    // [0, 10): joins it, [0, 20)
+  c.book(sc_time(30, SC_NS), sc_time(10, SC_NS));   // [30, 40)
+  CHECK(c.earliest_start(sc_time(0, SC_NS), sc_time(5, SC_NS)) == sc_time(20, SC_NS));
+  CHECK(c.earliest_start(sc_time(0, SC_NS), sc_time(10, SC_NS)) == sc_time(20, SC_NS));   // [20, 30) fits 10
+  CHECK(c.earliest_start(sc_time(0, SC_NS), sc_time(11, SC_NS)) == sc_time(40, SC_NS));
+  CHECK(c.busy_at(sc_time(15, SC_NS)));
+  CHECK_FALSE(c.busy_at(sc_time(25, SC_NS)));
+  CHECK(c.busy_time() == sc_time(30, SC_NS));
+  CHECK(c.free_at() == sc_time(40, SC_NS));
+}
+
+namespace {
+// Every 10 ns a booking [t + 2, t + 5): the calendar forgets those that ended (and now and then
+// compacts its storage) while a process moves on through simulated time.
+struct calendar_walker : sc_core::sc_module {
+  reservation_calendar calendar;
+  int steps = 0, wrong_answers = 0;
+  explicit calendar_walker(sc_core::sc_module_name n) : sc_module(n) {
+    SC_HAS_PROCESS(calendar_walker);
+    SC_THREAD(walk);
+  }
+  void walk() {
+    for (; steps < 200; ++steps) {
+      const sc_time t = sc_core::sc_time_stamp();
+      calendar.book(t + sc_time(2, SC_NS), sc_time(3, SC_NS));
+      // 2 ns fit before the new booking; 3 ns only after it
+      if (calendar.earliest_start(t, sc_time(2, SC_NS)) != t) ++wrong_answers;
+      if (calendar.earliest_start(t, sc_time(3, SC_NS)) != t + sc_time(5, SC_NS)) ++wrong_answers;
+      if (calendar.busy_at(t + sc_time(1, SC_NS)) || !calendar.busy_at(t + sc_time(4, SC_NS))) ++wrong_answers;
+      sc_core::wait(10, SC_NS);
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("reservation calendar forgets past bookings as time passes and still answers for the future", "[platform][calendar]") {
+  calendar_walker w("walker");
+  sc_core::sc_start();
+  CHECK(w.steps == 200);
+  CHECK(w.wrong_answers == 0);
+  CHECK(w.calendar.busy_time() == sc_time(600, SC_NS));   // 200 bookings of 3 ns
+  CHECK(w.calendar.bookings() == 200);
+}
+
 TEST_CASE("slot pool makes the N+1th holder wait for the first release", "[platform][calendar]") {
   slot_pool p(2);
   auto a = p.acquire(sc_time(0, SC_NS));
