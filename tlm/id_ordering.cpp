@@ -14,7 +14,7 @@ id_ordering::id_ordering(unsigned max_ids) : max_ids_(max_ids) {
 sc_time id_ordering::latest_done_up_to(const queue& txs, const sc_time& t) {
   if (txs.empty()) return sc_core::SC_ZERO_TIME;
   if (txs.back().issue <= t) return txs.back().latest_done;   // the usual case: issued after all booked
-  const auto after = std::upper_bound(txs.begin(), txs.end(), t, [](const sc_time& v, const in_flight& x) { return v < x.issue; });
+  const auto after = first_issued_after(txs, t);
   return after == txs.begin() ? sc_core::SC_ZERO_TIME : std::prev(after)->latest_done;
 }
 
@@ -55,7 +55,7 @@ void id_ordering::book(std::uint32_t id, const sc_time& issue, const sc_time& do
     return;
   }
   // After those issued at or before it.
-  auto at = std::upper_bound(txs.begin(), txs.end(), issue, [](const sc_time& v, const in_flight& x) { return v < x.issue; });
+  auto at = first_issued_after(txs, issue);
   const sc_time before = at == txs.begin() ? sc_core::SC_ZERO_TIME : std::prev(at)->latest_done;
   at = txs.insert(at, {issue, done, std::max(before, done)});
   for (auto it = std::next(at); it != txs.end(); ++it) it->latest_done = std::max(it->latest_done, done);

@@ -11,6 +11,7 @@
 // before it. One booked earlier in the call order but issued later keeps its booking.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -47,6 +48,11 @@ class id_ordering {
     sc_core::sc_time issue, done, latest_done;
   };
   using queue = std::deque<in_flight>;
+  // The first transaction issued after t (ties: those booked earlier were issued earlier).
+  template <typename Queue>
+  static auto first_issued_after(Queue& txs, const sc_core::sc_time& t) {
+    return std::upper_bound(txs.begin(), txs.end(), t, [](const sc_core::sc_time& v, const in_flight& x) { return v < x.issue; });
+  }
   static sc_core::sc_time latest_done_up_to(const queue& txs, const sc_core::sc_time& t);
   static bool in_flight_at(const queue& txs, const sc_core::sc_time& t) { return latest_done_up_to(txs, t) > t; }
 

@@ -16,6 +16,9 @@ using sc_core::SC_ZERO_TIME;
 namespace {
 // k times t, exactly (sc_time's operator* goes through a double)
 sc_time times(const sc_time& t, std::uint64_t k) { return sc_time::from_value(t.value() * k); }
+// acts_ is sorted by time: the first ACT after v, and the first at or after v
+bool before_act(const sc_time& v, const auto& x) { return v < x.t; }
+bool act_before(const auto& x, const sc_time& v) { return x.t < v; }
 constexpr std::uint64_t page_bytes = 4096;  // backing-store granule (not a DRAM page)
 constexpr std::size_t kHistoryEntries = 64; // recent ACTs / write ends kept for the spacing rules
 }
@@ -29,10 +32,8 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
       queue_(p_.queue_depth),
       group_columns_(p_.bank_groups),
       open_row_trace_(banks_.size(), -1) {
-  // DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
-  // the data bus for a BL8's 4 tCK.
-  t_.burst = tck(std::max(p_.burst_length_beats / 2.0, static_cast<double>(p_.tccd_s_cycles)));
-  t_.ccd_l = std::max(tck(p_.tccd_l_cycles), t_.burst);
+  t_.burst = tck(ddr4_burst_cycles(p_));
+  t_.ccd_l = tck(ddr4_same_group_column_cycles(p_));
   t_.cl = tck(p_.cl_cycles);
   t_.cwl = tck(p_.cwl_cycles);
   t_.trcd = tck(p_.trcd_cycles);
@@ -117,13 +118,12 @@ sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
   const sc_time& rrd_s = t_.rrd_s;
   const sc_time& rrd_l = t_.rrd_l;
   const sc_time rrd_max = std::max(rrd_s, rrd_l);
-  const auto by_time = [](const timed_group& x, const sc_time& v) { return x.t < v; };
   sc_time a = t;
   for (bool moved = true; moved;) {
     moved = false;
-    // ACTs in (a - tFAW, a]: if four or more, move a to the oldest + tFAW. acts_ is sorted by time.
-    const auto upto = std::upper_bound(acts_.begin(), acts_.end(), a, [](const sc_time& v, const timed_group& x) { return v < x.t; });
-    const auto from = std::lower_bound(acts_.begin(), upto, a > faw ? a - faw : SC_ZERO_TIME, by_time);
+    // ACTs in (a - tFAW, a]: if four or more, move a to the oldest + tFAW.
+    const auto upto = std::upper_bound(acts_.begin(), acts_.end(), a, before_act<timed_group>);
+    const auto from = std::lower_bound(acts_.begin(), upto, a > faw ? a - faw : SC_ZERO_TIME, act_before<timed_group>);
     std::ptrdiff_t in_window = 0;
     for (auto it = from; it != upto; ++it) in_window += it->t + faw > a;
     if (in_window >= 4) {
@@ -132,7 +132,7 @@ sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
       continue;
     }
     // tRRD to the ACTs booked within tRRD of a, before or after it
-    for (auto it = std::lower_bound(acts_.begin(), acts_.end(), a > rrd_max ? a - rrd_max : SC_ZERO_TIME, by_time);
+    for (auto it = std::lower_bound(acts_.begin(), acts_.end(), a > rrd_max ? a - rrd_max : SC_ZERO_TIME, act_before<timed_group>);
          it != acts_.end() && it->t < a + rrd_max; ++it) {
       const sc_time rrd = it->group == group ? rrd_l : rrd_s;
       if (a + rrd > it->t && a < it->t + rrd) {   // closer than tRRD to a booked ACT: go after it
@@ -145,8 +145,7 @@ sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
 }
 
 void ddr4_controller::record_act(const sc_time& t, unsigned group) {
-  acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t, [](const sc_time& v, const timed_group& x) { return v < x.t; }),
-               timed_group{t, group});
+  acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t, before_act<timed_group>), timed_group{t, group});
   const sc_time horizon = sc_core::sc_time_stamp();
   while (acts_.size() > 8 && acts_.front().t + t_.tfaw < horizon) acts_.erase(acts_.begin());
   if (acts_.size() > kHistoryEntries) acts_.erase(acts_.begin(), acts_.end() - kHistoryEntries);

@@ -26,6 +26,7 @@
 // Not modelled: read-to-write bus turnaround, per-bank refresh, read/write reordering in the CAM.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -76,6 +77,16 @@ struct ddr4_params {
   double ctrl_phy_overhead_ns = 28.125;
   bool refresh_enabled = true;
 };
+
+// DDR: 2 beats per tCK, but column commands at least tCCD_S apart, so a BC4 chop still holds
+// the data bus for a BL8's 4 tCK.
+inline double ddr4_burst_cycles(const ddr4_params& p) {
+  return std::max(p.burst_length_beats / 2.0, static_cast<double>(p.tccd_s_cycles));
+}
+// Column command spacing within one bank group (so between the BL8s of one request), in tCK.
+inline double ddr4_same_group_column_cycles(const ddr4_params& p) {
+  return std::max(static_cast<double>(p.tccd_l_cycles), ddr4_burst_cycles(p));
+}
 
 struct ddr4_stats {
   std::uint64_t reads = 0, writes = 0;

@@ -139,8 +139,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   // to a conflicting row, with every spacing rule and write recovery at its worst.
   // Its BL8s (one more when unaligned) are column commands tCCD_L apart in one bank.
   const double bursts = static_cast<double>(axi::axi_boundary_bytes) / (p.bus_width_bytes * p.burst_length_beats) + 1;
-  const double burst_tck = std::max(p.burst_length_beats / 2.0, static_cast<double>(p.tccd_s_cycles));
-  const double data_ns = ((bursts - 1) * std::max(static_cast<double>(p.tccd_l_cycles), burst_tck) + burst_tck) * p.tck_ns;
+  const double data_ns = ((bursts - 1) * ddr4_same_group_column_cycles(p) + ddr4_burst_cycles(p)) * p.tck_ns;
   const double longest_sequence_ns =
       p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
       (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles) + std::max(p.trrd_s_cycles, p.trrd_l_cycles) +

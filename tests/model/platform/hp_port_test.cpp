@@ -182,39 +182,38 @@ TEST_CASE("HP port: a write response of the same ID comes after the earlier writ
   CHECK(b.clean());
 }
 
-TEST_CASE("HP port: with max_ids 2 a read of a third ID waits for the first of the two to complete", "[platform][hp][id]") {
+namespace {
+// 256-byte reads with the given IDs, all issued at t = 0 to addresses 64 KiB apart, on a port
+// that allows max_ids unique IDs in flight.
+std::vector<test::test_initiator::result> reads_with_ids(unsigned max_ids, const std::vector<std::uint32_t>& ids) {
   std::vector<test::test_initiator::result> r;
   platform::hp_port_params params;
-  params.max_ids = 2;
+  params.max_ids = max_ids;
   hp_bench b(
       [&](test::test_initiator& self) {
-        for (std::uint32_t id = 0; id < 3; ++id) {
-          const auto ext = axi::make_incr(256, 16, id);
-          r.push_back(self.read(0x100000 + 0x10000 * id, 256, &ext));   // all at t = 0
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+          const auto ext = axi::make_incr(256, 16, ids[i]);
+          r.push_back(self.read(0x100000 + 0x10000 * i, 256, &ext));
         }
       },
       params);
   sc_core::sc_start();
+  CHECK(b.clean());
+  return r;
+}
+}  // namespace
+
+TEST_CASE("HP port: with max_ids 2 a read of a third ID waits for the first of the two to complete", "[platform][hp][id]") {
+  const auto r = reads_with_ids(2, {0, 1, 2});
   REQUIRE(r.size() == 3);
   CHECK(r[0].ext.issue_time == sc_core::SC_ZERO_TIME);
   CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
   // facts §4 limits the unique IDs in flight; the third ID is accepted when the first read completes
   CHECK(r[2].ext.issue_time == std::min(r[0].delay, r[1].delay));
-  CHECK(b.clean());
 }
 
 TEST_CASE("HP port: with max_ids 1 a read of the ID already in flight is accepted at once", "[platform][hp][id]") {
-  std::vector<test::test_initiator::result> r;
-  platform::hp_port_params params;
-  params.max_ids = 1;
-  hp_bench b(
-      [&](test::test_initiator& self) {
-        const auto ext = axi::make_incr(256, 16, 5);
-        for (int i = 0; i < 2; ++i) r.push_back(self.read(0x100000 + 256 * i, 256, &ext));
-      },
-      params);
-  sc_core::sc_start();
+  const auto r = reads_with_ids(1, {5, 5});
   REQUIRE(r.size() == 2);
   CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
-  CHECK(b.clean());
 }
