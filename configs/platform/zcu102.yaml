@@ -45,6 +45,9 @@ ddr4_controller:
   twtr_s_cycles: 3                    # calibrated: JEDEC tWTR_S = max(2 nCK, 2.5 ns)
   twtr_l_cycles: 8                    # calibrated: JEDEC tWTR_L = max(4 nCK, 7.5 ns)
   trtp_cycles: 8                      # calibrated: JEDEC tRTP = max(4 nCK, 7.5 ns)
+  # Read to write: the write's column RL + BL/2 - WL + this after the read's (JESD79-4 tRTW with
+  # the default 1 tCK write preamble: + 2 tCK; here 15 + 4 - 14 + 2 = 7 tCK).
+  read_to_write_turnaround_cycles: 2  # calibrated: JEDEC DDR4 read-to-write bus turnaround (1 tCK preamble)
   bank_groups_count: 4                # H preset.xml (2 bank-group bits)
   banks_per_group_count: 4            # H preset.xml (2 bank bits) -> 16 banks
   row_bits: 15                        # H preset.xml

@@ -46,6 +46,7 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
   t_.wtr_s = tck(p_.twtr_s_cycles);
   t_.wtr_l = tck(p_.twtr_l_cycles);
   t_.wtr_max = std::max(t_.wtr_s, t_.wtr_l);
+  t_.rtw = tck(ddr4_read_to_write_cycles(p_));
   t_.trtp = tck(p_.trtp_cycles);
   t_.twr = sc_time(p_.twr_ns, SC_NS);
   t_.overhead = sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
@@ -159,17 +160,35 @@ void ddr4_controller::record_write(const sc_time& column, const sc_time& data_en
   if (writes_.size() > kHistoryEntries) writes_.erase(writes_.begin());
 }
 
+void ddr4_controller::record_read(const sc_time& first_column, const sc_time& last_column, unsigned group) {
+  reads_.push_back({first_column, last_column, group});
+  reads_last_column_ = std::max(reads_last_column_, last_column);
+  if (reads_.size() < 2 * kHistoryEntries) return;   // prune in batches: reads are most requests
+  const sc_time horizon = sc_core::sc_time_stamp();
+  std::erase_if(reads_, [&](const booked_read& r) { return r.last_column + t_.rtw < horizon; });
+  if (reads_.size() > kHistoryEntries) reads_.erase(reads_.begin(), reads_.end() - kHistoryEntries);
+}
+
 sc_time ddr4_controller::column_ready(sc_time t, unsigned group, std::uint64_t bursts, bool write) const {
   const sc_time& burst_time = t_.burst;
   const sc_time& ccd_l = t_.ccd_l;
   const sc_time& cas = write ? t_.cwl : t_.cl;
   const sc_time group_time = times(ccd_l, bursts);
+  const sc_time last_column = times(ccd_l, bursts - 1);   // first to last column command
   for (;;) {
     sc_time c = group_columns_[group].earliest_start(t, group_time);
-    if (!write)
-      for (const booked_write& w : writes_) {   // a read after a write: tWTR after the write's data
+    // Either side of a read/write pair: the write's first column tRTW after the read's last, or
+    // the read's first column tWTR after the write's data; a column that breaks either goes after.
+    if (write)
+      for (const booked_read& r : reads_) {
+        const sc_time& wtr = r.group == group ? t_.wtr_l : t_.wtr_s;
+        if (c < r.last_column + t_.rtw && r.first_column < c + cas + last_column + burst_time + wtr)
+          c = r.last_column + t_.rtw;
+      }
+    else
+      for (const booked_write& w : writes_) {
         const sc_time& wtr = w.group == group ? t_.wtr_l : t_.wtr_s;
-        if (w.column <= c && c < w.data_end + wtr) c = w.data_end + wtr;
+        if (w.column < c + last_column + t_.rtw && c < w.data_end + wtr) c = w.data_end + wtr;
       }
     for (std::uint64_t k = 0; k < bursts; ++k) {
       const sc_time offset = cas + times(ccd_l, k);
@@ -203,6 +222,8 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   const sc_time arrival = now + delay;
   if (!writes_.empty() && writes_last_end_ + t_.wtr_max < now)
     writes_.clear();   // every booked write's tWTR has passed: no later read can be held by one
+  if (!reads_.empty() && reads_last_column_ + t_.rtw < now)
+    reads_.clear();    // likewise every booked read's tRTW
   const auto slot = queue_.acquire(arrival);
   const sc_time queue_delay = slot.start - arrival;
   stats_.queue_delay_total += queue_delay;
@@ -280,7 +301,10 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   // PRE: a read's tRTP after its last column command (its data may still be on the bus), a
   // write's tWR after its last data.
   b.pre_ok = std::max(b.pre_ok, write ? end + t_.twr : last_col + t_.trtp);
-  if (write) record_write(col, end, group);
+  if (write)
+    record_write(col, end, group);
+  else
+    record_read(col, last_col, group);
   queue_.release(slot.slot, end);
 
   switch (outcome) {

@@ -20,10 +20,11 @@
 //   columns:    a request's BL8s are column commands tCCD_L apart (one bank, so one bank group);
 //               column commands of one bank group tCCD_L apart, of different groups tCCD_S
 //               (the bus's 4 tCK per BL8); a read's COL tWTR_L (same group) / tWTR_S after the
-//               end of an earlier write's data
+//               end of an earlier write's data; a write's COL RL + BL/2 - WL + turnaround after
+//               an earlier read's last COL (JESD79-4 read to write), in any bank group
 //   each data burst waits for a free gap on the data bus; all-bank refresh every tREFI blocks
 //   everything for tRFC and closes every row.
-// Not modelled: read-to-write bus turnaround, per-bank refresh, read/write reordering in the CAM.
+// Not modelled: per-bank refresh, read/write reordering in the CAM.
 #pragma once
 
 #include <algorithm>
@@ -67,6 +68,9 @@ struct ddr4_params {
   unsigned twtr_s_cycles = 3;        // end of write data to read, different bank groups: max(2 nCK, 2.5 ns)
   unsigned twtr_l_cycles = 8;        // end of write data to read, same bank group: max(4 nCK, 7.5 ns)
   unsigned trtp_cycles = 8;          // read to precharge: max(4 nCK, 7.5 ns)
+  // Read to write: the write's column command RL + BL/2 - WL + this many tCK after the read's
+  // (JESD79-4 with a 1 tCK write preamble: 2), so the bus turns around between their data.
+  unsigned read_to_write_turnaround_cycles = 2;
   unsigned bank_groups = 4;          // facts §3: 4 BG x 4 banks = 16
   unsigned banks_per_group = 4;
   unsigned column_bits = 10;         // facts §3
@@ -82,6 +86,11 @@ struct ddr4_params {
 // the data bus for a BL8's 4 tCK.
 inline double ddr4_burst_cycles(const ddr4_params& p) {
   return std::max(p.burst_length_beats / 2.0, static_cast<double>(p.tccd_s_cycles));
+}
+// Read column to write column (JESD79-4 tRTW = RL + BL/2 - WL + turnaround; AL 0), in tCK.
+inline double ddr4_read_to_write_cycles(const ddr4_params& p) {
+  return std::max(0.0, static_cast<double>(p.cl_cycles) + p.burst_length_beats / 2.0 - p.cwl_cycles +
+                           p.read_to_write_turnaround_cycles);
 }
 // Column command spacing within one bank group (so between the BL8s of one request), in tCK.
 inline double ddr4_same_group_column_cycles(const ddr4_params& p) {
@@ -145,14 +154,16 @@ class ddr4_controller : public sc_core::sc_module {
   sc_core::sc_time act_ready(const sc_core::sc_time& t, unsigned group) const;
   void record_act(const sc_core::sc_time& t, unsigned group);
   // Earliest first column command >= t of `bursts` BL8s of bank group `group` that keeps tCCD_L
-  // within the group, tWTR after earlier writes (reads only) and finds each burst a gap on the bus.
+  // within the group, tWTR and tRTW to the booked writes and reads on either side, and finds each
+  // burst a gap on the bus.
   sc_core::sc_time column_ready(sc_core::sc_time t, unsigned group, std::uint64_t bursts, bool write) const;
   void record_write(const sc_core::sc_time& column, const sc_core::sc_time& data_end, unsigned group);
+  void record_read(const sc_core::sc_time& first_column, const sc_core::sc_time& last_column, unsigned group);
 
   ddr4_params p_;
   // The parameters as times, converted once: the DDR-census rows book ~14 M requests a frame.
   struct timings {
-    sc_core::sc_time burst, ccd_l, cl, cwl, trcd, trp, tras, trc, tfaw, rrd_s, rrd_l, wtr_s, wtr_l, wtr_max, trtp, twr,
+    sc_core::sc_time burst, ccd_l, cl, cwl, trcd, trp, tras, trc, tfaw, rrd_s, rrd_l, wtr_s, wtr_l, wtr_max, rtw, trtp, twr,
         overhead;
   } t_;
   std::vector<bank_state> banks_;
@@ -168,8 +179,14 @@ class ddr4_controller : public sc_core::sc_module {
     sc_core::sc_time column, data_end;
     unsigned group;
   };
-  std::vector<booked_write> writes_;       // recent writes for tWTR
+  std::vector<booked_write> writes_;       // recent writes for tWTR and tRTW
   sc_core::sc_time writes_last_end_ = sc_core::SC_ZERO_TIME;   // latest data end among them
+  struct booked_read {
+    sc_core::sc_time first_column, last_column;
+    unsigned group;
+  };
+  std::vector<booked_read> reads_;         // recent reads for tRTW and tWTR
+  sc_core::sc_time reads_last_column_ = sc_core::SC_ZERO_TIME;  // latest last column among them
   std::unordered_map<std::uint64_t, std::vector<std::uint8_t>> pages_;  // sparse 4 KiB backing store
   mutable ddr4_stats stats_;
   row_outcome last_outcome_ = row_outcome::miss;

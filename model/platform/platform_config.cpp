@@ -118,6 +118,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.twtr_s_cycles = get_unsigned(cfg, "ddr4_controller.twtr_s_cycles", between(1u, 255u));
   p.twtr_l_cycles = get_unsigned(cfg, "ddr4_controller.twtr_l_cycles", between(1u, 255u));
   p.trtp_cycles = get_unsigned(cfg, "ddr4_controller.trtp_cycles", between(1u, 255u));
+  p.read_to_write_turnaround_cycles = get_unsigned(cfg, "ddr4_controller.read_to_write_turnaround_cycles", between(0u, 255u));
   p.bank_groups = get_power_of_two(cfg, "ddr4_controller.bank_groups_count", between(1u, 16u));
   p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));
   p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));
@@ -143,7 +144,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   const double longest_sequence_ns =
       p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
       (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles) + std::max(p.trrd_s_cycles, p.trrd_l_cycles) +
-       std::max(p.twtr_s_cycles, p.twtr_l_cycles) + p.trtp_cycles) * p.tck_ns +
+       std::max(p.twtr_s_cycles, p.twtr_l_cycles) + p.trtp_cycles + ddr4_read_to_write_cycles(p)) * p.tck_ns +
       data_ns;
   if (p.refresh_enabled && p.trefi_ns - p.trfc_ns < longest_sequence_ns)
     fail_key(cfg, "ddr4_controller.trefi_ns",

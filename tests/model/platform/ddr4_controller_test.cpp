@@ -292,3 +292,65 @@ TEST_CASE("DDR4 a row conflict after a read precharges tRTP after the read's las
   REQUIRE(pre - ovh > P.tras_ns);
   CHECK(end == test::approx_ns(pre + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
 }
+
+namespace {
+// Ends (ns) of a 64 B read hit in bank 0 and a 64 B write hit in bank group 1, issued with these
+// delays after the priming reads; `write_booked_first` books the write before the read.
+struct read_write_ends {
+  double read = 0, write = 0;
+};
+read_write_ends read_and_write(sc_core::sc_time read_delay, sc_core::sc_time write_delay, bool write_booked_first,
+                               const platform::ddr4_params& p = P) {
+  read_write_ends e;
+  ddr_bench b(
+      [&](test::test_initiator& self) {
+        self.read(bank(0), 64);
+        self.read(group1_bank0, 64);
+        auto write = [&] { e.write = ns(self.write(group1_bank0 + 64, std::vector<std::uint8_t>(64, 1), nullptr, write_delay).delay); };
+        if (write_booked_first) write();
+        e.read = ns(self.read(bank(0) + 64, 64, nullptr, read_delay).delay);
+        if (!write_booked_first) write();
+      },
+      p);
+  sc_core::sc_start();
+  return e;
+}
+const sc_core::sc_time one_tck(tck, sc_core::SC_NS);
+}  // namespace
+
+TEST_CASE("DDR4 a write after a read waits tRTW after the read's column, not just for the bus", "[platform][ddr]") {
+  const read_write_ends e = read_and_write(later, later, false);
+  // read hit: column at 1000 + ovh, data CL + 4 tCK later. The write (other bank group) could put
+  // its data on the bus right after the read's, column (CL + 4 - CWL) = 5 tCK after the read's;
+  // tRTW = CL + 4 - CWL + 2 = 7 tCK holds it 2 tCK longer. Its data then ends CWL + 4 tCK later.
+  const double read_column = 1000.0 + ovh;
+  CHECK(e.read == test::approx_ns(read_column + (P.cl_cycles + 4) * tck));
+  REQUIRE(platform::ddr4_read_to_write_cycles(P) == 7.0);
+  CHECK(e.write == test::approx_ns(read_column + (7 + P.cwl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a read booked after a write but due just before it goes after the write's data (tRTW and tWTR)", "[platform][ddr]") {
+  const read_write_ends e = read_and_write(later - 6 * one_tck, later, true);   // temporal decoupling
+  // 6 tCK before the write's column, the read's data would end 1 tCK before the write's starts
+  // (CL + 4 - 6 = 13 < CWL = 14): room on the bus, but closer than tRTW = 7 tCK. The booked write
+  // keeps its place, and the read's column goes tWTR_S after the write's data.
+  CHECK(e.write == test::approx_ns(1000.0 + ovh + (P.cwl_cycles + 4) * tck));
+  CHECK(e.read == test::approx_ns(e.write + (P.twtr_s_cycles + P.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a write booked after a read but due just before it goes tRTW after the read (no room for tWTR)", "[platform][ddr]") {
+  const read_write_ends e = read_and_write(later, later - 3 * one_tck, false);
+  // 3 tCK before the read, the write's data would end CWL + 4 - 3 = 15 tCK after the read's
+  // column, so the read's column would not be tWTR_S after it: the write goes tRTW = 7 tCK after.
+  const double read_column = 1000.0 + ovh;
+  CHECK(e.read == test::approx_ns(read_column + (P.cl_cycles + 4) * tck));
+  CHECK(e.write == test::approx_ns(read_column + (7 + P.cwl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a read-to-write turnaround of 0 lets the write's data follow the read's on the bus", "[platform][ddr]") {
+  platform::ddr4_params p = P;
+  p.read_to_write_turnaround_cycles = 0;   // tRTW = CL + 4 - CWL = 5 tCK: exactly the bus's limit
+  const read_write_ends e = read_and_write(later, later, false, p);
+  // the write's data starts where the read's ends: (CL + 4) tCK after the read's column
+  CHECK(e.write == test::approx_ns(1000.0 + ovh + (P.cl_cycles + 4 + 4) * tck));
+}

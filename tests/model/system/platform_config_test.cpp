@@ -70,6 +70,7 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.ddr4.twtr_s_cycles == d.twtr_s_cycles);
   CHECK(p.ddr4.twtr_l_cycles == d.twtr_l_cycles);
   CHECK(p.ddr4.trtp_cycles == d.trtp_cycles);
+  CHECK(p.ddr4.read_to_write_turnaround_cycles == d.read_to_write_turnaround_cycles);
   CHECK(p.ddr4.bank_groups == d.bank_groups);
   CHECK(p.ddr4.banks_per_group == d.banks_per_group);
   CHECK(p.ddr4.column_bits == d.column_bits);
@@ -220,13 +221,13 @@ TEST_CASE("system: platform config: a refresh interval too short for the longest
   // With tRFC = 350 ns, tREFI = 360 ns leaves 10 ns between refreshes; a request whose commands
   // can never fit there would wait for ever. The longest sequence from zcu102.yaml's timings:
   // overhead 28.125 + tRAS 33 + tRC 47.06 + tFAW 30 + tWR 15 + (tRP 15 + tRCD 15 + CL 15 + tRRD_L 6
-  // + tWTR_L 8 + tRTP 8) x 0.9375 + a 4 KiB access unaligned, 65 BL8s tCCD_L apart,
-  // (64 x 6 + 4) x 0.9375 = 363.75, = 579.7475 ns.
+  // + tWTR_L 8 + tRTP 8 + tRTW 7) x 0.9375 + a 4 KiB access unaligned, 65 BL8s tCCD_L apart,
+  // (64 x 6 + 4) x 0.9375 = 363.75, = 586.31 ns.
   int line = 0;
   const std::string text = edited("  trefi_ns:", "ddr4_controller", "360", line);
   const Config cfg = Config::parse(text, kPlatformFile);
   CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
-                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least trfc_ns + 579.7") &&
+                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least trfc_ns + 586.31") &&
                         Catch::Contains("got '360'"));
 }
 
