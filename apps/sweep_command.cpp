@@ -326,7 +326,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         pend.dir = (out / "points" / p.id).string();
         const PointConfig pc = point_config(base_cfg_of(p), p);
         if (pc.error.empty()) pend.row["config_hash"] = pc.hash;
-        else pend.early_error = pc.error;
+        else pend.early_error = sweep::locate_key_error(spec, pc.error);
         pend.args = {"run", base_of(p), "--out", pend.dir, "--functional-cache", functional_cache, "--report-only"};
         if (!image.empty()) pend.args.insert(pend.args.end(), {"--image", image});
         if (!calib.empty()) pend.args.insert(pend.args.end(), {"--calib", calib});
@@ -365,7 +365,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         const double wall = r.child.elapsed_s();
         const std::string err_path = (fs::path(p.dir) / "stderr.txt").string();
         if (r.child.status() != 0) {
-            std::string last = sweep::last_line(err_path);
+            const std::string last = sweep::locate_key_error(spec, sweep::last_line(err_path));
             const std::string prefix = r.child.signalled() ? "killed by signal " + std::to_string(r.child.status() - 128)
                                                            : "exit status " + std::to_string(r.child.status());
             record(p, "failed", prefix + (last.empty() ? "" : ": " + last), wall);

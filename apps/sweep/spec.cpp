@@ -16,6 +16,7 @@
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
+#include "model/config/config.h"
 
 namespace plensim::sweep {
 
@@ -170,6 +171,19 @@ std::string point_base(const SweepSpec& spec, const Point& p) {
     return spec.base;
 }
 
+std::string locate_key_error(const SweepSpec& spec, const std::string& error) {
+    const std::string origin = std::string(config::kCommandLineOrigin) + ": key '";
+    const std::size_t at = error.find(origin);
+    if (at == std::string::npos) return error;
+    const std::size_t key_begin = at + origin.size();
+    const std::size_t key_end = error.find('\'', key_begin);
+    if (key_end == std::string::npos) return error;
+    const auto line = spec.key_lines.find(error.substr(key_begin, key_end - key_begin));
+    if (line == spec.key_lines.end()) return error;
+    return error.substr(0, at) + spec.file + ":" + std::to_string(line->second) +
+           error.substr(at + std::string(config::kCommandLineOrigin).size());
+}
+
 std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments) {
     auto sorted = assignments;
     std::sort(sorted.begin(), sorted.end());
@@ -268,6 +282,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         a.line = line_of(it->first);
         if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
         a.values = axis_values(file, a.key, it->second);
+        s.key_lines[a.key] = a.line;
         s.axes.push_back(std::move(a));
     }
     if (seen.count(kBaseAxis)) {
@@ -296,6 +311,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
             const std::string k = expect_string(file, it->first, "set key");
             if (seen.count(k)) fail(file, it->first, "key '" + k + "' is both in 'set' and an axis");
             s.fixed.emplace_back(k, value_text(it->second));
+            s.key_lines[k] = line_of(it->first);
         }
     }
     if (const YAML::Node cs = root["constraints"]) {

@@ -3,6 +3,7 @@
 // the metrics to keep. Parsing, expansion into points and constraint checks are pure functions
 // (no SystemC, no processes) so tests can call them directly.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,7 @@ struct SweepSpec {
     CombineMode mode = CombineMode::cartesian;
     std::vector<Axis> axes;
     std::vector<std::pair<std::string, std::string>> fixed;  // `set:` applied to every point
+    std::map<std::string, int> key_lines;  // line of each axis key and `set` key in the sweep file
     std::vector<Constraint> constraints;
     std::vector<std::string> metrics;  // always contains execution_time_ms and bram18k
     std::string image, calib, truth;   // optional frame input, relative to the sweep file
@@ -66,6 +68,11 @@ std::string point_base(const SweepSpec& spec, const Point& p);
 // unequal lengths, bad ranges or constraints).
 SweepSpec parse_sweep_text(const std::string& yaml_text, const std::string& file_name);
 SweepSpec parse_sweep_file(const std::string& path);
+
+// A point's error about a key the sweep file sets (the child's "<command line>: key 'K': ..."
+// for an axis or `set` key K): located at that key's line of the sweep file instead, since that is
+// where the value was written. Any other error is returned unchanged.
+std::string locate_key_error(const SweepSpec& spec, const std::string& error);
 
 // Values of a range {from, to, step} (inclusive of `to` within rounding); integers stay integers
 // when from, to and step are all integers.

@@ -24,7 +24,8 @@
 //               an earlier read's last COL (JESD79-4 read to write), in any bank group
 //   each data burst waits for a free gap on the data bus; all-bank refresh every tREFI blocks
 //   everything for tRFC and closes every row.
-// Not modelled: per-bank refresh, read/write reordering in the CAM.
+// Not modelled: fine-granularity refresh (2x / 4x; DDR4 has no per-bank refresh), read/write
+// reordering in the CAM.
 #pragma once
 
 #include <algorithm>

@@ -301,6 +301,18 @@ TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line an
     CHECK(rows[1]["error"].get<std::string>().find("buffer_slices': 100 is not a multiple of buffer_partition_slices_factor") != std::string::npos);
 }
 
+TEST_CASE("sweep cli: a failing point whose axis value the model refuses names the sweep file's line", "[sweep]") {
+    TempDir d("badvalue");
+    const std::string s = small_sweep(d, "axes:\n  hp_port.afi_request_latency_cycles: [4, x]\n");
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
+    CHECK(rows[0]["status"] == "ok");
+    CHECK(rows[1]["status"] == "failed");
+    // sweep.yaml line 4 is the axis key (base, input, axes: before it; small_sweep above)
+    CHECK(rows[1]["error"].get<std::string>().find(
+              "sweep.yaml:4: key 'hp_port.afi_request_latency_cycles': expected a non-negative integer, got 'x'") !=
+          std::string::npos);
+}
+
 TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout", "[sweep]") {
     // The point keeps the census codes in DDR (one TLM read per candidate, about 0.5 s on the small
     // scene), far over the 20 ms limit: the final design's point can finish within 20 ms in a

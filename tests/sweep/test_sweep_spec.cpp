@@ -286,3 +286,23 @@ TEST_CASE("sweep: of two rows of one point the one that ran is kept over a failu
     CHECK(kept[1]["status"] == "ok");
     CHECK(differing == 2);
 }
+
+TEST_CASE("sweep: a point's error about a key the sweep file sets names the sweep file's line of that key", "[sweep]") {
+    // line 3: the axis key, line 5: the `set` key
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  a.x: [1, q]\nset:\n  b.y: 2\n", "s.yaml");
+    CHECK(locate_key_error(s, "plensim: error: <command line>: key 'a.x': expected a non-negative integer, got 'q'") ==
+          "plensim: error: s.yaml:3: key 'a.x': expected a non-negative integer, got 'q'");
+    CHECK(locate_key_error(s, "<command line>: key 'b.y': expected at most 1, got '2'") ==
+          "s.yaml:5: key 'b.y': expected at most 1, got '2'");
+}
+
+TEST_CASE("sweep: a point's other errors are kept as the run gave them", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  a.x: [1, q]\n", "s.yaml");
+    // a key the sweep does not set, an error located in a design file, and one without a key
+    const std::string other_key = "plensim: error: <command line>: key 'c.z': expected a number, got 'q'";
+    const std::string in_design = "plensim: error: d.yaml:7: key 'a.x': 100 is not a multiple of 8";
+    const std::string no_key = "plensim: error: <command line>: expected key=value, got 'a.x'";
+    CHECK(locate_key_error(s, other_key) == other_key);
+    CHECK(locate_key_error(s, in_design) == in_design);
+    CHECK(locate_key_error(s, no_key) == no_key);
+}
