@@ -16,6 +16,7 @@
 #include <systemc>
 
 #include "apps/runtime/allocator_tuning.h"
+#include "bench/in_child.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
 #include "model/config/config.h"
@@ -36,29 +37,6 @@ struct ticker : sc_core::sc_module {
         if (++ticks >= limit) sc_core::sc_stop();
     }
 };
-
-// Runs `job` in a child process and returns what it wrote to the pipe.
-template <typename Job>
-std::string in_child(Job job) {
-    int fd[2];
-    if (pipe(fd) != 0) std::exit(1);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        close(fd[0]);
-        const std::string out = job();
-        if (write(fd[1], out.data(), out.size()) < 0) _exit(1);
-        _exit(0);
-    }
-    close(fd[1]);
-    std::string out;
-    char buf[256];
-    ssize_t n;
-    while ((n = read(fd[0], buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-    close(fd[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return out;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -101,8 +79,8 @@ int main(int argc, char** argv) {
     std::uint64_t cycles = 0, again_cycles = 0;
     for (int i = 0; i < kRepetitions; ++i) {
         std::filesystem::remove_all(cache_dir);
-        const run_figures cold = parse(in_child(run_once));
-        const run_figures again = parse(in_child(run_once));
+        const run_figures cold = parse(plensim::bench::in_child(run_once));
+        const run_figures again = parse(plensim::bench::in_child(run_once));
         cycles = cold.cycles;
         again_cycles = again.cycles;
         frame_walls.push_back(cold.frame_wall);
@@ -111,7 +89,7 @@ int main(int argc, char** argv) {
     }
     std::filesystem::remove_all(cache_dir);
     for (int i = 0; i < kRepetitions; ++i) {
-        const std::string clock = in_child([&] {
+        const std::string clock = plensim::bench::in_child([&] {
             sc_core::sc_clock clk("clk", sc_core::sc_time(5, sc_core::SC_NS));
             ticker t("ticker", cycles);
             t.clk(clk);

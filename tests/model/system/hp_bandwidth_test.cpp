@@ -1,0 +1,82 @@
+// Streaming bandwidth through the HP ports (model/system/hp_bandwidth.h), against what the facts
+// measured on the board (facts §3: ~75 % of the DDR peak in aggregate, HP1 + HP2 slower as they
+// share one XPI) and what follows from the port and XPI widths. One simulation per test case.
+#include <catch2/catch.hpp>
+
+#include <numeric>
+#include <string>
+
+#include "model/config/config.h"
+#include "model/platform/platform_config.h"
+#include "model/platform/traffic_generator.h"
+#include "model/system/hp_bandwidth.h"
+
+using namespace plensim;
+
+namespace {
+const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
+// Buffers one bank group apart as well as in rows of their own (bench_hp_bandwidth's default).
+constexpr std::uint64_t kSpacing = (64u << 20) + (8u << 10);
+
+system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz) {
+  config::Config cfg = config::Config::load(kPlatformFile);
+  cfg.set("clock.pl_clock_mhz", std::to_string(pl_clock_mhz));
+  system::hp_stream_experiment e;
+  e.ports = std::move(ports);
+  e.burst_bytes = burst_bytes;
+  e.buffer_spacing_bytes = kSpacing;
+  return system::run_hp_stream(cfg, e);
+}
+}  // namespace
+
+TEST_CASE("system: one HP port streaming 256 B reads moves 16 B per PL cycle after the first read", "[system][bandwidth]") {
+  const system::hp_stream_result r = stream({0}, 256, 200);
+  const platform::platform_params p = platform::platform_params_from_config(config::Config::load(kPlatformFile));
+  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (198.75 ns,
+  // tests/model/system/zcu102_platform_test.cpp); with 16 in flight the DDR (4 BL8 per 22.5 ns)
+  // stays ahead of the R channel, so every later burst takes its 16 beats at 5 ns.
+  const double first_ns = 198.75, beat_ns = 1000.0 / p.hp_port.clock_mhz;
+  const double expect_gb_per_s = (1u << 20) / (first_ns + 4095 * 16 * beat_ns);   // bytes per ns = GB/s
+  CHECK(r.failed_bursts == 0);
+  CHECK(r.aggregate_gb_per_s == Approx(expect_gb_per_s).epsilon(1e-6));
+  CHECK(r.aggregate_gb_per_s < 3.2);   // 16 B x 200 MHz
+}
+
+TEST_CASE("system: HP1 and HP2 streaming together are held to their shared XPI's bandwidth", "[system][bandwidth]") {
+  // At a 300 MHz PL clock two ports ask for 2 x 16 B x 300 MHz = 9.6 GB/s; XPI4 carries 16 B per
+  // 533.33 MHz cycle less one arbitration cycle per 16-beat burst: 8.53 x 16/17 = 8.03 GB/s.
+  const system::hp_stream_result r = stream({1, 2}, 256, 300);
+  const double xpi_gb_per_s = 16 * 0.53333 * 16.0 / 17.0;
+  CHECK(r.aggregate_gb_per_s <= xpi_gb_per_s);
+  CHECK(r.aggregate_gb_per_s >= 0.95 * xpi_gb_per_s);
+  CHECK(r.aggregate_gb_per_s == Approx(7.90).epsilon(0.005));   // pinned (bench_hp_bandwidth)
+}
+
+TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[system][bandwidth]") {
+  // Same demand as HP1 + HP2 above, each port on its own XPI: more than one XPI's 8.03 GB/s gets
+  // through; the DDR4's bank conflicts between the two streams are what is left of the 9.6 GB/s.
+  const system::hp_stream_result r = stream({0, 3}, 256, 300);
+  CHECK(r.aggregate_gb_per_s > 16 * 0.53333 * 16.0 / 17.0);
+  CHECK(r.aggregate_gb_per_s == Approx(9.37).epsilon(0.005));   // pinned (bench_hp_bandwidth)
+}
+
+TEST_CASE("system: four HP ports streaming 128 B reads reach 70 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
+  // 4 x 16 B x 300 MHz = 19.2 GB/s asked of a 17.07 GB/s DDR4-2133 bus; what the banks, tCCD_L,
+  // refresh and the shared XPI4 let through is pinned. Facts §3 (Manev et al.): about 75 %, best
+  // with 128-192 B bursts.
+  const system::hp_stream_result r = stream({0, 1, 2, 3}, 128, 300);
+  CHECK(r.ddr_peak_gb_per_s == Approx(17.0667).epsilon(1e-4));
+  CHECK(r.aggregate_gb_per_s < r.ddr_peak_gb_per_s);
+  CHECK(r.aggregate_gb_per_s / r.ddr_peak_gb_per_s == Approx(0.704).epsilon(0.005));   // pinned
+}
+
+TEST_CASE("system: a traffic generator refuses bursts that could cross 4 KB and a misaligned buffer", "[system][bandwidth]") {
+  platform::traffic_params t;
+  t.burst_bytes = 192;   // 4096 is no multiple of it: the 22nd burst would cross a 4 KB boundary
+  CHECK_THROWS_AS(platform::traffic_generator("tg_192", t), std::invalid_argument);
+  t.burst_bytes = 8192;  // over the AXI 4 KB limit
+  CHECK_THROWS_AS(platform::traffic_generator("tg_8192", t), std::invalid_argument);
+  t.burst_bytes = 256;
+  t.base_address_bytes = 128;
+  CHECK_THROWS_AS(platform::traffic_generator("tg_misaligned", t), std::invalid_argument);
+}
