@@ -35,6 +35,17 @@ void reservation_calendar::book(const sc_time& start, const sc_time& duration) {
   prune();
   if (duration == sc_core::SC_ZERO_TIME) return;
   const sc_time end = start + duration;
+  busy_total_ += duration;
+  last_end_ = std::max(last_end_, end);
+  ++bookings_;
+  // The usual case: at or after the last booking (the calendar fills in time order).
+  if (busy_.size() == head_ || busy_.back().end <= start) {
+    if (busy_.size() > head_ && busy_.back().end == start)
+      busy_.back().end = end;   // join the adjacent predecessor
+    else
+      busy_.push_back({start, end});
+    return;
+  }
   // Merge with an adjacent predecessor / successor to keep the calendar short.
   sc_time s = start, e = end;
   auto next = first_starting_at_or_after(start);
@@ -55,9 +66,6 @@ void reservation_calendar::book(const sc_time& start, const sc_time& duration) {
     at->end = e;
   else
     busy_.insert(at, {s, e});
-  busy_total_ += duration;
-  last_end_ = std::max(last_end_, end);
-  ++bookings_;
 }
 
 sc_time reservation_calendar::reserve(const sc_time& earliest, const sc_time& duration) {

@@ -50,6 +50,8 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
   t_.trtp = tck(p_.trtp_cycles);
   t_.twr = sc_time(p_.twr_ns, SC_NS);
   t_.overhead = sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
+  t_.trefi = sc_time(p_.trefi_ns, SC_NS);
+  t_.trfc = sc_time(p_.trfc_ns, SC_NS);
   target_socket.register_b_transport(this, &ddr4_controller::b_transport);
   target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
   stats_.bank_busy.assign(banks_.size(), SC_ZERO_TIME);
@@ -68,7 +70,7 @@ void ddr4_controller::book_open_row_trace(unsigned bank, row_outcome outcome, st
   if (outcome == row_outcome::conflict) open_row_trace_.reset_at(bank, pre, -1, previous_act.value());
   if (outcome != row_outcome::hit) open_row_trace_.set_at(bank, act, static_cast<int>(row), act.value());
   if (p_.refresh_enabled) {
-    const sc_time refresh(static_cast<double>(refresh_epoch(end) + 1) * p_.trefi_ns, SC_NS);
+    const sc_time refresh = times(t_.trefi, refresh_epoch(end) + 1);
     open_row_trace_.reset_at(bank, refresh, -1, opened.value());
   }
 }
@@ -101,14 +103,14 @@ const ddr4_stats& ddr4_controller::stats() const {
 
 std::uint64_t ddr4_controller::refresh_epoch(const sc_time& t) const {
   if (!p_.refresh_enabled) return 0;
-  return static_cast<std::uint64_t>(std::floor(t.to_seconds() * 1e9 / p_.trefi_ns));
+  return t.value() / t_.trefi.value();   // exact, in the time resolution's units
 }
 
 // All-bank refresh k (k >= 1) occupies [k tREFI, k tREFI + tRFC).
 sc_time ddr4_controller::skip_refresh(const sc_time& t) const {
   const std::uint64_t k = refresh_epoch(t);
   if (k == 0) return t;
-  const sc_time end(static_cast<double>(k) * p_.trefi_ns + p_.trfc_ns, SC_NS);
+  const sc_time end = times(t_.trefi, k) + t_.trfc;
   return t < end ? end : t;
 }
 
@@ -280,7 +282,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     const sc_time end = data_start + data_time;
     // The whole command sequence must fit before the next refresh starts.
     const std::uint64_t k_next = refresh_epoch(first_cmd) + 1;
-    const sc_time next_refresh(static_cast<double>(k_next) * p_.trefi_ns, SC_NS);
+    const sc_time next_refresh = times(t_.trefi, k_next);
     if (!p_.refresh_enabled || end <= next_refresh) break;
     t0 = next_refresh;
     pushed_by_refresh = true;

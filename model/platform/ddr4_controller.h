@@ -165,7 +165,7 @@ class ddr4_controller : public sc_core::sc_module {
   // The parameters as times, converted once: the DDR-census rows book ~14 M requests a frame.
   struct timings {
     sc_core::sc_time burst, ccd_l, cl, cwl, trcd, trp, tras, trc, tfaw, rrd_s, rrd_l, wtr_s, wtr_l, wtr_max, rtw, trtp, twr,
-        overhead;
+        overhead, trefi, trfc;
   } t_;
   std::vector<bank_state> banks_;
   axi::slot_pool queue_;
