@@ -1,5 +1,6 @@
 #include "model/platform/traffic_generator.h"
 
+#include <algorithm>
 #include <bit>
 #include <stdexcept>
 #include <string>

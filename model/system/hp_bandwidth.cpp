@@ -1,5 +1,6 @@
 #include "model/system/hp_bandwidth.h"
 
+#include <algorithm>
 #include <memory>
 #include <set>
 #include <stdexcept>
