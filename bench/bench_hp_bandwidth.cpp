@@ -58,10 +58,10 @@ std::string run_row(const std::vector<std::string>& sets, std::uint64_t spacing_
         std::snprintf(one, sizeof one, " %.2f", g);
         per_port += one;
     }
-    std::snprintf(line, sizeof line, "%-22s %-16s %6.1f %-5s %6u %5u %8.2f %7.1f %%  %6.3f  %s%s\n", r.what.c_str(),
+    std::snprintf(line, sizeof line, "%-11s %-16s %6.1f %-5s %6u %5u %8.2f %7.1f %%  %6.3f %7.0f %7.0f  %s%s\n", r.what.c_str(),
                   ports_text(r.experiment.ports).c_str(), res.hp_clock_mhz, r.experiment.write ? "write" : "read", r.experiment.burst_bytes,
                   r.experiment.outstanding_bursts, res.aggregate_gb_per_s, 100.0 * res.aggregate_gb_per_s / res.ddr_peak_gb_per_s,
-                  res.ddr_row_hit_rate, per_port.c_str(), res.failed_bursts ? "  (failed bursts!)" : "");
+                  res.ddr_row_hit_rate, res.mean_latency_ns, res.max_latency_ns, per_port.c_str(), res.failed_bursts ? "  (failed bursts!)" : "");
     return line;
 }
 
@@ -113,8 +113,8 @@ int main(int argc, char** argv) {
     rows.push_back(make_row("writes", one, 256, true, {}));
     rows.push_back(make_row("writes", four, 256, true, {pl300}));
 
-    std::printf("%-22s %-16s %6s %-5s %6s %5s %8s %9s  %6s  %s\n", "experiment", "ports", "PL MHz", "dir", "burst", "outst",
-                "GB/s", "of peak", "row hit", "per port GB/s");
+    std::printf("%-11s %-16s %6s %-5s %6s %5s %8s %9s  %6s %7s %7s  %s\n", "experiment", "ports", "PL MHz", "dir", "burst", "outst",
+                "GB/s", "of peak", "row hit", "lat ns", "max ns", "per port GB/s");
     for (const row& r : rows) {
         const std::string out = bench::in_child([&] {
             try {

@@ -43,8 +43,14 @@ void traffic_generator::stream() {
     axi::attach_axi(gp, axi::make_incr(bytes, p_.beat_bytes, p_.axi_id));
     sc_time delay = sc_core::SC_ZERO_TIME;
     m_axi->b_transport(gp, delay);
-    if (gp.get_response_status() == tlm::TLM_OK_RESPONSE) bytes_done_ += bytes;
-    else ++failed_;
+    if (gp.get_response_status() == tlm::TLM_OK_RESPONSE) {
+      bytes_done_ += bytes;
+      ++bursts_done_;
+      latency_total_ += delay;
+      max_latency_ = std::max(max_latency_, delay);
+    } else {
+      ++failed_;
+    }
     wait(delay);   // this burst's slot is free again at its completion
     last_completion_ = std::max(last_completion_, sc_core::sc_time_stamp());
   }
@@ -53,6 +59,10 @@ void traffic_generator::stream() {
 double traffic_generator::bandwidth_gb_per_s() const {
   const double s = last_completion_.to_seconds();
   return s > 0 ? static_cast<double>(bytes_done_) / s / 1e9 : 0.0;
+}
+
+double traffic_generator::mean_latency_ns() const {
+  return bursts_done_ ? latency_total_.to_seconds() * 1e9 / static_cast<double>(bursts_done_) : 0.0;
 }
 
 }  // namespace plensim::platform

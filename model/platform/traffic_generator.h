@@ -36,6 +36,9 @@ class traffic_generator : public sc_core::sc_module {
   // From the first burst's issue (time 0) to the last one's completion.
   sc_core::sc_time elapsed() const { return last_completion_; }
   double bandwidth_gb_per_s() const;
+  // Issue to completion of a burst (its b_transport's annotated delay), over the bursts done.
+  double mean_latency_ns() const;
+  sc_core::sc_time max_latency() const { return max_latency_; }
 
  private:
   void stream();   // one process per outstanding burst: take the next burst, wait for it, repeat
@@ -43,6 +46,8 @@ class traffic_generator : public sc_core::sc_module {
   traffic_params p_;
   std::uint64_t bursts_total_ = 0, next_burst_ = 0, bytes_done_ = 0, failed_ = 0;
   sc_core::sc_time last_completion_ = sc_core::SC_ZERO_TIME;
+  sc_core::sc_time latency_total_ = sc_core::SC_ZERO_TIME, max_latency_ = sc_core::SC_ZERO_TIME;
+  std::uint64_t bursts_done_ = 0;
 };
 
 }  // namespace plensim::platform

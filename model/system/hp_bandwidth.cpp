@@ -35,12 +35,16 @@ hp_stream_result run_hp_stream(const config::Config& cfg, const hp_stream_experi
   hp_stream_result r;
   sc_core::sc_time end = sc_core::SC_ZERO_TIME;
   std::uint64_t bytes = 0;
+  double latency_sum_ns = 0;
   for (const auto& g : generators) {
     r.port_gb_per_s.push_back(g->bandwidth_gb_per_s());
+    latency_sum_ns += g->mean_latency_ns();
+    r.max_latency_ns = std::max(r.max_latency_ns, g->max_latency().to_seconds() * 1e9);
     r.failed_bursts += g->bursts_failed();
     bytes += g->bytes_transferred();
     end = std::max(end, g->elapsed());
   }
+  r.mean_latency_ns = latency_sum_ns / static_cast<double>(generators.size());   // ports stream equal bytes
   r.aggregate_gb_per_s = end > sc_core::SC_ZERO_TIME ? static_cast<double>(bytes) / end.to_seconds() / 1e9 : 0.0;
   r.ddr_peak_gb_per_s = 2.0 * p.ddr4.bus_width_bytes / p.ddr4.tck_ns;
   r.hp_clock_mhz = p.hp_port.clock_mhz;

@@ -23,6 +23,8 @@ struct hp_stream_experiment {
 struct hp_stream_result {
   double aggregate_gb_per_s = 0;           // all bytes over the time to the last completion
   std::vector<double> port_gb_per_s;       // per port, in the order of `ports`
+  double mean_latency_ns = 0;              // a burst's issue to completion, over all ports
+  double max_latency_ns = 0;
   double ddr_peak_gb_per_s = 0;            // 2 transfers per tCK x bus width
   double ddr_row_hit_rate = 0;
   double hp_clock_mhz = 0;                 // the HP ports' PL-side clock
