@@ -80,3 +80,13 @@ TEST_CASE("system: a traffic generator refuses bursts that could cross 4 KB and 
   t.base_address_bytes = 128;
   CHECK_THROWS_AS(platform::traffic_generator("tg_misaligned", t), std::invalid_argument);
 }
+
+TEST_CASE("system: a burst's mean time from issue to completion follows Little's law on a saturated HP port", "[system][bandwidth]") {
+  // 16 bursts of 256 B always in flight at 3.2 GB/s: each waits 16 x 256 B / 3.2 GB/s = 1280 ns
+  // from its issue to its completion (in the port's queue, then on the R channel), except the first.
+  const system::hp_stream_result r = stream({0}, 256, 200);
+  const double little_ns = 16 * 256 / r.aggregate_gb_per_s;   // bytes / (bytes per ns)
+  CHECK(r.mean_latency_ns == Approx(little_ns).epsilon(0.01));
+  CHECK(r.mean_latency_ns == Approx(1280.0).epsilon(0.01));
+  CHECK(r.max_latency_ns >= r.mean_latency_ns);
+}
