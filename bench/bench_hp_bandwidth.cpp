@@ -2,7 +2,8 @@
 // the kind of experiment the facts' DDR measurements come from (facts §3, Manev et al. FPT'19:
 // ~75 % of the 17.07 GB/s peak in aggregate, best bursts 128-192 B, HP1 + HP2 slower together,
 // three ports better than four). Each row is one simulation in its own process.
-//   bench_hp_bandwidth [--set key=value]... [--buffer-spacing BYTES]
+//   bench_hp_bandwidth [--set key=value]... [--buffer-spacing BYTES]     the table
+//   bench_hp_bandwidth --ports 0,3 [--burst-bytes B] [--outstanding N] [--bytes-per-port B] [--write]
 //   --set: a key of configs/platform/zcu102.yaml; --buffer-spacing: port k streams from k x BYTES
 //   (default 64 MiB + 8 KiB: its own rows, and its pages one bank group on from the port before)
 // The table is in docs/timing-model.md ("Streaming bandwidth").
@@ -10,6 +11,8 @@
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "apps/runtime/allocator_tuning.h"
 #include "bench/in_child.h"
@@ -65,28 +68,58 @@ std::string run_row(const std::vector<std::string>& sets, std::uint64_t spacing_
     return line;
 }
 
+// One simulation per row, each in its own process; a row the model refuses prints its error, and
+// the exit status is then 2.
+int print_rows(const std::vector<std::string>& sets, std::uint64_t spacing_bytes, const std::vector<row>& rows) {
+    std::printf("%-11s %-16s %6s %-5s %6s %5s %8s %9s  %6s %7s %7s  %s\n", "experiment", "ports", "PL MHz", "dir", "burst", "outst",
+                "GB/s", "of peak", "row hit", "lat ns", "max ns", "per port GB/s");
+    int status = 0;
+    for (const row& r : rows) {
+        const std::string out = bench::in_child([&] {
+            try {
+                return run_row(sets, spacing_bytes, r);
+            } catch (const std::exception& e) {
+                return "error: " + r.what + ": " + e.what() + "\n";
+            }
+        });
+        if (out.empty() || out.starts_with("error: ")) status = 2;
+        std::fputs(out.empty() ? "error: the child died\n" : out.c_str(), out.empty() || out.starts_with("error: ") ? stderr : stdout);
+        std::fflush(stdout);
+    }
+    return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     plensim::runtime::tune_allocator();
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    CLI::App app{"Streaming bandwidth of the platform model through the HP ports (docs/timing-model.md section 8)"};
     std::vector<std::string> sets;
     std::uint64_t spacing_bytes = (64u << 20) + (8u << 10);
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--set" && i + 1 < argc) {
-            sets.push_back(argv[++i]);
-        } else if (a == "--buffer-spacing" && i + 1 < argc) {
-            char* end = nullptr;
-            spacing_bytes = std::strtoull(argv[++i], &end, 0);
-            if (*end != '\0' || spacing_bytes == 0) {
-                std::fprintf(stderr, "bench_hp_bandwidth: error: --buffer-spacing: expected a byte count, got '%s'\n", argv[i]);
-                return 2;
-            }
-        } else {
-            std::fprintf(stderr, "usage: bench_hp_bandwidth [--set key=value]... [--buffer-spacing BYTES]\n");
-            return 2;
-        }
+    row custom = make_row("custom", {}, 256, false, {});
+    app.add_option("--set", sets, "override a key of configs/platform/zcu102.yaml, e.g. clock.pl_clock_mhz=250");
+    app.add_option("--buffer-spacing", spacing_bytes, "port k streams from k x BYTES (default 64 MiB + 8 KiB)")
+        ->check(CLI::PositiveNumber);
+    auto* ports_option = app.add_option("--ports", custom.experiment.ports, "run one experiment on these HP ports instead of the table")
+                      ->check(CLI::Range(0, 3))
+                      ->delimiter(',');
+    app.add_option("--burst-bytes", custom.experiment.burst_bytes, "burst size of --ports (a power of two, 16 to 4096)")
+        ->needs(ports_option);
+    app.add_option("--outstanding", custom.experiment.outstanding_bursts, "bursts in flight per port of --ports")
+        ->check(CLI::Range(1u, 1024u))
+        ->needs(ports_option);
+    app.add_option("--bytes-per-port", custom.experiment.bytes_per_port, "bytes each port of --ports streams")
+        ->check(CLI::PositiveNumber)
+        ->needs(ports_option);
+    app.add_flag("--write", custom.experiment.write, "--ports streams writes instead of reads")->needs(ports_option);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {   // one line and exit status 2, as plensim's own errors
+        std::fprintf(stderr, "bench_hp_bandwidth: error: %s\n", e.what());
+        return 2;
     }
     // Refuse a key the platform file does not have before any row runs (Config::set would add it).
     try {
@@ -102,9 +135,13 @@ int main(int argc, char** argv) {
         return 2;
     }
 
+    std::vector<row> rows;
+    if (!custom.experiment.ports.empty()) {
+        rows.push_back(custom);
+        return print_rows(sets, spacing_bytes, rows);
+    }
     const std::vector<int> one{0}, hp0_hp3{0, 3}, hp1_hp2{1, 2}, three{0, 1, 3}, four{0, 1, 2, 3};
     const std::string pl300 = "clock.pl_clock_mhz=300";
-    std::vector<row> rows;
     for (unsigned b : {64u, 128u, 256u, 1024u, 4096u}) rows.push_back(make_row("burst size", one, b, false, {}));
     for (const auto& ports : {one, hp0_hp3, hp1_hp2, three, four}) rows.push_back(make_row("ports", ports, 256, false, {}));
     for (const auto& ports : {hp0_hp3, hp1_hp2, three, four})
@@ -113,18 +150,5 @@ int main(int argc, char** argv) {
     rows.push_back(make_row("writes", one, 256, true, {}));
     rows.push_back(make_row("writes", four, 256, true, {pl300}));
 
-    std::printf("%-11s %-16s %6s %-5s %6s %5s %8s %9s  %6s %7s %7s  %s\n", "experiment", "ports", "PL MHz", "dir", "burst", "outst",
-                "GB/s", "of peak", "row hit", "lat ns", "max ns", "per port GB/s");
-    for (const row& r : rows) {
-        const std::string out = bench::in_child([&] {
-            try {
-                return run_row(sets, spacing_bytes, r);
-            } catch (const std::exception& e) {
-                return r.what + ": error: " + e.what() + "\n";
-            }
-        });
-        std::fputs(out.empty() ? "(the child died)\n" : out.c_str(), stdout);
-        std::fflush(stdout);
-    }
-    return 0;
+    return print_rows(sets, spacing_bytes, rows);
 }
