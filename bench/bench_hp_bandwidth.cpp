@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
     CLI::App app{"Streaming bandwidth of the platform model through the HP ports (docs/timing-model.md section 8)"};
     std::vector<std::string> sets;
-    std::uint64_t spacing_bytes = (64u << 20) + (8u << 10);
+    std::uint64_t spacing_bytes = system::hp_stream_experiment{}.buffer_spacing_bytes;
     row custom = make_row("custom", {}, 256, false, {});
     app.add_option("--set", sets, "override a key of configs/platform/zcu102.yaml, e.g. clock.pl_clock_mhz=250");
     app.add_option("--buffer-spacing", spacing_bytes, "port k streams from k x BYTES (default 64 MiB + 8 KiB)")

@@ -17,7 +17,9 @@ struct hp_stream_experiment {
   unsigned outstanding_bursts = 16;
   bool write = false;
   std::uint64_t bytes_per_port = 1u << 20;
-  std::uint64_t buffer_spacing_bytes = 64u << 20;   // port k streams from k x this (own DRAM rows)
+  // Port k streams from k x this: 64 MiB gives each buffer rows of its own, the 8 KiB puts its
+  // pages one bank group on from the port before (docs/timing-model.md §8).
+  std::uint64_t buffer_spacing_bytes = (64u << 20) + (8u << 10);
 };
 
 struct hp_stream_result {

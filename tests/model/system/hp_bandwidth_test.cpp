@@ -3,39 +3,44 @@
 // share one XPI) and what follows from the port and XPI widths. One simulation per test case.
 #include <catch2/catch.hpp>
 
-#include <numeric>
 #include <string>
 
 #include "model/config/config.h"
 #include "model/platform/platform_config.h"
 #include "model/platform/traffic_generator.h"
 #include "model/system/hp_bandwidth.h"
+#include "platform_expectations.h"
 
 using namespace plensim;
 
 namespace {
 const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
-// Buffers one bank group apart as well as in rows of their own (bench_hp_bandwidth's default).
-constexpr std::uint64_t kSpacing = (64u << 20) + (8u << 10);
 
-system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz) {
+// The platform file with its PL clock (and so the HP ports') at `pl_clock_mhz`.
+config::Config platform_at(double pl_clock_mhz) {
   config::Config cfg = config::Config::load(kPlatformFile);
   cfg.set("clock.pl_clock_mhz", std::to_string(pl_clock_mhz));
+  return cfg;
+}
+platform::platform_params params_at(double pl_clock_mhz) { return platform::platform_params_from_config(platform_at(pl_clock_mhz)); }
+
+// Buffers at the default spacing: rows of their own, pages one bank group apart.
+system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz) {
   system::hp_stream_experiment e;
   e.ports = std::move(ports);
   e.burst_bytes = burst_bytes;
-  e.buffer_spacing_bytes = kSpacing;
-  return system::run_hp_stream(cfg, e);
+  return system::run_hp_stream(platform_at(pl_clock_mhz), e);
 }
 }  // namespace
 
 TEST_CASE("system: one HP port streaming 256 B reads moves 16 B per PL cycle after the first read", "[system][bandwidth]") {
   const system::hp_stream_result r = stream({0}, 256, 200);
-  const platform::platform_params p = platform::platform_params_from_config(config::Config::load(kPlatformFile));
-  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (198.75 ns,
-  // tests/model/system/zcu102_platform_test.cpp); with 16 in flight the DDR (4 BL8 per 22.5 ns)
-  // stays ahead of the R channel, so every later burst takes its 16 beats at 5 ns.
-  const double first_ns = 198.75, beat_ns = 1000.0 / p.hp_port.clock_mhz;
+  const platform::platform_params p = params_at(200);
+  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (198.75 ns with
+  // the platform file's values); with 16 in flight the DDR (4 BL8 per 22.5 ns) stays ahead of the
+  // R channel, so every later burst takes its 16 beats at 5 ns.
+  const double first_ns = test::idle_slice_read_ns(p), beat_ns = 1000.0 / p.hp_port.clock_mhz;
+  REQUIRE(first_ns == Approx(198.75));
   const double expect_gb_per_s = (1u << 20) / (first_ns + 4095 * 16 * beat_ns);   // bytes per ns = GB/s
   CHECK(r.failed_bursts == 0);
   CHECK(r.aggregate_gb_per_s == Approx(expect_gb_per_s).epsilon(1e-6));
@@ -46,7 +51,8 @@ TEST_CASE("system: HP1 and HP2 streaming together are held to their shared XPI's
   // At a 300 MHz PL clock two ports ask for 2 x 16 B x 300 MHz = 9.6 GB/s; XPI4 carries 16 B per
   // 533.33 MHz cycle less one arbitration cycle per 16-beat burst: 8.53 x 16/17 = 8.03 GB/s.
   const system::hp_stream_result r = stream({1, 2}, 256, 300);
-  const double xpi_gb_per_s = 16 * 0.53333 * 16.0 / 17.0;
+  const double xpi_gb_per_s = test::xpi_slice_gb_per_s(params_at(300));
+  REQUIRE(xpi_gb_per_s == Approx(8.03).epsilon(0.001));
   CHECK(r.aggregate_gb_per_s <= xpi_gb_per_s);
   CHECK(r.aggregate_gb_per_s >= 0.95 * xpi_gb_per_s);
   CHECK(r.aggregate_gb_per_s == Approx(7.90).epsilon(0.005));   // pinned (bench_hp_bandwidth)
@@ -56,7 +62,7 @@ TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[sy
   // Same demand as HP1 + HP2 above, each port on its own XPI: more than one XPI's 8.03 GB/s gets
   // through; the DDR4's bank conflicts between the two streams are what is left of the 9.6 GB/s.
   const system::hp_stream_result r = stream({0, 3}, 256, 300);
-  CHECK(r.aggregate_gb_per_s > 16 * 0.53333 * 16.0 / 17.0);
+  CHECK(r.aggregate_gb_per_s > test::xpi_slice_gb_per_s(params_at(300)));
   CHECK(r.aggregate_gb_per_s == Approx(9.37).epsilon(0.005));   // pinned (bench_hp_bandwidth)
 }
 

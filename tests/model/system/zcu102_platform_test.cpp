@@ -13,6 +13,7 @@
 #include "model/system/zcu102_platform.h"
 #include "tlm/axi_extension.h"
 #include "../platform/platform_test_util.h"
+#include "platform_expectations.h"
 
 using namespace plensim;
 using system::zcu102_platform;
@@ -54,20 +55,6 @@ lite_result apu_access(zcu102_platform& plat, tlm::tlm_command cmd, std::uint64_
   return r;
 }
 
-// Idle latency of one PS-sized (16-beat) read slice through an HP port (tests/model/platform/
-// hp_port_test.cpp): AFI request, XPI arbitration, DDR overhead + row miss + data, AFI
-// response, then the slice's R beats on the PL side.
-double idle_slice_read_ns(const platform::platform_params& p) {
-  const double cyc = 1000.0 / p.hp_port.clock_mhz;
-  const double xpi = 1000.0 / p.axi_interconnect.xpi_clock_mhz;
-  const unsigned slice_bytes = p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes;
-  // BL8s of one bank: column commands tCCD_L apart, the last one's data 4 tCK (2 beats per tCK)
-  const double bl8s = slice_bytes / (p.ddr4.bus_width_bytes * p.ddr4.burst_length_beats);
-  const double data_tck = (bl8s - 1) * p.ddr4.tccd_l_cycles + p.ddr4.burst_length_beats / 2.0;
-  return p.hp_port.afi_request_latency_cycles * cyc + p.axi_interconnect.xpi_arbitration_cycles * xpi +
-         p.ddr4.ctrl_phy_overhead_ns + (p.ddr4.trcd_cycles + p.ddr4.cl_cycles + data_tck) * p.ddr4.tck_ns +
-         p.hp_port.afi_response_latency_cycles * cyc + p.hp_port.ps_max_burst_beats * cyc;
-}
 }  // namespace
 
 TEST_CASE("system: zcu102 platform elaborates from the platform file with nothing bound, and DDR debug access round-trips",
@@ -200,7 +187,7 @@ TEST_CASE("system: zcu102 platform: a 4 KB read through hp_port_socket(0) stream
   // the R channel is free, so the remaining 15 x 16 beats follow at 1 beat per PL cycle.
   const double cyc = 1000.0 / p.hp_port.clock_mhz;
   const unsigned slices = 4096 / (p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes);
-  const double expect = idle_slice_read_ns(p) + (slices - 1) * p.hp_port.ps_max_burst_beats * cyc;
+  const double expect = test::idle_slice_read_ns(p) + (slices - 1) * p.hp_port.ps_max_burst_beats * cyc;
   CHECK(lat == approx_ns(expect));
   CHECK(got == image);
   const auto s = plat.stats();

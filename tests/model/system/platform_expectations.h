@@ -1,0 +1,32 @@
+// Expected platform figures built from the platform parameters, shared by the system tests.
+#pragma once
+
+#include "model/platform/platform_config.h"
+
+namespace plensim::test {
+
+// Idle latency of one PS-sized (16-beat) read slice through an HP port (tests/model/platform/
+// hp_port_test.cpp): AFI request, XPI arbitration, DDR overhead + row miss + data, AFI
+// response, then the slice's R beats on the PL side.
+inline double idle_slice_read_ns(const platform::platform_params& p) {
+  const double cyc = 1000.0 / p.hp_port.clock_mhz;
+  const double xpi = 1000.0 / p.axi_interconnect.xpi_clock_mhz;
+  const unsigned slice_bytes = p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes;
+  // BL8s of one bank: column commands tCCD_L apart, the last one's data 4 tCK (2 beats per tCK)
+  const double bl8s = slice_bytes / (p.ddr4.bus_width_bytes * p.ddr4.burst_length_beats);
+  const double data_tck = (bl8s - 1) * p.ddr4.tccd_l_cycles + p.ddr4.burst_length_beats / 2.0;
+  return p.hp_port.afi_request_latency_cycles * cyc + p.axi_interconnect.xpi_arbitration_cycles * xpi +
+         p.ddr4.ctrl_phy_overhead_ns + (p.ddr4.trcd_cycles + p.ddr4.cl_cycles + data_tck) * p.ddr4.tck_ns +
+         p.hp_port.afi_response_latency_cycles * cyc + p.hp_port.ps_max_burst_beats * cyc;
+}
+
+// What one XPI carries of 16-beat slices, GB/s: its width per cycle, less one arbitration cycle
+// per slice (docs/timing-model.md §3 step 6).
+inline double xpi_slice_gb_per_s(const platform::platform_params& p) {
+  const double slice_cycles = static_cast<double>(p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes) /
+                              p.axi_interconnect.xpi_data_width_bytes;
+  return p.axi_interconnect.xpi_data_width_bytes * p.axi_interconnect.xpi_clock_mhz / 1000.0 * slice_cycles /
+         (slice_cycles + p.axi_interconnect.xpi_arbitration_cycles);
+}
+
+}  // namespace plensim::test
