@@ -26,6 +26,7 @@
 #include "apps/sweep/runner.h"
 #include "apps/sweep/spec.h"
 #include "kernels/errors.h"
+#include "kernels/functional_cache.h"
 #include "kernels/image_io.h"
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
@@ -291,6 +292,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
     // Points that differ only in timing parameters share the frame's functional results.
     const std::string functional_cache = fs::absolute(out / "functional_cache").string();
+    prepare_functional_cache_dir(functional_cache);   // before the points start, not by each of them
     nlohmann::ordered_json meta;
     meta["name"] = spec.name;
     meta["sweep_file"] = fs::absolute(fs::path(o.sweep_file)).lexically_normal().string();

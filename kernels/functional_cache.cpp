@@ -82,12 +82,14 @@ std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std
 }
 
 void prepare_functional_cache_dir(const std::string& dir) {
-    std::error_code ec;
+    // Create first, look second: sweep points start together and share one cache, so a check
+    // before the creation could see another process's half-made directory as "exists, not a directory".
+    std::error_code create_error, ec;
+    std::filesystem::create_directories(dir, create_error);
     if (std::filesystem::is_directory(dir, ec)) return;
     if (std::filesystem::exists(dir, ec))
         throw InputError(located(dir, 0, "is not a directory (the functional cache is one)"));
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw InputError(located(dir, 0, "cannot create the functional cache directory: " + ec.message()));
+    throw InputError(located(dir, 0, "cannot create the functional cache directory: " + create_error.message()));
 }
 
 void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& f) {

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -379,6 +382,35 @@ TEST_CASE("A damaged functional-cache file is ignored", "[golden][cache]") {
     write_text_file_atomic(dir + "/00000000000000ff.plf", "PLFCACH1 garbage");
     CHECK_FALSE(load_functional_frame(dir, 0xff, 160, 128).has_value());
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Processes that prepare one functional-cache directory at the same time all succeed", "[golden][cache]") {
+    // Sweep points start together and share one cache (apps/sweep_command.cpp). Each round starts
+    // eight threads on a fresh nested path at once; none may see another's new directory as an error.
+    const std::filesystem::path root =
+        std::filesystem::temp_directory_path() / ("plensim_fc_race_" + std::to_string(::getpid()));
+    constexpr int kRounds = 200, kThreads = 8;
+    int failures = 0;
+    for (int round = 0; round < kRounds; ++round) {
+        const std::string dir = (root / std::to_string(round) / "a" / "functional_cache").string();
+        std::atomic<int> waiting{kThreads}, failed{0};
+        std::vector<std::thread> threads;
+        for (int t = 0; t < kThreads; ++t)
+            threads.emplace_back([&] {
+                waiting.fetch_sub(1);
+                while (waiting.load() > 0) {}   // start together
+                try {
+                    prepare_functional_cache_dir(dir);
+                } catch (const InputError&) {
+                    failed.fetch_add(1);
+                }
+            });
+        for (std::thread& t : threads) t.join();
+        failures += failed.load();
+        CHECK(std::filesystem::is_directory(dir));
+    }
+    std::filesystem::remove_all(root);
+    CHECK(failures == 0);
 }
 
 TEST_CASE("The depth map equals depth_of_pixel on every pixel, float and fixed point, with and without lens-type ranges", "[golden][depth]") {
