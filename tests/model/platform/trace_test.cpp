@@ -1,7 +1,10 @@
 // Optional VCD hooks: free when off (nullptr), produce a file when on.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <string>
 
 #include "model/platform/ddr4_controller.h"
 #include "model/platform/hp_port.h"
@@ -20,7 +23,7 @@ TEST_CASE("platform trace hooks ignore a null trace file and write a VCD when gi
   hp.m_axi_ps.bind(ddr.target_socket);
   ddr.trace(nullptr);
   hp.trace(nullptr);
-  const auto path = std::filesystem::temp_directory_path() / "plensim_platform_trace";
+  const auto path = std::filesystem::temp_directory_path() / ("plensim_platform_trace_" + std::to_string(::getpid()));
   sc_core::sc_trace_file* tf = sc_core::sc_create_vcd_trace_file(path.c_str());
   ddr.trace(tf);
   hp.trace(tf);

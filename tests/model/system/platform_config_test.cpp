@@ -1,4 +1,6 @@
 // configs/platform/zcu102.yaml -> the platform modules' param structs (model/platform/platform_config.h).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -232,7 +234,7 @@ TEST_CASE("system: platform config: a refresh interval too short for the longest
 }
 
 TEST_CASE("system: platform config: an invalid override in a design file names the design file", "[system]") {
-  const auto dir = std::filesystem::temp_directory_path() / "plensim_platform_config_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("plensim_platform_config_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto design = dir / "design.yaml";
   {

@@ -1,5 +1,9 @@
 // The PS side of Fig. 17 as one module (model/system/zcu102_platform.h), built from the platform file.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+
+#include <string>
 
 #include <algorithm>
 #include <cstring>
@@ -173,7 +177,7 @@ TEST_CASE("system: zcu102 platform: a 4 KB read through hp_port_socket(0) stream
   });
   pl.socket.bind(plat.hp_port_socket(0));  // HP1..HP3 stay unbound
   plat.trace(nullptr);
-  const auto vcd = std::filesystem::temp_directory_path() / "plensim_zcu102_platform_trace";
+  const auto vcd = std::filesystem::temp_directory_path() / ("plensim_zcu102_platform_trace_" + std::to_string(::getpid()));
   sc_core::sc_trace_file* tf = sc_core::sc_create_vcd_trace_file(vcd.c_str());
   plat.trace(tf);
   sc_core::sc_start(2, sc_core::SC_US);  // the read is loosely timed; run on so the VCD has time steps
