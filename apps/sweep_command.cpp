@@ -20,6 +20,7 @@
 #include "apps/frame_input.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
+#include "apps/sweep/dir_lock.h"
 #include "apps/sweep/identity.h"
 #include "apps/sweep/report.h"
 #include "apps/sweep/results.h"
@@ -275,11 +276,24 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
 
     check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
-    check_same_build(fs::path(o.out_dir));
-    check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points, shard,
-                              base_cfg_of);
-    check_same_sweep(fs::path(o.out_dir), identity);
+    // One writer per directory: the rows another sweep is still appending are neither judged
+    // for resume nor interleaved with this one's.
+    std::optional<sweep::DirectoryLock> lock;
+    std::error_code dir_ec;
+    if (fs::is_directory(o.out_dir, dir_ec)) lock.emplace(o.out_dir);
+    auto check_resumable = [&] {
+        check_same_build(fs::path(o.out_dir));
+        check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points,
+                                  shard, base_cfg_of);
+        check_same_sweep(fs::path(o.out_dir), identity);
+    };
+    check_resumable();
     const OutputDir output_dir(o.out_dir);
+    if (!lock) {
+        lock.emplace(o.out_dir);   // new directory: another sweep may have made it meanwhile
+        check_resumable();
+    }
+    const int lock_fd = lock->fd();
     const fs::path out(o.out_dir);
     if (image.empty()) {
         // The embedded scene is rendered once for the whole sweep, not once per point.
@@ -405,7 +419,12 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             // A forked copy of this process runs the point (SystemC elaborates once per process);
             // no exec, so the libraries are not linked again for every point.
             const std::vector<std::string> args = p.args;
-            sweep::Child child([args] { return run_cli(args); }, (fs::path(p.dir) / "stdout.txt").string(),
+            sweep::Child child(
+                [args, lock_fd] {
+                    ::close(lock_fd);   // the lock is the sweep's (apps/sweep/dir_lock.h)
+                    return run_cli(args);
+                },
+                (fs::path(p.dir) / "stdout.txt").string(),
                                (fs::path(p.dir) / "stderr.txt").string());
             running.push_back(std::make_unique<Running>(Running{std::move(p), std::move(child)}));
         }
@@ -503,6 +522,9 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         notes.push_back(std::to_string(differing) +
                         " duplicate rows differ in status; a row that ran (ok or rejected) was kept over a failed or timed-out one");
     // The output may be a directory of this sweep (merged again, or one of the shards), not another's.
+    std::optional<sweep::DirectoryLock> lock;
+    std::error_code dir_ec;
+    if (fs::is_directory(out_dir, dir_ec)) lock.emplace(out_dir);   // not while a sweep writes it
     const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
     if (fs::exists(fs::path(out_dir) / "sweep.json") &&
         (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
@@ -511,6 +533,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
                                  "--out holds another sweep's results; merge into a new directory"));
     for (const std::string& n : notes) std::fprintf(stderr, "merge: %s\n", n.c_str());
     const OutputDir output_dir(out_dir);
+    if (!lock) lock.emplace(out_dir);
     const fs::path out(out_dir);
     const std::vector<std::string> columns = meta["columns"].get<std::vector<std::string>>();
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");

@@ -2,6 +2,7 @@
 // failing and timed-out points, rejected points, bad sweep files. Tiny sweeps on the `small` scene.
 #include <catch2/catch.hpp>
 
+#include "apps/sweep/dir_lock.h"
 #include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <signal.h>
@@ -247,6 +248,22 @@ TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep
     CHECK(all.find(",rejected,") != std::string::npos);   // factor 8 uses more than 100 BRAM_18K
     CHECK(all.find(",ok,") != std::string::npos);
     CHECK(fs::exists(d / "merged/report.html"));
+}
+
+TEST_CASE("sweep cli: a directory another sweep holds is refused in one line and left as it was", "[sweep][lock]") {
+    TempDir d("locked");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    {
+        const sweep::DirectoryLock other(d / "out");   // as a sweep still running into it holds it
+        check_resume_refused(d, s, d / "out", "out: another plensim sweep or merge is writing this directory");
+        const RunResult m = run_plensim(d, "merge " + quoted(d / "out") + " --out " + quoted(d / "out"));
+        CHECK(m.status == 2);
+        CHECK(m.err.find("another plensim sweep or merge is writing this directory") != std::string::npos);
+    }
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 0);   // released: the rerun resumes (nothing left to run)
+    CHECK(count_lines(d / "out/results.jsonl") == 2);
 }
 
 TEST_CASE("sweep cli: rows of another plensim build are not resumed: one-line error, nothing touched", "[sweep]") {

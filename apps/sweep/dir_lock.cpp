@@ -1,0 +1,34 @@
+#include "apps/sweep/dir_lock.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "kernels/errors.h"
+
+namespace plensim::sweep {
+
+DirectoryLock::DirectoryLock(const std::string& dir) {
+    // O_CLOEXEC: a child that execs (plensim paper's rows, helper programs) does not keep it.
+    fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0) throw InputError(located(dir, 0, std::string("cannot open the output directory: ") + std::strerror(errno)));
+    int r;
+    while ((r = ::flock(fd_, LOCK_EX | LOCK_NB)) < 0 && errno == EINTR) {
+    }
+    if (r == 0) return;
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (error == EWOULDBLOCK)
+        throw InputError(located(dir, 0, "another plensim sweep or merge is writing this directory; wait for it to end or use another --out"));
+    throw InputError(located(dir, 0, std::string("cannot lock the output directory: ") + std::strerror(error)));
+}
+
+DirectoryLock::~DirectoryLock() {
+    if (fd_ >= 0) ::close(fd_);   // closing the last descriptor of the open file releases the lock
+}
+
+}  // namespace plensim::sweep

@@ -1,0 +1,27 @@
+#pragma once
+// An exclusive lock on an output directory while a sweep or a merge writes it, so that two
+// commands given the same --out cannot interleave their rows (flock(2) on the directory itself:
+// no lock file is left behind, and the kernel drops the lock when the holder dies, kill -9 too).
+
+#include <string>
+
+namespace plensim::sweep {
+
+class DirectoryLock {
+public:
+    // Locks the existing directory `dir`, without waiting. InputError naming `dir` when another
+    // process holds it or it cannot be opened.
+    explicit DirectoryLock(const std::string& dir);
+    ~DirectoryLock();
+    DirectoryLock(const DirectoryLock&) = delete;
+    DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+    // The descriptor holding the lock. A child forked without exec shares the lock through it, so
+    // a point's child closes its copy: the lock then ends with the sweep, not with its last child.
+    int fd() const { return fd_; }
+
+private:
+    int fd_ = -1;
+};
+
+}  // namespace plensim::sweep
