@@ -9,6 +9,7 @@
 #include "model/platform/ddr4_controller.h"
 #include "model/platform/hp_port.h"
 #include "platform_test_util.h"
+#include "../system/platform_expectations.h"
 #include "tlm/address_router.h"
 #include "tlm/protocol_checker.h"
 #include <tlm_utils/tlm_quantumkeeper.h>
@@ -89,7 +90,8 @@ TEST_CASE("HP1+HP2 sharing one XPI get lower throughput than HP0+HP3 for the sam
   // Separate XPIs: each port is limited by its own PL side, 2 x 3.2 GB/s per direction pair,
   // i.e. at most 12.8 GB/s here. Shared: 4 streams through one XPI of 16 B x 533.33 MHz
   // = 8.53 GB/s minus one arbitration cycle per 256 B burst: 16/17 x 8.53 = 8.03 GB/s at most.
-  const double xpi_cap = 16.0 * 0.53333 * 16.0 / 17.0;
+  const double xpi_cap = test::xpi_slice_gb_per_s(shared.hp[1]->params(), shared.ic.params());
+  REQUIRE(xpi_cap == Approx(16.0 * 0.53333 * 16.0 / 17.0));   // the modules' defaults, as above
   INFO("shared " << gbps_shared << " GB/s, separate " << gbps_separate << " GB/s");
   CHECK(gbps_shared <= xpi_cap * 1.001);
   CHECK(gbps_shared > xpi_cap * 0.8);  // and the shared XPI is actually saturated

@@ -22,11 +22,12 @@ inline double idle_slice_read_ns(const platform::platform_params& p) {
 
 // What one XPI carries of 16-beat slices, GB/s: its width per cycle, less one arbitration cycle
 // per slice (docs/timing-model.md §3 step 6).
+inline double xpi_slice_gb_per_s(const platform::hp_port_params& hp, const platform::axi_interconnect_params& ic) {
+  const double slice_cycles = static_cast<double>(hp.ps_max_burst_beats * hp.data_width_bytes) / ic.xpi_data_width_bytes;
+  return ic.xpi_data_width_bytes * ic.xpi_clock_mhz / 1000.0 * slice_cycles / (slice_cycles + ic.xpi_arbitration_cycles);
+}
 inline double xpi_slice_gb_per_s(const platform::platform_params& p) {
-  const double slice_cycles = static_cast<double>(p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes) /
-                              p.axi_interconnect.xpi_data_width_bytes;
-  return p.axi_interconnect.xpi_data_width_bytes * p.axi_interconnect.xpi_clock_mhz / 1000.0 * slice_cycles /
-         (slice_cycles + p.axi_interconnect.xpi_arbitration_cycles);
+  return xpi_slice_gb_per_s(p.hp_port, p.axi_interconnect);
 }
 
 }  // namespace plensim::test
