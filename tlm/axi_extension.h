@@ -33,6 +33,11 @@ struct axi_extension : tlm::tlm_extension<axi_extension> {
   // measurable share of the DDR-census runs (the port module outlives every transaction).
   const char* issuing_port = nullptr;
   sc_core::sc_time issue_time = sc_core::SC_ZERO_TIME;  // when the port accepted it
+  // Reads: when the first data beat leaves the target that answered (the DDR's first data, then
+  // the XPI's first beat), so that the next hop can pass beats on as they come (cut-through).
+  // Unset (has_first_data false): the data is taken as arriving with the last beat.
+  sc_core::sc_time first_data_time = sc_core::SC_ZERO_TIME;
+  bool has_first_data = false;
 
   tlm::tlm_extension_base* clone() const override { return new axi_extension(*this); }
   void copy_from(const tlm::tlm_extension_base& other) override {

@@ -75,7 +75,7 @@ hp_port:
   ps_max_burst_beats: 16              # H UG1085: AXI3 inside the PS, longer bursts are sliced
   pl_max_burst_beats: 256             # H AXI4 / XD099 (PL-side protocol checker)
   # AFI + CDC + switch latency each way, PL cycles. Chosen so that an idle read's first beat
-  # lands near the facts' estimate; with these values it comes at 118 ns (docs/timing-model.md §3).
+  # lands near the facts' estimate; with these values it comes at 105 ns (docs/timing-model.md §3).
   afi_request_latency_cycles: 4       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
   afi_response_latency_cycles: 4      # calibrated: fitted with the request latency (docs/calibration-method.md)
   # Calibration targets, not parameters: ARVALID -> first RVALID ~150 ns idle (L, 100-250 ns,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "tlm/axi_extension.h"
+
 namespace plensim::platform {
 
 using sc_core::sc_time;
@@ -68,12 +70,21 @@ void axi_interconnect::hp_b_transport(int hp, tlm::tlm_generic_payload& gp, sc_t
     // The command passes; the XPI carries the read data back once the DRAM delivered it.
     // Cut-through: data flows through the XPI as the DRAM delivers it, so the XPI is
     // busy for `occupancy` ending no earlier than the DRAM's last beat.
-    sc_time d = t + xpi_cycle_ * p_.xpi_arbitration_cycles - now;
+    const sc_time arbitration = xpi_cycle_ * p_.xpi_arbitration_cycles;
+    sc_time d = t + arbitration - now;
     ddr->b_transport(gp, d);
     const sc_time dram_done = now + d;
-    const sc_time earliest = dram_done > t + occupancy ? dram_done - occupancy : t;
+    sc_time earliest = dram_done > t + occupancy ? dram_done - occupancy : t;
+    axi::axi_extension* ext = axi::find_axi(gp);
+    // Its first beat cannot leave before the DRAM's first data: a read the XPI carries faster
+    // than the DRAM delivers it ends with the DRAM, one it carries slower ends later.
+    if (ext && ext->has_first_data && ext->first_data_time > earliest + arbitration)
+      earliest = ext->first_data_time - arbitration;
     const sc_time back = book_xpi(xpi, true, earliest, occupancy);
-    delay = std::max(back + occupancy, dram_done) - now;
+    const sc_time last_beat = std::max(back + occupancy, dram_done);
+    if (ext && ext->has_first_data)
+      ext->first_data_time = std::min(back + arbitration + xpi_cycle_, last_beat);   // the XPI's first beat
+    delay = last_beat - now;
   } else {
     // Write data moves through the XPI before the DDR controller accepts it.
     const sc_time start = book_xpi(xpi, false, t, occupancy);

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "model/trace/tx_trace.h"
+#include "tlm/axi_extension.h"
 
 namespace plensim::platform {
 
@@ -334,6 +335,11 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
                 trace::tx_arg::uint("bytes", len), trace::tx_arg::hex("address", addr),
                 trace::tx_arg::ns("arrival_ns", arrival), trace::tx_arg::ns("queue_wait_ns", queue_delay)});
   transport_dbg(gp);  // move the data
+  if (!write)
+    if (axi::axi_extension* ext = axi::find_axi(gp)) {
+      ext->first_data_time = data_start;   // the first BL8's data; `delay` says when the last is done
+      ext->has_first_data = true;
+    }
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
   delay = end - now;
 }

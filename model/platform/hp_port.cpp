@@ -101,6 +101,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     sub_ext.beat_size_bytes = beat_bytes;
     sub_ext.issuing_port = name();
     sub_ext.issue_time = issue;
+    sub_ext.has_first_data = false;   // the DDR and the XPI set it for this slice
     axi::payload_pool::lease lease = sub_payloads_.acquire(sub_ext);
     tlm::tlm_generic_payload& sub = lease.payload();
     sub.set_command(gp.get_command());
@@ -114,8 +115,15 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     if (sub.get_response_status() != tlm::TLM_OK_RESPONSE) status = sub.get_response_status();
     sc_time end = now + d + resp_lat;
     if (read) {
-      end = hold_for_order(end);
-      end = data_chan.reserve(end, beats_time) + beats_time;  // R beats to the PL
+      // R beats to the PL as the PS beats arrive (cut-through through the read FIFO): a beat one
+      // PL cycle after its PS beat, so the first waits for the first PS beat and the last for the
+      // last; PS beats in between are taken as evenly spaced.
+      const axi::axi_extension* back = axi::find_axi(sub);
+      const sc_time first = back && back->has_first_data ? back->first_data_time + resp_lat : end;
+      const sc_time rest = cycle_ * (s.beats - 1);
+      sc_time start = std::max(first, end > rest ? end - rest : first);
+      start = hold_for_order(start);
+      end = data_chan.reserve(start, beats_time) + beats_time;
       order_floor = end;
     }
     credits_pool.release(credit.slot, end);

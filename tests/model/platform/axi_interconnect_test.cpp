@@ -147,3 +147,54 @@ TEST_CASE("HPM0 back-to-back reads leave 14 PL cycles of dead time", "[platform]
   // facts §5: the second read starts 14 x 5 ns = 70 ns after the first completes.
   CHECK(second - first == approx_ns(first + 70.0));
 }
+
+namespace {
+struct xpi_bench {
+  platform::axi_interconnect ic{"ic"};
+  platform::ddr4_controller ddr{"ddr"};
+  test::test_initiator pl;
+  explicit xpi_bench(std::function<void(test::test_initiator&)> body) : pl("pl", std::move(body)) {
+    ic.ddr.bind(ddr.target_socket);
+    pl.socket.bind(ic.s_axi_hp0_fpd);
+  }
+};
+}  // namespace
+
+TEST_CASE("An idle 256 B read leaves the XPI 16 XPI beats after the DRAM's first data, and says when its first beat left", "[platform][interconnect]") {
+  test::test_initiator::result r;
+  xpi_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    r = self.read(0x100000, 256, &ext);
+  });
+  sc_core::sc_start();
+  const platform::axi_interconnect_params ic;
+  const platform::ddr4_params d;
+  const double xpi = 1000.0 / ic.xpi_clock_mhz;   // 1.875 ns
+  // Arbitration 1.875 -> DDR overhead 28.125 -> row miss tRCD + CL 28.125: first data at 58.125.
+  // The DRAM's 4 BL8 of one bank end at 78.75, but the XPI needs 16 beats of 1.875 ns for 256 B,
+  // so its last beat leaves at 58.125 + 30 = 88.125; its first one XPI beat after the first data.
+  const double first_data = ic.xpi_arbitration_cycles * xpi + d.ctrl_phy_overhead_ns + (d.trcd_cycles + d.cl_cycles) * d.tck_ns;
+  REQUIRE(first_data == Approx(58.125));
+  CHECK(ns(r.delay) == approx_ns(first_data + 16 * xpi));
+  REQUIRE(r.ext.has_first_data);
+  CHECK(ns(r.ext.first_data_time) == approx_ns(first_data + xpi));
+}
+
+TEST_CASE("A one-beat read leaves the XPI with the DRAM's data, its first beat its last", "[platform][interconnect]") {
+  test::test_initiator::result r;
+  xpi_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(4, 4);
+    r = self.read(0x100000, 4, &ext);
+  });
+  sc_core::sc_start();
+  const platform::axi_interconnect_params ic;
+  const platform::ddr4_params d;
+  const double xpi = 1000.0 / ic.xpi_clock_mhz;
+  // One BL8 (4 tCK = 3.75 ns) after the first data; the XPI's beat plus its arbitration cycle
+  // (3.75 ns) fit in that, so the read ends with the DRAM: 58.125 + 3.75 = 61.875 ns.
+  const double dram_done = ic.xpi_arbitration_cycles * xpi + d.ctrl_phy_overhead_ns +
+                           (d.trcd_cycles + d.cl_cycles + d.burst_length_beats / 2.0) * d.tck_ns;
+  CHECK(ns(r.delay) == approx_ns(dram_done));
+  REQUIRE(r.ext.has_first_data);
+  CHECK(r.ext.first_data_time == r.delay);
+}

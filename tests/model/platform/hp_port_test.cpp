@@ -52,7 +52,7 @@ TEST_CASE("HP port slices a 256-beat PL burst into 16 AXI3 bursts", "[platform][
   CHECK(b.clean());
 }
 
-TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss + 4 BL8s tCCD_L apart + AFI + 16 beats", "[platform][hp]") {
+TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss to the first data + one XPI beat + AFI + 16 beats", "[platform][hp]") {
   double lat = 0;
   hp_bench b([&](test::test_initiator& self) {
     const auto ext = axi::make_incr(256, 16);
@@ -61,14 +61,32 @@ TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss + 4 BL8s tCCD_L ap
   sc_core::sc_start();
   const double cyc = 1000.0 / HP.clock_mhz;             // 5 ns
   const double xpi = 1000.0 / IC.xpi_clock_mhz;          // 1.875 ns
-  // AR issue 0 -> +8 PL cycles (40) -> XPI arbitration (1.875) -> DDR: overhead 28.125,
-  // miss tRCD + CL = 28.125, 4 BL8 of one bank = 3 x tCCD_L + 4 = 22 tCK = 20.625 -> +8 PL cycles
-  // back (40) -> 16 R beats (80)
+  // AR issue 0 -> +8 PL cycles (40) -> XPI arbitration (1.875) -> DDR: overhead 28.125, miss
+  // tRCD + CL = 28.125 to the first data (98.125) -> the XPI's first beat one XPI cycle later
+  // (100) -> +8 PL cycles back (140) -> 16 R beats (80). The beats pass on as they come: the
+  // XPI's 16 beats (30 ns) and the DRAM's 4 BL8 (20.625 ns) are faster than the 80 ns of R beats.
   const double expect = HP.afi_request_latency_cycles * cyc + IC.xpi_arbitration_cycles * xpi +
-                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles + 3 * D.tccd_l_cycles + 4) * D.tck_ns +
+                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles) * D.tck_ns + xpi +
                         HP.afi_response_latency_cycles * cyc + 16 * cyc;
-  CHECK(lat == approx_ns(expect));  // = 238.75 ns; first beat at 163.75 ns (facts §4 estimate ~150 ns)
+  REQUIRE(expect == Approx(220.0));
+  CHECK(lat == approx_ns(expect));  // first beat at 145 ns (facts §4 estimate ~150 ns)
   CHECK(b.clean());
+}
+
+TEST_CASE("HP port passes a slice's R beats on before its last PS beat has arrived", "[platform][hp]") {
+  // Store-and-forward would start the 16 R beats only after the XPI's last beat: 128.125 ns
+  // (first data 98.125 + 16 XPI beats of 1.875) + 40 ns back, then 80 ns of beats = 248.125 ns.
+  double lat = 0;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    lat = ns(self.read(0x100000, 256, &ext).delay);
+  });
+  sc_core::sc_start();
+  const double cyc = 1000.0 / HP.clock_mhz, xpi = 1000.0 / IC.xpi_clock_mhz;
+  const double first_data = HP.afi_request_latency_cycles * cyc + IC.xpi_arbitration_cycles * xpi +
+                            D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles) * D.tck_ns;
+  const double store_and_forward = first_data + 16 * xpi + HP.afi_response_latency_cycles * cyc + 16 * cyc;
+  CHECK(lat < store_and_forward - 20.0);
 }
 
 TEST_CASE("HP port: the 9th concurrent read waits for a completion", "[platform][hp]") {
@@ -114,9 +132,9 @@ TEST_CASE("HP port streams a 4 KB read at close to 1 beat per PL cycle", "[platf
     lat = ns(self.read(0x200000, 4096, &ext).delay);
   });
   sc_core::sc_start();
-  // 256 beats at 5 ns = 1280 ns of R channel; the first slice's latency (233 ns idle) minus
-  // its own 80 ns of beats comes on top once: ~1433 ns. Slicing must not add per-slice gaps.
-  CHECK(lat >= 1280.0 + 150.0);
+  // 256 beats at 5 ns = 1280 ns of R channel; the first slice's latency (220 ns idle, above)
+  // minus its own 80 ns of beats comes on top once: 1420 ns. Slicing must not add per-slice gaps.
+  CHECK(lat >= 1280.0 + 140.0);
   CHECK(lat < 1280.0 + 200.0);
   CHECK(b.hp.stats().bytes_read == 4096);
 }

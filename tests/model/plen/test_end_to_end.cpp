@@ -118,9 +118,11 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // bank no longer finds the bank refreshed.
     // 312306 -> 312334 (2026-12-19): the DDR4 spacing rules (tCCD_L between the BL8s of one bank,
     // tRRD, tWTR, tRTP) slow the image's block reads slightly.
+    // 312334 -> 312326 (2026-12-20): the HP ports pass a slice's R beats on as they arrive
+    // (cut-through), so the image's block reads come back a little sooner.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 312334);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 312326);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -169,8 +171,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (312334 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 312334);
+    // slower than the pinned partitioned run (312326 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 312326);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {

@@ -56,12 +56,12 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8171151 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171151u);
+    // the worst case of the same design in its own process is pinned: 8171142 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171142u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 8171151u, 4277888u);   // 21.39 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 8171142u, 4277879u);   // 21.39 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {

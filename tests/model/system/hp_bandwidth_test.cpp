@@ -36,11 +36,11 @@ system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, do
 TEST_CASE("system: one HP port streaming 256 B reads moves 16 B per PL cycle after the first read", "[system][bandwidth]") {
   const system::hp_stream_result r = stream({0}, 256, 200);
   const platform::platform_params p = params_at(200);
-  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (198.75 ns with
+  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (180 ns with
   // the platform file's values); with 16 in flight the DDR (4 BL8 per 22.5 ns) stays ahead of the
   // R channel, so every later burst takes its 16 beats at 5 ns.
   const double first_ns = test::idle_slice_read_ns(p), beat_ns = 1000.0 / p.hp_port.clock_mhz;
-  REQUIRE(first_ns == Approx(198.75));
+  REQUIRE(first_ns == Approx(180.0));
   const double expect_gb_per_s = (1u << 20) / (first_ns + 4095 * 16 * beat_ns);   // bytes per ns = GB/s
   CHECK(r.failed_bursts == 0);
   CHECK(r.aggregate_gb_per_s == Approx(expect_gb_per_s).epsilon(1e-6));
@@ -55,7 +55,7 @@ TEST_CASE("system: HP1 and HP2 streaming together are held to their shared XPI's
   REQUIRE(xpi_gb_per_s == Approx(8.03).epsilon(0.001));
   CHECK(r.aggregate_gb_per_s <= xpi_gb_per_s);
   CHECK(r.aggregate_gb_per_s >= 0.95 * xpi_gb_per_s);
-  CHECK(r.aggregate_gb_per_s == Approx(7.90).epsilon(0.005));   // pinned (bench_hp_bandwidth)
+  CHECK(r.aggregate_gb_per_s == Approx(7.92).epsilon(0.005));   // pinned (bench_hp_bandwidth)
 }
 
 TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[system][bandwidth]") {
@@ -63,17 +63,17 @@ TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[sy
   // through; the DDR4's bank conflicts between the two streams are what is left of the 9.6 GB/s.
   const system::hp_stream_result r = stream({0, 3}, 256, 300);
   CHECK(r.aggregate_gb_per_s > test::xpi_slice_gb_per_s(params_at(300)));
-  CHECK(r.aggregate_gb_per_s == Approx(9.37).epsilon(0.005));   // pinned (bench_hp_bandwidth)
+  CHECK(r.aggregate_gb_per_s == Approx(9.43).epsilon(0.005));   // pinned (bench_hp_bandwidth)
 }
 
-TEST_CASE("system: four HP ports streaming 128 B reads reach 70 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
+TEST_CASE("system: four HP ports streaming 128 B reads reach 71 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
   // 4 x 16 B x 300 MHz = 19.2 GB/s asked of a 17.07 GB/s DDR4-2133 bus; what the banks, tCCD_L,
   // refresh and the shared XPI4 let through is pinned. Facts §3 (Manev et al.): about 75 %, best
   // with 128-192 B bursts.
   const system::hp_stream_result r = stream({0, 1, 2, 3}, 128, 300);
   CHECK(r.ddr_peak_gb_per_s == Approx(17.0667).epsilon(1e-4));
   CHECK(r.aggregate_gb_per_s < r.ddr_peak_gb_per_s);
-  CHECK(r.aggregate_gb_per_s / r.ddr_peak_gb_per_s == Approx(0.704).epsilon(0.005));   // pinned
+  CHECK(r.aggregate_gb_per_s / r.ddr_peak_gb_per_s == Approx(0.710).epsilon(0.005));   // pinned
 }
 
 TEST_CASE("system: a traffic generator refuses bursts that could cross 4 KB and a misaligned buffer", "[system][bandwidth]") {

@@ -6,17 +6,14 @@
 namespace plensim::test {
 
 // Idle latency of one PS-sized (16-beat) read slice through an HP port (tests/model/platform/
-// hp_port_test.cpp): AFI request, XPI arbitration, DDR overhead + row miss + data, AFI
-// response, then the slice's R beats on the PL side.
+// hp_port_test.cpp): AFI request, XPI arbitration, DDR overhead + row miss to the first data, the
+// XPI's first beat, AFI response, then the slice's R beats on the PL side (passed on as they
+// come: the XPI and the DRAM deliver a slice faster than the PL takes it).
 inline double idle_slice_read_ns(const platform::platform_params& p) {
   const double cyc = 1000.0 / p.hp_port.clock_mhz;
   const double xpi = 1000.0 / p.axi_interconnect.xpi_clock_mhz;
-  const unsigned slice_bytes = p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes;
-  // BL8s of one bank: column commands tCCD_L apart, the last one's data 4 tCK (2 beats per tCK)
-  const double bl8s = slice_bytes / (p.ddr4.bus_width_bytes * p.ddr4.burst_length_beats);
-  const double data_tck = (bl8s - 1) * p.ddr4.tccd_l_cycles + p.ddr4.burst_length_beats / 2.0;
   return p.hp_port.afi_request_latency_cycles * cyc + p.axi_interconnect.xpi_arbitration_cycles * xpi +
-         p.ddr4.ctrl_phy_overhead_ns + (p.ddr4.trcd_cycles + p.ddr4.cl_cycles + data_tck) * p.ddr4.tck_ns +
+         p.ddr4.ctrl_phy_overhead_ns + (p.ddr4.trcd_cycles + p.ddr4.cl_cycles) * p.ddr4.tck_ns + xpi +
          p.hp_port.afi_response_latency_cycles * cyc + p.hp_port.ps_max_burst_beats * cyc;
 }
 
