@@ -419,12 +419,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             // A forked copy of this process runs the point (SystemC elaborates once per process);
             // no exec, so the libraries are not linked again for every point.
             const std::vector<std::string> args = p.args;
-            sweep::Child child(
-                [args, lock_fd] {
-                    ::close(lock_fd);   // the lock is the sweep's (apps/sweep/dir_lock.h)
-                    return run_cli(args);
-                },
-                (fs::path(p.dir) / "stdout.txt").string(),
+            auto point_job = [args, lock_fd] {
+                ::close(lock_fd);   // the lock is the sweep's (apps/sweep/dir_lock.h)
+                return run_cli(args);
+            };
+            sweep::Child child(point_job, (fs::path(p.dir) / "stdout.txt").string(),
                                (fs::path(p.dir) / "stderr.txt").string());
             running.push_back(std::make_unique<Running>(Running{std::move(p), std::move(child)}));
         }

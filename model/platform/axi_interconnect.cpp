@@ -67,9 +67,9 @@ void axi_interconnect::hp_b_transport(int hp, tlm::tlm_generic_payload& gp, sc_t
   const bool read = gp.is_read();
   sc_time t = now + delay;
   if (read) {
-    // The command passes; the XPI carries the read data back once the DRAM delivered it.
-    // Cut-through: data flows through the XPI as the DRAM delivers it, so the XPI is
-    // busy for `occupancy` ending no earlier than the DRAM's last beat.
+    // The command passes; the XPI carries the read data back as the DRAM delivers it
+    // (cut-through): busy for `occupancy`, starting no earlier than the DRAM's first data and
+    // ending no earlier than its last beat.
     const sc_time arbitration = xpi_cycle_ * p_.xpi_arbitration_cycles;
     sc_time d = t + arbitration - now;
     ddr->b_transport(gp, d);

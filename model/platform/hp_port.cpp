@@ -118,8 +118,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
       // R beats to the PL as the PS beats arrive (cut-through through the read FIFO): a beat one
       // PL cycle after its PS beat, so the first waits for the first PS beat and the last for the
       // last; PS beats in between are taken as evenly spaced.
-      const axi::axi_extension* back = axi::find_axi(sub);
-      const sc_time first = back && back->has_first_data ? back->first_data_time + resp_lat : end;
+      const axi::axi_extension* answered = axi::find_axi(sub);
+      const sc_time first = answered && answered->has_first_data ? answered->first_data_time + resp_lat : end;
       const sc_time rest = cycle_ * (s.beats - 1);
       sc_time start = std::max(first, end > rest ? end - rest : first);
       start = hold_for_order(start);

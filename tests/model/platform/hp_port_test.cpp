@@ -52,41 +52,42 @@ TEST_CASE("HP port slices a 256-beat PL burst into 16 AXI3 bursts", "[platform][
   CHECK(b.clean());
 }
 
-TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss to the first data + one XPI beat + AFI + 16 beats", "[platform][hp]") {
+namespace {
+// One idle 256 B (16-beat) read from the AR issue to its last R beat, ns. It runs the simulation,
+// so a test case calls it once.
+double idle_slice_read_latency_ns() {
   double lat = 0;
   hp_bench b([&](test::test_initiator& self) {
     const auto ext = axi::make_incr(256, 16);
     lat = ns(self.read(0x100000, 256, &ext).delay);
   });
   sc_core::sc_start();
-  const double cyc = 1000.0 / HP.clock_mhz;             // 5 ns
-  const double xpi = 1000.0 / IC.xpi_clock_mhz;          // 1.875 ns
-  // AR issue 0 -> +8 PL cycles (40) -> XPI arbitration (1.875) -> DDR: overhead 28.125, miss
-  // tRCD + CL = 28.125 to the first data (98.125) -> the XPI's first beat one XPI cycle later
-  // (100) -> +8 PL cycles back (140) -> 16 R beats (80). The beats pass on as they come: the
-  // XPI's 16 beats (30 ns) and the DRAM's 4 BL8 (20.625 ns) are faster than the 80 ns of R beats.
-  const double expect = HP.afi_request_latency_cycles * cyc + IC.xpi_arbitration_cycles * xpi +
-                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles) * D.tck_ns + xpi +
-                        HP.afi_response_latency_cycles * cyc + 16 * cyc;
-  REQUIRE(expect == Approx(220.0));
-  CHECK(lat == approx_ns(expect));  // first beat at 145 ns (facts §4 estimate ~150 ns)
   CHECK(b.clean());
+  return lat;
+}
+const double kCycleNs = 1000.0 / HP.clock_mhz;      // 5 ns
+const double kXpiNs = 1000.0 / IC.xpi_clock_mhz;    // 1.875 ns
+// An idle row-miss read's first DRAM data, from the AR issue: AFI request (8 PL cycles, 40),
+// XPI arbitration (1.875), controller overhead (28.125), tRCD + CL (28.125) = 98.125 ns.
+const double kFirstDataNs = HP.afi_request_latency_cycles * kCycleNs + IC.xpi_arbitration_cycles * kXpiNs +
+                            D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles) * D.tck_ns;
+}  // namespace
+
+TEST_CASE("HP port idle read latency is AFI + XPI + DRAM miss to the first data + one XPI beat + AFI + 16 beats", "[platform][hp]") {
+  // The XPI's first beat one XPI cycle after the first data (100) -> +8 PL cycles back (140) ->
+  // 16 R beats (80). The beats pass on as they come: the XPI's 16 beats (30 ns) and the DRAM's
+  // 4 BL8 (20.625 ns) are faster than the 80 ns of R beats.
+  const double expect = kFirstDataNs + kXpiNs + HP.afi_response_latency_cycles * kCycleNs + 16 * kCycleNs;
+  REQUIRE(expect == Approx(220.0));
+  CHECK(idle_slice_read_latency_ns() == approx_ns(expect));  // first beat at 145 ns (facts §4 estimate ~150 ns)
 }
 
 TEST_CASE("HP port passes a slice's R beats on before its last PS beat has arrived", "[platform][hp]") {
   // Store-and-forward would start the 16 R beats only after the XPI's last beat: 128.125 ns
   // (first data 98.125 + 16 XPI beats of 1.875) + 40 ns back, then 80 ns of beats = 248.125 ns.
-  double lat = 0;
-  hp_bench b([&](test::test_initiator& self) {
-    const auto ext = axi::make_incr(256, 16);
-    lat = ns(self.read(0x100000, 256, &ext).delay);
-  });
-  sc_core::sc_start();
-  const double cyc = 1000.0 / HP.clock_mhz, xpi = 1000.0 / IC.xpi_clock_mhz;
-  const double first_data = HP.afi_request_latency_cycles * cyc + IC.xpi_arbitration_cycles * xpi +
-                            D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cl_cycles) * D.tck_ns;
-  const double store_and_forward = first_data + 16 * xpi + HP.afi_response_latency_cycles * cyc + 16 * cyc;
-  CHECK(lat < store_and_forward - 20.0);
+  const double store_and_forward = kFirstDataNs + 16 * kXpiNs + HP.afi_response_latency_cycles * kCycleNs + 16 * kCycleNs;
+  REQUIRE(store_and_forward == Approx(248.125));
+  CHECK(idle_slice_read_latency_ns() < store_and_forward - 20.0);
 }
 
 TEST_CASE("HP port: the 9th concurrent read waits for a completion", "[platform][hp]") {
