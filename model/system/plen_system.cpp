@@ -154,6 +154,12 @@ struct elaborated_system {
 
 // Held by pointer, so that the modules may keep references to the design and the latencies.
 std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, const frame_inputs& in) {
+    // A design file without the platform would otherwise fail on the first platform key it lacks.
+    if (!cfg.has("clock") && !cfg.has("ddr4_controller") && !cfg.has("hp_port"))
+        throw InputError(cfg.file() +
+                         ": no platform (no clock, ddr4_controller or hp_port section): a design file includes the platform "
+                         "files, e.g. include: [<configs>/platform/zcu102.yaml, <configs>/platform/hls_operators.yaml], or a "
+                         "design that does (include: <configs>/designs/final.yaml)");
     auto sys = std::make_unique<elaborated_system>();
     sys->design = plen::plen_design_from_config(cfg);
     sys->ops = plen::operator_latencies_from_config(cfg);

@@ -4,6 +4,7 @@
 #include "tests/support/cli_process.h"
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
@@ -190,4 +191,15 @@ TEST_CASE("A run ended by SIGTERM leaves no partial trace files and no empty out
         CHECK(entry.path().filename().string().find("partial") == std::string::npos);
     CHECK_FALSE(std::filesystem::exists(tmp / "w.vcd"));
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+
+TEST_CASE("A design file that does not include the platform is refused in one line that says so", "[cli][run]") {
+    const Small s("noplatform");
+    test::write_file(s.tmp / "design.yaml", "plen_module:\n  name: no platform\n");
+    const auto r = run_plensim(s.tmp, "run " + quoted(s.tmp / "design.yaml") + " --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("design.yaml: no platform (no clock, ddr4_controller or hp_port section): a design file includes the "
+                     "platform files") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
 }
