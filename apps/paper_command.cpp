@@ -15,6 +15,7 @@
 #include "apps/frame_input.h"
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
+#include "apps/sweep/dir_lock.h"
 #include "apps/sweep/runner.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -124,6 +125,7 @@ void register_paper_command(CLI::App& app, int& status) {
             }
         }
         const OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock lock(opt->out_dir);   // one table at a time in a directory
         const std::size_t measured_rows = rows.size();
         for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
         auto args_of = [&](std::size_t i) {

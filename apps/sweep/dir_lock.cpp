@@ -23,7 +23,7 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
     ::close(fd_);
     fd_ = -1;
     if (error == EWOULDBLOCK)
-        throw InputError(located(dir, 0, "another plensim sweep or merge is writing this directory; wait for it to end or use another --out"));
+        throw InputError(located(dir, 0, "another plensim sweep, merge or paper is writing this directory; wait for it to end or use another --out"));
     throw InputError(located(dir, 0, std::string("cannot lock the output directory: ") + std::strerror(error)));
 }
 

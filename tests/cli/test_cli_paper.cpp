@@ -2,7 +2,12 @@
 // design, which runs in about a second) with --only, its paper.json fields, and input errors.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 
 #include "tests/support/cli_process.h"
 
@@ -117,4 +122,19 @@ TEST_CASE("paper with a row design the model cannot read is a one-line error bef
     CHECK(r.err.find("unknown key 'plen_module.bogus_knob'") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+
+TEST_CASE("paper into a directory another plensim command holds is refused in one line, nothing written", "[cli][paper]") {
+    test::TempDir tmp("paper_locked", "plensim_paper_");
+    std::filesystem::create_directories(tmp / "out");
+    // What a running sweep, merge or paper holds on its --out (apps/sweep/dir_lock.h).
+    const int fd = ::open((tmp / "out").c_str(), O_RDONLY | O_DIRECTORY);
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+    ::close(fd);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("out: another plensim sweep, merge or paper is writing this directory") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(std::filesystem::is_empty(tmp / "out"));
 }
