@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "kernels/errors.h"
@@ -24,7 +25,9 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
     fd_ = -1;
     if (error == EWOULDBLOCK)
         throw InputError(located(dir, 0, "another plensim sweep, merge or paper is writing this directory; wait for it to end or use another --out"));
-    throw InputError(located(dir, 0, std::string("cannot lock the output directory: ") + std::strerror(error)));
+    // A file system without flock (ENOLCK, EOPNOTSUPP): run unlocked rather than not at all.
+    std::fprintf(stderr, "plensim: warning: %s: cannot lock the output directory (%s); a second command on it would not be refused\n",
+                 dir.c_str(), std::strerror(error));
 }
 
 DirectoryLock::~DirectoryLock() {

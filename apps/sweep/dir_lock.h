@@ -10,7 +10,8 @@ namespace plensim::sweep {
 class DirectoryLock {
 public:
     // Locks the existing directory `dir`, without waiting. InputError naming `dir` when another
-    // process holds it or it cannot be opened.
+    // process holds it or it cannot be opened; on a file system that cannot lock, a warning on
+    // stderr and no lock.
     explicit DirectoryLock(const std::string& dir);
     ~DirectoryLock();
     DirectoryLock(const DirectoryLock&) = delete;
@@ -18,7 +19,7 @@ public:
 
     // The descriptor holding the lock. A child forked without exec shares the lock through it, so
     // a point's child closes its copy: the lock then ends with the sweep, not with its last child.
-    int fd() const { return fd_; }
+    int fd() const { return fd_; }   // -1 without a lock
 
 private:
     int fd_ = -1;
