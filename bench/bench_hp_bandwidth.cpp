@@ -147,6 +147,13 @@ int main(int argc, char** argv) {
     for (const auto& ports : {hp0_hp3, hp1_hp2, three, four})
         rows.push_back(make_row("ports", ports, 256, false, {pl300}));
     for (unsigned b : {64u, 128u, 256u, 1024u}) rows.push_back(make_row("burst size", four, b, false, {pl300}));
+    // As many in flight as a port's command queue takes: no command waits to be accepted, so none
+    // is booked ahead of other ports' earlier requests (docs/timing-model.md §8).
+    for (unsigned b : {128u, 1024u}) {
+        row r = make_row("in flight", four, b, false, {pl300});
+        r.experiment.outstanding_bursts = 8;
+        rows.push_back(r);
+    }
     rows.push_back(make_row("writes", one, 256, true, {}));
     rows.push_back(make_row("writes", four, 256, true, {pl300}));
 

@@ -25,10 +25,12 @@ config::Config platform_at(double pl_clock_mhz) {
 platform::platform_params params_at(double pl_clock_mhz) { return platform::platform_params_from_config(platform_at(pl_clock_mhz)); }
 
 // Buffers at the default spacing: rows of their own, pages one bank group apart.
-system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz) {
+system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz,
+                                 unsigned outstanding_bursts = system::hp_stream_experiment{}.outstanding_bursts) {
   system::hp_stream_experiment e;
   e.ports = std::move(ports);
   e.burst_bytes = burst_bytes;
+  e.outstanding_bursts = outstanding_bursts;
   return system::run_hp_stream(platform_at(pl_clock_mhz), e);
 }
 }  // namespace
@@ -64,6 +66,15 @@ TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[sy
   const system::hp_stream_result r = stream({0, 3}, 256, 300);
   CHECK(r.aggregate_gb_per_s > test::xpi_slice_gb_per_s(params_at(300)));
   CHECK(r.aggregate_gb_per_s == Approx(9.43).epsilon(0.005));   // pinned (bench_hp_bandwidth)
+}
+
+TEST_CASE("system: with no command waiting for the port's queue, 1024 B bursts on HP0 and HP3 move what 256 B bursts do", "[system][bandwidth]") {
+  // 8 in flight = the read command queue's depth (facts §4), so no command is booked ahead of the
+  // other port's earlier requests (docs/timing-model.md §8). 256 B bursts with 16 in flight move
+  // 9.43 GB/s (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.12, with 8 in flight:
+  const system::hp_stream_result r = stream({0, 3}, 1024, 300, 8);
+  CHECK(r.aggregate_gb_per_s == Approx(9.43).epsilon(0.01));
+  CHECK(r.ddr_row_hit_rate > 0.9);
 }
 
 TEST_CASE("system: four HP ports streaming 128 B reads reach 71 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
