@@ -95,8 +95,9 @@ void register_run_command(CLI::App& app, int& status) {
         write_text_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
         if (!opt->report_only) std::fputs(out.table.c_str(), stdout);
         if (const auto violations = report["transactions"]["protocol_violations"].get<std::uint64_t>())
-            std::fprintf(stderr, "plensim: warning: %llu AXI protocol violations in this run; its timing is not to be trusted\n",
-                         static_cast<unsigned long long>(violations));
+            std::fprintf(stderr, "plensim: warning: %llu AXI protocol violations in this run (the first: %s); its timing is not to be trusted\n",
+                         static_cast<unsigned long long>(violations),
+                         report["transactions"]["first_protocol_violation"].get<std::string>().c_str());
         std::printf("wrote %s\n", opt->out_dir.c_str());
         status = out.golden_equal ? 0 : 4;
     });

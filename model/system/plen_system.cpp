@@ -485,7 +485,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                          {"best_match_stage", f.best_match_stats.transactions},
                          {"depth_stage", f.depth_stats.transactions},
                          {"apu_register_accesses", drv.register_accesses},
-                         {"protocol_violations", ps.protocol_violations}};
+                         {"protocol_violations", ps.protocol_violations},
+                         {"first_protocol_violation", ps.first_protocol_violation}};
     r["interrupt"] = {{"isr_before_clear", drv.isr_before_clear}, {"isr_after_clear", drv.isr_after_clear}};
     {   // the word the APU read back through the AXI BRAM controller, against the frame's data
         std::uint32_t expected = 0;

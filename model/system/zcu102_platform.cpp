@@ -140,9 +140,13 @@ zcu102_stats zcu102_platform::stats() const {
   s.interconnect = ic_.stats();
   s.interrupts_raised = gic_.interrupts_raised();
   s.hpm0_decode_errors = router_.decode_errors();
+  auto count = [&s](const axi::protocol_checker& c) {
+    if (s.first_protocol_violation.empty() && !c.violations().empty()) s.first_protocol_violation = c.violations().front();
+    s.protocol_violations += c.violations().size();
+  };
   for (const auto& c : hp_chk_)
-    if (c) s.protocol_violations += c->violations().size();
-  if (hpm0_chk_) s.protocol_violations += hpm0_chk_->violations().size();
+    if (c) count(*c);
+  if (hpm0_chk_) count(*hpm0_chk_);
   return s;
 }
 

@@ -49,6 +49,7 @@ struct zcu102_stats {
   std::uint64_t interrupts_raised = 0;    // gic
   std::uint64_t hpm0_decode_errors = 0;   // accesses to no mapped PL slave (DECERR)
   std::uint64_t protocol_violations = 0;  // over all checkers
+  std::string first_protocol_violation;    // the first checker's first, "" when there is none
 };
 
 class zcu102_platform : public sc_core::sc_module {

@@ -396,6 +396,14 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 94160046);
 }
 
+TEST_CASE("Bursts that start inside a beat (the per-lens buffer's rows) give AxLEN the beats they touch", "[end_to_end]") {
+    // A bounding row of 15 codes of 4 B from byte 8 of a 16 B beat touches 5 beats, not 60 / 16 -> 4;
+    // until 2026-12-20 the m_axi adapter said 4 and the HP port's checker flagged every such burst.
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer"});
+    CHECK(out.report["transactions"]["protocol_violations"].get<std::uint64_t>() == 0);
+    CHECK(out.report["transactions"]["first_protocol_violation"].get<std::string>().empty());
+}
+
 TEST_CASE("II = 0 in a design is an error naming the key", "[end_to_end][config]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.target_loop.target_ii=0"}),
                       Catch::Matchers::Contains("plen_module.best_match.target_loop.target_ii") &&
