@@ -158,15 +158,21 @@ struct xpi_bench {
     pl.socket.bind(ic.s_axi_hp0_fpd);
   }
 };
+// One idle read of `bytes` (beats of `beat_bytes`) on HP0's XPI straight into the DDR: its result.
+// It runs the simulation, so a test case calls it once.
+test::test_initiator::result idle_xpi_read(unsigned bytes, unsigned beat_bytes) {
+  test::test_initiator::result r;
+  xpi_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(bytes, beat_bytes);
+    r = self.read(0x100000, bytes, &ext);
+  });
+  sc_core::sc_start();
+  return r;
+}
 }  // namespace
 
 TEST_CASE("An idle 256 B read leaves the XPI 16 XPI beats after the DRAM's first data, and says when its first beat left", "[platform][interconnect]") {
-  test::test_initiator::result r;
-  xpi_bench b([&](test::test_initiator& self) {
-    const auto ext = axi::make_incr(256, 16);
-    r = self.read(0x100000, 256, &ext);
-  });
-  sc_core::sc_start();
+  const test::test_initiator::result r = idle_xpi_read(256, 16);
   const platform::axi_interconnect_params ic;
   const platform::ddr4_params d;
   const double xpi = 1000.0 / ic.xpi_clock_mhz;   // 1.875 ns
@@ -181,12 +187,7 @@ TEST_CASE("An idle 256 B read leaves the XPI 16 XPI beats after the DRAM's first
 }
 
 TEST_CASE("A one-beat read leaves the XPI with the DRAM's data, its first beat its last", "[platform][interconnect]") {
-  test::test_initiator::result r;
-  xpi_bench b([&](test::test_initiator& self) {
-    const auto ext = axi::make_incr(4, 4);
-    r = self.read(0x100000, 4, &ext);
-  });
-  sc_core::sc_start();
+  const test::test_initiator::result r = idle_xpi_read(4, 4);
   const platform::axi_interconnect_params ic;
   const platform::ddr4_params d;
   const double xpi = 1000.0 / ic.xpi_clock_mhz;
