@@ -581,9 +581,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     }
     if (ps.protocol_violations) {
         // A modelled transfer broke an AXI rule: the timing of such a run is not to be trusted.
-        std::snprintf(line, sizeof line, "AXI protocol      %llu VIOLATIONS (report.json transactions.protocol_violations)\n",
+        std::snprintf(line, sizeof line, "AXI protocol      %llu VIOLATIONS (report.json transactions.protocol_violations), the first: ",
                       static_cast<unsigned long long>(ps.protocol_violations));
-        t << line;
+        t << line << ps.first_protocol_violation << "\n";
     }
     std::snprintf(line, sizeof line, "depth             %zu estimates, density %.3f", m.valid_pixels, m.density);
     t << line;
