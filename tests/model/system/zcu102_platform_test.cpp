@@ -261,3 +261,17 @@ TEST_CASE("system: zcu102 platform: HP1 and HP2 share one XPI, HP0 and HP3 do no
   CHECK(shared_done > separate_done);
   CHECK(shared.stats().protocol_violations == 0);
 }
+
+TEST_CASE("system: zcu102 platform: the stats count protocol violations and keep the first, naming its checker", "[system]") {
+  zcu102_platform plat("zcu102", platform_config());
+  test::test_initiator pl("pl", [](test::test_initiator& self) {
+    // 60 B from byte 8 of a 16 B beat touch 5 beats; AxLEN says 4 (ceil(60 / 16)): one violation.
+    const auto ext = axi::make_incr(60, 16);
+    self.read(0x20'0008, 60, &ext);
+  });
+  pl.socket.bind(plat.hp_port_socket(0));
+  sc_core::sc_start();
+  const auto s = plat.stats();
+  CHECK(s.protocol_violations == 1);
+  CHECK(s.first_protocol_violation == "zcu102.chk_hp0: data length 60 B needs 5 beats, AxLEN says 4");
+}
