@@ -278,9 +278,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
     // One writer per directory: the rows another sweep is still appending are neither judged
     // for resume nor interleaved with this one's.
-    std::optional<sweep::DirectoryLock> lock;
-    std::error_code dir_ec;
-    if (fs::is_directory(o.out_dir, dir_ec)) lock.emplace(o.out_dir);
+    std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(o.out_dir);
     auto check_resumable = [&] {
         check_same_build(fs::path(o.out_dir));
         check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points,
@@ -521,9 +519,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         notes.push_back(std::to_string(differing) +
                         " duplicate rows differ in status; a row that ran (ok or rejected) was kept over a failed or timed-out one");
     // The output may be a directory of this sweep (merged again, or one of the shards), not another's.
-    std::optional<sweep::DirectoryLock> lock;
-    std::error_code dir_ec;
-    if (fs::is_directory(out_dir, dir_ec)) lock.emplace(out_dir);   // not while a sweep writes it
+    std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(out_dir);   // not while a sweep writes it
     const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
     if (fs::exists(fs::path(out_dir) / "sweep.json") &&
         (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||

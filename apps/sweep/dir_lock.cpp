@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "kernels/errors.h"
 
@@ -28,6 +29,12 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
     // A file system without flock (ENOLCK, EOPNOTSUPP): run unlocked rather than not at all.
     std::fprintf(stderr, "plensim: warning: %s: cannot lock the output directory (%s); a second command on it would not be refused\n",
                  dir.c_str(), std::strerror(error));
+}
+
+std::optional<DirectoryLock> lock_if_directory(const std::string& dir) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return std::nullopt;
+    return std::optional<DirectoryLock>(std::in_place, dir);
 }
 
 DirectoryLock::~DirectoryLock() {

@@ -3,6 +3,7 @@
 // so that two commands given the same --out cannot interleave their rows (flock(2) on the directory itself:
 // no lock file is left behind, and the kernel drops the lock when the holder dies, kill -9 too).
 
+#include <optional>
 #include <string>
 
 namespace plensim::sweep {
@@ -24,5 +25,9 @@ public:
 private:
     int fd_ = -1;
 };
+
+// The lock of `dir` if it is a directory already, none otherwise (a command that makes the
+// directory locks it after making it).
+std::optional<DirectoryLock> lock_if_directory(const std::string& dir);
 
 }  // namespace plensim::sweep

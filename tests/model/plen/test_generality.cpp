@@ -55,7 +55,11 @@ system::frame_outputs run_random(const std::string& design_path, std::uint64_t s
     return system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", r.scene.name}}});
 }
 
-void check_equal_to_golden(const system::frame_outputs& out, int width, int height) {
+// A random camera of width x height from `seed` through the design: the simulated frame equals
+// the golden model's and the timer counted a plausible frame.
+void check_random_camera_equals_golden(const std::string& design_path, std::uint64_t seed, int width, int height,
+                                       const std::vector<std::string>& overrides = {}) {
+    const system::frame_outputs out = run_random(design_path, seed, width, height, overrides);
     CHECK(out.golden_equal);
     CHECK(out.depth.width == width);
     CHECK(out.depth.height == height);
@@ -67,29 +71,23 @@ void check_equal_to_golden(const system::frame_outputs& out, int width, int heig
 }  // namespace
 
 TEST_CASE("generality: the final design on a random camera of 203 x 157 px equals the golden model", "[generality]") {
-    const system::frame_outputs out = run_random("designs/final.yaml", 11, 203, 157);
-    check_equal_to_golden(out, 203, 157);
+    check_random_camera_equals_golden("designs/final.yaml", 11, 203, 157);
 }
 
 TEST_CASE("generality: the final design on another random camera of 128 x 241 px equals the golden model", "[generality]") {
-    const system::frame_outputs out = run_random("designs/final.yaml", 12, 128, 241);
-    check_equal_to_golden(out, 128, 241);
+    check_random_camera_equals_golden("designs/final.yaml", 12, 128, 241);
 }
 
 TEST_CASE("generality: the paper's Memory_Opt. banking on a random camera of 250 x 190 px equals the golden model", "[generality]") {
     // The paper's 23 x 32 banks and row-major image blocks; C0 = 92 holds only the R5's reach
     // (a larger one is refused, tests/model/plen/test_end_to_end.cpp), so it is sized for this camera.
-    const system::frame_outputs out =
-        run_random("paper/08_memory_opt.yaml", 13, 250, 190, {"plen_module.best_match.buffer_slices=auto"});
-    check_equal_to_golden(out, 250, 190);
+    check_random_camera_equals_golden("paper/08_memory_opt.yaml", 13, 250, 190, {"plen_module.best_match.buffer_slices=auto"});
 }
 
 TEST_CASE("generality: two targets side by side with the codes in DDR on a random camera of 150 x 150 px equal the golden model", "[generality]") {
-    const system::frame_outputs out = run_random("paper/05_bs2bc_spatial.yaml", 15, 150, 150);
-    check_equal_to_golden(out, 150, 150);
+    check_random_camera_equals_golden("paper/05_bs2bc_spatial.yaml", 15, 150, 150);
 }
 
 TEST_CASE("generality: the census codes in DDR on a random camera of 97 x 130 px equal the golden model", "[generality]") {
-    const system::frame_outputs out = run_random("paper/07_hamm_distance.yaml", 14, 97, 130);
-    check_equal_to_golden(out, 97, 130);
+    check_random_camera_equals_golden("paper/07_hamm_distance.yaml", 14, 97, 130);
 }

@@ -15,6 +15,8 @@ using namespace plensim;
 
 namespace {
 const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
+// HP0 + HP3 streaming 256 B reads at a 300 MHz PL clock, 16 in flight (bench_hp_bandwidth), pinned.
+constexpr double kHp0Hp3GbPerS = 9.43;
 
 // The platform file with its PL clock (and so the HP ports') at `pl_clock_mhz`.
 config::Config platform_at(double pl_clock_mhz) {
@@ -65,15 +67,15 @@ TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[sy
   // through; the DDR4's bank conflicts between the two streams are what is left of the 9.6 GB/s.
   const system::hp_stream_result r = stream({0, 3}, 256, 300);
   CHECK(r.aggregate_gb_per_s > test::xpi_slice_gb_per_s(params_at(300)));
-  CHECK(r.aggregate_gb_per_s == Approx(9.43).epsilon(0.005));   // pinned (bench_hp_bandwidth)
+  CHECK(r.aggregate_gb_per_s == Approx(kHp0Hp3GbPerS).epsilon(0.005));
 }
 
 TEST_CASE("system: with no command waiting for the port's queue, 1024 B bursts on HP0 and HP3 move what 256 B bursts do", "[system][bandwidth]") {
   // 8 in flight = the read command queue's depth (facts §4), so no command is booked ahead of the
   // other port's earlier requests (docs/timing-model.md §8). 256 B bursts with 16 in flight move
-  // 9.43 GB/s (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.12, with 8 in flight:
+  // kHp0Hp3GbPerS (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.12, with 8 in flight:
   const system::hp_stream_result r = stream({0, 3}, 1024, 300, 8);
-  CHECK(r.aggregate_gb_per_s == Approx(9.43).epsilon(0.01));
+  CHECK(r.aggregate_gb_per_s == Approx(kHp0Hp3GbPerS).epsilon(0.01));
   CHECK(r.ddr_row_hit_rate > 0.9);
 }
 
