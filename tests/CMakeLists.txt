@@ -35,10 +35,9 @@ endif()
 
 # Sweep tests: the sweep library as pure functions, and the real executable for sweep/merge.
 file(GLOB SWEEP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
-file(GLOB SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/sweep/*.cpp)
 if(SWEEP_TESTS)
-  add_executable(plensim_sweep_tests ${SWEEP_TESTS} ${SWEEP_SOURCES} $<TARGET_OBJECTS:plensim_catch_main>)
-  target_link_libraries(plensim_sweep_tests PRIVATE plensim_kernels Catch2::Catch2 plensim_flags)
+  add_executable(plensim_sweep_tests ${SWEEP_TESTS} $<TARGET_OBJECTS:plensim_catch_main>)
+  target_link_libraries(plensim_sweep_tests PRIVATE plensim_sweep plensim_kernels Catch2::Catch2 plensim_flags)
   target_compile_definitions(plensim_sweep_tests PRIVATE PLENSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              PLENSIM_EXE="$<TARGET_FILE:plensim>")
   add_dependencies(plensim_sweep_tests plensim)
