@@ -17,6 +17,8 @@ namespace {
 const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
 // HP0 + HP3 streaming 256 B reads at a 300 MHz PL clock, 16 in flight (bench_hp_bandwidth), pinned.
 constexpr double kHp0Hp3GbPerS = 9.43;
+// All four ports streaming 128 B reads at 300 MHz, 16 in flight, as a fraction of the DDR4 peak; pinned.
+constexpr double kFourPorts128BOfPeak = 0.710;
 
 // The platform file with its PL clock (and so the HP ports') at `pl_clock_mhz`.
 config::Config platform_at(double pl_clock_mhz) {
@@ -27,13 +29,17 @@ config::Config platform_at(double pl_clock_mhz) {
 platform::platform_params params_at(double pl_clock_mhz) { return platform::platform_params_from_config(platform_at(pl_clock_mhz)); }
 
 // Buffers at the default spacing: rows of their own, pages one bank group apart.
-system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz,
-                                 unsigned outstanding_bursts = system::hp_stream_experiment{}.outstanding_bursts) {
+system::hp_stream_result stream_on(const config::Config& platform, std::vector<int> ports, unsigned burst_bytes,
+                                    unsigned outstanding_bursts) {
   system::hp_stream_experiment e;
   e.ports = std::move(ports);
   e.burst_bytes = burst_bytes;
   e.outstanding_bursts = outstanding_bursts;
-  return system::run_hp_stream(platform_at(pl_clock_mhz), e);
+  return system::run_hp_stream(platform, e);
+}
+system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, double pl_clock_mhz,
+                                 unsigned outstanding_bursts = system::hp_stream_experiment{}.outstanding_bursts) {
+  return stream_on(platform_at(pl_clock_mhz), std::move(ports), burst_bytes, outstanding_bursts);
 }
 }  // namespace
 
@@ -86,7 +92,19 @@ TEST_CASE("system: four HP ports streaming 128 B reads reach 71 % of the DDR4 pe
   const system::hp_stream_result r = stream({0, 1, 2, 3}, 128, 300);
   CHECK(r.ddr_peak_gb_per_s == Approx(17.0667).epsilon(1e-4));
   CHECK(r.aggregate_gb_per_s < r.ddr_peak_gb_per_s);
-  CHECK(r.aggregate_gb_per_s / r.ddr_peak_gb_per_s == Approx(0.710).epsilon(0.005));   // pinned
+  CHECK(r.aggregate_gb_per_s / r.ddr_peak_gb_per_s == Approx(kFourPorts128BOfPeak).epsilon(0.005));
+}
+
+TEST_CASE("system: what holds four ports' 1024 B bursts below 128 B ones is tCCD_L, a stream staying in one bank group", "[system][bandwidth]") {
+  // The address map puts the bank group above the column bits, so a 1024 B burst's 16 BL8 are in one
+  // bank group, spaced tCCD_L (6 tCK) instead of tCCD_S (4 tCK). With the two equal, four ports with
+  // 1024 B bursts (8 in flight: none booked ahead of its acceptance) pass the 128 B figure above
+  // (default timings: 10.99 GB/s against 12.12, docs/timing-model.md §8).
+  config::Config platform = platform_at(300);
+  platform.set("ddr4_controller.tccd_l_cycles", std::to_string(platform.get<int>("ddr4_controller.tccd_s_cycles")));
+  const system::hp_stream_result r = stream_on(platform, {0, 1, 2, 3}, 1024, 8);
+  CHECK(r.aggregate_gb_per_s / r.ddr_peak_gb_per_s > kFourPorts128BOfPeak + 0.1);
+  CHECK(r.aggregate_gb_per_s == Approx(15.36).epsilon(0.005));   // pinned (bench_hp_bandwidth --set ddr4_controller.tccd_l_cycles=4)
 }
 
 TEST_CASE("system: a traffic generator refuses bursts that could cross 4 KB and a misaligned buffer", "[system][bandwidth]") {
