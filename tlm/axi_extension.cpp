@@ -11,6 +11,12 @@ axi_extension make_incr(std::uint64_t bytes, unsigned beat_size_bytes, std::uint
   return e;
 }
 
+axi_extension make_incr(const burst& b, std::uint32_t id) {
+  axi_extension e = make_incr(b.bytes, b.beat_bytes, id);
+  e.burst_len_beats = b.beats;
+  return e;
+}
+
 axi_extension make_lite() {
   axi_extension e;
   e.lite = true;

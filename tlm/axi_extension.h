@@ -9,6 +9,8 @@
 #include <systemc>
 #include <tlm>
 
+#include "tlm/burst_rules.h"
+
 namespace plensim::axi {
 
 // AXI AxBURST encoding (AMBA AXI spec IHI0022, "Burst type").
@@ -47,6 +49,9 @@ struct axi_extension : tlm::tlm_extension<axi_extension> {
 
 // Attributes of an INCR burst of `bytes` at `beat_size_bytes` per beat (last beat may be partial).
 axi_extension make_incr(std::uint64_t bytes, unsigned beat_size_bytes, std::uint32_t id = 0);
+// INCR burst descriptor of `b` (split_pl_request, slice_burst): AxLEN from the beats its
+// addresses touch, so an unaligned start is one beat longer than bytes / beat.
+axi_extension make_incr(const burst& b, std::uint32_t id = 0);
 // AXI4-Lite single 32-bit beat.
 axi_extension make_lite();
 

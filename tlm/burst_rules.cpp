@@ -10,14 +10,12 @@ bool crosses_boundary(std::uint64_t addr, std::uint64_t bytes, std::uint64_t bou
   return addr / boundary_bytes != (addr + bytes - 1) / boundary_bytes;
 }
 
-namespace {
-// Number of beat slots touched by [addr, addr+bytes) on a bus of beat_bytes.
-std::uint32_t beats_of(std::uint64_t addr, std::uint64_t bytes, unsigned beat_bytes) {
+std::uint32_t beats_touched(std::uint64_t addr, std::uint64_t bytes, unsigned beat_bytes) {
+  if (bytes == 0) return 0;
   const std::uint64_t first = addr / beat_bytes;
   const std::uint64_t last = (addr + bytes - 1) / beat_bytes;
   return static_cast<std::uint32_t>(last - first + 1);
 }
-}  // namespace
 
 std::vector<burst> split_pl_request(std::uint64_t addr, std::uint64_t bytes, unsigned beat_bytes,
                                     unsigned max_beats, std::uint64_t boundary_bytes) {
@@ -32,7 +30,7 @@ std::vector<burst> split_pl_request(std::uint64_t addr, std::uint64_t bytes, uns
     const std::uint64_t by_boundary = (a / boundary_bytes + 1) * boundary_bytes;
     const std::uint64_t end = std::min({a + left, by_len, by_boundary});
     const std::uint64_t n = end - a;
-    out.push_back(burst{a, beats_of(a, n, beat_bytes), beat_bytes, n});
+    out.push_back(burst{a, beats_touched(a, n, beat_bytes), beat_bytes, n});
     a = end;
     left -= n;
   }
@@ -48,7 +46,7 @@ std::vector<burst> slice_burst(const burst& b, unsigned max_beats) {
     const std::uint64_t aligned = a - a % b.beat_bytes;
     const std::uint64_t end = std::min(a + left, aligned + std::uint64_t{max_beats} * b.beat_bytes);
     const std::uint64_t n = end - a;
-    out.push_back(burst{a, beats_of(a, n, b.beat_bytes), b.beat_bytes, n});
+    out.push_back(burst{a, beats_touched(a, n, b.beat_bytes), b.beat_bytes, n});
     a = end;
     left -= n;
   }

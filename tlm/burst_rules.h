@@ -16,6 +16,10 @@ struct burst {
   friend bool operator==(const burst&, const burst&) = default;
 };
 
+// Beats of `beat_bytes` that [addr, addr + bytes) touches: an unaligned start or end counts as a
+// whole beat (AxLEN + 1 of an INCR burst). 0 for no bytes.
+std::uint32_t beats_touched(std::uint64_t addr, std::uint64_t bytes, unsigned beat_bytes);
+
 // True if [addr, addr + bytes) touches two `boundary_bytes`-aligned windows.
 bool crosses_boundary(std::uint64_t addr, std::uint64_t bytes, std::uint64_t boundary_bytes = 4096);
 

@@ -51,7 +51,7 @@ std::vector<std::string> protocol_checker::check_request(tlm::tlm_generic_payloa
 
   switch (ext->burst) {
     case burst_type::incr: {
-      const std::uint64_t touched = (addr + len - 1) / size - addr / size + 1;
+      const std::uint64_t touched = beats_touched(addr, len, size);
       if (touched != beats)
         v.push_back("data length " + std::to_string(len) + " B needs " + std::to_string(touched) +
                     " beats, AxLEN says " + std::to_string(beats));

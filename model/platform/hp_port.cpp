@@ -69,8 +69,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     ext->issue_time = entry.start;
   }
 
-  const axi::burst whole{addr, static_cast<std::uint32_t>((addr % beat_bytes + len + beat_bytes - 1) / beat_bytes),
-                         beat_bytes, len};
+  const axi::burst whole{addr, axi::beats_touched(addr, len, beat_bytes), beat_bytes, len};
   axi::slot_pool& credits_pool = read ? rd_credits_ : wr_credits_;
   axi::reservation_calendar& addr_chan = read ? ar_chan_ : aw_chan_;
   axi::reservation_calendar& data_chan = read ? r_chan_ : w_chan_;
@@ -96,7 +95,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     const sc_time issue = addr_chan.reserve(t, cycle_);
     next_cmd = issue + cycle_;
 
-    axi::axi_extension sub_ext = ext ? *ext : axi::make_incr(s.bytes, beat_bytes);
+    axi::axi_extension sub_ext = ext ? *ext : axi::make_incr(s);
     sub_ext.burst_len_beats = s.beats;
     sub_ext.beat_size_bytes = beat_bytes;
     sub_ext.issuing_port = name();

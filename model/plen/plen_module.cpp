@@ -129,8 +129,7 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
     std::uint8_t* p = data;
     for (const axi::burst& b :
          axi::split_pl_request(addr, bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
-        axi::axi_extension ext = axi::make_incr(b.bytes, beat);
-        ext.burst_len_beats = b.beats;   // an unaligned start touches one beat more than bytes / beat
+        axi::axi_extension ext = axi::make_incr(b);
         ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
         axi::payload_pool::lease lease = payloads_.acquire(ext);
         tlm::tlm_generic_payload& gp = lease.payload();

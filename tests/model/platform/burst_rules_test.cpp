@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include "tlm/axi_extension.h"
 #include "tlm/burst_rules.h"
 
+namespace axi = plensim::axi;
 using plensim::axi::burst;
 using plensim::axi::crosses_boundary;
 using plensim::axi::slice_burst;
@@ -56,4 +58,15 @@ TEST_CASE("image load is 1024 BL16 bursts inside the PS", "[platform][axi]") {
 TEST_CASE("crosses_boundary detects a 4 KB crossing", "[platform][axi]") {
   CHECK(crosses_boundary(0x0FF0, 32));   // 0x0FF0..0x100F
   CHECK_FALSE(crosses_boundary(0x0FF0, 16));  // ends at 0x0FFF
+}
+
+TEST_CASE("The INCR descriptor of an unaligned burst counts the beats its bytes touch", "[platform][axi]") {
+  // 0x1008 + 64 B on a 16-byte bus: beats 0x1000, 0x1010, 0x1020, 0x1030 and 0x1040, so AxLEN + 1 = 5,
+  // one more than 64 / 16.
+  const auto pieces = axi::split_pl_request(0x1008, 64, 16);
+  REQUIRE(pieces.size() == 1);
+  CHECK(axi::beats_touched(0x1008, 64, 16) == 5);
+  CHECK(axi::make_incr(pieces[0]).burst_len_beats == 5);
+  CHECK(axi::make_incr(pieces[0]).beat_size_bytes == 16);
+  CHECK(axi::beats_touched(0x1008, 0, 16) == 0);
 }
