@@ -11,7 +11,6 @@ plen_module:
   best_match:
     census_storage: bram
     validity_lut_in_bram: true
-    early_termination_distance: 2   # the restructured search reads the stop flag only between distance groups
     buffer_slices: 92                # C0 = 92 (Section 5.5: 4 micro-images of 23 px)
     buffer_partition: cyclic         # [column][row] banks: 23 columns x 32 rows, so that the M = 22
     buffer_partition_slices_factor: 23      # unrolled candidates of every target read in one cycle

@@ -75,9 +75,9 @@ hp_port:
   ps_max_burst_beats: 16              # H UG1085: AXI3 inside the PS, longer bursts are sliced
   pl_max_burst_beats: 256             # H AXI4 / XD099 (PL-side protocol checker)
   # AFI + CDC + switch latency each way, PL cycles. Chosen so that an idle read's first beat
-  # lands near the facts' estimate; with these values it comes at 105 ns (docs/timing-model.md §3).
+  # lands near the facts' estimate; with these values it comes at 110 ns (docs/timing-model.md §3).
   afi_request_latency_cycles: 4       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
-  afi_response_latency_cycles: 4      # calibrated: fitted with the request latency (docs/calibration-method.md)
+  afi_response_latency_cycles: 5      # calibrated: fitted with the request latency, round trip 9 (docs/calibration-method.md)
   # Calibration targets, not parameters: ARVALID -> first RVALID ~150 ns idle (L, 100-250 ns,
   # facts §4); write BRESP ~150 ns (L, facts §10). Spec constants, not parameters: no burst
   # crosses 4 KB (H AXI4); no early BRESP (H UG1085, BVALID from the DDR controller);
@@ -162,7 +162,7 @@ power:
   ps_w: 3.0                           # calibrated: L estimate 2.5-3.5 W, APU + DDR controller/PHY (facts §9)
   device_static_w: 0.75               # calibrated: L estimate 0.6-0.9 W (facts §9)
   ddr_energy_pj_per_bit: 15           # M/L Horowitz ISSCC'14 + Ramulator IDDs incl. I/O (facts §9)
-  pl_active_cycle_energy_pj: 14139    # calibrated: L, PL dynamic energy per busy stage-cycle, fitted on Table 5's 7.1 W (docs/paper.md)
+  pl_active_cycle_energy_pj: 13494    # calibrated: L, PL dynamic energy per busy stage-cycle, fitted on Table 5's 7.1 W (docs/paper.md)
 
 hls:
   # Vitis HLS tool defaults the schedule assumes (facts §8) and adder-timing calibration (model/hls/adder.h).
@@ -174,3 +174,4 @@ hls:
   clock_uncertainty_fraction: 0.125   # M HLS default 12.5 % of the period
   adder_level_delay_ns: 0.6           # calibrated: L, one level of the Hamming adder tree (LUT + CARRY8 + route)
   chain_delay_per_bit_ns: 0.6         # calibrated: L, one step of a sequential popcount chain
+  compare_select_delay_ns: 0.6        # calibrated: L, one compare-and-select level of the minimum (LUT + CARRY8 + route, as an adder level)

@@ -6,6 +6,13 @@
 
 namespace plensim::hls {
 
+namespace {
+// A result is registered at least once; longer paths are cut into more pipeline stages.
+int register_stages(double path_ns, double usable_period_ns) {
+    return std::max(1, static_cast<int>(std::ceil(path_ns / usable_period_ns - 1e-9)));
+}
+}  // namespace
+
 int ceil_log2(std::int64_t n) {
     if (n < 1) throw std::invalid_argument("hls: ceil_log2 of a non-positive number");
     int levels = 0;
@@ -37,10 +44,16 @@ HammingTiming hamming_timing(int bits, AdderStructure structure, const HammingTi
                                                                            : params.chain_delay_per_bit_ns;
     timing.critical_path_ns = timing.structure.levels * per_level_ns;
     timing.usable_period_ns = 1000.0 / params.clock_mhz * (1.0 - params.clock_uncertainty_fraction);
-    // A result is registered at least once; longer paths are cut into more pipeline stages.
-    const double stages = std::ceil(timing.critical_path_ns / timing.usable_period_ns - 1e-9);
-    timing.cycles = std::max(1, static_cast<int>(stages));
+    timing.cycles = register_stages(timing.critical_path_ns, timing.usable_period_ns);
     return timing;
+}
+
+int hamming_and_compare_cycles(int bits, AdderStructure structure, int compare_levels, const HammingTimingParams& params) {
+    if (params.compare_select_delay_ns < 0.0) throw std::invalid_argument("hls: the compare delay must be >= 0 ns");
+    if (compare_levels < 0) throw std::invalid_argument("hls: a negative number of compare levels");
+    const HammingTiming hamming = hamming_timing(bits, structure, params);
+    return register_stages(hamming.critical_path_ns + compare_levels * params.compare_select_delay_ns,
+                           hamming.usable_period_ns);
 }
 
 }  // namespace plensim::hls

@@ -26,6 +26,7 @@ struct HammingTimingParams {
     double clock_mhz = 200.0;
     double adder_level_delay_ns = 0.0;     // one tree level (a small adder plus routing)
     double chain_delay_per_bit_ns = 0.0;   // one step of the sequential chain
+    double compare_select_delay_ns = 0.0;  // one compare-and-select level of a running minimum
     double clock_uncertainty_fraction = 0.125;  // HLS default (facts §8)
 };
 
@@ -39,6 +40,12 @@ struct HammingTiming {
 // Throws std::invalid_argument for a non-positive clock, negative delays, or an uncertainty
 // outside [0, 1).
 HammingTiming hamming_timing(int bits, AdderStructure structure, const HammingTimingParams& params);
+
+// Cycles of a Hamming distance followed by `compare_levels` compare-and-select levels (the
+// minimum over unrolled candidates and the running minimum), chained as HLS chains operators within
+// a clock cycle: ceil((population-count path + levels x compare delay) / usable period), at least 1.
+// Throws as hamming_timing, and for a negative compare delay or level count.
+int hamming_and_compare_cycles(int bits, AdderStructure structure, int compare_levels, const HammingTimingParams& params);
 
 inline int hamming_latency_cycles(int bits, AdderStructure structure, double clock_mhz,
                                   double adder_level_delay_ns, double chain_delay_per_bit_ns) {

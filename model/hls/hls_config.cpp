@@ -10,6 +10,7 @@ HlsToolDefaults hls_defaults_from_config(const config::Config& cfg) {
         cfg.get<double>("hls.clock_uncertainty_fraction", config::Range<double>(0.0, 0.99));
     d.hamming.adder_level_delay_ns = cfg.get_ns("hls.adder_level_delay_ns");
     d.hamming.chain_delay_per_bit_ns = cfg.get_ns("hls.chain_delay_per_bit_ns");
+    d.hamming.compare_select_delay_ns = cfg.get_ns("hls.compare_select_delay_ns");
     return d;
 }
 

@@ -149,11 +149,17 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
                 worst = use;
             }
         }
+    // The Hamming distances of the unrolled candidates, their minimum and the running minimum:
+    // ceil_log2(U + 1) compare levels after the population count, chained with it within clock
+    // cycles as HLS chains operators (model/hls/adder.h).
     const int reduce_levels = hls::ceil_log2(unroll + 1);
+    auto hamming_then_compares = [&](int levels) {
+        return hls::hamming_and_compare_cycles(bits, design.best_match.hamming, levels, ops.hamming);
+    };
     hls::IIConstraints cand;
     cand.memories.push_back(worst);
     cand.recurrences.push_back({"running minimum", ops.compare_cycles, 1});
-    s.candidate = pipelined_loop(bm.candidate_loop, read_latency + s.hamming_cycles + ops.compare_cycles * reduce_levels, cand);
+    s.candidate = pipelined_loop(bm.candidate_loop, read_latency + hamming_then_compares(reduce_levels), cand);
 
     // BS2bc: one target per iteration. Early termination (Section 5.2) makes the next target
     // depend on whether the previous one matched: a loop-carried chain of Hamming + compare.
@@ -164,10 +170,11 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     hls::MemoryUse shared = worst;
     shared.accesses_per_iteration *= s.target_unroll;
     tgt.memories.push_back(shared);
+    // The flag is the target's minimum against the threshold: one more compare level.
     tgt.recurrences.push_back(
-        {"early-termination flag", s.hamming_cycles + ops.compare_cycles, design.best_match.early_termination_distance});
+        {"early-termination flag", hamming_then_compares(1), design.best_match.early_termination_distance});
     const std::int64_t target_body = design.best_match.target_loop.pipelined
-                                         ? read_latency + s.hamming_cycles + ops.compare_cycles * reduce_levels + ops.compare_cycles
+                                         ? read_latency + hamming_then_compares(reduce_levels + 1)
                                          : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
     s.target = pipelined_loop(design.best_match.target_loop, target_body, tgt);
 

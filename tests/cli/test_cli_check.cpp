@@ -22,9 +22,9 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     CHECK(r.out.find("BRAM_18K          1647 of 1824\n") != std::string::npos);
     CHECK(r.out.find("census_buffer           1472 BRAM_18K,  736 banks") != std::string::npos);
     CHECK(r.out.find("census buffer C0  92 slices, banks 23 slices x 32 positions\n") != std::string::npos);
-    CHECK(r.out.find("BS2bc target loop      depth    9, II=1") != std::string::npos);
-    // the HLS-style estimate a run of the final design reports (README, docs/paper.md: 8.13e6)
-    CHECK(r.out.find("HLS-style estimate 8126493 cycles = 40.632 ms at 200 MHz") != std::string::npos);
+    CHECK(r.out.find("BS2bc target loop      depth    4, II=1") != std::string::npos);
+    // the HLS-style estimate a run of the final design reports (README, docs/paper.md: 6.82e6)
+    CHECK(r.out.find("HLS-style estimate 6815773 cycles = 34.079 ms at 200 MHz") != std::string::npos);
     CHECK(std::filesystem::is_empty(work));   // nothing written
 }
 

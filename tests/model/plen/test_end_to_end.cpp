@@ -120,9 +120,12 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // tRRD, tWTR, tRTP) slow the image's block reads slightly.
     // 312334 -> 312326 (2026-12-20): the HP ports pass a slice's R beats on as they arrive
     // (cut-through), so the image's block reads come back a little sooner.
+    // 312326 -> 239499 (2026-12-20): the Hamming tree and the compare levels chain within clock
+    // cycles as HLS chains operators (model/hls/adder.h), so a target's pipeline is 4 cycles deep
+    // instead of 9 and the best-match stage spends 5 cycles less on every pixel it searches.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 312326);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 239499);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -136,7 +139,9 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // 94160046 -> 94160064 (2026-12-13): the depth loop's fill is charged as its drain after the
     // last slice, where it delays the frame's end (depth 19 - II 1 = 18 cycles).
     // 94160064 -> 94172545 (2026-12-19): the DDR4 spacing rules (tCCD_L, tRRD, tWTR, tRTP).
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 94172545);
+    // 94172545 -> 92888336 (2026-12-20): the sequential Hamming and the compare chained within
+    // cycles (4 instead of 4 + 1), and the AFI response latency refitted on Combination (4 -> 5).
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 92888336);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -155,24 +160,34 @@ TEST_CASE("The ISR clears the interrupt status: ISR reads 1 before and 0 after t
     CHECK(out.report["interrupt"]["isr_after_clear"].get<unsigned>() == 0u);
 }
 
-TEST_CASE("The final design's target loop reaches II 1: a 2-cycle early-termination chain over distance 2", "[end_to_end]") {
+TEST_CASE("The final design's target loop reaches II 1: tree Hamming and the threshold compare chain into one cycle", "[end_to_end]") {
     const system::frame_outputs fast = run("final.yaml");
-    // Hamming tree 1 + compare 1 = 2 cycles, consumed 2 iterations later: ceil(2 / 2) = 1
+    // early-termination recurrence: 5 adder levels + 1 compare level at 0.6 ns = 3.6 ns, within the
+    // usable 4.375 ns of a 200 MHz cycle (12.5 % uncertainty): 1 cycle, consumed in the next iteration
     CHECK(fast.report["schedule"]["target_loop"]["ii"].get<int>() == 1);
 }
 
-TEST_CASE("Without the dependence distance the early-termination recurrence holds the target loop at II 2", "[end_to_end]") {
-    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination_distance=1"});
+TEST_CASE("With the sequential-chain Hamming the early-termination recurrence holds the final design at II 4", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.hamming=sequential_chain"});
+    // 23 chain steps + 1 compare at 0.6 ns = 14.4 ns over the usable 4.375 ns: ceil(3.29) = 4 cycles
+    CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 4);
+    CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("recurrence") != std::string::npos);
+}
+
+TEST_CASE("Consuming the early-termination flag two iterations later halves the sequential-chain II to 2", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.hamming=sequential_chain",
+                                                         "plen_module.best_match.early_termination_distance=2"});
+    // the 4-cycle recurrence over a dependence distance of 2: ceil(4 / 2) = 2
     CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 2);
     CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("recurrence") != std::string::npos);
 }
 
 TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slows the frame", "[end_to_end]") {
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
-    // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of the recurrence's 2
+    // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (312326 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 312326);
+    // slower than the pinned partitioned run (239499 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 239499);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -379,7 +394,7 @@ TEST_CASE("A buffer set in a design file that cannot hold the targets' reach is 
     const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
     const config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
     CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}}),
-                      Catch::Matchers::Contains("08_memory_opt.yaml:15: key 'plen_module.best_match.buffer_slices': 92 cannot hold"));
+                      Catch::Matchers::Contains("08_memory_opt.yaml:14: key 'plen_module.best_match.buffer_slices': 92 cannot hold"));
 }
 
 TEST_CASE("A misspelt design key is an error naming it", "[end_to_end]") {
@@ -422,7 +437,7 @@ TEST_CASE("A C0 on the command line that the file's partition factor does not di
     // paper/08_memory_opt.yaml partitions the slices by 23 (line 17); 40 slices are not a multiple of it
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=40"}),
                       Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_slices': 40 is not a multiple") &&
-                          Catch::Matchers::Contains("08_memory_opt.yaml:17"));
+                          Catch::Matchers::Contains("08_memory_opt.yaml:16"));
 }
 
 TEST_CASE("The circular buffer's sizes do not matter when the census codes are not in it", "[end_to_end][config]") {

@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11192.96, kRow2Ms = 335.11, kRow3Ms = 771.26, kRow4Ms = 771.43, kRow5Ms = 454.36,
-                 kRow6Ms = 335.11, kRow8Ms = 21.389;
+constexpr double kRow1Ms = 11030.89, kRow2Ms = 335.44, kRow3Ms = 765.83, kRow4Ms = 759.26, kRow5Ms = 452.13,
+                 kRow6Ms = 335.44, kRow8Ms = 16.417;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -42,7 +42,7 @@ void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_
 
 TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
-    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 21.39 ms: -21 %, see docs/paper.md
+    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 16.42 ms: -40 %, see docs/paper.md
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
     CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.01));
@@ -52,16 +52,18 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
     const double hls = out.report["hls_estimate_cycles"].get<double>();
     CHECK(hls == Approx(6.72e6).epsilon(0.25));
+    // 6815773 clocks, +1.4 %: the target loop at II 1 with the Hamming tree and compares chained
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 6815773);
 }
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 8171142 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 8171142u);
+    // the worst case of the same design in its own process is pinned: 6860425 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 6860425u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 8171142u, 4277879u);   // 21.39 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 6860425u, 3283437u);   // 16.42 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
@@ -92,7 +94,7 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 335.11 ms (+0.21 %), fitted: hp_port.afi_*_latency_cycles = 4
+    // model 335.44 ms (+0.31 %), fitted: hp_port.afi_request / response_latency_cycles = 4 + 5
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
@@ -100,7 +102,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 332.14 ms (+6.8 %): a prediction, nothing was fitted on this row
+    // model 333.46 ms (+7.2 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -110,81 +112,84 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
 // rows' order of speed is checked against the neighbouring rows' pinned figures, each of which
 // its own test re-simulates.
 
-TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11193 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
+TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11031 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
-    // paper 1121.25 ms; model +898 %: every candidate is a blocking m_axi read, scheduled at HLS's
+    // paper 1121.25 ms; model +884 %: every candidate is a blocking m_axi read, scheduled at HLS's
     // 64 cycles (the modelled DDR answers in ~46), where the paper's first design needed ~7 cycles
     // per candidate.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
     CHECK(ms(out) > kRow4Ms);   // slower than every later row (BS3bc Spatial, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7194542109);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7090733085);
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    // 36.0 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
-    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7194542109), as the DDR
+    // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
+    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7090733085), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7200933563u, 2238592765u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7097164884u, 2206178482u);   // the measured run above
 }
 
-TEST_CASE("BS2bc Temporal: pinned at 335.1 ms, the same micro-architecture as Combination", "[paper][slow]") {
+TEST_CASE("BS2bc Temporal: pinned at 335.4 ms, the same micro-architecture as Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
     // paper 726.96 ms; model -54 %. Pipelining the target loop makes HLS unroll the candidate loop
     // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
     // (row 2 slower than rows 3-5) is not reproduced.
     CHECK(ms(out) == Approx(kRow2Ms).epsilon(0.005));
     CHECK(ms(out) < kRow1Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 135004189);   // paper 1.34e9
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 133431325);   // paper 1.34e9
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 148711123u, 67022835u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 149726489u, 67087524u);
 }
 
-TEST_CASE("BS3bc Temporal: pinned at 771.3 ms, faster than row 1", "[paper][slow]") {
+TEST_CASE("BS3bc Temporal: pinned at 765.8 ms, faster than row 1", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
     // paper 604.06 ms; model +28 %: the candidate loop pipelined at II 1 on the one m_axi port
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
     CHECK(ms(out) < kRow1Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 451674141);   // paper 1.85e9
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457613002u, 154251651u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 454984655u, 153165652u);
 }
 
-TEST_CASE("BS3bc Spatial: unrolling the port-bound candidate loop by 2 changes the time by under 0.1 %", "[paper][slow]") {
+TEST_CASE("BS3bc Spatial: unrolling the candidate loop by 2 makes it 0.9 % faster than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 771.43 ms (+28 %): the two reads of
-    // an unrolled iteration share the one m_axi port, II 2 per two candidates.
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 759.26 ms (+26 %): the two reads of
+    // an unrolled iteration share the one m_axi port (II 2 per two candidates, as II 1 per one). The
+    // gain is one cycle per target: the sequential Hamming (13.8 ns) and the unrolled minimum's two
+    // compare levels (1.2 ns) chain into the same 4 cycles as row 3's one level, and 11 iterations
+    // at II 2 end a cycle before 22 at II 1: 64 + 4 + 2 x 10 = 88 cycles against 64 + 4 + 21 = 89.
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.001));   // ties BS3bc Temporal
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9, as row 3
+    CHECK((kRow3Ms - ms(out)) / kRow3Ms == Approx(0.0086).margin(0.0005));
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 446955549);   // paper 1.85e9
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457691003u, 154285971u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 451121919u, 151852452u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 454.4 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: pinned at 452.1 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // paper 562.62 ms; model -19 %: two targets side by side share the m_axi port
+    // paper 562.62 ms; model -20 %: two targets side by side share the m_axi port
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
-    // 236978205 clocks, +14 % of the paper's HLS figure
+    // 232259613 clocks, +12 % of the paper's HLS figure
     CHECK(out.report["hls_estimate_cycles"].get<double>() == Approx(2.08e8).epsilon(0.25));
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 244605436u, 90872601u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 241760227u, 90425437u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 148711123u, 67022835u);
+    check_worst_case_bound("06_combination.yaml", 149726489u, 67087524u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 148062125u, 66428861u);   // 332.14 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 149129183u, 66691330u);   // 333.46 ms at 200 MHz
 }

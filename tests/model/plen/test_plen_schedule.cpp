@@ -35,6 +35,7 @@ struct Setup {
         plan = make_search_plan(lattice, g, design.algorithm);
         ops.hamming.adder_level_delay_ns = 0.6;
         ops.hamming.chain_delay_per_bit_ns = 0.6;
+        ops.hamming.compare_select_delay_ns = 0.6;
     }
     StageSchedule schedule() const { return derive_schedule(design, ops, plan, 512); }
 };
@@ -79,13 +80,14 @@ TEST_CASE("Adder-tree Hamming on 24 bits takes 1 cycle, the sequential chain 4 a
     CHECK(s.schedule().hamming_cycles == 4);
 }
 
-TEST_CASE("Pipelined target loop: the early-termination recurrence sets II = Hamming + compare", "[plen_schedule]") {
+TEST_CASE("Pipelined target loop: the early-termination recurrence sets II = Hamming and compare chained", "[plen_schedule]") {
     Setup s;
     s.design.best_match.target_loop = {true, 0, 1};
     s.design.best_match.buffer_partition = PartitionType::complete;   // no port limit
     s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
     const StageSchedule sch = s.schedule();
-    CHECK(sch.target.ii.ii == 4 + 1);
+    // 23 chain steps + 1 compare at 0.6 ns = 14.4 ns over the usable 4.375 ns: 4 cycles
+    CHECK(sch.target.ii.ii == 4);
     CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
 }
 
@@ -144,8 +146,9 @@ TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidat
     const StageSchedule sch = s.schedule();
     CHECK(sch.candidate.ii.ii == 2);
     CHECK(sch.candidate_trip == 11);
-    // depth = assumed m_axi latency 64 + Hamming 1 + compare x ceil(log2(3)) = 64 + 1 + 2
-    CHECK(sch.candidate.depth_cycles == 67);
+    // depth = assumed m_axi latency 64 + tree Hamming (5 levels) and ceil(log2(3)) = 2 compares
+    // chained: 7 x 0.6 ns = 4.2 ns within the usable 4.375 ns, 1 cycle
+    CHECK(sch.candidate.depth_cycles == 65);
 }
 
 TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch + 2 + depth + II (T - 1)", "[plen_schedule]") {
@@ -163,11 +166,11 @@ TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch 
     CHECK(best_match_pixel_cycles(sch, invalid) == sch.invalid_pixel_cycles);
 }
 
-TEST_CASE("A cyclic 2-D partition that gives every candidate of a target its own bank reaches the recurrence bound", "[plen_schedule]") {
+TEST_CASE("A cyclic 2-D partition that gives every candidate of a target its own bank reaches II 1", "[plen_schedule]") {
     const Setup s = column_major_cyclic_32x32();   // R5-like rotation: targets lie up and to the right
     const StageSchedule sch = s.schedule();
-    CHECK(sch.target.ii.ii == 2);   // recurrence: Hamming 1 + compare 1
-    CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
+    CHECK(sch.target.ii.ii == 1);   // recurrence: tree Hamming and compare chained, 3.6 ns: 1 cycle
+    CHECK(sch.target.ii.bound != hls::IIBound::memory_ports);
 }
 
 TEST_CASE("Cyclic banks follow the candidates' offsets modulo the factor, also on slices shorter than their spread", "[plen_schedule]") {
@@ -177,6 +180,6 @@ TEST_CASE("Cyclic banks follow the candidates' offsets modulo the factor, also o
     // bound of 2, as on 512 px (it used to rise when positions beyond the slice were clamped onto its end).
     const Setup s = column_major_cyclic_32x32();
     const StageSchedule short_slices = derive_schedule(s.design, s.ops, s.plan, 40);
-    CHECK(short_slices.target.ii.ii == 2);
-    CHECK(short_slices.target.ii.bound == hls::IIBound::recurrence);
+    CHECK(short_slices.target.ii.ii == 1);
+    CHECK(short_slices.target.ii.bound != hls::IIBound::memory_ports);
 }

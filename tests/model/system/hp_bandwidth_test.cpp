@@ -18,7 +18,7 @@ const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/pl
 // HP0 + HP3 streaming 256 B reads at a 300 MHz PL clock, 16 in flight (bench_hp_bandwidth), pinned.
 constexpr double kHp0Hp3GbPerS = 9.43;
 // All four ports streaming 128 B reads at 300 MHz, 16 in flight, as a fraction of the DDR4 peak; pinned.
-constexpr double kFourPorts128BOfPeak = 0.710;
+constexpr double kFourPorts128BOfPeak = 0.718;
 
 // The platform file with its PL clock (and so the HP ports') at `pl_clock_mhz`.
 config::Config platform_at(double pl_clock_mhz) {
@@ -46,11 +46,11 @@ system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, do
 TEST_CASE("system: one HP port streaming 256 B reads moves 16 B per PL cycle after the first read", "[system][bandwidth]") {
   const system::hp_stream_result r = stream({0}, 256, 200);
   const platform::platform_params p = params_at(200);
-  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (180 ns with
+  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (185 ns with
   // the platform file's values); with 16 in flight the DDR (4 BL8 per 22.5 ns) stays ahead of the
   // R channel, so every later burst takes its 16 beats at 5 ns.
   const double first_ns = test::idle_slice_read_ns(p), beat_ns = 1000.0 / p.hp_port.clock_mhz;
-  REQUIRE(first_ns == Approx(180.0));
+  REQUIRE(first_ns == Approx(185.0));
   const double expect_gb_per_s = (1u << 20) / (first_ns + 4095 * 16 * beat_ns);   // bytes per ns = GB/s
   CHECK(r.failed_bursts == 0);
   CHECK(r.aggregate_gb_per_s == Approx(expect_gb_per_s).epsilon(1e-6));
@@ -85,7 +85,7 @@ TEST_CASE("system: with no command waiting for the port's queue, 1024 B bursts o
   CHECK(r.ddr_row_hit_rate > 0.9);
 }
 
-TEST_CASE("system: four HP ports streaming 128 B reads reach 71 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
+TEST_CASE("system: four HP ports streaming 128 B reads reach 72 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
   // 4 x 16 B x 300 MHz = 19.2 GB/s asked of a 17.07 GB/s DDR4-2133 bus; what the banks, tCCD_L,
   // refresh and the shared XPI4 let through is pinned. Facts §3 (Manev et al.): about 75 %, best
   // with 128-192 B bursts.
@@ -99,7 +99,7 @@ TEST_CASE("system: what holds four ports' 1024 B bursts below 128 B ones is tCCD
   // The address map puts the bank group above the column bits, so a 1024 B burst's 16 BL8 are in one
   // bank group, spaced tCCD_L (6 tCK) instead of tCCD_S (4 tCK). With the two equal, four ports with
   // 1024 B bursts (8 in flight: none booked ahead of its acceptance) pass the 128 B figure above
-  // (default timings: 10.99 GB/s against 12.12, docs/timing-model.md §8).
+  // (default timings: 10.99 GB/s against 12.26 for 128 B bursts, docs/timing-model.md §8).
   config::Config platform = platform_at(300);
   platform.set("ddr4_controller.tccd_l_cycles", std::to_string(platform.get<int>("ddr4_controller.tccd_s_cycles")));
   const system::hp_stream_result r = stream_on(platform, {0, 1, 2, 3}, 1024, 8);
