@@ -11,6 +11,11 @@ plen_module:
   best_match:
     census_storage: bram
     validity_lut_in_bram: true
+    # The target loop keeps the plan's fixed 18 iterations; the early-termination flag only disables
+    # the matching after a stop. Not named in Section 5.5; the paper's own figures imply it: its
+    # measured 27.18 ms is 81 % of its HLS maximum latency, as much as a search of every target by
+    # every valid pixel gives (docs/paper.md, row 8).
+    early_termination: predicated
     buffer_slices: 92                # C0 = 92 (Section 5.5: 4 micro-images of 23 px)
     buffer_partition: cyclic         # [column][row] banks: 23 columns x 32 rows, so that the M = 22
     buffer_partition_slices_factor: 23      # unrolled candidates of every target read in one cycle

@@ -5,6 +5,7 @@ name: ii_unroll
 base: ../designs/final.yaml
 set:
   plen_module.best_match.target_loop.pipelined: false
+  plen_module.best_match.early_termination: exit   # a rolled loop leaves at the stop (a predicated one needs a pipelined loop)
 axes:
   plen_module.best_match.target_loop.target_ii: [1, 2, 4]
   plen_module.best_match.candidate_loop.unroll_factor: {from: 1, to: 8, points: 4, log: true}   # 1 2 4 8

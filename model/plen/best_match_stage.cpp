@@ -27,6 +27,25 @@ private:
     std::vector<std::uint64_t> searched_;
 };
 
+// The trip counts a pixel is charged with: every target for every pixel with worst-case trip
+// counts (as HLS's maximum latency assumes); the plan's fixed trip count for a searched pixel when
+// the early termination is predicated instead of leaving the loop.
+PixelWork charged_trips(const PixelWork& w, const PlenDesign& design, std::size_t plan_targets) {
+    PixelWork timed = w;
+    const bool predicated_search =
+        design.best_match.early_termination == EarlyTermination::predicated && w.stop != StopReason::invalid_pixel;
+    if (design.worst_case_trip_counts || predicated_search) {
+        timed.targets_visited = static_cast<std::uint8_t>(plan_targets);
+        timed.stop = StopReason::all_targets_searched;
+    }
+    return timed;
+}
+
+// The targets whose census codes are read: a predicated-off target issues no read.
+const PixelWork& read_trips(const PixelWork& w, const PixelWork& timed, const PlenDesign& design) {
+    return design.worst_case_trip_counts ? timed : w;
+}
+
 }  // namespace
 
 best_match_stage::best_match_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start)
@@ -131,12 +150,8 @@ void best_match_stage::run_by_lens() {
             } else {
                 f_.search->search(x, y, m, w);
             }
-            PixelWork timed = w;
-            if (f_.design.worst_case_trip_counts) {
-                timed.targets_visited = static_cast<std::uint8_t>(f_.plan.targets.size());
-                timed.stop = StopReason::all_targets_searched;
-            }
-            targets = std::max<int>(targets, timed.targets_visited);
+            const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
+            targets = std::max<int>(targets, read_trips(w, timed, f_.design).targets_visited);
             compute += pixel_cycles(timed);
             st.iterations += timed.targets_visited;
         }
@@ -203,16 +218,12 @@ void best_match_stage::run() {
             } else if (f_.search) {
                 f_.search->search(x, y, m, w);   // = best_match_pixel_reference (tests/kernels/test_best_match.cpp)
             }
-            PixelWork timed = w;   // the trip counts this pixel is charged with
-            if (f_.design.worst_case_trip_counts) {
-                timed.targets_visited = static_cast<std::uint8_t>(f_.plan.targets.size());
-                timed.stop = StopReason::all_targets_searched;
-            }
+            const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
             if (from_ddr && w.stop != StopReason::invalid_pixel) {
                 // With m_axi reads in flight the memories must see requests in time order (and forget
                 // finished ones), so the stage catches up with the kernel before each pixel's reads.
                 catch_up();
-                stall += ddr_stall_cycles(x, y, timed, sc_core::sc_time_stamp());
+                stall += ddr_stall_cycles(x, y, read_trips(w, timed, f_.design), sc_core::sc_time_stamp());
             }
             compute += pixel_cycles(timed);
             st.iterations += timed.targets_visited;

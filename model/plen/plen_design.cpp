@@ -95,6 +95,15 @@ PlenDesign plen_design_from_config(const Config& c) {
         {{"sequential_chain", hls::AdderStructure::sequential_chain}, {"balanced_tree", hls::AdderStructure::balanced_tree}});
     d.best_match.early_termination_distance =
         c.get_or<int>(bm + ".early_termination_distance", d.best_match.early_termination_distance, between(1, 2));
+    d.best_match.early_termination = c.get_enum_or<EarlyTermination>(
+        bm + ".early_termination", d.best_match.early_termination,
+        {{"exit", EarlyTermination::exit}, {"predicated", EarlyTermination::predicated}});
+    // A rolled target loop would skip a predicated-off target in a cycle or two, which the model
+    // does not schedule; only the static schedule of a pipelined loop charges it an II.
+    if (d.best_match.early_termination == EarlyTermination::predicated && !d.best_match.target_loop.pipelined)
+        throw LocatedInputError(c.origin(bm + ".early_termination").to_string() + ": key '" + bm +
+                                ".early_termination': 'predicated' needs a pipelined target loop (" + bm +
+                                ".target_loop.pipelined: true)");
     d.best_match.buffer_slices_auto = auto_or(c, bm + ".buffer_slices", "an integer from 1 to 65536", [&] {
         d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
     });

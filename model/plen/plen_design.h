@@ -22,6 +22,11 @@ enum class ImageLayout { row_major, column_blocks };     // Fig. 15a / 15b
 // respective input data"), or the BRAM circular shift buffer of the whole frame (Fig. 16).
 enum class CensusStorage { ddr, lens_buffer, bram };
 enum class PartitionType { none, block, cyclic, complete };
+// How the target loop carries out the early termination of Section 5.2. `exit`: the loop leaves at
+// the stop (a data-dependent break; its trip count is the targets the search visits). `predicated`:
+// the loop has the plan's fixed trip count and the stop only disables the matching of the targets
+// after it, which HLS's static schedule still charges an II each (no reads are issued for them).
+enum class EarlyTermination { exit, predicated };
 
 // One HLS loop of a stage.
 struct LoopSchedule {
@@ -50,6 +55,7 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // distance-group boundaries (every group beyond l_n = 1 has >= 2 targets; HLS `dependence
     // distance=2`). The recurrence bound on the target loop's II is ceil(chain / distance).
     int early_termination_distance = 1;
+    EarlyTermination early_termination = EarlyTermination::exit;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
     // `buffer_slices: auto`: C0 = the slices this camera's targets reach, rounded up to a multiple

@@ -123,9 +123,11 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 312326 -> 239499 (2026-12-20): the Hamming tree and the compare levels chain within clock
     // cycles as HLS chains operators (model/hls/adder.h), so a target's pipeline is 4 cycles deep
     // instead of 9 and the best-match stage spends 5 cycles less on every pixel it searches.
+    // 239499 -> 417985 (2026-12-20): the final design's target loop keeps its fixed trip count
+    // (early_termination: predicated, docs/paper.md row 8): every searched pixel takes all targets.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 239499);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417985);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -182,12 +184,42 @@ TEST_CASE("Consuming the early-termination flag two iterations later halves the 
     CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("recurrence") != std::string::npos);
 }
 
+TEST_CASE("A predicated early termination runs the target loop over all 18 targets of every searched pixel", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");   // early_termination: predicated (paper row 8)
+    // n_T = 18 targets for l_max = 4 (docs/algorithm.md); invalid pixels are not searched
+    const auto searched = out.report["depth"]["work"]["pixels_searched"].get<std::uint64_t>();
+    CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() == searched * 18);
+    CHECK(out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>() < searched * 18);   // the search stops early
+}
+
+TEST_CASE("An exiting early termination runs the target loop over the targets the search visits", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
+    CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
+          out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 417985);   // faster than the pinned predicated run
+    CHECK(out.report["depth"]["golden_equal"].get<bool>());
+}
+
+TEST_CASE("A predicated target loop reads no census codes for the targets after the stop", "[end_to_end]") {
+    const system::frame_outputs out = run("../paper/06_combination.yaml", {"plen_module.best_match.early_termination=predicated"});
+    // codes in DDR, one m_axi read per compared candidate: only the targets the search visited
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() ==
+          out.report["depth"]["work"]["candidates_compared_total"].get<std::uint64_t>());
+    const auto searched = out.report["depth"]["work"]["pixels_searched"].get<std::uint64_t>();
+    CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() == searched * 18);
+}
+
+TEST_CASE("A predicated early termination with a rolled target loop is a one-line error naming the key", "[end_to_end]") {
+    CHECK_THROWS_WITH(run("baseline.yaml", {"plen_module.best_match.early_termination=predicated"}),
+                      Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.early_termination': 'predicated' needs a pipelined target loop"));
+}
+
 TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slows the frame", "[end_to_end]") {
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (239499 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 239499);
+    // slower than the pinned partitioned run (417985 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 417985);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -394,7 +426,7 @@ TEST_CASE("A buffer set in a design file that cannot hold the targets' reach is 
     const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
     const config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
     CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}}),
-                      Catch::Matchers::Contains("08_memory_opt.yaml:14: key 'plen_module.best_match.buffer_slices': 92 cannot hold"));
+                      Catch::Matchers::Contains("08_memory_opt.yaml:19: key 'plen_module.best_match.buffer_slices': 92 cannot hold"));
 }
 
 TEST_CASE("A misspelt design key is an error naming it", "[end_to_end]") {
@@ -437,7 +469,7 @@ TEST_CASE("A C0 on the command line that the file's partition factor does not di
     // paper/08_memory_opt.yaml partitions the slices by 23 (line 17); 40 slices are not a multiple of it
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=40"}),
                       Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_slices': 40 is not a multiple") &&
-                          Catch::Matchers::Contains("08_memory_opt.yaml:16"));
+                          Catch::Matchers::Contains("08_memory_opt.yaml:21"));
 }
 
 TEST_CASE("The circular buffer's sizes do not matter when the census codes are not in it", "[end_to_end][config]") {

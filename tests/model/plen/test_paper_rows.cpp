@@ -24,7 +24,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
 constexpr double kRow1Ms = 11030.89, kRow2Ms = 335.44, kRow3Ms = 765.83, kRow4Ms = 759.26, kRow5Ms = 452.13,
-                 kRow6Ms = 335.44, kRow8Ms = 16.417;
+                 kRow6Ms = 335.44, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -42,10 +42,26 @@ void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_
 
 TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
-    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 16.42 ms: -40 %, see docs/paper.md
+    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 27.03 ms (-0.6 %), 37.0 fps
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
-    CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.01));
+    CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.001));
+    CHECK(out.report["fps"].get<double>() == Approx(37.0).epsilon(0.01));   // Table 5: 37 fps
+}
+
+TEST_CASE("Memory_Opt. is predicted within 1 % of the paper's 27.18 ms", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    // A prediction (only the power constant was fitted on this row): with the target loop's fixed
+    // trip count every valid pixel takes 18 target iterations at II 1 whatever the scene, so the
+    // time follows from the geometry and the schedule (docs/paper.md, row 8).
+    CHECK(ms(out) == Approx(27.18).epsilon(0.01));
+}
+
+TEST_CASE("Memory_Opt. with an early-terminating target loop takes 16.42 ms, 40 % below the paper", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml", {"plen_module.best_match.early_termination=exit"});
+    // The loop leaves at the stop: 7.33 targets per searched pixel on the embedded scene instead of 18
+    CHECK(ms(out) == Approx(16.417).epsilon(0.001));
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 6815773);   // the same worst case
 }
 
 TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6.72e6 clocks", "[paper]") {
@@ -63,7 +79,7 @@ TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 6860425u, 3283437u);   // 16.42 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 6860425u, 5405560u);   // 27.03 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
