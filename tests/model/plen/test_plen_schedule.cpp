@@ -183,3 +183,14 @@ TEST_CASE("Cyclic banks follow the candidates' offsets modulo the factor, also o
     CHECK(short_slices.target.ii.ii == 1);
     CHECK(short_slices.target.ii.bound != hls::IIBound::memory_ports);
 }
+
+TEST_CASE("Section 5.4: the tree Hamming and the compare against the minimum take two clock cycles", "[plen_schedule]") {
+    // The paper: "This implementation only requires two clock cycles to produce the results, which
+    // includes [XOR, shift, sum of the set bits] and in the end a comparison to check if it is the
+    // minimum distance". Chained at 0.6 ns a level: 5 adder levels and ceil(log2(22 + 1)) + 1 = 6
+    // compare levels = 6.6 ns, over one usable period (4.375 ns) and within two.
+    const Setup s = column_major_cyclic_32x32();
+    const StageSchedule sch = s.schedule();
+    REQUIRE(sch.candidate_unroll == 22);   // M = round(23.2 - 1), every candidate of a target at once
+    CHECK(sch.target.depth_cycles - s.ops.bram_read_cycles == 2);
+}
