@@ -62,6 +62,10 @@ std::string check_table(const nlohmann::json& r) {
     std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %d of M = %d\n", s["hamming_cycles"].get<int>(),
                   s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>());
     t += line;
+    const bool predicated = s["early_termination"].get<std::string>() == plen::early_termination_name(plen::EarlyTermination::predicated);
+    std::snprintf(line, sizeof line, "  early termination %s: %s %d targets per searched pixel\n",
+                  s["early_termination"].get<std::string>().c_str(), predicated ? "all" : "up to", s["plan_targets"].get<int>());
+    t += line;
     return t;
 }
 

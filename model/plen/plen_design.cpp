@@ -67,6 +67,8 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
 
 }  // namespace
 
+const char* early_termination_name(EarlyTermination e) { return e == EarlyTermination::predicated ? "predicated" : "exit"; }
+
 PlenDesign plen_design_from_config(const Config& c) {
     PlenDesign d;
     const std::string s = "plen_module";
@@ -97,7 +99,8 @@ PlenDesign plen_design_from_config(const Config& c) {
         c.get_or<int>(bm + ".early_termination_distance", d.best_match.early_termination_distance, between(1, 2));
     d.best_match.early_termination = c.get_enum_or<EarlyTermination>(
         bm + ".early_termination", d.best_match.early_termination,
-        {{"exit", EarlyTermination::exit}, {"predicated", EarlyTermination::predicated}});
+        {{early_termination_name(EarlyTermination::exit), EarlyTermination::exit},
+         {early_termination_name(EarlyTermination::predicated), EarlyTermination::predicated}});
     // A rolled target loop would skip a predicated-off target in a cycle or two, which the model
     // does not schedule; only the static schedule of a pipelined loop charges it an II.
     if (d.best_match.early_termination == EarlyTermination::predicated && !d.best_match.target_loop.pipelined)

@@ -27,6 +27,7 @@ enum class PartitionType { none, block, cyclic, complete };
 // the loop has the plan's fixed trip count and the stop only disables the matching of the targets
 // after it, which HLS's static schedule still charges an II each (no reads are issued for them).
 enum class EarlyTermination { exit, predicated };
+const char* early_termination_name(EarlyTermination e);   // the design file's word: exit, predicated
 
 // One HLS loop of a stage.
 struct LoopSchedule {

@@ -283,7 +283,10 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                      {"depth_loop", loop_json(sch.depth)},
                      {"hamming_cycles", sch.hamming_cycles},
                      {"candidate_trip", sch.candidate_trip},
-                     {"candidates_per_target", sch.candidates_per_target}};
+                     {"candidates_per_target", sch.candidates_per_target},
+                     // exit: the target loop runs the targets each search visits; predicated: all of the plan's
+                     {"early_termination", plen::early_termination_name(design.best_match.early_termination)},
+                     {"plan_targets", f.plan.targets.size()}};
     // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
     if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
         const double ports = std::min<double>(2.0 * sch.census_buffer_banks, 1e9);
