@@ -265,17 +265,28 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const nlohmann::ordered_json identity =
         sweep::sweep_identity(spec, base_hashes, sweep::input_identity(image, calib, truth, bayer, sample_bits, kDefaultSceneName));
 
+    // Keys no design reads stop the sweep (and a dry run) before any point runs.
+    check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
     if (o.dry_run) {
         for (const sweep::Point& p : points) {
             if (!sweep::in_shard(p.index, shard)) continue;
             std::string line = std::to_string(p.index) + " " + p.id;
             for (const auto& [k, v] : p.assignments) line += " " + k + "=" + v;
+            // A value the design refuses fails that point when it runs; say so now. (Errors that
+            // depend on the frame, e.g. a buffer too small for the camera, show only in the run.)
+            config::Config cfg = base_cfg_of(p);
+            try {
+                for (const auto& [k, v] : p.assignments)
+                    if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
+                (void)plen::plen_design_from_config(cfg);
+            } catch (const InputError& e) {
+                line += "  # fails: " + sweep::locate_key_error(spec, e.what());
+            }
             std::printf("%s\n", line.c_str());
         }
         return 0;
     }
 
-    check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
     // One writer per directory: the rows another sweep is still appending are neither judged
     // for resume nor interleaved with this one's.
     std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(o.out_dir);
@@ -564,7 +575,7 @@ void register_sweep_command(CLI::App& app, int& status) {
         ->check(CLI::Range(9, 16));
     cmd->add_flag("--prune-points", o->prune_points,
                   "delete DIR/points/<id> of points that ran (ok or rejected) once their row is written");
-    cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments) and exit");
+    cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments; '# fails: ...' after one whose design is refused) and exit");
     cmd->callback([o, cmd, &status] {
         if (!o->dry_run && o->out_dir.empty()) throw CLI::RequiredError("--out");
         status = run_sweep(*o, cmd);

@@ -405,8 +405,24 @@ TEST_CASE("sweep cli: every shipped sweep file parses and its designs load (--dr
         CHECK(r.status == 0);
         CHECK(r.err.empty());
         CHECK_FALSE(r.out.empty());
+        // No point's design is refused, but for the two that buffer_partition.yaml ships as examples
+        // of a failing point (C0 = 100 with factors 8 and 16, which do not divide it).
+        std::size_t fails = 0;
+        for (std::size_t at = r.out.find("# fails: "); at != std::string::npos; at = r.out.find("# fails: ", at + 1)) ++fails;
+        CHECK(fails == (entry.path().filename() == "buffer_partition.yaml" ? 2u : 0u));
     }
     CHECK(files >= 6);   // configs/sweeps/ ships six example sweeps
+}
+
+TEST_CASE("sweep cli: a dry run marks the points whose design the model refuses, naming the sweep file's line", "[sweep]") {
+    TempDir d("dry_refused");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.best_match.buffer_slices: [96, 100]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --dry-run");
+    REQUIRE(r.status == 0);
+    // 96 is a multiple of the test design's 8-slice banks, 100 is not
+    const std::string second = r.out.substr(r.out.find("\n1 "));
+    CHECK(r.out.substr(0, r.out.find('\n')).find("# fails") == std::string::npos);
+    CHECK(second.find("# fails: " + s + ":4: key 'plen_module.best_match.buffer_slices'") != std::string::npos);
 }
 
 TEST_CASE("sweep cli: after a change of the constraints the old rows are not resumed", "[sweep]") {
