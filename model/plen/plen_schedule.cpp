@@ -156,19 +156,20 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     auto hamming_then_compares = [&](int levels) {
         return hls::hamming_and_compare_cycles(bits, design.best_match.hamming, levels, ops.hamming);
     };
+    // Spatial parallelism on BS2bc (Section 5.3): U_t targets per iteration of the target loop, each
+    // with its own candidate datapath but sharing the census storage's ports. In a rolled target
+    // loop the U_t copies of the candidate loop run as one loop, so their reads share its II.
+    s.target_unroll = std::max(1, design.best_match.target_loop.unroll_factor);
+    hls::MemoryUse shared = worst;
+    shared.accesses_per_iteration *= s.target_unroll;
     hls::IIConstraints cand;
-    cand.memories.push_back(worst);
+    cand.memories.push_back(design.best_match.target_loop.pipelined ? worst : shared);
     cand.recurrences.push_back({"running minimum", ops.compare_cycles, 1});
     s.candidate = pipelined_loop(bm.candidate_loop, read_latency + hamming_then_compares(reduce_levels), cand);
 
-    // BS2bc: one target per iteration. Early termination (Section 5.2) makes the next target
+    // BS2bc: U_t targets per iteration. Early termination (Section 5.2) makes the next target
     // depend on whether the previous one matched: a loop-carried chain of Hamming + compare.
-    // Spatial parallelism on BS2bc: U_t targets per iteration, each with its own candidate datapath
-    // but sharing the census storage's ports.
-    s.target_unroll = std::max(1, design.best_match.target_loop.unroll_factor);
     hls::IIConstraints tgt;
-    hls::MemoryUse shared = worst;
-    shared.accesses_per_iteration *= s.target_unroll;
     tgt.memories.push_back(shared);
     // The flag is the target's minimum against the threshold: one more compare level.
     tgt.recurrences.push_back(

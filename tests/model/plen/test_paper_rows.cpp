@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11030.89, kRow2Ms = 335.44, kRow3Ms = 765.83, kRow4Ms = 759.26, kRow5Ms = 452.13,
+constexpr double kRow1Ms = 11030.89, kRow2Ms = 335.44, kRow3Ms = 765.83, kRow4Ms = 759.26, kRow5Ms = 517.47,
                  kRow6Ms = 335.44, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
@@ -188,17 +188,25 @@ TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, abo
     check_worst_case_bound("04_bs3bc_spatial.yaml", 451121919u, 151852452u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 452.1 ms, faster than BS3bc Spatial, HLS-style estimate within 25 % of 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // paper 562.62 ms; model -20 %: two targets side by side share the m_axi port
+    // model 517.47 ms (-8.0 %), a prediction: two targets side by side, their candidate loops as one
+    // loop whose 2 x 2 reads per iteration share the one m_axi port (II 4)
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
+    CHECK(ms(out) == Approx(562.62).epsilon(0.10));
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
-    // 232259613 clocks, +12 % of the paper's HLS figure
-    CHECK(out.report["hls_estimate_cycles"].get<double>() == Approx(2.08e8).epsilon(0.25));
+}
+
+TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.79e8 clocks, 34 % above the paper's 2.08e8", "[paper][slow]") {
+    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
+    // a pixel: 9 target pairs of 111 cycles (68 + 4 x 10 + 3) after the 65-cycle reference fetch and
+    // the loop's entry and exit, 1066 cycles x 262144 pixels; the paper's figure would need the port
+    // to serve the two targets' reads at twice its rate (docs/paper.md, row 5)
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 279445533);
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 241760227u, 90425437u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 285770222u, 103493953u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {

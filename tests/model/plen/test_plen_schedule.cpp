@@ -194,3 +194,17 @@ TEST_CASE("Section 5.4: the tree Hamming and the compare against the minimum tak
     REQUIRE(sch.candidate_unroll == 22);   // M = round(23.2 - 1), every candidate of a target at once
     CHECK(sch.target.depth_cycles - s.ops.bram_read_cycles == 2);
 }
+
+TEST_CASE("Two targets side by side in a rolled target loop share the m_axi port: the candidate loop's II doubles", "[plen_schedule]") {
+    // Section 5.3 on BS2bc (Table 3 "BS2bc, Spatial"): codes in DDR, candidate loop pipelined and
+    // unrolled x2, target loop rolled and unrolled x2: 2 candidates x 2 targets = 4 reads an
+    // iteration on one m_axi port (one read a cycle), II 4 instead of the one target's 2.
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = {false, 0, 2};
+    s.design.best_match.candidate_loop = {true, 0, 2};
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.candidate.ii.ii == 4);
+    CHECK(sch.candidate.ii.bound == hls::IIBound::memory_ports);
+    CHECK(sch.target_unroll == 2);
+}
