@@ -31,14 +31,9 @@ private:
 // counts (as HLS's maximum latency assumes); the plan's fixed trip count for a searched pixel when
 // the early termination is predicated instead of leaving the loop.
 PixelWork charged_trips(const PixelWork& w, const PlenDesign& design, std::size_t plan_targets) {
-    PixelWork timed = w;
     const bool predicated_search =
         design.best_match.early_termination == EarlyTermination::predicated && w.stop != StopReason::invalid_pixel;
-    if (design.worst_case_trip_counts || predicated_search) {
-        timed.targets_visited = static_cast<std::uint8_t>(plan_targets);
-        timed.stop = StopReason::all_targets_searched;
-    }
-    return timed;
+    return design.worst_case_trip_counts || predicated_search ? every_target_searched(plan_targets, w) : w;
 }
 
 // The targets whose census codes are read: a predicated-off target issues no read.

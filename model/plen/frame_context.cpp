@@ -65,9 +65,7 @@ BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, co
         for (int k = 1; k <= std::min(kMaxAutoPartitionFactor, std::max(1, extent)); ++k) f.push_back(k);
         return f;
     };
-    PixelWork worst;
-    worst.stop = StopReason::all_targets_searched;
-    worst.targets_visited = static_cast<std::uint8_t>(plan.targets.size());
+    const PixelWork worst = every_target_searched(plan.targets.size());
     // Only the census buffer depends on the factors: the other buffers are sized once.
     std::uint64_t other_bram18k = 0;
     for (const BufferSpec& b : buffer_specs(d, lattice, plan.targets.size(), w, h, slice_length))

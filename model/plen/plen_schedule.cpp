@@ -193,6 +193,12 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     return s;
 }
 
+PixelWork every_target_searched(std::size_t plan_targets, PixelWork work) {
+    work.targets_visited = static_cast<std::uint8_t>(plan_targets);
+    work.stop = StopReason::all_targets_searched;
+    return work;
+}
+
 std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& work) {
     if (work.stop == StopReason::invalid_pixel) return s.invalid_pixel_cycles;
     // The target loop's trip count varies per pixel, so it is not flattened into the pixel loop:

@@ -49,6 +49,9 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
 // Cycles of the best-match loop nest for one reference pixel with its exact work counters
 // (memories at their scheduled latency; DDR stalls are added by the stage).
 std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& work);
+// The trip counts of a pixel that searches all `plan_targets` targets (HLS's maximum latency, a
+// predicated target loop): `work` with every target visited and the search never stopped.
+PixelWork every_target_searched(std::size_t plan_targets, PixelWork work = {});
 
 // Bank of a census-buffer element [slice][position] for the design's 2-D array_partition.
 int census_buffer_bank(const BestMatchDesign& d, int slice_length, int slice, int position);

@@ -303,9 +303,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                                        ? compute_mla_geometry(f.lattice, f.calibration, f.width, f.height).lenses.size()
                                        : f.geometry.lenses.size();
         const std::int64_t pixels = std::int64_t{f.width} * f.height;
-        PixelWork worst;
-        worst.stop = StopReason::all_targets_searched;
-        worst.targets_visited = static_cast<std::uint8_t>(f.plan.targets.size());
+        const PixelWork worst = plen::every_target_searched(f.plan.targets.size());
         const std::int64_t stage_latency[4] = {
             sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.latency(pixels),
             sch.census.latency(pixels), pixels * plen::best_match_pixel_cycles(sch, worst), sch.depth.latency(pixels)};
