@@ -75,9 +75,9 @@ hp_port:
   ps_max_burst_beats: 16              # H UG1085: AXI3 inside the PS, longer bursts are sliced
   pl_max_burst_beats: 256             # H AXI4 / XD099 (PL-side protocol checker)
   # AFI + CDC + switch latency each way, PL cycles. Chosen so that an idle read's first beat
-  # lands near the facts' estimate; with these values it comes at 110 ns (docs/timing-model.md §3).
-  afi_request_latency_cycles: 4       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
-  afi_response_latency_cycles: 5      # calibrated: fitted with the request latency, round trip 9 (docs/calibration-method.md)
+  # lands near the facts' estimate; with these values it comes at 95 ns (docs/timing-model.md §3).
+  afi_request_latency_cycles: 3       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
+  afi_response_latency_cycles: 3      # calibrated: fitted with the request latency, round trip 6 (docs/calibration-method.md)
   # Calibration targets, not parameters: ARVALID -> first RVALID ~150 ns idle (L, 100-250 ns,
   # facts §4); write BRESP ~150 ns (L, facts §10). Spec constants, not parameters: no burst
   # crosses 4 KB (H AXI4); no early BRESP (H UG1085, BVALID from the DDR controller);

@@ -1,5 +1,6 @@
 #include "model/hls/ii.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace plensim::hls {
@@ -32,6 +33,12 @@ int memory_bound_ii(const MemoryUse& memory) {
     if (memory.accesses_per_iteration < 0)
         throw std::invalid_argument("hls: memory '" + memory.name + "' has negative accesses");
     return ceil_div(memory.accesses_per_iteration, memory.ports_per_cycle);
+}
+
+int access_spread_cycles(const IIConstraints& constraints) {
+    int spread = 0;
+    for (const auto& m : constraints.memories) spread = std::max(spread, memory_bound_ii(m) - 1);
+    return spread;
 }
 
 int unit_bound_ii(const FunctionalUnitUse& unit) {

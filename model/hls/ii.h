@@ -58,6 +58,11 @@ struct IIResult {
 
 // ceil(accesses / ports) for one memory (UG1399 "Array Partitioning": each bank has 2 ports).
 int memory_bound_ii(const MemoryUse& memory);
+// The cycles one iteration needs to issue the accesses of its busiest memory beyond the first
+// (memory_bound_ii - 1, the largest over the memories): HLS gives each access its own port slot,
+// so the last one, and what depends on its data, comes that much later and the iteration's depth
+// grows by as much (UG1399 "Array Partitioning"; a port-bound II spreads the accesses over it).
+int access_spread_cycles(const IIConstraints& constraints);
 // ceil(ops / units).
 int unit_bound_ii(const FunctionalUnitUse& unit);
 // ceil(chain latency / distance).

@@ -10,10 +10,13 @@
 namespace plensim::plen {
 namespace {
 
-LoopTiming pipelined_loop(const LoopSchedule& sched, std::int64_t depth, hls::IIConstraints c) {
+// `body_cycles` is the iteration's chain from its first access to its result; when the body itself
+// issues the accesses of `c` (not a sub-loop's), the ones that wait for a port slot lengthen it.
+LoopTiming pipelined_loop(const LoopSchedule& sched, std::int64_t body_cycles, hls::IIConstraints c,
+                          bool accesses_in_body = true) {
     LoopTiming t;
     t.pipelined = sched.pipelined;
-    t.depth_cycles = depth;
+    t.depth_cycles = body_cycles + (accesses_in_body ? hls::access_spread_cycles(c) : 0);
     c.target_ii = sched.target_ii;
     t.ii = sched.pipelined ? hls::derive_ii(c) : hls::IIResult{};
     return t;
@@ -177,7 +180,8 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     const std::int64_t target_body = design.best_match.target_loop.pipelined
                                          ? read_latency + hamming_then_compares(reduce_levels + 1)
                                          : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
-    s.target = pipelined_loop(design.best_match.target_loop, target_body, tgt);
+    // A rolled target loop's body is the candidate loop, whose depth already holds its accesses.
+    s.target = pipelined_loop(design.best_match.target_loop, target_body, tgt, design.best_match.target_loop.pipelined);
 
     // BS1bc: the reference code and its validity are fetched before the search.
     const int validity_latency = bm.validity_lut_in_bram ? bram : read_latency;

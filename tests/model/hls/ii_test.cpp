@@ -96,3 +96,17 @@ TEST_CASE("invalid II inputs are rejected", "[hls]") {
     CHECK_THROWS_AS(memory_bound_ii({"m", 2, 0}), std::invalid_argument);
     CHECK_THROWS_AS(recurrence_bound_ii({"r", 2, 0}), std::invalid_argument);
 }
+
+TEST_CASE("an iteration's accesses beyond its ports' share wait for later cycles: the busiest memory's spread", "[hls]") {
+    // 5 accesses on 2 ports take cycles 0, 0, 1, 1, 2: the last is 2 cycles after the first.
+    // 22 reads on one m_axi port take cycles 0-21. The larger of the two spreads lengthens the iteration.
+    IIConstraints c;
+    c.memories.push_back({"line_buffer", 5, 2});
+    CHECK(access_spread_cycles(c) == 2);
+    c.memories.push_back({"m_axi", 22, 1});
+    CHECK(access_spread_cycles(c) == 21);
+    IIConstraints fits;
+    fits.memories.push_back({"bank", 2, 2});   // both accesses in the first cycle
+    CHECK(access_spread_cycles(fits) == 0);
+    CHECK(access_spread_cycles(IIConstraints{}) == 0);
+}

@@ -125,9 +125,11 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // instead of 9 and the best-match stage spends 5 cycles less on every pixel it searches.
     // 239499 -> 417985 (2026-12-20): the final design's target loop keeps its fixed trip count
     // (early_termination: predicated, docs/paper.md row 8): every searched pixel takes all targets.
+    // 417985 -> 417976 (2026-12-23): the AFI latency refitted on Combination (4 + 5 -> 3 + 3 cycles)
+    // after a port-bound iteration's accesses got their own port cycles; the image reads return sooner.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417985);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417976);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -143,7 +145,8 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // 94160064 -> 94172545 (2026-12-19): the DDR4 spacing rules (tCCD_L, tRRD, tWTR, tRTP).
     // 94172545 -> 92888336 (2026-12-20): the sequential Hamming and the compare chained within
     // cycles (4 instead of 4 + 1), and the AFI response latency refitted on Combination (4 -> 5).
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 92888336);
+    // 92888336 -> 92876485 (2026-12-23): the AFI latency refitted to 3 + 3 cycles (docs/calibration-method.md).
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 92876485);
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -196,7 +199,7 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
           out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 417985);   // faster than the pinned predicated run
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 417976);   // faster than the pinned predicated run
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
@@ -218,8 +221,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (417985 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 417985);
+    // slower than the pinned partitioned run (417976 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 417976);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {

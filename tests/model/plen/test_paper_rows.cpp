@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11030.89, kRow2Ms = 335.44, kRow3Ms = 765.83, kRow4Ms = 759.26, kRow5Ms = 517.47,
-                 kRow6Ms = 335.44, kRow8Ms = 27.028;
+constexpr double kRow1Ms = 11029.52, kRow2Ms = 334.94, kRow3Ms = 764.24, kRow4Ms = 764.24, kRow5Ms = 521.45,
+                 kRow6Ms = 334.94, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -74,12 +74,12 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 6860425 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 6860425u);
+    // the worst case of the same design in its own process is pinned: 6860416 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 6860416u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 6860425u, 5405560u);   // 27.03 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 6860416u, 5405551u);   // 27.03 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
@@ -110,7 +110,7 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 335.44 ms (+0.31 %), fitted: hp_port.afi_request / response_latency_cycles = 4 + 5
+    // model 334.94 ms (+0.16 %), fitted: hp_port.afi_request / response_latency_cycles = 3 + 3
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
@@ -118,7 +118,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 333.46 ms (+7.2 %): a prediction, nothing was fitted on this row
+    // model 332.98 ms (+7.0 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -128,10 +128,10 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
 // rows' order of speed is checked against the neighbouring rows' pinned figures, each of which
 // its own test re-simulates.
 
-TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11031 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
+TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 11030 ms, ten times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
     // paper 1121.25 ms; model +884 %: every candidate is a blocking m_axi read, scheduled at HLS's
-    // 64 cycles (the modelled DDR answers in ~46), where the paper's first design needed ~7 cycles
+    // 64 cycles (the modelled idle DDR answers in 19, 95 ns), where the paper's first design needed ~7 cycles
     // per candidate.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
     CHECK(ms(out) > kRow4Ms);   // slower than every later row (BS3bc Spatial, the next slowest)
@@ -143,77 +143,80 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7090733085), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7097164884u, 2206178482u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7096683938u, 2205904557u);   // the measured run above
 }
 
-TEST_CASE("BS2bc Temporal: pinned at 335.4 ms, the same micro-architecture as Combination", "[paper][slow]") {
+TEST_CASE("BS2bc Temporal: pinned at 334.9 ms, the same micro-architecture as Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
     // paper 726.96 ms; model -54 %. Pipelining the target loop makes HLS unroll the candidate loop
     // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
     // (row 2 slower than rows 3-5) is not reproduced.
     CHECK(ms(out) == Approx(kRow2Ms).epsilon(0.005));
     CHECK(ms(out) < kRow1Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 133431325);   // paper 1.34e9
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 138936349);   // paper 1.34e9
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 149726489u, 67087524u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 147370472u, 66988398u);
 }
 
-TEST_CASE("BS3bc Temporal: pinned at 765.8 ms, faster than row 1", "[paper][slow]") {
+TEST_CASE("BS3bc Temporal: pinned at 764.2 ms, faster than row 1", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // paper 604.06 ms; model +28 %: the candidate loop pipelined at II 1 on the one m_axi port
+    // paper 604.06 ms; model +27 %: the candidate loop pipelined at II 1 on the one m_axi port
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 152848932u);
     CHECK(ms(out) < kRow1Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 451674141);   // paper 1.85e9
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 454984655u, 153165652u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 454775559u, 152848932u);
 }
 
-TEST_CASE("BS3bc Spatial: unrolling the candidate loop by 2 makes it 0.9 % faster than BS3bc Temporal", "[paper][slow]") {
+TEST_CASE("BS3bc Spatial: unrolling the candidate loop by 2 on the one m_axi port ties with BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 759.26 ms (+26 %): the two reads of
-    // an unrolled iteration share the one m_axi port (II 2 per two candidates, as II 1 per one). The
-    // gain is one cycle per target: the sequential Hamming (13.8 ns) and the unrolled minimum's two
-    // compare levels (1.2 ns) chain into the same 4 cycles as row 3's one level, and 11 iterations
-    // at II 2 end a cycle before 22 at II 1: 64 + 4 + 2 x 10 = 88 cycles against 64 + 4 + 21 = 89.
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 764.24 ms (+27 %), the same cycles as
+    // row 3: the two reads of an unrolled iteration share the one m_axi port (II 2 per two
+    // candidates, as II 1 per one), and the second waits a cycle for its slot. The sequential
+    // Hamming (13.8 ns) with the unrolled minimum's two compare levels (1.2 ns) chains into the same
+    // 4 cycles as row 3's one level, so a target takes 64 + 1 + 4 + 2 x 10 = 89 cycles against
+    // row 3's 64 + 4 + 21 = 89; the order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK((kRow3Ms - ms(out)) / kRow3Ms == Approx(0.0086).margin(0.0005));
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 446955549);   // paper 1.85e9
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 152848932u);   // = BS3bc Temporal's, below
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 451674141);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 451121919u, 151852452u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 454775559u, 152848932u);
 }
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 517.47 ms (-8.0 %), a prediction: two targets side by side, their candidate loops as one
+    // model 521.45 ms (-7.3 %), a prediction: two targets side by side, their candidate loops as one
     // loop whose 2 x 2 reads per iteration share the one m_axi port (II 4)
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
     CHECK(ms(out) == Approx(562.62).epsilon(0.10));
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.79e8 clocks, 34 % above the paper's 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 % above the paper's 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // a pixel: 9 target pairs of 111 cycles (68 + 4 x 10 + 3) after the 65-cycle reference fetch and
-    // the loop's entry and exit, 1066 cycles x 262144 pixels; the paper's figure would need the port
-    // to serve the two targets' reads at twice its rate (docs/paper.md, row 5)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 279445533);
+    // a pixel: 9 target pairs of 114 cycles (68 + 3 + 4 x 10 + 3: the iteration's four reads take the
+    // port's cycles 0-3) after the 65-cycle reference fetch and the loop's entry and exit, 1093
+    // cycles x 262144 pixels; the paper's figure would need the port to serve the two targets' reads
+    // at twice its rate (docs/paper.md, row 5)
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 286523421);
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 285770222u, 103493953u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 289508204u, 104289034u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 149726489u, 67087524u);
+    check_worst_case_bound("06_combination.yaml", 147370472u, 66988398u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 149129183u, 66691330u);   // 333.46 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 146809931u, 66596238u);   // 332.98 ms at 200 MHz
 }

@@ -146,9 +146,24 @@ TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidat
     const StageSchedule sch = s.schedule();
     CHECK(sch.candidate.ii.ii == 2);
     CHECK(sch.candidate_trip == 11);
-    // depth = assumed m_axi latency 64 + tree Hamming (5 levels) and ceil(log2(3)) = 2 compares
-    // chained: 7 x 0.6 ns = 4.2 ns within the usable 4.375 ns, 1 cycle
-    CHECK(sch.candidate.depth_cycles == 65);
+    // depth = assumed m_axi latency 64 + 1 cycle for the second read to get the port + tree
+    // Hamming (5 levels) and ceil(log2(3)) = 2 compares chained: 7 x 0.6 ns = 4.2 ns within the
+    // usable 4.375 ns, 1 cycle
+    CHECK(sch.candidate.depth_cycles == 66);
+}
+
+TEST_CASE("A pipelined target loop issues its 22 m_axi reads in the port's cycles 0-21, 21 cycles deeper than one read", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
+    const StageSchedule sch = s.schedule();
+    // One address a cycle on the one port: II 22, and the last read leaves 21 cycles after the
+    // first (UG1399: each access gets its own port slot). Depth = 21 + the assumed m_axi latency
+    // 64 + the sequential Hamming (23 x 0.6 ns) and the 6 compare levels of 22 candidates and the
+    // threshold (3.6 ns) chained: 17.4 ns over the usable 4.375 ns, 4 cycles. 89 in all (Combination).
+    CHECK(sch.target.ii.ii == 22);
+    CHECK(sch.target.depth_cycles == 21 + 64 + 4);
 }
 
 TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch + 2 + depth + II (T - 1)", "[plen_schedule]") {

@@ -16,9 +16,9 @@ using namespace plensim;
 namespace {
 const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
 // HP0 + HP3 streaming 256 B reads at a 300 MHz PL clock, 16 in flight (bench_hp_bandwidth), pinned.
-constexpr double kHp0Hp3GbPerS = 9.43;
+constexpr double kHp0Hp3GbPerS = 9.38;
 // All four ports streaming 128 B reads at 300 MHz, 16 in flight, as a fraction of the DDR4 peak; pinned.
-constexpr double kFourPorts128BOfPeak = 0.718;
+constexpr double kFourPorts128BOfPeak = 0.707;
 
 // The platform file with its PL clock (and so the HP ports') at `pl_clock_mhz`.
 config::Config platform_at(double pl_clock_mhz) {
@@ -46,11 +46,11 @@ system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, do
 TEST_CASE("system: one HP port streaming 256 B reads moves 16 B per PL cycle after the first read", "[system][bandwidth]") {
   const system::hp_stream_result r = stream({0}, 256, 200);
   const platform::platform_params p = params_at(200);
-  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (185 ns with
+  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (170 ns with
   // the platform file's values); with 16 in flight the DDR (4 BL8 per 22.5 ns) stays ahead of the
   // R channel, so every later burst takes its 16 beats at 5 ns.
   const double first_ns = test::idle_slice_read_ns(p), beat_ns = 1000.0 / p.hp_port.clock_mhz;
-  REQUIRE(first_ns == Approx(185.0));
+  REQUIRE(first_ns == Approx(170.0));
   const double expect_gb_per_s = (1u << 20) / (first_ns + 4095 * 16 * beat_ns);   // bytes per ns = GB/s
   CHECK(r.failed_bursts == 0);
   CHECK(r.aggregate_gb_per_s == Approx(expect_gb_per_s).epsilon(1e-6));
@@ -79,13 +79,13 @@ TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[sy
 TEST_CASE("system: with no command waiting for the port's queue, 1024 B bursts on HP0 and HP3 move what 256 B bursts do", "[system][bandwidth]") {
   // 8 in flight = the read command queue's depth (facts §4), so no command is booked ahead of the
   // other port's earlier requests (docs/timing-model.md §8). 256 B bursts with 16 in flight move
-  // kHp0Hp3GbPerS (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.12, with 8 in flight:
+  // kHp0Hp3GbPerS (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.10, with 8 in flight:
   const system::hp_stream_result r = stream({0, 3}, 1024, 300, 8);
   CHECK(r.aggregate_gb_per_s == Approx(kHp0Hp3GbPerS).epsilon(0.01));
   CHECK(r.ddr_row_hit_rate > 0.9);
 }
 
-TEST_CASE("system: four HP ports streaming 128 B reads reach 72 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
+TEST_CASE("system: four HP ports streaming 128 B reads reach 71 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
   // 4 x 16 B x 300 MHz = 19.2 GB/s asked of a 17.07 GB/s DDR4-2133 bus; what the banks, tCCD_L,
   // refresh and the shared XPI4 let through is pinned. Facts §3 (Manev et al.): about 75 %, best
   // with 128-192 B bursts.
