@@ -4,11 +4,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -72,8 +74,9 @@ struct traced_run {
     nlohmann::json trace;
 };
 
-traced_run run_traced(const fs::path& dir, const std::string& vcd_path = "") {
-    const config::Config cfg = config::Config::load(design("final.yaml"));
+traced_run run_traced(const fs::path& dir, const std::string& vcd_path = "",
+                      const std::string& design_file = design("final.yaml")) {
+    const config::Config cfg = config::Config::load(design_file);
     const fs::path json = dir / "trace.json";
     traced_run r;
     r.out = system::run_frame(cfg, small_scene(), vcd_path, json.string());
@@ -337,5 +340,27 @@ TEST_CASE("Recorder: under a limit the events that start first are kept, whateve
     for (const auto& e : j["traceEvents"])
         if (e["ph"] == "X") starts.push_back(ps_of_us(e["ts"].get<double>()));
     CHECK(starts == std::vector<std::uint64_t>{0, 10'000});
+    fs::remove_all(dir);
+}
+
+TEST_CASE("A pipelined target loop with the census codes in DDR issues its reads one a PL cycle, never two at once",
+          "[trace]") {
+    // Combination: the target loop pipelined at II 22 on the one m_axi port, its 22 candidate reads
+    // in the port's cycles 0-21 (UG1399: one address a cycle). A PL cycle at 200 MHz is 5 ns, so
+    // no two census reads (single 4-byte beats) go out less than 5 ns apart.
+    const fs::path dir = scratch_dir("slots");
+    const traced_run r = run_traced(dir, "", std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml");
+    const track_names n = names_of(r.trace);
+    const int hp0 = n.pid.at("S_AXI_HP0_FPD");
+    std::vector<double> issue_ns;
+    for (const auto& e : r.trace["traceEvents"])
+        if (e["ph"] == "X" && e["pid"] == hp0 && e["args"]["bytes"].get<std::uint64_t>() <= 8 &&
+            e["name"].get<std::string>().find("read") != std::string::npos)
+            issue_ns.push_back(e["args"]["issue_ns"].get<double>());
+    REQUIRE(issue_ns.size() > 10000);
+    std::sort(issue_ns.begin(), issue_ns.end());
+    double closest_ns = 1e300;
+    for (std::size_t i = 1; i < issue_ns.size(); ++i) closest_ns = std::min(closest_ns, issue_ns[i] - issue_ns[i - 1]);
+    CHECK(closest_ns == Approx(5.0).margin(1e-6));
     fs::remove_all(dir);
 }
