@@ -63,8 +63,9 @@ std::string check_table(const nlohmann::json& r) {
                   s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>());
     t += line;
     const bool predicated = s["early_termination"].get<std::string>() == plen::early_termination_name(plen::EarlyTermination::predicated);
-    std::snprintf(line, sizeof line, "  early termination %s: %s %d targets per searched pixel\n",
-                  s["early_termination"].get<std::string>().c_str(), predicated ? "all" : "up to", s["plan_targets"].get<int>());
+    std::snprintf(line, sizeof line, "  early termination %s: %s %d targets per searched pixel, flag %s\n",
+                  s["early_termination"].get<std::string>().c_str(), predicated ? "all" : "up to", s["plan_targets"].get<int>(),
+                  s["early_termination_flag"].get<std::string>().c_str());
     t += line;
     return t;
 }

@@ -69,6 +69,8 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
 
 const char* early_termination_name(EarlyTermination e) { return e == EarlyTermination::predicated ? "predicated" : "exit"; }
 
+const char* flag_timing_name(FlagTiming f) { return f == FlagTiming::strict ? "strict" : "overlapped"; }
+
 PlenDesign plen_design_from_config(const Config& c) {
     PlenDesign d;
     const std::string s = "plen_module";
@@ -101,6 +103,10 @@ PlenDesign plen_design_from_config(const Config& c) {
         bm + ".early_termination", d.best_match.early_termination,
         {{early_termination_name(EarlyTermination::exit), EarlyTermination::exit},
          {early_termination_name(EarlyTermination::predicated), EarlyTermination::predicated}});
+    d.best_match.early_termination_flag = c.get_enum_or<FlagTiming>(
+        bm + ".early_termination_flag", d.best_match.early_termination_flag,
+        {{flag_timing_name(FlagTiming::overlapped), FlagTiming::overlapped},
+         {flag_timing_name(FlagTiming::strict), FlagTiming::strict}});
     // A rolled target loop would skip a predicated-off target in a cycle or two, which the model
     // does not schedule; only the static schedule of a pipelined loop charges it an II.
     if (d.best_match.early_termination == EarlyTermination::predicated && !d.best_match.target_loop.pipelined)

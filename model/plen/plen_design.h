@@ -29,6 +29,16 @@ enum class PartitionType { none, block, cyclic, complete };
 enum class EarlyTermination { exit, predicated };
 const char* early_termination_name(EarlyTermination e);   // the design file's word: exit, predicated
 
+// When a pipelined target loop may start a target whose fate the early-termination flag decides.
+// `overlapped`: before the flag of the target before it is known; the next targets' reads go out
+// and the flag takes effect where their data meet the compare (the recurrence is the Hamming and
+// one compare). `strict`: HLS's rule read literally: a loop's exit test is scheduled within its
+// first II cycles (UG1448, HLS 200-878) and an m_axi read is not issued ahead of the decision that
+// guards it, so the next target starts only once the flag is known, and the recurrence is the
+// whole iteration. A predicated loop reading BRAM is not held (HLS may read a BRAM speculatively).
+enum class FlagTiming { overlapped, strict };
+const char* flag_timing_name(FlagTiming f);   // the design file's word: overlapped, strict
+
 // One HLS loop of a stage.
 struct LoopSchedule {
     bool pipelined = false;
@@ -57,6 +67,7 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // distance=2`). The recurrence bound on the target loop's II is ceil(chain / distance).
     int early_termination_distance = 1;
     EarlyTermination early_termination = EarlyTermination::exit;
+    FlagTiming early_termination_flag = FlagTiming::overlapped;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
     // `buffer_slices: auto`: C0 = the slices this camera's targets reach, rounded up to a multiple

@@ -180,6 +180,15 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     const std::int64_t target_body = design.best_match.target_loop.pipelined
                                          ? read_latency + hamming_then_compares(reduce_levels + 1)
                                          : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
+    // Strictly, the flag holds the next target until the whole iteration has produced it: the exit
+    // test of `exit`, or the m_axi reads a predicated iteration issues only when enabled.
+    const bool flag_holds_next_target =
+        bm.early_termination_flag == FlagTiming::strict && bm.target_loop.pipelined &&
+        (bm.early_termination == EarlyTermination::exit || ddr);
+    if (flag_holds_next_target)
+        tgt.recurrences.push_back({"early-termination flag before the next target (strict)",
+                                   static_cast<int>(target_body) + hls::access_spread_cycles(tgt),
+                                   bm.early_termination_distance});
     // A rolled target loop's body is the candidate loop, whose depth already holds its accesses.
     s.target = pipelined_loop(design.best_match.target_loop, target_body, tgt, design.best_match.target_loop.pipelined);
 

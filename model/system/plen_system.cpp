@@ -286,6 +286,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                      {"candidates_per_target", sch.candidates_per_target},
                      // exit: the target loop runs the targets each search visits; predicated: all of the plan's
                      {"early_termination", plen::early_termination_name(design.best_match.early_termination)},
+                     {"early_termination_flag", plen::flag_timing_name(design.best_match.early_termination_flag)},
                      {"plan_targets", f.plan.targets.size()}};
     // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
     if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {

@@ -203,6 +203,16 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
+TEST_CASE("The strict early-termination flag holds an exiting final design at its target depth, II 4, and shows in report.json", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit",
+                                                         "plen_module.best_match.early_termination_flag=strict"});
+    // the exit test waits for the flag at the end of the 4-cycle iteration (BRAM read 2 + 2 chained)
+    CHECK(out.report["schedule"]["early_termination_flag"].get<std::string>() == "strict");
+    CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 4);
+    CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("strict") != std::string::npos);
+    CHECK(out.report["depth"]["golden_equal"].get<bool>());
+}
+
 TEST_CASE("A predicated target loop reads no census codes for the targets after the stop", "[end_to_end]") {
     const system::frame_outputs out = run("../paper/06_combination.yaml", {"plen_module.best_match.early_termination=predicated"});
     // codes in DDR, one m_axi read per compared candidate: only the targets the search visited

@@ -166,6 +166,38 @@ TEST_CASE("A pipelined target loop issues its 22 m_axi reads in the port's cycle
     CHECK(sch.target.depth_cycles == 21 + 64 + 4);
 }
 
+TEST_CASE("With the strict early-termination flag a target loop reading DDR starts a target only when the one before it is done", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = {true, 0, 1};
+    s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
+    s.design.best_match.early_termination_flag = FlagTiming::strict;
+    // The exit test of the next target needs this target's flag, which comes at the end of its
+    // 89-cycle iteration (21 port slots + 64 + 4, the test above): II 89 instead of the port's 22.
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.target.depth_cycles == 89);
+    CHECK(sch.target.ii.ii == 89);
+    CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
+    // Consumed two targets later: ceil(89 / 2) = 45.
+    s.design.best_match.early_termination_distance = 2;
+    CHECK(s.schedule().target.ii.ii == 45);
+}
+
+TEST_CASE("The strict flag leaves a predicated target loop on BRAM at II 1 and holds an exiting one for its depth", "[plen_schedule]") {
+    Setup s = column_major_cyclic_32x32();
+    s.design.best_match.early_termination_flag = FlagTiming::strict;
+    // Predicated: the BRAM reads of a disabled target may go out regardless (HLS speculates them),
+    // so only the flag's own chain (tree Hamming and one compare, 3.6 ns: 1 cycle) bounds the II.
+    s.design.best_match.early_termination = EarlyTermination::predicated;
+    CHECK(s.schedule().target.ii.ii == 1);
+    // Exit: the exit test waits for the whole iteration, BRAM read 2 + the tree Hamming (5 levels)
+    // and 6 compare levels chained (6.6 ns over the usable 4.375 ns: 2 cycles) = 4 cycles.
+    s.design.best_match.early_termination = EarlyTermination::exit;
+    const StageSchedule sch = s.schedule();
+    CHECK(sch.target.depth_cycles == 4);
+    CHECK(sch.target.ii.ii == 4);
+}
+
 TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch + 2 + depth + II (T - 1)", "[plen_schedule]") {
     Setup s;
     s.design.best_match.target_loop = {true, 0, 1};
