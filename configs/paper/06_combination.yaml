@@ -1,6 +1,9 @@
 # Table 3 row 6 "Combination" (Section 6): temporal and spatial parallelism together on BS2bc and
 # BS3bc: the target loop pipelined, the candidate loop fully unrolled inside it (every candidate
-# its own comparator), targets one per iteration.
+# its own comparator), targets one per iteration. The target iterations overlap: the next target
+# starts before the flag of the one before it is known (early_termination_flag: overlapped, the
+# loop-carried dependence of row 2 declared away), which is the reading under which the model
+# reaches the paper's 334 ms; with row 2's strict flag the same loop takes 741 ms (docs/paper.md, row 6).
 include: 05_bs2bc_spatial.yaml
 plen_module:
   name: "Combination"
@@ -8,3 +11,4 @@ plen_module:
   best_match:
     target_loop: {pipelined: true, unroll_factor: 1}
     candidate_loop: {pipelined: false, unroll_factor: 1}
+    early_termination_flag: overlapped

@@ -24,7 +24,7 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     CHECK(r.out.find("census buffer C0  92 slices, banks 23 slices x 32 positions\n") != std::string::npos);
     CHECK(r.out.find("BS2bc target loop      depth    4, II=1") != std::string::npos);
     // the final design's target loop keeps its fixed trip count (docs/plen-module.md)
-    CHECK(r.out.find("early termination predicated: all 18 targets per searched pixel\n") != std::string::npos);
+    CHECK(r.out.find("early termination predicated: all 18 targets per searched pixel, flag overlapped\n") != std::string::npos);
     // the HLS-style estimate a run of the final design reports (README, docs/paper.md: 6.82e6)
     CHECK(r.out.find("HLS-style estimate 6815773 cycles = 34.079 ms at 200 MHz") != std::string::npos);
     CHECK(std::filesystem::is_empty(work));   // nothing written

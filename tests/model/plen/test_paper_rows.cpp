@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 11029.52, kRow2Ms = 334.94, kRow3Ms = 764.24, kRow4Ms = 764.24, kRow5Ms = 521.45,
+constexpr double kRow1Ms = 11029.52, kRow2Ms = 741.12, kRow3Ms = 764.24, kRow4Ms = 764.24, kRow5Ms = 521.45,
                  kRow6Ms = 334.94, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
@@ -146,18 +146,25 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7096683938u, 2205904557u);   // the measured run above
 }
 
-TEST_CASE("BS2bc Temporal: pinned at 334.9 ms, the same micro-architecture as Combination", "[paper][slow]") {
+TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
-    // paper 726.96 ms; model -54 %. Pipelining the target loop makes HLS unroll the candidate loop
-    // inside it, so this step already is Combination (docs/paper.md, row 2): the paper's order
-    // (row 2 slower than rows 3-5) is not reproduced.
+    // model 741.12 ms (+1.9 %), a prediction. Pipelining the target loop makes HLS unroll the
+    // candidate loop inside it; the exit test of the next target waits for this target's flag
+    // (Section 5.2: the dependency "increases ii"; early_termination_flag: strict), so II = the
+    // iteration's 89 cycles (21 port slots + 64 + 4) instead of the port's 22 (docs/paper.md, row 2).
     CHECK(ms(out) == Approx(kRow2Ms).epsilon(0.005));
+    CHECK(ms(out) == Approx(726.96).epsilon(0.10));
+    CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 89);
     CHECK(ms(out) < kRow1Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 138936349);   // paper 1.34e9
+    // Not the paper's order: 3 % faster than BS3bc Temporal, where the paper's row 2 is 20 % slower
+    CHECK(ms(out) < kRow3Ms);
+    // a pixel: the 65-cycle reference fetch, the loop's entry and exit, 18 targets at II 89:
+    // 1669 cycles x 262144 pixels (paper 1.34e9)
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 437518365);
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 147370472u, 66988398u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 439841802u, 148223391u);
 }
 
 TEST_CASE("BS3bc Temporal: pinned at 764.2 ms, faster than row 1", "[paper][slow]") {
