@@ -213,6 +213,11 @@ TEST_CASE("The strict early-termination flag holds an exiting final design at it
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
+TEST_CASE("An unknown early_termination_flag is a one-line error naming the key and the words it takes", "[end_to_end]") {
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.early_termination_flag=late"}),
+                      Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.early_termination_flag': expected one of 'overlapped', 'strict', got 'late'"));
+}
+
 TEST_CASE("A predicated target loop reads no census codes for the targets after the stop", "[end_to_end]") {
     const system::frame_outputs out = run("../paper/06_combination.yaml", {"plen_module.best_match.early_termination=predicated"});
     // codes in DDR, one m_axi read per compared candidate: only the targets the search visited
