@@ -69,11 +69,10 @@ std::uint64_t best_match_stage::ddr_stall_cycles(int x, int y, const PixelWork& 
             if (!g.valid.contains(qx, qy) || !g.valid.at(qx, qy) || g.lens_of_pixel.at(qx, qy) != lens) continue;
             // One m_axi port takes one address a cycle, so each read of an iteration has its own
             // slot: the U_t targets' U candidates, in order (the schedule's access spread).
-            const std::size_t unroll = static_cast<std::size_t>(std::max(1, s.candidate_unroll));
-            const std::int64_t slot = static_cast<std::int64_t>((static_cast<std::size_t>(t % s.target_unroll) * unroll) + k % unroll);
+            const std::int64_t unroll = std::max(1, s.candidate_unroll), kk = static_cast<std::int64_t>(k);
+            const std::int64_t slot = (t % s.target_unroll) * unroll + kk % unroll;
             const std::uint64_t issue_cycle = static_cast<std::uint64_t>(
-                s.reference_fetch_cycles + (t / s.target_unroll) * target_interval +
-                static_cast<std::int64_t>(k / unroll) * candidate_interval + slot);
+                s.reference_fetch_cycles + (t / s.target_unroll) * target_interval + (kk / unroll) * candidate_interval + slot);
             const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + stall);
             const int slice = f_.row_major() ? qy : qx, pos = f_.row_major() ? qx : qy;
             const std::uint64_t addr =

@@ -176,21 +176,23 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     tgt.memories.push_back(shared);
     // The flag is the target's minimum against the threshold: one more compare level.
     tgt.recurrences.push_back(
-        {"early-termination flag", hamming_then_compares(1), design.best_match.early_termination_distance});
-    const std::int64_t target_body = design.best_match.target_loop.pipelined
-                                         ? read_latency + hamming_then_compares(reduce_levels + 1)
-                                         : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
+        {"early-termination flag", hamming_then_compares(1), bm.early_termination_distance});
+    // A pipelined target loop issues the unrolled candidates' reads itself, so those waiting for a
+    // port slot lengthen its iteration; a rolled one's body is the candidate loop, whose depth
+    // already holds them.
+    const std::int64_t target_depth =
+        bm.target_loop.pipelined
+            ? read_latency + hamming_then_compares(reduce_levels + 1) + hls::access_spread_cycles(tgt)
+            : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
     // Strictly, the flag holds the next target until the whole iteration has produced it: the exit
     // test of `exit`, or the m_axi reads a predicated iteration issues only when enabled.
     const bool flag_holds_next_target =
         bm.early_termination_flag == FlagTiming::strict && bm.target_loop.pipelined &&
         (bm.early_termination == EarlyTermination::exit || ddr);
     if (flag_holds_next_target)
-        tgt.recurrences.push_back({"early-termination flag before the next target (strict)",
-                                   static_cast<int>(target_body) + hls::access_spread_cycles(tgt),
-                                   bm.early_termination_distance});
-    // A rolled target loop's body is the candidate loop, whose depth already holds its accesses.
-    s.target = pipelined_loop(design.best_match.target_loop, target_body, tgt, design.best_match.target_loop.pipelined);
+        tgt.recurrences.push_back(
+            {"early-termination flag before the next target (strict)", static_cast<int>(target_depth), bm.early_termination_distance});
+    s.target = pipelined_loop(bm.target_loop, target_depth, tgt, /*accesses_in_body=*/false);
 
     // BS1bc: the reference code and its validity are fetched before the search.
     const int validity_latency = bm.validity_lut_in_bram ? bram : read_latency;
