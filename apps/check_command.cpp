@@ -67,8 +67,10 @@ std::string check_table(const nlohmann::json& r) {
     t += loop_line("BS2bc target loop", s["target_loop"]);
     t += loop_line("BS3bc candidate loop", s["candidate_loop"]);
     t += loop_line("depth loop", s["depth_loop"]);
-    std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %d of M = %d\n", s["hamming_cycles"].get<int>(),
-                  s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>());
+    const bool spans = s["candidate_loop"].contains("trip_count");
+    std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %s%d of M = %d%s\n", s["hamming_cycles"].get<int>(),
+                  spans ? "up to " : "", s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>(),
+                  spans ? " (the candidates inside the target)" : "");
     t += line;
     const bool predicated = s["early_termination"].get<std::string>() == plen::early_termination_name(plen::EarlyTermination::predicated);
     std::snprintf(line, sizeof line, "  early termination %s: %s %d targets per searched pixel, flag %s\n",

@@ -20,6 +20,9 @@ plen_module:
     census_storage: ddr
     target_loop: {pipelined: false, unroll_factor: 1}
     candidate_loop: {pipelined: false, unroll_factor: 1}
+    # Section 5.3 (Fig. 11): "matching is performed within its physical boundaries", M = 22 being
+    # the most pixels an epipolar line holds there: the loop runs over the candidates inside the target.
+    candidate_trip_count: target_span
     hamming: sequential_chain
     validity_lut_in_bram: false
   depth:

@@ -58,21 +58,17 @@ best_match_stage::best_match_stage(sc_core::sc_module_name name, frame_context& 
     SC_THREAD(run);
 }
 
-best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const PixelWork& work, int compared_targets,
-                                                          const sc_core::sc_time& pixel_start) {
+std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWork& work) {
     const StageSchedule& s = f_.schedule;
     const MlaGeometry& g = f_.geometry;
     const MicroLens& ref = g.lenses[static_cast<std::size_t>(g.lens_of_pixel.at(x, y))];
-    const int code_bytes = f_.census_code_bytes();
-    const std::uint64_t sched_latency = static_cast<std::uint64_t>(f_.ops.maxi_assumed_latency_cycles);
-    const std::int64_t target_interval = s.target.pipelined ? s.target.ii.ii : s.target.depth_cycles;
-    const std::int64_t candidate_interval = s.candidate.pipelined ? s.candidate.ii.ii : s.candidate.depth_cycles;
     const std::int64_t unroll = std::max(1, s.candidate_unroll), m = static_cast<std::int64_t>(s.candidates_per_target);
     const std::int64_t trip = std::max<std::int64_t>(1, s.candidate_trip);
+    const std::int64_t interval = s.candidate.pipelined ? s.candidate.ii.ii : s.candidate.depth_cycles;
     const int targets = work.targets_visited;
 
-    // Which candidates lie in their target micro-image: the validity lookup gates the read, so
-    // only those are fetched.
+    // Which candidates lie in their target micro-image (Eq. 12): the validity lookup gates the
+    // read, so only those are fetched.
     inside_.assign(static_cast<std::size_t>(targets * m), 0);
     for (int t = 0; t < targets; ++t) {
         const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
@@ -84,21 +80,52 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
                 g.valid.contains(qx, qy) && g.valid.at(qx, qy) && g.lens_of_pixel.at(qx, qy) == lens;
         }
     }
-    // Cycles saved before each candidate iteration (target group, iteration) by the iterations
-    // before it that the state machine skipped (none read a candidate). HLS's maximum latency, the
-    // worst-case run, takes every branch.
-    pixel_reads r;
-    const bool skips = s.candidate_iterations_skip_outside && !f_.design.worst_case_trip_counts;
+    // Cycles saved before each candidate iteration (target group, iteration): the iterations
+    // outside the targets' span that a spanning loop does not run (an empty span skips the whole
+    // loop), and those the state machine skipped (no candidate to read). HLS's maximum latency,
+    // the worst-case run, takes every iteration and every branch.
+    const bool worst = f_.design.worst_case_trip_counts;
+    const bool spans = s.candidate_trip_spans_target && !worst;
+    const bool skips = s.candidate_iterations_skip_outside && !worst;
     const std::int64_t groups = (targets + s.target_unroll - 1) / s.target_unroll;
     saved_before_.assign(static_cast<std::size_t>(groups * trip), 0);
-    for (std::int64_t i = 0; i < groups * trip; ++i) {
-        saved_before_[static_cast<std::size_t>(i)] = r.skipped_cycles;
-        const std::int64_t group = i / trip, j = i % trip;
-        bool any = false;
-        for (std::int64_t t = group * s.target_unroll; t < std::min<std::int64_t>(targets, (group + 1) * s.target_unroll); ++t)
-            for (std::int64_t k = j * unroll; k < std::min(m, (j + 1) * unroll); ++k) any = any || inside_[static_cast<std::size_t>(t * m + k)];
-        if (skips && !any) r.skipped_cycles += static_cast<std::uint64_t>(s.candidate.depth_cycles - s.skipped_candidate_iteration_cycles);
+    std::uint64_t saved = 0;
+    for (std::int64_t group = 0; group < groups; ++group) {
+        auto any_inside = [&](std::int64_t j) {
+            for (std::int64_t t = group * s.target_unroll; t < std::min<std::int64_t>(targets, (group + 1) * s.target_unroll); ++t)
+                for (std::int64_t k = j * unroll; k < std::min(m, (j + 1) * unroll); ++k)
+                    if (inside_[static_cast<std::size_t>(t * m + k)]) return true;
+            return false;
+        };
+        std::int64_t first = trip, last = -1;
+        for (std::int64_t j = 0; j < trip; ++j)
+            if (any_inside(j)) first = std::min(first, j), last = j;
+        if (spans && last < 0) {   // nothing in the targets: the loop is not entered
+            saved_before_[static_cast<std::size_t>(group * trip)] = saved;
+            saved += static_cast<std::uint64_t>(s.candidate.latency(trip));
+            continue;
+        }
+        for (std::int64_t j = 0; j < trip; ++j) {
+            saved_before_[static_cast<std::size_t>(group * trip + j)] = saved;
+            if (spans && (j < first || j > last)) saved += static_cast<std::uint64_t>(interval);
+            else if (skips && !any_inside(j)) saved += static_cast<std::uint64_t>(s.candidate.depth_cycles - s.skipped_candidate_iteration_cycles);
+        }
     }
+    return saved;
+}
+
+best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const PixelWork& work, int compared_targets,
+                                                          const sc_core::sc_time& pixel_start) {
+    const StageSchedule& s = f_.schedule;
+    const int code_bytes = f_.census_code_bytes();
+    const std::uint64_t sched_latency = static_cast<std::uint64_t>(f_.ops.maxi_assumed_latency_cycles);
+    const std::int64_t target_interval = s.target.pipelined ? s.target.ii.ii : s.target.depth_cycles;
+    const std::int64_t candidate_interval = s.candidate.pipelined ? s.candidate.ii.ii : s.candidate.depth_cycles;
+    const std::int64_t unroll = std::max(1, s.candidate_unroll), m = static_cast<std::int64_t>(s.candidates_per_target);
+    const std::int64_t trip = std::max<std::int64_t>(1, s.candidate_trip);
+    const int targets = work.targets_visited;
+    pixel_reads r;
+    r.skipped_cycles = candidate_iterations(x, y, work);
 
     // Past an early stop the loop ends when the stopping target's flag is known, its depth after
     // it started: the targets started since have issued the reads scheduled before then, and no more.
@@ -196,6 +223,8 @@ void best_match_stage::run_by_lens() {
             const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
             targets = std::max<int>(targets, read_trips(w, timed, f_.design, f_.schedule, f_.plan.targets.size()).targets_visited);
             compute += pixel_cycles(timed);
+            if (f_.schedule.candidate_trip_spans_target && w.stop != StopReason::invalid_pixel)
+                compute -= candidate_iterations(x, y, timed);
             st.iterations += timed.targets_visited;
         }
         // BS1bc: the target micro-images any pixel of this lens searches, then the search.
@@ -272,6 +301,8 @@ void best_match_stage::run() {
                                   f_.design.worst_case_trip_counts ? timed.targets_visited : w.targets_visited,
                                   sc_core::sc_time_stamp());
                 stall += reads.stall_cycles;
+            } else if (f_.schedule.candidate_trip_spans_target && w.stop != StopReason::invalid_pixel) {
+                reads.skipped_cycles = candidate_iterations(x, y, timed);
             }
             compute += pixel_cycles(timed) - reads.skipped_cycles;   // the schedule takes every iteration
             st.iterations += timed.targets_visited;

@@ -36,6 +36,11 @@ private:
         std::uint64_t stall_cycles = 0;     // the pipeline waits for data HLS scheduled too early
         std::uint64_t skipped_cycles = 0;   // a rolled candidate loop's iterations with nothing to read
     };
+    // The candidates of `work`'s targets that lie in their target micro-image (inside_), and the
+    // cycles the candidate loop does not spend on the others (saved_before_ per iteration; the
+    // total is returned): the iterations outside a spanning loop's range, and those a rolled loop
+    // over DDR skips.
+    std::uint64_t candidate_iterations(int x, int y, const PixelWork& work);
     pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start);
     frame_context& f_;
     const sc_core::sc_event& start_;

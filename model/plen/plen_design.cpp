@@ -71,6 +71,10 @@ const char* early_termination_name(EarlyTermination e) { return e == EarlyTermin
 
 const char* flag_timing_name(FlagTiming f) { return f == FlagTiming::strict ? "strict" : "overlapped"; }
 
+const char* candidate_trip_count_name(CandidateTripCount t) {
+    return t == CandidateTripCount::fixed ? "fixed" : "target_span";
+}
+
 PlenDesign plen_design_from_config(const Config& c) {
     PlenDesign d;
     const std::string s = "plen_module";
@@ -107,6 +111,10 @@ PlenDesign plen_design_from_config(const Config& c) {
         bm + ".early_termination_flag", d.best_match.early_termination_flag,
         {{flag_timing_name(FlagTiming::overlapped), FlagTiming::overlapped},
          {flag_timing_name(FlagTiming::strict), FlagTiming::strict}});
+    d.best_match.candidate_trip_count = c.get_enum_or<CandidateTripCount>(
+        bm + ".candidate_trip_count", d.best_match.candidate_trip_count,
+        {{candidate_trip_count_name(CandidateTripCount::target_span), CandidateTripCount::target_span},
+         {candidate_trip_count_name(CandidateTripCount::fixed), CandidateTripCount::fixed}});
     // A rolled target loop would skip a predicated-off target in a cycle or two, which the model
     // does not schedule; only the static schedule of a pipelined loop charges it an II.
     if (d.best_match.early_termination == EarlyTermination::predicated && !d.best_match.target_loop.pipelined)

@@ -39,6 +39,15 @@ const char* early_termination_name(EarlyTermination e);   // the design file's w
 enum class FlagTiming { overlapped, strict };
 const char* flag_timing_name(FlagTiming f);   // the design file's word: overlapped, strict
 
+// The trip count of the candidate loop of one target (BS3bc). `target_span`: Section 5.3, "matching
+// is performed within its physical boundaries", M being "the maximum number of pixels that can lie
+// on an epipolar line": the loop runs from the first to the last candidate inside the target
+// micro-image (Eq. 12) and not at all when none is; HLS's maximum latency takes M. `fixed`: every
+// target runs all M candidates, those outside disabled. A candidate loop fully unrolled in a
+// pipelined target loop is no loop and has no trip count.
+enum class CandidateTripCount { target_span, fixed };
+const char* candidate_trip_count_name(CandidateTripCount t);   // the design file's word: target_span, fixed
+
 // One HLS loop of a stage.
 struct LoopSchedule {
     bool pipelined = false;
@@ -68,6 +77,7 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     int early_termination_distance = 1;
     EarlyTermination early_termination = EarlyTermination::exit;
     FlagTiming early_termination_flag = FlagTiming::overlapped;
+    CandidateTripCount candidate_trip_count = CandidateTripCount::target_span;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
     // `buffer_slices: auto`: C0 = the slices this camera's targets reach, rounded up to a multiple

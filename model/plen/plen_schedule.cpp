@@ -180,10 +180,12 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     // A pipelined target loop issues the unrolled candidates' reads itself, so those waiting for a
     // port slot lengthen its iteration; a rolled one's body is the candidate loop, whose depth
     // already holds them.
+    s.candidate_trip_spans_target = !bm.target_loop.pipelined && bm.candidate_trip_count == CandidateTripCount::target_span;
+    const std::int64_t span_bound_cycles = s.candidate_trip_spans_target ? ops.compare_cycles : 0;
     const std::int64_t target_depth =
         bm.target_loop.pipelined
             ? read_latency + hamming_then_compares(reduce_levels + 1) + hls::access_spread_cycles(tgt)
-            : s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
+            : span_bound_cycles + s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
     // Strictly, the flag holds the next target until the whole iteration has produced it: the exit
     // test of `exit`, or the m_axi reads a predicated iteration issues only when enabled.
     const bool flag_holds_next_target =

@@ -41,6 +41,12 @@ struct StageSchedule {
     // iteration's latency as a range; its maximum, with every read taken, is the depth).
     bool candidate_iterations_skip_outside = false;
     std::int64_t skipped_candidate_iteration_cycles = 0;
+    // A candidate loop (one not unrolled into a pipelined target loop) with `candidate_trip_count:
+    // target_span` runs only over the target's span, the first to the last iteration with a
+    // candidate inside the target; an empty span skips the loop. Its bounds come from the
+    // reference pixel's position and the target's centre (Eq. 12), and taking them is one compare
+    // in each target iteration. HLS's maximum latency, the worst-case run, takes all M candidates.
+    bool candidate_trip_spans_target = false;
     // A pipelined target loop over DDR whose next targets start before the early-termination flag
     // is known (`early_termination_flag: overlapped`): the targets already started when the flag
     // stops the search, U_t in each of the ceil(depth / II) - 1 iterations started since the

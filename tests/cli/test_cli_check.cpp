@@ -77,6 +77,13 @@ TEST_CASE("plensim check shows the one cycle a rolled candidate loop over DDR ta
               .find("BS3bc candidate loop   depth   68, not pipelined (1 with no candidate in the target)\n") != std::string::npos);
 }
 
+TEST_CASE("plensim check shows a candidate loop that runs over the target's span", "[cli][check]") {
+    // Table 3 row 3 (candidate_trip_count: target_span, inherited from row 1): at most M = 22
+    // iterations, those from the first to the last candidate inside the target (Section 5.3)
+    CHECK(check_paper_row("03_bs3bc_temporal.yaml")
+              .find("  hamming 4 cycles; candidate trip up to 22 of M = 22 (the candidates inside the target)\n") != std::string::npos);
+}
+
 TEST_CASE("plensim check shows the targets an overlapped target loop over DDR has in flight at a stop", "[cli][check]") {
     // Table 3 row 6: depth 21 + 64 + 4 = 89 at the port's II 22, so ceil(89 / 22) - 1 = 4 targets
     // have started when the stopping target's flag is known (docs/plen-module.md)

@@ -151,28 +151,54 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // in the target skip their m_axi read: 1 cycle instead of 68 (next test).
     // 34927891 -> 34928300 (2026-12-23): the m_axi adapter issues an address only on a PL clock
     // edge, one a cycle, also when a completion frees its outstanding slot between edges.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34928300);
+    // 34928300 -> 34129429 (2026-12-23): the candidate loop runs over the candidates inside the
+    // target only (candidate_trip_count: target_span, next test), at one compare a target for its bounds.
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34129429);
 }
 
-TEST_CASE("Baseline design charges a candidate outside its target 1 cycle and one inside 68", "[end_to_end]") {
+// The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
+// iterations (64 scheduled m_axi cycles + the sequential Hamming and compare, 4), its entry and
+// exit (2) and the flag's compare (1); every candidate inside its target is one DDR read.
+TEST_CASE("Baseline design runs a target's candidate loop over the candidates inside the target only", "[end_to_end]") {
     const system::frame_outputs out = run("baseline.yaml");
     const nlohmann::json& work = out.report["depth"]["work"];
     const nlohmann::json& sch = out.report["schedule"];
     const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
     const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
-    const std::uint64_t m = sch["candidates_per_target"], target_depth = sch["target_loop"]["depth_cycles"];
-    const std::uint64_t candidate_depth = sch["candidate_loop"]["depth_cycles"];
-    // The read iteration: 64 scheduled m_axi cycles + the sequential Hamming and compare (4).
-    REQUIRE(candidate_depth == 68);
-    REQUIRE(sch["candidate_loop"]["skipped_iteration_cycles"].get<std::uint64_t>() == 1);
-    // Every candidate inside its target is one DDR read, and no other is read.
+    const std::uint64_t m = sch["candidates_per_target"];
+    REQUIRE(sch["candidate_loop"]["trip_count"].get<std::string>() == "target_span");
+    REQUIRE(sch["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 68);
+    REQUIRE(sch["target_loop"]["depth_cycles"].get<std::uint64_t>() == 1 + m * 68 + 2 + 1);
     CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == compared);
     // A searched pixel: the reference fetch (64 + 1) and the target loop's entry and exit (2), then
-    // each target's static iteration (every candidate read); an invalid one its validity test (64 +
-    // 1). The state machine then gives back 68 - 1 cycles for each candidate outside its target.
+    // each target's static iteration; an invalid one its validity test (64 + 1). The loop runs only
+    // the span of candidates inside the target and gives back 68 cycles for each candidate outside
+    // it. The valid disc is convex, so the span holds almost only candidates inside; the few
+    // outside it (rounded offsets passing a pixel just outside the disc) cost the state machine's
+    // membership test, 1 cycle each: 238 on this scene, far below 0.1 % of the candidates outside.
+    const std::uint64_t every_read = searched * (65 + 2) + invalid * 65 + visited * (1 + m * 68 + 2 + 1);
+    const std::uint64_t outside = visited * m - compared, none_run = every_read - outside * 68;
+    const std::uint64_t busy = out.report["stages"]["best_match"]["busy_cycles"];
+    REQUIRE(busy >= none_run);
+    CHECK(busy - none_run < outside / 1000);
+}
+
+TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outside its target 1 cycle", "[end_to_end]") {
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_trip_count=fixed"});
+    const nlohmann::json& work = out.report["depth"]["work"];
+    const nlohmann::json& sch = out.report["schedule"];
+    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
+    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    const std::uint64_t m = sch["candidates_per_target"], target_depth = sch["target_loop"]["depth_cycles"];
+    // No bounds to take: the target's body is the M iterations, the entry and exit and the flag.
+    REQUIRE_FALSE(sch["candidate_loop"].contains("trip_count"));
+    REQUIRE(target_depth == m * 68 + 2 + 1);
+    REQUIRE(sch["candidate_loop"]["skipped_iteration_cycles"].get<std::uint64_t>() == 1);
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == compared);
+    // The rolled loop's state machine gives back 68 - 1 cycles for each candidate outside its
+    // target: it tests the membership (1 cycle) and skips the read and the Hamming.
     const std::uint64_t every_read = searched * (65 + 2) + invalid * 65 + visited * target_depth;
-    const std::uint64_t skipped = visited * m - compared;
-    CHECK(out.report["stages"]["best_match"]["busy_cycles"].get<std::uint64_t>() == every_read - skipped * (68 - 1));
+    CHECK(out.report["stages"]["best_match"]["busy_cycles"].get<std::uint64_t>() == every_read - (visited * m - compared) * (68 - 1));
 }
 
 TEST_CASE("The timer measures the accelerator plus the interrupt path, and nothing before ap_start", "[end_to_end]") {
@@ -237,6 +263,11 @@ TEST_CASE("The strict early-termination flag holds an exiting final design at it
     CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 4);
     CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("strict") != std::string::npos);
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
+}
+
+TEST_CASE("An unknown candidate_trip_count is a one-line error naming the key and the words it takes", "[end_to_end]") {
+    CHECK_THROWS_WITH(run("baseline.yaml", {"plen_module.best_match.candidate_trip_count=all"}),
+                      Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.candidate_trip_count': expected one of 'target_span', 'fixed', got 'all'"));
 }
 
 TEST_CASE("An unknown early_termination_flag is a one-line error naming the key and the words it takes", "[end_to_end]") {

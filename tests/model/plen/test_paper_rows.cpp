@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4856.77, kRow2Ms = 741.14, kRow3Ms = 764.34, kRow4Ms = 764.34, kRow5Ms = 521.51,
+constexpr double kRow1Ms = 4770.71, kRow2Ms = 741.14, kRow3Ms = 636.92, kRow4Ms = 640.54, kRow5Ms = 441.63,
                  kRow6Ms = 336.71, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
@@ -129,22 +129,23 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
 // rows' order of speed is checked against the neighbouring rows' pinned figures, each of which
 // its own test re-simulates.
 
-TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4857 ms, four times the paper's 1121 ms, the slowest row", "[paper][slow]") {
+TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
-    // paper 1121.25 ms; model +333 %: every candidate inside its target is a blocking m_axi read,
+    // paper 1121.25 ms; model +325 %: every candidate inside its target is a blocking m_axi read,
     // scheduled at HLS's 64 cycles (the modelled idle DDR answers in 19, 95 ns); the rolled loop
-    // skips the others in a cycle. The paper's first design needed ~7 cycles per candidate slot.
+    // runs over those candidates only. The paper's first design needed ~7 cycles per candidate slot.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
-    CHECK(ms(out) > kRow4Ms);   // slower than every later row (BS3bc Spatial, the next slowest)
-    // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7090733085);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954142791u);
+    CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
+    // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7095451677);
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
-    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7090733085), as the DDR
+    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095451677), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7096683938u, 971354196u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102797287u, 954142791u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
@@ -157,8 +158,8 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
     CHECK(ms(out) == Approx(726.96).epsilon(0.10));
     CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 89);
     CHECK(ms(out) < kRow1Ms);
-    // Not the paper's order: 3 % faster than BS3bc Temporal, where the paper's row 2 is 20 % slower
-    CHECK(ms(out) < kRow3Ms);
+    // slower than BS3bc Temporal, as in the paper (16 % against the paper's 20 %)
+    CHECK(ms(out) > kRow3Ms);
     // a pixel: the 65-cycle reference fetch, the loop's entry and exit, 18 targets at II 89:
     // 1669 cycles x 262144 pixels (paper 1.34e9)
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 437518365);
@@ -168,56 +169,62 @@ TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, ab
     check_worst_case_bound("02_bs2bc_temporal.yaml", 439865417u, 148227412u);
 }
 
-TEST_CASE("BS3bc Temporal: pinned at 764.3 ms, faster than row 1", "[paper][slow]") {
+TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // paper 604.06 ms; model +27 %: the candidate loop pipelined at II 1 on the one m_axi port
+    // model 636.92 ms (+5.4 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
+    // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
+    // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 152867652u);
-    CHECK(ms(out) < kRow1Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 451674141);   // paper 1.85e9
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127384849u);
+    CHECK(ms(out) == Approx(604.06).epsilon(0.10));
+    CHECK(ms(out) < kRow2Ms);
+    // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 454780909u, 152867652u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457288414u, 127384849u);
 }
 
-TEST_CASE("BS3bc Spatial: unrolling the candidate loop by 2 on the one m_axi port ties with BS3bc Temporal", "[paper][slow]") {
+TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.6 % slower than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 764.34 ms (+27 %), the same cycles as
-    // row 3: the two reads of an unrolled iteration share the one m_axi port (II 2 per two
-    // candidates, as II 1 per one), and the second waits a cycle for its slot. The sequential
-    // Hamming (13.8 ns) with the unrolled minimum's two compare levels (1.2 ns) chains into the same
-    // 4 cycles as row 3's one level, so a target takes 64 + 1 + 4 + 2 x 10 = 89 cycles against
-    // row 3's 64 + 4 + 21 = 89; the order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.54 ms (+6.7 %), 0.57 % slower:
+    // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
+    // II 1 per one), the unrolled minimum's second compare level adds a cycle to the depth (64 + 1
+    // + 4), and the span is run in whole iterations of two, so an odd end costs a port cycle. The
+    // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 152867652u);   // = BS3bc Temporal's, below
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 451674141);   // paper 1.85e9; = row 3's
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128107154u);
+    CHECK(ms(out) == Approx(600.33).epsilon(0.10));
+    CHECK(ms(out) > kRow3Ms);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 454780909u, 152867652u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457288414u, 128107154u);
 }
 
-TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: pinned at 441.6 ms, 22 % below the paper's 562.62 ms, faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 521.51 ms (-7.3 %), a prediction: two targets side by side, their candidate loops as one
-    // loop whose 2 x 2 reads per iteration share the one m_axi port (II 4)
+    // model 441.63 ms (-21.5 %): two targets side by side, their candidate loops as one loop over
+    // the union of the two targets' spans, whose 2 x 2 reads per iteration share the one m_axi port
+    // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -31 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(ms(out) == Approx(562.62).epsilon(0.10));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88326842u);
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 % above the paper's 2.08e8", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.89e8 clocks, 39 % above the paper's 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // a pixel: 9 target pairs of 114 cycles (68 + 3 + 4 x 10 + 3: the iteration's four reads take the
-    // port's cycles 0-3) after the 65-cycle reference fetch and the loop's entry and exit, 1093
-    // cycles x 262144 pixels; the paper's figure would need the port to serve the two targets' reads
-    // at twice its rate (docs/paper.md, row 5)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 286523421);
+    // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
+    // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
+    // loop's entry and exit, 1102 cycles x 262144 pixels; the paper's figure would need the port to
+    // serve the two targets' reads at twice its rate (docs/paper.md, row 5)
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 288882717);
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 289523804u, 104301384u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 291688798u, 88326842u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {

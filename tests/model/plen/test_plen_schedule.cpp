@@ -317,3 +317,32 @@ TEST_CASE("An overlapped target loop over DDR has the targets of ceil(depth / II
     s.design.best_match.census_storage = CensusStorage::bram;
     CHECK(s.schedule().targets_in_flight_at_stop == 0);
 }
+
+TEST_CASE("A candidate loop over the target's span takes its bounds in one compare a target", "[plen_schedule]") {
+    // Section 5.3: matching "within its physical boundaries", M the most candidates an epipolar line
+    // holds there. The rolled target loop's body: the bounds (compare_cycles, 1), then the candidate
+    // loop, its entry and exit (2) and the flag's compare (1): with the loop pipelined at II 1 and
+    // 65 cycles deep over DDR, 1 + (65 + 21) + 2 + 1 = 90 cycles for a target with all M inside.
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = {false, 0, 1};
+    s.design.best_match.candidate_loop = {true, 0, 1};
+    s.design.best_match.candidate_trip_count = CandidateTripCount::target_span;
+    const StageSchedule span = s.schedule();
+    CHECK(span.candidate_trip_spans_target);
+    REQUIRE(span.candidate.depth_cycles == 65);
+    CHECK(span.target.depth_cycles == 90);
+    // With the fixed trip count the loop runs all M candidates and needs no bounds: one cycle less
+    s.design.best_match.candidate_trip_count = CandidateTripCount::fixed;
+    const StageSchedule fixed = s.schedule();
+    CHECK_FALSE(fixed.candidate_trip_spans_target);
+    CHECK(fixed.target.depth_cycles == 89);
+}
+
+TEST_CASE("Candidates unrolled into a pipelined target loop form no loop and have no span", "[plen_schedule]") {
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = {true, 0, 1};   // Table 3 rows 2, 6-8
+    s.design.best_match.candidate_trip_count = CandidateTripCount::target_span;
+    CHECK_FALSE(s.schedule().candidate_trip_spans_target);
+}
