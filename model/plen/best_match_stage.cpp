@@ -80,34 +80,60 @@ std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWo
                 g.valid.contains(qx, qy) && g.valid.at(qx, qy) && g.lens_of_pixel.at(qx, qy) == lens;
         }
     }
-    // Cycles saved before each candidate iteration (target group, iteration): the iterations
-    // outside the targets' span that a spanning loop does not run (an empty span skips the whole
-    // loop), and those the state machine skipped (no candidate to read). HLS's maximum latency,
-    // the worst-case run, takes every iteration and every branch.
+    // Where each target's iterations start and how many it has. Over the span the loop runs from
+    // the target's first candidate inside to its last (HLS unrolls a loop of variable bounds from
+    // its lower bound, so an iteration holds U candidates from there); U_t targets side by side run
+    // as many iterations as the longest of their spans. Otherwise every target runs all M.
     const bool worst = f_.design.worst_case_trip_counts;
     const bool spans = s.candidate_trip_spans_target && !worst;
     const bool skips = s.candidate_iterations_skip_outside && !worst;
-    const std::int64_t groups = (targets + s.target_unroll - 1) / s.target_unroll;
-    saved_before_.assign(static_cast<std::size_t>(groups * trip), 0);
+    origin_.assign(static_cast<std::size_t>(targets), 0);
+    span_trip_.assign(static_cast<std::size_t>(targets), trip);
+    if (spans)
+        for (int t = 0; t < targets; ++t) {
+            const auto begin = inside_.begin() + t * m, end = begin + m;
+            const auto first = std::find(begin, end, 1);
+            if (first == end) {
+                span_trip_[static_cast<std::size_t>(t)] = 0;
+                continue;
+            }
+            const auto last = std::find(std::make_reverse_iterator(end), std::make_reverse_iterator(first), 1);
+            const std::int64_t lo = first - begin, hi = (last.base() - 1) - begin;
+            origin_[static_cast<std::size_t>(t)] = lo;
+            span_trip_[static_cast<std::size_t>(t)] = (hi - lo) / unroll + 1;
+        }
+    // Cycles saved before each iteration of each candidate loop (one loop per group of U_t
+    // targets): the iterations past the loop's span that it does not run (an empty span skips the
+    // whole loop), and those the state machine skipped (no candidate to read). HLS's maximum
+    // latency, the worst-case run, takes every iteration and every branch.
+    const std::int64_t per_loop = s.target_unroll;
+    const std::int64_t loops = (targets + per_loop - 1) / per_loop;
+    saved_before_.assign(static_cast<std::size_t>(loops * trip), 0);
     std::uint64_t saved = 0;
-    for (std::int64_t group = 0; group < groups; ++group) {
-        auto any_inside = [&](std::int64_t j) {
-            for (std::int64_t t = group * s.target_unroll; t < std::min<std::int64_t>(targets, (group + 1) * s.target_unroll); ++t)
-                for (std::int64_t k = j * unroll; k < std::min(m, (j + 1) * unroll); ++k)
-                    if (inside_[static_cast<std::size_t>(t * m + k)]) return true;
-            return false;
-        };
-        std::int64_t first = trip, last = -1;
-        for (std::int64_t j = 0; j < trip; ++j)
-            if (any_inside(j)) first = std::min(first, j), last = j;
-        if (spans && last < 0) {   // nothing in the targets: the loop is not entered
-            saved_before_[static_cast<std::size_t>(group * trip)] = saved;
+    for (std::int64_t loop = 0; loop < loops; ++loop) {
+        const std::int64_t t0 = loop * per_loop, t1 = std::min<std::int64_t>(targets, t0 + per_loop);
+        std::int64_t loop_trip = 0;
+        for (std::int64_t t = t0; t < t1; ++t) loop_trip = std::max(loop_trip, span_trip_[static_cast<std::size_t>(t)]);
+        if (loop_trip == 0) {   // nothing in the targets: the loop is not entered
+            saved_before_[static_cast<std::size_t>(loop * trip)] = saved;
             saved += static_cast<std::uint64_t>(s.candidate.latency(trip));
             continue;
         }
+        if (spans) {
+            ++f_.candidate_spans.loops_run;
+            f_.candidate_spans.iterations_run += static_cast<std::uint64_t>(loop_trip);
+        }
+        auto any_inside = [&](std::int64_t j) {
+            for (std::int64_t t = t0; t < t1; ++t)
+                for (std::int64_t u = 0; u < unroll; ++u) {
+                    const std::int64_t k = origin_[static_cast<std::size_t>(t)] + j * unroll + u;
+                    if (k < m && inside_[static_cast<std::size_t>(t * m + k)]) return true;
+                }
+            return false;
+        };
         for (std::int64_t j = 0; j < trip; ++j) {
-            saved_before_[static_cast<std::size_t>(group * trip + j)] = saved;
-            if (spans && (j < first || j > last)) saved += static_cast<std::uint64_t>(interval);
+            saved_before_[static_cast<std::size_t>(loop * trip + j)] = saved;
+            if (j >= loop_trip) saved += static_cast<std::uint64_t>(interval);
             else if (skips && !any_inside(j)) saved += static_cast<std::uint64_t>(s.candidate.depth_cycles - s.skipped_candidate_iteration_cycles);
         }
     }
@@ -139,11 +165,15 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
             const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
             const int qx = x + tp.candidates[static_cast<std::size_t>(kk)].dx, qy = y + tp.candidates[static_cast<std::size_t>(kk)].dy;
             // One m_axi port takes one address a cycle, so each read of an iteration has its own
-            // slot: the U_t targets' U candidates, in order (the schedule's access spread).
-            const std::int64_t slot = (t % s.target_unroll) * unroll + kk % unroll;
-            const std::uint64_t saved = saved_before_[static_cast<std::size_t>((t / s.target_unroll) * trip + kk / unroll)];
+            // slot: the U_t targets' U candidates, in order (the schedule's access spread), counted
+            // from where the target's iterations start, after the span's bounds.
+            const std::int64_t from_origin = kk - origin_[static_cast<std::size_t>(t)];
+            const std::int64_t iteration = from_origin / unroll;
+            const std::int64_t slot = (t % s.target_unroll) * unroll + from_origin % unroll;
+            const std::uint64_t saved = saved_before_[static_cast<std::size_t>((t / s.target_unroll) * trip + iteration)];
             const std::uint64_t issue_cycle = static_cast<std::uint64_t>(
-                s.reference_fetch_cycles + (t / s.target_unroll) * target_interval + (kk / unroll) * candidate_interval + slot) - saved;
+                s.reference_fetch_cycles + (t / s.target_unroll) * target_interval + s.span_bounds_cycles +
+                iteration * candidate_interval + slot) - saved;
             if (t >= compared_targets && static_cast<std::int64_t>(issue_cycle) >= flag_known_cycle) break;   // flushed
             const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + r.stall_cycles);
             const int slice = f_.row_major() ? qy : qx, pos = f_.row_major() ? qx : qy;

@@ -46,6 +46,8 @@ private:
     const sc_core::sc_event& start_;
     std::vector<std::uint8_t> inside_;          // ddr_reads: candidate in its target micro-image
     std::vector<std::uint64_t> saved_before_;   // ddr_reads: cycles skipped before each iteration
+    std::vector<std::int64_t> origin_;          // candidate_iterations: a target's first iteration starts here
+    std::vector<std::int64_t> span_trip_;       // candidate_iterations: iterations of a target's span
 };
 
 }  // namespace plensim::plen

@@ -120,6 +120,11 @@ struct frame_context {
     platform::bram_array* validity_lut = nullptr;   // the Eq. 12 mask, in BRAM when the design keeps it there
     stage_stats preprocessing_stats{"preprocessing"}, census_stats{"census"}, best_match_stats{"best_match"},
         depth_stats{"depth_evaluation"};
+    // A candidate loop over the targets' spans: the loops entered and the iterations they ran.
+    struct candidate_span_stats {
+        std::uint64_t loops_run = 0;
+        std::uint64_t iterations_run = 0;
+    } candidate_spans;
     std::uint64_t bram18k = 0;       // BRAM_18K of the buffers of this design
     sc_core::sc_time last_write_done = sc_core::SC_ZERO_TIME;
 

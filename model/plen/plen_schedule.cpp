@@ -161,8 +161,11 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     };
     // Spatial parallelism on BS2bc (Section 5.3): U_t targets per iteration of the target loop, each
     // with its own candidate datapath but sharing the census storage's ports. In a rolled target
-    // loop the U_t copies of the candidate loop run as one loop, so their reads share its II.
+    // loop the U_t copies of the candidate loop run as one loop, so their reads share its II. (Over
+    // the targets' spans, whose bounds differ, HLS would not merge two loops, UG1399 loop_merge: the
+    // search is one loop written over the U_t targets, as long as their longest span.)
     s.target_unroll = std::max(1, design.best_match.target_loop.unroll_factor);
+    s.candidate_trip_spans_target = !bm.target_loop.pipelined && bm.candidate_trip_count == CandidateTripCount::target_span;
     hls::MemoryUse shared = worst;
     shared.accesses_per_iteration *= s.target_unroll;
     hls::IIConstraints cand;
@@ -180,12 +183,11 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     // A pipelined target loop issues the unrolled candidates' reads itself, so those waiting for a
     // port slot lengthen its iteration; a rolled one's body is the candidate loop, whose depth
     // already holds them.
-    s.candidate_trip_spans_target = !bm.target_loop.pipelined && bm.candidate_trip_count == CandidateTripCount::target_span;
-    const std::int64_t span_bound_cycles = s.candidate_trip_spans_target ? ops.compare_cycles : 0;
+    s.span_bounds_cycles = s.candidate_trip_spans_target ? ops.compare_cycles : 0;
     const std::int64_t target_depth =
         bm.target_loop.pipelined
             ? read_latency + hamming_then_compares(reduce_levels + 1) + hls::access_spread_cycles(tgt)
-            : span_bound_cycles + s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
+            : s.span_bounds_cycles + s.candidate.latency(s.candidate_trip) + ops.loop_entry_exit_cycles + ops.compare_cycles;
     // Strictly, the flag holds the next target until the whole iteration has produced it: the exit
     // test of `exit`, or the m_axi reads a predicated iteration issues only when enabled.
     const bool flag_holds_next_target =

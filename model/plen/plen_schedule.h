@@ -47,6 +47,7 @@ struct StageSchedule {
     // reference pixel's position and the target's centre (Eq. 12), and taking them is one compare
     // in each target iteration. HLS's maximum latency, the worst-case run, takes all M candidates.
     bool candidate_trip_spans_target = false;
+    std::int64_t span_bounds_cycles = 0;   // ahead of the candidate loop in a target iteration
     // A pipelined target loop over DDR whose next targets start before the early-termination flag
     // is known (`early_termination_flag: overlapped`): the targets already started when the flag
     // stops the search, U_t in each of the ceil(depth / II) - 1 iterations started since the

@@ -461,6 +461,10 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                    {"census", stage_json(f.census_stats, f.clock)},
                    {"best_match", stage_json(f.best_match_stats, f.clock)},
                    {"depth_evaluation", stage_json(f.depth_stats, f.clock)}};
+    if (f.schedule.candidate_trip_spans_target && !design.worst_case_trip_counts) {
+        r["stages"]["best_match"]["candidate_loops_run"] = f.candidate_spans.loops_run;
+        r["stages"]["best_match"]["candidate_iterations_run"] = f.candidate_spans.iterations_run;
+    }
     const std::uint64_t hits = ps.ddr.row_hits, misses = ps.ddr.row_misses, conflicts = ps.ddr.row_conflicts;
     const double accesses = static_cast<double>(hits + misses + conflicts);
     r["ddr"] = {{"bytes_read", ps.ddr.bytes_read},

@@ -153,7 +153,8 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // edge, one a cycle, also when a completion frees its outstanding slot between edges.
     // 34928300 -> 34129429 (2026-12-23): the candidate loop runs over the candidates inside the
     // target only (candidate_trip_count: target_span, next test), at one compare a target for its bounds.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34129429);
+    // 34129429 -> 34129428 (2026-12-23): the reads issue after the span's bounds, a cycle later.
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34129428);
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
@@ -181,6 +182,30 @@ TEST_CASE("Baseline design runs a target's candidate loop over the candidates in
     const std::uint64_t busy = out.report["stages"]["best_match"]["busy_cycles"];
     REQUIRE(busy >= none_run);
     CHECK(busy - none_run < outside / 1000);
+}
+
+TEST_CASE("A pipelined candidate loop over the span costs its depth once and a cycle an iteration", "[end_to_end]") {
+    // The baseline with its candidate loop pipelined (Table 3 row 3's loop nest): 68 cycles deep
+    // (64 scheduled m_axi cycles + the sequential Hamming and compare), II 1.
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_loop.pipelined=true"});
+    const nlohmann::json& work = out.report["depth"]["work"];
+    const nlohmann::json& bm = out.report["stages"]["best_match"];
+    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
+    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    REQUIRE(out.report["schedule"]["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 68);
+    REQUIRE(out.report["schedule"]["candidate_loop"]["ii"].get<std::uint64_t>() == 1);
+    const std::uint64_t loops = bm["candidate_loops_run"], iterations = bm["candidate_iterations_run"];
+    // Every candidate inside a target is an iteration of its span; the few others in a span (rounded
+    // offsets passing a pixel just outside the disc) are disabled iterations.
+    CHECK(iterations >= compared);
+    CHECK(iterations - compared < compared / 1000);
+    CHECK(loops <= visited);
+    // A searched pixel: the reference fetch (64 + 1) and the target loop's entry and exit (2); an
+    // invalid one its validity test (65). A target: the span's bounds (1), the candidate loop's
+    // entry and exit (2) and the flag (1), and, when its span is not empty, the loop's latency
+    // 68 + (n - 1) for its n iterations.
+    CHECK(bm["busy_cycles"].get<std::uint64_t>() ==
+          searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) + loops * (68 - 1) + iterations);
 }
 
 TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outside its target 1 cycle", "[end_to_end]") {

@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4770.71, kRow2Ms = 741.14, kRow3Ms = 636.92, kRow4Ms = 640.54, kRow5Ms = 441.63,
+constexpr double kRow1Ms = 4770.71, kRow2Ms = 741.14, kRow3Ms = 636.92, kRow4Ms = 640.45, kRow5Ms = 441.07,
                  kRow6Ms = 336.71, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
@@ -135,7 +135,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms,
     // scheduled at HLS's 64 cycles (the modelled idle DDR answers in 19, 95 ns); the rolled loop
     // runs over those candidates only. The paper's first design needed ~7 cycles per candidate slot.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954142791u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954142790u);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7095451677);
@@ -145,7 +145,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095451677), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102797287u, 954142791u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102797286u, 954142790u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
@@ -175,7 +175,7 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127384849u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127384848u);
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
@@ -183,34 +183,34 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457288414u, 127384849u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457288413u, 127384848u);
 }
 
-TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.6 % slower than BS3bc Temporal", "[paper][slow]") {
+TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55 % slower than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.54 ms (+6.7 %), 0.57 % slower:
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.45 ms (+6.7 %), 0.55 % slower:
     // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
-    // II 1 per one), the unrolled minimum's second compare level adds a cycle to the depth (64 + 1
-    // + 4), and the span is run in whole iterations of two, so an odd end costs a port cycle. The
-    // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
+    // II 1 per one), the second read's port slot adds a cycle to the depth (64 + 1 + 4), and the span
+    // is run in whole iterations of two from its first candidate, so an odd count costs a port
+    // cycle. The order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128107154u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128089978u);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457288414u, 128107154u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457288413u, 128089978u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 441.6 ms, 22 % below the paper's 562.62 ms, faster than BS3bc Spatial", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial: pinned at 441.1 ms, 22 % below the paper's 562.62 ms, faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 441.63 ms (-21.5 %): two targets side by side, their candidate loops as one loop over
-    // the union of the two targets' spans, whose 2 x 2 reads per iteration share the one m_axi port
-    // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -31 % (docs/paper.md, row 5).
+    // model 441.07 ms (-21.6 %): two targets side by side, their candidate loops as one loop as
+    // long as the longer of the two targets' spans, whose 2 x 2 reads per iteration share the one
+    // m_axi port (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -31 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88326842u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88214249u);
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
@@ -224,7 +224,7 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.89e8 clocks, 39 
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 291688798u, 88326842u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 291688797u, 88214249u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
