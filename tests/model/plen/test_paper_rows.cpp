@@ -190,9 +190,10 @@ TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
     // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.45 ms (+6.7 %), 0.55 % slower:
     // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
-    // II 1 per one), the second read's port slot adds a cycle to the depth (64 + 1 + 4), and the span
-    // is run in whole iterations of two from its first candidate, so an odd count costs a port
-    // cycle. The order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
+    // II 1 per one), and the span is run in iterations of two from its first candidate at a depth
+    // of 64 + 1 + 4 (the second read's port slot): 1 + 69 + 2 (ceil(n / 2) - 1) + 3 cycles for n
+    // candidates inside, row 3's 1 + 68 + (n - 1) + 3 for an even n and one more for an odd n. The
+    // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128089978u);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
