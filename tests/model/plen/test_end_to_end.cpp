@@ -208,6 +208,28 @@ TEST_CASE("A pipelined candidate loop over the span costs its depth once and a c
           searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) + loops * (68 - 1) + iterations);
 }
 
+TEST_CASE("An unrolled loop over the span runs iterations of two from the first candidate inside", "[end_to_end]") {
+    // The baseline with its candidate loop pipelined and unrolled x2 (Table 3 row 4's loop nest):
+    // the two reads of an iteration in the m_axi port's cycles 0 and 1, 64 + 1 + 4 = 69 deep, II 2.
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_loop.pipelined=true",
+                                                            "plen_module.best_match.candidate_loop.unroll_factor=2"});
+    const nlohmann::json& work = out.report["depth"]["work"];
+    const nlohmann::json& bm = out.report["stages"]["best_match"];
+    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
+    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    REQUIRE(out.report["schedule"]["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 69);
+    REQUIRE(out.report["schedule"]["candidate_loop"]["ii"].get<std::uint64_t>() == 2);
+    const std::uint64_t loops = bm["candidate_loops_run"], iterations = bm["candidate_iterations_run"];
+    // A span of n candidates takes ceil(n / 2) iterations counted from its first candidate: at
+    // least half the candidates inside, and at most one more than that per loop (an odd n), apart
+    // from the few disabled candidates within a span.
+    CHECK(2 * iterations >= compared);
+    CHECK(2 * iterations - compared <= loops + compared / 1000);
+    // As for II 1 (previous test), with the loop's latency 69 + 2 (ceil(n / 2) - 1).
+    CHECK(bm["busy_cycles"].get<std::uint64_t>() ==
+          searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) + loops * (69 - 2) + 2 * iterations);
+}
+
 TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outside its target 1 cycle", "[end_to_end]") {
     const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_trip_count=fixed"});
     const nlohmann::json& work = out.report["depth"]["work"];
