@@ -65,6 +65,17 @@ std::string read_text(const std::string& path) {
     return text.str();
 }
 
+// The kernel's work counters of a run, over the frame (report.json depth.work): the trip counts
+// the best-match stage's cycles follow from.
+struct frame_work {
+    std::uint64_t visited, compared, searched, invalid;
+    explicit frame_work(const nlohmann::json& report)
+        : visited(report["depth"]["work"]["targets_visited_total"]),
+          compared(report["depth"]["work"]["candidates_compared_total"]),
+          searched(report["depth"]["work"]["pixels_searched"]),
+          invalid(report["depth"]["work"]["stop_reasons"]["invalid_pixel"]) {}
+};
+
 bool bit_equal(const DepthMap& a, const DepthMap& b) {
     return a.width == b.width && a.height == b.height &&
            std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
@@ -162,10 +173,8 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
 // exit (2) and the flag's compare (1); every candidate inside its target is one DDR read.
 TEST_CASE("Baseline design runs a target's candidate loop over the candidates inside the target only", "[end_to_end]") {
     const system::frame_outputs out = run("baseline.yaml");
-    const nlohmann::json& work = out.report["depth"]["work"];
     const nlohmann::json& sch = out.report["schedule"];
-    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
-    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
     const std::uint64_t m = sch["candidates_per_target"];
     REQUIRE(sch["candidate_loop"]["trip_count"].get<std::string>() == "target_span");
     REQUIRE(sch["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 68);
@@ -188,10 +197,8 @@ TEST_CASE("A pipelined candidate loop over the span costs its depth once and a c
     // The baseline with its candidate loop pipelined (Table 3 row 3's loop nest): 68 cycles deep
     // (64 scheduled m_axi cycles + the sequential Hamming and compare), II 1.
     const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_loop.pipelined=true"});
-    const nlohmann::json& work = out.report["depth"]["work"];
     const nlohmann::json& bm = out.report["stages"]["best_match"];
-    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
-    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
     REQUIRE(out.report["schedule"]["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 68);
     REQUIRE(out.report["schedule"]["candidate_loop"]["ii"].get<std::uint64_t>() == 1);
     const std::uint64_t loops = bm["candidate_loops_run"], iterations = bm["candidate_iterations_run"];
@@ -213,10 +220,8 @@ TEST_CASE("An unrolled loop over the span runs iterations of two from the first 
     // the two reads of an iteration in the m_axi port's cycles 0 and 1, 64 + 1 + 4 = 69 deep, II 2.
     const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_loop.pipelined=true",
                                                             "plen_module.best_match.candidate_loop.unroll_factor=2"});
-    const nlohmann::json& work = out.report["depth"]["work"];
     const nlohmann::json& bm = out.report["stages"]["best_match"];
-    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
-    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
     REQUIRE(out.report["schedule"]["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 69);
     REQUIRE(out.report["schedule"]["candidate_loop"]["ii"].get<std::uint64_t>() == 2);
     const std::uint64_t loops = bm["candidate_loops_run"], iterations = bm["candidate_iterations_run"];
@@ -232,10 +237,8 @@ TEST_CASE("An unrolled loop over the span runs iterations of two from the first 
 
 TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outside its target 1 cycle", "[end_to_end]") {
     const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.candidate_trip_count=fixed"});
-    const nlohmann::json& work = out.report["depth"]["work"];
     const nlohmann::json& sch = out.report["schedule"];
-    const std::uint64_t visited = work["targets_visited_total"], compared = work["candidates_compared_total"];
-    const std::uint64_t searched = work["pixels_searched"], invalid = work["stop_reasons"]["invalid_pixel"];
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
     const std::uint64_t m = sch["candidates_per_target"], target_depth = sch["target_loop"]["depth_cycles"];
     // No bounds to take: the target's body is the M iterations, the entry and exit and the flag.
     REQUIRE_FALSE(sch["candidate_loop"].contains("trip_count"));
