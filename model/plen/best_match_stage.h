@@ -44,10 +44,11 @@ private:
     pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start);
     frame_context& f_;
     const sc_core::sc_event& start_;
-    std::vector<std::uint8_t> inside_;          // ddr_reads: candidate in its target micro-image
-    std::vector<std::uint64_t> saved_before_;   // ddr_reads: cycles skipped before each iteration
-    std::vector<std::int64_t> origin_;          // candidate_iterations: a target's first iteration starts here
-    std::vector<std::int64_t> span_trip_;       // candidate_iterations: iterations of a target's span
+    // Per pixel, filled by candidate_iterations and read by ddr_reads:
+    std::vector<std::uint8_t> inside_;          // candidate in its target micro-image
+    std::vector<std::uint64_t> saved_before_;   // cycles not spent before each candidate-loop iteration
+    std::vector<std::int64_t> origin_;          // the candidate a target's first iteration starts at
+    std::vector<std::int64_t> span_trip_;       // iterations of a target's span
 };
 
 }  // namespace plensim::plen
