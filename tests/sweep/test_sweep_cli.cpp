@@ -411,7 +411,7 @@ TEST_CASE("sweep cli: every shipped sweep file parses and its designs load (--dr
         for (std::size_t at = r.out.find("# fails: "); at != std::string::npos; at = r.out.find("# fails: ", at + 1)) ++fails;
         CHECK(fails == (entry.path().filename() == "buffer_partition.yaml" ? 2u : 0u));
     }
-    CHECK(files >= 6);   // configs/sweeps/ ships six example sweeps
+    CHECK(files >= 9);   // configs/sweeps/ ships nine example sweeps
 }
 
 TEST_CASE("sweep cli: a dry run marks the points whose design the model refuses, naming the sweep file's line", "[sweep]") {

@@ -215,6 +215,16 @@ TEST_CASE("BS2bc Spatial: pinned at 441.1 ms, 22 % below the paper's 562.62 ms, 
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
+TEST_CASE("BS2bc Spatial with a fixed candidate trip count runs all 22 candidates of every target", "[paper][slow]") {
+    // candidate_trip_count: fixed, the loop nest of the model before the span: 521.51 ms (-7.3 %),
+    // pinned; a pair of targets 114 cycles (68 + 3 + 4 x 10 + 3, no bounds to take) in the
+    // HLS-style estimate, 1093 cycles a pixel
+    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=fixed"});
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104301384u);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 286523421);
+    CHECK(ms(out) > kRow5Ms);   // slower than over the span
+}
+
 TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.89e8 clocks, 39 % above the paper's 2.08e8", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
