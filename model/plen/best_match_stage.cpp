@@ -87,7 +87,10 @@ std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWo
     const bool worst = f_.design.worst_case_trip_counts;
     const bool spans = s.candidate_trip_spans_target && !worst;
     const bool skips = s.candidate_iterations_skip_outside && !worst;
+    const std::int64_t groups = (targets + s.target_unroll - 1) / s.target_unroll;
+    saved_before_.assign(static_cast<std::size_t>(groups * trip), 0);
     origin_.assign(static_cast<std::size_t>(targets), 0);
+    if (!spans && !skips) return 0;   // the static schedule: every iteration of every target
     span_trip_.assign(static_cast<std::size_t>(targets), trip);
     if (spans)
         for (int t = 0; t < targets; ++t) {
@@ -102,26 +105,23 @@ std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWo
             origin_[static_cast<std::size_t>(t)] = lo;
             span_trip_[static_cast<std::size_t>(t)] = (hi - lo) / unroll + 1;
         }
-    // Cycles saved before each iteration of each candidate loop (one loop per group of U_t
-    // targets): the iterations past the loop's span that it does not run (an empty span skips the
-    // whole loop), and those the state machine skipped (no candidate to read). HLS's maximum
-    // latency, the worst-case run, takes every iteration and every branch.
-    const std::int64_t per_loop = s.target_unroll;
-    const std::int64_t loops = (targets + per_loop - 1) / per_loop;
-    saved_before_.assign(static_cast<std::size_t>(loops * trip), 0);
+    // Cycles saved before each iteration of the candidate loop of each group of U_t targets: the
+    // iterations past the group's span that the loop does not run (an empty span skips the whole
+    // loop), and those the state machine skipped (no candidate to read). HLS's maximum latency,
+    // the worst-case run, takes every iteration and every branch.
     std::uint64_t saved = 0;
-    for (std::int64_t loop = 0; loop < loops; ++loop) {
-        const std::int64_t t0 = loop * per_loop, t1 = std::min<std::int64_t>(targets, t0 + per_loop);
-        std::int64_t loop_trip = 0;
-        for (std::int64_t t = t0; t < t1; ++t) loop_trip = std::max(loop_trip, span_trip_[static_cast<std::size_t>(t)]);
-        if (loop_trip == 0) {   // nothing in the targets: the loop is not entered
-            saved_before_[static_cast<std::size_t>(loop * trip)] = saved;
+    for (std::int64_t group = 0; group < groups; ++group) {
+        const std::int64_t t0 = group * s.target_unroll, t1 = std::min<std::int64_t>(targets, t0 + s.target_unroll);
+        std::int64_t group_trip = 0;
+        for (std::int64_t t = t0; t < t1; ++t) group_trip = std::max(group_trip, span_trip_[static_cast<std::size_t>(t)]);
+        if (group_trip == 0) {   // nothing in the targets: the loop is not entered
+            saved_before_[static_cast<std::size_t>(group * trip)] = saved;
             saved += static_cast<std::uint64_t>(s.candidate.latency(trip));
             continue;
         }
         if (spans) {
             ++f_.candidate_spans.loops_run;
-            f_.candidate_spans.iterations_run += static_cast<std::uint64_t>(loop_trip);
+            f_.candidate_spans.iterations_run += static_cast<std::uint64_t>(group_trip);
         }
         auto any_inside = [&](std::int64_t j) {
             for (std::int64_t t = t0; t < t1; ++t)
@@ -132,8 +132,8 @@ std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWo
             return false;
         };
         for (std::int64_t j = 0; j < trip; ++j) {
-            saved_before_[static_cast<std::size_t>(loop * trip + j)] = saved;
-            if (j >= loop_trip) saved += static_cast<std::uint64_t>(interval);
+            saved_before_[static_cast<std::size_t>(group * trip + j)] = saved;
+            if (j >= group_trip) saved += static_cast<std::uint64_t>(interval);
             else if (skips && !any_inside(j)) saved += static_cast<std::uint64_t>(s.candidate.depth_cycles - s.skipped_candidate_iteration_cycles);
         }
     }

@@ -40,6 +40,15 @@ struct Setup {
     StageSchedule schedule() const { return derive_schedule(design, ops, plan, 512); }
 };
 
+// Census codes in DDR (Table 3 rows 1-7) with the given best-match loops.
+Setup census_in_ddr(LoopSchedule target_loop, LoopSchedule candidate_loop = {false, 0, 1}) {
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::ddr;
+    s.design.best_match.target_loop = target_loop;
+    s.design.best_match.candidate_loop = candidate_loop;
+    return s;
+}
+
 // Column-major scan, pipelined target loop with the adder-tree Hamming, and a circular census buffer
 // of 93 slices partitioned cyclic 32 x 32 (every candidate of a target in its own bank).
 Setup column_major_cyclic_32x32() {
@@ -139,10 +148,7 @@ TEST_CASE("22 candidates unrolled by 4 run in 6 iterations of 4 candidates (the 
 }
 
 TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidate loop at II 1 per read", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {false, 0, 1};
-    s.design.best_match.candidate_loop = {true, 0, 2};   // two candidates per iteration -> 2 reads on one port
+    Setup s = census_in_ddr({false, 0, 1}, {true, 0, 2});   // two candidates per iteration -> 2 reads on one port
     const StageSchedule sch = s.schedule();
     CHECK(sch.candidate.ii.ii == 2);
     CHECK(sch.candidate_trip == 11);
@@ -153,9 +159,7 @@ TEST_CASE("Census codes in DDR: one m_axi read per candidate bounds the candidat
 }
 
 TEST_CASE("A pipelined target loop issues its 22 m_axi reads in the port's cycles 0-21, 21 cycles deeper than one read", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {true, 0, 1};
+    Setup s = census_in_ddr({true, 0, 1});
     s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
     const StageSchedule sch = s.schedule();
     // One address a cycle on the one port: II 22, and the last read leaves 21 cycles after the
@@ -167,9 +171,7 @@ TEST_CASE("A pipelined target loop issues its 22 m_axi reads in the port's cycle
 }
 
 TEST_CASE("With the strict early-termination flag a target loop reading DDR starts a target only when the one before it is done", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {true, 0, 1};
+    Setup s = census_in_ddr({true, 0, 1});
     s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
     s.design.best_match.early_termination_flag = FlagTiming::strict;
     // The exit test of the next target needs this target's flag, which comes at the end of its
@@ -246,10 +248,7 @@ TEST_CASE("Two targets side by side in a rolled target loop share the m_axi port
     // Section 5.3 on BS2bc (Table 3 "BS2bc, Spatial"): codes in DDR, candidate loop pipelined and
     // unrolled x2, target loop rolled and unrolled x2: 2 candidates x 2 targets = 4 reads an
     // iteration on one m_axi port (one read a cycle), II 4 instead of the one target's 2.
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {false, 0, 2};
-    s.design.best_match.candidate_loop = {true, 0, 2};
+    Setup s = census_in_ddr({false, 0, 2}, {true, 0, 2});
     const StageSchedule sch = s.schedule();
     CHECK(sch.candidate.ii.ii == 4);
     CHECK(sch.candidate.ii.bound == hls::IIBound::memory_ports);
@@ -257,10 +256,7 @@ TEST_CASE("Two targets side by side in a rolled target loop share the m_axi port
 }
 
 TEST_CASE("A rolled candidate loop over DDR skips the read of an iteration with no candidate in the target", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {false, 0, 1};
-    s.design.best_match.candidate_loop = {false, 0, 1};
+    Setup s = census_in_ddr({false, 0, 1}, {false, 0, 1});
     const StageSchedule sch = s.schedule();
     // The state machine branches on the membership test (compare_cycles, 1) and skips the 64
     // scheduled m_axi cycles and the Hamming of a candidate outside the target.
@@ -271,10 +267,7 @@ TEST_CASE("A rolled candidate loop over DDR skips the read of an iteration with 
 }
 
 TEST_CASE("A pipelined loop keeps its static schedule even for candidates outside the target", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {false, 0, 1};
-    s.design.best_match.candidate_loop = {true, 0, 1};   // BS3bc pipelined (Table 3 row 3)
+    Setup s = census_in_ddr({false, 0, 1}, {true, 0, 1});   // BS3bc pipelined (Table 3 row 3)
     CHECK_FALSE(s.schedule().candidate_iterations_skip_outside);
     s.design.best_match.candidate_loop = {false, 0, 1};
     s.design.best_match.target_loop = {true, 0, 1};      // the candidates unrolled in a pipelined target loop (row 2)
@@ -292,9 +285,7 @@ TEST_CASE("On chip a rolled candidate loop needs the label read beside the code 
 }
 
 TEST_CASE("An overlapped target loop over DDR has the targets of ceil(depth / II) - 1 iterations in flight at a stop", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {true, 0, 1};
+    Setup s = census_in_ddr({true, 0, 1});
     s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
     StageSchedule sch = s.schedule();
     // 22 reads on the one port: II 22, depth 21 + 64 + 4 = 89, so targets start 22, 44, 66 and 88
@@ -323,10 +314,7 @@ TEST_CASE("A candidate loop over the target's span takes its bounds in one compa
     // holds there. The rolled target loop's body: the bounds (compare_cycles, 1), then the candidate
     // loop, its entry and exit (2) and the flag's compare (1): with the loop pipelined at II 1 and
     // 65 cycles deep over DDR, 1 + (65 + 21) + 2 + 1 = 90 cycles for a target with all M inside.
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {false, 0, 1};
-    s.design.best_match.candidate_loop = {true, 0, 1};
+    Setup s = census_in_ddr({false, 0, 1}, {true, 0, 1});
     s.design.best_match.candidate_trip_count = CandidateTripCount::target_span;
     const StageSchedule span = s.schedule();
     CHECK(span.candidate_trip_spans_target);
@@ -340,9 +328,7 @@ TEST_CASE("A candidate loop over the target's span takes its bounds in one compa
 }
 
 TEST_CASE("Candidates unrolled into a pipelined target loop form no loop and have no span", "[plen_schedule]") {
-    Setup s;
-    s.design.best_match.census_storage = CensusStorage::ddr;
-    s.design.best_match.target_loop = {true, 0, 1};   // Table 3 rows 2, 6-8
+    Setup s = census_in_ddr({true, 0, 1});   // Table 3 rows 2, 6-8
     s.design.best_match.candidate_trip_count = CandidateTripCount::target_span;
     CHECK_FALSE(s.schedule().candidate_trip_spans_target);
 }
