@@ -6,3 +6,9 @@ plen_module:
   paper_section: "5.3 Spatial Parallelization on BS2bc"
   best_match:
     target_loop: {unroll_factor: 2}
+    # The two targets' candidate loops run as one loop. HLS merges loops of variable bounds only
+    # when their trip counts are equal, and loops of constant bounds at the largest (UG1399
+    # loop_merge); two targets' spans differ, so the merged loop has the constant bound M and runs
+    # every candidate slot of both targets (docs/paper.md, row 5: the span of the longer target,
+    # the hand-written alternative, is measured there).
+    candidate_trip_count: fixed

@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4770.71, kRow2Ms = 741.14, kRow3Ms = 636.92, kRow4Ms = 640.45, kRow5Ms = 441.07,
+constexpr double kRow1Ms = 4770.71, kRow2Ms = 741.14, kRow3Ms = 636.92, kRow4Ms = 640.45, kRow5Ms = 521.51,
                  kRow6Ms = 336.71, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
@@ -205,37 +205,43 @@ TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, abo
     check_worst_case_bound("04_bs3bc_spatial.yaml", 457288413u, 128089978u);
 }
 
-TEST_CASE("BS2bc Spatial: pinned at 441.1 ms, 22 % below the paper's 562.62 ms, faster than BS3bc Spatial", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 441.07 ms (-21.6 %): two targets side by side, their candidate loops as one loop as
-    // long as the longer of the two targets' spans, whose 2 x 2 reads per iteration share the one
-    // m_axi port (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -31 % (docs/paper.md, row 5).
+    // model 521.51 ms (-7.3 %), a prediction: two targets side by side, their candidate loops
+    // merged into one loop of the constant bound M (HLS merges variable-bound loops only at equal
+    // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
+    // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88214249u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104301384u);
+    CHECK(ms(out) == Approx(562.62).epsilon(0.10));
+    CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));   // all M, no span
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial with a fixed candidate trip count runs all 22 candidates of every target", "[paper][slow]") {
-    // candidate_trip_count: fixed, the loop nest of the model before the span: 521.51 ms (-7.3 %),
-    // pinned; a pair of targets 114 cycles (68 + 3 + 4 x 10 + 3, no bounds to take) in the
-    // HLS-style estimate, 1093 cycles a pixel
-    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=fixed"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104301384u);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 286523421);
-    CHECK(ms(out) > kRow5Ms);   // slower than over the span
-}
-
-TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.89e8 clocks, 39 % above the paper's 2.08e8", "[paper][slow]") {
-    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
+TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 441.1 ms, 22 % below the paper", "[paper][slow]") {
+    // the hand-written alternative to the merged loop: one loop as long as the longer of the two
+    // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
+    // target_span); 441.07 ms (-21.6 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
+    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88214249u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
-    // loop's entry and exit, 1102 cycles x 262144 pixels; the paper's figure would need the port to
-    // serve the two targets' reads at twice its rate (docs/paper.md, row 5)
+    // loop's entry and exit, 1102 cycles x 262144 pixels
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 288882717);
+    CHECK(ms(out) < kRow5Ms);   // faster than the merged loop of constant bound
+}
+
+TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 % above the paper's 2.08e8", "[paper][slow]") {
+    const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
+    // a pixel: 9 target pairs of 114 cycles (68 + 3 + 4 x 10 + 3: the merged loop's 11 iterations,
+    // each with the four reads in the port's cycles 0-3, no bounds to take) after the 65-cycle
+    // reference fetch and the loop's entry and exit, 1093 cycles x 262144 pixels; the paper's
+    // figure would need the port to serve the two targets' reads at twice its rate (docs/paper.md, row 5)
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 286523421);
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 291688797u, 88214249u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 289523804u, 104301384u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
