@@ -74,10 +74,10 @@ hp_port:
   write_fifo_beats: 128               # H UG1085: 128 x 128 bit (2 KiB)
   ps_max_burst_beats: 16              # H UG1085: AXI3 inside the PS, longer bursts are sliced
   pl_max_burst_beats: 256             # H AXI4 / XD099 (PL-side protocol checker)
-  # AFI + CDC + switch latency each way, PL cycles. Chosen so that an idle read's first beat
-  # lands near the facts' estimate; with these values it comes at 95 ns (docs/timing-model.md §3).
-  afi_request_latency_cycles: 3       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
-  afi_response_latency_cycles: 3      # calibrated: fitted with the request latency, round trip 6 (docs/calibration-method.md)
+  # AFI + CDC + switch latency each way, PL cycles. With these values an idle read's first beat
+  # comes at 90 ns, below the facts' estimate (docs/timing-model.md §3).
+  afi_request_latency_cycles: 2       # calibrated: fitted on Table 3 "Combination" (334.41 ms); facts §4 estimate 8 (L)
+  afi_response_latency_cycles: 3      # calibrated: fitted with the request latency, round trip 5 (docs/calibration-method.md)
   # Calibration targets, not parameters: ARVALID -> first RVALID ~150 ns idle (L, 100-250 ns,
   # facts §4); write BRESP ~150 ns (L, facts §10). Spec constants, not parameters: no burst
   # crosses 4 KB (H AXI4); no early BRESP (H UG1085, BVALID from the DDR controller);

@@ -1,9 +1,10 @@
 #include "model/platform/bram_array.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 #include <stdexcept>
+
+#include "tlm/clock_edge.h"
 
 namespace plensim::platform {
 
@@ -111,8 +112,7 @@ void bram_array::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     return;
   }
   const sc_time now = sc_core::sc_time_stamp();
-  const double c = (now + delay) / cycle_;
-  std::uint64_t cycle = static_cast<std::uint64_t>(std::ceil(c - 1e-9));
+  std::uint64_t cycle = axi::edge_index_at_or_after(now + delay, cycle_);
   std::uint64_t ready = cycle;
   // One word per cycle through one port (as the AXI BRAM controller drives it).
   for (std::uint64_t i = addr / word_bytes_; i <= (addr + len - 1) / word_bytes_; ++i) {

@@ -5,6 +5,7 @@
 #include "tlm/axi_extension.h"
 #include "model/trace/tx_trace.h"
 #include "tlm/burst_rules.h"
+#include "tlm/clock_edge.h"
 
 namespace plensim::platform {
 
@@ -59,7 +60,10 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   // Accept into the command queue (held until the whole PL command completes), once the command's
   // ID may be in flight.
   axi::slot_pool& queue = read ? rd_cmd_queue_ : wr_cmd_queue_;
-  const auto entry = queue.acquire(order.accept_time(id, arrival));
+  auto entry = queue.acquire(order.accept_time(id, arrival));
+  // ARREADY / AWREADY are sampled on a PL clock edge: a queue entry freed between edges by a
+  // completion from the PS side takes the next command at the next edge.
+  entry.start = axi::edge_at_or_after(entry.start, cycle_);
   stats_.accept_wait_total += entry.start - arrival;
   const std::size_t outstanding = queue.in_use_at(entry.start);
   if (read) stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
@@ -90,7 +94,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   for (const axi::burst& s : axi::slice_burst(whole, p_.ps_max_burst_beats)) {
     const sc_time beats_time = cycle_ * s.beats;
     const auto credit = credits_pool.acquire(next_cmd);
-    sc_time t = credit.start;
+    sc_time t = axi::edge_at_or_after(credit.start, cycle_);   // a credit freed between edges, too
     if (!read) t = data_chan.reserve(t, beats_time) + beats_time;  // W beats into the write FIFO
     const sc_time issue = addr_chan.reserve(t, cycle_);
     next_cmd = issue + cycle_;

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 
 #include "kernels/errors.h"
 #include "model/trace/tx_trace.h"
 #include "tlm/axi_extension.h"
 #include "tlm/burst_rules.h"
+#include "tlm/clock_edge.h"
 
 namespace plensim::plen {
 
@@ -143,7 +143,7 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
         axi::slot_pool& slots = *outstanding_[static_cast<std::size_t>(hp_port)];
         const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));
         const sc_core::sc_time& period = frame_.clock;
-        const sc_core::sc_time edge = period * std::ceil(slot.start / period - 1e-9);
+        const sc_core::sc_time edge = axi::edge_at_or_after(slot.start, period);
         axi::reservation_calendar& address = command == tlm::TLM_READ_COMMAND ? read_address_[static_cast<std::size_t>(hp_port)]
                                                                                 : write_address_[static_cast<std::size_t>(hp_port)];
         sc_core::sc_time delay = address.reserve(edge, period) - now;

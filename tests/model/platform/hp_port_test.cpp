@@ -99,11 +99,28 @@ TEST_CASE("HP port: the 9th concurrent read waits for a completion", "[platform]
   sc_core::sc_start();
   REQUIRE(r.size() == 9);
   // facts §4: 8-deep read command queue. Requests 1..8 are accepted at 0; the 9th only when
-  // the earliest of them completes (the 1st: R beats leave in order).
+  // the earliest of them completes (the 1st: R beats leave in order), at the PL edge it completes
+  // on: 220 ns (the idle read above; the completion comes out 1 ps late from the 533.33 MHz XPI
+  // period's rounding, within the thousandth of a cycle that counts as on the edge).
   for (int i = 0; i < 8; ++i) CHECK(r[static_cast<std::size_t>(i)].ext.issue_time == sc_core::SC_ZERO_TIME);
-  CHECK(r[8].ext.issue_time == r[0].delay);
+  CHECK(ns(r[0].delay) == Approx(220.0).margin(0.005));
+  CHECK(r[8].ext.issue_time == sc_core::sc_time(220, sc_core::SC_NS));
   CHECK(r[8].ext.issue_time > sc_core::SC_ZERO_TIME);
   CHECK(b.hp.stats().max_outstanding_reads == 8);
+  CHECK(b.clean());
+}
+
+TEST_CASE("HP port takes a command that arrives between PL clock edges at the next edge", "[platform][hp]") {
+  // ARVALID is sampled on a rising edge of the 200 MHz PL clock (5 ns): a read handed over at
+  // 2 ns is accepted at 5 ns, and its completion is the idle read's 220 ns later, 225 ns.
+  test::test_initiator::result r;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    r = self.read(0x100000, 256, &ext, sc_core::sc_time(2, sc_core::SC_NS));
+  });
+  sc_core::sc_start();
+  CHECK(r.ext.issue_time == sc_core::sc_time(5, sc_core::SC_NS));
+  CHECK(ns(r.delay) == Approx(225.0).margin(0.005));
   CHECK(b.clean());
 }
 
@@ -227,8 +244,10 @@ TEST_CASE("HP port: with max_ids 2 a read of a third ID waits for the first of t
   REQUIRE(r.size() == 3);
   CHECK(r[0].ext.issue_time == sc_core::SC_ZERO_TIME);
   CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
-  // facts §4 limits the unique IDs in flight; the third ID is accepted when the first read completes
-  CHECK(r[2].ext.issue_time == std::min(r[0].delay, r[1].delay));
+  // facts §4 limits the unique IDs in flight; the third ID is accepted at the PL edge on which
+  // the first read completes (220 ns, as the 9th read of the command-queue test)
+  CHECK(ns(std::min(r[0].delay, r[1].delay)) == Approx(220.0).margin(0.005));
+  CHECK(r[2].ext.issue_time == sc_core::sc_time(220, sc_core::SC_NS));
 }
 
 TEST_CASE("HP port: with max_ids 1 a read of the ID already in flight is accepted at once", "[platform][hp][id]") {

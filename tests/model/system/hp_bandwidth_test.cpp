@@ -46,11 +46,11 @@ system::hp_stream_result stream(std::vector<int> ports, unsigned burst_bytes, do
 TEST_CASE("system: one HP port streaming 256 B reads moves 16 B per PL cycle after the first read", "[system][bandwidth]") {
   const system::hp_stream_result r = stream({0}, 256, 200);
   const platform::platform_params p = params_at(200);
-  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (170 ns with
-  // the platform file's values); with 16 in flight the DDR (4 BL8 per 22.5 ns) stays ahead of the
+  // 1 MiB in 4096 bursts of 16 beats. The first costs the idle read of one slice (165 ns with
+  // the platform file's values: docs/timing-model.md §3); with 16 in flight the DDR (4 BL8 per 22.5 ns) stays ahead of the
   // R channel, so every later burst takes its 16 beats at 5 ns.
   const double first_ns = test::idle_slice_read_ns(p), beat_ns = 1000.0 / p.hp_port.clock_mhz;
-  REQUIRE(first_ns == Approx(170.0));
+  REQUIRE(first_ns == Approx(165.0));
   const double expect_gb_per_s = (1u << 20) / (first_ns + 4095 * 16 * beat_ns);   // bytes per ns = GB/s
   CHECK(r.failed_bursts == 0);
   CHECK(r.aggregate_gb_per_s == Approx(expect_gb_per_s).epsilon(1e-6));

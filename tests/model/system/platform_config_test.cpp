@@ -93,7 +93,7 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.hp_port.ps_max_burst_beats == h.ps_max_burst_beats);
   // Fitted on Table 3's Combination row (docs/calibration-method.md), below the struct's facts-§4
   // estimate of 8 + 8 cycles: a round trip of 6, 3 each way.
-  CHECK(p.hp_port.afi_request_latency_cycles == 3u);
+  CHECK(p.hp_port.afi_request_latency_cycles == 2u);
   CHECK(p.hp_port.afi_response_latency_cycles == 3u);
 
   const axi::protocol_checker_params c{};  // its defaults are the HP port's PL side (AXI4, 128 bit)

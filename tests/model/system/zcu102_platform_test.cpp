@@ -186,8 +186,8 @@ TEST_CASE("system: zcu102 platform: a 4 KB read through hp_port_socket(0) stream
   std::filesystem::remove(vcd.string() + ".vcd");
 
   const auto& p = plat.params();
-  // 256 beats = 16 AXI3 slices. The first slice costs the idle latency (170 ns with the
-  // platform file's fitted AFI latency of 3 + 3 cycles); every later slice's data is back before
+  // 256 beats = 16 AXI3 slices. The first slice costs the idle latency (165 ns with the
+  // platform file's fitted AFI latency of 2 + 3 cycles); every later slice's data is back before
   // the R channel is free, so the remaining 15 x 16 beats follow at 1 beat per PL cycle.
   const double cyc = 1000.0 / p.hp_port.clock_mhz;
   const unsigned slices = 4096 / (p.hp_port.ps_max_burst_beats * p.hp_port.data_width_bytes);
