@@ -125,7 +125,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
       const sc_time first = answered && answered->has_first_data ? answered->first_data_time + resp_lat : end;
       const sc_time rest = cycle_ * (s.beats - 1);
       sc_time start = std::max(first, end > rest ? end - rest : first);
-      start = hold_for_order(start);
+      // The PL side of the read FIFO hands a beat over on a PL clock edge.
+      start = axi::edge_at_or_after(hold_for_order(start), cycle_);
       end = data_chan.reserve(start, beats_time) + beats_time;
       order_floor = end;
     }
@@ -134,7 +135,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     ++stats_.ps_bursts;
     (read ? stats_.read_busy_cycles : stats_.write_busy_cycles) += s.beats;
   }
-  if (!read) done = hold_for_order(done);   // BRESP in order
+  if (!read) done = axi::edge_at_or_after(hold_for_order(done), cycle_);   // BRESP in order, on a PL edge
   order.book(id, entry.start, done);
   queue.release(entry.slot, done);
   if (traced_) {   // outstanding from the accept to the completion

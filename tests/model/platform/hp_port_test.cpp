@@ -134,11 +134,13 @@ TEST_CASE("HP port write completes only with the DDR write response (no early BR
   const double cyc = 1000.0 / HP.clock_mhz;
   const double xpi = 1000.0 / IC.xpi_clock_mhz;
   // 16 W beats (80) -> AW +8 cycles (40) -> XPI carries 256 B: (16 + 1) x 1.875 -> DDR: overhead,
-  // miss tRCD + CWL, 4 BL8 of one bank = 3 x tCCD_L + 4 = 22 tCK -> BRESP back +8 cycles (40)
-  const double expect = 16 * cyc + HP.afi_request_latency_cycles * cyc + (16 + IC.xpi_arbitration_cycles) * xpi +
-                        D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cwl_cycles + 3 * D.tccd_l_cycles + 4) * D.tck_ns +
-                        HP.afi_response_latency_cycles * cyc;
-  CHECK(lat == approx_ns(expect));
+  // miss tRCD + CWL, 4 BL8 of one bank = 3 x tCCD_L + 4 = 22 tCK -> BRESP back +8 cycles (40):
+  // 267.8 ns, handed to the PL on its next clock edge, 270 ns
+  const double bresp_back = 16 * cyc + HP.afi_request_latency_cycles * cyc + (16 + IC.xpi_arbitration_cycles) * xpi +
+                            D.ctrl_phy_overhead_ns + (D.trcd_cycles + D.cwl_cycles + 3 * D.tccd_l_cycles + 4) * D.tck_ns +
+                            HP.afi_response_latency_cycles * cyc;
+  REQUIRE(bresp_back == Approx(267.81).margin(0.01));
+  CHECK(lat == approx_ns(270.0));
   CHECK(b.ddr.stats().bytes_written == 256);
   CHECK(b.clean());
 }

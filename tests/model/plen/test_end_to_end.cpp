@@ -139,11 +139,11 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 417985 -> 417976 (2026-12-23): the AFI latency refitted on Combination (4 + 5 -> 3 + 3 cycles)
     // after a port-bound iteration's accesses got their own port cycles; the image reads return sooner.
     // 417976 -> 417978 (2026-12-23): the m_axi adapter issues an address only on a PL clock edge.
-    // 417978 -> 417973 (2026-12-23): the HP ports take a command only on a PL clock edge, and the
-    // AFI latency refitted on Combination (3 + 3 -> 2 + 3 cycles); the image reads return sooner.
+    // 417978 -> 417974 (2026-12-23): the HP ports act on PL clock edges only (commands, R beats,
+    // BRESP), and the AFI latency refitted on Combination (3 + 3 -> 2 + 3 cycles).
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417973);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417974);
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -167,9 +167,9 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // 34928300 -> 34129429 (2026-12-23): the candidate loop runs over the candidates inside the
     // target only (candidate_trip_count: target_span, next test), at one compare a target for its bounds.
     // 34129429 -> 34129428 (2026-12-23): the reads issue after the span's bounds, a cycle later.
-    // 34129428 -> 34112622 (2026-12-23): the HP ports take a command only on a PL clock edge, and
-    // the AFI latency refitted to 2 + 3 cycles: every census read's round trip a cycle shorter.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34112622);
+    // 34129428 -> 34112623 (2026-12-23): the HP ports act on PL clock edges only, and the AFI
+    // latency refitted to 2 + 3 cycles: every census read's round trip a cycle shorter.
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34112623);
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
@@ -305,7 +305,7 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
           out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 417973);   // faster than the pinned predicated run
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 417974);   // faster than the pinned predicated run
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
@@ -367,8 +367,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (417973 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 417973);
+    // slower than the pinned partitioned run (417974 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 417974);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {

@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4768.51, kRow2Ms = 740.78, kRow3Ms = 636.57, kRow4Ms = 640.05, kRow5Ms = 520.98,
+constexpr double kRow1Ms = 4768.51, kRow2Ms = 740.80, kRow3Ms = 636.57, kRow4Ms = 640.06, kRow5Ms = 520.98,
                  kRow6Ms = 333.97, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
@@ -74,12 +74,12 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 6860414 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 6860414u);
+    // the worst case of the same design in its own process is pinned: 6860415 cycles (plensim paper)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 6860415u);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 6860414u, 5405549u);   // 27.03 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", 6860415u, 5405550u);   // 27.03 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
@@ -119,15 +119,15 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 331.81 ms (+6.7 %): a prediction, nothing was fitted on this row
+    // model 331.82 ms (+6.7 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
 
-// Rows 1-5 and the worst-case bounds of the DDR rows. Their execution times miss the paper's by
-// more than 10 %; the honest figures are pinned and docs/paper.md says why for each row. The
-// rows' order of speed is checked against the neighbouring rows' pinned figures, each of which
-// its own test re-simulates.
+// Rows 1-5 and the worst-case bounds of the DDR rows. Rows 2-5 are predicted within 10 % of the
+// paper; row 1 misses it by far, so its honest figure is pinned and docs/paper.md says why. Every
+// row's cycles are pinned. The rows' order of speed is checked against the neighbouring rows'
+// pinned figures, each of which its own test re-simulates.
 
 TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4769 ms, four times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
@@ -135,7 +135,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4769 ms, four times the paper's 1121 ms,
     // scheduled at HLS's 64 cycles (the modelled idle DDR answers in 18, 90 ns); the rolled loop
     // runs over those candidates only. The paper's first design needed ~7 cycles per candidate slot.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 953702427u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 953702428u);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7095451677);
@@ -145,12 +145,12 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095451677), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102044937u, 953702427u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102044938u, 953702428u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
-    // model 740.78 ms (+1.9 %), a prediction. Pipelining the target loop makes HLS unroll the
+    // model 740.80 ms (+1.9 %), a prediction. Pipelining the target loop makes HLS unroll the
     // candidate loop inside it; the exit test of the next target waits for this target's flag
     // (Section 5.2: the dependency "increases ii"; early_termination_flag: strict), so II = the
     // iteration's 89 cycles (21 port slots + 64 + 4) instead of the port's 22 (docs/paper.md, row 2).
@@ -166,7 +166,7 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 439712754u, 148156164u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 439714315u, 148159285u);
 }
 
 TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
@@ -175,7 +175,7 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127314647u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127314648u);
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
@@ -183,26 +183,26 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457242584u, 127314647u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457242585u, 127314648u);
 }
 
 TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55 % slower than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.05 ms (+6.6 %), 0.55 % slower:
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.06 ms (+6.6 %), 0.55 % slower:
     // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
     // II 1 per one), and the span is run in iterations of two from its first candidate at a depth
     // of 64 + 1 + 4 (the second read's port slot): 1 + 69 + 2 (ceil(n / 2) - 1) + 3 cycles for n
     // candidates inside, row 3's 1 + 68 + (n - 1) + 3 for an even n and one more for an odd n. The
     // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128010415u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128011976u);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457242584u, 128010415u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457242585u, 128011976u);
 }
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
@@ -212,7 +212,7 @@ TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and f
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104196025u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104196026u);
     CHECK(ms(out) == Approx(562.62).epsilon(0.10));
     CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));   // all M, no span
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
@@ -223,7 +223,7 @@ TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 440.5 ms, 22 %
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
     // target_span); 440.55 ms (-21.7 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88109247u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88110808u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
@@ -241,14 +241,14 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 289389643u, 104196025u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 289388084u, 104196026u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 146438168u, 66793017u);
+    check_worst_case_bound("06_combination.yaml", 146444409u, 66793018u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 145899173u, 66362704u);   // 331.81 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 145902294u, 66364265u);   // 331.82 ms at 200 MHz
 }
