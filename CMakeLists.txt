@@ -55,7 +55,10 @@ foreach(dir IN LISTS PLENSIM_FINGERPRINTED_DIRS)
 endforeach()
 file(GLOB_RECURSE PLENSIM_FINGERPRINTED_SOURCES CONFIGURE_DEPENDS ${PLENSIM_FINGERPRINT_GLOBS})
 set(PLENSIM_FINGERPRINT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/plensim_source_fingerprint.h)
+# The header is a byproduct, so that the generator knows a build rewrote it: the objects that
+# include it are then rebuilt in the same build, not in the next one.
 add_custom_command(OUTPUT ${PLENSIM_FINGERPRINT_HEADER}.stamp
+                   BYPRODUCTS ${PLENSIM_FINGERPRINT_HEADER}
                    COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${PLENSIM_FINGERPRINT_HEADER}
                            "-DMODEL_DIRS=${PLENSIM_FINGERPRINTED_DIRS}"
                            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_fingerprint.cmake
