@@ -67,7 +67,7 @@ std::string check_table(const nlohmann::json& r) {
     t += loop_line("BS2bc target loop", s["target_loop"]);
     t += loop_line("BS3bc candidate loop", s["candidate_loop"]);
     t += loop_line("depth loop", s["depth_loop"]);
-    const bool spans = s["candidate_loop"].contains("trip_count");
+    const bool spans = s["candidate_loop"].value("trip_count", "") == plen::candidate_trip_count_name(plen::CandidateTripCount::target_span);
     std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %s%d of M = %d%s\n", s["hamming_cycles"].get<int>(),
                   spans ? "up to " : "", s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>(),
                   spans ? " (the candidates inside the target)" : "");

@@ -291,8 +291,10 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     // A rolled candidate loop over DDR: an iteration with no candidate in the target costs this.
     if (sch.candidate_iterations_skip_outside)
         r["schedule"]["candidate_loop"]["skipped_iteration_cycles"] = sch.skipped_candidate_iteration_cycles;
-    // The candidate loop runs over the target's span only (at most candidate_trip iterations).
-    if (sch.candidate_trip_spans_target) r["schedule"]["candidate_loop"]["trip_count"] = "target_span";
+    // A candidate loop (not unrolled into a pipelined target loop) runs over the target's span
+    // (at most candidate_trip iterations) or all of them.
+    if (!design.best_match.target_loop.pipelined)
+        r["schedule"]["candidate_loop"]["trip_count"] = plen::candidate_trip_count_name(design.best_match.candidate_trip_count);
     // An overlapped target loop over DDR: targets whose reads are out when the flag stops a search.
     if (sch.targets_in_flight_at_stop > 0) r["schedule"]["target_loop"]["targets_in_flight_at_stop"] = sch.targets_in_flight_at_stop;
     // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.

@@ -144,6 +144,8 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 69);
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417974);
+    // the candidate loop is unrolled into the pipelined target loop: no loop, no trip count
+    CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));
 }
 
 TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -245,7 +247,7 @@ TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outsid
     const auto [visited, compared, searched, invalid] = frame_work(out.report);
     const std::uint64_t m = sch["candidates_per_target"], target_depth = sch["target_loop"]["depth_cycles"];
     // No bounds to take: the target's body is the M iterations, the entry and exit and the flag.
-    REQUIRE_FALSE(sch["candidate_loop"].contains("trip_count"));
+    REQUIRE(sch["candidate_loop"]["trip_count"].get<std::string>() == "fixed");
     REQUIRE(target_depth == m * 68 + 2 + 1);
     REQUIRE(sch["candidate_loop"]["skipped_iteration_cycles"].get<std::uint64_t>() == 1);
     CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == compared);

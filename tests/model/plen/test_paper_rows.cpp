@@ -214,7 +214,7 @@ TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and f
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104196026u);
     CHECK(ms(out) == Approx(562.62).epsilon(0.10));
-    CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));   // all M, no span
+    CHECK(out.report["schedule"]["candidate_loop"]["trip_count"].get<std::string>() == "fixed");   // all M
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
