@@ -140,6 +140,11 @@ std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWo
     return saved;
 }
 
+std::uint64_t best_match_stage::on_chip_span_savings(int x, int y, const PixelWork& w, const PixelWork& timed) {
+    if (!f_.schedule.candidate_trip_spans_target || w.stop == StopReason::invalid_pixel) return 0;
+    return candidate_iterations(x, y, timed);
+}
+
 best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const PixelWork& work, int compared_targets,
                                                           const sc_core::sc_time& pixel_start) {
     const StageSchedule& s = f_.schedule;
@@ -253,8 +258,7 @@ void best_match_stage::run_by_lens() {
             const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
             targets = std::max<int>(targets, read_trips(w, timed, f_.design, f_.schedule, f_.plan.targets.size()).targets_visited);
             compute += pixel_cycles(timed);
-            if (f_.schedule.candidate_trip_spans_target && w.stop != StopReason::invalid_pixel)
-                compute -= candidate_iterations(x, y, timed);
+            compute -= on_chip_span_savings(x, y, w, timed);
             st.iterations += timed.targets_visited;
         }
         // BS1bc: the target micro-images any pixel of this lens searches, then the search.
@@ -331,8 +335,8 @@ void best_match_stage::run() {
                                   f_.design.worst_case_trip_counts ? timed.targets_visited : w.targets_visited,
                                   sc_core::sc_time_stamp());
                 stall += reads.stall_cycles;
-            } else if (f_.schedule.candidate_trip_spans_target && w.stop != StopReason::invalid_pixel) {
-                reads.skipped_cycles = candidate_iterations(x, y, timed);
+            } else {
+                reads.skipped_cycles = on_chip_span_savings(x, y, w, timed);
             }
             compute += pixel_cycles(timed) - reads.skipped_cycles;   // the schedule takes every iteration
             st.iterations += timed.targets_visited;

@@ -41,6 +41,9 @@ private:
     // total is returned): the iterations outside a spanning loop's range, and those a rolled loop
     // over DDR skips.
     std::uint64_t candidate_iterations(int x, int y, const PixelWork& work);
+    // The same saving for a searched pixel whose codes are on chip (the DDR path takes it in
+    // ddr_reads): only a loop over the targets' spans has one there.
+    std::uint64_t on_chip_span_savings(int x, int y, const PixelWork& w, const PixelWork& timed);
     pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start);
     frame_context& f_;
     const sc_core::sc_event& start_;

@@ -161,9 +161,10 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     };
     // Spatial parallelism on BS2bc (Section 5.3): U_t targets per iteration of the target loop, each
     // with its own candidate datapath but sharing the census storage's ports. In a rolled target
-    // loop the U_t copies of the candidate loop run as one loop, so their reads share its II. (Over
-    // the targets' spans, whose bounds differ, HLS would not merge two loops, UG1399 loop_merge: the
-    // search is one loop written over the U_t targets, as long as their longest span.)
+    // loop the U_t copies of the candidate loop run as one loop, so their reads share its II. HLS
+    // merges loops of variable bounds only at equal trip counts (UG1399 loop_merge), so the loop it
+    // merges has the constant bound M (`fixed`, Table 3's BS2bc Spatial); over the targets' spans
+    // it is one loop written over the U_t targets, as long as their longest span.
     s.target_unroll = std::max(1, design.best_match.target_loop.unroll_factor);
     s.candidate_trip_spans_target = !bm.target_loop.pipelined && bm.candidate_trip_count == CandidateTripCount::target_span;
     hls::MemoryUse shared = worst;
