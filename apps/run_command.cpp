@@ -32,6 +32,34 @@ void check_distinct_outputs(const std::string& out_dir, const std::string& vcd, 
                 throw InputError(std::string(option) + " '" + path + "' is the run's own " + name + "; give it another name");
 }
 
+// Bytes as a user reads them: "1.0 GiB", "96.0 MiB", "512 kiB".
+std::string bytes_text(std::uint64_t bytes) {
+    char text[32];
+    const double b = static_cast<double>(bytes);
+    if (bytes >= (std::uint64_t{1} << 30)) std::snprintf(text, sizeof text, "%.1f GiB", b / double(1 << 30));
+    else if (bytes >= (std::uint64_t{1} << 20)) std::snprintf(text, sizeof text, "%.1f MiB", b / double(1 << 20));
+    else std::snprintf(text, sizeof text, "%.0f kiB", b / 1024.0);
+    return text;
+}
+
+// A DDR-census design records one transaction per census read: its trace grows to gigabytes, and
+// without this line the user learns it only when the disk (or, under a limit, memory) is full.
+std::string trace_growth_warning(const std::string& path, const trace::trace_growth& g) {
+    char text[400];
+    const double simulated_ms = g.simulated.to_seconds() * 1e3;
+    if (g.held_in_memory)
+        std::snprintf(text, sizeof text,
+                      "plensim: warning: %s: the %llu trace events --trace-tx-limit keeps in memory until the run ends "
+                      "have passed %s (at %.3f ms of simulated time); a smaller limit holds less\n",
+                      path.c_str(), static_cast<unsigned long long>(g.events), bytes_text(g.bytes).c_str(), simulated_ms);
+    else
+        std::snprintf(text, sizeof text,
+                      "plensim: warning: %s: the transaction trace has passed %s (%llu events by %.3f ms of simulated "
+                      "time) and goes on growing; --trace-tx-limit N keeps the first N events\n",
+                      path.c_str(), bytes_text(g.bytes).c_str(), static_cast<unsigned long long>(g.events), simulated_ms);
+    return text;
+}
+
 }  // namespace
 
 void register_run_command(CLI::App& app, int& status) {
@@ -42,6 +70,7 @@ void register_run_command(CLI::App& app, int& status) {
         std::string vcd;
         std::string trace_tx;
         std::uint64_t trace_tx_limit = 0;
+        std::uint64_t trace_tx_warn_bytes = std::uint64_t{1} << 30;
         std::vector<std::string> overrides;
         std::string functional_cache;
         bool report_only = false;
@@ -57,6 +86,10 @@ void register_run_command(CLI::App& app, int& status) {
                     "transactions; open in ui.perfetto.dev)");
     cmd->add_option("--trace-tx-limit", opt->trace_tx_limit,
                     "stop recording the transaction trace after N events (0 = no limit; the file says so)")
+        ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 62));
+    cmd->add_option("--trace-tx-warn-bytes", opt->trace_tx_warn_bytes,
+                    "warn on stderr once the transaction trace (or, under --trace-tx-limit, the events it holds in "
+                    "memory) passes this many bytes (default 1 GiB; 0 = never)")
         ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 62));
     cmd->add_flag("--report-only", opt->report_only, "write report.json and resolved_config.yaml only (sweep points)");
     cmd->add_option("--functional-cache", opt->functional_cache,
@@ -76,7 +109,10 @@ void register_run_command(CLI::App& app, int& status) {
         for (const std::string& f : system::partial_output_files(opt->vcd, opt->trace_tx))
             partial_files.push_back(std::make_unique<runtime::RemovedOnInterrupt>(f, runtime::RemovedOnInterrupt::Kind::file));
         const std::filesystem::path dir(opt->out_dir);
-        const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit);
+        const trace::growth_warning growth{opt->trace_tx_warn_bytes, [path = opt->trace_tx](const trace::trace_growth& g) {
+            std::fputs(trace_growth_warning(path, g).c_str(), stderr);
+        }};
+        const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit, growth);
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;

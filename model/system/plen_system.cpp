@@ -358,7 +358,8 @@ std::vector<std::string> partial_output_files(const std::string& vcd_path, const
 }
 
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
-                        const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit) {
+                        const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit,
+                        const trace::growth_warning& trace_tx_growth) {
     if (!in.functional_cache_dir.empty()) prepare_functional_cache_dir(in.functional_cache_dir);
     const std::unique_ptr<elaborated_system> elaborated = elaborate_checked(cfg, in);
     const plen::PlenDesign& design = elaborated->design;
@@ -369,7 +370,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     // The transaction trace streams into a partial file that the recorder removes unless committed.
     std::unique_ptr<trace::tx_recorder> tx;
     if (!trace_tx_path.empty()) {
-        tx = std::make_unique<trace::tx_recorder>(trace_tx_path, trace_tx_event_limit);
+        tx = std::make_unique<trace::tx_recorder>(trace_tx_path, trace_tx_event_limit, trace_tx_growth);
         top.plen.record_transactions(tx.get());
         // Groups appear in this order: the Plen-Module, the HP ports, the DDR banks.
         for (sc_core::sc_object* child : top.platform.get_child_objects())

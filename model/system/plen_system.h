@@ -15,6 +15,7 @@
 #include "model/platform/axi_bram_controller.h"
 #include "model/system/ps_driver.h"
 #include "model/system/zcu102_platform.h"
+#include "model/trace/tx_trace.h"
 
 namespace plensim::system {
 
@@ -75,7 +76,9 @@ std::vector<std::string> partial_output_files(const std::string& vcd_path, const
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
 // `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
 // at most `trace_tx_event_limit` events (0 = all); like the VCD it only appears when the run succeeds.
+// `trace_tx_growth` is told once if that trace grows past its size.
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& inputs, const std::string& vcd_path = "",
-                        const std::string& trace_tx_path = "", std::uint64_t trace_tx_event_limit = 0);
+                        const std::string& trace_tx_path = "", std::uint64_t trace_tx_event_limit = 0,
+                        const trace::growth_warning& trace_tx_growth = {});
 
 }  // namespace plensim::system

@@ -29,9 +29,9 @@ std::uint64_t ps_of(const sc_core::sc_time& t) {
 
 tx_arg tx_arg::ns(const char* key, const sc_core::sc_time& t) { return {key, kind::time_ns, ps_of(t), nullptr}; }
 
-tx_recorder::tx_recorder(std::string path, std::uint64_t event_limit_count)
+tx_recorder::tx_recorder(std::string path, std::uint64_t event_limit_count, growth_warning warning)
     : path_(std::move(path)), partial_path_(partial_output_path(path_)),
-      buffer_(file_buffer_bytes), event_limit_count_(event_limit_count) {
+      buffer_(file_buffer_bytes), event_limit_count_(event_limit_count), warning_(std::move(warning)) {
     file_ = open_partial_output(path_, partial_path_, "transaction trace file");
     std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
     put("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n");
@@ -61,15 +61,30 @@ void tx_recorder::emit(event e) {
     if (event_limit_count_ == 0) {
         write_event(e);
         ++events_written_;
+        check_growth(bytes_written_, false);
         return;
     }
     // Keep the earliest-starting events: one that starts after all kept ones is dropped at once.
     if (kept_.size() == event_limit_count_) {
         ++events_dropped_;
         if (!starts_later{}(e, kept_.top())) return;
+        bytes_held_ -= held_bytes(kept_.top());
         kept_.pop();
     }
+    bytes_held_ += held_bytes(e);
     kept_.push(std::move(e));
+    check_growth(bytes_held_, true);
+}
+
+std::uint64_t tx_recorder::held_bytes(const event& e) {
+    return sizeof(event) + e.name.capacity() + e.args_json.capacity();
+}
+
+void tx_recorder::check_growth(std::uint64_t bytes, bool held_in_memory) {
+    if (warned_ || warning_.bytes == 0 || bytes < warning_.bytes || !warning_.warn) return;
+    warned_ = true;
+    warning_.warn({bytes, held_in_memory ? static_cast<std::uint64_t>(kept_.size()) : events_written_, held_in_memory,
+                   sc_core::sc_time_stamp()});
 }
 
 void tx_recorder::write_event(const event& e) {
@@ -197,7 +212,11 @@ std::string tx_recorder::args_json(std::initializer_list<tx_arg> args) {
     return out + "}";
 }
 
-void tx_recorder::put(const char* s) { std::fputs(s, file_); }
+void tx_recorder::put(const char* s) {
+    const std::size_t n = std::strlen(s);
+    std::fwrite(s, 1, n, file_);
+    bytes_written_ += n;
+}
 
 void tx_recorder::put_uint(std::uint64_t v) {
     char digits[24];

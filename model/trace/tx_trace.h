@@ -14,6 +14,7 @@
 // Hooks in the modules hold a `tx_recorder*`; nullptr means off and costs one pointer test.
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <initializer_list>
 #include <queue>
 #include <string>
@@ -38,6 +39,22 @@ struct tx_arg {
     static tx_arg ns(const char* key, const sc_core::sc_time& t);
 };
 
+// How large a trace has grown: the bytes written to the file, or, under an event limit, the bytes
+// of the events held in memory until commit.
+struct trace_growth {
+    std::uint64_t bytes;
+    std::uint64_t events;
+    bool held_in_memory;   // under an event limit
+    sc_core::sc_time simulated;   // sc_time_stamp() when it was noticed
+};
+
+// Told once, when a trace passes `bytes` (0 = never): a DDR-census design records one transaction
+// per census read, gigabytes of JSON (docs/traces.md), and nothing else would say so before the end.
+struct growth_warning {
+    std::uint64_t bytes = 0;
+    std::function<void(const trace_growth&)> warn;
+};
+
 class tx_recorder {
 public:
     using track = std::size_t;
@@ -46,8 +63,9 @@ public:
     // event_limit_count 0 = no limit; otherwise the file keeps the event_limit_count events that
     // start first (a prefix in time: the modules book transactions ahead of simulated time, so the
     // order of recording is not the order of time), held until commit, and says how many it
-    // dropped ("otherData": truncated, events_dropped).
-    explicit tx_recorder(std::string path, std::uint64_t event_limit_count = 0);
+    // dropped ("otherData": truncated, events_dropped). `warning` is called once when the file (or
+    // the events held under a limit) passes its size.
+    explicit tx_recorder(std::string path, std::uint64_t event_limit_count = 0, growth_warning warning = {});
     ~tx_recorder();
     tx_recorder(const tx_recorder&) = delete;
     tx_recorder& operator=(const tx_recorder&) = delete;
@@ -71,6 +89,7 @@ public:
 
     std::uint64_t events_written() const { return events_written_; }
     std::uint64_t events_dropped() const { return events_dropped_; }
+    std::uint64_t bytes_written() const { return bytes_written_; }
     const std::string& path() const { return path_; }
     const std::string& partial_path() const { return partial_path_; }
 
@@ -105,12 +124,14 @@ private:
     void emit(event e);
     void write_event(const event& e);
     static std::string args_json(std::initializer_list<tx_arg> args);
+    static std::uint64_t held_bytes(const event& e);   // what a kept event costs in memory, roughly
     lane& lane_for(track_state& s, std::uint64_t start_ps);
     void flush_level(track_state& s);
     // Writes the pending levels that closed before `ps`: they can no longer reopen, and an event of
     // a later time must not take their place under the event limit.
     void flush_levels_closed_before(std::uint64_t ps);
     void put(const char* s);
+    void check_growth(std::uint64_t bytes, bool held_in_memory);
     void put_us(std::uint64_t ps);   // microseconds with 6 decimals (exact ps)
     void put_uint(std::uint64_t v);
 
@@ -119,6 +140,9 @@ private:
     std::vector<char> buffer_;
     std::uint64_t event_limit_count_;
     std::uint64_t events_written_ = 0, events_dropped_ = 0;
+    std::uint64_t bytes_written_ = 0, bytes_held_ = 0;   // bytes_held_: the kept events' approximate size
+    growth_warning warning_;
+    bool warned_ = false;
     std::priority_queue<event, std::vector<event>, starts_later> kept_;   // under a limit: the latest start on top
     std::uint64_t next_order_ = 0;
     std::size_t pending_levels_ = 0;   // tracks with level_pending set

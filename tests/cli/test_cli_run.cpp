@@ -193,6 +193,28 @@ TEST_CASE("A run ended by SIGTERM leaves no partial trace files and no empty out
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
+TEST_CASE("A transaction trace that passes --trace-tx-warn-bytes gets one warning line and is still written",
+          "[cli][run][trace]") {
+    // The final design on the small scene writes about 0.2 MB of trace (docs/traces.md): 100 000
+    // bytes are passed part way through the run.
+    const Small s("tracewarn");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --trace-tx " +
+                                          quoted(s.tmp / "t.json") + " --trace-tx-warn-bytes 100000");
+    CHECK(r.status == 0);
+    CHECK(r.err.find("t.json: the transaction trace has passed") != std::string::npos);
+    CHECK(r.err.find("--trace-tx-limit N keeps the first N events") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(std::filesystem::file_size(s.tmp / "t.json") > 100000);
+}
+
+TEST_CASE("A transaction trace below the warning size runs without a warning", "[cli][run][trace]") {
+    const Small s("tracenowarn");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --trace-tx " +
+                                          quoted(s.tmp / "t.json"));
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());   // 0.2 MB against the default 1 GiB
+}
+
 TEST_CASE("A design file that does not include the platform is refused in one line that says so", "[cli][run]") {
     const Small s("noplatform");
     test::write_file(s.tmp / "design.yaml", "plen_module:\n  name: no platform\n");
