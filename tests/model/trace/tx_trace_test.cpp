@@ -343,70 +343,75 @@ TEST_CASE("Recorder: under a limit the events that start first are kept, whateve
     fs::remove_all(dir);
 }
 
+namespace {
+
+// A recorder of `dir`/t.json with an event limit (0 = none) and a growth warning at `bytes`, whose
+// warnings are collected in `told`, and one track of reads.
+struct growth_recorder {
+    std::vector<trace::trace_growth> told;
+    trace::tx_recorder rec;
+    trace::tx_recorder::track reads;
+    growth_recorder(const fs::path& dir, std::uint64_t event_limit, std::uint64_t bytes)
+        : rec((dir / "t.json").string(), event_limit, {bytes, [this](const trace::trace_growth& g) { told.push_back(g); }}),
+          reads(rec.add_track("port", "read")) {}
+    // Read number i: 5 ns long, 10 ns after the one before.
+    void read(int i) { rec.slice(reads, "read", sc_core::sc_time(10 * i, sc_core::SC_NS), sc_core::sc_time(10 * i + 5, sc_core::SC_NS)); }
+    void commit() { rec.commit(sc_core::sc_time(1, sc_core::SC_US)); }
+};
+
+}  // namespace
+
 TEST_CASE("Recorder: a growth warning is given once, when the file passes its size", "[trace]") {
     const fs::path dir = scratch_dir("recorder_growth");
-    using sc_core::sc_time;
-    using sc_core::SC_NS;
-    std::vector<trace::trace_growth> told;
     {
         // 200 bytes: the file's 40-byte head, then 71 bytes for the first slice and 73 for each next
         // (",\n" before it) make 111, 184, 257: the third slice passes 200.
-        trace::tx_recorder rec((dir / "t.json").string(), 0,
-                               {200, [&told](const trace::trace_growth& g) { told.push_back(g); }});
-        const auto a = rec.add_track("port", "read");
+        growth_recorder g(dir, 0, 200);
         std::uint64_t bytes_before_warning = 0, events_at_warning = 0;
         for (int i = 0; i < 10; ++i) {
-            const std::uint64_t before = rec.bytes_written();
-            rec.slice(a, "read", sc_time(10 * i, SC_NS), sc_time(10 * i + 5, SC_NS));
-            if (told.size() == 1 && events_at_warning == 0) {
+            const std::uint64_t before = g.rec.bytes_written();
+            g.read(i);
+            if (g.told.size() == 1 && events_at_warning == 0) {
                 bytes_before_warning = before;
-                events_at_warning = rec.events_written();
+                events_at_warning = g.rec.events_written();
             }
         }
-        rec.commit(sc_time(200, SC_NS));
-        REQUIRE(told.size() == 1);
+        g.commit();
+        REQUIRE(g.told.size() == 1);
         CHECK(bytes_before_warning < 200);   // the event before did not pass the size
-        CHECK(told[0].bytes >= 200);
-        CHECK(told[0].events == events_at_warning);
-        CHECK(told[0].events == 3);
-        CHECK_FALSE(told[0].held_in_memory);
+        CHECK(g.told[0].bytes >= 200);
+        CHECK(g.told[0].events == events_at_warning);
+        CHECK(g.told[0].events == 3);
+        CHECK_FALSE(g.told[0].held_in_memory);
     }
     fs::remove_all(dir);
 }
 
 TEST_CASE("Recorder: under an event limit the growth warning counts the events held in memory", "[trace]") {
     const fs::path dir = scratch_dir("recorder_growth_limit");
-    using sc_core::sc_time;
-    using sc_core::SC_NS;
-    std::vector<trace::trace_growth> told;
     {
         // Each kept event costs at least sizeof(event) (two strings and the times, over 64 bytes):
         // five of them pass 320 bytes, while nothing but the head has reached the file.
-        trace::tx_recorder rec((dir / "t.json").string(), 100,
-                               {320, [&told](const trace::trace_growth& g) { told.push_back(g); }});
-        const auto a = rec.add_track("port", "read");
-        for (int i = 0; i < 5; ++i) rec.slice(a, "read", sc_time(10 * i, SC_NS), sc_time(10 * i + 5, SC_NS));
-        REQUIRE(told.size() == 1);
-        CHECK(told[0].held_in_memory);
-        CHECK(told[0].events <= 5);
-        CHECK(told[0].bytes >= 320);
-        CHECK(rec.bytes_written() < 320);
-        rec.commit(sc_time(100, SC_NS));
+        growth_recorder g(dir, 100, 320);
+        for (int i = 0; i < 5; ++i) g.read(i);
+        REQUIRE(g.told.size() == 1);
+        CHECK(g.told[0].held_in_memory);
+        CHECK(g.told[0].events <= 5);
+        CHECK(g.told[0].bytes >= 320);
+        CHECK(g.rec.bytes_written() < 320);
+        g.commit();
     }
     fs::remove_all(dir);
 }
 
 TEST_CASE("Recorder: a growth warning of size 0 is never given", "[trace]") {
     const fs::path dir = scratch_dir("recorder_growth_off");
-    int told = 0;
     {
-        trace::tx_recorder rec((dir / "t.json").string(), 0, {0, [&told](const trace::trace_growth&) { ++told; }});
-        const auto a = rec.add_track("port", "read");
-        for (int i = 0; i < 100; ++i)
-            rec.slice(a, "read", sc_core::sc_time(i, sc_core::SC_NS), sc_core::sc_time(i + 1, sc_core::SC_NS));
-        rec.commit(sc_core::sc_time(200, sc_core::SC_NS));
+        growth_recorder g(dir, 0, 0);
+        for (int i = 0; i < 100; ++i) g.read(i);
+        g.commit();
+        CHECK(g.told.empty());
     }
-    CHECK(told == 0);
     fs::remove_all(dir);
 }
 
