@@ -39,9 +39,9 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
   t_.cwl = tck(p_.cwl_cycles);
   t_.trcd = tck(p_.trcd_cycles);
   t_.trp = tck(p_.trp_cycles);
-  t_.tras = sc_time(p_.tras_ns, SC_NS);
-  t_.trc = sc_time(p_.trc_ns, SC_NS);
-  t_.tfaw = sc_time(p_.tfaw_ns, SC_NS);
+  t_.tras = tck(ddr4_clocks_of(p_, p_.tras_ns));
+  t_.trc = tck(ddr4_clocks_of(p_, p_.trc_ns));
+  t_.tfaw = tck(ddr4_clocks_of(p_, p_.tfaw_ns));
   t_.rrd_s = tck(p_.trrd_s_cycles);
   t_.rrd_l = tck(p_.trrd_l_cycles);
   t_.wtr_s = tck(p_.twtr_s_cycles);
@@ -49,10 +49,10 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
   t_.wtr_max = std::max(t_.wtr_s, t_.wtr_l);
   t_.rtw = tck(ddr4_read_to_write_cycles(p_));
   t_.trtp = tck(p_.trtp_cycles);
-  t_.twr = sc_time(p_.twr_ns, SC_NS);
+  t_.twr = tck(ddr4_clocks_of(p_, p_.twr_ns));
   t_.overhead = sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
   t_.trefi = sc_time(p_.trefi_ns, SC_NS);
-  t_.trfc = sc_time(p_.trfc_ns, SC_NS);
+  t_.trfc = tck(ddr4_clocks_of(p_, p_.trfc_ns));
   target_socket.register_b_transport(this, &ddr4_controller::b_transport);
   target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
   stats_.bank_busy.assign(banks_.size(), SC_ZERO_TIME);
@@ -135,6 +135,20 @@ sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
       moved = true;
       continue;
     }
+    // A window that also holds ACTs booked after a (bookings come out of time order): any four
+    // consecutive booked ACTs that lie with a inside less than tFAW. a goes to the last of them,
+    // where the check above then moves it tFAW after the first.
+    const auto after = std::upper_bound(upto, acts_.end(), a + faw, [](const sc_time& v, const timed_group& x) { return v <= x.t; });
+    for (auto first = from; first + 4 <= after; ++first) {
+      if (first + 3 < upto) continue;   // all four at or before a: the check above
+      const sc_time lo = std::min(first->t, a), hi = std::max((first + 3)->t, a);
+      if (hi - lo < faw) {
+        a = (first + 3)->t;
+        moved = true;
+        break;
+      }
+    }
+    if (moved) continue;
     // tRRD to the ACTs booked within tRRD of a, before or after it
     for (auto it = std::lower_bound(acts_.begin(), acts_.end(), a > rrd_max ? a - rrd_max : SC_ZERO_TIME, act_before<timed_group>);
          it != acts_.end() && it->t < a + rrd_max; ++it) {
@@ -281,10 +295,15 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     col = column_ready(col, group, bursts, write);
     data_start = col + cas;
     const sc_time end = data_start + data_time;
-    // The whole command sequence must fit before the next refresh starts.
-    const std::uint64_t k_next = refresh_epoch(first_cmd) + 1;
-    const sc_time next_refresh = times(t_.trefi, k_next);
-    if (!p_.refresh_enabled || end <= next_refresh) break;
+    // The whole command sequence must fit before the next refresh starts, and so must the
+    // precharge after it: REF needs every bank idle tRP (JESD79-4). The epoch is t's, not the first
+    // command's: a conflict's PRE that waits past a refresh start would otherwise run during tRFC.
+    const sc_time last_column = col + times(ccd_l, bursts - 1);
+    const sc_time row_opened = do_act ? act : b.last_act;
+    const sc_time precharged = std::max({refreshed ? SC_ZERO_TIME : b.pre_ok, write ? end + t_.twr : last_column + t_.trtp,
+                                         row_opened + tras}) + trp;
+    const sc_time next_refresh = times(t_.trefi, refresh_epoch(t) + 1);
+    if (!p_.refresh_enabled || (end <= next_refresh && precharged <= next_refresh)) break;
     t0 = next_refresh;
     pushed_by_refresh = true;
   }

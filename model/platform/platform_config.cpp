@@ -137,20 +137,24 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.refresh_enabled = cfg.get<bool>("ddr4_controller.refresh_enabled");
   // The controller fits a request's whole command sequence between two refreshes (it waits for the
   // next gap otherwise), so the gap must hold the longest one: a 4 KiB access (the AXI boundary)
-  // to a conflicting row, with every spacing rule and write recovery at its worst.
-  // Its BL8s (one more when unaligned) are column commands tCCD_L apart in one bank.
+  // to a conflicting row, with every spacing rule and write recovery at its worst, and the
+  // precharge (tRP) that must follow it before the REF. The ns timings count in whole clocks, as
+  // the controller programs them. Its BL8s (one more when unaligned) are column commands tCCD_L
+  // apart in one bank.
   const double bursts = static_cast<double>(axi::axi_boundary_bytes) / (p.bus_width_bytes * p.burst_length_beats) + 1;
-  const double data_ns = ((bursts - 1) * ddr4_same_group_column_cycles(p) + ddr4_burst_cycles(p)) * p.tck_ns;
+  const double data_cycles = (bursts - 1) * ddr4_same_group_column_cycles(p) + ddr4_burst_cycles(p);
   const double longest_sequence_ns =
-      p.ctrl_phy_overhead_ns + p.tras_ns + p.trc_ns + p.tfaw_ns + p.twr_ns +
-      (p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles) + std::max(p.trrd_s_cycles, p.trrd_l_cycles) +
-       std::max(p.twtr_s_cycles, p.twtr_l_cycles) + p.trtp_cycles + ddr4_read_to_write_cycles(p)) * p.tck_ns +
-      data_ns;
-  if (p.refresh_enabled && p.trefi_ns - p.trfc_ns < longest_sequence_ns)
+      p.ctrl_phy_overhead_ns +
+      (ddr4_clocks_of(p, p.tras_ns) + ddr4_clocks_of(p, p.trc_ns) + ddr4_clocks_of(p, p.tfaw_ns) + ddr4_clocks_of(p, p.twr_ns) +
+       2.0 * p.trp_cycles + p.trcd_cycles + std::max(p.cl_cycles, p.cwl_cycles) + std::max(p.trrd_s_cycles, p.trrd_l_cycles) +
+       std::max(p.twtr_s_cycles, p.twtr_l_cycles) + p.trtp_cycles + ddr4_read_to_write_cycles(p) + data_cycles) *
+          p.tck_ns;
+  const double trfc_programmed_ns = ddr4_clocks_of(p, p.trfc_ns) * p.tck_ns;
+  if (p.refresh_enabled && p.trefi_ns - trfc_programmed_ns < longest_sequence_ns)
     fail_key(cfg, "ddr4_controller.trefi_ns",
-             "expected at least trfc_ns + " + number(longest_sequence_ns) +
-                 " ns (the gap between refreshes must hold the longest command sequence, a 4 KiB access), got '" +
-                 number(p.trefi_ns) + "'");
+             "expected at least " + number(trfc_programmed_ns + longest_sequence_ns) + " ns: tRFC (" + number(trfc_programmed_ns) +
+                 " ns in whole clocks) and the gap between refreshes that the longest command sequence needs (" +
+                 number(longest_sequence_ns) + " ns, a 4 KiB access), got '" + number(p.trefi_ns) + "'");
   return p;
 }
 

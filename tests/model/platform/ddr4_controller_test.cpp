@@ -111,8 +111,19 @@ TEST_CASE("DDR4 row conflict waits for tRAS since the last ACT", "[platform][ddr
     end = ns(self.read(row(2), 64).delay);  // issued at once: PRE must wait for tRAS
   });
   sc_core::sc_start();
-  // ACT1 at 28.125; PRE at 28.125 + 33 = 61.125; then (tRP + tRCD + CL + 4) tCK = 45.9375 -> 107.0625 ns
-  CHECK(end == test::approx_ns(ovh + P.tras_ns + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
+  // ACT1 at 28.125; PRE tRAS later, 33 ns programmed as 36 tCK = 33.75 ns: at 61.875; then
+  // (tRP + tRCD + CL + 4) tCK = 45.9375 -> 107.8125 ns
+  CHECK(end == test::approx_ns(ovh + 36 * tck + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 timings given in ns are programmed in whole clocks, rounded up", "[platform][ddr]") {
+  // JESD79-4: nCK = ceil(t / tCK). At tCK 0.9375 ns: tRAS 33 -> 36, tRC 47.06 -> 51, tRFC 350 -> 374;
+  // tFAW 30, tWR 15 and tREFI 7800 are whole already (32, 16, 8320).
+  CHECK(platform::ddr4_clocks_of(P, P.tras_ns) == 36);
+  CHECK(platform::ddr4_clocks_of(P, P.trc_ns) == 51);
+  CHECK(platform::ddr4_clocks_of(P, P.trfc_ns) == 374);
+  CHECK(platform::ddr4_clocks_of(P, P.tfaw_ns) == 32);
+  CHECK(platform::ddr4_clocks_of(P, P.twr_ns) == 16);
 }
 
 TEST_CASE("DDR4 tFAW delays the fifth ACT", "[platform][ddr]") {
@@ -129,15 +140,60 @@ TEST_CASE("DDR4 tFAW delays the fifth ACT", "[platform][ddr]") {
   for (int i = 0; i < 4; ++i) CHECK(end[static_cast<std::size_t>(i)] == test::approx_ns(60.0 + 4 * tck * i));
 }
 
+TEST_CASE("DDR4 tFAW also holds an ACT booked before four ACTs that come just after it", "[platform][ddr]") {
+  // Four reads to the four bank groups arrive at 100 ns: ACTs at 128.125 + 3.75 k (tRRD_S), k = 0..3.
+  // A fifth read to bank group 0 is booked afterwards but arrives at 93.875 ns, ready to ACT at 122.
+  // Those five ACTs would lie within 17.4 ns < tFAW (30 ns), so it goes tFAW after the first of the
+  // four: ACT at 158.125, data (tRCD + CL + 4) tCK later, 190 ns (it ended at 153.875 before).
+  double fifth = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    const sc_core::sc_time at(100, sc_core::SC_NS), early(93.875, sc_core::SC_NS);
+    for (int i = 0; i < 4; ++i) self.read(bank(i), 64, nullptr, at);
+    fifth = ns(self.read(bank(4), 64, nullptr, early).delay);
+  });
+  sc_core::sc_start();
+  CHECK(fifth == test::approx_ns(128.125 + P.tfaw_ns + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+}
+
 TEST_CASE("DDR4 refresh blocks every bank for tRFC", "[platform][ddr]") {
   double end = 0;
   ddr_bench b([&](test::test_initiator& self) {
     end = ns(self.read(bank(3), 64, nullptr, sc_core::sc_time(P.trefi_ns + 10, sc_core::SC_NS)).delay);
   });
   sc_core::sc_start();
-  // Arrives at tREFI + 10 ns; front end done at +38.1, inside the refresh [7800, 8150):
-  // ACT at 8150, data (tRCD + CL + 4) tCK later = 8181.875 ns.
-  CHECK(end == test::approx_ns(P.trefi_ns + P.trfc_ns + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  // Arrives at tREFI + 10 ns; front end done at +38.1, inside the refresh [7800, 8150.625) (tRFC
+  // 350 ns = 374 tCK): ACT at 8150.625, data (tRCD + CL + 4) tCK later = 8182.5 ns.
+  CHECK(end == test::approx_ns(P.trefi_ns + 374 * tck + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().refresh_stalls == 1);
+}
+
+TEST_CASE("DDR4 an access whose row cannot be precharged before a refresh waits for the refresh", "[platform][ddr]") {
+  // Arrives at 7740 ns: ACT at 7768.125, data would end at 7800.0, just in time, but REF needs the
+  // bank precharged tRP before it and PRE may come only tRAS (33.75 ns) after the ACT, at 7801.875.
+  // So it goes after the refresh: ACT at 8150.625, data (tRCD + CL + 4) tCK later = 8182.5 ns.
+  double end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    end = ns(self.read(row(1), 64, nullptr, sc_core::sc_time(7740, sc_core::SC_NS)).delay);
+  });
+  sc_core::sc_start();
+  CHECK(end == test::approx_ns(P.trefi_ns + 374 * tck + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().refresh_stalls == 1);
+}
+
+TEST_CASE("DDR4 a write whose recovery and precharge do not fit before a refresh goes after it", "[platform][ddr]") {
+  // A row hit written at 7754 ns would put its data on the bus from 7795.25 to 7799.0, before the
+  // refresh at 7800, but PRE must wait tWR (15 ns) after the data and REF another tRP: 7828.06.
+  // So it goes after the refresh, which closed the row: a miss, ACT at 8150.625, data
+  // (tRCD + CWL + 4) tCK later = 8181.5625 ns.
+  double end = 0;
+  std::vector<std::uint8_t> data(64, 0xab);
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(row(1), 64);
+    end = ns(self.write(row(1) + 64, data, nullptr, sc_core::sc_time(7754, sc_core::SC_NS)).delay);
+  });
+  sc_core::sc_start();
+  CHECK(end == test::approx_ns(P.trefi_ns + 374 * tck + (P.trcd_cycles + P.cwl_cycles + 4) * tck));
+  CHECK(b.ddr.stats().row_hits == 0);
   CHECK(b.ddr.stats().refresh_stalls == 1);
 }
 

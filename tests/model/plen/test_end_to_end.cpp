@@ -171,7 +171,9 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // 34129429 -> 34129428 (2026-12-23): the reads issue after the span's bounds, a cycle later.
     // 34129428 -> 34112623 (2026-12-23): the HP ports act on PL clock edges only, and the AFI
     // latency refitted to 2 + 3 cycles: every census read's round trip a cycle shorter.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34112623);
+    // 34112623 -> 34129428 (2026-12-23): the DDR4 controller precharges every bank tRP before a
+    // refresh, keeps tFAW against ACTs booked after the new one, and programs ns timings in whole tCK.
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34129428);
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its

@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4768.51, kRow2Ms = 740.80, kRow3Ms = 636.57, kRow4Ms = 640.06, kRow5Ms = 520.98,
-                 kRow6Ms = 333.97, kRow8Ms = 27.028;
+constexpr double kRow1Ms = 4771.26, kRow2Ms = 741.02, kRow3Ms = 636.82, kRow4Ms = 640.32, kRow5Ms = 521.20,
+                 kRow6Ms = 334.11, kRow8Ms = 27.028;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -110,8 +110,8 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 333.97 ms (-0.13 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
-    // gives 339.36 ms, +1.5 %; 2 + 2 329.18 ms, -1.6 %)
+    // model 334.11 ms (-0.09 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
+    // gives 339.54 ms, +1.5 %; 2 + 2 329.35 ms, -1.5 %)
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
@@ -119,7 +119,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 331.82 ms (+6.7 %): a prediction, nothing was fitted on this row
+    // model 331.95 ms (+6.7 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -129,13 +129,13 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
 // row's cycles are pinned. The rows' order of speed is checked against the neighbouring rows'
 // pinned figures, each of which its own test re-simulates.
 
-TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4769 ms, four times the paper's 1121 ms, the slowest row", "[paper][slow]") {
+TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms, the slowest row", "[paper][slow]") {
     const system::frame_outputs out = run_row("01_bs1pp_bs2pp_bs1ct.yaml");
     // paper 1121.25 ms; model +325 %: every candidate inside its target is a blocking m_axi read,
     // scheduled at HLS's 64 cycles (the modelled idle DDR answers in 18, 90 ns); the rolled loop
     // runs over those candidates only. The paper's first design needed ~7 cycles per candidate slot.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 953702428u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954252889u);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7095451677);
@@ -145,12 +145,12 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095451677), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102044938u, 953702428u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102931746u, 954252889u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
-    // model 740.80 ms (+1.9 %), a prediction. Pipelining the target loop makes HLS unroll the
+    // model 741.02 ms (+1.9 %), a prediction. Pipelining the target loop makes HLS unroll the
     // candidate loop inside it; the exit test of the next target waits for this target's flag
     // (Section 5.2: the dependency "increases ii"; early_termination_flag: strict), so II = the
     // iteration's 89 cycles (21 port slots + 64 + 4) instead of the port's 22 (docs/paper.md, row 2).
@@ -166,16 +166,16 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 439714315u, 148159285u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 439849456u, 148204525u);
 }
 
 TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // model 636.57 ms (+5.4 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
+    // model 636.82 ms (+5.4 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127314648u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127363546u);
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
@@ -183,47 +183,47 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457242585u, 127314648u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457282591u, 127363546u);
 }
 
 TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55 % slower than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.06 ms (+6.6 %), 0.55 % slower:
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.32 ms (+6.7 %), 0.55 % slower:
     // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
     // II 1 per one), and the span is run in iterations of two from its first candidate at a depth
     // of 64 + 1 + 4 (the second read's port slot): 1 + 69 + 2 (ceil(n / 2) - 1) + 3 cycles for n
     // candidates inside, row 3's 1 + 68 + (n - 1) + 3 for an even n and one more for an odd n. The
     // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128011976u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128064547u);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457242585u, 128011976u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457282591u, 128064547u);
 }
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 520.98 ms (-7.4 %), a prediction: two targets side by side, their candidate loops
+    // model 521.20 ms (-7.4 %), a prediction: two targets side by side, their candidate loops
     // merged into one loop of the constant bound M (HLS merges variable-bound loops only at equal
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104196026u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104240542u);
     CHECK(ms(out) == Approx(562.62).epsilon(0.10));
     CHECK(out.report["schedule"]["candidate_loop"]["trip_count"].get<std::string>() == "fixed");   // all M
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 440.5 ms, 22 % below the paper", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 440.8 ms, 22 % below the paper", "[paper][slow]") {
     // the hand-written alternative to the merged loop: one loop as long as the longer of the two
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
-    // target_span); 440.55 ms (-21.7 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
+    // target_span); 440.77 ms (-21.7 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88110808u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88154853u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
@@ -241,14 +241,14 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 289388084u, 104196026u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 289450484u, 104240542u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 146444409u, 66793018u);
+    check_worst_case_bound("06_combination.yaml", 146505285u, 66821948u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 145902294u, 66364265u);   // 331.82 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 145958454u, 66389225u);   // 331.95 ms at 200 MHz
 }

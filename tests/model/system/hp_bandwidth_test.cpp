@@ -16,9 +16,9 @@ using namespace plensim;
 namespace {
 const std::string kPlatformFile = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/zcu102.yaml";
 // HP0 + HP3 streaming 256 B reads at a 300 MHz PL clock, 16 in flight (bench_hp_bandwidth), pinned.
-constexpr double kHp0Hp3GbPerS = 9.38;
+constexpr double kHp0Hp3GbPerS = 9.44;
 // All four ports streaming 128 B reads at 300 MHz, 16 in flight, as a fraction of the DDR4 peak; pinned.
-constexpr double kFourPorts128BOfPeak = 0.707;
+constexpr double kFourPorts128BOfPeak = 0.704;
 
 // The platform file with its PL clock (and so the HP ports') at `pl_clock_mhz`.
 config::Config platform_at(double pl_clock_mhz) {
@@ -79,13 +79,13 @@ TEST_CASE("system: HP0 and HP3 streaming together are not held by one XPI", "[sy
 TEST_CASE("system: with no command waiting for the port's queue, 1024 B bursts on HP0 and HP3 move what 256 B bursts do", "[system][bandwidth]") {
   // 8 in flight = the read command queue's depth (facts §4), so no command is booked ahead of the
   // other port's earlier requests (docs/timing-model.md §8). 256 B bursts with 16 in flight move
-  // kHp0Hp3GbPerS (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.10, with 8 in flight:
+  // kHp0Hp3GbPerS (the HP0 + HP3 test above); 1024 B bursts with 16 in flight 8.09, with 8 in flight 9.41:
   const system::hp_stream_result r = stream({0, 3}, 1024, 300, 8);
   CHECK(r.aggregate_gb_per_s == Approx(kHp0Hp3GbPerS).epsilon(0.01));
   CHECK(r.ddr_row_hit_rate > 0.9);
 }
 
-TEST_CASE("system: four HP ports streaming 128 B reads reach 71 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
+TEST_CASE("system: four HP ports streaming 128 B reads reach 70 % of the DDR4 peak (board: about 75 %)", "[system][bandwidth]") {
   // 4 x 16 B x 300 MHz = 19.2 GB/s asked of a 17.07 GB/s DDR4-2133 bus; what the banks, tCCD_L,
   // refresh and the shared XPI4 let through is pinned. Facts §3 (Manev et al.): about 75 %, best
   // with 128-192 B bursts.
@@ -99,7 +99,7 @@ TEST_CASE("system: what holds four ports' 1024 B bursts below 128 B ones is tCCD
   // The address map puts the bank group above the column bits, so a 1024 B burst's 16 BL8 are in one
   // bank group, spaced tCCD_L (6 tCK) instead of tCCD_S (4 tCK). With the two equal, four ports with
   // 1024 B bursts (8 in flight: none booked ahead of its acceptance) pass the 128 B figure above
-  // (default timings: 10.99 GB/s against 12.26 for 128 B bursts, docs/timing-model.md §8).
+  // (default timings: 10.98 GB/s against 12.02 for 128 B bursts, docs/timing-model.md §8).
   config::Config platform = platform_at(300);
   platform.set("ddr4_controller.tccd_l_cycles", std::to_string(platform.get<int>("ddr4_controller.tccd_s_cycles")));
   const system::hp_stream_result r = stream_on(platform, {0, 1, 2, 3}, 1024, 8);

@@ -221,16 +221,17 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
 
 TEST_CASE("system: platform config: a refresh interval too short for the longest DDR command sequence is refused", "[system]") {
   // With tRFC = 350 ns, tREFI = 360 ns leaves 10 ns between refreshes; a request whose commands
-  // can never fit there would wait for ever. The longest sequence from zcu102.yaml's timings:
-  // overhead 28.125 + tRAS 33 + tRC 47.06 + tFAW 30 + tWR 15 + (tRP 15 + tRCD 15 + CL 15 + tRRD_L 6
-  // + tWTR_L 8 + tRTP 8 + tRTW 7) x 0.9375 + a 4 KiB access unaligned, 65 BL8s tCCD_L apart,
-  // (64 x 6 + 4) x 0.9375 = 363.75, = 586.31 ns.
+  // can never fit there would wait for ever. tRFC in whole clocks is 374 tCK = 350.625 ns. The
+  // longest sequence from zcu102.yaml's timings, each ns timing in whole clocks: overhead 28.125 +
+  // (tRAS 36 + tRC 51 + tFAW 32 + tWR 16 + tRP 15 twice (the conflict's PRE and the one before the
+  // REF) + tRCD 15 + CL 15 + tRRD_L 6 + tWTR_L 8 + tRTP 8 + tRTW 7 + a 4 KiB access unaligned,
+  // 65 BL8s tCCD_L apart, 64 x 6 + 4) x 0.9375 = 28.125 + 612 x 0.9375 = 601.875 ns; 952.5 ns in all.
   int line = 0;
   const std::string text = edited("  trefi_ns:", "ddr4_controller", "360", line);
   const Config cfg = Config::parse(text, kPlatformFile);
   CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
-                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least trfc_ns + 586.31") &&
-                        Catch::Contains("got '360'"));
+                    Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least 952.5 ns: tRFC (350.625") &&
+                        Catch::Contains("(601.875 ns, a 4 KiB access), got '360'"));
 }
 
 TEST_CASE("system: platform config: an invalid override in a design file names the design file", "[system]") {
