@@ -1,5 +1,6 @@
 #include "model/hls/loop.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace plensim::hls {
@@ -25,11 +26,19 @@ struct Walker {
             return loop.pipelined ? pipelined_loop_latency(trip, loop.iteration_latency_cycles, ii)
                                   : sequential_loop_latency(trip, loop.iteration_latency_cycles);
         }
+        // Unrolling an outer loop copies its body, inner loop included, U times; the copies of the
+        // inner loop run one after the other unless merged (UG1399 "Merging Loops"), so the unrolled
+        // iteration runs the inner loop once per original iteration it holds.
+        const std::int64_t original_trip = loop.trip.at(executions[level] - 1);
         std::int64_t cycles = 0;
         for (std::int64_t i = 0; i < trip; ++i) {
-            // +1 to enter and +1 to leave the inner loop on every outer iteration (UG1399).
-            cycles += loop.iteration_latency_cycles + run(level + 1) + 2;
-            result.transition_cycles += 2;
+            cycles += loop.iteration_latency_cycles;
+            const std::int64_t copies = std::min<std::int64_t>(loop.unroll_factor, original_trip - i * loop.unroll_factor);
+            for (std::int64_t k = 0; k < copies; ++k) {
+                // +1 to enter and +1 to leave the inner loop on every execution (UG1399).
+                cycles += run(level + 1) + 2;
+                result.transition_cycles += 2;
+            }
         }
         return cycles;
     }
@@ -79,6 +88,9 @@ std::int64_t function_interval_cycles(std::int64_t latency_cycles, bool pipeline
 bool flattens(const LoopNest& nest) {
     if (nest.flatten == Flatten::off || nest.shape == NestShape::imperfect) return false;
     if (nest.loops.size() < 2 || !nest.loops.back().pipelined) return false;
+    // An outer loop unrolled holds several copies of the inner loop: not a perfect nest.
+    for (std::size_t i = 0; i + 1 < nest.loops.size(); ++i)
+        if (nest.loops[i].unroll_factor > 1) return false;
     // Perfect: all bounds constant; semi-perfect: only the outermost bound may vary (UG1399).
     const std::size_t first_static = nest.shape == NestShape::perfect ? 0 : 1;
     for (std::size_t i = first_static; i < nest.loops.size(); ++i)

@@ -89,7 +89,11 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.preprocessing.lens_loop = loop(c, s + ".preprocessing.lens_loop", d.preprocessing.lens_loop, Unrolling::not_modelled);
     d.preprocessing.pixel_loop = loop(c, s + ".preprocessing.pixel_loop", d.preprocessing.pixel_loop, Unrolling::not_modelled);
     d.census.pixel_loop = loop(c, s + ".census.pixel_loop", d.census.pixel_loop, Unrolling::not_modelled);
-    d.census.line_buffer_partition = partition(c, s + ".census.line_buffer_partition", d.census.line_buffer_partition);
+    // The window's rows: one BRAM each (complete) or all in one (none). The model has no factor for
+    // a cyclic or block split of the rows, which HLS would need (UG1399 "array_partition").
+    d.census.line_buffer_partition = c.get_enum_or<PartitionType>(
+        s + ".census.line_buffer_partition", d.census.line_buffer_partition,
+        {{"none", PartitionType::none}, {"complete", PartitionType::complete}});
 
     const std::string bm = s + ".best_match";
     d.best_match.census_storage = c.get_enum_or<CensusStorage>(bm + ".census_storage", d.best_match.census_storage,
@@ -125,6 +129,8 @@ PlenDesign plen_design_from_config(const Config& c) {
         d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
     });
     if (c.has(bm + ".buffer_slices")) d.best_match.buffer_slices_origin = c.origin(bm + ".buffer_slices").to_string();
+    if (c.has(bm + ".buffer_partition_positions_factor"))
+        d.best_match.buffer_partition_positions_factor_origin = c.origin(bm + ".buffer_partition_positions_factor").to_string();
     d.best_match.buffer_partition = partition(c, bm + ".buffer_partition", d.best_match.buffer_partition);
     d.best_match.buffer_partition_slices_factor_auto = auto_or(c, bm + ".buffer_partition_slices_factor", "an integer from 1 to 65536", [&] {
         d.best_match.buffer_partition_slices_factor = c.get_or<int>(

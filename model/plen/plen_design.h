@@ -84,6 +84,7 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // of buffer_partition_slices_factor (resolved per frame, frame_context).
     bool buffer_slices_auto = false;
     std::string buffer_slices_origin;                // "file:line" of the value, for errors found per frame
+    std::string buffer_partition_positions_factor_origin;   // likewise
     // array_partition of the 2-D buffer [slice][position]: one factor per dimension.
     PartitionType buffer_partition = PartitionType::cyclic;
     int buffer_partition_slices_factor = 1;

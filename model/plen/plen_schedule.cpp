@@ -1,6 +1,7 @@
 #include "model/plen/plen_schedule.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -74,23 +75,58 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
     const BestMatchDesign& d = design.best_match;
     if (d.buffer_partition == PartitionType::complete)   // registers: every access has its own
         return {"census_buffer", static_cast<int>(candidates.size()), static_cast<int>(std::max<std::size_t>(1, candidates.size()))};
-    // A reference pixel in the middle of the buffer; the candidates' offsets along and across slices.
-    const int base_slice = d.buffer_slices / 2, base_pos = slice_length / 2;
-    std::map<int, int> per_bank;
+    // The candidates' offsets along and across slices.
+    std::vector<std::pair<int, int>> offsets;
+    int across_spread = 0;
     for (const Candidate& c : candidates) {
         const int along = design.scan == ScanOrder::row_major ? c.dy : c.dx;
         const int across = design.scan == ScanOrder::row_major ? c.dx : c.dy;
-        const int slice = ((base_slice + along) % d.buffer_slices + d.buffer_slices) % d.buffer_slices;
-        // Cyclic banks follow the index modulo the factor, as HLS's analysis of "p + offset" does, so
-        // the offset itself decides (a slice shorter than the candidates' spread must not pile them
-        // onto its end). Block banks depend on where the pixel lies: the middle, clamped to the slice.
-        const int fp = d.buffer_partition_positions_factor;
-        const int pos = d.buffer_partition == PartitionType::cyclic ? ((base_pos + across) % fp + fp) % fp
-                                                                    : std::clamp(base_pos + across, 0, slice_length - 1);
-        ++per_bank[census_buffer_bank(d, slice_length, slice, pos)];
+        offsets.emplace_back(along, across);
+        across_spread = std::max(across_spread, std::abs(across));
     }
+    const int fp = d.buffer_partition_positions_factor;
+    std::vector<int> per_bank(static_cast<std::size_t>(census_buffer_banks(d, slice_length)), 0);
+    // The busiest bank's accesses for a reference pixel at (base_slice, base_pos).
+    auto busiest_at = [&](int base_slice, int base_pos) {
+        int busiest = 0;
+        std::vector<int> touched;
+        for (const auto& [along, across] : offsets) {
+            const int slice = ((base_slice + along) % d.buffer_slices + d.buffer_slices) % d.buffer_slices;
+            // Cyclic banks follow the index modulo the factor, as HLS's analysis of "p + offset" does,
+            // so the offset itself decides (a slice shorter than the candidates' spread must not pile
+            // them onto its end). Block banks depend on where the pixel lies, clamped to the slice.
+            const int pos = d.buffer_partition == PartitionType::cyclic ? ((base_pos + across) % fp + fp) % fp
+                                                                        : std::clamp(base_pos + across, 0, slice_length - 1);
+            int& n = per_bank[static_cast<std::size_t>(census_buffer_bank(d, slice_length, slice, pos))];
+            if (n == 0) touched.push_back(static_cast<int>(&n - per_bank.data()));
+            busiest = std::max(busiest, ++n);
+        }
+        for (int b : touched) per_bank[static_cast<std::size_t>(b)] = 0;
+        return busiest;
+    };
     int busiest = 0;
-    for (const auto& [bank, n] : per_bank) busiest = std::max(busiest, n);
+    if (d.buffer_partition != PartitionType::block) {
+        // Banks that follow the offsets (cyclic) or one bank (none): any reference pixel will do.
+        busiest = busiest_at(d.buffer_slices / 2, slice_length / 2);
+    } else {
+        // Block banks depend on where the reference pixel lies, and a static II must hold for every
+        // pixel: every base slice, and the base positions at which some candidate enters another
+        // block (near the first, the middle and the last block boundary; the pattern between them
+        // repeats), with the clamped ends of the slice.
+        const int block_positions = (slice_length + fp - 1) / fp;
+        std::vector<int> positions;
+        for (int k : {1, fp / 2, fp - 1})
+            for (const auto& offset : offsets) positions.push_back(k * block_positions - offset.second);
+        for (int p = 0; p <= across_spread; ++p) {
+            positions.push_back(p);
+            positions.push_back(slice_length - 1 - p);
+        }
+        std::sort(positions.begin(), positions.end());
+        positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+        for (int base_slice = 0; base_slice < d.buffer_slices; ++base_slice)
+            for (int base_pos : positions)
+                if (base_pos >= 0 && base_pos < slice_length) busiest = std::max(busiest, busiest_at(base_slice, base_pos));
+    }
     // Expressed as the busiest bank's accesses over one bank's ports.
     return {"census_buffer", busiest, bram_ports};
 }
@@ -143,15 +179,15 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     // Static analysis as HLS does it: the worst access group over every target.
     hls::MemoryUse worst{"census_buffer", 0, ports};
     int worst_ii = 0;
-    for (const TargetPlan& tp : plan.targets)
-        for (int first = 0; first < m; first += unroll) {
-            const hls::MemoryUse use = memory_for(first, unroll, tp);
-            const int ii = hls::memory_bound_ii(use);
-            if (ii > worst_ii) {
-                worst_ii = ii;
-                worst = use;
-            }
+    auto keep_worst = [](hls::MemoryUse& kept, int& kept_ii, const hls::MemoryUse& use) {
+        const int ii = hls::memory_bound_ii(use);
+        if (ii > kept_ii) {
+            kept_ii = ii;
+            kept = use;
         }
+    };
+    for (const TargetPlan& tp : plan.targets)
+        for (int first = 0; first < m; first += unroll) keep_worst(worst, worst_ii, memory_for(first, unroll, tp));
     // The Hamming distances of the unrolled candidates, their minimum and the running minimum:
     // ceil_log2(U + 1) compare levels after the population count, chained with it within clock
     // cycles as HLS chains operators (model/hls/adder.h).
@@ -165,10 +201,29 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     // merges loops of variable bounds only at equal trip counts (UG1399 loop_merge), so the loop it
     // merges has the constant bound M (`fixed`, Table 3's BS2bc Spatial); over the targets' spans
     // it is one loop written over the U_t targets, as long as their longest span.
-    s.target_unroll = std::max(1, design.best_match.target_loop.unroll_factor);
+    // A factor at or above the number of targets unrolls the loop fully (UG1399 "pragma HLS unroll").
+    const int targets = std::max(1, static_cast<int>(plan.targets.size()));
+    s.target_unroll = std::clamp(design.best_match.target_loop.unroll_factor, 1, targets);
     s.candidate_trip_spans_target = !bm.target_loop.pipelined && bm.candidate_trip_count == CandidateTripCount::target_span;
+    // The U_t targets' accesses of one iteration share the ports: one m_axi port or one lens buffer
+    // takes their sum; in the census buffer each access goes to the bank its offset gives, so the
+    // busiest bank over the U_t targets' candidates together decides.
     hls::MemoryUse shared = worst;
-    shared.accesses_per_iteration *= s.target_unroll;
+    if (ddr || lens_buffer || s.target_unroll == 1) {
+        shared.accesses_per_iteration *= s.target_unroll;
+    } else {
+        int shared_ii = 0;
+        shared = {"census_buffer", 0, ports};
+        for (std::size_t t0 = 0; t0 < plan.targets.size(); t0 += static_cast<std::size_t>(s.target_unroll))
+            for (int first = 0; first < m; first += unroll) {
+                std::vector<Candidate> together;
+                for (std::size_t t = t0; t < std::min(plan.targets.size(), t0 + static_cast<std::size_t>(s.target_unroll)); ++t) {
+                    const std::vector<Candidate>& c = plan.targets[t].candidates;
+                    together.insert(together.end(), c.begin() + first, c.begin() + std::min(m, first + unroll));
+                }
+                keep_worst(shared, shared_ii, census_buffer_use(design, together, slice_length_px, ports));
+            }
+    }
     hls::IIConstraints cand;
     cand.memories.push_back(design.best_match.target_loop.pipelined ? worst : shared);
     cand.recurrences.push_back({"running minimum", ops.compare_cycles, 1});
@@ -199,8 +254,12 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
             {"early-termination flag before the next target (strict)", static_cast<int>(target_depth), bm.early_termination_distance});
     s.target = pipelined_loop(bm.target_loop, target_depth, tgt, /*accesses_in_body=*/false);
     if (ddr && s.target.pipelined && !flag_holds_next_target)
+        // The iterations started within one iteration's depth, U_t targets each, and no more than
+        // the loop has after the first.
         s.targets_in_flight_at_stop =
-            ((s.target.depth_cycles + s.target.ii.ii - 1) / s.target.ii.ii - 1) * s.target_unroll;   // U_t an iteration
+            std::min<std::int64_t>((s.target.depth_cycles + s.target.ii.ii - 1) / s.target.ii.ii - 1,
+                                   hls::unrolled_trip(targets, s.target_unroll) - 1) *
+            s.target_unroll;
 
     // BS1bc: the reference code and its validity are fetched before the search.
     const int validity_latency = bm.validity_lut_in_bram ? bram : read_latency;

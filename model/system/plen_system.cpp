@@ -317,7 +317,9 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         const std::int64_t stage_latency[4] = {
             sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.latency(pixels),
             sch.census.latency(pixels), pixels * plen::best_match_pixel_cycles(sch, worst), sch.depth.latency(pixels)};
-        const std::int64_t fill[4] = {sch.pixel_classify.depth_cycles, sch.census.depth_cycles,
+        // The pre-processing stage runs the lens grid before its first pixel, so its fill holds both.
+        const std::int64_t fill[4] = {sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.depth_cycles,
+                                      sch.census.depth_cycles,
                                       plen::best_match_pixel_cycles(sch, worst), sch.depth.depth_cycles};
         std::int64_t slowest = 0, estimate = 0;
         for (int i = 0; i < 4; ++i)

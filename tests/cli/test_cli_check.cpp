@@ -26,7 +26,7 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     // the final design's target loop keeps its fixed trip count (docs/plen-module.md)
     CHECK(r.out.find("early termination predicated: all 18 targets per searched pixel, flag overlapped\n") != std::string::npos);
     // the HLS-style estimate a run of the final design reports (README, docs/paper.md: 6.82e6)
-    CHECK(r.out.find("HLS-style estimate 6815773 cycles = 34.079 ms at 200 MHz") != std::string::npos);
+    CHECK(r.out.find("HLS-style estimate 6816404 cycles = 34.082 ms at 200 MHz") != std::string::npos);
     CHECK(std::filesystem::is_empty(work));   // nothing written
 }
 
@@ -57,6 +57,27 @@ TEST_CASE("plensim check of a design that does not fit the device is the run's o
     CHECK(r.err.find("the device has 1824") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(r.out.empty());
+}
+
+TEST_CASE("plensim check refuses more census-buffer banks along a slice than the slice has positions", "[cli][check]") {
+    // The final design scans the 512 x 512 scene by columns: a slice has 512 positions, so 1000
+    // banks along it would leave 488 without a word.
+    const test::TempDir tmp("check_positions_factor", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.best_match.buffer_partition_positions_factor=1000");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("key 'plen_module.best_match.buffer_partition_positions_factor': expected at most the 512 positions "
+                     "of a slice of this frame, got '1000'") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
+TEST_CASE("plensim check refuses a cyclic or block line-buffer partition, which would need a factor", "[cli][check]") {
+    const test::TempDir tmp("check_line_buffer", "plensim_check_");
+    for (const char* type : {"cyclic", "block"}) {
+        const test::RunResult r = run_plensim(tmp, std::string("check --set plen_module.census.line_buffer_partition=") + type);
+        CHECK(r.status == 2);
+        CHECK(r.err.find("key 'plen_module.census.line_buffer_partition': expected one of 'none', 'complete', got '" +
+                         std::string(type) + "'") != std::string::npos);
+    }
 }
 
 namespace {

@@ -26,6 +26,12 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 constexpr double kRow1Ms = 4771.26, kRow2Ms = 741.02, kRow3Ms = 636.82, kRow4Ms = 640.32, kRow5Ms = 521.20,
                  kRow6Ms = 334.11, kRow8Ms = 27.028;
 
+// The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
+// times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
+// 620 lenses before the first pixel (depth 12 + 619 at II 1), the pixel loop's depth 6, the census
+// loop's 4 and the depth loop's 19.
+constexpr std::int64_t kPixels = 512 * 512, kOtherStagesFillCycles = 12 + 619 + 6 + 4 + 19;
+
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
 // HLS-style estimate of the same trip counts: the stages never get a read's data before the cycle
@@ -61,15 +67,16 @@ TEST_CASE("Memory_Opt. with an early-terminating target loop takes 16.42 ms, 40 
     const system::frame_outputs out = run_row("08_memory_opt.yaml", {"plen_module.best_match.early_termination=exit"});
     // The loop leaves at the stop: 7.33 targets per searched pixel on the embedded scene instead of 18
     CHECK(ms(out) == Approx(16.417).epsilon(0.001));
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 6815773);   // the same worst case
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 26 * kPixels + kOtherStagesFillCycles);   // the same worst case
 }
 
 TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6.72e6 clocks", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
     const double hls = out.report["hls_estimate_cycles"].get<double>();
     CHECK(hls == Approx(6.72e6).epsilon(0.25));
-    // 6815773 clocks, +1.4 %: the target loop at II 1 with the Hamming tree and compares chained
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 6815773);
+    // 6816404 clocks, +1.4 %: the target loop at II 1 with the Hamming tree and compares chained,
+    // 26 cycles a pixel (the reference fetch, the loop's entry and exit, 18 targets at II 1 of depth 4)
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 26 * kPixels + kOtherStagesFillCycles);
 }
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
@@ -138,12 +145,12 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms,
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954252889u);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 7095451677);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 27067 * kPixels + kOtherStagesFillCycles);   // 7095452308
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
-    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095451677), as the DDR
+    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095452308), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
     check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102931746u, 954252889u);   // the measured run above
 }
@@ -162,7 +169,7 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
     CHECK(ms(out) > kRow3Ms);
     // a pixel: the 65-cycle reference fetch, the loop's entry and exit, 18 targets at II 89:
     // 1669 cycles x 262144 pixels (paper 1.34e9)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 437518365);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1669 * kPixels + kOtherStagesFillCycles);
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
@@ -179,7 +186,7 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kOtherStagesFillCycles);
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
@@ -198,7 +205,7 @@ TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128064547u);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 456392733);   // paper 1.85e9; = row 3's
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kOtherStagesFillCycles);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
@@ -227,7 +234,7 @@ TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 440.8 ms, 22 %
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 288882717);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1102 * kPixels + kOtherStagesFillCycles);
     CHECK(ms(out) < kRow5Ms);   // faster than the merged loop of constant bound
 }
 
@@ -237,7 +244,7 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
     // each with the four reads in the port's cycles 0-3, no bounds to take) after the 65-cycle
     // reference fetch and the loop's entry and exit, 1093 cycles x 262144 pixels; the paper's
     // figure would need the port to serve the two targets' reads at twice its rate (docs/paper.md, row 5)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 286523421);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1093 * kPixels + kOtherStagesFillCycles);
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {

@@ -332,3 +332,83 @@ TEST_CASE("Candidates unrolled into a pipelined target loop form no loop and hav
     s.design.best_match.candidate_trip_count = CandidateTripCount::target_span;
     CHECK_FALSE(s.schedule().candidate_trip_spans_target);
 }
+
+TEST_CASE("A target-loop unroll factor above the number of targets unrolls the loop fully, as that number does", "[plen_schedule]") {
+    // UG1399 "pragma HLS unroll": a factor at or above the trip count is a full unroll. The R5-like
+    // plan has 18 targets: factors 18, 19 and 100 give one iteration of 18 targets, whose reads all
+    // go through the one m_axi port, and no target is in flight at a stop (there is no next iteration).
+    Setup s = census_in_ddr({true, 0, 18});
+    REQUIRE(s.plan.targets.size() == 18);
+    const StageSchedule full = s.schedule();
+    for (int factor : {19, 100}) {
+        s.design.best_match.target_loop.unroll_factor = factor;
+        const StageSchedule over = s.schedule();
+        CHECK(over.target_unroll == 18);
+        CHECK(over.target.ii.ii == full.target.ii.ii);
+        CHECK(over.target.depth_cycles == full.target.depth_cycles);
+        CHECK(over.targets_in_flight_at_stop == 0);
+    }
+}
+
+namespace {
+
+// A census buffer of 4 slices of 8 positions, row-major, the target loop pipelined with the tree
+// Hamming (its recurrence allows II 1), and a hand-made plan of `targets` with M candidates each.
+StageSchedule banked_schedule(PartitionType partition, int slices_factor, int positions_factor, int target_unroll,
+                              const std::vector<std::vector<Candidate>>& targets) {
+    Setup s;
+    s.design.best_match.census_storage = CensusStorage::bram;
+    s.design.best_match.target_loop = {true, 0, target_unroll};
+    s.design.best_match.hamming = hls::AdderStructure::balanced_tree;
+    s.design.best_match.buffer_slices = 4;
+    s.design.best_match.buffer_partition = partition;
+    s.design.best_match.buffer_partition_slices_factor = slices_factor;
+    s.design.best_match.buffer_partition_positions_factor = positions_factor;
+    s.plan.targets.clear();
+    for (const std::vector<Candidate>& c : targets) {
+        TargetPlan t;
+        t.candidates = c;
+        s.plan.targets.push_back(t);
+    }
+    s.plan.candidates_per_target = static_cast<int>(targets.front().size());
+    return derive_schedule(s.design, s.ops, s.plan, 8);
+}
+
+Candidate at(int dx, int dy) {
+    Candidate c;
+    c.dx = dx;
+    c.dy = dy;
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("Two targets side by side on a banked census buffer load each bank with their own candidates only", "[plen_schedule]") {
+    // Cyclic 2 x 2 banks, row-major (a slice is a row): bank = (row mod 2, column mod 2). Target A's
+    // candidates (0, 0) and (2, 0) share a bank, target B's (1, 1) and (3, 1) share the diagonal one.
+    // Side by side the busiest bank still holds 2 accesses, which its 2 ports take in one cycle: II 1
+    // (adding the two targets' 2 accesses up, as for one m_axi port, would give 4 / 2 = II 2).
+    const StageSchedule sch =
+        banked_schedule(PartitionType::cyclic, 2, 2, 2, {{at(0, 0), at(2, 0)}, {at(1, 1), at(3, 1)}});
+    CHECK(sch.target.ii.ii == 1);
+    CHECK(sch.target.ii.bound != hls::IIBound::memory_ports);
+}
+
+TEST_CASE("Two targets side by side whose candidates meet in one bank share its ports", "[plen_schedule]") {
+    // Both targets' candidates (0, 0), (2, 0) and (0, 2), (2, 2) lie in bank (0, 0): 4 accesses on
+    // 2 ports, II 2.
+    const StageSchedule sch =
+        banked_schedule(PartitionType::cyclic, 2, 2, 2, {{at(0, 0), at(2, 0)}, {at(0, 2), at(2, 2)}});
+    CHECK(sch.target.ii.ii == 2);
+    CHECK(sch.target.ii.bound == hls::IIBound::memory_ports);
+}
+
+TEST_CASE("Block banks are analysed at every reference position: the II holds where the candidates bunch", "[plen_schedule]") {
+    // Block banks of 4 positions along a row of 8 (positions factor 2, one slice block): candidates
+    // at dx -1, 0, +1. A reference pixel at position 4 puts them in banks 0, 1, 1 (2 accesses at
+    // most, II 1); at position 1 all three lie in bank 0: 3 accesses on 2 ports, II 2, which the
+    // static schedule must hold for every pixel.
+    const StageSchedule sch = banked_schedule(PartitionType::block, 1, 2, 1, {{at(-1, 0), at(0, 0), at(1, 0)}});
+    CHECK(sch.target.ii.ii == 2);
+    CHECK(sch.target.ii.bound == hls::IIBound::memory_ports);
+}
