@@ -84,9 +84,13 @@ BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, co
             c.positions_factor = fp;
             c.banks = fs * fp;
             c.buffer_slices = trial.best_match.buffer_slices;
-            c.pixel_cycles = best_match_pixel_cycles(derive_schedule(trial, ops, plan, slice_length), worst);
             c.bram18k = other_bram18k + platform::bram18k_of(bram_params_of(census_buffer_spec(trial, slice_length)));
             c.fits = bram18k_budget == 0 || c.bram18k <= bram18k_budget;
+            // A banking that does not fit loses to one that does, and to one of fewer BRAM_18K when
+            // neither fits, whatever its schedule: only the others are scheduled (block banks take
+            // the longest to analyse).
+            if (best && !c.fits && (best->fits || c.bram18k > best->bram18k)) continue;
+            c.pixel_cycles = best_match_pixel_cycles(derive_schedule(trial, ops, plan, slice_length), worst);
             if (!best || better_banking(c, *best)) best = c;
         }
     }

@@ -1,7 +1,6 @@
 #include "model/plen/plen_schedule.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -77,19 +76,19 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         return {"census_buffer", static_cast<int>(candidates.size()), static_cast<int>(std::max<std::size_t>(1, candidates.size()))};
     // The candidates' offsets along and across slices.
     std::vector<std::pair<int, int>> offsets;
-    int across_spread = 0;
     for (const Candidate& c : candidates) {
         const int along = design.scan == ScanOrder::row_major ? c.dy : c.dx;
         const int across = design.scan == ScanOrder::row_major ? c.dx : c.dy;
         offsets.emplace_back(along, across);
-        across_spread = std::max(across_spread, std::abs(across));
     }
     const int fp = d.buffer_partition_positions_factor;
     std::vector<int> per_bank(static_cast<std::size_t>(census_buffer_banks(d, slice_length)), 0);
     // The busiest bank's accesses for a reference pixel at (base_slice, base_pos).
+    std::vector<int> touched;
+    touched.reserve(offsets.size());
     auto busiest_at = [&](int base_slice, int base_pos) {
         int busiest = 0;
-        std::vector<int> touched;
+        touched.clear();
         for (const auto& [along, across] : offsets) {
             const int slice = ((base_slice + along) % d.buffer_slices + d.buffer_slices) % d.buffer_slices;
             // Cyclic banks follow the index modulo the factor, as HLS's analysis of "p + offset" does,
@@ -97,8 +96,9 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
             // them onto its end). Block banks depend on where the pixel lies, clamped to the slice.
             const int pos = d.buffer_partition == PartitionType::cyclic ? ((base_pos + across) % fp + fp) % fp
                                                                         : std::clamp(base_pos + across, 0, slice_length - 1);
-            int& n = per_bank[static_cast<std::size_t>(census_buffer_bank(d, slice_length, slice, pos))];
-            if (n == 0) touched.push_back(static_cast<int>(&n - per_bank.data()));
+            const int bank = census_buffer_bank(d, slice_length, slice, pos);
+            int& n = per_bank[static_cast<std::size_t>(bank)];
+            if (n == 0) touched.push_back(bank);
             busiest = std::max(busiest, ++n);
         }
         for (int b : touched) per_bank[static_cast<std::size_t>(b)] = 0;
@@ -112,20 +112,47 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         // Block banks depend on where the reference pixel lies, and a static II must hold for every
         // pixel: every base slice, and the base positions at which some candidate enters another
         // block (near the first, the middle and the last block boundary; the pattern between them
-        // repeats), with the clamped ends of the slice.
+        // repeats). Only positions whose candidates all lie inside the slice count: near its ends
+        // the candidates beyond it are outside the frame and never read, and clamping them onto the
+        // end would pile them into one bank. A slice shorter than the candidates' spread keeps the
+        // middle pixel, clamped.
+        int lowest = 0, highest = 0;
+        for (const auto& offset : offsets) {
+            lowest = std::min(lowest, offset.second);
+            highest = std::max(highest, offset.second);
+        }
+        const int first_inside = -lowest, last_inside = slice_length - 1 - highest;
         const int block_positions = (slice_length + fp - 1) / fp;
         std::vector<int> positions;
-        for (int k : {1, fp / 2, fp - 1})
-            for (const auto& offset : offsets) positions.push_back(k * block_positions - offset.second);
-        for (int p = 0; p <= across_spread; ++p) {
-            positions.push_back(p);
-            positions.push_back(slice_length - 1 - p);
+        if (first_inside > last_inside) positions.push_back(slice_length / 2);
+        else {
+            positions.push_back(first_inside);
+            for (int k : {1, fp / 2, fp - 1})
+                for (const auto& offset : offsets) {
+                    const int p = k * block_positions - offset.second;
+                    if (p >= first_inside && p <= last_inside) positions.push_back(p);
+                }
         }
         std::sort(positions.begin(), positions.end());
         positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
-        for (int base_slice = 0; base_slice < d.buffer_slices; ++base_slice)
-            for (int base_pos : positions)
-                if (base_pos >= 0 && base_pos < slice_length) busiest = std::max(busiest, busiest_at(base_slice, base_pos));
+        // Along the slices likewise: a candidate enters another block of slices at a multiple of
+        // the block's slices, or where the circular buffer wraps; every slice where that is fewer.
+        const int fs = d.buffer_partition_slices_factor;
+        const int block_slices = (d.buffer_slices + fs - 1) / fs;
+        std::vector<int> slices;
+        for (int k : {0, 1, fs / 2, fs - 1, fs})
+            for (const auto& offset : offsets)
+                slices.push_back(((k * block_slices - offset.first) % d.buffer_slices + d.buffer_slices) % d.buffer_slices);
+        for (const auto& offset : offsets)
+            slices.push_back(((d.buffer_slices - offset.first) % d.buffer_slices + d.buffer_slices) % d.buffer_slices);
+        std::sort(slices.begin(), slices.end());
+        slices.erase(std::unique(slices.begin(), slices.end()), slices.end());
+        if (static_cast<int>(slices.size()) >= d.buffer_slices) {
+            slices.resize(static_cast<std::size_t>(d.buffer_slices));
+            for (int i = 0; i < d.buffer_slices; ++i) slices[static_cast<std::size_t>(i)] = i;
+        }
+        for (int base_slice : slices)
+            for (int base_pos : positions) busiest = std::max(busiest, busiest_at(base_slice, base_pos));
     }
     // Expressed as the busiest bank's accesses over one bank's ports.
     return {"census_buffer", busiest, bram_ports};

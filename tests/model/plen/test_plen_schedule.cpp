@@ -412,3 +412,13 @@ TEST_CASE("Block banks are analysed at every reference position: the II holds wh
     CHECK(sch.target.ii.ii == 2);
     CHECK(sch.target.ii.bound == hls::IIBound::memory_ports);
 }
+
+TEST_CASE("Block banks: candidates beyond the slice's end are never read, so they do not pile into its end bank", "[plen_schedule]") {
+    // Blocks of one position (positions factor 8 on a row of 8): candidates at dx -2, -1, 0 always
+    // lie in three banks when all are inside the row (reference at positions 2 to 7): II 1. A
+    // reference at position 0 would clamp all three onto position 0, but there two of them are
+    // outside the frame and disabled, so that position does not bind the II.
+    const StageSchedule sch = banked_schedule(PartitionType::block, 1, 8, 1, {{at(-2, 0), at(-1, 0), at(0, 0)}});
+    CHECK(sch.target.ii.ii == 1);
+    CHECK(sch.target.ii.bound != hls::IIBound::memory_ports);
+}
