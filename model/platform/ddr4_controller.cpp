@@ -21,7 +21,10 @@ sc_time times(const sc_time& t, std::uint64_t k) { return sc_time::from_value(t.
 bool before_act(const sc_time& v, const auto& x) { return v < x.t; }
 bool act_before(const auto& x, const sc_time& v) { return x.t < v; }
 constexpr std::uint64_t page_bytes = 4096;  // backing-store granule (not a DRAM page)
-constexpr std::size_t kHistoryEntries = 64; // recent ACTs / write ends kept for the spacing rules
+// The booked reads are pruned (those whose tRTW has passed) once this many have gathered: reads are
+// most requests. No list is capped: under temporal decoupling an entry dropped for room could still
+// lie ahead of a request booked later, whose spacing rules would then skip it.
+constexpr std::size_t kReadPruneBatch = 128;
 }
 
 ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params params)
@@ -166,7 +169,6 @@ void ddr4_controller::record_act(const sc_time& t, unsigned group) {
   acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t, before_act<timed_group>), timed_group{t, group});
   const sc_time horizon = sc_core::sc_time_stamp();
   while (acts_.size() > 8 && acts_.front().t + t_.tfaw < horizon) acts_.erase(acts_.begin());
-  if (acts_.size() > kHistoryEntries) acts_.erase(acts_.begin(), acts_.end() - kHistoryEntries);
 }
 
 void ddr4_controller::record_write(const sc_time& column, const sc_time& data_end, unsigned group) {
@@ -174,16 +176,14 @@ void ddr4_controller::record_write(const sc_time& column, const sc_time& data_en
   writes_last_end_ = std::max(writes_last_end_, data_end);
   const sc_time horizon = sc_core::sc_time_stamp();
   std::erase_if(writes_, [&](const booked_write& w) { return w.data_end + t_.wtr_max < horizon; });
-  if (writes_.size() > kHistoryEntries) writes_.erase(writes_.begin());
 }
 
 void ddr4_controller::record_read(const sc_time& first_column, const sc_time& last_column, unsigned group) {
   reads_.push_back({first_column, last_column, group});
   reads_last_column_ = std::max(reads_last_column_, last_column);
-  if (reads_.size() < 2 * kHistoryEntries) return;   // prune in batches: reads are most requests
+  if (reads_.size() < kReadPruneBatch) return;
   const sc_time horizon = sc_core::sc_time_stamp();
   std::erase_if(reads_, [&](const booked_read& r) { return r.last_column + t_.rtw < horizon; });
-  if (reads_.size() > kHistoryEntries) reads_.erase(reads_.begin(), reads_.end() - kHistoryEntries);
 }
 
 sc_time ddr4_controller::column_ready(sc_time t, unsigned group, std::uint64_t bursts, bool write) const {

@@ -155,6 +155,28 @@ TEST_CASE("DDR4 tFAW also holds an ACT booked before four ACTs that come just af
   CHECK(fifth == test::approx_ns(128.125 + P.tfaw_ns + (P.trcd_cycles + P.cl_cycles + 4) * tck));
 }
 
+TEST_CASE("DDR4 tFAW holds against ACTs booked long ahead, however many are booked after them", "[platform][ddr]") {
+  // As the test above, 100 us later: four ACTs at 100028.125 + 3.75 k ns. Then 64 reads booked
+  // further ahead (101 to 164 us, one ACT each, in banks 5 to 15), before the fifth read, to bank
+  // 4, arrives at 99993.875 ns (a controller queue of 128 entries, so that the reads booked ahead
+  // leave it room). The controller forgets an ACT only once its tFAW window lies behind simulated
+  // time (still 0 here), not to make room, so the fifth ACT still goes tFAW after the first of the
+  // four: 100058.125, its data (tRCD + CL + 4) tCK later, 100090 ns.
+  platform::ddr4_params deep_queue;
+  deep_queue.queue_depth = 128;
+  double fifth = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    const sc_core::sc_time at(100000, sc_core::SC_NS), early(99993.875, sc_core::SC_NS);
+    for (int i = 0; i < 4; ++i) self.read(bank(i), 64, nullptr, at);
+    for (int k = 0; k < 64; ++k)
+      self.read(row(static_cast<std::uint64_t>(k) + 1) + bank(static_cast<std::uint64_t>(5 + k % 11)), 64, nullptr,
+                sc_core::sc_time(101000 + 1000 * k, sc_core::SC_NS));
+    fifth = ns(self.read(bank(4), 64, nullptr, early).delay);
+  }, deep_queue);
+  sc_core::sc_start();
+  CHECK(fifth == test::approx_ns(100028.125 + P.tfaw_ns + (P.trcd_cycles + P.cl_cycles + 4) * tck));
+}
+
 TEST_CASE("DDR4 refresh blocks every bank for tRFC", "[platform][ddr]") {
   double end = 0;
   ddr_bench b([&](test::test_initiator& self) {
