@@ -25,8 +25,9 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
         if (p < 0 || p > 3) throw InputError("plen_module: HP port " + std::to_string(p) + " does not exist (HP0..HP3)");
         if (!m_axi[static_cast<std::size_t>(p)]) {
             m_axi[static_cast<std::size_t>(p)] = std::make_unique<m_axi_socket>(("m_axi_hp" + std::to_string(p)).c_str());
-            outstanding_[static_cast<std::size_t>(p)] =
-                std::make_unique<axi::slot_pool>(static_cast<std::size_t>(design.memory.max_outstanding));
+            for (auto* pools : {&read_outstanding_, &write_outstanding_})
+                (*pools)[static_cast<std::size_t>(p)] =
+                    std::make_unique<axi::slot_pool>(static_cast<std::size_t>(design.memory.max_outstanding));
         }
     }
     control_.interrupt(interrupt);
@@ -151,7 +152,7 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
         gp.set_streaming_width(static_cast<unsigned>(b.bytes));
         // The adapter issues a burst once one of its outstanding slots is free, at the next PL clock
         // edge its address channel has free (a slot freed by a completion between edges waits).
-        axi::slot_pool& slots = *outstanding_[static_cast<std::size_t>(hp_port)];
+        axi::slot_pool& slots = *(command == tlm::TLM_READ_COMMAND ? read_outstanding_ : write_outstanding_)[static_cast<std::size_t>(hp_port)];
         const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));
         const sc_core::sc_time& period = frame_.clock;
         const sc_core::sc_time edge = axi::edge_at_or_after(slot.start, period);

@@ -78,8 +78,9 @@ private:
     std::string result_buffer_;
 
     frame_context frame_;
-    // HLS m_axi adapter: at most `max_outstanding` bursts in flight per port (num_read/write_outstanding).
-    std::array<std::unique_ptr<axi::slot_pool>, 4> outstanding_;
+    // HLS m_axi adapter: at most `max_outstanding` reads and, apart from them, `max_outstanding`
+    // writes in flight per port (num_read_outstanding, num_write_outstanding: two limits, UG1399).
+    std::array<std::unique_ptr<axi::slot_pool>, 4> read_outstanding_, write_outstanding_;
     // Its address channels: one AR (AW) handshake per PL cycle, on the clock's edges.
     std::array<axi::reservation_calendar, 4> read_address_, write_address_;
     axi::payload_pool payloads_;   // the m_axi bursts' payloads, reused across bursts

@@ -446,7 +446,6 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     }
     out.golden_equal = census_equal && depth_equal && matches_equal;
 
-    const double clock_mhz = design.clock_mhz;
     const zcu102_stats ps = top.platform.stats();
     const sc_core::sc_time active = f.last_write_done - drv.start_written_at;
     const double active_s = active.to_seconds();
@@ -560,7 +559,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     std::snprintf(line, sizeof line, "design            %s\n", design.name.c_str());
     t << line;
     std::snprintf(line, sizeof line, "execution time    %.3f ms  (%llu cycles at %.0f MHz, AXI Timer)   %.1f fps\n",
-                  drv.execution_time_ms, static_cast<unsigned long long>(drv.timer_cycles), clock_mhz,
+                  drv.execution_time_ms, static_cast<unsigned long long>(drv.timer_cycles),
+                  top.driver.params().timer_clock_mhz,   // the timer's clock, which need not be the PL's
                   r["fps"].get<double>());
     t << line;
     std::snprintf(line, sizeof line, "BRAM_18K          %llu of %u\n", static_cast<unsigned long long>(top.plen.bram18k()),

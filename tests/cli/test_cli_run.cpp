@@ -215,6 +215,19 @@ TEST_CASE("A transaction trace below the warning size runs without a warning", "
     CHECK(r.err.empty());   // 0.2 MB against the default 1 GiB
 }
 
+TEST_CASE("report.txt gives the AXI Timer's count at the timer's own clock", "[cli][run]") {
+    // The timer clocked at 100 MHz counts half the cycles the PL's 200 MHz would, and the line says so.
+    const Small s("timerclock");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set axi_timer.clock_mhz=100 --out " + quoted(s.tmp / "out"));
+    REQUIRE(r.status == 0);
+    const nlohmann::json report = report_of(s.tmp / "out");
+    const auto cycles = report["execution_cycles"].get<std::uint64_t>();
+    std::string expected = std::to_string(cycles);   // appended, not "(" + ...: GCC 12 -Wrestrict false positive
+    expected.append(" cycles at 100 MHz, AXI Timer)");
+    CHECK(read_file(s.tmp / "out/report.txt").find(expected) != std::string::npos);
+    CHECK(report["execution_time_ms"].get<double>() == Approx(static_cast<double>(cycles) / 100e3));
+}
+
 TEST_CASE("A design file that does not include the platform is refused in one line that says so", "[cli][run]") {
     const Small s("noplatform");
     test::write_file(s.tmp / "design.yaml", "plen_module:\n  name: no platform\n");

@@ -85,34 +85,33 @@ TEST_CASE("imperfect nest does not flatten and pays body cycles", "[hls]") {
     CHECK(loop_nest_latency(nest).latency_cycles == 76);
 }
 
-TEST_CASE("an unrolled outer loop runs its copies of the inner loop one after the other", "[hls]") {
-    // UG1399: unrolling copies the body, inner loop included; unmerged copies run in sequence.
-    // Outer trip 4, unroll 2: 2 iterations of 2 copies; inner: 3 sequential iterations of 1 cycle,
-    // + 1 entry + 1 exit = 5 each -> 4 x 5 = 20 cycles, as without the unrolling.
+namespace {
+// An outer loop of `trip` iterations unrolled by `unroll` around a rolled inner loop of 3
+// iterations of 1 cycle (5 cycles an execution with its entry and exit).
+LoopNest unrolled_outer_over_rolled_inner(std::int64_t trip, int unroll) {
     Loop outer;
     outer.name = "outer";
-    outer.trip = 4;
-    outer.unroll_factor = 2;
+    outer.trip = trip;
+    outer.unroll_factor = unroll;
     Loop inner;
     inner.name = "inner";
     inner.trip = 3;
     inner.iteration_latency_cycles = 1;
-    const auto result = loop_nest_latency({{outer, inner}});
+    return {{outer, inner}};
+}
+}  // namespace
+
+TEST_CASE("an unrolled outer loop runs its copies of the inner loop one after the other", "[hls]") {
+    // UG1399: unrolling copies the body, inner loop included; unmerged copies run in sequence.
+    // Outer trip 4, unroll 2: 2 iterations of 2 copies of 5 cycles -> 4 x 5 = 20, as without unrolling.
+    const auto result = loop_nest_latency(unrolled_outer_over_rolled_inner(4, 2));
     CHECK(result.latency_cycles == 20);
     CHECK(result.transition_cycles == 8);
 }
 
 TEST_CASE("an unrolled outer loop with a remainder runs only the copies it has left", "[hls]") {
     // Outer trip 5, unroll 2: iterations of 2, 2 and 1 copies, 5 inner executions of 5 cycles = 25.
-    Loop outer;
-    outer.name = "outer";
-    outer.trip = 5;
-    outer.unroll_factor = 2;
-    Loop inner;
-    inner.name = "inner";
-    inner.trip = 3;
-    inner.iteration_latency_cycles = 1;
-    CHECK(loop_nest_latency({{outer, inner}}).latency_cycles == 25);
+    CHECK(loop_nest_latency(unrolled_outer_over_rolled_inner(5, 2)).latency_cycles == 25);
 }
 
 TEST_CASE("a perfect nest whose outer loop is unrolled does not flatten", "[hls]") {
