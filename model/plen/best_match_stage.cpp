@@ -36,17 +36,28 @@ PixelWork charged_trips(const PixelWork& w, const PlenDesign& design, std::size_
     return design.worst_case_trip_counts || predicated_search ? every_target_searched(plan_targets, w) : w;
 }
 
-// The targets whose census codes may be read: the visited ones and, past an early stop, the rest
-// of the stopping target's own iteration and the targets the pipelined target loop had started
-// before the flag was known; ddr_reads issues only the reads scheduled before the flag. A later
-// predicated-off target issues no read.
+// The targets a search that stops early still runs: the whole iteration of U_t targets side by
+// side in which it stops (the loop leaves, or the flag is known, only after it), within the plan.
+PixelWork whole_iterations(const PixelWork& w, const StageSchedule& s, std::size_t plan_targets) {
+    PixelWork r = w;
+    if (w.stop == StopReason::no_match_at_shorter) {
+        const std::int64_t u = s.target_unroll;
+        r.targets_visited = static_cast<std::uint8_t>(
+            std::min<std::int64_t>(static_cast<std::int64_t>(plan_targets), (w.targets_visited + u - 1) / u * u));
+    }
+    return r;
+}
+
+// The targets whose census codes may be read: those of the iterations run and, past an early
+// stop, the targets the pipelined target loop had started before the flag was known; ddr_reads
+// issues only the reads scheduled before the flag. A later predicated-off target issues no read.
 PixelWork read_trips(const PixelWork& w, const PixelWork& timed, const PlenDesign& design, const StageSchedule& s,
                      std::size_t plan_targets) {
     if (design.worst_case_trip_counts) return timed;
-    PixelWork r = w;
+    PixelWork r = whole_iterations(w, s, plan_targets);
     if (w.stop == StopReason::no_match_at_shorter && s.targets_in_flight_at_stop > 0)
         r.targets_visited = static_cast<std::uint8_t>(std::min<std::int64_t>(
-            static_cast<std::int64_t>(plan_targets), w.targets_visited + s.target_unroll - 1 + s.targets_in_flight_at_stop));
+            static_cast<std::int64_t>(plan_targets), r.targets_visited + s.targets_in_flight_at_stop));
     return r;
 }
 
@@ -142,7 +153,8 @@ std::uint64_t best_match_stage::candidate_iterations(int x, int y, const PixelWo
 
 std::uint64_t best_match_stage::on_chip_span_savings(int x, int y, const PixelWork& w, const PixelWork& timed) {
     if (!f_.schedule.candidate_trip_spans_target || w.stop == StopReason::invalid_pixel) return 0;
-    return candidate_iterations(x, y, timed);
+    // The iteration a search stops in runs as long as the longest span of its U_t targets.
+    return candidate_iterations(x, y, whole_iterations(timed, f_.schedule, f_.plan.targets.size()));
 }
 
 best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const PixelWork& work, int compared_targets,
@@ -330,9 +342,12 @@ void best_match_stage::run() {
                 // With m_axi reads in flight the memories must see requests in time order (and forget
                 // finished ones), so the stage catches up with the kernel before each pixel's reads.
                 catch_up();
-                // The search waits only for the data of the targets it compares.
+                // The search waits only for the data of the targets it compares: those of the
+                // iterations it runs, the one it stops in whole.
                 reads = ddr_reads(x, y, read_trips(w, timed, f_.design, f_.schedule, f_.plan.targets.size()),
-                                  f_.design.worst_case_trip_counts ? timed.targets_visited : w.targets_visited,
+                                  f_.design.worst_case_trip_counts
+                                      ? timed.targets_visited
+                                      : whole_iterations(w, f_.schedule, f_.plan.targets.size()).targets_visited,
                                   sc_core::sc_time_stamp());
                 stall += reads.stall_cycles;
             } else {

@@ -23,7 +23,7 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4771.26, kRow2Ms = 741.02, kRow3Ms = 636.82, kRow4Ms = 640.32, kRow5Ms = 521.20,
+constexpr double kRow1Ms = 4771.26, kRow2Ms = 741.02, kRow3Ms = 636.82, kRow4Ms = 640.32, kRow5Ms = 521.54,
                  kRow6Ms = 334.11, kRow8Ms = 27.028;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
@@ -214,23 +214,27 @@ TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, abo
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 521.20 ms (-7.4 %), a prediction: two targets side by side, their candidate loops
+    // model 521.54 ms (-7.3 %), a prediction: two targets side by side, their candidate loops
     // merged into one loop of the constant bound M (HLS merges variable-bound loops only at equal
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104240542u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104307939u);
+    // Census reads: the 13630686 candidates inside the targets the searches visit (rows 1, 3 and
+    // 4 read the same), and 387113 more of the second target of each iteration a search stops in
+    // after an odd number of targets (after 9, 11 or 13: the iteration runs both targets)
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == 13630686u + 387113u);
     CHECK(ms(out) == Approx(562.62).epsilon(0.10));
     CHECK(out.report["schedule"]["candidate_loop"]["trip_count"].get<std::string>() == "fixed");   // all M
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 440.8 ms, 22 % below the paper", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 443.6 ms, 21 % below the paper", "[paper][slow]") {
     // the hand-written alternative to the merged loop: one loop as long as the longer of the two
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
-    // target_span); 440.77 ms (-21.7 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
+    // target_span); 443.56 ms (-21.2 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88154853u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88712141u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
@@ -248,7 +252,7 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 289450484u, 104240542u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 289450484u, 104307939u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
