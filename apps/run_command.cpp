@@ -4,6 +4,7 @@
 #include "apps/commands.h"
 #include "apps/config_dir.h"
 #include "apps/frame_input.h"
+#include "apps/runtime/memory_budget.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "model/config/config.h"
@@ -32,16 +33,6 @@ void check_distinct_outputs(const std::string& out_dir, const std::string& vcd, 
                 throw InputError(std::string(option) + " '" + path + "' is the run's own " + name + "; give it another name");
 }
 
-// Bytes as a user reads them: "1.0 GiB", "96.0 MiB", "512 kiB".
-std::string bytes_text(std::uint64_t bytes) {
-    char text[32];
-    const double b = static_cast<double>(bytes);
-    if (bytes >= (std::uint64_t{1} << 30)) std::snprintf(text, sizeof text, "%.1f GiB", b / double(1 << 30));
-    else if (bytes >= (std::uint64_t{1} << 20)) std::snprintf(text, sizeof text, "%.1f MiB", b / double(1 << 20));
-    else std::snprintf(text, sizeof text, "%.0f kiB", b / 1024.0);
-    return text;
-}
-
 // A DDR-census design records one transaction per census read: its trace grows to gigabytes, and
 // without this line the user learns it only when the disk (or, under a limit, memory) is full.
 std::string trace_growth_warning(const std::string& path, const trace::trace_growth& g) {
@@ -51,12 +42,12 @@ std::string trace_growth_warning(const std::string& path, const trace::trace_gro
         std::snprintf(text, sizeof text,
                       "plensim: warning: %s: the %llu trace events --trace-tx-limit keeps in memory until the run ends "
                       "have passed %s (at %.3f ms of simulated time); a smaller limit holds less\n",
-                      path.c_str(), static_cast<unsigned long long>(g.events), bytes_text(g.bytes).c_str(), simulated_ms);
+                      path.c_str(), static_cast<unsigned long long>(g.events), runtime::memory_size_text(g.bytes).c_str(), simulated_ms);
     else
         std::snprintf(text, sizeof text,
                       "plensim: warning: %s: the transaction trace has passed %s (%llu events by %.3f ms of simulated "
                       "time) and goes on growing; --trace-tx-limit N keeps the first N events\n",
-                      path.c_str(), bytes_text(g.bytes).c_str(), static_cast<unsigned long long>(g.events), simulated_ms);
+                      path.c_str(), runtime::memory_size_text(g.bytes).c_str(), static_cast<unsigned long long>(g.events), simulated_ms);
     return text;
 }
 

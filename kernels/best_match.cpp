@@ -1,6 +1,7 @@
 #include "kernels/best_match.h"
 
 #include "kernels/aligned_allocator.h"
+#include "kernels/positive_mod.h"
 
 #include <algorithm>
 #include <array>
@@ -369,8 +370,6 @@ struct FastData {
     std::vector<std::int32_t> row_first_run;
     bool usable = false;
 };
-
-int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
 // Byte planes and labels of a frame: `store` holds the four planes (code bytes 0-7, 8-15, 16-23,
 // label); it is resized to plane_elements(f) * 4 bytes plus 64 bytes of alignment slack. The codes are filled per row afterwards

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "kernels/errors.h"
+#include "kernels/positive_mod.h"
 
 namespace plensim {
 namespace {
@@ -16,8 +17,6 @@ constexpr LatticeCoord kDirections[6] = {{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {0, -
 constexpr double kBaseAngleToleranceRad = 10.0 * std::numbers::pi / 180.0;
 constexpr double kBaseLengthTolerance = 0.1;   // lens units
 constexpr double kTypeOffsetTolerance = 0.25;  // lens units
-
-int positive_mod(int v, int m) { return ((v % m) + m) % m; }
 
 }  // namespace
 

@@ -88,7 +88,8 @@ std::string memory_size_text(std::uint64_t bytes) {
     const double mib = static_cast<double>(bytes) / (kKiB * kKiB);
     char text[32];
     if (mib >= 1024.0) std::snprintf(text, sizeof text, "%.1f GiB", mib / 1024.0);
-    else std::snprintf(text, sizeof text, "%.0f MiB", mib);
+    else if (mib >= 1.0) std::snprintf(text, sizeof text, "%.0f MiB", mib);
+    else std::snprintf(text, sizeof text, "%.0f kiB", static_cast<double>(bytes) / kKiB);
     return text;
 }
 

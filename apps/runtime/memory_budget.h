@@ -15,7 +15,7 @@ namespace plensim::runtime {
 // nullopt when none can be read.
 std::optional<std::uint64_t> available_memory_bytes();
 
-// "1.3 GiB", "250 MiB": a size for messages.
+// "1.3 GiB", "250 MiB", "977 kiB": a size for messages.
 std::string memory_size_text(std::uint64_t bytes);
 
 }  // namespace plensim::runtime

@@ -263,7 +263,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
 
   sc_time t0 = slot.start + t_.overhead;
   row_outcome outcome{};
-  sc_time first_cmd, act, col, data_start;
+  sc_time first_cmd, act, col, data_start, last_col, own_pre_ok;
   bool pushed_by_refresh = false;
   for (;;) {
     const sc_time t = skip_refresh(t0);
@@ -298,10 +298,12 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
     // The whole command sequence must fit before the next refresh starts, and so must the
     // precharge after it: REF needs every bank idle tRP (JESD79-4). The epoch is t's, not the first
     // command's: a conflict's PRE that waits past a refresh start would otherwise run during tRFC.
-    const sc_time last_column = col + times(ccd_l, bursts - 1);
+    // PRE: a read's tRTP after its last column command (its data may still be on the bus), a
+    // write's tWR after its last data.
+    last_col = col + times(ccd_l, bursts - 1);
+    own_pre_ok = write ? end + t_.twr : last_col + t_.trtp;
     const sc_time row_opened = do_act ? act : b.last_act;
-    const sc_time precharged = std::max({refreshed ? SC_ZERO_TIME : b.pre_ok, write ? end + t_.twr : last_column + t_.trtp,
-                                         row_opened + tras}) + trp;
+    const sc_time precharged = std::max({refreshed ? SC_ZERO_TIME : b.pre_ok, own_pre_ok, row_opened + tras}) + trp;
     const sc_time next_refresh = times(t_.trefi, refresh_epoch(t) + 1);
     if (!p_.refresh_enabled || (end <= next_refresh && precharged <= next_refresh)) break;
     t0 = next_refresh;
@@ -310,7 +312,6 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   for (std::uint64_t k = 0; k < bursts; ++k) data_bus_.book(data_start + times(ccd_l, k), burst_time);
   group_columns_[group].book(col, times(ccd_l, bursts));
   const sc_time end = data_start + data_time;
-  const sc_time last_col = col + times(ccd_l, bursts - 1);
   if (traced_) book_open_row_trace(d.bank, outcome, d.row, first_cmd, act, end, b.last_act);
   if (outcome != row_outcome::hit) {
     record_act(act, group);
@@ -320,9 +321,7 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   b.open_row = d.row;
   b.refresh_epoch = std::max(b.refresh_epoch, refresh_epoch(first_cmd));
   b.next_col = std::max(b.next_col, last_col + ccd_l);
-  // PRE: a read's tRTP after its last column command (its data may still be on the bus), a
-  // write's tWR after its last data.
-  b.pre_ok = std::max(b.pre_ok, write ? end + t_.twr : last_col + t_.trtp);
+  b.pre_ok = std::max(b.pre_ok, own_pre_ok);
   if (write)
     record_write(col, end, group);
   else

@@ -1,9 +1,10 @@
 #include "model/plen/plen_schedule.h"
 
 #include <algorithm>
-#include <map>
+#include <numeric>
 #include <sstream>
 
+#include "kernels/positive_mod.h"
 #include "model/hls/loop.h"
 
 
@@ -20,6 +21,12 @@ LoopTiming pipelined_loop(const LoopSchedule& sched, std::int64_t body_cycles, h
     c.target_ii = sched.target_ii;
     t.ii = sched.pipelined ? hls::derive_ii(c) : hls::IIResult{};
     return t;
+}
+
+// Sorted, each value once.
+void sort_unique(std::vector<int>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 }  // namespace
@@ -90,11 +97,11 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         int busiest = 0;
         touched.clear();
         for (const auto& [along, across] : offsets) {
-            const int slice = ((base_slice + along) % d.buffer_slices + d.buffer_slices) % d.buffer_slices;
+            const int slice = positive_mod(base_slice + along, d.buffer_slices);
             // Cyclic banks follow the index modulo the factor, as HLS's analysis of "p + offset" does,
             // so the offset itself decides (a slice shorter than the candidates' spread must not pile
             // them onto its end). Block banks depend on where the pixel lies, clamped to the slice.
-            const int pos = d.buffer_partition == PartitionType::cyclic ? ((base_pos + across) % fp + fp) % fp
+            const int pos = d.buffer_partition == PartitionType::cyclic ? positive_mod(base_pos + across, fp)
                                                                         : std::clamp(base_pos + across, 0, slice_length - 1);
             const int bank = census_buffer_bank(d, slice_length, slice, pos);
             int& n = per_bank[static_cast<std::size_t>(bank)];
@@ -133,8 +140,7 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
                     if (p >= first_inside && p <= last_inside) positions.push_back(p);
                 }
         }
-        std::sort(positions.begin(), positions.end());
-        positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+        sort_unique(positions);
         // Along the slices likewise: a candidate enters another block of slices at a multiple of
         // the block's slices, or where the circular buffer wraps; every slice where that is fewer.
         const int fs = d.buffer_partition_slices_factor;
@@ -142,14 +148,12 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         std::vector<int> slices;
         for (int k : {0, 1, fs / 2, fs - 1, fs})
             for (const auto& offset : offsets)
-                slices.push_back(((k * block_slices - offset.first) % d.buffer_slices + d.buffer_slices) % d.buffer_slices);
-        for (const auto& offset : offsets)
-            slices.push_back(((d.buffer_slices - offset.first) % d.buffer_slices + d.buffer_slices) % d.buffer_slices);
-        std::sort(slices.begin(), slices.end());
-        slices.erase(std::unique(slices.begin(), slices.end()), slices.end());
+                slices.push_back(positive_mod(k * block_slices - offset.first, d.buffer_slices));
+        for (const auto& offset : offsets) slices.push_back(positive_mod(d.buffer_slices - offset.first, d.buffer_slices));
+        sort_unique(slices);
         if (static_cast<int>(slices.size()) >= d.buffer_slices) {
             slices.resize(static_cast<std::size_t>(d.buffer_slices));
-            for (int i = 0; i < d.buffer_slices; ++i) slices[static_cast<std::size_t>(i)] = i;
+            std::iota(slices.begin(), slices.end(), 0);
         }
         for (int base_slice : slices)
             for (int base_pos : positions) busiest = std::max(busiest, busiest_at(base_slice, base_pos));
