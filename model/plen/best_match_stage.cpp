@@ -157,8 +157,25 @@ std::uint64_t best_match_stage::on_chip_span_savings(int x, int y, const PixelWo
     return candidate_iterations(x, y, whole_iterations(timed, f_.schedule, f_.plan.targets.size()));
 }
 
+std::uint64_t best_match_stage::reference_read(int x, int y, const sc_core::sc_time& pixel_start) {
+    // BS1bc: the pixel loop reads the reference pixel's code (and the label beside it, its
+    // validity) first, in the pixel's first cycle; HLS scheduled its use the m_axi latency later.
+    const int code_bytes = f_.census_code_bytes();
+    const int slice = f_.row_major() ? y : x, pos = f_.row_major() ? x : y;
+    const std::uint64_t addr = f_.census_addr + (static_cast<std::uint64_t>(slice) * f_.slice_length() + pos) * code_bytes;
+    std::uint8_t word[8];
+    const sc_core::sc_time done = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, word,
+                                                      static_cast<std::uint64_t>(code_bytes), pixel_start);
+    ++f_.best_match_stats.transactions;
+    f_.best_match_stats.bytes += static_cast<std::uint64_t>(code_bytes);
+    const sc_core::sc_time scheduled =
+        pixel_start + f_.clock * static_cast<double>(f_.ops.maxi_assumed_latency_cycles);
+    return done > scheduled ? f_.cycles(done - scheduled) : 0;
+}
+
 best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const PixelWork& work, int compared_targets,
-                                                          const sc_core::sc_time& pixel_start) {
+                                                          const sc_core::sc_time& pixel_start,
+                                                          std::uint64_t reference_stall_cycles) {
     const StageSchedule& s = f_.schedule;
     const int code_bytes = f_.census_code_bytes();
     const std::uint64_t sched_latency = static_cast<std::uint64_t>(f_.ops.maxi_assumed_latency_cycles);
@@ -168,6 +185,7 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     const std::int64_t trip = std::max<std::int64_t>(1, s.candidate_trip);
     const int targets = work.targets_visited;
     pixel_reads r;
+    r.stall_cycles = reference_stall_cycles;   // the in-order pipeline issues the rest that much later
     r.skipped_cycles = candidate_iterations(x, y, work);
 
     // Past an early stop the loop ends when the stopping target's flag is known, its depth after
@@ -215,9 +233,13 @@ sc_core::sc_time best_match_stage::fetch_targets(int lens, int targets, const sc
     const int code_bytes = f_.census_code_bytes();
     const double r = g.valid_radius_px;
     sc_core::sc_time done = start;
-    for (int t = 0; t < targets; ++t) {
-        const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
-        const int tl = g.lens_index({ref.lattice.a + tp.target.offset.a, ref.lattice.b + tp.target.offset.b});
+    // The reference micro-image first (the pixels' own codes), then the targets'.
+    for (int t = -1; t < targets; ++t) {
+        int tl = lens;
+        if (t >= 0) {
+            const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
+            tl = g.lens_index({ref.lattice.a + tp.target.offset.a, ref.lattice.b + tp.target.offset.b});
+        }
         if (tl < 0) continue;
         const Vec2 c = g.lenses[static_cast<std::size_t>(tl)].centre_px;
         // The valid disc's bounding box, clipped to the frame; slice-major codes in DDR.
@@ -338,17 +360,24 @@ void best_match_stage::run() {
             }
             const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
             pixel_reads reads;
-            if (from_ddr && w.stop != StopReason::invalid_pixel) {
+            if (from_ddr) {
                 // With m_axi reads in flight the memories must see requests in time order (and forget
                 // finished ones), so the stage catches up with the kernel before each pixel's reads.
                 catch_up();
-                // The search waits only for the data of the targets it compares: those of the
-                // iterations it runs, the one it stops in whole.
-                reads = ddr_reads(x, y, read_trips(w, timed, f_.design, f_.schedule, f_.plan.targets.size()),
-                                  f_.design.worst_case_trip_counts
-                                      ? timed.targets_visited
-                                      : whole_iterations(w, f_.schedule, f_.plan.targets.size()).targets_visited,
-                                  sc_core::sc_time_stamp());
+                const sc_core::sc_time pixel_start = sc_core::sc_time_stamp();
+                // Every pixel reads its own code first: an invalid one learns so from its label.
+                const std::uint64_t reference_stall = reference_read(x, y, pixel_start);
+                if (timed.stop == StopReason::invalid_pixel) {
+                    reads.stall_cycles = reference_stall;
+                } else {
+                    // The search waits only for the data of the targets it compares: those of the
+                    // iterations it runs, the one it stops in whole.
+                    reads = ddr_reads(x, y, read_trips(w, timed, f_.design, f_.schedule, f_.plan.targets.size()),
+                                      f_.design.worst_case_trip_counts
+                                          ? timed.targets_visited
+                                          : whole_iterations(w, f_.schedule, f_.plan.targets.size()).targets_visited,
+                                      pixel_start, reference_stall);
+                }
                 stall += reads.stall_cycles;
             } else {
                 reads.skipped_cycles = on_chip_span_savings(x, y, w, timed);

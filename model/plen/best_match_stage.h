@@ -26,8 +26,8 @@ public:
 private:
     void run();
     void run_by_lens();   // census_storage = lens_buffer: lens by lens, after fetching its targets
-    // Fetches the census codes of the target micro-images of `lens` (bounding rows, one burst per
-    // row) from DDR; returns when the last burst arrives.
+    // Fetches the census codes of the micro-image of `lens` and of its `targets` target micro-images
+    // (bounding rows, one burst per row) from DDR; returns when the last burst arrives.
     sc_core::sc_time fetch_targets(int lens, int targets, const sc_core::sc_time& start);
     // The DDR census reads of one reference pixel, issued in their scheduled cycles: those of
     // `work`'s targets; the stage waits for the data of the first `compared_targets` only (the
@@ -44,7 +44,12 @@ private:
     // The same saving for a searched pixel whose codes are on chip (the DDR path takes it in
     // ddr_reads): only a loop over the targets' spans has one there.
     std::uint64_t on_chip_span_savings(int x, int y, const PixelWork& w, const PixelWork& timed);
-    pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start);
+    // The read of the reference pixel's own code (its label is its validity), issued at the pixel's
+    // start; returns the cycles its data comes later than HLS scheduled.
+    std::uint64_t reference_read(int x, int y, const sc_core::sc_time& pixel_start);
+    // The candidates' reads, each `reference_stall_cycles` after its scheduled cycle.
+    pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start,
+                          std::uint64_t reference_stall_cycles);
     frame_context& f_;
     const sc_core::sc_event& start_;
     // Per pixel, filled by candidate_iterations and read by ddr_reads:

@@ -14,6 +14,7 @@
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
 #include "model/config/config.h"
+#include "model/plen/plen_design.h"
 #include "model/system/plen_system.h"
 #include "tests/support/vcd_reader.h"
 
@@ -173,7 +174,9 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // latency refitted to 2 + 3 cycles: every census read's round trip a cycle shorter.
     // 34112623 -> 34129428 (2026-12-23): the DDR4 controller precharges every bank tRP before a
     // refresh, keeps tFAW against ACTs booked after the new one, and programs ns timings in whole tCK.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34129428);
+    // 34129428 -> 34136023 (2026-12-24): every pixel issues the m_axi read of its own code (and label)
+    // before the search; until then its scheduled latency was charged with no DDR read.
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34136023);
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
@@ -187,7 +190,8 @@ TEST_CASE("Baseline design runs a target's candidate loop over the candidates in
     REQUIRE(sch["candidate_loop"]["trip_count"].get<std::string>() == "target_span");
     REQUIRE(sch["candidate_loop"]["depth_cycles"].get<std::uint64_t>() == 68);
     REQUIRE(sch["target_loop"]["depth_cycles"].get<std::uint64_t>() == 1 + m * 68 + 2 + 1);
-    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == compared);
+    // every pixel reads its own code (its label is its validity), every candidate inside its target one more
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == searched + invalid + compared);
     // A searched pixel: the reference fetch (64 + 1) and the target loop's entry and exit (2), then
     // each target's static iteration; an invalid one its validity test (64 + 1). The loop runs only
     // the span of candidates inside the target and gives back 68 cycles for each candidate outside
@@ -252,7 +256,7 @@ TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outsid
     REQUIRE(sch["candidate_loop"]["trip_count"].get<std::string>() == "fixed");
     REQUIRE(target_depth == m * 68 + 2 + 1);
     REQUIRE(sch["candidate_loop"]["skipped_iteration_cycles"].get<std::uint64_t>() == 1);
-    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == compared);
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == searched + invalid + compared);
     // The rolled loop's state machine gives back 68 - 1 cycles for each candidate outside its
     // target: it tests the membership (1 cycle) and skips the read and the Hamming.
     const std::uint64_t every_read = searched * (65 + 2) + invalid * 65 + visited * target_depth;
@@ -336,11 +340,10 @@ TEST_CASE("An unknown early_termination_flag is a one-line error naming the key 
 TEST_CASE("A predicated target loop with the strict flag reads no census codes for the targets after the stop", "[end_to_end]") {
     const system::frame_outputs out = run("../paper/06_combination.yaml", {"plen_module.best_match.early_termination=predicated",
                                                                          "plen_module.best_match.early_termination_flag=strict"});
-    // codes in DDR, one m_axi read per compared candidate: a target starts once the flag before it
-    // is known, so only the targets the search visited read
-    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() ==
-          out.report["depth"]["work"]["candidates_compared_total"].get<std::uint64_t>());
-    const auto searched = out.report["depth"]["work"]["pixels_searched"].get<std::uint64_t>();
+    // codes in DDR, one m_axi read per pixel (its own code) and per compared candidate: a target
+    // starts once the flag before it is known, so only the targets the search visited read
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == searched + invalid + compared);
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() == searched * 18);
     CHECK_FALSE(out.report["schedule"]["target_loop"].contains("targets_in_flight_at_stop"));
 }
@@ -350,15 +353,16 @@ TEST_CASE("With the overlapped flag the targets started before a stop is known h
     // Combination on the small scene: M = 16 reads a target, depth 64 + 15 + 4 = 83, II 16, so
     // ceil(83 / 16) - 1 = 5 targets have started when the stopping target's flag is known, 83 cycles
     // after it started. The first four have issued their 16 reads (cycles 16-79 after it), the fifth
-    // its first three (80-82): at most 67 reads more than the compared candidates for each pixel
-    // the flag stops.
+    // its first three (80-82): at most 67 reads more than the compared candidates (and every
+    // pixel's own code) for each pixel the flag stops.
     REQUIRE(out.report["schedule"]["target_loop"]["depth_cycles"].get<int>() == 83);
     REQUIRE(out.report["schedule"]["target_loop"]["targets_in_flight_at_stop"].get<int>() == 5);
     const auto reads = out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>();
-    const auto compared = out.report["depth"]["work"]["candidates_compared_total"].get<std::uint64_t>();
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
+    const std::uint64_t needed = searched + invalid + compared;
     const auto stops = out.report["depth"]["work"]["stop_reasons"]["no_match_at_shorter"].get<std::uint64_t>();
-    CHECK(reads > compared);
-    CHECK(reads - compared <= stops * (4 * 16 + 3));
+    CHECK(reads > needed);
+    CHECK(reads - needed <= stops * (4 * 16 + 3));
     CHECK(out.golden_equal);   // their compares are disabled: the depth map does not change
 }
 
@@ -594,6 +598,36 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     // 496743 single reads of the DDR variant (the pinned baseline above)
     CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 94160046);
+}
+
+TEST_CASE("A per-lens census buffer bursts in the lens's own micro-image and every target's, a burst a row", "[end_to_end]") {
+    // With worst-case trip counts every lens fetches all the plan's targets: one burst per row of
+    // the valid disc's bounding box (clipped to the frame) of the lens itself (its pixels' own
+    // codes) and of each of its targets that lies in the frame.
+    const std::vector<std::string> design_keys = {"plen_module.best_match.census_storage=lens_buffer",
+                                                  "plen_module.worst_case_trip_counts=true"};
+    const system::frame_outputs out = run("baseline.yaml", design_keys);
+    config::Config cfg = config::Config::load(design("baseline.yaml"));
+    const system::frame_inputs in = small_scene();
+    const GoldenModel golden(in.calibration, in.image.width, in.image.height, plen::plen_design_from_config(cfg).algorithm);
+    const MlaGeometry& g = golden.geometry();
+    auto rows_of = [&](int lens) -> std::uint64_t {
+        const Vec2 c = g.lenses[static_cast<std::size_t>(lens)].centre_px;
+        const int y0 = std::max(0, static_cast<int>(std::ceil(c.y - g.valid_radius_px)));
+        const int y1 = std::min(g.height - 1, static_cast<int>(std::floor(c.y + g.valid_radius_px)));
+        const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - g.valid_radius_px)));
+        const int x1 = std::min(g.width - 1, static_cast<int>(std::floor(c.x + g.valid_radius_px)));
+        return x0 <= x1 && y0 <= y1 ? static_cast<std::uint64_t>(y1 - y0 + 1) : 0;   // the baseline scans row by row
+    };
+    std::uint64_t bursts = 0;
+    for (std::size_t l = 0; l < g.lenses.size(); ++l) {
+        bursts += rows_of(static_cast<int>(l));
+        for (const TargetPlan& tp : golden.plan().targets) {
+            const LatticeCoord at{g.lenses[l].lattice.a + tp.target.offset.a, g.lenses[l].lattice.b + tp.target.offset.b};
+            if (const int t = g.lens_index(at); t >= 0) bursts += rows_of(t);
+        }
+    }
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == bursts);
 }
 
 TEST_CASE("Bursts that start inside a beat (the per-lens buffer's rows) give AxLEN the beats they touch", "[end_to_end]") {

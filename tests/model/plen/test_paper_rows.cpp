@@ -23,8 +23,8 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4771.26, kRow2Ms = 741.02, kRow3Ms = 636.82, kRow4Ms = 640.32, kRow5Ms = 521.54,
-                 kRow6Ms = 334.11, kRow8Ms = 27.028;
+constexpr double kRow1Ms = 4771.65, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 521.99,
+                 kRow6Ms = 336.62, kRow8Ms = 27.028;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
@@ -117,8 +117,8 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 334.11 ms (-0.09 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
-    // gives 339.54 ms, +1.5 %; 2 + 2 329.35 ms, -1.5 %)
+    // model 336.62 ms (+0.66 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
+    // gives 342.63 ms, +2.5 %; 2 + 2 331.32 ms, -0.93 %)
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
@@ -126,7 +126,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 331.95 ms (+6.7 %): a prediction, nothing was fitted on this row
+    // model 334.33 ms (+7.5 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
@@ -142,7 +142,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms,
     // scheduled at HLS's 64 cycles (the modelled idle DDR answers in 18, 90 ns); the rolled loop
     // runs over those candidates only. The paper's first design needed ~7 cycles per candidate slot.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954252889u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954329329u);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 27067 * kPixels + kOtherStagesFillCycles);   // 7095452308
@@ -152,12 +152,12 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095452308), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7102931746u, 954252889u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7104817350u, 954329329u);   // the measured run above
 }
 
 TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
     const system::frame_outputs out = run_row("02_bs2bc_temporal.yaml");
-    // model 741.02 ms (+1.9 %), a prediction. Pipelining the target loop makes HLS unroll the
+    // model 741.53 ms (+2.0 %), a prediction. Pipelining the target loop makes HLS unroll the
     // candidate loop inside it; the exit test of the next target waits for this target's flag
     // (Section 5.2: the dependency "increases ii"; early_termination_flag: strict), so II = the
     // iteration's 89 cycles (21 port slots + 64 + 4) instead of the port's 22 (docs/paper.md, row 2).
@@ -173,16 +173,16 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 439849456u, 148204525u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", 440515801u, 148306769u);
 }
 
 TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // model 636.82 ms (+5.4 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
+    // model 637.26 ms (+5.5 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127363546u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127451483u);
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
@@ -190,51 +190,52 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457282591u, 127363546u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", 457457311u, 127451483u);
 }
 
 TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55 % slower than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.32 ms (+6.7 %), 0.55 % slower:
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.77 ms (+6.7 %), 0.55 % slower:
     // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
     // II 1 per one), and the span is run in iterations of two from its first candidate at a depth
     // of 64 + 1 + 4 (the second read's port slot): 1 + 69 + 2 (ceil(n / 2) - 1) + 3 cycles for n
     // candidates inside, row 3's 1 + 68 + (n - 1) + 3 for an even n and one more for an odd n. The
     // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128064547u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128154469u);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kOtherStagesFillCycles);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457282591u, 128064547u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", 457457311u, 128154469u);
 }
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 521.54 ms (-7.3 %), a prediction: two targets side by side, their candidate loops
+    // model 521.99 ms (-7.2 %), a prediction: two targets side by side, their candidate loops
     // merged into one loop of the constant bound M (HLS merges variable-bound loops only at equal
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104307939u);
-    // Census reads: the 13630686 candidates inside the targets the searches visit (rows 1, 3 and
-    // 4 read the same), and 387113 more of the second target of each iteration a search stops in
-    // after an odd number of targets (after 9, 11 or 13: the iteration runs both targets)
-    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == 13630686u + 387113u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104398302u);
+    // Census reads: every pixel's own code (512 x 512), the 13630686 candidates inside the targets
+    // the searches visit (rows 1, 3 and 4 read the same), and 387113 more of the second target of
+    // each iteration a search stops in after an odd number of targets (after 9, 11 or 13: the
+    // iteration runs both targets)
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == kPixels + 13630686u + 387113u);
     CHECK(ms(out) == Approx(562.62).epsilon(0.10));
     CHECK(out.report["schedule"]["candidate_loop"]["trip_count"].get<std::string>() == "fixed");   // all M
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 443.6 ms, 21 % below the paper", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 444.0 ms, 21 % below the paper", "[paper][slow]") {
     // the hand-written alternative to the merged loop: one loop as long as the longer of the two
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
-    // target_span); 443.56 ms (-21.2 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
+    // target_span); 443.97 ms (-21.1 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88712141u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88793976u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
@@ -252,14 +253,14 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 289450484u, 104307939u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", 290229595u, 104398302u);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 146505285u, 66821948u);
+    check_worst_case_bound("06_combination.yaml", 149034467u, 67323673u);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 145958454u, 66389225u);   // 331.95 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", 148486373u, 66865941u);   // 334.33 ms at 200 MHz
 }
