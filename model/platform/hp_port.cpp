@@ -64,7 +64,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   // ARREADY / AWREADY are sampled on a PL clock edge: a queue entry freed between edges by a
   // completion from the PS side takes the next command at the next edge.
   entry.start = axi::edge_at_or_after(entry.start, cycle_);
-  stats_.accept_wait_total += entry.start - arrival;
+  // The edge may lie a tolerance before the arrival (clock_edge.h): that is no wait (sc_time is unsigned).
+  if (entry.start > arrival) stats_.accept_wait_total += entry.start - arrival;
   const std::size_t outstanding = queue.in_use_at(entry.start);
   if (read) stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
   else stats_.max_outstanding_writes = std::max(stats_.max_outstanding_writes, outstanding);

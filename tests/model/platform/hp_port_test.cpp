@@ -124,6 +124,19 @@ TEST_CASE("HP port takes a command that arrives between PL clock edges at the ne
   CHECK(b.clean());
 }
 
+TEST_CASE("HP port: a command a few ps after an edge is taken on that edge and counts no accept wait", "[platform][hp]") {
+  // 5.002 ns lies within the edge tolerance (a thousandth of the 5 ns cycle, 5 ps) of the 5 ns
+  // edge: it is taken there, and the command-queue wait is 0, not 5 ns - 5.002 ns wrapped around.
+  test::test_initiator::result r;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(256, 16);
+    r = self.read(0x100000, 256, &ext, sc_core::sc_time(5002, sc_core::SC_PS));
+  });
+  sc_core::sc_start();
+  CHECK(r.ext.issue_time == sc_core::sc_time(5, sc_core::SC_NS));
+  CHECK(b.hp.stats().accept_wait_total == sc_core::SC_ZERO_TIME);
+}
+
 TEST_CASE("HP port write completes only with the DDR write response (no early BRESP)", "[platform][hp]") {
   double lat = 0;
   hp_bench b([&](test::test_initiator& self) {
