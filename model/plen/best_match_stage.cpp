@@ -1,6 +1,9 @@
 #include "model/plen/best_match_stage.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "tlm/burst_rules.h"
 
 namespace plensim::plen {
 namespace {
@@ -227,36 +230,49 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     return r;
 }
 
-sc_core::sc_time best_match_stage::fetch_targets(int lens, int targets, const sc_core::sc_time& start) {
-    const MlaGeometry& g = f_.geometry;
+std::vector<byte_run> lens_fetch_runs(const frame_context& f, const MlaGeometry& g, int lens, int targets) {
     const MicroLens& ref = g.lenses[static_cast<std::size_t>(lens)];
-    const int code_bytes = f_.census_code_bytes();
+    const auto code_bytes = static_cast<std::uint64_t>(f.census_code_bytes());
     const double r = g.valid_radius_px;
-    sc_core::sc_time done = start;
+    std::vector<byte_run> runs;
     // The reference micro-image first (the pixels' own codes), then the targets'.
     for (int t = -1; t < targets; ++t) {
         int tl = lens;
         if (t >= 0) {
-            const TargetPlan& tp = f_.plan.targets[static_cast<std::size_t>(t)];
+            const TargetPlan& tp = f.plan.targets[static_cast<std::size_t>(t)];
             tl = g.lens_index({ref.lattice.a + tp.target.offset.a, ref.lattice.b + tp.target.offset.b});
         }
         if (tl < 0) continue;
         const Vec2 c = g.lenses[static_cast<std::size_t>(tl)].centre_px;
         // The valid disc's bounding box, clipped to the frame; slice-major codes in DDR.
-        const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - r))), x1 = std::min(f_.width - 1, static_cast<int>(std::floor(c.x + r)));
-        const int y0 = std::max(0, static_cast<int>(std::ceil(c.y - r))), y1 = std::min(f_.height - 1, static_cast<int>(std::floor(c.y + r)));
+        const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - r))), x1 = std::min(f.width - 1, static_cast<int>(std::floor(c.x + r)));
+        const int y0 = std::max(0, static_cast<int>(std::ceil(c.y - r))), y1 = std::min(f.height - 1, static_cast<int>(std::floor(c.y + r)));
         if (x0 > x1 || y0 > y1) continue;
-        const int s0 = f_.row_major() ? y0 : x0, s1 = f_.row_major() ? y1 : x1;
-        const int p0 = f_.row_major() ? x0 : y0, p1 = f_.row_major() ? x1 : y1;
-        std::vector<std::uint8_t> buffer(static_cast<std::size_t>(p1 - p0 + 1) * code_bytes);
-        for (int s = s0; s <= s1; ++s) {
-            const std::uint64_t addr =
-                f_.census_addr + (static_cast<std::uint64_t>(s) * f_.slice_length() + static_cast<std::uint64_t>(p0)) * code_bytes;
-            done = std::max(done, f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr,
-                                                      buffer.data(), buffer.size(), start));
-            ++f_.best_match_stats.transactions;
-            f_.best_match_stats.bytes += buffer.size();
-        }
+        const int s0 = f.row_major() ? y0 : x0, s1 = f.row_major() ? y1 : x1;
+        const int p0 = f.row_major() ? x0 : y0, p1 = f.row_major() ? x1 : y1;
+        for (int s = s0; s <= s1; ++s)
+            runs.push_back({f.census_addr + (static_cast<std::uint64_t>(s) * f.slice_length() + static_cast<std::uint64_t>(p0)) * code_bytes,
+                            static_cast<std::uint64_t>(p1 - p0 + 1) * code_bytes});
+    }
+    return runs;
+}
+
+std::int64_t lens_fetch_scheduled_cycles(const std::vector<byte_run>& runs, int maxi_latency_cycles, unsigned beat_bytes) {
+    if (runs.empty()) return 0;
+    std::int64_t beats = 0;
+    for (const byte_run& run : runs) beats += axi::beats_touched(run.addr, run.bytes, beat_bytes);
+    return maxi_latency_cycles + beats;
+}
+
+sc_core::sc_time best_match_stage::fetch_runs(const std::vector<byte_run>& runs, const sc_core::sc_time& start) {
+    sc_core::sc_time done = start;
+    std::vector<std::uint8_t> buffer;
+    for (const byte_run& run : runs) {
+        buffer.resize(run.bytes);
+        done = std::max(done, f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, run.addr,
+                                                  buffer.data(), run.bytes, start));
+        ++f_.best_match_stats.transactions;
+        f_.best_match_stats.bytes += run.bytes;
     }
     return done;
 }
@@ -295,8 +311,15 @@ void best_match_stage::run_by_lens() {
             compute -= on_chip_span_savings(x, y, w, timed);
             st.iterations += timed.targets_visited;
         }
-        // BS1bc: the target micro-images any pixel of this lens searches, then the search.
-        spend_stalled(stalled, st, f_, [&] { wait_until(fetch_targets(static_cast<int>(l), targets, sc_core::sc_time_stamp())); });
+        // BS1bc: the micro-image and the targets any pixel of this lens searches, then the search. The
+        // burst loop takes the cycles HLS scheduled for it (busy) and waits for data that come later.
+        const sc_core::sc_time fetch_start = sc_core::sc_time_stamp();
+        const std::vector<byte_run> runs = lens_fetch_runs(f_, g, static_cast<int>(l), targets);
+        const sc_core::sc_time fetched = fetch_runs(runs, fetch_start);
+        const auto scheduled = static_cast<std::uint64_t>(lens_fetch_scheduled_cycles(
+            runs, f_.ops.maxi_assumed_latency_cycles, static_cast<unsigned>(f_.design.memory.data_width_bytes)));
+        spend_busy(busy, st, f_.clock, scheduled, 0);
+        spend_stalled(stalled, st, f_, [&] { wait_until(fetched); });
         busy.write(true);
         sc_core::wait(f_.clock * static_cast<double>(compute));
         busy.write(false);

@@ -15,6 +15,14 @@
 
 namespace plensim::plen {
 
+// census_storage = lens_buffer (BS1bc): the DDR runs of census codes the buffer of `lens` bursts in,
+// one per row of the valid disc's bounding box (clipped to the frame), of the lens's own
+// micro-image and then of its first `targets` targets of the plan that lie in the frame.
+std::vector<byte_run> lens_fetch_runs(const frame_context& f, const MlaGeometry& geometry, int lens, int targets);
+// The cycles HLS schedules for those bursts: the m_axi latency of the first, then one beat of
+// `beat_bytes` a cycle on the read channel (the bursts' requests overlap the data).
+std::int64_t lens_fetch_scheduled_cycles(const std::vector<byte_run>& runs, int maxi_latency_cycles, unsigned beat_bytes);
+
 class best_match_stage : public sc_core::sc_module {
 public:
     sc_core::sc_out<bool> busy;
@@ -26,9 +34,8 @@ public:
 private:
     void run();
     void run_by_lens();   // census_storage = lens_buffer: lens by lens, after fetching its targets
-    // Fetches the census codes of the micro-image of `lens` and of its `targets` target micro-images
-    // (bounding rows, one burst per row) from DDR; returns when the last burst arrives.
-    sc_core::sc_time fetch_targets(int lens, int targets, const sc_core::sc_time& start);
+    // Reads `runs` (lens_fetch_runs) from DDR, all issued at `start`; returns when the last burst arrives.
+    sc_core::sc_time fetch_runs(const std::vector<byte_run>& runs, const sc_core::sc_time& start);
     // The DDR census reads of one reference pixel, issued in their scheduled cycles: those of
     // `work`'s targets; the stage waits for the data of the first `compared_targets` only (the
     // others were started before the early-termination flag stopped the search).

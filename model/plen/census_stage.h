@@ -28,10 +28,6 @@ private:
 // The image's layout (1 byte per pixel), and the depth map's (4) except under a column scan of
 // column blocks, where it is stored column by column (depth_stage). With column blocks under a
 // column scan a whole stripe is one run, issued with the stripe's first slice.
-struct byte_run {
-    std::uint64_t addr;
-    std::uint64_t bytes;
-};
 std::vector<byte_run> frame_slice_runs(const frame_context& f, int slice, std::uint64_t base, unsigned element_bytes);
 // Pixel (row-major index) of the element stored at `element` elements from a frame buffer's base.
 std::size_t frame_pixel_at_element(const frame_context& f, std::uint64_t element);

@@ -37,6 +37,12 @@ public:
                                       std::uint64_t bytes, const sc_core::sc_time& start) = 0;
 };
 
+// A contiguous run of bytes in DDR, one m_axi transfer: {address, bytes}.
+struct byte_run {
+    std::uint64_t addr;
+    std::uint64_t bytes;
+};
+
 // Busy, stall and idle time of one stage, and what it did (report and VCD).
 struct stage_stats {
     std::string name;

@@ -17,6 +17,7 @@
 #include "kernels/image_io.h"
 #include "kernels/metrics.h"
 #include "kernels/report_json.h"
+#include "model/plen/best_match_stage.h"
 #include "model/plen/census_stage.h"
 #include "model/trace/tx_trace.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
@@ -287,7 +288,10 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                      // exit: the target loop runs the targets each search visits; predicated: all of the plan's
                      {"early_termination", plen::early_termination_name(design.best_match.early_termination)},
                      {"early_termination_flag", plen::flag_timing_name(design.best_match.early_termination_flag)},
-                     {"plan_targets", f.plan.targets.size()}};
+                     {"plan_targets", f.plan.targets.size()},
+                     // one reference pixel searching every target of the plan (the HLS-style estimate's)
+                     {"worst_case_pixel_cycles",
+                      plen::best_match_pixel_cycles(sch, plen::every_target_searched(f.plan.targets.size()))}};
     // A rolled candidate loop over DDR: an iteration with no candidate in the target costs this.
     if (sch.candidate_iterations_skip_outside)
         r["schedule"]["candidate_loop"]["skipped_iteration_cycles"] = sch.skipped_candidate_iteration_cycles;
@@ -307,24 +311,37 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     // searching every target, memories at the latency HLS schedules with, no contention. The
     // stages overlap through their streams, so the slowest stage plus the others' fill.
     {
-        // The lens grid's size; before a simulation (plensim check) the pre-processing stage has
-        // not computed it yet, so it is computed here the same way.
-        const std::size_t lenses = f.geometry.lenses.empty()
-                                       ? compute_mla_geometry(f.lattice, f.calibration, f.width, f.height).lenses.size()
-                                       : f.geometry.lenses.size();
+        // The MLA geometry; before a simulation (plensim check) the pre-processing stage has not
+        // computed it yet, so it is computed here the same way.
+        MlaGeometry computed;
+        if (f.geometry.lenses.empty()) computed = compute_mla_geometry(f.lattice, f.calibration, f.width, f.height);
+        const MlaGeometry& geometry = f.geometry.lenses.empty() ? computed : f.geometry;
+        const std::size_t lenses = geometry.lenses.size();
         const std::int64_t pixels = std::int64_t{f.width} * f.height;
         const PixelWork worst = plen::every_target_searched(f.plan.targets.size());
+        const bool by_lens = design.best_match.census_storage == plen::CensusStorage::lens_buffer;
+        std::int64_t best_match_latency = pixels * plen::best_match_pixel_cycles(sch, worst);
+        if (by_lens)   // each lens bursts in its micro-image and every target's before its search
+            for (std::size_t l = 0; l < lenses; ++l)
+                best_match_latency += plen::lens_fetch_scheduled_cycles(
+                    plen::lens_fetch_runs(f, geometry, static_cast<int>(l), static_cast<int>(f.plan.targets.size())),
+                    f.ops.maxi_assumed_latency_cycles, static_cast<unsigned>(design.memory.data_width_bytes));
         const std::int64_t stage_latency[4] = {
             sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.latency(pixels),
-            sch.census.latency(pixels), pixels * plen::best_match_pixel_cycles(sch, worst), sch.depth.latency(pixels)};
+            sch.census.latency(pixels), best_match_latency, sch.depth.latency(pixels)};
         // The pre-processing stage runs the lens grid before its first pixel, so its fill holds both.
         const std::int64_t fill[4] = {sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.depth_cycles,
                                       sch.census.depth_cycles,
                                       plen::best_match_pixel_cycles(sch, worst), sch.depth.depth_cycles};
-        std::int64_t slowest = 0, estimate = 0;
-        for (int i = 0; i < 4; ++i)
+        // With a per-lens buffer the search starts once the census has written the whole frame, and
+        // the depth stage once every lens is searched: those stages follow one another.
+        const int streamed = by_lens ? 2 : 4;
+        int slowest = 0;
+        std::int64_t estimate = 0;
+        for (int i = 0; i < streamed; ++i)
             if (stage_latency[i] > stage_latency[slowest]) slowest = i;
-        for (int i = 0; i < 4; ++i) estimate += i == slowest ? stage_latency[i] : fill[i];
+        for (int i = 0; i < streamed; ++i) estimate += i == slowest ? stage_latency[i] : fill[i];
+        for (int i = streamed; i < 4; ++i) estimate += stage_latency[i];
         r["hls_estimate_cycles"] = estimate;
     }
 }

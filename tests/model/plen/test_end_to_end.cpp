@@ -630,6 +630,29 @@ TEST_CASE("A per-lens census buffer bursts in the lens's own micro-image and eve
     CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == bursts);
 }
 
+TEST_CASE("A per-lens buffer's HLS-style estimate runs census, search and depth one after another, with the bursts", "[end_to_end]") {
+    // The search starts once the census has written the whole frame, the depth stage once every lens
+    // is searched, and each lens waits for its bursts (at least the 64 m_axi cycles HLS schedules
+    // for the first) before its pixels' worst-case search; the worst-case run (the same trip counts
+    // through the modelled DDR) takes no less.
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer",
+                                                            "plen_module.worst_case_trip_counts=true"});
+    const nlohmann::json& sch = out.report["schedule"];
+    const system::frame_inputs in = small_scene();
+    const GoldenModel golden(in.calibration, in.image.width, in.image.height,
+                             plen::plen_design_from_config(config::Config::load(design("baseline.yaml"))).algorithm);
+    const auto pixels = static_cast<std::uint64_t>(in.image.width) * static_cast<std::uint64_t>(in.image.height);
+    const std::uint64_t lenses = golden.geometry().lenses.size();
+    auto loop_latency = [&](const char* loop) {   // a flattened loop at II over every pixel: II (n - 1) + depth
+        return (pixels - 1) * sch[loop]["ii"].get<std::uint64_t>() + sch[loop]["depth_cycles"].get<std::uint64_t>();
+    };
+    const std::uint64_t census = loop_latency("census_loop"), depth = loop_latency("depth_loop");
+    const std::uint64_t search = pixels * sch["worst_case_pixel_cycles"].get<std::uint64_t>();
+    const auto estimate = out.report["hls_estimate_cycles"].get<std::uint64_t>();
+    CHECK(estimate >= census + search + depth + lenses * 64);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() >= estimate);
+}
+
 TEST_CASE("Bursts that start inside a beat (the per-lens buffer's rows) give AxLEN the beats they touch", "[end_to_end]") {
     // A bounding row of 15 codes of 4 B from byte 8 of a 16 B beat touches 5 beats, not 60 / 16 -> 4;
     // until 2026-12-20 the m_axi adapter said 4 and the HP port's checker flagged every such burst.

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "kernels/best_match.h"
+#include "model/plen/best_match_stage.h"
 #include "model/plen/plen_schedule.h"
 
 using namespace plensim;
@@ -421,4 +422,14 @@ TEST_CASE("Block banks: candidates beyond the slice's end are never read, so the
     const StageSchedule sch = banked_schedule(PartitionType::block, 1, 8, 1, {{at(-2, 0), at(-1, 0), at(0, 0)}});
     CHECK(sch.target.ii.ii == 1);
     CHECK(sch.target.ii.bound != hls::IIBound::memory_ports);
+}
+
+TEST_CASE("A per-lens buffer's bursts are scheduled at the m_axi latency, then a beat a cycle", "[plen_schedule]") {
+    // Two bounding rows of 15 codes of 4 B: from byte 8 of a 16 B beat the first touches 5 beats
+    // (bytes 8-67), the aligned second 4 (60 B); HLS schedules the first beat 64 cycles after the
+    // request and the 9 beats one a cycle: 64 + 9 = 73 cycles.
+    const std::vector<plen::byte_run> runs = {{0x1008, 60}, {0x2000, 60}};
+    CHECK(plen::lens_fetch_scheduled_cycles(runs, 64, 16) == 64 + 5 + 4);
+    // nothing to fetch (every micro-image outside the frame): no burst, no latency
+    CHECK(plen::lens_fetch_scheduled_cycles({}, 64, 16) == 0);
 }
