@@ -88,7 +88,7 @@ void census_slices_any(const std::int32_t* key, const std::uint8_t* valid, const
         census_slices<CensusCode>(key, valid, pix, pw, length, window / 2, transposed, s0, s1, out);
 }
 
-constexpr std::uint8_t kNoLabel = 255;   // the padding, and invalid pixels of a micro_image census (no lens label is >= 225)
+constexpr std::uint8_t kNoLabel = kInvalidPixelLabel;   // the padding, and invalid pixels of a micro_image census
 constexpr std::size_t kBlock = 64;        // pixels per block: one 512-bit vector of bytes
 
 // Label of a lens: (a mod 15) * 15 + (b mod 15) of its lattice coordinates. Two lenses with the same
@@ -289,6 +289,11 @@ void SliceCensus::set_image_slice(int s, const std::uint8_t* pixels) {
 
 void SliceCensus::transform_slice(int s, CensusCode* codes) const {
     census_slices_any(key_.data(), centre_valid_.data(), pix_.data(), padded_length_, length_, window_, transposed_, s, s + 1, codes);
+}
+
+std::uint8_t pixel_label(const MlaGeometry& geometry, int x, int y) {
+    if (!geometry.valid.at(x, y)) return kInvalidPixelLabel;
+    return lens_label(geometry.lenses[static_cast<std::size_t>(geometry.lens_of_pixel.at(x, y))]);
 }
 
 }  // namespace plensim

@@ -34,6 +34,10 @@ void census_transform(const GreyImage& image, const MlaGeometry& geometry, Censu
 // window; a candidate and its target lens), for any lens count: what the kernels and the modelled
 // on-chip buffers store instead of the lens index.
 inline constexpr unsigned kLocalLensLabelBits = 8;
+// The label a census word carries beside its code for an invalid pixel (Eq. 12): no lens label is >= 225.
+inline constexpr std::uint8_t kInvalidPixelLabel = 255;
+// The label stored beside pixel (x, y)'s code: its lens's local label if it is valid, else kInvalidPixelLabel.
+[[nodiscard]] std::uint8_t pixel_label(const MlaGeometry& geometry, int x, int y);
 
 // The census of whole frames of one camera (GoldenModel): the label of every pixel (which window
 // pixels take part, whether the centre is valid) is prepared once from the geometry, then each
@@ -86,6 +90,15 @@ private:
 };
 
 [[nodiscard]] constexpr int census_bits(int window) { return window * window - 1; }
+// A census word as stored in DDR and the on-chip buffers: the code in its low census_bits(window)
+// bits, the pixel's lens label in the 8 bits above.
+[[nodiscard]] constexpr std::uint64_t census_word(CensusCode code, std::uint8_t label, int window) {
+    return static_cast<std::uint64_t>(code) | static_cast<std::uint64_t>(label) << census_bits(window);
+}
+// Bytes of a census word: 4 while code and label fit 32 bits, else 8.
+[[nodiscard]] constexpr int census_word_bytes(int window) {
+    return census_bits(window) + static_cast<int>(kLocalLensLabelBits) <= 32 ? 4 : 8;
+}
 
 [[nodiscard]] inline int hamming_distance(CensusCode a, CensusCode b) {
     return __builtin_popcountll(a ^ b);

@@ -65,7 +65,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   // completion from the PS side takes the next command at the next edge.
   entry.start = axi::edge_at_or_after(entry.start, cycle_);
   // The edge may lie a tolerance before the arrival (clock_edge.h): that is no wait (sc_time is unsigned).
-  if (entry.start > arrival) stats_.accept_wait_total += entry.start - arrival;
+  const sc_time accept_wait = entry.start > arrival ? entry.start - arrival : sc_core::SC_ZERO_TIME;
+  stats_.accept_wait_total += accept_wait;
   const std::size_t outstanding = queue.in_use_at(entry.start);
   if (read) stats_.max_outstanding_reads = std::max(stats_.max_outstanding_reads, outstanding);
   else stats_.max_outstanding_writes = std::max(stats_.max_outstanding_writes, outstanding);
@@ -155,7 +156,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     tx_->slice(read ? tx_read_track_ : tx_write_track_, read ? "read" : "write", entry.start, done,
                {trace::tx_arg::hex("address", addr), trace::tx_arg::uint("bytes", len),
                 trace::tx_arg::uint("beats", whole.beats), trace::tx_arg::ns("latency_ns", done - arrival),
-                trace::tx_arg::ns("issue_ns", arrival), trace::tx_arg::ns("queue_wait_ns", entry.start - arrival)});
+                trace::tx_arg::ns("issue_ns", arrival), trace::tx_arg::ns("queue_wait_ns", accept_wait)});
   gp.set_response_status(status);
   delay = done - now;
 }

@@ -160,19 +160,17 @@ std::uint64_t best_match_stage::on_chip_span_savings(int x, int y, const PixelWo
     return candidate_iterations(x, y, whole_iterations(timed, f_.schedule, f_.plan.targets.size()));
 }
 
-std::uint64_t best_match_stage::reference_read(int x, int y, const sc_core::sc_time& pixel_start) {
-    // BS1bc: the pixel loop reads the reference pixel's code (and the label beside it, its
-    // validity) first, in the pixel's first cycle; HLS scheduled its use the m_axi latency later.
-    const int code_bytes = f_.census_code_bytes();
-    const int slice = f_.row_major() ? y : x, pos = f_.row_major() ? x : y;
-    const std::uint64_t addr = f_.census_addr + (static_cast<std::uint64_t>(slice) * f_.slice_length() + pos) * code_bytes;
-    std::uint8_t word[8];
-    const sc_core::sc_time done = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, word,
-                                                      static_cast<std::uint64_t>(code_bytes), pixel_start);
+sc_core::sc_time best_match_stage::read_census(std::uint64_t addr, std::uint64_t bytes, const sc_core::sc_time& issue) {
+    read_buffer_.resize(bytes);
     ++f_.best_match_stats.transactions;
-    f_.best_match_stats.bytes += static_cast<std::uint64_t>(code_bytes);
-    const sc_core::sc_time scheduled =
-        pixel_start + f_.clock * static_cast<double>(f_.ops.maxi_assumed_latency_cycles);
+    f_.best_match_stats.bytes += bytes;
+    return f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, read_buffer_.data(), bytes, issue);
+}
+
+std::uint64_t best_match_stage::read_word_late_cycles(int x, int y, const sc_core::sc_time& issue) {
+    const sc_core::sc_time done = read_census(f_.census_word_addr(x, y), static_cast<std::uint64_t>(f_.census_code_bytes()), issue);
+    // HLS scheduled the use of the data the m_axi latency after the request.
+    const sc_core::sc_time scheduled = issue + f_.clock * static_cast<double>(f_.ops.maxi_assumed_latency_cycles);
     return done > scheduled ? f_.cycles(done - scheduled) : 0;
 }
 
@@ -180,8 +178,6 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
                                                           const sc_core::sc_time& pixel_start,
                                                           std::uint64_t reference_stall_cycles) {
     const StageSchedule& s = f_.schedule;
-    const int code_bytes = f_.census_code_bytes();
-    const std::uint64_t sched_latency = static_cast<std::uint64_t>(f_.ops.maxi_assumed_latency_cycles);
     const std::int64_t target_interval = s.target.pipelined ? s.target.ii.ii : s.target.depth_cycles;
     const std::int64_t candidate_interval = s.candidate.pipelined ? s.candidate.ii.ii : s.candidate.depth_cycles;
     const std::int64_t unroll = std::max(1, s.candidate_unroll), m = static_cast<std::int64_t>(s.candidates_per_target);
@@ -196,7 +192,6 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     const std::int64_t compared_groups = (compared_targets + s.target_unroll - 1) / s.target_unroll;
     const std::int64_t flag_known_cycle = s.reference_fetch_cycles + (compared_groups - 1) * target_interval + s.target.depth_cycles;
 
-    std::uint8_t word[8];
     for (int t = 0; t < targets; ++t) {
         for (std::int64_t kk = 0; kk < m; ++kk) {
             if (!inside_[static_cast<std::size_t>(t * m + kk)]) continue;
@@ -214,17 +209,8 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
                 iteration * candidate_interval + slot) - saved;
             if (t >= compared_targets && static_cast<std::int64_t>(issue_cycle) >= flag_known_cycle) break;   // flushed
             const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + r.stall_cycles);
-            const int slice = f_.row_major() ? qy : qx, pos = f_.row_major() ? qx : qy;
-            const std::uint64_t addr =
-                f_.census_addr + (static_cast<std::uint64_t>(slice) * f_.slice_length() + pos) * code_bytes;
-            const sc_core::sc_time done =
-                f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, word,
-                                    static_cast<std::uint64_t>(code_bytes), issue);
-            ++f_.best_match_stats.transactions;
-            f_.best_match_stats.bytes += static_cast<std::uint64_t>(code_bytes);
-            // HLS scheduled the use of the data `sched_latency` cycles after the request.
-            const sc_core::sc_time scheduled = issue + f_.clock * static_cast<double>(sched_latency);
-            if (done > scheduled && t < compared_targets) r.stall_cycles += f_.cycles(done - scheduled);
+            const std::uint64_t late = read_word_late_cycles(qx, qy, issue);
+            if (t < compared_targets) r.stall_cycles += late;
         }
     }
     return r;
@@ -248,11 +234,10 @@ std::vector<byte_run> lens_fetch_runs(const frame_context& f, const MlaGeometry&
         const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - r))), x1 = std::min(f.width - 1, static_cast<int>(std::floor(c.x + r)));
         const int y0 = std::max(0, static_cast<int>(std::ceil(c.y - r))), y1 = std::min(f.height - 1, static_cast<int>(std::floor(c.y + r)));
         if (x0 > x1 || y0 > y1) continue;
-        const int s0 = f.row_major() ? y0 : x0, s1 = f.row_major() ? y1 : x1;
-        const int p0 = f.row_major() ? x0 : y0, p1 = f.row_major() ? x1 : y1;
-        for (int s = s0; s <= s1; ++s)
-            runs.push_back({f.census_addr + (static_cast<std::uint64_t>(s) * f.slice_length() + static_cast<std::uint64_t>(p0)) * code_bytes,
-                            static_cast<std::uint64_t>(p1 - p0 + 1) * code_bytes});
+        // one run per slice: the box's positions along it
+        const auto positions = static_cast<std::uint64_t>(f.row_major() ? x1 - x0 + 1 : y1 - y0 + 1);
+        for (int s = f.row_major() ? y0 : x0, s1 = f.row_major() ? y1 : x1; s <= s1; ++s)
+            runs.push_back({f.row_major() ? f.census_word_addr(x0, s) : f.census_word_addr(s, y0), positions * code_bytes});
     }
     return runs;
 }
@@ -266,14 +251,7 @@ std::int64_t lens_fetch_scheduled_cycles(const std::vector<byte_run>& runs, int 
 
 sc_core::sc_time best_match_stage::fetch_runs(const std::vector<byte_run>& runs, const sc_core::sc_time& start) {
     sc_core::sc_time done = start;
-    std::vector<std::uint8_t> buffer;
-    for (const byte_run& run : runs) {
-        buffer.resize(run.bytes);
-        done = std::max(done, f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, run.addr,
-                                                  buffer.data(), run.bytes, start));
-        ++f_.best_match_stats.transactions;
-        f_.best_match_stats.bytes += run.bytes;
-    }
+    for (const byte_run& run : runs) done = std::max(done, read_census(run.addr, run.bytes, start));
     return done;
 }
 
@@ -388,8 +366,11 @@ void best_match_stage::run() {
                 // finished ones), so the stage catches up with the kernel before each pixel's reads.
                 catch_up();
                 const sc_core::sc_time pixel_start = sc_core::sc_time_stamp();
-                // Every pixel reads its own code first: an invalid one learns so from its label.
-                const std::uint64_t reference_stall = reference_read(x, y, pixel_start);
+                // BS1bc: the pixel loop first reads the pixel's own census word in its first cycle, a
+                // valid pixel for its code; an invalid one too unless the validity LUT in BRAM tells it.
+                const bool reads_own_word =
+                    timed.stop != StopReason::invalid_pixel || !f_.design.best_match.validity_lut_in_bram;
+                const std::uint64_t reference_stall = reads_own_word ? read_word_late_cycles(x, y, pixel_start) : 0;
                 if (timed.stop == StopReason::invalid_pixel) {
                     reads.stall_cycles = reference_stall;
                 } else {

@@ -19,8 +19,8 @@ namespace plensim::plen {
 // one per row of the valid disc's bounding box (clipped to the frame), of the lens's own
 // micro-image and then of its first `targets` targets of the plan that lie in the frame.
 std::vector<byte_run> lens_fetch_runs(const frame_context& f, const MlaGeometry& geometry, int lens, int targets);
-// The cycles HLS schedules for those bursts: the m_axi latency of the first, then one beat of
-// `beat_bytes` a cycle on the read channel (the bursts' requests overlap the data).
+// The cycles HLS schedules for those bursts: the m_axi latency, then a cycle for each beat of
+// `beat_bytes` the runs touch, the last one's into the buffer (the bursts' requests overlap the data).
 std::int64_t lens_fetch_scheduled_cycles(const std::vector<byte_run>& runs, int maxi_latency_cycles, unsigned beat_bytes);
 
 class best_match_stage : public sc_core::sc_module {
@@ -33,7 +33,7 @@ public:
 
 private:
     void run();
-    void run_by_lens();   // census_storage = lens_buffer: lens by lens, after fetching its targets
+    void run_by_lens();   // census_storage = lens_buffer: lens by lens, after fetching its micro-image and targets
     // Reads `runs` (lens_fetch_runs) from DDR, all issued at `start`; returns when the last burst arrives.
     sc_core::sc_time fetch_runs(const std::vector<byte_run>& runs, const sc_core::sc_time& start);
     // The DDR census reads of one reference pixel, issued in their scheduled cycles: those of
@@ -51,9 +51,11 @@ private:
     // The same saving for a searched pixel whose codes are on chip (the DDR path takes it in
     // ddr_reads): only a loop over the targets' spans has one there.
     std::uint64_t on_chip_span_savings(int x, int y, const PixelWork& w, const PixelWork& timed);
-    // The read of the reference pixel's own code (its label is its validity), issued at the pixel's
-    // start; returns the cycles its data comes later than HLS scheduled.
-    std::uint64_t reference_read(int x, int y, const sc_core::sc_time& pixel_start);
+    // One m_axi read of census words from DDR at `issue`, counted; returns its completion.
+    sc_core::sc_time read_census(std::uint64_t addr, std::uint64_t bytes, const sc_core::sc_time& issue);
+    // The read of pixel (x, y)'s census word (code and lens label) at `issue`; returns the cycles its
+    // data come later than HLS scheduled them (the m_axi latency after the request).
+    std::uint64_t read_word_late_cycles(int x, int y, const sc_core::sc_time& issue);
     // The candidates' reads, each `reference_stall_cycles` after its scheduled cycle.
     pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start,
                           std::uint64_t reference_stall_cycles);
@@ -65,6 +67,7 @@ private:
     std::vector<std::int64_t> origin_;          // the candidate a target's first iteration starts at
     // candidate_iterations' own scratch (a member so that its storage is reused pixel by pixel):
     std::vector<std::int64_t> span_trip_;       // iterations of a target's span
+    std::vector<std::uint8_t> read_buffer_;     // read_census's data (the search takes its codes from the kernels)
 };
 
 }  // namespace plensim::plen

@@ -159,11 +159,15 @@ void census_stage::transform() {
         f_.image_in.release(std::max(0, s + 1 - half));
 
         sc_core::sc_time ready = sc_core::sc_time_stamp();
-        if (to_ddr) {   // census codes of the slice go to DDR, slice-major, little endian
+        if (to_ddr) {   // census words of the slice go to DDR, slice-major, little endian
             for (int i = 0; i < length; ++i) {
-                const CensusCode code = f_.census.data[f_.pixel_of(s, i)];
+                // The code and, above it, the pixel's lens label (its validity).
+                const std::size_t p = f_.pixel_of(s, i);
+                const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width)), y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
+                const std::uint64_t word =
+                    census_word(f_.census.data[p], pixel_label(f_.geometry, x, y), f_.design.algorithm.census_window);
                 for (int b = 0; b < code_bytes; ++b)
-                    codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(code >> (8 * b));
+                    codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(word >> (8 * b));
             }
             ready = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
                                         f_.census_addr + static_cast<std::uint64_t>(s) * length * code_bytes, codes.data(),

@@ -82,7 +82,13 @@ struct frame_context {
     [[nodiscard]] SliceAxis slice_axis() const { return row_major() ? SliceAxis::rows : SliceAxis::columns; }
     [[nodiscard]] int slice_count() const { return row_major() ? height : width; }
     [[nodiscard]] int slice_length() const { return row_major() ? width : height; }
-    [[nodiscard]] int census_code_bytes() const { return census_bits(design.algorithm.census_window) <= 32 ? 4 : 8; }
+    [[nodiscard]] int census_code_bytes() const { return census_word_bytes(design.algorithm.census_window); }
+    // DDR address of pixel (x, y)'s census word: slice-major, as the census stage writes them.
+    [[nodiscard]] std::uint64_t census_word_addr(int x, int y) const {
+        const int slice = row_major() ? y : x, pos = row_major() ? x : y;
+        return census_addr + (static_cast<std::uint64_t>(slice) * static_cast<std::uint64_t>(slice_length()) +
+                              static_cast<std::uint64_t>(pos)) * static_cast<std::uint64_t>(census_code_bytes());
+    }
     [[nodiscard]] std::size_t pixel_of(int slice, int position) const {
         return row_major() ? static_cast<std::size_t>(slice) * width + position
                            : static_cast<std::size_t>(position) * width + slice;

@@ -209,3 +209,26 @@ TEST_CASE("Hamming distance counts differing bits", "[census]") {
     CHECK(hamming_distance(0b1011, 0b0110) == 3);
     CHECK(hamming_distance(CensusCode{1} << 47, 0) == 1);
 }
+
+TEST_CASE("A census word holds the code in its low bits and the lens label in the 8 bits above", "[census]") {
+    // 5 x 5 window: 24-bit code, label in bits 24-31, 4 bytes; 7 x 7: 48-bit code, label in bits
+    // 48-55, 8 bytes; 3 x 3: 8-bit code, label in bits 8-15, 4 bytes.
+    CHECK(census_word(0xABCDEF, 0x12, 5) == 0x12ABCDEFu);
+    CHECK(census_word_bytes(5) == 4);
+    CHECK(census_word(0x0000BEEF0001ull, 0x7F, 7) == 0x007F0000BEEF0001ull);
+    CHECK(census_word_bytes(7) == 8);
+    CHECK(census_word(0x5A, kInvalidPixelLabel, 3) == 0xFF5Au);
+    CHECK(census_word_bytes(3) == 4);
+}
+
+TEST_CASE("A pixel's label is its lens's local label where it is valid, the invalid label elsewhere", "[census]") {
+    // The lens centred on (20, 20) owns the centre pixel, valid (within the 19 px radius): its label
+    // is (a mod 15) * 15 + (b mod 15) of its lattice coordinates. (20, 0) lies 20 px from that
+    // centre, in the gap between the lenses' valid discs (Eq. 12).
+    const MlaGeometry g = single_lens_geometry();
+    const LatticeCoord c = g.lenses[static_cast<std::size_t>(g.lens_of_pixel.at(20, 20))].lattice;
+    const auto mod15 = [](int v) { return ((v % 15) + 15) % 15; };
+    CHECK(pixel_label(g, 20, 20) == mod15(c.a) * 15 + mod15(c.b));
+    REQUIRE(g.valid.at(20, 0) == 0);
+    CHECK(pixel_label(g, 20, 0) == kInvalidPixelLabel);
+}

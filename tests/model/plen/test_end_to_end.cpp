@@ -17,6 +17,7 @@
 #include "model/plen/plen_design.h"
 #include "model/system/plen_system.h"
 #include "tests/support/vcd_reader.h"
+#include "tlm/burst_rules.h"
 
 using namespace plensim;
 
@@ -203,6 +204,15 @@ TEST_CASE("Baseline design runs a target's candidate loop over the candidates in
     const std::uint64_t busy = out.report["stages"]["best_match"]["busy_cycles"];
     REQUIRE(busy >= none_run);
     CHECK(busy - none_run < outside / 1000);
+}
+
+TEST_CASE("With the validity LUT in BRAM an invalid pixel reads nothing from DDR", "[end_to_end]") {
+    // The LUT tells the pixel loop that a pixel is invalid (validity test: BRAM 2 + compare 1
+    // cycles); a searched pixel still reads its own code, and every candidate inside its target one.
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.validity_lut_in_bram=true"});
+    const auto [visited, compared, searched, invalid] = frame_work(out.report);
+    REQUIRE(invalid > 0);
+    CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == searched + compared);
 }
 
 TEST_CASE("A pipelined candidate loop over the span costs its depth once and a cycle an iteration", "[end_to_end]") {
@@ -600,56 +610,83 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 94160046);
 }
 
-TEST_CASE("A per-lens census buffer bursts in the lens's own micro-image and every target's, a burst a row", "[end_to_end]") {
-    // With worst-case trip counts every lens fetches all the plan's targets: one burst per row of
-    // the valid disc's bounding box (clipped to the frame) of the lens itself (its pixels' own
-    // codes) and of each of its targets that lies in the frame.
-    const std::vector<std::string> design_keys = {"plen_module.best_match.census_storage=lens_buffer",
-                                                  "plen_module.worst_case_trip_counts=true"};
-    const system::frame_outputs out = run("baseline.yaml", design_keys);
-    config::Config cfg = config::Config::load(design("baseline.yaml"));
+namespace {
+// The small scene's camera as the baseline design's kernels see it.
+GoldenModel baseline_camera() {
     const system::frame_inputs in = small_scene();
-    const GoldenModel golden(in.calibration, in.image.width, in.image.height, plen::plen_design_from_config(cfg).algorithm);
-    const MlaGeometry& g = golden.geometry();
-    auto rows_of = [&](int lens) -> std::uint64_t {
+    return GoldenModel(in.calibration, in.image.width, in.image.height,
+                       plen::plen_design_from_config(config::Config::load(design("baseline.yaml"))).algorithm);
+}
+
+// A per-lens buffer with every target (worst-case trip counts): for each lens, the bounding box of
+// the valid disc (clipped to the frame) of the lens itself and of each of its targets in the frame.
+struct pixel_box {
+    int x0, x1, y0, y1;
+};
+std::vector<std::vector<pixel_box>> buffered_boxes(const GoldenModel& camera) {
+    const MlaGeometry& g = camera.geometry();
+    auto box_of = [&](int lens, std::vector<pixel_box>& out) {
         const Vec2 c = g.lenses[static_cast<std::size_t>(lens)].centre_px;
-        const int y0 = std::max(0, static_cast<int>(std::ceil(c.y - g.valid_radius_px)));
-        const int y1 = std::min(g.height - 1, static_cast<int>(std::floor(c.y + g.valid_radius_px)));
-        const int x0 = std::max(0, static_cast<int>(std::ceil(c.x - g.valid_radius_px)));
-        const int x1 = std::min(g.width - 1, static_cast<int>(std::floor(c.x + g.valid_radius_px)));
-        return x0 <= x1 && y0 <= y1 ? static_cast<std::uint64_t>(y1 - y0 + 1) : 0;   // the baseline scans row by row
+        const pixel_box b{std::max(0, static_cast<int>(std::ceil(c.x - g.valid_radius_px))),
+                          std::min(g.width - 1, static_cast<int>(std::floor(c.x + g.valid_radius_px))),
+                          std::max(0, static_cast<int>(std::ceil(c.y - g.valid_radius_px))),
+                          std::min(g.height - 1, static_cast<int>(std::floor(c.y + g.valid_radius_px)))};
+        if (b.x0 <= b.x1 && b.y0 <= b.y1) out.push_back(b);
     };
-    std::uint64_t bursts = 0;
+    std::vector<std::vector<pixel_box>> boxes(g.lenses.size());
     for (std::size_t l = 0; l < g.lenses.size(); ++l) {
-        bursts += rows_of(static_cast<int>(l));
-        for (const TargetPlan& tp : golden.plan().targets) {
+        box_of(static_cast<int>(l), boxes[l]);
+        for (const TargetPlan& tp : camera.plan().targets) {
             const LatticeCoord at{g.lenses[l].lattice.a + tp.target.offset.a, g.lenses[l].lattice.b + tp.target.offset.b};
-            if (const int t = g.lens_index(at); t >= 0) bursts += rows_of(t);
+            if (const int t = g.lens_index(at); t >= 0) box_of(t, boxes[l]);
         }
     }
+    return boxes;
+}
+}  // namespace
+
+TEST_CASE("A per-lens census buffer bursts in the lens's own micro-image and every target's, a burst a row", "[end_to_end]") {
+    // The baseline scans row by row: one burst per row of each box (the lens's own pixels' codes
+    // and its targets').
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer",
+                                                            "plen_module.worst_case_trip_counts=true"});
+    std::uint64_t bursts = 0;
+    for (const auto& lens : buffered_boxes(baseline_camera()))
+        for (const pixel_box& b : lens) bursts += static_cast<std::uint64_t>(b.y1 - b.y0 + 1);
     CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == bursts);
 }
 
 TEST_CASE("A per-lens buffer's HLS-style estimate runs census, search and depth one after another, with the bursts", "[end_to_end]") {
-    // The search starts once the census has written the whole frame, the depth stage once every lens
-    // is searched, and each lens waits for its bursts (at least the 64 m_axi cycles HLS schedules
-    // for the first) before its pixels' worst-case search; the worst-case run (the same trip counts
-    // through the modelled DDR) takes no less.
+    // Pre-processing and census stream (the slower plus the other's fill); the search starts once
+    // the census has written the whole frame, and the depth stage once every lens is searched. Each
+    // lens first bursts in its boxes' rows: 64 m_axi cycles, then a cycle for each 16-byte beat a
+    // row of 4-byte words touches (the census scratch is 16 MiB aligned, so a row's first beat
+    // follows from its offset in the frame), before its pixels' worst-case search.
     const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer",
                                                             "plen_module.worst_case_trip_counts=true"});
     const nlohmann::json& sch = out.report["schedule"];
-    const system::frame_inputs in = small_scene();
-    const GoldenModel golden(in.calibration, in.image.width, in.image.height,
-                             plen::plen_design_from_config(config::Config::load(design("baseline.yaml"))).algorithm);
-    const auto pixels = static_cast<std::uint64_t>(in.image.width) * static_cast<std::uint64_t>(in.image.height);
-    const std::uint64_t lenses = golden.geometry().lenses.size();
-    auto loop_latency = [&](const char* loop) {   // a flattened loop at II over every pixel: II (n - 1) + depth
-        return (pixels - 1) * sch[loop]["ii"].get<std::uint64_t>() + sch[loop]["depth_cycles"].get<std::uint64_t>();
+    const GoldenModel camera = baseline_camera();
+    const MlaGeometry& g = camera.geometry();
+    const auto pixels = static_cast<std::uint64_t>(g.width) * static_cast<std::uint64_t>(g.height);
+    auto latency = [&](const char* loop, std::uint64_t n) {   // a pipelined loop of n iterations: II (n - 1) + depth
+        return (n - 1) * sch[loop]["ii"].get<std::uint64_t>() + sch[loop]["depth_cycles"].get<std::uint64_t>();
     };
-    const std::uint64_t census = loop_latency("census_loop"), depth = loop_latency("depth_loop");
-    const std::uint64_t search = pixels * sch["worst_case_pixel_cycles"].get<std::uint64_t>();
+    const std::uint64_t lens_grid = latency("lens_loop", g.lenses.size());
+    const std::uint64_t pre = lens_grid + latency("pixel_classify_loop", pixels), census = latency("census_loop", pixels);
+    const std::uint64_t streamed = pre >= census ? pre + sch["census_loop"]["depth_cycles"].get<std::uint64_t>()
+                                                 : census + lens_grid + sch["pixel_classify_loop"]["depth_cycles"].get<std::uint64_t>();
+    std::uint64_t bursts = 0;
+    for (const auto& lens : buffered_boxes(camera)) {
+        if (lens.empty()) continue;
+        bursts += 64;
+        for (const pixel_box& b : lens)
+            for (int y = b.y0; y <= b.y1; ++y)
+                bursts += axi::beats_touched((static_cast<std::uint64_t>(y) * g.width + b.x0) * 4, (b.x1 - b.x0 + 1) * 4ull, 16);
+    }
+    const std::uint64_t search = pixels * sch["worst_case_pixel_cycles"].get<std::uint64_t>() + bursts;
     const auto estimate = out.report["hls_estimate_cycles"].get<std::uint64_t>();
-    CHECK(estimate >= census + search + depth + lenses * 64);
+    CHECK(estimate == streamed + search + latency("depth_loop", pixels));
+    // the worst-case run (the same trip counts through the modelled DDR) takes no less
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() >= estimate);
 }
 

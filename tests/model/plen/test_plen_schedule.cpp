@@ -426,8 +426,8 @@ TEST_CASE("Block banks: candidates beyond the slice's end are never read, so the
 
 TEST_CASE("A per-lens buffer's bursts are scheduled at the m_axi latency, then a beat a cycle", "[plen_schedule]") {
     // Two bounding rows of 15 codes of 4 B: from byte 8 of a 16 B beat the first touches 5 beats
-    // (bytes 8-67), the aligned second 4 (60 B); HLS schedules the first beat 64 cycles after the
-    // request and the 9 beats one a cycle: 64 + 9 = 73 cycles.
+    // (bytes 8-67), the aligned second 4 (60 B); HLS schedules 64 cycles of m_axi latency, then a
+    // cycle for each of the 9 beats: 64 + 9 = 73 cycles.
     const std::vector<plen::byte_run> runs = {{0x1008, 60}, {0x2000, 60}};
     CHECK(plen::lens_fetch_scheduled_cycles(runs, 64, 16) == 64 + 5 + 4);
     // nothing to fetch (every micro-image outside the frame): no burst, no latency
