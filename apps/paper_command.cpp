@@ -13,6 +13,7 @@
 #include "apps/commands.h"
 #include "apps/config_dir.h"
 #include "apps/frame_input.h"
+#include "kernels/yaml_file.h"
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
 #include "apps/sweep/dir_lock.h"
@@ -130,6 +131,7 @@ void register_paper_command(CLI::App& app, int& status) {
         } catch (const YAML::Exception& e) {
             throw InputError(located(table_path, e.mark.line + 1, "cannot read the paper table: " + e.msg));
         }
+        reject_alias_cycles(table, table_path);
         check_paper_table(table, table_path);
         struct Row {
             YAML::Node paper;

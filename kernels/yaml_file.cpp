@@ -26,7 +26,34 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& path) {
     }
 }
 
+// Depth-first over the collections; `path` holds the collections from the root to `node`, `done`
+// those fully walked (a node an alias shares is walked once).
+void walk_for_cycles(const YAML::Node& node, const std::string& file, std::vector<YAML::Node>& path,
+                     std::vector<YAML::Node>& done) {
+    if (!node.IsMap() && !node.IsSequence()) return;
+    for (const YAML::Node& above : path)
+        if (above.is(node))
+            throw InputError(located(file, line_of(node), "a YAML alias stands inside the node its anchor names (a document without end)"));
+    for (const YAML::Node& seen : done)
+        if (seen.is(node)) return;
+    path.push_back(node);
+    if (node.IsMap())
+        for (const auto& kv : node) {
+            walk_for_cycles(kv.first, file, path, done);
+            walk_for_cycles(kv.second, file, path, done);
+        }
+    else
+        for (const YAML::Node& item : node) walk_for_cycles(item, file, path, done);
+    path.pop_back();
+    done.push_back(node);
+}
+
 }  // namespace
+
+void reject_alias_cycles(const YAML::Node& root, const std::string& file) {
+    std::vector<YAML::Node> path, done;
+    walk_for_cycles(root, file, path, done);
+}
 
 YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
     require_input_file(path, what);
@@ -41,6 +68,7 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
     if (docs.size() > 1)
         throw InputError(located(path, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
     const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+    reject_alias_cycles(root, path);
     reject_duplicate_keys(root, path);
     return root;
 }

@@ -11,4 +11,8 @@ namespace plensim {
 // syntax, a second document ('---'), a key given twice in one mapping.
 YAML::Node load_yaml_file(const std::string& path, const std::string& what);
 
+// InputError "file:line: ..." when an alias (*a) stands inside the node its anchor (&a) names: the
+// document would never end, and walking it would recurse until the stack overflows.
+void reject_alias_cycles(const YAML::Node& root, const std::string& file);
+
 }  // namespace plensim

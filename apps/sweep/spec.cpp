@@ -16,6 +16,7 @@
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
+#include "kernels/yaml_file.h"
 #include "model/config/config.h"
 
 namespace plensim::sweep {
@@ -256,6 +257,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     } catch (const YAML::Exception& e) {
         throw InputError(located(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax error: " + e.msg));
     }
+    reject_alias_cycles(root, file);
     if (!root.IsMap()) throw InputError(located(file, line_of(root), "expected a mapping with 'base' and 'axes'"));
     check_keys(file, root, "",
                {"name", "description", "base", "mode", "axes", "set", "constraints", "metrics", "input", "timeout_s"});

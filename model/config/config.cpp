@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "kernels/errors.h"
+#include "kernels/yaml_file.h"
 
 namespace plensim::config {
 
@@ -159,6 +160,7 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     } catch (const YAML::Exception& e) {
         throw LocatedInputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg));
     }
+    reject_alias_cycles(doc, file);
     chain.push_back(id);
     Node tree = load_tree(doc, file, chain);
     chain.pop_back();
@@ -332,6 +334,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& file_name)
     } catch (const YAML::Exception& e) {
         throw LocatedInputError(located(file_name, e.mark.line + 1, "YAML syntax error: " + e.msg));
     }
+    reject_alias_cycles(doc, file_name);
     std::vector<std::filesystem::path> chain{identity(file_name)};
     *config.root_ = load_tree(doc, file_name, chain);
     config.root_file_ = file_name;
@@ -473,6 +476,12 @@ void Config::set(std::string_view key, const std::string& value) {
         parsed = YAML::Load(value);
     } catch (const YAML::Exception& e) {
         throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
+    }
+    try {
+        reject_alias_cycles(parsed, origin.file);
+    } catch (const InputError&) {
+        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': '" + value +
+                                                            "': a YAML alias stands inside the node its anchor names"));
     }
     // Build {a: {b: {c: value}}} and merge it like an including file would.
     const auto parts = split_key(key);

@@ -321,7 +321,10 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         const PixelWork worst = plen::every_target_searched(f.plan.targets.size());
         const bool by_lens = design.best_match.census_storage == plen::CensusStorage::lens_buffer;
         std::int64_t best_match_latency = pixels * plen::best_match_pixel_cycles(sch, worst);
-        if (by_lens)   // each lens bursts in its micro-image and every target's before its search
+        // Each lens bursts in its micro-image and every target's before its search. The beats a row
+        // touches depend on its address only modulo the beat: the census scratch is aligned
+        // (ps_driver.h), so `plensim check`, before the driver has written census_addr, counts the same.
+        if (by_lens)
             for (std::size_t l = 0; l < lenses; ++l)
                 best_match_latency += plen::lens_fetch_scheduled_cycles(
                     plen::lens_fetch_runs(f, geometry, static_cast<int>(l), static_cast<int>(f.plan.targets.size())),

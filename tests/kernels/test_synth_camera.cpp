@@ -625,6 +625,12 @@ TEST_CASE("a YAML scene that gives a key twice is an error naming both lines", "
     CHECK_THROWS_WITH(read_scene_yaml(path), path + ":3: duplicate key 'seed' (first at line 2)");
 }
 
+TEST_CASE("a YAML scene with an alias inside the node its anchor names is an error naming its line", "[synth]") {
+    const TempDir dir("yaml_alias");
+    const std::string path = dir.file("scene.yaml", "name: loop\nsurfaces: &s [*s]\n");
+    CHECK_THROWS_WITH(read_scene_yaml(path), path + ":2: a YAML alias stands inside the node its anchor names (a document without end)");
+}
+
 TEST_CASE("a YAML scene whose calibration_file is missing names the scene's line", "[synth]") {
     const TempDir dir("yaml_nocal");
     const std::string path = dir.file("scene.yaml", "width_px: 100\nheight_px: 100\ncalibration_file: nothere.xml\nsurfaces: []\n");

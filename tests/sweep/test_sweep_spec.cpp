@@ -109,6 +109,11 @@ TEST_CASE("sweep: a malformed constraint names file and line", "[sweep]") {
     CHECK(error_of("base: d.yaml\naxes: {a: [1]}\nconstraints:\n  - 'bram18k <=> 3'\n").rfind("s.yaml:4: ", 0) == 0);
 }
 
+TEST_CASE("sweep: an alias inside the node its anchor names is an error with file and line, not a crash", "[sweep]") {
+    CHECK(error_of("base: d.yaml\nset: &a\n  x: *a\naxes:\n  a: [1]\n") ==
+          "s.yaml:2: a YAML alias stands inside the node its anchor names (a document without end)");
+}
+
 TEST_CASE("sweep: an unknown key is an error with file and line", "[sweep]") {
     const std::string e = error_of("base: d.yaml\naxes:\n  a: [1]\nconstraint: []\n");
     CHECK(e.rfind("s.yaml:4: unknown key 'constraint'", 0) == 0);

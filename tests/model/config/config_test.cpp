@@ -176,6 +176,17 @@ TEST_CASE("config: duplicate keys and dotted keys are errors", "[config]") {
     CHECK_THAT(error_of([] { Config::parse("a.b: 1\n", "d.yaml"); }), Catch::StartsWith("d.yaml:1: key 'a.b'"));
 }
 
+TEST_CASE("config: an alias inside the node its anchor names is an error naming file and line, not a crash", "[config]") {
+    // `sub: *a` repeats the mapping that holds it: a document without end
+    CHECK(error_of([] { Config::parse("plen_module: &a\n  sub: *a\n", "a.yaml"); }) ==
+          "a.yaml:1: a YAML alias stands inside the node its anchor names (a document without end)");
+    Config cfg;
+    CHECK(error_of([&] { cfg.set_assignment("plen_module.x=&a [*a]"); }) ==
+          "<command line>: key 'plen_module.x': '&a [*a]': a YAML alias stands inside the node its anchor names");
+    // an alias that repeats a node elsewhere is fine
+    CHECK_NOTHROW(Config::parse("a: &v {n: 1}\nb: *v\n", "ok.yaml"));
+}
+
 TEST_CASE("config: YAML syntax error names file and line", "[config]") {
     CHECK_THAT(error_of([] { Config::parse("a:\n  b: [1, 2\n", "s.yaml"); }), Catch::StartsWith("s.yaml:"));
 }
