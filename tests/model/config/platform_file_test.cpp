@@ -42,6 +42,14 @@ TEST_CASE("platform: hls section reads into the HLS tool defaults", "[config]") 
     CHECK(d.hamming.clock_mhz == 200.0);
 }
 
+TEST_CASE("platform: an m_axi latency beyond 1024 cycles is an error, not cut to 32 bits", "[config]") {
+    // 2^32 used to wrap to 0 in the schedule's int cycles
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("hls.maxi_latency_cycles=4294967296");
+    CHECK_THROWS_WITH(plensim::hls::hls_defaults_from_config(cfg),
+                      "<command line>: key 'hls.maxi_latency_cycles': expected an integer in [0, 1024], got '4294967296'");
+}
+
 TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {
     // Units in key names (docs/configuration.md "Units"). Booleans, enums and lists of ids are
     // the only values without a unit suffix.
