@@ -189,6 +189,9 @@ void register_paper_command(CLI::App& app, int& status) {
             }
             while (next < rows.size() && active < static_cast<std::size_t>(std::max(1, opt->jobs))) {
                 std::filesystem::create_directories(rows[next].dir);
+                // An earlier table's report in this row's directory must not pass for this run's.
+                std::error_code ec;
+                std::filesystem::remove(std::filesystem::path(rows[next].dir) / "report.json", ec);
                 running[next] = std::make_unique<sweep::Child>(exe, args_of(next), rows[next].dir + "/stdout.txt",
                                                                rows[next].dir + "/stderr.txt");
                 ++next;
@@ -210,6 +213,7 @@ void register_paper_command(CLI::App& app, int& status) {
         char line[512];
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
+            // A report here is this run's: each row's directory lost its earlier one before the row ran.
             const nlohmann::json rep = read_json(rows[i].dir + "/report.json");
             const nlohmann::json worst = read_json(rows[i + measured_rows].dir + "/report.json");
             nlohmann::json j = {{"name", p["name"].as<std::string>()},

@@ -88,6 +88,20 @@ TEST_CASE("paper --set applies an override to every row run and records it in pa
     CHECK(read_file(tmp / "out/paper.txt").rfind("overrides in every row: plen_module.memory.max_outstanding=1\n", 0) == 0);
 }
 
+TEST_CASE("paper into a directory of an earlier table shows a row that fails now as failed, not the earlier figures", "[cli][paper]") {
+    test::TempDir tmp("paper_stale", "plensim_paper_");
+    const std::string out = quoted(tmp / "out");
+    REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --out " + out).status == 0);
+    // max_burst_beats 0 is refused by the row's run: the report.json the first table left must not stand for it
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --set plen_module.memory.max_burst_beats=0 --out " + out);
+    CHECK(r.status == 1);
+    const nlohmann::json j = nlohmann::json::parse(read_file(tmp / "out/paper.json"));
+    CHECK(j["rows"][0]["status"] == "failed");
+    CHECK_FALSE(j["rows"][0].contains("model_ms"));
+    CHECK_FALSE(j.contains("table5"));
+    CHECK_FALSE(std::filesystem::exists(tmp / "out/08_memory_opt/report.json"));
+}
+
 TEST_CASE("paper --set with a key the model does not read is a one-line input error before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_set_bad", "plensim_paper_");
     const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --set plen_module.no_such_key=1 --out " + quoted(tmp / "out"));
