@@ -44,12 +44,14 @@ void register_depth_command(CLI::App& app, int& status) {
                                 {"depth_evaluation", result.times.depth_ms},
                                 {"total", result.times.total_ms}};
 
-        // Everything is computed before the first file is written; each file is written atomically.
+        // Everything is computed before the first file is written; the files are staged, then renamed together.
         const OutputDir output_dir(opt->out_dir);
         const std::filesystem::path dir(opt->out_dir);
-        write_pfm((dir / "depth.pfm").string(), result.depth);
-        write_depth_png((dir / "depth.png").string(), result.depth);
-        write_text_file_atomic((dir / "summary.json").string(), summary.dump(2) + "\n");
+        OutputFileSet files;   // all three or none
+        files.add_pfm((dir / "depth.pfm").string(), result.depth);
+        files.add_depth_png((dir / "depth.png").string(), result.depth);
+        files.add_text((dir / "summary.json").string(), summary.dump(2) + "\n");
+        files.commit();
         std::printf("depth: %zu estimates of %zu valid pixels (density %.3f)", metrics.valid_pixels,
                     metrics.area_pixels, metrics.density);
         if (frame.truth) std::printf(", %s", accuracy_text(metrics).c_str());

@@ -107,19 +107,19 @@ void register_run_command(CLI::App& app, int& status) {
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
-        write_text_file_atomic((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
+        // All of the run's files or none: an earlier run's set in this directory stays whole until then.
+        OutputFileSet files;
+        files.add_text((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
         if (opt->report_only) {
             // Outputs of an earlier run in this directory would pass for this run's.
-            for (const char* stale : {"depth.pfm", "depth.png", "report.txt"}) {
-                std::error_code ec;
-                std::filesystem::remove(dir / stale, ec);
-            }
+            for (const char* stale : {"depth.pfm", "depth.png", "report.txt"}) files.remove_at_commit((dir / stale).string());
         } else {
-            write_pfm((dir / "depth.pfm").string(), out.depth);
-            write_depth_png((dir / "depth.png").string(), out.depth);
-            write_text_file_atomic((dir / "report.txt").string(), out.table);
+            files.add_pfm((dir / "depth.pfm").string(), out.depth);
+            files.add_depth_png((dir / "depth.png").string(), out.depth);
+            files.add_text((dir / "report.txt").string(), out.table);
         }
-        write_text_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
+        files.add_text((dir / "report.json").string(), report.dump(2) + "\n");
+        files.commit();
         if (!opt->report_only) std::fputs(out.table.c_str(), stdout);
         if (const auto violations = report["transactions"]["protocol_violations"].get<std::uint64_t>())
             std::fprintf(stderr, "plensim: warning: %llu AXI protocol violations in this run (the first: %s); its timing is not to be trusted\n",

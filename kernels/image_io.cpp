@@ -46,37 +46,78 @@ private:
     int saved_;
 };
 
-void write_bytes_atomic(const std::string& given_path, const char* data, std::size_t size) {
-    const std::string path = output_file_target(given_path, "output");
-    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(located(path, 0, "cannot write file"));
-        out.write(data, static_cast<std::streamsize>(size));
-        out.flush();
-        if (!out) {
-            std::filesystem::remove(tmp);
-            throw InputError(located(path, 0, "write failed"));
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp);
-        throw InputError(located(path, 0, "cannot rename temporary file: " + ec.message()));
-    }
-}
-
-void write_mat_png(const std::string& path, const cv::Mat& mat) {
+// The PNG encoding of `mat` (InputError naming `path` when it fails).
+std::vector<unsigned char> png_bytes(const std::string& path, const cv::Mat& mat) {
     std::vector<unsigned char> buf;
     if (!cv::imencode(".png", mat, buf)) throw InputError(located(path, 0, "PNG encoding failed"));
-    write_bytes_atomic(path, reinterpret_cast<const char*>(buf.data()), buf.size());
+    return buf;
 }
+
+// PFM, one channel, little endian, bottom row first.
+std::string pfm_bytes(const DepthMap& map) {
+    std::string s = "Pf\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n-1.0\n";
+    const std::size_t header = s.size();
+    s.resize(header + map.size() * sizeof(float));
+    char* dst = s.data() + header;
+    for (int y = map.height - 1; y >= 0; --y) {
+        std::memcpy(dst, &map.data[map.index(0, y)], sizeof(float) * static_cast<std::size_t>(map.width));
+        dst += sizeof(float) * static_cast<std::size_t>(map.width);
+    }
+    return s;
+}
+
+cv::Mat depth_png_image(const DepthMap& map);
 
 }  // namespace
 
+OutputFileSet::~OutputFileSet() {
+    std::error_code ec;
+    for (const staged_file& f : staged_) std::filesystem::remove(f.temp, ec);
+}
+
+void OutputFileSet::add_bytes(const std::string& given_path, const char* data, std::size_t size) {
+    const std::string path = output_file_target(given_path, "output");
+    staged_file f{path, path + ".tmp." + std::to_string(::getpid())};
+    std::ofstream out(f.temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(located(path, 0, "cannot write file"));
+    staged_.push_back(f);   // removed again by the destructor unless committed
+    out.write(data, static_cast<std::streamsize>(size));
+    out.flush();
+    if (!out) throw InputError(located(path, 0, "write failed"));
+}
+
+void OutputFileSet::add_png(const std::string& path, const GreyImage& image) {
+    const cv::Mat m(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
+    const std::vector<unsigned char> bytes = png_bytes(path, m);
+    add_bytes(path, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+void OutputFileSet::add_pfm(const std::string& path, const DepthMap& map) { add_text(path, pfm_bytes(map)); }
+
+void OutputFileSet::add_depth_png(const std::string& path, const DepthMap& map) {
+    const std::vector<unsigned char> bytes = png_bytes(path, depth_png_image(map));
+    add_bytes(path, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+void OutputFileSet::commit() {
+    for (std::size_t i = 0; i < staged_.size(); ++i) {
+        std::error_code ec;
+        std::filesystem::rename(staged_[i].temp, staged_[i].target, ec);
+        if (ec) throw InputError(located(staged_[i].target, 0, "cannot rename temporary file: " + ec.message()));
+        staged_[i].temp.clear();   // in place: nothing for the destructor to remove
+    }
+    staged_.clear();
+    for (const std::string& path : stale_) {
+        std::error_code ec;
+        std::filesystem::remove(path, ec);
+    }
+    stale_.clear();
+}
+
 void write_text_file_atomic(const std::string& path, const std::string& text) {
-    write_bytes_atomic(path, text.data(), text.size());
+    OutputFileSet files;
+    files.add_text(path, text);
+    files.commit();
 }
 
 std::string output_file_target(const std::string& path, const std::string& what) {
@@ -218,8 +259,9 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
 }
 
 void write_png(const std::string& path, const GreyImage& image) {
-    cv::Mat m(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
-    write_mat_png(path, m);
+    OutputFileSet files;
+    files.add_png(path, image);
+    files.commit();
 }
 
 DepthMap read_pfm(const std::string& path) {
@@ -254,18 +296,20 @@ DepthMap read_pfm(const std::string& path) {
 }
 
 void write_pfm(const std::string& path, const DepthMap& map) {
-    std::string s = "Pf\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n-1.0\n";
-    const std::size_t header = s.size();
-    s.resize(header + map.size() * sizeof(float));
-    char* dst = s.data() + header;
-    for (int y = map.height - 1; y >= 0; --y) {
-        std::memcpy(dst, &map.data[map.index(0, y)], sizeof(float) * static_cast<std::size_t>(map.width));
-        dst += sizeof(float) * static_cast<std::size_t>(map.width);
-    }
-    write_text_file_atomic(path, s);
+    OutputFileSet files;
+    files.add_pfm(path, map);
+    files.commit();
 }
 
 void write_depth_png(const std::string& path, const DepthMap& map) {
+    OutputFileSet files;
+    files.add_depth_png(path, map);
+    files.commit();
+}
+
+namespace {
+
+cv::Mat depth_png_image(const DepthMap& map) {
     // Robust range: 2nd..90th percentile of the estimates (chance matches at small disparities give
     // a long tail of large virtual depths that would otherwise flatten the scale).
     std::vector<float> values;
@@ -311,7 +355,9 @@ void write_depth_png(const std::string& path, const DepthMap& map) {
     cv::putText(out, lo_text, {bar_x0 - 30, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
     cv::putText(out, hi_text, {bar_x1 - 10, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
     cv::putText(out, "virtual depth", {width / 2 - 40, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
-    write_mat_png(path, out);
+    return out;
 }
+
+}  // namespace
 
 }  // namespace plensim

@@ -2,6 +2,7 @@
 // Image and depth-map files. Every writer is atomic (temp file in the same directory + rename).
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "kernels/plane.h"
 
@@ -32,6 +33,35 @@ void write_depth_png(const std::string& path, const DepthMap& map);
 
 // Writes text atomically.
 void write_text_file_atomic(const std::string& path, const std::string& text);
+
+// The files one command writes, all or none. Each add_* encodes its file and writes it to a
+// temporary file beside its target (InputError naming the target when that fails, e.g. a full
+// disk); commit() renames them into place and removes the stale files named. Until commit()
+// nothing at the targets changes: an error or an exception before it leaves an earlier run's
+// files as they were, and the destructor removes the temporary files.
+class OutputFileSet {
+public:
+    OutputFileSet() = default;
+    ~OutputFileSet();
+    OutputFileSet(const OutputFileSet&) = delete;
+    OutputFileSet& operator=(const OutputFileSet&) = delete;
+
+    void add_bytes(const std::string& path, const char* data, std::size_t size);
+    void add_text(const std::string& path, const std::string& text) { add_bytes(path, text.data(), text.size()); }
+    void add_png(const std::string& path, const GreyImage& image);
+    void add_pfm(const std::string& path, const DepthMap& map);
+    void add_depth_png(const std::string& path, const DepthMap& map);
+    // `path` is removed at commit(): an earlier run's output that this one does not write.
+    void remove_at_commit(const std::string& path) { stale_.push_back(path); }
+    void commit();
+
+private:
+    struct staged_file {
+        std::string target, temp;
+    };
+    std::vector<staged_file> staged_;
+    std::vector<std::string> stale_;
+};
 
 // InputError "path: is a directory, not a <what>" or "path: <what> does not exist" unless `path`
 // names a file (a directory opens as an empty stream and would read as an empty file).

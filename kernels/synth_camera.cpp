@@ -384,10 +384,12 @@ void write_rendered_scene(const RenderedScene& rendered, const std::string& out_
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw InputError(located(out_dir, 0, "cannot create output directory: " + ec.message()));
-    write_png((dir / "raw.png").string(), rendered.raw);
-    write_calibration_xml((dir / "calibration.xml").string(), rendered.calibration);
-    write_pfm((dir / "truth.pfm").string(), rendered.truth);
-    write_text_file_atomic((dir / "scene.json").string(), scene_to_json_text(rendered.scene));
+    OutputFileSet files;   // the four files of one scene or none: never a mix with an earlier render's
+    files.add_png((dir / "raw.png").string(), rendered.raw);
+    files.add_text((dir / "calibration.xml").string(), calibration_to_xml_text(rendered.calibration));
+    files.add_pfm((dir / "truth.pfm").string(), rendered.truth);
+    files.add_text((dir / "scene.json").string(), scene_to_json_text(rendered.scene));
+    files.commit();
 }
 
 }  // namespace plensim

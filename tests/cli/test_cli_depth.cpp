@@ -147,6 +147,22 @@ TEST_CASE("plensim render small writes raw.png, calibration.xml, truth.pfm and s
     CHECK(truth.height == 128);
 }
 
+TEST_CASE("plensim render that cannot write a file (a full disk) keeps the earlier scene in the directory whole", "[cli]") {
+    const TempDir tmp("render_full");
+    const std::string out = tmp / "scene";
+    REQUIRE(run_plensim(tmp, "render r5_default --out " + quoted(out)).status == 0);
+    // A file size limit of 40 KiB with SIGXFSZ ignored makes a write fail as on a full disk: the
+    // small scene's 80 KiB truth.pfm cannot be written (its raw.png and calibration.xml could).
+    const std::string limited = "trap \"\" XFSZ; ulimit -f 40; exec \"" + std::string(PLENSIM_EXE) + "\" render small --out \"" + out + "\"";
+    const RunResult r = plensim::test::run_executable(tmp, "/bin/sh", "-c " + quoted(limited));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + out + "/truth.pfm: write failed\n");
+    // every file is still the 512 x 512 r5_default scene's, and no temporary file is left
+    CHECK(read_grey_image(out + "/raw.png").width == 512);
+    CHECK(read_pfm(out + "/truth.pfm").width == 512);
+    CHECK(std::distance(fs::directory_iterator(out), fs::directory_iterator()) == 4);
+}
+
 TEST_CASE("plensim render warns when part of the truth lies below virtual depth 1, and still writes the scene", "[cli]") {
     // One plane at v = 0.8 fills the frame: every pixel with a truth value sees it, and a point at
     // v < 1 lies in one micro-image only (docs/synthetic-camera.md), so 100.0 % down to 0.8.

@@ -50,6 +50,24 @@ TEST_CASE("run writes the report, the resolved configuration and the depth maps"
     CHECK(read_file(s.tmp / "out/resolved_config.yaml").find("plen_module:") != std::string::npos);
 }
 
+TEST_CASE("A run that cannot write one of its files (a full disk) leaves the earlier run's files as they were", "[cli][run]") {
+    Small s("full_disk");
+    const std::string out = s.tmp / "out";
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(out)).status == 0);
+    const std::string earlier_config = read_file(out + "/resolved_config.yaml");
+    // A file size limit of 40 KiB with SIGXFSZ ignored fails the 80 KiB depth.pfm as a full disk
+    // would; the new resolved_config.yaml (100 MHz) must not sit beside the earlier report.
+    auto dq = [](const std::string& p) { return "\"" + p + "\""; };   // inside the single-quoted sh -c script
+    const std::string limited = "trap \"\" XFSZ; ulimit -f 40; exec " + dq(PLENSIM_EXE) + " run --image " +
+                                dq(s.tmp / "scene/raw.png") + " --calib " + dq(s.tmp / "scene/calibration.xml") +
+                                " --truth " + dq(s.tmp / "scene/truth.pfm") + " --set clock.pl_clock_mhz=100 --out " + dq(out);
+    const auto r = test::run_executable(s.tmp, "/bin/sh", "-c " + quoted(limited));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + out + "/depth.pfm: write failed\n");
+    CHECK(read_file(out + "/resolved_config.yaml") == earlier_config);
+    CHECK(std::distance(std::filesystem::directory_iterator(out), std::filesystem::directory_iterator()) == 5);
+}
+
 TEST_CASE("A timing-only rerun from the functional cache gives identical metrics", "[cli][run][cache]") {
     Small s("cache");
     const std::string cache = " --functional-cache " + quoted(s.tmp / "cache");

@@ -197,3 +197,38 @@ TEST_CASE("Sample bits smaller than the image's samples are an error naming the 
                              "or give at least 13");
     CHECK(read_grey_image(path, BayerPattern::none, 13).data == std::vector<std::uint8_t>{3, 128});
 }
+
+namespace {
+std::string text_of(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST_CASE("An output set whose second file cannot be written leaves the earlier files as they were", "[image_io]") {
+    const TempDir dir("output_set_fail");
+    write_text_file_atomic(dir / "a.txt", "earlier run\n");
+    {
+        OutputFileSet files;
+        files.add_text(dir / "a.txt", "this run\n");
+        CHECK_THROWS_WITH(files.add_text(dir / "missing/b.txt", "x"), (dir / "missing/b.txt") + ": cannot write file");
+    }   // never committed
+    CHECK(text_of(dir / "a.txt") == "earlier run\n");
+    // nothing staged is left beside the targets
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 1);
+}
+
+TEST_CASE("An output set commits every file at once and removes the stale ones it names", "[image_io]") {
+    const TempDir dir("output_set_commit");
+    write_text_file_atomic(dir / "old.txt", "from an earlier run\n");
+    OutputFileSet files;
+    files.add_text(dir / "a.txt", "one\n");
+    files.add_text(dir / "b.txt", "two\n");
+    files.remove_at_commit(dir / "old.txt");
+    CHECK_FALSE(std::filesystem::exists(dir / "a.txt"));   // staged, not yet in place
+    files.commit();
+    CHECK(text_of(dir / "a.txt") == "one\n");
+    CHECK(text_of(dir / "b.txt") == "two\n");
+    CHECK_FALSE(std::filesystem::exists(dir / "old.txt"));
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
+}
