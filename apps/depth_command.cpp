@@ -26,6 +26,10 @@ void register_depth_command(CLI::App& app, int& status) {
     cmd->add_option("--out", opt->out_dir, "output directory")->required();
     cmd->callback([opt, &status] {
         finish_algorithm_options(opt->params, opt->fixed);
+        const std::filesystem::path out(opt->out_dir);
+        check_outputs_spare_inputs(opt->input, {{"depth.pfm", (out / "depth.pfm").string()},
+                                                {"depth.png", (out / "depth.png").string()},
+                                                {"summary.json", (out / "summary.json").string()}});
         const FrameInput frame = load_frame_input(opt->input);
         const GoldenResult result = run_golden_model(frame.image, frame.calibration, opt->params);
 

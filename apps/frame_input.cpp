@@ -69,4 +69,15 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     return f;
 }
 
+void check_outputs_spare_inputs(const FrameInputOptions& o, const std::vector<std::pair<std::string, std::string>>& outputs) {
+    const std::pair<const char*, const std::string*> inputs[] = {
+        {"--image", &o.image_path}, {"--calib", &o.calibration_path}, {"--truth", &o.truth_path}, {"--camera", &o.camera_path}};
+    for (const auto& [output, out_path] : outputs)
+        for (const auto& [option, in_path] : inputs) {
+            std::error_code ec;
+            if (out_path.empty() || in_path->empty() || !std::filesystem::equivalent(out_path, *in_path, ec)) continue;
+            throw InputError(out_path + ": " + output + " would overwrite the " + option + " input; write it elsewhere");
+        }
+}
+
 }  // namespace plensim::app

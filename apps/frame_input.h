@@ -32,5 +32,9 @@ struct FrameInput {
 void add_frame_input_options(CLI::App& cmd, FrameInputOptions& options);
 // Throws InputError naming the file and the problem.
 FrameInput load_frame_input(const FrameInputOptions& options);
+// InputError naming both when an output file (`outputs`: the option or file that names it, and its
+// path) is one of the frame's input files: writing it would destroy the input.
+void check_outputs_spare_inputs(const FrameInputOptions& options,
+                                const std::vector<std::pair<std::string, std::string>>& outputs);
 
 }  // namespace plensim::app

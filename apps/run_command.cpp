@@ -93,6 +93,9 @@ void register_run_command(CLI::App& app, int& status) {
         if (!opt->vcd.empty()) opt->vcd = output_file_target(opt->vcd, "VCD");
         if (!opt->trace_tx.empty()) opt->trace_tx = output_file_target(opt->trace_tx, "transaction trace");
         check_distinct_outputs(opt->out_dir, opt->vcd, opt->trace_tx);
+        std::vector<std::pair<std::string, std::string>> outputs = {{"--vcd", opt->vcd}, {"--trace-tx", opt->trace_tx}};
+        for (const char* name : kRunOutputFiles) outputs.emplace_back(name, (fs::path(opt->out_dir) / name).string());
+        check_outputs_spare_inputs(opt->input, outputs);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         const OutputDir output_dir(opt->out_dir);

@@ -1,6 +1,8 @@
 #include "kernels/image_io.h"
 
 #include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -149,6 +151,18 @@ std::FILE* open_partial_output(const std::string& final_path, const std::string&
     std::FILE* file = std::fopen(partial_path.c_str(), "wb");
     if (!file) throw InputError(final_path + ": cannot create the " + what + ": " + std::strerror(errno));
     return file;
+}
+
+bool written_file_may_be_cut(const std::string& path) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) return true;
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && size >= limit.rlim_cur) return true;
+    struct statvfs fs {};
+    if (::statvfs(path.c_str(), &fs) != 0) return false;
+    const auto free_blocks = ::geteuid() == 0 ? fs.f_bfree : fs.f_bavail;   // root may use the reserved blocks
+    return free_blocks == 0;
 }
 
 BayerPattern bayer_pattern_from(const std::string& name) {

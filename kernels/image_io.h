@@ -78,5 +78,9 @@ std::string partial_output_path(const std::string& path);
 // trace, written while the simulation runs). A `final_path` that is a directory, or a partial file
 // that cannot be created, is an InputError naming `final_path` and `what` ("VCD file").
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what);
+// Whether a file another library wrote (SystemC's VCD writer, which reports no write error) may
+// have been cut short: it reached the process's file size limit, or its file system has no block
+// left for this user.
+bool written_file_may_be_cut(const std::string& path);
 
 }  // namespace plensim

@@ -435,6 +435,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");
     if (tx) tx->commit(sc_core::sc_time_stamp());   // a write error throws before the VCD appears
     if (tf) {
+        // SystemC's writer does not report a failed write; a VCD cut short is no trace to hand over.
+        if (written_file_may_be_cut(partial_vcd.path))
+            throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
         std::error_code ec;
         std::filesystem::rename(vcd_temp + ".vcd", vcd_path, ec);
         if (ec) throw InputError(vcd_path + ": cannot write the VCD file: " + ec.message());

@@ -68,6 +68,45 @@ TEST_CASE("A run that cannot write one of its files (a full disk) leaves the ear
     CHECK(std::distance(std::filesystem::directory_iterator(out), std::filesystem::directory_iterator()) == 5);
 }
 
+TEST_CASE("A VCD that cannot be written whole (a full disk) fails the run, leaving no VCD and no output", "[cli][run]") {
+    Small s("vcd_full");
+    const std::string out = s.tmp / "out", vcd = s.tmp / "run.vcd";
+    // SystemC's VCD writer ignores write errors; the small scene's VCD passes a 40 KiB file size limit
+    auto dq = [](const std::string& p) { return "\"" + p + "\""; };
+    const std::string limited = "trap \"\" XFSZ; ulimit -f 40; exec " + dq(PLENSIM_EXE) + " run --image " +
+                                dq(s.tmp / "scene/raw.png") + " --calib " + dq(s.tmp / "scene/calibration.xml") +
+                                " --report-only --out " + dq(out) + " --vcd " + dq(vcd);
+    const auto r = test::run_executable(s.tmp, "/bin/sh", "-c " + quoted(limited));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + vcd +
+                       ": the VCD file could not be written whole (the disk is full or the file size limit was reached)\n");
+    CHECK_FALSE(std::filesystem::exists(vcd));
+    CHECK_FALSE(std::filesystem::exists(out));
+    // nothing partial beside it either: only the scene
+    CHECK(std::distance(std::filesystem::directory_iterator(s.tmp.path), std::filesystem::directory_iterator()) == 3);
+}
+
+TEST_CASE("A --vcd or --trace-tx naming an input file is refused before the run, the input untouched", "[cli][run]") {
+    Small s("output_on_input");
+    const std::string image = s.tmp / "scene/raw.png", calib = s.tmp / "scene/calibration.xml";
+    const std::string image_bytes = read_file(image), calib_bytes = read_file(calib);
+    const auto vcd = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd " + quoted(image));
+    CHECK(vcd.status == 2);
+    CHECK(vcd.err == "plensim: error: " + image + ": --vcd would overwrite the --image input; write it elsewhere\n");
+    const auto tx = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --trace-tx " + quoted(calib));
+    CHECK(tx.status == 2);
+    CHECK(tx.err == "plensim: error: " + calib + ": --trace-tx would overwrite the --calib input; write it elsewhere\n");
+    // --out into the scene's directory with the truth named depth.pfm: the run's depth.pfm would replace it
+    std::filesystem::copy_file(s.tmp / "scene/truth.pfm", s.tmp / "scene/depth.pfm");
+    const auto dir = run_plensim(s.tmp, "run --image " + quoted(image) + " --calib " + quoted(calib) + " --truth " +
+                                            quoted(s.tmp / "scene/depth.pfm") + " --out " + quoted(s.tmp / "scene"));
+    CHECK(dir.status == 2);
+    CHECK(dir.err.find(": depth.pfm would overwrite the --truth input") != std::string::npos);
+    CHECK(read_file(image) == image_bytes);
+    CHECK(read_file(calib) == calib_bytes);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
 TEST_CASE("A timing-only rerun from the functional cache gives identical metrics", "[cli][run][cache]") {
     Small s("cache");
     const std::string cache = " --functional-cache " + quoted(s.tmp / "cache");
