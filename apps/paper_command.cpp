@@ -104,6 +104,8 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     for (const char* key : {"paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w"}) check(fin, "final", key, Kind::number);
 }
 
+double number_or_nan(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
+
 }  // namespace
 
 void register_paper_command(CLI::App& app, int& status) {
@@ -238,8 +240,9 @@ void register_paper_command(CLI::App& app, int& status) {
                 j["model_worst_case_clocks"] = worst.is_null() ? nlohmann::json() : worst["execution_cycles"];
                 j["model_bram18k"] = rep["bram18k"];
                 j["model_dsp"] = rep["dsp48e2"];
-                j["model_bpr_percent"] = rep["depth"]["metrics"].value("bad_pixel_rate_percent", 0.0);
-                j["model_abs_rel"] = rep["depth"]["metrics"].value("abs_rel_error", 0.0);
+                // null where the run compared no pixel with the truth (printed as nan)
+                j["model_bpr_percent"] = rep["depth"]["metrics"].value("bad_pixel_rate_percent", nlohmann::json());
+                j["model_abs_rel"] = rep["depth"]["metrics"].value("abs_rel_error", nlohmann::json());
                 j["model_power_w"] = rep["power"]["total_w"];
                 j["model_fps"] = rep["fps"];
                 // The measured time split as the HLS-vs-measured gap needs it: the best-match stage's
@@ -259,8 +262,8 @@ void register_paper_command(CLI::App& app, int& status) {
                               j["model_worst_case_clocks"].is_null() ? "-" : std::to_string(j["model_worst_case_clocks"].get<long long>()).c_str(),
                               j["paper_bram18k"].get<int>(), static_cast<long long>(j["model_bram18k"].get<std::int64_t>()),
                               j["paper_dsp"].get<int>(), j["model_dsp"].get<int>(),
-                              j["paper_bpr_percent"].get<double>(), j["model_bpr_percent"].get<double>(),
-                              j["paper_abs_rel"].get<double>(), j["model_abs_rel"].get<double>(),
+                              j["paper_bpr_percent"].get<double>(), number_or_nan(j["model_bpr_percent"]),
+                              j["paper_abs_rel"].get<double>(), number_or_nan(j["model_abs_rel"]),
                               j["fitted"].get<bool>() ? "  (fitted)" : "");
             } else {
                 std::snprintf(line, sizeof line, "%-20s FAILED: %s\n", j["name"].get<std::string>().c_str(),

@@ -66,11 +66,15 @@ nlohmann::json metrics_to_json(const DepthMetrics& m, bool have_truth) {
     nlohmann::json j = {{"valid_pixels", m.valid_pixels}, {"area_pixels", m.area_pixels}, {"density", m.density}};
     if (have_truth) {
         j["compared_pixels"] = m.compared_pixels;
-        j["std_deviation"] = m.std_deviation;
-        j["bad_pixel_rate_percent"] = m.bad_pixel_rate_percent;
+        // With no pixel to compare the errors are undefined (null), not a perfect 0 that a sweep
+        // would rank first.
+        const bool compared = m.compared_pixels > 0;
+        auto error = [&](double v) { return compared ? nlohmann::json(v) : nlohmann::json(); };
+        j["std_deviation"] = error(m.std_deviation);
+        j["bad_pixel_rate_percent"] = error(m.bad_pixel_rate_percent);
         j["bpr_threshold_virtual_depth"] = 1.0;
-        j["abs_rel_error"] = m.abs_rel_error;
-        j["rmse"] = m.rmse;
+        j["abs_rel_error"] = error(m.abs_rel_error);
+        j["rmse"] = error(m.rmse);
     }
     return j;
 }

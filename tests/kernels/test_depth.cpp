@@ -5,6 +5,7 @@
 
 #include "kernels/depth.h"
 #include "kernels/metrics.h"
+#include "kernels/report_json.h"
 
 using namespace plensim;
 
@@ -87,4 +88,16 @@ TEST_CASE("Metrics without ground truth report density only", "[metrics]") {
     CHECK(m.valid_pixels == 1);
     CHECK(m.compared_pixels == 0);
     CHECK(m.density == Approx(0.5));
+}
+
+TEST_CASE("Metrics with a truth but no pixel to compare report the errors as null, not as a perfect 0", "[metrics]") {
+    // One estimate; the truth is negative there (no truth value): nothing compared.
+    DepthMap est(2, 1), truth(2, 1);
+    est.data = {0.0f, 4.0f};
+    truth.data = {-5.0f, -5.0f};
+    const Plane<std::uint8_t> area(2, 1, 1);
+    const nlohmann::json j = metrics_to_json(compute_metrics(est, area, &truth), true);
+    CHECK(j["compared_pixels"] == 0);
+    for (const char* key : {"bad_pixel_rate_percent", "abs_rel_error", "rmse", "std_deviation"}) CHECK(j[key].is_null());
+    CHECK(j["density"].get<double>() == Approx(0.5));
 }
