@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -99,9 +100,21 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         for (const char* key : {"paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
         check(row, where, "fitted", Kind::flag);
     }
+    // One row per design file (two would run into one directory) ...
+    std::map<std::string, int> first_line;
+    for (const YAML::Node& row : table["rows"]) {
+        const auto [it, fresh] = first_line.emplace(row["file"].as<std::string>(), row["file"].Mark().line + 1);
+        if (!fresh)
+            throw InputError(located(path, row["file"].Mark().line + 1, "row file '" + it->first + "' is listed twice (first at line " +
+                                                                         std::to_string(it->second) + ")"));
+    }
     const YAML::Node fin = table["final"];
     check(fin, "final", "file", Kind::text);
     for (const char* key : {"paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w"}) check(fin, "final", key, Kind::number);
+    // ... and Table 5's design is one of them.
+    if (!first_line.count(fin["file"].as<std::string>()))
+        throw InputError(located(path, fin["file"].Mark().line + 1, "final: file '" + fin["file"].as<std::string>() +
+                                                                    "' is not one of the rows' files"));
 }
 
 double number_or_nan(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
@@ -135,6 +148,13 @@ void register_paper_command(CLI::App& app, int& status) {
         }
         reject_alias_cycles(table, table_path);
         check_paper_table(table, table_path);
+        for (const YAML::Node& r : table["rows"]) {   // every row's design, also those --only leaves out
+            std::error_code ec;
+            const std::string file = r["file"].as<std::string>();
+            if (!std::filesystem::is_regular_file(std::filesystem::path(opt->paper_dir) / file, ec))
+                throw InputError(located(table_path, r["file"].Mark().line + 1,
+                                         "row file '" + file + "' is not a file in " + opt->paper_dir));
+        }
         struct Row {
             YAML::Node paper;
             std::string file, dir;

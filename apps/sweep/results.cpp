@@ -236,6 +236,12 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
             throw InputError(located(csv_path_, 1, "written by a different sweep (header differs); use another --out"));
         while (std::getline(in, line)) ++csv_rows;
     }
+    // The JSONL is written first, so the CSV never holds more rows; if it does, rows of the JSONL
+    // were lost (the file removed or cut), and rebuilding the CSV from it would lose them too.
+    if (csv_rows > rows_.size())
+        throw InputError(located(jsonl_path_, 0, "holds " + std::to_string(rows_.size()) + " rows but results.csv " +
+                                                     std::to_string(csv_rows) + ": the sweep's record of its points is incomplete; "
+                                                     "restore results.jsonl or use another --out"));
     if (!csv_exists || csv_rows != rows_.size()) {
         if (csv_exists) notes_.push_back(csv_path_ + ": rebuilt from results.jsonl");
         rewrite_csv();

@@ -1,5 +1,7 @@
 #include "apps/sweep/spec.h"
 
+#include <cctype>
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -250,6 +252,16 @@ std::string violated_constraint(const std::vector<Constraint>& constraints, cons
     return {};
 }
 
+// A config key an axis or `set` assigns: dotted names of letters, digits and '_' (an empty key or
+// one holding '=' would reach `run --set` as another assignment than the file says).
+static std::string config_key(const std::string& file, const YAML::Node& node, const char* what) {
+    const std::string key = expect_string(file, node, what);
+    bool ok = !key.empty() && key.front() != '.' && key.back() != '.' && key.find("..") == std::string::npos;
+    for (const char c : key) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.');
+    if (!ok) fail(file, node, std::string(what) + " '" + key + "': expected a config key such as plen_module.memory.max_burst_beats");
+    return key;
+}
+
 SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     YAML::Node root;
     try {
@@ -280,7 +292,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     std::set<std::string> seen;
     for (auto it = axes.begin(); it != axes.end(); ++it) {
         Axis a;
-        a.key = expect_string(file, it->first, "axis key");
+        a.key = config_key(file, it->first, "axis key");
         a.line = line_of(it->first);
         if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
         a.values = axis_values(file, a.key, it->second);
@@ -310,7 +322,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     if (const YAML::Node set = root["set"]) {
         if (!set.IsMap()) fail(file, set, "set: expected a mapping of config keys to values, got " + kind_name(set));
         for (auto it = set.begin(); it != set.end(); ++it) {
-            const std::string k = expect_string(file, it->first, "set key");
+            const std::string k = config_key(file, it->first, "set key");
             if (seen.count(k)) fail(file, it->first, "key '" + k + "' is both in 'set' and an axis");
             s.fixed.emplace_back(k, value_text(it->second));
             s.key_lines[k] = line_of(it->first);

@@ -126,6 +126,32 @@ TEST_CASE("paper with a table figure that is not a number is an error naming its
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
+TEST_CASE("paper with a table whose rows or final design do not fit together is an error naming its line", "[cli][paper]") {
+    test::TempDir tmp("paper_table_rows", "plensim_paper_");
+    const std::string dir = tmp / "paper";
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
+    const std::string table = read_file(dir + "/table3.yaml");
+    auto refused = [&](const std::string& from, const std::string& to) {
+        std::string edited = table;
+        REQUIRE(edited.find(from) != std::string::npos);
+        edited.replace(edited.find(from), from.size(), to);
+        test::write_file(dir + "/table3.yaml", edited);
+        const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+        CHECK(r.status == 2);
+        CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+        return r.err;
+    };
+    // Table 5's design (line 14) must be a row: a misspelt one would drop Table 5 without a word
+    CHECK(refused("  file: 08_memory_opt.yaml", "  file: 09_nosuch.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:14: final: file '09_nosuch.yaml' is not one of the rows' files\n");
+    // a row listed twice (row 7 at line 11 made a second Memory_Opt.) would run twice into one directory
+    CHECK(refused("{file: 07_hamm_distance.yaml", "{file: 08_memory_opt.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row file '08_memory_opt.yaml' is listed twice (first at line 11)\n");
+    // a row file that does not exist, also when --only leaves that row out
+    CHECK(refused("{file: 07_hamm_distance.yaml", "{file: 07_nosuch.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:11: row file '07_nosuch.yaml' is not a file in " + dir + "\n");
+}
+
 TEST_CASE("paper with a row design the model cannot read is a one-line error before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_badrow", "plensim_paper_");
     const std::string dir = tmp / "paper";

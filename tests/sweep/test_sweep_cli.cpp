@@ -231,6 +231,16 @@ TEST_CASE("sweep cli: a torn last line is truncated on resume", "[sweep]") {
     CHECK(count_lines(out + "/results.csv") == 4);
 }
 
+TEST_CASE("sweep cli: a results.jsonl that lost rows the CSV still holds is not resumed: one-line error, nothing touched", "[sweep]") {
+    TempDir d("lostjsonl");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    // emptied, as a restore or a copy that went wrong would leave it: rebuilding the CSV from it
+    // would throw away the two rows the CSV still has
+    write_file(d / "out/results.jsonl", "");
+    check_resume_refused(d, s, d / "out", "results.jsonl: holds 0 rows but results.csv 2: the sweep's record of its points is incomplete");
+}
+
 TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep]") {
     TempDir d("shard");
     const std::string s = small_sweep(d, std::string(kSixPoints) + "constraints: ['bram18k <= 100']\n");

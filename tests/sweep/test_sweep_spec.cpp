@@ -114,6 +114,16 @@ TEST_CASE("sweep: an alias inside the node its anchor names is an error with fil
           "s.yaml:2: a YAML alias stands inside the node its anchor names (a document without end)");
 }
 
+TEST_CASE("sweep: an axis or set key that is empty or holds '=' is an error with file and line", "[sweep]") {
+    // either would reach `run --set` as another assignment than the file says
+    CHECK(error_of("base: d.yaml\naxes:\n  \"\": [1]\n") ==
+          "s.yaml:3: axis key '': expected a config key such as plen_module.memory.max_burst_beats");
+    CHECK(error_of("base: d.yaml\naxes:\n  \"a.b=3\": [1]\n") ==
+          "s.yaml:3: axis key 'a.b=3': expected a config key such as plen_module.memory.max_burst_beats");
+    CHECK(error_of("base: d.yaml\nset:\n  a..b: 1\naxes:\n  a.c: [1]\n") ==
+          "s.yaml:3: set key 'a..b': expected a config key such as plen_module.memory.max_burst_beats");
+}
+
 TEST_CASE("sweep: an unknown key is an error with file and line", "[sweep]") {
     const std::string e = error_of("base: d.yaml\naxes:\n  a: [1]\nconstraint: []\n");
     CHECK(e.rfind("s.yaml:4: unknown key 'constraint'", 0) == 0);
