@@ -228,20 +228,31 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
     std::error_code ec;
     const bool csv_exists = fs::exists(csv_path_, ec) && fs::file_size(csv_path_, ec) > 0;
     std::size_t csv_rows = 0;
+    // A row of the CSV that ran (ok or rejected) but has none in the JSONL: the JSONL, written first,
+    // lost it (removed or cut), and rebuilding the CSV from it would lose it too. A failed row may
+    // be missing: deleting it from results.jsonl is how its point is retried.
+    std::string lost_point;
     if (csv_exists) {
         std::istringstream in(read_all(csv_path_));
         std::string first, line;
         std::getline(in, first);
         if (first != header)
             throw InputError(located(csv_path_, 1, "written by a different sweep (header differs); use another --out"));
-        while (std::getline(in, line)) ++csv_rows;
+        const auto column = [&](const char* name) {
+            return static_cast<std::size_t>(std::find(columns_.begin(), columns_.end(), name) - columns_.begin());
+        };
+        const std::size_t id_column = column("point_id"), status_column = column("status");
+        while (std::getline(in, line)) {
+            ++csv_rows;
+            const std::vector<std::string> cells = parse_csv_line(line);
+            const bool ran_point = status_column < cells.size() && (cells[status_column] == "ok" || cells[status_column] == "rejected");
+            if (lost_point.empty() && ran_point && id_column < cells.size() && !done_.count(cells[id_column]))
+                lost_point = cells[id_column];
+        }
     }
-    // The JSONL is written first, so the CSV never holds more rows; if it does, rows of the JSONL
-    // were lost (the file removed or cut), and rebuilding the CSV from it would lose them too.
-    if (csv_rows > rows_.size())
-        throw InputError(located(jsonl_path_, 0, "holds " + std::to_string(rows_.size()) + " rows but results.csv " +
-                                                     std::to_string(csv_rows) + ": the sweep's record of its points is incomplete; "
-                                                     "restore results.jsonl or use another --out"));
+    if (!lost_point.empty())
+        throw InputError(located(jsonl_path_, 0, "has no row of point " + lost_point + ", which results.csv holds as run: "
+                                                 "the sweep's record of its points is incomplete; restore results.jsonl or use another --out"));
     if (!csv_exists || csv_rows != rows_.size()) {
         if (csv_exists) notes_.push_back(csv_path_ + ": rebuilt from results.jsonl");
         rewrite_csv();

@@ -237,8 +237,27 @@ TEST_CASE("sweep cli: a results.jsonl that lost rows the CSV still holds is not 
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
     // emptied, as a restore or a copy that went wrong would leave it: rebuilding the CSV from it
     // would throw away the two rows the CSV still has
+    const std::string first_point = jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>();
     write_file(d / "out/results.jsonl", "");
-    check_resume_refused(d, s, d / "out", "results.jsonl: holds 0 rows but results.csv 2: the sweep's record of its points is incomplete");
+    check_resume_refused(d, s, d / "out", "results.jsonl: has no row of point " + first_point + ", which results.csv holds as run");
+}
+
+TEST_CASE("sweep cli: a failed point whose row is deleted from results.jsonl runs again, the CSV rebuilt", "[sweep]") {
+    TempDir d("retryfailed");
+    // max_burst_beats 0 is refused by the model: that point fails as a row
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [0, 8]\n");
+    const std::string out = d / "out";
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 2").status == 0);
+    std::vector<nlohmann::json> rows = jsonl_rows(out + "/results.jsonl");
+    REQUIRE(rows.size() == 2);
+    REQUIRE(rows[0]["status"] == "failed");
+    write_file(out + "/results.jsonl", rows[1].dump() + "\n");   // the documented way to retry it
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 2");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("results.csv: rebuilt from results.jsonl") != std::string::npos);
+    rows = jsonl_rows(out + "/results.jsonl");
+    CHECK(rows.size() == 2);
+    CHECK(count_lines(out + "/results.csv") == 3);
 }
 
 TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep]") {
