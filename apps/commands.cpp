@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <string_view>
 #include <filesystem>
 #include <thread>
 #include <unistd.h>
@@ -29,6 +30,24 @@ void register_commands(CLI::App& app, int& status) {
     register_check_command(app, status);
 }
 
+namespace {
+// An error message as one line a terminal shows as text: a line break becomes a space, and any
+// other control character (an escape sequence from a binary file's bytes) \xNN.
+std::string printable(std::string_view what) {
+    std::string out;
+    for (const char c : what) {
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '\n' || c == '\r') out += ' ';
+        else if (u < 0x20 || u == 0x7f) {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02X", u);
+            out += hex;
+        } else out += c;
+    }
+    return out;
+}
+}  // namespace
+
 int run_cli(const std::vector<std::string>& args) {
     CLI::App app{"plensim: cycle-approximate SystemC/TLM-2.0 model of the ZCU102 plenoptic depth accelerator",
                  "plensim"};
@@ -50,10 +69,10 @@ int run_cli(const std::vector<std::string>& args) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // A bad command line is bad input like any other: one line, exit status 2.
-        std::fprintf(stderr, "plensim: error: %s (see --help)\n", e.what());
+        std::fprintf(stderr, "plensim: error: %s (see --help)\n", printable(e.what()).c_str());
         return 2;
     } catch (const InputError& e) {
-        std::fprintf(stderr, "plensim: error: %s\n", e.what());
+        std::fprintf(stderr, "plensim: error: %s\n", printable(e.what()).c_str());
         return 2;
     } catch (const std::bad_alloc&) {
         // A frame or design too large for this machine's memory is the input's size, not a bug.
@@ -61,9 +80,7 @@ int run_cli(const std::vector<std::string>& args) {
         return 2;
     } catch (const std::exception& e) {
         // One line even for messages that span several (SystemC's reports name their source file).
-        std::string what = e.what();
-        std::replace(what.begin(), what.end(), '\n', ' ');
-        std::fprintf(stderr, "plensim: internal error: %s\n", what.c_str());
+        std::fprintf(stderr, "plensim: internal error: %s\n", printable(e.what()).c_str());
         return 3;
     }
     return status;

@@ -11,10 +11,13 @@
 namespace plensim::app {
 
 void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
-    cmd.add_option("--image", o.image_path, "raw plenoptic image (PNG/TIFF, 8/16 bit, grey or colour)");
-    cmd.add_option("--calib", o.calibration_path, "Raytrix RayCalibData XML of the image");
-    cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM; 0, NaN or infinity = no truth)");
-    cmd.add_option("--camera", o.camera_path, "main-lens constants for Eq. 9 (YAML)");
+    // An empty path (an unset shell variable) would silently mean "no such input".
+    const CLI::Validator a_path([](std::string& v) { return v.empty() ? std::string("an empty path names no file") : std::string(); },
+                                "PATH");
+    cmd.add_option("--image", o.image_path, "raw plenoptic image (PNG/TIFF, 8/16 bit, grey or colour)")->check(a_path);
+    cmd.add_option("--calib", o.calibration_path, "Raytrix RayCalibData XML of the image")->check(a_path);
+    cmd.add_option("--truth", o.truth_path, "ground-truth virtual depth (PFM; 0, NaN or infinity = no truth)")->check(a_path);
+    cmd.add_option("--camera", o.camera_path, "main-lens constants for Eq. 9 (YAML)")->check(a_path);
     cmd.add_option("--bayer", o.bayer,
                    "the image is a colour sensor's one-channel Bayer mosaic with this pattern (top-left 2 x 2 block): "
                    "rggb, bggr, grbg or gbrg; demosaiced to grey before the census (default none)")

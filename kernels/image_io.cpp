@@ -306,6 +306,11 @@ DepthMap read_pfm(const std::string& path) {
         in.read(reinterpret_cast<char*>(&map.data[map.index(0, y)]), static_cast<std::streamsize>(sizeof(float)) * w);
         if (!in) throw InputError(located(path, 0, "PFM file is truncated"));
     }
+    // Bytes after the samples: another size than the header says, or two files run together.
+    if (!ec && static_cast<std::uint64_t>(in.tellg()) < file_bytes)
+        throw InputError(located(path, 0, std::to_string(file_bytes - static_cast<std::uint64_t>(in.tellg())) +
+                                              " bytes after the " + std::to_string(w) + " x " + std::to_string(h) +
+                                              " samples the header gives (another size, or a damaged file)"));
     return map;
 }
 

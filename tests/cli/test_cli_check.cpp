@@ -59,6 +59,18 @@ TEST_CASE("plensim check of a design that does not fit the device is the run's o
     CHECK(r.out.empty());
 }
 
+TEST_CASE("An error about a key with control characters (a binary file's bytes) shows them as hex escapes, one line", "[cli][check]") {
+    const test::TempDir tmp("check_binary_key", "plensim_check_");
+    // an ESC sequence that would turn the terminal red, and a carriage return
+    test::write_file(tmp / "d.yaml", std::string("include: ") + PLENSIM_SOURCE_DIR + "/configs/designs/final.yaml\n"
+                                     "plen_module:\n  \"x\\e[31my\\rz\": 1\n");
+    const test::RunResult r = run_plensim(tmp, "check " + quoted(tmp / "d.yaml"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("unknown key 'plen_module.x\\x1B[31my z'") != std::string::npos);
+    CHECK(r.err.find('\x1b') == std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
 TEST_CASE("plensim check refuses more census-buffer banks along a slice than the slice has positions", "[cli][check]") {
     // The final design scans the 512 x 512 scene by columns: a slice has 512 positions, so 1000
     // banks along it would leave 488 without a word.

@@ -129,6 +129,16 @@ TEST_CASE("plensim --version names the version and the build's source fingerprin
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
 }
 
+TEST_CASE("An empty input path (an unset shell variable) is an error, not a run without that input", "[cli]") {
+    const TempDir tmp("empty_path");
+    for (const char* option : {"--image", "--calib", "--truth", "--camera"}) {
+        const RunResult r = run_plensim(tmp, std::string("depth ") + option + " '' --out " + quoted(tmp / "out"));
+        CHECK(r.status == 2);
+        CHECK(r.err == std::string("plensim: error: ") + option + ": an empty path names no file (see --help)\n");
+    }
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
 TEST_CASE("plensim render small writes raw.png, calibration.xml, truth.pfm and scene.json", "[cli]") {
     const TempDir tmp("render");
     const std::string out = tmp / "scene";

@@ -116,6 +116,14 @@ TEST_CASE("A PFM with scale 0 is an error about the scale, not about endianness"
     CHECK_THROWS_WITH(read_pfm(path), path + ": bad PFM scale (expected a non-zero number; negative means little-endian)");
 }
 
+TEST_CASE("A PFM with bytes after its samples is an error saying how many", "[image_io]") {
+    const TempDir dir("pfm_trailing");
+    const std::string path = (dir.path / "long.pfm").string();
+    // a 1 x 1 map (4 bytes of samples) followed by 400 bytes more
+    write_text_file_atomic(path, std::string("Pf\n1 1\n-1.0\n") + std::string(4 + 400, '\0'));
+    CHECK_THROWS_WITH(read_pfm(path), path + ": 400 bytes after the 1 x 1 samples the header gives (another size, or a damaged file)");
+}
+
 TEST_CASE("A PFM whose header has Windows line ends reads the same samples", "[image_io]") {
     const TempDir dir("pfm_crlf");
     DepthMap map(2, 1);
