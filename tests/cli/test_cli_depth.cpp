@@ -163,8 +163,7 @@ TEST_CASE("plensim render that cannot write a file (a full disk) keeps the earli
     REQUIRE(run_plensim(tmp, "render r5_default --out " + quoted(out)).status == 0);
     // A file size limit of 40 KiB with SIGXFSZ ignored makes a write fail as on a full disk: the
     // small scene's 80 KiB truth.pfm cannot be written (its raw.png and calibration.xml could).
-    const std::string limited = "trap \"\" XFSZ; ulimit -f 40; exec \"" + std::string(PLENSIM_EXE) + "\" render small --out \"" + out + "\"";
-    const RunResult r = plensim::test::run_executable(tmp, "/bin/sh", "-c " + quoted(limited));
+    const RunResult r = plensim::test::run_plensim_file_limited(tmp, 40, {"render", "small", "--out", out});
     CHECK(r.status == 2);
     CHECK(r.err == "plensim: error: " + out + "/truth.pfm: write failed\n");
     // every file is still the 512 x 512 r5_default scene's, and no temporary file is left

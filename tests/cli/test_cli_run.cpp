@@ -57,11 +57,9 @@ TEST_CASE("A run that cannot write one of its files (a full disk) leaves the ear
     const std::string earlier_config = read_file(out + "/resolved_config.yaml");
     // A file size limit of 40 KiB with SIGXFSZ ignored fails the 80 KiB depth.pfm as a full disk
     // would; the new resolved_config.yaml (100 MHz) must not sit beside the earlier report.
-    auto dq = [](const std::string& p) { return "\"" + p + "\""; };   // inside the single-quoted sh -c script
-    const std::string limited = "trap \"\" XFSZ; ulimit -f 40; exec " + dq(PLENSIM_EXE) + " run --image " +
-                                dq(s.tmp / "scene/raw.png") + " --calib " + dq(s.tmp / "scene/calibration.xml") +
-                                " --truth " + dq(s.tmp / "scene/truth.pfm") + " --set clock.pl_clock_mhz=100 --out " + dq(out);
-    const auto r = test::run_executable(s.tmp, "/bin/sh", "-c " + quoted(limited));
+    const auto r = test::run_plensim_file_limited(
+        s.tmp, 40, {"run", "--image", s.tmp / "scene/raw.png", "--calib", s.tmp / "scene/calibration.xml", "--truth",
+                    s.tmp / "scene/truth.pfm", "--set", "clock.pl_clock_mhz=100", "--out", out});
     CHECK(r.status == 2);
     CHECK(r.err == "plensim: error: " + out + "/depth.pfm: write failed\n");
     CHECK(read_file(out + "/resolved_config.yaml") == earlier_config);
@@ -72,11 +70,9 @@ TEST_CASE("A VCD that cannot be written whole (a full disk) fails the run, leavi
     Small s("vcd_full");
     const std::string out = s.tmp / "out", vcd = s.tmp / "run.vcd";
     // SystemC's VCD writer ignores write errors; the small scene's VCD passes a 40 KiB file size limit
-    auto dq = [](const std::string& p) { return "\"" + p + "\""; };
-    const std::string limited = "trap \"\" XFSZ; ulimit -f 40; exec " + dq(PLENSIM_EXE) + " run --image " +
-                                dq(s.tmp / "scene/raw.png") + " --calib " + dq(s.tmp / "scene/calibration.xml") +
-                                " --report-only --out " + dq(out) + " --vcd " + dq(vcd);
-    const auto r = test::run_executable(s.tmp, "/bin/sh", "-c " + quoted(limited));
+    const auto r = test::run_plensim_file_limited(s.tmp, 40, {"run", "--image", s.tmp / "scene/raw.png", "--calib",
+                                                              s.tmp / "scene/calibration.xml", "--report-only", "--out", out,
+                                                              "--vcd", vcd});
     CHECK(r.status == 2);
     CHECK(r.err == "plensim: error: " + vcd +
                        ": the VCD file could not be written whole (the disk is full or the file size limit was reached)\n");

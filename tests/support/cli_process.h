@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/temp_dir.h"
 
@@ -58,6 +59,14 @@ inline RunResult run_executable(const TempDir& dir, const std::string& exe, cons
 // Runs PLENSIM_EXE, the plensim of this build (see run_executable).
 inline RunResult run_plensim(const TempDir& dir, const std::string& args, const std::string& cwd = "") {
     return run_executable(dir, PLENSIM_EXE, args, cwd);
+}
+
+// Runs PLENSIM_EXE with `args` (one argument each, without quotes, ' and ") under a file size
+// limit of `limit_kib` KiB with SIGXFSZ ignored: a write past it fails as on a full disk.
+inline RunResult run_plensim_file_limited(const TempDir& dir, unsigned limit_kib, const std::vector<std::string>& args) {
+    std::string script = "trap \"\" XFSZ; ulimit -f " + std::to_string(limit_kib) + "; exec \"" + PLENSIM_EXE + "\"";
+    for (const std::string& a : args) script += " \"" + a + "\"";
+    return run_executable(dir, "/bin/sh", "-c " + plensim::test::quoted(script));
 }
 
 }  // namespace plensim::test
