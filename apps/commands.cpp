@@ -60,6 +60,16 @@ int run_cli(const std::vector<std::string>& args) {
     register_commands(app, status);
     std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes the arguments reversed
     try {
+        // CLI11 would only say that a subcommand is required.
+        if (!args.empty() && !args.front().empty() && args.front().front() != '-') {
+            std::string names;
+            bool known = false;
+            for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+                names += (names.empty() ? "" : ", ") + sub->get_name();
+                known = known || sub->get_name() == args.front();
+            }
+            if (!known) throw InputError("unknown command '" + args.front() + "' (the commands: " + names + "; see --help)");
+        }
         app.parse(reversed);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);

@@ -129,6 +129,14 @@ TEST_CASE("plensim --version names the version and the build's source fingerprin
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
 }
 
+TEST_CASE("An unknown command is a one-line error naming it and the commands there are", "[cli]") {
+    const TempDir tmp("unknown_command");
+    const RunResult r = run_plensim(tmp, "rn --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: unknown command 'rn' (the commands: depth, render, run, sweep, merge, paper, check; see --help)\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
 TEST_CASE("An empty input path (an unset shell variable) is an error, not a run without that input", "[cli]") {
     const TempDir tmp("empty_path");
     for (const char* option : {"--image", "--calib", "--truth", "--camera"}) {
