@@ -53,8 +53,8 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         if (bayer != BayerPattern::none) f.description["bayer"] = to_string(bayer);
         if (o.sample_bits != 0) f.description["sample_bits"] = o.sample_bits;
     }
-    if (const std::string misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.empty())
-        throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, 0, misfit));
+    if (const CalibrationMisfit misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.what.empty())
+        throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, misfit.line, misfit.what));
     (void)LensLattice(f.calibration, f.image.width, f.image.height);   // bases and lens types (file:line errors)
     if (!o.truth_path.empty()) {
         DepthMap truth = read_pfm(o.truth_path);

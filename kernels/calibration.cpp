@@ -254,6 +254,8 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
     c.source.file = name;
     c.source.lens_base_x_line = root->FirstChildElement("lens_base_x")->GetLineNum();
     c.source.lens_base_y_line = root->FirstChildElement("lens_base_y")->GetLineNum();
+    c.source.diameter_line = root->FirstChildElement("diameter")->GetLineNum();
+    c.source.offset_line = root->FirstChildElement("offset")->GetLineNum();
     if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base", Quantity::lens_units);
 
     if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + std::to_string(c.diameter_px));
@@ -363,7 +365,7 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
     return cc;
 }
 
-std::string calibration_misfit(const Calibration& c, int width, int height) {
+CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height) {
     // A number for a message: 6 significant digits (23.2136, 1e+300), not std::to_string's fixed 6 decimals.
     auto number = [](double v) {
         char buf[32];
@@ -371,10 +373,11 @@ std::string calibration_misfit(const Calibration& c, int width, int height) {
         return std::string(buf);
     };
     const std::string image = std::to_string(width) + "x" + std::to_string(height) + " image";
-    if (c.diameter_px * 2.0 > std::min(width, height)) return "diameter " + number(c.diameter_px) + " px does not fit the " + image;
+    if (c.diameter_px * 2.0 > std::min(width, height))
+        return {"diameter " + number(c.diameter_px) + " px does not fit the " + image, c.source.diameter_line};
     if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
-        return "offset puts lens (0,0) outside the " + image;
-    return "";
+        return {"offset puts lens (0,0) outside the " + image, c.source.offset_line};
+    return {};
 }
 
 }  // namespace plensim

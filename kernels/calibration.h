@@ -18,6 +18,8 @@ struct CalibrationSource {
     std::string file = "calibration";
     int lens_base_x_line = 0;
     int lens_base_y_line = 0;
+    int diameter_line = 0;
+    int offset_line = 0;
     std::array<int, 3> lens_type_line{};
 };
 
@@ -49,10 +51,15 @@ Calibration parse_calibration_xml_text(const std::string& text, const std::strin
 void write_calibration_xml(const std::string& path, const Calibration& calibration);
 std::string calibration_to_xml_text(const Calibration& calibration);
 
-// Why a calibration does not fit a width x height image, or "" when it does: a micro-image must fit
+// Why a calibration does not fit a width x height image (`what` empty when it does), and the line of
+// its file that gives the value (0 for a calibration not read from a file): a micro-image must fit
 // twice in each direction (the search reaches the neighbours' neighbours), and the offset must keep
 // lens (0,0) over the image.
-std::string calibration_misfit(const Calibration& calibration, int width, int height);
+struct CalibrationMisfit {
+    std::string what;
+    int line = 0;
+};
+CalibrationMisfit calibration_misfit(const Calibration& calibration, int width, int height);
 
 // YAML with keys focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm.
 CameraConstants read_camera_constants_yaml(const std::string& path);

@@ -182,8 +182,8 @@ void validate_scene(const SceneDescription& scene) {
     if (!(c.lens_border_px >= 0.0 && c.lens_border_px < c.diameter_px / 2.0))
         scene_error(scene, "lens_border must lie in [0, diameter/2)");
     // The same check as for a recorded image: a rendered frame the model would refuse is no use.
-    if (const std::string misfit = calibration_misfit(c, scene.width_px, scene.height_px); !misfit.empty())
-        scene_error(scene, misfit);
+    if (const CalibrationMisfit misfit = calibration_misfit(c, scene.width_px, scene.height_px); !misfit.what.empty())
+        scene_error(scene, misfit.what);
     for (const SceneSurface& s : scene.surfaces) {
         const std::string what = "surface '" + s.name + "': ";
         if (!(s.virtual_depth > 0.0 && std::isfinite(s.virtual_depth))) scene_error(scene, what + "virtual_depth must be > 0");

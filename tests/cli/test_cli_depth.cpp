@@ -193,6 +193,26 @@ TEST_CASE("plensim render warns when part of the truth lies below virtual depth 
     CHECK(fs::is_regular_file(fs::path(out) / "truth.pfm"));
 }
 
+TEST_CASE("A calibration whose diameter or offset does not fit the image names the line of that element", "[cli]") {
+    const TempDir tmp("calib_misfit");
+    const SmallScene small(tmp);
+    const std::string xml = read_file(small.calib);
+    auto refused = [&](const std::string& from, const std::string& to) {
+        std::string edited = xml;
+        REQUIRE(edited.find(from) != std::string::npos);
+        edited.replace(edited.find(from), from.size(), to);
+        write_file(tmp / "c.xml", edited);
+        const RunResult r = run_plensim(tmp, depth_args(small.raw, tmp / "c.xml", tmp / "out"));
+        CHECK(r.status == 2);
+        CHECK_FALSE(fs::exists(tmp / "out"));
+        return r.err;
+    };
+    // the small scene's calibration.xml: <offset> opens at line 2, <diameter> is line 6
+    CHECK(refused("17.300000000000</diameter>", "1e300</diameter>") ==
+          "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px does not fit the 160x128 image\n");
+    CHECK(refused("<x>", "<x>9000").find("c.xml:2: offset puts lens (0,0) outside the 160x128 image") != std::string::npos);
+}
+
 TEST_CASE("plensim render of a scene whose micro-images do not fit the image is a one-line error and writes nothing", "[cli]") {
     // 2 x 36 px micro-images do not fit 16 rows: plensim run would refuse the rendered frame.
     const TempDir tmp("render_misfit");
