@@ -55,7 +55,7 @@ std::string check_table(const nlohmann::json& r) {
     }
     t += "validity          " + r["validity_lut"].get<std::string>() + "\n";
     const auto estimate = r["hls_estimate_cycles"].get<std::int64_t>();
-    std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles = %.3f ms at %.0f MHz (worst-case trips, fixed memory latency)\n",
+    std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles = %.3f ms at %.6g MHz (worst-case trips, fixed memory latency)\n",
                   static_cast<long long>(estimate), static_cast<double>(estimate) / (r["clock_mhz"].get<double>() * 1e3),
                   r["clock_mhz"].get<double>());
     t += line;

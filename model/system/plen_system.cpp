@@ -581,7 +581,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     char line[256];
     std::snprintf(line, sizeof line, "design            %s\n", design.name.c_str());
     t << line;
-    std::snprintf(line, sizeof line, "execution time    %.3f ms  (%llu cycles at %.0f MHz, AXI Timer)   %.1f fps\n",
+    std::snprintf(line, sizeof line, "execution time    %.3f ms  (%llu cycles at %.6g MHz, AXI Timer)   %.1f fps\n",
                   drv.execution_time_ms, static_cast<unsigned long long>(drv.timer_cycles),
                   top.driver.params().timer_clock_mhz,   // the timer's clock, which need not be the PL's
                   r["fps"].get<double>());
