@@ -222,13 +222,35 @@ std::string as_utf8(const std::string& text, const std::string& name) {
     return latin1_to_utf8(text);
 }
 
+// tinyxml2's error as a reader's words: what is wrong, and the element it was reading (tinyxml2's
+// own text is "Error=XML_ERROR_... ErrorID=14 (0xe) Line number=2: XMLElement name=offset").
+std::string xml_error_text(const tinyxml2::XMLDocument& doc) {
+    std::string what;
+    switch (doc.ErrorID()) {
+        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "malformed XML: the file holds no element";
+        case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "an end tag that does not match its start tag"; break;
+        case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element that does not parse (cut short, or a stray '<')"; break;
+        case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute that does not parse (cut short, or a missing quote)"; break;
+        case tinyxml2::XML_ERROR_PARSING_TEXT: what = "text that does not parse"; break;
+        case tinyxml2::XML_ERROR_PARSING_CDATA: what = "a CDATA section that does not parse"; break;
+        case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment that does not parse"; break;
+        case tinyxml2::XML_ERROR_PARSING_DECLARATION: what = "a declaration that does not parse"; break;
+        case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: what = "elements nested too deep"; break;
+        default: what = "the document does not parse"; break;
+    }
+    const std::string raw = doc.ErrorStr() ? doc.ErrorStr() : "";
+    const std::size_t name = raw.find("name=");
+    if (name != std::string::npos) what += " (in <" + raw.substr(name + 5) + ">)";
+    return "malformed XML: " + what;
+}
+
 }  // namespace
 
 Calibration parse_calibration_xml_text(const std::string& file_text, const std::string& name) {
     const std::string text = as_utf8(file_text, name);
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-        throw InputError(located(name, doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorStr()));
+        throw InputError(located(name, doc.ErrorLineNum(), xml_error_text(doc)));
     const XMLElement* root = doc.RootElement();
     if (!root || std::string(root->Name()) != "RayCalibData")
         throw InputError(located(name, root ? root->GetLineNum() : 0, "root element is not <RayCalibData>"));

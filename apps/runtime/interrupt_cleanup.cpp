@@ -41,11 +41,17 @@ extern "C" void remove_on_signal(int sig) {
 }  // namespace
 
 void install_interrupt_cleanup() {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    // SIGXFSZ: a write past the file size limit. A signal the process was started with ignored
+    // stays ignored (nohup's SIGHUP, SIGINT of a background job, a SIGXFSZ ignored so that the
+    // write fails instead, which the commands report as an error).
+    constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXFSZ};
+    for (int sig : kSignals) {
+        struct sigaction inherited {};
+        if (sigaction(sig, nullptr, &inherited) == 0 && inherited.sa_handler == SIG_IGN) continue;
         struct sigaction action {};
         action.sa_handler = remove_on_signal;
         sigemptyset(&action.sa_mask);
-        for (int blocked : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, blocked);   // one cleanup at a time
+        for (int blocked : kSignals) sigaddset(&action.sa_mask, blocked);   // one cleanup at a time
         action.sa_flags = 0;   // installed until the process ends: see g_cleaning
         (void)sigaction(sig, &action, nullptr);
     }

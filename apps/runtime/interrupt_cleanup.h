@@ -1,5 +1,6 @@
 #pragma once
-// What a command leaves behind when SIGINT, SIGTERM or SIGHUP ends it: nothing it started. Its
+// What a command leaves behind when SIGINT, SIGTERM, SIGHUP or SIGXFSZ (a write past the file size
+// limit) ends it: nothing it started. A signal the process inherited as ignored stays ignored. Its
 // partial output files (a trace streamed while the simulation runs) are removed, the directories
 // it created are removed if still empty, and then the signal takes its default action, so the
 // exit status still says which signal ended the process.
@@ -12,7 +13,7 @@
 
 namespace plensim::runtime {
 
-// Call once in main(): installs the handler for SIGINT, SIGTERM and SIGHUP.
+// Call once in main(): installs the handler for SIGINT, SIGTERM, SIGHUP and SIGXFSZ (those not ignored).
 void install_interrupt_cleanup();
 
 // While alive, `path` is removed if a signal ends the process: a file is unlinked, a directory

@@ -1,6 +1,8 @@
 // plensim run through the real executable: outputs, the functional cache, input errors.
 #include <catch2/catch.hpp>
 
+#include <csignal>
+
 #include "tests/support/cli_process.h"
 
 #include <nlohmann/json.hpp>
@@ -101,6 +103,19 @@ TEST_CASE("A --vcd or --trace-tx naming an input file is refused before the run,
     CHECK(read_file(image) == image_bytes);
     CHECK(read_file(calib) == calib_bytes);
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A run ended by SIGXFSZ (a write past the file size limit) leaves no partial VCD and no output", "[cli][run]") {
+    Small s("sigxfsz");
+    const std::string out = s.tmp / "out", vcd = s.tmp / "run.vcd";
+    const auto r = test::run_plensim_file_limited(s.tmp, 40, {"run", "--image", s.tmp / "scene/raw.png", "--calib",
+                                                              s.tmp / "scene/calibration.xml", "--report-only", "--out", out,
+                                                              "--vcd", vcd},
+                                                  /*ignore_sigxfsz=*/false);
+    CHECK(r.status == 128 + SIGXFSZ);   // the signal's default action, after the cleanup
+    CHECK_FALSE(std::filesystem::exists(out));
+    // only the scene and the captured stdout and stderr: no run.vcd.partial.<pid>.vcd
+    CHECK(std::distance(std::filesystem::directory_iterator(s.tmp.path), std::filesystem::directory_iterator()) == 3);
 }
 
 TEST_CASE("A timing-only rerun from the functional cache gives identical metrics", "[cli][run][cache]") {

@@ -327,3 +327,13 @@ TEST_CASE("A calibration declared in an encoding other than UTF-8 or Latin-1 is 
                       "sjis.xml:1: the XML declaration names encoding 'Shift_JIS'; plensim reads UTF-8, ISO-8859-1 or windows-1252: save it as UTF-8");
     CHECK(parse_calibration_xml_text(declared_calibration("utf-8", "pix"), "utf8.xml").diameter_px == 20.0);
 }
+
+TEST_CASE("Malformed XML is an error in a reader's words, naming the line and the element", "[calibration]") {
+    // line 2 closes <offset> with </offse>
+    CHECK_THROWS_WITH(parse_calibration_xml_text("<RayCalibData>\n <offset><x>1</x></offse>\n", "bad.xml"),
+                      "bad.xml:2: malformed XML: an end tag that does not match its start tag (in <offset>)");
+    // a file cut inside an attribute's value
+    CHECK_THROWS_WITH(parse_calibration_xml_text("<RayCalibData>\n <diameter units=\"pi", "cut.xml"),
+                      "cut.xml:2: malformed XML: an attribute that does not parse (cut short, or a missing quote) (in <diameter>)");
+    CHECK_THROWS_WITH(parse_calibration_xml_text("", "empty.xml"), "empty.xml: malformed XML: the file holds no element");
+}

@@ -62,9 +62,12 @@ inline RunResult run_plensim(const TempDir& dir, const std::string& args, const 
 }
 
 // Runs PLENSIM_EXE with `args` (one argument each, without quotes, ' and ") under a file size
-// limit of `limit_kib` KiB with SIGXFSZ ignored: a write past it fails as on a full disk.
-inline RunResult run_plensim_file_limited(const TempDir& dir, unsigned limit_kib, const std::vector<std::string>& args) {
-    std::string script = "trap \"\" XFSZ; ulimit -f " + std::to_string(limit_kib) + "; exec \"" + PLENSIM_EXE + "\"";
+// limit of `limit_kib` KiB. With SIGXFSZ ignored (the default) a write past it fails as on a full
+// disk; otherwise the signal ends the process.
+inline RunResult run_plensim_file_limited(const TempDir& dir, unsigned limit_kib, const std::vector<std::string>& args,
+                                          bool ignore_sigxfsz = true) {
+    std::string script = std::string(ignore_sigxfsz ? "trap \"\" XFSZ; " : "") + "ulimit -f " + std::to_string(limit_kib) +
+                         "; exec \"" + PLENSIM_EXE + "\"";
     for (const std::string& a : args) script += " \"" + a + "\"";
     return run_executable(dir, "/bin/sh", "-c " + plensim::test::quoted(script));
 }
