@@ -48,11 +48,11 @@ private:
     int saved_;
 };
 
-// The PNG encoding of `mat` (InputError naming `path` when it fails).
-std::vector<unsigned char> png_bytes(const std::string& path, const cv::Mat& mat) {
+// The PNG encoding of `mat` (InputError naming `path` when it fails), as the bytes of a file.
+std::string png_bytes(const std::string& path, const cv::Mat& mat) {
     std::vector<unsigned char> buf;
     if (!cv::imencode(".png", mat, buf)) throw InputError(located(path, 0, "PNG encoding failed"));
-    return buf;
+    return {buf.begin(), buf.end()};
 }
 
 // PFM, one channel, little endian, bottom row first.
@@ -77,28 +77,25 @@ OutputFileSet::~OutputFileSet() {
     for (const staged_file& f : staged_) std::filesystem::remove(f.temp, ec);
 }
 
-void OutputFileSet::add_bytes(const std::string& given_path, const char* data, std::size_t size) {
+void OutputFileSet::add_bytes(const std::string& given_path, std::string_view bytes) {
     const std::string path = output_file_target(given_path, "output");
-    staged_file f{path, path + ".tmp." + std::to_string(::getpid())};
+    staged_file f{path, partial_output_path(path)};   // the same staging name as the traces'
     std::ofstream out(f.temp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(located(path, 0, "cannot write file"));
     staged_.push_back(f);   // removed again by the destructor unless committed
-    out.write(data, static_cast<std::streamsize>(size));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) throw InputError(located(path, 0, "write failed"));
 }
 
 void OutputFileSet::add_png(const std::string& path, const GreyImage& image) {
-    const cv::Mat m(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
-    const std::vector<unsigned char> bytes = png_bytes(path, m);
-    add_bytes(path, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    add_bytes(path, png_bytes(path, cv::Mat(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data.data()))));
 }
 
-void OutputFileSet::add_pfm(const std::string& path, const DepthMap& map) { add_text(path, pfm_bytes(map)); }
+void OutputFileSet::add_pfm(const std::string& path, const DepthMap& map) { add_bytes(path, pfm_bytes(map)); }
 
 void OutputFileSet::add_depth_png(const std::string& path, const DepthMap& map) {
-    const std::vector<unsigned char> bytes = png_bytes(path, depth_png_image(map));
-    add_bytes(path, reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    add_bytes(path, png_bytes(path, depth_png_image(map)));
 }
 
 void OutputFileSet::commit() {

@@ -2,6 +2,7 @@
 // Image and depth-map files. Every writer is atomic (temp file in the same directory + rename).
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "kernels/plane.h"
@@ -46,8 +47,8 @@ public:
     OutputFileSet(const OutputFileSet&) = delete;
     OutputFileSet& operator=(const OutputFileSet&) = delete;
 
-    void add_bytes(const std::string& path, const char* data, std::size_t size);
-    void add_text(const std::string& path, const std::string& text) { add_bytes(path, text.data(), text.size()); }
+    void add_bytes(const std::string& path, std::string_view bytes);
+    void add_text(const std::string& path, const std::string& text) { add_bytes(path, text); }
     void add_png(const std::string& path, const GreyImage& image);
     void add_pfm(const std::string& path, const DepthMap& map);
     void add_depth_png(const std::string& path, const DepthMap& map);
