@@ -12,6 +12,7 @@
 
 #include <systemc>
 
+#include "apps/cli_checks.h"
 #include "apps/frame_input.h"
 #include "apps/sweep/runner.h"
 #include "kernels/errors.h"
@@ -60,15 +61,21 @@ int run_cli(const std::vector<std::string>& args) {
     register_commands(app, status);
     std::vector<std::string> reversed(args.rbegin(), args.rend());   // CLI11 takes the arguments reversed
     try {
-        // CLI11 would only say that a subcommand is required.
-        if (!args.empty() && !args.front().empty() && args.front().front() != '-') {
+        // CLI11 would only say that a subcommand is required, for an unknown command and for an
+        // option that is not plensim's own (--help, --version) before any command.
+        if (!args.empty() && !args.front().empty()) {
+            const std::string& first = args.front();
             std::string names;
             bool known = false;
             for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
                 names += (names.empty() ? "" : ", ") + sub->get_name();
-                known = known || sub->get_name() == args.front();
+                known = known || sub->get_name() == first;
             }
-            if (!known) throw InputError("unknown command '" + args.front() + "' (the commands: " + names + "; see --help)");
+            if (first.front() != '-' && !known)
+                throw InputError("unknown command '" + first + "' (the commands: " + names + "; see --help)");
+            if (first.front() == '-' && first != "-" && !app.get_option_no_throw(first.substr(0, first.find('='))))
+                throw InputError("unknown option '" + first + "' before a command (plensim COMMAND [OPTIONS]; the commands: " +
+                                 names + "; see --help)");
         }
         app.parse(reversed);
     } catch (const CLI::CallForHelp& e) {
@@ -129,13 +136,13 @@ void OutputDir::remove_created() {
         if (!std::filesystem::remove(p, ec) || ec) break;   // not empty (the command wrote into it), or gone
 }
 
-std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame) {
+std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame, system::build_errors on_build_error) {
     const std::filesystem::path err_path =
         std::filesystem::temp_directory_path() / ("plensim_keys_" + std::to_string(::getpid()) + ".txt");
     sweep::Child child(
         [&] {
             try {
-                system::check_keys_read(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""});
+                system::check_keys_read(cfg, {frame.image, frame.calibration, frame.truth, frame.description, ""}, on_build_error);
             } catch (const InputError& e) {
                 std::fprintf(stderr, "%s\n", e.what());
                 return 2;
@@ -166,18 +173,12 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
         ->check(CLI::IsMember({image_name, std::string(census_neighbourhood_name(CensusNeighbourhood::micro_image))}));
     cmd.add_option("--l-max", p.l_max, "largest baseline searched, in lens diameters")
         ->capture_default_str()
-        ->check(CLI::Range(1.0, 8.0));
+        ->check(number_in(1.0, 8.0));
     cmd.add_option("--always-searched", p.always_searched_max_distance,
                    "distance groups up to this baseline (lens diameters) are searched without a match before them "
                    "(Section 5.2; 1.5 reads the paper's l_n > 1.73 literally)")
         ->capture_default_str()
-        ->check(CLI::Range(0.0, 8.0))
-        ->check(CLI::Validator(
-            [](const std::string& v) {   // CLI::Range lets NaN through (every comparison with it is false)
-                return std::isfinite(std::strtod(v.c_str(), nullptr)) ? std::string()
-                                                                      : "expected a finite number, got '" + v + "'";
-            },
-            "", "finite"));
+        ->check(number_in(0.0, 8.0));
     cmd.add_option("--match-threshold", p.match_threshold_bits, "Hamming cost at or below which a target matches")
         ->capture_default_str();
     cmd.add_flag("--lens-type-ranges", p.use_lens_type_depth_range,
@@ -185,7 +186,7 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
     cmd.add_option("--fixed", fixed_point_spec, "fixed-point depth arithmetic as I.F bits, e.g. 8.8 (default: float32)");
     cmd.add_option("--threads", p.threads, "worker threads of the golden model")
         ->capture_default_str()
-        ->check(CLI::Range(1, 256));
+        ->check(integer_in(1, 256));
 }
 
 void finish_algorithm_options(AlgorithmParams& p, const std::string& spec) {

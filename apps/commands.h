@@ -9,6 +9,7 @@
 #include "apps/runtime/interrupt_cleanup.h"
 #include "kernels/params.h"
 #include "model/config/config.h"
+#include "model/system/build_errors.h"
 
 namespace plensim::app {
 
@@ -30,8 +31,10 @@ struct FrameInput;
 // The model's error for a key of `cfg` it does not read on `frame` ("" when it reads them all),
 // found by building the design in a forked child: a process elaborates one design only, so a
 // command that checks several designs, or runs its own children afterwards, must not elaborate
-// them itself. A design that cannot be built on the frame passes (system::check_keys_read).
-std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame);
+// them itself. A design that cannot be built on the frame passes, or with build_errors::report is
+// the error too (system::check_keys_read).
+std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame,
+                                system::build_errors on_build_error = system::build_errors::pass);
 
 // The output directory of a command. The constructor creates it (InputError naming it when that
 // is impossible, e.g. it is a file); the destructor removes the directories it created if they

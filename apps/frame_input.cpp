@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "apps/cli_checks.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "kernels/lattice.h"
@@ -25,7 +26,7 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
     cmd.add_option("--sample-bits", o.sample_bits,
                    "significant bits of a 16-bit image's samples, 9 to 16 (e.g. 12 for a 12-bit sensor): scaled to 8 bits "
                    "by 255 / (2^N - 1) instead of 255 / 65535")
-        ->check(CLI::Range(9, 16));
+        ->check(integer_in(9, 16));
 }
 
 FrameInput load_frame_input(const FrameInputOptions& o) {

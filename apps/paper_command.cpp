@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/config_dir.h"
 #include "apps/frame_input.h"
@@ -133,7 +134,7 @@ void register_paper_command(CLI::App& app, int& status) {
     CLI::App* cmd = app.add_subcommand("paper", "reproduce Table 3 and Table 5 of the paper on the embedded scene");
     cmd->add_option("--out", opt->out_dir, "output directory")->capture_default_str();
     cmd->add_option("--paper-dir", opt->paper_dir, "directory with the row designs and table3.yaml")->capture_default_str();
-    cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str()->check(CLI::Range(1, 4096));
+    cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str()->check(integer_in(1, 4096));
     cmd->add_option("--only", opt->only, "run only these row files (e.g. 08_memory_opt.yaml)");
     cmd->add_option("--set", opt->overrides,
                     "override a config key in every row, e.g. --set hls.maxi_latency_cycles=0 (a what-if; the "
@@ -169,13 +170,14 @@ void register_paper_command(CLI::App& app, int& status) {
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
                 throw InputError(table_path + ": --only " + want + ": no such row file in the table");
         // Every row's design, with the overrides, is checked before anything runs, so a missing file,
-        // a YAML error or a misspelt key is one error and not a table of failed rows: each loads here,
-        // and a forked child builds it on the frame the rows run on.
+        // a YAML error, a misspelt key or a value a row refuses is one error and not a table of
+        // failed rows: each loads here, and a forked child builds it on the frame the rows run on.
         if (!rows.empty()) {
             const FrameInput frame = load_frame_input(FrameInputOptions{});
             for (const Row& row : rows) {
                 const config::Config cfg = load_design(opt->paper_dir + "/" + row.file, opt->overrides);
-                if (const std::string error = keys_error_in_child(cfg, frame); !error.empty()) throw InputError(error);
+                if (const std::string error = keys_error_in_child(cfg, frame, system::build_errors::report); !error.empty())
+                    throw InputError(error);
             }
         }
         const OutputDir output_dir(opt->out_dir);

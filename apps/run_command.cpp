@@ -1,6 +1,7 @@
 // plensim run: one frame through the SystemC/TLM model of the ZCU102 with the Plen-Module.
 #include <filesystem>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/config_dir.h"
 #include "apps/frame_input.h"
@@ -77,11 +78,11 @@ void register_run_command(CLI::App& app, int& status) {
                     "transactions; open in ui.perfetto.dev)");
     cmd->add_option("--trace-tx-limit", opt->trace_tx_limit,
                     "stop recording the transaction trace after N events (0 = no limit; the file says so)")
-        ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 62));
+        ->check(integer_in(0, 1LL << 62));
     cmd->add_option("--trace-tx-warn-bytes", opt->trace_tx_warn_bytes,
                     "warn on stderr once the transaction trace (or, under --trace-tx-limit, the events it holds in "
                     "memory) passes this many bytes (default 1 GiB; 0 = never)")
-        ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 62));
+        ->check(integer_in(0, 1LL << 62));
     cmd->add_flag("--report-only", opt->report_only, "write report.json and resolved_config.yaml only (sweep points)");
     cmd->add_option("--functional-cache", opt->functional_cache,
                     "directory caching the frame's functional results for timing-only re-runs");

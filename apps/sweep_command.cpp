@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/frame_input.h"
 #include "kernels/scenes.h"
@@ -110,8 +111,15 @@ void check_same_configurations(const std::string& dir, const std::vector<Row>& r
     for (const Row& r : rows) {
         const std::string id = r.value("point_id", std::string());
         const auto it = index_of.find(id);
+        const std::string jsonl = (fs::path(dir) / "results.jsonl").string();
+        if (it != index_of.end() && r.contains("point_index") && r["point_index"] != it->second)
+            // The same assignments at another index: the axes gained or lost a value since the row ran.
+            throw InputError(located(jsonl, 0, "holds point_id '" + id + "' as point " + r["point_index"].dump() +
+                                                   ", which is point " + std::to_string(it->second) +
+                                                   " of this sweep (an axis value was added or removed?); use another "
+                                                   "--out, or delete the directory to run the sweep again"));
         if (it == index_of.end() || !r.contains("point_index") || r["point_index"] != it->second)
-            throw InputError(located((fs::path(dir) / "results.jsonl").string(), 0,
+            throw InputError(located(jsonl, 0,
                                      "holds a row (point_id '" + id + "') that is not a point of this sweep; use another "
                                      "--out, or delete the directory to run the sweep again"));
         if (r.contains("config_hash") && r["config_hash"].is_string()) stored[id] = r["config_hash"].get<std::string>();
@@ -365,6 +373,8 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
     if (done_in_shard)
         std::fprintf(stderr, "sweep: resuming, %zu of %zu points already done\n", done_in_shard, in_shard);
+    if (in_shard == 0)   // more shards than points: a cluster job with nothing to do, not an error
+        std::fprintf(stderr, "sweep: shard %d/%d holds no point (the sweep has %zu)\n", shard.first, shard.second, points.size());
 
     sweep::Progress progress(in_shard, done_in_shard, ::isatty(2) != 0);
     const std::string exe = sweep::self_exe();
@@ -473,12 +483,24 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const std::vector<sweep::AxisInfo> axes = axes_of(meta);
     sweep::write_report(o.out_dir, "Sweep " + spec.name, columns, axes, store.rows());
     std::map<std::string, int> by_status;
-    for (const Row& r : store.rows()) ++by_status[r.value("status", std::string())];
+    std::size_t ran_in_shard = 0;
+    for (const Row& r : store.rows()) {
+        const std::string st = r.value("status", std::string());
+        ++by_status[st];
+        if ((st == "ok" || st == "rejected") && sweep::in_shard(r.value("point_index", std::size_t{0}), shard)) ++ran_in_shard;
+    }
     std::string summary;
-    for (const auto& [s, n] : by_status) summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + s;
-    std::printf("sweep '%s': %zu rows (%s); wrote %s/results.csv, results.jsonl, report.html\n", spec.name.c_str(),
+    for (const auto& [s, n] : by_status) summary += (summary.empty() ? " (" : ", ") + std::to_string(n) + " " + s;
+    if (!summary.empty()) summary += ")";
+    std::printf("sweep '%s': %zu rows%s; wrote %s/results.csv, results.jsonl, report.html\n", spec.name.c_str(),
                 store.rows().size(), summary.c_str(), o.out_dir.c_str());
     std::printf("sweep '%s': %s\n", spec.name.c_str(), sweep::fastest_summary(axes, store.rows()).c_str());
+    // Failed points are rows and the sweep goes on; but when not one point ran, the sweep is what
+    // is wrong (a design that fits no point, a frame no point can take), and a script must see it.
+    if (in_shard > 0 && ran_in_shard == 0) {
+        std::fprintf(stderr, "sweep: no point ran (%zu failed or timed out; results.csv's error column says why)\n", in_shard);
+        return 1;
+    }
     return 0;
 }
 
@@ -563,7 +585,7 @@ void register_sweep_command(CLI::App& app, int& status) {
     cmd->add_option("sweep", o->sweep_file, "sweep file (YAML)")->required();
     cmd->add_option("--out", o->out_dir, "output directory (results.csv, results.jsonl, report.html, points/)");
     cmd->add_option("-j,--jobs", o->jobs, "points run at a time (default, or 0: the number of CPUs)")
-        ->check(CLI::Range(0, 4096));
+        ->check(integer_in(0, 4096));
     cmd->add_option("--timeout-s", o->timeout_s, "kill a point after this many seconds (default 600, or timeout_s)");
     cmd->add_option("--shard", o->shard, "run only points with index % N == K, as K/N (docs/cluster.md)");
     cmd->add_option("--image", o->image, "raw image for every point (overrides the sweep file's input.image)");
@@ -572,7 +594,7 @@ void register_sweep_command(CLI::App& app, int& status) {
     cmd->add_option("--bayer", o->bayer, "Bayer pattern of the image for every point (overrides input.bayer; plensim run --bayer)");
     cmd->add_option("--sample-bits", o->sample_bits,
                     "significant bits of a 16-bit image for every point (overrides input.sample_bits; plensim run --sample-bits)")
-        ->check(CLI::Range(9, 16));
+        ->check(integer_in(9, 16));
     cmd->add_flag("--prune-points", o->prune_points,
                   "delete DIR/points/<id> of points that ran (ok or rejected) once their row is written");
     cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments; '# fails: ...' after one whose design is refused) and exit");

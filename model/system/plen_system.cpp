@@ -351,7 +351,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
 
 }  // namespace
 
-void check_keys_read(const config::Config& cfg, const frame_inputs& in) {
+void check_keys_read(const config::Config& cfg, const frame_inputs& in, build_errors on_build_error) {
     std::unique_ptr<plen_system> top;
     plen::PlenDesign design;
     plen::OperatorLatencies ops;
@@ -360,6 +360,7 @@ void check_keys_read(const config::Config& cfg, const frame_inputs& in) {
         ops = plen::operator_latencies_from_config(cfg);
         top = std::make_unique<plen_system>("system", cfg, design, ops, in.calibration, in.image.width, in.image.height);
     } catch (const InputError&) {
+        if (on_build_error == build_errors::report) throw;
         return;   // not built, so not every key was read: the run gives this error
     }
     cfg.check_all_used();

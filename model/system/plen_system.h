@@ -12,6 +12,7 @@
 #include "kernels/plane.h"
 #include "model/config/config.h"
 #include "model/plen/plen_module.h"
+#include "model/system/build_errors.h"
 #include "model/platform/axi_bram_controller.h"
 #include "model/system/ps_driver.h"
 #include "model/system/zcu102_platform.h"
@@ -58,11 +59,11 @@ struct frame_outputs {
     bool golden_equal = false;  // depth, census, matches and work counters equal the golden model's
 };
 
-// The first check a run starts with: InputError for a key of `cfg` the model does not read. A design
-// that cannot be built for this frame (a value out of range, a frame it does not fit) passes, as
-// its run reports that. Elaborates SystemC modules, so a process can do it once: sweeps and
-// `plensim paper` call it in forked children (apps/commands.h keys_error_in_child).
-void check_keys_read(const config::Config& cfg, const frame_inputs& inputs);
+// The first check a run starts with: InputError for a key of `cfg` the model does not read, and
+// with build_errors::report for a design that cannot be built. Elaborates SystemC modules, so a
+// process can do it once: sweeps and `plensim paper` call it in forked children
+// (apps/commands.h keys_error_in_child).
+void check_keys_read(const config::Config& cfg, const frame_inputs& inputs, build_errors on_build_error = build_errors::pass);
 
 // The same elaboration and checks, and what they decide without simulating, as report.json has it:
 // design, bram18k (and per buffer), census_buffer_slices, validity_lut, dsp48e2, schedule,

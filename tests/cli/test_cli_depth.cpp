@@ -137,6 +137,27 @@ TEST_CASE("An unknown command is a one-line error naming it and the commands the
     CHECK_FALSE(fs::exists(tmp / "out"));
 }
 
+TEST_CASE("An option before any command that is not plensim's own is a one-line error naming it", "[cli]") {
+    const TempDir tmp("unknown_option");
+    const RunResult r = run_plensim(tmp, "--bogus run --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: unknown option '--bogus' before a command (plensim COMMAND [OPTIONS]; the commands: depth, "
+                   "render, run, sweep, merge, paper, check; see --help)\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
+TEST_CASE("A numeric option given a word says which numbers it takes", "[cli]") {
+    const TempDir tmp("numeric_option");
+    // CLI::Range said "Value abc not in range 9 to 16"
+    const RunResult r = run_plensim(tmp, "depth --sample-bits abc --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: --sample-bits: expected an integer in [9, 16], got 'abc' (see --help)\n");
+    // NaN passes every range compare; the validator refuses it
+    const RunResult nan = run_plensim(tmp, "depth --l-max nan --out " + quoted(tmp / "out"));
+    CHECK(nan.err == "plensim: error: --l-max: expected a number in [1, 8], got 'nan' (see --help)\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
 TEST_CASE("An empty input path (an unset shell variable) is an error, not a run without that input", "[cli]") {
     const TempDir tmp("empty_path");
     for (const char* option : {"--image", "--calib", "--truth", "--camera"}) {

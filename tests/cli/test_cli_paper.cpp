@@ -92,8 +92,9 @@ TEST_CASE("paper into a directory of an earlier table shows a row that fails now
     test::TempDir tmp("paper_stale", "plensim_paper_");
     const std::string out = quoted(tmp / "out");
     REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --out " + out).status == 0);
-    // max_burst_beats 0 is refused by the row's run: the report.json the first table left must not stand for it
-    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --set plen_module.memory.max_burst_beats=0 --out " + out);
+    // Under a 40 KiB file size limit the row's run cannot write its 1 MiB depth.pfm and fails (paper.json,
+    // about 1 KiB, is still written): the report.json the first table left must not stand for it.
+    const auto r = test::run_plensim_file_limited(tmp, 40, {"paper", "--only", "08_memory_opt.yaml", "-j", "2", "--out", tmp / "out"});
     CHECK(r.status == 1);
     const nlohmann::json j = nlohmann::json::parse(read_file(tmp / "out/paper.json"));
     CHECK(j["rows"][0]["status"] == "failed");
@@ -107,6 +108,15 @@ TEST_CASE("paper --set with a key the model does not read is a one-line input er
     const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --set plen_module.no_such_key=1 --out " + quoted(tmp / "out"));
     CHECK(r.status == 2);
     CHECK(r.err == "plensim: error: <command line>: unknown key 'plen_module.no_such_key' (not read by the model; misspelled?)\n");
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+
+TEST_CASE("paper --set with a value every row refuses is one input error before any row runs", "[cli][paper]") {
+    test::TempDir tmp("paper_set_value", "plensim_paper_");
+    // hls.maxi_latency_cycles must lie in 0..1024 (model/hls/hls_config.cpp); 5000 used to give a FAILED row each
+    const auto r = run_plensim(tmp, "paper --set hls.maxi_latency_cycles=5000 --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: <command line>: key 'hls.maxi_latency_cycles': expected an integer in [0, 1024], got '5000'\n");
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
 

@@ -359,6 +359,40 @@ TEST_CASE("sweep cli: a failing point whose axis value the model refuses names t
           std::string::npos);
 }
 
+TEST_CASE("sweep cli: a sweep none of whose points ran exits 1 and says so, its rows recorded", "[sweep]") {
+    TempDir d("allfail");
+    // Neither 100 nor 101 is a multiple of the design's buffer_partition_slices_factor 8 (kDesign).
+    const std::string s = small_sweep(d, "axes:\n  plen_module.best_match.buffer_slices: [100, 101]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2");
+    CHECK(r.status == 1);
+    CHECK(r.err.find("sweep: no point ran (2 failed or timed out; results.csv's error column says why)\n") != std::string::npos);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0]["status"] == "failed");
+    CHECK(rows[1]["status"] == "failed");
+}
+
+TEST_CASE("sweep cli: a shard that holds no point says so and exits 0 (a cluster job with nothing to do)", "[sweep]") {
+    TempDir d("emptyshard");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    // points 0 and 1; shard 5/10 takes the points with index % 10 == 5
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --shard 5/10");
+    CHECK(r.status == 0);
+    CHECK(r.err.find("sweep: shard 5/10 holds no point (the sweep has 2)\n") != std::string::npos);
+    CHECK(r.out.find(": 0 rows; wrote ") != std::string::npos);   // not "0 rows ()"
+    CHECK(count_lines(d / "out/results.jsonl") == 0);
+}
+
+TEST_CASE("sweep cli: a point at another index since an axis value was added is not resumed: both indices named", "[sweep]") {
+    TempDir d("axisgrew");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    const std::string id_of_8 = jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>();
+    // 8 was point 0; with 4 in front of it, it is point 1
+    write_file(s, read_file(s).replace(read_file(s).find("[8, 16]"), 7, "[4, 8, 16]"));
+    check_resume_refused(d, s, d / "out", "holds point_id '" + id_of_8 + "' as point 0, which is point 1 of this sweep (an axis value was added or removed?)");
+}
+
 TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout", "[sweep]") {
     // The point keeps the census codes in DDR (one TLM read per candidate, about 0.5 s on the small
     // scene), far over the 20 ms limit: the final design's point can finish within 20 ms in a
@@ -367,7 +401,7 @@ TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout
     const std::string s = small_sweep(d, "axes:\n  plen_module.best_match.census_storage: [ddr]\n");
     const auto t0 = std::chrono::steady_clock::now();
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --timeout-s 0.02");
-    REQUIRE(r.status == 0);
+    REQUIRE(r.status == 1);   // its only point did not run (the test below)
     CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
     const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
     REQUIRE(rows.size() == 1);
