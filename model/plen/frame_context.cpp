@@ -114,6 +114,15 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops
                                       const SearchPlan& plan, int w, int h, unsigned bram18k_budget) {
     BestMatchDesign& bm = d.best_match;
     const bool row_major = d.scan == ScanOrder::row_major;
+    // More banks along a slice than it has positions: cyclic or block, every bank past the slice's
+    // length holds no word (N mod F banks of one word, the rest empty), which is the slice
+    // completely partitioned; the design is read as that, F = the length, and report.json says so.
+    const int slice_length = row_major ? w : h;
+    if (bm.census_storage == CensusStorage::bram && census_buffer_banked(bm) && !bm.buffer_partition_positions_factor_auto &&
+        bm.buffer_partition_positions_factor > slice_length) {
+        bm.buffer_partition_positions_factor_given = bm.buffer_partition_positions_factor;
+        bm.buffer_partition_positions_factor = slice_length;
+    }
     const auto [back, forward] = scan_reach(plan, row_major);
     const int reach = back + forward + 1;
     // Unbanked (one bank, or registers) or with the codes off chip, an `auto` factor keeps its

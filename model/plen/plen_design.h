@@ -84,7 +84,7 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // of buffer_partition_slices_factor (resolved per frame, frame_context).
     bool buffer_slices_auto = false;
     std::string buffer_slices_origin;                // "file:line" of the value, for errors found per frame
-    std::string buffer_partition_positions_factor_origin;   // likewise
+    std::string buffer_partition_positions_factor_origin;   // "file:line", for report.json when the frame clamps it
     // array_partition of the 2-D buffer [slice][position]: one factor per dimension.
     PartitionType buffer_partition = PartitionType::cyclic;
     int buffer_partition_slices_factor = 1;
@@ -94,6 +94,9 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // (resolved per frame, frame_context; docs/plen-module.md).
     bool buffer_partition_slices_factor_auto = false;
     bool buffer_partition_positions_factor_auto = false;
+    // The design's positions factor when this frame's slices are shorter than it: the factor is
+    // then taken as the slice's length (resolved per frame, frame_context); 0 when not.
+    int buffer_partition_positions_factor_given = 0;
     bool validity_lut_in_bram = true;                // Section 5.5: validity lookup table
     // `validity_lut_in_bram: auto`: in BRAM when the design's buffers then fit the device, else in
     // DDR (resolved per frame, frame_context).

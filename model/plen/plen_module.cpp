@@ -63,17 +63,6 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
             if (!bm.buffer_slices_origin.empty()) throw LocatedInputError(bm.buffer_slices_origin + ": " + message);
             throw InputError("plen_module: " + message);   // the built-in default: the caller names the design
         }
-        // More banks along a slice than it has positions would leave banks without a word (HLS
-        // refuses a partition factor above the dimension); the search of `auto` stops at it.
-        const BestMatchDesign& bm = design.best_match;
-        if (census_buffer_banked(bm) && bm.buffer_partition_positions_factor > length) {
-            const std::string message = "key 'plen_module.best_match.buffer_partition_positions_factor': expected at most the " +
-                                        std::to_string(length) + " positions of a slice of this frame, got '" +
-                                        std::to_string(bm.buffer_partition_positions_factor) + "' (auto picks a banking)";
-            if (!bm.buffer_partition_positions_factor_origin.empty())
-                throw LocatedInputError(bm.buffer_partition_positions_factor_origin + ": " + message);
-            throw InputError("plen_module: " + message);
-        }
         frame_.census_out.set_capacity(design.best_match.buffer_slices);
     }   // in DDR the census channel is unbounded: nothing is held back
 

@@ -262,6 +262,11 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
         r["census_buffer_partition"] = {{"slices_factor", plen::census_buffer_slices_factor(f.design.best_match)},
                                         {"positions_factor", plen::census_buffer_positions_factor(f.design.best_match)}};
+        // The design's positions factor exceeded this frame's slices, so the slice is completely partitioned.
+        if (const int given = f.design.best_match.buffer_partition_positions_factor_given; given > 0) {
+            r["census_buffer_partition"]["positions_factor_given"] = given;
+            r["census_buffer_partition"]["positions_factor_given_at"] = f.design.best_match.buffer_partition_positions_factor_origin;
+        }
     }
     // Where the reference pixel's validity comes from (resolved when `auto`): the LUT in BRAM, or the
     // label beside its census code (in the census buffer's or lens buffer's words, or read with the code from DDR).

@@ -91,3 +91,29 @@ TEST_CASE("generality: two targets side by side with the codes in DDR on a rando
 TEST_CASE("generality: the census codes in DDR on a random camera of 97 x 130 px equal the golden model", "[generality]") {
     check_random_camera_equals_golden("paper/07_hamm_distance.yaml", 14, 97, 130);
 }
+
+TEST_CASE("generality: the final design on a frame 24 px high partitions its 24-position slices completely and equals the golden model", "[generality]") {
+    // The final design scans column-major with 32 banks along a slice (08_memory_opt.yaml); a slice
+    // of 24 positions leaves 8 of them without a word, which is the slice completely partitioned.
+    SceneDescription s = random_camera_scene(16, 200, 200);
+    s.width_px = 200;
+    s.height_px = 24;
+    SyntheticMla mla;
+    mla.diameter_px = 7.5;   // random_camera_scene's pitch is at most a fifth of the shorter side
+    mla.rotation_rad = 0.3;
+    mla.offset_px = {2.5, -1.0};
+    mla.lens_border_px = 0.5;
+    mla.type0_lattice = {0, 1};
+    s.calibration = make_calibration(mla);
+    s.focus_virtual_depth = default_focus_depths(s.calibration);
+    validate_scene(s);
+    const RenderedScene r = render_scene(s);
+    const config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", s.name}}});
+    CHECK(out.golden_equal);
+    CHECK(out.report["census_buffer_partition"]["positions_factor"] == 24);
+    CHECK(out.report["census_buffer_partition"]["positions_factor_given"] == 32);
+    CHECK(out.report["census_buffer_partition"]["positions_factor_given_at"].get<std::string>().find("08_memory_opt.yaml:") !=
+          std::string::npos);
+    CHECK(out.report["census_buffer_partition"]["slices_factor"] == 23);
+}
