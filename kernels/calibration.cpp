@@ -17,6 +17,7 @@
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
+#include "kernels/lattice.h"
 #include "kernels/yaml_file.h"
 
 namespace plensim {
@@ -278,6 +279,7 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
     c.source.lens_base_y_line = root->FirstChildElement("lens_base_y")->GetLineNum();
     c.source.diameter_line = root->FirstChildElement("diameter")->GetLineNum();
     c.source.offset_line = root->FirstChildElement("offset")->GetLineNum();
+    c.source.lens_border_line = root->FirstChildElement("lens_border")->GetLineNum();
     if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base", Quantity::lens_units);
 
     if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + std::to_string(c.diameter_px));
@@ -399,6 +401,17 @@ CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height
         return {"diameter " + number(c.diameter_px) + " px does not fit the " + image, c.source.diameter_line};
     if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
         return {"offset puts lens (0,0) outside the " + image, c.source.offset_line};
+    // Eq. 12 keeps the pixels within r_L - b_mu of their lens centre. A usable radius of half a
+    // pixel diagonal or more holds the pixel centre nearest lens (0,0), which lies in the image
+    // (above); a smaller one may hold none, and the depth map would be empty without a word.
+    const double usable_radius_px = c.diameter_px / 2.0 - c.lens_border_px;
+    if (usable_radius_px < std::sqrt(0.5)) {
+        const MlaGeometry g = compute_mla_geometry(LensLattice(c, width, height), c, width, height);
+        if (std::none_of(g.valid.data.begin(), g.valid.data.end(), [](std::uint8_t v) { return v != 0; }))
+            return {"lens_border " + number(c.lens_border_px) + " px leaves micro-images of radius r_L - b_mu = " +
+                        number(usable_radius_px) + " px (Eq. 12), which hold no pixel centre: the depth map would be empty",
+                    c.source.lens_border_line};
+    }
     return {};
 }
 

@@ -20,6 +20,7 @@ struct CalibrationSource {
     int lens_base_y_line = 0;
     int diameter_line = 0;
     int offset_line = 0;
+    int lens_border_line = 0;
     std::array<int, 3> lens_type_line{};
 };
 
@@ -54,7 +55,7 @@ std::string calibration_to_xml_text(const Calibration& calibration);
 // Why a calibration does not fit a width x height image (`what` empty when it does), and the line of
 // its file that gives the value (0 for a calibration not read from a file): a micro-image must fit
 // twice in each direction (the search reaches the neighbours' neighbours), and the offset must keep
-// lens (0,0) over the image.
+// lens (0,0) over the image, and the lens border must leave some pixel of a micro-image valid (Eq. 12).
 struct CalibrationMisfit {
     std::string what;
     int line = 0;

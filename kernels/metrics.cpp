@@ -39,6 +39,7 @@ DepthMetrics compute_metrics(const DepthMap& estimate, const Plane<std::uint8_t>
 }
 
 std::string accuracy_text(const DepthMetrics& m) {
+    if (m.valid_pixels == 0) return "no pixel has an estimate, so none to compare with the truth";
     if (m.compared_pixels == 0) return "no estimate has a truth value to compare with (truth 0, negative, NaN or infinite there)";
     char text[96];
     std::snprintf(text, sizeof text, "BPR %.2f %%, AbsRel %.3f", m.bad_pixel_rate_percent, m.abs_rel_error);

@@ -200,7 +200,14 @@ public:
             s.calibration.source.file = file_;
             s.calibration.source.lens_base_x_line = s.calibration.source.lens_base_y_line = line(source_node);
             s.calibration.source.lens_type_line.fill(line(source_node));
+            s.calibration.source.diameter_line = line(source_node["diameter_px"]);
+            s.calibration.source.offset_line = has(source_node, "offset_px") ? line(source_node["offset_px"]) : line(source_node);
+            s.calibration.source.lens_border_line =
+                has(source_node, "lens_border_px") ? line(source_node["lens_border_px"]) : line(source_node);
         }
+        // A lens pitch or offset the frame cannot hold: the line of the key (or of the XML element).
+        if (const CalibrationMisfit misfit = calibration_misfit(s.calibration, s.width_px, s.height_px); !misfit.what.empty())
+            throw InputError(located(s.calibration.source.file, misfit.line, "scene '" + s.name + "': " + misfit.what));
         (void)LensLattice(s.calibration, s.width_px, s.height_px);
 
         s.focus_virtual_depth = default_focus_depths(s.calibration);

@@ -234,6 +234,23 @@ TEST_CASE("A calibration whose diameter or offset does not fit the image names t
     CHECK(refused("<x>", "<x>9000").find("c.xml:2: offset puts lens (0,0) outside the 160x128 image") != std::string::npos);
 }
 
+TEST_CASE("A lens border that leaves no pixel of any micro-image valid is an error naming its line, not an empty depth map", "[cli]") {
+    const TempDir tmp("calib_border");
+    const SmallScene small(tmp);
+    std::string xml = read_file(small.calib);
+    // 17.3 px lenses: a border of 8.649 px leaves a radius r_L - b_mu of 0.001 px (Eq. 12), at line 8
+    const std::string border = "1.000000000000</lens_border>";
+    REQUIRE(xml.find(border) != std::string::npos);
+    xml.replace(xml.find(border), border.size(), "8.649</lens_border>");
+    write_file(tmp / "c.xml", xml);
+    const RunResult r = run_plensim(tmp, depth_args(small.raw, tmp / "c.xml", tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (tmp / "c.xml") +
+                       ":8: lens_border 8.649 px leaves micro-images of radius r_L - b_mu = 0.001 px (Eq. 12), which hold no "
+                       "pixel centre: the depth map would be empty\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
 TEST_CASE("plensim render of a scene whose micro-images do not fit the image is a one-line error and writes nothing", "[cli]") {
     // 2 x 36 px micro-images do not fit 16 rows: plensim run would refuse the rendered frame.
     const TempDir tmp("render_misfit");

@@ -74,3 +74,17 @@ TEST_CASE("On r5_default the image census has a BPR at least 5 points below the 
     INFO("BPR image " << bpr_image << " %, micro_image " << bpr_mask << " %");
     CHECK(bpr_image <= bpr_mask - 5.0);
 }
+
+TEST_CASE("The accuracy line says whether there was no estimate or no truth value to compare", "[accuracy]") {
+    DepthMetrics none;   // no pixel estimated
+    none.area_pixels = 10;
+    CHECK(accuracy_text(none) == "no pixel has an estimate, so none to compare with the truth");
+    DepthMetrics untrue = none;   // estimates, but the truth is 0 or NaN under each of them
+    untrue.valid_pixels = 4;
+    CHECK(accuracy_text(untrue) == "no estimate has a truth value to compare with (truth 0, negative, NaN or infinite there)");
+    DepthMetrics compared = untrue;
+    compared.compared_pixels = 4;
+    compared.bad_pixel_rate_percent = 25.0;
+    compared.abs_rel_error = 0.125;
+    CHECK(accuracy_text(compared) == "BPR 25.00 %, AbsRel 0.125");
+}

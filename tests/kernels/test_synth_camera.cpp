@@ -499,12 +499,15 @@ TEST_CASE("YAML scene errors name the file, the line and the key", "[synth]") {
     }
 }
 
-TEST_CASE("a YAML scene whose micro-images do not fit its image is an error, as the same frame would be in plensim run", "[synth]") {
+TEST_CASE("a YAML scene whose micro-images do not fit its image is an error naming the diameter's line, as in plensim run", "[synth]") {
     // Two 12 px micro-images need 24 px; the image is 20 px high (apps/frame_input.cpp refuses such
-    // a calibration with the same words).
+    // a calibration with the same words). The diameter is on line 3; the scene is named for its file.
     const TempDir dir("yaml_misfit");
     const std::string path = dir.file("s.yaml", "width_px: 64\nheight_px: 20\ncamera: {diameter_px: 12}\nsurfaces: [{virtual_depth: 2}]\n");
-    REQUIRE_THROWS_WITH(read_scene_yaml(path), Catch::StartsWith(path) && Catch::Contains("diameter 12 px does not fit the 64x20 image"));
+    REQUIRE_THROWS_WITH(read_scene_yaml(path), path + ":3: scene 's': diameter 12 px does not fit the 64x20 image");
+    // lens (0,0) 40 px right of the centre of a 64 px wide frame: the offset's line, 4
+    const std::string off = dir.file("o.yaml", "width_px: 64\nheight_px: 64\ncamera:\n  offset_px: [40, 0]\n  diameter_px: 12\nsurfaces: [{virtual_depth: 2}]\n");
+    REQUIRE_THROWS_WITH(read_scene_yaml(off), off + ":4: scene 'o': offset puts lens (0,0) outside the 64x64 image");
 }
 
 TEST_CASE("unknown top-level keys in a YAML scene are errors", "[synth]") {
