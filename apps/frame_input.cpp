@@ -1,5 +1,8 @@
 #include "apps/frame_input.h"
 
+#include <algorithm>
+#include <bit>
+#include <cstdio>
 #include <filesystem>
 
 #include "apps/cli_checks.h"
@@ -29,6 +32,21 @@ void add_frame_input_options(CLI::App& cmd, FrameInputOptions& o) {
         ->check(integer_in(9, 16));
 }
 
+namespace {
+// 16-bit samples that stay below 2^12 (a 12-bit sensor's, stored in the low bits) are scaled by
+// 255 / 65535 to a sixteenth of the 8-bit range, which the census sees as a flat, noisy image:
+// a warning, since a dark 16-bit frame is possible too.
+void warn_of_unused_sample_bits(const std::string& path, const ImageSamples& samples, int sample_bits) {
+    constexpr int kWarnBelowBits = 13;
+    const int bits = static_cast<int>(std::bit_width(samples.largest_grey));
+    if (samples.file_bits != 16 || sample_bits != 0 || bits >= kWarnBelowBits || samples.largest_grey == 0) return;
+    std::fprintf(stderr,
+                 "plensim: warning: %s: its 16-bit samples reach only %u (%d bits) and fill %.1f %% of the 8-bit range as read; "
+                 "if the sensor has fewer bits, give them with --sample-bits (at least %d)\n",
+                 path.c_str(), samples.largest_grey, bits, 100.0 * samples.largest_grey / 65535.0, std::max(9, bits));
+}
+}  // namespace
+
 FrameInput load_frame_input(const FrameInputOptions& o) {
     FrameInput f;
     if (!o.image_path.empty() && o.calibration_path.empty())
@@ -48,7 +66,9 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         if (o.truth_path.empty()) f.truth = std::move(rendered.truth);
         f.description = {{"scene", scene.name}, {"embedded", true}};
     } else {
-        f.image = read_grey_image(o.image_path, bayer, o.sample_bits);
+        ImageSamples samples;
+        f.image = read_grey_image(o.image_path, bayer, o.sample_bits, &samples);
+        warn_of_unused_sample_bits(o.image_path, samples, o.sample_bits);
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
         if (bayer != BayerPattern::none) f.description["bayer"] = to_string(bayer);

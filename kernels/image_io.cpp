@@ -212,7 +212,7 @@ bool is_truncated_jpeg(const std::string& path) {
 
 }  // namespace
 
-GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sample_bits) {
+GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sample_bits, ImageSamples* samples) {
     if (sample_bits != 0 && (sample_bits < 9 || sample_bits > 16))
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + ": expected 9 to 16 (a 16-bit image's significant bits)"));
     require_input_file(path, "image file");
@@ -249,11 +249,12 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (sample_bits != 0 && m.depth() != CV_16U)
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
+    double largest = 0.0;
+    if (m.depth() == CV_16U || samples) cv::minMaxLoc(m, nullptr, &largest);
+    if (samples) *samples = {m.depth() == CV_16U ? 16 : 8, static_cast<unsigned>(largest)};
     if (sample_bits != 0) {
         // Scaling by 255 / (2^N - 1) would saturate larger samples, most of the image when they use
         // more bits (OpenCV widens a 12-bit TIFF to the 16-bit range).
-        double largest = 0.0;
-        cv::minMaxLoc(m, nullptr, &largest);
         const int limit = (1 << sample_bits) - 1;
         if (largest > limit) {
             const int needed = static_cast<int>(std::bit_width(static_cast<unsigned>(largest)));

@@ -22,7 +22,13 @@ std::string to_string(BayerPattern pattern);
 // Bayer pattern the file must be one channel, the sensor's mosaic as recorded by a colour camera,
 // and is demosaiced to grey (the same weights) first. Throws InputError naming the file on anything
 // else (`sample_bits` on an 8-bit image too, a truncated JPEG).
-GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPattern::none, int sample_bits = 0);
+// What the file held before the conversion to 8 bits (for a warning about unused sample bits).
+struct ImageSamples {
+    int file_bits = 8;          // 8 or 16 bits a sample
+    unsigned largest_grey = 0;  // the largest grey sample, in the file's bits
+};
+GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPattern::none, int sample_bits = 0,
+                          ImageSamples* samples = nullptr);
 void write_png(const std::string& path, const GreyImage& image);
 
 // PFM, one channel, 32-bit float, little endian, stored bottom row first as the format requires.

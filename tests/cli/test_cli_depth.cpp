@@ -146,6 +146,32 @@ TEST_CASE("An option before any command that is not plensim's own is a one-line 
     CHECK_FALSE(fs::exists(tmp / "out"));
 }
 
+TEST_CASE("A 16-bit image whose samples use 12 bits or fewer gets a warning suggesting --sample-bits, and runs", "[cli]") {
+    const TempDir tmp("twelve_bits");
+    const SmallScene s(tmp);
+    // The small scene's 8-bit samples times 16: a 12-bit sensor's 0..4080 in 16-bit samples.
+    cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED), wide;
+    REQUIRE(grey.type() == CV_8UC1);
+    grey.convertTo(wide, CV_16U, 16.0);
+    double largest = 0;
+    cv::minMaxLoc(wide, nullptr, &largest);
+    REQUIRE(largest <= 4095);
+    REQUIRE(largest >= 2048);   // 12 bits
+    REQUIRE(cv::imwrite(tmp / "wide.png", wide));
+    const RunResult r = run_plensim(tmp, depth_args(tmp / "wide.png", s.calib, tmp / "out"));
+    CHECK(r.status == 0);
+    char expected[320];
+    std::snprintf(expected, sizeof expected,
+                  "plensim: warning: %s: its 16-bit samples reach only %d (12 bits) and fill %.1f %% of the 8-bit range as read; "
+                  "if the sensor has fewer bits, give them with --sample-bits (at least 12)\n",
+                  (tmp / "wide.png").c_str(), static_cast<int>(largest), 100.0 * largest / 65535.0);
+    CHECK(r.err == expected);
+    // given its bits, the image is read as the sensor's and no warning is due
+    const RunResult given = run_plensim(tmp, depth_args(tmp / "wide.png", s.calib, tmp / "out2") + " --sample-bits 12");
+    CHECK(given.status == 0);
+    CHECK(given.err.empty());
+}
+
 TEST_CASE("A numeric option given a word says which numbers it takes", "[cli]") {
     const TempDir tmp("numeric_option");
     // CLI::Range said "Value abc not in range 9 to 16"
