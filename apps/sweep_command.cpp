@@ -416,7 +416,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             if (const nlohmann::json* v = sweep::find_metric(report, m)) p.row[m] = *v;
         if (const nlohmann::json* h = sweep::find_metric(report, "design.config_hash"); h && h->is_string())
             p.row["config_hash"] = *h;
-        const std::string violated = sweep::violated_constraint(spec.constraints, report);
+        std::string violated = sweep::violated_constraint(spec.constraints, report);
+        // A run that broke the AXI protocol has timing not to be trusted: it must not win the sweep.
+        if (const nlohmann::json* v = sweep::find_metric(report, "transactions.protocol_violations");
+            violated.empty() && v && v->is_number_unsigned() && v->get<std::uint64_t>() > 0)
+            violated = std::to_string(v->get<std::uint64_t>()) + " AXI protocol violations (transactions.protocol_violations): its timing is not to be trusted";
         record(p, violated.empty() ? "ok" : "rejected", violated, wall);
         if (o.prune_points) {
             std::error_code ec;

@@ -347,6 +347,20 @@ TEST_CASE("sweep cli: a failing point is recorded with its stderr's last line an
     CHECK(rows[1]["error"].get<std::string>().find("buffer_slices': 100 is not a multiple of buffer_partition_slices_factor") != std::string::npos);
 }
 
+TEST_CASE("sweep cli: a point whose run broke the AXI protocol is rejected, so it cannot win the sweep", "[sweep]") {
+    TempDir d("axi_violation");
+    // The design's 16-beat bursts (kDesign) on a PL side that allows 4 beats: every burst is a
+    // violation (tests/cli/test_cli_run.cpp), and the point ran about as fast as the other.
+    const std::string s = small_sweep(d, "axes:\n  hp_port.pl_max_burst_beats: [4, 256]\n");
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
+    CHECK(rows[0]["status"] == "rejected");
+    CHECK(rows[0]["error"].get<std::string>().find(" AXI protocol violations (transactions.protocol_violations): its timing is "
+                                                   "not to be trusted") != std::string::npos);
+    CHECK(rows[1]["status"] == "ok");
+    const RunResult again = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));   // resumes: all done
+    CHECK(again.out.find("fastest within the constraints: point 1 ") != std::string::npos);
+}
+
 TEST_CASE("sweep cli: a failing point whose axis value the model refuses names the sweep file's line", "[sweep]") {
     TempDir d("badvalue");
     const std::string s = small_sweep(d, "axes:\n  hp_port.afi_request_latency_cycles: [4, x]\n");
