@@ -42,15 +42,26 @@ std::string check_table(const nlohmann::json& r) {
     std::snprintf(line, sizeof line, "BRAM_18K          %d of %d\n", r["bram18k"].get<int>(), r["bram18k_available"].get<int>());
     t += line;
     for (const nlohmann::json& b : r["bram_buffers"]) {
-        std::snprintf(line, sizeof line, "  %-22s %5d BRAM_18K, %4d banks, %5d ports per cycle\n", b["name"].get<std::string>().c_str(),
-                      b["bram18k"].get<int>(), b["banks"].get<int>(), b["ports_per_cycle"].get<int>());
+        if (b.value("register_bits", std::uint64_t{0}) > 0)   // completely partitioned: every word its own register
+            std::snprintf(line, sizeof line, "  %-22s registers, %llu flip-flops (of %llu), every word at once\n",
+                          b["name"].get<std::string>().c_str(), static_cast<unsigned long long>(b["register_bits"].get<std::uint64_t>()),
+                          static_cast<unsigned long long>(r["ff_available"].get<std::uint64_t>()));
+        else
+            std::snprintf(line, sizeof line, "  %-22s %5d BRAM_18K, %4d banks, %5d ports per cycle\n", b["name"].get<std::string>().c_str(),
+                          b["bram18k"].get<int>(), b["banks"].get<int>(), b["ports_per_cycle"].get<int>());
         t += line;
     }
     std::snprintf(line, sizeof line, "DSP48E2           %d of %d\n", r["dsp48e2"].get<int>(), r["dsp48e2_available"].get<int>());
     t += line;
     if (r.contains("census_buffer_slices")) {
-        std::snprintf(line, sizeof line, "census buffer C0  %d slices, banks %d slices x %d positions\n", r["census_buffer_slices"].get<int>(),
-                      r["census_buffer_partition"]["slices_factor"].get<int>(), r["census_buffer_partition"]["positions_factor"].get<int>());
+        const nlohmann::json& part = r["census_buffer_partition"];
+        if (part.value("type", std::string()) == "complete")
+            std::snprintf(line, sizeof line, "census buffer C0  %d slices, completely partitioned (registers)\n",
+                          r["census_buffer_slices"].get<int>());
+        else
+            std::snprintf(line, sizeof line, "census buffer C0  %d slices, %s banks %d slices x %d positions\n",
+                          r["census_buffer_slices"].get<int>(), part.value("type", std::string()).c_str(),
+                          part["slices_factor"].get<int>(), part["positions_factor"].get<int>());
         t += line;
     }
     t += "validity          " + r["validity_lut"].get<std::string>() + "\n";

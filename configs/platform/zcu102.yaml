@@ -146,6 +146,11 @@ axi_bram_controller:
 dsp:
   dsp48e2_count: 2520                 # H facts §1: DSP48E2 slices of the XCZU9EG (HLS report)
 
+fabric:
+  # A completely partitioned buffer is held in registers (UG1399 array_partition complete): its bits
+  # are flip-flops, which the device must have (the rest of the design's registers are not counted).
+  ff_count: 548160                    # H facts §1: CLB FFs of the XCZU9EG (HLS report)
+
 bram:
   # UltraScale+ block RAM (facts §1, §2). The Plen-Module's buffers run at its clock (clock.pl_clock_mhz).
   # Ports and read latency are what the HLS schedule assumes for every buffer (II, loop depth).

@@ -53,6 +53,10 @@ std::uint64_t bram_array::offset_in_bank(std::uint64_t index) const {
   return index;
 }
 
+std::uint64_t register_bits_of(const bram_array_params& p) {
+  return p.partition == array_partition::complete ? p.depth * p.width_bits : 0;
+}
+
 unsigned bram18k_of(const bram_array_params& p) {
   if (p.partition == array_partition::complete || p.depth == 0) return 0;  // registers
   const std::uint64_t banks = p.partition == array_partition::none ? 1 : std::min<std::uint64_t>(std::max(1u, p.factor), p.depth);
@@ -61,6 +65,7 @@ unsigned bram18k_of(const bram_array_params& p) {
 }
 
 unsigned bram_array::bram18k() const { return bram18k_of(p_); }
+std::uint64_t bram_array::register_bits() const { return register_bits_of(p_); }
 
 unsigned bram_array::ports_per_cycle() const {
   // Registers: every element is read on its own, all in one cycle.

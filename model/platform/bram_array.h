@@ -38,6 +38,9 @@ struct bram_array_params {
 // BRAM_18K that an array of these parameters binds to (HLS report; the banks of a partition, each
 // in its cheapest aspect ratio, 0 for registers). bram_array::bram18k() is this of its parameters.
 unsigned bram18k_of(const bram_array_params& p);
+// Flip-flops an array of these parameters binds to: every bit of a completely partitioned array
+// (HLS holds it in registers), 0 for one in block RAM.
+std::uint64_t register_bits_of(const bram_array_params& p);
 
 struct bram_array_stats {
   std::uint64_t reads = 0, writes = 0;
@@ -57,6 +60,7 @@ class bram_array : public sc_core::sc_module {
   unsigned bank_of(std::uint64_t index) const;
   std::uint64_t offset_in_bank(std::uint64_t index) const;
   unsigned bram18k() const;                 // BRAM_18K used, as in the HLS report
+  std::uint64_t register_bits() const;      // flip-flops used when held in registers (register_bits_of)
   unsigned ports_per_cycle() const;         // simultaneous accesses over all banks
   unsigned word_bytes() const { return word_bytes_; }
 

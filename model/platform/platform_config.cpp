@@ -279,6 +279,12 @@ dsp_device_params dsp_device_params_from_config(const Config& cfg) {
   return p;
 }
 
+fabric_device_params fabric_device_params_from_config(const Config& cfg) {
+  fabric_device_params p;
+  p.ff_count = cfg.get<std::uint64_t>("fabric.ff_count", at_least(std::uint64_t{1}));
+  return p;
+}
+
 bram_device_params bram_device_params_from_config(const Config& cfg) {
   bram_device_params p;
   p.ramb36_count = get_unsigned(cfg, "bram.ramb36_count", at_least(1u));
@@ -363,6 +369,7 @@ platform_params platform_params_from_config(const Config& cfg) {
   p.bram = bram_params_from_config(cfg);
   p.bram_device = bram_device_params_from_config(cfg);
   p.dsp_device = dsp_device_params_from_config(cfg);
+  p.fabric_device = fabric_device_params_from_config(cfg);
   p.axi_lite = axi_lite_params_from_config(cfg);
   p.address_map = address_map_params_from_config(cfg);
   p.power = power_params_from_config(cfg);

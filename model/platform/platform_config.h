@@ -60,6 +60,11 @@ struct dsp_device_params {    // dsp.*: device resources, for the fit check and 
 };
 dsp_device_params dsp_device_params_from_config(const config::Config& cfg);
 
+struct fabric_device_params {   // fabric.*: CLB resources, for the fit check of buffers held in registers
+  std::uint64_t ff_count = 548160;      // facts §1: CLB FFs
+};
+fabric_device_params fabric_device_params_from_config(const config::Config& cfg);
+
 struct axi_lite_params {      // axi_lite.*: HLS s_axilite register map (UG1399, facts §5)
   std::uint64_t ctrl_offset_bytes = 0x00;
   std::uint64_t gie_offset_bytes = 0x04;
@@ -109,6 +114,7 @@ struct platform_params {
   bram_params bram;
   bram_device_params bram_device;
   dsp_device_params dsp_device;
+  fabric_device_params fabric_device;
   axi_lite_params axi_lite;
   address_map_params address_map;
   power_params power;

@@ -67,6 +67,16 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
 
 }  // namespace
 
+const char* partition_type_name(PartitionType p) {
+    switch (p) {
+        case PartitionType::none: return "none";
+        case PartitionType::block: return "block";
+        case PartitionType::cyclic: return "cyclic";
+        case PartitionType::complete: return "complete";
+    }
+    return "none";
+}
+
 const char* early_termination_name(EarlyTermination e) { return e == EarlyTermination::predicated ? "predicated" : "exit"; }
 
 const char* flag_timing_name(FlagTiming f) { return f == FlagTiming::strict ? "strict" : "overlapped"; }

@@ -22,6 +22,7 @@ enum class ImageLayout { row_major, column_blocks };     // Fig. 15a / 15b
 // respective input data"), or the BRAM circular shift buffer of the whole frame (Fig. 16).
 enum class CensusStorage { ddr, lens_buffer, bram };
 enum class PartitionType { none, block, cyclic, complete };
+const char* partition_type_name(PartitionType p);   // the design file's word: none, block, cyclic, complete
 // How the target loop carries out the early termination of Section 5.2. `exit`: the loop leaves at
 // the stop (a data-dependent break; its trip count is the targets the search visits). `predicated`:
 // the loop has the plan's fixed trip count and the stop only disables the matching of the targets

@@ -110,6 +110,12 @@ std::uint64_t plen_module::bram18k() const {
     return n;
 }
 
+std::uint64_t plen_module::register_bits() const {
+    std::uint64_t n = 0;
+    for (const plen_buffer& b : buffers_) n += b.array->register_bits();
+    return n;
+}
+
 void plen_module::controller() {
     sc_core::wait(control_.start_event());
     frame_.image_addr = control_.argument(plen_reg::image_addr);

@@ -65,6 +65,7 @@ public:
     // Bytes per validity-LUT entry on the BRAM controller's bus; 0 when the design has no LUT in BRAM.
     unsigned validity_lut_entry_bytes() const;
     std::uint64_t bram18k() const;
+    std::uint64_t register_bits() const;       // flip-flops of the buffers held in registers (complete partitions)
     DspUse dsp48e2() const;                    // DSP48E2 of the data path, per stage
     void trace(sc_core::sc_trace_file* tf);
     // Optional transaction trace (nullptr = off): each stage's busy and stall intervals on tracks of their own and

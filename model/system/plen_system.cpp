@@ -150,6 +150,7 @@ struct elaborated_system {
     plen::OperatorLatencies ops;
     std::unique_ptr<plen_system> top;
     unsigned bram18k_available = 0, dsp48e2_available = 0;   // the device's
+    std::uint64_t ff_available = 0;
     plen::DspUse dsp;                                        // the data path's
 };
 
@@ -223,6 +224,19 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
                          (lut_largest && lut_move_fits ? "" : census_banks));
     }
 
+    // A completely partitioned buffer is registers, not BRAM: its bits must fit the device's flip-flops.
+    sys->ff_available = top.platform.params().fabric_device.ff_count;
+    if (top.plen.register_bits() > sys->ff_available) {
+        std::string parts;
+        for (const plen::plen_buffer& b : top.plen.buffers())
+            if (b.array->register_bits() > 0)
+                parts += (parts.empty() ? "" : ", ") + b.name + " " + std::to_string(b.array->params().depth) + " words x " +
+                         std::to_string(b.array->params().width_bits) + " bits";
+        throw InputError(cfg.file() + ": the design's completely partitioned buffers need " +
+                         std::to_string(top.plen.register_bits()) + " flip-flops as registers (" + parts + "), the device has " +
+                         std::to_string(sys->ff_available) + "; partition them cyclic or block into BRAM banks instead");
+    }
+
     sys->dsp48e2_available = top.platform.params().dsp_device.dsp48e2_count;
     sys->dsp = top.plen.dsp48e2();
     const unsigned dsp_available = sys->dsp48e2_available;
@@ -251,16 +265,20 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     r["clock_mhz"] = sys.design.clock_mhz;
     r["bram18k"] = top.plen.bram18k();
     r["bram18k_available"] = sys.bram18k_available;
+    r["buffer_register_bits"] = top.plen.register_bits();   // completely partitioned buffers, as flip-flops
+    r["ff_available"] = sys.ff_available;
     nlohmann::json buffers = nlohmann::json::array();
     for (const plen::plen_buffer& b : top.plen.buffers())
         buffers.push_back({{"name", b.name},
                            {"bram18k", b.array->bram18k()},
                            {"banks", b.array->banks()},
+                           {"register_bits", b.array->register_bits()},
                            {"ports_per_cycle", b.array->ports_per_cycle()}});
     r["bram_buffers"] = buffers;
     if (f.design.best_match.census_storage == plen::CensusStorage::bram) {   // C0 and the banks, resolved when `auto`
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
-        r["census_buffer_partition"] = {{"slices_factor", plen::census_buffer_slices_factor(f.design.best_match)},
+        r["census_buffer_partition"] = {{"type", plen::partition_type_name(f.design.best_match.buffer_partition)},
+                                        {"slices_factor", plen::census_buffer_slices_factor(f.design.best_match)},
                                         {"positions_factor", plen::census_buffer_positions_factor(f.design.best_match)}};
         // The design's positions factor exceeded this frame's slices, so the slice is completely partitioned.
         if (const int given = f.design.best_match.buffer_partition_positions_factor_given; given > 0) {

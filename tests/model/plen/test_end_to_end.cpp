@@ -882,6 +882,28 @@ TEST_CASE("A design whose data path needs more DSP48E2 than the device has is re
                       Catch::Matchers::Contains("needs 32 DSP48E2") && Catch::Matchers::Contains("the device has 20"));
 }
 
+TEST_CASE("A completely partitioned census buffer is registers: its bits count as flip-flops, not BRAM_18K", "[end_to_end]") {
+    // The small scene (160 x 128, column-major, 128 positions a slice) with C0 = 69 (check's `auto`
+    // for it): 69 x 128 words x (24-bit code + 8-bit label) = 282624 flip-flops, no BRAM_18K.
+    const system::frame_outputs out = run_scene("small", {"plen_module.best_match.buffer_partition=complete"});
+    CHECK(out.golden_equal);
+    CHECK(out.report["buffer_register_bits"] == 282624);
+    CHECK(out.report["ff_available"] == 548160);
+    for (const nlohmann::json& b : out.report["bram_buffers"])
+        if (b["name"] == "census_buffer") {
+            CHECK(b["bram18k"] == 0);
+            CHECK(b["register_bits"] == 282624);
+        }
+    CHECK(out.report["census_buffer_partition"]["type"] == "complete");
+}
+
+TEST_CASE("A completely partitioned census buffer with more bits than the device has flip-flops is refused", "[end_to_end]") {
+    // The buffer of the test above on a device of one flip-flop fewer (before: 0 BRAM_18K, and any size passed)
+    CHECK_THROWS_WITH(run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282623"}),
+                      Catch::Matchers::Contains("completely partitioned buffers need 282624 flip-flops as registers "
+                                                "(census_buffer 8832 words x 32 bits), the device has 282623"));
+}
+
 TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in a frame", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["transactions"]["protocol_violations"].get<std::uint64_t>() == 0);
