@@ -103,6 +103,11 @@ int run_cli(const std::vector<std::string>& args) {
     return status;
 }
 
+void warn_of_design_notes(const nlohmann::json& report) {
+    for (const nlohmann::json& note : report.value("design_notes", nlohmann::json::array()))
+        std::fprintf(stderr, "plensim: warning: %s\n", printable(note.get<std::string>()).c_str());
+}
+
 config::Config load_design(const std::string& path, const std::vector<std::string>& overrides) {
     config::Config cfg = config::Config::load(path);
     for (const std::string& o : overrides) cfg.set_assignment(o);

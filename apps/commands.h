@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "apps/runtime/interrupt_cleanup.h"
 #include "kernels/params.h"
@@ -52,6 +53,9 @@ private:
     std::vector<std::filesystem::path> created_;   // deepest first
     std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> removed_on_interrupt_;
 };
+
+// One warning line on stderr per key the design sets without effect (report.json `design_notes`).
+void warn_of_design_notes(const nlohmann::json& report);
 
 // A design file with `--set key=value` overrides applied (InputError naming file and line, or the command line).
 config::Config load_design(const std::string& path, const std::vector<std::string>& overrides);

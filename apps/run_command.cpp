@@ -111,6 +111,7 @@ void register_run_command(CLI::App& app, int& status) {
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
+        warn_of_design_notes(report);
         // All of the run's files or none: an earlier run's set in this directory stays whole until then.
         OutputFileSet files;
         files.add_text((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));

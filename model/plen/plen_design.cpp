@@ -65,6 +65,41 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
     return d;
 }
 
+// The keys `d` sets that its other choices leave unscheduled (PlenDesign::notes).
+std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& d) {
+    std::vector<std::string> notes;
+    auto note = [&](const std::string& key, const std::string& why) {
+        if (c.has(key)) notes.push_back(c.origin(key).to_string() + ": key '" + key + "' has no effect: " + why);
+    };
+    const std::string s = "plen_module", bm = s + ".best_match";
+    const std::pair<std::string, const LoopSchedule*> loops[] = {
+        {s + ".preprocessing.lens_loop", &d.preprocessing.lens_loop}, {s + ".preprocessing.pixel_loop", &d.preprocessing.pixel_loop},
+        {s + ".census.pixel_loop", &d.census.pixel_loop},             {bm + ".target_loop", &d.best_match.target_loop},
+        {bm + ".candidate_loop", &d.best_match.candidate_loop},       {s + ".depth.pixel_loop", &d.depth.pixel_loop}};
+    const bool candidates_unrolled = d.best_match.target_loop.pipelined;   // HLS unrolls the loops of a pipelined loop
+    for (const auto& [section, loop] : loops) {
+        if (candidates_unrolled && section == bm + ".candidate_loop") {
+            const std::string why = "HLS fully unrolls the candidate loop inside the pipelined target loop (" + bm +
+                                    ".target_loop.pipelined: true)";
+            if (loop->pipelined) note(section + ".pipelined", why);
+            note(section + ".target_ii", why);
+            if (loop->unroll_factor != 1) note(section + ".unroll_factor", why);
+        } else if (!loop->pipelined) {
+            note(section + ".target_ii", "the loop is not pipelined (" + section + ".pipelined: false)");
+        }
+    }
+    // The circular buffer of Fig. 16 holds the codes only with census_storage: bram.
+    if (d.best_match.census_storage != CensusStorage::bram)
+        for (const char* key : {".buffer_slices", ".buffer_partition", ".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
+            note(bm + key, "the census codes are not in the circular buffer (" + bm + ".census_storage: " +
+                               (d.best_match.census_storage == CensusStorage::ddr ? "ddr" : "lens_buffer") + ")");
+    else if (d.best_match.buffer_partition == PartitionType::none || d.best_match.buffer_partition == PartitionType::complete)
+        for (const char* key : {".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
+            note(bm + key, std::string("the circular buffer is not banked by factors (") + bm + ".buffer_partition: " +
+                               partition_type_name(d.best_match.buffer_partition) + ")");
+    return notes;
+}
+
 }  // namespace
 
 const char* partition_type_name(PartitionType p) {
@@ -247,6 +282,7 @@ PlenDesign plen_design_from_config(const Config& c) {
     } catch (const InputError& e) {
         throw LocatedInputError(c.origin(alg).to_string() + ": " + e.what());
     }
+    d.notes = keys_without_effect(c, d);
     return d;
 }
 

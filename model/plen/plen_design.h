@@ -133,6 +133,10 @@ struct PlenDesign {
     DepthDesign depth;
     MemoryDesign memory;
     AlgorithmParams algorithm;            // what is computed (window, l_max, arithmetic)
+    // Keys the design sets that this combination of its choices does not schedule (a target II of
+    // a loop that is not pipelined, ...): "file:line: key 'k' has no effect: why". Warnings, not
+    // errors, so that a sweep across the choices runs every point (report.json `design_notes`).
+    std::vector<std::string> notes;
 };
 
 // Operator latencies of the HLS library at the PL clock, shared by every design (platform file,

@@ -261,6 +261,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     const plen::PlenDesign& design = f.design;
     const plen::DspUse& dsp = sys.dsp;
     r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
+    r["design_notes"] = sys.design.notes;   // keys set that have no effect in this design
     r["input"] = in.description;
     r["clock_mhz"] = sys.design.clock_mhz;
     r["bram18k"] = top.plen.bram18k();

@@ -21,7 +21,8 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     REQUIRE(r.status == 0);
     CHECK(r.out.find("BRAM_18K          1647 of 1824\n") != std::string::npos);
     CHECK(r.out.find("census_buffer           1472 BRAM_18K,  736 banks") != std::string::npos);
-    CHECK(r.out.find("census buffer C0  92 slices, banks 23 slices x 32 positions\n") != std::string::npos);
+    CHECK(r.out.find("census buffer C0  92 slices, cyclic banks 23 slices x 32 positions\n") != std::string::npos);
+    CHECK(r.err.empty());   // no design note: the final design sets no key without effect
     CHECK(r.out.find("BS2bc target loop      depth    4, II=1") != std::string::npos);
     // the final design's target loop keeps its fixed trip count (docs/plen-module.md)
     CHECK(r.out.find("early termination predicated: all 18 targets per searched pixel, flag overlapped\n") != std::string::npos);
@@ -71,15 +72,21 @@ TEST_CASE("An error about a key with control characters (a binary file's bytes) 
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
 
-TEST_CASE("plensim check refuses more census-buffer banks along a slice than the slice has positions", "[cli][check]") {
-    // The final design scans the 512 x 512 scene by columns: a slice has 512 positions, so 1000
-    // banks along it would leave 488 without a word.
+TEST_CASE("plensim check takes more census-buffer banks along a slice than it has positions as one bank a position, and says so", "[cli][check]") {
+    // The small scene (160 x 128) scanned by columns: a slice has 128 positions, so 200 banks along
+    // it would leave 72 without a word, which is the slice completely partitioned (docs/plen-module.md).
     const test::TempDir tmp("check_positions_factor", "plensim_check_");
-    const test::RunResult r = run_plensim(tmp, "check --set plen_module.best_match.buffer_partition_positions_factor=1000");
-    CHECK(r.status == 2);
-    CHECK(r.err.find("key 'plen_module.best_match.buffer_partition_positions_factor': expected at most the 512 positions "
-                     "of a slice of this frame, got '1000'") != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    REQUIRE(run_plensim(tmp, "render small --out " + quoted(tmp / "small")).status == 0);
+    const test::RunResult r = run_plensim(tmp, "check --image " + quoted(tmp / "small/raw.png") + " --calib " +
+                                                   quoted(tmp / "small/calibration.xml") +
+                                                   " --set plen_module.best_match.buffer_partition_slices_factor=1"
+                                                   " --set plen_module.best_match.buffer_partition_positions_factor=200 --json");
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    const nlohmann::json part = nlohmann::json::parse(r.out)["census_buffer_partition"];
+    CHECK(part["positions_factor"] == 128);
+    CHECK(part["positions_factor_given"] == 200);
+    CHECK(part["positions_factor_given_at"] == "<command line>");
 }
 
 TEST_CASE("plensim check refuses a cyclic or block line-buffer partition, which would need a factor", "[cli][check]") {
@@ -123,4 +130,15 @@ TEST_CASE("plensim check shows the targets an overlapped target loop over DDR ha
     CHECK(check_paper_row("06_combination.yaml")
               .find("BS2bc target loop      depth   89, II=22 (memory ports: m_axi_census, 22 accesses/iteration over 1 ports); "
                     "4 targets in flight at a stop\n") != std::string::npos);
+}
+
+TEST_CASE("plensim check warns of a key the design sets without effect, one line each, and still prints the figures", "[cli][check]") {
+    const test::TempDir tmp("check_notes", "plensim_check_");
+    // The final design pipelines the target loop, so HLS unrolls the candidate loop inside it fully.
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.best_match.candidate_loop.unroll_factor=4");
+    REQUIRE(r.status == 0);
+    CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.best_match.candidate_loop.unroll_factor' has no effect: "
+                   "HLS fully unrolls the candidate loop inside the pipelined target loop "
+                   "(plen_module.best_match.target_loop.pipelined: true)\n");
+    CHECK(r.out.find("HLS-style estimate 6816404 cycles") != std::string::npos);   // the same design as without the key
 }

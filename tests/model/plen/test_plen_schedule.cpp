@@ -4,6 +4,8 @@
 
 #include "kernels/best_match.h"
 #include "model/plen/best_match_stage.h"
+#include "model/config/config.h"
+#include "model/plen/plen_design.h"
 #include "model/plen/plen_schedule.h"
 
 using namespace plensim;
@@ -432,4 +434,33 @@ TEST_CASE("A per-lens buffer's bursts are scheduled at the m_axi latency, then a
     CHECK(plen::lens_fetch_scheduled_cycles(runs, 64, 16) == 64 + 5 + 4);
     // nothing to fetch (every micro-image outside the frame): no burst, no latency
     CHECK(plen::lens_fetch_scheduled_cycles({}, 64, 16) == 0);
+}
+
+TEST_CASE("Keys a design sets that its other choices leave unscheduled become notes naming the key and why", "[schedule]") {
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/07_hamm_distance.yaml");
+    CHECK(plen_design_from_config(cfg).notes.empty());   // the paper's rows set no such key
+    // Hamm_Distance: target loop pipelined (the candidate loop unrolled inside it), codes in DDR
+    cfg.set_assignment("plen_module.best_match.candidate_loop.target_ii=2");
+    cfg.set_assignment("plen_module.best_match.buffer_slices=5");
+    cfg.set_assignment("plen_module.depth.pixel_loop.pipelined=false");
+    cfg.set_assignment("plen_module.depth.pixel_loop.target_ii=3");
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 3);
+    CHECK(notes[0] == "<command line>: key 'plen_module.best_match.candidate_loop.target_ii' has no effect: HLS fully unrolls the "
+                      "candidate loop inside the pipelined target loop (plen_module.best_match.target_loop.pipelined: true)");
+    CHECK(notes[1] == "<command line>: key 'plen_module.depth.pixel_loop.target_ii' has no effect: the loop is not pipelined "
+                      "(plen_module.depth.pixel_loop.pipelined: false)");
+    CHECK(notes[2] == "<command line>: key 'plen_module.best_match.buffer_slices' has no effect: the census codes are not in the "
+                      "circular buffer (plen_module.best_match.census_storage: ddr)");
+}
+
+TEST_CASE("Partition factors of a circular buffer partitioned completely are noted as without effect, with their file and line", "[schedule]") {
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
+    cfg.set_assignment("plen_module.best_match.buffer_partition=complete");
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 2);   // 08_memory_opt.yaml gives both factors (23 x 32)
+    CHECK(notes[0].find("08_memory_opt.yaml:") != std::string::npos);
+    CHECK(notes[0].find("key 'plen_module.best_match.buffer_partition_slices_factor' has no effect: the circular buffer is not "
+                        "banked by factors (plen_module.best_match.buffer_partition: complete)") != std::string::npos);
+    CHECK(notes[1].find("key 'plen_module.best_match.buffer_partition_positions_factor' has no effect") != std::string::npos);
 }
