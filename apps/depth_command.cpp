@@ -4,6 +4,7 @@
 
 #include "apps/commands.h"
 #include "apps/frame_input.h"
+#include "kernels/depth.h"
 #include "kernels/errors.h"
 #include "kernels/metrics.h"
 #include "kernels/golden.h"
@@ -32,6 +33,8 @@ void register_depth_command(CLI::App& app, int& status) {
                                                 {"summary.json", (out / "summary.json").string()}});
         const FrameInput frame = load_frame_input(opt->input);
         const GoldenResult result = run_golden_model(frame.image, frame.calibration, opt->params);
+        if (const std::string saturation = fixed_point_saturation(result.plan, frame.calibration, opt->params); !saturation.empty())
+            std::fprintf(stderr, "plensim: warning: --fixed: %s\n", saturation.c_str());
 
         nlohmann::json summary;
         summary["input"] = frame.description;

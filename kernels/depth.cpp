@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 namespace plensim {
@@ -20,6 +21,34 @@ float virtual_depth(double baseline_px, double disparity_px, DepthArithmetic ari
     const std::int64_t max_q = (std::int64_t{1} << (format.integer_bits + f)) - 1;
     const std::int64_t v_q = std::min((b_q << f) / d_q, max_q);
     return static_cast<float>(static_cast<double>(v_q) / static_cast<double>(scale));
+}
+
+double fixed_point_largest(FixedPointFormat format) {
+    const double scale = std::ldexp(1.0, format.fraction_bits);
+    return (std::ldexp(1.0, format.integer_bits + format.fraction_bits) - 1.0) / scale;
+}
+
+double largest_plan_virtual_depth(const SearchPlan& plan) {
+    double largest = 0.0;
+    for (const TargetPlan& tp : plan.targets)
+        for (const Candidate& c : tp.candidates)
+            if (c.disparity_px > 0.0)
+                largest = std::max(largest, static_cast<double>(virtual_depth(tp.baseline_px, c.disparity_px, DepthArithmetic::floating_point, {})));
+    return largest;
+}
+
+std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& calibration, const AlgorithmParams& params) {
+    if (params.arithmetic != DepthArithmetic::fixed_point) return "";
+    double calibrated = 0.0;   // 0: the calibration gives no range
+    for (const LensTypeCalibration& t : calibration.lens_types) calibrated = std::max(calibrated, t.depth_max);
+    const double searched = largest_plan_virtual_depth(plan);
+    const double reaches = calibrated > 0.0 ? std::min(searched, calibrated) : searched;
+    const double holds = fixed_point_largest(params.fixed_point);
+    if (reaches <= holds) return "";
+    char text[220];
+    std::snprintf(text, sizeof text, "Q%d.%d holds virtual depths up to %.6g, this camera's search and lens types reach %.6g; larger ones saturate",
+                  params.fixed_point.integer_bits, params.fixed_point.fraction_bits, holds, reaches);
+    return text;
 }
 
 double object_distance_mm(double v, const CameraConstants& cam) {

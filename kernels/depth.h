@@ -4,11 +4,25 @@
 #include "kernels/calibration.h"
 #include "kernels/params.h"
 
+#include <string>
+
 namespace plensim {
 
 // Eq. 3 with b = l_n * d_L. Floating point in float32, or fixed point (unsigned, Q(I.F)):
 // operands rounded to nearest, quotient truncated, saturated to 2^I - 2^-F.
 float virtual_depth(double baseline_px, double disparity_px, DepthArithmetic arithmetic, FixedPointFormat format);
+
+// The largest virtual depth Q(I.F) holds, (2^(I+F) - 1) / 2^F (larger quotients saturate to it).
+double fixed_point_largest(FixedPointFormat format);
+// The largest virtual depth the plan's candidates give (Eq. 3: baseline over disparity, in float),
+// 0 for a plan without a candidate of positive disparity.
+double largest_plan_virtual_depth(const SearchPlan& plan);
+// With fixed-point arithmetic that cannot hold the depths this camera gives, why ("Q2.2 holds
+// virtual depths up to 3.75, this camera's search and lens types reach 100; larger ones
+// saturate"), else "". They reach the plan's largest depth, or the largest depth_max of the
+// calibration's lens types where that is smaller (a search's smallest disparities give depths
+// far beyond any lens type's range: chance matches, not depths a format must hold).
+std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& calibration, const AlgorithmParams& params);
 
 // Eq. 9: a_m = f_m (b_Lm + v b_Ls) / (b_Lm + v b_Ls - f_m).
 double object_distance_mm(double virtual_depth, const CameraConstants& camera);

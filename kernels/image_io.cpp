@@ -340,7 +340,10 @@ cv::Mat depth_png_image(const DepthMap& map) {
         if (hi <= lo) hi = lo + 1.0f;
     }
     constexpr int bar_height_px = 28;
-    const int width = std::max(map.width, 160);
+    // Wide enough for the two end values and the label between them on one line (a narrow frame's
+    // legend overlapped: "2.61 virtual depth18.82").
+    constexpr int legend_min_width_px = 220;
+    const int width = std::max(map.width, legend_min_width_px);
     cv::Mat grey(map.height, map.width, CV_8UC1);
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {
@@ -369,9 +372,18 @@ cv::Mat depth_png_image(const DepthMap& map) {
     std::snprintf(lo_text, sizeof lo_text, "%.2f", lo);
     std::snprintf(hi_text, sizeof hi_text, "%.2f", hi);
     const int baseline_y = map.height + bar_height_px - 3;
-    cv::putText(out, lo_text, {bar_x0 - 30, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
-    cv::putText(out, hi_text, {bar_x1 - 10, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
-    cv::putText(out, "virtual depth", {width / 2 - 40, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1);
+    constexpr double font_scale = 0.35;
+    auto text_width = [&](const char* text) {
+        int baseline = 0;
+        return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font_scale, 1, &baseline).width;
+    };
+    // The low end under the bar's left end, the high end right-aligned under its right end, the label centred.
+    const char* label = "virtual depth";
+    cv::putText(out, lo_text, {std::max(2, bar_x0 - text_width(lo_text) / 2), baseline_y}, cv::FONT_HERSHEY_SIMPLEX, font_scale,
+                cv::Scalar(0, 0, 0), 1);
+    cv::putText(out, hi_text, {std::min(width - 2, bar_x1 + text_width(hi_text) / 2) - text_width(hi_text), baseline_y},
+                cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0), 1);
+    cv::putText(out, label, {(width - text_width(label)) / 2, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(0, 0, 0), 1);
     return out;
 }
 

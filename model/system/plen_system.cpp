@@ -11,6 +11,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "kernels/depth.h"
 #include "kernels/errors.h"
 #include "kernels/functional_cache.h"
 #include "kernels/golden.h"
@@ -262,6 +263,12 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     const plen::DspUse& dsp = sys.dsp;
     r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["design_notes"] = sys.design.notes;   // keys set that have no effect in this design
+    // A fixed point too narrow for the depths this camera's search gives: they saturate.
+    if (const std::string saturation = fixed_point_saturation(f.plan, f.calibration, design.algorithm); !saturation.empty()) {
+        const std::string key = "plen_module.algorithm.fixed_integer_bits";
+        const std::string at = cfg.has(key) ? cfg.origin(key).to_string() : cfg.origin("plen_module.algorithm.arithmetic").to_string();
+        r["design_notes"].push_back(at + ": key '" + key + "': " + saturation);
+    }
     r["input"] = in.description;
     r["clock_mhz"] = sys.design.clock_mhz;
     r["bram18k"] = top.plen.bram18k();

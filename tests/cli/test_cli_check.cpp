@@ -142,3 +142,13 @@ TEST_CASE("plensim check warns of a key the design sets without effect, one line
                    "(plen_module.best_match.target_loop.pipelined: true)\n");
     CHECK(r.out.find("HLS-style estimate 6816404 cycles") != std::string::npos);   // the same design as without the key
 }
+
+TEST_CASE("plensim check warns when the design's fixed point cannot hold the depths of the camera's lens types", "[cli][check]") {
+    const test::TempDir tmp("check_fixed_narrow", "plensim_check_");
+    // The final design's Q8.8 holds 255.996; Q6.8 holds 63.9961, below lens type 2's depth_max of
+    // 100 on the embedded R5-like scene (the search's chance matches reach 162.2, beyond every range).
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.fixed_integer_bits=6");
+    REQUIRE(r.status == 0);
+    CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.algorithm.fixed_integer_bits': Q6.8 holds virtual depths "
+                   "up to 63.9961, this camera's search and lens types reach 100; larger ones saturate\n");
+}

@@ -433,7 +433,7 @@ TEST_CASE("A --threads of 0 is a one-line error naming the option and its range"
     const TempDir tmp("depth_badthreads");
     const RunResult r = refused_depth_options(tmp, "--threads 0");
     CHECK(r.err.find("--threads") != std::string::npos);
-    CHECK(r.err.find("1 to 256") != std::string::npos);
+    CHECK(r.err.find("expected an integer in [1, 256], got '0'") != std::string::npos);
 }
 
 TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x is a one-line error", "[cli]") {

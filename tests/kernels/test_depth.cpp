@@ -101,3 +101,39 @@ TEST_CASE("Metrics with a truth but no pixel to compare report the errors as nul
     for (const char* key : {"bad_pixel_rate_percent", "abs_rel_error", "rmse", "std_deviation"}) CHECK(j[key].is_null());
     CHECK(j["density"].get<double>() == Approx(0.5));
 }
+
+TEST_CASE("Q(I.F) holds virtual depths up to (2^(I+F) - 1) / 2^F", "[depth]") {
+    CHECK(fixed_point_largest({2, 2}) == 3.75);            // 15 / 4
+    CHECK(fixed_point_largest({8, 8}) == 255.99609375);    // 65535 / 256
+    CHECK(fixed_point_largest({1, 0}) == 1.0);
+}
+
+TEST_CASE("A fixed point too narrow for the plan's largest depth is named, one wide enough is not", "[depth]") {
+    // One target of baseline 46.4 px with candidates of disparity 2 and 8 px: depths 23.2 and 5.8.
+    SearchPlan plan;
+    TargetPlan t;
+    t.baseline_px = 46.4;
+    t.candidates = {Candidate{0, 0, 2.0}, Candidate{0, 0, 8.0}, Candidate{0, 0, 0.0}};   // disparity 0 gives no depth
+    plan.targets.push_back(t);
+    CHECK(largest_plan_virtual_depth(plan) == Approx(23.2));
+    AlgorithmParams p;
+    p.arithmetic = DepthArithmetic::fixed_point;
+    p.fixed_point = {4, 4};   // up to 15.9375
+    const Calibration no_ranges;   // depth_max 0 for every lens type: the plan alone decides
+    CHECK(fixed_point_saturation(plan, no_ranges, p) ==
+          "Q4.4 holds virtual depths up to 15.9375, this camera's search and lens types reach 23.2; larger ones saturate");
+    p.fixed_point = {5, 4};   // up to 31.9375
+    CHECK(fixed_point_saturation(plan, no_ranges, p).empty());
+    // Lens types in focus up to v = 12: the plan's 23.2 is beyond every range, Q4.4 holds what matters
+    Calibration ranged;
+    ranged.lens_types[0].depth_max = 3.2;
+    ranged.lens_types[2].depth_max = 12.0;
+    p.fixed_point = {4, 4};
+    CHECK(fixed_point_saturation(plan, ranged, p).empty());
+    p.fixed_point = {3, 4};   // up to 7.9375 < 12
+    CHECK(fixed_point_saturation(plan, ranged, p) ==
+          "Q3.4 holds virtual depths up to 7.9375, this camera's search and lens types reach 12; larger ones saturate");
+    p.arithmetic = DepthArithmetic::floating_point;
+    p.fixed_point = {1, 0};
+    CHECK(fixed_point_saturation(plan, no_ranges, p).empty());
+}

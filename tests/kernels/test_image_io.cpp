@@ -240,3 +240,17 @@ TEST_CASE("An output set commits every file at once and removes the stale ones i
     CHECK_FALSE(std::filesystem::exists(dir / "old.txt"));
     CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
 }
+
+TEST_CASE("A depth PNG of a narrow frame is widened to 220 px so that its legend's values and label do not overlap", "[image_io]") {
+    const TempDir dir("depth_png_narrow");
+    DepthMap narrow(40, 30, 0.0f);
+    for (std::size_t i = 0; i < narrow.data.size(); ++i) narrow.data[i] = 2.0f + static_cast<float>(i % 17);
+    const std::string path = (dir.path / "narrow.png").string();
+    write_depth_png(path, narrow);
+    const cv::Mat m = cv::imread(path, cv::IMREAD_UNCHANGED);
+    CHECK(m.cols == 220);
+    CHECK(m.rows == 30 + 28);   // the map, then the 28 px scale bar
+    DepthMap wide(512, 4, 3.0f);   // wider than the legend needs: as wide as the map
+    write_depth_png(path, wide);
+    CHECK(cv::imread(path, cv::IMREAD_UNCHANGED).cols == 512);
+}
