@@ -291,7 +291,8 @@ DepthMap read_pfm(const std::string& path) {
     in >> scale;
     if (!in || scale == 0.0 || !std::isfinite(scale))
         throw InputError(located(path, 0, "bad PFM scale (expected a non-zero number; negative means little-endian)"));
-    if (scale > 0.0) throw InputError(located(path, 0, "big-endian PFM is not supported"));
+    // The scale's sign gives the samples' byte order: negative little-endian, positive big-endian.
+    const bool file_little_endian = scale < 0.0;
     in.get();   // the single whitespace after the scale
     // A header written with Windows line ends ("\r\n") has one byte more before the samples; the
     // file's size tells it from a sample that happens to be '\n'.
@@ -304,6 +305,12 @@ DepthMap read_pfm(const std::string& path) {
         in.read(reinterpret_cast<char*>(&map.data[map.index(0, y)]), static_cast<std::streamsize>(sizeof(float)) * w);
         if (!in) throw InputError(located(path, 0, "PFM file is truncated"));
     }
+    if (file_little_endian != (std::endian::native == std::endian::little))
+        for (float& v : map.data) {
+            std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+            bits = (bits >> 24) | ((bits >> 8) & 0xFF00u) | ((bits << 8) & 0xFF0000u) | (bits << 24);
+            v = std::bit_cast<float>(bits);
+        }
     // Bytes after the samples: another size than the header says, or two files run together.
     if (!ec && static_cast<std::uint64_t>(in.tellg()) < file_bytes)
         throw InputError(located(path, 0, std::to_string(file_bytes - static_cast<std::uint64_t>(in.tellg())) +

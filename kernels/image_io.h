@@ -31,7 +31,8 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPat
                           ImageSamples* samples = nullptr);
 void write_png(const std::string& path, const GreyImage& image);
 
-// PFM, one channel, 32-bit float, little endian, stored bottom row first as the format requires.
+// PFM, one channel, 32-bit float, stored bottom row first as the format requires; read in either byte
+// order (the scale's sign: negative little-endian, positive big-endian), written little-endian.
 DepthMap read_pfm(const std::string& path);
 void write_pfm(const std::string& path, const DepthMap& map);
 

@@ -254,3 +254,19 @@ TEST_CASE("A depth PNG of a narrow frame is widened to 220 px so that its legend
     write_depth_png(path, wide);
     CHECK(cv::imread(path, cv::IMREAD_UNCHANGED).cols == 512);
 }
+
+TEST_CASE("A big-endian PFM (positive scale) reads the same samples as its little-endian twin", "[image_io]") {
+    const TempDir dir("pfm_big_endian");
+    // 2 x 1 samples 1.5 (0x3FC00000) and -2 (0xC0000000), big-endian bytes, scale +1
+    const std::string path = (dir.path / "be.pfm").string();
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "Pf\n2 1\n1.0\n";
+        const unsigned char samples[] = {0x3F, 0xC0, 0x00, 0x00, 0xC0, 0x00, 0x00, 0x00};
+        out.write(reinterpret_cast<const char*>(samples), sizeof samples);
+    }
+    const DepthMap m = read_pfm(path);
+    REQUIRE(m.width == 2);
+    CHECK(m.at(0, 0) == 1.5f);
+    CHECK(m.at(1, 0) == -2.0f);
+}
