@@ -211,18 +211,26 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         }
         std::sort(sizes.rbegin(), sizes.rend());
         for (const auto& [n, name] : sizes) parts += (parts.empty() ? "" : ", ") + name + " " + std::to_string(n);
-        // Point at the key of the largest buffer: the LUT's switch, or C0 for the census buffer.
-        const bool lut_largest = sizes.front().second == "validity_lut";
+        // Point at the key of the largest buffer: the LUT's switch, C0 for the census buffer, the
+        // channel's depth for the match channel; and say how to shrink that buffer.
+        const std::string& largest = sizes.front().second;
+        const bool lut_largest = largest == "validity_lut";
         // Suggest moving the LUT out of BRAM only where that alone makes the design fit.
         const bool lut_move_fits = lut_bram18k > 0 && top.plen.bram18k() - lut_bram18k <= available;
-        const std::string key = lut_largest ? "plen_module.best_match.validity_lut_in_bram" : "plen_module.best_match.buffer_slices";
+        std::string key = lut_largest ? "plen_module.best_match.validity_lut_in_bram" : "plen_module.best_match.buffer_slices";
+        std::string hint = lut_largest && lut_move_fits ? "" : census_banks;
+        if (largest == "match_channel") {
+            key = "plen_module.channel_depth_slices";
+            hint = "; the match channel holds channel_depth_slices = " + std::to_string(design.channel_depth_slices) +
+                   " slices of results (" + std::to_string(sizes.front().first) + " BRAM_18K): a shallower channel shrinks it";
+        }
         throw InputError(cfg.origin(cfg.has(key) ? key : "plen_module").to_string() +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
                          (lut_move_fits ? "; for a frame this size leave the validity LUT out of BRAM "
                                           "(plen_module.best_match.validity_lut_in_bram: false)"
                                         : "") +
-                         (lut_largest && lut_move_fits ? "" : census_banks));
+                         hint);
     }
 
     // A completely partitioned buffer is registers, not BRAM: its bits must fit the device's flip-flops.

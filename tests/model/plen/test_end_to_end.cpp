@@ -744,6 +744,18 @@ TEST_CASE("A census buffer too large for the device is an error that says how it
                           Catch::Matchers::Contains("buffer_partition_*_factor") && Catch::Matchers::Contains("census_window"));
 }
 
+TEST_CASE("A match channel too deep for the device is an error naming its depth, not a census-buffer fix", "[end_to_end][config]") {
+    // The small scene: 4096 slices of 128 16-bit results = 512 RAMB18 (1K x 18 each); the census
+    // buffer in one bank takes 18; a device of 200 RAMB36 = 400 BRAM_18K. The census buffer is not
+    // what is too large, so keeping the codes in DDR would be the wrong advice.
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.channel_depth_slices=4096", "plen_module.best_match.buffer_partition_slices_factor=1",
+                                         "plen_module.best_match.buffer_partition_positions_factor=1", "bram.ramb36_count=200"}),
+                      Catch::Matchers::Contains("<command line>: the design's buffers need 538 BRAM_18K (match_channel 512") &&
+                          Catch::Matchers::Contains("the device has 400; the match channel holds channel_depth_slices = 4096 slices of "
+                                                    "results (512 BRAM_18K): a shallower channel shrinks it") &&
+                          !Catch::Matchers::Contains("census_storage: ddr"));
+}
+
 TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 138 slices, 6 banks of 23, equal to the golden model", "[end_to_end]") {
     // rotated_noninteger: the targets reach 138 slices along the column scan (the error of the
     // paper's C0 = 92 says so), which is already a multiple of the 23-slice banks.
