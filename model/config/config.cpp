@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -385,6 +386,14 @@ void Config::fail_choice(std::string_view key, const std::vector<std::string>& n
     fail(leaf(key), key, expected);
 }
 
+namespace {
+// Decimal digits with an optional sign: a whole number as a config value writes it.
+bool is_integer_literal(const std::string& text) {
+    const std::size_t digits = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+    return digits < text.size() && text.find_first_not_of("0123456789", digits) == std::string::npos;
+}
+}  // namespace
+
 template <class T> T Config::get(std::string_view key) const {
     const Node& node = leaf(key);
     const bool want_list = requires { typename T::value_type; } && !std::is_same_v<T, std::string>;
@@ -403,12 +412,32 @@ template <class T> T Config::get(std::string_view key) const {
             if (!finite(value)) fail(node, key, Kind<T>::name());
         return value;
     } catch (const YAML::Exception&) {
+        if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+            // A whole number the type cannot hold (99999999999999 for 32 bits, -1 unsigned): say its range.
+            if (is_integer_literal(node.value().Scalar()))
+                fail(node, key, Kind<T>::name() + " in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
+                                    std::to_string(std::numeric_limits<T>::max()) + "]");
         fail(node, key, Kind<T>::name());
     }
 }
 
 template <class T> T Config::get(std::string_view key, const Range<T>& range) const {
     static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>, "ranges apply to numbers");
+    if constexpr (std::is_integral_v<T>) {
+        // A whole number beyond the type is out of the key's range too: say that range, not the type's.
+        const Node& node = leaf(key);
+        if (node.value().IsScalar() && is_integer_literal(node.value().Scalar())) {
+            const std::string& text = node.value().Scalar();
+            const char* first = text.data() + (text[0] == '+' ? 1 : 0);
+            T parsed{};
+            if (std::from_chars(first, text.data() + text.size(), parsed).ec == std::errc::result_out_of_range) {
+                // An open end is the type's own bound ("in [0, 4294967295]", not ">= 0" for 99999999999999).
+                const Range<T> bounded{range.min.value_or(std::numeric_limits<T>::min()),
+                                       range.max.value_or(std::numeric_limits<T>::max()), range.min_exclusive};
+                fail(node, key, Kind<T>::name() + range_text(bounded));
+            }
+        }
+    }
     const T value = get<T>(key);
     if (!in_range(value, range)) fail(leaf(key), key, Kind<T>::name() + range_text(range));
     return value;

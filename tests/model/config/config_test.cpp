@@ -116,6 +116,18 @@ TEST_CASE("config: check_all_used passes when everything was read", "[config]") 
     CHECK(cfg.unused_keys().empty());
 }
 
+TEST_CASE("config: a whole number beyond its type names the range it must lie in", "[config]") {
+    const Config cfg = Config::parse("a:\n  n: 99999999999999\n  m: -1\n", "p.yaml");
+    // unsigned is 32 bits: 99999999999999 and -1 are whole numbers outside [0, 4294967295]
+    CHECK(error_of([&] { cfg.get<unsigned>("a.n"); }) ==
+          "p.yaml:2: key 'a.n': expected a non-negative integer in [0, 4294967295], got '99999999999999'");
+    CHECK(error_of([&] { cfg.get<unsigned>("a.m"); }) == "p.yaml:3: key 'a.m': expected a non-negative integer in [0, 4294967295], got '-1'");
+    // with a range of the key's own, that range (an open end is the type's bound)
+    CHECK(error_of([&] { cfg.get<int>("a.n", between(1, 4096)); }) == "p.yaml:2: key 'a.n': expected an integer in [1, 4096], got '99999999999999'");
+    CHECK(error_of([&] { cfg.get<unsigned>("a.n", at_least(1u)); }) ==
+          "p.yaml:2: key 'a.n': expected a non-negative integer in [1, 4294967295], got '99999999999999'");
+}
+
 TEST_CASE("config: wrong type is an error with file and line", "[config]") {
     const Config cfg = Config::parse("hp_port:\n  data_width_bits: wide\n", "p.yaml");
     CHECK(error_of([&] { cfg.get<int>("hp_port.data_width_bits"); }) ==
