@@ -45,6 +45,17 @@ void warn_of_unused_sample_bits(const std::string& path, const ImageSamples& sam
                  "if the sensor has fewer bits, give them with --sample-bits (at least %d)\n",
                  path.c_str(), samples.largest_grey, bits, 100.0 * samples.largest_grey / 65535.0, std::max(9, bits));
 }
+// A frame of one grey level (a lens cap, a blank or saturated exposure) gives every pixel the
+// same census code, so every candidate matches: a dense depth map that means nothing.
+void warn_of_flat_image(const std::string& path, const GreyImage& image) {
+    if (image.data.empty()) return;
+    const auto [lo, hi] = std::minmax_element(image.data.begin(), image.data.end());
+    if (*lo != *hi) return;
+    std::fprintf(stderr,
+                 "plensim: warning: %s: every pixel is %d (a blank, covered or saturated frame): the census sees no texture, "
+                 "so every candidate matches and the depth map means nothing\n",
+                 path.c_str(), static_cast<int>(*lo));
+}
 }  // namespace
 
 FrameInput load_frame_input(const FrameInputOptions& o) {
@@ -69,6 +80,7 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         ImageSamples samples;
         f.image = read_grey_image(o.image_path, bayer, o.sample_bits, &samples);
         warn_of_unused_sample_bits(o.image_path, samples, o.sample_bits);
+        warn_of_flat_image(o.image_path, f.image);
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
         if (bayer != BayerPattern::none) f.description["bayer"] = to_string(bayer);

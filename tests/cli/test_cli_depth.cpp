@@ -172,6 +172,17 @@ TEST_CASE("A 16-bit image whose samples use 12 bits or fewer gets a warning sugg
     CHECK(given.err.empty());
 }
 
+TEST_CASE("A frame of one grey level gets a warning that its depth map means nothing, and runs", "[cli]") {
+    const TempDir tmp("flat_frame");
+    const SmallScene s(tmp);
+    const cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    REQUIRE(cv::imwrite(tmp / "black.png", cv::Mat(grey.rows, grey.cols, CV_8UC1, cv::Scalar(0))));
+    const RunResult r = run_plensim(tmp, depth_args(tmp / "black.png", s.calib, tmp / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err == "plensim: warning: " + (tmp / "black.png") + ": every pixel is 0 (a blank, covered or saturated frame): the census "
+                   "sees no texture, so every candidate matches and the depth map means nothing\n");
+}
+
 TEST_CASE("A numeric option given a word says which numbers it takes", "[cli]") {
     const TempDir tmp("numeric_option");
     // CLI::Range said "Value abc not in range 9 to 16"
