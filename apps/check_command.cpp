@@ -58,6 +58,8 @@ std::string check_table(const nlohmann::json& r) {
         if (part.value("type", std::string()) == "complete")
             std::snprintf(line, sizeof line, "census buffer C0  %d slices, completely partitioned (registers)\n",
                           r["census_buffer_slices"].get<int>());
+        else if (part.value("type", std::string()) == "none")
+            std::snprintf(line, sizeof line, "census buffer C0  %d slices, one bank (not partitioned)\n", r["census_buffer_slices"].get<int>());
         else
             std::snprintf(line, sizeof line, "census buffer C0  %d slices, %s banks %d slices x %d positions\n",
                           r["census_buffer_slices"].get<int>(), part.value("type", std::string()).c_str(),

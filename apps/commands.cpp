@@ -73,7 +73,7 @@ int run_cli(const std::vector<std::string>& args) {
             }
             if (first.front() != '-' && !known)
                 throw InputError("unknown command '" + first + "' (the commands: " + names + "; see --help)");
-            if (first.front() == '-' && first != "-" && !app.get_option_no_throw(first.substr(0, first.find('='))))
+            if (first.front() == '-' && first != "-" && first != "--" && !app.get_option_no_throw(first.substr(0, first.find('='))))
                 throw InputError("unknown option '" + first + "' before a command (plensim COMMAND [OPTIONS]; the commands: " +
                                  names + "; see --help)");
         }

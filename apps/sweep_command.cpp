@@ -498,7 +498,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     if (!summary.empty()) summary += ")";
     std::printf("sweep '%s': %zu rows%s; wrote %s/results.csv, results.jsonl, report.html\n", spec.name.c_str(),
                 store.rows().size(), summary.c_str(), o.out_dir.c_str());
-    std::printf("sweep '%s': %s\n", spec.name.c_str(), sweep::fastest_summary(axes, store.rows()).c_str());
+    if (in_shard > 0) std::printf("sweep '%s': %s\n", spec.name.c_str(), sweep::fastest_summary(axes, store.rows()).c_str());
     // Failed points are rows and the sweep goes on; but when not one point ran, the sweep is what
     // is wrong (a design that fits no point, a frame no point can take), and a script must see it.
     if (in_shard > 0 && ran_in_shard == 0) {

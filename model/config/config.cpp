@@ -430,7 +430,8 @@ template <class T> T Config::get(std::string_view key, const Range<T>& range) co
             const std::string& text = node.value().Scalar();
             const char* first = text.data() + (text[0] == '+' ? 1 : 0);
             T parsed{};
-            if (std::from_chars(first, text.data() + text.size(), parsed).ec == std::errc::result_out_of_range) {
+            const bool negative_unsigned = std::is_unsigned_v<T> && text[0] == '-';   // from_chars: invalid_argument
+            if (negative_unsigned || std::from_chars(first, text.data() + text.size(), parsed).ec == std::errc::result_out_of_range) {
                 // An open end is the type's own bound ("in [0, 4294967295]", not ">= 0" for 99999999999999).
                 const Range<T> bounded{range.min.value_or(std::numeric_limits<T>::min()),
                                        range.max.value_or(std::numeric_limits<T>::max()), range.min_exclusive};

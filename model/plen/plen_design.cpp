@@ -227,15 +227,17 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                        {{"row_major", ImageLayout::row_major},
                                                         {"column_blocks", ImageLayout::column_blocks}});
     d.memory.block_columns = c.get_or<int>(mem + ".block_columns", d.memory.block_columns, between(1, 65536));
-    d.memory.data_width_bytes = c.get_or<int>(mem + ".data_width_bytes", d.memory.data_width_bytes);
     {   // An AXI beat is a power of two of at least 32 bits (HLS m_axi), and the HP port's PL side
         // carries at most its own width per beat (UG1085; no width converter is modelled between).
-        const int width = d.memory.data_width_bytes;
+        // Read wide, so that any whole number gets the message below.
+        const long long given = c.get_or<long long>(mem + ".data_width_bytes", d.memory.data_width_bytes);
+        const int width = given >= 4 && given <= 16 ? static_cast<int>(given) : 0;
+        d.memory.data_width_bytes = width;
         const int port_width = c.get<int>("hp_port.data_width_bytes");
         if (width < 4 || width > 16 || (width & (width - 1)) != 0)
             throw LocatedInputError(c.origin(mem + ".data_width_bytes").to_string() + ": key '" + mem +
                                     ".data_width_bytes': expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '" +
-                                    std::to_string(width) + "'");
+                                    std::to_string(given) + "'");
         if (width > port_width)
             throw LocatedInputError(c.origin(c.has(mem + ".data_width_bytes") ? mem + ".data_width_bytes" : "hp_port.data_width_bytes")
                                         .to_string() + ": key '" + mem + ".data_width_bytes': " +

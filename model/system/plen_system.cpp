@@ -241,7 +241,9 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
             if (b.array->register_bits() > 0)
                 parts += (parts.empty() ? "" : ", ") + b.name + " " + std::to_string(b.array->params().depth) + " words x " +
                          std::to_string(b.array->params().width_bits) + " bits";
-        throw InputError(cfg.file() + ": the design's completely partitioned buffers need " +
+        const std::string partition_key = "plen_module.best_match.buffer_partition";
+        throw InputError((cfg.has(partition_key) ? cfg.origin(partition_key).to_string() : cfg.file()) +
+                         ": the design's completely partitioned buffers need " +
                          std::to_string(top.plen.register_bits()) + " flip-flops as registers (" + parts + "), the device has " +
                          std::to_string(sys->ff_available) + "; partition them cyclic or block into BRAM banks instead");
     }
@@ -391,6 +393,10 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
 }  // namespace
 
 void check_keys_read(const config::Config& cfg, const frame_inputs& in, build_errors on_build_error) {
+    if (on_build_error == build_errors::report) {   // every check of a run's elaboration, the fit to the device too
+        (void)elaborate_checked(cfg, in);
+        return;
+    }
     std::unique_ptr<plen_system> top;
     plen::PlenDesign design;
     plen::OperatorLatencies ops;

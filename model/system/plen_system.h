@@ -60,7 +60,7 @@ struct frame_outputs {
 };
 
 // The first check a run starts with: InputError for a key of `cfg` the model does not read, and
-// with build_errors::report for a design that cannot be built. Elaborates SystemC modules, so a
+// with build_errors::report for a design that cannot be built or does not fit the device. Elaborates SystemC modules, so a
 // process can do it once: sweeps and `plensim paper` call it in forked children
 // (apps/commands.h keys_error_in_child).
 void check_keys_read(const config::Config& cfg, const frame_inputs& inputs, build_errors on_build_error = build_errors::pass);

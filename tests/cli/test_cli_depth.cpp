@@ -170,6 +170,12 @@ TEST_CASE("A 16-bit image whose samples use 12 bits or fewer gets a warning sugg
     const RunResult given = run_plensim(tmp, depth_args(tmp / "wide.png", s.calib, tmp / "out2") + " --sample-bits 12");
     CHECK(given.status == 0);
     CHECK(given.err.empty());
+    // one sample of 4096 = 2^12 needs 13 bits: no longer a 12-bit sensor's, so no warning
+    wide.at<std::uint16_t>(0, 0) = 4096;
+    REQUIRE(cv::imwrite(tmp / "thirteen.png", wide));
+    const RunResult thirteen = run_plensim(tmp, depth_args(tmp / "thirteen.png", s.calib, tmp / "out3"));
+    CHECK(thirteen.status == 0);
+    CHECK(thirteen.err.empty());
 }
 
 TEST_CASE("A frame of one grey level gets a warning that its depth map means nothing, and runs", "[cli]") {

@@ -120,6 +120,17 @@ TEST_CASE("paper --set with a value every row refuses is one input error before 
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
+TEST_CASE("paper --set that makes a row's design too large for the device is one input error before any row runs", "[cli][paper]") {
+    test::TempDir tmp("paper_set_fit", "plensim_paper_");
+    // 100 RAMB36 = 200 BRAM_18K, far below Memory_Opt.'s 1647: the fit check of the row's run, made up front
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --set bram.ramb36_count=100 --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("the design's buffers need 1647 BRAM_18K") != std::string::npos);
+    CHECK(r.err.find("the device has 200") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+
 TEST_CASE("paper with a table figure that is not a number is an error naming its line before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_badtable", "plensim_paper_");
     const std::string dir = tmp / "paper";

@@ -165,6 +165,9 @@ TEST_CASE("An m_axi data width that is no AXI width is an input error", "[cli][r
     // 32 bytes is a power of two too, but no m_axi width: the same words, not a range [1, 16] that 1 would not pass
     const auto wide = run_refused(s, "plen_module.memory.data_width_bytes=32");
     CHECK(wide.err.find("expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '32'") != std::string::npos);
+    // a whole number beyond 32 bits: the same words, not the range of an int
+    const auto huge = run_refused(s, "plen_module.memory.data_width_bytes=99999999999");
+    CHECK(huge.err.find("expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '99999999999'") != std::string::npos);
 }
 
 TEST_CASE("A design key that does not exist is an input error naming it", "[cli][run]") {

@@ -241,7 +241,7 @@ TEST_CASE("An output set commits every file at once and removes the stale ones i
     CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
 }
 
-TEST_CASE("A depth PNG of a narrow frame is widened to 220 px so that its legend's values and label do not overlap", "[image_io]") {
+TEST_CASE("A depth PNG of a narrow frame is widened to 220 px, room for its legend's two values and label side by side", "[image_io]") {
     const TempDir dir("depth_png_narrow");
     DepthMap narrow(40, 30, 0.0f);
     for (std::size_t i = 0; i < narrow.data.size(); ++i) narrow.data[i] = 2.0f + static_cast<float>(i % 17);

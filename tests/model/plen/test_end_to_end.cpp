@@ -909,10 +909,17 @@ TEST_CASE("A completely partitioned census buffer is registers: its bits count a
     CHECK(out.report["census_buffer_partition"]["type"] == "complete");
 }
 
+TEST_CASE("A completely partitioned census buffer with exactly as many bits as the device has flip-flops fits", "[end_to_end]") {
+    // the 282624 bits of the test above on a device of 282624 flip-flops
+    const system::frame_outputs out =
+        run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282624"});
+    CHECK(out.report["buffer_register_bits"] == out.report["ff_available"]);
+}
+
 TEST_CASE("A completely partitioned census buffer with more bits than the device has flip-flops is refused", "[end_to_end]") {
     // The buffer of the test above on a device of one flip-flop fewer (before: 0 BRAM_18K, and any size passed)
     CHECK_THROWS_WITH(run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282623"}),
-                      Catch::Matchers::Contains("completely partitioned buffers need 282624 flip-flops as registers "
+                      Catch::Matchers::Contains("<command line>: the design's completely partitioned buffers need 282624 flip-flops as registers "
                                                 "(census_buffer 8832 words x 32 bits), the device has 282623"));
 }
 
