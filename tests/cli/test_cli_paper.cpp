@@ -103,32 +103,37 @@ TEST_CASE("paper into a directory of an earlier table shows a row that fails now
     CHECK_FALSE(std::filesystem::exists(tmp / "out/08_memory_opt/report.json"));
 }
 
+namespace {
+// `plensim paper ARGS --out DIR/out` refused before any row runs: exit status 2, nothing written.
+// Returns its stderr for the caller to check.
+std::string refused_before_rows(const test::TempDir& tmp, const std::string& args) {
+    const auto r = run_plensim(tmp, "paper " + args + " --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+    return r.err;
+}
+}  // namespace
+
 TEST_CASE("paper --set with a key the model does not read is a one-line input error before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_set_bad", "plensim_paper_");
-    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --set plen_module.no_such_key=1 --out " + quoted(tmp / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: <command line>: unknown key 'plen_module.no_such_key' (not read by the model; misspelled?)\n");
-    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+    CHECK(refused_before_rows(tmp, "--only 08_memory_opt.yaml --set plen_module.no_such_key=1") ==
+          "plensim: error: <command line>: unknown key 'plen_module.no_such_key' (not read by the model; misspelled?)\n");
 }
 
 TEST_CASE("paper --set with a value every row refuses is one input error before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_set_value", "plensim_paper_");
     // hls.maxi_latency_cycles must lie in 0..1024 (model/hls/hls_config.cpp); 5000 used to give a FAILED row each
-    const auto r = run_plensim(tmp, "paper --set hls.maxi_latency_cycles=5000 --out " + quoted(tmp / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: <command line>: key 'hls.maxi_latency_cycles': expected an integer in [0, 1024], got '5000'\n");
-    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+    CHECK(refused_before_rows(tmp, "--set hls.maxi_latency_cycles=5000") ==
+          "plensim: error: <command line>: key 'hls.maxi_latency_cycles': expected an integer in [0, 1024], got '5000'\n");
 }
 
 TEST_CASE("paper --set that makes a row's design too large for the device is one input error before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_set_fit", "plensim_paper_");
     // 100 RAMB36 = 200 BRAM_18K, far below Memory_Opt.'s 1647: the fit check of the row's run, made up front
-    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --set bram.ramb36_count=100 --out " + quoted(tmp / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err.find("the design's buffers need 1647 BRAM_18K") != std::string::npos);
-    CHECK(r.err.find("the device has 200") != std::string::npos);
-    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-    CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+    const std::string err = refused_before_rows(tmp, "--only 08_memory_opt.yaml --set bram.ramb36_count=100");
+    CHECK(err.find("the design's buffers need 1647 BRAM_18K") != std::string::npos);
+    CHECK(err.find("the device has 200") != std::string::npos);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
 }
 
 TEST_CASE("paper with a table figure that is not a number is an error naming its line before any row runs", "[cli][paper]") {

@@ -394,6 +394,7 @@ TEST_CASE("sweep cli: a shard that holds no point says so and exits 0 (a cluster
     CHECK(r.status == 0);
     CHECK(r.err.find("sweep: shard 5/10 holds no point (the sweep has 2)\n") != std::string::npos);
     CHECK(r.out.find(": 0 rows; wrote ") != std::string::npos);   // not "0 rows ()"
+    CHECK(r.out.find("fastest") == std::string::npos);            // nothing ran, nothing to rank
     CHECK(count_lines(d / "out/results.jsonl") == 0);
 }
 
