@@ -10,6 +10,7 @@
 
 clock:
   pl_clock_mhz: 200                   # H design: the Plen-Module runs at 200 MHz (facts scope, paper §6)
+  pl_clock_max_mhz: 775               # H DS925 "Clock Buffers Switching Characteristics": BUFG FMAX, -2 at VCCINT 0.85 V (XCZU9EG-2)
   # The PL-side AXI clocks (hp_port, axi_interconnect HPM0 PL side, axi_timer, axi_bram_controller,
   # bram) are this clock unless the module's section sets its own clock_mhz.
   # Vivado's PL0 default is 100 MHz (H preset.xml, facts §3); the design sets 200 MHz.

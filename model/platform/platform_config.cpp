@@ -1,4 +1,5 @@
 #include "model/platform/platform_config.h"
+#include "model/platform/pl_clock.h"
 
 #include <algorithm>
 #include <bit>
@@ -17,6 +18,18 @@ using config::at_least;
 using config::between;
 using config::Config;
 using config::greater_than;
+
+double checked_pl_clock_mhz(const Config& cfg, std::string_view key) {
+  const double fmax = cfg.get_mhz("clock.pl_clock_max_mhz");
+  const double mhz = cfg.get_mhz(key);
+  if (mhz > fmax) {
+    std::ostringstream text;
+    text << "expected at most " << fmax << " MHz (clock.pl_clock_max_mhz: the PL's global clock tree cannot run faster, DS925), got '"
+         << mhz << "'";
+    throw LocatedInputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + text.str());
+  }
+  return mhz;
+}
 
 namespace {
 
@@ -72,7 +85,7 @@ void require_equal(const Config& cfg, std::string_view key, unsigned model_value
 
 // PL-side clock of a module: its own <section>.clock_mhz (or `own_key`) if set, else clock.pl_clock_mhz.
 double pl_clock_mhz(const Config& cfg, const std::string& own_key) {
-  return cfg.has(own_key) ? cfg.get_mhz(own_key) : cfg.get_mhz("clock.pl_clock_mhz");
+  return checked_pl_clock_mhz(cfg, cfg.has(own_key) ? own_key : "clock.pl_clock_mhz");
 }
 
 std::uint64_t get_address(const Config& cfg, std::string_view key) {

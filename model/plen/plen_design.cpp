@@ -7,6 +7,7 @@
 #include "model/config/config.h"
 #include "model/hls/hls_config.h"
 #include "model/platform/platform_config.h"
+#include "model/platform/pl_clock.h"
 
 namespace plensim::plen {
 namespace {
@@ -125,7 +126,7 @@ PlenDesign plen_design_from_config(const Config& c) {
     const std::string s = "plen_module";
     d.name = c.get_or<std::string>(s + ".name", "unnamed design");
     d.paper_section = c.get_or<std::string>(s + ".paper_section", "");
-    d.clock_mhz = c.get_mhz("clock.pl_clock_mhz");
+    d.clock_mhz = platform::checked_pl_clock_mhz(c, "clock.pl_clock_mhz");
     d.scan = c.get_enum_or<ScanOrder>(s + ".scan_order", d.scan,
                                       {{"row_major", ScanOrder::row_major}, {"column_major", ScanOrder::column_major}});
     d.worst_case_trip_counts = c.get_or<bool>(s + ".worst_case_trip_counts", d.worst_case_trip_counts);

@@ -50,6 +50,18 @@ TEST_CASE("platform: an m_axi latency beyond 1024 cycles is an error, not cut to
                       "<command line>: key 'hls.maxi_latency_cycles': expected an integer in [0, 1024], got '4294967296'");
 }
 
+TEST_CASE("platform: a PL clock above the global clock tree's FMAX is an error naming the limit, and at it is taken", "[config]") {
+    // DS925: the -2 device's BUFG FMAX is 775 MHz (clock.pl_clock_max_mhz); a sweep over the clock
+    // used to rank 1000 MHz, or 100000, fastest.
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("clock.pl_clock_mhz=1000");
+    CHECK_THROWS_WITH(plensim::hls::hls_defaults_from_config(cfg),
+                      "<command line>: key 'clock.pl_clock_mhz': expected at most 775 MHz (clock.pl_clock_max_mhz: the PL's "
+                      "global clock tree cannot run faster, DS925), got '1000'");
+    cfg.set_assignment("clock.pl_clock_mhz=775");
+    CHECK(plensim::hls::hls_defaults_from_config(cfg).hamming.clock_mhz == 775.0);
+}
+
 TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {
     // Units in key names (docs/configuration.md "Units"). Booleans, enums and lists of ids are
     // the only values without a unit suffix.
