@@ -167,7 +167,8 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
     fail_key(cfg, "ddr4_controller.trefi_ns",
              "expected at least " + number(trfc_programmed_ns + longest_sequence_ns) + " ns: tRFC (" + number(trfc_programmed_ns) +
                  " ns in whole clocks) and the gap between refreshes that the longest command sequence needs (" +
-                 number(longest_sequence_ns) + " ns, a 4 KiB access), got '" + number(p.trefi_ns) + "'");
+                 number(longest_sequence_ns) + " ns, a 4 KiB access, at tCK " + number(p.tck_ns) + " ns from " +
+                 cfg.origin("ddr4_controller.tck_ns").to_string() + "), got '" + number(p.trefi_ns) + "'");
   return p;
 }
 

@@ -7,6 +7,7 @@
 
 #include "model/config/config.h"
 #include "model/hls/hls_config.h"
+#include "model/platform/platform_config.h"
 
 using namespace plensim::config;
 
@@ -60,6 +61,16 @@ TEST_CASE("platform: a PL clock above the global clock tree's FMAX is an error n
                       "global clock tree cannot run faster, DS925), got '1000'");
     cfg.set_assignment("clock.pl_clock_mhz=775");
     CHECK(plensim::hls::hls_defaults_from_config(cfg).hamming.clock_mhz == 775.0);
+}
+
+TEST_CASE("platform: a tCK that leaves no room between refreshes names the tCK that was set with the refresh error", "[config]") {
+    // tCK 1000 ns: the longest command sequence no longer fits in tREFI 7.8 us; the error is the
+    // refresh interval's, and says which tCK (and where it came from) makes it so.
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("ddr4_controller.tck_ns=1000");
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
+                      Catch::Matchers::Contains("key 'ddr4_controller.trefi_ns': expected at least") &&
+                          Catch::Matchers::Contains("at tCK 1000 ns from <command line>), got '7800'"));
 }
 
 TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {
