@@ -13,7 +13,6 @@
 #include <fstream>
 #include <map>
 #include <regex>
-#include <optional>
 #include <set>
 #include <sstream>
 
@@ -263,30 +262,6 @@ static std::string config_key(const std::string& file, const YAML::Node& node, c
     return key;
 }
 
-// Two values of an axis that the config reads as one number (16 and 0x10, 2 and 2.0) would run the
-// same design under two point ids; the textual check of expand() cannot see it.
-static void check_distinct_numbers(const std::string& file, const Axis& a) {
-    auto number_of = [](const std::string& v) -> std::optional<long double> {
-        const YAML::Node n(v);
-        try {
-            return static_cast<long double>(n.as<long long>());
-        } catch (const YAML::Exception&) {}
-        try {
-            const double d = n.as<double>();
-            if (std::isfinite(d)) return static_cast<long double>(d);
-        } catch (const YAML::Exception&) {}
-        return std::nullopt;
-    };
-    for (std::size_t i = 0; i < a.values.size(); ++i)
-        for (std::size_t j = i + 1; j < a.values.size(); ++j) {
-            if (a.values[i] == a.values[j]) continue;   // the same text: expand() names the two points
-            const auto x = number_of(a.values[i]), y = number_of(a.values[j]);
-            if (x && y && *x == *y)
-                throw InputError(located(file, a.line, "axis '" + a.key + "': values '" + a.values[i] + "' and '" + a.values[j] +
-                                                           "' are the same number, so the same point"));
-        }
-}
-
 SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     YAML::Node root;
     try {
@@ -321,7 +296,6 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         a.line = line_of(it->first);
         if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
         a.values = axis_values(file, a.key, it->second);
-        check_distinct_numbers(file, a);
         s.key_lines[a.key] = a.line;
         s.axes.push_back(std::move(a));
     }

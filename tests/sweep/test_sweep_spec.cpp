@@ -263,16 +263,6 @@ TEST_CASE("sweep: without an ok point the summary says so", "[sweep]") {
     CHECK(fastest_summary({}, rows) == "no point ran within the constraints");
 }
 
-TEST_CASE("sweep: an axis whose two values are one number (16 and 0x10, 2 and 2.0) is an error naming both", "[sweep]") {
-    // The config reads 0x10 as 16, so the two would be the same design under two point ids.
-    REQUIRE_THROWS_WITH(parse_sweep_text("base: d.yaml\naxes:\n  a.b: [16, 0x10]\n", "hex.yaml"),
-                        "hex.yaml:3: axis 'a.b': values '16' and '0x10' are the same number, so the same point");
-    REQUIRE_THROWS_WITH(parse_sweep_text("base: d.yaml\naxes:\n  a.b: [2, 2.0]\n", "f.yaml"),
-                        "f.yaml:3: axis 'a.b': values '2' and '2.0' are the same number, so the same point");
-    // different numbers, and words, pass
-    CHECK_NOTHROW(parse_sweep_text("base: d.yaml\naxes:\n  a.b: [16, 0x11, 2.5, ddr, bram]\n", "ok.yaml"));
-}
-
 TEST_CASE("sweep: an axis that lists a value twice is an error naming both points", "[sweep]") {
     const SweepSpec spec = parse_sweep_text("base: d.yaml\naxes:\n  a.b: [1, 2, 1]\n", "dup.yaml");
     try {
