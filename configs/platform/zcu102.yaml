@@ -11,8 +11,9 @@
 clock:
   pl_clock_mhz: 200                   # H design: the Plen-Module runs at 200 MHz (facts scope, paper §6)
   pl_clock_max_mhz: 775               # H DS925 "Clock Buffers Switching Characteristics": BUFG FMAX, -2 at VCCINT 0.85 V (XCZU9EG-2)
-  # The PL-side AXI clocks (hp_port, axi_interconnect HPM0 PL side, axi_timer, axi_bram_controller,
-  # bram) are this clock unless the module's section sets its own clock_mhz.
+  # The PL-side AXI clocks (hp_port, axi_interconnect HPM0 PL side, axi_timer, axi_bram_controller)
+  # are this clock unless the module's section sets its own clock_mhz; the Plen-Module's BRAM
+  # buffers always run at it. Every one is at most pl_clock_max_mhz.
   # Vivado's PL0 default is 100 MHz (H preset.xml, facts §3); the design sets 200 MHz.
 
 # PS clocks (facts §3), not parameters: the APU driver's costs are the measured AXI-Lite and

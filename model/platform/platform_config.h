@@ -3,8 +3,9 @@
 // One loader per module, each reading the section named like the module; every field comes
 // from the file (no fallback to the struct default), validated, so a bad value is an
 // InputError "file:line: key 'section.key': ...". Two shared rules:
-//  * PL-side clocks (hp_port, axi_interconnect.pl_clock_mhz, axi_timer, axi_bram_controller,
-//    bram) are clock.pl_clock_mhz unless the module's section sets its own clock_mhz;
+//  * PL-side clocks (hp_port, axi_interconnect.pl_clock_mhz, axi_timer, axi_bram_controller)
+//    are clock.pl_clock_mhz unless the module's section sets its own clock_mhz (the Plen-Module's
+//    BRAM buffers run at it always), each at most clock.pl_clock_max_mhz (pl_clock.h);
 //  * keys that document what a module implements but cannot change (gic.pl_irq_gic_ids,
 //    bram.max_width_tdp_bits, axi_timer.counter_width_bits, ...) are checked against the model.
 // platform_params_from_config() runs every loader; after it (and hls::hls_defaults_from_config)

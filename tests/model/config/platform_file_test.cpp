@@ -61,6 +61,10 @@ TEST_CASE("platform: a PL clock above the global clock tree's FMAX is an error n
                       "global clock tree cannot run faster, DS925), got '1000'");
     cfg.set_assignment("clock.pl_clock_mhz=775");
     CHECK(plensim::hls::hls_defaults_from_config(cfg).hamming.clock_mhz == 775.0);
+    // a module's own PL-side clock too
+    cfg.set_assignment("hp_port.clock_mhz=1000");
+    CHECK_THROWS_WITH(plensim::platform::hp_port_params_from_config(cfg),
+                      Catch::Matchers::StartsWith("<command line>: key 'hp_port.clock_mhz': expected at most 775 MHz"));
 }
 
 TEST_CASE("platform: a tCK that leaves no room between refreshes names the tCK that was set with the refresh error", "[config]") {

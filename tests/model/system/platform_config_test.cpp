@@ -231,7 +231,7 @@ TEST_CASE("system: platform config: a refresh interval too short for the longest
   const Config cfg = Config::parse(text, kPlatformFile);
   CHECK_THROWS_WITH(ddr4_params_from_config(cfg),
                     Catch::StartsWith(where(line) + ": key 'ddr4_controller.trefi_ns': expected at least 952.5 ns: tRFC (350.625") &&
-                        Catch::Contains("(601.875 ns, a 4 KiB access), got '360'"));
+                        Catch::Contains("(601.875 ns, a 4 KiB access, at tCK 0.9375 ns from ") && Catch::Contains("zcu102.yaml:") && Catch::Contains("), got '360'"));
 }
 
 TEST_CASE("system: platform config: an invalid override in a design file names the design file", "[system]") {
