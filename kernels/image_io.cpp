@@ -249,8 +249,8 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (sample_bits != 0 && m.depth() != CV_16U)
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
-    double largest = 0.0;
-    if (m.depth() == CV_16U || samples) cv::minMaxLoc(m, nullptr, &largest);
+    double largest = 0.0;   // what the 16-bit checks need: an 8-bit image is not scanned for it
+    if (m.depth() == CV_16U) cv::minMaxLoc(m, nullptr, &largest);
     if (samples) *samples = {m.depth() == CV_16U ? 16 : 8, static_cast<unsigned>(largest)};
     if (sample_bits != 0) {
         // Scaling by 255 / (2^N - 1) would saturate larger samples, most of the image when they use

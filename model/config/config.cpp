@@ -392,6 +392,11 @@ bool is_integer_literal(const std::string& text) {
     const std::size_t digits = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
     return digits < text.size() && text.find_first_not_of("0123456789", digits) == std::string::npos;
 }
+// `range` with its open ends at the type's own bounds, for a value the type cannot hold.
+template <class T> Range<T> within_type(const Range<T>& range) {
+    return {range.min.value_or(std::numeric_limits<T>::min()), range.max.value_or(std::numeric_limits<T>::max()),
+            range.min_exclusive};
+}
 }  // namespace
 
 template <class T> T Config::get(std::string_view key) const {
@@ -414,9 +419,7 @@ template <class T> T Config::get(std::string_view key) const {
     } catch (const YAML::Exception&) {
         if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
             // A whole number the type cannot hold (99999999999999 for 32 bits, -1 unsigned): say its range.
-            if (is_integer_literal(node.value().Scalar()))
-                fail(node, key, Kind<T>::name() + " in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
-                                    std::to_string(std::numeric_limits<T>::max()) + "]");
+            if (is_integer_literal(node.value().Scalar())) fail(node, key, Kind<T>::name() + range_text(within_type(Range<T>{})));
         fail(node, key, Kind<T>::name());
     }
 }
@@ -433,9 +436,7 @@ template <class T> T Config::get(std::string_view key, const Range<T>& range) co
             const bool negative_unsigned = std::is_unsigned_v<T> && text[0] == '-';   // from_chars: invalid_argument
             if (negative_unsigned || std::from_chars(first, text.data() + text.size(), parsed).ec == std::errc::result_out_of_range) {
                 // An open end is the type's own bound ("in [0, 4294967295]", not ">= 0" for 99999999999999).
-                const Range<T> bounded{range.min.value_or(std::numeric_limits<T>::min()),
-                                       range.max.value_or(std::numeric_limits<T>::max()), range.min_exclusive};
-                fail(node, key, Kind<T>::name() + range_text(bounded));
+                fail(node, key, Kind<T>::name() + range_text(within_type(range)));
             }
         }
     }

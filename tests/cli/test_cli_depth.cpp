@@ -68,6 +68,14 @@ std::string depth_args(const std::string& image, const std::string& calib, const
     return "depth --image " + quoted(image) + " --calib " + quoted(calib) + " --out " + quoted(out);
 }
 
+// `plensim ARGS --out DIR/out` refused: exit status 2 and nothing written; returns its stderr.
+std::string refused_command_line(const TempDir& tmp, const std::string& args) {
+    const RunResult r = run_plensim(tmp, args + " --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK_FALSE(fs::exists(tmp / "out"));
+    return r.err;
+}
+
 // `plensim depth` on the small scene with `extra` options that it must refuse: a bad command line
 // is bad input like a bad file, so exit status 2, one line, no depth map. The caller checks the line.
 RunResult refused_depth_options(const TempDir& tmp, const std::string& extra) {
@@ -131,19 +139,15 @@ TEST_CASE("plensim --version names the version and the build's source fingerprin
 
 TEST_CASE("An unknown command is a one-line error naming it and the commands there are", "[cli]") {
     const TempDir tmp("unknown_command");
-    const RunResult r = run_plensim(tmp, "rn --out " + quoted(tmp / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: unknown command 'rn' (the commands: depth, render, run, sweep, merge, paper, check; see --help)\n");
-    CHECK_FALSE(fs::exists(tmp / "out"));
+    CHECK(refused_command_line(tmp, "rn") ==
+          "plensim: error: unknown command 'rn' (the commands: depth, render, run, sweep, merge, paper, check; see --help)\n");
 }
 
 TEST_CASE("An option before any command that is not plensim's own is a one-line error naming it", "[cli]") {
     const TempDir tmp("unknown_option");
-    const RunResult r = run_plensim(tmp, "--bogus run --out " + quoted(tmp / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: unknown option '--bogus' before a command (plensim COMMAND [OPTIONS]; the commands: depth, "
-                   "render, run, sweep, merge, paper, check; see --help)\n");
-    CHECK_FALSE(fs::exists(tmp / "out"));
+    CHECK(refused_command_line(tmp, "--bogus run") ==
+          "plensim: error: unknown option '--bogus' before a command (plensim COMMAND [OPTIONS]; the commands: depth, "
+          "render, run, sweep, merge, paper, check; see --help)\n");
 }
 
 TEST_CASE("A 16-bit image whose samples use 12 bits or fewer gets a warning suggesting --sample-bits, and runs", "[cli]") {
@@ -538,10 +542,7 @@ TEST_CASE("plensim depth --bayer rggb on a colour sensor's mosaic gives the dept
 
 TEST_CASE("Giving --bayer without --image is a one-line error: the embedded scene is grey", "[cli]") {
     const TempDir tmp("bayer_no_image");
-    const RunResult r = run_plensim(tmp, "depth --bayer rggb --out " + quoted(tmp / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: --bayer rggb needs --image (the embedded scene is grey)\n");
-    CHECK_FALSE(fs::exists(tmp / "out"));
+    CHECK(refused_command_line(tmp, "depth --bayer rggb") == "plensim: error: --bayer rggb needs --image (the embedded scene is grey)\n");
 }
 
 TEST_CASE("An unknown --bayer pattern is a one-line error listing the patterns", "[cli]") {
