@@ -164,7 +164,10 @@ sc_core::sc_time best_match_stage::read_census(std::uint64_t addr, std::uint64_t
     read_buffer_.resize(bytes);
     ++f_.best_match_stats.transactions;
     f_.best_match_stats.bytes += bytes;
-    return f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, read_buffer_.data(), bytes, issue);
+    const sc_core::sc_time done =
+        f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, read_buffer_.data(), bytes, issue);
+    f_.verify_census_readback(addr, read_buffer_.data(), bytes);
+    return done;
 }
 
 std::uint64_t best_match_stage::read_word_late_cycles(int x, int y, const sc_core::sc_time& issue) {

@@ -51,7 +51,8 @@ private:
     // The same saving for a searched pixel whose codes are on chip (the DDR path takes it in
     // ddr_reads): only a loop over the targets' spans has one there.
     std::uint64_t on_chip_span_savings(int x, int y, const PixelWork& w, const PixelWork& timed);
-    // One m_axi read of census words from DDR at `issue`, counted; returns its completion.
+    // One m_axi read of census words from DDR at `issue`, counted and checked against the words
+    // written (frame_context::verify_census_readback); returns its completion.
     sc_core::sc_time read_census(std::uint64_t addr, std::uint64_t bytes, const sc_core::sc_time& issue);
     // The read of pixel (x, y)'s census word (code and lens label) at `issue`; returns the cycles its
     // data come later than HLS scheduled them (the m_axi latency after the request).
@@ -67,7 +68,7 @@ private:
     std::vector<std::int64_t> origin_;          // the candidate a target's first iteration starts at
     // candidate_iterations' own scratch (a member so that its storage is reused pixel by pixel):
     std::vector<std::int64_t> span_trip_;       // iterations of a target's span
-    std::vector<std::uint8_t> read_buffer_;     // read_census's data (the search takes its codes from the kernels)
+    std::vector<std::uint8_t> read_buffer_;     // read_census's data, checked against the words written (the search takes its codes from the kernels)
 };
 
 }  // namespace plensim::plen

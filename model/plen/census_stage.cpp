@@ -161,11 +161,9 @@ void census_stage::transform() {
         sc_core::sc_time ready = sc_core::sc_time_stamp();
         if (to_ddr) {   // census words of the slice go to DDR, slice-major, little endian
             for (int i = 0; i < length; ++i) {
-                // The code and, above it, the pixel's lens label (its validity).
                 const std::size_t p = f_.pixel_of(s, i);
                 const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width)), y = static_cast<int>(p / static_cast<std::size_t>(f_.width));
-                const std::uint64_t word =
-                    census_word(f_.census.data[p], pixel_label(f_.geometry, x, y), f_.design.algorithm.census_window);
+                const std::uint64_t word = f_.census_word_of(x, y);
                 for (int b = 0; b < code_bytes; ++b)
                     codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(word >> (8 * b));
             }

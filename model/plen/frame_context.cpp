@@ -167,4 +167,28 @@ frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, co
     census_ready.assign(static_cast<std::size_t>(slice_count()), sc_core::SC_ZERO_TIME);
 }
 
+std::uint64_t frame_context::census_word_of(int x, int y) const {
+    return census_word(census.at(x, y), pixel_label(geometry, x, y), design.algorithm.census_window);
+}
+
+void frame_context::verify_census_readback(std::uint64_t addr, const std::uint8_t* data, std::uint64_t bytes) {
+    const auto word_bytes = static_cast<std::uint64_t>(census_code_bytes());
+    const std::uint64_t first = (addr - census_addr) / word_bytes;
+    for (std::uint64_t w = 0; w < bytes / word_bytes; ++w) {
+        const std::uint64_t index = first + w;
+        const auto slice = static_cast<int>(index / static_cast<std::uint64_t>(slice_length()));
+        const auto position = static_cast<int>(index % static_cast<std::uint64_t>(slice_length()));
+        ++census_readback.words_checked;
+        if (addr < census_addr || slice >= slice_count()) {   // not a word of the scratch
+            ++census_readback.words_differing;
+            continue;
+        }
+        const std::size_t p = pixel_of(slice, position);
+        std::uint64_t word = 0;   // little endian, as written
+        for (std::uint64_t b = 0; b < word_bytes; ++b) word |= static_cast<std::uint64_t>(data[w * word_bytes + b]) << (8 * b);
+        if (word != census_word_of(static_cast<int>(p % static_cast<std::size_t>(width)), static_cast<int>(p / static_cast<std::size_t>(width))))
+            ++census_readback.words_differing;
+    }
+}
+
 }  // namespace plensim::plen

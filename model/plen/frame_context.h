@@ -93,6 +93,13 @@ struct frame_context {
         return row_major() ? static_cast<std::size_t>(slice) * width + position
                            : static_cast<std::size_t>(position) * width + slice;
     }
+    // Pixel (x, y)'s census word as the census stage writes it to DDR: its code and, above it,
+    // its lens label (its validity).
+    [[nodiscard]] std::uint64_t census_word_of(int x, int y) const;
+    // Checks `bytes` read from DDR at `addr` (whole census words of the scratch) against the words
+    // the census stage wrote there, and counts them in census_readback: the search takes its codes
+    // from the kernels, so this is what shows that the words went through DDR and came back intact.
+    void verify_census_readback(std::uint64_t addr, const std::uint8_t* data, std::uint64_t bytes);
 
     StageSchedule schedule;
     // Data (kernels/), filled by the stages as they run.
@@ -137,6 +144,12 @@ struct frame_context {
         std::uint64_t loops_run = 0;
         std::uint64_t iterations_run = 0;
     } candidate_spans;
+    // The census words read back from DDR (verify_census_readback): a word that differs from the
+    // one written makes the run differ from the golden model.
+    struct census_readback_stats {
+        std::uint64_t words_checked = 0;
+        std::uint64_t words_differing = 0;
+    } census_readback;
     std::uint64_t bram18k = 0;       // BRAM_18K of the buffers of this design
     sc_core::sc_time last_write_done = sc_core::SC_ZERO_TIME;
 

@@ -513,7 +513,10 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         matches_equal = a.target == b.target && a.candidate == b.candidate && a.cost == b.cost &&
                         equal_work(golden.matches.work.data[p], f.matches.work.data[p]);
     }
-    out.golden_equal = census_equal && depth_equal && matches_equal;
+    // The search takes its codes from the kernels; with the codes in DDR, every word the best-match
+    // stage read back was checked against the one the census stage wrote there.
+    const bool census_readback_equal = f.census_readback.words_differing == 0;
+    out.golden_equal = census_equal && depth_equal && matches_equal && census_readback_equal;
 
     const zcu102_stats ps = top.platform.stats();
     const sc_core::sc_time active = f.last_write_done - drv.start_written_at;
@@ -620,6 +623,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                   {"work", work_to_json(f.matches.work)},
                   {"golden_equal", out.golden_equal},
                   {"census_equal", census_equal},
+                  {"census_readback", {{"words_checked", f.census_readback.words_checked},
+                                       {"words_differing", f.census_readback.words_differing}}},
                   {"matches_equal", matches_equal},
                   {"depth_equal", depth_equal}};
 

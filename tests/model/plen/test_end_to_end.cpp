@@ -109,6 +109,22 @@ TEST_CASE("Census codes in DDR: the result still equals the golden model bit for
     CHECK(out.golden_equal);
 }
 
+TEST_CASE("Census codes in DDR: every word the best-match stage reads back is the word the census stage wrote", "[end_to_end]") {
+    const system::frame_outputs out = run("baseline.yaml");
+    // The search takes its codes from the kernels; the DDR reads carry the words, and each one is
+    // checked against the word written for its pixel (frame_context::verify_census_readback). The
+    // baseline reads one word a transaction: each pixel's own, then each candidate inside its targets.
+    const nlohmann::json& readback = out.report["depth"]["census_readback"];
+    CHECK(readback["words_checked"].get<std::uint64_t>() == out.report["transactions"]["best_match_stage"].get<std::uint64_t>());
+    CHECK(readback["words_checked"].get<std::uint64_t>() > 0);
+    CHECK(readback["words_differing"].get<std::uint64_t>() == 0);
+}
+
+TEST_CASE("Census codes in BRAM: no word is read back from DDR", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() == 0);
+}
+
 TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
     // Pinned 2026-12-12 from the model itself (not the paper): the small scene, final.yaml, the
     // platform as committed. A change that moves it must update it here with the reason.
@@ -605,9 +621,12 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer"});
     CHECK(out.golden_equal);
     // BS1bc: one burst per bounding row of each searched target micro-image, far fewer than the
-    // 496743 single reads of the DDR variant (the pinned baseline above)
+    // 495120 single reads of the DDR variant (report.json transactions.best_match_stage of the pinned baseline above)
     CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 94160046);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 34136023);   // the DDR baseline, pinned above
+    // every word of every burst read back is the word the census stage wrote
+    CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() > 0);
+    CHECK(out.report["depth"]["census_readback"]["words_differing"].get<std::uint64_t>() == 0);
 }
 
 namespace {

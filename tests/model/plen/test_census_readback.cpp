@@ -1,0 +1,90 @@
+// The census words the best-match stage reads back from DDR are checked against the words the
+// census stage wrote (frame_context::verify_census_readback): the search takes its codes from the
+// kernels, so this check is what ties the DDR data path to the golden comparison.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "model/plen/frame_context.h"
+
+using namespace plensim;
+using namespace plensim::plen;
+
+namespace {
+
+Calibration any_calibration() {
+    Calibration c;
+    c.diameter_px = 23.2;
+    c.lens_border_px = 1.0;
+    c.lens_base_x = {1.0, 0.0};
+    c.lens_base_y = {0.5, std::sqrt(3.0) / 2};
+    c.lens_types[1].offset = c.lens_base_x;
+    c.lens_types[2].offset = c.lens_base_x * -1.0;
+    return c;
+}
+
+// A 61 x 13 frame, scanned row by row, with its census scratch at 0x1000 and a distinct code per
+// pixel (the pixel's index), as the census stage leaves it.
+struct scratch_frame {
+    frame_context f{PlenDesign{}, OperatorLatencies{}, any_calibration(), 61, 13};
+    scratch_frame() {
+        f.geometry = compute_mla_geometry(f.lattice, f.calibration, f.width, f.height);
+        f.census = Plane<CensusCode>(f.width, f.height);
+        for (std::size_t p = 0; p < f.census.size(); ++p) f.census.data[p] = static_cast<CensusCode>(p);
+        f.census_addr = 0x1000;
+    }
+    // Row y's words as the census stage writes them to DDR: little endian, one after another.
+    [[nodiscard]] std::vector<std::uint8_t> row_bytes(int y) const {
+        const int word_bytes = f.census_code_bytes();
+        std::vector<std::uint8_t> bytes(static_cast<std::size_t>(f.width * word_bytes));
+        for (int x = 0; x < f.width; ++x)
+            for (int b = 0; b < word_bytes; ++b)
+                bytes[static_cast<std::size_t>(x * word_bytes + b)] = static_cast<std::uint8_t>(f.census_word_of(x, y) >> (8 * b));
+        return bytes;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("A census row read back as written: its 61 words are checked and none differs", "[census_readback]") {
+    scratch_frame s;
+    const std::vector<std::uint8_t> row = s.row_bytes(5);
+    s.f.verify_census_readback(s.f.census_word_addr(0, 5), row.data(), row.size());
+    CHECK(s.f.census_readback.words_checked == 61);
+    CHECK(s.f.census_readback.words_differing == 0);
+}
+
+TEST_CASE("A census word with one bit flipped on its way through DDR is counted as differing", "[census_readback]") {
+    scratch_frame s;
+    std::vector<std::uint8_t> row = s.row_bytes(5);
+    row[static_cast<std::size_t>(7 * s.f.census_code_bytes())] ^= 0x01;   // the low code bit of pixel (7, 5)
+    s.f.verify_census_readback(s.f.census_word_addr(0, 5), row.data(), row.size());
+    CHECK(s.f.census_readback.words_checked == 61);
+    CHECK(s.f.census_readback.words_differing == 1);
+}
+
+TEST_CASE("Census words read from the wrong address (one word on) all differ", "[census_readback]") {
+    scratch_frame s;
+    const std::vector<std::uint8_t> row = s.row_bytes(5);
+    // Row 5's words taken for those of (1, 5) .. (0, 6): each pixel's code is its own index, so
+    // every word is its neighbour's.
+    s.f.verify_census_readback(s.f.census_word_addr(1, 5), row.data(), row.size());
+    CHECK(s.f.census_readback.words_differing == 61);
+}
+
+TEST_CASE("A word read from before the census scratch counts as differing", "[census_readback]") {
+    scratch_frame s;
+    const std::vector<std::uint8_t> row = s.row_bytes(0);
+    s.f.verify_census_readback(s.f.census_addr - static_cast<std::uint64_t>(s.f.census_code_bytes()), row.data(),
+                               static_cast<std::uint64_t>(s.f.census_code_bytes()));
+    CHECK(s.f.census_readback.words_checked == 1);
+    CHECK(s.f.census_readback.words_differing == 1);
+}
+
+TEST_CASE("The census word of a pixel holds its code and, above the code's 24 bits, its lens label", "[census_readback]") {
+    scratch_frame s;
+    // 5 x 5 census (the default window): 24 code bits, then the 8-bit label (kernels/census.h)
+    const std::uint64_t word = s.f.census_word_of(30, 6);
+    CHECK((word & 0xFFFFFFu) == 6u * 61u + 30u);
+    CHECK(word >> 24 == pixel_label(s.f.geometry, 30, 6));
+}
