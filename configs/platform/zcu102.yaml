@@ -174,6 +174,7 @@ power:
 hls:
   # Vitis HLS tool defaults the schedule assumes (facts §8) and adder-timing calibration (model/hls/adder.h).
   maxi_latency_cycles: 64             # H UG1399 "Options for Controlling AXI4 Burst Behavior"
+  s_axilite_access_latency_cycles: 2  # calibrated: L, the s_axilite adapter's own handshake (the Plen-Module's control registers, as axi_timer's); not in facts
   # The other m_axi and dataflow defaults of UG1399 are knobs of the design, not of the platform,
   # and default to the tool's values there (docs/plen-module.md): max_read/write_burst_length 16
   # -> plen_module.memory.max_burst_beats; num_read/write_outstanding 16 -> plen_module.memory.max_outstanding;

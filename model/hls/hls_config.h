@@ -10,6 +10,7 @@ namespace plensim::hls {
 
 struct HlsToolDefaults {
     std::int64_t maxi_latency_cycles = 64;   // UG1399: m_axi latency HLS schedules with
+    std::int64_t s_axilite_access_latency_cycles = 2;   // the control registers' slave handshake (calibrated, L)
     HammingTimingParams hamming;             // clock from clock.pl_clock_mhz
 };
 

@@ -20,7 +20,7 @@ inline constexpr std::uint32_t ap_start = 1u << 0, ap_done = 1u << 1, ap_idle = 
 
 struct plen_control_params {
     double clock_mhz = 200.0;
-    unsigned access_latency_cycles = 2;   // slave handshake; calibration candidate (not in facts)
+    unsigned access_latency_cycles = 2;   // slave handshake: hls.s_axilite_access_latency_cycles (calibrated, not in facts)
 };
 
 class plen_control : public sc_core::sc_module {

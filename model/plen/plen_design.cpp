@@ -314,6 +314,7 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     o.dsp.float_divide_dsp = dsp("float_divide");
     const hls::HlsToolDefaults tool = hls::hls_defaults_from_config(c);
     o.maxi_assumed_latency_cycles = static_cast<int>(tool.maxi_latency_cycles);
+    o.s_axilite_access_latency_cycles = static_cast<int>(tool.s_axilite_access_latency_cycles);
     o.hamming = tool.hamming;
     return o;
 }

@@ -145,6 +145,7 @@ struct OperatorLatencies {
     int bram_read_cycles = 2;             // bram.*: facts §2, 1 + the output register HLS enables
     int bram_ports = 2;                   // bram.port_count: UG573 true dual port
     int maxi_assumed_latency_cycles = 64; // facts §8: HLS schedules m_axi reads with 64 cycles
+    int s_axilite_access_latency_cycles = 2;   // hls.*: the control registers' slave handshake (calibrated, L)
     int compare_cycles = 1;
     int float_divide_cycles = 16;
     int fixed_divide_cycles_per_bit = 1;

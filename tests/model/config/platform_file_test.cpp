@@ -8,6 +8,7 @@
 #include "model/config/config.h"
 #include "model/hls/hls_config.h"
 #include "model/platform/platform_config.h"
+#include "model/plen/plen_design.h"
 
 using namespace plensim::config;
 
@@ -41,6 +42,16 @@ TEST_CASE("platform: hls section reads into the HLS tool defaults", "[config]") 
     const auto d = plensim::hls::hls_defaults_from_config(cfg);
     CHECK(d.maxi_latency_cycles == 64);  // UG1399
     CHECK(d.hamming.clock_mhz == 200.0);
+}
+
+TEST_CASE("platform: the Plen-Module's control registers take the s_axilite handshake of the hls section", "[config]") {
+    // hls.s_axilite_access_latency_cycles: 2 (calibrated, as axi_timer.access_latency_cycles), the
+    // cycles plen_control adds to every register access (test_plen_control.cpp: 2 x 5 ns). A design
+    // file brings the platform and the operator library together.
+    Config cfg = Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    CHECK(plensim::plen::operator_latencies_from_config(cfg).s_axilite_access_latency_cycles == 2);
+    cfg.set_assignment("hls.s_axilite_access_latency_cycles=5");
+    CHECK(plensim::plen::operator_latencies_from_config(cfg).s_axilite_access_latency_cycles == 5);
 }
 
 TEST_CASE("platform: an m_axi latency beyond 1024 cycles is an error, not cut to 32 bits", "[config]") {
