@@ -253,10 +253,14 @@ TEST_CASE("A functional cache path that is a file is an input error", "[cli][run
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
 }
 
-TEST_CASE("A run ended by SIGTERM leaves no partial trace files and no empty output directory", "[cli][run]") {
-    const test::TempDir tmp("sigterm", "plensim_run_");
-    // Combination runs for seconds; coreutils' timeout sends SIGTERM after 2 s, mid-simulation.
-    const auto r = test::run_executable(tmp, "timeout", "-s TERM 2 " + quoted(PLENSIM_EXE) + " run " +
+namespace {
+// Combination runs for seconds; coreutils' timeout sends `signal` after 2 s, mid-simulation (env
+// first restores the signal's default action, which a background job's SIGINT does not have, so
+// that the run installs its handler). The run leaves no partial trace file and no output directory.
+void check_run_ended_by(const std::string& signal) {
+    const test::TempDir tmp("sig" + signal, "plensim_run_");
+    const auto r = test::run_executable(tmp, "timeout", "-s " + signal + " 2 env --default-signal=" + signal + " " +
+                                                            quoted(PLENSIM_EXE) + " run " +
                                                             quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml") +
                                                             " --out " + quoted(tmp / "out/run") + " --vcd " + quoted(tmp / "w.vcd") +
                                                             " --trace-tx " + quoted(tmp / "t.json"));
@@ -264,7 +268,21 @@ TEST_CASE("A run ended by SIGTERM leaves no partial trace files and no empty out
     for (const auto& entry : std::filesystem::directory_iterator(tmp.path))
         CHECK(entry.path().filename().string().find("partial") == std::string::npos);
     CHECK_FALSE(std::filesystem::exists(tmp / "w.vcd"));
+    CHECK_FALSE(std::filesystem::exists(tmp / "t.json"));
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+}
+}  // namespace
+
+TEST_CASE("A run ended by SIGTERM leaves no partial trace files and no empty output directory", "[cli][run]") {
+    check_run_ended_by("TERM");
+}
+
+TEST_CASE("A run ended by Ctrl-C (SIGINT) leaves no partial trace files and no empty output directory", "[cli][run]") {
+    check_run_ended_by("INT");
+}
+
+TEST_CASE("A run ended by SIGHUP (its terminal closed) leaves no partial trace files and no empty output directory", "[cli][run]") {
+    check_run_ended_by("HUP");
 }
 
 TEST_CASE("A transaction trace that passes --trace-tx-warn-bytes gets one warning line and is still written",
@@ -300,6 +318,23 @@ TEST_CASE("report.txt gives the AXI Timer's count at the timer's own clock", "[c
     expected.append(" cycles at 100 MHz, AXI Timer)");
     CHECK(read_file(s.tmp / "out/report.txt").find(expected) != std::string::npos);
     CHECK(report["execution_time_ms"].get<double>() == Approx(static_cast<double>(cycles) / 100e3));
+}
+
+TEST_CASE("run warns of a key the design sets without effect and records it in report.json design_notes", "[cli][run]") {
+    const Small s("run_notes");
+    // The final design pipelines the target loop, so HLS unrolls the candidate loop inside it fully
+    // (the same note as plensim check's, test_cli_check.cpp); the run still runs, equal to the golden model.
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set plen_module.best_match.candidate_loop.unroll_factor=4 --out " +
+                                          quoted(s.tmp / "out"));
+    REQUIRE(r.status == 0);
+    const std::string note = "<command line>: key 'plen_module.best_match.candidate_loop.unroll_factor' has no effect: "
+                             "HLS fully unrolls the candidate loop inside the pipelined target loop "
+                             "(plen_module.best_match.target_loop.pipelined: true)";
+    CHECK(r.err == "plensim: warning: " + note + "\n");
+    const nlohmann::json report = report_of(s.tmp / "out");
+    REQUIRE(report["design_notes"].size() == 1);
+    CHECK(report["design_notes"][0].get<std::string>() == note);
+    CHECK(report["depth"]["golden_equal"].get<bool>());
 }
 
 TEST_CASE("A design file that does not include the platform is refused in one line that says so", "[cli][run]") {

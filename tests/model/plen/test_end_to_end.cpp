@@ -78,6 +78,14 @@ struct frame_work {
           invalid(report["depth"]["work"]["stop_reasons"]["invalid_pixel"]) {}
 };
 
+// report.json's entry of the buffer `name` in bram_buffers; the test fails if there is none.
+const nlohmann::json& buffer_named(const nlohmann::json& report, const std::string& name) {
+    for (const nlohmann::json& b : report["bram_buffers"])
+        if (b["name"] == name) return b;
+    FAIL("report.json bram_buffers has no " << name);
+    throw std::logic_error("unreachable");
+}
+
 bool bit_equal(const DepthMap& a, const DepthMap& b) {
     return a.width == b.width && a.height == b.height &&
            std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
@@ -815,11 +823,9 @@ TEST_CASE("A slice length the positions factor does not divide rounds the banks 
     // 18 bits wide (1K x 18), so 2 RAMB18 per bank, as at 512 x 512.
     const system::frame_outputs out = run_scene("small", {}, 400, 250);
     CHECK(out.golden_equal);
-    for (const auto& b : out.report["bram_buffers"])
-        if (b["name"] == "census_buffer") {
-            CHECK(b["banks"].get<int>() == 736);
-            CHECK(b["bram18k"].get<int>() == 1472);
-        }
+    const nlohmann::json& b = buffer_named(out.report, "census_buffer");
+    CHECK(b["banks"].get<int>() == 736);
+    CHECK(b["bram18k"].get<int>() == 1472);
 }
 
 TEST_CASE("validity_lut_in_bram other than true, false or auto is an error naming the key", "[end_to_end][config]") {
@@ -920,11 +926,9 @@ TEST_CASE("A completely partitioned census buffer is registers: its bits count a
     CHECK(out.golden_equal);
     CHECK(out.report["buffer_register_bits"] == 282624);
     CHECK(out.report["ff_available"] == 548160);
-    for (const nlohmann::json& b : out.report["bram_buffers"])
-        if (b["name"] == "census_buffer") {
-            CHECK(b["bram18k"] == 0);
-            CHECK(b["register_bits"] == 282624);
-        }
+    const nlohmann::json& b = buffer_named(out.report, "census_buffer");
+    CHECK(b["bram18k"] == 0);
+    CHECK(b["register_bits"] == 282624);
     CHECK(out.report["census_buffer_partition"]["type"] == "complete");
 }
 

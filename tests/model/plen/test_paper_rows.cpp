@@ -25,6 +25,15 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
 constexpr double kRow1Ms = 4771.65, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 521.99,
                  kRow6Ms = 336.62, kRow8Ms = 27.028;
+// The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
+// pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
+// once here, checked by the row's own test (measured) and by its worst-case test (bound).
+constexpr std::uint64_t kRow1Cycles = 954329329, kRow2Cycles = 148306769, kRow3Cycles = 127451483,
+                        kRow4Cycles = 128154469, kRow5Cycles = 104398302, kRow6Cycles = 67323673,
+                        kRow7Cycles = 66865941, kRow8Cycles = 5405550;
+constexpr std::uint64_t kRow1WorstCycles = 7104817350, kRow2WorstCycles = 440515801, kRow3WorstCycles = 457457311,
+                        kRow4WorstCycles = 457457311, kRow5WorstCycles = 290229595, kRow6WorstCycles = 149034467,
+                        kRow7WorstCycles = 148486373, kRow8WorstCycles = 6860415;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
@@ -52,6 +61,7 @@ TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
     CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.001));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow8Cycles);
     CHECK(out.report["fps"].get<double>() == Approx(37.0).epsilon(0.01));   // Table 5: 37 fps
 }
 
@@ -81,12 +91,12 @@ TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
     const system::frame_outputs measured = run_row("08_memory_opt.yaml");
-    // the worst case of the same design in its own process is pinned: 6860415 cycles (plensim paper)
-    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= 6860415u);
+    // the worst case of the same design, in its own process, takes kRow8WorstCycles (next test)
+    CHECK(measured.report["execution_cycles"].get<std::uint64_t>() <= kRow8WorstCycles);
 }
 
 TEST_CASE("Memory_Opt. with worst-case trip counts takes the pinned bound", "[paper]") {
-    check_worst_case_bound("08_memory_opt.yaml", 6860415u, 5405550u);   // 27.03 ms measured
+    check_worst_case_bound("08_memory_opt.yaml", kRow8WorstCycles, kRow8Cycles);   // 27.03 ms measured
 }
 
 TEST_CASE("Memory_Opt.: BRAM_18K of the buffers, 1647, within 10 % of the paper's 1797", "[paper]") {
@@ -115,11 +125,31 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
     CHECK(out.report["power"]["total_w"].get<double>() == Approx(7.1).epsilon(0.02));
 }
 
+TEST_CASE("Memory_Opt.: the power is PS and static power plus the frame's DDR, BRAM and PL energy over its time", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    const nlohmann::json& p = out.report["power"];
+    // configs/platform/zcu102.yaml power: PS 3.0 W and device static 0.75 W; DDR 15 pJ a bit moved
+    const double frame_s = ms(out) / 1e3;
+    const double ddr_bits = 8.0 * (out.report["ddr"]["bytes_read"].get<double>() + out.report["ddr"]["bytes_written"].get<double>());
+    CHECK(p["ddr_dynamic_w"].get<double>() == Approx(ddr_bits * 15e-12 / frame_s));
+    CHECK(p["total_w"].get<double>() == Approx(3.0 + 0.75 + p["ddr_dynamic_w"].get<double>() + p["bram_dynamic_w"].get<double>() +
+                                               p["pl_dynamic_w"].get<double>()));
+}
+
+TEST_CASE("Memory_Opt.: Table 5's 5.21 fps/W is the modelled frame rate over the modelled power", "[paper]") {
+    const system::frame_outputs out = run_row("08_memory_opt.yaml");
+    // 1000 / 27.03 ms = 37.0 fps at 7.10 W: 5.21 fps/W (Table 5: 37 fps, 7.1 W, 5.21 fps/W)
+    const double fps_per_w = out.report["power"]["fps_per_w"].get<double>();
+    CHECK(fps_per_w == Approx(out.report["fps"].get<double>() / out.report["power"]["total_w"].get<double>()));
+    CHECK(fps_per_w == Approx(5.21).epsilon(0.01));
+}
+
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
     // model 336.62 ms (+0.66 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
     // gives 342.63 ms, +2.5 %; 2 + 2 331.32 ms, -0.93 %)
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow6Cycles);
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
     CHECK(ms(out) < kRow5Ms);        // faster than BS2bc Spatial
 }
@@ -128,6 +158,7 @@ TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and f
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
     // model 334.33 ms (+7.5 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow7Cycles);
     CHECK(ms(out) < kRow6Ms);   // Combination
 }
 
@@ -142,7 +173,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms,
     // scheduled at HLS's 64 cycles (the modelled idle DDR answers in 18, 90 ns); the rolled loop
     // runs over those candidates only. The paper's first design needed ~7 cycles per candidate slot.
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 954329329u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow1Cycles);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
     // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 27067 * kPixels + kOtherStagesFillCycles);   // 7095452308
@@ -152,7 +183,7 @@ TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound,
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
     // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095452308), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
-    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", 7104817350u, 954329329u);   // the measured run above
+    check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", kRow1WorstCycles, kRow1Cycles);
 }
 
 TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its ii held by the early-termination flag", "[paper][slow]") {
@@ -162,6 +193,7 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
     // (Section 5.2: the dependency "increases ii"; early_termination_flag: strict), so II = the
     // iteration's 89 cycles (21 port slots + 64 + 4) instead of the port's 22 (docs/paper.md, row 2).
     CHECK(ms(out) == Approx(kRow2Ms).epsilon(0.005));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow2Cycles);
     CHECK(ms(out) == Approx(726.96).epsilon(0.10));
     CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 89);
     CHECK(ms(out) < kRow1Ms);
@@ -173,7 +205,7 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("02_bs2bc_temporal.yaml", 440515801u, 148306769u);
+    check_worst_case_bound("02_bs2bc_temporal.yaml", kRow2WorstCycles, kRow2Cycles);
 }
 
 TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
@@ -182,7 +214,7 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 127451483u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow3Cycles);
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
@@ -190,7 +222,7 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("03_bs3bc_temporal.yaml", 457457311u, 127451483u);
+    check_worst_case_bound("03_bs3bc_temporal.yaml", kRow3WorstCycles, kRow3Cycles);
 }
 
 TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55 % slower than BS3bc Temporal", "[paper][slow]") {
@@ -202,14 +234,14 @@ TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55
     // candidates inside, row 3's 1 + 68 + (n - 1) + 3 for an even n and one more for an odd n. The
     // order of speed of rows 3 and 4 is not reproduced (docs/paper.md).
     CHECK(ms(out) == Approx(kRow4Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 128154469u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow4Cycles);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kOtherStagesFillCycles);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("04_bs3bc_spatial.yaml", 457457311u, 128154469u);
+    check_worst_case_bound("04_bs3bc_spatial.yaml", kRow4WorstCycles, kRow4Cycles);
 }
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
@@ -219,7 +251,7 @@ TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and f
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
     CHECK(ms(out) == Approx(kRow5Ms).epsilon(0.005));
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 104398302u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow5Cycles);
     // Census reads: every pixel's own code (512 x 512), the 13630686 candidates inside the targets
     // the searches visit (rows 1, 3 and 4 read the same), and 387113 more of the second target of
     // each iteration a search stops in after an odd number of targets (after 9, 11 or 13: the
@@ -253,14 +285,14 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("05_bs2bc_spatial.yaml", 290229595u, 104398302u);
+    check_worst_case_bound("05_bs2bc_spatial.yaml", kRow5WorstCycles, kRow5Cycles);
 }
 
 TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // paper HLS 1.41e7 lies below its measured 334 ms (6.7e7 clocks); the model's bound does not
-    check_worst_case_bound("06_combination.yaml", 149034467u, 67323673u);
+    check_worst_case_bound("06_combination.yaml", kRow6WorstCycles, kRow6Cycles);
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", 148486373u, 66865941u);   // 334.33 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", kRow7WorstCycles, kRow7Cycles);   // 334.33 ms at 200 MHz
 }

@@ -229,7 +229,8 @@ TEST_CASE("Cyclic banks follow the candidates' offsets modulo the factor, also o
     // The design of the test above on a 40-px slice (a frame 40 px high, column-major): the targets'
     // candidates spread about 92 px across slices' positions, more than the slice holds. HLS maps the
     // index y + dy to bank (y + dy) mod 32 whatever the slice length, so the II stays at the recurrence
-    // bound of 2, as on 512 px (it used to rise when positions beyond the slice were clamped onto its end).
+    // bound of 1 (the tree Hamming and compare chained), as on 512 px (it used to rise when positions
+    // beyond the slice were clamped onto its end).
     const Setup s = column_major_cyclic_32x32();
     const StageSchedule short_slices = derive_schedule(s.design, s.ops, s.plan, 40);
     CHECK(short_slices.target.ii.ii == 1);
