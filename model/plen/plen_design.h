@@ -110,7 +110,7 @@ struct DepthDesign {                      // depth evaluation, BS1de
 
 struct MemoryDesign {                     // Section 5.5
     std::vector<int> image_hp_ports{0};   // S_AXI_HPn_FPD that read image blocks in parallel
-    int output_hp_port = 0;               // writes the depth map (and DDR census)
+    int output_hp_port = 0;               // the depth map's writes, and the census words' writes and reads when they are in DDR
     ImageLayout image_layout = ImageLayout::row_major;
     int block_columns = 32;               // width of a contiguous stripe for column_blocks (Fig. 15b)
     int data_width_bytes = 16;            // m_axi data width; 16 = widened to the 128-bit HP port (facts §4)
@@ -121,9 +121,9 @@ struct MemoryDesign {                     // Section 5.5
 struct PlenDesign {
     std::string name;
     std::string paper_section;            // which paragraph of the paper the design models
-    double clock_mhz = 200.0;             // PL clock (platform clock.pl_clock_mhz; paper Section 6: 200 MHz)
+    double clock_mhz = 200.0;             // PL clock, read from the platform's clock.pl_clock_mhz (no design key; paper Section 6: 200 MHz)
     ScanOrder scan = ScanOrder::row_major;
-    int channel_depth_slices = 2;         // dataflow channel depth between stages (HLS default 2)
+    int channel_depth_slices = 2;         // depth of the match channel, best match -> depth (HLS dataflow default 2); the image and census channels follow the window and C0
     // Timing with worst-case trip counts: every pixel searches every target (as HLS's maximum
     // latency assumes), through the modelled memories. The data path is unchanged.
     bool worst_case_trip_counts = false;
