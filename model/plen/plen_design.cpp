@@ -98,6 +98,12 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
         for (const char* key : {".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
             note(bm + key, std::string("the circular buffer is not banked by factors (") + bm + ".buffer_partition: " +
                                partition_type_name(d.best_match.buffer_partition) + ")");
+    // Fig. 15b's stripes exist only in the column-block layout; the Q(I.F) format only in fixed point.
+    if (d.memory.image_layout != ImageLayout::column_blocks)
+        note(s + ".memory.block_columns", "the image is stored row by row (" + s + ".memory.image_layout: row_major)");
+    if (d.algorithm.arithmetic != DepthArithmetic::fixed_point)
+        for (const char* key : {".fixed_integer_bits", ".fixed_fraction_bits"})
+            note(s + ".algorithm" + key, "the depth is divided in float32 (" + s + ".algorithm.arithmetic: float32)");
     return notes;
 }
 

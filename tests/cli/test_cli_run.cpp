@@ -132,6 +132,7 @@ TEST_CASE("A timing-only rerun from the functional cache gives identical metrics
     CHECK(b["functional_results"] == "cache");
     CHECK(c["functional_results"] == "cache");
     CHECK(c["execution_cycles"] == a["execution_cycles"]);   // same design: same time
+    CHECK(b["execution_cycles"] != a["execution_cycles"]);   // the re-simulated timing is b's own
     CHECK(c["depth"] == a["depth"]);                         // metrics, work counters, golden equality
     CHECK(b["depth"] == a["depth"]);
     CHECK(read_file(s.tmp / "c/depth.pfm") == read_file(s.tmp / "a/depth.pfm"));

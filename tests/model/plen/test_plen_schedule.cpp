@@ -465,3 +465,23 @@ TEST_CASE("Partition factors of a circular buffer partitioned completely are not
                         "banked by factors (plen_module.best_match.buffer_partition: complete)") != std::string::npos);
     CHECK(notes[1].find("key 'plen_module.best_match.buffer_partition_positions_factor' has no effect") != std::string::npos);
 }
+
+TEST_CASE("A stripe width set for an image stored row by row is noted as without effect", "[schedule]") {
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
+    cfg.set_assignment("plen_module.memory.image_layout=row_major");   // 08_memory_opt.yaml sets block_columns: 32
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 1);
+    CHECK(notes[0].find("08_memory_opt.yaml:") != std::string::npos);
+    CHECK(notes[0].find("key 'plen_module.memory.block_columns' has no effect: the image is stored row by row "
+                        "(plen_module.memory.image_layout: row_major)") != std::string::npos);
+}
+
+TEST_CASE("A fixed-point format set for a float32 depth is noted as without effect, both its keys", "[schedule]") {
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/07_hamm_distance.yaml");
+    cfg.set_assignment("plen_module.algorithm.arithmetic=float32");   // 07_hamm_distance.yaml sets Q8.8
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 2);
+    CHECK(notes[0].find("key 'plen_module.algorithm.fixed_integer_bits' has no effect: the depth is divided in float32 "
+                        "(plen_module.algorithm.arithmetic: float32)") != std::string::npos);
+    CHECK(notes[1].find("key 'plen_module.algorithm.fixed_fraction_bits' has no effect") != std::string::npos);
+}
