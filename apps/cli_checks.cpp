@@ -43,4 +43,9 @@ CLI::Validator number_in(double lo, double hi) {
         "NUMBER in " + range, "number_in");
 }
 
+CLI::Validator nonempty_path() {
+    return CLI::Validator([](const std::string& v) { return v.empty() ? std::string("expected a file path, got an empty one") : std::string(); },
+                          "PATH", "nonempty_path");
+}
+
 }  // namespace plensim::app

@@ -11,4 +11,7 @@ CLI::Validator integer_in(long long lo, long long hi);
 // A finite number in [lo, hi]: "expected a number in [1, 8], got 'nan'".
 CLI::Validator number_in(double lo, double hi);
 
+// A file path that is not empty: "expected a file path, got an empty one".
+CLI::Validator nonempty_path();
+
 }  // namespace plensim::app

@@ -72,17 +72,22 @@ void register_run_command(CLI::App& app, int& status) {
     cmd->add_option("design", opt->design, "design file (default: the paper's final design, configs/designs/final.yaml)");
     add_frame_input_options(*cmd, opt->input);
     cmd->add_option("--out", opt->out_dir, "output directory")->required();
-    cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run");
-    cmd->add_option("--trace-tx", opt->trace_tx,
-                    "write a Chrome/Perfetto trace-event JSON of the run (stage busy, HP port and DDR bank "
-                    "transactions; open in ui.perfetto.dev)");
+    // An empty path would be no trace at all: refused, not taken for "no trace".
+    cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run")->check(nonempty_path());
+    CLI::Option* trace_tx = cmd->add_option("--trace-tx", opt->trace_tx,
+                                            "write a Chrome/Perfetto trace-event JSON of the run (stage busy, HP port and "
+                                            "DDR bank transactions; open in ui.perfetto.dev)")
+                                ->check(nonempty_path());
+    // Without --trace-tx these would bound nothing: CLI11 refuses them ("... requires --trace-tx").
     cmd->add_option("--trace-tx-limit", opt->trace_tx_limit,
-                    "stop recording the transaction trace after N events (0 = no limit; the file says so)")
-        ->check(integer_in(0, 1LL << 62));
+                    "keep the N transaction-trace events that start first (0 = no limit; the file says so)")
+        ->check(integer_in(0, 1LL << 62))
+        ->needs(trace_tx);
     cmd->add_option("--trace-tx-warn-bytes", opt->trace_tx_warn_bytes,
                     "warn on stderr once the transaction trace (or, under --trace-tx-limit, the events it holds in "
                     "memory) passes this many bytes (default 1 GiB; 0 = never)")
-        ->check(integer_in(0, 1LL << 62));
+        ->check(integer_in(0, 1LL << 62))
+        ->needs(trace_tx);
     cmd->add_flag("--report-only", opt->report_only, "write report.json and resolved_config.yaml only (sweep points)");
     cmd->add_option("--functional-cache", opt->functional_cache,
                     "directory caching the frame's functional results for timing-only re-runs");

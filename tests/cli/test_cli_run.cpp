@@ -227,6 +227,26 @@ TEST_CASE("A design file that does not exist is an input error naming it", "[cli
     CHECK(r.err.find("/nonexistent/design.yaml") != std::string::npos);
 }
 
+TEST_CASE("An empty trace path is refused before the run, not taken for no trace", "[cli][run]") {
+    const Small s("empty_trace_path");
+    for (const char* option : {"--vcd", "--trace-tx"}) {
+        const auto r = run_plensim(s.tmp, "run " + s.args + " " + option + " '' --out " + quoted(s.tmp / "out"));
+        CHECK(r.status == 2);
+        CHECK(r.err == std::string("plensim: error: ") + option + ": expected a file path, got an empty one (see --help)\n");
+        CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+    }
+}
+
+TEST_CASE("A transaction-trace limit without a transaction trace is refused: it would bound nothing", "[cli][run]") {
+    const Small s("limit_without_trace");
+    for (const char* option : {"--trace-tx-limit", "--trace-tx-warn-bytes"}) {
+        const auto r = run_plensim(s.tmp, "run " + s.args + " " + option + " 10 --out " + quoted(s.tmp / "out"));
+        CHECK(r.status == 2);
+        CHECK(r.err == std::string("plensim: error: ") + option + " requires --trace-tx (see --help)\n");
+        CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+    }
+}
+
 TEST_CASE("A VCD and a transaction trace on one path are refused before the run", "[cli][run]") {
     const Small s("samepath");
     const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd " +
