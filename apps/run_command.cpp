@@ -60,6 +60,7 @@ void register_run_command(CLI::App& app, int& status) {
         FrameInputOptions input;
         std::string out_dir;
         std::string vcd;
+        std::vector<std::string> vcd_signals;
         std::string trace_tx;
         std::uint64_t trace_tx_limit = 0;
         std::uint64_t trace_tx_warn_bytes = std::uint64_t{1} << 30;
@@ -73,7 +74,12 @@ void register_run_command(CLI::App& app, int& status) {
     add_frame_input_options(*cmd, opt->input);
     cmd->add_option("--out", opt->out_dir, "output directory")->required();
     // An empty path would be no trace at all: refused, not taken for "no trace".
-    cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run")->check(nonempty_path());
+    CLI::Option* vcd = cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run")->check(nonempty_path());
+    cmd->add_option("--vcd-signals", opt->vcd_signals,
+                    "only these signals in the VCD: shell patterns over their dotted names, comma-separated "
+                    "(e.g. 'plen.*' or '*.busy,*.stalled'; default every signal)")
+        ->delimiter(',')
+        ->needs(vcd);
     CLI::Option* trace_tx = cmd->add_option("--trace-tx", opt->trace_tx,
                                             "write a Chrome/Perfetto trace-event JSON of the run (stage busy, HP port and "
                                             "DDR bank transactions; open in ui.perfetto.dev)")
@@ -112,7 +118,7 @@ void register_run_command(CLI::App& app, int& status) {
         const trace::growth_warning growth{opt->trace_tx_warn_bytes, [path = opt->trace_tx](const trace::trace_growth& g) {
             std::fputs(trace_growth_warning(path, g).c_str(), stderr);
         }};
-        const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit, growth);
+        const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit, growth, opt->vcd_signals);
 
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;

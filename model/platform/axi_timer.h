@@ -15,6 +15,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "model/trace/vcd_sink.h"
 #include "model/trace/timeline.h"
 
 namespace plensim::platform {
@@ -41,8 +42,8 @@ class axi_timer : public sc_core::sc_module {
   std::uint32_t counter(unsigned timer, const sc_core::sc_time& t) const;
   std::uint64_t counter64(const sc_core::sc_time& t) const;
   const axi_timer_params& params() const { return p_; }
-  // Optional VCD hooks (nullptr = off): timer0.counting, timer1.counting.
-  void trace(sc_core::sc_trace_file* tf);
+  // Optional VCD hooks (nullptr = off): timer0.counting, timer1.counting (those the sink takes).
+  void trace(trace::vcd_sink* vcd);
 
  private:
   struct timer_state {

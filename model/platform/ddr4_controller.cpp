@@ -390,11 +390,10 @@ unsigned ddr4_controller::transport_dbg(tlm::tlm_generic_payload& gp) {
   return static_cast<unsigned>(len);
 }
 
-void ddr4_controller::trace(sc_core::sc_trace_file* tf) {
-  if (tf == nullptr) return;
-  traced_ = true;
+void ddr4_controller::trace(trace::vcd_sink* vcd) {
+  if (vcd == nullptr) return;
   for (std::size_t i = 0; i < banks_.size(); ++i)
-    sc_core::sc_trace(tf, open_row_trace_.value(i), std::string(name()) + ".bank" + std::to_string(i) + "_open_row");
+    traced_ |= vcd->add(open_row_trace_.value(i), std::string(name()) + ".bank" + std::to_string(i) + "_open_row");
 }
 
 void ddr4_controller::record_transactions(trace::tx_recorder* recorder) {

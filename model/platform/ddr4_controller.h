@@ -39,6 +39,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "model/trace/vcd_sink.h"
 #include "model/trace/timeline.h"
 #include "tlm/resource_calendar.h"
 
@@ -136,7 +137,7 @@ class ddr4_controller : public sc_core::sc_module {
   row_outcome last_outcome() const { return last_outcome_; }
   // Optional VCD hooks (nullptr = off): per-bank open row id, from its ACT to the PRE of a
   // conflict or the refresh that closes it (-1: no row open).
-  void trace(sc_core::sc_trace_file* tf);
+  void trace(trace::vcd_sink* vcd);
   // Optional transaction trace (nullptr = off): one slice per DRAM access on its bank's track,
   // from the first DRAM command (PRE, ACT or column) to the last data beat.
   void record_transactions(trace::tx_recorder* recorder);

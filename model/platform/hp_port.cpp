@@ -163,11 +163,10 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
 
 unsigned hp_port::transport_dbg(tlm::tlm_generic_payload& gp) { return m_axi_ps->transport_dbg(gp); }
 
-void hp_port::trace(sc_core::sc_trace_file* tf) {
-  if (tf == nullptr) return;
-  traced_ = true;
-  sc_core::sc_trace(tf, outstanding_trace_.value(0), std::string(name()) + ".rd_outstanding");
-  sc_core::sc_trace(tf, outstanding_trace_.value(1), std::string(name()) + ".wr_outstanding");
+void hp_port::trace(trace::vcd_sink* vcd) {
+  if (vcd == nullptr) return;
+  traced_ |= vcd->add(outstanding_trace_.value(0), std::string(name()) + ".rd_outstanding");
+  traced_ |= vcd->add(outstanding_trace_.value(1), std::string(name()) + ".wr_outstanding");
 }
 
 void hp_port::record_transactions(trace::tx_recorder* recorder) {

@@ -24,6 +24,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "model/trace/vcd_sink.h"
 #include "model/trace/timeline.h"
 #include "tlm/id_ordering.h"
 #include "tlm/payload_pool.h"
@@ -75,7 +76,7 @@ class hp_port : public sc_core::sc_module {
   sc_core::sc_time cycle() const { return cycle_; }
   // Optional VCD hooks (nullptr = off): PL reads/writes outstanding (accepted, not yet complete),
   // each change at its own time.
-  void trace(sc_core::sc_trace_file* tf);
+  void trace(trace::vcd_sink* vcd);
   // Optional transaction trace (nullptr = off): one slice per PL command on the "read" / "write"
   // tracks of this port, from the command-queue accept to completion.
   void record_transactions(trace::tx_recorder* recorder);

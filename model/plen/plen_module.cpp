@@ -164,8 +164,23 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
     return end;
 }
 
-void plen_module::trace(sc_core::sc_trace_file* tf) {
-    if (!tf) return;
+void plen_module::trace(trace::vcd_sink* vcd) {
+    if (!vcd) return;
+    const std::pair<sc_core::sc_signal<bool>*, const char*> levels[] = {
+        {&busy_pp_, "plen.preprocessing.busy"},       {&busy_ct_, "plen.census.busy"},
+        {&busy_bm_, "plen.best_match.busy"},          {&busy_de_, "plen.depth_evaluation.busy"},
+        {&stalled_ct_, "plen.census.stalled"},        {&stalled_bm_, "plen.best_match.stalled"},
+        {&stalled_de_, "plen.depth_evaluation.stalled"}, {&blocked_ct_, "plen.census.blocked"},
+        {&blocked_bm_, "plen.best_match.blocked"},    {&ap_start_, "plen.ap_start"},
+        {&ap_done_, "plen.ap_done"}};
+    for (const auto& [signal, name] : levels) vcd->add(*signal, name);
+    vcd->add(interrupt, "plen.interrupt");
+    // The channels' occupancies are booked (and a process applies them) only when one is traced.
+    bool occupancy = false;
+    occupancy |= vcd->add(occupancy_trace_.value(0), "plen.channel.image_line_buffer.slices");
+    occupancy |= vcd->add(occupancy_trace_.value(1), "plen.channel.census.slices");
+    occupancy |= vcd->add(occupancy_trace_.value(2), "plen.channel.matches.slices");
+    if (!occupancy) return;
     frame_.image_in.trace_into(&occupancy_trace_, 0);
     frame_.census_out.trace_into(&occupancy_trace_, 1);
     frame_.match_out.trace_into(&occupancy_trace_, 2);
@@ -174,21 +189,6 @@ void plen_module::trace(sc_core::sc_trace_file* tf) {
     options.dont_initialize();
     options.set_sensitivity(&occupancy_trace_.event());
     sc_core::sc_spawn([this] { occupancy_trace_.apply(); }, (std::string(basename()) + "_occupancy_trace").c_str(), &options);
-    sc_core::sc_trace(tf, busy_pp_, "plen.preprocessing.busy");
-    sc_core::sc_trace(tf, busy_ct_, "plen.census.busy");
-    sc_core::sc_trace(tf, busy_bm_, "plen.best_match.busy");
-    sc_core::sc_trace(tf, busy_de_, "plen.depth_evaluation.busy");
-    sc_core::sc_trace(tf, stalled_ct_, "plen.census.stalled");
-    sc_core::sc_trace(tf, stalled_bm_, "plen.best_match.stalled");
-    sc_core::sc_trace(tf, stalled_de_, "plen.depth_evaluation.stalled");
-    sc_core::sc_trace(tf, blocked_ct_, "plen.census.blocked");
-    sc_core::sc_trace(tf, blocked_bm_, "plen.best_match.blocked");
-    sc_core::sc_trace(tf, occupancy_trace_.value(0), "plen.channel.image_line_buffer.slices");
-    sc_core::sc_trace(tf, occupancy_trace_.value(1), "plen.channel.census.slices");
-    sc_core::sc_trace(tf, occupancy_trace_.value(2), "plen.channel.matches.slices");
-    sc_core::sc_trace(tf, ap_start_, "plen.ap_start");
-    sc_core::sc_trace(tf, ap_done_, "plen.ap_done");
-    sc_core::sc_trace(tf, interrupt, "plen.interrupt");
 }
 
 void plen_module::record_transactions(trace::tx_recorder* recorder) {

@@ -10,6 +10,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "model/trace/vcd_sink.h"
 #include "model/plen/best_match_stage.h"
 #include "model/plen/census_stage.h"
 #include "model/plen/depth_stage.h"
@@ -67,7 +68,7 @@ public:
     std::uint64_t bram18k() const;
     std::uint64_t register_bits() const;       // flip-flops of the buffers held in registers (complete partitions)
     DspUse dsp48e2() const;                    // DSP48E2 of the data path, per stage
-    void trace(sc_core::sc_trace_file* tf);
+    void trace(trace::vcd_sink* vcd);
     // Optional transaction trace (nullptr = off): each stage's busy and stall intervals on tracks of their own and
     // ap_start, ap_done and the interrupt as instants, observed from the same signals the VCD
     // shows. Call during elaboration (before sc_start).

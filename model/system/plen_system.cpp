@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <memory>
 #include <cstdio>
 #include <cstring>
@@ -105,9 +106,9 @@ DepthMap plen_system::read_depth_map() {
     return d;
 }
 
-void plen_system::trace(sc_core::sc_trace_file* tf) {
-    platform.trace(tf);
-    plen.trace(tf);
+void plen_system::trace(trace::vcd_sink* vcd) {
+    platform.trace(vcd);
+    plen.trace(vcd);
 }
 
 namespace {
@@ -427,7 +428,7 @@ std::vector<std::string> partial_output_files(const std::string& vcd_path, const
 
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
                         const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit,
-                        const trace::growth_warning& trace_tx_growth) {
+                        const trace::growth_warning& trace_tx_growth, const std::vector<std::string>& vcd_signals) {
     if (!in.functional_cache_dir.empty()) prepare_functional_cache_dir(in.functional_cache_dir);
     const std::unique_ptr<elaborated_system> elaborated = elaborate_checked(cfg, in);
     const plen::PlenDesign& design = elaborated->design;
@@ -448,6 +449,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     }
     // The VCD is written under a temporary name and renamed when the run has succeeded.
     sc_core::sc_trace_file* tf = nullptr;
+    std::optional<trace::vcd_sink> vcd;
     std::string vcd_temp;
     struct remove_on_failure {
         std::string path;
@@ -464,7 +466,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         std::fclose(open_partial_output(vcd_path, partial_vcd.path, "VCD file"));
         tf = sc_core::sc_create_vcd_trace_file(vcd_temp.c_str());   // SystemC appends ".vcd"
         tf->set_time_unit(1, sc_core::SC_PS);   // DDR commands fall on 0.9375 ns clock edges
-        top.trace(tf);
+        vcd.emplace(tf, vcd_signals);
+        top.trace(&*vcd);
+        vcd->check_every_pattern_matched();
     }
     std::optional<FunctionalFrame> cached;
     const std::uint64_t functional_key_value = functional_key(in.image, in.calibration, design.algorithm);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <systemc>
 
+#include "model/trace/vcd_sink.h"
 #include "kernels/calibration.h"
 #include "kernels/plane.h"
 #include "model/config/config.h"
@@ -32,7 +33,7 @@ public:
 
     void load_image(const GreyImage& image);   // untimed: the frame is in DDR before the driver starts
     DepthMap read_depth_map();                  // untimed read-back of the output buffer
-    void trace(sc_core::sc_trace_file* tf);
+    void trace(trace::vcd_sink* vcd);
     std::uint64_t driver_probe_offset() const { return driver.params().result_probe_offset_bytes; }
 
 private:
@@ -74,12 +75,13 @@ nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in
 // run succeeds (and removed when it fails): what an interrupted run must remove.
 std::vector<std::string> partial_output_files(const std::string& vcd_path, const std::string& trace_tx_path);
 
-// Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost).
-// `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
+// Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost); `vcd_signals`,
+// shell patterns over the signals' dotted names, selects what goes into it (none: every signal; a
+// pattern that matches no signal is an InputError before the run). `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
 // at most `trace_tx_event_limit` events (0 = all); like the VCD it only appears when the run succeeds.
 // `trace_tx_growth` is told once if that trace grows past its size.
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& inputs, const std::string& vcd_path = "",
                         const std::string& trace_tx_path = "", std::uint64_t trace_tx_event_limit = 0,
-                        const trace::growth_warning& trace_tx_growth = {});
+                        const trace::growth_warning& trace_tx_growth = {}, const std::vector<std::string>& vcd_signals = {});
 
 }  // namespace plensim::system

@@ -150,13 +150,13 @@ zcu102_stats zcu102_platform::stats() const {
   return s;
 }
 
-void zcu102_platform::trace(sc_core::sc_trace_file* tf) {
-  if (tf == nullptr) return;
-  ddr_.trace(tf);
-  for (auto& hp : hp_) hp->trace(tf);
-  timer_.trace(tf);
+void zcu102_platform::trace(trace::vcd_sink* vcd) {
+  if (vcd == nullptr) return;
+  ddr_.trace(vcd);
+  for (auto& hp : hp_) hp->trace(vcd);
+  timer_.trace(vcd);
   for (unsigned n = 0; n < platform::gic_f2p_lines; ++n)
-    sc_core::sc_trace(tf, irq_f2p_[n], std::string(name()) + ".IRQ_F2P_" + std::to_string(n));
+    vcd->add(irq_f2p_[n], std::string(name()) + ".IRQ_F2P_" + std::to_string(n));
 }
 
 }  // namespace plensim::system

@@ -24,6 +24,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "model/trace/vcd_sink.h"
 #include "model/config/config.h"
 #include "model/platform/axi_interconnect.h"
 #include "model/platform/axi_timer.h"
@@ -79,7 +80,7 @@ class zcu102_platform : public sc_core::sc_module {
   const platform::platform_params& params() const { return p_; }
   zcu102_stats stats() const;
   // VCD hooks of the modules (DDR banks, HP port occupancy) and the IRQ_F2P lines; nullptr = off.
-  void trace(sc_core::sc_trace_file* tf);
+  void trace(trace::vcd_sink* vcd);
 
   // The modules, for the driver (gic) and detailed reports.
   platform::gic& gic() { return gic_; }

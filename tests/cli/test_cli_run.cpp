@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <sstream>
 
 #include "tests/support/cli_process.h"
 
@@ -225,6 +226,53 @@ TEST_CASE("A design file that does not exist is an input error naming it", "[cli
     const auto r = run_plensim(s.tmp, "run /nonexistent/design.yaml " + s.args + " --out " + quoted(s.tmp / "out"));
     CHECK(r.status == 2);
     CHECK(r.err.find("/nonexistent/design.yaml") != std::string::npos);
+}
+
+namespace {
+// The names of a VCD's signals, in the order of their declarations ($var ... name $end).
+std::vector<std::string> vcd_signal_names(const std::string& text) {
+    std::vector<std::string> names;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string tag, kind, width, id, name;
+        if (words >> tag >> kind >> width >> id >> name && tag == "$var") names.push_back(name);
+    }
+    return names;
+}
+}  // namespace
+
+TEST_CASE("The VCD holds only the signals the --vcd-signals patterns match, and the timing stays as it is", "[cli][run][vcd]") {
+    const Small s("vcd_signals");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "all") + " --vcd " + quoted(s.tmp / "all.vcd")).status == 0);
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "some") + " --vcd " + quoted(s.tmp / "some.vcd") +
+                                   " --vcd-signals '*.stalled,*.ap_done'")
+                .status == 0);
+    // The census, best-match and depth stages' stalled signals and ap_done (the VCD names the last
+    // component of each, inside its scope), against 57 signals without a selection.
+    const std::vector<std::string> some = vcd_signal_names(read_file(s.tmp / "some.vcd"));
+    CHECK(some == std::vector<std::string>{"ap_done", "stalled", "stalled", "stalled"});
+    CHECK(vcd_signal_names(read_file(s.tmp / "all.vcd")).size() == 57);
+    CHECK(report_of(s.tmp / "some")["execution_cycles"] == report_of(s.tmp / "all")["execution_cycles"]);
+}
+
+TEST_CASE("A --vcd-signals pattern that matches no signal is refused before the run, naming the signals' scopes", "[cli][run][vcd]") {
+    const Small s("vcd_signals_typo");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd " + quoted(s.tmp / "w.vcd") +
+                                          " --vcd-signals 'plen.*,plen.bussy'");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("plensim: error: --vcd-signals: 'plen.bussy' matches none of the model's 57 signals, which are plen.*, "
+                     "plen.best_match.*,") == 0);
+    CHECK(r.err.find("system.zcu102.ddr4_controller.* (shell patterns, e.g. 'plen.*' or '*.busy')\n") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "w.vcd"));
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A VCD signal selection without --vcd is refused: it would select nothing", "[cli][run][vcd]") {
+    const Small s("vcd_signals_alone");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd-signals 'plen.*'");
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: --vcd-signals requires --vcd (see --help)\n");
 }
 
 TEST_CASE("An empty trace path is refused before the run, not taken for no trace", "[cli][run]") {

@@ -25,8 +25,9 @@ TEST_CASE("platform trace hooks ignore a null trace file and write a VCD when gi
   hp.trace(nullptr);
   const auto path = std::filesystem::temp_directory_path() / ("plensim_platform_trace_" + std::to_string(::getpid()));
   sc_core::sc_trace_file* tf = sc_core::sc_create_vcd_trace_file(path.c_str());
-  ddr.trace(tf);
-  hp.trace(tf);
+  trace::vcd_sink vcd(tf);
+  ddr.trace(&vcd);
+  hp.trace(&vcd);
   sc_core::sc_start(1, sc_core::SC_US);
   sc_core::sc_close_vcd_trace_file(tf);
   CHECK(std::filesystem::file_size(path.string() + ".vcd") > 0);

@@ -179,7 +179,8 @@ TEST_CASE("system: zcu102 platform: a 4 KB read through hp_port_socket(0) stream
   plat.trace(nullptr);
   const auto vcd = std::filesystem::temp_directory_path() / ("plensim_zcu102_platform_trace_" + std::to_string(::getpid()));
   sc_core::sc_trace_file* tf = sc_core::sc_create_vcd_trace_file(vcd.c_str());
-  plat.trace(tf);
+  trace::vcd_sink sink(tf);
+  plat.trace(&sink);
   sc_core::sc_start(2, sc_core::SC_US);  // the read is loosely timed; run on so the VCD has time steps
   sc_core::sc_close_vcd_trace_file(tf);
   CHECK(std::filesystem::file_size(vcd.string() + ".vcd") > 0);

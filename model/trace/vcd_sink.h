@@ -1,0 +1,40 @@
+#pragma once
+// The VCD of a run and the signals that go into it (`plensim run --vcd --vcd-signals`): shell-style
+// patterns over the signals' full dotted names (fnmatch(3), where `*` also crosses dots), none =
+// every signal. Each module offers its signals through add(); a module none of whose signals is
+// taken books no value changes for the trace.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+namespace plensim::trace {
+
+class vcd_sink {
+public:
+    explicit vcd_sink(sc_core::sc_trace_file* file, std::vector<std::string> patterns = {});
+
+    // Traces `object` as `name` if the selection takes it; whether it did.
+    template <typename T>
+    bool add(const T& object, const std::string& name) {
+        if (!takes(name)) return false;
+        sc_core::sc_trace(file_, object, name);
+        ++traced_;
+        return true;
+    }
+    // After every module has offered its signals: InputError "--vcd-signals: 'p' matches none of
+    // the N signals (...)" for the first pattern that took none (a typo would give an empty VCD).
+    void check_every_pattern_matched() const;
+    [[nodiscard]] std::size_t signals_traced() const { return traced_; }
+
+private:
+    bool takes(const std::string& name);
+    sc_core::sc_trace_file* file_;
+    std::vector<std::string> patterns_;
+    std::vector<bool> matched_;
+    std::vector<std::string> offered_;
+    std::size_t traced_ = 0;
+};
+
+}  // namespace plensim::trace
