@@ -1,6 +1,11 @@
 # Latencies of the HLS operator library at the PL clock (200 MHz), shared by every design.
 # Sources: facts §2 (BRAM), §8 (HLS rules); the rest are calibrated (docs/calibration-method.md).
 hls_operators:
+  # The float cores' latencies below (float_divide, lens grid, pixel classification) are pipeline
+  # stages at this clock. Their logic delay is fixed, so at another clock.pl_clock_mhz HLS gives
+  # them ceil(cycles x pl_clock / reference) stages (32 for the divider at 400 MHz, 8 at 100 MHz);
+  # the other entries are one compare or one quotient bit a cycle at any PL clock.
+  reference_clock_mhz: 200            # H paper §6: the Plen-Module's clock, at which these were set
   # BRAM reads: bram.read_latency_cycles + bram.output_register of zcu102.yaml (2 cycles at 200 MHz).
   compare_cycles: 1                   # calibrated: one integer compare/select per cycle at 200 MHz (L)
   float_divide_cycles: 16             # calibrated: HLS fdiv core latency at 200 MHz (L; Vitis fdiv 10-30)

@@ -1,5 +1,7 @@
 #include "model/plen/plen_design.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "kernels/census.h"
@@ -308,17 +310,24 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     const platform::bram_params bram = platform::bram_params_from_config(c);
     o.bram_read_cycles = static_cast<int>(bram.read_latency_cycles);
     o.bram_ports = static_cast<int>(bram.ports);
+    const hls::HlsToolDefaults tool = hls::hls_defaults_from_config(c);
+    // A pipelined float core keeps its logic delay: at another PL clock it has proportionally more
+    // (or fewer) stages, at least one.
+    const double clock_ratio = tool.hamming.clock_mhz / c.get_mhz(s + "reference_clock_mhz");
+    auto core_cycles = [&](const char* key) {
+        const int at_reference = cycles(key);
+        return at_reference == 0 ? 0 : std::max(1, static_cast<int>(std::ceil(at_reference * clock_ratio - 1e-9)));
+    };
     o.compare_cycles = cycles("compare_cycles");
-    o.float_divide_cycles = cycles("float_divide_cycles");
+    o.float_divide_cycles = core_cycles("float_divide_cycles");
     o.fixed_divide_cycles_per_bit = cycles("fixed_divide_per_bit_cycles");
-    o.lens_grid_iteration_cycles = cycles("lens_grid_iteration_cycles");
-    o.pixel_classify_iteration_cycles = cycles("pixel_classify_iteration_cycles");
+    o.lens_grid_iteration_cycles = core_cycles("lens_grid_iteration_cycles");
+    o.pixel_classify_iteration_cycles = core_cycles("pixel_classify_iteration_cycles");
     o.loop_entry_exit_cycles = cycles("loop_entry_exit_cycles");
     auto dsp = [&](const char* key) { return c.get<int>(s + "dsp48e2." + key, between(0, 64)); };
     o.dsp.float_multiply_dsp = dsp("float_multiply");
     o.dsp.float_add_dsp = dsp("float_add");
     o.dsp.float_divide_dsp = dsp("float_divide");
-    const hls::HlsToolDefaults tool = hls::hls_defaults_from_config(c);
     o.maxi_assumed_latency_cycles = static_cast<int>(tool.maxi_latency_cycles);
     o.s_axilite_access_latency_cycles = static_cast<int>(tool.s_axilite_access_latency_cycles);
     o.hamming = tool.hamming;

@@ -54,6 +54,34 @@ TEST_CASE("platform: the Plen-Module's control registers take the s_axilite hand
     CHECK(plensim::plen::operator_latencies_from_config(cfg).s_axilite_access_latency_cycles == 5);
 }
 
+TEST_CASE("platform: the float cores keep their logic delay: twice the stages at twice the PL clock, half at half", "[config]") {
+    // hls_operators.yaml gives them at reference_clock_mhz 200: the divider 16, the lens grid 12,
+    // the pixel classification 6 stages. At 400 MHz: ceil(16 x 2) = 32, 24, 12; at 100 MHz 8, 6, 3.
+    // A compare and a quotient bit stay one cycle (their logic is far shorter than a period).
+    Config cfg = Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    cfg.set_assignment("clock.pl_clock_mhz=400");
+    const plensim::plen::OperatorLatencies fast = plensim::plen::operator_latencies_from_config(cfg);
+    CHECK(fast.float_divide_cycles == 32);
+    CHECK(fast.lens_grid_iteration_cycles == 24);
+    CHECK(fast.pixel_classify_iteration_cycles == 12);
+    CHECK(fast.compare_cycles == 1);
+    CHECK(fast.fixed_divide_cycles_per_bit == 1);
+    cfg.set_assignment("clock.pl_clock_mhz=100");
+    const plensim::plen::OperatorLatencies slow = plensim::plen::operator_latencies_from_config(cfg);
+    CHECK(slow.float_divide_cycles == 8);
+    CHECK(slow.lens_grid_iteration_cycles == 6);
+    CHECK(slow.pixel_classify_iteration_cycles == 3);
+}
+
+TEST_CASE("platform: at a PL clock in between, a float core's stages round up: the divider's 16 are 20 at 250 MHz and 21 at 260", "[config]") {
+    // 16 x 250 / 200 = 20 exactly would be 20; at 260 MHz 16 x 1.3 = 20.8 -> 21 stages
+    Config cfg = Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    cfg.set_assignment("clock.pl_clock_mhz=250");
+    CHECK(plensim::plen::operator_latencies_from_config(cfg).float_divide_cycles == 20);
+    cfg.set_assignment("clock.pl_clock_mhz=260");
+    CHECK(plensim::plen::operator_latencies_from_config(cfg).float_divide_cycles == 21);
+}
+
 TEST_CASE("platform: an m_axi latency beyond 1024 cycles is an error, not cut to 32 bits", "[config]") {
     // 2^32 used to wrap to 0 in the schedule's int cycles
     Config cfg = Config::load(kPlatformFile);
