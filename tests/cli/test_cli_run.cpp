@@ -40,6 +40,15 @@ test::RunResult run_refused(const Small& s, const std::string& assignment) {
     return r;
 }
 
+// `plensim run` on the small scene with command-line options it refuses before the run: exit status
+// 2 and no output directory. Returns stderr, for the caller to check what it says.
+std::string refused_run(const Small& s, const std::string& options) {
+    const auto r = run_plensim(s.tmp, "run " + s.args + " " + options + " --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+    return r.err;
+}
+
 }  // namespace
 
 TEST_CASE("run writes the report, the resolved configuration and the depth maps", "[cli][run]") {
@@ -258,41 +267,28 @@ TEST_CASE("The VCD holds only the signals the --vcd-signals patterns match, and 
 
 TEST_CASE("A --vcd-signals pattern that matches no signal is refused before the run, naming the signals' scopes", "[cli][run][vcd]") {
     const Small s("vcd_signals_typo");
-    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd " + quoted(s.tmp / "w.vcd") +
-                                          " --vcd-signals 'plen.*,plen.bussy'");
-    CHECK(r.status == 2);
-    CHECK(r.err.find("plensim: error: --vcd-signals: 'plen.bussy' matches none of the model's 57 signals, which are plen.*, "
-                     "plen.best_match.*,") == 0);
-    CHECK(r.err.find("system.zcu102.ddr4_controller.* (shell patterns, e.g. 'plen.*' or '*.busy')\n") != std::string::npos);
+    const std::string err = refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.*,plen.bussy'");
+    CHECK(err.find("plensim: error: --vcd-signals: 'plen.bussy' matches none of the model's 57 signals, which are plen.*, "
+                   "plen.best_match.*,") == 0);
+    CHECK(err.find("system.zcu102.ddr4_controller.* (shell patterns, e.g. 'plen.*' or '*.busy')\n") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(s.tmp / "w.vcd"));
-    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
 }
 
 TEST_CASE("A VCD signal selection without --vcd is refused: it would select nothing", "[cli][run][vcd]") {
     const Small s("vcd_signals_alone");
-    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out") + " --vcd-signals 'plen.*'");
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: --vcd-signals requires --vcd (see --help)\n");
+    CHECK(refused_run(s, "--vcd-signals 'plen.*'") == "plensim: error: --vcd-signals requires --vcd (see --help)\n");
 }
 
 TEST_CASE("An empty trace path is refused before the run, not taken for no trace", "[cli][run]") {
     const Small s("empty_trace_path");
-    for (const char* option : {"--vcd", "--trace-tx"}) {
-        const auto r = run_plensim(s.tmp, "run " + s.args + " " + option + " '' --out " + quoted(s.tmp / "out"));
-        CHECK(r.status == 2);
-        CHECK(r.err == std::string("plensim: error: ") + option + ": expected a file path, got an empty one (see --help)\n");
-        CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
-    }
+    for (const std::string option : {"--vcd", "--trace-tx"})
+        CHECK(refused_run(s, option + " ''") == "plensim: error: " + option + ": expected a file path, got an empty one (see --help)\n");
 }
 
 TEST_CASE("A transaction-trace limit without a transaction trace is refused: it would bound nothing", "[cli][run]") {
     const Small s("limit_without_trace");
-    for (const char* option : {"--trace-tx-limit", "--trace-tx-warn-bytes"}) {
-        const auto r = run_plensim(s.tmp, "run " + s.args + " " + option + " 10 --out " + quoted(s.tmp / "out"));
-        CHECK(r.status == 2);
-        CHECK(r.err == std::string("plensim: error: ") + option + " requires --trace-tx (see --help)\n");
-        CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
-    }
+    for (const std::string option : {"--trace-tx-limit", "--trace-tx-warn-bytes"})
+        CHECK(refused_run(s, option + " 10") == "plensim: error: " + option + " requires --trace-tx (see --help)\n");
 }
 
 TEST_CASE("A VCD and a transaction trace on one path are refused before the run", "[cli][run]") {

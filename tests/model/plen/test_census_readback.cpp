@@ -6,27 +6,17 @@
 #include <cmath>
 
 #include "model/plen/frame_context.h"
+#include "tests/support/hex_calibration.h"
 
 using namespace plensim;
 using namespace plensim::plen;
 
 namespace {
 
-Calibration any_calibration() {
-    Calibration c;
-    c.diameter_px = 23.2;
-    c.lens_border_px = 1.0;
-    c.lens_base_x = {1.0, 0.0};
-    c.lens_base_y = {0.5, std::sqrt(3.0) / 2};
-    c.lens_types[1].offset = c.lens_base_x;
-    c.lens_types[2].offset = c.lens_base_x * -1.0;
-    return c;
-}
-
 // A 61 x 13 frame, scanned row by row, with its census scratch at 0x1000 and a distinct code per
 // pixel (the pixel's index), as the census stage leaves it.
 struct scratch_frame {
-    frame_context f{PlenDesign{}, OperatorLatencies{}, any_calibration(), 61, 13};
+    frame_context f{PlenDesign{}, OperatorLatencies{}, test::hex_calibration(), 61, 13};
     scratch_frame() {
         f.geometry = compute_mla_geometry(f.lattice, f.calibration, f.width, f.height);
         f.census = Plane<CensusCode>(f.width, f.height);

@@ -2,22 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include "model/plen/census_stage.h"
+#include "tests/support/hex_calibration.h"
 
 using namespace plensim;
 using namespace plensim::plen;
 
 namespace {
-
-Calibration any_calibration() {
-    Calibration c;
-    c.diameter_px = 23.2;
-    c.lens_border_px = 1.0;
-    c.lens_base_x = {1.0, 0.0};
-    c.lens_base_y = {0.5, std::sqrt(3.0) / 2};
-    c.lens_types[1].offset = c.lens_base_x;
-    c.lens_types[2].offset = c.lens_base_x * -1.0;
-    return c;
-}
 
 // Every start element, walked to the end of the buffer, gives frame_pixel_at_element's pixels.
 void require_cursor_matches(const frame_context& f) {
@@ -34,7 +24,7 @@ TEST_CASE("Column blocks of 92 on a 200-pixel row: element 7 * 92 is the first p
     PlenDesign d;
     d.memory.image_layout = ImageLayout::column_blocks;
     d.memory.block_columns = 92;
-    const frame_context f(d, OperatorLatencies{}, any_calibration(), 200, 9);
+    const frame_context f(d, OperatorLatencies{}, test::hex_calibration(), 200, 9);
     // Stripe 0 holds columns 0..91 row by row: element 7 * 92 is (x 0, y 7) = pixel 7 * 200.
     CHECK(frame_pixel_at_element(f, 7 * 92) == 7u * 200u);
     // Stripe 2 holds the last 200 - 184 = 16 columns: its first element is 9 * 92 * 2, pixel (184, 0).
@@ -47,10 +37,10 @@ TEST_CASE("The element cursor walks the column-block layout like frame_pixel_at_
     PlenDesign d;
     d.memory.image_layout = ImageLayout::column_blocks;
     d.memory.block_columns = 92;
-    require_cursor_matches(frame_context(d, OperatorLatencies{}, any_calibration(), 200, 9));
+    require_cursor_matches(frame_context(d, OperatorLatencies{}, test::hex_calibration(), 200, 9));
 }
 
 TEST_CASE("The element cursor walks the row-major layout like frame_pixel_at_element", "[frame_layout]") {
     PlenDesign d;
-    require_cursor_matches(frame_context(d, OperatorLatencies{}, any_calibration(), 61, 13));
+    require_cursor_matches(frame_context(d, OperatorLatencies{}, test::hex_calibration(), 61, 13));
 }
