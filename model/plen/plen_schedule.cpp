@@ -181,7 +181,10 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     hls::IIConstraints ct;
     if (design.census.line_buffer_partition == PartitionType::complete) ct.memories.push_back({"line_buffer_row", 2, ports});
     else ct.memories.push_back({"line_buffer", w + 1, ports});
-    s.census = pipelined_loop(design.census.pixel_loop, bram + ops.compare_cycles + 1, ct);
+    // Depth: the window's BRAM read, its w * w - 1 compares side by side, and a cycle to register
+    // the code (Section 5.4: the comparison results are buffered before the code goes on).
+    constexpr int code_register_cycles = 1;
+    s.census = pipelined_loop(design.census.pixel_loop, bram + ops.compare_cycles + code_register_cycles, ct);
 
     // Hamming distance (Section 5.4): XOR, population count, compare with the running minimum.
     const int bits = census_bits(w);
