@@ -79,6 +79,7 @@ void register_run_command(CLI::App& app, int& status) {
                     "only these signals in the VCD: shell patterns over their dotted names, comma-separated "
                     "(e.g. 'plen.*' or '*.busy,*.stalled'; default every signal)")
         ->delimiter(',')
+        ->allow_extra_args(false)   // one word per --vcd-signals: a design file after it stays the positional
         ->needs(vcd);
     CLI::Option* trace_tx = cmd->add_option("--trace-tx", opt->trace_tx,
                                             "write a Chrome/Perfetto trace-event JSON of the run (stage busy, HP port and "
@@ -100,6 +101,10 @@ void register_run_command(CLI::App& app, int& status) {
     cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4");
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
+        for (std::string& pattern : opt->vcd_signals) {   // 'plen.*, *.busy' as 'plen.*,*.busy'
+            pattern.erase(0, pattern.find_first_not_of(" \t"));
+            pattern.erase(pattern.find_last_not_of(" \t") + 1);
+        }
         const config::Config cfg = load_design(design_path, opt->overrides);
         // Through symbolic links to their files; a device or FIFO is refused (a rename would replace it).
         if (!opt->vcd.empty()) opt->vcd = output_file_target(opt->vcd, "VCD");

@@ -1,4 +1,4 @@
-# Latencies of the HLS operator library at the PL clock (200 MHz), shared by every design.
+# Latencies of the HLS operator library at reference_clock_mhz (200 MHz, the paper's PL clock), shared by every design.
 # Sources: facts §2 (BRAM), §8 (HLS rules); the rest are calibrated (docs/calibration-method.md).
 hls_operators:
   # The float cores' latencies below (float_divide, lens grid, pixel classification) are pipeline

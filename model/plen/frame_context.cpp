@@ -173,16 +173,20 @@ std::uint64_t frame_context::census_word_of(int x, int y) const {
 
 void frame_context::verify_census_readback(std::uint64_t addr, const std::uint8_t* data, std::uint64_t bytes) {
     const auto word_bytes = static_cast<std::uint64_t>(census_code_bytes());
-    const std::uint64_t first = (addr - census_addr) / word_bytes;
-    for (std::uint64_t w = 0; w < bytes / word_bytes; ++w) {
-        const std::uint64_t index = first + w;
-        const auto slice = static_cast<int>(index / static_cast<std::uint64_t>(slice_length()));
-        const auto position = static_cast<int>(index % static_cast<std::uint64_t>(slice_length()));
+    const std::uint64_t words_in_scratch = static_cast<std::uint64_t>(slice_count()) * static_cast<std::uint64_t>(slice_length());
+    // A read that starts inside a word, or ends inside one, holds no word where it lies: it counts
+    // as many differing words as it has bytes for, as does every word outside the scratch.
+    const bool aligned = addr >= census_addr && (addr - census_addr) % word_bytes == 0 && bytes % word_bytes == 0;
+    const std::uint64_t words = (bytes + word_bytes - 1) / word_bytes;
+    for (std::uint64_t w = 0; w < words; ++w) {
         ++census_readback.words_checked;
-        if (addr < census_addr || slice >= slice_count()) {   // not a word of the scratch
+        const std::uint64_t index = aligned ? (addr - census_addr) / word_bytes + w : words_in_scratch;
+        if (index >= words_in_scratch) {
             ++census_readback.words_differing;
             continue;
         }
+        const auto slice = static_cast<int>(index / static_cast<std::uint64_t>(slice_length()));
+        const auto position = static_cast<int>(index % static_cast<std::uint64_t>(slice_length()));
         const std::size_t p = pixel_of(slice, position);
         std::uint64_t word = 0;   // little endian, as written
         for (std::uint64_t b = 0; b < word_bytes; ++b) word |= static_cast<std::uint64_t>(data[w * word_bytes + b]) << (8 * b);

@@ -313,7 +313,9 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     const hls::HlsToolDefaults tool = hls::hls_defaults_from_config(c);
     // A pipelined float core keeps its logic delay: at another PL clock it has proportionally more
     // (or fewer) stages, at least one.
-    const double clock_ratio = tool.hamming.clock_mhz / c.get_mhz(s + "reference_clock_mhz");
+    // The reference is a PL clock the cores could have been built for: 1 MHz to clock.pl_clock_max_mhz.
+    const double clock_ratio =
+        tool.hamming.clock_mhz / c.get_mhz(s + "reference_clock_mhz", config::Range<double>(1.0, c.get_mhz("clock.pl_clock_max_mhz")));
     auto core_cycles = [&](const char* key) {
         const int at_reference = cycles(key);
         return at_reference == 0 ? 0 : std::max(1, static_cast<int>(std::ceil(at_reference * clock_ratio - 1e-9)));

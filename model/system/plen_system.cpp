@@ -429,7 +429,20 @@ std::vector<std::string> partial_output_files(const std::string& vcd_path, const
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
                         const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit,
                         const trace::growth_warning& trace_tx_growth, const std::vector<std::string>& vcd_signals) {
-    if (!in.functional_cache_dir.empty()) prepare_functional_cache_dir(in.functional_cache_dir);
+    // The cache directory is made (or refused) before the simulation, not after minutes of it; one
+    // this run made is removed again if the run fails before storing anything in it.
+    struct remove_if_made_and_empty {
+        std::string dir;
+        ~remove_if_made_and_empty() {
+            std::error_code ec;   // a destructor must not throw
+            if (!dir.empty() && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+        }
+    } made_cache_dir;
+    if (!in.functional_cache_dir.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::exists(in.functional_cache_dir, ec)) made_cache_dir.dir = in.functional_cache_dir;
+        prepare_functional_cache_dir(in.functional_cache_dir);
+    }
     const std::unique_ptr<elaborated_system> elaborated = elaborate_checked(cfg, in);
     const plen::PlenDesign& design = elaborated->design;
     plen_system& top = *elaborated->top;

@@ -265,6 +265,15 @@ TEST_CASE("The VCD holds only the signals the --vcd-signals patterns match, and 
     CHECK(report_of(s.tmp / "some")["execution_cycles"] == report_of(s.tmp / "all")["execution_cycles"]);
 }
 
+TEST_CASE("A --vcd-signals word is one list: spaces after its commas are dropped and a design file after it is the design", "[cli][run][vcd]") {
+    const Small s("vcd_signals_word");
+    const std::string design = quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals '*.stalled, *.ap_done' " +
+                                   design + " --out " + quoted(s.tmp / "out"))
+                .status == 0);
+    CHECK(vcd_signal_names(read_file(s.tmp / "w.vcd")) == std::vector<std::string>{"ap_done", "stalled", "stalled", "stalled"});
+}
+
 TEST_CASE("A --vcd-signals pattern that matches no signal is refused before the run, naming the signals' scopes", "[cli][run][vcd]") {
     const Small s("vcd_signals_typo");
     const std::string err = refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.*,plen.bussy'");
@@ -306,6 +315,16 @@ TEST_CASE("A trace path that is one of the run's own outputs is refused before t
                                           quoted(s.tmp / "out/report.json"));
     CHECK(r.status == 2);
     CHECK(r.err.find("is the run's own report.json") != std::string::npos);
+}
+
+TEST_CASE("A refused run leaves no functional cache directory it made, and keeps one that was there", "[cli][run][cache]") {
+    const Small s("cache_refused");
+    // buffer_slices 7 is no multiple of the final design's 23-slice banks: refused at elaboration
+    refused_run(s, "--functional-cache " + quoted(s.tmp / "made") + " --set plen_module.best_match.buffer_slices=7");
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "made"));
+    std::filesystem::create_directories(s.tmp / "kept");
+    refused_run(s, "--functional-cache " + quoted(s.tmp / "kept") + " --set plen_module.best_match.buffer_slices=7");
+    CHECK(std::filesystem::is_directory(s.tmp / "kept"));
 }
 
 TEST_CASE("A functional cache path that is a file is an input error", "[cli][run][cache]") {

@@ -82,6 +82,14 @@ TEST_CASE("platform: at a PL clock in between, a float core's stages round up: t
     CHECK(plensim::plen::operator_latencies_from_config(cfg).float_divide_cycles == 21);
 }
 
+TEST_CASE("platform: the float cores' reference clock is a PL clock the device can run, 1 to 775 MHz", "[config]") {
+    // A reference of 1e-7 MHz would scale the divider's 16 stages past an int's range
+    Config cfg = Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    cfg.set_assignment("hls_operators.reference_clock_mhz=1e-7");
+    CHECK_THROWS_WITH(plensim::plen::operator_latencies_from_config(cfg),
+                      "<command line>: key 'hls_operators.reference_clock_mhz': expected a number in [1, 775], got '1e-7'");
+}
+
 TEST_CASE("platform: an m_axi latency beyond 1024 cycles is an error, not cut to 32 bits", "[config]") {
     // 2^32 used to wrap to 0 in the schedule's int cycles
     Config cfg = Config::load(kPlatformFile);

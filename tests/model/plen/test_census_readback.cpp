@@ -13,25 +13,30 @@ using namespace plensim::plen;
 
 namespace {
 
-// A 61 x 13 frame, scanned row by row, with its census scratch at 0x1000 and a distinct code per
-// pixel (the pixel's index), as the census stage leaves it.
+// A 61 x 13 frame with its census scratch at 0x1000 and a distinct code per pixel (the pixel's
+// index), as the census stage leaves it; row by row unless the design says otherwise.
 struct scratch_frame {
-    frame_context f{PlenDesign{}, OperatorLatencies{}, test::hex_calibration(), 61, 13};
-    scratch_frame() {
+    frame_context f;
+    explicit scratch_frame(const PlenDesign& design = {}) : f{design, OperatorLatencies{}, test::hex_calibration(), 61, 13} {
         f.geometry = compute_mla_geometry(f.lattice, f.calibration, f.width, f.height);
         f.census = Plane<CensusCode>(f.width, f.height);
         for (std::size_t p = 0; p < f.census.size(); ++p) f.census.data[p] = static_cast<CensusCode>(p);
         f.census_addr = 0x1000;
     }
-    // Row y's words as the census stage writes them to DDR: little endian, one after another.
-    [[nodiscard]] std::vector<std::uint8_t> row_bytes(int y) const {
+    // The `count` words from position `position` of slice `slice` on, as the census stage writes them
+    // to DDR: slice-major, little endian, one after another (across the slice's end into the next).
+    [[nodiscard]] std::vector<std::uint8_t> words_from(int slice, int position, int count) const {
         const int word_bytes = f.census_code_bytes();
-        std::vector<std::uint8_t> bytes(static_cast<std::size_t>(f.width * word_bytes));
-        for (int x = 0; x < f.width; ++x)
-            for (int b = 0; b < word_bytes; ++b)
-                bytes[static_cast<std::size_t>(x * word_bytes + b)] = static_cast<std::uint8_t>(f.census_word_of(x, y) >> (8 * b));
+        std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count * word_bytes));
+        for (int k = 0; k < count; ++k) {
+            const int index = slice * f.slice_length() + position + k;
+            const std::size_t p = f.pixel_of(index / f.slice_length(), index % f.slice_length());
+            const std::uint64_t word = f.census_word_of(static_cast<int>(p % 61), static_cast<int>(p / 61));
+            for (int b = 0; b < word_bytes; ++b) bytes[static_cast<std::size_t>(k * word_bytes + b)] = static_cast<std::uint8_t>(word >> (8 * b));
+        }
         return bytes;
     }
+    [[nodiscard]] std::vector<std::uint8_t> row_bytes(int y) const { return words_from(y, 0, f.width); }
 };
 
 }  // namespace
@@ -77,4 +82,26 @@ TEST_CASE("The census word of a pixel holds its code and, above the code's 24 bi
     const std::uint64_t word = s.f.census_word_of(30, 6);
     CHECK((word & 0xFFFFFFu) == 6u * 61u + 30u);
     CHECK(word >> 24 == pixel_label(s.f.geometry, 30, 6));
+}
+
+TEST_CASE("A column scan's words of 8 bytes (7 x 7 census) read across a column's end are checked against their pixels", "[census_readback]") {
+    PlenDesign d;
+    d.scan = ScanOrder::column_major;
+    d.algorithm.census_window = 7;   // 48 code bits + 8 label bits: 8-byte words
+    scratch_frame s(d);
+    REQUIRE(s.f.census_code_bytes() == 8);
+    // Column 4's last 3 words (y 10..12) and column 5's first 2 (y 0, 1), in one read
+    const std::vector<std::uint8_t> run = s.words_from(4, 10, 5);
+    s.f.verify_census_readback(s.f.census_word_addr(4, 10), run.data(), run.size());
+    CHECK(s.f.census_readback.words_checked == 5);
+    CHECK(s.f.census_readback.words_differing == 0);
+}
+
+TEST_CASE("A read that starts inside a census word holds no word of the scratch: its 8 bytes are 2 differing words", "[census_readback]") {
+    scratch_frame s;
+    const std::vector<std::uint8_t> row = s.row_bytes(2);
+    // 8 bytes from 2 bytes into pixel (3, 2)'s word: as many words of 4 bytes as it holds bytes for
+    s.f.verify_census_readback(s.f.census_word_addr(3, 2) + 2, row.data(), 8);
+    CHECK(s.f.census_readback.words_checked == 2);
+    CHECK(s.f.census_readback.words_differing == 2);
 }
