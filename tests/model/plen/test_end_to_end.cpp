@@ -753,11 +753,21 @@ TEST_CASE("The circular buffer's sizes do not matter when the census codes are n
     CHECK(out.golden_equal);
 }
 
-TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error naming the file and line of the buffer", "[end_to_end][config]") {
-    // 92 x 128 census codes in 92 x 64 banks: 5888 banks of at least one RAMB18 each
+TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error naming where their keys were changed: the command line", "[end_to_end][config]") {
+    // 92 x 128 census codes in 92 x 64 banks: 5888 banks of at least one RAMB18 each. The factors set
+    // on the command line made it too large, not final.yaml's buffer_slices: auto.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
                                          "plen_module.best_match.buffer_partition_positions_factor=64"}),
-                      Catch::Matchers::Contains("final.yaml:") && Catch::Matchers::Contains("1824"));   // buffer_slices: auto
+                      Catch::Matchers::StartsWith("<command line>: the design's buffers need 11785 BRAM_18K") &&
+                          Catch::Matchers::Contains("the device has 1824"));
+}
+
+TEST_CASE("Buffers that do not fit with the design's own keys are an error naming the design file's line of the buffer", "[end_to_end][config]") {
+    // r5_default at 128 x 12288 (the case below): no census-buffer key is set on the command line, so
+    // the error names the design file's own buffer key, final.yaml:9 (buffer_slices: auto), rather
+    // than the banks that 08_memory_opt.yaml, which it includes, sets.
+    CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false"}, 128, 12288),
+                      Catch::Matchers::Contains("/configs/designs/final.yaml:9: the design's buffers need"));
 }
 
 TEST_CASE("A census buffer too large for the device is an error that says how its banks add up and what shrinks them", "[end_to_end][config]") {
