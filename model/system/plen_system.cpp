@@ -573,6 +573,17 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                    {"census", stage_json(f.census_stats, f.clock)},
                    {"best_match", stage_json(f.best_match_stats, f.clock)},
                    {"depth_evaluation", stage_json(f.depth_stats, f.clock)}};
+    {
+        // The bottleneck: the stage that spends the most of the frame computing or waiting for memory
+        // data, never for its input or for room in its output (the others wait on it).
+        const plen::stage_stats* bottleneck = &f.preprocessing_stats;
+        for (const plen::stage_stats* st : {&f.census_stats, &f.best_match_stats, &f.depth_stats})
+            if (st->busy_cycles + st->stall_cycles > bottleneck->busy_cycles + bottleneck->stall_cycles) bottleneck = st;
+        const double frame = active_cycles > 0 ? static_cast<double>(active_cycles) : 1.0;
+        r["bottleneck"] = {{"stage", bottleneck->name},
+                           {"busy_fraction", static_cast<double>(bottleneck->busy_cycles) / frame},
+                           {"stall_fraction", static_cast<double>(bottleneck->stall_cycles) / frame}};
+    }
     if (f.schedule.candidate_trip_spans_target && !design.worst_case_trip_counts) {
         r["stages"]["best_match"]["candidate_loops_run"] = f.candidate_spans.loops_run;
         r["stages"]["best_match"]["candidate_iterations_run"] = f.candidate_spans.iterations_run;
@@ -678,19 +689,27 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     t << line;
     std::snprintf(line, sizeof line, "DSP48E2           %d of %u\n", dsp.total(), dsp_available);
     t << line;
-    std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles (worst-case trips, fixed memory latency)\n",
-                  static_cast<long long>(r["hls_estimate_cycles"].get<std::int64_t>()));
+    std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles = %.3f ms (worst-case trips, fixed memory latency)\n",
+                  static_cast<long long>(r["hls_estimate_cycles"].get<std::int64_t>()),
+                  r["hls_estimate_cycles"].get<double>() / (design.clock_mhz * 1e3));
     t << line;
     std::snprintf(line, sizeof line, "power             %.2f W (first-order model), %.2f fps/W\n",
                   r["power"]["total_w"].get<double>(), r["power"]["fps_per_w"].get<double>());
     t << line;
-    t << "stage               busy      stall    blocked       idle   achieved II   transactions\n";
+    t << "stage (PL cycles)    busy      stall    blocked       idle   achieved II   transactions\n";
     for (const plen::stage_stats* s : {&f.preprocessing_stats, &f.census_stats, &f.best_match_stats, &f.depth_stats}) {
         std::snprintf(line, sizeof line, "%-16s %10llu %10llu %10llu %10llu %12.3f %14llu\n", s->name.c_str(),
                       static_cast<unsigned long long>(s->busy_cycles), static_cast<unsigned long long>(s->stall_cycles),
                       static_cast<unsigned long long>(s->blocked_cycles), static_cast<unsigned long long>(s->idle_cycles),
                       s->achieved_ii(),
                       static_cast<unsigned long long>(s->transactions));
+        t << line;
+    }
+    {
+        const nlohmann::json& b = r["bottleneck"];
+        std::snprintf(line, sizeof line, "bottleneck        %s: busy %.1f %%, stalled on memory %.1f %% of the accelerator's %llu cycles\n",
+                      b["stage"].get<std::string>().c_str(), 100.0 * b["busy_fraction"].get<double>(),
+                      100.0 * b["stall_fraction"].get<double>(), static_cast<unsigned long long>(active_cycles));
         t << line;
     }
     t << sch.describe();

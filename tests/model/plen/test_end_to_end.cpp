@@ -448,6 +448,24 @@ TEST_CASE("With the census codes in DDR the census stage is never blocked", "[en
     CHECK(out.report["stages"]["census"]["blocked_cycles"].get<std::uint64_t>() == 0);
 }
 
+TEST_CASE("The report names the bottleneck: the stage busiest or stalled longest, as fractions of the accelerator's cycles", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml");
+    // The final design's census stage is blocked behind the best-match stage, which computes for
+    // nearly the whole frame (docs/plen-module.md, "Busy, stall, blocked, idle")
+    const nlohmann::json& b = out.report["bottleneck"];
+    CHECK(b["stage"] == "best_match");
+    const nlohmann::json& bm = out.report["stages"]["best_match"];
+    const double frame = out.report["accelerator_cycles"].get<double>();
+    CHECK(b["busy_fraction"].get<double>() == Approx(bm["busy_cycles"].get<double>() / frame));
+    CHECK(b["stall_fraction"].get<double>() == Approx(bm["stall_cycles"].get<double>() / frame));
+    CHECK(b["busy_fraction"].get<double>() > 0.9);
+    for (const char* other : {"preprocessing", "census", "depth_evaluation"}) {
+        const nlohmann::json& st = out.report["stages"][other];
+        CHECK(st["busy_cycles"].get<double>() + st["stall_cycles"].get<double>() <
+              bm["busy_cycles"].get<double>() + bm["stall_cycles"].get<double>());
+    }
+}
+
 TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml");
     for (const char* k : {"execution_time_ms", "execution_cycles", "fps", "bram18k", "stages", "ddr", "hp_ports"})
