@@ -67,6 +67,21 @@ std::string check_table(const nlohmann::json& r) {
         t += line;
     }
     t += "validity          " + r["validity_lut"].get<std::string>() + "\n";
+    {
+        const nlohmann::json& m = r["memory"];
+        std::string ports;
+        for (const nlohmann::json& p : m["image_hp_ports"]) ports += (ports.empty() ? "HP" : ", HP") + std::to_string(p.get<int>());
+        std::snprintf(line, sizeof line,
+                      "memory            %s scan, census codes in %s; image %s from %s, output on HP%d; m_axi %d B wide, "
+                      "bursts of %d beats, %d outstanding\n",
+                      m["scan_order"].get<std::string>() == "row_major" ? "row" : "column", m["census_storage"].get<std::string>().c_str(),
+                      m["image_layout"].get<std::string>() == "row_major"
+                          ? "row by row"
+                          : ("in blocks of " + std::to_string(m["block_columns"].get<int>()) + " columns").c_str(),
+                      ports.c_str(), m["output_hp_port"].get<int>(), m["data_width_bytes"].get<int>(), m["max_burst_beats"].get<int>(),
+                      m["max_outstanding"].get<int>());
+        t += line;
+    }
     const auto estimate = r["hls_estimate_cycles"].get<std::int64_t>();
     std::snprintf(line, sizeof line, "HLS-style estimate %lld cycles = %.3f ms at %.6g MHz (worst-case trips, fixed memory latency)\n",
                   static_cast<long long>(estimate), static_cast<double>(estimate) / (r["clock_mhz"].get<double>() * 1e3),

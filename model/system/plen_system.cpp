@@ -329,6 +329,19 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     r["validity_lut"] = f.design.best_match.validity_lut_in_bram ? "bram"
                         : f.design.best_match.census_storage == plen::CensusStorage::ddr ? "ddr"
                                                                                          : "with_census_codes";
+    // The memory interface as the design resolves it (the knobs a file or --set may have changed).
+    const plen::MemoryDesign& mem = f.design.memory;
+    r["memory"] = {{"scan_order", f.row_major() ? "row_major" : "column_major"},
+                   {"census_storage", f.design.best_match.census_storage == plen::CensusStorage::ddr          ? "ddr"
+                                      : f.design.best_match.census_storage == plen::CensusStorage::lens_buffer ? "lens_buffer"
+                                                                                                               : "bram"},
+                   {"image_hp_ports", mem.image_hp_ports},
+                   {"output_hp_port", mem.output_hp_port},
+                   {"image_layout", mem.image_layout == plen::ImageLayout::column_blocks ? "column_blocks" : "row_major"},
+                   {"block_columns", mem.block_columns},
+                   {"data_width_bytes", mem.data_width_bytes},
+                   {"max_burst_beats", mem.max_burst_beats},
+                   {"max_outstanding", mem.max_outstanding}};
     r["dsp48e2"] = dsp.total();
     r["dsp48e2_available"] = sys.dsp48e2_available;
     r["dsp48e2_stages"] = {{"lens_grid", dsp.lens_grid},

@@ -31,6 +31,22 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     CHECK(std::filesystem::is_empty(work));   // nothing written
 }
 
+TEST_CASE("plensim check prints the memory interface the design resolves to, a --set override included", "[cli][check]") {
+    const test::TempDir tmp("check_memory", "plensim_check_");
+    // The final design (08_memory_opt.yaml): column scan, codes in the BRAM buffer, the image in
+    // blocks of 32 columns through HP0 and HP3 (Fig. 15b); m_axi at the UG1399 defaults but for
+    // the 4 outstanding set here.
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.memory.max_outstanding=4");
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("memory            column scan, census codes in bram; image in blocks of 32 columns from HP0, HP3, "
+                     "output on HP0; m_axi 16 B wide, bursts of 16 beats, 4 outstanding\n") != std::string::npos);
+    const test::RunResult j = run_plensim(tmp, "check --set plen_module.memory.max_outstanding=4 --json");
+    REQUIRE(j.status == 0);
+    const nlohmann::json memory = nlohmann::json::parse(j.out)["memory"];
+    CHECK(memory["max_outstanding"] == 4);
+    CHECK(memory["image_hp_ports"] == nlohmann::json::array({0, 3}));
+}
+
 TEST_CASE("plensim check --json gives the figures a run reports, with the same values", "[cli][check]") {
     const test::TempDir tmp("check_json", "plensim_check_");
     const std::string design = std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml";
