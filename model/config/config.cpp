@@ -143,8 +143,15 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     if (!in || special) {
         // A directory opens as an empty stream (it would read as a file with no keys), and a device
         // or FIFO such as /dev/zero may never end.
+        const bool missing = !std::filesystem::exists(path, ec);
+        // An include names its file relative to the including file's directory, not the working one.
+        const std::string where = included_from.file.empty() || !missing
+                                      ? ""
+                                      : " (an include is relative to the file that includes it: " +
+                                            std::filesystem::absolute(path, ec).lexically_normal().string() + ")";
         const std::string msg = std::filesystem::is_directory(path, ec) ? "'" + file + "' is a directory, not a config file"
                                 : special ? "'" + file + "' is not a regular file (a device or FIFO), not a config file"
+                                : missing ? "cannot open '" + file + "': no such file" + where
                                           : "cannot open '" + file + "'";
         throw InputError(included_from.file.empty() ? msg
                                                     : located(included_from.file, included_from.line, msg));

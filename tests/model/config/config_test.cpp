@@ -96,6 +96,14 @@ TEST_CASE("config: missing include names the including file and line", "[config]
     CHECK_THAT(error_of([&] { Config::load(top); }), Catch::StartsWith(top.string() + ":3: cannot open"));
 }
 
+TEST_CASE("config: a missing include says where it was looked for: beside the including file", "[config]") {
+    TempDir dir;
+    const fs::path top = dir.write("top.yaml", "include: final.yaml\n");
+    CHECK(error_of([&] { Config::load(top); }) ==
+          top.string() + ":1: cannot open '" + (dir.path() / "final.yaml").string() +
+              "': no such file (an include is relative to the file that includes it: " + (dir.path() / "final.yaml").string() + ")");
+}
+
 TEST_CASE("config: unknown key error names file and line", "[config]") {
     TempDir dir;
     const fs::path file = dir.write("cfg.yaml",
