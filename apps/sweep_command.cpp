@@ -602,7 +602,15 @@ void register_sweep_command(CLI::App& app, int& status) {
     cmd->add_flag("--prune-points", o->prune_points,
                   "delete DIR/points/<id> of points that ran (ok or rejected) once their row is written");
     cmd->add_flag("--dry-run", o->dry_run, "list the points (index, point_id, assignments; '# fails: ...' after one whose design is refused) and exit");
-    cmd->callback([o, cmd, &status] {
+    // A point's overrides belong to the sweep file, where resume and merge see them; a --set here
+    // would change every point behind their ids.
+    auto refused_set = std::make_shared<std::vector<std::string>>();
+    cmd->add_option("--set", *refused_set, "not taken: put an override under `set:` in the sweep file (every point) or make it an axis")
+        ->group("");   // not listed in --help
+    cmd->callback([o, cmd, refused_set, &status] {
+        if (!refused_set->empty())
+            throw InputError("sweep: --set " + refused_set->front() +
+                             ": a sweep takes its overrides from the sweep file: put it under `set:` (every point) or make it an axis");
         if (!o->dry_run && o->out_dir.empty()) throw CLI::RequiredError("--out");
         status = run_sweep(*o, cmd);
     });

@@ -240,6 +240,45 @@ void collect_unused(const Node& node, const std::string& path, std::vector<const
         collect_unused(node.children[i], join(path, node.keys[i]), nodes, keys);
 }
 
+// The keys of the leaves the model read.
+void collect_used(const Node& node, const std::string& path, std::vector<std::string>& keys) {
+    if (!node.is_map) {
+        if (node.used) keys.push_back(path);
+        return;
+    }
+    for (std::size_t i = 0; i < node.keys.size(); ++i) collect_used(node.children[i], join(path, node.keys[i]), keys);
+}
+
+// Levenshtein distance: single-character insertions, deletions and substitutions.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// A key the model reads that `unknown` was most likely meant to be: one it is the end of (a missing
+// section prefix, `memory.max_outstanding`), else the nearest in spelling within a typo or two.
+std::string likely_meant(const std::string& unknown, const std::vector<std::string>& known) {
+    for (const std::string& k : known)
+        if (k.size() > unknown.size() && k.compare(k.size() - unknown.size(), unknown.size(), unknown) == 0 &&
+            k[k.size() - unknown.size() - 1] == '.')
+            return k;
+    std::string best;
+    std::size_t best_distance = 2 + unknown.size() / 20 + 1;   // within 2 edits (a few more for long keys)
+    for (const std::string& k : known)
+        if (const std::size_t d = edit_distance(unknown, k); d < best_distance) best = k, best_distance = d;
+    return best;
+}
+
 std::string got_text(const Node& node) {
     if (node.is_map) return "a section";
     if (node.value().IsSequence()) return "a list";
@@ -554,7 +593,12 @@ void Config::check_all_used() const {
     std::vector<std::string> keys;
     collect_unused(*root_, "", nodes, keys);
     if (nodes.empty()) return;
-    std::string msg = "unknown key '" + keys.front() + "' (not read by the model; misspelled?)";
+    std::vector<std::string> known;
+    collect_used(*root_, "", known);
+    for (const auto& [key, value] : defaults_used_) known.push_back(key);
+    const std::string meant = likely_meant(keys.front(), known);
+    std::string msg = "unknown key '" + keys.front() + "' (not read by the model; " +
+                      (meant.empty() ? std::string("misspelled?") : "did you mean '" + meant + "'?") + ")";
     if (keys.size() > 1) msg += " and " + std::to_string(keys.size() - 1) + " more";
     throw LocatedInputError(located(nodes.front()->origin.file, nodes.front()->origin.line, msg));
 }

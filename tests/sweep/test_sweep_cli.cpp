@@ -565,3 +565,13 @@ TEST_CASE("sweep cli: merge does not write over another sweep's directory", "[sw
     CHECK(r.err.find("--out holds another sweep's results") != std::string::npos);
     CHECK(read_file(d / "victim/results.jsonl") == victim_rows);
 }
+
+TEST_CASE("sweep cli: --set is refused with where an override of every point goes, nothing written", "[sweep]") {
+    const TempDir d("set_refused");
+    const std::string sweep = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 16]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " --set plen_module.memory.max_burst_beats=8");
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: sweep: --set plen_module.memory.max_burst_beats=8: a sweep takes its overrides from the sweep "
+                   "file: put it under `set:` (every point) or make it an axis\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}

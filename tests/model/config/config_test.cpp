@@ -113,7 +113,37 @@ TEST_CASE("config: unknown key error names file and line", "[config]") {
     const Config cfg = Config::load(file);
     CHECK(cfg.get<int>("ddr4_controller.cl_cycles") == 15);
     CHECK(error_of([&] { cfg.check_all_used(); }) ==
-          file.string() + ":3: unknown key 'ddr4_controller.cl_cylces' (not read by the model; misspelled?)");
+          file.string() + ":3: unknown key 'ddr4_controller.cl_cylces' (not read by the model; did you mean 'ddr4_controller.cl_cycles'?)");
+}
+
+TEST_CASE("config: an unknown key that ends a key the model reads is told its missing section", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "plen_module:\n  memory:\n    max_outstanding: 4\n");
+    Config cfg = Config::load(file);
+    cfg.set_assignment("memory.max_outstanding=2");
+    CHECK(cfg.get_or<int>("plen_module.memory.max_outstanding", 16) == 4);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          "<command line>: unknown key 'memory.max_outstanding' (not read by the model; did you mean "
+          "'plen_module.memory.max_outstanding'?)");
+}
+
+TEST_CASE("config: an unknown key is matched against the keys read with a default too, within two edits", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "a:\n  chanel_depth: 4\n  zzz: 1\n");
+    const Config cfg = Config::load(file);
+    CHECK(cfg.get_or<int>("a.channel_depth", 2) == 2);   // absent: the default, but a key the model reads
+    CHECK(cfg.get<int>("a.zzz") == 1);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          file.string() + ":2: unknown key 'a.chanel_depth' (not read by the model; did you mean 'a.channel_depth'?)");
+}
+
+TEST_CASE("config: an unknown key far from every key read is only called unknown", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "a:\n  b: 1\n  something_else: 2\n");
+    const Config cfg = Config::load(file);
+    CHECK(cfg.get<int>("a.b") == 1);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          file.string() + ":3: unknown key 'a.something_else' (not read by the model; misspelled?)");
 }
 
 TEST_CASE("config: check_all_used passes when everything was read", "[config]") {
