@@ -395,6 +395,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         progress.point_done(p.point.id + " " + status + (error.empty() ? "" : ": " + error));
     };
 
+    bool first_report_checked = false;
     auto finish = [&](Running& r) {
         Pending& p = r.p;
         const double wall = r.child.elapsed_s();
@@ -411,6 +412,25 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         if (report.is_discarded() || !report.is_object()) {
             record(p, "failed", "exit status 0 but no readable report.json", wall);
             return;
+        }
+        // A metric or constraint the first report lacks is most likely misspelt: said now, with the
+        // report's keys like it, not after the last point (other designs' reports may still have it).
+        if (!first_report_checked) {
+            first_report_checked = true;
+            auto missing = [&](const std::string& what, const std::string& metric) {
+                if (sweep::find_metric(report, metric)) return;
+                std::string like;
+                for (const std::string& k : sweep::metrics_like(report, metric)) like += (like.empty() ? "" : ", ") + k;
+                std::fprintf(stderr, "sweep: %smetric '%s' is not in point %zu's report.json (%s)\n", what.c_str(), metric.c_str(),
+                             p.point.index, like.empty() ? "misspelt?" : ("its keys like it: " + like).c_str());
+            };
+            std::vector<std::string> constrained;
+            for (const sweep::Constraint& c : spec.constraints) {
+                missing("constraint '" + c.text + "': ", c.metric);
+                constrained.push_back(c.metric);
+            }
+            for (const std::string& m : spec.metrics)
+                if (std::find(constrained.begin(), constrained.end(), m) == constrained.end()) missing("", m);
         }
         for (const std::string& m : spec.metrics)
             if (const nlohmann::json* v = sweep::find_metric(report, m)) p.row[m] = *v;

@@ -241,6 +241,45 @@ const nlohmann::json* find_metric(const nlohmann::json& report, const std::strin
     }
 }
 
+namespace {
+void collect_number_paths(const nlohmann::json& node, const std::string& path, std::vector<std::string>& out) {
+    if (node.is_object()) {
+        for (const auto& [key, value] : node.items()) collect_number_paths(value, path.empty() ? key : path + "." + key, out);
+    } else if (node.is_number() || node.is_boolean()) {
+        out.push_back(path);
+    }
+}
+
+std::vector<std::string> words_of(const std::string& text) {
+    std::vector<std::string> words;
+    std::string word;
+    for (const char c : text + ".") {
+        if (c == '.' || c == '_') {
+            if (word.size() >= 2) words.push_back(word);
+            word.clear();
+        } else {
+            word += c;
+        }
+    }
+    return words;
+}
+}  // namespace
+
+std::vector<std::string> metrics_like(const nlohmann::json& report, const std::string& metric, std::size_t most) {
+    std::vector<std::string> paths, like;
+    collect_number_paths(report, "", paths);
+    const std::vector<std::string> words = words_of(metric);
+    for (const std::string& p : paths)
+        for (const std::string& w : words)
+            if (p.find(w) != std::string::npos) {
+                like.push_back(p);
+                break;
+            }
+    std::stable_sort(like.begin(), like.end(), [](const std::string& a, const std::string& b) { return a.size() < b.size(); });
+    if (like.size() > most) like.resize(most);
+    return like;
+}
+
 std::string violated_constraint(const std::vector<Constraint>& constraints, const nlohmann::json& report) {
     for (const Constraint& c : constraints) {
         const nlohmann::json* v = find_metric(report, c.metric);

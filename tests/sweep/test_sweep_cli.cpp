@@ -575,3 +575,15 @@ TEST_CASE("sweep cli: --set is refused with where an override of every point goe
                    "file: put it under `set:` (every point) or make it an axis\n");
     CHECK_FALSE(fs::exists(d / "out"));
 }
+
+TEST_CASE("sweep cli: a metric or constraint the first report lacks is named at once, with the report's keys like it", "[sweep]") {
+    const TempDir d("metric_misspelt");
+    const std::string sweep = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4]\n"
+                                             "constraints:\n  - bram <= 1500\nmetrics: [power_w]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " -j 1");
+    CHECK(r.status == 0);   // the point ran; its row is rejected by the constraint it cannot evaluate
+    CHECK(r.err.find("sweep: constraint 'bram <= 1500': metric 'bram' is not in point 0's report.json (its keys like it: "
+                     "bram18k, bram18k_available,") != std::string::npos);
+    CHECK(r.err.find("sweep: metric 'power_w' is not in point 0's report.json (its keys like it: power.ps_w, power.total_w,") !=
+          std::string::npos);
+}
