@@ -95,7 +95,8 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
             throw InputError(located(o.truth_path, 0, "ground truth is " + std::to_string(truth.width) + "x" +
                                                          std::to_string(truth.height) + ", image is " +
                                                          std::to_string(f.image.width) + "x" +
-                                                         std::to_string(f.image.height)));
+                                                         std::to_string(f.image.height) +
+                                                         (o.image_path.empty() ? " (the embedded scene: no --image was given)" : "")));
         f.truth = std::move(truth);
         f.description["truth"] = o.truth_path;
     }

@@ -382,7 +382,11 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
             if (!(*target > 0.0))
                 throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': must be > 0"));
         }
-        if (!known) throw InputError(located(path, kv.first.Mark().line + 1, "unknown key '" + key + "'"));
+        if (!known) {
+            std::string accepted;
+            for (const auto& [name, target] : keys) accepted += (accepted.empty() ? "" : ", ") + std::string(name);
+            throw InputError(located(path, kv.first.Mark().line + 1, "unknown key '" + key + "' (a camera file holds " + accepted + ")"));
+        }
     }
     for (const auto& [name, target] : keys)
         if (*target <= 0.0) throw InputError(located(path, 0, std::string("missing key '") + name + "'"));

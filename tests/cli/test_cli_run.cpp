@@ -317,6 +317,16 @@ TEST_CASE("A trace path that is one of the run's own outputs is refused before t
     CHECK(r.err.find("is the run's own report.json") != std::string::npos);
 }
 
+TEST_CASE("A ground truth given without --image is checked against the embedded scene, and the error says so", "[cli][run]") {
+    const Small s("truth_without_image");
+    // The small scene's 160 x 128 truth against the embedded 512 x 512 R5-like frame
+    const auto r = run_plensim(s.tmp, "run --truth " + quoted(s.tmp / "scene/truth.pfm") + " --out " + quoted(s.tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (s.tmp / "scene/truth.pfm") +
+                       ": ground truth is 160x128, image is 512x512 (the embedded scene: no --image was given)\n");
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
 TEST_CASE("A refused run leaves no functional cache directory it made, and keeps one that was there", "[cli][run][cache]") {
     const Small s("cache_refused");
     // buffer_slices 7 is no multiple of the final design's 23-slice banks: refused at elaboration

@@ -270,3 +270,11 @@ TEST_CASE("A big-endian PFM (positive scale) reads the same samples as its littl
     CHECK(m.at(0, 0) == 1.5f);
     CHECK(m.at(1, 0) == -2.0f);
 }
+
+TEST_CASE("A camera constants file with a key it does not hold names the three it does", "[image_io]") {
+    const TempDir dir("camera_unknown_key");
+    const std::string path = (dir.path / "camera.yaml").string();
+    std::ofstream(path) << "focal_length_mm: 100\nname: r5\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path),
+                      path + ":2: unknown key 'name' (a camera file holds focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm)");
+}
