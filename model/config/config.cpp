@@ -144,14 +144,9 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
         // A directory opens as an empty stream (it would read as a file with no keys), and a device
         // or FIFO such as /dev/zero may never end.
         const bool missing = !std::filesystem::exists(path, ec);
-        // An include names its file relative to the including file's directory, not the working one.
-        const std::string where = included_from.file.empty() || !missing
-                                      ? ""
-                                      : " (an include is relative to the file that includes it: " +
-                                            std::filesystem::absolute(path, ec).lexically_normal().string() + ")";
         const std::string msg = std::filesystem::is_directory(path, ec) ? "'" + file + "' is a directory, not a config file"
                                 : special ? "'" + file + "' is not a regular file (a device or FIFO), not a config file"
-                                : missing ? "cannot open '" + file + "': no such file" + where
+                                : missing ? "cannot open '" + file + "': no such file"
                                           : "cannot open '" + file + "'";
         throw InputError(included_from.file.empty() ? msg
                                                     : located(included_from.file, included_from.line, msg));
@@ -192,6 +187,12 @@ Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::
             if (!entry.IsScalar())
                 throw LocatedInputError(located(file, line_of(entry), "include: expected a path"));
             const std::filesystem::path target = std::filesystem::path(file).parent_path() / entry.Scalar();
+            // A relative include names its file beside the including file, not in the working directory.
+            std::error_code ec;
+            if (std::filesystem::path(entry.Scalar()).is_relative() && !std::filesystem::exists(target, ec))
+                throw LocatedInputError(located(file, line_of(entry), "cannot open '" + entry.Scalar() +
+                                                                          "': no such file (an include is relative to the file that includes it: " +
+                                                                          std::filesystem::absolute(target, ec).lexically_normal().string() + ")"));
             merge(result, load_file(target, {file, line_of(entry)}, chain), "");
         }
     }

@@ -156,19 +156,20 @@ struct elaborated_system {
     plen::DspUse dsp;                                        // the data path's
 };
 
-// Of the keys that size one buffer, where the one the user most likely changed was set: the command
-// line (a --set, a sweep's point), else the design file itself, else an included file (the design's
-// own section when none is set). A tie goes to the first key listed.
-config::Origin origin_of_likely_change(const config::Config& cfg, std::initializer_list<std::string> keys) {
-    std::optional<config::Origin> best;
+// Of the keys that size one buffer, the one the user most likely changed, as "origin: key 'k'": set
+// on the command line (a --set, a sweep's point, whose line the sweep then names), else in the
+// design file itself, else in an included file (the design's own section when none is set). A tie
+// goes to the first key listed.
+std::string likely_change(const config::Config& cfg, std::initializer_list<std::string> keys) {
+    std::string best;
     int best_rank = -1;
     for (const std::string& key : keys) {
         if (!cfg.has(key)) continue;
         const config::Origin o = cfg.origin(key);
         const int rank = o.file == config::kCommandLineOrigin ? 2 : o.file == cfg.file() ? 1 : 0;
-        if (rank > best_rank) best = o, best_rank = rank;
+        if (rank > best_rank) best = o.to_string() + ": key '" + key + "'", best_rank = rank;
     }
-    return best ? *best : cfg.origin("plen_module");
+    return best.empty() ? cfg.origin("plen_module").to_string() : best;
 }
 
 // Held by pointer, so that the modules may keep references to the design and the latencies.
@@ -234,17 +235,17 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         // Suggest moving the LUT out of BRAM only where that alone makes the design fit.
         const bool lut_move_fits = lut_bram18k > 0 && top.plen.bram18k() - lut_bram18k <= available;
         const std::string bm = "plen_module.best_match.";
-        config::Origin at = lut_largest ? origin_of_likely_change(cfg, {bm + "validity_lut_in_bram"})
-                                        : origin_of_likely_change(cfg, {bm + "buffer_slices", bm + "buffer_partition_positions_factor",
-                                                                        bm + "buffer_partition_slices_factor", bm + "buffer_partition",
-                                                                        "plen_module.algorithm.census_window", bm + "census_storage"});
+        std::string at = lut_largest ? likely_change(cfg, {bm + "validity_lut_in_bram"})
+                                     : likely_change(cfg, {bm + "buffer_slices", bm + "buffer_partition_positions_factor",
+                                                           bm + "buffer_partition_slices_factor", bm + "buffer_partition",
+                                                           "plen_module.algorithm.census_window", bm + "census_storage"});
         std::string hint = lut_largest && lut_move_fits ? "" : census_banks;
         if (largest == "match_channel") {
-            at = origin_of_likely_change(cfg, {"plen_module.channel_depth_slices"});
+            at = likely_change(cfg, {"plen_module.channel_depth_slices"});
             hint = "; the match channel holds channel_depth_slices = " + std::to_string(design.channel_depth_slices) +
                    " slices of results (" + std::to_string(sizes.front().first) + " BRAM_18K): a shallower channel shrinks it";
         }
-        throw InputError(at.to_string() +
+        throw InputError(at +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
                          (lut_move_fits ? "; for a frame this size leave the validity LUT out of BRAM "

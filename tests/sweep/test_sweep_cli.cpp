@@ -373,6 +373,20 @@ TEST_CASE("sweep cli: a failing point whose axis value the model refuses names t
           std::string::npos);
 }
 
+TEST_CASE("sweep cli: a point too large for the device names the sweep file's line of the axis that made it so", "[sweep]") {
+    TempDir d("toolarge");
+    // 96 x 128 positions of the small scene in 96 x 128 banks: one a word, 12288 BRAM_18K at least
+    const std::string s = small_sweep(d, "set:\n  plen_module.best_match.buffer_partition_slices_factor: 96\n"
+                                         "axes:\n  plen_module.best_match.buffer_partition_positions_factor: [8, 128]\n");
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
+    CHECK(rows[0]["status"] == "ok");
+    CHECK(rows[1]["status"] == "failed");
+    // line 6 is the axis (base, input, set:, its key, axes: before it)
+    CHECK(rows[1]["error"].get<std::string>().find(
+              "sweep.yaml:6: key 'plen_module.best_match.buffer_partition_positions_factor': the design's buffers need") !=
+          std::string::npos);
+}
+
 TEST_CASE("sweep cli: a sweep none of whose points ran exits 1 and says so, its rows recorded", "[sweep]") {
     TempDir d("allfail");
     // Neither 100 nor 101 is a multiple of the design's buffer_partition_slices_factor 8 (kDesign).

@@ -96,12 +96,12 @@ TEST_CASE("config: missing include names the including file and line", "[config]
     CHECK_THAT(error_of([&] { Config::load(top); }), Catch::StartsWith(top.string() + ":3: cannot open"));
 }
 
-TEST_CASE("config: a missing include says where it was looked for: beside the including file", "[config]") {
+TEST_CASE("config: a missing relative include says where it was looked for: beside the including file", "[config]") {
     TempDir dir;
     const fs::path top = dir.write("top.yaml", "include: final.yaml\n");
     CHECK(error_of([&] { Config::load(top); }) ==
-          top.string() + ":1: cannot open '" + (dir.path() / "final.yaml").string() +
-              "': no such file (an include is relative to the file that includes it: " + (dir.path() / "final.yaml").string() + ")");
+          top.string() + ":1: cannot open 'final.yaml': no such file (an include is relative to the file that includes it: " +
+              (dir.path() / "final.yaml").string() + ")");
 }
 
 TEST_CASE("config: unknown key error names file and line", "[config]") {
@@ -114,6 +114,12 @@ TEST_CASE("config: unknown key error names file and line", "[config]") {
     CHECK(cfg.get<int>("ddr4_controller.cl_cycles") == 15);
     CHECK(error_of([&] { cfg.check_all_used(); }) ==
           file.string() + ":3: unknown key 'ddr4_controller.cl_cylces' (not read by the model; did you mean 'ddr4_controller.cl_cycles'?)");
+}
+
+TEST_CASE("config: a missing absolute include is only said to be missing", "[config]") {
+    TempDir dir;
+    const fs::path top = dir.write("top.yaml", "include: /nonexistent_plensim_dir/x.yaml\n");
+    CHECK(error_of([&] { Config::load(top); }) == top.string() + ":1: cannot open '/nonexistent_plensim_dir/x.yaml': no such file");
 }
 
 TEST_CASE("config: an unknown key that ends a key the model reads is told its missing section", "[config]") {

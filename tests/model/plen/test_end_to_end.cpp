@@ -776,7 +776,8 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
     // on the command line made it too large, not final.yaml's buffer_slices: auto.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
                                          "plen_module.best_match.buffer_partition_positions_factor=64"}),
-                      Catch::Matchers::StartsWith("<command line>: the design's buffers need 11785 BRAM_18K") &&
+                      Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_partition_positions_factor': "
+                                                   "the design's buffers need 11785 BRAM_18K") &&
                           Catch::Matchers::Contains("the device has 1824"));
 }
 
@@ -785,7 +786,7 @@ TEST_CASE("Buffers that do not fit with the design's own keys are an error namin
     // the error names the design file's own buffer key, final.yaml:9 (buffer_slices: auto), rather
     // than the banks that 08_memory_opt.yaml, which it includes, sets.
     CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false"}, 128, 12288),
-                      Catch::Matchers::Contains("/configs/designs/final.yaml:9: the design's buffers need"));
+                      Catch::Matchers::Contains("/configs/designs/final.yaml:9: key 'plen_module.best_match.buffer_slices': the design's buffers need"));
 }
 
 TEST_CASE("A census buffer too large for the device is an error that says how its banks add up and what shrinks them", "[end_to_end][config]") {
@@ -805,7 +806,7 @@ TEST_CASE("A match channel too deep for the device is an error naming its depth,
     // what is too large, so keeping the codes in DDR would be the wrong advice.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.channel_depth_slices=4096", "plen_module.best_match.buffer_partition_slices_factor=1",
                                          "plen_module.best_match.buffer_partition_positions_factor=1", "bram.ramb36_count=200"}),
-                      Catch::Matchers::Contains("<command line>: the design's buffers need 538 BRAM_18K (match_channel 512") &&
+                      Catch::Matchers::Contains("<command line>: key 'plen_module.channel_depth_slices': the design's buffers need 538 BRAM_18K (match_channel 512") &&
                           Catch::Matchers::Contains("the device has 400; the match channel holds channel_depth_slices = 4096 slices of "
                                                     "results (512 BRAM_18K): a shallower channel shrinks it") &&
                           !Catch::Matchers::Contains("census_storage: ddr"));
