@@ -421,8 +421,8 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
                 if (sweep::find_metric(report, metric)) return;
                 std::string like;
                 for (const std::string& k : sweep::metrics_like(report, metric)) like += (like.empty() ? "" : ", ") + k;
-                std::fprintf(stderr, "sweep: %smetric '%s' is not in point %zu's report.json (%s)\n", what.c_str(), metric.c_str(),
-                             p.point.index, like.empty() ? "misspelt?" : ("its keys like it: " + like).c_str());
+                progress.note("sweep: " + what + "metric '" + metric + "' is not in point " + std::to_string(p.point.index) +
+                              "'s report.json (" + (like.empty() ? "misspelt?" : "its keys like it: " + like) + ")");
             };
             std::vector<std::string> constrained;
             for (const sweep::Constraint& c : spec.constraints) {
@@ -626,7 +626,7 @@ void register_sweep_command(CLI::App& app, int& status) {
     // would change every point behind their ids.
     auto refused_set = std::make_shared<std::vector<std::string>>();
     cmd->add_option("--set", *refused_set, "not taken: put an override under `set:` in the sweep file (every point) or make it an axis")
-        ->group("");   // not listed in --help
+        ->allow_extra_args(false);   // one word: the sweep file after it stays the sweep file
     cmd->callback([o, cmd, refused_set, &status] {
         if (!refused_set->empty())
             throw InputError("sweep: --set " + refused_set->front() +

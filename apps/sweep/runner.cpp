@@ -174,6 +174,15 @@ void Progress::tick() {
     std::fflush(stderr);
 }
 
+void Progress::note(const std::string& text) {
+    if (tty_) std::fprintf(stderr, "\r\033[K");
+    std::fprintf(stderr, "%s\n", text.c_str());
+    if (tty_) {
+        last_draw_ = {};
+        tick();
+    }
+}
+
 void Progress::finish() {
     if (tty_) {
         last_draw_ = {};

@@ -56,6 +56,8 @@ public:
     void point_done(const std::string& what);
     // Redraws the terminal line (call now and then while waiting); no-op when not a terminal.
     void tick();
+    // A line of its own on stderr ("sweep: ..."), above the terminal's progress line, which is redrawn.
+    void note(const std::string& text);
     void finish();
 
 private:

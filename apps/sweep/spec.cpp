@@ -242,10 +242,10 @@ const nlohmann::json* find_metric(const nlohmann::json& report, const std::strin
 }
 
 namespace {
-void collect_number_paths(const nlohmann::json& node, const std::string& path, std::vector<std::string>& out) {
+void collect_value_paths(const nlohmann::json& node, const std::string& path, std::vector<std::string>& out) {
     if (node.is_object()) {
-        for (const auto& [key, value] : node.items()) collect_number_paths(value, path.empty() ? key : path + "." + key, out);
-    } else if (node.is_number() || node.is_boolean()) {
+        for (const auto& [key, value] : node.items()) collect_value_paths(value, path.empty() ? key : path + "." + key, out);
+    } else if (node.is_primitive()) {   // a number, a boolean, a string
         out.push_back(path);
     }
 }
@@ -266,17 +266,22 @@ std::vector<std::string> words_of(const std::string& text) {
 }  // namespace
 
 std::vector<std::string> metrics_like(const nlohmann::json& report, const std::string& metric, std::size_t most) {
-    std::vector<std::string> paths, like;
-    collect_number_paths(report, "", paths);
+    std::vector<std::string> paths;
+    collect_value_paths(report, "", paths);
     const std::vector<std::string> words = words_of(metric);
-    for (const std::string& p : paths)
-        for (const std::string& w : words)
-            if (p.find(w) != std::string::npos) {
-                like.push_back(p);
-                break;
-            }
-    std::stable_sort(like.begin(), like.end(), [](const std::string& a, const std::string& b) { return a.size() < b.size(); });
-    if (like.size() > most) like.resize(most);
+    // The most words in common first (stages.best_match.achieved_ii for stages.best_match.achieved_iii),
+    // then the shortest.
+    std::vector<std::pair<std::size_t, std::string>> scored;
+    for (const std::string& p : paths) {
+        std::size_t shared = 0;
+        for (const std::string& w : words) shared += p.find(w) != std::string::npos;
+        if (shared > 0) scored.emplace_back(shared, p);
+    }
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second.size() < b.second.size();
+    });
+    std::vector<std::string> like;
+    for (std::size_t i = 0; i < scored.size() && i < most; ++i) like.push_back(scored[i].second);
     return like;
 }
 

@@ -93,9 +93,9 @@ std::string format_number(double v);
 Constraint parse_constraint(const std::string& text, const std::string& file, int line);
 // Metric at a dotted path of a report; nullptr when absent.
 const nlohmann::json* find_metric(const nlohmann::json& report, const std::string& dotted);
-// The dotted paths of `report`'s numbers and booleans that share a word with `metric` (its parts
-// between '.' and '_', two letters or more), shortest first, at most `most`: what a misspelt metric
-// was likely meant to be ("bram" -> bram18k, bram18k_available, ...).
+// The dotted paths of `report`'s values that share a word with `metric` (its parts between '.'
+// and '_', two letters or more), those sharing the most words first, then the shortest, at most
+// `most`: what a misspelt metric was likely meant to be ("bram" -> bram18k, bram18k_available, ...).
 std::vector<std::string> metrics_like(const nlohmann::json& report, const std::string& metric, std::size_t most = 4);
 // The first constraint a report violates, as an error text; empty when all hold.
 std::string violated_constraint(const std::vector<Constraint>& constraints, const nlohmann::json& report);

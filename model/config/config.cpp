@@ -266,18 +266,35 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
-// A key the model reads that `unknown` was most likely meant to be: one it is the end of (a missing
-// section prefix, `memory.max_outstanding`), else the nearest in spelling within a typo or two.
-std::string likely_meant(const std::string& unknown, const std::vector<std::string>& known) {
+// The keys the model reads that `unknown` was most likely meant to be, in order of the rules:
+// those it is the end of (a missing section prefix: `memory.max_outstanding`); one it begins
+// without the unit (`clock.pl_clock` for `clock.pl_clock_mhz`); one in its section with the same
+// stem and another unit (`tras_cycles` for `tras_ns`); the nearest in spelling within two edits
+// (a few more for long keys). Empty: none is near enough.
+std::vector<std::string> likely_meant(const std::string& unknown, const std::vector<std::string>& known) {
+    auto section_of = [](const std::string& k) { return k.substr(0, k.rfind('.') == std::string::npos ? 0 : k.rfind('.')); };
+    auto stem_of = [](const std::string& k) {
+        const std::string leaf = k.substr(k.rfind('.') == std::string::npos ? 0 : k.rfind('.') + 1);
+        return leaf.substr(0, leaf.rfind('_'));
+    };
+    std::vector<std::string> ending;
     for (const std::string& k : known)
         if (k.size() > unknown.size() && k.compare(k.size() - unknown.size(), unknown.size(), unknown) == 0 &&
             k[k.size() - unknown.size() - 1] == '.')
-            return k;
+            ending.push_back(k);
+    if (!ending.empty()) return ending;
+    for (const std::string& k : known)
+        if (k.size() > unknown.size() + 1 && k.compare(0, unknown.size() + 1, unknown + "_") == 0 && k.find('_', unknown.size() + 1) == std::string::npos)
+            return {k};
+    if (unknown.rfind('_') != std::string::npos && unknown.rfind('_') > unknown.rfind('.') + 1)
+        for (const std::string& k : known)
+            if (section_of(k) == section_of(unknown) && stem_of(k) == stem_of(unknown) && k != unknown) return {k};
     std::string best;
-    std::size_t best_distance = 2 + unknown.size() / 20 + 1;   // within 2 edits (a few more for long keys)
+    std::size_t best_distance = 2 + unknown.size() / 20 + 1;
     for (const std::string& k : known)
         if (const std::size_t d = edit_distance(unknown, k); d < best_distance) best = k, best_distance = d;
-    return best;
+    if (best.empty()) return {};
+    return {best};
 }
 
 std::string got_text(const Node& node) {
@@ -533,7 +550,10 @@ std::int64_t Config::get_bytes(std::string_view key, const Range<std::int64_t>& 
     return get<std::int64_t>(key, range);
 }
 
-bool Config::has(std::string_view key) const { return find(key) != nullptr; }
+bool Config::has(std::string_view key) const {
+    asked_.insert(std::string(key));   // a key the model may read (for check_all_used's suggestion)
+    return find(key) != nullptr;
+}
 
 std::vector<std::string> Config::keys(std::string_view section) const {
     const Node* node = section.empty() ? root_.get() : find(section);
@@ -597,9 +617,17 @@ void Config::check_all_used() const {
     std::vector<std::string> known;
     collect_used(*root_, "", known);
     for (const auto& [key, value] : defaults_used_) known.push_back(key);
-    const std::string meant = likely_meant(keys.front(), known);
-    std::string msg = "unknown key '" + keys.front() + "' (not read by the model; " +
-                      (meant.empty() ? std::string("misspelled?") : "did you mean '" + meant + "'?") + ")";
+    for (const std::string& key : asked_)
+        if (std::find(known.begin(), known.end(), key) == known.end()) known.push_back(key);
+    const std::vector<std::string> meant = likely_meant(keys.front(), known);
+    std::string hint = "misspelled?";
+    if (meant.size() == 1) hint = "did you mean '" + meant.front() + "'?";
+    else if (!meant.empty()) {
+        hint = "did you mean one of";
+        for (std::size_t i = 0; i < meant.size() && i < 3; ++i) hint += (i ? ", '" : " '") + meant[i] + "'";
+        hint += meant.size() > 3 ? ", ... (" + std::to_string(meant.size()) + " keys end so)?" : "?";
+    }
+    std::string msg = "unknown key '" + keys.front() + "' (not read by the model; " + hint + ")";
     if (keys.size() > 1) msg += " and " + std::to_string(keys.size() - 1) + " more";
     throw LocatedInputError(located(nodes.front()->origin.file, nodes.front()->origin.line, msg));
 }

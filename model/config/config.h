@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -138,6 +139,7 @@ private:
     std::unique_ptr<Node> root_;
     std::string root_file_;
     mutable std::map<std::string, std::string> defaults_used_;   // key -> the fallback's YAML text
+    mutable std::set<std::string> asked_;                        // keys has() was asked about
 };
 
 template <class E>

@@ -710,7 +710,10 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     std::snprintf(line, sizeof line, "power             %.2f W (first-order model), %.2f fps/W\n",
                   r["power"]["total_w"].get<double>(), r["power"]["fps_per_w"].get<double>());
     t << line;
-    t << "stage (PL cycles)    busy      stall    blocked       idle   achieved II   transactions\n";
+    // The header in the columns' own widths, so that each name ends above its numbers.
+    std::snprintf(line, sizeof line, "%-16s %10s %10s %10s %10s %12s %14s\n", "stage (cycles)", "busy", "stall", "blocked", "idle",
+                  "achieved II", "transactions");
+    t << line;
     for (const plen::stage_stats* s : {&f.preprocessing_stats, &f.census_stats, &f.best_match_stats, &f.depth_stats}) {
         std::snprintf(line, sizeof line, "%-16s %10llu %10llu %10llu %10llu %12.3f %14llu\n", s->name.c_str(),
                       static_cast<unsigned long long>(s->busy_cycles), static_cast<unsigned long long>(s->stall_cycles),

@@ -62,6 +62,19 @@ TEST_CASE("run writes the report, the resolved configuration and the depth maps"
     CHECK(read_file(s.tmp / "out/resolved_config.yaml").find("plen_module:") != std::string::npos);
 }
 
+TEST_CASE("report.txt names the bottleneck stage with the fractions report.json gives, below the stage table", "[cli][run]") {
+    const Small s("report_bottleneck");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out")).status == 0);
+    const nlohmann::json b = report_of(s.tmp / "out")["bottleneck"];
+    const std::string text = read_file(s.tmp / "out/report.txt");
+    char expected[200];
+    std::snprintf(expected, sizeof expected, "\nbottleneck        %s: busy %.1f %%, stalled on memory %.1f %% of the accelerator's ",
+                  b["stage"].get<std::string>().c_str(), 100.0 * b["busy_fraction"].get<double>(), 100.0 * b["stall_fraction"].get<double>());
+    CHECK(text.find(expected) != std::string::npos);
+    CHECK(b["stage"] == "best_match");   // the final design: the census stage waits on the search
+    CHECK(text.find("stage (cycles)         busy      stall    blocked       idle  achieved II   transactions\n") != std::string::npos);
+}
+
 TEST_CASE("A run that cannot write one of its files (a full disk) leaves the earlier run's files as they were", "[cli][run]") {
     Small s("full_disk");
     const std::string out = s.tmp / "out";

@@ -321,3 +321,14 @@ TEST_CASE("sweep: a point's other errors are kept as the run gave them", "[sweep
     CHECK(locate_key_error(s, in_design) == in_design);
     CHECK(locate_key_error(s, no_key) == no_key);
 }
+
+TEST_CASE("metrics_like puts the report keys sharing the most words with a misspelt metric first", "[sweep]") {
+    const nlohmann::json report = nlohmann::json::parse(R"({"stages": {"best_match": {"achieved_ii": 1.5, "bytes": 3},
+        "census": {"bytes": 2}}, "depth": {"matches_equal": true}, "ddr": {"bandwidth_gb_per_s": 0.05}})");
+    // stages, best, match, achieved, iii: achieved_ii shares four, bytes of best_match three
+    const std::vector<std::string> like = sweep::metrics_like(report, "stages.best_match.achieved_iii");
+    REQUIRE(like.size() == 4);
+    CHECK(like[0] == "stages.best_match.achieved_ii");
+    CHECK(like[1] == "stages.best_match.bytes");
+    CHECK(sweep::metrics_like(report, "ddr.bandwidth") == std::vector<std::string>{"ddr.bandwidth_gb_per_s"});
+}

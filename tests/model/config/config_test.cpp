@@ -143,6 +143,45 @@ TEST_CASE("config: an unknown key is matched against the keys read with a defaul
           file.string() + ":2: unknown key 'a.chanel_depth' (not read by the model; did you mean 'a.channel_depth'?)");
 }
 
+TEST_CASE("config: an unknown key with another unit than the key the model reads is told that key", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "d:\n  tras_ns: 32\n  tras_cycles: 34\n");
+    const Config cfg = Config::load(file);
+    CHECK(cfg.get_ns("d.tras_ns") == 32.0);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          file.string() + ":3: unknown key 'd.tras_cycles' (not read by the model; did you mean 'd.tras_ns'?)");
+}
+
+TEST_CASE("config: an unknown key without the unit of the key the model reads is told that key", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "d:\n  clock: 250\n");
+    const Config cfg = Config::load(file);
+    CHECK(cfg.get_or<double>("d.clock_mhz", 200.0) == 200.0);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          file.string() + ":2: unknown key 'd.clock' (not read by the model; did you mean 'd.clock_mhz'?)");
+}
+
+TEST_CASE("config: an unknown key that ends several keys the model reads lists them", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "a:\n  latency_cycles: 1\nb:\n  latency_cycles: 2\n");
+    Config cfg = Config::load(file);
+    cfg.set_assignment("latency_cycles=3");
+    CHECK(cfg.get<int>("a.latency_cycles") == 1);
+    CHECK(cfg.get<int>("b.latency_cycles") == 2);
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          "<command line>: unknown key 'latency_cycles' (not read by the model; did you mean one of 'a.latency_cycles', "
+          "'b.latency_cycles'?)");
+}
+
+TEST_CASE("config: a key the model only asks about (has) is suggested for its misspelling", "[config]") {
+    TempDir dir;
+    const fs::path file = dir.write("cfg.yaml", "loop:\n  target_iii: 2\n");
+    const Config cfg = Config::load(file);
+    CHECK_FALSE(cfg.has("loop.target_ii"));   // optional: read only when set
+    CHECK(error_of([&] { cfg.check_all_used(); }) ==
+          file.string() + ":2: unknown key 'loop.target_iii' (not read by the model; did you mean 'loop.target_ii'?)");
+}
+
 TEST_CASE("config: an unknown key far from every key read is only called unknown", "[config]") {
     TempDir dir;
     const fs::path file = dir.write("cfg.yaml", "a:\n  b: 1\n  something_else: 2\n");
