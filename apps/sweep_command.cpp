@@ -280,16 +280,20 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             if (!sweep::in_shard(p.index, shard)) continue;
             std::string line = std::to_string(p.index) + " " + p.id;
             for (const auto& [k, v] : p.assignments) line += " " + k + "=" + v;
-            // A value the design refuses fails that point when it runs; say so now. (Errors that
-            // depend on the frame, e.g. a buffer too small for the camera, show only in the run.)
+            // A point the run would refuse before simulating fails; say so now: a value the design
+            // refuses, and (elaborated on the sweep's frame in a child, as the run does) a buffer
+            // too small for the camera or a design too large for the device.
             config::Config cfg = base_cfg_of(p);
+            std::string error;
             try {
                 for (const auto& [k, v] : p.assignments)
                     if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
                 (void)plen::plen_design_from_config(cfg);
+                error = keys_error_in_child(cfg, frame, system::build_errors::report);
             } catch (const InputError& e) {
-                line += "  # fails: " + sweep::locate_key_error(spec, e.what());
+                error = e.what();
             }
+            if (!error.empty()) line += "  # fails: " + sweep::locate_key_error(spec, error);
             std::printf("%s\n", line.c_str());
         }
         return 0;

@@ -236,8 +236,9 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         const bool lut_move_fits = lut_bram18k > 0 && top.plen.bram18k() - lut_bram18k <= available;
         const std::string bm = "plen_module.best_match.";
         std::string at = lut_largest ? likely_change(cfg, {bm + "validity_lut_in_bram"})
-                                     : likely_change(cfg, {bm + "buffer_slices", bm + "buffer_partition_positions_factor",
-                                                           bm + "buffer_partition_slices_factor", bm + "buffer_partition",
+                                     // the banks first: their count is what most often outgrows the device
+                                     : likely_change(cfg, {bm + "buffer_partition_positions_factor", bm + "buffer_partition_slices_factor",
+                                                           bm + "buffer_partition", bm + "buffer_slices",
                                                            "plen_module.algorithm.census_window", bm + "census_storage"});
         std::string hint = lut_largest && lut_move_fits ? "" : census_banks;
         if (largest == "match_channel") {

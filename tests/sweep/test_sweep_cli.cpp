@@ -517,6 +517,18 @@ TEST_CASE("sweep cli: a dry run marks the points whose design the model refuses,
     CHECK(second.find("# fails: " + s + ":4: key 'plen_module.best_match.buffer_slices'") != std::string::npos);
 }
 
+TEST_CASE("sweep cli: a dry run marks a point too large for the device, naming the line of the axis that made it so", "[sweep]") {
+    TempDir d("dry_too_large");
+    // As in the run above: 96 x 128 banks on the small scene, at least 12288 BRAM_18K
+    const std::string s = small_sweep(d, "set:\n  plen_module.best_match.buffer_partition_slices_factor: 96\n"
+                                         "axes:\n  plen_module.best_match.buffer_partition_positions_factor: [8, 128]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --dry-run");
+    REQUIRE(r.status == 0);
+    CHECK(r.out.substr(0, r.out.find('\n')).find("# fails") == std::string::npos);
+    CHECK(r.out.find("# fails: " + s + ":6: key 'plen_module.best_match.buffer_partition_positions_factor': the design's buffers need") !=
+          std::string::npos);
+}
+
 TEST_CASE("sweep cli: after a change of the constraints the old rows are not resumed", "[sweep]") {
     TempDir d("constraints");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
