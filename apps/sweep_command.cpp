@@ -288,8 +288,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             try {
                 for (const auto& [k, v] : p.assignments)
                     if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
-                (void)plen::plen_design_from_config(cfg);
-                error = keys_error_in_child(cfg, frame, system::build_errors::report);
+                error = keys_error_in_child(cfg, frame, system::build_errors::report);   // the design read there too
             } catch (const InputError& e) {
                 error = e.what();
             }

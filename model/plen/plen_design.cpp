@@ -95,14 +95,15 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
     if (d.best_match.census_storage != CensusStorage::bram)
         for (const char* key : {".buffer_slices", ".buffer_partition", ".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
             note(bm + key, "the census codes are not in the circular buffer (" + bm + ".census_storage: " +
-                               (d.best_match.census_storage == CensusStorage::ddr ? "ddr" : "lens_buffer") + ")");
+                               census_storage_name(d.best_match.census_storage) + ")");
     else if (d.best_match.buffer_partition == PartitionType::none || d.best_match.buffer_partition == PartitionType::complete)
         for (const char* key : {".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
             note(bm + key, std::string("the circular buffer is not banked by factors (") + bm + ".buffer_partition: " +
                                partition_type_name(d.best_match.buffer_partition) + ")");
     // Fig. 15b's stripes exist only in the column-block layout; the Q(I.F) format only in fixed point.
     if (d.memory.image_layout != ImageLayout::column_blocks)
-        note(s + ".memory.block_columns", "the image is stored row by row (" + s + ".memory.image_layout: row_major)");
+        note(s + ".memory.block_columns", std::string("the image is stored row by row (") + s + ".memory.image_layout: " +
+                                              image_layout_name(d.memory.image_layout) + ")");
     if (d.algorithm.arithmetic != DepthArithmetic::fixed_point)
         for (const char* key : {".fixed_integer_bits", ".fixed_fraction_bits"})
             note(s + ".algorithm" + key, "the depth is divided in float32 (" + s + ".algorithm.arithmetic: float32)");
@@ -119,6 +120,19 @@ const char* partition_type_name(PartitionType p) {
         case PartitionType::complete: return "complete";
     }
     return "none";
+}
+
+const char* scan_order_name(ScanOrder s) { return s == ScanOrder::column_major ? "column_major" : "row_major"; }
+
+const char* image_layout_name(ImageLayout l) { return l == ImageLayout::column_blocks ? "column_blocks" : "row_major"; }
+
+const char* census_storage_name(CensusStorage s) {
+    switch (s) {
+        case CensusStorage::ddr: return "ddr";
+        case CensusStorage::lens_buffer: return "lens_buffer";
+        case CensusStorage::bram: return "bram";
+    }
+    return "bram";
 }
 
 const char* early_termination_name(EarlyTermination e) { return e == EarlyTermination::predicated ? "predicated" : "exit"; }

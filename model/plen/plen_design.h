@@ -16,11 +16,14 @@ class Config;
 namespace plensim::plen {
 
 enum class ScanOrder { row_major, column_major };        // slices are image rows or columns
+const char* scan_order_name(ScanOrder s);                // the design file's word: row_major, column_major
 enum class ImageLayout { row_major, column_blocks };     // Fig. 15a / 15b
+const char* image_layout_name(ImageLayout l);            // the design file's word: row_major, column_blocks
 // Where the target census codes live: DDR (one m_axi read per candidate), a local buffer of the
 // target micro-images of one reference lens fetched from DDR in bursts (BS1bc "fetches the
 // respective input data"), or the BRAM circular shift buffer of the whole frame (Fig. 16).
 enum class CensusStorage { ddr, lens_buffer, bram };
+const char* census_storage_name(CensusStorage s);   // the design file's word: ddr, lens_buffer, bram
 enum class PartitionType { none, block, cyclic, complete };
 const char* partition_type_name(PartitionType p);   // the design file's word: none, block, cyclic, complete
 // How the target loop carries out the early termination of Section 5.2. `exit`: the loop leaves at

@@ -333,13 +333,11 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                                                                                          : "with_census_codes";
     // The memory interface as the design resolves it (the knobs a file or --set may have changed).
     const plen::MemoryDesign& mem = f.design.memory;
-    r["memory"] = {{"scan_order", f.row_major() ? "row_major" : "column_major"},
-                   {"census_storage", f.design.best_match.census_storage == plen::CensusStorage::ddr          ? "ddr"
-                                      : f.design.best_match.census_storage == plen::CensusStorage::lens_buffer ? "lens_buffer"
-                                                                                                               : "bram"},
+    r["memory"] = {{"scan_order", plen::scan_order_name(f.design.scan)},
+                   {"census_storage", plen::census_storage_name(f.design.best_match.census_storage)},
                    {"image_hp_ports", mem.image_hp_ports},
                    {"output_hp_port", mem.output_hp_port},
-                   {"image_layout", mem.image_layout == plen::ImageLayout::column_blocks ? "column_blocks" : "row_major"},
+                   {"image_layout", plen::image_layout_name(mem.image_layout)},
                    {"block_columns", mem.block_columns},
                    {"data_width_bytes", mem.data_width_bytes},
                    {"max_burst_beats", mem.max_burst_beats},
