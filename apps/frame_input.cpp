@@ -61,14 +61,14 @@ void warn_of_flat_image(const std::string& path, const GreyImage& image) {
 FrameInput load_frame_input(const FrameInputOptions& o) {
     FrameInput f;
     if (!o.image_path.empty() && o.calibration_path.empty())
-        throw InputError(located(o.image_path, 0, "--image needs --calib (the RayCalibData XML of this image)"));
+        throw InputError(located(o.image_path, 0, o.names.image + " needs " + o.names.calib + " (the RayCalibData XML of this image)"));
     if (o.image_path.empty() && !o.calibration_path.empty())
-        throw InputError(located(o.calibration_path, 0, "--calib needs --image (the raw image it calibrates)"));
+        throw InputError(located(o.calibration_path, 0, o.names.calib + " needs " + o.names.image + " (the raw image it calibrates)"));
     const BayerPattern bayer = bayer_pattern_from(o.bayer);
     if (bayer != BayerPattern::none && o.image_path.empty())
-        throw InputError("--bayer " + o.bayer + " needs --image (the embedded scene is grey)");
+        throw InputError("--bayer " + o.bayer + " needs " + o.names.image + " (the embedded scene is grey)");
     if (o.sample_bits != 0 && o.image_path.empty())
-        throw InputError("--sample-bits needs --image (the embedded scene is 8-bit)");
+        throw InputError(o.names.sample_bits + " needs " + o.names.image + " (the embedded scene is 8-bit)");
     if (o.image_path.empty()) {
         const SceneDescription scene = builtin_scene(kDefaultSceneName);
         RenderedScene rendered = render_scene(scene);
@@ -96,7 +96,7 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
                                                          std::to_string(truth.height) + ", image is " +
                                                          std::to_string(f.image.width) + "x" +
                                                          std::to_string(f.image.height) +
-                                                         (o.image_path.empty() ? " (the embedded scene: no --image was given)" : "")));
+                                                         (o.image_path.empty() ? " (the embedded scene: no " + o.names.image + " was given)" : std::string())));
         f.truth = std::move(truth);
         f.description["truth"] = o.truth_path;
     }

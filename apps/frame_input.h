@@ -19,6 +19,10 @@ struct FrameInputOptions {
     std::string camera_path;
     std::string bayer = "none";   // the colour filter array of a one-channel mosaic (kernels/image_io.h)
     int sample_bits = 0;          // significant bits of a 16-bit image's samples (0: all 16)
+    // How the messages name the inputs: run's options, or a sweep's `input:` keys and its options.
+    struct Names {
+        std::string image = "--image", calib = "--calib", sample_bits = "--sample-bits";
+    } names;
 };
 
 struct FrameInput {

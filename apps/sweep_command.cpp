@@ -267,7 +267,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const std::vector<std::string> columns = columns_of(spec);
     // The frame every point runs on: a missing or bad file stops the sweep here, not in every point.
     const int sample_bits = o.sample_bits ? o.sample_bits : spec.sample_bits;
-    const FrameInput frame = load_frame_input({image, calib, truth, "", bayer, sample_bits});
+    const FrameInputOptions frame_options{image, calib, truth, "", bayer, sample_bits,
+                                          {"input.image or --image", "input.calib or --calib", "input.sample_bits or --sample-bits"}};
+    const FrameInput frame = load_frame_input(frame_options);
     std::vector<std::string> base_hashes;
     for (const auto& [path, cfg] : base_cfgs) base_hashes.push_back(cfg.hash_hex());
     const nlohmann::ordered_json identity =
@@ -399,6 +401,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     };
 
     bool first_report_checked = false;
+    std::vector<std::string> noted_early;   // metrics the first report lacked, named then with keys like them
     auto finish = [&](Running& r) {
         Pending& p = r.p;
         const double wall = r.child.elapsed_s();
@@ -422,6 +425,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             first_report_checked = true;
             auto missing = [&](const std::string& what, const std::string& metric) {
                 if (sweep::find_metric(report, metric)) return;
+                noted_early.push_back(metric);
                 std::string like;
                 for (const std::string& k : sweep::metrics_like(report, metric)) like += (like.empty() ? "" : ", ") + k;
                 progress.note("sweep: " + what + "metric '" + metric + "' is not in point " + std::to_string(p.point.index) +
@@ -505,7 +509,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             ran = true;
             found = found || (r.contains(m) && !r[m].is_null());
         }
-        if (ran && !found) std::fprintf(stderr, "sweep: metric '%s' is in no point's report.json (misspelt?)\n", m.c_str());
+        if (!ran || found) continue;
+        const bool noted = std::find(noted_early.begin(), noted_early.end(), m) != noted_early.end();
+        std::fprintf(stderr, "sweep: metric '%s' is in no point's report.json (%s)\n", m.c_str(),
+                     noted ? "its column is empty; the keys like it were named above" : "misspelt?");
     }
     const std::vector<sweep::AxisInfo> axes = axes_of(meta);
     sweep::write_report(o.out_dir, "Sweep " + spec.name, columns, axes, store.rows());

@@ -338,7 +338,9 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                    {"image_hp_ports", mem.image_hp_ports},
                    {"output_hp_port", mem.output_hp_port},
                    {"image_layout", plen::image_layout_name(mem.image_layout)},
-                   {"block_columns", mem.block_columns},
+                   // A stripe width means nothing for an image stored row by row: null, not the unused key.
+                   {"block_columns", mem.image_layout == plen::ImageLayout::column_blocks ? nlohmann::json(mem.block_columns)
+                                                                                           : nlohmann::json(nullptr)},
                    {"data_width_bytes", mem.data_width_bytes},
                    {"max_burst_beats", mem.max_burst_beats},
                    {"max_outstanding", mem.max_outstanding}};

@@ -47,6 +47,21 @@ TEST_CASE("plensim check prints the memory interface the design resolves to, a -
     CHECK(memory["image_hp_ports"] == nlohmann::json::array({0, 3}));
 }
 
+TEST_CASE("plensim check --json gives no stripe width for an image stored row by row", "[cli][check]") {
+    const test::TempDir tmp("check_memory_rows", "plensim_check_");
+    // Combination (06_combination.yaml) keeps the image row by row (Fig. 15a), so block_columns,
+    // which only column blocks use (Fig. 15b), is null there; the final design's stripes are 32 wide.
+    const std::string design = std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml";
+    const test::RunResult rows = run_plensim(tmp, "check " + quoted(design) + " --json");
+    REQUIRE(rows.status == 0);
+    const nlohmann::json memory = nlohmann::json::parse(rows.out)["memory"];
+    CHECK(memory["image_layout"] == "row_major");
+    CHECK(memory["block_columns"].is_null());
+    const test::RunResult blocks = run_plensim(tmp, "check --json");
+    REQUIRE(blocks.status == 0);
+    CHECK(nlohmann::json::parse(blocks.out)["memory"]["block_columns"] == 32);
+}
+
 TEST_CASE("plensim check --json gives the figures a run reports, with the same values", "[cli][check]") {
     const test::TempDir tmp("check_json", "plensim_check_");
     const std::string design = std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml";

@@ -602,6 +602,18 @@ TEST_CASE("sweep cli: --set is refused with where an override of every point goe
     CHECK_FALSE(fs::exists(d / "out"));
 }
 
+TEST_CASE("sweep cli: a truth without an image names the sweep file's input key, not only run's option", "[sweep]") {
+    const TempDir d("truth_without_image");
+    (void)small_sweep(d, "");   // renders small/ (160 x 128) and writes design.yaml
+    const std::string sweep = d / "truth_only.yaml";
+    write_file(sweep, "base: design.yaml\ninput: {truth: small/truth.pfm}\naxes:\n  plen_module.memory.max_outstanding: [4]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "small/truth.pfm") +
+                       ": ground truth is 160x128, image is 512x512 (the embedded scene: no input.image or --image was given)\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
 TEST_CASE("sweep cli: a metric or constraint the first report lacks is named at once, with the report's keys like it", "[sweep]") {
     const TempDir d("metric_misspelt");
     const std::string sweep = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4]\n"
@@ -612,4 +624,8 @@ TEST_CASE("sweep cli: a metric or constraint the first report lacks is named at 
                      "bram18k, bram18k_available,") != std::string::npos);
     CHECK(r.err.find("sweep: metric 'power_w' is not in point 0's report.json (its keys like it: power.ps_w, power.total_w,") !=
           std::string::npos);
+    // After the last point the summary refers back to that note instead of guessing a misspelling again.
+    CHECK(r.err.find("sweep: metric 'power_w' is in no point's report.json (its column is empty; the keys like it were named "
+                     "above)\n") != std::string::npos);
+    CHECK(r.err.find("(misspelt?)") == std::string::npos);
 }
