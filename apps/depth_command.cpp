@@ -57,7 +57,7 @@ void register_depth_command(CLI::App& app, int& status) {
         OutputFileSet files;   // all three or none
         files.add_pfm((dir / "depth.pfm").string(), result.depth);
         files.add_depth_png((dir / "depth.png").string(), result.depth);
-        files.add_text((dir / "summary.json").string(), summary.dump(2) + "\n");
+        files.add_text((dir / "summary.json").string(), json_text(summary, 2) + "\n");
         files.commit();
         std::printf("depth: %zu estimates of %zu valid pixels (density %.3f)", metrics.valid_pixels,
                     metrics.area_pixels, metrics.density);

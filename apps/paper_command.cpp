@@ -76,25 +76,48 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         const YAML::Node v = entry[key];
         const int line = (v ? v.Mark().line : entry.Mark().line) + 1;
         if (!v) throw InputError(located(path, line, where + ": missing '" + key + "'"));
+        static const char* names[] = {"a string", "a number > 0", "an integer >= 0", "true or false"};
+        auto refuse = [&] {
+            throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
+                                                     (v.IsScalar() ? ", got '" + v.Scalar() + "'" : std::string())));
+        };
         try {
             switch (kind) {
                 case Kind::text: (void)v.as<std::string>(); break;
-                case Kind::number: (void)v.as<double>(); break;
-                case Kind::integer: (void)v.as<int>(); break;
+                // A published figure: the % errors divide by it, so 0, a negative or .nan is a typo.
+                case Kind::number:
+                    if (const double x = v.as<double>(); !std::isfinite(x) || x <= 0) refuse();
+                    break;
+                case Kind::integer:
+                    if (v.as<int>() < 0) refuse();
+                    break;
                 case Kind::flag: (void)v.as<bool>(); break;
             }
         } catch (const YAML::Exception&) {
-            static const char* names[] = {"a string", "a number", "an integer", "true or false"};
-            throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
-                                                     (v.IsScalar() ? ", got '" + v.Scalar() + "'" : std::string())));
+            refuse();
+        }
+    };
+    // A key the table does not know is most likely a misspelt figure, which would then be missing.
+    auto known_keys = [&](const YAML::Node& entry, const std::string& where, std::initializer_list<const char*> keys) {
+        for (const auto& kv : entry) {
+            const std::string key = kv.first.as<std::string>();
+            if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
+                std::string list;
+                for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+                throw InputError(located(path, kv.first.Mark().line + 1, where + ": unknown key '" + key + "' (the keys: " + list + ")"));
+            }
         }
     };
     if (!table.IsMap() || !table["rows"] || !table["rows"].IsSequence() || !table["final"] || !table["final"].IsMap())
         throw InputError(located(path, 0, "expected a mapping with a list 'rows' and a mapping 'final'"));
+    known_keys(table, "the table", {"rows", "final"});
     for (std::size_t i = 0; i < table["rows"].size(); ++i) {
         const YAML::Node row = table["rows"][i];
         const std::string where = "row " + std::to_string(i + 1);
         if (!row.IsMap()) throw InputError(located(path, row.Mark().line + 1, where + ": expected a mapping"));
+        // paper_luts and paper_ffs are Table 3's, kept as data; the model estimates neither.
+        known_keys(row, where, {"file", "name", "paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel",
+                                "paper_luts", "paper_ffs", "paper_bram18k", "paper_dsp", "fitted"});
         for (const char* key : {"file", "name"}) check(row, where, key, Kind::text);
         for (const char* key : {"paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel"})
             check(row, where, key, Kind::number);
@@ -110,6 +133,8 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
                                                                          std::to_string(it->second) + ")"));
     }
     const YAML::Node fin = table["final"];
+    // pc and jetson_xavier_nx are Table 5's other platforms, kept as data beside the FPGA's.
+    known_keys(fin, "final", {"file", "paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w", "pc", "jetson_xavier_nx"});
     check(fin, "final", "file", Kind::text);
     for (const char* key : {"paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w"}) check(fin, "final", key, Kind::number);
     // ... and Table 5's design is one of them.
@@ -141,13 +166,8 @@ void register_paper_command(CLI::App& app, int& status) {
                     "rows' fitted constants stay as they are)");
     cmd->callback([opt, &status] {
         const std::string table_path = opt->paper_dir + "/table3.yaml";
-        YAML::Node table;
-        try {
-            table = YAML::LoadFile(table_path);
-        } catch (const YAML::Exception& e) {
-            throw InputError(located(table_path, e.mark.line + 1, "cannot read the paper table: " + e.msg));
-        }
-        reject_alias_cycles(table, table_path);
+        // One document, no key twice, UTF-8 (kernels/yaml_file.h), then every figure checked.
+        const YAML::Node table = load_yaml_file(table_path, "paper table");
         check_paper_table(table, table_path);
         for (const YAML::Node& r : table["rows"]) {   // every row's design, also those --only leaves out
             std::error_code ec;
@@ -212,10 +232,9 @@ void register_paper_command(CLI::App& app, int& status) {
                 }
             }
             while (next < rows.size() && active < static_cast<std::size_t>(std::max(1, opt->jobs))) {
+                // An earlier table's files stay until the row's run replaces them (all or none), so an
+                // interrupted or failed table loses nothing; the exit status says whose report is there.
                 std::filesystem::create_directories(rows[next].dir);
-                // An earlier table's report in this row's directory must not pass for this run's.
-                std::error_code ec;
-                std::filesystem::remove(std::filesystem::path(rows[next].dir) / "report.json", ec);
                 running[next] = std::make_unique<sweep::Child>(exe, args_of(next), rows[next].dir + "/stdout.txt",
                                                                rows[next].dir + "/stderr.txt");
                 ++next;
@@ -237,9 +256,14 @@ void register_paper_command(CLI::App& app, int& status) {
         char line[512];
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
-            // A report here is this run's: each row's directory lost its earlier one before the row ran.
-            const nlohmann::json rep = read_json(rows[i].dir + "/report.json");
-            const nlohmann::json worst = read_json(rows[i + measured_rows].dir + "/report.json");
+            // A run that finished wrote its report (exit 4: with a depth map that differs from the
+            // golden model's, which report.json says); after any other exit the report there, if
+            // any, is an earlier table's and is not read.
+            auto report_of = [&](std::size_t k) {
+                return exit_status[k] == 0 || exit_status[k] == 4 ? read_json(rows[k].dir + "/report.json") : nlohmann::json();
+            };
+            const nlohmann::json rep = report_of(i);
+            const nlohmann::json worst = report_of(i + measured_rows);
             nlohmann::json j = {{"name", p["name"].as<std::string>()},
                                 {"file", rows[i].file},
                                 {"paper_ms", p["paper_ms"].as<double>()},
@@ -309,7 +333,7 @@ void register_paper_command(CLI::App& app, int& status) {
             text += line;
         }
         out["order_of_speed"] = order_of_speed(out["rows"], text);
-        write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.json").string(), out.dump(2) + "\n");
+        write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.json").string(), json_text(out, 2) + "\n");
         write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.txt").string(), text);
         std::fputs(text.c_str(), stdout);
     });

@@ -139,7 +139,7 @@ void register_run_command(CLI::App& app, int& status) {
             files.add_depth_png((dir / "depth.png").string(), out.depth);
             files.add_text((dir / "report.txt").string(), out.table);
         }
-        files.add_text((dir / "report.json").string(), report.dump(2) + "\n");
+        files.add_text((dir / "report.json").string(), json_text(report, 2) + "\n");
         files.commit();
         if (!opt->report_only) std::fputs(out.table.c_str(), stdout);
         if (const auto violations = report["transactions"]["protocol_violations"].get<std::uint64_t>())

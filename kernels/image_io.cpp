@@ -99,13 +99,46 @@ void OutputFileSet::add_depth_png(const std::string& path, const DepthMap& map) 
 }
 
 void OutputFileSet::commit() {
+    // A target that is a directory cannot be replaced: refuse before anything is renamed.
+    for (const staged_file& f : staged_) {
+        std::error_code ec;
+        if (std::filesystem::is_directory(f.target, ec))
+            throw InputError(located(f.target, 0, "is a directory, not a file the run can replace"));
+    }
+    // The earlier files stay reachable under a second name (a hard link) until every rename has
+    // succeeded, so a rename that fails part-way puts the earlier ones back: all or none.
+    std::vector<std::string> kept(staged_.size());
+    for (std::size_t i = 0; i < staged_.size(); ++i) {
+        std::error_code ec;
+        if (!std::filesystem::exists(staged_[i].target, ec)) continue;
+        const std::string backup = staged_[i].temp + ".earlier";
+        std::filesystem::remove(backup, ec);
+        std::filesystem::create_hard_link(staged_[i].target, backup, ec);
+        if (!ec) kept[i] = backup;
+    }
+    auto drop_backups = [&] {
+        std::error_code ec;
+        for (const std::string& b : kept)
+            if (!b.empty()) std::filesystem::remove(b, ec);
+    };
     for (std::size_t i = 0; i < staged_.size(); ++i) {
         std::error_code ec;
         std::filesystem::rename(staged_[i].temp, staged_[i].target, ec);
-        if (ec) throw InputError(located(staged_[i].target, 0, "cannot rename temporary file: " + ec.message()));
-        staged_[i].temp.clear();   // in place: nothing for the destructor to remove
+        if (ec) {
+            for (std::size_t j = 0; j < i; ++j) {   // back to the earlier run's files
+                std::error_code back;
+                if (!kept[j].empty()) std::filesystem::rename(kept[j], staged_[j].target, back);
+                else std::filesystem::remove(staged_[j].target, back);
+                if (!back) kept[j].clear();
+            }
+            drop_backups();
+            staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));   // renamed or put back
+            throw InputError(located(staged_.front().target, 0, "cannot rename temporary file: " + ec.message()));
+        }
     }
+    for (staged_file& f : staged_) f.temp.clear();   // in place: nothing for the destructor to remove
     staged_.clear();
+    drop_backups();
     for (const std::string& path : stale_) {
         std::error_code ec;
         std::filesystem::remove(path, ec);

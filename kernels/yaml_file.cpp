@@ -1,6 +1,9 @@
 #include "kernels/yaml_file.h"
 
+#include <cstdio>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -55,22 +58,79 @@ void reject_alias_cycles(const YAML::Node& root, const std::string& file) {
     walk_for_cycles(root, file, path, done);
 }
 
-YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
-    require_input_file(path, what);
+std::optional<TextFault> find_non_yaml_text(const std::string& text) {
+    int line = 1;
+    auto code_of = [](unsigned char c) {
+        char code[8];
+        std::snprintf(code, sizeof code, "0x%02X", c);
+        return std::string(code);
+    };
+    for (std::size_t i = 0; i < text.size();) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') ++line;
+        if (c < 0x80) {
+            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+                return TextFault{line, "control character " + code_of(c) +
+                                           " in the text (YAML holds printable characters, tabs and line ends)"};
+            ++i;
+            continue;
+        }
+        // UTF-8: a lead byte of 2, 3 or 4 bytes, then continuation bytes 10xxxxxx; no overlong
+        // form, no surrogate, nothing above U+10FFFF (RFC 3629).
+        const int length = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+        bool ok = length != 0 && i + static_cast<std::size_t>(length) <= text.size();
+        for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+        if (ok && length >= 3) {
+            const auto second = static_cast<unsigned char>(text[i + 1]);
+            ok = !(c == 0xE0 && second < 0xA0) && !(c == 0xED && second > 0x9F) && !(c == 0xF0 && second < 0x90) &&
+                 !(c == 0xF4 && second > 0x8F);
+        }
+        if (!ok) return TextFault{line, "byte " + code_of(c) + " is not UTF-8 (YAML text is UTF-8)"};
+        i += static_cast<std::size_t>(length);
+    }
+    return std::nullopt;
+}
+
+void reject_non_yaml_text(const std::string& text, const std::string& file) {
+    if (const std::optional<TextFault> fault = find_non_yaml_text(text)) throw InputError(located(file, fault->line, fault->what));
+}
+
+std::string yaml_syntax_hint(const std::string& text, int line) {
+    std::size_t start = 0;
+    for (int l = 1; l < line && start != std::string::npos; ++l) {
+        start = text.find('\n', start);
+        if (start != std::string::npos) ++start;
+    }
+    if (start == std::string::npos) return {};
+    const std::size_t first = text.find_first_not_of(" \t", start);
+    const std::string indent = text.substr(start, (first == std::string::npos ? text.size() : first) - start);
+    return indent.find('\t') != std::string::npos ? " (a tab indents line " + std::to_string(line) + ": YAML indents with spaces)"
+                                                   : std::string();
+}
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& file, const std::string& what) {
+    reject_non_yaml_text(text, file);
     std::vector<YAML::Node> docs;
     try {
-        docs = YAML::LoadAllFromFile(path);
-    } catch (const YAML::BadFile&) {
-        throw InputError(located(path, 0, "cannot open " + what));
+        docs = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
-        throw InputError(located(path, e.mark.line + 1, "malformed YAML: " + e.msg));
+        throw InputError(located(file, e.mark.line + 1, "malformed YAML: " + e.msg + yaml_syntax_hint(text, e.mark.line + 1)));
     }
     if (docs.size() > 1)
-        throw InputError(located(path, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
+        throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
     const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
-    reject_alias_cycles(root, path);
-    reject_duplicate_keys(root, path);
+    reject_alias_cycles(root, file);
+    reject_duplicate_keys(root, file);
     return root;
+}
+
+YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+    require_input_file(path, what);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(located(path, 0, "cannot open " + what));
+    std::ostringstream text;
+    text << in.rdbuf();
+    return load_yaml_text(text.str(), path, what);
 }
 
 }  // namespace plensim

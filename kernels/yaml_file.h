@@ -1,6 +1,7 @@
 #pragma once
 // Reading a small YAML input file (a scene, camera constants) strictly: yaml-cpp alone would keep
 // the first of two equal keys' values silently, and the first of several documents.
+#include <optional>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -8,8 +9,25 @@
 namespace plensim {
 
 // The file's one document. InputError naming the file (and line): missing or a directory, YAML
-// syntax, a second document ('---'), a key given twice in one mapping.
+// syntax, a second document ('---'), a key given twice in one mapping, text that is not UTF-8.
 YAML::Node load_yaml_file(const std::string& path, const std::string& what);
+// The same for text already read (`file` names it in the messages).
+YAML::Node load_yaml_text(const std::string& text, const std::string& file, const std::string& what);
+
+// InputError "file:line: ..." for text a YAML file may not hold (YAML 1.2 §5.1): bytes that are not
+// UTF-8 (they would reach report.json, which must be) and control characters other than tab, line
+// feed and carriage return (a NUL would cut a name short where C strings carry it).
+void reject_non_yaml_text(const std::string& text, const std::string& file);
+// The first such fault of `text`: its line (1-based) and what it is; nothing if there is none.
+struct TextFault {
+    int line;
+    std::string what;
+};
+std::optional<TextFault> find_non_yaml_text(const std::string& text);
+
+// What to add to a YAML syntax error at `line` (1-based) of `text`: a hint when a tab indents that
+// line (yaml-cpp then says only "illegal map value" or the like), else nothing.
+std::string yaml_syntax_hint(const std::string& text, int line);
 
 // InputError "file:line: ..." when an alias (*a) stands inside the node its anchor (&a) names: the
 // document would never end, and walking it would recurse until the stack overflows.

@@ -307,13 +307,8 @@ static std::string config_key(const std::string& file, const YAML::Node& node, c
 }
 
 SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-        throw InputError(located(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML syntax error: " + e.msg));
-    }
-    reject_alias_cycles(root, file);
+    // Strict as a design file: one document, no key twice, UTF-8 text.
+    const YAML::Node root = load_yaml_text(text, file, "sweep file");
     if (!root.IsMap()) throw InputError(located(file, line_of(root), "expected a mapping with 'base' and 'axes'"));
     check_keys(file, root, "",
                {"name", "description", "base", "mode", "axes", "set", "constraints", "metrics", "input", "timeout_s"});
@@ -427,6 +422,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
 }
 
 SweepSpec parse_sweep_file(const std::string& path) {
+    require_input_file(path, "sweep file");   // before opening: a FIFO would block, a directory read as empty
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(located(path, 0, "cannot read the sweep file"));
     std::ostringstream ss;

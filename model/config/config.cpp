@@ -138,11 +138,12 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
                                  "include cycle: " + cycle + path.filename().string()));
     }
     std::error_code ec;
-    std::ifstream in(path);
+    // Asked before opening: a directory opens as an empty stream (it would read as a file with no
+    // keys), a device such as /dev/zero never ends, and opening a FIFO blocks until a writer comes.
     const bool special = std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec);
+    std::ifstream in;
+    if (!special) in.open(path);
     if (!in || special) {
-        // A directory opens as an empty stream (it would read as a file with no keys), and a device
-        // or FIFO such as /dev/zero may never end.
         const bool missing = !std::filesystem::exists(path, ec);
         const std::string msg = std::filesystem::is_directory(path, ec) ? "'" + file + "' is a directory, not a config file"
                                 : special ? "'" + file + "' is not a regular file (a device or FIFO), not a config file"
@@ -153,6 +154,11 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     }
     std::stringstream text;
     text << in.rdbuf();
+    try {
+        reject_non_yaml_text(text.str(), file);
+    } catch (const InputError& e) {
+        throw LocatedInputError(e.what());
+    }
     YAML::Node doc;
     try {
         const std::vector<YAML::Node> docs = YAML::LoadAll(text.str());
@@ -161,7 +167,7 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
             throw LocatedInputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a config file holds one"));
         if (!docs.empty()) doc = docs.front();
     } catch (const YAML::Exception& e) {
-        throw LocatedInputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg));
+        throw LocatedInputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg + yaml_syntax_hint(text.str(), e.mark.line + 1)));
     }
     reject_alias_cycles(doc, file);
     chain.push_back(id);
@@ -467,13 +473,21 @@ template <class T> T Config::get(std::string_view key) const {
     const Node& node = leaf(key);
     const bool want_list = requires { typename T::value_type; } && !std::is_same_v<T, std::string>;
     if (node.value().IsSequence() != want_list || node.value().IsNull()) fail(node, key, Kind<T>::name());
-    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
-        // yaml-cpp reads a leading zero as octal (023 is 19), which no config value means.
-        const std::string& s = node.value().Scalar();
+    // yaml-cpp reads a leading zero as octal (023 is 19), which no config value means.
+    auto octal_looking = [](const std::string& s) {
         const std::size_t digits = s.find_first_not_of("+-");
-        if (digits != std::string::npos && s.size() > digits + 1 && s[digits] == '0' &&
-            std::isdigit(static_cast<unsigned char>(s[digits + 1])))
+        return digits != std::string::npos && s.size() > digits + 1 && s[digits] == '0' &&
+               std::isdigit(static_cast<unsigned char>(s[digits + 1]));
+    };
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+        if (octal_looking(node.value().Scalar()))
             fail(node, key, Kind<T>::name() + " without a leading zero (YAML would read it as octal)");
+    }
+    if constexpr (want_list && !std::is_same_v<T, std::string>) {   // the elements of a list of integers too
+        if constexpr (std::is_integral_v<typename T::value_type> && !std::is_same_v<typename T::value_type, bool>)
+            for (const YAML::Node& item : node.value())
+                if (item.IsScalar() && octal_looking(item.Scalar()))
+                    fail(node, key, Kind<T>::name() + " without leading zeros (YAML would read '" + item.Scalar() + "' as octal)");
     }
     try {
         T value = node.value().as<T>();
@@ -569,9 +583,15 @@ Origin Config::origin(std::string_view key) const {
 
 void Config::set(std::string_view key, const std::string& value) {
     const Origin origin{kCommandLineOrigin, 0};
+    if (const std::optional<TextFault> fault = find_non_yaml_text(std::string(key) + "=" + value))
+        throw LocatedInputError(located(origin.file, 0, "--set " + std::string(key) + "=...: " + fault->what));
     YAML::Node parsed;
     try {
-        parsed = YAML::Load(value);
+        std::vector<YAML::Node> docs = YAML::LoadAll(value);
+        if (docs.size() > 1)
+            throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': '" + value +
+                                                                "' holds a second YAML document ('---'); a value is one"));
+        if (!docs.empty()) parsed = docs.front();
     } catch (const YAML::Exception& e) {
         throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
     }
@@ -582,7 +602,12 @@ void Config::set(std::string_view key, const std::string& value) {
                                                             "': a YAML alias stands inside the node its anchor names"));
     }
     // Build {a: {b: {c: value}}} and merge it like an including file would.
-    const auto parts = split_key(key);
+    std::vector<std::string> parts;
+    try {
+        parts = split_key(key);
+    } catch (const InputError& e) {
+        throw LocatedInputError(located(origin.file, 0, e.what()));
+    }
     Node overlay = convert(parsed, origin, std::string(key));
     for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
         Node parent;

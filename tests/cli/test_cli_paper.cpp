@@ -92,6 +92,7 @@ TEST_CASE("paper into a directory of an earlier table shows a row that fails now
     test::TempDir tmp("paper_stale", "plensim_paper_");
     const std::string out = quoted(tmp / "out");
     REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --out " + out).status == 0);
+    const std::string earlier_report = read_file(tmp / "out/08_memory_opt/report.json");
     // Under a 40 KiB file size limit the row's run cannot write its 1 MiB depth.pfm and fails (paper.json,
     // about 1 KiB, is still written): the report.json the first table left must not stand for it.
     const auto r = test::run_plensim_file_limited(tmp, 40, {"paper", "--only", "08_memory_opt.yaml", "-j", "2", "--out", tmp / "out"});
@@ -100,7 +101,8 @@ TEST_CASE("paper into a directory of an earlier table shows a row that fails now
     CHECK(j["rows"][0]["status"] == "failed");
     CHECK_FALSE(j["rows"][0].contains("model_ms"));
     CHECK_FALSE(j.contains("table5"));
-    CHECK_FALSE(std::filesystem::exists(tmp / "out/08_memory_opt/report.json"));
+    // ... nor is it lost: the failed run replaced none of the row's files.
+    CHECK(read_file(tmp / "out/08_memory_opt/report.json") == earlier_report);
 }
 
 namespace {
@@ -148,7 +150,7 @@ TEST_CASE("paper with a table figure that is not a number is an error naming its
     const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
     CHECK(r.status == 2);
     // Row 8 is line 12 of the table (its comment header takes 3 lines, `rows:` one).
-    CHECK(r.err.find("table3.yaml:12: row 8: 'paper_ms': expected a number, got 'fast'") != std::string::npos);
+    CHECK(r.err.find("table3.yaml:12: row 8: 'paper_ms': expected a number > 0, got 'fast'") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
@@ -176,6 +178,35 @@ TEST_CASE("paper with a table whose rows or final design do not fit together is 
     // a row file that does not exist, also when --only leaves that row out
     CHECK(refused("{file: 07_hamm_distance.yaml", "{file: 07_nosuch.yaml") ==
           "plensim: error: " + dir + "/table3.yaml:11: row file '07_nosuch.yaml' is not a file in " + dir + "\n");
+}
+
+TEST_CASE("paper refuses a table figure that is no published figure: zero, negative, not a number, misspelt or given twice",
+          "[cli][paper]") {
+    test::TempDir tmp("paper_table_figures", "plensim_paper_");
+    const std::string dir = tmp / "paper";
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
+    const std::string table = read_file(dir + "/table3.yaml");
+    auto refused = [&](const std::string& from, const std::string& to) {
+        std::string edited = table;
+        REQUIRE(edited.find(from) != std::string::npos);
+        edited.replace(edited.find(from), from.size(), to);
+        test::write_file(dir + "/table3.yaml", edited);
+        const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+        CHECK(r.status == 2);
+        CHECK_FALSE(std::filesystem::exists(tmp / "out"));
+        return r.err;
+    };
+    const std::string at = "plensim: error: " + dir + "/table3.yaml:12: row 8: ";   // row 8 is line 12
+    // The % errors divide by the paper's figure: 0 would print an error of 0.0 %.
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: 0,") == at + "'paper_ms': expected a number > 0, got '0'\n");
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: -27,") == at + "'paper_ms': expected a number > 0, got '-27'\n");
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: .nan,") == at + "'paper_ms': expected a number > 0, got '.nan'\n");
+    CHECK(refused("paper_dsp: 272,", "paper_dsp: -1,") == at + "'paper_dsp': expected an integer >= 0, got '-1'\n");
+    // A misspelt key would leave the figure it meant missing or unused.
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: 27.18, extra: 1,").rfind(at + "unknown key 'extra' (the keys: file, name,", 0) == 0);
+    // yaml-cpp alone keeps one of two equal keys without a word.
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: 27.18, paper_ms: 30,") ==
+          "plensim: error: " + dir + "/table3.yaml:12: duplicate key 'paper_ms' (first at line 12)\n");
 }
 
 TEST_CASE("paper with a row design the model cannot read is a one-line error before any row runs", "[cli][paper]") {

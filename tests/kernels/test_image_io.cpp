@@ -241,6 +241,38 @@ TEST_CASE("An output set commits every file at once and removes the stale ones i
     CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
 }
 
+TEST_CASE("An output set whose target has become a directory replaces none of the earlier files", "[image_io]") {
+    const TempDir dir("output_set_dir_target");
+    write_text_file_atomic(dir / "a.txt", "earlier a\n");
+    std::filesystem::create_directories(dir / "b.txt/inside");   // where the run would put b.txt
+    {
+        OutputFileSet files;
+        files.add_text(dir / "a.txt", "this run's a\n");
+        files.add_text(dir / "b.txt", "this run's b\n");
+        CHECK_THROWS_WITH(files.commit(), (dir / "b.txt") + ": is a directory, not a file the run can replace");
+    }
+    CHECK(text_of(dir / "a.txt") == "earlier a\n");
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
+}
+
+TEST_CASE("An output set whose rename fails part-way puts the files it had renamed back to the earlier ones", "[image_io]") {
+    const TempDir dir("output_set_rename_fails");
+    write_text_file_atomic(dir / "a.txt", "earlier a\n");
+    {
+        OutputFileSet files;
+        files.add_text(dir / "a.txt", "this run's a\n");
+        files.add_text(dir / "b.txt", "this run's b\n");
+        // b.txt's staged file vanishes before the commit (as if another process cleaned the
+        // directory): a.txt is renamed first, b.txt's rename then fails.
+        std::filesystem::remove(partial_output_path(dir / "b.txt"));
+        CHECK_THROWS_WITH(files.commit(), Catch::StartsWith((dir / "b.txt") + ": cannot rename temporary file: "));
+    }
+    CHECK(text_of(dir / "a.txt") == "earlier a\n");
+    CHECK_FALSE(std::filesystem::exists(dir / "b.txt"));
+    // no staged file and no second name of an earlier file is left beside the targets
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 1);
+}
+
 TEST_CASE("A depth PNG of a narrow frame is widened to 220 px, room for its legend's two values and label side by side", "[image_io]") {
     const TempDir dir("depth_png_narrow");
     DepthMap narrow(40, 30, 0.0f);

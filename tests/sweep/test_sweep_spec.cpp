@@ -332,3 +332,14 @@ TEST_CASE("metrics_like puts the report keys sharing the most words with a missp
     CHECK(like[1] == "stages.best_match.bytes");
     CHECK(sweep::metrics_like(report, "ddr.bandwidth") == std::vector<std::string>{"ddr.bandwidth_gb_per_s"});
 }
+
+TEST_CASE("a sweep file is read as strictly as a design file: no key twice, one document, UTF-8", "[sweep]") {
+    // yaml-cpp alone keeps one of two `base:` lines without a word, and only the first document.
+    CHECK(error_of("base: d.yaml\nbase: e.yaml\naxes:\n  a.x: [1]\n") == "s.yaml:2: duplicate key 'base' (first at line 1)");
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: {from: 1, to: 4, step: 1, step: 2}\n") ==
+          "s.yaml:3: duplicate key 'step' (first at line 3)");
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [1]\n---\nbase: e.yaml\n") ==
+          "s.yaml:5: a second YAML document ('---'): a sweep file holds one");
+    // an axis value the points pass to `run --set`, which report.json (UTF-8) records
+    CHECK(error_of("base: d.yaml\naxes:\n  plen_module.name: [\"\xFF\"]\n") == "s.yaml:3: byte 0xFF is not UTF-8 (YAML text is UTF-8)");
+}

@@ -1,6 +1,8 @@
 // YAML configuration: includes, overrides, typed access, errors, resolved dump and hash.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <unistd.h>
 
 #include <cstdlib>
@@ -372,6 +374,50 @@ TEST_CASE("config: a second YAML document in a file is an error naming its line"
           file.string() + ":4: a second YAML document ('---'): a config file holds one");
 }
 
+TEST_CASE("config: an integer with a leading zero inside a list is refused, not read as octal", "[config]") {
+    // hp_xpi_ports: [010, 4] would be read as [8, 4].
+    const Config cfg = Config::parse("a:\n  ports: [010, 4]\n", "z.yaml");
+    CHECK(error_of([&] { (void)cfg.get<std::vector<int>>("a.ports"); }) ==
+          "z.yaml:2: key 'a.ports': expected a list of integers without leading zeros (YAML would read '010' as octal), got a list");
+}
+
+TEST_CASE("config: a FIFO given as a config file is refused without opening it (opening would wait for a writer)", "[config]") {
+    const TempDir dir;
+    const fs::path fifo = dir.path() / "pipe.yaml";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const std::string error = error_of([&] { (void)Config::load(fifo); });
+    CHECK(error.find(fifo.string() + "' is not a regular file (a device or FIFO), not a config file") != std::string::npos);
+}
+
+TEST_CASE("config: a byte that is not UTF-8 is an error naming the file and line", "[config]") {
+    const TempDir dir;
+    // A Latin-1 'e acute' (0xE9) in a name: report.json, which is UTF-8, could not hold it.
+    const fs::path file = dir.write("latin1.yaml", "plen_module:\n  name: \"caf\xE9\"\n");
+    CHECK(error_of([&] { (void)Config::load(file); }) == file.string() + ":2: byte 0xE9 is not UTF-8 (YAML text is UTF-8)");
+}
+
+TEST_CASE("config: a control character in a file is an error naming its line", "[config]") {
+    const TempDir dir;
+    const fs::path file = dir.write("nul.yaml", std::string("plen_module:\n  name: a\0b\n", 25));
+    CHECK(error_of([&] { (void)Config::load(file); }) ==
+          file.string() + ":2: control character 0x00 in the text (YAML holds printable characters, tabs and line ends)");
+}
+
+TEST_CASE("config: a tab that indents a line gets a hint beside yaml-cpp's syntax error", "[config]") {
+    const TempDir dir;
+    const fs::path file = dir.write("tab.yaml", "plen_module:\n\tname: x\n");
+    CHECK_THAT(error_of([&] { (void)Config::load(file); }),
+               Catch::StartsWith(file.string() + ":2: YAML syntax error: ") && Catch::EndsWith(" (a tab indents line 2: YAML indents with spaces)"));
+}
+
+TEST_CASE("config: an override whose value is not UTF-8 or holds a second YAML document is refused", "[config]") {
+    Config cfg = Config::parse("a:\n  name: x\n", "x.yaml");
+    CHECK(error_of([&] { cfg.set_assignment("a.name=\xFF"); }) == "<command line>: --set a.name=...: byte 0xFF is not UTF-8 (YAML text is UTF-8)");
+    // yaml-cpp's Load would keep 'p' and drop the rest.
+    CHECK(error_of([&] { cfg.set_assignment("a.name=p\n---\nq"); }) ==
+          "<command line>: key 'a.name': 'p\n---\nq' holds a second YAML document ('---'); a value is one");
+}
+
 TEST_CASE("config: a directory given as a config file is an error saying so", "[config]") {
     const TempDir dir;
     const std::string error = error_of([&] { (void)Config::load(dir.path()); });
@@ -380,7 +426,7 @@ TEST_CASE("config: a directory given as a config file is an error saying so", "[
 
 TEST_CASE("config: an override key with an empty name between dots is an input error", "[config]") {
     Config cfg = Config::parse("a:\n  b: 1\n", "x.yaml");
-    CHECK(error_of([&] { cfg.set_assignment("a..b=2"); }) == "malformed key 'a..b' (a name between dots is empty)");
+    CHECK(error_of([&] { cfg.set_assignment("a..b=2"); }) == "<command line>: malformed key 'a..b' (a name between dots is empty)");
 }
 
 TEST_CASE("config: an integer with a leading zero is refused, not read as octal", "[config]") {
