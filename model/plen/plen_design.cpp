@@ -261,7 +261,9 @@ PlenDesign plen_design_from_config(const Config& c) {
             throw LocatedInputError(c.origin(mem + ".data_width_bytes").to_string() + ": key '" + mem +
                                     ".data_width_bytes': expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '" +
                                     std::to_string(given) + "'");
-        if (width > port_width)
+        // A port width that is none of 4, 8, 16 is the platform's error (hp_port), not this key's.
+        const bool port_width_valid = port_width == 4 || port_width == 8 || port_width == 16;
+        if (port_width_valid && width > port_width)
             throw LocatedInputError(c.origin(c.has(mem + ".data_width_bytes") ? mem + ".data_width_bytes" : "hp_port.data_width_bytes")
                                         .to_string() + ": key '" + mem + ".data_width_bytes': " +
                                     std::to_string(width) + " bytes is wider than the HP ports' PL side (hp_port.data_width_bytes " +

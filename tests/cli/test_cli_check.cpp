@@ -81,6 +81,14 @@ TEST_CASE("plensim check --json gives the figures a run reports, with the same v
     CHECK_FALSE(checked.contains("execution_cycles"));   // nothing simulated
 }
 
+TEST_CASE("plensim check blames an HP port width that no port has on the platform key, not on the m_axi width", "[cli][check]") {
+    const test::TempDir tmp("check_hp_width", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check --set hp_port.data_width_bytes=0");
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: <command line>: key 'hp_port.data_width_bytes': expected one of 4, 8, 16 (32/64/128 bit, UG1085), "
+                   "got '0'\n");
+}
+
 TEST_CASE("plensim check of a design that does not fit the device is the run's one-line error, exit 2", "[cli][check]") {
     const test::TempDir tmp("check_misfit", "plensim_check_");
     const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.census_window=7");

@@ -124,6 +124,13 @@ TEST_CASE("platform: a tCK that leaves no room between refreshes names the tCK t
                           Catch::Matchers::Contains("at tCK 1000 ns from <command line>), got '7800'"));
 }
 
+TEST_CASE("platform: a time programmed at a very long tCK is one whole clock, never zero", "[config]") {
+    // tRFC 350 ns at tCK 1e12 ns: ceil(3.5e-10) = 1 clock (the refresh error then says 1e+12 ns, not -0).
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("ddr4_controller.tck_ns=1e12");
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg), Catch::Matchers::Contains("tRFC (1e+12 ns in whole clocks)"));
+}
+
 TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {
     // Units in key names (docs/configuration.md "Units"). Booleans, enums and lists of ids are
     // the only values without a unit suffix.
