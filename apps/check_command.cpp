@@ -131,6 +131,7 @@ void register_check_command(CLI::App& app, int& status) {
         const system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description};
         nlohmann::json r = system::describe_design(cfg, in);   // InputError when it does not fit: exit 2
         r["design"]["file"] = design_path;
+        print_input_warnings(frame);
         warn_of_design_notes(r);
         const std::string text = opt->json ? json_text(r, 2) + "\n" : check_table(r);
         std::fputs(text.c_str(), stdout);

@@ -33,6 +33,7 @@ void register_depth_command(CLI::App& app, int& status) {
                                                 {"summary.json", (out / "summary.json").string()}});
         const FrameInput frame = load_frame_input(opt->input);
         const GoldenResult result = run_golden_model(frame.image, frame.calibration, opt->params);
+        print_input_warnings(frame);
         if (const std::string saturation = fixed_point_saturation(result.plan, frame.calibration, opt->params); !saturation.empty())
             std::fprintf(stderr, "plensim: warning: --fixed: %s\n", saturation.c_str());
 

@@ -36,25 +36,26 @@ namespace {
 // 16-bit samples that stay below 2^12 (a 12-bit sensor's, stored in the low bits) are scaled by
 // 255 / 65535 to a sixteenth of the 8-bit range, which the census sees as a flat, noisy image:
 // a warning, since a dark 16-bit frame is possible too.
-void warn_of_unused_sample_bits(const std::string& path, const ImageSamples& samples, int sample_bits) {
+std::string unused_sample_bits_warning(const std::string& path, const ImageSamples& samples, int sample_bits) {
     constexpr int kWarnBelowBits = 13;
     const int bits = static_cast<int>(std::bit_width(samples.largest_grey));
-    if (samples.file_bits != 16 || sample_bits != 0 || bits >= kWarnBelowBits || samples.largest_grey == 0) return;
-    std::fprintf(stderr,
-                 "plensim: warning: %s: its 16-bit samples reach only %u (%d bits) and fill %.1f %% of the 8-bit range as read; "
-                 "if the sensor has fewer bits, give them with --sample-bits (at least %d)\n",
-                 path.c_str(), samples.largest_grey, bits, 100.0 * samples.largest_grey / 65535.0, std::max(9, bits));
+    if (samples.file_bits != 16 || sample_bits != 0 || bits >= kWarnBelowBits || samples.largest_grey == 0) return {};
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "%s: its 16-bit samples reach only %u (%d bits) and fill %.1f %% of the 8-bit range as read; "
+                  "if the sensor has fewer bits, give them with --sample-bits (at least %d)",
+                  path.c_str(), samples.largest_grey, bits, 100.0 * samples.largest_grey / 65535.0, std::max(9, bits));
+    return text;
 }
 // A frame of one grey level (a lens cap, a blank or saturated exposure) gives every pixel the
 // same census code, so every candidate matches: a dense depth map that means nothing.
-void warn_of_flat_image(const std::string& path, const GreyImage& image) {
-    if (image.data.empty()) return;
+std::string flat_image_warning(const std::string& path, const GreyImage& image) {
+    if (image.data.empty()) return {};
     const auto [lo, hi] = std::minmax_element(image.data.begin(), image.data.end());
-    if (*lo != *hi) return;
-    std::fprintf(stderr,
-                 "plensim: warning: %s: every pixel is %d (a blank, covered or saturated frame): the census sees no texture, "
-                 "so every candidate matches and the depth map means nothing\n",
-                 path.c_str(), static_cast<int>(*lo));
+    if (*lo != *hi) return {};
+    return path + ": every pixel is " + std::to_string(static_cast<int>(*lo)) +
+           " (a blank, covered or saturated frame): the census sees no texture, so every candidate matches and the depth map "
+           "means nothing";
 }
 }  // namespace
 
@@ -79,8 +80,10 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     } else {
         ImageSamples samples;
         f.image = read_grey_image(o.image_path, bayer, o.sample_bits, &samples);
-        warn_of_unused_sample_bits(o.image_path, samples, o.sample_bits);
-        warn_of_flat_image(o.image_path, f.image);
+        // Said once the whole input is known to be good (print_input_warnings): a bad
+        // calibration after them would make two lines of one refusal.
+        for (std::string w : {unused_sample_bits_warning(o.image_path, samples, o.sample_bits), flat_image_warning(o.image_path, f.image)})
+            if (!w.empty()) f.warnings.push_back(std::move(w));
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};
         if (bayer != BayerPattern::none) f.description["bayer"] = to_string(bayer);
@@ -104,6 +107,10 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     f.description["width"] = f.image.width;
     f.description["height"] = f.image.height;
     return f;
+}
+
+void print_input_warnings(const FrameInput& frame) {
+    for (const std::string& w : frame.warnings) std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
 }
 
 void check_outputs_spare_inputs(const FrameInputOptions& o, const std::vector<std::pair<std::string, std::string>>& outputs) {

@@ -3,6 +3,7 @@
 // truth and camera constants), or the embedded default scene when no image is given.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -31,11 +32,15 @@ struct FrameInput {
     std::optional<DepthMap> truth;
     CameraConstants camera;
     nlohmann::json description;
+    std::vector<std::string> warnings;   // about the image (a flat frame, unused sample bits); see print_input_warnings
 };
 
 void add_frame_input_options(CLI::App& cmd, FrameInputOptions& options);
 // Throws InputError naming the file and the problem.
 FrameInput load_frame_input(const FrameInputOptions& options);
+// The frame's warnings on stderr, one line each: called once the command is past every check
+// that could refuse its input or its design, so a refusal stays one line.
+void print_input_warnings(const FrameInput& frame);
 // InputError naming both when an output file (`outputs`: the option or file that names it, and its
 // path) is one of the frame's input files: writing it would destroy the input.
 void check_outputs_spare_inputs(const FrameInputOptions& options,

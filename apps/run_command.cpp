@@ -125,6 +125,7 @@ void register_run_command(CLI::App& app, int& status) {
         }};
         const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit, growth, opt->vcd_signals);
 
+        print_input_warnings(frame);   // the design elaborated and ran on it: no refusal can follow
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
         warn_of_design_notes(report);

@@ -277,6 +277,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     // Keys no design reads stop the sweep (and a dry run) before any point runs.
     check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
+    print_input_warnings(frame);   // once here; each point's run says it again in its stderr.txt
     if (o.dry_run) {
         for (const sweep::Point& p : points) {
             if (!sweep::in_shard(p.index, shard)) continue;

@@ -193,6 +193,26 @@ TEST_CASE("A frame of one grey level gets a warning that its depth map means not
                    "sees no texture, so every candidate matches and the depth map means nothing\n");
 }
 
+TEST_CASE("A flat frame with a calibration that does not fit it is refused in one line, without the frame's warning", "[cli]") {
+    const TempDir tmp("flat_frame_bad_calib");
+    const SmallScene s(tmp);
+    const cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    REQUIRE(cv::imwrite(tmp / "black.png", cv::Mat(grey.rows, grey.cols, CV_8UC1, cv::Scalar(0))));
+    std::string calib = read_file(s.calib);
+    REQUIRE(calib.find("17.300000000000</diameter>") != std::string::npos);
+    calib.replace(calib.find("17.300000000000</diameter>"), 26, "1e300</diameter>");
+    write_file(tmp / "c.xml", calib);
+    for (const char* command : {"depth", "run", "check"}) {
+        INFO(command);
+        const RunResult r = run_plensim(tmp, std::string(command) + " --image " + quoted(tmp / "black.png") + " --calib " +
+                                                 quoted(tmp / "c.xml") + (std::string(command) == "check" ? "" : " --out " + quoted(tmp / "out")));
+        CHECK(r.status == 2);
+        // the refusal alone: the warning would say the depth map means nothing, but there is none
+        CHECK(r.err == "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px does not fit the 160x128 image\n");
+    }
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
 TEST_CASE("A numeric option given a word says which numbers it takes", "[cli]") {
     const TempDir tmp("numeric_option");
     // CLI::Range said "Value abc not in range 9 to 16"
