@@ -38,13 +38,13 @@ namespace {
 // a warning, since a dark 16-bit frame is possible too.
 std::string unused_sample_bits_warning(const std::string& path, const ImageSamples& samples, int sample_bits) {
     constexpr int kWarnBelowBits = 13;
-    const int bits = static_cast<int>(std::bit_width(samples.largest_grey));
-    if (samples.file_bits != 16 || sample_bits != 0 || bits >= kWarnBelowBits || samples.largest_grey == 0) return {};
+    const int bits = static_cast<int>(std::bit_width(samples.largest_sample));
+    if (samples.file_bits != 16 || sample_bits != 0 || bits >= kWarnBelowBits || samples.largest_sample == 0) return {};
     char text[512];
     std::snprintf(text, sizeof text,
                   "%s: its 16-bit samples reach only %u (%d bits) and fill %.1f %% of the 8-bit range as read; "
                   "if the sensor has fewer bits, give them with --sample-bits (at least %d)",
-                  path.c_str(), samples.largest_grey, bits, 100.0 * samples.largest_grey / 65535.0, std::max(9, bits));
+                  path.c_str(), samples.largest_sample, bits, 100.0 * samples.largest_sample / 65535.0, std::max(9, bits));
     return text;
 }
 // A frame of one grey level (a lens cap, a blank or saturated exposure) gives every pixel the

@@ -264,6 +264,10 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
         throw InputError(located(path, 0, "cannot decode image (truncated JPEG: no end-of-image marker after the scan data)"));
     if (m.depth() != CV_8U && m.depth() != CV_16U)
         throw InputError(located(path, 0, "unsupported bit depth (need 8 or 16 bit integer samples)"));
+    // The sensor's samples as stored, before a demosaic or colour conversion averages them: the
+    // checks of their bits below are about these.
+    double largest = 0.0;   // an 8-bit image is not scanned for it
+    if (m.depth() == CV_16U) cv::minMaxLoc(m.reshape(1), nullptr, &largest);
     if (bayer != BayerPattern::none) {
         // A grey mosaic stored with an alpha channel (or as RGB) decodes to equal colour channels:
         // that is still the one-channel mosaic, so take it.
@@ -282,8 +286,6 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (sample_bits != 0 && m.depth() != CV_16U)
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
-    double largest = 0.0;   // what the 16-bit checks need: an 8-bit image is not scanned for it
-    if (m.depth() == CV_16U) cv::minMaxLoc(m, nullptr, &largest);
     if (samples) *samples = {m.depth() == CV_16U ? 16 : 8, static_cast<unsigned>(largest)};
     if (sample_bits != 0) {
         // Scaling by 255 / (2^N - 1) would saturate larger samples, most of the image when they use

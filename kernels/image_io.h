@@ -25,7 +25,7 @@ std::string to_string(BayerPattern pattern);
 // What the file held before the conversion to 8 bits (for a warning about unused sample bits).
 struct ImageSamples {
     int file_bits = 8;          // 8 or 16 bits a sample
-    unsigned largest_grey = 0;  // the largest grey sample of a 16-bit file (0 for an 8-bit one)
+    unsigned largest_sample = 0;  // the largest sample of a 16-bit file as stored, any channel (0 for an 8-bit one)
 };
 GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPattern::none, int sample_bits = 0,
                           ImageSamples* samples = nullptr);

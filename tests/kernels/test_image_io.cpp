@@ -206,6 +206,19 @@ TEST_CASE("Sample bits smaller than the image's samples are an error naming the 
     CHECK(read_grey_image(path, BayerPattern::none, 13).data == std::vector<std::uint8_t>{3, 128});
 }
 
+TEST_CASE("Sample bits are checked against a Bayer mosaic's samples as stored, not against its demosaiced grey", "[image_io]") {
+    const TempDir dir("sample_bits_bayer");
+    const std::string path = (dir.path / "mosaic.png").string();
+    // A 12-bit sensor's 4 x 4 RGGB mosaic at 1000, but one red sample of 6000 (13 bits): the
+    // demosaic averages it with its neighbours' to below 4096, which passed the check unseen.
+    cv::Mat m(4, 4, CV_16UC1, cv::Scalar(1000));
+    m.at<std::uint16_t>(2, 2) = 6000;
+    REQUIRE(cv::imwrite(path, m));
+    CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::rggb, 12),
+                      path + ": sample bits 12: the largest sample, 6000, does not fit in 12 bits (at most 4095); leave out --sample-bits, "
+                             "or give at least 13");
+}
+
 namespace {
 std::string text_of(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
