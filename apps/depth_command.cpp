@@ -45,7 +45,11 @@ void register_depth_command(CLI::App& app, int& status) {
         const DepthMetrics metrics =
             compute_metrics(result.depth, result.geometry.valid, frame.truth ? &*frame.truth : nullptr);
         summary["metrics"] = metrics_to_json(metrics, frame.truth.has_value());
-        if (frame.camera.present()) summary["object_distance"] = object_distance_to_json(result.depth, frame.camera);
+        if (frame.camera.present()) {
+            summary["object_distance"] = object_distance_to_json(result.depth, frame.camera);
+            if (const std::string w = object_distance_warning(summary["object_distance"], frame.camera); !w.empty())
+                std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
+        }
         summary["timing_ms"] = {{"preprocessing", result.times.preprocessing_ms},
                                 {"census", result.times.census_ms},
                                 {"best_match", result.times.best_match_ms},

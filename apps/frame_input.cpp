@@ -103,7 +103,10 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         f.truth = std::move(truth);
         f.description["truth"] = o.truth_path;
     }
-    if (!o.camera_path.empty()) f.camera = read_camera_constants_yaml(o.camera_path);
+    if (!o.camera_path.empty()) {
+        f.camera = read_camera_constants_yaml(o.camera_path);
+        f.description["camera"] = o.camera_path;
+    }
     f.description["width"] = f.image.width;
     f.description["height"] = f.image.height;
     return f;

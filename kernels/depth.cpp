@@ -51,9 +51,13 @@ std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& ca
     return text;
 }
 
+double main_lens_image_distance_mm(double v, const CameraConstants& cam) {
+    return cam.mla_to_main_lens_mm + v * cam.mla_to_sensor_mm;   // b_m = b_Lm + v b_Ls
+}
+
 double object_distance_mm(double v, const CameraConstants& cam) {
-    const double b_m = cam.mla_to_main_lens_mm + v * cam.mla_to_sensor_mm;   // b_m = b_Lm + v b_Ls
-    return cam.focal_length_mm * b_m / (b_m - cam.focal_length_mm);           // Eq. 9
+    const double b_m = main_lens_image_distance_mm(v, cam);
+    return cam.focal_length_mm * b_m / (b_m - cam.focal_length_mm);   // Eq. 9
 }
 
 namespace {

@@ -24,6 +24,8 @@ double largest_plan_virtual_depth(const SearchPlan& plan);
 // far beyond any lens type's range: chance matches, not depths a format must hold).
 std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& calibration, const AlgorithmParams& params);
 
+// b_m = b_Lm + v b_Ls: where the main lens images the point of virtual depth v (Eq. 9's input).
+double main_lens_image_distance_mm(double virtual_depth, const CameraConstants& camera);
 // Eq. 9: a_m = f_m (b_Lm + v b_Ls) / (b_Lm + v b_Ls - f_m).
 double object_distance_mm(double virtual_depth, const CameraConstants& camera);
 

@@ -1,5 +1,7 @@
 #include "kernels/report_json.h"
 
+#include <cstdio>
+
 #include <algorithm>
 
 #include "kernels/depth.h"
@@ -81,11 +83,33 @@ nlohmann::json metrics_to_json(const DepthMetrics& m, bool have_truth) {
 
 nlohmann::json object_distance_to_json(const DepthMap& depth, const CameraConstants& camera) {
     std::vector<double> d;
-    for (float v : depth.data)
-        if (v > 0.0f) d.push_back(object_distance_mm(v, camera));
-    if (d.empty()) return {{"estimates", 0}};
+    std::size_t beyond = 0;
+    for (float v : depth.data) {
+        if (v <= 0.0f) continue;
+        // Eq. 9 has a real object only for an image beyond the main lens's focal length (b_m > f_m);
+        // otherwise a_m is infinite or negative, which no distance statistic should take in.
+        if (main_lens_image_distance_mm(v, camera) <= camera.focal_length_mm) ++beyond;
+        else d.push_back(object_distance_mm(v, camera));
+    }
+    nlohmann::json j = {{"estimates", d.size()}, {"image_within_focal_length", beyond}};
+    if (d.empty()) return j;
     std::sort(d.begin(), d.end());
-    return {{"estimates", d.size()}, {"min_mm", d.front()}, {"median_mm", d[d.size() / 2]}, {"max_mm", d.back()}};
+    j["min_mm"] = d.front();
+    j["median_mm"] = d[d.size() / 2];
+    j["max_mm"] = d.back();
+    return j;
+}
+
+std::string object_distance_warning(const nlohmann::json& distances, const CameraConstants& camera) {
+    const auto beyond = distances.value("image_within_focal_length", std::size_t{0});
+    if (beyond == 0) return {};
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "--camera: %zu depth estimates put the main lens's image within its focal length (b_Lm + v b_Ls <= f_m = %g mm), "
+                  "where Eq. 9 gives no real object distance; they are left out of object_distance (are the camera constants "
+                  "this camera's?)",
+                  beyond, camera.focal_length_mm);
+    return text;
 }
 
 }  // namespace plensim

@@ -1,5 +1,7 @@
 #pragma once
 // JSON views of the golden model's results, shared by every command's report.
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "kernels/best_match.h"
@@ -15,6 +17,10 @@ nlohmann::json geometry_to_json(const MlaGeometry& geometry, const SearchPlan& p
 // Work counters: totals, means and histograms (targets visited, stop reasons).
 nlohmann::json work_to_json(const Plane<PixelWork>& work);
 nlohmann::json metrics_to_json(const DepthMetrics& metrics, bool have_truth);
+// Eq. 9's object distances of the depth map's estimates: count, min, median, max (mm), and how
+// many estimates have no real object (image_within_focal_length).
 nlohmann::json object_distance_to_json(const DepthMap& depth, const CameraConstants& camera);
+// The one-line warning (without "plensim: warning: ") when some estimates had no real object, else "".
+std::string object_distance_warning(const nlohmann::json& distances, const CameraConstants& camera);
 
 }  // namespace plensim

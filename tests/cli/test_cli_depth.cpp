@@ -213,6 +213,41 @@ TEST_CASE("A flat frame with a calibration that does not fit it is refused in on
     CHECK_FALSE(fs::exists(tmp / "out"));
 }
 
+TEST_CASE("run --camera reports the object distances of its depth map, as depth does for the same arithmetic", "[cli]") {
+    const TempDir tmp("camera_run");
+    const SmallScene s(tmp);
+    // f = 100 mm, b_Lm = 100 mm, b_Ls = 2.5 mm: every virtual depth >= 1 images beyond f (Eq. 9).
+    write_file(tmp / "cam.yaml", "focal_length_mm: 100\nmla_to_main_lens_mm: 100\nmla_to_sensor_mm: 2.5\n");
+    const std::string frame = " --image " + quoted(s.raw) + " --calib " + quoted(s.calib) + " --camera " + quoted(tmp / "cam.yaml");
+    const RunResult r = run_plensim(tmp, "run" + frame + " --report-only --out " + quoted(tmp / "run"));
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    const nlohmann::json report = nlohmann::json::parse(read_file(tmp / "run/report.json"));
+    CHECK(report["input"]["camera"] == tmp / "cam.yaml");
+    const nlohmann::json& ran = report["depth"]["object_distance"];
+    CHECK(ran["estimates"].get<int>() > 0);
+    CHECK(ran["image_within_focal_length"] == 0);
+    // The final design divides in Q8.8 (configs/paper/07_hamm_distance.yaml): depth --fixed 8.8 is its golden model.
+    const RunResult d = run_plensim(tmp, "depth" + frame + " --fixed 8.8 --out " + quoted(tmp / "depth"));
+    REQUIRE(d.status == 0);
+    CHECK(nlohmann::json::parse(read_file(tmp / "depth/summary.json"))["object_distance"] == ran);
+}
+
+TEST_CASE("Camera constants that image some depths within the focal length get a warning, and those are left out", "[cli]") {
+    const TempDir tmp("camera_within_f");
+    const SmallScene s(tmp);
+    // b_m = 5 + v: below f = 10 mm for every v < 5, where Eq. 9 gives negative distances.
+    write_file(tmp / "cam.yaml", "focal_length_mm: 10\nmla_to_main_lens_mm: 5\nmla_to_sensor_mm: 1\n");
+    const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --camera " + quoted(tmp / "cam.yaml"));
+    CHECK(r.status == 0);
+    CHECK(r.err.rfind("plensim: warning: --camera: ", 0) == 0);
+    CHECK(r.err.find("put the main lens's image within its focal length (b_Lm + v b_Ls <= f_m = 10 mm)") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    const nlohmann::json distances = nlohmann::json::parse(read_file(tmp / "out/summary.json"))["object_distance"];
+    CHECK(distances["image_within_focal_length"].get<int>() > 0);
+    if (distances["estimates"].get<int>() > 0) CHECK(distances["min_mm"].get<double>() > 0);
+}
+
 TEST_CASE("A numeric option given a word says which numbers it takes", "[cli]") {
     const TempDir tmp("numeric_option");
     // CLI::Range said "Value abc not in range 9 to 16"

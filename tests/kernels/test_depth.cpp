@@ -42,6 +42,21 @@ TEST_CASE("Fixed and floating point agree within the quantisation bound", "[dept
         }
 }
 
+TEST_CASE("Object distances leave out the estimates whose main-lens image lies within the focal length", "[depth]") {
+    // f = 10, b_Lm = 5, b_Ls = 1: v = 2 gives b_m = 7 <= f (Eq. 9 would give a_m = -23.3 mm, no
+    // real object); v = 10 gives b_m = 15, a_m = 10 * 15 / 5 = 30 mm; 0 is no estimate.
+    const CameraConstants cam{10.0, 5.0, 1.0};
+    DepthMap depth(3, 1);
+    depth.data = {2.0f, 10.0f, 0.0f};
+    const nlohmann::json j = object_distance_to_json(depth, cam);
+    CHECK(j["estimates"] == 1);
+    CHECK(j["image_within_focal_length"] == 1);
+    CHECK(j["min_mm"].get<double>() == Approx(30.0));
+    CHECK(j["max_mm"].get<double>() == Approx(30.0));
+    CHECK(object_distance_warning(j, cam).rfind("--camera: 1 depth estimates put the main lens's image within its focal length", 0) == 0);
+    CHECK(object_distance_warning(object_distance_to_json(depth, CameraConstants{1.0, 5.0, 1.0}), cam).empty());
+}
+
 TEST_CASE("Object distance follows the thin-lens relation of Eq. 9", "[depth]") {
     // f = 100, b_Lm = 100, b_Ls = 2.5, v = 4: b_m = 110 -> a_m = 100 * 110 / 10 = 1100 mm
     const CameraConstants cam{100.0, 100.0, 2.5};
