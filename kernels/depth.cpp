@@ -51,6 +51,22 @@ std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& ca
     return text;
 }
 
+std::size_t saturated_estimates(const DepthMap& depth, const AlgorithmParams& params) {
+    if (params.arithmetic != DepthArithmetic::fixed_point) return 0;
+    const auto largest = static_cast<float>(fixed_point_largest(params.fixed_point));
+    return static_cast<std::size_t>(std::count(depth.data.begin(), depth.data.end(), largest));
+}
+
+std::string saturated_estimates_warning(std::size_t count, const DepthMap& depth, const AlgorithmParams& params) {
+    if (count == 0) return "";
+    const auto estimates = static_cast<std::size_t>(std::count_if(depth.data.begin(), depth.data.end(), [](float v) { return v > 0.0f; }));
+    char text[240];
+    std::snprintf(text, sizeof text, "Q%d.%d: %zu of %zu depth estimates saturated at its largest virtual depth %.6g; more integer bits hold them",
+                  params.fixed_point.integer_bits, params.fixed_point.fraction_bits, count, estimates,
+                  fixed_point_largest(params.fixed_point));
+    return text;
+}
+
 double main_lens_image_distance_mm(double v, const CameraConstants& cam) {
     return cam.mla_to_main_lens_mm + v * cam.mla_to_sensor_mm;   // b_m = b_Lm + v b_Ls
 }

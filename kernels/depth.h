@@ -23,6 +23,12 @@ double largest_plan_virtual_depth(const SearchPlan& plan);
 // calibration's lens types where that is smaller (a search's smallest disparities give depths
 // far beyond any lens type's range: chance matches, not depths a format must hold).
 std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& calibration, const AlgorithmParams& params);
+// Measured rather than predicted: how many estimates of a fixed-point depth map sit at the
+// format's largest value, i.e. saturated (0 in float32). The prediction above lets a lens type's
+// depth_max bound the reach; a camera whose estimates pass it anyway still shows here.
+std::size_t saturated_estimates(const DepthMap& depth, const AlgorithmParams& params);
+// The one-line warning (without "plensim: warning: ") for `count` > 0 saturated estimates, else "".
+std::string saturated_estimates_warning(std::size_t count, const DepthMap& depth, const AlgorithmParams& params);
 
 // b_m = b_Lm + v b_Ls: where the main lens images the point of virtual depth v (Eq. 9's input).
 double main_lens_image_distance_mm(double virtual_depth, const CameraConstants& camera);

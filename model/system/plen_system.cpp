@@ -688,7 +688,16 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                   {"census_readback", {{"words_checked", f.census_readback.words_checked},
                                        {"words_differing", f.census_readback.words_differing}}},
                   {"matches_equal", matches_equal},
-                  {"depth_equal", depth_equal}};
+                  {"depth_equal", depth_equal},
+                  {"saturated_estimates", saturated_estimates(out.depth, design.algorithm)}};
+    // Estimates that saturated although the static note (add_static_report) did not predict it: a
+    // lens type's depth_max bounded the prediction, and this camera's matches went beyond it.
+    if (const std::size_t saturated = r["depth"]["saturated_estimates"].get<std::size_t>();
+        saturated > 0 && fixed_point_saturation(f.plan, f.calibration, design.algorithm).empty()) {
+        const std::string key = "plen_module.algorithm.fixed_integer_bits";
+        const std::string at = cfg.has(key) ? cfg.origin(key).to_string() : cfg.origin("plen_module.algorithm.arithmetic").to_string();
+        r["design_notes"].push_back(at + ": key '" + key + "': " + saturated_estimates_warning(saturated, out.depth, design.algorithm));
+    }
 
     std::ostringstream t;
     char line[256];

@@ -248,6 +248,33 @@ TEST_CASE("Camera constants that image some depths within the focal length get a
     if (distances["estimates"].get<int>() > 0) CHECK(distances["min_mm"].get<double>() > 0);
 }
 
+TEST_CASE("Fixed-point estimates that saturate beyond what the lens types' ranges predict are counted and warned of", "[cli]") {
+    const TempDir tmp("saturated_measured");
+    const SmallScene s(tmp);
+    // Lens type 2's range ends at 7 instead of 100: Q3.5 (largest 7.96875) then holds every depth the
+    // calibration admits, so no saturation is predicted, but with the ranges off (the default) the
+    // search's estimates go beyond 8 and 2080 of the 8536 saturate (measured 2026-12-24).
+    std::string calib = read_file(s.calib);
+    REQUIRE(calib.find("<max>100.000000000000</max>") != std::string::npos);
+    calib.replace(calib.find("<max>100.000000000000</max>"), 27, "<max>7</max>");
+    write_file(tmp / "c.xml", calib);
+    const RunResult d = run_plensim(tmp, depth_args(s.raw, tmp / "c.xml", tmp / "depth") + " --fixed 3.5");
+    CHECK(d.status == 0);
+    CHECK(d.err == "plensim: warning: --fixed: Q3.5: 2080 of 8536 depth estimates saturated at its largest virtual depth 7.96875; "
+                   "more integer bits hold them\n");
+    CHECK(nlohmann::json::parse(read_file(tmp / "depth/summary.json"))["saturated_estimates"] == 2080);
+    // The simulated design divides as the golden model does: the same count, as a design note.
+    const RunResult r = run_plensim(tmp, "run --image " + quoted(s.raw) + " --calib " + quoted(tmp / "c.xml") +
+                                             " --set plen_module.algorithm.fixed_integer_bits=3 --set plen_module.algorithm.fixed_fraction_bits=5"
+                                             " --report-only --out " + quoted(tmp / "run"));
+    CHECK(r.status == 0);
+    const nlohmann::json report = nlohmann::json::parse(read_file(tmp / "run/report.json"));
+    CHECK(report["depth"]["saturated_estimates"] == 2080);
+    REQUIRE(report["design_notes"].size() == 1);
+    CHECK(report["design_notes"][0] == "<command line>: key 'plen_module.algorithm.fixed_integer_bits': Q3.5: 2080 of 8536 depth "
+                                       "estimates saturated at its largest virtual depth 7.96875; more integer bits hold them");
+}
+
 TEST_CASE("A numeric option given a word says which numbers it takes", "[cli]") {
     const TempDir tmp("numeric_option");
     // CLI::Range said "Value abc not in range 9 to 16"

@@ -57,6 +57,19 @@ TEST_CASE("Object distances leave out the estimates whose main-lens image lies w
     CHECK(object_distance_warning(object_distance_to_json(depth, CameraConstants{1.0, 5.0, 1.0}), cam).empty());
 }
 
+TEST_CASE("Saturated estimates are those at the fixed point's largest value, none in float32", "[depth]") {
+    AlgorithmParams p;
+    p.arithmetic = DepthArithmetic::fixed_point;
+    p.fixed_point = {2, 2};   // Q2.2 holds up to (2^4 - 1) / 4 = 3.75
+    DepthMap depth(4, 1);
+    depth.data = {3.75f, 1.5f, 0.0f, 3.75f};
+    CHECK(saturated_estimates(depth, p) == 2);
+    CHECK(saturated_estimates_warning(2, depth, p) ==
+          "Q2.2: 2 of 3 depth estimates saturated at its largest virtual depth 3.75; more integer bits hold them");
+    p.arithmetic = DepthArithmetic::floating_point;
+    CHECK(saturated_estimates(depth, p) == 0);
+}
+
 TEST_CASE("Object distance follows the thin-lens relation of Eq. 9", "[depth]") {
     // f = 100, b_Lm = 100, b_Ls = 2.5, v = 4: b_m = 110 -> a_m = 100 * 110 / 10 = 1100 mm
     const CameraConstants cam{100.0, 100.0, 2.5};
