@@ -18,8 +18,9 @@ SearchPlan plan_for(const LensLattice& lattice, const Calibration& calibration, 
     return make_search_plan(lattice, g, params);
 }
 
-// Slices before and after the reference slice that the candidates of the plan reach along the scan axis.
-std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
+// Slices before and after the reference slice that the candidates of the plan reach along the scan
+// axis, within a frame of `slices` slices (a lens pitch near the frame's size reaches past its edges).
+std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major, int slices) {
     int back = 0, forward = 0;
     for (const TargetPlan& tp : plan.targets)
         for (const Candidate& k : tp.candidates) {
@@ -27,8 +28,12 @@ std::pair<int, int> scan_reach(const SearchPlan& plan, bool row_major) {
             forward = std::max(forward, along);
             back = std::max(back, -along);
         }
-    return {back, forward};
+    return {std::min(back, slices - 1), std::min(forward, slices - 1)};
 }
+
+// The slices the census buffer must hold at once: a reference slice's reach, and never more than
+// the frame has (the whole frame then stays on chip).
+int reach_slices(std::pair<int, int> back_forward, int slices) { return std::min(back_forward.first + back_forward.second + 1, slices); }
 
 // The most banks `buffer_partition_*_factor: auto` tries along either dimension: beyond this a
 // bank holds a handful of words and the BRAM_18K count only rises (each bank takes whole RAMB18s).
@@ -123,8 +128,8 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops
         bm.buffer_partition_positions_factor_given = bm.buffer_partition_positions_factor;
         bm.buffer_partition_positions_factor = slice_length;
     }
-    const auto [back, forward] = scan_reach(plan, row_major);
-    const int reach = back + forward + 1;
+    const int slices = row_major ? h : w;
+    const int reach = reach_slices(scan_reach(plan, row_major, slices), slices);
     // Unbanked (one bank, or registers) or with the codes off chip, an `auto` factor keeps its
     // default of 1: there is nothing to choose.
     const bool factors_auto = bm.buffer_partition_slices_factor_auto || bm.buffer_partition_positions_factor_auto;
@@ -161,11 +166,13 @@ frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, co
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
       schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {
-    std::tie(census_reach_back, census_reach_forward) = scan_reach(plan, row_major());
+    std::tie(census_reach_back, census_reach_forward) = scan_reach(plan, row_major(), slice_count());
     window_half = d.algorithm.census_window / 2;
     image_ready.assign(static_cast<std::size_t>(slice_count()), sc_core::SC_ZERO_TIME);
     census_ready.assign(static_cast<std::size_t>(slice_count()), sc_core::SC_ZERO_TIME);
 }
+
+int frame_context::census_reach_slices() const { return reach_slices({census_reach_back, census_reach_forward}, slice_count()); }
 
 std::uint64_t frame_context::census_word_of(int x, int y) const {
     return census_word(census.at(x, y), pixel_label(geometry, x, y), design.algorithm.census_window);

@@ -118,8 +118,10 @@ struct frame_context {
     DepthMap depth;
 
     // Reach of the search along the scan axis: slices before/after the reference slice.
-    int census_reach_back = 0;
-    int census_reach_forward = 0;
+    int census_reach_back = 0;      // slices before the reference slice its candidates reach (within the frame)
+    int census_reach_forward = 0;   // and after it
+    // The slices the census buffer holds at once (C0's lower bound): back + forward + 1, at most the frame's.
+    [[nodiscard]] int census_reach_slices() const;
     int window_half = 0;
 
     // Frame arguments from the control registers.

@@ -49,7 +49,7 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
     const int length = frame_.slice_length();
     frame_.image_in.set_capacity(window + 1);
     frame_.match_out.set_capacity(std::max(1, design.channel_depth_slices));
-    const int reach = frame_.census_reach_back + frame_.census_reach_forward + 1;
+    const int reach = frame_.census_reach_slices();
     if (design.best_match.census_storage == CensusStorage::bram) {
         if (design.best_match.buffer_slices < reach) {
             const BestMatchDesign& bm = design.best_match;

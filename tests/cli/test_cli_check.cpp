@@ -89,6 +89,23 @@ TEST_CASE("plensim check blames an HP port width that no port has on the platfor
                    "got '0'\n");
 }
 
+TEST_CASE("The census buffer of a frame narrower than its targets' reach holds the whole frame, no more", "[cli][check]") {
+    const test::TempDir tmp("check_reach_frame", "plensim_check_");
+    // 48 px lenses on a 160 x 150 frame: the targets reach about four pitches along the column
+    // scan, more than the 160 columns there are. C0 only needs the frame's 160 slices: 161, the next
+    // multiple of the 23 banks along the scan (final design); the run stays equal to the golden model.
+    test::write_file(tmp / "scene.yaml", "name: wide_lens\nwidth_px: 160\nheight_px: 150\nseed: 5\ncamera:\n  diameter_px: 48\n"
+                                         "  lens_border_px: 1.0\nsurfaces:\n  - name: background\n    virtual_depth: 2.6\n");
+    REQUIRE(run_plensim(tmp, "render " + quoted(tmp / "scene.yaml") + " --out " + quoted(tmp / "r")).status == 0);
+    const std::string frame = " --image " + quoted(tmp / "r/raw.png") + " --calib " + quoted(tmp / "r/calibration.xml");
+    const test::RunResult c = run_plensim(tmp, "check" + frame + " --json");
+    REQUIRE(c.status == 0);
+    CHECK(nlohmann::json::parse(c.out)["census_buffer_slices"] == 161);
+    const test::RunResult r = run_plensim(tmp, "run" + frame + " --report-only --out " + quoted(tmp / "run"));
+    REQUIRE(r.status == 0);
+    CHECK(nlohmann::json::parse(read_file(tmp / "run/report.json"))["depth"]["golden_equal"] == true);
+}
+
 TEST_CASE("plensim check of a design that does not fit the device is the run's one-line error, exit 2", "[cli][check]") {
     const test::TempDir tmp("check_misfit", "plensim_check_");
     const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.census_window=7");
