@@ -251,6 +251,8 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         std::error_code ec;
         if (!spec.base.empty() && !fs::exists(base, ec))   // say which line of the sweep names it
             throw InputError(located(spec.file, spec.base_line, "key 'base': design file '" + base + "' does not exist"));
+        if (!spec.base.empty() && fs::is_directory(base, ec))
+            throw InputError(located(spec.file, spec.base_line, "key 'base': '" + base + "' is a directory, not a design file"));
         try {
             cfg = config::Config::load(base);
         } catch (const InputError& e) {

@@ -451,6 +451,14 @@ TEST_CASE("sweep cli: a missing base design is an error naming the sweep file's 
                        "' does not exist\n");
 }
 
+TEST_CASE("sweep cli: a base that is a directory is an error naming the sweep file's line", "[sweep]") {
+    TempDir d("basedir");
+    fs::create_directories(d / "sub");
+    const RunResult r = refused_sweep(d, "sub/s.yaml", "name: s\nbase: ..\naxes:\n  a.b: [1]\n");
+    CHECK(r.err == "plensim: error: " + (d / "sub/s.yaml") + ":2: key 'base': '" + (d / "") +
+                       "' is a directory, not a design file\n");
+}
+
 TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep]") {
     TempDir d("designs");
     const std::string s = small_sweep(d, "");   // writes design.yaml and renders the scene
