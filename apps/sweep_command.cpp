@@ -544,6 +544,12 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     nlohmann::ordered_json meta;
     std::vector<Row> rows;
     std::vector<std::string> notes;
+    auto read_rows = [&](const std::string& d) {
+        const std::string jsonl = (fs::path(d) / "results.jsonl").string();
+        std::size_t torn = 0;
+        for (Row& r : sweep::read_jsonl(jsonl, &torn)) rows.push_back(std::move(r));
+        if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
+    };
     for (const std::string& d : dirs) {
         const std::string mp = (fs::path(d) / "sweep.json").string();
         std::ifstream in(mp, std::ios::binary);
@@ -561,10 +567,36 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
                                                               meta.value("identity", nlohmann::ordered_json()));
                  !diff.empty())
             throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + ": it differs in its " + diff));
-        const std::string jsonl = (fs::path(d) / "results.jsonl").string();
-        std::size_t torn = 0;
-        for (Row& r : sweep::read_jsonl(jsonl, &torn)) rows.push_back(std::move(r));
-        if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
+        read_rows(d);
+    }
+    // The output may be a directory of this sweep (merged before, or one of the shards), not
+    // another's; its rows are one of the inputs, so merging into it adds to them and loses none.
+    std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(out_dir);   // not while a sweep writes it
+    const fs::path out_meta = fs::path(out_dir) / "sweep.json";
+    std::size_t out_rows = 0;
+    std::error_code ec;
+    if (fs::exists(out_meta, ec)) {
+        const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
+        if (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
+            existing.value("axes", nlohmann::ordered_json()) != meta["axes"] ||
+            !sweep::identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty())
+            throw InputError(located(out_meta.string(), 0, "--out holds another sweep's results; merge into a new directory"));
+        if (recorded_sources(existing) != recorded_sources(meta))
+            throw InputError(located(out_meta.string(), 0, "--out holds results of another plensim build (sources " +
+                                                               recorded_sources(existing) + " against " + recorded_sources(meta) +
+                                                               "); merge into a new directory"));
+        const bool named = std::any_of(dirs.begin(), dirs.end(), [&](const std::string& d) { return fs::equivalent(d, out_dir, ec); });
+        if (!named) {
+            // First, so that of two rows alike the one --out holds is the one kept.
+            std::vector<Row> inputs = std::move(rows);
+            rows.clear();
+            read_rows(out_dir);
+            out_rows = rows.size();
+            for (Row& r : inputs) rows.push_back(std::move(r));
+        }
+    } else if (fs::file_size(fs::path(out_dir) / "results.jsonl", ec) > 0 && !ec) {
+        throw InputError(located((fs::path(out_dir) / "results.jsonl").string(), 0,
+                                 "--out holds rows without a sweep.json to say which sweep they belong to; merge into a new directory"));
     }
     // Only rows of this sweep's points: the ids follow from the axes (sweep::expand).
     sweep::SweepSpec spec;
@@ -587,14 +619,6 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     if (differing)
         notes.push_back(std::to_string(differing) +
                         " duplicate rows differ in status; a row that ran (ok or rejected) was kept over a failed or timed-out one");
-    // The output may be a directory of this sweep (merged again, or one of the shards), not another's.
-    std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(out_dir);   // not while a sweep writes it
-    const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
-    if (fs::exists(fs::path(out_dir) / "sweep.json") &&
-        (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
-         !sweep::identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty()))
-        throw InputError(located((fs::path(out_dir) / "sweep.json").string(), 0,
-                                 "--out holds another sweep's results; merge into a new directory"));
     for (const std::string& n : notes) std::fprintf(stderr, "merge: %s\n", n.c_str());
     const OutputDir output_dir(out_dir);
     if (!lock) lock.emplace(out_dir);
@@ -605,8 +629,9 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
     sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);
     const std::size_t total = meta.value("total_points", std::size_t{0});
-    std::printf("merge: %zu rows from %zu directories (%zu duplicates dropped)", rows.size(), dirs.size(),
-                before - rows.size());
+    std::printf("merge: %zu rows from %zu directories", rows.size(), dirs.size());
+    if (out_rows) std::printf(" and the %zu --out held", out_rows);
+    std::printf(" (%zu duplicates dropped)", before - rows.size());
     if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);
     std::printf("; wrote %s\n", out_dir.c_str());
     std::printf("merge: %s\n", sweep::fastest_summary(axes, rows).c_str());

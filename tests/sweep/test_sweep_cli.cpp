@@ -279,6 +279,46 @@ TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep
     CHECK(fs::exists(d / "merged/report.html"));
 }
 
+TEST_CASE("sweep cli: merge into a directory of the same sweep keeps the rows it already holds", "[sweep]") {
+    TempDir d("mergeinto");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "all") + " -j 2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    fs::copy(d / "all", d / "out", fs::copy_options::recursive);
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
+    REQUIRE(m.status == 0);
+    CHECK(m.out.find("merge: 2 rows from 1 directories and the 2 --out held (1 duplicates dropped)") != std::string::npos);
+    CHECK(read_file(d / "out/results.csv") == read_file(d / "all/results.csv"));   // point 1's row is still there
+    CHECK(count_lines(d / "out/results.jsonl") == 2);
+}
+
+TEST_CASE("sweep cli: shards merged one at a time into one directory equal the unsharded run", "[sweep]") {
+    TempDir d("mergeincremental");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "all") + " -j 2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " --shard 1/2").status == 0);
+    REQUIRE(run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "merged")).status == 0);
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s1") + " --out " + quoted(d / "merged"));
+    REQUIRE(m.status == 0);
+    CHECK(m.out.find(" points missing") == std::string::npos);
+    CHECK(read_file(d / "merged/results.csv") == read_file(d / "all/results.csv"));
+}
+
+TEST_CASE("sweep cli: merge does not write over a directory whose rows have no sweep.json", "[sweep]") {
+    TempDir d("mergenometa");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --shard 1/2").status == 0);
+    fs::remove(d / "out/sweep.json");
+    const std::string rows = read_file(d / "out/results.jsonl");
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
+    CHECK(m.status == 2);
+    CHECK(m.err.find("out/results.jsonl: --out holds rows without a sweep.json") != std::string::npos);
+    CHECK(std::count(m.err.begin(), m.err.end(), '\n') == 1);
+    CHECK(read_file(d / "out/results.jsonl") == rows);
+}
+
 TEST_CASE("sweep cli: a directory another sweep holds is refused in one line and left as it was", "[sweep][lock]") {
     TempDir d("locked");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
