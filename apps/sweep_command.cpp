@@ -319,6 +319,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
     const int lock_fd = lock->fd();
     const fs::path out(o.out_dir);
+    // Refuses rows the CSV holds that the JSONL lost before anything else is written here.
+    sweep::ResultsStore store(o.out_dir, columns);
+    for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
     if (image.empty()) {
         // The embedded scene is rendered once for the whole sweep, not once per point.
         const fs::path input = fs::absolute(out / "input");
@@ -345,8 +348,6 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     for (const sweep::Constraint& c : spec.constraints) meta["constraints"].push_back(c.text);
     meta["identity"] = identity;
 
-    sweep::ResultsStore store(o.out_dir, columns);
-    for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
 
     std::deque<Pending> todo;

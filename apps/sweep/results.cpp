@@ -216,24 +216,27 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
       jsonl_path_((fs::path(dir) / "results.jsonl").string()),
       csv_path_((fs::path(dir) / "results.csv").string()),
       columns_(std::move(columns)) {
-    for (const std::string* p : {&jsonl_path_, &csv_path_})
-        if (const std::size_t cut = truncate_torn_tail(*p))
-            notes_.push_back(*p + ": truncated a torn last line (" + std::to_string(cut) + " bytes)");
-    rows_ = read_jsonl(jsonl_path_);
+    // The directory is judged before a torn line is cut or the CSV rebuilt, so one that is refused
+    // is left as it was.
+    std::size_t jsonl_torn = 0;
+    rows_ = read_jsonl(jsonl_path_, &jsonl_torn);
     for (const Row& r : rows_) done_.insert(r.value("point_id", std::string()));
 
     // The CSV must carry this sweep's header and the same rows as the JSONL (it is written
-    // second, so a crash between the two writes leaves it one row short).
+    // second, so a crash between the two writes leaves it one row short). Its torn last line is no row.
     const std::string header = csv_line(columns_);
     std::error_code ec;
-    const bool csv_exists = fs::exists(csv_path_, ec) && fs::file_size(csv_path_, ec) > 0;
+    std::string csv = fs::exists(csv_path_, ec) ? read_all(csv_path_) : std::string();
+    const std::size_t csv_torn = csv.empty() || csv.back() == '\n' ? 0 : csv.size() - (csv.rfind('\n') + 1);
+    csv.resize(csv.size() - csv_torn);
+    const bool csv_exists = !csv.empty();
     std::size_t csv_rows = 0;
     // A row of the CSV that ran (ok or rejected) but has none in the JSONL: the JSONL, written first,
     // lost it (removed or cut), and rebuilding the CSV from it would lose it too. A failed row may
     // be missing: deleting it from results.jsonl is how its point is retried.
     std::string lost_point;
     if (csv_exists) {
-        std::istringstream in(read_all(csv_path_));
+        std::istringstream in(csv);
         std::string first, line;
         std::getline(in, first);
         if (first != header)
@@ -250,9 +253,17 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
                 lost_point = cells[id_column];
         }
     }
+    // A crash tears the JSONL's last row before its CSV row is written; a torn row the CSV holds
+    // whole was cut afterwards (by hand, a damaged disk), and cutting it off would lose it.
     if (!lost_point.empty())
-        throw InputError(located(jsonl_path_, 0, "has no row of point " + lost_point + ", which results.csv holds as run: "
-                                                 "the sweep's record of its points is incomplete; restore results.jsonl or use another --out"));
+        throw InputError(located(jsonl_path_, 0, "has no row of point " + lost_point + ", which results.csv holds as run" +
+                                                 (jsonl_torn ? " (its last line is torn, " + std::to_string(jsonl_torn) +
+                                                                   " bytes; left as it is)"
+                                                             : std::string()) +
+                                                 ": the sweep's record of its points is incomplete; restore results.jsonl or use another --out"));
+    for (const auto& [path, torn] : {std::pair{&jsonl_path_, jsonl_torn}, std::pair{&csv_path_, csv_torn}})
+        if (torn && truncate_torn_tail(*path))
+            notes_.push_back(*path + ": truncated a torn last line (" + std::to_string(torn) + " bytes)");
     if (!csv_exists || csv_rows != rows_.size()) {
         if (csv_exists) notes_.push_back(csv_path_ + ": rebuilt from results.jsonl");
         rewrite_csv();

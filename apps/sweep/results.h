@@ -35,9 +35,10 @@ std::vector<Row> dedupe_sorted(std::vector<Row> rows, std::size_t* differing = n
 
 class ResultsStore {
 public:
-    // Opens (creating) DIR/results.jsonl and DIR/results.csv for appending. Truncates torn last
-    // lines (the cut bytes are reported in `notes`), checks the CSV header equals `columns`
-    // (InputError otherwise: a different sweep wrote this directory).
+    // Opens (creating) DIR/results.jsonl and DIR/results.csv for appending. First judges them,
+    // touching nothing when it refuses (InputError: the CSV header is not `columns`, a different
+    // sweep wrote it; or the CSV holds a row that ran which the JSONL lacks, torn or not); then
+    // truncates torn last lines (reported in `notes`) and rebuilds a CSV that disagrees.
     ResultsStore(const std::string& dir, std::vector<std::string> columns);
     ~ResultsStore();
     ResultsStore(const ResultsStore&) = delete;

@@ -224,7 +224,8 @@ TEST_CASE("sweep cli: a torn last line is truncated on resume", "[sweep]") {
     }
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 3");
     REQUIRE(r.status == 0);
-    CHECK(r.err.find("truncated a torn last line") != std::string::npos);
+    CHECK(r.err.find("sweep: " + out + "/results.jsonl: truncated a torn last line (") != std::string::npos);
+    CHECK(r.err.find("sweep: " + out + "/results.csv: truncated a torn last line (") != std::string::npos);
     const std::vector<nlohmann::json> rows = jsonl_rows(out + "/results.jsonl");  // throws on a torn line
     REQUIRE(rows.size() == 3);
     CHECK(rows[2]["status"] == "ok");
@@ -240,6 +241,20 @@ TEST_CASE("sweep cli: a results.jsonl that lost rows the CSV still holds is not 
     const std::string first_point = jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>();
     write_file(d / "out/results.jsonl", "");
     check_resume_refused(d, s, d / "out", "results.jsonl: has no row of point " + first_point + ", which results.csv holds as run");
+}
+
+TEST_CASE("sweep cli: a torn last row of results.jsonl that the CSV holds is not cut: one-line error naming the cut, nothing touched", "[sweep]") {
+    TempDir d("tornjsonl");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    const std::string last_point = jsonl_rows(d / "out/results.jsonl")[1]["point_id"].get<std::string>();
+    // as `truncate -s -20` leaves it: the CSV still holds the row whole
+    const std::string rows = read_file(d / "out/results.jsonl");
+    write_file(d / "out/results.jsonl", rows.substr(0, rows.size() - 20));
+    check_resume_refused(d, s, d / "out",
+                         "results.jsonl: has no row of point " + last_point +
+                             ", which results.csv holds as run (its last line is torn, " +
+                             std::to_string(rows.size() - 20 - (rows.rfind('\n', rows.size() - 2) + 1)) + " bytes; left as it is)");
 }
 
 TEST_CASE("sweep cli: a failed point whose row is deleted from results.jsonl runs again, the CSV rebuilt", "[sweep]") {
