@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -23,6 +22,7 @@
 #include "kernels/synth_camera.h"
 #include "apps/sweep/dir_lock.h"
 #include "apps/sweep/identity.h"
+#include "apps/sweep/points.h"
 #include "apps/sweep/report.h"
 #include "apps/sweep/results.h"
 #include "apps/sweep/runner.h"
@@ -101,37 +101,35 @@ PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) 
 // an edit of the base design, of a file it includes or of the platform, the old rows would be
 // silently wrong. Checked before the directory's sweep.json is rewritten.
 template <typename BaseConfigOf>
-void check_same_configurations(const std::string& dir, const std::vector<Row>& rows, const std::vector<sweep::Point>& points,
+void check_same_configurations(const std::string& dir, const std::vector<Row>& rows, const sweep::PointSpace& points,
                                std::pair<int, int> shard, const BaseConfigOf& base_cfg_of) {
     // A row that is no point of this sweep (edited by hand, or pasted in from another directory)
     // would be judged and ranked with the sweep's own rows.
-    std::map<std::string, std::size_t> index_of;
-    for (const sweep::Point& p : points) index_of.emplace(p.id, p.index);
-    std::map<std::string, std::string> stored;
+    std::map<std::size_t, std::pair<std::string, std::string>> stored;   // index -> id, config_hash, in index order
     for (const Row& r : rows) {
         const std::string id = r.value("point_id", std::string());
-        const auto it = index_of.find(id);
         const std::string jsonl = (fs::path(dir) / "results.jsonl").string();
-        if (it != index_of.end() && r.contains("point_index") && r["point_index"] != it->second)
+        const std::size_t index = r["point_index"].get<std::size_t>();   // read_jsonl checked it
+        if (!points.is_point(index, id)) {
             // The same assignments at another index: the axes gained or lost a value since the row ran.
-            throw InputError(located(jsonl, 0, "holds point_id '" + id + "' as point " + r["point_index"].dump() +
-                                                   ", which is point " + std::to_string(it->second) +
-                                                   " of this sweep (an axis value was added or removed?); use another "
-                                                   "--out, or delete the directory to run the sweep again"));
-        if (it == index_of.end() || !r.contains("point_index") || r["point_index"] != it->second)
+            if (const std::optional<std::size_t> now = points.index_of(id))
+                throw InputError(located(jsonl, 0, "holds point_id '" + id + "' as point " + std::to_string(index) +
+                                                       ", which is point " + std::to_string(*now) +
+                                                       " of this sweep (an axis value was added or removed?); use another "
+                                                       "--out, or delete the directory to run the sweep again"));
             throw InputError(located(jsonl, 0,
                                      "holds a row (point_id '" + id + "') that is not a point of this sweep; use another "
                                      "--out, or delete the directory to run the sweep again"));
-        if (r.contains("config_hash") && r["config_hash"].is_string()) stored[id] = r["config_hash"].get<std::string>();
+        }
+        if (r.contains("config_hash") && r["config_hash"].is_string()) stored[index] = {id, r["config_hash"].get<std::string>()};
     }
-    for (const sweep::Point& p : points) {
-        if (!sweep::in_shard(p.index, shard)) continue;
-        const auto it = stored.find(p.id);
-        if (it == stored.end()) continue;
+    for (const auto& [index, id_hash] : stored) {
+        if (!sweep::in_shard(index, shard)) continue;
+        const sweep::Point p = points.at(index);
         const std::string now = point_config(base_cfg_of(p), p).hash;
-        if (!now.empty() && now != it->second)
+        if (!now.empty() && now != id_hash.second)
             throw InputError(located(dir, 0,
-                                     "point " + p.id + " was run with another configuration (config_hash " + it->second +
+                                     "point " + p.id + " was run with another configuration (config_hash " + id_hash.second +
                                          ", now " + now +
                                          "): the base design, a file it includes or the platform changed; use another "
                                          "--out, or delete the directory to run the sweep again"));
@@ -151,6 +149,18 @@ void check_same_sweep(const fs::path& dir, const nlohmann::ordered_json& identit
         throw InputError(located((dir / "sweep.json").string(), 0,
                                  "holds rows of another sweep, which differs in its " + diff +
                                      "; use another --out, or delete the directory to run the sweep again"));
+}
+
+// The first point of each design the sweep runs, in index order: point 0, or with an axis `base`
+// the first point of each of its values.
+std::vector<sweep::Point> first_points_of_bases(const sweep::SweepSpec& spec, const sweep::PointSpace& points) {
+    std::vector<sweep::Point> firsts;
+    if (points.size() == 0) return firsts;
+    const auto axis = std::find_if(spec.axes.begin(), spec.axes.end(), [](const sweep::Axis& a) { return a.key == sweep::kBaseAxis; });
+    if (axis == spec.axes.end()) return {points.at(0)};
+    for (std::size_t v = 0; v < axis->values.size(); ++v)
+        firsts.push_back(points.at(points.first_index_with(static_cast<std::size_t>(axis - spec.axes.begin()), v)));
+    return firsts;
 }
 
 // A misspelt axis or `set` key would fail every point alike, so before any point runs a child
@@ -235,16 +245,18 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     if (bayer != "none" && image.empty()) throw InputError("--bayer " + bayer + " needs an image (input.image or --image)");
     const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
     if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
-    const std::pair<int, int> shard = cmd->count("--shard") ? sweep::parse_shard(o.shard) : std::pair{0, 1};
+    const std::pair<int, int> shard = cmd->count("--shard") ? sweep::parse_shard_of_points(o.shard) : std::pair{0, 1};
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-    const std::vector<sweep::Point> points = sweep::expand(spec);
+    // Computed from their index, never listed whole: a shard of a large sweep costs its own points.
+    const sweep::PointSpace points(spec);
+    const std::vector<sweep::Point> first_points = first_points_of_bases(spec, points);
     // Every base design must load (the sweep's `base`, or each value of the axis `base`, loaded
-    // once per file); each point's assignments are applied here too, so a value that the config
-    // rejects fails that point at once and every row gets its config_hash.
+    // once per file); each point's assignments are applied as it is queued, so a value that the
+    // config rejects fails that point at once and every row gets its config_hash.
     auto base_of = [&](const sweep::Point& p) { return absolute_from(sweep_dir, sweep::point_base(spec, p)); };
     std::map<std::string, config::Config> base_cfgs;
-    for (const sweep::Point& p : points) {
+    for (const sweep::Point& p : first_points) {
         const std::string base = base_of(p);
         if (base_cfgs.count(base)) continue;
         std::optional<config::Config> cfg;
@@ -278,10 +290,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         sweep::sweep_identity(spec, base_hashes, sweep::input_identity(image, calib, truth, bayer, sample_bits, kDefaultSceneName));
 
     // Keys no design reads stop the sweep (and a dry run) before any point runs.
-    check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
+    check_first_points_keys(spec, first_points, base_of, base_cfg_of, frame);
     if (o.dry_run) {
-        for (const sweep::Point& p : points) {
-            if (!sweep::in_shard(p.index, shard)) continue;
+        for (std::size_t i = static_cast<std::size_t>(shard.first); i < points.size(); i += static_cast<std::size_t>(shard.second)) {
+            const sweep::Point p = points.at(i);
             std::string line = std::to_string(p.index) + " " + p.id;
             for (const auto& [k, v] : p.assignments) line += " " + k + "=" + v;
             // A point the run would refuse before simulating fails; say so now: a value the design
@@ -350,15 +362,13 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
 
-    std::deque<Pending> todo;
-    std::size_t in_shard = 0, done_in_shard = 0;
-    for (const sweep::Point& p : points) {
-        if (!sweep::in_shard(p.index, shard)) continue;
-        ++in_shard;
-        if (store.done(p.id)) {
-            ++done_in_shard;
-            continue;
-        }
+    const std::size_t in_shard = sweep::points_in_shard(points.size(), shard);
+    std::set<std::string> done_ids;   // the rows are points of this sweep (check_same_configurations)
+    for (const Row& r : store.rows())
+        if (sweep::in_shard(r["point_index"].get<std::size_t>(), shard)) done_ids.insert(r["point_id"].get<std::string>());
+    const std::size_t done_in_shard = done_ids.size();
+    // The shard's points are queued as the jobs take them, not listed beforehand.
+    auto pending_of = [&](const sweep::Point& p) {
         Pending pend;
         pend.point = p;
         pend.row["point_index"] = p.index;
@@ -377,8 +387,17 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         for (const auto& [k, v] : spec.fixed) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
         for (const auto& [k, v] : p.assignments)
             if (k != sweep::kBaseAxis) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
-        todo.push_back(std::move(pend));
-    }
+        return pend;
+    };
+    std::size_t next_index = static_cast<std::size_t>(shard.first);
+    auto next_pending = [&]() -> std::optional<Pending> {
+        while (next_index < points.size()) {
+            const sweep::Point p = points.at(next_index);
+            next_index += static_cast<std::size_t>(shard.second);
+            if (!store.done(p.id)) return pending_of(p);
+        }
+        return std::nullopt;
+    };
     if (done_in_shard)
         std::fprintf(stderr, "sweep: resuming, %zu of %zu points already done\n", done_in_shard, in_shard);
     if (in_shard == 0)   // more shards than points: a cluster job with nothing to do, not an error
@@ -458,10 +477,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         }
     };
 
-    while (!todo.empty() || !running.empty()) {
-        while (!todo.empty() && static_cast<int>(running.size()) < jobs) {
-            Pending p = std::move(todo.front());
-            todo.pop_front();
+    std::optional<Pending> queued = next_pending();
+    while (queued || !running.empty()) {
+        while (queued && static_cast<int>(running.size()) < jobs) {
+            Pending p = std::move(*queued);
+            queued = next_pending();
             if (!p.early_error.empty()) {
                 record(p, "failed", p.early_error, 0.0);
                 continue;
@@ -599,18 +619,16 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
         throw InputError(located((fs::path(out_dir) / "results.jsonl").string(), 0,
                                  "--out holds rows without a sweep.json to say which sweep they belong to; merge into a new directory"));
     }
-    // Only rows of this sweep's points: the ids follow from the axes (sweep::expand).
+    // Only rows of this sweep's points: the ids follow from the axes (sweep::PointSpace).
     sweep::SweepSpec spec;
     spec.file = (fs::path(dirs.front()) / "sweep.json").string();
     spec.mode = meta.value("mode", std::string()) == "zip" ? sweep::CombineMode::zip : sweep::CombineMode::cartesian;
     const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(meta.dump()));
     for (const sweep::AxisInfo& a : axes) spec.axes.push_back({a.key, a.values, 0});
-    std::map<std::string, std::size_t> index_of;
-    for (const sweep::Point& p : sweep::expand(spec)) index_of.emplace(p.id, p.index);
+    const sweep::PointSpace points(spec);
     const std::size_t read = rows.size();
     std::erase_if(rows, [&](const Row& r) {
-        const auto it = index_of.find(r["point_id"].get<std::string>());
-        return it == index_of.end() || it->second != r["point_index"].get<std::size_t>();
+        return !points.is_point(r["point_index"].get<std::size_t>(), r["point_id"].get<std::string>());
     });
     if (rows.size() != read)
         notes.push_back(std::to_string(read - rows.size()) + " rows dropped: their point_id and point_index are not a point of the sweep");

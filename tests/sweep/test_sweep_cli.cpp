@@ -6,6 +6,7 @@
 #include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -590,6 +591,42 @@ TEST_CASE("sweep cli: a dry run marks a point too large for the device, naming t
     CHECK(r.out.substr(0, r.out.find('\n')).find("# fails") == std::string::npos);
     CHECK(r.out.find("# fails: " + s + ":6: key 'plen_module.best_match.buffer_partition_positions_factor': the design's buffers need") !=
           std::string::npos);
+}
+
+TEST_CASE("sweep cli: a dry run of one shard of a sweep of nearly 10^7 points takes the shard's memory, not the sweep's", "[sweep]") {
+    TempDir d("huge");
+    // 64 x 256 x 600 = 9830400 points; the shard holds 99 of them. Listing every point took 6 GB.
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: {from: 1, to: 64, step: 1}\n"
+                                         "  hp_port.afi_request_latency_cycles: {from: 0, to: 255, step: 1}\n"
+                                         "  ddr4_controller.trefi_ns: {from: 3900, to: 4499, step: 1}\n");
+    const std::string out = d / "dry.txt";
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+        std::freopen(out.c_str(), "w", stdout);
+        ::execl(PLENSIM_EXE, PLENSIM_EXE, "sweep", s.c_str(), "--dry-run", "--shard", "0/100000", (char*)nullptr);
+        ::_exit(127);
+    }
+    int st = 0;
+    struct rusage usage {};
+    REQUIRE(::wait4(pid, &st, 0, &usage) == pid);
+    CHECK(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 0);
+    CHECK(count_lines(out) == 99);
+    CHECK(read_file(out).find("\n9800000 ") != std::string::npos);
+    CHECK(usage.ru_maxrss < 512 * 1024);   // KiB
+}
+
+TEST_CASE("sweep cli: --shard takes N up to the point limit", "[sweep]") {
+    TempDir d("manyshards");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --shard 1/2000000");
+    CHECK(r.status == 0);
+    CHECK(r.out.find(": 1 rows (1 ok)") != std::string::npos);
+    const RunResult over = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out2") + " --shard 0/10000001");
+    CHECK(over.status == 2);
+    CHECK(over.err.find("--shard: expected K/N with 0 <= K < N <= 10000000") != std::string::npos);
 }
 
 TEST_CASE("sweep cli: after a change of the constraints the old rows are not resumed", "[sweep]") {
