@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <filesystem>
 #include <fstream>
@@ -185,6 +186,35 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
     }
 }
 
+// What is wrong with the embedded scene's frame staged in `input` for the points to read, "" when
+// raw.png, calibration.xml and truth.pfm are `image`, `calibration` and `truth`: a damaged,
+// edited or half-copied file would fail (or skew) every point.
+std::string staged_frame_defect(const fs::path& input, const GreyImage& image, const Calibration& calibration, const DepthMap& truth) {
+    const fs::path raw = input / "raw.png", calib = input / "calibration.xml", truth_file = input / "truth.pfm";
+    const auto missing = [](const fs::path& f) {
+        std::error_code ec;
+        return !fs::is_regular_file(f, ec);
+    };
+    const auto same = [](const auto& a, const auto& b) {   // bit by bit: a float NaN is the same NaN
+        return a.width == b.width && a.height == b.height && a.data.size() == b.data.size() &&
+               std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof a.data[0]) == 0;
+    };
+    try {
+        if (missing(raw)) return raw.string() + ": missing";
+        if (!same(read_grey_image(raw.string()), image)) return raw.string() + ": not the embedded scene's raw image";
+        if (missing(calib)) return calib.string() + ": missing";
+        std::ifstream in(calib, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (text.str() != calibration_to_xml_text(calibration)) return calib.string() + ": not the embedded scene's calibration";
+        if (missing(truth_file)) return truth_file.string() + ": missing";
+        if (!same(read_pfm(truth_file.string()), truth)) return truth_file.string() + ": not the embedded scene's truth";
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
 std::string absolute_cwd(const std::string& p) {
     return p.empty() ? p : fs::absolute(fs::path(p)).lexically_normal().string();
 }
@@ -335,10 +365,19 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     sweep::ResultsStore store(o.out_dir, columns);
     for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
     if (image.empty()) {
-        // The embedded scene is rendered once for the whole sweep, not once per point.
+        // The embedded scene is rendered once for the whole sweep, not once per point, and staged
+        // again when what a run left there is not its frame.
         const fs::path input = fs::absolute(out / "input");
-        if (!fs::exists(input / "raw.png"))
-            write_rendered_scene(render_scene(builtin_scene(kDefaultSceneName)), input.string());
+        std::optional<RenderedScene> rendered;   // the frame's truth is --truth's when one is given
+        if (!truth.empty()) rendered = render_scene(builtin_scene(kDefaultSceneName));
+        const std::string defect =
+            staged_frame_defect(input, frame.image, frame.calibration, rendered ? rendered->truth : *frame.truth);
+        if (!defect.empty()) {
+            std::error_code ec;
+            if (fs::exists(input, ec)) std::fprintf(stderr, "sweep: %s; staged the embedded scene again\n", defect.c_str());
+            if (!rendered) rendered = render_scene(builtin_scene(kDefaultSceneName));
+            write_rendered_scene(*rendered, input.string());
+        }
         image = (input / "raw.png").string();
         calib = (input / "calibration.xml").string();
         truth = (input / "truth.pfm").string();

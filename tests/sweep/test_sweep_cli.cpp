@@ -542,6 +542,37 @@ TEST_CASE("sweep cli: input.bayer reaches every point's run", "[sweep]") {
     for (const nlohmann::json& row : rows) CHECK(row["input.bayer"] == "gbrg");   // report.json's input, from run --bayer
 }
 
+TEST_CASE("sweep cli: a damaged staged frame of the embedded scene is staged again, said in one line", "[sweep]") {
+    TempDir d("stagedframe");
+    const std::string s = small_sweep(d, "");   // writes design.yaml
+    write_file(s, "base: design.yaml\naxes:\n  plen_module.memory.max_burst_beats: [16]\n");   // the embedded scene
+    fs::create_directories(d / "out/input");
+    write_file(d / "out/input/raw.png", "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err.find("sweep: " + (d / "out/input/raw.png")) != std::string::npos);
+    CHECK(r.err.find("; staged the embedded scene again\n") != std::string::npos);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0]["status"] == "ok");
+    // staged whole, as a fresh render writes it
+    REQUIRE(run_plensim(d, "render r5_default --out " + quoted(d / "r5")).status == 0);
+    for (const char* f : {"raw.png", "calibration.xml", "truth.pfm"})
+        CHECK(read_file(d / (std::string("out/input/") + f)) == read_file(d / (std::string("r5/") + f)));
+}
+
+TEST_CASE("sweep cli: an intact staged frame of the embedded scene is used as it is", "[sweep]") {
+    TempDir d("stagedintact");
+    const std::string s = small_sweep(d, "");   // writes design.yaml
+    write_file(s, "base: design.yaml\naxes:\n  plen_module.memory.max_burst_beats: [16]\n");   // the embedded scene
+    REQUIRE(run_plensim(d, "render r5_default --out " + quoted(d / "out/input")).status == 0);
+    const auto staged_at = fs::last_write_time(d / "out/input/raw.png");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err.find("staged") == std::string::npos);
+    CHECK(fs::last_write_time(d / "out/input/raw.png") == staged_at);
+}
+
 TEST_CASE("sweep cli: a missing design in the axis 'base' is an error naming the sweep file's line and the design", "[sweep]") {
     TempDir d("designs_missing");
     const RunResult r = refused_sweep(d, "s.yaml", "axes:\n  base: [nowhere.yaml]\n");
