@@ -152,6 +152,63 @@ void check_same_sweep(const fs::path& dir, const nlohmann::ordered_json& identit
                                      "; use another --out, or delete the directory to run the sweep again"));
 }
 
+// A file or directory of DIR that is in the way of what the sweep writes there (`points` as a file,
+// `results.csv` as a directory): refused before anything is written, not halfway.
+void check_output_layout(const fs::path& dir) {
+    static const char* const directories[] = {"points", "input", "functional_cache"};
+    static const char* const files[] = {"results.jsonl", "results.csv", "sweep.json", "report.html", "pareto.svg"};
+    std::error_code ec;
+    for (const char* name : directories)
+        if (fs::exists(dir / name, ec) && !fs::is_directory(dir / name, ec))
+            throw InputError(located((dir / name).string(), 0, "is not a directory, and the sweep keeps its " +
+                                                                   std::string(name) + " there; move it away or use another --out"));
+    for (const char* name : files)
+        if (fs::exists(dir / name, ec) && !fs::is_regular_file(dir / name, ec))
+            throw InputError(located((dir / name).string(), 0, "is not a regular file, and the sweep writes its " + std::string(name) +
+                                                                   " there; move it away or use another --out"));
+}
+
+// What a sweep adds to its --out until its first row is recorded is removed again when the sweep
+// is refused (or fails) before then, and sweep.json is put back as it was: a refused sweep leaves
+// no half-made directory (an empty results.jsonl, a header-only results.csv, input/ without
+// sweep.json), and a directory that was there keeps what it had.
+class UntilFirstRow {
+public:
+    explicit UntilFirstRow(const fs::path& dir) : dir_(dir), uncaught_(std::uncaught_exceptions()) {
+        std::error_code ec;
+        for (auto it = fs::directory_iterator(dir_, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+            before_.insert(it->path().filename().string());
+        if (std::ifstream in(dir_ / "sweep.json", std::ios::binary); in) {
+            std::ostringstream text;
+            text << in.rdbuf();
+            sweep_json_ = text.str();
+        }
+    }
+    ~UntilFirstRow() {
+        if (kept_ || std::uncaught_exceptions() <= uncaught_) return;
+        std::error_code ec;
+        std::vector<fs::path> added;
+        for (auto it = fs::directory_iterator(dir_, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+            if (!before_.count(it->path().filename().string())) added.push_back(it->path());
+        for (const fs::path& p : added) fs::remove_all(p, ec);
+        if (sweep_json_) try {
+                sweep::write_file_durable((dir_ / "sweep.json").string(), *sweep_json_);
+            } catch (const InputError&) {
+                // the error being reported already says what is wrong with the directory
+            }
+    }
+    UntilFirstRow(const UntilFirstRow&) = delete;
+    UntilFirstRow& operator=(const UntilFirstRow&) = delete;
+    void keep() { kept_ = true; }
+
+private:
+    fs::path dir_;
+    int uncaught_;
+    std::set<std::string> before_;
+    std::optional<std::string> sweep_json_;
+    bool kept_ = false;
+};
+
 // The first point of each design the sweep runs, in index order: point 0, or with an axis `base`
 // the first point of each of its values.
 std::vector<sweep::Point> first_points_of_bases(const sweep::SweepSpec& spec, const sweep::PointSpace& points) {
@@ -352,6 +409,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points,
                                   shard, base_cfg_of);
         check_same_sweep(fs::path(o.out_dir), identity);
+        check_output_layout(fs::path(o.out_dir));
     };
     check_resumable();
     const OutputDir output_dir(o.out_dir);
@@ -361,6 +419,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
     const int lock_fd = lock->fd();
     const fs::path out(o.out_dir);
+    UntilFirstRow until_first_row(out);   // destroyed before output_dir, which removes the empty directory it made
     // Refuses rows the CSV holds that the JSONL lost before anything else is written here.
     sweep::ResultsStore store(o.out_dir, columns);
     for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
@@ -458,6 +517,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         for (auto it = row.begin(); it != row.end(); ++it)
             if (!ordered.contains(it.key())) ordered[it.key()] = it.value();
         store.append(ordered);
+        until_first_row.keep();   // a row is a result: the directory is the sweep's from now on
         progress.point_done(p.point.id + " " + status + (error.empty() ? "" : ": " + error));
     };
 
@@ -525,8 +585,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
                 record(p, "failed", p.early_error, 0.0);
                 continue;
             }
-            fs::create_directories(p.dir);
             std::error_code ec;
+            fs::create_directories(p.dir, ec);
+            if (ec) throw InputError(located(p.dir, 0, "cannot create the point's directory: " + ec.message()));
             fs::remove(fs::path(p.dir) / "report.json", ec);
             // A forked copy of this process runs the point (SystemC elaborates once per process);
             // no exec, so the libraries are not linked again for every point.

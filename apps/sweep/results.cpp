@@ -173,13 +173,24 @@ void write_file_durable(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp";
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) io_fail(tmp, "cannot create");
-    write_fully(fd, tmp, text);
-    if (::fsync(fd) != 0) {
+    // A failed write leaves no temp file behind, and `path` as it was.
+    const auto fail = [&](const std::string& file, const std::string& what) {
+        const int error = errno;
         ::close(fd);
-        io_fail(tmp, "cannot fsync");
+        ::unlink(tmp.c_str());
+        errno = error;
+        io_fail(file, what);
+    };
+    try {
+        write_fully(fd, tmp, text);
+    } catch (const InputError&) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw;
     }
+    if (::fsync(fd) != 0) fail(tmp, "cannot fsync");
+    if (::rename(tmp.c_str(), path.c_str()) != 0) fail(path, "cannot rename " + tmp + " to it");
     ::close(fd);
-    if (::rename(tmp.c_str(), path.c_str()) != 0) io_fail(path, "cannot rename " + tmp + " to it");
     fsync_dir(fs::path(path).parent_path().string().empty() ? "." : fs::path(path).parent_path().string());
 }
 

@@ -351,6 +351,66 @@ TEST_CASE("sweep cli: a directory another sweep holds is refused in one line and
     CHECK(count_lines(d / "out/results.jsonl") == 2);
 }
 
+namespace {
+// The names in `dir`, sorted.
+std::vector<std::string> entries(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+}  // namespace
+
+TEST_CASE("sweep cli: an OUT/points that is a file is refused in one line naming it, the directory left as it was", "[sweep]") {
+    TempDir d("pointsfile");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/points", "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/points") +
+                       ": is not a directory, and the sweep keeps its points there; move it away or use another --out\n");
+    CHECK(entries(d / "out") == std::vector<std::string>{"points"});
+    CHECK(read_file(d / "out/points") == "x\n");
+}
+
+TEST_CASE("sweep cli: a point directory that cannot be made is a one-line error naming it, nothing added", "[sweep]") {
+    TempDir d("pointdirfile");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const RunResult dry = run_plensim(d, "sweep " + quoted(s) + " --dry-run");
+    REQUIRE(dry.status == 0);
+    const std::string first_id = dry.out.substr(2, 16);   // "0 <id> ..."
+    fs::create_directories(d / "out/points");
+    write_file(d / ("out/points/" + first_id), "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 1");
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / ("out/points/" + first_id)) + ": cannot create the point's directory: Not a directory\n");
+    CHECK(entries(d / "out") == std::vector<std::string>{"points"});
+    CHECK(entries(d / "out/points") == std::vector<std::string>{first_id});
+}
+
+TEST_CASE("sweep cli: a sweep refused after making its output directory leaves no half-made directory", "[sweep]") {
+    TempDir d("halfmade");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    // 512 bytes a file: the CSV header fits, sweep.json does not (after results.jsonl, results.csv, functional_cache/)
+    const RunResult r = test::run_plensim_file_limited(d, 1, {"sweep", s, "--out", d / "out"});
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/sweep.json.tmp") + ": cannot write: File too large\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: a sweep refused in a directory that was there leaves it with what it had", "[sweep]") {
+    TempDir d("halfmadeold");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/notes.txt", "mine\n");
+    const RunResult r = test::run_plensim_file_limited(d, 1, {"sweep", s, "--out", d / "out"});
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(entries(d / "out") == std::vector<std::string>{"notes.txt"});
+    CHECK(read_file(d / "out/notes.txt") == "mine\n");
+}
+
 TEST_CASE("sweep cli: rows of another plensim build are not resumed: one-line error, nothing touched", "[sweep]") {
     TempDir d("otherbuild");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
