@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -23,6 +23,7 @@
 #include "kernels/synth_camera.h"
 #include "apps/sweep/dir_lock.h"
 #include "apps/sweep/identity.h"
+#include "apps/sweep/points.h"
 #include "apps/sweep/report.h"
 #include "apps/sweep/results.h"
 #include "apps/sweep/runner.h"
@@ -101,37 +102,35 @@ PointConfig point_config(const config::Config& base_cfg, const sweep::Point& p) 
 // an edit of the base design, of a file it includes or of the platform, the old rows would be
 // silently wrong. Checked before the directory's sweep.json is rewritten.
 template <typename BaseConfigOf>
-void check_same_configurations(const std::string& dir, const std::vector<Row>& rows, const std::vector<sweep::Point>& points,
+void check_same_configurations(const std::string& dir, const std::vector<Row>& rows, const sweep::PointSpace& points,
                                std::pair<int, int> shard, const BaseConfigOf& base_cfg_of) {
     // A row that is no point of this sweep (edited by hand, or pasted in from another directory)
     // would be judged and ranked with the sweep's own rows.
-    std::map<std::string, std::size_t> index_of;
-    for (const sweep::Point& p : points) index_of.emplace(p.id, p.index);
-    std::map<std::string, std::string> stored;
+    std::map<std::size_t, std::pair<std::string, std::string>> stored;   // index -> id, config_hash, in index order
     for (const Row& r : rows) {
         const std::string id = r.value("point_id", std::string());
-        const auto it = index_of.find(id);
         const std::string jsonl = (fs::path(dir) / "results.jsonl").string();
-        if (it != index_of.end() && r.contains("point_index") && r["point_index"] != it->second)
+        const std::size_t index = r["point_index"].get<std::size_t>();   // read_jsonl checked it
+        if (!points.is_point(index, id)) {
             // The same assignments at another index: the axes gained or lost a value since the row ran.
-            throw InputError(located(jsonl, 0, "holds point_id '" + id + "' as point " + r["point_index"].dump() +
-                                                   ", which is point " + std::to_string(it->second) +
-                                                   " of this sweep (an axis value was added or removed?); use another "
-                                                   "--out, or delete the directory to run the sweep again"));
-        if (it == index_of.end() || !r.contains("point_index") || r["point_index"] != it->second)
+            if (const std::optional<std::size_t> now = points.index_of(id))
+                throw InputError(located(jsonl, 0, "holds point_id '" + id + "' as point " + std::to_string(index) +
+                                                       ", which is point " + std::to_string(*now) +
+                                                       " of this sweep (an axis value was added or removed?); use another "
+                                                       "--out, or delete the directory to run the sweep again"));
             throw InputError(located(jsonl, 0,
                                      "holds a row (point_id '" + id + "') that is not a point of this sweep; use another "
                                      "--out, or delete the directory to run the sweep again"));
-        if (r.contains("config_hash") && r["config_hash"].is_string()) stored[id] = r["config_hash"].get<std::string>();
+        }
+        if (r.contains("config_hash") && r["config_hash"].is_string()) stored[index] = {id, r["config_hash"].get<std::string>()};
     }
-    for (const sweep::Point& p : points) {
-        if (!sweep::in_shard(p.index, shard)) continue;
-        const auto it = stored.find(p.id);
-        if (it == stored.end()) continue;
+    for (const auto& [index, id_hash] : stored) {
+        if (!sweep::in_shard(index, shard)) continue;
+        const sweep::Point p = points.at(index);
         const std::string now = point_config(base_cfg_of(p), p).hash;
-        if (!now.empty() && now != it->second)
+        if (!now.empty() && now != id_hash.second)
             throw InputError(located(dir, 0,
-                                     "point " + p.id + " was run with another configuration (config_hash " + it->second +
+                                     "point " + p.id + " was run with another configuration (config_hash " + id_hash.second +
                                          ", now " + now +
                                          "): the base design, a file it includes or the platform changed; use another "
                                          "--out, or delete the directory to run the sweep again"));
@@ -151,6 +150,75 @@ void check_same_sweep(const fs::path& dir, const nlohmann::ordered_json& identit
         throw InputError(located((dir / "sweep.json").string(), 0,
                                  "holds rows of another sweep, which differs in its " + diff +
                                      "; use another --out, or delete the directory to run the sweep again"));
+}
+
+// A file or directory of DIR that is in the way of what the sweep writes there (`points` as a file,
+// `results.csv` as a directory): refused before anything is written, not halfway.
+void check_output_layout(const fs::path& dir) {
+    static const char* const directories[] = {"points", "input", "functional_cache"};
+    static const char* const files[] = {"results.jsonl", "results.csv", "sweep.json", "report.html", "pareto.svg"};
+    std::error_code ec;
+    for (const char* name : directories)
+        if (fs::exists(dir / name, ec) && !fs::is_directory(dir / name, ec))
+            throw InputError(located((dir / name).string(), 0, "is not a directory, and the sweep keeps its " +
+                                                                   std::string(name) + " there; move it away or use another --out"));
+    for (const char* name : files)
+        if (fs::exists(dir / name, ec) && !fs::is_regular_file(dir / name, ec))
+            throw InputError(located((dir / name).string(), 0, "is not a regular file, and the sweep writes its " + std::string(name) +
+                                                                   " there; move it away or use another --out"));
+}
+
+// What a sweep adds to its --out until its first row is recorded is removed again when the sweep
+// is refused (or fails) before then, and sweep.json is put back as it was: a refused sweep leaves
+// no half-made directory (an empty results.jsonl, a header-only results.csv, input/ without
+// sweep.json), and a directory that was there keeps what it had.
+class UntilFirstRow {
+public:
+    explicit UntilFirstRow(const fs::path& dir) : dir_(dir), uncaught_(std::uncaught_exceptions()) {
+        std::error_code ec;
+        for (auto it = fs::directory_iterator(dir_, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+            before_.insert(it->path().filename().string());
+        if (std::ifstream in(dir_ / "sweep.json", std::ios::binary); in) {
+            std::ostringstream text;
+            text << in.rdbuf();
+            sweep_json_ = text.str();
+        }
+    }
+    ~UntilFirstRow() {
+        if (kept_ || std::uncaught_exceptions() <= uncaught_) return;
+        std::error_code ec;
+        std::vector<fs::path> added;
+        for (auto it = fs::directory_iterator(dir_, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+            if (!before_.count(it->path().filename().string())) added.push_back(it->path());
+        for (const fs::path& p : added) fs::remove_all(p, ec);
+        if (sweep_json_) try {
+                sweep::write_file_durable((dir_ / "sweep.json").string(), *sweep_json_);
+            } catch (const InputError&) {
+                // the error being reported already says what is wrong with the directory
+            }
+    }
+    UntilFirstRow(const UntilFirstRow&) = delete;
+    UntilFirstRow& operator=(const UntilFirstRow&) = delete;
+    void keep() { kept_ = true; }
+
+private:
+    fs::path dir_;
+    int uncaught_;
+    std::set<std::string> before_;
+    std::optional<std::string> sweep_json_;
+    bool kept_ = false;
+};
+
+// The first point of each design the sweep runs, in index order: point 0, or with an axis `base`
+// the first point of each of its values.
+std::vector<sweep::Point> first_points_of_bases(const sweep::SweepSpec& spec, const sweep::PointSpace& points) {
+    std::vector<sweep::Point> firsts;
+    if (points.size() == 0) return firsts;
+    const auto axis = std::find_if(spec.axes.begin(), spec.axes.end(), [](const sweep::Axis& a) { return a.key == sweep::kBaseAxis; });
+    if (axis == spec.axes.end()) return {points.at(0)};
+    for (std::size_t v = 0; v < axis->values.size(); ++v)
+        firsts.push_back(points.at(points.first_index_with(static_cast<std::size_t>(axis - spec.axes.begin()), v)));
+    return firsts;
 }
 
 // A misspelt axis or `set` key would fail every point alike, so before any point runs a child
@@ -173,6 +241,35 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
         if (const std::string error = keys_error_in_child(cfg, frame); !error.empty())
             throw InputError(located(spec.file, spec.axes.front().line, "point " + std::to_string(p.index) + ": " + error));
     }
+}
+
+// What is wrong with the embedded scene's frame staged in `input` for the points to read, "" when
+// raw.png, calibration.xml and truth.pfm are `image`, `calibration` and `truth`: a damaged,
+// edited or half-copied file would fail (or skew) every point.
+std::string staged_frame_defect(const fs::path& input, const GreyImage& image, const Calibration& calibration, const DepthMap& truth) {
+    const fs::path raw = input / "raw.png", calib = input / "calibration.xml", truth_file = input / "truth.pfm";
+    const auto missing = [](const fs::path& f) {
+        std::error_code ec;
+        return !fs::is_regular_file(f, ec);
+    };
+    const auto same = [](const auto& a, const auto& b) {   // bit by bit: a float NaN is the same NaN
+        return a.width == b.width && a.height == b.height && a.data.size() == b.data.size() &&
+               std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof a.data[0]) == 0;
+    };
+    try {
+        if (missing(raw)) return raw.string() + ": missing";
+        if (!same(read_grey_image(raw.string()), image)) return raw.string() + ": not the embedded scene's raw image";
+        if (missing(calib)) return calib.string() + ": missing";
+        std::ifstream in(calib, std::ios::binary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        if (text.str() != calibration_to_xml_text(calibration)) return calib.string() + ": not the embedded scene's calibration";
+        if (missing(truth_file)) return truth_file.string() + ": missing";
+        if (!same(read_pfm(truth_file.string()), truth)) return truth_file.string() + ": not the embedded scene's truth";
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
 }
 
 std::string absolute_cwd(const std::string& p) {
@@ -235,22 +332,26 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     if (bayer != "none" && image.empty()) throw InputError("--bayer " + bayer + " needs an image (input.image or --image)");
     const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
     if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
-    const std::pair<int, int> shard = cmd->count("--shard") ? sweep::parse_shard(o.shard) : std::pair{0, 1};
+    const std::pair<int, int> shard = cmd->count("--shard") ? sweep::parse_shard_of_points(o.shard) : std::pair{0, 1};
     const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-    const std::vector<sweep::Point> points = sweep::expand(spec);
+    // Computed from their index, never listed whole: a shard of a large sweep costs its own points.
+    const sweep::PointSpace points(spec);
+    const std::vector<sweep::Point> first_points = first_points_of_bases(spec, points);
     // Every base design must load (the sweep's `base`, or each value of the axis `base`, loaded
-    // once per file); each point's assignments are applied here too, so a value that the config
-    // rejects fails that point at once and every row gets its config_hash.
+    // once per file); each point's assignments are applied as it is queued, so a value that the
+    // config rejects fails that point at once and every row gets its config_hash.
     auto base_of = [&](const sweep::Point& p) { return absolute_from(sweep_dir, sweep::point_base(spec, p)); };
     std::map<std::string, config::Config> base_cfgs;
-    for (const sweep::Point& p : points) {
+    for (const sweep::Point& p : first_points) {
         const std::string base = base_of(p);
         if (base_cfgs.count(base)) continue;
         std::optional<config::Config> cfg;
         std::error_code ec;
         if (!spec.base.empty() && !fs::exists(base, ec))   // say which line of the sweep names it
             throw InputError(located(spec.file, spec.base_line, "key 'base': design file '" + base + "' does not exist"));
+        if (!spec.base.empty() && fs::is_directory(base, ec))
+            throw InputError(located(spec.file, spec.base_line, "key 'base': '" + base + "' is a directory, not a design file"));
         try {
             cfg = config::Config::load(base);
         } catch (const InputError& e) {
@@ -276,11 +377,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         sweep::sweep_identity(spec, base_hashes, sweep::input_identity(image, calib, truth, bayer, sample_bits, kDefaultSceneName));
 
     // Keys no design reads stop the sweep (and a dry run) before any point runs.
-    check_first_points_keys(spec, points, base_of, base_cfg_of, frame);
+    check_first_points_keys(spec, first_points, base_of, base_cfg_of, frame);
     print_input_warnings(frame);   // once here; each point's run says it again in its stderr.txt
     if (o.dry_run) {
-        for (const sweep::Point& p : points) {
-            if (!sweep::in_shard(p.index, shard)) continue;
+        for (std::size_t i = static_cast<std::size_t>(shard.first); i < points.size(); i += static_cast<std::size_t>(shard.second)) {
+            const sweep::Point p = points.at(i);
             std::string line = std::to_string(p.index) + " " + p.id;
             for (const auto& [k, v] : p.assignments) line += " " + k + "=" + v;
             // A point the run would refuse before simulating fails; say so now: a value the design
@@ -309,6 +410,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points,
                                   shard, base_cfg_of);
         check_same_sweep(fs::path(o.out_dir), identity);
+        check_output_layout(fs::path(o.out_dir));
     };
     check_resumable();
     const OutputDir output_dir(o.out_dir);
@@ -318,11 +420,24 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     }
     const int lock_fd = lock->fd();
     const fs::path out(o.out_dir);
+    UntilFirstRow until_first_row(out);   // destroyed before output_dir, which removes the empty directory it made
+    // Refuses rows the CSV holds that the JSONL lost before anything else is written here.
+    sweep::ResultsStore store(o.out_dir, columns);
+    for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
     if (image.empty()) {
-        // The embedded scene is rendered once for the whole sweep, not once per point.
+        // The embedded scene is rendered once for the whole sweep, not once per point, and staged
+        // again when what a run left there is not its frame.
         const fs::path input = fs::absolute(out / "input");
-        if (!fs::exists(input / "raw.png"))
-            write_rendered_scene(render_scene(builtin_scene(kDefaultSceneName)), input.string());
+        std::optional<RenderedScene> rendered;   // the frame's truth is --truth's when one is given
+        if (!truth.empty()) rendered = render_scene(builtin_scene(kDefaultSceneName));
+        const std::string defect =
+            staged_frame_defect(input, frame.image, frame.calibration, rendered ? rendered->truth : *frame.truth);
+        if (!defect.empty()) {
+            std::error_code ec;
+            if (fs::exists(input, ec)) std::fprintf(stderr, "sweep: %s; staged the embedded scene again\n", defect.c_str());
+            if (!rendered) rendered = render_scene(builtin_scene(kDefaultSceneName));
+            write_rendered_scene(*rendered, input.string());
+        }
         image = (input / "raw.png").string();
         calib = (input / "calibration.xml").string();
         truth = (input / "truth.pfm").string();
@@ -344,19 +459,15 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     for (const sweep::Constraint& c : spec.constraints) meta["constraints"].push_back(c.text);
     meta["identity"] = identity;
 
-    sweep::ResultsStore store(o.out_dir, columns);
-    for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
     sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
 
-    std::deque<Pending> todo;
-    std::size_t in_shard = 0, done_in_shard = 0;
-    for (const sweep::Point& p : points) {
-        if (!sweep::in_shard(p.index, shard)) continue;
-        ++in_shard;
-        if (store.done(p.id)) {
-            ++done_in_shard;
-            continue;
-        }
+    const std::size_t in_shard = sweep::points_in_shard(points.size(), shard);
+    std::set<std::string> done_ids;   // the rows are points of this sweep (check_same_configurations)
+    for (const Row& r : store.rows())
+        if (sweep::in_shard(r["point_index"].get<std::size_t>(), shard)) done_ids.insert(r["point_id"].get<std::string>());
+    const std::size_t done_in_shard = done_ids.size();
+    // The shard's points are queued as the jobs take them, not listed beforehand.
+    auto pending_of = [&](const sweep::Point& p) {
         Pending pend;
         pend.point = p;
         pend.row["point_index"] = p.index;
@@ -375,8 +486,17 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         for (const auto& [k, v] : spec.fixed) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
         for (const auto& [k, v] : p.assignments)
             if (k != sweep::kBaseAxis) pend.args.insert(pend.args.end(), {"--set", k + "=" + v});
-        todo.push_back(std::move(pend));
-    }
+        return pend;
+    };
+    std::size_t next_index = static_cast<std::size_t>(shard.first);
+    auto next_pending = [&]() -> std::optional<Pending> {
+        while (next_index < points.size()) {
+            const sweep::Point p = points.at(next_index);
+            next_index += static_cast<std::size_t>(shard.second);
+            if (!store.done(p.id)) return pending_of(p);
+        }
+        return std::nullopt;
+    };
     if (done_in_shard)
         std::fprintf(stderr, "sweep: resuming, %zu of %zu points already done\n", done_in_shard, in_shard);
     if (in_shard == 0)   // more shards than points: a cluster job with nothing to do, not an error
@@ -398,6 +518,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         for (auto it = row.begin(); it != row.end(); ++it)
             if (!ordered.contains(it.key())) ordered[it.key()] = it.value();
         store.append(ordered);
+        until_first_row.keep();   // a row is a result: the directory is the sweep's from now on
         progress.point_done(p.point.id + " " + status + (error.empty() ? "" : ": " + error));
     };
 
@@ -456,16 +577,18 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         }
     };
 
-    while (!todo.empty() || !running.empty()) {
-        while (!todo.empty() && static_cast<int>(running.size()) < jobs) {
-            Pending p = std::move(todo.front());
-            todo.pop_front();
+    std::optional<Pending> queued = next_pending();
+    while (queued || !running.empty()) {
+        while (queued && static_cast<int>(running.size()) < jobs) {
+            Pending p = std::move(*queued);
+            queued = next_pending();
             if (!p.early_error.empty()) {
                 record(p, "failed", p.early_error, 0.0);
                 continue;
             }
-            fs::create_directories(p.dir);
             std::error_code ec;
+            fs::create_directories(p.dir, ec);
+            if (ec) throw InputError(located(p.dir, 0, "cannot create the point's directory: " + ec.message()));
             fs::remove(fs::path(p.dir) / "report.json", ec);
             // A forked copy of this process runs the point (SystemC elaborates once per process);
             // no exec, so the libraries are not linked again for every point.
@@ -543,6 +666,12 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     nlohmann::ordered_json meta;
     std::vector<Row> rows;
     std::vector<std::string> notes;
+    auto read_rows = [&](const std::string& d) {
+        const std::string jsonl = (fs::path(d) / "results.jsonl").string();
+        std::size_t torn = 0;
+        for (Row& r : sweep::read_jsonl(jsonl, &torn)) rows.push_back(std::move(r));
+        if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
+    };
     for (const std::string& d : dirs) {
         const std::string mp = (fs::path(d) / "sweep.json").string();
         std::ifstream in(mp, std::ios::binary);
@@ -560,23 +689,47 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
                                                               meta.value("identity", nlohmann::ordered_json()));
                  !diff.empty())
             throw InputError(located(mp, 0, "a different sweep than " + dirs.front() + ": it differs in its " + diff));
-        const std::string jsonl = (fs::path(d) / "results.jsonl").string();
-        std::size_t torn = 0;
-        for (Row& r : sweep::read_jsonl(jsonl, &torn)) rows.push_back(std::move(r));
-        if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
+        read_rows(d);
     }
-    // Only rows of this sweep's points: the ids follow from the axes (sweep::expand).
+    // The output may be a directory of this sweep (merged before, or one of the shards), not
+    // another's; its rows are one of the inputs, so merging into it adds to them and loses none.
+    std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(out_dir);   // not while a sweep writes it
+    const fs::path out_meta = fs::path(out_dir) / "sweep.json";
+    std::size_t out_rows = 0;
+    std::error_code ec;
+    if (fs::exists(out_meta, ec)) {
+        const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
+        if (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
+            existing.value("axes", nlohmann::ordered_json()) != meta["axes"] ||
+            !sweep::identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty())
+            throw InputError(located(out_meta.string(), 0, "--out holds another sweep's results; merge into a new directory"));
+        if (recorded_sources(existing) != recorded_sources(meta))
+            throw InputError(located(out_meta.string(), 0, "--out holds results of another plensim build (sources " +
+                                                               recorded_sources(existing) + " against " + recorded_sources(meta) +
+                                                               "); merge into a new directory"));
+        const bool named = std::any_of(dirs.begin(), dirs.end(), [&](const std::string& d) { return fs::equivalent(d, out_dir, ec); });
+        if (!named) {
+            // First, so that of two rows alike the one --out holds is the one kept.
+            std::vector<Row> inputs = std::move(rows);
+            rows.clear();
+            read_rows(out_dir);
+            out_rows = rows.size();
+            for (Row& r : inputs) rows.push_back(std::move(r));
+        }
+    } else if (fs::file_size(fs::path(out_dir) / "results.jsonl", ec) > 0 && !ec) {
+        throw InputError(located((fs::path(out_dir) / "results.jsonl").string(), 0,
+                                 "--out holds rows without a sweep.json to say which sweep they belong to; merge into a new directory"));
+    }
+    // Only rows of this sweep's points: the ids follow from the axes (sweep::PointSpace).
     sweep::SweepSpec spec;
     spec.file = (fs::path(dirs.front()) / "sweep.json").string();
     spec.mode = meta.value("mode", std::string()) == "zip" ? sweep::CombineMode::zip : sweep::CombineMode::cartesian;
     const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(meta.dump()));
     for (const sweep::AxisInfo& a : axes) spec.axes.push_back({a.key, a.values, 0});
-    std::map<std::string, std::size_t> index_of;
-    for (const sweep::Point& p : sweep::expand(spec)) index_of.emplace(p.id, p.index);
+    const sweep::PointSpace points(spec);
     const std::size_t read = rows.size();
     std::erase_if(rows, [&](const Row& r) {
-        const auto it = index_of.find(r["point_id"].get<std::string>());
-        return it == index_of.end() || it->second != r["point_index"].get<std::size_t>();
+        return !points.is_point(r["point_index"].get<std::size_t>(), r["point_id"].get<std::string>());
     });
     if (rows.size() != read)
         notes.push_back(std::to_string(read - rows.size()) + " rows dropped: their point_id and point_index are not a point of the sweep");
@@ -586,14 +739,6 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     if (differing)
         notes.push_back(std::to_string(differing) +
                         " duplicate rows differ in status; a row that ran (ok or rejected) was kept over a failed or timed-out one");
-    // The output may be a directory of this sweep (merged again, or one of the shards), not another's.
-    std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(out_dir);   // not while a sweep writes it
-    const nlohmann::ordered_json existing = read_sweep_json(fs::path(out_dir));
-    if (fs::exists(fs::path(out_dir) / "sweep.json") &&
-        (!existing.is_object() || existing.value("columns", nlohmann::ordered_json()) != meta["columns"] ||
-         !sweep::identity_difference(existing.value("identity", nlohmann::ordered_json()), meta.value("identity", nlohmann::ordered_json())).empty()))
-        throw InputError(located((fs::path(out_dir) / "sweep.json").string(), 0,
-                                 "--out holds another sweep's results; merge into a new directory"));
     for (const std::string& n : notes) std::fprintf(stderr, "merge: %s\n", n.c_str());
     const OutputDir output_dir(out_dir);
     if (!lock) lock.emplace(out_dir);
@@ -604,8 +749,9 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
     sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);
     const std::size_t total = meta.value("total_points", std::size_t{0});
-    std::printf("merge: %zu rows from %zu directories (%zu duplicates dropped)", rows.size(), dirs.size(),
-                before - rows.size());
+    std::printf("merge: %zu rows from %zu directories", rows.size(), dirs.size());
+    if (out_rows) std::printf(" and the %zu --out held", out_rows);
+    std::printf(" (%zu duplicates dropped)", before - rows.size());
     if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);
     std::printf("; wrote %s\n", out_dir.c_str());
     std::printf("merge: %s\n", sweep::fastest_summary(axes, rows).c_str());

@@ -6,6 +6,7 @@
 #include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -224,7 +225,8 @@ TEST_CASE("sweep cli: a torn last line is truncated on resume", "[sweep]") {
     }
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(out) + " -j 3");
     REQUIRE(r.status == 0);
-    CHECK(r.err.find("truncated a torn last line") != std::string::npos);
+    CHECK(r.err.find("sweep: " + out + "/results.jsonl: truncated a torn last line (") != std::string::npos);
+    CHECK(r.err.find("sweep: " + out + "/results.csv: truncated a torn last line (") != std::string::npos);
     const std::vector<nlohmann::json> rows = jsonl_rows(out + "/results.jsonl");  // throws on a torn line
     REQUIRE(rows.size() == 3);
     CHECK(rows[2]["status"] == "ok");
@@ -240,6 +242,20 @@ TEST_CASE("sweep cli: a results.jsonl that lost rows the CSV still holds is not 
     const std::string first_point = jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>();
     write_file(d / "out/results.jsonl", "");
     check_resume_refused(d, s, d / "out", "results.jsonl: has no row of point " + first_point + ", which results.csv holds as run");
+}
+
+TEST_CASE("sweep cli: a torn last row of results.jsonl that the CSV holds is not cut: one-line error naming the cut, nothing touched", "[sweep]") {
+    TempDir d("tornjsonl");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    const std::string last_point = jsonl_rows(d / "out/results.jsonl")[1]["point_id"].get<std::string>();
+    // as `truncate -s -20` leaves it: the CSV still holds the row whole
+    const std::string rows = read_file(d / "out/results.jsonl");
+    write_file(d / "out/results.jsonl", rows.substr(0, rows.size() - 20));
+    check_resume_refused(d, s, d / "out",
+                         "results.jsonl: has no row of point " + last_point +
+                             ", which results.csv holds as run (its last line is torn, " +
+                             std::to_string(rows.size() - 20 - (rows.rfind('\n', rows.size() - 2) + 1)) + " bytes; left as it is)");
 }
 
 TEST_CASE("sweep cli: a failed point whose row is deleted from results.jsonl runs again, the CSV rebuilt", "[sweep]") {
@@ -279,6 +295,46 @@ TEST_CASE("sweep cli: shard 0/2 and 1/2 merged equal the unsharded run", "[sweep
     CHECK(fs::exists(d / "merged/report.html"));
 }
 
+TEST_CASE("sweep cli: merge into a directory of the same sweep keeps the rows it already holds", "[sweep]") {
+    TempDir d("mergeinto");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "all") + " -j 2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    fs::copy(d / "all", d / "out", fs::copy_options::recursive);
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
+    REQUIRE(m.status == 0);
+    CHECK(m.out.find("merge: 2 rows from 1 directories and the 2 --out held (1 duplicates dropped)") != std::string::npos);
+    CHECK(read_file(d / "out/results.csv") == read_file(d / "all/results.csv"));   // point 1's row is still there
+    CHECK(count_lines(d / "out/results.jsonl") == 2);
+}
+
+TEST_CASE("sweep cli: shards merged one at a time into one directory equal the unsharded run", "[sweep]") {
+    TempDir d("mergeincremental");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "all") + " -j 2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " --shard 1/2").status == 0);
+    REQUIRE(run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "merged")).status == 0);
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s1") + " --out " + quoted(d / "merged"));
+    REQUIRE(m.status == 0);
+    CHECK(m.out.find(" points missing") == std::string::npos);
+    CHECK(read_file(d / "merged/results.csv") == read_file(d / "all/results.csv"));
+}
+
+TEST_CASE("sweep cli: merge does not write over a directory whose rows have no sweep.json", "[sweep]") {
+    TempDir d("mergenometa");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --shard 1/2").status == 0);
+    fs::remove(d / "out/sweep.json");
+    const std::string rows = read_file(d / "out/results.jsonl");
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
+    CHECK(m.status == 2);
+    CHECK(m.err.find("out/results.jsonl: --out holds rows without a sweep.json") != std::string::npos);
+    CHECK(std::count(m.err.begin(), m.err.end(), '\n') == 1);
+    CHECK(read_file(d / "out/results.jsonl") == rows);
+}
+
 TEST_CASE("sweep cli: a directory another sweep holds is refused in one line and left as it was", "[sweep][lock]") {
     TempDir d("locked");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
@@ -293,6 +349,66 @@ TEST_CASE("sweep cli: a directory another sweep holds is refused in one line and
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
     CHECK(r.status == 0);   // released: the rerun resumes (nothing left to run)
     CHECK(count_lines(d / "out/results.jsonl") == 2);
+}
+
+namespace {
+// The names in `dir`, sorted.
+std::vector<std::string> entries(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+}  // namespace
+
+TEST_CASE("sweep cli: an OUT/points that is a file is refused in one line naming it, the directory left as it was", "[sweep]") {
+    TempDir d("pointsfile");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/points", "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/points") +
+                       ": is not a directory, and the sweep keeps its points there; move it away or use another --out\n");
+    CHECK(entries(d / "out") == std::vector<std::string>{"points"});
+    CHECK(read_file(d / "out/points") == "x\n");
+}
+
+TEST_CASE("sweep cli: a point directory that cannot be made is a one-line error naming it, nothing added", "[sweep]") {
+    TempDir d("pointdirfile");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const RunResult dry = run_plensim(d, "sweep " + quoted(s) + " --dry-run");
+    REQUIRE(dry.status == 0);
+    const std::string first_id = dry.out.substr(2, 16);   // "0 <id> ..."
+    fs::create_directories(d / "out/points");
+    write_file(d / ("out/points/" + first_id), "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 1");
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / ("out/points/" + first_id)) + ": cannot create the point's directory: Not a directory\n");
+    CHECK(entries(d / "out") == std::vector<std::string>{"points"});
+    CHECK(entries(d / "out/points") == std::vector<std::string>{first_id});
+}
+
+TEST_CASE("sweep cli: a sweep refused after making its output directory leaves no half-made directory", "[sweep]") {
+    TempDir d("halfmade");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    // 512 bytes a file: the CSV header fits, sweep.json does not (after results.jsonl, results.csv, functional_cache/)
+    const RunResult r = test::run_plensim_file_limited(d, 1, {"sweep", s, "--out", d / "out"});
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/sweep.json.tmp") + ": cannot write: File too large\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: a sweep refused in a directory that was there leaves it with what it had", "[sweep]") {
+    TempDir d("halfmadeold");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/notes.txt", "mine\n");
+    const RunResult r = test::run_plensim_file_limited(d, 1, {"sweep", s, "--out", d / "out"});
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(entries(d / "out") == std::vector<std::string>{"notes.txt"});
+    CHECK(read_file(d / "out/notes.txt") == "mine\n");
 }
 
 TEST_CASE("sweep cli: rows of another plensim build are not resumed: one-line error, nothing touched", "[sweep]") {
@@ -451,6 +567,14 @@ TEST_CASE("sweep cli: a missing base design is an error naming the sweep file's 
                        "' does not exist\n");
 }
 
+TEST_CASE("sweep cli: a base that is a directory is an error naming the sweep file's line", "[sweep]") {
+    TempDir d("basedir");
+    fs::create_directories(d / "sub");
+    const RunResult r = refused_sweep(d, "sub/s.yaml", "name: s\nbase: ..\naxes:\n  a.b: [1]\n");
+    CHECK(r.err == "plensim: error: " + (d / "sub/s.yaml") + ":2: key 'base': '" + (d / "") +
+                       "' is a directory, not a design file\n");
+}
+
 TEST_CASE("sweep cli: an axis 'base' runs each point on its own design", "[sweep]") {
     TempDir d("designs");
     const std::string s = small_sweep(d, "");   // writes design.yaml and renders the scene
@@ -476,6 +600,37 @@ TEST_CASE("sweep cli: input.bayer reaches every point's run", "[sweep]") {
                   "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\nmetrics: [input.bayer]\n");
     const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
     for (const nlohmann::json& row : rows) CHECK(row["input.bayer"] == "gbrg");   // report.json's input, from run --bayer
+}
+
+TEST_CASE("sweep cli: a damaged staged frame of the embedded scene is staged again, said in one line", "[sweep]") {
+    TempDir d("stagedframe");
+    const std::string s = small_sweep(d, "");   // writes design.yaml
+    write_file(s, "base: design.yaml\naxes:\n  plen_module.memory.max_burst_beats: [16]\n");   // the embedded scene
+    fs::create_directories(d / "out/input");
+    write_file(d / "out/input/raw.png", "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err.find("sweep: " + (d / "out/input/raw.png")) != std::string::npos);
+    CHECK(r.err.find("; staged the embedded scene again\n") != std::string::npos);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0]["status"] == "ok");
+    // staged whole, as a fresh render writes it
+    REQUIRE(run_plensim(d, "render r5_default --out " + quoted(d / "r5")).status == 0);
+    for (const char* f : {"raw.png", "calibration.xml", "truth.pfm"})
+        CHECK(read_file(d / (std::string("out/input/") + f)) == read_file(d / (std::string("r5/") + f)));
+}
+
+TEST_CASE("sweep cli: an intact staged frame of the embedded scene is used as it is", "[sweep]") {
+    TempDir d("stagedintact");
+    const std::string s = small_sweep(d, "");   // writes design.yaml
+    write_file(s, "base: design.yaml\naxes:\n  plen_module.memory.max_burst_beats: [16]\n");   // the embedded scene
+    REQUIRE(run_plensim(d, "render r5_default --out " + quoted(d / "out/input")).status == 0);
+    const auto staged_at = fs::last_write_time(d / "out/input/raw.png");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err.find("staged") == std::string::npos);
+    CHECK(fs::last_write_time(d / "out/input/raw.png") == staged_at);
 }
 
 TEST_CASE("sweep cli: a missing design in the axis 'base' is an error naming the sweep file's line and the design", "[sweep]") {
@@ -527,6 +682,42 @@ TEST_CASE("sweep cli: a dry run marks a point too large for the device, naming t
     CHECK(r.out.substr(0, r.out.find('\n')).find("# fails") == std::string::npos);
     CHECK(r.out.find("# fails: " + s + ":6: key 'plen_module.best_match.buffer_partition_positions_factor': the design's buffers need") !=
           std::string::npos);
+}
+
+TEST_CASE("sweep cli: a dry run of one shard of a sweep of nearly 10^7 points takes the shard's memory, not the sweep's", "[sweep]") {
+    TempDir d("huge");
+    // 64 x 256 x 600 = 9830400 points; the shard holds 99 of them. Listing every point took 6 GB.
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: {from: 1, to: 64, step: 1}\n"
+                                         "  hp_port.afi_request_latency_cycles: {from: 0, to: 255, step: 1}\n"
+                                         "  ddr4_controller.trefi_ns: {from: 3900, to: 4499, step: 1}\n");
+    const std::string out = d / "dry.txt";
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+        std::freopen(out.c_str(), "w", stdout);
+        ::execl(PLENSIM_EXE, PLENSIM_EXE, "sweep", s.c_str(), "--dry-run", "--shard", "0/100000", (char*)nullptr);
+        ::_exit(127);
+    }
+    int st = 0;
+    struct rusage usage {};
+    REQUIRE(::wait4(pid, &st, 0, &usage) == pid);
+    CHECK(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 0);
+    CHECK(count_lines(out) == 99);
+    CHECK(read_file(out).find("\n9800000 ") != std::string::npos);
+    CHECK(usage.ru_maxrss < 512 * 1024);   // KiB
+}
+
+TEST_CASE("sweep cli: --shard takes N up to the point limit", "[sweep]") {
+    TempDir d("manyshards");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --shard 1/2000000");
+    CHECK(r.status == 0);
+    CHECK(r.out.find(": 1 rows (1 ok)") != std::string::npos);
+    const RunResult over = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out2") + " --shard 0/10000001");
+    CHECK(over.status == 2);
+    CHECK(over.err.find("--shard: expected K/N with 0 <= K < N <= 10000000") != std::string::npos);
 }
 
 TEST_CASE("sweep cli: after a change of the constraints the old rows are not resumed", "[sweep]") {
