@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/runtime/interrupt_cleanup.h"
+#include "kernels/json_text.h"
 #include "kernels/params.h"
 #include "model/config/config.h"
 #include "model/system/build_errors.h"
@@ -53,12 +54,6 @@ private:
     std::vector<std::filesystem::path> created_;   // deepest first
     std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> removed_on_interrupt_;
 };
-
-// The JSON text of `j`; a byte that is not UTF-8 (a Linux file name may hold one; the config text
-// is checked when read) becomes U+FFFD instead of failing the write of a report.
-inline std::string json_text(const nlohmann::json& j, int indent = -1) {
-    return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
 
 // One warning line on stderr per key the design sets without effect (report.json `design_notes`).
 void warn_of_design_notes(const nlohmann::json& report);

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "apps/cli_checks.h"
+#include "kernels/json_text.h"
 #include "apps/commands.h"
 #include "apps/frame_input.h"
 #include "kernels/scenes.h"
@@ -440,7 +441,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         }
         image = (input / "raw.png").string();
         calib = (input / "calibration.xml").string();
-        truth = (input / "truth.pfm").string();
+        if (truth.empty()) truth = (input / "truth.pfm").string();   // a --truth given stays the points' truth
     }
     // Points that differ only in timing parameters share the frame's functional results.
     const std::string functional_cache = fs::absolute(out / "functional_cache").string();
@@ -459,7 +460,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     for (const sweep::Constraint& c : spec.constraints) meta["constraints"].push_back(c.text);
     meta["identity"] = identity;
 
-    sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
+    sweep::write_file_durable((out / "sweep.json").string(), json_text(meta, 2) + "\n");
 
     const std::size_t in_shard = sweep::points_in_shard(points.size(), shard);
     std::set<std::string> done_ids;   // the rows are points of this sweep (check_same_configurations)
@@ -724,7 +725,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     sweep::SweepSpec spec;
     spec.file = (fs::path(dirs.front()) / "sweep.json").string();
     spec.mode = meta.value("mode", std::string()) == "zip" ? sweep::CombineMode::zip : sweep::CombineMode::cartesian;
-    const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(meta.dump()));
+    const std::vector<sweep::AxisInfo> axes = axes_of(nlohmann::json::parse(json_text(meta)));
     for (const sweep::AxisInfo& a : axes) spec.axes.push_back({a.key, a.values, 0});
     const sweep::PointSpace points(spec);
     const std::size_t read = rows.size();
@@ -744,7 +745,7 @@ int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) 
     if (!lock) lock.emplace(out_dir);
     const fs::path out(out_dir);
     const std::vector<std::string> columns = meta["columns"].get<std::vector<std::string>>();
-    sweep::write_file_durable((out / "sweep.json").string(), meta.dump(2) + "\n");
+    sweep::write_file_durable((out / "sweep.json").string(), json_text(meta, 2) + "\n");
     sweep::write_file_durable((out / "results.jsonl").string(), sweep::jsonl_text(rows));
     sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
     sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);

@@ -1,4 +1,5 @@
 #include "apps/sweep/report.h"
+#include "kernels/json_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -162,7 +163,7 @@ std::string fastest_summary(const std::vector<AxisInfo>& axes, const std::vector
     for (const AxisInfo& a : axes) {
         const auto it = r.find(a.key);
         if (it == r.end()) continue;
-        assignments += (assignments.empty() ? "" : ", ") + a.key + "=" + (it->is_string() ? it->get<std::string>() : it->dump());
+        assignments += (assignments.empty() ? "" : ", ") + a.key + "=" + (it->is_string() ? it->get<std::string>() : json_text(*it));
     }
     char figures[96];
     std::snprintf(figures, sizeof figures, "%.3f ms", *number(r, "execution_time_ms"));

@@ -1,4 +1,5 @@
 #include "apps/sweep/results.h"
+#include "kernels/json_text.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -98,7 +99,7 @@ std::string csv_cell(const Row& row, const std::string& column) {
     auto it = row.find(column);
     if (it == row.end() || it->is_null()) return "";
     if (it->is_string()) return it->get<std::string>();
-    return it->dump();
+    return json_text(*it);
 }
 
 std::string csv_text(const std::vector<std::string>& columns, const std::vector<Row>& rows) {
@@ -113,7 +114,7 @@ std::string csv_text(const std::vector<std::string>& columns, const std::vector<
 
 std::string jsonl_text(const std::vector<Row>& rows) {
     std::string text;
-    for (const Row& r : rows) text += r.dump() + "\n";
+    for (const Row& r : rows) text += json_text(r) + "\n";
     return text;
 }
 
@@ -299,7 +300,7 @@ void ResultsStore::write_line(int fd, const std::string& path, const std::string
 }
 
 void ResultsStore::append(const Row& row) {
-    write_line(jsonl_fd_, jsonl_path_, row.dump() + "\n");
+    write_line(jsonl_fd_, jsonl_path_, json_text(row) + "\n");
     std::vector<std::string> cells;
     for (const std::string& c : columns_) cells.push_back(csv_cell(row, c));
     write_line(csv_fd_, csv_path_, csv_line(cells) + "\n");

@@ -479,16 +479,6 @@ std::vector<Point> expand(const SweepSpec& spec) {
     return points;
 }
 
-std::pair<int, int> parse_shard(const std::string& text) {
-    static const std::regex re(R"(^([0-9]{1,7})/([0-9]{1,7})$)");   // N < 10^6 below
-    std::smatch m;
-    if (std::regex_match(text, m, re)) {
-        const long k = std::stol(m[1]), n = std::stol(m[2]);
-        if (n >= 1 && k < n && n < 1000000) return {static_cast<int>(k), static_cast<int>(n)};
-    }
-    throw InputError("--shard: expected K/N with 0 <= K < N, got '" + text + "'");
-}
-
 bool in_shard(std::size_t index, std::pair<int, int> shard) {
     return index % static_cast<std::size_t>(shard.second) == static_cast<std::size_t>(shard.first);
 }

@@ -81,7 +81,9 @@ std::vector<std::string> linear_range(double from, double to, double step, bool 
 // when `integers`.
 std::vector<std::string> log_range(double from, double to, int points, bool integers);
 
-// Cartesian product (first axis slowest) or zip of the axes; ids from point_id().
+// Cartesian product (first axis slowest) or zip of the axes, listed whole; ids from point_id().
+// The sweep command computes its points by index instead (apps/sweep/points.h, the same points);
+// this list is the plain definition the tests hold that against.
 std::vector<Point> expand(const SweepSpec& spec);
 // Stable id of a point: 16 hex digits of FNV-1a 64 over the assignments sorted by key ("k=v\n").
 std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments);
@@ -100,8 +102,6 @@ std::vector<std::string> metrics_like(const nlohmann::json& report, const std::s
 // The first constraint a report violates, as an error text; empty when all hold.
 std::string violated_constraint(const std::vector<Constraint>& constraints, const nlohmann::json& report);
 
-// "K/N" -> {K, N}; InputError unless 0 <= K < N.
-std::pair<int, int> parse_shard(const std::string& text);
 bool in_shard(std::size_t index, std::pair<int, int> shard);
 
 }  // namespace plensim::sweep

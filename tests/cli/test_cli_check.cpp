@@ -106,6 +106,16 @@ TEST_CASE("The census buffer of a frame narrower than its targets' reach holds t
     CHECK(nlohmann::json::parse(read_file(tmp / "run/report.json"))["depth"]["golden_equal"] == true);
 }
 
+TEST_CASE("A design file whose name is not UTF-8 is reported with U+FFFD in its place, not refused", "[cli][check]") {
+    const test::TempDir tmp("check_latin1_name", "plensim_check_");
+    // A Latin-1 file name (0xE9, e acute) is a valid Linux path; JSON text must be UTF-8.
+    const std::string design = tmp / "caf\xE9.yaml";
+    test::write_file(design, "include: " + quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml") + "\n");
+    const test::RunResult r = run_plensim(tmp, "check " + quoted(design) + " --json");
+    REQUIRE(r.status == 0);
+    CHECK(nlohmann::json::parse(r.out)["design"]["file"] == tmp / "caf\xEF\xBF\xBD.yaml");
+}
+
 TEST_CASE("plensim check of a design that does not fit the device is the run's one-line error, exit 2", "[cli][check]") {
     const test::TempDir tmp("check_misfit", "plensim_check_");
     const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.census_window=7");

@@ -633,6 +633,20 @@ TEST_CASE("sweep cli: an intact staged frame of the embedded scene is used as it
     CHECK(fs::last_write_time(d / "out/input/raw.png") == staged_at);
 }
 
+TEST_CASE("sweep cli: a --truth given with the embedded scene is the points' truth, not the staged scene's", "[sweep]") {
+    TempDir d("embedded_truth");
+    const std::string s = small_sweep(d, "");   // writes design.yaml
+    write_file(s, "base: design.yaml\naxes:\n  plen_module.memory.max_burst_beats: [16]\nmetrics: [input.truth]\n");
+    // A truth of the embedded frame's size: the scene's own, copied (what the sweep identity hashes).
+    REQUIRE(run_plensim(d, "render r5_default --out " + quoted(d / "r5")).status == 0);
+    fs::copy_file(d / "r5/truth.pfm", d / "my_truth.pfm");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --truth " + quoted(d / "my_truth.pfm") + " --out " + quoted(d / "out"));
+    REQUIRE(r.status == 0);
+    const std::vector<nlohmann::json> rows = jsonl_rows(d / "out/results.jsonl");
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0]["input.truth"] == d / "my_truth.pfm");   // report.json's input, from run --truth
+}
+
 TEST_CASE("sweep cli: a missing design in the axis 'base' is an error naming the sweep file's line and the design", "[sweep]") {
     TempDir d("designs_missing");
     const RunResult r = refused_sweep(d, "s.yaml", "axes:\n  base: [nowhere.yaml]\n");

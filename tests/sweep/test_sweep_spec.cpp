@@ -10,6 +10,7 @@
 
 #include "apps/sweep/report.h"
 #include "apps/sweep/results.h"
+#include "apps/sweep/points.h"
 #include "apps/sweep/spec.h"
 #include "kernels/errors.h"
 
@@ -179,9 +180,9 @@ TEST_CASE("sweep: 'base' as both key and axis, or a list as a design, is an erro
 }
 
 TEST_CASE("sweep: shards split the points by index mod N", "[sweep]") {
-    CHECK(parse_shard("1/3") == std::pair<int, int>{1, 3});
-    CHECK_THROWS_AS(parse_shard("3/3"), InputError);
-    CHECK_THROWS_AS(parse_shard("x"), InputError);
+    CHECK(parse_shard_of_points("1/3") == std::pair<int, int>{1, 3});
+    CHECK_THROWS_AS(parse_shard_of_points("3/3"), InputError);
+    CHECK_THROWS_AS(parse_shard_of_points("x"), InputError);
     std::size_t count[3] = {0, 0, 0};
     for (std::size_t i = 0; i < 10; ++i)
         for (int k = 0; k < 3; ++k) count[k] += in_shard(i, {k, 3}) ? 1 : 0;
