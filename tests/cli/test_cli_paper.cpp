@@ -154,12 +154,18 @@ TEST_CASE("paper with a table figure that is not a number is an error naming its
     CHECK_FALSE(std::filesystem::exists(tmp / "out"));
 }
 
-TEST_CASE("paper with a table whose rows or final design do not fit together is an error naming its line", "[cli][paper]") {
-    test::TempDir tmp("paper_table_rows", "plensim_paper_");
-    const std::string dir = tmp / "paper";
-    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
-    const std::string table = read_file(dir + "/table3.yaml");
-    auto refused = [&](const std::string& from, const std::string& to) {
+namespace {
+// A copy of configs/paper in tmp/paper whose table3.yaml one test case edits, once per refusal.
+struct TableEdits {
+    const test::TempDir& tmp;
+    std::string dir, table;
+    explicit TableEdits(const test::TempDir& t) : tmp(t), dir(t / "paper") {
+        std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
+        table = read_file(dir + "/table3.yaml");
+    }
+    // `plensim paper` with `from` replaced by `to` in the table: refused before any row runs (exit
+    // status 2, nothing written); its stderr.
+    std::string refused(const std::string& from, const std::string& to) const {
         std::string edited = table;
         REQUIRE(edited.find(from) != std::string::npos);
         edited.replace(edited.find(from), from.size(), to);
@@ -168,7 +174,15 @@ TEST_CASE("paper with a table whose rows or final design do not fit together is 
         CHECK(r.status == 2);
         CHECK_FALSE(std::filesystem::exists(tmp / "out"));
         return r.err;
-    };
+    }
+};
+}  // namespace
+
+TEST_CASE("paper with a table whose rows or final design do not fit together is an error naming its line", "[cli][paper]") {
+    test::TempDir tmp("paper_table_rows", "plensim_paper_");
+    const TableEdits edits(tmp);
+    const std::string& dir = edits.dir;
+    auto refused = [&](const std::string& from, const std::string& to) { return edits.refused(from, to); };
     // Table 5's design (line 14) must be a row: a misspelt one would drop Table 5 without a word
     CHECK(refused("  file: 08_memory_opt.yaml", "  file: 09_nosuch.yaml") ==
           "plensim: error: " + dir + "/table3.yaml:14: final: file '09_nosuch.yaml' is not one of the rows' files\n");
@@ -183,19 +197,9 @@ TEST_CASE("paper with a table whose rows or final design do not fit together is 
 TEST_CASE("paper refuses a table figure that is no published figure: zero, negative, not a number, misspelt or given twice",
           "[cli][paper]") {
     test::TempDir tmp("paper_table_figures", "plensim_paper_");
-    const std::string dir = tmp / "paper";
-    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper", dir, std::filesystem::copy_options::recursive);
-    const std::string table = read_file(dir + "/table3.yaml");
-    auto refused = [&](const std::string& from, const std::string& to) {
-        std::string edited = table;
-        REQUIRE(edited.find(from) != std::string::npos);
-        edited.replace(edited.find(from), from.size(), to);
-        test::write_file(dir + "/table3.yaml", edited);
-        const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
-        CHECK(r.status == 2);
-        CHECK_FALSE(std::filesystem::exists(tmp / "out"));
-        return r.err;
-    };
+    const TableEdits edits(tmp);
+    const std::string& dir = edits.dir;
+    auto refused = [&](const std::string& from, const std::string& to) { return edits.refused(from, to); };
     const std::string at = "plensim: error: " + dir + "/table3.yaml:12: row 8: ";   // row 8 is line 12
     // The % errors divide by the paper's figure: 0 would print an error of 0.0 %.
     CHECK(refused("paper_ms: 27.18,", "paper_ms: 0,") == at + "'paper_ms': expected a number > 0, got '0'\n");
