@@ -94,7 +94,22 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
     const std::string what = "axis '" + key + "'";
     if (v.IsSequence()) {
         std::vector<std::string> out;
-        for (const YAML::Node& e : v) out.push_back(value_text(e));
+        // Two spellings of one number (16 and 0x10, 1000 and 1e3) would be two points of one design:
+        // their ids differ, so the check for a value listed twice cannot see them.
+        std::vector<std::pair<double, std::string>> numbers;
+        for (const YAML::Node& e : v) {
+            out.push_back(value_text(e));
+            if (!e.IsScalar() || e.Tag() == "!") continue;   // a quoted scalar is text
+            long long integer = 0;
+            double number = 0;
+            const bool is_number = YAML::convert<long long>::decode(e, integer) ? (number = static_cast<double>(integer), true)
+                                                                                 : YAML::convert<double>::decode(e, number);
+            if (!is_number || !std::isfinite(number)) continue;
+            for (const auto& [seen, text] : numbers)
+                if (seen == number && text != e.Scalar())
+                    fail(file, e, what + ": '" + text + "' and '" + e.Scalar() + "' are one number (the same point twice)");
+            numbers.emplace_back(number, e.Scalar());
+        }
         if (out.empty()) fail(file, v, what + ": empty list of values");
         return out;
     }

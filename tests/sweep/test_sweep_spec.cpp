@@ -344,3 +344,10 @@ TEST_CASE("a sweep file is read as strictly as a design file: no key twice, one 
     // an axis value the points pass to `run --set`, which report.json (UTF-8) records
     CHECK(error_of("base: d.yaml\naxes:\n  plen_module.name: [\"\xFF\"]\n") == "s.yaml:3: byte 0xFF is not UTF-8 (YAML text is UTF-8)");
 }
+
+TEST_CASE("an axis listing one number in two spellings is an error, not two points of one design", "[sweep]") {
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [4, 0x4]\n") == "s.yaml:3: axis 'a.x': '4' and '0x4' are one number (the same point twice)");
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [1000, 8, 1e3]\n") == "s.yaml:3: axis 'a.x': '1000' and '1e3' are one number (the same point twice)");
+    // text that only looks alike is two values: quoted, or not a number at all
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [\"4\", 0x4, true, yes]\n").empty());
+}
