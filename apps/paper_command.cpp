@@ -100,7 +100,9 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     // A key the table does not know is most likely a misspelt figure, which would then be missing.
     auto known_keys = [&](const YAML::Node& entry, const std::string& where, std::initializer_list<const char*> keys) {
         for (const auto& kv : entry) {
-            const std::string key = kv.first.as<std::string>();
+            if (!kv.first.IsScalar())
+                throw InputError(located(path, kv.first.Mark().line + 1, where + ": keys must be plain names"));
+            const std::string key = kv.first.Scalar();
             if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
                 std::string list;
                 for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);

@@ -379,8 +379,8 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     // Keys no design reads stop the sweep (and a dry run) before any point runs.
     check_first_points_keys(spec, first_points, base_of, base_cfg_of, frame);
-    print_input_warnings(frame);   // once here; each point's run says it again in its stderr.txt
     if (o.dry_run) {
+        print_input_warnings(frame);
         for (std::size_t i = static_cast<std::size_t>(shard.first); i < points.size(); i += static_cast<std::size_t>(shard.second)) {
             const sweep::Point p = points.at(i);
             std::string line = std::to_string(p.index) + " " + p.id;
@@ -425,6 +425,8 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     // Refuses rows the CSV holds that the JSONL lost before anything else is written here.
     sweep::ResultsStore store(o.out_dir, columns);
     for (const std::string& n : store.notes()) std::fprintf(stderr, "sweep: %s\n", n.c_str());
+    // Past every refusal of the directory: once here; each point's run says it again in its stderr.txt.
+    print_input_warnings(frame);
     if (image.empty()) {
         // The embedded scene is rendered once for the whole sweep, not once per point, and staged
         // again when what a run left there is not its frame.
@@ -663,7 +665,15 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     return 0;
 }
 
-int run_merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
+int run_merge(const std::vector<std::string>& given_dirs, const std::string& out_dir) {
+    // --out, when it is also named as an input, is read first as when it is not named: its rows
+    // win a tie between duplicates (docs/sweeps.md, "Merge").
+    std::vector<std::string> dirs = given_dirs;
+    {
+        std::error_code ec;
+        const auto out_named = std::find_if(dirs.begin(), dirs.end(), [&](const std::string& d) { return fs::equivalent(d, out_dir, ec); });
+        if (out_named != dirs.end()) std::rotate(dirs.begin(), out_named, out_named + 1);
+    }
     nlohmann::ordered_json meta;
     std::vector<Row> rows;
     std::vector<std::string> notes;

@@ -105,40 +105,81 @@ void OutputFileSet::commit() {
         if (std::filesystem::is_directory(f.target, ec))
             throw InputError(located(f.target, 0, "is a directory, not a file the run can replace"));
     }
-    // The earlier files stay reachable under a second name (a hard link) until every rename has
-    // succeeded, so a rename that fails part-way puts the earlier ones back: all or none.
-    std::vector<std::string> kept(staged_.size());
-    for (std::size_t i = 0; i < staged_.size(); ++i) {
+    // The earlier files stay reachable under a second name until every rename has succeeded, so a
+    // rename that fails part-way puts the earlier ones back: all or none. The second name is a
+    // hard link (the target stays in place), or where no link can be made (vfat, a link limit) the
+    // earlier file itself moved aside until its replacement comes.
+    struct earlier_file {
+        bool existed = false;
+        std::string backup;   // its second name; empty when it did not exist or has been put back
+        bool moved = false;   // the backup is the file itself: the target is absent until renamed
+    };
+    std::vector<earlier_file> earlier(staged_.size());
+    auto put_back = [&](std::size_t j) {   // the earlier file at its target again; false if that failed
         std::error_code ec;
-        if (!std::filesystem::exists(staged_[i].target, ec)) continue;
-        const std::string backup = staged_[i].temp + ".earlier";
-        std::filesystem::remove(backup, ec);
-        std::filesystem::create_hard_link(staged_[i].target, backup, ec);
-        if (!ec) kept[i] = backup;
-    }
-    auto drop_backups = [&] {
-        std::error_code ec;
-        for (const std::string& b : kept)
-            if (!b.empty()) std::filesystem::remove(b, ec);
+        if (earlier[j].backup.empty()) {
+            if (!earlier[j].existed) std::filesystem::remove(staged_[j].target, ec);
+            return !ec;
+        }
+        std::filesystem::rename(earlier[j].backup, staged_[j].target, ec);
+        if (!ec) earlier[j].backup.clear();
+        return !ec;
+    };
+    auto kept_copies = [&] {   // the backups left because putting them back failed
+        std::string list;
+        for (const earlier_file& e : earlier)
+            if (!e.backup.empty()) list += (list.empty() ? "" : ", ") + e.backup;
+        return list.empty() ? list : " (the earlier files are kept as " + list + ")";
     };
     for (std::size_t i = 0; i < staged_.size(); ++i) {
         std::error_code ec;
-        std::filesystem::rename(staged_[i].temp, staged_[i].target, ec);
+        if (!std::filesystem::exists(staged_[i].target, ec)) continue;
+        earlier[i].existed = true;
+        const std::string backup = staged_[i].temp + ".earlier";
+        std::filesystem::remove(backup, ec);
+        std::filesystem::create_hard_link(staged_[i].target, backup, ec);
         if (ec) {
-            for (std::size_t j = 0; j < i; ++j) {   // back to the earlier run's files
-                std::error_code back;
-                if (!kept[j].empty()) std::filesystem::rename(kept[j], staged_[j].target, back);
-                else std::filesystem::remove(staged_[j].target, back);
-                if (!back) kept[j].clear();
-            }
-            drop_backups();
-            staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));   // renamed or put back
-            throw InputError(located(staged_.front().target, 0, "cannot rename temporary file: " + ec.message()));
+            ec.clear();
+            std::filesystem::rename(staged_[i].target, backup, ec);
+            earlier[i].moved = !ec;
         }
+        if (ec) {   // no second name: refuse before anything is replaced
+            const std::string why = ec.message();
+            for (std::size_t j = 0; j < i; ++j) {
+                std::error_code gone;
+                if (earlier[j].moved) put_back(j);
+                else if (!earlier[j].backup.empty()) {
+                    std::filesystem::remove(earlier[j].backup, gone);
+                    earlier[j].backup.clear();
+                }
+            }
+            throw InputError(located(staged_[i].target, 0, "cannot keep the earlier file while replacing it: " + why + kept_copies()));
+        }
+        earlier[i].backup = backup;
+    }
+    for (std::size_t i = 0; i < staged_.size(); ++i) {
+        std::error_code ec;
+        std::filesystem::rename(staged_[i].temp, staged_[i].target, ec);
+        if (!ec) continue;
+        for (std::size_t j = 0; j < staged_.size(); ++j) {
+            std::error_code gone;
+            if (j < i || earlier[j].moved) put_back(j);   // replaced, or moved aside: back it comes
+            else if (!earlier[j].backup.empty()) {         // a link beside the untouched earlier file
+                std::filesystem::remove(earlier[j].backup, gone);
+                earlier[j].backup.clear();
+            }
+        }
+        const std::string message = "cannot rename temporary file: " + ec.message() + kept_copies();
+        const std::string target = staged_[i].target;
+        staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));   // renamed or put back
+        throw InputError(located(target, 0, message));
     }
     for (staged_file& f : staged_) f.temp.clear();   // in place: nothing for the destructor to remove
     staged_.clear();
-    drop_backups();
+    for (const earlier_file& e : earlier) {
+        std::error_code ec;
+        if (!e.backup.empty()) std::filesystem::remove(e.backup, ec);
+    }
     for (const std::string& path : stale_) {
         std::error_code ec;
         std::filesystem::remove(path, ec);
@@ -267,7 +308,18 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     // The sensor's samples as stored, before a demosaic or colour conversion averages them: the
     // checks of their bits below are about these.
     double largest = 0.0;   // an 8-bit image is not scanned for it
-    if (m.depth() == CV_16U) cv::minMaxLoc(m.reshape(1), nullptr, &largest);
+    if (m.depth() == CV_16U) {
+        // The colour (or grey) channels only: an alpha channel (OpenCV reads grey + alpha as BGRA)
+        // is no sensor sample, and an opaque one is 65535.
+        std::vector<cv::Mat> planes;
+        cv::split(m, planes);
+        const std::size_t colours = m.channels() == 4 ? 3 : m.channels() == 2 ? 1 : planes.size();
+        for (std::size_t c = 0; c < colours; ++c) {
+            double plane_largest = 0.0;
+            cv::minMaxLoc(planes[c], nullptr, &plane_largest);
+            largest = std::max(largest, plane_largest);
+        }
+    }
     if (bayer != BayerPattern::none) {
         // A grey mosaic stored with an alpha channel (or as RGB) decodes to equal colour channels:
         // that is still the one-channel mosaic, so take it.

@@ -86,6 +86,13 @@ std::optional<TextFault> find_non_yaml_text(const std::string& text) {
                  !(c == 0xF4 && second > 0x8F);
         }
         if (!ok) return TextFault{line, "byte " + code_of(c) + " is not UTF-8 (YAML text is UTF-8)"};
+        // The C1 controls U+0080..U+009F but NEL (U+0085) are no printable YAML characters either.
+        if (const auto second = static_cast<unsigned char>(text[i + 1]); c == 0xC2 && second <= 0x9F && second != 0x85) {
+            char code[12];
+            std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(second));
+            return TextFault{line, std::string("control character ") + code +
+                                       " in the text (YAML holds printable characters, tabs and line ends)"};
+        }
         i += static_cast<std::size_t>(length);
     }
     return std::nullopt;

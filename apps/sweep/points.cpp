@@ -12,7 +12,14 @@ PointSpace::PointSpace(const SweepSpec& spec) : axes_(spec.axes), zip_(spec.mode
     const int line = axes_.front().line;
     const auto too_many = [&] { return InputError(located(spec.file, line, "more than 10^7 points; split the sweep")); };
     if (zip_) {
-        size_ = axes_.front().values.size();   // the parser checked that the lengths agree
+        // The sweep file's parser checked that the lengths agree; a sweep.json that merge reads back
+        // (edited, or damaged) may not.
+        size_ = axes_.front().values.size();
+        for (const Axis& a : axes_)
+            if (a.values.size() != size_)
+                throw InputError(located(spec.file, a.line, "zip axis '" + a.key + "' has " + std::to_string(a.values.size()) +
+                                                                " values, the first axis " + std::to_string(size_) +
+                                                                ": zipped axes need one value each per point"));
     } else {
         size_ = 1;
         for (const Axis& a : axes_) {

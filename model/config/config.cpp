@@ -487,7 +487,9 @@ template <class T> T Config::get(std::string_view key) const {
         if constexpr (std::is_integral_v<typename T::value_type> && !std::is_same_v<typename T::value_type, bool>)
             for (const YAML::Node& item : node.value())
                 if (item.IsScalar() && octal_looking(item.Scalar()))
-                    fail(node, key, Kind<T>::name() + " without leading zeros (YAML would read '" + item.Scalar() + "' as octal)");
+                    throw LocatedInputError(located(node.origin.file, node.origin.line,
+                                                    "key '" + std::string(key) + "': expected " + Kind<T>::name() +
+                                                        " without leading zeros, got '" + item.Scalar() + "' (YAML would read it as octal)"));
     }
     try {
         T value = node.value().as<T>();

@@ -208,6 +208,7 @@ TEST_CASE("paper refuses a table figure that is no published figure: zero, negat
     CHECK(refused("paper_dsp: 272,", "paper_dsp: -1,") == at + "'paper_dsp': expected an integer >= 0, got '-1'\n");
     // A misspelt key would leave the figure it meant missing or unused.
     CHECK(refused("paper_ms: 27.18,", "paper_ms: 27.18, extra: 1,").rfind(at + "unknown key 'extra' (the keys: file, name,", 0) == 0);
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: 27.18, [a]: 1,") == at + "keys must be plain names\n");
     // yaml-cpp alone keeps one of two equal keys without a word.
     CHECK(refused("paper_ms: 27.18,", "paper_ms: 27.18, paper_ms: 30,") ==
           "plensim: error: " + dir + "/table3.yaml:12: duplicate key 'paper_ms' (first at line 12)\n");

@@ -206,6 +206,17 @@ TEST_CASE("Sample bits smaller than the image's samples are an error naming the 
     CHECK(read_grey_image(path, BayerPattern::none, 13).data == std::vector<std::uint8_t>{3, 128});
 }
 
+TEST_CASE("Sample bits are checked against the colour samples of a 16-bit image, not its alpha channel", "[image_io]") {
+    const TempDir dir("sample_bits_alpha");
+    const std::string path = (dir.path / "grey_alpha.png").string();
+    // A 12-bit sensor's grey samples (up to 3328) with an opaque 16-bit alpha of 65535.
+    cv::Mat m(2, 2, CV_16UC4, cv::Scalar(3328, 3328, 3328, 65535));
+    REQUIRE(cv::imwrite(path, m));
+    ImageSamples samples;
+    CHECK(read_grey_image(path, BayerPattern::none, 12, &samples).data == std::vector<std::uint8_t>(4, 207));   // 3328 * 255 / 4095
+    CHECK(samples.largest_sample == 3328);
+}
+
 TEST_CASE("Sample bits are checked against a Bayer mosaic's samples as stored, not against its demosaiced grey", "[image_io]") {
     const TempDir dir("sample_bits_bayer");
     const std::string path = (dir.path / "mosaic.png").string();
@@ -284,6 +295,36 @@ TEST_CASE("An output set whose rename fails part-way puts the files it had renam
     CHECK_FALSE(std::filesystem::exists(dir / "b.txt"));
     // no staged file and no second name of an earlier file is left beside the targets
     CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 1);
+}
+
+TEST_CASE("An output set whose earlier file can take no second link moves it aside, and puts it back on a failure", "[image_io]") {
+    const TempDir dir("output_set_no_link");
+    write_text_file_atomic(dir / "a.txt", "earlier a\n");
+    write_text_file_atomic(dir / "b.txt", "earlier b\n");
+    // ext4 allows 65000 links to a file: fill a.txt's, so that the commit cannot link it (EMLINK),
+    // as on a file system without hard links.
+    std::filesystem::create_directories(dir / "links");
+    bool limit_reached = false;
+    for (int i = 0; i < 70000 && !limit_reached; ++i) {
+        std::error_code ec;
+        std::filesystem::create_hard_link(dir / "a.txt", dir / ("links/" + std::to_string(i)), ec);
+        limit_reached = static_cast<bool>(ec);
+    }
+    if (!limit_reached) {
+        WARN("this file system took 70000 links to one file; the moved-aside path is not exercised here");
+        return;
+    }
+    {
+        OutputFileSet files;
+        files.add_text(dir / "a.txt", "this run's a\n");
+        files.add_text(dir / "b.txt", "this run's b\n");
+        std::filesystem::remove(partial_output_path(dir / "b.txt"));   // b.txt's rename will fail
+        CHECK_THROWS_WITH(files.commit(), Catch::StartsWith((dir / "b.txt") + ": cannot rename temporary file: "));
+    }
+    CHECK(text_of(dir / "a.txt") == "earlier a\n");
+    CHECK(text_of(dir / "b.txt") == "earlier b\n");
+    std::filesystem::remove_all(dir / "links");
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
 }
 
 TEST_CASE("A depth PNG of a narrow frame is widened to 220 px, room for its legend's two values and label side by side", "[image_io]") {

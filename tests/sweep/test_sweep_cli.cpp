@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "apps/sweep/dir_lock.h"
+#include "kernels/image_io.h"
 #include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <signal.h>
@@ -372,6 +373,21 @@ TEST_CASE("sweep cli: an OUT/points that is a file is refused in one line naming
                        ": is not a directory, and the sweep keeps its points there; move it away or use another --out\n");
     CHECK(entries(d / "out") == std::vector<std::string>{"points"});
     CHECK(read_file(d / "out/points") == "x\n");
+}
+
+TEST_CASE("sweep cli: a refused output directory is the one line, without the frame's warning before it", "[sweep]") {
+    TempDir d("pointsfile_flat");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");   // renders small/
+    // A black frame of the small scene's size: its warning says the depth map means nothing, but
+    // the sweep is refused before anything runs.
+    plensim::write_png(d / "black.png", plensim::GreyImage(160, 128));
+    fs::create_directories(d / "out");
+    write_file(d / "out/points", "x\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --image " + quoted(d / "black.png") + " --calib " +
+                                           quoted(d / "small/calibration.xml") + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/points") +
+                       ": is not a directory, and the sweep keeps its points there; move it away or use another --out\n");
 }
 
 TEST_CASE("sweep cli: a point directory that cannot be made is a one-line error naming it, nothing added", "[sweep]") {

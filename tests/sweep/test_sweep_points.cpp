@@ -105,3 +105,9 @@ TEST_CASE("sweep points: a shard's point count", "[sweep]") {
     CHECK(points_in_shard(2, {5, 10}) == 0u);
     CHECK(points_in_shard(64u * 256u * 600u, {0, 100000}) == 99u);
 }
+
+TEST_CASE("sweep points: zipped axes of unequal lengths (a sweep.json edited by hand) are an input error", "[sweep]") {
+    SweepSpec s = parse_sweep_text("base: d.yaml\nmode: zip\naxes:\n  a.x: [1, 2, 3]\n  b.y: [4, 5, 6]\n", "s.yaml");
+    s.axes[1].values.pop_back();   // what merge would rebuild from a sweep.json whose second axis lost a value
+    CHECK(error_of(s) == "s.yaml:5: zip axis 'b.y' has 2 values, the first axis 3: zipped axes need one value each per point");
+}

@@ -378,7 +378,7 @@ TEST_CASE("config: an integer with a leading zero inside a list is refused, not 
     // hp_xpi_ports: [010, 4] would be read as [8, 4].
     const Config cfg = Config::parse("a:\n  ports: [010, 4]\n", "z.yaml");
     CHECK(error_of([&] { (void)cfg.get<std::vector<int>>("a.ports"); }) ==
-          "z.yaml:2: key 'a.ports': expected a list of integers without leading zeros (YAML would read '010' as octal), got a list");
+          "z.yaml:2: key 'a.ports': expected a list of integers without leading zeros, got '010' (YAML would read it as octal)");
 }
 
 TEST_CASE("config: a FIFO given as a config file is refused without opening it (opening would wait for a writer)", "[config]") {
@@ -401,6 +401,11 @@ TEST_CASE("config: a control character in a file is an error naming its line", "
     const fs::path file = dir.write("nul.yaml", std::string("plen_module:\n  name: a\0b\n", 25));
     CHECK(error_of([&] { (void)Config::load(file); }) ==
           file.string() + ":2: control character 0x00 in the text (YAML holds printable characters, tabs and line ends)");
+    // a C1 control, valid UTF-8 but not printable (YAML 1.2 §5.1 allows only NEL of them)
+    const fs::path c1 = dir.write("c1.yaml", "plen_module:\n  name: a\xC2\x80" "b\n");
+    CHECK(error_of([&] { (void)Config::load(c1); }) ==
+          c1.string() + ":2: control character U+0080 in the text (YAML holds printable characters, tabs and line ends)");
+    CHECK_NOTHROW(Config::load(dir.write("nel.yaml", "plen_module:\n  name: a\xC2\x85" "b\n")));
 }
 
 TEST_CASE("config: a tab that indents a line gets a hint beside yaml-cpp's syntax error", "[config]") {
