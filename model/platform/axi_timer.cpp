@@ -20,7 +20,7 @@ axi_timer::axi_timer(sc_core::sc_module_name name, axi_timer_params params)
 void axi_timer::trace(trace::vcd_sink* vcd) {
   if (vcd == nullptr) return;
   for (unsigned n = 0; n < 2; ++n)
-    traced_ |= vcd->add(counting_trace_.value(n), std::string(name()) + ".timer" + std::to_string(n) + ".counting");
+    traced_ |= vcd->add_bit(counting_trace_.value(n), std::string(name()) + ".timer" + std::to_string(n) + ".counting");
 }
 
 std::uint64_t axi_timer::tick_at(const sc_time& t) const { return static_cast<std::uint64_t>(t / tick_); }

@@ -23,6 +23,15 @@ public:
         ++traced_;
         return true;
     }
+    // Traces a 0/1 flag kept in an int as a one-bit wire (an int traced at width 1 is signed: its
+    // 1 reads as x), if the selection takes it.
+    bool add_bit(const int& flag, const std::string& name) {
+        if (!takes(name)) return false;
+        // The unsigned view of an int object is an allowed alias ([basic.lval]); VCD width 1.
+        sc_core::sc_trace(file_, reinterpret_cast<const unsigned int&>(flag), name, 1);
+        ++traced_;
+        return true;
+    }
     // After every module has offered its signals: InputError "--vcd-signals: 'p' matches none of
     // the N signals (...)" for the first pattern that took none (a typo would give an empty VCD).
     void check_every_pattern_matched() const;

@@ -566,6 +566,7 @@ TEST_CASE("In the VCD the AXI Timer counts once from before ap_start to after th
             if (!now && before) fell = changes[i].first * v.timescale_ps, ++intervals;
         }
         CHECK(intervals == 1);
+        CHECK(v.high(timer).intervals == 1);   // a one-bit wire: its changes are the scalars 0 and 1
         CHECK(rose < v.first_change_from_zero("plen.ap_start"));
         CHECK(fell > v.first_change_from_zero("plen.interrupt"));
         CHECK(fell - rose >= counted_cycles * cycle_ps);
