@@ -268,7 +268,7 @@ void best_match_stage::run_by_lens() {
     sc_core::sc_time census_done = sc_core::SC_ZERO_TIME;
     for (const sc_core::sc_time& t : f_.census_ready) census_done = std::max(census_done, t);
     wait_until(census_done);
-    st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+    st.idle_cycles += f_.cycles_since(t0);
     const pixel_cycles_by_targets pixel_cycles(f_.schedule, f_.plan.targets.size());
     std::vector<std::vector<std::int32_t>> pixels_of_lens(g.lenses.size());
     for (std::size_t p = 0; p < g.lens_of_pixel.data.size(); ++p)
@@ -335,7 +335,7 @@ void best_match_stage::run() {
         for (; census_seen < need; ++census_seen)
             census_needed_at = std::max(census_needed_at, f_.census_ready[static_cast<std::size_t>(census_seen)]);
         wait_until(census_needed_at);
-        st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        st.idle_cycles += f_.cycles_since(t0);
         spend_blocked(blocked, st, f_, [&] { f_.match_out.wait_for_space(s); });
 
         // Cycles of this slice so far, and how many of them have elapsed: with the codes in DDR the

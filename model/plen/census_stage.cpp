@@ -126,7 +126,7 @@ void census_stage::transform() {
         const int need = std::min(slices, s + half + 1);
         sc_core::sc_time t0 = sc_core::sc_time_stamp();
         f_.geometry_out.wait_for(need);
-        st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        st.idle_cycles += f_.cycles_since(t0);
         spend_stalled(stalled, st, f_, [&] {
             f_.image_in.wait_for(need);
             for (int j = 0; j < need; ++j) image_needed_at = std::max(image_needed_at, f_.image_ready[static_cast<std::size_t>(j)]);

@@ -28,7 +28,7 @@ void depth_stage::run() {
     for (int s = 0; s < slices; ++s) {
         const sc_core::sc_time t0 = sc_core::sc_time_stamp();
         f_.match_out.wait_for(s + 1);
-        st.idle_cycles += f_.cycles(sc_core::sc_time_stamp() - t0);
+        st.idle_cycles += f_.cycles_since(t0);
         for (int i = 0; i < length; ++i) {
             const std::size_t p = f_.pixel_of(s, i);
             f_.depth.data[p] = f_.functional ? f_.functional->depth.data[p]

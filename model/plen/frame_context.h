@@ -158,6 +158,12 @@ struct frame_context {
     [[nodiscard]] std::uint64_t cycles(const sc_core::sc_time& t) const {
         return static_cast<std::uint64_t>(t / clock + 0.5);
     }
+    // The cycles from `from` to now, as the difference of the two times' cycle numbers: a stage's
+    // waits and busy spans then add up to its end cycle minus its start cycle exactly, where each
+    // interval rounded apart could gain a cycle (at clocks whose edges the DDR's data miss).
+    [[nodiscard]] std::uint64_t cycles_since(const sc_core::sc_time& from) const {
+        return cycles(sc_core::sc_time_stamp()) - cycles(from);
+    }
 };
 
 // Entry of the validity lookup table for pixel p (row-major): 0 when invalid (Eq. 12), else lens + 1.
@@ -183,7 +189,7 @@ void spend_waiting(sc_core::sc_out<bool>& level, std::uint64_t& cycles, const fr
     level.write(true);
     wait_for_it();
     level.write(false);
-    cycles += f.cycles(sc_core::sc_time_stamp() - t0);
+    cycles += f.cycles_since(t0);
 }
 
 // Waiting for memory data: the stage's `stalled` signal, its stall cycles.

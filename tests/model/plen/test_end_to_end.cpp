@@ -105,6 +105,18 @@ TEST_CASE("Final design: the depth map read back from DDR equals the golden mode
     CHECK(out.report["depth"]["matches_equal"].get<bool>());
 }
 
+TEST_CASE("At a PL clock whose edges the DDR data miss, each stage's cycles still add up to its span", "[end_to_end]") {
+    // 250 MHz (small scene): each wait rounded apart gained a cycle, so busy + stalled + blocked +
+    // idle came to end_cycle - start_cycle + 1 for three stages (found 2026-12-24).
+    const system::frame_outputs out = run("final.yaml", {"clock.pl_clock_mhz=250"});
+    for (const auto& [name, st] : out.report["stages"].items()) {
+        INFO(name);
+        const auto sum = st["busy_cycles"].get<std::uint64_t>() + st["stall_cycles"].get<std::uint64_t>() +
+                         st["blocked_cycles"].get<std::uint64_t>() + st["idle_cycles"].get<std::uint64_t>();
+        CHECK(sum == st["end_cycle"].get<std::uint64_t>() - st["start_cycle"].get<std::uint64_t>());
+    }
+}
+
 TEST_CASE("With the micro_image census the stages still equal the golden model bit for bit", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml", {"plen_module.algorithm.census_neighbourhood=micro_image"});
     CHECK(out.golden_equal);
