@@ -71,8 +71,13 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
 // The keys `d` sets that its other choices leave unscheduled (PlenDesign::notes).
 std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& d) {
     std::vector<std::string> notes;
+    // Only keys the design file itself or the command line sets: one inherited from an included
+    // file is that file's choice (the Table 3 rows carry the knobs of the rows before them).
     auto note = [&](const std::string& key, const std::string& why) {
-        if (c.has(key)) notes.push_back(c.origin(key).to_string() + ": key '" + key + "' has no effect: " + why);
+        if (!c.has(key)) return;
+        const config::Origin at = c.origin(key);
+        if (at.file != c.file() && at.file != config::kCommandLineOrigin) return;
+        notes.push_back(at.to_string() + ": key '" + key + "' has no effect: " + why);
     };
     const std::string s = "plen_module", bm = s + ".best_match";
     const std::pair<std::string, const LoopSchedule*> loops[] = {
@@ -90,6 +95,17 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
         } else if (!loop->pipelined) {
             note(section + ".target_ii", "the loop is not pipelined (" + section + ".pipelined: false)");
         }
+    }
+    // The early-termination flag's timing matters where targets overlap in a pipelined target
+    // loop; a rolled loop runs one target after the other. The candidate trip count is a rolled
+    // target loop's: a pipelined one unrolls all M candidates.
+    const std::string rolled = "the target loop is not pipelined (" + bm + ".target_loop.pipelined: false)";
+    if (!d.best_match.target_loop.pipelined) {
+        note(bm + ".early_termination_flag", rolled);
+        note(bm + ".early_termination_distance", rolled);
+    } else {
+        note(bm + ".candidate_trip_count", "HLS fully unrolls the candidate loop inside the pipelined target loop (" + bm +
+                                               ".target_loop.pipelined: true)");
     }
     // The circular buffer of Fig. 16 holds the codes only with census_storage: bram.
     if (d.best_match.census_storage != CensusStorage::bram)

@@ -455,6 +455,46 @@ TEST_CASE("Keys a design sets that its other choices leave unscheduled become no
                       "circular buffer (plen_module.best_match.census_storage: ddr)");
 }
 
+TEST_CASE("A candidate trip count set for a pipelined target loop is noted as without effect", "[schedule]") {
+    // Combination: the target loop pipelined, so HLS unrolls all M = 22 candidates (docs/paper.md row 6).
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml");
+    cfg.set_assignment("plen_module.best_match.candidate_trip_count=target_span");
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 1);
+    CHECK(notes[0] == "<command line>: key 'plen_module.best_match.candidate_trip_count' has no effect: HLS fully unrolls the "
+                      "candidate loop inside the pipelined target loop (plen_module.best_match.target_loop.pipelined: true)");
+}
+
+TEST_CASE("The early-termination flag's timing and distance set for a rolled target loop are noted as without effect", "[schedule]") {
+    // BS3bc Temporal: the target loop rolled, one target after the other (docs/paper.md rows 3, 4).
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/03_bs3bc_temporal.yaml");
+    cfg.set_assignment("plen_module.best_match.early_termination_flag=overlapped");
+    cfg.set_assignment("plen_module.best_match.early_termination_distance=2");
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 2);
+    CHECK(notes[0] == "<command line>: key 'plen_module.best_match.early_termination_flag' has no effect: the target loop is not "
+                      "pipelined (plen_module.best_match.target_loop.pipelined: false)");
+    CHECK(notes[1].find("key 'plen_module.best_match.early_termination_distance' has no effect") != std::string::npos);
+}
+
+TEST_CASE("A key inherited from an included file is no note: each Table 3 row carries the knobs of the rows before it", "[schedule]") {
+    // Rows 3-5 inherit row 2's strict flag with a rolled target loop, rows 6-8 row 5's fixed trip
+    // count with a pipelined one: the rows' own files set no key without effect.
+    for (const char* row : {"01_bs1pp_bs2pp_bs1ct", "02_bs2bc_temporal", "03_bs3bc_temporal", "04_bs3bc_spatial", "05_bs2bc_spatial",
+                            "06_combination", "07_hamm_distance", "08_memory_opt"}) {
+        INFO(row);
+        CHECK(plen_design_from_config(config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/" + row + ".yaml")).notes.empty());
+    }
+    // final.yaml sets buffer_slices itself and inherits the banks from 08_memory_opt.yaml: with the
+    // codes in DDR only its own key is noted.
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    cfg.set_assignment("plen_module.best_match.census_storage=ddr");
+    const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
+    REQUIRE(notes.size() == 1);
+    CHECK(notes[0].find("final.yaml:") != std::string::npos);
+    CHECK(notes[0].find("key 'plen_module.best_match.buffer_slices' has no effect") != std::string::npos);
+}
+
 TEST_CASE("Partition factors of a circular buffer partitioned completely are noted as without effect, with their file and line", "[schedule]") {
     config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
     cfg.set_assignment("plen_module.best_match.buffer_partition=complete");
