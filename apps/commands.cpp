@@ -1,5 +1,7 @@
 #include "apps/commands.h"
 
+#include "kernels/report_json.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -101,6 +103,12 @@ int run_cli(const std::vector<std::string>& args) {
         return 3;
     }
     return status;
+}
+
+nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConstants& camera) {
+    nlohmann::json distances = object_distance_to_json(depth, camera);
+    if (const std::string w = object_distance_warning(distances, camera); !w.empty()) std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
+    return distances;
 }
 
 void warn_of_design_notes(const nlohmann::json& report) {

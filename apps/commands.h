@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/runtime/interrupt_cleanup.h"
+#include "kernels/calibration.h"
 #include "kernels/json_text.h"
+#include "kernels/plane.h"
 #include "kernels/params.h"
 #include "model/config/config.h"
 #include "model/system/build_errors.h"
@@ -57,6 +59,9 @@ private:
 
 // One warning line on stderr per key the design sets without effect (report.json `design_notes`).
 void warn_of_design_notes(const nlohmann::json& report);
+// Eq. 9's object distances of `depth` (kernels/report_json.h), with the warning on stderr when
+// some estimates have no real object: what run and depth give for --camera.
+nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConstants& camera);
 
 // A design file with `--set key=value` overrides applied (InputError naming file and line, or the command line).
 config::Config load_design(const std::string& path, const std::vector<std::string>& overrides);

@@ -34,11 +34,11 @@ void register_depth_command(CLI::App& app, int& status) {
         const FrameInput frame = load_frame_input(opt->input);
         const GoldenResult result = run_golden_model(frame.image, frame.calibration, opt->params);
         print_input_warnings(frame);
-        const std::size_t saturated = saturated_estimates(result.depth, opt->params);
-        if (const std::string saturation = fixed_point_saturation(result.plan, frame.calibration, opt->params); !saturation.empty())
-            std::fprintf(stderr, "plensim: warning: --fixed: %s\n", saturation.c_str());
-        else if (saturated > 0)   // not predicted (a lens type's depth_max bounded the prediction), but measured
-            std::fprintf(stderr, "plensim: warning: --fixed: %s\n", saturated_estimates_warning(saturated, result.depth, opt->params).c_str());
+        // Predicted from the search's reach, or else measured in the depth map (a lens type's
+        // depth_max bounded the prediction): at most one of the two is said.
+        for (const std::string& saturation : {fixed_point_saturation(result.plan, frame.calibration, opt->params),
+                                              unpredicted_saturation_warning(result.depth, result.plan, frame.calibration, opt->params)})
+            if (!saturation.empty()) std::fprintf(stderr, "plensim: warning: --fixed: %s\n", saturation.c_str());
 
         nlohmann::json summary;
         summary["input"] = frame.description;
@@ -48,12 +48,8 @@ void register_depth_command(CLI::App& app, int& status) {
         const DepthMetrics metrics =
             compute_metrics(result.depth, result.geometry.valid, frame.truth ? &*frame.truth : nullptr);
         summary["metrics"] = metrics_to_json(metrics, frame.truth.has_value());
-        summary["saturated_estimates"] = saturated;   // at the fixed point's largest value (0 in float32)
-        if (frame.camera.present()) {
-            summary["object_distance"] = object_distance_to_json(result.depth, frame.camera);
-            if (const std::string w = object_distance_warning(summary["object_distance"], frame.camera); !w.empty())
-                std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
-        }
+        summary["saturated_estimates"] = saturated_estimates(result.depth, opt->params);   // at the fixed point's largest value
+        if (frame.camera.present()) summary["object_distance"] = object_distances_warned(result.depth, frame.camera);
         summary["timing_ms"] = {{"preprocessing", result.times.preprocessing_ms},
                                 {"census", result.times.census_ms},
                                 {"best_match", result.times.best_match_ms},

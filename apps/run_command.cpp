@@ -3,7 +3,6 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
-#include "kernels/report_json.h"
 #include "apps/config_dir.h"
 #include "apps/frame_input.h"
 #include "apps/runtime/memory_budget.h"
@@ -130,11 +129,7 @@ void register_run_command(CLI::App& app, int& status) {
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
         // Eq. 9 with the main-lens constants of --camera, as `depth` gives it in summary.json.
-        if (frame.camera.present()) {
-            report["depth"]["object_distance"] = object_distance_to_json(out.depth, frame.camera);
-            if (const std::string w = object_distance_warning(report["depth"]["object_distance"], frame.camera); !w.empty())
-                std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
-        }
+        if (frame.camera.present()) report["depth"]["object_distance"] = object_distances_warned(out.depth, frame.camera);
         warn_of_design_notes(report);
         // All of the run's files or none: an earlier run's set in this directory stays whole until then.
         OutputFileSet files;

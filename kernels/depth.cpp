@@ -57,8 +57,10 @@ std::size_t saturated_estimates(const DepthMap& depth, const AlgorithmParams& pa
     return static_cast<std::size_t>(std::count(depth.data.begin(), depth.data.end(), largest));
 }
 
-std::string saturated_estimates_warning(std::size_t count, const DepthMap& depth, const AlgorithmParams& params) {
-    if (count == 0) return "";
+std::string unpredicted_saturation_warning(const DepthMap& depth, const SearchPlan& plan, const Calibration& calibration,
+                                           const AlgorithmParams& params) {
+    const std::size_t count = saturated_estimates(depth, params);
+    if (count == 0 || !fixed_point_saturation(plan, calibration, params).empty()) return "";
     const auto estimates = static_cast<std::size_t>(std::count_if(depth.data.begin(), depth.data.end(), [](float v) { return v > 0.0f; }));
     char text[240];
     std::snprintf(text, sizeof text, "Q%d.%d: %zu of %zu depth estimates saturated at its largest virtual depth %.6g; more integer bits hold them",

@@ -27,8 +27,10 @@ std::string fixed_point_saturation(const SearchPlan& plan, const Calibration& ca
 // format's largest value, i.e. saturated (0 in float32). The prediction above lets a lens type's
 // depth_max bound the reach; a camera whose estimates pass it anyway still shows here.
 std::size_t saturated_estimates(const DepthMap& depth, const AlgorithmParams& params);
-// The one-line warning (without "plensim: warning: ") for `count` > 0 saturated estimates, else "".
-std::string saturated_estimates_warning(std::size_t count, const DepthMap& depth, const AlgorithmParams& params);
+// The one-line warning (without "plensim: warning: ") for the estimates of `depth` that saturated
+// although fixed_point_saturation predicted none, else "" (none saturated, or it was predicted).
+std::string unpredicted_saturation_warning(const DepthMap& depth, const SearchPlan& plan, const Calibration& calibration,
+                                           const AlgorithmParams& params);
 
 // b_m = b_Lm + v b_Ls: where the main lens images the point of virtual depth v (Eq. 9's input).
 double main_lens_image_distance_mm(double virtual_depth, const CameraConstants& camera);

@@ -172,6 +172,14 @@ std::string likely_change(const config::Config& cfg, std::initializer_list<std::
     return best.empty() ? cfg.origin("plen_module").to_string() : best;
 }
 
+// A design note about the fixed-point format, at the line that gives its integer bits (else the
+// arithmetic's): the key to change when the depths saturate.
+std::string fixed_point_note(const config::Config& cfg, const std::string& what) {
+    const std::string key = "plen_module.algorithm.fixed_integer_bits";
+    const std::string at = cfg.has(key) ? cfg.origin(key).to_string() : cfg.origin("plen_module.algorithm.arithmetic").to_string();
+    return at + ": key '" + key + "': " + what;
+}
+
 // Held by pointer, so that the modules may keep references to the design and the latencies.
 std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, const frame_inputs& in) {
     // A design file without the platform would otherwise fail on the first platform key it lacks.
@@ -296,11 +304,8 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["design_notes"] = sys.design.notes;   // keys set that have no effect in this design
     // A fixed point too narrow for the depths this camera's search gives: they saturate.
-    if (const std::string saturation = fixed_point_saturation(f.plan, f.calibration, design.algorithm); !saturation.empty()) {
-        const std::string key = "plen_module.algorithm.fixed_integer_bits";
-        const std::string at = cfg.has(key) ? cfg.origin(key).to_string() : cfg.origin("plen_module.algorithm.arithmetic").to_string();
-        r["design_notes"].push_back(at + ": key '" + key + "': " + saturation);
-    }
+    if (const std::string saturation = fixed_point_saturation(f.plan, f.calibration, design.algorithm); !saturation.empty())
+        r["design_notes"].push_back(fixed_point_note(cfg, saturation));
     r["input"] = in.description;
     r["clock_mhz"] = sys.design.clock_mhz;
     r["bram18k"] = top.plen.bram18k();
@@ -692,12 +697,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                   {"saturated_estimates", saturated_estimates(out.depth, design.algorithm)}};
     // Estimates that saturated although the static note (add_static_report) did not predict it: a
     // lens type's depth_max bounded the prediction, and this camera's matches went beyond it.
-    if (const std::size_t saturated = r["depth"]["saturated_estimates"].get<std::size_t>();
-        saturated > 0 && fixed_point_saturation(f.plan, f.calibration, design.algorithm).empty()) {
-        const std::string key = "plen_module.algorithm.fixed_integer_bits";
-        const std::string at = cfg.has(key) ? cfg.origin(key).to_string() : cfg.origin("plen_module.algorithm.arithmetic").to_string();
-        r["design_notes"].push_back(at + ": key '" + key + "': " + saturated_estimates_warning(saturated, out.depth, design.algorithm));
-    }
+    if (const std::string saturation = unpredicted_saturation_warning(out.depth, f.plan, f.calibration, design.algorithm);
+        !saturation.empty())
+        r["design_notes"].push_back(fixed_point_note(cfg, saturation));
 
     std::ostringstream t;
     char line[256];

@@ -64,7 +64,8 @@ TEST_CASE("Saturated estimates are those at the fixed point's largest value, non
     DepthMap depth(4, 1);
     depth.data = {3.75f, 1.5f, 0.0f, 3.75f};
     CHECK(saturated_estimates(depth, p) == 2);
-    CHECK(saturated_estimates_warning(2, depth, p) ==
+    // A plan without candidates predicts no saturation (fixed_point_saturation), so these two are unpredicted.
+    CHECK(unpredicted_saturation_warning(depth, SearchPlan{}, Calibration{}, p) ==
           "Q2.2: 2 of 3 depth estimates saturated at its largest virtual depth 3.75; more integer bits hold them");
     p.arithmetic = DepthArithmetic::floating_point;
     CHECK(saturated_estimates(depth, p) == 0);
