@@ -108,15 +108,15 @@ void apply_banking(BestMatchDesign& bm, const BankingChoice& c) {
     if (bm.buffer_slices_auto) bm.buffer_slices = c.buffer_slices;
 }
 
-// The design's `auto` choices for this camera and frame:
+// The design's `auto` choices for a census buffer of at least `wanted_slices` slices:
 //  * the census buffer's banks (`buffer_partition_*_factor: auto`, best_banking); with the
 //    validity LUT `auto` too, the LUT stays in BRAM unless moving it out buys a faster banking
 //    or is the only way to fit;
-//  * C0 = the smallest multiple of the bank factor that holds the reach (`buffer_slices: auto`);
+//  * C0 = the smallest multiple of the bank factor that holds `wanted_slices` (`buffer_slices: auto`);
 //  * the validity LUT in BRAM only when every buffer then fits `bram18k_budget`
 //    (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
-PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops, const LensLattice& lattice,
-                                      const SearchPlan& plan, int w, int h, unsigned bram18k_budget) {
+PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops, const LensLattice& lattice,
+                                     const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int wanted_slices) {
     BestMatchDesign& bm = d.best_match;
     const bool row_major = d.scan == ScanOrder::row_major;
     // More banks along a slice than it has positions: cyclic or block, every bank past the slice's
@@ -128,8 +128,7 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops
         bm.buffer_partition_positions_factor_given = bm.buffer_partition_positions_factor;
         bm.buffer_partition_positions_factor = slice_length;
     }
-    const int slices = row_major ? h : w;
-    const int reach = reach_slices(scan_reach(plan, row_major, slices), slices);
+    const int reach = wanted_slices;
     // Unbanked (one bank, or registers) or with the codes off chip, an `auto` factor keeps its
     // default of 1: there is nothing to choose.
     const bool factors_auto = bm.buffer_partition_slices_factor_auto || bm.buffer_partition_positions_factor_auto;
@@ -157,12 +156,44 @@ PlenDesign with_auto_choices_resolved(PlenDesign d, const OperatorLatencies& ops
     return d;
 }
 
+// The design's `auto` choices for this camera and frame (auto_choices_resolved_for). With C0
+// `auto`, the census buffer gets one slice beyond the targets' reach when that costs nothing but
+// BRAM within the budget: with C0 = the reach, every slot holds a slice the search still reads,
+// so the census stage cannot write the next slice until the search has left the oldest, and the
+// two stages alternate instead of overlapping (Fig. 16's ring needs a slot to fill). The slack
+// slice is not taken when it would not fit, would move the validity LUT out of BRAM, or would
+// lengthen the worst-case pixel (another banking); nor when the reach is the whole frame.
+PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
+                                      const SearchPlan& plan, int w, int h, DeviceBudget budget) {
+    const bool row_major = d.scan == ScanOrder::row_major;
+    const int slices = row_major ? h : w;
+    const int reach = reach_slices(scan_reach(plan, row_major, slices), slices);
+    PlenDesign tight = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach);
+    if (!d.best_match.buffer_slices_auto || d.best_match.census_storage != CensusStorage::bram || reach >= slices) return tight;
+    PlenDesign slack = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach + 1);
+    const int slice_length = row_major ? w : h;
+    std::uint64_t slack_bram18k = 0, slack_register_bits = 0;
+    for (const BufferSpec& b : buffer_specs(slack, lattice, plan.targets.size(), w, h, slice_length)) {
+        slack_bram18k += platform::bram18k_of(bram_params_of(b));
+        slack_register_bits += platform::register_bits_of(bram_params_of(b));
+    }
+    const bool fits = (budget.bram18k == 0 || slack_bram18k <= budget.bram18k) &&
+                      (budget.register_bits == 0 || slack_register_bits <= budget.register_bits);
+    const PixelWork worst = every_target_searched(plan.targets.size());
+    const auto pixel_cycles = [&](const PlenDesign& x) {
+        return best_match_pixel_cycles(derive_schedule(x, ops, plan, slice_length), worst);
+    };
+    const bool same_lut = slack.best_match.validity_lut_in_bram == tight.best_match.validity_lut_in_bram;
+    if (fits && same_lut && pixel_cycles(slack) <= pixel_cycles(tight)) return slack;
+    return tight;
+}
+
 }  // namespace
 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
-                             unsigned bram18k_budget)
+                             DeviceBudget budget)
     : ops(o), calibration(c), width(w), height(h), lattice(c, w, h), plan(plan_for(lattice, c, d.algorithm)),
-      design(with_auto_choices_resolved(d, o, lattice, plan, w, h, bram18k_budget)),
+      design(with_auto_choices_resolved(d, o, lattice, plan, w, h, budget)),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
       schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {

@@ -60,11 +60,17 @@ struct stage_stats {
     }
 };
 
+// What the device offers the design's `auto` choices (0 = no limit).
+struct DeviceBudget {
+    unsigned bram18k = 0;               // BRAM_18K, for the banks, C0 and the validity LUT
+    std::uint64_t register_bits = 0;    // flip-flops, for a completely partitioned (register) buffer's C0
+};
+
 struct frame_context {
-    // bram18k_budget: the device's BRAM_18K, for `validity_lut_in_bram: auto` and `buffer_partition_*_factor: auto`
-    // (0 = no budget: the LUT stays in BRAM, the banks are the fastest, then the fewest BRAM_18K).
+    // budget: for `validity_lut_in_bram: auto`, `buffer_partition_*_factor: auto` and `buffer_slices: auto`
+    // (no BRAM budget: the LUT stays in BRAM, the banks are the fastest, then the fewest BRAM_18K).
     frame_context(const PlenDesign& design, const OperatorLatencies& ops, const Calibration& calibration, int width,
-                  int height, unsigned bram18k_budget = 0);
+                  int height, DeviceBudget budget = {});
 
     const OperatorLatencies ops;
     const Calibration calibration;

@@ -12,9 +12,9 @@
 namespace plensim::plen {
 
 plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& requested, const OperatorLatencies& ops,
-                         const Calibration& calibration, int width, int height, unsigned bram18k_budget)
+                         const Calibration& calibration, int width, int height, DeviceBudget budget)
     : sc_module(name), interrupt("interrupt"),
-      frame_(requested, ops, calibration, width, height, bram18k_budget), control_("control", plen_control_params{requested.clock_mhz, static_cast<unsigned>(ops.s_axilite_access_latency_cycles)}),
+      frame_(requested, ops, calibration, width, height, budget), control_("control", plen_control_params{requested.clock_mhz, static_cast<unsigned>(ops.s_axilite_access_latency_cycles)}),
       preprocessing_("preprocessing", frame_, frame_start_), census_("census", frame_, frame_start_),
       best_match_("best_match", frame_, frame_start_),
       depth_("depth_evaluation", frame_, frame_start_, [this] { control_.set_done(); }) {

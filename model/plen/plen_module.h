@@ -47,9 +47,9 @@ public:
 
     // Throws InputError when the design does not fit the frame (buffer smaller than the reach of
     // the targets, a port outside HP0..HP3).
-    // bram18k_budget: the device's BRAM_18K, for the design's `auto` LUT placement (0 = none).
+    // budget: the device's BRAM_18K and flip-flops, for the design's `auto` choices (frame_context).
     plen_module(sc_core::sc_module_name name, const PlenDesign& design, const OperatorLatencies& ops,
-                const Calibration& calibration, int width, int height, unsigned bram18k_budget = 0);
+                const Calibration& calibration, int width, int height, DeviceBudget budget = {});
 
     sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
                               std::uint64_t bytes, const sc_core::sc_time& start) override;

@@ -179,9 +179,12 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 417976 -> 417978 (2026-12-23): the m_axi adapter issues an address only on a PL clock edge.
     // 417978 -> 417974 (2026-12-23): the HP ports act on PL clock edges only (commands, R beats,
     // BRESP), and the AFI latency refitted on Combination (3 + 3 -> 2 + 3 cycles).
+    // 417974 -> 406386 (2026-12-24): `buffer_slices: auto` gives the census buffer one slice beyond
+    // the targets' 69 when it fits (70, rounded up to the 23-slice banks: 92), so the census stage
+    // fills a slot while the search reads its window instead of the two taking turns.
     const system::frame_outputs out = run("final.yaml");
-    CHECK(out.report["census_buffer_slices"].get<int>() == 69);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 417974);
+    CHECK(out.report["census_buffer_slices"].get<int>() == 92);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406386);
     // the candidate loop is unrolled into the pipelined target loop: no loop, no trip count
     CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));
 }
@@ -359,7 +362,7 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
           out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 417974);   // faster than the pinned predicated run
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406386);   // faster than the pinned predicated run
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
@@ -421,8 +424,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (417974 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 417974);
+    // slower than the pinned partitioned run (406386 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406386);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -825,12 +828,21 @@ TEST_CASE("A match channel too deep for the device is an error naming its depth,
                           !Catch::Matchers::Contains("census_storage: ddr"));
 }
 
-TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 138 slices, 6 banks of 23, equal to the golden model", "[end_to_end]") {
+TEST_CASE("buffer_slices: auto sizes C0 for a camera with 34.9 px lenses: 161 slices, 7 banks of 23, equal to the golden model", "[end_to_end]") {
     // rotated_noninteger: the targets reach 138 slices along the column scan (the error of the
-    // paper's C0 = 92 says so), which is already a multiple of the 23-slice banks.
+    // paper's C0 = 92 says so); one slice more for the census stage to fill, 139, rounded up to
+    // the 23-slice banks is 161, and the buffers still fit the device.
     const system::frame_outputs out = run_scene("rotated_noninteger");
-    CHECK(out.report["census_buffer_slices"].get<int>() == 138);
+    CHECK(out.report["census_buffer_slices"].get<int>() == 161);
     CHECK(out.golden_equal);
+}
+
+TEST_CASE("buffer_slices: auto with C0 one slice beyond the reach is faster than C0 equal to the reach", "[end_to_end]") {
+    // The small scene's targets reach 69 slices: auto gives 92 (the test above); C0 = 69 given
+    // fits too, but its census stage must wait for the search to leave the oldest slice.
+    const system::frame_outputs tight = run("final.yaml", {"plen_module.best_match.buffer_slices=69"});
+    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406386);
+    CHECK(tight.golden_equal);
 }
 
 TEST_CASE("final.yaml's auto choices keep the paper's on the R5-like camera: C0 = 92, the validity LUT in BRAM", "[end_to_end]") {
@@ -962,27 +974,29 @@ TEST_CASE("A design whose data path needs more DSP48E2 than the device has is re
 }
 
 TEST_CASE("A completely partitioned census buffer is registers: its bits count as flip-flops, not BRAM_18K", "[end_to_end]") {
-    // The small scene (160 x 128, column-major, 128 positions a slice) with C0 = 69 (check's `auto`
-    // for it): 69 x 128 words x (24-bit code + 8-bit label) = 282624 flip-flops, no BRAM_18K.
+    // The small scene (160 x 128, column-major, 128 positions a slice) with C0 = 70 (`auto`: the
+    // targets' reach of 69 and a slice for the census stage to fill): 70 x 128 words x (24-bit
+    // code + 8-bit label) = 286720 flip-flops, no BRAM_18K.
     const system::frame_outputs out = run_scene("small", {"plen_module.best_match.buffer_partition=complete"});
     CHECK(out.golden_equal);
-    CHECK(out.report["buffer_register_bits"] == 282624);
+    CHECK(out.report["buffer_register_bits"] == 286720);
     CHECK(out.report["ff_available"] == 548160);
     const nlohmann::json& b = buffer_named(out.report, "census_buffer");
     CHECK(b["bram18k"] == 0);
-    CHECK(b["register_bits"] == 282624);
+    CHECK(b["register_bits"] == 286720);
     CHECK(out.report["census_buffer_partition"]["type"] == "complete");
 }
 
 TEST_CASE("A completely partitioned census buffer with exactly as many bits as the device has flip-flops fits", "[end_to_end]") {
-    // the 282624 bits of the test above on a device of 282624 flip-flops
+    // 282624 flip-flops: too few for the 70 slices of the test above, so `auto` keeps C0 at the
+    // reach, 69 x 128 words x 32 bits = 282624
     const system::frame_outputs out =
         run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282624"});
     CHECK(out.report["buffer_register_bits"] == out.report["ff_available"]);
 }
 
 TEST_CASE("A completely partitioned census buffer with more bits than the device has flip-flops is refused", "[end_to_end]") {
-    // The buffer of the test above on a device of one flip-flop fewer (before: 0 BRAM_18K, and any size passed)
+    // The 69-slice buffer of the test above on a device of one flip-flop fewer (before: 0 BRAM_18K, and any size passed)
     CHECK_THROWS_WITH(run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282623"}),
                       Catch::Matchers::Contains("<command line>: the design's completely partitioned buffers need 282624 flip-flops as registers "
                                                 "(census_buffer 8832 words x 32 bits), the device has 282623"));
