@@ -123,7 +123,10 @@ void register_run_command(CLI::App& app, int& status) {
         const trace::growth_warning growth{opt->trace_tx_warn_bytes, [path = opt->trace_tx](const trace::trace_growth& g) {
             std::fputs(trace_growth_warning(path, g).c_str(), stderr);
         }};
-        const system::frame_outputs out = system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit, growth, opt->vcd_signals);
+        // All of the run's files or none, the traces too: an earlier run's set stays whole until then.
+        OutputFileSet files;
+        const system::frame_outputs out =
+            system::run_frame(cfg, in, opt->vcd, opt->trace_tx, opt->trace_tx_limit, growth, opt->vcd_signals, &files);
 
         print_input_warnings(frame);   // the design elaborated and ran on it: no refusal can follow
         nlohmann::json report = out.report;
@@ -131,8 +134,6 @@ void register_run_command(CLI::App& app, int& status) {
         // Eq. 9 with the main-lens constants of --camera, as `depth` gives it in summary.json.
         if (frame.camera.present()) report["depth"]["object_distance"] = object_distances_warned(out.depth, frame.camera);
         warn_of_design_notes(report);
-        // All of the run's files or none: an earlier run's set in this directory stays whole until then.
-        OutputFileSet files;
         files.add_text((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
         if (opt->report_only) {
             // Outputs of an earlier run in this directory would pass for this run's.

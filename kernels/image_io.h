@@ -59,6 +59,9 @@ public:
     void add_png(const std::string& path, const GreyImage& image);
     void add_pfm(const std::string& path, const DepthMap& map);
     void add_depth_png(const std::string& path, const DepthMap& map);
+    // A file already written whole under `written` (a trace the simulation streamed to its partial
+    // name), renamed to `path` at commit() with the others; removed like them if never committed.
+    void adopt(const std::string& path, const std::string& written) { staged_.push_back({path, written}); }
     // `path` is removed at commit(): an earlier run's output that this one does not write.
     void remove_at_commit(const std::string& path) { stale_.push_back(path); }
     void commit();

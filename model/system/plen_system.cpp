@@ -468,7 +468,8 @@ std::vector<std::string> partial_output_files(const std::string& vcd_path, const
 
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const std::string& vcd_path,
                         const std::string& trace_tx_path, std::uint64_t trace_tx_event_limit,
-                        const trace::growth_warning& trace_tx_growth, const std::vector<std::string>& vcd_signals) {
+                        const trace::growth_warning& trace_tx_growth, const std::vector<std::string>& vcd_signals,
+                        OutputFileSet* traces_into) {
     // The cache directory is made (or refused) before the simulation, not after minutes of it; one
     // this run made is removed again if the run fails before storing anything in it.
     struct remove_if_made_and_empty {
@@ -536,15 +537,21 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
 
     const ps_driver_result& drv = top.driver.result();
     if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");
-    if (tx) tx->commit(sc_core::sc_time_stamp());   // a write error throws before the VCD appears
-    if (tf) {
-        // SystemC's writer does not report a failed write; a VCD cut short is no trace to hand over.
-        if (written_file_may_be_cut(partial_vcd.path))
-            throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
-        std::error_code ec;
-        std::filesystem::rename(vcd_temp + ".vcd", vcd_path, ec);
-        if (ec) throw InputError(vcd_path + ": cannot write the VCD file: " + ec.message());
+    // SystemC's writer does not report a failed write; a VCD cut short is no trace to hand over.
+    if (tf && written_file_may_be_cut(partial_vcd.path))
+        throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
+    if (traces_into) {   // both finished: they appear when the caller commits its outputs
+        if (tx) traces_into->adopt(trace_tx_path, tx->finish_unnamed(sc_core::sc_time_stamp()));
+        if (tf) traces_into->adopt(vcd_path, partial_vcd.path);
         partial_vcd.path.clear();
+    } else {
+        if (tx) tx->commit(sc_core::sc_time_stamp());   // a write error throws before the VCD appears
+        if (tf) {
+            std::error_code ec;
+            std::filesystem::rename(vcd_temp + ".vcd", vcd_path, ec);
+            if (ec) throw InputError(vcd_path + ": cannot write the VCD file: " + ec.message());
+            partial_vcd.path.clear();
+        }
     }
     const plen::frame_context& f = top.plen.frame();
     frame_outputs out;

@@ -10,6 +10,7 @@
 
 #include "model/trace/vcd_sink.h"
 #include "kernels/calibration.h"
+#include "kernels/image_io.h"
 #include "kernels/plane.h"
 #include "model/config/config.h"
 #include "model/plen/plen_module.h"
@@ -79,9 +80,12 @@ std::vector<std::string> partial_output_files(const std::string& vcd_path, const
 // shell patterns over the signals' dotted names, selects what goes into it (none: every signal; a
 // pattern that matches no signal is an InputError before the run). `trace_tx_path` non-empty: a Chrome/Perfetto transaction trace (model/trace/tx_trace.h, docs/traces.md),
 // at most `trace_tx_event_limit` events (0 = all); like the VCD it only appears when the run succeeds.
-// `trace_tx_growth` is told once if that trace grows past its size.
+// `trace_tx_growth` is told once if that trace grows past its size. With `traces_into`, the
+// finished traces are not renamed here but adopted into that set, to appear with the caller's
+// other outputs when it commits them (or not at all).
 frame_outputs run_frame(const config::Config& cfg, const frame_inputs& inputs, const std::string& vcd_path = "",
                         const std::string& trace_tx_path = "", std::uint64_t trace_tx_event_limit = 0,
-                        const trace::growth_warning& trace_tx_growth = {}, const std::vector<std::string>& vcd_signals = {});
+                        const trace::growth_warning& trace_tx_growth = {}, const std::vector<std::string>& vcd_signals = {},
+                        OutputFileSet* traces_into = nullptr);
 
 }  // namespace plensim::system

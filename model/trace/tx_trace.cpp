@@ -234,6 +234,20 @@ void tx_recorder::put_us(std::uint64_t ps) {
 
 void tx_recorder::commit(const sc_core::sc_time& end) {
     if (committed_) return;
+    finish(end);
+    std::error_code ec;
+    std::filesystem::rename(partial_path_, path_, ec);
+    if (ec) throw InputError(path_ + ": cannot write the transaction trace: " + ec.message());
+    committed_ = true;
+}
+
+std::string tx_recorder::finish_unnamed(const sc_core::sc_time& end) {
+    if (!committed_) finish(end);
+    committed_ = true;   // the caller's file now: not removed by the destructor
+    return partial_path_;
+}
+
+void tx_recorder::finish(const sc_core::sc_time& end) {
     const std::uint64_t end_ps = to_ps(end);
     for (track_state& s : tracks_) {
         if (s.level_open) {
@@ -291,10 +305,6 @@ void tx_recorder::commit(const sc_core::sc_time& end) {
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
     if (write_failed || close_failed) throw InputError(path_ + ": write error in the transaction trace");
-    std::error_code ec;
-    std::filesystem::rename(partial_path_, path_, ec);
-    if (ec) throw InputError(path_ + ": cannot write the transaction trace: " + ec.message());
-    committed_ = true;
 }
 
 }  // namespace plensim::trace

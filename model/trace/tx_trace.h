@@ -86,6 +86,9 @@ public:
     // Closes open levels at `end`, writes the track names and renames the file to its path.
     // Throws InputError on a write error or when the file cannot take its name (the partial file is removed).
     void commit(const sc_core::sc_time& end);
+    // As commit(), but the finished file keeps its partial name and is handed to the caller, who
+    // renames it (with a run's other outputs, OutputFileSet::adopt) or removes it; returns that name.
+    std::string finish_unnamed(const sc_core::sc_time& end);
 
     std::uint64_t events_written() const { return events_written_; }
     std::uint64_t events_dropped() const { return events_dropped_; }
@@ -127,6 +130,8 @@ private:
     static std::uint64_t held_bytes(const event& e);   // what a kept event costs in memory, roughly
     lane& lane_for(track_state& s, std::uint64_t start_ps);
     void flush_level(track_state& s);
+    // Closes open levels, writes the pending events and the track names, closes the file.
+    void finish(const sc_core::sc_time& end);
     // Writes the pending levels that closed before `ps`: they can no longer reopen, and an event of
     // a later time must not take their place under the event limit.
     void flush_levels_closed_before(std::uint64_t ps);

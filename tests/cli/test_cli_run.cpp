@@ -107,6 +107,24 @@ TEST_CASE("A VCD that cannot be written whole (a full disk) fails the run, leavi
     CHECK(std::distance(std::filesystem::directory_iterator(s.tmp.path), std::filesystem::directory_iterator()) == 3);
 }
 
+TEST_CASE("A run whose outputs cannot be committed leaves the earlier VCD and transaction trace as they were", "[cli][run][trace]") {
+    Small s("traces_uncommitted");
+    const std::string out = s.tmp / "out", vcd = s.tmp / "keep.vcd", trace = s.tmp / "keep.json";
+    // depth.png a directory: the run finishes and its traces are written, but its outputs are not
+    // replaceable, so none of its files (the traces neither) may take the place of the earlier ones
+    std::filesystem::create_directories(out + "/depth.png");
+    test::write_file(vcd, "earlier vcd\n");
+    test::write_file(trace, "earlier trace\n");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(out) + " --vcd " + quoted(vcd) + " --trace-tx " + quoted(trace));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + out + "/depth.png: is a directory, not a file the run can replace\n");
+    CHECK(read_file(vcd) == "earlier vcd\n");
+    CHECK(read_file(trace) == "earlier trace\n");
+    // no partial trace beside them: the scene, out/, the two earlier traces and the run's captured stdout and stderr
+    CHECK(std::distance(std::filesystem::directory_iterator(s.tmp.path), std::filesystem::directory_iterator()) == 6);
+    CHECK(std::distance(std::filesystem::directory_iterator(out), std::filesystem::directory_iterator()) == 1);
+}
+
 TEST_CASE("A --vcd or --trace-tx naming an input file is refused before the run, the input untouched", "[cli][run]") {
     Small s("output_on_input");
     const std::string image = s.tmp / "scene/raw.png", calib = s.tmp / "scene/calibration.xml";
