@@ -28,6 +28,7 @@ struct axi_timer_params {
 namespace axi_timer_reg {
 inline constexpr std::uint64_t tcsr0 = 0x00, tlr0 = 0x04, tcr0 = 0x08;
 inline constexpr std::uint64_t tcsr1 = 0x10, tlr1 = 0x14, tcr1 = 0x18;
+inline constexpr std::uint64_t map_end = 0x20;   // PG079: two timers' registers, 0x00-0x1F
 inline constexpr std::uint32_t udt = 1u << 1, load = 1u << 5, ent = 1u << 7, tint = 1u << 8, enall = 1u << 10,
                                casc = 1u << 11;
 }  // namespace axi_timer_reg

@@ -15,6 +15,8 @@ namespace plensim::plen {
 namespace plen_reg {
 inline constexpr std::uint64_t ctrl = 0x00, gie = 0x04, ier = 0x08, isr = 0x0C;
 inline constexpr std::uint64_t image_addr = 0x10, depth_addr = 0x18, width = 0x20, height = 0x28, census_addr = 0x30;
+inline constexpr std::uint64_t arg_stride = 0x08;                  // a 64-bit argument's data and reserved words
+inline constexpr std::uint64_t map_end = census_addr + arg_stride;   // the bytes the slave's window must hold
 inline constexpr std::uint32_t ap_start = 1u << 0, ap_done = 1u << 1, ap_idle = 1u << 2, ap_ready = 1u << 3;
 }  // namespace plen_reg
 

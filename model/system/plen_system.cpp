@@ -181,6 +181,53 @@ std::string fixed_point_note(const config::Config& cfg, const std::string& what)
     return at + ": key '" + key + "': " + what;
 }
 
+std::string hex_bytes(std::uint64_t v) {
+    char s[24];
+    std::snprintf(s, sizeof s, "0x%llx", static_cast<unsigned long long>(v));
+    return s;
+}
+
+// Every HPM0 slave's address window holds what the APU reaches through it: the timer's and the
+// Plen-Module's registers, and the validity LUT the APU reads results from (Section 6).
+void check_slave_windows(const config::Config& cfg, const plen_system& top) {
+    const platform::address_map_params& map = top.platform.params().address_map;
+    const auto require = [&](const char* slave, std::uint64_t size, std::uint64_t needed, const std::string& what) {
+        if (size >= needed) return;
+        const std::string key = std::string("address_map.") + slave + "_size_bytes";
+        throw InputError((cfg.has(key) ? cfg.origin(key).to_string() + ": " : std::string()) + "key '" + key + "': " +
+                         hex_bytes(size) + " bytes cannot hold the " + hex_bytes(needed) + " bytes of " + what);
+    };
+    require("axi_timer", map.axi_timer.size_bytes, platform::axi_timer_reg::map_end, "the AXI Timer's registers (PG079)");
+    require("plen_control", map.plen_control.size_bytes, plen::plen_reg::map_end,
+            "the Plen-Module's s_axilite registers (control, interrupts and five 64-bit arguments, UG1399)");
+    for (const plen::plen_buffer& b : top.plen.buffers())
+        if (b.name == "validity_lut" && b.name == top.plen.result_bram_name())
+            require("axi_bram_controller", map.axi_bram_controller.size_bytes, b.array->params().depth * top.plen.validity_lut_entry_bytes(),
+                    "the validity LUT the APU reads the results from (" + std::to_string(b.array->params().depth) + " entries, " +
+                        std::to_string(top.plen.validity_lut_entry_bytes()) + " B each)");
+}
+
+// The axi_lite.* keys document the register map HLS generates for the Plen-Module (UG1399), which
+// its control model and the driver implement (plen::plen_reg): they must agree with it.
+void check_register_map(const config::Config& cfg, const platform::axi_lite_params& lite) {
+    namespace reg = plen::plen_reg;
+    const struct {
+        const char* key;
+        std::uint64_t given, implemented;
+    } offsets[] = {{"axi_lite.ctrl_offset_bytes", lite.ctrl_offset_bytes, reg::ctrl},
+                   {"axi_lite.gie_offset_bytes", lite.gie_offset_bytes, reg::gie},
+                   {"axi_lite.ier_offset_bytes", lite.ier_offset_bytes, reg::ier},
+                   {"axi_lite.isr_offset_bytes", lite.isr_offset_bytes, reg::isr},
+                   {"axi_lite.args_offset_bytes", lite.args_offset_bytes, reg::image_addr},
+                   {"axi_lite.arg_stride_bytes", lite.arg_stride_bytes, reg::arg_stride}};
+    for (const auto& o : offsets)
+        if (o.given != o.implemented)
+            throw InputError((cfg.has(o.key) ? cfg.origin(o.key).to_string() + ": " : std::string()) + "key '" + o.key +
+                             "': expected " + hex_bytes(o.implemented) +
+                             " (the HLS register map the Plen-Module's control model implements, model/plen/plen_control.h), got '" +
+                             hex_bytes(o.given) + "'");
+}
+
 // Held by pointer, so that the modules may keep references to the design and the latencies.
 std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, const frame_inputs& in) {
     // A design file without the platform would otherwise fail on the first platform key it lacks.
@@ -205,6 +252,8 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
     }
     plen_system& top = *top_owner;
     cfg.check_all_used();   // a misspelt key is an error, not a silent default
+    check_register_map(cfg, top.platform.params().axi_lite);
+    check_slave_windows(cfg, top);
     sys->bram18k_available = top.platform.params().bram_device.bram18k_available();
     const unsigned available = sys->bram18k_available;
     if (top.plen.bram18k() > available) {

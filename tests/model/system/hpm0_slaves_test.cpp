@@ -1,0 +1,59 @@
+// What the APU reaches through M_AXI_HPM0_FPD must fit the slaves' address windows, and the
+// axi_lite register map must be the one the Plen-Module's control model implements: a platform
+// file that says otherwise is refused when the system is elaborated, naming the key.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "kernels/errors.h"
+#include "kernels/scenes.h"
+#include "kernels/synth_camera.h"
+#include "model/config/config.h"
+#include "model/system/plen_system.h"
+
+using namespace plensim;
+
+namespace {
+
+// Elaborates the final design on the small scene (160 x 128) with `assignment`, without simulating.
+void describe_with(const std::string& assignment) {
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    cfg.set_assignment(assignment);
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    (void)system::describe_design(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}});
+}
+
+}  // namespace
+
+TEST_CASE("A Plen-Module control window smaller than its s_axilite registers is refused naming the key", "[hpm0_slaves][config]") {
+    // UG1399: control, GIE, IER, ISR at 0x00-0x0C, then five 64-bit arguments of 8 bytes from 0x10:
+    // 0x10 + 5 x 8 = 0x38 bytes (it was an internal error when the driver's access failed)
+    CHECK_THROWS_WITH(describe_with("address_map.plen_control_size_bytes=0x20"),
+                      "<command line>: key 'address_map.plen_control_size_bytes': 0x20 bytes cannot hold the 0x38 bytes of the "
+                      "Plen-Module's s_axilite registers (control, interrupts and five 64-bit arguments, UG1399)");
+}
+
+TEST_CASE("An AXI Timer window smaller than its registers is refused naming the key", "[hpm0_slaves][config]") {
+    // PG079: TCSR0/TLR0/TCR0 at 0x00-0x08, TCSR1/TLR1/TCR1 at 0x10-0x18: 0x20 bytes
+    CHECK_THROWS_WITH(describe_with("address_map.axi_timer_size_bytes=0x10"),
+                      "<command line>: key 'address_map.axi_timer_size_bytes': 0x10 bytes cannot hold the 0x20 bytes of the "
+                      "AXI Timer's registers (PG079)");
+}
+
+TEST_CASE("An AXI BRAM controller window smaller than the validity LUT the APU reads is refused naming the key", "[hpm0_slaves][config]") {
+    // The small scene's LUT: one entry a pixel of 160 x 128 = 20480 entries of one byte = 0x5000
+    CHECK_THROWS_WITH(describe_with("address_map.axi_bram_controller_size_bytes=0x4000"),
+                      Catch::Matchers::Contains("key 'address_map.axi_bram_controller_size_bytes': 0x4000 bytes cannot hold the "
+                                                "0x5000 bytes of the validity LUT the APU reads the results from (20480 entries, 1 B each)"));
+}
+
+TEST_CASE("An AXI BRAM controller window that holds the validity LUT exactly is accepted", "[hpm0_slaves][config]") {
+    CHECK_NOTHROW(describe_with("address_map.axi_bram_controller_size_bytes=0x8000"));   // 0x5000 rounded to a power of two
+}
+
+TEST_CASE("An s_axilite register offset other than the HLS map the control model implements is refused", "[hpm0_slaves][config]") {
+    // it was read, checked for alignment and then ignored: the run kept the map of plen_control.h
+    CHECK_THROWS_WITH(describe_with("axi_lite.args_offset_bytes=0x20"),
+                      "<command line>: key 'axi_lite.args_offset_bytes': expected 0x10 (the HLS register map the Plen-Module's "
+                      "control model implements, model/plen/plen_control.h), got '0x20'");
+}
