@@ -551,7 +551,9 @@ template <class T> T Config::get_or(std::string_view key, T fallback, const Rang
 
 double Config::get_ns(std::string_view key, const Range<double>& range) const {
     require_suffix(key, "_ns");
-    return get<double>(key, range);
+    Range<double> bounded = range;
+    bounded.max = std::min(range.max.value_or(kMaxTimeNs), kMaxTimeNs);
+    return get<double>(key, bounded);
 }
 double Config::get_mhz(std::string_view key, const Range<double>& range) const {
     require_suffix(key, "_mhz");

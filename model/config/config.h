@@ -88,9 +88,13 @@ public:
 
     // Quantities whose unit is in the key name (docs/configuration.md). The key must end in the
     // unit suffix (std::logic_error otherwise: that is a bug in the model, not in the input).
+    // A time: at most kMaxTimeNs whatever the range says (a latency of a millisecond is beyond
+    // any memory or interconnect of the device, and much longer ones overflow the simulated time).
+    static constexpr double kMaxTimeNs = 1e6;
     double get_ns(std::string_view key, const Range<double>& range = at_least(0.0)) const;       // _ns
-    // A clock: above 0 and at most 100 GHz by default (a frequency beyond any device is a typo).
-    double get_mhz(std::string_view key, const Range<double>& range = Range<double>(0.0, 1e5, true)) const;  // _mhz
+    // A clock: 1 MHz to 100 GHz by default (a frequency beyond any device is a typo; below 1 MHz
+    // the simulated frame, and the DDR refreshes within it, only grow without limit).
+    double get_mhz(std::string_view key, const Range<double>& range = Range<double>(1.0, 1e5)) const;  // _mhz
     std::int64_t get_cycles(std::string_view key,
                             const Range<std::int64_t>& range = at_least<std::int64_t>(0)) const;  // _cycles
     std::int64_t get_bytes(std::string_view key,

@@ -33,6 +33,10 @@ double checked_pl_clock_mhz(const Config& cfg, std::string_view key) {
 
 namespace {
 
+// The most clock cycles a module's latency key takes (as hls.*_latency_cycles): a thousand cycles
+// is beyond any AXI or BRAM handshake, and much longer ones overflow the simulated time.
+constexpr unsigned kMaxLatencyCycles = 1024;
+
 // "file:line: key 'a.b': message", like Config's own errors.
 [[noreturn]] void fail_key(const Config& cfg, std::string_view key, const std::string& message) {
   throw LocatedInputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + message);
@@ -184,8 +188,8 @@ hp_port_params hp_port_params_from_config(const Config& cfg) {
   // A data FIFO must hold at least one PS burst (issuing needs FIFO space for a whole slice).
   p.read_fifo_beats = get_unsigned(cfg, "hp_port.read_fifo_beats", at_least(p.ps_max_burst_beats));
   p.write_fifo_beats = get_unsigned(cfg, "hp_port.write_fifo_beats", at_least(p.ps_max_burst_beats));
-  p.afi_request_latency_cycles = get_unsigned(cfg, "hp_port.afi_request_latency_cycles", at_least(0u));
-  p.afi_response_latency_cycles = get_unsigned(cfg, "hp_port.afi_response_latency_cycles", at_least(0u));
+  p.afi_request_latency_cycles = get_unsigned(cfg, "hp_port.afi_request_latency_cycles", between(0u, kMaxLatencyCycles));
+  p.afi_response_latency_cycles = get_unsigned(cfg, "hp_port.afi_response_latency_cycles", between(0u, kMaxLatencyCycles));
   return p;
 }
 
@@ -214,11 +218,11 @@ axi_interconnect_params axi_interconnect_params_from_config(const Config& cfg) {
   }
   p.xpi_clock_mhz = cfg.get_mhz("axi_interconnect.xpi_clock_mhz");
   p.xpi_data_width_bytes = get_unsigned(cfg, "axi_interconnect.xpi_data_width_bytes", at_least(1u));
-  p.xpi_arbitration_cycles = get_unsigned(cfg, "axi_interconnect.xpi_arbitration_cycles", at_least(0u));
+  p.xpi_arbitration_cycles = get_unsigned(cfg, "axi_interconnect.xpi_arbitration_cycles", between(0u, kMaxLatencyCycles));
   p.hpm0_read_latency_ns = cfg.get_ns("axi_interconnect.hpm0_read_latency_ns");
   p.hpm0_write_latency_ns = cfg.get_ns("axi_interconnect.hpm0_write_latency_ns");
   p.pl_clock_mhz = pl_clock_mhz(cfg, "axi_interconnect.pl_clock_mhz");
-  p.hpm0_read_gap_cycles = get_unsigned(cfg, "axi_interconnect.hpm0_read_gap_cycles", at_least(0u));
+  p.hpm0_read_gap_cycles = get_unsigned(cfg, "axi_interconnect.hpm0_read_gap_cycles", between(0u, kMaxLatencyCycles));
   return p;
 }
 
@@ -235,7 +239,7 @@ axi_timer_params axi_timer_params_from_config(const Config& cfg) {
   axi_timer_params p;
   p.clock_mhz = pl_clock_mhz(cfg, "axi_timer.clock_mhz");
   require_equal(cfg, "axi_timer.counter_width_bits", 32, "the timer model counts 32 bits, model/platform/axi_timer.h");
-  p.access_latency_cycles = get_unsigned(cfg, "axi_timer.access_latency_cycles", at_least(0u));
+  p.access_latency_cycles = get_unsigned(cfg, "axi_timer.access_latency_cycles", between(0u, kMaxLatencyCycles));
   return p;
 }
 
@@ -263,8 +267,8 @@ gic_params gic_params_from_config(const Config& cfg) {
 axi_bram_controller_params axi_bram_controller_params_from_config(const Config& cfg) {
   axi_bram_controller_params p;
   p.clock_mhz = pl_clock_mhz(cfg, "axi_bram_controller.clock_mhz");
-  p.read_latency_cycles = get_unsigned(cfg, "axi_bram_controller.read_latency_cycles", at_least(0u));
-  p.write_latency_cycles = get_unsigned(cfg, "axi_bram_controller.write_latency_cycles", at_least(0u));
+  p.read_latency_cycles = get_unsigned(cfg, "axi_bram_controller.read_latency_cycles", between(0u, kMaxLatencyCycles));
+  p.write_latency_cycles = get_unsigned(cfg, "axi_bram_controller.write_latency_cycles", between(0u, kMaxLatencyCycles));
   return p;
 }
 

@@ -125,10 +125,40 @@ TEST_CASE("platform: a tCK that leaves no room between refreshes names the tCK t
 }
 
 TEST_CASE("platform: a time programmed at a very long tCK is one whole clock, never zero", "[config]") {
-    // tRFC 350 ns at tCK 1e12 ns: ceil(3.5e-10) = 1 clock (the refresh error then says 1e+12 ns, not -0).
+    // tRFC 350 ns at tCK 1e6 ns: ceil(3.5e-4) = 1 clock (the refresh error then says 1e+06 ns, not -0).
     Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("ddr4_controller.tck_ns=1e12");
-    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg), Catch::Matchers::Contains("tRFC (1e+12 ns in whole clocks)"));
+    cfg.set_assignment("ddr4_controller.tck_ns=1e6");
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg), Catch::Matchers::Contains("tRFC (1e+06 ns in whole clocks)"));
+}
+
+TEST_CASE("platform: a time above a millisecond is refused, not left to overflow the simulated time", "[config]") {
+    // 1e16 ns on HPM0 ran to a wrapped 2^64 ps and exit 0
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("axi_interconnect.hpm0_read_latency_ns=1e16");
+    CHECK_THROWS_WITH(plensim::platform::axi_interconnect_params_from_config(cfg),
+                      "<command line>: key 'axi_interconnect.hpm0_read_latency_ns': expected a number in [0, 1e+06], got '1e16'");
+}
+
+TEST_CASE("platform: a time key with its own lower bound still has the millisecond limit", "[config]") {
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("ddr4_controller.tck_ns=2e6");
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
+                      "<command line>: key 'ddr4_controller.tck_ns': expected a number in (0, 1e+06], got '2e6'");
+}
+
+TEST_CASE("platform: a module clock below 1 MHz is refused", "[config]") {
+    // 1e-12 MHz ran on for minutes: the simulated frame, and every DDR refresh in it, grew with the period
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("axi_interconnect.xpi_clock_mhz=0.5");
+    CHECK_THROWS_WITH(plensim::platform::axi_interconnect_params_from_config(cfg),
+                      "<command line>: key 'axi_interconnect.xpi_clock_mhz': expected a number in [1, 100000], got '0.5'");
+}
+
+TEST_CASE("platform: a module latency in cycles above 1024 is refused", "[config]") {
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("axi_timer.access_latency_cycles=1025");
+    CHECK_THROWS_WITH(plensim::platform::axi_timer_params_from_config(cfg),
+                      "<command line>: key 'axi_timer.access_latency_cycles': expected a non-negative integer in [0, 1024], got '1025'");
 }
 
 TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {

@@ -173,7 +173,7 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     const std::string text = edited("  xpi_clock_mhz:", "axi_interconnect", "0", line);
     const Config cfg = Config::parse(text, kPlatformFile);
     CHECK_THROWS_WITH(axi_interconnect_params_from_config(cfg),
-                      where(line) + ": key 'axi_interconnect.xpi_clock_mhz': expected a number in (0, 100000], got '0'");
+                      where(line) + ": key 'axi_interconnect.xpi_clock_mhz': expected a number in [1, 100000], got '0'");
   }
   {  // derived rule: the DDR address decode needs power-of-two bank groups
     const std::string text = edited("  bank_groups_count:", "ddr4_controller", "3", line);
