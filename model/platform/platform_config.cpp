@@ -136,6 +136,23 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   p.twtr_l_cycles = get_unsigned(cfg, "ddr4_controller.twtr_l_cycles", between(1u, 255u));
   p.trtp_cycles = get_unsigned(cfg, "ddr4_controller.trtp_cycles", between(1u, 255u));
   p.read_to_write_turnaround_cycles = get_unsigned(cfg, "ddr4_controller.read_to_write_turnaround_cycles", between(0u, 255u));
+  // JESD79-4: within one bank group the spacing is at least that between groups (_L >= _S).
+  const struct {
+    const char* name;
+    unsigned same_group, other_group;
+  } spacings[] = {{"tccd", p.tccd_l_cycles, p.tccd_s_cycles}, {"trrd", p.trrd_l_cycles, p.trrd_s_cycles},
+                  {"twtr", p.twtr_l_cycles, p.twtr_s_cycles}};
+  for (const auto& t : spacings)
+    if (t.same_group < t.other_group)
+      fail_key(cfg, std::string("ddr4_controller.") + t.name + "_l_cycles",
+               std::string("expected at least ") + t.name + "_s_cycles = " + std::to_string(t.other_group) +
+                   " (JESD79-4: the same bank group is spaced at least as far as another), got '" + std::to_string(t.same_group) + "'");
+  // JESD79-4: a bank's activate-to-activate time holds its row open (tRAS) and closed (tRP).
+  if (ddr4_clocks_of(p, p.trc_ns) < ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles)
+    fail_key(cfg, "ddr4_controller.trc_ns",
+             "expected at least tRAS + tRP = " + number(ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles) +
+                 " clocks (JESD79-4) at tCK " + number(p.tck_ns) + " ns from " + cfg.origin("ddr4_controller.tck_ns").to_string() +
+                 ", got '" + number(p.trc_ns) + "' (" + number(ddr4_clocks_of(p, p.trc_ns)) + " clocks)");
   p.bank_groups = get_power_of_two(cfg, "ddr4_controller.bank_groups_count", between(1u, 16u));
   p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));
   p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));

@@ -119,16 +119,18 @@ TEST_CASE("platform: a tCK that leaves no room between refreshes names the tCK t
     // refresh interval's, and says which tCK (and where it came from) makes it so.
     Config cfg = Config::load(kPlatformFile);
     cfg.set_assignment("ddr4_controller.tck_ns=1000");
+    cfg.set_assignment("ddr4_controller.trc_ns=16000");   // tRAS + tRP: 1 + 15 clocks of 1000 ns
     CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
                       Catch::Matchers::Contains("key 'ddr4_controller.trefi_ns': expected at least") &&
                           Catch::Matchers::Contains("at tCK 1000 ns from <command line>), got '7800'"));
 }
 
 TEST_CASE("platform: a time programmed at a very long tCK is one whole clock, never zero", "[config]") {
-    // tRFC 350 ns at tCK 1e6 ns: ceil(3.5e-4) = 1 clock (the refresh error then says 1e+06 ns, not -0).
+    // tRFC 350 ns at tCK 1000 ns: ceil(0.35) = 1 clock (the refresh error then says 1000 ns, not 350 or 0).
     Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("ddr4_controller.tck_ns=1e6");
-    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg), Catch::Matchers::Contains("tRFC (1e+06 ns in whole clocks)"));
+    cfg.set_assignment("ddr4_controller.tck_ns=1000");
+    cfg.set_assignment("ddr4_controller.trc_ns=16000");
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg), Catch::Matchers::Contains("tRFC (1000 ns in whole clocks)"));
 }
 
 TEST_CASE("platform: a time above a millisecond is refused, not left to overflow the simulated time", "[config]") {
@@ -202,4 +204,21 @@ TEST_CASE("platform: an invalid hls override names the overriding file", "[confi
     cfg.set("hls.clock_uncertainty_fraction", "1.5");
     CHECK_THROWS_WITH(plensim::hls::hls_defaults_from_config(cfg),
                       Catch::StartsWith("<command line>: key 'hls.clock_uncertainty_fraction': expected a number in [0, 0.99]"));
+}
+
+TEST_CASE("platform: a same-bank-group DDR4 spacing below the other groups' is refused", "[config]") {
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("ddr4_controller.tccd_l_cycles=3");   // tCCD_S is 4
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
+                      "<command line>: key 'ddr4_controller.tccd_l_cycles': expected at least tccd_s_cycles = 4 (JESD79-4: the same "
+                      "bank group is spaced at least as far as another), got '3'");
+}
+
+TEST_CASE("platform: a DDR4 tRC shorter than tRAS + tRP is refused", "[config]") {
+    // tCK 0.9375 ns: tRAS 33 ns = 36 clocks, tRP 15: 51 clocks; tRC 40 ns = 43 clocks
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("ddr4_controller.trc_ns=40");
+    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
+                      "<command line>: key 'ddr4_controller.trc_ns': expected at least tRAS + tRP = 51 clocks (JESD79-4) at tCK 0.9375 ns from "
+                      + kPlatformFile + ":28, got '40' (43 clocks)");
 }
