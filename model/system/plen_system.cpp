@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
@@ -582,7 +583,11 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const auto sim_start = std::chrono::steady_clock::now();
     sc_core::sc_start();
     const double simulation_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
-    if (tf) sc_core::sc_close_vcd_trace_file(tf);
+    if (tf) {
+        sc_core::sc_close_vcd_trace_file(tf);
+        trace::append_vcd_end_time(partial_vcd.path,
+                                   static_cast<std::uint64_t>(std::llround(sc_core::sc_time_stamp() / sc_core::sc_time(1, sc_core::SC_PS))));
+    }
 
     const ps_driver_result& drv = top.driver.result();
     if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");

@@ -3,6 +3,8 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "kernels/errors.h"
@@ -36,6 +38,26 @@ void vcd_sink::check_every_pattern_matched() const {
         throw InputError("--vcd-signals: '" + patterns_[i] + "' matches none of the model's " + std::to_string(offered_.size()) +
                          " signals, which are " + listed + " (shell patterns, e.g. 'plen.*' or '*.busy')");
     }
+}
+
+void append_vcd_end_time(const std::string& path, std::uint64_t end_ps) {
+    std::FILE* f = std::fopen(path.c_str(), "r+b");
+    if (!f) return;   // the caller's completeness check reports an unwritable file
+    // The last timestamp line ("#<ps>") lies within the file's last value changes: read its tail.
+    constexpr long kTail = 1 << 16;
+    std::fseek(f, 0, SEEK_END);
+    const long size = std::ftell(f);
+    const long from = size > kTail ? size - kTail : 0;
+    std::string tail(static_cast<std::size_t>(size - from), '\0');
+    std::fseek(f, from, SEEK_SET);
+    tail.resize(std::fread(tail.data(), 1, tail.size(), f));
+    const std::size_t at = tail.rfind("\n#");
+    const std::uint64_t last_ps = at == std::string::npos ? 0 : std::strtoull(tail.c_str() + at + 2, nullptr, 10);
+    if (end_ps > last_ps) {
+        std::fseek(f, 0, SEEK_END);
+        std::fprintf(f, "#%llu\n", static_cast<unsigned long long>(end_ps));
+    }
+    std::fclose(f);
 }
 
 }  // namespace plensim::trace

@@ -4,6 +4,7 @@
 // every signal. Each module offers its signals through add(); a module none of whose signals is
 // taken books no value changes for the trace.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,10 @@ private:
     std::vector<std::string> offered_;
     std::size_t traced_ = 0;
 };
+
+// Appends the timestamp `end_ps` to the closed VCD file at `path` when its last value change is
+// earlier, so that a viewer shows the whole simulation, not only up to the last change of the
+// signals it holds (a --vcd-signals selection may stop changing long before the frame ends).
+void append_vcd_end_time(const std::string& path, std::uint64_t end_ps);
 
 }  // namespace plensim::trace

@@ -296,6 +296,21 @@ TEST_CASE("The VCD holds only the signals the --vcd-signals patterns match, and 
     CHECK(report_of(s.tmp / "some")["execution_cycles"] == report_of(s.tmp / "all")["execution_cycles"]);
 }
 
+TEST_CASE("A VCD of signals that stop changing early still spans the frame: it ends at the simulation's end", "[cli][run][vcd]") {
+    const Small s("vcd_end_time");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --report-only --out " + quoted(s.tmp / "out") + " --vcd " + quoted(s.tmp / "pre.vcd") +
+                                   " --vcd-signals '*preprocessing.busy'")
+                .status == 0);
+    // Pre-processing is done within the frame's first tenth; the file's last timestamp is the end of
+    // the simulation, after the frame's execution_cycles of 5000 ps each (at 200 MHz).
+    const std::string vcd = read_file(s.tmp / "pre.vcd");
+    const std::size_t last = vcd.rfind("\n#");
+    REQUIRE(last != std::string::npos);
+    const std::uint64_t end_ps = std::stoull(vcd.substr(last + 2));
+    CHECK(end_ps >= report_of(s.tmp / "out")["execution_cycles"].get<std::uint64_t>() * 5000);
+    CHECK(vcd.substr(vcd.size() - 1) == "\n");   // the appended timestamp is a whole line
+}
+
 TEST_CASE("A --vcd-signals word is one list: spaces after its commas are dropped and a design file after it is the design", "[cli][run][vcd]") {
     const Small s("vcd_signals_word");
     const std::string design = quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
