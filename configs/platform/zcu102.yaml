@@ -111,7 +111,7 @@ address_map:
   plen_control_base_bytes: 0xA0010000 # H design: Plen-Module s_axi_control
   plen_control_size_bytes: 0x10000    # H design: 64 KiB
   axi_bram_controller_base_bytes: 0xA0080000  # H design: AXI BRAM controller (APU reads results, paper §6)
-  axi_bram_controller_size_bytes: 0x80000     # H design: 512 KiB, the pixel-classification LUT of a 512x512 frame (2 bytes/entry)
+  axi_bram_controller_size_bytes: 0x80000     # H design: 512 KiB, the pixel-classification LUT of a 512x512 frame (2 bytes/entry); the LUT word the APU reads must lie inside (a larger frame's LUT in BRAM may need more)
 
 axi_lite:
   # HLS s_axilite control register map (facts §5). Data width 32 bit (H HLS s_axilite), a

@@ -56,11 +56,9 @@ ps_driver_params plen_system::driver_params(const platform::platform_params& p, 
     d.timer_base_addr = p.address_map.axi_timer.base_bytes;
     d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
     d.bram_controller_base_addr = p.address_map.axi_bram_controller.base_bytes;
-    // The word of the validity LUT (entries of lut_entry_bytes each; 0: no LUT) that holds probe_pixel,
-    // inside the controller's address window.
-    d.result_probe_offset_bytes =
-        lut_entry_bytes ? std::min(probe_pixel * lut_entry_bytes, p.address_map.axi_bram_controller.size_bytes - 4) & ~std::uint64_t{3}
-                        : 0;
+    // The word of the validity LUT (entries of lut_entry_bytes each; 0: no LUT) that holds probe_pixel
+    // (check_slave_windows: inside the controller's address window).
+    d.result_probe_offset_bytes = lut_entry_bytes ? (probe_pixel * lut_entry_bytes) & ~std::uint64_t{3} : 0;
     d.width = static_cast<std::uint32_t>(width);
     d.height = static_cast<std::uint32_t>(height);
     d.timer_clock_mhz = p.axi_timer.clock_mhz;
@@ -189,7 +187,7 @@ std::string hex_bytes(std::uint64_t v) {
 }
 
 // Every HPM0 slave's address window holds what the APU reaches through it: the timer's and the
-// Plen-Module's registers, and the validity LUT the APU reads results from (Section 6).
+// Plen-Module's registers, and the word of the validity LUT it reads a result from (Section 6).
 void check_slave_windows(const config::Config& cfg, const plen_system& top) {
     const platform::address_map_params& map = top.platform.params().address_map;
     const auto require = [&](const char* slave, std::uint64_t size, std::uint64_t needed, const std::string& what) {
@@ -201,11 +199,10 @@ void check_slave_windows(const config::Config& cfg, const plen_system& top) {
     require("axi_timer", map.axi_timer.size_bytes, platform::axi_timer_reg::map_end, "the AXI Timer's registers (PG079)");
     require("plen_control", map.plen_control.size_bytes, plen::plen_reg::map_end,
             "the Plen-Module's s_axilite registers (control, interrupts and five 64-bit arguments, UG1399)");
-    for (const plen::plen_buffer& b : top.plen.buffers())
-        if (b.name == "validity_lut" && b.name == top.plen.result_bram_name())
-            require("axi_bram_controller", map.axi_bram_controller.size_bytes, b.array->params().depth * top.plen.validity_lut_entry_bytes(),
-                    "the validity LUT the APU reads the results from (" + std::to_string(b.array->params().depth) + " entries, " +
-                        std::to_string(top.plen.validity_lut_entry_bytes()) + " B each)");
+    if (top.plen.validity_lut_entry_bytes() > 0)
+        require("axi_bram_controller", map.axi_bram_controller.size_bytes, top.driver_probe_offset() + 4,
+                "the validity LUT up to the word the APU reads a result from (the centre pixel of lens (0, 0), " +
+                    std::to_string(top.plen.validity_lut_entry_bytes()) + " B an entry)");
 }
 
 // The axi_lite.* keys document the register map HLS generates for the Plen-Module (UG1399), which
@@ -254,7 +251,6 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
     plen_system& top = *top_owner;
     cfg.check_all_used();   // a misspelt key is an error, not a silent default
     check_register_map(cfg, top.platform.params().axi_lite);
-    check_slave_windows(cfg, top);
     sys->bram18k_available = top.platform.params().bram_device.bram18k_available();
     const unsigned available = sys->bram18k_available;
     if (top.plen.bram18k() > available) {
@@ -338,6 +334,7 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
                          std::to_string(dsp.total()) + " DSP48E2 (pre-processing " +
                          std::to_string(dsp.lens_grid + dsp.pixel_classify) + ", depth " + std::to_string(dsp.depth) +
                          "), the device has " + std::to_string(dsp_available));
+    check_slave_windows(cfg, top);   // after the fit: a LUT too large for the device is that first
     return sys;
 }
 

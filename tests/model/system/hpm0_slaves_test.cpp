@@ -40,15 +40,17 @@ TEST_CASE("An AXI Timer window smaller than its registers is refused naming the 
                       "AXI Timer's registers (PG079)");
 }
 
-TEST_CASE("An AXI BRAM controller window smaller than the validity LUT the APU reads is refused naming the key", "[hpm0_slaves][config]") {
-    // The small scene's LUT: one entry a pixel of 160 x 128 = 20480 entries of one byte = 0x5000
-    CHECK_THROWS_WITH(describe_with("address_map.axi_bram_controller_size_bytes=0x4000"),
-                      Catch::Matchers::Contains("key 'address_map.axi_bram_controller_size_bytes': 0x4000 bytes cannot hold the "
-                                                "0x5000 bytes of the validity LUT the APU reads the results from (20480 entries, 1 B each)"));
+TEST_CASE("An AXI BRAM controller window that ends before the LUT word the APU reads is refused naming the key", "[hpm0_slaves][config]") {
+    // The small scene's LUT has one byte a pixel; the APU reads the word of lens (0, 0)'s centre
+    // pixel, (80, 66) of 160 columns: byte 66 x 160 + 80 = 10640 = 0x2990, so the window needs
+    // 0x2994 bytes (the probe was moved into the window before, reading another pixel's entry)
+    CHECK_THROWS_WITH(describe_with("address_map.axi_bram_controller_size_bytes=0x2000"),
+                      Catch::Matchers::Contains("key 'address_map.axi_bram_controller_size_bytes': 0x2000 bytes cannot hold the "
+                                                "0x2994 bytes of the validity LUT up to the word the APU reads a result from"));
 }
 
-TEST_CASE("An AXI BRAM controller window that holds the validity LUT exactly is accepted", "[hpm0_slaves][config]") {
-    CHECK_NOTHROW(describe_with("address_map.axi_bram_controller_size_bytes=0x8000"));   // 0x5000 rounded to a power of two
+TEST_CASE("An AXI BRAM controller window that reaches the LUT word the APU reads is accepted", "[hpm0_slaves][config]") {
+    CHECK_NOTHROW(describe_with("address_map.axi_bram_controller_size_bytes=0x4000"));   // 0x2994 rounded up to a power of two
 }
 
 TEST_CASE("An s_axilite register offset other than the HLS map the control model implements is refused", "[hpm0_slaves][config]") {
