@@ -78,6 +78,9 @@ int run_cli(const std::vector<std::string>& args) {
             if (first.front() == '-' && first != "-" && first != "--" && !app.get_option_no_throw(first.substr(0, first.find('='))))
                 throw InputError("unknown option '" + first + "' before a command (plensim COMMAND [OPTIONS]; the commands: " +
                                  names + "; see --help)");
+            // CLI11 answers --version before it looks at the rest, which would pass unread with exit 0.
+            if (first == "--version" && args.size() > 1)
+                throw InputError("--version takes nothing after it, got '" + args[1] + "'");
         }
         app.parse(reversed);
     } catch (const CLI::CallForHelp& e) {

@@ -137,6 +137,11 @@ TEST_CASE("plensim --version names the version and the build's source fingerprin
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
 }
 
+TEST_CASE("plensim --version with anything after it is a one-line error, not a version line with exit 0", "[cli]") {
+    const TempDir tmp("version_extra");
+    CHECK(refused_command_line(tmp, "--version --foo") == "plensim: error: --version takes nothing after it, got '--foo'\n");
+}
+
 TEST_CASE("An unknown command is a one-line error naming it and the commands there are", "[cli]") {
     const TempDir tmp("unknown_command");
     CHECK(refused_command_line(tmp, "rn") ==
