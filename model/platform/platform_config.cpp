@@ -36,6 +36,9 @@ namespace {
 // The most clock cycles a module's latency key takes (as hls.*_latency_cycles): a thousand cycles
 // is beyond any AXI or BRAM handshake, and much longer ones overflow the simulated time.
 constexpr unsigned kMaxLatencyCycles = 1024;
+// The most entries a controller's or port's request queue takes: far beyond any real CAM, and small
+// enough that the model's queues are allocated without exhausting memory.
+constexpr unsigned kMaxQueueEntries = 65536;
 
 // "file:line: key 'a.b': message", like Config's own errors.
 [[noreturn]] void fail_key(const Config& cfg, std::string_view key, const std::string& message) {
@@ -164,7 +167,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
              "expected a DRAM row (2^column_bits x bus_width_bytes) of at least the " + std::to_string(axi::axi_boundary_bytes) +
                  " bytes an AXI burst may span, got '" + std::to_string(p.column_bits) + "' (a row of " +
                  std::to_string(std::uint64_t{p.bus_width_bytes} << p.column_bits) + " bytes)");
-  p.queue_depth = get_unsigned(cfg, "ddr4_controller.queue_depth_entries", at_least(1u));
+  p.queue_depth = get_unsigned(cfg, "ddr4_controller.queue_depth_entries", between(1u, kMaxQueueEntries));
   // The controller + PHY overhead is the parameter, not the idle read it was calibrated from:
   // then slower DRAM timings (CL, tRCD, tCK) make every read slower, as on the board.
   p.ctrl_phy_overhead_ns = cfg.get_ns("ddr4_controller.ctrl_phy_overhead_ns");
@@ -197,8 +200,8 @@ hp_port_params hp_port_params_from_config(const Config& cfg) {
   hp_port_params p;
   p.clock_mhz = pl_clock_mhz(cfg, "hp_port.clock_mhz");
   p.data_width_bytes = get_one_of(cfg, "hp_port.data_width_bytes", {4, 8, 16}, "32/64/128 bit, UG1085");
-  p.read_cmd_queue_depth = get_unsigned(cfg, "hp_port.read_cmd_queue_depth_entries", at_least(1u));
-  p.write_cmd_queue_depth = get_unsigned(cfg, "hp_port.write_cmd_queue_depth_entries", at_least(1u));
+  p.read_cmd_queue_depth = get_unsigned(cfg, "hp_port.read_cmd_queue_depth_entries", between(1u, kMaxQueueEntries));
+  p.write_cmd_queue_depth = get_unsigned(cfg, "hp_port.write_cmd_queue_depth_entries", between(1u, kMaxQueueEntries));
   p.max_ids = get_unsigned(cfg, "hp_port.max_ids", at_least(1u));
   p.issuing_capability = get_unsigned(cfg, "hp_port.issuing_capability_txns", between(1u, 16u));  // UG1085: <= 16
   p.ps_max_burst_beats = get_unsigned(cfg, "hp_port.ps_max_burst_beats", between(1u, axi::axi3_max_beats));
@@ -234,7 +237,8 @@ axi_interconnect_params axi_interconnect_params_from_config(const Config& cfg) {
     p.xpi_of_hp[i] = static_cast<unsigned>(xpi[i]);
   }
   p.xpi_clock_mhz = cfg.get_mhz("axi_interconnect.xpi_clock_mhz");
-  p.xpi_data_width_bytes = get_unsigned(cfg, "axi_interconnect.xpi_data_width_bytes", at_least(1u));
+  // An AXI data bus is 8 to 1024 bits wide, a power of two.
+  p.xpi_data_width_bytes = get_power_of_two(cfg, "axi_interconnect.xpi_data_width_bytes", between(1u, 128u));
   p.xpi_arbitration_cycles = get_unsigned(cfg, "axi_interconnect.xpi_arbitration_cycles", between(0u, kMaxLatencyCycles));
   p.hpm0_read_latency_ns = cfg.get_ns("axi_interconnect.hpm0_read_latency_ns");
   p.hpm0_write_latency_ns = cfg.get_ns("axi_interconnect.hpm0_write_latency_ns");

@@ -167,7 +167,18 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     const Config cfg = Config::parse(text, kPlatformFile);
     CHECK_THROWS_WITH(hp_port_params_from_config(cfg),
                       where(line) + ": key 'hp_port.read_cmd_queue_depth_entries': expected a non-negative "
-                                    "integer >= 1, got '0'");
+                                    "integer in [1, 65536], got '0'");
+  }
+  {  // a queue of 2^32 - 1 entries ran out of memory allocating it
+    const std::string text = edited("  queue_depth_entries:", "ddr4_controller", "4294967295", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(ddr4_params_from_config(cfg), where(line) + ": key 'ddr4_controller.queue_depth_entries': expected a "
+                                                                  "non-negative integer in [1, 65536], got '4294967295'");
+  }
+  {  // an AXI bus is 8 to 1024 bits wide
+    const std::string text = edited("  xpi_data_width_bytes:", "axi_interconnect", "1000000", line);
+    const Config cfg = Config::parse(text, kPlatformFile);
+    CHECK_THROWS_WITH(axi_interconnect_params_from_config(cfg), Catch::Matchers::StartsWith(where(line) + ": key 'axi_interconnect.xpi_data_width_bytes'"));
   }
   {
     const std::string text = edited("  xpi_clock_mhz:", "axi_interconnect", "0", line);
