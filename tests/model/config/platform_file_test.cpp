@@ -26,6 +26,18 @@ void collect_leaves(const Config& cfg, const std::string& section, std::vector<s
         else collect_leaves(cfg, full, out);
     }
 }
+// The platform file with `assignment` applied, as `read` takes it: the error message it throws.
+template <class Read>
+std::string refusal(const std::string& assignment, Read read) {
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment(assignment);
+    try {
+        (void)read(cfg);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "accepted";
+}
 }  // namespace
 
 TEST_CASE("platform: zcu102.yaml loads with the module sections", "[config]") {
@@ -135,32 +147,24 @@ TEST_CASE("platform: a time programmed at a very long tCK is one whole clock, ne
 
 TEST_CASE("platform: a time above a millisecond is refused, not left to overflow the simulated time", "[config]") {
     // 1e16 ns on HPM0 ran to a wrapped 2^64 ps and exit 0
-    Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("axi_interconnect.hpm0_read_latency_ns=1e16");
-    CHECK_THROWS_WITH(plensim::platform::axi_interconnect_params_from_config(cfg),
-                      "<command line>: key 'axi_interconnect.hpm0_read_latency_ns': expected a number in [0, 1e+06], got '1e16'");
+    CHECK(refusal("axi_interconnect.hpm0_read_latency_ns=1e16", plensim::platform::axi_interconnect_params_from_config) ==
+          "<command line>: key 'axi_interconnect.hpm0_read_latency_ns': expected a number in [0, 1e+06], got '1e16'");
 }
 
 TEST_CASE("platform: a time key with its own lower bound still has the millisecond limit", "[config]") {
-    Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("ddr4_controller.tck_ns=2e6");
-    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
-                      "<command line>: key 'ddr4_controller.tck_ns': expected a number in (0, 1e+06], got '2e6'");
+    CHECK(refusal("ddr4_controller.tck_ns=2e6", plensim::platform::ddr4_params_from_config) ==
+          "<command line>: key 'ddr4_controller.tck_ns': expected a number in (0, 1e+06], got '2e6'");
 }
 
 TEST_CASE("platform: a module clock below 1 MHz is refused", "[config]") {
     // 1e-12 MHz ran on for minutes: the simulated frame, and every DDR refresh in it, grew with the period
-    Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("axi_interconnect.xpi_clock_mhz=0.5");
-    CHECK_THROWS_WITH(plensim::platform::axi_interconnect_params_from_config(cfg),
-                      "<command line>: key 'axi_interconnect.xpi_clock_mhz': expected a number in [1, 100000], got '0.5'");
+    CHECK(refusal("axi_interconnect.xpi_clock_mhz=0.5", plensim::platform::axi_interconnect_params_from_config) ==
+          "<command line>: key 'axi_interconnect.xpi_clock_mhz': expected a number in [1, 100000], got '0.5'");
 }
 
 TEST_CASE("platform: a module latency in cycles above 1024 is refused", "[config]") {
-    Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("axi_timer.access_latency_cycles=1025");
-    CHECK_THROWS_WITH(plensim::platform::axi_timer_params_from_config(cfg),
-                      "<command line>: key 'axi_timer.access_latency_cycles': expected a non-negative integer in [0, 1024], got '1025'");
+    CHECK(refusal("axi_timer.access_latency_cycles=1025", plensim::platform::axi_timer_params_from_config) ==
+          "<command line>: key 'axi_timer.access_latency_cycles': expected a non-negative integer in [0, 1024], got '1025'");
 }
 
 TEST_CASE("platform: every value has a unit suffix or is a flag, enum or list", "[config]") {
@@ -207,18 +211,14 @@ TEST_CASE("platform: an invalid hls override names the overriding file", "[confi
 }
 
 TEST_CASE("platform: a same-bank-group DDR4 spacing below the other groups' is refused", "[config]") {
-    Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("ddr4_controller.tccd_l_cycles=3");   // tCCD_S is 4
-    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
-                      "<command line>: key 'ddr4_controller.tccd_l_cycles': expected at least tccd_s_cycles = 4 (JESD79-4: the same "
-                      "bank group is spaced at least as far as another), got '3'");
+    CHECK(refusal("ddr4_controller.tccd_l_cycles=3", plensim::platform::ddr4_params_from_config) ==   // tCCD_S is 4
+          "<command line>: key 'ddr4_controller.tccd_l_cycles': expected at least tccd_s_cycles = 4 (JESD79-4: the same "
+          "bank group is spaced at least as far as another), got '3'");
 }
 
 TEST_CASE("platform: a DDR4 tRC shorter than tRAS + tRP is refused", "[config]") {
     // tCK 0.9375 ns: tRAS 33 ns = 36 clocks, tRP 15: 51 clocks; tRC 40 ns = 43 clocks
-    Config cfg = Config::load(kPlatformFile);
-    cfg.set_assignment("ddr4_controller.trc_ns=40");
-    CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg),
-                      "<command line>: key 'ddr4_controller.trc_ns': expected at least tRAS + tRP = 51 clocks (JESD79-4) at tCK 0.9375 ns from "
-                      + kPlatformFile + ":28, got '40' (43 clocks)");
+    CHECK(refusal("ddr4_controller.trc_ns=40", plensim::platform::ddr4_params_from_config) ==
+          "<command line>: key 'ddr4_controller.trc_ns': expected at least tRAS + tRP = 51 clocks (JESD79-4) at tCK 0.9375 ns from " +
+              kPlatformFile + ":28, got '40' (43 clocks)");
 }
