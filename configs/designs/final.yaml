@@ -4,8 +4,8 @@ include: ../paper/08_memory_opt.yaml
 plen_module:
   name: final (Memory_Opt.)
   best_match:
-    # C0 = the reach of this camera's targets, rounded up to the 23-slice banks: 92 for the R5
-    # (the paper's value, paper/08_memory_opt.yaml), more for cameras with larger micro-images.
+    # C0 = the reach of this camera's targets and a slice to fill, in 23-slice banks: 92 for the R5
+    # (the paper's value, paper/08_memory_opt.yaml), more for larger micro-images (plen-module.md).
     buffer_slices: auto
     # The validity LUT in BRAM when the buffers then fit the device (the R5-like 512 x 512 frame:
     # yes, as in the paper), else in DDR (large frames of real cameras).

@@ -116,7 +116,7 @@ address_map:
 axi_lite:
   # HLS s_axilite control register map (facts §5). Data width 32 bit (H HLS s_axilite), a
   # spec constant (tlm/axi_extension.h axi_lite_width_bytes). The map is what HLS generates and
-  # what the Plen-Module's control model implements: the loader checks these agree with it.
+  # what the Plen-Module's control model implements: the elaboration checks these agree with it.
   ctrl_offset_bytes: 0x00             # H UG1399 "Controlling Hardware": ap_start/done/idle/ready, auto_restart
   gie_offset_bytes: 0x04              # H UG1399
   ier_offset_bytes: 0x08              # H UG1399

@@ -88,6 +88,9 @@ public:
 
     // Quantities whose unit is in the key name (docs/configuration.md). The key must end in the
     // unit suffix (std::logic_error otherwise: that is a bug in the model, not in the input).
+    // A latency in cycles above this is beyond any HLS core, AXI or BRAM handshake (a typo), and much
+    // longer ones overflow the simulated time: every *_latency_cycles key's limit.
+    static constexpr std::int64_t kMaxLatencyCycles = 1024;
     // A time: at most kMaxTimeNs whatever the range says (a latency of a millisecond is beyond
     // any memory or interconnect of the device, and much longer ones overflow the simulated time).
     static constexpr double kMaxTimeNs = 1e6;

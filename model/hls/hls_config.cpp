@@ -7,9 +7,9 @@ HlsToolDefaults hls_defaults_from_config(const config::Config& cfg) {
     HlsToolDefaults d;
     // The m_axi latency pragma: beyond the operators' 1024 cycles it is a typo, and it must fit the
     // schedule's int cycle counts.
-    d.maxi_latency_cycles = cfg.get_cycles("hls.maxi_latency_cycles", config::between<std::int64_t>(0, 1024));
+    d.maxi_latency_cycles = cfg.get_cycles("hls.maxi_latency_cycles", config::between<std::int64_t>(0, config::Config::kMaxLatencyCycles));
     d.s_axilite_access_latency_cycles =
-        cfg.get_cycles("hls.s_axilite_access_latency_cycles", config::between<std::int64_t>(0, 1024));
+        cfg.get_cycles("hls.s_axilite_access_latency_cycles", config::between<std::int64_t>(0, config::Config::kMaxLatencyCycles));
     d.hamming.clock_mhz = platform::checked_pl_clock_mhz(cfg, "clock.pl_clock_mhz");
     d.hamming.clock_uncertainty_fraction =
         cfg.get<double>("hls.clock_uncertainty_fraction", config::Range<double>(0.0, 0.99));

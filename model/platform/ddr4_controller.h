@@ -98,7 +98,7 @@ inline double ddr4_read_to_write_cycles(const ddr4_params& p) {
 // A minimum time given in ns (tRAS, tRC, tFAW, tWR, tRFC) as the controller programs it, in whole
 // clocks: nCK = ceil(t / tCK) (JESD79-4's rounding of analogue timings). A quotient within 1e-6
 // of a whole number is that number, so that 30 ns at 0.9375 ns stays 32 tCK; a time > 0 is at
-// least one clock, however long the clock (a bare ceil would round 350 ns at tCK 1e12 ns to -0).
+// least one clock, however long the clock (a bare ceil would round 0.5 ns at tCK 1000 ns to 0).
 inline double ddr4_clocks_of(const ddr4_params& p, double min_ns) {
   return min_ns <= 0 ? 0.0 : std::max(1.0, std::ceil(min_ns / p.tck_ns - 1e-6));
 }

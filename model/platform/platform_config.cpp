@@ -31,11 +31,19 @@ double checked_pl_clock_mhz(const Config& cfg, std::string_view key) {
   return mhz;
 }
 
+std::string hex_text(std::uint64_t v) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string s;
+  do {
+    s.insert(s.begin(), digits[v % 16]);
+    v /= 16;
+  } while (v != 0);
+  return "0x" + s;
+}
+
 namespace {
 
-// The most clock cycles a module's latency key takes (as hls.*_latency_cycles): a thousand cycles
-// is beyond any AXI or BRAM handshake, and much longer ones overflow the simulated time.
-constexpr unsigned kMaxLatencyCycles = 1024;
+constexpr auto kMaxLatencyCycles = static_cast<unsigned>(Config::kMaxLatencyCycles);
 // The most entries a controller's or port's request queue takes: far beyond any real CAM, and small
 // enough that the model's queues are allocated without exhausting memory.
 constexpr unsigned kMaxQueueEntries = 65536;
@@ -51,15 +59,6 @@ std::string number(double v) {
   return s.str();
 }
 
-std::string hex(std::uint64_t v) {
-  static constexpr char digits[] = "0123456789abcdef";
-  std::string s;
-  do {
-    s.insert(s.begin(), digits[v % 16]);
-    v /= 16;
-  } while (v != 0);
-  return "0x" + s;
-}
 
 unsigned get_unsigned(const Config& cfg, std::string_view key, const config::Range<unsigned>& range) {
   return cfg.get<unsigned>(key, range);
@@ -105,9 +104,9 @@ address_range get_range(const Config& cfg, const std::string& name) {
   address_range r{get_address(cfg, base_key),
                   static_cast<std::uint64_t>(cfg.get_bytes(size_key, at_least<std::int64_t>(1)))};
   if (!std::has_single_bit(r.size_bytes))
-    fail_key(cfg, size_key, "expected a power of two, got '" + hex(r.size_bytes) + "'");
+    fail_key(cfg, size_key, "expected a power of two, got '" + hex_text(r.size_bytes) + "'");
   if (r.base_bytes % r.size_bytes != 0)
-    fail_key(cfg, base_key, "expected a multiple of the size " + hex(r.size_bytes) + ", got '" + hex(r.base_bytes) + "'");
+    fail_key(cfg, base_key, "expected a multiple of the size " + hex_text(r.size_bytes) + ", got '" + hex_text(r.base_bytes) + "'");
   return r;
 }
 
@@ -346,7 +345,7 @@ axi_lite_params axi_lite_params_from_config(const Config& cfg) {
   auto offset = [&](const char* key) {
     const auto v = static_cast<std::uint64_t>(cfg.get_bytes(key));
     if (v % axi::axi_lite_width_bytes != 0)
-      fail_key(cfg, key, "expected a multiple of 4 (32-bit AXI-Lite registers), got '" + hex(v) + "'");
+      fail_key(cfg, key, "expected a multiple of 4 (32-bit AXI-Lite registers), got '" + hex_text(v) + "'");
     return v;
   };
   p.ctrl_offset_bytes = offset("axi_lite.ctrl_offset_bytes");
@@ -375,8 +374,8 @@ address_map_params address_map_params_from_config(const Config& cfg) {
     if (r.base_bytes < m.hpm0_window.base_bytes ||
         r.base_bytes + r.size_bytes > m.hpm0_window.base_bytes + m.hpm0_window.size_bytes)
       fail_key(cfg, base_key,
-               "range " + hex(r.base_bytes) + " + " + hex(r.size_bytes) + " lies outside the M_AXI_HPM0_FPD window " +
-                   hex(m.hpm0_window.base_bytes) + " + " + hex(m.hpm0_window.size_bytes));
+               "range " + hex_text(r.base_bytes) + " + " + hex_text(r.size_bytes) + " lies outside the M_AXI_HPM0_FPD window " +
+                   hex_text(m.hpm0_window.base_bytes) + " + " + hex_text(m.hpm0_window.size_bytes));
     for (std::size_t j = 0; j < i; ++j) {
       const address_range& o = *slaves[j].range;
       if (r.base_bytes < o.base_bytes + o.size_bytes && o.base_bytes < r.base_bytes + r.size_bytes)

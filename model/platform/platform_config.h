@@ -25,6 +25,9 @@
 
 namespace plensim::platform {
 
+// An address or size as the error messages give it: "0x1f".
+std::string hex_text(std::uint64_t v);
+
 // --- per-module loaders -------------------------------------------------------------------
 
 // ddr4_controller.* (ctrl_phy_overhead_ns: the fixed controller + PHY part of every access).

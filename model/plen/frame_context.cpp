@@ -3,6 +3,7 @@
 #include "model/plen/plen_buffers.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -60,8 +61,12 @@ bool better_banking(const BankingChoice& a, const BankingChoice& b) {
 // given): every pair of factors (the given one where only one is auto) is scheduled as HLS would
 // (derive_schedule) and its census buffer sized (census_buffer_spec); the best by better_banking.
 // C0 follows the slices factor when it is `auto` too; a given C0 admits only its divisors.
+// The worst-case pixel of each banking scheduled so far, by (slices factor, positions factor, C0,
+// validity LUT in BRAM): C0 with and without its slice beyond the reach often round to the same.
+using PixelCyclesCache = std::map<std::tuple<int, int, int, bool>, std::int64_t>;
+
 BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
-                           const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int reach) {
+                           const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int reach, PixelCyclesCache& scheduled) {
     const BestMatchDesign& bm = d.best_match;
     const int slice_length = d.scan == ScanOrder::row_major ? w : h;
     const auto range = [](bool is_auto, int given, int extent) {
@@ -95,7 +100,11 @@ BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, co
             // neither fits, whatever its schedule: only the others are scheduled (block banks take
             // the longest to analyse).
             if (best && !c.fits && (best->fits || c.bram18k > best->bram18k)) continue;
-            c.pixel_cycles = best_match_pixel_cycles(derive_schedule(trial, ops, plan, slice_length), worst);
+            const auto key = std::tuple{fs, fp, c.buffer_slices, trial.best_match.validity_lut_in_bram};
+            auto known = scheduled.find(key);
+            if (known == scheduled.end())
+                known = scheduled.emplace(key, best_match_pixel_cycles(derive_schedule(trial, ops, plan, slice_length), worst)).first;
+            c.pixel_cycles = known->second;
             if (!best || better_banking(c, *best)) best = c;
         }
     }
@@ -116,7 +125,8 @@ void apply_banking(BestMatchDesign& bm, const BankingChoice& c) {
 //  * the validity LUT in BRAM only when every buffer then fits `bram18k_budget`
 //    (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
 PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops, const LensLattice& lattice,
-                                     const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int wanted_slices) {
+                                     const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int wanted_slices,
+                                     PixelCyclesCache& scheduled) {
     BestMatchDesign& bm = d.best_match;
     const bool row_major = d.scan == ScanOrder::row_major;
     // More banks along a slice than it has positions: cyclic or block, every bank past the slice's
@@ -134,12 +144,12 @@ PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops,
     const bool factors_auto = bm.buffer_partition_slices_factor_auto || bm.buffer_partition_positions_factor_auto;
     if (factors_auto && bm.census_storage == CensusStorage::bram && census_buffer_banked(bm)) {
         if (bm.validity_lut_auto) bm.validity_lut_in_bram = true;
-        const BankingChoice with_lut = best_banking(d, ops, lattice, plan, w, h, bram18k_budget, reach);
+        const BankingChoice with_lut = best_banking(d, ops, lattice, plan, w, h, bram18k_budget, reach, scheduled);
         BankingChoice chosen = with_lut;
         if (bm.validity_lut_auto) {
             PlenDesign without = d;
             without.best_match.validity_lut_in_bram = false;
-            const BankingChoice no_lut = best_banking(without, ops, lattice, plan, w, h, bram18k_budget, reach);
+            const BankingChoice no_lut = best_banking(without, ops, lattice, plan, w, h, bram18k_budget, reach, scheduled);
             const bool keep_lut = with_lut.fits && (!no_lut.fits || with_lut.pixel_cycles <= no_lut.pixel_cycles);
             if (!keep_lut) chosen = no_lut;
             bm.validity_lut_in_bram = keep_lut;
@@ -168,15 +178,15 @@ PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatenci
     const bool row_major = d.scan == ScanOrder::row_major;
     const int slices = row_major ? h : w;
     const int reach = reach_slices(scan_reach(plan, row_major, slices), slices);
-    PlenDesign tight = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach);
+    PixelCyclesCache scheduled;
+    PlenDesign tight = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach, scheduled);
     if (!d.best_match.buffer_slices_auto || d.best_match.census_storage != CensusStorage::bram || reach >= slices) return tight;
-    PlenDesign slack = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach + 1);
+    PlenDesign slack = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach + 1, scheduled);
     const int slice_length = row_major ? w : h;
-    std::uint64_t slack_bram18k = 0, slack_register_bits = 0;
-    for (const BufferSpec& b : buffer_specs(slack, lattice, plan.targets.size(), w, h, slice_length)) {
-        slack_bram18k += platform::bram18k_of(bram_params_of(b));
-        slack_register_bits += platform::register_bits_of(bram_params_of(b));
-    }
+    const std::vector<BufferSpec> slack_buffers = buffer_specs(slack, lattice, plan.targets.size(), w, h, slice_length);
+    const std::uint64_t slack_bram18k = bram18k_of(slack_buffers);
+    std::uint64_t slack_register_bits = 0;
+    for (const BufferSpec& b : slack_buffers) slack_register_bits += platform::register_bits_of(bram_params_of(b));
     const bool fits = (budget.bram18k == 0 || slack_bram18k <= budget.bram18k) &&
                       (budget.register_bits == 0 || slack_register_bits <= budget.register_bits);
     const PixelWork worst = every_target_searched(plan.targets.size());

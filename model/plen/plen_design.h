@@ -84,8 +84,8 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     CandidateTripCount candidate_trip_count = CandidateTripCount::target_span;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)
-    // `buffer_slices: auto`: C0 = the slices this camera's targets reach, rounded up to a multiple
-    // of buffer_partition_slices_factor (resolved per frame, frame_context).
+    // `buffer_slices: auto`: C0 = the slices this camera's targets reach and one more when it fits,
+    // rounded up to a multiple of buffer_partition_slices_factor (resolved per frame, frame_context).
     bool buffer_slices_auto = false;
     std::string buffer_slices_origin;                // "file:line" of the value, for errors found per frame
     std::string buffer_partition_positions_factor_origin;   // "file:line", for report.json when the frame clamps it

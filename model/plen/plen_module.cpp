@@ -59,7 +59,7 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
                 std::to_string(reach) + " slices the targets of this camera reach along the scan axis (C0 must be at least " +
                 std::to_string(smallest_census_buffer_slices(bm, reach)) +
                 (factor > 1 ? ", the next multiple of buffer_partition_slices_factor = " + std::to_string(factor) : std::string()) +
-                "; buffer_slices: auto picks it)";
+                "; buffer_slices: auto sizes it for the camera)";
             if (!bm.buffer_slices_origin.empty()) throw LocatedInputError(bm.buffer_slices_origin + ": " + message);
             throw InputError("plen_module: " + message);   // the built-in default: the caller names the design
         }

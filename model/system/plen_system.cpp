@@ -56,9 +56,13 @@ ps_driver_params plen_system::driver_params(const platform::platform_params& p, 
     d.timer_base_addr = p.address_map.axi_timer.base_bytes;
     d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
     d.bram_controller_base_addr = p.address_map.axi_bram_controller.base_bytes;
-    // The word of the validity LUT (entries of lut_entry_bytes each; 0: no LUT) that holds probe_pixel
-    // (check_slave_windows: inside the controller's address window).
-    d.result_probe_offset_bytes = lut_entry_bytes ? (probe_pixel * lut_entry_bytes) & ~std::uint64_t{3} : 0;
+    // The word of the validity LUT (entries of lut_entry_bytes each; 0: no LUT) that holds probe_pixel,
+    // or the window's last word when the LUT reaches beyond the controller's address window (the
+    // platform's window is the paper's, sized for a 512 x 512 frame; check_slave_windows: it holds
+    // at least a word).
+    const std::uint64_t window_bytes = p.address_map.axi_bram_controller.size_bytes;
+    d.result_probe_offset_bytes =
+        lut_entry_bytes && window_bytes >= 4 ? std::min(probe_pixel * lut_entry_bytes, window_bytes - 4) & ~std::uint64_t{3} : 0;
     d.width = static_cast<std::uint32_t>(width);
     d.height = static_cast<std::uint32_t>(height);
     d.timer_clock_mhz = p.axi_timer.clock_mhz;
@@ -180,29 +184,21 @@ std::string fixed_point_note(const config::Config& cfg, const std::string& what)
     return at + ": key '" + key + "': " + what;
 }
 
-std::string hex_bytes(std::uint64_t v) {
-    char s[24];
-    std::snprintf(s, sizeof s, "0x%llx", static_cast<unsigned long long>(v));
-    return s;
-}
-
 // Every HPM0 slave's address window holds what the APU reaches through it: the timer's and the
-// Plen-Module's registers, and the word of the validity LUT it reads a result from (Section 6).
+// Plen-Module's registers, and the result word it reads through the AXI BRAM controller (Section 6).
 void check_slave_windows(const config::Config& cfg, const plen_system& top) {
     const platform::address_map_params& map = top.platform.params().address_map;
     const auto require = [&](const char* slave, std::uint64_t size, std::uint64_t needed, const std::string& what) {
         if (size >= needed) return;
         const std::string key = std::string("address_map.") + slave + "_size_bytes";
         throw InputError((cfg.has(key) ? cfg.origin(key).to_string() + ": " : std::string()) + "key '" + key + "': " +
-                         hex_bytes(size) + " bytes cannot hold the " + hex_bytes(needed) + " bytes of " + what);
+                         platform::hex_text(size) + " bytes cannot hold the " + platform::hex_text(needed) + " bytes of " + what);
     };
     require("axi_timer", map.axi_timer.size_bytes, platform::axi_timer_reg::map_end, "the AXI Timer's registers (PG079)");
     require("plen_control", map.plen_control.size_bytes, plen::plen_reg::map_end,
             "the Plen-Module's s_axilite registers (control, interrupts and five 64-bit arguments, UG1399)");
-    if (top.plen.validity_lut_entry_bytes() > 0)
-        require("axi_bram_controller", map.axi_bram_controller.size_bytes, top.driver_probe_offset() + 4,
-                "the validity LUT up to the word the APU reads a result from (the centre pixel of lens (0, 0), " +
-                    std::to_string(top.plen.validity_lut_entry_bytes()) + " B an entry)");
+    require("axi_bram_controller", map.axi_bram_controller.size_bytes, top.driver_probe_offset() + 4,
+            "the 32-bit result word the APU reads through the AXI BRAM controller");
 }
 
 // The axi_lite.* keys document the register map HLS generates for the Plen-Module (UG1399), which
@@ -221,9 +217,9 @@ void check_register_map(const config::Config& cfg, const platform::axi_lite_para
     for (const auto& o : offsets)
         if (o.given != o.implemented)
             throw InputError((cfg.has(o.key) ? cfg.origin(o.key).to_string() + ": " : std::string()) + "key '" + o.key +
-                             "': expected " + hex_bytes(o.implemented) +
+                             "': expected " + platform::hex_text(o.implemented) +
                              " (the HLS register map the Plen-Module's control model implements, model/plen/plen_control.h), got '" +
-                             hex_bytes(o.given) + "'");
+                             platform::hex_text(o.given) + "'");
 }
 
 // Held by pointer, so that the modules may keep references to the design and the latencies.
@@ -582,8 +578,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const double simulation_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
     if (tf) {
         sc_core::sc_close_vcd_trace_file(tf);
-        trace::append_vcd_end_time(partial_vcd.path,
-                                   static_cast<std::uint64_t>(std::llround(sc_core::sc_time_stamp() / sc_core::sc_time(1, sc_core::SC_PS))));
+        if (!trace::append_vcd_end_time(partial_vcd.path, static_cast<std::uint64_t>(std::llround(
+                                                              sc_core::sc_time_stamp() / sc_core::sc_time(1, sc_core::SC_PS)))))
+            throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
     }
 
     const ps_driver_result& drv = top.driver.result();
@@ -591,19 +588,13 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     // SystemC's writer does not report a failed write; a VCD cut short is no trace to hand over.
     if (tf && written_file_may_be_cut(partial_vcd.path))
         throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
-    if (traces_into) {   // both finished: they appear when the caller commits its outputs
-        if (tx) traces_into->adopt(trace_tx_path, tx->finish_unnamed(sc_core::sc_time_stamp()));
-        if (tf) traces_into->adopt(vcd_path, partial_vcd.path);
-        partial_vcd.path.clear();
-    } else {
-        if (tx) tx->commit(sc_core::sc_time_stamp());   // a write error throws before the VCD appears
-        if (tf) {
-            std::error_code ec;
-            std::filesystem::rename(vcd_temp + ".vcd", vcd_path, ec);
-            if (ec) throw InputError(vcd_path + ": cannot write the VCD file: " + ec.message());
-            partial_vcd.path.clear();
-        }
-    }
+    // Both finished: they appear when the caller commits its outputs, or now, both or neither.
+    OutputFileSet own_traces;
+    OutputFileSet& traces = traces_into ? *traces_into : own_traces;
+    if (tx) traces.adopt(trace_tx_path, tx->finish_unnamed(sc_core::sc_time_stamp()));   // a write error throws first
+    if (tf) traces.adopt(vcd_path, partial_vcd.path);
+    partial_vcd.path.clear();   // the set's to remove or rename now
+    if (!traces_into) own_traces.commit();
     const plen::frame_context& f = top.plen.frame();
     frame_outputs out;
     out.depth = top.read_depth_map();
@@ -711,6 +702,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                 expected |= static_cast<std::uint32_t>(plen::pixel_class(f.geometry, first + e)) << (8 * entry * e);
         }
         r["apu_result_read"] = {{"buffer", top.plen.result_bram_name()},
+                                {"offset_bytes", top.driver_probe_offset()},
                                 {"word", drv.result_word},
                                 {"expected", expected},
                                 {"equal", drv.result_word == expected}};

@@ -40,24 +40,33 @@ void vcd_sink::check_every_pattern_matched() const {
     }
 }
 
-void append_vcd_end_time(const std::string& path, std::uint64_t end_ps) {
+bool append_vcd_end_time(const std::string& path, std::uint64_t end_ps) {
     std::FILE* f = std::fopen(path.c_str(), "r+b");
-    if (!f) return;   // the caller's completeness check reports an unwritable file
-    // The last timestamp line ("#<ps>") lies within the file's last value changes: read its tail.
-    constexpr long kTail = 1 << 16;
+    if (!f) return false;
+    // The last timestamp line ("#<ps>"): read back from the end in growing pieces until one holds it
+    // (a time step's value changes can be many: every signal at once).
     std::fseek(f, 0, SEEK_END);
     const long size = std::ftell(f);
-    const long from = size > kTail ? size - kTail : 0;
-    std::string tail(static_cast<std::size_t>(size - from), '\0');
-    std::fseek(f, from, SEEK_SET);
-    tail.resize(std::fread(tail.data(), 1, tail.size(), f));
-    const std::size_t at = tail.rfind("\n#");
-    const std::uint64_t last_ps = at == std::string::npos ? 0 : std::strtoull(tail.c_str() + at + 2, nullptr, 10);
+    std::string tail;
+    std::size_t at = std::string::npos;
+    for (long piece = 1 << 16; at == std::string::npos; piece *= 4) {
+        const long from = size > piece ? size - piece : 0;
+        tail.assign(static_cast<std::size_t>(size - from), '\0');
+        std::fseek(f, from, SEEK_SET);
+        tail.resize(std::fread(tail.data(), 1, tail.size(), f));
+        at = tail.rfind("\n#");
+        if (at == std::string::npos && tail.rfind('#', 0) == 0 && from == 0) at = 0;   // the file's first line
+        else if (at != std::string::npos) ++at;                                        // past the newline
+        if (from == 0) break;
+    }
+    const std::uint64_t last_ps = at == std::string::npos ? 0 : std::strtoull(tail.c_str() + at + 1, nullptr, 10);
+    bool ok = true;
     if (end_ps > last_ps) {
         std::fseek(f, 0, SEEK_END);
-        std::fprintf(f, "#%llu\n", static_cast<unsigned long long>(end_ps));
+        const bool ends_line = tail.empty() || tail.back() == '\n';
+        ok = std::fprintf(f, "%s#%llu\n", ends_line ? "" : "\n", static_cast<unsigned long long>(end_ps)) > 0;
     }
-    std::fclose(f);
+    return std::fclose(f) == 0 && ok;
 }
 
 }  // namespace plensim::trace

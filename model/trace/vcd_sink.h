@@ -50,6 +50,7 @@ private:
 // Appends the timestamp `end_ps` to the closed VCD file at `path` when its last value change is
 // earlier, so that a viewer shows the whole simulation, not only up to the last change of the
 // signals it holds (a --vcd-signals selection may stop changing long before the frame ends).
-void append_vcd_end_time(const std::string& path, std::uint64_t end_ps);
+// False when the file cannot be read or written.
+bool append_vcd_end_time(const std::string& path, std::uint64_t end_ps);
 
 }  // namespace plensim::trace

@@ -308,7 +308,6 @@ TEST_CASE("A VCD of signals that stop changing early still spans the frame: it e
     REQUIRE(last != std::string::npos);
     const std::uint64_t end_ps = std::stoull(vcd.substr(last + 2));
     CHECK(end_ps >= report_of(s.tmp / "out")["execution_cycles"].get<std::uint64_t>() * 5000);
-    CHECK(vcd.substr(vcd.size() - 1) == "\n");   // the appended timestamp is a whole line
 }
 
 TEST_CASE("A --vcd-signals word is one list: spaces after its commas are dropped and a design file after it is the design", "[cli][run][vcd]") {

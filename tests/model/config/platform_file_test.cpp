@@ -138,10 +138,11 @@ TEST_CASE("platform: a tCK that leaves no room between refreshes names the tCK t
 }
 
 TEST_CASE("platform: a time programmed at a very long tCK is one whole clock, never zero", "[config]") {
-    // tRFC 350 ns at tCK 1000 ns: ceil(0.35) = 1 clock (the refresh error then says 1000 ns, not 350 or 0).
+    // tRFC 0.5 ns at tCK 1000 ns: ceil(0.0005) = 1 clock, not 0 (the refresh error then says 1000 ns).
     Config cfg = Config::load(kPlatformFile);
     cfg.set_assignment("ddr4_controller.tck_ns=1000");
     cfg.set_assignment("ddr4_controller.trc_ns=16000");
+    cfg.set_assignment("ddr4_controller.trfc_ns=0.5");
     CHECK_THROWS_WITH(plensim::platform::ddr4_params_from_config(cfg), Catch::Matchers::Contains("tRFC (1000 ns in whole clocks)"));
 }
 

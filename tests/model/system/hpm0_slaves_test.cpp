@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include "kernels/errors.h"
 #include "kernels/scenes.h"
@@ -15,13 +16,14 @@ using namespace plensim;
 
 namespace {
 
-// Elaborates the final design on the small scene (160 x 128) with `assignment`, without simulating.
-void describe_with(const std::string& assignment) {
+// Elaborates the final design on the small scene (160 x 128) with `assignments`, without simulating.
+nlohmann::json describe_with(const std::vector<std::string>& assignments) {
     config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
-    cfg.set_assignment(assignment);
+    for (const std::string& a : assignments) cfg.set_assignment(a);
     const RenderedScene r = render_scene(builtin_scene("small"));
-    (void)system::describe_design(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}});
+    return system::describe_design(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}});
 }
+nlohmann::json describe_with(const std::string& assignment) { return describe_with(std::vector<std::string>{assignment}); }
 
 }  // namespace
 
@@ -40,17 +42,30 @@ TEST_CASE("An AXI Timer window smaller than its registers is refused naming the 
                       "AXI Timer's registers (PG079)");
 }
 
-TEST_CASE("An AXI BRAM controller window that ends before the LUT word the APU reads is refused naming the key", "[hpm0_slaves][config]") {
-    // The small scene's LUT has one byte a pixel; the APU reads the word of lens (0, 0)'s centre
-    // pixel, (80, 66) of 160 columns: byte 66 x 160 + 80 = 10640 = 0x2990, so the window needs
-    // 0x2994 bytes (the probe was moved into the window before, reading another pixel's entry)
-    CHECK_THROWS_WITH(describe_with("address_map.axi_bram_controller_size_bytes=0x2000"),
-                      Catch::Matchers::Contains("key 'address_map.axi_bram_controller_size_bytes': 0x2000 bytes cannot hold the "
-                                                "0x2994 bytes of the validity LUT up to the word the APU reads a result from"));
+TEST_CASE("An AXI BRAM controller window smaller than the result word the APU reads is refused naming the key", "[hpm0_slaves][config]") {
+    // the APU reads one 32-bit word through it (it was an internal error when that read failed)
+    CHECK_THROWS_WITH(describe_with("address_map.axi_bram_controller_size_bytes=0x2"),
+                      "<command line>: key 'address_map.axi_bram_controller_size_bytes': 0x2 bytes cannot hold the 0x4 bytes of the "
+                      "32-bit result word the APU reads through the AXI BRAM controller");
 }
 
-TEST_CASE("An AXI BRAM controller window that reaches the LUT word the APU reads is accepted", "[hpm0_slaves][config]") {
-    CHECK_NOTHROW(describe_with("address_map.axi_bram_controller_size_bytes=0x4000"));   // 0x2994 rounded up to a power of two
+TEST_CASE("An AXI BRAM controller window is checked with the results in the match channel too", "[hpm0_slaves][config]") {
+    // without the validity LUT in BRAM the APU reads the match channel's first word instead
+    CHECK_THROWS_WITH(describe_with(std::vector<std::string>{"address_map.axi_bram_controller_size_bytes=0x2",
+                                                              "plen_module.best_match.validity_lut_in_bram=false"}),
+                      Catch::Matchers::Contains("0x2 bytes cannot hold the 0x4 bytes of the 32-bit result word"));
+}
+
+TEST_CASE("An AXI BRAM controller window shorter than the validity LUT is accepted: the APU reads its last word", "[hpm0_slaves]") {
+    // The small scene's lens (0, 0) is at byte 0x2990 of its one-byte-a-pixel LUT; a 0x2000 window
+    // ends before it, so the APU reads the window's last word, 0x1ffc, and finds the entries there
+    // (the paper's 512 KiB window is the LUT of a 512 x 512 frame; larger frames keep it)
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    cfg.set_assignment("address_map.axi_bram_controller_size_bytes=0x2000");
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    const nlohmann::json read = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}}).report["apu_result_read"];
+    CHECK(read["offset_bytes"] == 0x1ffc);
+    CHECK(read["equal"] == true);
 }
 
 TEST_CASE("An s_axilite register offset other than the HLS map the control model implements is refused", "[hpm0_slaves][config]") {
