@@ -55,16 +55,19 @@ std::string check_table(const nlohmann::json& r) {
     t += line;
     if (r.contains("census_buffer_slices")) {
         const nlohmann::json& part = r["census_buffer_partition"];
-        if (part.value("type", std::string()) == "complete")
-            std::snprintf(line, sizeof line, "census buffer C0  %d slices, completely partitioned (registers)\n",
-                          r["census_buffer_slices"].get<int>());
-        else if (part.value("type", std::string()) == "none")
-            std::snprintf(line, sizeof line, "census buffer C0  %d slices, one bank (not partitioned)\n", r["census_buffer_slices"].get<int>());
-        else
-            std::snprintf(line, sizeof line, "census buffer C0  %d slices, %s banks %d slices x %d positions\n",
-                          r["census_buffer_slices"].get<int>(), part.value("type", std::string()).c_str(),
-                          part["slices_factor"].get<int>(), part["positions_factor"].get<int>());
+        const std::string type = part.value("type", std::string());
+        std::snprintf(line, sizeof line, "census buffer C0  %d slices (the targets reach %d), ", r["census_buffer_slices"].get<int>(),
+                      r["census_reach_slices"].get<int>());
         t += line;
+        if (type == "complete")
+            t += "completely partitioned (registers)\n";
+        else if (type == "none")
+            t += "one bank (not partitioned)\n";
+        else {
+            std::snprintf(line, sizeof line, "%s banks %d slices x %d positions\n", type.c_str(), part["slices_factor"].get<int>(),
+                          part["positions_factor"].get<int>());
+            t += line;
+        }
     }
     t += "validity          " + r["validity_lut"].get<std::string>() + "\n";
     {

@@ -366,6 +366,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     r["bram_buffers"] = buffers;
     if (f.design.best_match.census_storage == plen::CensusStorage::bram) {   // C0 and the banks, resolved when `auto`
         r["census_buffer_slices"] = f.design.best_match.buffer_slices;
+        r["census_reach_slices"] = f.census_reach_slices();   // what C0 must hold (Fig. 16)
         r["census_buffer_partition"] = {{"type", plen::partition_type_name(f.design.best_match.buffer_partition)},
                                         {"slices_factor", plen::census_buffer_slices_factor(f.design.best_match)},
                                         {"positions_factor", plen::census_buffer_positions_factor(f.design.best_match)}};
