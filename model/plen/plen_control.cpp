@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "tlm/clock_edge.h"
+
 namespace plensim::plen {
 
 plen_control::plen_control(sc_core::sc_module_name name, plen_control_params params)
@@ -35,7 +37,12 @@ std::uint64_t plen_control::argument(std::uint64_t offset) const {
 }
 
 void plen_control::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
-    delay += cycle_ * static_cast<double>(p_.access_latency_cycles);
+    // The slave samples the access on its clock's next edge (a PS-side clock may deliver it
+    // between PL edges), then answers after its handshake.
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    const sc_core::sc_time arrival = now + delay;
+    const sc_core::sc_time sampled = axi::edge_at_or_after(arrival, cycle_);
+    delay = (sampled > now ? sampled - now : sc_core::SC_ZERO_TIME) + cycle_ * static_cast<double>(p_.access_latency_cycles);
     if (gp.get_data_length() != 4 || (gp.get_address() & 3u) != 0) {
         gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);   // AXI4-Lite: one aligned 32-bit beat
         return;

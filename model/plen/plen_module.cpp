@@ -161,7 +161,9 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
         end = std::max(end, now + delay);
         p += b.bytes;
     }
-    return end;
+    // The master takes the last data or response at its own clock's edge: an HP port clocked
+    // otherwise (hp_port.clock_mhz) delivers between the Plen-Module's edges.
+    return axi::edge_at_or_after(end, frame_.clock);
 }
 
 void plen_module::trace(trace::vcd_sink* vcd) {

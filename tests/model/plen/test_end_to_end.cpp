@@ -536,6 +536,25 @@ TEST_CASE("In the VCD an HP port's outstanding reads and writes rise at accept a
     }
 }
 
+TEST_CASE("With the HP ports on a clock of their own the Plen-Module's signals still change on its 5 ns edges only", "[end_to_end][vcd]") {
+    // HP ports at 333 MHz deliver data and write responses between the 200 MHz edges, and the APU's
+    // AXI-Lite writes arrive between them too; the accelerator's m_axi master and s_axilite slave
+    // take them at their next edge (ap_start fell at 5503896 ps, stalls lasted 2293 ps, before)
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {"hp_port.clock_mhz=333", "axi_timer.clock_mhz=77"}, scratch.vcd);
+    const test::vcd v = test::read_vcd(scratch.vcd);
+    std::size_t checked = 0;
+    for (const auto& [name, id] : v.id_of) {
+        if (name.rfind("SystemC.plen.", 0) != 0 || name.find("slices") != std::string::npos) continue;   // one-bit levels
+        for (const auto& [t, value] : v.changes.at(id)) {
+            INFO(name << " changes to " << value << " at " << t * v.timescale_ps << " ps");
+            CHECK(t * v.timescale_ps % 5000 == 0);
+            ++checked;
+        }
+    }
+    CHECK(checked > 100);
+}
+
 TEST_CASE("In the VCD the image line buffer holds a slice only once its HP read has completed", "[end_to_end][vcd]") {
     // The reader books a slice's reads ahead of simulated time; the occupancy rises when the data
     // is in, so no read can have completed later than that (before, it rose at the booking, i.e.
