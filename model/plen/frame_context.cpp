@@ -57,14 +57,14 @@ bool better_banking(const BankingChoice& a, const BankingChoice& b) {
     return std::tie(a.pixel_cycles, a.bram18k, a.banks) < std::tie(b.pixel_cycles, b.bram18k, b.banks);
 }
 
-// `buffer_partition_*_factor: auto` for the design as it stands (its validity LUT placement
-// given): every pair of factors (the given one where only one is auto) is scheduled as HLS would
-// (derive_schedule) and its census buffer sized (census_buffer_spec); the best by better_banking.
-// C0 follows the slices factor when it is `auto` too; a given C0 admits only its divisors.
 // The worst-case pixel of each banking scheduled so far, by (slices factor, positions factor, C0,
 // validity LUT in BRAM): C0 with and without its slice beyond the reach often round to the same.
 using PixelCyclesCache = std::map<std::tuple<int, int, int, bool>, std::int64_t>;
 
+// `buffer_partition_*_factor: auto` for the design as it stands (its validity LUT placement
+// given): every pair of factors (the given one where only one is auto) is scheduled as HLS would
+// (derive_schedule) and its census buffer sized (census_buffer_spec); the best by better_banking.
+// C0 follows the slices factor when it is `auto` too; a given C0 admits only its divisors.
 BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
                            const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int reach, PixelCyclesCache& scheduled) {
     const BestMatchDesign& bm = d.best_match;
@@ -168,7 +168,7 @@ PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops,
 
 // The design's `auto` choices for this camera and frame (auto_choices_resolved_for). With C0
 // `auto`, the census buffer gets one slice beyond the targets' reach when that costs nothing but
-// BRAM within the budget: with C0 = the reach, every slot holds a slice the search still reads,
+// memory the device has (`budget`): with C0 = the reach, every slot holds a slice the search still reads,
 // so the census stage cannot write the next slice until the search has left the oldest, and the
 // two stages alternate instead of overlapping (Fig. 16's ring needs a slot to fill). The slack
 // slice is not taken when it would not fit, would move the validity LUT out of BRAM, or would

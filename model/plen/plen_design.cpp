@@ -336,7 +336,9 @@ OperatorLatencies operator_latencies_from_config(const Config& c) {
     const std::string s = "hls_operators.";
     // An operator of more than 1024 cycles is no HLS library core; the bound keeps the schedule's
     // sums far from overflow.
-    auto cycles = [&](const char* key) { return static_cast<int>(c.get_cycles(s + key, between<std::int64_t>(0, config::Config::kMaxLatencyCycles))); };
+    auto cycles = [&](const char* key) {
+        return static_cast<int>(c.get_cycles(s + key, between<std::int64_t>(0, config::Config::kMaxLatencyCycles)));
+    };
     // A RAMB18's read: the array itself, plus its optional output register (UG573).
     // The platform's BRAM, as every buffer of the module is built from it.
     const platform::bram_params bram = platform::bram_params_from_config(c);
