@@ -450,6 +450,10 @@ void Config::fail(const Node& node, std::string_view key, const std::string& exp
                              "key '" + std::string(key) + "': expected " + expected + ", got " + got_text(node)));
 }
 
+void Config::fail_key(std::string_view key, const std::string& message) const {
+    throw LocatedInputError(origin(key).to_string() + ": key '" + std::string(key) + "': " + message);
+}
+
 void Config::fail_choice(std::string_view key, const std::vector<std::string>& names) const {
     std::string expected = "one of";
     for (std::size_t i = 0; i < names.size(); ++i) expected += (i ? ", '" : " '") + names[i] + "'";

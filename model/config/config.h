@@ -108,6 +108,9 @@ public:
     std::vector<std::string> keys(std::string_view section) const;
     // Where a key (value or section) came from; InputError when it does not exist.
     Origin origin(std::string_view key) const;
+    // LocatedInputError "file:line: key 'a.b': message" at the key's origin: a value the reader
+    // took but a rule of the model refuses.
+    [[noreturn]] void fail_key(std::string_view key, const std::string& message) const;
 
     // Override or add a value; `value` is YAML (so "16", "true", "[1, 2]", "{a: 1}" all work).
     // Origin "<command line>". A value cannot replace a section (InputError).

@@ -26,7 +26,7 @@ double checked_pl_clock_mhz(const Config& cfg, std::string_view key) {
     std::ostringstream text;
     text << "expected at most " << fmax << " MHz (clock.pl_clock_max_mhz: the PL's global clock tree cannot run faster, DS925), got '"
          << mhz << "'";
-    throw LocatedInputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + text.str());
+    cfg.fail_key(key, text.str());
   }
   return mhz;
 }
@@ -48,10 +48,6 @@ constexpr auto kMaxLatencyCycles = static_cast<unsigned>(Config::kMaxLatencyCycl
 // enough that the model's queues are allocated without exhausting memory.
 constexpr unsigned kMaxQueueEntries = 65536;
 
-// "file:line: key 'a.b': message", like Config's own errors.
-[[noreturn]] void fail_key(const Config& cfg, std::string_view key, const std::string& message) {
-  throw LocatedInputError(cfg.origin(key).to_string() + ": key '" + std::string(key) + "': " + message);
-}
 
 std::string number(double v) {
   std::ostringstream s;
@@ -66,7 +62,7 @@ unsigned get_unsigned(const Config& cfg, std::string_view key, const config::Ran
 
 unsigned get_power_of_two(const Config& cfg, std::string_view key, const config::Range<unsigned>& range) {
   const unsigned v = cfg.get<unsigned>(key, range);
-  if (!std::has_single_bit(v)) fail_key(cfg, key, "expected a power of two, got '" + std::to_string(v) + "'");
+  if (!std::has_single_bit(v)) cfg.fail_key(key, "expected a power of two, got '" + std::to_string(v) + "'");
   return v;
 }
 
@@ -76,7 +72,7 @@ unsigned get_one_of(const Config& cfg, std::string_view key, std::initializer_li
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
     std::string list;
     for (unsigned a : allowed) list += (list.empty() ? "" : ", ") + std::to_string(a);
-    fail_key(cfg, key, "expected one of " + list + " (" + why + "), got '" + std::to_string(v) + "'");
+    cfg.fail_key(key, "expected one of " + list + " (" + why + "), got '" + std::to_string(v) + "'");
   }
   return v;
 }
@@ -85,7 +81,7 @@ unsigned get_one_of(const Config& cfg, std::string_view key, std::initializer_li
 void require_equal(const Config& cfg, std::string_view key, unsigned model_value, const std::string& model) {
   const unsigned v = cfg.get<unsigned>(key);
   if (v != model_value)
-    fail_key(cfg, key,
+    cfg.fail_key(key,
              "expected " + std::to_string(model_value) + " (" + model + "), got '" + std::to_string(v) + "'");
 }
 
@@ -104,9 +100,9 @@ address_range get_range(const Config& cfg, const std::string& name) {
   address_range r{get_address(cfg, base_key),
                   static_cast<std::uint64_t>(cfg.get_bytes(size_key, at_least<std::int64_t>(1)))};
   if (!std::has_single_bit(r.size_bytes))
-    fail_key(cfg, size_key, "expected a power of two, got '" + hex_text(r.size_bytes) + "'");
+    cfg.fail_key(size_key, "expected a power of two, got '" + hex_text(r.size_bytes) + "'");
   if (r.base_bytes % r.size_bytes != 0)
-    fail_key(cfg, base_key, "expected a multiple of the size " + hex_text(r.size_bytes) + ", got '" + hex_text(r.base_bytes) + "'");
+    cfg.fail_key(base_key, "expected a multiple of the size " + hex_text(r.size_bytes) + ", got '" + hex_text(r.base_bytes) + "'");
   return r;
 }
 
@@ -146,12 +142,12 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
                   {"twtr", p.twtr_l_cycles, p.twtr_s_cycles}};
   for (const auto& t : spacings)
     if (t.same_group < t.other_group)
-      fail_key(cfg, std::string("ddr4_controller.") + t.name + "_l_cycles",
+      cfg.fail_key(std::string("ddr4_controller.") + t.name + "_l_cycles",
                std::string("expected at least ") + t.name + "_s_cycles = " + std::to_string(t.other_group) +
                    " (JESD79-4: the same bank group is spaced at least as far as another), got '" + std::to_string(t.same_group) + "'");
   // JESD79-4: a bank's activate-to-activate time holds its row open (tRAS) and closed (tRP).
   if (ddr4_clocks_of(p, p.trc_ns) < ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles)
-    fail_key(cfg, "ddr4_controller.trc_ns",
+    cfg.fail_key("ddr4_controller.trc_ns",
              "expected at least tRAS + tRP = " + number(ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles) +
                  " clocks (JESD79-4) at tCK " + number(p.tck_ns) + " ns from " + cfg.origin("ddr4_controller.tck_ns").to_string() +
                  ", got '" + number(p.trc_ns) + "' (" + number(ddr4_clocks_of(p, p.trc_ns)) + " clocks)");
@@ -162,7 +158,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
   // An AXI burst never crosses 4 KB, and the controller keeps a request inside one DRAM row: so a
   // row (2^column_bits x bus width) must hold a 4 KB access.
   if ((std::uint64_t{p.bus_width_bytes} << p.column_bits) < axi::axi_boundary_bytes)
-    fail_key(cfg, "ddr4_controller.column_bits",
+    cfg.fail_key("ddr4_controller.column_bits",
              "expected a DRAM row (2^column_bits x bus_width_bytes) of at least the " + std::to_string(axi::axi_boundary_bytes) +
                  " bytes an AXI burst may span, got '" + std::to_string(p.column_bits) + "' (a row of " +
                  std::to_string(std::uint64_t{p.bus_width_bytes} << p.column_bits) + " bytes)");
@@ -187,7 +183,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
           p.tck_ns;
   const double trfc_programmed_ns = ddr4_clocks_of(p, p.trfc_ns) * p.tck_ns;
   if (p.refresh_enabled && p.trefi_ns - trfc_programmed_ns < longest_sequence_ns)
-    fail_key(cfg, "ddr4_controller.trefi_ns",
+    cfg.fail_key("ddr4_controller.trefi_ns",
              "expected at least " + number(trfc_programmed_ns + longest_sequence_ns) + " ns: tRFC (" + number(trfc_programmed_ns) +
                  " ns in whole clocks) and the gap between refreshes that the longest command sequence needs (" +
                  number(longest_sequence_ns) + " ns, a 4 KiB access, at tCK " + number(p.tck_ns) + " ns from " +
@@ -225,12 +221,12 @@ axi_interconnect_params axi_interconnect_params_from_config(const Config& cfg) {
   const char* xpi_key = "axi_interconnect.hp_xpi_ports";
   const auto xpi = cfg.get<std::vector<int>>(xpi_key);
   if (xpi.size() != hp_port_count)
-    fail_key(cfg, xpi_key,
+    cfg.fail_key(xpi_key,
              "expected " + std::to_string(hp_port_count) + " XPI indices (one per HP port), got " +
                  std::to_string(xpi.size()));
   for (unsigned i = 0; i < hp_port_count; ++i) {
     if (xpi[i] < 0 || xpi[i] >= static_cast<int>(xpi_port_count))
-      fail_key(cfg, xpi_key,
+      cfg.fail_key(xpi_key,
                "expected XPI indices in [0, " + std::to_string(xpi_port_count - 1) + "], got '" +
                    std::to_string(xpi[i]) + "' for HP" + std::to_string(i));
     p.xpi_of_hp[i] = static_cast<unsigned>(xpi[i]);
@@ -272,7 +268,7 @@ gic_params gic_params_from_config(const Config& cfg) {
   for (unsigned line = 0; same && line < gic_f2p_lines; ++line)
     same = ids[line] == static_cast<int>(gic::id_of_f2p(line));
   if (!same)
-    fail_key(cfg, ids_key, "expected the GIC model's IDs 121..128, 136..143 for IRQ_F2P[0..15] (model/platform/gic.h)");
+    cfg.fail_key(ids_key, "expected the GIC model's IDs 121..128, 136..143 for IRQ_F2P[0..15] (model/platform/gic.h)");
   enum class trigger { level };
   (void)cfg.get_enum<trigger>("gic.irq_trigger", {{"level", trigger::level}});  // the model is level-sensitive
   const double baremetal_ns = cfg.get_ns("gic.isr_entry_latency_baremetal_ns");
@@ -298,7 +294,7 @@ unsigned bram_read_latency(const Config& cfg) {
   const unsigned base = get_unsigned(cfg, "bram.read_latency_cycles", between(1u, 2u));
   const bool oreg = cfg.get<bool>("bram.output_register");
   if (base + (oreg ? 1u : 0u) > 2u)
-    fail_key(cfg, "bram.read_latency_cycles", "expected 1 with output_register: true (a read of at most 2 cycles), got '" +
+    cfg.fail_key("bram.read_latency_cycles", "expected 1 with output_register: true (a read of at most 2 cycles), got '" +
                                                   std::to_string(base) + "'");
   return base + (oreg ? 1u : 0u);
 }
@@ -345,7 +341,7 @@ axi_lite_params axi_lite_params_from_config(const Config& cfg) {
   auto offset = [&](const char* key) {
     const auto v = static_cast<std::uint64_t>(cfg.get_bytes(key));
     if (v % axi::axi_lite_width_bytes != 0)
-      fail_key(cfg, key, "expected a multiple of 4 (32-bit AXI-Lite registers), got '" + hex_text(v) + "'");
+      cfg.fail_key(key, "expected a multiple of 4 (32-bit AXI-Lite registers), got '" + hex_text(v) + "'");
     return v;
   };
   p.ctrl_offset_bytes = offset("axi_lite.ctrl_offset_bytes");
@@ -354,7 +350,7 @@ axi_lite_params axi_lite_params_from_config(const Config& cfg) {
   p.isr_offset_bytes = offset("axi_lite.isr_offset_bytes");
   p.args_offset_bytes = offset("axi_lite.args_offset_bytes");
   p.arg_stride_bytes = offset("axi_lite.arg_stride_bytes");
-  if (p.arg_stride_bytes == 0) fail_key(cfg, "axi_lite.arg_stride_bytes", "expected > 0, got '0x0'");
+  if (p.arg_stride_bytes == 0) cfg.fail_key("axi_lite.arg_stride_bytes", "expected > 0, got '0x0'");
   return p;
 }
 
@@ -373,13 +369,13 @@ address_map_params address_map_params_from_config(const Config& cfg) {
     const std::string base_key = std::string("address_map.") + slaves[i].name + "_base_bytes";
     if (r.base_bytes < m.hpm0_window.base_bytes ||
         r.base_bytes + r.size_bytes > m.hpm0_window.base_bytes + m.hpm0_window.size_bytes)
-      fail_key(cfg, base_key,
+      cfg.fail_key(base_key,
                "range " + hex_text(r.base_bytes) + " + " + hex_text(r.size_bytes) + " lies outside the M_AXI_HPM0_FPD window " +
                    hex_text(m.hpm0_window.base_bytes) + " + " + hex_text(m.hpm0_window.size_bytes));
     for (std::size_t j = 0; j < i; ++j) {
       const address_range& o = *slaves[j].range;
       if (r.base_bytes < o.base_bytes + o.size_bytes && o.base_bytes < r.base_bytes + r.size_bytes)
-        fail_key(cfg, base_key, std::string("range overlaps ") + slaves[j].name);
+        cfg.fail_key(base_key, std::string("range overlaps ") + slaves[j].name);
     }
   }
   return m;

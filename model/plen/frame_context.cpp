@@ -117,15 +117,15 @@ void apply_banking(BestMatchDesign& bm, const BankingChoice& c) {
     if (bm.buffer_slices_auto) bm.buffer_slices = c.buffer_slices;
 }
 
-// The design's `auto` choices for a census buffer of at least `wanted_slices` slices:
+// The design's `auto` choices for a census buffer of at least `reach` slices:
 //  * the census buffer's banks (`buffer_partition_*_factor: auto`, best_banking); with the
 //    validity LUT `auto` too, the LUT stays in BRAM unless moving it out buys a faster banking
 //    or is the only way to fit;
-//  * C0 = the smallest multiple of the bank factor that holds `wanted_slices` (`buffer_slices: auto`);
+//  * C0 = the smallest multiple of the bank factor that holds `reach` (`buffer_slices: auto`);
 //  * the validity LUT in BRAM only when every buffer then fits `bram18k_budget`
 //    (`validity_lut_in_bram: auto`; 0 = no budget, keep it).
 PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops, const LensLattice& lattice,
-                                     const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int wanted_slices,
+                                     const SearchPlan& plan, int w, int h, unsigned bram18k_budget, int reach,
                                      PixelCyclesCache& scheduled) {
     BestMatchDesign& bm = d.best_match;
     const bool row_major = d.scan == ScanOrder::row_major;
@@ -138,7 +138,6 @@ PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops,
         bm.buffer_partition_positions_factor_given = bm.buffer_partition_positions_factor;
         bm.buffer_partition_positions_factor = slice_length;
     }
-    const int reach = wanted_slices;
     // Unbanked (one bank, or registers) or with the codes off chip, an `auto` factor keeps its
     // default of 1: there is nothing to choose.
     const bool factors_auto = bm.buffer_partition_slices_factor_auto || bm.buffer_partition_positions_factor_auto;

@@ -190,9 +190,8 @@ void check_slave_windows(const config::Config& cfg, const plen_system& top) {
     const platform::address_map_params& map = top.platform.params().address_map;
     const auto require = [&](const char* slave, std::uint64_t size, std::uint64_t needed, const std::string& what) {
         if (size >= needed) return;
-        const std::string key = std::string("address_map.") + slave + "_size_bytes";
-        throw InputError((cfg.has(key) ? cfg.origin(key).to_string() + ": " : std::string()) + "key '" + key + "': " +
-                         platform::hex_text(size) + " bytes cannot hold the " + platform::hex_text(needed) + " bytes of " + what);
+        cfg.fail_key(std::string("address_map.") + slave + "_size_bytes",
+                     platform::hex_text(size) + " bytes cannot hold the " + platform::hex_text(needed) + " bytes of " + what);
     };
     require("axi_timer", map.axi_timer.size_bytes, platform::axi_timer_reg::map_end, "the AXI Timer's registers (PG079)");
     require("plen_control", map.plen_control.size_bytes, plen::plen_reg::map_end,
@@ -216,10 +215,9 @@ void check_register_map(const config::Config& cfg, const platform::axi_lite_para
                    {"axi_lite.arg_stride_bytes", lite.arg_stride_bytes, reg::arg_stride}};
     for (const auto& o : offsets)
         if (o.given != o.implemented)
-            throw InputError((cfg.has(o.key) ? cfg.origin(o.key).to_string() + ": " : std::string()) + "key '" + o.key +
-                             "': expected " + platform::hex_text(o.implemented) +
-                             " (the HLS register map the Plen-Module's control model implements, model/plen/plen_control.h), got '" +
-                             platform::hex_text(o.given) + "'");
+            cfg.fail_key(o.key, "expected " + platform::hex_text(o.implemented) +
+                                    " (the HLS register map the Plen-Module's control model implements, model/plen/plen_control.h), got '" +
+                                    platform::hex_text(o.given) + "'");
 }
 
 // Held by pointer, so that the modules may keep references to the design and the latencies.
