@@ -46,7 +46,7 @@ bool auto_or(const Config& c, const std::string& key, const std::string& what, R
     } catch (const InputError& e) {
         // A number with a leading zero keeps the reader's own reason (YAML would read it as octal).
         if (std::string_view(e.what()).find("octal") != std::string_view::npos) throw;
-        throw LocatedInputError(c.origin(key).to_string() + ": key '" + key + "': expected " + what + " or 'auto', got " + given);
+        c.fail_key(key, "expected " + what + " or 'auto', got " + given);
     }
     return false;
 }
@@ -61,8 +61,7 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
     // The frame-wide loops stream one pixel (lens) per iteration through their stage; an unroll
     // factor there would be read and have no effect, so it is refused rather than ignored.
     if (unrolling == Unrolling::not_modelled && d.unroll_factor != 1)
-        throw LocatedInputError(c.origin(section + ".unroll_factor").to_string() + ": key '" + section +
-                                ".unroll_factor': only the best-match loops (target_loop, candidate_loop) are unrolled in "
+        c.fail_key(section + ".unroll_factor", "only the best-match loops (target_loop, candidate_loop) are unrolled in "
                                 "this model; this loop streams one element per iteration (set its target_ii instead), got '" +
                                 std::to_string(d.unroll_factor) + "'");
     return d;
@@ -206,8 +205,7 @@ PlenDesign plen_design_from_config(const Config& c) {
     // A rolled target loop would skip a predicated-off target in a cycle or two, which the model
     // does not schedule; only the static schedule of a pipelined loop charges it an II.
     if (d.best_match.early_termination == EarlyTermination::predicated && !d.best_match.target_loop.pipelined)
-        throw LocatedInputError(c.origin(bm + ".early_termination").to_string() + ": key '" + bm +
-                                ".early_termination': 'predicated' needs a pipelined target loop (" + bm +
+        c.fail_key(bm + ".early_termination", "'predicated' needs a pipelined target loop (" + bm +
                                 ".target_loop.pipelined: true)");
     d.best_match.buffer_slices_auto = auto_or(c, bm + ".buffer_slices", "an integer from 1 to 65536", [&] {
         d.best_match.buffer_slices = c.get_or<int>(bm + ".buffer_slices", d.best_match.buffer_slices, between(1, 65536));
@@ -234,11 +232,10 @@ PlenDesign plen_design_from_config(const Config& c) {
         const config::Origin slices_at = c.origin(slices_key), factor_at = c.origin(factor_key);
         // Named at the value the user changed: C0 given on the command line over a factor from a file.
         if (slices_at.file == config::kCommandLineOrigin && factor_at.file != config::kCommandLineOrigin)
-            throw LocatedInputError(slices_at.to_string() + ": key '" + slices_key + "': " + std::to_string(d.best_match.buffer_slices) +
+            c.fail_key(slices_key, std::to_string(d.best_match.buffer_slices) +
                              " is not a multiple of buffer_partition_slices_factor = " +
                              std::to_string(d.best_match.buffer_partition_slices_factor) + " (" + factor_at.to_string() + ")");
-        throw LocatedInputError(factor_at.to_string() + ": key '" + factor_key + "': " +
-                         std::to_string(d.best_match.buffer_partition_slices_factor) + " does not divide buffer_slices = " +
+        c.fail_key(factor_key, std::to_string(d.best_match.buffer_partition_slices_factor) + " does not divide buffer_slices = " +
                          std::to_string(d.best_match.buffer_slices));
     }
     d.best_match.validity_lut_auto = auto_or(c, bm + ".validity_lut_in_bram", "true, false", [&] {
@@ -252,16 +249,13 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.memory.output_hp_port = c.get_or<int>(mem + ".output_hp_port", d.memory.output_hp_port, between(0, 3));
     for (int p : d.memory.image_hp_ports)
         if (p < 0 || p > 3)
-            throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
-                             ".image_hp_ports': HP ports are 0..3, got " + std::to_string(p));
+            c.fail_key(mem + ".image_hp_ports", "HP ports are 0..3, got " + std::to_string(p));
     for (std::size_t i = 0; i < d.memory.image_hp_ports.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (d.memory.image_hp_ports[i] == d.memory.image_hp_ports[j])   // one port listed twice is still one port
-                throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
-                                        ".image_hp_ports': HP" + std::to_string(d.memory.image_hp_ports[i]) + " is listed twice");
+                c.fail_key(mem + ".image_hp_ports", "HP" + std::to_string(d.memory.image_hp_ports[i]) + " is listed twice");
     if (d.memory.image_hp_ports.empty())
-        throw LocatedInputError(c.origin(mem + ".image_hp_ports").to_string() + ": key '" + mem +
-                         ".image_hp_ports': at least one port is needed");
+        c.fail_key(mem + ".image_hp_ports", "at least one port is needed");
     d.memory.image_layout = c.get_enum_or<ImageLayout>(mem + ".image_layout", d.memory.image_layout,
                                                        {{"row_major", ImageLayout::row_major},
                                                         {"column_blocks", ImageLayout::column_blocks}});
@@ -274,8 +268,7 @@ PlenDesign plen_design_from_config(const Config& c) {
         d.memory.data_width_bytes = width;
         const int port_width = c.get<int>("hp_port.data_width_bytes");
         if (width < 4 || width > 16 || (width & (width - 1)) != 0)
-            throw LocatedInputError(c.origin(mem + ".data_width_bytes").to_string() + ": key '" + mem +
-                                    ".data_width_bytes': expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '" +
+            c.fail_key(mem + ".data_width_bytes", "expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '" +
                                     std::to_string(given) + "'");
         // A port width that is none of 4, 8, 16 is the platform's error (hp_port), not this key's.
         const bool port_width_valid = port_width == 4 || port_width == 8 || port_width == 16;
