@@ -115,18 +115,23 @@ std::string yaml_syntax_hint(const std::string& text, int line) {
                                                    : std::string();
 }
 
-YAML::Node load_yaml_text(const std::string& text, const std::string& file, const std::string& what) {
+YAML::Node load_yaml_document(const std::string& text, const std::string& file, const std::string& what) {
     reject_non_yaml_text(text, file);
     std::vector<YAML::Node> docs;
     try {
-        docs = YAML::LoadAll(text);
+        docs = YAML::LoadAll(text);   // yaml-cpp's Load would keep the first document and drop the rest
     } catch (const YAML::Exception& e) {
-        throw InputError(located(file, e.mark.line + 1, "malformed YAML: " + e.msg + yaml_syntax_hint(text, e.mark.line + 1)));
+        throw InputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg + yaml_syntax_hint(text, e.mark.line + 1)));
     }
     if (docs.size() > 1)
         throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
     const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
     reject_alias_cycles(root, file);
+    return root;
+}
+
+YAML::Node load_yaml_text(const std::string& text, const std::string& file, const std::string& what) {
+    const YAML::Node root = load_yaml_document(text, file, what);
     reject_duplicate_keys(root, file);
     return root;
 }

@@ -127,6 +127,15 @@ std::filesystem::path identity(const std::filesystem::path& file) {
 
 Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::filesystem::path>& chain);
 
+// A config file's one document (the checks every YAML input shares), its errors located.
+YAML::Node load_document(const std::string& text, const std::string& file) {
+    try {
+        return load_yaml_document(text, file, "config file");
+    } catch (const InputError& e) {
+        throw LocatedInputError(e.what());
+    }
+}
+
 Node load_file(const std::filesystem::path& path, const Origin& included_from,
                std::vector<std::filesystem::path>& chain) {
     const std::string file = path.lexically_normal().string();
@@ -154,22 +163,7 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     }
     std::stringstream text;
     text << in.rdbuf();
-    try {
-        reject_non_yaml_text(text.str(), file);
-    } catch (const InputError& e) {
-        throw LocatedInputError(e.what());
-    }
-    YAML::Node doc;
-    try {
-        const std::vector<YAML::Node> docs = YAML::LoadAll(text.str());
-        // yaml-cpp's Load would keep the first document and drop the rest without a word.
-        if (docs.size() > 1)
-            throw LocatedInputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a config file holds one"));
-        if (!docs.empty()) doc = docs.front();
-    } catch (const YAML::Exception& e) {
-        throw LocatedInputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg + yaml_syntax_hint(text.str(), e.mark.line + 1)));
-    }
-    reject_alias_cycles(doc, file);
+    const YAML::Node doc = load_document(text.str(), file);
     chain.push_back(id);
     Node tree = load_tree(doc, file, chain);
     chain.pop_back();
@@ -399,13 +393,7 @@ Config Config::load(const std::filesystem::path& file) {
 
 Config Config::parse(const std::string& yaml_text, const std::string& file_name) {
     Config config;
-    YAML::Node doc;
-    try {
-        doc = YAML::Load(yaml_text);
-    } catch (const YAML::Exception& e) {
-        throw LocatedInputError(located(file_name, e.mark.line + 1, "YAML syntax error: " + e.msg));
-    }
-    reject_alias_cycles(doc, file_name);
+    const YAML::Node doc = load_document(yaml_text, file_name);
     std::vector<std::filesystem::path> chain{identity(file_name)};
     *config.root_ = load_tree(doc, file_name, chain);
     config.root_file_ = file_name;

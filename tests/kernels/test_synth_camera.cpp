@@ -489,7 +489,7 @@ TEST_CASE("YAML scene errors name the file, the line and the key", "[synth]") {
         {head + "surfaces:\n  - virtual_depth: 2\n    bounds: {kind: disc, centre_px: [1, 2]}\n",
          ":7: key 'surfaces[0].bounds.radius_px': missing"},
         {"width_px: 64\nheight_px: 48\nsurfaces:\n  - virtual_depth: 2\n", ":1: give exactly one of the keys"},
-        {head + "surfaces: [\n", "malformed YAML"},
+        {head + "surfaces: [\n", "YAML syntax error"},
     };
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const std::string path = dir.file("bad" + std::to_string(i) + ".yaml", cases[i].text);

@@ -374,6 +374,13 @@ TEST_CASE("config: a second YAML document in a file is an error naming its line"
           file.string() + ":4: a second YAML document ('---'): a config file holds one");
 }
 
+TEST_CASE("config: text parsed in memory is checked as a file is (a second document, a byte that is not UTF-8)", "[config]") {
+    // Config::parse once used yaml-cpp's Load, which keeps the first document and drops the rest.
+    CHECK(error_of([] { (void)Config::parse("a:\n  v: 1\n---\na:\n  v: 2\n", "t.yaml"); }) ==
+          "t.yaml:4: a second YAML document ('---'): a config file holds one");
+    CHECK(error_of([] { (void)Config::parse("a:\n  v: \xFF\n", "t.yaml"); }) == "t.yaml:2: byte 0xFF is not UTF-8 (YAML text is UTF-8)");
+}
+
 TEST_CASE("config: an integer with a leading zero inside a list is refused, not read as octal", "[config]") {
     // hp_xpi_ports: [010, 4] would be read as [8, 4].
     const Config cfg = Config::parse("a:\n  ports: [010, 4]\n", "z.yaml");
