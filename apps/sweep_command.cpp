@@ -610,7 +610,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             if (r.child.poll()) {
                 finish(r);
             } else if (r.child.elapsed_s() > timeout_s) {
+                const pid_t pid = r.child.pid();
                 r.child.kill();
+                sweep::remove_partial_outputs(pid, {r.p.dir, functional_cache});
                 char msg[96];
                 std::snprintf(msg, sizeof msg, "timed out after %g s (killed)", timeout_s);
                 record(r.p, "timeout", msg, r.child.elapsed_s());

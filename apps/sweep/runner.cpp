@@ -123,6 +123,23 @@ double Child::elapsed_s() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+std::size_t remove_partial_outputs(pid_t pid, const std::vector<std::string>& dirs) {
+    const std::string marker = ".partial." + std::to_string(pid);
+    std::size_t removed = 0;
+    for (const std::string& dir : dirs) {
+        std::error_code ec;
+        for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+            const std::string name = entry.path().filename().string();
+            const std::size_t at = name.find(marker);
+            // `<name>.partial.<pid>` or, for a VCD SystemC names itself, `<name>.partial.<pid>.vcd`.
+            if (at == std::string::npos || !(at + marker.size() == name.size() || name[at + marker.size()] == '.')) continue;
+            std::error_code rm;
+            if (std::filesystem::remove(entry.path(), rm)) ++removed;
+        }
+    }
+    return removed;
+}
+
 std::string last_line(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line, last;

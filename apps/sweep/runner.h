@@ -33,6 +33,8 @@ public:
     bool poll();
     // SIGKILL and reap.
     void kill();
+    // The child's process id while it runs, -1 once reaped.
+    pid_t pid() const { return pid_; }
     double elapsed_s() const;
     // After poll() returned true: exit status, or 128 + signal.
     int status() const { return status_; }
@@ -44,6 +46,11 @@ private:
     bool signalled_ = false;
     std::chrono::steady_clock::time_point start_;
 };
+
+// Removes the files a killed child left half-written in `dirs` (not their subdirectories): its
+// outputs are staged as `<name>.partial.<pid>` (kernels/image_io.h), and SIGKILL gives it no
+// chance to remove them. Returns how many were removed.
+std::size_t remove_partial_outputs(pid_t pid, const std::vector<std::string>& dirs);
 
 // The last non-empty line of a file (trimmed), "" when there is none.
 std::string last_line(const std::string& path);
