@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -90,25 +91,39 @@ void check_keys(const std::string& file, const YAML::Node& map, const std::strin
     }
 }
 
+// |to - from|, exactly: it always fits 64 unsigned bits.
+unsigned long long integer_distance(long long from, long long to) {
+    const auto u = [](long long x) { return static_cast<unsigned long long>(x); };
+    return to >= from ? u(to) - u(from) : u(from) - u(to);
+}
+
 std::vector<std::string> axis_values(const std::string& file, const std::string& key, const YAML::Node& v) {
     const std::string what = "axis '" + key + "'";
     if (v.IsSequence()) {
         std::vector<std::string> out;
         // Two spellings of one number (16 and 0x10, 1000 and 1e3) would be two points of one design:
         // their ids differ, so the check for a value listed twice cannot see them.
-        std::vector<std::pair<double, std::string>> numbers;
+        // Two whole numbers are compared as such: a double would make 2^53 and 2^53 + 1 one number.
+        struct Number {
+            std::optional<long long> integer;
+            double value;
+            std::string text;
+        };
+        std::vector<Number> numbers;
         for (const YAML::Node& e : v) {
             out.push_back(value_text(e));
             if (!e.IsScalar() || e.Tag() == "!") continue;   // a quoted scalar is text
             long long integer = 0;
             double number = 0;
-            const bool is_number = YAML::convert<long long>::decode(e, integer) ? (number = static_cast<double>(integer), true)
-                                                                                 : YAML::convert<double>::decode(e, number);
+            const bool is_integer = YAML::convert<long long>::decode(e, integer);
+            const bool is_number = is_integer ? (number = static_cast<double>(integer), true) : YAML::convert<double>::decode(e, number);
             if (!is_number || !std::isfinite(number)) continue;
-            for (const auto& [seen, text] : numbers)
-                if (seen == number && text != e.Scalar())
-                    fail(file, e, what + ": '" + text + "' and '" + e.Scalar() + "' are one number (the same point twice)");
-            numbers.emplace_back(number, e.Scalar());
+            for (const Number& seen : numbers) {
+                const bool same = seen.integer && is_integer ? *seen.integer == integer : seen.value == number;
+                if (same && seen.text != e.Scalar())
+                    fail(file, e, what + ": '" + seen.text + "' and '" + e.Scalar() + "' are one number (the same point twice)");
+            }
+            numbers.push_back({is_integer ? std::optional<long long>(integer) : std::nullopt, number, e.Scalar()});
         }
         if (out.empty()) fail(file, v, what + ": empty list of values");
         return out;
@@ -122,6 +137,11 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
     const double to = expect_number(file, v["to"], what + " to");
     const bool log = v["log"] ? expect_bool(file, v["log"], what + " log") : false;
     const bool int_ends = is_integer_text(v["from"]) && is_integer_text(v["to"]);
+    // Whole-number ends read as such (beyond 2^53 a double would round them); nothing when they
+    // do not fit a long long, whose ranges then run in doubles.
+    long long from_i = 0, to_i = 0;
+    const bool exact_ends = int_ends && YAML::convert<long long>::decode(v["from"], from_i) &&
+                            YAML::convert<long long>::decode(v["to"], to_i);
     if (log) {
         if (!v["points"]) fail(file, v, what + ": a log range needs 'points'");
         if (v["step"]) fail(file, v["step"], what + ": a log range takes 'points', not 'step'");
@@ -135,6 +155,8 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
         const double p = expect_number(file, v["points"], what + " points");
         if (p < 2 || p != std::floor(p) || p > 100000) fail(file, v["points"], what + ": points must be an integer from 2 to 100000");
         const int n = static_cast<int>(p);
+        const unsigned long long distance = integer_distance(from_i, to_i), intervals = static_cast<unsigned long long>(n - 1);
+        if (exact_ends && distance % intervals == 0) return integer_range(from_i, to_i, distance / intervals);
         const double step = (to - from) / (n - 1);
         return linear_range(from, to, step, int_ends && step == std::floor(step));
     }
@@ -144,6 +166,9 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
                                                                         " does not lead from " + format_number(from) +
                                                                         " to " + format_number(to));
     if ((to - from) / step > 1e6) fail(file, v["step"], what + ": more than 10^6 values");
+    long long step_i = 0;
+    if (exact_ends && is_integer_text(v["step"]) && YAML::convert<long long>::decode(v["step"], step_i))
+        return integer_range(from_i, to_i, step_i > 0 ? static_cast<unsigned long long>(step_i) : 0ULL - static_cast<unsigned long long>(step_i));
     return linear_range(from, to, step, int_ends && is_integer_text(v["step"]));
 }
 
@@ -162,11 +187,25 @@ std::string format_number(double v) {
 
 std::vector<std::string> linear_range(double from, double to, double step, bool integers) {
     std::vector<std::string> out;
+    if (step == 0 || from == to)   // (to - from) / step would be NaN: no value at all
+        return {integers ? std::to_string(static_cast<long long>(std::llround(from))) : format_number(from)};
     const double n = std::floor((to - from) / step + 1e-9);
     for (long long i = 0; i <= static_cast<long long>(n); ++i) {
         const double v = from + static_cast<double>(i) * step;
         out.push_back(integers ? std::to_string(static_cast<long long>(std::llround(v))) : format_number(v));
     }
+    return out;
+}
+
+std::vector<std::string> integer_range(long long from, long long to, unsigned long long step_size) {
+    if (from == to || step_size == 0) return {std::to_string(from)};
+    // In unsigned 64-bit arithmetic, which wraps: every value lies between from and to, so each
+    // one is exact once cast back.
+    const auto u = [](long long x) { return static_cast<unsigned long long>(x); };
+    const unsigned long long count = integer_distance(from, to) / step_size;
+    std::vector<std::string> out;
+    for (unsigned long long i = 0; i <= count; ++i)
+        out.push_back(std::to_string(static_cast<long long>(to > from ? u(from) + i * step_size : u(from) - i * step_size)));
     return out;
 }
 

@@ -76,7 +76,11 @@ std::string locate_key_error(const SweepSpec& spec, const std::string& error);
 
 // Values of a range {from, to, step} (inclusive of `to` within rounding); integers stay integers
 // when from, to and step are all integers.
+// A step of 0 (from == to) gives the one value.
 std::vector<std::string> linear_range(double from, double to, double step, bool integers);
+// The same in whole numbers, exactly (a double holds integers only up to 2^53): from `from`
+// towards `to` in steps of `step_size`; one value when they are equal.
+std::vector<std::string> integer_range(long long from, long long to, unsigned long long step_size);
 // `points` geometrically spaced values from `from` to `to` (both > 0); rounded and deduplicated
 // when `integers`.
 std::vector<std::string> log_range(double from, double to, int points, bool integers);

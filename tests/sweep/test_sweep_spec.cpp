@@ -59,6 +59,34 @@ TEST_CASE("sweep: linear ranges include the end, integers stay integers", "[swee
     CHECK(s.axes[3].values == std::vector<std::string>{"0", "0.5", "1"});
 }
 
+TEST_CASE("sweep: a linear range whose ends are equal is its one value, as a log range's is", "[sweep]") {
+    // {from: 1, to: 1, points: 3} once gave no value (a step of 0: (to - from) / step is NaN) and a
+    // sweep of 0 points that exited 0.
+    const SweepSpec s = parse_sweep_text(
+        "base: d.yaml\naxes:\n  a: {from: 1, to: 1, points: 3}\n  b: {from: 0.5, to: 0.5, points: 4}\n"
+        "  c: {from: 7, to: 7, step: 2}\n  d: {from: 5, to: 5, points: 3, log: true}\n",
+        "s.yaml");
+    CHECK(s.axes[0].values == std::vector<std::string>{"1"});
+    CHECK(s.axes[1].values == std::vector<std::string>{"0.5"});
+    CHECK(s.axes[2].values == std::vector<std::string>{"7"});
+    CHECK(s.axes[3].values == std::vector<std::string>{"5"});
+}
+
+TEST_CASE("sweep: whole-number ranges and lists stay exact beyond 2^53", "[sweep]") {
+    // Through a double, 2^63 - 1 became -2^63 and 2^53 + 1 the same number as 2^53.
+    const SweepSpec s = parse_sweep_text(
+        "base: d.yaml\naxes:\n  a: {from: 9223372036854775806, to: 9223372036854775807, step: 1}\n"
+        "  b: {from: 1, to: 9223372036854775807, step: 4611686018427387904}\n"
+        "  c: {from: 9007199254740993, to: 9007199254740995, points: 3}\n"
+        "  d: [9007199254740993, 9007199254740992]\n  e: {from: -9223372036854775808, to: 9223372036854775807, points: 2}\n",
+        "s.yaml");
+    CHECK(s.axes[0].values == std::vector<std::string>{"9223372036854775806", "9223372036854775807"});
+    CHECK(s.axes[1].values == std::vector<std::string>{"1", "4611686018427387905"});
+    CHECK(s.axes[2].values == std::vector<std::string>{"9007199254740993", "9007199254740994", "9007199254740995"});
+    CHECK(s.axes[3].values == std::vector<std::string>{"9007199254740993", "9007199254740992"});
+    CHECK(s.axes[4].values == std::vector<std::string>{"-9223372036854775808", "9223372036854775807"});
+}
+
 TEST_CASE("sweep: log ranges are geometric, integer ends round and dedupe", "[sweep]") {
     const SweepSpec s = parse_sweep_text(
         "base: d.yaml\naxes:\n  a: {from: 1, to: 256, points: 9, log: true}\n"
