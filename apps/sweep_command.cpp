@@ -117,7 +117,7 @@ void check_same_configurations(const std::string& dir, const std::vector<Row>& r
             if (const std::optional<std::size_t> now = points.index_of(id))
                 throw InputError(located(jsonl, 0, "holds point_id '" + id + "' as point " + std::to_string(index) +
                                                        ", which is point " + std::to_string(*now) +
-                                                       " of this sweep (an axis value was added or removed?); use another "
+                                                       " of this sweep (an axis value was added or removed, or the axes reordered?); use another "
                                                        "--out, or delete the directory to run the sweep again"));
             throw InputError(located(jsonl, 0,
                                      "holds a row (point_id '" + id + "') that is not a point of this sweep; use another "

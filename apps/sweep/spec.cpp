@@ -91,6 +91,18 @@ void check_keys(const std::string& file, const YAML::Node& map, const std::strin
     }
 }
 
+// When one key is a section holding the other (plen_module.memory and
+// plen_module.memory.max_outstanding), both set one value: points would repeat one design, or one
+// would silently override the other. Says so in a phrase naming `key` first.
+std::optional<std::string> keys_overlap(const std::string& key, const std::string& other) {
+    const auto within = [](const std::string& inner, const std::string& section) {
+        return inner.size() > section.size() && inner.compare(0, section.size(), section) == 0 && inner[section.size()] == '.';
+    };
+    if (within(key, other)) return "'" + key + "' lies inside axis '" + other + "', which sets its whole section";
+    if (within(other, key)) return "'" + key + "' is the section of axis '" + other + "', which sets a key inside it";
+    return std::nullopt;
+}
+
 // |to - from|, exactly: it always fits 64 unsigned bits.
 unsigned long long integer_distance(long long from, long long to) {
     const auto u = [](long long x) { return static_cast<unsigned long long>(x); };
@@ -388,6 +400,8 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         a.key = config_key(file, it->first, "axis key");
         a.line = line_of(it->first);
         if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
+        for (const Axis& other : s.axes)
+            if (const std::optional<std::string> why = keys_overlap(a.key, other.key)) fail(file, it->first, "axis " + *why);
         a.values = axis_values(file, a.key, it->second);
         s.key_lines[a.key] = a.line;
         s.axes.push_back(std::move(a));
@@ -417,6 +431,8 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         for (auto it = set.begin(); it != set.end(); ++it) {
             const std::string k = config_key(file, it->first, "set key");
             if (seen.count(k)) fail(file, it->first, "key '" + k + "' is both in 'set' and an axis");
+            for (const Axis& axis : s.axes)
+                if (const std::optional<std::string> why = keys_overlap(k, axis.key)) fail(file, it->first, "'set' key " + *why);
             s.fixed.emplace_back(k, value_text(it->second));
             s.key_lines[k] = line_of(it->first);
         }

@@ -551,7 +551,7 @@ TEST_CASE("sweep cli: a point at another index since an axis value was added is 
     const std::string id_of_8 = jsonl_rows(d / "out/results.jsonl")[0]["point_id"].get<std::string>();
     // 8 was point 0; with 4 in front of it, it is point 1
     write_file(s, read_file(s).replace(read_file(s).find("[8, 16]"), 7, "[4, 8, 16]"));
-    check_resume_refused(d, s, d / "out", "holds point_id '" + id_of_8 + "' as point 0, which is point 1 of this sweep (an axis value was added or removed?)");
+    check_resume_refused(d, s, d / "out", "holds point_id '" + id_of_8 + "' as point 0, which is point 1 of this sweep (an axis value was added or removed, or the axes reordered?)");
 }
 
 TEST_CASE("sweep cli: a point over --timeout-s is killed and recorded as timeout", "[sweep]") {

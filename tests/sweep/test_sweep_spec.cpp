@@ -153,6 +153,19 @@ TEST_CASE("sweep: an axis or set key that is empty or holds '=' is an error with
           "s.yaml:3: set key 'a..b': expected a config key such as plen_module.memory.max_burst_beats");
 }
 
+TEST_CASE("sweep: an axis or set key inside another axis's section is an error naming both", "[sweep]") {
+    // Axes plen_module.memory (a section) and plen_module.memory.max_outstanding once ran 4 points
+    // of which two pairs were one design (the same config_hash).
+    CHECK(error_of("base: d.yaml\naxes:\n  m: [{o: 1}, {o: 2}]\n  m.o: [1, 2]\n") ==
+          "s.yaml:4: axis 'm.o' lies inside axis 'm', which sets its whole section");
+    CHECK(error_of("base: d.yaml\naxes:\n  m.o: [1, 2]\n  m: [{o: 1}]\n") ==
+          "s.yaml:4: axis 'm' is the section of axis 'm.o', which sets a key inside it");
+    CHECK(error_of("base: d.yaml\nset:\n  m: {o: 4}\naxes:\n  m.o: [1, 2]\n") ==
+          "s.yaml:3: 'set' key 'm' is the section of axis 'm.o', which sets a key inside it");
+    // A common prefix that is no section is no overlap.
+    CHECK(error_of("base: d.yaml\naxes:\n  m.o: [1]\n  m.out: [2]\n") == "");
+}
+
 TEST_CASE("sweep: an unknown key is an error with file and line", "[sweep]") {
     const std::string e = error_of("base: d.yaml\naxes:\n  a: [1]\nconstraint: []\n");
     CHECK(e.rfind("s.yaml:4: unknown key 'constraint'", 0) == 0);
