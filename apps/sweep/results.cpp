@@ -141,6 +141,12 @@ std::string row_defect(const Row& r) {
     if (!r.contains("point_id") || !r["point_id"].is_string()) return "point_id is not a string";
     if (!r.contains("point_index") || !r["point_index"].is_number_unsigned()) return "point_index is not an integer >= 0";
     if (r.contains("status") && !r["status"].is_string()) return "status is not a string";
+    // Another word would be taken as done on resume and carried into the results unjudged.
+    if (r.contains("status")) {
+        const std::string status = r["status"].get<std::string>();
+        if (status != "ok" && status != "rejected" && status != "failed" && status != "timeout")
+            return "status '" + status + "' is none of ok, rejected, failed, timeout";
+    }
     return {};
 }
 

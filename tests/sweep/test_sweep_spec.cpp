@@ -12,6 +12,7 @@
 #include "apps/sweep/results.h"
 #include "apps/sweep/points.h"
 #include "apps/sweep/spec.h"
+#include "tests/support/temp_dir.h"
 #include "kernels/errors.h"
 
 using namespace plensim;
@@ -329,6 +330,16 @@ TEST_CASE("sweep: a results line whose point_index is not an integer is not a ro
         CHECK(std::string(e.what()) == path + ":2: not a result row (point_index is not an integer >= 0)");
     }
     std::filesystem::remove(path);
+}
+
+TEST_CASE("sweep: a results line whose status is no status a sweep records is not a row", "[sweep]") {
+    // A hand-edited "weird" was taken as a point done and carried into results.csv.
+    const test::TempDir d("status_word", "plensim_sweep_");
+    const std::string path = (d.path / "results.jsonl").string();
+    std::ofstream(path, std::ios::binary) << "{\"point_index\":0,\"point_id\":\"a\",\"status\":\"timeout\"}\n"
+                                             "{\"point_index\":1,\"point_id\":\"b\",\"status\":\"weird\"}\n";
+    CHECK_THROWS_MATCHES(read_jsonl(path), InputError,
+                         Catch::Matchers::Message(path + ":2: not a result row (status 'weird' is none of ok, rejected, failed, timeout)"));
 }
 
 TEST_CASE("sweep: of two rows of one point the one that ran is kept over a failure", "[sweep]") {
