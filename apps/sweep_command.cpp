@@ -326,10 +326,19 @@ struct Running {
 int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const sweep::SweepSpec spec = sweep::parse_sweep_file(o.sweep_file);
     const fs::path sweep_dir = fs::absolute(fs::path(o.sweep_file)).parent_path();
-    std::string image = o.image.empty() ? absolute_from(sweep_dir, spec.image) : absolute_cwd(o.image);
-    std::string calib = o.calib.empty() ? absolute_from(sweep_dir, spec.calib) : absolute_cwd(o.calib);
-    std::string truth = o.truth.empty() ? absolute_from(sweep_dir, spec.truth) : absolute_cwd(o.truth);
-    const std::string bayer = to_string(bayer_pattern_from(o.bayer.empty() ? (spec.bayer.empty() ? "none" : spec.bayer) : o.bayer));
+    // A frame given on the command line replaces the sweep file's whole input: the file's
+    // calibration, truth, Bayer pattern and sample bits describe the file's own image.
+    if (!o.image.empty() && o.calib.empty())
+        throw InputError(located(o.image, 0, "--image needs --calib (the RayCalibData XML of this image; the sweep file's input "
+                                             "belongs to its own image)"));
+    if (o.image.empty() && !o.calib.empty())
+        throw InputError(located(o.calib, 0, "--calib needs --image (the raw image it calibrates)"));
+    const bool frame_from_command_line = !o.image.empty();
+    std::string image = frame_from_command_line ? absolute_cwd(o.image) : absolute_from(sweep_dir, spec.image);
+    std::string calib = frame_from_command_line ? absolute_cwd(o.calib) : absolute_from(sweep_dir, spec.calib);
+    std::string truth = !o.truth.empty() ? absolute_cwd(o.truth) : frame_from_command_line ? "" : absolute_from(sweep_dir, spec.truth);
+    const std::string file_bayer = frame_from_command_line || spec.bayer.empty() ? "none" : spec.bayer;
+    const std::string bayer = to_string(bayer_pattern_from(o.bayer.empty() ? file_bayer : o.bayer));
     if (bayer != "none" && image.empty()) throw InputError("--bayer " + bayer + " needs an image (input.image or --image)");
     const double timeout_s = cmd->count("--timeout-s") ? o.timeout_s : spec.timeout_s.value_or(o.timeout_s);
     if (!(timeout_s > 0)) throw InputError("--timeout-s: expected a number > 0");
@@ -368,7 +377,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     auto base_cfg_of = [&](const sweep::Point& p) -> const config::Config& { return base_cfgs.at(base_of(p)); };
     const std::vector<std::string> columns = columns_of(spec);
     // The frame every point runs on: a missing or bad file stops the sweep here, not in every point.
-    const int sample_bits = o.sample_bits ? o.sample_bits : spec.sample_bits;
+    const int sample_bits = o.sample_bits ? o.sample_bits : frame_from_command_line ? 0 : spec.sample_bits;
     const FrameInputOptions frame_options{image, calib, truth, "", bayer, sample_bits,
                                           {"input.image or --image", "input.calib or --calib", "input.sample_bits or --sample-bits"}};
     const FrameInput frame = load_frame_input(frame_options);
@@ -782,8 +791,8 @@ void register_sweep_command(CLI::App& app, int& status) {
         ->check(integer_in(0, 4096));
     cmd->add_option("--timeout-s", o->timeout_s, "kill a point after this many seconds (default 600, or timeout_s)");
     cmd->add_option("--shard", o->shard, "run only points with index % N == K, as K/N (docs/cluster.md)");
-    cmd->add_option("--image", o->image, "raw image for every point (overrides the sweep file's input.image)");
-    cmd->add_option("--calib", o->calib, "calibration XML for every point (overrides input.calib)");
+    cmd->add_option("--image", o->image, "raw image for every point, with --calib (replaces the sweep file's whole input:)");
+    cmd->add_option("--calib", o->calib, "calibration XML of --image");
     cmd->add_option("--truth", o->truth, "ground-truth PFM for every point (overrides input.truth)");
     cmd->add_option("--bayer", o->bayer, "Bayer pattern of the image for every point (overrides input.bayer; plensim run --bayer)");
     cmd->add_option("--sample-bits", o->sample_bits,

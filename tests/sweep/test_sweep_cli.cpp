@@ -782,7 +782,7 @@ TEST_CASE("sweep cli: a missing input image stops the sweep before any point run
     TempDir d("noimage");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --image " +
-                                           quoted(d / "nothere.png"));
+                                           quoted(d / "nothere.png") + " --calib " + quoted(d / "small/calibration.xml"));
     CHECK(r.status == 2);
     CHECK(r.err.find("nothere.png") != std::string::npos);
     CHECK_FALSE(fs::exists(d / "out"));
@@ -820,6 +820,32 @@ TEST_CASE("sweep cli: --set is refused with where an override of every point goe
     CHECK(r.status == 2);
     CHECK(r.err == "plensim: error: sweep: --set plen_module.memory.max_burst_beats=8: a sweep takes its overrides from the sweep "
                    "file: put it under `set:` (every point) or make it an axis\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: --image and --calib replace the sweep file's whole input, its truth included", "[sweep]") {
+    // The file's truth (here 8 x 8, its own frame's) once stayed beside a frame from the command
+    // line and refused it: "ground truth is 8x8, image is 160x128".
+    const TempDir d("frame_from_command_line");
+    (void)small_sweep(d, "");   // renders small/ (160 x 128) and writes design.yaml
+    write_file(d / "tiny.pfm", "Pf\n8 8\n-1.0\n" + std::string(8 * 8 * 4, '\0'));
+    const std::string sweep = d / "own_frame.yaml";
+    write_file(sweep, "base: design.yaml\ninput: {image: small/raw.png, calib: small/calibration.xml, truth: tiny.pfm}\n"
+                      "axes:\n  plen_module.memory.max_outstanding: [4]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " --dry-run").status == 2);
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " --dry-run --image " +
+                                           quoted(d / "small/raw.png") + " --calib " + quoted(d / "small/calibration.xml"));
+    CHECK(r.status == 0);
+    CHECK(r.out.rfind("0 ", 0) == 0);   // the one point listed
+}
+
+TEST_CASE("sweep cli: --image without --calib is refused in one line (the file's calibration is its own image's)", "[sweep]") {
+    const TempDir d("image_without_calib");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " --image " + quoted(d / "small/raw.png"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "small/raw.png") + ": --image needs --calib (the RayCalibData XML of this image; the "
+                                                               "sweep file's input belongs to its own image)\n");
     CHECK_FALSE(fs::exists(d / "out"));
 }
 
