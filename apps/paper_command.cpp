@@ -147,6 +147,9 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
 
 double number_or_nan(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
 
+// Where a table's rows run before they replace the earlier table's (inside --out, under its lock).
+constexpr const char* kStagingDirName = ".paper-staging";
+
 }  // namespace
 
 void register_paper_command(CLI::App& app, int& status) {
@@ -182,11 +185,15 @@ void register_paper_command(CLI::App& app, int& status) {
             YAML::Node paper;
             std::string file, dir;
         };
+        // The rows run into a staging directory and replace the earlier table's row directories
+        // only when every run has ended, so that an interrupted table leaves the earlier one whole
+        // (its row directories and paper.json agreeing).
+        const std::filesystem::path staging = std::filesystem::path(opt->out_dir) / kStagingDirName;
         std::vector<Row> rows;   // every design runs twice: as measured, and with worst-case trip counts
         for (const YAML::Node& r : table["rows"]) {
             const std::string file = r["file"].as<std::string>();
             if (!opt->only.empty() && std::find(opt->only.begin(), opt->only.end(), file) == opt->only.end()) continue;
-            rows.push_back({r, file, (std::filesystem::path(opt->out_dir) / std::filesystem::path(file).stem()).string()});
+            rows.push_back({r, file, std::filesystem::path(file).stem().string()});
         }
         for (const std::string& want : opt->only)
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
@@ -204,8 +211,12 @@ void register_paper_command(CLI::App& app, int& status) {
         }
         const OutputDir output_dir(opt->out_dir);
         const sweep::DirectoryLock lock(opt->out_dir);   // one table at a time in a directory
+        // Held under the lock, a staging directory is an interrupted table's: it never committed.
+        std::filesystem::remove_all(staging);
+        std::filesystem::create_directory(staging);
         const std::size_t measured_rows = rows.size();
         for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
+        for (Row& row : rows) row.dir = (staging / row.dir).string();
         auto args_of = [&](std::size_t i) {
             std::vector<std::string> a{"run", opt->paper_dir + "/" + rows[i].file, "--out", rows[i].dir};
             if (i >= measured_rows) a.insert(a.end(), {"--set", "plen_module.worst_case_trip_counts=true"});
@@ -234,8 +245,6 @@ void register_paper_command(CLI::App& app, int& status) {
                 }
             }
             while (next < rows.size() && active < static_cast<std::size_t>(std::max(1, opt->jobs))) {
-                // An earlier table's files stay until the row's run replaces them (all or none), so an
-                // interrupted or failed table loses nothing; the exit status says whose report is there.
                 std::filesystem::create_directories(rows[next].dir);
                 running[next] = std::make_unique<sweep::Child>(exe, args_of(next), rows[next].dir + "/stdout.txt",
                                                                rows[next].dir + "/stderr.txt");
@@ -259,8 +268,7 @@ void register_paper_command(CLI::App& app, int& status) {
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
             // A run that finished wrote its report (exit 4: with a depth map that differs from the
-            // golden model's, which report.json says); after any other exit the report there, if
-            // any, is an earlier table's and is not read.
+            // golden model's, which report.json says); after any other exit there is none.
             auto report_of = [&](std::size_t k) {
                 return exit_status[k] == 0 || exit_status[k] == 4 ? read_json(rows[k].dir + "/report.json") : nlohmann::json();
             };
@@ -335,6 +343,17 @@ void register_paper_command(CLI::App& app, int& status) {
             text += line;
         }
         out["order_of_speed"] = order_of_speed(out["rows"], text);
+        // Every run has ended: a row that finished replaces the earlier table's directory; a failed
+        // one leaves it as it was (paper.json says the row failed, and why), unless there was none.
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const std::filesystem::path target = std::filesystem::path(opt->out_dir) / std::filesystem::path(rows[i].dir).filename();
+            const bool earlier = std::filesystem::exists(std::filesystem::symlink_status(target));
+            const bool finished = exit_status[i] == 0 || exit_status[i] == 4;
+            if (earlier && !finished) continue;
+            if (earlier) std::filesystem::rename(target, staging / (target.filename().string() + ".earlier"));
+            std::filesystem::rename(rows[i].dir, target);
+        }
+        std::filesystem::remove_all(staging);
         write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.json").string(), json_text(out, 2) + "\n");
         write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.txt").string(), text);
         std::fputs(text.c_str(), stdout);

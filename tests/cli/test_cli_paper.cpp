@@ -105,6 +105,31 @@ TEST_CASE("paper into a directory of an earlier table shows a row that fails now
     CHECK(read_file(tmp / "out/08_memory_opt/report.json") == earlier_report);
 }
 
+TEST_CASE("paper interrupted after a row has run leaves the earlier table whole, and the next table clears what it staged",
+          "[cli][paper]") {
+    // Each row's run once replaced its directory at once: Ctrl-C between the row and its worst-case
+    // run left the row of the new table (max_outstanding 2) beside the earlier paper.json.
+    test::TempDir tmp("paper_interrupted", "plensim_paper_");
+    const std::string out = tmp / "out";
+    REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 1 --out " + quoted(out)).status == 0);
+    const std::string earlier_table = read_file(out + "/paper.json"), earlier_row = read_file(out + "/08_memory_opt/resolved_config.yaml");
+    // In the background, where sh leaves SIGINT ignored, env restores its default so that plensim
+    // installs its handler; the signal comes once the measured row's report is staged.
+    const std::string script =
+        "env --default-signal=INT " + quoted(PLENSIM_EXE) + " paper --only 08_memory_opt.yaml -j 1 --set "
+        "plen_module.memory.max_outstanding=2 --out " + quoted(out) + " >/dev/null 2>&1 & pid=$!; i=0; "
+        "while [ ! -f " + quoted(out + "/.paper-staging/08_memory_opt/report.json") + " ] && [ $i -lt 6000 ]; do sleep 0.01; "
+        "i=$((i+1)); done; kill -INT $pid; wait $pid; echo $?";
+    const auto r = test::run_executable(tmp, "/bin/sh", "-c " + quoted(script));
+    REQUIRE(r.out == "130\n");   // 128 + SIGINT: ended by the signal, not run to its end
+    CHECK(read_file(out + "/paper.json") == earlier_table);
+    CHECK(read_file(out + "/08_memory_opt/resolved_config.yaml") == earlier_row);
+    // The next table into the directory finds the staged rows of the interrupted one and drops them.
+    REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 1 --out " + quoted(out)).status == 0);
+    CHECK_FALSE(std::filesystem::exists(out + "/.paper-staging"));
+    CHECK(read_file(out + "/08_memory_opt/resolved_config.yaml") == earlier_row);
+}
+
 namespace {
 // `plensim paper ARGS --out DIR/out` refused before any row runs: exit status 2, nothing written.
 // Returns its stderr for the caller to check.
