@@ -68,6 +68,21 @@ nlohmann::json order_of_speed(const nlohmann::json& rows, std::string& text) {
     return steps;
 }
 
+// Which file a row's `file:` names, whatever its spelling (08_memory_opt.yaml, ./08_memory_opt.yaml,
+// an absolute path): two spellings of one design are one row.
+std::string row_file_identity(const std::filesystem::path& paper_dir, const std::string& file) {
+    std::error_code ec;
+    const std::filesystem::path p = std::filesystem::weakly_canonical(paper_dir / file, ec);
+    return ec ? (paper_dir / file).lexically_normal().string() : p.string();
+}
+
+// Table 5's other platforms, beside the FPGA's figures in `final` (the paper's measurements).
+struct OtherPlatform {
+    const char* key;
+    const char* name;
+};
+constexpr OtherPlatform kTable5OtherPlatforms[] = {{"pc", "PC"}, {"jetson_xavier_nx", "Jetson Xavier NX"}};
+
 // Every figure the table's rows and `final` must give, read once before any row runs, so that a
 // typo in table3.yaml is one error and not a table of simulated rows thrown away.
 void check_paper_table(const YAML::Node& table, const std::string& path) {
@@ -81,6 +96,8 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
             throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
                                                      (v.IsScalar() ? ", got '" + v.Scalar() + "'" : std::string())));
         };
+        // A quoted figure ("27.18") is text that happens to read as a number: a typo of the table's.
+        if ((kind == Kind::number || kind == Kind::integer) && v.IsScalar() && v.Tag() == "!") refuse();
         try {
             switch (kind) {
                 case Kind::text: (void)v.as<std::string>(); break;
@@ -123,24 +140,45 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         for (const char* key : {"file", "name"}) check(row, where, key, Kind::text);
         for (const char* key : {"paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel"})
             check(row, where, key, Kind::number);
-        for (const char* key : {"paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
+        for (const char* key : {"paper_luts", "paper_ffs", "paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
         check(row, where, "fitted", Kind::flag);
     }
-    // One row per design file (two would run into one directory) ...
-    std::map<std::string, int> first_line;
+    // One row per design file (two would run into one directory) and per name ...
+    const std::filesystem::path paper_dir = std::filesystem::path(path).parent_path();
+    std::map<std::string, int> first_line, first_name_line, first_stem_line;
     for (const YAML::Node& row : table["rows"]) {
-        const auto [it, fresh] = first_line.emplace(row["file"].as<std::string>(), row["file"].Mark().line + 1);
+        const std::string file = row["file"].as<std::string>();
+        const auto [it, fresh] = first_line.emplace(row_file_identity(paper_dir, file), row["file"].Mark().line + 1);
         if (!fresh)
-            throw InputError(located(path, row["file"].Mark().line + 1, "row file '" + it->first + "' is listed twice (first at line " +
+            throw InputError(located(path, row["file"].Mark().line + 1, "row file '" + file + "' is listed twice (first at line " +
                                                                          std::to_string(it->second) + ")"));
+        // A row runs into DIR/<its file's stem>: a/x.yaml and b/x.yaml would share it.
+        const std::string stem = std::filesystem::path(file).stem().string();
+        const auto [stemmed, new_stem] = first_stem_line.emplace(stem, row["file"].Mark().line + 1);
+        if (!new_stem)
+            throw InputError(located(path, row["file"].Mark().line + 1, "row file '" + file + "' has the name '" + stem +
+                                                                         "' of the row file at line " + std::to_string(stemmed->second) +
+                                                                         " (each row's outputs go to a directory of that name)"));
+        const auto [named, new_name] = first_name_line.emplace(row["name"].as<std::string>(), row["name"].Mark().line + 1);
+        if (!new_name)
+            throw InputError(located(path, row["name"].Mark().line + 1, "row name '" + named->first + "' is given twice (first at line " +
+                                                                         std::to_string(named->second) + ")"));
     }
     const YAML::Node fin = table["final"];
     // pc and jetson_xavier_nx are Table 5's other platforms, kept as data beside the FPGA's.
     known_keys(fin, "final", {"file", "paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w", "pc", "jetson_xavier_nx"});
     check(fin, "final", "file", Kind::text);
     for (const char* key : {"paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w"}) check(fin, "final", key, Kind::number);
+    for (const OtherPlatform& platform : kTable5OtherPlatforms) {
+        const YAML::Node figures = fin[platform.key];
+        if (!figures) throw InputError(located(path, fin.Mark().line + 1, "final: missing '" + std::string(platform.key) + "'"));
+        const std::string where = "final." + std::string(platform.key);
+        if (!figures.IsMap()) throw InputError(located(path, figures.Mark().line + 1, where + ": expected a mapping"));
+        known_keys(figures, where, {"ms", "fps", "power_w", "fps_per_w"});
+        for (const char* key : {"ms", "fps", "power_w", "fps_per_w"}) check(figures, where, key, Kind::number);
+    }
     // ... and Table 5's design is one of them.
-    if (!first_line.count(fin["file"].as<std::string>()))
+    if (!first_line.count(row_file_identity(paper_dir, fin["file"].as<std::string>())))
         throw InputError(located(path, fin["file"].Mark().line + 1, "final: file '" + fin["file"].as<std::string>() +
                                                                     "' is not one of the rows' files"));
 }
@@ -190,13 +228,20 @@ void register_paper_command(CLI::App& app, int& status) {
         // (its row directories and paper.json agreeing).
         const std::filesystem::path staging = std::filesystem::path(opt->out_dir) / kStagingDirName;
         std::vector<Row> rows;   // every design runs twice: as measured, and with worst-case trip counts
+        // --only names a row file as the table does, or by a path to it (configs/paper/08_memory_opt.yaml).
+        const auto names_row = [&](const std::string& want, const std::string& file) {
+            const std::string row = row_file_identity(opt->paper_dir, file);
+            return row_file_identity(opt->paper_dir, want) == row || row_file_identity(std::filesystem::current_path(), want) == row;
+        };
         for (const YAML::Node& r : table["rows"]) {
             const std::string file = r["file"].as<std::string>();
-            if (!opt->only.empty() && std::find(opt->only.begin(), opt->only.end(), file) == opt->only.end()) continue;
+            if (!opt->only.empty() &&
+                std::none_of(opt->only.begin(), opt->only.end(), [&](const std::string& want) { return names_row(want, file); }))
+                continue;
             rows.push_back({r, file, std::filesystem::path(file).stem().string()});
         }
         for (const std::string& want : opt->only)
-            if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return r.file == want; }))
+            if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return names_row(want, r.file); }))
                 throw InputError(table_path + ": --only " + want + ": no such row file in the table");
         // Every row's design, with the overrides, is checked before anything runs, so a missing file,
         // a YAML error, a misspelt key or a value a row refuses is one error and not a table of
@@ -330,7 +375,9 @@ void register_paper_command(CLI::App& app, int& status) {
         // Table 5: the final design against the paper's FPGA, PC and Jetson figures.
         const YAML::Node fin = table["final"];
         for (const nlohmann::json& j : out["rows"]) {
-            if (j["file"] != fin["file"].as<std::string>() || j["status"] != "ok") continue;
+            if (row_file_identity(opt->paper_dir, j["file"].get<std::string>()) != row_file_identity(opt->paper_dir, fin["file"].as<std::string>()) ||
+                j["status"] != "ok")
+                continue;
             const double ms = j["model_ms"].get<double>(), w = j["model_power_w"].get<double>();
             out["table5"] = {{"paper_ms", fin["paper_ms"].as<double>()}, {"model_ms", ms},
                              {"paper_fps", fin["paper_fps"].as<double>()}, {"model_fps", 1000.0 / ms},
@@ -341,6 +388,16 @@ void register_paper_command(CLI::App& app, int& status) {
                           fin["paper_ms"].as<double>(), fin["paper_fps"].as<double>(), fin["paper_power_w"].as<double>(),
                           fin["paper_fps_per_w"].as<double>(), ms, 1000.0 / ms, w, 1000.0 / ms / w);
             text += line;
+            for (const OtherPlatform& platform : kTable5OtherPlatforms) {   // the paper's, for comparison
+                const YAML::Node other = fin[platform.key];
+                out["table5"]["paper_" + std::string(platform.key)] = {
+                    {"ms", other["ms"].as<double>()}, {"fps", other["fps"].as<double>()},
+                    {"power_w", other["power_w"].as<double>()}, {"fps_per_w", other["fps_per_w"].as<double>()}};
+                std::snprintf(line, sizeof line, "Table 5 (%s)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W\n", platform.name,
+                              other["ms"].as<double>(), other["fps"].as<double>(), other["power_w"].as<double>(),
+                              other["fps_per_w"].as<double>());
+                text += line;
+            }
         }
         out["order_of_speed"] = order_of_speed(out["rows"], text);
         // Every run has ended: a row that finished replaces the earlier table's directory; a failed

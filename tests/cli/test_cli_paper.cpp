@@ -239,6 +239,66 @@ TEST_CASE("paper refuses a table figure that is no published figure: zero, negat
           "plensim: error: " + dir + "/table3.yaml:12: duplicate key 'paper_ms' (first at line 12)\n");
 }
 
+TEST_CASE("paper takes two spellings of one row file, or two rows of one name or one output directory, as a table error",
+          "[cli][paper]") {
+    test::TempDir tmp("paper_table_spellings", "plensim_paper_");
+    const TableEdits edits(tmp);
+    const std::string& dir = edits.dir;
+    auto refused = [&](const std::string& from, const std::string& to) { return edits.refused(from, to); };
+    // ./08_memory_opt.yaml is row 8's file (line 12): once two rows, run into one directory.
+    CHECK(refused("{file: 07_hamm_distance.yaml", "{file: ./08_memory_opt.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row file '08_memory_opt.yaml' is listed twice (first at line 11)\n");
+    // Another directory's 08_memory_opt.yaml would run into the same DIR/08_memory_opt.
+    std::filesystem::create_directories(dir + "/other");
+    std::filesystem::copy_file(dir + "/08_memory_opt.yaml", dir + "/other/08_memory_opt.yaml");
+    CHECK(refused("{file: 07_hamm_distance.yaml", "{file: other/08_memory_opt.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row file '08_memory_opt.yaml' has the name '08_memory_opt' of the row file at "
+          "line 11 (each row's outputs go to a directory of that name)\n");
+    // Two rows of one name would be two lines of the printed table no reader could tell apart.
+    CHECK(refused("name: \"Hamm_Distance\"", "name: \"Memory_Opt.\"") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row name 'Memory_Opt.' is given twice (first at line 11)\n");
+    // Table 5's design named by another spelling of its row file is that row.
+    test::write_file(dir + "/table3.yaml", [&] {
+        std::string t = edits.table;
+        t.replace(t.find("  file: 08_memory_opt.yaml"), 26, "  file: ./08_memory_opt.yaml");
+        return t;
+    }());
+    std::filesystem::remove_all(dir + "/other");
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/platform", tmp / "platform",   // the rows include ../platform
+                          std::filesystem::copy_options::recursive);
+    const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(dir) + " --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+    CHECK(r.status == 0);
+    CHECK(nlohmann::json::parse(read_file(tmp / "out/paper.json")).contains("table5"));
+}
+
+TEST_CASE("paper refuses a quoted table figure and checks Table 5's PC and Jetson figures like the FPGA's", "[cli][paper]") {
+    test::TempDir tmp("paper_table_quoted", "plensim_paper_");
+    const TableEdits edits(tmp);
+    const std::string& dir = edits.dir;
+    auto refused = [&](const std::string& from, const std::string& to) { return edits.refused(from, to); };
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: \"27.18\",") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row 8: 'paper_ms': expected a number > 0, got '27.18'\n");
+    CHECK(refused("paper_luts: 29412,", "paper_luts: many,") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row 8: 'paper_luts': expected an integer >= 0, got 'many'\n");
+    CHECK(refused("pc: {ms: 88,", "pc: {ms: slow,") ==
+          "plensim: error: " + dir + "/table3.yaml:19: final.pc: 'ms': expected a number > 0, got 'slow'\n");
+    CHECK(refused("  jetson_xavier_nx: {ms: 34, fps: 29, power_w: 13.4, fps_per_w: 2.19}\n", "") ==
+          "plensim: error: " + dir + "/table3.yaml:14: final: missing 'jetson_xavier_nx'\n");
+}
+
+TEST_CASE("paper --only takes a path to the row file as well as its name in the table", "[cli][paper]") {
+    test::TempDir tmp("paper_only_path", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --only " + quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml") +
+                                        " --out " + quoted(tmp / "out"));
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(read_file(tmp / "out/paper.json"));
+    REQUIRE(j["rows"].size() == 1);
+    CHECK(j["rows"][0]["name"] == "Memory_Opt.");
+    // Table 5 beside the paper's other platforms (configs/paper/table3.yaml, final).
+    CHECK(j["table5"]["paper_pc"]["ms"].get<double>() == Approx(88));
+    CHECK(j["table5"]["paper_jetson_xavier_nx"]["fps_per_w"].get<double>() == Approx(2.19));
+}
+
 TEST_CASE("paper with a row design the model cannot read is a one-line error before any row runs", "[cli][paper]") {
     test::TempDir tmp("paper_badrow", "plensim_paper_");
     const std::string dir = tmp / "paper";
