@@ -327,9 +327,10 @@ Calibration read_calibration_xml(const std::string& path) {
     return parse_calibration_xml_text(buffer.str(), path);
 }
 
-std::string calibration_to_xml_text(const Calibration& c) {
-    auto num = [](double v) {
+std::string calibration_to_xml_text(const Calibration& c, CalibrationDigits digits) {
+    auto num = [digits](double v) {
         char buf[64];
+        if (digits == CalibrationDigits::exact) return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
         std::snprintf(buf, sizeof buf, "%.12f", v);
         return std::string(buf);
     };

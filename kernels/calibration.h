@@ -50,7 +50,10 @@ Calibration read_calibration_xml(const std::string& path);
 Calibration parse_calibration_xml_text(const std::string& text, const std::string& name_for_errors);
 // Writes the same format (used by the synthetic camera). Atomic: temp file + rename.
 void write_calibration_xml(const std::string& path, const Calibration& calibration);
-std::string calibration_to_xml_text(const Calibration& calibration);
+// `digits`: the file's 12 decimals, or every value exactly (the shortest text that reads back as
+// the same double), which tells apart calibrations the file's text would make one.
+enum class CalibrationDigits { twelve_decimals, exact };
+std::string calibration_to_xml_text(const Calibration& calibration, CalibrationDigits digits = CalibrationDigits::twelve_decimals);
 
 // Why a calibration does not fit a width x height image (`what` empty when it does), and the line of
 // its file that gives the value (0 for a calibration not read from a file): a micro-image must fit

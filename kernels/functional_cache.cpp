@@ -46,7 +46,9 @@ std::uint64_t functional_key(const GreyImage& image, const Calibration& calibrat
     const std::int32_t size[2] = {image.width, image.height};
     std::uint64_t h = fnv1a64(size, sizeof size);
     h = fnv1a64(image.data.data(), image.data.size(), h);
-    const std::string xml = calibration_to_xml_text(calibration);
+    // Every value exactly: two calibrations 1e-13 apart give other depth maps (the lens border
+    // decides which pixels are valid), and the file's 12 decimals once made them one key.
+    const std::string xml = calibration_to_xml_text(calibration, CalibrationDigits::exact);
     h = fnv1a64(xml.data(), xml.size(), h);
     AlgorithmParams p = params;
     p.threads = 1;   // results do not depend on the thread count

@@ -376,6 +376,19 @@ TEST_CASE("The functional key changes with the image, the calibration and the al
     CHECK(functional_key(s.raw, s.calibration, q) == k);
 }
 
+TEST_CASE("The functional key tells apart calibrations that differ below the calibration file's 12 decimals", "[golden][cache]") {
+    // A lens border of 2 and of 2.0000000000001 classify other pixels as valid (Eq. 12) and give
+    // other depth maps; hashed as the file writes them (%.12f) they were one key, and a run of
+    // the second read the first one's cached results.
+    const RenderedScene s = render_scene(builtin_scene("small"));
+    const AlgorithmParams p;
+    Calibration a = s.calibration, b = s.calibration;
+    a.lens_border_px = 2.0;
+    b.lens_border_px = 2.0000000000001;
+    REQUIRE(calibration_to_xml_text(a) == calibration_to_xml_text(b));
+    CHECK(functional_key(s.raw, a, p) != functional_key(s.raw, b, p));
+}
+
 TEST_CASE("A damaged functional-cache file is ignored", "[golden][cache]") {
     const std::string dir = (std::filesystem::temp_directory_path() / ("plensim_fc_bad_" + std::to_string(::getpid()))).string();
     std::filesystem::create_directories(dir);
