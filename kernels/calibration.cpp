@@ -370,7 +370,8 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
                                                    {"mla_to_main_lens_mm", &cc.mla_to_main_lens_mm},
                                                    {"mla_to_sensor_mm", &cc.mla_to_sensor_mm}};
     for (const auto& kv : root) {
-        const std::string key = kv.first.as<std::string>();
+        if (!kv.first.IsScalar()) throw InputError(located(path, kv.first.Mark().line + 1, "keys must be plain names"));
+        const std::string key = kv.first.Scalar();
         bool known = false;
         for (const auto& [name, target] : keys) {
             if (key != name) continue;
@@ -380,8 +381,12 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
             } catch (const YAML::Exception&) {
                 throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': expected a number"));
             }
-            if (!(*target > 0.0))
-                throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': must be > 0"));
+            // Eq. 9 multiplies and divides by these lengths: .inf, or 1e308 mm, overflows into object
+            // distances of nothing. A kilometre bounds any camera.
+            constexpr double kMaxLengthMm = 1e6;
+            if (!(*target > 0.0) || !(*target <= kMaxLengthMm))
+                throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': expected a length in mm > 0 and <= 1e6, got '" +
+                                                                              kv.second.Scalar() + "'"));
         }
         if (!known) {
             std::string accepted;

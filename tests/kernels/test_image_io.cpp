@@ -364,3 +364,21 @@ TEST_CASE("A camera constants file with a key it does not hold names the three i
     CHECK_THROWS_WITH(read_camera_constants_yaml(path),
                       path + ":2: unknown key 'name' (a camera file holds focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm)");
 }
+
+TEST_CASE("A camera constants file with a key that is no plain name is an error naming its line", "[image_io]") {
+    // `[x]: 0.5` was an internal error (yaml-cpp's bad conversion), exit 3.
+    const TempDir dir("camera_key_sequence");
+    const std::string path = (dir.path / "camera.yaml").string();
+    std::ofstream(path) << "focal_length_mm: 100\n[x]: 0.5\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: keys must be plain names");
+}
+
+TEST_CASE("A camera constant that is infinite or beyond a kilometre is refused", "[image_io]") {
+    // .inf ran with the warning "f_m = inf mm"; 1e308 mm overflowed Eq. 9 into object distances of null.
+    const TempDir dir("camera_infinite");
+    const std::string path = (dir.path / "camera.yaml").string();
+    std::ofstream(path) << "focal_length_mm: .inf\nmla_to_main_lens_mm: 50\nmla_to_sensor_mm: 1\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":1: key 'focal_length_mm': expected a length in mm > 0 and <= 1e6, got '.inf'");
+    std::ofstream(path) << "focal_length_mm: 100\nmla_to_main_lens_mm: 1e308\nmla_to_sensor_mm: 1\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: key 'mla_to_main_lens_mm': expected a length in mm > 0 and <= 1e6, got '1e308'");
+}
