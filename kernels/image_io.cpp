@@ -387,6 +387,12 @@ DepthMap read_pfm(const std::string& path) {
     std::error_code ec;
     const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
     if (!ec && in.peek() == '\n' && file_bytes == static_cast<std::uint64_t>(in.tellg()) + samples_bytes + 1) in.get();
+    // A header that claims more samples than the file holds is said before the map is allocated
+    // (65536 x 65536 floats are 16 GiB).
+    if (!ec && file_bytes < static_cast<std::uint64_t>(in.tellg()) + samples_bytes)
+        throw InputError(located(path, 0, "PFM file is truncated: its header gives " + std::to_string(w) + " x " + std::to_string(h) +
+                                              " samples (" + std::to_string(samples_bytes) + " bytes), the file holds " +
+                                              std::to_string(file_bytes - static_cast<std::uint64_t>(in.tellg())) + " bytes after it"));
     DepthMap map(w, h);
     for (int y = h - 1; y >= 0; --y) {   // PFM stores the bottom row first
         in.read(reinterpret_cast<char*>(&map.data[map.index(0, y)]), static_cast<std::streamsize>(sizeof(float)) * w);

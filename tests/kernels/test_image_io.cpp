@@ -124,6 +124,15 @@ TEST_CASE("A PFM with bytes after its samples is an error saying how many", "[im
     CHECK_THROWS_WITH(read_pfm(path), path + ": 400 bytes after the 1 x 1 samples the header gives (another size, or a damaged file)");
 }
 
+TEST_CASE("A PFM whose header claims more samples than the file holds is refused before the map is allocated", "[image_io]") {
+    // A header of 65536 x 65536 on 80 KB took 16.8 GB and a minute before it said "truncated".
+    const TempDir dir("pfm_claims");
+    const std::string path = (dir.path / "huge.pfm").string();
+    write_text_file_atomic(path, std::string("Pf\n65536 65536\n-1.0\n") + std::string(80000, '\0'));
+    CHECK_THROWS_WITH(read_pfm(path), path + ": PFM file is truncated: its header gives 65536 x 65536 samples (17179869184 bytes), "
+                                             "the file holds 80000 bytes after it");
+}
+
 TEST_CASE("A PFM whose header has Windows line ends reads the same samples", "[image_io]") {
     const TempDir dir("pfm_crlf");
     DepthMap map(2, 1);
