@@ -144,6 +144,12 @@ OutputDir::OutputDir(const std::string& dir) {
     }
 }
 
+StagedOutputs::StagedOutputs(const std::vector<std::string>& targets) {
+    for (const std::string& target : targets)
+        removed_on_interrupt_.push_back(std::make_unique<runtime::RemovedOnInterrupt>(
+            partial_output_path(output_file_target(target, "output")), runtime::RemovedOnInterrupt::Kind::file));
+}
+
 OutputDir::~OutputDir() { remove_created(); }
 
 void OutputDir::remove_created() {

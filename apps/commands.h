@@ -57,6 +57,18 @@ private:
     std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> removed_on_interrupt_;
 };
 
+// While alive, the staged files of the outputs at `targets` (their `.partial.<pid>` names, kernels/
+// image_io.h, beside the file a symbolic link names) are removed if a signal ends the process while
+// OutputFileSet writes them: a depth.pfm written past the file-size limit (SIGXFSZ) left its
+// partial file behind.
+class StagedOutputs {
+public:
+    explicit StagedOutputs(const std::vector<std::string>& targets);
+
+private:
+    std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> removed_on_interrupt_;
+};
+
 // One warning line on stderr per key the design sets without effect (report.json `design_notes`).
 void warn_of_design_notes(const nlohmann::json& report);
 // Eq. 9's object distances of `depth` (kernels/report_json.h), with the warning on stderr when

@@ -59,6 +59,7 @@ void register_depth_command(CLI::App& app, int& status) {
         // Everything is computed before the first file is written; the files are staged, then renamed together.
         const OutputDir output_dir(opt->out_dir);
         const std::filesystem::path dir(opt->out_dir);
+        const StagedOutputs staged({(dir / "depth.pfm").string(), (dir / "depth.png").string(), (dir / "summary.json").string()});
         OutputFileSet files;   // all three or none
         files.add_pfm((dir / "depth.pfm").string(), result.depth);
         files.add_depth_png((dir / "depth.png").string(), result.depth);

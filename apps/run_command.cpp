@@ -119,6 +119,9 @@ void register_run_command(CLI::App& app, int& status) {
         std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> partial_files;
         for (const std::string& f : system::partial_output_files(opt->vcd, opt->trace_tx))
             partial_files.push_back(std::make_unique<runtime::RemovedOnInterrupt>(f, runtime::RemovedOnInterrupt::Kind::file));
+        std::vector<std::string> run_files;
+        for (const char* name : kRunOutputFiles) run_files.push_back((fs::path(opt->out_dir) / name).string());
+        const StagedOutputs staged_run_files(run_files);
         const std::filesystem::path dir(opt->out_dir);
         const trace::growth_warning growth{opt->trace_tx_warn_bytes, [path = opt->trace_tx](const trace::trace_growth& g) {
             std::fputs(trace_growth_warning(path, g).c_str(), stderr);

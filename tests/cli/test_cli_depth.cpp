@@ -5,6 +5,8 @@
 // main.cpp maps InputError to "plensim: error: <message>" and exit status 2.
 #include <catch2/catch.hpp>
 
+#include <csignal>
+
 #include "tests/support/cli_process.h"
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -333,6 +335,32 @@ TEST_CASE("plensim render that cannot write a file (a full disk) keeps the earli
     CHECK(read_grey_image(out + "/raw.png").width == 512);
     CHECK(read_pfm(out + "/truth.pfm").width == 512);
     CHECK(std::distance(fs::directory_iterator(out), fs::directory_iterator()) == 4);
+}
+
+TEST_CASE("plensim render ended by SIGXFSZ mid-write leaves no partial file beside the earlier scene", "[cli]") {
+    // The signal's default action ended the process with raw.png.partial.<pid> and the others
+    // still in the directory; they are now removed as a Ctrl-C's would be.
+    const TempDir tmp("render_sigxfsz");
+    const std::string out = tmp / "scene";
+    REQUIRE(run_plensim(tmp, "render r5_default --out " + quoted(out)).status == 0);
+    const RunResult r = plensim::test::run_plensim_file_limited(tmp, 40, {"render", "small", "--out", out}, /*ignore_sigxfsz=*/false);
+    CHECK(r.status == 128 + SIGXFSZ);
+    for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().filename().string().find(".partial.") == std::string::npos);
+    CHECK(read_pfm(out + "/truth.pfm").width == 512);   // the earlier scene, whole
+}
+
+TEST_CASE("plensim depth ended by SIGXFSZ mid-write leaves no partial file beside the earlier map", "[cli]") {
+    const TempDir tmp("depth_sigxfsz");
+    REQUIRE(run_plensim(tmp, "render small --out " + quoted(tmp / "small")).status == 0);
+    const std::string out = tmp / "out";
+    REQUIRE(run_plensim(tmp, depth_args(tmp / "small/raw.png", tmp / "small/calibration.xml", out)).status == 0);
+    const std::string earlier = read_file(out + "/summary.json");
+    const RunResult r = plensim::test::run_plensim_file_limited(
+        tmp, 40, {"depth", "--image", tmp / "small/raw.png", "--calib", tmp / "small/calibration.xml", "--out", out},
+        /*ignore_sigxfsz=*/false);
+    CHECK(r.status == 128 + SIGXFSZ);   // depth.pfm is 80 KiB
+    for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().filename().string().find(".partial.") == std::string::npos);
+    CHECK(read_file(out + "/summary.json") == earlier);
 }
 
 TEST_CASE("plensim render warns when part of the truth lies below virtual depth 1, and still writes the scene", "[cli]") {
