@@ -106,6 +106,12 @@ struct XmlReader {
 
     double number(const XMLElement* parent, const char* tag, const std::string& path) const {
         const XMLElement* e = child(parent, tag, path);
+        // GetText() is the first text node only: "17<!-- c -->.3" would read as 17.
+        for (const tinyxml2::XMLNode* n = e->FirstChild(); n; n = n->NextSibling())
+            if (!n->ToText() || n != e->FirstChild())
+                fail(e, "element <" + path + "> must hold only its number (it holds " +
+                            (n->ToElement() ? "an element <" + std::string(n->Value()) + ">" : n->ToComment() ? std::string("a comment") : std::string("more than one text")) +
+                            ")");
         const char* text = e->GetText();
         // The whole text must be the number (surrounding white space aside): sscanf, which
         // tinyxml2's QueryDoubleText uses, would read "1,7" as 1 and "2.5 px" as 2.5, and it
@@ -255,6 +261,10 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
     const XMLElement* root = doc.RootElement();
     if (!root || std::string(root->Name()) != "RayCalibData")
         throw InputError(located(name, root ? root->GetLineNum() : 0, "root element is not <RayCalibData>"));
+    // tinyxml2 reads past the root: a second one (two files run together) would be ignored.
+    if (const XMLElement* second = root->NextSiblingElement())
+        throw InputError(located(name, second->GetLineNum(), "a second root element <" + std::string(second->Name()) +
+                                                                 "> after <RayCalibData> (a calibration file holds one)"));
     XmlReader r{name};
     Calibration c;
     c.offset_px = r.vec(root, "offset", "offset", Quantity::pixels);

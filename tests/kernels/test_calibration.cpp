@@ -12,6 +12,7 @@
 
 using namespace plensim;
 using Catch::Matchers::Contains;
+using Catch::Matchers::EndsWith;
 
 TEST_CASE("R5 calibration file is read field by field", "[calibration]") {
     const Calibration c = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
@@ -140,6 +141,26 @@ TEST_CASE("A number must be the whole text of its element: a decimal comma or a 
     for (const char* text : {"20,5", "20.5 px", "20.5.1", "0x14"})
         CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text(text), "bad.xml"),
                           Contains("bad.xml:") && Contains("<diameter> is not a number: '" + std::string(text) + "'"));
+}
+
+TEST_CASE("A number split by a comment, a CDATA section or an element is an error, not its first part", "[calibration]") {
+    // tinyxml2's GetText() is the first text node: each of these read as 17 (or 17.3) and ran.
+    CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("17<!-- note -->.3"), "bad.xml"),
+                      EndsWith("element <diameter> must hold only its number (it holds a comment)"));
+    CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("17<![CDATA[.3]]>"), "bad.xml"),
+                      EndsWith("element <diameter> must hold only its number (it holds more than one text)"));
+    CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("17.3<unit>pix</unit>9"), "bad.xml"),
+                      EndsWith("element <diameter> must hold only its number (it holds an element <unit>)"));
+    // A CDATA section that is the whole text is the number.
+    CHECK(parse_calibration_xml_text(with_diameter_text("<![CDATA[20.5]]>"), "ok.xml").diameter_px == 20.5);
+}
+
+TEST_CASE("A calibration file with a second root element (two files run together) is an error naming its line", "[calibration]") {
+    const std::string xml = calibration_to_xml_text(test::make_calibration(20.0, 0.0));
+    const int lines = static_cast<int>(std::count(xml.begin(), xml.end(), '\n'));
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml + xml, "twice.xml"),
+                      "twice.xml:" + std::to_string(lines + 1) +
+                          ": a second root element <RayCalibData> after <RayCalibData> (a calibration file holds one)");
 }
 
 TEST_CASE("A number may have surrounding white space, a sign and an exponent", "[calibration]") {
