@@ -23,6 +23,14 @@
 namespace plensim {
 namespace {
 
+// A number for a message: 6 significant digits (23.2136, 1e+300, 1e-300), not std::to_string's
+// fixed 6 decimals (a 300-digit number, or 0.000000).
+std::string message_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return std::string(buf);
+}
+
 using tinyxml2::XMLElement;
 
 // The quantity an element holds, by the units the RayCalibData format writes for it.
@@ -273,7 +281,7 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
     // Any angle is a lattice orientation, but far beyond a turn sin and cos lose the precision
     // the lens centres need (and such a value is a typo).
     if (std::abs(c.rotation_rad) > 100.0)
-        r.fail(root->FirstChildElement("rotation"), "element <rotation> is " + std::to_string(c.rotation_rad) +
+        r.fail(root->FirstChildElement("rotation"), "element <rotation> is " + message_number(c.rotation_rad) +
                                                         " rad; expected an angle within +-100 rad");
     c.lens_border_px = r.number(root, "lens_border", "lens_border", Quantity::pixels);
     if (root->FirstChildElement("tcp")) {
@@ -292,7 +300,7 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
     c.source.lens_border_line = root->FirstChildElement("lens_border")->GetLineNum();
     if (root->FirstChildElement("sub_grid_base")) c.sub_grid_base = r.vec(root, "sub_grid_base", "sub_grid_base", Quantity::lens_units);
 
-    if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + std::to_string(c.diameter_px));
+    if (c.diameter_px < 2.0) r.fail(root->FirstChildElement("diameter"), "diameter must be >= 2 px, got " + message_number(c.diameter_px));
     if (c.lens_border_px < 0.0 || c.lens_border_px >= c.diameter_px / 2.0)
         r.fail(root->FirstChildElement("lens_border"), "lens_border must lie in [0, diameter/2)");
 
@@ -410,12 +418,7 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
 }
 
 CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height) {
-    // A number for a message: 6 significant digits (23.2136, 1e+300), not std::to_string's fixed 6 decimals.
-    auto number = [](double v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", v);
-        return std::string(buf);
-    };
+    const auto number = message_number;
     const std::string image = std::to_string(width) + "x" + std::to_string(height) + " image";
     if (c.diameter_px * 2.0 > std::min(width, height))
         return {"diameter " + number(c.diameter_px) + " px does not fit the " + image, c.source.diameter_line};

@@ -358,3 +358,8 @@ TEST_CASE("Malformed XML is an error in a reader's words, naming the line and th
                       "cut.xml:2: malformed XML: an attribute that does not parse (cut short, or a missing quote) (in <diameter>)");
     CHECK_THROWS_WITH(parse_calibration_xml_text("", "empty.xml"), "empty.xml: malformed XML: the file holds no element");
 }
+
+TEST_CASE("A diameter too small for a lens is said with its own digits, not std::to_string's six decimals", "[calibration]") {
+    // 1e-300 was said as "got 0.000000".
+    CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("1e-300"), "bad.xml"), EndsWith("diameter must be >= 2 px, got 1e-300"));
+}
