@@ -583,6 +583,18 @@ TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x
     CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
 }
 
+TEST_CASE("The --fixed option names itself when its widths are out of range: 0.8 and 20.20 are one-line errors", "[cli]") {
+    // They were said as "algorithm parameters: fixed point needs ...", without the option.
+    const TempDir tmp("fixedrange");
+    const SmallScene s(tmp);
+    for (const char* spec : {"0.8", "20.20"}) {
+        const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --fixed " + spec);
+        CHECK(r.status == 2);
+        CHECK(r.err == "plensim: error: --fixed: expected I.F with I >= 1 integer bits and I + F <= 30, got '" + std::string(spec) + "'\n");
+    }
+    CHECK_FALSE(fs::exists(tmp / "out/depth.pfm"));
+}
+
 TEST_CASE("A 3-channel colour PNG of the raw image gives the same depth map as the grey one", "[cli]") {
     const TempDir tmp("colour");
     const SmallScene s(tmp);
