@@ -492,6 +492,20 @@ template <class T> T Config::get(std::string_view key) const {
         if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
             // A whole number the type cannot hold (99999999999999 for 32 bits, -1 unsigned): say its range.
             if (is_integer_literal(node.value().Scalar())) fail(node, key, Kind<T>::name() + range_text(within_type(Range<T>{})));
+        if constexpr (want_list) {   // the element that is not one: "got a list" said nothing
+            std::size_t index = 0;
+            for (const YAML::Node& item : node.value()) {
+                ++index;
+                try {
+                    (void)item.as<typename T::value_type>();
+                } catch (const YAML::Exception&) {
+                    const std::string given = item.IsScalar() ? "'" + item.Scalar() + "'" : item.IsSequence() ? "a list" : "a mapping";
+                    throw LocatedInputError(located(node.origin.file, node.origin.line,
+                                                    "key '" + std::string(key) + "': expected " + Kind<T>::name() + ", got " + given +
+                                                        " as element " + std::to_string(index)));
+                }
+            }
+        }
         fail(node, key, Kind<T>::name());
     }
 }

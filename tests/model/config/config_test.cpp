@@ -381,6 +381,15 @@ TEST_CASE("config: text parsed in memory is checked as a file is (a second docum
     CHECK(error_of([] { (void)Config::parse("a:\n  v: \xFF\n", "t.yaml"); }) == "t.yaml:2: byte 0xFF is not UTF-8 (YAML text is UTF-8)");
 }
 
+TEST_CASE("config: a list element that is not of the list's type is named with its place", "[config]") {
+    // image_hp_ports: [4294967296] was refused as "expected a list of integers, got a list".
+    const Config cfg = Config::parse("a:\n  ports: [0, 4294967296]\n  names: [x, [y]]\n", "z.yaml");
+    CHECK(error_of([&] { (void)cfg.get<std::vector<int>>("a.ports"); }) ==
+          "z.yaml:2: key 'a.ports': expected a list of integers, got '4294967296' as element 2");
+    CHECK(error_of([&] { (void)cfg.get<std::vector<std::string>>("a.names"); }).rfind("z.yaml:3: key 'a.names': expected ", 0) == 0);
+    CHECK(error_of([&] { (void)cfg.get<std::vector<std::string>>("a.names"); }).ends_with(", got a list as element 2"));
+}
+
 TEST_CASE("config: an integer with a leading zero inside a list is refused, not read as octal", "[config]") {
     // hp_xpi_ports: [010, 4] would be read as [8, 4].
     const Config cfg = Config::parse("a:\n  ports: [010, 4]\n", "z.yaml");
