@@ -76,7 +76,7 @@ std::string row_file_identity(const std::filesystem::path& paper_dir, const std:
     return ec ? (paper_dir / file).lexically_normal().string() : p.string();
 }
 
-// Table 5's other platforms, beside the FPGA's figures in `final` (the paper's measurements).
+// Table 5's other platforms, beside the FPGA's figures in `final` (the paper's measurements; optional).
 struct OtherPlatform {
     const char* key;
     const char* name;
@@ -140,7 +140,9 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         for (const char* key : {"file", "name"}) check(row, where, key, Kind::text);
         for (const char* key : {"paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel"})
             check(row, where, key, Kind::number);
-        for (const char* key : {"paper_luts", "paper_ffs", "paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
+        for (const char* key : {"paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
+        for (const char* key : {"paper_luts", "paper_ffs"})   // optional: data beside the table, not compared
+            if (row[key]) check(row, where, key, Kind::integer);
         check(row, where, "fitted", Kind::flag);
     }
     // One row per design file (two would run into one directory) and per name ...
@@ -171,7 +173,7 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     for (const char* key : {"paper_ms", "paper_fps", "paper_power_w", "paper_fps_per_w"}) check(fin, "final", key, Kind::number);
     for (const OtherPlatform& platform : kTable5OtherPlatforms) {
         const YAML::Node figures = fin[platform.key];
-        if (!figures) throw InputError(located(path, fin.Mark().line + 1, "final: missing '" + std::string(platform.key) + "'"));
+        if (!figures) continue;   // optional: printed beside the FPGA's when given
         const std::string where = "final." + std::string(platform.key);
         if (!figures.IsMap()) throw InputError(located(path, figures.Mark().line + 1, where + ": expected a mapping"));
         known_keys(figures, where, {"ms", "fps", "power_w", "fps_per_w"});
@@ -390,6 +392,7 @@ void register_paper_command(CLI::App& app, int& status) {
             text += line;
             for (const OtherPlatform& platform : kTable5OtherPlatforms) {   // the paper's, for comparison
                 const YAML::Node other = fin[platform.key];
+                if (!other) continue;
                 out["table5"]["paper_" + std::string(platform.key)] = {
                     {"ms", other["ms"].as<double>()}, {"fps", other["fps"].as<double>()},
                     {"power_w", other["power_w"].as<double>()}, {"fps_per_w", other["fps_per_w"].as<double>()}};

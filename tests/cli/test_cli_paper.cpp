@@ -271,7 +271,7 @@ TEST_CASE("paper takes two spellings of one row file, or two rows of one name or
     CHECK(nlohmann::json::parse(read_file(tmp / "out/paper.json")).contains("table5"));
 }
 
-TEST_CASE("paper refuses a quoted table figure and checks Table 5's PC and Jetson figures like the FPGA's", "[cli][paper]") {
+TEST_CASE("paper refuses a quoted table figure and checks Table 5's PC and Jetson figures, when given, like the FPGA's", "[cli][paper]") {
     test::TempDir tmp("paper_table_quoted", "plensim_paper_");
     const TableEdits edits(tmp);
     const std::string& dir = edits.dir;
@@ -282,8 +282,8 @@ TEST_CASE("paper refuses a quoted table figure and checks Table 5's PC and Jetso
           "plensim: error: " + dir + "/table3.yaml:12: row 8: 'paper_luts': expected an integer >= 0, got 'many'\n");
     CHECK(refused("pc: {ms: 88,", "pc: {ms: slow,") ==
           "plensim: error: " + dir + "/table3.yaml:19: final.pc: 'ms': expected a number > 0, got 'slow'\n");
-    CHECK(refused("  jetson_xavier_nx: {ms: 34, fps: 29, power_w: 13.4, fps_per_w: 2.19}\n", "") ==
-          "plensim: error: " + dir + "/table3.yaml:14: final: missing 'jetson_xavier_nx'\n");
+    CHECK(refused("jetson_xavier_nx: {ms: 34,", "jetson_xavier_nx: {ms: 34, watts: 2,") ==
+          "plensim: error: " + dir + "/table3.yaml:20: final.jetson_xavier_nx: unknown key 'watts' (the keys: ms, fps, power_w, fps_per_w)\n");
 }
 
 TEST_CASE("paper --only takes a path to the row file as well as its name in the table", "[cli][paper]") {
