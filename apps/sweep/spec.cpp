@@ -170,17 +170,30 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
         const unsigned long long distance = integer_distance(from_i, to_i), intervals = static_cast<unsigned long long>(n - 1);
         if (exact_ends && distance % intervals == 0) return integer_range(from_i, to_i, distance / intervals);
         const double step = (to - from) / (n - 1);
-        return linear_range(from, to, step, int_ends && step == std::floor(step));
+        if (step == 0 && from != to) fail(file, v["points"], what + ": from and to are too close to tell " + std::to_string(n) + " points apart");
+        std::vector<std::string> values = linear_range(from, to, step, int_ends && !exact_ends && step == std::floor(step));
+        if (exact_ends) {   // a step that is no whole number: decimal values between, the ends as written
+            values.front() = std::to_string(from_i);
+            values.back() = std::to_string(to_i);
+        }
+        return values;
     }
     if (!v["step"]) fail(file, v, what + ": range needs 'step' (or 'points', 'log: true')");
     const double step = expect_number(file, v["step"], what + " step");
+    long long step_i = 0;
+    if (exact_ends && is_integer_text(v["step"]) && YAML::convert<long long>::decode(v["step"], step_i)) {
+        // Judged in whole numbers: beyond 2^53 the doubles see from and to as one number.
+        if (step_i == 0 || (to_i != from_i && (to_i > from_i) != (step_i > 0)))
+            fail(file, v["step"], what + ": step " + std::to_string(step_i) + " does not lead from " + std::to_string(from_i) + " to " +
+                                      std::to_string(to_i));
+        const unsigned long long step_size = step_i > 0 ? static_cast<unsigned long long>(step_i) : 0ULL - static_cast<unsigned long long>(step_i);
+        if (integer_distance(from_i, to_i) / step_size > 1000000) fail(file, v["step"], what + ": more than 10^6 values");
+        return integer_range(from_i, to_i, step_size);
+    }
     if (step == 0 || (to - from) / step < 0) fail(file, v["step"], what + ": step " + format_number(step) +
                                                                         " does not lead from " + format_number(from) +
                                                                         " to " + format_number(to));
     if ((to - from) / step > 1e6) fail(file, v["step"], what + ": more than 10^6 values");
-    long long step_i = 0;
-    if (exact_ends && is_integer_text(v["step"]) && YAML::convert<long long>::decode(v["step"], step_i))
-        return integer_range(from_i, to_i, step_i > 0 ? static_cast<unsigned long long>(step_i) : 0ULL - static_cast<unsigned long long>(step_i));
     return linear_range(from, to, step, int_ends && is_integer_text(v["step"]));
 }
 
@@ -199,7 +212,7 @@ std::string format_number(double v) {
 
 std::vector<std::string> linear_range(double from, double to, double step, bool integers) {
     std::vector<std::string> out;
-    if (step == 0 || from == to)   // (to - from) / step would be NaN: no value at all
+    if (from == to || step == 0)   // one value (a step of 0 leads nowhere else; the count below would be NaN)
         return {integers ? std::to_string(static_cast<long long>(std::llround(from))) : format_number(from)};
     const double n = std::floor((to - from) / step + 1e-9);
     for (long long i = 0; i <= static_cast<long long>(n); ++i) {

@@ -86,6 +86,19 @@ TEST_CASE("sweep: whole-number ranges and lists stay exact beyond 2^53", "[sweep
     CHECK(s.axes[2].values == std::vector<std::string>{"9007199254740993", "9007199254740994", "9007199254740995"});
     CHECK(s.axes[3].values == std::vector<std::string>{"9007199254740993", "9007199254740992"});
     CHECK(s.axes[4].values == std::vector<std::string>{"-9223372036854775808", "9223372036854775807"});
+    // A step that is no whole number keeps the ends as written (the middle in decimals).
+    const SweepSpec t = parse_sweep_text("base: d.yaml\naxes:\n  a: {from: 0, to: 9223372036854775807, points: 3}\n", "s.yaml");
+    CHECK(t.axes[0].values.front() == "0");
+    CHECK(t.axes[0].values.back() == "9223372036854775807");
+}
+
+TEST_CASE("sweep: a whole-number step that leads away from 'to' is refused beyond 2^53 too", "[sweep]") {
+    // In doubles 2^53 + 1 and 2^53 are one number, so any step seemed to lead there, and the range
+    // walked the other way.
+    CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 9007199254740993, to: 9007199254740992, step: 1}\n") ==
+          "s.yaml:3: axis 'a': step 1 does not lead from 9007199254740993 to 9007199254740992");
+    CHECK(error_of("base: d.yaml\naxes:\n  a: {from: 9007199254740992, to: 9007199254740993, step: -1}\n") ==
+          "s.yaml:3: axis 'a': step -1 does not lead from 9007199254740992 to 9007199254740993");
 }
 
 TEST_CASE("sweep: log ranges are geometric, integer ends round and dedupe", "[sweep]") {
