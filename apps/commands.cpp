@@ -225,8 +225,9 @@ void finish_algorithm_options(AlgorithmParams& p, const std::string& spec) {
             throw InputError("--fixed: expected I.F, e.g. 8.8, got '" + spec + "'");
         p.arithmetic = DepthArithmetic::fixed_point;
         // Said at the option the user typed, not as the parameters' own rule.
-        if (p.fixed_point.integer_bits < 1 || p.fixed_point.fraction_bits < 0 || p.fixed_point.integer_bits + p.fixed_point.fraction_bits > 30)
-            throw InputError("--fixed: expected I.F with I >= 1 integer bits and I + F <= 30, got '" + spec + "'");
+        if (!p.fixed_point.valid())
+            throw InputError("--fixed: expected I.F with I >= 1 integer bits and I + F <= " + std::to_string(FixedPointFormat::kMaxBits) +
+                             ", got '" + spec + "'");
     }
     p.validate();
 }

@@ -19,9 +19,9 @@ void AlgorithmParams::validate() const {
              " census code), got " + std::to_string(match_threshold_bits));
     if (!(min_virtual_depth >= 0.0)) fail("min_virtual_depth must be >= 0");
     if (arithmetic == DepthArithmetic::fixed_point) {
-        if (fixed_point.integer_bits < 1 || fixed_point.fraction_bits < 0 ||
-            fixed_point.integer_bits + fixed_point.fraction_bits > 30)
-            fail("fixed point needs integer_bits >= 1, fraction_bits >= 0 and at most 30 bits in all");
+        if (!fixed_point.valid())
+            fail("fixed point needs integer_bits >= 1, fraction_bits >= 0 and at most " + std::to_string(FixedPointFormat::kMaxBits) +
+                 " bits in all");
     }
     if (threads < 1 || threads > 256) fail("threads must lie in [1, 256]");
 }

@@ -16,8 +16,16 @@ enum class CensusNeighbourhood {
 [[nodiscard]] const char* census_neighbourhood_name(CensusNeighbourhood n);
 
 struct FixedPointFormat {
+    // Bits in all: kernels/depth.cpp shifts the Q(I.F) operands by F twice in 64-bit integers.
+    static constexpr int kMaxBits = 30;
     int integer_bits = 8;    // unsigned integer part of the virtual depth
     int fraction_bits = 8;
+    // integer_bits >= 1, fraction_bits >= 0, both within kMaxBits in all (each bounded before
+    // the sum: 2147483647 + 1 wraps negative).
+    [[nodiscard]] bool valid() const {
+        return integer_bits >= 1 && fraction_bits >= 0 && integer_bits <= kMaxBits && fraction_bits <= kMaxBits &&
+               integer_bits + fraction_bits <= kMaxBits;
+    }
 };
 
 struct AlgorithmParams {

@@ -309,9 +309,9 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                    " bits of a " + std::to_string(a.census_window) + "x" +
                                                    std::to_string(a.census_window) + " census code, got " +
                                                    std::to_string(a.match_threshold_bits));
-    if (a.arithmetic == DepthArithmetic::fixed_point && a.fixed_point.integer_bits + a.fixed_point.fraction_bits > 30)
+    if (a.arithmetic == DepthArithmetic::fixed_point && a.fixed_point.integer_bits + a.fixed_point.fraction_bits > FixedPointFormat::kMaxBits)
         fail_at(alg + (c.has(alg + ".fixed_fraction_bits") ? ".fixed_fraction_bits" : ".fixed_integer_bits"),
-                "fixed point of at most 30 bits in all, got " + std::to_string(a.fixed_point.integer_bits) + " + " +
+                "fixed point of at most " + std::to_string(FixedPointFormat::kMaxBits) + " bits in all, got " + std::to_string(a.fixed_point.integer_bits) + " + " +
                     std::to_string(a.fixed_point.fraction_bits));
     try {
         a.validate();

@@ -587,7 +587,8 @@ TEST_CASE("The --fixed option names itself when its widths are out of range: 0.8
     // They were said as "algorithm parameters: fixed point needs ...", without the option.
     const TempDir tmp("fixedrange");
     const SmallScene s(tmp);
-    for (const char* spec : {"0.8", "20.20"}) {
+    // 2147483647.1 wrapped the sum of the widths negative and ran with 0 estimates.
+    for (const char* spec : {"0.8", "20.20", "2147483647.1", "1.2147483647"}) {
         const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --fixed " + spec);
         CHECK(r.status == 2);
         CHECK(r.err == "plensim: error: --fixed: expected I.F with I >= 1 integer bits and I + F <= 30, got '" + std::string(spec) + "'\n");
