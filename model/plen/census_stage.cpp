@@ -75,8 +75,10 @@ void census_stage::read_image() {
         sc_core::sc_time ready = sc_core::sc_time_stamp();
         std::uint64_t total = 0;
         for (const byte_run& r : runs) total += r.bytes;
-        // Section 5.5: the slice is split into segments read in parallel through several HP ports.
-        const std::uint64_t per_port = (total + ports.size() - 1) / ports.size();
+        // Section 5.5: the slice is split into segments read in parallel through several HP ports,
+        // each a whole number of m_axi beats (a split inside a beat reads that beat twice).
+        const auto beat_bytes = static_cast<std::uint64_t>(f_.design.memory.data_width_bytes);
+        const std::uint64_t per_port = ((total + ports.size() - 1) / ports.size() + beat_bytes - 1) / beat_bytes * beat_bytes;
         std::size_t port_index = 0;
         std::uint64_t port_bytes = 0;
         for (const byte_run& r : runs) {
