@@ -1,5 +1,7 @@
 // plensim paper: every Table 3 design of configs/paper/ on the embedded scene, side by side with
 // the paper's figures (Table 3, Table 5). Each row runs `plensim run` in its own process.
+#include <pthread.h>
+#include <signal.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -67,6 +69,17 @@ nlohmann::json order_of_speed(const nlohmann::json& rows, std::string& text) {
                 std::to_string(steps.size()) + " steps" + (differ.empty() ? "" : " (not: " + differ + ")") + "\n";
     return steps;
 }
+
+// Where a table's rows run before they replace the earlier table's (inside --out, under its lock):
+// the runs in one directory, the earlier table's row directories moved aside in another.
+constexpr const char* kStagingDirName = ".paper-staging";
+constexpr const char* kStagedRunsDir = "runs";
+constexpr const char* kEarlierDir = "earlier";
+// A run of a failed row is kept beside the earlier table's row, as DIR/<row>.failed.
+constexpr const char* kFailedSuffix = ".failed";
+
+std::string row_directory_name(const std::string& file) { return std::filesystem::path(file).stem().string(); }
+std::string worst_case_directory_name(const std::string& row_directory) { return row_directory + "_worst_case"; }
 
 // Which file a row's `file:` names, whatever its spelling (08_memory_opt.yaml, ./08_memory_opt.yaml,
 // an absolute path): two spellings of one design are one row.
@@ -147,20 +160,27 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     }
     // One row per design file (two would run into one directory) and per name ...
     const std::filesystem::path paper_dir = std::filesystem::path(path).parent_path();
-    std::map<std::string, int> first_line, first_name_line, first_stem_line;
+    std::map<std::string, int> first_line, first_name_line;
+    // Every name a row writes in --out (its two runs, and their .failed when the row fails),
+    // beside those the table keeps for itself (line 0).
+    std::map<std::string, int> directory_line{{kStagingDirName, 0}, {"paper.json", 0}, {"paper.txt", 0}};
     for (const YAML::Node& row : table["rows"]) {
         const std::string file = row["file"].as<std::string>();
         const auto [it, fresh] = first_line.emplace(row_file_identity(paper_dir, file), row["file"].Mark().line + 1);
         if (!fresh)
             throw InputError(located(path, row["file"].Mark().line + 1, "row file '" + file + "' is listed twice (first at line " +
                                                                          std::to_string(it->second) + ")"));
-        // A row runs into DIR/<its file's stem>: a/x.yaml and b/x.yaml would share it.
-        const std::string stem = std::filesystem::path(file).stem().string();
-        const auto [stemmed, new_stem] = first_stem_line.emplace(stem, row["file"].Mark().line + 1);
-        if (!new_stem)
-            throw InputError(located(path, row["file"].Mark().line + 1, "row file '" + file + "' has the name '" + stem +
-                                                                         "' of the row file at line " + std::to_string(stemmed->second) +
-                                                                         " (each row's outputs go to a directory of that name)"));
+        // A row runs into DIR/<its file's stem> and DIR/<stem>_worst_case: a/x.yaml and b/x.yaml
+        // would share them, and so would x.yaml and x_worst_case.yaml.
+        const std::string row_dir = row_directory_name(file), worst_dir = worst_case_directory_name(row_dir);
+        for (const std::string& name : {row_dir, worst_dir, row_dir + kFailedSuffix, worst_dir + kFailedSuffix}) {
+            const auto [taken, fresh_name] = directory_line.emplace(name, row["file"].Mark().line + 1);
+            if (fresh_name) continue;
+            throw InputError(located(path, row["file"].Mark().line + 1,
+                                     "row file '" + file + "' writes its outputs to '" + name + "', as " +
+                                         (taken->second == 0 ? std::string("plensim paper itself does")
+                                                             : "the row file at line " + std::to_string(taken->second) + " does")));
+        }
         const auto [named, new_name] = first_name_line.emplace(row["name"].as<std::string>(), row["name"].Mark().line + 1);
         if (!new_name)
             throw InputError(located(path, row["name"].Mark().line + 1, "row name '" + named->first + "' is given twice (first at line " +
@@ -187,8 +207,89 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
 
 double number_or_nan(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
 
-// Where a table's rows run before they replace the earlier table's (inside --out, under its lock).
-constexpr const char* kStagingDirName = ".paper-staging";
+struct StagedRun {
+    std::string name;              // its directory in --out
+    std::filesystem::path staged;  // where it ran
+    bool finished;                 // exit 0 or 4: its report was written
+};
+struct TableRowRuns {
+    StagedRun measured, worst_case;
+};
+
+// While alive, the signals that end a command wait: the table's row directories and paper.json
+// are replaced together. SIGXFSZ among them, so that a write past the file-size limit fails (and
+// is undone) instead of ending the process mid-way.
+class SignalsHeld {
+public:
+    SignalsHeld() {
+        sigset_t held;
+        sigemptyset(&held);
+        for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&held, sig);
+        pthread_sigmask(SIG_BLOCK, &held, &before_);
+    }
+    ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &before_, nullptr); }
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+private:
+    sigset_t before_;
+};
+
+// Every run has ended: a row both of whose runs finished replaces the earlier table's row
+// directories (and drops an earlier DIR/<row>.failed); a row with a failed run leaves them as they
+// were and keeps its runs as DIR/<row>.failed (paper.json says the row failed, and why); then
+// paper.json and paper.txt are written. All of it or, when a step fails, none: the moves made so
+// far are undone and the error names the file.
+void commit_table(const std::filesystem::path& out, const std::filesystem::path& staging, const std::vector<TableRowRuns>& rows,
+                  const std::string& json, const std::string& text) {
+    namespace fs = std::filesystem;
+    const SignalsHeld held;
+    std::vector<std::pair<fs::path, fs::path>> moved;   // from, to; undone in reverse on a failure
+    const fs::path earlier = staging / kEarlierDir;
+    const auto move = [&](const fs::path& from, const fs::path& to) {
+        std::error_code ec;
+        fs::rename(from, to, ec);
+        if (ec) throw InputError(located(to.string(), 0, "cannot move the row's directory " + from.string() + " here: " + ec.message()));
+        moved.emplace_back(from, to);
+    };
+    const auto move_aside = [&](const std::string& name) {
+        std::error_code ec;
+        if (fs::exists(fs::symlink_status(out / name, ec))) move(out / name, earlier / name);
+    };
+    // The table's own files are staged first, so that nothing has moved when one cannot be written.
+    for (const auto& [name, content] : {std::pair<const char*, const std::string&>{"paper.json", json}, {"paper.txt", text}})
+        write_text_file_atomic((staging / name).string(), content);
+    try {
+        std::error_code ec;
+        fs::create_directories(earlier, ec);
+        if (ec) throw InputError(located(earlier.string(), 0, "cannot create: " + ec.message()));
+        for (const TableRowRuns& row : rows) {
+            const bool whole = row.measured.finished && row.worst_case.finished;
+            for (const StagedRun* run : {&row.measured, &row.worst_case}) {
+                const std::string failed = run->name + kFailedSuffix;
+                move_aside(failed);
+                if (!whole) {
+                    move(run->staged, out / failed);
+                    continue;
+                }
+                move_aside(run->name);
+                move(run->staged, out / run->name);
+            }
+        }
+        for (const char* name : {"paper.json", "paper.txt"}) {
+            move_aside(name);
+            move(staging / name, out / name);
+        }
+    } catch (const InputError&) {
+        for (auto it = moved.rbegin(); it != moved.rend(); ++it) {
+            std::error_code ec;
+            fs::rename(it->second, it->first, ec);
+        }
+        throw;
+    }
+    std::error_code ec;
+    fs::remove_all(staging, ec);   // the earlier rows; left for the next table if this fails
+}
 
 }  // namespace
 
@@ -240,7 +341,7 @@ void register_paper_command(CLI::App& app, int& status) {
             if (!opt->only.empty() &&
                 std::none_of(opt->only.begin(), opt->only.end(), [&](const std::string& want) { return names_row(want, file); }))
                 continue;
-            rows.push_back({r, file, std::filesystem::path(file).stem().string()});
+            rows.push_back({r, file, row_directory_name(file)});
         }
         for (const std::string& want : opt->only)
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return names_row(want, r.file); }))
@@ -259,11 +360,15 @@ void register_paper_command(CLI::App& app, int& status) {
         const OutputDir output_dir(opt->out_dir);
         const sweep::DirectoryLock lock(opt->out_dir);   // one table at a time in a directory
         // Held under the lock, a staging directory is an interrupted table's: it never committed.
-        std::filesystem::remove_all(staging);
-        std::filesystem::create_directory(staging);
+        {
+            std::error_code ec;
+            std::filesystem::remove_all(staging, ec);
+            if (!ec) std::filesystem::create_directories(staging / kStagedRunsDir, ec);
+            if (ec) throw InputError(located(staging.string(), 0, "cannot prepare the table's staging directory: " + ec.message()));
+        }
         const std::size_t measured_rows = rows.size();
-        for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, rows[i].dir + "_worst_case"});
-        for (Row& row : rows) row.dir = (staging / row.dir).string();
+        for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, worst_case_directory_name(rows[i].dir)});
+        for (Row& row : rows) row.dir = (staging / kStagedRunsDir / row.dir).string();
         auto args_of = [&](std::size_t i) {
             std::vector<std::string> a{"run", opt->paper_dir + "/" + rows[i].file, "--out", rows[i].dir};
             if (i >= measured_rows) a.insert(a.end(), {"--set", "plen_module.worst_case_trip_counts=true"});
@@ -330,9 +435,11 @@ void register_paper_command(CLI::App& app, int& status) {
                                 {"paper_bpr_percent", p["paper_bpr_percent"].as<double>()},
                                 {"paper_abs_rel", p["paper_abs_rel"].as<double>()},
                                 {"fitted", p["fitted"].as<bool>()}};
-            if (rep.is_null()) {
+            // A row is its two runs: its worst-case bound belongs to its figures.
+            if (rep.is_null() || worst.is_null()) {
                 j["status"] = "failed";
-                j["error"] = sweep::last_line(rows[i].dir + "/stderr.txt");
+                j["error"] = rep.is_null() ? sweep::last_line(rows[i].dir + "/stderr.txt")
+                                           : "(worst case) " + sweep::last_line(rows[i + measured_rows].dir + "/stderr.txt");
                 status = 1;
             } else {
                 j["status"] = "ok";
@@ -340,7 +447,7 @@ void register_paper_command(CLI::App& app, int& status) {
                 j["error_percent"] = percent_error(rep["execution_time_ms"].get<double>(), j["paper_ms"].get<double>());
                 j["model_hls_estimate_clocks"] = rep["hls_estimate_cycles"];
                 j["hls_error_percent"] = percent_error(rep["hls_estimate_cycles"].get<double>(), j["paper_max_latency_clocks"].get<double>());
-                j["model_worst_case_clocks"] = worst.is_null() ? nlohmann::json() : worst["execution_cycles"];
+                j["model_worst_case_clocks"] = worst["execution_cycles"];
                 j["model_bram18k"] = rep["bram18k"];
                 j["model_dsp"] = rep["dsp48e2"];
                 // null where the run compared no pixel with the truth (printed as nan)
@@ -362,7 +469,7 @@ void register_paper_command(CLI::App& app, int& status) {
                               j["name"].get<std::string>().c_str(), j["paper_ms"].get<double>(), j["model_ms"].get<double>(),
                               j["error_percent"].get<double>(), j["paper_max_latency_clocks"].get<double>(),
                               j["model_hls_estimate_clocks"].get<double>(), j["hls_error_percent"].get<double>(),
-                              j["model_worst_case_clocks"].is_null() ? "-" : std::to_string(j["model_worst_case_clocks"].get<long long>()).c_str(),
+                              std::to_string(j["model_worst_case_clocks"].get<long long>()).c_str(),
                               j["paper_bram18k"].get<int>(), static_cast<long long>(j["model_bram18k"].get<std::int64_t>()),
                               j["paper_dsp"].get<int>(), j["model_dsp"].get<int>(),
                               j["paper_bpr_percent"].get<double>(), number_or_nan(j["model_bpr_percent"]),
@@ -403,19 +510,14 @@ void register_paper_command(CLI::App& app, int& status) {
             }
         }
         out["order_of_speed"] = order_of_speed(out["rows"], text);
-        // Every run has ended: a row that finished replaces the earlier table's directory; a failed
-        // one leaves it as it was (paper.json says the row failed, and why), unless there was none.
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            const std::filesystem::path target = std::filesystem::path(opt->out_dir) / std::filesystem::path(rows[i].dir).filename();
-            const bool earlier = std::filesystem::exists(std::filesystem::symlink_status(target));
-            const bool finished = exit_status[i] == 0 || exit_status[i] == 4;
-            if (earlier && !finished) continue;
-            if (earlier) std::filesystem::rename(target, staging / (target.filename().string() + ".earlier"));
-            std::filesystem::rename(rows[i].dir, target);
+        std::vector<TableRowRuns> committed;
+        for (std::size_t i = 0; i < measured_rows; ++i) {
+            const auto run_of = [&](std::size_t k) {
+                return StagedRun{std::filesystem::path(rows[k].dir).filename().string(), rows[k].dir, exit_status[k] == 0 || exit_status[k] == 4};
+            };
+            committed.push_back({run_of(i), run_of(i + measured_rows)});
         }
-        std::filesystem::remove_all(staging);
-        write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.json").string(), json_text(out, 2) + "\n");
-        write_text_file_atomic((std::filesystem::path(opt->out_dir) / "paper.txt").string(), text);
+        commit_table(opt->out_dir, staging, committed, json_text(out, 2) + "\n", text);
         std::fputs(text.c_str(), stdout);
     });
 }

@@ -101,8 +101,12 @@ TEST_CASE("paper into a directory of an earlier table shows a row that fails now
     CHECK(j["rows"][0]["status"] == "failed");
     CHECK_FALSE(j["rows"][0].contains("model_ms"));
     CHECK_FALSE(j.contains("table5"));
-    // ... nor is it lost: the failed run replaced none of the row's files.
+    // ... nor is it lost: the failed run replaced none of the row's files, and its own log is kept beside them.
     CHECK(read_file(tmp / "out/08_memory_opt/report.json") == earlier_report);
+    CHECK(read_file(tmp / "out/08_memory_opt.failed/stderr.txt").find("depth.pfm") != std::string::npos);
+    // The next table whose row runs drops that log with the row it replaces.
+    REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 2 --out " + out).status == 0);
+    CHECK_FALSE(std::filesystem::exists(tmp / "out/08_memory_opt.failed"));
 }
 
 TEST_CASE("paper interrupted after a row has run leaves the earlier table whole, and the next table clears what it staged",
@@ -118,15 +122,19 @@ TEST_CASE("paper interrupted after a row has run leaves the earlier table whole,
     const std::string script =
         "env --default-signal=INT " + quoted(PLENSIM_EXE) + " paper --only 08_memory_opt.yaml -j 1 --set "
         "plen_module.memory.max_outstanding=2 --out " + quoted(out) + " >/dev/null 2>&1 & pid=$!; i=0; "
-        "while [ ! -f " + quoted(out + "/.paper-staging/08_memory_opt/report.json") + " ] && [ $i -lt 6000 ]; do sleep 0.01; "
+        "while [ ! -f " + quoted(out + "/.paper-staging/runs/08_memory_opt/report.json") + " ] && [ $i -lt 6000 ]; do sleep 0.01; "
         "i=$((i+1)); done; kill -INT $pid; wait $pid; echo $?";
     const auto r = test::run_executable(tmp, "/bin/sh", "-c " + quoted(script));
     REQUIRE(r.out == "130\n");   // 128 + SIGINT: ended by the signal, not run to its end
     CHECK(read_file(out + "/paper.json") == earlier_table);
     CHECK(read_file(out + "/08_memory_opt/resolved_config.yaml") == earlier_row);
-    // The next table into the directory finds the staged rows of the interrupted one and drops them.
+    // The next table into the directory finds the staged rows of the interrupted one and drops them
+    // (a file planted there does not reach the row it writes).
+    REQUIRE(std::filesystem::is_directory(out + "/.paper-staging/runs/08_memory_opt"));
+    test::write_file(out + "/.paper-staging/runs/08_memory_opt/stale.txt", "from the interrupted table\n");
     REQUIRE(run_plensim(tmp, "paper --only 08_memory_opt.yaml -j 1 --out " + quoted(out)).status == 0);
     CHECK_FALSE(std::filesystem::exists(out + "/.paper-staging"));
+    CHECK_FALSE(std::filesystem::exists(out + "/08_memory_opt/stale.txt"));
     CHECK(read_file(out + "/08_memory_opt/resolved_config.yaml") == earlier_row);
 }
 
@@ -252,8 +260,15 @@ TEST_CASE("paper takes two spellings of one row file, or two rows of one name or
     std::filesystem::create_directories(dir + "/other");
     std::filesystem::copy_file(dir + "/08_memory_opt.yaml", dir + "/other/08_memory_opt.yaml");
     CHECK(refused("{file: 07_hamm_distance.yaml", "{file: other/08_memory_opt.yaml") ==
-          "plensim: error: " + dir + "/table3.yaml:12: row file '08_memory_opt.yaml' has the name '08_memory_opt' of the row file at "
-          "line 11 (each row's outputs go to a directory of that name)\n");
+          "plensim: error: " + dir + "/table3.yaml:12: row file '08_memory_opt.yaml' writes its outputs to '08_memory_opt', as the row "
+          "file at line 11 does\n");
+    // ... and so would a row whose name is another's worst-case run, or the table's own staging.
+    CHECK(refused("{file: 07_hamm_distance.yaml", "{file: 08_memory_opt_worst_case.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row file '08_memory_opt.yaml' writes its outputs to '08_memory_opt_worst_case', "
+          "as the row file at line 11 does\n");
+    CHECK(refused("{file: 07_hamm_distance.yaml", "{file: .paper-staging.yaml") ==
+          "plensim: error: " + dir + "/table3.yaml:11: row file '.paper-staging.yaml' writes its outputs to '.paper-staging', as "
+          "plensim paper itself does\n");
     // Two rows of one name would be two lines of the printed table no reader could tell apart.
     CHECK(refused("name: \"Hamm_Distance\"", "name: \"Memory_Opt.\"") ==
           "plensim: error: " + dir + "/table3.yaml:12: row name 'Memory_Opt.' is given twice (first at line 11)\n");
