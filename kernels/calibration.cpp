@@ -114,13 +114,17 @@ struct XmlReader {
 
     double number(const XMLElement* parent, const char* tag, const std::string& path) const {
         const XMLElement* e = child(parent, tag, path);
-        // GetText() is the first text node only: "17<!-- c -->.3" would read as 17.
-        for (const tinyxml2::XMLNode* n = e->FirstChild(); n; n = n->NextSibling())
-            if (!n->ToText() || n != e->FirstChild())
-                fail(e, "element <" + path + "> must hold only its number (it holds " +
-                            (n->ToElement() ? "an element <" + std::string(n->Value()) + ">" : n->ToComment() ? std::string("a comment") : std::string("more than one text")) +
-                            ")");
-        const char* text = e->GetText();
+        // GetText() is the first text node only: "17<!-- c -->.3" would read as 17. A comment
+        // beside the number is no part of it; two pieces of text around one are no number.
+        const char* text = nullptr;
+        for (const tinyxml2::XMLNode* n = e->FirstChild(); n; n = n->NextSibling()) {
+            if (n->ToComment()) continue;
+            if (n->ToElement()) fail(e, "element <" + path + "> must hold only its number (it holds an element <" + std::string(n->Value()) + ">)");
+            if (!n->ToText()) fail(e, "element <" + path + "> must hold only its number (it holds markup that is not text)");
+            if (std::string_view(n->Value()).find_first_not_of(" \t\r\n") == std::string_view::npos) continue;
+            if (text) fail(e, "element <" + path + "> must hold only its number (it is split in two by a comment or a CDATA section)");
+            text = n->Value();
+        }
         // The whole text must be the number (surrounding white space aside): sscanf, which
         // tinyxml2's QueryDoubleText uses, would read "1,7" as 1 and "2.5 px" as 2.5, and it
         // follows the C locale's decimal point. from_chars does neither.

@@ -146,13 +146,15 @@ TEST_CASE("A number must be the whole text of its element: a decimal comma or a 
 TEST_CASE("A number split by a comment, a CDATA section or an element is an error, not its first part", "[calibration]") {
     // tinyxml2's GetText() is the first text node: each of these read as 17 (or 17.3) and ran.
     CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("17<!-- note -->.3"), "bad.xml"),
-                      EndsWith("element <diameter> must hold only its number (it holds a comment)"));
+                      EndsWith("element <diameter> must hold only its number (it is split in two by a comment or a CDATA section)"));
     CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("17<![CDATA[.3]]>"), "bad.xml"),
-                      EndsWith("element <diameter> must hold only its number (it holds more than one text)"));
+                      EndsWith("element <diameter> must hold only its number (it is split in two by a comment or a CDATA section)"));
     CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("17.3<unit>pix</unit>9"), "bad.xml"),
                       EndsWith("element <diameter> must hold only its number (it holds an element <unit>)"));
-    // A CDATA section that is the whole text is the number.
+    // A CDATA section that is the whole text is the number, and a comment beside the number is none of it.
     CHECK(parse_calibration_xml_text(with_diameter_text("<![CDATA[20.5]]>"), "ok.xml").diameter_px == 20.5);
+    CHECK(parse_calibration_xml_text(with_diameter_text("20.5<!-- px -->"), "ok.xml").diameter_px == 20.5);
+    CHECK(parse_calibration_xml_text(with_diameter_text("\n  <!-- px -->20.5 "), "ok.xml").diameter_px == 20.5);
 }
 
 TEST_CASE("A calibration file with a second root element (two files run together) is an error naming its line", "[calibration]") {
