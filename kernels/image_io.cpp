@@ -381,18 +381,26 @@ DepthMap read_pfm(const std::string& path) {
     // The scale's sign gives the samples' byte order: negative little-endian, positive big-endian.
     const bool file_little_endian = scale < 0.0;
     in.get();   // the single whitespace after the scale
+    // Where the samples start, taken before any peek: at the end of a file without samples,
+    // tellg() after a peek is -1.
+    const std::streamoff after_scale = in.tellg();
+    if (after_scale < 0) throw InputError(located(path, 0, "PFM file is truncated (it ends after its header)"));
+    std::uint64_t header_bytes = static_cast<std::uint64_t>(after_scale);
     // A header written with Windows line ends ("\r\n") has one byte more before the samples; the
     // file's size tells it from a sample that happens to be '\n'.
     const auto samples_bytes = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) * sizeof(float);
     std::error_code ec;
     const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
-    if (!ec && in.peek() == '\n' && file_bytes == static_cast<std::uint64_t>(in.tellg()) + samples_bytes + 1) in.get();
+    if (!ec && file_bytes == header_bytes + samples_bytes + 1 && in.peek() == '\n') {
+        in.get();
+        ++header_bytes;
+    }
     // A header that claims more samples than the file holds is said before the map is allocated
     // (65536 x 65536 floats are 16 GiB).
-    if (!ec && file_bytes < static_cast<std::uint64_t>(in.tellg()) + samples_bytes)
+    if (!ec && file_bytes < header_bytes + samples_bytes)
         throw InputError(located(path, 0, "PFM file is truncated: its header gives " + std::to_string(w) + " x " + std::to_string(h) +
                                               " samples (" + std::to_string(samples_bytes) + " bytes), the file holds " +
-                                              std::to_string(file_bytes - static_cast<std::uint64_t>(in.tellg())) + " bytes after it"));
+                                              std::to_string(file_bytes - std::min(file_bytes, header_bytes)) + " bytes after it"));
     DepthMap map(w, h);
     for (int y = h - 1; y >= 0; --y) {   // PFM stores the bottom row first
         in.read(reinterpret_cast<char*>(&map.data[map.index(0, y)]), static_cast<std::streamsize>(sizeof(float)) * w);

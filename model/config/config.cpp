@@ -499,7 +499,10 @@ template <class T> T Config::get(std::string_view key) const {
                 try {
                     (void)item.as<typename T::value_type>();
                 } catch (const YAML::Exception&) {
-                    const std::string given = item.IsScalar() ? "'" + item.Scalar() + "'" : item.IsSequence() ? "a list" : "a mapping";
+                    const std::string given = item.IsScalar() ? "'" + item.Scalar() + "'"
+                                              : item.IsSequence() ? "a list"
+                                              : item.IsMap() ? "a mapping"
+                                                             : "nothing";   // ~ or null
                     throw LocatedInputError(located(node.origin.file, node.origin.line,
                                                     "key '" + std::string(key) + "': expected " + Kind<T>::name() + ", got " + given +
                                                         " as element " + std::to_string(index)));

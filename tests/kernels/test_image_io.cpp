@@ -131,6 +131,9 @@ TEST_CASE("A PFM whose header claims more samples than the file holds is refused
     write_text_file_atomic(path, std::string("Pf\n65536 65536\n-1.0\n") + std::string(80000, '\0'));
     CHECK_THROWS_WITH(read_pfm(path), path + ": PFM file is truncated: its header gives 65536 x 65536 samples (17179869184 bytes), "
                                              "the file holds 80000 bytes after it");
+    // A header and no samples at all: 0 bytes (the end of the file once made it 13).
+    write_text_file_atomic(path, "Pf\n4 4\n-1.0\n");
+    CHECK_THROWS_WITH(read_pfm(path), path + ": PFM file is truncated: its header gives 4 x 4 samples (64 bytes), the file holds 0 bytes after it");
 }
 
 TEST_CASE("A PFM whose header has Windows line ends reads the same samples", "[image_io]") {

@@ -388,6 +388,9 @@ TEST_CASE("config: a list element that is not of the list's type is named with i
           "z.yaml:2: key 'a.ports': expected a list of integers, got '4294967296' as element 2");
     CHECK(error_of([&] { (void)cfg.get<std::vector<std::string>>("a.names"); }).rfind("z.yaml:3: key 'a.names': expected ", 0) == 0);
     CHECK(error_of([&] { (void)cfg.get<std::vector<std::string>>("a.names"); }).ends_with(", got a list as element 2"));
+    const Config nulls = Config::parse("a:\n  ports: [0, ~]\n", "z.yaml");
+    CHECK(error_of([&] { (void)nulls.get<std::vector<int>>("a.ports"); }) ==
+          "z.yaml:2: key 'a.ports': expected a list of integers, got nothing as element 2");
 }
 
 TEST_CASE("config: an integer with a leading zero inside a list is refused, not read as octal", "[config]") {
