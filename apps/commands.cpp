@@ -144,18 +144,20 @@ OutputDir::OutputDir(const std::string& dir) {
     }
 }
 
-StagedOutputs::StagedOutputs(const std::vector<std::string>& targets) {
-    for (const std::string& target : targets)
-        removed_on_interrupt_.push_back(std::make_unique<runtime::RemovedOnInterrupt>(
-            partial_output_path(output_file_target(target, "output")), runtime::RemovedOnInterrupt::Kind::file));
-}
-
 OutputDir::~OutputDir() { remove_created(); }
 
 void OutputDir::remove_created() {
     std::error_code ec;
     for (const std::filesystem::path& p : created_)
         if (!std::filesystem::remove(p, ec) || ec) break;   // not empty (the command wrote into it), or gone
+}
+
+StagedOutputs::StagedOutputs(const std::vector<std::string>& targets, const std::vector<std::string>& partial_files) {
+    for (const std::string& target : targets)
+        removed_on_interrupt_.push_back(std::make_unique<runtime::RemovedOnInterrupt>(
+            partial_output_path(output_file_target(target, "output")), runtime::RemovedOnInterrupt::Kind::file));
+    for (const std::string& file : partial_files)
+        removed_on_interrupt_.push_back(std::make_unique<runtime::RemovedOnInterrupt>(file, runtime::RemovedOnInterrupt::Kind::file));
 }
 
 std::string keys_error_in_child(const config::Config& cfg, const FrameInput& frame, system::build_errors on_build_error) {

@@ -63,7 +63,8 @@ private:
 // partial file behind.
 class StagedOutputs {
 public:
-    explicit StagedOutputs(const std::vector<std::string>& targets);
+    // `partial_files`: files already named as staged (a trace's, whose name SystemC extends).
+    explicit StagedOutputs(const std::vector<std::string>& targets, const std::vector<std::string>& partial_files = {});
 
 private:
     std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> removed_on_interrupt_;

@@ -109,8 +109,10 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
             throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
                                                      (v.IsScalar() ? ", got '" + v.Scalar() + "'" : std::string())));
         };
-        // A quoted figure ("27.18") is text that happens to read as a number: a typo of the table's.
-        if ((kind == Kind::number || kind == Kind::integer) && v.IsScalar() && v.Tag() == "!") refuse();
+        // A quoted figure ("27.18", "true") is text that happens to read as one: a typo of the table's.
+        if (kind != Kind::text && v.IsScalar() && v.Tag() == "!")
+            throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
+                                                     ", got the quoted text \"" + v.Scalar() + "\" (write it without quotes)"));
         try {
             switch (kind) {
                 case Kind::text: (void)v.as<std::string>(); break;
@@ -306,7 +308,7 @@ void register_paper_command(CLI::App& app, int& status) {
     cmd->add_option("--out", opt->out_dir, "output directory")->capture_default_str();
     cmd->add_option("--paper-dir", opt->paper_dir, "directory with the row designs and table3.yaml")->capture_default_str();
     cmd->add_option("-j,--jobs", opt->jobs, "rows simulated at once")->capture_default_str()->check(integer_in(1, 4096));
-    cmd->add_option("--only", opt->only, "run only these row files (e.g. 08_memory_opt.yaml)");
+    cmd->add_option("--only", opt->only, "run only these row files, named as the table does or by a path (e.g. 08_memory_opt.yaml)");
     cmd->add_option("--set", opt->overrides,
                     "override a config key in every row, e.g. --set hls.maxi_latency_cycles=0 (a what-if; the "
                     "rows' fitted constants stay as they are)");

@@ -73,7 +73,7 @@ void register_render_command(CLI::App& app, int& status) {
                                                         " are available; render a smaller frame"));
         const RenderedScene rendered = render_scene(scene);
         const OutputDir output_dir(opt->out_dir);
-        const StagedOutputs staged(rendered_scene_files(opt->out_dir));
+        const StagedOutputs staged(rendered_scene_files(opt->out_dir).all());
         write_rendered_scene(rendered, opt->out_dir);
         std::printf("render: scene '%s' %dx%d written to %s\n", scene.name.c_str(), rendered.raw.width,
                     rendered.raw.height, opt->out_dir.c_str());

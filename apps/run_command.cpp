@@ -110,18 +110,18 @@ void register_run_command(CLI::App& app, int& status) {
         if (!opt->vcd.empty()) opt->vcd = output_file_target(opt->vcd, "VCD");
         if (!opt->trace_tx.empty()) opt->trace_tx = output_file_target(opt->trace_tx, "transaction trace");
         check_distinct_outputs(opt->out_dir, opt->vcd, opt->trace_tx);
+        std::vector<std::string> run_files;
         std::vector<std::pair<std::string, std::string>> outputs = {{"--vcd", opt->vcd}, {"--trace-tx", opt->trace_tx}};
-        for (const char* name : kRunOutputFiles) outputs.emplace_back(name, (fs::path(opt->out_dir) / name).string());
+        for (const char* name : kRunOutputFiles) {
+            run_files.push_back((fs::path(opt->out_dir) / name).string());
+            outputs.emplace_back(name, run_files.back());
+        }
         check_outputs_spare_inputs(opt->input, outputs);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         const OutputDir output_dir(opt->out_dir);
-        std::vector<std::unique_ptr<runtime::RemovedOnInterrupt>> partial_files;
-        for (const std::string& f : system::partial_output_files(opt->vcd, opt->trace_tx))
-            partial_files.push_back(std::make_unique<runtime::RemovedOnInterrupt>(f, runtime::RemovedOnInterrupt::Kind::file));
-        std::vector<std::string> run_files;
-        for (const char* name : kRunOutputFiles) run_files.push_back((fs::path(opt->out_dir) / name).string());
-        const StagedOutputs staged_run_files(run_files);
+        // The traces stream to their partial files while the simulation runs; the rest is staged at the end.
+        const StagedOutputs staged(run_files, system::partial_output_files(opt->vcd, opt->trace_tx));
         const std::filesystem::path dir(opt->out_dir);
         const trace::growth_warning growth{opt->trace_tx_warn_bytes, [path = opt->trace_tx](const trace::trace_growth& g) {
             std::fputs(trace_growth_warning(path, g).c_str(), stderr);

@@ -791,7 +791,7 @@ void register_sweep_command(CLI::App& app, int& status) {
         ->check(integer_in(0, 4096));
     cmd->add_option("--timeout-s", o->timeout_s, "kill a point after this many seconds (default 600, or timeout_s)");
     cmd->add_option("--shard", o->shard, "run only points with index % N == K, as K/N (docs/cluster.md)");
-    cmd->add_option("--image", o->image, "raw image for every point, with --calib (replaces the sweep file's whole input:)");
+    cmd->add_option("--image", o->image, "raw image for every point, with --calib (replaces the sweep file's whole input section)");
     cmd->add_option("--calib", o->calib, "calibration XML of --image");
     cmd->add_option("--truth", o->truth, "ground-truth PFM for every point (overrides input.truth)");
     cmd->add_option("--bayer", o->bayer, "Bayer pattern of the image for every point (overrides input.bayer; plensim run --bayer)");

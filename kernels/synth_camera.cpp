@@ -384,16 +384,16 @@ void write_rendered_scene(const RenderedScene& rendered, const std::string& out_
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw InputError(located(out_dir, 0, "cannot create output directory: " + ec.message()));
-    const std::vector<std::string> paths = rendered_scene_files(out_dir);
+    const RenderedSceneFiles paths = rendered_scene_files(out_dir);
     OutputFileSet files;   // the four files of one scene or none: never a mix with an earlier render's
-    files.add_png(paths[0], rendered.raw);
-    files.add_text(paths[1], calibration_to_xml_text(rendered.calibration));
-    files.add_pfm(paths[2], rendered.truth);
-    files.add_text(paths[3], scene_to_json_text(rendered.scene));
+    files.add_png(paths.raw, rendered.raw);
+    files.add_text(paths.calibration, calibration_to_xml_text(rendered.calibration));
+    files.add_pfm(paths.truth, rendered.truth);
+    files.add_text(paths.scene, scene_to_json_text(rendered.scene));
     files.commit();
 }
 
-std::vector<std::string> rendered_scene_files(const std::string& out_dir) {
+RenderedSceneFiles rendered_scene_files(const std::string& out_dir) {
     const std::filesystem::path dir(out_dir);
     return {(dir / "raw.png").string(), (dir / "calibration.xml").string(), (dir / "truth.pfm").string(),
             (dir / "scene.json").string()};

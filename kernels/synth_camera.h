@@ -114,7 +114,11 @@ std::string scene_to_json_text(const SceneDescription& scene);
 
 // Creates out_dir and writes raw.png, calibration.xml, truth.pfm and scene.json (each atomically).
 void write_rendered_scene(const RenderedScene& rendered, const std::string& out_dir);
-// The paths of those four files in out_dir, in that order.
-std::vector<std::string> rendered_scene_files(const std::string& out_dir);
+// The paths of those four files in out_dir.
+struct RenderedSceneFiles {
+    std::string raw, calibration, truth, scene;
+    [[nodiscard]] std::vector<std::string> all() const { return {raw, calibration, truth, scene}; }
+};
+RenderedSceneFiles rendered_scene_files(const std::string& out_dir);
 
 }  // namespace plensim

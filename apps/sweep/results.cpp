@@ -144,8 +144,11 @@ std::string row_defect(const Row& r) {
     // Another word would be taken as done on resume and carried into the results unjudged.
     if (r.contains("status")) {
         const std::string status = r["status"].get<std::string>();
-        if (status != "ok" && status != "rejected" && status != "failed" && status != "timeout")
-            return "status '" + status + "' is none of ok, rejected, failed, timeout";
+        if (std::find(kPointStatuses.begin(), kPointStatuses.end(), status) == kPointStatuses.end()) {
+            std::string words;
+            for (std::string_view w : kPointStatuses) words += (words.empty() ? "" : ", ") + std::string(w);
+            return "status '" + status + "' is none of " + words;
+        }
     }
     return {};
 }

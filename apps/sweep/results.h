@@ -4,13 +4,19 @@
 // so an interrupted sweep leaves only complete rows; open() truncates a torn last line and
 // rebuilds the CSV from the JSONL when they disagree. finalize() rewrites both sorted by
 // point_index (temp file + fsync + rename, atomic).
+#include <array>
 #include <set>
+#include <string_view>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace plensim::sweep {
+
+// The statuses a sweep records for a point (results.jsonl `status`, apps/sweep_command.cpp): ran
+// and met the constraints, ran and broke one, failed to run, killed at its timeout.
+inline constexpr std::array<std::string_view, 4> kPointStatuses{"ok", "rejected", "failed", "timeout"};
 
 using Row = nlohmann::ordered_json;
 

@@ -292,7 +292,11 @@ TEST_CASE("paper refuses a quoted table figure and checks Table 5's PC and Jetso
     const std::string& dir = edits.dir;
     auto refused = [&](const std::string& from, const std::string& to) { return edits.refused(from, to); };
     CHECK(refused("paper_ms: 27.18,", "paper_ms: \"27.18\",") ==
-          "plensim: error: " + dir + "/table3.yaml:12: row 8: 'paper_ms': expected a number > 0, got '27.18'\n");
+          "plensim: error: " + dir + "/table3.yaml:12: row 8: 'paper_ms': expected a number > 0, got the quoted text \"27.18\" (write it "
+          "without quotes)\n");
+    CHECK(refused("fitted: true}\nfinal", "fitted: \"true\"}\nfinal") ==
+          "plensim: error: " + dir + "/table3.yaml:12: row 8: 'fitted': expected true or false, got the quoted text \"true\" (write it "
+          "without quotes)\n");
     CHECK(refused("paper_luts: 29412,", "paper_luts: many,") ==
           "plensim: error: " + dir + "/table3.yaml:12: row 8: 'paper_luts': expected an integer >= 0, got 'many'\n");
     CHECK(refused("pc: {ms: 88,", "pc: {ms: slow,") ==
