@@ -251,7 +251,7 @@ void commit_table(const std::filesystem::path& out, const std::filesystem::path&
     const auto move = [&](const fs::path& from, const fs::path& to) {
         std::error_code ec;
         fs::rename(from, to, ec);
-        if (ec) throw InputError(located(to.string(), 0, "cannot move the row's directory " + from.string() + " here: " + ec.message()));
+        if (ec) throw InputError(located(to.string(), 0, "cannot move " + from.string() + " here: " + ec.message()));
         moved.emplace_back(from, to);
     };
     const auto move_aside = [&](const std::string& name) {
