@@ -81,16 +81,14 @@ void census_stage::read_image() {
         const std::uint64_t per_port = ((total + ports.size() - 1) / ports.size() + beat_bytes - 1) / beat_bytes * beat_bytes;
         std::size_t port_index = 0;
         std::uint64_t port_bytes = 0;
+        buffer.resize(total);
+        std::vector<memory_master::segment> segments;   // each port's share, the ports read side by side
         for (const byte_run& r : runs) {
             std::uint64_t done = 0;
             while (done < r.bytes) {
                 const std::uint64_t chunk = std::min(r.bytes - done, std::max<std::uint64_t>(per_port - port_bytes, 1));
-                buffer.resize(chunk);
-                const sc_core::sc_time end = f_.memory->transfer(ports[port_index], tlm::TLM_READ_COMMAND, r.addr + done,
-                                                                 buffer.data(), chunk, sc_core::sc_time_stamp());
-                ready = std::max(ready, end);
-                frame_element_cursor at(f_, r.addr + done - f_.image_addr);
-                for (std::uint64_t i = 0; i < chunk; ++i, at.next()) f_.image.data[at.pixel()] = buffer[i];
+                const std::uint64_t at = segments.empty() ? 0 : static_cast<std::uint64_t>(segments.back().data - buffer.data()) + segments.back().bytes;
+                segments.push_back({ports[port_index], r.addr + done, buffer.data() + at, chunk});
                 ++f_.census_stats.transactions;
                 f_.census_stats.bytes += chunk;
                 done += chunk;
@@ -100,6 +98,12 @@ void census_stage::read_image() {
                     port_bytes = 0;
                 }
             }
+        }
+        if (!segments.empty())
+            ready = std::max(ready, f_.memory->transfer_parallel(tlm::TLM_READ_COMMAND, segments, sc_core::sc_time_stamp()));
+        for (const memory_master::segment& seg : segments) {
+            frame_element_cursor at(f_, seg.addr - f_.image_addr);
+            for (std::uint64_t i = 0; i < seg.bytes; ++i, at.next()) f_.image.data[at.pixel()] = seg.data[i];
         }
         // A slice without runs of its own arrived with the first slice of its stripe.
         f_.image_ready[static_cast<std::size_t>(s)] =

@@ -35,6 +35,20 @@ public:
     // bursts (<= max_burst_beats, never across 4 KB). Returns the completion of the last burst.
     virtual sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
                                       std::uint64_t bytes, const sc_core::sc_time& start) = 0;
+    // A part of a transfer through one HP port.
+    struct segment {
+        int hp_port;
+        std::uint64_t addr;
+        std::uint8_t* data;
+        std::uint64_t bytes;
+    };
+    // Segments through several ports at once (Section 5.5). The ports issue in parallel, so their
+    // bursts are booked in turn, each port's n-th burst before any port's (n+1)-th (a port's own
+    // segments one after the other): booked a port's whole share at a time, a second port's first
+    // read waited behind the first port's share in the DDR queue (docs/timing-model.md §6 item 11).
+    // Returns the completion of the last burst.
+    virtual sc_core::sc_time transfer_parallel(tlm::tlm_command command, const std::vector<segment>& segments,
+                                               const sc_core::sc_time& start) = 0;
 };
 
 // A contiguous run of bytes in DDR, one m_axi transfer: {address, bytes}.

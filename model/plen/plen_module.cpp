@@ -129,41 +129,74 @@ void plen_module::controller() {
 
 sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
                                        std::uint64_t bytes, const sc_core::sc_time& start) {
-    m_axi_socket& socket = *m_axi[static_cast<std::size_t>(hp_port)];
+    // One port: its bursts in order (called for every census read of the DDR rows: no queue built).
     const unsigned beat = static_cast<unsigned>(frame_.design.memory.data_width_bytes);
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    sc_core::sc_time end = std::max(start, now);
+    sc_core::sc_time end = std::max(start, sc_core::sc_time_stamp());
     std::uint8_t* p = data;
-    for (const axi::burst& b :
-         axi::split_pl_request(addr, bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
-        axi::axi_extension ext = axi::make_incr(b);
-        ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
-        axi::payload_pool::lease lease = payloads_.acquire(ext);
-        tlm::tlm_generic_payload& gp = lease.payload();
-        gp.set_command(command);
-        gp.set_address(b.addr);
-        gp.set_data_ptr(p);
-        gp.set_data_length(static_cast<unsigned>(b.bytes));
-        gp.set_streaming_width(static_cast<unsigned>(b.bytes));
-        // The adapter issues a burst once one of its outstanding slots is free, at the next PL clock
-        // edge its address channel has free (a slot freed by a completion between edges waits).
-        axi::slot_pool& slots = *(command == tlm::TLM_READ_COMMAND ? read_outstanding_ : write_outstanding_)[static_cast<std::size_t>(hp_port)];
-        const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));
-        const sc_core::sc_time& period = frame_.clock;
-        const sc_core::sc_time edge = axi::edge_at_or_after(slot.start, period);
-        axi::reservation_calendar& address = command == tlm::TLM_READ_COMMAND ? read_address_[static_cast<std::size_t>(hp_port)]
-                                                                                : write_address_[static_cast<std::size_t>(hp_port)];
-        sc_core::sc_time delay = address.reserve(edge, period) - now;
-        socket->b_transport(gp, delay);
-        if (gp.get_response_status() != tlm::TLM_OK_RESPONSE)
-            SC_REPORT_ERROR("plen_module", ("m_axi transfer failed at address " + std::to_string(b.addr)).c_str());
-        slots.release(slot.slot, now + delay);
-        end = std::max(end, now + delay);
+    for (const axi::burst& b : axi::split_pl_request(addr, bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
+        end = std::max(end, issue_burst(hp_port, command, b, p, start));
         p += b.bytes;
     }
     // The master takes the last data or response at its own clock's edge: an HP port clocked
     // otherwise (hp_port.clock_mhz) delivers between the Plen-Module's edges.
     return axi::edge_at_or_after(end, frame_.clock);
+}
+
+sc_core::sc_time plen_module::transfer_parallel(tlm::tlm_command command, const std::vector<segment>& segments,
+                                                const sc_core::sc_time& start) {
+    const unsigned beat = static_cast<unsigned>(frame_.design.memory.data_width_bytes);
+    struct queued_burst {
+        axi::burst b;
+        std::uint8_t* data;
+    };
+    std::array<std::vector<queued_burst>, 4> per_port;   // each port's bursts, its segments in order
+    for (const segment& s : segments) {
+        std::uint8_t* p = s.data;
+        for (const axi::burst& b : axi::split_pl_request(s.addr, s.bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
+            per_port[static_cast<std::size_t>(s.hp_port)].push_back({b, p});
+            p += b.bytes;
+        }
+    }
+    sc_core::sc_time end = std::max(start, sc_core::sc_time_stamp());
+    for (std::size_t n = 0;; ++n) {   // the n-th burst of every port, then the next
+        bool any = false;
+        for (std::size_t port = 0; port < per_port.size(); ++port) {
+            if (n >= per_port[port].size()) continue;
+            any = true;
+            end = std::max(end, issue_burst(static_cast<int>(port), command, per_port[port][n].b, per_port[port][n].data, start));
+        }
+        if (!any) break;
+    }
+    return axi::edge_at_or_after(end, frame_.clock);   // taken at the master's edge, as transfer's
+}
+
+sc_core::sc_time plen_module::issue_burst(int hp_port, tlm::tlm_command command, const axi::burst& b, std::uint8_t* p,
+                                          const sc_core::sc_time& start) {
+    m_axi_socket& socket = *m_axi[static_cast<std::size_t>(hp_port)];
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    axi::axi_extension ext = axi::make_incr(b);
+    ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
+    axi::payload_pool::lease lease = payloads_.acquire(ext);
+    tlm::tlm_generic_payload& gp = lease.payload();
+    gp.set_command(command);
+    gp.set_address(b.addr);
+    gp.set_data_ptr(p);
+    gp.set_data_length(static_cast<unsigned>(b.bytes));
+    gp.set_streaming_width(static_cast<unsigned>(b.bytes));
+    // The adapter issues a burst once one of its outstanding slots is free, at the next PL clock
+    // edge its address channel has free (a slot freed by a completion between edges waits).
+    axi::slot_pool& slots = *(command == tlm::TLM_READ_COMMAND ? read_outstanding_ : write_outstanding_)[static_cast<std::size_t>(hp_port)];
+    const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));
+    const sc_core::sc_time& period = frame_.clock;
+    const sc_core::sc_time edge = axi::edge_at_or_after(slot.start, period);
+    axi::reservation_calendar& address = command == tlm::TLM_READ_COMMAND ? read_address_[static_cast<std::size_t>(hp_port)]
+                                                                            : write_address_[static_cast<std::size_t>(hp_port)];
+    sc_core::sc_time delay = address.reserve(edge, period) - now;
+    socket->b_transport(gp, delay);
+    if (gp.get_response_status() != tlm::TLM_OK_RESPONSE)
+        SC_REPORT_ERROR("plen_module", ("m_axi transfer failed at address " + std::to_string(b.addr)).c_str());
+    slots.release(slot.slot, now + delay);
+    return now + delay;
 }
 
 void plen_module::trace(trace::vcd_sink* vcd) {

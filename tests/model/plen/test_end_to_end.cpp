@@ -145,6 +145,17 @@ TEST_CASE("Census codes in BRAM: no word is read back from DDR", "[end_to_end]")
     CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() == 0);
 }
 
+TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 5940 cycles, not 16645", "[end_to_end][hp]") {
+    // Section 5.5 splits each stripe between HP0 and HP3. Until 2026-12-24 HP0's whole share was
+    // booked before HP3's first burst, so HP3 waited behind it in the DDR queue: the census stage
+    // stalled 16645 cycles (16725 through HP0 alone, measured); booked in turn, the two shares
+    // overlap (docs/timing-model.md §6 item 11). Pinned measured figures, small scene.
+    const system::frame_outputs out = run("final.yaml", {"plen_module.memory.image_hp_ports=[0, 3]", "plen_module.memory.max_burst_beats=1",
+                                                         "plen_module.memory.max_outstanding=1"});
+    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 5940);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 412363);   // 418874 through HP0 alone
+}
+
 TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
     // Pinned 2026-12-12 from the model itself (not the paper): the small scene, final.yaml, the
     // platform as committed. A change that moves it must update it here with the reason.
@@ -182,9 +193,11 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // 417974 -> 406386 (2026-12-24): `buffer_slices: auto` gives the census buffer one slice beyond
     // the targets' 69 when it fits (70, rounded up to the 23-slice banks: 92), so the census stage
     // fills a slot while the search reads its window instead of the two taking turns.
+    // 406386 -> 406266 (2026-12-24): the image stripe's two port shares (HP0, HP3) are booked burst
+    // by burst in turn, not HP0's whole share first (docs/timing-model.md §6 item 11).
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 92);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406386);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406266);
     // the candidate loop is unrolled into the pipelined target loop: no loop, no trip count
     CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));
 }
@@ -362,7 +375,7 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
           out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406386);   // faster than the pinned predicated run
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406266);   // faster than the pinned predicated run
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
@@ -424,8 +437,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (406386 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406386);
+    // slower than the pinned partitioned run (406266 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406266);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -860,7 +873,7 @@ TEST_CASE("buffer_slices: auto with C0 one slice beyond the reach is faster than
     // The small scene's targets reach 69 slices: auto gives 92 (the test above); C0 = 69 given
     // fits too, but its census stage must wait for the search to leave the oldest slice.
     const system::frame_outputs tight = run("final.yaml", {"plen_module.best_match.buffer_slices=69"});
-    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406386);
+    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406266);
     CHECK(tight.golden_equal);
 }
 

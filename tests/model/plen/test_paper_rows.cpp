@@ -24,16 +24,16 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
 constexpr double kRow1Ms = 4771.65, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 521.99,
-                 kRow6Ms = 336.62, kRow8Ms = 27.028;
+                 kRow6Ms = 336.62, kRow8Ms = 27.027;
 // The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
 // pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
 // once here, checked by the row's own test (measured) and by its worst-case test (bound).
 constexpr std::uint64_t kRow1Cycles = 954329329, kRow2Cycles = 148306769, kRow3Cycles = 127451483,
                         kRow4Cycles = 128154469, kRow5Cycles = 104398302, kRow6Cycles = 67323673,
-                        kRow7Cycles = 66865941, kRow8Cycles = 5405550;
+                        kRow7Cycles = 66865941, kRow8Cycles = 5405478;   // 5405550 until the image ports' bursts were booked in turn (2026-12-24)
 constexpr std::uint64_t kRow1WorstCycles = 7104817350, kRow2WorstCycles = 440515801, kRow3WorstCycles = 457457311,
                         kRow4WorstCycles = 457457311, kRow5WorstCycles = 290229595, kRow6WorstCycles = 149034467,
-                        kRow7WorstCycles = 148486373, kRow8WorstCycles = 6860415;
+                        kRow7WorstCycles = 148486373, kRow8WorstCycles = 6860343;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
