@@ -77,6 +77,8 @@ constexpr const char* kStagedRunsDir = "runs";
 constexpr const char* kEarlierDir = "earlier";
 // A run of a failed row is kept beside the earlier table's row, as DIR/<row>.failed.
 constexpr const char* kFailedSuffix = ".failed";
+// The table's own files in --out, beside the rows' directories.
+constexpr const char* kTableFiles[] = {"paper.json", "paper.txt"};
 
 std::string row_directory_name(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 std::string worst_case_directory_name(const std::string& row_directory) { return row_directory + "_worst_case"; }
@@ -165,7 +167,8 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     std::map<std::string, int> first_line, first_name_line;
     // Every name a row writes in --out (its two runs, and their .failed when the row fails),
     // beside those the table keeps for itself (line 0).
-    std::map<std::string, int> directory_line{{kStagingDirName, 0}, {"paper.json", 0}, {"paper.txt", 0}};
+    std::map<std::string, int> directory_line{{kStagingDirName, 0}};
+    for (const char* name : kTableFiles) directory_line.emplace(name, 0);
     for (const YAML::Node& row : table["rows"]) {
         const std::string file = row["file"].as<std::string>();
         const auto [it, fresh] = first_line.emplace(row_file_identity(paper_dir, file), row["file"].Mark().line + 1);
@@ -244,6 +247,7 @@ private:
 // far are undone and the error names the file.
 void commit_table(const std::filesystem::path& out, const std::filesystem::path& staging, const std::vector<TableRowRuns>& rows,
                   const std::string& json, const std::string& text) {
+    static_assert(std::size(kTableFiles) == 2, "paper.json, then paper.txt");
     namespace fs = std::filesystem;
     const SignalsHeld held;
     std::vector<std::pair<fs::path, fs::path>> moved;   // from, to; undone in reverse on a failure
@@ -259,8 +263,8 @@ void commit_table(const std::filesystem::path& out, const std::filesystem::path&
         if (fs::exists(fs::symlink_status(out / name, ec))) move(out / name, earlier / name);
     };
     // The table's own files are staged first, so that nothing has moved when one cannot be written.
-    for (const auto& [name, content] : {std::pair<const char*, const std::string&>{"paper.json", json}, {"paper.txt", text}})
-        write_text_file_atomic((staging / name).string(), content);
+    write_text_file_atomic((staging / kTableFiles[0]).string(), json);
+    write_text_file_atomic((staging / kTableFiles[1]).string(), text);
     try {
         std::error_code ec;
         fs::create_directories(earlier, ec);
@@ -278,7 +282,7 @@ void commit_table(const std::filesystem::path& out, const std::filesystem::path&
                 move(run->staged, out / run->name);
             }
         }
-        for (const char* name : {"paper.json", "paper.txt"}) {
+        for (const char* name : kTableFiles) {
             move_aside(name);
             move(staging / name, out / name);
         }
@@ -326,7 +330,9 @@ void register_paper_command(CLI::App& app, int& status) {
         }
         struct Row {
             YAML::Node paper;
-            std::string file, dir;
+            std::string file;
+            std::string name;   // its directory in --out
+            std::string dir;    // where it runs (staging/runs/<name>)
         };
         // The rows run into a staging directory and replace the earlier table's row directories
         // only when every run has ended, so that an interrupted table leaves the earlier one whole
@@ -343,7 +349,8 @@ void register_paper_command(CLI::App& app, int& status) {
             if (!opt->only.empty() &&
                 std::none_of(opt->only.begin(), opt->only.end(), [&](const std::string& want) { return names_row(want, file); }))
                 continue;
-            rows.push_back({r, file, row_directory_name(file)});
+            const std::string name = row_directory_name(file);
+            rows.push_back({r, file, name, (staging / kStagedRunsDir / name).string()});
         }
         for (const std::string& want : opt->only)
             if (std::none_of(rows.begin(), rows.end(), [&](const Row& r) { return names_row(want, r.file); }))
@@ -369,8 +376,10 @@ void register_paper_command(CLI::App& app, int& status) {
             if (ec) throw InputError(located(staging.string(), 0, "cannot prepare the table's staging directory: " + ec.message()));
         }
         const std::size_t measured_rows = rows.size();
-        for (std::size_t i = 0; i < measured_rows; ++i) rows.push_back({rows[i].paper, rows[i].file, worst_case_directory_name(rows[i].dir)});
-        for (Row& row : rows) row.dir = (staging / kStagedRunsDir / row.dir).string();
+        for (std::size_t i = 0; i < measured_rows; ++i) {
+            const std::string name = worst_case_directory_name(rows[i].name);
+            rows.push_back({rows[i].paper, rows[i].file, name, (staging / kStagedRunsDir / name).string()});
+        }
         auto args_of = [&](std::size_t i) {
             std::vector<std::string> a{"run", opt->paper_dir + "/" + rows[i].file, "--out", rows[i].dir};
             if (i >= measured_rows) a.insert(a.end(), {"--set", "plen_module.worst_case_trip_counts=true"});
@@ -382,6 +391,9 @@ void register_paper_command(CLI::App& app, int& status) {
         std::vector<std::unique_ptr<sweep::Child>> running(rows.size());
         std::size_t next = 0, done = 0;
         std::vector<int> exit_status(rows.size(), -1);
+        // A run that finished wrote its report (exit 4: with a depth map that differs from the
+        // golden model's, which report.json says); after any other exit there is none.
+        const auto finished = [&](std::size_t k) { return exit_status[k] == 0 || exit_status[k] == 4; };
         while (done < rows.size()) {
             std::size_t active = 0;
             for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -421,11 +433,7 @@ void register_paper_command(CLI::App& app, int& status) {
         char line[512];
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
-            // A run that finished wrote its report (exit 4: with a depth map that differs from the
-            // golden model's, which report.json says); after any other exit there is none.
-            auto report_of = [&](std::size_t k) {
-                return exit_status[k] == 0 || exit_status[k] == 4 ? read_json(rows[k].dir + "/report.json") : nlohmann::json();
-            };
+            auto report_of = [&](std::size_t k) { return finished(k) ? read_json(rows[k].dir + "/report.json") : nlohmann::json(); };
             const nlohmann::json rep = report_of(i);
             const nlohmann::json worst = report_of(i + measured_rows);
             nlohmann::json j = {{"name", p["name"].as<std::string>()},
@@ -485,10 +493,9 @@ void register_paper_command(CLI::App& app, int& status) {
         }
         // Table 5: the final design against the paper's FPGA, PC and Jetson figures.
         const YAML::Node fin = table["final"];
+        const std::string final_file = row_file_identity(opt->paper_dir, fin["file"].as<std::string>());
         for (const nlohmann::json& j : out["rows"]) {
-            if (row_file_identity(opt->paper_dir, j["file"].get<std::string>()) != row_file_identity(opt->paper_dir, fin["file"].as<std::string>()) ||
-                j["status"] != "ok")
-                continue;
+            if (row_file_identity(opt->paper_dir, j["file"].get<std::string>()) != final_file || j["status"] != "ok") continue;
             const double ms = j["model_ms"].get<double>(), w = j["model_power_w"].get<double>();
             out["table5"] = {{"paper_ms", fin["paper_ms"].as<double>()}, {"model_ms", ms},
                              {"paper_fps", fin["paper_fps"].as<double>()}, {"model_fps", 1000.0 / ms},
@@ -514,9 +521,7 @@ void register_paper_command(CLI::App& app, int& status) {
         out["order_of_speed"] = order_of_speed(out["rows"], text);
         std::vector<TableRowRuns> committed;
         for (std::size_t i = 0; i < measured_rows; ++i) {
-            const auto run_of = [&](std::size_t k) {
-                return StagedRun{std::filesystem::path(rows[k].dir).filename().string(), rows[k].dir, exit_status[k] == 0 || exit_status[k] == 4};
-            };
+            const auto run_of = [&](std::size_t k) { return StagedRun{rows[k].name, rows[k].dir, finished(k)}; };
             committed.push_back({run_of(i), run_of(i + measured_rows)});
         }
         commit_table(opt->out_dir, staging, committed, json_text(out, 2) + "\n", text);

@@ -1,6 +1,7 @@
 #include "model/platform/platform_config.h"
 #include "model/platform/pl_clock.h"
 
+#include <cstdio>
 #include <algorithm>
 #include <bit>
 #include <initializer_list>
@@ -32,13 +33,9 @@ double checked_pl_clock_mhz(const Config& cfg, std::string_view key) {
 }
 
 std::string hex_text(std::uint64_t v) {
-  static constexpr char digits[] = "0123456789abcdef";
-  std::string s;
-  do {
-    s.insert(s.begin(), digits[v % 16]);
-    v /= 16;
-  } while (v != 0);
-  return "0x" + s;
+  char text[19];
+  std::snprintf(text, sizeof text, "0x%llx", static_cast<unsigned long long>(v));
+  return text;
 }
 
 namespace {

@@ -83,12 +83,13 @@ void census_stage::read_image() {
         std::uint64_t port_bytes = 0;
         buffer.resize(total);
         std::vector<memory_master::segment> segments;   // each port's share, the ports read side by side
+        std::uint64_t buffered = 0;                      // the segments' bytes so far, in `buffer`
         for (const byte_run& r : runs) {
             std::uint64_t done = 0;
             while (done < r.bytes) {
                 const std::uint64_t chunk = std::min(r.bytes - done, std::max<std::uint64_t>(per_port - port_bytes, 1));
-                const std::uint64_t at = segments.empty() ? 0 : static_cast<std::uint64_t>(segments.back().data - buffer.data()) + segments.back().bytes;
-                segments.push_back({ports[port_index], r.addr + done, buffer.data() + at, chunk});
+                segments.push_back({ports[port_index], r.addr + done, buffer.data() + buffered, chunk});
+                buffered += chunk;
                 ++f_.census_stats.transactions;
                 f_.census_stats.bytes += chunk;
                 done += chunk;

@@ -575,18 +575,19 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const auto sim_start = std::chrono::steady_clock::now();
     sc_core::sc_start();
     const double simulation_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
+    const std::string vcd_cut_short =
+        vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)";
     if (tf) {
         sc_core::sc_close_vcd_trace_file(tf);
         if (!trace::append_vcd_end_time(partial_vcd.path, static_cast<std::uint64_t>(std::llround(
                                                               sc_core::sc_time_stamp() / sc_core::sc_time(1, sc_core::SC_PS)))))
-            throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
+            throw InputError(vcd_cut_short);
     }
 
     const ps_driver_result& drv = top.driver.result();
     if (!drv.completed) throw std::runtime_error("simulation ended before the accelerator interrupted the APU");
     // SystemC's writer does not report a failed write; a VCD cut short is no trace to hand over.
-    if (tf && written_file_may_be_cut(partial_vcd.path))
-        throw InputError(vcd_path + ": the VCD file could not be written whole (the disk is full or the file size limit was reached)");
+    if (tf && written_file_may_be_cut(partial_vcd.path)) throw InputError(vcd_cut_short);
     // Both finished: they appear when the caller commits its outputs, or now, both or neither.
     OutputFileSet own_traces;
     OutputFileSet& traces = traces_into ? *traces_into : own_traces;
