@@ -108,9 +108,9 @@ int run_cli(const std::vector<std::string>& args) {
     return status;
 }
 
-nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConstants& camera) {
+nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConstants& camera, const std::string& camera_file) {
     nlohmann::json distances = object_distance_to_json(depth, camera);
-    if (const std::string w = object_distance_warning(distances, camera); !w.empty()) std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
+    if (const std::string w = object_distance_warning(distances, camera, camera_file); !w.empty()) std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
     return distances;
 }
 

@@ -73,8 +73,8 @@ private:
 // One warning line on stderr per key the design sets without effect (report.json `design_notes`).
 void warn_of_design_notes(const nlohmann::json& report);
 // Eq. 9's object distances of `depth` (kernels/report_json.h), with the warning on stderr when
-// some estimates have no real object: what run and depth give for --camera.
-nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConstants& camera);
+// some estimates have no real object (naming `camera_file`): what run and depth give for --camera.
+nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConstants& camera, const std::string& camera_file);
 
 // A design file with `--set key=value` overrides applied (InputError naming file and line, or the command line).
 config::Config load_design(const std::string& path, const std::vector<std::string>& overrides);

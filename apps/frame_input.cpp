@@ -105,6 +105,7 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     }
     if (!o.camera_path.empty()) {
         f.camera = read_camera_constants_yaml(o.camera_path);
+        f.camera_file = o.camera_path;
         f.description["camera"] = o.camera_path;
     }
     f.description["width"] = f.image.width;

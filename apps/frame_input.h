@@ -31,6 +31,7 @@ struct FrameInput {
     Calibration calibration;
     std::optional<DepthMap> truth;
     CameraConstants camera;
+    std::string camera_file;             // where `camera` came from ("" when not given)
     nlohmann::json description;
     std::vector<std::string> warnings;   // about the image (a flat frame, unused sample bits); see print_input_warnings
 };

@@ -135,7 +135,7 @@ void register_run_command(CLI::App& app, int& status) {
         nlohmann::json report = out.report;
         report["design"]["file"] = design_path;
         // Eq. 9 with the main-lens constants of --camera, as `depth` gives it in summary.json.
-        if (frame.camera.present()) report["depth"]["object_distance"] = object_distances_warned(out.depth, frame.camera);
+        if (frame.camera.present()) report["depth"]["object_distance"] = object_distances_warned(out.depth, frame.camera, frame.camera_file);
         warn_of_design_notes(report);
         files.add_text((dir / "resolved_config.yaml").string(), cfg.resolved_yaml(config::DumpOrigins::yes));
         if (opt->report_only) {

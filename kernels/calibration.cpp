@@ -37,16 +37,17 @@ using tinyxml2::XMLElement;
 enum class Quantity { pixels, angle, lens_units, virtual_depth };
 
 // Spellings of the units attribute, by what they measure. A units attribute that names another
-// quantity's unit, or a physical length (metric or inches), is an error; degrees are converted to radians; a
+// quantity's unit, or a physical length (metric or inches), is an error; degrees and milliradians are converted to radians; a
 // spelling not listed here is read as the format's unit (other RayCalibData readers ignore it).
 struct UnitSpelling {
     std::string_view spelling;
-    std::string_view measures;   // "pix", "rad", "deg", "lens", "virtual_depth", "physical length"
+    std::string_view measures;   // "pix", "rad", "deg", "mrad", "lens", "virtual_depth", "physical length"
 };
 constexpr UnitSpelling kUnitSpellings[] = {
     {"pix", "pix"},      {"px", "pix"},          {"pixel", "pix"},         {"pixels", "pix"},
     {"rad", "rad"},      {"radian", "rad"},      {"radians", "rad"},       {"deg", "deg"},
-    {"degree", "deg"},   {"degrees", "deg"},     {"lens", "lens"},         {"lenses", "lens"},
+    {"degree", "deg"},   {"degrees", "deg"},     {"mrad", "mrad"},         {"milliradian", "mrad"},
+    {"milliradians", "mrad"},                    {"lens", "lens"},         {"lenses", "lens"},
     {"virtual_depth", "virtual_depth"},          {"m", "physical length"},   {"cm", "physical length"},
     {"mm", "physical length"}, {"um", "physical length"}, {"\u00b5m", "physical length"},
     {"\u03bcm", "physical length"}, {"micron", "physical length"}, {"nm", "physical length"},
@@ -102,6 +103,7 @@ struct XmlReader {
             if (u.spelling != units) continue;
             if (u.measures == format_unit(q)) return 1.0;
             if (q == Quantity::angle && u.measures == "deg") return std::numbers::pi / 180.0;
+            if (q == Quantity::angle && u.measures == "mrad") return 1e-3;
             fail(e, "element <" + path + "> has units '" + std::string(attribute) + "'; plensim needs it in " +
                         std::string(format_unit(q)));
         }

@@ -1,5 +1,8 @@
 #include "kernels/functional_cache.h"
 
+#include <cerrno>
+#include <charconv>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +16,8 @@
 #include "kernels/image_io.h"
 #include "kernels/report_json.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
+
+#include <sys/types.h>
 
 namespace plensim {
 namespace {
@@ -94,8 +99,35 @@ void prepare_functional_cache_dir(const std::string& dir) {
     throw InputError(located(dir, 0, "cannot create the functional cache directory: " + create_error.message()));
 }
 
+namespace {
+
+// `<name>.plf.partial.<pid>` with no process `pid`: kill(pid, 0) fails with ESRCH. A process of
+// another user (EPERM) is running, so its file is left.
+bool stale_partial(const std::string& name) {
+    constexpr std::string_view marker = ".plf.partial.";
+    const std::size_t at = name.rfind(marker);
+    if (at == std::string::npos) return false;
+    const char* first = name.data() + at + marker.size();
+    const char* last = name.data() + name.size();
+    pid_t pid = 0;
+    const auto [end, error] = std::from_chars(first, last, pid);
+    if (error != std::errc() || end != last || pid <= 0) return false;
+    return ::kill(pid, 0) != 0 && errno == ESRCH;
+}
+
+void remove_stale_partials(const std::string& dir) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        std::error_code rm;
+        if (stale_partial(entry.path().filename().string())) std::filesystem::remove(entry.path(), rm);
+    }
+}
+
+}  // namespace
+
 void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& f) {
     prepare_functional_cache_dir(dir);
+    remove_stale_partials(dir);
     std::string out(kMagic, sizeof kMagic);
     const std::int32_t size[2] = {f.census.width, f.census.height};
     out.append(reinterpret_cast<const char*>(size), sizeof size);

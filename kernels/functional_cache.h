@@ -30,7 +30,9 @@ std::uint64_t functional_key(const GreyImage& image, const Calibration& calibrat
 std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std::uint64_t key, int width, int height);
 // Creates `dir` if needed; InputError when it is not a directory or cannot be created.
 void prepare_functional_cache_dir(const std::string& dir);
-// Written atomically (temp file + rename), so a concurrent reader never sees half a file.
+// Written atomically (temp file + rename), so a concurrent reader never sees half a file. The
+// staged files `<key>.plf.partial.<pid>` of processes no longer running (a run ended by a signal or
+// killed while it wrote) are removed first, so the cache does not keep what no run will finish.
 void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& frame);
 
 }  // namespace plensim

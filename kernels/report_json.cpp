@@ -100,16 +100,17 @@ nlohmann::json object_distance_to_json(const DepthMap& depth, const CameraConsta
     return j;
 }
 
-std::string object_distance_warning(const nlohmann::json& distances, const CameraConstants& camera) {
+std::string object_distance_warning(const nlohmann::json& distances, const CameraConstants& camera,
+                                   const std::string& camera_source) {
     const auto beyond = distances.value("image_within_focal_length", std::size_t{0});
     if (beyond == 0) return {};
     char text[400];
     std::snprintf(text, sizeof text,
-                  "--camera: %zu depth estimates put the main lens's image within its focal length (b_Lm + v b_Ls <= f_m = %g mm), "
+                  "%zu depth estimates put the main lens's image within its focal length (b_Lm + v b_Ls <= f_m = %g mm), "
                   "where Eq. 9 gives no real object distance; they are left out of object_distance (are the camera constants "
                   "this camera's?)",
                   beyond, camera.focal_length_mm);
-    return text;
+    return camera_source + ": " + text;
 }
 
 }  // namespace plensim

@@ -240,14 +240,14 @@ TEST_CASE("run --camera reports the object distances of its depth map, as depth 
     CHECK(nlohmann::json::parse(read_file(tmp / "depth/summary.json"))["object_distance"] == ran);
 }
 
-TEST_CASE("Camera constants that image some depths within the focal length get a warning, and those are left out", "[cli]") {
+TEST_CASE("Camera constants that image some depths within the focal length get a warning naming their file, and those are left out", "[cli]") {
     const TempDir tmp("camera_within_f");
     const SmallScene s(tmp);
     // b_m = 5 + v: below f = 10 mm for every v < 5, where Eq. 9 gives negative distances.
     write_file(tmp / "cam.yaml", "focal_length_mm: 10\nmla_to_main_lens_mm: 5\nmla_to_sensor_mm: 1\n");
     const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --camera " + quoted(tmp / "cam.yaml"));
     CHECK(r.status == 0);
-    CHECK(r.err.rfind("plensim: warning: --camera: ", 0) == 0);
+    CHECK(r.err.rfind("plensim: warning: " + (tmp / "cam.yaml") + ": ", 0) == 0);
     CHECK(r.err.find("put the main lens's image within its focal length (b_Lm + v b_Ls <= f_m = 10 mm)") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     const nlohmann::json distances = nlohmann::json::parse(read_file(tmp / "out/summary.json"))["object_distance"];

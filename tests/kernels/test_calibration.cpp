@@ -199,6 +199,18 @@ TEST_CASE("A rotation given in degrees is converted to radians", "[calibration]"
     CHECK(parse_calibration_xml_text(xml, "deg.xml").rotation_rad == Approx(std::numbers::pi / 2.0));
 }
 
+TEST_CASE("A rotation given in milliradians is converted to radians", "[calibration]") {
+    // 1570.796 mrad = 1.570796 rad, the R5 file's rotation to 6 digits
+    const std::string xml = calibration_xml_with("<rotation units=\"rad\">0.000000000000</rotation>",
+                                                 "<rotation units=\"mrad\">1570.796</rotation>");
+    CHECK(parse_calibration_xml_text(xml, "mrad.xml").rotation_rad == Approx(1.570796));
+}
+
+TEST_CASE("A diameter given in milliradians is an error naming the unit it needs", "[calibration]") {
+    const std::string xml = calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"mrad\">");
+    CHECK_THROWS_WITH(parse_calibration_xml_text(xml, "bad.xml"), Contains("<diameter> has units 'mrad'; plensim needs it in pix"));
+}
+
 TEST_CASE("Other spellings of the format's units, and units the reader does not know, are read as the format's unit", "[calibration]") {
     CHECK(parse_calibration_xml_text(calibration_xml_with("<diameter units=\"pix\">", "<diameter units=\"pixels\">"),
                                      "ok.xml").diameter_px == 20.0);

@@ -53,8 +53,8 @@ TEST_CASE("Object distances leave out the estimates whose main-lens image lies w
     CHECK(j["image_within_focal_length"] == 1);
     CHECK(j["min_mm"].get<double>() == Approx(30.0));
     CHECK(j["max_mm"].get<double>() == Approx(30.0));
-    CHECK(object_distance_warning(j, cam).rfind("--camera: 1 depth estimates put the main lens's image within its focal length", 0) == 0);
-    CHECK(object_distance_warning(object_distance_to_json(depth, CameraConstants{1.0, 5.0, 1.0}), cam).empty());
+    CHECK(object_distance_warning(j, cam, "cam.yaml").rfind("cam.yaml: 1 depth estimates put the main lens's image within its focal length", 0) == 0);
+    CHECK(object_distance_warning(object_distance_to_json(depth, CameraConstants{1.0, 5.0, 1.0}), cam, "cam.yaml").empty());
 }
 
 TEST_CASE("Saturated estimates are those at the fixed point's largest value, none in float32", "[depth]") {

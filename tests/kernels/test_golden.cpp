@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -333,6 +334,28 @@ TEST_CASE("A stored functional frame reads back identically under its key", "[go
     CHECK(back->depth == g.depth);
     CHECK(std::memcmp(back->matches.work.data.data(), g.matches.work.data.data(),
                       g.matches.work.data.size() * sizeof(PixelWork)) == 0);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Storing a functional frame removes the staged files of ended runs, not those of running ones", "[golden][cache]") {
+    const RenderedScene s = render_scene(builtin_scene("small"));
+    const AlgorithmParams p;
+    const GoldenResult g = run_golden_model(s.raw, s.calibration, p);
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_fc_stale_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    // A child that has exited and been reaped: its pid names no process (a run killed mid-write).
+    const pid_t ended = ::fork();
+    if (ended == 0) ::_exit(0);
+    REQUIRE(ended > 0);
+    REQUIRE(::waitpid(ended, nullptr, 0) == ended);
+    const std::filesystem::path stale = dir / ("00000000000000aa.plf.partial." + std::to_string(ended));
+    const std::filesystem::path live = dir / ("00000000000000bb.plf.partial." + std::to_string(::getpid()));
+    const std::filesystem::path other = dir / "notes.partial.txt";
+    for (const auto& f : {stale, live, other}) std::ofstream(f) << "half";
+    store_functional_frame(dir.string(), functional_key(s.raw, s.calibration, p), {g.census, g.matches, g.depth});
+    CHECK_FALSE(std::filesystem::exists(stale));
+    CHECK(std::filesystem::exists(live));
+    CHECK(std::filesystem::exists(other));
     std::filesystem::remove_all(dir);
 }
 
