@@ -321,52 +321,59 @@ TEST_CASE("The fast search equals best_match_pixel_reference on every pixel of a
     CHECK(work_diff == 0);
 }
 
+// The small scene's golden results, its functional key and a cache directory of its own
+// (removed at the end of the test).
+namespace {
+struct CachedSmallScene {
+    RenderedScene s = render_scene(builtin_scene("small"));
+    AlgorithmParams p;
+    GoldenResult g = run_golden_model(s.raw, s.calibration, p);
+    std::uint64_t key = functional_key(s.raw, s.calibration, p);
+    std::filesystem::path dir;
+    explicit CachedSmallScene(const std::string& tag)
+        : dir(std::filesystem::temp_directory_path() / ("plensim_fc_" + tag + "_" + std::to_string(::getpid()))) {}
+    ~CachedSmallScene() {
+        std::error_code ec;
+        std::filesystem::remove_all(dir, ec);
+    }
+    void store() const { store_functional_frame(dir.string(), key, {g.census, g.matches, g.depth}); }
+    std::optional<FunctionalFrame> load() const { return load_functional_frame(dir.string(), key, s.raw.width, s.raw.height); }
+};
+}  // namespace
+
 TEST_CASE("A stored functional frame reads back identically under its key", "[golden][cache]") {
-    const RenderedScene s = render_scene(builtin_scene("small"));
-    const AlgorithmParams p;
-    const GoldenResult g = run_golden_model(s.raw, s.calibration, p);
-    const std::string dir = (std::filesystem::temp_directory_path() / ("plensim_fc_" + std::to_string(::getpid()))).string();
-    const std::uint64_t key = functional_key(s.raw, s.calibration, p);
-    store_functional_frame(dir, key, {g.census, g.matches, g.depth});
-    const std::optional<FunctionalFrame> back = load_functional_frame(dir, key, s.raw.width, s.raw.height);
+    const CachedSmallScene c("back");
+    c.store();
+    const std::optional<FunctionalFrame> back = c.load();
     REQUIRE(back.has_value());
-    CHECK(back->census == g.census);
-    CHECK(back->depth == g.depth);
-    CHECK(std::memcmp(back->matches.work.data.data(), g.matches.work.data.data(),
-                      g.matches.work.data.size() * sizeof(PixelWork)) == 0);
-    std::filesystem::remove_all(dir);
+    CHECK(back->census == c.g.census);
+    CHECK(back->depth == c.g.depth);
+    CHECK(std::memcmp(back->matches.work.data.data(), c.g.matches.work.data.data(),
+                      c.g.matches.work.data.size() * sizeof(PixelWork)) == 0);
 }
 
 TEST_CASE("Storing a functional frame removes the staged files of ended runs, not those of running ones", "[golden][cache]") {
-    const RenderedScene s = render_scene(builtin_scene("small"));
-    const AlgorithmParams p;
-    const GoldenResult g = run_golden_model(s.raw, s.calibration, p);
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_fc_stale_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    const CachedSmallScene c("stale");
+    std::filesystem::create_directories(c.dir);
     // A child that has exited and been reaped: its pid names no process (a run killed mid-write).
     const pid_t ended = ::fork();
     if (ended == 0) ::_exit(0);
     REQUIRE(ended > 0);
     REQUIRE(::waitpid(ended, nullptr, 0) == ended);
-    const std::filesystem::path stale = dir / ("00000000000000aa.plf.partial." + std::to_string(ended));
-    const std::filesystem::path live = dir / ("00000000000000bb.plf.partial." + std::to_string(::getpid()));
-    const std::filesystem::path other = dir / "notes.partial.txt";
+    const std::filesystem::path stale = c.dir / ("00000000000000aa.plf.partial." + std::to_string(ended));
+    const std::filesystem::path live = c.dir / ("00000000000000bb.plf.partial." + std::to_string(::getpid()));
+    const std::filesystem::path other = c.dir / "notes.partial.txt";
     for (const auto& f : {stale, live, other}) std::ofstream(f) << "half";
-    store_functional_frame(dir.string(), functional_key(s.raw, s.calibration, p), {g.census, g.matches, g.depth});
+    c.store();
     CHECK_FALSE(std::filesystem::exists(stale));
     CHECK(std::filesystem::exists(live));
     CHECK(std::filesystem::exists(other));
-    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("A stored functional frame with one flipped bit is not read back", "[golden][cache]") {
-    const RenderedScene s = render_scene(builtin_scene("small"));
-    const AlgorithmParams p;
-    const GoldenResult g = run_golden_model(s.raw, s.calibration, p);
-    const std::string dir = (std::filesystem::temp_directory_path() / ("plensim_fc_flip_" + std::to_string(::getpid()))).string();
-    const std::uint64_t key = functional_key(s.raw, s.calibration, p);
-    store_functional_frame(dir, key, {g.census, g.matches, g.depth});
-    const std::filesystem::path file = *std::filesystem::directory_iterator(dir);
+    const CachedSmallScene c("flip");
+    c.store();
+    const std::filesystem::path file = *std::filesystem::directory_iterator(c.dir);
     {
         // One bit in the middle of the depth map, the last plane before the checksum.
         std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
@@ -377,8 +384,7 @@ TEST_CASE("A stored functional frame with one flipped bit is not read back", "[g
         f.seekp(-1000, std::ios::end);
         f.write(&byte, 1);
     }
-    CHECK_FALSE(load_functional_frame(dir, key, s.raw.width, s.raw.height).has_value());
-    std::filesystem::remove_all(dir);
+    CHECK_FALSE(c.load().has_value());
 }
 
 TEST_CASE("The functional key changes with the image, the calibration and the algorithm, not the thread count", "[golden][cache]") {
