@@ -49,6 +49,20 @@ std::string printable(std::string_view what) {
     }
     return out;
 }
+
+// The arguments a command did not take (an unknown option, a value too many), in command-line
+// order, for the command that was parsed; empty when it took them all. CLI11 checks required
+// options before extras, so `run --otu x` would otherwise only say that --out is required.
+std::string unexpected_arguments(const CLI::App& app) {
+    for (const CLI::App* sub : app.get_subcommands()) {
+        const std::vector<std::string> extra = sub->remaining();
+        if (extra.empty()) continue;
+        std::string list;
+        for (const std::string& a : extra) list += (list.empty() ? "" : " ") + a;
+        return "'" + sub->get_name() + "' does not take '" + list + "'";
+    }
+    return {};
+}
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args) {
@@ -90,8 +104,12 @@ int run_cli(const std::vector<std::string>& args) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        // A bad command line is bad input like any other: one line, exit status 2.
-        std::fprintf(stderr, "plensim: error: %s (see --help)\n", printable(e.what()).c_str());
+        // A bad command line is bad input like any other: one line, exit status 2. An argument the
+        // command does not take is named first: a misspelt option is why another is missing.
+        std::string what = e.what();
+        if (dynamic_cast<const CLI::RequiredError*>(&e) || dynamic_cast<const CLI::ExtrasError*>(&e))
+            if (std::string unexpected = unexpected_arguments(app); !unexpected.empty()) what = std::move(unexpected);
+        std::fprintf(stderr, "plensim: error: %s (see --help)\n", printable(what).c_str());
         return 2;
     } catch (const InputError& e) {
         std::fprintf(stderr, "plensim: error: %s\n", printable(e.what()).c_str());

@@ -54,7 +54,11 @@ void register_render_command(CLI::App& app, int& status) {
             status = 0;
             return;
         }
-        if (opt->scene.empty() || opt->out_dir.empty()) throw CLI::RequiredError("SCENE and --out");
+        if (opt->scene.empty() || opt->out_dir.empty())
+            throw CLI::RequiredError(opt->scene.empty() && opt->out_dir.empty() ? "SCENE and --out are required"
+                                     : opt->scene.empty()                        ? "SCENE is required"
+                                                                                 : "--out is required",
+                                     CLI::ExitCodes::RequiredError);
         // A built-in scene's name wins over a directory of that name (often the render's own output);
         // another directory is refused by the reader as such.
         const std::vector<std::string> builtin = builtin_scene_names();

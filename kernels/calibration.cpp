@@ -418,8 +418,9 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
             throw InputError(located(path, kv.first.Mark().line + 1, "unknown key '" + key + "' (a camera file holds " + accepted + ")"));
         }
     }
+    // A missing key has no line of its own: the mapping's first line is where it belongs.
     for (const auto& [name, target] : keys)
-        if (*target <= 0.0) throw InputError(located(path, 0, std::string("missing key '") + name + "'"));
+        if (*target <= 0.0) throw InputError(located(path, root.Mark().line + 1, std::string("missing key '") + name + "'"));
     return cc;
 }
 

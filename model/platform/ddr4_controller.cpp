@@ -291,6 +291,8 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
       if (b.ever_activated && !refreshed) act = std::max(act, b.last_act + trc);
       act = act_ready(act, group);
       col = act + trcd;
+      // A miss's first command is its ACT, which tRC, tRRD and tFAW may have moved on.
+      if (outcome == row_outcome::miss) first_cmd = act;
     }
     col = column_ready(col, group, bursts, write);
     data_start = col + cas;

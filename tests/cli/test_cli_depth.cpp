@@ -150,6 +150,29 @@ TEST_CASE("An unknown command is a one-line error naming it and the commands the
           "plensim: error: unknown command 'rn' (the commands: depth, render, run, sweep, merge, paper, check; see --help)\n");
 }
 
+// `plensim ARGS` refused with exit status 2; its stderr.
+std::string refused_error(const TempDir& tmp, const std::string& args) {
+    const RunResult r = run_plensim(tmp, args);
+    CHECK(r.status == 2);
+    return r.err;
+}
+
+TEST_CASE("A misspelt option is named, not the required option it left out", "[cli]") {
+    const TempDir tmp("misspelt_option");
+    // CLI11 checks required options first: it said only "--out is required".
+    CHECK(refused_error(tmp, "depth --otu out") == "plensim: error: 'depth' does not take '--otu out' (see --help)\n");
+    CHECK(refused_error(tmp, "render small --otu out") == "plensim: error: 'render' does not take '--otu out' (see --help)\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
+TEST_CASE("render without its scene or its --out names what is missing", "[cli]") {
+    const TempDir tmp("render_missing");
+    CHECK(refused_error(tmp, "render small") == "plensim: error: --out is required (see --help)\n");
+    CHECK(refused_error(tmp, "render --out " + quoted(tmp / "x")) == "plensim: error: SCENE is required (see --help)\n");
+    CHECK(refused_error(tmp, "render") == "plensim: error: SCENE and --out are required (see --help)\n");
+    CHECK_FALSE(fs::exists(tmp / "x"));
+}
+
 TEST_CASE("An option before any command that is not plensim's own is a one-line error naming it", "[cli]") {
     const TempDir tmp("unknown_option");
     CHECK(refused_command_line(tmp, "--bogus run") ==

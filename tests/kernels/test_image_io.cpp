@@ -377,6 +377,14 @@ TEST_CASE("A camera constants file with a key it does not hold names the three i
                       path + ":2: unknown key 'name' (a camera file holds focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm)");
 }
 
+TEST_CASE("A camera constants file without a key names the line of its mapping", "[image_io]") {
+    const TempDir dir("camera_missing_key");
+    const std::string path = (dir.path / "camera.yaml").string();
+    // The mapping begins on line 2, after the comment.
+    std::ofstream(path) << "# R5\nfocal_length_mm: 100\nmla_to_sensor_mm: 1\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: missing key 'mla_to_main_lens_mm'");
+}
+
 TEST_CASE("A camera constants file with a key that is no plain name is an error naming its line", "[image_io]") {
     // `[x]: 0.5` was an internal error (yaml-cpp's bad conversion), exit 3.
     const TempDir dir("camera_key_sequence");

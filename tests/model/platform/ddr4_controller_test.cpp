@@ -1,9 +1,17 @@
 // DDR4 controller timing: every expected value is built from the facts-file parameters.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
 #include "model/config/config.h"
 #include "model/platform/ddr4_controller.h"
 #include "model/platform/platform_config.h"
+#include "model/trace/tx_trace.h"
 #include "platform_test_util.h"
 #include "tlm/protocol_checker.h"
 
@@ -329,6 +337,30 @@ TEST_CASE("DDR4 ACTs to two banks of one bank group are tRRD_L apart", "[platfor
   REQUIRE(end.size() == 2);
   CHECK(end[0] == test::approx_ns(ovh + (P.trcd_cycles + P.cl_cycles + 4) * tck));
   CHECK(end[1] == test::approx_ns(end[0] + P.trrd_l_cycles * tck));   // not the bus's 4 tCK
+}
+
+TEST_CASE("DDR4 a row miss held back by tRRD_L shows in the transaction trace from its ACT, not its arrival", "[platform][ddr][trace]") {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("plensim_ddr_act_trace_" + std::to_string(::getpid()) + ".json");
+  {
+    trace::tx_recorder rec(path.string());
+    ddr_bench b([&](test::test_initiator& self) {
+      self.read(bank(0), 64);
+      self.read(group0_bank1, 64);   // arrives with the first; its ACT tRRD_L = 6 tCK after the first's
+    });
+    b.ddr.record_transactions(&rec);
+    sc_core::sc_start();
+    rec.commit(sc_core::sc_time_stamp());
+  }
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::filesystem::remove(path);
+  std::optional<double> second_start_us;
+  for (const auto& e : j["traceEvents"])
+    if (e["ph"] == "X" && e["args"]["address"] == "0x8000") second_start_us = e["ts"].get<double>();
+  REQUIRE(second_start_us.has_value());
+  // Both arrive at 0; the first's ACT is at the controller overhead, the second's tRRD_L later.
+  CHECK(*second_start_us * 1000.0 == Approx(ovh + P.trrd_l_cycles * tck).margin(1e-3));
 }
 
 TEST_CASE("DDR4 a read after a write to its bank group waits tWTR_L after the write's data", "[platform][ddr]") {
