@@ -62,6 +62,18 @@ TEST_CASE("run writes the report, the resolved configuration and the depth maps"
     CHECK(read_file(s.tmp / "out/resolved_config.yaml").find("plen_module:") != std::string::npos);
 }
 
+TEST_CASE("A --report-only run into an earlier run's directory removes that run's report.txt and depth maps", "[cli][run]") {
+    Small s("report_only_over_full");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out")).status == 0);
+    REQUIRE(std::filesystem::exists(s.tmp / "out/depth.pfm"));
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --report-only --out " + quoted(s.tmp / "out")).status == 0);
+    // The directory holds one run's files: no depth map beside a report that did not make it.
+    for (const char* f : {"report.txt", "depth.pfm", "depth.png"})
+        CHECK_FALSE(std::filesystem::exists(s.tmp / (std::string("out/") + f)));
+    CHECK(std::filesystem::exists(s.tmp / "out/report.json"));
+    CHECK(std::filesystem::exists(s.tmp / "out/resolved_config.yaml"));
+}
+
 TEST_CASE("report.txt names the bottleneck stage with the fractions report.json gives, below the stage table", "[cli][run]") {
     const Small s("report_bottleneck");
     REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out")).status == 0);
