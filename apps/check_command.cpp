@@ -17,9 +17,10 @@ namespace {
 std::string loop_line(const char* name, const nlohmann::json& loop) {
     char line[256];
     if (loop.contains("targets_in_flight_at_stop"))   // their reads are out when the search stops
-        std::snprintf(line, sizeof line, "  %-22s depth %4lld, %s; %lld targets in flight at a stop\n", name,
+        std::snprintf(line, sizeof line, "  %-22s depth %4lld, %s; %lld targets in flight at a stop (%s)\n", name,
                       static_cast<long long>(loop["depth_cycles"].get<std::int64_t>()), loop["ii_reason"].get<std::string>().c_str(),
-                      static_cast<long long>(loop["targets_in_flight_at_stop"].get<std::int64_t>()));
+                      static_cast<long long>(loop["targets_in_flight_at_stop"].get<std::int64_t>()),
+                      loop.value("in_flight_targets_at_stop", "flushed").c_str());
     else if (loop["pipelined"].get<bool>())
         std::snprintf(line, sizeof line, "  %-22s depth %4lld, %s\n", name, static_cast<long long>(loop["depth_cycles"].get<std::int64_t>()),
                       loop["ii_reason"].get<std::string>().c_str());

@@ -30,15 +30,6 @@ private:
     std::vector<std::uint64_t> searched_;
 };
 
-// The trip counts a pixel is charged with: every target for every pixel with worst-case trip
-// counts (as HLS's maximum latency assumes); the plan's fixed trip count for a searched pixel when
-// the early termination is predicated instead of leaving the loop.
-PixelWork charged_trips(const PixelWork& w, const PlenDesign& design, std::size_t plan_targets) {
-    const bool predicated_search =
-        design.best_match.early_termination == EarlyTermination::predicated && w.stop != StopReason::invalid_pixel;
-    return design.worst_case_trip_counts || predicated_search ? every_target_searched(plan_targets, w) : w;
-}
-
 // The targets a search that stops early still runs: the whole iteration of U_t targets side by
 // side in which it stops (the loop leaves, or the flag is known, only after it), within the plan.
 PixelWork whole_iterations(const PixelWork& w, const StageSchedule& s, std::size_t plan_targets) {
@@ -51,17 +42,35 @@ PixelWork whole_iterations(const PixelWork& w, const StageSchedule& s, std::size
     return r;
 }
 
-// The targets whose census codes may be read: those of the iterations run and, past an early
-// stop, the targets the pipelined target loop had started before the flag was known; ddr_reads
-// issues only the reads scheduled before the flag. A later predicated-off target issues no read.
-PixelWork read_trips(const PixelWork& w, const PixelWork& timed, const PlenDesign& design, const StageSchedule& s,
-                     std::size_t plan_targets) {
-    if (design.worst_case_trip_counts) return timed;
+// Past an early stop, the targets a pipelined target loop had started before the flag was known
+// as well (StageSchedule::targets_in_flight_at_stop), within the plan.
+PixelWork with_targets_in_flight(const PixelWork& w, const StageSchedule& s, std::size_t plan_targets) {
     PixelWork r = whole_iterations(w, s, plan_targets);
     if (w.stop == StopReason::no_match_at_shorter && s.targets_in_flight_at_stop > 0)
         r.targets_visited = static_cast<std::uint8_t>(std::min<std::int64_t>(
             static_cast<std::int64_t>(plan_targets), r.targets_visited + s.targets_in_flight_at_stop));
     return r;
+}
+
+// The trip counts a pixel is charged with: every target for every pixel with worst-case trip
+// counts (as HLS's maximum latency assumes); the plan's fixed trip count for a searched pixel when
+// the early termination is predicated instead of leaving the loop; past a stop, the targets in
+// flight too where the loop drains them.
+PixelWork charged_trips(const PixelWork& w, const PlenDesign& design, const StageSchedule& s, std::size_t plan_targets) {
+    const bool predicated_search =
+        design.best_match.early_termination == EarlyTermination::predicated && w.stop != StopReason::invalid_pixel;
+    if (design.worst_case_trip_counts || predicated_search) return every_target_searched(plan_targets, w);
+    return s.in_flight_targets_drained ? with_targets_in_flight(w, s, plan_targets) : w;
+}
+
+// The targets whose census codes may be read: those of the iterations run and, past an early
+// stop, the targets the pipelined target loop had started before the flag was known; ddr_reads
+// issues only the reads scheduled before the flag (all of a drained target's). A later
+// predicated-off target issues no read.
+PixelWork read_trips(const PixelWork& w, const PixelWork& timed, const PlenDesign& design, const StageSchedule& s,
+                     std::size_t plan_targets) {
+    if (design.worst_case_trip_counts) return timed;
+    return with_targets_in_flight(w, s, plan_targets);
 }
 
 }  // namespace
@@ -190,8 +199,9 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     r.stall_cycles = reference_stall_cycles;   // the in-order pipeline issues the rest that much later
     r.skipped_cycles = candidate_iterations(x, y, work);
 
-    // Past an early stop the loop ends when the stopping target's flag is known, its depth after
-    // it started: the targets started since have issued the reads scheduled before then, and no more.
+    // Past an early stop a flushed loop ends when the stopping target's flag is known, its depth
+    // after it started: the targets started since have issued the reads scheduled before then, and
+    // no more. A drained loop runs them to their end, every read issued.
     const std::int64_t compared_groups = (compared_targets + s.target_unroll - 1) / s.target_unroll;
     const std::int64_t flag_known_cycle = s.reference_fetch_cycles + (compared_groups - 1) * target_interval + s.target.depth_cycles;
 
@@ -210,7 +220,8 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
             const std::uint64_t issue_cycle = static_cast<std::uint64_t>(
                 s.reference_fetch_cycles + (t / s.target_unroll) * target_interval + s.span_bounds_cycles +
                 iteration * candidate_interval + slot) - saved;
-            if (t >= compared_targets && static_cast<std::int64_t>(issue_cycle) >= flag_known_cycle) break;   // flushed
+            if (!s.in_flight_targets_drained && t >= compared_targets && static_cast<std::int64_t>(issue_cycle) >= flag_known_cycle)
+                break;   // flushed
             const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + r.stall_cycles);
             const std::uint64_t late = read_word_late_cycles(qx, qy, issue);
             if (t < compared_targets) r.stall_cycles += late;
@@ -286,7 +297,7 @@ void best_match_stage::run_by_lens() {
             } else {
                 f_.search->search(x, y, m, w);
             }
-            const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
+            const PixelWork timed = charged_trips(w, f_.design, f_.schedule, f_.plan.targets.size());
             targets = std::max<int>(targets, read_trips(w, timed, f_.design, f_.schedule, f_.plan.targets.size()).targets_visited);
             compute += pixel_cycles(timed);
             compute -= on_chip_span_savings(x, y, w, timed);
@@ -362,7 +373,7 @@ void best_match_stage::run() {
             } else if (f_.search) {
                 f_.search->search(x, y, m, w);   // = best_match_pixel_reference (tests/kernels/test_best_match.cpp)
             }
-            const PixelWork timed = charged_trips(w, f_.design, f_.plan.targets.size());
+            const PixelWork timed = charged_trips(w, f_.design, f_.schedule, f_.plan.targets.size());
             pixel_reads reads;
             if (from_ddr) {
                 // With m_axi reads in flight the memories must see requests in time order (and forget

@@ -102,7 +102,15 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
     if (!d.best_match.target_loop.pipelined) {
         note(bm + ".early_termination_flag", rolled);
         note(bm + ".early_termination_distance", rolled);
+        note(bm + ".in_flight_targets_at_stop", rolled);
     } else {
+        // Targets start past a stop only where the flag overlaps them and the loop leaves at the stop.
+        if (d.best_match.early_termination_flag == FlagTiming::strict)
+            note(bm + ".in_flight_targets_at_stop", "no target starts before the stop is known (" + bm +
+                                                        ".early_termination_flag: strict)");
+        else if (d.best_match.early_termination == EarlyTermination::predicated)
+            note(bm + ".in_flight_targets_at_stop", "the loop does not leave at the stop (" + bm +
+                                                        ".early_termination: predicated)");
         note(bm + ".candidate_trip_count", "HLS fully unrolls the candidate loop inside the pipelined target loop (" + bm +
                                                ".target_loop.pipelined: true)");
     }
@@ -153,6 +161,7 @@ const char* census_storage_name(CensusStorage s) {
 const char* early_termination_name(EarlyTermination e) { return e == EarlyTermination::predicated ? "predicated" : "exit"; }
 
 const char* flag_timing_name(FlagTiming f) { return f == FlagTiming::strict ? "strict" : "overlapped"; }
+const char* in_flight_at_stop_name(InFlightAtStop f) { return f == InFlightAtStop::drained ? "drained" : "flushed"; }
 
 const char* candidate_trip_count_name(CandidateTripCount t) {
     return t == CandidateTripCount::fixed ? "fixed" : "target_span";
@@ -198,6 +207,10 @@ PlenDesign plen_design_from_config(const Config& c) {
         bm + ".early_termination_flag", d.best_match.early_termination_flag,
         {{flag_timing_name(FlagTiming::overlapped), FlagTiming::overlapped},
          {flag_timing_name(FlagTiming::strict), FlagTiming::strict}});
+    d.best_match.in_flight_targets_at_stop = c.get_enum_or<InFlightAtStop>(
+        bm + ".in_flight_targets_at_stop", d.best_match.in_flight_targets_at_stop,
+        {{in_flight_at_stop_name(InFlightAtStop::flushed), InFlightAtStop::flushed},
+         {in_flight_at_stop_name(InFlightAtStop::drained), InFlightAtStop::drained}});
     d.best_match.candidate_trip_count = c.get_enum_or<CandidateTripCount>(
         bm + ".candidate_trip_count", d.best_match.candidate_trip_count,
         {{candidate_trip_count_name(CandidateTripCount::target_span), CandidateTripCount::target_span},

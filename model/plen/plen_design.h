@@ -35,13 +35,24 @@ const char* early_termination_name(EarlyTermination e);   // the design file's w
 
 // When a pipelined target loop may start a target whose fate the early-termination flag decides.
 // `overlapped`: before the flag of the target before it is known; the next targets' reads go out
-// and the flag takes effect where their data meet the compare (the recurrence is the Hamming and
-// one compare). `strict`: HLS's rule read literally: a loop's exit test is scheduled within its
+// and the flag takes effect where their data meet the compare (the recurrence is the threshold
+// compare alone: the next target's Hamming does not wait for the flag). `strict`: HLS's rule read literally: a loop's exit test is scheduled within its
 // first II cycles (UG1448, HLS 200-878) and an m_axi read is not issued ahead of the decision that
 // guards it, so the next target starts only once the flag is known, and the recurrence is the
 // whole iteration. A predicated loop reading BRAM is not held (HLS may read a BRAM speculatively).
 enum class FlagTiming { overlapped, strict };
 const char* flag_timing_name(FlagTiming f);   // the design file's word: overlapped, strict
+
+// What an exiting target loop does with the targets it started before the stop was known
+// (`early_termination_flag: overlapped`). `drained`: HLS's rule for a pipelined loop of the pixel
+// loop's body: an iteration once started runs to its end (all its reads issued), so the loop
+// ends with the last of them, its depth after it started. `flushed`: the loop ends when the
+// stopping target's flag is known, its depth after that target started; the targets started since
+// have issued the reads their slots put before then and no more. That is close to a pixel and
+// target loop flattened by hand into one pipelined loop that moves to the next pixel on the
+// (stale) flag, where the next pixel's targets follow the stop's in-flight ones (docs/paper.md).
+enum class InFlightAtStop { flushed, drained };
+const char* in_flight_at_stop_name(InFlightAtStop f);   // the design file's word: flushed, drained
 
 // The trip count of the candidate loop of one target (BS3bc). `target_span`: Section 5.3, "matching
 // is performed within its physical boundaries", M being "the maximum number of pixels that can lie
@@ -77,10 +88,12 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // Iterations between the target that produces the early-termination decision (Section 5.2) and
     // the first one that consumes it: 1 as written; 2 when the search checks the flag only at
     // distance-group boundaries (every group beyond l_n = 1 has >= 2 targets; HLS `dependence
-    // distance=2`). The recurrence bound on the target loop's II is ceil(chain / distance).
+    // distance=2`). The recurrence bound on the target loop's II is ceil(chain / distance): one
+    // compare with the overlapped flag, the whole iteration with the strict one.
     int early_termination_distance = 1;
     EarlyTermination early_termination = EarlyTermination::exit;
     FlagTiming early_termination_flag = FlagTiming::overlapped;
+    InFlightAtStop in_flight_targets_at_stop = InFlightAtStop::flushed;
     CandidateTripCount candidate_trip_count = CandidateTripCount::target_span;
     // Circular shift buffer of R x C0 census codes (Fig. 16) when census_storage = bram.
     int buffer_slices = 92;                          // C0 (paper: 4 micro-images of 23 px)

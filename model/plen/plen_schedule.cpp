@@ -264,12 +264,14 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     s.candidate = pipelined_loop(bm.candidate_loop, read_latency + hamming_then_compares(reduce_levels), cand);
 
     // BS2bc: U_t targets per iteration. Early termination (Section 5.2) makes the next target
-    // depend on whether the previous one matched: a loop-carried chain of Hamming + compare.
+    // depend on whether the search has matched so far. Overlapped, the next target's reads and
+    // Hamming distances do not wait for that: the flag takes effect where its minimum meets the
+    // compare, so what is carried from one iteration to the next is the threshold compare and the
+    // "matched so far" it updates, one compare, as for a running minimum (UG1399, loop-carried
+    // dependencies: only the carried path bounds the II). The strict flag adds its own recurrence below.
     hls::IIConstraints tgt;
     tgt.memories.push_back(shared);
-    // The flag is the target's minimum against the threshold: one more compare level.
-    tgt.recurrences.push_back(
-        {"early-termination flag", hamming_then_compares(1), bm.early_termination_distance});
+    tgt.recurrences.push_back({"early-termination flag", ops.compare_cycles, bm.early_termination_distance});
     // A pipelined target loop issues the unrolled candidates' reads itself, so those waiting for a
     // port slot lengthen its iteration; a rolled one's body is the candidate loop, whose depth
     // already holds them.
@@ -287,7 +289,11 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
         tgt.recurrences.push_back(
             {"early-termination flag before the next target (strict)", static_cast<int>(target_depth), bm.early_termination_distance});
     s.target = pipelined_loop(bm.target_loop, target_depth, tgt, /*accesses_in_body=*/false);
-    if (ddr && s.target.pipelined && !flag_holds_next_target)
+    // Reads from DDR go out for the targets started past a stop; on chip they cost time only when
+    // the loop drains them.
+    s.in_flight_targets_drained = bm.in_flight_targets_at_stop == InFlightAtStop::drained &&
+                                  bm.early_termination == EarlyTermination::exit;
+    if ((ddr || s.in_flight_targets_drained) && s.target.pipelined && !flag_holds_next_target)
         // The iterations started within one iteration's depth, U_t targets each, and no more than
         // the loop has after the first.
         s.targets_in_flight_at_stop =

@@ -48,11 +48,15 @@ struct StageSchedule {
     // in each target iteration. HLS's maximum latency, the worst-case run, takes all M candidates.
     bool candidate_trip_spans_target = false;
     std::int64_t span_bounds_cycles = 0;   // ahead of the candidate loop in a target iteration
-    // A pipelined target loop over DDR whose next targets start before the early-termination flag
-    // is known (`early_termination_flag: overlapped`): the targets already started when the flag
-    // stops the search, U_t in each of the ceil(depth / II) - 1 iterations started since the
-    // stopping one, have issued their m_axi reads; only their compares are disabled.
+    // A pipelined target loop whose next targets start before the early-termination flag is known
+    // (`early_termination_flag: overlapped`), over DDR or drained: the targets already started
+    // when the flag stops the search, U_t in each of the ceil(depth / II) - 1 iterations started
+    // since the stopping one. Over DDR they have issued their m_axi reads (all of them when
+    // drained); only their compares are disabled.
     std::int64_t targets_in_flight_at_stop = 0;
+    // `in_flight_targets_at_stop: drained` with an exiting loop: the pixel's search ends with the
+    // last target it started, not at the stopping target's flag.
+    bool in_flight_targets_drained = false;
     LoopTiming depth;                // depth evaluation per pixel
     int hamming_cycles = 0;
     int census_buffer_banks = 1;

@@ -423,8 +423,12 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     // (at most candidate_trip iterations) or all of them.
     if (!design.best_match.target_loop.pipelined)
         r["schedule"]["candidate_loop"]["trip_count"] = plen::candidate_trip_count_name(design.best_match.candidate_trip_count);
-    // An overlapped target loop over DDR: targets whose reads are out when the flag stops a search.
-    if (sch.targets_in_flight_at_stop > 0) r["schedule"]["target_loop"]["targets_in_flight_at_stop"] = sch.targets_in_flight_at_stop;
+    // An overlapped target loop: targets started when the flag stops a search (their reads out, over
+    // DDR), and whether the loop drains them or leaves at the stopping target's flag.
+    if (sch.targets_in_flight_at_stop > 0) {
+        r["schedule"]["target_loop"]["targets_in_flight_at_stop"] = sch.targets_in_flight_at_stop;
+        r["schedule"]["target_loop"]["in_flight_targets_at_stop"] = sch.in_flight_targets_drained ? "drained" : "flushed";
+    }
     // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
     if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
         const double ports = std::min<double>(2.0 * sch.census_buffer_banks, 1e9);

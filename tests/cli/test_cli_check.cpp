@@ -196,7 +196,7 @@ TEST_CASE("plensim check shows the targets an overlapped target loop over DDR ha
     // have started when the stopping target's flag is known (docs/plen-module.md)
     CHECK(check_paper_row("06_combination.yaml")
               .find("BS2bc target loop      depth   89, II=22 (memory ports: m_axi_census, 22 accesses/iteration over 1 ports); "
-                    "4 targets in flight at a stop\n") != std::string::npos);
+                    "4 targets in flight at a stop (flushed)\n") != std::string::npos);
 }
 
 TEST_CASE("plensim check warns of a key the design sets without effect, one line each, and still prints the figures", "[cli][check]") {

@@ -348,19 +348,23 @@ TEST_CASE("The final design's target loop reaches II 1: tree Hamming and the thr
     CHECK(fast.report["schedule"]["target_loop"]["ii"].get<int>() == 1);
 }
 
-TEST_CASE("With the sequential-chain Hamming the early-termination recurrence holds the final design at II 4", "[end_to_end]") {
+TEST_CASE("With the sequential-chain Hamming the final design keeps II 1 in a target loop 2 cycles deeper", "[end_to_end]") {
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.hamming=sequential_chain"});
-    // 23 chain steps + 1 compare at 0.6 ns = 14.4 ns over the usable 4.375 ns: ceil(3.29) = 4 cycles
-    CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 4);
-    CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("recurrence") != std::string::npos);
+    // The overlapped flag carries one compare (II 1); the Hamming of 23 chain steps with the
+    // compares takes 4 cycles instead of the tree's 2: depth BRAM 2 + 4 = 6 instead of 4.
+    CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 1);
+    CHECK(out.report["schedule"]["target_loop"]["depth_cycles"].get<int>() == 6);
+    CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
-TEST_CASE("Consuming the early-termination flag two iterations later halves the sequential-chain II to 2", "[end_to_end]") {
-    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.hamming=sequential_chain",
+TEST_CASE("Consuming the strict early-termination flag two iterations later halves the II to 2", "[end_to_end]") {
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit",
+                                                         "plen_module.best_match.early_termination_flag=strict",
                                                          "plen_module.best_match.early_termination_distance=2"});
-    // the 4-cycle recurrence over a dependence distance of 2: ceil(4 / 2) = 2
+    // the strict flag's recurrence is the whole 4-cycle iteration (BRAM read 2 + 2 chained),
+    // over a dependence distance of 2: ceil(4 / 2) = 2
     CHECK(out.report["schedule"]["target_loop"]["ii"].get<int>() == 2);
-    CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("recurrence") != std::string::npos);
+    CHECK(out.report["schedule"]["target_loop"]["ii_reason"].get<std::string>().find("distance 2") != std::string::npos);
 }
 
 TEST_CASE("A predicated early termination runs the target loop over all 18 targets of every searched pixel", "[end_to_end]") {

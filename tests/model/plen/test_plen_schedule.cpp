@@ -92,15 +92,18 @@ TEST_CASE("Adder-tree Hamming on 24 bits takes 1 cycle, the sequential chain 4 a
     CHECK(s.schedule().hamming_cycles == 4);
 }
 
-TEST_CASE("Pipelined target loop: the early-termination recurrence sets II = Hamming and compare chained", "[plen_schedule]") {
+TEST_CASE("Pipelined target loop: the overlapped flag carries one compare, so even the sequential Hamming keeps II 1", "[plen_schedule]") {
     Setup s;
     s.design.best_match.target_loop = {true, 0, 1};
     s.design.best_match.buffer_partition = PartitionType::complete;   // no port limit
     s.design.best_match.hamming = hls::AdderStructure::sequential_chain;
     const StageSchedule sch = s.schedule();
-    // 23 chain steps + 1 compare at 0.6 ns = 14.4 ns over the usable 4.375 ns: 4 cycles
-    CHECK(sch.target.ii.ii == 4);
-    CHECK(sch.target.ii.bound == hls::IIBound::recurrence);
+    // The next target's Hamming does not wait for the flag; only the threshold compare and the
+    // "matched so far" it updates are carried: 1 cycle. The 23 chain steps + compares (14.4 ns over
+    // the usable 4.375 ns: 4 cycles) lengthen the iteration, not the II.
+    CHECK(sch.target.ii.ii == 1);
+    CHECK(sch.target.ii.bound != hls::IIBound::recurrence);
+    CHECK(sch.hamming_cycles == 4);
 }
 
 TEST_CASE("An unpartitioned census buffer serves the 22 unrolled candidates over 2 ports: II 11", "[plen_schedule]") {
@@ -475,6 +478,26 @@ TEST_CASE("The early-termination flag's timing and distance set for a rolled tar
     CHECK(notes[0] == "<command line>: key 'plen_module.best_match.early_termination_flag' has no effect: the target loop is not "
                       "pipelined (plen_module.best_match.target_loop.pipelined: false)");
     CHECK(notes[1].find("key 'plen_module.best_match.early_termination_distance' has no effect") != std::string::npos);
+}
+
+TEST_CASE("What to do with the targets in flight at a stop is noted as without effect where none start past it", "[schedule]") {
+    const std::string key = "plen_module.best_match.in_flight_targets_at_stop";
+    auto notes_of = [&](const std::string& row, const std::vector<std::string>& more) {
+        config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/" + row + ".yaml");
+        cfg.set_assignment(key + "=drained");
+        for (const std::string& m : more) cfg.set_assignment(m);
+        return plen_design_from_config(cfg).notes;
+    };
+    // Row 2: the strict flag starts no target before the stop is known.
+    const std::vector<std::string> strict = notes_of("02_bs2bc_temporal", {});
+    REQUIRE(strict.size() == 1);
+    CHECK(strict[0] == "<command line>: key '" + key + "' has no effect: no target starts before the stop is known "
+                       "(plen_module.best_match.early_termination_flag: strict)");
+    // Row 8: a predicated loop does not leave at the stop; row 3: a rolled target loop.
+    CHECK(notes_of("08_memory_opt", {}).at(0).find("the loop does not leave at the stop") != std::string::npos);
+    CHECK(notes_of("03_bs3bc_temporal", {}).at(0).find("the target loop is not pipelined") != std::string::npos);
+    // Row 6 (overlapped, exiting): the key has its effect.
+    CHECK(notes_of("06_combination", {}).empty());
 }
 
 TEST_CASE("A key inherited from an included file is no note: each Table 3 row carries the knobs of the rows before it", "[schedule]") {
