@@ -180,7 +180,7 @@ hls:
   # and default to the tool's values there (docs/plen-module.md): max_read/write_burst_length 16
   # -> plen_module.memory.max_burst_beats; num_read/write_outstanding 16 -> plen_module.memory.max_outstanding;
   # config_dataflow -fifo_depth 2 / ping-pong 2 -> plen_module.channel_depth_slices.
-  clock_uncertainty_fraction: 0.125   # M HLS default 12.5 % of the period
+  clock_uncertainty_fraction: 0.125   # M Vivado HLS's default, 12.5 % of the period (UG902; the tool Section 6 names); Vitis HLS's is 27 % (UG1399 set_clock_uncertainty; docs/plen-module.md)
   adder_level_delay_ns: 0.6           # calibrated: L, one level of the Hamming adder tree (LUT + CARRY8 + route)
   chain_delay_per_bit_ns: 0.6         # calibrated: L, one step of a sequential popcount chain
   compare_select_delay_ns: 0.6        # calibrated: L, one compare-and-select level of the minimum (LUT + CARRY8 + route, as an adder level)
