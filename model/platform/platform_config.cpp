@@ -304,9 +304,13 @@ bram_params bram_params_from_config(const Config& cfg) {
   return p;
 }
 
+// A device's primitive counts, bounded far above any FPGA's (the largest have tens of thousands
+// of DSPs and BRAMs) so that the resource sums stay exact (2^31 RAMB36 wrapped BRAM_18K to 0).
+constexpr unsigned kMaxDevicePrimitives = 1'000'000;
+
 dsp_device_params dsp_device_params_from_config(const Config& cfg) {
   dsp_device_params p;
-  p.dsp48e2_count = get_unsigned(cfg, "dsp.dsp48e2_count", at_least(1u));
+  p.dsp48e2_count = get_unsigned(cfg, "dsp.dsp48e2_count", between(1u, kMaxDevicePrimitives));
   return p;
 }
 
@@ -318,7 +322,7 @@ fabric_device_params fabric_device_params_from_config(const Config& cfg) {
 
 bram_device_params bram_device_params_from_config(const Config& cfg) {
   bram_device_params p;
-  p.ramb36_count = get_unsigned(cfg, "bram.ramb36_count", at_least(1u));
+  p.ramb36_count = get_unsigned(cfg, "bram.ramb36_count", between(1u, kMaxDevicePrimitives));
   p.energy_per_access_pj = cfg.get<double>("bram.energy_per_access_pj", at_least(0.0));
   // The aspect-ratio table of model/platform/bram.h is fixed; the file documents it.
   unsigned tdp = 0, sdp = 0, capacity = 0;

@@ -290,6 +290,18 @@ TEST_CASE("system: platform config: PL-side clocks follow clock.pl_clock_mhz unl
   CHECK(std::find(unused.begin(), unused.end(), "hp_port.clock_mhz") == unused.end());
 }
 
+TEST_CASE("system: platform config: device counts beyond any FPGA's are refused, not wrapped", "[system]") {
+  // 2^31 RAMB36 made 2^32 BRAM_18K, which wrapped to 0 (a design of 7 needed more than the device had).
+  Config cfg = Config::load(kPlatformFile);
+  cfg.set("bram.ramb36_count", "2147483648");
+  CHECK_THROWS_WITH(bram_device_params_from_config(cfg),
+                    Catch::Matchers::Contains("key 'bram.ramb36_count': expected a non-negative integer in [1, 1000000], got '2147483648'"));
+  cfg.set("bram.ramb36_count", "912");
+  cfg.set("dsp.dsp48e2_count", "2147483648");
+  CHECK_THROWS_WITH(dsp_device_params_from_config(cfg),
+                    Catch::Matchers::Contains("key 'dsp.dsp48e2_count': expected a non-negative integer in [1, 1000000], got '2147483648'"));
+}
+
 TEST_CASE("system: platform config: derived parameters (ISR latency, BRAM output register)", "[system]") {
   Config cfg = Config::load(kPlatformFile);
   cfg.set("gic.software_stack", "linux_user");
