@@ -1,5 +1,6 @@
 #include "kernels/yaml_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -49,6 +50,38 @@ void walk_for_cycles(const YAML::Node& node, const std::string& file, std::vecto
         for (const YAML::Node& item : node) walk_for_cycles(item, file, path, done);
     path.pop_back();
     done.push_back(node);
+}
+
+// The closing quote of the quoted scalar whose opening quote is text[open]: a '"' not escaped by
+// a backslash, or a '\'' not doubled. npos when the text ends first.
+std::size_t closing_quote(const std::string& text, std::size_t open) {
+    const char quote = text[open];
+    for (std::size_t i = open + 1; i < text.size(); ++i) {
+        if (quote == '"' && text[i] == '\\') { ++i; continue; }
+        if (text[i] != quote) continue;
+        if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') { ++i; continue; }
+        return i;
+    }
+    return std::string::npos;
+}
+
+// yaml-cpp takes a quoted scalar that the text ends inside as ending there, so `name: "abc` in a
+// file swallows every line after it (their keys never read, their values never checked).
+void walk_for_open_quotes(const YAML::Node& node, const std::string& text, const std::string& file) {
+    if (node.IsScalar()) {
+        const auto pos = static_cast<std::size_t>(std::max(0, node.Mark().pos));
+        if (pos < text.size() && (text[pos] == '"' || text[pos] == '\'') && closing_quote(text, pos) == std::string::npos)
+            throw InputError(located(file, node.Mark().line + 1,
+                                     std::string("a quoted value whose closing ") + (text[pos] == '"' ? "\"" : "'") +
+                                         " is missing (it would run to the end of the file)"));
+    } else if (node.IsMap()) {
+        for (const auto& kv : node) {
+            walk_for_open_quotes(kv.first, text, file);
+            walk_for_open_quotes(kv.second, text, file);
+        }
+    } else if (node.IsSequence()) {
+        for (const auto& item : node) walk_for_open_quotes(item, text, file);
+    }
 }
 
 }  // namespace
@@ -127,6 +160,7 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file, 
         throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
     const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
     reject_alias_cycles(root, file);
+    walk_for_open_quotes(root, text, file);   // after the cycles: an alias loop would never end
     return root;
 }
 

@@ -15,7 +15,7 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what);
 YAML::Node load_yaml_text(const std::string& text, const std::string& file, const std::string& what);
 // The checks every YAML input shares, a key given twice aside (a config file finds those in its
 // own tree, with the line of the first): text that is not UTF-8, YAML syntax, a second document,
-// an alias inside its own anchor. `what` names the file's kind in the second document's message.
+// an alias inside its own anchor, a quoted value the text ends inside. `what` names the file's kind in the second document's message.
 YAML::Node load_yaml_document(const std::string& text, const std::string& file, const std::string& what);
 
 // InputError "file:line: ..." for text a YAML file may not hold (YAML 1.2 §5.1): bytes that are not

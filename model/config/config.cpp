@@ -475,6 +475,11 @@ template <class T> T Config::get(std::string_view key) const {
         if (octal_looking(node.value().Scalar()))
             fail(node, key, Kind<T>::name() + " without a leading zero (YAML would read it as octal)");
     }
+    // A number key reads 023 as 23 where an integer key refuses it: one rule for both.
+    if constexpr (std::is_floating_point_v<T>) {
+        if (octal_looking(node.value().Scalar()))
+            fail(node, key, Kind<T>::name() + " without a leading zero (as for integers, which YAML would read as octal)");
+    }
     if constexpr (want_list && !std::is_same_v<T, std::string>) {   // the elements of a list of integers too
         if constexpr (std::is_integral_v<typename T::value_type> && !std::is_same_v<typename T::value_type, bool>)
             for (const YAML::Node& item : node.value())

@@ -75,6 +75,16 @@ TEST_CASE("config: include merges and the including file overrides", "[config]")
     CHECK(cfg.origin("ddr4_controller.trcd_cycles").file == (dir.path() / "platform/base.yaml").string());
 }
 
+TEST_CASE("config: a quoted value the file ends inside is an error at its line, not the rest of the file", "[config]") {
+    // yaml-cpp read `name: "abc` to the end of the file as one value: the keys after it were lost.
+    CHECK_THROWS_WITH(Config::parse("plen_module:\n  name: \"abc\n  channel_depth_slices: 0\n", "q.yaml"),
+                      "q.yaml:2: a quoted value whose closing \" is missing (it would run to the end of the file)");
+    CHECK_THROWS_WITH(Config::parse("a: 'it''s\nb: 1\n", "q.yaml"),
+                      "q.yaml:1: a quoted value whose closing ' is missing (it would run to the end of the file)");
+    // Escaped and doubled quotes inside a closed value are the value's own.
+    CHECK(Config::parse("a: \"say \\\"hi\\\"\"\nb: 'it''s'\n", "q.yaml").get<std::string>("b") == "it's");
+}
+
 TEST_CASE("config: later includes override earlier ones", "[config]") {
     TempDir dir;
     dir.write("a.yaml", "x:\n  v: 1\n  w: 1\n");
@@ -457,4 +467,13 @@ TEST_CASE("config: an integer with a leading zero is refused, not read as octal"
     const Config cfg = Config::parse("a:\n  n: 023\n", "z.yaml");
     CHECK(error_of([&] { (void)cfg.get<int>("a.n"); }) ==
           "z.yaml:2: key 'a.n': expected an integer without a leading zero (YAML would read it as octal), got '023'");
+}
+
+TEST_CASE("config: a number with a leading zero is refused as an integer is, not read as 23", "[config]") {
+    // clock.pl_clock_mhz=023 ran at 23 MHz while an integer key refused the same spelling.
+    const Config cfg = Config::parse("a:\n  f: 023\n  g: 0.5\n  h: -0.25\n", "z.yaml");
+    CHECK(error_of([&] { (void)cfg.get<double>("a.f"); }) ==
+          "z.yaml:2: key 'a.f': expected a number without a leading zero (as for integers, which YAML would read as octal), got '023'");
+    CHECK(cfg.get<double>("a.g") == 0.5);
+    CHECK(cfg.get<double>("a.h") == -0.25);
 }
