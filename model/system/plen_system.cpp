@@ -28,6 +28,12 @@
 namespace plensim::system {
 namespace {
 
+// " (key at file:line)" for the platform key a device count came from, so a resource error says
+// where the device's side of it is set; nothing when the key is not in the configuration.
+std::string device_count_origin(const config::Config& cfg, const std::string& key) {
+    return cfg.has(key) ? " (" + key + " at " + cfg.origin(key).to_string() + ")" : "";
+}
+
 // The pixel the APU reads back: the centre of lens (0, 0), the middle of a micro-image (valid), clamped
 // to the frame.
 std::uint64_t probe_pixel(const plen::frame_context& f) {
@@ -316,7 +322,8 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         throw InputError((cfg.has(partition_key) ? cfg.origin(partition_key).to_string() : cfg.file()) +
                          ": the design's completely partitioned buffers need " +
                          std::to_string(top.plen.register_bits()) + " flip-flops as registers (" + parts + "), the device has " +
-                         std::to_string(sys->ff_available) + "; partition them cyclic or block into BRAM banks instead");
+                         std::to_string(sys->ff_available) + device_count_origin(cfg, "fabric.ff_count") +
+                         "; partition them cyclic or block into BRAM banks instead");
     }
 
     sys->dsp48e2_available = top.platform.params().dsp_device.dsp48e2_count;
@@ -327,7 +334,7 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         throw InputError(cfg.file() + ": the design's data path needs " +
                          std::to_string(dsp.total()) + " DSP48E2 (pre-processing " +
                          std::to_string(dsp.lens_grid + dsp.pixel_classify) + ", depth " + std::to_string(dsp.depth) +
-                         "), the device has " + std::to_string(dsp_available));
+                         "), the device has " + std::to_string(dsp_available) + device_count_origin(cfg, "dsp.dsp48e2_count"));
     check_slave_windows(cfg, top);   // after the fit: a LUT too large for the device is that first
     return sys;
 }

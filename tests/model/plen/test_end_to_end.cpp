@@ -1004,9 +1004,10 @@ TEST_CASE("A frame whose buffers do not fit in the PS DDR is an input error nami
                           Catch::Matchers::Contains("which has 134217728 bytes"));
 }
 
-TEST_CASE("A design whose data path needs more DSP48E2 than the device has is refused with the count", "[end_to_end]") {
+TEST_CASE("A design whose data path needs more DSP48E2 than the device has is refused with the count and the count's key", "[end_to_end]") {
     CHECK_THROWS_WITH(run_scene("small", {"dsp.dsp48e2_count=20"}),
-                      Catch::Matchers::Contains("needs 32 DSP48E2") && Catch::Matchers::Contains("the device has 20"));
+                      Catch::Matchers::Contains("needs 32 DSP48E2") &&
+                          Catch::Matchers::Contains("the device has 20 (dsp.dsp48e2_count at <command line>)"));
 }
 
 TEST_CASE("A completely partitioned census buffer is registers: its bits count as flip-flops, not BRAM_18K", "[end_to_end]") {
@@ -1035,7 +1036,7 @@ TEST_CASE("A completely partitioned census buffer with more bits than the device
     // The 69-slice buffer of the test above on a device of one flip-flop fewer (before: 0 BRAM_18K, and any size passed)
     CHECK_THROWS_WITH(run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282623"}),
                       Catch::Matchers::Contains("<command line>: the design's completely partitioned buffers need 282624 flip-flops as registers "
-                                                "(census_buffer 8832 words x 32 bits), the device has 282623"));
+                                                "(census_buffer 8832 words x 32 bits), the device has 282623 (fabric.ff_count at <command line>)"));
 }
 
 TEST_CASE("The protocol checkers on the HP ports and on HPM0 see no violation in a frame", "[end_to_end]") {
