@@ -1,7 +1,6 @@
 #include "kernels/functional_cache.h"
 
 #include <cerrno>
-#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -101,18 +100,11 @@ void prepare_functional_cache_dir(const std::string& dir) {
 
 namespace {
 
-// `<name>.plf.partial.<pid>` with no process `pid`: kill(pid, 0) fails with ESRCH. A process of
-// another user (EPERM) is running, so its file is left.
+// A partial output (kernels/image_io.h) of no process: kill(pid, 0) fails with ESRCH. A process
+// of another user (EPERM) is running, so its file is left.
 bool stale_partial(const std::string& name) {
-    constexpr std::string_view marker = ".plf.partial.";
-    const std::size_t at = name.rfind(marker);
-    if (at == std::string::npos) return false;
-    const char* first = name.data() + at + marker.size();
-    const char* last = name.data() + name.size();
-    pid_t pid = 0;
-    const auto [end, error] = std::from_chars(first, last, pid);
-    if (error != std::errc() || end != last || pid <= 0) return false;
-    return ::kill(pid, 0) != 0 && errno == ESRCH;
+    const long pid = partial_output_owner(name);
+    return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 void remove_stale_partials(const std::string& dir) {

@@ -1,5 +1,7 @@
 #include "kernels/image_io.h"
 
+#include <charconv>
+
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/statvfs.h>
@@ -216,6 +218,18 @@ void require_input_file(const std::string& path, const std::string& what) {
 }
 
 std::string partial_output_path(const std::string& path) { return path + ".partial." + std::to_string(::getpid()); }
+
+long partial_output_owner(const std::string& file_name) {
+    constexpr std::string_view marker = ".partial.";
+    const std::size_t at = file_name.rfind(marker);
+    if (at == std::string::npos) return 0;
+    const char* last = file_name.data() + file_name.size();
+    long pid = 0;
+    const auto [end, error] = std::from_chars(file_name.data() + at + marker.size(), last, pid);
+    // The pid ends the name, or an extension follows it.
+    const bool ends_well = end == last || (*end == '.' && end + 1 != last);
+    return error == std::errc() && pid > 0 && ends_well ? pid : 0;
+}
 
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {
     if (std::filesystem::is_directory(final_path)) throw InputError(final_path + ": is a directory, not a " + what);

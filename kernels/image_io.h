@@ -85,6 +85,9 @@ std::string output_file_target(const std::string& path, const std::string& what)
 // Where an output is written while it is incomplete: `path`.partial.<pid>, so that concurrent
 // processes writing the same output do not collide.
 std::string partial_output_path(const std::string& path);
+// The process a partial output's file name belongs to: <pid> of `<name>.partial.<pid>` or of
+// `<name>.partial.<pid>.<ext>` (a VCD, whose name SystemC extends); 0 for any other name.
+long partial_output_owner(const std::string& file_name);
 // Opens `partial_path` for writing an output that is renamed to `final_path` when complete (a
 // trace, written while the simulation runs). A `final_path` that is a directory, or a partial file
 // that cannot be created, is an InputError naming `final_path` and `what` ("VCD file").

@@ -30,28 +30,6 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& path) {
     }
 }
 
-// Depth-first over the collections; `path` holds the collections from the root to `node`, `done`
-// those fully walked (a node an alias shares is walked once).
-void walk_for_cycles(const YAML::Node& node, const std::string& file, std::vector<YAML::Node>& path,
-                     std::vector<YAML::Node>& done) {
-    if (!node.IsMap() && !node.IsSequence()) return;
-    for (const YAML::Node& above : path)
-        if (above.is(node))
-            throw InputError(located(file, line_of(node), "a YAML alias stands inside the node its anchor names (a document without end)"));
-    for (const YAML::Node& seen : done)
-        if (seen.is(node)) return;
-    path.push_back(node);
-    if (node.IsMap())
-        for (const auto& kv : node) {
-            walk_for_cycles(kv.first, file, path, done);
-            walk_for_cycles(kv.second, file, path, done);
-        }
-    else
-        for (const YAML::Node& item : node) walk_for_cycles(item, file, path, done);
-    path.pop_back();
-    done.push_back(node);
-}
-
 // The closing quote of the quoted scalar whose opening quote is text[open]: a '"' not escaped by
 // a backslash, or a '\'' not doubled. npos when the text ends first.
 std::size_t closing_quote(const std::string& text, std::size_t open) {
@@ -67,28 +45,43 @@ std::size_t closing_quote(const std::string& text, std::size_t open) {
 
 // yaml-cpp takes a quoted scalar that the text ends inside as ending there, so `name: "abc` in a
 // file swallows every line after it (their keys never read, their values never checked).
-void walk_for_open_quotes(const YAML::Node& node, const std::string& text, const std::string& file) {
-    if (node.IsScalar()) {
-        const auto pos = static_cast<std::size_t>(std::max(0, node.Mark().pos));
-        if (pos < text.size() && (text[pos] == '"' || text[pos] == '\'') && closing_quote(text, pos) == std::string::npos)
-            throw InputError(located(file, node.Mark().line + 1,
-                                     std::string("a quoted value whose closing ") + (text[pos] == '"' ? "\"" : "'") +
-                                         " is missing (it would run to the end of the file)"));
-    } else if (node.IsMap()) {
+void reject_open_quote(const YAML::Node& scalar, const std::string& text, const std::string& file) {
+    const auto pos = static_cast<std::size_t>(std::max(0, scalar.Mark().pos));
+    if (pos < text.size() && (text[pos] == '"' || text[pos] == '\'') && closing_quote(text, pos) == std::string::npos)
+        throw InputError(located(file, scalar.Mark().line + 1,
+                                 std::string("a quoted value whose closing ") + (text[pos] == '"' ? "\"" : "'") +
+                                     " is missing (it would run to the end of the file)"));
+}
+
+// Depth-first over the collections; `path` holds the collections from the root to `node`, `done`
+// those fully walked (a node an alias shares is walked once). With the document's `text`, each
+// scalar is checked for a quote the text ends inside as well.
+void walk_for_cycles(const YAML::Node& node, const std::string& file, const std::string* text, std::vector<YAML::Node>& path,
+                     std::vector<YAML::Node>& done) {
+    if (node.IsScalar() && text) reject_open_quote(node, *text, file);
+    if (!node.IsMap() && !node.IsSequence()) return;
+    for (const YAML::Node& above : path)
+        if (above.is(node))
+            throw InputError(located(file, line_of(node), "a YAML alias stands inside the node its anchor names (a document without end)"));
+    for (const YAML::Node& seen : done)
+        if (seen.is(node)) return;
+    path.push_back(node);
+    if (node.IsMap())
         for (const auto& kv : node) {
-            walk_for_open_quotes(kv.first, text, file);
-            walk_for_open_quotes(kv.second, text, file);
+            walk_for_cycles(kv.first, file, text, path, done);
+            walk_for_cycles(kv.second, file, text, path, done);
         }
-    } else if (node.IsSequence()) {
-        for (const auto& item : node) walk_for_open_quotes(item, text, file);
-    }
+    else
+        for (const YAML::Node& item : node) walk_for_cycles(item, file, text, path, done);
+    path.pop_back();
+    done.push_back(node);
 }
 
 }  // namespace
 
 void reject_alias_cycles(const YAML::Node& root, const std::string& file) {
     std::vector<YAML::Node> path, done;
-    walk_for_cycles(root, file, path, done);
+    walk_for_cycles(root, file, nullptr, path, done);
 }
 
 std::optional<TextFault> find_non_yaml_text(const std::string& text) {
@@ -159,8 +152,8 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file, 
     if (docs.size() > 1)
         throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
     const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
-    reject_alias_cycles(root, file);
-    walk_for_open_quotes(root, text, file);   // after the cycles: an alias loop would never end
+    std::vector<YAML::Node> path, done;
+    walk_for_cycles(root, file, &text, path, done);   // alias cycles and open quotes, each node once
     return root;
 }
 

@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "kernels/errors.h"
+#include "kernels/image_io.h"
 
 extern char** environ;
 
@@ -124,15 +125,12 @@ double Child::elapsed_s() const {
 }
 
 std::size_t remove_partial_outputs(pid_t pid, const std::vector<std::string>& dirs) {
-    const std::string marker = ".partial." + std::to_string(pid);
     std::size_t removed = 0;
     for (const std::string& dir : dirs) {
         std::error_code ec;
         for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-            const std::string name = entry.path().filename().string();
-            const std::size_t at = name.find(marker);
             // `<name>.partial.<pid>` or, for a VCD SystemC names itself, `<name>.partial.<pid>.vcd`.
-            if (at == std::string::npos || !(at + marker.size() == name.size() || name[at + marker.size()] == '.')) continue;
+            if (partial_output_owner(entry.path().filename().string()) != pid) continue;
             std::error_code rm;
             if (std::filesystem::remove(entry.path(), rm)) ++removed;
         }

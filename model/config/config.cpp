@@ -471,14 +471,11 @@ template <class T> T Config::get(std::string_view key) const {
         return digits != std::string::npos && s.size() > digits + 1 && s[digits] == '0' &&
                std::isdigit(static_cast<unsigned char>(s[digits + 1]));
     };
-    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // One rule for integer and number keys: a number key would read 023 as 23.
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
         if (octal_looking(node.value().Scalar()))
-            fail(node, key, Kind<T>::name() + " without a leading zero (YAML would read it as octal)");
-    }
-    // A number key reads 023 as 23 where an integer key refuses it: one rule for both.
-    if constexpr (std::is_floating_point_v<T>) {
-        if (octal_looking(node.value().Scalar()))
-            fail(node, key, Kind<T>::name() + " without a leading zero (as for integers, which YAML would read as octal)");
+            fail(node, key, Kind<T>::name() + (std::is_integral_v<T> ? " without a leading zero (YAML would read it as octal)"
+                                                                    : " without a leading zero (as for integers, which YAML would read as octal)"));
     }
     if constexpr (want_list && !std::is_same_v<T, std::string>) {   // the elements of a list of integers too
         if constexpr (std::is_integral_v<typename T::value_type> && !std::is_same_v<typename T::value_type, bool>)

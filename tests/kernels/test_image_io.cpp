@@ -402,3 +402,12 @@ TEST_CASE("A camera constant that is infinite or beyond a kilometre is refused",
     std::ofstream(path) << "focal_length_mm: 100\nmla_to_main_lens_mm: 1e308\nmla_to_sensor_mm: 1\n";
     CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: key 'mla_to_main_lens_mm': expected a length in mm > 0 and <= 1e6, got '1e308'");
 }
+
+TEST_CASE("A partial output's file name gives the process it belongs to, with or without an extension after it", "[image_io]") {
+    CHECK(partial_output_owner("report.json.partial.4242") == 4242);
+    CHECK(partial_output_owner("trace.partial.17.vcd") == 17);   // SystemC adds .vcd to the name it is given
+    CHECK(partial_output_owner("report.json") == 0);
+    CHECK(partial_output_owner("notes.partial.txt") == 0);
+    CHECK(partial_output_owner("x.partial.12abc") == 0);
+    CHECK(partial_output_owner("x.partial.0") == 0);
+}
