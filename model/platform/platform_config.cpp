@@ -41,6 +41,13 @@ std::string hex_text(std::uint64_t v) {
 namespace {
 
 constexpr auto kMaxLatencyCycles = static_cast<unsigned>(Config::kMaxLatencyCycles);
+// Upper bounds of the power model's parameters, far above any FPGA board's (the fitted figures are
+// 3 W, 15 pJ and ~1.5e4 pJ): they keep every product of a count and an energy finite, so the
+// report never holds an infinite (JSON null) power.
+constexpr double kMaxPowerW = 1e3;
+constexpr double kMaxEnergyPerBitPj = 1e4;
+constexpr double kMaxEnergyPerAccessPj = 1e4;
+constexpr double kMaxEnergyPerCyclePj = 1e7;
 // The most entries a controller's or port's request queue takes: far beyond any real CAM, and small
 // enough that the model's queues are allocated without exhausting memory.
 constexpr unsigned kMaxQueueEntries = 65536;
@@ -323,7 +330,7 @@ fabric_device_params fabric_device_params_from_config(const Config& cfg) {
 bram_device_params bram_device_params_from_config(const Config& cfg) {
   bram_device_params p;
   p.ramb36_count = get_unsigned(cfg, "bram.ramb36_count", between(1u, kMaxDevicePrimitives));
-  p.energy_per_access_pj = cfg.get<double>("bram.energy_per_access_pj", at_least(0.0));
+  p.energy_per_access_pj = cfg.get<double>("bram.energy_per_access_pj", between(0.0, kMaxEnergyPerAccessPj));
   // The aspect-ratio table of model/platform/bram.h is fixed; the file documents it.
   unsigned tdp = 0, sdp = 0, capacity = 0;
   for (const bram_aspect& a : bram_aspects(bram_kind::ramb36)) {
@@ -384,10 +391,10 @@ address_map_params address_map_params_from_config(const Config& cfg) {
 
 power_params power_params_from_config(const Config& cfg) {
   power_params p;
-  p.ps_w = cfg.get<double>("power.ps_w", at_least(0.0));
-  p.device_static_w = cfg.get<double>("power.device_static_w", at_least(0.0));
-  p.ddr_energy_pj_per_bit = cfg.get<double>("power.ddr_energy_pj_per_bit", at_least(0.0));
-  p.pl_active_cycle_energy_pj = cfg.get<double>("power.pl_active_cycle_energy_pj", at_least(0.0));
+  p.ps_w = cfg.get<double>("power.ps_w", between(0.0, kMaxPowerW));
+  p.device_static_w = cfg.get<double>("power.device_static_w", between(0.0, kMaxPowerW));
+  p.ddr_energy_pj_per_bit = cfg.get<double>("power.ddr_energy_pj_per_bit", between(0.0, kMaxEnergyPerBitPj));
+  p.pl_active_cycle_energy_pj = cfg.get<double>("power.pl_active_cycle_energy_pj", between(0.0, kMaxEnergyPerCyclePj));
   return p;
 }
 

@@ -296,7 +296,7 @@ PlenDesign plen_design_from_config(const Config& c) {
 
     const std::string alg = s + ".algorithm";
     AlgorithmParams& a = d.algorithm;
-    a.census_window = c.get_or<int>(alg + ".census_window", a.census_window, between(3, 7));
+    a.census_window = c.get_or<int>(alg + ".census_window", a.census_window);   // 3, 5 or 7: checked below
     a.census_neighbourhood = c.get_enum_or<CensusNeighbourhood>(alg + ".census_neighbourhood", a.census_neighbourhood,
                                                                 {{census_neighbourhood_name(CensusNeighbourhood::image), CensusNeighbourhood::image},
                                                                  {census_neighbourhood_name(CensusNeighbourhood::micro_image),
@@ -316,7 +316,8 @@ PlenDesign plen_design_from_config(const Config& c) {
         const std::string where = c.has(key) ? key : alg;
         throw LocatedInputError(c.origin(where).to_string() + ": key '" + key + "': " + message);
     };
-    if (a.census_window % 2 == 0) fail_at(alg + ".census_window", "expected 3, 5 or 7, got " + std::to_string(a.census_window));
+    if (a.census_window != 3 && a.census_window != 5 && a.census_window != 7)
+        fail_at(alg + ".census_window", "expected 3, 5 or 7, got " + std::to_string(a.census_window));
     if (a.match_threshold_bits > census_bits(a.census_window))
         fail_at(alg + ".match_threshold_bits", "expected at most the " + std::to_string(census_bits(a.census_window)) +
                                                    " bits of a " + std::to_string(a.census_window) + "x" +

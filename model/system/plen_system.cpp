@@ -34,6 +34,22 @@ std::string device_count_origin(const config::Config& cfg, const std::string& ke
     return cfg.has(key) ? " (" + key + " at " + cfg.origin(key).to_string() + ")" : "";
 }
 
+// Of the keys that size one buffer, the one the user most likely changed, as "origin: key 'k'": set
+// on the command line (a --set, a sweep's point, whose line the sweep then names), else in the
+// design file itself, else in an included file (the design's own section when none is set). A tie
+// goes to the first key listed. min_rank 1 leaves out keys set only in an included file ("" then).
+std::string likely_change(const config::Config& cfg, std::initializer_list<std::string> keys, int min_rank = 0) {
+    std::string best;
+    int best_rank = min_rank - 1;
+    for (const std::string& key : keys) {
+        if (!cfg.has(key)) continue;
+        const config::Origin o = cfg.origin(key);
+        const int rank = o.file == config::kCommandLineOrigin ? 2 : o.file == cfg.file() ? 1 : 0;
+        if (rank > best_rank) best = o.to_string() + ": key '" + key + "'", best_rank = rank;
+    }
+    return best.empty() && min_rank == 0 ? cfg.origin("plen_module").to_string() : best;
+}
+
 // The pixel the APU reads back: the centre of lens (0, 0), the middle of a micro-image (valid), clamped
 // to the frame.
 std::uint64_t probe_pixel(const plen::frame_context& f) {
@@ -45,18 +61,30 @@ std::uint64_t probe_pixel(const plen::frame_context& f) {
 
 }  // namespace
 
-ps_driver_params plen_system::driver_params(const platform::platform_params& p, std::uint64_t ddr_capacity_bytes,
-                                            const plen::frame_context& frame, unsigned lut_entry_bytes) {
+ps_driver_params plen_system::driver_params(const config::Config& cfg, const platform::platform_params& p,
+                                            std::uint64_t ddr_capacity_bytes, const plen::frame_context& frame,
+                                            unsigned lut_entry_bytes) {
     const int width = frame.width, height = frame.height;
     const std::uint64_t probe_pixel = plensim::system::probe_pixel(frame);
     ps_driver_params d;
     const frame_buffer_layout buffers = lay_out_frame_buffers(
         d.image_addr, static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height),
         static_cast<unsigned>(frame.census_code_bytes()));
-    if (buffers.end_addr > ddr_capacity_bytes)
-        throw InputError("the " + std::to_string(width) + "x" + std::to_string(height) +
-                         " frame's buffers (image, depth map, census codes) end at byte " + std::to_string(buffers.end_addr) +
-                         " of the PS DDR, which has " + std::to_string(ddr_capacity_bytes) + " bytes");
+    if (buffers.end_addr > ddr_capacity_bytes) {
+        // The DDR's size is its geometry: name the geometry key the user changed, if one was.
+        const std::string d4 = "ddr4_controller.";
+        const std::string changed =
+            likely_change(cfg, {d4 + "row_bits", d4 + "column_bits", d4 + "bank_groups_count", d4 + "banks_per_group_count",
+                                d4 + "bus_width_bytes"},
+                          1);
+        const std::string what = "the " + std::to_string(width) + "x" + std::to_string(height) +
+                                 " frame's buffers (image, depth map, census codes) end at byte " + std::to_string(buffers.end_addr) +
+                                 " of the PS DDR, which has " + std::to_string(ddr_capacity_bytes) +
+                                 " bytes (ddr4_controller: bus_width_bytes x 2^(row_bits + column_bits) x bank_groups_count x "
+                                 "banks_per_group_count)";
+        if (!changed.empty()) throw LocatedInputError(changed + ": " + what);
+        throw InputError(what);
+    }
     d.depth_addr = buffers.depth_addr;
     d.census_scratch_addr = buffers.census_scratch_addr;
     d.timer_base_addr = p.address_map.axi_timer.base_bytes;
@@ -81,7 +109,7 @@ plen_system::plen_system(sc_core::sc_module_name name, const config::Config& cfg
                                                       plen::DeviceBudget{platform.params().bram_device.bram18k_available(),
                                                                          platform.params().fabric_device.ff_count}),
       bram_controller("axi_bram_controller", platform.params().axi_bram_controller),
-      driver("apu", driver_params(platform.params(), platform.ddr().capacity_bytes(), plen.frame(), plen.validity_lut_entry_bytes()),
+      driver("apu", driver_params(cfg, platform.params(), platform.ddr().capacity_bytes(), plen.frame(), plen.validity_lut_entry_bytes()),
              platform.gic(),
              [this](tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { platform.apu->b_transport(gp, delay); }) {
     for (int n = 0; n < 4; ++n)
@@ -165,22 +193,6 @@ struct elaborated_system {
     std::uint64_t ff_available = 0;
     plen::DspUse dsp;                                        // the data path's
 };
-
-// Of the keys that size one buffer, the one the user most likely changed, as "origin: key 'k'": set
-// on the command line (a --set, a sweep's point, whose line the sweep then names), else in the
-// design file itself, else in an included file (the design's own section when none is set). A tie
-// goes to the first key listed.
-std::string likely_change(const config::Config& cfg, std::initializer_list<std::string> keys) {
-    std::string best;
-    int best_rank = -1;
-    for (const std::string& key : keys) {
-        if (!cfg.has(key)) continue;
-        const config::Origin o = cfg.origin(key);
-        const int rank = o.file == config::kCommandLineOrigin ? 2 : o.file == cfg.file() ? 1 : 0;
-        if (rank > best_rank) best = o.to_string() + ": key '" + key + "'", best_rank = rank;
-    }
-    return best.empty() ? cfg.origin("plen_module").to_string() : best;
-}
 
 // A design note about the fixed-point format, at the line that gives its integer bits (else the
 // arithmetic's): the key to change when the depths saturate.

@@ -39,8 +39,10 @@ public:
 
 private:
     // Throws InputError when the frame's buffers do not fit in the DDR.
-    static ps_driver_params driver_params(const platform::platform_params& p, std::uint64_t ddr_capacity_bytes,
-                                          const plen::frame_context& frame, unsigned lut_entry_bytes);
+    // Names the DDR geometry key when one was set on the command line or in the design file.
+    static ps_driver_params driver_params(const config::Config& cfg, const platform::platform_params& p,
+                                          std::uint64_t ddr_capacity_bytes, const plen::frame_context& frame,
+                                          unsigned lut_entry_bytes);
 };
 
 struct frame_inputs {

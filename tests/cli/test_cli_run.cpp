@@ -235,6 +235,12 @@ TEST_CASE("An even census window set on the command line is an error naming the 
     CHECK(r.err.find("<command line>: key 'plen_module.algorithm.census_window': expected 3, 5 or 7, got 4") != std::string::npos);
 }
 
+TEST_CASE("A census window beyond 7 is refused with the three windows the model has", "[cli][run]") {
+    // 9 is odd, so only the set {3, 5, 7} refuses it; the message must not offer a range "[3, 7]" with 4 and 6 in it.
+    const auto r = run_refused(Small("window9"), "plen_module.algorithm.census_window=9");
+    CHECK(r.err.find("<command line>: key 'plen_module.algorithm.census_window': expected 3, 5 or 7, got 9") != std::string::npos);
+}
+
 TEST_CASE("An unknown census neighbourhood in a design is an error naming the key and the choices", "[cli][run]") {
     const auto r = run_refused(Small("badneighbourhood"), "plen_module.algorithm.census_neighbourhood=lens");
     CHECK(r.err.find("plen_module.algorithm.census_neighbourhood") != std::string::npos);

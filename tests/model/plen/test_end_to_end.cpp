@@ -996,11 +996,12 @@ TEST_CASE("A frame too large for the final design's validity LUT is an error tha
                       Catch::Matchers::Contains("validity_lut ") && Catch::Matchers::Contains("validity_lut_in_bram: false"));
 }
 
-TEST_CASE("A frame whose buffers do not fit in the PS DDR is an input error naming the frame and the DDR's size", "[end_to_end][config]") {
+TEST_CASE("A frame whose buffers do not fit in the PS DDR is an input error naming the frame, the DDR's size and the geometry key set", "[end_to_end][config]") {
     // 2^10 rows x 2^10 columns x 8 bytes x 16 banks = 128 MiB of DDR; the small scene's (160 x 128)
     // census scratch starts at 0x12000000 and ends at 0x12000000 + 20480 x 4 = 302071808.
     CHECK_THROWS_WITH(run_scene("small", {"ddr4_controller.row_bits=10"}),
-                      Catch::Matchers::Contains("the 160x128 frame's buffers") && Catch::Matchers::Contains("end at byte 302071808") &&
+                      Catch::Matchers::StartsWith("<command line>: key 'ddr4_controller.row_bits': ") &&
+                          Catch::Matchers::Contains("the 160x128 frame's buffers") && Catch::Matchers::Contains("end at byte 302071808") &&
                           Catch::Matchers::Contains("which has 134217728 bytes"));
 }
 

@@ -302,6 +302,23 @@ TEST_CASE("system: platform config: device counts beyond any FPGA's are refused,
                     Catch::Matchers::Contains("key 'dsp.dsp48e2_count': expected a non-negative integer in [1, 1000000], got '2147483648'"));
 }
 
+TEST_CASE("system: platform config: power parameters beyond any board's are refused, so the report's power stays finite", "[system]") {
+  // 1e308 pJ per busy stage-cycle x 6.1e6 busy cycles overflowed to infinity: report.json wrote
+  // "total_w": null. The bounds (1 kW, 10^4 pJ per bit or access, 10^7 pJ per cycle) are far above
+  // the fitted figures and keep every product finite.
+  Config cfg = Config::load(kPlatformFile);
+  cfg.set("power.pl_active_cycle_energy_pj", "1e308");
+  CHECK_THROWS_WITH(power_params_from_config(cfg),
+                    Catch::Matchers::Contains("key 'power.pl_active_cycle_energy_pj': expected a number in [0, 1e+07], got '1e308'"));
+  cfg.set("power.pl_active_cycle_energy_pj", "14618");
+  cfg.set("power.ps_w", "1e300");
+  CHECK_THROWS_WITH(power_params_from_config(cfg), Catch::Matchers::Contains("key 'power.ps_w': expected a number in [0, 1000]"));
+  cfg.set("power.ps_w", "1000");   // the bound itself is allowed
+  CHECK(power_params_from_config(cfg).ps_w == 1000.0);
+  cfg.set("bram.energy_per_access_pj", "1e5");
+  CHECK_THROWS_WITH(bram_device_params_from_config(cfg), Catch::Matchers::Contains("key 'bram.energy_per_access_pj'"));
+}
+
 TEST_CASE("system: platform config: derived parameters (ISR latency, BRAM output register)", "[system]") {
   Config cfg = Config::load(kPlatformFile);
   cfg.set("gic.software_stack", "linux_user");
