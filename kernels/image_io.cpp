@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -82,12 +83,16 @@ OutputFileSet::~OutputFileSet() {
 void OutputFileSet::add_bytes(const std::string& given_path, std::string_view bytes) {
     const std::string path = output_file_target(given_path, "output");
     staged_file f{path, partial_output_path(path)};   // the same staging name as the traces'
+    // The stream leaves the system call's errno in place: say why (no space, no permission).
+    const auto reason = [] { return errno ? std::string(": ") + std::strerror(errno) : std::string(); };
+    errno = 0;
     std::ofstream out(f.temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(located(path, 0, "cannot write file"));
+    if (!out) throw InputError(located(path, 0, "cannot write file" + reason()));
     staged_.push_back(f);   // removed again by the destructor unless committed
+    errno = 0;
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
-    if (!out) throw InputError(located(path, 0, "write failed"));
+    if (!out) throw InputError(located(path, 0, "write failed" + reason()));
 }
 
 void OutputFileSet::add_png(const std::string& path, const GreyImage& image) {

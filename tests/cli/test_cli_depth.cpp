@@ -353,7 +353,7 @@ TEST_CASE("plensim render that cannot write a file (a full disk) keeps the earli
     // small scene's 80 KiB truth.pfm cannot be written (its raw.png and calibration.xml could).
     const RunResult r = plensim::test::run_plensim_file_limited(tmp, 40, {"render", "small", "--out", out});
     CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + out + "/truth.pfm: write failed\n");
+    CHECK(r.err == "plensim: error: " + out + "/truth.pfm: write failed: File too large\n");   // EFBIG
     // every file is still the 512 x 512 r5_default scene's, and no temporary file is left
     CHECK(read_grey_image(out + "/raw.png").width == 512);
     CHECK(read_pfm(out + "/truth.pfm").width == 512);

@@ -98,7 +98,7 @@ TEST_CASE("A run that cannot write one of its files (a full disk) leaves the ear
         s.tmp, 40, {"run", "--image", s.tmp / "scene/raw.png", "--calib", s.tmp / "scene/calibration.xml", "--truth",
                     s.tmp / "scene/truth.pfm", "--set", "clock.pl_clock_mhz=100", "--out", out});
     CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + out + "/depth.pfm: write failed\n");
+    CHECK(r.err == "plensim: error: " + out + "/depth.pfm: write failed: File too large\n");   // EFBIG
     CHECK(read_file(out + "/resolved_config.yaml") == earlier_config);
     CHECK(std::distance(std::filesystem::directory_iterator(out), std::filesystem::directory_iterator()) == 5);
 }

@@ -255,7 +255,7 @@ TEST_CASE("An output set whose second file cannot be written leaves the earlier 
     {
         OutputFileSet files;
         files.add_text(dir / "a.txt", "this run\n");
-        CHECK_THROWS_WITH(files.add_text(dir / "missing/b.txt", "x"), (dir / "missing/b.txt") + ": cannot write file");
+        CHECK_THROWS_WITH(files.add_text(dir / "missing/b.txt", "x"), (dir / "missing/b.txt") + ": cannot write file: No such file or directory");
     }   // never committed
     CHECK(text_of(dir / "a.txt") == "earlier run\n");
     // nothing staged is left beside the targets
