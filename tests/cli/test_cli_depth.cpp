@@ -275,7 +275,12 @@ TEST_CASE("Camera constants that image some depths within the focal length get a
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     const nlohmann::json distances = nlohmann::json::parse(read_file(tmp / "out/summary.json"))["object_distance"];
     CHECK(distances["image_within_focal_length"].get<int>() > 0);
-    if (distances["estimates"].get<int>() > 0) CHECK(distances["min_mm"].get<double>() > 0);
+    // Left out, not lost: the two counts make up every estimate of the map (8536 on the small scene:
+    // 3299 with a real object, 5237 within f), and a real object lies beyond f (1/a = 1/f - 1/b, b > f).
+    const nlohmann::json metrics = nlohmann::json::parse(read_file(tmp / "out/summary.json"))["metrics"];
+    CHECK(distances["estimates"].get<int>() + distances["image_within_focal_length"].get<int>() == metrics["valid_pixels"].get<int>());
+    REQUIRE(distances["estimates"].get<int>() > 0);
+    CHECK(distances["min_mm"].get<double>() > 10.0);
 }
 
 TEST_CASE("Fixed-point estimates that saturate beyond what the lens types' ranges predict are counted and warned of", "[cli]") {
@@ -579,6 +584,10 @@ TEST_CASE("An even or too large --window is a one-line error naming the option a
     const RunResult r = refused_depth_options(tmp, "--window 9");
     CHECK(r.err.find("--window") != std::string::npos);
     CHECK(r.err.find("{3,5,7}") != std::string::npos);
+    const TempDir even("depth_evenwindow");
+    const RunResult r4 = refused_depth_options(even, "--window 4");
+    CHECK(r4.err.find("--window") != std::string::npos);
+    CHECK(r4.err.find("{3,5,7}") != std::string::npos);
 }
 
 TEST_CASE("A --match-threshold above the census code's bits is a one-line error giving the bits of the window", "[cli]") {

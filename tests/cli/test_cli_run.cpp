@@ -307,7 +307,8 @@ TEST_CASE("The VCD holds only the signals the --vcd-signals patterns match, and 
                                    " --vcd-signals '*.stalled,*.ap_done'")
                 .status == 0);
     // The census, best-match and depth stages' stalled signals and ap_done (the VCD names the last
-    // component of each, inside its scope), against 57 signals without a selection.
+    // component of each, inside its scope), against 57 signals without a selection (a count of the
+    // model's traced signals, measured: a signal added to a module's trace() changes it).
     const std::vector<std::string> some = vcd_signal_names(read_file(s.tmp / "some.vcd"));
     CHECK(some == std::vector<std::string>{"ap_done", "stalled", "stalled", "stalled"});
     CHECK(vcd_signal_names(read_file(s.tmp / "all.vcd")).size() == 57);

@@ -191,10 +191,13 @@ TEST_CASE("Results are bit-identical for 1 and 3 threads", "[best_match]") {
     const BestMatchResult one = best_match(f.census, f.geometry, f.plan, f.params);
     f.params.threads = 3;
     const BestMatchResult three = best_match(f.census, f.geometry, f.plan, f.params);
-    for (std::size_t p = 0; p < one.matches.size(); ++p) {
-        REQUIRE(one.matches.data[p].target == three.matches.data[p].target);
-        REQUIRE(one.matches.data[p].candidate == three.matches.data[p].candidate);
-        REQUIRE(one.work.data[p].candidates_compared == three.work.data[p].candidates_compared);
+    REQUIRE(one.matches.size() == three.matches.size());
+    for (std::size_t p = 0; p < one.matches.size(); ++p) {   // every field of the match and of the work
+        const BestMatch &a = one.matches.data[p], &b = three.matches.data[p];
+        REQUIRE((a.target == b.target && a.candidate == b.candidate && a.cost == b.cost));
+        const PixelWork &u = one.work.data[p], &v = three.work.data[p];
+        REQUIRE((u.targets_visited == v.targets_visited && u.targets_present == v.targets_present &&
+                 u.candidates_compared == v.candidates_compared && u.groups_visited == v.groups_visited && u.stop == v.stop));
     }
 }
 

@@ -348,8 +348,8 @@ TEST_CASE("A stored functional frame reads back identically under its key", "[go
     REQUIRE(back.has_value());
     CHECK(back->census == c.g.census);
     CHECK(back->depth == c.g.depth);
-    CHECK(std::memcmp(back->matches.work.data.data(), c.g.matches.work.data.data(),
-                      c.g.matches.work.data.size() * sizeof(PixelWork)) == 0);
+    CHECK(count_match_differences(back->matches.matches, c.g.matches.matches) == 0);
+    CHECK(count_work_differences(back->matches.work, c.g.matches.work) == 0);
 }
 
 TEST_CASE("Storing a functional frame removes the staged files of ended runs, not those of running ones", "[golden][cache]") {

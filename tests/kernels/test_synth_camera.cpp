@@ -11,6 +11,7 @@
 #include <set>
 
 #include "kernels/calibration.h"
+#include "test_support.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "kernels/lattice.h"
@@ -376,10 +377,8 @@ TEST_CASE("r5_default has the R5 calibration's geometry and lens types", "[synth
         CHECK(c.lens_types[k].depth_min == ranges[k][0]);
         CHECK(c.lens_types[k].depth_max == ranges[k][1]);
     }
-    // Same lens centres and type of every lens as the real R5 calibration file.
-    const std::string reference = "/work/shared/reference/calibrations/r5_tree_Calibration.xml";
-    if (!fs::exists(reference)) return;
-    const Calibration real = read_calibration_xml(reference);
+    // Same lens centres and type of every lens as the real R5 calibration file (tests/data holds a copy).
+    const Calibration real = read_calibration_xml(test::data_path("r5_tree_Calibration.xml"));
     const LensLattice ours(c, 512, 512), theirs(real, 512, 512);
     for (int a = -15; a <= 15; ++a)
         for (int b = -15; b <= 15; ++b) {

@@ -25,13 +25,21 @@ struct scratch_frame {
     }
     // The `count` words from position `position` of slice `slice` on, as the census stage writes them
     // to DDR: slice-major, little endian, one after another (across the slice's end into the next).
+    // Built from the pixel's coordinates here (a row is a slice of a row scan, a column of a column
+    // scan; the code is the pixel's index, the label above the code's w^2 - 1 bits), not with the
+    // frame's own pixel_of / census_word_of that verify_census_readback uses.
     [[nodiscard]] std::vector<std::uint8_t> words_from(int slice, int position, int count) const {
         const int word_bytes = f.census_code_bytes();
+        const bool rows = f.design.scan == ScanOrder::row_major;
+        const int slice_length = rows ? f.width : f.height;
+        const int window = f.design.algorithm.census_window;
         std::vector<std::uint8_t> bytes(static_cast<std::size_t>(count * word_bytes));
         for (int k = 0; k < count; ++k) {
-            const int index = slice * f.slice_length() + position + k;
-            const std::size_t p = f.pixel_of(index / f.slice_length(), index % f.slice_length());
-            const std::uint64_t word = f.census_word_of(static_cast<int>(p % 61), static_cast<int>(p / 61));
+            const int index = slice * slice_length + position + k;
+            const int x = rows ? index % slice_length : index / slice_length;
+            const int y = rows ? index / slice_length : index % slice_length;
+            const std::uint64_t word = static_cast<std::uint64_t>(y * 61 + x) |
+                                       static_cast<std::uint64_t>(pixel_label(f.geometry, x, y)) << (window * window - 1);
             for (int b = 0; b < word_bytes; ++b) bytes[static_cast<std::size_t>(k * word_bytes + b)] = static_cast<std::uint8_t>(word >> (8 * b));
         }
         return bytes;

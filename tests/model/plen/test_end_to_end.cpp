@@ -683,7 +683,7 @@ TEST_CASE("A buffer set on the command line that cannot hold the targets' reach 
 }
 
 TEST_CASE("A buffer set in a design file that cannot hold the targets' reach is an error naming that file's line", "[end_to_end]") {
-    // Table 3's Memory_Opt. row fixes the paper's C0 = 92 (line 15); 34.9 px lenses reach 138 slices.
+    // Table 3's Memory_Opt. row fixes the paper's C0 = 92 (line 19); 34.9 px lenses reach 138 slices.
     const RenderedScene r = render_scene(builtin_scene("rotated_noninteger"));
     const config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/08_memory_opt.yaml");
     CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}}),
@@ -692,7 +692,7 @@ TEST_CASE("A buffer set in a design file that cannot hold the targets' reach is 
 
 TEST_CASE("A misspelt design key is an error naming it", "[end_to_end]") {
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slice=96"}),
-                      Catch::Matchers::Contains("plen_module.best_match.buffer_slice"));
+                      Catch::Matchers::StartsWith("<command line>: unknown key 'plen_module.best_match.buffer_slice' "));
 }
 
 TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model and needs no per-candidate reads", "[end_to_end]") {
@@ -801,16 +801,17 @@ TEST_CASE("II = 0 in a design is an error naming the key", "[end_to_end][config]
                           Catch::Matchers::Contains("[1, 4096]"));
 }
 
-TEST_CASE("A partition factor that does not divide the buffer is an error naming file, line and key", "[end_to_end][config]") {
-    // buffer_slices 92 with a slices factor of 23 (paper/08_memory_opt.yaml); 7 does not divide 92
+TEST_CASE("A partition factor that does not divide the buffer is an error naming where it was set and the key", "[end_to_end][config]") {
+    // buffer_slices 92 with a slices factor of 23 (paper/08_memory_opt.yaml); 7 does not divide 92.
+    // Both set by --set, so the origin is the command line (a file's would be file:line).
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=92",
                                          "plen_module.best_match.buffer_partition_slices_factor=7"}),
-                      Catch::Matchers::Contains("buffer_partition_slices_factor") &&
-                          Catch::Matchers::Contains("does not divide"));
+                      Catch::Matchers::Equals("<command line>: key 'plen_module.best_match.buffer_partition_slices_factor': "
+                                              "7 does not divide buffer_slices = 92"));
 }
 
 TEST_CASE("A C0 on the command line that the file's partition factor does not divide is an error naming the command line", "[end_to_end][config]") {
-    // paper/08_memory_opt.yaml partitions the slices by 23 (line 17); 40 slices are not a multiple of it
+    // paper/08_memory_opt.yaml partitions the slices by 23 (line 21); 40 slices are not a multiple of it
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_slices=40"}),
                       Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_slices': 40 is not a multiple") &&
                           Catch::Matchers::Contains("08_memory_opt.yaml:21"));
@@ -824,8 +825,10 @@ TEST_CASE("The circular buffer's sizes do not matter when the census codes are n
 }
 
 TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error naming where their keys were changed: the command line", "[end_to_end][config]") {
-    // 92 x 128 census codes in 92 x 64 banks: 5888 banks of at least one RAMB18 each. The factors set
-    // on the command line made it too large, not final.yaml's buffer_slices: auto.
+    // 92 x 128 census codes in 92 x 64 banks: 5888 banks of 2 words, each bank 32 bits wide and so
+    // two RAMB18 (a true-dual-port RAMB18 is at most 18 bits wide, model/platform/bram.h) = 11776,
+    // beside the small scene's image line buffer 6, stripe buffer 2 and match channel 1 = 11785.
+    // The factors set on the command line made it too large, not final.yaml's buffer_slices: auto.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
                                          "plen_module.best_match.buffer_partition_positions_factor=64"}),
                       Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_partition_positions_factor': "
@@ -854,7 +857,8 @@ TEST_CASE("A census buffer too large for the device is an error that says how it
 
 TEST_CASE("A match channel too deep for the device is an error naming its depth, not a census-buffer fix", "[end_to_end][config]") {
     // The small scene: 4096 slices of 128 16-bit results = 512 RAMB18 (1K x 18 each); the census
-    // buffer in one bank takes 18; a device of 200 RAMB36 = 400 BRAM_18K. The census buffer is not
+    // buffer in one bank takes 18, the image line buffer 6 and stripe buffer 2: 538 in all; a device
+    // of 200 RAMB36 = 400 BRAM_18K. The census buffer is not
     // what is too large, so keeping the codes in DDR would be the wrong advice.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.channel_depth_slices=4096", "plen_module.best_match.buffer_partition_slices_factor=1",
                                          "plen_module.best_match.buffer_partition_positions_factor=1", "bram.ramb36_count=200"}),
@@ -1018,7 +1022,7 @@ TEST_CASE("A completely partitioned census buffer is registers: its bits count a
     const system::frame_outputs out = run_scene("small", {"plen_module.best_match.buffer_partition=complete"});
     CHECK(out.golden_equal);
     CHECK(out.report["buffer_register_bits"] == 286720);
-    CHECK(out.report["ff_available"] == 548160);
+    CHECK(out.report["ff_available"] == 548160);   // fabric.ff_count: the XCZU9EG's CLB flip-flops (facts §1)
     const nlohmann::json& b = buffer_named(out.report, "census_buffer");
     CHECK(b["bram18k"] == 0);
     CHECK(b["register_bits"] == 286720);

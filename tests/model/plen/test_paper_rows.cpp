@@ -175,7 +175,10 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms,
     CHECK(ms(out) == Approx(kRow1Ms).epsilon(0.005));
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow1Cycles);
     CHECK(ms(out) > kRow2Ms);   // slower than every later row (BS2bc Temporal, the next slowest)
-    // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M
+    // paper HLS 3.64e9: the estimate charges the 64 scheduled m_axi cycles of each rolled read, all M.
+    // A pixel: the 65-cycle reference fetch, the target loop's entry and exit 2, and 18 targets of
+    // 1500 cycles (the span's bounds 1, 22 rolled candidates of 64 + 4, the candidate loop's entry and
+    // exit 2, the flag 1) = 65 + 2 + 18 x 1500 = 27067 (docs/paper.md: 397 L + 1659 at L = 64)
     CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 27067 * kPixels + kOtherStagesFillCycles);   // 7095452308
 }
 

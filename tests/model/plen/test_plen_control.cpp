@@ -93,6 +93,16 @@ TEST_CASE("Without GIE a finished frame does not interrupt", "[plen_control]") {
     CHECK_FALSE(b.irq.read());
 }
 
+TEST_CASE("Without IER a finished frame does not interrupt, even with GIE set", "[plen_control]") {
+    bench b;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    sc_core::sc_time d;
+    b.cpu.access(true, plen_reg::gie, 1, d);
+    b.ctl.set_done();
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+    CHECK_FALSE(b.irq.read());
+}
+
 TEST_CASE("ap_done is clear on read", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);

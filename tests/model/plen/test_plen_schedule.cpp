@@ -211,14 +211,20 @@ TEST_CASE("Best-match cycles of a pixel follow the pipelined target loop: fetch 
     s.design.best_match.target_loop = {true, 0, 1};
     s.design.best_match.buffer_partition = PartitionType::complete;
     const StageSchedule sch = s.schedule();
+    // Fetch: the code and its validity, BRAM reads of 2 cycles side by side, then 1 compare = 3.
+    CHECK(sch.reference_fetch_cycles == 3);
+    // Depth: BRAM read 2 + the tree Hamming and its compare levels chained in 2 cycles (as in the
+    // exit case above) = 4; registers (complete partition) and the overlapped flag allow II 1.
+    CHECK(sch.target.depth_cycles == 4);
+    CHECK(sch.target.ii.ii == 1);
     PixelWork w;
     w.stop = StopReason::no_match_at_shorter;
     w.targets_visited = 4;
-    const std::int64_t expected =
-        sch.reference_fetch_cycles + 2 + sch.target.depth_cycles + sch.target.ii.ii * (4 - 1);
-    CHECK(best_match_pixel_cycles(sch, w) == expected);
+    // 3 + 2 (loop entry and exit) + 4 + 1 x (4 - 1) = 12
+    CHECK(best_match_pixel_cycles(sch, w) == 12);
+    // An invalid pixel reads its validity only: 2 + 1 compare = 3, no loop.
     PixelWork invalid;
-    CHECK(best_match_pixel_cycles(sch, invalid) == sch.invalid_pixel_cycles);
+    CHECK(best_match_pixel_cycles(sch, invalid) == 3);
 }
 
 TEST_CASE("A cyclic 2-D partition that gives every candidate of a target its own bank reaches II 1", "[plen_schedule]") {

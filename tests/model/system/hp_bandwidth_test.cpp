@@ -108,14 +108,17 @@ TEST_CASE("system: what holds four ports' 1024 B bursts below 128 B ones is tCCD
 }
 
 TEST_CASE("system: a traffic generator refuses bursts that could cross 4 KB and a misaligned buffer", "[system][bandwidth]") {
+  using Catch::Matchers::Contains;
   platform::traffic_params t;
+  t.burst_bytes = 256;
+  CHECK_NOTHROW(platform::traffic_generator("tg_256", t));   // a power of two, aligned: allowed
   t.burst_bytes = 192;   // 4096 is no multiple of it: the 22nd burst would cross a 4 KB boundary
-  CHECK_THROWS_AS(platform::traffic_generator("tg_192", t), std::invalid_argument);
+  CHECK_THROWS_WITH(platform::traffic_generator("tg_192", t), Contains("burst_bytes must be a power of two") && Contains("got 192"));
   t.burst_bytes = 8192;  // over the AXI 4 KB limit
-  CHECK_THROWS_AS(platform::traffic_generator("tg_8192", t), std::invalid_argument);
+  CHECK_THROWS_WITH(platform::traffic_generator("tg_8192", t), Contains("to 4096, got 8192"));
   t.burst_bytes = 256;
   t.base_address_bytes = 128;
-  CHECK_THROWS_AS(platform::traffic_generator("tg_misaligned", t), std::invalid_argument);
+  CHECK_THROWS_WITH(platform::traffic_generator("tg_misaligned", t), Contains("base_address_bytes must be aligned to burst_bytes"));
 }
 
 TEST_CASE("system: a burst's mean time from issue to completion follows Little's law on a saturated HP port", "[system][bandwidth]") {

@@ -18,10 +18,10 @@ constexpr std::uint64_t kTimerBase = 0xA0000000;
 struct RunningCounter {
     std::uint64_t value;
     std::uint64_t cycles_per_read;
-    std::uint64_t first_sample = 0;
+    std::uint64_t first_addr = 0;   // the register the driver read first
     int reads = 0;
     std::uint32_t read(std::uint64_t addr) {
-        if (reads++ == 0) first_sample = value;
+        if (reads++ == 0) first_addr = addr;
         const std::uint64_t now = value;
         value += cycles_per_read;
         namespace tmr = platform::axi_timer_reg;
@@ -44,7 +44,7 @@ TEST_CASE("A carry between the low and the high word read gives the count at the
     // Low word 0xFFFFFFF0 at the first read; 60 cycles later it has wrapped and the high word is 2.
     RunningCounter c{(std::uint64_t{1} << 32) + 0xFFFFFFF0u, 60};
     CHECK(read_count(c) == (std::uint64_t{1} << 32) + 0xFFFFFFF0u);
-    CHECK(c.first_sample == (std::uint64_t{1} << 32) + 0xFFFFFFF0u);
+    CHECK(c.first_addr == kTimerBase + platform::axi_timer_reg::tcr0);   // the count is the low word's sample
 }
 
 TEST_CASE("A carry after the high word read also gives the count at the low word's read", "[system][timer]") {

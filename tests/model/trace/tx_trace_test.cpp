@@ -220,10 +220,14 @@ TEST_CASE("Without --trace-tx no trace file is written", "[trace]") {
 }
 
 TEST_CASE("A run that fails writes no trace and leaves no partial file", "[trace]") {
+    // The failure must come after the recorder has opened its partial file: a VCD in a directory
+    // that does not exist is refused after the transaction recorder is made (plen_system.cpp,
+    // run_frame), so only the recorder's own clean-up can leave `dir` empty.
     const fs::path dir = scratch_dir("fail");
-    config::Config cfg = config::Config::load(design("final.yaml"));
-    cfg.set_assignment("plen_module.best_match.buffer_slices=1");   // cannot hold the targets' reach
-    CHECK_THROWS_AS(system::run_frame(cfg, small_scene(), "", (dir / "trace.json").string()), InputError);
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    const std::string vcd = (dir / "missing" / "run.vcd").string();
+    CHECK_THROWS_WITH(system::run_frame(cfg, small_scene(), vcd, (dir / "trace.json").string()),
+                      Catch::Matchers::StartsWith(vcd + ": cannot create the VCD file"));
     CHECK(fs::is_empty(dir));
     fs::remove_all(dir);
 }
