@@ -68,21 +68,31 @@ TEST_CASE("system: zcu102 platform elaborates from the platform file with nothin
   const auto image = pattern(10000, 3);
   plat.ddr_write_dbg(0x1000'0000, image.data(), image.size());
   sc_core::sc_start();  // no HP port, Plen-Module or BRAM controller bound: still elaborates
-  // ... and after the run (reading results).
+  // ... and after the run (reading results), whole or from the middle.
   std::vector<std::uint8_t> back(image.size(), 0);
   plat.ddr_read_dbg(0x1000'0000, back.data(), back.size());
   CHECK(back == image);
   std::vector<std::uint8_t> part(16, 0);
   plat.ddr_read_dbg(0x1000'0000 + 5000, part.data(), part.size());
   CHECK(std::equal(part.begin(), part.end(), image.begin() + 5000));
-  CHECK_THROWS_AS(plat.ddr_write_dbg(plat.ddr().capacity_bytes() - 8, image.data(), 16), std::out_of_range);
-
-  CHECK(plat.hpm0_router().ranges().size() == 1);  // the timer only
-  CHECK(plat.hpm0_router().ranges()[0].base == plat.params().address_map.axi_timer.base_bytes);
-  for (int n = 0; n < 4; ++n) REQUIRE(plat.hp_port_checker(n) != nullptr);
   const auto s = plat.stats();
   CHECK(s.ddr.reads + s.ddr.writes == 0);  // debug accesses are not traffic
   CHECK(s.protocol_violations == 0);
+}
+
+TEST_CASE("system: zcu102 platform: a debug access that runs past the DDR's end is out of range", "[system]") {
+  zcu102_platform plat("zcu102", platform_config());
+  const auto image = pattern(16, 3);
+  // 16 bytes from 8 before the end: the last 8 lie beyond the 4 GiB of 2^15 rows x 2^10 columns x 8 B x 16 banks
+  CHECK_THROWS_AS(plat.ddr_write_dbg(plat.ddr().capacity_bytes() - 8, image.data(), 16), std::out_of_range);
+  CHECK_NOTHROW(plat.ddr_write_dbg(plat.ddr().capacity_bytes() - 16, image.data(), 16));   // the last 16 bytes fit
+}
+
+TEST_CASE("system: zcu102 platform with nothing bound routes HPM0 to the timer only and checks every HP port", "[system]") {
+  zcu102_platform plat("zcu102", platform_config());
+  CHECK(plat.hpm0_router().ranges().size() == 1);  // the timer only: no Plen-Module or BRAM controller bound
+  CHECK(plat.hpm0_router().ranges()[0].base == plat.params().address_map.axi_timer.base_bytes);
+  for (int n = 0; n < 4; ++n) CHECK(plat.hp_port_checker(n) != nullptr);   // an AXI protocol checker on HP0..HP3
 }
 
 TEST_CASE("system: zcu102 platform: AXI-Lite read of the timer through the apu socket takes the HPM0 latency", "[system]") {
