@@ -147,8 +147,14 @@ OutputDir::OutputDir(const std::string& dir) {
     std::error_code ec;
     // The directories create_directories() will make, deepest first, as the path spells them
     // ("a/../b" makes a and b; "." and ".." name no directory of their own).
-    for (std::filesystem::path p = std::filesystem::absolute(dir, ec);
-         !ec && p.has_relative_path() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    // A symbolic link counts as there: one whose target is missing is the user's, not a directory
+    // this command made and may remove (symlink_status sets its error code for an absent path).
+    const auto absent = [](const std::filesystem::path& p) {
+        std::error_code not_found;
+        return !std::filesystem::exists(std::filesystem::symlink_status(p, not_found));
+    };
+    for (std::filesystem::path p = std::filesystem::absolute(dir, ec); !ec && p.has_relative_path() && absent(p);
+         p = p.parent_path()) {
         const std::string leaf = p.filename().string();
         if (leaf != "." && leaf != ".." && !leaf.empty()) created_.push_back(p);
     }
@@ -158,6 +164,10 @@ OutputDir::OutputDir(const std::string& dir) {
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
         remove_created();
+        std::error_code link_ec;
+        if (std::filesystem::is_symlink(dir, link_ec) && !std::filesystem::exists(dir, link_ec))
+            throw InputError(located(dir, 0, "cannot create the output directory: it is a symbolic link to '" +
+                                                 std::filesystem::read_symlink(dir, link_ec).string() + "', which does not exist"));
         throw InputError(located(dir, 0, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string())));
     }
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "apps/sweep/dir_lock.h"
 #include "apps/frame_input.h"
 #include "kernels/depth.h"
 #include "kernels/errors.h"
@@ -58,6 +59,7 @@ void register_depth_command(CLI::App& app, int& status) {
 
         // Everything is computed before the first file is written; the files are staged, then renamed together.
         const OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock output_lock(opt->out_dir);   // a second command into it would mix their files
         const std::filesystem::path dir(opt->out_dir);
         const StagedOutputs staged({(dir / "depth.pfm").string(), (dir / "depth.png").string(), (dir / "summary.json").string()});
         OutputFileSet files;   // all three or none

@@ -1,7 +1,5 @@
 // plensim paper: every Table 3 design of configs/paper/ on the embedded scene, side by side with
 // the paper's figures (Table 3, Table 5). Each row runs `plensim run` in its own process.
-#include <pthread.h>
-#include <signal.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -221,25 +219,6 @@ struct TableRowRuns {
     StagedRun measured, worst_case;
 };
 
-// While alive, the signals that end a command wait: the table's row directories and paper.json
-// are replaced together. SIGXFSZ among them, so that a write past the file-size limit fails (and
-// is undone) instead of ending the process mid-way.
-class SignalsHeld {
-public:
-    SignalsHeld() {
-        sigset_t held;
-        sigemptyset(&held);
-        for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&held, sig);
-        pthread_sigmask(SIG_BLOCK, &held, &before_);
-    }
-    ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &before_, nullptr); }
-    SignalsHeld(const SignalsHeld&) = delete;
-    SignalsHeld& operator=(const SignalsHeld&) = delete;
-
-private:
-    sigset_t before_;
-};
-
 // Every run has ended: a row both of whose runs finished replaces the earlier table's row
 // directories (and drops an earlier DIR/<row>.failed); a row with a failed run leaves them as they
 // were and keeps its runs as DIR/<row>.failed (paper.json says the row failed, and why); then
@@ -249,7 +228,7 @@ void commit_table(const std::filesystem::path& out, const std::filesystem::path&
                   const std::string& json, const std::string& text) {
     static_assert(std::size(kTableFiles) == 2, "paper.json, then paper.txt");
     namespace fs = std::filesystem;
-    const SignalsHeld held;
+    const SignalsHeld held;   // the row directories and paper.json are replaced together (kernels/image_io.h)
     std::vector<std::pair<fs::path, fs::path>> moved;   // from, to; undone in reverse on a failure
     const fs::path earlier = staging / kEarlierDir;
     const auto move = [&](const fs::path& from, const fs::path& to) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/sweep/dir_lock.h"
 #include "apps/runtime/memory_budget.h"
 #include "kernels/errors.h"
 #include "kernels/scenes.h"
@@ -77,6 +78,7 @@ void register_render_command(CLI::App& app, int& status) {
                                                         " are available; render a smaller frame"));
         const RenderedScene rendered = render_scene(scene);
         const OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock output_lock(opt->out_dir);   // a second command into it would mix two scenes' files
         const StagedOutputs staged(rendered_scene_files(opt->out_dir).all());
         write_rendered_scene(rendered, opt->out_dir);
         std::printf("render: scene '%s' %dx%d written to %s\n", scene.name.c_str(), rendered.raw.width,

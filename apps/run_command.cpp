@@ -3,6 +3,7 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
+#include "apps/sweep/dir_lock.h"
 #include "apps/config_dir.h"
 #include "apps/frame_input.h"
 #include "apps/runtime/memory_budget.h"
@@ -120,6 +121,7 @@ void register_run_command(CLI::App& app, int& status) {
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         const OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock output_lock(opt->out_dir);   // a second run into it would mix the two runs' files
         // The traces stream to their partial files while the simulation runs; the rest is staged at the end.
         const StagedOutputs staged(run_files, system::partial_output_files(opt->vcd, opt->trace_tx));
         const std::filesystem::path dir(opt->out_dir);

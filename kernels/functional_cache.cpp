@@ -1,7 +1,6 @@
 #include "kernels/functional_cache.h"
 
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -100,18 +99,11 @@ void prepare_functional_cache_dir(const std::string& dir) {
 
 namespace {
 
-// A partial output (kernels/image_io.h) of no process: kill(pid, 0) fails with ESRCH. A process
-// of another user (EPERM) is running, so its file is left.
-bool stale_partial(const std::string& name) {
-    const long pid = partial_output_owner(name);
-    return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-}
-
 void remove_stale_partials(const std::string& dir) {
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
         std::error_code rm;
-        if (stale_partial(entry.path().filename().string())) std::filesystem::remove(entry.path(), rm);
+        if (partial_output_of_ended_process(entry.path().filename().string())) std::filesystem::remove(entry.path(), rm);
     }
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <bit>
 #include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -75,6 +77,33 @@ cv::Mat depth_png_image(const DepthMap& map);
 
 }  // namespace
 
+SignalsHeld::SignalsHeld() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&held, sig);
+    pthread_sigmask(SIG_BLOCK, &held, &before_);
+}
+
+SignalsHeld::~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &before_, nullptr); }
+
+namespace {
+
+// The staged files and earlier-file copies (`<name>.partial.<pid>[.<ext>][.earlier]`) of ended
+// processes beside `target`, which has just been committed: a copy of an earlier file is removed
+// only now that the target is in place, so no file is lost.
+void remove_ended_processes_partials(const std::string& target) {
+    const std::filesystem::path t(target);
+    const std::string prefix = t.filename().string() + ".partial.";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(t.parent_path().empty() ? "." : t.parent_path(), ec)) {
+        const std::string name = entry.path().filename().string();
+        std::error_code rm;
+        if (name.rfind(prefix, 0) == 0 && partial_output_of_ended_process(name)) std::filesystem::remove(entry.path(), rm);
+    }
+}
+
+}  // namespace
+
 OutputFileSet::~OutputFileSet() {
     std::error_code ec;
     for (const staged_file& f : staged_) std::filesystem::remove(f.temp, ec);
@@ -106,11 +135,33 @@ void OutputFileSet::add_depth_png(const std::string& path, const DepthMap& map) 
 }
 
 void OutputFileSet::commit() {
+    const SignalsHeld held;   // a signal now would leave some files replaced and some not
     // A target that is a directory cannot be replaced: refuse before anything is renamed.
     for (const staged_file& f : staged_) {
         std::error_code ec;
         if (std::filesystem::is_directory(f.target, ec))
             throw InputError(located(f.target, 0, "is a directory, not a file the run can replace"));
+    }
+    // The stale files go aside first (renamed, so that one that cannot be removed, e.g. immutable,
+    // fails the commit before any target is replaced), and back again if a later step fails.
+    std::vector<std::pair<std::string, std::string>> stale_aside;   // {path, its name aside}
+    auto put_stale_back = [&] {
+        for (const auto& [path, aside] : stale_aside) {
+            std::error_code ec;
+            std::filesystem::rename(aside, path, ec);
+        }
+        stale_aside.clear();
+    };
+    for (const std::string& path : stale_) {
+        std::error_code ec;
+        if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) continue;
+        const std::string aside = partial_output_path(path) + ".earlier";
+        std::filesystem::rename(path, aside, ec);
+        if (ec) {
+            put_stale_back();
+            throw InputError(located(path, 0, "cannot remove this earlier file, which this run does not write: " + ec.message()));
+        }
+        stale_aside.emplace_back(path, aside);
     }
     // The earlier files stay reachable under a second name until every rename has succeeded, so a
     // rename that fails part-way puts the earlier ones back: all or none. The second name is a
@@ -160,6 +211,7 @@ void OutputFileSet::commit() {
                     earlier[j].backup.clear();
                 }
             }
+            put_stale_back();
             throw InputError(located(staged_[i].target, 0, "cannot keep the earlier file while replacing it: " + why + kept_copies()));
         }
         earlier[i].backup = backup;
@@ -176,22 +228,25 @@ void OutputFileSet::commit() {
                 earlier[j].backup.clear();
             }
         }
+        put_stale_back();
         const std::string message = "cannot rename temporary file: " + ec.message() + kept_copies();
         const std::string target = staged_[i].target;
         staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));   // renamed or put back
         throw InputError(located(target, 0, message));
     }
-    for (staged_file& f : staged_) f.temp.clear();   // in place: nothing for the destructor to remove
+    std::vector<std::string> committed;
+    for (staged_file& f : staged_) committed.push_back(f.target), f.temp.clear();   // in place: nothing for the destructor to remove
     staged_.clear();
     for (const earlier_file& e : earlier) {
         std::error_code ec;
         if (!e.backup.empty()) std::filesystem::remove(e.backup, ec);
     }
-    for (const std::string& path : stale_) {
+    for (const auto& [path, aside] : stale_aside) {
         std::error_code ec;
-        std::filesystem::remove(path, ec);
+        std::filesystem::remove(aside, ec);
     }
     stale_.clear();
+    for (const std::string& target : committed) remove_ended_processes_partials(target);
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
@@ -234,6 +289,11 @@ long partial_output_owner(const std::string& file_name) {
     // The pid ends the name, or an extension follows it.
     const bool ends_well = end == last || (*end == '.' && end + 1 != last);
     return error == std::errc() && pid > 0 && ends_well ? pid : 0;
+}
+
+bool partial_output_of_ended_process(const std::string& file_name) {
+    const long pid = partial_output_owner(file_name);
+    return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {

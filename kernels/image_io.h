@@ -1,6 +1,7 @@
 #pragma once
 // Image and depth-map files. Every writer is atomic (temp file in the same directory + rename).
 #include <cstdio>
+#include <csignal>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,11 +43,28 @@ void write_depth_png(const std::string& path, const DepthMap& map);
 // Writes text atomically.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
+// While alive, the signals that end a command (SIGINT, SIGTERM, SIGHUP, SIGXFSZ) wait in this
+// thread: a set of files replaced under it is replaced whole before a signal can end the process.
+// SIGXFSZ among them, so that a write past the file-size limit fails (and is undone) instead.
+class SignalsHeld {
+public:
+    SignalsHeld();
+    ~SignalsHeld();
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+private:
+    sigset_t before_;
+};
+
 // The files one command writes, all or none. Each add_* encodes its file and writes it to a
 // temporary file beside its target (InputError naming the target when that fails, e.g. a full
-// disk); commit() renames them into place and removes the stale files named. Until commit()
-// nothing at the targets changes: an error or an exception before it leaves an earlier run's
-// files as they were, and the destructor removes the temporary files.
+// disk); commit() renames them into place and removes the stale files named, with the signals
+// held (SignalsHeld). Until commit() nothing at the targets changes: an error or an exception
+// before it leaves an earlier run's files as they were, and the destructor removes the temporary
+// files. A stale file that cannot be removed fails the commit as a rename does (nothing replaced).
+// After it, the staged files and earlier-file copies that an ended process left beside the
+// targets (a run killed with SIGKILL) are removed.
 class OutputFileSet {
 public:
     OutputFileSet() = default;
@@ -88,6 +106,9 @@ std::string partial_output_path(const std::string& path);
 // The process a partial output's file name belongs to: <pid> of `<name>.partial.<pid>` or of
 // `<name>.partial.<pid>.<ext>` (a VCD, whose name SystemC extends); 0 for any other name.
 long partial_output_owner(const std::string& file_name);
+// Whether `file_name` is a partial output of a process that no longer runs (kill(pid, 0): ESRCH;
+// a process of another user, EPERM, is running).
+bool partial_output_of_ended_process(const std::string& file_name);
 // Opens `partial_path` for writing an output that is renamed to `final_path` when complete (a
 // trace, written while the simulation runs). A `final_path` that is a directory, or a partial file
 // that cannot be created, is an InputError naming `final_path` and `what` ("VCD file").

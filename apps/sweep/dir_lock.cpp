@@ -25,7 +25,7 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
     ::close(fd_);
     fd_ = -1;
     if (error == EWOULDBLOCK)
-        throw InputError(located(dir, 0, "another plensim sweep, merge or paper is writing this directory; wait for it to end or use another --out"));
+        throw InputError(located(dir, 0, "another plensim command is writing this directory; wait for it to end or use another --out"));
     // A file system without flock (ENOLCK, EOPNOTSUPP): run unlocked rather than not at all.
     std::fprintf(stderr, "plensim: warning: %s: cannot lock the output directory (%s); a second command on it would not be refused\n",
                  dir.c_str(), std::strerror(error));

@@ -1,6 +1,6 @@
 #pragma once
-// An exclusive lock on an output directory while a sweep, a merge or `plensim paper` writes it,
-// so that two commands given the same --out cannot interleave their rows (flock(2) on the directory itself:
+// An exclusive lock on an output directory while a command writes it (run, depth, render, sweep,
+// merge, paper), so that two commands given the same --out cannot interleave their files or rows (flock(2) on the directory itself:
 // no lock file is left behind, and the kernel drops the lock when the holder dies, kill -9 too).
 
 #include <optional>

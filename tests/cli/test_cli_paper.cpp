@@ -347,7 +347,7 @@ TEST_CASE("paper into a directory another plensim command holds is refused in on
     const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
     ::close(fd);
     CHECK(r.status == 2);
-    CHECK(r.err.find("out: another plensim sweep, merge or paper is writing this directory") != std::string::npos);
+    CHECK(r.err.find("out: another plensim command is writing this directory") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(std::filesystem::is_empty(tmp / "out"));
 }

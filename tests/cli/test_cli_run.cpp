@@ -1,6 +1,10 @@
 // plensim run through the real executable: outputs, the functional cache, input errors.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <sstream>
 
@@ -504,4 +508,30 @@ TEST_CASE("A design file that does not include the platform is refused in one li
                      "platform files") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A run into a directory another plensim command is writing is refused, and the other command's files stay", "[cli][run]") {
+    Small s("locked_out");
+    const std::string out = s.tmp / "out";
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(out)).status == 0);
+    const std::string earlier_report = read_file(out + "/report.json");
+    // This test holds the directory's lock as a second command would (flock(2) on the directory).
+    const int fd = ::open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --set clock.pl_clock_mhz=100 --out " + quoted(out));
+    ::close(fd);
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + out + ": another plensim command is writing this directory; wait for it to end or use another --out\n");
+    CHECK(read_file(out + "/report.json") == earlier_report);
+}
+
+TEST_CASE("An --out that is a symbolic link to a missing directory is an error that says so, and the link stays", "[cli][run]") {
+    Small s("dangling_out");
+    const std::string link = s.tmp / "dl";
+    std::filesystem::create_symlink("nowhere", link);
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(link));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + link + ": cannot create the output directory: it is a symbolic link to 'nowhere', which does not exist\n");
+    CHECK(std::filesystem::is_symlink(link));   // the user's link, not a directory the run made
 }

@@ -1,6 +1,11 @@
 // Reading raw images: Bayer mosaics of colour sensors (kernels/image_io.h).
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -410,4 +415,60 @@ TEST_CASE("A partial output's file name gives the process it belongs to, with or
     CHECK(partial_output_owner("notes.partial.txt") == 0);
     CHECK(partial_output_owner("x.partial.12abc") == 0);
     CHECK(partial_output_owner("x.partial.0") == 0);
+}
+
+TEST_CASE("Committing an output set removes the staged files and earlier copies that ended processes left beside its files", "[image_io]") {
+    const TempDir dir("output_set_ended");
+    // A child that has exited and been reaped: its pid names no process (a run killed with SIGKILL
+    // while it renamed its files left its staged file and its copy of the earlier file).
+    const pid_t ended = ::fork();
+    if (ended == 0) ::_exit(0);
+    REQUIRE(ended > 0);
+    REQUIRE(::waitpid(ended, nullptr, 0) == ended);
+    const std::string dead = std::to_string(ended), alive = std::to_string(::getppid());
+    const std::string staged = dir / ("a.txt.partial." + dead), copy = dir / ("a.txt.partial." + dead + ".earlier");
+    const std::string running = dir / ("a.txt.partial." + alive);        // a command still writing a.txt
+    const std::string unrelated = dir / ("b.txt.partial." + dead);        // not beside a file this set writes
+    for (const std::string& f : {staged, copy, running, unrelated}) write_text_file_atomic(f, "left\n");
+    OutputFileSet files;
+    files.add_text(dir / "a.txt", "this run\n");
+    files.commit();
+    CHECK(text_of(dir / "a.txt") == "this run\n");
+    CHECK_FALSE(std::filesystem::exists(staged));
+    CHECK_FALSE(std::filesystem::exists(copy));
+    CHECK(std::filesystem::exists(running));
+    CHECK(std::filesystem::exists(unrelated));
+}
+
+TEST_CASE("A stale file of an output set is removed at commit with nothing left aside", "[image_io]") {
+    const TempDir dir("output_set_stale");
+    write_text_file_atomic(dir / "old.png", "earlier run\n");
+    OutputFileSet files;
+    files.add_text(dir / "a.txt", "this run\n");
+    files.remove_at_commit(dir / "old.png");
+    files.remove_at_commit(dir / "never_written.png");   // absent: nothing to do
+    CHECK(std::filesystem::exists(dir / "old.png"));    // until the commit
+    files.commit();
+    CHECK_FALSE(std::filesystem::exists(dir / "old.png"));
+    // only a.txt: no copy of old.png moved aside, no staged file
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 1);
+}
+
+namespace {
+volatile std::sig_atomic_t g_terms_seen = 0;   // the handler below; a test process of its own (ctest)
+extern "C" void count_term(int) { g_terms_seen = g_terms_seen + 1; }
+}  // namespace
+
+TEST_CASE("Signals that end a command wait while a SignalsHeld lives, and come when it ends", "[image_io]") {
+    struct sigaction action {}, before {};
+    action.sa_handler = count_term;
+    sigemptyset(&action.sa_mask);
+    REQUIRE(sigaction(SIGTERM, &action, &before) == 0);
+    {
+        const SignalsHeld held;   // what OutputFileSet::commit holds while it renames
+        std::raise(SIGTERM);
+        CHECK(g_terms_seen == 0);
+    }
+    CHECK(g_terms_seen == 1);   // delivered as the mask is restored
+    sigaction(SIGTERM, &before, nullptr);
 }

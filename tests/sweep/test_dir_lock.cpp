@@ -17,7 +17,7 @@ TEST_CASE("dir lock: a second lock on a locked directory is refused naming the d
     // flock(2) locks conflict between two open()s even within one process, as between two sweeps.
     CHECK_THROWS_MATCHES(sweep::DirectoryLock(d.path.string()), InputError,
                          Catch::Matchers::Message(d.path.string() +
-                                                  ": another plensim sweep, merge or paper is writing this directory; wait "
+                                                  ": another plensim command is writing this directory; wait "
                                                   "for it to end or use another --out"));
 }
 

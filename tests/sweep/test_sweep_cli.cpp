@@ -342,10 +342,10 @@ TEST_CASE("sweep cli: a directory another sweep holds is refused in one line and
     REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
     {
         const sweep::DirectoryLock other(d / "out");   // as a sweep still running into it holds it
-        check_resume_refused(d, s, d / "out", "out: another plensim sweep, merge or paper is writing this directory");
+        check_resume_refused(d, s, d / "out", "out: another plensim command is writing this directory");
         const RunResult m = run_plensim(d, "merge " + quoted(d / "out") + " --out " + quoted(d / "out"));
         CHECK(m.status == 2);
-        CHECK(m.err.find("another plensim sweep, merge or paper is writing this directory") != std::string::npos);
+        CHECK(m.err.find("another plensim command is writing this directory") != std::string::npos);
     }
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
     CHECK(r.status == 0);   // released: the rerun resumes (nothing left to run)
