@@ -25,12 +25,23 @@ plen_module:
     candidate_trip_count: target_span
     hamming: sequential_chain
     validity_lut_in_bram: false
+    # Section 5.2: the search "stops and the next reference pixel is selected": a data-dependent
+    # exit from the target loop (Memory_Opt. changes it to a fixed trip count; docs/paper.md row 8).
+    early_termination: exit
   depth:
     pixel_loop: {pipelined: true}
+  # The dataflow channel between the stages: a ping-pong of 2 slices (UG1399 config_dataflow default).
+  channel_depth_slices: 2
   memory:
     image_hp_ports: [0]
     output_hp_port: 0
     image_layout: row_major
+    # m_axi: 128-bit data (the HP port's width, facts §4), UG1399's default bursts of 16 beats and 16 reads outstanding
+    data_width_bytes: 16
+    max_burst_beats: 16
+    max_outstanding: 16
   algorithm:
     census_neighbourhood: image   # Eqs. 13-14 over the raw image, as Section 5.4's line-buffer census computes it
     arithmetic: float32
+    census_window: 5              # Section 6: "census window size was 5x5" (M x M - 1 = 24-bit codes, Section 5.4)
+    match_threshold_bits: 4       # not in the paper: chosen for accuracy, not fitted (docs/paper.md, "The match threshold")

@@ -12,3 +12,8 @@ plen_module:
     target_loop: {pipelined: true, unroll_factor: 1}
     candidate_loop: {pipelined: false, unroll_factor: 1}
     early_termination_flag: overlapped
+    # A choice the paper leaves open (docs/paper.md, row 6): the loop leaves at the stopping
+    # target's flag, the targets started after it flushed, as a pixel x target loop flattened by
+    # hand. HLS's rule for a pipelined loop nested in the pixel loop lets them drain (`drained`):
+    # 411 ms here, +23 %.
+    in_flight_targets_at_stop: flushed

@@ -104,8 +104,12 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
         specs.push_back({"validity_lut", static_cast<std::uint64_t>(width) * height,
                          lens_label_bits(lattice, width, height),
                          PartitionType::none, 1, true});
-    specs.push_back({"match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length, 16,
-                     PartitionType::none, 1, !bm.validity_lut_in_bram});
+    // A pixel's best match as the depth stage takes it: its target's and its candidate's index, a
+    // byte each (a plan counts its targets in a byte, kernels/best_match.h PixelWork). Any width up
+    // to 18 bits takes the same RAMB18s (1K x 18).
+    constexpr unsigned match_word_bits = 16;
+    specs.push_back({"match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length,
+                     match_word_bits, PartitionType::none, 1, !bm.validity_lut_in_bram});
     return specs;
 }
 

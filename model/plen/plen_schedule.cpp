@@ -200,7 +200,9 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     s.candidate_trip = hls::unrolled_trip(m, unroll);
     s.candidate_unroll = unroll;
 
-    // Ports of the census storage: one m_axi port (one read per cycle), or the buffer's banks.
+    // Ports of the census storage: one m_axi port, or the buffer's banks. An m_axi interface has one
+    // read channel, so it reads "only at one location" at a time (UG1399 "M_AXI Bundles"): one read
+    // address a cycle, each candidate word its own read (they lie on an epipolar line, not contiguous).
     s.census_buffer_banks = census_buffer_banks(bm, slice_length_px);
     const bool lens_buffer = bm.census_storage == CensusStorage::lens_buffer;
     auto memory_for = [&](int first, int count, const TargetPlan& tp) {
