@@ -113,6 +113,13 @@ address_map:
   axi_bram_controller_base_bytes: 0xA0080000  # H design: AXI BRAM controller (APU reads results, paper §6)
   axi_bram_controller_size_bytes: 0x80000     # H design: 512 KiB, the pixel-classification LUT of a 512x512 frame (2 bytes/entry); the LUT word the APU reads must lie inside (a larger frame's LUT in BRAM may need more)
 
+ps_driver:
+  # Where the APU's bare-metal driver puts a frame's buffers in PS DDR (model/system/ps_driver.h):
+  # the raw image at the base, the depth map and the census scratch after it, each on an alignment
+  # boundary. The place decides which DDR rows and banks the HP reads and writes share.
+  frame_buffers_base_bytes: 0x10000000      # M design: 256 MiB into the PS DDR, above the program and its heap at 0
+  frame_buffer_alignment_bytes: 0x1000000   # M design: 16 MiB slots, a 2048 x 2048 frame's float32 depth map each
+
 axi_lite:
   # HLS s_axilite control register map (facts §5). Data width 32 bit (H HLS s_axilite), a
   # spec constant (tlm/axi_extension.h axi_lite_width_bytes). The map is what HLS generates and

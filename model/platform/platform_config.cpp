@@ -389,6 +389,19 @@ address_map_params address_map_params_from_config(const Config& cfg) {
   return m;
 }
 
+ps_driver_params_memory ps_driver_memory_params_from_config(const Config& cfg) {
+  ps_driver_params_memory p;
+  const std::string align_key = "ps_driver.frame_buffer_alignment_bytes", base_key = "ps_driver.frame_buffers_base_bytes";
+  p.frame_buffer_alignment_bytes = static_cast<std::uint64_t>(cfg.get_bytes(align_key, between<std::int64_t>(4096, std::int64_t{1} << 30)));
+  if (!std::has_single_bit(p.frame_buffer_alignment_bytes))
+    cfg.fail_key(align_key, "expected a power of two, got '" + hex_text(p.frame_buffer_alignment_bytes) + "'");
+  p.frame_buffers_base_bytes = static_cast<std::uint64_t>(cfg.get_bytes(base_key));
+  if (p.frame_buffers_base_bytes % p.frame_buffer_alignment_bytes != 0)
+    cfg.fail_key(base_key, "expected a multiple of frame_buffer_alignment_bytes (" + hex_text(p.frame_buffer_alignment_bytes) +
+                               "), got '" + hex_text(p.frame_buffers_base_bytes) + "'");
+  return p;
+}
+
 power_params power_params_from_config(const Config& cfg) {
   power_params p;
   p.ps_w = cfg.get<double>("power.ps_w", between(0.0, kMaxPowerW));
@@ -414,6 +427,7 @@ platform_params platform_params_from_config(const Config& cfg) {
   p.fabric_device = fabric_device_params_from_config(cfg);
   p.axi_lite = axi_lite_params_from_config(cfg);
   p.address_map = address_map_params_from_config(cfg);
+  p.ps_driver_memory = ps_driver_memory_params_from_config(cfg);
   p.power = power_params_from_config(cfg);
   return p;
 }

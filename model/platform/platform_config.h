@@ -94,6 +94,13 @@ struct address_map_params {   // address_map.*: PL AXI slaves on M_AXI_HPM0_FPD 
 // Sizes must be powers of two with aligned bases, inside the HPM0 window, not overlapping.
 address_map_params address_map_params_from_config(const config::Config& cfg);
 
+struct ps_driver_params_memory {   // ps_driver.*: where the APU's driver puts a frame's buffers in PS DDR
+  std::uint64_t frame_buffers_base_bytes = 0x10000000;      // the raw image's; the depth map and census scratch follow
+  std::uint64_t frame_buffer_alignment_bytes = 0x1000000;   // each buffer starts on such a boundary (16 MiB)
+};
+// The alignment a power of two from 4 KiB (a page) to 1 GiB; the base a multiple of it.
+ps_driver_params_memory ps_driver_memory_params_from_config(const config::Config& cfg);
+
 struct power_params {         // power.*: facts §9, for the power report
   double ps_w = 3.0;                    // L
   double device_static_w = 0.75;        // L
@@ -121,6 +128,7 @@ struct platform_params {
   fabric_device_params fabric_device;
   axi_lite_params axi_lite;
   address_map_params address_map;
+  ps_driver_params_memory ps_driver_memory;
   power_params power;
 };
 platform_params platform_params_from_config(const config::Config& cfg);

@@ -67,15 +67,17 @@ ps_driver_params plen_system::driver_params(const config::Config& cfg, const pla
     const int width = frame.width, height = frame.height;
     const std::uint64_t probe_pixel = plensim::system::probe_pixel(frame);
     ps_driver_params d;
+    d.image_addr = p.ps_driver_memory.frame_buffers_base_bytes;
     const frame_buffer_layout buffers = lay_out_frame_buffers(
-        d.image_addr, static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height),
-        static_cast<unsigned>(frame.census_code_bytes()));
+        d.image_addr, p.ps_driver_memory.frame_buffer_alignment_bytes,
+        static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height), static_cast<unsigned>(frame.census_code_bytes()));
     if (buffers.end_addr > ddr_capacity_bytes) {
-        // The DDR's size is its geometry: name the geometry key the user changed, if one was.
-        const std::string d4 = "ddr4_controller.";
+        // The DDR's size is its geometry, the buffers' place the driver's: name the key the user
+        // changed, if one was.
+        const std::string d4 = "ddr4_controller.", drv = "ps_driver.";
         const std::string changed =
-            likely_change(cfg, {d4 + "row_bits", d4 + "column_bits", d4 + "bank_groups_count", d4 + "banks_per_group_count",
-                                d4 + "bus_width_bytes"},
+            likely_change(cfg, {drv + "frame_buffers_base_bytes", drv + "frame_buffer_alignment_bytes", d4 + "row_bits",
+                                d4 + "column_bits", d4 + "bank_groups_count", d4 + "banks_per_group_count", d4 + "bus_width_bytes"},
                           1);
         const std::string what = "the " + std::to_string(width) + "x" + std::to_string(height) +
                                  " frame's buffers (image, depth map, census codes) end at byte " + std::to_string(buffers.end_addr) +

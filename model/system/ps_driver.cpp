@@ -6,9 +6,10 @@
 
 namespace plensim::system {
 
-frame_buffer_layout lay_out_frame_buffers(std::uint64_t image_addr, std::uint64_t pixels, unsigned census_code_bytes) {
-    const auto after = [](std::uint64_t base, std::uint64_t bytes) {
-        return base + (bytes + kFrameBufferAlignmentBytes - 1) / kFrameBufferAlignmentBytes * kFrameBufferAlignmentBytes;
+frame_buffer_layout lay_out_frame_buffers(std::uint64_t image_addr, std::uint64_t alignment_bytes, std::uint64_t pixels,
+                                          unsigned census_code_bytes) {
+    const auto after = [alignment_bytes](std::uint64_t base, std::uint64_t bytes) {
+        return base + (bytes + alignment_bytes - 1) / alignment_bytes * alignment_bytes;
     };
     frame_buffer_layout b;
     b.image_addr = image_addr;

@@ -20,16 +20,17 @@ std::uint64_t read_cascaded_count(const std::function<std::uint32_t(std::uint64_
 
 // Where the driver puts a frame's buffers in PS DDR: the raw image (1 byte per pixel), the depth
 // map (float32) and the census scratch (one code per pixel) one after another from `image_addr`,
-// each on a 16 MiB boundary. Frames up to 2048 x 2048 get 0x10/0x11/0x12 x 2^24 from the default
-// base; a larger frame moves the later buffers up, so no buffer overlaps another.
+// each on an `alignment_bytes` boundary (the platform's ps_driver section). With the platform's
+// 0x10000000 and 16 MiB, frames up to 2048 x 2048 get 0x10/0x11/0x12 x 2^24; a larger frame moves
+// the later buffers up, so no buffer overlaps another.
 struct frame_buffer_layout {
     std::uint64_t image_addr = 0;
     std::uint64_t depth_addr = 0;
     std::uint64_t census_scratch_addr = 0;
     std::uint64_t end_addr = 0;   // one past the census scratch
 };
-inline constexpr std::uint64_t kFrameBufferAlignmentBytes = std::uint64_t{1} << 24;
-frame_buffer_layout lay_out_frame_buffers(std::uint64_t image_addr, std::uint64_t pixels, unsigned census_code_bytes);
+frame_buffer_layout lay_out_frame_buffers(std::uint64_t image_addr, std::uint64_t alignment_bytes, std::uint64_t pixels,
+                                          unsigned census_code_bytes);
 
 struct ps_driver_params {
     std::uint64_t timer_base_addr = 0xA0000000;     // AXI Timer on the HPM0 map
@@ -37,7 +38,7 @@ struct ps_driver_params {
     std::uint64_t bram_controller_base_addr = 0xA0080000;   // AXI BRAM controller on the result buffer
     std::uint64_t result_probe_offset_bytes = 0;             // word the driver reads back after the frame
     // Frame buffers in PS DDR from image_addr; the other two from lay_out_frame_buffers for the frame.
-    std::uint64_t image_addr = 0x10000000;
+    std::uint64_t image_addr = 0;                   // platform ps_driver.frame_buffers_base_bytes
     std::uint64_t depth_addr = 0;
     std::uint64_t census_scratch_addr = 0;
     unsigned irq_f2p_line = 0;                      // IRQ_F2P[n] the Plen-Module drives

@@ -6,9 +6,13 @@
 using plensim::system::frame_buffer_layout;
 using plensim::system::lay_out_frame_buffers;
 
+namespace {
+constexpr std::uint64_t kSlotBytes = 0x1000000;   // the platform's ps_driver.frame_buffer_alignment_bytes, 16 MiB
+}  // namespace
+
 TEST_CASE("A 512 x 512 frame's buffers sit at the driver's 0x10, 0x11 and 0x12 x 2^24", "[driver][ddr]") {
     // image 256 KiB, depth map 1 MiB, census codes 1 MiB: each fits its 16 MiB slot
-    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, 512 * 512, 4);
+    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, kSlotBytes, 512 * 512, 4);
     CHECK(b.image_addr == 0x10000000);
     CHECK(b.depth_addr == 0x11000000);
     CHECK(b.census_scratch_addr == 0x12000000);
@@ -16,7 +20,7 @@ TEST_CASE("A 512 x 512 frame's buffers sit at the driver's 0x10, 0x11 and 0x12 x
 }
 
 TEST_CASE("A 2048 x 2048 frame still fits the default slots: its depth map fills exactly 16 MiB", "[driver][ddr]") {
-    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, 2048 * 2048, 4);
+    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, kSlotBytes, 2048 * 2048, 4);
     CHECK(b.depth_addr == 0x11000000);
     CHECK(b.census_scratch_addr == 0x12000000);
 }
@@ -25,7 +29,7 @@ TEST_CASE("A frame of more than 2^24 pixels moves the depth map past its image i
     // 4200 x 4100 = 17 220 000 pixels: the image needs two 16 MiB slots (0x10..0x12), the depth map
     // 68 880 000 bytes = five (0x12..0x17), then the census codes.
     const std::uint64_t pixels = 4200 * 4100;
-    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, pixels, 4);
+    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, kSlotBytes, pixels, 4);
     CHECK(b.depth_addr == 0x12000000);
     CHECK(b.census_scratch_addr == 0x17000000);
     CHECK(b.end_addr == 0x17000000 + pixels * 4);
@@ -34,6 +38,13 @@ TEST_CASE("A frame of more than 2^24 pixels moves the depth map past its image i
 }
 
 TEST_CASE("Wide census codes (7 x 7 window, 8 bytes) size the census scratch", "[driver][ddr]") {
-    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, 1000 * 1000, 8);
+    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, kSlotBytes, 1000 * 1000, 8);
     CHECK(b.end_addr - b.census_scratch_addr == 8'000'000);
+}
+
+TEST_CASE("A smaller alignment packs the buffers closer: 1 MiB slots put a 512 x 512 frame's at 0x100, 0x101 and 0x102 x 2^20", "[driver][ddr]") {
+    // image 256 KiB in one 1 MiB slot, depth map 1 MiB exactly one slot, then the census codes
+    const frame_buffer_layout b = lay_out_frame_buffers(0x10000000, 0x100000, 512 * 512, 4);
+    CHECK(b.depth_addr == 0x10100000);
+    CHECK(b.census_scratch_addr == 0x10200000);
 }

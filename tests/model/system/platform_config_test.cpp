@@ -155,6 +155,10 @@ TEST_CASE("system: platform config: every param struct loaded from zcu102.yaml e
   CHECK(p.address_map.plen_control.base_bytes == 0xA0010000u);
   CHECK(p.address_map.axi_bram_controller.base_bytes == 0xA0080000u);
 
+  CHECK(p.ps_driver_memory.frame_buffers_base_bytes == ps_driver_params_memory{}.frame_buffers_base_bytes);
+  CHECK(p.ps_driver_memory.frame_buffer_alignment_bytes == ps_driver_params_memory{}.frame_buffer_alignment_bytes);
+  CHECK(p.ps_driver_memory.frame_buffers_base_bytes == 0x10000000u);   // the frame buffer slots 0x10..0x12 x 2^24
+
   CHECK(p.power.ps_w == power_params{}.ps_w);
   CHECK(p.power.device_static_w == power_params{}.device_static_w);
   CHECK(p.power.ddr_energy_pj_per_bit == power_params{}.ddr_energy_pj_per_bit);
@@ -317,6 +321,20 @@ TEST_CASE("system: platform config: power parameters beyond any board's are refu
   CHECK(power_params_from_config(cfg).ps_w == 1000.0);
   cfg.set("bram.energy_per_access_pj", "1e5");
   CHECK_THROWS_WITH(bram_device_params_from_config(cfg), Catch::Matchers::Contains("key 'bram.energy_per_access_pj'"));
+}
+
+TEST_CASE("system: platform config: frame buffers off their alignment, or an alignment not a power of two, are refused naming the key", "[system]") {
+  Config cfg = Config::load(kPlatformFile);
+  cfg.set("ps_driver.frame_buffers_base_bytes", "0x10080000");   // 512 KiB past a 16 MiB boundary
+  CHECK_THROWS_WITH(ps_driver_memory_params_from_config(cfg),
+                    Catch::Matchers::Contains("key 'ps_driver.frame_buffers_base_bytes': expected a multiple of "
+                                              "frame_buffer_alignment_bytes (0x1000000), got '0x10080000'"));
+  cfg.set("ps_driver.frame_buffers_base_bytes", "0x10000000");
+  cfg.set("ps_driver.frame_buffer_alignment_bytes", "0x3000");
+  CHECK_THROWS_WITH(ps_driver_memory_params_from_config(cfg),
+                    Catch::Matchers::Contains("key 'ps_driver.frame_buffer_alignment_bytes': expected a power of two, got '0x3000'"));
+  cfg.set("ps_driver.frame_buffer_alignment_bytes", "0x100000");   // 1 MiB: the base 0x10000000 is a multiple
+  CHECK(ps_driver_memory_params_from_config(cfg).frame_buffer_alignment_bytes == 0x100000u);
 }
 
 TEST_CASE("system: platform config: derived parameters (ISR latency, BRAM output register)", "[system]") {
