@@ -117,12 +117,13 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         busiest = busiest_at(d.buffer_slices / 2, slice_length / 2);
     } else {
         // Block banks depend on where the reference pixel lies, and a static II must hold for every
-        // pixel: every base slice, and the base positions at which some candidate enters another
-        // block (near the first, the middle and the last block boundary; the pattern between them
-        // repeats). Only positions whose candidates all lie inside the slice count: near its ends
-        // the candidates beyond it are outside the frame and never read, and clamping them onto the
-        // end would pile them into one bank. A slice shorter than the candidates' spread keeps the
-        // middle pixel, clamped.
+        // pixel. Only positions whose candidates all lie inside the slice count: near its ends the
+        // candidates beyond it are outside the frame and never read, and clamping them onto the end
+        // would pile them into one bank. Inside, candidate o lies in block floor((p + o) / B), so
+        // which candidates share a block depends on p mod B only, and changes where some candidate
+        // enters the next block, at p = -o mod B: the first inside position of each such residue,
+        // and the first inside position itself, take every arrangement there is. A slice shorter
+        // than the candidates' spread keeps the middle pixel, clamped.
         int lowest = 0, highest = 0;
         for (const auto& offset : offsets) {
             lowest = std::min(lowest, offset.second);
@@ -134,19 +135,20 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         if (first_inside > last_inside) positions.push_back(slice_length / 2);
         else {
             positions.push_back(first_inside);
-            for (int k : {1, fp / 2, fp - 1})
-                for (const auto& offset : offsets) {
-                    const int p = k * block_positions - offset.second;
-                    if (p >= first_inside && p <= last_inside) positions.push_back(p);
-                }
+            for (const auto& offset : offsets) {
+                const int residue = positive_mod(-offset.second, block_positions);
+                const int p = first_inside + positive_mod(residue - first_inside, block_positions);
+                if (p <= last_inside) positions.push_back(p);
+            }
         }
         sort_unique(positions);
-        // Along the slices likewise: a candidate enters another block of slices at a multiple of
-        // the block's slices, or where the circular buffer wraps; every slice where that is fewer.
+        // Along the slices likewise, but the circular buffer is not periodic in the blocks (its last
+        // block may be shorter, and it wraps): a candidate enters another block of slices at every
+        // multiple of the block's slices, or where the buffer wraps; every slice where that is fewer.
         const int fs = d.buffer_partition_slices_factor;
         const int block_slices = (d.buffer_slices + fs - 1) / fs;
         std::vector<int> slices;
-        for (int k : {0, 1, fs / 2, fs - 1, fs})
+        for (int k = 0; k <= fs; ++k)
             for (const auto& offset : offsets)
                 slices.push_back(positive_mod(k * block_slices - offset.first, d.buffer_slices));
         for (const auto& offset : offsets) slices.push_back(positive_mod(d.buffer_slices - offset.first, d.buffer_slices));
