@@ -452,7 +452,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     }
     // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
     if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
-        const double ports = std::min<double>(2.0 * sch.census_buffer_banks, 1e9);
+        const double ports = std::min<double>(static_cast<double>(sys.ops.bram_ports) * sch.census_buffer_banks, 1e9);   // bram.port_count a bank
         r["census_buffer_port_utilisation"] =
             static_cast<double>(sch.candidates_per_target) / (ports * static_cast<double>(sch.target.ii.ii));
     }
