@@ -31,6 +31,11 @@ extern "C" void remove_on_signal(int sig) {
         if (s.kind == 1) (void)::unlink(s.path);
     for (Slot& s : g_slots)
         if (s.kind == 2) (void)::rmdir(s.path);
+    if (sig == SIGXFSZ) {   // unlike Ctrl-C, nobody asked for this end: say what it was (write(2) is signal-safe)
+        static constexpr char kMessage[] =
+            "plensim: error: a file reached the file size limit (ulimit -f); the command's partial files are removed\n";
+        (void)!::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+    }
     struct sigaction default_action {};
     default_action.sa_handler = SIG_DFL;
     sigemptyset(&default_action.sa_mask);

@@ -170,6 +170,8 @@ TEST_CASE("A run ended by SIGXFSZ (a write past the file size limit) leaves no p
                                                               "--vcd", vcd},
                                                   /*ignore_sigxfsz=*/false);
     CHECK(r.status == 128 + SIGXFSZ);   // the signal's default action, after the cleanup
+    // plensim's line first (a shell that ran it may add its own "File size limit exceeded")
+    CHECK(r.err.rfind("plensim: error: a file reached the file size limit (ulimit -f); the command's partial files are removed\n", 0) == 0);
     CHECK_FALSE(std::filesystem::exists(out));
     // only the scene and the captured stdout and stderr: no run.vcd.partial.<pid>.vcd
     CHECK(std::distance(std::filesystem::directory_iterator(s.tmp.path), std::filesystem::directory_iterator()) == 3);
