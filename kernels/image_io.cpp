@@ -3,7 +3,6 @@
 #include <charconv>
 
 #include <fcntl.h>
-#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -77,14 +76,30 @@ cv::Mat depth_png_image(const DepthMap& map);
 
 }  // namespace
 
+namespace {
+// The signal that came while a SignalsHeld lived: a handler can tell nothing but process-wide
+// state (as apps/runtime/interrupt_cleanup.h's table of paths), so this is the file's one global.
+volatile std::sig_atomic_t g_held_signal = 0;
+extern "C" void note_held_signal(int sig) { g_held_signal = sig; }
+}  // namespace
+
 SignalsHeld::SignalsHeld() {
-    sigset_t held;
-    sigemptyset(&held);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) sigaddset(&held, sig);
-    pthread_sigmask(SIG_BLOCK, &held, &before_);
+    struct sigaction note {};
+    note.sa_handler = note_held_signal;
+    sigemptyset(&note.sa_mask);
+    note.sa_flags = SA_RESTART;
+    for (std::size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], &note, &before_[i]);
 }
 
-SignalsHeld::~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &before_, nullptr); }
+SignalsHeld::~SignalsHeld() {
+    for (std::size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], &before_[i], nullptr);
+    // Now the command's own handler (its clean-up, then the default action), or the one of an
+    // enclosing SignalsHeld, which notes it again; an ignored signal stays ignored.
+    if (const int sig = g_held_signal) {
+        g_held_signal = 0;
+        std::raise(sig);
+    }
+}
 
 namespace {
 

@@ -2,6 +2,7 @@
 // Image and depth-map files. Every writer is atomic (temp file in the same directory + rename).
 #include <cstdio>
 #include <csignal>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,9 +44,12 @@ void write_depth_png(const std::string& path, const DepthMap& map);
 // Writes text atomically.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
-// While alive, the signals that end a command (SIGINT, SIGTERM, SIGHUP, SIGXFSZ) wait in this
-// thread: a set of files replaced under it is replaced whole before a signal can end the process.
-// SIGXFSZ among them, so that a write past the file-size limit fails (and is undone) instead.
+// While alive, the signals that end a command (SIGINT, SIGTERM, SIGHUP, SIGXFSZ) wait: a set of
+// files replaced under it is replaced whole before a signal can end the process. SIGXFSZ among
+// them, so that a write past the file-size limit fails (and is undone) instead. A signal mask
+// would hold them for one thread only, and a process-directed signal goes to any thread that does
+// not block it (OpenCV's worker threads), so the handlers themselves are swapped for one that notes
+// the signal; the destructor puts the command's handlers back and raises what came meanwhile.
 class SignalsHeld {
 public:
     SignalsHeld();
@@ -54,7 +58,8 @@ public:
     SignalsHeld& operator=(const SignalsHeld&) = delete;
 
 private:
-    sigset_t before_;
+    static constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXFSZ};
+    struct sigaction before_[std::size(kSignals)];
 };
 
 // The files one command writes, all or none. Each add_* encodes its file and writes it to a

@@ -28,8 +28,11 @@ std::string self_exe() {
 namespace {
 
 // In a freshly forked child: die with the sweep, no standard input, stdout and stderr to the files.
+// SIGTERM, not SIGKILL: the point's own handler removes its partial files, and a point renaming its
+// files into place finishes that first (kernels/image_io.h SignalsHeld), so no point directory is
+// left half replaced or with staged files beside a report a resume would take as done.
 void become_point(pid_t parent, const std::string& stdout_path, const std::string& stderr_path) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
     const int in = ::open("/dev/null", O_RDONLY);
     const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -15,7 +15,7 @@ std::string self_exe();
 class Child {
 public:
     // Starts `exe args...` with stdout and stderr redirected to the files, the environment plus
-    // SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1. The child dies with the sweep (PR_SET_PDEATHSIG).
+    // SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1. The child dies with the sweep (PR_SET_PDEATHSIG, SIGTERM).
     // InputError when fork fails.
     Child(const std::string& exe, const std::vector<std::string>& args, const std::string& stdout_path,
           const std::string& stderr_path);

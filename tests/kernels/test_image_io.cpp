@@ -4,7 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <csignal>
+#include <thread>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -469,6 +472,32 @@ TEST_CASE("Signals that end a command wait while a SignalsHeld lives, and come w
         std::raise(SIGTERM);
         CHECK(g_terms_seen == 0);
     }
-    CHECK(g_terms_seen == 1);   // delivered as the mask is restored
+    CHECK(g_terms_seen == 1);   // raised once the command's handler is back
+    sigaction(SIGTERM, &before, nullptr);
+}
+
+TEST_CASE("A signal sent to the process while a SignalsHeld lives waits even when another thread takes it", "[image_io]") {
+    // A process-directed signal goes to any thread that does not block it (OpenCV keeps worker
+    // threads): one is started before the commit, as those are, and sends SIGTERM to the process.
+    struct sigaction action {}, before {};
+    action.sa_handler = count_term;
+    sigemptyset(&action.sa_mask);
+    REQUIRE(sigaction(SIGTERM, &action, &before) == 0);
+    g_terms_seen = 0;
+    std::atomic<bool> go{false}, sent{false};
+    std::thread other([&] {
+        while (!go) std::this_thread::yield();
+        ::kill(::getpid(), SIGTERM);
+        sent = true;
+    });
+    {
+        const SignalsHeld held;
+        go = true;
+        while (!sent) std::this_thread::yield();
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));   // any thread may have taken it by now
+        CHECK(g_terms_seen == 0);
+    }
+    other.join();
+    CHECK(g_terms_seen == 1);
     sigaction(SIGTERM, &before, nullptr);
 }
