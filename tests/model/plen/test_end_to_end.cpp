@@ -1071,3 +1071,14 @@ TEST_CASE("After the frame the APU reads the validity lookup table through the A
     CHECK(expected != 0u);   // the centre of a lens is valid
     CHECK(out.report["apu_result_read"]["word"].get<std::uint32_t>() == expected);
 }
+
+TEST_CASE("The census buffer's port utilisation counts the platform's ports a bank: single-port banks halve what II 2 then takes", "[end_to_end]") {
+    // The small scene: 16 candidates a target in 23 x 32 = 736 banks. bram.port_count = 1 makes two
+    // candidates in one bank a 2-cycle iteration (II 2), so 16 accesses / (1 port x 736 banks x 2
+    // cycles) = 1/92; with 2 ports a bank (the same II) it would read 1/184.
+    const system::frame_outputs out = run_scene("small", {"bram.port_count=1"});
+    CHECK(out.golden_equal);
+    CHECK(out.report["schedule"]["candidates_per_target"] == 16);
+    CHECK(out.report["schedule"]["target_loop"]["ii"] == 2);
+    CHECK(out.report["census_buffer_port_utilisation"].get<double>() == Approx(16.0 / (1 * 736 * 2)));
+}
