@@ -308,7 +308,14 @@ long partial_output_owner(const std::string& file_name) {
 
 bool partial_output_of_ended_process(const std::string& file_name) {
     const long pid = partial_output_owner(file_name);
-    return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    if (pid <= 0) return false;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
+    // A zombie has ended but is not reaped yet (a sweep's point worker until init takes it):
+    // its state in /proc/<pid>/stat, after the parenthesised command name, is Z.
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const std::size_t name_end = text.rfind(')');
+    return name_end != std::string::npos && name_end + 2 < text.size() && text[name_end + 2] == 'Z';
 }
 
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {

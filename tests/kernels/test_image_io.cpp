@@ -443,6 +443,28 @@ TEST_CASE("Committing an output set removes the staged files and earlier copies 
     CHECK(std::filesystem::exists(unrelated));
 }
 
+TEST_CASE("A staged file of a process that has ended but is not reaped yet (a zombie) is removed at commit", "[image_io]") {
+    const TempDir dir("output_set_zombie");
+    // Exited, not waited for: kill(pid, 0) still succeeds, /proc/<pid>/stat says Z (a sweep's point
+    // worker killed with the sweep stays so until init reaps it).
+    const pid_t zombie = ::fork();
+    if (zombie == 0) ::_exit(0);
+    REQUIRE(zombie > 0);
+    for (int i = 0; i < 200; ++i) {   // until the child has exited
+        std::ifstream stat("/proc/" + std::to_string(zombie) + "/stat");
+        const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+        if (text.find(") Z") != std::string::npos) break;
+        ::usleep(5000);
+    }
+    const std::string staged = dir / ("a.txt.partial." + std::to_string(zombie));
+    write_text_file_atomic(staged, "left\n");
+    OutputFileSet files;
+    files.add_text(dir / "a.txt", "this run\n");
+    files.commit();
+    CHECK_FALSE(std::filesystem::exists(staged));
+    ::waitpid(zombie, nullptr, 0);
+}
+
 TEST_CASE("A stale file of an output set is removed at commit with nothing left aside", "[image_io]") {
     const TempDir dir("output_set_stale");
     write_text_file_atomic(dir / "old.png", "earlier run\n");
