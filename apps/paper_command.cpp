@@ -347,6 +347,14 @@ void register_paper_command(CLI::App& app, int& status) {
         }
         const OutputDir output_dir(opt->out_dir);
         const sweep::DirectoryLock lock(opt->out_dir);   // one table at a time in a directory
+        // The row directories the table will replace, locked as the table's own before anything is
+        // staged: a `plensim run` writing into one of them would otherwise lose its files to the table's.
+        std::vector<std::unique_ptr<sweep::DirectoryLock>> row_locks;
+        for (const Row& r : rows)
+            for (const std::string& run : {r.name, worst_case_directory_name(r.name)})
+                for (const std::string& name : {run, run + kFailedSuffix})
+                    if (std::error_code ec; std::filesystem::is_directory(std::filesystem::path(opt->out_dir) / name, ec))
+                        row_locks.push_back(std::make_unique<sweep::DirectoryLock>((std::filesystem::path(opt->out_dir) / name).string()));
         // Held under the lock, a staging directory is an interrupted table's: it never committed.
         {
             std::error_code ec;

@@ -352,6 +352,23 @@ TEST_CASE("paper into a directory another plensim command holds is refused in on
     CHECK(std::filesystem::is_empty(tmp / "out"));
 }
 
+TEST_CASE("paper whose row directory another command is writing is refused before any row runs", "[cli][paper]") {
+    test::TempDir tmp("paper_row_locked", "plensim_paper_");
+    // An earlier table's row directory, which a `plensim run --out out/08_memory_opt` is writing now.
+    std::filesystem::create_directories(tmp / "out/08_memory_opt");
+    const int fd = ::open((tmp / "out/08_memory_opt").c_str(), O_RDONLY | O_DIRECTORY);
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+    const auto r = run_plensim(tmp, "paper --only 08_memory_opt.yaml --out " + quoted(tmp / "out"));
+    ::close(fd);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("out/08_memory_opt: another plensim command is writing this directory") != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(std::filesystem::is_empty(tmp / "out/08_memory_opt"));   // the other command's directory, untouched
+    // nothing staged: the row directory is all there is
+    CHECK(std::distance(std::filesystem::directory_iterator(tmp / "out"), std::filesystem::directory_iterator()) == 1);
+}
+
 TEST_CASE("paper reports the order of speed step by step and names the steps where the model differs", "[cli][paper]") {
     // Three rows made from the final design (each about a second): A leaves the target loop at the
     // early-termination stop (16.42 ms on the embedded scene, docs/paper.md row 8), B and C keep the
