@@ -50,6 +50,8 @@ void write_text_file_atomic(const std::string& path, const std::string& text);
 // would hold them for one thread only, and a process-directed signal goes to any thread that does
 // not block it (OpenCV's worker threads), so the handlers themselves are swapped for one that notes
 // the signal; the destructor puts the command's handlers back and raises what came meanwhile.
+// Nested ones unwind in order; two threads must not hold one at the same time (the handlers are
+// the process's).
 class SignalsHeld {
 public:
     SignalsHeld();
