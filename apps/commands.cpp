@@ -174,6 +174,16 @@ OutputDir::OutputDir(const std::string& dir) {
 
 OutputDir::~OutputDir() { remove_created(); }
 
+sweep::DirectoryLock OutputDir::lock(const std::string& dir) {
+    try {
+        return sweep::DirectoryLock(dir);
+    } catch (const InputError&) {
+        created_.clear();
+        removed_on_interrupt_.clear();
+        throw;
+    }
+}
+
 void OutputDir::remove_created() {
     std::error_code ec;
     for (const std::filesystem::path& p : created_)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/runtime/interrupt_cleanup.h"
+#include "apps/sweep/dir_lock.h"
 #include "kernels/calibration.h"
 #include "kernels/json_text.h"
 #include "kernels/plane.h"
@@ -50,6 +51,11 @@ public:
     ~OutputDir();
     OutputDir(const OutputDir&) = delete;
     OutputDir& operator=(const OutputDir&) = delete;
+
+    // Locks the directory (sweep::DirectoryLock) for the command's lifetime. When another command
+    // holds it, the directories this one made are left (the other may have made them too, and
+    // writes into them now) and the lock's InputError propagates.
+    [[nodiscard]] sweep::DirectoryLock lock(const std::string& dir);
 
 private:
     void remove_created();

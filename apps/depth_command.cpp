@@ -58,8 +58,8 @@ void register_depth_command(CLI::App& app, int& status) {
                                 {"total", result.times.total_ms}};
 
         // Everything is computed before the first file is written; the files are staged, then renamed together.
-        const OutputDir output_dir(opt->out_dir);
-        const sweep::DirectoryLock output_lock(opt->out_dir);   // a second command into it would mix their files
+        OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock output_lock = output_dir.lock(opt->out_dir);   // a second command into it would mix their files
         const std::filesystem::path dir(opt->out_dir);
         const StagedOutputs staged({(dir / "depth.pfm").string(), (dir / "depth.png").string(), (dir / "summary.json").string()});
         OutputFileSet files;   // all three or none

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -225,7 +226,7 @@ struct TableRowRuns {
 // paper.json and paper.txt are written. All of it or, when a step fails, none: the moves made so
 // far are undone and the error names the file.
 void commit_table(const std::filesystem::path& out, const std::filesystem::path& staging, const std::vector<TableRowRuns>& rows,
-                  const std::string& json, const std::string& text) {
+                  const std::string& json, const std::string& text, const std::set<std::string>& locked_before) {
     static_assert(std::size(kTableFiles) == 2, "paper.json, then paper.txt");
     namespace fs = std::filesystem;
     const SignalsHeld held;   // the row directories and paper.json are replaced together (kernels/image_io.h)
@@ -237,9 +238,16 @@ void commit_table(const std::filesystem::path& out, const std::filesystem::path&
         if (ec) throw InputError(located(to.string(), 0, "cannot move " + from.string() + " here: " + ec.message()));
         moved.emplace_back(from, to);
     };
+    // A row directory is locked before it moves (unless the table locked it when it began): a
+    // `plensim run` that made and locked it while the table ran would lose its files to the table
+    // (InputError, and the moves so far are undone).
+    std::vector<std::unique_ptr<sweep::DirectoryLock>> locked;
     const auto move_aside = [&](const std::string& name) {
         std::error_code ec;
-        if (fs::exists(fs::symlink_status(out / name, ec))) move(out / name, earlier / name);
+        if (!fs::exists(fs::symlink_status(out / name, ec))) return;
+        if (fs::is_directory(fs::symlink_status(out / name, ec)) && !locked_before.count(name))
+            locked.push_back(std::make_unique<sweep::DirectoryLock>((out / name).string()));
+        move(out / name, earlier / name);
     };
     // The table's own files are staged first, so that nothing has moved when one cannot be written.
     write_text_file_atomic((staging / kTableFiles[0]).string(), json);
@@ -345,16 +353,19 @@ void register_paper_command(CLI::App& app, int& status) {
                     throw InputError(error);
             }
         }
-        const OutputDir output_dir(opt->out_dir);
-        const sweep::DirectoryLock lock(opt->out_dir);   // one table at a time in a directory
+        OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock lock = output_dir.lock(opt->out_dir);   // one table at a time in a directory
         // The row directories the table will replace, locked as the table's own before anything is
         // staged: a `plensim run` writing into one of them would otherwise lose its files to the table's.
         std::vector<std::unique_ptr<sweep::DirectoryLock>> row_locks;
+        std::set<std::string> locked_rows;   // their names, which the commit does not lock again
         for (const Row& r : rows)
             for (const std::string& run : {r.name, worst_case_directory_name(r.name)})
                 for (const std::string& name : {run, run + kFailedSuffix})
-                    if (std::error_code ec; std::filesystem::is_directory(std::filesystem::path(opt->out_dir) / name, ec))
+                    if (std::error_code ec; std::filesystem::is_directory(std::filesystem::path(opt->out_dir) / name, ec)) {
                         row_locks.push_back(std::make_unique<sweep::DirectoryLock>((std::filesystem::path(opt->out_dir) / name).string()));
+                        locked_rows.insert(name);
+                    }
         // Held under the lock, a staging directory is an interrupted table's: it never committed.
         {
             std::error_code ec;
@@ -511,7 +522,7 @@ void register_paper_command(CLI::App& app, int& status) {
             const auto run_of = [&](std::size_t k) { return StagedRun{rows[k].name, rows[k].dir, finished(k)}; };
             committed.push_back({run_of(i), run_of(i + measured_rows)});
         }
-        commit_table(opt->out_dir, staging, committed, json_text(out, 2) + "\n", text);
+        commit_table(opt->out_dir, staging, committed, json_text(out, 2) + "\n", text, locked_rows);
         std::fputs(text.c_str(), stdout);
     });
 }

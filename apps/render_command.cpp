@@ -77,8 +77,8 @@ void register_render_command(CLI::App& app, int& status) {
                                                         runtime::memory_size_text(*available) +
                                                         " are available; render a smaller frame"));
         const RenderedScene rendered = render_scene(scene);
-        const OutputDir output_dir(opt->out_dir);
-        const sweep::DirectoryLock output_lock(opt->out_dir);   // a second command into it would mix two scenes' files
+        OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock output_lock = output_dir.lock(opt->out_dir);   // a second command into it would mix two scenes' files
         const StagedOutputs staged(rendered_scene_files(opt->out_dir).all());
         write_rendered_scene(rendered, opt->out_dir);
         std::printf("render: scene '%s' %dx%d written to %s\n", scene.name.c_str(), rendered.raw.width,

@@ -120,8 +120,8 @@ void register_run_command(CLI::App& app, int& status) {
         check_outputs_spare_inputs(opt->input, outputs);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
-        const OutputDir output_dir(opt->out_dir);
-        const sweep::DirectoryLock output_lock(opt->out_dir);   // a second run into it would mix the two runs' files
+        OutputDir output_dir(opt->out_dir);
+        const sweep::DirectoryLock output_lock = output_dir.lock(opt->out_dir);   // a second run into it would mix the two runs' files
         // The traces stream to their partial files while the simulation runs; the rest is staged at the end.
         const StagedOutputs staged(run_files, system::partial_output_files(opt->vcd, opt->trace_tx));
         const std::filesystem::path dir(opt->out_dir);

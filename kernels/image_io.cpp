@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cctype>
 #include <cerrno>
@@ -79,8 +80,11 @@ cv::Mat depth_png_image(const DepthMap& map);
 namespace {
 // The signal that came while a SignalsHeld lived: a handler can tell nothing but process-wide
 // state (as apps/runtime/interrupt_cleanup.h's table of paths), so this is the file's one global.
-volatile std::sig_atomic_t g_held_signal = 0;
-extern "C" void note_held_signal(int sig) { g_held_signal = sig; }
+// Lock-free, so that a handler on another thread may set it (a volatile sig_atomic_t is only
+// safe for the thread the handler interrupts).
+std::atomic<int> g_held_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+extern "C" void note_held_signal(int sig) { g_held_signal.store(sig); }
 }  // namespace
 
 SignalsHeld::SignalsHeld() {
@@ -95,10 +99,7 @@ SignalsHeld::~SignalsHeld() {
     for (std::size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], &before_[i], nullptr);
     // Now the command's own handler (its clean-up, then the default action), or the one of an
     // enclosing SignalsHeld, which notes it again; an ignored signal stays ignored.
-    if (const int sig = g_held_signal) {
-        g_held_signal = 0;
-        std::raise(sig);
-    }
+    if (const int sig = g_held_signal.exchange(0)) std::raise(sig);
 }
 
 namespace {
@@ -109,11 +110,12 @@ namespace {
 void remove_ended_processes_partials(const std::string& target) {
     const std::filesystem::path t(target);
     const std::string prefix = t.filename().string() + ".partial.";
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(t.parent_path().empty() ? "." : t.parent_path(), ec)) {
-        const std::string name = entry.path().filename().string();
+    std::error_code ec;   // after the commit: nothing here may throw
+    for (std::filesystem::directory_iterator it(t.parent_path().empty() ? "." : t.parent_path(), ec), end; !ec && it != end;
+         it.increment(ec)) {
+        const std::string name = it->path().filename().string();
         std::error_code rm;
-        if (name.rfind(prefix, 0) == 0 && partial_output_of_ended_process(name)) std::filesystem::remove(entry.path(), rm);
+        if (name.rfind(prefix, 0) == 0 && partial_output_of_ended_process(name)) std::filesystem::remove(it->path(), rm);
     }
 }
 
@@ -169,7 +171,12 @@ void OutputFileSet::commit() {
     };
     for (const std::string& path : stale_) {
         std::error_code ec;
-        if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) continue;
+        const std::filesystem::file_status stale = std::filesystem::symlink_status(path, ec);
+        if (!std::filesystem::exists(stale)) continue;
+        if (std::filesystem::is_directory(stale)) {   // not an earlier output: the user's, left alone
+            put_stale_back();
+            throw InputError(located(path, 0, "is a directory where this run would remove an earlier file"));
+        }
         const std::string aside = partial_output_path(path) + ".earlier";
         std::filesystem::rename(path, aside, ec);
         if (ec) {

@@ -32,6 +32,10 @@ namespace {
 // files into place finishes that first (kernels/image_io.h SignalsHeld), so no point directory is
 // left half replaced or with staged files beside a report a resume would take as done.
 void become_point(pid_t parent, const std::string& stdout_path, const std::string& stderr_path) {
+    // A SIGTERM the sweep was started with ignored would keep the point running as an orphan,
+    // holding its point directory's lock against the resume: the point takes the default action.
+    struct sigaction term {};
+    if (::sigaction(SIGTERM, nullptr, &term) == 0 && term.sa_handler == SIG_IGN) ::signal(SIGTERM, SIG_DFL);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
     const int in = ::open("/dev/null", O_RDONLY);

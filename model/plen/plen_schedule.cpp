@@ -147,15 +147,18 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         // multiple of the block's slices, or where the buffer wraps; every slice where that is fewer.
         const int fs = d.buffer_partition_slices_factor;
         const int block_slices = (d.buffer_slices + fs - 1) / fs;
+        std::vector<int> along;   // the candidates' distinct offsets along the scan (few: a target is a line)
+        for (const auto& offset : offsets) along.push_back(offset.first);
+        sort_unique(along);
         std::vector<int> slices;
-        for (int k = 0; k <= fs; ++k)
-            for (const auto& offset : offsets)
-                slices.push_back(positive_mod(k * block_slices - offset.first, d.buffer_slices));
-        for (const auto& offset : offsets) slices.push_back(positive_mod(d.buffer_slices - offset.first, d.buffer_slices));
-        sort_unique(slices);
-        if (static_cast<int>(slices.size()) >= d.buffer_slices) {
-            slices.resize(static_cast<std::size_t>(d.buffer_slices));
+        if (static_cast<std::int64_t>(fs + 2) * static_cast<std::int64_t>(along.size()) >= d.buffer_slices) {
+            slices.resize(static_cast<std::size_t>(d.buffer_slices));   // as many boundaries as slices: every slice
             std::iota(slices.begin(), slices.end(), 0);
+        } else {
+            for (int k = 0; k <= fs; ++k)
+                for (int a : along) slices.push_back(positive_mod(k * block_slices - a, d.buffer_slices));
+            for (int a : along) slices.push_back(positive_mod(d.buffer_slices - a, d.buffer_slices));
+            sort_unique(slices);
         }
         for (int base_slice : slices)
             for (int base_pos : positions) busiest = std::max(busiest, busiest_at(base_slice, base_pos));

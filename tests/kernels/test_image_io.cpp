@@ -465,6 +465,21 @@ TEST_CASE("A staged file of a process that has ended but is not reaped yet (a zo
     ::waitpid(zombie, nullptr, 0);
 }
 
+TEST_CASE("A stale path that is a directory fails the commit before anything is replaced", "[image_io]") {
+    const TempDir dir("output_set_stale_dir");
+    write_text_file_atomic(dir / "a.txt", "earlier run\n");
+    std::filesystem::create_directories(dir / "depth.png/inside");   // the user's directory, not an output
+    {
+        OutputFileSet files;
+        files.add_text(dir / "a.txt", "this run\n");
+        files.remove_at_commit(dir / "depth.png");
+        CHECK_THROWS_WITH(files.commit(), (dir / "depth.png") + ": is a directory where this run would remove an earlier file");
+    }
+    CHECK(text_of(dir / "a.txt") == "earlier run\n");
+    CHECK(std::filesystem::is_directory(dir / "depth.png/inside"));
+    CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
+}
+
 TEST_CASE("A stale file of an output set is removed at commit with nothing left aside", "[image_io]") {
     const TempDir dir("output_set_stale");
     write_text_file_atomic(dir / "old.png", "earlier run\n");
