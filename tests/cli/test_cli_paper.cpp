@@ -369,6 +369,25 @@ TEST_CASE("paper whose row directory another command is writing is refused befor
     CHECK(std::distance(std::filesystem::directory_iterator(tmp / "out"), std::filesystem::directory_iterator()) == 1);
 }
 
+TEST_CASE("paper refuses to replace a row directory that another command made and locked while the table ran", "[cli][paper]") {
+    test::TempDir tmp("paper_row_locked_later", "plensim_paper_");
+    // Once the row runs in the staging directory (past the table's own start), another command
+    // makes out/08_memory_opt and holds its lock (flock(1), as a `plensim run --out` there would)
+    // until the table has ended; the table's commit must not move that directory away.
+    const std::string script =
+        std::string("\"") + PLENSIM_EXE + "\" paper --only 08_memory_opt.yaml --out out 2>paper.err & p=$!; "
+        "while [ ! -d out/.paper-staging/runs/08_memory_opt ]; do sleep 0.02; done; "
+        "mkdir out/08_memory_opt && touch out/08_memory_opt/mine && "
+        "flock -n out/08_memory_opt sh -c \"while kill -0 $p 2>/dev/null; do sleep 0.05; done\"; "
+        "wait $p; echo paper=$?";
+    const auto r = test::run_executable(tmp, "/bin/sh", "-c " + quoted(script), tmp.path.string());
+    CHECK(r.out == "paper=2\n");
+    CHECK(test::read_file(tmp / "paper.err").find("out/08_memory_opt: another plensim command is writing this directory") !=
+          std::string::npos);
+    CHECK(std::filesystem::exists(tmp / "out/08_memory_opt/mine"));   // the other command's directory, where it was
+    CHECK_FALSE(std::filesystem::exists(tmp / "out/paper.json"));      // and no table half committed
+}
+
 TEST_CASE("paper reports the order of speed step by step and names the steps where the model differs", "[cli][paper]") {
     // Three rows made from the final design (each about a second): A leaves the target loop at the
     // early-termination stop (16.42 ms on the embedded scene, docs/paper.md row 8), B and C keep the
