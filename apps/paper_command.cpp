@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <set>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -226,7 +225,8 @@ struct TableRowRuns {
 // paper.json and paper.txt are written. All of it or, when a step fails, none: the moves made so
 // far are undone and the error names the file.
 void commit_table(const std::filesystem::path& out, const std::filesystem::path& staging, const std::vector<TableRowRuns>& rows,
-                  const std::string& json, const std::string& text, const std::set<std::string>& locked_before) {
+                  const std::string& json, const std::string& text,
+                  const std::map<std::string, std::unique_ptr<sweep::DirectoryLock>>& locked_before) {
     static_assert(std::size(kTableFiles) == 2, "paper.json, then paper.txt");
     namespace fs = std::filesystem;
     const SignalsHeld held;   // the row directories and paper.json are replaced together (kernels/image_io.h)
@@ -357,15 +357,14 @@ void register_paper_command(CLI::App& app, int& status) {
         const sweep::DirectoryLock lock = output_dir.lock(opt->out_dir);   // one table at a time in a directory
         // The row directories the table will replace, locked as the table's own before anything is
         // staged: a `plensim run` writing into one of them would otherwise lose its files to the table's.
-        std::vector<std::unique_ptr<sweep::DirectoryLock>> row_locks;
-        std::set<std::string> locked_rows;   // their names, which the commit does not lock again
+        std::map<std::string, std::unique_ptr<sweep::DirectoryLock>> row_locks;   // by name, which the commit does not lock again
         for (const Row& r : rows)
             for (const std::string& run : {r.name, worst_case_directory_name(r.name)})
-                for (const std::string& name : {run, run + kFailedSuffix})
-                    if (std::error_code ec; std::filesystem::is_directory(std::filesystem::path(opt->out_dir) / name, ec)) {
-                        row_locks.push_back(std::make_unique<sweep::DirectoryLock>((std::filesystem::path(opt->out_dir) / name).string()));
-                        locked_rows.insert(name);
-                    }
+                for (const std::string& name : {run, run + kFailedSuffix}) {
+                    const std::filesystem::path row_dir = std::filesystem::path(opt->out_dir) / name;
+                    if (std::error_code ec; std::filesystem::is_directory(row_dir, ec))
+                        row_locks.emplace(name, std::make_unique<sweep::DirectoryLock>(row_dir.string()));
+                }
         // Held under the lock, a staging directory is an interrupted table's: it never committed.
         {
             std::error_code ec;
@@ -522,7 +521,7 @@ void register_paper_command(CLI::App& app, int& status) {
             const auto run_of = [&](std::size_t k) { return StagedRun{rows[k].name, rows[k].dir, finished(k)}; };
             committed.push_back({run_of(i), run_of(i + measured_rows)});
         }
-        commit_table(opt->out_dir, staging, committed, json_text(out, 2) + "\n", text, locked_rows);
+        commit_table(opt->out_dir, staging, committed, json_text(out, 2) + "\n", text, row_locks);
         std::fputs(text.c_str(), stdout);
     });
 }

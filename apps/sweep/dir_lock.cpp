@@ -12,13 +12,21 @@
 #include "kernels/errors.h"
 
 namespace plensim::sweep {
+namespace {
+
+// A directory that cannot be locked is written unlocked rather than not at all.
+void warn_unlocked(const std::string& dir, int error) {
+    std::fprintf(stderr, "plensim: warning: %s: cannot lock the output directory (%s); a second command on it would not be refused\n",
+                 dir.c_str(), std::strerror(error));
+}
+
+}  // namespace
 
 DirectoryLock::DirectoryLock(const std::string& dir) {
     // O_CLOEXEC: a child that execs (plensim paper's rows, helper programs) does not keep it.
     fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd_ < 0 && errno == EACCES) {   // writable but not readable (mode 0300): it can be written, not locked
-        std::fprintf(stderr, "plensim: warning: %s: cannot lock the output directory (%s); a second command on it would not be refused\n",
-                     dir.c_str(), std::strerror(errno));
+    if (fd_ < 0 && errno == EACCES) {   // writable but not readable (mode 0300)
+        warn_unlocked(dir, errno);
         return;
     }
     if (fd_ < 0) throw InputError(located(dir, 0, std::string("cannot open the output directory: ") + std::strerror(errno)));
@@ -32,9 +40,8 @@ DirectoryLock::DirectoryLock(const std::string& dir) {
     if (error == EWOULDBLOCK)
         throw InputError(located(dir, 0, "another plensim command is writing this directory; wait for it to end or use another --out"));
     // A file system without flock (ENOLCK, EOPNOTSUPP; NFS emulates it with a write lock, which a
-    // directory's read-only descriptor cannot take: EBADF): run unlocked rather than not at all.
-    std::fprintf(stderr, "plensim: warning: %s: cannot lock the output directory (%s); a second command on it would not be refused\n",
-                 dir.c_str(), std::strerror(error));
+    // directory's read-only descriptor cannot take: EBADF).
+    warn_unlocked(dir, error);
 }
 
 std::optional<DirectoryLock> lock_if_directory(const std::string& dir) {
