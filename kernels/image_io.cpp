@@ -121,6 +121,16 @@ void remove_ended_processes_partials(const std::string& target) {
 
 }  // namespace
 
+std::string put_files_back(const std::vector<std::pair<std::string, std::string>>& moved_aside) {
+    std::string left_aside;
+    for (const auto& [path, aside] : moved_aside) {
+        std::error_code ec;
+        std::filesystem::rename(aside, path, ec);
+        if (ec) left_aside += (left_aside.empty() ? "" : ", ") + path + " as " + aside + " (" + ec.message() + ")";
+    }
+    return left_aside.empty() ? left_aside : " (could not put back the earlier file " + left_aside + ")";
+}
+
 OutputFileSet::~OutputFileSet() {
     std::error_code ec;
     for (const staged_file& f : staged_) std::filesystem::remove(f.temp, ec);
@@ -163,25 +173,24 @@ void OutputFileSet::commit() {
     // fails the commit before any target is replaced), and back again if a later step fails.
     std::vector<std::pair<std::string, std::string>> stale_aside;   // {path, its name aside}
     auto put_stale_back = [&] {
-        for (const auto& [path, aside] : stale_aside) {
-            std::error_code ec;
-            std::filesystem::rename(aside, path, ec);
-        }
+        std::string left_aside = put_files_back(stale_aside);
         stale_aside.clear();
+        return left_aside;
     };
     for (const std::string& path : stale_) {
         std::error_code ec;
         const std::filesystem::file_status stale = std::filesystem::symlink_status(path, ec);
         if (!std::filesystem::exists(stale)) continue;
         if (std::filesystem::is_directory(stale)) {   // not an earlier output: the user's, left alone
-            put_stale_back();
-            throw InputError(located(path, 0, "is a directory where this run would remove an earlier file"));
+            const std::string left_aside = put_stale_back();
+            throw InputError(located(path, 0, "is a directory where this run would remove an earlier file" + left_aside));
         }
         const std::string aside = partial_output_path(path) + ".earlier";
         std::filesystem::rename(path, aside, ec);
         if (ec) {
-            put_stale_back();
-            throw InputError(located(path, 0, "cannot remove this earlier file, which this run does not write: " + ec.message()));
+            const std::string why = ec.message();
+            const std::string left_aside = put_stale_back();
+            throw InputError(located(path, 0, "cannot remove this earlier file, which this run does not write: " + why + left_aside));
         }
         stale_aside.emplace_back(path, aside);
     }
@@ -233,8 +242,8 @@ void OutputFileSet::commit() {
                     earlier[j].backup.clear();
                 }
             }
-            put_stale_back();
-            throw InputError(located(staged_[i].target, 0, "cannot keep the earlier file while replacing it: " + why + kept_copies()));
+            const std::string left_aside = put_stale_back();
+            throw InputError(located(staged_[i].target, 0, "cannot keep the earlier file while replacing it: " + why + kept_copies() + left_aside));
         }
         earlier[i].backup = backup;
     }
@@ -250,8 +259,8 @@ void OutputFileSet::commit() {
                 earlier[j].backup.clear();
             }
         }
-        put_stale_back();
-        const std::string message = "cannot rename temporary file: " + ec.message() + kept_copies();
+        const std::string left_aside = put_stale_back();
+        const std::string message = "cannot rename temporary file: " + ec.message() + kept_copies() + left_aside;
         const std::string target = staged_[i].target;
         staged_.erase(staged_.begin(), staged_.begin() + static_cast<std::ptrdiff_t>(i));   // renamed or put back
         throw InputError(located(target, 0, message));

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "kernels/plane.h"
@@ -98,6 +99,11 @@ private:
     std::vector<staged_file> staged_;
     std::vector<std::string> stale_;
 };
+
+// Renames each {path, aside} pair's file from `aside` back to `path` (a failed commit's files that
+// went aside). Returns "" when all are back, else " (could not put back the earlier file P as A
+// (why), ...)" for the message of the error, so that the user learns where an earlier file is.
+std::string put_files_back(const std::vector<std::pair<std::string, std::string>>& moved_aside);
 
 // InputError "path: is a directory, not a <what>" or "path: <what> does not exist" unless `path`
 // names a file (a directory opens as an empty stream and would read as an empty file).

@@ -480,6 +480,27 @@ TEST_CASE("A stale path that is a directory fails the commit before anything is 
     CHECK(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()) == 2);
 }
 
+TEST_CASE("Files a failed commit cannot put back are named with the name they are kept under", "[image_io]") {
+    const TempDir dir("put_files_back");
+    write_text_file_atomic(dir / "a.png.aside", "earlier a\n");
+    write_text_file_atomic(dir / "b.png.aside", "earlier b\n");
+    // b.png's place has been taken by a directory: a file cannot be renamed onto one (EISDIR).
+    std::filesystem::create_directories(dir / "b.png/inside");
+    const std::string left = put_files_back({{dir / "a.png", dir / "a.png.aside"}, {dir / "b.png", dir / "b.png.aside"}});
+    CHECK(text_of(dir / "a.png") == "earlier a\n");
+    CHECK(left == " (could not put back the earlier file " + (dir / "b.png") + " as " + (dir / "b.png.aside") +
+                      " (" + std::make_error_code(std::errc::is_a_directory).message() + "))");
+    CHECK(text_of(dir / "b.png.aside") == "earlier b\n");   // kept, and the message says where
+}
+
+TEST_CASE("Files a failed commit puts back leave nothing to name", "[image_io]") {
+    const TempDir dir("put_files_back_all");
+    write_text_file_atomic(dir / "a.png.aside", "earlier a\n");
+    CHECK(put_files_back({{dir / "a.png", dir / "a.png.aside"}}).empty());
+    CHECK(text_of(dir / "a.png") == "earlier a\n");
+    CHECK_FALSE(std::filesystem::exists(dir / "a.png.aside"));
+}
+
 TEST_CASE("A stale file of an output set is removed at commit with nothing left aside", "[image_io]") {
     const TempDir dir("output_set_stale");
     write_text_file_atomic(dir / "old.png", "earlier run\n");
