@@ -165,9 +165,18 @@ OutputDir::OutputDir(const std::string& dir) {
     if (ec || !std::filesystem::is_directory(dir)) {
         remove_created();
         std::error_code link_ec;
-        if (std::filesystem::is_symlink(dir, link_ec) && !std::filesystem::exists(dir, link_ec))
-            throw InputError(located(dir, 0, "cannot create the output directory: it is a symbolic link to '" +
-                                                 std::filesystem::read_symlink(dir, link_ec).string() + "', which does not exist"));
+        if (std::filesystem::is_symlink(dir, link_ec)) {
+            std::error_code target_ec;
+            const bool target_exists = std::filesystem::exists(dir, target_ec);
+            const std::string link_target = std::filesystem::read_symlink(dir, link_ec).string();
+            // A link that leads back to itself (self -> self, a -> b -> a) fails with ELOOP.
+            if (target_ec == std::errc::too_many_symbolic_link_levels)
+                throw InputError(located(dir, 0, "cannot create the output directory: it is a symbolic link to '" + link_target +
+                                                     "', which leads back to itself (a loop of links)"));
+            if (!target_exists)
+                throw InputError(located(dir, 0, "cannot create the output directory: it is a symbolic link to '" + link_target +
+                                                     "', which does not exist"));
+        }
         throw InputError(located(dir, 0, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string())));
     }
 }

@@ -537,3 +537,17 @@ TEST_CASE("An --out that is a symbolic link to a missing directory is an error t
     CHECK(r.err == "plensim: error: " + link + ": cannot create the output directory: it is a symbolic link to 'nowhere', which does not exist\n");
     CHECK(std::filesystem::is_symlink(link));   // the user's link, not a directory the run made
 }
+
+TEST_CASE("An --out that is a symbolic link looping back to itself is an error that names the loop, and the links stay", "[cli][run]") {
+    Small s("looping_out");
+    const std::string a = s.tmp / "a";
+    const std::string b = s.tmp / "b";
+    std::filesystem::create_symlink("b", a);   // a -> b -> a
+    std::filesystem::create_symlink("a", b);
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(a));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + a +
+                       ": cannot create the output directory: it is a symbolic link to 'b', which leads back to itself (a loop of links)\n");
+    CHECK(std::filesystem::is_symlink(a));
+    CHECK(std::filesystem::is_symlink(b));
+}
