@@ -204,6 +204,24 @@ std::string fixed_point_note(const config::Config& cfg, const std::string& what)
     return at + ": key '" + key + "': " + what;
 }
 
+// An unroll factor above its loop's trip count on this camera unrolls the loop fully, as HLS does
+// (UG1399 "pragma HLS unroll"; plen_schedule.cpp clamps it): say so rather than schedule it silently.
+std::vector<std::string> unroll_factor_notes(const config::Config& cfg, const plen::PlenDesign& design, const SearchPlan& plan) {
+    std::vector<std::string> notes;
+    const auto note_if_above = [&](const std::string& key, int factor, int trip_count, const std::string& what) {
+        if (factor <= trip_count || !cfg.has(key)) return;
+        notes.push_back(cfg.origin(key).to_string() + ": key '" + key + "' is " + std::to_string(factor) + ", more than this camera's " +
+                        std::to_string(trip_count) + " " + what + ": the loop is unrolled fully (factor " + std::to_string(trip_count) + ")");
+    };
+    const plen::BestMatchDesign& bm = design.best_match;
+    if (!bm.target_loop.pipelined)   // a pipelined target loop unrolls the candidates anyway (a note of its own)
+        note_if_above("plen_module.best_match.candidate_loop.unroll_factor", bm.candidate_loop.unroll_factor,
+                      plan.candidates_per_target, "candidates a target (M, Eq. 15)");
+    note_if_above("plen_module.best_match.target_loop.unroll_factor", bm.target_loop.unroll_factor,
+                  std::max(1, static_cast<int>(plan.targets.size())), "targets a pixel");
+    return notes;
+}
+
 // Every HPM0 slave's address window holds what the APU reaches through it: the timer's and the
 // Plen-Module's registers, and the result word it reads through the AXI BRAM controller (Section 6).
 void check_slave_windows(const config::Config& cfg, const plen_system& top) {
@@ -366,6 +384,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     const plen::DspUse& dsp = sys.dsp;
     r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["design_notes"] = sys.design.notes;   // keys set that have no effect in this design
+    for (const std::string& note : unroll_factor_notes(cfg, design, f.plan)) r["design_notes"].push_back(note);
     // A fixed point too narrow for the depths this camera's search gives: they saturate.
     if (const std::string saturation = fixed_point_saturation(f.plan, f.calibration, design.algorithm); !saturation.empty())
         r["design_notes"].push_back(fixed_point_note(cfg, saturation));

@@ -219,3 +219,26 @@ TEST_CASE("plensim check warns when the design's fixed point cannot hold the dep
     CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.algorithm.fixed_integer_bits': Q6.8 holds virtual depths "
                    "up to 63.9961, this camera's search and lens types reach 100; larger ones saturate\n");
 }
+
+TEST_CASE("plensim check warns that a candidate unroll factor above M unrolls the loop fully, and schedules it as M", "[cli][check]") {
+    const test::TempDir tmp("check_unroll_above_m", "plensim_check_");
+    const std::string row3 = quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/03_bs3bc_temporal.yaml");
+    // The embedded R5-like scene has M = round(d_L - b_mu) = 22 candidates a target (Eq. 15).
+    const test::RunResult above = run_plensim(tmp, "check " + row3 + " --set plen_module.best_match.candidate_loop.unroll_factor=40");
+    const test::RunResult at_m = run_plensim(tmp, "check " + row3 + " --set plen_module.best_match.candidate_loop.unroll_factor=22");
+    REQUIRE(above.status == 0);
+    REQUIRE(at_m.status == 0);
+    CHECK(above.err == "plensim: warning: <command line>: key 'plen_module.best_match.candidate_loop.unroll_factor' is 40, more than "
+                       "this camera's 22 candidates a target (M, Eq. 15): the loop is unrolled fully (factor 22)\n");
+    CHECK(at_m.err.empty());   // a factor of M is a full unroll as written: nothing to say
+    CHECK(above.out == at_m.out);
+}
+
+TEST_CASE("plensim check warns that a target unroll factor above the targets a pixel unrolls the loop fully", "[cli][check]") {
+    const test::TempDir tmp("check_target_unroll_above", "plensim_check_");
+    // The embedded R5-like scene's plan has 18 targets a pixel (docs/paper.md, "18 targets").
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.best_match.target_loop.unroll_factor=30");
+    REQUIRE(r.status == 0);
+    CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.best_match.target_loop.unroll_factor' is 30, more than "
+                   "this camera's 18 targets a pixel: the loop is unrolled fully (factor 18)\n");
+}
