@@ -78,7 +78,7 @@ BankingChoice best_banking(const PlenDesign& d, const OperatorLatencies& ops, co
     const PixelWork worst = every_target_searched(plan.targets.size());
     // Only the census buffer depends on the factors: the other buffers are sized once.
     std::uint64_t other_bram18k = 0;
-    for (const BufferSpec& b : buffer_specs(d, lattice, plan.targets.size(), w, h, slice_length))
+    for (const BufferSpec& b : buffer_specs(d, lattice, plan.targets.size(), plan.candidates_per_target, w, h, slice_length))
         if (b.name != "census_buffer") other_bram18k += platform::bram18k_of(bram_params_of(b));
     std::optional<BankingChoice> best;
     for (const int fs : range(bm.buffer_partition_slices_factor_auto, bm.buffer_partition_slices_factor,
@@ -159,7 +159,7 @@ PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops,
     if (bm.buffer_slices_auto) bm.buffer_slices = smallest_census_buffer_slices(bm, reach);
     if (bm.validity_lut_auto) {
         bm.validity_lut_in_bram = true;
-        const std::uint64_t with_lut = bram18k_of(buffer_specs(d, lattice, plan.targets.size(), w, h, row_major ? w : h));
+        const std::uint64_t with_lut = bram18k_of(buffer_specs(d, lattice, plan.targets.size(), plan.candidates_per_target, w, h, row_major ? w : h));
         bm.validity_lut_in_bram = bram18k_budget == 0 || with_lut <= bram18k_budget;
     }
     return d;
@@ -182,7 +182,7 @@ PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatenci
     if (!d.best_match.buffer_slices_auto || d.best_match.census_storage != CensusStorage::bram || reach >= slices) return tight;
     PlenDesign slack = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach + 1, scheduled);
     const int slice_length = row_major ? w : h;
-    const std::vector<BufferSpec> slack_buffers = buffer_specs(slack, lattice, plan.targets.size(), w, h, slice_length);
+    const std::vector<BufferSpec> slack_buffers = buffer_specs(slack, lattice, plan.targets.size(), plan.candidates_per_target, w, h, slice_length);
     const std::uint64_t slack_bram18k = bram18k_of(slack_buffers);
     std::uint64_t slack_register_bits = 0;
     for (const BufferSpec& b : slack_buffers) slack_register_bits += platform::register_bits_of(bram_params_of(b));

@@ -67,8 +67,15 @@ BufferSpec census_buffer_spec(const PlenDesign& design, int slice_length) {
             static_cast<unsigned>(bm.buffer_partition_slices_factor * bm.buffer_partition_positions_factor)};
 }
 
+unsigned match_word_bits(std::size_t target_count, int candidates_per_target) {
+    // The target index or "no match" (n_T + 1 values), then the candidate's index (M values).
+    const auto target_bits = static_cast<unsigned>(std::bit_width(target_count));
+    const auto candidate_bits = static_cast<unsigned>(std::bit_width(static_cast<unsigned>(std::max(1, candidates_per_target) - 1)));
+    return std::max(1u, target_bits) + std::max(1u, candidate_bits);
+}
+
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
-                                     int width, int height, int slice_length) {
+                                     int candidates_per_target, int width, int height, int slice_length) {
     std::vector<BufferSpec> specs;
     const int window = design.algorithm.census_window;
     const auto length = static_cast<std::uint64_t>(slice_length);
@@ -104,12 +111,11 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
         specs.push_back({"validity_lut", static_cast<std::uint64_t>(width) * height,
                          lens_label_bits(lattice, width, height),
                          PartitionType::none, 1, true});
-    // A pixel's best match as the depth stage takes it: its target's and its candidate's index, a
-    // byte each (a plan counts its targets in a byte, kernels/best_match.h PixelWork). Any width up
-    // to 18 bits takes the same RAMB18s (1K x 18).
-    constexpr unsigned match_word_bits = 16;
+    // A pixel's best match as the depth stage takes it: the target's and the candidate's index. The
+    // lens type a type's depth range needs is the reference pixel's, which the depth stage has from
+    // its position (the validity LUT's lens), so it does not travel in the word.
     specs.push_back({"match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length,
-                     match_word_bits, PartitionType::none, 1, !bm.validity_lut_in_bram});
+                     match_word_bits(target_count, candidates_per_target), PartitionType::none, 1, !bm.validity_lut_in_bram});
     return specs;
 }
 

@@ -29,9 +29,14 @@ int lens_count_bound(const LensLattice& lattice, int w, int h);
 unsigned lens_label_bits(const LensLattice& lattice, int w, int h);
 
 // The buffers of `design` (C0 already resolved) for a w x h frame scanned along slices of
-// `slice_length` pixels; `target_count` and the lattice's pitch size the per-lens buffer.
+// `slice_length` pixels; `target_count` and the lattice's pitch size the per-lens buffer, and with
+// `candidates_per_target` (M) the match channel's word.
 std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice& lattice, std::size_t target_count,
-                                     int width, int height, int slice_length);
+                                     int candidates_per_target, int width, int height, int slice_length);
+
+// Bits of a best match in the match channel: a target index or "no match" (n_T + 1 values) beside
+// a candidate index (M values), e.g. 5 + 5 = 10 for the R5 plan's 18 targets of 22 candidates.
+unsigned match_word_bits(std::size_t target_count, int candidates_per_target);
 
 // The circular census buffer of Fig. 16 alone (census_storage: bram), and its word: the code and
 // the pixel's local lens label.

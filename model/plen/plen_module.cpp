@@ -67,7 +67,7 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
     }   // in DDR the census channel is unbounded: nothing is held back
 
     // BRAM buffers, sized as HLS would bind them (plen_buffers.h).
-    for (const BufferSpec& spec : buffer_specs(design, frame_.lattice, frame_.plan.targets.size(), width, height, length))
+    for (const BufferSpec& spec : buffer_specs(design, frame_.lattice, frame_.plan.targets.size(), frame_.plan.candidates_per_target, width, height, length))
         add_buffer(spec);
     result_buffer_ = design.best_match.validity_lut_in_bram ? "validity_lut" : "match_channel";
     for (plen_buffer& b : buffers_)

@@ -856,15 +856,16 @@ TEST_CASE("A census buffer too large for the device is an error that says how it
 }
 
 TEST_CASE("A match channel too deep for the device is an error naming its depth, not a census-buffer fix", "[end_to_end][config]") {
-    // The small scene: 4096 slices of 128 16-bit results = 512 RAMB18 (1K x 18 each); the census
-    // buffer in one bank takes 18, the image line buffer 6 and stripe buffer 2: 538 in all; a device
-    // of 200 RAMB36 = 400 BRAM_18K. The census buffer is not
-    // what is too large, so keeping the codes in DDR would be the wrong advice.
+    // The small scene: 4096 slices of 128 9-bit results (its plan's 18 targets or none in 5 bits, its
+    // M = 16 candidates in 4) = 256 RAMB18 (2K x 9 each); the census buffer in one bank takes 18,
+    // the image line buffer 6 and stripe buffer 2: 282 in all; a device of 100 RAMB36 = 200
+    // BRAM_18K. The census buffer is not what is too large, so keeping the codes in DDR would be
+    // the wrong advice.
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.channel_depth_slices=4096", "plen_module.best_match.buffer_partition_slices_factor=1",
-                                         "plen_module.best_match.buffer_partition_positions_factor=1", "bram.ramb36_count=200"}),
-                      Catch::Matchers::Contains("<command line>: key 'plen_module.channel_depth_slices': the design's buffers need 538 BRAM_18K (match_channel 512") &&
-                          Catch::Matchers::Contains("the device has 400; the match channel holds channel_depth_slices = 4096 slices of "
-                                                    "results (512 BRAM_18K): a shallower channel shrinks it") &&
+                                         "plen_module.best_match.buffer_partition_positions_factor=1", "bram.ramb36_count=100"}),
+                      Catch::Matchers::Contains("<command line>: key 'plen_module.channel_depth_slices': the design's buffers need 282 BRAM_18K (match_channel 256") &&
+                          Catch::Matchers::Contains("the device has 200; the match channel holds channel_depth_slices = 4096 slices of "
+                                                    "results (256 BRAM_18K): a shallower channel shrinks it") &&
                           !Catch::Matchers::Contains("census_storage: ddr"));
 }
 
@@ -897,7 +898,7 @@ TEST_CASE("validity_lut_in_bram: auto leaves a 1024 x 1024 frame's LUT out of BR
     // below). Without it the reference pixel's label comes with its code from the census buffer,
     // whose 736 banks of 4 x 32 words of 24 + 12 bits (up to ~2600 lenses) take 2 RAMB18 each: 1472,
     // plus the image stripe's 16 (32 columns x 1024 rows of 8 bits, 2K x 9 each), the line
-    // buffer's 6 x 1 and the match channel's 2 (1024 x 16 bits).
+    // buffer's 6 x 1 and the match channel's 2 (2 slices x 1024 results of 10 bits, 1K x 18 each).
     const system::frame_outputs out = run_scene("r5_default", {}, 1024, 1024);
     CHECK(out.report["validity_lut"] == "with_census_codes");
     CHECK(out.report["bram18k"].get<int>() == 1496);

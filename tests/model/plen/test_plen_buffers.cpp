@@ -25,7 +25,7 @@ PlenDesign design_with(CensusNeighbourhood neighbourhood) {
 }
 
 BufferSpec line_buffer_of(const PlenDesign& d, const LensLattice& lattice, int w, int h) {
-    const std::vector<BufferSpec> specs = buffer_specs(d, lattice, 18, w, h, h);
+    const std::vector<BufferSpec> specs = buffer_specs(d, lattice, 18, 22, w, h, h);
     const auto it = std::find_if(specs.begin(), specs.end(), [](const BufferSpec& s) { return s.name == "image_line_buffer"; });
     REQUIRE(it != specs.end());
     return *it;
@@ -67,7 +67,7 @@ TEST_CASE("A column scan of column blocks buffers one stripe of the image: 32 co
     d.scan = ScanOrder::column_major;
     d.memory.image_layout = ImageLayout::column_blocks;
     d.memory.block_columns = 32;
-    const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, 512, 512, 512);
+    const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, 22, 512, 512, 512);
     const auto it = std::find_if(specs.begin(), specs.end(), [](const BufferSpec& s) { return s.name == "image_stripe_buffer"; });
     REQUIRE(it != specs.end());
     CHECK(it->depth_words == 32 * 512);
@@ -75,10 +75,35 @@ TEST_CASE("A column scan of column blocks buffers one stripe of the image: 32 co
     CHECK(platform::bram18k_of(bram_params_of(*it)) == 8);
 }
 
+TEST_CASE("A match channel word holds a target index or none beside a candidate index: 5 + 5 bits for 18 targets of 22", "[plen][bram]") {
+    // 18 targets + "no match" = 19 values: 5 bits; candidates 0..21: 5 bits (the R5 plan)
+    CHECK(match_word_bits(18, 22) == 10);
+    // the small scene's plan: 18 targets (5 bits), M = 16 candidates 0..15 (4 bits)
+    CHECK(match_word_bits(18, 16) == 9);
+    // 15 targets + none = 16 values: 4 bits; 16 candidates: 4 bits; one of each: 1 + 1
+    CHECK(match_word_bits(15, 16) == 8);
+    CHECK(match_word_bits(1, 1) == 2);
+}
+
+TEST_CASE("A match channel of 9-bit words binds to 2K x 9 RAMB18s: twice the results a block of 1K x 18 holds", "[plen][bram]") {
+    PlenDesign d = design_with(CensusNeighbourhood::image);
+    d.channel_depth_slices = 4;
+    // 4 slices x 512 results = 2048 words: 9 bits (16 candidates) fit one 2K x 9 RAMB18, 10 bits
+    // (22 candidates) take two of 1K x 18
+    const auto channel_bram18k = [&](int candidates) {
+        const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, candidates, 512, 512, 512);
+        const auto it = std::find_if(specs.begin(), specs.end(), [](const BufferSpec& s) { return s.name == "match_channel"; });
+        REQUIRE(it != specs.end());
+        return platform::bram18k_of(bram_params_of(*it));
+    };
+    CHECK(channel_bram18k(16) == 1);
+    CHECK(channel_bram18k(22) == 2);
+}
+
 TEST_CASE("A row-major image needs no stripe buffer", "[plen][bram]") {
     PlenDesign d = design_with(CensusNeighbourhood::image);
     d.scan = ScanOrder::column_major;
     d.memory.image_layout = ImageLayout::row_major;
-    const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, 512, 512, 512);
+    const std::vector<BufferSpec> specs = buffer_specs(d, r5_lattice(512, 512), 18, 22, 512, 512, 512);
     CHECK(std::none_of(specs.begin(), specs.end(), [](const BufferSpec& s) { return s.name == "image_stripe_buffer"; }));
 }
