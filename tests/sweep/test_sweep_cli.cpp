@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -210,6 +211,82 @@ TEST_CASE("sweep cli: resume after kill -9 runs every point exactly once", "[swe
     for (const auto& [id, n] : seen) CHECK(n == 1);
     for (std::size_t i = 0; i < rows.size(); ++i) CHECK(rows[i]["point_index"] == i);
     CHECK(count_lines(out + "/results.csv") == 7);
+}
+
+namespace {
+// The processes whose parent is `parent` (/proc/<pid>/stat: "pid (comm) state ppid ...").
+std::vector<pid_t> children_of(pid_t parent) {
+    std::vector<pid_t> kids;
+    for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+        const std::string name = e.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::ifstream in(e.path() / "stat");
+        std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::size_t close = stat.rfind(')');
+        if (close == std::string::npos) continue;
+        std::istringstream rest(stat.substr(close + 1));
+        char state = 0;
+        pid_t ppid = 0;
+        if (rest >> state >> ppid && ppid == parent) kids.push_back(static_cast<pid_t>(std::stoi(name)));
+    }
+    return kids;
+}
+
+// True while `pid` runs (a zombie, ended but not reaped by an init that does not reap, has ended).
+bool running(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t close = stat.rfind(')');
+    return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] != 'Z' && stat[close + 2] != 'X';
+}
+}  // namespace
+
+TEST_CASE("sweep cli: a point of a sweep started with SIGTERM ignored ends when the sweep is killed", "[sweep]") {
+    // A shell's `trap '' TERM` (or nohup's relatives) hands the sweep SIGTERM ignored, and a forked
+    // point inherits that: without taking SIGTERM's default action, the point's death signal from
+    // its parent (PR_SET_PDEATHSIG) would be ignored and it would run on as an orphan, holding its
+    // point directory's lock against the resume. Row 1 with worst-case trips: a point of about a
+    // minute, so an orphan would still run when the test looks.
+    TempDir d("term_ignored");
+    write_file(d / "slow.yaml", "include: '" + std::string(PLENSIM_SOURCE_DIR) +
+                                    "/configs/paper/01_bs1pp_bs2pp_bs1ct.yaml'\nplen_module:\n  worst_case_trip_counts: true\n");
+    write_file(d / "sweep.yaml", "base: slow.yaml\naxes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const std::string out = d / "out";
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        ::setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+        ::signal(SIGTERM, SIG_IGN);   // an ignored disposition survives exec
+        const std::string log = d / "sweep.log";
+        std::freopen(log.c_str(), "w", stderr);
+        std::freopen(log.c_str(), "a", stdout);
+        const std::string spec = d / "sweep.yaml";
+        ::execl(PLENSIM_EXE, PLENSIM_EXE, "sweep", spec.c_str(), "--out", out.c_str(), "-j", "1", (char*)nullptr);
+        ::_exit(127);
+    }
+    // The point: a child that has run for a second (the sweep's shorter children before it, e.g.
+    // the one that loads the frame, are not it).
+    pid_t point = -1;
+    auto seen_since = std::chrono::steady_clock::now();
+    const auto deadline = seen_since + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        const std::vector<pid_t> kids = children_of(pid);
+        const pid_t now = kids.size() == 1 ? kids[0] : -1;   // -j 1
+        if (now != point) point = now, seen_since = std::chrono::steady_clock::now();
+        if (point > 0 && std::chrono::steady_clock::now() - seen_since > std::chrono::seconds(1)) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    REQUIRE(point > 0);
+    REQUIRE(running(point));
+    ::kill(pid, SIGKILL);
+    int st = 0;
+    ::waitpid(pid, &st, 0);
+    const auto gone_by = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (running(point) && std::chrono::steady_clock::now() < gone_by)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const bool orphan = running(point);
+    if (orphan) ::kill(point, SIGKILL);   // do not leave it running past the test
+    CHECK_FALSE(orphan);
 }
 
 TEST_CASE("sweep cli: a torn last line is truncated on resume", "[sweep]") {
