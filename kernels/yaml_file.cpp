@@ -5,6 +5,11 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -53,34 +58,61 @@ void reject_open_quote(const YAML::Node& scalar, const std::string& text, const 
                                      " is missing (it would run to the end of the file)"));
 }
 
+// More values than any input of the model holds (a design, a scene, a camera or a table has a
+// few thousand): counted as the readers would meet them, every use of an alias anew, so that an
+// alias-of-aliases document ("billion laughs") is refused before a reader walks it for hours.
+constexpr std::uint64_t kMaxExpandedValues = 1'000'000;
+
+// The collections walked already, by the position their text starts at (a node that aliases
+// share is one node: one position), each with its expanded value count.
+struct WalkedNodes {
+    std::unordered_map<int, std::vector<std::pair<YAML::Node, std::uint64_t>>> by_position;
+    const std::uint64_t* find(const YAML::Node& node) const {
+        const auto it = by_position.find(node.Mark().pos);
+        if (it == by_position.end()) return nullptr;
+        for (const auto& [seen, count] : it->second)
+            if (seen.is(node)) return &count;
+        return nullptr;
+    }
+};
+
 // Depth-first over the collections; `path` holds the collections from the root to `node`, `done`
 // those fully walked (a node an alias shares is walked once). With the document's `text`, each
-// scalar is checked for a quote the text ends inside as well.
-void walk_for_cycles(const YAML::Node& node, const std::string& file, const std::string* text, std::vector<YAML::Node>& path,
-                     std::vector<YAML::Node>& done) {
+// scalar is checked for a quote the text ends inside as well. Returns the values `node` expands to.
+std::uint64_t walk_for_cycles(const YAML::Node& node, const std::string& file, const std::string* text, std::vector<YAML::Node>& path,
+                              WalkedNodes& done) {
     if (node.IsScalar() && text) reject_open_quote(node, *text, file);
-    if (!node.IsMap() && !node.IsSequence()) return;
+    if (!node.IsMap() && !node.IsSequence()) return 1;
     for (const YAML::Node& above : path)
         if (above.is(node))
             throw InputError(located(file, line_of(node), "a YAML alias stands inside the node its anchor names (a document without end)"));
-    for (const YAML::Node& seen : done)
-        if (seen.is(node)) return;
+    if (const std::uint64_t* count = done.find(node)) return *count;
     path.push_back(node);
+    std::uint64_t count = 1;
+    const auto add = [&](std::uint64_t values) {
+        count += values;
+        if (count > kMaxExpandedValues)
+            throw InputError(located(file, line_of(node), "the document holds more than " + std::to_string(kMaxExpandedValues) +
+                                                              " values, counting each use of an alias (*name) anew; an input of "
+                                                              "the model holds a few thousand"));
+    };
     if (node.IsMap())
         for (const auto& kv : node) {
-            walk_for_cycles(kv.first, file, text, path, done);
-            walk_for_cycles(kv.second, file, text, path, done);
+            add(walk_for_cycles(kv.first, file, text, path, done));
+            add(walk_for_cycles(kv.second, file, text, path, done));
         }
     else
-        for (const YAML::Node& item : node) walk_for_cycles(item, file, text, path, done);
+        for (const YAML::Node& item : node) add(walk_for_cycles(item, file, text, path, done));
     path.pop_back();
-    done.push_back(node);
+    done.by_position[node.Mark().pos].emplace_back(node, count);
+    return count;
 }
 
 }  // namespace
 
 void reject_alias_cycles(const YAML::Node& root, const std::string& file) {
-    std::vector<YAML::Node> path, done;
+    std::vector<YAML::Node> path;
+    WalkedNodes done;
     walk_for_cycles(root, file, nullptr, path, done);
 }
 
@@ -146,14 +178,17 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file, 
     std::vector<YAML::Node> docs;
     try {
         docs = YAML::LoadAll(text);   // yaml-cpp's Load would keep the first document and drop the rest
+    } catch (const YAML::DeepRecursion&) {   // its mark and message ("bad file") say nothing of the cause
+        throw InputError(located(file, 0, "YAML syntax error: collections nested deeper than the reader takes (about 500 levels)"));
     } catch (const YAML::Exception& e) {
         throw InputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg + yaml_syntax_hint(text, e.mark.line + 1)));
     }
     if (docs.size() > 1)
         throw InputError(located(file, line_of(docs[1]), "a second YAML document ('---'): a " + what + " holds one"));
     const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
-    std::vector<YAML::Node> path, done;
-    walk_for_cycles(root, file, &text, path, done);   // alias cycles and open quotes, each node once
+    std::vector<YAML::Node> path;
+    WalkedNodes done;
+    walk_for_cycles(root, file, &text, path, done);   // alias cycles, open quotes, expanded size; each node once
     return root;
 }
 

@@ -297,6 +297,37 @@ TEST_CASE("config: an alias inside the node its anchor names is an error naming 
     CHECK_NOTHROW(Config::parse("a: &v {n: 1}\nb: *v\n", "ok.yaml"));
 }
 
+namespace {
+// "a0: &a0 {k0: 1}" and then `levels` mappings a_i of ten aliases of a_(i-1) each, one a line.
+std::string aliases_of_aliases(int levels) {
+    std::string text = "a0: &a0 {k0: 1}\n";
+    for (int i = 1; i <= levels; ++i) {
+        const std::string level = std::to_string(i), below = std::to_string(i - 1);
+        text += std::string("a") + level + ": &a" + level + " {";
+        for (int k = 0; k < 10; ++k) text += std::string(k ? ", k" : "k") + std::to_string(k) + ": *a" + below;
+        text += "}\n";
+    }
+    return text;
+}
+}  // namespace
+
+TEST_CASE("config: a document whose aliases expand to more than a million values is refused at the line that passes it", "[config]") {
+    // Values as a reader meets them: a0 = its mapping, key and value = 3; a_i = 1 + 10 x (key + a_(i-1)):
+    // 41, 421, 4211, 42111, 421111, 4211111. The file's top mapping holds 467905 after a5, so a6
+    // (line 7) passes 1000000 at its third alias.
+    CHECK(error_of([] { Config::parse(aliases_of_aliases(6), "laughs.yaml"); }) ==
+          "laughs.yaml:7: the document holds more than 1000000 values, counting each use of an alias (*name) anew; an input of "
+          "the model holds a few thousand");
+    // a0 to a4 (1 + 4 + 42 + 422 + 4212 + 42112 = 46793 values) are read
+    CHECK_NOTHROW(Config::parse(aliases_of_aliases(4), "fine.yaml"));
+}
+
+TEST_CASE("config: collections nested deeper than yaml-cpp reads are a syntax error that says so", "[config]") {
+    const std::string deep = "x: " + std::string(500, '[') + std::string(500, ']') + "\n";
+    CHECK(error_of([&] { Config::parse(deep, "deep.yaml"); }) ==
+          "deep.yaml: YAML syntax error: collections nested deeper than the reader takes (about 500 levels)");
+}
+
 TEST_CASE("config: YAML syntax error names file and line", "[config]") {
     CHECK_THAT(error_of([] { Config::parse("a:\n  b: [1, 2\n", "s.yaml"); }), Catch::StartsWith("s.yaml:"));
 }
