@@ -98,27 +98,38 @@ constexpr OtherPlatform kTable5OtherPlatforms[] = {{"pc", "PC"}, {"jetson_xavier
 
 // Every figure the table's rows and `final` must give, read once before any row runs, so that a
 // typo in table3.yaml is one error and not a table of simulated rows thrown away.
+constexpr double kSmallestPaperFigure = 1e-6;
+// A row's name heads its line of paper.txt, whose figures follow it.
+constexpr std::size_t kLongestRowName = 100;
+
 void check_paper_table(const YAML::Node& table, const std::string& path) {
     enum class Kind { text, number, integer, flag };
     auto check = [&](const YAML::Node& entry, const std::string& where, const char* key, Kind kind) {
         const YAML::Node v = entry[key];
         const int line = (v ? v.Mark().line : entry.Mark().line) + 1;
         if (!v) throw InputError(located(path, line, where + ": missing '" + key + "'"));
-        static const char* names[] = {"a string", "a number > 0", "an integer >= 0", "true or false"};
+        static const char* names[] = {"a non-empty string", "a number > 0", "an integer >= 0", "true or false"};
         auto refuse = [&] {
             throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
                                                      (v.IsScalar() ? ", got '" + v.Scalar() + "'" : std::string())));
         };
         // A quoted figure ("27.18", "true") is text that happens to read as one: a typo of the table's.
-        if (kind != Kind::text && v.IsScalar() && v.Tag() == "!")
+        if (kind != Kind::text && v.IsScalar() && (v.Tag() == "!" || v.Tag() == "tag:yaml.org,2002:str"))
             throw InputError(located(path, line, where + ": '" + key + "': expected " + names[static_cast<int>(kind)] +
                                                      ", got the quoted text \"" + v.Scalar() + "\" (write it without quotes)"));
         try {
             switch (kind) {
-                case Kind::text: (void)v.as<std::string>(); break;
+                // `file: ~` or an empty `name:` would read as the text "null" or "".
+                case Kind::text:
+                    if (!v.IsScalar() || v.Scalar().empty()) refuse();   // a null is no scalar
+                    break;
                 // A published figure: the % errors divide by it, so 0, a negative or .nan is a typo.
                 case Kind::number:
                     if (const double x = v.as<double>(); !std::isfinite(x) || x <= 0) refuse();
+                    // 1e-320 would be > 0 and make the model's % error infinite (paper.json null).
+                    else if (x < kSmallestPaperFigure)
+                        throw InputError(located(path, line, where + ": '" + key + "': expected a number of at least 1e-06 (a published "
+                                                                 "figure), got '" + v.Scalar() + "'"));
                     break;
                 case Kind::integer:
                     if (v.as<int>() < 0) refuse();
@@ -153,6 +164,10 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         known_keys(row, where, {"file", "name", "paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel",
                                 "paper_luts", "paper_ffs", "paper_bram18k", "paper_dsp", "fitted"});
         for (const char* key : {"file", "name"}) check(row, where, key, Kind::text);
+        if (const std::string name = row["name"].Scalar(); name.size() > kLongestRowName)
+            throw InputError(located(path, row["name"].Mark().line + 1, where + ": 'name': at most " + std::to_string(kLongestRowName) +
+                                                                            " characters (it heads the row's line of the table), got " +
+                                                                            std::to_string(name.size())));
         for (const char* key : {"paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel"})
             check(row, where, key, Kind::number);
         for (const char* key : {"paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);
@@ -304,6 +319,7 @@ void register_paper_command(CLI::App& app, int& status) {
                     "override a config key in every row, e.g. --set hls.maxi_latency_cycles=0 (a what-if; the "
                     "rows' fitted constants stay as they are)");
     cmd->callback([opt, &status] {
+        if (opt->paper_dir.empty()) throw InputError("--paper-dir: empty; give the directory with table3.yaml and the row designs");
         const std::string table_path = opt->paper_dir + "/table3.yaml";
         // One document, no key twice, UTF-8 (kernels/yaml_file.h), then every figure checked.
         const YAML::Node table = load_yaml_file(table_path, "paper table");
@@ -348,7 +364,7 @@ void register_paper_command(CLI::App& app, int& status) {
         if (!rows.empty()) {
             const FrameInput frame = load_frame_input(FrameInputOptions{});
             for (const Row& row : rows) {
-                const config::Config cfg = load_design(opt->paper_dir + "/" + row.file, opt->overrides);
+                const config::Config cfg = load_design((std::filesystem::path(opt->paper_dir) / row.file).string(), opt->overrides);
                 if (const std::string error = keys_error_in_child(cfg, frame, system::build_errors::report); !error.empty())
                     throw InputError(error);
             }
@@ -378,7 +394,8 @@ void register_paper_command(CLI::App& app, int& status) {
             rows.push_back({rows[i].paper, rows[i].file, name, (staging / kStagedRunsDir / name).string()});
         }
         auto args_of = [&](std::size_t i) {
-            std::vector<std::string> a{"run", opt->paper_dir + "/" + rows[i].file, "--out", rows[i].dir};
+            // An absolute row file names itself (path / absolute = absolute), as the table check takes it.
+            std::vector<std::string> a{"run", (std::filesystem::path(opt->paper_dir) / rows[i].file).string(), "--out", rows[i].dir};
             if (i >= measured_rows) a.insert(a.end(), {"--set", "plen_module.worst_case_trip_counts=true"});
             for (const std::string& o : opt->overrides) a.insert(a.end(), {"--set", o});
             return a;

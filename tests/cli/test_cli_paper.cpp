@@ -247,6 +247,55 @@ TEST_CASE("paper refuses a table figure that is no published figure: zero, negat
           "plensim: error: " + dir + "/table3.yaml:12: duplicate key 'paper_ms' (first at line 12)\n");
 }
 
+TEST_CASE("paper refuses a row name or file that is null, empty or too long, and a figure too small to divide by", "[cli][paper]") {
+    test::TempDir tmp("paper_table_text", "plensim_paper_");
+    const TableEdits edits(tmp);
+    const std::string& dir = edits.dir;
+    auto refused = [&](const std::string& from, const std::string& to) { return edits.refused(from, to); };
+    const std::string at = "plensim: error: " + dir + "/table3.yaml:12: row 8: ";   // row 8 is line 12
+    // `file: ~` read as the text "null", and an empty name ran as a row called "null" or "".
+    CHECK(refused("{file: 08_memory_opt.yaml,", "{file: ~,") == at + "'file': expected a non-empty string\n");
+    CHECK(refused("name: \"Memory_Opt.\"", "name: ") == at + "'name': expected a non-empty string\n");
+    CHECK(refused("name: \"Memory_Opt.\"", "name: \"\"") == at + "'name': expected a non-empty string, got ''\n");
+    // 101 characters: the row's line of paper.txt would lose its figures
+    CHECK(refused("name: \"Memory_Opt.\"", "name: " + std::string(101, 'm')) ==
+          at + "'name': at most 100 characters (it heads the row's line of the table), got 101\n");
+    // > 0, yet the model's % error against it would be infinite (paper.json null)
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: 1e-320,") ==
+          at + "'paper_ms': expected a number of at least 1e-06 (a published figure), got '1e-320'\n");
+    // a figure tagged as text is text, as a quoted one is
+    CHECK(refused("paper_ms: 27.18,", "paper_ms: !!str 27.18,") ==
+          at + "'paper_ms': expected a number > 0, got the quoted text \"27.18\" (write it without quotes)\n");
+}
+
+TEST_CASE("paper runs a row whose file the table gives as an absolute path", "[cli][paper]") {
+    test::TempDir tmp("paper_absolute_row", "plensim_paper_");
+    const TableEdits edits(tmp);
+    // the rows include ../platform/: beside the copied paper directory, as in configs/
+    std::filesystem::copy(std::string(PLENSIM_SOURCE_DIR) + "/configs/platform", tmp / "platform", std::filesystem::copy_options::recursive);
+    std::string edited = edits.table;
+    const std::string row = "{file: 08_memory_opt.yaml,", final_row = "  file: 08_memory_opt.yaml";
+    const std::string absolute = std::filesystem::absolute(edits.dir + "/08_memory_opt.yaml").string();
+    edited.replace(edited.find(row), row.size(), "{file: " + absolute + ",");
+    edited.replace(edited.find(final_row), final_row.size(), "  file: " + absolute);
+    test::write_file(edits.dir + "/table3.yaml", edited);
+    // it joined the text to the paper directory: "cannot open 'DIR//tmp/.../08_memory_opt.yaml'"
+    const auto r = run_plensim(tmp, "paper --paper-dir " + quoted(edits.dir) + " --only " + quoted(absolute) + " --out " +
+                                        quoted(tmp / "out"));
+    INFO(r.err);
+    CHECK(r.status == 0);
+    const nlohmann::json table = nlohmann::json::parse(read_file(tmp / "out/paper.json"));
+    REQUIRE(table["rows"].size() == 1);
+    CHECK(table["rows"][0]["status"] == "ok");
+}
+
+TEST_CASE("paper with an empty --paper-dir is an error, not a look for /table3.yaml", "[cli][paper]") {
+    test::TempDir tmp("paper_empty_dir", "plensim_paper_");
+    const auto r = run_plensim(tmp, "paper --paper-dir '' --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: --paper-dir: empty; give the directory with table3.yaml and the row designs\n");
+}
+
 TEST_CASE("paper takes two spellings of one row file, or two rows of one name or one output directory, as a table error",
           "[cli][paper]") {
     test::TempDir tmp("paper_table_spellings", "plensim_paper_");
