@@ -98,6 +98,17 @@ constexpr OtherPlatform kTable5OtherPlatforms[] = {{"pc", "PC"}, {"jetson_xavier
 
 // Every figure the table's rows and `final` must give, read once before any row runs, so that a
 // typo in table3.yaml is one error and not a table of simulated rows thrown away.
+// printf into a string of whatever length the figures take (a 1e300 ms figure prints 300 digits,
+// a failed row's error a long path): a fixed buffer would cut the line and its line end.
+template <typename... Args>
+std::string formatted(const char* format, Args... args) {
+    const int length = std::snprintf(nullptr, 0, format, args...);
+    if (length <= 0) return {};
+    std::string text(static_cast<std::size_t>(length), '\0');
+    std::snprintf(text.data(), text.size() + 1, format, args...);
+    return text;
+}
+
 constexpr double kSmallestPaperFigure = 1e-6;
 // A row's name heads its line of paper.txt, whose figures follow it.
 constexpr std::size_t kLongestRowName = 100;
@@ -444,7 +455,7 @@ void register_paper_command(CLI::App& app, int& status) {
             text += "\n";
         }
         text += "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   DSP paper/model   BPR % paper/model   AbsRel paper/model\n";
-        char line[512];
+        std::string line;
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
             auto report_of = [&](std::size_t k) { return finished(k) ? read_json(rows[k].dir + "/report.json") : nlohmann::json(); };
@@ -489,7 +500,7 @@ void register_paper_command(CLI::App& app, int& status) {
             }
             out["rows"].push_back(j);
             if (j["status"] == "ok") {
-                std::snprintf(line, sizeof line, "%-20s %10.2f %10.2f %8.1f %11.3g %12.3g %6.1f %11s %8d / %-6lld %8d / %-6d %8.2f / %-6.2f %10.3f / %.3f%s\n",
+                line = formatted("%-20s %10.2f %10.2f %8.1f %11.3g %12.3g %6.1f %11s %8d / %-6lld %8d / %-6d %8.2f / %-6.2f %10.3f / %.3f%s\n",
                               j["name"].get<std::string>().c_str(), j["paper_ms"].get<double>(), j["model_ms"].get<double>(),
                               j["error_percent"].get<double>(), j["paper_max_latency_clocks"].get<double>(),
                               j["model_hls_estimate_clocks"].get<double>(), j["hls_error_percent"].get<double>(),
@@ -500,7 +511,7 @@ void register_paper_command(CLI::App& app, int& status) {
                               j["paper_abs_rel"].get<double>(), number_or_nan(j["model_abs_rel"]),
                               j["fitted"].get<bool>() ? "  (fitted)" : "");
             } else {
-                std::snprintf(line, sizeof line, "%-20s FAILED: %s\n", j["name"].get<std::string>().c_str(),
+                line = formatted("%-20s FAILED: %s\n", j["name"].get<std::string>().c_str(),
                               j["error"].get<std::string>().c_str());
             }
             text += line;
@@ -515,7 +526,7 @@ void register_paper_command(CLI::App& app, int& status) {
                              {"paper_fps", fin["paper_fps"].as<double>()}, {"model_fps", 1000.0 / ms},
                              {"paper_power_w", fin["paper_power_w"].as<double>()}, {"model_power_w", w},
                              {"paper_fps_per_w", fin["paper_fps_per_w"].as<double>()}, {"model_fps_per_w", 1000.0 / ms / w}};
-            std::snprintf(line, sizeof line,
+            line = formatted(
                           "\nTable 5 (FPGA MPSoC)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W   model: %.2f ms, %.1f fps, %.2f W, %.2f fps/W\n",
                           fin["paper_ms"].as<double>(), fin["paper_fps"].as<double>(), fin["paper_power_w"].as<double>(),
                           fin["paper_fps_per_w"].as<double>(), ms, 1000.0 / ms, w, 1000.0 / ms / w);
@@ -526,7 +537,7 @@ void register_paper_command(CLI::App& app, int& status) {
                 out["table5"]["paper_" + std::string(platform.key)] = {
                     {"ms", other["ms"].as<double>()}, {"fps", other["fps"].as<double>()},
                     {"power_w", other["power_w"].as<double>()}, {"fps_per_w", other["fps_per_w"].as<double>()}};
-                std::snprintf(line, sizeof line, "Table 5 (%s)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W\n", platform.name,
+                line = formatted("Table 5 (%s)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W\n", platform.name,
                               other["ms"].as<double>(), other["fps"].as<double>(), other["power_w"].as<double>(),
                               other["fps_per_w"].as<double>());
                 text += line;

@@ -28,12 +28,13 @@ std::string truth_below_one_warning(const DepthMap& truth, const std::string& sc
         lowest = std::min(lowest, v);
     }
     if (below == 0) return {};
-    char text[256];
-    std::snprintf(text, sizeof text,
-                  "plensim: warning: %s: %.1f %% of the pixels with a truth value see a virtual depth below 1 "
-                  "(down to %.3g), which lies in one micro-image only: no depth can be estimated there\n",
-                  scene.c_str(), 100.0 * static_cast<double>(below) / static_cast<double>(with_truth), lowest);
-    return text;
+    // The figures in a fixed buffer, the scene's name (any length) beside them.
+    char figures[256];
+    std::snprintf(figures, sizeof figures,
+                  "%.1f %% of the pixels with a truth value see a virtual depth below 1 (down to %.3g), which lies in one "
+                  "micro-image only: no depth can be estimated there\n",
+                  100.0 * static_cast<double>(below) / static_cast<double>(with_truth), lowest);
+    return std::string("plensim: warning: ") + scene + ": " + figures;
 }
 
 }  // namespace

@@ -404,6 +404,20 @@ TEST_CASE("plensim render warns when part of the truth lies below virtual depth 
     CHECK(fs::is_regular_file(fs::path(out) / "truth.pfm"));
 }
 
+TEST_CASE("plensim render's below-1 warning keeps its whole line for a scene of a long path", "[cli]") {
+    // A 200-character directory: the line was cut at 255 bytes, without its line end.
+    const TempDir tmp("render_below_one_long");
+    const std::string dir = tmp / std::string(200, 'd');
+    fs::create_directories(dir);
+    const std::string scene = dir + "/scene.yaml";
+    write_file(scene, "width_px: 160\nheight_px: 128\ncamera: {diameter_px: 23.2}\nsurfaces: [{virtual_depth: 0.8}]\n");
+    const RunResult r = run_plensim(tmp, "render " + quoted(scene) + " --out " + quoted(tmp / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err == "plensim: warning: " + scene +
+                       ": 100.0 % of the pixels with a truth value see a virtual depth below 1 (down to 0.8), which lies "
+                       "in one micro-image only: no depth can be estimated there\n");
+}
+
 TEST_CASE("A calibration whose diameter or offset does not fit the image names the line of that element", "[cli]") {
     const TempDir tmp("calib_misfit");
     const SmallScene small(tmp);
