@@ -406,10 +406,11 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
                 throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': expected a number"));
             }
             // Eq. 9 multiplies and divides by these lengths: .inf, or 1e308 mm, overflows into object
-            // distances of nothing. A kilometre bounds any camera.
-            constexpr double kMaxLengthMm = 1e6;
-            if (!(*target > 0.0) || !(*target <= kMaxLengthMm))
-                throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': expected a length in mm > 0 and <= 1e6, got '" +
+            // distances of nothing, and 1e-300 mm underflows into distances of 0 mm. A micrometre
+            // and a kilometre bound any camera.
+            constexpr double kMinLengthMm = 1e-3, kMaxLengthMm = 1e6;
+            if (!(*target >= kMinLengthMm) || !(*target <= kMaxLengthMm))
+                throw InputError(located(path, kv.second.Mark().line + 1, "key '" + key + "': expected a length in mm from 0.001 to 1e6, got '" +
                                                                               kv.second.Scalar() + "'"));
         }
         if (!known) {

@@ -406,9 +406,19 @@ TEST_CASE("A camera constant that is infinite or beyond a kilometre is refused",
     const TempDir dir("camera_infinite");
     const std::string path = (dir.path / "camera.yaml").string();
     std::ofstream(path) << "focal_length_mm: .inf\nmla_to_main_lens_mm: 50\nmla_to_sensor_mm: 1\n";
-    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":1: key 'focal_length_mm': expected a length in mm > 0 and <= 1e6, got '.inf'");
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":1: key 'focal_length_mm': expected a length in mm from 0.001 to 1e6, got '.inf'");
     std::ofstream(path) << "focal_length_mm: 100\nmla_to_main_lens_mm: 1e308\nmla_to_sensor_mm: 1\n";
-    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: key 'mla_to_main_lens_mm': expected a length in mm > 0 and <= 1e6, got '1e308'");
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: key 'mla_to_main_lens_mm': expected a length in mm from 0.001 to 1e6, got '1e308'");
+}
+
+TEST_CASE("A camera constant below a micrometre is refused", "[image_io]") {
+    // 1e-300 mm ran without a word, and Eq. 9 underflowed into object distances of 0 mm.
+    const TempDir dir("camera_tiny");
+    const std::string path = (dir.path / "camera.yaml").string();
+    std::ofstream(path) << "focal_length_mm: 100\nmla_to_main_lens_mm: 50\nmla_to_sensor_mm: 1e-300\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":3: key 'mla_to_sensor_mm': expected a length in mm from 0.001 to 1e6, got '1e-300'");
+    std::ofstream(path) << "focal_length_mm: 100\nmla_to_main_lens_mm: 50\nmla_to_sensor_mm: 0.001\n";   // the bound itself is a length
+    CHECK(read_camera_constants_yaml(path).mla_to_sensor_mm == 0.001);
 }
 
 TEST_CASE("A partial output's file name gives the process it belongs to, with or without an extension after it", "[image_io]") {
