@@ -498,6 +498,14 @@ TEST_CASE("plensim render small renders the built-in scene even where a director
     CHECK(fs::is_regular_file(fs::path(out) / "raw.png"));
 }
 
+TEST_CASE("plensim render of a device is refused as no regular file, not as an unknown built-in scene", "[cli]") {
+    const TempDir tmp("render_device");
+    const RunResult r = run_plensim(tmp, "render /dev/null --out " + quoted(tmp / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: /dev/null: is not a regular file (a device or FIFO); the scene file must be one\n");
+    CHECK_FALSE(fs::exists(tmp / "out"));
+}
+
 TEST_CASE("plensim depth on a rendered scene exits 0 and writes depth.pfm, depth.png and summary.json", "[cli]") {
     const TempDir tmp("depth_ok");
     const std::string scene = tmp / "scene", out = tmp / "out";
