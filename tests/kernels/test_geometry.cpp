@@ -70,3 +70,13 @@ TEST_CASE("Lens centres fall on pixels of their own lens and are valid", "[geome
         CHECK(g.valid.at(x, y) == 1);
     }
 }
+
+TEST_CASE("A lens base vector far from length 1 is an error giving its length in a few digits", "[geometry]") {
+    Calibration c = test::make_calibration(23.2, 0.0, 1.0);
+    c.source.file = "cal.xml";
+    c.source.lens_base_x_line = 7;
+    c.lens_base_x = {1e300, 0.0};   // std::to_string printed 301 digits and six decimals
+    CHECK_THROWS_WITH(LensLattice(c, 160, 128), "cal.xml:7: lens_base_x must have length 1 lens, got 1e+300");
+    c.lens_base_x = {1.5, 0.0};
+    CHECK_THROWS_WITH(LensLattice(c, 160, 128), "cal.xml:7: lens_base_x must have length 1 lens, got 1.5");
+}
