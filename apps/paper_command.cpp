@@ -117,7 +117,11 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     enum class Kind { text, number, integer, flag };
     auto check = [&](const YAML::Node& entry, const std::string& where, const char* key, Kind kind) {
         const YAML::Node v = entry[key];
-        const int line = (v ? v.Mark().line : entry.Mark().line) + 1;
+        int line = (v ? v.Mark().line : entry.Mark().line) + 1;
+        // An empty value's null node is marked at the next token, often the next line: the key's line.
+        if (v && v.IsNull())
+            for (const auto& kv : entry)
+                if (kv.first.IsScalar() && kv.first.Scalar() == key) line = kv.first.Mark().line + 1;
         if (!v) throw InputError(located(path, line, where + ": missing '" + key + "'"));
         static const char* names[] = {"a non-empty string", "a number > 0", "an integer >= 0", "true or false"};
         auto refuse = [&] {

@@ -400,6 +400,8 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
         for (const auto& [name, target] : keys) {
             if (key != name) continue;
             known = true;
+            // An empty value's null node is marked at the next token, often the next line: the key's line.
+            if (kv.second.IsNull()) throw InputError(located(path, kv.first.Mark().line + 1, "key '" + key + "': expected a number"));
             try {
                 *target = kv.second.as<double>();
             } catch (const YAML::Exception&) {

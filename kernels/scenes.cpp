@@ -246,6 +246,8 @@ private:
             const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
             bool known = false;
             for (const char* a : allowed) known = known || key == a;
+            // An empty value's null node is marked at the next token, often the next line: say so at the key.
+            if (known && kv.second.IsNull()) fail(kv.first, join(path, key), "has no value");
             if (known) continue;
             std::string list;
             for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;

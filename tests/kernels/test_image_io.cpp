@@ -411,6 +411,13 @@ TEST_CASE("A camera constant that is infinite or beyond a kilometre is refused",
     CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":2: key 'mla_to_main_lens_mm': expected a length in mm from 0.001 to 1e6, got '1e308'");
 }
 
+TEST_CASE("A camera constant without a value is an error at its own line, not the next", "[image_io]") {
+    const TempDir dir("camera_empty");
+    const std::string path = (dir.path / "camera.yaml").string();
+    std::ofstream(path) << "focal_length_mm:\nmla_to_main_lens_mm: 50\nmla_to_sensor_mm: 1\n";
+    CHECK_THROWS_WITH(read_camera_constants_yaml(path), path + ":1: key 'focal_length_mm': expected a number");
+}
+
 TEST_CASE("A camera constant below a micrometre is refused", "[image_io]") {
     // 1e-300 mm ran without a word, and Eq. 9 underflowed into object distances of 0 mm.
     const TempDir dir("camera_tiny");

@@ -627,6 +627,12 @@ TEST_CASE("a YAML scene that gives a key twice is an error naming both lines", "
     CHECK_THROWS_WITH(read_scene_yaml(path), path + ":3: duplicate key 'seed' (first at line 2)");
 }
 
+TEST_CASE("a YAML scene key without a value is an error at its own line, not the next", "[synth]") {
+    const TempDir dir("yaml_empty");
+    const std::string path = dir.file("scene.yaml", "name: empty\nwidth_px:\nheight_px: 100\n");
+    CHECK_THROWS_WITH(read_scene_yaml(path), path + ":2: key 'width_px': has no value");
+}
+
 TEST_CASE("a YAML scene with an alias inside the node its anchor names is an error naming its line", "[synth]") {
     const TempDir dir("yaml_alias");
     const std::string path = dir.file("scene.yaml", "name: loop\nsurfaces: &s [*s]\n");
