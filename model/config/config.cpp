@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,6 +29,11 @@ struct Config::Node {
     std::vector<std::string> keys;
     std::vector<Node> children;
     Origin origin;
+    // Leaf of a file resolved_yaml(DumpOrigins::yes) wrote: where the value was set before it was
+    // resolved, as its "# file:line" comment says (empty file otherwise).
+    Origin resolved_from;
+    // Root of such a file: the design file it was resolved from, as its first line says.
+    std::string resolved_design_file;
     mutable bool used = false;
 
     Node* child(std::string_view key) {
@@ -61,6 +68,49 @@ std::vector<std::string> split_key(std::string_view key) {
 }
 
 int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+// The first line of a file resolved_yaml(DumpOrigins::yes) writes, before the design it resolved.
+constexpr std::string_view kResolvedHeader = "# plensim resolved configuration of ";
+
+// "file:line" or "<command line>", as Origin::to_string() writes it; nothing for other comments.
+std::optional<Origin> parse_origin(const std::string& text) {
+    if (text == kCommandLineOrigin) return Origin{kCommandLineOrigin, 0};
+    const std::size_t colon = text.rfind(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == text.size() ||
+        text.find_first_not_of("0123456789", colon + 1) != std::string::npos)
+        return std::nullopt;
+    try {
+        return Origin{text.substr(0, colon), std::stoi(text.substr(colon + 1))};
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+void set_resolved_origins(Node& node, const std::string& file, const std::map<int, Origin>& by_line) {
+    if (!node.is_map) {
+        if (const auto it = by_line.find(node.origin.line); node.origin.file == file && it != by_line.end()) node.resolved_from = it->second;
+        return;
+    }
+    for (Node& child : node.children) set_resolved_origins(child, file, by_line);
+}
+
+// A file resolved_yaml(DumpOrigins::yes) wrote (its header line): each value's "  # file:line"
+// comment becomes the value's resolved_from, and the header's design the tree's resolved design,
+// so that a run of it notes the keys the original run noted and no others (plen_design.cpp).
+void take_resolved_origins(Node& tree, const std::string& text, const std::string& file) {
+    if (text.rfind(kResolvedHeader, 0) != 0) return;
+    const std::size_t header_end = text.find('\n');
+    tree.resolved_design_file = text.substr(kResolvedHeader.size(), header_end - kResolvedHeader.size());
+    std::map<int, Origin> by_line;
+    std::istringstream lines(text);
+    std::string line;
+    for (int number = 1; std::getline(lines, line); ++number) {
+        const std::size_t comment = line.rfind("  # ");
+        if (comment == std::string::npos || line.find_first_not_of(' ') == comment) continue;   // a comment line
+        if (const std::optional<Origin> o = parse_origin(line.substr(comment + 4))) by_line.emplace(number, *o);
+    }
+    set_resolved_origins(tree, file, by_line);
+}
 
 // yaml-cpp node -> our tree, checking key names. `skip` is a key left out (top-level include).
 Node convert(const YAML::Node& yaml, const Origin& origin, const std::string& path,
@@ -167,6 +217,7 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     chain.push_back(id);
     Node tree = load_tree(doc, file, chain);
     chain.pop_back();
+    take_resolved_origins(tree, text.str(), file);
     return tree;
 }
 
@@ -213,7 +264,9 @@ void emit(YAML::Emitter& out, const Node& node, bool sorted, bool origins) {
         } else {
             out << node.value();
         }
-        if (origins && !node.origin.file.empty()) out << YAML::Comment(node.origin.to_string());
+        // A value of a resolved file keeps the origin it was resolved from.
+        const Origin& from = node.resolved_from.file.empty() ? node.origin : node.resolved_from;
+        if (origins && !from.file.empty()) out << YAML::Comment(from.to_string());
         return;
     }
     std::vector<std::size_t> order(node.keys.size());
@@ -396,6 +449,7 @@ Config Config::parse(const std::string& yaml_text, const std::string& file_name)
     const YAML::Node doc = load_document(yaml_text, file_name);
     std::vector<std::filesystem::path> chain{identity(file_name)};
     *config.root_ = load_tree(doc, file_name, chain);
+    take_resolved_origins(*config.root_, yaml_text, file_name);
     config.root_file_ = file_name;
     return config;
 }
@@ -596,6 +650,16 @@ Origin Config::origin(std::string_view key) const {
     return node->origin;
 }
 
+Origin Config::declared_origin(std::string_view key) const {
+    const Node* node = find(key);
+    if (!node) throw LocatedInputError(located(root_file_, 0, "missing key '" + std::string(key) + "'"));
+    return node->resolved_from.file.empty() ? node->origin : node->resolved_from;
+}
+
+const std::string& Config::design_file() const {
+    return root_->resolved_design_file.empty() ? root_file_ : root_->resolved_design_file;
+}
+
 void Config::set(std::string_view key, const std::string& value) {
     const Origin origin{kCommandLineOrigin, 0};
     if (const std::optional<TextFault> fault = find_non_yaml_text(std::string(key) + "=" + value))
@@ -676,6 +740,7 @@ std::string Config::resolved_yaml(DumpOrigins origins) const {
     YAML::Emitter out;
     emit(out, *root_, false, origins == DumpOrigins::yes);
     std::string text = std::string(out.c_str()) + "\n";
+    if (origins == DumpOrigins::yes) text = std::string(kResolvedHeader) + design_file() + "\n" + text;
     if (origins == DumpOrigins::yes && !defaults_used_.empty()) {
         text += "# Defaults the model used for keys that no file or --set gives:\n";
         for (const auto& [key, value] : defaults_used_) text += "#   " + key + ": " + value + "\n";

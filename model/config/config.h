@@ -108,6 +108,11 @@ public:
     std::vector<std::string> keys(std::string_view section) const;
     // Where a key (value or section) came from; InputError when it does not exist.
     Origin origin(std::string_view key) const;
+    // Where a value was set: for a file resolved_yaml(DumpOrigins::yes) wrote, the file:line its
+    // comment names (the design or --set it was resolved from); else origin(key).
+    Origin declared_origin(std::string_view key) const;
+    // The design file: the one resolved_yaml's header names for a resolved file; else file().
+    const std::string& design_file() const;
     // LocatedInputError "file:line: key 'a.b': message" at the key's origin: a value the reader
     // took but a rule of the model refuses.
     [[noreturn]] void fail_key(std::string_view key, const std::string& message) const;

@@ -74,8 +74,9 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
     // file is that file's choice (the Table 3 rows carry the knobs of the rows before them).
     auto note = [&](const std::string& key, const std::string& why) {
         if (!c.has(key)) return;
-        const config::Origin at = c.origin(key);
-        if (at.file != c.file() && at.file != config::kCommandLineOrigin) return;
+        // A resolved_config.yaml holds every key: its comments say which its design set.
+        const config::Origin at = c.declared_origin(key);
+        if (at.file != c.design_file() && at.file != config::kCommandLineOrigin) return;
         notes.push_back(at.to_string() + ": key '" + key + "' has no effect: " + why);
     };
     const std::string s = "plen_module", bm = s + ".best_match";

@@ -551,3 +551,25 @@ TEST_CASE("An --out that is a symbolic link looping back to itself is an error t
     CHECK(std::filesystem::is_symlink(a));
     CHECK(std::filesystem::is_symlink(b));
 }
+
+TEST_CASE("A run of a resolved_config.yaml warns of the keys the original run warned of, and no others", "[cli][run]") {
+    Small s("resolved_rerun");
+    // The final design inherits keys that have no effect in it (candidate_trip_count from row 5,
+    // in_flight_targets_at_stop from row 6): its run does not note them, as its file does not set
+    // them. The --set unroll factor has no effect either (a pipelined target loop), and is noted.
+    const std::string set = " --set plen_module.best_match.candidate_loop.unroll_factor=4";
+    const auto first = run_plensim(s.tmp, "run " + s.args + set + " --out " + quoted(s.tmp / "first"));
+    REQUIRE(first.status == 0);
+    const std::string note = "plensim: warning: <command line>: key 'plen_module.best_match.candidate_loop.unroll_factor' has no "
+                             "effect: HLS fully unrolls the candidate loop inside the pipelined target loop "
+                             "(plen_module.best_match.target_loop.pipelined: true)\n";
+    CHECK(first.err == note);
+    // Every key is in the resolved file: until its comments were read as the keys' origins, this
+    // run noted the two inherited keys as well.
+    const auto again = run_plensim(s.tmp, "run " + quoted(s.tmp / "first/resolved_config.yaml") + " " + s.args + " --out " +
+                                              quoted(s.tmp / "again"));
+    REQUIRE(again.status == 0);
+    CHECK(again.err == note);
+    CHECK(report_of(s.tmp / "again")["execution_cycles"] == report_of(s.tmp / "first")["execution_cycles"]);
+    CHECK(read_file(s.tmp / "again/resolved_config.yaml") == read_file(s.tmp / "first/resolved_config.yaml"));
+}

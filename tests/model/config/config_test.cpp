@@ -362,13 +362,39 @@ TEST_CASE("config: the annotated dump lists the defaults the model used, as comm
     CHECK(cfg.get_or<double>("a.d", 1.75, at_least(0.0)) == 1.75);
     CHECK(cfg.get_enum_or<Mode>("a.e", Mode::slow, {{"fast", Mode::fast}, {"slow", Mode::slow}}) == Mode::slow);
     const std::string dump = cfg.resolved_yaml(DumpOrigins::yes);
-    CHECK(dump == "a:\n  b: 1  # d.yaml:2\n"
+    CHECK(dump == "# plensim resolved configuration of d.yaml\na:\n  b: 1  # d.yaml:2\n"
                   "# Defaults the model used for keys that no file or --set gives:\n"
                   "#   a.c: 7\n#   a.d: 1.75\n#   a.e: slow\n");
     // Only comments: the file loads as the same configuration, with no new keys.
     const Config again = Config::parse(dump, "resolved.yaml");
     CHECK(again.hash() == cfg.hash());
     CHECK_FALSE(again.has("a.c"));
+}
+
+TEST_CASE("config: a resolved file gives each value the origin it was resolved from, and its design", "[config]") {
+    TempDir dir;
+    dir.write("base.yaml", "a:\n  inherited: 1\n");
+    Config cfg = Config::load(dir.write("top.yaml", "include: base.yaml\na:\n  own: 2\n"));
+    cfg.set("a.given", "3");
+    const std::string top = (dir.path() / "top.yaml").lexically_normal().string();
+    const std::string base = (dir.path() / "base.yaml").lexically_normal().string();
+    const Config resolved = Config::parse(cfg.resolved_yaml(DumpOrigins::yes), "out/resolved_config.yaml");
+    // Errors still point into the file loaded: its lines 3, 4, 5 (after the header and "a:").
+    CHECK(resolved.origin("a.inherited").to_string() == "out/resolved_config.yaml:3");
+    // What the keys were resolved from: an included file, the design itself, the command line.
+    CHECK(resolved.declared_origin("a.inherited").to_string() == base + ":2");
+    CHECK(resolved.declared_origin("a.own").to_string() == top + ":3");
+    CHECK(resolved.declared_origin("a.given").to_string() == "<command line>");
+    CHECK(resolved.design_file() == top);
+    CHECK(resolved.file() == "out/resolved_config.yaml");
+    // Resolved again, it says the same (not "out/resolved_config.yaml:3").
+    CHECK(resolved.resolved_yaml(DumpOrigins::yes) == cfg.resolved_yaml(DumpOrigins::yes));
+}
+
+TEST_CASE("config: a file without the resolved header keeps its own origins, comments or not", "[config]") {
+    const Config cfg = Config::parse("a:\n  b: 1  # other.yaml:7\n", "d.yaml");
+    CHECK(cfg.declared_origin("a.b").to_string() == "d.yaml:2");
+    CHECK(cfg.design_file() == "d.yaml");
 }
 
 TEST_CASE("config: hash is stable and changes when a value changes", "[config]") {
