@@ -169,10 +169,10 @@ OutputDir::OutputDir(const std::string& dir) {
             std::error_code target_ec;
             const bool target_exists = std::filesystem::exists(dir, target_ec);
             const std::string link_target = std::filesystem::read_symlink(dir, link_ec).string();
-            // A link that leads back to itself (self -> self, a -> b -> a) fails with ELOOP.
+            // A link into a loop (self -> self, a -> b -> a, x -> y -> z -> y) fails with ELOOP.
             if (target_ec == std::errc::too_many_symbolic_link_levels)
                 throw InputError(located(dir, 0, "cannot create the output directory: it is a symbolic link to '" + link_target +
-                                                     "', which leads back to itself (a loop of links)"));
+                                                     "', which leads into a loop of symbolic links"));
             if (!target_exists)
                 throw InputError(located(dir, 0, "cannot create the output directory: it is a symbolic link to '" + link_target +
                                                      "', which does not exist"));

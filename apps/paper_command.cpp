@@ -96,8 +96,6 @@ struct OtherPlatform {
 };
 constexpr OtherPlatform kTable5OtherPlatforms[] = {{"pc", "PC"}, {"jetson_xavier_nx", "Jetson Xavier NX"}};
 
-// Every figure the table's rows and `final` must give, read once before any row runs, so that a
-// typo in table3.yaml is one error and not a table of simulated rows thrown away.
 // printf into a string of whatever length the figures take (a 1e300 ms figure prints 300 digits,
 // a failed row's error a long path): a fixed buffer would cut the line and its line end.
 template <typename... Args>
@@ -113,6 +111,8 @@ constexpr double kSmallestPaperFigure = 1e-6;
 // A row's name heads its line of paper.txt, whose figures follow it.
 constexpr std::size_t kLongestRowName = 100;
 
+// Every figure the table's rows and `final` must give, read once before any row runs, so that a
+// typo in table3.yaml is one error and not a table of simulated rows thrown away.
 void check_paper_table(const YAML::Node& table, const std::string& path) {
     enum class Kind { text, number, integer, flag };
     auto check = [&](const YAML::Node& entry, const std::string& where, const char* key, Kind kind) {
@@ -179,10 +179,14 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         known_keys(row, where, {"file", "name", "paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel",
                                 "paper_luts", "paper_ffs", "paper_bram18k", "paper_dsp", "fitted"});
         for (const char* key : {"file", "name"}) check(row, where, key, Kind::text);
-        if (const std::string name = row["name"].Scalar(); name.size() > kLongestRowName)
+        // Characters, not bytes: UTF-8 continuation bytes (10xxxxxx) start none.
+        const std::string& name = row["name"].Scalar();
+        const auto characters = static_cast<std::size_t>(
+            std::count_if(name.begin(), name.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+        if (characters > kLongestRowName)
             throw InputError(located(path, row["name"].Mark().line + 1, where + ": 'name': at most " + std::to_string(kLongestRowName) +
                                                                             " characters (it heads the row's line of the table), got " +
-                                                                            std::to_string(name.size())));
+                                                                            std::to_string(characters)));
         for (const char* key : {"paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel"})
             check(row, where, key, Kind::number);
         for (const char* key : {"paper_bram18k", "paper_dsp"}) check(row, where, key, Kind::integer);

@@ -65,10 +65,11 @@ void register_render_command(CLI::App& app, int& status) {
         // another directory is refused by the reader as such.
         const std::vector<std::string> builtin = builtin_scene_names();
         const bool is_builtin = std::find(builtin.begin(), builtin.end(), opt->scene) != builtin.end();
-        // Anything else there (a directory, /dev/null, a FIFO) goes to the reader, which says what it is.
+        // Anything else there (a directory, /dev/null, a FIFO, a dangling link) goes to the reader, which says what it is.
         std::error_code ec;
         const bool is_file = std::filesystem::is_regular_file(opt->scene, ec) ||
-                             (std::filesystem::exists(opt->scene, ec) && !is_builtin) || opt->scene.ends_with(".yaml") ||
+                             (std::filesystem::exists(std::filesystem::symlink_status(opt->scene, ec)) && !is_builtin) ||
+                             opt->scene.ends_with(".yaml") ||
                              opt->scene.ends_with(".yml") || opt->scene.ends_with(".json");
         const SceneDescription scene = is_file ? read_scene_yaml(opt->scene) : builtin_scene(opt->scene);
         // A frame too large for this machine is refused before the work, not killed part-way.

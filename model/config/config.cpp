@@ -1,5 +1,6 @@
 #include "model/config/config.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -97,15 +98,36 @@ void set_resolved_origins(Node& node, const std::string& file, const std::map<in
 // A file resolved_yaml(DumpOrigins::yes) wrote (its header line): each value's "  # file:line"
 // comment becomes the value's resolved_from, and the header's design the tree's resolved design,
 // so that a run of it notes the keys the original run noted and no others (plen_design.cpp).
+// Where the comment of a value line starts: the first "  # " outside quotes (a quoted value, or
+// the origin's path after it, may hold one too); npos when there is none.
+std::size_t comment_start(const std::string& line) {
+    char quote = 0;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quote) {
+            if (quote == '"' && c == '\\') ++i;
+            else if (c == quote) quote = (quote == '\'' && i + 1 < line.size() && line[i + 1] == '\'') ? (++i, quote) : 0;
+        } else if ((c == '"' || c == '\'') && (i == 0 || std::string_view(" [,{").find(line[i - 1]) != std::string_view::npos)) {
+            quote = c;   // a quote opens a scalar only where one begins (not "don't")
+        } else if (line.compare(i, 4, "  # ") == 0) {
+            return i;
+        }
+    }
+    return std::string::npos;
+}
+
 void take_resolved_origins(Node& tree, const std::string& text, const std::string& file) {
     if (text.rfind(kResolvedHeader, 0) != 0) return;
-    const std::size_t header_end = text.find('\n');
-    tree.resolved_design_file = text.substr(kResolvedHeader.size(), header_end - kResolvedHeader.size());
-    std::map<int, Origin> by_line;
     std::istringstream lines(text);
     std::string line;
+    std::map<int, Origin> by_line;
     for (int number = 1; std::getline(lines, line); ++number) {
-        const std::size_t comment = line.rfind("  # ");
+        if (!line.empty() && line.back() == '\r') line.pop_back();   // a file saved with Windows line ends
+        if (number == 1) {
+            tree.resolved_design_file = line.substr(kResolvedHeader.size());
+            continue;
+        }
+        const std::size_t comment = comment_start(line);
         if (comment == std::string::npos || line.find_first_not_of(' ') == comment) continue;   // a comment line
         if (const std::optional<Origin> o = parse_origin(line.substr(comment + 4))) by_line.emplace(number, *o);
     }
@@ -217,7 +239,9 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     chain.push_back(id);
     Node tree = load_tree(doc, file, chain);
     chain.pop_back();
-    take_resolved_origins(tree, text.str(), file);
+    // Only the file loaded itself: included, a resolved file's values are the including design's
+    // inheritance (and its "<command line>" comments were another run's --set).
+    if (included_from.file.empty()) take_resolved_origins(tree, text.str(), file);
     return tree;
 }
 
@@ -671,14 +695,19 @@ void Config::set(std::string_view key, const std::string& value) {
             throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': '" + value +
                                                                 "' holds a second YAML document ('---'); a value is one"));
         if (!docs.empty()) parsed = docs.front();
+    } catch (const YAML::DeepRecursion&) {   // its message is "bad file"
+        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) +
+                                                            "': collections nested deeper than the reader takes (about 500 levels)"));
     } catch (const YAML::Exception& e) {
         throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
     }
     try {
         reject_alias_cycles(parsed, origin.file);
-    } catch (const InputError&) {
-        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': '" + value +
-                                                            "': a YAML alias stands inside the node its anchor names"));
+    } catch (const InputError& e) {
+        // The reason without its "<command line>:N: " (a line of the value, not of a file).
+        std::string why = e.what();
+        if (const std::size_t at = why.find(": "); at != std::string::npos) why = why.substr(at + 2);
+        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': '" + value + "': " + why));
     }
     // Build {a: {b: {c: value}}} and merge it like an including file would.
     std::vector<std::string> parts;

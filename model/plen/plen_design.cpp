@@ -74,9 +74,10 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
     // file is that file's choice (the Table 3 rows carry the knobs of the rows before them).
     auto note = [&](const std::string& key, const std::string& why) {
         if (!c.has(key)) return;
-        // A resolved_config.yaml holds every key: its comments say which its design set.
+        // A resolved_config.yaml holds every key: its comments say which its design set (a key
+        // added to it by hand, without one, is the file's own).
         const config::Origin at = c.declared_origin(key);
-        if (at.file != c.design_file() && at.file != config::kCommandLineOrigin) return;
+        if (at.file != c.design_file() && at.file != c.file() && at.file != config::kCommandLineOrigin) return;
         notes.push_back(at.to_string() + ": key '" + key + "' has no effect: " + why);
     };
     const std::string s = "plen_module", bm = s + ".best_match";

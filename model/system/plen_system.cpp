@@ -210,7 +210,7 @@ std::vector<std::string> unroll_factor_notes(const config::Config& cfg, const pl
     std::vector<std::string> notes;
     const auto note_if_above = [&](const std::string& key, int factor, int trip_count, const std::string& what) {
         if (factor <= trip_count || !cfg.has(key)) return;
-        notes.push_back(cfg.origin(key).to_string() + ": key '" + key + "' is " + std::to_string(factor) + ", more than this camera's " +
+        notes.push_back(cfg.declared_origin(key).to_string() + ": key '" + key + "' is " + std::to_string(factor) + ", more than this camera's " +
                         std::to_string(trip_count) + " " + what + ": the loop is unrolled fully (factor " + std::to_string(trip_count) + ")");
     };
     const plen::BestMatchDesign& bm = design.best_match;

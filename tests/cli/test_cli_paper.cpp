@@ -260,6 +260,9 @@ TEST_CASE("paper refuses a row name or file that is null, empty or too long, and
     // 101 characters: the row's line of paper.txt would lose its figures
     CHECK(refused("name: \"Memory_Opt.\"", "name: " + std::string(101, 'm')) ==
           at + "'name': at most 100 characters (it heads the row's line of the table), got 101\n");
+    // characters, not bytes: 60 two-byte characters are 60
+    CHECK(refused("name: \"Memory_Opt.\"", "name: " + [] { std::string d; for (int i = 0; i < 101; ++i) d += "\u03b4"; return d; }()) ==
+          at + "'name': at most 100 characters (it heads the row's line of the table), got 101\n");
     // > 0, yet the model's % error against it would be infinite (paper.json null)
     CHECK(refused("paper_ms: 27.18,", "paper_ms: 1e-320,") ==
           at + "'paper_ms': expected a number of at least 1e-06 (a published figure), got '1e-320'\n");

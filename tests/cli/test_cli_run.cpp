@@ -547,7 +547,7 @@ TEST_CASE("An --out that is a symbolic link looping back to itself is an error t
     const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(a));
     CHECK(r.status == 2);
     CHECK(r.err == "plensim: error: " + a +
-                       ": cannot create the output directory: it is a symbolic link to 'b', which leads back to itself (a loop of links)\n");
+                       ": cannot create the output directory: it is a symbolic link to 'b', which leads into a loop of symbolic links\n");
     CHECK(std::filesystem::is_symlink(a));
     CHECK(std::filesystem::is_symlink(b));
 }
@@ -572,4 +572,21 @@ TEST_CASE("A run of a resolved_config.yaml warns of the keys the original run wa
     CHECK(again.err == note);
     CHECK(report_of(s.tmp / "again")["execution_cycles"] == report_of(s.tmp / "first")["execution_cycles"]);
     CHECK(read_file(s.tmp / "again/resolved_config.yaml") == read_file(s.tmp / "first/resolved_config.yaml"));
+}
+
+TEST_CASE("A key added by hand to a resolved_config.yaml is the file's own: it is warned of where it has no effect", "[cli][run]") {
+    Small s("resolved_hand_edit");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "first")).status == 0);
+    std::string text = read_file(s.tmp / "first/resolved_config.yaml");
+    const std::string loop = "    candidate_loop:\n";
+    REQUIRE(text.find(loop) != std::string::npos);
+    text.insert(text.find(loop) + loop.size(), "      target_ii: 3\n");   // no comment: nobody else set it
+    const std::string edited = s.tmp / "edited.yaml";
+    test::write_file(edited, text);
+    const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("target_ii: 3")), '\n')) + 1;
+    const auto r = run_plensim(s.tmp, "check " + quoted(edited) + " " + s.args);
+    REQUIRE(r.status == 0);
+    CHECK(r.err == "plensim: warning: " + edited + ":" + std::to_string(line) +
+                       ": key 'plen_module.best_match.candidate_loop.target_ii' has no effect: HLS fully unrolls the candidate loop "
+                       "inside the pipelined target loop (plen_module.best_match.target_loop.pipelined: true)\n");
 }

@@ -292,7 +292,7 @@ TEST_CASE("config: an alias inside the node its anchor names is an error naming 
           "a.yaml:1: a YAML alias stands inside the node its anchor names (a document without end)");
     Config cfg;
     CHECK(error_of([&] { cfg.set_assignment("plen_module.x=&a [*a]"); }) ==
-          "<command line>: key 'plen_module.x': '&a [*a]': a YAML alias stands inside the node its anchor names");
+          "<command line>: key 'plen_module.x': '&a [*a]': a YAML alias stands inside the node its anchor names (a document without end)");
     // an alias that repeats a node elsewhere is fine
     CHECK_NOTHROW(Config::parse("a: &v {n: 1}\nb: *v\n", "ok.yaml"));
 }
@@ -325,7 +325,7 @@ TEST_CASE("config: a document whose aliases expand to more than a million values
 TEST_CASE("config: collections nested deeper than yaml-cpp reads are a syntax error that says so", "[config]") {
     const std::string deep = "x: " + std::string(500, '[') + std::string(500, ']') + "\n";
     CHECK(error_of([&] { Config::parse(deep, "deep.yaml"); }) ==
-          "deep.yaml: YAML syntax error: collections nested deeper than the reader takes (about 500 levels)");
+          "deep.yaml:1: YAML syntax error: collections nested deeper than the reader takes (about 500 levels)");
 }
 
 TEST_CASE("config: YAML syntax error names file and line", "[config]") {
@@ -389,6 +389,53 @@ TEST_CASE("config: a resolved file gives each value the origin it was resolved f
     CHECK(resolved.file() == "out/resolved_config.yaml");
     // Resolved again, it says the same (not "out/resolved_config.yaml:3").
     CHECK(resolved.resolved_yaml(DumpOrigins::yes) == cfg.resolved_yaml(DumpOrigins::yes));
+}
+
+TEST_CASE("config: a resolved file saved with Windows line ends keeps its origins and its design", "[config]") {
+    const std::string text = "# plensim resolved configuration of d.yaml\r\na:\r\n  b: 1  # base.yaml:4\r\n  c: 2  # <command line>\r\n";
+    const Config cfg = Config::parse(text, "r.yaml");
+    CHECK(cfg.design_file() == "d.yaml");
+    CHECK(cfg.declared_origin("a.b").to_string() == "base.yaml:4");
+    CHECK(cfg.declared_origin("a.c").to_string() == "<command line>");
+}
+
+TEST_CASE("config: a resolved value's comment is found outside quotes, and a path may hold '  # '", "[config]") {
+    const std::string text = "# plensim resolved configuration of d.yaml\n"
+                             "a:\n  name: 'x  # y'  # p  # q/d.yaml:3\n  word: don't  # d.yaml:4\n";
+    const Config cfg = Config::parse(text, "r.yaml");
+    CHECK(cfg.get<std::string>("a.name") == "x  # y");
+    CHECK(cfg.declared_origin("a.name").to_string() == "p  # q/d.yaml:3");
+    CHECK(cfg.declared_origin("a.word").to_string() == "d.yaml:4");
+}
+
+TEST_CASE("config: a key added by hand to a resolved file, without a comment, is the file's own", "[config]") {
+    const Config cfg = Config::parse("# plensim resolved configuration of d.yaml\na:\n  b: 1  # d.yaml:2\n  added: 3\n", "r.yaml");
+    CHECK(cfg.declared_origin("a.added").to_string() == "r.yaml:4");
+}
+
+TEST_CASE("config: a resolved file included by another keeps the included file as its values' origin", "[config]") {
+    // Its "<command line>" comments were another run's --set, not this run's.
+    TempDir dir;
+    dir.write("resolved.yaml", "# plensim resolved configuration of d.yaml\na:\n  b: 1  # <command line>\n");
+    const Config cfg = Config::load(dir.write("top.yaml", "include: resolved.yaml\n"));
+    CHECK(cfg.declared_origin("a.b").to_string() == (dir.path() / "resolved.yaml").lexically_normal().string() + ":3");
+    CHECK(cfg.design_file() == (dir.path() / "top.yaml").lexically_normal().string());
+}
+
+TEST_CASE("config: a --set value whose aliases expand beyond a million values says so", "[config]") {
+    std::string value = "{a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";
+    for (int i = 1; i <= 6; ++i) {
+        const std::string level = std::to_string(i), below = std::to_string(i - 1);
+        value += std::string(", a") + level + ": &a" + level + " [";
+        for (int k = 0; k < 10; ++k) value += std::string(k ? ", *a" : "*a") + below;
+        value += "]";
+    }
+    value += "}";
+    Config cfg;
+    CHECK_THAT(error_of([&] { cfg.set("plen_module.x", value); }),
+               Catch::StartsWith("<command line>: key 'plen_module.x': '{a0: &a0") &&
+                   Catch::EndsWith("': the document holds more than 1000000 values, counting each use of an alias (*name) anew; "
+                                   "an input of the model holds a few thousand"));
 }
 
 TEST_CASE("config: a file without the resolved header keeps its own origins, comments or not", "[config]") {
