@@ -238,7 +238,11 @@ TEST_CASE("plensim check warns that a target unroll factor above the targets a p
     const test::TempDir tmp("check_target_unroll_above", "plensim_check_");
     // The embedded R5-like scene's plan has 18 targets a pixel (docs/paper.md, "18 targets").
     const test::RunResult r = run_plensim(tmp, "check --set plen_module.best_match.target_loop.unroll_factor=30");
+    const test::RunResult at_n = run_plensim(tmp, "check --set plen_module.best_match.target_loop.unroll_factor=18");
     REQUIRE(r.status == 0);
+    REQUIRE(at_n.status == 0);
     CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.best_match.target_loop.unroll_factor' is 30, more than "
                    "this camera's 18 targets a pixel: the loop is unrolled fully (factor 18)\n");
+    CHECK(at_n.err.empty());
+    CHECK(r.out == at_n.out);   // scheduled as the full unroll
 }
