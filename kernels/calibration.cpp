@@ -23,14 +23,6 @@
 namespace plensim {
 namespace {
 
-// A number for a message: 6 significant digits (23.2136, 1e+300, 1e-300), not std::to_string's
-// fixed 6 decimals (a 300-digit number, or 0.000000).
-std::string message_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return std::string(buf);
-}
-
 using tinyxml2::XMLElement;
 
 // The quantity an element holds, by the units the RayCalibData format writes for it.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "kernels/errors.h"
@@ -30,12 +29,8 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
     if (!(diameter_ >= 2.0)) throw InputError(located(name, 0, "diameter must be >= 2 px"));
     auto snap_axis = [&](Vec2 base, const char* field, int line) {
         const double len = base.norm();
-        if (std::abs(len - 1.0) > kBaseLengthTolerance) {
-            // %g: a length of 1e300 would print as 301 digits and six decimals in std::to_string's %f
-            char got[32];
-            std::snprintf(got, sizeof got, "%.6g", len);
-            throw InputError(located(name, line, std::string(field) + " must have length 1 lens, got " + got));
-        }
+        if (std::abs(len - 1.0) > kBaseLengthTolerance)
+            throw InputError(located(name, line, std::string(field) + " must have length 1 lens, got " + message_number(len)));
         const double relative = std::atan2(base.y, base.x) - rotation_;
         const double steps = relative / kSixtyDeg;
         const double nearest = std::round(steps);

@@ -150,12 +150,6 @@ constexpr std::pair<const char*, SceneFactory> kBuiltinScenes[] = {
 
 // --- YAML -------------------------------------------------------------------------------------
 
-std::string format_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 class SceneYamlReader {
@@ -275,12 +269,12 @@ private:
     double number(const YAML::Node& n, const std::string& key, double lo, double hi) const {
         const double v = number(n, key);
         if (v < lo || v > hi)
-            fail(n, key, "must lie in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v));
+            fail(n, key, "must lie in [" + message_number(lo) + ", " + message_number(hi) + "], got " + message_number(v));
         return v;
     }
     double positive(const YAML::Node& n, const std::string& key) const {
         const double v = number(n, key);
-        if (!(v > 0.0)) fail(n, key, "must be > 0, got " + format_number(v));
+        if (!(v > 0.0)) fail(n, key, "must be > 0, got " + message_number(v));
         return v;
     }
     int integer(const YAML::Node& n, const std::string& key, long long lo, long long hi) const {

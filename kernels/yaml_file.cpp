@@ -179,7 +179,7 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file, 
     try {
         docs = YAML::LoadAll(text);   // yaml-cpp's Load would keep the first document and drop the rest
     } catch (const YAML::DeepRecursion& e) {   // its message ("bad file") says nothing of the cause
-        throw InputError(located(file, e.mark.line + 1, "YAML syntax error: collections nested deeper than the reader takes (about 500 levels)"));
+        throw InputError(located(file, e.mark.line + 1, std::string("YAML syntax error: ") + kYamlNestedTooDeep));
     } catch (const YAML::Exception& e) {
         throw InputError(located(file, e.mark.line + 1, "YAML syntax error: " + e.msg + yaml_syntax_hint(text, e.mark.line + 1)));
     }

@@ -8,6 +8,9 @@
 
 namespace plensim {
 
+// What a YAML::DeepRecursion means (its own message is "bad file").
+inline constexpr const char* kYamlNestedTooDeep = "collections nested deeper than the reader takes (about 500 levels)";
+
 // The file's one document. InputError naming the file (and line): missing or a directory, YAML
 // syntax, a second document ('---'), a key given twice in one mapping, text that is not UTF-8.
 YAML::Node load_yaml_file(const std::string& path, const std::string& what);

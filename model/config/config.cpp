@@ -95,9 +95,6 @@ void set_resolved_origins(Node& node, const std::string& file, const std::map<in
     for (Node& child : node.children) set_resolved_origins(child, file, by_line);
 }
 
-// A file resolved_yaml(DumpOrigins::yes) wrote (its header line): each value's "  # file:line"
-// comment becomes the value's resolved_from, and the header's design the tree's resolved design,
-// so that a run of it notes the keys the original run noted and no others (plen_design.cpp).
 // Where the comment of a value line starts: the first "  # " outside quotes (a quoted value, or
 // the origin's path after it, may hold one too); npos when there is none.
 std::size_t comment_start(const std::string& line) {
@@ -116,6 +113,9 @@ std::size_t comment_start(const std::string& line) {
     return std::string::npos;
 }
 
+// A file resolved_yaml(DumpOrigins::yes) wrote (its header line): each value's "  # file:line"
+// comment becomes the value's resolved_from, and the header's design the tree's resolved design,
+// so that a run of it notes the keys the original run noted and no others (plen_design.cpp).
 void take_resolved_origins(Node& tree, const std::string& text, const std::string& file) {
     if (text.rfind(kResolvedHeader, 0) != 0) return;
     std::istringstream lines(text);
@@ -668,16 +668,17 @@ std::vector<std::string> Config::keys(std::string_view section) const {
     return node->keys;
 }
 
-Origin Config::origin(std::string_view key) const {
+const Config::Node& Config::existing(std::string_view key) const {
     const Node* node = find(key);
     if (!node) throw LocatedInputError(located(root_file_, 0, "missing key '" + std::string(key) + "'"));
-    return node->origin;
+    return *node;
 }
 
+Origin Config::origin(std::string_view key) const { return existing(key).origin; }
+
 Origin Config::declared_origin(std::string_view key) const {
-    const Node* node = find(key);
-    if (!node) throw LocatedInputError(located(root_file_, 0, "missing key '" + std::string(key) + "'"));
-    return node->resolved_from.file.empty() ? node->origin : node->resolved_from;
+    const Node& node = existing(key);
+    return node.resolved_from.file.empty() ? node.origin : node.resolved_from;
 }
 
 const std::string& Config::design_file() const {
@@ -696,8 +697,7 @@ void Config::set(std::string_view key, const std::string& value) {
                                                                 "' holds a second YAML document ('---'); a value is one"));
         if (!docs.empty()) parsed = docs.front();
     } catch (const YAML::DeepRecursion&) {   // its message is "bad file"
-        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) +
-                                                            "': collections nested deeper than the reader takes (about 500 levels)"));
+        throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': " + kYamlNestedTooDeep));
     } catch (const YAML::Exception& e) {
         throw LocatedInputError(located(origin.file, 0, "key '" + std::string(key) + "': cannot parse '" + value + "': " + e.msg));
     }

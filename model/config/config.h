@@ -146,6 +146,7 @@ public:
 
 private:
     const Node* find(std::string_view key) const;
+    const Node& existing(std::string_view key) const;   // find(), or InputError "missing key"
     const Node& leaf(std::string_view key) const;
     [[noreturn]] void fail(const Node& node, std::string_view key, const std::string& expected) const;
     [[noreturn]] void fail_choice(std::string_view key, const std::vector<std::string>& names) const;
