@@ -113,15 +113,11 @@ constexpr std::size_t kLongestRowName = 100;
 
 // Every figure the table's rows and `final` must give, read once before any row runs, so that a
 // typo in table3.yaml is one error and not a table of simulated rows thrown away.
-void check_paper_table(const YAML::Node& table, const std::string& path) {
+void check_paper_table(const YAML::Node& table, const std::string& path, std::string_view text) {
     enum class Kind { text, number, integer, flag };
     auto check = [&](const YAML::Node& entry, const std::string& where, const char* key, Kind kind) {
         const YAML::Node v = entry[key];
-        int line = (v ? v.Mark().line : entry.Mark().line) + 1;
-        // An empty value's null node is marked at the next token, often the next line: the key's line.
-        if (v && v.IsNull())
-            for (const auto& kv : entry)
-                if (kv.first.IsScalar() && kv.first.Scalar() == key) line = kv.first.Mark().line + 1;
+        const int line = yaml_line(v ? v : entry, text);   // an empty value: its key's line
         if (!v) throw InputError(located(path, line, where + ": missing '" + key + "'"));
         static const char* names[] = {"a non-empty string", "a number > 0", "an integer >= 0", "true or false"};
         auto refuse = [&] {
@@ -174,7 +170,7 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
     for (std::size_t i = 0; i < table["rows"].size(); ++i) {
         const YAML::Node row = table["rows"][i];
         const std::string where = "row " + std::to_string(i + 1);
-        if (!row.IsMap()) throw InputError(located(path, row.Mark().line + 1, where + ": expected a mapping"));
+        if (!row.IsMap()) throw InputError(located(path, yaml_line(row, text), where + ": expected a mapping"));
         // paper_luts and paper_ffs are Table 3's, kept as data; the model estimates neither.
         known_keys(row, where, {"file", "name", "paper_ms", "paper_max_latency_clocks", "paper_bpr_percent", "paper_abs_rel",
                                 "paper_luts", "paper_ffs", "paper_bram18k", "paper_dsp", "fitted"});
@@ -232,7 +228,7 @@ void check_paper_table(const YAML::Node& table, const std::string& path) {
         const YAML::Node figures = fin[platform.key];
         if (!figures) continue;   // optional: printed beside the FPGA's when given
         const std::string where = "final." + std::string(platform.key);
-        if (!figures.IsMap()) throw InputError(located(path, figures.Mark().line + 1, where + ": expected a mapping"));
+        if (!figures.IsMap()) throw InputError(located(path, yaml_line(figures, text), where + ": expected a mapping"));
         known_keys(figures, where, {"ms", "fps", "power_w", "fps_per_w"});
         for (const char* key : {"ms", "fps", "power_w", "fps_per_w"}) check(figures, where, key, Kind::number);
     }
@@ -341,8 +337,9 @@ void register_paper_command(CLI::App& app, int& status) {
         if (opt->paper_dir.empty()) throw InputError("--paper-dir: empty; give the directory with table3.yaml and the row designs");
         const std::string table_path = opt->paper_dir + "/table3.yaml";
         // One document, no key twice, UTF-8 (kernels/yaml_file.h), then every figure checked.
-        const YAML::Node table = load_yaml_file(table_path, "paper table");
-        check_paper_table(table, table_path);
+        const std::string table_text = read_yaml_input(table_path, "paper table");
+        const YAML::Node table = load_yaml_text(table_text, table_path, "paper table");
+        check_paper_table(table, table_path, table_text);
         for (const YAML::Node& r : table["rows"]) {   // every row's design, also those --only leaves out
             std::error_code ec;
             const std::string file = r["file"].as<std::string>();

@@ -154,7 +154,7 @@ std::string join(const std::string& path, const std::string& key) { return path.
 
 class SceneYamlReader {
 public:
-    explicit SceneYamlReader(std::string file) : file_(std::move(file)) {}
+    SceneYamlReader(std::string file, std::string text) : file_(std::move(file)), text_(std::move(text)) {}
 
     SceneDescription read(const YAML::Node& root) const {
         if (!root.IsMap()) throw InputError(located(file_, line(root), "expected a mapping at the top level"));
@@ -226,8 +226,9 @@ public:
 
 private:
     std::string file_;
+    std::string text_;   // the file's, for the lines of empty values (yaml_line)
 
-    static int line(const YAML::Node& n) { return n.Mark().line + 1; }   // null mark: -1 -> 0 (no line)
+    int line(const YAML::Node& n) const { return yaml_line(n, text_); }
     static bool has(const YAML::Node& map, const char* key) { return map[key].IsDefined(); }
 
     [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
@@ -470,7 +471,9 @@ SceneDescription builtin_scene(const std::string& name) {
 }
 
 SceneDescription read_scene_yaml(const std::string& path) {
-    return SceneYamlReader(path).read(load_yaml_file(path, "scene file"));
+    std::string text = read_yaml_input(path, "scene file");
+    const YAML::Node root = load_yaml_text(text, path, "scene file");
+    return SceneYamlReader(path, std::move(text)).read(root);
 }
 
 }  // namespace plensim

@@ -198,13 +198,40 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file, cons
     return root;
 }
 
-YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+std::string read_yaml_input(const std::string& path, const std::string& what) {
     require_input_file(path, what);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(located(path, 0, "cannot open " + what));
     std::ostringstream text;
     text << in.rdbuf();
-    return load_yaml_text(text.str(), path, what);
+    return text.str();
+}
+
+YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+    return load_yaml_text(read_yaml_input(path, what), path, what);
+}
+
+int yaml_line(const YAML::Node& node, std::string_view text) {
+    const YAML::Mark mark = node.Mark();
+    if (mark.line < 0) return 0;
+    if (!node.IsNull() || mark.pos < 0) return mark.line + 1;
+    // Back from the token after the null, line by line, to the first line with text before it
+    // other than a comment: the key or dash the null belongs to (`key: ~` has its `~` there).
+    std::size_t end = std::min(static_cast<std::size_t>(mark.pos), text.size());
+    for (int line = mark.line; line >= 0; --line) {
+        const std::size_t newline = end == 0 ? std::string_view::npos : text.rfind('\n', end - 1);
+        const std::size_t start = newline == std::string_view::npos ? 0 : newline + 1;
+        std::string_view content = text.substr(start, end - start);
+        for (std::size_t hash = content.find('#'); hash != std::string_view::npos; hash = content.find('#', hash + 1))
+            if (hash == 0 || content[hash - 1] == ' ' || content[hash - 1] == '\t') {
+                content = content.substr(0, hash);
+                break;
+            }
+        if (content.find_first_not_of(" \t\r") != std::string_view::npos) return line + 1;
+        if (start == 0) break;
+        end = start - 1;
+    }
+    return mark.line + 1;
 }
 
 }  // namespace plensim

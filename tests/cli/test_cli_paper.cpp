@@ -271,6 +271,14 @@ TEST_CASE("paper refuses a row name or file that is null, empty or too long, and
           at + "'paper_ms': expected a number > 0, got the quoted text \"27.18\" (write it without quotes)\n");
 }
 
+TEST_CASE("paper reports an empty row of the table at its dash's line", "[cli][paper]") {
+    test::TempDir tmp("paper_table_empty_row", "plensim_paper_");
+    const TableEdits edits(tmp);
+    // An empty item before row 8 (line 12) becomes row 8; yaml-cpp marks it at the next dash, 3 lines on.
+    CHECK(edits.refused("  - {file: 08_memory_opt.yaml", "  -   # to be filled in\n\n  # the final design\n  - {file: 08_memory_opt.yaml") ==
+          "plensim: error: " + edits.dir + "/table3.yaml:12: row 8: expected a mapping\n");
+}
+
 TEST_CASE("paper runs a row whose file the table gives as an absolute path", "[cli][paper]") {
     test::TempDir tmp("paper_absolute_row", "plensim_paper_");
     const TableEdits edits(tmp);

@@ -633,6 +633,13 @@ TEST_CASE("a YAML scene key without a value is an error at its own line, not the
     CHECK_THROWS_WITH(read_scene_yaml(path), path + ":2: key 'width_px': has no value");
 }
 
+TEST_CASE("a YAML scene's empty surface item is an error at its dash's line, not the next item's", "[synth]") {
+    const TempDir dir("yaml_empty_item");
+    const std::string path = dir.file("scene.yaml", "name: e\nwidth_px: 100\nheight_px: 100\ncamera: {diameter_px: 20}\n"
+                                                    "surfaces:\n  -\n  - {name: wall, virtual_depth: 3}\n");
+    CHECK_THROWS_WITH(read_scene_yaml(path), path + ":6: key 'surfaces[0]': expected a mapping");
+}
+
 TEST_CASE("a YAML scene with an alias inside the node its anchor names is an error naming its line", "[synth]") {
     const TempDir dir("yaml_alias");
     const std::string path = dir.file("scene.yaml", "name: loop\nsurfaces: &s [*s]\n");
