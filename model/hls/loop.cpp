@@ -35,9 +35,9 @@ struct Walker {
             cycles += loop.iteration_latency_cycles;
             const std::int64_t copies = std::min<std::int64_t>(loop.unroll_factor, original_trip - i * loop.unroll_factor);
             for (std::int64_t k = 0; k < copies; ++k) {
-                // +1 to enter and +1 to leave the inner loop on every execution (UG1399).
-                cycles += run(level + 1) + 2;
-                result.transition_cycles += 2;
+                // Entering and leaving the inner loop on every execution (UG1399).
+                cycles += run(level + 1) + nest.entry_exit_cycles;
+                result.transition_cycles += nest.entry_exit_cycles;
             }
         }
         return cycles;
@@ -100,6 +100,7 @@ bool flattens(const LoopNest& nest) {
 
 LoopNestLatency loop_nest_latency(const LoopNest& nest) {
     require(!nest.loops.empty(), "empty loop nest");
+    require(nest.entry_exit_cycles >= 0, "negative loop entry/exit cycles");
     for (std::size_t i = 0; i + 1 < nest.loops.size(); ++i)
         require(!nest.loops[i].pipelined,
                 "outer loop '" + nest.loops[i].name +

@@ -4,6 +4,7 @@
 //  * unrolled by U:       trip' = ceil(trip / U)                   (UG1399 "pragma HLS unroll")
 //  * non-pipelined loop:  Lat = sum over iterations of the body latency
 //  * nested loops not flattened: +1 entry and +1 exit cycle per inner-loop execution
+//    (LoopNest::entry_exit_cycles)
 //    (UG1399 "Flattening Nested Loops to Improve Latency": 100 outer iterations -> 200 cycles)
 //  * perfect / semi-perfect nests whose innermost loop is pipelined flatten automatically
 //    into one pipelined loop over the product of the trip counts.
@@ -57,6 +58,9 @@ struct LoopNest {
     std::vector<Loop> loops;  // outer to inner; only the innermost may be pipelined
     NestShape shape = NestShape::perfect;
     Flatten flatten = Flatten::automatic;
+    // Cycles to enter and leave an inner loop that is not flattened, per execution: facts §8's
+    // +1 and +1 (hls_operators.yaml `loop_entry_exit_cycles`, which a caller passes on).
+    std::int64_t entry_exit_cycles = 2;
 };
 
 struct LoopNestLatency {

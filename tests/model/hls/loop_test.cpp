@@ -63,6 +63,20 @@ TEST_CASE("non-flattened nest adds one entry and one exit cycle per inner execut
     CHECK(result.latency_cycles == 100 * 14 + 200);  // 1600
 }
 
+TEST_CASE("a non-flattened nest charges the entry and exit cycles it is given per inner execution", "[hls]") {
+    // hls_operators.yaml's loop_entry_exit_cycles reaches the nest: 3 a transition instead of 2.
+    Loop outer;
+    outer.name = "outer";
+    outer.trip = 100;
+    LoopNest nest{{outer, pipelined_loop(10, 5, 1)}, NestShape::perfect, Flatten::off};
+    nest.entry_exit_cycles = 3;
+    const auto result = loop_nest_latency(nest);
+    CHECK(result.transition_cycles == 300);
+    CHECK(result.latency_cycles == 100 * 14 + 300);  // 1700
+    nest.entry_exit_cycles = -1;
+    CHECK_THROWS_AS(loop_nest_latency(nest), std::invalid_argument);
+}
+
 TEST_CASE("perfect nest with pipelined inner loop flattens automatically", "[hls]") {
     // UG1399: pipelining the inner loop of a perfect nest flattens it: one loop of 100*10 trips.
     Loop outer;
