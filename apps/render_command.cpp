@@ -48,7 +48,7 @@ void register_render_command(CLI::App& app, int& status) {
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("render", "render a synthetic raw image, its calibration and ground truth");
     cmd->add_option("scene", opt->scene, "built-in scene name or a scene YAML file");
-    cmd->add_option("--out", opt->out_dir, "output directory");
+    cmd->add_option("--out", opt->out_dir, "output directory (required unless --list)");
     cmd->add_flag("--list", opt->list, "list the built-in scenes");
     cmd->callback([opt, &status] {
         if (opt->list) {
