@@ -54,11 +54,10 @@ ddr4_controller::ddr4_controller(sc_core::sc_module_name name, ddr4_params param
   t_.trtp = tck(p_.trtp_cycles);
   t_.twr = tck(ddr4_clocks_of(p_, p_.twr_ns));
   t_.overhead = sc_time(p_.ctrl_phy_overhead_ns, SC_NS);
-  t_.trefi = sc_time(p_.trefi_ns, SC_NS);
+  t_.trefi = tck(ddr4_refresh_interval_clocks(p_));
   t_.trfc = tck(ddr4_clocks_of(p_, p_.trfc_ns));
   target_socket.register_b_transport(this, &ddr4_controller::b_transport);
   target_socket.register_transport_dbg(this, &ddr4_controller::transport_dbg);
-  stats_.bank_busy.assign(banks_.size(), SC_ZERO_TIME);
   SC_HAS_PROCESS(ddr4_controller);
   SC_METHOD(apply_trace_changes);
   sensitive << open_row_trace_.event();
@@ -142,7 +141,7 @@ sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
     // consecutive booked ACTs that lie with a inside less than tFAW. a goes to the last of them,
     // where the check above then moves it tFAW after the first.
     const auto after = std::upper_bound(upto, acts_.end(), a + faw, [](const sc_time& v, const timed_group& x) { return v <= x.t; });
-    for (auto first = from; first + 4 <= after; ++first) {
+    for (auto first = from; std::distance(first, after) >= 4; ++first) {
       if (first + 3 < upto) continue;   // all four at or before a: the check above
       const sc_time lo = std::min(first->t, a), hi = std::max((first + 3)->t, a);
       if (hi - lo < faw) {
@@ -167,8 +166,10 @@ sc_time ddr4_controller::act_ready(const sc_time& t, unsigned group) const {
 
 void ddr4_controller::record_act(const sc_time& t, unsigned group) {
   acts_.insert(std::upper_bound(acts_.begin(), acts_.end(), t, before_act<timed_group>), timed_group{t, group});
+  // Forgotten once no window reaches back to it: tFAW, and tRRD (which a file may set longer).
   const sc_time horizon = sc_core::sc_time_stamp();
-  while (acts_.size() > 8 && acts_.front().t + t_.tfaw < horizon) acts_.erase(acts_.begin());
+  const sc_time reach = std::max({t_.tfaw, t_.rrd_s, t_.rrd_l});
+  while (acts_.size() > 8 && acts_.front().t + reach < horizon) acts_.erase(acts_.begin());
 }
 
 void ddr4_controller::record_write(const sc_time& column, const sc_time& data_end, unsigned group) {
@@ -295,6 +296,8 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
       if (outcome == row_outcome::miss) first_cmd = act;
     }
     col = column_ready(col, group, bursts, write);
+    // A hit's first command is its column, which tWTR, tRTW and the bank group's columns may have moved on.
+    if (outcome == row_outcome::hit) first_cmd = col;
     data_start = col + cas;
     const sc_time end = data_start + data_time;
     // The whole command sequence must fit before the next refresh starts, and so must the
@@ -337,7 +340,6 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   }
   last_outcome_ = outcome;
   if (pushed_by_refresh) ++stats_.refresh_stalls;
-  stats_.bank_busy[d.bank] += end - first_cmd;
   if (write) {
     ++stats_.writes;
     stats_.bytes_written += len;

@@ -102,6 +102,11 @@ inline double ddr4_read_to_write_cycles(const ddr4_params& p) {
 inline double ddr4_clocks_of(const ddr4_params& p, double min_ns) {
   return min_ns <= 0 ? 0.0 : std::max(1.0, std::ceil(min_ns / p.tck_ns - 1e-6));
 }
+// tREFI, the longest average interval between refreshes, in whole clocks rounded down (at least
+// one): a controller programmed in clocks refreshes no less often than the file asks.
+inline double ddr4_refresh_interval_clocks(const ddr4_params& p) {
+  return std::max(1.0, std::floor(p.trefi_ns / p.tck_ns + 1e-6));
+}
 // Column command spacing within one bank group (so between the BL8s of one request), in tCK.
 inline double ddr4_same_group_column_cycles(const ddr4_params& p) {
   return std::max(static_cast<double>(p.tccd_l_cycles), ddr4_burst_cycles(p));
@@ -114,7 +119,6 @@ struct ddr4_stats {
   std::uint64_t refresh_stalls = 0;            // requests pushed behind a refresh
   sc_core::sc_time queue_delay_total = sc_core::SC_ZERO_TIME;  // waiting for a queue slot
   sc_core::sc_time queue_delay_max = sc_core::SC_ZERO_TIME;
-  std::vector<sc_core::sc_time> bank_busy;     // per bank: first command to last data
   sc_core::sc_time data_bus_busy = sc_core::SC_ZERO_TIME;
 };
 

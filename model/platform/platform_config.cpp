@@ -186,7 +186,7 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
        std::max(p.twtr_s_cycles, p.twtr_l_cycles) + p.trtp_cycles + ddr4_read_to_write_cycles(p) + data_cycles) *
           p.tck_ns;
   const double trfc_programmed_ns = ddr4_clocks_of(p, p.trfc_ns) * p.tck_ns;
-  if (p.refresh_enabled && p.trefi_ns - trfc_programmed_ns < longest_sequence_ns)
+  if (p.refresh_enabled && ddr4_refresh_interval_clocks(p) * p.tck_ns - trfc_programmed_ns < longest_sequence_ns)
     cfg.fail_key("ddr4_controller.trefi_ns",
              "expected at least " + number(trfc_programmed_ns + longest_sequence_ns) + " ns: tRFC (" + number(trfc_programmed_ns) +
                  " ns in whole clocks) and the gap between refreshes that the longest command sequence needs (" +

@@ -464,3 +464,71 @@ TEST_CASE("DDR4 a read-to-write turnaround of 0 lets the write's data follow the
   // the write's data starts where the read's ends: (CL + 4) tCK after the read's column
   CHECK(e.write == test::approx_ns(1000.0 + ovh + (P.cl_cycles + 4 + 4) * tck));
 }
+
+TEST_CASE("DDR4 tRRD_L longer than tFAW still holds against an ACT older than tFAW", "[platform][ddr]") {
+  // The booked ACTs are forgotten only once neither window can reach them: an ACT tFAW in the past
+  // still holds a same-group ACT tRRD_L after it.
+  platform::ddr4_params p;
+  p.ctrl_phy_overhead_ns = 0;
+  p.refresh_enabled = false;
+  p.tfaw_ns = p.tck_ns;    // 1 tCK
+  p.trrd_l_cycles = 40;
+  double end = 0;
+  ddr_bench b(
+      [&](test::test_initiator& self) {
+        self.read(bank(0), 64);   // A: group 0, ACT at 0
+        sc_core::wait(sc_core::sc_time(2 * p.tck_ns, sc_core::SC_NS));   // A now lies tFAW behind
+        // Eight ACTs in groups 1-3, booked at 2 tCK: at 4, 8, 12 tCK (tRRD_S), then 44, 48, 52, 84,
+        // 88 (tRRD_L within each group), so that nine are booked.
+        for (const std::uint64_t other : {bank(1), bank(2), bank(3), bank(5), bank(6), bank(7), bank(9), bank(10)})
+          self.read(other, 64);
+        end = ns(self.read(group0_bank1, 64).delay);   // group 0 again
+      },
+      p);
+  sc_core::sc_start();
+  // Its ACT tRRD_L = 40 tCK after A's (not at 16 tCK, after the three other groups' first ACTs),
+  // its data (tRCD + CL + 4) tCK after that; the delay counts from the 2 tCK waited.
+  CHECK(end == test::approx_ns((40 + p.trcd_cycles + p.cl_cycles + 4 - 2) * p.tck_ns));
+}
+
+TEST_CASE("DDR4 tREFI is programmed in whole clocks, rounded down (the longest average interval)", "[platform][ddr]") {
+  // tREFI 7800.5 ns at tCK 0.9375 ns is 8320.5 tCK: programmed 8320 tCK = 7800 ns, so the first
+  // refresh is [7800, 8150.625) and a read through the front end at 8150.825 ns finds the banks
+  // free (unrounded, [7800.5, 8151.125), it would wait 0.3 ns).
+  platform::ddr4_params p;
+  p.trefi_ns = 7800.5;
+  const double front_end_done_ns = 7800.0 + 374 * tck + 0.2;
+  double end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    end = ns(self.read(bank(3), 64, nullptr, sc_core::sc_time(front_end_done_ns - ovh, sc_core::SC_NS)).delay);
+  }, p);
+  sc_core::sc_start();
+  CHECK(end == test::approx_ns(front_end_done_ns + (p.trcd_cycles + p.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a row hit held back by tWTR shows in the transaction trace from its column command", "[platform][ddr][trace]") {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("plensim_ddr_hit_trace_" + std::to_string(::getpid()) + ".json");
+  double write_end = 0;
+  {
+    trace::tx_recorder rec(path.string());
+    ddr_bench b([&](test::test_initiator& self) {
+      self.read(bank(0), 64);   // opens row 0 of bank 0
+      write_end = ns(self.write(bank(0) + 64, std::vector<std::uint8_t>(64, 1), nullptr, later).delay);
+      self.read(bank(0) + 128, 64, nullptr, later);   // a hit, its column tWTR_L after the write's data
+    });
+    b.ddr.record_transactions(&rec);
+    sc_core::sc_start();
+    rec.commit(sc_core::sc_time_stamp());
+  }
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::filesystem::remove(path);
+  std::optional<double> hit_start_us;
+  for (const auto& e : j["traceEvents"])
+    if (e["ph"] == "X" && e["args"]["address"] == "0x80") hit_start_us = e["ts"].get<double>();
+  REQUIRE(hit_start_us.has_value());
+  // The slice starts at the column command (the write's data end + tWTR_L), not at the bank's
+  // next column slot, which lies inside the write.
+  CHECK(*hit_start_us * 1000.0 == Approx(write_end + P.twtr_l_cycles * tck).margin(1e-3));
+}
