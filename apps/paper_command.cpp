@@ -48,7 +48,7 @@ const char* speed_against(double ms, double previous_ms) {
 // each row against the row before it, in the paper and in the model. Appends the report's line.
 nlohmann::json order_of_speed(const nlohmann::json& rows, std::string& text) {
     nlohmann::json steps = nlohmann::json::array();
-    std::string differ;
+    std::vector<std::string> differences;
     std::size_t agree = 0;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const nlohmann::json &row = rows[i], &before = rows[i - 1];
@@ -59,12 +59,12 @@ nlohmann::json order_of_speed(const nlohmann::json& rows, std::string& text) {
         steps.push_back({{"row", row["name"]}, {"previous", before["name"]}, {"paper", paper}, {"model", model}, {"agrees", same}});
         if (same) ++agree;
         else
-            differ += (differ.empty() ? "" : "; ") + row["name"].get<std::string>() + " against " + before["name"].get<std::string>() +
-                      ": paper " + paper + ", model " + model;
+            differences.push_back(row["name"].get<std::string>() + " against " + before["name"].get<std::string>() + ": paper " + paper +
+                                  ", model " + model);
     }
     if (!steps.empty())
         text += "\nOrder of speed, each row against the one before: as in the paper in " + std::to_string(agree) + " of " +
-                std::to_string(steps.size()) + " steps" + (differ.empty() ? "" : " (not: " + differ + ")") + "\n";
+                std::to_string(steps.size()) + " steps" + (differences.empty() ? std::string() : " (not: " + joined(differences, "; ") + ")") + "\n";
     return steps;
 }
 
@@ -158,9 +158,7 @@ void check_paper_table(const YAML::Node& table, const std::string& path, std::st
                 throw InputError(located(path, kv.first.Mark().line + 1, where + ": keys must be plain names"));
             const std::string key = kv.first.Scalar();
             if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
-                std::string list;
-                for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-                throw InputError(located(path, kv.first.Mark().line + 1, where + ": unknown key '" + key + "' (the keys: " + list + ")"));
+                throw InputError(located(path, kv.first.Mark().line + 1, where + ": unknown key '" + key + "' (the keys: " + joined(keys) + ")"));
             }
         }
     };

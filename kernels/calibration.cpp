@@ -408,8 +408,9 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
                                                                               kv.second.Scalar() + "'"));
         }
         if (!known) {
-            std::string accepted;
-            for (const auto& [name, target] : keys) accepted += (accepted.empty() ? "" : ", ") + std::string(name);
+            std::vector<const char*> names;
+            for (const auto& [name, target] : keys) names.push_back(name);
+            const std::string accepted = joined(names);
             throw InputError(located(path, kv.first.Mark().line + 1, "unknown key '" + key + "' (a camera file holds " + accepted + ")"));
         }
     }

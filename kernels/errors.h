@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace plensim {
 
@@ -30,6 +31,19 @@ inline std::string message_number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
     return std::string(buf);
+}
+
+// The items with `separator` between them, for a message's list ("file, name, paper_ms").
+template <typename Range>
+std::string joined(const Range& items, std::string_view separator = ", ") {
+    std::string text;
+    bool first = true;
+    for (const auto& item : items) {
+        if (!first) text += separator;
+        text += item;
+        first = false;
+    }
+    return text;
 }
 
 }  // namespace plensim

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 #include <utility>
+#include <vector>
+
+#include "kernels/errors.h"
 
 namespace plensim::sweep {
 
@@ -52,11 +55,10 @@ std::string identity_difference(const nlohmann::ordered_json& a, const nlohmann:
     };
     if (a.is_null() && b.is_null()) return "";   // both written before identities were recorded
     if (!a.is_object() || !b.is_object()) return "recorded description (one has none)";
-    std::string diff;
+    std::vector<const char*> differing;
     for (const auto& [key, words] : parts)
-        if (a.value(key, nlohmann::ordered_json()) != b.value(key, nlohmann::ordered_json()))
-            diff += (diff.empty() ? "" : ", ") + std::string(words);
-    return diff;
+        if (a.value(key, nlohmann::ordered_json()) != b.value(key, nlohmann::ordered_json())) differing.push_back(words);
+    return joined(differing);
 }
 
 }  // namespace plensim::sweep

@@ -145,9 +145,7 @@ std::string row_defect(const Row& r) {
     if (r.contains("status")) {
         const std::string status = r["status"].get<std::string>();
         if (std::find(kPointStatuses.begin(), kPointStatuses.end(), status) == kPointStatuses.end()) {
-            std::string words;
-            for (std::string_view w : kPointStatuses) words += (words.empty() ? "" : ", ") + std::string(w);
-            return "status '" + status + "' is none of " + words;
+            return "status '" + status + "' is none of " + joined(kPointStatuses);
         }
     }
     return {};

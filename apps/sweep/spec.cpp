@@ -83,10 +83,8 @@ void check_keys(const std::string& file, const YAML::Node& map, const std::strin
     for (auto it = map.begin(); it != map.end(); ++it) {
         const std::string k = it->first.Scalar();
         if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
-            std::string list;
-            for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
             fail(file, it->first, "unknown key '" + (where.empty() ? k : where + "." + k) + "' (expected one of " +
-                                      list + ")");
+                                      joined(allowed) + ")");
         }
     }
 }
