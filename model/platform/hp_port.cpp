@@ -52,6 +52,10 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
 
   axi::axi_extension* ext = axi::find_axi(gp);
   const unsigned beat_bytes = ext ? ext->beat_size_bytes : p_.data_width_bytes;
+  if (beat_bytes == 0) {   // no AXI beat (the protocol checker names it); nothing to slice
+    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+    return;
+  }
 
   const std::uint32_t id = ext ? ext->id : 0;
   axi::id_ordering& order = read ? rd_order_ : wr_order_;
@@ -115,7 +119,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     sub.set_data_length(static_cast<unsigned>(s.bytes));
     sub.set_streaming_width(static_cast<unsigned>(s.bytes));
 
-    sc_time d = issue + req_lat - now;
+    // The edge may lie a tolerance before now (clock_edge.h): that is no delay (sc_time is unsigned).
+    sc_time d = issue + req_lat > now ? issue + req_lat - now : sc_core::SC_ZERO_TIME;
     m_axi_ps->b_transport(sub, d);
     if (sub.get_response_status() != tlm::TLM_OK_RESPONSE) status = sub.get_response_status();
     sc_time end = now + d + resp_lat;
@@ -126,10 +131,17 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
       const axi::axi_extension* answered = axi::find_axi(sub);
       const sc_time first = answered && answered->has_first_data ? answered->first_data_time + resp_lat : end;
       const sc_time rest = cycle_ * (s.beats - 1);
-      sc_time start = std::max(first, end > rest ? end - rest : first);
-      // The PL side of the read FIFO hands a beat over on a PL clock edge.
-      start = axi::edge_at_or_after(hold_for_order(start), cycle_);
-      end = data_chan.reserve(start, beats_time) + beats_time;
+      const sc_time ready = std::max(first, end > rest ? end - rest : first);
+      // The PL side of the read FIFO hands a beat over on a PL clock edge. The slice's R beats wait
+      // for the responses of the same ID before them (this command's earlier slices included);
+      // held for order only when that, not the R channel, makes them later.
+      const sc_time unheld = data_chan.earliest_start(axi::edge_at_or_after(ready, cycle_), beats_time);
+      const sc_time start = data_chan.reserve(axi::edge_at_or_after(std::max(ready, order_floor), cycle_), beats_time);
+      if (start > unheld) {
+        ++stats_.responses_held_for_order;
+        stats_.order_hold_total += start - unheld;
+      }
+      end = start + beats_time;
       order_floor = end;
     }
     credits_pool.release(credit.slot, end);
@@ -158,7 +170,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
                 trace::tx_arg::uint("beats", whole.beats), trace::tx_arg::ns("latency_ns", done - arrival),
                 trace::tx_arg::ns("issue_ns", arrival), trace::tx_arg::ns("queue_wait_ns", accept_wait)});
   gp.set_response_status(status);
-  delay = done - now;
+  delay = done > now ? done - now : sc_core::SC_ZERO_TIME;   // a zero-length command's edge may lie just before now
 }
 
 unsigned hp_port::transport_dbg(tlm::tlm_generic_payload& gp) { return m_axi_ps->transport_dbg(gp); }

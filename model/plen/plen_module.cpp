@@ -191,7 +191,8 @@ sc_core::sc_time plen_module::issue_burst(int hp_port, tlm::tlm_command command,
     const sc_core::sc_time edge = axi::edge_at_or_after(slot.start, period);
     axi::reservation_calendar& address = command == tlm::TLM_READ_COMMAND ? read_address_[static_cast<std::size_t>(hp_port)]
                                                                             : write_address_[static_cast<std::size_t>(hp_port)];
-    sc_core::sc_time delay = address.reserve(edge, period) - now;
+    const sc_core::sc_time issue = address.reserve(edge, period);
+    sc_core::sc_time delay = issue > now ? issue - now : sc_core::SC_ZERO_TIME;   // an edge a tolerance before now
     socket->b_transport(gp, delay);
     if (gp.get_response_status() != tlm::TLM_OK_RESPONSE)
         SC_REPORT_ERROR("plen_module", ("m_axi transfer failed at address " + std::to_string(b.addr)).c_str());

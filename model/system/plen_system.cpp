@@ -715,6 +715,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                 {"row_hit_rate", accesses > 0 ? static_cast<double>(hits) / accesses : 0.0},
                 {"refresh_stalls", ps.ddr.refresh_stalls}};
     nlohmann::json hp = nlohmann::json::array();
+    // The ports count their data beats in cycles of their own clock (hp_port.clock_mhz), which
+    // need not be the accelerator's.
+    const double hp_port_cycles = active_s * top.platform.params().hp_port.clock_mhz * 1e6;
     for (std::size_t n = 0; n < ps.hp.size(); ++n) {
         const platform::hp_port_stats& h = ps.hp[n];
         hp.push_back({{"name", "S_AXI_HP" + std::to_string(n) + "_FPD"},
@@ -723,8 +726,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                       {"ps_bursts", h.ps_bursts},
                       {"bytes_read", h.bytes_read},
                       {"bytes_written", h.bytes_written},
-                      {"read_utilisation", active_cycles ? static_cast<double>(h.read_busy_cycles) / active_cycles : 0.0},
-                      {"write_utilisation", active_cycles ? static_cast<double>(h.write_busy_cycles) / active_cycles : 0.0},
+                      {"read_utilisation", hp_port_cycles > 0 ? static_cast<double>(h.read_busy_cycles) / hp_port_cycles : 0.0},
+                      {"write_utilisation", hp_port_cycles > 0 ? static_cast<double>(h.write_busy_cycles) / hp_port_cycles : 0.0},
                       {"max_outstanding_reads", h.max_outstanding_reads},
                       {"max_outstanding_writes", h.max_outstanding_writes},
                       {"responses_held_for_order", h.responses_held_for_order},

@@ -219,6 +219,33 @@ TEST_CASE("HP port: a read of the same ID returns only after the earlier read's 
   CHECK(stats.order_hold_total > sc_core::SC_ZERO_TIME);
 }
 
+TEST_CASE("HP port: the slices of one long read on an idle port are not counted as held for AXI order", "[platform][hp][id]") {
+  // 4 KB in 16 B beats: 16 PS slices of 16 beats, whose R beats queue on the R channel one slice
+  // after the other. No other read of the ID is in flight, so nothing is held for order.
+  platform::hp_port_stats stats;
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(4096, 16, 0);
+    self.read(kBank0Row0, 4096, &ext);
+  });
+  sc_core::sc_start();
+  CHECK(b.clean());
+  CHECK(b.hp.stats().ps_bursts == 16);
+  CHECK(b.hp.stats().responses_held_for_order == 0);
+  CHECK(b.hp.stats().order_hold_total == sc_core::SC_ZERO_TIME);
+}
+
+TEST_CASE("HP port: a burst whose beat size is 0 gets a burst error instead of a division by zero", "[platform][hp]") {
+  tlm::tlm_response_status status = tlm::TLM_INCOMPLETE_RESPONSE;
+  hp_bench b([&](test::test_initiator& self) {
+    auto ext = axi::make_incr(64, 16, 0);
+    ext.beat_size_bytes = 0;
+    status = self.read(kBank0Row0, 64, &ext).status;
+  });
+  sc_core::sc_start();
+  CHECK(status == tlm::TLM_BURST_ERROR_RESPONSE);
+  CHECK_FALSE(b.clean());   // the PL-side checker names the malformed burst
+}
+
 TEST_CASE("HP port: a write response of the same ID comes after the earlier write's", "[platform][hp][id]") {
   std::vector<test::test_initiator::result> r;
   hp_bench b([&](test::test_initiator& self) {

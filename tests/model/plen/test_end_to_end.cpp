@@ -505,6 +505,17 @@ TEST_CASE("The report carries the keys users script against", "[end_to_end]") {
     CHECK(out.report["fps"].get<double>() == Approx(1000.0 / out.report["execution_time_ms"].get<double>()));
 }
 
+TEST_CASE("An HP port's utilisation counts the cycles of the port's own clock, not the accelerator's", "[end_to_end]") {
+    // The ports at 400 MHz, the Plen-Module at 200: a port's R beats over its 400 MHz cycles of the
+    // frame. The final design reads the image in whole 16 B beats, so the beats are bytes / 16.
+    const system::frame_outputs out = run("final.yaml", {"hp_port.clock_mhz=400"});
+    const double frame_s = out.report["accelerator_cycles"].get<double>() / 200e6;
+    const auto& hp0 = out.report["hp_ports"][0];
+    const double beats = hp0["bytes_read"].get<double>() / 16.0;
+    REQUIRE(beats > 0);
+    CHECK(hp0["read_utilisation"].get<double>() == Approx(beats / (frame_s * 400e6)).epsilon(0.05));
+}
+
 TEST_CASE("With the census codes in DDR the report counts the reads the HP port held back for AXI ID order", "[end_to_end]") {
     // Every m_axi read of the Plen-Module carries one AXI ID, so the port returns them in issue
     // order (docs/timing-model.md): a census read whose DDR row was open waits for an earlier one
