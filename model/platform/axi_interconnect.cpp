@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "tlm/axi_extension.h"
+#include "tlm/burst_rules.h"
 
 namespace plensim::platform {
 
@@ -62,7 +63,12 @@ void axi_interconnect::hp_b_transport(int hp, tlm::tlm_generic_payload& gp, sc_t
   const unsigned xpi = p_.xpi_of_hp[static_cast<unsigned>(hp)];
   const sc_time now = sc_core::sc_time_stamp();
   const std::uint64_t len = gp.get_data_length();
-  const std::uint64_t beats = (len + p_.xpi_data_width_bytes - 1) / p_.xpi_data_width_bytes;
+  // The 128-bit beats the burst takes: those its address range touches, or one per narrow beat
+  // that the HP port expanded rather than packed (hp_port.h).
+  const axi::axi_extension* burst_ext = axi::find_axi(gp);
+  const std::uint64_t beats = burst_ext && burst_ext->beat_size_bytes > 0 && burst_ext->beat_size_bytes < p_.xpi_data_width_bytes
+                                  ? axi::beats_touched(gp.get_address(), len, burst_ext->beat_size_bytes)
+                                  : axi::beats_touched(gp.get_address(), len, p_.xpi_data_width_bytes);
   const sc_time occupancy = xpi_cycle_ * static_cast<double>(beats + p_.xpi_arbitration_cycles);
   const bool read = gp.is_read();
   sc_time t = now + delay;

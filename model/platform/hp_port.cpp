@@ -79,7 +79,12 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     ext->issue_time = entry.start;
   }
 
-  const axi::burst whole{addr, axi::beats_touched(addr, len, beat_bytes), beat_bytes, len};
+  // Narrow PL beats share the PS side's 128-bit beats when the burst may be modified (AxCACHE[1]:
+  // upsizing); otherwise each narrow beat takes a PS beat of its own (expansion; UG1085, facts §4).
+  const bool upsized = beat_bytes < hp_ps_side_width_bytes && ext && (ext->cache & 0b0010) != 0;
+  const unsigned ps_beat_bytes = upsized ? hp_ps_side_width_bytes : beat_bytes;
+  const axi::burst whole{addr, axi::beats_touched(addr, len, ps_beat_bytes), ps_beat_bytes, len};
+  const std::uint64_t pl_beats = axi::beats_touched(addr, len, beat_bytes);
   axi::slot_pool& credits_pool = read ? rd_credits_ : wr_credits_;
   axi::reservation_calendar& addr_chan = read ? ar_chan_ : aw_chan_;
   axi::reservation_calendar& data_chan = read ? r_chan_ : w_chan_;
@@ -98,7 +103,8 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   };
   tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
   for (const axi::burst& s : axi::slice_burst(whole, p_.ps_max_burst_beats)) {
-    const sc_time beats_time = cycle_ * s.beats;
+    const std::uint64_t slice_pl_beats = axi::beats_touched(s.addr, s.bytes, beat_bytes);   // on the PL side's channels
+    const sc_time beats_time = cycle_ * static_cast<double>(slice_pl_beats);
     const auto credit = credits_pool.acquire(next_cmd);
     sc_time t = axi::edge_at_or_after(credit.start, cycle_);   // a credit freed between edges, too
     if (!read) t = data_chan.reserve(t, beats_time) + beats_time;  // W beats into the write FIFO
@@ -107,7 +113,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
 
     axi::axi_extension sub_ext = ext ? *ext : axi::make_incr(s);
     sub_ext.burst_len_beats = s.beats;
-    sub_ext.beat_size_bytes = beat_bytes;
+    sub_ext.beat_size_bytes = ps_beat_bytes;
     sub_ext.issuing_port = name();
     sub_ext.issue_time = issue;
     sub_ext.has_first_data = false;   // the DDR and the XPI set it for this slice
@@ -130,7 +136,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
       // last; PS beats in between are taken as evenly spaced.
       const axi::axi_extension* answered = axi::find_axi(sub);
       const sc_time first = answered && answered->has_first_data ? answered->first_data_time + resp_lat : end;
-      const sc_time rest = cycle_ * (s.beats - 1);
+      const sc_time rest = cycle_ * static_cast<double>(slice_pl_beats - 1);
       const sc_time ready = std::max(first, end > rest ? end - rest : first);
       // The PL side of the read FIFO hands a beat over on a PL clock edge. The slice's R beats wait
       // for the responses of the same ID before them (this command's earlier slices included);
@@ -147,7 +153,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     credits_pool.release(credit.slot, end);
     done = std::max(done, end);
     ++stats_.ps_bursts;
-    (read ? stats_.read_busy_cycles : stats_.write_busy_cycles) += s.beats;
+    (read ? stats_.read_busy_cycles : stats_.write_busy_cycles) += slice_pl_beats;
   }
   if (!read) done = axi::edge_at_or_after(hold_for_order(done), cycle_);   // BRESP in order, on a PL edge
   order.book(id, entry.start, done);
@@ -167,7 +173,7 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   if (tx_)
     tx_->slice(read ? tx_read_track_ : tx_write_track_, read ? "read" : "write", entry.start, done,
                {trace::tx_arg::hex("address", addr), trace::tx_arg::uint("bytes", len),
-                trace::tx_arg::uint("beats", whole.beats), trace::tx_arg::ns("latency_ns", done - arrival),
+                trace::tx_arg::uint("beats", pl_beats), trace::tx_arg::ns("latency_ns", done - arrival),
                 trace::tx_arg::ns("issue_ns", arrival), trace::tx_arg::ns("queue_wait_ns", accept_wait)});
   gp.set_response_status(status);
   delay = done > now ? done - now : sc_core::SC_ZERO_TIME;   // a zero-length command's edge may lie just before now

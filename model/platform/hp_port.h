@@ -4,7 +4,9 @@
 // s_axi (PL side, AXI4, 128 bit @ 200 MHz) --> [command queues, slicing, FIFOs, CDC] --> m_axi_ps (AXI3, to the
 // axi_interconnect). Per PL command:
 //   accept : a read/write command-queue entry (8 deep) is held until the command completes
-//   slice  : the burst is cut into <= 16-beat AXI3 bursts (burst_rules.h slice_burst)
+//   slice  : the burst is cut into <= 16-beat AXI3 bursts (burst_rules.h slice_burst) of the PS
+//            side's 128-bit beats: narrow PL beats are packed into them when the burst is
+//            modifiable (AxCACHE[1], "upsizing"), else each takes a PS beat ("expansion", facts §4)
 //   issue  : per slice an issuing credit (min(issuing capability, data FIFO / slice)), one
 //            address command per PL cycle, then the AFI/CDC/switch latency
 //   data   : reads stream back over the PL R channel at 1 beat per PL cycle; writes first move
@@ -36,6 +38,9 @@ class tx_recorder;
 
 namespace plensim::platform {
 
+// The PS side of every HP port is 128 bit (facts §4), whatever the PL side's width.
+inline constexpr unsigned hp_ps_side_width_bytes = 16;
+
 struct hp_port_params {
   double clock_mhz = 200.0;                 // facts §10 hp.clk (PL clock of the design)
   unsigned data_width_bytes = 16;           // facts §4: 128-bit PL data width
@@ -56,7 +61,7 @@ struct hp_port_stats {
   std::uint64_t read_transactions = 0, write_transactions = 0;  // PL commands
   std::uint64_t ps_bursts = 0;                                  // AXI3 slices issued
   std::uint64_t bytes_read = 0, bytes_written = 0;
-  std::uint64_t read_busy_cycles = 0, write_busy_cycles = 0;    // R / W data channel beats
+  std::uint64_t read_busy_cycles = 0, write_busy_cycles = 0;    // R / W data channel beats (PL side)
   std::size_t max_outstanding_reads = 0, max_outstanding_writes = 0;  // PL commands in flight
   sc_core::sc_time accept_wait_total = sc_core::SC_ZERO_TIME;   // waiting for a command-queue entry
   // Responses held back behind an earlier response of the same ID, and for how long in total.

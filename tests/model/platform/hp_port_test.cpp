@@ -246,6 +246,50 @@ TEST_CASE("HP port: a burst whose beat size is 0 gets a burst error instead of a
   CHECK_FALSE(b.clean());   // the PL-side checker names the malformed burst
 }
 
+namespace {
+// A 1 KB read in 4 B beats (256 PL beats) with the given AxCACHE: the port's statistics, and
+// how long HP0's XPI carried it.
+struct narrow_read_result {
+  platform::hp_port_stats port;
+  sc_core::sc_time xpi_busy;
+};
+narrow_read_result narrow_read(std::uint8_t cache) {
+  narrow_read_result r;
+  hp_bench b([&](test::test_initiator& self) {
+    auto ext = axi::make_incr(1024, 4, 0);
+    ext.cache = cache;
+    self.read(kBank0Row0, 1024, &ext);
+  });
+  sc_core::sc_start();
+  CHECK(b.clean());
+  r.port = b.hp.stats();
+  r.xpi_busy = b.ic.stats().xpi_busy[platform::axi_interconnect_params{}.xpi_of_hp[0]];
+  return r;
+}
+// XPI time of `bursts` bursts of 16 beats each: a beat and the arbitration per burst, in XPI cycles.
+sc_core::sc_time xpi_time(int bursts) {
+  const platform::axi_interconnect_params ic;
+  return sc_core::sc_time(1000.0 / ic.xpi_clock_mhz, sc_core::SC_NS) * static_cast<double>(bursts * (16 + ic.xpi_arbitration_cycles));
+}
+}  // namespace
+
+TEST_CASE("HP port: a modifiable narrow burst is packed into the PS side's 128-bit beats (upsizing)", "[platform][hp]") {
+  // AxCACHE[1] = 1 (facts §4): 1024 B are 64 PS beats of 16 B, so 4 AXI3 bursts of 16 on the XPI;
+  // the PL side still takes its 256 beats of 4 B.
+  const narrow_read_result r = narrow_read(0b0011);
+  CHECK(r.port.ps_bursts == 4);
+  CHECK(r.port.read_busy_cycles == 256);
+  CHECK(r.xpi_busy == xpi_time(4));
+}
+
+TEST_CASE("HP port: a narrow burst that may not be modified takes a PS beat per PL beat (expansion)", "[platform][hp]") {
+  // AxCACHE[1] = 0: each 4 B beat is a 128-bit PS beat of its own, 256 of them in 16 AXI3 bursts.
+  const narrow_read_result r = narrow_read(0b0000);
+  CHECK(r.port.ps_bursts == 16);
+  CHECK(r.port.read_busy_cycles == 256);
+  CHECK(r.xpi_busy == xpi_time(16));
+}
+
 TEST_CASE("HP port: a write response of the same ID comes after the earlier write's", "[platform][hp][id]") {
   std::vector<test::test_initiator::result> r;
   hp_bench b([&](test::test_initiator& self) {
