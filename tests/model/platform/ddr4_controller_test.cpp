@@ -339,15 +339,15 @@ TEST_CASE("DDR4 ACTs to two banks of one bank group are tRRD_L apart", "[platfor
   CHECK(end[1] == test::approx_ns(end[0] + P.trrd_l_cycles * tck));   // not the bus's 4 tCK
 }
 
-TEST_CASE("DDR4 a row miss held back by tRRD_L shows in the transaction trace from its ACT, not its arrival", "[platform][ddr][trace]") {
+namespace {
+// Where (ns) the transaction trace's slice of the access at `address` begins, when `body` runs on
+// a traced controller.
+std::optional<double> traced_slice_start_ns(std::function<void(test::test_initiator&)> body, const std::string& address) {
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("plensim_ddr_act_trace_" + std::to_string(::getpid()) + ".json");
+      std::filesystem::temp_directory_path() / ("plensim_ddr_trace_" + std::to_string(::getpid()) + ".json");
   {
     trace::tx_recorder rec(path.string());
-    ddr_bench b([&](test::test_initiator& self) {
-      self.read(bank(0), 64);
-      self.read(group0_bank1, 64);   // arrives with the first; its ACT tRRD_L = 6 tCK after the first's
-    });
+    ddr_bench b(std::move(body));
     b.ddr.record_transactions(&rec);
     sc_core::sc_start();
     rec.commit(sc_core::sc_time_stamp());
@@ -355,12 +355,23 @@ TEST_CASE("DDR4 a row miss held back by tRRD_L shows in the transaction trace fr
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
   std::filesystem::remove(path);
-  std::optional<double> second_start_us;
+  std::optional<double> start_ns;
   for (const auto& e : j["traceEvents"])
-    if (e["ph"] == "X" && e["args"]["address"] == "0x8000") second_start_us = e["ts"].get<double>();
-  REQUIRE(second_start_us.has_value());
+    if (e["ph"] == "X" && e["args"]["address"] == address) start_ns = e["ts"].get<double>() * 1000.0;
+  return start_ns;
+}
+}  // namespace
+
+TEST_CASE("DDR4 a row miss held back by tRRD_L shows in the transaction trace from its ACT, not its arrival", "[platform][ddr][trace]") {
+  const std::optional<double> second_start_ns = traced_slice_start_ns(
+      [](test::test_initiator& self) {
+        self.read(bank(0), 64);
+        self.read(group0_bank1, 64);   // arrives with the first; its ACT tRRD_L = 6 tCK after the first's
+      },
+      "0x8000");
+  REQUIRE(second_start_ns.has_value());
   // Both arrive at 0; the first's ACT is at the controller overhead, the second's tRRD_L later.
-  CHECK(*second_start_us * 1000.0 == Approx(ovh + P.trrd_l_cycles * tck).margin(1e-3));
+  CHECK(*second_start_ns == Approx(ovh + P.trrd_l_cycles * tck).margin(1e-3));
 }
 
 TEST_CASE("DDR4 a read after a write to its bank group waits tWTR_L after the write's data", "[platform][ddr]") {
@@ -507,28 +518,16 @@ TEST_CASE("DDR4 tREFI is programmed in whole clocks, rounded down (the longest a
 }
 
 TEST_CASE("DDR4 a row hit held back by tWTR shows in the transaction trace from its column command", "[platform][ddr][trace]") {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("plensim_ddr_hit_trace_" + std::to_string(::getpid()) + ".json");
   double write_end = 0;
-  {
-    trace::tx_recorder rec(path.string());
-    ddr_bench b([&](test::test_initiator& self) {
-      self.read(bank(0), 64);   // opens row 0 of bank 0
-      write_end = ns(self.write(bank(0) + 64, std::vector<std::uint8_t>(64, 1), nullptr, later).delay);
-      self.read(bank(0) + 128, 64, nullptr, later);   // a hit, its column tWTR_L after the write's data
-    });
-    b.ddr.record_transactions(&rec);
-    sc_core::sc_start();
-    rec.commit(sc_core::sc_time_stamp());
-  }
-  std::ifstream in(path);
-  const nlohmann::json j = nlohmann::json::parse(in);
-  std::filesystem::remove(path);
-  std::optional<double> hit_start_us;
-  for (const auto& e : j["traceEvents"])
-    if (e["ph"] == "X" && e["args"]["address"] == "0x80") hit_start_us = e["ts"].get<double>();
-  REQUIRE(hit_start_us.has_value());
+  const std::optional<double> hit_start_ns = traced_slice_start_ns(
+      [&](test::test_initiator& self) {
+        self.read(bank(0), 64);   // opens row 0 of bank 0
+        write_end = ns(self.write(bank(0) + 64, std::vector<std::uint8_t>(64, 1), nullptr, later).delay);
+        self.read(bank(0) + 128, 64, nullptr, later);   // a hit, its column tWTR_L after the write's data
+      },
+      "0x80");
+  REQUIRE(hit_start_ns.has_value());
   // The slice starts at the column command (the write's data end + tWTR_L), not at the bank's
   // next column slot, which lies inside the write.
-  CHECK(*hit_start_us * 1000.0 == Approx(write_end + P.twtr_l_cycles * tck).margin(1e-3));
+  CHECK(*hit_start_ns == Approx(write_end + P.twtr_l_cycles * tck).margin(1e-3));
 }
