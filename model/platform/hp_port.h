@@ -63,7 +63,7 @@ struct hp_port_stats {
   std::uint64_t bytes_read = 0, bytes_written = 0;
   std::uint64_t read_busy_cycles = 0, write_busy_cycles = 0;    // R / W data channel beats (PL side)
   std::size_t max_outstanding_reads = 0, max_outstanding_writes = 0;  // PL commands in flight
-  sc_core::sc_time accept_wait_total = sc_core::SC_ZERO_TIME;   // waiting for a command-queue entry
+  sc_core::sc_time accept_wait_total = sc_core::SC_ZERO_TIME;   // arrival to acceptance: a command-queue entry, its ID admitted (max_ids), the PL edge
   // Responses held back behind an earlier response of the same ID, and for how long in total.
   std::uint64_t responses_held_for_order = 0;
   sc_core::sc_time order_hold_total = sc_core::SC_ZERO_TIME;
