@@ -290,6 +290,18 @@ TEST_CASE("HP port: a narrow burst that may not be modified takes a PS beat per 
   CHECK(r.xpi_busy == xpi_time(16));
 }
 
+TEST_CASE("HP port: a read that crosses a 16 B line takes the two XPI beats it touches", "[platform][hp]") {
+  // 8 B at offset 12 in 16 B beats: bytes 12-15 and 16-19, two beats (not 8 / 16 rounded up to one).
+  hp_bench b([&](test::test_initiator& self) {
+    const auto ext = axi::make_incr(8, 16, 0);
+    self.read(kBank0Row0 + 12, 8, &ext);
+  });
+  sc_core::sc_start();
+  const platform::axi_interconnect_params ic;
+  CHECK(b.ic.stats().xpi_busy[ic.xpi_of_hp[0]] ==
+        sc_core::sc_time(1000.0 / ic.xpi_clock_mhz, sc_core::SC_NS) * static_cast<double>(2 + ic.xpi_arbitration_cycles));
+}
+
 TEST_CASE("HP port: a write response of the same ID comes after the earlier write's", "[platform][hp][id]") {
   std::vector<test::test_initiator::result> r;
   hp_bench b([&](test::test_initiator& self) {
