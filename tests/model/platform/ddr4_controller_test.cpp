@@ -531,3 +531,34 @@ TEST_CASE("DDR4 a row hit held back by tWTR shows in the transaction trace from 
   // next column slot, which lies inside the write.
   CHECK(*hit_start_ns == Approx(write_end + P.twtr_l_cycles * tck).margin(1e-3));
 }
+
+TEST_CASE("DDR4 ACTs to two bank groups are tRRD_S apart", "[platform][ddr]") {
+  // tRRD_S set to 6 tCK, longer than the data bus's 4 tCK per BL8, so that it is what spaces them.
+  platform::ddr4_params p;
+  p.trrd_s_cycles = 6;
+  std::vector<double> end;
+  ddr_bench b(
+      [&](test::test_initiator& self) {
+        end.push_back(ns(self.read(bank(0), 64).delay));        // miss: ACT at ovh
+        end.push_back(ns(self.read(group1_bank0, 64).delay));   // miss in another group: ACT tRRD_S later
+      },
+      p);
+  sc_core::sc_start();
+  REQUIRE(end.size() == 2);
+  CHECK(end[1] == test::approx_ns(end[0] + p.trrd_s_cycles * tck));
+}
+
+TEST_CASE("DDR4 a row conflict after a write precharges tWR after the write's data", "[platform][ddr]") {
+  // Write to row 0 of bank 0 (a miss): ACT at ovh, data (tRCD + CWL + 4) tCK later. A read of row 1
+  // right after: its PRE waits tWR (15 ns = 16 tCK) after that data, beyond tRAS (36 tCK); then
+  // tRP, tRCD and CL + 4: ovh + (15 + 14 + 4 + 16 + 15 + 15 + 15 + 4) tCK = ovh + 98 tCK.
+  double read_end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.write(bank(0), std::vector<std::uint8_t>(64, 1));
+    read_end = ns(self.read(bank(0) + row(1), 64).delay);
+  });
+  sc_core::sc_start();
+  const double twr_cycles = platform::ddr4_clocks_of(P, P.twr_ns);
+  CHECK(read_end == test::approx_ns(ovh + (P.trcd_cycles + P.cwl_cycles + 4 + twr_cycles + P.trp_cycles + P.trcd_cycles +
+                                           P.cl_cycles + 4) * tck));
+}
