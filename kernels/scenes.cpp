@@ -244,9 +244,7 @@ private:
             // An empty value's null node is marked at the next token, often the next line: say so at the key.
             if (known && kv.second.IsNull()) fail(kv.first, join(path, key), "has no value");
             if (known) continue;
-            std::string list;
-            for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-            fail(kv.first, join(path, key), "unknown key (expected one of: " + list + ")");
+            fail(kv.first, join(path, key), "unknown key (expected one of: " + joined(allowed) + ")");
         }
     }
 
@@ -462,12 +460,9 @@ std::vector<std::string> builtin_scene_names() {
 }
 
 SceneDescription builtin_scene(const std::string& name) {
-    std::string list;
-    for (const auto& [candidate, factory] : kBuiltinScenes) {
+    for (const auto& [candidate, factory] : kBuiltinScenes)
         if (name == candidate) return factory();
-        list += std::string(list.empty() ? "" : ", ") + candidate;
-    }
-    throw InputError("unknown built-in scene '" + name + "' (valid: " + list + ")");
+    throw InputError("unknown built-in scene '" + name + "' (valid: " + joined(builtin_scene_names()) + ")");
 }
 
 SceneDescription read_scene_yaml(const std::string& path) {

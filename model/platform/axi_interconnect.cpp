@@ -65,9 +65,9 @@ void axi_interconnect::hp_b_transport(int hp, tlm::tlm_generic_payload& gp, sc_t
   const std::uint64_t len = gp.get_data_length();
   // The 128-bit beats the burst takes: those its address range touches, or one per narrow beat
   // that the HP port expanded rather than packed (hp_port.h).
-  const axi::axi_extension* burst_ext = axi::find_axi(gp);
-  const std::uint64_t beats = burst_ext && burst_ext->beat_size_bytes > 0 && burst_ext->beat_size_bytes < p_.xpi_data_width_bytes
-                                  ? axi::beats_touched(gp.get_address(), len, burst_ext->beat_size_bytes)
+  axi::axi_extension* ext = axi::find_axi(gp);
+  const std::uint64_t beats = ext && ext->beat_size_bytes > 0 && ext->beat_size_bytes < p_.xpi_data_width_bytes
+                                  ? axi::beats_touched(gp.get_address(), len, ext->beat_size_bytes)
                                   : axi::beats_touched(gp.get_address(), len, p_.xpi_data_width_bytes);
   const sc_time occupancy = xpi_cycle_ * static_cast<double>(beats + p_.xpi_arbitration_cycles);
   const bool read = gp.is_read();
@@ -81,7 +81,6 @@ void axi_interconnect::hp_b_transport(int hp, tlm::tlm_generic_payload& gp, sc_t
     ddr->b_transport(gp, d);
     const sc_time dram_done = now + d;
     sc_time earliest = dram_done > t + occupancy ? dram_done - occupancy : t;
-    axi::axi_extension* ext = axi::find_axi(gp);
     // Its first beat cannot leave before the DRAM's first data: a read the XPI carries faster
     // than the DRAM delivers it ends with the DRAM, one it carries slower ends later.
     if (ext && ext->has_first_data && ext->first_data_time > earliest + arbitration)

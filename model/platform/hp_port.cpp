@@ -141,9 +141,11 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
       // The PL side of the read FIFO hands a beat over on a PL clock edge. The slice's R beats wait
       // for the responses of the same ID before them (this command's earlier slices included);
       // held for order only when that, not the R channel, makes them later.
-      const sc_time unheld = data_chan.earliest_start(axi::edge_at_or_after(ready, cycle_), beats_time);
+      // (Only a floor after `ready` can hold them: the R channel's own start is looked up then.)
+      const bool floor_later = order_floor > ready;
+      const sc_time unheld = floor_later ? data_chan.earliest_start(axi::edge_at_or_after(ready, cycle_), beats_time) : sc_time();
       const sc_time start = data_chan.reserve(axi::edge_at_or_after(std::max(ready, order_floor), cycle_), beats_time);
-      if (start > unheld) {
+      if (floor_later && start > unheld) {
         ++stats_.responses_held_for_order;
         stats_.order_hold_total += start - unheld;
       }
