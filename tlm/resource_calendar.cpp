@@ -96,14 +96,26 @@ slot_pool::slot_pool(std::size_t slots) : free_at_(slots, 0), start_(slots, 0) {
   if (slots == 0) throw std::invalid_argument("slot_pool: zero slots");
 }
 
-slot_pool::grant slot_pool::acquire(const sc_time& earliest) {
-  const auto first_free = std::min_element(free_at_.begin(), free_at_.end());   // the first of equal ones
-  if (*first_free == kHeld)
+namespace {
+template <typename Times>
+auto first_free_slot(Times& free_at, sc_core::sc_time::value_type held) {
+  const auto first_free = std::min_element(free_at.begin(), free_at.end());   // the first of equal ones
+  if (*first_free == held)
     throw std::logic_error("slot_pool: all slots held (acquire without release in one call chain)");
+  return first_free;
+}
+}  // namespace
+
+slot_pool::grant slot_pool::acquire(const sc_time& earliest) {
+  const auto first_free = first_free_slot(free_at_, kHeld);
   const auto best = static_cast<std::size_t>(first_free - free_at_.begin());
   start_[best] = std::max(earliest.value(), free_at_[best]);
   free_at_[best] = kHeld;
   return {best, sc_time::from_value(start_[best])};
+}
+
+sc_time slot_pool::earliest_grant(const sc_time& earliest) const {
+  return sc_time::from_value(std::max(earliest.value(), *first_free_slot(free_at_, kHeld)));
 }
 
 void slot_pool::release(std::size_t slot, const sc_time& end) {

@@ -60,8 +60,13 @@ class slot_pool {
     sc_core::sc_time start;  // max(earliest, time the slot became free)
   };
   grant acquire(const sc_core::sc_time& earliest);
+  // The start acquire(earliest) would grant, without taking the slot.
+  sc_core::sc_time earliest_grant(const sc_core::sc_time& earliest) const;
   void release(std::size_t slot, const sc_core::sc_time& end);
-  // Slots held or booked past time t (t inclusive), i.e. transactions in flight at t.
+  // Slots held or booked past time t (t inclusive), i.e. transactions in flight at t, for t at or
+  // after the earliest free slot (a grant's start). Only each slot's latest booking is kept, and
+  // that is enough: a slot is re-granted only as the one that frees first, and the first free time
+  // never falls, so a slot's earlier bookings ended before any later grant's start.
   std::size_t in_use_at(const sc_core::sc_time& t) const;
   std::size_t size() const { return free_at_.size(); }
 

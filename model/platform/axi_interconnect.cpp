@@ -106,10 +106,12 @@ unsigned axi_interconnect::hp_transport_dbg(int, tlm::tlm_generic_payload& gp) {
 void axi_interconnect::hpm0_b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   const sc_time now = sc_core::sc_time_stamp();
   if (gp.is_read()) {
-    // Reads are serialised with a dead time before the next issue (facts §5).
+    // Reads are serialised with a dead time before the next issue (facts §5). In call order, not
+    // in a gap before a read booked earlier: how long a read holds the channel is known only once
+    // the slave has answered, so a gap that fits the path latency may not fit the read.
     const sc_time lat(p_.hpm0_read_latency_ns, SC_NS);
     const sc_time gap = sc_time(1000.0 / p_.pl_clock_mhz, SC_NS) * p_.hpm0_read_gap_cycles;
-    const sc_time start = hpm0_read_chan_.earliest_start(now + delay, lat + gap);
+    const sc_time start = std::max(now + delay, hpm0_read_chan_.free_at());
     sc_time d = start + lat - now;
     m_axi_hpm0_fpd->b_transport(gp, d);
     hpm0_read_chan_.book(start, now + d - start + gap);  // busy until completion + dead time

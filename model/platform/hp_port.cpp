@@ -61,13 +61,22 @@ void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   axi::id_ordering& order = read ? rd_order_ : wr_order_;
   order.retire_before(now);
 
-  // Accept into the command queue (held until the whole PL command completes), once the command's
-  // ID may be in flight.
+  // Accept into the command queue (held until the whole PL command completes) once an entry is
+  // free and the command's ID may be in flight. ARREADY / AWREADY are sampled on a PL clock edge:
+  // a queue entry freed between edges by a completion from the PS side takes the next command at
+  // the next edge. The ID is checked again at the grant when the command waited for an entry:
+  // another ID booked earlier in the call order may be in flight by then (facts §4: max_ids).
   axi::slot_pool& queue = read ? rd_cmd_queue_ : wr_cmd_queue_;
-  auto entry = queue.acquire(order.accept_time(id, arrival));
-  // ARREADY / AWREADY are sampled on a PL clock edge: a queue entry freed between edges by a
-  // completion from the PS side takes the next command at the next edge.
-  entry.start = axi::edge_at_or_after(entry.start, cycle_);
+  sc_time admitted = order.accept_time(id, arrival);
+  sc_time granted = axi::edge_at_or_after(queue.earliest_grant(admitted), cycle_);
+  while (granted > admitted) {
+    const sc_time again = order.accept_time(id, granted);
+    if (again == granted) break;
+    admitted = again;
+    granted = axi::edge_at_or_after(queue.earliest_grant(admitted), cycle_);
+  }
+  auto entry = queue.acquire(granted);
+  entry.start = granted;   // the edge may lie a tolerance before the entry's release (clock_edge.h)
   // The edge may lie a tolerance before the arrival (clock_edge.h): that is no wait (sc_time is unsigned).
   const sc_time accept_wait = entry.start > arrival ? entry.start - arrival : sc_core::SC_ZERO_TIME;
   stats_.accept_wait_total += accept_wait;

@@ -148,6 +148,26 @@ TEST_CASE("HPM0 back-to-back reads leave 14 PL cycles of dead time", "[platform]
   CHECK(second - first == approx_ns(first + 70.0));
 }
 
+TEST_CASE("HPM0: a read called after a later one waits behind it, not in the gap before it", "[platform][interconnect]") {
+  double later = 0, earlier = 0;
+  hpm0_bench b([&](test::test_initiator& self) {
+    sc_core::sc_time d1, d2;
+    self.read32(0xA0000004, sc_core::sc_time(1000, sc_core::SC_NS), &d1);   // booked first, at 1000 ns
+    self.read32(0xA0000004, sc_core::SC_ZERO_TIME, &d2);                    // then one at 0
+    later = ns(d1);
+    earlier = ns(d2);
+  });
+  sc_core::sc_start();
+  // facts §5: a read takes 300 ns + 2 timer cycles (310 ns), then 14 PL cycles (70 ns) of dead
+  // time. The first ends at 1310 ns; the second starts at 1380 ns and ends at 1690 ns, although
+  // 0..380 ns was free: the channel's hold is known only after the slave answers.
+  const platform::axi_interconnect_params p;
+  const double read_ns = p.hpm0_read_latency_ns + 2 * 5.0;
+  const double dead_ns = p.hpm0_read_gap_cycles * 5.0;
+  CHECK(later == approx_ns(1000.0 + read_ns));
+  CHECK(earlier == approx_ns(1000.0 + read_ns + dead_ns + read_ns));
+}
+
 namespace {
 struct xpi_bench {
   platform::axi_interconnect ic{"ic"};

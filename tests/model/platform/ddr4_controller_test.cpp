@@ -124,6 +124,25 @@ TEST_CASE("DDR4 row conflict waits for tRAS since the last ACT", "[platform][ddr
   CHECK(end == test::approx_ns(ovh + 36 * tck + (P.trp_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
 }
 
+TEST_CASE("DDR4 row conflict waits for tRC since the last ACT when tRC exceeds tRAS + tRP", "[platform][ddr]") {
+  // At the facts' timings tRC (51 tCK) is tRAS + tRP (36 + 15) and never binds; a part with tRC
+  // 100 ns (107 tCK) makes the next ACT wait for it: ACT1 at ovh, PRE at tRAS (ready for ACT at
+  // ovh + 51 tCK), ACT2 at ovh + 107 tCK, then tRCD + CL + 4.
+  platform::ddr4_params slow;
+  slow.trc_ns = 100.0;
+  const double trc_cycles = platform::ddr4_clocks_of(slow, slow.trc_ns);
+  REQUIRE(trc_cycles == 107);
+  double end = 0;
+  ddr_bench b(
+      [&](test::test_initiator& self) {
+        self.read(row(1), 64);
+        end = ns(self.read(row(2), 64).delay);
+      },
+      slow);
+  sc_core::sc_start();
+  CHECK(end == test::approx_ns(ovh + (trc_cycles + P.trcd_cycles + P.cl_cycles + 4) * tck));
+}
+
 TEST_CASE("DDR4 timings given in ns are programmed in whole clocks, rounded up", "[platform][ddr]") {
   // JESD79-4: nCK = ceil(t / tCK). At tCK 0.9375 ns: tRAS 33 -> 36, tRC 47.06 -> 51, tRFC 350 -> 374;
   // tFAW 30, tWR 15 and tREFI 7800 are whole already (32, 16, 8320).
@@ -385,6 +404,20 @@ TEST_CASE("DDR4 a read after a write to its bank group waits tWTR_L after the wr
   // write hit: column at 1000 + ovh, data CWL + 4 tCK later; the read's column tWTR_L (8 tCK)
   // after that, its data CL + 4 tCK later
   CHECK(write_end == test::approx_ns(1000.0 + ovh + (P.cwl_cycles + 4) * tck));
+  CHECK(read_end == test::approx_ns(write_end + (P.twtr_l_cycles + P.cl_cycles + 4) * tck));
+}
+
+TEST_CASE("DDR4 a read after a write of four bursts waits tWTR_L after the last burst's data", "[platform][ddr]") {
+  double write_end = 0, read_end = 0;
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(bank(0), 64);   // opens row 0 of bank 0
+    write_end = ns(self.write(bank(0) + 64, std::vector<std::uint8_t>(256, 1), nullptr, later).delay);
+    read_end = ns(self.read(bank(0) + 512, 64, nullptr, later).delay);
+  });
+  sc_core::sc_start();
+  // 256 B = 4 BL8 columns of one bank group, tCCD_L apart: the last at 1000 + ovh + 3 tCCD_L, its
+  // data CWL + 4 tCK later. tWTR_L runs from that last data, not from the first burst's.
+  CHECK(write_end == test::approx_ns(1000.0 + ovh + (3 * P.tccd_l_cycles + P.cwl_cycles + 4) * tck));
   CHECK(read_end == test::approx_ns(write_end + (P.twtr_l_cycles + P.cl_cycles + 4) * tck));
 }
 

@@ -353,3 +353,31 @@ TEST_CASE("HP port: with max_ids 1 a read of the ID already in flight is accepte
   REQUIRE(r.size() == 2);
   CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
 }
+
+TEST_CASE("HP port: a command that waits for a queue entry is admitted only if its ID may be in flight at the grant", "[platform][hp][id]") {
+  // Two queue entries, one ID in flight at a time. A and B (ID 0) take both entries at 0; E (ID 5),
+  // called at 230 ns, waits for B, the last of ID 0, and takes A's entry. F (ID 0) is called after
+  // E but at 10 ns: ID 0 is in flight then, but the first free entry is B's, at B's completion,
+  // when E's ID is the one in flight. F is accepted only when E completes (facts §4: max_ids).
+  std::vector<test::test_initiator::result> r;
+  platform::hp_port_params params;
+  params.read_cmd_queue_depth = 2;
+  params.max_ids = 1;
+  hp_bench b(
+      [&](test::test_initiator& self) {
+        const auto id0 = axi::make_incr(256, 16, 0);
+        const auto id5 = axi::make_incr(256, 16, 5);
+        r.push_back(self.read(0x100000, 256, &id0));
+        r.push_back(self.read(0x110000, 256, &id0));
+        r.push_back(self.read(0x120000, 256, &id5, sc_core::sc_time(230, sc_core::SC_NS)));
+        r.push_back(self.read(0x130000, 256, &id0, sc_core::sc_time(10, sc_core::SC_NS)));
+      },
+      params);
+  sc_core::sc_start();
+  REQUIRE(r.size() == 4);
+  CHECK(r[1].ext.issue_time == sc_core::SC_ZERO_TIME);
+  CHECK(ns(r[2].ext.issue_time) == approx_ns(ns(r[1].delay)));   // E: when B completes
+  CHECK(ns(r[3].ext.issue_time) == approx_ns(ns(r[2].delay)));   // F: when E completes, not at B's
+  CHECK(r[3].ext.issue_time > r[1].delay);
+  CHECK(b.clean());
+}

@@ -82,6 +82,29 @@ TEST_CASE("slot pool makes the N+1th holder wait for the first release", "[platf
   CHECK(p.in_use_at(sc_time(35, SC_NS)) == 2);
 }
 
+TEST_CASE("slot pool counts the bookings in flight when they were made out of time order", "[platform][calendar]") {
+  // Loosely timed callers book a later command before an earlier one. A slot is re-granted only as
+  // the one that frees first, so its latest booking is all in_use_at needs at a grant's start.
+  slot_pool p(2);
+  p.release(p.acquire(sc_time(500, SC_NS)).slot, sc_time(700, SC_NS));   // slot 0: 500..700
+  p.release(p.acquire(sc_time(0, SC_NS)).slot, sc_time(300, SC_NS));     // slot 1: 0..300
+  const auto c = p.acquire(sc_time(0, SC_NS));                            // slot 1 again, from 300
+  CHECK(c.start == sc_time(300, SC_NS));
+  p.release(c.slot, sc_time(900, SC_NS));
+  CHECK(p.in_use_at(sc_time(300, SC_NS)) == 1);   // 0..300 has ended, 500..700 not begun
+  CHECK(p.in_use_at(sc_time(600, SC_NS)) == 2);
+}
+
+TEST_CASE("slot pool tells the start an acquire would get without taking the slot", "[platform][calendar]") {
+  slot_pool p(2);
+  p.release(p.acquire(sc_time(0, SC_NS)).slot, sc_time(30, SC_NS));
+  p.release(p.acquire(sc_time(0, SC_NS)).slot, sc_time(40, SC_NS));
+  CHECK(p.earliest_grant(sc_time(0, SC_NS)) == sc_time(30, SC_NS));    // the slot that frees first
+  CHECK(p.earliest_grant(sc_time(35, SC_NS)) == sc_time(35, SC_NS));   // one is free by then
+  CHECK(p.earliest_grant(sc_time(0, SC_NS)) == sc_time(30, SC_NS));    // asking took nothing
+  CHECK(p.acquire(sc_time(0, SC_NS)).start == sc_time(30, SC_NS));
+}
+
 TEST_CASE("slot pool grants the slot that frees first, the lower one of equals", "[platform][calendar]") {
   // The choice decides which DDR queue entry or HP credit a transaction takes; the pinned cycle
   // counts depend on it being deterministic.
@@ -90,6 +113,7 @@ TEST_CASE("slot pool grants the slot that frees first, the lower one of equals",
   const auto g = p.acquire(sc_time(0, SC_NS));
   CHECK(g.slot == 1);   // slots 1 and 2 free at 20 ns: the lower
   CHECK(g.start == sc_time(20, SC_NS));
+  CHECK(p.earliest_grant(sc_time(0, SC_NS)) == sc_time(20, SC_NS));   // slot 2; slot 1 is held
   CHECK(p.in_use_at(sc_time(60, SC_NS)) == 1);   // held slots count at any time
 }
 
