@@ -25,12 +25,37 @@ void axi_timer::trace(trace::vcd_sink* vcd) {
 
 std::uint64_t axi_timer::tick_at(const sc_time& t) const { return static_cast<std::uint64_t>(t / tick_); }
 
+std::uint64_t axi_timer::count_mask(unsigned timer) const {
+  return timer == 0 && cascaded() ? ~std::uint64_t{0} : std::uint64_t{0xffffffffu};
+}
+
+std::uint64_t axi_timer::load_value(unsigned timer) const {
+  return timer == 0 && cascaded() ? (std::uint64_t{t_[1].tlr} << 32) | t_[0].tlr : t_[timer].tlr;
+}
+
+bool axi_timer::carried(unsigned timer, std::uint64_t tick) const {
+  const timer_state& s = t_[timer];
+  // In cascade mode timer 1 is the upper half of timer 0's counter, which carries for both.
+  if (!s.running || (s.tcsr & reg::mdt) != 0 || (timer == 1 && cascaded())) return false;
+  const std::uint64_t n = tick - s.start_tick;
+  const bool down = (s.tcsr & reg::udt) != 0;
+  return n > (down ? s.base : count_mask(timer) - s.base);   // ticks up to the terminal count, then the carry
+}
+
 std::uint64_t axi_timer::value(unsigned timer, std::uint64_t tick) const {
   const timer_state& s = t_[timer];
   if (!s.running) return s.base;
+  const std::uint64_t mask = count_mask(timer);
   const std::uint64_t n = tick - s.start_tick;
   const bool down = (s.tcsr & reg::udt) != 0;
-  return down ? s.base - n : s.base + n;
+  if (!carried(timer, tick)) return (down ? s.base - n : s.base + n) & mask;
+  if ((s.tcsr & reg::arht) == 0) return down ? 0 : mask;   // PG079 generate mode: holds after the carry
+  // Reloaded with TLR at the carry, then counting on: a period of (terminal - TLR + 1) ticks.
+  const std::uint64_t reload = load_value(timer) & mask;
+  const std::uint64_t after = n - (down ? s.base : mask - s.base) - 1;   // ticks since the carry
+  const std::uint64_t span = down ? reload : mask - reload;               // period - 1
+  const std::uint64_t k = span == ~std::uint64_t{0} ? after : after % (span + 1);
+  return down ? reload - k : reload + k;
 }
 
 std::uint64_t axi_timer::counter64(const sc_time& t) const { return value(0, tick_at(t)); }
@@ -41,6 +66,26 @@ std::uint32_t axi_timer::counter(unsigned timer, const sc_time& t) const {
     return static_cast<std::uint32_t>(timer == 0 ? v : v >> 32);
   }
   return static_cast<std::uint32_t>(value(timer, tick_at(t)));
+}
+
+void axi_timer::settle(unsigned timer, std::uint64_t tick) {
+  timer_state& s = t_[timer];
+  if (carried(timer, tick)) s.tcsr |= reg::tint;
+  s.base = value(timer, tick);
+  s.start_tick = tick;
+}
+
+void axi_timer::start(unsigned timer, std::uint64_t tick) {
+  timer_state& s = t_[timer];
+  if (s.tcsr & reg::load) {
+    // LOAD holds the counter at TLR (TLR1:TLR0 in cascade mode).
+    s.base = load_value(timer);
+    s.running = false;
+    return;
+  }
+  s.base &= count_mask(timer);   // a 64-bit count left by cascade mode keeps its lower half
+  s.start_tick = tick;
+  s.running = (s.tcsr & reg::ent) != 0;
 }
 
 void axi_timer::write_tcsr(unsigned timer, std::uint32_t v, std::uint64_t tick) {
@@ -54,26 +99,20 @@ void axi_timer::write_tcsr(unsigned timer, std::uint32_t v, std::uint64_t tick) 
 }
 
 void axi_timer::write_tcsr_state(unsigned timer, std::uint32_t v, std::uint64_t tick) {
+  for (unsigned n = 0; n < 2; ++n) settle(n, tick);
   timer_state& s = t_[timer];
-  const std::uint64_t current = value(timer, tick);
   const std::uint32_t old_tint = s.tcsr & reg::tint;
   s.tcsr = (v & ~reg::tint) | (old_tint & ~(v & reg::tint));  // TINT: write 1 to clear
-  if (timer == 0 && (v & reg::enall)) {
-    t_[1].tcsr |= reg::ent;
+  timer_state& other = t_[1 - timer];
+  if (v & reg::enall) {
+    // Enables both timers; ENALL itself is one bit seen in both TCSRs.
     s.tcsr |= reg::ent;
+    other.tcsr |= reg::ent | reg::enall;
+    if (!other.running) start(1 - timer, tick);
+  } else {
+    other.tcsr &= ~reg::enall;
   }
-  const bool casc = cascaded();
-  if (s.tcsr & reg::load) {
-    // LOAD holds the counter at TLR (TLR1:TLR0 in cascade mode).
-    s.base = casc ? (std::uint64_t{t_[1].tlr} << 32) | t_[0].tlr : s.tlr;
-    s.running = false;
-    return;
-  }
-  const bool run = (s.tcsr & reg::ent) != 0;
-  s.base = casc || timer == 1 ? current : static_cast<std::uint32_t>(current);
-  s.start_tick = tick;
-  s.running = run;
-  if (!casc) s.base &= 0xffffffffu;
+  start(timer, tick);
 }
 
 void axi_timer::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
@@ -91,15 +130,18 @@ void axi_timer::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     std::memcpy(&v, gp.get_data_ptr(), 4);
     if (r == 0)
       write_tcsr(timer, v, tick);
-    else if (r == 4)
+    else if (r == 4) {
+      settle(timer, tick);
       t_[timer].tlr = v;
-    else if (r != 8) {
+      if (t_[timer].tcsr & reg::load) start(timer, tick);   // LOAD goes on loading TLR
+      if (timer == 1 && cascaded() && (t_[0].tcsr & reg::load)) start(0, tick);
+    } else if (r != 8) {
       gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
       return;
     }
   } else if (gp.is_read()) {
     if (r == 0)
-      v = t_[timer].tcsr;
+      v = t_[timer].tcsr | (carried(timer, tick) ? reg::tint : 0u);
     else if (r == 4)
       v = t_[timer].tlr;
     else if (r == 8)

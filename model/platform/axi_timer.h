@@ -3,9 +3,12 @@
 //   0x00 TCSR0  0x04 TLR0  0x08 TCR0  0x10 TCSR1  0x14 TLR1  0x18 TCR1
 // TCSR bits: MDT 0, UDT 1 (1 = down), GENT 2, CAPT 3, ARHT 4, LOAD 5, ENIT 6, ENT 7,
 //            TINT 8 (write 1 to clear), PWMA 9, ENALL 10, CASC 11 (TCSR0 only).
-// Modelled: load, start/stop, up/down counting, read, cascade. Not modelled: generate
-// auto-reload, capture, PWM and the interrupt output. VCD: each timer's `counting` (ENT in
-// effect), changing at the register write's own time.
+// Modelled: load (LOAD holds the counter at TLR, also through TLR writes), start/stop, ENALL
+// (written in either TCSR it sets ENT in both and starts both; the bit reads back in both),
+// up/down counting, read, cascade, and generate mode's carry (MDT 0): TINT is set and the
+// counter holds at its terminal count (ARHT 0) or reloads TLR and goes on counting (ARHT 1).
+// Not modelled: capture (MDT 1 counts and wraps freely), PWM and the interrupt output. VCD: each
+// timer's `counting` (ENT in effect), changing at the register write's own time.
 #pragma once
 
 #include <array>
@@ -29,8 +32,8 @@ namespace axi_timer_reg {
 inline constexpr std::uint64_t tcsr0 = 0x00, tlr0 = 0x04, tcr0 = 0x08;
 inline constexpr std::uint64_t tcsr1 = 0x10, tlr1 = 0x14, tcr1 = 0x18;
 inline constexpr std::uint64_t map_end = 0x20;   // PG079: two timers' registers, 0x00-0x1F
-inline constexpr std::uint32_t udt = 1u << 1, load = 1u << 5, ent = 1u << 7, tint = 1u << 8, enall = 1u << 10,
-                               casc = 1u << 11;
+inline constexpr std::uint32_t mdt = 1u << 0, udt = 1u << 1, arht = 1u << 4, load = 1u << 5, ent = 1u << 7,
+                               tint = 1u << 8, enall = 1u << 10, casc = 1u << 11;
 }  // namespace axi_timer_reg
 
 class axi_timer : public sc_core::sc_module {
@@ -56,6 +59,14 @@ class axi_timer : public sc_core::sc_module {
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   std::uint64_t tick_at(const sc_core::sc_time& t) const;
   std::uint64_t value(unsigned timer, std::uint64_t tick) const;
+  // Generate mode's carry (MDT 0, the counter passing its terminal count) since the timer's start.
+  bool carried(unsigned timer, std::uint64_t tick) const;
+  std::uint64_t load_value(unsigned timer) const;    // TLR (TLR1:TLR0 in cascade mode)
+  std::uint64_t count_mask(unsigned timer) const;    // 32 bits, 64 for timer 0 in cascade mode
+  // Re-anchors a timer at `tick`: its count there becomes the base and a carry before it is
+  // latched in TINT, so later changes of its registers apply from then on.
+  void settle(unsigned timer, std::uint64_t tick);
+  void start(unsigned timer, std::uint64_t tick);
   void write_tcsr(unsigned timer, std::uint32_t v, std::uint64_t tick);
   void write_tcsr_state(unsigned timer, std::uint32_t v, std::uint64_t tick);
   bool cascaded() const { return (t_[0].tcsr & axi_timer_reg::casc) != 0; }

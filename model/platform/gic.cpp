@@ -52,6 +52,9 @@ bool gic::irq_asserted() const {
 }
 
 unsigned gic::acknowledge() {
+  // Every line has the one priority, so an active interrupt masks the others until its EOI (the
+  // running priority admits only a higher one): spurious meanwhile.
+  if (active_.any()) return gic_spurious_id;
   // Equal priorities: the lowest ID wins (GICv2 arbitration tie-break).
   for (unsigned line = 0; line < gic_f2p_lines; ++line) {
     const unsigned id = id_of_f2p(line);
@@ -64,6 +67,7 @@ unsigned gic::acknowledge() {
 }
 
 void gic::end_of_interrupt(unsigned id) {
+  if (id >= active_.size()) return;   // GICv2: an EOI of a spurious or unknown ID is ignored
   active_.reset(id);
   signal_if_pending();  // level still high: pending again
 }

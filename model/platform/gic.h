@@ -1,7 +1,8 @@
 // GIC-400 (GICv2) subset for the PL->PS interrupt path (facts §6; PG201, UG1085).
 // 16 level-sensitive lines IRQ_F2P[15:0] -> SPI IDs 121..128 (lines 0..7) and 136..143
 // (lines 8..15). Distributor enable per ID, pending while the line is high, acknowledge
-// (GICC_IAR: lowest pending enabled ID becomes active; 1023 = spurious), end of interrupt.
+// (GICC_IAR: lowest pending enabled ID becomes active; 1023 = spurious, also while an interrupt
+// is active, since all lines share one priority), end of interrupt (an EOI of 1023 is ignored).
 // The APU model waits on irq_event(), notified irq_latency_ns after an enabled line rises.
 #pragma once
 

@@ -17,7 +17,7 @@ plen_control::plen_control(sc_core::sc_module_name name, plen_control_params par
 }
 
 void plen_control::drive_outputs() {
-    interrupt.write(gie_ && (ier_ & 1u) && (isr_ & 1u));
+    interrupt.write(gie_ && (isr_ & 3u) != 0);   // held by ISR, whatever IER is now
     ap_start_out.write(started_);
     ap_done_out.write(done_);
 }
@@ -27,7 +27,9 @@ void plen_control::update_interrupt(const sc_core::sc_time& when) { outputs_chan
 void plen_control::set_done() {
     started_ = false;
     done_ = idle_ = ready_ = true;
-    isr_ |= 1u;   // ap_done interrupt status
+    // ISR latches an event only while IER enables it (bit 0 ap_done, bit 1 ap_ready: a top
+    // function that is not pipelined is ready for new inputs when it is done).
+    isr_ |= ier_ & 3u;
     update_interrupt();
 }
 

@@ -2,7 +2,9 @@
 // AXI4-Lite control interface of the Plen-Module in the HLS register map (UG1399 "Controlling
 // Hardware"; facts §5): 0x00 CTRL (ap_start, ap_done clear-on-read, ap_idle, ap_ready),
 // 0x04 GIE, 0x08 IER, 0x0C ISR (toggle on write), arguments from 0x10 at an 8-byte stride.
-// The interrupt output is a level: GIE && IER[0] && ISR[0] (ap_done).
+// ISR[0] (ap_done) and ISR[1] (ap_ready) latch their events only while IER enables them, as the
+// generated s_axilite logic does; the interrupt output is the level GIE && (ISR[0] || ISR[1]),
+// held until software toggles the ISR bit (facts §6).
 #include <array>
 #include <cstdint>
 

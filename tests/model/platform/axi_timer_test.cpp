@@ -62,3 +62,84 @@ TEST_CASE("AXI-Lite timer cascade forms a 64-bit counter", "[platform][timer]") 
   CHECK(lo == 9);
   CHECK(hi == 2);
 }
+
+TEST_CASE("AXI-Lite timer ENALL in TCSR0 starts both timers and reads back in both TCSRs", "[platform][timer]") {
+  std::uint32_t count0 = 0, count1 = 0, tcsr1 = 0;
+  timer_bench b([&](test::test_initiator& self) {
+    self.write32(reg::tlr1, 100, sc_time(0, SC_NS));
+    self.write32(reg::tcsr1, reg::load, sc_time(0, SC_NS));   // TCR1 <- 100
+    self.write32(reg::tcsr1, 0, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::enall, sc_time(0, SC_NS));   // both run from tick 2 (10 ns)
+    count0 = self.read32(reg::tcr0, sc_time(1000, SC_NS));      // tick 202
+    count1 = self.read32(reg::tcr1, sc_time(1000, SC_NS));
+    tcsr1 = self.read32(reg::tcsr1, sc_time(1000, SC_NS));
+  });
+  sc_core::sc_start();
+  CHECK(count0 == 200);
+  CHECK(count1 == 100 + 200);
+  CHECK((tcsr1 & (reg::ent | reg::enall)) == (reg::ent | reg::enall));
+}
+
+TEST_CASE("AXI-Lite timer ENALL written in TCSR1 starts timer 0 too", "[platform][timer]") {
+  std::uint32_t count0 = 0;
+  timer_bench b([&](test::test_initiator& self) {
+    self.write32(reg::tcsr1, reg::enall, sc_time(0, SC_NS));   // from tick 2
+    count0 = self.read32(reg::tcr0, sc_time(500, SC_NS));       // tick 102
+  });
+  sc_core::sc_start();
+  CHECK(count0 == 100);
+}
+
+TEST_CASE("AXI-Lite timer in generate mode without ARHT holds at the terminal count and sets TINT", "[platform][timer]") {
+  std::uint32_t count = 0, tcsr = 0, tcsr_cleared = 0;
+  timer_bench b([&](test::test_initiator& self) {
+    self.write32(reg::tlr0, 0xFFFFFFF0u, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::load, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::ent, sc_time(0, SC_NS));     // from tick 2: 0xFFFFFFFF at tick 17, carry at 18
+    count = self.read32(reg::tcr0, sc_time(1000, SC_NS));
+    tcsr = self.read32(reg::tcsr0, sc_time(1000, SC_NS));
+    self.write32(reg::tcsr0, reg::ent | reg::tint, sc_time(1000, SC_NS));   // write 1 to clear
+    tcsr_cleared = self.read32(reg::tcsr0, sc_time(1000, SC_NS));
+  });
+  sc_core::sc_start();
+  CHECK(count == 0xFFFFFFFFu);   // PG079 generate mode, ARHT 0: the counter stops at the carry
+  CHECK((tcsr & reg::tint) != 0);
+  CHECK((tcsr_cleared & reg::tint) == 0);
+}
+
+TEST_CASE("AXI-Lite timer in generate mode with ARHT reloads TLR at the carry and counts on", "[platform][timer]") {
+  std::uint32_t count = 0;
+  timer_bench b([&](test::test_initiator& self) {
+    self.write32(reg::tlr0, 0xFFFFFFF0u, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::load, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::ent | reg::arht, sc_time(0, SC_NS));
+    count = self.read32(reg::tcr0, sc_time(200, SC_NS));   // tick 42 = 40 ticks after the start
+  });
+  sc_core::sc_start();
+  // A period of 16 ticks (0xFFFFFFF0..0xFFFFFFFF): 40 ticks = 2 periods + 8
+  CHECK(count == 0xFFFFFFF0u + 8);
+}
+
+TEST_CASE("AXI-Lite timer counting down without ARHT holds at 0 after the borrow", "[platform][timer]") {
+  std::uint32_t count = 0;
+  timer_bench b([&](test::test_initiator& self) {
+    self.write32(reg::tlr0, 3, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::load | reg::udt, sc_time(0, SC_NS));
+    self.write32(reg::tcsr0, reg::ent | reg::udt, sc_time(0, SC_NS));
+    count = self.read32(reg::tcr0, sc_time(500, SC_NS));
+  });
+  sc_core::sc_start();
+  CHECK(count == 0);
+}
+
+TEST_CASE("AXI-Lite timer with LOAD set takes a new TLR into the counter", "[platform][timer]") {
+  std::uint32_t count = 0;
+  timer_bench b([&](test::test_initiator& self) {
+    self.write32(reg::tcsr0, reg::load, sc_time(0, SC_NS));
+    self.write32(reg::tlr0, 5000, sc_time(0, SC_NS));   // PG079: LOAD loads TLR while it is set
+    self.write32(reg::tcsr0, reg::ent, sc_time(0, SC_NS));
+    count = self.read32(reg::tcr0, sc_time(0, SC_NS));
+  });
+  sc_core::sc_start();
+  CHECK(count == 5000);
+}

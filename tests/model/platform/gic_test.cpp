@@ -70,3 +70,41 @@ TEST_CASE("GIC ignores a disabled line", "[platform][gic]") {
   CHECK(b.raised_ns < 0);
   CHECK(b.gic.interrupts_raised() == 0);
 }
+
+namespace {
+// Lines 0 and 1 high from 100 ns, both enabled; the APU acknowledges twice before and once after
+// the EOI of the first, and also writes an EOI of the spurious ID.
+struct two_line_bench : sc_core::sc_module {
+  platform::gic gic{"gic"};
+  sc_core::sc_vector<sc_core::sc_signal<bool>> lines{"line", platform::gic_f2p_lines};
+  unsigned first = 0, while_active = 0, after_eoi = 0;
+  explicit two_line_bench(sc_core::sc_module_name n) : sc_module(n) {
+    gic.irq_f2p.bind(lines);
+    SC_HAS_PROCESS(two_line_bench);
+    SC_THREAD(run);
+  }
+  void run() {
+    gic.enable(platform::gic::id_of_f2p(0));
+    gic.enable(platform::gic::id_of_f2p(1));
+    wait(100, SC_NS);
+    lines[0].write(true);
+    lines[1].write(true);
+    wait(gic.irq_event());
+    first = gic.acknowledge();
+    while_active = gic.acknowledge();
+    gic.end_of_interrupt(platform::gic_spurious_id);
+    lines[0].write(false);   // the ISR cleared its source
+    wait(sc_core::SC_ZERO_TIME);
+    gic.end_of_interrupt(first);
+    after_eoi = gic.acknowledge();
+  }
+};
+}  // namespace
+
+TEST_CASE("GIC acknowledges no second interrupt of the same priority while one is active", "[platform][gic]") {
+  two_line_bench b("bench");
+  sc_core::sc_start(10, sc_core::SC_US);
+  CHECK(b.first == 121);
+  CHECK(b.while_active == platform::gic_spurious_id);   // GICv2: the running priority masks it
+  CHECK(b.after_eoi == 122);                            // after the EOI, line 1's ID
+}

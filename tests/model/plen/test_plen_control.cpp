@@ -103,6 +103,45 @@ TEST_CASE("Without IER a finished frame does not interrupt, even with GIE set", 
     CHECK_FALSE(b.irq.read());
 }
 
+TEST_CASE("ISR latches ap_done only while IER enables it: a later IER does not raise a past done", "[plen_control]") {
+    bench b;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    sc_core::sc_time d;
+    b.cpu.access(true, plen_reg::gie, 1, d);
+    b.ctl.set_done();   // IER 0: the done event is not latched
+    CHECK(b.cpu.access(false, plen_reg::isr, 0, d) == 0u);
+    b.cpu.access(true, plen_reg::ier, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+    CHECK_FALSE(b.irq.read());
+}
+
+TEST_CASE("A latched ap_done keeps the interrupt up when IER is cleared, until ISR is toggled", "[plen_control]") {
+    bench b;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    sc_core::sc_time d;
+    b.cpu.access(true, plen_reg::gie, 1, d);
+    b.cpu.access(true, plen_reg::ier, 1, d);
+    b.ctl.set_done();
+    b.cpu.access(true, plen_reg::ier, 0, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+    CHECK(b.irq.read());
+    b.cpu.access(true, plen_reg::isr, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+    CHECK_FALSE(b.irq.read());
+}
+
+TEST_CASE("With IER[1] the ready event sets ISR[1] and interrupts", "[plen_control]") {
+    bench b;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    sc_core::sc_time d;
+    b.cpu.access(true, plen_reg::gie, 1, d);
+    b.cpu.access(true, plen_reg::ier, 2, d);
+    b.ctl.set_done();   // not pipelined: ready with done
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+    CHECK(b.cpu.access(false, plen_reg::isr, 0, d) == 2u);
+    CHECK(b.irq.read());
+}
+
 TEST_CASE("ap_done is clear on read", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
