@@ -13,15 +13,18 @@ address_router::address_router(sc_core::sc_module_name name)
 void address_router::map(unsigned socket_index, std::uint64_t base, std::uint64_t size_bytes,
                          std::string label) {
   if (size_bytes == 0) throw std::invalid_argument("address_router::map: empty range");
+  const std::uint64_t last = base + (size_bytes - 1);   // inclusive, so a window may end at 2^64
+  if (last < base) throw std::invalid_argument("address_router::map: range past the end of the 64-bit address space");
   for (const auto& r : ranges_)
-    if (base < r.base + r.size_bytes && r.base < base + size_bytes)
+    if (base <= r.base + (r.size_bytes - 1) && r.base <= last)
       throw std::invalid_argument("address_router::map: overlapping ranges");
   ranges_.push_back({socket_index, base, size_bytes, std::move(label)});
 }
 
 const address_router::range* address_router::decode(std::uint64_t addr, std::uint64_t len) const {
+  // Offsets within the window, not end addresses, so nothing wraps at the top of the address space.
   for (const auto& r : ranges_)
-    if (addr >= r.base && addr + len <= r.base + r.size_bytes) return &r;
+    if (addr >= r.base && addr - r.base < r.size_bytes && len <= r.size_bytes - (addr - r.base)) return &r;
   return nullptr;
 }
 

@@ -1,6 +1,7 @@
 #include "tlm/burst_rules.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace plensim::axi {
@@ -21,13 +22,19 @@ std::vector<burst> split_pl_request(std::uint64_t addr, std::uint64_t bytes, uns
                                     unsigned max_beats, std::uint64_t boundary_bytes) {
   if (beat_bytes == 0 || max_beats == 0 || boundary_bytes == 0)
     throw std::invalid_argument("split_pl_request: zero beat size, burst limit or boundary");
+  if (bytes > std::numeric_limits<std::uint64_t>::max() - addr)
+    throw std::invalid_argument("split_pl_request: the request wraps past the end of the 64-bit address space");
+  // Limits past the top of the address space stand for "no limit" (a + left is below it).
+  const auto saturating_add = [](std::uint64_t x, std::uint64_t y) {
+    return y > std::numeric_limits<std::uint64_t>::max() - x ? std::numeric_limits<std::uint64_t>::max() : x + y;
+  };
   std::vector<burst> out;
   std::uint64_t a = addr;
   std::uint64_t left = bytes;
   while (left > 0) {
     const std::uint64_t aligned = a - a % beat_bytes;  // beats are beat-size aligned
-    const std::uint64_t by_len = aligned + std::uint64_t{max_beats} * beat_bytes;
-    const std::uint64_t by_boundary = (a / boundary_bytes + 1) * boundary_bytes;
+    const std::uint64_t by_len = saturating_add(aligned, std::uint64_t{max_beats} * beat_bytes);
+    const std::uint64_t by_boundary = saturating_add(a - a % boundary_bytes, boundary_bytes);
     const std::uint64_t end = std::min({a + left, by_len, by_boundary});
     const std::uint64_t n = end - a;
     out.push_back(burst{a, beats_touched(a, n, beat_bytes), beat_bytes, n});

@@ -144,7 +144,7 @@ gic:
 axi_timer:
   # AXI Timer (PG079). Counter clock = s_axi_aclk (M PG079, facts §7): clock.pl_clock_mhz,
   # 5 ns per tick at 200 MHz, unless axi_timer.clock_mhz is set.
-  counter_width_bits: 32              # H PG079: 32-bit dual timer (cascadable to 64); the model counts 32 bits
+  counter_width_bits: 32              # H PG079: each of the two timers counts 32 bits; cascaded, one 64-bit counter (the driver's)
   access_latency_cycles: 2            # calibrated: the slave's own AXI-Lite handshake; not in facts
 
 axi_bram_controller:

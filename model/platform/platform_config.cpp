@@ -258,7 +258,7 @@ axi::protocol_checker_params hpm0_checker_params_from_config(const Config& cfg) 
 axi_timer_params axi_timer_params_from_config(const Config& cfg) {
   axi_timer_params p;
   p.clock_mhz = pl_clock_mhz(cfg, "axi_timer.clock_mhz");
-  require_equal(cfg, "axi_timer.counter_width_bits", 32, "the timer model counts 32 bits, model/platform/axi_timer.h");
+  require_equal(cfg, "axi_timer.counter_width_bits", 32, "each timer of the model counts 32 bits (64 cascaded), model/platform/axi_timer.h");
   p.access_latency_cycles = get_unsigned(cfg, "axi_timer.access_latency_cycles", between(0u, kMaxLatencyCycles));
   return p;
 }

@@ -19,6 +19,10 @@ traffic_generator::traffic_generator(sc_core::sc_module_name name, traffic_param
   if (!std::has_single_bit(p_.burst_bytes) || p_.burst_bytes < p_.beat_bytes || p_.burst_bytes > axi::axi_boundary_bytes)
     throw std::invalid_argument("traffic_generator: burst_bytes must be a power of two from one beat to " +
                                 std::to_string(axi::axi_boundary_bytes) + ", got " + std::to_string(p_.burst_bytes));
+  if (p_.burst_bytes / p_.beat_bytes > axi::axi4_max_incr_beats)
+    throw std::invalid_argument("traffic_generator: a burst of " + std::to_string(p_.burst_bytes) + " B in " +
+                                std::to_string(p_.beat_bytes) + " B beats is " + std::to_string(p_.burst_bytes / p_.beat_bytes) +
+                                " beats, more than AXI4's " + std::to_string(axi::axi4_max_incr_beats));
   if (p_.base_address_bytes % p_.burst_bytes != 0)
     throw std::invalid_argument("traffic_generator: base_address_bytes must be aligned to burst_bytes");
   if (p_.outstanding_bursts == 0) throw std::invalid_argument("traffic_generator: outstanding_bursts must be at least 1");

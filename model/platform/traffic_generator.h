@@ -15,7 +15,7 @@ namespace plensim::platform {
 struct traffic_params {
   std::uint64_t base_address_bytes = 0;
   std::uint64_t total_bytes = 1u << 20;
-  unsigned burst_bytes = 256;          // a power of two from one beat to 4096 (no burst crosses 4 KB)
+  unsigned burst_bytes = 256;          // a power of two from one beat to 4096 (no burst crosses 4 KB), at most 256 beats
   unsigned beat_bytes = 16;            // the m_axi data width (HP ports: 128 bit)
   unsigned outstanding_bursts = 16;    // HLS m_axi num_read/write_outstanding default (facts §8)
   bool write = false;

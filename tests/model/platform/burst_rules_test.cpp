@@ -26,6 +26,14 @@ TEST_CASE("split_pl_request caps bursts at 256 beats", "[platform][axi]") {
   CHECK(b[1] == burst{2048, 256, 8, 2048});
 }
 
+TEST_CASE("split_pl_request ends a burst in the last 4 KB below 2^64 and refuses a request that wraps", "[platform][axi]") {
+  // The 4 KB boundary after 0xFFFF_FFFF_FFFF_F000 is 2^64 itself: 0xF00 bytes are one burst.
+  const auto b = split_pl_request(0xFFFFFFFFFFFFF000ull, 0xF00, 16);
+  REQUIRE(b.size() == 1);
+  CHECK(b[0] == burst{0xFFFFFFFFFFFFF000ull, 240, 16, 0xF00});
+  CHECK_THROWS_AS(split_pl_request(0xFFFFFFFFFFFFFF00ull, 0x200, 16), std::invalid_argument);
+}
+
 TEST_CASE("split_pl_request of the 512x512 image gives 64 bursts of 256 beats", "[platform][axi]") {
   // facts §4: 262,144 B at 16 B/beat = 16,384 beats = 64 x 256 beats (4 KB each).
   const auto b = split_pl_request(0x10000000, 512 * 512, 16);

@@ -47,3 +47,29 @@ TEST_CASE("router answers an unmapped address with TLM_ADDRESS_ERROR_RESPONSE", 
   CHECK(status == tlm::TLM_ADDRESS_ERROR_RESPONSE);
   CHECK(router.decode_errors() == 1);
 }
+
+TEST_CASE("router does not wrap an access at the top of the address space into a low window", "[platform][axi]") {
+  axi::address_router router("router");
+  platform::axi_timer timer("timer");
+  router.map(0, 0, 0x1000, "timer");
+  router.initiator_socket.bind(timer.s_axi);
+  tlm::tlm_response_status status = tlm::TLM_OK_RESPONSE;
+  test::test_initiator cpu("cpu", [&](test::test_initiator& self) {
+    std::uint32_t v = 0;
+    const auto ext = axi::make_lite();
+    // 0xFFFF_FFFF_FFFF_FFFC + 4 is 0 modulo 2^64, inside [0, 0x1000) if end addresses wrapped
+    status = self.transact(tlm::TLM_READ_COMMAND, 0xFFFFFFFFFFFFFFFCull, reinterpret_cast<std::uint8_t*>(&v), 4, &ext).status;
+  });
+  cpu.socket.bind(router.target_socket);
+  sc_core::sc_start();
+  CHECK(status == tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  CHECK(router.decode_errors() == 1);
+}
+
+TEST_CASE("router takes a window that ends at 2^64 and refuses one that overlaps it or runs past it", "[platform][axi]") {
+  axi::address_router router("router");
+  CHECK_NOTHROW(router.map(0, 0xFFFFFFFFFFFFF000ull, 0x1000, "top"));
+  CHECK_THROWS_AS(router.map(1, 0xFFFFFFFFFFFFF800ull, 0x100, "inside"), std::invalid_argument);
+  CHECK_THROWS_AS(router.map(1, 0xFFFFFFFFFFFFE000ull, 0x2000, "reaching it"), std::invalid_argument);
+  CHECK_THROWS_AS(router.map(1, 0xFFFFFFFFFFFFFF00ull, 0x200, "past the end"), std::invalid_argument);
+}

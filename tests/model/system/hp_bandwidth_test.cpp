@@ -121,6 +121,16 @@ TEST_CASE("system: a traffic generator refuses bursts that could cross 4 KB and 
   CHECK_THROWS_WITH(platform::traffic_generator("tg_misaligned", t), Contains("base_address_bytes must be aligned to burst_bytes"));
 }
 
+TEST_CASE("system: a traffic generator refuses a burst of more than 256 beats on a narrow port", "[system][bandwidth]") {
+  using Catch::Matchers::Contains;
+  platform::traffic_params t;
+  t.beat_bytes = 4;       // a 32-bit HP port
+  t.burst_bytes = 1024;   // 256 beats: AXI4's longest INCR burst
+  CHECK_NOTHROW(platform::traffic_generator("tg_256_beats", t));
+  t.burst_bytes = 4096;   // 1024 beats
+  CHECK_THROWS_WITH(platform::traffic_generator("tg_1024_beats", t), Contains("1024 beats, more than AXI4's 256"));
+}
+
 TEST_CASE("system: a burst's mean time from issue to completion follows Little's law on a saturated HP port", "[system][bandwidth]") {
   // 16 bursts of 256 B always in flight at 3.2 GB/s: each waits 16 x 256 B / 3.2 GB/s = 1280 ns
   // from its issue to its completion (in the port's queue, then on the R channel), except the first.
