@@ -205,6 +205,7 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     const std::int64_t compared_groups = (compared_targets + s.target_unroll - 1) / s.target_unroll;
     const std::int64_t flag_known_cycle = s.reference_fetch_cycles + (compared_groups - 1) * target_interval + s.target.depth_cycles;
 
+    reads_.clear();
     for (int t = 0; t < targets; ++t) {
         for (std::int64_t kk = 0; kk < m; ++kk) {
             if (!inside_[static_cast<std::size_t>(t * m + kk)]) continue;
@@ -222,10 +223,30 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
                 iteration * candidate_interval + slot) - saved;
             if (!s.in_flight_targets_drained && t >= compared_targets && static_cast<std::int64_t>(issue_cycle) >= flag_known_cycle)
                 break;   // flushed
-            const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(issue_cycle + r.stall_cycles);
-            const std::uint64_t late = read_word_late_cycles(qx, qy, issue);
-            if (t < compared_targets) r.stall_cycles += late;
+            // A drained loop runs the targets started before the stop to their end: their data are used too.
+            reads_.push_back({issue_cycle, qx, qy, t < compared_targets || s.in_flight_targets_drained});
         }
+    }
+    // Targets side by side in one iteration interleave their reads: the port takes them in cycle order.
+    const auto by_cycle = [](const scheduled_read& a, const scheduled_read& b) { return a.issue_cycle < b.issue_cycle; };
+    if (!std::is_sorted(reads_.begin(), reads_.end(), by_cycle)) std::stable_sort(reads_.begin(), reads_.end(), by_cycle);
+
+    const auto latency = static_cast<std::uint64_t>(f_.ops.maxi_assumed_latency_cycles);
+    const auto code_bytes = static_cast<std::uint64_t>(f_.census_code_bytes());
+    stalls_.clear();
+    std::size_t stalls_before_issue = 0;
+    std::uint64_t stalled_before_issue = reference_stall_cycles;   // the reference word is used before any candidate's request
+    for (const scheduled_read& read : reads_) {
+        while (stalls_before_issue < stalls_.size() && stalls_[stalls_before_issue].use_cycle <= read.issue_cycle)
+            stalled_before_issue += stalls_[stalls_before_issue++].cycles;
+        const sc_core::sc_time issue = pixel_start + f_.clock * static_cast<double>(read.issue_cycle + stalled_before_issue);
+        const sc_core::sc_time done = read_census(f_.census_word_addr(read.x, read.y), code_bytes, issue);
+        // HLS scheduled the use the m_axi latency after the request; every stall so far moved it.
+        const sc_core::sc_time use = pixel_start + f_.clock * static_cast<double>(read.issue_cycle + latency + r.stall_cycles);
+        if (!read.waited_for || done <= use) continue;
+        const std::uint64_t late = f_.cycles(done - use);
+        r.stall_cycles += late;
+        stalls_.push_back({read.issue_cycle + latency, late});
     }
     return r;
 }

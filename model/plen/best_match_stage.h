@@ -57,7 +57,10 @@ private:
     // The read of pixel (x, y)'s census word (code and lens label) at `issue`; returns the cycles its
     // data come later than HLS scheduled them (the m_axi latency after the request).
     std::uint64_t read_word_late_cycles(int x, int y, const sc_core::sc_time& issue);
-    // The candidates' reads, each `reference_stall_cycles` after its scheduled cycle.
+    // The candidates' reads in the order of their scheduled cycles. The in-order pipeline stalls
+    // where late data are used, the m_axi latency after the request: a read moves by the stalls
+    // (the reference word's first) whose use lies at or before its own cycle, and its data are
+    // late by what they miss of their use moved by every stall before it.
     pixel_reads ddr_reads(int x, int y, const PixelWork& work, int compared_targets, const sc_core::sc_time& pixel_start,
                           std::uint64_t reference_stall_cycles);
     frame_context& f_;
@@ -69,6 +72,17 @@ private:
     // candidate_iterations' own scratch (a member so that its storage is reused pixel by pixel):
     std::vector<std::int64_t> span_trip_;       // iterations of a target's span
     std::vector<std::uint8_t> read_buffer_;     // read_census's data, checked against the words written (the search takes its codes from the kernels)
+    // ddr_reads' scratch: a pixel's reads by scheduled cycle, and the stalls so far by use cycle.
+    struct scheduled_read {
+        std::uint64_t issue_cycle;
+        int x, y;
+        bool waited_for;   // its data are used (compared, or drained after a stop)
+    };
+    std::vector<scheduled_read> reads_;
+    struct stall_at {
+        std::uint64_t use_cycle, cycles;
+    };
+    std::vector<stall_at> stalls_;
 };
 
 }  // namespace plensim::plen

@@ -1094,3 +1094,26 @@ TEST_CASE("The census buffer's port utilisation counts the platform's ports a ba
     CHECK(out.report["schedule"]["target_loop"]["ii"] == 2);
     CHECK(out.report["census_buffer_port_utilisation"].get<double>() == Approx(16.0 / (1 * 736 * 2)));
 }
+
+namespace {
+// Table 3 row 6 (Combination) on the small scene with HLS scheduling each m_axi read's use in the
+// request's own cycle (hls.maxi_latency_cycles 0): every read waits its whole round trip, one after
+// the other. The best-match stage's stall cycles, pinned by the first test below.
+constexpr std::uint64_t kSerialReadStallCycles = 8397432;
+}  // namespace
+
+TEST_CASE("With no m_axi latency scheduled every census read stalls the search for its round trip: pinned", "[end_to_end][pinned]") {
+    const system::frame_outputs out = run("../paper/06_combination.yaml", {"hls.maxi_latency_cycles=0"});
+    CHECK(out.report["stages"]["best_match"]["stall_cycles"].get<std::uint64_t>() == kSerialReadStallCycles);
+}
+
+TEST_CASE("A read the pipeline issued before a late read's use is not moved by that stall", "[end_to_end]") {
+    // HLS scheduling uses 4 cycles after their requests: the in-order pipeline stalls where late
+    // data are used, so the reads of the 4 cycles before that were already sent, and their round
+    // trips overlap the stall. The search then waits well under half of what it waits when every
+    // read's round trip is its own (above). Moving every read by all the stalls before it, as if
+    // each had waited for the one before, the model read 6332064 stall cycles (0.75 of it).
+    const system::frame_outputs out = run("../paper/06_combination.yaml", {"hls.maxi_latency_cycles=4"});
+    CHECK(out.report["stages"]["best_match"]["stall_cycles"].get<std::uint64_t>() < kSerialReadStallCycles / 2);
+    CHECK(out.golden_equal);
+}

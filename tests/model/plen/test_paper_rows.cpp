@@ -23,16 +23,16 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4771.65, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 521.99,
+constexpr double kRow1Ms = 4771.65, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 520.66,
                  kRow6Ms = 336.62, kRow8Ms = 27.027;
 // The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
 // pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
 // once here, checked by the row's own test (measured) and by its worst-case test (bound).
 constexpr std::uint64_t kRow1Cycles = 954329329, kRow2Cycles = 148306769, kRow3Cycles = 127451483,
-                        kRow4Cycles = 128154469, kRow5Cycles = 104398302, kRow6Cycles = 67323673,
+                        kRow4Cycles = 128154469, kRow5Cycles = 104132902, kRow6Cycles = 67323673,
                         kRow7Cycles = 66865941, kRow8Cycles = 5405478;   // 5405550 until the image ports' bursts were booked in turn (2026-12-24)
 constexpr std::uint64_t kRow1WorstCycles = 7104817350, kRow2WorstCycles = 440515801, kRow3WorstCycles = 457457311,
-                        kRow4WorstCycles = 457457311, kRow5WorstCycles = 290229595, kRow6WorstCycles = 149034467,
+                        kRow4WorstCycles = 457457311, kRow5WorstCycles = 289751142, kRow6WorstCycles = 149035080,
                         kRow7WorstCycles = 148486373, kRow8WorstCycles = 6860343;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
@@ -249,7 +249,7 @@ TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, abo
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 521.99 ms (-7.2 %), a prediction: two targets side by side, their candidate loops
+    // model 520.66 ms (-7.5 %), a prediction: two targets side by side, their candidate loops
     // merged into one loop of the constant bound M (HLS merges variable-bound loops only at equal
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
@@ -265,12 +265,12 @@ TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and f
     CHECK(ms(out) < kRow4Ms);   // BS3bc Spatial
 }
 
-TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 444.0 ms, 21 % below the paper", "[paper][slow]") {
+TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 442.8 ms, 21 % below the paper", "[paper][slow]") {
     // the hand-written alternative to the merged loop: one loop as long as the longer of the two
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
-    // target_span); 443.97 ms (-21.1 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
+    // target_span); 442.80 ms (-21.3 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88793976u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88560109u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
