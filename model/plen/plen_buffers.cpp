@@ -114,7 +114,12 @@ std::vector<BufferSpec> buffer_specs(const PlenDesign& design, const LensLattice
     // A pixel's best match as the depth stage takes it: the target's and the candidate's index. The
     // lens type a type's depth range needs is the reference pixel's, which the depth stage has from
     // its position (the validity LUT's lens), so it does not travel in the word.
-    specs.push_back({"match_channel", static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length,
+    // Searched lens by lens, the matches reach the depth stage only when every lens is done
+    // (best_match_stage::run_by_lens): the channel holds the frame's.
+    const std::uint64_t match_words = bm.census_storage == CensusStorage::lens_buffer
+                                          ? static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height)
+                                          : static_cast<std::uint64_t>(std::max(1, design.channel_depth_slices)) * length;
+    specs.push_back({"match_channel", match_words,
                      match_word_bits(target_count, candidates_per_target), PartitionType::none, 1, !bm.validity_lut_in_bram});
     return specs;
 }

@@ -798,6 +798,13 @@ TEST_CASE("A per-lens buffer's HLS-style estimate runs census, search and depth 
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() >= estimate);
 }
 
+TEST_CASE("A per-lens search holds the frame's matches for the depth stage, which takes them when every lens is done", "[end_to_end]") {
+    // The small scene's 160 x 128 matches of 9 bits (its plan's 18 targets or none in 5 bits, 16
+    // candidates in 4): 184320 bits, at least 10 RAMB18 of 18 Kbit, where two slices need one.
+    const system::frame_outputs out = run("baseline.yaml", {"plen_module.best_match.census_storage=lens_buffer"});
+    CHECK(buffer_named(out.report, "match_channel")["bram18k"].get<int>() >= 10);
+}
+
 TEST_CASE("Bursts that start inside a beat (the per-lens buffer's rows) give AxLEN the beats they touch", "[end_to_end]") {
     // A bounding row of 15 codes of 4 B from byte 8 of a 16 B beat touches 5 beats, not 60 / 16 -> 4;
     // until 2026-12-20 the m_axi adapter said 4 and the HP port's checker flagged every such burst.
