@@ -469,11 +469,12 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         r["schedule"]["target_loop"]["targets_in_flight_at_stop"] = sch.targets_in_flight_at_stop;
         r["schedule"]["target_loop"]["in_flight_targets_at_stop"] = sch.in_flight_targets_drained ? "drained" : "flushed";
     }
-    // Census-buffer ports: accesses per target iteration over what the banks offer in II cycles.
+    // Census-buffer ports: accesses per target iteration (its targets side by side, each with its
+    // candidates) over what the banks offer in II cycles.
     if (design.best_match.census_storage == plen::CensusStorage::bram && sch.target.pipelined) {
         const double ports = std::min<double>(static_cast<double>(sys.ops.bram_ports) * sch.census_buffer_banks, 1e9);   // bram.port_count a bank
-        r["census_buffer_port_utilisation"] =
-            static_cast<double>(sch.candidates_per_target) / (ports * static_cast<double>(sch.target.ii.ii));
+        r["census_buffer_port_utilisation"] = static_cast<double>(sch.candidates_per_target) * sch.target_unroll /
+                                              (ports * static_cast<double>(sch.target.ii.ii));
     }
     // HLS-style estimate (Table 3's "Max. Latency"): worst-case trip counts, every pixel valid and
     // searching every target, memories at the latency HLS schedules with, no contention. The

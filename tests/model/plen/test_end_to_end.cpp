@@ -1091,6 +1091,15 @@ TEST_CASE("After the frame the APU reads the validity lookup table through the A
     CHECK(out.report["apu_result_read"]["word"].get<std::uint32_t>() == expected);
 }
 
+TEST_CASE("The census buffer's port utilisation counts the accesses of every target an iteration searches", "[end_to_end]") {
+    // Two targets side by side in the pipelined target loop of the final design on the small scene:
+    // 2 x 16 candidates an iteration over 736 banks of 2 ports, in the loop's II cycles.
+    const system::frame_outputs out = run_scene("small", {"plen_module.best_match.target_loop.unroll_factor=2"});
+    CHECK(out.golden_equal);
+    const auto ii = out.report["schedule"]["target_loop"]["ii"].get<int>();
+    CHECK(out.report["census_buffer_port_utilisation"].get<double>() == Approx(2.0 * 16 / (2.0 * 736 * ii)));
+}
+
 TEST_CASE("The census buffer's port utilisation counts the platform's ports a bank: single-port banks halve what II 2 then takes", "[end_to_end]") {
     // The small scene: 16 candidates a target in 23 x 32 = 736 banks. bram.port_count = 1 makes two
     // candidates in one bank a 2-cycle iteration (II 2), so 16 accesses / (1 port x 736 banks x 2
