@@ -111,15 +111,24 @@ void axi_interconnect::hpm0_b_transport(tlm::tlm_generic_payload& gp, sc_time& d
     // the slave has answered, so a gap that fits the path latency may not fit the read.
     const sc_time lat(p_.hpm0_read_latency_ns, SC_NS);
     const sc_time gap = sc_time(1000.0 / p_.pl_clock_mhz, SC_NS) * p_.hpm0_read_gap_cycles;
-    const sc_time start = std::max(now + delay, hpm0_read_chan_.free_at());
+    sc_time start = std::max(now + delay, hpm0_read_chan_.free_at());
+    // Device memory keeps program order at a slave: the read arrives after the writes before it.
+    if (start + lat < hpm0_write_landed_) start = hpm0_write_landed_ - lat;
     sc_time d = start + lat - now;
     m_axi_hpm0_fpd->b_transport(gp, d);
     hpm0_read_chan_.book(start, now + d - start + gap);  // busy until completion + dead time
     delay = d;
     ++stats_.hpm0_reads;
   } else {
-    delay += sc_time(p_.hpm0_write_latency_ns, SC_NS);
-    m_axi_hpm0_fpd->b_transport(gp, delay);
+    // Posted (facts §5: writes go back to back, and the CPU stalls far less than the 310 ns a write
+    // takes to its slave): the interface takes one write a PL cycle, and the CPU goes on then.
+    const sc_time pl_cycle(1000.0 / p_.pl_clock_mhz, SC_NS);
+    const sc_time handed = std::max(now + delay, hpm0_write_handed_until_);
+    hpm0_write_handed_until_ = handed + pl_cycle;
+    sc_time d = handed + sc_time(p_.hpm0_write_latency_ns, SC_NS) - now;
+    m_axi_hpm0_fpd->b_transport(gp, d);
+    hpm0_write_landed_ = std::max(hpm0_write_landed_, now + d);
+    delay = hpm0_write_handed_until_ - now;
     ++stats_.hpm0_writes;
   }
 }

@@ -37,7 +37,9 @@ struct axi_interconnect_params {
   unsigned xpi_data_width_bytes = 16;
   unsigned xpi_arbitration_cycles = 1;
   // HPM0 AXI-Lite path, APU -> PL slave and back (facts §5 / §10, M: 304 ns read / 314 ns
-  // write measured end to end; the slave's own cycles come on top).
+  // write measured end to end; the slave's own cycles come on top). Writes are posted: the CPU
+  // hands one to the interface in a PL cycle and goes on, and it reaches its slave the write
+  // latency later; a read reaches its slave only after the writes before it.
   double hpm0_read_latency_ns = 300.0;
   double hpm0_write_latency_ns = 310.0;
   double pl_clock_mhz = 200.0;            // facts §10 hp.clk / design PL clock
@@ -84,6 +86,8 @@ class axi_interconnect : public sc_core::sc_module {
   };
   std::array<std::vector<read_booking>, xpi_port_count> xpi_reads_;  // for the write rule
   axi::reservation_calendar hpm0_read_chan_;  // CPU reads are serialised (device memory)
+  sc_core::sc_time hpm0_write_handed_until_;   // posted writes: the interface takes one a PL cycle
+  sc_core::sc_time hpm0_write_landed_;         // the last write's completion at its slave
   mutable axi_interconnect_stats stats_;
 };
 

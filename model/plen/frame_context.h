@@ -174,6 +174,7 @@ struct frame_context {
     } census_readback;
     std::uint64_t bram18k = 0;       // BRAM_18K of the buffers of this design
     sc_core::sc_time last_write_done = sc_core::SC_ZERO_TIME;
+    sc_core::sc_time started_at = sc_core::SC_ZERO_TIME;   // ap_start reached the control registers
 
     [[nodiscard]] std::uint64_t cycles(const sc_core::sc_time& t) const {
         return static_cast<std::uint64_t>(t / clock + 0.5);

@@ -1,5 +1,6 @@
 #include "model/plen/plen_control.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "tlm/clock_edge.h"
@@ -11,9 +12,22 @@ plen_control::plen_control(sc_core::sc_module_name name, plen_control_params par
       ap_done_out("ap_done"), p_(params), cycle_(1.0 / p_.clock_mhz, sc_core::SC_US) {
     s_axi_control.register_b_transport(this, &plen_control::b_transport);
     SC_HAS_PROCESS(plen_control);
-    SC_METHOD(drive_outputs);
+    SC_METHOD(on_arrival);
     sensitive << outputs_changed_;
     dont_initialize();
+}
+
+void plen_control::on_arrival() {
+    apply_arrived(sc_core::sc_time_stamp());
+    drive_outputs();
+}
+
+void plen_control::apply_arrived(const sc_core::sc_time& until) {
+    while (!pending_.empty() && pending_.front().at <= until) {
+        const pending_write w = pending_.front();
+        pending_.pop_front();
+        apply_write(w);
+    }
 }
 
 void plen_control::drive_outputs() {
@@ -31,6 +45,24 @@ void plen_control::set_done() {
     // function that is not pipelined is ready for new inputs when it is done).
     isr_ |= ier_ & 3u;
     update_interrupt();
+}
+
+void plen_control::apply_write(const pending_write& w) {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    switch (w.offset) {
+        case plen_reg::ctrl:
+            if ((w.value & plen_reg::ap_start) && !started_) {
+                started_ = true;
+                idle_ = done_ = ready_ = false;
+                start_event_.notify(w.at > now ? w.at - now : sc_core::SC_ZERO_TIME);   // the accelerator starts when the write lands
+            }
+            break;
+        case plen_reg::gie: gie_ = w.value & 1u; break;
+        case plen_reg::ier: ier_ = w.value & 3u; break;
+        case plen_reg::isr: isr_ ^= (w.value & 3u); break;   // toggle on write
+        default:
+            if (w.offset >= plen_reg::image_addr) args_[(w.offset - plen_reg::image_addr) / 4] = w.value;
+    }
 }
 
 std::uint64_t plen_control::argument(std::uint64_t offset) const {
@@ -57,6 +89,7 @@ void plen_control::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& d
         return;
     }
     if (gp.is_read()) {
+        apply_arrived(now + delay);   // the writes that reached the registers before this read
         switch (a) {
             case plen_reg::ctrl:
                 value = (started_ ? plen_reg::ap_start : 0u) | (done_ ? plen_reg::ap_done : 0u) |
@@ -71,21 +104,11 @@ void plen_control::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& d
         }
         std::memcpy(gp.get_data_ptr(), &value, 4);
     } else {
-        switch (a) {
-            case plen_reg::ctrl:
-                if ((value & plen_reg::ap_start) && !started_) {
-                    started_ = true;
-                    idle_ = done_ = ready_ = false;
-                    start_event_.notify(delay);   // the accelerator starts when the write lands
-                }
-                break;
-            case plen_reg::gie: gie_ = value & 1u; break;
-            case plen_reg::ier: ier_ = value & 3u; break;
-            case plen_reg::isr: isr_ ^= (value & 3u); break;   // toggle on write
-            default:
-                if (a >= plen_reg::image_addr) args_[(a - plen_reg::image_addr) / 4] = value;
-        }
-        update_interrupt(delay);
+        const pending_write w{now + delay, a, value};
+        pending_.insert(std::upper_bound(pending_.begin(), pending_.end(), w.at,
+                                         [](const sc_core::sc_time& t, const pending_write& p) { return t < p.at; }),
+                        w);
+        update_interrupt(delay);   // applied then, by on_arrival
     }
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }

@@ -7,6 +7,7 @@
 // held until software toggles the ISR bit (facts §6).
 #include <array>
 #include <cstdint>
+#include <deque>
 
 #include <systemc>
 #include <tlm>
@@ -45,13 +46,26 @@ private:
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     void update_interrupt(const sc_core::sc_time& when = sc_core::SC_ZERO_TIME);
     void drive_outputs();
+    // A write takes effect when it reaches the registers, not when the CPU called: posted writes
+    // are called ahead of their arrival (axi_interconnect), and a read sees those that arrived
+    // before it.
+    struct pending_write {
+        sc_core::sc_time at;
+        std::uint64_t offset;
+        std::uint32_t value;
+    };
+    void apply_arrived(const sc_core::sc_time& until);
+    void apply_write(const pending_write& w);
+    void on_arrival();
 
     plen_control_params p_;
     sc_core::sc_time cycle_;
     bool started_ = false, done_ = false, idle_ = true, ready_ = false;
     std::uint32_t gie_ = 0, ier_ = 0, isr_ = 0;
     std::array<std::uint32_t, 16> args_{};
-    sc_core::sc_event start_event_, outputs_changed_;
+    std::deque<pending_write> pending_;   // by arrival
+    sc_core::sc_event start_event_;
+    sc_core::sc_event_queue outputs_changed_;   // every arrival and output change, each at its own time
 };
 
 }  // namespace plensim::plen

@@ -118,6 +118,7 @@ std::uint64_t plen_module::register_bits() const {
 
 void plen_module::controller() {
     sc_core::wait(control_.start_event());
+    frame_.started_at = sc_core::sc_time_stamp();
     frame_.image_addr = control_.argument(plen_reg::image_addr);
     frame_.depth_addr = control_.argument(plen_reg::depth_addr);
     frame_.census_addr = control_.argument(plen_reg::census_addr);

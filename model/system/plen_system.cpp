@@ -670,7 +670,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     out.golden_equal = census_equal && depth_equal && matches_equal && census_readback_equal;
 
     const zcu102_stats ps = top.platform.stats();
-    const sc_core::sc_time active = f.last_write_done - drv.start_written_at;
+    const sc_core::sc_time active = f.last_write_done - f.started_at;
     const double active_s = active.to_seconds();
     const std::uint64_t active_cycles = f.cycles(active);
     nlohmann::json& r = out.report;

@@ -37,7 +37,8 @@ void ps_driver::access32(tlm::tlm_command command, std::uint64_t addr, std::uint
     sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
     m_axi_hpm0_(gp, delay);
     if (gp.get_response_status() != tlm::TLM_OK_RESPONSE) SC_REPORT_ERROR("ps_driver", "AXI-Lite access failed");
-    // Device memory, strongly ordered: the CPU waits for every response before the next access.
+    // Device memory: the CPU waits for a read's data, and for a write only until the interface has
+    // taken it (posted; the interconnect keeps the accesses to a slave in program order).
     sc_core::wait(delay);
     ++result_.register_accesses;
 }
@@ -85,7 +86,6 @@ void ps_driver::run() {
     write32(timer + tmr::tcsr0, tmr::casc | tmr::load);
     write32(timer + tmr::tcsr0, tmr::casc | tmr::ent);
     write32(plen + reg::ctrl, reg::ap_start);
-    result_.start_written_at = sc_core::sc_time_stamp();
 
     // Sleep (WFI) until the GIC raises the PL interrupt, then the ISR runs.
     while (gic_.acknowledge() != irq_id) sc_core::wait(gic_.irq_event());

@@ -55,7 +55,6 @@ struct ps_driver_result {
     std::uint32_t isr_after_clear = 0;
     std::uint32_t ctrl_after_done = 0;
     std::uint32_t result_word = 0;                  // read through the AXI BRAM controller after the frame
-    sc_core::sc_time start_written_at = sc_core::SC_ZERO_TIME;
     sc_core::sc_time interrupt_seen_at = sc_core::SC_ZERO_TIME;
     std::uint64_t register_accesses = 0;
 };

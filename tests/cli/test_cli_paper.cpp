@@ -39,7 +39,7 @@ TEST_CASE("paper --only writes paper.json with the model beside the paper for th
     // The model's: the same figures the row's own tests pin (tests/model/plen/test_paper_rows.cpp).
     CHECK(row["model_bram18k"].get<int>() == 1647);
     CHECK(row["model_dsp"].get<int>() == 32);
-    CHECK(row["model_worst_case_clocks"].get<std::int64_t>() == 6860343);
+    CHECK(row["model_worst_case_clocks"].get<std::int64_t>() == 6860319);
     CHECK(row["model_ms"].get<double>() == Approx(27.027).epsilon(0.01));
     // Table 5 for the final design.
     REQUIRE(j.contains("table5"));

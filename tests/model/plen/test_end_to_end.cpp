@@ -145,15 +145,15 @@ TEST_CASE("Census codes in BRAM: no word is read back from DDR", "[end_to_end]")
     CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() == 0);
 }
 
-TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 5940 cycles, not 16645", "[end_to_end][hp]") {
+TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 6117 cycles, not 16645", "[end_to_end][hp]") {
     // Section 5.5 splits each stripe between HP0 and HP3. Until 2026-12-24 HP0's whole share was
     // booked before HP3's first burst, so HP3 waited behind it in the DDR queue: the census stage
     // stalled 16645 cycles (16725 through HP0 alone, measured); booked in turn, the two shares
     // overlap (docs/timing-model.md §6 item 11). Pinned measured figures, small scene.
     const system::frame_outputs out = run("final.yaml", {"plen_module.memory.image_hp_ports=[0, 3]", "plen_module.memory.max_burst_beats=1",
                                                          "plen_module.memory.max_outstanding=1"});
-    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 5940);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 412363);   // 418874 through HP0 alone
+    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 6117);   // 5940 before the APU's writes were posted
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 412435);   // 418874 through HP0 alone (then 412363)
 }
 
 TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -195,9 +195,13 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // fills a slot while the search reads its window instead of the two taking turns.
     // 406386 -> 406266 (2026-12-24): the image stripe's two port shares (HP0, HP3) are booked burst
     // by burst in turn, not HP0's whole share first (docs/timing-model.md §6 item 11).
+    // 406266 -> 406201 (2026-12-25): the APU's register writes are posted (facts §5): the CPU hands
+    // each to the interface in a PL cycle instead of waiting 320 ns, so ap_start reaches the
+    // Plen-Module 1 cycle after the timer's start instead of 64, and the frame starts 5.1 us
+    // earlier, at another phase of the refresh schedule.
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 92);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406266);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406201);
     // the candidate loop is unrolled into the pipelined target loop: no loop, no trip count
     CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));
 }
@@ -229,7 +233,8 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // refresh, keeps tFAW against ACTs booked after the new one, and programs ns timings in whole tCK.
     // 34129428 -> 34136023 (2026-12-24): every pixel issues the m_axi read of its own code (and label)
     // before the search; until then its scheduled latency was charged with no DDR read.
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34136023);
+    // 34136023 -> 34135408 (2026-12-25): the APU's register writes are posted (the test above).
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34135408);
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
@@ -379,7 +384,7 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
           out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406266);   // faster than the pinned predicated run
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406201);   // faster than the pinned predicated run
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
@@ -441,8 +446,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (406266 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406266);
+    // slower than the pinned partitioned run (406201 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406201);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -712,7 +717,7 @@ TEST_CASE("A per-lens census buffer fetched in bursts equals the golden model an
     // BS1bc: one burst per bounding row of each searched target micro-image, far fewer than the
     // 495120 single reads of the DDR variant (report.json transactions.best_match_stage of the pinned baseline above)
     CHECK(out.report["transactions"]["best_match_stage"].get<std::uint64_t>() < 100000);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 34136023);   // the DDR baseline, pinned above
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 34135408);   // the DDR baseline, pinned above
     // every word of every burst read back is the word the census stage wrote
     CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() > 0);
     CHECK(out.report["depth"]["census_readback"]["words_differing"].get<std::uint64_t>() == 0);
@@ -900,7 +905,7 @@ TEST_CASE("buffer_slices: auto with C0 one slice beyond the reach is faster than
     // The small scene's targets reach 69 slices: auto gives 92 (the test above); C0 = 69 given
     // fits too, but its census stage must wait for the search to leave the oldest slice.
     const system::frame_outputs tight = run("final.yaml", {"plen_module.best_match.buffer_slices=69"});
-    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406266);
+    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406201);
     CHECK(tight.golden_equal);
 }
 
@@ -1115,7 +1120,7 @@ namespace {
 // Table 3 row 6 (Combination) on the small scene with HLS scheduling each m_axi read's use in the
 // request's own cycle (hls.maxi_latency_cycles 0): every read waits its whole round trip, one after
 // the other. The best-match stage's stall cycles, pinned by the first test below.
-constexpr std::uint64_t kSerialReadStallCycles = 8397432;
+constexpr std::uint64_t kSerialReadStallCycles = 8398440;
 }  // namespace
 
 TEST_CASE("With no m_axi latency scheduled every census read stalls the search for its round trip: pinned", "[end_to_end][pinned]") {
@@ -1128,7 +1133,7 @@ TEST_CASE("A read the pipeline issued before a late read's use is not moved by t
     // data are used, so the reads of the 4 cycles before that were already sent, and their round
     // trips overlap the stall. The search then waits well under half of what it waits when every
     // read's round trip is its own (above). Moving every read by all the stalls before it, as if
-    // each had waited for the one before, the model read 6332064 stall cycles (0.75 of it).
+    // each had waited for the one before, the model read about 6.33 M stall cycles (0.75 of it).
     const system::frame_outputs out = run("../paper/06_combination.yaml", {"hls.maxi_latency_cycles=4"});
     CHECK(out.report["stages"]["best_match"]["stall_cycles"].get<std::uint64_t>() < kSerialReadStallCycles / 2);
     CHECK(out.golden_equal);

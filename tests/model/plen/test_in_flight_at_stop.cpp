@@ -101,7 +101,7 @@ TEST_CASE("A drained target loop over DDR reads every code of the targets in fli
 
 // Table 3 row 6 on the small scene, flushed (the row's own setting): the best-match stage's stall
 // cycles, waiting for census data later than HLS scheduled them. Pinned by the first test below.
-constexpr std::uint64_t kFlushedDdrStallCycles = 84213;
+constexpr std::uint64_t kFlushedDdrStallCycles = 85221;
 
 TEST_CASE("A flushed target loop over DDR waits only for the data of the targets it compares: pinned stall", "[end_to_end][in_flight][pinned]") {
     const small_run r("flushed", "paper/06_combination.yaml", {});
@@ -111,7 +111,7 @@ TEST_CASE("A flushed target loop over DDR waits only for the data of the targets
 TEST_CASE("A drained target loop over DDR also waits for the data of the targets it drains", "[end_to_end][in_flight]") {
     // Drained, the loop issues the flushed loop's reads in the same cycles and more, and its
     // pipeline uses the data of every one of them: it stalls at least as long. (Counting only the
-    // compared targets' data, it read 65132 stall cycles, fewer than the flushed loop's.)
+    // compared targets' data, it read about 65 k stall cycles, fewer than the flushed loop's.)
     const small_run r("drained", "paper/06_combination.yaml", {});
     CHECK(r.out.report["stages"]["best_match"]["stall_cycles"].get<std::uint64_t>() > kFlushedDdrStallCycles);
     CHECK(r.out.golden_equal);

@@ -23,17 +23,17 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4771.65, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 520.66,
+constexpr double kRow1Ms = 4771.64, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 520.66,
                  kRow6Ms = 336.62, kRow8Ms = 27.027;
 // The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
 // pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
 // once here, checked by the row's own test (measured) and by its worst-case test (bound).
-constexpr std::uint64_t kRow1Cycles = 954329329, kRow2Cycles = 148306769, kRow3Cycles = 127451483,
-                        kRow4Cycles = 128154469, kRow5Cycles = 104132902, kRow6Cycles = 67323673,
-                        kRow7Cycles = 66865941, kRow8Cycles = 5405478;   // 5405550 until the image ports' bursts were booked in turn (2026-12-24)
-constexpr std::uint64_t kRow1WorstCycles = 7104817350, kRow2WorstCycles = 440515801, kRow3WorstCycles = 457457311,
-                        kRow4WorstCycles = 457457311, kRow5WorstCycles = 289751142, kRow6WorstCycles = 149035080,
-                        kRow7WorstCycles = 148486373, kRow8WorstCycles = 6860343;
+constexpr std::uint64_t kRow1Cycles = 954328714, kRow2Cycles = 148306154, kRow3Cycles = 127452428,
+                        kRow4Cycles = 128153854, kRow5Cycles = 104132287, kRow6Cycles = 67323058,
+                        kRow7Cycles = 66865326, kRow8Cycles = 5405454;   // 5405478 until the APU's register writes were posted (2026-12-25)
+constexpr std::uint64_t kRow1WorstCycles = 7104816735, kRow2WorstCycles = 440515186, kRow3WorstCycles = 457456696,
+                        kRow4WorstCycles = 457456696, kRow5WorstCycles = 289752087, kRow6WorstCycles = 149036025,
+                        kRow7WorstCycles = 148485758, kRow8WorstCycles = 6860319;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
@@ -270,7 +270,7 @@ TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 442.8 ms, 21 %
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
     // target_span); 442.80 ms (-21.3 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88560109u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88559494u);
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels

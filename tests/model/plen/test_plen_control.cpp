@@ -73,6 +73,7 @@ TEST_CASE("ap_done raises the interrupt only with GIE and IER set, and ISR toggl
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::gie, 1, d);
     b.cpu.access(true, plen_reg::ier, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK(b.irq.read());
@@ -88,6 +89,7 @@ TEST_CASE("Without GIE a finished frame does not interrupt", "[plen_control]") {
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::ier, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK_FALSE(b.irq.read());
@@ -98,6 +100,7 @@ TEST_CASE("Without IER a finished frame does not interrupt, even with GIE set", 
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::gie, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK_FALSE(b.irq.read());
@@ -108,6 +111,7 @@ TEST_CASE("ISR latches ap_done only while IER enables it: a later IER does not r
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::gie, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();   // IER 0: the done event is not latched
     CHECK(b.cpu.access(false, plen_reg::isr, 0, d) == 0u);
     b.cpu.access(true, plen_reg::ier, 1, d);
@@ -121,6 +125,7 @@ TEST_CASE("A latched ap_done keeps the interrupt up when IER is cleared, until I
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::gie, 1, d);
     b.cpu.access(true, plen_reg::ier, 1, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();
     b.cpu.access(true, plen_reg::ier, 0, d);
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
@@ -136,6 +141,7 @@ TEST_CASE("With IER[1] the ready event sets ISR[1] and interrupts", "[plen_contr
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::gie, 1, d);
     b.cpu.access(true, plen_reg::ier, 2, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();   // not pipelined: ready with done
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK(b.cpu.access(false, plen_reg::isr, 0, d) == 2u);
@@ -157,6 +163,7 @@ TEST_CASE("Arguments are 64-bit at an 8-byte stride from 0x10", "[plen_control]"
     sc_core::sc_time d;
     b.cpu.access(true, plen_reg::depth_addr, 0x89ABCDEFu, d);
     b.cpu.access(true, plen_reg::depth_addr + 4, 0x1u, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     CHECK(b.ctl.argument(plen_reg::depth_addr) == 0x189ABCDEFull);
 }
 
@@ -181,4 +188,29 @@ TEST_CASE("A 64-bit access is not AXI4-Lite and gets an error response", "[plen_
     sc_core::sc_time d;
     b.cpu.socket->b_transport(gp, d);
     CHECK(gp.get_response_status() == tlm::TLM_BURST_ERROR_RESPONSE);
+}
+
+TEST_CASE("A posted write takes effect when it reaches the registers: a read arriving before it does not see it", "[plen_control]") {
+    bench b;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    sc_core::sc_time write_at(500, sc_core::SC_NS), early(100, sc_core::SC_NS), late(600, sc_core::SC_NS);
+    b.cpu.access(true, plen_reg::ier, 1, write_at);   // called now, arrives at 500 ns
+    CHECK(b.cpu.access(false, plen_reg::ier, 0, early) == 0u);
+    CHECK(b.cpu.access(false, plen_reg::ier, 0, late) == 1u);
+}
+
+TEST_CASE("ap_start written ahead starts the accelerator when the write arrives, not when it was called", "[plen_control]") {
+    bench b;
+    sc_core::sc_time started_at = sc_core::SC_ZERO_TIME;
+    sc_core::sc_spawn([&] {
+        sc_core::wait(b.ctl.start_event());
+        started_at = sc_core::sc_time_stamp();
+    });
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    sc_core::sc_time d(300, sc_core::SC_NS);
+    b.cpu.access(true, plen_reg::ctrl, plen_reg::ap_start, d);
+    sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+    // sampled on the 300 ns edge, then the slave's 2 cycles of 5 ns (the test above)
+    CHECK(started_at == sc_core::sc_time(310, sc_core::SC_NS));
+    CHECK(b.start.read());
 }

@@ -95,7 +95,7 @@ TEST_CASE("system: zcu102 platform with nothing bound routes HPM0 to the timer o
   for (int n = 0; n < 4; ++n) CHECK(plat.hp_port_checker(n) != nullptr);   // an AXI protocol checker on HP0..HP3
 }
 
-TEST_CASE("system: zcu102 platform: AXI-Lite read of the timer through the apu socket takes the HPM0 latency", "[system]") {
+TEST_CASE("system: zcu102 platform: an AXI-Lite write through the apu socket is posted, and a read after it reaches the timer after it", "[system]") {
   zcu102_platform plat("zcu102", platform_config());
   lite_result write, read, unmapped;
   sc_core::sc_spawn([&] {
@@ -110,11 +110,14 @@ TEST_CASE("system: zcu102 platform: AXI-Lite read of the timer through the apu s
   sc_core::sc_start();
   const auto& p = plat.params();
   const double timer_cycle_ns = 1000.0 / p.axi_timer.clock_mhz;
-  // facts §5: 300 ns CPU read over HPM0 + the timer's 2 cycles of 5 ns = 310 ns (write: 310 + 10).
-  CHECK(ns(read.delay) == approx_ns(p.axi_interconnect.hpm0_read_latency_ns +
-                                    p.axi_timer.access_latency_cycles * timer_cycle_ns));
-  CHECK(ns(write.delay) == approx_ns(p.axi_interconnect.hpm0_write_latency_ns +
-                                     p.axi_timer.access_latency_cycles * timer_cycle_ns));
+  // facts §5: the write is posted, so the CPU waits only while the interface takes it, a PL cycle
+  // (5 ns); it reaches the timer 310 ns after, done 2 timer cycles later (320 ns). The read, called
+  // at 5 ns, reaches the timer after the write (device memory keeps their order): it starts its
+  // 300 ns path at 20 ns, ends at 320 + 10 = 330 ns, 325 ns after its call.
+  const double pl_cycle_ns = 1000.0 / p.axi_interconnect.pl_clock_mhz;
+  const double timer_access_ns = p.axi_timer.access_latency_cycles * timer_cycle_ns;
+  CHECK(ns(write.delay) == approx_ns(pl_cycle_ns));
+  CHECK(ns(read.delay) == approx_ns(p.axi_interconnect.hpm0_write_latency_ns + 2 * timer_access_ns - pl_cycle_ns));
   CHECK(read.status == tlm::TLM_OK_RESPONSE);
   CHECK(read.data == 0x1234'5678u);
   CHECK(unmapped.status == tlm::TLM_ADDRESS_ERROR_RESPONSE);
