@@ -39,6 +39,7 @@ void plen_control::drive_outputs() {
 void plen_control::update_interrupt(const sc_core::sc_time& when) { outputs_changed_.notify(when); }
 
 void plen_control::set_done() {
+    apply_arrived(sc_core::sc_time_stamp());   // the writes that arrived by now, their method not yet run
     started_ = false;
     done_ = idle_ = ready_ = true;
     // ISR latches an event only while IER enables it (bit 0 ap_done, bit 1 ap_ready: a top

@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <initializer_list>
+#include <utility>
 
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
@@ -42,6 +44,14 @@ struct bench {
     }
 };
 
+// CPU writes to the registers, then time for them to arrive: a write takes effect when it reaches
+// the registers (posted writes are called ahead of that).
+void write_registers(bench& b, std::initializer_list<std::pair<std::uint64_t, std::uint32_t>> writes) {
+    sc_core::sc_time d;
+    for (const auto& [offset, value] : writes) b.cpu.access(true, offset, value, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+}
+
 }  // namespace
 
 TEST_CASE("After reset CTRL reads ap_idle only", "[plen_control]") {
@@ -70,10 +80,8 @@ TEST_CASE("Writing ap_start raises the start event and CTRL reads ap_start", "[p
 TEST_CASE("ap_done raises the interrupt only with GIE and IER set, and ISR toggle clears it", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    write_registers(b, {{plen_reg::gie, 1}, {plen_reg::ier, 1}});
     sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::gie, 1, d);
-    b.cpu.access(true, plen_reg::ier, 1, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK(b.irq.read());
@@ -87,9 +95,7 @@ TEST_CASE("ap_done raises the interrupt only with GIE and IER set, and ISR toggl
 TEST_CASE("Without GIE a finished frame does not interrupt", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::ier, 1, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
+    write_registers(b, {{plen_reg::ier, 1}});
     b.ctl.set_done();
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK_FALSE(b.irq.read());
@@ -98,9 +104,7 @@ TEST_CASE("Without GIE a finished frame does not interrupt", "[plen_control]") {
 TEST_CASE("Without IER a finished frame does not interrupt, even with GIE set", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::gie, 1, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
+    write_registers(b, {{plen_reg::gie, 1}});
     b.ctl.set_done();
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK_FALSE(b.irq.read());
@@ -109,9 +113,8 @@ TEST_CASE("Without IER a finished frame does not interrupt, even with GIE set", 
 TEST_CASE("ISR latches ap_done only while IER enables it: a later IER does not raise a past done", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    write_registers(b, {{plen_reg::gie, 1}});
     sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::gie, 1, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();   // IER 0: the done event is not latched
     CHECK(b.cpu.access(false, plen_reg::isr, 0, d) == 0u);
     b.cpu.access(true, plen_reg::ier, 1, d);
@@ -122,10 +125,8 @@ TEST_CASE("ISR latches ap_done only while IER enables it: a later IER does not r
 TEST_CASE("A latched ap_done keeps the interrupt up when IER is cleared, until ISR is toggled", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    write_registers(b, {{plen_reg::gie, 1}, {plen_reg::ier, 1}});
     sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::gie, 1, d);
-    b.cpu.access(true, plen_reg::ier, 1, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();
     b.cpu.access(true, plen_reg::ier, 0, d);
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
@@ -138,10 +139,8 @@ TEST_CASE("A latched ap_done keeps the interrupt up when IER is cleared, until I
 TEST_CASE("With IER[1] the ready event sets ISR[1] and interrupts", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    write_registers(b, {{plen_reg::gie, 1}, {plen_reg::ier, 2}});
     sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::gie, 1, d);
-    b.cpu.access(true, plen_reg::ier, 2, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
     b.ctl.set_done();   // not pipelined: ready with done
     sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
     CHECK(b.cpu.access(false, plen_reg::isr, 0, d) == 2u);
@@ -160,10 +159,7 @@ TEST_CASE("ap_done is clear on read", "[plen_control]") {
 TEST_CASE("Arguments are 64-bit at an 8-byte stride from 0x10", "[plen_control]") {
     bench b;
     sc_core::sc_start(sc_core::SC_ZERO_TIME);
-    sc_core::sc_time d;
-    b.cpu.access(true, plen_reg::depth_addr, 0x89ABCDEFu, d);
-    b.cpu.access(true, plen_reg::depth_addr + 4, 0x1u, d);
-    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));   // the writes reach the registers
+    write_registers(b, {{plen_reg::depth_addr, 0x89ABCDEFu}, {plen_reg::depth_addr + 4, 0x1u}});
     CHECK(b.ctl.argument(plen_reg::depth_addr) == 0x189ABCDEFull);
 }
 
