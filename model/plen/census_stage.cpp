@@ -161,7 +161,7 @@ void census_stage::transform() {
             }
         }
         // Flattened pipelined loop over the frame: II per pixel, the depth once.
-        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
+        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0, f_.schedule.loop_entry_exit_cycles);
         spend_busy(busy, st, f_.clock, static_cast<std::uint64_t>(cycles), static_cast<std::uint64_t>(length));
         f_.image_in.release(std::max(0, s + 1 - half));
 

@@ -38,7 +38,7 @@ void depth_stage::run() {
         // The frame's last stage: its pipeline's fill shows as the drain after the last slice (the
         // last depth leaves depth - II cycles after its iteration started), not at the first slice,
         // where the stage's slack while it waits for matches would hide it.
-        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == slices - 1);
+        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == slices - 1, f_.schedule.loop_entry_exit_cycles);
         spend_busy(busy, st, f_.clock, static_cast<std::uint64_t>(cycles), static_cast<std::uint64_t>(length));
         f_.match_out.release(s + 1);
 

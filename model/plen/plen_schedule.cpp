@@ -40,9 +40,14 @@ std::int64_t LoopTiming::latency(std::int64_t trip) const {
     return pipelined ? hls::pipelined_loop_latency(trip, depth_cycles, ii.ii) : hls::sequential_loop_latency(trip, depth_cycles);
 }
 
-std::int64_t LoopTiming::flattened_slice_cycles(std::int64_t length, bool first_slice) const {
-    if (!pipelined) return latency(length);
+std::int64_t LoopTiming::flattened_slice_cycles(std::int64_t length, bool first_slice, std::int64_t entry_exit_cycles) const {
+    if (!pipelined) return latency(length) + entry_exit_cycles;
     return ii.ii * length + (first_slice ? depth_cycles - ii.ii : 0);
+}
+
+std::int64_t LoopTiming::frame_latency(std::int64_t slices, std::int64_t length, std::int64_t entry_exit_cycles) const {
+    if (slices <= 0 || length <= 0) return 0;
+    return pipelined ? latency(slices * length) : slices * (latency(length) + entry_exit_cycles);
 }
 
 int census_buffer_banks(const BestMatchDesign& d, int slice_length) {

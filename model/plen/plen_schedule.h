@@ -17,9 +17,12 @@ struct LoopTiming {
     std::int64_t depth_cycles = 0;   // latency of one iteration
     hls::IIResult ii;                // when pipelined
     [[nodiscard]] std::int64_t latency(std::int64_t trip) const;   // HLS: depth + II (trip - 1)
-    // Cycles of one slice of `length` iterations of a loop flattened over the frame: II per
-    // iteration, the pipeline's fill once, with the first slice.
-    [[nodiscard]] std::int64_t flattened_slice_cycles(std::int64_t length, bool first_slice) const;
+    // Cycles of one slice of `length` iterations of a loop over the frame. Pipelined, the nest is
+    // flattened: II per iteration, the pipeline's fill once, with the first slice. Not pipelined,
+    // it is not (facts §8): each slice runs the inner loop and pays its entry and exit.
+    [[nodiscard]] std::int64_t flattened_slice_cycles(std::int64_t length, bool first_slice, std::int64_t entry_exit_cycles) const;
+    // The same loop over `slices` slices of `length` (HLS's latency of the whole frame).
+    [[nodiscard]] std::int64_t frame_latency(std::int64_t slices, std::int64_t length, std::int64_t entry_exit_cycles) const;
 };
 
 struct StageSchedule {

@@ -41,7 +41,7 @@ void preprocessing_stage::run() {
     const int slices = f_.slice_count();
     const std::int64_t length = f_.slice_length();
     for (int s = 0; s < slices; ++s) {
-        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0);
+        const std::int64_t cycles = loop.flattened_slice_cycles(length, s == 0, f_.schedule.loop_entry_exit_cycles);
         sc_core::wait(f_.clock * static_cast<double>(cycles));
         st.busy_cycles += static_cast<std::uint64_t>(cycles);
         st.iterations += static_cast<std::uint64_t>(length);

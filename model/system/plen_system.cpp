@@ -498,9 +498,11 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                 best_match_latency += plen::lens_fetch_scheduled_cycles(
                     plen::lens_fetch_runs(f, geometry, static_cast<int>(l), static_cast<int>(f.plan.targets.size())),
                     f.ops.maxi_assumed_latency_cycles, static_cast<unsigned>(design.memory.data_width_bytes));
+        const std::int64_t slices = f.slice_count(), length = f.slice_length();
         const std::int64_t stage_latency[4] = {
-            sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.latency(pixels),
-            sch.census.latency(pixels), best_match_latency, sch.depth.latency(pixels)};
+            sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.frame_latency(slices, length, sch.loop_entry_exit_cycles),
+            sch.census.frame_latency(slices, length, sch.loop_entry_exit_cycles), best_match_latency,
+            sch.depth.frame_latency(slices, length, sch.loop_entry_exit_cycles)};
         // The pre-processing stage runs the lens grid before its first pixel, so its fill holds both.
         const std::int64_t fill[4] = {sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.depth_cycles,
                                       sch.census.depth_cycles,

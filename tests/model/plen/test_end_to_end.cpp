@@ -1138,3 +1138,13 @@ TEST_CASE("A read the pipeline issued before a late read's use is not moved by t
     CHECK(out.report["stages"]["best_match"]["stall_cycles"].get<std::uint64_t>() < kSerialReadStallCycles / 2);
     CHECK(out.golden_equal);
 }
+
+TEST_CASE("A frame loop that is not pipelined is not flattened: each slice pays the inner loop's entry and exit", "[end_to_end]") {
+    // facts §8: a nest whose inner loop is not pipelined is not flattened, +1 entry and +1 exit per
+    // outer iteration. The final design scans the small scene's 160 columns of 128 pixels; its
+    // depth loop, not pipelined, takes 160 x (128 x depth + 2) cycles busy.
+    const system::frame_outputs out = run("final.yaml", {"plen_module.depth.pixel_loop.pipelined=false"});
+    CHECK(out.golden_equal);
+    const auto depth = out.report["schedule"]["depth_loop"]["depth_cycles"].get<std::uint64_t>();
+    CHECK(out.report["stages"]["depth_evaluation"]["busy_cycles"].get<std::uint64_t>() == 160 * (128 * depth + 2));
+}

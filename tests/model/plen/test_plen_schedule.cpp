@@ -554,3 +554,17 @@ TEST_CASE("A fixed-point format set for a float32 depth is noted as without effe
                         "(plen_module.algorithm.arithmetic: float32)") != std::string::npos);
     CHECK(notes[1].find("key 'plen_module.algorithm.fixed_fraction_bits' has no effect") != std::string::npos);
 }
+
+TEST_CASE("A frame loop's HLS latency: flattened when pipelined, else each slice's loop with its entry and exit", "[schedule]") {
+    // facts §8: Lat = depth + II (trip - 1) over the whole frame when the nest is flattened; not
+    // pipelined, trip x depth per slice + 1 entry + 1 exit. 160 slices of 128 at depth 19:
+    LoopTiming pipelined;
+    pipelined.pipelined = true;
+    pipelined.depth_cycles = 19;
+    pipelined.ii.ii = 1;
+    CHECK(pipelined.frame_latency(160, 128, 2) == 19 + 1 * (160 * 128 - 1));
+    LoopTiming rolled;
+    rolled.depth_cycles = 19;
+    CHECK(rolled.frame_latency(160, 128, 2) == 160 * (128 * 19 + 2));
+    CHECK(rolled.flattened_slice_cycles(128, true, 2) == 128 * 19 + 2);
+}
