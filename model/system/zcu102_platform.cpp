@@ -30,7 +30,18 @@ zcu102_platform::zcu102_platform(sc_core::sc_module_name name, const platform::p
   for (unsigned n = 0; n < platform::hp_port_count; ++n) {
     const std::string hp_name = "S_AXI_HP" + std::to_string(n) + "_FPD";
     hp_[n] = std::make_unique<platform::hp_port>(hp_name.c_str(), p_.hp_port);
-    hp_[n]->m_axi_ps.bind(*ic_hp[n]);
+    if (options_.check_protocol) {
+      // The PS side's AXI3 bursts, as the port slices them (facts §4).
+      axi::protocol_checker_params cp{.bus_width_bytes = platform::hp_ps_side_width_bytes,
+                                      .max_burst_beats = p_.hp_port.ps_max_burst_beats,
+                                      .require_extension = true,
+                                      .report_errors = options_.report_protocol_errors};
+      hp_ps_chk_[n] = std::make_unique<axi::protocol_checker>(("chk_hp" + std::to_string(n) + "_ps").c_str(), cp);
+      hp_[n]->m_axi_ps.bind(hp_ps_chk_[n]->target_socket);
+      hp_ps_chk_[n]->initiator_socket.bind(*ic_hp[n]);
+    } else {
+      hp_[n]->m_axi_ps.bind(*ic_hp[n]);
+    }
     hp_s_axi_[n] = std::make_unique<tlm::tlm_target_socket<>>(("s_axi_hp" + std::to_string(n) + "_fpd").c_str());
     hp_tie_off_[n] = std::make_unique<tlm_utils::simple_initiator_socket_optional<zcu102_platform>>(
         ("hp" + std::to_string(n) + "_unused").c_str());
@@ -81,6 +92,10 @@ const platform::hp_port& zcu102_platform::hp_port(int n) const {
 
 const axi::protocol_checker* zcu102_platform::hp_port_checker(int n) const {
   return hp_chk_[index(n, platform::hp_port_count, "HP port")].get();
+}
+
+const axi::protocol_checker* zcu102_platform::hp_port_ps_checker(int n) const {
+  return hp_ps_chk_[index(n, platform::hp_port_count, "HP port")].get();
 }
 
 void zcu102_platform::bind_pl_slave(tlm::tlm_target_socket<>& socket, const platform::address_range& range,
@@ -145,6 +160,8 @@ zcu102_stats zcu102_platform::stats() const {
     s.protocol_violations += c.violations().size();
   };
   for (const auto& c : hp_chk_)
+    if (c) count(*c);
+  for (const auto& c : hp_ps_chk_)
     if (c) count(*c);
   if (hpm0_chk_) count(*hpm0_chk_);
   return s;

@@ -3,6 +3,7 @@
 // file (model/platform/platform_config.h):
 //
 //   PL master --> hp_port_socket(n) --[protocol_checker]--> S_AXI_HPn_FPD (hp_port) --+
+//                                                                                    | [protocol_checker, AXI3]
 //                                                                                    v
 //   apu (APU driver) --> axi_interconnect.apu_hpm0      axi_interconnect (XPIs) --> ddr4_controller
 //                              |
@@ -91,6 +92,7 @@ class zcu102_platform : public sc_core::sc_module {
   const axi::address_router& hpm0_router() const { return router_; }
   // nullptr without check_protocol.
   const axi::protocol_checker* hp_port_checker(int n) const;
+  const axi::protocol_checker* hp_port_ps_checker(int n) const;   // on the port's PS side
   const axi::protocol_checker* hpm0_checker() const { return hpm0_chk_.get(); }
 
  private:
@@ -106,6 +108,8 @@ class zcu102_platform : public sc_core::sc_module {
   platform::axi_interconnect ic_;
   std::array<std::unique_ptr<platform::hp_port>, platform::hp_port_count> hp_;
   std::array<std::unique_ptr<axi::protocol_checker>, platform::hp_port_count> hp_chk_;
+  // Between each HP port and the interconnect: the AXI3 bursts the port slices (16 beats, 128 bit).
+  std::array<std::unique_ptr<axi::protocol_checker>, platform::hp_port_count> hp_ps_chk_;
   // The platform's S_AXI_HPn_FPD sockets, bound hierarchically to the checker (or the port);
   // a tie-off binds those the design leaves unused.
   std::array<std::unique_ptr<tlm::tlm_target_socket<>>, platform::hp_port_count> hp_s_axi_;

@@ -93,6 +93,7 @@ TEST_CASE("system: zcu102 platform with nothing bound routes HPM0 to the timer o
   CHECK(plat.hpm0_router().ranges().size() == 1);  // the timer only: no Plen-Module or BRAM controller bound
   CHECK(plat.hpm0_router().ranges()[0].base == plat.params().address_map.axi_timer.base_bytes);
   for (int n = 0; n < 4; ++n) CHECK(plat.hp_port_checker(n) != nullptr);   // an AXI protocol checker on HP0..HP3
+  for (int n = 0; n < 4; ++n) CHECK(plat.hp_port_ps_checker(n) != nullptr);   // and on each one's PS (AXI3) side
 }
 
 TEST_CASE("system: zcu102 platform: an AXI-Lite write through the apu socket is posted, and a read after it reaches the timer after it", "[system]") {
@@ -213,6 +214,7 @@ TEST_CASE("system: zcu102 platform: a 4 KB read through hp_port_socket(0) stream
   CHECK(s.hp[0].ps_bursts == slices);
   CHECK(s.ddr.bytes_read == 4096);
   CHECK(plat.hp_port_checker(0)->transactions() == 1);
+  CHECK(plat.hp_port_ps_checker(0)->transactions() == slices);   // each AXI3 slice checked on the PS side
   CHECK(s.protocol_violations == 0);
 }
 
