@@ -21,7 +21,8 @@ axi_interconnect::axi_interconnect(sc_core::sc_module_name name, axi_interconnec
       apu_hpm0("apu_hpm0"),
       m_axi_hpm0_fpd("m_axi_hpm0_fpd"),
       p_(params),
-      xpi_cycle_(1000.0 / params.xpi_clock_mhz, SC_NS) {
+      xpi_cycle_(1000.0 / params.xpi_clock_mhz, SC_NS),
+      pl_cycle_(1000.0 / params.pl_clock_mhz, SC_NS) {
   for (unsigned x : p_.xpi_of_hp)
     if (x >= xpi_port_count) throw std::invalid_argument("axi_interconnect: XPI index out of range");
   const std::array hp{&s_axi_hp0_fpd, &s_axi_hp1_fpd, &s_axi_hp2_fpd, &s_axi_hp3_fpd};
@@ -110,7 +111,7 @@ void axi_interconnect::hpm0_b_transport(tlm::tlm_generic_payload& gp, sc_time& d
     // in a gap before a read booked earlier: how long a read holds the channel is known only once
     // the slave has answered, so a gap that fits the path latency may not fit the read.
     const sc_time lat(p_.hpm0_read_latency_ns, SC_NS);
-    const sc_time gap = sc_time(1000.0 / p_.pl_clock_mhz, SC_NS) * p_.hpm0_read_gap_cycles;
+    const sc_time gap = pl_cycle_ * p_.hpm0_read_gap_cycles;
     sc_time start = std::max(now + delay, hpm0_read_chan_.free_at());
     // Device memory keeps program order at a slave: the read arrives after the writes before it.
     if (start + lat < hpm0_write_landed_) start = hpm0_write_landed_ - lat;
@@ -122,9 +123,8 @@ void axi_interconnect::hpm0_b_transport(tlm::tlm_generic_payload& gp, sc_time& d
   } else {
     // Posted (facts §5: writes go back to back, and the CPU stalls far less than the 310 ns a write
     // takes to its slave): the interface takes one write a PL cycle, and the CPU goes on then.
-    const sc_time pl_cycle(1000.0 / p_.pl_clock_mhz, SC_NS);
     const sc_time handed = std::max(now + delay, hpm0_write_handed_until_);
-    hpm0_write_handed_until_ = handed + pl_cycle;
+    hpm0_write_handed_until_ = handed + pl_cycle_;
     sc_time d = handed + sc_time(p_.hpm0_write_latency_ns, SC_NS) - now;
     m_axi_hpm0_fpd->b_transport(gp, d);
     hpm0_write_landed_ = std::max(hpm0_write_landed_, now + d);

@@ -80,6 +80,7 @@ class axi_interconnect : public sc_core::sc_module {
 
   axi_interconnect_params p_;
   sc_core::sc_time xpi_cycle_;
+  sc_core::sc_time pl_cycle_;   // the HPM0 interface's clock (axi_interconnect.pl_clock_mhz)
   std::array<axi::reservation_calendar, xpi_port_count> xpi_;
   struct read_booking {
     sc_core::sc_time arrival, end;

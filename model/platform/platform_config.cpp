@@ -220,6 +220,14 @@ axi::protocol_checker_params hp_port_checker_params_from_config(const Config& cf
   return p;
 }
 
+axi::protocol_checker_params hp_port_ps_checker_params(const hp_port_params& hp) {
+  axi::protocol_checker_params p;
+  p.bus_width_bytes = hp_ps_side_width_bytes;
+  p.max_burst_beats = hp.ps_max_burst_beats;
+  p.require_extension = true;   // the port gives every slice its AXI extension
+  return p;
+}
+
 axi_interconnect_params axi_interconnect_params_from_config(const Config& cfg) {
   axi_interconnect_params p;
   const char* xpi_key = "axi_interconnect.hp_xpi_ports";
@@ -416,6 +424,7 @@ platform_params platform_params_from_config(const Config& cfg) {
   p.ddr4 = ddr4_params_from_config(cfg);
   p.hp_port = hp_port_params_from_config(cfg);
   p.hp_port_checker = hp_port_checker_params_from_config(cfg);
+  p.hp_port_ps_checker = hp_port_ps_checker_params(p.hp_port);
   p.axi_interconnect = axi_interconnect_params_from_config(cfg);
   p.hpm0_checker = hpm0_checker_params_from_config(cfg);
   p.axi_timer = axi_timer_params_from_config(cfg);

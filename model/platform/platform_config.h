@@ -36,6 +36,8 @@ ddr4_params ddr4_params_from_config(const config::Config& cfg);
 hp_port_params hp_port_params_from_config(const config::Config& cfg);
 // PL-side checker of an HP port: hp_port.data_width_bytes, hp_port.pl_max_burst_beats (AXI4).
 axi::protocol_checker_params hp_port_checker_params_from_config(const config::Config& cfg);
+// The PS side of an HP port: 128-bit AXI3 bursts of at most hp_port.ps_max_burst_beats (facts §4).
+axi::protocol_checker_params hp_port_ps_checker_params(const hp_port_params& hp);
 // axi_interconnect.* (+ clock.pl_clock_mhz).
 axi_interconnect_params axi_interconnect_params_from_config(const config::Config& cfg);
 // Checker on M_AXI_HPM0_FPD: axi_interconnect.hpm0_data_width_bytes, hpm0_max_burst_beats.
@@ -117,6 +119,7 @@ struct platform_params {
   ddr4_params ddr4;
   hp_port_params hp_port;                     // the same for HP0..HP3
   axi::protocol_checker_params hp_port_checker;
+  axi::protocol_checker_params hp_port_ps_checker;   // each HP port's PS side: its AXI3 slices
   axi_interconnect_params axi_interconnect;
   axi::protocol_checker_params hpm0_checker;
   axi_timer_params axi_timer;

@@ -31,12 +31,7 @@ zcu102_platform::zcu102_platform(sc_core::sc_module_name name, const platform::p
     const std::string hp_name = "S_AXI_HP" + std::to_string(n) + "_FPD";
     hp_[n] = std::make_unique<platform::hp_port>(hp_name.c_str(), p_.hp_port);
     if (options_.check_protocol) {
-      // The PS side's AXI3 bursts, as the port slices them (facts §4).
-      axi::protocol_checker_params cp{.bus_width_bytes = platform::hp_ps_side_width_bytes,
-                                      .max_burst_beats = p_.hp_port.ps_max_burst_beats,
-                                      .require_extension = true,
-                                      .report_errors = options_.report_protocol_errors};
-      hp_ps_chk_[n] = std::make_unique<axi::protocol_checker>(("chk_hp" + std::to_string(n) + "_ps").c_str(), cp);
+      hp_ps_chk_[n] = make_checker("chk_hp" + std::to_string(n) + "_ps", p_.hp_port_ps_checker);
       hp_[n]->m_axi_ps.bind(hp_ps_chk_[n]->target_socket);
       hp_ps_chk_[n]->initiator_socket.bind(*ic_hp[n]);
     } else {
@@ -46,9 +41,7 @@ zcu102_platform::zcu102_platform(sc_core::sc_module_name name, const platform::p
     hp_tie_off_[n] = std::make_unique<tlm_utils::simple_initiator_socket_optional<zcu102_platform>>(
         ("hp" + std::to_string(n) + "_unused").c_str());
     if (options_.check_protocol) {
-      axi::protocol_checker_params cp = p_.hp_port_checker;
-      cp.report_errors = options_.report_protocol_errors;
-      hp_chk_[n] = std::make_unique<axi::protocol_checker>(("chk_hp" + std::to_string(n)).c_str(), cp);
+      hp_chk_[n] = make_checker("chk_hp" + std::to_string(n), p_.hp_port_checker);
       hp_chk_[n]->initiator_socket.bind(hp_[n]->s_axi);
       hp_s_axi_[n]->bind(hp_chk_[n]->target_socket);  // hierarchical
     } else {
@@ -58,9 +51,7 @@ zcu102_platform::zcu102_platform(sc_core::sc_module_name name, const platform::p
 
   apu.bind(ic_.apu_hpm0);
   if (options_.check_protocol) {
-    axi::protocol_checker_params cp = p_.hpm0_checker;
-    cp.report_errors = options_.report_protocol_errors;
-    hpm0_chk_ = std::make_unique<axi::protocol_checker>("chk_hpm0", cp);
+    hpm0_chk_ = make_checker("chk_hpm0", p_.hpm0_checker);
     ic_.m_axi_hpm0_fpd.bind(hpm0_chk_->target_socket);
     hpm0_chk_->initiator_socket.bind(router_.target_socket);
   } else {
@@ -92,6 +83,12 @@ const platform::hp_port& zcu102_platform::hp_port(int n) const {
 
 const axi::protocol_checker* zcu102_platform::hp_port_checker(int n) const {
   return hp_chk_[index(n, platform::hp_port_count, "HP port")].get();
+}
+
+std::unique_ptr<axi::protocol_checker> zcu102_platform::make_checker(const std::string& name,
+                                                                     axi::protocol_checker_params params) const {
+  params.report_errors = options_.report_protocol_errors;
+  return std::make_unique<axi::protocol_checker>(name.c_str(), params);
 }
 
 const axi::protocol_checker* zcu102_platform::hp_port_ps_checker(int n) const {

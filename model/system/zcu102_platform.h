@@ -101,6 +101,8 @@ class zcu102_platform : public sc_core::sc_module {
                      const std::string& label, bool& bound);
   void transport_dbg(tlm::tlm_command cmd, std::uint64_t addr, unsigned char* data, std::size_t size_bytes);
   static unsigned index(int n, unsigned count, const char* what);
+  // A checker with the platform's parameters for its socket, reporting as the options say.
+  std::unique_ptr<axi::protocol_checker> make_checker(const std::string& name, axi::protocol_checker_params params) const;
 
   platform::platform_params p_;
   zcu102_options options_;
