@@ -52,7 +52,7 @@ nlohmann::json order_of_speed(const nlohmann::json& rows, std::string& text) {
     std::size_t agree = 0;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const nlohmann::json &row = rows[i], &before = rows[i - 1];
-        if (row["status"] != "ok" || before["status"] != "ok") continue;
+        if (!row.contains("model_ms") || !before.contains("model_ms")) continue;
         const char* paper = speed_against(row["paper_ms"].get<double>(), before["paper_ms"].get<double>());
         const char* model = speed_against(row["model_ms"].get<double>(), before["model_ms"].get<double>());
         const bool same = std::string(paper) == model;
@@ -433,7 +433,8 @@ void register_paper_command(CLI::App& app, int& status) {
                     const std::string failure =
                         exit_status[i] == 0 ? "" : ": " + sweep::last_line(rows[i].dir + "/stderr.txt");
                     std::fprintf(stderr, "paper: %-24s%s %s%s\n", rows[i].file.c_str(), i >= measured_rows ? " (worst case)" : "",
-                                 exit_status[i] == 0 ? "done" : "FAILED", failure.c_str());
+                                 exit_status[i] == 0 ? "done" : exit_status[i] == 4 ? "done, DEPTH MAP DIFFERS" : "FAILED",
+                                 failure.c_str());
                 } else {
                     ++active;
                 }
@@ -457,7 +458,7 @@ void register_paper_command(CLI::App& app, int& status) {
             for (const std::string& o : opt->overrides) text += " " + o;
             text += "\n";
         }
-        text += "row                    paper ms   model ms  error %   paper HLS    model HLS  err %  worst-case    BRAM paper/model   DSP paper/model   BPR % paper/model   AbsRel paper/model\n";
+        text += "row                    paper ms   model ms  error %  paper HLS clk  model HLS clk  err %  worst-case clk  BRAM paper/model   DSP paper/model   BPR % paper/model   AbsRel paper/model\n";
         std::string line;
         for (std::size_t i = 0; i < measured_rows; ++i) {
             const YAML::Node& p = rows[i].paper;
@@ -480,7 +481,12 @@ void register_paper_command(CLI::App& app, int& status) {
                                            : "(worst case) " + sweep::last_line(rows[i + measured_rows].dir + "/stderr.txt");
                 status = 1;
             } else {
-                j["status"] = "ok";
+                // A run that exited 4 has its figures, but its depth map (or a census word read back)
+                // differs from the golden model's: the row says so, and the table exits 4 as `run` does.
+                const bool golden_equal = rep["depth"].value("golden_equal", false) && worst["depth"].value("golden_equal", false);
+                j["status"] = golden_equal ? "ok" : "golden_mismatch";
+                j["golden_equal"] = golden_equal;
+                if (!golden_equal && status == 0) status = 4;
                 j["model_ms"] = rep["execution_time_ms"];
                 j["error_percent"] = percent_error(rep["execution_time_ms"].get<double>(), j["paper_ms"].get<double>());
                 j["model_hls_estimate_clocks"] = rep["hls_estimate_cycles"];
@@ -502,8 +508,8 @@ void register_paper_command(CLI::App& app, int& status) {
                     100.0 * bm["stall_cycles"].get<double>() / std::max(1.0, rep["execution_cycles"].get<double>());
             }
             out["rows"].push_back(j);
-            if (j["status"] == "ok") {
-                line = formatted("%-20s %10.2f %10.2f %8.1f %11.3g %12.3g %6.1f %11s %8d / %-6lld %8d / %-6d %8.2f / %-6.2f %10.3f / %.3f%s\n",
+            if (j.contains("model_ms")) {
+                line = formatted("%-20s %10.2f %10.2f %8.1f %14.3g %14.3g %6.1f %15s %6d / %-6lld %8d / %-6d %8.2f / %-6.2f %10.3f / %.3f%s\n",
                               j["name"].get<std::string>().c_str(), j["paper_ms"].get<double>(), j["model_ms"].get<double>(),
                               j["error_percent"].get<double>(), j["paper_max_latency_clocks"].get<double>(),
                               j["model_hls_estimate_clocks"].get<double>(), j["hls_error_percent"].get<double>(),
@@ -512,7 +518,8 @@ void register_paper_command(CLI::App& app, int& status) {
                               j["paper_dsp"].get<int>(), j["model_dsp"].get<int>(),
                               j["paper_bpr_percent"].get<double>(), number_or_nan(j["model_bpr_percent"]),
                               j["paper_abs_rel"].get<double>(), number_or_nan(j["model_abs_rel"]),
-                              j["fitted"].get<bool>() ? "  (fitted)" : "");
+                              j["fitted"].get<bool>() ? "  (calibration row)" : "");
+                if (!j["golden_equal"].get<bool>()) line.insert(line.size() - 1, "  DEPTH MAP DIFFERS FROM THE GOLDEN MODEL");
             } else {
                 line = formatted("%-20s FAILED: %s\n", j["name"].get<std::string>().c_str(),
                               j["error"].get<std::string>().c_str());
@@ -523,7 +530,7 @@ void register_paper_command(CLI::App& app, int& status) {
         const YAML::Node fin = table["final"];
         const std::string final_file = row_file_identity(opt->paper_dir, fin["file"].as<std::string>());
         for (const nlohmann::json& j : out["rows"]) {
-            if (row_file_identity(opt->paper_dir, j["file"].get<std::string>()) != final_file || j["status"] != "ok") continue;
+            if (row_file_identity(opt->paper_dir, j["file"].get<std::string>()) != final_file || !j.contains("model_ms")) continue;
             const double ms = j["model_ms"].get<double>(), w = j["model_power_w"].get<double>();
             out["table5"] = {{"paper_ms", fin["paper_ms"].as<double>()}, {"model_ms", ms},
                              {"paper_fps", fin["paper_fps"].as<double>()}, {"model_fps", 1000.0 / ms},

@@ -176,7 +176,7 @@ bram:
 power:
   ps_w: 3.0                           # calibrated: L estimate 2.5-3.5 W, APU + DDR controller/PHY (facts §9)
   device_static_w: 0.75               # calibrated: L estimate 0.6-0.9 W (facts §9)
-  ddr_energy_pj_per_bit: 15           # M/L Horowitz ISSCC'14 + Ramulator IDDs incl. I/O (facts §9)
+  ddr_energy_pj_per_bit: 15           # M/L Horowitz ISSCC'14 + Ramulator IDDs incl. I/O (facts §9); per bit of the whole BL8 bursts the DRAM moves
   pl_active_cycle_energy_pj: 14618    # calibrated: L, PL dynamic energy per busy stage-cycle, fitted on Table 5's 7.1 W (docs/paper.md)
 
 hls:

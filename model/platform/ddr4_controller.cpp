@@ -343,9 +343,11 @@ void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) 
   if (write) {
     ++stats_.writes;
     stats_.bytes_written += len;
+    stats_.burst_bytes_written += bursts * burst_bytes;
   } else {
     ++stats_.reads;
     stats_.bytes_read += len;
+    stats_.burst_bytes_read += bursts * burst_bytes;
   }
 
   if (tx_)

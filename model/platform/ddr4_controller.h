@@ -114,7 +114,8 @@ inline double ddr4_same_group_column_cycles(const ddr4_params& p) {
 
 struct ddr4_stats {
   std::uint64_t reads = 0, writes = 0;
-  std::uint64_t bytes_read = 0, bytes_written = 0;
+  std::uint64_t bytes_read = 0, bytes_written = 0;              // what the requests asked for
+  std::uint64_t burst_bytes_read = 0, burst_bytes_written = 0;  // what the DRAM moved: whole BL8 bursts
   std::uint64_t row_hits = 0, row_misses = 0, row_conflicts = 0;
   std::uint64_t refresh_stalls = 0;            // requests pushed behind a refresh
   sc_core::sc_time queue_delay_total = sc_core::SC_ZERO_TIME;  // waiting for a queue slot

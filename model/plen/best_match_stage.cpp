@@ -203,7 +203,12 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     // after it started: the targets started since have issued the reads scheduled before then, and
     // no more. A drained loop runs them to their end, every read issued.
     const std::int64_t compared_groups = (compared_targets + s.target_unroll - 1) / s.target_unroll;
-    const std::int64_t flag_known_cycle = s.reference_fetch_cycles + (compared_groups - 1) * target_interval + s.target.depth_cycles;
+    // The target loop is entered after the reference fetch, and a rolled target iteration enters
+    // its candidate loop after the span's bounds: one cycle each (facts §8: +1 entry, +1 exit).
+    const std::int64_t loop_entry_cycles = s.loop_entry_exit_cycles / 2;
+    const std::int64_t targets_from = s.reference_fetch_cycles + loop_entry_cycles;
+    const std::int64_t candidates_from = s.span_bounds_cycles + (s.target.pipelined ? 0 : loop_entry_cycles);
+    const std::int64_t flag_known_cycle = targets_from + (compared_groups - 1) * target_interval + s.target.depth_cycles;
 
     reads_.clear();
     for (int t = 0; t < targets; ++t) {
@@ -219,8 +224,8 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
             const std::int64_t slot = (t % s.target_unroll) * unroll + from_origin % unroll;
             const std::uint64_t saved = saved_before_[static_cast<std::size_t>((t / s.target_unroll) * trip + iteration)];
             const std::uint64_t issue_cycle = static_cast<std::uint64_t>(
-                s.reference_fetch_cycles + (t / s.target_unroll) * target_interval + s.span_bounds_cycles +
-                iteration * candidate_interval + slot) - saved;
+                targets_from + (t / s.target_unroll) * target_interval + candidates_from + iteration * candidate_interval + slot) -
+                saved;
             if (!s.in_flight_targets_drained && t >= compared_targets && static_cast<std::int64_t>(issue_cycle) >= flag_known_cycle)
                 break;   // flushed
             // A drained loop runs the targets started before the stop to their end: their data are used too.

@@ -709,6 +709,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     const double accesses = static_cast<double>(hits + misses + conflicts);
     r["ddr"] = {{"bytes_read", ps.ddr.bytes_read},
                 {"bytes_written", ps.ddr.bytes_written},
+                {"burst_bytes_read", ps.ddr.burst_bytes_read},
+                {"burst_bytes_written", ps.ddr.burst_bytes_written},
                 {"reads", ps.ddr.reads},
                 {"writes", ps.ddr.writes},
                 {"bandwidth_gb_per_s", active_s > 0 ? (ps.ddr.bytes_read + ps.ddr.bytes_written) / active_s / 1e9 : 0.0},
@@ -764,14 +766,22 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         std::uint64_t present = 0;
         for (const PixelWork& w : f.matches.work.data) present += w.targets_present;
         const std::uint64_t pixels = static_cast<std::uint64_t>(f.width) * f.height;
-        std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(f.design.algorithm.census_window + 2);  // line buffer, match channel
-        if (f.design.best_match.census_storage == plen::CensusStorage::bram)
+        // Per pixel: the census line buffer's write and its w reads of the window column, the
+        // match channel's write and read; the image stripe's write and read where it has one.
+        std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(f.design.algorithm.census_window + 1 + 2);
+        if (f.design.memory.image_layout == plen::ImageLayout::column_blocks && f.design.scan == plen::ScanOrder::column_major)
+            bram_accesses += 2 * pixels;
+        // The codes on chip: each pixel's own word, and each present target's M candidate reads.
+        if (f.design.best_match.census_storage != plen::CensusStorage::ddr)
             bram_accesses += present * static_cast<std::uint64_t>(sch.candidates_per_target) + pixels;
         if (f.design.best_match.validity_lut_in_bram) bram_accesses += pixels + present;
         const std::uint64_t busy = f.preprocessing_stats.busy_cycles + f.census_stats.busy_cycles +
                                    f.best_match_stats.busy_cycles + f.depth_stats.busy_cycles;
         const double frame_s = drv.execution_time_ms / 1e3;
-        const double ddr_j = static_cast<double>(ps.ddr.bytes_read + ps.ddr.bytes_written) * 8.0 * pp.power.ddr_energy_pj_per_bit * 1e-12;
+        // The DRAM moves whole BL8 bursts: a 4-byte census read costs the 64 bytes of its burst
+        // (facts §9 derives the energy per BL8).
+        const double ddr_j = static_cast<double>(ps.ddr.burst_bytes_read + ps.ddr.burst_bytes_written) * 8.0 *
+                             pp.power.ddr_energy_pj_per_bit * 1e-12;
         const double bram_j = static_cast<double>(bram_accesses) * pp.bram_device.energy_per_access_pj * 1e-12;
         const double pl_j = static_cast<double>(busy) * pp.power.pl_active_cycle_energy_pj * 1e-12;
         const double total_w = pp.power.ps_w + pp.power.device_static_w + (frame_s > 0 ? (ddr_j + bram_j + pl_j) / frame_s : 0.0);

@@ -297,8 +297,24 @@ TEST_CASE("DDR4 statistics count bytes and data-bus time", "[platform][ddr]") {
   const auto& s = b.ddr.stats();
   CHECK(s.bytes_read == 256);
   CHECK(s.bytes_written == 128);
+  CHECK(s.burst_bytes_read == 256);   // aligned: 4 whole BL8 bursts of 64 B
+  CHECK(s.burst_bytes_written == 128);
   // 4 + 2 BL8 bursts x 4 tCK on the data bus
   CHECK(ns(s.data_bus_busy) == test::approx_ns(6 * 4 * tck));
+}
+
+TEST_CASE("DDR4 statistics count the whole bursts a short or unaligned request moves", "[platform][ddr]") {
+  ddr_bench b([&](test::test_initiator& self) {
+    self.read(row(1), 4);                // one census word: one BL8 of 64 B
+    self.read(row(2) + 60, 8);           // across a burst boundary: two BL8s
+    self.write(row(3) + 8, std::vector<std::uint8_t>(16, 1));   // inside one burst
+  });
+  sc_core::sc_start();
+  const auto& s = b.ddr.stats();
+  CHECK(s.bytes_read == 12);
+  CHECK(s.burst_bytes_read == 3 * 64);
+  CHECK(s.bytes_written == 16);
+  CHECK(s.burst_bytes_written == 64);
 }
 
 TEST_CASE("DDR4 stores written data", "[platform][ddr]") {

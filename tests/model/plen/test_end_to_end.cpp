@@ -234,7 +234,23 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // 34129428 -> 34136023 (2026-12-24): every pixel issues the m_axi read of its own code (and label)
     // before the search; until then its scheduled latency was charged with no DDR read.
     // 34136023 -> 34135408 (2026-12-25): the APU's register writes are posted (the test above).
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34135408);
+    // 34135408 -> 34135758 (2026-12-25): a target's reads go out after the target loop's entry
+    // cycle, and a rolled candidate loop's after its own (facts §8: +1 entry).
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34135758);
+}
+
+TEST_CASE("Baseline design: the DDR energy counts the whole bursts its 4-byte census reads move", "[end_to_end][power]") {
+    const system::frame_outputs out = run("baseline.yaml");
+    const nlohmann::json& ddr = out.report["ddr"];
+    // Each census read asks for one 4-byte word, 4-aligned, and the DRAM moves its 64-byte BL8
+    // (facts §3: 64-bit bus, BL8; §9 derives the energy per BL8).
+    const auto census_reads = out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>();
+    REQUIRE(census_reads > 0);
+    CHECK(ddr["burst_bytes_read"].get<std::uint64_t>() >= 64 * census_reads);
+    CHECK(ddr["burst_bytes_read"].get<std::uint64_t>() > 10 * ddr["bytes_read"].get<std::uint64_t>());
+    const double frame_s = out.report["execution_time_ms"].get<double>() / 1e3;
+    const double bits_moved = 8.0 * (ddr["burst_bytes_read"].get<double>() + ddr["burst_bytes_written"].get<double>());
+    CHECK(out.report["power"]["ddr_dynamic_w"].get<double>() == Approx(bits_moved * 15e-12 / frame_s));   // 15 pJ/bit
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
@@ -1119,8 +1135,9 @@ TEST_CASE("The census buffer's port utilisation counts the platform's ports a ba
 namespace {
 // Table 3 row 6 (Combination) on the small scene with HLS scheduling each m_axi read's use in the
 // request's own cycle (hls.maxi_latency_cycles 0): every read waits its whole round trip, one after
-// the other. The best-match stage's stall cycles, pinned by the first test below.
-constexpr std::uint64_t kSerialReadStallCycles = 8398440;
+// the other. The best-match stage's stall cycles, pinned by the first test below (8398440 until the
+// reads went out after the target loop's entry cycle, 2026-12-25).
+constexpr std::uint64_t kSerialReadStallCycles = 8399398;
 }  // namespace
 
 TEST_CASE("With no m_axi latency scheduled every census read stalls the search for its round trip: pinned", "[end_to_end][pinned]") {

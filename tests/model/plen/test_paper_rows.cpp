@@ -23,17 +23,17 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4771.64, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.77, kRow5Ms = 520.66,
-                 kRow6Ms = 336.62, kRow8Ms = 27.027;
+constexpr double kRow1Ms = 4771.68, kRow2Ms = 741.53, kRow3Ms = 637.25, kRow4Ms = 640.74, kRow5Ms = 520.65,
+                 kRow6Ms = 336.76, kRow8Ms = 27.027;
 // The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
 // pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
 // once here, checked by the row's own test (measured) and by its worst-case test (bound).
-constexpr std::uint64_t kRow1Cycles = 954328714, kRow2Cycles = 148306154, kRow3Cycles = 127452428,
-                        kRow4Cycles = 128153854, kRow5Cycles = 104132287, kRow6Cycles = 67323058,
-                        kRow7Cycles = 66865326, kRow8Cycles = 5405454;   // 5405478 until the APU's register writes were posted (2026-12-25)
-constexpr std::uint64_t kRow1WorstCycles = 7104816735, kRow2WorstCycles = 440515186, kRow3WorstCycles = 457456696,
-                        kRow4WorstCycles = 457456696, kRow5WorstCycles = 289752087, kRow6WorstCycles = 149036025,
-                        kRow7WorstCycles = 148485758, kRow8WorstCycles = 6860319;
+constexpr std::uint64_t kRow1Cycles = 954336512, kRow2Cycles = 148305309, kRow3Cycles = 127449353,
+                        kRow4Cycles = 128148642, kRow5Cycles = 104129165, kRow6Cycles = 67352666,
+                        kRow7Cycles = 66891450, kRow8Cycles = 5405454;   // 5405478 until the APU's register writes were posted (2026-12-25)
+constexpr std::uint64_t kRow1WorstCycles = 7104859574, kRow2WorstCycles = 440535022, kRow3WorstCycles = 457453574,
+                        kRow4WorstCycles = 457453574, kRow5WorstCycles = 289747405, kRow6WorstCycles = 149045384,
+                        kRow7WorstCycles = 148490438, kRow8WorstCycles = 6860319;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
@@ -128,9 +128,11 @@ TEST_CASE("Memory_Opt.: the first-order power model gives Table 5's 7.1 W (fitte
 TEST_CASE("Memory_Opt.: the power is PS and static power plus the frame's DDR, BRAM and PL energy over its time", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
     const nlohmann::json& p = out.report["power"];
-    // configs/platform/zcu102.yaml power: PS 3.0 W and device static 0.75 W; DDR 15 pJ a bit moved
+    // configs/platform/zcu102.yaml power: PS 3.0 W and device static 0.75 W; DDR 15 pJ a bit the
+    // DRAM moved (whole bursts)
     const double frame_s = ms(out) / 1e3;
-    const double ddr_bits = 8.0 * (out.report["ddr"]["bytes_read"].get<double>() + out.report["ddr"]["bytes_written"].get<double>());
+    const double ddr_bits =
+        8.0 * (out.report["ddr"]["burst_bytes_read"].get<double>() + out.report["ddr"]["burst_bytes_written"].get<double>());
     CHECK(p["ddr_dynamic_w"].get<double>() == Approx(ddr_bits * 15e-12 / frame_s));
     CHECK(p["total_w"].get<double>() == Approx(3.0 + 0.75 + p["ddr_dynamic_w"].get<double>() + p["bram_dynamic_w"].get<double>() +
                                                p["pl_dynamic_w"].get<double>()));
@@ -146,8 +148,8 @@ TEST_CASE("Memory_Opt.: Table 5's 5.21 fps/W is the modelled frame rate over the
 
 TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % of the paper's 334.41 ms", "[paper][slow]") {
     const system::frame_outputs out = run_row("06_combination.yaml");
-    // model 336.62 ms (+0.66 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
-    // gives 342.63 ms, +2.5 %; 2 + 2 331.32 ms, -0.93 %)
+    // model 336.76 ms (+0.70 %), fitted: hp_port.afi_request / response_latency_cycles = 2 + 3 (3 + 3
+    // gives 342.76 ms, +2.5 %; 2 + 2 331.39 ms, -0.90 %)
     CHECK(ms(out) == Approx(334.41).epsilon(0.01));
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow6Cycles);
     CHECK(ms(out) > 10 * kRow8Ms);   // census codes in DDR: an order of magnitude slower than Memory_Opt.
@@ -156,7 +158,7 @@ TEST_CASE("Combination (the row the AFI latency was fitted on) lies within 1 % o
 
 TEST_CASE("Hamm_Distance is predicted within 10 % of the paper's 311.11 ms and faster than Combination", "[paper][slow]") {
     const system::frame_outputs out = run_row("07_hamm_distance.yaml");
-    // model 334.33 ms (+7.5 %): a prediction, nothing was fitted on this row
+    // model 334.46 ms (+7.5 %): a prediction, nothing was fitted on this row
     CHECK(ms(out) == Approx(311.11).epsilon(0.10));
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow7Cycles);
     CHECK(ms(out) < kRow6Ms);   // Combination
@@ -213,7 +215,7 @@ TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, ab
 
 TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // model 637.26 ms (+5.5 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
+    // model 637.25 ms (+5.5 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
@@ -230,7 +232,7 @@ TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, ab
 
 TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55 % slower than BS3bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("04_bs3bc_spatial.yaml");
-    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.77 ms (+6.7 %), 0.55 % slower:
+    // paper 600.33 ms, 0.6 % faster than BS3bc Temporal; model 640.74 ms (+6.7 %), 0.55 % slower:
     // the two reads of an unrolled iteration share the one m_axi port (II 2 per two candidates, as
     // II 1 per one), and the span is run in iterations of two from its first candidate at a depth
     // of 64 + 1 + 4 (the second read's port slot): 1 + 69 + 2 (ceil(n / 2) - 1) + 3 cycles for n
@@ -249,7 +251,7 @@ TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, abo
 
 TEST_CASE("BS2bc Spatial is predicted within 10 % of the paper's 562.62 ms and faster than BS3bc Spatial", "[paper][slow]") {
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml");
-    // model 520.66 ms (-7.5 %), a prediction: two targets side by side, their candidate loops
+    // model 520.65 ms (-7.5 %), a prediction: two targets side by side, their candidate loops
     // merged into one loop of the constant bound M (HLS merges variable-bound loops only at equal
     // trip counts, UG1399 loop_merge), whose 2 x 2 reads per iteration share the one m_axi port
     // (II 4). The paper's step from BS3bc Spatial is -6.3 %, the model's -19 % (docs/paper.md, row 5).
@@ -270,7 +272,7 @@ TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 442.8 ms, 21 %
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
     // target_span); 442.80 ms (-21.3 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88559494u);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88557934u);   // 88559494 until the loops' entry cycles (2026-12-25)
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
@@ -297,5 +299,5 @@ TEST_CASE("Combination with worst-case trip counts takes the pinned bound, above
 }
 
 TEST_CASE("Hamm_Distance with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
-    check_worst_case_bound("07_hamm_distance.yaml", kRow7WorstCycles, kRow7Cycles);   // 334.33 ms at 200 MHz
+    check_worst_case_bound("07_hamm_distance.yaml", kRow7WorstCycles, kRow7Cycles);   // 334.46 ms at 200 MHz
 }
