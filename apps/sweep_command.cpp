@@ -239,8 +239,11 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
         } catch (const InputError&) {
             continue;   // the point fails with this error when it runs
         }
-        if (const std::string error = keys_error_in_child(cfg, frame); !error.empty())
+        if (const std::string error = keys_error_in_child(cfg, frame); !error.empty()) {
+            // At the sweep file's line of the key (an axis, a `set` key, or the section holding it).
+            if (const std::string at_key = sweep::locate_key_error(spec, error); at_key != error) throw InputError(at_key);
             throw InputError(located(spec.file, spec.axes.front().line, "point " + std::to_string(p.index) + ": " + error));
+        }
     }
 }
 

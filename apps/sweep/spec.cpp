@@ -120,9 +120,19 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
             std::string text;
         };
         std::vector<Number> numbers;
+        // YAML's spellings of one boolean (true, True, yes, on) are one value of a boolean key.
+        std::optional<std::string> seen_bool[2];
         for (const YAML::Node& e : v) {
             out.push_back(value_text(e));
-            if (!e.IsScalar() || e.Tag() == "!") continue;   // a quoted scalar is text
+            // A quoted scalar counts too: its text reaches `run --set` without the quotes.
+            if (!e.IsScalar()) continue;
+            if (bool b = false; YAML::convert<bool>::decode(e, b)) {
+                std::optional<std::string>& seen = seen_bool[b ? 1 : 0];
+                if (seen && *seen != e.Scalar())
+                    fail(file, e, what + ": '" + *seen + "' and '" + e.Scalar() + "' are one boolean to YAML (the same point twice)");
+                seen = e.Scalar();
+                continue;
+            }
             long long integer = 0;
             double number = 0;
             const bool is_integer = YAML::convert<long long>::decode(e, integer);
@@ -185,13 +195,13 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
             fail(file, v["step"], what + ": step " + std::to_string(step_i) + " does not lead from " + std::to_string(from_i) + " to " +
                                       std::to_string(to_i));
         const unsigned long long step_size = step_i > 0 ? static_cast<unsigned long long>(step_i) : 0ULL - static_cast<unsigned long long>(step_i);
-        if (integer_distance(from_i, to_i) / step_size > 1000000) fail(file, v["step"], what + ": more than 10^6 values");
+        if (integer_distance(from_i, to_i) / step_size >= 1000000) fail(file, v["step"], what + ": more than 10^6 values");
         return integer_range(from_i, to_i, step_size);
     }
     if (step == 0 || (to - from) / step < 0) fail(file, v["step"], what + ": step " + format_number(step) +
                                                                         " does not lead from " + format_number(from) +
                                                                         " to " + format_number(to));
-    if ((to - from) / step > 1e6) fail(file, v["step"], what + ": more than 10^6 values");
+    if ((to - from) / step >= 1e6) fail(file, v["step"], what + ": more than 10^6 values");   // values = intervals + 1
     return linear_range(from, to, step, int_ends && is_integer_text(v["step"]));
 }
 
@@ -252,16 +262,24 @@ std::string point_base(const SweepSpec& spec, const Point& p) {
 }
 
 std::string locate_key_error(const SweepSpec& spec, const std::string& error) {
-    const std::string origin = std::string(config::kCommandLineOrigin) + ": key '";
-    const std::size_t at = error.find(origin);
+    // "<command line>: key 'k': ..." (a value) or "<command line>: unknown key 'k' ..." (a name).
+    const std::string origin = config::kCommandLineOrigin;
+    const std::size_t at = error.find(origin + ": ");
     if (at == std::string::npos) return error;
-    const std::size_t key_begin = at + origin.size();
+    std::size_t key_begin = std::string::npos;
+    for (const char* lead : {": key '", ": unknown key '"})
+        if (error.compare(at + origin.size(), std::string(lead).size(), lead) == 0) key_begin = at + origin.size() + std::string(lead).size();
+    if (key_begin == std::string::npos) return error;
     const std::size_t key_end = error.find('\'', key_begin);
     if (key_end == std::string::npos) return error;
-    const auto line = spec.key_lines.find(error.substr(key_begin, key_end - key_begin));
-    if (line == spec.key_lines.end()) return error;
-    return error.substr(0, at) + spec.file + ":" + std::to_string(line->second) +
-           error.substr(at + std::string(config::kCommandLineOrigin).size());
+    // The key itself, or the axis or `set` section that holds it (plen_module.memory: [{...}]).
+    for (std::string key = error.substr(key_begin, key_end - key_begin);;) {
+        if (const auto line = spec.key_lines.find(key); line != spec.key_lines.end())
+            return error.substr(0, at) + spec.file + ":" + std::to_string(line->second) + error.substr(at + origin.size());
+        const std::size_t dot = key.rfind('.');
+        if (dot == std::string::npos) return error;
+        key.resize(dot);
+    }
 }
 
 std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments) {
@@ -420,9 +438,19 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
     if (seen.count(kBaseAxis)) {
         if (root["base"]) fail(file, root["base"], "'base' is both a key and an axis; keep one of them");
         const Axis& designs = *std::find_if(s.axes.begin(), s.axes.end(), [](const Axis& a) { return a.key == kBaseAxis; });
-        for (const std::string& v : designs.values)
+        // Two names of one file (a relative and an absolute path, "./d.yaml") would be two points of one design.
+        std::map<std::filesystem::path, std::string> named;
+        const std::filesystem::path sweep_dir = std::filesystem::path(file).parent_path();
+        for (const std::string& v : designs.values) {
             if (v.empty() || v.front() == '[' || v.front() == '{')
                 throw InputError(located(file, designs.line, "axis 'base': expected design file names, got '" + v + "'"));
+            std::error_code ec;
+            std::filesystem::path at = std::filesystem::weakly_canonical(std::filesystem::absolute(sweep_dir / v, ec), ec);
+            if (ec) at = (sweep_dir / v).lexically_normal();
+            if (const auto [it, added] = named.emplace(at, v); !added)
+                throw InputError(located(file, designs.line, "axis 'base': '" + it->second + "' and '" + v +
+                                                                 "' name one design file (the same points twice)"));
+        }
     } else {
         if (!root["base"])
             throw InputError(located(file, 1, "missing key 'base' (the base design file, or an axis 'base' of design files)"));

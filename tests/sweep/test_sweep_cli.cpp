@@ -849,9 +849,22 @@ TEST_CASE("sweep cli: a misspelt axis key stops the sweep before any point runs"
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beatz: [8, 16]\n");
     const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
     CHECK(r.status == 2);
-    CHECK(r.err.find("sweep.yaml:4: point 0: ") != std::string::npos);   // the axis key's line
-    CHECK(r.err.find("unknown key 'plen_module.memory.max_burst_beatz'") != std::string::npos);
+    // the axis key's line, where the run would say "<command line>"
+    CHECK(r.err.find("sweep.yaml:4: unknown key 'plen_module.memory.max_burst_beatz'") != std::string::npos);
+    CHECK(r.err.find("<command line>") == std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: a misspelt set key stops the sweep at that key's line, not the first axis's", "[sweep]") {
+    TempDir d("badsetkey");
+    // lines 3-4: the axis; 5-6: `set` with the misspelt key on line 6
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\nset:\n"
+                                         "  plen_module.best_match.early_terminaton: exit\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find("sweep.yaml:6: unknown key 'plen_module.best_match.early_terminaton'") != std::string::npos);
+    CHECK(r.err.find("<command line>") == std::string::npos);
     CHECK_FALSE(fs::exists(d / "out"));
 }
 

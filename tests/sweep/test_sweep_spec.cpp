@@ -377,6 +377,13 @@ TEST_CASE("sweep: a point's error about a key the sweep file sets names the swee
           "s.yaml:5: key 'b.y': expected at most 1, got '2'");
 }
 
+TEST_CASE("sweep: an unknown key the sweep file sets, alone or inside a section axis, names that line", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  a.x: [1, 2]\n  b: [{y: 1}]\n", "s.yaml");
+    CHECK(locate_key_error(s, "<command line>: unknown key 'a.x' (misspelt?)") == "s.yaml:3: unknown key 'a.x' (misspelt?)");
+    // the key lies in the section axis `b` (line 4)
+    CHECK(locate_key_error(s, "<command line>: unknown key 'b.yy' (misspelt?)") == "s.yaml:4: unknown key 'b.yy' (misspelt?)");
+}
+
 TEST_CASE("sweep: a point's other errors are kept as the run gave them", "[sweep]") {
     const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  a.x: [1, q]\n", "s.yaml");
     // a key the sweep does not set, an error located in a design file, and one without a key
@@ -413,6 +420,30 @@ TEST_CASE("a sweep file is read as strictly as a design file: no key twice, one 
 TEST_CASE("an axis listing one number in two spellings is an error, not two points of one design", "[sweep]") {
     CHECK(error_of("base: d.yaml\naxes:\n  a.x: [4, 0x4]\n") == "s.yaml:3: axis 'a.x': '4' and '0x4' are one number (the same point twice)");
     CHECK(error_of("base: d.yaml\naxes:\n  a.x: [1000, 8, 1e3]\n") == "s.yaml:3: axis 'a.x': '1000' and '1e3' are one number (the same point twice)");
-    // text that only looks alike is two values: quoted, or not a number at all
-    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [\"4\", 0x4, true, yes]\n").empty());
+    // text that is no number is two values
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [four, 4x, x4]\n").empty());
+}
+
+TEST_CASE("an axis listing a quoted and a plain spelling of one number is the same point twice", "[sweep]") {
+    // the quotes do not reach `run --set`: "16" and 0x10 set the key to 16 both
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [\"16\", 0x10]\n") == "s.yaml:3: axis 'a.x': '16' and '0x10' are one number (the same point twice)");
+}
+
+TEST_CASE("an axis listing two YAML spellings of one boolean is the same point twice", "[sweep]") {
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [true, false, yes]\n") ==
+          "s.yaml:3: axis 'a.x': 'true' and 'yes' are one boolean to YAML (the same point twice)");
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: [true, false]\n").empty());
+}
+
+TEST_CASE("an axis of base designs naming one file twice, by two paths, is the same points twice", "[sweep]") {
+    CHECK(error_of("axes:\n  base: [d.yaml, ./d.yaml]\n  a.x: [1]\n") ==
+          "s.yaml:2: axis 'base': 'd.yaml' and './d.yaml' name one design file (the same points twice)");
+    CHECK(error_of("axes:\n  base: [d.yaml, sub/../d.yaml]\n  a.x: [1]\n") ==
+          "s.yaml:2: axis 'base': 'd.yaml' and 'sub/../d.yaml' name one design file (the same points twice)");
+    CHECK(error_of("axes:\n  base: [d.yaml, e.yaml]\n  a.x: [1]\n").empty());
+}
+
+TEST_CASE("a stepped range of exactly 10^6 values is allowed, one more is refused", "[sweep]") {
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: {from: 1, to: 1000000, step: 1}\n").empty());
+    CHECK(error_of("base: d.yaml\naxes:\n  a.x: {from: 1, to: 1000001, step: 1}\n") == "s.yaml:3: axis 'a.x': more than 10^6 values");
 }
