@@ -155,18 +155,27 @@ void check_same_sweep(const fs::path& dir, const nlohmann::ordered_json& identit
 
 // A file or directory of DIR that is in the way of what the sweep writes there (`points` as a file,
 // `results.csv` as a directory): refused before anything is written, not halfway.
-void check_output_layout(const fs::path& dir) {
+// A merge writes the same files (its `directories` none), so it is checked with `sweep_directories` false.
+void check_output_layout(const fs::path& dir, const std::vector<std::string>& axis_keys, bool sweep_directories = true) {
     static const char* const directories[] = {"points", "input", "functional_cache"};
-    static const char* const files[] = {"results.jsonl", "results.csv", "sweep.json", "report.html", "pareto.svg"};
+    std::vector<std::string> files = {"results.jsonl", "results.csv", "sweep.json", "report.html", "pareto.svg"};
+    for (const std::string& key : axis_keys) files.push_back("axis_" + key + ".svg");   // sweep::write_report's plots
     std::error_code ec;
-    for (const char* name : directories)
-        if (fs::exists(dir / name, ec) && !fs::is_directory(dir / name, ec))
-            throw InputError(located((dir / name).string(), 0, "is not a directory, and the sweep keeps its " +
-                                                                   std::string(name) + " there; move it away or use another --out"));
-    for (const char* name : files)
+    if (sweep_directories)
+        for (const char* name : directories)
+            if (fs::exists(dir / name, ec) && !fs::is_directory(dir / name, ec))
+                throw InputError(located((dir / name).string(), 0, "is not a directory, and the sweep keeps its " +
+                                                                       std::string(name) + " there; move it away or use another --out"));
+    for (const std::string& name : files)
         if (fs::exists(dir / name, ec) && !fs::is_regular_file(dir / name, ec))
-            throw InputError(located((dir / name).string(), 0, "is not a regular file, and the sweep writes its " + std::string(name) +
+            throw InputError(located((dir / name).string(), 0, "is not a regular file, and the sweep writes its " + name +
                                                                    " there; move it away or use another --out"));
+}
+
+std::vector<std::string> axis_keys_of(const std::vector<sweep::AxisInfo>& axes) {
+    std::vector<std::string> keys;
+    for (const sweep::AxisInfo& a : axes) keys.push_back(a.key);
+    return keys;
 }
 
 // What a sweep adds to its --out until its first row is recorded is removed again when the sweep
@@ -423,7 +432,9 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points,
                                   shard, base_cfg_of);
         check_same_sweep(fs::path(o.out_dir), identity);
-        check_output_layout(fs::path(o.out_dir));
+        std::vector<std::string> axis_keys;
+        for (const sweep::Axis& a : spec.axes) axis_keys.push_back(a.key);
+        check_output_layout(fs::path(o.out_dir), axis_keys);
     };
     check_resumable();
     const OutputDir output_dir(o.out_dir);
@@ -765,6 +776,7 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
         notes.push_back(std::to_string(differing) +
                         " duplicate rows differ in status; a row that ran (ok or rejected) was kept over a failed or timed-out one");
     for (const std::string& n : notes) std::fprintf(stderr, "merge: %s\n", n.c_str());
+    check_output_layout(fs::path(out_dir), axis_keys_of(axes), /*sweep_directories=*/false);   // before anything is written
     const OutputDir output_dir(out_dir);
     if (!lock) lock.emplace(out_dir);
     const fs::path out(out_dir);
@@ -774,7 +786,7 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
     sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);
     const std::size_t total = meta.value("total_points", std::size_t{0});
-    std::printf("merge: %zu rows from %zu directories", rows.size(), dirs.size());
+    std::printf("merge: %zu rows from %zu director%s", rows.size(), dirs.size(), dirs.size() == 1 ? "y" : "ies");
     if (out_rows) std::printf(" and the %zu --out held", out_rows);
     std::printf(" (%zu duplicates dropped)", before - rows.size());
     if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <tuple>
 
@@ -147,7 +148,8 @@ std::vector<std::size_t> pareto_front(const std::vector<Row>& rows) {
 std::optional<std::size_t> fastest_ok_point(const std::vector<Row>& rows) {
     std::optional<std::size_t> best;
     auto key = [&](std::size_t i) {
-        return std::tuple(*number(rows[i], "execution_time_ms"), number(rows[i], "bram18k").value_or(0.0),
+        // a point without a BRAM figure loses a tie in time: it is not known to be the smaller
+        return std::tuple(*number(rows[i], "execution_time_ms"), number(rows[i], "bram18k").value_or(std::numeric_limits<double>::infinity()),
                           rows[i].value("point_index", std::int64_t{0}));
     };
     for (std::size_t i = 0; i < rows.size(); ++i)
@@ -205,8 +207,10 @@ std::string pareto_svg(const std::vector<Row>& rows) {
         }
         s += "<path d=\"" + path + "\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"/>\n";
     }
+    std::vector<bool> on_front_of(rows.size(), false);
+    for (std::size_t i : front) on_front_of[i] = true;
     for (std::size_t i : plotted) {
-        const bool on_front = std::find(front.begin(), front.end(), i) != front.end();
+        const bool on_front = on_front_of[i];
         const std::string st = status(rows[i]);
         const std::string fill = on_front ? "#d62728" : st == "ok" ? "#1f77b4" : "#bbbbbb";
         s += "<circle class=\"pt\" cx=\"" + fmt(f.sx(*number(rows[i], "bram18k"))) + "\" cy=\"" +
@@ -241,20 +245,23 @@ std::string tick_label(const std::string& value, double slot_px) {
 std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows) {
     const std::string title = "Mean execution time per value of " + axis.key;
     std::vector<std::pair<std::size_t, double>> means;  // value index -> mean
-    std::vector<std::size_t> counts;
-    for (std::size_t v = 0; v < axis.values.size(); ++v) {
-        double sum = 0;
-        std::size_t n = 0;
-        for (const Row& r : rows) {
-            auto t = number(r, "execution_time_ms");
-            if (!t || (status(r) != "ok" && status(r) != "rejected")) continue;
-            if (csv_cell(r, axis.key) != axis.values[v]) continue;
-            sum += *t;
-            ++n;
-        }
-        if (n) means.emplace_back(v, sum / static_cast<double>(n));
-        counts.push_back(n);
+    // One pass over the rows, each to its value's sum: a sweep has up to 10^6 values an axis and
+    // 10^7 rows, so a pass per value would not end.
+    std::unordered_map<std::string, std::size_t> index_of;
+    index_of.reserve(axis.values.size());
+    for (std::size_t v = 0; v < axis.values.size(); ++v) index_of.emplace(axis.values[v], v);
+    std::vector<double> sums(axis.values.size(), 0.0);
+    std::vector<std::size_t> counts(axis.values.size(), 0);
+    for (const Row& r : rows) {
+        const auto t = number(r, "execution_time_ms");
+        if (!t || (status(r) != "ok" && status(r) != "rejected")) continue;
+        const auto it = index_of.find(csv_cell(r, axis.key));
+        if (it == index_of.end()) continue;
+        sums[it->second] += *t;
+        ++counts[it->second];
     }
+    for (std::size_t v = 0; v < axis.values.size(); ++v)
+        if (counts[v]) means.emplace_back(v, sums[v] / static_cast<double>(counts[v]));
     if (means.empty()) return no_data(title);
     double y0 = 0, y1 = -1e300;
     for (auto& [v, m] : means) y1 = std::max(y1, m);
@@ -308,8 +315,10 @@ std::string report_html(const std::string& title, const std::vector<std::string>
     h += "</div>\n<h2>All points</h2><p>Click a column header to sort.</p>\n<table id=\"t\"><thead><tr>";
     for (const std::string& c : columns) h += "<th>" + esc(c) + "</th>";
     h += "</tr></thead><tbody>\n";
+    std::vector<bool> on_front_of(rows.size(), false);
+    for (std::size_t i : front) on_front_of[i] = true;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        const bool on_front = std::find(front.begin(), front.end(), i) != front.end();
+        const bool on_front = on_front_of[i];
         h += "<tr class=\"" + esc(status(rows[i])) + (on_front ? " pareto" : "") + "\">";
         for (const std::string& c : columns)
             h += std::string(c == "error" ? "<td class=\"err\">" : "<td>") + esc(csv_cell(rows[i], c)) + "</td>";

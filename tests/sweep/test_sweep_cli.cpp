@@ -381,7 +381,7 @@ TEST_CASE("sweep cli: merge into a directory of the same sweep keeps the rows it
     fs::copy(d / "all", d / "out", fs::copy_options::recursive);
     const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
     REQUIRE(m.status == 0);
-    CHECK(m.out.find("merge: 2 rows from 1 directories and the 2 --out held (1 duplicates dropped)") != std::string::npos);
+    CHECK(m.out.find("merge: 2 rows from 1 directory and the 2 --out held (1 duplicates dropped)") != std::string::npos);
     CHECK(read_file(d / "out/results.csv") == read_file(d / "all/results.csv"));   // point 1's row is still there
     CHECK(count_lines(d / "out/results.jsonl") == 2);
 }
@@ -450,6 +450,29 @@ TEST_CASE("sweep cli: an OUT/points that is a file is refused in one line naming
                        ": is not a directory, and the sweep keeps its points there; move it away or use another --out\n");
     CHECK(entries(d / "out") == std::vector<std::string>{"points"});
     CHECK(read_file(d / "out/points") == "x\n");
+}
+
+TEST_CASE("sweep cli: a directory in the way of an axis plot is refused before any point runs", "[sweep]") {
+    TempDir d("axisplotdir");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    const fs::path plot = d / "out/axis_plen_module.memory.max_burst_beats.svg";
+    fs::create_directories(plot / "x");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + plot.string() + ": is not a regular file, and the sweep writes its "
+                   "axis_plen_module.memory.max_burst_beats.svg there; move it away or use another --out\n");
+    CHECK(entries(d / "out") == std::vector<std::string>{"axis_plen_module.memory.max_burst_beats.svg"});
+}
+
+TEST_CASE("sweep cli: merge into a directory whose report.html is a directory writes nothing", "[sweep]") {
+    TempDir d("mergereportdir");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0")).status == 0);
+    fs::create_directories(d / "m/report.html");
+    const RunResult r = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "m"));
+    CHECK(r.status == 2);
+    CHECK(r.err.find(d / "m/report.html" + ": is not a regular file") != std::string::npos);
+    CHECK(entries(d / "m") == std::vector<std::string>{"report.html"});   // no sweep.json, no results
 }
 
 TEST_CASE("sweep cli: a refused output directory is the one line, without the frame's warning before it", "[sweep]") {
