@@ -123,7 +123,9 @@ void register_run_command(CLI::App& app, int& status) {
         OutputDir output_dir(opt->out_dir);
         const sweep::DirectoryLock output_lock = output_dir.lock(opt->out_dir);   // a second run into it would mix the two runs' files
         // The traces stream to their partial files while the simulation runs; the rest is staged at the end.
-        const StagedOutputs staged(run_files, system::partial_output_files(opt->vcd, opt->trace_tx));
+        std::vector<std::string> partial_files = system::partial_output_files(opt->vcd, opt->trace_tx);
+        if (const std::string cache = system::functional_cache_staging_file(cfg, in); !cache.empty()) partial_files.push_back(cache);
+        const StagedOutputs staged(run_files, partial_files);
         const std::filesystem::path dir(opt->out_dir);
         const trace::growth_warning growth{opt->trace_tx_warn_bytes, [path = opt->trace_tx](const trace::trace_growth& g) {
             std::fputs(trace_growth_warning(path, g).c_str(), stderr);

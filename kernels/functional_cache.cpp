@@ -86,17 +86,6 @@ std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std
     return f;
 }
 
-void prepare_functional_cache_dir(const std::string& dir) {
-    // Create first, look second: sweep points start together and share one cache, so a check
-    // before the creation could see another process's half-made directory as "exists, not a directory".
-    std::error_code create_error, ec;
-    std::filesystem::create_directories(dir, create_error);
-    if (std::filesystem::is_directory(dir, ec)) return;
-    if (std::filesystem::exists(dir, ec))
-        throw InputError(located(dir, 0, "is not a directory (the functional cache is one)"));
-    throw InputError(located(dir, 0, "cannot create the functional cache directory: " + create_error.message()));
-}
-
 namespace {
 
 void remove_stale_partials(const std::string& dir) {
@@ -109,9 +98,24 @@ void remove_stale_partials(const std::string& dir) {
 
 }  // namespace
 
+void prepare_functional_cache_dir(const std::string& dir) {
+    // Create first, look second: sweep points start together and share one cache, so a check
+    // before the creation could see another process's half-made directory as "exists, not a directory".
+    std::error_code create_error, ec;
+    std::filesystem::create_directories(dir, create_error);
+    if (std::filesystem::is_directory(dir, ec)) {
+        remove_stale_partials(dir);
+        return;
+    }
+    if (std::filesystem::exists(dir, ec))
+        throw InputError(located(dir, 0, "is not a directory (the functional cache is one)"));
+    throw InputError(located(dir, 0, "cannot create the functional cache directory: " + create_error.message()));
+}
+
+std::string functional_frame_path(const std::string& dir, std::uint64_t key) { return path_of(dir, key); }
+
 void store_functional_frame(const std::string& dir, std::uint64_t key, const FunctionalFrame& f) {
-    prepare_functional_cache_dir(dir);
-    remove_stale_partials(dir);
+    prepare_functional_cache_dir(dir);   // and the stale staged files gone
     std::string out(kMagic, sizeof kMagic);
     const std::int32_t size[2] = {f.census.width, f.census.height};
     out.append(reinterpret_cast<const char*>(size), sizeof size);

@@ -548,6 +548,16 @@ nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in
     return r;
 }
 
+std::string functional_cache_staging_file(const config::Config& cfg, const frame_inputs& in) {
+    if (in.functional_cache_dir.empty()) return "";
+    try {
+        const plen::PlenDesign design = plen::plen_design_from_config(cfg);
+        return partial_output_path(functional_frame_path(in.functional_cache_dir, functional_key(in.image, in.calibration, design.algorithm)));
+    } catch (const InputError&) {
+        return "";   // the run refuses the design itself, before it could write the cache
+    }
+}
+
 std::vector<std::string> partial_output_files(const std::string& vcd_path, const std::string& trace_tx_path) {
     std::vector<std::string> files;
     if (!vcd_path.empty()) files.push_back(partial_output_path(vcd_path) + ".vcd");   // SystemC appends ".vcd"
@@ -655,7 +665,16 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     } else {
         GoldenResult g = run_golden_model(in.image, in.calibration, design.algorithm);
         golden = FunctionalFrame{std::move(g.census), std::move(g.matches), std::move(g.depth)};
-        if (!in.functional_cache_dir.empty()) store_functional_frame(in.functional_cache_dir, functional_key_value, golden);
+        if (!in.functional_cache_dir.empty()) {
+            // The cache only saves later runs time: a full disk or a lost directory costs them that
+            // time, not this run its result.
+            try {
+                store_functional_frame(in.functional_cache_dir, functional_key_value, golden);
+            } catch (const InputError& e) {
+                std::fprintf(stderr, "plensim: warning: the functional cache was not written (%s); the run goes on without it\n",
+                             e.what());
+            }
+        }
     }
     bool census_equal = golden.census == f.census, depth_equal = golden.depth.data.size() == out.depth.data.size();
     for (std::size_t p = 0; depth_equal && p < out.depth.data.size(); ++p)

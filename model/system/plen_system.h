@@ -77,6 +77,9 @@ nlohmann::json describe_design(const config::Config& cfg, const frame_inputs& in
 // The files run_frame writes while it simulates, renamed to `vcd_path` and `trace_tx_path` when the
 // run succeeds (and removed when it fails): what an interrupted run must remove.
 std::vector<std::string> partial_output_files(const std::string& vcd_path, const std::string& trace_tx_path);
+// The staged file the run writes the functional cache through (`in.functional_cache_dir`), for
+// removal if a signal ends the run while it writes; "" without a cache or for a design it refuses.
+std::string functional_cache_staging_file(const config::Config& cfg, const frame_inputs& in);
 
 // Simulates one frame end to end. `vcd_path` empty: no trace (and no tracing cost); `vcd_signals`,
 // shell patterns over the signals' dotted names, selects what goes into it (none: every signal; a

@@ -370,6 +370,21 @@ TEST_CASE("Storing a functional frame removes the staged files of ended runs, no
     CHECK(std::filesystem::exists(other));
 }
 
+TEST_CASE("A run that only reads the functional cache removes the staged files of ended runs too", "[golden][cache]") {
+    // the frame is stored already, so no store clears what a run killed mid-write left beside it
+    const CachedSmallScene c("stale_reader");
+    c.store();
+    const pid_t ended = ::fork();
+    if (ended == 0) ::_exit(0);
+    REQUIRE(ended > 0);
+    REQUIRE(::waitpid(ended, nullptr, 0) == ended);
+    const std::filesystem::path stale = functional_frame_path(c.dir.string(), c.key) + ".partial." + std::to_string(ended);
+    std::ofstream(stale) << "half";
+    prepare_functional_cache_dir(c.dir.string());   // what every run with the cache does first
+    CHECK_FALSE(std::filesystem::exists(stale));
+    CHECK(c.load().has_value());
+}
+
 TEST_CASE("A stored functional frame with one flipped bit is not read back", "[golden][cache]") {
     const CachedSmallScene c("flip");
     c.store();

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "kernels/errors.h"
+#include "kernels/functional_cache.h"
 #include "kernels/golden.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
@@ -251,6 +252,32 @@ TEST_CASE("Baseline design: the DDR energy counts the whole bursts its 4-byte ce
     const double frame_s = out.report["execution_time_ms"].get<double>() / 1e3;
     const double bits_moved = 8.0 * (ddr["burst_bytes_read"].get<double>() + ddr["burst_bytes_written"].get<double>());
     CHECK(out.report["power"]["ddr_dynamic_w"].get<double>() == Approx(bits_moved * 15e-12 / frame_s));   // 15 pJ/bit
+}
+
+TEST_CASE("A functional cache that cannot be written costs the run only the cache, not its result", "[end_to_end][cache]") {
+    // A directory where the frame's cache file would go: the store fails as on a full disk.
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_fc_blocked_" + std::to_string(::getpid()));
+    const std::uint64_t key = functional_key(r.raw, r.calibration, plen::plen_design_from_config(cfg).algorithm);
+    std::filesystem::create_directories(functional_frame_path(dir.string(), key));
+    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}, dir.string()});
+    CHECK(out.golden_equal);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406201);   // the final design's pinned count (above)
+    CHECK(std::filesystem::is_directory(functional_frame_path(dir.string(), key)));
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+}
+
+TEST_CASE("The functional cache's staged file, which a signal must remove, is the one the store writes through", "[end_to_end][cache]") {
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    const std::string dir = "/nonexistent/cache";   // only named, not made
+    const std::uint64_t key = functional_key(r.raw, r.calibration, plen::plen_design_from_config(cfg).algorithm);
+    // `<key>.plf.partial.<pid>`: OutputFileSet's staging name (kernels/image_io.h)
+    CHECK(system::functional_cache_staging_file(cfg, {r.raw, r.calibration, r.truth, {}, dir}) ==
+          functional_frame_path(dir, key) + ".partial." + std::to_string(::getpid()));
+    CHECK(system::functional_cache_staging_file(cfg, {r.raw, r.calibration, r.truth, {}, ""}).empty());   // no cache
 }
 
 // The baseline's rolled candidate loop over DDR, per target: the bounds of its span (1), its
