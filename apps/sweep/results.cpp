@@ -248,7 +248,13 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
     std::string csv = fs::exists(csv_path_, ec) ? read_all(csv_path_) : std::string();
     const std::size_t csv_torn = csv.empty() || csv.back() == '\n' ? 0 : csv.size() - (csv.rfind('\n') + 1);
     csv.resize(csv.size() - csv_torn);
-    const bool csv_exists = !csv.empty();
+    bool csv_exists = !csv.empty();
+    // A header of another sweep over no rows at all (a sweep interrupted before its first point
+    // ended) holds nothing to keep: this sweep writes its own.
+    if (csv_exists && rows_.empty() && csv.find('\n') + 1 == csv.size() && csv.substr(0, csv.size() - 1) != header) {
+        notes_.push_back(csv_path_ + ": held another sweep's header and no rows; rewritten");
+        csv_exists = false;
+    }
     std::size_t csv_rows = 0;
     // A row of the CSV that ran (ok or rejected) but has none in the JSONL: the JSONL, written first,
     // lost it (removed or cut), and rebuilding the CSV from it would lose it too. A failed row may

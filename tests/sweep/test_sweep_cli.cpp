@@ -475,6 +475,18 @@ TEST_CASE("sweep cli: merge into a directory whose report.html is a directory wr
     CHECK(entries(d / "m") == std::vector<std::string>{"report.html"});   // no sweep.json, no results
 }
 
+TEST_CASE("sweep cli: a directory another sweep left with no rows (interrupted before its first) takes a new sweep", "[sweep]") {
+    TempDir d("norowsleft");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/results.jsonl", "");
+    write_file(d / "out/results.csv", "point_index,point_id,other_metric\n");   // another sweep's header, no row
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 0);
+    CHECK(r.err.find("results.csv: held another sweep's header and no rows; rewritten") != std::string::npos);
+    CHECK(count_lines(d / "out/results.csv") == 3);   // this sweep's header and its two rows
+}
+
 TEST_CASE("sweep cli: a refused output directory is the one line, without the frame's warning before it", "[sweep]") {
     TempDir d("pointsfile_flat");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");   // renders small/
