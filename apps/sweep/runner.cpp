@@ -1,4 +1,6 @@
 #include "apps/sweep/runner.h"
+#include <thread>
+#include <chrono>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -101,6 +103,12 @@ Child::Child(Child&& o) noexcept
 }
 
 Child::~Child() {
+    if (pid_ <= 0) return;
+    // A sweep stopped by an error ends its running points as PR_SET_PDEATHSIG would: SIGTERM lets a
+    // point remove its partial files (and finish a rename it has begun); SIGKILL only if it hangs.
+    ::kill(pid_, SIGTERM);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (!poll() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (pid_ > 0) kill();
 }
 

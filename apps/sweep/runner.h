@@ -27,7 +27,7 @@ public:
     Child& operator=(const Child&) = delete;
     Child(Child&& o) noexcept;
     Child& operator=(Child&&) = delete;
-    ~Child();  // kills and reaps a child still running
+    ~Child();  // ends and reaps a child still running: SIGTERM, so it removes its partial files, then SIGKILL after 2 s
 
     // True once the child has ended (reaped); never blocks.
     bool poll();

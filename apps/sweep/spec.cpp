@@ -582,7 +582,9 @@ std::vector<Point> expand(const SweepSpec& spec) {
             for (const auto& [k, v] : p.assignments) what += (what.empty() ? "" : ", ") + k + "=" + v;
             throw InputError(located(spec.file, spec.axes.front().line,
                                      "points " + std::to_string(it->second) + " and " + std::to_string(p.index) +
-                                         " are the same point (" + what + "): an axis lists a value twice"));
+                                         " are the same point (" + what +
+                                         (spec.mode == CombineMode::zip ? "): the zipped axes list one combination of values twice"
+                                                                        : "): an axis lists a value twice")));
         }
     }
     return points;

@@ -329,6 +329,18 @@ TEST_CASE("sweep: an axis that lists a value twice is an error naming both point
     }
 }
 
+TEST_CASE("sweep: zipped axes that list one combination twice are an error saying so", "[sweep]") {
+    // each axis repeats a value, and the two repeats fall on one point: points 0 and 2
+    const SweepSpec spec = parse_sweep_text("base: d.yaml\nmode: zip\naxes:\n  a.b: [1, 2, 1]\n  a.c: [5, 6, 5]\n", "zip.yaml");
+    try {
+        (void)expand(spec);
+        FAIL("expected an InputError");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()) ==
+              "zip.yaml:4: points 0 and 2 are the same point (a.b=1, a.c=5): the zipped axes list one combination of values twice");
+    }
+}
+
 TEST_CASE("sweep: a results line whose point_index is not an integer is not a row", "[sweep]") {
     const std::string path =
         (std::filesystem::temp_directory_path() / ("plensim_sweep_types_" + std::to_string(::getpid()) + ".jsonl")).string();
