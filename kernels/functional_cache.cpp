@@ -92,7 +92,7 @@ void remove_stale_partials(const std::string& dir) {
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
         std::error_code rm;
-        if (partial_output_of_ended_process(entry.path().filename().string())) std::filesystem::remove(entry.path(), rm);
+        if (partial_output_of_ended_process(entry.path())) std::filesystem::remove(entry.path(), rm);
     }
 }
 

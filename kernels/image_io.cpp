@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <chrono>
+#include <optional>
 #include <filesystem>
 #include <string_view>
 #include <fstream>
@@ -115,7 +117,7 @@ void remove_ended_processes_partials(const std::string& target) {
          it.increment(ec)) {
         const std::string name = it->path().filename().string();
         std::error_code rm;
-        if (name.rfind(prefix, 0) == 0 && partial_output_of_ended_process(name)) std::filesystem::remove(it->path(), rm);
+        if (name.rfind(prefix, 0) == 0 && partial_output_of_ended_process(it->path())) std::filesystem::remove(it->path(), rm);
     }
 }
 
@@ -322,8 +324,34 @@ long partial_output_owner(const std::string& file_name) {
     return error == std::errc() && pid > 0 && ends_well ? pid : 0;
 }
 
-bool partial_output_of_ended_process(const std::string& file_name) {
-    const long pid = partial_output_owner(file_name);
+namespace {
+
+// When a process started, in seconds since the epoch, from its /proc/<pid>/stat text (field 22, clock
+// ticks after boot, plus /proc/stat's btime); nullopt where /proc does not say.
+std::optional<double> process_start_s(const std::string& stat_text) {
+    const std::size_t name_end = stat_text.rfind(')');
+    if (name_end == std::string::npos) return std::nullopt;
+    std::istringstream fields(stat_text.substr(name_end + 2));   // field 3 (state) onwards
+    std::string field;
+    for (int n = 3; n <= 22 && fields >> field; ++n)
+        if (n == 22) {
+            std::ifstream boot("/proc/stat");
+            for (std::string key; boot >> key;)
+                if (key == "btime") {
+                    double btime = 0;
+                    if (!(boot >> btime)) return std::nullopt;
+                    const long ticks = ::sysconf(_SC_CLK_TCK);
+                    return ticks > 0 ? std::optional<double>(btime + std::stod(field) / static_cast<double>(ticks)) : std::nullopt;
+                }
+            return std::nullopt;
+        }
+    return std::nullopt;
+}
+
+}  // namespace
+
+bool partial_output_of_ended_process(const std::filesystem::path& file) {
+    const long pid = partial_output_owner(file.filename().string());
     if (pid <= 0) return false;
     if (::kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
     // A zombie has ended but is not reaped yet (a sweep's point worker until init takes it):
@@ -331,7 +359,15 @@ bool partial_output_of_ended_process(const std::string& file_name) {
     std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
     const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
     const std::size_t name_end = text.rfind(')');
-    return name_end != std::string::npos && name_end + 2 < text.size() && text[name_end + 2] == 'Z';
+    if (name_end != std::string::npos && name_end + 2 < text.size() && text[name_end + 2] == 'Z') return true;
+    // A process that started after the file was last written is not its writer: the pid was
+    // reused. 2 s of slack for btime's whole seconds and the file system's clock.
+    std::error_code ec;
+    const auto written = std::filesystem::last_write_time(file, ec);
+    const std::optional<double> started = process_start_s(text);
+    if (ec || !started) return false;
+    const double written_s = std::chrono::duration<double>(std::chrono::file_clock::to_sys(written).time_since_epoch()).count();
+    return *started > written_s + 2.0;
 }
 
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <csignal>
 #include <iterator>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -119,9 +120,10 @@ std::string partial_output_path(const std::string& path);
 // The process a partial output's file name belongs to: <pid> of `<name>.partial.<pid>` or of
 // `<name>.partial.<pid>.<ext>` (a VCD, whose name SystemC extends); 0 for any other name.
 long partial_output_owner(const std::string& file_name);
-// Whether `file_name` is a partial output of a process that no longer runs (kill(pid, 0): ESRCH,
-// or a zombie not yet reaped; a process of another user, EPERM, is running).
-bool partial_output_of_ended_process(const std::string& file_name);
+// Whether `file` is a partial output of a process that no longer runs (kill(pid, 0): ESRCH, or a
+// zombie not yet reaped; a process of another user, EPERM, is running), or whose pid a process
+// started after the file was last written now has (the pid was reused: the writer has ended).
+bool partial_output_of_ended_process(const std::filesystem::path& file);
 // Opens `partial_path` for writing an output that is renamed to `final_path` when complete (a
 // trace, written while the simulation runs). A `final_path` that is a directory, or a partial file
 // that cannot be created, is an InputError naming `final_path` and `what` ("VCD file").

@@ -74,12 +74,17 @@ int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark()
 constexpr std::string_view kResolvedHeader = "# plensim resolved configuration of ";
 
 // "file:line" or "<command line>", as Origin::to_string() writes it; nothing for other comments.
-std::optional<Origin> parse_origin(const std::string& text) {
+// The file is the resolved design or a YAML file it included, so a comment added by hand that
+// happens to end in ":12" ("see issue:12") is no origin.
+std::optional<Origin> parse_origin(const std::string& text, const std::string& design_file) {
     if (text == kCommandLineOrigin) return Origin{kCommandLineOrigin, 0};
     const std::size_t colon = text.rfind(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == text.size() ||
         text.find_first_not_of("0123456789", colon + 1) != std::string::npos)
         return std::nullopt;
+    const std::string file = text.substr(0, colon);
+    const auto ends_with = [&](std::string_view tail) { return file.size() > tail.size() && file.compare(file.size() - tail.size(), tail.size(), tail) == 0; };
+    if (file != design_file && !ends_with(".yaml") && !ends_with(".yml")) return std::nullopt;
     try {
         return Origin{text.substr(0, colon), std::stoi(text.substr(colon + 1))};
     } catch (const std::exception&) {
@@ -129,7 +134,7 @@ void take_resolved_origins(Node& tree, const std::string& text, const std::strin
         }
         const std::size_t comment = comment_start(line);
         if (comment == std::string::npos || line.find_first_not_of(' ') == comment) continue;   // a comment line
-        if (const std::optional<Origin> o = parse_origin(line.substr(comment + 4))) by_line.emplace(number, *o);
+        if (const std::optional<Origin> o = parse_origin(line.substr(comment + 4), tree.resolved_design_file)) by_line.emplace(number, *o);
     }
     set_resolved_origins(tree, file, by_line);
 }

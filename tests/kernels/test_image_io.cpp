@@ -482,6 +482,30 @@ TEST_CASE("A staged file of a process that has ended but is not reaped yet (a zo
     ::waitpid(zombie, nullptr, 0);
 }
 
+TEST_CASE("A staged file last written before the process now holding its pid started is removed at commit", "[image_io]") {
+    const TempDir dir("output_set_reused_pid");
+    // A running process that did not write it: the pid was reused after the writer was killed.
+    const pid_t other = ::fork();
+    if (other == 0) {
+        ::sleep(30);
+        ::_exit(0);
+    }
+    REQUIRE(other > 0);
+    const std::string old_file = dir / ("a.txt.partial." + std::to_string(other));
+    const std::string fresh = dir / ("c.txt.partial." + std::to_string(other));   // written after it started: its own
+    write_text_file_atomic(old_file, "left\n");
+    write_text_file_atomic(fresh, "writing\n");
+    std::filesystem::last_write_time(old_file, std::filesystem::file_time_type::clock::now() - std::chrono::hours(1));
+    OutputFileSet files;
+    files.add_text(dir / "a.txt", "this run\n");
+    files.add_text(dir / "c.txt", "this run\n");
+    files.commit();
+    CHECK_FALSE(std::filesystem::exists(old_file));
+    CHECK(std::filesystem::exists(fresh));
+    ::kill(other, SIGKILL);
+    ::waitpid(other, nullptr, 0);
+}
+
 TEST_CASE("A stale path that is a directory fails the commit before anything is replaced", "[image_io]") {
     const TempDir dir("output_set_stale_dir");
     write_text_file_atomic(dir / "a.txt", "earlier run\n");

@@ -413,6 +413,16 @@ TEST_CASE("config: a key added by hand to a resolved file, without a comment, is
     CHECK(cfg.declared_origin("a.added").to_string() == "r.yaml:4");
 }
 
+TEST_CASE("config: a hand comment in a resolved file that ends in :digits is no origin", "[config]") {
+    // "see issue:12" names no design or YAML file: the value is the resolved file's own (line 4)
+    const Config cfg = Config::parse("# plensim resolved configuration of d.yaml\na:\n  b: 1  # d.yaml:2\n  c: 3  # see issue:12\n"
+                                     "  e: 4  # base.yml:7\n",
+                                     "r.yaml");
+    CHECK(cfg.declared_origin("a.c").to_string() == "r.yaml:4");
+    CHECK(cfg.declared_origin("a.b").to_string() == "d.yaml:2");
+    CHECK(cfg.declared_origin("a.e").to_string() == "base.yml:7");
+}
+
 TEST_CASE("config: a resolved file included by another keeps the included file as its values' origin", "[config]") {
     // Its "<command line>" comments were another run's --set, not this run's.
     TempDir dir;
