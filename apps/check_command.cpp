@@ -97,12 +97,21 @@ std::string check_table(const nlohmann::json& r) {
     t += loop_line("BS2pp pixel loop", s["pixel_classify_loop"]);
     t += loop_line("BS1ct census loop", s["census_loop"]);
     t += loop_line("BS2bc target loop", s["target_loop"]);
-    t += loop_line("BS3bc candidate loop", s["candidate_loop"]);
+    // Inside a pipelined target loop HLS unrolls the candidate loop fully: there is no loop to describe.
+    const bool unrolled = s["target_loop"]["pipelined"].get<bool>();
+    if (unrolled)
+        std::snprintf(line, sizeof line, "  %-22s unrolled into the pipelined target loop: %d candidates an iteration\n",
+                      "BS3bc candidate loop", s["candidates_per_target"].get<int>());
+    t += unrolled ? std::string(line) : loop_line("BS3bc candidate loop", s["candidate_loop"]);
     t += loop_line("depth loop", s["depth_loop"]);
     const bool spans = s["candidate_loop"].value("trip_count", "") == plen::candidate_trip_count_name(plen::CandidateTripCount::target_span);
-    std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %s%d of M = %d%s\n", s["hamming_cycles"].get<int>(),
-                  spans ? "up to " : "", s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>(),
-                  spans ? " (the candidates inside the target)" : "");
+    if (unrolled)
+        std::snprintf(line, sizeof line, "  hamming %d cycles; M = %d candidates a target, all in one iteration\n",
+                      s["hamming_cycles"].get<int>(), s["candidates_per_target"].get<int>());
+    else
+        std::snprintf(line, sizeof line, "  hamming %d cycles; candidate trip %s%d of M = %d%s\n", s["hamming_cycles"].get<int>(),
+                      spans ? "up to " : "", s["candidate_trip"].get<int>(), s["candidates_per_target"].get<int>(),
+                      spans ? " (the candidates inside the target)" : "");
     t += line;
     const bool predicated = s["early_termination"].get<std::string>() == plen::early_termination_name(plen::EarlyTermination::predicated);
     std::snprintf(line, sizeof line, "  early termination %s: %s %d targets per searched pixel, flag %s\n",

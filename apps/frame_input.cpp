@@ -92,6 +92,8 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     if (const CalibrationMisfit misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.what.empty())
         throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, misfit.line, misfit.what));
     (void)LensLattice(f.calibration, f.image.width, f.image.height);   // bases and lens types (file:line errors)
+    if (std::string w = calibration_warning(f.calibration, o.calibration_path.empty() ? "embedded scene" : o.calibration_path); !w.empty())
+        f.warnings.push_back(std::move(w));
     if (!o.truth_path.empty()) {
         DepthMap truth = read_pfm(o.truth_path);
         if (truth.width != f.image.width || truth.height != f.image.height)

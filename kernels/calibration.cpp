@@ -441,4 +441,14 @@ CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height
     return {};
 }
 
+std::string calibration_warning(const Calibration& c, const std::string& file) {
+    const double usable_radius_px = c.diameter_px / 2.0 - c.lens_border_px;
+    if (usable_radius_px >= 0.5) return "";
+    return located(file, c.source.lens_border_line,
+                   "lens_border " + message_number(c.lens_border_px) + " px leaves micro-images of radius r_L - b_mu = " +
+                       message_number(usable_radius_px) +
+                       " px (Eq. 12), which hold at most their centre pixel; no candidate of another micro-image (Eq. 15, "
+                       "at least 1 px from its centre) lies in one, so the depth map will be empty");
+}
+
 }  // namespace plensim

@@ -64,6 +64,10 @@ struct CalibrationMisfit {
     int line = 0;
 };
 CalibrationMisfit calibration_misfit(const Calibration& calibration, int width, int height);
+// "" or a warning for a calibration that fits but cannot give a depth: micro-images whose usable
+// radius r_L - b_mu is under half a pixel hold at most their centre pixel, and a candidate of
+// Eq. 15 (k >= 1 pixel from the target's centre) never lies in one, so no pixel is matched.
+std::string calibration_warning(const Calibration& calibration, const std::string& file);
 
 // YAML with keys focal_length_mm, mla_to_main_lens_mm, mla_to_sensor_mm.
 CameraConstants read_camera_constants_yaml(const std::string& path);

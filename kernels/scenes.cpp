@@ -304,9 +304,18 @@ private:
         if (!n.IsSequence() || n.size() != 2) fail(n, key, "expected a list [x, y]");
         return {number(n[0], key + "[0]"), number(n[1], key + "[1]")};
     }
-    std::array<double, 2> range(const YAML::Node& n, const std::string& key) const {
+    // `min_may_be_zero`: a lens type's depth range, whose min the calibration XML may give as 0
+    // (read_calibration_xml), so that a scene.json written from such a camera reads back.
+    std::array<double, 2> range(const YAML::Node& n, const std::string& key, bool min_may_be_zero = false) const {
         if (!n.IsSequence() || n.size() != 2) fail(n, key, "expected a list [min, max]");
-        const std::array<double, 2> r{positive(n[0], key + "[0]"), positive(n[1], key + "[1]")};
+        double lo = 0;
+        if (min_may_be_zero) {
+            lo = number(n[0], key + "[0]");
+            if (!(lo >= 0.0)) fail(n[0], key + "[0]", "must be >= 0, got " + message_number(lo));
+        } else {
+            lo = positive(n[0], key + "[0]");
+        }
+        const std::array<double, 2> r{lo, positive(n[1], key + "[1]")};
         if (!(r[0] < r[1])) fail(n, key, "min must be below max");
         return r;
     }
@@ -373,7 +382,7 @@ private:
             const std::string tp = key + "[" + std::to_string(k) + "]";
             check_keys(types[k], tp, {"offset", "depth_range"});
             c.lens_types[k].offset = vec2(need(types[k], "offset", tp), join(tp, "offset"));
-            const auto r = range(need(types[k], "depth_range", tp), join(tp, "depth_range"));
+            const auto r = range(need(types[k], "depth_range", tp), join(tp, "depth_range"), /*min_may_be_zero=*/true);
             c.lens_types[k].depth_min = r[0];
             c.lens_types[k].depth_max = r[1];
         }

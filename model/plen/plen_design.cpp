@@ -246,7 +246,11 @@ PlenDesign plen_design_from_config(const Config& c) {
         const std::string slices_key = bm + ".buffer_slices", factor_key = bm + ".buffer_partition_slices_factor";
         const config::Origin slices_at = c.origin(slices_key), factor_at = c.origin(factor_key);
         // Named at the value the user changed: C0 given on the command line over a factor from a file.
-        if (slices_at.file == config::kCommandLineOrigin && factor_at.file != config::kCommandLineOrigin)
+        // So is C0 set in the design file given over a factor it inherits from an included one.
+        const auto nearness = [&](const config::Origin& o) {
+            return o.file == config::kCommandLineOrigin ? 2 : o.file == c.design_file() ? 1 : 0;
+        };
+        if (nearness(slices_at) > nearness(factor_at))
             c.fail_key(slices_key, std::to_string(d.best_match.buffer_slices) +
                              " is not a multiple of buffer_partition_slices_factor = " +
                              std::to_string(d.best_match.buffer_partition_slices_factor) + " (" + factor_at.to_string() + ")");
@@ -278,13 +282,18 @@ PlenDesign plen_design_from_config(const Config& c) {
     {   // An AXI beat is a power of two of at least 32 bits (HLS m_axi), and the HP port's PL side
         // carries at most its own width per beat (UG1085; no width converter is modelled between).
         // Read wide, so that any whole number gets the message below.
-        const long long given = c.get_or<long long>(mem + ".data_width_bytes", d.memory.data_width_bytes);
+        long long given = 0;
+        try {
+            given = c.get_or<long long>(mem + ".data_width_bytes", d.memory.data_width_bytes);
+        } catch (const InputError&) {
+            given = -1;   // beyond 64 bits, or no integer at all: the message below says what is accepted
+        }
         const int width = given >= 4 && given <= 16 ? static_cast<int>(given) : 0;
         d.memory.data_width_bytes = width;
         const int port_width = c.get<int>("hp_port.data_width_bytes");
         if (width < 4 || width > 16 || (width & (width - 1)) != 0)
             c.fail_key(mem + ".data_width_bytes", "expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '" +
-                                    std::to_string(given) + "'");
+                                    c.get<std::string>(mem + ".data_width_bytes") + "'");
         // A port width that is none of 4, 8, 16 is the platform's error (hp_port), not this key's.
         const bool port_width_valid = port_width == 4 || port_width == 8 || port_width == 16;
         if (port_width_valid && width > port_width)

@@ -55,13 +55,14 @@ plen_module::plen_module(sc_core::sc_module_name name, const PlenDesign& request
             const BestMatchDesign& bm = design.best_match;
             const int factor = census_buffer_slices_factor(bm);
             const std::string message =
-                "key 'plen_module.best_match.buffer_slices': " + std::to_string(bm.buffer_slices) + " cannot hold the " +
+                "key 'plen_module.best_match.buffer_slices': " + std::to_string(bm.buffer_slices) +
+                (bm.buffer_slices_origin.empty() ? " (the default)" : "") + " cannot hold the " +
                 std::to_string(reach) + " slices the targets of this camera reach along the scan axis (C0 must be at least " +
                 std::to_string(smallest_census_buffer_slices(bm, reach)) +
                 (factor > 1 ? ", the next multiple of buffer_partition_slices_factor = " + std::to_string(factor) : std::string()) +
                 "; buffer_slices: auto sizes it for the camera)";
             if (!bm.buffer_slices_origin.empty()) throw LocatedInputError(bm.buffer_slices_origin + ": " + message);
-            throw InputError("plen_module: " + message);   // the built-in default: the caller names the design
+            throw InputError(message);   // the built-in default: the caller names the design file
         }
         frame_.census_out.set_capacity(design.best_match.buffer_slices);
     }   // in DDR the census channel is unbounded: nothing is held back

@@ -336,6 +336,8 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
         throw InputError(at +
                          ": the design's buffers need " + std::to_string(top.plen.bram18k()) + " BRAM_18K (" + parts +
                          "), the device has " + std::to_string(available) +
+                         (cfg.has("bram.ramb36_count") ? " (2 per RAMB36 of bram.ramb36_count at " + cfg.origin("bram.ramb36_count").to_string() + ")"
+                                                       : std::string()) +
                          (lut_move_fits ? "; for a frame this size leave the validity LUT out of BRAM "
                                           "(plen_module.best_match.validity_lut_in_bram: false)"
                                         : "") +

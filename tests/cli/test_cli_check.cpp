@@ -117,12 +117,28 @@ TEST_CASE("A design file whose name is not UTF-8 is reported with U+FFFD in its 
     CHECK(nlohmann::json::parse(r.out)["design"]["file"] == tmp / "caf\xEF\xBF\xBD.yaml");
 }
 
+TEST_CASE("plensim check of a design whose default C0 is too small for the camera names the design and the default", "[cli][check]") {
+    // only the platform files: the census buffer keeps its default 92 slices, and the embedded
+    // R5-like camera's targets reach 93 along the default scan axis
+    const test::TempDir tmp("check_default_c0", "plensim_check_");
+    const std::string platform = std::string(PLENSIM_SOURCE_DIR) + "/configs/platform/";
+    const std::string design = tmp / "plat_only.yaml";
+    test::write_file(design, "include: ['" + platform + "zcu102.yaml', '" + platform + "hls_operators.yaml']\n");
+    const test::RunResult r = run_plensim(tmp, "check " + design);
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + design + ": key 'plen_module.best_match.buffer_slices': 92 (the default) cannot hold the 93 "
+                   "slices the targets of this camera reach along the scan axis (C0 must be at least 93; buffer_slices: auto sizes it "
+                   "for the camera)\n");
+}
+
 TEST_CASE("plensim check of a design that does not fit the device is the run's one-line error, exit 2", "[cli][check]") {
     const test::TempDir tmp("check_misfit", "plensim_check_");
     const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.census_window=7");
     CHECK(r.status == 2);
     CHECK(r.err.find("the design's buffers need") != std::string::npos);
     CHECK(r.err.find("the device has 1824") != std::string::npos);
+    CHECK(r.err.find("(2 per RAMB36 of bram.ramb36_count at ") != std::string::npos);   // where the device's count is set
+    CHECK(r.err.find("zcu102.yaml:") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(r.out.empty());
 }
@@ -189,6 +205,14 @@ TEST_CASE("plensim check shows a candidate loop that runs over the target's span
     // iterations, those from the first to the last candidate inside the target (Section 5.3)
     CHECK(check_paper_row("03_bs3bc_temporal.yaml")
               .find("  hamming 4 cycles; candidate trip up to 22 of M = 22 (the candidates inside the target)\n") != std::string::npos);
+}
+
+TEST_CASE("plensim check shows a candidate loop inside a pipelined target loop as unrolled, not as a loop", "[cli][check]") {
+    // Table 3 row 6: HLS fully unrolls the loops inside a pipelined loop (UG1399), 22 reads an iteration
+    const std::string out = check_paper_row("06_combination.yaml");
+    CHECK(out.find("BS3bc candidate loop   unrolled into the pipelined target loop: 22 candidates an iteration\n") != std::string::npos);
+    CHECK(out.find("; M = 22 candidates a target, all in one iteration\n") != std::string::npos);
+    CHECK(out.find("candidate trip") == std::string::npos);
 }
 
 TEST_CASE("plensim check shows the targets an overlapped target loop over DDR has in flight at a stop", "[cli][check]") {

@@ -228,6 +228,9 @@ TEST_CASE("An m_axi data width that is no AXI width is an input error", "[cli][r
     // a whole number beyond 32 bits: the same words, not the range of an int
     const auto huge = run_refused(s, "plen_module.memory.data_width_bytes=99999999999");
     CHECK(huge.err.find("expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '99999999999'") != std::string::npos);
+    // beyond 64 bits too
+    const auto huger = run_refused(s, "plen_module.memory.data_width_bytes=99999999999999999999");
+    CHECK(huger.err.find("expected 4, 8 or 16 (an m_axi data width of 32, 64 or 128 bit), got '99999999999999999999'") != std::string::npos);
 }
 
 TEST_CASE("A design key that does not exist is an input error naming it", "[cli][run]") {

@@ -377,3 +377,17 @@ TEST_CASE("A diameter too small for a lens is said with its own digits, not std:
     // 1e-300 was said as "got 0.000000".
     CHECK_THROWS_WITH(parse_calibration_xml_text(with_diameter_text("1e-300"), "bad.xml"), EndsWith("diameter must be >= 2 px, got 1e-300"));
 }
+
+TEST_CASE("A lens border that leaves micro-images under half a pixel in radius is warned of: no candidate can match", "[calibration]") {
+    // d_L = 2 px, b_mu = 0.6 px: r_L - b_mu = 0.4 px (Eq. 12), each disc its centre pixel at most,
+    // while every candidate lies at least 1 px from its target's centre (Eq. 15, k >= 1)
+    Calibration c;
+    c.diameter_px = 2.0;
+    c.lens_border_px = 0.6;
+    c.source.lens_border_line = 7;
+    CHECK_THAT(calibration_warning(c, "cam.xml"), Catch::Matchers::StartsWith("cam.xml:7: lens_border 0.6 px leaves micro-images of "
+                                                                           "radius r_L - b_mu = 0.4 px") &&
+                                                      Contains("the depth map will be empty"));
+    c.lens_border_px = 0.5;   // radius 0.5: the disc may hold a candidate's pixel; no warning
+    CHECK(calibration_warning(c, "cam.xml").empty());
+}

@@ -555,6 +555,17 @@ TEST_CASE("scene.json reads back as the same scene", "[synth]") {
     }
 }
 
+TEST_CASE("scene.json of a camera whose lens type's depth range starts at 0 reads back as the same scene", "[synth]") {
+    // read_calibration_xml accepts a depth_range min of 0, so a scene rendered from such a file has one
+    const TempDir dir("json_min0");
+    SceneDescription original = builtin_scene("small");
+    original.calibration.lens_types[0].depth_min = 0.0;
+    const std::string text = scene_to_json_text(original);
+    const SceneDescription back = read_scene_yaml(dir.file("s.json", text));
+    CHECK(back.calibration.lens_types[0].depth_min == 0.0);
+    CHECK(scene_to_json_text(back) == text);
+}
+
 TEST_CASE("write_rendered_scene writes raw.png, calibration.xml, truth.pfm and scene.json", "[synth]") {
     const TempDir dir("write");
     const RenderedScene r = render_scene(builtin_scene("small"));

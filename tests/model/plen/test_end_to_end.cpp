@@ -883,6 +883,19 @@ TEST_CASE("A C0 on the command line that the file's partition factor does not di
                           Catch::Matchers::Contains("08_memory_opt.yaml:21"));
 }
 
+TEST_CASE("A C0 in the design file that an included file's partition factor does not divide is an error at the design's line", "[end_to_end][config]") {
+    // the factor 23 comes from paper/08_memory_opt.yaml (through final.yaml); the user's file set C0
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / ("plensim_c0_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(file) << "include: " << design("final.yaml") << "\nplen_module:\n  best_match:\n    buffer_slices: 91\n";
+    config::Config cfg = config::Config::load(file.string());
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    CHECK_THROWS_WITH(system::run_frame(cfg, {r.raw, r.calibration, r.truth, {}}),
+                      Catch::Matchers::StartsWith(file.string() + ":4: key 'plen_module.best_match.buffer_slices': 91 is not a multiple") &&
+                          Catch::Matchers::Contains("08_memory_opt.yaml:21"));
+    std::filesystem::remove(file);
+}
+
 TEST_CASE("The circular buffer's sizes do not matter when the census codes are not in it", "[end_to_end][config]") {
     // 40 slices are no multiple of the file's 23-slice banks, but a per-lens buffer has no such banks
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.census_storage=lens_buffer",
@@ -930,8 +943,9 @@ TEST_CASE("A match channel too deep for the device is an error naming its depth,
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.channel_depth_slices=4096", "plen_module.best_match.buffer_partition_slices_factor=1",
                                          "plen_module.best_match.buffer_partition_positions_factor=1", "bram.ramb36_count=100"}),
                       Catch::Matchers::Contains("<command line>: key 'plen_module.channel_depth_slices': the design's buffers need 282 BRAM_18K (match_channel 256") &&
-                          Catch::Matchers::Contains("the device has 200; the match channel holds channel_depth_slices = 4096 slices of "
-                                                    "results (256 BRAM_18K): a shallower channel shrinks it") &&
+                          Catch::Matchers::Contains("the device has 200 (2 per RAMB36 of bram.ramb36_count at <command line>); the match "
+                                                    "channel holds channel_depth_slices = 4096 slices of results (256 BRAM_18K): a "
+                                                    "shallower channel shrinks it") &&
                           !Catch::Matchers::Contains("census_storage: ddr"));
 }
 
