@@ -226,6 +226,19 @@ TEST_CASE("Sample bits smaller than the image's samples are an error naming the 
     CHECK(read_grey_image(path, BayerPattern::none, 13).data == std::vector<std::uint8_t>{3, 128});
 }
 
+TEST_CASE("Sample bits too few for a TIFF's samples say that a TIFF is read widened to 16 bits", "[image_io]") {
+    const TempDir dir("sample_bits_tiff");
+    const std::string path = (dir.path / "widened.tif").string();
+    // a 12-bit TIFF as OpenCV gives it: its samples scaled to 0..65535
+    cv::Mat m(1, 2, CV_16UC1);
+    m.at<std::uint16_t>(0, 0) = 100;
+    m.at<std::uint16_t>(0, 1) = 53504;
+    REQUIRE(cv::imwrite(path, m));
+    CHECK_THROWS_WITH(read_grey_image(path, BayerPattern::none, 12),
+                      path + ": sample bits 12: the largest sample, 53504, does not fit in 12 bits (at most 4095); leave out --sample-bits, "
+                             "or give at least 16 (a TIFF of fewer bits per sample is read widened to 0..65535 and needs no --sample-bits)");
+}
+
 TEST_CASE("Sample bits are checked against the colour samples of a 16-bit image, not its alpha channel", "[image_io]") {
     const TempDir dir("sample_bits_alpha");
     const std::string path = (dir.path / "grey_alpha.png").string();
