@@ -430,8 +430,8 @@ void register_paper_command(CLI::App& app, int& status) {
                     exit_status[i] = running[i]->status();
                     running[i].reset();
                     ++done;
-                    const std::string failure =
-                        exit_status[i] == 0 ? "" : ": " + sweep::last_line(rows[i].dir + "/stderr.txt");
+                    const std::string failure =   // a run that exited 4 finished and printed no error
+                        exit_status[i] == 0 || exit_status[i] == 4 ? "" : ": " + sweep::last_line(rows[i].dir + "/stderr.txt");
                     std::fprintf(stderr, "paper: %-24s%s %s%s\n", rows[i].file.c_str(), i >= measured_rows ? " (worst case)" : "",
                                  exit_status[i] == 0 ? "done" : exit_status[i] == 4 ? "done, DEPTH MAP DIFFERS" : "FAILED",
                                  failure.c_str());

@@ -89,10 +89,10 @@ std::optional<FunctionalFrame> load_functional_frame(const std::string& dir, std
 namespace {
 
 void remove_stale_partials(const std::string& dir) {
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    std::error_code ec;   // a directory that cannot be listed keeps its files; nothing here throws
+    for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         std::error_code rm;
-        if (partial_output_of_ended_process(entry.path())) std::filesystem::remove(entry.path(), rm);
+        if (partial_output_of_ended_process(it->path())) std::filesystem::remove(it->path(), rm);
     }
 }
 

@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -330,7 +331,7 @@ namespace {
 // ticks after boot, plus /proc/stat's btime); nullopt where /proc does not say.
 std::optional<double> process_start_s(const std::string& stat_text) {
     const std::size_t name_end = stat_text.rfind(')');
-    if (name_end == std::string::npos) return std::nullopt;
+    if (name_end == std::string::npos || name_end + 2 > stat_text.size()) return std::nullopt;
     std::istringstream fields(stat_text.substr(name_end + 2));   // field 3 (state) onwards
     std::string field;
     for (int n = 3; n <= 22 && fields >> field; ++n)
@@ -341,7 +342,10 @@ std::optional<double> process_start_s(const std::string& stat_text) {
                     double btime = 0;
                     if (!(boot >> btime)) return std::nullopt;
                     const long ticks = ::sysconf(_SC_CLK_TCK);
-                    return ticks > 0 ? std::optional<double>(btime + std::stod(field) / static_cast<double>(ticks)) : std::nullopt;
+                    unsigned long long started_ticks = 0;   // from_chars: nothing here may throw (a commit calls it)
+                    const auto [end, err] = std::from_chars(field.data(), field.data() + field.size(), started_ticks);
+                    if (err != std::errc() || end != field.data() + field.size() || ticks <= 0) return std::nullopt;
+                    return btime + static_cast<double>(started_ticks) / static_cast<double>(ticks);
                 }
             return std::nullopt;
         }
@@ -360,14 +364,15 @@ bool partial_output_of_ended_process(const std::filesystem::path& file) {
     const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
     const std::size_t name_end = text.rfind(')');
     if (name_end != std::string::npos && name_end + 2 < text.size() && text[name_end + 2] == 'Z') return true;
-    // A process that started after the file was last written is not its writer: the pid was
-    // reused. 2 s of slack for btime's whole seconds and the file system's clock.
-    std::error_code ec;
-    const auto written = std::filesystem::last_write_time(file, ec);
+    // A process that started after the file's inode last changed is not its writer: the pid was
+    // reused. The change time, not the modification time: a commit's copy of the earlier file
+    // (`.earlier`, a hard link or a rename) keeps the earlier file's mtime, but the link or rename
+    // sets its ctime. 2 s of slack for btime's whole seconds and the file system's clock.
+    struct stat st {};
     const std::optional<double> started = process_start_s(text);
-    if (ec || !started) return false;
-    const double written_s = std::chrono::duration<double>(std::chrono::file_clock::to_sys(written).time_since_epoch()).count();
-    return *started > written_s + 2.0;
+    if (::stat(file.c_str(), &st) != 0 || !started) return false;
+    const double changed_s = static_cast<double>(st.st_ctim.tv_sec) + static_cast<double>(st.st_ctim.tv_nsec) * 1e-9;
+    return *started > changed_s + 2.0;
 }
 
 std::FILE* open_partial_output(const std::string& final_path, const std::string& partial_path, const std::string& what) {

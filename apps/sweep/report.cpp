@@ -247,21 +247,26 @@ std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows) {
     std::vector<std::pair<std::size_t, double>> means;  // value index -> mean
     // One pass over the rows, each to its value's sum: a sweep has up to 10^6 values an axis and
     // 10^7 rows, so a pass per value would not end.
-    std::unordered_map<std::string, std::size_t> index_of;
-    index_of.reserve(axis.values.size());
-    for (std::size_t v = 0; v < axis.values.size(); ++v) index_of.emplace(axis.values[v], v);
-    std::vector<double> sums(axis.values.size(), 0.0);
-    std::vector<std::size_t> counts(axis.values.size(), 0);
+    // A value a zipped axis lists again has one mean, drawn at each of its positions.
+    std::unordered_map<std::string, std::size_t> distinct_of;
+    distinct_of.reserve(axis.values.size());
+    std::vector<std::size_t> distinct(axis.values.size());
+    for (std::size_t v = 0; v < axis.values.size(); ++v) distinct[v] = distinct_of.emplace(axis.values[v], distinct_of.size()).first->second;
+    std::vector<double> sums(distinct_of.size(), 0.0);
+    std::vector<std::size_t> distinct_counts(distinct_of.size(), 0);
     for (const Row& r : rows) {
         const auto t = number(r, "execution_time_ms");
         if (!t || (status(r) != "ok" && status(r) != "rejected")) continue;
-        const auto it = index_of.find(csv_cell(r, axis.key));
-        if (it == index_of.end()) continue;
+        const auto it = distinct_of.find(csv_cell(r, axis.key));
+        if (it == distinct_of.end()) continue;
         sums[it->second] += *t;
-        ++counts[it->second];
+        ++distinct_counts[it->second];
     }
-    for (std::size_t v = 0; v < axis.values.size(); ++v)
-        if (counts[v]) means.emplace_back(v, sums[v] / static_cast<double>(counts[v]));
+    std::vector<std::size_t> counts(axis.values.size(), 0);
+    for (std::size_t v = 0; v < axis.values.size(); ++v) {
+        counts[v] = distinct_counts[distinct[v]];
+        if (counts[v]) means.emplace_back(v, sums[distinct[v]] / static_cast<double>(counts[v]));
+    }
     if (means.empty()) return no_data(title);
     double y0 = 0, y1 = -1e300;
     for (auto& [v, m] : means) y1 = std::max(y1, m);

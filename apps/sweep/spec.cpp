@@ -107,7 +107,9 @@ unsigned long long integer_distance(long long from, long long to) {
     return to >= from ? u(to) - u(from) : u(from) - u(to);
 }
 
-std::vector<std::string> axis_values(const std::string& file, const std::string& key, const YAML::Node& v) {
+// `cartesian`: every value of the axis meets the same values of the others, so two spellings of one
+// value are two points of one design; zipped, a repeated value meets another partner and may be meant.
+std::vector<std::string> axis_values(const std::string& file, const std::string& key, const YAML::Node& v, bool cartesian) {
     const std::string what = "axis '" + key + "'";
     if (v.IsSequence()) {
         std::vector<std::string> out;
@@ -125,7 +127,7 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
         for (const YAML::Node& e : v) {
             out.push_back(value_text(e));
             // A quoted scalar counts too: its text reaches `run --set` without the quotes.
-            if (!e.IsScalar()) continue;
+            if (!e.IsScalar() || !cartesian) continue;
             if (bool b = false; YAML::convert<bool>::decode(e, b)) {
                 std::optional<std::string>& seen = seen_bool[b ? 1 : 0];
                 if (seen && *seen != e.Scalar())
@@ -431,7 +433,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         if (!seen.insert(a.key).second) fail(file, it->first, "axis '" + a.key + "' appears twice");
         for (const Axis& other : s.axes)
             if (const std::optional<std::string> why = keys_overlap(a.key, other.key)) fail(file, it->first, "axis " + *why);
-        a.values = axis_values(file, a.key, it->second);
+        a.values = axis_values(file, a.key, it->second, s.mode == CombineMode::cartesian);
         s.key_lines[a.key] = a.line;
         s.axes.push_back(std::move(a));
     }
@@ -444,9 +446,11 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         for (const std::string& v : designs.values) {
             if (v.empty() || v.front() == '[' || v.front() == '{')
                 throw InputError(located(file, designs.line, "axis 'base': expected design file names, got '" + v + "'"));
-            std::error_code ec;
-            std::filesystem::path at = std::filesystem::weakly_canonical(std::filesystem::absolute(sweep_dir / v, ec), ec);
-            if (ec) at = (sweep_dir / v).lexically_normal();
+            if (s.mode != CombineMode::cartesian) continue;   // zipped, a design may be listed again with other partners
+            std::error_code absolute_error, canonical_error;
+            const std::filesystem::path absolute = std::filesystem::absolute(sweep_dir / v, absolute_error);
+            std::filesystem::path at = absolute_error ? std::filesystem::path() : std::filesystem::weakly_canonical(absolute, canonical_error);
+            if (absolute_error || canonical_error) at = (sweep_dir / v).lexically_normal();
             if (const auto [it, added] = named.emplace(at, v); !added)
                 throw InputError(located(file, designs.line, "axis 'base': '" + it->second + "' and '" + v +
                                                                  "' name one design file (the same points twice)"));

@@ -83,7 +83,12 @@ std::optional<Origin> parse_origin(const std::string& text, const std::string& d
         text.find_first_not_of("0123456789", colon + 1) != std::string::npos)
         return std::nullopt;
     const std::string file = text.substr(0, colon);
-    const auto ends_with = [&](std::string_view tail) { return file.size() > tail.size() && file.compare(file.size() - tail.size(), tail.size(), tail) == 0; };
+    const auto ends_with = [&](std::string_view tail) {   // .yaml, .YAML, .Yml: case aside
+        if (file.size() <= tail.size()) return false;
+        for (std::size_t i = 0; i < tail.size(); ++i)
+            if (std::tolower(static_cast<unsigned char>(file[file.size() - tail.size() + i])) != tail[i]) return false;
+        return true;
+    };
     if (file != design_file && !ends_with(".yaml") && !ends_with(".yml")) return std::nullopt;
     try {
         return Origin{text.substr(0, colon), std::stoi(text.substr(colon + 1))};

@@ -205,7 +205,7 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     const std::int64_t compared_groups = (compared_targets + s.target_unroll - 1) / s.target_unroll;
     // The target loop is entered after the reference fetch, and a rolled target iteration enters
     // its candidate loop after the span's bounds: one cycle each (facts §8: +1 entry, +1 exit).
-    const std::int64_t loop_entry_cycles = s.loop_entry_exit_cycles / 2;
+    const std::int64_t loop_entry_cycles = (s.loop_entry_exit_cycles + 1) / 2;   // an odd count's extra cycle on entry
     const std::int64_t targets_from = s.reference_fetch_cycles + loop_entry_cycles;
     const std::int64_t candidates_from = s.span_bounds_cycles + (s.target.pipelined ? 0 : loop_entry_cycles);
     const std::int64_t flag_known_cycle = targets_from + (compared_groups - 1) * target_interval + s.target.depth_cycles;

@@ -787,8 +787,9 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         std::uint64_t present = 0;
         for (const PixelWork& w : f.matches.work.data) present += w.targets_present;
         const std::uint64_t pixels = static_cast<std::uint64_t>(f.width) * f.height;
-        // Per pixel: the census line buffer's write and its w reads of the window column, the
-        // match channel's write and read; the image stripe's write and read where it has one.
+        // First order, per pixel: the census line buffer's write and its w reads of the window
+        // column, the match channel's write and read; the image stripe's write and read where it
+        // has one. The codes on chip (circular buffer or lens buffer) count their reads only.
         std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(f.design.algorithm.census_window + 1 + 2);
         if (f.design.memory.image_layout == plen::ImageLayout::column_blocks && f.design.scan == plen::ScanOrder::column_major)
             bram_accesses += 2 * pixels;

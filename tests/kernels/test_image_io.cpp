@@ -495,26 +495,24 @@ TEST_CASE("A staged file of a process that has ended but is not reaped yet (a zo
     ::waitpid(zombie, nullptr, 0);
 }
 
-TEST_CASE("A staged file last written before the process now holding its pid started is removed at commit", "[image_io]") {
-    const TempDir dir("output_set_reused_pid");
-    // A running process that did not write it: the pid was reused after the writer was killed.
+TEST_CASE("A live process's staged copy of an earlier file is kept at commit, however old its contents", "[image_io]") {
+    // A commit sets the earlier file aside as `<name>.partial.<pid>.earlier` by a hard link or a
+    // rename, which keeps the earlier file's modification time (an hour ago here) but sets the
+    // inode's change time: the process holding the pid, running since before, is its writer.
+    const TempDir dir("output_set_live_earlier");
     const pid_t other = ::fork();
     if (other == 0) {
         ::sleep(30);
         ::_exit(0);
     }
     REQUIRE(other > 0);
-    const std::string old_file = dir / ("a.txt.partial." + std::to_string(other));
-    const std::string fresh = dir / ("c.txt.partial." + std::to_string(other));   // written after it started: its own
-    write_text_file_atomic(old_file, "left\n");
-    write_text_file_atomic(fresh, "writing\n");
-    std::filesystem::last_write_time(old_file, std::filesystem::file_time_type::clock::now() - std::chrono::hours(1));
+    const std::string earlier = dir / ("a.txt.partial." + std::to_string(other) + ".earlier");
+    write_text_file_atomic(earlier, "the earlier a.txt\n");
+    std::filesystem::last_write_time(earlier, std::filesystem::file_time_type::clock::now() - std::chrono::hours(1));
     OutputFileSet files;
     files.add_text(dir / "a.txt", "this run\n");
-    files.add_text(dir / "c.txt", "this run\n");
     files.commit();
-    CHECK_FALSE(std::filesystem::exists(old_file));
-    CHECK(std::filesystem::exists(fresh));
+    CHECK(std::filesystem::exists(earlier));
     ::kill(other, SIGKILL);
     ::waitpid(other, nullptr, 0);
 }

@@ -313,6 +313,20 @@ TEST_CASE("sweep: an axis plot shortens design paths to their file names and kee
     CHECK(svg.find("</title>\u2026" + std::string(20, 'q') + ".yaml</text>") != std::string::npos);
 }
 
+TEST_CASE("sweep: an axis plot of a zipped axis that lists a value again draws its mean at every position", "[sweep]") {
+    // ddr_speed.yaml's tccd_l_cycles [5, 5, 6, 6]: four points, two values, each mean over its two rows
+    const AxisInfo axis{"ddr4_controller.tccd_l_cycles", {"5", "5", "6", "6"}};
+    std::vector<Row> rows;
+    const double ms[] = {1.0, 3.0, 5.0, 7.0};
+    for (int i = 0; i < 4; ++i) rows.push_back({{"status", "ok"}, {"execution_time_ms", ms[i]}, {axis.key, axis.values[i]}});
+    const std::string svg = axis_svg(axis, rows);
+    std::size_t bars = 0;
+    for (std::size_t at = svg.find("fill=\"#1f77b4\""); at != std::string::npos; at = svg.find("fill=\"#1f77b4\"", at + 1)) ++bars;   // the bars' colour
+    CHECK(bars == 4);
+    CHECK(svg.find(axis.key + " = 5: mean 2 ms over 2 points") != std::string::npos);   // (1 + 3) / 2
+    CHECK(svg.find(axis.key + " = 6: mean 6 ms over 2 points") != std::string::npos);   // (5 + 7) / 2
+}
+
 TEST_CASE("sweep: without an ok point the summary says so", "[sweep]") {
     const std::vector<Row> rows{{{"point_index", 0}, {"status", "failed"}}};
     CHECK_FALSE(fastest_ok_point(rows).has_value());
@@ -453,6 +467,13 @@ TEST_CASE("an axis of base designs naming one file twice, by two paths, is the s
     CHECK(error_of("axes:\n  base: [d.yaml, sub/../d.yaml]\n  a.x: [1]\n") ==
           "s.yaml:2: axis 'base': 'd.yaml' and 'sub/../d.yaml' name one design file (the same points twice)");
     CHECK(error_of("axes:\n  base: [d.yaml, e.yaml]\n  a.x: [1]\n").empty());
+}
+
+TEST_CASE("zipped axes may list one value in two spellings, or one design twice, beside other partners", "[sweep]") {
+    // each point pairs the values at one position: (true, 1) and (yes, 2) are two designs
+    CHECK(error_of("base: d.yaml\nmode: zip\naxes:\n  a.x: [true, yes]\n  a.y: [1, 2]\n").empty());
+    CHECK(error_of("base: d.yaml\nmode: zip\naxes:\n  a.x: [16, 0x10]\n  a.y: [1, 2]\n").empty());
+    CHECK(error_of("mode: zip\naxes:\n  base: [d.yaml, ./d.yaml]\n  a.y: [1, 2]\n").empty());
 }
 
 TEST_CASE("a stepped range of exactly 10^6 values is allowed, one more is refused", "[sweep]") {
