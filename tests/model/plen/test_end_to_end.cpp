@@ -2,6 +2,7 @@
 // case elaborates its own system (catch_discover_tests runs every case in its own process).
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -265,6 +266,30 @@ TEST_CASE("A functional cache that cannot be written costs the run only the cach
     CHECK(out.golden_equal);
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406201);   // the final design's pinned count (above)
     CHECK(std::filesystem::is_directory(functional_frame_path(dir.string(), key)));
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+}
+
+TEST_CASE("A run that reads the functional cache removes the staged files that ended writers left there", "[end_to_end][cache]") {
+    // The frame is stored already, so the run only reads it; a writer killed mid-store (SIGKILL:
+    // no handler ran) left its staged file beside it.
+    const config::Config cfg = config::Config::load(design("final.yaml"));
+    const RenderedScene r = render_scene(builtin_scene("small"));
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plensim_fc_reader_" + std::to_string(::getpid()));
+    const plen::PlenDesign d = plen::plen_design_from_config(cfg);
+    const std::uint64_t key = functional_key(r.raw, r.calibration, d.algorithm);
+    GoldenResult g = run_golden_model(r.raw, r.calibration, d.algorithm);
+    store_functional_frame(dir.string(), key, {std::move(g.census), std::move(g.matches), std::move(g.depth)});
+    const pid_t ended = ::fork();
+    if (ended == 0) ::_exit(0);
+    REQUIRE(ended > 0);
+    REQUIRE(::waitpid(ended, nullptr, 0) == ended);
+    const std::string stale = functional_frame_path(dir.string(), key) + ".partial." + std::to_string(ended);
+    std::ofstream(stale) << "half";
+    const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}, dir.string()});
+    CHECK(out.golden_equal);
+    CHECK_FALSE(std::filesystem::exists(stale));
+    CHECK(std::filesystem::exists(functional_frame_path(dir.string(), key)));   // the frame it read stays
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
 }
