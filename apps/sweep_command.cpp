@@ -531,6 +531,13 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     sweep::Progress progress(in_shard, done_in_shard, ::isatty(2) != 0);
     const std::string exe = sweep::self_exe();
     std::vector<std::unique_ptr<Running>> running;
+    // Torn down by an error: every running point is asked to end before the first one is waited for.
+    struct AskAllToEnd {
+        const std::vector<std::unique_ptr<Running>>& running;
+        ~AskAllToEnd() {
+            for (const auto& r : running) r->child.ask_to_end();
+        }
+    } ask_all_to_end{running};
 
     auto record = [&](Pending& p, const std::string& status, const std::string& error, double wall_s) {
         Row& row = p.row;

@@ -102,6 +102,10 @@ Child::Child(Child&& o) noexcept
     o.pid_ = -1;
 }
 
+void Child::ask_to_end() const {
+    if (pid_ > 0) ::kill(pid_, SIGTERM);
+}
+
 Child::~Child() {
     if (pid_ <= 0) return;
     // A sweep stopped by an error ends its running points as PR_SET_PDEATHSIG would: SIGTERM lets a

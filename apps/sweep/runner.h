@@ -33,6 +33,9 @@ public:
     bool poll();
     // SIGKILL and reap.
     void kill();
+    // SIGTERM without waiting: a caller ending several children asks them all first, so that their
+    // destructors' waits overlap instead of adding up.
+    void ask_to_end() const;
     // The child's process id while it runs, -1 once reaped.
     pid_t pid() const { return pid_; }
     double elapsed_s() const;

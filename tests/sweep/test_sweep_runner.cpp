@@ -1,7 +1,13 @@
 // apps/sweep/runner.h: what the sweep does around its point processes.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <memory>
+#include <vector>
 #include <fstream>
 #include <string>
 
@@ -32,4 +38,46 @@ TEST_CASE("sweep runner: a timed-out point's half-written outputs are removed, n
 
 TEST_CASE("sweep runner: a directory that does not exist has no partial outputs to remove", "[sweep][runner]") {
     CHECK(sweep::remove_partial_outputs(4242, {"/nonexistent/plensim/points/0"}) == 0);
+}
+
+namespace {
+// A point that, asked to end (SIGTERM), leaves a mark before it goes, as a point's interrupt
+// handler removes its partial files; SIGKILL would leave none.
+int sleeper_marking_sigterm(const std::string& mark) {
+    static std::string mark_path;   // the handler can read only process-wide state (this child's copy)
+    mark_path = mark;
+    ::signal(SIGTERM, [](int) {
+        const int fd = ::open(mark_path.c_str(), O_WRONLY | O_CREAT, 0644);
+        if (fd >= 0) ::close(fd);
+        ::_exit(0);
+    });
+    for (;;) ::pause();
+}
+}  // namespace
+
+TEST_CASE("sweep runner: a point still running when its Child is destroyed is ended by SIGTERM, so it can clean up", "[sweep][runner]") {
+    const test::TempDir dir("child_sigterm", "plensim_sweep_");
+    const fs::path mark = dir.path / "ended.mark";
+    {
+        sweep::Child child([&] { return sleeper_marking_sigterm(mark.string()); }, (dir.path / "out").string(),
+                           (dir.path / "err").string());
+        ::usleep(200000);   // its handler installed
+    }
+    CHECK(fs::exists(mark));
+}
+
+TEST_CASE("sweep runner: children asked to end together are all ended within one grace period", "[sweep][runner]") {
+    // Three points asked to end before any is waited for (as a sweep torn down by an error does):
+    // each one's SIGTERM handler runs and leaves its mark.
+    const test::TempDir dir("children_sigterm", "plensim_sweep_");
+    std::vector<std::unique_ptr<sweep::Child>> children;
+    for (int i = 0; i < 3; ++i) {
+        const fs::path mark = dir.path / ("ended." + std::to_string(i));
+        children.push_back(std::make_unique<sweep::Child>([mark] { return sleeper_marking_sigterm(mark.string()); },
+                                                          (dir.path / "out").string(), (dir.path / "err").string()));
+    }
+    ::usleep(200000);
+    for (const auto& c : children) c->ask_to_end();
+    children.clear();
+    for (int i = 0; i < 3; ++i) CHECK(fs::exists(dir.path / ("ended." + std::to_string(i))));
 }
