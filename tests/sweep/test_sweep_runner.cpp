@@ -66,7 +66,7 @@ TEST_CASE("sweep runner: a point still running when its Child is destroyed is en
     CHECK(fs::exists(mark));
 }
 
-TEST_CASE("sweep runner: children asked to end together are all ended within one grace period", "[sweep][runner]") {
+TEST_CASE("sweep runner: children asked to end together all end on SIGTERM, each cleaning up", "[sweep][runner]") {
     // Three points asked to end before any is waited for (as a sweep torn down by an error does):
     // each one's SIGTERM handler runs and leaves its mark.
     const test::TempDir dir("children_sigterm", "plensim_sweep_");
