@@ -417,13 +417,7 @@ void register_paper_command(CLI::App& app, int& status) {
         // Run the rows, `jobs` at a time; each is an independent SystemC process.
         const std::string exe = sweep::self_exe();
         std::vector<std::unique_ptr<sweep::Child>> running(rows.size());
-        struct AskAllToEnd {   // torn down by an error: every running row asked to end before any is waited for
-            const std::vector<std::unique_ptr<sweep::Child>>& running;
-            ~AskAllToEnd() {
-                for (const auto& c : running)
-                    if (c) c->ask_to_end();
-            }
-        } ask_all_to_end{running};
+        const sweep::AskAllToEndOnExit ask_all_to_end{running, [](const std::unique_ptr<sweep::Child>& c) { return c.get(); }};
         std::size_t next = 0, done = 0;
         std::vector<int> exit_status(rows.size(), -1);
         // A run that finished wrote its report (exit 4: with a depth map that differs from the

@@ -172,9 +172,10 @@ void check_output_layout(const fs::path& dir, const std::vector<std::string>& ax
                                                                    " there; move it away or use another --out"));
 }
 
-std::vector<std::string> axis_keys_of(const std::vector<sweep::AxisInfo>& axes) {
+// The keys of a sweep's axes (sweep::Axis as parsed, sweep::AxisInfo as sweep.json has them).
+template <class Axes> std::vector<std::string> axis_keys_of(const Axes& axes) {
     std::vector<std::string> keys;
-    for (const sweep::AxisInfo& a : axes) keys.push_back(a.key);
+    for (const auto& a : axes) keys.push_back(a.key);
     return keys;
 }
 
@@ -432,9 +433,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
         check_same_configurations(o.out_dir, sweep::read_jsonl((fs::path(o.out_dir) / "results.jsonl").string()), points,
                                   shard, base_cfg_of);
         check_same_sweep(fs::path(o.out_dir), identity);
-        std::vector<std::string> axis_keys;
-        for (const sweep::Axis& a : spec.axes) axis_keys.push_back(a.key);
-        check_output_layout(fs::path(o.out_dir), axis_keys);
+        check_output_layout(fs::path(o.out_dir), axis_keys_of(spec.axes));
     };
     check_resumable();
     const OutputDir output_dir(o.out_dir);
@@ -531,13 +530,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     sweep::Progress progress(in_shard, done_in_shard, ::isatty(2) != 0);
     const std::string exe = sweep::self_exe();
     std::vector<std::unique_ptr<Running>> running;
-    // Torn down by an error: every running point is asked to end before the first one is waited for.
-    struct AskAllToEnd {
-        const std::vector<std::unique_ptr<Running>>& running;
-        ~AskAllToEnd() {
-            for (const auto& r : running) r->child.ask_to_end();
-        }
-    } ask_all_to_end{running};
+    const sweep::AskAllToEndOnExit ask_all_to_end{running, [](const std::unique_ptr<Running>& r) { return &r->child; }};
 
     auto record = [&](Pending& p, const std::string& status, const std::string& error, double wall_s) {
         Row& row = p.row;

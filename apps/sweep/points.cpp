@@ -64,8 +64,7 @@ PointSpace::PointSpace(const SweepSpec& spec) : axes_(spec.axes), zip_(spec.mode
         for (const auto& [k, v] : at(again).assignments) what += (what.empty() ? "" : ", ") + k + "=" + v;
         throw InputError(located(spec.file, line,
                                  "points " + std::to_string(first) + " and " + std::to_string(again) + " are the same point (" +
-                                     what + (zip_ ? "): the zipped axes list one combination of values twice"
-                                                  : "): an axis lists a value twice")));
+                                     what + "): " + same_point_cause(spec.mode)));
     }
 }
 

@@ -110,7 +110,7 @@ Child::~Child() {
     if (pid_ <= 0) return;
     // A sweep stopped by an error ends its running points as PR_SET_PDEATHSIG would: SIGTERM lets a
     // point remove its partial files (and finish a rename it has begun); SIGKILL only if it hangs.
-    ::kill(pid_, SIGTERM);
+    ask_to_end();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (!poll() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (pid_ > 0) kill();

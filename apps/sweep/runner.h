@@ -50,6 +50,19 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
+// A scope's guard over the children it runs, declared after their container: left by an error, it
+// asks every child to end before the container's Child destructors wait for them one by one, so
+// their grace periods overlap. `child_of(element)` gives an element's Child, or nullptr.
+template <class Children, class ChildOf>
+struct AskAllToEndOnExit {
+    const Children& children;
+    ChildOf child_of;
+    ~AskAllToEndOnExit() {
+        for (const auto& element : children)
+            if (const Child* child = child_of(element)) child->ask_to_end();
+    }
+};
+
 // Removes the files a killed child left half-written in `dirs` (not their subdirectories): its
 // outputs are staged as `<name>.partial.<pid>` (kernels/image_io.h), and SIGKILL gives it no
 // chance to remove them. Returns how many were removed.

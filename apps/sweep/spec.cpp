@@ -257,6 +257,10 @@ std::vector<std::string> log_range(double from, double to, int points, bool inte
     return out;
 }
 
+const char* same_point_cause(CombineMode mode) {
+    return mode == CombineMode::zip ? "the zipped axes list one combination of values twice" : "an axis lists a value twice";
+}
+
 std::string point_base(const SweepSpec& spec, const Point& p) {
     for (const auto& [k, v] : p.assignments)
         if (k == kBaseAxis) return v;
@@ -586,9 +590,7 @@ std::vector<Point> expand(const SweepSpec& spec) {
             for (const auto& [k, v] : p.assignments) what += (what.empty() ? "" : ", ") + k + "=" + v;
             throw InputError(located(spec.file, spec.axes.front().line,
                                      "points " + std::to_string(it->second) + " and " + std::to_string(p.index) +
-                                         " are the same point (" + what +
-                                         (spec.mode == CombineMode::zip ? "): the zipped axes list one combination of values twice"
-                                                                        : "): an axis lists a value twice")));
+                                         " are the same point (" + what + "): " + same_point_cause(spec.mode)));
         }
     }
     return points;

@@ -15,6 +15,8 @@
 namespace plensim::sweep {
 
 enum class CombineMode { cartesian, zip };
+// Why two points of a sweep are one: an axis lists a value twice, or zipped axes a combination.
+const char* same_point_cause(CombineMode mode);
 
 // One axis: a config key and its values, each a YAML text as given to `--set key=value`.
 struct Axis {

@@ -791,8 +791,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
         // column, the match channel's write and read; the image stripe's write and read where it
         // has one. The codes on chip (circular buffer or lens buffer) count their reads only.
         std::uint64_t bram_accesses = pixels * static_cast<std::uint64_t>(f.design.algorithm.census_window + 1 + 2);
-        if (f.design.memory.image_layout == plen::ImageLayout::column_blocks && f.design.scan == plen::ScanOrder::column_major)
-            bram_accesses += 2 * pixels;
+        for (const plen::plen_buffer& b : top.plen.buffers())
+            if (b.name == "image_stripe_buffer") bram_accesses += 2 * pixels;   // the design has it (plen_buffers.cpp)
         // The codes on chip: each pixel's own word, and each present target's M candidate reads.
         if (f.design.best_match.census_storage != plen::CensusStorage::ddr)
             bram_accesses += present * static_cast<std::uint64_t>(sch.candidates_per_target) + pixels;
