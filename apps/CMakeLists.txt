@@ -9,7 +9,7 @@ add_library(plensim_sc_main_stub OBJECT runtime/sc_main_stub.cpp)
 # sweep tests link too, so it is compiled once.
 file(GLOB PLENSIM_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
 add_library(plensim_sweep STATIC ${PLENSIM_SWEEP_SOURCES})
-target_link_libraries(plensim_sweep PUBLIC plensim_kernels plensim_flags)
+target_link_libraries(plensim_sweep PUBLIC plensim_kernels plensim_runtime plensim_flags)
 
 file(GLOB PLENSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(plensim ${PLENSIM_APP_SOURCES} $<TARGET_OBJECTS:plensim_sc_main_stub>)

@@ -62,6 +62,10 @@ void install_interrupt_cleanup() {
     }
 }
 
+void forget_inherited_cleanup() {
+    for (Slot& s : g_slots) s.kind = 0;
+}
+
 RemovedOnInterrupt::RemovedOnInterrupt(const std::string& path, Kind kind) {
     if (path.empty() || path.size() >= kPathBytes) return;
     for (std::size_t i = 0; i < kSlots; ++i) {

@@ -16,6 +16,11 @@ namespace plensim::runtime {
 // Call once in main(): installs the handler for SIGINT, SIGTERM, SIGHUP and SIGXFSZ (those not ignored).
 void install_interrupt_cleanup();
 
+// In a freshly forked child: the paths the parent registered are the parent's to remove, not the
+// child's (a sweep point ended by SIGTERM must not rmdir the sweep's own directories). Only
+// async-signal-safe work, so it may be called between fork() and exec.
+void forget_inherited_cleanup();
+
 // While alive, `path` is removed if a signal ends the process: a file is unlinked, a directory
 // removed only when empty. An empty path registers nothing. When the table is full (64 paths) the
 // path is not registered (the command still works; only an interruption would leave it).

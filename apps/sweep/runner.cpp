@@ -1,4 +1,5 @@
 #include "apps/sweep/runner.h"
+
 #include <thread>
 #include <chrono>
 
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "apps/runtime/interrupt_cleanup.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 
@@ -40,6 +42,7 @@ void become_point(pid_t parent, const std::string& stdout_path, const std::strin
     if (::sigaction(SIGTERM, nullptr, &term) == 0 && term.sa_handler == SIG_IGN) ::signal(SIGTERM, SIG_DFL);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
+    runtime::forget_inherited_cleanup();   // the sweep's registered paths stay the sweep's
     const int in = ::open("/dev/null", O_RDONLY);
     const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "apps/runtime/interrupt_cleanup.h"
 #include "apps/sweep/runner.h"
 #include "tests/support/temp_dir.h"
 
@@ -80,4 +81,23 @@ TEST_CASE("sweep runner: children asked to end together all end on SIGTERM, each
     for (const auto& c : children) c->ask_to_end();
     children.clear();
     for (int i = 0; i < 3; ++i) CHECK(fs::exists(dir.path / ("ended." + std::to_string(i))));
+}
+
+TEST_CASE("sweep runner: a point ended by SIGTERM leaves the sweep's own registered paths alone", "[sweep][runner]") {
+    // The sweep registers its output directory and staged files for removal on a signal
+    // (apps/runtime/interrupt_cleanup.h); a forked point inherits that table with the handler, so a
+    // SIGTERM to the point removed the sweep's empty directories and files too.
+    runtime::install_interrupt_cleanup();
+    const test::TempDir dir("inherited_cleanup", "plensim_sweep_");
+    const fs::path sweeps_file = dir.path / "sweep.partial.1", sweeps_directory = dir.path / "points";
+    std::ofstream(sweeps_file) << "x";
+    fs::create_directory(sweeps_directory);
+    const runtime::RemovedOnInterrupt file_guard(sweeps_file.string(), runtime::RemovedOnInterrupt::Kind::file);
+    const runtime::RemovedOnInterrupt directory_guard(sweeps_directory.string(),
+                                                      runtime::RemovedOnInterrupt::Kind::empty_directory);
+    sweep::Child point([] { return ::raise(SIGTERM); }, (dir.path / "out").string(), (dir.path / "err").string());
+    while (!point.poll()) ::usleep(5000);
+    CHECK(point.status() == 128 + SIGTERM);
+    CHECK(fs::exists(sweeps_file));
+    CHECK(fs::exists(sweeps_directory));
 }
