@@ -205,9 +205,8 @@ best_match_stage::pixel_reads best_match_stage::ddr_reads(int x, int y, const Pi
     const std::int64_t compared_groups = (compared_targets + s.target_unroll - 1) / s.target_unroll;
     // The target loop is entered after the reference fetch, and a rolled target iteration enters
     // its candidate loop after the span's bounds: one cycle each (facts §8: +1 entry, +1 exit).
-    const std::int64_t loop_entry_cycles = (s.loop_entry_exit_cycles + 1) / 2;   // an odd count's extra cycle on entry
-    const std::int64_t targets_from = s.reference_fetch_cycles + loop_entry_cycles;
-    const std::int64_t candidates_from = s.span_bounds_cycles + (s.target.pipelined ? 0 : loop_entry_cycles);
+    const std::int64_t targets_from = s.reference_fetch_cycles + s.loop_entry_cycles();
+    const std::int64_t candidates_from = s.span_bounds_cycles + (s.target.pipelined ? 0 : s.loop_entry_cycles());
     const std::int64_t flag_known_cycle = targets_from + (compared_groups - 1) * target_interval + s.target.depth_cycles;
 
     reads_.clear();
@@ -311,7 +310,8 @@ void best_match_stage::run_by_lens() {
     for (std::size_t p = 0; p < g.lens_of_pixel.data.size(); ++p)
         pixels_of_lens[static_cast<std::size_t>(g.lens_of_pixel.data[p])].push_back(static_cast<std::int32_t>(p));
     for (std::size_t l = 0; l < g.lenses.size(); ++l) {
-        std::uint64_t compute = 0;
+        // The lens's pixel loop, not flattened into the lens loop: +1 entry, +1 exit (facts §8).
+        auto compute = static_cast<std::uint64_t>(f_.schedule.loop_entry_exit_cycles);
         int targets = 0;
         for (const std::int32_t p : pixels_of_lens[l]) {
             const int x = p % f_.width, y = p / f_.width;
@@ -387,6 +387,9 @@ void best_match_stage::run() {
             stall_waited = stall;
         };
         if (f_.slice_search) f_.slice_search->search_slices(s, s + 1, f_.matches);   // = best_match on this slice
+        // The pixel loop holds the target loop, whose trip count varies, so it is neither pipelined
+        // nor flattened into the slice loop: +1 entry, +1 exit on every slice (facts §8).
+        compute += static_cast<std::uint64_t>(f_.schedule.loop_entry_cycles());
         for (int i = 0; i < length; ++i) {
             const std::size_t p = f_.pixel_of(s, i);
             const int x = static_cast<int>(p % static_cast<std::size_t>(f_.width));
@@ -429,6 +432,7 @@ void best_match_stage::run() {
             compute += pixel_cycles(timed) - reads.skipped_cycles;   // the schedule takes every iteration
             st.iterations += timed.targets_visited;
         }
+        compute += static_cast<std::uint64_t>(f_.schedule.loop_exit_cycles());
         catch_up();   // counts the slice's busy and stall cycles
         f_.match_out.publish(s + 1);
         if (!from_ddr) f_.census_out.release(std::max(0, s + 1 - f_.census_reach_back));

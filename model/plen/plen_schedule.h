@@ -38,6 +38,9 @@ struct StageSchedule {
     std::int64_t reference_fetch_cycles = 0;  // BS1bc: reference code + validity before the search
     std::int64_t invalid_pixel_cycles = 0;    // validity test of a pixel that is not searched
     std::int64_t loop_entry_exit_cycles = 2;  // facts §8: a loop that is not flattened, per execution
+    // The entry's share of them, before the loop's first iteration (an odd count's extra cycle), and the exit's.
+    [[nodiscard]] std::int64_t loop_entry_cycles() const { return (loop_entry_exit_cycles + 1) / 2; }
+    [[nodiscard]] std::int64_t loop_exit_cycles() const { return loop_entry_exit_cycles - loop_entry_cycles(); }
     // A candidate loop that is not pipelined, in a target loop that is not either, runs as a state
     // machine: an iteration whose candidates all lie outside the target skips the states of its
     // guarded m_axi reads and compares and costs only its membership test (HLS reports such an

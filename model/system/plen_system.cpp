@@ -491,7 +491,10 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         const std::int64_t pixels = std::int64_t{f.width} * f.height;
         const PixelWork worst = plen::every_target_searched(f.plan.targets.size());
         const bool by_lens = design.best_match.census_storage == plen::CensusStorage::lens_buffer;
-        std::int64_t best_match_latency = pixels * plen::best_match_pixel_cycles(sch, worst);
+        const std::int64_t slices = f.slice_count(), length = f.slice_length();
+        // The pixel loop's entry and exit, once a slice (once a lens with a per-lens buffer): facts §8.
+        std::int64_t best_match_latency = pixels * plen::best_match_pixel_cycles(sch, worst) +
+                                          (by_lens ? static_cast<std::int64_t>(lenses) : slices) * sch.loop_entry_exit_cycles;
         // Each lens bursts in its micro-image and every target's before its search. The beats a row
         // touches depend on its address only modulo the beat: the census scratch is aligned
         // (ps_driver.h), so `plensim check`, before the driver has written census_addr, counts the same.
@@ -500,7 +503,6 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
                 best_match_latency += plen::lens_fetch_scheduled_cycles(
                     plen::lens_fetch_runs(f, geometry, static_cast<int>(l), static_cast<int>(f.plan.targets.size())),
                     f.ops.maxi_assumed_latency_cycles, static_cast<unsigned>(design.memory.data_width_bytes));
-        const std::int64_t slices = f.slice_count(), length = f.slice_length();
         const std::int64_t stage_latency[4] = {
             sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.frame_latency(slices, length, sch.loop_entry_exit_cycles),
             sch.census.frame_latency(slices, length, sch.loop_entry_exit_cycles), best_match_latency,

@@ -28,7 +28,7 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     // the final design's target loop keeps its fixed trip count (docs/plen-module.md)
     CHECK(r.out.find("early termination predicated: all 18 targets per searched pixel, flag overlapped\n") != std::string::npos);
     // the HLS-style estimate a run of the final design reports (README, docs/paper.md: 6.82e6)
-    CHECK(r.out.find("HLS-style estimate 6816404 cycles = 34.082 ms at 200 MHz") != std::string::npos);
+    CHECK(r.out.find("HLS-style estimate 6817428 cycles = 34.087 ms at 200 MHz") != std::string::npos);
     CHECK(std::filesystem::is_empty(work));   // nothing written
 }
 
@@ -231,7 +231,7 @@ TEST_CASE("plensim check warns of a key the design sets without effect, one line
     CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.best_match.candidate_loop.unroll_factor' has no effect: "
                    "HLS fully unrolls the candidate loop inside the pipelined target loop "
                    "(plen_module.best_match.target_loop.pipelined: true)\n");
-    CHECK(r.out.find("HLS-style estimate 6816404 cycles") != std::string::npos);   // the same design as without the key
+    CHECK(r.out.find("HLS-style estimate 6817428 cycles") != std::string::npos);   // the same design as without the key
 }
 
 TEST_CASE("plensim check warns when the design's fixed point cannot hold the depths of the camera's lens types", "[cli][check]") {

@@ -39,8 +39,8 @@ TEST_CASE("paper --only writes paper.json with the model beside the paper for th
     // The model's: the same figures the row's own tests pin (tests/model/plen/test_paper_rows.cpp).
     CHECK(row["model_bram18k"].get<int>() == 1647);
     CHECK(row["model_dsp"].get<int>() == 32);
-    CHECK(row["model_worst_case_clocks"].get<std::int64_t>() == 6860319);
-    CHECK(row["model_ms"].get<double>() == Approx(27.027).epsilon(0.01));
+    CHECK(row["model_worst_case_clocks"].get<std::int64_t>() == 6861343);
+    CHECK(row["model_ms"].get<double>() == Approx(27.032).epsilon(0.01));
     // Table 5 for the final design.
     REQUIRE(j.contains("table5"));
     CHECK(j["table5"]["paper_fps"].get<double>() == Approx(37.0));
@@ -82,9 +82,9 @@ TEST_CASE("paper --set applies an override to every row run and records it in pa
     // Both runs of the row, measured and worst case, got it.
     for (const char* run : {"out/08_memory_opt/resolved_config.yaml", "out/08_memory_opt_worst_case/resolved_config.yaml"})
         CHECK(read_file(tmp / run).find("max_outstanding: 1  # <command line>") != std::string::npos);
-    // One m_axi burst in flight instead of 16 slows the image stream a little: 27.034 ms, not 27.027
+    // One m_axi burst in flight instead of 16 slows the image stream a little: 27.038 ms, not 27.032
     // (configs/sweeps/designs.yaml measures the same point).
-    CHECK(j["rows"][0]["model_ms"].get<double>() == Approx(27.034).epsilon(0.0001));
+    CHECK(j["rows"][0]["model_ms"].get<double>() == Approx(27.038).epsilon(0.0001));
     CHECK(read_file(tmp / "out/paper.txt").rfind("overrides in every row: plen_module.memory.max_outstanding=1\n", 0) == 0);
 }
 

@@ -112,9 +112,9 @@ TEST_CASE("A partition factor other than a number or auto is an error naming the
 }
 
 TEST_CASE("The R5 frame with auto banks simulates in the paper banking's time, equal to the golden model", "[auto_banking][end_to_end]") {
-    // Same schedule (II 1), so the same 5405454 timer cycles as the final design (README example).
+    // Same schedule (II 1), so the same 5406478 timer cycles as the final design (README example).
     const system::frame_outputs out = system::run_frame(design("designs/final.yaml", {kSlicesAuto, kPositionsAuto}), r5_scene());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 5405454);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 5406478);
     CHECK(out.report["bram18k"].get<int>() == 439);
     CHECK(out.golden_equal);
 }

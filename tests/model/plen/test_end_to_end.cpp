@@ -69,6 +69,11 @@ std::string read_text(const std::string& path) {
     return text.str();
 }
 
+// The baseline scans the small scene's 160 x 128 frame by rows, so its best-match pixel loop, which
+// holds the target loop and is not flattened into the row loop, is entered on each of the 128 rows:
+// +1 entry, +1 exit (facts §8).
+constexpr std::uint64_t kBaselinePixelLoopEntryExitCycles = 128 * 2;
+
 // The kernel's work counters of a run, over the frame (report.json depth.work): the trip counts
 // the best-match stage's cycles follow from.
 struct frame_work {
@@ -147,15 +152,16 @@ TEST_CASE("Census codes in BRAM: no word is read back from DDR", "[end_to_end]")
     CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() == 0);
 }
 
-TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 6117 cycles, not 16645", "[end_to_end][hp]") {
+TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 6110 cycles, not 16645", "[end_to_end][hp]") {
     // Section 5.5 splits each stripe between HP0 and HP3. Until 2026-12-24 HP0's whole share was
     // booked before HP3's first burst, so HP3 waited behind it in the DDR queue: the census stage
     // stalled 16645 cycles (16725 through HP0 alone, measured); booked in turn, the two shares
     // overlap (docs/timing-model.md §6 item 11). Pinned measured figures, small scene.
     const system::frame_outputs out = run("final.yaml", {"plen_module.memory.image_hp_ports=[0, 3]", "plen_module.memory.max_burst_beats=1",
                                                          "plen_module.memory.max_outstanding=1"});
-    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 6117);   // 5940 before the APU's writes were posted
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 412435);   // 418874 through HP0 alone (then 412363)
+    // 5940 before the APU's writes were posted, 6117 before the best-match pixel loop's entry and exit
+    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 6110);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 412684);   // 418874 through HP0 alone (then 412363; 412435 before the pixel loop's entry and exit)
 }
 
 TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer cycles", "[end_to_end][pinned]") {
@@ -201,9 +207,12 @@ TEST_CASE("Final design on the small scene takes the pinned number of AXI Timer 
     // each to the interface in a PL cycle instead of waiting 320 ns, so ap_start reaches the
     // Plen-Module 1 cycle after the timer's start instead of 64, and the frame starts 5.1 us
     // earlier, at another phase of the refresh schedule.
+    // 406201 -> 406521 (2026-12-25): the best-match pixel loop, which holds the target loop and is
+    // not flattened into the slice loop, takes its entry and exit on each of the 160 column slices
+    // (facts §8: +1, +1; the search is the slowest stage, so all 320 cycles show).
     const system::frame_outputs out = run("final.yaml");
     CHECK(out.report["census_buffer_slices"].get<int>() == 92);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406201);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406521);
     // the candidate loop is unrolled into the pipelined target loop: no loop, no trip count
     CHECK_FALSE(out.report["schedule"]["candidate_loop"].contains("trip_count"));
 }
@@ -238,7 +247,9 @@ TEST_CASE("Baseline design on the small scene takes the pinned number of AXI Tim
     // 34136023 -> 34135408 (2026-12-25): the APU's register writes are posted (the test above).
     // 34135408 -> 34135758 (2026-12-25): a target's reads go out after the target loop's entry
     // cycle, and a rolled candidate loop's after its own (facts §8: +1 entry).
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34135758);
+    // 34135758 -> 34135917 (2026-12-25): the pixel loop takes its entry and exit on each of the 128
+    // rows (facts §8); 256 cycles of compute, less the stalls they overlap.
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 34135917);
 }
 
 TEST_CASE("Baseline design: the DDR energy counts the whole bursts its 4-byte census reads move", "[end_to_end][power]") {
@@ -264,7 +275,7 @@ TEST_CASE("A functional cache that cannot be written costs the run only the cach
     std::filesystem::create_directories(functional_frame_path(dir.string(), key));
     const system::frame_outputs out = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "small"}}, dir.string()});
     CHECK(out.golden_equal);
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406201);   // the final design's pinned count (above)
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 406521);   // the final design's pinned count (above)
     CHECK(std::filesystem::is_directory(functional_frame_path(dir.string(), key)));
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
@@ -357,9 +368,9 @@ TEST_CASE("A pipelined candidate loop over the span costs its depth once and a c
     // A searched pixel: the reference fetch (64 + 1) and the target loop's entry and exit (2); an
     // invalid one its validity test (65). A target: the span's bounds (1), the candidate loop's
     // entry and exit (2) and the flag (1), and, when its span is not empty, the loop's latency
-    // 68 + (n - 1) for its n iterations.
-    CHECK(bm["busy_cycles"].get<std::uint64_t>() ==
-          searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) + loops * (68 - 1) + iterations);
+    // 68 + (n - 1) for its n iterations. A row: the pixel loop's entry and exit.
+    CHECK(bm["busy_cycles"].get<std::uint64_t>() == searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) +
+                                                         loops * (68 - 1) + iterations + kBaselinePixelLoopEntryExitCycles);
 }
 
 TEST_CASE("An unrolled loop over the span runs iterations of two from the first candidate inside", "[end_to_end]") {
@@ -378,8 +389,8 @@ TEST_CASE("An unrolled loop over the span runs iterations of two from the first 
     CHECK(2 * iterations >= compared);
     CHECK(2 * iterations - compared <= loops + compared / 1000);
     // As for II 1 (previous test), with the loop's latency 69 + 2 (ceil(n / 2) - 1).
-    CHECK(bm["busy_cycles"].get<std::uint64_t>() ==
-          searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) + loops * (69 - 2) + 2 * iterations);
+    CHECK(bm["busy_cycles"].get<std::uint64_t>() == searched * (65 + 2) + invalid * 65 + visited * (1 + 2 + 1) +
+                                                         loops * (69 - 2) + 2 * iterations + kBaselinePixelLoopEntryExitCycles);
 }
 
 TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outside its target 1 cycle", "[end_to_end]") {
@@ -394,7 +405,8 @@ TEST_CASE("Baseline with a fixed candidate trip count charges a candidate outsid
     CHECK(out.report["stages"]["best_match"]["transactions"].get<std::uint64_t>() == searched + invalid + compared);
     // The rolled loop's state machine gives back 68 - 1 cycles for each candidate outside its
     // target: it tests the membership (1 cycle) and skips the read and the Hamming.
-    const std::uint64_t every_read = searched * (65 + 2) + invalid * 65 + visited * target_depth;
+    const std::uint64_t every_read =
+        searched * (65 + 2) + invalid * 65 + visited * target_depth + kBaselinePixelLoopEntryExitCycles;
     CHECK(out.report["stages"]["best_match"]["busy_cycles"].get<std::uint64_t>() == every_read - (visited * m - compared) * (68 - 1));
 }
 
@@ -452,7 +464,7 @@ TEST_CASE("An exiting early termination runs the target loop over the targets th
     const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.early_termination=exit"});
     CHECK(out.report["stages"]["best_match"]["iterations"].get<std::uint64_t>() ==
           out.report["depth"]["work"]["targets_visited_total"].get<std::uint64_t>());
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406201);   // faster than the pinned predicated run
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() < 406521);   // faster than the pinned predicated run
     CHECK(out.report["depth"]["golden_equal"].get<bool>());
 }
 
@@ -514,8 +526,8 @@ TEST_CASE("An unpartitioned census buffer raises the target-loop II to 8 and slo
     const system::frame_outputs slow = run("final.yaml", {"plen_module.best_match.buffer_partition=none"});
     // 16 candidates (M = round(17.3 - 1)) on one bank's 2 ports: II = 8 instead of 1
     CHECK(slow.report["schedule"]["target_loop"]["ii"].get<int>() == 8);
-    // slower than the pinned partitioned run (406201 cycles, the pinned test above)
-    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406201);
+    // slower than the pinned partitioned run (406521 cycles, the pinned test above)
+    CHECK(slow.report["execution_cycles"].get<std::uint64_t>() > 406521);
 }
 
 TEST_CASE("Every stage's busy, stall, blocked and idle cycles fit in the frame", "[end_to_end]") {
@@ -864,7 +876,8 @@ TEST_CASE("A per-lens buffer's HLS-style estimate runs census, search and depth 
             for (int y = b.y0; y <= b.y1; ++y)
                 bursts += axi::beats_touched((static_cast<std::uint64_t>(y) * g.width + b.x0) * 4, (b.x1 - b.x0 + 1) * 4ull, 16);
     }
-    const std::uint64_t search = pixels * sch["worst_case_pixel_cycles"].get<std::uint64_t>() + bursts;
+    // Each lens's pixel loop, not flattened into the lens loop: +1 entry, +1 exit (facts §8).
+    const std::uint64_t search = pixels * sch["worst_case_pixel_cycles"].get<std::uint64_t>() + bursts + 2 * g.lenses.size();
     const auto estimate = out.report["hls_estimate_cycles"].get<std::uint64_t>();
     CHECK(estimate == streamed + search + latency("depth_loop", pixels));
     // the worst-case run (the same trip counts through the modelled DDR) takes no less
@@ -987,7 +1000,7 @@ TEST_CASE("buffer_slices: auto with C0 one slice beyond the reach is faster than
     // The small scene's targets reach 69 slices: auto gives 92 (the test above); C0 = 69 given
     // fits too, but its census stage must wait for the search to leave the oldest slice.
     const system::frame_outputs tight = run("final.yaml", {"plen_module.best_match.buffer_slices=69"});
-    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406201);
+    CHECK(tight.report["execution_cycles"].get<std::uint64_t>() > 406521);
     CHECK(tight.golden_equal);
 }
 
@@ -1202,8 +1215,9 @@ namespace {
 // Table 3 row 6 (Combination) on the small scene with HLS scheduling each m_axi read's use in the
 // request's own cycle (hls.maxi_latency_cycles 0): every read waits its whole round trip, one after
 // the other. The best-match stage's stall cycles, pinned by the first test below (8398440 until the
-// reads went out after the target loop's entry cycle, 2026-12-25).
-constexpr std::uint64_t kSerialReadStallCycles = 8399398;
+// reads went out after the target loop's entry cycle, 8399398 until the pixel loop's entry and exit
+// were charged on each slice, both 2026-12-25: a cycle of compute before a late read is a cycle less of its stall).
+constexpr std::uint64_t kSerialReadStallCycles = 8399143;
 }  // namespace
 
 TEST_CASE("With no m_axi latency scheduled every census read stalls the search for its round trip: pinned", "[end_to_end][pinned]") {

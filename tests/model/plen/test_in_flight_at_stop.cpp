@@ -24,8 +24,9 @@ namespace {
 // ceil(4 / 1) - 1 = 3 targets have started when the stopping target's flag is known.
 const std::vector<std::string> kExitingFinalDesign = {"plen_module.best_match.early_termination=exit"};
 
-// Measured 2026-12-24 with the flushed loop (the first test below pins it): best-match busy cycles.
-constexpr std::uint64_t kFlushedBusyCycles = 217972;
+// Measured with the flushed loop (the first test below pins it): best-match busy cycles (217972
+// until the pixel loop's entry and exit on each of the 160 column slices were charged, 2026-12-25).
+constexpr std::uint64_t kFlushedBusyCycles = 218292;
 
 struct small_run {
     RenderedScene scene = render_scene(builtin_scene("small"));
@@ -101,7 +102,7 @@ TEST_CASE("A drained target loop over DDR reads every code of the targets in fli
 
 // Table 3 row 6 on the small scene, flushed (the row's own setting): the best-match stage's stall
 // cycles, waiting for census data later than HLS scheduled them. Pinned by the first test below.
-constexpr std::uint64_t kFlushedDdrStallCycles = 85221;
+constexpr std::uint64_t kFlushedDdrStallCycles = 84966;   // 85221 before the pixel loop's entry and exit (2026-12-25)
 
 TEST_CASE("A flushed target loop over DDR waits only for the data of the targets it compares: pinned stall", "[end_to_end][in_flight][pinned]") {
     const small_run r("flushed", "paper/06_combination.yaml", {});

@@ -23,23 +23,25 @@ double ms(const system::frame_outputs& o) { return o.report["execution_time_ms"]
 
 // The model's pinned figures per row (its own outputs, `plensim paper`), named once: each row's test
 // pins its own figure and checks the order of speed against its neighbours' (docs/paper.md).
-constexpr double kRow1Ms = 4771.68, kRow2Ms = 741.53, kRow3Ms = 637.25, kRow4Ms = 640.74, kRow5Ms = 520.65,
-                 kRow6Ms = 336.76, kRow8Ms = 27.027;
+constexpr double kRow1Ms = 4771.69, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms = 640.74, kRow5Ms = 520.65,
+                 kRow6Ms = 336.76, kRow8Ms = 27.032;
 // The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
 // pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
 // once here, checked by the row's own test (measured) and by its worst-case test (bound).
-constexpr std::uint64_t kRow1Cycles = 954336512, kRow2Cycles = 148305309, kRow3Cycles = 127449353,
-                        kRow4Cycles = 128148642, kRow5Cycles = 104129165, kRow6Cycles = 67352666,
-                        kRow7Cycles = 66891450, kRow8Cycles = 5405454;   // 5405478 until the APU's register writes were posted (2026-12-25)
-constexpr std::uint64_t kRow1WorstCycles = 7104859574, kRow2WorstCycles = 440535022, kRow3WorstCycles = 457453574,
-                        kRow4WorstCycles = 457453574, kRow5WorstCycles = 289747405, kRow6WorstCycles = 149045384,
-                        kRow7WorstCycles = 148490438, kRow8WorstCycles = 6860319;
+constexpr std::uint64_t kRow1Cycles = 954338073, kRow2Cycles = 148305310, kRow3Cycles = 127452474,
+                        kRow4Cycles = 128148643, kRow5Cycles = 104129166, kRow6Cycles = 67352667,
+                        kRow7Cycles = 66891451, kRow8Cycles = 5406478;   // 5405454 until the pixel loop's entry and exit (2026-12-25)
+constexpr std::uint64_t kRow1WorstCycles = 7104859575, kRow2WorstCycles = 440535023, kRow3WorstCycles = 457453575,
+                        kRow4WorstCycles = 457453575, kRow5WorstCycles = 289750526, kRow6WorstCycles = 149045385,
+                        kRow7WorstCycles = 148490439, kRow8WorstCycles = 6861343;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
 // 620 lenses before the first pixel (depth 12 + 619 at II 1), the pixel loop's depth 6, the census
-// loop's 4 and the depth loop's 19.
-constexpr std::int64_t kPixels = 512 * 512, kOtherStagesFillCycles = 12 + 619 + 6 + 4 + 19;
+// loop's 4 and the depth loop's 19. The best-match pixel loop holds the target loop, so it is not
+// flattened into the slice loop: +1 entry and +1 exit on each of the 512 column slices (facts §8).
+constexpr std::int64_t kPixels = 512 * 512, kOtherStagesFillCycles = 12 + 619 + 6 + 4 + 19,
+                       kPixelLoopEntryExitCycles = 512 * 2;
 
 // The row with worst-case trip counts (every pixel searches every target) takes the pinned bound,
 // which lies above the row's measured cycles (pinned by the row's own test) and not below the
@@ -77,16 +79,16 @@ TEST_CASE("Memory_Opt. with an early-terminating target loop takes 16.42 ms, 40 
     const system::frame_outputs out = run_row("08_memory_opt.yaml", {"plen_module.best_match.early_termination=exit"});
     // The loop leaves at the stop: 7.33 targets per searched pixel on the embedded scene instead of 18
     CHECK(ms(out) == Approx(16.417).epsilon(0.001));
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 26 * kPixels + kOtherStagesFillCycles);   // the same worst case
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 26 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);   // the same worst case
 }
 
 TEST_CASE("Memory_Opt.: the HLS-style estimate lies within 25 % of the paper's 6.72e6 clocks", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
     const double hls = out.report["hls_estimate_cycles"].get<double>();
     CHECK(hls == Approx(6.72e6).epsilon(0.25));
-    // 6816404 clocks, +1.4 %: the target loop at II 1 with the Hamming tree and compares chained,
+    // 6817428 clocks, +1.4 %: the target loop at II 1 with the Hamming tree and compares chained,
     // 26 cycles a pixel (the reference fetch, the loop's entry and exit, 18 targets at II 1 of depth 4)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 26 * kPixels + kOtherStagesFillCycles);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 26 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);
 }
 
 TEST_CASE("Memory_Opt.: the worst-case bound is not below the simulated time", "[paper]") {
@@ -181,12 +183,12 @@ TEST_CASE("BS1pp,BS2pp,BS1ct: pinned at 4771 ms, four times the paper's 1121 ms,
     // A pixel: the 65-cycle reference fetch, the target loop's entry and exit 2, and 18 targets of
     // 1500 cycles (the span's bounds 1, 22 rolled candidates of 64 + 4, the candidate loop's entry and
     // exit 2, the flag 1) = 65 + 2 + 18 x 1500 = 27067 (docs/paper.md: 397 L + 1659 at L = 64)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 27067 * kPixels + kOtherStagesFillCycles);   // 7095452308
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 27067 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);   // 7095453332
 }
 
 TEST_CASE("BS1pp,BS2pp,BS1ct with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
     // 35.5 s: beyond the 2^32 cycles (21.5 s) of one 32-bit timer, so the driver counts in the
-    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095452308), as the DDR
+    // cascaded 64-bit mode; the bound lies above the HLS-style estimate (7095453332), as the DDR
     // stalls beyond the 64 scheduled cycles add to it
     check_worst_case_bound("01_bs1pp_bs2pp_bs1ct.yaml", kRow1WorstCycles, kRow1Cycles);
 }
@@ -206,7 +208,7 @@ TEST_CASE("BS2bc Temporal is predicted within 10 % of the paper's 726.96 ms, its
     CHECK(ms(out) > kRow3Ms);
     // a pixel: the 65-cycle reference fetch, the loop's entry and exit, 18 targets at II 89:
     // 1669 cycles x 262144 pixels (paper 1.34e9)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1669 * kPixels + kOtherStagesFillCycles);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1669 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);
 }
 
 TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
@@ -215,7 +217,7 @@ TEST_CASE("BS2bc Temporal with worst-case trip counts takes the pinned bound, ab
 
 TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and faster than BS2bc Temporal", "[paper][slow]") {
     const system::frame_outputs out = run_row("03_bs3bc_temporal.yaml");
-    // model 637.25 ms (+5.5 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
+    // model 637.26 ms (+5.5 %), a prediction: the candidate loop pipelined at II 1 on the one m_axi
     // port, run over the target's span (Section 5.3: "within its physical boundaries"); a target
     // with n candidates inside takes 1 + 68 + (n - 1) + 3 cycles, one with none 4
     CHECK(ms(out) == Approx(kRow3Ms).epsilon(0.005));
@@ -223,7 +225,7 @@ TEST_CASE("BS3bc Temporal is predicted within 10 % of the paper's 604.06 ms and 
     CHECK(ms(out) == Approx(604.06).epsilon(0.10));
     CHECK(ms(out) < kRow2Ms);
     // paper 1.85e9; all M candidates: 18 targets of 1 + 68 + 21 + 3 after the reference fetch
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kOtherStagesFillCycles);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);
 }
 
 TEST_CASE("BS3bc Temporal with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
@@ -242,7 +244,7 @@ TEST_CASE("BS3bc Spatial is predicted within 10 % of the paper's 600.33 ms, 0.55
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kRow4Cycles);
     CHECK(ms(out) == Approx(600.33).epsilon(0.10));
     CHECK(ms(out) > kRow3Ms);
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kOtherStagesFillCycles);   // paper 1.85e9; = row 3's
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1741 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);   // paper 1.85e9; = row 3's
 }
 
 TEST_CASE("BS3bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {
@@ -272,11 +274,11 @@ TEST_CASE("BS2bc Spatial over the longer target's span: pinned at 442.8 ms, 21 %
     // targets' spans, each copy from its own target's first candidate (candidate_trip_count:
     // target_span); 442.80 ms (-21.3 %), a step of -31 % from BS3bc Spatial (docs/paper.md, row 5)
     const system::frame_outputs out = run_row("05_bs2bc_spatial.yaml", {"plen_module.best_match.candidate_trip_count=target_span"});
-    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88557934u);   // 88559494 until the loops' entry cycles (2026-12-25)
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 88557935u);   // 88559494 until the loops' entry cycles, 88557934 until the pixel loop's entry and exit (2026-12-25)
     // a pixel: 9 target pairs of 115 cycles (1 + 68 + 3 + 4 x 10 + 3: the bounds, then the
     // iteration's four reads in the port's cycles 0-3) after the 65-cycle reference fetch and the
     // loop's entry and exit, 1102 cycles x 262144 pixels
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1102 * kPixels + kOtherStagesFillCycles);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1102 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);
     CHECK(ms(out) < kRow5Ms);   // faster than the merged loop of constant bound
 }
 
@@ -286,7 +288,7 @@ TEST_CASE("BS2bc Spatial: the HLS-style estimate is pinned at 2.87e8 clocks, 38 
     // each with the four reads in the port's cycles 0-3, no bounds to take) after the 65-cycle
     // reference fetch and the loop's entry and exit, 1093 cycles x 262144 pixels; the paper's
     // figure would need the port to serve the two targets' reads at twice its rate (docs/paper.md, row 5)
-    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1093 * kPixels + kOtherStagesFillCycles);
+    CHECK(out.report["hls_estimate_cycles"].get<std::int64_t>() == 1093 * kPixels + kPixelLoopEntryExitCycles + kOtherStagesFillCycles);
 }
 
 TEST_CASE("BS2bc Spatial with worst-case trip counts takes the pinned bound, above the simulated time", "[paper][slow]") {

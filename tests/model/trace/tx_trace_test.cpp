@@ -96,7 +96,7 @@ TEST_CASE("The transaction trace is trace-event JSON with named tracks and the r
     REQUIRE(r.trace["traceEvents"].is_array());
     CHECK_FALSE(r.trace["otherData"]["truncated"].get<bool>());
     // Tracing does not move time: the pinned cycle count of test_end_to_end.cpp.
-    CHECK(r.out.report["execution_cycles"].get<std::uint64_t>() == 406201);
+    CHECK(r.out.report["execution_cycles"].get<std::uint64_t>() == 406521);
 
     const track_names n = names_of(r.trace);
     REQUIRE(n.pid.count("Plen-Module"));
