@@ -19,6 +19,7 @@
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
 #include "apps/sweep/dir_lock.h"
+#include "apps/sweep/paper_row.h"
 #include "apps/sweep/runner.h"
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
@@ -35,8 +36,6 @@ nlohmann::json read_json(const std::string& path) {
         return nullptr;
     }
 }
-
-double percent_error(double model, double paper) { return paper != 0 ? 100.0 * (model - paper) / paper : 0.0; }
 
 // A row's speed against the row before it: times within 0.01 % of each other count as the same.
 const char* speed_against(double ms, double previous_ms) {
@@ -95,17 +94,6 @@ struct OtherPlatform {
     const char* name;
 };
 constexpr OtherPlatform kTable5OtherPlatforms[] = {{"pc", "PC"}, {"jetson_xavier_nx", "Jetson Xavier NX"}};
-
-// printf into a string of whatever length the figures take (a 1e300 ms figure prints 300 digits,
-// a failed row's error a long path): a fixed buffer would cut the line and its line end.
-template <typename... Args>
-std::string formatted(const char* format, Args... args) {
-    const int length = std::snprintf(nullptr, 0, format, args...);
-    if (length <= 0) return {};
-    std::string text(static_cast<std::size_t>(length), '\0');
-    std::snprintf(text.data(), text.size() + 1, format, args...);
-    return text;
-}
 
 constexpr double kSmallestPaperFigure = 1e-6;
 // A row's name heads its line of paper.txt, whose figures follow it.
@@ -235,8 +223,6 @@ void check_paper_table(const YAML::Node& table, const std::string& path, std::st
         throw InputError(located(path, fin["file"].Mark().line + 1, "final: file '" + fin["file"].as<std::string>() +
                                                                     "' is not one of the rows' files"));
 }
-
-double number_or_nan(const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
 
 struct StagedRun {
     std::string name;              // its directory in --out
@@ -462,71 +448,14 @@ void register_paper_command(CLI::App& app, int& status) {
         text += "row                    paper ms   model ms  error %  paper HLS clk  model HLS clk  err %  worst-case clk  BRAM paper/model   DSP paper/model   BPR % paper/model   AbsRel paper/model\n";
         std::string line;
         for (std::size_t i = 0; i < measured_rows; ++i) {
-            const YAML::Node& p = rows[i].paper;
             auto report_of = [&](std::size_t k) { return finished(k) ? read_json(rows[k].dir + "/report.json") : nlohmann::json(); };
-            const nlohmann::json rep = report_of(i);
-            const nlohmann::json worst = report_of(i + measured_rows);
-            nlohmann::json j = {{"name", p["name"].as<std::string>()},
-                                {"file", rows[i].file},
-                                {"paper_ms", p["paper_ms"].as<double>()},
-                                {"paper_max_latency_clocks", p["paper_max_latency_clocks"].as<double>()},
-                                {"paper_bram18k", p["paper_bram18k"].as<int>()},
-                                {"paper_dsp", p["paper_dsp"].as<int>()},
-                                {"paper_bpr_percent", p["paper_bpr_percent"].as<double>()},
-                                {"paper_abs_rel", p["paper_abs_rel"].as<double>()},
-                                {"fitted", p["fitted"].as<bool>()}};
-            // A row is its two runs: its worst-case bound belongs to its figures.
-            if (rep.is_null() || worst.is_null()) {
-                j["status"] = "failed";
-                j["error"] = rep.is_null() ? sweep::last_line(rows[i].dir + "/stderr.txt")
-                                           : "(worst case) " + sweep::last_line(rows[i + measured_rows].dir + "/stderr.txt");
-                status = 1;
-            } else {
-                // A run that exited 4 has its figures, but its depth map (or a census word read back)
-                // differs from the golden model's: the row says so, and the table exits 4 as `run` does.
-                const bool golden_equal = rep["depth"].value("golden_equal", false) && worst["depth"].value("golden_equal", false);
-                j["status"] = golden_equal ? "ok" : "golden_mismatch";
-                j["golden_equal"] = golden_equal;
-                if (!golden_equal && status == 0) status = 4;
-                j["model_ms"] = rep["execution_time_ms"];
-                j["error_percent"] = percent_error(rep["execution_time_ms"].get<double>(), j["paper_ms"].get<double>());
-                j["model_hls_estimate_clocks"] = rep["hls_estimate_cycles"];
-                j["hls_error_percent"] = percent_error(rep["hls_estimate_cycles"].get<double>(), j["paper_max_latency_clocks"].get<double>());
-                j["model_worst_case_clocks"] = worst["execution_cycles"];
-                j["model_bram18k"] = rep["bram18k"];
-                j["model_dsp"] = rep["dsp48e2"];
-                // null where the run compared no pixel with the truth (printed as nan)
-                j["model_bpr_percent"] = rep["depth"]["metrics"].value("bad_pixel_rate_percent", nlohmann::json());
-                j["model_abs_rel"] = rep["depth"]["metrics"].value("abs_rel_error", nlohmann::json());
-                j["model_power_w"] = rep["power"]["total_w"];
-                j["model_fps"] = rep["fps"];
-                // The measured time split as the HLS-vs-measured gap needs it: the best-match stage's
-                // scheduled cycles, and its stalls on m_axi data later than scheduled (back-pressure is apart).
-                const nlohmann::json& bm = rep["stages"]["best_match"];
-                j["model_best_match_busy_cycles"] = bm["busy_cycles"];
-                j["model_best_match_stall_cycles"] = bm["stall_cycles"];
-                j["model_best_match_stall_percent"] =
-                    100.0 * bm["stall_cycles"].get<double>() / std::max(1.0, rep["execution_cycles"].get<double>());
-            }
+            const nlohmann::json j = sweep::paper_row(rows[i].paper, rows[i].file, report_of(i), report_of(i + measured_rows),
+                                                      rows[i].dir + "/stderr.txt", rows[i + measured_rows].dir + "/stderr.txt");
             out["rows"].push_back(j);
-            if (j.contains("model_ms")) {
-                line = formatted("%-20s %10.2f %10.2f %8.1f %14.3g %14.3g %6.1f %15s %6d / %-6lld %8d / %-6d %8.2f / %-6.2f %10.3f / %.3f%s\n",
-                              j["name"].get<std::string>().c_str(), j["paper_ms"].get<double>(), j["model_ms"].get<double>(),
-                              j["error_percent"].get<double>(), j["paper_max_latency_clocks"].get<double>(),
-                              j["model_hls_estimate_clocks"].get<double>(), j["hls_error_percent"].get<double>(),
-                              std::to_string(j["model_worst_case_clocks"].get<long long>()).c_str(),
-                              j["paper_bram18k"].get<int>(), static_cast<long long>(j["model_bram18k"].get<std::int64_t>()),
-                              j["paper_dsp"].get<int>(), j["model_dsp"].get<int>(),
-                              j["paper_bpr_percent"].get<double>(), number_or_nan(j["model_bpr_percent"]),
-                              j["paper_abs_rel"].get<double>(), number_or_nan(j["model_abs_rel"]),
-                              j["fitted"].get<bool>() ? "  (calibration row)" : "");
-                if (!j["golden_equal"].get<bool>()) line.insert(line.size() - 1, "  DEPTH MAP DIFFERS FROM THE GOLDEN MODEL");
-            } else {
-                line = formatted("%-20s FAILED: %s\n", j["name"].get<std::string>().c_str(),
-                              j["error"].get<std::string>().c_str());
-            }
+            line = sweep::paper_row_line(j);
             text += line;
         }
+        status = sweep::paper_table_exit_status(out["rows"]);
         // Table 5: the final design against the paper's FPGA, PC and Jetson figures.
         const YAML::Node fin = table["final"];
         const std::string final_file = row_file_identity(opt->paper_dir, fin["file"].as<std::string>());
@@ -537,7 +466,7 @@ void register_paper_command(CLI::App& app, int& status) {
                              {"paper_fps", fin["paper_fps"].as<double>()}, {"model_fps", 1000.0 / ms},
                              {"paper_power_w", fin["paper_power_w"].as<double>()}, {"model_power_w", w},
                              {"paper_fps_per_w", fin["paper_fps_per_w"].as<double>()}, {"model_fps_per_w", 1000.0 / ms / w}};
-            line = formatted(
+            line = sweep::formatted(
                           "\nTable 5 (FPGA MPSoC)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W   model: %.2f ms, %.1f fps, %.2f W, %.2f fps/W\n",
                           fin["paper_ms"].as<double>(), fin["paper_fps"].as<double>(), fin["paper_power_w"].as<double>(),
                           fin["paper_fps_per_w"].as<double>(), ms, 1000.0 / ms, w, 1000.0 / ms / w);
@@ -548,7 +477,7 @@ void register_paper_command(CLI::App& app, int& status) {
                 out["table5"]["paper_" + std::string(platform.key)] = {
                     {"ms", other["ms"].as<double>()}, {"fps", other["fps"].as<double>()},
                     {"power_w", other["power_w"].as<double>()}, {"fps_per_w", other["fps_per_w"].as<double>()}};
-                line = formatted("Table 5 (%s)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W\n", platform.name,
+                line = sweep::formatted("Table 5 (%s)   paper: %.0f ms, %.0f fps, %.1f W, %.2f fps/W\n", platform.name,
                               other["ms"].as<double>(), other["fps"].as<double>(), other["power_w"].as<double>(),
                               other["fps_per_w"].as<double>());
                 text += line;
