@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "tlm/base_protocol.h"
+
 namespace plensim::platform {
 
 using sc_core::sc_time;
@@ -116,6 +118,7 @@ void axi_timer::write_tcsr_state(unsigned timer, std::uint32_t v, std::uint64_t 
 }
 
 void axi_timer::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  if (axi::refuse_unsupported_attributes(gp)) return;   // a register is written whole
   const std::uint64_t addr = gp.get_address();
   if (gp.get_data_length() != 4 || addr % 4 != 0) {  // AXI4-Lite: one 32-bit beat
     gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "tlm/base_protocol.h"
 #include "tlm/clock_edge.h"
 
 namespace plensim::platform {
@@ -110,6 +111,7 @@ bram_array::access bram_array::write(std::uint64_t index, std::uint64_t value, s
 }
 
 void bram_array::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  if (axi::refuse_unsupported_attributes(gp)) return;   // whole words, no WSTRB masks
   const std::uint64_t addr = gp.get_address();
   const std::uint64_t len = gp.get_data_length();
   if (len == 0 || addr + len > data_.size()) {

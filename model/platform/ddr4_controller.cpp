@@ -7,6 +7,7 @@
 
 #include "model/trace/tx_trace.h"
 #include "tlm/axi_extension.h"
+#include "tlm/base_protocol.h"
 
 namespace plensim::platform {
 
@@ -222,6 +223,7 @@ sc_time ddr4_controller::column_ready(sc_time t, unsigned group, std::uint64_t b
 }
 
 void ddr4_controller::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  if (axi::refuse_unsupported_attributes(gp)) return;   // whole bytes, no WSTRB masks
   const std::uint64_t addr = gp.get_address();
   const std::uint64_t len = gp.get_data_length();
   const bool write = gp.is_write();

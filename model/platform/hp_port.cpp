@@ -4,6 +4,7 @@
 
 #include "tlm/axi_extension.h"
 #include "model/trace/tx_trace.h"
+#include "tlm/base_protocol.h"
 #include "tlm/burst_rules.h"
 #include "tlm/clock_edge.h"
 
@@ -40,6 +41,9 @@ hp_port::hp_port(sc_core::sc_module_name name, hp_port_params params)
 }
 
 void hp_port::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  // Its bursts go on to the DDR as whole beats, with no byte enables to carry: refused here, before
+  // they take a queue entry.
+  if (axi::refuse_unsupported_attributes(gp)) return;
   const bool read = gp.is_read();
   if (!read && !gp.is_write()) {
     gp.set_response_status(tlm::TLM_OK_RESPONSE);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "tlm/base_protocol.h"
 #include "tlm/clock_edge.h"
 
 namespace plensim::plen {
@@ -78,6 +79,7 @@ void plen_control::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& d
     const sc_core::sc_time arrival = now + delay;
     const sc_core::sc_time sampled = axi::edge_at_or_after(arrival, cycle_);
     delay = (sampled > now ? sampled - now : sc_core::SC_ZERO_TIME) + cycle_ * static_cast<double>(p_.access_latency_cycles);
+    if (axi::refuse_unsupported_attributes(gp)) return;   // a register is written whole
     if (gp.get_data_length() != 4 || (gp.get_address() & 3u) != 0) {
         gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);   // AXI4-Lite: one aligned 32-bit beat
         return;

@@ -210,3 +210,28 @@ TEST_CASE("ap_start written ahead starts the accelerator when the write arrives,
     CHECK(started_at == sc_core::sc_time(310, sc_core::SC_NS));
     CHECK(b.start.read());
 }
+
+TEST_CASE("A CTRL write with byte enables is refused and does not start the accelerator", "[plen_control][tlm]") {
+    // The TLM-2.0 base protocol (IEEE 1666-2011 §14.17): a target without byte-enable support
+    // answers TLM_BYTE_ENABLE_ERROR_RESPONSE and carries out nothing (tlm/base_protocol.h).
+    bench b;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);
+    std::uint32_t value = plen_reg::ap_start;
+    unsigned char enables[4] = {0xff, 0xff, 0xff, 0xff};
+    tlm::tlm_generic_payload gp;
+    gp.set_command(tlm::TLM_WRITE_COMMAND);
+    gp.set_address(plen_reg::ctrl);
+    gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
+    gp.set_data_length(4);
+    gp.set_streaming_width(4);
+    gp.set_byte_enable_ptr(enables);
+    gp.set_byte_enable_length(4);
+    gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_core::sc_time d;
+    b.cpu.socket->b_transport(gp, d);
+    sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+    CHECK(gp.get_response_status() == tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+    CHECK_FALSE(b.start.read());
+    sc_core::sc_time r;
+    CHECK(b.cpu.access(false, plen_reg::ctrl, 0, r) == plen_reg::ap_idle);   // still idle, as after reset
+}
