@@ -24,6 +24,12 @@ std::vector<std::string> protocol_checker::check_request(tlm::tlm_generic_payloa
     return s.str();
   };
   if (len == 0) v.push_back("zero-length transaction at " + hex(addr));
+  // Initiator rules of the TLM-2.0 base protocol (IEEE 1666-2011 §14.13-14.15): a streaming width
+  // of at least 1, and a byte-enable array, when given, of at least one byte. (A target of this
+  // model refuses byte enables and streaming bursts, tlm/base_protocol.h; this says why.)
+  if (gp.get_streaming_width() == 0) v.push_back("streaming width 0 at " + hex(addr));
+  if (gp.get_byte_enable_ptr() != nullptr && gp.get_byte_enable_length() == 0)
+    v.push_back("byte-enable array of length 0 at " + hex(addr));
 
   axi_extension derived;
   axi_extension* ext = find_axi(gp);

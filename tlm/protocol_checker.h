@@ -1,7 +1,8 @@
 // Pass-through AXI protocol checker: put it between any initiator and target socket.
 // It checks each transaction against the AXI rules before forwarding (burst length and
 // size against the data length, 4 KB crossing, WRAP alignment, AXI4-Lite single 32-bit
-// beat) and, after the target returns, that a response status was set.
+// beat), the TLM-2.0 initiator rules for the streaming width and the byte-enable array, and,
+// after the target returns, that a response status was set.
 // Violations are recorded (and optionally raised as SC_REPORT_ERROR); traffic is unchanged.
 #pragma once
 

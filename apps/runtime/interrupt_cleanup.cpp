@@ -10,6 +10,8 @@
 namespace plensim::runtime {
 namespace {
 
+// SIGXFSZ: a write past the file size limit.
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXFSZ};
 constexpr std::size_t kSlots = 64;
 constexpr std::size_t kPathBytes = 4096;
 
@@ -45,11 +47,17 @@ extern "C" void remove_on_signal(int sig) {
 
 }  // namespace
 
+sigset_t interrupt_cleanup_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (const int sig : kSignals) sigaddset(&set, sig);
+    return set;
+}
+
 void install_interrupt_cleanup() {
-    // SIGXFSZ: a write past the file size limit. A signal the process was started with ignored
-    // stays ignored (nohup's SIGHUP, SIGINT of a background job, a SIGXFSZ ignored so that the
-    // write fails instead, which the commands report as an error).
-    constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXFSZ};
+    // A signal the process was started with ignored stays ignored (nohup's SIGHUP, SIGINT of a
+    // background job, a SIGXFSZ ignored so that the write fails instead, which the commands report
+    // as an error).
     for (int sig : kSignals) {
         struct sigaction inherited {};
         if (sigaction(sig, nullptr, &inherited) == 0 && inherited.sa_handler == SIG_IGN) continue;

@@ -8,6 +8,8 @@
 // A signal handler can read nothing but process-wide state, so the paths live in one fixed table
 // (with the flag that lets only the first handler clean up, the process's only globals; written by
 // the main thread, read by the handler with unlink(2) and rmdir(2), which are async-signal-safe).
+#include <signal.h>
+
 #include <cstddef>
 #include <string>
 
@@ -15,6 +17,10 @@ namespace plensim::runtime {
 
 // Call once in main(): installs the handler for SIGINT, SIGTERM, SIGHUP and SIGXFSZ (those not ignored).
 void install_interrupt_cleanup();
+
+// The signals the handler takes (SIGINT, SIGTERM, SIGHUP, SIGXFSZ), for blocking them where the
+// table must not be read half-way (across a fork, until the child has forgotten it).
+sigset_t interrupt_cleanup_signals();
 
 // In a freshly forked child: the paths the parent registered are the parent's to remove, not the
 // child's (a sweep point ended by SIGTERM must not rmdir the sweep's own directories). Only

@@ -42,7 +42,6 @@ void become_point(pid_t parent, const std::string& stdout_path, const std::strin
     if (::sigaction(SIGTERM, nullptr, &term) == 0 && term.sa_handler == SIG_IGN) ::signal(SIGTERM, SIG_DFL);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
-    runtime::forget_inherited_cleanup();   // the sweep's registered paths stay the sweep's
     const int in = ::open("/dev/null", O_RDONLY);
     const int out = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -52,13 +51,26 @@ void become_point(pid_t parent, const std::string& stdout_path, const std::strin
     ::dup2(err, 2);
 }
 
-// fork() for a sweep point: in the child (return 0) the point is already set up.
+// fork() for a sweep point: in the child (return 0) the point is already set up. The signals the
+// interrupt clean-up handles are blocked across fork() until the child has forgotten the sweep's
+// registered paths: a SIGTERM sent to a point just forked (a sweep ending on an error) would
+// otherwise run the inherited handler over the sweep's staged files and directories.
 pid_t fork_point(const std::string& stdout_path, const std::string& stderr_path) {
     const pid_t parent = ::getpid();
     std::fflush(nullptr);
+    const sigset_t cleanup_signals = runtime::interrupt_cleanup_signals();
+    sigset_t before;
+    ::pthread_sigmask(SIG_BLOCK, &cleanup_signals, &before);
     const pid_t pid = ::fork();
-    if (pid < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(errno));
-    if (pid == 0) become_point(parent, stdout_path, stderr_path);
+    if (pid == 0) {
+        runtime::forget_inherited_cleanup();   // the sweep's registered paths stay the sweep's
+        ::sigprocmask(SIG_SETMASK, &before, nullptr);   // a signal held meanwhile ends the point now
+        become_point(parent, stdout_path, stderr_path);
+        return 0;
+    }
+    const int fork_error = errno;
+    ::pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    if (pid < 0) throw InputError(std::string("cannot fork a sweep point: ") + std::strerror(fork_error));
     return pid;
 }
 

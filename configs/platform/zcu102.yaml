@@ -168,7 +168,7 @@ bram:
   ramb36_capacity_bits: 36864         # H 36 Kib per RAMB36 (splittable into 2 x 18 Kib); checked against model/platform/bram.h
   port_count: 2                       # H UG573 / UG1393: true dual port, 1 access per port per cycle
   read_latency_cycles: 1              # H UG573 "Read Operation": 1, +1 with the output register
-  output_register: true               # M, a choice: facts §2 gives 1 or 2 cycles (UG573, OREG); which one HLS binds is not in the facts. With it a read takes 2 cycles; without, Memory_Opt. takes 24.72 ms instead of 27.03 (docs/paper.md, Calibration)
+  output_register: true               # M, a choice: facts §2 gives 1 or 2 cycles (UG573, OREG); which one HLS binds is not in the facts. With it a read takes 2 cycles; without, Memory_Opt. takes 24.73 ms instead of 27.03 (docs/paper.md, Calibration)
   max_width_tdp_bits: 36              # H conversion methodology: 1Kx36 TDP (RAMB36); checked against bram.h
   max_width_sdp_bits: 72              # H conversion methodology: 512x72 SDP (RAMB36); checked against bram.h
   energy_per_access_pj: 15            # calibrated: L, DS512 Virtex-5 figures scaled to 16 nm (facts §9)

@@ -83,7 +83,7 @@ TEST_CASE("sweep runner: children asked to end together all end on SIGTERM, each
     for (int i = 0; i < 3; ++i) CHECK(fs::exists(dir.path / ("ended." + std::to_string(i))));
 }
 
-TEST_CASE("sweep runner: a point ended by SIGTERM leaves the sweep's own registered paths alone", "[sweep][runner]") {
+TEST_CASE("sweep runner: a point ended by SIGTERM removes its own registered files and leaves the sweep's alone", "[sweep][runner]") {
     // The sweep registers its output directory and staged files for removal on a signal
     // (apps/runtime/interrupt_cleanup.h); a forked point inherits that table with the handler, so a
     // SIGTERM to the point removed the sweep's empty directories and files too.
@@ -95,9 +95,18 @@ TEST_CASE("sweep runner: a point ended by SIGTERM leaves the sweep's own registe
     const runtime::RemovedOnInterrupt file_guard(sweeps_file.string(), runtime::RemovedOnInterrupt::Kind::file);
     const runtime::RemovedOnInterrupt directory_guard(sweeps_directory.string(),
                                                       runtime::RemovedOnInterrupt::Kind::empty_directory);
-    sweep::Child point([] { return ::raise(SIGTERM); }, (dir.path / "out").string(), (dir.path / "err").string());
+    // The point registers a staged file of its own, which its SIGTERM does remove.
+    const fs::path points_file = dir.path / "report.json.partial.2";
+    sweep::Child point(
+        [&] {
+            std::ofstream(points_file) << "x";
+            const runtime::RemovedOnInterrupt own(points_file.string(), runtime::RemovedOnInterrupt::Kind::file);
+            return ::raise(SIGTERM);
+        },
+        (dir.path / "out").string(), (dir.path / "err").string());
     while (!point.poll()) ::usleep(5000);
     CHECK(point.status() == 128 + SIGTERM);
     CHECK(fs::exists(sweeps_file));
     CHECK(fs::exists(sweeps_directory));
+    CHECK_FALSE(fs::exists(points_file));
 }

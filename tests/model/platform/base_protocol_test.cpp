@@ -69,20 +69,23 @@ TEST_CASE("A payload with byte enables or a streaming width below its length is 
 TEST_CASE("The DDR controller refuses a masked write and a streaming burst, and writes nothing", "[platform][ddr][tlm]") {
     platform::ddr4_controller ddr("ddr");
     tlm::tlm_response_status masked = tlm::TLM_OK_RESPONSE, streaming = tlm::TLM_OK_RESPONSE;
-    std::vector<std::uint8_t> after;
+    std::vector<std::uint8_t> after_masked, after_streaming;
     test::test_initiator cpu("cpu", [&](test::test_initiator& self) {
         masked = write_with(self, 0x1000, kSixteenOnes, kFirstWordEnabled);
         streaming = write_with(self, 0x2000, kSixteenOnes, {}, 4);
         self.read(0x1000, 16);
-        after = self.buffer;
+        after_masked = self.buffer;
+        self.read(0x2000, 16);
+        after_streaming = self.buffer;
     });
     cpu.socket.bind(ddr.target_socket);
     sc_core::sc_start();
     CHECK(masked == tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
     CHECK(streaming == tlm::TLM_BURST_ERROR_RESPONSE);
-    CHECK(after == std::vector<std::uint8_t>(16, 0));   // the DRAM as it was
+    CHECK(after_masked == std::vector<std::uint8_t>(16, 0));   // the DRAM as it was
+    CHECK(after_streaming == std::vector<std::uint8_t>(16, 0));
     CHECK(ddr.stats().writes == 0);
-    CHECK(ddr.stats().reads == 1);
+    CHECK(ddr.stats().reads == 2);
 }
 
 TEST_CASE("An HP port refuses a masked write before it takes a queue entry or issues a burst", "[platform][hp][tlm]") {

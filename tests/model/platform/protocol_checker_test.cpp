@@ -112,3 +112,17 @@ TEST_CASE("protocol checker is transparent to a conforming target", "[platform][
   CHECK(chk.transactions() == 1);
   CHECK(d > sc_core::SC_ZERO_TIME);
 }
+
+TEST_CASE("protocol checker flags a streaming width of 0 and an empty byte-enable array (TLM-2.0 initiator rules)", "[platform][axi][tlm]") {
+  axi::protocol_checker chk("chk", {.bus_width_bytes = 16, .max_burst_beats = 16});
+  std::uint8_t data[64] = {}, enables[1] = {0xff};
+  payload gp(0x1000, 64, data);
+  axi::attach_axi(gp, axi::make_incr(64, 16));
+  gp.set_streaming_width(0);
+  gp.set_byte_enable_ptr(enables);
+  gp.set_byte_enable_length(0);
+  const auto v = chk.check_request(gp);
+  REQUIRE(v.size() == 2);
+  CHECK(v[0] == "streaming width 0 at 0x1000");
+  CHECK(v[1] == "byte-enable array of length 0 at 0x1000");
+}

@@ -39,7 +39,7 @@ constexpr std::uint64_t kRow1WorstCycles = 7104859575, kRow2WorstCycles = 440535
 // times the 512 x 512 pixels, plus the other stages' fill: the lens grid of the embedded scene's
 // 620 lenses before the first pixel (depth 12 + 619 at II 1), the pixel loop's depth 6, the census
 // loop's 4 and the depth loop's 19. The best-match pixel loop holds the target loop, so it is not
-// flattened into the slice loop: +1 entry and +1 exit on each of the 512 column slices (facts §8).
+// flattened into the slice loop: +1 entry and +1 exit on each of the 512 slices (rows in rows 1-7, columns in row 8; facts §8).
 constexpr std::int64_t kPixels = 512 * 512, kOtherStagesFillCycles = 12 + 619 + 6 + 4 + 19,
                        kPixelLoopEntryExitCycles = 512 * 2;
 
@@ -59,7 +59,7 @@ void check_worst_case_bound(const std::string& file, std::uint64_t pinned_worst_
 
 TEST_CASE("Memory_Opt. (final design) runs a frame in at most 30 ms, at least 33 fps", "[paper]") {
     const system::frame_outputs out = run_row("08_memory_opt.yaml");
-    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 27.03 ms (-0.6 %), 37.0 fps
+    // paper: 27.18 ms (Table 3), 27 ms / 37 fps (Table 5); model 27.03 ms (-0.54 %), 37.0 fps
     CHECK(ms(out) <= 30.0);
     CHECK(out.report["fps"].get<double>() >= 33.0);
     CHECK(ms(out) == Approx(kRow8Ms).epsilon(0.001));
