@@ -96,6 +96,15 @@ std::string check_table(const nlohmann::json& r) {
     t += loop_line("BS1pp lens loop", s["lens_loop"]);
     t += loop_line("BS2pp pixel loop", s["pixel_classify_loop"]);
     t += loop_line("BS1ct census loop", s["census_loop"]);
+    {
+        const nlohmann::json& pixel_loop = s["best_match_pixel_loop"];
+        std::snprintf(line, sizeof line, "  %-22s depth %4lld, not pipelined (holds the target loop); entry and exit %lld cycles on each of %lld %s\n",
+                      "BS1bc pixel loop", static_cast<long long>(pixel_loop["depth_cycles"].get<std::int64_t>()),
+                      static_cast<long long>(pixel_loop["entry_exit_cycles"].get<std::int64_t>()),
+                      static_cast<long long>(pixel_loop["executions"].get<std::int64_t>()),
+                      pixel_loop["executed_per"] == "lens" ? "lenses" : "slices");
+        t += line;
+    }
     t += loop_line("BS2bc target loop", s["target_loop"]);
     // Inside a pipelined target loop HLS unrolls the candidate loop fully: there is no loop to describe.
     const bool unrolled = s["target_loop"]["pipelined"].get<bool>();
@@ -135,7 +144,8 @@ void register_check_command(CLI::App& app, int& status) {
         "check", "elaborate a design on a frame without simulating: resources against the device and the HLS schedule");
     cmd->add_option("design", opt->design, "design file (default: the paper's final design, configs/designs/final.yaml)");
     add_frame_input_options(*cmd, opt->input);
-    cmd->add_option("--set", opt->overrides, "override a config key, as for run");
+    cmd->add_option("--set", opt->overrides, "override a config key, as for run")
+        ->allow_extra_args(false);   // one KEY=VALUE a --set (repeat it): a design file after it stays the design
     cmd->add_flag("--json", opt->json, "print the figures as JSON (the keys report.json has for them)");
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;

@@ -59,7 +59,15 @@ std::string unexpected_arguments(const CLI::App& app) {
         if (extra.empty()) continue;
         std::string list;
         for (const std::string& a : extra) list += (list.empty() ? "" : " ") + a;
-        return "'" + sub->get_name() + "' does not take '" + list + "'";
+        // `--set a=1 b=2 design.yaml`: --set takes one word, so b=2 became the design and the
+        // design was left over. Say how to give a second override.
+        bool override_as_positional = false;
+        for (const CLI::Option* opt : sub->get_options())
+            if (opt->get_positional())
+                for (const std::string& value : opt->results()) override_as_positional |= value.find('=') != std::string::npos;
+        const bool takes_set = sub->get_option_no_throw("--set") != nullptr;
+        return "'" + sub->get_name() + "' does not take '" + list + "'" +
+               (takes_set && override_as_positional ? " (a --set takes one KEY=VALUE: give each override its own --set)" : "");
     }
     return {};
 }

@@ -316,7 +316,8 @@ void register_paper_command(CLI::App& app, int& status) {
     cmd->add_option("--only", opt->only, "run only these row files, named as the table does or by a path (e.g. 08_memory_opt.yaml)");
     cmd->add_option("--set", opt->overrides,
                     "override a config key in every row, e.g. --set hls.maxi_latency_cycles=0 (a what-if; the "
-                    "rows' fitted constants stay as they are)");
+                    "rows' fitted constants stay as they are)")
+        ->allow_extra_args(false);   // one KEY=VALUE a --set (repeat it for more)
     cmd->callback([opt, &status] {
         if (opt->paper_dir.empty()) throw InputError("--paper-dir: empty; give the directory with table3.yaml and the row designs");
         const std::string table_path = opt->paper_dir + "/table3.yaml";

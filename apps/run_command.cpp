@@ -99,7 +99,8 @@ void register_run_command(CLI::App& app, int& status) {
     cmd->add_flag("--report-only", opt->report_only, "write report.json and resolved_config.yaml only (sweep points)");
     cmd->add_option("--functional-cache", opt->functional_cache,
                     "directory caching the frame's functional results for timing-only re-runs");
-    cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4");
+    cmd->add_option("--set", opt->overrides, "override a config key, e.g. --set plen_module.channel_depth_slices=4")
+        ->allow_extra_args(false);   // one KEY=VALUE a --set (repeat it): a design file after it stays the design
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
         for (std::string& pattern : opt->vcd_signals) {   // 'plen.*, *.busy' as 'plen.*,*.busy'

@@ -493,8 +493,16 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         const bool by_lens = design.best_match.census_storage == plen::CensusStorage::lens_buffer;
         const std::int64_t slices = f.slice_count(), length = f.slice_length();
         // The pixel loop's entry and exit, once a slice (once a lens with a per-lens buffer): facts §8.
-        std::int64_t best_match_latency = pixels * plen::best_match_pixel_cycles(sch, worst) +
-                                          (by_lens ? static_cast<std::int64_t>(lenses) : slices) * sch.loop_entry_exit_cycles;
+        const std::int64_t pixel_loop_executions = by_lens ? static_cast<std::int64_t>(lenses) : slices;
+        std::int64_t best_match_latency =
+            pixels * plen::best_match_pixel_cycles(sch, worst) + pixel_loop_executions * sch.loop_entry_exit_cycles;
+        // The search's pixel loop (BS1bc), which the target loop's variable trip count keeps rolled:
+        // its longest iteration, and its entry and exit once a slice (a lens).
+        r["schedule"]["best_match_pixel_loop"] = {{"pipelined", false},
+                                                  {"depth_cycles", plen::best_match_pixel_cycles(sch, worst)},
+                                                  {"entry_exit_cycles", sch.loop_entry_exit_cycles},
+                                                  {"executions", pixel_loop_executions},
+                                                  {"executed_per", by_lens ? "lens" : "slice"}};
         // Each lens bursts in its micro-image and every target's before its search. The beats a row
         // touches depend on its address only modulo the beat: the census scratch is aligned
         // (ps_driver.h), so `plensim check`, before the driver has written census_addr, counts the same.

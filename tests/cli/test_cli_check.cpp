@@ -270,3 +270,50 @@ TEST_CASE("plensim check warns that a target unroll factor above the targets a p
     CHECK(at_n.err.empty());
     CHECK(r.out == at_n.out);   // scheduled as the full unroll
 }
+
+TEST_CASE("plensim check shows the search's pixel loop rolled, with its entry and exit on every slice", "[cli][check]") {
+    // The final design on the embedded 512 x 512 scene, scanned by columns: the pixel loop holds the
+    // target loop, so it is not pipelined; its longest iteration is a pixel searching all 18
+    // targets, 26 cycles (the reference fetch 3: BRAM 2 + compare 1; the target loop's entry and
+    // exit 2; 18 targets at II 1 of depth 4: 4 + 17), and it is entered on each of the 512 column slices.
+    const test::TempDir tmp("check_pixel_loop", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check");
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("  BS1bc pixel loop       depth   26, not pipelined (holds the target loop); entry and exit 2 cycles on "
+                     "each of 512 slices\n") != std::string::npos);
+    const test::RunResult j = run_plensim(tmp, "check --json");
+    REQUIRE(j.status == 0);
+    const nlohmann::json loop = nlohmann::json::parse(j.out)["schedule"]["best_match_pixel_loop"];
+    CHECK(loop["pipelined"] == false);
+    CHECK(loop["depth_cycles"] == 26);
+    CHECK(loop["executions"] == 512);
+    CHECK(loop["executed_per"] == "slice");
+}
+
+TEST_CASE("plensim check counts a per-lens buffer's pixel loop once a lens", "[cli][check]") {
+    // The embedded scene has 620 lenses (test_paper_rows.cpp: the lens grid's 619 + depth 12).
+    const test::TempDir tmp("check_pixel_loop_lens", "plensim_check_");
+    const test::RunResult r =
+        run_plensim(tmp, "check " + quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/baseline.yaml") +
+                             " --json --set plen_module.best_match.census_storage=lens_buffer");
+    REQUIRE(r.status == 0);
+    const nlohmann::json loop = nlohmann::json::parse(r.out)["schedule"]["best_match_pixel_loop"];
+    CHECK(loop["executions"] == 620);
+    CHECK(loop["executed_per"] == "lens");
+}
+
+TEST_CASE("plensim check takes one KEY=VALUE a --set, so the design file may follow it", "[cli][check]") {
+    // `--set K=V design.yaml`: the design is the positional, not a second override (nor an error
+    // "expected key=value, got 'design.yaml'"); a second override needs its own --set.
+    const test::TempDir tmp("check_set_then_design", "plensim_check_");
+    const std::string baseline = quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/baseline.yaml");
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.memory.max_outstanding=4 " + baseline);
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.rfind("design            baseline", 0) == 0);
+    CHECK(r.out.find("4 outstanding") != std::string::npos);
+    const test::RunResult two = run_plensim(tmp, "check --set plen_module.memory.max_outstanding=4 hls.maxi_latency_cycles=0 " + baseline);
+    CHECK(two.status == 2);
+    // the second word became the design, so the design is the one left over; the line says why
+    CHECK(two.err.find("(a --set takes one KEY=VALUE: give each override its own --set)") != std::string::npos);
+}
