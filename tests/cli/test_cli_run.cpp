@@ -593,3 +593,17 @@ TEST_CASE("A key added by hand to a resolved_config.yaml is the file's own: it i
                        ": key 'plen_module.best_match.candidate_loop.target_ii' has no effect: HLS fully unrolls the candidate loop "
                        "inside the pipelined target loop (plen_module.best_match.target_loop.pipelined: true)\n");
 }
+
+TEST_CASE("run takes the design file after a --set, each --set one KEY=VALUE", "[cli][run]") {
+    // `run --set K=V DESIGN`: the design is the positional (a --set took every word after it before,
+    // so the design was read as a second override and refused).
+    Small s("set_then_design");
+    const std::string baseline = quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/baseline.yaml");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --report-only --set plen_module.memory.max_outstanding=4 " + baseline +
+                                          " --out " + quoted(s.tmp / "out"));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    const nlohmann::json report = report_of(s.tmp / "out");
+    CHECK(report["design"]["file"].get<std::string>().find("baseline.yaml") != std::string::npos);
+    CHECK(report["memory"]["max_outstanding"] == 4);
+}
