@@ -420,6 +420,19 @@ CameraConstants read_camera_constants_yaml(const std::string& path) {
     return cc;
 }
 
+namespace {
+
+// Eq. 12: the radius r_L - b_mu around a lens centre within which pixels belong to its micro-image.
+double usable_radius_px(const Calibration& c) { return c.diameter_px / 2.0 - c.lens_border_px; }
+
+// "lens_border B px leaves micro-images of radius r_L - b_mu = R px (Eq. 12), which <consequence>".
+std::string small_micro_images(const Calibration& c, const std::string& consequence) {
+    return "lens_border " + message_number(c.lens_border_px) + " px leaves micro-images of radius r_L - b_mu = " +
+           message_number(usable_radius_px(c)) + " px (Eq. 12), which " + consequence;
+}
+
+}  // namespace
+
 CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height) {
     const auto number = message_number;
     const std::string image = std::to_string(width) + "x" + std::to_string(height) + " image";
@@ -430,25 +443,19 @@ CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height
     // Eq. 12 keeps the pixels within r_L - b_mu of their lens centre. A usable radius of half a
     // pixel diagonal or more holds the pixel centre nearest lens (0,0), which lies in the image
     // (above); a smaller one may hold none, and the depth map would be empty without a word.
-    const double usable_radius_px = c.diameter_px / 2.0 - c.lens_border_px;
-    if (usable_radius_px < std::sqrt(0.5)) {
+    if (usable_radius_px(c) < std::sqrt(0.5)) {
         const MlaGeometry g = compute_mla_geometry(LensLattice(c, width, height), c, width, height);
         if (std::none_of(g.valid.data.begin(), g.valid.data.end(), [](std::uint8_t v) { return v != 0; }))
-            return {"lens_border " + number(c.lens_border_px) + " px leaves micro-images of radius r_L - b_mu = " +
-                        number(usable_radius_px) + " px (Eq. 12), which hold no pixel centre: the depth map would be empty",
-                    c.source.lens_border_line};
+            return {small_micro_images(c, "hold no pixel centre: the depth map would be empty"), c.source.lens_border_line};
     }
     return {};
 }
 
 std::string calibration_warning(const Calibration& c, const std::string& file) {
-    const double usable_radius_px = c.diameter_px / 2.0 - c.lens_border_px;
-    if (usable_radius_px >= 0.5) return "";
+    if (usable_radius_px(c) >= 0.5) return "";
     return located(file, c.source.lens_border_line,
-                   "lens_border " + message_number(c.lens_border_px) + " px leaves micro-images of radius r_L - b_mu = " +
-                       message_number(usable_radius_px) +
-                       " px (Eq. 12), which hold at most their centre pixel; no candidate of another micro-image (Eq. 15, "
-                       "at least 1 px from its centre) lies in one, so the depth map will be empty");
+                   small_micro_images(c, "hold at most their centre pixel; no candidate of another micro-image (Eq. 15, "
+                                         "at least 1 px from its centre) lies in one, so the depth map will be empty"));
 }
 
 }  // namespace plensim

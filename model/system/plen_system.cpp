@@ -494,12 +494,12 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         const std::int64_t slices = f.slice_count(), length = f.slice_length();
         // The pixel loop's entry and exit, once a slice (once a lens with a per-lens buffer): facts §8.
         const std::int64_t pixel_loop_executions = by_lens ? static_cast<std::int64_t>(lenses) : slices;
-        std::int64_t best_match_latency =
-            pixels * plen::best_match_pixel_cycles(sch, worst) + pixel_loop_executions * sch.loop_entry_exit_cycles;
+        const std::int64_t worst_pixel_cycles = plen::best_match_pixel_cycles(sch, worst);
+        std::int64_t best_match_latency = pixels * worst_pixel_cycles + pixel_loop_executions * sch.loop_entry_exit_cycles;
         // The search's pixel loop (BS1bc), which the target loop's variable trip count keeps rolled:
         // its longest iteration, and its entry and exit once a slice (a lens).
         r["schedule"]["best_match_pixel_loop"] = {{"pipelined", false},
-                                                  {"depth_cycles", plen::best_match_pixel_cycles(sch, worst)},
+                                                  {"depth_cycles", worst_pixel_cycles},
                                                   {"entry_exit_cycles", sch.loop_entry_exit_cycles},
                                                   {"executions", pixel_loop_executions},
                                                   {"executed_per", by_lens ? "lens" : "slice"}};
@@ -518,7 +518,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
         // The pre-processing stage runs the lens grid before its first pixel, so its fill holds both.
         const std::int64_t fill[4] = {sch.lens_loop.latency(static_cast<std::int64_t>(lenses)) + sch.pixel_classify.depth_cycles,
                                       sch.census.depth_cycles,
-                                      plen::best_match_pixel_cycles(sch, worst), sch.depth.depth_cycles};
+                                      worst_pixel_cycles, sch.depth.depth_cycles};
         // With a per-lens buffer the search starts once the census has written the whole frame, and
         // the depth stage once every lens is searched: those stages follow one another.
         const int streamed = by_lens ? 2 : 4;
