@@ -22,6 +22,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(TIFF REQUIRED)
 find_package(Threads REQUIRED)
 
 # Project-wide flags for our own targets only (warnings as errors).

@@ -57,6 +57,13 @@ std::string flat_image_warning(const std::string& path, const GreyImage& image) 
            " (a blank, covered or saturated frame): the census sees no texture, so every candidate matches and the depth map "
            "means nothing";
 }
+// A TIFF whose Orientation tag asks a viewer to turn or mirror it is read as stored: the
+// calibration describes the sensor's grid, and the PNG and JPEG readers ignore EXIF orientation too.
+std::string ignored_orientation_warning(const std::string& path, const ImageSamples& samples) {
+    if (samples.ignored_orientation == 1) return {};
+    return path + ": its TIFF Orientation tag (" + std::to_string(samples.ignored_orientation) +
+           ") asks a viewer to turn or mirror it; the sensor grid is read as stored, which the calibration must describe";
+}
 }  // namespace
 
 FrameInput load_frame_input(const FrameInputOptions& o) {
@@ -82,7 +89,8 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
         f.image = read_grey_image(o.image_path, bayer, o.sample_bits, &samples);
         // Said once the whole input is known to be good (print_input_warnings): a bad
         // calibration after them would make two lines of one refusal.
-        for (std::string w : {unused_sample_bits_warning(o.image_path, samples, o.sample_bits), flat_image_warning(o.image_path, f.image)})
+        for (std::string w : {ignored_orientation_warning(o.image_path, samples), unused_sample_bits_warning(o.image_path, samples, o.sample_bits),
+                              flat_image_warning(o.image_path, f.image)})
             if (!w.empty()) f.warnings.push_back(std::move(w));
         f.calibration = read_calibration_xml(o.calibration_path);
         f.description = {{"image", o.image_path}, {"calibration", o.calibration_path}};

@@ -25,6 +25,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <tiffio.h>
 
 #include "kernels/errors.h"
 
@@ -445,6 +446,53 @@ bool is_truncated_jpeg(const std::string& path) {
 }  // namespace
 
 namespace {
+// What a TIFF's first directory declares, read with libtiff (nullopt for a file that is no TIFF).
+struct TiffDirectory {
+    std::uint32_t width = 0, height = 0;
+    std::uint16_t orientation = ORIENTATION_TOPLEFT;
+    std::uint16_t bits_per_sample = 0;
+    std::uint16_t sample_format = SAMPLEFORMAT_UINT;
+};
+
+std::optional<TiffDirectory> tiff_directory(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[4] = {};
+    if (!in.read(magic, 4)) return std::nullopt;
+    const bool little = std::memcmp(magic, "II*\0", 4) == 0, big = std::memcmp(magic, "MM\0*", 4) == 0;
+    const bool big_tiff = std::memcmp(magic, "II+\0", 4) == 0 || std::memcmp(magic, "MM\0+", 4) == 0;
+    if (!little && !big && !big_tiff) return std::nullopt;
+    const StderrSilencer quiet;   // libtiff's warnings about private tags
+    TIFF* tif = TIFFOpen(path.c_str(), "r");
+    if (!tif) return std::nullopt;
+    TiffDirectory d;
+    TIFFGetField(tif, TIFFTAG_IMAGEWIDTH, &d.width);
+    TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &d.height);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_ORIENTATION, &d.orientation);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &d.bits_per_sample);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &d.sample_format);
+    TIFFClose(tif);
+    return d;
+}
+
+// OpenCV's TIFF decoder turns the stored grid into the display one that the Orientation tag
+// (TIFF 6.0 tag 274) names, even with IMREAD_UNCHANGED and IMREAD_IGNORE_ORIENTATION. The
+// calibration describes the sensor, i.e. the stored grid, as a PNG or JPEG is read (OpenCV
+// ignores their EXIF orientation with IMREAD_UNCHANGED): undo the turn.
+cv::Mat stored_tiff_grid(const cv::Mat& decoded, std::uint16_t orientation) {
+    cv::Mat stored;
+    switch (orientation) {
+        case ORIENTATION_TOPRIGHT: cv::flip(decoded, stored, 1); break;                    // mirrored left-right
+        case ORIENTATION_BOTRIGHT: cv::flip(decoded, stored, -1); break;                   // turned 180 degrees
+        case ORIENTATION_BOTLEFT: cv::flip(decoded, stored, 0); break;                     // mirrored top-bottom
+        case ORIENTATION_LEFTTOP: cv::transpose(decoded, stored); break;                   // transposed
+        case ORIENTATION_RIGHTTOP: cv::rotate(decoded, stored, cv::ROTATE_90_COUNTERCLOCKWISE); break;   // turned clockwise
+        case ORIENTATION_RIGHTBOT: cv::transpose(decoded, stored); cv::flip(stored, stored, -1); break;  // anti-transposed
+        case ORIENTATION_LEFTBOT: cv::rotate(decoded, stored, cv::ROTATE_90_CLOCKWISE); break;           // turned anticlockwise
+        default: stored = decoded; break;
+    }
+    return stored;
+}
+
 // A TIFF that declares 12 bits per sample reaches us widened to 0..65535 by OpenCV: its samples
 // then use all 16 bits, which a user who knows the file as 12-bit would not expect.
 std::string tiff_widening_note(const std::string& path) {
@@ -469,7 +517,21 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
             m = cv::Mat();
         }
     }
+    const std::optional<TiffDirectory> tiff = tiff_directory(path);
+    if (m.empty() && tiff && (tiff->sample_format != SAMPLEFORMAT_UINT || (tiff->bits_per_sample != 8 && tiff->bits_per_sample != 16)))
+        throw InputError(located(path, 0, "unsupported TIFF samples (" + std::to_string(tiff->bits_per_sample) + "-bit " +
+                                              (tiff->sample_format == SAMPLEFORMAT_IEEEFP ? "floating point" : tiff->sample_format == SAMPLEFORMAT_INT ? "signed" : "unsigned") +
+                                              "; need 8 or 16 bit unsigned integer samples)"));
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
+    std::uint16_t ignored_orientation = ORIENTATION_TOPLEFT;
+    if (tiff && tiff->orientation != ORIENTATION_TOPLEFT && tiff->orientation <= ORIENTATION_LEFTBOT) {
+        m = stored_tiff_grid(m, tiff->orientation);
+        if (static_cast<std::uint32_t>(m.cols) != tiff->width || static_cast<std::uint32_t>(m.rows) != tiff->height)
+            throw InputError(located(path, 0, "TIFF Orientation tag " + std::to_string(tiff->orientation) + ": the decoded image is " +
+                                                  std::to_string(m.cols) + "x" + std::to_string(m.rows) + ", not the stored " +
+                                                  std::to_string(tiff->width) + "x" + std::to_string(tiff->height)));
+        ignored_orientation = tiff->orientation;
+    }
     if (is_truncated_jpeg(path))
         throw InputError(located(path, 0, "cannot decode image (truncated JPEG: no end-of-image marker after the scan data)"));
     if (m.depth() != CV_8U && m.depth() != CV_16U)
@@ -507,7 +569,7 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
     else if (m.channels() != 1) throw InputError(located(path, 0, "unsupported channel count " + std::to_string(m.channels())));
     if (sample_bits != 0 && m.depth() != CV_16U)
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + " given for an 8-bit image (they describe 16-bit samples)"));
-    if (samples) *samples = {m.depth() == CV_16U ? 16 : 8, static_cast<unsigned>(largest)};
+    if (samples) *samples = {m.depth() == CV_16U ? 16 : 8, static_cast<unsigned>(largest), ignored_orientation};
     if (sample_bits != 0) {
         // Scaling by 255 / (2^N - 1) would saturate larger samples, most of the image when they use
         // more bits (OpenCV widens a 12-bit TIFF to the 16-bit range).

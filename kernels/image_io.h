@@ -30,6 +30,7 @@ std::string to_string(BayerPattern pattern);
 struct ImageSamples {
     int file_bits = 8;          // 8 or 16 bits a sample
     unsigned largest_sample = 0;  // the largest sample of a 16-bit file as stored, any channel (0 for an 8-bit one)
+    int ignored_orientation = 1;  // a TIFF's Orientation tag (2-8) when it asked for a turn that was not made; 1 otherwise
 };
 GreyImage read_grey_image(const std::string& path, BayerPattern bayer = BayerPattern::none, int sample_bits = 0,
                           ImageSamples* samples = nullptr);

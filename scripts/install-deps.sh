@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libsystemc-dev libopencv-dev catch2
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev libtinyxml2-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev libtinyxml2-dev libtiff-dev
 )
 missing=()
 for p in "${packages[@]}"; do

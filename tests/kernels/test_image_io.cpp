@@ -11,6 +11,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <tiffio.h>
 
 #include <cstring>
 #include <filesystem>
@@ -52,6 +53,34 @@ std::pair<int, int> flat_mosaic_read_as(BayerPattern pattern) {
     const std::string path = dir / "mosaic.png";
     write_png(path, flat_rggb_mosaic(16, 12, 100, 200, 160));
     return interior_range(read_grey_image(path, pattern));
+}
+
+// A one-sample-per-pixel TIFF of `rows` as stored (row 0 first), with the given Orientation tag,
+// bits per sample and sample format, written with libtiff (OpenCV's writer sets no orientation).
+void write_tiff(const std::string& path, const std::vector<std::vector<std::uint32_t>>& rows, std::uint16_t orientation,
+                std::uint16_t bits = 8, std::uint16_t sample_format = SAMPLEFORMAT_UINT) {
+    TIFF* tif = TIFFOpen(path.c_str(), "w");
+    REQUIRE(tif != nullptr);
+    const auto width = static_cast<std::uint32_t>(rows.front().size()), height = static_cast<std::uint32_t>(rows.size());
+    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, width);
+    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, height);
+    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, bits);
+    TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, sample_format);
+    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 1);
+    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+    TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
+    TIFFSetField(tif, TIFFTAG_ORIENTATION, orientation);
+    TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, height);
+    for (std::uint32_t y = 0; y < height; ++y) {
+        std::vector<unsigned char> line(width * bits / 8);
+        for (std::uint32_t x = 0; x < width; ++x) {
+            const std::uint32_t v = rows[y][x];
+            if (bits == 8) line[x] = static_cast<unsigned char>(v);
+            else std::memcpy(&line[x * bits / 8], &v, bits / 8);   // the host's byte order, which libtiff records
+        }
+        REQUIRE(TIFFWriteScanline(tif, line.data(), y, 0) == 1);
+    }
+    TIFFClose(tif);
 }
 
 }  // namespace
@@ -610,4 +639,42 @@ TEST_CASE("A signal sent to the process while a SignalsHeld lives waits even whe
     other.join();
     CHECK(g_terms_seen == 1);
     sigaction(SIGTERM, &before, nullptr);
+}
+
+TEST_CASE("A TIFF is read as its samples are stored, whatever turn or mirror its Orientation tag asks for", "[image_io]") {
+    const TempDir dir("tiff_orientation");
+    // 5 x 3, every sample different and no symmetry: a turn, mirror or transpose would show.
+    const std::vector<std::vector<std::uint32_t>> stored = {{0, 1, 2, 3, 4}, {10, 11, 12, 13, 14}, {20, 21, 22, 23, 24}};
+    const std::vector<std::uint8_t> stored_samples = {0, 1, 2, 3, 4, 10, 11, 12, 13, 14, 20, 21, 22, 23, 24};
+    for (std::uint16_t orientation = ORIENTATION_TOPLEFT; orientation <= ORIENTATION_LEFTBOT; ++orientation) {
+        INFO("Orientation tag " << orientation);
+        char name[16];
+        std::snprintf(name, sizeof name, "o%u.tif", static_cast<unsigned>(orientation));
+        const std::string path = dir / name;
+        write_tiff(path, stored, orientation);
+        ImageSamples samples;
+        const GreyImage img = read_grey_image(path, BayerPattern::none, 0, &samples);
+        CHECK(img.width == 5);
+        CHECK(img.height == 3);
+        CHECK(img.data == stored_samples);
+        CHECK(samples.ignored_orientation == orientation);
+    }
+}
+
+TEST_CASE("A 16-bit TIFF with an Orientation tag is read as stored too", "[image_io]") {
+    const TempDir dir("tiff_orientation_16");
+    const std::string path = dir / "turned.tif";
+    // 257 * v scales to exactly v in 8 bits (255 / 65535 = 1 / 257)
+    write_tiff(path, {{257 * 1, 257 * 2}, {257 * 3, 257 * 4}, {257 * 5, 257 * 6}}, ORIENTATION_RIGHTTOP, 16);
+    const GreyImage img = read_grey_image(path);
+    CHECK(img.width == 2);
+    CHECK(img.height == 3);
+    CHECK(img.data == std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6});
+}
+
+TEST_CASE("A TIFF of 32-bit unsigned samples is an error naming its samples, not a corrupt file", "[image_io]") {
+    const TempDir dir("tiff_u32");
+    const std::string path = dir / "u32.tif";
+    write_tiff(path, {{1, 2}, {3, 4}}, ORIENTATION_TOPLEFT, 32);
+    CHECK_THROWS_WITH(read_grey_image(path), path + ": unsupported TIFF samples (32-bit unsigned; need 8 or 16 bit unsigned integer samples)");
 }
