@@ -436,18 +436,35 @@ std::string small_micro_images(const Calibration& c, const std::string& conseque
 CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height) {
     const auto number = message_number;
     const std::string image = std::to_string(width) + "x" + std::to_string(height) + " image";
-    if (c.diameter_px * 2.0 > std::min(width, height))
-        return {"diameter " + number(c.diameter_px) + " px does not fit the " + image, c.source.diameter_line};
-    if (std::abs(c.offset_px.x) > width / 2.0 || std::abs(c.offset_px.y) > height / 2.0)
-        return {"offset puts lens (0,0) outside the " + image, c.source.offset_line};
-    // Eq. 12 keeps the pixels within r_L - b_mu of their lens centre. A usable radius of half a
-    // pixel diagonal or more holds the pixel centre nearest lens (0,0), which lies in the image
-    // (above); a smaller one may hold none, and the depth map would be empty without a word.
-    if (usable_radius_px(c) < std::sqrt(0.5)) {
-        const MlaGeometry g = compute_mla_geometry(LensLattice(c, width, height), c, width, height);
-        if (std::none_of(g.valid.data.begin(), g.valid.data.end(), [](std::uint8_t v) { return v != 0; }))
-            return {small_micro_images(c, "hold no pixel centre: the depth map would be empty"), c.source.lens_border_line};
-    }
+    if (c.diameter_px > std::min(width, height))
+        return {"diameter " + number(c.diameter_px) + " px is more than the " + image + "'s shorter side: no micro-image fits in it",
+                c.source.diameter_line};
+    // Lens (0,0) only numbers the lattice, and a frame cropped from a larger one keeps the
+    // lattice with lens (0,0) off the crop (its offset moved by the crop's shift). An offset past
+    // the largest image plensim reads is a wrong unit or a corrupt file, not a crop.
+    constexpr double kMaxOffsetPx = 65536.0;
+    if (!(std::abs(c.offset_px.x) <= kMaxOffsetPx) || !(std::abs(c.offset_px.y) <= kMaxOffsetPx))
+        return {"offset (" + number(c.offset_px.x) + ", " + number(c.offset_px.y) + ") px puts lens (0,0) more than " + number(kMaxOffsetPx) +
+                    " px from the centre of the " + image + ", beyond any image plensim reads (is it in px?)",
+                c.source.offset_line};
+    // The geometry is built only where it may be needed: small micro-images, or a frame that
+    // holds few of them (under two across its shorter side).
+    const bool tiny_micro_images = usable_radius_px(c) < std::sqrt(0.5);
+    if (!tiny_micro_images && c.diameter_px * 2.0 <= std::min(width, height)) return {};
+    const MlaGeometry g = compute_mla_geometry(LensLattice(c, width, height), c, width, height);
+    std::vector<bool> lens_has_valid(g.lenses.size(), false);
+    for (std::size_t p = 0; p < g.valid.data.size(); ++p)
+        if (g.valid.data[p] != 0) lens_has_valid[static_cast<std::size_t>(g.lens_of_pixel.data[p])] = true;
+    const auto micro_images = std::count(lens_has_valid.begin(), lens_has_valid.end(), true);
+    // Eq. 12 keeps the pixels within r_L - b_mu of their lens centre: a usable radius under half
+    // a pixel diagonal may hold no pixel centre, and the depth map would be empty without a word.
+    if (tiny_micro_images && micro_images == 0)
+        return {small_micro_images(c, "hold no pixel centre: the depth map would be empty"), c.source.lens_border_line};
+    // A pixel is matched in the micro-images of neighbouring lenses (Section 4): with one, there is none.
+    if (micro_images < 2)
+        return {"diameter " + number(c.diameter_px) + " px leaves the " + image + " with the valid pixels of " +
+                    (micro_images == 0 ? "no micro-image" : "one micro-image") + ": no pixel has another micro-image to be matched in",
+                c.source.diameter_line};
     return {};
 }
 

@@ -57,8 +57,8 @@ std::string calibration_to_xml_text(const Calibration& calibration, CalibrationD
 
 // Why a calibration does not fit a width x height image (`what` empty when it does), and the line of
 // its file that gives the value (0 for a calibration not read from a file): a micro-image must fit
-// twice in each direction (the search reaches the neighbours' neighbours), and the offset must keep
-// lens (0,0) over the image, and the lens border must leave some pixel of a micro-image valid (Eq. 12).
+// across the image's shorter side, at least two micro-images must keep valid pixels (Eq. 12) in it,
+// and the offset must be a pixel offset (lens (0,0) may lie off the image, as in a cropped frame).
 struct CalibrationMisfit {
     std::string what;
     int line = 0;

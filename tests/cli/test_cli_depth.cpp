@@ -238,7 +238,7 @@ TEST_CASE("A flat frame with a calibration that does not fit it is refused in on
                                                  quoted(tmp / "c.xml") + (std::string(command) == "check" ? "" : " --out " + quoted(tmp / "out")));
         CHECK(r.status == 2);
         // the refusal alone: the warning would say the depth map means nothing, but there is none
-        CHECK(r.err == "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px does not fit the 160x128 image\n");
+        CHECK(r.err == "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px is more than the 160x128 image's shorter side: no micro-image fits in it\n");
     }
     CHECK_FALSE(fs::exists(tmp / "out"));
 }
@@ -434,8 +434,10 @@ TEST_CASE("A calibration whose diameter or offset does not fit the image names t
     };
     // the small scene's calibration.xml: <offset> opens at line 2, <diameter> is line 6
     CHECK(refused("17.300000000000</diameter>", "1e300</diameter>") ==
-          "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px does not fit the 160x128 image\n");
-    CHECK(refused("<x>", "<x>9000").find("c.xml:2: offset puts lens (0,0) outside the 160x128 image") != std::string::npos);
+          "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px is more than the 160x128 image's shorter side: no micro-image fits in it\n");
+    // 90000 px: past the 65536 px of the largest image plensim reads, so no crop of one
+    CHECK(refused("<x>", "<x>9000").find("c.xml:2: offset (9000") != std::string::npos);
+    CHECK(refused("<x>", "<x>9000").find(") px puts lens (0,0) more than 65536 px from the centre of the 160x128 image") != std::string::npos);
 }
 
 TEST_CASE("A lens border that leaves no pixel of any micro-image valid is an error naming its line, not an empty depth map", "[cli]") {
@@ -456,13 +458,13 @@ TEST_CASE("A lens border that leaves no pixel of any micro-image valid is an err
 }
 
 TEST_CASE("plensim render of a scene whose micro-images do not fit the image is a one-line error and writes nothing", "[cli]") {
-    // 2 x 36 px micro-images do not fit 16 rows: plensim run would refuse the rendered frame.
+    // A 36 px micro-image does not fit 16 rows: plensim run would refuse the rendered frame.
     const TempDir tmp("render_misfit");
     const auto [scene, out, r] =
         render_scene_file(tmp, "width_px: 199\nheight_px: 16\ncamera: {diameter_px: 36}\nsurfaces: [{virtual_depth: 3}]\n");
     CHECK(r.status == 2);
     CHECK(r.err.find(scene) != std::string::npos);
-    CHECK(r.err.find("diameter 36 px does not fit the 199x16 image") != std::string::npos);
+    CHECK(r.err.find("diameter 36 px is more than the 199x16 image's shorter side") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(out));
 }
@@ -832,16 +834,16 @@ TEST_CASE("A calibration whose lens_base_x is not a lattice direction is an inpu
     CHECK(r.err.find("lens_base_x") != std::string::npos);
 }
 
-TEST_CASE("A calibration whose micro-image is larger than half the image is an input error naming it", "[cli]") {
-    // diameter 70 px: 2 x 70 > 128, the small image's height (docs/calibration.md, fitting).
+TEST_CASE("A calibration whose micro-image is taller than the image is an input error naming it", "[cli]") {
+    // diameter 130 px > 128, the small image's height (docs/calibration.md, fitting).
     const TempDir tmp("xml_fit");
     const SmallScene s(tmp);
     const std::string calib = tmp / "huge_lenses.xml";
-    write_file(calib, replace_element_text(read_file(s.calib), "<diameter units=\"pix\">", "70.0"));
+    write_file(calib, replace_element_text(read_file(s.calib), "<diameter units=\"pix\">", "130.0"));
     const std::string out = tmp / "out";
     const RunResult r = run_plensim(tmp, depth_args(s.raw, calib, out));
     check_input_error(r, "huge_lenses.xml", out);
-    CHECK(r.err.find("diameter 70 px does not fit") != std::string::npos);
+    CHECK(r.err.find("diameter 130 px is more than the 160x128 image's shorter side") != std::string::npos);
 }
 
 TEST_CASE("A ground-truth PFM of the wrong size is an input error naming it and both sizes", "[cli]") {

@@ -391,3 +391,25 @@ TEST_CASE("A lens border that leaves micro-images under half a pixel in radius i
     c.lens_border_px = 0.5;   // radius 0.5: the disc may hold a candidate's pixel; no warning
     CHECK(calibration_warning(c, "cam.xml").empty());
 }
+
+TEST_CASE("A frame shorter than two micro-images fits when it holds the valid pixels of several", "[calibration]") {
+    // 16 px lenses on a 200 x 30 strip: one row of about 12 whole micro-images along x.
+    const Calibration c = test::make_calibration(16.0, 0.0, 1.0);
+    CHECK(calibration_misfit(c, 200, 30).what.empty());
+}
+
+TEST_CASE("A frame that holds the valid pixels of one micro-image only is refused: no pixel has another to be matched in", "[calibration]") {
+    // 20 px lenses, lens (0,0) at the centre (9.5, 9.5) of a 20 x 20 frame, border 4 px: usable
+    // radius 6 px (Eq. 12). The nearest neighbours' centres lie 20 px away, at least 7.8 px beyond
+    // the frame's nearest pixel (the 60-degree ones, beyond its corners), so none of theirs is valid.
+    const Calibration c = test::make_calibration(20.0, 0.0, 4.0);
+    CHECK(calibration_misfit(c, 20, 20).what ==
+          "diameter 20 px leaves the 20x20 image with the valid pixels of one micro-image: no pixel has another micro-image to be matched in");
+    // with a 2 px border (radius 8) the 60-degree neighbours' discs reach the corners
+    CHECK(calibration_misfit(test::make_calibration(20.0, 0.0, 2.0), 20, 20).what.empty());
+}
+
+TEST_CASE("A micro-image larger than the frame's shorter side is refused", "[calibration]") {
+    CHECK(calibration_misfit(test::make_calibration(31.0, 0.0, 1.0), 200, 30).what ==
+          "diameter 31 px is more than the 200x30 image's shorter side: no micro-image fits in it");
+}

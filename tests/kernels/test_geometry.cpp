@@ -80,3 +80,24 @@ TEST_CASE("A lens base vector far from length 1 is an error giving its length in
     c.lens_base_x = {1.5, 0.0};
     CHECK_THROWS_WITH(LensLattice(c, 160, 128), "cal.xml:7: lens_base_x must have length 1 lens, got 1.5");
 }
+
+TEST_CASE("A frame cropped with lens (0,0) off it keeps the full frame's lenses, centres and lens types", "[geometry]") {
+    // 17.3 px lenses, rotated, lens (0,0) at (80.7, 65.9), near the centre of a 160 x 128 frame. The
+    // crop keeps columns 0..59: its centre lies 50 px left of the frame's, so its offset.x is 50 px
+    // larger (docs/calibration.md), and lens (0,0) lies 21.7 px right of the crop.
+    Calibration full = test::make_calibration(17.3, 0.05, 1.0);
+    full.offset_px = {1.2, -2.4};
+    Calibration crop = full;
+    crop.offset_px.x += 50.0;
+    REQUIRE(calibration_misfit(crop, 60, 128).what.empty());
+    const MlaGeometry g_full = geometry_of(full, 160, 128), g_crop = geometry_of(crop, 60, 128);
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 60; ++x) {
+            const MicroLens& a = g_full.lenses[std::size_t(g_full.lens_of_pixel.at(x, y))];
+            const MicroLens& b = g_crop.lenses[std::size_t(g_crop.lens_of_pixel.at(x, y))];
+            REQUIRE(b.centre_px.x == Approx(a.centre_px.x).margin(1e-9));
+            REQUIRE(b.centre_px.y == Approx(a.centre_px.y).margin(1e-9));
+            REQUIRE(b.type == a.type);
+            REQUIRE(g_crop.valid.at(x, y) == g_full.valid.at(x, y));
+        }
+}

@@ -499,14 +499,25 @@ TEST_CASE("YAML scene errors name the file, the line and the key", "[synth]") {
 }
 
 TEST_CASE("a YAML scene whose micro-images do not fit its image is an error naming the diameter's line, as in plensim run", "[synth]") {
-    // Two 12 px micro-images need 24 px; the image is 20 px high (apps/frame_input.cpp refuses such
-    // a calibration with the same words). The diameter is on line 3; the scene is named for its file.
+    // A 24 px micro-image is taller than the 20 px image (apps/frame_input.cpp refuses such a
+    // calibration with the same words). The diameter is on line 3; the scene is named for its file.
     const TempDir dir("yaml_misfit");
-    const std::string path = dir.file("s.yaml", "width_px: 64\nheight_px: 20\ncamera: {diameter_px: 12}\nsurfaces: [{virtual_depth: 2}]\n");
-    REQUIRE_THROWS_WITH(read_scene_yaml(path), path + ":3: scene 's': diameter 12 px does not fit the 64x20 image");
-    // lens (0,0) 40 px right of the centre of a 64 px wide frame: the offset's line, 4
-    const std::string off = dir.file("o.yaml", "width_px: 64\nheight_px: 64\ncamera:\n  offset_px: [40, 0]\n  diameter_px: 12\nsurfaces: [{virtual_depth: 2}]\n");
-    REQUIRE_THROWS_WITH(read_scene_yaml(off), off + ":4: scene 'o': offset puts lens (0,0) outside the 64x64 image");
+    const std::string path = dir.file("s.yaml", "width_px: 64\nheight_px: 20\ncamera: {diameter_px: 24}\nsurfaces: [{virtual_depth: 2}]\n");
+    REQUIRE_THROWS_WITH(read_scene_yaml(path),
+                        path + ":3: scene 's': diameter 24 px is more than the 64x20 image's shorter side: no micro-image fits in it");
+    // an offset past the largest image read (65536 px) is no crop: the offset's line, 4
+    const std::string off = dir.file("o.yaml", "width_px: 64\nheight_px: 64\ncamera:\n  offset_px: [70000, 0]\n  diameter_px: 12\nsurfaces: [{virtual_depth: 2}]\n");
+    REQUIRE_THROWS_WITH(read_scene_yaml(off), off + ":4: scene 'o': offset (70000, 0) px puts lens (0,0) more than 65536 px from the "
+                                                    "centre of the 64x64 image, beyond any image plensim reads (is it in px?)");
+}
+
+TEST_CASE("a YAML scene whose lens (0,0) lies off its image renders, as a crop of a larger frame would", "[synth]") {
+    // lens (0,0) 40 px right of the centre of a 64 px wide frame: the lattice still covers the frame
+    const TempDir dir("yaml_offset_off_frame");
+    const std::string path = dir.file("o.yaml", "width_px: 64\nheight_px: 64\ncamera:\n  offset_px: [40, 0]\n  diameter_px: 12\nsurfaces: [{virtual_depth: 2}]\n");
+    const RenderedScene r = render_scene(read_scene_yaml(path));
+    CHECK(r.raw.width == 64);
+    CHECK(r.calibration.offset_px.x == 40.0);
 }
 
 TEST_CASE("unknown top-level keys in a YAML scene are errors", "[synth]") {
