@@ -127,14 +127,18 @@ void print_input_warnings(const FrameInput& frame) {
     for (const std::string& w : frame.warnings) std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
 }
 
-void check_outputs_spare_inputs(const FrameInputOptions& o, const std::vector<std::pair<std::string, std::string>>& outputs) {
-    const std::pair<const char*, const std::string*> inputs[] = {
-        {"--image", &o.image_path}, {"--calib", &o.calibration_path}, {"--truth", &o.truth_path}, {"--camera", &o.camera_path}};
+void check_outputs_spare_inputs(const FrameInputOptions& o, const std::vector<std::pair<std::string, std::string>>& outputs,
+                                const std::vector<std::pair<std::string, std::string>>& other_inputs) {
+    std::vector<std::pair<std::string, std::string>> inputs = {{"--image input", o.image_path},
+                                                               {"--calib input", o.calibration_path},
+                                                               {"--truth input", o.truth_path},
+                                                               {"--camera input", o.camera_path}};
+    inputs.insert(inputs.end(), other_inputs.begin(), other_inputs.end());
     for (const auto& [output, out_path] : outputs)
-        for (const auto& [option, in_path] : inputs) {
+        for (const auto& [what, in_path] : inputs) {
             std::error_code ec;
-            if (out_path.empty() || in_path->empty() || !std::filesystem::equivalent(out_path, *in_path, ec)) continue;
-            throw InputError(out_path + ": " + output + " would overwrite the " + option + " input; write it elsewhere");
+            if (out_path.empty() || in_path.empty() || !std::filesystem::equivalent(out_path, in_path, ec)) continue;
+            throw InputError(out_path + ": " + output + " would overwrite the " + what + "; write it elsewhere");
         }
 }
 

@@ -43,8 +43,10 @@ FrameInput load_frame_input(const FrameInputOptions& options);
 // that could refuse its input or its design, so a refusal stays one line.
 void print_input_warnings(const FrameInput& frame);
 // InputError naming both when an output file (`outputs`: the option or file that names it, and its
-// path) is one of the frame's input files: writing it would destroy the input.
+// path) is one of the frame's input files, or one of `other_inputs` (what it is, e.g. "design
+// file", and its path): writing it would destroy the input.
 void check_outputs_spare_inputs(const FrameInputOptions& options,
-                                const std::vector<std::pair<std::string, std::string>>& outputs);
+                                const std::vector<std::pair<std::string, std::string>>& outputs,
+                                const std::vector<std::pair<std::string, std::string>>& other_inputs = {});
 
 }  // namespace plensim::app

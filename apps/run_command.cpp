@@ -118,7 +118,9 @@ void register_run_command(CLI::App& app, int& status) {
             run_files.push_back((fs::path(opt->out_dir) / name).string());
             outputs.emplace_back(name, run_files.back());
         }
-        check_outputs_spare_inputs(opt->input, outputs);
+        std::vector<std::pair<std::string, std::string>> design_files;
+        for (const std::string& file : cfg.files()) design_files.emplace_back(design_files.empty() ? "design file" : "design's include", file);
+        check_outputs_spare_inputs(opt->input, outputs, design_files);
         const FrameInput frame = load_frame_input(opt->input);
         system::frame_inputs in{frame.image, frame.calibration, frame.truth, frame.description, opt->functional_cache};
         OutputDir output_dir(opt->out_dir);

@@ -653,7 +653,7 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     store.finalize();
     // A metric no report has is most likely misspelt: its column would stay empty without a word.
-    for (const std::string& m : spec.metrics) {
+    auto in_no_report = [&](const std::string& m) {
         bool ran = false, found = false;
         for (const Row& r : store.rows()) {
             const std::string st = r.value("status", std::string());
@@ -661,7 +661,16 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
             ran = true;
             found = found || (r.contains(m) && !r[m].is_null());
         }
-        if (!ran || found) continue;
+        return ran && !found;
+    };
+    std::vector<std::string> unjudged;   // constraints no point's report could be judged by
+    for (const sweep::Constraint& c : spec.constraints)
+        if (in_no_report(c.metric))
+            unjudged.push_back(located(spec.file, c.line, "constraint '" + c.text + "': metric '" + c.metric +
+                                                              "' is in no point's report.json, so it rejected every point that ran (misspelt?)"));
+    for (const std::string& m : spec.metrics) {
+        if (!in_no_report(m)) continue;
+        if (std::any_of(spec.constraints.begin(), spec.constraints.end(), [&](const sweep::Constraint& c) { return c.metric == m; })) continue;
         const bool noted = std::find(noted_early.begin(), noted_early.end(), m) != noted_early.end();
         std::fprintf(stderr, "sweep: metric '%s' is in no point's report.json (%s)\n", m.c_str(),
                      noted ? "its column is empty; the keys like it were named above" : "misspelt?");
@@ -685,6 +694,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     // is wrong (a design that fits no point, a frame no point can take), and a script must see it.
     if (in_shard > 0 && ran_in_shard == 0) {
         std::fprintf(stderr, "sweep: no point ran (%zu failed or timed out; results.csv's error column says why)\n", in_shard);
+        return 1;
+    }
+    // Every point rejected by a constraint that cannot hold: the sweep is what is wrong, as above.
+    if (!unjudged.empty()) {
+        for (const std::string& e : unjudged) std::fprintf(stderr, "plensim: error: %s\n", e.c_str());
         return 1;
     }
     return 0;

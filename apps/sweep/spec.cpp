@@ -316,6 +316,7 @@ Constraint parse_constraint(const std::string& text, const std::string& file, in
     Constraint c;
     c.metric = m[1];
     c.text = text;
+    c.line = line;
     const std::string op = m[2];
     c.op = op == "<" ? CompareOp::lt : op == "<=" ? CompareOp::le : op == ">" ? CompareOp::gt
          : op == ">=" ? CompareOp::ge : op == "==" ? CompareOp::eq : CompareOp::ne;

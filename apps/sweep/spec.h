@@ -33,6 +33,7 @@ struct Constraint {
     CompareOp op = CompareOp::le;
     double bound = 0.0;
     std::string text;  // as written
+    int line = 0;      // its line in the sweep file
     bool holds(double value) const;
 };
 

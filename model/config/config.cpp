@@ -207,7 +207,14 @@ std::filesystem::path identity(const std::filesystem::path& file) {
     return ec ? file.lexically_normal() : canonical;
 }
 
-Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::filesystem::path>& chain);
+// The files being loaded, outermost first (an include cycle comes back to one of them), and every
+// file read so far, in the order they were read.
+struct IncludeWalk {
+    std::vector<std::filesystem::path> open;
+    std::vector<std::string> read;
+};
+
+Node load_tree(const YAML::Node& doc, const std::string& file, IncludeWalk& chain);
 
 // A config file's one document (the checks every YAML input shares), its errors located.
 YAML::Node load_document(const std::string& text, const std::string& file) {
@@ -218,13 +225,12 @@ YAML::Node load_document(const std::string& text, const std::string& file) {
     }
 }
 
-Node load_file(const std::filesystem::path& path, const Origin& included_from,
-               std::vector<std::filesystem::path>& chain) {
+Node load_file(const std::filesystem::path& path, const Origin& included_from, IncludeWalk& chain) {
     const std::string file = path.lexically_normal().string();
     const auto id = identity(path);
-    if (std::find(chain.begin(), chain.end(), id) != chain.end()) {
+    if (std::find(chain.open.begin(), chain.open.end(), id) != chain.open.end()) {
         std::string cycle;
-        for (const auto& p : chain) cycle += p.filename().string() + " -> ";
+        for (const auto& p : chain.open) cycle += p.filename().string() + " -> ";
         throw LocatedInputError(located(included_from.file, included_from.line,
                                  "include cycle: " + cycle + path.filename().string()));
     }
@@ -246,20 +252,31 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from,
     std::stringstream text;
     text << in.rdbuf();
     const YAML::Node doc = load_document(text.str(), file);
-    chain.push_back(id);
+    chain.read.push_back(file);
+    chain.open.push_back(id);
     Node tree = load_tree(doc, file, chain);
-    chain.pop_back();
+    chain.open.pop_back();
     // Only the file loaded itself: included, a resolved file's values are the including design's
     // inheritance (and its "<command line>" comments were another run's --set).
     if (included_from.file.empty()) take_resolved_origins(tree, text.str(), file);
     return tree;
 }
 
-Node load_tree(const YAML::Node& doc, const std::string& file, std::vector<std::filesystem::path>& chain) {
+Node load_tree(const YAML::Node& doc, const std::string& file, IncludeWalk& chain) {
     Node result;
     result.origin = {file, 1};
     if (!doc || doc.IsNull()) return result;  // an empty file is an empty map
     if (!doc.IsMap()) throw LocatedInputError(located(file, line_of(doc), "the top level must be a mapping of sections"));
+    // doc["include"] finds the first; convert() leaves every include out, so a second one would
+    // be dropped without a word.
+    int first_include_line = 0;
+    for (const auto& kv : doc) {
+        if (!kv.first.IsScalar() || kv.first.Scalar() != "include") continue;
+        if (first_include_line != 0)
+            throw LocatedInputError(located(file, line_of(kv.first), "duplicate key 'include' (first at line " + std::to_string(first_include_line) +
+                                                                         "; give several files as one list, include: [a.yaml, b.yaml])"));
+        first_include_line = line_of(kv.first);
+    }
 
     if (const YAML::Node include = doc["include"]) {
         std::vector<YAML::Node> entries;
@@ -457,11 +474,12 @@ std::string Origin::to_string() const { return line > 0 ? file + ":" + std::to_s
 
 Config::Config() : root_(std::make_unique<Node>()) {}
 Config::Config(const Config& other)
-    : root_(std::make_unique<Node>(*other.root_)), root_file_(other.root_file_), defaults_used_(other.defaults_used_) {}
+    : root_(std::make_unique<Node>(*other.root_)), root_file_(other.root_file_), files_(other.files_), defaults_used_(other.defaults_used_) {}
 Config& Config::operator=(const Config& other) {
     if (this != &other) {
         root_ = std::make_unique<Node>(*other.root_);
         root_file_ = other.root_file_;
+        files_ = other.files_;
         defaults_used_ = other.defaults_used_;
     }
     return *this;
@@ -472,19 +490,21 @@ Config::~Config() = default;
 
 Config Config::load(const std::filesystem::path& file) {
     Config config;
-    std::vector<std::filesystem::path> chain;
+    IncludeWalk chain;
     *config.root_ = load_file(file, {}, chain);
     config.root_file_ = file.lexically_normal().string();
+    config.files_ = std::move(chain.read);
     return config;
 }
 
 Config Config::parse(const std::string& yaml_text, const std::string& file_name) {
     Config config;
     const YAML::Node doc = load_document(yaml_text, file_name);
-    std::vector<std::filesystem::path> chain{identity(file_name)};
+    IncludeWalk chain{{identity(file_name)}, {}};
     *config.root_ = load_tree(doc, file_name, chain);
     take_resolved_origins(*config.root_, yaml_text, file_name);
     config.root_file_ = file_name;
+    config.files_ = std::move(chain.read);   // the includes: the text itself is no file
     return config;
 }
 

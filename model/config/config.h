@@ -141,6 +141,8 @@ public:
 
     // The top-level file (for messages about missing keys).
     const std::string& file() const { return root_file_; }
+    // Every file load() read: the design first, then its includes in the order they were read.
+    const std::vector<std::string>& files() const { return files_; }
 
     struct Node;
 
@@ -154,6 +156,7 @@ private:
 
     std::unique_ptr<Node> root_;
     std::string root_file_;
+    std::vector<std::string> files_;
     mutable std::map<std::string, std::string> defaults_used_;   // key -> the fallback's YAML text
     mutable std::set<std::string> asked_;                        // keys has() was asked about
 };

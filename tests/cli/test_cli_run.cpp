@@ -19,6 +19,7 @@
 using namespace plensim;
 using test::quoted;
 using test::read_file;
+using test::write_file;
 using test::run_plensim;
 
 namespace {
@@ -159,6 +160,32 @@ TEST_CASE("A --vcd or --trace-tx naming an input file is refused before the run,
     CHECK(dir.err.find(": depth.pfm would overwrite the --truth input") != std::string::npos);
     CHECK(read_file(image) == image_bytes);
     CHECK(read_file(calib) == calib_bytes);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
+}
+
+TEST_CASE("A --vcd, --trace-tx or run output naming the design file or one it includes is refused, the files untouched", "[cli][run]") {
+    Small s("output_on_design");
+    const std::string base = s.tmp / "base.yaml", design = s.tmp / "my.yaml";
+    write_file(base, "include: " + std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml\n");
+    write_file(design, "include: base.yaml\n");
+    const std::string base_bytes = read_file(base), design_bytes = read_file(design);
+    const std::string run = "run " + quoted(design) + " " + s.args + " --out " + quoted(s.tmp / "out");
+    const auto vcd = run_plensim(s.tmp, run + " --vcd " + quoted(design));
+    CHECK(vcd.status == 2);
+    CHECK(vcd.err == "plensim: error: " + design + ": --vcd would overwrite the design file; write it elsewhere\n");
+    const auto tx = run_plensim(s.tmp, run + " --trace-tx " + quoted(base));
+    CHECK(tx.status == 2);
+    CHECK(tx.err == "plensim: error: " + base + ": --trace-tx would overwrite the design's include; write it elsewhere\n");
+    // a design named report.txt in the output directory: the run's report.txt would replace it
+    const std::string in_out = s.tmp / "out2/report.txt";
+    std::filesystem::create_directory(s.tmp / "out2");
+    write_file(in_out, base_bytes);
+    const auto report = run_plensim(s.tmp, "run " + quoted(in_out) + " " + s.args + " --out " + quoted(s.tmp / "out2"));
+    CHECK(report.status == 2);
+    CHECK(report.err.find(": report.txt would overwrite the design file") != std::string::npos);
+    CHECK(read_file(base) == base_bytes);
+    CHECK(read_file(design) == design_bytes);
+    CHECK(read_file(in_out) == base_bytes);
     CHECK_FALSE(std::filesystem::exists(s.tmp / "out"));
 }
 

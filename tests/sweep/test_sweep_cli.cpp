@@ -991,7 +991,7 @@ TEST_CASE("sweep cli: a metric or constraint the first report lacks is named at 
     const std::string sweep = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4]\n"
                                              "constraints:\n  - bram <= 1500\nmetrics: [power_w]\n");
     const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " -j 1");
-    CHECK(r.status == 0);   // the point ran; its row is rejected by the constraint it cannot evaluate
+    CHECK(r.status == 1);   // the point ran; its row is rejected by the constraint it cannot evaluate
     CHECK(r.err.find("sweep: constraint 'bram <= 1500': metric 'bram' is not in point 0's report.json (its keys like it: "
                      "bram18k, bram18k_available,") != std::string::npos);
     CHECK(r.err.find("sweep: metric 'power_w' is not in point 0's report.json (its keys like it: power.ps_w, power.total_w,") !=
@@ -999,5 +999,10 @@ TEST_CASE("sweep cli: a metric or constraint the first report lacks is named at 
     // After the last point the summary refers back to that note instead of guessing a misspelling again.
     CHECK(r.err.find("sweep: metric 'power_w' is in no point's report.json (its column is empty; the keys like it were named "
                      "above)\n") != std::string::npos);
-    CHECK(r.err.find("(misspelt?)") == std::string::npos);
+    CHECK(r.err.find("power_w' is in no point's report.json (misspelt?)") == std::string::npos);
+    // A constraint no report could judge rejected every point: the sweep is wrong, and its last line
+    // says so, at the constraint's line (6) of the sweep file.
+    CHECK(r.err.ends_with("plensim: error: " + sweep + ":6: constraint 'bram <= 1500': metric 'bram' is in no point's report.json, so "
+                          "it rejected every point that ran (misspelt?)\n"));
+    CHECK(fs::exists(d / "out/results.csv"));   // the rows are kept all the same
 }

@@ -94,6 +94,29 @@ TEST_CASE("config: later includes override earlier ones", "[config]") {
     CHECK(cfg.get<int>("x.w") == 1);
 }
 
+TEST_CASE("config: a second include key is a duplicate key, not a file left unread", "[config]") {
+    TempDir dir;
+    dir.write("a.yaml", "x:\n  n: 1\n");
+    dir.write("b.yaml", "x:\n  n: 2\n");
+    const fs::path top = dir.write("top.yaml", "include: a.yaml\ninclude: b.yaml\n");
+    CHECK(error_of([&] { Config::load(top); }) ==
+          top.string() + ":2: duplicate key 'include' (first at line 1; give several files as one list, include: [a.yaml, b.yaml])");
+}
+
+TEST_CASE("config: files() lists the design, then its includes in the order they were read", "[config]") {
+    TempDir dir;
+    dir.write("a.yaml", "x:\n  n: 1\n");
+    dir.write("c.yaml", "x:\n  m: 3\n");
+    dir.write("b.yaml", "include: c.yaml\nx:\n  n: 2\n");
+    const fs::path top = dir.write("top.yaml", "include: [a.yaml, b.yaml]\n");
+    const Config cfg = Config::load(top);
+    REQUIRE(cfg.files().size() == 4);
+    CHECK(fs::path(cfg.files()[0]).filename() == "top.yaml");
+    CHECK(fs::path(cfg.files()[1]).filename() == "a.yaml");
+    CHECK(fs::path(cfg.files()[2]).filename() == "b.yaml");
+    CHECK(fs::path(cfg.files()[3]).filename() == "c.yaml");
+}
+
 TEST_CASE("config: include cycle is an error", "[config]") {
     TempDir dir;
     dir.write("a.yaml", "include: b.yaml\n");
