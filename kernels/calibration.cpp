@@ -335,12 +335,7 @@ Calibration parse_calibration_xml_text(const std::string& file_text, const std::
 }
 
 Calibration read_calibration_xml(const std::string& path) {
-    require_input_file(path, "calibration file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(located(path, 0, "cannot open calibration file"));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return parse_calibration_xml_text(buffer.str(), path);
+    return parse_calibration_xml_text(read_text_input(path, "calibration file"), path);
 }
 
 std::string calibration_to_xml_text(const Calibration& c, CalibrationDigits digits) {

@@ -312,6 +312,27 @@ void require_input_file(const std::string& path, const std::string& what) {
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(located(path, 0, "is not a regular file (a device or FIFO); the " + what + " must be one"));
 }
 
+void require_text_input(const std::string& path, const std::string& what) {
+    require_input_file(path, what);
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxTextInputBytes) {
+        char size[32];
+        std::snprintf(size, sizeof size, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
+        throw InputError(located(path, 0, "a " + what + " of " + size + ": larger than the " + std::to_string(kMaxTextInputBytes >> 20) +
+                                              " MiB any " + what + " takes (is it the right file?)"));
+    }
+}
+
+std::string read_text_input(const std::string& path, const std::string& what) {
+    require_text_input(path, what);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(located(path, 0, "cannot open the " + what));
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 std::string partial_output_path(const std::string& path) { return path + ".partial." + std::to_string(::getpid()); }
 
 long partial_output_owner(const std::string& file_name) {

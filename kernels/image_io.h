@@ -110,6 +110,13 @@ std::string put_files_back(const std::vector<std::pair<std::string, std::string>
 // InputError "path: is a directory, not a <what>" or "path: <what> does not exist" unless `path`
 // names a file (a directory opens as an empty stream and would read as an empty file).
 void require_input_file(const std::string& path, const std::string& what);
+// A text input (a design, sweep, scene, camera or calibration file) larger than this is no such
+// file (an image or a disk image given by mistake): refused before it is read into memory.
+inline constexpr std::uintmax_t kMaxTextInputBytes = std::uintmax_t{64} << 20;
+// require_input_file, then InputError when the file is over kMaxTextInputBytes.
+void require_text_input(const std::string& path, const std::string& what);
+// require_text_input, then the file's bytes.
+std::string read_text_input(const std::string& path, const std::string& what);
 
 // The file an output at `path` goes to: the file a symbolic link names, or `path`. InputError when
 // that is a device, FIFO or socket (writing it would replace the special file with a regular one).

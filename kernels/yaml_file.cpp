@@ -198,14 +198,7 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file, cons
     return root;
 }
 
-std::string read_yaml_input(const std::string& path, const std::string& what) {
-    require_input_file(path, what);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(located(path, 0, "cannot open " + what));
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+std::string read_yaml_input(const std::string& path, const std::string& what) { return read_text_input(path, what); }
 
 YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
     return load_yaml_text(read_yaml_input(path, what), path, what);

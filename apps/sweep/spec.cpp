@@ -540,12 +540,8 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
 }
 
 SweepSpec parse_sweep_file(const std::string& path) {
-    require_input_file(path, "sweep file");   // before opening: a FIFO would block, a directory read as empty
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(located(path, 0, "cannot read the sweep file"));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse_sweep_text(ss.str(), path);
+    // checked before opening: a FIFO would block, a directory read as empty, a disk image fill memory
+    return parse_sweep_text(read_text_input(path, "sweep file"), path);
 }
 
 std::vector<Point> expand(const SweepSpec& spec) {

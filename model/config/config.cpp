@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "kernels/errors.h"
+#include "kernels/image_io.h"
 #include "kernels/yaml_file.h"
 
 namespace plensim::config {
@@ -248,6 +249,12 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from, I
                                           : "cannot open '" + file + "'";
         throw InputError(included_from.file.empty() ? msg
                                                     : located(included_from.file, included_from.line, msg));
+    }
+    try {
+        require_text_input(file, "config file");   // an image or disk image given by mistake: not read whole
+    } catch (const InputError& e) {
+        if (included_from.file.empty()) throw;
+        throw InputError(located(included_from.file, included_from.line, e.what()));
     }
     std::stringstream text;
     text << in.rdbuf();

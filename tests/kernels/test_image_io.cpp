@@ -678,3 +678,14 @@ TEST_CASE("A TIFF of 32-bit unsigned samples is an error naming its samples, not
     write_tiff(path, {{1, 2}, {3, 4}}, ORIENTATION_TOPLEFT, 32);
     CHECK_THROWS_WITH(read_grey_image(path), path + ": unsupported TIFF samples (32-bit unsigned; need 8 or 16 bit unsigned integer samples)");
 }
+
+TEST_CASE("A text input over 64 MiB is refused by its size before it is read", "[image_io]") {
+    const TempDir dir("text_too_big");
+    const std::string path = dir / "disk.img";
+    { std::ofstream(path) << "x"; }
+    std::filesystem::resize_file(path, kMaxTextInputBytes + 1);   // sparse: no 64 MiB written
+    CHECK_THROWS_WITH(read_text_input(path, "calibration file"),
+                      path + ": a calibration file of 64.0 MiB: larger than the 64 MiB any calibration file takes (is it the right file?)");
+    std::filesystem::resize_file(path, 5);
+    CHECK(read_text_input(path, "calibration file") == std::string("x\0\0\0\0", 5));
+}
