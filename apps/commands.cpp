@@ -237,7 +237,7 @@ std::string keys_error_in_child(const config::Config& cfg, const FrameInput& fra
     return error.empty() ? "its keys could not be checked (exit status " + std::to_string(child.status()) + ")" : error;
 }
 
-void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed_point_spec) {
+void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::optional<std::string>& fixed_point_spec) {
     cmd.add_option("--window", p.census_window, "census window size: 3, 5 or 7")
         ->capture_default_str()
         ->check(CLI::IsMember({3, 5, 7}));
@@ -268,8 +268,9 @@ void add_algorithm_options(CLI::App& cmd, AlgorithmParams& p, std::string& fixed
         ->check(integer_in(1, 256));
 }
 
-void finish_algorithm_options(AlgorithmParams& p, const std::string& spec) {
-    if (!spec.empty()) {
+void finish_algorithm_options(AlgorithmParams& p, const std::optional<std::string>& given) {
+    if (given) {
+        const std::string& spec = *given;
         // Two whole numbers and nothing else ("8.8x" or "8.8.8" are errors, not 8.8).
         const auto whole = [](std::string_view text, int& out) {
             const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), out);

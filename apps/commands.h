@@ -2,6 +2,7 @@
 // Each subcommand registers itself on the CLI11 app; its callback sets the exit status.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -86,7 +87,7 @@ nlohmann::json object_distances_warned(const DepthMap& depth, const CameraConsta
 config::Config load_design(const std::string& path, const std::vector<std::string>& overrides);
 
 // Options that choose the algorithm parameters, shared by the commands that run it.
-void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::string& fixed_point_spec);
-void finish_algorithm_options(AlgorithmParams& params, const std::string& fixed_point_spec);
+void add_algorithm_options(CLI::App& cmd, AlgorithmParams& params, std::optional<std::string>& fixed_point_spec);
+void finish_algorithm_options(AlgorithmParams& params, const std::optional<std::string>& fixed_point_spec);   // given: "" is an error
 
 }  // namespace plensim::app

@@ -19,7 +19,7 @@ void register_depth_command(CLI::App& app, int& status) {
         FrameInputOptions input;
         std::string out_dir;
         AlgorithmParams params;
-        std::string fixed;
+        std::optional<std::string> fixed;   // --fixed given (an empty value is an error, not float32)
     };
     auto opt = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand("depth", "estimate a virtual-depth map with the golden C++ model");

@@ -114,7 +114,9 @@ address_range get_range(const Config& cfg, const std::string& name) {
 
 ddr4_params ddr4_params_from_config(const Config& cfg) {
   ddr4_params p;
-  p.tck_ns = cfg.get_ns("ddr4_controller.tck_ns", greater_than(0.0));
+  // A clock of at most 100 GHz, the bound every _mhz key has (1e-300 ns ran as a plausible DDR).
+  constexpr double kShortestClockPeriodNs = 0.01;
+  p.tck_ns = cfg.get_ns("ddr4_controller.tck_ns", at_least(kShortestClockPeriodNs));
   // The address decode takes byte, bank-group and bank bits as bit fields.
   p.bus_width_bytes = get_power_of_two(cfg, "ddr4_controller.bus_width_bytes", between(1u, 64u));
   p.burst_length_beats = get_one_of(cfg, "ddr4_controller.burst_length_beats", {4, 8}, "DDR4: BL8, or BC4 burst chop");

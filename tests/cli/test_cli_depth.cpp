@@ -628,11 +628,12 @@ TEST_CASE("A --threads of 0 is a one-line error naming the option and its range"
     CHECK(r.err.find("expected an integer in [1, 256], got '0'") != std::string::npos);
 }
 
-TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x is a one-line error", "[cli]") {
+TEST_CASE("The --fixed option takes two whole numbers I.F and nothing else: 8.8x or an empty value is a one-line error", "[cli]") {
     const TempDir tmp("fixedspec");
     const SmallScene s(tmp);
-    for (const char* spec : {"8.8x", "8", "8.8.8"}) {
-        const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --fixed " + spec);
+    // '' is no format either: an empty --fixed is not float32 (the default when --fixed is not given)
+    for (const char* spec : {"8.8x", "8", "8.8.8", ""}) {
+        const RunResult r = run_plensim(tmp, depth_args(s.raw, s.calib, tmp / "out") + " --fixed '" + spec + "'");
         CHECK(r.status == 2);
         CHECK(r.err == "plensim: error: --fixed: expected I.F, e.g. 8.8, got '" + std::string(spec) + "'\n");
     }

@@ -154,7 +154,12 @@ TEST_CASE("platform: a time above a millisecond is refused, not left to overflow
 
 TEST_CASE("platform: a time key with its own lower bound still has the millisecond limit", "[config]") {
     CHECK(refusal("ddr4_controller.tck_ns=2e6", plensim::platform::ddr4_params_from_config) ==
-          "<command line>: key 'ddr4_controller.tck_ns': expected a number in (0, 1e+06], got '2e6'");
+          "<command line>: key 'ddr4_controller.tck_ns': expected a number in [0.01, 1e+06], got '2e6'");
+}
+
+TEST_CASE("platform: a DDR clock period below 0.01 ns (above 100 GHz, the bound of every _mhz key) is refused", "[config]") {
+    CHECK(refusal("ddr4_controller.tck_ns=1e-300", plensim::platform::ddr4_params_from_config) ==
+          "<command line>: key 'ddr4_controller.tck_ns': expected a number in [0.01, 1e+06], got '1e-300'");
 }
 
 TEST_CASE("platform: a module clock below 1 MHz is refused", "[config]") {
