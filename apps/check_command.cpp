@@ -76,9 +76,10 @@ std::string check_table(const nlohmann::json& r) {
         std::string ports;
         for (const nlohmann::json& p : m["image_hp_ports"]) ports += (ports.empty() ? "HP" : ", HP") + std::to_string(p.get<int>());
         std::snprintf(line, sizeof line,
-                      "memory            %s scan, census codes in %s; image %s from %s, output on HP%d; m_axi %d B wide, "
+                      "memory            %s scan%s, census codes in %s; image %s from %s, output on HP%d; m_axi %d B wide, "
                       "bursts of %d beats, %d outstanding\n",
-                      m["scan_order"].get<std::string>() == "row_major" ? "row" : "column", m["census_storage"].get<std::string>().c_str(),
+                      m["scan_order"].get<std::string>() == "row_major" ? "row" : "column",
+                      m.value("scan_order_auto", false) ? " (auto)" : "", m["census_storage"].get<std::string>().c_str(),
                       m["image_layout"].get<std::string>() == "row_major"
                           ? "row by row"
                           : ("in blocks of " + std::to_string(m["block_columns"].get<int>()) + " columns").c_str(),

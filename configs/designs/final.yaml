@@ -3,6 +3,9 @@
 include: ../paper/08_memory_opt.yaml
 plen_module:
   name: final (Memory_Opt.)
+  # Section 5.5's column scan (Fig. 16) when the buffers fit the device (the R5-like frame: yes), else
+  # the row scan: a tall frame's columns make C0 slices too large for the BRAM (plen-module.md).
+  scan_order: auto
   best_match:
     # C0 = the reach of this camera's targets and a slice to fill, in 23-slice banks: 92 for the R5
     # (the paper's value, paper/08_memory_opt.yaml), more for larger micro-images (plen-module.md).

@@ -172,6 +172,16 @@ PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops,
 // two stages alternate instead of overlapping (Fig. 16's ring needs a slot to fill). The slack
 // slice is not taken when it would not fit, would move the validity LUT out of BRAM, or would
 // lengthen the worst-case pixel (another banking); nor when the reach is the whole frame.
+// Whether the design's buffers fit `budget` (0 = no limit): BRAM_18K and, for a completely
+// partitioned buffer, flip-flops.
+bool buffers_fit(const PlenDesign& d, const LensLattice& lattice, const SearchPlan& plan, int w, int h, DeviceBudget budget) {
+    const int slice_length = d.scan == ScanOrder::row_major ? w : h;
+    const std::vector<BufferSpec> buffers = buffer_specs(d, lattice, plan.targets.size(), plan.candidates_per_target, w, h, slice_length);
+    std::uint64_t register_bits = 0;
+    for (const BufferSpec& b : buffers) register_bits += platform::register_bits_of(bram_params_of(b));
+    return (budget.bram18k == 0 || bram18k_of(buffers) <= budget.bram18k) && (budget.register_bits == 0 || register_bits <= budget.register_bits);
+}
+
 PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
                                       const SearchPlan& plan, int w, int h, DeviceBudget budget) {
     const bool row_major = d.scan == ScanOrder::row_major;
@@ -182,12 +192,7 @@ PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatenci
     if (!d.best_match.buffer_slices_auto || d.best_match.census_storage != CensusStorage::bram || reach >= slices) return tight;
     PlenDesign slack = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach + 1, scheduled);
     const int slice_length = row_major ? w : h;
-    const std::vector<BufferSpec> slack_buffers = buffer_specs(slack, lattice, plan.targets.size(), plan.candidates_per_target, w, h, slice_length);
-    const std::uint64_t slack_bram18k = bram18k_of(slack_buffers);
-    std::uint64_t slack_register_bits = 0;
-    for (const BufferSpec& b : slack_buffers) slack_register_bits += platform::register_bits_of(bram_params_of(b));
-    const bool fits = (budget.bram18k == 0 || slack_bram18k <= budget.bram18k) &&
-                      (budget.register_bits == 0 || slack_register_bits <= budget.register_bits);
+    const bool fits = buffers_fit(slack, lattice, plan, w, h, budget);
     const PixelWork worst = every_target_searched(plan.targets.size());
     const auto pixel_cycles = [&](const PlenDesign& x) {
         return best_match_pixel_cycles(derive_schedule(x, ops, plan, slice_length), worst);
@@ -197,14 +202,31 @@ PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatenci
     return tight;
 }
 
+// `scan_order: auto`: Section 5.5 scans the image by columns (Fig. 16), so the column scan is
+// taken when its buffers fit the device. A frame whose columns are too long for that (a tall
+// frame: C0 slices of its height) is scanned by rows when those fit; when neither does, the
+// column scan stays and the elaboration's error says what to change.
+PlenDesign with_scan_resolved(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
+                              const SearchPlan& plan, int w, int h, DeviceBudget budget) {
+    if (!d.scan_auto) return with_auto_choices_resolved(d, ops, lattice, plan, w, h, budget);
+    PlenDesign by_columns = d;
+    by_columns.scan = ScanOrder::column_major;
+    PlenDesign columns = with_auto_choices_resolved(by_columns, ops, lattice, plan, w, h, budget);
+    if (buffers_fit(columns, lattice, plan, w, h, budget)) return columns;
+    PlenDesign by_rows = d;
+    by_rows.scan = ScanOrder::row_major;
+    PlenDesign rows = with_auto_choices_resolved(by_rows, ops, lattice, plan, w, h, budget);
+    return buffers_fit(rows, lattice, plan, w, h, budget) ? rows : columns;
+}
+
 }  // namespace
 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
                              DeviceBudget budget)
     : ops(o), calibration(c), width(w), height(h), lattice(c, w, h), plan(plan_for(lattice, c, d.algorithm)),
-      design(with_auto_choices_resolved(d, o, lattice, plan, w, h, budget)),
+      design(with_scan_resolved(d, o, lattice, plan, w, h, budget)),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
-      schedule(derive_schedule(design, o, plan, d.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
+      schedule(derive_schedule(design, o, plan, design.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {
     std::tie(census_reach_back, census_reach_forward) = scan_reach(plan, row_major(), slice_count());
     window_half = d.algorithm.census_window / 2;

@@ -175,8 +175,10 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.name = c.get_or<std::string>(s + ".name", "unnamed design");
     d.paper_section = c.get_or<std::string>(s + ".paper_section", "");
     d.clock_mhz = platform::checked_pl_clock_mhz(c, "clock.pl_clock_mhz");
-    d.scan = c.get_enum_or<ScanOrder>(s + ".scan_order", d.scan,
-                                      {{"row_major", ScanOrder::row_major}, {"column_major", ScanOrder::column_major}});
+    d.scan_auto = auto_or(c, s + ".scan_order", "row_major, column_major", [&] {
+        d.scan = c.get_enum_or<ScanOrder>(s + ".scan_order", d.scan,
+                                          {{"row_major", ScanOrder::row_major}, {"column_major", ScanOrder::column_major}});
+    });
     d.worst_case_trip_counts = c.get_or<bool>(s + ".worst_case_trip_counts", d.worst_case_trip_counts);
     d.channel_depth_slices = c.get_or<int>(s + ".channel_depth_slices", d.channel_depth_slices, between(1, 4096));
 

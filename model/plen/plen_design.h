@@ -139,6 +139,9 @@ struct PlenDesign {
     std::string paper_section;            // which paragraph of the paper the design models
     double clock_mhz = 200.0;             // PL clock, read from the platform's clock.pl_clock_mhz (no design key; paper Section 6: 200 MHz)
     ScanOrder scan = ScanOrder::row_major;
+    // `scan_order: auto`: the column scan of Section 5.5 (Fig. 16) when the buffers then fit the
+    // device, else the row scan when they fit that way (frame_context.cpp).
+    bool scan_auto = false;
     int channel_depth_slices = 2;         // depth of the match channel, best match -> depth (HLS dataflow default 2); the image and census channels follow the window and C0
     // Timing with worst-case trip counts: every pixel searches every target (as HLS's maximum
     // latency assumes), through the modelled memories. The data path is unchanged.

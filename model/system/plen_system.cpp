@@ -301,11 +301,19 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
                 ramb18_bits = std::max<std::uint64_t>(ramb18_bits, std::uint64_t{a.depth} * a.width_bits);
             const std::uint64_t packed = (b.array->params().depth * b.array->params().width_bits + ramb18_bits - 1) / ramb18_bits;
             const std::uint64_t others = top.plen.bram18k() - b.array->bram18k();
+            // Slices along the frame's shorter side make the buffer smaller: say so when the scan runs along the longer one.
+            const plen::frame_context& f = top.plen.frame();
+            const int other_slice_px = f.row_major() ? f.height : f.width;
+            const std::string shorter_scan =
+                other_slice_px < f.slice_length() && !design.scan_auto
+                    ? std::string(", or scan along its shorter side (plen_module.scan_order: ") + (f.row_major() ? "column_major" : "row_major") +
+                          ", slices of " + std::to_string(other_slice_px) + " px; auto takes it when it fits)"
+                    : std::string();
             if (packed + others > available)
                 census_banks = "; the census buffer's " + std::to_string(b.array->params().depth) + " words of " +
                                std::to_string(b.array->params().width_bits) + " bits (C0 slices of the frame) need at least " +
                                std::to_string(packed) + " BRAM_18K however they are banked: keep the codes in DDR "
-                               "(plen_module.best_match.census_storage: ddr) for this frame";
+                               "(plen_module.best_match.census_storage: ddr) for this frame" + shorter_scan;
             else if (b.array->banks() > 1)
                 census_banks = "; the census buffer's " + std::to_string(b.array->banks()) + " banks of " +
                                std::to_string(b.array->bank_depth()) + " x " + std::to_string(b.array->params().width_bits) +
@@ -424,6 +432,7 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     // The memory interface as the design resolves it (the knobs a file or --set may have changed).
     const plen::MemoryDesign& mem = f.design.memory;
     r["memory"] = {{"scan_order", plen::scan_order_name(f.design.scan)},
+                   {"scan_order_auto", f.design.scan_auto},   // chosen by `scan_order: auto` for this frame
                    {"census_storage", plen::census_storage_name(f.design.best_match.census_storage)},
                    {"image_hp_ports", mem.image_hp_ports},
                    {"output_hp_port", mem.output_hp_port},

@@ -34,12 +34,12 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
 
 TEST_CASE("plensim check prints the memory interface the design resolves to, a --set override included", "[cli][check]") {
     const test::TempDir tmp("check_memory", "plensim_check_");
-    // The final design (08_memory_opt.yaml): column scan, codes in the BRAM buffer, the image in
-    // blocks of 32 columns through HP0 and HP3 (Fig. 15b); m_axi at the UG1399 defaults but for
-    // the 4 outstanding set here.
+    // The final design (08_memory_opt.yaml): column scan (`auto` in final.yaml: the buffers fit),
+    // codes in the BRAM buffer, the image in blocks of 32 columns through HP0 and HP3 (Fig. 15b);
+    // m_axi at the UG1399 defaults but for the 4 outstanding set here.
     const test::RunResult r = run_plensim(tmp, "check --set plen_module.memory.max_outstanding=4");
     REQUIRE(r.status == 0);
-    CHECK(r.out.find("memory            column scan, census codes in bram; image in blocks of 32 columns from HP0, HP3, "
+    CHECK(r.out.find("memory            column scan (auto), census codes in bram; image in blocks of 32 columns from HP0, HP3, "
                      "output on HP0; m_axi 16 B wide, bursts of 16 beats, 4 outstanding\n") != std::string::npos);
     const test::RunResult j = run_plensim(tmp, "check --set plen_module.memory.max_outstanding=4 --json");
     REQUIRE(j.status == 0);
