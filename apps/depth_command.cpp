@@ -66,6 +66,8 @@ void register_depth_command(CLI::App& app, int& status) {
         files.add_pfm((dir / "depth.pfm").string(), result.depth);
         files.add_depth_png((dir / "depth.png").string(), result.depth);
         files.add_text((dir / "summary.json").string(), json_text(summary, 2) + "\n");
+        // An earlier `plensim run`'s report of the depth map replaced here would pass for this one's.
+        for (const char* stale : {"report.json", "report.txt", "resolved_config.yaml"}) files.remove_at_commit((dir / stale).string());
         files.commit();
         std::printf("depth: %zu estimates of %zu valid pixels (density %.3f)", metrics.valid_pixels,
                     metrics.area_pixels, metrics.density);

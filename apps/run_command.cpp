@@ -154,6 +154,8 @@ void register_run_command(CLI::App& app, int& status) {
             files.add_text((dir / "report.txt").string(), out.table);
         }
         files.add_text((dir / "report.json").string(), json_text(report, 2) + "\n");
+        // `plensim depth`'s summary of an earlier depth map in this directory would pass for this run's.
+        files.remove_at_commit((dir / "summary.json").string());
         files.commit();
         if (!opt->report_only) std::fputs(out.table.c_str(), stdout);
         if (const auto violations = report["transactions"]["protocol_violations"].get<std::uint64_t>())

@@ -79,6 +79,20 @@ TEST_CASE("A --report-only run into an earlier run's directory removes that run'
     CHECK(std::filesystem::exists(s.tmp / "out/resolved_config.yaml"));
 }
 
+TEST_CASE("run and depth into one directory leave only the last command's files: no report beside another depth map", "[cli][run]") {
+    Small s("run_then_depth");
+    const std::string out = s.tmp / "out";
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(out)).status == 0);
+    // depth replaces the run's depth map: the run's report of it goes
+    REQUIRE(run_plensim(s.tmp, "depth " + s.args + " --out " + quoted(out)).status == 0);
+    for (const char* f : {"report.json", "report.txt", "resolved_config.yaml"}) CHECK_FALSE(std::filesystem::exists(out + "/" + f));
+    for (const char* f : {"depth.pfm", "depth.png", "summary.json"}) CHECK(std::filesystem::exists(out + "/" + f));
+    // and a run after it takes depth's summary away
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(out)).status == 0);
+    CHECK_FALSE(std::filesystem::exists(out + "/summary.json"));
+    CHECK(std::filesystem::exists(out + "/report.json"));
+}
+
 TEST_CASE("report.txt names the bottleneck stage with the fractions report.json gives, below the stage table", "[cli][run]") {
     const Small s("report_bottleneck");
     REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out")).status == 0);

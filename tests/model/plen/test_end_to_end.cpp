@@ -954,11 +954,11 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
 }
 
 TEST_CASE("Buffers that do not fit with the design's own keys are an error naming the design file's line of the buffer", "[end_to_end][config]") {
-    // r5_default at 128 x 12288 (the case below): no census-buffer key is set on the command line, so
-    // the error names the design file's own buffer key, final.yaml:9 (buffer_slices: auto), rather
-    // than the banks that 08_memory_opt.yaml, which it includes, sets.
-    CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false"}, 128, 12288),
-                      Catch::Matchers::Contains("/configs/designs/final.yaml:9: key 'plen_module.best_match.buffer_slices': the design's buffers need"));
+    // r5_default at 128 x 12288 scanned by columns (the case below): no census-buffer key is set on
+    // the command line, so the error names the design file's own buffer key, final.yaml:12
+    // (buffer_slices: auto), rather than the banks that 08_memory_opt.yaml, which it includes, sets.
+    CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false", "plen_module.scan_order=column_major"}, 128, 12288),
+                      Catch::Matchers::Contains("/configs/designs/final.yaml:12: key 'plen_module.best_match.buffer_slices': the design's buffers need"));
 }
 
 TEST_CASE("A census buffer too large for the device is an error that says how its banks add up and what shrinks them", "[end_to_end][config]") {
@@ -1094,12 +1094,14 @@ TEST_CASE("A census buffer too large on its own is not blamed on the validity LU
 TEST_CASE("A frame whose census buffer cannot fit however it is banked is told to keep the codes in DDR", "[end_to_end][config]") {
     // r5_default at 128 x 12288 (column-major scan: a slice is a column): C0 = 92 columns of 12288
     // rows of 32-bit words = 36.2 Mbit, at least 1963 BRAM_18K packed, over the device's 1824
+    // (`scan_order: auto` would scan its 128-px rows instead: tests/model/plen/test_auto_scan_order.cpp)
     try {
-        run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false"}, 128, 12288);
+        run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=false", "plen_module.scan_order=column_major"}, 128, 12288);
         FAIL("the design was accepted");
     } catch (const plensim::InputError& e) {
         const std::string what = e.what();
-        CHECK(what.find("however they are banked: keep the codes in DDR (plen_module.best_match.census_storage: ddr)") !=
+        CHECK(what.find("however they are banked: keep the codes in DDR (plen_module.best_match.census_storage: ddr) for this frame, "
+                        "or scan along its shorter side (plen_module.scan_order: row_major, slices of 128 px; auto takes it when it fits)") !=
               std::string::npos);
     }
 }
