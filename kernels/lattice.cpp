@@ -27,6 +27,8 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
       e2_{std::cos(c.rotation_rad + kSixtyDeg), std::sin(c.rotation_rad + kSixtyDeg)} {
     const std::string& name = c.source.file;
     if (!(diameter_ >= 2.0)) throw InputError(located(name, 0, "diameter must be >= 2 px"));
+    image_axis0_ = axis_image(0);
+    image_axis1_ = axis_image(1);
     auto snap_axis = [&](Vec2 base, const char* field, int line) {
         const double len = base.norm();
         if (std::abs(len - 1.0) > kBaseLengthTolerance)
@@ -66,7 +68,7 @@ Vec2 LensLattice::axis_image(int k) const {
 }
 
 Vec2 LensLattice::to_image_offset(LatticeCoord c) const {
-    return (axis_image(0) * c.a + axis_image(1) * c.b) * diameter_;
+    return (image_axis0_ * c.a + image_axis1_ * c.b) * diameter_;
 }
 
 LatticeCoord LensLattice::snap_lens_units(Vec2 v, double tolerance, bool& ok) const {

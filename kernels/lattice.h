@@ -49,6 +49,9 @@ private:
     Vec2 origin_;
     Vec2 e1_;   // canonical axes, y-up frame, unit length
     Vec2 e2_;
+    // axis_image(0) and axis_image(1), which to_image_offset takes for every lens it places: its
+    // sin and cos were most of `plensim check`'s time on a 70001 x 23 frame.
+    Vec2 image_axis0_, image_axis1_;
     int axis_i_ = 0;   // lattice direction index (0..5) of lens_base_x
     int axis_j_ = 1;   // lattice direction index (0..5) of lens_base_y
     std::array<int, 3> type_of_class_{0, 1, 2};
