@@ -435,12 +435,12 @@ CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height
         return {"diameter " + number(c.diameter_px) + " px is more than the " + image + "'s shorter side: no micro-image fits in it",
                 c.source.diameter_line};
     // Lens (0,0) only numbers the lattice, and a frame cropped from a larger one keeps the
-    // lattice with lens (0,0) off the crop (its offset moved by the crop's shift). An offset past
-    // the largest image plensim reads is a wrong unit or a corrupt file, not a crop.
-    constexpr double kMaxOffsetPx = 65536.0;
+    // lattice with lens (0,0) off the crop (its offset moved by the crop's shift). An offset of a
+    // million pixels is a wrong unit or a corrupt file, not a crop.
+    constexpr double kMaxOffsetPx = 1e6;
     if (!(std::abs(c.offset_px.x) <= kMaxOffsetPx) || !(std::abs(c.offset_px.y) <= kMaxOffsetPx))
         return {"offset (" + number(c.offset_px.x) + ", " + number(c.offset_px.y) + ") px puts lens (0,0) more than " + number(kMaxOffsetPx) +
-                    " px from the centre of the " + image + ", beyond any image plensim reads (is it in px?)",
+                    " px from the centre of the " + image + ", farther than any sensor is wide (is it in px?)",
                 c.source.offset_line};
     // The geometry is built only where it may be needed: small micro-images, or a frame that
     // holds few of them (under two across its shorter side).
@@ -456,10 +456,11 @@ CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height
     if (tiny_micro_images && micro_images == 0)
         return {small_micro_images(c, "hold no pixel centre: the depth map would be empty"), c.source.lens_border_line};
     // A pixel is matched in the micro-images of neighbouring lenses (Section 4): with one, there is none.
+    // Named at the lens border when that is what leaves the micro-images so small.
     if (micro_images < 2)
         return {"diameter " + number(c.diameter_px) + " px leaves the " + image + " with the valid pixels of " +
                     (micro_images == 0 ? "no micro-image" : "one micro-image") + ": no pixel has another micro-image to be matched in",
-                c.source.diameter_line};
+                tiny_micro_images ? c.source.lens_border_line : c.source.diameter_line};
     return {};
 }
 

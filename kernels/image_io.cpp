@@ -545,7 +545,7 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
                                               "; need 8 or 16 bit unsigned integer samples)"));
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
     std::uint16_t ignored_orientation = ORIENTATION_TOPLEFT;
-    if (tiff && tiff->orientation != ORIENTATION_TOPLEFT && tiff->orientation <= ORIENTATION_LEFTBOT) {
+    if (tiff && tiff->orientation >= ORIENTATION_TOPRIGHT && tiff->orientation <= ORIENTATION_LEFTBOT) {
         m = stored_tiff_grid(m, tiff->orientation);
         if (static_cast<std::uint32_t>(m.cols) != tiff->width || static_cast<std::uint32_t>(m.rows) != tiff->height)
             throw InputError(located(path, 0, "TIFF Orientation tag " + std::to_string(tiff->orientation) + ": the decoded image is " +

@@ -97,7 +97,8 @@ public:
     double get_ns(std::string_view key, const Range<double>& range = at_least(0.0)) const;       // _ns
     // A clock: 1 MHz to 100 GHz by default (a frequency beyond any device is a typo; below 1 MHz
     // the simulated frame, and the DDR refreshes within it, only grow without limit).
-    double get_mhz(std::string_view key, const Range<double>& range = Range<double>(1.0, 1e5)) const;  // _mhz
+    static constexpr double kMaxClockMhz = 1e5;
+    double get_mhz(std::string_view key, const Range<double>& range = Range<double>(1.0, kMaxClockMhz)) const;  // _mhz
     std::int64_t get_cycles(std::string_view key,
                             const Range<std::int64_t>& range = at_least<std::int64_t>(0)) const;  // _cycles
     std::int64_t get_bytes(std::string_view key,

@@ -115,7 +115,7 @@ address_range get_range(const Config& cfg, const std::string& name) {
 ddr4_params ddr4_params_from_config(const Config& cfg) {
   ddr4_params p;
   // A clock of at most 100 GHz, the bound every _mhz key has (1e-300 ns ran as a plausible DDR).
-  constexpr double kShortestClockPeriodNs = 0.01;
+  constexpr double kShortestClockPeriodNs = 1e3 / Config::kMaxClockMhz;
   p.tck_ns = cfg.get_ns("ddr4_controller.tck_ns", at_least(kShortestClockPeriodNs));
   // The address decode takes byte, bank-group and bank bits as bit fields.
   p.bus_width_bytes = get_power_of_two(cfg, "ddr4_controller.bus_width_bytes", between(1u, 64u));

@@ -165,16 +165,18 @@ PlenDesign auto_choices_resolved_for(PlenDesign d, const OperatorLatencies& ops,
     return d;
 }
 
-// The design's `auto` choices for this camera and frame (auto_choices_resolved_for). With C0
-// `auto`, the census buffer gets one slice beyond the targets' reach when that costs nothing but
-// memory the device has (`budget`): with C0 = the reach, every slot holds a slice the search still reads,
-// so the census stage cannot write the next slice until the search has left the oldest, and the
-// two stages alternate instead of overlapping (Fig. 16's ring needs a slot to fill). The slack
-// slice is not taken when it would not fit, would move the validity LUT out of BRAM, or would
-// lengthen the worst-case pixel (another banking); nor when the reach is the whole frame.
+// The slices the targets reach along the design's scan axis: the least C0 of its census buffer.
+int census_reach_of(const PlenDesign& d, const SearchPlan& plan, int w, int h) {
+    const bool row_major = d.scan == ScanOrder::row_major;
+    const int slices = row_major ? h : w;
+    return reach_slices(scan_reach(plan, row_major, slices), slices);
+}
+
 // Whether the design's buffers fit `budget` (0 = no limit): BRAM_18K and, for a completely
-// partitioned buffer, flip-flops.
+// partitioned buffer, flip-flops; and whether a given C0 holds the slices its scan's targets reach.
 bool buffers_fit(const PlenDesign& d, const LensLattice& lattice, const SearchPlan& plan, int w, int h, DeviceBudget budget) {
+    const BestMatchDesign& bm = d.best_match;
+    if (bm.census_storage == CensusStorage::bram && bm.buffer_slices < census_reach_of(d, plan, w, h)) return false;
     const int slice_length = d.scan == ScanOrder::row_major ? w : h;
     const std::vector<BufferSpec> buffers = buffer_specs(d, lattice, plan.targets.size(), plan.candidates_per_target, w, h, slice_length);
     std::uint64_t register_bits = 0;
@@ -182,11 +184,18 @@ bool buffers_fit(const PlenDesign& d, const LensLattice& lattice, const SearchPl
     return (budget.bram18k == 0 || bram18k_of(buffers) <= budget.bram18k) && (budget.register_bits == 0 || register_bits <= budget.register_bits);
 }
 
+// The design's `auto` choices for this camera and frame (auto_choices_resolved_for). With C0
+// `auto`, the census buffer gets one slice beyond the targets' reach when that costs nothing but
+// memory the device has (`budget`): with C0 = the reach, every slot holds a slice the search still reads,
+// so the census stage cannot write the next slice until the search has left the oldest, and the
+// two stages alternate instead of overlapping (Fig. 16's ring needs a slot to fill). The slack
+// slice is not taken when it would not fit, would move the validity LUT out of BRAM, or would
+// lengthen the worst-case pixel (another banking); nor when the reach is the whole frame.
 PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
                                       const SearchPlan& plan, int w, int h, DeviceBudget budget) {
     const bool row_major = d.scan == ScanOrder::row_major;
     const int slices = row_major ? h : w;
-    const int reach = reach_slices(scan_reach(plan, row_major, slices), slices);
+    const int reach = census_reach_of(d, plan, w, h);
     PixelCyclesCache scheduled;
     PlenDesign tight = auto_choices_resolved_for(d, ops, lattice, plan, w, h, budget.bram18k, reach, scheduled);
     if (!d.best_match.buffer_slices_auto || d.best_match.census_storage != CensusStorage::bram || reach >= slices) return tight;
@@ -202,21 +211,24 @@ PlenDesign with_auto_choices_resolved(const PlenDesign& d, const OperatorLatenci
     return tight;
 }
 
-// `scan_order: auto`: Section 5.5 scans the image by columns (Fig. 16), so the column scan is
-// taken when its buffers fit the device. A frame whose columns are too long for that (a tall
-// frame: C0 slices of its height) is scanned by rows when those fit; when neither does, the
-// column scan stays and the elaboration's error says what to change.
+// `scan_order: auto`: the scan the image's layout is stored for first, the column scan for the
+// column blocks of Fig. 15b (Section 5.5 scans by columns, Fig. 16), the row scan for an image
+// stored row by row (a column of it would be one read a pixel), with the other `auto` choices
+// made for it; taken when its buffers fit the device, even with the validity LUT moved out of
+// BRAM or a slower banking. A frame too long that way (a tall frame's columns: C0 slices of its
+// height) takes the other scan when that one fits; when neither does, the first stays and the
+// elaboration's error says what to change.
 PlenDesign with_scan_resolved(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
                               const SearchPlan& plan, int w, int h, DeviceBudget budget) {
     if (!d.scan_auto) return with_auto_choices_resolved(d, ops, lattice, plan, w, h, budget);
-    PlenDesign by_columns = d;
-    by_columns.scan = ScanOrder::column_major;
-    PlenDesign columns = with_auto_choices_resolved(by_columns, ops, lattice, plan, w, h, budget);
-    if (buffers_fit(columns, lattice, plan, w, h, budget)) return columns;
-    PlenDesign by_rows = d;
-    by_rows.scan = ScanOrder::row_major;
-    PlenDesign rows = with_auto_choices_resolved(by_rows, ops, lattice, plan, w, h, budget);
-    return buffers_fit(rows, lattice, plan, w, h, budget) ? rows : columns;
+    const ScanOrder layout_scan = d.memory.image_layout == ImageLayout::column_blocks ? ScanOrder::column_major : ScanOrder::row_major;
+    PlenDesign first = d, second = d;
+    first.scan = layout_scan;
+    second.scan = layout_scan == ScanOrder::column_major ? ScanOrder::row_major : ScanOrder::column_major;
+    first = with_auto_choices_resolved(first, ops, lattice, plan, w, h, budget);
+    if (buffers_fit(first, lattice, plan, w, h, budget)) return first;
+    second = with_auto_choices_resolved(second, ops, lattice, plan, w, h, budget);
+    return buffers_fit(second, lattice, plan, w, h, budget) ? second : first;
 }
 
 }  // namespace

@@ -50,8 +50,9 @@ std::string likely_change(const config::Config& cfg, std::initializer_list<std::
     return best.empty() && min_rank == 0 ? cfg.origin("plen_module").to_string() : best;
 }
 
-// The pixel the APU reads back: the centre of lens (0, 0), the middle of a micro-image (valid), clamped
-// to the frame.
+// The pixel the APU reads back: the centre of lens (0, 0) clamped to the frame. That is most often
+// the middle of a micro-image; a cropped frame's lens (0, 0) may lie off it, and then any pixel
+// serves, as the read is compared with the LUT entry whatever it holds.
 std::uint64_t probe_pixel(const plen::frame_context& f) {
     const Vec2 c = f.lattice.origin_px();
     const auto x = static_cast<std::uint64_t>(std::clamp(static_cast<int>(std::lround(c.x)), 0, f.width - 1));

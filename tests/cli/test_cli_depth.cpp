@@ -435,9 +435,9 @@ TEST_CASE("A calibration whose diameter or offset does not fit the image names t
     // the small scene's calibration.xml: <offset> opens at line 2, <diameter> is line 6
     CHECK(refused("17.300000000000</diameter>", "1e300</diameter>") ==
           "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px is more than the 160x128 image's shorter side: no micro-image fits in it\n");
-    // 90000 px: past the 65536 px of the largest image plensim reads, so no crop of one
-    CHECK(refused("<x>", "<x>9000").find("c.xml:2: offset (9000") != std::string::npos);
-    CHECK(refused("<x>", "<x>9000").find(") px puts lens (0,0) more than 65536 px from the centre of the 160x128 image") != std::string::npos);
+    // 9000000 before the offset's 1.7: 9e6 px, farther than any sensor is wide, so no crop of one
+    CHECK(refused("<x>", "<x>9000000").find("c.xml:2: offset (9") != std::string::npos);
+    CHECK(refused("<x>", "<x>9000000").find(") px puts lens (0,0) more than 1e+06 px from the centre of the 160x128 image") != std::string::npos);
 }
 
 TEST_CASE("A lens border that leaves no pixel of any micro-image valid is an error naming its line, not an empty depth map", "[cli]") {

@@ -57,8 +57,9 @@ std::pair<int, int> flat_mosaic_read_as(BayerPattern pattern) {
 
 // A one-sample-per-pixel TIFF of `rows` as stored (row 0 first), with the given Orientation tag,
 // bits per sample and sample format, written with libtiff (OpenCV's writer sets no orientation).
+// `channels` 2 or 4 add an opaque alpha channel; 3 and 4 are RGB with every colour the sample.
 void write_tiff(const std::string& path, const std::vector<std::vector<std::uint32_t>>& rows, std::uint16_t orientation,
-                std::uint16_t bits = 8, std::uint16_t sample_format = SAMPLEFORMAT_UINT) {
+                std::uint16_t bits = 8, std::uint16_t sample_format = SAMPLEFORMAT_UINT, std::uint16_t channels = 1) {
     TIFF* tif = TIFFOpen(path.c_str(), "w");
     REQUIRE(tif != nullptr);
     const auto width = static_cast<std::uint32_t>(rows.front().size()), height = static_cast<std::uint32_t>(rows.size());
@@ -66,18 +67,26 @@ void write_tiff(const std::string& path, const std::vector<std::vector<std::uint
     TIFFSetField(tif, TIFFTAG_IMAGELENGTH, height);
     TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, bits);
     TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, sample_format);
-    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 1);
-    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, channels);
+    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, channels >= 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK);
+    const bool alpha = channels == 2 || channels == 4;
+    if (alpha) {
+        const std::uint16_t extra = EXTRASAMPLE_UNASSALPHA;
+        TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, 1, &extra);
+    }
     TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
     TIFFSetField(tif, TIFFTAG_ORIENTATION, orientation);
     TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, height);
     for (std::uint32_t y = 0; y < height; ++y) {
-        std::vector<unsigned char> line(width * bits / 8);
-        for (std::uint32_t x = 0; x < width; ++x) {
-            const std::uint32_t v = rows[y][x];
-            if (bits == 8) line[x] = static_cast<unsigned char>(v);
-            else std::memcpy(&line[x * bits / 8], &v, bits / 8);   // the host's byte order, which libtiff records
-        }
+        std::vector<unsigned char> line(width * channels * bits / 8);
+        for (std::uint32_t x = 0; x < width; ++x)
+            for (std::uint32_t c = 0; c < channels; ++c) {
+                const std::uint32_t opaque = bits == 8 ? 255u : 65535u;
+                const std::uint32_t v = alpha && c + 1 == channels ? opaque : rows[y][x];
+                const std::size_t at = (x * channels + c) * bits / 8;
+                if (bits == 8) line[at] = static_cast<unsigned char>(v);
+                else std::memcpy(&line[at], &v, bits / 8);   // the host's byte order, which libtiff records
+            }
         REQUIRE(TIFFWriteScanline(tif, line.data(), y, 0) == 1);
     }
     TIFFClose(tif);
@@ -661,15 +670,25 @@ TEST_CASE("A TIFF is read as its samples are stored, whatever turn or mirror its
     }
 }
 
-TEST_CASE("A 16-bit TIFF with an Orientation tag is read as stored too", "[image_io]") {
-    const TempDir dir("tiff_orientation_16");
-    const std::string path = dir / "turned.tif";
-    // 257 * v scales to exactly v in 8 bits (255 / 65535 = 1 / 257)
-    write_tiff(path, {{257 * 1, 257 * 2}, {257 * 3, 257 * 4}, {257 * 5, 257 * 6}}, ORIENTATION_RIGHTTOP, 16);
-    const GreyImage img = read_grey_image(path);
-    CHECK(img.width == 2);
-    CHECK(img.height == 3);
-    CHECK(img.data == std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6});
+TEST_CASE("A TIFF of 8 or 16 bits, grey or colour, with or without alpha, is read as stored whatever its Orientation tag", "[image_io]") {
+    const TempDir dir("tiff_orientation_layouts");
+    // 3 x 2, no symmetry; 257 * v scales to exactly v in 8 bits (255 / 65535 = 1 / 257), and a
+    // colour pixel of three equal samples is that grey (BT.601 weights sum to 1)
+    const std::vector<std::uint8_t> stored = {10, 20, 30, 40, 50, 60};
+    for (const std::uint16_t bits : {8, 16})
+        for (const std::uint16_t channels : {1, 2, 3, 4})
+            for (std::uint16_t orientation = ORIENTATION_TOPLEFT; orientation <= ORIENTATION_LEFTBOT; ++orientation) {
+                INFO(bits << "-bit, " << channels << " channels, Orientation tag " << orientation);
+                const std::uint32_t k = bits == 8 ? 1 : 257;
+                char name[32];
+                std::snprintf(name, sizeof name, "b%uc%uo%u.tif", unsigned{bits}, unsigned{channels}, unsigned{orientation});
+                const std::string path = dir / name;
+                write_tiff(path, {{10 * k, 20 * k, 30 * k}, {40 * k, 50 * k, 60 * k}}, orientation, bits, SAMPLEFORMAT_UINT, channels);
+                const GreyImage img = read_grey_image(path);
+                CHECK(img.width == 3);
+                CHECK(img.height == 2);
+                CHECK(img.data == stored);
+            }
 }
 
 TEST_CASE("A TIFF of 32-bit unsigned samples is an error naming its samples, not a corrupt file", "[image_io]") {

@@ -1,5 +1,6 @@
-// `scan_order: auto` (the final design's): the column scan of Section 5.5 (Fig. 16) when the
-// buffers fit the device, else the row scan (model/plen/frame_context.cpp, with_scan_resolved).
+// `scan_order: auto` (the final design's): the scan the image layout is stored for (the column
+// scan of Section 5.5, Fig. 16, for its column blocks) when the buffers fit the device, else the
+// other (model/plen/frame_context.cpp, with_scan_resolved).
 // The elaboration alone decides it, so most cases describe the design without simulating.
 #include <catch2/catch.hpp>
 
@@ -40,9 +41,15 @@ const std::string kSmallDevice = "bram.ramb36_count=30";
 
 }  // namespace
 
-TEST_CASE("auto scans a frame by columns, as Section 5.5 does, when the buffers fit", "[auto_scan_order]") {
+TEST_CASE("auto scans a frame stored in column blocks by columns, as Section 5.5 does, when the buffers fit", "[auto_scan_order]") {
     const nlohmann::json r = system::describe_design(final_design({kOneBank}), tall_frame());
     CHECK(r["memory"]["scan_order"] == "column_major");
+    CHECK(r["memory"]["scan_order_auto"] == true);
+}
+
+TEST_CASE("auto scans an image stored row by row by rows: a column of it would be one read a pixel", "[auto_scan_order]") {
+    const nlohmann::json r = system::describe_design(final_design({kOneBank, "plen_module.memory.image_layout=row_major"}), tall_frame());
+    CHECK(r["memory"]["scan_order"] == "row_major");
     CHECK(r["memory"]["scan_order_auto"] == true);
 }
 
