@@ -653,23 +653,28 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
 
     store.finalize();
     // A metric no report has is most likely misspelt: its column would stay empty without a word.
-    auto in_no_report = [&](const std::string& m) {
+    // `numbers`: only a number (or a boolean) counts, as a constraint needs one.
+    auto in_no_report = [&](const std::string& m, bool numbers) {
         bool ran = false, found = false;
         for (const Row& r : store.rows()) {
             const std::string st = r.value("status", std::string());
             if (st != "ok" && st != "rejected") continue;
             ran = true;
-            found = found || (r.contains(m) && !r[m].is_null());
+            found = found || (r.contains(m) && !r[m].is_null() && (!numbers || r[m].is_number() || r[m].is_boolean()));
         }
         return ran && !found;
     };
     std::vector<std::string> unjudged;   // constraints no point's report could be judged by
-    for (const sweep::Constraint& c : spec.constraints)
-        if (in_no_report(c.metric))
-            unjudged.push_back(located(spec.file, c.line, "constraint '" + c.text + "': metric '" + c.metric +
-                                                              "' is in no point's report.json, so it rejected every point that ran (misspelt?)"));
+    for (const sweep::Constraint& c : spec.constraints) {
+        if (!in_no_report(c.metric, true)) continue;
+        const bool present = !in_no_report(c.metric, false);   // a section or a text there
+        unjudged.push_back(located(spec.file, c.line, "constraint '" + c.text + "': metric '" + c.metric + "' is " +
+                                                          (present ? "no number" : "in no point's report.json") +
+                                                          (present ? " in any point's report.json (a section or a text)" : "") +
+                                                          ", so it rejected every point that ran" + (present ? "" : " (misspelt?)")));
+    }
     for (const std::string& m : spec.metrics) {
-        if (!in_no_report(m)) continue;
+        if (!in_no_report(m, false)) continue;
         if (std::any_of(spec.constraints.begin(), spec.constraints.end(), [&](const sweep::Constraint& c) { return c.metric == m; })) continue;
         const bool noted = std::find(noted_early.begin(), noted_early.end(), m) != noted_early.end();
         std::fprintf(stderr, "sweep: metric '%s' is in no point's report.json (%s)\n", m.c_str(),

@@ -439,8 +439,8 @@ CalibrationMisfit calibration_misfit(const Calibration& c, int width, int height
     // million pixels is a wrong unit or a corrupt file, not a crop.
     constexpr double kMaxOffsetPx = 1e6;
     if (!(std::abs(c.offset_px.x) <= kMaxOffsetPx) || !(std::abs(c.offset_px.y) <= kMaxOffsetPx))
-        return {"offset (" + number(c.offset_px.x) + ", " + number(c.offset_px.y) + ") px puts lens (0,0) more than " + number(kMaxOffsetPx) +
-                    " px from the centre of the " + image + ", farther than any sensor is wide (is it in px?)",
+        return {"offset (" + number(c.offset_px.x) + ", " + number(c.offset_px.y) + ") px: a coordinate beyond +-" + number(kMaxOffsetPx) +
+                    " px puts lens (0,0) farther from the centre of the " + image + " than any sensor is wide (is it in px?)",
                 c.source.offset_line};
     // The geometry is built only where it may be needed: small micro-images, or a frame that
     // holds few of them (under two across its shorter side).

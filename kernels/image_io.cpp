@@ -317,8 +317,8 @@ void require_text_input(const std::string& path, const std::string& what) {
     std::error_code ec;
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
     if (!ec && bytes > kMaxTextInputBytes) {
-        char size[32];
-        std::snprintf(size, sizeof size, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
+        char size[64];   // the bytes too: 64 MiB and one byte would read "64.0 MiB"
+        std::snprintf(size, sizeof size, "%.1f MiB (%ju bytes)", static_cast<double>(bytes) / (1 << 20), bytes);
         throw InputError(located(path, 0, "a " + what + " of " + size + ": larger than the " + std::to_string(kMaxTextInputBytes >> 20) +
                                               " MiB any " + what + " takes (is it the right file?)"));
     }
@@ -473,6 +473,10 @@ struct TiffDirectory {
     std::uint16_t orientation = ORIENTATION_TOPLEFT;
     std::uint16_t bits_per_sample = 0;
     std::uint16_t sample_format = SAMPLEFORMAT_UINT;
+    std::uint16_t samples_per_pixel = 1;
+    std::uint16_t planar_config = PLANARCONFIG_CONTIG;
+    std::uint16_t photometric = PHOTOMETRIC_MINISBLACK;
+    bool tiled = false;
 };
 
 std::optional<TiffDirectory> tiff_directory(const std::string& path) {
@@ -491,6 +495,10 @@ std::optional<TiffDirectory> tiff_directory(const std::string& path) {
     TIFFGetFieldDefaulted(tif, TIFFTAG_ORIENTATION, &d.orientation);
     TIFFGetFieldDefaulted(tif, TIFFTAG_BITSPERSAMPLE, &d.bits_per_sample);
     TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLEFORMAT, &d.sample_format);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_SAMPLESPERPIXEL, &d.samples_per_pixel);
+    TIFFGetFieldDefaulted(tif, TIFFTAG_PLANARCONFIG, &d.planar_config);
+    TIFFGetField(tif, TIFFTAG_PHOTOMETRIC, &d.photometric);
+    d.tiled = TIFFIsTiled(tif) != 0;
     TIFFClose(tif);
     return d;
 }
@@ -544,8 +552,20 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
                                               (tiff->sample_format == SAMPLEFORMAT_IEEEFP ? "floating point" : tiff->sample_format == SAMPLEFORMAT_INT ? "signed" : "unsigned") +
                                               "; need 8 or 16 bit unsigned integer samples)"));
     if (m.empty()) throw InputError(located(path, 0, "cannot decode image (corrupt or unsupported format)"));
+    // Layouts OpenCV 4.6 decodes into other samples than stored, without a word: refused, not guessed.
+    if (tiff && tiff->bits_per_sample == 16 && tiff->photometric == PHOTOMETRIC_MINISWHITE)
+        throw InputError(located(path, 0, "a 16-bit min-is-white TIFF (Photometric 0) is read inverted by OpenCV; save it min-is-black"));
+    if (tiff && tiff->bits_per_sample == 16 && tiff->samples_per_pixel > 1 && tiff->planar_config == PLANARCONFIG_SEPARATE)
+        throw InputError(located(path, 0, "a 16-bit TIFF with its colour planes stored apart (PlanarConfiguration 2) is misread by "
+                                          "OpenCV; save it with the samples interleaved"));
+    // OpenCV turns an 8-bit tiled TIFF tile by tile, so no turn of the whole image undoes it.
+    const bool turned = tiff && tiff->orientation >= ORIENTATION_TOPRIGHT && tiff->orientation <= ORIENTATION_LEFTBOT;
+    if (turned && tiff->tiled && tiff->bits_per_sample != 16)
+        throw InputError(located(path, 0, "a tiled TIFF with an Orientation tag (" + std::to_string(tiff->orientation) +
+                                              ") cannot be read as stored (OpenCV turns each tile on its own); save it in strips or "
+                                              "without the tag"));
     std::uint16_t ignored_orientation = ORIENTATION_TOPLEFT;
-    if (tiff && tiff->orientation >= ORIENTATION_TOPRIGHT && tiff->orientation <= ORIENTATION_LEFTBOT) {
+    if (turned) {
         m = stored_tiff_grid(m, tiff->orientation);
         if (static_cast<std::uint32_t>(m.cols) != tiff->width || static_cast<std::uint32_t>(m.rows) != tiff->height)
             throw InputError(located(path, 0, "TIFF Orientation tag " + std::to_string(tiff->orientation) + ": the decoded image is " +

@@ -437,7 +437,8 @@ TEST_CASE("A calibration whose diameter or offset does not fit the image names t
           "plensim: error: " + (tmp / "c.xml") + ":6: diameter 1e+300 px is more than the 160x128 image's shorter side: no micro-image fits in it\n");
     // 9000000 before the offset's 1.7: 9e6 px, farther than any sensor is wide, so no crop of one
     CHECK(refused("<x>", "<x>9000000").find("c.xml:2: offset (9") != std::string::npos);
-    CHECK(refused("<x>", "<x>9000000").find(") px puts lens (0,0) more than 1e+06 px from the centre of the 160x128 image") != std::string::npos);
+    CHECK(refused("<x>", "<x>9000000").find(") px: a coordinate beyond +-1e+06 px puts lens (0,0) farther from the centre of the 160x128 image") !=
+          std::string::npos);
 }
 
 TEST_CASE("A lens border that leaves no pixel of any micro-image valid is an error naming its line, not an empty depth map", "[cli]") {

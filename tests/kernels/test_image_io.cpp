@@ -704,7 +704,32 @@ TEST_CASE("A text input over 64 MiB is refused by its size before it is read", "
     { std::ofstream(path) << "x"; }
     std::filesystem::resize_file(path, kMaxTextInputBytes + 1);   // sparse: no 64 MiB written
     CHECK_THROWS_WITH(read_text_input(path, "calibration file"),
-                      path + ": a calibration file of 64.0 MiB: larger than the 64 MiB any calibration file takes (is it the right file?)");
+                      path + ": a calibration file of 64.0 MiB (67108865 bytes): larger than the 64 MiB any calibration file takes (is it the right file?)");
     std::filesystem::resize_file(path, 5);
     CHECK(read_text_input(path, "calibration file") == std::string("x\0\0\0\0", 5));
+}
+
+TEST_CASE("An 8-bit tiled TIFF with an Orientation tag is refused: OpenCV turns each tile on its own", "[image_io]") {
+    const TempDir dir("tiff_tiled_turned");
+    const std::string path = dir / "tiled.tif";
+    TIFF* tif = TIFFOpen(path.c_str(), "w");
+    REQUIRE(tif != nullptr);
+    // 32 x 16 in two 16 x 16 tiles, mirrored left-right (Orientation 2)
+    TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 32);
+    TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 16);
+    TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, 8);
+    TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 1);
+    TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+    TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
+    TIFFSetField(tif, TIFFTAG_ORIENTATION, ORIENTATION_TOPRIGHT);
+    TIFFSetField(tif, TIFFTAG_TILEWIDTH, 16);
+    TIFFSetField(tif, TIFFTAG_TILELENGTH, 16);
+    std::vector<unsigned char> tile(16 * 16);
+    for (std::uint32_t x0 = 0; x0 < 32; x0 += 16) {
+        for (std::size_t i = 0; i < tile.size(); ++i) tile[i] = static_cast<unsigned char>(x0 + i % 16);
+        REQUIRE(TIFFWriteTile(tif, tile.data(), x0, 0, 0, 0) > 0);
+    }
+    TIFFClose(tif);
+    CHECK_THROWS_WITH(read_grey_image(path), path + ": a tiled TIFF with an Orientation tag (2) cannot be read as stored (OpenCV turns "
+                                                    "each tile on its own); save it in strips or without the tag");
 }

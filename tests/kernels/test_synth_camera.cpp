@@ -507,8 +507,8 @@ TEST_CASE("a YAML scene whose micro-images do not fit its image is an error nami
                         path + ":3: scene 's': diameter 24 px is more than the 64x20 image's shorter side: no micro-image fits in it");
     // an offset of more than a million pixels is no crop: the offset's line, 4
     const std::string off = dir.file("o.yaml", "width_px: 64\nheight_px: 64\ncamera:\n  offset_px: [2000000, 0]\n  diameter_px: 12\nsurfaces: [{virtual_depth: 2}]\n");
-    REQUIRE_THROWS_WITH(read_scene_yaml(off), off + ":4: scene 'o': offset (2e+06, 0) px puts lens (0,0) more than 1e+06 px from the "
-                                                    "centre of the 64x64 image, farther than any sensor is wide (is it in px?)");
+    REQUIRE_THROWS_WITH(read_scene_yaml(off), off + ":4: scene 'o': offset (2e+06, 0) px: a coordinate beyond +-1e+06 px puts lens (0,0) "
+                                                    "farther from the centre of the 64x64 image than any sensor is wide (is it in px?)");
 }
 
 TEST_CASE("a YAML scene whose lens (0,0) lies off its image renders, as a crop of a larger frame would", "[synth]") {

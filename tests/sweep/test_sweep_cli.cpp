@@ -986,6 +986,17 @@ TEST_CASE("sweep cli: a truth without an image names the sweep file's input key,
     CHECK_FALSE(fs::exists(d / "out"));
 }
 
+TEST_CASE("sweep cli: a constraint on a section of the report, not a number, ends the sweep with exit 1 at its line", "[sweep]") {
+    const TempDir d("constraint_on_section");
+    // report.json's `stages` is an object: no point can be judged by it (line 6 of the sweep file)
+    const std::string sweep = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4]\nconstraints:\n  - stages <= 3\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out") + " -j 1");
+    CHECK(r.status == 1);
+    CHECK(r.err.ends_with("plensim: error: " + sweep + ":6: constraint 'stages <= 3': metric 'stages' is no number in any point's "
+                          "report.json (a section or a text), so it rejected every point that ran\n"));
+    CHECK(fs::exists(d / "out/results.csv"));
+}
+
 TEST_CASE("sweep cli: a metric or constraint the first report lacks is named at once, with the report's keys like it", "[sweep]") {
     const TempDir d("metric_misspelt");
     const std::string sweep = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4]\n"
