@@ -523,12 +523,10 @@ cv::Mat stored_tiff_grid(const cv::Mat& decoded, std::uint16_t orientation) {
 }
 
 // A TIFF that declares 12 bits per sample reaches us widened to 0..65535 by OpenCV: its samples
-// then use all 16 bits, which a user who knows the file as 12-bit would not expect.
-std::string tiff_widening_note(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return ext == ".tif" || ext == ".tiff" ? " (a TIFF of fewer bits per sample is read widened to 0..65535 and needs no --sample-bits)"
-                                           : "";
+// then use all 16 bits, which a user who knows the file as 12-bit would not expect. A TIFF by its
+// header (tiff_directory), not by its file name.
+std::string tiff_widening_note(const std::optional<TiffDirectory>& tiff) {
+    return tiff ? " (a TIFF of fewer bits per sample is read widened to 0..65535 and needs no --sample-bits)" : "";
 }
 }  // namespace
 
@@ -620,7 +618,7 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
             throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + ": the largest sample, " +
                                                   std::to_string(static_cast<int>(largest)) + ", does not fit in " + std::to_string(sample_bits) +
                                                   " bits (at most " + std::to_string(limit) + "); leave out --sample-bits, or give at least " +
-                                                  std::to_string(needed) + tiff_widening_note(path)));
+                                                  std::to_string(needed) + tiff_widening_note(tiff)));
         }
     }
     if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 255.0 / ((1 << (sample_bits ? sample_bits : 16)) - 1));
