@@ -11,6 +11,7 @@
 #include "kernels/image_io.h"
 #include "model/config/config.h"
 #include "model/system/plen_system.h"
+#include "model/trace/vcd_sink.h"
 
 namespace plensim::app {
 
@@ -78,8 +79,7 @@ void register_run_command(CLI::App& app, int& status) {
     CLI::Option* vcd = cmd->add_option("--vcd", opt->vcd, "write a VCD waveform (GTKWave) of the run")->check(nonempty_path());
     cmd->add_option("--vcd-signals", opt->vcd_signals,
                     "only these signals in the VCD: shell patterns over their dotted names, comma-separated "
-                    "(e.g. 'plen.*' or '*.busy,*.stalled'; default every signal)")
-        ->delimiter(',')
+                    "(e.g. 'plen.*' or '*.busy,*.stalled', also under the VCD's top scope, 'SystemC.plen.*'; default every signal)")
         ->allow_extra_args(false)   // one word per --vcd-signals: a design file after it stays the positional
         ->needs(vcd);
     CLI::Option* trace_tx = cmd->add_option("--trace-tx", opt->trace_tx,
@@ -103,10 +103,21 @@ void register_run_command(CLI::App& app, int& status) {
         ->allow_extra_args(false);   // one KEY=VALUE a --set (repeat it): a design file after it stays the design
     cmd->callback([opt, &status] {
         const std::string design_path = opt->design.empty() ? default_design_path() : opt->design;
-        for (std::string& pattern : opt->vcd_signals) {   // 'plen.*, *.busy' as 'plen.*,*.busy'
-            pattern.erase(0, pattern.find_first_not_of(" \t"));
-            pattern.erase(pattern.find_last_not_of(" \t") + 1);
+        // Split here, not by CLI11, so that an empty pattern (',') gets its own error.
+        std::vector<std::string> patterns;
+        for (const std::string& word : opt->vcd_signals) {
+            for (std::size_t from = 0;;) {
+                const std::size_t comma = word.find(',', from);
+                std::string pattern = word.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+                pattern.erase(0, pattern.find_first_not_of(" \t"));   // 'plen.*, *.busy' as 'plen.*,*.busy'
+                pattern.erase(pattern.find_last_not_of(" \t") + 1);
+                patterns.push_back(std::move(pattern));
+                if (comma == std::string::npos) break;
+                from = comma + 1;
+            }
         }
+        opt->vcd_signals = std::move(patterns);
+        trace::check_vcd_patterns(opt->vcd_signals);
         const config::Config cfg = load_design(design_path, opt->overrides);
         // Through symbolic links to their files; a device or FIFO is refused (a rename would replace it).
         if (!opt->vcd.empty()) opt->vcd = output_file_target(opt->vcd, "VCD");

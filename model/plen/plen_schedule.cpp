@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <sstream>
 
 #include "kernels/positive_mod.h"
 #include "model/hls/loop.h"
@@ -343,25 +342,6 @@ std::int64_t best_match_pixel_cycles(const StageSchedule& s, const PixelWork& wo
     // +1 entry, +1 exit (facts §8).
     return s.reference_fetch_cycles + s.loop_entry_exit_cycles +
            s.target.latency(hls::unrolled_trip(work.targets_visited, s.target_unroll));
-}
-
-std::string StageSchedule::describe() const {
-    std::ostringstream o;
-    auto line = [&](const char* name, const LoopTiming& t) {
-        o << name << ": depth " << t.depth_cycles;
-        if (t.pipelined) o << ", " << t.ii.describe();
-        else o << ", not pipelined";
-        o << "\n";
-    };
-    line("BS1pp lens loop", lens_loop);
-    line("BS2pp pixel loop", pixel_classify);
-    line("BS1ct census loop", census);
-    line("BS3bc candidate loop", candidate);
-    line("BS2bc target loop", target);
-    line("depth loop", depth);
-    o << "hamming " << hamming_cycles << " cycles, candidate trip " << candidate_trip << " of M = " << candidates_per_target
-      << "\n";
-    return o.str();
 }
 
 }  // namespace plensim::plen

@@ -66,7 +66,6 @@ struct StageSchedule {
     LoopTiming depth;                // depth evaluation per pixel
     int hamming_cycles = 0;
     int census_buffer_banks = 1;
-    std::string describe() const;    // one line per loop for reports
 };
 
 // Derives every loop's depth and II. `plan` gives the candidate offsets (bank conflicts of the

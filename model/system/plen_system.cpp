@@ -22,6 +22,7 @@
 #include "kernels/report_json.h"
 #include "model/plen/best_match_stage.h"
 #include "model/plen/census_stage.h"
+#include "model/system/schedule_text.h"
 #include "model/trace/tx_trace.h"
 #include "plensim_source_fingerprint.h"   // generated (cmake/source_fingerprint.cmake)
 
@@ -894,7 +895,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                       100.0 * b["stall_fraction"].get<double>(), static_cast<unsigned long long>(active_cycles));
         t << line;
     }
-    t << sch.describe();
+    t << schedule_table(r["schedule"]);
     std::snprintf(line, sizeof line, "DDR               %.2f MB read, %.2f MB written, %.3f GB/s, row-hit rate %.3f\n",
                   ps.ddr.bytes_read / 1e6, ps.ddr.bytes_written / 1e6, r["ddr"]["bandwidth_gb_per_s"].get<double>(),
                   r["ddr"]["row_hit_rate"].get<double>());

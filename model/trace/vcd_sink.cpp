@@ -14,12 +14,43 @@ namespace plensim::trace {
 vcd_sink::vcd_sink(sc_core::sc_trace_file* file, std::vector<std::string> patterns)
     : file_(file), patterns_(std::move(patterns)), matched_(patterns_.size(), false) {}
 
+namespace {
+
+// Whether the `[` at `open` starts a set that a `]` closes (fnmatch(3): a `]` first in the set, or
+// after its `!` or `^`, is a member, not the end).
+bool set_closed(const std::string& pattern, std::size_t open) {
+    std::size_t i = open + 1;
+    if (i < pattern.size() && (pattern[i] == '!' || pattern[i] == '^')) ++i;
+    if (i < pattern.size() && pattern[i] == ']') ++i;
+    return pattern.find(']', i) != std::string::npos;
+}
+
+}  // namespace
+
+void check_vcd_patterns(const std::vector<std::string>& patterns) {
+    for (const std::string& p : patterns) {
+        if (p.empty())
+            throw InputError("--vcd-signals: an empty pattern (two commas in a row, or one at an end); give "
+                             "comma-separated patterns such as 'plen.*,*.busy'");
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p[i] == '\\') {   // the next character is itself
+                ++i;
+                continue;
+            }
+            if (p[i] == '[' && !set_closed(p, i))
+                throw InputError("--vcd-signals: '" + p + "' opens a set with '[' that no ']' closes (write '\\[' for the character itself)");
+        }
+    }
+}
+
 bool vcd_sink::takes(const std::string& name) {
     offered_.push_back(name);
     if (patterns_.empty()) return true;
+    const std::string shown = std::string(kVcdTopScope) + "." + name;   // as a viewer shows it
     bool taken = false;
     for (std::size_t i = 0; i < patterns_.size(); ++i)
-        if (::fnmatch(patterns_[i].c_str(), name.c_str(), 0) == 0) taken = matched_[i] = true;
+        if (::fnmatch(patterns_[i].c_str(), name.c_str(), 0) == 0 || ::fnmatch(patterns_[i].c_str(), shown.c_str(), 0) == 0)
+            taken = matched_[i] = true;
     return taken;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The VCD of a run and the signals that go into it (`plensim run --vcd --vcd-signals`): shell-style
 // patterns over the signals' full dotted names (fnmatch(3), where `*` also crosses dots), none =
-// every signal. Each module offers its signals through add(); a module none of whose signals is
+// every signal. A name may also be given under the VCD's top scope, as a viewer shows it
+// (`SystemC.plen.census.busy`). Each module offers its signals through add(); a module none of whose signals is
 // taken books no value changes for the trace.
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +12,14 @@
 #include <systemc>
 
 namespace plensim::trace {
+
+// The VCD's top scope, which SystemC's VCD writer puts every signal under and GTKWave shows.
+inline constexpr const char* kVcdTopScope = "SystemC";
+
+// InputError "--vcd-signals: ..." for a pattern that cannot select what it was meant to: an empty
+// one (`plen.*,,*.busy` or `,`) or one whose `[` opens a set that no `]` closes (fnmatch would
+// read the `[` as itself and the pattern would match nothing).
+void check_vcd_patterns(const std::vector<std::string>& patterns);
 
 class vcd_sink {
 public:

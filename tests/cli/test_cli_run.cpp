@@ -106,6 +106,24 @@ TEST_CASE("report.txt names the bottleneck stage with the fractions report.json 
     CHECK(text.find("stage (cycles)         busy      stall    blocked       idle  achieved II   transactions\n") != std::string::npos);
 }
 
+TEST_CASE("report.txt prints the loop table plensim check prints for the same design and frame", "[cli][run]") {
+    // The final design's candidate loop is unrolled into its pipelined target loop (UG1399): both
+    // say so, and neither describes it as a rolled loop of one trip.
+    const Small s("report_loops");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out")).status == 0);
+    const auto check = run_plensim(s.tmp, "check " + s.args);
+    REQUIRE(check.status == 0);
+    auto loop_table = [](const std::string& text) {
+        const std::size_t begin = text.find("loops (HLS schedule)\n");
+        const std::size_t end = text.find("\n", text.find("  early termination ", begin));
+        return begin == std::string::npos || end == std::string::npos ? std::string() : text.substr(begin, end + 1 - begin);
+    };
+    const std::string report = loop_table(read_file(s.tmp / "out/report.txt"));
+    // M = 16 candidates on the small scene (17.3 px lenses; the run's report.json schedule.candidates_per_target)
+    CHECK(report.find("BS3bc candidate loop   unrolled into the pipelined target loop: 16 candidates an iteration\n") != std::string::npos);
+    CHECK(report == loop_table(check.out));
+}
+
 TEST_CASE("A run that cannot write one of its files (a full disk) leaves the earlier run's files as they were", "[cli][run]") {
     Small s("full_disk");
     const std::string out = s.tmp / "out";
@@ -395,6 +413,33 @@ TEST_CASE("A --vcd-signals pattern that matches no signal is refused before the 
                    "plen.best_match.*,") == 0);
     CHECK(err.find("system.zcu102.ddr4_controller.* (shell patterns, e.g. 'plen.*' or '*.busy')\n") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(s.tmp / "w.vcd"));
+}
+
+TEST_CASE("A --vcd-signals pattern may name the signals under the VCD's top scope, as GTKWave shows them", "[cli][run][vcd]") {
+    // SystemC's VCD writer puts every signal under the scope SystemC: a name copied from the viewer
+    // (SystemC.plen.census.stalled) selects what plen.census.stalled does
+    const Small s("vcd_signals_top_scope");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --report-only --out " + quoted(s.tmp / "out") + " --vcd " + quoted(s.tmp / "w.vcd") +
+                                   " --vcd-signals 'SystemC.*.stalled,*.ap_done'")
+                .status == 0);
+    CHECK(vcd_signal_names(read_file(s.tmp / "w.vcd")) == std::vector<std::string>{"ap_done", "stalled", "stalled", "stalled"});
+}
+
+TEST_CASE("An empty --vcd-signals pattern is refused before the run", "[cli][run][vcd]") {
+    const Small s("vcd_signals_empty");
+    const std::string expected = "plensim: error: --vcd-signals: an empty pattern (two commas in a row, or one at an end); give "
+                                 "comma-separated patterns such as 'plen.*,*.busy'\n";
+    CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals ','") == expected);
+    CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.*,,*.busy'") == expected);
+    CHECK_FALSE(std::filesystem::exists(s.tmp / "w.vcd"));
+}
+
+TEST_CASE("A --vcd-signals pattern whose [ no ] closes is refused as a bad pattern, not as one matching nothing", "[cli][run][vcd]") {
+    const Small s("vcd_signals_open_set");
+    CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.['") ==
+          "plensim: error: --vcd-signals: 'plen.[' opens a set with '[' that no ']' closes (write '\\[' for the character itself)\n");
+    // a ']' first in the set is a member (fnmatch(3)), so '[]' alone still opens a set no ']' closes
+    CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals '*.[]'").find("opens a set with '['") != std::string::npos);
 }
 
 TEST_CASE("A VCD signal selection without --vcd is refused: it would select nothing", "[cli][run][vcd]") {
