@@ -174,7 +174,8 @@ sc_core::sc_time best_match_stage::read_census(std::uint64_t addr, std::uint64_t
     ++f_.best_match_stats.transactions;
     f_.best_match_stats.bytes += bytes;
     const sc_core::sc_time done =
-        f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, read_buffer_.data(), bytes, issue);
+        f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_READ_COMMAND, addr, read_buffer_.data(), bytes, issue,
+                            memory_master::credit_policy::book_ahead);
     f_.verify_census_readback(addr, read_buffer_.data(), bytes);
     return done;
 }

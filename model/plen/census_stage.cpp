@@ -100,8 +100,9 @@ void census_stage::read_image() {
                 }
             }
         }
-        if (!segments.empty())
-            ready = std::max(ready, f_.memory->transfer_parallel(tlm::TLM_READ_COMMAND, segments, sc_core::sc_time_stamp()));
+        if (!segments.empty())   // the loader's thread waits for free outstanding reads
+            ready = std::max(ready, f_.memory->transfer_parallel(tlm::TLM_READ_COMMAND, segments, sc_core::sc_time_stamp(),
+                                                                 memory_master::credit_policy::wait_for_credit));
         for (const memory_master::segment& seg : segments) {
             frame_element_cursor at(f_, seg.addr - f_.image_addr);
             for (std::uint64_t i = 0; i < seg.bytes; ++i, at.next()) f_.image.data[at.pixel()] = seg.data[i];
@@ -174,9 +175,11 @@ void census_stage::transform() {
                 for (int b = 0; b < code_bytes; ++b)
                     codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(word >> (8 * b));
             }
-            ready = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
-                                        f_.census_addr + static_cast<std::uint64_t>(s) * length * code_bytes, codes.data(),
-                                        codes.size(), sc_core::sc_time_stamp());
+            spend_stalled(stalled, st, f_, [&] {   // posted, but it waits for free outstanding writes
+                ready = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
+                                            f_.census_addr + static_cast<std::uint64_t>(s) * length * code_bytes, codes.data(),
+                                            codes.size(), sc_core::sc_time_stamp(), memory_master::credit_policy::wait_for_credit);
+            });
             ++st.transactions;
             st.bytes += codes.size();
         }

@@ -57,8 +57,13 @@ void depth_stage::run() {
                 const std::size_t p = by_slices ? f_.pixel_of(s, static_cast<int>(k)) : at.pixel();
                 std::memcpy(&words[k * sizeof(float)], &f_.depth.data[p], sizeof(float));
             }
-            writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, r.addr, words.data(),
-                                                                    r.bytes, sc_core::sc_time_stamp()));
+            // Posted writes, but the m_axi adapter takes a burst only once one of its outstanding writes
+            // is free: the pipeline waits meanwhile (docs/timing-model.md §1).
+            spend_stalled(stalled, st, f_, [&] {
+                writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, r.addr, words.data(), r.bytes,
+                                                                        sc_core::sc_time_stamp(),
+                                                                        memory_master::credit_policy::wait_for_credit));
+            });
             ++st.transactions;
         }
         st.bytes += static_cast<std::uint64_t>(length) * sizeof(float);

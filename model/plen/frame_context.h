@@ -31,10 +31,18 @@ namespace plensim::plen {
 class memory_master {
 public:
     virtual ~memory_master() = default;
+    // How a burst waits for one of the adapter's outstanding slots. `book_ahead`: booked at once
+    // for when the slot frees, the caller's thread does not wait (a pipeline whose schedule is
+    // computed ahead, the best-match stage's census reads). `wait_for_credit`: the caller's thread
+    // waits until the slot is free, as a posting master's pipeline does when all its bursts are
+    // in flight; so a long transfer never books the port and the DDR far ahead of the present,
+    // where an earlier request of another master would find queue entries and banks taken.
+    // The caller accounts the wait (its stage's stall).
+    enum class credit_policy { book_ahead, wait_for_credit };
     // Transfers `bytes` at `addr` starting no earlier than absolute time `start`, split into AXI4
     // bursts (<= max_burst_beats, never across 4 KB). Returns the completion of the last burst.
     virtual sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
-                                      std::uint64_t bytes, const sc_core::sc_time& start) = 0;
+                                      std::uint64_t bytes, const sc_core::sc_time& start, credit_policy credits) = 0;
     // A part of a transfer through one HP port.
     struct segment {
         int hp_port;
@@ -48,7 +56,7 @@ public:
     // read waited behind the first port's share in the DDR queue (docs/timing-model.md §6 item 11).
     // Returns the completion of the last burst.
     virtual sc_core::sc_time transfer_parallel(tlm::tlm_command command, const std::vector<segment>& segments,
-                                               const sc_core::sc_time& start) = 0;
+                                               const sc_core::sc_time& start, credit_policy credits) = 0;
 };
 
 // A contiguous run of bytes in DDR, one m_axi transfer: {address, bytes}.

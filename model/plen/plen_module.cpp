@@ -130,13 +130,13 @@ void plen_module::controller() {
 }
 
 sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
-                                       std::uint64_t bytes, const sc_core::sc_time& start) {
+                                       std::uint64_t bytes, const sc_core::sc_time& start, credit_policy credits) {
     // One port: its bursts in order (called for every census read of the DDR rows: no queue built).
     const unsigned beat = static_cast<unsigned>(frame_.design.memory.data_width_bytes);
     sc_core::sc_time end = std::max(start, sc_core::sc_time_stamp());
     std::uint8_t* p = data;
     for (const axi::burst& b : axi::split_pl_request(addr, bytes, beat, static_cast<unsigned>(frame_.design.memory.max_burst_beats))) {
-        end = std::max(end, issue_burst(hp_port, command, b, p, start));
+        end = std::max(end, issue_burst(hp_port, command, b, p, start, credits));
         p += b.bytes;
     }
     // The master takes the last data or response at its own clock's edge: an HP port clocked
@@ -145,7 +145,7 @@ sc_core::sc_time plen_module::transfer(int hp_port, tlm::tlm_command command, st
 }
 
 sc_core::sc_time plen_module::transfer_parallel(tlm::tlm_command command, const std::vector<segment>& segments,
-                                                const sc_core::sc_time& start) {
+                                           const sc_core::sc_time& start, credit_policy credits) {
     const unsigned beat = static_cast<unsigned>(frame_.design.memory.data_width_bytes);
     struct queued_burst {
         axi::burst b;
@@ -165,7 +165,8 @@ sc_core::sc_time plen_module::transfer_parallel(tlm::tlm_command command, const 
         for (std::size_t port = 0; port < per_port.size(); ++port) {
             if (n >= per_port[port].size()) continue;
             any = true;
-            end = std::max(end, issue_burst(static_cast<int>(port), command, per_port[port][n].b, per_port[port][n].data, start));
+            end = std::max(end, issue_burst(static_cast<int>(port), command, per_port[port][n].b, per_port[port][n].data, start,
+                                            credits));
         }
         if (!any) break;
     }
@@ -173,8 +174,17 @@ sc_core::sc_time plen_module::transfer_parallel(tlm::tlm_command command, const 
 }
 
 sc_core::sc_time plen_module::issue_burst(int hp_port, tlm::tlm_command command, const axi::burst& b, std::uint8_t* p,
-                                          const sc_core::sc_time& start) {
+                                          const sc_core::sc_time& start, credit_policy credits) {
     m_axi_socket& socket = *m_axi[static_cast<std::size_t>(hp_port)];
+    axi::slot_pool& slots = *(command == tlm::TLM_READ_COMMAND ? read_outstanding_ : write_outstanding_)[static_cast<std::size_t>(hp_port)];
+    if (credits == credit_policy::wait_for_credit) {
+        // The master's thread waits for a free outstanding slot before the burst is booked, so
+        // that no burst reaches the port, the interconnect or the DDR before its issue time is the
+        // present (a slot taken by another master meanwhile: wait again).
+        for (sc_core::sc_time free = slots.earliest_grant(std::max(start, sc_core::sc_time_stamp())); free > sc_core::sc_time_stamp();
+             free = slots.earliest_grant(std::max(start, sc_core::sc_time_stamp())))
+            sc_core::wait(free - sc_core::sc_time_stamp());
+    }
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     axi::axi_extension ext = axi::make_incr(b);
     ext.cache = 0b0011;   // modifiable: the HP port may upsize (facts §4)
@@ -187,7 +197,6 @@ sc_core::sc_time plen_module::issue_burst(int hp_port, tlm::tlm_command command,
     gp.set_streaming_width(static_cast<unsigned>(b.bytes));
     // The adapter issues a burst once one of its outstanding slots is free, at the next PL clock
     // edge its address channel has free (a slot freed by a completion between edges waits).
-    axi::slot_pool& slots = *(command == tlm::TLM_READ_COMMAND ? read_outstanding_ : write_outstanding_)[static_cast<std::size_t>(hp_port)];
     const axi::slot_pool::grant slot = slots.acquire(std::max(start, now));
     const sc_core::sc_time& period = frame_.clock;
     const sc_core::sc_time edge = axi::edge_at_or_after(slot.start, period);

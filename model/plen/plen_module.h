@@ -52,9 +52,9 @@ public:
                 const Calibration& calibration, int width, int height, DeviceBudget budget = {});
 
     sc_core::sc_time transfer(int hp_port, tlm::tlm_command command, std::uint64_t addr, std::uint8_t* data,
-                              std::uint64_t bytes, const sc_core::sc_time& start) override;
+                              std::uint64_t bytes, const sc_core::sc_time& start, credit_policy credits) override;
     sc_core::sc_time transfer_parallel(tlm::tlm_command command, const std::vector<segment>& segments,
-                                       const sc_core::sc_time& start) override;
+                                       const sc_core::sc_time& start, credit_policy credits) override;
 
     tlm::tlm_target_socket<>& s_axi_control() { return control_.s_axi_control; }   // AXI4-Lite, from M_AXI_HPM0_FPD
     const frame_context& frame() const { return frame_; }
@@ -81,7 +81,7 @@ private:
     void add_buffer(const BufferSpec& spec);
     // One AXI4 burst of a transfer, booked through its port; returns its completion.
     sc_core::sc_time issue_burst(int hp_port, tlm::tlm_command command, const axi::burst& b, std::uint8_t* data,
-                                 const sc_core::sc_time& start);
+                                 const sc_core::sc_time& start, credit_policy credits);
     std::string result_buffer_;
 
     frame_context frame_;

@@ -152,15 +152,16 @@ TEST_CASE("Census codes in BRAM: no word is read back from DDR", "[end_to_end]")
     CHECK(out.report["depth"]["census_readback"]["words_checked"].get<std::uint64_t>() == 0);
 }
 
-TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 6110 cycles, not 16645", "[end_to_end][hp]") {
+TEST_CASE("Two image ports read a stripe side by side: with 1-beat bursts the census waits 6068 cycles, not 16645", "[end_to_end][hp]") {
     // Section 5.5 splits each stripe between HP0 and HP3. Until 2026-12-24 HP0's whole share was
     // booked before HP3's first burst, so HP3 waited behind it in the DDR queue: the census stage
     // stalled 16645 cycles (16725 through HP0 alone, measured); booked in turn, the two shares
     // overlap (docs/timing-model.md §6 item 11). Pinned measured figures, small scene.
     const system::frame_outputs out = run("final.yaml", {"plen_module.memory.image_hp_ports=[0, 3]", "plen_module.memory.max_burst_beats=1",
                                                          "plen_module.memory.max_outstanding=1"});
-    // 5940 before the APU's writes were posted, 6117 before the best-match pixel loop's entry and exit
-    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 6110);
+    // 5940 before the APU's writes were posted, 6117 before the best-match pixel loop's entry and exit,
+    // 6110 before the posting masters waited for their outstanding slots (2026-12-25)
+    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 6068);
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 412684);   // 418874 through HP0 alone (then 412363; 412435 before the pixel loop's entry and exit)
 }
 
@@ -1211,6 +1212,49 @@ TEST_CASE("The census buffer's port utilisation counts the platform's ports a ba
     CHECK(out.report["schedule"]["candidates_per_target"] == 16);
     CHECK(out.report["schedule"]["target_loop"]["ii"] == 2);
     CHECK(out.report["census_buffer_port_utilisation"].get<double>() == Approx(16.0 / (1 * 736 * 2)));
+}
+
+namespace {
+// The final design reading its image a byte at a time (stored row by row, scanned by columns) through
+// HP0 alone, with one outstanding read and one outstanding write: at most two requests are ever in
+// the DDR controller, so its queue depth cannot change the frame. Until 2026-12-25 it did (671628
+// cycles with 8 entries, 606041 with 32, 505504 with 128): the depth stage booked a slice's 128
+// strided writes, 10 us of them, in one call, each write holding a queue entry from its future
+// arrival, and the image reads that came earlier in simulated time found every entry taken. The
+// posting masters now wait for a free outstanding slot before each burst (docs/timing-model.md §6
+// item 1). Pinned measured figure, small scene.
+constexpr std::uint64_t kOneOutstandingCycles = 527459;
+const std::vector<std::string> kOneOutstandingByteReads = {
+    "plen_module.memory.image_layout=row_major", "plen_module.scan_order=column_major",
+    "plen_module.best_match.target_loop.unroll_factor=18", "plen_module.memory.max_outstanding=1",
+    "plen_module.memory.image_hp_ports=[0]"};
+
+std::vector<std::string> with_ddr_queue(std::vector<std::string> overrides, int entries) {
+    overrides.push_back("ddr4_controller.queue_depth_entries=" + std::to_string(entries));
+    return overrides;
+}
+}  // namespace
+
+TEST_CASE("One outstanding read and write per port: a DDR queue of 8 entries gives the pinned frame", "[end_to_end][ddr]") {
+    const system::frame_outputs out = run("final.yaml", with_ddr_queue(kOneOutstandingByteReads, 8));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kOneOutstandingCycles);
+}
+
+TEST_CASE("One outstanding read and write per port: a DDR queue of 128 entries gives the same frame as 8", "[end_to_end][ddr]") {
+    const system::frame_outputs out = run("final.yaml", with_ddr_queue(kOneOutstandingByteReads, 128));
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kOneOutstandingCycles);
+}
+
+TEST_CASE("A posting master waits for its outstanding slots: the depth stage stalls, its slices' writes strided", "[end_to_end][ddr]") {
+    // The same design: each column's 128 depths are 4-byte writes 640 bytes apart, one in flight at a
+    // time, so the depth stage waits for each write's response before the next goes out (its stall).
+    const system::frame_outputs out = run("final.yaml", kOneOutstandingByteReads);
+    const nlohmann::json& depth = out.report["stages"]["depth_evaluation"];
+    const std::uint64_t writes = depth["transactions"].get<std::uint64_t>();
+    CHECK(writes == 160u * 128u);   // one a pixel: the small scene's 160 x 128
+    // each write's round trip is at least the AFI's 2 + 3 PL cycles and the DDR's CWL of 14 tCK
+    // (13.1 ns, 3 PL cycles at 200 MHz): over 8 cycles of stall a write (before the stage waited, 4.5)
+    CHECK(depth["stall_cycles"].get<std::uint64_t>() > 8 * writes);
 }
 
 namespace {

@@ -28,11 +28,13 @@ constexpr double kRow1Ms = 4771.69, kRow2Ms = 741.53, kRow3Ms = 637.26, kRow4Ms 
 // The same runs' AXI Timer cycles (200 MHz), and those of each row with worst-case trip counts (every
 // pixel searches every target), the bound that `plensim paper` prints beside the row: each pinned
 // once here, checked by the row's own test (measured) and by its worst-case test (bound).
+// Row 5's worst case took 289750526 until the posting masters waited for their outstanding slots
+// (2026-12-25).
 constexpr std::uint64_t kRow1Cycles = 954338073, kRow2Cycles = 148305310, kRow3Cycles = 127452474,
                         kRow4Cycles = 128148643, kRow5Cycles = 104129166, kRow6Cycles = 67352667,
                         kRow7Cycles = 66891451, kRow8Cycles = 5406478;   // 5405454 until the pixel loop's entry and exit (2026-12-25)
 constexpr std::uint64_t kRow1WorstCycles = 7104859575, kRow2WorstCycles = 440535023, kRow3WorstCycles = 457453575,
-                        kRow4WorstCycles = 457453575, kRow5WorstCycles = 289750526, kRow6WorstCycles = 149045385,
+                        kRow4WorstCycles = 457453575, kRow5WorstCycles = 289748966, kRow6WorstCycles = 149045385,
                         kRow7WorstCycles = 148490439, kRow8WorstCycles = 6861343;
 
 // The HLS-style estimate of a row whose best-match stage is the slowest is its cycles per pixel
