@@ -721,6 +721,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     r["plensim_sources"] = build::kModelSources;   // the code that computed this report
     r["algorithm"] = params_to_json(design.algorithm);   // what was computed (kernels/params.h)
     r["execution_cycles"] = drv.timer_cycles;
+    // The AXI Timer's clock, which the cycles count: the PL's unless axi_timer.clock_mhz sets another.
+    r["execution_cycles_clock_mhz"] = top.driver.params().timer_clock_mhz;
     r["execution_time_ms"] = drv.execution_time_ms;
     r["fps"] = drv.execution_time_ms > 0 ? 1000.0 / drv.execution_time_ms : 0.0;
     r["accelerator_cycles"] = active_cycles;

@@ -573,6 +573,16 @@ TEST_CASE("report.txt gives the AXI Timer's count at the timer's own clock", "[c
     CHECK(report["execution_time_ms"].get<double>() == Approx(static_cast<double>(cycles) / 100e3));
 }
 
+TEST_CASE("report.json names the clock its execution_cycles count: the AXI Timer's, not the PL's", "[cli][run]") {
+    const Small s("timerclock_json");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --report-only --set axi_timer.clock_mhz=100 --out " + quoted(s.tmp / "out")).status == 0);
+    const nlohmann::json report = report_of(s.tmp / "out");
+    CHECK(report["clock_mhz"].get<double>() == 200.0);   // the PL's, as the design sets it
+    CHECK(report["execution_cycles_clock_mhz"].get<double>() == 100.0);
+    // 100 MHz: 1e5 timer cycles a millisecond
+    CHECK(report["execution_time_ms"].get<double>() == Approx(report["execution_cycles"].get<double>() / 100e3));
+}
+
 TEST_CASE("run warns of a key the design sets without effect and records it in report.json design_notes", "[cli][run]") {
     const Small s("run_notes");
     // The final design pipelines the target loop, so HLS unrolls the candidate loop inside it fully
