@@ -13,6 +13,7 @@ depth_stage::depth_stage(sc_core::sc_module_name name, frame_context& frame, con
     : sc_module(name), busy("busy"), stalled("stalled"), f_(frame), start_(start), on_frame_done_(std::move(on_frame_done)) {
     SC_HAS_PROCESS(depth_stage);
     SC_THREAD(run);
+    SC_THREAD(issue_writes);
 }
 
 void depth_stage::run() {
@@ -23,8 +24,6 @@ void depth_stage::run() {
     st.start_time = sc_core::sc_time_stamp();
     const int slices = f_.slice_count(), length = f_.slice_length();
     const LoopTiming& loop = f_.schedule.depth;
-    const int port = f_.design.memory.output_hp_port;
-    sc_core::sc_time writes_done = sc_core::SC_ZERO_TIME;
     for (int s = 0; s < slices; ++s) {
         const sc_core::sc_time t0 = sc_core::sc_time_stamp();
         f_.match_out.wait_for(s + 1);
@@ -49,29 +48,49 @@ void depth_stage::run() {
             by_slices ? std::vector<byte_run>{{f_.depth_addr + static_cast<std::uint64_t>(s) * length * sizeof(float),
                                                static_cast<std::uint64_t>(length) * sizeof(float)}}
                       : frame_slice_runs(f_, s, f_.depth_addr, sizeof(float));
+        std::vector<posted_write> writes;
         for (const byte_run& r : runs) {
             const std::uint64_t first = (r.addr - f_.depth_addr) / sizeof(float);
-            std::vector<std::uint8_t> words(r.bytes);
+            posted_write w{r.addr, std::vector<std::uint8_t>(r.bytes)};
             frame_element_cursor at(f_, first);
             for (std::uint64_t k = 0; k < r.bytes / sizeof(float); ++k, at.next()) {
                 const std::size_t p = by_slices ? f_.pixel_of(s, static_cast<int>(k)) : at.pixel();
-                std::memcpy(&words[k * sizeof(float)], &f_.depth.data[p], sizeof(float));
+                std::memcpy(&w.bytes[k * sizeof(float)], &f_.depth.data[p], sizeof(float));
             }
-            // Posted writes, but the m_axi adapter takes a burst only once one of its outstanding writes
-            // is free: the pipeline waits meanwhile (docs/timing-model.md §1).
-            spend_stalled(stalled, st, f_, [&] {
-                writes_done = std::max(writes_done, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, r.addr, words.data(), r.bytes,
-                                                                        sc_core::sc_time_stamp(),
-                                                                        memory_master::credit_policy::wait_for_credit));
-            });
+            writes.push_back(std::move(w));
             ++st.transactions;
         }
         st.bytes += static_cast<std::uint64_t>(length) * sizeof(float);
+        // Posted writes: the adapter takes the slice once the previous one is all issued.
+        spend_stalled(stalled, st, f_, [&] {
+            while (writing_) sc_core::wait(slice_issued_);
+        });
+        slice_being_written_ = std::move(writes);
+        writing_ = true;
+        slice_handed_over_.notify();
     }
-    spend_stalled(stalled, st, f_, [&] { wait_until(writes_done); });   // no early BRESP: done when DDR has the last word
-    f_.last_write_done = writes_done;
+    spend_stalled(stalled, st, f_, [&] {   // no early BRESP: done when DDR has the last word
+        while (writing_) sc_core::wait(slice_issued_);
+        wait_until(writes_done_);
+    });
+    f_.last_write_done = writes_done_;
     st.end_time = sc_core::sc_time_stamp();
     on_frame_done_();
+}
+
+void depth_stage::issue_writes() {
+    const int port = f_.design.memory.output_hp_port;
+    for (;;) {
+        while (!writing_) sc_core::wait(slice_handed_over_);
+        // Each write waits for a free outstanding write of the adapter (docs/timing-model.md §1).
+        for (posted_write& w : slice_being_written_)
+            writes_done_ = std::max(writes_done_, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, w.addr, w.bytes.data(), w.bytes.size(),
+                                                                      sc_core::sc_time_stamp(),
+                                                                      memory_master::credit_policy::wait_for_credit));
+        slice_being_written_.clear();
+        writing_ = false;
+        slice_issued_.notify();
+    }
 }
 
 }  // namespace plensim::plen

@@ -34,7 +34,7 @@ public:
     // How a burst waits for one of the adapter's outstanding slots. `book_ahead`: booked at once
     // for when the slot frees, the caller's thread does not wait (a pipeline whose schedule is
     // computed ahead, the best-match stage's census reads). `wait_for_credit`: the caller's thread
-    // waits until the slot is free, as a posting master's pipeline does when all its bursts are
+    // waits until the slot is free (and `start` has come), as a posting master's pipeline does when all its bursts are
     // in flight; so a long transfer never books the port and the DDR far ahead of the present,
     // where an earlier request of another master would find queue entries and banks taken.
     // The caller accounts the wait (its stage's stall).
@@ -221,7 +221,8 @@ void spend_waiting(sc_core::sc_out<bool>& level, std::uint64_t& cycles, const fr
     cycles += f.cycles_since(t0);
 }
 
-// Waiting for memory data: the stage's `stalled` signal, its stall cycles.
+// Waiting for memory (its data, or a free outstanding write of the m_axi adapter): the stage's
+// `stalled` signal, its stall cycles.
 template <typename WaitForIt>
 void spend_stalled(sc_core::sc_out<bool>& stalled, stage_stats& st, const frame_context& f, WaitForIt&& wait_for_it) {
     spend_waiting(stalled, st.stall_cycles, f, std::forward<WaitForIt>(wait_for_it));

@@ -181,9 +181,8 @@ sc_core::sc_time plen_module::issue_burst(int hp_port, tlm::tlm_command command,
         // The master's thread waits for a free outstanding slot before the burst is booked, so
         // that no burst reaches the port, the interconnect or the DDR before its issue time is the
         // present (a slot taken by another master meanwhile: wait again).
-        for (sc_core::sc_time free = slots.earliest_grant(std::max(start, sc_core::sc_time_stamp())); free > sc_core::sc_time_stamp();
-             free = slots.earliest_grant(std::max(start, sc_core::sc_time_stamp())))
-            sc_core::wait(free - sc_core::sc_time_stamp());
+        auto free_at = [&] { return slots.earliest_grant(std::max(start, sc_core::sc_time_stamp())); };
+        while (free_at() > sc_core::sc_time_stamp()) sc_core::wait(free_at() - sc_core::sc_time_stamp());
     }
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     axi::axi_extension ext = axi::make_incr(b);

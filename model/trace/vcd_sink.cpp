@@ -16,13 +16,28 @@ vcd_sink::vcd_sink(sc_core::sc_trace_file* file, std::vector<std::string> patter
 
 namespace {
 
-// Whether the `[` at `open` starts a set that a `]` closes (fnmatch(3): a `]` first in the set, or
-// after its `!` or `^`, is a member, not the end).
-bool set_closed(const std::string& pattern, std::size_t open) {
+// Where the set opened by the `[` at `open` ends (its `]`), as glibc's fnmatch(3) reads it: a `]`
+// first in the set (after its `!` or `^`) is a member, a backslash makes the next character one,
+// and `[:class:]`, `[.x.]` and `[=x=]` are single members. npos: no `]` closes it, and fnmatch would
+// take the `[` for the character itself.
+std::size_t set_end(const std::string& p, std::size_t open) {
     std::size_t i = open + 1;
-    if (i < pattern.size() && (pattern[i] == '!' || pattern[i] == '^')) ++i;
-    if (i < pattern.size() && pattern[i] == ']') ++i;
-    return pattern.find(']', i) != std::string::npos;
+    if (i < p.size() && (p[i] == '!' || p[i] == '^')) ++i;
+    if (i < p.size() && p[i] == ']') ++i;
+    while (i < p.size()) {
+        if (p[i] == '\\') {
+            i += 2;
+        } else if (p[i] == '[' && i + 1 < p.size() && (p[i + 1] == ':' || p[i + 1] == '.' || p[i + 1] == '=')) {
+            const std::size_t close = p.find(std::string{p[i + 1], ']'}, i + 2);
+            if (close == std::string::npos) return std::string::npos;
+            i = close + 2;
+        } else if (p[i] == ']') {
+            return i;
+        } else {
+            ++i;
+        }
+    }
+    return std::string::npos;
 }
 
 }  // namespace
@@ -30,15 +45,17 @@ bool set_closed(const std::string& pattern, std::size_t open) {
 void check_vcd_patterns(const std::vector<std::string>& patterns) {
     for (const std::string& p : patterns) {
         if (p.empty())
-            throw InputError("--vcd-signals: an empty pattern (two commas in a row, or one at an end); give "
+            throw InputError("--vcd-signals: an empty pattern (two commas in a row, one at an end, or only blanks); give "
                              "comma-separated patterns such as 'plen.*,*.busy'");
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (p[i] == '\\') {   // the next character is itself
                 ++i;
-                continue;
+            } else if (p[i] == '[') {
+                const std::size_t end = set_end(p, i);
+                if (end == std::string::npos)
+                    throw InputError("--vcd-signals: '" + p + "' opens a set with '[' that no ']' closes (write '\\[' for the character itself)");
+                i = end;
             }
-            if (p[i] == '[' && !set_closed(p, i))
-                throw InputError("--vcd-signals: '" + p + "' opens a set with '[' that no ']' closes (write '\\[' for the character itself)");
         }
     }
 }

@@ -427,10 +427,12 @@ TEST_CASE("A --vcd-signals pattern may name the signals under the VCD's top scop
 
 TEST_CASE("An empty --vcd-signals pattern is refused before the run", "[cli][run][vcd]") {
     const Small s("vcd_signals_empty");
-    const std::string expected = "plensim: error: --vcd-signals: an empty pattern (two commas in a row, or one at an end); give "
+    const std::string expected = "plensim: error: --vcd-signals: an empty pattern (two commas in a row, one at an end, or only blanks); give "
                                  "comma-separated patterns such as 'plen.*,*.busy'\n";
     CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals ','") == expected);
     CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.*,,*.busy'") == expected);
+    CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.*,'") == expected);
+    CHECK(refused_run(s, "--vcd " + quoted(s.tmp / "w.vcd") + " --vcd-signals 'plen.*, ,*.busy'") == expected);
     CHECK_FALSE(std::filesystem::exists(s.tmp / "w.vcd"));
 }
 

@@ -1222,8 +1222,9 @@ namespace {
 // strided writes, 10 us of them, in one call, each write holding a queue entry from its future
 // arrival, and the image reads that came earlier in simulated time found every entry taken. The
 // posting masters now wait for a free outstanding slot before each burst (docs/timing-model.md §6
-// item 1). Pinned measured figure, small scene.
-constexpr std::uint64_t kOneOutstandingCycles = 527459;
+// item 1), the depth stage's writes in a thread of their own while the stage computes the next
+// slice. Pinned measured figure, small scene.
+constexpr std::uint64_t kOneOutstandingCycles = 515788;
 const std::vector<std::string> kOneOutstandingByteReads = {
     "plen_module.memory.image_layout=row_major", "plen_module.scan_order=column_major",
     "plen_module.best_match.target_loop.unroll_factor=18", "plen_module.memory.max_outstanding=1",
@@ -1245,16 +1246,16 @@ TEST_CASE("One outstanding read and write per port: a DDR queue of 128 entries g
     CHECK(out.report["execution_cycles"].get<std::uint64_t>() == kOneOutstandingCycles);
 }
 
-TEST_CASE("A posting master waits for its outstanding slots: the depth stage stalls, its slices' writes strided", "[end_to_end][ddr]") {
-    // The same design: each column's 128 depths are 4-byte writes 640 bytes apart, one in flight at a
-    // time, so the depth stage waits for each write's response before the next goes out (its stall).
+TEST_CASE("Writes slower than the depth loop: the stage computes a slice while the last one's writes go out", "[end_to_end][ddr]") {
+    // The same design: each column's 128 depths are 4-byte writes 640 bytes apart (one a pixel, the
+    // small scene's 160 x 128), one in flight at a time, each a round trip of over 7.6 PL cycles
+    // (AFI 2 + 3, CWL 14 tCK = 2.6), against the depth loop's II of 1. The stage hands a slice to
+    // the adapter and computes the next meanwhile; it stalls only for the rest: 153578 cycles,
+    // pinned measured (353336 while it waited for each slice's writes before its next slice).
     const system::frame_outputs out = run("final.yaml", kOneOutstandingByteReads);
     const nlohmann::json& depth = out.report["stages"]["depth_evaluation"];
-    const std::uint64_t writes = depth["transactions"].get<std::uint64_t>();
-    CHECK(writes == 160u * 128u);   // one a pixel: the small scene's 160 x 128
-    // each write's round trip is at least the AFI's 2 + 3 PL cycles and the DDR's CWL of 14 tCK
-    // (13.1 ns, 3 PL cycles at 200 MHz): over 8 cycles of stall a write (before the stage waited, 4.5)
-    CHECK(depth["stall_cycles"].get<std::uint64_t>() > 8 * writes);
+    CHECK(depth["transactions"].get<std::uint64_t>() == 160u * 128u);
+    CHECK(depth["stall_cycles"].get<std::uint64_t>() == 153578);
 }
 
 namespace {
