@@ -63,6 +63,7 @@ census_stage::census_stage(sc_core::sc_module_name name, frame_context& frame, c
     SC_HAS_PROCESS(census_stage);
     SC_THREAD(read_image);
     SC_THREAD(transform);
+    SC_THREAD(write_codes);
 }
 
 void census_stage::read_image() {
@@ -166,7 +167,6 @@ void census_stage::transform() {
         spend_busy(busy, st, f_.clock, static_cast<std::uint64_t>(cycles), static_cast<std::uint64_t>(length));
         f_.image_in.release(std::max(0, s + 1 - half));
 
-        sc_core::sc_time ready = sc_core::sc_time_stamp();
         if (to_ddr) {   // census words of the slice go to DDR, slice-major, little endian
             for (int i = 0; i < length; ++i) {
                 const std::size_t p = f_.pixel_of(s, i);
@@ -175,18 +175,37 @@ void census_stage::transform() {
                 for (int b = 0; b < code_bytes; ++b)
                     codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(word >> (8 * b));
             }
-            spend_stalled(stalled, st, f_, [&] {   // posted, but it waits for free outstanding writes
-                ready = f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
-                                            f_.census_addr + static_cast<std::uint64_t>(s) * length * code_bytes, codes.data(),
-                                            codes.size(), sc_core::sc_time_stamp(), memory_master::credit_policy::wait_for_credit);
+            // Posted writes: the adapter takes the slice once the previous one is all issued.
+            spend_stalled(stalled, st, f_, [&] {
+                while (slice_being_written_ >= 0) sc_core::wait(codes_issued_);
             });
+            codes_being_written_ = codes;
+            slice_being_written_ = s;
+            codes_handed_over_.notify();
             ++st.transactions;
             st.bytes += codes.size();
+        } else {
+            f_.census_ready[static_cast<std::size_t>(s)] = sc_core::sc_time_stamp();
+            f_.census_out.publish(s + 1, sc_core::sc_time_stamp());
         }
-        f_.census_ready[static_cast<std::size_t>(s)] = ready;
-        f_.census_out.publish(s + 1, ready);
     }
     st.end_time = sc_core::sc_time_stamp();
+}
+
+void census_stage::write_codes() {
+    for (;;) {
+        while (slice_being_written_ < 0) sc_core::wait(codes_handed_over_);
+        const int s = slice_being_written_;
+        // Each burst waits for a free outstanding write of the adapter (docs/timing-model.md §1).
+        const sc_core::sc_time ready =
+            f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
+                                f_.census_addr + static_cast<std::uint64_t>(s) * codes_being_written_.size(), codes_being_written_.data(),
+                                codes_being_written_.size(), sc_core::sc_time_stamp(), memory_master::credit_policy::wait_for_credit);
+        f_.census_ready[static_cast<std::size_t>(s)] = ready;
+        f_.census_out.publish(s + 1, ready);
+        slice_being_written_ = -1;
+        codes_issued_.notify();
+    }
 }
 
 }  // namespace plensim::plen

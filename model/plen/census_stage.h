@@ -3,6 +3,9 @@
 // the image HP ports into a line buffer of (window + 1) slices; the pipelined census loop
 // consumes it one pixel per II and hands the codes to the best-match stage (BRAM buffer) or
 // writes them to DDR. Data: kernels' SliceCensus (= census_at per pixel).
+#include <cstdint>
+#include <vector>
+
 #include <systemc>
 
 #include "model/plen/frame_context.h"
@@ -12,7 +15,7 @@ namespace plensim::plen {
 class census_stage : public sc_core::sc_module {
 public:
     sc_core::sc_out<bool> busy;
-    sc_core::sc_out<bool> stalled;   // waiting for memory data
+    sc_core::sc_out<bool> stalled;   // waiting for memory: image data, room in the m_axi adapter for codes
     sc_core::sc_out<bool> blocked;   // waiting for room in the output channel (back-pressure)
 
     census_stage(sc_core::sc_module_name name, frame_context& frame, const sc_core::sc_event& start);
@@ -20,8 +23,15 @@ public:
 private:
     void read_image();   // m_axi reads, runs ahead of the census loop as far as the line buffer allows
     void transform();
+    // With the codes in DDR, the m_axi adapter's write side: issues each handed-over slice's codes
+    // as its outstanding writes free, while the census loop computes the next slice, and then hands
+    // the slice to the best-match stage (its ready time is the writes' completion). Holds one slice.
+    void write_codes();
     frame_context& f_;
     const sc_core::sc_event& start_;
+    std::vector<std::uint8_t> codes_being_written_;
+    int slice_being_written_ = -1;   // -1: the adapter has room
+    sc_core::sc_event codes_handed_over_, codes_issued_;
 };
 
 // Runs of one slice of a frame buffer in DDR for the design's layout (Fig. 15): {address, bytes}.

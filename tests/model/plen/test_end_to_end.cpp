@@ -1258,6 +1258,18 @@ TEST_CASE("Writes slower than the depth loop: the stage computes a slice while t
     CHECK(depth["stall_cycles"].get<std::uint64_t>() == 153578);
 }
 
+TEST_CASE("Census codes to DDR one beat at a time: the census loop computes a slice while the last one's codes go out", "[end_to_end][ddr]") {
+    // Table 3 row 6 (codes in DDR) on the small scene with 1-beat bursts and one write in flight: a
+    // slice's codes are one 16-byte write after the other, slower than the census loop's slice. The
+    // stage hands a slice to the adapter's write side and computes the next meanwhile, so it stalls
+    // only for the rest: 236339 cycles, pinned measured (324654 while it waited for each slice's
+    // writes before its next slice; the frame 13169014 -> 13161214 cycles).
+    const system::frame_outputs out = run("../paper/06_combination.yaml", {"plen_module.memory.max_outstanding=1",
+                                                                          "plen_module.memory.max_burst_beats=1"});
+    CHECK(out.report["stages"]["census"]["stall_cycles"].get<std::uint64_t>() == 236339);
+    CHECK(out.report["execution_cycles"].get<std::uint64_t>() == 13161214);
+}
+
 namespace {
 // Table 3 row 6 (Combination) on the small scene with HLS scheduling each m_axi read's use in the
 // request's own cycle (hls.maxi_latency_cycles 0): every read waits its whole round trip, one after
