@@ -1,5 +1,7 @@
 #include "model/hls/dsp.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace plensim::hls {
@@ -24,8 +26,10 @@ int operator_instances(int per_iteration, bool pipelined, int ii, int copies) {
 
 int loop_dsp(const std::vector<OperatorCount>& body, bool pipelined, int ii, int copies, const DspCosts& costs) {
     int dsp = 0;
-    for (const OperatorCount& op : body)
-        dsp += operator_instances(op.per_iteration, pipelined, ii, copies) * dsp_per_instance(op.kind, costs);
+    for (const OperatorCount& op : body) {
+        const int side_by_side = op.most_in_one_step > 0 ? std::min(op.most_in_one_step, op.per_iteration) : op.per_iteration;
+        dsp += operator_instances(pipelined ? op.per_iteration : side_by_side, pipelined, ii, copies) * dsp_per_instance(op.kind, costs);
+    }
     return dsp;
 }
 

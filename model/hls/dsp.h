@@ -3,8 +3,11 @@
 // the DSP slices of its implementation, and one instance serves several operations of the same
 // kind only where the schedule leaves it free: in a pipelined loop with II = k an instance can be
 // shared by up to k operations of one iteration (UG1399 "Controlling Hardware Resources": sharing
-// is limited by the II). Independent operations of a loop that is not pipelined are scheduled in
-// the same step (as soon as possible) and get an instance each. Unrolled copies multiply.
+// is limited by the II). A loop that is not pipelined is scheduled for its shortest latency (as
+// soon as possible, no resource limit): operations of one step get an instance each, and one
+// instance serves the steps after it, so it needs as many as the busiest step holds (more than
+// the same loop pipelined at an II as long as its latency, which may share them all). Unrolled
+// copies multiply.
 #include <vector>
 
 namespace plensim::hls {
@@ -23,10 +26,13 @@ enum class OperatorKind {
     fabric,         // compares, XOR, population count, integer adders, dividers: LUTs, no DSP
 };
 
-// Operations of one kind in one loop iteration (after unrolling inside the body).
+// Operations of one kind in one loop iteration (after unrolling inside the body), and how many of
+// them the body's dataflow lets run side by side: the most that depend on none of the others in
+// one as-soon-as-possible step (0: all of them, as for independent operations).
 struct OperatorCount {
     OperatorKind kind = OperatorKind::fabric;
     int per_iteration = 0;
+    int most_in_one_step = 0;
 };
 
 int dsp_per_instance(OperatorKind kind, const DspCosts& costs);
@@ -36,7 +42,8 @@ int dsp_per_instance(OperatorKind kind, const DspCosts& costs);
 // Throws std::invalid_argument for a negative count, II < 1 or copies < 1.
 int operator_instances(int per_iteration, bool pipelined, int ii, int copies);
 
-// DSP48E2 of a loop body: the sum over its operator kinds.
+// DSP48E2 of a loop body: the sum over its operator kinds; a loop that is not pipelined takes each
+// kind's busiest step (OperatorCount::most_in_one_step).
 int loop_dsp(const std::vector<OperatorCount>& body, bool pipelined, int ii, int copies, const DspCosts& costs);
 
 }  // namespace plensim::hls

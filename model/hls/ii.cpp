@@ -80,7 +80,7 @@ IIResult derive_ii(const IIConstraints& constraints) {
     for (const auto& m : constraints.memories)
         consider(memory_bound_ii(m), IIBound::memory_ports, m.name,
                  std::to_string(m.accesses_per_iteration) + " accesses/iteration over " +
-                     std::to_string(m.ports_per_cycle) + " ports");
+                     std::to_string(m.ports_per_cycle) + (m.ports_per_cycle == 1 ? " port" : " ports"));
     for (const auto& u : constraints.units)
         consider(unit_bound_ii(u), IIBound::functional_unit, u.name,
                  std::to_string(u.ops_per_iteration) + " ops/iteration on " +

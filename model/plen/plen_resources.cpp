@@ -15,10 +15,11 @@ int loop_dsp(const LoopTiming& loop, const std::vector<OperatorCount>& body, int
 DspUse dsp_use(const PlenDesign& design, const StageSchedule& s, const hls::DspCosts& costs) {
     DspUse d;
     // Pre-processing runs in float32 in every design (the `arithmetic` knob is the depth data path's).
-    // Lens centre (x, y) = origin + i * e_i + j * e_j: four products, four sums.
-    d.lens_grid = loop_dsp(s.lens_loop, {{OperatorKind::float_multiply, 4}, {OperatorKind::float_add, 4}}, 1, costs);
+    // Lens centre (x, y) = origin + i * e_i + j * e_j: four products side by side, then two sums of
+    // two products, then the two sums with the origin.
+    d.lens_grid = loop_dsp(s.lens_loop, {{OperatorKind::float_multiply, 4, 4}, {OperatorKind::float_add, 4, 2}}, 1, costs);
     // (x - c_x)^2 + (y - c_y)^2 against the radius of Eq. 12: two differences, two squares, one sum.
-    d.pixel_classify = loop_dsp(s.pixel_classify, {{OperatorKind::float_multiply, 2}, {OperatorKind::float_add, 3}}, 1, costs);
+    d.pixel_classify = loop_dsp(s.pixel_classify, {{OperatorKind::float_multiply, 2, 2}, {OperatorKind::float_add, 3, 2}}, 1, costs);
     // Census (Eqs. 13-14) and the search (Eq. 15, Hamming distance, running minimum) are compares,
     // XOR and population counts; candidate addresses are constant offsets per target: no DSP.
     d.census = 0;

@@ -167,8 +167,8 @@ hls::MemoryUse census_buffer_use(const PlenDesign& design, const std::vector<Can
         for (int base_slice : slices)
             for (int base_pos : positions) busiest = std::max(busiest, busiest_at(base_slice, base_pos));
     }
-    // Expressed as the busiest bank's accesses over one bank's ports.
-    return {"census_buffer", busiest, bram_ports};
+    // Expressed as the busiest bank's accesses over one bank's ports (all of them with one bank).
+    return {census_buffer_banks(d, slice_length) > 1 ? "census_buffer (busiest bank)" : "census_buffer", busiest, bram_ports};
 }
 
 StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies& ops, const SearchPlan& plan,

@@ -193,6 +193,15 @@ std::string check_paper_row(const std::string& row_file) {
 }
 }  // namespace
 
+TEST_CASE("plensim check names the census buffer's busiest bank as what binds a partitioned buffer's II", "[cli][check]") {
+    // The final design with 8 banks across the positions (each of 23 slice banks): a target's 22
+    // reads spread over the banks, 3 of them in the busiest, which has 2 ports: II ceil(3 / 2) = 2
+    const test::TempDir tmp("check_busiest", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check --set plen_module.best_match.buffer_partition_positions_factor=8");
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("II=2 (memory ports: census_buffer (busiest bank), 3 accesses/iteration over 2 ports)\n") != std::string::npos);
+}
+
 TEST_CASE("plensim check shows the one cycle a rolled candidate loop over DDR takes with nothing to read", "[cli][check]") {
     // Table 3 row 1: 64 scheduled m_axi cycles + the sequential Hamming and compare (4) for a
     // candidate inside its target, the membership test (hls_operators.compare_cycles, 1) for one outside
@@ -219,7 +228,7 @@ TEST_CASE("plensim check shows the targets an overlapped target loop over DDR ha
     // Table 3 row 6: depth 21 + 64 + 4 = 89 at the port's II 22, so ceil(89 / 22) - 1 = 4 targets
     // have started when the stopping target's flag is known (docs/plen-module.md)
     CHECK(check_paper_row("06_combination.yaml")
-              .find("BS2bc target loop      depth   89, II=22 (memory ports: m_axi_census, 22 accesses/iteration over 1 ports); "
+              .find("BS2bc target loop      depth   89, II=22 (memory ports: m_axi_census, 22 accesses/iteration over 1 port); "
                     "4 targets in flight at a stop (flushed)\n") != std::string::npos);
 }
 

@@ -47,6 +47,22 @@ TEST_CASE("A lens loop pipelined at II 4 shares one multiplier and one adder: 5 
     CHECK(dsp_use(PlenDesign{}, schedule(4, 1), kCosts).lens_grid == 5);
 }
 
+TEST_CASE("A lens loop that is not pipelined takes an operator for each of its busiest step's operations: 16 DSP48E2", "[plen][dsp]") {
+    // ASAP: the four products in one step (4 fmul x 3), then two sums and two sums again, which share
+    // two adders (2 fadd x 2); at II 1 it would be 20, at an II as long as its latency 5
+    StageSchedule s = schedule(1, 1);
+    s.lens_loop.pipelined = false;
+    CHECK(dsp_use(PlenDesign{}, s, kCosts).lens_grid == 16);
+}
+
+TEST_CASE("A pixel classification that is not pipelined shares its third adder with the first two: 10 DSP48E2", "[plen][dsp]") {
+    // the two differences side by side (2 fadd), the two squares (2 fmul x 3), then their sum on one of
+    // the two adders: 2 x 3 + 2 x 2 = 10, against 12 at II 1
+    StageSchedule s = schedule(1, 1);
+    s.pixel_classify.pipelined = false;
+    CHECK(dsp_use(PlenDesign{}, s, kCosts).pixel_classify == 10);
+}
+
 TEST_CASE("Census and best match use no DSP48E2, however far the search is unrolled", "[plen][dsp]") {
     PlenDesign design;
     design.best_match.target_loop.unroll_factor = 4;
