@@ -176,12 +176,9 @@ void census_stage::transform() {
                     codes[static_cast<std::size_t>(i) * code_bytes + b] = static_cast<std::uint8_t>(word >> (8 * b));
             }
             // Posted writes: the adapter takes the slice once the previous one is all issued.
-            spend_stalled(stalled, st, f_, [&] {
-                while (slice_being_written_ >= 0) sc_core::wait(codes_issued_);
-            });
+            spend_stalled(stalled, st, f_, [&] { to_adapter_.wait_for_space(s); });
             codes_being_written_ = codes;
-            slice_being_written_ = s;
-            codes_handed_over_.notify();
+            to_adapter_.publish(s + 1);
             ++st.transactions;
             st.bytes += codes.size();
         } else {
@@ -193,9 +190,9 @@ void census_stage::transform() {
 }
 
 void census_stage::write_codes() {
-    for (;;) {
-        while (slice_being_written_ < 0) sc_core::wait(codes_handed_over_);
-        const int s = slice_being_written_;
+    if (f_.design.best_match.census_storage == CensusStorage::bram) return;   // no codes go to DDR
+    for (int s = 0; s < f_.slice_count(); ++s) {
+        to_adapter_.wait_for(s + 1);
         // Each burst waits for a free outstanding write of the adapter (docs/timing-model.md §1).
         const sc_core::sc_time ready =
             f_.memory->transfer(f_.design.memory.output_hp_port, tlm::TLM_WRITE_COMMAND,
@@ -203,8 +200,7 @@ void census_stage::write_codes() {
                                 codes_being_written_.size(), sc_core::sc_time_stamp(), memory_master::credit_policy::wait_for_credit);
         f_.census_ready[static_cast<std::size_t>(s)] = ready;
         f_.census_out.publish(s + 1, ready);
-        slice_being_written_ = -1;
-        codes_issued_.notify();
+        to_adapter_.release(s + 1);
     }
 }
 

@@ -9,6 +9,7 @@
 #include <systemc>
 
 #include "model/plen/frame_context.h"
+#include "model/plen/slice_channel.h"
 
 namespace plensim::plen {
 
@@ -30,8 +31,7 @@ private:
     frame_context& f_;
     const sc_core::sc_event& start_;
     std::vector<std::uint8_t> codes_being_written_;
-    int slice_being_written_ = -1;   // -1: the adapter has room
-    sc_core::sc_event codes_handed_over_, codes_issued_;
+    slice_channel to_adapter_{"census_code_writes", 1};   // the slices handed over, and those all issued
 };
 
 // Runs of one slice of a frame buffer in DDR for the design's layout (Fig. 15): {address, bytes}.

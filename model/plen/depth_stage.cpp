@@ -62,15 +62,12 @@ void depth_stage::run() {
         }
         st.bytes += static_cast<std::uint64_t>(length) * sizeof(float);
         // Posted writes: the adapter takes the slice once the previous one is all issued.
-        spend_stalled(stalled, st, f_, [&] {
-            while (writing_) sc_core::wait(slice_issued_);
-        });
+        spend_stalled(stalled, st, f_, [&] { to_adapter_.wait_for_space(s); });
         slice_being_written_ = std::move(writes);
-        writing_ = true;
-        slice_handed_over_.notify();
+        to_adapter_.publish(s + 1);
     }
     spend_stalled(stalled, st, f_, [&] {   // no early BRESP: done when DDR has the last word
-        while (writing_) sc_core::wait(slice_issued_);
+        to_adapter_.wait_for_space(slices);   // every slice issued
         wait_until(writes_done_);
     });
     f_.last_write_done = writes_done_;
@@ -80,16 +77,14 @@ void depth_stage::run() {
 
 void depth_stage::issue_writes() {
     const int port = f_.design.memory.output_hp_port;
-    for (;;) {
-        while (!writing_) sc_core::wait(slice_handed_over_);
+    for (int s = 0; s < f_.slice_count(); ++s) {
+        to_adapter_.wait_for(s + 1);
         // Each write waits for a free outstanding write of the adapter (docs/timing-model.md §1).
         for (posted_write& w : slice_being_written_)
             writes_done_ = std::max(writes_done_, f_.memory->transfer(port, tlm::TLM_WRITE_COMMAND, w.addr, w.bytes.data(), w.bytes.size(),
                                                                       sc_core::sc_time_stamp(),
                                                                       memory_master::credit_policy::wait_for_credit));
-        slice_being_written_.clear();
-        writing_ = false;
-        slice_issued_.notify();
+        to_adapter_.release(s + 1);
     }
 }
 

@@ -9,6 +9,7 @@
 #include <systemc>
 
 #include "model/plen/frame_context.h"
+#include "model/plen/slice_channel.h"
 
 namespace plensim::plen {
 
@@ -33,9 +34,8 @@ private:
     // over the next until the previous one is all issued.
     void issue_writes();
     frame_context& f_;
-    std::vector<posted_write> slice_being_written_;   // empty: the adapter has room
-    bool writing_ = false;
-    sc_core::sc_event slice_handed_over_, slice_issued_;
+    std::vector<posted_write> slice_being_written_;
+    slice_channel to_adapter_{"depth_writes", 1};   // the slices handed over, and those all issued
     sc_core::sc_time writes_done_ = sc_core::SC_ZERO_TIME;   // the last write response so far
     const sc_core::sc_event& start_;
     std::function<void()> on_frame_done_;
