@@ -95,12 +95,15 @@ ps_driver_params plen_system::driver_params(const config::Config& cfg, const pla
     d.plen_control_base_addr = p.address_map.plen_control.base_bytes;
     d.bram_controller_base_addr = p.address_map.axi_bram_controller.base_bytes;
     // The word of the validity LUT (entries of lut_entry_bytes each; 0: no LUT) that holds probe_pixel,
-    // or the window's last word when the LUT reaches beyond the controller's address window (the
-    // platform's window is the paper's, sized for a 512 x 512 frame; check_slave_windows: it holds
-    // at least a word).
+    // or the last whole word the LUT and the controller's address window both hold: a LUT whose
+    // bytes are not a whole number of words ends inside its last word (a lens (0, 0) past the
+    // frame's last pixel), and the platform's window is the paper's, sized for a 512 x 512 frame
+    // (check_slave_windows: it holds at least a word).
     const std::uint64_t window_bytes = p.address_map.axi_bram_controller.size_bytes;
+    const std::uint64_t lut_bytes = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * lut_entry_bytes;
+    const std::uint64_t readable_bytes = std::min(lut_bytes, window_bytes);
     d.result_probe_offset_bytes =
-        lut_entry_bytes && window_bytes >= 4 ? std::min(probe_pixel * lut_entry_bytes, window_bytes - 4) & ~std::uint64_t{3} : 0;
+        readable_bytes >= 4 ? std::min(probe_pixel * lut_entry_bytes, readable_bytes - 4) & ~std::uint64_t{3} : 0;
     d.width = static_cast<std::uint32_t>(width);
     d.height = static_cast<std::uint32_t>(height);
     d.timer_clock_mhz = p.axi_timer.clock_mhz;

@@ -68,6 +68,22 @@ TEST_CASE("An AXI BRAM controller window shorter than the validity LUT is accept
     CHECK(read["equal"] == true);
 }
 
+TEST_CASE("A frame whose lens (0, 0) lies past its last pixel has the APU read the validity LUT's last whole word", "[hpm0_slaves]") {
+    // 161 x 127 = 20447 pixels of one-byte entries (the scene has fewer than 255 lenses): lens
+    // (0, 0) far beyond the bottom-right corner clamps to pixel 20446, whose word 20444..20447
+    // runs a byte past the LUT; the APU reads the last whole word, 20440..20443 (before: the read
+    // failed, an internal error)
+    SceneDescription scene = builtin_scene("small");
+    scene.width_px = 161;
+    scene.height_px = 127;
+    scene.calibration.offset_px = {1000.0, -1000.0};   // XML frame, y up: right of and below the frame
+    const RenderedScene r = render_scene(scene);
+    config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
+    const nlohmann::json read = system::run_frame(cfg, {r.raw, r.calibration, r.truth, {{"scene", "cropped"}}}).report["apu_result_read"];
+    CHECK(read["offset_bytes"] == 20440);
+    CHECK(read["equal"] == true);
+}
+
 TEST_CASE("An s_axilite register offset other than the HLS map the control model implements is refused", "[hpm0_slaves][config]") {
     // it was read, checked for alignment and then ignored: the run kept the map of plen_control.h
     CHECK_THROWS_WITH(describe_with("axi_lite.args_offset_bytes=0x20"),
