@@ -50,6 +50,8 @@ void register_depth_command(CLI::App& app, int& status) {
             compute_metrics(result.depth, result.geometry.valid, frame.truth ? &*frame.truth : nullptr);
         summary["metrics"] = metrics_to_json(metrics, frame.truth.has_value());
         summary["saturated_estimates"] = saturated_estimates(result.depth, opt->params);   // at the fixed point's largest value
+        summary["flat_window_estimates"] = flat_window_estimates(frame.image, result.depth, opt->params.census_window);
+        print_flat_window_warning(frame, summary["flat_window_estimates"].get<std::size_t>(), metrics.valid_pixels, opt->params.census_window);
         if (frame.camera.present()) summary["object_distance"] = object_distances_warned(result.depth, frame.camera, frame.camera_file);
         summary["timing_ms"] = {{"preprocessing", result.times.preprocessing_ms},
                                 {"census", result.times.census_ms},

@@ -9,6 +9,7 @@
 #include "kernels/errors.h"
 #include "kernels/image_io.h"
 #include "kernels/lattice.h"
+#include "kernels/metrics.h"
 #include "kernels/scenes.h"
 #include "kernels/synth_camera.h"
 
@@ -125,6 +126,13 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
 
 void print_input_warnings(const FrameInput& frame) {
     for (const std::string& w : frame.warnings) std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
+}
+
+void print_flat_window_warning(const FrameInput& frame, std::size_t flat, std::size_t estimates, int census_window) {
+    if (!flat_image_warning("", frame.image).empty()) return;
+    const std::string name = frame.description.contains("image") ? frame.description["image"].get<std::string>() : "the embedded scene";
+    if (const std::string w = flat_window_warning(name, flat, estimates, census_window); !w.empty())
+        std::fprintf(stderr, "plensim: warning: %s\n", w.c_str());
 }
 
 void check_outputs_spare_inputs(const FrameInputOptions& o, const std::vector<std::pair<std::string, std::string>>& outputs,

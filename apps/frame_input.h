@@ -42,6 +42,9 @@ FrameInput load_frame_input(const FrameInputOptions& options);
 // The frame's warnings on stderr, one line each: called once the command is past every check
 // that could refuse its input or its design, so a refusal stays one line.
 void print_input_warnings(const FrameInput& frame);
+// After the search, the warning of flat_window_warning (kernels/metrics.h) for `flat` of the
+// `estimates`, unless the whole frame is one grey level, which print_input_warnings has said.
+void print_flat_window_warning(const FrameInput& frame, std::size_t flat, std::size_t estimates, int census_window);
 // InputError naming both when an output file (`outputs`: the option or file that names it, and its
 // path) is one of the frame's input files, or one of `other_inputs` (what it is, e.g. "design
 // file", and its path): writing it would destroy the input.

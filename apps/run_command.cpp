@@ -151,6 +151,9 @@ void register_run_command(CLI::App& app, int& status) {
 
         print_input_warnings(frame);   // the design elaborated and ran on it: no refusal can follow
         nlohmann::json report = out.report;
+        print_flat_window_warning(frame, report["depth"]["flat_window_estimates"].get<std::size_t>(),
+                                  report["depth"]["metrics"]["valid_pixels"].get<std::size_t>(),
+                                  report["algorithm"]["census_window"].get<int>());
         report["design"]["file"] = design_path;
         // Eq. 9 with the main-lens constants of --camera, as `depth` gives it in summary.json.
         if (frame.camera.present()) report["depth"]["object_distance"] = object_distances_warned(out.depth, frame.camera, frame.camera_file);

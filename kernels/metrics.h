@@ -27,4 +27,14 @@ DepthMetrics compute_metrics(const DepthMap& estimate, const Plane<std::uint8_t>
 // as a perfect result.
 std::string accuracy_text(const DepthMetrics& metrics);
 
+// Estimates whose reference pixel sees one grey level over its census window (window x window,
+// cut at the image border): a black border, an unlit corner, a clipped highlight. Its code (Eq. 14)
+// is 0, as is every flat candidate's, so the search matches at cost 0 wherever the area reaches:
+// dense estimates that the image does not support.
+std::size_t flat_window_estimates(const GreyImage& image, const DepthMap& estimate, int census_window);
+
+// The one-line warning (without "plensim: warning: ") when more than 1 % of the estimates are
+// flat-window estimates, else "". `image_name` names the frame ("r.png", "the embedded scene").
+std::string flat_window_warning(const std::string& image_name, std::size_t flat, std::size_t estimates, int census_window);
+
 }  // namespace plensim

@@ -853,7 +853,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                                        {"words_differing", f.census_readback.words_differing}}},
                   {"matches_equal", matches_equal},
                   {"depth_equal", depth_equal},
-                  {"saturated_estimates", saturated_estimates(out.depth, design.algorithm)}};
+                  {"saturated_estimates", saturated_estimates(out.depth, design.algorithm)},
+                  {"flat_window_estimates", flat_window_estimates(in.image, out.depth, design.algorithm.census_window)}};
     // Estimates that saturated although the static note (add_static_report) did not predict it: a
     // lens type's depth_max bounded the prediction, and this camera's matches went beyond it.
     if (const std::string saturation = unpredicted_saturation_warning(out.depth, f.plan, f.calibration, design.algorithm);

@@ -223,6 +223,44 @@ TEST_CASE("A frame of one grey level gets a warning that its depth map means not
                    "sees no texture, so every candidate matches and the depth map means nothing\n");
 }
 
+TEST_CASE("A frame with a black area gets a warning naming the estimates whose census window is flat, and runs", "[cli]") {
+    // The small scene with its left 40 of 160 columns black: the lenses there still search, and
+    // their flat windows match at cost 0 (kernels/metrics.h flat_window_estimates)
+    const TempDir tmp("black_area");
+    const SmallScene s(tmp);
+    cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    grey(cv::Rect(0, 0, 40, grey.rows)).setTo(cv::Scalar(0));
+    REQUIRE(cv::imwrite(tmp / "black_left.png", grey));
+    const RunResult r = run_plensim(tmp, depth_args(tmp / "black_left.png", s.calib, tmp / "out"));
+    CHECK(r.status == 0);
+    const nlohmann::json summary = nlohmann::json::parse(read_file(tmp / "out/summary.json"));
+    const auto flat = summary["flat_window_estimates"].get<std::size_t>();
+    const auto estimates = summary["metrics"]["valid_pixels"].get<std::size_t>();
+    CHECK(100 * flat > estimates);
+    char expected[512];
+    std::snprintf(expected, sizeof expected,
+                  "plensim: warning: %s: %zu of the %zu depth estimates (%.1f %%) come from pixels whose 5x5 census window holds one "
+                  "grey level (a black border, an unlit area, a clipped highlight): their code matches any flat candidate, so these "
+                  "depths are chance\n",
+                  (tmp / "black_left.png").c_str(), flat, estimates, 100.0 * static_cast<double>(flat) / static_cast<double>(estimates));
+    CHECK(r.err == expected);
+}
+
+TEST_CASE("run warns of the estimates whose census window is flat as depth does, and reports them", "[cli]") {
+    const TempDir tmp("black_area_run");
+    const SmallScene s(tmp);
+    cv::Mat grey = cv::imread(s.raw, cv::IMREAD_UNCHANGED);
+    grey(cv::Rect(0, 0, 40, grey.rows)).setTo(cv::Scalar(0));   // as in the test above
+    REQUIRE(cv::imwrite(tmp / "black_left.png", grey));
+    const RunResult r = run_plensim(tmp, "run --image " + quoted(tmp / "black_left.png") + " --calib " + quoted(s.calib) +
+                                             " --out " + quoted(tmp / "out"));
+    CHECK(r.status == 0);
+    const nlohmann::json depth = nlohmann::json::parse(read_file(tmp / "out/report.json"))["depth"];
+    const auto flat = depth["flat_window_estimates"].get<std::size_t>();
+    CHECK(100 * flat > depth["metrics"]["valid_pixels"].get<std::size_t>());
+    CHECK(r.err.find("plensim: warning: " + (tmp / "black_left.png") + ": " + std::to_string(flat) + " of the ") != std::string::npos);
+}
+
 TEST_CASE("A flat frame with a calibration that does not fit it is refused in one line, without the frame's warning", "[cli]") {
     const TempDir tmp("flat_frame_bad_calib");
     const SmallScene s(tmp);

@@ -67,6 +67,15 @@ TEST_CASE("run writes the report, the resolved configuration and the depth maps"
     CHECK(read_file(s.tmp / "out/resolved_config.yaml").find("plen_module:") != std::string::npos);
 }
 
+TEST_CASE("run reports the estimates whose census window is flat, and none on a textured frame", "[cli][run]") {
+    // the rendered small scene has texture everywhere a lens sees (noise of 1 DN on every sample)
+    Small s("flat_windows");
+    const auto r = run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out"));
+    REQUIRE(r.status == 0);
+    CHECK(report_of(s.tmp / "out")["depth"]["flat_window_estimates"] == 0);
+    CHECK(r.err.find("census window holds one grey level") == std::string::npos);
+}
+
 TEST_CASE("A --report-only run into an earlier run's directory removes that run's report.txt and depth maps", "[cli][run]") {
     Small s("report_only_over_full");
     REQUIRE(run_plensim(s.tmp, "run " + s.args + " --out " + quoted(s.tmp / "out")).status == 0);

@@ -88,3 +88,25 @@ TEST_CASE("The accuracy line says whether there was no estimate or no truth valu
     compared.abs_rel_error = 0.125;
     CHECK(accuracy_text(compared) == "BPR 25.00 %, AbsRel 0.125");
 }
+
+TEST_CASE("An estimate counts as a flat-window estimate when its census window holds one grey level", "[accuracy]") {
+    // 12 x 6: columns 0-5 all 50, columns 6-11 x * 10 + y (every window there sees several levels).
+    // A 5 x 5 window (half 2) at column x is flat when x + 2 <= 5, columns 0-3, in every row (the
+    // border cuts the window, adding no level): 4 x 6 = 24, less the pixel (0, 0) without an
+    // estimate: 23. A 3 x 3 window: columns 0-4, 5 x 6 - 1 = 29.
+    GreyImage image(12, 6);
+    for (int y = 0; y < 6; ++y)
+        for (int x = 0; x < 12; ++x) image.at(x, y) = static_cast<std::uint8_t>(x < 6 ? 50 : x * 10 + y);
+    DepthMap depth(12, 6, 2.0f);
+    depth.at(0, 0) = 0.0f;
+    CHECK(flat_window_estimates(image, depth, 5) == 23);
+    CHECK(flat_window_estimates(image, depth, 3) == 29);
+}
+
+TEST_CASE("The flat-window warning is given when more than 1 % of the estimates are flat-window estimates", "[accuracy]") {
+    CHECK(flat_window_warning("f.png", 0, 100, 5).empty());
+    CHECK(flat_window_warning("f.png", 1, 100, 5).empty());   // 1 %: not more
+    CHECK(flat_window_warning("f.png", 2, 100, 5) ==
+          "f.png: 2 of the 100 depth estimates (2.0 %) come from pixels whose 5x5 census window holds one grey level (a black "
+          "border, an unlit area, a clipped highlight): their code matches any flat candidate, so these depths are chance");
+}
