@@ -724,7 +724,27 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     auto read_rows = [&](const std::string& d) {
         const std::string jsonl = (fs::path(d) / "results.jsonl").string();
         std::size_t torn = 0;
-        for (Row& r : sweep::read_jsonl(jsonl, &torn)) rows.push_back(std::move(r));
+        std::vector<Row> read = sweep::read_jsonl(jsonl, &torn);
+        // Judged as a resumed sweep judges its directory (sweep::ResultsStore): a point the CSV
+        // holds as run but the JSONL lacks would be lost from the merge, and from --out's files.
+        const fs::path csv_path = fs::path(d) / "results.csv";
+        std::error_code ec;
+        if (fs::is_regular_file(csv_path, ec)) {
+            std::ifstream csv_in(csv_path, std::ios::binary);
+            std::ostringstream text;
+            text << csv_in.rdbuf();
+            std::string csv = text.str();
+            csv.resize(csv.empty() || csv.back() == '\n' ? csv.size() : csv.rfind('\n') + 1);   // a torn last line is no row
+            std::set<std::string> ids;
+            for (const Row& r : read) ids.insert(r["point_id"].get<std::string>());
+            if (const std::string lost = sweep::ran_point_missing(csv, sweep::parse_csv_line(csv.substr(0, csv.find('\n'))), ids);
+                !lost.empty())
+                throw InputError(located(jsonl, 0, "has no row of point " + lost + ", which results.csv holds as run" +
+                                                       (torn ? " (its last line is torn, " + std::to_string(torn) + " bytes)" : std::string()) +
+                                                       ": the directory's record of its points is incomplete; restore results.jsonl "
+                                                       "before merging"));
+        }
+        for (Row& r : read) rows.push_back(std::move(r));
         if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
     };
     for (const std::string& d : dirs) {
@@ -800,10 +820,18 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     if (!lock) lock.emplace(out_dir);
     const fs::path out(out_dir);
     const std::vector<std::string> columns = meta["columns"].get<std::vector<std::string>>();
-    sweep::write_file_durable((out / "sweep.json").string(), json_text(meta, 2) + "\n");
-    sweep::write_file_durable((out / "results.jsonl").string(), sweep::jsonl_text(rows));
-    sweep::write_file_durable((out / "results.csv").string(), sweep::csv_text(columns, rows));
-    sweep::write_report(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows);
+    // All of the merge's files or none (a full disk, a signal): --out keeps its earlier set whole.
+    std::vector<std::pair<std::string, std::string>> files{{(out / "sweep.json").string(), json_text(meta, 2) + "\n"},
+                                                           {(out / "results.jsonl").string(), sweep::jsonl_text(rows)},
+                                                           {(out / "results.csv").string(), sweep::csv_text(columns, rows)}};
+    for (auto& f : sweep::report_files(out_dir, "Sweep " + meta.value("name", std::string("sweep")), columns, axes, rows))
+        files.push_back(std::move(f));
+    std::vector<std::string> targets;
+    for (const auto& f : files) targets.push_back(f.first);
+    const StagedOutputs staged(targets);
+    OutputFileSet output;
+    for (const auto& [path, text] : files) output.add_text(path, text);
+    output.commit();
     const std::size_t total = meta.value("total_points", std::size_t{0});
     std::printf("merge: %zu rows from %zu director%s", rows.size(), dirs.size(), dirs.size() == 1 ? "y" : "ies");
     if (out_rows) std::printf(" and the %zu --out held", out_rows);

@@ -57,6 +57,45 @@ private:
     int saved_;
 };
 
+// What a decoder prints on stderr while this lives, kept instead of shown: libjpeg says "Corrupt
+// JPEG data" and decodes the image all the same, which only its words tell.
+class StderrCapture {
+public:
+    StderrCapture() : saved_(::dup(2)), file_(std::tmpfile()) {
+        std::fflush(stderr);
+        if (file_) ::dup2(::fileno(file_), 2);
+    }
+    ~StderrCapture() {
+        restore();
+        if (file_) std::fclose(file_);
+    }
+    StderrCapture(const StderrCapture&) = delete;
+    StderrCapture& operator=(const StderrCapture&) = delete;
+
+    // Ends the capture; the text printed until then.
+    std::string text() {
+        restore();
+        std::string out;
+        if (!file_) return out;
+        std::rewind(file_);
+        char buf[4096];
+        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, file_)) > 0 && out.size() < (1u << 16);) out.append(buf, n);
+        return out;
+    }
+
+private:
+    void restore() {
+        std::fflush(stderr);
+        if (saved_ >= 0) {
+            ::dup2(saved_, 2);
+            ::close(saved_);
+            saved_ = -1;
+        }
+    }
+    int saved_;
+    std::FILE* file_;
+};
+
 // The PNG encoding of `mat` (InputError naming `path` when it fails), as the bytes of a file.
 std::string png_bytes(const std::string& path, const cv::Mat& mat) {
     std::vector<unsigned char> buf;
@@ -503,6 +542,27 @@ std::optional<TiffDirectory> tiff_directory(const std::string& path) {
     return d;
 }
 
+// Whether every strip (or tile) of a TIFF's first directory decodes: OpenCV keeps the rows of a
+// strip whose compressed data are cut or garbled as zeros and reports no error, nor for a
+// compression it lacks in some builds, so the file is decoded once more with libtiff, strip by strip.
+bool tiff_strips_decode(const std::string& path) {
+    const StderrSilencer quiet;   // libtiff's own words about the strip
+    TIFF* tif = TIFFOpen(path.c_str(), "r");
+    if (!tif) return false;
+    bool ok = true;
+    if (TIFFIsTiled(tif)) {
+        std::vector<unsigned char> tile(static_cast<std::size_t>(std::max<tmsize_t>(TIFFTileSize(tif), 1)));
+        for (uint32_t t = 0, n = TIFFNumberOfTiles(tif); ok && t < n; ++t)
+            ok = TIFFReadEncodedTile(tif, t, tile.data(), static_cast<tmsize_t>(tile.size())) >= 0;
+    } else {
+        std::vector<unsigned char> strip(static_cast<std::size_t>(std::max<tmsize_t>(TIFFStripSize(tif), 1)));
+        for (uint32_t st = 0, n = TIFFNumberOfStrips(tif); ok && st < n; ++st)
+            ok = TIFFReadEncodedStrip(tif, st, strip.data(), static_cast<tmsize_t>(strip.size())) >= 0;
+    }
+    TIFFClose(tif);
+    return ok;
+}
+
 // OpenCV's TIFF decoder turns the stored grid into the display one that the Orientation tag
 // (TIFF 6.0 tag 274) names, even with IMREAD_UNCHANGED and IMREAD_IGNORE_ORIENTATION. The
 // calibration describes the sensor, i.e. the stored grid, as a PNG or JPEG is read (OpenCV
@@ -535,16 +595,30 @@ GreyImage read_grey_image(const std::string& path, BayerPattern bayer, int sampl
         throw InputError(located(path, 0, "sample bits " + std::to_string(sample_bits) + ": expected 9 to 16 (a 16-bit image's significant bits)"));
     require_input_file(path, "image file");
     cv::Mat m;
+    std::string decoder_words;
     {
-        // libpng and libtiff print their own diagnostics on stderr; the user gets one line from us.
-        const StderrSilencer quiet;
+        // libpng, libjpeg and libtiff print their own diagnostics on stderr; the user gets one line from us.
+        StderrCapture decoder;
         try {
             m = cv::imread(path, cv::IMREAD_UNCHANGED);
-        } catch (const cv::Exception&) {
+        } catch (const cv::Exception& e) {
+            // A good file too large to decode is no corrupt one: say which limit it met.
+            if (e.code == cv::Error::StsNoMem)
+                throw InputError(located(path, 0, "cannot decode image: out of memory for its samples (the image is too large for this machine)"));
+            if (e.err.find("CV_IO_MAX_IMAGE_PIXELS") != std::string::npos)
+                throw InputError(located(path, 0, "cannot decode image: more than 2^30 pixels, the most OpenCV's decoders take "
+                                                  "(CV_IO_MAX_IMAGE_PIXELS)"));
             m = cv::Mat();
         }
+        decoder_words = decoder.text();
+    }
+    if (const std::size_t at = decoder_words.find("Corrupt JPEG data"); !m.empty() && at != std::string::npos) {
+        const std::string words = decoder_words.substr(at, decoder_words.find('\n', at) - at);
+        throw InputError(located(path, 0, "cannot decode image (corrupt JPEG: the decoder says \"" + words + "\")"));
     }
     const std::optional<TiffDirectory> tiff = tiff_directory(path);
+    if (!m.empty() && tiff && !tiff_strips_decode(path))
+        throw InputError(located(path, 0, "cannot decode image (corrupt TIFF: a strip or tile of its data does not decode)"));
     if (m.empty() && tiff && (tiff->sample_format != SAMPLEFORMAT_UINT || (tiff->bits_per_sample != 8 && tiff->bits_per_sample != 16)))
         throw InputError(located(path, 0, "unsupported TIFF samples (" + std::to_string(tiff->bits_per_sample) + "-bit " +
                                               (tiff->sample_format == SAMPLEFORMAT_IEEEFP ? "floating point" : tiff->sample_format == SAMPLEFORMAT_INT ? "signed" : "unsigned") +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "kernels/errors.h"
 #include "kernels/positive_mod.h"
@@ -29,19 +30,42 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
     if (!(diameter_ >= 2.0)) throw InputError(located(name, 0, "diameter must be >= 2 px"));
     image_axis0_ = axis_image(0);
     image_axis1_ = axis_image(1);
-    auto snap_axis = [&](Vec2 base, const char* field, int line) {
+    // The lattice direction (0..5) that `base`, turned by `turn_rad`, points along, if it is within
+    // the tolerance of one.
+    const auto direction_of = [&](Vec2 base, const char* field, int line, double turn_rad) -> std::optional<int> {
         const double len = base.norm();
         if (std::abs(len - 1.0) > kBaseLengthTolerance)
             throw InputError(located(name, line, std::string(field) + " must have length 1 lens, got " + message_number(len)));
-        const double relative = std::atan2(base.y, base.x) - rotation_;
-        const double steps = relative / kSixtyDeg;
+        const double steps = (std::atan2(base.y, base.x) + turn_rad - rotation_) / kSixtyDeg;
         const double nearest = std::round(steps);
-        if (std::abs(steps - nearest) * kSixtyDeg > kBaseAngleToleranceRad)
-            throw InputError(located(name, line, std::string(field) + " is not a direction of the lattice given by rotation"));
+        if (std::abs(steps - nearest) * kSixtyDeg > kBaseAngleToleranceRad) return std::nullopt;
         return positive_mod(static_cast<int>(nearest), 6);
     };
-    axis_i_ = snap_axis(c.lens_base_x, "lens_base_x", c.source.lens_base_x_line);
-    axis_j_ = snap_axis(c.lens_base_y, "lens_base_y", c.source.lens_base_y_line);
+    // Files give the bases and the type offsets in the XML frame, turned by rotation (the R5 file:
+    // rotation pi/2, lens_base_x (0, 1)), or in the lattice's own frame, unturned ((1, 0) and
+    // (0.5, 0.866) whatever the rotation). The bases tell which: the turned reading when both fit
+    // it (the only one for a rotation near a multiple of 60 deg, where both would), else the
+    // unturned one, whose type offsets are then turned too.
+    std::optional<int> axis_i = direction_of(c.lens_base_x, "lens_base_x", c.source.lens_base_x_line, 0.0);
+    std::optional<int> axis_j = direction_of(c.lens_base_y, "lens_base_y", c.source.lens_base_y_line, 0.0);
+    double offsets_turn_rad = 0.0;
+    if (!axis_i || !axis_j) {
+        const std::optional<int> own_i = direction_of(c.lens_base_x, "lens_base_x", c.source.lens_base_x_line, rotation_);
+        const std::optional<int> own_j = direction_of(c.lens_base_y, "lens_base_y", c.source.lens_base_y_line, rotation_);
+        if (own_i && own_j) {
+            axis_i = own_i;
+            axis_j = own_j;
+            offsets_turn_rad = rotation_;
+        }
+    }
+    for (const auto& [axis, field, line] : {std::tuple{axis_i, "lens_base_x", c.source.lens_base_x_line},
+                                            std::tuple{axis_j, "lens_base_y", c.source.lens_base_y_line}})
+        if (!axis)
+            throw InputError(located(name, line, std::string(field) + " is not a direction of the lattice given by rotation, " +
+                                                     "turned by it or not (within " +
+                                                     message_number(kBaseAngleToleranceRad * 180.0 / std::numbers::pi) + " degrees)"));
+    axis_i_ = *axis_i;
+    axis_j_ = *axis_j;
     if (positive_mod(axis_i_ - axis_j_, 3) == 0)
         throw InputError(located(name, c.source.lens_base_y_line, "lens_base_x and lens_base_y are parallel lattice directions"));
 
@@ -49,7 +73,10 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
     std::array<bool, 3> class_taken{false, false, false};
     for (int k = 0; k < 3; ++k) {
         bool ok = false;
-        const LatticeCoord p = snap_lens_units(c.lens_types[static_cast<std::size_t>(k)].offset, kTypeOffsetTolerance, ok);
+        const Vec2 offset = c.lens_types[static_cast<std::size_t>(k)].offset;
+        const Vec2 turned{offset.x * std::cos(offsets_turn_rad) - offset.y * std::sin(offsets_turn_rad),
+                          offset.x * std::sin(offsets_turn_rad) + offset.y * std::cos(offsets_turn_rad)};
+        const LatticeCoord p = snap_lens_units(turned, kTypeOffsetTolerance, ok);
         if (!ok)
             throw InputError(located(name, c.source.lens_type_line[static_cast<std::size_t>(k)],
                                      "lens_type id=" + std::to_string(k) + " offset is not a lattice point"));

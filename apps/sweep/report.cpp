@@ -340,12 +340,19 @@ std::string report_html(const std::string& title, const std::vector<std::string>
     return h;
 }
 
+std::vector<std::pair<std::string, std::string>> report_files(const std::string& dir, const std::string& title,
+                                                              const std::vector<std::string>& columns, const std::vector<AxisInfo>& axes,
+                                                              const std::vector<Row>& rows) {
+    const std::filesystem::path d(dir);
+    std::vector<std::pair<std::string, std::string>> files{{(d / "report.html").string(), report_html(title, columns, axes, rows)},
+                                                           {(d / "pareto.svg").string(), pareto_svg(rows)}};
+    for (const AxisInfo& a : axes) files.emplace_back((d / ("axis_" + a.key + ".svg")).string(), axis_svg(a, rows));
+    return files;
+}
+
 void write_report(const std::string& dir, const std::string& title, const std::vector<std::string>& columns,
                   const std::vector<AxisInfo>& axes, const std::vector<Row>& rows) {
-    const std::filesystem::path d(dir);
-    write_file_durable((d / "report.html").string(), report_html(title, columns, axes, rows));
-    write_file_durable((d / "pareto.svg").string(), pareto_svg(rows));
-    for (const AxisInfo& a : axes) write_file_durable((d / ("axis_" + a.key + ".svg")).string(), axis_svg(a, rows));
+    for (const auto& [path, text] : report_files(dir, title, columns, axes, rows)) write_file_durable(path, text);
 }
 
 }  // namespace plensim::sweep

@@ -3,6 +3,7 @@
 // DIR/axis_<key>.svg from the rows of a sweep.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/sweep/results.h"
@@ -29,7 +30,11 @@ std::string pareto_svg(const std::vector<Row>& rows);
 std::string axis_svg(const AxisInfo& axis, const std::vector<Row>& rows);
 std::string report_html(const std::string& title, const std::vector<std::string>& columns,
                         const std::vector<AxisInfo>& axes, const std::vector<Row>& rows);
-// Writes report.html, pareto.svg and axis_<key>.svg into `dir`.
+// The report's files under `dir` with their text: report.html, pareto.svg and axis_<key>.svg.
+std::vector<std::pair<std::string, std::string>> report_files(const std::string& dir, const std::string& title,
+                                                              const std::vector<std::string>& columns, const std::vector<AxisInfo>& axes,
+                                                              const std::vector<Row>& rows);
+// Writes report_files into `dir`, each atomically.
 void write_report(const std::string& dir, const std::string& title, const std::vector<std::string>& columns,
                   const std::vector<AxisInfo>& axes, const std::vector<Row>& rows);
 

@@ -156,6 +156,8 @@ std::vector<Row> read_jsonl(const std::string& path, std::size_t* torn_tail_byte
     if (torn_tail_bytes) *torn_tail_bytes = 0;
     std::error_code ec;
     if (!fs::exists(path, ec)) return rows;
+    // A directory reads as no text, which would pass for a sweep that has run no point yet.
+    if (!fs::is_regular_file(path, ec)) throw InputError(located(path, 0, "not a regular file"));
     const std::string text = read_all(path);
     std::size_t pos = 0;
     int line_no = 0;
@@ -230,6 +232,27 @@ std::vector<Row> dedupe_sorted(std::vector<Row> rows, std::size_t* differing) {
     return out;
 }
 
+std::string ran_point_missing(const std::string& csv, const std::vector<std::string>& columns, const std::set<std::string>& rows_of,
+                              std::size_t* csv_rows) {
+    std::istringstream in(csv);
+    std::string first, line;
+    std::getline(in, first);
+    const auto column = [&](const char* name) {
+        return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+    };
+    const std::size_t id_column = column("point_id"), status_column = column("status");
+    std::string lost_point;
+    std::size_t count = 0;
+    while (std::getline(in, line)) {
+        ++count;
+        const std::vector<std::string> cells = parse_csv_line(line);
+        const bool ran_point = status_column < cells.size() && (cells[status_column] == "ok" || cells[status_column] == "rejected");
+        if (lost_point.empty() && ran_point && id_column < cells.size() && !rows_of.count(cells[id_column])) lost_point = cells[id_column];
+    }
+    if (csv_rows) *csv_rows = count;
+    return lost_point;
+}
+
 ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> columns)
     : dir_(dir),
       jsonl_path_((fs::path(dir) / "results.jsonl").string()),
@@ -256,27 +279,11 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
         csv_exists = false;
     }
     std::size_t csv_rows = 0;
-    // A row of the CSV that ran (ok or rejected) but has none in the JSONL: the JSONL, written first,
-    // lost it (removed or cut), and rebuilding the CSV from it would lose it too. A failed row may
-    // be missing: deleting it from results.jsonl is how its point is retried.
     std::string lost_point;
     if (csv_exists) {
-        std::istringstream in(csv);
-        std::string first, line;
-        std::getline(in, first);
-        if (first != header)
+        if (csv.substr(0, csv.find('\n')) != header)
             throw InputError(located(csv_path_, 1, "written by a different sweep (header differs); use another --out"));
-        const auto column = [&](const char* name) {
-            return static_cast<std::size_t>(std::find(columns_.begin(), columns_.end(), name) - columns_.begin());
-        };
-        const std::size_t id_column = column("point_id"), status_column = column("status");
-        while (std::getline(in, line)) {
-            ++csv_rows;
-            const std::vector<std::string> cells = parse_csv_line(line);
-            const bool ran_point = status_column < cells.size() && (cells[status_column] == "ok" || cells[status_column] == "rejected");
-            if (lost_point.empty() && ran_point && id_column < cells.size() && !done_.count(cells[id_column]))
-                lost_point = cells[id_column];
-        }
+        lost_point = ran_point_missing(csv, columns_, done_, &csv_rows);
     }
     // A crash tears the JSONL's last row before its CSV row is written; a torn row the CSV holds
     // whole was cut afterwards (by hand, a damaged disk), and cutting it off would lose it.

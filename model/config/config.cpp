@@ -208,12 +208,19 @@ std::filesystem::path identity(const std::filesystem::path& file) {
     return ec ? file.lexically_normal() : canonical;
 }
 
-// The files being loaded, outermost first (an include cycle comes back to one of them), and every
-// file read so far, in the order they were read.
+// The files being loaded, outermost first (an include cycle comes back to one of them), every
+// file read so far, in the order they were read, and the tree of each file already loaded: a file
+// included along several paths (a diamond) is read once, or a ladder of them would take time
+// exponential in its height.
 struct IncludeWalk {
     std::vector<std::filesystem::path> open;
     std::vector<std::string> read;
+    std::map<std::filesystem::path, Node> loaded;
 };
+
+// How deep includes may nest: far beyond any design's (the paper rows nest 8 deep), and far short
+// of the recursion's stack (a chain of thousands of files overflowed it).
+constexpr std::size_t kMaxIncludeDepth = 100;
 
 Node load_tree(const YAML::Node& doc, const std::string& file, IncludeWalk& chain);
 
@@ -235,6 +242,11 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from, I
         throw LocatedInputError(located(included_from.file, included_from.line,
                                  "include cycle: " + cycle + path.filename().string()));
     }
+    if (chain.open.size() >= kMaxIncludeDepth)
+        throw LocatedInputError(located(included_from.file, included_from.line,
+                                        "includes nested more than " + std::to_string(kMaxIncludeDepth) + " files deep (from " +
+                                            chain.open.front().filename().string() + ")"));
+    if (const auto done = chain.loaded.find(id); done != chain.loaded.end() && !included_from.file.empty()) return done->second;
     std::error_code ec;
     // Asked before opening: a directory opens as an empty stream (it would read as a file with no
     // keys), a device such as /dev/zero never ends, and opening a FIFO blocks until a writer comes.
@@ -263,6 +275,7 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from, I
     chain.open.push_back(id);
     Node tree = load_tree(doc, file, chain);
     chain.open.pop_back();
+    chain.loaded.emplace(id, tree);
     // Only the file loaded itself: included, a resolved file's values are the including design's
     // inheritance (and its "<command line>" comments were another run's --set).
     if (included_from.file.empty()) take_resolved_origins(tree, text.str(), file);
@@ -507,7 +520,7 @@ Config Config::load(const std::filesystem::path& file) {
 Config Config::parse(const std::string& yaml_text, const std::string& file_name) {
     Config config;
     const YAML::Node doc = load_document(yaml_text, file_name);
-    IncludeWalk chain{{identity(file_name)}, {}};
+    IncludeWalk chain{{identity(file_name)}, {}, {}};
     *config.root_ = load_tree(doc, file_name, chain);
     take_resolved_origins(*config.root_, yaml_text, file_name);
     config.root_file_ = file_name;

@@ -413,3 +413,51 @@ TEST_CASE("A micro-image larger than the frame's shorter side is refused", "[cal
     CHECK(calibration_misfit(test::make_calibration(31.0, 0.0, 1.0), 200, 30).what ==
           "diameter 31 px is more than the 200x30 image's shorter side: no micro-image fits in it");
 }
+
+TEST_CASE("Bases and type offsets given unturned, in the lattice's own frame, describe the lattice turned ones do", "[calibration]") {
+    // A lattice at 29 deg: the turned file (the R5's convention) has lens_base_x at 29 deg and type
+    // 1 one lens along it; the unturned file gives (1, 0), (0.5, 0.866) and type 1 at (1, 0)
+    // whatever the rotation. 29 deg is 19 deg from 0 and 31 from 60: only the unturned reading fits.
+    const double rotation = 29.0 * std::numbers::pi / 180.0;
+    const Calibration turned = test::make_calibration(20.0, rotation);
+    Calibration unturned = turned;
+    unturned.lens_base_x = {1.0, 0.0};
+    unturned.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
+    unturned.lens_types[1].offset = {1.0, 0.0};
+    unturned.lens_types[2].offset = {-1.0, 0.0};
+    const LensLattice a(turned, 200, 200), b(unturned, 200, 200);
+    CHECK(b.type_of({1, 0}) == 1);   // one lens along the first axis
+    CHECK(b.type_of({-1, 0}) == 2);
+    for (int p = -3; p <= 3; ++p)
+        for (int q = -3; q <= 3; ++q) {
+            CHECK(a.type_of({p, q}) == b.type_of({p, q}));
+            CHECK(a.index_of({p, q}) == b.index_of({p, q}));
+        }
+}
+
+TEST_CASE("Near a multiple of 60 degrees, where both readings fit, the bases are read turned", "[calibration]") {
+    // rotation 63 deg with lens_base_x (1, 0): 63 deg before the first axis, 3 deg from the
+    // direction at -60 deg, (1, -1), so i runs along it; lens_base_y (0.5, 0.866) at 60 deg is the
+    // first axis, (1, 0). Type 1's offset (1, 0) in the XML frame is lattice point (1, -1).
+    const double rotation = 63.0 * std::numbers::pi / 180.0;
+    Calibration c = test::make_calibration(20.0, rotation);
+    c.lens_base_x = {1.0, 0.0};
+    c.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
+    c.lens_types[1].offset = {1.0, 0.0};
+    c.lens_types[2].offset = {-1.0, 0.0};
+    const LensLattice lattice(c, 200, 200);
+    CHECK(lattice.index_of({1, -1}) == std::array<int, 2>{1, 0});
+    CHECK(lattice.index_of({1, 0}) == std::array<int, 2>{0, 1});
+    CHECK(lattice.type_of({1, -1}) == 1);
+}
+
+TEST_CASE("A base that fits the lattice neither turned nor unturned is refused naming its line", "[calibration]") {
+    // 45 deg on a lattice at 29 deg: 16 deg from its first axis turned, 15 deg from 60 unturned
+    const double rotation = 29.0 * std::numbers::pi / 180.0;
+    Calibration c = test::make_calibration(20.0, rotation);
+    c.lens_base_x = {std::sqrt(0.5), std::sqrt(0.5)};
+    c.source.file = "cal.xml";
+    c.source.lens_base_x_line = 7;
+    CHECK_THROWS_WITH(LensLattice(c, 200, 200),
+                      "cal.xml:7: lens_base_x is not a direction of the lattice given by rotation, turned by it or not (within 10 degrees)");
+}

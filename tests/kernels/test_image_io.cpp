@@ -733,3 +733,62 @@ TEST_CASE("An 8-bit tiled TIFF with an Orientation tag is refused: OpenCV turns 
     CHECK_THROWS_WITH(read_grey_image(path), path + ": a tiled TIFF with an Orientation tag (2) cannot be read as stored (OpenCV turns "
                                                     "each tile on its own); save it in strips or without the tag");
 }
+
+TEST_CASE("A JPEG whose decoder reports corrupt data is an error quoting the decoder, not the image it decoded anyway", "[image_io]") {
+    const TempDir dir("jpeg_corrupt");
+    const std::string whole = (dir.path / "whole.jpg").string(), bad = (dir.path / "bad.jpg").string();
+    cv::Mat noise(64, 64, CV_8UC1);
+    cv::randu(noise, 0, 256);
+    REQUIRE(cv::imwrite(whole, noise));
+    std::ifstream in(whole, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // 64 bytes after the scan data, before the end-of-image marker: libjpeg warns and decodes.
+    const std::size_t eoi = bytes.rfind("\xFF\xD9");
+    REQUIRE(eoi != std::string::npos);
+    bytes.insert(eoi, std::string(64, '\x01'));
+    write_text_file_atomic(bad, bytes);
+    // (how many of them the decoder counts depends on how far its bit buffer read ahead)
+    CHECK_THROWS_WITH(read_grey_image(bad), Catch::Matchers::StartsWith(bad + ": cannot decode image (corrupt JPEG: the decoder says \"Corrupt JPEG data: ") &&
+                                                Catch::Matchers::EndsWith(" extraneous bytes before marker 0xd9\")"));
+}
+
+TEST_CASE("A TIFF with a strip whose compressed data do not decode is an error, not rows of zeros", "[image_io]") {
+    // Two deflate strips of 8 rows; the second's data overwritten with 0xFF, which no zlib stream
+    // starts with. OpenCV keeps such rows as zeros and says nothing.
+    const TempDir dir("tiff_bad_strip");
+    const std::string path = (dir.path / "bad.tif").string();
+    {
+        TIFF* tif = TIFFOpen(path.c_str(), "w");
+        REQUIRE(tif != nullptr);
+        TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 16u);
+        TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 16u);
+        TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, 8);
+        TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 1);
+        TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+        TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
+        TIFFSetField(tif, TIFFTAG_COMPRESSION, COMPRESSION_ADOBE_DEFLATE);
+        TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, 8u);
+        for (std::uint32_t y = 0; y < 16; ++y) {
+            std::vector<unsigned char> line(16);
+            for (std::uint32_t x = 0; x < 16; ++x) line[x] = static_cast<unsigned char>(x * 16 + y);
+            REQUIRE(TIFFWriteScanline(tif, line.data(), y, 0) == 1);
+        }
+        TIFFClose(tif);
+    }
+    CHECK(read_grey_image(path).width == 16);   // as written, it reads
+    std::uint64_t offset = 0, length = 0;
+    {
+        TIFF* tif = TIFFOpen(path.c_str(), "r");
+        REQUIRE(tif != nullptr);
+        REQUIRE(TIFFNumberOfStrips(tif) == 2u);
+        offset = TIFFGetStrileOffset(tif, 1);
+        length = TIFFGetStrileByteCount(tif, 1);
+        TIFFClose(tif);
+    }
+    std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+    file.seekp(static_cast<std::streamoff>(offset));
+    const std::string garbage(static_cast<std::size_t>(length), '\xFF');
+    file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+    file.close();
+    CHECK_THROWS_WITH(read_grey_image(path), path + ": cannot decode image (corrupt TIFF: a strip or tile of its data does not decode)");
+}

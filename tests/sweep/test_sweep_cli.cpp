@@ -439,6 +439,51 @@ std::vector<std::string> entries(const std::string& dir) {
 }
 }  // namespace
 
+TEST_CASE("sweep cli: merge refuses an --out whose results.jsonl lost rows its results.csv holds, and leaves it as it was", "[sweep]") {
+    // as a resumed sweep refuses it: rebuilt from the JSONL, the merge would drop the CSV's rows
+    TempDir d("mergelostjsonl");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out") + " -j 2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    write_file(d / "out/results.jsonl", "");
+    const std::string csv = read_file(d / "out/results.csv");
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
+    CHECK(m.status == 2);
+    CHECK(m.err.find((d / "out/results.jsonl") + ": has no row of point ") != std::string::npos);
+    CHECK(m.err.find(", which results.csv holds as run") != std::string::npos);
+    CHECK(std::count(m.err.begin(), m.err.end(), '\n') == 1);
+    CHECK(read_file(d / "out/results.csv") == csv);
+}
+
+TEST_CASE("sweep cli: merge refuses a shard whose results.jsonl is gone while its results.csv holds rows", "[sweep]") {
+    TempDir d("mergeshardnojsonl");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    fs::remove(d / "s0/results.jsonl");
+    const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "merged"));
+    CHECK(m.status == 2);
+    CHECK(m.err.find((d / "s0/results.jsonl") + ": has no row of point ") != std::string::npos);
+    CHECK_FALSE(fs::exists(d / "merged/results.csv"));
+}
+
+TEST_CASE("sweep cli: a merge that cannot write all its files (a full disk) leaves --out's earlier files as they were", "[sweep]") {
+    TempDir d("mergefulldisk");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_outstanding: [4, 8]\n");
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s0") + " --shard 0/2").status == 0);
+    REQUIRE(run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "s1") + " --shard 1/2").status == 0);
+    REQUIRE(run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "m")).status == 0);
+    const std::vector<std::string> before = entries(d / "m");
+    const std::string csv = read_file(d / "m/results.csv"), html = read_file(d / "m/report.html");
+    // 4 KiB holds the results files (about 1 KiB each) but not report.html (about 7 KiB): before,
+    // results.csv took the second shard's row beside a report of the first's alone
+    const RunResult r = test::run_plensim_file_limited(d, 4, {"merge", d / "s1", "--out", d / "m"});
+    CHECK(r.status == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(entries(d / "m") == before);
+    CHECK(read_file(d / "m/results.csv") == csv);
+    CHECK(read_file(d / "m/report.html") == html);
+}
+
 TEST_CASE("sweep cli: an OUT/points that is a file is refused in one line naming it, the directory left as it was", "[sweep]") {
     TempDir d("pointsfile");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");

@@ -614,3 +614,30 @@ TEST_CASE("config: a number with a leading zero is refused as an integer is, not
     CHECK(cfg.get<double>("a.g") == 0.5);
     CHECK(cfg.get<double>("a.h") == -0.25);
 }
+
+TEST_CASE("config: includes nested more than 100 files deep are an error at the include that passes the limit", "[config]") {
+    // c0 includes c1, ... c99 includes c100: 101 files, one more than the limit (it was a stack
+    // overflow at a few thousand); 100 files, c1 to c100, load
+    TempDir dir;
+    const auto name = [](int i) { return std::string("c").append(std::to_string(i)).append(".yaml"); };
+    for (int i = 0; i < 100; ++i) dir.write(name(i), std::string("include: ").append(name(i + 1)).append("\n"));
+    dir.write("c100.yaml", "x:\n  v: 1\n");
+    CHECK(Config::load(dir.path() / "c1.yaml").files().size() == 100);
+    CHECK(error_of([&] { Config::load(dir.path() / "c0.yaml"); }) ==
+          (dir.path() / "c99.yaml").string() + ":1: includes nested more than 100 files deep (from c0.yaml)");
+}
+
+TEST_CASE("config: a file included along several paths is read once, with every include merged as written", "[config]") {
+    // A ladder of 12 levels, each file including the next twice (two spellings of one file): 2^12
+    // paths to the last file, which were each read (seconds at 12 levels, hours at 40)
+    TempDir dir;
+    const auto name = [](int i) { return std::string("d").append(std::to_string(i)).append(".yaml"); };
+    for (int i = 0; i < 12; ++i)
+        dir.write(name(i), std::string("include: [").append(name(i + 1)).append(", ./").append(name(i + 1)).append("]\nx:\n  level")
+                               .append(std::to_string(i)).append(": ").append(std::to_string(i)).append("\n"));
+    dir.write("d12.yaml", "x:\n  level0: 99\n  level12: 12\n");
+    const Config cfg = Config::load(dir.path() / "d0.yaml");
+    CHECK(cfg.files().size() == 13);
+    CHECK(cfg.get<int>("x.level0") == 0);    // d0's own value over the one d12 gives
+    CHECK(cfg.get<int>("x.level12") == 12);
+}
