@@ -45,7 +45,7 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
     // rotation pi/2, lens_base_x (0, 1)), or in the lattice's own frame, unturned ((1, 0) and
     // (0.5, 0.866) whatever the rotation). The bases tell which: the turned reading when both fit
     // it (the only one for a rotation near a multiple of 60 deg, where both would), else the
-    // unturned one, whose type offsets are then turned too.
+    // unturned one, whose type offsets are then turned too (unless they fit only turned, below).
     std::optional<int> axis_i = direction_of(c.lens_base_x, "lens_base_x", c.source.lens_base_x_line, 0.0);
     std::optional<int> axis_j = direction_of(c.lens_base_y, "lens_base_y", c.source.lens_base_y_line, 0.0);
     double offsets_turn_rad = 0.0;
@@ -69,14 +69,26 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
     if (positive_mod(axis_i_ - axis_j_, 3) == 0)
         throw InputError(located(name, c.source.lens_base_y_line, "lens_base_x and lens_base_y are parallel lattice directions"));
 
-    // Lens type k is the colour class of the lattice point at lens_types[k].offset.
+    // Lens type k is the colour class of the lattice point at lens_types[k].offset, read as the
+    // bases are, or, when the three are not all lattice points that way, the other way (a file
+    // whose bases and offsets were written in different frames).
+    const auto turned_by = [](Vec2 v, double turn_rad) {
+        return Vec2{v.x * std::cos(turn_rad) - v.y * std::sin(turn_rad), v.x * std::sin(turn_rad) + v.y * std::cos(turn_rad)};
+    };
+    const auto all_lattice_points = [&](double turn_rad) {
+        bool all = true;
+        for (const LensTypeCalibration& t : c.lens_types) {
+            bool ok = false;
+            (void)snap_lens_units(turned_by(t.offset, turn_rad), kTypeOffsetTolerance, ok);
+            all = all && ok;
+        }
+        return all;
+    };
+    if (!all_lattice_points(offsets_turn_rad) && all_lattice_points(rotation_ - offsets_turn_rad)) offsets_turn_rad = rotation_ - offsets_turn_rad;
     std::array<bool, 3> class_taken{false, false, false};
     for (int k = 0; k < 3; ++k) {
         bool ok = false;
-        const Vec2 offset = c.lens_types[static_cast<std::size_t>(k)].offset;
-        const Vec2 turned{offset.x * std::cos(offsets_turn_rad) - offset.y * std::sin(offsets_turn_rad),
-                          offset.x * std::sin(offsets_turn_rad) + offset.y * std::cos(offsets_turn_rad)};
-        const LatticeCoord p = snap_lens_units(turned, kTypeOffsetTolerance, ok);
+        const LatticeCoord p = snap_lens_units(turned_by(c.lens_types[static_cast<std::size_t>(k)].offset, offsets_turn_rad), kTypeOffsetTolerance, ok);
         if (!ok)
             throw InputError(located(name, c.source.lens_type_line[static_cast<std::size_t>(k)],
                                      "lens_type id=" + std::to_string(k) + " offset is not a lattice point"));

@@ -461,3 +461,16 @@ TEST_CASE("A base that fits the lattice neither turned nor unturned is refused n
     CHECK_THROWS_WITH(LensLattice(c, 200, 200),
                       "cal.xml:7: lens_base_x is not a direction of the lattice given by rotation, turned by it or not (within 10 degrees)");
 }
+
+TEST_CASE("Bases given unturned with type offsets given turned still give the turned file's lens types", "[calibration]") {
+    // A file that mixes the frames: at 29 deg the turned offsets are no lattice points when turned
+    // once more (29 deg away: 0.5 lens off), so they are read as given
+    const double rotation = 29.0 * std::numbers::pi / 180.0;
+    const Calibration turned = test::make_calibration(20.0, rotation);
+    Calibration mixed = turned;
+    mixed.lens_base_x = {1.0, 0.0};
+    mixed.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
+    const LensLattice a(turned, 200, 200), b(mixed, 200, 200);
+    for (int p = -3; p <= 3; ++p)
+        for (int q = -3; q <= 3; ++q) CHECK(a.type_of({p, q}) == b.type_of({p, q}));
+}
