@@ -89,7 +89,8 @@ std::string memory_size_text(std::uint64_t bytes) {
     char text[32];
     if (mib >= 1024.0) std::snprintf(text, sizeof text, "%.1f GiB", mib / 1024.0);
     else if (mib >= 1.0) std::snprintf(text, sizeof text, "%.0f MiB", mib);
-    else std::snprintf(text, sizeof text, "%.0f kiB", static_cast<double>(bytes) / kKiB);
+    else if (bytes >= kKiB) std::snprintf(text, sizeof text, "%.0f kiB", static_cast<double>(bytes) / kKiB);
+    else std::snprintf(text, sizeof text, "%llu byte%s", static_cast<unsigned long long>(bytes), bytes == 1 ? "" : "s");   // not "0 kiB"
     return text;
 }
 

@@ -424,7 +424,7 @@ std::vector<std::string> likely_meant(const std::string& unknown, const std::vec
 std::string got_text(const Node& node) {
     if (node.is_map) return "a section";
     if (node.value().IsSequence()) return "a list";
-    if (node.value().IsNull()) return "''";
+    if (node.value().IsNull()) return "no value";   // `key:`, `key: ~` or `key: null`
     return "'" + node.value().Scalar() + "'";
 }
 

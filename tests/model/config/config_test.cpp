@@ -641,3 +641,10 @@ TEST_CASE("config: a file included along several paths is read once, with every 
     CHECK(cfg.get<int>("x.level0") == 0);    // d0's own value over the one d12 gives
     CHECK(cfg.get<int>("x.level12") == 12);
 }
+
+TEST_CASE("config: a key without a value (null) is said to have none, not an empty text", "[config]") {
+    TempDir dir;
+    const fs::path top = dir.write("top.yaml", "x:\n  v: ~\n");
+    const Config cfg = Config::load(top);
+    CHECK(error_of([&] { (void)cfg.get<int>("x.v"); }) == top.string() + ":2: key 'x.v': expected an integer, got no value");
+}
