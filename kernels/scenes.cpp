@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -298,6 +300,10 @@ private:
     }
     std::string text(const YAML::Node& n, const std::string& key) const {
         if (!n.IsScalar()) fail(n, key, "expected a string");
+        // A newline or another control character would break the one-line messages and the
+        // report lines that quote the name.
+        if (std::any_of(n.Scalar().begin(), n.Scalar().end(), [](char c) { return std::iscntrl(static_cast<unsigned char>(c)) != 0; }))
+            fail(n, key, "expected a string without control characters (a newline, a tab)");
         return n.Scalar();
     }
     Vec2 vec2(const YAML::Node& n, const std::string& key) const {

@@ -489,6 +489,11 @@ TEST_CASE("YAML scene errors name the file, the line and the key", "[synth]") {
          ":7: key 'surfaces[0].bounds.radius_px': missing"},
         {"width_px: 64\nheight_px: 48\nsurfaces:\n  - virtual_depth: 2\n", ":1: give exactly one of the keys"},
         {head + "surfaces: [\n", "YAML syntax error"},
+        // a newline in a name would make the messages that quote it two lines
+        {"name: \"a\\nb\"\n" + head + "surfaces:\n  - virtual_depth: 2\n",
+         ":1: key 'name': expected a string without control characters (a newline, a tab)"},
+        {head + "surfaces:\n  - virtual_depth: 2\n    name: \"x\\ty\"\n",
+         ":7: key 'surfaces[0].name': expected a string without control characters"},
     };
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const std::string path = dir.file("bad" + std::to_string(i) + ".yaml", cases[i].text);
