@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "apps/cli_checks.h"
 #include "kernels/errors.h"
@@ -100,7 +101,17 @@ FrameInput load_frame_input(const FrameInputOptions& o) {
     }
     if (const CalibrationMisfit misfit = calibration_misfit(f.calibration, f.image.width, f.image.height); !misfit.what.empty())
         throw InputError(located(o.calibration_path.empty() ? "embedded scene" : o.calibration_path, misfit.line, misfit.what));
-    (void)LensLattice(f.calibration, f.image.width, f.image.height);   // bases and lens types (file:line errors)
+    // bases and lens types (file:line errors)
+    if (const LensLattice lattice(f.calibration, f.image.width, f.image.height); lattice.bases_unturned()) {
+        // A legitimate way to write a file, but also what a rotation mistyped in a turned file looks like.
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "%s:%d: lens_base_x and lens_base_y fit the lattice only unturned by its rotation (%.4g deg), so they are "
+                      "read in the lattice's own frame; if the file gives them turned, its rotation is wrong",
+                      o.calibration_path.empty() ? "embedded scene" : o.calibration_path.c_str(), f.calibration.source.lens_base_x_line,
+                      f.calibration.rotation_rad * 180.0 / std::numbers::pi);
+        f.warnings.push_back(text);
+    }
     if (std::string w = calibration_warning(f.calibration, o.calibration_path.empty() ? "embedded scene" : o.calibration_path); !w.empty())
         f.warnings.push_back(std::move(w));
     if (!o.truth_path.empty()) {

@@ -723,17 +723,23 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     std::vector<std::string> notes;
     auto read_rows = [&](const std::string& d) {
         const std::string jsonl = (fs::path(d) / "results.jsonl").string();
-        std::size_t torn = 0;
-        std::vector<Row> read = sweep::read_jsonl(jsonl, &torn);
         // Judged as a resumed sweep judges its directory (sweep::ResultsStore): a point the CSV
         // holds as run but the JSONL lacks would be lost from the merge, and from --out's files.
+        // The CSV is read first: a sweep still running writes a row's JSONL line before its CSV
+        // line, so a CSV read before the JSONL holds no row the JSONL does not.
         const fs::path csv_path = fs::path(d) / "results.csv";
         std::error_code ec;
-        if (fs::is_regular_file(csv_path, ec)) {
+        std::string csv;
+        const bool has_csv = fs::is_regular_file(csv_path, ec);
+        if (has_csv) {
             std::ifstream csv_in(csv_path, std::ios::binary);
             std::ostringstream text;
             text << csv_in.rdbuf();
-            std::string csv = text.str();
+            csv = text.str();
+        }
+        std::size_t torn = 0;
+        std::vector<Row> read = sweep::read_jsonl(jsonl, &torn);
+        if (has_csv) {
             csv.resize(csv.empty() || csv.back() == '\n' ? csv.size() : csv.rfind('\n') + 1);   // a torn last line is no row
             std::set<std::string> ids;
             for (const Row& r : read) ids.insert(r["point_id"].get<std::string>());
@@ -830,6 +836,7 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     for (const auto& f : files) targets.push_back(f.first);
     const StagedOutputs staged(targets);
     OutputFileSet output;
+    output.make_durable();   // as the sweep writes its own results (sweep::write_file_durable)
     for (const auto& [path, text] : files) output.add_text(path, text);
     output.commit();
     const std::size_t total = meta.value("total_points", std::size_t{0});

@@ -192,6 +192,13 @@ void OutputFileSet::add_bytes(const std::string& given_path, std::string_view by
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) throw InputError(located(path, 0, "write failed" + reason()));
+    if (durable_) {
+        const int fd = ::open(f.temp.c_str(), O_RDONLY);
+        errno = 0;
+        const bool synced = fd >= 0 && ::fsync(fd) == 0;
+        if (fd >= 0) ::close(fd);
+        if (!synced) throw InputError(located(path, 0, "write failed (fsync)" + reason()));
+    }
 }
 
 void OutputFileSet::add_png(const std::string& path, const GreyImage& image) {
@@ -321,6 +328,17 @@ void OutputFileSet::commit() {
     }
     stale_.clear();
     for (const std::string& target : committed) remove_ended_processes_partials(target);
+    if (durable_) {   // the renames themselves, in each directory once
+        std::vector<std::string> dirs;
+        for (const std::string& target : committed) dirs.push_back(std::filesystem::path(target).parent_path().string());
+        std::sort(dirs.begin(), dirs.end());
+        dirs.erase(std::unique(dirs.begin(), dirs.end()), dirs.end());
+        for (const std::string& dir : dirs)
+            if (const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY); fd >= 0) {
+                ::fsync(fd);
+                ::close(fd);
+            }
+    }
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {

@@ -92,9 +92,14 @@ public:
     void adopt(const std::string& path, const std::string& written) { staged_.push_back({path, written}); }
     // `path` is removed at commit(): an earlier run's output that this one does not write.
     void remove_at_commit(const std::string& path) { stale_.push_back(path); }
+    // Files added from now on reach the disk before they are renamed, and commit() syncs their
+    // directories after: a merge's results may be the only copy of a shard's rows, which a power
+    // loss after the command must not leave empty.
+    void make_durable() { durable_ = true; }
     void commit();
 
 private:
+    bool durable_ = false;
     struct staged_file {
         std::string target, temp;
     };

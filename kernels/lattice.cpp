@@ -56,6 +56,7 @@ LensLattice::LensLattice(const Calibration& c, int width, int height)
             axis_i = own_i;
             axis_j = own_j;
             offsets_turn_rad = rotation_;
+            bases_unturned_ = true;
         }
     }
     for (const auto& [axis, field, line] : {std::tuple{axis_i, "lens_base_x", c.source.lens_base_x_line},

@@ -42,6 +42,9 @@ public:
     [[nodiscard]] int type_of(LatticeCoord c) const;                        // 3-colouring
     [[nodiscard]] std::array<int, 2> index_of(LatticeCoord c) const;        // (i, j)
     [[nodiscard]] LatticeCoord snap_lens_units(Vec2 xml_frame_lens_units, double tolerance, bool& ok) const;
+    // Whether the calibration gave its bases in the lattice's own frame, unturned by the rotation
+    // (docs/calibration.md, "Index axes").
+    [[nodiscard]] bool bases_unturned() const { return bases_unturned_; }
 
 private:
     double diameter_;
@@ -52,6 +55,7 @@ private:
     // axis_image(0) and axis_image(1), which to_image_offset takes for every lens it places: its
     // sin and cos were most of `plensim check`'s time on a 70001 x 23 frame.
     Vec2 image_axis0_, image_axis1_;
+    bool bases_unturned_ = false;
     int axis_i_ = 0;   // lattice direction index (0..5) of lens_base_x
     int axis_j_ = 1;   // lattice direction index (0..5) of lens_base_y
     std::array<int, 3> type_of_class_{0, 1, 2};

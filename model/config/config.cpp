@@ -208,14 +208,24 @@ std::filesystem::path identity(const std::filesystem::path& file) {
     return ec ? file.lexically_normal() : canonical;
 }
 
+// A file loaded before: its tree, and how many files deep its own includes nest (1: none).
+struct LoadedFile {
+    Node tree;
+    std::size_t height = 1;
+};
+
 // The files being loaded, outermost first (an include cycle comes back to one of them), every
-// file read so far, in the order they were read, and the tree of each file already loaded: a file
-// included along several paths (a diamond) is read once, or a ladder of them would take time
-// exponential in its height.
+// file read so far, in the order they were read, and each file already loaded: a file included
+// along several paths (a diamond) is read once, or a ladder of them would take time exponential in
+// its height. Loaded files are known by their path as spelled (absolute, normalised), not by the
+// file it names: a file's relative includes are found beside the path it was reached by, so one
+// file reached through a symbolic link elsewhere is another tree. `deepest`: how many files deep
+// the walk has nested, as the depth limit counts them.
 struct IncludeWalk {
     std::vector<std::filesystem::path> open;
     std::vector<std::string> read;
-    std::map<std::filesystem::path, Node> loaded;
+    std::map<std::filesystem::path, LoadedFile> loaded;
+    std::size_t deepest = 0;
 };
 
 // How deep includes may nest: far beyond any design's (the paper rows nest 8 deep), and far short
@@ -242,11 +252,20 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from, I
         throw LocatedInputError(located(included_from.file, included_from.line,
                                  "include cycle: " + cycle + path.filename().string()));
     }
-    if (chain.open.size() >= kMaxIncludeDepth)
-        throw LocatedInputError(located(included_from.file, included_from.line,
-                                        "includes nested more than " + std::to_string(kMaxIncludeDepth) + " files deep (from " +
-                                            chain.open.front().filename().string() + ")"));
-    if (const auto done = chain.loaded.find(id); done != chain.loaded.end() && !included_from.file.empty()) return done->second;
+    const auto too_deep = [&] {
+        return LocatedInputError(located(included_from.file, included_from.line,
+                                         "includes nested more than " + std::to_string(kMaxIncludeDepth) + " files deep (from " +
+                                             chain.open.front().filename().string() + ")"));
+    };
+    if (chain.open.size() >= kMaxIncludeDepth) throw too_deep();
+    std::error_code spelled_ec;
+    const std::filesystem::path spelled = std::filesystem::absolute(path, spelled_ec).lexically_normal();
+    if (const auto done = chain.loaded.find(spelled); done != chain.loaded.end() && !included_from.file.empty()) {
+        // as deep as reading it again would nest, whichever path reached it first
+        if (chain.open.size() + done->second.height > kMaxIncludeDepth) throw too_deep();
+        chain.deepest = std::max(chain.deepest, chain.open.size() + done->second.height);
+        return done->second.tree;
+    }
     std::error_code ec;
     // Asked before opening: a directory opens as an empty stream (it would read as a file with no
     // keys), a device such as /dev/zero never ends, and opening a FIFO blocks until a writer comes.
@@ -273,9 +292,13 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from, I
     const YAML::Node doc = load_document(text.str(), file);
     chain.read.push_back(file);
     chain.open.push_back(id);
+    const std::size_t level = chain.open.size(), deepest_outside = chain.deepest;
+    chain.deepest = level;
     Node tree = load_tree(doc, file, chain);
+    const std::size_t height = chain.deepest - level + 1;
+    chain.deepest = std::max(deepest_outside, chain.deepest);
     chain.open.pop_back();
-    chain.loaded.emplace(id, tree);
+    chain.loaded.emplace(spelled, LoadedFile{tree, height});
     // Only the file loaded itself: included, a resolved file's values are the including design's
     // inheritance (and its "<command line>" comments were another run's --set).
     if (included_from.file.empty()) take_resolved_origins(tree, text.str(), file);
@@ -520,7 +543,7 @@ Config Config::load(const std::filesystem::path& file) {
 Config Config::parse(const std::string& yaml_text, const std::string& file_name) {
     Config config;
     const YAML::Node doc = load_document(yaml_text, file_name);
-    IncludeWalk chain{{identity(file_name)}, {}, {}};
+    IncludeWalk chain{{identity(file_name)}, {}, {}, 0};
     *config.root_ = load_tree(doc, file_name, chain);
     take_resolved_origins(*config.root_, yaml_text, file_name);
     config.root_file_ = file_name;

@@ -223,6 +223,33 @@ TEST_CASE("A frame of one grey level gets a warning that its depth map means not
                    "sees no texture, so every candidate matches and the depth map means nothing\n");
 }
 
+TEST_CASE("A calibration whose bases are given unturned by its rotation is read so, with a warning, and gives the same depth", "[cli]") {
+    // the renderer writes the bases turned (lens_base_x at the rotation, 0.5 rad); the same file
+    // with (1, 0) and (0.5, 0.866) describes the same lattice in its own frame (docs/calibration.md)
+    const TempDir tmp("unturned_bases");
+    const RenderedSceneFile r = render_scene_file(
+        tmp, "width_px: 160\nheight_px: 128\ncamera: {diameter_px: 17.3, rotation_rad: 0.5}\nsurfaces: [{virtual_depth: 3}]\n");
+    REQUIRE(r.result.status == 0);
+    std::string calib = read_file(r.out + "/calibration.xml");
+    const auto set_base = [&](const std::string& element, const std::string& x, const std::string& y) {
+        const std::size_t at = calib.find("<" + element), from = calib.find("<x>", at), to = calib.find("</y>", at) + 4;
+        REQUIRE(at != std::string::npos);
+        calib.replace(from, to - from, "<x>" + x + "</x>\n    <y>" + y + "</y>");
+    };
+    set_base("lens_base_x", "1", "0");
+    set_base("lens_base_y", "0.5", "0.866025403784");
+    write_file(tmp / "unturned.xml", calib);
+    const RunResult turned = run_plensim(tmp, depth_args(r.out + "/raw.png", r.out + "/calibration.xml", tmp / "turned"));
+    const RunResult unturned = run_plensim(tmp, depth_args(r.out + "/raw.png", tmp / "unturned.xml", tmp / "out"));
+    CHECK(turned.status == 0);
+    CHECK(turned.err.empty());
+    CHECK(unturned.status == 0);
+    CHECK(unturned.err.find("plensim: warning: " + (tmp / "unturned.xml") + ":") == 0);
+    CHECK(unturned.err.find(": lens_base_x and lens_base_y fit the lattice only unturned by its rotation (28.65 deg), so they are read "
+                            "in the lattice's own frame; if the file gives them turned, its rotation is wrong\n") != std::string::npos);
+    CHECK(read_file(tmp / "out/depth.pfm") == read_file(tmp / "turned/depth.pfm"));
+}
+
 TEST_CASE("A frame with a black area gets a warning naming the estimates whose census window is flat, and runs", "[cli]") {
     // The small scene with its left 40 of 160 columns black: the lenses there still search, and
     // their flat windows match at cost 0 (kernels/metrics.h flat_window_estimates)

@@ -414,18 +414,28 @@ TEST_CASE("A micro-image larger than the frame's shorter side is refused", "[cal
           "diameter 31 px is more than the 200x30 image's shorter side: no micro-image fits in it");
 }
 
+namespace {
+// `c` with its bases given unturned, in the lattice's own frame: (1, 0) and (0.5, 0.866) whatever
+// the rotation; with `offsets` its type offsets too (type 1 one lens along the first axis, type 2
+// one lens back).
+Calibration with_unturned_bases(Calibration c, bool offsets) {
+    c.lens_base_x = {1.0, 0.0};
+    c.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
+    if (offsets) {
+        c.lens_types[1].offset = {1.0, 0.0};
+        c.lens_types[2].offset = {-1.0, 0.0};
+    }
+    return c;
+}
+}  // namespace
+
 TEST_CASE("Bases and type offsets given unturned, in the lattice's own frame, describe the lattice turned ones do", "[calibration]") {
     // A lattice at 29 deg: the turned file (the R5's convention) has lens_base_x at 29 deg and type
     // 1 one lens along it; the unturned file gives (1, 0), (0.5, 0.866) and type 1 at (1, 0)
     // whatever the rotation. 29 deg is 19 deg from 0 and 31 from 60: only the unturned reading fits.
     const double rotation = 29.0 * std::numbers::pi / 180.0;
     const Calibration turned = test::make_calibration(20.0, rotation);
-    Calibration unturned = turned;
-    unturned.lens_base_x = {1.0, 0.0};
-    unturned.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
-    unturned.lens_types[1].offset = {1.0, 0.0};
-    unturned.lens_types[2].offset = {-1.0, 0.0};
-    const LensLattice a(turned, 200, 200), b(unturned, 200, 200);
+    const LensLattice a(turned, 200, 200), b(with_unturned_bases(turned, true), 200, 200);
     CHECK(b.type_of({1, 0}) == 1);   // one lens along the first axis
     CHECK(b.type_of({-1, 0}) == 2);
     for (int p = -3; p <= 3; ++p)
@@ -440,12 +450,7 @@ TEST_CASE("Near a multiple of 60 degrees, where both readings fit, the bases are
     // direction at -60 deg, (1, -1), so i runs along it; lens_base_y (0.5, 0.866) at 60 deg is the
     // first axis, (1, 0). Type 1's offset (1, 0) in the XML frame is lattice point (1, -1).
     const double rotation = 63.0 * std::numbers::pi / 180.0;
-    Calibration c = test::make_calibration(20.0, rotation);
-    c.lens_base_x = {1.0, 0.0};
-    c.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
-    c.lens_types[1].offset = {1.0, 0.0};
-    c.lens_types[2].offset = {-1.0, 0.0};
-    const LensLattice lattice(c, 200, 200);
+    const LensLattice lattice(with_unturned_bases(test::make_calibration(20.0, rotation), true), 200, 200);
     CHECK(lattice.index_of({1, -1}) == std::array<int, 2>{1, 0});
     CHECK(lattice.index_of({1, 0}) == std::array<int, 2>{0, 1});
     CHECK(lattice.type_of({1, -1}) == 1);
@@ -467,10 +472,7 @@ TEST_CASE("Bases given unturned with type offsets given turned still give the tu
     // once more (29 deg away: 0.5 lens off), so they are read as given
     const double rotation = 29.0 * std::numbers::pi / 180.0;
     const Calibration turned = test::make_calibration(20.0, rotation);
-    Calibration mixed = turned;
-    mixed.lens_base_x = {1.0, 0.0};
-    mixed.lens_base_y = {0.5, std::sqrt(3.0) / 2.0};
-    const LensLattice a(turned, 200, 200), b(mixed, 200, 200);
+    const LensLattice a(turned, 200, 200), b(with_unturned_bases(turned, false), 200, 200);
     for (int p = -3; p <= 3; ++p)
         for (int q = -3; q <= 3; ++q) CHECK(a.type_of({p, q}) == b.type_of({p, q}));
 }

@@ -648,3 +648,34 @@ TEST_CASE("config: a key without a value (null) is said to have none, not an emp
     const Config cfg = Config::load(top);
     CHECK(error_of([&] { (void)cfg.get<int>("x.v"); }) == top.string() + ":2: key 'x.v': expected an integer, got no value");
 }
+
+TEST_CASE("config: a file reached through a symbolic link in another directory reads its relative includes beside the link", "[config]") {
+    // a/shared.yaml includes local.yaml; b/link.yaml links to it: through the link, local.yaml is
+    // b/local.yaml (a review found the first spelling's tree reused, b/local.yaml never read)
+    TempDir dir;
+    fs::create_directories(dir.path() / "a");
+    fs::create_directories(dir.path() / "b");
+    dir.write("a/shared.yaml", "include: local.yaml\n");
+    dir.write("a/local.yaml", "x:\n  from_a: 1\n");
+    dir.write("b/local.yaml", "x:\n  from_b: 2\n");
+    fs::create_symlink("../a/shared.yaml", dir.path() / "b/link.yaml");
+    const fs::path top = dir.write("top.yaml", "include: [a/shared.yaml, b/link.yaml]\n");
+    const Config cfg = Config::load(top);
+    CHECK(cfg.get<int>("x.from_a") == 1);
+    CHECK(cfg.get<int>("x.from_b") == 2);
+}
+
+TEST_CASE("config: the include depth counts a file read before at the depth it is included again", "[config]") {
+    // top includes L0 (L0 ... L59, 60 files) and then M0 (M0 ... M49, whose last includes L0):
+    // through M49 the chain reaches 1 + 50 + 60 = 111 files, past the limit, though L0 was read
+    // before at a depth that fitted
+    TempDir dir;
+    const auto name = [](char chain, int i) { return std::string(1, chain).append(std::to_string(i)).append(".yaml"); };
+    for (int i = 0; i < 59; ++i) dir.write(name('L', i), std::string("include: ").append(name('L', i + 1)).append("\n"));
+    dir.write(name('L', 59), "x:\n  v: 1\n");
+    for (int i = 0; i < 49; ++i) dir.write(name('M', i), std::string("include: ").append(name('M', i + 1)).append("\n"));
+    dir.write(name('M', 49), "include: L0.yaml\n");
+    const fs::path top = dir.write("top.yaml", "include: [L0.yaml, M0.yaml]\n");
+    CHECK(error_of([&] { Config::load(top); }) ==
+          (dir.path() / "M49.yaml").string() + ":1: includes nested more than 100 files deep (from top.yaml)");
+}
