@@ -776,6 +776,7 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     // another's; its rows are one of the inputs, so merging into it adds to them and loses none.
     std::optional<sweep::DirectoryLock> lock = sweep::lock_if_directory(out_dir);   // not while a sweep writes it
     const fs::path out_meta = fs::path(out_dir) / "sweep.json";
+    const std::size_t input_rows = rows.size();
     std::size_t out_rows = 0;
     std::error_code ec;
     if (fs::exists(out_meta, ec)) {
@@ -840,9 +841,10 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     for (const auto& [path, text] : files) output.add_text(path, text);
     output.commit();
     const std::size_t total = meta.value("total_points", std::size_t{0});
-    std::printf("merge: %zu rows from %zu director%s", rows.size(), dirs.size(), dirs.size() == 1 ? "y" : "ies");
-    if (out_rows) std::printf(" and the %zu --out held", out_rows);
-    std::printf(" (%zu duplicates dropped)", before - rows.size());
+    // e.g. "merge: 2 rows (1 from 1 directory, 2 that --out held; 1 duplicate dropped)"
+    std::printf("merge: %zu rows (%zu from %zu director%s", rows.size(), input_rows, dirs.size(), dirs.size() == 1 ? "y" : "ies");
+    if (out_rows) std::printf(", %zu that --out held", out_rows);
+    std::printf("; %zu duplicate%s dropped)", before - rows.size(), before - rows.size() == 1 ? "" : "s");
     if (total > rows.size()) std::printf(", %zu of %zu points missing", total - rows.size(), total);
     std::printf("; wrote %s\n", out_dir.c_str());
     std::printf("merge: %s\n", sweep::fastest_summary(axes, rows).c_str());

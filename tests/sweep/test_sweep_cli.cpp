@@ -381,7 +381,7 @@ TEST_CASE("sweep cli: merge into a directory of the same sweep keeps the rows it
     fs::copy(d / "all", d / "out", fs::copy_options::recursive);
     const RunResult m = run_plensim(d, "merge " + quoted(d / "s0") + " --out " + quoted(d / "out"));
     REQUIRE(m.status == 0);
-    CHECK(m.out.find("merge: 2 rows from 1 directory and the 2 --out held (1 duplicates dropped)") != std::string::npos);
+    CHECK(m.out.find("merge: 2 rows (1 from 1 directory, 2 that --out held; 1 duplicate dropped)") != std::string::npos);
     CHECK(read_file(d / "out/results.csv") == read_file(d / "all/results.csv"));   // point 1's row is still there
     CHECK(count_lines(d / "out/results.jsonl") == 2);
 }
