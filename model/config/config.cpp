@@ -274,8 +274,10 @@ Node load_file(const std::filesystem::path& path, const Origin& included_from, I
     if (!special) in.open(path);
     if (!in || special) {
         const bool missing = !std::filesystem::exists(path, ec);
+        const bool dangling = missing && std::filesystem::is_symlink(path, ec);
         const std::string msg = std::filesystem::is_directory(path, ec) ? "'" + file + "' is a directory, not a config file"
                                 : special ? "'" + file + "' is not a regular file (a device or FIFO), not a config file"
+                                : dangling ? "cannot open '" + file + "': a symbolic link that leads to no file (dangling, or a loop)"
                                 : missing ? "cannot open '" + file + "': no such file"
                                           : "cannot open '" + file + "'";
         throw InputError(included_from.file.empty() ? msg

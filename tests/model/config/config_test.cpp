@@ -679,3 +679,10 @@ TEST_CASE("config: the include depth counts a file read before at the depth it i
     CHECK(error_of([&] { Config::load(top); }) ==
           (dir.path() / "M49.yaml").string() + ":1: includes nested more than 100 files deep (from top.yaml)");
 }
+
+TEST_CASE("config: a design that is a symbolic link to itself is said to be one, not a missing file", "[config]") {
+    TempDir dir;
+    fs::create_symlink("loop.yaml", dir.path() / "loop.yaml");
+    CHECK(error_of([&] { Config::load(dir.path() / "loop.yaml"); }) ==
+          "cannot open '" + (dir.path() / "loop.yaml").string() + "': a symbolic link that leads to no file (dangling, or a loop)");
+}
