@@ -13,3 +13,6 @@ plen_module:
     # The validity LUT in BRAM when the buffers then fit the device (the R5-like 512 x 512 frame:
     # yes, as in the paper), else in DDR (large frames of real cameras).
     validity_lut_in_bram: auto
+    # The paper's 23 x 32 banks (paper/08_memory_opt.yaml) when they fit the device, else the
+    # banking `auto` chooses (a large camera's long slices, e.g. a Raytrix R42's 7716 x 5364 frame).
+    buffer_partition_fallback_auto: true

@@ -231,12 +231,33 @@ PlenDesign with_scan_resolved(const PlenDesign& d, const OperatorLatencies& ops,
     return buffers_fit(second, lattice, plan, w, h, budget) ? second : first;
 }
 
+// `buffer_partition_fallback_auto`: the design as resolved, or, when its given banking does not
+// fit the device on this frame (a large camera's slices: docs/plen-module.md "Large frames"), the
+// design banked as `auto` would bank it, when that fits. When nothing fits, the design's own
+// banking stays, and the elaboration's error says what is too large for it.
+PlenDesign with_banking_resolved(const PlenDesign& d, const OperatorLatencies& ops, const LensLattice& lattice,
+                                 const SearchPlan& plan, int w, int h, DeviceBudget budget) {
+    PlenDesign resolved = with_scan_resolved(d, ops, lattice, plan, w, h, budget);
+    const BestMatchDesign& bm = d.best_match;
+    const bool both_auto = bm.buffer_partition_slices_factor_auto && bm.buffer_partition_positions_factor_auto;
+    if (!bm.buffer_partition_fallback_auto || both_auto || bm.census_storage != CensusStorage::bram || !census_buffer_banked(bm) ||
+        buffers_fit(resolved, lattice, plan, w, h, budget))
+        return resolved;
+    PlenDesign banked = d;
+    banked.best_match.buffer_partition_slices_factor_auto = banked.best_match.buffer_partition_positions_factor_auto = true;
+    banked = with_scan_resolved(banked, ops, lattice, plan, w, h, budget);
+    if (!buffers_fit(banked, lattice, plan, w, h, budget)) return resolved;
+    banked.best_match.buffer_partition_fell_back = true;
+    banked.best_match.buffer_partition_given_factors = {bm.buffer_partition_slices_factor, bm.buffer_partition_positions_factor};
+    return banked;
+}
+
 }  // namespace
 
 frame_context::frame_context(const PlenDesign& d, const OperatorLatencies& o, const Calibration& c, int w, int h,
                              DeviceBudget budget)
     : ops(o), calibration(c), width(w), height(h), lattice(c, w, h), plan(plan_for(lattice, c, d.algorithm)),
-      design(with_scan_resolved(d, o, lattice, plan, w, h, budget)),
+      design(with_banking_resolved(d, o, lattice, plan, w, h, budget)),
       clock(sc_core::sc_time(1.0 / d.clock_mhz, sc_core::SC_US)),
       schedule(derive_schedule(design, o, plan, design.scan == ScanOrder::row_major ? w : h)), image(w, h, 0), census(w, h, 0),
       matches{Plane<BestMatch>(w, h), Plane<PixelWork>(w, h)}, depth(w, h, 0.0f) {

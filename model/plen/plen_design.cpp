@@ -118,11 +118,12 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
     }
     // The circular buffer of Fig. 16 holds the codes only with census_storage: bram.
     if (d.best_match.census_storage != CensusStorage::bram)
-        for (const char* key : {".buffer_slices", ".buffer_partition", ".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
+        for (const char* key : {".buffer_slices", ".buffer_partition", ".buffer_partition_slices_factor", ".buffer_partition_positions_factor",
+                                ".buffer_partition_fallback_auto"})
             note(bm + key, "the census codes are not in the circular buffer (" + bm + ".census_storage: " +
                                census_storage_name(d.best_match.census_storage) + ")");
     else if (d.best_match.buffer_partition == PartitionType::none || d.best_match.buffer_partition == PartitionType::complete)
-        for (const char* key : {".buffer_partition_slices_factor", ".buffer_partition_positions_factor"})
+        for (const char* key : {".buffer_partition_slices_factor", ".buffer_partition_positions_factor", ".buffer_partition_fallback_auto"})
             note(bm + key, std::string("the circular buffer is not banked by factors (") + bm + ".buffer_partition: " +
                                partition_type_name(d.best_match.buffer_partition) + ")");
     // Fig. 15b's stripes exist only in the column-block layout; the Q(I.F) format only in fixed point.
@@ -239,6 +240,8 @@ PlenDesign plen_design_from_config(const Config& c) {
         d.best_match.buffer_partition_positions_factor = c.get_or<int>(
             bm + ".buffer_partition_positions_factor", d.best_match.buffer_partition_positions_factor, between(1, 65536));
     });
+    d.best_match.buffer_partition_fallback_auto =
+        c.get_or<bool>(bm + ".buffer_partition_fallback_auto", d.best_match.buffer_partition_fallback_auto);
     // The circular buffer of Fig. 16 exists only with census_storage: bram; its sizes matter only then.
     // An `auto` slices factor is chosen among the divisors of a given C0.
     if (d.best_match.census_storage == CensusStorage::bram && !d.best_match.buffer_slices_auto &&

@@ -3,6 +3,7 @@
 // the algorithm of kernels/. Filled from the `plen_module` section of a design file.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernels/params.h"
@@ -111,6 +112,12 @@ struct BestMatchDesign {                  // BS1bc, BS2bc, BS3bc
     // (resolved per frame, frame_context; docs/plen-module.md).
     bool buffer_partition_slices_factor_auto = false;
     bool buffer_partition_positions_factor_auto = false;
+    // `buffer_partition_fallback_auto`: when the given factors do not fit the device on this frame
+    // (a large camera's long slices), bank as `auto` would instead; `buffer_partition_fell_back`
+    // says the frame took it, `buffer_partition_given_factors` what the design gave (frame_context).
+    bool buffer_partition_fallback_auto = false;
+    bool buffer_partition_fell_back = false;
+    std::pair<int, int> buffer_partition_given_factors{0, 0};
     // The design's positions factor when this frame's slices are shorter than it: the factor is
     // then taken as the slice's length (resolved per frame, frame_context); 0 when not.
     int buffer_partition_positions_factor_given = 0;

@@ -400,6 +400,17 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["design_notes"] = sys.design.notes;   // keys set that have no effect in this design
     for (const std::string& note : unroll_factor_notes(cfg, design, f.plan)) r["design_notes"].push_back(note);
+    if (const plen::BestMatchDesign& bm = design.best_match; bm.buffer_partition_fell_back) {
+        const std::string key = "plen_module.best_match.buffer_partition_fallback_auto";
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "%s: key '%s': the design's %d x %d banks do not fit the device on this %dx%d frame; the census buffer is "
+                      "banked %d x %d instead, as buffer_partition_*_factor: auto chooses",
+                      cfg.origin(key).to_string().c_str(), key.c_str(), bm.buffer_partition_given_factors.first,
+                      bm.buffer_partition_given_factors.second, f.width, f.height, bm.buffer_partition_slices_factor,
+                      bm.buffer_partition_positions_factor);
+        r["design_notes"].push_back(text);
+    }
     // A fixed point too narrow for the depths this camera's search gives: they saturate.
     if (const std::string saturation = fixed_point_saturation(f.plan, f.calibration, design.algorithm); !saturation.empty())
         r["design_notes"].push_back(fixed_point_note(cfg, saturation));

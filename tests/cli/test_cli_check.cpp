@@ -133,7 +133,9 @@ TEST_CASE("plensim check of a design whose default C0 is too small for the camer
 
 TEST_CASE("plensim check of a design that does not fit the device is the run's one-line error, exit 2", "[cli][check]") {
     const test::TempDir tmp("check_misfit", "plensim_check_");
-    const test::RunResult r = run_plensim(tmp, "check --set plen_module.algorithm.census_window=7");
+    // (final.yaml's fallback to `auto` banking off: with it the buffer is banked to fit)
+    const test::RunResult r =
+        run_plensim(tmp, "check --set plen_module.algorithm.census_window=7 --set plen_module.best_match.buffer_partition_fallback_auto=false");
     CHECK(r.status == 2);
     CHECK(r.err.find("the design's buffers need") != std::string::npos);
     CHECK(r.err.find("the device has 1824") != std::string::npos);

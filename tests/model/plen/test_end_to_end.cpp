@@ -947,8 +947,9 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
     // two RAMB18 (a true-dual-port RAMB18 is at most 18 bits wide, model/platform/bram.h) = 11776,
     // beside the small scene's image line buffer 6, stripe buffer 2 and match channel 1 = 11785.
     // The factors set on the command line made it too large, not final.yaml's buffer_slices: auto.
+    // (without final.yaml's fallback to `auto` banking, which would bank it so that it fits)
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
-                                         "plen_module.best_match.buffer_partition_positions_factor=64"}),
+                                         "plen_module.best_match.buffer_partition_positions_factor=64", "plen_module.best_match.buffer_partition_fallback_auto=false"}),
                       Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_partition_positions_factor': "
                                                    "the design's buffers need 11785 BRAM_18K") &&
                           Catch::Matchers::Contains("the device has 1824"));
@@ -966,11 +967,29 @@ TEST_CASE("A census buffer too large for the device is an error that says how it
     // 7 x 7 window: 48-bit codes, each with the 8-bit local lens label (kernels/census.h); a RAMB18
     // in true dual port is at most 18 bits wide, so ceil(56 / 18) = 4 per bank, and the final
     // design's 23 x 32 = 736 banks take 2944 of 1824.
-    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.algorithm.census_window=7"}),
+    // (without final.yaml's fallback to `auto` banking, the next test)
+    CHECK_THROWS_WITH(run("final.yaml", {"plen_module.algorithm.census_window=7", "plen_module.best_match.buffer_partition_fallback_auto=false"}),
                       Catch::Matchers::Contains("census_buffer 2944") && Catch::Matchers::Contains("the device has 1824") &&
                           Catch::Matchers::Contains("736 banks of") &&
                           Catch::Matchers::Contains("56-bit words (code and lens label) take 4 BRAM_18K each") &&
                           Catch::Matchers::Contains("buffer_partition_*_factor") && Catch::Matchers::Contains("census_window"));
+}
+
+TEST_CASE("The final design banks a census buffer its paper banks cannot hold as auto would, and says so", "[end_to_end][config]") {
+    // The test above without --set: the 7 x 7 window's 56-bit words in the paper's 23 x 32 banks
+    // need 2944 BRAM_18K of 1824, so final.yaml's buffer_partition_fallback_auto banks the buffer
+    // as `auto` chooses; the depth map is the golden model's as ever
+    const system::frame_outputs out = run("final.yaml", {"plen_module.algorithm.census_window=7"});
+    CHECK(out.golden_equal);
+    CHECK(out.report["bram18k"].get<unsigned>() <= 1824u);
+    const nlohmann::json banks = out.report["census_buffer_partition"];
+    CHECK((banks["slices_factor"] != 23 || banks["positions_factor"] != 32));
+    bool noted = false;
+    for (const auto& note : out.report["design_notes"])
+        noted = noted || note.get<std::string>().find("final.yaml:18: key 'plen_module.best_match.buffer_partition_fallback_auto': the design's 23 "
+                                                      "x 32 banks do not fit the device on this 160x128 frame; the census buffer is banked ") !=
+                             std::string::npos;
+    CHECK(noted);
 }
 
 TEST_CASE("A match channel too deep for the device is an error naming its depth, not a census-buffer fix", "[end_to_end][config]") {
@@ -1082,7 +1101,7 @@ TEST_CASE("A census buffer too large on its own is not blamed on the validity LU
     // bank x 736 banks = 2944, over the device's 1824 even with the LUT's 160 moved out, so the LUT
     // hint would mislead
     try {
-        run_scene("r5_default", {"plen_module.algorithm.census_window=7", "plen_module.best_match.validity_lut_in_bram=true"});
+        run_scene("r5_default", {"plen_module.algorithm.census_window=7", "plen_module.best_match.validity_lut_in_bram=true", "plen_module.best_match.buffer_partition_fallback_auto=false"});
         FAIL("the design was accepted");
     } catch (const plensim::InputError& e) {
         const std::string what = e.what();
@@ -1118,7 +1137,7 @@ TEST_CASE("Under a column scan of column blocks the depth map is written column 
 TEST_CASE("A frame too large for the final design's validity LUT is an error that names the LUT and the fix", "[end_to_end][config]") {
     // The R5-like scene at 1024 x 1024: 4x the LUT entries of 12 bits (up to ~2600 lenses) = 768
     // BRAM_18K beside the census buffer's 1472; the final design was sized for 512 x 512.
-    CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=true"}, 1024, 1024),
+    CHECK_THROWS_WITH(run_scene("r5_default", {"plen_module.best_match.validity_lut_in_bram=true", "plen_module.best_match.buffer_partition_fallback_auto=false"}, 1024, 1024),
                       Catch::Matchers::Contains("validity_lut ") && Catch::Matchers::Contains("validity_lut_in_bram: false"));
 }
 
