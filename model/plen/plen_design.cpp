@@ -242,6 +242,16 @@ PlenDesign plen_design_from_config(const Config& c) {
     });
     d.best_match.buffer_partition_fallback_auto =
         c.get_or<bool>(bm + ".buffer_partition_fallback_auto", d.best_match.buffer_partition_fallback_auto);
+    // The fallback gives way only to factors an included file carries (final.yaml's are the
+    // paper's): factors the design file itself or the command line gives (a sweep's axis) are
+    // the user's choice, which a sweep must see fail rather than pass as another banking.
+    const auto own_key = [&](const std::string& key) {
+        if (!c.has(key)) return false;
+        const config::Origin at = c.declared_origin(key);
+        return at.file == c.design_file() || at.file == c.file() || at.file == config::kCommandLineOrigin;
+    };
+    if (own_key(bm + ".buffer_partition_slices_factor") || own_key(bm + ".buffer_partition_positions_factor"))
+        d.best_match.buffer_partition_fallback_auto = false;
     // The circular buffer of Fig. 16 exists only with census_storage: bram; its sizes matter only then.
     // An `auto` slices factor is chosen among the divisors of a given C0.
     if (d.best_match.census_storage == CensusStorage::bram && !d.best_match.buffer_slices_auto &&

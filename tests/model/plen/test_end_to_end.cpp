@@ -947,9 +947,10 @@ TEST_CASE("Buffers that do not fit in the device's 1824 BRAM_18K are an error na
     // two RAMB18 (a true-dual-port RAMB18 is at most 18 bits wide, model/platform/bram.h) = 11776,
     // beside the small scene's image line buffer 6, stripe buffer 2 and match channel 1 = 11785.
     // The factors set on the command line made it too large, not final.yaml's buffer_slices: auto.
-    // (without final.yaml's fallback to `auto` banking, which would bank it so that it fits)
+    // (factors given on the command line, as a sweep's axis gives them, are not replaced by
+    // final.yaml's fallback to `auto` banking: buffer_partition_fallback_auto yields to them)
     CHECK_THROWS_WITH(run("final.yaml", {"plen_module.best_match.buffer_partition_slices_factor=92",
-                                         "plen_module.best_match.buffer_partition_positions_factor=64", "plen_module.best_match.buffer_partition_fallback_auto=false"}),
+                                         "plen_module.best_match.buffer_partition_positions_factor=64"}),
                       Catch::Matchers::StartsWith("<command line>: key 'plen_module.best_match.buffer_partition_positions_factor': "
                                                    "the design's buffers need 11785 BRAM_18K") &&
                           Catch::Matchers::Contains("the device has 1824"));

@@ -514,14 +514,16 @@ TEST_CASE("A key inherited from an included file is no note: each Table 3 row ca
         INFO(row);
         CHECK(plen_design_from_config(config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/" + row + ".yaml")).notes.empty());
     }
-    // final.yaml sets buffer_slices itself and inherits the banks from 08_memory_opt.yaml: with the
-    // codes in DDR only its own key is noted.
+    // final.yaml sets buffer_slices and the banking fallback itself and inherits the banks from
+    // 08_memory_opt.yaml: with the codes in DDR only its own two keys are noted.
     config::Config cfg = config::Config::load(std::string(PLENSIM_SOURCE_DIR) + "/configs/designs/final.yaml");
     cfg.set_assignment("plen_module.best_match.census_storage=ddr");
     const std::vector<std::string> notes = plen_design_from_config(cfg).notes;
-    REQUIRE(notes.size() == 1);
+    REQUIRE(notes.size() == 2);
     CHECK(notes[0].find("final.yaml:") != std::string::npos);
     CHECK(notes[0].find("key 'plen_module.best_match.buffer_slices' has no effect") != std::string::npos);
+    CHECK(notes[1].find("final.yaml:") != std::string::npos);
+    CHECK(notes[1].find("key 'plen_module.best_match.buffer_partition_fallback_auto' has no effect") != std::string::npos);
 }
 
 TEST_CASE("Partition factors of a circular buffer partitioned completely are noted as without effect, with their file and line", "[schedule]") {
