@@ -29,8 +29,9 @@ std::string check_table(const nlohmann::json& r) {
                           b["name"].get<std::string>().c_str(), static_cast<unsigned long long>(b["register_bits"].get<std::uint64_t>()),
                           static_cast<unsigned long long>(r["ff_available"].get<std::uint64_t>()));
         else
-            std::snprintf(line, sizeof line, "  %-22s %5d BRAM_18K, %4d banks, %5d ports per cycle\n", b["name"].get<std::string>().c_str(),
-                          b["bram18k"].get<int>(), b["banks"].get<int>(), b["ports_per_cycle"].get<int>());
+            std::snprintf(line, sizeof line, "  %-22s %5d BRAM_18K, %4d bank%s %5d ports per cycle\n", b["name"].get<std::string>().c_str(),
+                          b["bram18k"].get<int>(), b["banks"].get<int>(), b["banks"].get<int>() == 1 ? ", " : "s,",
+                          b["ports_per_cycle"].get<int>());
         t += line;
     }
     std::snprintf(line, sizeof line, "DSP48E2           %d of %d\n", r["dsp48e2"].get<int>(), r["dsp48e2_available"].get<int>());

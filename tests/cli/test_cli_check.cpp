@@ -21,6 +21,7 @@ TEST_CASE("plensim check prints the final design's BRAM_18K and loop schedule on
     REQUIRE(r.status == 0);
     CHECK(r.out.find("BRAM_18K          1647 of 1824\n") != std::string::npos);
     CHECK(r.out.find("census_buffer           1472 BRAM_18K,  736 banks") != std::string::npos);
+    CHECK(r.out.find("match_channel              1 BRAM_18K,    1 bank,      2 ports per cycle\n") != std::string::npos);   // one bank, singular
     // the R5-like scene's targets reach 81 slices: one more to fill, rounded up to the 23-slice banks, is 92
     CHECK(r.out.find("census buffer C0  92 slices (the targets reach 81), cyclic banks 23 slices x 32 positions\n") != std::string::npos);
     CHECK(r.err.empty());   // no design note: the final design sets no key without effect
