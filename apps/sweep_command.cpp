@@ -723,33 +723,9 @@ int run_merge(const std::vector<std::string>& given_dirs, const std::string& out
     std::vector<std::string> notes;
     auto read_rows = [&](const std::string& d) {
         const std::string jsonl = (fs::path(d) / "results.jsonl").string();
-        // Judged as a resumed sweep judges its directory (sweep::ResultsStore): a point the CSV
-        // holds as run but the JSONL lacks would be lost from the merge, and from --out's files.
-        // The CSV is read first: a sweep still running writes a row's JSONL line before its CSV
-        // line, so a CSV read before the JSONL holds no row the JSONL does not.
-        const fs::path csv_path = fs::path(d) / "results.csv";
-        std::error_code ec;
-        std::string csv;
-        const bool has_csv = fs::is_regular_file(csv_path, ec);
-        if (has_csv) {
-            std::ifstream csv_in(csv_path, std::ios::binary);
-            std::ostringstream text;
-            text << csv_in.rdbuf();
-            csv = text.str();
-        }
         std::size_t torn = 0;
-        std::vector<Row> read = sweep::read_jsonl(jsonl, &torn);
-        if (has_csv) {
-            csv.resize(csv.empty() || csv.back() == '\n' ? csv.size() : csv.rfind('\n') + 1);   // a torn last line is no row
-            std::set<std::string> ids;
-            for (const Row& r : read) ids.insert(r["point_id"].get<std::string>());
-            if (const std::string lost = sweep::ran_point_missing(csv, sweep::parse_csv_line(csv.substr(0, csv.find('\n'))), ids);
-                !lost.empty())
-                throw InputError(located(jsonl, 0, "has no row of point " + lost + ", which results.csv holds as run" +
-                                                       (torn ? " (its last line is torn, " + std::to_string(torn) + " bytes)" : std::string()) +
-                                                       ": the directory's record of its points is incomplete; restore results.jsonl "
-                                                       "before merging"));
-        }
+        // judged against its results.csv, as a resumed sweep judges its own directory
+        std::vector<Row> read = sweep::read_rows_judged(d, &torn);
         for (Row& r : read) rows.push_back(std::move(r));
         if (torn) notes.push_back(jsonl + ": ignored a torn last line (" + std::to_string(torn) + " bytes)");
     };

@@ -33,37 +33,19 @@ namespace plensim {
 namespace {
 
 // Redirects file descriptor 2 to /dev/null for its lifetime.
-class StderrSilencer {
-public:
-    StderrSilencer() : saved_(::dup(2)) {
-        std::fflush(stderr);
-        const int null_fd = ::open("/dev/null", O_WRONLY);
-        if (null_fd >= 0) {
-            ::dup2(null_fd, 2);
-            ::close(null_fd);
-        }
-    }
-    ~StderrSilencer() {
-        std::fflush(stderr);
-        if (saved_ >= 0) {
-            ::dup2(saved_, 2);
-            ::close(saved_);
-        }
-    }
-    StderrSilencer(const StderrSilencer&) = delete;
-    StderrSilencer& operator=(const StderrSilencer&) = delete;
-
-private:
-    int saved_;
-};
-
-// What a decoder prints on stderr while this lives, kept instead of shown: libjpeg says "Corrupt
-// JPEG data" and decodes the image all the same, which only its words tell.
+// What a decoder prints on stderr while this lives, kept instead of shown (the user gets one line
+// from us): libjpeg says "Corrupt JPEG data" and decodes the image all the same, which only its
+// words tell; libtiff's warnings about private tags are only discarded.
 class StderrCapture {
 public:
     StderrCapture() : saved_(::dup(2)), file_(std::tmpfile()) {
         std::fflush(stderr);
-        if (file_) ::dup2(::fileno(file_), 2);
+        if (file_) {
+            ::dup2(::fileno(file_), 2);
+        } else if (const int null_fd = ::open("/dev/null", O_WRONLY); null_fd >= 0) {   // no temporary file: discarded, unread
+            ::dup2(null_fd, 2);
+            ::close(null_fd);
+        }
     }
     ~StderrCapture() {
         restore();
@@ -543,7 +525,7 @@ std::optional<TiffDirectory> tiff_directory(const std::string& path) {
     const bool little = std::memcmp(magic, "II*\0", 4) == 0, big = std::memcmp(magic, "MM\0*", 4) == 0;
     const bool big_tiff = std::memcmp(magic, "II+\0", 4) == 0 || std::memcmp(magic, "MM\0+", 4) == 0;
     if (!little && !big && !big_tiff) return std::nullopt;
-    const StderrSilencer quiet;   // libtiff's warnings about private tags
+    const StderrCapture quiet;   // libtiff's warnings about private tags
     TIFF* tif = TIFFOpen(path.c_str(), "r");
     if (!tif) return std::nullopt;
     TiffDirectory d;
@@ -564,7 +546,7 @@ std::optional<TiffDirectory> tiff_directory(const std::string& path) {
 // strip whose compressed data are cut or garbled as zeros and reports no error, nor for a
 // compression it lacks in some builds, so the file is decoded once more with libtiff, strip by strip.
 bool tiff_strips_decode(const std::string& path) {
-    const StderrSilencer quiet;   // libtiff's own words about the strip
+    const StderrCapture quiet;   // libtiff's own words about the strip
     TIFF* tif = TIFFOpen(path.c_str(), "r");
     if (!tif) return false;
     bool ok = true;

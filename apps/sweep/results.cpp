@@ -206,10 +206,8 @@ void write_file_durable(const std::string& path, const std::string& text) {
 
 namespace {
 // A point that ran (its row judged ok or rejected) has a result; failed and timed-out rows do not.
-bool ran(const Row& r) {
-    const std::string status = r.value("status", std::string());
-    return status == "ok" || status == "rejected";
-}
+bool ran_status(const std::string& status) { return status == "ok" || status == "rejected"; }
+bool ran(const Row& r) { return ran_status(r.value("status", std::string())); }
 }  // namespace
 
 std::vector<Row> dedupe_sorted(std::vector<Row> rows, std::size_t* differing) {
@@ -232,8 +230,15 @@ std::vector<Row> dedupe_sorted(std::vector<Row> rows, std::size_t* differing) {
     return out;
 }
 
+namespace {
+
+// A row of the CSV that ran (ok or rejected) but has none in the JSONL: the JSONL, written first,
+// lost it (removed or cut), and rebuilding the CSV from it, or merging from it, would lose it too.
+// A failed row may be missing: deleting it from results.jsonl is how its point is retried.
+// `csv`: results.csv's text, header first, without a torn last line; `rows_of`: the point_ids of
+// results.jsonl. Returns the first such point_id, or ""; counts the CSV's rows into *csv_rows.
 std::string ran_point_missing(const std::string& csv, const std::vector<std::string>& columns, const std::set<std::string>& rows_of,
-                              std::size_t* csv_rows) {
+                              std::size_t* csv_rows = nullptr) {
     std::istringstream in(csv);
     std::string first, line;
     std::getline(in, first);
@@ -246,11 +251,45 @@ std::string ran_point_missing(const std::string& csv, const std::vector<std::str
     while (std::getline(in, line)) {
         ++count;
         const std::vector<std::string> cells = parse_csv_line(line);
-        const bool ran_point = status_column < cells.size() && (cells[status_column] == "ok" || cells[status_column] == "rejected");
+        const bool ran_point = status_column < cells.size() && ran_status(cells[status_column]);
         if (lost_point.empty() && ran_point && id_column < cells.size() && !rows_of.count(cells[id_column])) lost_point = cells[id_column];
     }
     if (csv_rows) *csv_rows = count;
     return lost_point;
+}
+
+// The bytes after a text's last newline: a line a crash cut short, no row.
+std::size_t torn_tail_of(const std::string& text) {
+    return text.empty() || text.back() == '\n' ? 0 : text.size() - (text.rfind('\n') + 1);
+}
+
+// The refusal of a directory whose results.jsonl lacks a row its results.csv holds as run.
+InputError lost_row_error(const std::string& jsonl_path, const std::string& point, std::size_t jsonl_torn, const std::string& torn_note,
+                          const std::string& remedy) {
+    return InputError(located(jsonl_path, 0, "has no row of point " + point + ", which results.csv holds as run" +
+                                                 (jsonl_torn ? " (its last line is torn, " + std::to_string(jsonl_torn) + " bytes" + torn_note + ")"
+                                                             : std::string()) +
+                                                 ": " + remedy));
+}
+
+}  // namespace
+
+std::vector<Row> read_rows_judged(const std::string& dir, std::size_t* torn_tail_bytes) {
+    const std::string jsonl = (fs::path(dir) / "results.jsonl").string(), csv_path = (fs::path(dir) / "results.csv").string();
+    // The CSV first: a sweep still running writes a row's JSONL line before its CSV line, so a CSV
+    // read before the JSONL holds no row the JSONL does not.
+    std::error_code ec;
+    std::string csv = fs::is_regular_file(csv_path, ec) ? read_all(csv_path) : std::string();
+    csv.resize(csv.size() - torn_tail_of(csv));
+    std::size_t torn = 0;
+    std::vector<Row> rows = read_jsonl(jsonl, &torn);
+    if (torn_tail_bytes) *torn_tail_bytes = torn;
+    if (csv.empty()) return rows;
+    std::set<std::string> ids;
+    for (const Row& r : rows) ids.insert(r["point_id"].get<std::string>());
+    if (const std::string lost = ran_point_missing(csv, parse_csv_line(csv.substr(0, csv.find('\n'))), ids); !lost.empty())
+        throw lost_row_error(jsonl, lost, torn, "", "the directory's record of its points is incomplete; restore results.jsonl before merging");
+    return rows;
 }
 
 ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> columns)
@@ -269,7 +308,7 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
     const std::string header = csv_line(columns_);
     std::error_code ec;
     std::string csv = fs::exists(csv_path_, ec) ? read_all(csv_path_) : std::string();
-    const std::size_t csv_torn = csv.empty() || csv.back() == '\n' ? 0 : csv.size() - (csv.rfind('\n') + 1);
+    const std::size_t csv_torn = torn_tail_of(csv);
     csv.resize(csv.size() - csv_torn);
     bool csv_exists = !csv.empty();
     // A header of another sweep over no rows at all (a sweep interrupted before its first point
@@ -288,11 +327,8 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
     // A crash tears the JSONL's last row before its CSV row is written; a torn row the CSV holds
     // whole was cut afterwards (by hand, a damaged disk), and cutting it off would lose it.
     if (!lost_point.empty())
-        throw InputError(located(jsonl_path_, 0, "has no row of point " + lost_point + ", which results.csv holds as run" +
-                                                 (jsonl_torn ? " (its last line is torn, " + std::to_string(jsonl_torn) +
-                                                                   " bytes; left as it is)"
-                                                             : std::string()) +
-                                                 ": the sweep's record of its points is incomplete; restore results.jsonl or use another --out"));
+        throw lost_row_error(jsonl_path_, lost_point, jsonl_torn, "; left as it is",
+                             "the sweep's record of its points is incomplete; restore results.jsonl or use another --out");
     for (const auto& [path, torn] : {std::pair{&jsonl_path_, jsonl_torn}, std::pair{&csv_path_, csv_torn}})
         if (torn && truncate_torn_tail(*path))
             notes_.push_back(*path + ": truncated a torn last line (" + std::to_string(torn) + " bytes)");

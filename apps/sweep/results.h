@@ -33,13 +33,11 @@ std::size_t truncate_torn_tail(const std::string& path);
 // `torn_tail_bytes`). InputError naming the file and line for a complete line that is not a row:
 // a JSON object with a string point_id, an integer point_index >= 0 and, if any, a string status.
 std::vector<Row> read_jsonl(const std::string& path, std::size_t* torn_tail_bytes = nullptr);
-// A row of the CSV that ran (ok or rejected) but has none in the JSONL: the JSONL, written first,
-// lost it (removed or cut), and rebuilding the CSV from it, or merging from it, would lose it too.
-// A failed row may be missing: deleting it from results.jsonl is how its point is retried.
-// `csv`: results.csv's text, header first, without a torn last line; `rows_of`: the point_ids of
-// results.jsonl. Returns the first such point_id, or ""; counts the CSV's rows into *csv_rows.
-std::string ran_point_missing(const std::string& csv, const std::vector<std::string>& columns, const std::set<std::string>& rows_of,
-                              std::size_t* csv_rows = nullptr);
+// The rows of DIR/results.jsonl (torn tail ignored, its length to `torn_tail_bytes`), judged
+// against DIR/results.csv as ResultsStore judges a directory it resumes: InputError naming the
+// point when the CSV holds a row that ran (ok or rejected) which the JSONL lacks, since merging
+// from the JSONL would lose it. Read-only; what merge reads its inputs and --out with.
+std::vector<Row> read_rows_judged(const std::string& dir, std::size_t* torn_tail_bytes = nullptr);
 // Writes `text` to `path` atomically (temp file, fsync, rename, fsync of the directory).
 void write_file_durable(const std::string& path, const std::string& text);
 // Sorted by point_index, one row per point_id: the first, unless a later one ran (ok or rejected)

@@ -67,18 +67,23 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
     return d;
 }
 
-// The keys `d` sets that its other choices leave unscheduled (PlenDesign::notes).
+// Whether the design file itself or the command line (a sweep's axis) sets `key`, not a file it
+// includes: an included file's key is that file's choice (the Table 3 rows carry the knobs of the
+// rows before them). A resolved_config.yaml holds every key: its comments say which its design
+// set (a key added to it by hand, without one, is the file's own).
+bool set_by_the_design_itself(const Config& c, const std::string& key) {
+    if (!c.has(key)) return false;
+    const config::Origin at = c.declared_origin(key);
+    return at.file == c.design_file() || at.file == c.file() || at.file == config::kCommandLineOrigin;
+}
+
+// The keys `d` sets that its other choices leave unscheduled (PlenDesign::notes): only those the
+// design itself sets (set_by_the_design_itself).
 std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& d) {
     std::vector<std::string> notes;
-    // Only keys the design file itself or the command line sets: one inherited from an included
-    // file is that file's choice (the Table 3 rows carry the knobs of the rows before them).
     auto note = [&](const std::string& key, const std::string& why) {
-        if (!c.has(key)) return;
-        // A resolved_config.yaml holds every key: its comments say which its design set (a key
-        // added to it by hand, without one, is the file's own).
-        const config::Origin at = c.declared_origin(key);
-        if (at.file != c.design_file() && at.file != c.file() && at.file != config::kCommandLineOrigin) return;
-        notes.push_back(at.to_string() + ": key '" + key + "' has no effect: " + why);
+        if (!set_by_the_design_itself(c, key)) return;
+        notes.push_back(c.declared_origin(key).to_string() + ": key '" + key + "' has no effect: " + why);
     };
     const std::string s = "plen_module", bm = s + ".best_match";
     const std::pair<std::string, const LoopSchedule*> loops[] = {
@@ -243,14 +248,10 @@ PlenDesign plen_design_from_config(const Config& c) {
     d.best_match.buffer_partition_fallback_auto =
         c.get_or<bool>(bm + ".buffer_partition_fallback_auto", d.best_match.buffer_partition_fallback_auto);
     // The fallback gives way only to factors an included file carries (final.yaml's are the
-    // paper's): factors the design file itself or the command line gives (a sweep's axis) are
-    // the user's choice, which a sweep must see fail rather than pass as another banking.
-    const auto own_key = [&](const std::string& key) {
-        if (!c.has(key)) return false;
-        const config::Origin at = c.declared_origin(key);
-        return at.file == c.design_file() || at.file == c.file() || at.file == config::kCommandLineOrigin;
-    };
-    if (own_key(bm + ".buffer_partition_slices_factor") || own_key(bm + ".buffer_partition_positions_factor"))
+    // paper's): factors the design itself gives (a sweep's axis too) are the user's choice, which
+    // a sweep must see fail rather than pass as another banking.
+    if (set_by_the_design_itself(c, bm + ".buffer_partition_slices_factor") ||
+        set_by_the_design_itself(c, bm + ".buffer_partition_positions_factor"))
         d.best_match.buffer_partition_fallback_auto = false;
     // The circular buffer of Fig. 16 exists only with census_storage: bram; its sizes matter only then.
     // An `auto` slices factor is chosen among the divisors of a given C0.
