@@ -336,6 +336,24 @@ struct Running {
     sweep::Child child;
 };
 
+// The sweep's frame. A file the sweep file names that is missing or bad is refused at the line
+// naming it ("sweep.yaml:4: input.image: raw.png: cannot decode image"); files from the command
+// line are refused as `run` refuses them. `from_sweep_file`: input key -> the path it gave.
+FrameInput load_sweep_frame(const sweep::SweepSpec& spec, const FrameInputOptions& options,
+                            const std::vector<std::pair<std::string, std::string>>& from_sweep_file) {
+    try {
+        return load_frame_input(options);
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        for (const auto& [key, path] : from_sweep_file) {
+            const auto line = spec.input_lines.find(key);
+            if (path.empty() || line == spec.input_lines.end() || message.rfind(path, 0) != 0) continue;
+            throw InputError(located(spec.file, line->second, std::string("input.").append(key).append(": ").append(message)));
+        }
+        throw;
+    }
+}
+
 int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const sweep::SweepSpec spec = sweep::parse_sweep_file(o.sweep_file);
     const fs::path sweep_dir = fs::absolute(fs::path(o.sweep_file)).parent_path();
@@ -393,7 +411,10 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
     const int sample_bits = o.sample_bits ? o.sample_bits : frame_from_command_line ? 0 : spec.sample_bits;
     const FrameInputOptions frame_options{image, calib, truth, "", bayer, sample_bits,
                                           {"input.image or --image", "input.calib or --calib", "input.sample_bits or --sample-bits"}};
-    const FrameInput frame = load_frame_input(frame_options);
+    std::vector<std::pair<std::string, std::string>> from_sweep_file;
+    if (!frame_from_command_line) from_sweep_file = {{"image", image}, {"calib", calib}};
+    if (o.truth.empty() && !frame_from_command_line) from_sweep_file.emplace_back("truth", truth);
+    const FrameInput frame = load_sweep_frame(spec, frame_options, from_sweep_file);
     std::vector<std::string> base_hashes;
     for (const auto& [path, cfg] : base_cfgs) base_hashes.push_back(cfg.hash_hex());
     const nlohmann::ordered_json identity =

@@ -513,6 +513,7 @@ SweepSpec parse_sweep_text(const std::string& text, const std::string& file) {
         if (!in.IsMap())
             fail(file, in, "input: expected a mapping {image, calib, truth, bayer, sample_bits}, got " + kind_name(in));
         check_keys(file, in, "input", {"image", "calib", "truth", "bayer", "sample_bits"});
+        for (auto it = in.begin(); it != in.end(); ++it) s.input_lines[it->first.Scalar()] = line_of(it->first);
         if (in["sample_bits"]) {
             const double bits = expect_number(file, in["sample_bits"], "input.sample_bits");
             if (bits < 9 || bits > 16 || bits != std::floor(bits))

@@ -50,6 +50,7 @@ struct SweepSpec {
     std::vector<Constraint> constraints;
     std::vector<std::string> metrics;  // always contains execution_time_ms and bram18k
     std::string image, calib, truth;   // optional frame input, relative to the sweep file
+    std::map<std::string, int> input_lines;  // line of each `input` key ("image", "calib", ...) in the sweep file
     std::string bayer;                 // input.bayer: the image's Bayer pattern ("" = none)
     int sample_bits = 0;               // input.sample_bits: a 16-bit image's significant bits (0 = 16)
     std::optional<double> timeout_s;

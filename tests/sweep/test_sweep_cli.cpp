@@ -958,6 +958,33 @@ TEST_CASE("sweep cli: a missing input image stops the sweep before any point run
     CHECK_FALSE(fs::exists(d / "out"));
 }
 
+TEST_CASE("sweep cli: a bad image the sweep file names is refused at the sweep file's line", "[sweep]") {
+    const TempDir d("bad_input_image");
+    (void)small_sweep(d, "");   // renders small/ and writes design.yaml
+    write_file(d / "garbled.png", "not an image");
+    const std::string sweep = d / "garbled.yaml";
+    // line 2: input, line 3: its image, line 4: its calibration
+    write_file(sweep, "base: design.yaml\ninput:\n  image: garbled.png\n  calib: small/calibration.xml\n"
+                      "axes:\n  plen_module.memory.max_outstanding: [4]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + sweep + ":3: input.image: " + (d / "garbled.png") +
+                       ": cannot decode image (corrupt or unsupported format)\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
+TEST_CASE("sweep cli: a missing calibration the sweep file names is refused at the sweep file's line", "[sweep]") {
+    const TempDir d("missing_input_calib");
+    (void)small_sweep(d, "");
+    const std::string sweep = d / "nocalib.yaml";
+    write_file(sweep, "base: design.yaml\ninput:\n  image: small/raw.png\n  calib: small/calib.xml\n"
+                      "axes:\n  plen_module.memory.max_outstanding: [4]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + sweep + ":4: input.calib: " + (d / "small/calib.xml") + ": calibration file does not exist\n");
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
 TEST_CASE("sweep cli: merge refuses shards whose constraints differ", "[sweep]") {
     TempDir d("mergeconstraints");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");
@@ -1026,7 +1053,7 @@ TEST_CASE("sweep cli: a truth without an image names the sweep file's input key,
     write_file(sweep, "base: design.yaml\ninput: {truth: small/truth.pfm}\naxes:\n  plen_module.memory.max_outstanding: [4]\n");
     const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
     CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + (d / "small/truth.pfm") +
+    CHECK(r.err == "plensim: error: " + sweep + ":2: input.truth: " + (d / "small/truth.pfm") +
                        ": ground truth is 160x128, image is 512x512 (the embedded scene: no input.image or --image was given)\n");
     CHECK_FALSE(fs::exists(d / "out"));
 }
