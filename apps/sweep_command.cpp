@@ -133,7 +133,7 @@ void check_same_configurations(const std::string& dir, const std::vector<Row>& r
             throw InputError(located(dir, 0,
                                      "point " + p.id + " was run with another configuration (config_hash " + id_hash.second +
                                          ", now " + now +
-                                         "): the base design, a file it includes or the platform changed; use another "
+                                         "): the base design, a file it includes, the platform or the sweep file's set: changed; use another "
                                          "--out, or delete the directory to run the sweep again"));
     }
 }
@@ -246,8 +246,10 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
         try {
             for (const auto& [k, v] : p.assignments)
                 if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
+        } catch (const config::KeyShapeError& e) {
+            throw InputError(sweep::locate_key_error(spec, e.what()));   // a wrong key, whatever the value
         } catch (const InputError&) {
-            continue;   // the point fails with this error when it runs
+            continue;   // a value the point fails with when it runs
         }
         if (const std::string error = keys_error_in_child(cfg, frame); !error.empty()) {
             // At the sweep file's line of the key (an axis, a `set` key, or the section holding it).

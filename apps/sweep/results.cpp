@@ -312,8 +312,10 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
     csv.resize(csv.size() - csv_torn);
     bool csv_exists = !csv.empty();
     // A header of another sweep over no rows at all (a sweep interrupted before its first point
-    // ended) holds nothing to keep: this sweep writes its own.
-    if (csv_exists && rows_.empty() && csv.find('\n') + 1 == csv.size() && csv.substr(0, csv.size() - 1) != header) {
+    // ended, which leaves its empty results.jsonl beside it) holds nothing to keep: this sweep
+    // writes its own. A one-line results.csv with no results.jsonl is not a sweep's: refused below.
+    if (csv_exists && rows_.empty() && csv.find('\n') + 1 == csv.size() && csv.substr(0, csv.size() - 1) != header &&
+        fs::is_regular_file(jsonl_path_, ec)) {
         notes_.push_back(csv_path_ + ": held another sweep's header and no rows; rewritten");
         csv_exists = false;
     }

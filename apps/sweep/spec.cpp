@@ -267,25 +267,45 @@ std::string point_base(const SweepSpec& spec, const Point& p) {
     return spec.base;
 }
 
-std::string locate_key_error(const SweepSpec& spec, const std::string& error) {
-    // "<command line>: key 'k': ..." (a value) or "<command line>: unknown key 'k' ..." (a name).
-    const std::string origin = config::kCommandLineOrigin;
-    const std::size_t at = error.find(origin + ": ");
-    if (at == std::string::npos) return error;
-    std::size_t key_begin = std::string::npos;
-    for (const char* lead : {": key '", ": unknown key '"})
-        if (error.compare(at + origin.size(), std::string(lead).size(), lead) == 0) key_begin = at + origin.size() + std::string(lead).size();
-    if (key_begin == std::string::npos) return error;
-    const std::size_t key_end = error.find('\'', key_begin);
-    if (key_end == std::string::npos) return error;
-    // The key itself, or the axis or `set` section that holds it (plen_module.memory: [{...}]).
-    for (std::string key = error.substr(key_begin, key_end - key_begin);;) {
-        if (const auto line = spec.key_lines.find(key); line != spec.key_lines.end())
-            return error.substr(0, at) + spec.file + ":" + std::to_string(line->second) + error.substr(at + origin.size());
+namespace {
+// The sweep file's line of a key, or of the axis or `set` section that holds it
+// (plen_module.memory: [{...}]); 0 when the sweep file does not set it.
+int sweep_line_of(const SweepSpec& spec, std::string key) {
+    for (;;) {
+        if (const auto line = spec.key_lines.find(key); line != spec.key_lines.end()) return line->second;
         const std::size_t dot = key.rfind('.');
-        if (dot == std::string::npos) return error;
+        if (dot == std::string::npos) return 0;
         key.resize(dot);
     }
+}
+
+bool is_key_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
+}  // namespace
+
+std::string locate_key_error(const SweepSpec& spec, const std::string& error) {
+    const std::string origin = config::kCommandLineOrigin;
+    std::string located_error = error;
+    // "<command line>: key 'k': ..." (a value) or "<command line>: unknown key 'k' ..." (a name).
+    if (const std::size_t at = located_error.find(origin + ": "); at != std::string::npos) {
+        for (const char* lead : {": key '", ": unknown key '"}) {
+            if (located_error.compare(at + origin.size(), std::string(lead).size(), lead) != 0) continue;
+            const std::size_t key_begin = at + origin.size() + std::string(lead).size();
+            const std::size_t key_end = located_error.find('\'', key_begin);
+            if (key_end == std::string::npos) break;
+            if (const int line = sweep_line_of(spec, located_error.substr(key_begin, key_end - key_begin)); line > 0)
+                located_error.replace(at, origin.size(), spec.file + ":" + std::to_string(line));
+            break;
+        }
+    }
+    // "... (k at <command line>)": a key the message names as the other side of a rule.
+    const std::string named = " at " + origin;
+    for (std::size_t at = located_error.find(named); at != std::string::npos; at = located_error.find(named, at + 1)) {
+        std::size_t key_begin = at;
+        while (key_begin > 0 && is_key_char(located_error[key_begin - 1])) --key_begin;
+        const int line = key_begin < at ? sweep_line_of(spec, located_error.substr(key_begin, at - key_begin)) : 0;
+        if (line > 0) located_error.replace(at + 4, origin.size(), spec.file + ":" + std::to_string(line));
+    }
+    return located_error;
 }
 
 std::string point_id(const std::vector<std::pair<std::string, std::string>>& assignments) {

@@ -191,7 +191,7 @@ void merge(Node& base, const Node& over, const std::string& path) {
         } else if (existing->is_map && value.value().IsNull()) {
             // "section:" with everything commented out overrides nothing.
         } else if (existing->is_map != value.is_map) {
-            throw LocatedInputError(located(value.origin.file, value.origin.line,
+            throw KeyShapeError(located(value.origin.file, value.origin.line,
                                      "key '" + full + "': cannot override a " +
                                          (existing->is_map ? "section" : "value") + " with a " +
                                          (value.is_map ? "section" : "value") + " (defined at " +
@@ -501,6 +501,14 @@ template <class T> std::string range_text(const Range<T>& range) {
     return "";
 }
 
+// "an integer in [1, 16]", "a non-negative integer", "a number > 0": the kind with its range,
+// without saying "non-negative" of a range that starts above 0.
+template <class T> std::string expected_text(const Range<T>& range) {
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool> && std::is_unsigned_v<T>)
+        if (range.min && *range.min > 0) return "an integer" + range_text(range);
+    return Kind<T>::name() + range_text(range);
+}
+
 template <class T> bool in_range(T value, const Range<T>& range) {
     if (range.min && (range.min_exclusive ? !(value > *range.min) : value < *range.min)) return false;
     if (range.max && value > *range.max) return false;
@@ -646,7 +654,7 @@ template <class T> T Config::get(std::string_view key) const {
     } catch (const YAML::Exception&) {
         if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
             // A whole number the type cannot hold (99999999999999 for 32 bits, -1 unsigned): say its range.
-            if (is_integer_literal(node.value().Scalar())) fail(node, key, Kind<T>::name() + range_text(within_type(Range<T>{})));
+            if (is_integer_literal(node.value().Scalar())) fail(node, key, expected_text(within_type(Range<T>{})));
         if constexpr (want_list) {   // the element that is not one: "got a list" said nothing
             std::size_t index = 0;
             for (const YAML::Node& item : node.value()) {
@@ -680,12 +688,12 @@ template <class T> T Config::get(std::string_view key, const Range<T>& range) co
             const bool negative_unsigned = std::is_unsigned_v<T> && text[0] == '-';   // from_chars: invalid_argument
             if (negative_unsigned || std::from_chars(first, text.data() + text.size(), parsed).ec == std::errc::result_out_of_range) {
                 // An open end is the type's own bound ("in [0, 4294967295]", not ">= 0" for 99999999999999).
-                fail(node, key, Kind<T>::name() + range_text(within_type(range)));
+                fail(node, key, expected_text(within_type(range)));
             }
         }
     }
     const T value = get<T>(key);
-    if (!in_range(value, range)) fail(leaf(key), key, Kind<T>::name() + range_text(range));
+    if (!in_range(value, range)) fail(leaf(key), key, expected_text(range));
     return value;
 }
 

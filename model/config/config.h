@@ -7,6 +7,7 @@
 //    a misspelled key into an error instead of a silently ignored default;
 //  * resolved_yaml() / hash() of the resolved tree (every run stores it; sweeps cache by hash).
 // Errors in the input are plensim::InputError (kernels/errors.h), one line each.
+#include "kernels/errors.h"
 #include "kernels/fnv1a.h"
 #include <cstdint>
 #include <filesystem>
@@ -52,6 +53,13 @@ template <class T> Range<T> at_most(T hi) { return {std::nullopt, hi}; }
 template <class T> Range<T> between(T lo, T hi) { return {lo, hi}; }
 
 enum class DumpOrigins { no, yes };
+
+// A value where the configuration has a section, or a section where it has a value: the key is
+// wrong whatever its value (a sweep refuses such an axis before any point runs).
+class KeyShapeError : public plensim::LocatedInputError {
+public:
+    using plensim::LocatedInputError::LocatedInputError;
+};
 
 class Config {
 public:

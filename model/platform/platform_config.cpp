@@ -152,11 +152,25 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
                std::string("expected at least ") + t.name + "_s_cycles = " + std::to_string(t.other_group) +
                    " (JESD79-4: the same bank group is spaced at least as far as another), got '" + std::to_string(t.same_group) + "'");
   // JESD79-4: a bank's activate-to-activate time holds its row open (tRAS) and closed (tRP).
-  if (ddr4_clocks_of(p, p.trc_ns) < ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles)
-    cfg.fail_key("ddr4_controller.trc_ns",
-             "expected at least tRAS + tRP = " + number(ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles) +
-                 " clocks (JESD79-4) at tCK " + number(p.tck_ns) + " ns from " + cfg.origin("ddr4_controller.tck_ns").to_string() +
-                 ", got '" + number(p.trc_ns) + "' (" + number(ddr4_clocks_of(p, p.trc_ns)) + " clocks)");
+  if (ddr4_clocks_of(p, p.trc_ns) < ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles) {
+    // The value the user most likely changed is the one to blame: one set on the command line (a
+    // --set, a sweep's point, whose line the sweep then names), else tRC; the others say where they are.
+    const char* const rule_keys[] = {"ddr4_controller.trp_cycles", "ddr4_controller.tras_ns", "ddr4_controller.tck_ns",
+                                     "ddr4_controller.trc_ns"};
+    std::string blamed = "ddr4_controller.trc_ns";
+    for (const char* k : rule_keys)
+      if (cfg.origin(k).file == config::kCommandLineOrigin) {
+        blamed = k;
+        break;
+      }
+    auto at = [&](const char* k) { return std::string(k).append(" at ").append(cfg.origin(k).to_string()); };
+    cfg.fail_key(blamed, "expected tRC >= tRAS + tRP (JESD79-4): tRC " + number(p.trc_ns) + " ns = " +
+                             number(ddr4_clocks_of(p, p.trc_ns)) + " clocks (" + at("ddr4_controller.trc_ns") + "), tRAS " +
+                             number(p.tras_ns) + " ns + tRP " + number(p.trp_cycles) + " = " +
+                             number(ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles) + " clocks (" + at("ddr4_controller.tras_ns") +
+                             ", " + at("ddr4_controller.trp_cycles") + ") at tCK " + number(p.tck_ns) + " ns (" +
+                             at("ddr4_controller.tck_ns") + ")");
+  }
   p.bank_groups = get_power_of_two(cfg, "ddr4_controller.bank_groups_count", between(1u, 16u));
   p.banks_per_group = get_power_of_two(cfg, "ddr4_controller.banks_per_group_count", between(1u, 16u));
   p.row_bits = get_unsigned(cfg, "ddr4_controller.row_bits", between(1u, 24u));

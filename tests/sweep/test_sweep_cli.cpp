@@ -532,6 +532,18 @@ TEST_CASE("sweep cli: a directory another sweep left with no rows (interrupted b
     CHECK(count_lines(d / "out/results.csv") == 3);   // this sweep's header and its two rows
 }
 
+TEST_CASE("sweep cli: a one-line results.csv that no sweep left (no results.jsonl beside it) is refused, not rewritten", "[sweep]") {
+    TempDir d("stray_csv");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/results.csv", "my own notes\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/results.csv") + ":1: written by a different sweep (header differs); use another --out\n");
+    CHECK(read_file(d / "out/results.csv") == "my own notes\n");
+    CHECK(entries(d / "out") == std::vector<std::string>{"results.csv"});
+}
+
 TEST_CASE("sweep cli: a refused output directory is the one line, without the frame's warning before it", "[sweep]") {
     TempDir d("pointsfile_flat");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");   // renders small/
@@ -674,6 +686,28 @@ TEST_CASE("sweep cli: a point too large for the device names the sweep file's li
     CHECK(rows[1]["error"].get<std::string>().find(
               "sweep.yaml:6: key 'plen_module.best_match.buffer_partition_positions_factor': the design's buffers need") !=
           std::string::npos);
+}
+
+TEST_CASE("sweep cli: a point too small a device refuses names the sweep file's line of the device key too", "[sweep]") {
+    TempDir d("dsp_too_few");
+    // The final design's pre-processing needs 32 DSP48E2 (plen_resources.h: 20 + 12); 31 is too few.
+    const std::string s = small_sweep(d, "axes:\n  dsp.dsp48e2_count: [2520, 31]\n");
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
+    CHECK(rows[0]["status"] == "ok");
+    CHECK(rows[1]["status"] == "failed");
+    // line 4 is the axis (base, input, axes: before it)
+    const std::string error = rows[1]["error"].get<std::string>();
+    CHECK(error.find("the device has 31 (dsp.dsp48e2_count at " + s + ":4)") != std::string::npos);
+    CHECK(error.find("<command line>") == std::string::npos);
+}
+
+TEST_CASE("sweep cli: an axis that gives a whole section one value stops the sweep at its line, nothing written", "[sweep]") {
+    TempDir d("section_axis");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory: [4, 8]\n");
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err.rfind("plensim: error: " + s + ":4: key 'plen_module.memory': cannot override a section with a value", 0) == 0);
+    CHECK_FALSE(fs::exists(d / "out"));
 }
 
 TEST_CASE("sweep cli: a sweep none of whose points ran exits 1 and says so, its rows recorded", "[sweep]") {

@@ -243,10 +243,10 @@ TEST_CASE("config: a whole number beyond its type names the range it must lie in
     // with a range of the key's own, that range (an open end is the type's bound)
     CHECK(error_of([&] { cfg.get<int>("a.n", between(1, 4096)); }) == "p.yaml:2: key 'a.n': expected an integer in [1, 4096], got '99999999999999'");
     CHECK(error_of([&] { cfg.get<unsigned>("a.n", at_least(1u)); }) ==
-          "p.yaml:2: key 'a.n': expected a non-negative integer in [1, 4294967295], got '99999999999999'");
+          "p.yaml:2: key 'a.n': expected an integer in [1, 4294967295], got '99999999999999'");
     // a negative number for an unsigned key with a range: the key's range, not the type's [0, ...]
     CHECK(error_of([&] { cfg.get<unsigned>("a.m", between(1u, 255u)); }) ==
-          "p.yaml:3: key 'a.m': expected a non-negative integer in [1, 255], got '-1'");
+          "p.yaml:3: key 'a.m': expected an integer in [1, 255], got '-1'");
 }
 
 TEST_CASE("config: wrong type is an error with file and line", "[config]") {

@@ -225,6 +225,15 @@ TEST_CASE("platform: a same-bank-group DDR4 spacing below the other groups' is r
 TEST_CASE("platform: a DDR4 tRC shorter than tRAS + tRP is refused", "[config]") {
     // tCK 0.9375 ns: tRAS 33 ns = 36 clocks, tRP 15: 51 clocks; tRC 40 ns = 43 clocks
     CHECK(refusal("ddr4_controller.trc_ns=40", plensim::platform::ddr4_params_from_config) ==
-          "<command line>: key 'ddr4_controller.trc_ns': expected at least tRAS + tRP = 51 clocks (JESD79-4) at tCK 0.9375 ns from " +
-              kPlatformFile + ":28, got '40' (43 clocks)");
+          "<command line>: key 'ddr4_controller.trc_ns': expected tRC >= tRAS + tRP (JESD79-4): tRC 40 ns = 43 clocks "
+          "(ddr4_controller.trc_ns at <command line>), tRAS 33 ns + tRP 15 = 51 clocks (ddr4_controller.tras_ns at " +
+              kPlatformFile + ":35, ddr4_controller.trp_cycles at " + kPlatformFile + ":34) at tCK 0.9375 ns (ddr4_controller.tck_ns at " +
+              kPlatformFile + ":28)");
+}
+
+TEST_CASE("platform: a tRP that makes tRC too short is the key the refusal names", "[config]") {
+    // The platform's tRC 47.06 ns = 51 clocks at tCK 0.9375 ns holds tRAS 36 + tRP 15 exactly;
+    // tRP 16 (set on the command line, as a sweep's point sets it) breaks the rule, not tRC.
+    const std::string error = refusal("ddr4_controller.trp_cycles=16", plensim::platform::ddr4_params_from_config);
+    CHECK(error.rfind("<command line>: key 'ddr4_controller.trp_cycles': expected tRC >= tRAS + tRP (JESD79-4): tRC 47.06 ns = 51 clocks", 0) == 0);
 }

@@ -170,14 +170,14 @@ TEST_CASE("system: platform config: an out-of-range platform value names file, l
     const std::string text = edited("  read_cmd_queue_depth_entries:", "hp_port", "0", line);
     const Config cfg = Config::parse(text, kPlatformFile);
     CHECK_THROWS_WITH(hp_port_params_from_config(cfg),
-                      where(line) + ": key 'hp_port.read_cmd_queue_depth_entries': expected a non-negative "
+                      where(line) + ": key 'hp_port.read_cmd_queue_depth_entries': expected an "
                                     "integer in [1, 65536], got '0'");
   }
   {  // a queue of 2^32 - 1 entries ran out of memory allocating it
     const std::string text = edited("  queue_depth_entries:", "ddr4_controller", "4294967295", line);
     const Config cfg = Config::parse(text, kPlatformFile);
-    CHECK_THROWS_WITH(ddr4_params_from_config(cfg), where(line) + ": key 'ddr4_controller.queue_depth_entries': expected a "
-                                                                  "non-negative integer in [1, 65536], got '4294967295'");
+    CHECK_THROWS_WITH(ddr4_params_from_config(cfg), where(line) + ": key 'ddr4_controller.queue_depth_entries': expected an "
+                                                                  "integer in [1, 65536], got '4294967295'");
   }
   {  // an AXI bus is 8 to 1024 bits wide
     const std::string text = edited("  xpi_data_width_bytes:", "axi_interconnect", "1000000", line);
@@ -299,11 +299,11 @@ TEST_CASE("system: platform config: device counts beyond any FPGA's are refused,
   Config cfg = Config::load(kPlatformFile);
   cfg.set("bram.ramb36_count", "2147483648");
   CHECK_THROWS_WITH(bram_device_params_from_config(cfg),
-                    Catch::Matchers::Contains("key 'bram.ramb36_count': expected a non-negative integer in [1, 1000000], got '2147483648'"));
+                    Catch::Matchers::Contains("key 'bram.ramb36_count': expected an integer in [1, 1000000], got '2147483648'"));
   cfg.set("bram.ramb36_count", "912");
   cfg.set("dsp.dsp48e2_count", "2147483648");
   CHECK_THROWS_WITH(dsp_device_params_from_config(cfg),
-                    Catch::Matchers::Contains("key 'dsp.dsp48e2_count': expected a non-negative integer in [1, 1000000], got '2147483648'"));
+                    Catch::Matchers::Contains("key 'dsp.dsp48e2_count': expected an integer in [1, 1000000], got '2147483648'"));
 }
 
 TEST_CASE("system: platform config: power parameters beyond any board's are refused, so the report's power stays finite", "[system]") {
