@@ -436,8 +436,11 @@ void best_match_stage::run() {
         compute += static_cast<std::uint64_t>(f_.schedule.loop_exit_cycles());
         catch_up();   // counts the slice's busy and stall cycles
         f_.match_out.publish(s + 1);
-        if (!from_ddr) f_.census_out.release(std::max(0, s + 1 - f_.census_reach_back));
+        // The slices no later reference reaches; with the codes in DDR the channel is unbounded and
+        // this frees nothing, but its traced occupancy is then the same: the slices still searched.
+        f_.census_out.release(std::max(0, s + 1 - f_.census_reach_back));
     }
+    f_.census_out.release(f_.slice_count());   // the search is done with every slice
     st.end_time = sc_core::sc_time_stamp();
 }
 

@@ -186,6 +186,7 @@ void census_stage::transform() {
             f_.census_out.publish(s + 1, sc_core::sc_time_stamp());
         }
     }
+    f_.image_in.release(f_.slice_count());   // the last window's slices, done with as the frame ends
     st.end_time = sc_core::sc_time_stamp();
 }
 

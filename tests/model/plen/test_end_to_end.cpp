@@ -694,6 +694,38 @@ TEST_CASE("In the VCD the image line buffer holds a slice only once its HP read 
     CHECK(std::stoul(held.back().second, nullptr, 2) < 6);
 }
 
+// The channels' traced occupancies at the end of a VCD (name -> slices).
+std::map<std::string, unsigned long> channel_occupancies_at_end(const test::vcd& v) {
+    std::map<std::string, unsigned long> at_end;
+    for (const char* channel : {"image_line_buffer", "census", "matches"}) {
+        const auto& changes = v.changes.at(v.id(std::string("plen.channel.") + channel + ".slices"));
+        at_end[channel] = changes.empty() ? 0 : std::stoul(changes.back().second, nullptr, 2);
+    }
+    return at_end;
+}
+
+TEST_CASE("In the VCD every channel is empty when the frame ends: a slice leaves once its consumer is done with it", "[end_to_end][vcd]") {
+    // Until 2026-12-25 the image line buffer ended the frame at 2 (the census window's last slices
+    // were never released).
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {}, scratch.vcd);
+    const std::map<std::string, unsigned long> empty = {{"image_line_buffer", 0}, {"census", 0}, {"matches", 0}};
+    CHECK(channel_occupancies_at_end(test::read_vcd(scratch.vcd)) == empty);
+}
+
+TEST_CASE("In the VCD the census channel of codes in DDR holds the slices still searched, empty when the frame ends", "[end_to_end][vcd]") {
+    // Until 2026-12-25 it counted every slice written (the search released none) and ended at the
+    // small scene's 128 columns.
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {"plen_module.best_match.census_storage=ddr"}, scratch.vcd);
+    const test::vcd v = test::read_vcd(scratch.vcd);
+    const std::map<std::string, unsigned long> empty = {{"image_line_buffer", 0}, {"census", 0}, {"matches", 0}};
+    CHECK(channel_occupancies_at_end(v) == empty);
+    unsigned long most = 0;
+    for (const auto& [t, value] : v.changes.at(v.id("plen.channel.census.slices"))) most = std::max(most, std::stoul(value, nullptr, 2));
+    CHECK(most > 0);
+}
+
 TEST_CASE("In the VCD the AXI Timer counts once from before ap_start to after the interrupt and for at least the reported cycles", "[end_to_end][vcd]") {
     // The driver starts the cascaded timer, starts the Plen-Module, reads the count after the
     // interrupt and then stops the timer; the register accesses in between are a handful of
