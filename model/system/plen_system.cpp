@@ -771,7 +771,11 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                 {"burst_bytes_written", ps.ddr.burst_bytes_written},
                 {"reads", ps.ddr.reads},
                 {"writes", ps.ddr.writes},
+                // bytes the accelerator asked for, and what the DRAM moved for them (whole 64-byte
+                // bursts: a 4-byte census read moves 64), over the accelerator's time
                 {"bandwidth_gb_per_s", active_s > 0 ? (ps.ddr.bytes_read + ps.ddr.bytes_written) / active_s / 1e9 : 0.0},
+                {"burst_bandwidth_gb_per_s",
+                 active_s > 0 ? (ps.ddr.burst_bytes_read + ps.ddr.burst_bytes_written) / active_s / 1e9 : 0.0},
                 {"row_hits", hits},
                 {"row_misses", misses},
                 {"row_conflicts", conflicts},
@@ -805,17 +809,20 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                          {"first_protocol_violation", ps.first_protocol_violation}};
     r["interrupt"] = {{"isr_before_clear", drv.isr_before_clear}, {"isr_after_clear", drv.isr_after_clear}};
     {   // the word the APU read back through the AXI BRAM controller, against the frame's data
-        std::uint32_t expected = 0;
+        r["apu_result_read"] = {{"buffer", top.plen.result_bram_name()}, {"offset_bytes", top.driver_probe_offset()}, {"word", drv.result_word}};
+        // Only the validity LUT holds data the model writes; the match channel is modelled for its
+        // timing and capacity, so a word read from it has nothing to be compared with.
         if (const unsigned entry = top.plen.validity_lut_entry_bytes()) {
+            std::uint32_t expected = 0;
             const std::uint64_t first = top.driver_probe_offset() / entry;
             for (unsigned e = 0; e < 4 / entry && first + e < f.geometry.valid.data.size(); ++e)
                 expected |= static_cast<std::uint32_t>(plen::pixel_class(f.geometry, first + e)) << (8 * entry * e);
+            r["apu_result_read"]["compared"] = true;
+            r["apu_result_read"]["expected"] = expected;
+            r["apu_result_read"]["equal"] = drv.result_word == expected;
+        } else {
+            r["apu_result_read"]["compared"] = false;
         }
-        r["apu_result_read"] = {{"buffer", top.plen.result_bram_name()},
-                                {"offset_bytes", top.driver_probe_offset()},
-                                {"word", drv.result_word},
-                                {"expected", expected},
-                                {"equal", drv.result_word == expected}};
     }
     // First-order power (facts §9): PS and device static power, plus dynamic energy per DDR bit,
     // per BRAM access and per busy stage-cycle, over the frame time.

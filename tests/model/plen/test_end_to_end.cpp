@@ -267,6 +267,18 @@ TEST_CASE("Baseline design: the DDR energy counts the whole bursts its 4-byte ce
     CHECK(out.report["power"]["ddr_dynamic_w"].get<double>() == Approx(bits_moved * 15e-12 / frame_s));   // 15 pJ/bit
 }
 
+TEST_CASE("Baseline design: the DDR's burst bandwidth is the bytes its bursts moved over the accelerator's time", "[end_to_end]") {
+    const system::frame_outputs out = run("baseline.yaml");
+    const nlohmann::json& ddr = out.report["ddr"];
+    const double accelerator_s = out.report["accelerator_cycles"].get<double>() / (out.report["clock_mhz"].get<double>() * 1e6);
+    const double burst_bytes = ddr["burst_bytes_read"].get<double>() + ddr["burst_bytes_written"].get<double>();
+    const double asked_bytes = ddr["bytes_read"].get<double>() + ddr["bytes_written"].get<double>();
+    CHECK(ddr["burst_bandwidth_gb_per_s"].get<double>() == Approx(burst_bytes / accelerator_s / 1e9));
+    CHECK(ddr["bandwidth_gb_per_s"].get<double>() == Approx(asked_bytes / accelerator_s / 1e9));
+    // 4-byte census reads in 64-byte bursts: the DRAM moves several times what was asked for
+    CHECK(ddr["burst_bandwidth_gb_per_s"].get<double>() > 5 * ddr["bandwidth_gb_per_s"].get<double>());
+}
+
 TEST_CASE("A functional cache that cannot be written costs the run only the cache, not its result", "[end_to_end][cache]") {
     // A directory where the frame's cache file would go: the store fails as on a full disk.
     const config::Config cfg = config::Config::load(design("final.yaml"));
@@ -1228,6 +1240,7 @@ TEST_CASE("After the frame the APU reads the validity lookup table through the A
     const system::frame_outputs out = run("final.yaml");
     // The word holding the centre pixel of lens (0, 0), as pre-processing (BS2pp) wrote it.
     CHECK(out.report["apu_result_read"]["buffer"] == "validity_lut");
+    CHECK(out.report["apu_result_read"]["compared"] == true);
     CHECK(out.report["apu_result_read"]["equal"].get<bool>());
     // Entries are lens + 1 (0 = invalid); the small scene has fewer than 255 lenses, so one byte each:
     // the 4-byte-aligned word holds that pixel and its neighbours in the row, from the golden geometry.
@@ -1244,6 +1257,17 @@ TEST_CASE("After the frame the APU reads the validity lookup table through the A
     }
     CHECK(expected != 0u);   // the centre of a lens is valid
     CHECK(out.report["apu_result_read"]["word"].get<std::uint32_t>() == expected);
+}
+
+TEST_CASE("Without the validity LUT in BRAM the APU's read of the match channel is reported as not compared", "[end_to_end]") {
+    // The match channel is modelled for its timing and capacity, not its contents: before
+    // 2026-12-25 the word (0) was compared with an expected 0 and reported equal whatever it held.
+    const system::frame_outputs out = run("final.yaml", {"plen_module.best_match.validity_lut_in_bram=false"});
+    const nlohmann::json& read = out.report["apu_result_read"];
+    CHECK(read["buffer"] == "match_channel");
+    CHECK(read["compared"] == false);
+    CHECK_FALSE(read.contains("equal"));
+    CHECK_FALSE(read.contains("expected"));
 }
 
 TEST_CASE("The census buffer's port utilisation counts the accesses of every target an iteration searches", "[end_to_end]") {
