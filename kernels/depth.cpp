@@ -19,7 +19,11 @@ float virtual_depth(double baseline_px, double disparity_px, DepthArithmetic ari
     const std::int64_t d_q = std::llround(disparity_px * static_cast<double>(scale));
     if (d_q <= 0) return 0.0f;
     const std::int64_t max_q = (std::int64_t{1} << (format.integer_bits + f)) - 1;
-    const std::int64_t v_q = std::min((b_q << f) / d_q, max_q);
+    // The dividend b_q * 2^F needs up to 2F + log2(baseline) + 1 bits: 128 hold any format of
+    // kMaxBits (64 overflowed from Q1.29 at a 40-pixel baseline), as an HLS ap_ufixed widens it.
+    __extension__ typedef unsigned __int128 wide;
+    const wide quotient = (static_cast<wide>(b_q) << f) / static_cast<wide>(d_q);
+    const std::int64_t v_q = quotient > static_cast<wide>(max_q) ? max_q : static_cast<std::int64_t>(quotient);
     return static_cast<float>(static_cast<double>(v_q) / static_cast<double>(scale));
 }
 

@@ -67,6 +67,12 @@ LoopSchedule loop(const Config& c, const std::string& section, LoopSchedule d, U
     return d;
 }
 
+// How near the user a value was set: 2 on the command line (a --set, a sweep's point), 1 in the
+// design file itself, 0 in a file it includes. An error between two values names the nearer one.
+int origin_nearness(const Config& c, const config::Origin& o) {
+    return o.file == config::kCommandLineOrigin ? 2 : o.file == c.design_file() ? 1 : 0;
+}
+
 // Whether the design file itself or the command line (a sweep's axis) sets `key`, not a file it
 // includes: an included file's key is that file's choice (the Table 3 rows carry the knobs of the
 // rows before them). A resolved_config.yaml holds every key: its comments say which its design
@@ -263,10 +269,7 @@ PlenDesign plen_design_from_config(const Config& c) {
         const config::Origin slices_at = c.origin(slices_key), factor_at = c.origin(factor_key);
         // Named at the value the user changed: C0 given on the command line over a factor from a file.
         // So is C0 set in the design file given over a factor it inherits from an included one.
-        const auto nearness = [&](const config::Origin& o) {
-            return o.file == config::kCommandLineOrigin ? 2 : o.file == c.design_file() ? 1 : 0;
-        };
-        if (nearness(slices_at) > nearness(factor_at))
+        if (origin_nearness(c, slices_at) > origin_nearness(c, factor_at))
             c.fail_key(slices_key, std::to_string(d.best_match.buffer_slices) +
                              " is not a multiple of buffer_partition_slices_factor = " +
                              std::to_string(d.best_match.buffer_partition_slices_factor) + " (" + factor_at.to_string() + ")");
@@ -351,7 +354,13 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                    std::to_string(a.census_window) + " census code, got " +
                                                    std::to_string(a.match_threshold_bits));
     if (a.arithmetic == DepthArithmetic::fixed_point && a.fixed_point.integer_bits + a.fixed_point.fraction_bits > FixedPointFormat::kMaxBits)
-        fail_at(alg + (c.has(alg + ".fixed_fraction_bits") ? ".fixed_fraction_bits" : ".fixed_integer_bits"),
+        // Named at the part the user changed: one given on the command line, else in the design
+        // file itself, over one an included file gives (the fraction bits on a tie).
+        fail_at(alg + (c.has(alg + ".fixed_fraction_bits") &&
+                               (!c.has(alg + ".fixed_integer_bits") ||
+                                origin_nearness(c, c.origin(alg + ".fixed_fraction_bits")) >= origin_nearness(c, c.origin(alg + ".fixed_integer_bits")))
+                           ? ".fixed_fraction_bits"
+                           : ".fixed_integer_bits"),
                 "fixed point of at most " + std::to_string(FixedPointFormat::kMaxBits) + " bits in all, got " + std::to_string(a.fixed_point.integer_bits) + " + " +
                     std::to_string(a.fixed_point.fraction_bits));
     try {

@@ -299,6 +299,8 @@ StageSchedule derive_schedule(const PlenDesign& design, const OperatorLatencies&
     if (flag_holds_next_target)
         tgt.recurrences.push_back(
             {"early-termination flag before the next target (strict)", static_cast<int>(target_depth), bm.early_termination_distance});
+    for (const auto& r : tgt.recurrences)
+        s.early_termination_recurrence_cycles = std::max(s.early_termination_recurrence_cycles, r.chain_latency_cycles);
     s.target = pipelined_loop(bm.target_loop, target_depth, tgt, /*accesses_in_body=*/false);
     // Reads from DDR go out for the targets started past a stop; on chip they cost time only when
     // the loop drains them.

@@ -63,6 +63,9 @@ struct StageSchedule {
     // `in_flight_targets_at_stop: drained` with an exiting loop: the pixel's search ends with the
     // last target it started, not at the stopping target's flag.
     bool in_flight_targets_drained = false;
+    // The longest recurrence `early_termination_distance` divides (the flag's compare, or strictly
+    // the whole target iteration): at 1 cycle, ceil(1 / distance) is 1 whatever the distance.
+    int early_termination_recurrence_cycles = 0;
     LoopTiming depth;                // depth evaluation per pixel
     int hamming_cycles = 0;
     int census_buffer_banks = 1;

@@ -205,7 +205,7 @@ struct elaborated_system {
 // arithmetic's): the key to change when the depths saturate.
 std::string fixed_point_note(const config::Config& cfg, const std::string& what) {
     const std::string key = "plen_module.algorithm.fixed_integer_bits";
-    const std::string at = cfg.has(key) ? cfg.origin(key).to_string() : cfg.origin("plen_module.algorithm.arithmetic").to_string();
+    const std::string at = cfg.has(key) ? cfg.declared_origin(key).to_string() : cfg.declared_origin("plen_module.algorithm.arithmetic").to_string();
     return at + ": key '" + key + "': " + what;
 }
 
@@ -225,6 +225,20 @@ std::vector<std::string> unroll_factor_notes(const config::Config& cfg, const pl
     note_if_above("plen_module.best_match.target_loop.unroll_factor", bm.target_loop.unroll_factor,
                   std::max(1, static_cast<int>(plan.targets.size())), "targets a pixel");
     return notes;
+}
+
+// A distance of 2 halves the early-termination recurrence's bound on the target loop's II,
+// ceil(latency / distance) (UG1399, loop-carried dependencies): one of a single cycle stays 1, so
+// the key then changes nothing (a rolled target loop has its own note, plen_design.cpp).
+std::vector<std::string> early_termination_distance_notes(const config::Config& cfg, const plen::PlenDesign& design,
+                                                          const plen::StageSchedule& schedule) {
+    const std::string key = "plen_module.best_match.early_termination_distance";
+    const plen::BestMatchDesign& bm = design.best_match;
+    if (!bm.target_loop.pipelined || bm.early_termination_distance <= 1 || !cfg.has(key) || schedule.early_termination_recurrence_cycles > 1)
+        return {};
+    return {cfg.declared_origin(key).to_string() + ": key '" + key + "' has no effect: the recurrence it divides takes " +
+            std::to_string(schedule.early_termination_recurrence_cycles) +
+            " cycle (hls_operators.compare_cycles), whose bound on the target loop's II is 1 at any distance"};
 }
 
 // Every HPM0 slave's address window holds what the APU reaches through it: the timer's and the
@@ -400,13 +414,14 @@ void add_static_report(nlohmann::json& r, const elaborated_system& sys, const co
     r["design"] = {{"name", sys.design.name}, {"paper_section", sys.design.paper_section}, {"config_hash", cfg.hash_hex()}};
     r["design_notes"] = sys.design.notes;   // keys set that have no effect in this design
     for (const std::string& note : unroll_factor_notes(cfg, design, f.plan)) r["design_notes"].push_back(note);
+    for (const std::string& note : early_termination_distance_notes(cfg, design, f.schedule)) r["design_notes"].push_back(note);
     if (const plen::BestMatchDesign& bm = design.best_match; bm.buffer_partition_fell_back) {
         const std::string key = "plen_module.best_match.buffer_partition_fallback_auto";
         char text[512];
         std::snprintf(text, sizeof text,
                       "%s: key '%s': the design's %d x %d banks do not fit the device on this %dx%d frame; the census buffer is "
                       "banked %d x %d instead, as buffer_partition_*_factor: auto chooses",
-                      cfg.origin(key).to_string().c_str(), key.c_str(), bm.buffer_partition_given_factors.first,
+                      cfg.declared_origin(key).to_string().c_str(), key.c_str(), bm.buffer_partition_given_factors.first,
                       bm.buffer_partition_given_factors.second, f.width, f.height, bm.buffer_partition_slices_factor,
                       bm.buffer_partition_positions_factor);
         r["design_notes"].push_back(text);

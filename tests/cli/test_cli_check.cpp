@@ -235,6 +235,30 @@ TEST_CASE("plensim check shows the targets an overlapped target loop over DDR ha
                     "4 targets in flight at a stop (flushed)\n") != std::string::npos);
 }
 
+TEST_CASE("plensim check warns that an early-termination distance of 2 cannot halve a one-cycle recurrence", "[cli][check]") {
+    // Combination, overlapped flag: the recurrence is the flag's compare, hls_operators.compare_cycles
+    // 1, and ceil(1 / 2) = 1; the II stays the port's 22 (docs/design-keys.md)
+    const test::TempDir tmp("check_distance", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check " + quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml") +
+                                                   " --set plen_module.best_match.early_termination_distance=2");
+    REQUIRE(r.status == 0);
+    CHECK(r.err == "plensim: warning: <command line>: key 'plen_module.best_match.early_termination_distance' has no effect: the "
+                   "recurrence it divides takes 1 cycle (hls_operators.compare_cycles), whose bound on the target loop's II is 1 at any "
+                   "distance\n");
+    CHECK(r.out.find("II=22 (memory ports") != std::string::npos);
+}
+
+TEST_CASE("plensim check gives no distance warning where the strict flag's recurrence is the whole iteration", "[cli][check]") {
+    // strict: the 89-cycle iteration over distance 2 bounds the II at 45 (docs/paper.md row 2's 89)
+    const test::TempDir tmp("check_distance_strict", "plensim_check_");
+    const test::RunResult r = run_plensim(tmp, "check " + quoted(std::string(PLENSIM_SOURCE_DIR) + "/configs/paper/06_combination.yaml") +
+                                                   " --set plen_module.best_match.early_termination_flag=strict"
+                                                   " --set plen_module.best_match.early_termination_distance=2");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("early_termination_distance") == std::string::npos);
+    CHECK(r.out.find("II=45 (recurrence: early-termination flag before the next target (strict), 89 cycles over distance 2)") != std::string::npos);
+}
+
 TEST_CASE("plensim check warns of a key the design sets without effect, one line each, and still prints the figures", "[cli][check]") {
     const test::TempDir tmp("check_notes", "plensim_check_");
     // The final design pipelines the target loop, so HLS unrolls the candidate loop inside it fully.

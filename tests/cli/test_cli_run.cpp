@@ -67,6 +67,31 @@ TEST_CASE("run writes the report, the resolved configuration and the depth maps"
     CHECK(read_file(s.tmp / "out/resolved_config.yaml").find("plen_module:") != std::string::npos);
 }
 
+TEST_CASE("run of a resolved_config.yaml keeps the banking fall-back's note at the design's own line", "[cli][run]") {
+    // A 7 x 7 census window: the paper's 23 x 32 banks do not fit the small scene's buffer, so
+    // final.yaml:18 (buffer_partition_fallback_auto) banks it as auto does; the reloaded resolved
+    // configuration named its own line instead before 2026-12-25
+    Small s("fallback_reload");
+    REQUIRE(run_plensim(s.tmp, "run " + s.args + " --report-only --set plen_module.algorithm.census_window=7 --out " + quoted(s.tmp / "first"))
+                .status == 0);
+    REQUIRE(run_plensim(s.tmp, "run " + quoted(s.tmp / "first/resolved_config.yaml") + " " + s.args + " --report-only --out " +
+                                   quoted(s.tmp / "again"))
+                .status == 0);
+    const nlohmann::json first = report_of(s.tmp / "first"), again = report_of(s.tmp / "again");
+    CHECK(again["design"]["config_hash"] == first["design"]["config_hash"]);
+    CHECK(again["design_notes"] == first["design_notes"]);
+    const std::string notes = first["design_notes"].dump();
+    CHECK(notes.find("configs/designs/final.yaml:18: key 'plen_module.best_match.buffer_partition_fallback_auto'") != std::string::npos);
+}
+
+TEST_CASE("run names the part of a fixed point too wide in all that the command line set, not the one a row file sets", "[cli][run]") {
+    // final.yaml inherits Q8.8 from 07_hamm_distance.yaml; 24 integer bits make 32 > 30
+    Small s("fixed_too_wide");
+    const auto r = run_refused(s, "plen_module.algorithm.fixed_integer_bits=24");
+    CHECK(r.err == "plensim: error: <command line>: key 'plen_module.algorithm.fixed_integer_bits': fixed point of at most 30 bits in all, "
+                   "got 24 + 8\n");
+}
+
 TEST_CASE("run reports the estimates whose census window is flat, and none on a textured frame", "[cli][run]") {
     // the rendered small scene has texture everywhere a lens sees (noise of 1 DN on every sample)
     Small s("flat_windows");

@@ -1,6 +1,7 @@
 // Depth evaluation (Eqs. 3-4, 9, 10), fixed point, and the metrics of Tables 2-3.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <limits>
 
 #include "kernels/depth.h"
@@ -55,6 +56,18 @@ TEST_CASE("Object distances leave out the estimates whose main-lens image lies w
     CHECK(j["max_mm"].get<double>() == Approx(30.0));
     CHECK(object_distance_warning(j, cam, "cam.yaml").rfind("cam.yaml: 1 depth estimates put the main lens's image within its focal length", 0) == 0);
     CHECK(object_distance_warning(object_distance_to_json(depth, CameraConstants{1.0, 5.0, 1.0}), cam, "cam.yaml").empty());
+}
+
+TEST_CASE("Fixed-point virtual depth with 29 fraction bits saturates a long baseline instead of overflowing", "[depth]") {
+    // Q1.29: the dividend 40.2 * 2^29 * 2^29 is over 2^63 (it wrapped to a wrong quotient before
+    // 2026-12-25); the true quotient 40.2 / 23.2 = 1.73 fits Q1.29 and is truncated to it
+    const FixedPointFormat q129{1, 29};
+    const double scale = std::ldexp(1.0, 29);
+    const double b_q = std::round(40.2 * scale), d_q = std::round(23.2 * scale);
+    const double expected = std::floor(b_q * scale / d_q) / scale;   // exact in double to 2^-29 here: < 2^53 significant
+    CHECK(virtual_depth(40.2, 23.2, DepthArithmetic::fixed_point, q129) == static_cast<float>(expected));
+    // 40.2 / 10 = 4.02 is past Q1.29's largest, 2 - 2^-29 (2.0 in float32)
+    CHECK(virtual_depth(40.2, 10.0, DepthArithmetic::fixed_point, q129) == static_cast<float>(2.0 - std::ldexp(1.0, -29)));
 }
 
 TEST_CASE("Saturated estimates are those at the fixed point's largest value, none in float32", "[depth]") {
