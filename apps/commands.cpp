@@ -287,6 +287,11 @@ void finish_algorithm_options(AlgorithmParams& p, const std::optional<std::strin
             throw InputError("--fixed: expected I.F with I >= 1 integer bits and I + F <= " + std::to_string(FixedPointFormat::kMaxBits) +
                              ", got '" + spec + "'");
     }
+    // Said at the option, as the others are: its range follows the window's code length.
+    if (const int bits = p.census_window * p.census_window - 1; p.match_threshold_bits < 0 || p.match_threshold_bits > bits)
+        throw InputError("--match-threshold: expected an integer in [0, " + std::to_string(bits) + "] (the bits of a " +
+                         std::to_string(p.census_window) + " x " + std::to_string(p.census_window) + " census code), got '" +
+                         std::to_string(p.match_threshold_bits) + "'");
     p.validate();
 }
 

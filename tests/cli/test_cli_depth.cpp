@@ -684,7 +684,7 @@ TEST_CASE("A --match-threshold above the census code's bits is a one-line error 
     const TempDir tmp("depth_badthreshold");
     const RunResult r = refused_depth_options(tmp, "--window 3 --match-threshold 9");
     // a 3 x 3 census code has 8 bits (every window pixel but the centre)
-    CHECK(r.err.find("match_threshold_bits must lie in [0, 8] (the bits of a 3 x 3 census code), got 9") != std::string::npos);
+    CHECK(r.err == "plensim: error: --match-threshold: expected an integer in [0, 8] (the bits of a 3 x 3 census code), got '9'\n");
 }
 
 TEST_CASE("A --threads of 0 is a one-line error naming the option and its range", "[cli]") {
