@@ -87,7 +87,9 @@ std::string png_bytes(const std::string& path, const cv::Mat& mat) {
 
 // PFM, one channel, little endian, bottom row first.
 std::string pfm_bytes(const DepthMap& map) {
-    std::string s = "Pf\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n-1.0\n";
+    // The floats are copied in the host's byte order; the scale's sign says which it is (PFM: < 0 little-endian).
+    const char* scale = std::endian::native == std::endian::little ? "-1.0" : "1.0";
+    std::string s = "Pf\n" + std::to_string(map.width) + " " + std::to_string(map.height) + "\n" + scale + "\n";
     const std::size_t header = s.size();
     s.resize(header + map.size() * sizeof(float));
     char* dst = s.data() + header;

@@ -380,7 +380,7 @@ std::unique_ptr<elaborated_system> elaborate_checked(const config::Config& cfg, 
                 parts += (parts.empty() ? "" : ", ") + b.name + " " + std::to_string(b.array->params().depth) + " words x " +
                          std::to_string(b.array->params().width_bits) + " bits";
         const std::string partition_key = "plen_module.best_match.buffer_partition";
-        throw InputError((cfg.has(partition_key) ? cfg.origin(partition_key).to_string() : cfg.file()) +
+        throw InputError((cfg.has(partition_key) ? cfg.declared_origin(partition_key).to_string() + ": key '" + partition_key + "'" : cfg.file()) +
                          ": the design's completely partitioned buffers need " +
                          std::to_string(top.plen.register_bits()) + " flip-flops as registers (" + parts + "), the device has " +
                          std::to_string(sys->ff_available) + device_count_origin(cfg, "fabric.ff_count") +

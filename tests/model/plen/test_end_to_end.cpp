@@ -1226,7 +1226,7 @@ TEST_CASE("A completely partitioned census buffer with exactly as many bits as t
 TEST_CASE("A completely partitioned census buffer with more bits than the device has flip-flops is refused", "[end_to_end]") {
     // The 69-slice buffer of the test above on a device of one flip-flop fewer (before: 0 BRAM_18K, and any size passed)
     CHECK_THROWS_WITH(run_scene("small", {"plen_module.best_match.buffer_partition=complete", "fabric.ff_count=282623"}),
-                      Catch::Matchers::Contains("<command line>: the design's completely partitioned buffers need 282624 flip-flops as registers "
+                      Catch::Matchers::Contains("<command line>: key 'plen_module.best_match.buffer_partition': the design's completely partitioned buffers need 282624 flip-flops as registers "
                                                 "(census_buffer 8832 words x 32 bits), the device has 282623 (fabric.ff_count at <command line>)"));
 }
 
