@@ -92,6 +92,17 @@ std::string small_sweep(const TempDir& dir, const std::string& body) {
     return path;
 }
 
+// Sweep file `name` with `text` (beside small_sweep's design.yaml and small/) is refused before
+// any point runs: exit status 2, stderr exactly `expected_err`, no --out made.
+void check_sweep_file_refused(const TempDir& d, const std::string& name, const std::string& text, const std::string& expected_err) {
+    const std::string sweep = d / name;
+    write_file(sweep, text);
+    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == expected_err);
+    CHECK_FALSE(fs::exists(d / "out"));
+}
+
 // As if an older plensim had written the sweep directory: its sources' fingerprint differs.
 void pretend_other_build(const std::string& dir) {
     nlohmann::json meta = nlohmann::json::parse(read_file(dir + "/sweep.json"));
@@ -996,27 +1007,22 @@ TEST_CASE("sweep cli: a bad image the sweep file names is refused at the sweep f
     const TempDir d("bad_input_image");
     (void)small_sweep(d, "");   // renders small/ and writes design.yaml
     write_file(d / "garbled.png", "not an image");
-    const std::string sweep = d / "garbled.yaml";
     // line 2: input, line 3: its image, line 4: its calibration
-    write_file(sweep, "base: design.yaml\ninput:\n  image: garbled.png\n  calib: small/calibration.xml\n"
-                      "axes:\n  plen_module.memory.max_outstanding: [4]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + sweep + ":3: input.image: " + (d / "garbled.png") +
-                       ": cannot decode image (corrupt or unsupported format)\n");
-    CHECK_FALSE(fs::exists(d / "out"));
+    check_sweep_file_refused(d, "garbled.yaml",
+                             "base: design.yaml\ninput:\n  image: garbled.png\n  calib: small/calibration.xml\n"
+                             "axes:\n  plen_module.memory.max_outstanding: [4]\n",
+                             "plensim: error: " + (d / "garbled.yaml") + ":3: input.image: " + (d / "garbled.png") +
+                                 ": cannot decode image (corrupt or unsupported format)\n");
 }
 
 TEST_CASE("sweep cli: a missing calibration the sweep file names is refused at the sweep file's line", "[sweep]") {
     const TempDir d("missing_input_calib");
     (void)small_sweep(d, "");
-    const std::string sweep = d / "nocalib.yaml";
-    write_file(sweep, "base: design.yaml\ninput:\n  image: small/raw.png\n  calib: small/calib.xml\n"
-                      "axes:\n  plen_module.memory.max_outstanding: [4]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + sweep + ":4: input.calib: " + (d / "small/calib.xml") + ": calibration file does not exist\n");
-    CHECK_FALSE(fs::exists(d / "out"));
+    check_sweep_file_refused(d, "nocalib.yaml",
+                             "base: design.yaml\ninput:\n  image: small/raw.png\n  calib: small/calib.xml\n"
+                             "axes:\n  plen_module.memory.max_outstanding: [4]\n",
+                             "plensim: error: " + (d / "nocalib.yaml") + ":4: input.calib: " + (d / "small/calib.xml") +
+                                 ": calibration file does not exist\n");
 }
 
 TEST_CASE("sweep cli: merge refuses shards whose constraints differ", "[sweep]") {
@@ -1083,13 +1089,10 @@ TEST_CASE("sweep cli: --image without --calib is refused in one line (the file's
 TEST_CASE("sweep cli: a truth without an image names the sweep file's input key, not only run's option", "[sweep]") {
     const TempDir d("truth_without_image");
     (void)small_sweep(d, "");   // renders small/ (160 x 128) and writes design.yaml
-    const std::string sweep = d / "truth_only.yaml";
-    write_file(sweep, "base: design.yaml\ninput: {truth: small/truth.pfm}\naxes:\n  plen_module.memory.max_outstanding: [4]\n");
-    const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
-    CHECK(r.status == 2);
-    CHECK(r.err == "plensim: error: " + sweep + ":2: input.truth: " + (d / "small/truth.pfm") +
-                       ": ground truth is 160x128, image is 512x512 (the embedded scene: no input.image or --image was given)\n");
-    CHECK_FALSE(fs::exists(d / "out"));
+    check_sweep_file_refused(d, "truth_only.yaml",
+                             "base: design.yaml\ninput: {truth: small/truth.pfm}\naxes:\n  plen_module.memory.max_outstanding: [4]\n",
+                             "plensim: error: " + (d / "truth_only.yaml") + ":2: input.truth: " + (d / "small/truth.pfm") +
+                                 ": ground truth is 160x128, image is 512x512 (the embedded scene: no input.image or --image was given)\n");
 }
 
 TEST_CASE("sweep cli: a constraint on a section of the report, not a number, ends the sweep with exit 1 at its line", "[sweep]") {
