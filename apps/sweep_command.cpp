@@ -235,6 +235,30 @@ std::vector<sweep::Point> first_points_of_bases(const sweep::SweepSpec& spec, co
 // A misspelt axis or `set` key would fail every point alike, so before any point runs a child
 // process (the sweep itself must not elaborate: its children do) builds the first point of each
 // base design and stops the sweep on a key the model does not read.
+// Whether every value of the axis whose key `shape_error` names is of the wrong shape for the
+// base configuration (a section where it has a value, or the reverse): then no point can run.
+bool axis_shape_wrong_for_every_value(const sweep::SweepSpec& spec, const config::Config& base, const std::string& shape_error) {
+    for (const sweep::Axis& axis : spec.axes) {
+        const std::string named = "key '" + axis.key;   // the axis's key, or one inside its section
+        const std::size_t at = shape_error.find(named);
+        if (axis.key == sweep::kBaseAxis || at == std::string::npos ||
+            (shape_error[at + named.size()] != '\'' && shape_error[at + named.size()] != '.'))
+            continue;
+        for (const std::string& value : axis.values) {
+            config::Config cfg = base;
+            try {
+                cfg.set_assignment(axis.key + "=" + value);
+                return false;   // this value fits
+            } catch (const config::KeyShapeError&) {
+            } catch (const InputError&) {
+                return false;   // refused for another reason: a value error of its point
+            }
+        }
+        return true;
+    }
+    return false;
+}
+
 void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<sweep::Point>& points,
                              const std::function<std::string(const sweep::Point&)>& base_of,
                              const std::function<const config::Config&(const sweep::Point&)>& base_cfg_of,
@@ -247,7 +271,10 @@ void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<swe
             for (const auto& [k, v] : p.assignments)
                 if (k != sweep::kBaseAxis) cfg.set_assignment(k + "=" + v);
         } catch (const config::KeyShapeError& e) {
-            throw InputError(sweep::locate_key_error(spec, e.what()));   // a wrong key, whatever the value
+            // A key no value of its axis fits (a section given numbers): the axis is wrong, not a point.
+            if (axis_shape_wrong_for_every_value(spec, base_cfg_of(p), e.what()))
+                throw InputError(sweep::locate_key_error(spec, e.what()));
+            continue;   // a value of the wrong shape fails its own point when it runs
         } catch (const InputError&) {
             continue;   // a value the point fails with when it runs
         }
@@ -349,7 +376,8 @@ FrameInput load_sweep_frame(const sweep::SweepSpec& spec, const FrameInputOption
         const std::string message = e.what();
         for (const auto& [key, path] : from_sweep_file) {
             const auto line = spec.input_lines.find(key);
-            if (path.empty() || line == spec.input_lines.end() || message.rfind(path, 0) != 0) continue;
+            // "path: ..." exactly: an image frame.png is not the calibration frame.png.xml
+            if (path.empty() || line == spec.input_lines.end() || message.rfind(path + ": ", 0) != 0) continue;
             throw InputError(located(spec.file, line->second, std::string("input.").append(key).append(": ").append(message)));
         }
         throw;
@@ -404,7 +432,11 @@ int run_sweep(const SweepOptions& o, CLI::App* cmd) {
                                            [](const sweep::Axis& a) { return a.key == sweep::kBaseAxis; });
             throw InputError(located(spec.file, axis->line, std::string("axis 'base': ") + e.what()));
         }
-        for (const auto& [k, v] : spec.fixed) cfg->set_assignment(k + "=" + v);
+        try {
+            for (const auto& [k, v] : spec.fixed) cfg->set_assignment(k + "=" + v);
+        } catch (const InputError& e) {
+            throw InputError(sweep::locate_key_error(spec, e.what()));   // at the `set:` key's line
+        }
         base_cfgs.emplace(base, std::move(*cfg));
     }
     auto base_cfg_of = [&](const sweep::Point& p) -> const config::Config& { return base_cfgs.at(base_of(p)); };

@@ -17,7 +17,7 @@ float virtual_depth(double baseline_px, double disparity_px, DepthArithmetic ari
     const std::int64_t scale = std::int64_t{1} << f;
     const std::int64_t b_q = std::llround(baseline_px * static_cast<double>(scale));
     const std::int64_t d_q = std::llround(disparity_px * static_cast<double>(scale));
-    if (d_q <= 0) return 0.0f;
+    if (d_q <= 0 || b_q <= 0) return 0.0f;   // no depth without a disparity or a baseline
     const std::int64_t max_q = (std::int64_t{1} << (format.integer_bits + f)) - 1;
     // The dividend b_q * 2^F needs up to 2F + log2(baseline) + 1 bits: 128 hold any format of
     // kMaxBits (64 overflowed from Q1.29 at a 40-pixel baseline), as an HLS ap_ufixed widens it.

@@ -308,14 +308,18 @@ ResultsStore::ResultsStore(const std::string& dir, std::vector<std::string> colu
     const std::string header = csv_line(columns_);
     std::error_code ec;
     std::string csv = fs::exists(csv_path_, ec) ? read_all(csv_path_) : std::string();
+    // With no results.jsonl beside it no sweep wrote rows here: a results.csv that does not begin
+    // with this sweep's header (a file of the user's, with or without a last newline) is not cut or
+    // rewritten as a torn record would be.
+    if (!csv.empty() && !fs::is_regular_file(jsonl_path_, ec) && csv.rfind(header + "\n", 0) != 0)
+        throw InputError(located(csv_path_, 1, "written by a different sweep (header differs); use another --out"));
     const std::size_t csv_torn = torn_tail_of(csv);
     csv.resize(csv.size() - csv_torn);
     bool csv_exists = !csv.empty();
     // A header of another sweep over no rows at all (a sweep interrupted before its first point
     // ended, which leaves its empty results.jsonl beside it) holds nothing to keep: this sweep
-    // writes its own. A one-line results.csv with no results.jsonl is not a sweep's: refused below.
-    if (csv_exists && rows_.empty() && csv.find('\n') + 1 == csv.size() && csv.substr(0, csv.size() - 1) != header &&
-        fs::is_regular_file(jsonl_path_, ec)) {
+    // writes its own. (Without a results.jsonl it was refused above.)
+    if (csv_exists && rows_.empty() && csv.find('\n') + 1 == csv.size() && csv.substr(0, csv.size() - 1) != header) {
         notes_.push_back(csv_path_ + ": held another sweep's header and no rows; rewritten");
         csv_exists = false;
     }

@@ -153,10 +153,11 @@ ddr4_params ddr4_params_from_config(const Config& cfg) {
                    " (JESD79-4: the same bank group is spaced at least as far as another), got '" + std::to_string(t.same_group) + "'");
   // JESD79-4: a bank's activate-to-activate time holds its row open (tRAS) and closed (tRP).
   if (ddr4_clocks_of(p, p.trc_ns) < ddr4_clocks_of(p, p.tras_ns) + p.trp_cycles) {
-    // The value the user most likely changed is the one to blame: one set on the command line (a
-    // --set, a sweep's point, whose line the sweep then names), else tRC; the others say where they are.
-    const char* const rule_keys[] = {"ddr4_controller.trp_cycles", "ddr4_controller.tras_ns", "ddr4_controller.tck_ns",
-                                     "ddr4_controller.trc_ns"};
+    // The value the user most likely changed is the one to blame: tRC itself when the command line
+    // (a --set, a sweep's point, whose line the sweep then names) sets it, else another of the rule's
+    // keys it sets, else tRC; the message says where each of them is.
+    const char* const rule_keys[] = {"ddr4_controller.trc_ns", "ddr4_controller.trp_cycles", "ddr4_controller.tras_ns",
+                                     "ddr4_controller.tck_ns"};
     std::string blamed = "ddr4_controller.trc_ns";
     for (const char* k : rule_keys)
       if (cfg.origin(k).file == config::kCommandLineOrigin) {

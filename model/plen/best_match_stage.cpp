@@ -346,6 +346,7 @@ void best_match_stage::run_by_lens() {
     }
     f_.match_out.set_capacity(0);   // the depth stage gets the frame when every lens is done
     f_.match_out.publish(slices);
+    f_.census_out.release(slices);   // every lens is searched: no code in DDR is needed any more
     st.end_time = sc_core::sc_time_stamp();
 }
 

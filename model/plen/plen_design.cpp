@@ -73,16 +73,6 @@ int origin_nearness(const Config& c, const config::Origin& o) {
     return o.file == config::kCommandLineOrigin ? 2 : o.file == c.design_file() ? 1 : 0;
 }
 
-// Whether the design file itself or the command line (a sweep's axis) sets `key`, not a file it
-// includes: an included file's key is that file's choice (the Table 3 rows carry the knobs of the
-// rows before them). A resolved_config.yaml holds every key: its comments say which its design
-// set (a key added to it by hand, without one, is the file's own).
-bool set_by_the_design_itself(const Config& c, const std::string& key) {
-    if (!c.has(key)) return false;
-    const config::Origin at = c.declared_origin(key);
-    return at.file == c.design_file() || at.file == c.file() || at.file == config::kCommandLineOrigin;
-}
-
 // The keys `d` sets that its other choices leave unscheduled (PlenDesign::notes): only those the
 // design itself sets (set_by_the_design_itself).
 std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& d) {
@@ -148,6 +138,16 @@ std::vector<std::string> keys_without_effect(const Config& c, const PlenDesign& 
 }
 
 }  // namespace
+
+// Whether the design file itself or the command line (a sweep's axis) sets `key`, not a file it
+// includes: an included file's key is that file's choice (the Table 3 rows carry the knobs of the
+// rows before them). A resolved_config.yaml holds every key: its comments say which its design
+// set (a key added to it by hand, without one, is the file's own).
+bool set_by_the_design_itself(const Config& c, const std::string& key) {
+    if (!c.has(key)) return false;
+    const config::Origin at = c.declared_origin(key);
+    return at.file == c.design_file() || at.file == c.file() || at.file == config::kCommandLineOrigin;
+}
 
 const char* partition_type_name(PartitionType p) {
     switch (p) {

@@ -183,6 +183,10 @@ struct OperatorLatencies {
 };
 
 PlenDesign plen_design_from_config(const config::Config& cfg);
+
+// Whether the design file itself or the command line (a sweep's axis) sets `key`, not a file it
+// includes: only such a key gets a "has no effect" note (an included file's key is that file's choice).
+bool set_by_the_design_itself(const config::Config& c, const std::string& key);
 OperatorLatencies operator_latencies_from_config(const config::Config& cfg);
 
 }  // namespace plensim::plen

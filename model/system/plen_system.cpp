@@ -234,11 +234,12 @@ std::vector<std::string> early_termination_distance_notes(const config::Config& 
                                                           const plen::StageSchedule& schedule) {
     const std::string key = "plen_module.best_match.early_termination_distance";
     const plen::BestMatchDesign& bm = design.best_match;
-    if (!bm.target_loop.pipelined || bm.early_termination_distance <= 1 || !cfg.has(key) || schedule.early_termination_recurrence_cycles > 1)
+    const int cycles = schedule.early_termination_recurrence_cycles;
+    if (!bm.target_loop.pipelined || bm.early_termination_distance <= 1 || !plen::set_by_the_design_itself(cfg, key) || cycles > 1)
         return {};
     return {cfg.declared_origin(key).to_string() + ": key '" + key + "' has no effect: the recurrence it divides takes " +
-            std::to_string(schedule.early_termination_recurrence_cycles) +
-            " cycle (hls_operators.compare_cycles), whose bound on the target loop's II is 1 at any distance"};
+            std::to_string(cycles) + (cycles == 1 ? " cycle" : " cycles") + " (hls_operators.compare_cycles), whose bound on the target loop's II is " +
+            std::to_string(cycles) + " at any distance"};
 }
 
 // Every HPM0 slave's address window holds what the APU reaches through it: the timer's and the

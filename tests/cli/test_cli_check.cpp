@@ -248,6 +248,17 @@ TEST_CASE("plensim check warns that an early-termination distance of 2 cannot ha
     CHECK(r.out.find("II=22 (memory ports") != std::string::npos);
 }
 
+TEST_CASE("plensim check gives no distance warning for a distance an included file sets", "[cli][check]") {
+    // the included file's choice, as the other "has no effect" notes treat it (docs/design-keys.md)
+    const test::TempDir tmp("check_distance_inherited", "plensim_check_");
+    test::write_file(tmp / "inc.yaml", "include: " + std::string(PLENSIM_SOURCE_DIR) +
+                                           "/configs/paper/06_combination.yaml\nplen_module:\n  best_match:\n    early_termination_distance: 2\n");
+    test::write_file(tmp / "top.yaml", "include: inc.yaml\n");
+    const test::RunResult r = run_plensim(tmp, "check " + quoted(tmp / "top.yaml"));
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("early_termination_distance") == std::string::npos);
+}
+
 TEST_CASE("plensim check gives no distance warning where the strict flag's recurrence is the whole iteration", "[cli][check]") {
     // strict: the 89-cycle iteration over distance 2 bounds the II at 45 (docs/paper.md row 2's 89)
     const test::TempDir tmp("check_distance_strict", "plensim_check_");

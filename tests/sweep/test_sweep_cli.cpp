@@ -555,6 +555,17 @@ TEST_CASE("sweep cli: a one-line results.csv that no sweep left (no results.json
     CHECK(entries(d / "out") == std::vector<std::string>{"results.csv"});
 }
 
+TEST_CASE("sweep cli: a results.csv of the user's without a last newline and no results.jsonl is refused, not cut", "[sweep]") {
+    TempDir d("stray_csv_torn");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8]\n");
+    fs::create_directories(d / "out");
+    write_file(d / "out/results.csv", "my own notes");   // would pass for a torn last line
+    const RunResult r = run_plensim(d, "sweep " + quoted(s) + " --out " + quoted(d / "out"));
+    CHECK(r.status == 2);
+    CHECK(r.err == "plensim: error: " + (d / "out/results.csv") + ":1: written by a different sweep (header differs); use another --out\n");
+    CHECK(read_file(d / "out/results.csv") == "my own notes");
+}
+
 TEST_CASE("sweep cli: a refused output directory is the one line, without the frame's warning before it", "[sweep]") {
     TempDir d("pointsfile_flat");
     const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [8, 16]\n");   // renders small/
@@ -1013,6 +1024,43 @@ TEST_CASE("sweep cli: a bad image the sweep file names is refused at the sweep f
                              "axes:\n  plen_module.memory.max_outstanding: [4]\n",
                              "plensim: error: " + (d / "garbled.yaml") + ":3: input.image: " + (d / "garbled.png") +
                                  ": cannot decode image (corrupt or unsupported format)\n");
+}
+
+TEST_CASE("sweep cli: a calibration whose path begins with the image's is refused at the calibration's line", "[sweep]") {
+    const TempDir d("prefix_paths");
+    (void)small_sweep(d, "");
+    fs::copy_file(d / "small/raw.png", d / "frame.png");
+    check_sweep_file_refused(d, "prefix.yaml",
+                             "base: design.yaml\ninput:\n  image: frame.png\n  calib: frame.png.xml\n"
+                             "axes:\n  plen_module.memory.max_outstanding: [4]\n",
+                             "plensim: error: " + (d / "prefix.yaml") + ":4: input.calib: " + (d / "frame.png.xml") +
+                                 ": calibration file does not exist\n");
+}
+
+TEST_CASE("sweep cli: a set: key that gives a section one value is refused at its line", "[sweep]") {
+    const TempDir d("section_set");
+    (void)small_sweep(d, "");
+    const std::string error = [&] {
+        const std::string sweep = d / "section_set.yaml";
+        write_file(sweep, "base: design.yaml\ninput: {image: small/raw.png, calib: small/calibration.xml}\nset:\n  plen_module.memory: 4\n"
+                          "axes:\n  ddr4_controller.cl_cycles: [15]\n");
+        const RunResult r = run_plensim(d, "sweep " + quoted(sweep) + " --out " + quoted(d / "out"));
+        CHECK(r.status == 2);
+        CHECK_FALSE(fs::exists(d / "out"));
+        return r.err;
+    }();
+    INFO(error);
+    CHECK(error.rfind("plensim: error: " + (d / "section_set.yaml") + ":4: key 'plen_module.memory': cannot override a section with a value", 0) == 0);
+}
+
+TEST_CASE("sweep cli: an axis value of the wrong shape beside good ones fails its own point, the others run", "[sweep]") {
+    TempDir d("shape_value");
+    const std::string s = small_sweep(d, "axes:\n  plen_module.memory.max_burst_beats: [{a: 1}, 8]\n");
+    const std::vector<nlohmann::json> rows = swept_rows(d, s, 2);
+    CHECK(rows[0]["status"] == "failed");
+    CHECK(rows[0]["error"].get<std::string>().find("sweep.yaml:4: key 'plen_module.memory.max_burst_beats': cannot override a value with a section") !=
+          std::string::npos);
+    CHECK(rows[1]["status"] == "ok");
 }
 
 TEST_CASE("sweep cli: a missing calibration the sweep file names is refused at the sweep file's line", "[sweep]") {

@@ -421,6 +421,23 @@ TEST_CASE("sweep: a point's other errors are kept as the run gave them", "[sweep
     CHECK(locate_key_error(s, no_key) == no_key);
 }
 
+TEST_CASE("sweep: a key a message names as the other side of a rule is located at the sweep file's line too", "[sweep]") {
+    // line 3: the axis key; the device count the DSP check names beside the design's own need
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  dsp.dsp48e2_count: [31]\n", "s.yaml");
+    CHECK(locate_key_error(s, "d.yaml: the data path needs 32 DSP48E2, the device has 31 (dsp.dsp48e2_count at <command line>)") ==
+          "d.yaml: the data path needs 32 DSP48E2, the device has 31 (dsp.dsp48e2_count at s.yaml:3)");
+}
+
+TEST_CASE("sweep: a named key the sweep file does not set, and 'defined at <command line>', are kept as they are", "[sweep]") {
+    const SweepSpec s = parse_sweep_text("base: d.yaml\naxes:\n  dsp.dsp48e2_count: [31]\n", "s.yaml");
+    const std::string other_key = "d.yaml: needs 40 flip-flops (fabric.ff_count at <command line>)";
+    const std::string no_key = "d.yaml:3: key 'x.y': cannot override a value (defined at <command line>)";
+    const std::string value_before = "d.yaml: tCK 0.9 at <command line>";   // a number, not a key of the sweep
+    CHECK(locate_key_error(s, other_key) == other_key);
+    CHECK(locate_key_error(s, no_key) == no_key);
+    CHECK(locate_key_error(s, value_before) == value_before);
+}
+
 TEST_CASE("metrics_like puts the report keys sharing the most words with a misspelt metric first", "[sweep]") {
     const nlohmann::json report = nlohmann::json::parse(R"({"stages": {"best_match": {"achieved_ii": 1.5, "bytes": 3},
         "census": {"bytes": 2}}, "depth": {"matches_equal": true}, "ddr": {"bandwidth_gb_per_s": 0.05}})");

@@ -231,6 +231,20 @@ TEST_CASE("platform: a DDR4 tRC shorter than tRAS + tRP is refused", "[config]")
               kPlatformFile + ":28)");
 }
 
+TEST_CASE("platform: a tRC too short is blamed when it is set, though tCK is set beside it", "[config]") {
+    // a sweep whose `set:` restates tCK and whose axis shortens tRC: the axis is the cause
+    Config cfg = Config::load(kPlatformFile);
+    cfg.set_assignment("ddr4_controller.tck_ns=0.9375");
+    cfg.set_assignment("ddr4_controller.trc_ns=40");
+    std::string error;
+    try {
+        (void)plensim::platform::ddr4_params_from_config(cfg);
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    CHECK(error.rfind("<command line>: key 'ddr4_controller.trc_ns': expected tRC >= tRAS + tRP (JESD79-4)", 0) == 0);
+}
+
 TEST_CASE("platform: a tRP that makes tRC too short is the key the refusal names", "[config]") {
     // The platform's tRC 47.06 ns = 51 clocks at tCK 0.9375 ns holds tRAS 36 + tRP 15 exactly;
     // tRP 16 (set on the command line, as a sweep's point sets it) breaks the rule, not tRC.

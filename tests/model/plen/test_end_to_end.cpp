@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "kernels/errors.h"
@@ -725,7 +726,7 @@ TEST_CASE("In the VCD every channel is empty when the frame ends: a slice leaves
     CHECK(channel_occupancies_at_end(test::read_vcd(scratch.vcd)) == empty);
 }
 
-TEST_CASE("In the VCD the census channel of codes in DDR holds the slices still searched, empty when the frame ends", "[end_to_end][vcd]") {
+TEST_CASE("In the VCD the census channel of codes in DDR is released as the search moves on and empty when the frame ends", "[end_to_end][vcd]") {
     // Until 2026-12-25 it counted every slice written (the search released none) and ended at the
     // small scene's 128 columns.
     const vcd_scratch scratch;
@@ -733,9 +734,24 @@ TEST_CASE("In the VCD the census channel of codes in DDR holds the slices still 
     const test::vcd v = test::read_vcd(scratch.vcd);
     const std::map<std::string, unsigned long> empty = {{"image_line_buffer", 0}, {"census", 0}, {"matches", 0}};
     CHECK(channel_occupancies_at_end(v) == empty);
-    unsigned long most = 0;
-    for (const auto& [t, value] : v.changes.at(v.id("plen.channel.census.slices"))) most = std::max(most, std::stoul(value, nullptr, 2));
-    CHECK(most > 0);
+    // released as the search moves on, not all at the end: the occupancy falls many times
+    std::size_t falls = 0;
+    unsigned long before = 0;
+    for (const auto& [t, value] : v.changes.at(v.id("plen.channel.census.slices"))) {
+        const unsigned long now = std::stoul(value, nullptr, 2);
+        falls += now < before;
+        before = now;
+    }
+    CHECK(falls > 10);
+}
+
+TEST_CASE("In the VCD the census channel of a per-lens buffer design is empty when the frame ends", "[end_to_end][vcd]") {
+    // census_storage: lens_buffer searches lens by lens from DDR; before 2026-12-25 its channel
+    // ended the small scene at its 160 slices
+    const vcd_scratch scratch;
+    (void)run("final.yaml", {"plen_module.best_match.census_storage=lens_buffer"}, scratch.vcd);
+    const std::map<std::string, unsigned long> empty = {{"image_line_buffer", 0}, {"census", 0}, {"matches", 0}};
+    CHECK(channel_occupancies_at_end(test::read_vcd(scratch.vcd)) == empty);
 }
 
 TEST_CASE("In the VCD the AXI Timer counts once from before ap_start to after the interrupt and for at least the reported cycles", "[end_to_end][vcd]") {
