@@ -232,9 +232,6 @@ std::vector<sweep::Point> first_points_of_bases(const sweep::SweepSpec& spec, co
     return firsts;
 }
 
-// A misspelt axis or `set` key would fail every point alike, so before any point runs a child
-// process (the sweep itself must not elaborate: its children do) builds the first point of each
-// base design and stops the sweep on a key the model does not read.
 // Whether every value of the axis whose key `shape_error` names is of the wrong shape for the
 // base configuration (a section where it has a value, or the reverse): then no point can run.
 bool axis_shape_wrong_for_every_value(const sweep::SweepSpec& spec, const config::Config& base, const std::string& shape_error) {
@@ -259,6 +256,9 @@ bool axis_shape_wrong_for_every_value(const sweep::SweepSpec& spec, const config
     return false;
 }
 
+// A misspelt axis or `set` key would fail every point alike, so before any point runs a child
+// process (the sweep itself must not elaborate: its children do) builds the first point of each
+// base design and stops the sweep on a key the model does not read.
 void check_first_points_keys(const sweep::SweepSpec& spec, const std::vector<sweep::Point>& points,
                              const std::function<std::string(const sweep::Point&)>& base_of,
                              const std::function<const config::Config&(const sweep::Point&)>& base_cfg_of,
