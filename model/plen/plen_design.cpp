@@ -353,16 +353,15 @@ PlenDesign plen_design_from_config(const Config& c) {
                                                    " bits of a " + std::to_string(a.census_window) + "x" +
                                                    std::to_string(a.census_window) + " census code, got " +
                                                    std::to_string(a.match_threshold_bits));
-    if (a.arithmetic == DepthArithmetic::fixed_point && a.fixed_point.integer_bits + a.fixed_point.fraction_bits > FixedPointFormat::kMaxBits)
+    if (a.arithmetic == DepthArithmetic::fixed_point && a.fixed_point.integer_bits + a.fixed_point.fraction_bits > FixedPointFormat::kMaxBits) {
         // Named at the part the user changed: one given on the command line, else in the design
         // file itself, over one an included file gives (the fraction bits on a tie).
-        fail_at(alg + (c.has(alg + ".fixed_fraction_bits") &&
-                               (!c.has(alg + ".fixed_integer_bits") ||
-                                origin_nearness(c, c.origin(alg + ".fixed_fraction_bits")) >= origin_nearness(c, c.origin(alg + ".fixed_integer_bits")))
-                           ? ".fixed_fraction_bits"
-                           : ".fixed_integer_bits"),
+        const std::string fraction = alg + ".fixed_fraction_bits", integer = alg + ".fixed_integer_bits";
+        const auto nearness = [&](const std::string& k) { return c.has(k) ? origin_nearness(c, c.origin(k)) : -1; };
+        fail_at(c.has(fraction) && nearness(fraction) >= nearness(integer) ? fraction : integer,
                 "fixed point of at most " + std::to_string(FixedPointFormat::kMaxBits) + " bits in all, got " + std::to_string(a.fixed_point.integer_bits) + " + " +
                     std::to_string(a.fixed_point.fraction_bits));
+    }
     try {
         a.validate();
     } catch (const InputError& e) {

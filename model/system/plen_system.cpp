@@ -781,6 +781,7 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
     }
     const std::uint64_t hits = ps.ddr.row_hits, misses = ps.ddr.row_misses, conflicts = ps.ddr.row_conflicts;
     const double accesses = static_cast<double>(hits + misses + conflicts);
+    const auto gb_per_accelerator_s = [&](std::uint64_t bytes) { return active_s > 0 ? static_cast<double>(bytes) / active_s / 1e9 : 0.0; };
     r["ddr"] = {{"bytes_read", ps.ddr.bytes_read},
                 {"bytes_written", ps.ddr.bytes_written},
                 {"burst_bytes_read", ps.ddr.burst_bytes_read},
@@ -789,9 +790,8 @@ frame_outputs run_frame(const config::Config& cfg, const frame_inputs& in, const
                 {"writes", ps.ddr.writes},
                 // bytes the accelerator asked for, and what the DRAM moved for them (whole 64-byte
                 // bursts: a 4-byte census read moves 64), over the accelerator's time
-                {"bandwidth_gb_per_s", active_s > 0 ? (ps.ddr.bytes_read + ps.ddr.bytes_written) / active_s / 1e9 : 0.0},
-                {"burst_bandwidth_gb_per_s",
-                 active_s > 0 ? (ps.ddr.burst_bytes_read + ps.ddr.burst_bytes_written) / active_s / 1e9 : 0.0},
+                {"bandwidth_gb_per_s", gb_per_accelerator_s(ps.ddr.bytes_read + ps.ddr.bytes_written)},
+                {"burst_bandwidth_gb_per_s", gb_per_accelerator_s(ps.ddr.burst_bytes_read + ps.ddr.burst_bytes_written)},
                 {"row_hits", hits},
                 {"row_misses", misses},
                 {"row_conflicts", conflicts},
